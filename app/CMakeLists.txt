@@ -1,0 +1,15 @@
+# The two executables: the studio GUI and the headless CLI (both thin: parsing and start-up).
+add_library(skinscreen_cli STATIC cli.cpp cli.h)
+target_include_directories(skinscreen_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skinscreen_cli PUBLIC skinscreen::ui)
+
+qt_add_executable(skinscreen main_cli.cpp)
+target_link_libraries(skinscreen PRIVATE skinscreen_cli)
+
+qt_add_executable(skinscreen-studio WIN32 main_gui.cpp)
+target_link_libraries(skinscreen-studio PRIVATE skinscreen::ui)
+
+foreach(t skinscreen skinscreen-studio)
+    target_compile_definitions(${t} PRIVATE SKINSCREEN_VERSION="${PROJECT_VERSION}")
+endforeach()
+install(TARGETS skinscreen skinscreen-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

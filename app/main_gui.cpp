@@ -1,0 +1,62 @@
+// skinscreen-studio: the design studio.
+#include <mainwindow.h>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QTimer>
+#include <QTranslator>
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("Skin-Screen Studio"));
+    QCoreApplication::setOrganizationName(QStringLiteral("Skin-Screen"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(SKINSCREEN_VERSION));
+    QGuiApplication::setDesktopFileName(QStringLiteral("skinscreen-studio"));
+
+    QTranslator qtTranslator, appTranslator;
+    if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
+                          QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        app.installTranslator(&qtTranslator);
+    if (appTranslator.load(QLocale(), QStringLiteral("skinscreen"), QStringLiteral("_"),
+                           QStringLiteral(":/i18n")))
+        app.installTranslator(&appTranslator);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "main", "Skin-Screen Studio: predict and fabricate colour tattoos on any skin.\n"
+                "For the headless tools, run 'skinscreen --help'."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("design"),
+                                 QCoreApplication::translate("main", "Design to open (optional)."));
+    const QCommandLineOption substrate(QStringLiteral("substrate"),
+                                       QCoreApplication::translate("main", "Skin to start on (library id)."),
+                                       QStringLiteral("id"));
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QCoreApplication::translate("main", "Save a screenshot of the window "
+                                                                            "once the preview is ready, then quit."),
+                                        QStringLiteral("png"));
+    parser.addOption(substrate);
+    parser.addOption(screenshot);
+    parser.process(app);
+
+    skinscreen::ui::MainWindow window;
+    if (parser.isSet(substrate) && !window.selectSubstrate(parser.value(substrate)))
+        qWarning("unknown substrate '%s'", qPrintable(parser.value(substrate)));
+    if (!parser.positionalArguments().isEmpty())
+        window.openDesign(parser.positionalArguments().front());
+    window.show();
+    if (parser.isSet(screenshot)) {
+        const QString path = parser.value(screenshot);
+        auto grab = [&window, path] {
+            window.grab().save(path);
+            QCoreApplication::quit();
+        };
+        QObject::connect(&window, &skinscreen::ui::MainWindow::previewFinished, &window,
+                         [grab] { QTimer::singleShot(300, grab); });
+        QTimer::singleShot(60000, grab); // never hang a headless run
+    }
+    return app.exec();
+}

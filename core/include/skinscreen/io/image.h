@@ -1,0 +1,57 @@
+#pragma once
+// Design images: loading through OpenImageIO (PNG, JPEG, TIFF, PSD, EXR, … in 8/16-bit and
+// float, grey/RGB with or without alpha), colour-managed to sRGB with LittleCMS 2 when the file
+// embeds an ICC profile, and writing PNG/TIFF in 8 or 16 bits. (SVG is rasterised by the Qt
+// layer, ui/svgimage.h, and handed over as an Image.)
+
+#include <skinscreen/common/result.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace skinscreen {
+
+/// An RGBA image in encoded sRGB (0–1), straight (not premultiplied) alpha, rows top to bottom.
+/// Alpha 0 means "no ink here".
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<float> rgba; ///< width × height × 4
+
+    float* pixel(int x, int y) { return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4; }
+    const float* pixel(int x, int y) const {
+        return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+    }
+    std::size_t pixelCount() const { return static_cast<std::size_t>(width) * height; }
+    bool empty() const { return width <= 0 || height <= 0; }
+
+    static Image filled(int width, int height, float r, float g, float b, float a = 1.f);
+};
+
+/// What loadImage() found, for the UI and the CLI to show.
+struct ImageInfo {
+    std::string format;        ///< OpenImageIO's format name, e.g. "png"
+    int sourceChannels = 0;
+    int sourceBitsPerChannel = 0; ///< 8, 16, 32 (float) …
+    bool hadAlpha = false;
+    bool iccProfileApplied = false;
+    std::string colourNote;    ///< e.g. "embedded ICC profile 'Adobe RGB (1998)' converted to sRGB"
+};
+
+struct ImageLoadOptions {
+    /// Larger images are refused (TooLarge) before any pixel is decoded.
+    double maxMegapixels = 100.0;
+};
+
+/// Loads a raster image; untagged images are taken as sRGB, linear float formats (EXR, HDR)
+/// are encoded with the sRGB curve. Corrupt, truncated, CMYK or oversized files fail with a
+/// message that says what was wrong and what to do.
+Result<Image> loadImage(const std::string& path, ImageInfo* info = nullptr,
+                        const ImageLoadOptions& options = {});
+
+/// Writes PNG or TIFF (chosen by the extension) with 8 or 16 bits per channel, RGBA.
+/// Written to a temporary file and renamed, so a failure leaves no half-written file.
+Status saveImage(const std::string& path, const Image& image, int bitsPerChannel = 8);
+
+} // namespace skinscreen

@@ -1,0 +1,221 @@
+#include <skinscreen/io/image.h>
+
+#include <OpenImageIO/imageio.h>
+#include <lcms2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+namespace skinscreen {
+namespace {
+
+float encodeSrgb(float x) {
+    if (!std::isfinite(x) || x <= 0)
+        return 0.f;
+    if (x <= 0.0031308f)
+        return 12.92f * x;
+    return std::min(1.f, 1.055f * std::pow(x, 1.f / 2.4f) - 0.055f);
+}
+
+std::string lowerExt(const std::string& path) {
+    std::string e = std::filesystem::path(path).extension().string();
+    for (char& c : e)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+struct ProfileCloser {
+    void operator()(void* p) const { if (p) cmsCloseProfile(p); }
+};
+struct TransformCloser {
+    void operator()(void* t) const { if (t) cmsDeleteTransform(t); }
+};
+
+// Converts the RGB (or grey, replicated) channels of `img` from the embedded profile to sRGB.
+// Returns false, leaving the pixels untouched, when LittleCMS cannot use the profile.
+bool applyIccProfile(Image& img, const void* icc, std::size_t size, std::string& note) {
+    std::unique_ptr<void, ProfileCloser> src(cmsOpenProfileFromMem(icc, static_cast<cmsUInt32Number>(size)));
+    if (!src) {
+        note = "embedded ICC profile could not be read; the image is taken as sRGB";
+        return false;
+    }
+    if (cmsGetColorSpace(src.get()) != cmsSigRgbData) {
+        note = "embedded ICC profile is not an RGB profile; the image is taken as sRGB";
+        return false;
+    }
+    std::unique_ptr<void, ProfileCloser> dst(cmsCreate_sRGBProfile());
+    std::unique_ptr<void, TransformCloser> xf(
+        cmsCreateTransform(src.get(), TYPE_RGBA_FLT, dst.get(), TYPE_RGBA_FLT,
+                           INTENT_RELATIVE_COLORIMETRIC, cmsFLAGS_COPY_ALPHA));
+    if (!xf) {
+        note = "embedded ICC profile cannot be converted; the image is taken as sRGB";
+        return false;
+    }
+    cmsDoTransform(xf.get(), img.rgba.data(), img.rgba.data(),
+                   static_cast<cmsUInt32Number>(img.pixelCount()));
+    for (float& v : img.rgba)
+        v = std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f;
+    char desc[256] = {0};
+    cmsGetProfileInfoASCII(src.get(), cmsInfoDescription, "en", "US", desc, sizeof desc);
+    note = std::string("embedded ICC profile '") + desc + "' converted to sRGB";
+    return true;
+}
+
+} // namespace
+
+Image Image::filled(int w, int h, float r, float g, float b, float a) {
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+    for (std::size_t i = 0; i < img.pixelCount(); ++i) {
+        img.rgba[i * 4 + 0] = r;
+        img.rgba[i * 4 + 1] = g;
+        img.rgba[i * 4 + 2] = b;
+        img.rgba[i * 4 + 3] = a;
+    }
+    return img;
+}
+
+Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const ImageLoadOptions& opt) {
+    using namespace OIIO;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        return makeError(ErrorCode::IoError, "cannot open '" + path + "': no such file");
+    // Exceptions from OpenImageIO end here, at the adapter (style.md).
+    try {
+        auto in = ImageInput::open(path);
+        if (!in) {
+            std::string err = OIIO::geterror();
+            return makeError(ErrorCode::Unsupported,
+                             "cannot read '" + path + "' as an image" +
+                                 (err.empty() ? "" : " (" + err + ")") +
+                                 ". Is the file damaged or in an unsupported format? Supported: "
+                                 "PNG, JPEG, TIFF, PSD, EXR, SVG.");
+        }
+        const ImageSpec& spec = in->spec();
+        const double mp = double(spec.width) * double(spec.height) / 1e6;
+        if (spec.width <= 0 || spec.height <= 0)
+            return makeError(ErrorCode::ParseError, "'" + path + "' has no pixels");
+        if (mp > opt.maxMegapixels) {
+            std::ostringstream os;
+            os.precision(3);
+            os << "'" << path << "' is " << spec.width << " × " << spec.height << " pixels ("
+               << mp << " megapixels), above the limit of " << opt.maxMegapixels
+               << " megapixels. Scale the design down in your image editor first (the machine's "
+                  "209 µm pixels need only 1435 × 952 for the whole bed).";
+            return makeError(ErrorCode::TooLarge, os.str());
+        }
+        const int nch = spec.nchannels;
+        const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
+        const bool cmyk = nch >= 4 && spec.channelnames.size() >= 4 &&
+                          (spec.channelnames[0] == "C" || spec.get_string_attribute("photometric") == "separated");
+        if (cmyk)
+            return makeError(ErrorCode::Unsupported,
+                             "'" + path + "' is a CMYK image; export the design as RGB (sRGB) "
+                             "and open that instead.");
+        std::vector<float> buf(static_cast<std::size_t>(spec.width) * spec.height * nch);
+        if (!in->read_image(0, 0, 0, nch, TypeDesc::FLOAT, buf.data())) {
+            std::string err = in->geterror();
+            return makeError(ErrorCode::ParseError, "'" + path + "' could not be decoded" +
+                                                        (err.empty() ? "" : " (" + err + ")") +
+                                                        "; the file may be truncated or damaged.");
+        }
+        ImageInfo info;
+        info.format = in->format_name();
+        info.sourceChannels = nch;
+        info.sourceBitsPerChannel = static_cast<int>(spec.format.size() * 8);
+        const int alphaCh = spec.alpha_channel >= 0 ? spec.alpha_channel : (nch == 2 ? 1 : (nch >= 4 ? 3 : -1));
+        info.hadAlpha = alphaCh >= 0;
+        const bool linear = spec.format.is_floating_point() &&
+                            (cs.empty() || cs == "Linear" || cs == "linear" || cs == "lin_srgb" ||
+                             lowerExt(path) == ".exr" || lowerExt(path) == ".hdr");
+        Image img;
+        img.width = spec.width;
+        img.height = spec.height;
+        img.rgba.resize(img.pixelCount() * 4);
+        for (std::size_t i = 0; i < img.pixelCount(); ++i) {
+            const float* s = buf.data() + i * nch;
+            float r, g, b;
+            if (nch <= 2) {
+                r = g = b = s[0];
+            } else {
+                r = s[0];
+                g = s[1];
+                b = s[2];
+            }
+            float a = alphaCh >= 0 ? s[alphaCh] : 1.f;
+            if (linear) {
+                r = encodeSrgb(r);
+                g = encodeSrgb(g);
+                b = encodeSrgb(b);
+            }
+            auto clean = [](float v) { return std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f; };
+            img.rgba[i * 4 + 0] = clean(r);
+            img.rgba[i * 4 + 1] = clean(g);
+            img.rgba[i * 4 + 2] = clean(b);
+            img.rgba[i * 4 + 3] = clean(a);
+        }
+        info.colourNote = linear ? "linear float data encoded as sRGB" : "taken as sRGB (untagged)";
+        if (const ParamValue* p = spec.find_attribute("ICCProfile"); p && !linear) {
+            const auto bytes = p->type().size();
+            if (bytes > 0)
+                info.iccProfileApplied = applyIccProfile(img, p->data(), bytes, info.colourNote);
+        }
+        in->close();
+        if (infoOut)
+            *infoOut = info;
+        return img;
+    } catch (const std::exception& e) {
+        return makeError(ErrorCode::ParseError,
+                         "'" + path + "' could not be read: " + e.what());
+    }
+}
+
+Status saveImage(const std::string& path, const Image& image, int bits) {
+    using namespace OIIO;
+    const std::string ext = lowerExt(path);
+    if (ext != ".png" && ext != ".tif" && ext != ".tiff")
+        return makeError(ErrorCode::Unsupported,
+                         "cannot write '" + path + "': use a .png, .tif or .tiff file name");
+    if (bits != 8 && bits != 16)
+        return makeError(ErrorCode::InvalidArgument, "bit depth must be 8 or 16");
+    if (image.empty() || image.rgba.size() != image.pixelCount() * 4)
+        return makeError(ErrorCode::InvalidArgument, "cannot write an empty image");
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    fs::path tmp = target.parent_path() / (target.stem().string() + ".part" + ext);
+    try {
+        auto out = ImageOutput::create(tmp.string());
+        if (!out)
+            return makeError(ErrorCode::Unsupported, "no writer for '" + path + "'");
+        ImageSpec spec(image.width, image.height, 4, bits == 8 ? TypeDesc::UINT8 : TypeDesc::UINT16);
+        spec.alpha_channel = 3;
+        spec.attribute("oiio:ColorSpace", "sRGB");
+        if (!out->open(tmp.string(), spec))
+            return makeError(ErrorCode::IoError, "cannot write '" + path + "': " + out->geterror());
+        const bool ok = out->write_image(TypeDesc::FLOAT, image.rgba.data());
+        const bool closed = out->close();
+        if (!ok || !closed) {
+            std::error_code ignored;
+            fs::remove(tmp, ignored);
+            return makeError(ErrorCode::IoError, "error while writing '" + path + "': " + out->geterror());
+        }
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        return makeError(ErrorCode::IoError, "error while writing '" + path + "': " + e.what());
+    }
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        return makeError(ErrorCode::IoError, "cannot replace '" + path + "'");
+    }
+    return {};
+}
+
+} // namespace skinscreen

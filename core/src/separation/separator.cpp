@@ -1,0 +1,268 @@
+#include <skinscreen/separation/separator.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace skinscreen {
+namespace {
+
+constexpr int N = Device::kMaxInks;
+using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
+using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
+
+// Box-and-sum constraints on a step d from a feasible point c:
+//   −d_p ≤ c_p,  d_p ≤ u_p − c_p,  Σ d ≤ 1 − Σ c.
+// Constraint i < n is the lower bound of ink i, n ≤ i < 2n the upper bound, 2n the sum.
+struct Constraints {
+    int n;
+    Vec c, u;
+    double rowDot(int i, const Vec& d) const {
+        if (i < n) return -d(i);
+        if (i < 2 * n) return d(i - n);
+        return d.sum();
+    }
+    double rhs(int i) const {
+        if (i < n) return c(i);
+        if (i < 2 * n) return u(i - n) - c(i - n);
+        return 1.0 - c.sum();
+    }
+    void row(int i, Eigen::Ref<Eigen::RowVectorXd> a) const {
+        a.setZero();
+        if (i < n) a(i) = -1;
+        else if (i < 2 * n) a(i - n) = 1;
+        else a.setOnes();
+    }
+    int count() const { return 2 * n + 1; }
+};
+
+// Minimises ½ dᵀ H d + gᵀ d subject to the constraints, from d = 0, by a primal active-set
+// method (Nocedal & Wright, Algorithm 16.3). Hand-written: Eigen has no QP solver and this is
+// ≤ 8 variables, solved millions of times, where a general QP library's set-up would dominate.
+Vec solveStepQp(const Mat& H, const Vec& g, const Constraints& cons) {
+    const int n = cons.n;
+    Vec d = Vec::Zero(n);
+    int working[2 * N + 1];
+    int wCount = 0;
+    auto inWorking = [&](int i) { return std::find(working, working + wCount, i) != working + wCount; };
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2 * N + 1, 2 * N + 1> kkt;
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * N + 1, 1> rhs, sol;
+    Eigen::RowVectorXd a(n);
+    for (int iter = 0; iter < 4 * cons.count() + 10; ++iter) {
+        const int m = n + wCount;
+        kkt.setZero(m, m);
+        kkt.topLeftCorner(n, n) = H;
+        for (int k = 0; k < wCount; ++k) {
+            cons.row(working[k], a);
+            kkt.block(n + k, 0, 1, n) = a;
+            kkt.block(0, n + k, n, 1) = a.transpose();
+        }
+        rhs.setZero(m);
+        rhs.head(n) = -(H * d + g);
+        sol = kkt.fullPivLu().solve(rhs);
+        const Vec p = sol.head(n);
+        if (!p.allFinite())
+            return d;
+        if (p.norm() <= 1e-13 * (1.0 + d.norm())) {
+            // KKT multipliers of ≤ constraints must be ≥ 0; drop the most negative one.
+            int worst = -1;
+            double worstValue = -1e-12;
+            for (int k = 0; k < wCount; ++k)
+                if (sol(n + k) < worstValue) {
+                    worstValue = sol(n + k);
+                    worst = k;
+                }
+            if (worst < 0)
+                return d;
+            working[worst] = working[--wCount];
+            continue;
+        }
+        double alpha = 1.0;
+        int blocking = -1;
+        for (int i = 0; i < cons.count(); ++i) {
+            if (inWorking(i))
+                continue;
+            const double ap = cons.rowDot(i, p);
+            if (ap > 1e-15) {
+                const double t = (cons.rhs(i) - cons.rowDot(i, d)) / ap;
+                if (t < alpha) {
+                    alpha = std::max(t, 0.0);
+                    blocking = i;
+                }
+            }
+        }
+        d += alpha * p;
+        if (blocking >= 0)
+            working[wCount++] = blocking;
+    }
+    return d;
+}
+
+// Snaps c into the feasible set after a step, against rounding.
+void makeFeasible(Vec& c, const Vec& u) {
+    for (int p = 0; p < c.size(); ++p)
+        c(p) = std::clamp(c(p), 0.0, u(p));
+    const double s = c.sum();
+    if (s > 1.0)
+        c *= 1.0 / s;
+}
+
+} // namespace
+
+bool SeparationOptions::isValid(std::string* why) const {
+    auto fail = [&](const char* m) {
+        if (why) *why = m;
+        return false;
+    };
+    if (maxIterations < 1) return fail("maxIterations must be at least 1");
+    if (!(costTolerance > 0)) return fail("costTolerance must be positive");
+    if (!(inkRegularisation >= 0) || !std::isfinite(inkRegularisation))
+        return fail("inkRegularisation must be a finite number ≥ 0");
+    if (warmStartLevels < 2) return fail("warmStartLevels must be at least 2");
+    return true;
+}
+
+Separator::Separator(const Mixer& mixer, const Device& device, SeparationOptions options)
+    : m_mixer(mixer), m_options(options), m_upper(mixer.inkCount()) {
+    const int n = mixer.inkCount();
+    for (int p = 0; p < n; ++p)
+        m_upper(p) = std::clamp(device.maxConcentration(p), 0.0, 1.0);
+    // Warm-start samples: every combination of `levels` evenly spaced concentrations per ink,
+    // scaled back into Σ c ≤ 1. Fewer levels for many inks keep the table near a thousand.
+    int levels = std::max(2, options.warmStartLevels);
+    while (levels > 2 && std::pow(levels, n) > 5000)
+        --levels;
+    std::vector<int> idx(static_cast<std::size_t>(n), 0);
+    while (true) {
+        Vec c(n);
+        for (int p = 0; p < n; ++p)
+            c(p) = m_upper(p) * idx[static_cast<std::size_t>(p)] / (levels - 1);
+        makeFeasible(c, m_upper);
+        m_samples.push_back(c);
+        m_sampleLabs.push_back(m_mixer.lab(c));
+        int p = 0;
+        while (p < n && ++idx[static_cast<std::size_t>(p)] == levels)
+            idx[static_cast<std::size_t>(p++)] = 0;
+        if (p == n)
+            break;
+    }
+}
+
+double Separator::cost(const Lab& lab, const Lab& t, const Concentrations& c) const {
+    const double dl = lab.L - t.L, da = lab.a - t.a, db = lab.b - t.b;
+    return dl * dl + da * da + db * db + m_options.inkRegularisation * c.squaredNorm();
+}
+
+Separation Separator::refine(const Lab& target, Concentrations c, int maxIterations,
+                             double tolerance) const {
+    const int n = m_mixer.inkCount();
+    const double w = m_options.inkRegularisation;
+    LabJacobian J(3, n);
+    Lab lab = m_mixer.labWithJacobian(c, J);
+    double f = cost(lab, target, c);
+    double mu = -1;
+    Separation out;
+    out.converged = false;
+    int it = 0;
+    for (; it < maxIterations; ++it) {
+        const Eigen::Vector3d r(lab.L - target.L, lab.a - target.a, lab.b - target.b);
+        const Mat JtJ = J.transpose() * J + w * Mat::Identity(n, n);
+        const Vec g = J.transpose() * r + w * c;
+        if (mu < 0)
+            mu = 1e-6 * JtJ.diagonal().maxCoeff();
+        const Constraints cons{n, c, m_upper};
+        bool accepted = false;
+        for (int tries = 0; tries < 12 && !accepted; ++tries) {
+            const Mat H = JtJ + mu * Mat::Identity(n, n);
+            const Vec d = solveStepQp(H, g, cons);
+            Vec cNew = c + d;
+            makeFeasible(cNew, m_upper);
+            LabJacobian Jn(3, n);
+            const Lab labNew = m_mixer.labWithJacobian(cNew, Jn);
+            const double fNew = cost(labNew, target, cNew);
+            // The model's predicted decrease, with the ½ of the Gauss–Newton quadratic undone
+            // because cost() is the plain sum of squares (2× the usual ½ ‖r‖²).
+            const double predicted = -2.0 * (g.dot(d) + 0.5 * d.dot(JtJ * d));
+            if (fNew < f) {
+                const double rho = predicted > 0 ? (f - fNew) / predicted : 0.0;
+                mu *= rho > 0.75 ? 0.25 : (rho < 0.25 ? 2.0 : 1.0);
+                const double change = f - fNew;
+                c = cNew;
+                lab = labNew;
+                J = Jn;
+                f = fNew;
+                accepted = true;
+                if (change < tolerance || d.norm() < 1e-10) {
+                    out.converged = true;
+                    ++it;
+                    goto done;
+                }
+            } else {
+                mu = std::max(mu * 4.0, 1e-12);
+                if (d.norm() < 1e-12) { // no feasible descent left: a constrained minimum
+                    out.converged = true;
+                    ++it;
+                    goto done;
+                }
+            }
+        }
+        if (!accepted) {
+            out.converged = true; // damping cannot find a decrease: stationary within rounding
+            ++it;
+            break;
+        }
+    }
+done:
+    out.concentrations = c;
+    out.predicted = lab;
+    out.deltaE00 = deltaE2000(lab, target);
+    out.iterations = it;
+    return out;
+}
+
+Separation Separator::separate(const Lab& target) const {
+    const int n = m_mixer.inkCount();
+    if (!std::isfinite(target.L) || !std::isfinite(target.a) || !std::isfinite(target.b)) {
+        Separation s;
+        s.concentrations = Concentrations::Zero(n);
+        s.predicted = m_mixer.lab(s.concentrations);
+        s.deltaE00 = std::numeric_limits<double>::infinity();
+        return s;
+    }
+    std::size_t best = 0;
+    double bestD = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < m_sampleLabs.size(); ++i) {
+        const Lab& s = m_sampleLabs[i];
+        const double d = (s.L - target.L) * (s.L - target.L) + (s.a - target.a) * (s.a - target.a) +
+                         (s.b - target.b) * (s.b - target.b);
+        if (d < bestD) {
+            bestD = d;
+            best = i;
+        }
+    }
+    return refine(target, m_samples[best], m_options.maxIterations, m_options.costTolerance);
+}
+
+Separation Separator::separateReference(const Lab& target, int starts) const {
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < m_sampleLabs.size(); ++i)
+        order.emplace_back(deltaE76(m_sampleLabs[i], target), i);
+    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::max(starts, 1)), order.size());
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k), order.end());
+    Separation best;
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < k; ++j) {
+        Separation s = refine(target, m_samples[order[j].second], 2000, 1e-14);
+        const double c = cost(s.predicted, target, s.concentrations);
+        if (c < bestCost) {
+            bestCost = c;
+            best = s;
+        }
+    }
+    return best;
+}
+
+} // namespace skinscreen

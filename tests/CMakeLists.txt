@@ -1,0 +1,56 @@
+set(SKINSCREEN_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+if(SKINSCREEN_BUILD_TESTS)
+    add_executable(core_tests
+        core/colorimetry/ciede2000_test.cpp
+        core/colorimetry/colorimeter_test.cpp
+        core/spectral/spectrum_test.cpp
+        core/spectral/upsampling_test.cpp
+        core/km/mixer_test.cpp
+        core/km/device_test.cpp
+        core/io/materialio_test.cpp
+        core/io/cgats_test.cpp
+        core/io/image_test.cpp
+        core/library/library_test.cpp
+        core/separation/separator_test.cpp
+        core/preview/previewrenderer_test.cpp
+    )
+    target_link_libraries(core_tests PRIVATE skinscreen::core GTest::gtest_main
+                          OpenImageIO::OpenImageIO PkgConfig::LCMS2 nlohmann_json::nlohmann_json)
+    target_compile_definitions(core_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")
+    gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+    if(SKINSCREEN_BUILD_UI)
+        add_executable(ui_tests ui/ui_main.cpp ui/mainwindow_test.cpp ui/designloader_test.cpp)
+        set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
+        target_link_libraries(ui_tests PRIVATE skinscreen::ui GTest::gtest Qt6::Test)
+        target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")
+        gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
+            PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+        add_executable(cli_tests integration/cli_test.cpp)
+        target_link_libraries(cli_tests PRIVATE skinscreen::core GTest::gtest_main Qt6::Core)
+        target_compile_definitions(cli_tests PRIVATE
+            SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
+            SKINSCREEN_CLI="$<TARGET_FILE:skinscreen>"
+            SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+        add_dependencies(cli_tests skinscreen)
+        gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60
+            PROPERTIES LABELS integration ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+        # The German .ts must hold every tr() string of the code (run update_translations).
+        add_test(NAME translation_sync
+            COMMAND ${CMAKE_COMMAND}
+                -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
+                -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                -DTS_FILE=${PROJECT_SOURCE_DIR}/translations/skinscreen_de.ts
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/translation_sync.cmake)
+    endif()
+endif()
+
+if(SKINSCREEN_BUILD_BENCHMARKS)
+    add_executable(skinscreen_benchmarks benchmarks/separation_benchmark.cpp
+                                         benchmarks/preview_benchmark.cpp)
+    target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main)
+endif()

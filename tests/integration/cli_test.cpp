@@ -1,0 +1,107 @@
+// Runs the real `skinscreen` binary, as a user would.
+#include <skinscreen/colorimetry/color.h>
+#include <skinscreen/io/image.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+using namespace skinscreen;
+
+namespace {
+
+struct CliRun {
+    int code = -1;
+    QString out, err;
+};
+
+CliRun cli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(SKINSCREEN_CLI), args);
+    p.waitForFinished(120000);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+QString data(const char* name) { return QStringLiteral(SKINSCREEN_TEST_DATA "/") + QLatin1String(name); }
+
+} // namespace
+
+TEST(Cli, HelpListsEveryCommand) {
+    const CliRun r = cli({QStringLiteral("--help")});
+    EXPECT_EQ(r.code, 0);
+    for (const char* c : {"preview", "substrates", "colorimetry", "delta-e", "make-library"})
+        EXPECT_TRUE(r.out.contains(QLatin1String(c))) << c;
+    EXPECT_EQ(cli({QStringLiteral("frobnicate")}).code, 2);
+    EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral("--help")}).code, 0);
+}
+
+TEST(Cli, DeltaEPrintsOneValuePerRow) {
+    const CliRun r = cli({QStringLiteral("delta-e"), QStringLiteral("--csv"), data("ciede2000_sharma.csv")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QStringList lines = r.out.trimmed().split(QLatin1Char('\n'));
+    ASSERT_EQ(lines.size(), 34);
+    EXPECT_NEAR(lines[0].toDouble(), 2.0425, 1e-4);
+    EXPECT_NEAR(lines[33].toDouble(), 0.9082, 1e-4);
+    const CliRun missing = cli({QStringLiteral("delta-e"), QStringLiteral("--csv"), data("nope.csv")});
+    EXPECT_EQ(missing.code, 1);
+    EXPECT_TRUE(missing.err.contains(QStringLiteral("nope.csv")));
+}
+
+TEST(Cli, ColorimetryReadsTi3AndI1ProfilerFiles) {
+    for (const char* f : {"tcs_argyll.ti3", "tcs_i1profiler.txt"}) {
+        const CliRun r = cli({QStringLiteral("colorimetry"), data(f)});
+        ASSERT_EQ(r.code, 0) << f << r.err.toStdString();
+        const QStringList lines = r.out.trimmed().split(QLatin1Char('\n'));
+        ASSERT_EQ(lines.size(), 4) << f;
+        EXPECT_EQ(lines[0], QStringLiteral("id,X,Y,Z,L,a,b"));
+        const QStringList white = lines[1].split(QLatin1Char(','));
+        EXPECT_EQ(white[0], QStringLiteral("white"));
+        EXPECT_NEAR(white[2].toDouble(), 100.0, 1e-3);
+        EXPECT_NEAR(white[4].toDouble(), 100.0, 1e-3);
+        EXPECT_NEAR(white[1].toDouble(), 95.04, 0.01);
+    }
+    const CliRun d50 = cli({QStringLiteral("colorimetry"), data("tcs_argyll.ti3"), QStringLiteral("--illuminant"),
+                         QStringLiteral("D50"), QStringLiteral("--observer"), QStringLiteral("10")});
+    ASSERT_EQ(d50.code, 0);
+    EXPECT_NEAR(d50.out.split(QLatin1Char('\n'))[1].split(QLatin1Char(','))[1].toDouble(), 96.72, 0.05);
+    EXPECT_EQ(cli({QStringLiteral("colorimetry"), data("tcs_argyll.ti3"), QStringLiteral("--illuminant"), QStringLiteral("X")}).code, 1);
+    const CliRun bad = cli({QStringLiteral("colorimetry"), data("ciede2000_sharma.csv")});
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_FALSE(bad.err.isEmpty());
+}
+
+TEST(Cli, PreviewWritesTheImageAndJsonStatistics) {
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("fish-on-monk08.png"));
+    const CliRun r = cli({QStringLiteral("preview"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                       QStringLiteral("-o"), out, QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(o.value(QStringLiteral("substrate")).toString(), QStringLiteral("monk-08"));
+    EXPECT_GT(o.value(QStringLiteral("mean_delta_e00")).toDouble(), 1.0) << "a dark skin cannot show the yellow";
+    EXPECT_GE(o.value(QStringLiteral("max_delta_e00")).toDouble(), o.value(QStringLiteral("mean_delta_e00")).toDouble());
+    auto img = loadImage(out.toStdString());
+    ASSERT_TRUE(img.ok());
+    EXPECT_EQ(img->width, o.value(QStringLiteral("width")).toInt());
+
+    const CliRun unknown = cli({QStringLiteral("preview"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                             QStringLiteral("-o"), out, QStringLiteral("--substrate"), QStringLiteral("martian")});
+    EXPECT_EQ(unknown.code, 1);
+    EXPECT_TRUE(unknown.err.contains(QStringLiteral("monk-01")));
+    EXPECT_EQ(cli({QStringLiteral("preview"), data("nope.png"), QStringLiteral("-o"), out}).code, 1);
+    EXPECT_EQ(cli({QStringLiteral("preview"), data("nope.png")}).code, 1);
+}
+
+TEST(Cli, SubstratesListsTheLibrary) {
+    const CliRun r = cli({QStringLiteral("substrates"), QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0);
+    const QJsonDocument d = QJsonDocument::fromJson(r.out.toUtf8());
+    ASSERT_TRUE(d.isArray());
+    EXPECT_EQ(d.array().size(), 13);
+    EXPECT_EQ(d.array()[0].toObject().value(QStringLiteral("id")).toString(), QStringLiteral("white-silicone"));
+}

@@ -1,0 +1,28 @@
+# Fails if a tr() string of the code is missing from the committed .ts file.
+# Runs lupdate into a scratch copy and compares the <source> strings.
+file(GLOB_RECURSE sources ${SOURCE_DIR}/ui/*.cpp ${SOURCE_DIR}/ui/*.h ${SOURCE_DIR}/app/*.cpp)
+set(scratch ${WORK_DIR}/translation_sync.ts)
+file(WRITE ${scratch} "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<!DOCTYPE TS>\n<TS version=\"2.1\" language=\"de_DE\">\n</TS>\n")
+execute_process(COMMAND ${LUPDATE} -silent -no-obsolete -locations none ${sources} -ts ${scratch}
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "lupdate failed (${rc})")
+endif()
+function(sources_of file out)
+    file(READ ${file} text)
+    string(REGEX MATCHALL "<source>[^<]*</source>" s "${text}")
+    list(REMOVE_DUPLICATES s)
+    list(SORT s)
+    set(${out} "${s}" PARENT_SCOPE)
+endfunction()
+sources_of(${scratch} fresh)
+sources_of(${TS_FILE} committed)
+set(missing ${fresh})
+list(REMOVE_ITEM missing ${committed})
+list(LENGTH fresh n)
+if(missing)
+    list(LENGTH missing m)
+    message(FATAL_ERROR "${m} of ${n} tr() strings are missing from ${TS_FILE}; run "
+                        "'cmake --build build/default --target update_translations'. First: ${missing}")
+endif()
+message(STATUS "translation_sync: all ${n} strings present")

@@ -1,0 +1,101 @@
+#include <designloader.h>
+#include <mainwindow.h>
+
+#include <skinscreen/colorimetry/color.h>
+#include <skinscreen/io/image.h>
+
+#include <QDir>
+#include <QMimeData>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QUrl>
+
+#include <gtest/gtest.h>
+
+using namespace skinscreen;
+using namespace skinscreen::ui;
+
+namespace {
+
+bool waitForPreview(MainWindow& w) {
+    QSignalSpy spy(&w, &MainWindow::previewFinished);
+    for (int i = 0; i < 600 && w.isPreviewRunning(); ++i)
+        spy.wait(100);
+    return !w.isPreviewRunning() && !w.predictedImage().isNull();
+}
+
+Lab labAt(const QImage& img, int x, int y) {
+    const QColor c = img.pixelColor(x, y);
+    return srgbToLab({c.redF(), c.greenF(), c.blueF()});
+}
+
+} // namespace
+
+TEST(MainWindow, StartsWithTheSampleOnTheDefaultSkinAndPredictsOffTheGuiThread) {
+    QSettings().clear();
+    MainWindow w;
+    w.show();
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-03"));
+    EXPECT_TRUE(w.designPath().isEmpty());
+    EXPECT_TRUE(w.isPreviewRunning()) << "the preview starts without blocking the constructor";
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_EQ(w.predictedImage().size(), toQImage(sampleDesign()).size());
+    EXPECT_GT(w.lastStats().pixels, 1000u);
+    EXPECT_GT(w.lastStats().solves, 2u);
+    // A transparent corner shows the bare skin, not the design.
+    const Lab corner = labAt(w.predictedImage(), 1, w.predictedImage().height() - 2);
+    EXPECT_GT(corner.L, 85.0);
+}
+
+TEST(MainWindow, ChangingTheSkinIsUndoableAndRecomputes) {
+    MainWindow w;
+    ASSERT_TRUE(waitForPreview(w));
+    const QImage before = w.predictedImage();
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-09")));
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-09"));
+    ASSERT_TRUE(waitForPreview(w));
+    const Lab darkCorner = labAt(w.predictedImage(), 1, w.predictedImage().height() - 2);
+    EXPECT_LT(darkCorner.L, 30.0) << "monk-09 is a dark skin";
+    EXPECT_NE(before, w.predictedImage());
+    EXPECT_TRUE(w.undoStack()->canUndo());
+    w.undoStack()->undo();
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-03"));
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_LT(deltaE2000(labAt(w.predictedImage(), 1, w.predictedImage().height() - 2),
+                         labAt(before, 1, before.height() - 2)), 0.5);
+    w.undoStack()->redo();
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-09"));
+    EXPECT_FALSE(w.selectSubstrate(QStringLiteral("no-such-skin")));
+}
+
+TEST(MainWindow, OpensDropsAndRemembersDesignsAndKeepsTheDesignOnBadFiles) {
+    QSettings().clear();
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("red.png"));
+    ASSERT_TRUE(saveImage(png.toStdString(), Image::filled(40, 30, 0.9f, 0.1f, 0.1f), 8).ok());
+    const QString bad = dir.filePath(QStringLiteral("bad.png"));
+    {
+        QFile f(bad);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("not an image");
+    }
+    MainWindow w;
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_FALSE(w.openDesign(bad));
+    EXPECT_TRUE(w.designPath().isEmpty()) << "a bad file must not replace the design";
+    ASSERT_TRUE(w.openDesign(png));
+    EXPECT_EQ(w.designPath(), png);
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_EQ(w.predictedImage().size(), QSize(40, 30));
+    EXPECT_EQ(w.recentFiles().value(0), QFileInfo(png).absoluteFilePath());
+    w.undoStack()->undo();
+    EXPECT_TRUE(w.designPath().isEmpty()) << "undo brings the sample back";
+
+    // Drag and drop of a design file (what dragEnterEvent / dropEvent call).
+    EXPECT_FALSE(MainWindow::canAcceptUrls({QUrl::fromLocalFile(dir.filePath(QStringLiteral("notes.txt")))}));
+    EXPECT_TRUE(MainWindow::canAcceptUrls({QUrl::fromLocalFile(png)}));
+    EXPECT_TRUE(w.openDroppedUrls({QUrl(QStringLiteral("https://example.invalid/a.png")), QUrl::fromLocalFile(png)}));
+    EXPECT_EQ(w.designPath(), png);
+}

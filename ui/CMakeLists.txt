@@ -1,0 +1,14 @@
+# skinscreen::ui — Qt Widgets windows, item models, background tasks, and Qt glue.
+
+add_library(skinscreen_ui STATIC
+    designloader.cpp designloader.h
+    imageview.cpp imageview.h
+    mainwindow.cpp mainwindow.h
+    previewtask.cpp previewtask.h
+    substratelistmodel.cpp substratelistmodel.h
+)
+add_library(skinscreen::ui ALIAS skinscreen_ui)
+set_target_properties(skinscreen_ui PROPERTIES AUTOMOC ON)
+target_include_directories(skinscreen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(skinscreen_ui PRIVATE -Wall -Wextra -Wno-sign-compare)
+target_link_libraries(skinscreen_ui PUBLIC skinscreen::core Qt6::Widgets Qt6::Concurrent Qt6::Svg)

@@ -1,0 +1,94 @@
+#include "designloader.h"
+
+#include <skinscreen/common/embedded.h>
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QPainter>
+#include <QSvgRenderer>
+
+namespace skinscreen::ui {
+
+Result<Image> rasteriseSvg(const QByteArray& svg, const QString& name, int longSide) {
+    QSvgRenderer renderer(svg);
+    if (!renderer.isValid())
+        return makeError(ErrorCode::ParseError,
+                         QCoreApplication::translate("DesignLoader",
+                                                     "'%1' is not a valid SVG drawing.")
+                             .arg(name)
+                             .toStdString());
+    QSizeF size = renderer.defaultSize();
+    if (size.isEmpty())
+        size = renderer.viewBoxF().size();
+    if (size.isEmpty())
+        size = QSizeF(longSide, longSide);
+    const double scale = longSide / std::max(size.width(), size.height());
+    const QSize px(std::max(1, qRound(size.width() * scale)), std::max(1, qRound(size.height() * scale)));
+    QImage img(px, QImage::Format_RGBA8888);
+    img.fill(Qt::transparent);
+    {
+        QPainter p(&img);
+        p.setRenderHint(QPainter::Antialiasing);
+        renderer.render(&p);
+    }
+    // QPainter works premultiplied internally; Format_RGBA8888 reads back straight alpha.
+    Image out;
+    out.width = px.width();
+    out.height = px.height();
+    out.rgba.resize(out.pixelCount() * 4);
+    for (int y = 0; y < px.height(); ++y) {
+        const uchar* line = img.constScanLine(y);
+        for (int x = 0; x < px.width() * 4; ++x)
+            out.rgba[static_cast<std::size_t>(y) * px.width() * 4 + x] = line[x] / 255.f;
+    }
+    return out;
+}
+
+Result<Image> loadDesign(const QString& path, ImageInfo* info) {
+    if (QFileInfo(path).suffix().compare(QLatin1String("svg"), Qt::CaseInsensitive) == 0 ||
+        QFileInfo(path).suffix().compare(QLatin1String("svgz"), Qt::CaseInsensitive) == 0) {
+        QFile f(path);
+        if (f.size() > (64 << 20))
+            return makeError(ErrorCode::TooLarge,
+                             QCoreApplication::translate("DesignLoader", "'%1' is larger than 64 MB.")
+                                 .arg(path).toStdString());
+        if (!f.open(QIODevice::ReadOnly))
+            return makeError(ErrorCode::IoError,
+                             QCoreApplication::translate("DesignLoader", "Cannot open '%1': %2")
+                                 .arg(path, f.errorString()).toStdString());
+        QByteArray data = f.readAll();
+        if (info) {
+            *info = ImageInfo{};
+            info->format = "svg";
+            info->hadAlpha = true;
+            info->colourNote = "SVG colours taken as sRGB";
+        }
+        return rasteriseSvg(data, path);
+    }
+    return loadImage(path.toStdString(), info);
+}
+
+Image sampleDesign() {
+    const auto svg = embeddedResource("samples/fish.svg");
+    if (!svg)
+        return Image::filled(64, 64, 0, 0.66f, 0.88f);
+    auto img = rasteriseSvg(QByteArray(svg->data(), static_cast<qsizetype>(svg->size())),
+                            QStringLiteral("fish.svg"), 960);
+    return img ? std::move(img).value() : Image::filled(64, 64, 0, 0.66f, 0.88f);
+}
+
+bool isSupportedDesignFile(const QString& path) {
+    static const QStringList ext = {"png", "jpg", "jpeg", "tif", "tiff", "psd", "exr", "svg", "svgz",
+                                    "bmp", "tga", "webp"};
+    return ext.contains(QFileInfo(path).suffix().toLower());
+}
+
+QString designFileFilter() {
+    return QCoreApplication::translate("DesignLoader",
+                                       "Designs (*.png *.jpg *.jpeg *.tif *.tiff *.psd *.exr *.svg "
+                                       "*.svgz *.bmp *.tga *.webp);;All files (*)");
+}
+
+} // namespace skinscreen::ui

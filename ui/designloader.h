@@ -1,0 +1,27 @@
+#pragma once
+// Loads a design for the studio and the CLI: SVG through QtSvg, everything else through the
+// core's OpenImageIO loader.
+
+#include <skinscreen/io/image.h>
+
+#include <QByteArray>
+#include <QString>
+
+namespace skinscreen::ui {
+
+/// Longest side, in pixels, an SVG is rasterised at when it does not say (and the cap).
+inline constexpr int kDefaultSvgLongSide = 1280;
+
+/// Loads PNG, JPEG, TIFF, PSD, EXR … via the core, SVG via QSvgRenderer.
+Result<Image> loadDesign(const QString& path, ImageInfo* info = nullptr);
+/// Rasterises SVG data so that its longest side is `longSide` pixels (transparent background).
+Result<Image> rasteriseSvg(const QByteArray& svg, const QString& name, int longSide = kDefaultSvgLongSide);
+/// The bundled sample design (a fish: black outline, cyan body, yellow belly).
+Image sampleDesign();
+
+/// Whether a file name looks like something loadDesign() opens (for drag and drop and dialogs).
+bool isSupportedDesignFile(const QString& path);
+/// File-dialog filter string for designs, translated.
+QString designFileFilter();
+
+} // namespace skinscreen::ui

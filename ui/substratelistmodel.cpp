@@ -1,0 +1,68 @@
+#include "substratelistmodel.h"
+
+#include <skinscreen/colorimetry/cie.h>
+#include <skinscreen/library/library.h>
+
+#include <QPixmap>
+
+namespace skinscreen::ui {
+
+SubstrateListModel::SubstrateListModel(QObject* parent)
+    : QAbstractListModel(parent), m_items(substrateLibrary()) {}
+
+int SubstrateListModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : static_cast<int>(m_items.size());
+}
+
+QColor SubstrateListModel::swatch(const Substrate& s) {
+    static const Colorimeter cm;
+    Spectrum R;
+    for (int b = 0; b < Spectrum::kBands; ++b)
+        R[b] = kubelkaMunkReflectance(s.material.K[b] / s.material.S[b]);
+    const Rgb rgb = clampUnit(labToSrgb(cm.lab(R)));
+    return QColor::fromRgbF(float(rgb.r), float(rgb.g), float(rgb.b));
+}
+
+QVariant SubstrateListModel::data(const QModelIndex& index, int role) const {
+    if (!index.isValid() || index.row() >= rowCount())
+        return {};
+    const Substrate& s = m_items[static_cast<std::size_t>(index.row())];
+    switch (role) {
+    case Qt::DisplayRole:
+        return QString::fromStdString(s.name);
+    case Qt::ToolTipRole:
+        return QString::fromStdString(s.id + "\n" + s.provenance);
+    case Qt::DecorationRole: {
+        QPixmap px(16, 16);
+        px.fill(swatch(s));
+        return px;
+    }
+    case IdRole:
+        return QString::fromStdString(s.id);
+    default:
+        return {};
+    }
+}
+
+int SubstrateListModel::rowOf(const QString& id) const {
+    for (std::size_t i = 0; i < m_items.size(); ++i)
+        if (QString::fromStdString(m_items[i].id) == id)
+            return static_cast<int>(i);
+    return -1;
+}
+
+int SubstrateListModel::addSubstrate(const Substrate& s) {
+    const int existing = rowOf(QString::fromStdString(s.id));
+    if (existing >= 0) {
+        m_items[static_cast<std::size_t>(existing)] = s;
+        emit dataChanged(index(existing), index(existing));
+        return existing;
+    }
+    const int row = rowCount();
+    beginInsertRows({}, row, row);
+    m_items.push_back(s);
+    endInsertRows();
+    return row;
+}
+
+} // namespace skinscreen::ui
