@@ -26,14 +26,15 @@ void BM_SeparateRandomSrgb(benchmark::State& state, const char* skin) {
     const Separator sep(mixer, d);
     const auto t = targets(4096, 5);
     std::size_t i = 0;
-    double worst = 0;
+    double iterations = 0;
     for (auto _ : state) {
         const Separation s = sep.separate(t[i++ & 4095]);
+        iterations += s.iterations;
         benchmark::DoNotOptimize(s);
     }
+    state.counters["mean_iterations"] = iterations / static_cast<double>(state.iterations());
     state.SetItemsProcessed(state.iterations());
     state.counters["solves_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-    (void)worst;
 }
 
 void BM_SeparateInGamut(benchmark::State& state) {

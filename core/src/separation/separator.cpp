@@ -30,62 +30,91 @@ struct Constraints {
         if (i < 2 * n) return u(i - n) - c(i - n);
         return 1.0 - c.sum();
     }
-    void row(int i, Eigen::Ref<Eigen::RowVectorXd> a) const {
-        a.setZero();
-        if (i < n) a(i) = -1;
-        else if (i < 2 * n) a(i - n) = 1;
-        else a.setOnes();
-    }
     int count() const { return 2 * n + 1; }
 };
 
 // Minimises ½ dᵀ H d + gᵀ d subject to the constraints, from d = 0, by a primal active-set
 // method (Nocedal & Wright, Algorithm 16.3). Hand-written: Eigen has no QP solver and this is
-// ≤ 8 variables, solved millions of times, where a general QP library's set-up would dominate.
+// ≤ 8 variables solved millions of times, where a general QP library's set-up would dominate.
+// Every constraint is a bound (it fixes one variable) or the sum, so each equality-constrained
+// subproblem is solved in the null space directly: free variables only, plus one multiplier
+// for the sum, with a Cholesky factorisation of the free block of H.
 Vec solveStepQp(const Mat& H, const Vec& g, const Constraints& cons) {
     const int n = cons.n;
     Vec d = Vec::Zero(n);
-    int working[2 * N + 1];
-    int wCount = 0;
-    auto inWorking = [&](int i) { return std::find(working, working + wCount, i) != working + wCount; };
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2 * N + 1, 2 * N + 1> kkt;
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * N + 1, 1> rhs, sol;
-    Eigen::RowVectorXd a(n);
+    // state[p]: 0 free, −1 held at its lower bound, +1 held at its upper bound.
+    int state[N] = {0};
+    bool sumActive = false;
+    int bounded = 0;
+    for (int p = 0; p < n; ++p) {
+        if (cons.rhs(p) <= 1e-12) { state[p] = -1; ++bounded; }
+        else if (cons.rhs(n + p) <= 1e-12) { state[p] = 1; ++bounded; }
+    }
+    sumActive = cons.rhs(2 * n) <= 1e-12 && bounded < n;
+
+    int freeIdx[N];
+    Mat Hr;
+    Vec qr, ones, x, y;
     for (int iter = 0; iter < 4 * cons.count() + 10; ++iter) {
-        const int m = n + wCount;
-        kkt.setZero(m, m);
-        kkt.topLeftCorner(n, n) = H;
-        for (int k = 0; k < wCount; ++k) {
-            cons.row(working[k], a);
-            kkt.block(n + k, 0, 1, n) = a;
-            kkt.block(0, n + k, n, 1) = a.transpose();
+        int nf = 0;
+        for (int p = 0; p < n; ++p)
+            if (state[p] == 0)
+                freeIdx[nf++] = p;
+        if (nf == 0)
+            sumActive = false; // every ink held: the sum is implied (or cannot bind)
+        const Vec q = H * d + g; // gradient of the QP at d
+        Vec step = Vec::Zero(n);
+        double lambdaSum = 0;
+        if (nf > 0) {
+            Hr.resize(nf, nf);
+            qr.resize(nf);
+            for (int i = 0; i < nf; ++i) {
+                qr(i) = q(freeIdx[i]);
+                for (int j = 0; j < nf; ++j)
+                    Hr(i, j) = H(freeIdx[i], freeIdx[j]);
+            }
+            const Eigen::LLT<Mat> llt(Hr);
+            x = llt.solve(qr);
+            if (sumActive) {
+                ones = Vec::Ones(nf);
+                y = llt.solve(ones);
+                lambdaSum = -x.sum() / y.sum();
+                x += lambdaSum * y;
+            }
+            for (int i = 0; i < nf; ++i)
+                step(freeIdx[i]) = -x(i);
         }
-        rhs.setZero(m);
-        rhs.head(n) = -(H * d + g);
-        sol = kkt.fullPivLu().solve(rhs);
-        const Vec p = sol.head(n);
-        if (!p.allFinite())
+        if (!step.allFinite())
             return d;
-        if (p.norm() <= 1e-13 * (1.0 + d.norm())) {
-            // KKT multipliers of ≤ constraints must be ≥ 0; drop the most negative one.
+        if (step.norm() <= 1e-13 * (1.0 + d.norm())) {
+            // KKT multipliers (q + Σ λ a = 0, λ ≥ 0 for ≤ constraints); release the most
+            // negative one, or stop when all are ≥ 0.
             int worst = -1;
             double worstValue = -1e-12;
-            for (int k = 0; k < wCount; ++k)
-                if (sol(n + k) < worstValue) {
-                    worstValue = sol(n + k);
-                    worst = k;
+            for (int p = 0; p < n; ++p) {
+                if (state[p] == 0)
+                    continue;
+                const double lambda = state[p] < 0 ? q(p) + lambdaSum : -(q(p) + lambdaSum);
+                if (lambda < worstValue) {
+                    worstValue = lambda;
+                    worst = p;
                 }
+            }
+            if (sumActive && lambdaSum < worstValue) {
+                sumActive = false;
+                continue;
+            }
             if (worst < 0)
                 return d;
-            working[worst] = working[--wCount];
+            state[worst] = 0;
             continue;
         }
         double alpha = 1.0;
         int blocking = -1;
         for (int i = 0; i < cons.count(); ++i) {
-            if (inWorking(i))
+            if (i < 2 * n ? state[i % n] != 0 : sumActive)
                 continue;
-            const double ap = cons.rowDot(i, p);
+            const double ap = cons.rowDot(i, step);
             if (ap > 1e-15) {
                 const double t = (cons.rhs(i) - cons.rowDot(i, d)) / ap;
                 if (t < alpha) {
@@ -94,9 +123,12 @@ Vec solveStepQp(const Mat& H, const Vec& g, const Constraints& cons) {
                 }
             }
         }
-        d += alpha * p;
-        if (blocking >= 0)
-            working[wCount++] = blocking;
+        d += alpha * step;
+        if (blocking >= 0) {
+            if (blocking < n) state[blocking] = -1;
+            else if (blocking < 2 * n) state[blocking - n] = 1;
+            else sumActive = true;
+        }
     }
     return d;
 }
@@ -157,7 +189,7 @@ double Separator::cost(const Lab& lab, const Lab& t, const Concentrations& c) co
 }
 
 Separation Separator::refine(const Lab& target, Concentrations c, int maxIterations,
-                             double tolerance) const {
+                             double tolerance, double relativeTolerance) const {
     const int n = m_mixer.inkCount();
     const double w = m_options.inkRegularisation;
     LabJacobian J(3, n);
@@ -195,7 +227,7 @@ Separation Separator::refine(const Lab& target, Concentrations c, int maxIterati
                 J = Jn;
                 f = fNew;
                 accepted = true;
-                if (change < tolerance || d.norm() < 1e-10) {
+                if (change < tolerance + relativeTolerance * f || d.norm() < 1e-10) {
                     out.converged = true;
                     ++it;
                     goto done;
@@ -243,7 +275,8 @@ Separation Separator::separate(const Lab& target) const {
             best = i;
         }
     }
-    return refine(target, m_samples[best], m_options.maxIterations, m_options.costTolerance);
+    return refine(target, m_samples[best], m_options.maxIterations, m_options.costTolerance,
+                  m_options.relativeCostTolerance);
 }
 
 Separation Separator::separateReference(const Lab& target, int starts) const {
@@ -255,7 +288,7 @@ Separation Separator::separateReference(const Lab& target, int starts) const {
     Separation best;
     double bestCost = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < k; ++j) {
-        Separation s = refine(target, m_samples[order[j].second], 2000, 1e-14);
+        Separation s = refine(target, m_samples[order[j].second], 2000, 1e-14, 0.0);
         const double c = cost(s.predicted, target, s.concentrations);
         if (c < bestCost) {
             bestCost = c;

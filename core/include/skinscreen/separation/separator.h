@@ -14,6 +14,9 @@ struct SeparationOptions {
     int maxIterations = 40;
     /// Stop when a step changes the squared Lab error by less than this (ΔE*ab², absolute).
     double costTolerance = 1e-7;
+    /// …or by less than this fraction of the remaining error (targets outside the gamut, where
+    /// the error cannot reach zero). 1e-4 keeps the fast solve within 0.001 ΔE00 of a tight one.
+    double relativeCostTolerance = 0.0;
     /// Weight of a tie-breaking w·‖c‖² term added to Eq. 8 (Lab² per unit concentration²).
     /// Four inks have more freedom than three colour coordinates, so Eq. 8 alone has a ridge of
     /// equally good solutions inside the gamut; this picks the least ink among them, which keeps
@@ -50,8 +53,8 @@ public:
     Separation separateReference(const Lab& target, int starts = 16) const;
 
 private:
-    Separation refine(const Lab& target, Concentrations c, int maxIterations,
-                      double tolerance) const;
+    Separation refine(const Lab& target, Concentrations c, int maxIterations, double tolerance,
+                      double relativeTolerance) const;
     double cost(const Lab& lab, const Lab& target, const Concentrations& c) const;
 
     Mixer m_mixer;
