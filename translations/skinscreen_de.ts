@@ -78,10 +78,6 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Sample design loaded. Open your own with File ▸ Open or drop it here.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
@@ -227,6 +223,10 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>%1 on %2 — Skin-Screen Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample design. Open your own with File ▸ Open or drop it here.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

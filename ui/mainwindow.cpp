@@ -125,7 +125,7 @@ MainWindow::MainWindow(QWidget* parent)
 
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_device.name)));
     setDesign(std::make_shared<const Image>(sampleDesign()), QString());
-    statusBar()->showMessage(tr("Sample design loaded. Open your own with File ▸ Open or drop it here."), 6000);
+    m_original->setToolTip(tr("Sample design. Open your own with File ▸ Open or drop it here."));
 }
 
 MainWindow::~MainWindow() {
