@@ -263,13 +263,13 @@ void MainWindow::schedulePreview() {
     if (!m_design)
         return;
     ++m_generation;
-    if (m_job.future.isRunning()) {
-        // Let the running job stop at its next block, then start the new one from finished().
-        m_restartPending = true;
-        m_job.future.cancel();
-        return;
-    }
-    m_restartPending = false;
+    if (m_job.future.isRunning())
+        m_job.future.cancel(); // it stops at its next block; finished() starts the new one
+    else
+        startPreviewJob();
+}
+
+void MainWindow::startPreviewJob() {
     m_jobGeneration = m_generation;
     auto ctx = PreviewContext::create(m_device, m_substrates->substrate(m_substrateRow));
     m_job = startPreview(ctx, m_design);
@@ -282,13 +282,12 @@ void MainWindow::schedulePreview() {
 void MainWindow::onPreviewFinished() {
     m_progress->setVisible(false);
     m_cancelButton->setVisible(false);
-    if (m_restartPending) {
-        --m_generation; // schedulePreview() counts again for the same pending change
-        schedulePreview();
+    if (m_jobGeneration != m_generation) { // the design, skin or device changed meanwhile
+        startPreviewJob();
         return;
     }
     if (m_job.future.isCanceled()) {
-        m_shownGeneration = m_generation; // nothing more is coming; the user chose to stop
+        m_shownGeneration = m_generation; // the user chose to stop; nothing more is coming
         m_statsLabel->setText(tr("Preview cancelled."));
         return;
     }
@@ -307,7 +306,7 @@ void MainWindow::onPreviewFinished() {
 }
 
 void MainWindow::cancelPreview() {
-    m_restartPending = false;
+    m_jobGeneration = m_generation; // a pending change is cancelled too
     m_job.future.cancel();
 }
 
@@ -390,7 +389,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    m_restartPending = false;
+    m_jobGeneration = m_generation;
     m_job.future.cancel();
     m_job.future.waitForFinished();
     event->accept();

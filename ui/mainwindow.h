@@ -68,6 +68,7 @@ private:
     void setDesign(std::shared_ptr<const Image> design, const QString& path);
     void applySubstrateRow(int row);
     void schedulePreview();
+    void startPreviewJob();
     void onPreviewFinished();
     void cancelPreview();
     void exportPreview();
@@ -95,10 +96,9 @@ private:
 
     PreviewJob m_job;
     QFutureWatcher<PreviewStats> m_watcher;
-    bool m_restartPending = false;
     quint64 m_generation = 0;      // bumped on every change that needs a new preview
     quint64 m_shownGeneration = 0; // the generation the shown preview was computed for
-    quint64 m_jobGeneration = 0;
+    quint64 m_jobGeneration = 0;   // the generation the running (or last) job computes
     PreviewStats m_lastStats;
 };
 

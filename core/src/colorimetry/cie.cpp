@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <cstdio>
 #include <limits>
-#include <mutex>
 
 namespace skinscreen {
 namespace {

@@ -196,10 +196,10 @@ Separation Separator::refine(const Lab& target, Concentrations c, int maxIterati
     Lab lab = m_mixer.labWithJacobian(c, J);
     double f = cost(lab, target, c);
     double mu = -1;
-    Separation out;
-    out.converged = false;
+    bool converged = false;
     int it = 0;
-    for (; it < maxIterations; ++it) {
+    while (it < maxIterations && !converged) {
+        ++it;
         const Eigen::Vector3d r(lab.L - target.L, lab.a - target.a, lab.b - target.b);
         const Mat JtJ = J.transpose() * J + w * Mat::Identity(n, n);
         const Vec g = J.transpose() * r + w * c;
@@ -215,39 +215,30 @@ Separation Separator::refine(const Lab& target, Concentrations c, int maxIterati
             LabJacobian Jn(3, n);
             const Lab labNew = m_mixer.labWithJacobian(cNew, Jn);
             const double fNew = cost(labNew, target, cNew);
+            if (!(fNew < f)) {
+                mu = std::max(mu * 4.0, 1e-12);
+                if (d.norm() < 1e-12)
+                    break; // no feasible descent left: a constrained minimum
+                continue;
+            }
             // The model's predicted decrease, with the ½ of the Gauss–Newton quadratic undone
             // because cost() is the plain sum of squares (2× the usual ½ ‖r‖²).
             const double predicted = -2.0 * (g.dot(d) + 0.5 * d.dot(JtJ * d));
-            if (fNew < f) {
-                const double rho = predicted > 0 ? (f - fNew) / predicted : 0.0;
-                mu *= rho > 0.75 ? 0.25 : (rho < 0.25 ? 2.0 : 1.0);
-                const double change = f - fNew;
-                c = cNew;
-                lab = labNew;
-                J = Jn;
-                f = fNew;
-                accepted = true;
-                if (change < tolerance + relativeTolerance * f || d.norm() < 1e-10) {
-                    out.converged = true;
-                    ++it;
-                    goto done;
-                }
-            } else {
-                mu = std::max(mu * 4.0, 1e-12);
-                if (d.norm() < 1e-12) { // no feasible descent left: a constrained minimum
-                    out.converged = true;
-                    ++it;
-                    goto done;
-                }
-            }
+            const double rho = predicted > 0 ? (f - fNew) / predicted : 0.0;
+            mu *= rho > 0.75 ? 0.25 : (rho < 0.25 ? 2.0 : 1.0);
+            const double change = f - fNew;
+            c = cNew;
+            lab = labNew;
+            J = Jn;
+            f = fNew;
+            accepted = true;
+            converged = change < tolerance + relativeTolerance * f || d.norm() < 1e-10;
         }
-        if (!accepted) {
-            out.converged = true; // damping cannot find a decrease: stationary within rounding
-            ++it;
-            break;
-        }
+        // Damping cannot find a decrease: stationary within rounding.
+        converged = converged || !accepted;
     }
-done:
+    Separation out;
+    out.converged = converged;
     out.concentrations = c;
     out.predicted = lab;
     out.deltaE00 = deltaE2000(lab, target);
