@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include <designloader.h>
+#include <gamutplot.h>
 #include <previewtask.h>
 
 #include <skinscreen/colorimetry/cie.h>
@@ -16,7 +17,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QThread>
+#include <QFile>
+#include <QtConcurrent/QtConcurrentMap>
 
 #include <cstdio>
 #include <functional>
@@ -160,26 +162,43 @@ int cmdSubstrates(const QStringList& args) {
     return 0;
 }
 
+std::optional<MappingStrategy> strategyOption(const QCommandLineParser& p) {
+    return parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
+}
+
 int cmdPreview(const QStringList& args) {
     QCommandLineParser p;
     p.addPositionalArgument(QStringLiteral("IN"), QStringLiteral("Design image (PNG, JPEG, TIFF, PSD, EXR, SVG)."));
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("Predicted image to write (.png, .tif)."), QStringLiteral("OUT")});
     p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id (see 'skinscreen substrates') or substrate JSON file. Default: %1.").arg(QLatin1String(kDefaultSubstrateId)), QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
     p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("strategy"), QStringLiteral("Gamut mapping: direct (default), adapted, morph, sgck, hpminde or none."), QStringLiteral("NAME"), QStringLiteral("direct")});
+    p.addOption({QStringLiteral("knee"), QStringLiteral("direct/adapted/morph: knee compression instead of clipping.")});
+    p.addOption({QStringLiteral("lut-size"), QStringLiteral("Grid of the baked 3D LUT: 33 (default) or 65."), QStringLiteral("N"), QStringLiteral("33")});
+    p.addOption({QStringLiteral("lut"), QStringLiteral("Also write the soft-proof LUT as a .cube file."), QStringLiteral("FILE.cube")});
+    p.addOption({QStringLiteral("heatmap"), QStringLiteral("Also write the ΔE00 heat map (intended vs predicted)."), QStringLiteral("FILE.png")});
     p.addOption({QStringLiteral("bits"), QStringLiteral("Bits per channel of OUT: 8 (default) or 16."), QStringLiteral("N"), QStringLiteral("8")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print summary statistics as JSON on stdout.")});
     int code = 0;
-    if (!parse(p, args, QStringLiteral("Writes the predicted appearance of a design on a substrate: every pixel "
-                                       "separated into inks (Eq. 8) and predicted again (Eq. 1-3)."), code))
+    if (!parse(p, args, QStringLiteral("Writes the predicted healed appearance of a design on a substrate: gamut "
+                                       "mapping (method 7), separation (Eq. 8), prediction (Eq. 1-3), baked into a "
+                                       "3D LUT and applied to every pixel."), code))
         return code;
     if (p.positionalArguments().size() != 1)
         return fail(QStringLiteral("preview needs exactly one input image"));
     if (!p.isSet(QStringLiteral("output")))
         return fail(QStringLiteral("preview needs -o OUT"));
-    bool okBits = false;
+    bool okBits = false, okSize = false;
     const int bits = p.value(QStringLiteral("bits")).toInt(&okBits);
     if (!okBits || (bits != 8 && bits != 16))
         return fail(QStringLiteral("--bits must be 8 or 16"));
+    const int lutSize = p.value(QStringLiteral("lut-size")).toInt(&okSize);
+    if (!okSize || lutSize < 2 || lutSize > 129)
+        return fail(QStringLiteral("--lut-size must be a number from 2 to 129 (33 or 65 are usual)"));
+    const auto strategy = strategyOption(p);
+    if (!strategy)
+        return fail(QStringLiteral("unknown --strategy '%1' (use direct, adapted, morph, sgck, hpminde or none)")
+                        .arg(p.value(QStringLiteral("strategy"))));
     auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
     if (!device)
         return fail(device.error());
@@ -191,31 +210,111 @@ int cmdPreview(const QStringList& args) {
     auto design = ui::loadDesign(in, &info);
     if (!design)
         return fail(design.error());
-    auto ctx = ui::PreviewContext::create(*device, *substrate);
-    auto job = ui::startPreview(ctx, std::make_shared<const Image>(std::move(design).value()));
-    job.future.waitForFinished();
+    MappingOptions options;
+    options.knee = p.isSet(QStringLiteral("knee"));
+    auto ctx = ui::PreviewContext::create(*device, *substrate, *strategy, lutSize, options);
+    auto designPtr = std::make_shared<const Image>(std::move(design).value());
+    const ui::PreviewJob job = ui::computePreviewBlocking(ctx, designPtr);
     const PreviewStats stats = job.future.result();
     const QString outPath = p.value(QStringLiteral("output"));
-    if (Status s = saveImage(outPath.toStdString(), *job.output, bits); !s)
+    if (Status s = saveImage(outPath.toStdString(), job.output->predicted, bits); !s)
         return fail(s.error());
+    if (p.isSet(QStringLiteral("heatmap")))
+        if (Status s = saveImage(p.value(QStringLiteral("heatmap")).toStdString(), heatMapImage(*job.output, *designPtr), 8); !s)
+            return fail(s.error());
+    if (p.isSet(QStringLiteral("lut")))
+        if (Status s = writeCubeFile(p.value(QStringLiteral("lut")).toStdString(), ctx->lut,
+                                     "Skin-Screen: " + substrate->name + ", " + toString(*strategy)); !s)
+            return fail(s.error());
+    std::size_t oog = 0;
+    for (std::uint8_t v : job.output->outOfGamut)
+        oog += v;
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o{{QStringLiteral("input"), in},
                       {QStringLiteral("output"), outPath},
                       {QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
                       {QStringLiteral("device"), QString::fromStdString(device->name)},
-                      {QStringLiteral("width"), job.output->width},
-                      {QStringLiteral("height"), job.output->height},
+                      {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
+                      {QStringLiteral("lut_size"), lutSize},
+                      {QStringLiteral("width"), job.output->predicted.width},
+                      {QStringLiteral("height"), job.output->predicted.height},
                       {QStringLiteral("ink_pixels"), static_cast<double>(stats.pixels)},
-                      {QStringLiteral("distinct_colours"), static_cast<double>(stats.solves)},
+                      {QStringLiteral("out_of_gamut_pixels"), static_cast<double>(oog)},
                       {QStringLiteral("mean_delta_e00"), stats.meanDeltaE00()},
                       {QStringLiteral("std_delta_e00"), stats.stdDeltaE00()},
                       {QStringLiteral("max_delta_e00"), stats.maxDeltaE00},
                       {QStringLiteral("colour_note"), QString::fromStdString(info.colourNote)}};
         out(QString::fromUtf8(QJsonDocument(o).toJson()));
     } else {
-        err(QStringLiteral("%1 → %2 on %3: mean ΔE00 %4, max %5\n")
-                .arg(in, outPath, QString::fromStdString(substrate->id), num(stats.meanDeltaE00(), 2),
-                     num(stats.maxDeltaE00, 2)));
+        err(QStringLiteral("%1 → %2 on %3 (%4): mean ΔE00 %5, max %6\n")
+                .arg(in, outPath, QString::fromStdString(substrate->id), QString::fromStdString(toString(*strategy)),
+                     num(stats.meanDeltaE00(), 2), num(stats.maxDeltaE00, 2)));
+    }
+    return 0;
+}
+
+int cmdGamut(const QStringList& args) {
+    QCommandLineParser p;
+    p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id or substrate file; repeat for several (default: white-silicone)."), QStringLiteral("NAME|FILE")});
+    p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("json"), QStringLiteral("Print the figures as JSON.")});
+    p.addOption({QStringLiteral("plot"), QStringLiteral("Draw the gamuts (a*b* outline against sRGB, and a*b* slices) to a PNG."), QStringLiteral("FILE.png")});
+    int code = 0;
+    if (!parse(p, args, QStringLiteral("Samples the device's reachable colours on each substrate (liftoffs 0.5-2.4 mm in "
+                                       "0.1 mm steps) and prints L*min, L*max, gamut volume, the white and the share of "
+                                       "sRGB inside (method 5)."), code))
+        return code;
+    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
+    if (!device)
+        return fail(device.error());
+    QStringList ids = p.values(QStringLiteral("substrate"));
+    if (ids.isEmpty())
+        ids << QStringLiteral("white-silicone");
+    std::vector<Substrate> subs;
+    for (const QString& id : ids) {
+        auto s = resolveSubstrate(id.toStdString());
+        if (!s)
+            return fail(s.error());
+        subs.push_back(*s);
+    }
+    std::vector<GamutDescriptor> gamuts(subs.size());
+    QList<int> idx;
+    for (int i = 0; i < int(subs.size()); ++i)
+        idx << i;
+    QtConcurrent::blockingMap(idx, [&](int i) { gamuts[static_cast<std::size_t>(i)] = GamutDescriptor::fromDevice(*device, subs[static_cast<std::size_t>(i)]); });
+    QJsonArray arr;
+    if (!p.isSet(QStringLiteral("json")))
+        out(QStringLiteral("substrate,L_min,L_max,volume,white_L,white_a,white_b,srgb_coverage,white_offset\n"));
+    for (std::size_t i = 0; i < subs.size(); ++i) {
+        const GamutDescriptor& g = gamuts[i];
+        if (p.isSet(QStringLiteral("json"))) {
+            arr.append(QJsonObject{{QStringLiteral("substrate"), QString::fromStdString(subs[i].id)},
+                                   {QStringLiteral("L_min"), g.lightnessMin()},
+                                   {QStringLiteral("L_max"), g.lightnessMax()},
+                                   {QStringLiteral("volume"), g.volume()},
+                                   {QStringLiteral("white"), QJsonObject{{QStringLiteral("L"), g.white().L}, {QStringLiteral("a"), g.white().a}, {QStringLiteral("b"), g.white().b}}},
+                                   {QStringLiteral("srgb_coverage"), g.srgbCoverage()},
+                                   {QStringLiteral("white_offset"), g.whiteOffset()}});
+        } else {
+            out(QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8,%9").arg(QString::fromStdString(subs[i].id), num(g.lightnessMin(), 2),
+                    num(g.lightnessMax(), 2), num(g.volume(), 0), num(g.white().L, 2), num(g.white().a, 2),
+                    num(g.white().b, 2), num(g.srgbCoverage(), 4), num(g.whiteOffset(), 3)) +
+                QStringLiteral("\n"));
+        }
+    }
+    if (p.isSet(QStringLiteral("json")))
+        out(QString::fromUtf8(QJsonDocument(arr).toJson()));
+    if (p.isSet(QStringLiteral("plot"))) {
+        std::vector<ui::GamutPlotSeries> series;
+        for (std::size_t i = 0; i < subs.size(); ++i)
+            series.push_back({QString::fromStdString(subs[i].id), &gamuts[i], ui::seriesColour(int(i))});
+        const QImage img = ui::renderGamutPlot(series, QSize(1200, 600));
+        const QString path = p.value(QStringLiteral("plot"));
+        const QString tmp = path + QStringLiteral(".part.png");
+        if (!img.save(tmp, "PNG") || !(QFile::remove(path), QFile::rename(tmp, path))) {
+            QFile::remove(tmp);
+            return fail(QStringLiteral("cannot write '%1'").arg(path));
+        }
     }
     return 0;
 }
@@ -245,6 +344,7 @@ int cmdMakeLibrary(const QStringList& args) {
 const std::vector<Command>& commands() {
     static const std::vector<Command> cmds = {
         {"preview", "predicted appearance of a design on a skin (PNG/TIFF), --json statistics", cmdPreview},
+        {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},
         {"substrates", "list the substrate library with each bare Lab", cmdSubstrates},
         {"colorimetry", "CGATS/.ti3 spectral measurements to CSV id,X,Y,Z,L,a,b", cmdColorimetry},
         {"delta-e", "CIEDE2000 for each row of a CSV of Lab pairs", cmdDeltaE},

@@ -15,7 +15,10 @@ add_library(skinscreen_core
     src/io/materialio.cpp
     src/library/library.cpp
     src/library/referencelibrary.cpp
-    src/preview/previewrenderer.cpp
+    src/gamut/gamutdescriptor.cpp
+    src/gamut/gamutmapper.cpp
+    src/lut/previewpipeline.cpp
+    src/lut/previewlut.cpp
 )
 add_library(skinscreen::core ALIAS skinscreen_core)
 target_include_directories(skinscreen_core PUBLIC

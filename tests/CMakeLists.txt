@@ -13,10 +13,13 @@ if(SKINSCREEN_BUILD_TESTS)
         core/io/image_test.cpp
         core/library/library_test.cpp
         core/separation/separator_test.cpp
-        core/preview/previewrenderer_test.cpp
+        core/gamut/gamutdescriptor_test.cpp
+        core/gamut/gamutmapper_test.cpp
+        core/lut/previewlut_test.cpp
     )
     target_link_libraries(core_tests PRIVATE skinscreen::core GTest::gtest_main
-                          OpenImageIO::OpenImageIO PkgConfig::LCMS2 nlohmann_json::nlohmann_json)
+                          OpenImageIO::OpenImageIO PkgConfig::LCMS2 PkgConfig::OpenColorIO
+                          nlohmann_json::nlohmann_json)
     target_compile_definitions(core_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")
     gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
@@ -29,7 +32,7 @@ if(SKINSCREEN_BUILD_TESTS)
             PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
         add_executable(cli_tests integration/cli_test.cpp)
-        target_link_libraries(cli_tests PRIVATE skinscreen::core GTest::gtest_main Qt6::Core)
+        target_link_libraries(cli_tests PRIVATE skinscreen::core GTest::gtest_main Qt6::Gui)
         target_compile_definitions(cli_tests PRIVATE
             SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
             SKINSCREEN_CLI="$<TARGET_FILE:skinscreen>"
@@ -51,6 +54,7 @@ endif()
 
 if(SKINSCREEN_BUILD_BENCHMARKS)
     add_executable(skinscreen_benchmarks benchmarks/separation_benchmark.cpp
-                                         benchmarks/preview_benchmark.cpp)
-    target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main)
+                                         benchmarks/lut_benchmark.cpp)
+    target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main
+                          PkgConfig::LCMS2)
 endif()

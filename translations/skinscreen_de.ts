@@ -21,13 +21,28 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>GamutPlot</name>
     <message>
-        <source>Open %1</source>
+        <source>%1 (● = bare skin)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Change skin to %1</source>
+        <source>dashed: sRGB</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gamut, a*b* projection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>L* = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Open %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -52,7 +67,7 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
 </context>
 <context>
-    <name>skinscreen::ui::MainWindow</name>
+    <name>skinscreen::ui::CompareView</name>
     <message>
         <source>Design</source>
         <translation type="unfinished"></translation>
@@ -61,6 +76,40 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>Predicted on skin (healed)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Design (click or press T to see the prediction)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicted (click or press T to see the design)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Out of gamut: hatched colours cannot show on this skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00 intended vs predicted: blue 0, green 2, yellow 5, red ≥ 10</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Design | prediction (drag the divider)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::GamutPanel</name>
+    <message>
+        <source>White sheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gamut</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::MainWindow</name>
     <message>
         <source>The client&apos;s skin (substrate)</source>
         <translation type="unfinished"></translation>
@@ -182,15 +231,7 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Predicting on %1…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Preview cancelled.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>On %1: mean ΔE00 %2, std %3, max %4 (intended vs predicted, %5 colours separated)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -227,6 +268,94 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>Sample design. Open your own with File ▸ Open or drop it here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Direct</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White-point adapted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Substrate morphing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SGCK (CIE 156)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HPMINDE (CIE 156)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No mapping (separation only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gamut</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How colours the skin cannot show are brought into its gamut</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Side by side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Toggle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Out of gamut</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00 heat map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change skin to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use %1 mapping</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Soft-Proof &amp;LUT (.cube)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> Mapping: </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> View: </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preparing %1 on %2…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Soft-Proof LUT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3D LUT (*.cube)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

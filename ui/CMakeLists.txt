@@ -2,7 +2,9 @@
 
 add_library(skinscreen_ui STATIC
     designloader.cpp designloader.h
-    imageview.cpp imageview.h
+    compareview.cpp compareview.h
+    gamutpanel.cpp gamutpanel.h
+    gamutplot.cpp gamutplot.h
     mainwindow.cpp mainwindow.h
     previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h

@@ -1,7 +1,7 @@
 #include "mainwindow.h"
 
 #include "designloader.h"
-#include "imageview.h"
+#include "gamutpanel.h"
 #include "substratelistmodel.h"
 
 #include <skinscreen/io/materialio.h>
@@ -11,6 +11,8 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QKeyEvent>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -59,38 +61,105 @@ private:
     QString m_oldPath;
 };
 
-// Undoable: change the skin.
-class SetSubstrateCommand : public QUndoCommand {
+// Undoable: a change of a preview setting (skin, strategy), as two closures.
+class SettingCommand : public QUndoCommand {
 public:
-    SetSubstrateCommand(MainWindow* w, int from, int to) : m_w(w), m_from(from), m_to(to) {
-        setText(QCoreApplication::translate("MainWindow", "Change skin to %1")
-                    .arg(QString::fromStdString(w->m_substrates->substrate(to).name)));
+    SettingCommand(const QString& text, std::function<void()> redo, std::function<void()> undo)
+        : m_redo(std::move(redo)), m_undo(std::move(undo)) {
+        setText(text);
     }
-    void redo() override { m_w->applySubstrateRow(m_to); }
-    void undo() override { m_w->applySubstrateRow(m_from); }
+    void redo() override { m_redo(); }
+    void undo() override { m_undo(); }
 
 private:
-    MainWindow* m_w;
-    int m_from, m_to;
+    std::function<void()> m_redo, m_undo;
 };
+
+namespace {
+
+QString strategyName(MappingStrategy s) {
+    switch (s) {
+    case MappingStrategy::Direct: return MainWindow::tr("Direct");
+    case MappingStrategy::Adapted: return MainWindow::tr("White-point adapted");
+    case MappingStrategy::Morph: return MainWindow::tr("Substrate morphing");
+    case MappingStrategy::Sgck: return MainWindow::tr("SGCK (CIE 156)");
+    case MappingStrategy::Hpminde: return MainWindow::tr("HPMINDE (CIE 156)");
+    case MappingStrategy::None: return MainWindow::tr("No mapping (separation only)");
+    }
+    return {};
+}
+
+// A few hundred distinct colours of a design, for the gamut panel.
+std::vector<Lab> designColours(const Image& img) {
+    std::vector<Lab> out;
+    std::vector<std::uint32_t> seen;
+    const int step = std::max(1, int(std::sqrt(double(img.pixelCount()) / 4000.0)));
+    for (int y = 0; y < img.height; y += step)
+        for (int x = 0; x < img.width; x += step) {
+            const float* p = img.pixel(x, y);
+            if (p[3] < 0.5f)
+                continue;
+            const std::uint32_t key = (std::uint32_t(p[0] * 31) << 10) | (std::uint32_t(p[1] * 31) << 5) | std::uint32_t(p[2] * 31);
+            if (std::find(seen.begin(), seen.end(), key) != seen.end())
+                continue;
+            seen.push_back(key);
+            out.push_back(srgbToLab({p[0], p[1], p[2]}));
+            if (out.size() >= 400)
+                return out;
+        }
+    return out;
+}
+
+QImage overlayImage(const QImage& predicted, const PreviewImages& images) {
+    QImage out = predicted.convertToFormat(QImage::Format_RGBA8888);
+    for (int y = 0; y < out.height(); ++y) {
+        uchar* line = out.scanLine(y);
+        for (int x = 0; x < out.width(); ++x)
+            if (images.outOfGamut[static_cast<std::size_t>(y) * out.width() + x] && ((x + y) / 4) % 2 == 0) {
+                line[x * 4 + 0] = 255;
+                line[x * 4 + 1] = 0;
+                line[x * 4 + 2] = 255;
+            }
+    }
+    return out;
+}
+
+} // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_device(referenceDevice()), m_substrates(new SubstrateListModel(this)),
       m_undo(new QUndoStack(this)) {
     setAcceptDrops(true);
-    resize(1200, 720);
+    resize(1280, 760);
 
-    m_original = new ImageView(tr("Design"), this);
-    m_predicted = new ImageView(tr("Predicted on skin (healed)"), this);
-    auto* split = new QSplitter(Qt::Horizontal, this);
-    split->addWidget(m_original);
-    split->addWidget(m_predicted);
-    setCentralWidget(split);
+    m_view = new CompareView(this);
+    setCentralWidget(m_view);
+
+    m_gamutPanel = new GamutPanel(this);
+    auto* dock = new QDockWidget(tr("Gamut"), this);
+    dock->setObjectName(QStringLiteral("gamutDock"));
+    dock->setWidget(m_gamutPanel);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
 
     m_substrateBox = new QComboBox(this);
     m_substrateBox->setModel(m_substrates);
     m_substrateBox->setToolTip(tr("The client's skin (substrate)"));
-    m_substrateBox->setMinimumContentsLength(24);
+    m_substrateBox->setMinimumContentsLength(20);
+
+    m_strategyBox = new QComboBox(this);
+    for (MappingStrategy st : allMappingStrategies())
+        m_strategyBox->addItem(strategyName(st), static_cast<int>(st));
+    m_strategyBox->setToolTip(tr("How colours the skin cannot show are brought into its gamut"));
+
+    m_viewBox = new QComboBox(this);
+    m_viewBox->addItem(tr("Side by side"), int(CompareView::Mode::SideBySide));
+    m_viewBox->addItem(tr("Split"), int(CompareView::Mode::Split));
+    m_viewBox->addItem(tr("Toggle"), int(CompareView::Mode::Toggle));
+    m_viewBox->addItem(tr("Out of gamut"), int(CompareView::Mode::OutOfGamut));
+    m_viewBox->addItem(tr("ΔE00 heat map"), int(CompareView::Mode::HeatMap));
+    connect(m_viewBox, &QComboBox::currentIndexChanged, this, [this](int i) {
+        m_view->setMode(static_cast<CompareView::Mode>(m_viewBox->itemData(i).toInt()));
+    });
 
     m_statsLabel = new QLabel(this);
     m_deviceLabel = new QLabel(this);
@@ -109,27 +178,41 @@ MainWindow::MainWindow(QWidget* parent)
 
     buildActions();
 
-    connect(&m_watcher, &QFutureWatcher<PreviewStats>::progressRangeChanged, m_progress,
-            &QProgressBar::setRange);
-    connect(&m_watcher, &QFutureWatcher<PreviewStats>::progressValueChanged, m_progress,
-            &QProgressBar::setValue);
-    connect(&m_watcher, &QFutureWatcher<PreviewStats>::finished, this, &MainWindow::onPreviewFinished);
+    for (auto* w : {static_cast<QFutureWatcherBase*>(&m_bakeWatcher), static_cast<QFutureWatcherBase*>(&m_applyWatcher)}) {
+        connect(w, &QFutureWatcherBase::progressRangeChanged, m_progress, &QProgressBar::setRange);
+        connect(w, &QFutureWatcherBase::progressValueChanged, m_progress, &QProgressBar::setValue);
+    }
+    connect(&m_bakeWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onBakeFinished);
+    connect(&m_applyWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onApplyFinished);
 
     m_substrateRow = std::max(0, m_substrates->rowOf(QString::fromLatin1(kDefaultSubstrateId)));
     m_substrateBox->setCurrentIndex(m_substrateRow);
     connect(m_substrateBox, &QComboBox::currentIndexChanged, this, [this](int row) {
         if (m_applyingUndo || row < 0 || row == m_substrateRow)
             return;
-        m_undo->push(new SetSubstrateCommand(this, m_substrateRow, row));
+        const int from = m_substrateRow;
+        m_undo->push(new SettingCommand(
+            tr("Change skin to %1").arg(QString::fromStdString(m_substrates->substrate(row).name)),
+            [this, row] { applySubstrateRow(row); }, [this, from] { applySubstrateRow(from); }));
+    });
+    connect(m_strategyBox, &QComboBox::currentIndexChanged, this, [this](int i) {
+        const auto st = static_cast<MappingStrategy>(m_strategyBox->itemData(i).toInt());
+        if (m_applyingUndo || st == m_strategy)
+            return;
+        const MappingStrategy from = m_strategy;
+        m_undo->push(new SettingCommand(tr("Use %1 mapping").arg(strategyName(st)),
+                                        [this, st] { applyStrategy(st); }, [this, from] { applyStrategy(from); }));
     });
 
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_device.name)));
+    m_view->setToolTip(tr("Sample design. Open your own with File ▸ Open or drop it here."));
     setDesign(std::make_shared<const Image>(sampleDesign()), QString());
-    m_original->setToolTip(tr("Sample design. Open your own with File ▸ Open or drop it here."));
 }
 
 MainWindow::~MainWindow() {
+    m_bake.cancel();
     m_job.future.cancel();
+    m_bake.waitForFinished();
     m_job.future.waitForFinished();
 }
 
@@ -145,6 +228,7 @@ void MainWindow::buildActions() {
     rebuildRecentMenu();
     QAction* exportAct = file->addAction(tr("&Export Preview…"), this, &MainWindow::exportPreview);
     exportAct->setShortcut(QKeySequence(tr("Ctrl+E")));
+    file->addAction(tr("Export Soft-Proof &LUT (.cube)…"), this, &MainWindow::exportLut);
     file->addSeparator();
     file->addAction(tr("Load &Skin File…"), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Load Skin (Substrate) File"), QString(),
@@ -193,6 +277,10 @@ void MainWindow::buildActions() {
     bar->addSeparator();
     bar->addWidget(new QLabel(tr("Skin: "), this));
     bar->addWidget(m_substrateBox);
+    bar->addWidget(new QLabel(tr(" Mapping: "), this));
+    bar->addWidget(m_strategyBox);
+    bar->addWidget(new QLabel(tr(" View: "), this));
+    bar->addWidget(m_viewBox);
     bar->addSeparator();
     bar->addAction(undo);
     bar->addAction(redo);
@@ -227,6 +315,8 @@ bool MainWindow::openDevice(const QString& path) {
         return false;
     }
     m_device = *d;
+    ++m_deviceVersion;
+    m_whiteGamut.reset();
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_device.name)));
     schedulePreview();
     return true;
@@ -238,12 +328,15 @@ QString MainWindow::currentSubstrateId() const {
 
 bool MainWindow::isPreviewRunning() const { return m_shownGeneration != m_generation; }
 
-const QImage& MainWindow::predictedImage() const { return m_predicted->image(); }
-
 void MainWindow::setDesign(std::shared_ptr<const Image> design, const QString& path) {
     m_design = std::move(design);
     m_designPath = path;
-    m_original->setImage(toQImage(*m_design));
+    // Large designs get a view-sized proxy shown first, then the full resolution.
+    m_proxy = m_design->pixelCount() > 1'500'000
+                  ? std::make_shared<const Image>(proxyOf(*m_design, 1024))
+                  : nullptr;
+    m_view->setOriginal(toQImage(*m_design), SubstrateListModel::swatch(m_substrates->substrate(m_substrateRow)));
+    m_gamutPanel->setDesignColours(designColours(*m_design));
     updateTitle();
     schedulePreview();
 }
@@ -253,65 +346,160 @@ void MainWindow::applySubstrateRow(int row) {
     m_applyingUndo = true;
     m_substrateBox->setCurrentIndex(row);
     m_applyingUndo = false;
-    const QColor skin = SubstrateListModel::swatch(m_substrates->substrate(row));
-    m_original->setBackground(skin);
+    m_view->setOriginal(toQImage(*m_design), SubstrateListModel::swatch(m_substrates->substrate(row)));
     updateTitle();
     schedulePreview();
 }
+
+void MainWindow::selectStrategy(MappingStrategy strategy) {
+    m_strategyBox->setCurrentIndex(m_strategyBox->findData(static_cast<int>(strategy)));
+}
+
+void MainWindow::applyStrategy(MappingStrategy strategy) {
+    m_strategy = strategy;
+    m_applyingUndo = true;
+    m_strategyBox->setCurrentIndex(m_strategyBox->findData(static_cast<int>(strategy)));
+    m_applyingUndo = false;
+    schedulePreview();
+}
+
+void MainWindow::setViewMode(CompareView::Mode mode) {
+    m_viewBox->setCurrentIndex(m_viewBox->findData(static_cast<int>(mode)));
+}
+
+bool MainWindow::busy() const { return m_bake.isRunning() || m_job.future.isRunning(); }
 
 void MainWindow::schedulePreview() {
     if (!m_design)
         return;
     ++m_generation;
-    if (m_job.future.isRunning())
-        m_job.future.cancel(); // it stops at its next block; finished() starts the new one
-    else
+    if (busy()) { // the running work stops at its next slice; finished() starts the new one
+        m_bake.cancel();
+        m_job.future.cancel();
+    } else {
         startPreviewJob();
+    }
 }
 
 void MainWindow::startPreviewJob() {
     m_jobGeneration = m_generation;
-    auto ctx = PreviewContext::create(m_device, m_substrates->substrate(m_substrateRow));
-    m_job = startPreview(ctx, m_design);
-    m_watcher.setFuture(m_job.future);
+    const Key key{m_substrateRow, m_strategy, m_deviceVersion};
+    if (!m_ctx || !(key == m_ctxKey)) {
+        m_ctx = PreviewContext::create(m_device, m_substrates->substrate(m_substrateRow), m_strategy);
+        if (m_whiteGamut && m_ctxKey.deviceVersion == m_deviceVersion)
+            m_ctx->whiteGamut = m_whiteGamut;
+        m_ctxKey = key;
+        m_ctxBaked = false;
+    }
     m_progress->setVisible(true);
     m_cancelButton->setVisible(true);
-    m_statsLabel->setText(tr("Predicting on %1…").arg(QString::fromStdString(ctx->substrate.name)));
+    if (!m_ctxBaked) {
+        m_statsLabel->setText(tr("Preparing %1 on %2…")
+                                  .arg(strategyName(m_strategy), QString::fromStdString(m_ctx->substrate.name)));
+        m_bake = startLutBake(m_ctx);
+        m_bakeWatcher.setFuture(m_bake);
+        return;
+    }
+    startApply(m_proxy != nullptr);
 }
 
-void MainWindow::onPreviewFinished() {
-    m_progress->setVisible(false);
-    m_cancelButton->setVisible(false);
-    if (m_jobGeneration != m_generation) { // the design, skin or device changed meanwhile
+void MainWindow::startApply(bool proxy) {
+    m_jobIsProxy = proxy;
+    m_job = startLutApply(m_ctx, proxy ? m_proxy : m_design);
+    m_applyWatcher.setFuture(m_job.future);
+}
+
+void MainWindow::onBakeFinished() {
+    if (m_jobGeneration != m_generation) {
         startPreviewJob();
         return;
     }
-    if (m_job.future.isCanceled()) {
+    if (m_bake.isCanceled()) {
+        m_progress->setVisible(false);
+        m_cancelButton->setVisible(false);
         m_shownGeneration = m_generation; // the user chose to stop; nothing more is coming
         m_statsLabel->setText(tr("Preview cancelled."));
         return;
     }
+    m_ctxBaked = true;
+    m_whiteGamut = m_ctx->whiteGamut;
+    updateGamutPanel();
+    startApply(m_proxy != nullptr);
+}
+
+void MainWindow::onApplyFinished() {
+    if (m_jobGeneration != m_generation) {
+        startPreviewJob();
+        return;
+    }
+    if (m_job.future.isCanceled()) {
+        m_progress->setVisible(false);
+        m_cancelButton->setVisible(false);
+        m_shownGeneration = m_generation;
+        m_statsLabel->setText(tr("Preview cancelled."));
+        return;
+    }
+    const PreviewImages& out = *m_job.output;
+    const QImage predicted = toQImage(out.predicted);
+    const QImage heat = toQImage(skinscreen::heatMapImage(out, *m_job.design));
+    const QImage overlay = overlayImage(predicted, out);
+    m_view->setPrediction(predicted, overlay, heat);
+    if (m_jobIsProxy) {
+        ++m_proxyShown;
+        startApply(false);
+        return;
+    }
+    m_progress->setVisible(false);
+    m_cancelButton->setVisible(false);
     m_shownGeneration = m_jobGeneration;
+    m_predictedImage = predicted;
+    m_heatImage = heat;
+    m_overlayImage = overlay;
     m_lastStats = m_job.future.result();
-    m_predicted->setImage(toQImage(*m_job.output));
-    m_predicted->setBackground(SubstrateListModel::swatch(m_job.context->substrate));
-    m_statsLabel->setText(tr("On %1: mean ΔE00 %2, std %3, max %4 (intended vs predicted, %5 colours "
-                             "separated)")
-                              .arg(QString::fromStdString(m_job.context->substrate.name))
+    std::size_t oog = 0;
+    for (std::uint8_t v : out.outOfGamut)
+        oog += v;
+    m_statsLabel->setText(tr("%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show")
+                              .arg(strategyName(m_ctx->strategy), QString::fromStdString(m_ctx->substrate.name))
                               .arg(m_lastStats.meanDeltaE00(), 0, 'f', 2)
                               .arg(m_lastStats.stdDeltaE00(), 0, 'f', 2)
                               .arg(m_lastStats.maxDeltaE00, 0, 'f', 2)
-                              .arg(m_lastStats.solves));
+                              .arg(m_lastStats.pixels ? 100.0 * double(oog) / double(m_lastStats.pixels) : 0.0, 0, 'f', 1));
     emit previewFinished();
+}
+
+void MainWindow::updateGamutPanel() {
+    if (!m_ctx || !m_ctx->pipeline)
+        return;
+    std::shared_ptr<const GamutDescriptor> skin(m_ctx, &m_ctx->pipeline->gamut());
+    m_gamutPanel->setGamuts(skin, QString::fromStdString(m_ctx->substrate.name), m_ctx->whiteGamut);
 }
 
 void MainWindow::cancelPreview() {
     m_jobGeneration = m_generation; // a pending change is cancelled too
+    m_bake.cancel();
     m_job.future.cancel();
 }
 
+void MainWindow::exportLut() {
+    if (!m_ctx || !m_ctxBaked) {
+        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+        return;
+    }
+    const QString name = QStringLiteral("%1-%2.cube").arg(QString::fromStdString(m_ctx->substrate.id),
+                                                          QString::fromStdString(toString(m_ctx->strategy)));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Soft-Proof LUT"), name, tr("3D LUT (*.cube)"));
+    if (path.isEmpty())
+        return;
+    const std::string title = "Skin-Screen: " + m_ctx->substrate.name + ", " + toString(m_ctx->strategy);
+    if (Status s = writeCubeFile(path.toStdString(), m_ctx->lut, title); !s)
+        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
+}
+
 void MainWindow::exportPreview() {
-    if (m_predicted->image().isNull() || !m_job.output) {
+    if (m_predictedImage.isNull() || !m_job.output) {
         showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
         return;
     }
@@ -319,7 +507,7 @@ void MainWindow::exportPreview() {
                                                       tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
     if (path.isEmpty())
         return;
-    if (Status s = saveImage(path.toStdString(), *m_job.output, 8); !s)
+    if (Status s = saveImage(path.toStdString(), m_job.output->predicted, 8); !s)
         showError(tr("Cannot export"), QString::fromStdString(s.error().message));
     else
         statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
@@ -390,9 +578,19 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     m_jobGeneration = m_generation;
+    m_bake.cancel();
     m_job.future.cancel();
+    m_bake.waitForFinished();
     m_job.future.waitForFinished();
     event->accept();
+}
+
+void MainWindow::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_T && m_view->mode() == CompareView::Mode::Toggle) {
+        m_view->setShowingOriginal(!m_view->showingOriginal());
+        return;
+    }
+    QMainWindow::keyPressEvent(event);
 }
 
 } // namespace skinscreen::ui

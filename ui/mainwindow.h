@@ -1,7 +1,8 @@
 #pragma once
-// The studio's main window: a design and its predicted appearance on the chosen skin, side by
-// side, computed off the GUI thread.
+// The studio's main window: a design and its predicted healed appearance on the chosen skin, in
+// the chosen gamut-mapping strategy and view mode, computed off the GUI thread.
 
+#include "compareview.h"
 #include "previewtask.h"
 
 #include <skinscreen/km/device.h>
@@ -21,7 +22,7 @@ class QUndoStack;
 
 namespace skinscreen::ui {
 
-class ImageView;
+class GamutPanel;
 class SubstrateListModel;
 
 class MainWindow : public QMainWindow {
@@ -34,8 +35,11 @@ public:
     bool openDesign(const QString& path);
     /// Selects a substrate by library id (undoable). Returns false for an unknown id.
     bool selectSubstrate(const QString& id);
+    /// Selects the gamut-mapping strategy (undoable).
+    void selectStrategy(MappingStrategy strategy);
     /// Loads a device file and makes it current; on failure keeps the current device.
     bool openDevice(const QString& path);
+    void setViewMode(CompareView::Mode mode);
 
     /// Opens the first supported design among dropped URLs; false if none is one.
     bool openDroppedUrls(const QList<QUrl>& urls);
@@ -43,13 +47,20 @@ public:
     static bool canAcceptUrls(const QList<QUrl>& urls);
 
     QString currentSubstrateId() const;
+    MappingStrategy currentStrategy() const { return m_strategy; }
     QString designPath() const { return m_designPath; }
     QUndoStack* undoStack() const { return m_undo; }
-    /// True until the shown prediction matches the current design, skin and device.
+    CompareView* compareView() const { return m_view; }
+    /// True until the shown full-resolution prediction matches the design, skin, strategy and
+    /// device.
     bool isPreviewRunning() const;
-    /// The last finished preview and its statistics (for tests and export).
-    const QImage& predictedImage() const;
+    /// The last finished full-resolution preview, its overlay, heat map and statistics.
+    const QImage& predictedImage() const { return m_predictedImage; }
+    const QImage& heatMapImage() const { return m_heatImage; }
+    const QImage& outOfGamutImage() const { return m_overlayImage; }
     const PreviewStats& lastStats() const { return m_lastStats; }
+    /// How many times a view-sized proxy was shown before the full resolution (for tests).
+    int proxyPreviewsShown() const { return m_proxyShown; }
     QStringList recentFiles() const;
 
 signals:
@@ -59,34 +70,45 @@ protected:
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
 
 private:
     friend class SetDesignCommand;
-    friend class SetSubstrateCommand;
 
     void buildActions();
     void setDesign(std::shared_ptr<const Image> design, const QString& path);
     void applySubstrateRow(int row);
+    void applyStrategy(MappingStrategy strategy);
     void schedulePreview();
     void startPreviewJob();
-    void onPreviewFinished();
+    void onBakeFinished();
+    void onApplyFinished();
+    void startApply(bool proxy);
     void cancelPreview();
     void exportPreview();
+    void exportLut();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void updateTitle();
+    void updateGamutPanel();
     void showError(const QString& title, const QString& message);
+    bool busy() const;
 
     Device m_device;
+    quint64 m_deviceVersion = 0;
     std::shared_ptr<const Image> m_design;
+    std::shared_ptr<const Image> m_proxy; // view-sized copy of a large design, or null
     QString m_designPath;
     int m_substrateRow = 0;
+    MappingStrategy m_strategy = MappingStrategy::Direct;
     bool m_applyingUndo = false;
 
     SubstrateListModel* m_substrates = nullptr;
     QComboBox* m_substrateBox = nullptr;
-    ImageView* m_original = nullptr;
-    ImageView* m_predicted = nullptr;
+    QComboBox* m_strategyBox = nullptr;
+    QComboBox* m_viewBox = nullptr;
+    CompareView* m_view = nullptr;
+    GamutPanel* m_gamutPanel = nullptr;
     QLabel* m_statsLabel = nullptr;
     QLabel* m_deviceLabel = nullptr;
     QProgressBar* m_progress = nullptr;
@@ -94,15 +116,31 @@ private:
     QUndoStack* m_undo = nullptr;
     QMenu* m_recentMenu = nullptr;
 
+    // The context (pipeline + LUT) for the current skin, strategy and device, reused while only
+    // the design changes; its key says what it was built for.
+    std::shared_ptr<PreviewContext> m_ctx;
+    struct Key {
+        int substrateRow = -1;
+        MappingStrategy strategy = MappingStrategy::Direct;
+        quint64 deviceVersion = 0;
+        bool operator==(const Key&) const = default;
+    } m_ctxKey;
+    bool m_ctxBaked = false;
+    std::shared_ptr<const GamutDescriptor> m_whiteGamut;
+    QFuture<void> m_bake;
+    QFutureWatcher<void> m_bakeWatcher;
     PreviewJob m_job;
-    QFutureWatcher<PreviewStats> m_watcher;
+    bool m_jobIsProxy = false;
+    QFutureWatcher<PreviewStats> m_applyWatcher;
     quint64 m_generation = 0;      // bumped on every change that needs a new preview
-    quint64 m_shownGeneration = 0; // the generation the shown preview was computed for
-    quint64 m_jobGeneration = 0;   // the generation the running (or last) job computes
+    quint64 m_shownGeneration = 0; // the generation the shown full preview was computed for
+    quint64 m_jobGeneration = 0;   // the generation the running (or last) work computes
     PreviewStats m_lastStats;
+    QImage m_predictedImage, m_heatImage, m_overlayImage;
+    int m_proxyShown = 0;
 };
 
-/// Converts between the core's float RGBA image and QImage (8-bit RGBA).
+/// Converts the core's float RGBA image to QImage (8-bit RGBA).
 QImage toQImage(const Image& image);
 
 } // namespace skinscreen::ui

@@ -1,44 +1,101 @@
 #include "previewtask.h"
 
 #include <QtConcurrent/QtConcurrentMap>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <atomic>
 
 namespace skinscreen::ui {
 
-std::shared_ptr<const PreviewContext> PreviewContext::create(const Device& device,
-                                                             const Substrate& substrate) {
+std::shared_ptr<PreviewContext> PreviewContext::create(const Device& device, const Substrate& substrate,
+                                                       MappingStrategy strategy, int lutSize,
+                                                       MappingOptions options) {
     auto ctx = std::make_shared<PreviewContext>();
     ctx->device = device;
     ctx->substrate = substrate;
-    ctx->mixer = std::make_unique<Mixer>(ctx->device, ctx->substrate, Colorimeter());
-    ctx->separator = std::make_unique<Separator>(*ctx->mixer, ctx->device);
-    ctx->renderer = std::make_unique<PreviewRenderer>(*ctx->separator);
+    ctx->strategy = strategy;
+    ctx->options = options;
+    ctx->lutSize = lutSize;
+    ctx->lut = PreviewLut::allocate(lutSize, device.inkCount());
     return ctx;
 }
 
-PreviewJob startPreview(std::shared_ptr<const PreviewContext> context,
-                        std::shared_ptr<const Image> design) {
+QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
+    return QtConcurrent::run([ctx](QPromise<void>& promise) {
+        const int n = ctx->lutSize;
+        promise.setProgressRange(0, n + 2);
+        if (!ctx->pipeline)
+            ctx->pipeline = std::make_unique<PreviewPipeline>(ctx->device, ctx->substrate, ctx->strategy, ctx->options);
+        if (!ctx->whiteGamut)
+            ctx->whiteGamut = std::make_shared<const GamutDescriptor>(
+                GamutDescriptor::fromDevice(ctx->device, ctx->device.base));
+        promise.setProgressValue(2);
+        QList<int> slices;
+        for (int b = 0; b < n; ++b)
+            slices.push_back(b);
+        std::atomic<int> done{0};
+        // blockingMap lets this pool thread work on slices too, so nothing waits idle.
+        QtConcurrent::blockingMap(slices, [&](int b) {
+            if (promise.isCanceled())
+                return;
+            bakeLutSlices(ctx->lut, *ctx->pipeline, b, b + 1);
+            promise.setProgressValue(2 + ++done);
+        });
+    });
+}
+
+PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_ptr<const Image> design) {
     PreviewJob job;
-    job.context = context;
+    job.context = ctx;
     job.design = design;
-    job.output = std::make_shared<Image>(Image::filled(design->width, design->height, 0, 0, 0, 1));
-    constexpr int kRowsPerBlock = 16;
+    job.output = std::make_shared<PreviewImages>(PreviewImages::allocate(design->width, design->height));
+    constexpr int kRowsPerBlock = 32;
     QList<int> blocks;
     for (int y = 0; y < design->height; y += kRowsPerBlock)
         blocks.push_back(y);
     auto out = job.output;
+    const Lab bare = ctx->pipeline->substrateLab();
     job.future = QtConcurrent::mappedReduced<PreviewStats>(
         blocks,
-        [context, design, out](int y0) {
+        [ctx, design, out, bare](int y0) {
             PreviewStats s;
-            context->renderer->renderRows(*design, *out, y0,
-                                          std::min(y0 + kRowsPerBlock, design->height), s);
+            applyLutRows(ctx->lut, bare, *design, y0, std::min(y0 + kRowsPerBlock, design->height), *out, s);
             return s;
         },
         [](PreviewStats& total, const PreviewStats& part) { total.merge(part); },
         QtConcurrent::UnorderedReduce);
     return job;
+}
+
+PreviewJob computePreviewBlocking(std::shared_ptr<PreviewContext> ctx, std::shared_ptr<const Image> design) {
+    startLutBake(ctx).waitForFinished();
+    PreviewJob job = startLutApply(ctx, std::move(design));
+    job.future.waitForFinished();
+    return job;
+}
+
+Image proxyOf(const Image& design, int longSide) {
+    const int maxSide = std::max(design.width, design.height);
+    if (maxSide <= longSide)
+        return design;
+    const double s = double(longSide) / maxSide;
+    const int w = std::max(1, int(design.width * s)), h = std::max(1, int(design.height * s));
+    Image out = Image::filled(w, h, 0, 0, 0, 0);
+    // Box filter over the source pixels of each proxy pixel.
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int x0 = int(x / s), x1 = std::max(x0 + 1, int((x + 1) / s));
+            const int y0 = int(y / s), y1 = std::max(y0 + 1, int((y + 1) / s));
+            float acc[4] = {0, 0, 0, 0};
+            int n = 0;
+            for (int yy = y0; yy < std::min(y1, design.height); ++yy)
+                for (int xx = x0; xx < std::min(x1, design.width); ++xx, ++n)
+                    for (int c = 0; c < 4; ++c)
+                        acc[c] += design.pixel(xx, yy)[c];
+            for (int c = 0; c < 4; ++c)
+                out.pixel(x, y)[c] = n ? acc[c] / n : 0.f;
+        }
+    return out;
 }
 
 } // namespace skinscreen::ui

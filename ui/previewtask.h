@@ -1,9 +1,9 @@
 #pragma once
-// Runs the per-pixel preview (core's PreviewRenderer) on Qt's thread pool, in row blocks, with
-// progress and cancellation through QFuture. The GUI watches the future; the CLI waits on it.
+// The studio's preview work on Qt's thread pool, in two phases with QFuture progress and
+// cancellation: bake the (device, substrate, strategy) pipeline into a 3D LUT, in blue slices;
+// then apply the LUT to the design, in row blocks. The GUI watches the futures; the CLI waits.
 
-#include <skinscreen/library/library.h>
-#include <skinscreen/preview/previewrenderer.h>
+#include <skinscreen/lut/previewlut.h>
 
 #include <QFuture>
 
@@ -11,26 +11,43 @@
 
 namespace skinscreen::ui {
 
-/// Everything one preview needs, immutable once built and shared by the worker threads.
+/// One (device, substrate, strategy) and its LUT. The LUT is written by the bake workers and
+/// read-only after the bake future finishes.
 struct PreviewContext {
     Device device;
     Substrate substrate;
-    std::unique_ptr<Mixer> mixer;
-    std::unique_ptr<Separator> separator;
-    std::unique_ptr<PreviewRenderer> renderer;
+    MappingStrategy strategy = MappingStrategy::Direct;
+    MappingOptions options;
+    int lutSize = 33;
+    /// Built by the bake (it samples the gamut, which takes a moment), then read-only.
+    std::unique_ptr<PreviewPipeline> pipeline;
+    PreviewLut lut;
+    /// The white sheet's gamut, for the gamut panel; the bake builds it if it is null.
+    std::shared_ptr<const GamutDescriptor> whiteGamut;
 
-    static std::shared_ptr<const PreviewContext> create(const Device& device, const Substrate& substrate);
+    static std::shared_ptr<PreviewContext> create(const Device& device, const Substrate& substrate,
+                                                  MappingStrategy strategy, int lutSize = 33,
+                                                  MappingOptions options = {});
 };
+
+/// Builds the pipeline and bakes ctx->lut on the pool; progress counts blue slices, cancel()
+/// stops at the next slice.
+QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx);
 
 struct PreviewJob {
     std::shared_ptr<const PreviewContext> context;
     std::shared_ptr<const Image> design;
-    std::shared_ptr<Image> output; ///< written by the workers, read after the future finishes
-    QFuture<PreviewStats> future;  ///< progress = rows blocks done; cancel() stops early
+    std::shared_ptr<PreviewImages> output; ///< read after the future finishes
+    QFuture<PreviewStats> future;
 };
 
-/// Starts a preview of `design`; returns at once.
-PreviewJob startPreview(std::shared_ptr<const PreviewContext> context,
-                        std::shared_ptr<const Image> design);
+/// Applies a baked LUT to `design` (returns at once).
+PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_ptr<const Image> design);
+
+/// Bake and apply on the pool, waiting for both (for the CLI and tests).
+PreviewJob computePreviewBlocking(std::shared_ptr<PreviewContext> ctx, std::shared_ptr<const Image> design);
+
+/// A copy of `design` scaled so its long side is at most `longSide` (for a fast first look).
+Image proxyOf(const Image& design, int longSide);
 
 } // namespace skinscreen::ui

@@ -2,6 +2,8 @@
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/io/image.h>
 
+#include <QFile>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -34,7 +36,7 @@ QString data(const char* name) { return QStringLiteral(SKINSCREEN_TEST_DATA "/")
 TEST(Cli, HelpListsEveryCommand) {
     const CliRun r = cli({QStringLiteral("--help")});
     EXPECT_EQ(r.code, 0);
-    for (const char* c : {"preview", "substrates", "colorimetry", "delta-e", "make-library"})
+    for (const char* c : {"preview", "gamut", "substrates", "colorimetry", "delta-e", "make-library"})
         EXPECT_TRUE(r.out.contains(QLatin1String(c))) << c;
     EXPECT_EQ(cli({QStringLiteral("frobnicate")}).code, 2);
     EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral("--help")}).code, 0);
@@ -104,4 +106,49 @@ TEST(Cli, SubstratesListsTheLibrary) {
     ASSERT_TRUE(d.isArray());
     EXPECT_EQ(d.array().size(), 13);
     EXPECT_EQ(d.array()[0].toObject().value(QStringLiteral("id")).toString(), QStringLiteral("white-silicone"));
+}
+
+TEST(Cli, GamutPrintsFiguresAndPlots) {
+    QTemporaryDir dir;
+    const QString plot = dir.filePath(QStringLiteral("gamuts.png"));
+    const CliRun r = cli({QStringLiteral("gamut"), QStringLiteral("--substrate"), QStringLiteral("white-silicone"),
+                          QStringLiteral("--substrate"), QStringLiteral("monk-06"), QStringLiteral("--json"),
+                          QStringLiteral("--plot"), plot});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonArray a = QJsonDocument::fromJson(r.out.toUtf8()).array();
+    ASSERT_EQ(a.size(), 2);
+    const QJsonObject white = a[0].toObject(), skin = a[1].toObject();
+    EXPECT_NEAR(white.value(QStringLiteral("L_min")).toDouble(), 30.0, 1.5);
+    EXPECT_NEAR(white.value(QStringLiteral("L_max")).toDouble(), 97.0, 1.0);
+    EXPECT_LT(skin.value(QStringLiteral("volume")).toDouble(), white.value(QStringLiteral("volume")).toDouble());
+    EXPECT_GT(white.value(QStringLiteral("srgb_coverage")).toDouble(), 0.0);
+    EXPECT_TRUE(QImage(plot).width() > 100);
+    EXPECT_EQ(cli({QStringLiteral("gamut"), QStringLiteral("--substrate"), QStringLiteral("nope")}).code, 1);
+}
+
+TEST(Cli, PreviewStrategiesLutAndHeatMap) {
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("p.png")), heat = dir.filePath(QStringLiteral("h.png")),
+                  cube = dir.filePath(QStringLiteral("skin.cube"));
+    double lastMean = -1;
+    for (const char* st : {"direct", "adapted", "morph", "sgck", "hpminde", "none"}) {
+        const CliRun r = cli({QStringLiteral("preview"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                              QStringLiteral("-o"), out, QStringLiteral("--substrate"), QStringLiteral("monk-06"),
+                              QStringLiteral("--strategy"), QLatin1String(st), QStringLiteral("--lut-size"), QStringLiteral("17"),
+                              QStringLiteral("--heatmap"), heat, QStringLiteral("--lut"), cube, QStringLiteral("--json")});
+        ASSERT_EQ(r.code, 0) << st << r.err.toStdString();
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        EXPECT_EQ(o.value(QStringLiteral("strategy")).toString(), QLatin1String(st));
+        EXPECT_GT(o.value(QStringLiteral("out_of_gamut_pixels")).toDouble(), 0.0) << st;
+        EXPECT_NE(o.value(QStringLiteral("mean_delta_e00")).toDouble(), lastMean) << st;
+        lastMean = o.value(QStringLiteral("mean_delta_e00")).toDouble();
+        EXPECT_TRUE(QImage(heat).width() > 0);
+    }
+    QFile f(cube);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(f.readAll());
+    EXPECT_TRUE(text.contains(QStringLiteral("LUT_3D_SIZE 17")));
+    EXPECT_EQ(text.count(QLatin1Char('\n')), 17 * 17 * 17 + 5);
+    EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                   QStringLiteral("-o"), out, QStringLiteral("--strategy"), QStringLiteral("clip")}).code, 1);
 }

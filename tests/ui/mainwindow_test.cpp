@@ -5,6 +5,7 @@
 #include <skinscreen/io/image.h>
 
 #include <QDir>
+#include <QTest>
 #include <QMimeData>
 #include <QSettings>
 #include <QSignalSpy>
@@ -43,7 +44,9 @@ TEST(MainWindow, StartsWithTheSampleOnTheDefaultSkinAndPredictsOffTheGuiThread) 
     ASSERT_TRUE(waitForPreview(w));
     EXPECT_EQ(w.predictedImage().size(), toQImage(sampleDesign()).size());
     EXPECT_GT(w.lastStats().pixels, 1000u);
-    EXPECT_GT(w.lastStats().solves, 2u);
+    EXPECT_EQ(w.currentStrategy(), MappingStrategy::Direct);
+    EXPECT_EQ(w.heatMapImage().size(), w.predictedImage().size());
+    EXPECT_EQ(w.outOfGamutImage().size(), w.predictedImage().size());
     // A transparent corner shows the bare skin, not the design.
     const Lab corner = labAt(w.predictedImage(), 1, w.predictedImage().height() - 2);
     EXPECT_GT(corner.L, 85.0);
@@ -98,4 +101,62 @@ TEST(MainWindow, OpensDropsAndRemembersDesignsAndKeepsTheDesignOnBadFiles) {
     EXPECT_TRUE(MainWindow::canAcceptUrls({QUrl::fromLocalFile(png)}));
     EXPECT_TRUE(w.openDroppedUrls({QUrl(QStringLiteral("https://example.invalid/a.png")), QUrl::fromLocalFile(png)}));
     EXPECT_EQ(w.designPath(), png);
+}
+
+TEST(MainWindow, StrategiesAreUndoableAndChangeThePrediction) {
+    MainWindow w;
+    ASSERT_TRUE(waitForPreview(w));
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-06")));
+    ASSERT_TRUE(waitForPreview(w));
+    const QImage direct = w.predictedImage();
+    const double directMean = w.lastStats().meanDeltaE00();
+    w.selectStrategy(MappingStrategy::Morph);
+    EXPECT_EQ(w.currentStrategy(), MappingStrategy::Morph);
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_NE(direct, w.predictedImage());
+    EXPECT_NE(directMean, w.lastStats().meanDeltaE00());
+    w.undoStack()->undo();
+    EXPECT_EQ(w.currentStrategy(), MappingStrategy::Direct);
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_EQ(direct, w.predictedImage()) << "the LUT is rebuilt identically";
+}
+
+TEST(MainWindow, ViewModesShowTheOverlayAndHeatMap) {
+    MainWindow w;
+    w.resize(1000, 700);
+    w.show();
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-08")));
+    ASSERT_TRUE(waitForPreview(w));
+    // On a dark skin the yellow belly cannot show: the overlay hatches it, the heat map is hot.
+    const QImage& overlay = w.outOfGamutImage();
+    int hatched = 0;
+    for (int y = 0; y < overlay.height(); y += 2)
+        for (int x = 0; x < overlay.width(); x += 2)
+            hatched += overlay.pixelColor(x, y) == QColor(255, 0, 255) ? 1 : 0;
+    EXPECT_GT(hatched, 100);
+    EXPECT_GT(w.lastStats().meanDeltaE00(), 5.0);
+    for (auto mode : {CompareView::Mode::Split, CompareView::Mode::Toggle, CompareView::Mode::OutOfGamut,
+                      CompareView::Mode::HeatMap, CompareView::Mode::SideBySide}) {
+        w.setViewMode(mode);
+        EXPECT_EQ(w.compareView()->mode(), mode);
+        const QImage shot = w.compareView()->grab().toImage();
+        EXPECT_FALSE(shot.isNull());
+    }
+    w.setViewMode(CompareView::Mode::Toggle);
+    EXPECT_FALSE(w.compareView()->showingOriginal());
+    QTest::keyClick(&w, Qt::Key_T);
+    EXPECT_TRUE(w.compareView()->showingOriginal());
+}
+
+TEST(MainWindow, LargeDesignsShowAProxyFirst) {
+    QTemporaryDir dir;
+    const QString big = dir.filePath(QStringLiteral("big.png"));
+    ASSERT_TRUE(saveImage(big.toStdString(), Image::filled(1800, 1000, 0.3f, 0.5f, 0.7f), 8).ok());
+    MainWindow w;
+    ASSERT_TRUE(waitForPreview(w));
+    const int before = w.proxyPreviewsShown();
+    ASSERT_TRUE(w.openDesign(big));
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_EQ(w.proxyPreviewsShown(), before + 1);
+    EXPECT_EQ(w.predictedImage().size(), QSize(1800, 1000)) << "full resolution after the proxy";
 }

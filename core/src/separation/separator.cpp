@@ -255,19 +255,39 @@ Separation Separator::separate(const Lab& target) const {
         s.deltaE00 = std::numeric_limits<double>::infinity();
         return s;
     }
-    std::size_t best = 0;
-    double bestD = std::numeric_limits<double>::infinity();
+    // The `warmStarts` nearest samples (by ΔE*ab), kept in a tiny sorted array.
+    constexpr int kMaxStarts = 8;
+    const int k = std::clamp(m_options.warmStarts, 1, kMaxStarts);
+    std::size_t idx[kMaxStarts];
+    double dist[kMaxStarts];
+    int found = 0;
     for (std::size_t i = 0; i < m_sampleLabs.size(); ++i) {
         const Lab& s = m_sampleLabs[i];
         const double d = (s.L - target.L) * (s.L - target.L) + (s.a - target.a) * (s.a - target.a) +
                          (s.b - target.b) * (s.b - target.b);
-        if (d < bestD) {
-            bestD = d;
-            best = i;
+        if (found == k && d >= dist[k - 1])
+            continue;
+        int j = found < k ? found++ : k - 1;
+        while (j > 0 && dist[j - 1] > d) {
+            dist[j] = dist[j - 1];
+            idx[j] = idx[j - 1];
+            --j;
+        }
+        dist[j] = d;
+        idx[j] = i;
+    }
+    Separation best;
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < found; ++j) {
+        Separation s = refine(target, m_samples[idx[j]], m_options.maxIterations, m_options.costTolerance,
+                              m_options.relativeCostTolerance);
+        const double c = cost(s.predicted, target, s.concentrations);
+        if (c < bestCost) {
+            bestCost = c;
+            best = std::move(s);
         }
     }
-    return refine(target, m_samples[best], m_options.maxIterations, m_options.costTolerance,
-                  m_options.relativeCostTolerance);
+    return best;
 }
 
 Separation Separator::separateReference(const Lab& target, int starts) const {

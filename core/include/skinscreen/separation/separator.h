@@ -24,6 +24,10 @@ struct SeparationOptions {
     double inkRegularisation = 1e-2;
     /// Coarse grid levels per ink for the warm start (nearest sampled mixture in Lab).
     int warmStartLevels = 5;
+    /// How many of the nearest sampled mixtures to refine from, keeping the best. More starts
+    /// find the global minimum more consistently, which keeps separations continuous across
+    /// neighbouring colours (what a baked LUT needs), at proportional cost.
+    int warmStarts = 1;
 
     bool isValid(std::string* why) const;
 };

@@ -1,0 +1,98 @@
+#pragma once
+// The tattoo gamut of a device on a substrate (method §5) and its boundary descriptor.
+//
+// The reachable colours are sampled over the liftoff range (every ink off or at 0.5–2.4 mm in
+// 0.1 mm steps, Σ c ≤ 1) and summarised by *segment extrema* in LCh: for every hue sector and
+// lightness slab the smallest and largest chroma reached. That keeps the real, non-convex shape
+// (a convex hull overstates a skin gamut), and an interval rather than a maximum also describes
+// gamuts that do not contain the neutral axis, as on dark skins, where every colour leans toward
+// the skin's own hue. Queries interpolate bilinearly between sector centres.
+
+#include <skinscreen/colorimetry/color.h>
+#include <skinscreen/km/mixing.h>
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace skinscreen {
+
+struct GamutSamplingOptions {
+    double liftoffStepMm = 0.1; ///< liftoff levels from the minimum to the maximum liftoff
+    /// Above this many combinations the step is widened (more than four inks).
+    std::size_t maxCombinations = 400000;
+};
+
+/// Every reachable mixture of the sampling grid and its colour.
+struct GamutSamples {
+    std::vector<Lab> colours;
+    std::vector<Concentrations> concentrations;
+};
+GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSamplingOptions& options = {});
+
+class GamutDescriptor {
+public:
+    static constexpr int kHueSectors = 72;      // 5° each
+    static constexpr double kLightnessStep = 2; // L* per slab
+    static constexpr int kLightnessSlabs = 50;
+
+    /// Builds the descriptor from sampled colours; `white` is the bare substrate.
+    static GamutDescriptor fromSamples(const std::vector<Lab>& colours, const Lab& white);
+    /// Samples the device on the substrate (D65, 2°) and builds the descriptor.
+    static GamutDescriptor fromDevice(const Device& device, const Substrate& substrate);
+
+    /// Whether a colour is inside, with `chromaTolerance` of slack (ΔE*ab) on the chroma bounds.
+    bool contains(const Lab& lab, double chromaTolerance = 1e-6) const;
+    /// The chroma interval [Cmin, Cmax] at lightness L and hue (degrees); nullopt where empty.
+    std::optional<std::pair<double, double>> chromaRange(double L, double hueDeg) const;
+    /// The lightness interval the gamut covers at a hue.
+    std::pair<double, double> lightnessRange(double hueDeg) const;
+    /// The point of largest chroma at a hue (L*, C*).
+    std::pair<double, double> cusp(double hueDeg) const;
+
+    /// The last in-gamut point on the segment from `inside` toward `toward` (which is returned
+    /// itself when inside). nullopt if `inside` is not in the gamut.
+    std::optional<Lab> boundaryAlong(const Lab& inside, const Lab& toward) const;
+    /// The nearest in-gamut point in the same hue plane (Euclidean in L–C): HPMINDE's target.
+    Lab nearestInHuePlane(const Lab& lab) const;
+
+    /// A focal point for mapping at lightness L: the neutral (L, 0, 0) where the gamut holds it,
+    /// else the centroid of the gamut's colours near that lightness (dark skins). Depends on L
+    /// only, so lines toward it vary smoothly with hue.
+    Lab focalPoint(double L) const;
+
+    double lightnessMin() const { return m_lMin; }
+    double lightnessMax() const { return m_lMax; }
+    const Lab& white() const { return m_white; }
+    /// Volume in ΔE*ab³ (cubic CIELAB units).
+    double volume() const;
+    /// Share of the sRGB cube's colours inside the gamut (a 17³ grid).
+    double srgbCoverage() const;
+    /// The white's distance from the centre of the a*b* footprint over the footprint's mean
+    /// radius: 0 when the white sits in the middle, toward 1 as it reaches the edge.
+    double whiteOffset() const { return m_whiteOffset; }
+    /// The a*b* footprint outline as seen from the white (one point per 5° direction): the
+    /// farthest sampled colour in each direction.
+    const std::vector<std::pair<double, double>>& footprint() const { return m_footprint; }
+
+private:
+    struct Cell {
+        float cMin = 0, cMax = -1; // cMax < 0: empty
+        bool empty() const { return cMax < 0; }
+    };
+    const Cell& cell(int h, int l) const { return m_cells[static_cast<std::size_t>(h * kLightnessSlabs + l)]; }
+    Cell& cell(int h, int l) { return m_cells[static_cast<std::size_t>(h * kLightnessSlabs + l)]; }
+
+    std::vector<Cell> m_cells;
+    std::vector<std::pair<float, float>> m_hueLightness; // per sector: L min, L max
+    std::vector<std::pair<float, float>> m_cusps;        // per sector: L, C
+    std::vector<std::pair<double, double>> m_slabCentres; // per slab: mean a*, b* (NaN: empty)
+    std::vector<bool> m_axisReached;                       // per 0.5 L*: neutral usable as focal
+    bool axisReachedAt(double L) const;
+    double m_lMin = 0, m_lMax = 0;
+    Lab m_white;
+    double m_whiteOffset = 0;
+    std::vector<std::pair<double, double>> m_footprint;
+};
+
+} // namespace skinscreen

@@ -1,0 +1,432 @@
+#include <skinscreen/gamut/gamutdescriptor.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace skinscreen {
+namespace {
+
+constexpr double kSector = 360.0 / GamutDescriptor::kHueSectors;
+// Chroma below this (ΔE*ab) is treated as reaching the neutral axis: near-neutral samples land
+// in a few hue sectors only, and the sampling grid leaves gaps of about this size.
+constexpr double kAxisSnap = 4.0;
+
+double wrapHue(double h) {
+    h = std::fmod(h, 360.0);
+    return h < 0 ? h + 360.0 : h;
+}
+
+} // namespace
+
+GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSamplingOptions& o) {
+    const int n = device.inkCount();
+    double step = o.liftoffStepMm;
+    std::vector<std::vector<double>> levels;
+    for (;;) {
+        levels.assign(static_cast<std::size_t>(n), {0.0});
+        double combos = 1;
+        for (int p = 0; p < n; ++p) {
+            auto& lv = levels[static_cast<std::size_t>(p)];
+            for (double l = device.limits.minMm; l <= device.limits.maxMm + 1e-9; l += step) {
+                const double c = device.inks[static_cast<std::size_t>(p)].liftoff.concentration(l);
+                if (c > 0 && std::none_of(lv.begin(), lv.end(), [&](double x) { return std::abs(x - c) < 1e-12; }))
+                    lv.push_back(c); // a saturated plateau gives the same concentration repeatedly
+            }
+            combos *= static_cast<double>(lv.size());
+        }
+        if (combos <= static_cast<double>(o.maxCombinations) || step > 1.0)
+            break;
+        step *= 1.5;
+    }
+    GamutSamples out;
+    std::vector<std::size_t> idx(static_cast<std::size_t>(n), 0);
+    Concentrations c(n);
+    for (;;) {
+        double sum = 0;
+        for (int p = 0; p < n; ++p) {
+            c(p) = levels[static_cast<std::size_t>(p)][idx[static_cast<std::size_t>(p)]];
+            sum += c(p);
+        }
+        if (sum <= 1.0 + 1e-12) {
+            out.colours.push_back(mixer.lab(c));
+            out.concentrations.push_back(c);
+        }
+        int p = 0;
+        while (p < n && ++idx[static_cast<std::size_t>(p)] == levels[static_cast<std::size_t>(p)].size())
+            idx[static_cast<std::size_t>(p++)] = 0;
+        if (p == n)
+            break;
+    }
+    // The gamut's outer ridges are mixtures of one or two inks (the rest of the inks only
+    // darken and desaturate), so sample those ten times finer along the continuous liftoff
+    // range: the boundary between grid levels bulges outward and would otherwise be cut.
+    const int fine = 10 * static_cast<int>(std::lround((device.limits.maxMm - device.limits.minMm) / step));
+    auto fineLevel = [&](int p, int k) {
+        const double l = device.limits.maxMm - (device.limits.maxMm - device.limits.minMm) * k / fine;
+        return device.inks[static_cast<std::size_t>(p)].liftoff.concentration(l);
+    };
+    for (int p = 0; p < n; ++p)
+        for (int q = p; q < n; ++q)
+            for (int i = 0; i <= fine; ++i)
+                for (int j = (p == q ? 0 : 0); j <= (p == q ? 0 : fine); ++j) {
+                    c.setZero();
+                    c(p) = fineLevel(p, i);
+                    if (q != p)
+                        c(q) = fineLevel(q, j);
+                    if (c.sum() > 1.0 + 1e-12)
+                        continue;
+                    out.colours.push_back(mixer.lab(c));
+                    out.concentrations.push_back(c);
+                }
+    return out;
+}
+
+GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrate& substrate) {
+    const Mixer mixer(device, substrate, Colorimeter());
+    return fromSamples(sampleGamut(mixer, device).colours, mixer.substrateLab());
+}
+
+GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, const Lab& white) {
+    GamutDescriptor g;
+    g.m_white = white;
+    g.m_cells.assign(static_cast<std::size_t>(kHueSectors * kLightnessSlabs), Cell{});
+    g.m_hueLightness.assign(kHueSectors, {1e9f, -1e9f});
+    g.m_cusps.assign(kHueSectors, {50.f, -1.f});
+    g.m_lMin = 1e9;
+    g.m_lMax = -1e9;
+    std::vector<double> sa(kLightnessSlabs, 0), sb(kLightnessSlabs, 0), sn(kLightnessSlabs, 0);
+    // Per slab and direction u_k: the largest projection u_k · (a*, b*) of its colours. The
+    // neutral axis is inside a slab's footprint when every direction has a positive one.
+    std::vector<double> reachOut(static_cast<std::size_t>(kLightnessSlabs * kHueSectors), -1e9);
+    double dirCos[kHueSectors], dirSin[kHueSectors];
+    for (int k = 0; k < kHueSectors; ++k) {
+        dirCos[k] = std::cos((k + 0.5) * kSector * std::numbers::pi / 180);
+        dirSin[k] = std::sin((k + 0.5) * kSector * std::numbers::pi / 180);
+    }
+    for (const Lab& lab : colours) {
+        const int slab = std::clamp(static_cast<int>(lab.L / kLightnessStep), 0, kLightnessSlabs - 1);
+        for (int k = 0; k < kHueSectors; ++k) {
+            double& r = reachOut[static_cast<std::size_t>(slab * kHueSectors + k)];
+            r = std::max(r, lab.a * dirCos[k] + lab.b * dirSin[k]);
+        }
+        sa[static_cast<std::size_t>(slab)] += lab.a;
+        sb[static_cast<std::size_t>(slab)] += lab.b;
+        sn[static_cast<std::size_t>(slab)] += 1;
+        const LCh p = labToLch(lab);
+        const int h = std::clamp(static_cast<int>(p.h / kSector), 0, kHueSectors - 1);
+        const int l = std::clamp(static_cast<int>(p.L / kLightnessStep), 0, kLightnessSlabs - 1);
+        Cell& c = g.cell(h, l);
+        if (c.empty()) {
+            c.cMin = c.cMax = static_cast<float>(p.C);
+        } else {
+            c.cMin = std::min(c.cMin, static_cast<float>(p.C));
+            c.cMax = std::max(c.cMax, static_cast<float>(p.C));
+        }
+        auto& hl = g.m_hueLightness[static_cast<std::size_t>(h)];
+        hl.first = std::min(hl.first, static_cast<float>(p.L));
+        hl.second = std::max(hl.second, static_cast<float>(p.L));
+        auto& cu = g.m_cusps[static_cast<std::size_t>(h)];
+        if (p.C > cu.second)
+            cu = {static_cast<float>(p.L), static_cast<float>(p.C)};
+        g.m_lMin = std::min(g.m_lMin, p.L);
+        g.m_lMax = std::max(g.m_lMax, p.L);
+    }
+    for (int l = 0; l < kLightnessSlabs; ++l) {
+        const double n = sn[static_cast<std::size_t>(l)];
+        g.m_slabCentres.emplace_back(n > 0 ? sa[static_cast<std::size_t>(l)] / n : std::nan(""),
+                                     n > 0 ? sb[static_cast<std::size_t>(l)] / n : std::nan(""));
+    }
+    // Close the gaps the sampling grid leaves: within a sector, between its lowest and highest
+    // slab; then empty sectors from their neighbours.
+    for (int h = 0; h < kHueSectors; ++h) {
+        int first = -1, last = -1;
+        for (int l = 0; l < kLightnessSlabs; ++l)
+            if (!g.cell(h, l).empty()) {
+                if (first < 0) first = l;
+                last = l;
+            }
+        for (int l = first + 1; first >= 0 && l < last; ++l) {
+            if (!g.cell(h, l).empty())
+                continue;
+            int lo = l - 1, hi = l + 1;
+            while (g.cell(h, hi).empty()) ++hi;
+            const float t = float(l - lo) / float(hi - lo);
+            Cell& c = g.cell(h, l);
+            c.cMin = g.cell(h, lo).cMin + t * (g.cell(h, hi).cMin - g.cell(h, lo).cMin);
+            c.cMax = g.cell(h, lo).cMax + t * (g.cell(h, hi).cMax - g.cell(h, lo).cMax);
+        }
+        for (int l = 0; l < kLightnessSlabs; ++l)
+            if (!g.cell(h, l).empty() && g.cell(h, l).cMin < kAxisSnap)
+                g.cell(h, l).cMin = 0;
+    }
+    // Slabs whose footprint surrounds the neutral axis reach it in every hue plane.
+    for (int l = 0; l < kLightnessSlabs; ++l) {
+        bool surrounds = true;
+        for (int k = 0; k < kHueSectors && surrounds; ++k)
+            surrounds = reachOut[static_cast<std::size_t>(l * kHueSectors + k)] > 0;
+        if (surrounds)
+            for (int h = 0; h < kHueSectors; ++h)
+                if (!g.cell(h, l).empty())
+                    g.cell(h, l).cMin = 0;
+    }
+    // Across hue, close the notches the discrete ink levels leave (a sector whose neighbours on
+    // both sides reach further): a one-dimensional morphological closing per slab.
+    for (int pass = 1; pass <= 2; ++pass)
+        for (int l = 0; l < kLightnessSlabs; ++l) {
+            std::vector<Cell> row(kHueSectors);
+            for (int h = 0; h < kHueSectors; ++h)
+                row[static_cast<std::size_t>(h)] = g.cell(h, l);
+            for (int h = 0; h < kHueSectors; ++h) {
+                const Cell& a = row[static_cast<std::size_t>((h - pass + kHueSectors) % kHueSectors)];
+                const Cell& b = row[static_cast<std::size_t>((h + pass) % kHueSectors)];
+                if (a.empty() || b.empty())
+                    continue;
+                Cell& c = g.cell(h, l);
+                const float reach = std::min(a.cMax, b.cMax), floor = std::max(a.cMin, b.cMin);
+                if (c.empty()) {
+                    c.cMin = floor;
+                    c.cMax = reach;
+                } else {
+                    c.cMax = std::max(c.cMax, reach);
+                    c.cMin = std::min(c.cMin, floor);
+                }
+            }
+        }
+    // Dilate the chroma maxima (erode the minima) over each 3 × 3 neighbourhood. Bilinear
+    // interpolation between cell centres is then never below any sample of the cell it falls
+    // in — every sampled colour stays inside — while the boundary stays smooth (continuous in
+    // hue and lightness), which gamut mapping and the baked LUT need. The price is an outward
+    // margin of at most one cell (5°, 2 L*).
+    {
+        const std::vector<Cell> orig = g.m_cells;
+        for (int h = 0; h < kHueSectors; ++h)
+            for (int l = 0; l < kLightnessSlabs; ++l) {
+                Cell& c = g.cell(h, l);
+                if (c.empty())
+                    continue;
+                for (int dh = -1; dh <= 1; ++dh)
+                    for (int dl = -1; dl <= 1; ++dl) {
+                        const int ll = l + dl;
+                        if (ll < 0 || ll >= kLightnessSlabs)
+                            continue;
+                        const Cell& o = orig[static_cast<std::size_t>(((h + dh + kHueSectors) % kHueSectors) * kLightnessSlabs + ll)];
+                        if (o.empty())
+                            continue;
+                        c.cMax = std::max(c.cMax, o.cMax);
+                        c.cMin = std::min(c.cMin, o.cMin);
+                    }
+            }
+    }
+    // Where the neutral axis can serve as focal point, on a 0.5 L* grid (focalPoint()).
+    for (int i = 0; i <= 200; ++i)
+        g.m_axisReached.push_back(g.axisReachedAt(i * 0.5));
+    // The footprint seen from the white, for the white's offset.
+    std::vector<double> reach(kHueSectors, 0.0);
+    for (const Lab& lab : colours) {
+        const double da = lab.a - white.a, db = lab.b - white.b;
+        const double r = std::hypot(da, db);
+        const int s = std::clamp(static_cast<int>(wrapHue(std::atan2(db, da) * 180 / std::numbers::pi) / kSector), 0, kHueSectors - 1);
+        reach[static_cast<std::size_t>(s)] = std::max(reach[static_cast<std::size_t>(s)], r);
+    }
+    for (int s = 0; s < kHueSectors; ++s) {
+        const double r = reach[static_cast<std::size_t>(s)];
+        const double a = (s + 0.5) * kSector * std::numbers::pi / 180;
+        g.m_footprint.emplace_back(white.a + r * std::cos(a), white.b + r * std::sin(a));
+    }
+    // The white's offset from the footprint's centroid, relative to the footprint's mean radius.
+    double ca = 0, cb = 0, meanR = 0;
+    for (const auto& [a, b] : g.m_footprint) {
+        ca += a / kHueSectors;
+        cb += b / kHueSectors;
+    }
+    for (const auto& [a, b] : g.m_footprint)
+        meanR += std::hypot(a - ca, b - cb) / kHueSectors;
+    g.m_whiteOffset = meanR > 0 ? std::hypot(white.a - ca, white.b - cb) / meanR : 0.0;
+    return g;
+}
+
+std::pair<double, double> GamutDescriptor::lightnessRange(double hueDeg) const {
+    const double x = wrapHue(hueDeg) / kSector - 0.5;
+    const int h0 = static_cast<int>(std::floor(x));
+    const double t = x - h0;
+    const auto& a = m_hueLightness[static_cast<std::size_t>((h0 + kHueSectors) % kHueSectors)];
+    const auto& b = m_hueLightness[static_cast<std::size_t>((h0 + 1) % kHueSectors)];
+    const bool ea = a.second < a.first, eb = b.second < b.first;
+    if (ea && eb)
+        return {1, 0};
+    if (ea)
+        return {b.first, b.second};
+    if (eb)
+        return {a.first, a.second};
+    // The union of the two neighbouring sectors: interpolating would cut the sampled extremes
+    // (the bare white is the lightest colour of its own sector only).
+    (void)t;
+    return {std::min(a.first, b.first), std::max(a.second, b.second)};
+}
+
+std::optional<std::pair<double, double>> GamutDescriptor::chromaRange(double L, double hueDeg) const {
+    const auto [lo, hi] = lightnessRange(hueDeg);
+    if (!(L >= lo - 1e-9 && L <= hi + 1e-9))
+        return std::nullopt;
+    const double x = wrapHue(hueDeg) / kSector - 0.5;
+    const double y = std::clamp(L / kLightnessStep - 0.5, 0.0, kLightnessSlabs - 1.0);
+    const int h0 = static_cast<int>(std::floor(x));
+    const int l0 = std::min(static_cast<int>(std::floor(y)), kLightnessSlabs - 2);
+    const double tx = x - h0, ty = y - l0;
+    double wsum = 0, cmin = 0, cmax = 0;
+    for (int dh = 0; dh < 2; ++dh)
+        for (int dl = 0; dl < 2; ++dl) {
+            const Cell& c = cell((h0 + dh + kHueSectors) % kHueSectors, l0 + dl);
+            if (c.empty())
+                continue;
+            const double w = (dh ? tx : 1 - tx) * (dl ? ty : 1 - ty) + 1e-9;
+            wsum += w;
+            cmin += w * c.cMin;
+            cmax += w * c.cMax;
+        }
+    if (wsum <= 0)
+        return std::nullopt;
+    return std::make_pair(cmin / wsum, cmax / wsum);
+}
+
+bool GamutDescriptor::contains(const Lab& lab, double tol) const {
+    if (!std::isfinite(lab.L) || !std::isfinite(lab.a) || !std::isfinite(lab.b))
+        return false;
+    const LCh p = labToLch(lab);
+    const auto r = chromaRange(p.L, p.h);
+    if (r && p.C >= r->first - tol && p.C <= r->second + tol)
+        return true;
+    if (p.C >= kAxisSnap)
+        return false;
+    // Near the neutral axis hue means little: inside if any hue plane reaches this point.
+    for (int h = 0; h < kHueSectors; ++h) {
+        const auto q = chromaRange(p.L, (h + 0.5) * kSector);
+        if (q && q->first <= p.C + tol && q->second + tol >= 0)
+            return true;
+    }
+    return false;
+}
+
+std::pair<double, double> GamutDescriptor::cusp(double hueDeg) const {
+    const int h = std::clamp(static_cast<int>(wrapHue(hueDeg) / kSector), 0, kHueSectors - 1);
+    const auto& c = m_cusps[static_cast<std::size_t>(h)];
+    return {c.first, std::max(0.f, c.second)};
+}
+
+std::optional<Lab> GamutDescriptor::boundaryAlong(const Lab& inside, const Lab& toward) const {
+    if (!contains(inside, 1e-3))
+        return std::nullopt;
+    if (contains(toward))
+        return toward;
+    const double len = deltaE76(inside, toward);
+    // 1 ΔE*ab steps: half the descriptor's cell size, then bisection to 1e-9 of the segment.
+    const int steps = std::max(2, static_cast<int>(std::ceil(len / 1.0)));
+    auto at = [&](double t) {
+        return Lab{inside.L + t * (toward.L - inside.L), inside.a + t * (toward.a - inside.a),
+                   inside.b + t * (toward.b - inside.b)};
+    };
+    // The farthest crossing, not the first: a skin gamut is not star-shaped around every focal
+    // point, and stopping at a dent would make the mapping jump between neighbouring colours.
+    double tIn = 0, tOut = 1.0 / steps;
+    for (int i = 1; i <= steps; ++i) {
+        const double t = double(i) / steps;
+        if (contains(at(t))) {
+            tIn = t;
+            tOut = std::min(1.0, t + 1.0 / steps);
+        }
+    }
+    for (int i = 0; i < 30; ++i) {
+        const double t = 0.5 * (tIn + tOut);
+        (contains(at(t)) ? tIn : tOut) = t;
+    }
+    return at(tIn);
+}
+
+Lab GamutDescriptor::nearestInHuePlane(const Lab& lab) const {
+    if (contains(lab))
+        return lab;
+    const LCh p = labToLch(lab);
+    auto best = [&](double hue) {
+        const auto [lo, hi] = lightnessRange(hue);
+        double bestD = 1e300;
+        LCh bestP{p.L, 0, hue};
+        for (double L = lo; L <= hi + 1e-9; L += 0.25) {
+            const auto r = chromaRange(L, hue);
+            if (!r)
+                continue;
+            const double C = std::clamp(p.C, r->first, r->second);
+            const double d = (L - p.L) * (L - p.L) + (C - p.C) * (C - p.C);
+            if (d < bestD) {
+                bestD = d;
+                bestP = {L, C, hue};
+            }
+        }
+        return std::make_pair(bestD, bestP);
+    };
+    auto [d, q] = best(p.h);
+    if (d > 1e299) // this hue has no colours at all (dark skins): fall back to the white
+        return m_white;
+    Lab out = lchToLab(q);
+    if (!contains(out, 1e-3)) {
+        auto b = boundaryAlong(m_white, out);
+        if (b)
+            out = *b;
+    }
+    return out;
+}
+
+bool GamutDescriptor::axisReachedAt(double L) const {
+    // The neutral serves where nearly every hue plane reaches the axis at this lightness, so
+    // that lines from it toward (almost) any hue start inside.
+    int reaching = 0;
+    for (int h = 0; h < kHueSectors; ++h) {
+        const auto r = chromaRange(L, (h + 0.5) * kSector);
+        reaching += r && r->first <= 1e-9 ? 1 : 0;
+    }
+    return reaching >= kHueSectors * 9 / 10;
+}
+
+Lab GamutDescriptor::focalPoint(double L) const {
+    const Lab neutral{L, 0, 0};
+    const int i = std::clamp(static_cast<int>(std::lround(L * 2)), 0, static_cast<int>(m_axisReached.size()) - 1);
+    if (m_axisReached[static_cast<std::size_t>(i)])
+        return neutral;
+    // Interpolate the slab centroids, skipping empty slabs.
+    const double y = std::clamp(L / kLightnessStep - 0.5, 0.0, kLightnessSlabs - 1.0);
+    int lo = static_cast<int>(std::floor(y)), hi = std::min(lo + 1, kLightnessSlabs - 1);
+    while (lo > 0 && std::isnan(m_slabCentres[static_cast<std::size_t>(lo)].first)) --lo;
+    while (hi < kLightnessSlabs - 1 && std::isnan(m_slabCentres[static_cast<std::size_t>(hi)].first)) ++hi;
+    const auto& a = m_slabCentres[static_cast<std::size_t>(lo)];
+    const auto& b = m_slabCentres[static_cast<std::size_t>(hi)];
+    if (std::isnan(a.first) && std::isnan(b.first))
+        return neutral;
+    if (std::isnan(a.first))
+        return {L, b.first, b.second};
+    if (std::isnan(b.first) || hi == lo)
+        return {L, a.first, a.second};
+    const double t = std::clamp((y - lo) / double(hi - lo), 0.0, 1.0);
+    return {L, a.first + t * (b.first - a.first), a.second + t * (b.second - a.second)};
+}
+
+double GamutDescriptor::volume() const {
+    double v = 0;
+    const double dh = kSector * std::numbers::pi / 180;
+    for (const Cell& c : m_cells)
+        if (!c.empty())
+            v += 0.5 * (double(c.cMax) * c.cMax - double(c.cMin) * c.cMin) * dh * kLightnessStep;
+    return v;
+}
+
+double GamutDescriptor::srgbCoverage() const {
+    int inside = 0, total = 0;
+    for (int r = 0; r <= 16; ++r)
+        for (int g = 0; g <= 16; ++g)
+            for (int b = 0; b <= 16; ++b) {
+                ++total;
+                inside += contains(srgbToLab({r / 16.0, g / 16.0, b / 16.0})) ? 1 : 0;
+            }
+    return double(inside) / total;
+}
+
+} // namespace skinscreen

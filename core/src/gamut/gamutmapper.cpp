@@ -1,0 +1,214 @@
+#include <skinscreen/gamut/gamutmapper.h>
+
+#include <skinscreen/colorimetry/cie.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+
+namespace skinscreen {
+namespace {
+
+bool inSrgb(const Lab& lab) {
+    return inUnitCube(xyzToLinearSrgb(labToXyz(lab, kD65WhiteSrgb)), 1e-6);
+}
+
+Lab lerp(const Lab& a, const Lab& b, double t) {
+    return {a.L + t * (b.L - a.L), a.a + t * (b.a - a.a), a.b + t * (b.b - a.b)};
+}
+
+// Distance from `from` along the unit direction toward `through` to where `inside` stops
+// holding (searched up to 300 ΔE*ab), by stepping then bisecting.
+template <typename Pred> double reach(const Lab& from, const Lab& through, Pred inside) {
+    const double len = deltaE76(from, through);
+    if (len < 1e-12)
+        return 0.0;
+    const Lab far = lerp(from, through, 300.0 / len);
+    double tIn = 0, tOut = 1;
+    bool found = false;
+    for (int i = 1; i <= 600; ++i) {
+        const double t = i / 600.0;
+        if (!inside(lerp(from, far, t))) {
+            tOut = t;
+            found = true;
+            break;
+        }
+        tIn = t;
+    }
+    if (!found)
+        return 300.0;
+    for (int i = 0; i < 30; ++i) {
+        const double t = 0.5 * (tIn + tOut);
+        (inside(lerp(from, far, t)) ? tIn : tOut) = t;
+    }
+    return tIn * 300.0;
+}
+
+} // namespace
+
+std::optional<MappingStrategy> parseMappingStrategy(std::string_view name) {
+    std::string n(name);
+    for (char& c : n)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (n == "none") return MappingStrategy::None;
+    if (n == "direct") return MappingStrategy::Direct;
+    if (n == "adapted") return MappingStrategy::Adapted;
+    if (n == "morph") return MappingStrategy::Morph;
+    if (n == "sgck") return MappingStrategy::Sgck;
+    if (n == "hpminde") return MappingStrategy::Hpminde;
+    return std::nullopt;
+}
+
+const std::vector<MappingStrategy>& allMappingStrategies() {
+    static const std::vector<MappingStrategy> all = {MappingStrategy::Direct, MappingStrategy::Adapted,
+                                                     MappingStrategy::Morph, MappingStrategy::Sgck,
+                                                     MappingStrategy::Hpminde, MappingStrategy::None};
+    return all;
+}
+
+std::string toString(MappingStrategy s) {
+    switch (s) {
+    case MappingStrategy::None: return "none";
+    case MappingStrategy::Direct: return "direct";
+    case MappingStrategy::Adapted: return "adapted";
+    case MappingStrategy::Morph: return "morph";
+    case MappingStrategy::Sgck: return "sgck";
+    case MappingStrategy::Hpminde: return "hpminde";
+    }
+    return "?";
+}
+
+GamutMapper::GamutMapper(MappingStrategy strategy, const GamutDescriptor& target,
+                         const Lab& substrateWhite, MappingOptions options)
+    : m_strategy(strategy), m_target(target),
+      m_substrateWhiteXyz(labToXyz(substrateWhite, kD65WhiteSrgb)), m_options(options) {
+    for (double L = target.lightnessMin(); L <= target.lightnessMax(); L += 0.5) {
+        const Lab f = target.focalPoint(L);
+        if (f.a == 0 && f.b == 0) {
+            if (m_neutralHigh < m_neutralLow)
+                m_neutralLow = L;
+            m_neutralHigh = L;
+        }
+    }
+}
+
+double GamutMapper::sigmoidLightness(double L, double lMin, double lMax) {
+    // Braun & Fairchild's (x0, Σ) for reproduction minima 5, 10, 15, 20 (CIE 156), interpolated,
+    // held beyond the table.
+    static constexpr std::array<std::array<double, 3>, 4> table{
+        {{5, 53.7, 43.0}, {10, 56.8, 40.0}, {15, 58.2, 35.0}, {20, 60.6, 34.5}}};
+    double x0 = table[3][1], sigma = table[3][2];
+    if (lMin <= table[0][0]) {
+        x0 = table[0][1];
+        sigma = table[0][2];
+    } else {
+        for (std::size_t i = 0; i + 1 < table.size(); ++i)
+            if (lMin <= table[i + 1][0]) {
+                const double t = (lMin - table[i][0]) / (table[i + 1][0] - table[i][0]);
+                x0 = table[i][1] + t * (table[i + 1][1] - table[i][1]);
+                sigma = table[i][2] + t * (table[i + 1][2] - table[i][2]);
+                break;
+            }
+    }
+    // S_i = Σ_{n ≤ i} N(100 n / m; x0, Σ), normalised to [0, 1] (Eq. 7), m = 100.
+    constexpr int m = 100;
+    std::array<double, m + 1> S{};
+    double acc = 0;
+    for (int i = 0; i <= m; ++i) {
+        const double x = 100.0 * i / m;
+        acc += std::exp(-0.5 * (x - x0) * (x - x0) / (sigma * sigma));
+        S[static_cast<std::size_t>(i)] = acc;
+    }
+    const double s = std::clamp(L, 0.0, 100.0) / 100.0 * m;
+    const int i = std::min(static_cast<int>(s), m - 1);
+    const double v = S[static_cast<std::size_t>(i)] + (s - i) * (S[static_cast<std::size_t>(i + 1)] - S[static_cast<std::size_t>(i)]);
+    const double t = (v - S[0]) / (S[m] - S[0]);
+    return lMin + t * (lMax - lMin);
+}
+
+Lab GamutMapper::map(const Lab& source) const {
+    if (!std::isfinite(source.L) || !std::isfinite(source.a) || !std::isfinite(source.b))
+        return m_target.white();
+    switch (m_strategy) {
+    case MappingStrategy::None:
+        return source;
+    case MappingStrategy::Direct:
+    case MappingStrategy::Morph:
+        return guard(mapDirect(source));
+    case MappingStrategy::Adapted: {
+        // Adapt from the image white (D65) to the skin's white, then normalise lightness to the
+        // adapted white so the sigmoid again sees a 0–100 source range (as SGCK does).
+        const Xyz adapted = bradfordAdapt(labToXyz(source, kD65WhiteSrgb), kD65WhiteSrgb, m_substrateWhiteXyz);
+        Lab a = xyzToLab(adapted, kD65WhiteSrgb);
+        const double whiteL = xyzToLab(m_substrateWhiteXyz, kD65WhiteSrgb).L;
+        if (whiteL > 1)
+            a.L = std::min(100.0, a.L * 100.0 / whiteL);
+        return guard(mapDirect(a));
+    }
+    case MappingStrategy::Sgck:
+        return guard(mapSgck(source));
+    case MappingStrategy::Hpminde:
+        return guard(m_target.nearestInHuePlane(source));
+    }
+    return guard(source);
+}
+
+Lab GamutMapper::mapDirect(const Lab& lab) const {
+    const double lMin = m_target.lightnessMin(), lMax = m_target.lightnessMax();
+    const LCh src = labToLch(lab);
+    const LCh p{sigmoidLightness(src.L, lMin, lMax), src.C, src.h};
+    const double fLo = lMin + 0.25 * (lMax - lMin), fHi = lMin + 0.75 * (lMax - lMin);
+    double fL = p.L > fHi ? fHi : (p.L < fLo ? fLo : p.L);
+    if (m_neutralHigh >= m_neutralLow)
+        fL = std::clamp(fL, m_neutralLow, m_neutralHigh);
+    // The focal point sits on the neutral axis; where a skin's gamut does not reach the axis,
+    // at the gamut's own centre at that lightness (GamutDescriptor::focalPoint).
+    const Lab pLab = lchToLab(p), fLab = m_target.focalPoint(fL);
+    if (!m_target.contains(fLab, 1e-3))
+        return m_target.nearestInHuePlane(pLab);
+    if (!m_options.knee)
+        return m_target.contains(pLab) ? pLab : *m_target.boundaryAlong(fLab, pLab);
+    const double d = deltaE76(fLab, pLab);
+    if (d < 1e-9)
+        return pLab;
+    const double dr = reach(fLab, pLab, [&](const Lab& x) { return m_target.contains(x); });
+    const double dOut = std::max(d, reach(fLab, pLab, inSrgb));
+    if (d <= 0.9 * dr || dr >= dOut)
+        return m_target.contains(pLab) ? pLab : *m_target.boundaryAlong(fLab, pLab);
+    const double dNew = 0.9 * dr + 0.1 * dr * (d - 0.9 * dr) / (dOut - 0.9 * dr);
+    return lerp(fLab, pLab, dNew / d);
+}
+
+Lab GamutMapper::mapSgck(const Lab& lab) const {
+    const double lMin = m_target.lightnessMin(), lMax = m_target.lightnessMax();
+    const LCh src = labToLch(lab);
+    const double C3 = src.C * src.C * src.C;
+    const double p = 1.0 - std::sqrt(C3 / (C3 + 5e5));
+    const double L = (1 - p) * src.L + p * sigmoidLightness(src.L, lMin, lMax);
+    const Lab q = lchToLab({L, src.C, src.h});
+    double fL = m_target.cusp(src.h).first;
+    if (m_neutralHigh >= m_neutralLow)
+        fL = std::clamp(fL, m_neutralLow, m_neutralHigh);
+    const Lab f = m_target.focalPoint(fL);
+    if (!m_target.contains(f, 1e-3))
+        return m_target.nearestInHuePlane(q);
+    const double d = deltaE76(f, q);
+    if (d < 1e-9)
+        return q;
+    const double dr = reach(f, q, [&](const Lab& x) { return m_target.contains(x); });
+    const double dOut = std::max(d, reach(f, q, inSrgb));
+    if (dr >= dOut || d <= 0.9 * dr) // no compression needed along this line
+        return m_target.contains(q) ? q : *m_target.boundaryAlong(f, q);
+    const double dNew = 0.9 * dr + 0.1 * dr * (d - 0.9 * dr) / (dOut - 0.9 * dr);
+    return lerp(f, q, dNew / d);
+}
+
+Lab GamutMapper::guard(const Lab& lab) const {
+    if (m_target.contains(lab, 1e-3))
+        return lab;
+    const Lab n = m_target.nearestInHuePlane(lab);
+    return m_target.contains(n, 1e-3) ? n : m_target.white();
+}
+
+} // namespace skinscreen

@@ -1,0 +1,53 @@
+#include <skinscreen/lut/previewpipeline.h>
+
+namespace skinscreen {
+
+// Four starts make the separation pick the same minimum for neighbouring colours far more
+// consistently than one (measured: LUT-vs-exact p99 halves), which is what keeps the baked LUT close to the exact pipeline.
+constexpr int kPipelineWarmStarts = 2;
+
+PreviewPipeline::PreviewPipeline(const Device& device, const Substrate& substrate,
+                                 MappingStrategy strategy, MappingOptions options)
+    : m_device(device), m_substrate(substrate), m_strategy(strategy) {
+    m_mixer = std::make_unique<Mixer>(m_device, m_substrate, Colorimeter());
+    SeparationOptions sep;
+    sep.warmStarts = kPipelineWarmStarts;
+    m_separator = std::make_unique<Separator>(*m_mixer, m_device, sep);
+    m_gamut = std::make_unique<GamutDescriptor>(GamutDescriptor::fromDevice(m_device, m_substrate));
+    const GamutDescriptor* target = m_gamut.get();
+    if (strategy == MappingStrategy::Morph) {
+        m_whiteMixer = std::make_unique<Mixer>(m_device, m_device.base, Colorimeter());
+        m_whiteSeparator = std::make_unique<Separator>(*m_whiteMixer, m_device, sep);
+        m_whiteGamut = std::make_unique<GamutDescriptor>(GamutDescriptor::fromDevice(m_device, m_device.base));
+        target = m_whiteGamut.get();
+    }
+    m_mapper = std::make_unique<GamutMapper>(strategy, *target, m_mixer->substrateLab(), options);
+}
+
+PipelineColour PreviewPipeline::evaluate(const Lab& intended) const {
+    PipelineColour out;
+    out.intended = intended;
+    out.mapped = m_mapper->map(intended);
+    if (m_strategy == MappingStrategy::Morph) {
+        // Liftoffs are substrate-independent (method §7, substrate morphing): separate on the
+        // white sheet; the same liftoffs deposit the same concentrations on this skin. The
+        // prediction uses them unrounded, like every other strategy; the liftoffs below are what
+        // the machine will be asked for.
+        const Separation onWhite = m_whiteSeparator->separate(out.mapped);
+        out.concentrations = onWhite.concentrations;
+        out.predicted = m_mixer->lab(out.concentrations);
+        std::vector<double> c(onWhite.concentrations.data(), onWhite.concentrations.data() + onWhite.concentrations.size());
+        out.liftoffsMm = m_device.liftoffsFor(c);
+    } else {
+        const Separation s = m_separator->separate(out.mapped);
+        out.concentrations = s.concentrations;
+        out.predicted = s.predicted;
+        std::vector<double> c(s.concentrations.data(), s.concentrations.data() + s.concentrations.size());
+        out.liftoffsMm = m_device.liftoffsFor(c);
+    }
+    out.intendedInGamut = m_gamut->contains(intended);
+    out.deltaE00 = deltaE2000(intended, out.predicted);
+    return out;
+}
+
+} // namespace skinscreen

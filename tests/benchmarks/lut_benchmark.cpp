@@ -1,0 +1,129 @@
+// Preview LUT: applying a baked 33³ table to a 12-megapixel RGB8 image (target ≥ 100 Mpixel/s
+// per core), beside LittleCMS 2 applying an equivalent 33³ device link; and baking the table on
+// 2 cores (target ≤ 0.5 s). Run: build/default/tests/skinscreen_benchmarks --benchmark_filter=Lut
+#include <skinscreen/library/library.h>
+#include <skinscreen/lut/previewlut.h>
+
+#include <benchmark/benchmark.h>
+#include <lcms2.h>
+
+#include <memory>
+#include <random>
+#include <thread>
+
+using namespace skinscreen;
+
+namespace {
+
+constexpr std::size_t kPixels = 4000 * 3000; // 12 MP
+
+const PreviewLut& sharedLut() {
+    static const PreviewLut lut = [] {
+        const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct);
+        return bakeLut(pipe, 33).value();
+    }();
+    return lut;
+}
+
+const std::vector<std::uint8_t>& image12mp() {
+    static const std::vector<std::uint8_t> img = [] {
+        std::vector<std::uint8_t> v(kPixels * 3);
+        std::mt19937 rng(1);
+        // Smooth gradients with noise: a photo-like access pattern, not a cache-friendly constant.
+        for (std::size_t i = 0; i < kPixels; ++i) {
+            const std::size_t x = i % 4000, y = i / 4000;
+            v[i * 3 + 0] = std::uint8_t((x / 16 + rng() % 8) & 255);
+            v[i * 3 + 1] = std::uint8_t((y / 12 + rng() % 8) & 255);
+            v[i * 3 + 2] = std::uint8_t(((x + y) / 28 + rng() % 8) & 255);
+        }
+        return v;
+    }();
+    return img;
+}
+
+void BM_LutApplyRgb8_12MP(benchmark::State& state) {
+    const PreviewLut& lut = sharedLut();
+    const auto& src = image12mp();
+    std::vector<std::uint8_t> dst(src.size());
+    for (auto _ : state) {
+        applyLutRgb8(lut, src.data(), dst.data(), kPixels, 3, 3);
+        benchmark::ClobberMemory();
+    }
+    state.counters["Mpixel_per_s"] = benchmark::Counter(double(kPixels) * state.iterations() / 1e6, benchmark::Counter::kIsRate);
+}
+
+struct LcmsCloser {
+    void operator()(void* p) const { cmsDeleteTransform(p); }
+};
+
+void BM_LittleCmsDeviceLink33_12MP(benchmark::State& state) {
+    const PreviewLut& lut = sharedLut();
+    // The same 33³ table as a LittleCMS device link (RGB → RGB CLUT stage).
+    const int N = lut.size;
+    std::vector<cmsUInt16Number> table(lut.nodeCount() * 3);
+    // LittleCMS orders CLUT nodes with the first channel slowest; ours has red fastest.
+    std::size_t k = 0;
+    for (int r = 0; r < N; ++r)
+        for (int g = 0; g < N; ++g)
+            for (int b = 0; b < N; ++b) {
+                const std::size_t i = (std::size_t(b) * N + g) * N + r;
+                for (int c = 0; c < 3; ++c)
+                    table[k++] = cmsUInt16Number(lut.display[i * 3 + c] * 65535.f + 0.5f);
+            }
+    cmsPipeline* pipe = cmsPipelineAlloc(nullptr, 3, 3);
+    cmsPipelineInsertStage(pipe, cmsAT_BEGIN, cmsStageAllocCLut16bit(nullptr, N, 3, 3, table.data()));
+    cmsHPROFILE link = cmsCreateProfilePlaceholder(nullptr);
+    cmsSetDeviceClass(link, cmsSigLinkClass);
+    cmsSetColorSpace(link, cmsSigRgbData);
+    cmsSetPCS(link, cmsSigRgbData);
+    cmsWriteTag(link, cmsSigAToB0Tag, pipe);
+    std::unique_ptr<void, LcmsCloser> xf(
+        cmsCreateTransform(link, TYPE_RGB_8, nullptr, TYPE_RGB_8, INTENT_PERCEPTUAL, 0));
+    cmsPipelineFree(pipe);
+    cmsCloseProfile(link);
+    if (!xf) {
+        state.SkipWithError("LittleCMS could not build the device link");
+        return;
+    }
+    const auto& src = image12mp();
+    std::vector<std::uint8_t> dst(src.size());
+    for (auto _ : state) {
+        cmsDoTransform(xf.get(), src.data(), dst.data(), static_cast<cmsUInt32Number>(kPixels));
+        benchmark::ClobberMemory();
+    }
+    state.counters["Mpixel_per_s"] = benchmark::Counter(double(kPixels) * state.iterations() / 1e6, benchmark::Counter::kIsRate);
+}
+
+void BM_LutBake33_TwoThreads(benchmark::State& state) {
+    const auto strategy = static_cast<MappingStrategy>(state.range(0));
+    const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-05"), strategy);
+    for (auto _ : state) {
+        PreviewLut lut = PreviewLut::allocate(33, pipe.device().inkCount());
+        // Two workers take interleaved blue slices, as the studio's thread pool does.
+        auto work = [&](int first) {
+            for (int b = first; b < 33; b += 2)
+                bakeLutSlices(lut, pipe, b, b + 1);
+        };
+        std::thread t0(work, 0), t1(work, 1);
+        t0.join();
+        t1.join();
+        benchmark::DoNotOptimize(lut.display.data());
+    }
+    state.SetLabel(toString(strategy));
+}
+
+void BM_PipelineBuild(benchmark::State& state) {
+    for (auto _ : state)
+        benchmark::DoNotOptimize(PreviewPipeline(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct));
+}
+
+} // namespace
+
+BENCHMARK(BM_LutApplyRgb8_12MP)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LittleCmsDeviceLink33_12MP)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LutBake33_TwoThreads)
+    ->Arg(static_cast<int>(MappingStrategy::Direct))
+    ->Arg(static_cast<int>(MappingStrategy::Morph))
+    ->Arg(static_cast<int>(MappingStrategy::Sgck))
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_PipelineBuild)->Unit(benchmark::kMillisecond)->Iterations(3);

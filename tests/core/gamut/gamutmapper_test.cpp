@@ -1,0 +1,96 @@
+#include <skinscreen/gamut/gamutmapper.h>
+#include <skinscreen/library/library.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <random>
+
+using namespace skinscreen;
+
+namespace {
+std::vector<Lab> randomSrgbColours(int n, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Lab> v;
+    for (int i = 0; i < n; ++i)
+        v.push_back(srgbToLab({u(rng), u(rng), u(rng)}));
+    return v;
+}
+} // namespace
+
+TEST(GamutMapper, EveryStrategyPutsThousandsOfRandomColoursInsideTheGamut) {
+    for (const char* skin : {"white-silicone", "monk-06"}) {
+        const Substrate& s = *findSubstrate(skin);
+        const GamutDescriptor g = GamutDescriptor::fromDevice(referenceDevice(), s);
+        const Mixer mixer(referenceDevice(), s, Colorimeter());
+        for (MappingStrategy st : {MappingStrategy::Direct, MappingStrategy::Adapted, MappingStrategy::Sgck,
+                                   MappingStrategy::Hpminde}) {
+            for (bool knee : {false, true}) {
+                const GamutMapper m(st, g, mixer.substrateLab(), {knee});
+                int outside = 0;
+                for (const Lab& c : randomSrgbColours(2000, 21))
+                    outside += g.contains(m.map(c), 1e-3) ? 0 : 1;
+                EXPECT_EQ(outside, 0) << skin << " " << toString(st) << (knee ? " knee" : "");
+            }
+        }
+    }
+}
+
+TEST(GamutMapper, HpmindeLeavesInGamutColoursAndHueAlone) {
+    const Substrate& s = *findSubstrate("monk-03");
+    const GamutDescriptor g = GamutDescriptor::fromDevice(referenceDevice(), s);
+    const GamutMapper m(MappingStrategy::Hpminde, g, g.white());
+    int inside = 0;
+    for (const Lab& c : randomSrgbColours(3000, 5)) {
+        const Lab out = m.map(c);
+        if (g.contains(c)) {
+            ++inside;
+            EXPECT_LT(deltaE76(out, c), 1e-12);
+        } else if (labToLch(c).C > 5 && labToLch(out).C > 1) {
+            EXPECT_NEAR(std::remainder(labToLch(out).h - labToLch(c).h, 360.0), 0.0, 0.5);
+        }
+    }
+    EXPECT_GT(inside, 10) << "some random colours are reachable";
+}
+
+TEST(GamutMapper, DirectAndSgckKeepHueAndCompressLightness) {
+    const Substrate& s = *findSubstrate("white-silicone");
+    const GamutDescriptor g = GamutDescriptor::fromDevice(referenceDevice(), s);
+    for (MappingStrategy st : {MappingStrategy::Direct, MappingStrategy::Sgck}) {
+        const GamutMapper m(st, g, g.white());
+        int kept = 0, total = 0;
+        for (const Lab& c : randomSrgbColours(1000, 9)) {
+            const Lab out = m.map(c);
+            if (labToLch(c).C < 10 || labToLch(out).C < 2)
+                continue;
+            ++total;
+            kept += std::abs(std::remainder(labToLch(out).h - labToLch(c).h, 360.0)) < 1.0 ? 1 : 0;
+        }
+        EXPECT_GT(double(kept) / total, 0.97) << toString(st) << ": hue-plane mapping";
+        // Black lands on the gamut's black; white near its top (the bare sheet itself is the
+        // only colour above the lightest ink the machine deposits at its largest liftoff).
+        EXPECT_NEAR(m.map({0, 0, 0}).L, g.lightnessMin(), 3.0) << toString(st);
+        EXPECT_GT(m.map({100, 0, 0}).L, g.lightnessMax() - 12.0) << toString(st);
+    }
+    // The sigmoid maps the middle of the source range to the middle of the target range.
+    const double mid = GamutMapper::sigmoidLightness(50, 30, 97);
+    EXPECT_NEAR(mid, 63.5, 6.0);
+    EXPECT_NEAR(GamutMapper::sigmoidLightness(0, 30, 97), 30, 1e-9);
+    EXPECT_NEAR(GamutMapper::sigmoidLightness(100, 30, 97), 97, 1e-9);
+    for (double L = 1; L <= 100; L += 1)
+        EXPECT_GT(GamutMapper::sigmoidLightness(L, 20, 90), GamutMapper::sigmoidLightness(L - 1, 20, 90));
+}
+
+TEST(GamutMapper, AdaptedMovesWhiteToTheSkinWhite) {
+    const Substrate& s = *findSubstrate("monk-06");
+    const GamutDescriptor g = GamutDescriptor::fromDevice(referenceDevice(), s);
+    const Mixer mixer(referenceDevice(), s, Colorimeter());
+    const GamutMapper adapted(MappingStrategy::Adapted, g, mixer.substrateLab());
+    const GamutMapper direct(MappingStrategy::Direct, g, mixer.substrateLab());
+    const Lab white = adapted.map({100, 0, 0});
+    EXPECT_LT(deltaE2000(white, mixer.substrateLab()), deltaE2000(direct.map({100, 0, 0}), mixer.substrateLab()) + 1e-9);
+    EXPECT_TRUE(parseMappingStrategy("SGCK") == MappingStrategy::Sgck);
+    EXPECT_FALSE(parseMappingStrategy("clip").has_value());
+}
