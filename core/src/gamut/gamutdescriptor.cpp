@@ -79,6 +79,24 @@ GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSa
                     out.colours.push_back(mixer.lab(c));
                     out.concentrations.push_back(c);
                 }
+    // And mixtures at continuous liftoffs in between the grid levels (a fixed, reproducible
+    // low-discrepancy sequence: additive recurrence with irrational steps), which fill the
+    // interior where few grid points fall, such as light, low-chroma colours.
+    const double phi[Device::kMaxInks] = {0.7548776662, 0.5698402910, 0.4781221744, 0.4273980251,
+                                          0.3952030549, 0.3731643838, 0.3571068087, 0.3448765581};
+    const std::size_t extra = o.interiorSamples;
+    for (std::size_t k = 1; k <= extra; ++k) {
+        for (int p = 0; p < n; ++p) {
+            const double u = std::fmod(0.5 + phi[p] * double(k), 1.0);
+            // 30 % of draws leave the ink off; the rest spread over the liftoff range.
+            c(p) = u < 0.3 ? 0.0 : device.inks[static_cast<std::size_t>(p)].liftoff.concentration(
+                                       device.limits.minMm + (u - 0.3) / 0.7 * (device.limits.maxMm - device.limits.minMm));
+        }
+        if (c.sum() > 1.0)
+            continue;
+        out.colours.push_back(mixer.lab(c));
+        out.concentrations.push_back(c);
+    }
     return out;
 }
 
@@ -159,6 +177,20 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
         for (int l = 0; l < kLightnessSlabs; ++l)
             if (!g.cell(h, l).empty() && g.cell(h, l).cMin < kAxisSnap)
                 g.cell(h, l).cMin = 0;
+    }
+    // Close notches in each sector's lightness extent across hue as well (up to three sectors
+    // on each side): sparse sampling leaves some sectors short of their neighbours' top.
+    for (int k = 1; k <= 3; ++k) {
+        const auto hl = g.m_hueLightness;
+        for (int h = 0; h < kHueSectors; ++h) {
+            const auto& a = hl[static_cast<std::size_t>((h - k + kHueSectors) % kHueSectors)];
+            const auto& b = hl[static_cast<std::size_t>((h + k) % kHueSectors)];
+            auto& c = g.m_hueLightness[static_cast<std::size_t>(h)];
+            if (a.second < a.first || b.second < b.first || c.second < c.first)
+                continue;
+            c.first = std::min(c.first, std::max(a.first, b.first));
+            c.second = std::max(c.second, std::min(a.second, b.second));
+        }
     }
     // Slabs whose footprint surrounds the neutral axis reach it in every hue plane.
     for (int l = 0; l < kLightnessSlabs; ++l) {
@@ -247,22 +279,21 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
 }
 
 std::pair<double, double> GamutDescriptor::lightnessRange(double hueDeg) const {
+    // The union over the sectors around the hue, one sector wider on each side than the
+    // interpolation uses, matching the one-cell dilation of the chroma extrema.
     const double x = wrapHue(hueDeg) / kSector - 0.5;
     const int h0 = static_cast<int>(std::floor(x));
-    const double t = x - h0;
-    const auto& a = m_hueLightness[static_cast<std::size_t>((h0 + kHueSectors) % kHueSectors)];
-    const auto& b = m_hueLightness[static_cast<std::size_t>((h0 + 1) % kHueSectors)];
-    const bool ea = a.second < a.first, eb = b.second < b.first;
-    if (ea && eb)
+    double lo = 1e9, hi = -1e9;
+    for (int dh = -1; dh <= 2; ++dh) {
+        const auto& r = m_hueLightness[static_cast<std::size_t>((h0 + dh + 2 * kHueSectors) % kHueSectors)];
+        if (r.second < r.first)
+            continue;
+        lo = std::min(lo, double(r.first));
+        hi = std::max(hi, double(r.second));
+    }
+    if (hi < lo)
         return {1, 0};
-    if (ea)
-        return {b.first, b.second};
-    if (eb)
-        return {a.first, a.second};
-    // The union of the two neighbouring sectors: interpolating would cut the sampled extremes
-    // (the bare white is the lightest colour of its own sector only).
-    (void)t;
-    return {std::min(a.first, b.first), std::max(a.second, b.second)};
+    return {lo, hi};
 }
 
 std::optional<std::pair<double, double>> GamutDescriptor::chromaRange(double L, double hueDeg) const {

@@ -46,17 +46,20 @@ Image realLookingImage(int w, int h, unsigned seed) {
 } // namespace
 
 TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
-    // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00. The first rows meet it; the last rows
-    // do not yet (the exact pipeline's separation picks different ink mixtures for
+    // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00. The rows with 1.0 meet it; a row with a
+    // larger bound does not yet (the exact pipeline's separation picks different ink mixtures for
     // neighbouring colours there, which a 33³ LUT blurs) and are held at what they reach now so
     // that they cannot get worse unnoticed.
     struct Case { const char* skin; MappingStrategy strategy; double mean, p99; };
     const Case cases[] = {
         {"monk-03", MappingStrategy::Direct, 0.3, 1.0},
-        {"white-silicone", MappingStrategy::Direct, 0.3, 5.6},
-        {"monk-06", MappingStrategy::Direct, 0.3, 2.2},
-        {"monk-06", MappingStrategy::Morph, 0.3, 1.5},
-        {"monk-03", MappingStrategy::Morph, 0.3, 6.0},
+        {"white-silicone", MappingStrategy::Direct, 0.3, 1.0},
+        {"monk-03", MappingStrategy::Morph, 0.3, 1.0},
+        {"monk-06", MappingStrategy::Morph, 0.3, 1.0},
+        {"monk-03", MappingStrategy::Adapted, 0.3, 1.0},
+        {"monk-03", MappingStrategy::Sgck, 0.3, 1.0},
+        {"monk-03", MappingStrategy::Hpminde, 0.3, 1.0},
+        {"monk-06", MappingStrategy::Direct, 0.3, 2.0},
     };
     for (const Case& k : cases) {
         const PreviewPipeline pipe(referenceDevice(), *findSubstrate(k.skin), k.strategy);

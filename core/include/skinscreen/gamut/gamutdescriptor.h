@@ -21,6 +21,8 @@ struct GamutSamplingOptions {
     double liftoffStepMm = 0.1; ///< liftoff levels from the minimum to the maximum liftoff
     /// Above this many combinations the step is widened (more than four inks).
     std::size_t maxCombinations = 400000;
+    /// Further mixtures at continuous liftoffs between the grid levels.
+    std::size_t interiorSamples = 150000;
 };
 
 /// Every reachable mixture of the sampling grid and its colour.
