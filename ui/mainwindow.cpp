@@ -317,6 +317,7 @@ bool MainWindow::openDevice(const QString& path) {
     m_device = *d;
     ++m_deviceVersion;
     m_whiteGamut.reset();
+    m_gamutCache.clear();
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_device.name)));
     schedulePreview();
     return true;
@@ -384,28 +385,30 @@ void MainWindow::schedulePreview() {
 void MainWindow::startPreviewJob() {
     m_jobGeneration = m_generation;
     const Key key{m_substrateRow, m_strategy, m_deviceVersion};
-    if (!m_ctx || !(key == m_ctxKey)) {
-        m_ctx = PreviewContext::create(m_device, m_substrates->substrate(m_substrateRow), m_strategy);
-        if (m_whiteGamut && m_ctxKey.deviceVersion == m_deviceVersion)
-            m_ctx->whiteGamut = m_whiteGamut;
-        m_ctxKey = key;
-        m_ctxBaked = false;
-    }
     m_progress->setVisible(true);
     m_cancelButton->setVisible(true);
-    if (!m_ctxBaked) {
-        m_statsLabel->setText(tr("Preparing %1 on %2…")
-                                  .arg(strategyName(m_strategy), QString::fromStdString(m_ctx->substrate.name)));
-        m_bake = startLutBake(m_ctx);
-        m_bakeWatcher.setFuture(m_bake);
+    if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
+        startApply(m_ctx, m_proxy != nullptr, m_proxy ? Stage::ProxyApply : Stage::FullApply);
         return;
     }
-    startApply(m_proxy != nullptr);
+    const Substrate& substrate = m_substrates->substrate(m_substrateRow);
+    m_ctx = PreviewContext::create(m_device, substrate, m_strategy, 33);
+    m_quickCtx = PreviewContext::create(m_device, substrate, m_strategy, 17);
+    if (auto it = m_gamutCache.find({m_deviceVersion, m_substrateRow}); it != m_gamutCache.end())
+        m_quickCtx->skinGamut = it->second;
+    if (m_whiteGamut)
+        m_quickCtx->whiteGamut = m_whiteGamut;
+    m_ctxKey = key;
+    m_ctxBaked = false;
+    m_statsLabel->setText(tr("Preparing %1 on %2…").arg(strategyName(m_strategy), QString::fromStdString(substrate.name)));
+    m_stage = Stage::QuickBake;
+    m_bake = startLutBake(m_quickCtx);
+    m_bakeWatcher.setFuture(m_bake);
 }
 
-void MainWindow::startApply(bool proxy) {
-    m_jobIsProxy = proxy;
-    m_job = startLutApply(m_ctx, proxy ? m_proxy : m_design);
+void MainWindow::startApply(std::shared_ptr<PreviewContext> ctx, bool onProxy, Stage stage) {
+    m_stage = stage;
+    m_job = startLutApply(std::move(ctx), onProxy ? m_proxy : m_design);
     m_applyWatcher.setFuture(m_job.future);
 }
 
@@ -417,14 +420,24 @@ void MainWindow::onBakeFinished() {
     if (m_bake.isCanceled()) {
         m_progress->setVisible(false);
         m_cancelButton->setVisible(false);
+        m_stage = Stage::Idle;
         m_shownGeneration = m_generation; // the user chose to stop; nothing more is coming
         m_statsLabel->setText(tr("Preview cancelled."));
         return;
     }
+    if (m_stage == Stage::QuickBake) {
+        // Share what the quick bake built with the full one and with later settings.
+        m_ctx->pipeline = m_quickCtx->pipeline;
+        m_ctx->skinGamut = m_quickCtx->skinGamut;
+        m_ctx->whiteGamut = m_quickCtx->whiteGamut;
+        m_whiteGamut = m_quickCtx->whiteGamut;
+        m_gamutCache[{m_deviceVersion, m_substrateRow}] = m_quickCtx->pipeline->sharedGamut();
+        updateGamutPanel();
+        startApply(m_quickCtx, m_proxy != nullptr, Stage::QuickApply);
+        return;
+    }
     m_ctxBaked = true;
-    m_whiteGamut = m_ctx->whiteGamut;
-    updateGamutPanel();
-    startApply(m_proxy != nullptr);
+    startApply(m_ctx, false, Stage::FullApply);
 }
 
 void MainWindow::onApplyFinished() {
@@ -435,6 +448,7 @@ void MainWindow::onApplyFinished() {
     if (m_job.future.isCanceled()) {
         m_progress->setVisible(false);
         m_cancelButton->setVisible(false);
+        m_stage = Stage::Idle;
         m_shownGeneration = m_generation;
         m_statsLabel->setText(tr("Preview cancelled."));
         return;
@@ -444,11 +458,18 @@ void MainWindow::onApplyFinished() {
     const QImage heat = toQImage(skinscreen::heatMapImage(out, *m_job.design));
     const QImage overlay = overlayImage(predicted, out);
     m_view->setPrediction(predicted, overlay, heat);
-    if (m_jobIsProxy) {
-        ++m_proxyShown;
-        startApply(false);
+    if (m_stage == Stage::QuickApply || m_stage == Stage::ProxyApply) {
+        ++m_proxyShown; // a first look: 17³ LUT and/or view-sized proxy
+        if (m_stage == Stage::QuickApply) {
+            m_stage = Stage::FullBake;
+            m_bake = startLutBake(m_ctx);
+            m_bakeWatcher.setFuture(m_bake);
+        } else {
+            startApply(m_ctx, false, Stage::FullApply);
+        }
         return;
     }
+    m_stage = Stage::Idle;
     m_progress->setVisible(false);
     m_cancelButton->setVisible(false);
     m_shownGeneration = m_jobGeneration;

@@ -11,6 +11,7 @@
 #include <QMainWindow>
 #include <QUrl>
 
+#include <map>
 #include <memory>
 
 class QComboBox;
@@ -74,6 +75,8 @@ protected:
 
 private:
     friend class SetDesignCommand;
+    // Where the preview work stands: a quick 17³ look, then the 33³ table, then full resolution.
+    enum class Stage { Idle, QuickBake, QuickApply, FullBake, ProxyApply, FullApply };
 
     void buildActions();
     void setDesign(std::shared_ptr<const Image> design, const QString& path);
@@ -83,7 +86,7 @@ private:
     void startPreviewJob();
     void onBakeFinished();
     void onApplyFinished();
-    void startApply(bool proxy);
+    void startApply(std::shared_ptr<PreviewContext> ctx, bool onProxy, Stage stage);
     void cancelPreview();
     void exportPreview();
     void exportLut();
@@ -116,9 +119,14 @@ private:
     QUndoStack* m_undo = nullptr;
     QMenu* m_recentMenu = nullptr;
 
-    // The context (pipeline + LUT) for the current skin, strategy and device, reused while only
-    // the design changes; its key says what it was built for.
+    // The context (pipeline + 33³ LUT) for the current skin, strategy and device, reused while
+    // only the design changes; its key says what it was built for. A quick 17³ context sharing
+    // the pipeline gives a first look within a fraction of a second.
     std::shared_ptr<PreviewContext> m_ctx;
+    std::shared_ptr<PreviewContext> m_quickCtx;
+    Stage m_stage = Stage::Idle;
+    // Gamut descriptors by (device version, substrate row), shared by every strategy.
+    std::map<std::pair<quint64, int>, std::shared_ptr<const GamutDescriptor>> m_gamutCache;
     struct Key {
         int substrateRow = -1;
         MappingStrategy strategy = MappingStrategy::Direct;
@@ -130,7 +138,6 @@ private:
     QFuture<void> m_bake;
     QFutureWatcher<void> m_bakeWatcher;
     PreviewJob m_job;
-    bool m_jobIsProxy = false;
     QFutureWatcher<PreviewStats> m_applyWatcher;
     quint64 m_generation = 0;      // bumped on every change that needs a new preview
     quint64 m_shownGeneration = 0; // the generation the shown full preview was computed for

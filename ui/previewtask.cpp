@@ -24,11 +24,19 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
     return QtConcurrent::run([ctx](QPromise<void>& promise) {
         const int n = ctx->lutSize;
         promise.setProgressRange(0, n + 2);
+        if (!ctx->whiteGamut) {
+            // Build the white sheet's gamut beside the skin's, on another pool thread.
+            QFuture<std::shared_ptr<const GamutDescriptor>> white = QtConcurrent::run([ctx] {
+                return std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(ctx->device, ctx->device.base));
+            });
+            if (!ctx->skinGamut && ctx->strategy != MappingStrategy::Morph)
+                ctx->skinGamut = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(ctx->device, ctx->substrate));
+            ctx->whiteGamut = white.result();
+        }
         if (!ctx->pipeline)
-            ctx->pipeline = std::make_unique<PreviewPipeline>(ctx->device, ctx->substrate, ctx->strategy, ctx->options);
-        if (!ctx->whiteGamut)
-            ctx->whiteGamut = std::make_shared<const GamutDescriptor>(
-                GamutDescriptor::fromDevice(ctx->device, ctx->device.base));
+            ctx->pipeline = std::make_shared<PreviewPipeline>(ctx->device, ctx->substrate, ctx->strategy,
+                                                              ctx->options, ctx->skinGamut, ctx->whiteGamut);
+        ctx->skinGamut = ctx->pipeline->sharedGamut();
         promise.setProgressValue(2);
         QList<int> slices;
         for (int b = 0; b < n; ++b)

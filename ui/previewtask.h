@@ -19,10 +19,12 @@ struct PreviewContext {
     MappingStrategy strategy = MappingStrategy::Direct;
     MappingOptions options;
     int lutSize = 33;
-    /// Built by the bake (it samples the gamut, which takes a moment), then read-only.
-    std::unique_ptr<PreviewPipeline> pipeline;
+    /// Built by the bake unless given (it samples the gamut, which takes a moment), then
+    /// read-only; contexts of different LUT sizes for one setting share it.
+    std::shared_ptr<PreviewPipeline> pipeline;
     PreviewLut lut;
-    /// The white sheet's gamut, for the gamut panel; the bake builds it if it is null.
+    /// The substrate's and the white sheet's gamuts: reused when given, else built by the bake.
+    std::shared_ptr<const GamutDescriptor> skinGamut;
     std::shared_ptr<const GamutDescriptor> whiteGamut;
 
     static std::shared_ptr<PreviewContext> create(const Device& device, const Substrate& substrate,

@@ -94,14 +94,16 @@ void BM_LittleCmsDeviceLink33_12MP(benchmark::State& state) {
     state.counters["Mpixel_per_s"] = benchmark::Counter(double(kPixels) * state.iterations() / 1e6, benchmark::Counter::kIsRate);
 }
 
-void BM_LutBake33_TwoThreads(benchmark::State& state) {
+// state.range(0): strategy; state.range(1): LUT size (17 = the studio's first look, 33).
+void BM_LutBake_TwoThreads(benchmark::State& state) {
     const auto strategy = static_cast<MappingStrategy>(state.range(0));
+    const int size = static_cast<int>(state.range(1));
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-05"), strategy);
     for (auto _ : state) {
-        PreviewLut lut = PreviewLut::allocate(33, pipe.device().inkCount());
+        PreviewLut lut = PreviewLut::allocate(size, pipe.device().inkCount());
         // Two workers take interleaved blue slices, as the studio's thread pool does.
         auto work = [&](int first) {
-            for (int b = first; b < 33; b += 2)
+            for (int b = first; b < size; b += 2)
                 bakeLutSlices(lut, pipe, b, b + 1);
         };
         std::thread t0(work, 0), t1(work, 1);
@@ -121,9 +123,10 @@ void BM_PipelineBuild(benchmark::State& state) {
 
 BENCHMARK(BM_LutApplyRgb8_12MP)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LittleCmsDeviceLink33_12MP)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LutBake33_TwoThreads)
-    ->Arg(static_cast<int>(MappingStrategy::Direct))
-    ->Arg(static_cast<int>(MappingStrategy::Morph))
-    ->Arg(static_cast<int>(MappingStrategy::Sgck))
+BENCHMARK(BM_LutBake_TwoThreads)
+    ->Args({static_cast<int>(MappingStrategy::Direct), 33})
+    ->Args({static_cast<int>(MappingStrategy::Morph), 33})
+    ->Args({static_cast<int>(MappingStrategy::Sgck), 33})
+    ->Args({static_cast<int>(MappingStrategy::Direct), 17})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_PipelineBuild)->Unit(benchmark::kMillisecond)->Iterations(3);

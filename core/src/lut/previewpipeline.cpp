@@ -7,18 +7,23 @@ namespace skinscreen {
 constexpr int kPipelineWarmStarts = 2;
 
 PreviewPipeline::PreviewPipeline(const Device& device, const Substrate& substrate,
-                                 MappingStrategy strategy, MappingOptions options)
-    : m_device(device), m_substrate(substrate), m_strategy(strategy) {
+                                 MappingStrategy strategy, MappingOptions options,
+                                 std::shared_ptr<const GamutDescriptor> gamut,
+                                 std::shared_ptr<const GamutDescriptor> whiteGamut)
+    : m_device(device), m_substrate(substrate), m_strategy(strategy), m_gamut(std::move(gamut)),
+      m_whiteGamut(std::move(whiteGamut)) {
     m_mixer = std::make_unique<Mixer>(m_device, m_substrate, Colorimeter());
     SeparationOptions sep;
     sep.warmStarts = kPipelineWarmStarts;
     m_separator = std::make_unique<Separator>(*m_mixer, m_device, sep);
-    m_gamut = std::make_unique<GamutDescriptor>(GamutDescriptor::fromDevice(m_device, m_substrate));
+    if (!m_gamut)
+        m_gamut = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(m_device, m_substrate));
     const GamutDescriptor* target = m_gamut.get();
     if (strategy == MappingStrategy::Morph) {
         m_whiteMixer = std::make_unique<Mixer>(m_device, m_device.base, Colorimeter());
         m_whiteSeparator = std::make_unique<Separator>(*m_whiteMixer, m_device, sep);
-        m_whiteGamut = std::make_unique<GamutDescriptor>(GamutDescriptor::fromDevice(m_device, m_device.base));
+        if (!m_whiteGamut)
+            m_whiteGamut = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(m_device, m_device.base));
         target = m_whiteGamut.get();
     }
     m_mapper = std::make_unique<GamutMapper>(strategy, *target, m_mixer->substrateLab(), options);

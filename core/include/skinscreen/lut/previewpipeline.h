@@ -24,8 +24,12 @@ struct PipelineColour {
 
 class PreviewPipeline {
 public:
+    /// `gamut` / `whiteGamut`, if given, are the descriptors of this substrate and of the
+    /// device's white sheet, built before (they take most of the construction time); otherwise
+    /// they are built here.
     PreviewPipeline(const Device& device, const Substrate& substrate, MappingStrategy strategy,
-                    MappingOptions options = {});
+                    MappingOptions options = {}, std::shared_ptr<const GamutDescriptor> gamut = nullptr,
+                    std::shared_ptr<const GamutDescriptor> whiteGamut = nullptr);
 
     PipelineColour evaluate(const Lab& intended) const;
 
@@ -33,6 +37,9 @@ public:
     const Substrate& substrate() const { return m_substrate; }
     MappingStrategy strategy() const { return m_strategy; }
     const GamutDescriptor& gamut() const { return *m_gamut; }
+    std::shared_ptr<const GamutDescriptor> sharedGamut() const { return m_gamut; }
+    /// The white sheet's descriptor (built only for Morph, or when passed in).
+    std::shared_ptr<const GamutDescriptor> sharedWhiteGamut() const { return m_whiteGamut; }
     const Mixer& mixer() const { return *m_mixer; }
     Lab substrateLab() const { return m_mixer->substrateLab(); }
 
@@ -42,11 +49,11 @@ private:
     MappingStrategy m_strategy;
     std::unique_ptr<Mixer> m_mixer;
     std::unique_ptr<Separator> m_separator;
-    std::unique_ptr<GamutDescriptor> m_gamut;
+    std::shared_ptr<const GamutDescriptor> m_gamut;
     // Morph only: the white sheet the design is mapped and separated on.
     std::unique_ptr<Mixer> m_whiteMixer;
     std::unique_ptr<Separator> m_whiteSeparator;
-    std::unique_ptr<GamutDescriptor> m_whiteGamut;
+    std::shared_ptr<const GamutDescriptor> m_whiteGamut;
     std::unique_ptr<GamutMapper> m_mapper;
 };
 
