@@ -358,5 +358,17 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>3D LUT (*.cube)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;High-Accuracy Preview (65³ LUT)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bake the preview on a 65³ grid: slower to prepare, closer to the exact prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

@@ -22,6 +22,7 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
@@ -205,6 +206,11 @@ MainWindow::MainWindow(QWidget* parent)
     });
 
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_device.name)));
+    if (QSettings().value(QStringLiteral("highAccuracyPreview"), false).toBool()) {
+        m_lutSize = 65;
+        const QSignalBlocker block(m_highAccuracy);
+        m_highAccuracy->setChecked(true);
+    }
     m_view->setToolTip(tr("Sample design. Open your own with File ▸ Open or drop it here."));
     setDesign(std::make_shared<const Image>(sampleDesign()), QString());
 }
@@ -260,6 +266,15 @@ void MainWindow::buildActions() {
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    m_highAccuracy = view->addAction(tr("&High-Accuracy Preview (65³ LUT)"));
+    m_highAccuracy->setCheckable(true);
+    m_highAccuracy->setToolTip(tr("Bake the preview on a 65³ grid: slower to prepare, closer to the exact prediction"));
+    connect(m_highAccuracy, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("highAccuracyPreview"), on);
+        setLutSize(on ? 65 : 33);
+    });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Skin-Screen Studio"), this, [this] {
@@ -364,6 +379,17 @@ void MainWindow::applyStrategy(MappingStrategy strategy) {
     schedulePreview();
 }
 
+void MainWindow::setLutSize(int size) {
+    if (size == m_lutSize)
+        return;
+    m_lutSize = size;
+    if (m_highAccuracy && m_highAccuracy->isChecked() != (size == 65)) {
+        const QSignalBlocker block(m_highAccuracy);
+        m_highAccuracy->setChecked(size == 65);
+    }
+    schedulePreview();
+}
+
 void MainWindow::setViewMode(CompareView::Mode mode) {
     m_viewBox->setCurrentIndex(m_viewBox->findData(static_cast<int>(mode)));
 }
@@ -384,7 +410,7 @@ void MainWindow::schedulePreview() {
 
 void MainWindow::startPreviewJob() {
     m_jobGeneration = m_generation;
-    const Key key{m_substrateRow, m_strategy, m_deviceVersion};
+    const Key key{m_substrateRow, m_strategy, m_deviceVersion, m_lutSize};
     m_progress->setVisible(true);
     m_cancelButton->setVisible(true);
     if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
@@ -392,7 +418,7 @@ void MainWindow::startPreviewJob() {
         return;
     }
     const Substrate& substrate = m_substrates->substrate(m_substrateRow);
-    m_ctx = PreviewContext::create(m_device, substrate, m_strategy, 33);
+    m_ctx = PreviewContext::create(m_device, substrate, m_strategy, m_lutSize);
     m_quickCtx = PreviewContext::create(m_device, substrate, m_strategy, 17);
     if (auto it = m_gamutCache.find({m_deviceVersion, m_substrateRow}); it != m_gamutCache.end())
         m_quickCtx->skinGamut = it->second;

@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 
+class QAction;
 class QComboBox;
 class QLabel;
 class QMenu;
@@ -41,6 +42,9 @@ public:
     /// Loads a device file and makes it current; on failure keeps the current device.
     bool openDevice(const QString& path);
     void setViewMode(CompareView::Mode mode);
+    /// 33 (default) or 65: the grid of the baked preview LUT.
+    void setLutSize(int size);
+    int lutSize() const { return m_lutSize; }
 
     /// Opens the first supported design among dropped URLs; false if none is one.
     bool openDroppedUrls(const QList<QUrl>& urls);
@@ -104,6 +108,8 @@ private:
     QString m_designPath;
     int m_substrateRow = 0;
     MappingStrategy m_strategy = MappingStrategy::Direct;
+    int m_lutSize = 33;
+    QAction* m_highAccuracy = nullptr;
     bool m_applyingUndo = false;
 
     SubstrateListModel* m_substrates = nullptr;
@@ -131,6 +137,7 @@ private:
         int substrateRow = -1;
         MappingStrategy strategy = MappingStrategy::Direct;
         quint64 deviceVersion = 0;
+        int lutSize = 33;
         bool operator==(const Key&) const = default;
     } m_ctxKey;
     bool m_ctxBaked = false;

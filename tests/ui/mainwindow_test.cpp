@@ -160,3 +160,20 @@ TEST(MainWindow, LargeDesignsShowAProxyFirst) {
     EXPECT_EQ(w.proxyPreviewsShown(), before + 1);
     EXPECT_EQ(w.predictedImage().size(), QSize(1800, 1000)) << "full resolution after the proxy";
 }
+
+TEST(MainWindow, HighAccuracyPreviewUsesA65GridAndIsRemembered) {
+    QSettings().clear();
+    {
+        MainWindow w;
+        ASSERT_TRUE(waitForPreview(w));
+        EXPECT_EQ(w.lutSize(), 33);
+        w.setLutSize(65);
+        ASSERT_TRUE(waitForPreview(w));
+        EXPECT_EQ(w.lutSize(), 65);
+        w.setLutSize(33);
+    }
+    QSettings().setValue(QStringLiteral("highAccuracyPreview"), true);
+    MainWindow again;
+    EXPECT_EQ(again.lutSize(), 65);
+    QSettings().clear();
+}

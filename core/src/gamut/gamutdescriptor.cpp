@@ -235,8 +235,8 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
         for (int h = 0; h < kHueSectors; ++h)
             for (int l = 0; l < kLightnessSlabs; ++l) {
                 Cell& c = g.cell(h, l);
-                if (c.empty())
-                    continue;
+                // Empty cells next to occupied ones are grown into, so that interpolation
+                // toward the (now further out) empty cells never cuts an occupied one.
                 for (int dh = -1; dh <= 1; ++dh)
                     for (int dl = -1; dl <= 1; ++dl) {
                         const int ll = l + dl;
@@ -245,6 +245,10 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
                         const Cell& o = orig[static_cast<std::size_t>(((h + dh + kHueSectors) % kHueSectors) * kLightnessSlabs + ll)];
                         if (o.empty())
                             continue;
+                        if (c.empty()) {
+                            c = o;
+                            continue;
+                        }
                         c.cMax = std::max(c.cMax, o.cMax);
                         c.cMin = std::min(c.cMin, o.cMin);
                     }
@@ -279,21 +283,21 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
 }
 
 std::pair<double, double> GamutDescriptor::lightnessRange(double hueDeg) const {
-    // The union over the sectors around the hue, one sector wider on each side than the
-    // interpolation uses, matching the one-cell dilation of the chroma extrema.
+    // Linear between sector centres (continuous in hue), widened by one slab to match the
+    // one-cell dilation of the chroma extrema; an empty sector contributes its neighbour's.
     const double x = wrapHue(hueDeg) / kSector - 0.5;
     const int h0 = static_cast<int>(std::floor(x));
-    double lo = 1e9, hi = -1e9;
-    for (int dh = -1; dh <= 2; ++dh) {
-        const auto& r = m_hueLightness[static_cast<std::size_t>((h0 + dh + 2 * kHueSectors) % kHueSectors)];
-        if (r.second < r.first)
-            continue;
-        lo = std::min(lo, double(r.first));
-        hi = std::max(hi, double(r.second));
-    }
-    if (hi < lo)
+    const double t = x - h0;
+    auto a = m_hueLightness[static_cast<std::size_t>((h0 + kHueSectors) % kHueSectors)];
+    auto b = m_hueLightness[static_cast<std::size_t>((h0 + 1) % kHueSectors)];
+    const bool ea = a.second < a.first, eb = b.second < b.first;
+    if (ea && eb)
         return {1, 0};
-    return {lo, hi};
+    if (ea)
+        a = b;
+    if (eb)
+        b = a;
+    return {a.first + t * (b.first - a.first) - kLightnessStep, a.second + t * (b.second - a.second) + kLightnessStep};
 }
 
 std::optional<std::pair<double, double>> GamutDescriptor::chromaRange(double L, double hueDeg) const {
@@ -306,19 +310,23 @@ std::optional<std::pair<double, double>> GamutDescriptor::chromaRange(double L, 
     const int l0 = std::min(static_cast<int>(std::floor(y)), kLightnessSlabs - 2);
     const double tx = x - h0, ty = y - l0;
     double wsum = 0, cmin = 0, cmax = 0;
+    bool any = false;
     for (int dh = 0; dh < 2; ++dh)
         for (int dl = 0; dl < 2; ++dl) {
             const Cell& c = cell((h0 + dh + kHueSectors) % kHueSectors, l0 + dl);
-            if (c.empty())
-                continue;
-            const double w = (dh ? tx : 1 - tx) * (dl ? ty : 1 - ty) + 1e-9;
+            const double w = (dh ? tx : 1 - tx) * (dl ? ty : 1 - ty);
+            // An empty cell counts as the interval [0, 0]: the gamut narrows continuously toward
+            // it instead of ending abruptly at a cell border.
+            if (!c.empty()) {
+                cmin += w * c.cMin;
+                cmax += w * c.cMax;
+                any = true;
+            }
             wsum += w;
-            cmin += w * c.cMin;
-            cmax += w * c.cMax;
         }
-    if (wsum <= 0)
+    if (!any || cmax <= 1e-12)
         return std::nullopt;
-    return std::make_pair(cmin / wsum, cmax / wsum);
+    return std::make_pair(cmin, cmax);
 }
 
 bool GamutDescriptor::contains(const Lab& lab, double tol) const {
