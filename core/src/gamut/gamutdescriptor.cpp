@@ -375,7 +375,7 @@ std::optional<Lab> GamutDescriptor::boundaryAlong(const Lab& inside, const Lab& 
             tOut = std::min(1.0, t + 1.0 / steps);
         }
     }
-    for (int i = 0; i < 30; ++i) {
+    for (int i = 0; i < 16; ++i) { // the 1 ΔE step shrinks to 1.5e-5 ΔE
         const double t = 0.5 * (tIn + tOut);
         (contains(at(t)) ? tIn : tOut) = t;
     }

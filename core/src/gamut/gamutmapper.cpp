@@ -38,7 +38,7 @@ template <typename Pred> double reach(const Lab& from, const Lab& through, Pred 
     }
     if (!found)
         return 300.0;
-    for (int i = 0; i < 30; ++i) {
+    for (int i = 0; i < 24; ++i) { // 300 ΔE / 600 / 2^24: far below a ΔE
         const double t = 0.5 * (tIn + tOut);
         (inside(lerp(from, far, t)) ? tIn : tOut) = t;
     }
