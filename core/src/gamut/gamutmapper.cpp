@@ -27,8 +27,8 @@ template <typename Pred> double reach(const Lab& from, const Lab& through, Pred 
     const Lab far = lerp(from, through, 300.0 / len);
     double tIn = 0, tOut = 1;
     bool found = false;
-    for (int i = 1; i <= 600; ++i) {
-        const double t = i / 600.0;
+    for (int i = 1; i <= 300; ++i) { // 1 ΔE*ab steps
+        const double t = i / 300.0;
         if (!inside(lerp(from, far, t))) {
             tOut = t;
             found = true;
@@ -38,7 +38,7 @@ template <typename Pred> double reach(const Lab& from, const Lab& through, Pred 
     }
     if (!found)
         return 300.0;
-    for (int i = 0; i < 24; ++i) { // 300 ΔE / 600 / 2^24: far below a ΔE
+    for (int i = 0; i < 20; ++i) { // 1 ΔE / 2^20: far below what matters
         const double t = 0.5 * (tIn + tOut);
         (inside(lerp(from, far, t)) ? tIn : tOut) = t;
     }

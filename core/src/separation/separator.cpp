@@ -282,10 +282,15 @@ Separation Separator::separate(const Lab& target) const {
         Separation s = refine(target, m_samples[idx[j]], m_options.maxIterations, m_options.costTolerance,
                               m_options.relativeCostTolerance);
         const double c = cost(s.predicted, target, s.concentrations);
+        const bool exact = deltaE76(s.predicted, target) < 1e-2;
         if (c < bestCost) {
             bestCost = c;
             best = std::move(s);
         }
+        // A start that reproduces the target leaves nothing for the others to improve but the
+        // tie-break, which is convex along the ridge of exact solutions.
+        if (exact)
+            break;
     }
     return best;
 }
