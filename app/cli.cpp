@@ -18,6 +18,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QFile>
+#include <QSaveFile>
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <cstdio>
@@ -310,11 +311,9 @@ int cmdGamut(const QStringList& args) {
             series.push_back({QString::fromStdString(subs[i].id), &gamuts[i], ui::seriesColour(int(i))});
         const QImage img = ui::renderGamutPlot(series, QSize(1200, 600));
         const QString path = p.value(QStringLiteral("plot"));
-        const QString tmp = path + QStringLiteral(".part.png");
-        if (!img.save(tmp, "PNG") || !(QFile::remove(path), QFile::rename(tmp, path))) {
-            QFile::remove(tmp);
-            return fail(QStringLiteral("cannot write '%1'").arg(path));
-        }
+        QSaveFile file(path); // written to a temporary file, renamed on commit()
+        if (!file.open(QIODevice::WriteOnly) || !img.save(&file, "PNG") || !file.commit())
+            return fail(QStringLiteral("cannot write '%1': %2").arg(path, file.errorString()));
     }
     return 0;
 }
