@@ -1,6 +1,7 @@
 #include <skinscreen/colorimetry/cie.h>
 
 #include <skinscreen/common/embedded.h>
+#include <skinscreen/common/text.h>
 #include <skinscreen/io/csv.h>
 
 #include <algorithm>
@@ -42,17 +43,10 @@ std::array<double, CieTable::kSize> onCieGrid(const CsvTable& t, int col, double
     return out;
 }
 
-std::string lower(std::string_view s) {
-    std::string r(s);
-    for (char& c : r)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return r;
-}
-
 } // namespace
 
 std::optional<Observer> parseObserver(std::string_view text) {
-    const std::string t = lower(text);
+    const std::string t = detail::asciiLower(text);
     if (t == "2" || t == "1931" || t == "cie1931" || t == "2deg")
         return Observer::Cie1931_2;
     if (t == "10" || t == "1964" || t == "cie1964" || t == "10deg")
@@ -61,7 +55,7 @@ std::optional<Observer> parseObserver(std::string_view text) {
 }
 
 std::optional<Illuminant> parseIlluminant(std::string_view text) {
-    const std::string t = lower(text);
+    const std::string t = detail::asciiLower(text);
     if (t == "d65") return Illuminant::D65;
     if (t == "d50") return Illuminant::D50;
     if (t == "a") return Illuminant::A;

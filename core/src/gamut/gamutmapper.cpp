@@ -1,6 +1,7 @@
 #include <skinscreen/gamut/gamutmapper.h>
 
 #include <skinscreen/colorimetry/cie.h>
+#include <skinscreen/common/text.h>
 
 #include <algorithm>
 #include <array>
@@ -48,9 +49,7 @@ template <typename Pred> double reach(const Lab& from, const Lab& through, Pred 
 } // namespace
 
 std::optional<MappingStrategy> parseMappingStrategy(std::string_view name) {
-    std::string n(name);
-    for (char& c : n)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string n = detail::asciiLower(name);
     if (n == "none") return MappingStrategy::None;
     if (n == "direct") return MappingStrategy::Direct;
     if (n == "adapted") return MappingStrategy::Adapted;
