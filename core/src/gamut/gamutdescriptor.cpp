@@ -326,6 +326,15 @@ std::optional<std::pair<double, double>> GamutDescriptor::chromaRange(double L, 
         }
     if (!any || cmax <= 1e-12)
         return std::nullopt;
+    // Close each hue plane's section over its top slab instead of ending it in a vertical wall:
+    // above the last sampled colours (the one-slab margin of lightnessRange) the interval narrows
+    // linearly to its lower end. A wall makes constant-lightness mapping jump from a high-chroma
+    // boundary point to the focal point within a few hue degrees, which no LUT can follow; the
+    // taper also keeps the margin, which no sample supports, from overstating the gamut.
+    const double taper = std::clamp((hi - L) / kLightnessStep, 0.0, 1.0);
+    cmax = cmin + taper * (cmax - cmin);
+    if (cmax <= 1e-12)
+        return std::nullopt;
     return std::make_pair(cmin, cmax);
 }
 

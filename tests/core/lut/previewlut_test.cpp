@@ -59,8 +59,8 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
         {"monk-03", MappingStrategy::Adapted, 0.3, 1.0},
         {"monk-03", MappingStrategy::Sgck, 0.3, 1.0},
         {"monk-03", MappingStrategy::Hpminde, 0.3, 1.0},
-        {"monk-06", MappingStrategy::Direct, 0.3, 2.8},
-        {"monk-06", MappingStrategy::Direct, 0.3, 1.8, 65}, // the studio's high-accuracy option
+        {"monk-06", MappingStrategy::Direct, 0.3, 2.45},
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.7, 65}, // the studio's high-accuracy option
     };
     for (const Case& k : cases) {
         const PreviewPipeline pipe(referenceDevice(), *findSubstrate(k.skin), k.strategy);
