@@ -19,6 +19,9 @@ add_library(skinscreen_core
     src/gamut/gamutmapper.cpp
     src/lut/previewpipeline.cpp
     src/lut/previewlut.cpp
+    src/calibration/target.cpp
+    src/calibration/fit.cpp
+    src/calibration/virtuallab.cpp
 )
 add_library(skinscreen::core ALIAS skinscreen_core)
 target_include_directories(skinscreen_core PUBLIC

@@ -54,7 +54,14 @@ bool parseNumber(const std::string& s, double& v) {
 // The wavelength of a spectral field name, or a negative number if it is not one.
 // Accepts SPECTRAL_NM380, SPECTRAL_NM_380, SPECTRAL_380, SPEC_380, NM380, NM_380, R380, …
 double spectralWavelength(const std::string& field, bool& argyll) {
-    const std::string f = upper(field);
+    std::string f = upper(field);
+    if (f.size() > 2 && f.compare(f.size() - 2, 2, "NM") == 0) // "380nm", "380 NM"
+        f = f.substr(0, f.size() - 2);
+    while (!f.empty() && f.back() == ' ') f.pop_back();
+    if (double wl; parseNumber(f, wl) && wl >= 200 && wl <= 2500) { // a bare "380" (CSV)
+        argyll = false;
+        return wl;
+    }
     static const char* const prefixes[] = {"SPECTRAL_NM_", "SPECTRAL_NM", "SPECTRAL_", "SPEC_",
                                            "NM_", "NM", "R_", "R"};
     for (const char* pre : prefixes) {
@@ -146,8 +153,66 @@ Result<CgatsTable> parseCgats(std::string_view text, std::string_view source) {
     return t;
 }
 
+Result<CgatsTable> parseDelimitedSpectra(std::string_view text, std::string_view source) {
+    // Plain CSV / TSV as spreadsheets and spectrometer tools export it: a header line (an id
+    // column and one column per wavelength), then one row per patch. Lines starting with '#'
+    // and empty lines are skipped; quotes around cells are removed.
+    CgatsTable t;
+    t.fileType = "CSV";
+    const std::string src(source);
+    int lineNo = 0;
+    std::size_t pos = 0;
+    char sep = 0;
+    while (pos <= text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        std::string line(text.substr(pos, end - pos));
+        pos = end + 1;
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (lineNo == 1 && line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
+        std::size_t first = line.find_first_not_of(" \t");
+        if (first == std::string::npos || line[first] == '#')
+            continue;
+        if (!sep)
+            sep = line.find('\t') != std::string::npos ? '\t' : (line.find(';') != std::string::npos ? ';' : ',');
+        std::vector<std::string> cells;
+        std::string cell;
+        for (std::size_t i = 0; i <= line.size(); ++i) {
+            if (i == line.size() || line[i] == sep) {
+                const std::size_t a = cell.find_first_not_of(" \t\""), b = cell.find_last_not_of(" \t\"");
+                cells.push_back(a == std::string::npos ? std::string() : cell.substr(a, b - a + 1));
+                cell.clear();
+            } else {
+                cell += line[i];
+            }
+        }
+        if (t.fields.empty()) {
+            t.fields = cells;
+            continue;
+        }
+        if (cells.size() != t.fields.size())
+            return makeError(ErrorCode::ParseError, src + ":" + std::to_string(lineNo) + ": " +
+                                                        std::to_string(cells.size()) + " cells, but the header has " +
+                                                        std::to_string(t.fields.size()));
+        t.rows.push_back(std::move(cells));
+        t.rowLines.push_back(lineNo);
+        if (pos > text.size()) break;
+    }
+    if (t.fields.empty())
+        return makeError(ErrorCode::ParseError, src + ": the file is empty");
+    // The id column: SAMPLE_ID, id, name, patch or sample; else the first non-spectral column.
+    for (std::string& f : t.fields) {
+        const std::string u = upper(f);
+        if (u == "ID" || u == "PATCH" || u == "SAMPLE" || u == "NAME" || u == "SAMPLEID")
+            f = "SAMPLE_ID";
+    }
+    return t;
+}
+
 Result<SpectralMeasurements> readSpectralMeasurements(std::string_view text, std::string_view source) {
-    auto tr = parseCgats(text, source);
+    const bool cgats = text.find("BEGIN_DATA") != std::string_view::npos;
+    auto tr = cgats ? parseCgats(text, source) : parseDelimitedSpectra(text, source);
     if (!tr)
         return tr.error();
     const CgatsTable& t = *tr;

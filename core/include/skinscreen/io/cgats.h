@@ -37,7 +37,11 @@ struct SpectralMeasurements {
     double scale = 1.0;                      ///< 100 when the file holds percent
 };
 
-/// Reads spectral samples from CGATS text. Percent is recognised from SPECTRAL_NORM, from
+/// Plain CSV/TSV spectra (header: an id column and one column per wavelength such as "380",
+/// "380nm" or "nm380"), as a table like CGATS's.
+Result<CgatsTable> parseDelimitedSpectra(std::string_view text, std::string_view source);
+
+/// Reads spectral samples from CGATS text, or from CSV when the text has no BEGIN_DATA. Percent is recognised from SPECTRAL_NORM, from
 /// ArgyllCMS SPEC_ fields, or from values above 1.5. Rejects missing spectral fields, cells that
 /// are not numbers, NaN, negative or implausible reflectances and duplicate SAMPLE_IDs, naming
 /// file, line and field. Nothing is returned unless every sample is good.
