@@ -211,7 +211,11 @@ Result<CgatsTable> parseDelimitedSpectra(std::string_view text, std::string_view
 }
 
 Result<SpectralMeasurements> readSpectralMeasurements(std::string_view text, std::string_view source) {
-    const bool cgats = text.find("BEGIN_DATA") != std::string_view::npos;
+    // CSV when there is no CGATS data block and the first line has a separator; anything else
+    // goes to the CGATS parser, whose messages say what a CGATS file needs.
+    const std::string_view head = text.substr(0, text.find('\n'));
+    const bool cgats = text.find("BEGIN_DATA") != std::string_view::npos ||
+                       head.find_first_of(",;\t") == std::string_view::npos;
     auto tr = cgats ? parseCgats(text, source) : parseDelimitedSpectra(text, source);
     if (!tr)
         return tr.error();
