@@ -1,4 +1,5 @@
 #include "cli.h"
+#include "clisupport.h"
 
 #include <designloader.h>
 #include <gamutplot.h>
@@ -33,37 +34,6 @@ struct Command {
     const char* summary;
     std::function<int(const QStringList&)> run;
 };
-
-void out(const QString& s) {
-    std::fputs(s.toUtf8().constData(), stdout);
-}
-void err(const QString& s) {
-    std::fputs(s.toUtf8().constData(), stderr);
-}
-int fail(const QString& message) {
-    err(QStringLiteral("skinscreen: %1\n").arg(message));
-    return 1;
-}
-int fail(const Error& e) { return fail(QString::fromStdString(e.message)); }
-
-// Parses a subcommand's options; prints help on --help. Returns false to exit with `code`.
-bool parse(QCommandLineParser& p, const QStringList& args, const QString& description, int& code) {
-    p.setApplicationDescription(description);
-    p.addHelpOption();
-    if (!p.parse(args)) {
-        err(QStringLiteral("skinscreen: %1\nRun '%2 --help' for usage.\n").arg(p.errorText(), args.value(0)));
-        code = 2;
-        return false;
-    }
-    if (p.isSet(QStringLiteral("help"))) {
-        out(p.helpText());
-        code = 0;
-        return false;
-    }
-    return true;
-}
-
-QString num(double v, int prec = 4) { return QString::number(v, 'f', prec); }
 
 int cmdDeltaE(const QStringList& args) {
     QCommandLineParser p;
@@ -347,6 +317,10 @@ const std::vector<Command>& commands() {
         {"substrates", "list the substrate library with each bare Lab", cmdSubstrates},
         {"colorimetry", "CGATS/.ti3 spectral measurements to CSV id,X,Y,Z,L,a,b", cmdColorimetry},
         {"delta-e", "CIEDE2000 for each row of a CSV of Lab pairs", cmdDeltaE},
+        {"target", "a calibration target: layout picture and CGATS measurement template", cmdTarget},
+        {"virtual-lab", "simulate tattooing and measuring the calibration targets (CGATS files)", cmdVirtualLab},
+        {"calibrate", "fit a device from measured primaries (and ramps), with cross-validation", cmdCalibrate},
+        {"fit-skin", "fit a skin substrate from its five measured patches (Eq. 6)", cmdFitSkin},
         {"make-library", "regenerate the reference device and substrate library files", cmdMakeLibrary},
     };
     return cmds;

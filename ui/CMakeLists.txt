@@ -5,6 +5,7 @@ add_library(skinscreen_ui STATIC
     compareview.cpp compareview.h
     gamutpanel.cpp gamutpanel.h
     gamutplot.cpp gamutplot.h
+    calibrationplots.cpp calibrationplots.h
     mainwindow.cpp mainwindow.h
     previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h

@@ -1,0 +1,52 @@
+#pragma once
+// Helpers shared by the CLI's command files: output, failure and option parsing.
+
+#include <skinscreen/common/result.h>
+
+#include <QCommandLineParser>
+#include <QString>
+#include <QStringList>
+
+#include <cstdio>
+
+namespace skinscreen::app {
+
+inline void out(const QString& s) {
+    std::fputs(s.toUtf8().constData(), stdout);
+}
+inline void err(const QString& s) {
+    std::fputs(s.toUtf8().constData(), stderr);
+}
+inline int fail(const QString& message) {
+    err(QStringLiteral("skinscreen: %1\n").arg(message));
+    return 1;
+}
+inline int fail(const Error& e) { return fail(QString::fromStdString(e.message)); }
+
+// Parses a subcommand's options; prints help on --help. Returns false to exit with `code`.
+inline bool parse(QCommandLineParser& p, const QStringList& args, const QString& description, int& code) {
+    p.setApplicationDescription(description);
+    p.addHelpOption();
+    if (!p.parse(args)) {
+        err(QStringLiteral("skinscreen: %1\nRun '%2 --help' for usage.\n").arg(p.errorText(), args.value(0)));
+        code = 2;
+        return false;
+    }
+    if (p.isSet(QStringLiteral("help"))) {
+        out(p.helpText());
+        code = 0;
+        return false;
+    }
+    return true;
+}
+
+inline QString num(double v, int prec = 4) { return QString::number(v, 'f', prec); }
+
+
+// The calibration commands (cli_calibration.cpp).
+int cmdTarget(const QStringList& args);
+int cmdVirtualLab(const QStringList& args);
+int cmdCalibrate(const QStringList& args);
+int cmdFitSkin(const QStringList& args);
+
+} // namespace skinscreen::app
