@@ -36,7 +36,8 @@ QString data(const char* name) { return QStringLiteral(SKINSCREEN_TEST_DATA "/")
 TEST(Cli, HelpListsEveryCommand) {
     const CliRun r = cli({QStringLiteral("--help")});
     EXPECT_EQ(r.code, 0);
-    for (const char* c : {"preview", "gamut", "substrates", "colorimetry", "delta-e", "make-library"})
+    for (const char* c : {"preview", "gamut", "substrates", "colorimetry", "delta-e", "make-library", "target",
+                          "virtual-lab", "calibrate", "fit-skin"})
         EXPECT_TRUE(r.out.contains(QLatin1String(c))) << c;
     EXPECT_EQ(cli({QStringLiteral("frobnicate")}).code, 2);
     EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral("--help")}).code, 0);
@@ -151,4 +152,56 @@ TEST(Cli, PreviewStrategiesLutAndHeatMap) {
     EXPECT_EQ(text.count(QLatin1Char('\n')), 17 * 17 * 17 + 5);
     EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
                    QStringLiteral("-o"), out, QStringLiteral("--strategy"), QStringLiteral("clip")}).code, 1);
+}
+
+TEST(Cli, CalibratesFromTheShippedVirtualLabSet) {
+    // The README's calibration walk-through, on the measurement set in resources/.
+    const QString lab = QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/virtual-lab/");
+    QTemporaryDir dir;
+    const QString device = dir.filePath(QStringLiteral("device.json"));
+    const CliRun r = cli({QStringLiteral("calibrate"), QStringLiteral("--primaries"), lab + QStringLiteral("primaries.txt"),
+                          QStringLiteral("--ramps"), lab + QStringLiteral("ramps.txt"), QStringLiteral("-o"), device,
+                          QStringLiteral("--json"), QStringLiteral("--report"), dir.filePath(QStringLiteral("review"))});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    const QJsonObject cv = o.value(QStringLiteral("cross_validation")).toObject();
+    EXPECT_EQ(cv.value(QStringLiteral("count")).toInt(), 65);
+    EXPECT_GT(cv.value(QStringLiteral("mean")).toDouble(), 0.3); // noisy data: not a perfect fit
+    EXPECT_LT(cv.value(QStringLiteral("mean")).toDouble(), 2.0); // …but near its 1.0 noise floor
+    EXPECT_TRUE(QFile::exists(device));
+    EXPECT_FALSE(QImage(dir.filePath(QStringLiteral("review-swatches.png"))).isNull());
+    // The new device drives the rest of the studio: a skin fitted with it, and a gamut.
+    const QString skin = dir.filePath(QStringLiteral("skin.json"));
+    const CliRun s = cli({QStringLiteral("fit-skin"), QStringLiteral("--device"), device, QStringLiteral("--id"),
+                          QStringLiteral("client-1"), QStringLiteral("--measurements"), lab + QStringLiteral("skin-monk-05.txt"),
+                          QStringLiteral("-o"), skin, QStringLiteral("--json")});
+    ASSERT_EQ(s.code, 0) << s.err.toStdString();
+    EXPECT_LT(QJsonDocument::fromJson(s.out.toUtf8()).object().value(QStringLiteral("fit")).toObject().value(QStringLiteral("mean")).toDouble(), 1.0);
+    const CliRun g = cli({QStringLiteral("gamut"), QStringLiteral("--device"), device, QStringLiteral("--substrate"), skin});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    EXPECT_TRUE(g.out.contains(QStringLiteral("client-1")));
+    // The wrong file for a target: an error naming it, and no device written.
+    const QString bad = dir.filePath(QStringLiteral("bad.json"));
+    const CliRun w = cli({QStringLiteral("calibrate"), QStringLiteral("--primaries"), lab + QStringLiteral("ramps.txt"),
+                          QStringLiteral("-o"), bad});
+    EXPECT_EQ(w.code, 1);
+    EXPECT_TRUE(w.err.contains(QStringLiteral("ramps.txt"))) << w.err.toStdString();
+    EXPECT_FALSE(QFile::exists(bad));
+}
+
+TEST(Cli, TargetAndVirtualLabWriteTheirFiles) {
+    QTemporaryDir dir;
+    const CliRun t = cli({QStringLiteral("target"), QStringLiteral("skin"), QStringLiteral("-o"), dir.path()});
+    ASSERT_EQ(t.code, 0) << t.err.toStdString();
+    EXPECT_FALSE(QImage(dir.filePath(QStringLiteral("skin-layout.png"))).isNull());
+    QFile tpl(dir.filePath(QStringLiteral("skin-template.txt")));
+    ASSERT_TRUE(tpl.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(tpl.readAll().contains("SAMPLE_ID"));
+    EXPECT_EQ(cli({QStringLiteral("target"), QStringLiteral("sideways"), QStringLiteral("-o"), dir.path()}).code, 1);
+    const CliRun v = cli({QStringLiteral("virtual-lab"), QStringLiteral("-o"), dir.filePath(QStringLiteral("lab")),
+                          QStringLiteral("--noise"), QStringLiteral("none"), QStringLiteral("--json")});
+    ASSERT_EQ(v.code, 0) << v.err.toStdString();
+    const QJsonObject floors = QJsonDocument::fromJson(v.out.toUtf8()).object().value(QStringLiteral("noise_floor_dE00")).toObject();
+    EXPECT_NEAR(floors.value(QStringLiteral("primaries.txt")).toDouble(), 0.0, 1e-3);
+    EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("lab/skin-monk-05.txt"))));
 }
