@@ -25,7 +25,8 @@ if(SKINSCREEN_BUILD_TESTS)
     gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
     if(SKINSCREEN_BUILD_UI)
-        add_executable(ui_tests ui/ui_main.cpp ui/mainwindow_test.cpp ui/designloader_test.cpp)
+        add_executable(ui_tests ui/ui_main.cpp ui/mainwindow_test.cpp ui/designloader_test.cpp
+                               ui/calibrationwizard_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui GTest::gtest Qt6::Test)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")

@@ -2,6 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>CalibrationPlots</name>
+    <message>
+        <source>Skin-Screen %1 target, %2 patches, %3 x %4 mm (bed origin top left)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Absorption K(λ)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scattering S(λ)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>380–730 nm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00 per patch: mean %1, std %2, max %3 (%4 patches)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>DesignLoader</name>
     <message>
         <source>&apos;%1&apos; is not a valid SVG drawing.</source>
@@ -63,6 +90,249 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>Save a screenshot of the window once the preview is ready, then quit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::CalibrationWizard</name>
+    <message>
+        <source>Calibrate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose what to calibrate, save the target, tattoo it and measure every patch.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The machine and its inks (primaries target, plus the liftoff ramps)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new skin sheet, with the current inks (skin set: five patches)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Target Files…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder for the Target Files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CGATS (i1Profiler, ArgyllCMS .ti3) or CSV, any wavelength grid; patches are matched by SAMPLE_ID.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Primaries:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ramps (optional):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin set:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not loaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open Measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measurements (*.txt *.cgats *.ti3 *.csv *.tsv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot import the measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use Virtual Lab Measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate tattooing and measuring the target with the virtual lab&apos;s machine (realistic noise)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kubelka–Munk fit with Ceres (method Eq. 4–6); the current device stays untouched until you save.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel Fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured L*a*b*</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicted L*a*b*</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured | Predicted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00 Histogram</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00 Table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>K and S Spectra</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. client-0412</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use it in the studio now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save to File…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin id:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>My machine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Primaries: %1 patches of 6 mm (each ink at 25/50/75/100 % coverage, combined up to 100 %). Ramps: %2 patches, each ink alone from 0.5 to 2.4 mm. Save the target files, tattoo both targets on the white sheet, measure every patch keeping its SAMPLE_ID.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin set: the bare sheet and each ink at its strongest level (%1 patches). Tattoo it on the new skin sheet and measure every patch.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 patches)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not imported: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imported %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>virtual lab</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>virtual lab, Monk 5 sheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Virtual-lab measurements with realistic noise.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Done: mean %1, max %2 ΔE00. Continue to review the fit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fit did not succeed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit: mean %1, std %2, max %3 ΔE00 over %4 patches.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1-fold cross-validation: mean %2, std %3, max %4 ΔE00 (the paper reports 2.6 / 1.1 / 5.2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin fit: mean %1, std %2, max %3 ΔE00 over the five patches (the paper reports 0.84 / 0.64 / 2.22).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -368,6 +638,22 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>Bake the preview on a 65³ grid: slower to prepare, closer to the exact prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+K</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate the machine and inks, or add a skin, from measured patches</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

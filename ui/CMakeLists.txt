@@ -6,6 +6,7 @@ add_library(skinscreen_ui STATIC
     gamutpanel.cpp gamutpanel.h
     gamutplot.cpp gamutplot.h
     calibrationplots.cpp calibrationplots.h
+    calibrationwizard.cpp calibrationwizard.h
     mainwindow.cpp mainwindow.h
     previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h

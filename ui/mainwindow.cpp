@@ -1,5 +1,7 @@
 #include "mainwindow.h"
 
+#include "calibrationwizard.h"
+
 #include "designloader.h"
 #include "gamutpanel.h"
 #include "substratelistmodel.h"
@@ -276,6 +278,11 @@ void MainWindow::buildActions() {
         setLutSize(on ? 65 : 33);
     });
 
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    QAction* calibrate = tools->addAction(tr("&Calibrate…"), this, &MainWindow::openCalibrationWizard);
+    calibrate->setShortcut(QKeySequence(tr("Ctrl+Shift+K")));
+    calibrate->setToolTip(tr("Calibrate the machine and inks, or add a skin, from measured patches"));
+
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Skin-Screen Studio"), this, [this] {
         QMessageBox::about(this, tr("About Skin-Screen Studio"),
@@ -329,13 +336,38 @@ bool MainWindow::openDevice(const QString& path) {
         showError(tr("Cannot load device"), QString::fromStdString(d.error().message));
         return false;
     }
-    m_device = *d;
+    useDevice(*d);
+    return true;
+}
+
+CalibrationWizard* MainWindow::openCalibrationWizard() {
+    auto* w = new CalibrationWizard(m_device, this);
+    w->setAttribute(Qt::WA_DeleteOnClose);
+    connect(w, &QDialog::accepted, this, [this, w] {
+        if (!w->useInStudio())
+            return;
+        if (auto d = w->calibratedDevice())
+            useDevice(*d);
+        else if (auto s = w->calibratedSkin())
+            useSubstrate(*s);
+    });
+    w->open();
+    return w;
+}
+
+void MainWindow::useSubstrate(const Substrate& substrate) {
+    const int row = m_substrates->addSubstrate(substrate);
+    m_gamutCache.clear();
+    m_substrateBox->setCurrentIndex(row);
+}
+
+void MainWindow::useDevice(const Device& device) {
+    m_device = device;
     ++m_deviceVersion;
     m_whiteGamut.reset();
     m_gamutCache.clear();
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_device.name)));
     schedulePreview();
-    return true;
 }
 
 QString MainWindow::currentSubstrateId() const {

@@ -24,6 +24,7 @@ class QUndoStack;
 
 namespace skinscreen::ui {
 
+class CalibrationWizard;
 class GamutPanel;
 class SubstrateListModel;
 
@@ -41,6 +42,13 @@ public:
     void selectStrategy(MappingStrategy strategy);
     /// Loads a device file and makes it current; on failure keeps the current device.
     bool openDevice(const QString& path);
+    /// Makes a device current (e.g. a fresh calibration); the preview follows.
+    void useDevice(const Device& device);
+    const Device& device() const { return m_device; }
+    /// Adds a substrate to the skin list (replacing one with its id) and selects it.
+    void useSubstrate(const Substrate& substrate);
+    /// Tools ▸ Calibrate…: the calibration wizard, non-modal; its result is applied on Finish.
+    CalibrationWizard* openCalibrationWizard();
     void setViewMode(CompareView::Mode mode);
     /// 33 (default) or 65: the grid of the baked preview LUT.
     void setLutSize(int size);
