@@ -4,5 +4,5 @@ install(FILES skinscreen-studio.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/app
 install(FILES icons/skinscreen-studio.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES org.skinscreen.Studio.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
-install(DIRECTORY devices substrates samples cie
+install(DIRECTORY devices substrates samples cie virtual-lab
         DESTINATION ${CMAKE_INSTALL_DATADIR}/skinscreen)
