@@ -22,6 +22,9 @@ add_library(skinscreen_core
     src/calibration/target.cpp
     src/calibration/fit.cpp
     src/calibration/virtuallab.cpp
+    src/fabrication/fabrication.cpp
+    src/fabrication/gcode.cpp
+    src/fabrication/job.cpp
 )
 add_library(skinscreen::core ALIAS skinscreen_core)
 target_include_directories(skinscreen_core PUBLIC

@@ -12,9 +12,18 @@ namespace {
 
 // Tetrahedral interpolation of `channels` values at base node pointer p (node stride `stride`
 // floats), offsets of the +r, +g, +b neighbours in nodes.
+inline void tetraN(const float* base, int stride, int dr, int dg, int db, float fr, float fg, float fb,
+                   float* out, int channels);
+
 template <int Channels>
 inline void tetra(const float* base, int stride, int dr, int dg, int db, float fr, float fg, float fb,
                   float* out) {
+    tetraN(base, stride, dr, dg, db, fr, fg, fb, out, Channels);
+}
+
+inline void tetraN(const float* base, int stride, int dr, int dg, int db, float fr, float fg, float fb,
+                   float* out, int channels) {
+    const int Channels = channels;
     auto at = [&](int off, int c) { return base[off * stride + c]; };
     int o1, o2;
     float w0, w1, w2, w3; // weights of c000, c_o1, c_o2, c111
@@ -109,6 +118,13 @@ LutSample sampleLut(const PreviewLut& lut, float r, float g, float b) {
     s.deltaE00 = de[0];
     s.inGamut = in[0];
     return s;
+}
+
+void sampleLutConcentrations(const PreviewLut& lut, float r, float g, float b, float* out) {
+    const int N = lut.size;
+    const Coord cr = coord(r, N), cg = coord(g, N), cb = coord(b, N);
+    const std::size_t i = (static_cast<std::size_t>(cb.i) * N + cg.i) * N + cr.i;
+    tetraN(lut.concentrations.data() + i * lut.inks, lut.inks, 1, N, N * N, cr.f, cg.f, cb.f, out, lut.inks);
 }
 
 void applyLutRgb8(const PreviewLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,

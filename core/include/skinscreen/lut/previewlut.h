@@ -44,6 +44,9 @@ struct LutSample {
 };
 /// Tetrahedral interpolation at an encoded sRGB colour (components clamped to [0, 1]).
 LutSample sampleLut(const PreviewLut& lut, float r, float g, float b);
+/// The ink concentrations at a colour (lut.inks values into `out`), tetrahedral like sampleLut.
+/// Concentrations, not liftoffs, are interpolated: a liftoff has no meaning where an ink is off.
+void sampleLutConcentrations(const PreviewLut& lut, float r, float g, float b, float* out);
 
 /// RGB8 fast path for display: `pixels` pixels of `srcChannels` bytes (3 or 4, RGB first) to
 /// `dstChannels` bytes (3 or 4; alpha copied or 255).

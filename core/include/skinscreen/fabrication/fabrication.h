@@ -1,0 +1,150 @@
+#pragma once
+// From a separated design to what the tattoo machine must do (method §1, §8): the machine
+// profile, per-ink liftoff maps on the machine's pixel grid, the substrate's zero surface, and
+// the zig-zag toolpath per ink.
+//
+// Coordinates: millimetres, work coordinates with X along a design row, Y down the design's rows
+// (the design's top-left corner toward the bed origin), Z up with 0 at the substrate's zero
+// surface. A tattooing needle tip sits at surface + liftoff.
+
+#include <skinscreen/common/result.h>
+#include <skinscreen/io/image.h>
+#include <skinscreen/km/device.h>
+
+#include <atomic>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skinscreen {
+
+struct PreviewLut;
+
+struct MachineProfile {
+    std::string name = "Skin-Screen gantry";
+    double bedWidthMm = 300, bedHeightMm = 180;
+    double pixelPitchMm = 0.209;   ///< along a row: the needle's effective diameter
+    double lineSpacingMm = 0.189;  ///< between zig-zag rows
+    double tattooFeedMmPerMin = 300; ///< 5 mm/s (method §1)
+    double maxFeedMmPerMin = 3000;   ///< no G1 may ask for more
+    double rapidMmPerMin = 3000;     ///< what G0 reaches, for the time estimate
+    double zFeedMmPerMin = 120;
+    double zAccelMmPerS2 = 50;
+    double xyAccelMmPerS2 = 200;
+    LiftoffLimits liftoff{0.5, 2.4};
+    double safeHeightMm = 5.0;       ///< travel height above the highest surface point
+    double maxZMm = 30.0;            ///< the top of Z travel
+    double zStepMm = 0.01;           ///< one machine step: heights change within it (§1)
+    /// Per ink (by id): how much longer that cartridge's needle is than the calibrated one; it
+    /// is added to every commanded Z of that ink, so the tip lands where the liftoff says.
+    std::vector<std::pair<std::string, double>> cartridgeZOffsetMm;
+    int gunSpindleS = 600;           ///< M3 S value that gives the gun voltage (6 V)
+    double gunSpinUpS = 0.5;         ///< dwell after switching the gun on
+
+    double cartridgeOffset(std::string_view inkId) const;
+    /// Checks every field; the message names it.
+    Status validate() const;
+};
+
+/// Per ink, the liftoff of every machine pixel (NaN: the ink is off there).
+struct LiftoffMaps {
+    int width = 0, height = 0;
+    std::vector<std::string> inkIds, inkNames;
+    std::vector<std::vector<float>> liftoffMm;
+
+    int inkCount() const { return static_cast<int>(inkIds.size()); }
+    float at(int ink, int x, int y) const {
+        return liftoffMm[static_cast<std::size_t>(ink)][static_cast<std::size_t>(y) * width + x];
+    }
+    std::size_t inkedPixels(int ink) const;
+};
+
+/// Where the design goes: its physical width (the height follows its aspect) and the position
+/// of its top-left corner on the bed.
+struct Placement {
+    double widthMm = 50;
+    double xMm = 10, yMm = 10;
+};
+
+/// The machine grid for a design of `w` × `h` pixels at `placement`: columns and rows.
+struct MachineGrid {
+    int columns = 0, rows = 0;
+    double heightMm = 0;
+};
+Result<MachineGrid> machineGrid(int w, int h, const Placement& placement, const MachineProfile& profile);
+
+/// Area-averages a straight-alpha RGBA design onto the machine grid (premultiplied, so edges
+/// do not darken). Hand-written: the grid is exact (one output pixel per needle footprint) and
+/// OpenImageIO's resize filters need premultiplied input and would blur beyond one footprint.
+Image resampleToGrid(const Image& design, int columns, int rows);
+
+/// Liftoff maps of a design through a baked preview LUT (its concentrations, tetrahedral) and the
+/// device's liftoff models. Pixels with alpha < 0.5 get no ink.
+LiftoffMaps liftoffMapsFromDesign(const Image& gridDesign, const PreviewLut& lut, const Device& device,
+                                  const std::atomic<bool>* cancel = nullptr);
+
+/// Functional-ink mode: one ink at one constant liftoff wherever the mask is dark and opaque
+/// (luminance < 0.5, alpha ≥ 0.5), e.g. conductive traces.
+Result<LiftoffMaps> functionalInkMap(const Image& gridMask, const std::string& inkId, double liftoffMm,
+                                     const MachineProfile& profile);
+
+/// The substrate's zero surface on a regular grid, bilinear between nodes, held beyond.
+struct HeightMap {
+    double x0 = 0, y0 = 0, dx = 1, dy = 1;
+    int nx = 0, ny = 0;
+    std::vector<double> z; ///< ny rows of nx
+    std::string source;
+
+    double at(double x, double y) const;
+    double maxZ() const;
+    double minZ() const;
+    /// CSV `x_mm,y_mm,z_mm` (any row order) on a regular grid, as depth-sensor tools export;
+    /// errors name the file and line.
+    static Result<HeightMap> fromCsv(std::string_view text, std::string_view source);
+    /// From GRBL probe reports ("[PRB:x,y,z:1]") of a probe grid (see probeGridGcode).
+    static Result<HeightMap> fromProbeReports(std::string_view log, std::string_view source);
+};
+
+/// A G-code program that probes the surface on a grid (opt-in; G38.2 toward the surface).
+std::vector<std::string> probeGridGcode(double x0, double y0, double width, double height, int nx, int ny,
+                                        const MachineProfile& profile, double probeDepthMm = 5.0);
+
+enum class MoveKind { Travel, Plunge, Tattoo, Retract, GunOn, GunOff, Dwell, Pause };
+
+struct Move {
+    MoveKind kind = MoveKind::Travel;
+    double x = 0, y = 0, z = 0; ///< end point (work coordinates)
+    double feed = 0;            ///< mm/min for G1; 0 for G0
+    double seconds = 0;         ///< dwell
+    int row = -1;               ///< machine row this move belongs to (tattoo, plunge)
+};
+
+struct InkToolpath {
+    int ink = 0;
+    std::string inkId, inkName;
+    std::vector<Move> moves;
+    double tattooLengthMm = 0, travelLengthMm = 0;
+    double estimatedSeconds = 0;
+    std::size_t pixels = 0;
+    int rows = 0; ///< rows with work
+};
+
+struct ToolpathOptions {
+    /// Ink indices in tattooing order; empty: light to dark (by the device's inks' lightness
+    /// alone on its base sheet when a device is given, else the maps' order).
+    std::vector<int> inkOrder;
+    double originXMm = 10, originYMm = 10; ///< the design's top-left on the bed
+    const HeightMap* heightMap = nullptr;  ///< nullptr: a flat surface at Z = 0
+};
+
+/// Light-to-dark order of a device's inks (by the lightness of each ink alone at its strongest on
+/// the base sheet).
+std::vector<int> lightToDarkOrder(const Device& device);
+
+/// The zig-zag toolpath of every ink (method §1, §8), checked against the safety invariants.
+Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const MachineProfile& profile,
+                                               const ToolpathOptions& options,
+                                               const std::atomic<bool>* cancel = nullptr);
+
+} // namespace skinscreen

@@ -1,0 +1,463 @@
+#include <skinscreen/fabrication/fabrication.h>
+
+#include <skinscreen/colorimetry/cie.h>
+#include <skinscreen/io/csv.h>
+#include <skinscreen/km/mixing.h>
+#include <skinscreen/lut/previewlut.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+namespace skinscreen {
+namespace {
+
+constexpr float kOff = std::numeric_limits<float>::quiet_NaN();
+
+Error invalid(const std::string& m) { return makeError(ErrorCode::InvalidArgument, m); }
+
+bool finitePositive(double v) { return std::isfinite(v) && v > 0; }
+
+// Time of a stop-to-stop move of length d at speed v (mm/s) and acceleration a: a trapezoid, or
+// a triangle when the move is too short to reach v.
+double moveSeconds(double d, double v, double a) {
+    if (d <= 0) return 0;
+    if (d < v * v / a) return 2.0 * std::sqrt(d / a);
+    return d / v + v / a;
+}
+
+} // namespace
+
+double MachineProfile::cartridgeOffset(std::string_view inkId) const {
+    for (const auto& [id, mm] : cartridgeZOffsetMm)
+        if (id == inkId) return mm;
+    return 0.0;
+}
+
+Status MachineProfile::validate() const {
+    auto need = [](bool ok, const std::string& what) { return ok ? Status() : Status(invalid("machine profile: " + what)); };
+    for (const Status& s : {need(finitePositive(bedWidthMm) && finitePositive(bedHeightMm) && bedWidthMm <= 2000 && bedHeightMm <= 2000,
+                                 "bed_mm must be two positive sizes up to 2000 mm"),
+                            need(pixelPitchMm >= 0.02 && pixelPitchMm <= 5, "pixel_pitch_mm must be 0.02-5"),
+                            need(lineSpacingMm >= 0.02 && lineSpacingMm <= 5, "line_spacing_mm must be 0.02-5"),
+                            need(finitePositive(tattooFeedMmPerMin) && finitePositive(maxFeedMmPerMin) && tattooFeedMmPerMin <= maxFeedMmPerMin,
+                                 "tattoo_feed_mm_per_min must be positive and not above max_feed_mm_per_min"),
+                            need(finitePositive(rapidMmPerMin) && finitePositive(zFeedMmPerMin) && zFeedMmPerMin <= maxFeedMmPerMin,
+                                 "rapid and Z feeds must be positive, Z feed not above the maximum"),
+                            need(finitePositive(zAccelMmPerS2) && finitePositive(xyAccelMmPerS2), "accelerations must be positive"),
+                            need(liftoff.minMm > 0 && liftoff.maxMm > liftoff.minMm && liftoff.maxMm < 20,
+                                 "liftoff limits must satisfy 0 < min < max < 20 mm"),
+                            need(std::isfinite(safeHeightMm) && safeHeightMm > liftoff.maxMm, "safe_height_mm must be above the largest liftoff"),
+                            need(std::isfinite(maxZMm) && maxZMm >= safeHeightMm, "max_z_mm must be at least the safe height"),
+                            need(zStepMm >= 0.001 && zStepMm <= 0.1 && zStepMm * 4 < pixelPitchMm, "z_step_mm must be 0.001-0.1 mm and well below the pixel pitch"),
+                            need(gunSpindleS > 0 && gunSpindleS <= 100000, "gun_spindle_s must be 1-100000"),
+                            need(gunSpinUpS >= 0 && gunSpinUpS <= 10, "gun_spin_up_s must be 0-10 s")})
+        if (!s) return s;
+    for (const auto& [id, mm] : cartridgeZOffsetMm)
+        if (!std::isfinite(mm) || std::abs(mm) > 1.0)
+            return invalid("machine profile: cartridge Z offset of ink '" + id + "' must be within +-1 mm");
+    return {};
+}
+
+std::size_t LiftoffMaps::inkedPixels(int ink) const {
+    std::size_t n = 0;
+    for (float l : liftoffMm[static_cast<std::size_t>(ink)])
+        n += std::isnan(l) ? 0 : 1;
+    return n;
+}
+
+Result<MachineGrid> machineGrid(int w, int h, const Placement& pl, const MachineProfile& profile) {
+    if (Status s = profile.validate(); !s) return s.error();
+    if (w <= 0 || h <= 0) return invalid("the design is empty");
+    if (!finitePositive(pl.widthMm) || !std::isfinite(pl.xMm) || !std::isfinite(pl.yMm))
+        return invalid("the design needs a positive width in mm and a finite position");
+    MachineGrid g;
+    g.heightMm = pl.widthMm * h / w;
+    g.columns = static_cast<int>(std::lround(pl.widthMm / profile.pixelPitchMm));
+    g.rows = static_cast<int>(std::lround(g.heightMm / profile.lineSpacingMm));
+    if (g.columns < 1 || g.rows < 1)
+        return invalid("the design is smaller than one needle footprint; make it larger");
+    const double wMm = g.columns * profile.pixelPitchMm, hMm = g.rows * profile.lineSpacingMm;
+    if (pl.xMm < 0 || pl.yMm < 0 || pl.xMm + wMm > profile.bedWidthMm + 1e-9 || pl.yMm + hMm > profile.bedHeightMm + 1e-9) {
+        std::ostringstream os;
+        os.precision(4);
+        os << "the design (" << wMm << " x " << hMm << " mm at " << pl.xMm << ", " << pl.yMm
+           << " mm) does not fit on the " << profile.bedWidthMm << " x " << profile.bedHeightMm
+           << " mm bed; make it smaller or move it";
+        return invalid(os.str());
+    }
+    return g;
+}
+
+Image resampleToGrid(const Image& src, int columns, int rows) {
+    Image out = Image::filled(columns, rows, 0, 0, 0, 0);
+    const double sx = double(src.width) / columns, sy = double(src.height) / rows;
+    for (int y = 0; y < rows; ++y) {
+        const double y0 = y * sy, y1 = (y + 1) * sy;
+        for (int x = 0; x < columns; ++x) {
+            const double x0 = x * sx, x1 = (x + 1) * sx;
+            double acc[4] = {0, 0, 0, 0}, area = 0;
+            for (int j = int(std::floor(y0)); j < int(std::ceil(y1)) && j < src.height; ++j) {
+                const double wy = std::min(y1, j + 1.0) - std::max(y0, double(j));
+                for (int i = int(std::floor(x0)); i < int(std::ceil(x1)) && i < src.width; ++i) {
+                    const double w = wy * (std::min(x1, i + 1.0) - std::max(x0, double(i)));
+                    const float* p = src.pixel(i, j);
+                    const double a = std::isfinite(p[3]) ? std::clamp(p[3], 0.f, 1.f) : 0.0;
+                    for (int c = 0; c < 3; ++c)
+                        acc[c] += w * a * (std::isfinite(p[c]) ? std::clamp(p[c], 0.f, 1.f) : 0.f);
+                    acc[3] += w * a;
+                    area += w;
+                }
+            }
+            float* o = out.pixel(x, y);
+            const double alpha = area > 0 ? acc[3] / area : 0;
+            for (int c = 0; c < 3; ++c)
+                o[c] = acc[3] > 0 ? float(acc[c] / acc[3]) : 0.f;
+            o[3] = float(alpha);
+        }
+    }
+    return out;
+}
+
+LiftoffMaps liftoffMapsFromDesign(const Image& g, const PreviewLut& lut, const Device& device,
+                                  const std::atomic<bool>* cancel) {
+    LiftoffMaps m;
+    m.width = g.width;
+    m.height = g.height;
+    for (const Ink& ink : device.inks) {
+        m.inkIds.push_back(ink.id);
+        m.inkNames.push_back(ink.name);
+        m.liftoffMm.emplace_back(g.pixelCount(), kOff);
+    }
+    float c[Device::kMaxInks];
+    double cd[Device::kMaxInks];
+    for (int y = 0; y < g.height; ++y) {
+        if (cancel && cancel->load()) break;
+        for (int x = 0; x < g.width; ++x) {
+            const float* p = g.pixel(x, y);
+            if (!(p[3] >= 0.5f)) continue;
+            sampleLutConcentrations(lut, p[0], p[1], p[2], c);
+            for (int k = 0; k < device.inkCount(); ++k) cd[k] = c[k];
+            const auto l = device.liftoffsFor(std::span<const double>(cd, static_cast<std::size_t>(device.inkCount())));
+            for (int k = 0; k < device.inkCount(); ++k)
+                if (l[static_cast<std::size_t>(k)])
+                    m.liftoffMm[static_cast<std::size_t>(k)][static_cast<std::size_t>(y) * g.width + x] = float(*l[static_cast<std::size_t>(k)]);
+        }
+    }
+    return m;
+}
+
+Result<LiftoffMaps> functionalInkMap(const Image& mask, const std::string& inkId, double liftoffMm,
+                                     const MachineProfile& profile) {
+    if (!(liftoffMm >= profile.liftoff.minMm && liftoffMm <= profile.liftoff.maxMm))
+        return invalid("the functional-ink liftoff must be within the machine's " + std::to_string(profile.liftoff.minMm) +
+                       "-" + std::to_string(profile.liftoff.maxMm) + " mm");
+    LiftoffMaps m;
+    m.width = mask.width;
+    m.height = mask.height;
+    m.inkIds = {inkId};
+    m.inkNames = {inkId + " (functional)"};
+    m.liftoffMm.emplace_back(mask.pixelCount(), kOff);
+    for (int y = 0; y < mask.height; ++y)
+        for (int x = 0; x < mask.width; ++x) {
+            const float* p = mask.pixel(x, y);
+            const double lum = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+            if (p[3] >= 0.5f && lum < 0.5)
+                m.liftoffMm[0][static_cast<std::size_t>(y) * mask.width + x] = float(liftoffMm);
+        }
+    return m;
+}
+
+double HeightMap::at(double x, double y) const {
+    if (nx <= 0 || ny <= 0) return 0;
+    const double fx = std::clamp((x - x0) / dx, 0.0, double(nx - 1));
+    const double fy = std::clamp((y - y0) / dy, 0.0, double(ny - 1));
+    const int i = std::min(int(fx), std::max(0, nx - 2)), j = std::min(int(fy), std::max(0, ny - 2));
+    const double tx = nx > 1 ? fx - i : 0, ty = ny > 1 ? fy - j : 0;
+    auto Z = [&](int a, int b) { return z[static_cast<std::size_t>(std::min(b, ny - 1)) * nx + std::min(a, nx - 1)]; };
+    return (1 - ty) * ((1 - tx) * Z(i, j) + tx * Z(i + 1, j)) + ty * ((1 - tx) * Z(i, j + 1) + tx * Z(i + 1, j + 1));
+}
+
+double HeightMap::maxZ() const { return z.empty() ? 0 : *std::max_element(z.begin(), z.end()); }
+double HeightMap::minZ() const { return z.empty() ? 0 : *std::min_element(z.begin(), z.end()); }
+
+namespace {
+
+Result<HeightMap> gridFromPoints(std::vector<std::array<double, 4>> pts, std::string_view source) {
+    // pts: x, y, z, line
+    const std::string src(source);
+    if (pts.size() < 4)
+        return makeError(ErrorCode::ParseError, src + ": a height map needs at least a 2 x 2 grid of points");
+    std::vector<double> xs, ys;
+    for (const auto& p : pts) { xs.push_back(p[0]); ys.push_back(p[1]); }
+    auto uniq = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        std::vector<double> u;
+        for (double a : v)
+            if (u.empty() || std::abs(a - u.back()) > 1e-6) u.push_back(a);
+        return u;
+    };
+    xs = uniq(xs);
+    ys = uniq(ys);
+    HeightMap h;
+    h.source = src;
+    h.nx = int(xs.size());
+    h.ny = int(ys.size());
+    if (h.nx < 2 || h.ny < 2 || std::size_t(h.nx) * h.ny != pts.size())
+        return makeError(ErrorCode::ParseError, src + ": the points are not a complete regular grid (" +
+                                                    std::to_string(xs.size()) + " x positions, " + std::to_string(ys.size()) +
+                                                    " y positions, " + std::to_string(pts.size()) + " points)");
+    h.x0 = xs.front();
+    h.y0 = ys.front();
+    h.dx = (xs.back() - xs.front()) / (h.nx - 1);
+    h.dy = (ys.back() - ys.front()) / (h.ny - 1);
+    for (int i = 0; i < h.nx; ++i)
+        if (std::abs(xs[std::size_t(i)] - (h.x0 + i * h.dx)) > 1e-3 * h.dx)
+            return makeError(ErrorCode::ParseError, src + ": x positions are not evenly spaced");
+    for (int j = 0; j < h.ny; ++j)
+        if (std::abs(ys[std::size_t(j)] - (h.y0 + j * h.dy)) > 1e-3 * h.dy)
+            return makeError(ErrorCode::ParseError, src + ": y positions are not evenly spaced");
+    h.z.assign(std::size_t(h.nx) * h.ny, std::numeric_limits<double>::quiet_NaN());
+    for (const auto& p : pts) {
+        const int i = int(std::lround((p[0] - h.x0) / h.dx)), j = int(std::lround((p[1] - h.y0) / h.dy));
+        double& z = h.z[std::size_t(j) * h.nx + i];
+        if (!std::isnan(z))
+            return makeError(ErrorCode::ParseError, src + ":" + std::to_string(int(p[3])) + ": a second point at the same x, y");
+        z = p[2];
+    }
+    const double span = h.maxZ() - h.minZ();
+    if (span > 20)
+        return makeError(ErrorCode::ParseError, src + ": the surface varies by " + std::to_string(span) +
+                                                    " mm; a height map in millimetres should vary by a few mm at most");
+    return h;
+}
+
+} // namespace
+
+Result<HeightMap> HeightMap::fromCsv(std::string_view text, std::string_view source) {
+    auto t = parseNumericCsv(text, source);
+    if (!t) return t.error();
+    const int cx = t->column("x_mm") >= 0 ? t->column("x_mm") : t->column("x");
+    const int cy = t->column("y_mm") >= 0 ? t->column("y_mm") : t->column("y");
+    const int cz = t->column("z_mm") >= 0 ? t->column("z_mm") : t->column("z");
+    const std::string src(source);
+    if (cx < 0 || cy < 0 || cz < 0)
+        return makeError(ErrorCode::ParseError, src + ": expected columns x_mm, y_mm, z_mm");
+    std::vector<std::array<double, 4>> pts;
+    for (std::size_t r = 0; r < t->rows.size(); ++r) {
+        const auto& row = t->rows[r];
+        const double x = row[std::size_t(cx)], y = row[std::size_t(cy)], z = row[std::size_t(cz)];
+        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || std::abs(z) > 100 || std::abs(x) > 5000 || std::abs(y) > 5000)
+            return makeError(ErrorCode::ParseError, src + ":" + std::to_string(t->lines[r]) +
+                                                        ": x, y and z must be finite millimetres (z within +-100)");
+        pts.push_back({x, y, z, double(t->lines[r])});
+    }
+    return gridFromPoints(std::move(pts), source);
+}
+
+Result<HeightMap> HeightMap::fromProbeReports(std::string_view log, std::string_view source) {
+    std::vector<std::array<double, 4>> pts;
+    int line = 0;
+    std::size_t pos = 0;
+    while (pos < log.size()) {
+        std::size_t end = log.find('\n', pos);
+        if (end == std::string_view::npos) end = log.size();
+        const std::string_view l = log.substr(pos, end - pos);
+        pos = end + 1;
+        ++line;
+        const std::size_t at = l.find("[PRB:");
+        if (at == std::string_view::npos) continue;
+        double x, y, z;
+        int ok = 0;
+        if (std::sscanf(std::string(l.substr(at)).c_str(), "[PRB:%lf,%lf,%lf:%d]", &x, &y, &z, &ok) != 4)
+            return makeError(ErrorCode::ParseError, std::string(source) + ":" + std::to_string(line) + ": malformed probe report");
+        if (ok != 1)
+            return makeError(ErrorCode::ParseError, std::string(source) + ":" + std::to_string(line) +
+                                                        ": the probe did not touch the surface there; check the probe and the grid");
+        pts.push_back({x, y, z, double(line)});
+    }
+    return gridFromPoints(std::move(pts), source);
+}
+
+std::vector<std::string> probeGridGcode(double x0, double y0, double width, double height, int nx, int ny,
+                                        const MachineProfile& profile, double probeDepthMm) {
+    std::vector<std::string> g = {"(Skin-Screen surface probe grid)", "G21 G90 G94", "M5"};
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "G0 Z%.3f", profile.safeHeightMm);
+    g.push_back(buf);
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            const double x = x0 + (nx > 1 ? width * i / (nx - 1) : 0), y = y0 + (ny > 1 ? height * j / (ny - 1) : 0);
+            std::snprintf(buf, sizeof buf, "G0 X%.3f Y%.3f", x, y);
+            g.push_back(buf);
+            std::snprintf(buf, sizeof buf, "G38.2 Z%.3f F%.0f", -probeDepthMm, std::min(60.0, profile.zFeedMmPerMin));
+            g.push_back(buf);
+            std::snprintf(buf, sizeof buf, "G0 Z%.3f", profile.safeHeightMm);
+            g.push_back(buf);
+        }
+    return g;
+}
+
+std::vector<int> lightToDarkOrder(const Device& device) {
+    const Mixer mixer(device, device.base, Colorimeter());
+    std::vector<std::pair<double, int>> L;
+    for (int k = 0; k < device.inkCount(); ++k) {
+        Concentrations c = Concentrations::Zero(device.inkCount());
+        c(k) = device.maxConcentration(k);
+        L.emplace_back(-mixer.lab(c).L, k);
+    }
+    std::stable_sort(L.begin(), L.end());
+    std::vector<int> order;
+    for (auto& [l, k] : L) order.push_back(k);
+    return order;
+}
+
+Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const MachineProfile& profile,
+                                               const ToolpathOptions& o, const std::atomic<bool>* cancel) {
+    if (Status s = profile.validate(); !s) return s.error();
+    if (maps.width <= 0 || maps.height <= 0 || maps.inkCount() == 0)
+        return invalid("nothing to tattoo: the liftoff maps are empty");
+    const double pitch = profile.pixelPitchMm, ls = profile.lineSpacingMm, step = profile.zStepMm;
+    const double wMm = maps.width * pitch, hMm = maps.height * ls;
+    if (o.originXMm < 0 || o.originYMm < 0 || o.originXMm + wMm > profile.bedWidthMm + 1e-9 ||
+        o.originYMm + hMm > profile.bedHeightMm + 1e-9)
+        return invalid("the design does not fit on the bed at its position; make it smaller or move it");
+    const HeightMap* hm = o.heightMap;
+    const double safeZ = (hm ? hm->maxZ() : 0.0) + profile.safeHeightMm;
+    if (safeZ > profile.maxZMm)
+        return invalid("the safe travel height above the highest surface point exceeds the Z travel (max_z_mm)");
+    std::vector<int> order = o.inkOrder;
+    if (order.empty()) {
+        order.resize(std::size_t(maps.inkCount()));
+        std::iota(order.begin(), order.end(), 0);
+    }
+    {
+        std::vector<int> seen(std::size_t(maps.inkCount()), 0);
+        for (int k : order) {
+            if (k < 0 || k >= maps.inkCount() || seen[std::size_t(k)]++)
+                return invalid("the ink order must name each ink at most once");
+        }
+    }
+    // Liftoffs: quantised to the machine's Z step (so equal-looking pixels merge into one move)
+    // and checked against the machine's limits: never a tattooing move outside them.
+    auto quantised = [&](float l) { return std::round(double(l) / step) * step; };
+    for (int k : order)
+        for (std::size_t i = 0; i < maps.liftoffMm[std::size_t(k)].size(); ++i) {
+            const float l = maps.liftoffMm[std::size_t(k)][i];
+            if (std::isnan(l)) continue;
+            const double q = quantised(l);
+            if (!std::isfinite(l) || q < profile.liftoff.minMm - 1e-9 || q > profile.liftoff.maxMm + 1e-9) {
+                std::ostringstream os;
+                os << "ink " << maps.inkIds[std::size_t(k)] << ", pixel (" << i % maps.width << ", " << i / maps.width
+                   << "): liftoff " << l << " mm is outside the machine's " << profile.liftoff.minMm << "-"
+                   << profile.liftoff.maxMm << " mm";
+                return invalid(os.str());
+            }
+        }
+    auto surf = [&](double x, double y) { return hm ? hm->at(x, y) : 0.0; };
+
+    std::vector<InkToolpath> out;
+    for (int k : order) {
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job generation cancelled");
+        InkToolpath path;
+        path.ink = k;
+        path.inkId = maps.inkIds[std::size_t(k)];
+        path.inkName = k < int(maps.inkNames.size()) ? maps.inkNames[std::size_t(k)] : path.inkId;
+        const double off = profile.cartridgeOffset(path.inkId);
+        const auto& L = maps.liftoffMm[std::size_t(k)];
+        double px = std::numeric_limits<double>::quiet_NaN(), py = px, pz = safeZ;
+        auto push = [&](Move m) {
+            const double d = std::isnan(px) ? 0.0 : std::sqrt((m.x - px) * (m.x - px) + (m.y - py) * (m.y - py) + (m.z - pz) * (m.z - pz));
+            if (m.kind == MoveKind::Tattoo) {
+                path.tattooLengthMm += d;
+                path.estimatedSeconds += d / (m.feed / 60.0);
+            } else if (m.kind == MoveKind::Travel) {
+                path.travelLengthMm += d;
+                path.estimatedSeconds += moveSeconds(d, profile.rapidMmPerMin / 60.0, profile.xyAccelMmPerS2);
+            } else if (m.kind == MoveKind::Plunge || m.kind == MoveKind::Retract) {
+                path.travelLengthMm += d;
+                path.estimatedSeconds += moveSeconds(d, profile.zFeedMmPerMin / 60.0, profile.zAccelMmPerS2);
+            } else if (m.kind == MoveKind::GunOn || m.kind == MoveKind::Dwell) {
+                path.estimatedSeconds += m.seconds;
+            }
+            if (m.kind == MoveKind::Travel || m.kind == MoveKind::Plunge || m.kind == MoveKind::Tattoo || m.kind == MoveKind::Retract) {
+                px = m.x; py = m.y; pz = m.z;
+            }
+            path.moves.push_back(m);
+        };
+        // A tattoo move to (x1, y) at liftoff l, split where the height map's grid lines cross
+        // it (bilinear is linear in x along a row between them, so each piece is exact).
+        auto tattooTo = [&](double x1, double y, double l, int row) {
+            if (hm && hm->nx > 1) {
+                const double x0 = px;
+                const double lo = std::min(x0, x1), hi = std::max(x0, x1);
+                std::vector<double> cuts;
+                for (int i = 0; i < hm->nx; ++i) {
+                    const double gx = hm->x0 + i * hm->dx;
+                    if (gx > lo + 1e-9 && gx < hi - 1e-9) cuts.push_back(gx);
+                }
+                if (x1 < x0) std::reverse(cuts.begin(), cuts.end());
+                for (double c : cuts) push({MoveKind::Tattoo, c, y, surf(c, y) + l + off, profile.tattooFeedMmPerMin, 0, row});
+            }
+            push({MoveKind::Tattoo, x1, y, surf(x1, y) + l + off, profile.tattooFeedMmPerMin, 0, row});
+        };
+        bool leftToRight = true;
+        for (int r = 0; r < maps.height; ++r) {
+            const float* rowL = L.data() + std::size_t(r) * maps.width;
+            std::vector<std::pair<int, int>> segs; // inclusive pixel ranges with ink
+            for (int x = 0; x < maps.width;) {
+                if (std::isnan(rowL[x])) { ++x; continue; }
+                int e = x;
+                while (e + 1 < maps.width && !std::isnan(rowL[e + 1])) ++e;
+                segs.emplace_back(x, e);
+                x = e + 1;
+            }
+            if (segs.empty()) continue; // rows with nothing to do are skipped
+            ++path.rows;
+            const int dir = leftToRight ? 1 : -1;
+            if (!leftToRight) {
+                std::reverse(segs.begin(), segs.end());
+                for (auto& s : segs) std::swap(s.first, s.second);
+            }
+            const double y = o.originYMm + (r + 0.5) * ls;
+            auto entry = [&](int c) { return o.originXMm + (dir > 0 ? c : c + 1) * pitch; };
+            auto exitEdge = [&](int c) { return o.originXMm + (dir > 0 ? c + 1 : c) * pitch; };
+            for (auto [a, b] : segs) {
+                const double xa = entry(a);
+                push({MoveKind::Travel, xa, y, safeZ, 0, 0, r});
+                push({MoveKind::GunOn, xa, y, safeZ, 0, profile.gunSpinUpS, r});
+                double l = quantised(rowL[a]);
+                push({MoveKind::Plunge, xa, y, surf(xa, y) + l + off, profile.zFeedMmPerMin, 0, r});
+                for (int c = a;;) {
+                    int e = c; // run of equal (quantised) liftoff
+                    while (e != b && quantised(rowL[e + dir]) == l) e += dir;
+                    path.pixels += std::size_t(std::abs(e - c) + 1);
+                    if (e == b) {
+                        tattooTo(exitEdge(e), y, l, r);
+                        break;
+                    }
+                    // Hold until the last step of the run, change height across that step and
+                    // the first step of the next pixel (method §1).
+                    tattooTo(exitEdge(e) - dir * step, y, l, r);
+                    const double ln = quantised(rowL[e + dir]);
+                    const double xn = exitEdge(e) + dir * step;
+                    push({MoveKind::Tattoo, xn, y, surf(xn, y) + ln + off, profile.tattooFeedMmPerMin, 0, r});
+                    l = ln;
+                    c = e + dir;
+                }
+                push({MoveKind::Retract, px, y, safeZ, profile.zFeedMmPerMin, 0, r});
+                push({MoveKind::GunOff, px, y, safeZ, 0, 0, r});
+                path.estimatedSeconds += 2 * (profile.tattooFeedMmPerMin / 60.0) / profile.xyAccelMmPerS2;
+            }
+            leftToRight = !leftToRight;
+        }
+        out.push_back(std::move(path));
+    }
+    return out;
+}
+
+} // namespace skinscreen

@@ -1,0 +1,236 @@
+#include <skinscreen/fabrication/gcode.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+namespace skinscreen {
+namespace {
+
+// Millimetres with at most three decimals (1 µm, below the machine's 10 µm step), trailing
+// zeros dropped: the G-code stays short.
+std::string mm(double v) {
+    char buf[32];
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, std::abs(v) < 5e-4 ? 0.0 : v, std::chars_format::fixed, 3);
+    if (ec != std::errc()) return "0";
+    char* e = end;
+    while (e > buf && e[-1] == '0') --e;
+    if (e > buf && e[-1] == '.') --e;
+    return std::string(buf, e);
+}
+
+std::string secs(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return buf;
+}
+
+// Keeps a GRBL comment printable and inside the line buffer.
+std::string commentSafe(std::string s, std::size_t max) {
+    for (char& c : s)
+        if (c == '(' || c == ')' || c == ';' || static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = ' ';
+    if (s.size() > max) s.resize(max);
+    return s;
+}
+
+} // namespace
+
+InkProgram gcodeForInk(const InkToolpath& path, const MachineProfile& profile, const HeightMap* hm,
+                       const std::string& previousInk) {
+    InkProgram prog;
+    auto& g = prog.lines;
+    const double safeZ = (hm ? hm->maxZ() : 0.0) + profile.safeHeightMm;
+    prog.operatorMessage = (previousInk.empty() ? std::string() : "Wipe off the surplus " + previousInk +
+                                                                      " ink (solvent, then degrease). ") +
+                           "Cover the skin with a thin, even film of " + path.inkName + " ink, then continue.";
+    g.push_back("(Skin-Screen Studio: ink " + commentSafe(path.inkId + " " + path.inkName, 40) + ")");
+    g.push_back("G21 G90 G94");
+    g.push_back("M5");
+    g.push_back("G0 Z" + mm(safeZ));
+    g.push_back("M0 (MSG," + commentSafe((previousInk.empty() ? "" : "clean " + previousInk + ", ") + "apply " + path.inkId + " ink", 50) + ")");
+    int motion = 0; // 0 G0, 1 G1
+    std::string sx, sy, sz = mm(safeZ); // the last written coordinates, as written
+    double feed = -1;
+    bool gun = false;
+    for (const Move& m : path.moves) {
+        switch (m.kind) {
+        case MoveKind::GunOn:
+            if (!gun) {
+                g.push_back("M3 S" + std::to_string(profile.gunSpindleS));
+                if (profile.gunSpinUpS > 0) g.push_back("G4 P" + secs(profile.gunSpinUpS));
+                gun = true;
+            }
+            continue;
+        case MoveKind::GunOff:
+            if (gun) g.push_back("M5");
+            gun = false;
+            continue;
+        case MoveKind::Dwell:
+            g.push_back("G4 P" + secs(m.seconds));
+            continue;
+        case MoveKind::Pause:
+            g.push_back("M0");
+            continue;
+        default: break;
+        }
+        const bool rapid = m.kind == MoveKind::Travel;
+        std::string line;
+        if (rapid != (motion == 0)) line = rapid ? "G0" : "G1";
+        motion = rapid ? 0 : 1;
+        std::string X = mm(m.x), Y = mm(m.y), Z = mm(m.z);
+        if (X != sx) line += (line.empty() ? "X" : " X") + X;
+        if (Y != sy) line += (line.empty() ? "Y" : " Y") + Y;
+        if (Z != sz) line += (line.empty() ? "Z" : " Z") + Z;
+        if (!rapid && m.feed != feed) {
+            char f[24];
+            std::snprintf(f, sizeof f, "%.0f", m.feed);
+            line += (line.empty() ? "F" : " F") + std::string(f);
+            feed = m.feed;
+        }
+        if (line.empty() || line == "G0" || line == "G1") continue; // no motion
+        if (rapid && line.find('X') != std::string::npos) prog.resumePoints.push_back(g.size());
+        g.push_back(std::move(line));
+        sx = std::move(X); sy = std::move(Y); sz = std::move(Z);
+    }
+    if (gun) g.push_back("M5");
+    g.push_back("G0 Z" + mm(safeZ));
+    return prog;
+}
+
+Result<GcodeLine> parseGrblLine(std::string_view line) {
+    GcodeLine out;
+    auto fail = [](const std::string& m) { return makeError(ErrorCode::ParseError, m); };
+    if (line.size() >= 80) return fail("longer than GRBL's 80-character line buffer");
+    std::string code;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (static_cast<unsigned char>(c) > 126 || (static_cast<unsigned char>(c) < 32 && c != '\t' && c != '\r'))
+            return fail("a byte GRBL does not accept");
+        if (c == '(') {
+            const std::size_t e = line.find(')', i);
+            if (e == std::string_view::npos) return fail("a comment without ')'");
+            const std::string_view body = line.substr(i + 1, e - i - 1);
+            if (body.size() >= 4 && (body.substr(0, 4) == "MSG," || body.substr(0, 4) == "msg,")) out.message = std::string(body.substr(4));
+            i = e;
+            continue;
+        }
+        if (c == ';') break;
+        if (c == ' ' || c == '\t' || c == '\r') continue;
+        code += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    unsigned seen = 0; // one bit per letter
+    int motionWords = 0;
+    for (std::size_t i = 0; i < code.size();) {
+        const char letter = code[i];
+        if (letter < 'A' || letter > 'Z') return fail(std::string("expected a letter, found '") + letter + "'");
+        std::size_t j = i + 1;
+        while (j < code.size() && (std::isdigit(static_cast<unsigned char>(code[j])) || code[j] == '.' || code[j] == '-' || code[j] == '+')) ++j;
+        double v = 0;
+        const char* b = code.data() + i + 1;
+        const char* e = code.data() + j;
+        if (b < e && *b == '+') ++b;
+        auto [p, ec] = std::from_chars(b, e, v);
+        if (j == i + 1 || ec != std::errc() || p != e || !std::isfinite(v))
+            return fail(std::string("word ") + letter + " has no valid number");
+        static const std::string allowed = "GMXYZFSPN";
+        if (allowed.find(letter) == std::string::npos) return fail(std::string("word ") + letter + " is not used by GRBL 1.1 here");
+        if (letter == 'G') {
+            static const double gs[] = {0, 1, 4, 17, 21, 38.2, 90, 91, 94};
+            if (std::none_of(std::begin(gs), std::end(gs), [&](double x) { return std::abs(x - v) < 1e-9; }))
+                return fail("G" + std::string(code.substr(i + 1, j - i - 1)) + " is not a GRBL 1.1 command this program may use");
+            if (v == 0 || v == 1 || std::abs(v - 38.2) < 1e-9) ++motionWords;
+        } else if (letter == 'M') {
+            if (v != 0 && v != 3 && v != 5) return fail("M" + std::string(code.substr(i + 1, j - i - 1)) + " is not expected");
+            if (seen & (1u << ('M' - 'A'))) return fail("two M words on one line");
+            seen |= 1u << ('M' - 'A');
+        } else {
+            if (seen & (1u << (letter - 'A'))) return fail(std::string("word ") + letter + " repeated");
+            seen |= 1u << (letter - 'A');
+        }
+        if (motionWords > 1) return fail("two motion commands on one line");
+        out.words.emplace_back(letter, v);
+        i = j;
+    }
+    out.empty = out.words.empty();
+    return out;
+}
+
+Status checkProgram(const std::vector<std::string>& lines, const MachineProfile& profile, const HeightMap* hm,
+                    double cartridgeOffsetMm) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    double x = nan, y = nan, z = nan, feed = nan;
+    bool mmUnits = false, absolute = false, gun = false, spindleSet = false;
+    int motion = -1;
+    const double safeZ = (hm ? hm->maxZ() : 0.0) + profile.safeHeightMm;
+    auto surf = [&](double px, double py) { return hm ? hm->at(px, py) : 0.0; };
+    for (std::size_t n = 0; n < lines.size(); ++n) {
+        auto fail = [&](const std::string& m) {
+            return Status(makeError(ErrorCode::InvalidArgument, "G-code line " + std::to_string(n + 1) + " '" + lines[n] + "': " + m));
+        };
+        auto parsed = parseGrblLine(lines[n]);
+        if (!parsed) return fail(parsed.error().message);
+        if (parsed->empty) continue;
+        double nx = x, ny = y, nz = z;
+        bool hasAxis = false, dwell = false;
+        for (auto [w, v] : parsed->words) {
+            switch (w) {
+            case 'G':
+                if (v == 21) mmUnits = true;
+                else if (v == 90) absolute = true;
+                else if (v == 91) return fail("incremental mode is not used by Skin-Screen jobs");
+                else if (v == 0 || v == 1) motion = int(v);
+                else if (v == 4) dwell = true;
+                else if (std::abs(v - 38.2) < 1e-9) return fail("probing belongs in a probe program, not a tattoo job");
+                break;
+            case 'M':
+                if (v == 3) gun = true;
+                else if (v == 5) gun = false;
+                break;
+            case 'S': spindleSet = v > 0; break;
+            case 'F':
+                if (!(v > 0) || v > profile.maxFeedMmPerMin + 1e-9) return fail("feed above the profile's limit");
+                feed = v;
+                break;
+            case 'X': nx = v; hasAxis = true; break;
+            case 'Y': ny = v; hasAxis = true; break;
+            case 'Z': nz = v; hasAxis = true; break;
+            default: break;
+            }
+        }
+        if (gun && !spindleSet) return fail("M3 without a gun speed (S)");
+        if (dwell || !hasAxis) continue;
+        if (!mmUnits || !absolute) return fail("motion before G21 and G90");
+        if (motion < 0) return fail("motion without G0 or G1");
+        if (motion == 1 && std::isnan(feed)) return fail("G1 without a feed rate");
+        auto changed = [](double a, double b) { return !(std::isnan(a) && std::isnan(b)) && a != b; };
+        if (std::isnan(z) && (std::isnan(nz) || changed(nx, x) || changed(ny, y)))
+            return fail("the first move must raise the needle (G0 Z…) alone");
+        if (!std::isnan(nx) && (nx < -1e-9 || nx > profile.bedWidthMm + 1e-9)) return fail("X outside the bed");
+        if (!std::isnan(ny) && (ny < -1e-9 || ny > profile.bedHeightMm + 1e-9)) return fail("Y outside the bed");
+        if (nz > profile.maxZMm + 1e-9) return fail("Z above the machine's travel");
+        const bool xyMotion = changed(nx, x) || changed(ny, y);
+        if (motion == 0 && gun) return fail("travel (G0) with the gun on");
+        if (motion == 0 && xyMotion && nz < safeZ - 1e-6) return fail("travel below the safe height");
+        if (!std::isnan(nx) && !std::isnan(ny)) {
+            // The tip along the move: at both ends (the tip and a flat surface are both linear
+            // along a move), and over a height map every quarter of its grid spacing.
+            const double len = std::isnan(x) ? 0 : std::hypot(nx - x, ny - y);
+            const int samples = hm ? std::max(1, int(std::ceil(len / (0.25 * std::min(hm->dx, hm->dy))))) : 1;
+            for (int s = 0; s <= samples; ++s) {
+                const double t = double(s) / samples;
+                const double px = std::isnan(x) ? nx : x + t * (nx - x), py = std::isnan(y) ? ny : y + t * (ny - y);
+                const double pz = std::isnan(z) ? nz : z + t * (nz - z);
+                if (pz - cartridgeOffsetMm < surf(px, py) + profile.liftoff.minMm - 1e-6)
+                    return fail("the needle would go below the minimum liftoff above the surface");
+            }
+        }
+        x = nx; y = ny; z = nz;
+    }
+    if (gun) return Status(makeError(ErrorCode::InvalidArgument, "the program ends with the gun on"));
+    return {};
+}
+
+} // namespace skinscreen

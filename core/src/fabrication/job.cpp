@@ -1,0 +1,258 @@
+#include <skinscreen/fabrication/job.h>
+
+#include <skinscreen/io/csv.h>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace skinscreen {
+
+double TattooJob::estimatedSeconds() const {
+    double s = 0;
+    for (const JobInk& i : inks) s += i.estimatedSeconds;
+    return s;
+}
+
+std::size_t TattooJob::gcodeBytes() const {
+    std::size_t b = 0;
+    for (const JobInk& i : inks)
+        for (const std::string& l : i.gcode) b += l.size() + 1;
+    return b;
+}
+
+std::size_t TattooJob::inkedPixels() const {
+    std::size_t n = 0;
+    for (const JobInk& i : inks) n += i.pixels;
+    return n;
+}
+
+Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profile, const Placement& placement,
+                           const JobOptions& o, const std::atomic<bool>* cancel) {
+    ToolpathOptions to;
+    to.inkOrder = o.inkOrder;
+    to.originXMm = placement.xMm;
+    to.originYMm = placement.yMm;
+    to.heightMap = o.heightMap;
+    auto paths = planToolpaths(maps, profile, to, cancel);
+    if (!paths) return paths.error();
+    TattooJob job;
+    job.profile = profile;
+    job.deviceName = o.deviceName;
+    job.substrateId = o.substrateId;
+    job.strategy = o.strategy;
+    job.designSource = o.designSource;
+    job.designSha1 = o.designSha1;
+    job.columns = maps.width;
+    job.rows = maps.height;
+    job.placement = placement;
+    job.placement.widthMm = maps.width * profile.pixelPitchMm;
+    job.heightMm = maps.height * profile.lineSpacingMm;
+    if (o.heightMap) {
+        job.surface = "height-map";
+        job.heightMap = *o.heightMap;
+        std::ostringstream os;
+        os.precision(3);
+        os << "liftoffs are added to the height map '" << o.heightMap->source << "' (" << o.heightMap->nx << " x "
+           << o.heightMap->ny << " points, " << o.heightMap->minZ() << " to " << o.heightMap->maxZ() << " mm)";
+        job.surfaceNote = os.str();
+    } else {
+        job.surface = "flat";
+        job.surfaceNote = "no height map: assumes a flat surface at Z = 0; set work zero on the skin surface";
+    }
+    std::string previous;
+    for (const InkToolpath& p : *paths) {
+        InkProgram prog = gcodeForInk(p, profile, o.heightMap, previous);
+        if (Status s = checkProgram(prog.lines, profile, o.heightMap, profile.cartridgeOffset(p.inkId)); !s)
+            return makeError(ErrorCode::InvalidArgument, "internal safety check failed for ink " + p.inkId + ": " +
+                                                             s.error().message + " (no job written; please report this)");
+        JobInk ink;
+        ink.id = p.inkId;
+        ink.name = p.inkName;
+        ink.operatorMessage = prog.operatorMessage;
+        ink.gcode = std::move(prog.lines);
+        ink.resumePoints = std::move(prog.resumePoints);
+        ink.estimatedSeconds = p.estimatedSeconds;
+        ink.tattooLengthMm = p.tattooLengthMm;
+        ink.travelLengthMm = p.travelLengthMm;
+        ink.pixels = p.pixels;
+        ink.rows = p.rows;
+        if (ink.pixels) {
+            job.inks.push_back(std::move(ink));
+            previous = p.inkName;
+        }
+    }
+    if (job.inks.empty())
+        return makeError(ErrorCode::InvalidArgument, "the design needs no ink on this skin (everything is transparent or matches the skin)");
+    return job;
+}
+
+std::string designHash(const Image& design) {
+    OIIO::ImageSpec spec(design.width, design.height, 4, OIIO::TypeDesc::FLOAT);
+    OIIO::ImageBuf buf(spec, const_cast<float*>(design.rgba.data()));
+    return OIIO::ImageBufAlgo::computePixelHashSHA1(buf);
+}
+
+namespace {
+
+using nlohmann::json;
+
+json profileJson(const MachineProfile& p) {
+    json offsets = json::object();
+    for (const auto& [id, mm] : p.cartridgeZOffsetMm) offsets[id] = mm;
+    return {{"name", p.name}, {"bed_mm", {p.bedWidthMm, p.bedHeightMm}}, {"pixel_pitch_mm", p.pixelPitchMm},
+            {"line_spacing_mm", p.lineSpacingMm}, {"tattoo_feed_mm_per_min", p.tattooFeedMmPerMin},
+            {"max_feed_mm_per_min", p.maxFeedMmPerMin}, {"rapid_mm_per_min", p.rapidMmPerMin},
+            {"z_feed_mm_per_min", p.zFeedMmPerMin}, {"z_accel_mm_per_s2", p.zAccelMmPerS2},
+            {"xy_accel_mm_per_s2", p.xyAccelMmPerS2}, {"liftoff_mm", {p.liftoff.minMm, p.liftoff.maxMm}},
+            {"safe_height_mm", p.safeHeightMm}, {"max_z_mm", p.maxZMm}, {"z_step_mm", p.zStepMm},
+            {"cartridge_z_offset_mm", offsets}, {"gun_spindle_s", p.gunSpindleS}, {"gun_spin_up_s", p.gunSpinUpS}};
+}
+
+} // namespace
+
+std::string jobToJson(const TattooJob& j) {
+    json inks = json::array();
+    for (const JobInk& i : j.inks)
+        inks.push_back({{"id", i.id}, {"name", i.name}, {"operator_message", i.operatorMessage},
+                        {"estimated_seconds", i.estimatedSeconds}, {"tattoo_length_mm", i.tattooLengthMm},
+                        {"travel_length_mm", i.travelLengthMm}, {"pixels", i.pixels}, {"rows", i.rows},
+                        {"resume_points", i.resumePoints}, {"gcode", i.gcode}});
+    json surface = {{"kind", j.surface}, {"note", j.surfaceNote}};
+    if (j.heightMap)
+        surface["height_map"] = {{"source", j.heightMap->source}, {"x0", j.heightMap->x0}, {"y0", j.heightMap->y0},
+                                 {"dx", j.heightMap->dx}, {"dy", j.heightMap->dy}, {"nx", j.heightMap->nx},
+                                 {"ny", j.heightMap->ny}, {"z", j.heightMap->z}};
+    json doc = {{"format", "skinscreen.job"}, {"version", kJobFormatVersion}, {"profile", profileJson(j.profile)},
+                {"device", j.deviceName}, {"substrate", j.substrateId}, {"strategy", j.strategy},
+                {"design", {{"source", j.designSource}, {"sha1", j.designSha1}, {"columns", j.columns}, {"rows", j.rows},
+                            {"width_mm", j.placement.widthMm}, {"height_mm", j.heightMm},
+                            {"origin_mm", {j.placement.xMm, j.placement.yMm}}}},
+                {"surface", surface}, {"estimated_seconds", j.estimatedSeconds()}, {"inks", inks}};
+    return doc.dump(1) + "\n";
+}
+
+Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
+    const std::string src(source);
+    json d;
+    try {
+        d = json::parse(text);
+    } catch (const json::parse_error& e) {
+        return makeError(ErrorCode::ParseError, src + ": not JSON (" + e.what() + ")");
+    }
+    std::string field;
+    try {
+        field = "format";
+        if (d.at("format").get<std::string>() != "skinscreen.job")
+            return makeError(ErrorCode::ParseError, src + ": not a Skin-Screen job file");
+        field = "version";
+        if (d.at("version").get<int>() > kJobFormatVersion)
+            return makeError(ErrorCode::Unsupported, src + ": written by a newer Skin-Screen Studio (job version " +
+                                                         std::to_string(d.at("version").get<int>()) + "); update the studio");
+        TattooJob j;
+        field = "profile";
+        const json& p = d.at("profile");
+        MachineProfile& m = j.profile;
+        m.name = p.at("name").get<std::string>();
+        m.bedWidthMm = p.at("bed_mm").at(0).get<double>();
+        m.bedHeightMm = p.at("bed_mm").at(1).get<double>();
+        m.pixelPitchMm = p.at("pixel_pitch_mm").get<double>();
+        m.lineSpacingMm = p.at("line_spacing_mm").get<double>();
+        m.tattooFeedMmPerMin = p.at("tattoo_feed_mm_per_min").get<double>();
+        m.maxFeedMmPerMin = p.at("max_feed_mm_per_min").get<double>();
+        m.rapidMmPerMin = p.at("rapid_mm_per_min").get<double>();
+        m.zFeedMmPerMin = p.at("z_feed_mm_per_min").get<double>();
+        m.zAccelMmPerS2 = p.at("z_accel_mm_per_s2").get<double>();
+        m.xyAccelMmPerS2 = p.at("xy_accel_mm_per_s2").get<double>();
+        m.liftoff = {p.at("liftoff_mm").at(0).get<double>(), p.at("liftoff_mm").at(1).get<double>()};
+        m.safeHeightMm = p.at("safe_height_mm").get<double>();
+        m.maxZMm = p.at("max_z_mm").get<double>();
+        m.zStepMm = p.at("z_step_mm").get<double>();
+        for (auto it = p.at("cartridge_z_offset_mm").begin(); it != p.at("cartridge_z_offset_mm").end(); ++it)
+            m.cartridgeZOffsetMm.emplace_back(it.key(), it.value().get<double>());
+        m.gunSpindleS = p.at("gun_spindle_s").get<int>();
+        m.gunSpinUpS = p.at("gun_spin_up_s").get<double>();
+        if (Status s = m.validate(); !s) return makeError(ErrorCode::ParseError, src + ": " + s.error().message);
+        field = "design";
+        const json& ds = d.at("design");
+        j.designSource = ds.at("source").get<std::string>();
+        j.designSha1 = ds.at("sha1").get<std::string>();
+        j.columns = ds.at("columns").get<int>();
+        j.rows = ds.at("rows").get<int>();
+        j.placement = {ds.at("width_mm").get<double>(), ds.at("origin_mm").at(0).get<double>(), ds.at("origin_mm").at(1).get<double>()};
+        j.heightMm = ds.at("height_mm").get<double>();
+        j.deviceName = d.value("device", "");
+        j.substrateId = d.value("substrate", "");
+        j.strategy = d.value("strategy", "");
+        field = "surface";
+        j.surface = d.at("surface").at("kind").get<std::string>();
+        j.surfaceNote = d.at("surface").at("note").get<std::string>();
+        if (d.at("surface").contains("height_map")) {
+            const json& h = d.at("surface").at("height_map");
+            HeightMap hm;
+            hm.source = h.at("source").get<std::string>();
+            hm.x0 = h.at("x0").get<double>(); hm.y0 = h.at("y0").get<double>();
+            hm.dx = h.at("dx").get<double>(); hm.dy = h.at("dy").get<double>();
+            hm.nx = h.at("nx").get<int>(); hm.ny = h.at("ny").get<int>();
+            hm.z = h.at("z").get<std::vector<double>>();
+            if (hm.nx < 2 || hm.ny < 2 || hm.z.size() != std::size_t(hm.nx) * hm.ny)
+                return makeError(ErrorCode::ParseError, src + ": surface.height_map: z must hold nx x ny values");
+            j.heightMap = hm;
+        }
+        const json& inks = d.at("inks");
+        for (std::size_t k = 0; k < inks.size(); ++k) {
+            field = "inks[" + std::to_string(k) + "]";
+            const json& i = inks[k];
+            JobInk ink;
+            ink.id = i.at("id").get<std::string>();
+            ink.name = i.at("name").get<std::string>();
+            ink.operatorMessage = i.at("operator_message").get<std::string>();
+            ink.gcode = i.at("gcode").get<std::vector<std::string>>();
+            ink.resumePoints = i.at("resume_points").get<std::vector<std::size_t>>();
+            ink.estimatedSeconds = i.at("estimated_seconds").get<double>();
+            ink.tattooLengthMm = i.at("tattoo_length_mm").get<double>();
+            ink.travelLengthMm = i.at("travel_length_mm").get<double>();
+            ink.pixels = i.at("pixels").get<std::size_t>();
+            ink.rows = i.at("rows").get<int>();
+            for (std::size_t r : ink.resumePoints)
+                if (r >= ink.gcode.size()) return makeError(ErrorCode::ParseError, src + ": " + field + ".resume_points: past the end of the G-code");
+            // A job file is checked again on load: an edited file must not move the needle
+            // outside the safe envelope.
+            const HeightMap* hm = j.heightMap ? &*j.heightMap : nullptr;
+            if (Status s = checkProgram(ink.gcode, j.profile, hm, j.profile.cartridgeOffset(ink.id)); !s)
+                return makeError(ErrorCode::ParseError, src + ": " + field + ": " + s.error().message);
+            j.inks.push_back(std::move(ink));
+        }
+        if (j.inks.empty()) return makeError(ErrorCode::ParseError, src + ": the job has no inks");
+        return j;
+    } catch (const json::exception& e) {
+        return makeError(ErrorCode::ParseError, src + ": field '" + field + "' is missing or has the wrong type (" + e.what() + ")");
+    }
+}
+
+Status saveJobFile(const std::string& path, const TattooJob& job) { return writeFileAtomically(path, jobToJson(job)); }
+
+Result<TattooJob> loadJobFile(const std::string& path) {
+    auto t = readTextFile(path, 1u << 30);
+    if (!t) return t.error();
+    return parseJobJson(*t, path);
+}
+
+std::string plainGcode(const TattooJob& job) {
+    std::string s = "(Skin-Screen Studio job: " + std::to_string(job.inks.size()) + " inks, design sha1 " + job.designSha1.substr(0, 12) + ")\n";
+    std::string note = job.surfaceNote.substr(0, 70);
+    for (char& c : note)
+        if (c == '(' || c == ')') c = ' ';
+    s += "(" + note + ")\n";
+    for (const JobInk& i : job.inks)
+        for (const std::string& l : i.gcode) {
+            s += l;
+            s += '\n';
+        }
+    return s;
+}
+
+} // namespace skinscreen
