@@ -17,6 +17,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/gamut/gamutmapper_test.cpp
         core/lut/previewlut_test.cpp
         core/calibration/calibration_test.cpp
+        core/fabrication/fabrication_test.cpp
     )
     target_link_libraries(core_tests PRIVATE skinscreen::core GTest::gtest_main
                           OpenImageIO::OpenImageIO PkgConfig::LCMS2 PkgConfig::OpenColorIO

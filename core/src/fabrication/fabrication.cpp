@@ -373,7 +373,8 @@ Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const Ma
         auto push = [&](Move m) {
             const double d = std::isnan(px) ? 0.0 : std::sqrt((m.x - px) * (m.x - px) + (m.y - py) * (m.y - py) + (m.z - pz) * (m.z - pz));
             if (m.kind == MoveKind::Tattoo) {
-                path.tattooLengthMm += d;
+                // The tattooed line's length (in XY); the time follows the feed along the path.
+                path.tattooLengthMm += std::isnan(px) ? 0.0 : std::hypot(m.x - px, m.y - py);
                 path.estimatedSeconds += d / (m.feed / 60.0);
             } else if (m.kind == MoveKind::Travel) {
                 path.travelLengthMm += d;

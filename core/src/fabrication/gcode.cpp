@@ -80,7 +80,8 @@ InkProgram gcodeForInk(const InkToolpath& path, const MachineProfile& profile, c
         std::string line;
         if (rapid != (motion == 0)) line = rapid ? "G0" : "G1";
         motion = rapid ? 0 : 1;
-        std::string X = mm(m.x), Y = mm(m.y), Z = mm(m.z);
+        // Needle heights are written rounded up to the µm, never below what was planned.
+        std::string X = mm(m.x), Y = mm(m.y), Z = mm(rapid ? m.z : std::ceil(m.z * 1000.0 - 1e-6) / 1000.0);
         if (X != sx) line += (line.empty() ? "X" : " X") + X;
         if (Y != sy) line += (line.empty() ? "Y" : " Y") + Y;
         if (Z != sz) line += (line.empty() ? "Z" : " Z") + Z;
@@ -91,7 +92,7 @@ InkProgram gcodeForInk(const InkToolpath& path, const MachineProfile& profile, c
             feed = m.feed;
         }
         if (line.empty() || line == "G0" || line == "G1") continue; // no motion
-        if (rapid && line.find('X') != std::string::npos) prog.resumePoints.push_back(g.size());
+        if (rapid && line.find_first_of("XY") != std::string::npos) prog.resumePoints.push_back(g.size());
         g.push_back(std::move(line));
         sx = std::move(X); sy = std::move(Y); sz = std::move(Z);
     }
@@ -223,7 +224,8 @@ Status checkProgram(const std::vector<std::string>& lines, const MachineProfile&
                 const double t = double(s) / samples;
                 const double px = std::isnan(x) ? nx : x + t * (nx - x), py = std::isnan(y) ? ny : y + t * (ny - y);
                 const double pz = std::isnan(z) ? nz : z + t * (nz - z);
-                if (pz - cartridgeOffsetMm < surf(px, py) + profile.liftoff.minMm - 1e-6)
+                // 1 µm of slack: coordinates are written to the µm (a tenth of a machine step).
+                if (pz - cartridgeOffsetMm < surf(px, py) + profile.liftoff.minMm - 1e-3)
                     return fail("the needle would go below the minimum liftoff above the surface");
             }
         }

@@ -1,0 +1,294 @@
+#include <skinscreen/fabrication/job.h>
+#include <skinscreen/library/library.h>
+#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/previewpipeline.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace skinscreen;
+
+namespace {
+
+constexpr float N = std::numeric_limits<float>::quiet_NaN();
+
+LiftoffMaps smallMaps() {
+    LiftoffMaps m;
+    m.width = 5;
+    m.height = 3;
+    m.inkIds = {"C", "M"};
+    m.inkNames = {"Cyan", "Magenta"};
+    m.liftoffMm = {{1.0f, 1.0f, 1.2f, N, 0.8f, N, N, N, N, N, 2.0f, 2.0f, 2.0f, 2.0f, 2.0f},
+                   {N, N, N, N, N, 0.5f, N, N, N, N, N, N, N, N, N}};
+    return m;
+}
+
+// The needle's tip along a program, replayed: positions at the end of every motion line.
+struct Replay {
+    std::vector<std::array<double, 3>> tattooEnds; // with the gun on and XY moving
+};
+
+} // namespace
+
+TEST(Fabrication, GoldenJobForASmallDesign) {
+    const MachineProfile profile;
+    auto job = buildJob(smallMaps(), profile, {1.045, 10, 10}, {});
+    ASSERT_TRUE(job.ok()) << job.error().message;
+    ASSERT_EQ(job->inks.size(), 2u);
+    // Row 0 left to right: a 2-pixel run at 1.0 mm merged into one move that ends one Z step
+    // before the pixel edge, the height change across the edge's two steps, the gap crossed at
+    // safe height with the gun off; row 1 has no cyan and is skipped; row 2 right to left.
+    const std::vector<std::string> expected = {
+        "(Skin-Screen Studio: ink C Cyan)", "G21 G90 G94", "M5", "G0 Z5", "M0 (MSG,apply C ink)",
+        "X10 Y10.095", "M3 S600", "G4 P0.50", "G1 Z1 F120", "X10.408 F300", "X10.428 Z1.2", "X10.627",
+        "Z5 F120", "M5", "G0 X10.836", "M3 S600", "G4 P0.50", "G1 Z0.8", "X11.045 F300", "Z5 F120", "M5",
+        "G0 Y10.473", "M3 S600", "G4 P0.50", "G1 Z2", "X10 F300", "Z5 F120", "M5", "G0 Z5"};
+    EXPECT_EQ(job->inks[0].gcode, expected);
+    EXPECT_EQ(job->inks[0].resumePoints, (std::vector<std::size_t>{5, 14, 21}));
+    EXPECT_EQ(job->inks[0].pixels, 9u);
+    EXPECT_EQ(job->inks[0].rows, 2);
+    // The second ink's pause names the cleaning of the first.
+    EXPECT_EQ(job->inks[1].gcode[4], "M0 (MSG,clean Cyan, apply M ink)");
+    EXPECT_NE(job->inks[1].operatorMessage.find("Wipe off the surplus Cyan"), std::string::npos);
+    EXPECT_NE(job->surfaceNote.find("flat"), std::string::npos);
+    // Time: 9 pixels of 0.209 mm at 5 mm/s plus travel, plunges and three 0.5 s spin-ups.
+    EXPECT_GT(job->inks[0].estimatedSeconds, 1.5 + 1.88 / 5);
+    EXPECT_LT(job->inks[0].estimatedSeconds, 30);
+    EXPECT_NEAR(job->inks[0].tattooLengthMm, 9 * 0.209, 0.05);
+}
+
+TEST(Fabrication, EveryLineIsAcceptedByAGrblParserAndBadLinesAreNot) {
+    auto job = buildJob(smallMaps(), MachineProfile{}, {1.045, 10, 10}, {});
+    ASSERT_TRUE(job.ok());
+    for (const JobInk& i : job->inks)
+        for (const std::string& l : i.gcode) {
+            auto p = parseGrblLine(l);
+            EXPECT_TRUE(p.ok()) << l;
+            EXPECT_LT(l.size(), 80u);
+        }
+    for (const char* bad : {"G1 X1 X2", "G0 G1 X1", "G2 X1 Y1 I1", "M7", "X1.2.3", "T1", "G1 X", "(open comment",
+                            "G1 X1 ; ok but", "Q5"}) {
+        if (std::string(bad) == "G1 X1 ; ok but") {
+            EXPECT_TRUE(parseGrblLine(bad).ok());
+            continue;
+        }
+        EXPECT_FALSE(parseGrblLine(bad).ok()) << bad;
+    }
+    EXPECT_FALSE(parseGrblLine(std::string(85, 'G')).ok());
+    auto msg = parseGrblLine("M0 (MSG,apply C ink)");
+    ASSERT_TRUE(msg.ok());
+    EXPECT_EQ(msg->message, "apply C ink");
+}
+
+TEST(Fabrication, TheSafetyCheckCatchesEveryViolation) {
+    const MachineProfile p;
+    const std::vector<std::string> head = {"G21 G90", "G0 Z5", "G0 X10 Y10"};
+    auto with = [&](std::vector<std::string> tail) {
+        std::vector<std::string> v = head;
+        v.insert(v.end(), tail.begin(), tail.end());
+        return v;
+    };
+    EXPECT_TRUE(checkProgram(with({"M3 S600", "G1 Z1 F120", "G1 X11 F300", "G1 Z5", "M5"}), p, nullptr, 0).ok());
+    struct Bad { std::vector<std::string> tail; const char* why; };
+    const Bad bad[] = {
+        {{"M3 S600", "G1 Z0.4 F120", "M5"}, "minimum liftoff"},
+        {{"M3 S600", "G1 Z1 F120", "G1 X11 Z0.3 F300", "M5"}, "minimum liftoff"},
+        {{"M3 S600", "G0 X20", "M5"}, "gun on"},
+        {{"G1 Z1 F120", "G0 X20"}, "safe height"},
+        {{"G0 X400"}, "outside the bed"},
+        {{"G0 Y-1"}, "outside the bed"},
+        {{"G1 X11 F9000"}, "feed"},
+        {{"G0 Z45"}, "Z above"},
+        {{"M3 S600", "G1 Z1 F120"}, "ends with the gun on"},
+        {{"G91", "G0 X1"}, "incremental"},
+    };
+    for (const Bad& b : bad) {
+        const Status s = checkProgram(with(b.tail), p, nullptr, 0);
+        ASSERT_FALSE(s.ok()) << b.why;
+        EXPECT_NE(s.error().message.find(b.why), std::string::npos) << s.error().message;
+    }
+    EXPECT_FALSE(checkProgram({"G0 X1 Y1"}, p, nullptr, 0).ok()); // before G21/G90
+    EXPECT_FALSE(checkProgram({"G21 G90", "G0 X1 Y1"}, p, nullptr, 0).ok()); // first move not Z
+    // A longer cartridge (offset) must be commanded higher.
+    EXPECT_FALSE(checkProgram(with({"M3 S600", "G1 Z0.55 F120", "G1 Z5", "M5"}), p, nullptr, 0.1).ok());
+}
+
+TEST(Fabrication, InvariantsHoldOnRandomDesignsWithAndWithoutAHeightMap) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(0, 1);
+    HeightMap hm;
+    hm.x0 = 0; hm.y0 = 0; hm.dx = 3; hm.dy = 2; hm.nx = 12; hm.ny = 12;
+    for (int i = 0; i < hm.nx * hm.ny; ++i) hm.z.push_back(0.8 * std::sin(i * 0.7) + 0.3);
+    hm.source = "test";
+    for (int trial = 0; trial < 40; ++trial) {
+        MachineProfile p;
+        p.cartridgeZOffsetMm = {{"C", 0.1 * (u(rng) - 0.5)}, {"K", 0.05}};
+        LiftoffMaps m;
+        m.width = 3 + int(u(rng) * 40);
+        m.height = 2 + int(u(rng) * 30);
+        m.inkIds = {"C", "M", "Y", "K"};
+        m.inkNames = m.inkIds;
+        const float density = u(rng);
+        for (int k = 0; k < 4; ++k) {
+            std::vector<float> l(std::size_t(m.width) * m.height);
+            for (float& v : l) v = u(rng) < density ? 0.5f + 1.9f * std::floor(u(rng) * 5) / 4 : N;
+            m.liftoffMm.push_back(l);
+        }
+        const bool useMap = trial % 2 == 1;
+        JobOptions o;
+        o.heightMap = useMap ? &hm : nullptr;
+        o.inkOrder = {3, 1, 0, 2};
+        const Placement pl{m.width * p.pixelPitchMm, 1 + u(rng) * 20, 1 + u(rng) * 10};
+        auto job = buildJob(m, p, pl, o);
+        if (!job.ok()) {
+            EXPECT_NE(job.error().message.find("no ink"), std::string::npos) << job.error().message;
+            continue;
+        }
+        for (const JobInk& ink : job->inks) {
+            // The generator checked itself; check again independently, and replay: every
+            // tattooing end point is at or above surface + minimum liftoff at the tip.
+            EXPECT_TRUE(checkProgram(ink.gcode, p, o.heightMap, p.cartridgeOffset(ink.id)).ok());
+            double x = NAN, y = NAN, z = NAN;
+            bool gun = false, g0 = true;
+            for (const std::string& line : ink.gcode) {
+                auto g = parseGrblLine(line);
+                ASSERT_TRUE(g.ok());
+                bool moved = false;
+                for (auto [w, v] : g->words) {
+                    if (w == 'M') gun = v == 3;
+                    if (w == 'G' && (v == 0 || v == 1)) g0 = v == 0;
+                    if (w == 'X') { x = v; moved = true; }
+                    if (w == 'Y') { y = v; moved = true; }
+                    if (w == 'Z') { z = v; moved = true; }
+                    if (w == 'F') EXPECT_LE(v, p.maxFeedMmPerMin);
+                }
+                if (!moved) continue;
+                EXPECT_FALSE(g0 && gun) << line;
+                if (!std::isnan(x)) {
+                    EXPECT_GE(x, 0);
+                    EXPECT_LE(x, p.bedWidthMm);
+                    EXPECT_GE(y, 0);
+                    EXPECT_LE(y, p.bedHeightMm);
+                    const double surf = o.heightMap ? hm.at(x, y) : 0.0;
+                    EXPECT_GE(z - p.cartridgeOffset(ink.id), surf + p.liftoff.minMm - 1e-3) << line; // written to the µm
+                }
+            }
+            EXPECT_FALSE(gun);
+        }
+    }
+}
+
+TEST(Fabrication, HeightMapsFromCsvAndProbeReports) {
+    auto h = HeightMap::fromCsv("x_mm,y_mm,z_mm\n0,0,0\n10,0,1\n0,10,0.5\n10,10,1.5\n", "surface.csv");
+    ASSERT_TRUE(h.ok()) << h.error().message;
+    EXPECT_NEAR(h->at(5, 5), 0.75, 1e-12);
+    EXPECT_NEAR(h->at(-5, 0), 0.0, 1e-12); // held beyond
+    auto missing = HeightMap::fromCsv("x_mm,y_mm,z_mm\n0,0,0\n10,0,1\n0,10,0.5\n", "s.csv");
+    ASSERT_FALSE(missing.ok());
+    EXPECT_NE(missing.error().message.find("grid"), std::string::npos);
+    auto nan = HeightMap::fromCsv("x_mm,y_mm,z_mm\n0,0,0\n10,0,\n0,10,0.5\n10,10,1\n", "s.csv");
+    ASSERT_FALSE(nan.ok());
+    EXPECT_NE(nan.error().message.find("s.csv:3"), std::string::npos);
+    auto probe = HeightMap::fromProbeReports("ok\n[PRB:0.000,0.000,-1.000:1]\nok\n[PRB:5.000,0.000,-1.200:1]\n"
+                                             "[PRB:0.000,5.000,-0.900:1]\n[PRB:5.000,5.000,-1.100:1]\n", "probe.log");
+    ASSERT_TRUE(probe.ok()) << probe.error().message;
+    EXPECT_NEAR(probe->at(2.5, 2.5), -1.05, 1e-9);
+    EXPECT_FALSE(HeightMap::fromProbeReports("[PRB:0,0,-1:0]\n", "p.log").ok());
+    const auto g = probeGridGcode(0, 0, 10, 10, 3, 3, MachineProfile{});
+    EXPECT_EQ(std::count_if(g.begin(), g.end(), [](const std::string& l) { return l.rfind("G38.2", 0) == 0; }), 9);
+    // Liftoffs ride on the map: every tattoo Z is surface + liftoff.
+    LiftoffMaps m = smallMaps();
+    JobOptions o;
+    o.heightMap = &*h;
+    auto job = buildJob(m, MachineProfile{}, {1.045, 2, 2}, o);
+    ASSERT_TRUE(job.ok()) << job.error().message;
+    EXPECT_NE(job->surfaceNote.find("surface.csv"), std::string::npos);
+    EXPECT_NE(job->inks[0].gcode[3], "G0 Z5"); // safe height above the highest point
+}
+
+TEST(Fabrication, RefusesWhatIsUnsafeOrDoesNotFit) {
+    const MachineProfile p;
+    LiftoffMaps m = smallMaps();
+    m.liftoffMm[0][0] = 0.3f;
+    auto low = buildJob(m, p, {1.045, 10, 10}, {});
+    ASSERT_FALSE(low.ok());
+    EXPECT_NE(low.error().message.find("outside the machine's"), std::string::npos);
+    EXPECT_FALSE(buildJob(smallMaps(), p, {1.045, 299.5, 10}, {}).ok());
+    EXPECT_FALSE(machineGrid(100, 100, {400, 0, 0}, p).ok());
+    EXPECT_FALSE(machineGrid(100, 100, {NAN, 0, 0}, p).ok());
+    auto g = machineGrid(1500, 900, {299.9, 0, 0}, p); // a full-bed design
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    EXPECT_EQ(g->columns, 1435);
+    EXPECT_EQ(g->rows, 952);
+    MachineProfile bad = p;
+    bad.safeHeightMm = 1.0; // below the largest liftoff
+    EXPECT_FALSE(bad.validate().ok());
+    JobOptions twice;
+    twice.inkOrder = {0, 0};
+    EXPECT_FALSE(buildJob(smallMaps(), p, {1.045, 10, 10}, twice).ok());
+}
+
+TEST(Fabrication, DesignsBecomeLiftoffMapsAndFunctionalInkMasks) {
+    const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-03"), MappingStrategy::Direct);
+    auto lut = bakeLut(pipe, 9);
+    ASSERT_TRUE(lut.ok());
+    Image design = Image::filled(40, 20, 0.1f, 0.3f, 0.8f, 1.f);
+    for (int y = 0; y < 20; ++y) design.pixel(0, y)[3] = 0.f;
+    const Image grid = resampleToGrid(design, 20, 10);
+    EXPECT_NEAR(grid.pixel(5, 5)[2], 0.8f, 1e-5);
+    EXPECT_NEAR(grid.pixel(0, 5)[3], 0.5f, 1e-5); // half the footprint is transparent
+    const LiftoffMaps maps = liftoffMapsFromDesign(grid, *lut, referenceDevice());
+    ASSERT_EQ(maps.inkCount(), 4);
+    EXPECT_GT(maps.inkedPixels(0), 150u); // a blue needs cyan
+    for (int k = 0; k < 4; ++k)
+        for (float l : maps.liftoffMm[std::size_t(k)])
+            if (!std::isnan(l)) {
+                EXPECT_GE(l, 0.5f);
+                EXPECT_LE(l, 2.4f);
+            }
+    const std::vector<int> order = lightToDarkOrder(referenceDevice());
+    EXPECT_EQ(order.front(), 2); // yellow first
+    EXPECT_EQ(order.back(), 3);  // black last
+    Image mask = Image::filled(10, 4, 1, 1, 1, 1);
+    for (int x = 2; x < 8; ++x) { float* p = mask.pixel(x, 1); p[0] = p[1] = p[2] = 0; }
+    auto f = functionalInkMap(mask, "Ag", 1.2, MachineProfile{});
+    ASSERT_TRUE(f.ok());
+    EXPECT_EQ(f->inkedPixels(0), 6u);
+    EXPECT_FALSE(functionalInkMap(mask, "Ag", 0.2, MachineProfile{}).ok());
+    auto job = buildJob(*f, MachineProfile{}, {2.09, 5, 5}, {});
+    ASSERT_TRUE(job.ok());
+    EXPECT_EQ(job->inks.size(), 1u);
+}
+
+TEST(Fabrication, JobFilesRoundTripAndEditedUnsafeJobsAreRefused) {
+    auto job = buildJob(smallMaps(), MachineProfile{}, {1.045, 10, 10}, {});
+    ASSERT_TRUE(job.ok());
+    job->designSha1 = designHash(Image::filled(2, 2, 0.5f, 0.5f, 0.5f, 1));
+    EXPECT_EQ(job->designSha1.size(), 40u);
+    const std::string text = jobToJson(*job);
+    auto back = parseJobJson(text, "job.json");
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(back->inks[0].gcode, job->inks[0].gcode);
+    EXPECT_EQ(back->designSha1, job->designSha1);
+    EXPECT_EQ(jobToJson(*back), text);
+    std::string unsafe = text;
+    const std::size_t at = unsafe.find("\"G1 Z1 F120\"");
+    ASSERT_NE(at, std::string::npos);
+    unsafe.replace(at, 12, "\"G1 Z0 F120\"");
+    auto refused = parseJobJson(unsafe, "edited.json");
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("minimum liftoff"), std::string::npos);
+    EXPECT_FALSE(parseJobJson("{\"format\":\"skinscreen.job\",\"version\":1}", "x.json").ok());
+    EXPECT_FALSE(parseJobJson("not json", "x.json").ok());
+    const std::string nc = plainGcode(*job);
+    std::vector<std::string> lines;
+    std::size_t pos = 0;
+    while (pos < nc.size()) {
+        const std::size_t e = nc.find('\n', pos);
+        lines.push_back(nc.substr(pos, e - pos));
+        pos = e + 1;
+    }
+    EXPECT_TRUE(checkProgram(lines, MachineProfile{}, nullptr, 0).ok());
+}
