@@ -48,5 +48,8 @@ int cmdTarget(const QStringList& args);
 int cmdVirtualLab(const QStringList& args);
 int cmdCalibrate(const QStringList& args);
 int cmdFitSkin(const QStringList& args);
+// The fabrication commands (cli_fabrication.cpp).
+int cmdGcode(const QStringList& args);
+int cmdProbeGrid(const QStringList& args);
 
 } // namespace skinscreen::app

@@ -58,7 +58,8 @@ endif()
 if(SKINSCREEN_BUILD_BENCHMARKS)
     add_executable(skinscreen_benchmarks benchmarks/separation_benchmark.cpp
                                          benchmarks/lut_benchmark.cpp
-                                         benchmarks/calibration_benchmark.cpp)
+                                         benchmarks/calibration_benchmark.cpp
+                                         benchmarks/fabrication_benchmark.cpp)
     target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main
                           PkgConfig::LCMS2)
 endif()

@@ -7,6 +7,7 @@ add_library(skinscreen_ui STATIC
     gamutplot.cpp gamutplot.h
     calibrationplots.cpp calibrationplots.h
     calibrationwizard.cpp calibrationwizard.h
+    fabricationtask.cpp fabricationtask.h
     mainwindow.cpp mainwindow.h
     previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h

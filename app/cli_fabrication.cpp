@@ -1,0 +1,167 @@
+// The fabrication commands: gcode (a design to a machine job) and probe-grid.
+
+#include "clisupport.h"
+
+#include <designloader.h>
+#include <fabricationtask.h>
+
+#include <skinscreen/io/csv.h>
+#include <skinscreen/library/library.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+namespace skinscreen::app {
+
+int cmdGcode(const QStringList& args) {
+    QCommandLineParser p;
+    p.addPositionalArgument(QStringLiteral("IN"), QStringLiteral("The design (PNG, JPEG, TIFF, PSD, SVG…), or with --functional-ink a mask."));
+    p.addOption({QStringLiteral("width-mm"), QStringLiteral("Physical width of the design; its height follows the aspect."), QStringLiteral("MM")});
+    p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The job file to write (JSON)."), QStringLiteral("JOB")});
+    p.addOption({QStringLiteral("substrate"), QStringLiteral("Skin: library id or substrate file (default monk-03)."), QStringLiteral("ID|FILE"), QStringLiteral("monk-03")});
+    p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON (default: the reference device)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("strategy"), QStringLiteral("Gamut mapping: direct (default), adapted, morph, sgck, hpminde, none."), QStringLiteral("NAME"), QStringLiteral("direct")});
+    p.addOption({QStringLiteral("x-mm"), QStringLiteral("Left edge on the bed (default 10)."), QStringLiteral("MM"), QStringLiteral("10")});
+    p.addOption({QStringLiteral("y-mm"), QStringLiteral("Top edge on the bed (default 10)."), QStringLiteral("MM"), QStringLiteral("10")});
+    p.addOption({QStringLiteral("ink-order"), QStringLiteral("Ink ids in tattooing order, e.g. Y,M,C,K (default: light to dark)."), QStringLiteral("IDS")});
+    p.addOption({QStringLiteral("height-map"), QStringLiteral("Surface scan: CSV x_mm,y_mm,z_mm on a regular grid."), QStringLiteral("CSV")});
+    p.addOption({QStringLiteral("probe-log"), QStringLiteral("Surface from GRBL probe reports ([PRB:…]) of a probe-grid run."), QStringLiteral("LOG")});
+    p.addOption({QStringLiteral("functional-ink"), QStringLiteral("Functional-ink mode: tattoo the mask with this ink id at --functional-liftoff-mm."), QStringLiteral("ID")});
+    p.addOption({QStringLiteral("functional-liftoff-mm"), QStringLiteral("The constant liftoff of the functional ink (default 1.0)."), QStringLiteral("MM"), QStringLiteral("1.0")});
+    p.addOption({QStringLiteral("pitch-mm"), QStringLiteral("Pixel pitch along a row (default 0.209)."), QStringLiteral("MM"), QStringLiteral("0.209")});
+    p.addOption({QStringLiteral("line-spacing-mm"), QStringLiteral("Zig-zag line spacing (default 0.189)."), QStringLiteral("MM"), QStringLiteral("0.189")});
+    p.addOption({QStringLiteral("feed-mm-s"), QStringLiteral("Tattooing speed (default 5)."), QStringLiteral("MM_PER_S"), QStringLiteral("5")});
+    p.addOption({QStringLiteral("cartridge-offset"), QStringLiteral("INK=MM: that cartridge's needle is MM longer (repeatable)."), QStringLiteral("INK=MM")});
+    p.addOption({QStringLiteral("nc"), QStringLiteral("Also write plain G-code for other senders (UGS, cncjs, Candle)."), QStringLiteral("FILE.nc")});
+    p.addOption({QStringLiteral("preview"), QStringLiteral("Also draw what the needle will do, per ink (PNG)."), QStringLiteral("FILE.png")});
+    p.addOption({QStringLiteral("json"), QStringLiteral("Print the job summary as JSON.")});
+    int code = 0;
+    if (!parse(p, args, QStringLiteral("Turns a design into a tattoo job: resampled to the machine grid, separated into "
+                                       "per-ink liftoffs on the skin, zig-zag toolpaths per ink (light to dark), GRBL "
+                                       "G-code with a pause between inks, time and length estimates, checked against "
+                                       "the safety invariants (method 1, 8)."), code))
+        return code;
+    if (p.positionalArguments().size() != 1 || !p.isSet(QStringLiteral("width-mm")) || !p.isSet(QStringLiteral("output")))
+        return fail(QStringLiteral("gcode needs IN, --width-mm W and -o JOB"));
+    bool ok[7] = {};
+    ui::JobRequest r;
+    r.placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&ok[0]);
+    r.placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&ok[1]);
+    r.placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&ok[2]);
+    r.profile.pixelPitchMm = p.value(QStringLiteral("pitch-mm")).toDouble(&ok[3]);
+    r.profile.lineSpacingMm = p.value(QStringLiteral("line-spacing-mm")).toDouble(&ok[4]);
+    r.profile.tattooFeedMmPerMin = 60.0 * p.value(QStringLiteral("feed-mm-s")).toDouble(&ok[5]);
+    const double fl = p.value(QStringLiteral("functional-liftoff-mm")).toDouble(&ok[6]);
+    for (bool b : ok)
+        if (!b) return fail(QStringLiteral("--width-mm, --x-mm, --y-mm, --pitch-mm, --line-spacing-mm, --feed-mm-s and --functional-liftoff-mm take numbers"));
+    for (const QString& c : p.values(QStringLiteral("cartridge-offset"))) {
+        const QStringList kv = c.split(QLatin1Char('='));
+        bool okv = false;
+        const double v = kv.value(1).toDouble(&okv);
+        if (kv.size() != 2 || !okv) return fail(QStringLiteral("--cartridge-offset takes INK=MM, e.g. C=0.1"));
+        r.profile.cartridgeZOffsetMm.emplace_back(kv[0].toStdString(), v);
+    }
+    const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
+    if (!strategy) return fail(QStringLiteral("unknown --strategy '%1'").arg(p.value(QStringLiteral("strategy"))));
+    r.strategy = *strategy;
+    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
+    if (!device) return fail(device.error());
+    r.device = *device;
+    auto substrate = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
+    if (!substrate) return fail(substrate.error());
+    r.substrate = *substrate;
+    if (p.isSet(QStringLiteral("ink-order")))
+        for (const QString& id : p.value(QStringLiteral("ink-order")).split(QLatin1Char(','), Qt::SkipEmptyParts))
+            r.inkOrder.push_back(id.trimmed().toStdString());
+    if (p.isSet(QStringLiteral("height-map")) && p.isSet(QStringLiteral("probe-log")))
+        return fail(QStringLiteral("use --height-map or --probe-log, not both"));
+    for (const QString opt : {QStringLiteral("height-map"), QStringLiteral("probe-log")}) {
+        if (!p.isSet(opt)) continue;
+        const std::string path = p.value(opt).toStdString();
+        auto text = readTextFile(path, 64u << 20);
+        if (!text) return fail(text.error());
+        auto hm = opt == QLatin1String("height-map") ? HeightMap::fromCsv(*text, path) : HeightMap::fromProbeReports(*text, path);
+        if (!hm) return fail(hm.error());
+        r.heightMap = *hm;
+    }
+    if (p.isSet(QStringLiteral("functional-ink")))
+        r.functionalInk = std::make_pair(p.value(QStringLiteral("functional-ink")).toStdString(), fl);
+    const QString in = p.positionalArguments().front();
+    r.designSource = in;
+    auto design = ui::loadDesign(in);
+    if (!design) return fail(design.error());
+    auto job = ui::buildJobBlocking(*design, r);
+    if (!job) return fail(job.error());
+    const QString outPath = p.value(QStringLiteral("output"));
+    if (Status s = saveJobFile(outPath.toStdString(), *job); !s) return fail(s.error());
+    if (p.isSet(QStringLiteral("nc")))
+        if (Status s = writeFileAtomically(p.value(QStringLiteral("nc")).toStdString(), plainGcode(*job)); !s) return fail(s.error());
+    if (p.isSet(QStringLiteral("preview"))) {
+        QSaveFile f(p.value(QStringLiteral("preview")));
+        const QImage img = ui::renderJobPreview(*job, -1, QSize(360 * int(job->inks.size()), 420));
+        if (!f.open(QIODevice::WriteOnly) || !img.save(&f, "PNG") || !f.commit())
+            return fail(QStringLiteral("cannot write '%1': %2").arg(f.fileName(), f.errorString()));
+    }
+    const double bytesPerPixel = double(job->gcodeBytes()) / double(std::max<std::size_t>(1, job->inkedPixels()));
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonArray inks;
+        for (const JobInk& i : job->inks)
+            inks.append(QJsonObject{{QStringLiteral("id"), QString::fromStdString(i.id)},
+                                    {QStringLiteral("estimated_seconds"), i.estimatedSeconds},
+                                    {QStringLiteral("tattoo_length_mm"), i.tattooLengthMm},
+                                    {QStringLiteral("travel_length_mm"), i.travelLengthMm},
+                                    {QStringLiteral("pixels"), double(i.pixels)}, {QStringLiteral("rows"), i.rows},
+                                    {QStringLiteral("lines"), double(i.gcode.size())}});
+        out(QString::fromUtf8(QJsonDocument(QJsonObject{
+            {QStringLiteral("job"), outPath}, {QStringLiteral("columns"), job->columns}, {QStringLiteral("rows"), job->rows},
+            {QStringLiteral("width_mm"), job->placement.widthMm}, {QStringLiteral("height_mm"), job->heightMm},
+            {QStringLiteral("surface"), QString::fromStdString(job->surface)},
+            {QStringLiteral("surface_note"), QString::fromStdString(job->surfaceNote)},
+            {QStringLiteral("estimated_seconds"), job->estimatedSeconds()},
+            {QStringLiteral("gcode_bytes"), double(job->gcodeBytes())},
+            {QStringLiteral("bytes_per_inked_pixel"), bytesPerPixel}, {QStringLiteral("inks"), inks}}).toJson()));
+    } else {
+        out(QStringLiteral("%1 x %2 machine pixels (%3 x %4 mm at %5, %6 mm); %7\n")
+                .arg(job->columns).arg(job->rows).arg(num(job->placement.widthMm, 1), num(job->heightMm, 1),
+                     num(job->placement.xMm, 1), num(job->placement.yMm, 1), QString::fromStdString(job->surfaceNote)));
+        for (const JobInk& i : job->inks)
+            out(QStringLiteral("  ink %1: %2 pixels in %3 rows, %4 mm tattooed, about %5\n")
+                    .arg(QString::fromStdString(i.id)).arg(i.pixels).arg(i.rows).arg(num(i.tattooLengthMm, 0), ui::formatDuration(i.estimatedSeconds)));
+        out(QStringLiteral("total about %1; %2 bytes of G-code (%3 per inked pixel); wrote %4\n")
+                .arg(ui::formatDuration(job->estimatedSeconds())).arg(job->gcodeBytes()).arg(num(bytesPerPixel, 2), outPath));
+    }
+    return 0;
+}
+
+int cmdProbeGrid(const QStringList& args) {
+    QCommandLineParser p;
+    p.addOption({QStringLiteral("x-mm"), QStringLiteral("Left edge (default 10)."), QStringLiteral("MM"), QStringLiteral("10")});
+    p.addOption({QStringLiteral("y-mm"), QStringLiteral("Top edge (default 10)."), QStringLiteral("MM"), QStringLiteral("10")});
+    p.addOption({QStringLiteral("width-mm"), QStringLiteral("Grid width."), QStringLiteral("MM")});
+    p.addOption({QStringLiteral("height-mm"), QStringLiteral("Grid height."), QStringLiteral("MM")});
+    p.addOption({QStringLiteral("points"), QStringLiteral("Grid points across and down, e.g. 6x4 (default 5x5)."), QStringLiteral("NXxNY"), QStringLiteral("5x5")});
+    p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The probe program (.nc)."), QStringLiteral("FILE")});
+    int code = 0;
+    if (!parse(p, args, QStringLiteral("Writes an opt-in probe program (G38.2) over a grid; run it with a probe fitted and "
+                                       "pass its log to 'gcode --probe-log' as the height map."), code))
+        return code;
+    bool ok[4] = {};
+    const double x = p.value(QStringLiteral("x-mm")).toDouble(&ok[0]), y = p.value(QStringLiteral("y-mm")).toDouble(&ok[1]);
+    const double w = p.value(QStringLiteral("width-mm")).toDouble(&ok[2]), h = p.value(QStringLiteral("height-mm")).toDouble(&ok[3]);
+    const QStringList pts = p.value(QStringLiteral("points")).split(QLatin1Char('x'));
+    const int nx = pts.value(0).toInt(), ny = pts.value(1).toInt();
+    if (!ok[0] || !ok[1] || !ok[2] || !ok[3] || nx < 2 || ny < 2 || nx > 100 || ny > 100 || !p.isSet(QStringLiteral("output")))
+        return fail(QStringLiteral("probe-grid needs --width-mm, --height-mm, --points NXxNY (2-100 each) and -o FILE"));
+    const MachineProfile profile;
+    if (x < 0 || y < 0 || w <= 0 || h <= 0 || x + w > profile.bedWidthMm || y + h > profile.bedHeightMm)
+        return fail(QStringLiteral("the probe grid must lie on the %1 x %2 mm bed").arg(profile.bedWidthMm).arg(profile.bedHeightMm));
+    std::string text;
+    for (const std::string& l : probeGridGcode(x, y, w, h, nx, ny, profile)) text += l + "\n";
+    if (Status s = writeFileAtomically(p.value(QStringLiteral("output")).toStdString(), text); !s) return fail(s.error());
+    out(QStringLiteral("wrote %1 probe points to %2\n").arg(nx * ny).arg(p.value(QStringLiteral("output"))));
+    return 0;
+}
+
+} // namespace skinscreen::app
