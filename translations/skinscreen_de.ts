@@ -48,6 +48,45 @@
     </message>
 </context>
 <context>
+    <name>FabricationText</name>
+    <message>
+        <source>Resampling to the machine grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baking the separation for this skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turning colours into liftoffs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning toolpaths and writing G-code</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 px, %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>GamutPlot</name>
     <message>
         <source>%1 (● = bare skin)</source>
@@ -368,6 +407,137 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::FabricationDialog</name>
+    <message>
+        <source>Prepare Tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>light to dark</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ink ids in tattooing order, comma separated, e.g. Y,M,C,K</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat surface assumed (no height map)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Height Map…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Height Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height maps (*.csv *.txt *.log);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the height map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Width:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left edge on the bed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Top edge on the bed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ink order:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Surface:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Prepare Job</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save Job…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export G-code…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Tattoo Job</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tattoo jobs (*.job.json *.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the job</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export G-code</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>G-code (*.nc *.gcode)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export the G-code</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height map %1: %2 x %3 points, %4 to %5 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 x %2 mm. Press Prepare Job to plan the toolpaths and see the time.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preparing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All inks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not prepared: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Estimated time: %1&lt;/b&gt; (machine time; add the pauses to apply and clean each ink).&lt;br&gt;%2 x %3 machine pixels, %4 x %5 mm at (%6, %7) mm.&lt;br&gt;%8.&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1. %2: %3 pixels, %4&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>G-code: %1 kB (%2 bytes per inked pixel).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::GamutPanel</name>
     <message>
         <source>White sheet</source>
@@ -654,6 +824,26 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>Calibrate the machine and inks, or add a skin, from measured patches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prepare &amp;Tattoo Job…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+T</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Size and place the design on the bed, plan the toolpaths and see the time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a design first.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -8,6 +8,7 @@ add_library(skinscreen_ui STATIC
     calibrationplots.cpp calibrationplots.h
     calibrationwizard.cpp calibrationwizard.h
     fabricationtask.cpp fabricationtask.h
+    fabricationdialog.cpp fabricationdialog.h
     mainwindow.cpp mainwindow.h
     previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h

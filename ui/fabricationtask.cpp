@@ -1,6 +1,6 @@
 #include "fabricationtask.h"
 
-#include "previewtask.h"
+#include <skinscreen/lut/previewpipeline.h>
 
 #include <QCoreApplication>
 #include <QPainter>
@@ -55,16 +55,13 @@ Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& r, con
         o.strategy = "functional";
     } else {
         step(0.1, FabricationText::tr("Baking the separation for this skin"));
-        auto ctx = PreviewContext::create(r.device, r.substrate, r.strategy, r.lutSize);
-        QFuture<void> bake = startLutBake(ctx);
-        while (!bake.isFinished()) {
-            if (cancel && cancel->load()) bake.cancel();
-            bake.waitForFinished();
-        }
-        if (bake.isCanceled() || (cancel && cancel->load()))
-            return makeError(ErrorCode::Cancelled, "job preparation cancelled");
+        // On the calling thread: this runs inside a pool task itself, and waiting there for
+        // further pool tasks (startLutBake) could starve the pool.
+        const PreviewPipeline pipeline(r.device, r.substrate, r.strategy);
+        auto lut = bakeLut(pipeline, r.lutSize, cancel);
+        if (!lut) return lut.error();
         step(0.5, FabricationText::tr("Turning colours into liftoffs"));
-        maps = liftoffMapsFromDesign(g, ctx->lut, r.device, cancel);
+        maps = liftoffMapsFromDesign(g, *lut, r.device, cancel);
         auto order = parseInkOrder(r.inkOrder, r.device);
         if (!order) return order.error();
         o.inkOrder = *order;

@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "calibrationwizard.h"
+#include "fabricationdialog.h"
 
 #include "designloader.h"
 #include "gamutpanel.h"
@@ -279,6 +280,9 @@ void MainWindow::buildActions() {
     });
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    QAction* prepareTattoo = tools->addAction(tr("Prepare &Tattoo Job…"), this, &MainWindow::openFabricationDialog);
+    prepareTattoo->setShortcut(QKeySequence(tr("Ctrl+Shift+T")));
+    prepareTattoo->setToolTip(tr("Size and place the design on the bed, plan the toolpaths and see the time"));
     QAction* calibrate = tools->addAction(tr("&Calibrate…"), this, &MainWindow::openCalibrationWizard);
     calibrate->setShortcut(QKeySequence(tr("Ctrl+Shift+K")));
     calibrate->setToolTip(tr("Calibrate the machine and inks, or add a skin, from measured patches"));
@@ -338,6 +342,22 @@ bool MainWindow::openDevice(const QString& path) {
     }
     useDevice(*d);
     return true;
+}
+
+FabricationDialog* MainWindow::openFabricationDialog() {
+    if (!m_design) {
+        showError(tr("Nothing to tattoo"), tr("Open a design first."));
+        return nullptr;
+    }
+    JobRequest r;
+    r.device = m_device;
+    r.substrate = m_substrates->substrate(m_substrateRow);
+    r.strategy = m_strategy;
+    r.designSource = m_designPath;
+    auto* d = new FabricationDialog(m_design, r, this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    d->open();
+    return d;
 }
 
 CalibrationWizard* MainWindow::openCalibrationWizard() {

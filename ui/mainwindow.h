@@ -25,6 +25,7 @@ class QUndoStack;
 namespace skinscreen::ui {
 
 class CalibrationWizard;
+class FabricationDialog;
 class GamutPanel;
 class SubstrateListModel;
 
@@ -49,6 +50,8 @@ public:
     void useSubstrate(const Substrate& substrate);
     /// Tools ▸ Calibrate…: the calibration wizard, non-modal; its result is applied on Finish.
     CalibrationWizard* openCalibrationWizard();
+    /// Tools ▸ Prepare Tattoo Job…: size, place and plan the current design (nullptr without one).
+    FabricationDialog* openFabricationDialog();
     void setViewMode(CompareView::Mode mode);
     /// 33 (default) or 65: the grid of the baked preview LUT.
     void setLutSize(int size);

@@ -37,7 +37,7 @@ TEST(Cli, HelpListsEveryCommand) {
     const CliRun r = cli({QStringLiteral("--help")});
     EXPECT_EQ(r.code, 0);
     for (const char* c : {"preview", "gamut", "substrates", "colorimetry", "delta-e", "make-library", "target",
-                          "virtual-lab", "calibrate", "fit-skin"})
+                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid"})
         EXPECT_TRUE(r.out.contains(QLatin1String(c))) << c;
     EXPECT_EQ(cli({QStringLiteral("frobnicate")}).code, 2);
     EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral("--help")}).code, 0);
@@ -204,4 +204,50 @@ TEST(Cli, TargetAndVirtualLabWriteTheirFiles) {
     const QJsonObject floors = QJsonDocument::fromJson(v.out.toUtf8()).object().value(QStringLiteral("noise_floor_dE00")).toObject();
     EXPECT_NEAR(floors.value(QStringLiteral("primaries.txt")).toDouble(), 0.0, 1e-3);
     EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("lab/skin-monk-05.txt"))));
+}
+
+TEST(Cli, GcodeWritesAJobPlainGcodeAndAPreview) {
+    QTemporaryDir dir;
+    const QString fish = QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg");
+    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
+    const CliRun r = cli({QStringLiteral("gcode"), fish, QStringLiteral("--width-mm"), QStringLiteral("20"),
+                          QStringLiteral("--substrate"), QStringLiteral("monk-05"), QStringLiteral("-o"), job,
+                          QStringLiteral("--nc"), dir.filePath(QStringLiteral("fish.nc")), QStringLiteral("--preview"),
+                          dir.filePath(QStringLiteral("path.png")), QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(o.value(QStringLiteral("columns")).toInt(), 96); // 20 mm / 0.209 mm
+    EXPECT_EQ(o.value(QStringLiteral("surface")).toString(), QStringLiteral("flat"));
+    EXPECT_GT(o.value(QStringLiteral("estimated_seconds")).toDouble(), 60);
+    EXPECT_LT(o.value(QStringLiteral("bytes_per_inked_pixel")).toDouble(), 20); // an outline-heavy 20 mm design
+    EXPECT_EQ(o.value(QStringLiteral("inks")).toArray().first().toObject().value(QStringLiteral("id")).toString(),
+              QStringLiteral("Y")); // light to dark
+    EXPECT_FALSE(QImage(dir.filePath(QStringLiteral("path.png"))).isNull());
+    QFile nc(dir.filePath(QStringLiteral("fish.nc")));
+    ASSERT_TRUE(nc.open(QIODevice::ReadOnly));
+    const QByteArray g = nc.readAll();
+    EXPECT_TRUE(g.contains("G21 G90"));
+    EXPECT_TRUE(g.contains("M0 (MSG,"));
+    // A height map and a probe program.
+    const QString csv = dir.filePath(QStringLiteral("surface.csv"));
+    {
+        QFile f(csv);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("x_mm,y_mm,z_mm\n0,0,0.1\n300,0,0.3\n0,180,0.2\n300,180,0.4\n");
+    }
+    const CliRun h = cli({QStringLiteral("gcode"), fish, QStringLiteral("--width-mm"), QStringLiteral("10"),
+                          QStringLiteral("--height-map"), csv, QStringLiteral("-o"), dir.filePath(QStringLiteral("h.json"))});
+    ASSERT_EQ(h.code, 0) << h.err.toStdString();
+    EXPECT_TRUE(h.out.contains(QStringLiteral("surface.csv")));
+    const CliRun probe = cli({QStringLiteral("probe-grid"), QStringLiteral("--width-mm"), QStringLiteral("40"),
+                              QStringLiteral("--height-mm"), QStringLiteral("30"), QStringLiteral("--points"),
+                              QStringLiteral("4x3"), QStringLiteral("-o"), dir.filePath(QStringLiteral("probe.nc"))});
+    ASSERT_EQ(probe.code, 0) << probe.err.toStdString();
+    // Too large for the bed: a clear error, no job.
+    const QString big = dir.filePath(QStringLiteral("big.json"));
+    const CliRun b = cli({QStringLiteral("gcode"), fish, QStringLiteral("--width-mm"), QStringLiteral("400"),
+                          QStringLiteral("-o"), big});
+    EXPECT_EQ(b.code, 1);
+    EXPECT_TRUE(b.err.contains(QStringLiteral("bed"))) << b.err.toStdString();
+    EXPECT_FALSE(QFile::exists(big));
 }

@@ -1,0 +1,56 @@
+#include <fabricationdialog.h>
+#include <mainwindow.h>
+
+#include <skinscreen/io/csv.h>
+
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+using namespace skinscreen;
+using namespace skinscreen::ui;
+
+TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
+    MainWindow main; // opens the sample design
+    FabricationDialog* d = main.openFabricationDialog();
+    ASSERT_NE(d, nullptr);
+    d->setWidthMm(30);
+    d->setInkOrder(QStringLiteral("Y,M,C,K"));
+    QSignalSpy spy(d, &FabricationDialog::prepared);
+    d->prepare();
+    EXPECT_TRUE(d->isPreparing());
+    ASSERT_TRUE(spy.wait(120000));
+    ASSERT_TRUE(spy.takeFirst().at(0).toBool()) << d->lastError().toStdString();
+    ASSERT_NE(d->job(), nullptr);
+    EXPECT_EQ(d->job()->inks.front().id, "Y");
+    EXPECT_NEAR(d->job()->placement.widthMm, 30, 0.21);
+    EXPECT_TRUE(d->summaryText().contains(QStringLiteral("Estimated time")));
+    EXPECT_TRUE(d->summaryText().contains(QStringLiteral("flat surface")));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("fish.job.json"));
+    ASSERT_TRUE(d->saveJob(path));
+    auto back = loadJobFile(path.toStdString());
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(back->inks.size(), d->job()->inks.size());
+    // A change of settings drops the prepared job; an unknown ink is refused with a message.
+    d->setInkOrder(QStringLiteral("Y,Q"));
+    EXPECT_EQ(d->job(), nullptr);
+    d->prepare();
+    ASSERT_TRUE(spy.wait(120000));
+    EXPECT_FALSE(spy.takeFirst().at(0).toBool());
+    EXPECT_TRUE(d->lastError().contains(QStringLiteral("'Q'")));
+    // A bad height map is refused and the flat assumption stays.
+    const QString bad = dir.filePath(QStringLiteral("bad.csv"));
+    ASSERT_TRUE(writeFileAtomically(bad.toStdString(), "x_mm,y_mm,z_mm\n0,0,0\n1,0,0\n"));
+    QString error;
+    EXPECT_FALSE(d->loadHeightMap(bad, &error));
+    EXPECT_TRUE(error.contains(QStringLiteral("bad.csv")));
+    // Cancelling stops the preparation.
+    d->setInkOrder(QString());
+    d->prepare();
+    d->cancel();
+    ASSERT_TRUE(spy.wait(120000));
+    EXPECT_FALSE(spy.takeFirst().at(0).toBool());
+    d->reject();
+}

@@ -1,0 +1,276 @@
+#include "fabricationdialog.h"
+
+#include <skinscreen/io/csv.h>
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSaveFile>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace skinscreen::ui {
+
+struct FabricationDialog::Run {
+    std::atomic<bool> cancel{false};
+    Result<TattooJob> result = makeError(ErrorCode::Cancelled, "not run");
+};
+
+FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const JobRequest& base, QWidget* parent)
+    : QDialog(parent), m_design(std::move(design)), m_base(base) {
+    setWindowTitle(tr("Prepare Tattoo"));
+    setObjectName(QStringLiteral("fabricationDialog"));
+    auto* top = new QHBoxLayout(this);
+    auto* left = new QVBoxLayout;
+    auto* form = new QFormLayout;
+    const MachineProfile& prof = m_base.profile;
+    const double aspect = m_design && m_design->width > 0 ? double(m_design->height) / m_design->width : 1.0;
+    m_width = new QDoubleSpinBox(this);
+    m_width->setRange(1, prof.bedWidthMm);
+    m_width->setDecimals(1);
+    m_width->setSuffix(tr(" mm"));
+    m_width->setValue(std::min({60.0, prof.bedWidthMm - 20, (prof.bedHeightMm - 20) / std::max(aspect, 1e-3)}));
+    m_x = new QDoubleSpinBox(this);
+    m_x->setRange(0, prof.bedWidthMm);
+    m_x->setSuffix(tr(" mm"));
+    m_x->setValue(m_base.placement.xMm);
+    m_y = new QDoubleSpinBox(this);
+    m_y->setRange(0, prof.bedHeightMm);
+    m_y->setSuffix(tr(" mm"));
+    m_y->setValue(m_base.placement.yMm);
+    m_order = new QLineEdit(this);
+    m_order->setPlaceholderText(tr("light to dark"));
+    m_order->setToolTip(tr("Ink ids in tattooing order, comma separated, e.g. Y,M,C,K"));
+    m_surface = new QLabel(tr("Flat surface assumed (no height map)"), this);
+    m_surface->setWordWrap(true);
+    auto* loadMap = new QPushButton(tr("Load Height Map…"), this);
+    connect(loadMap, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load Height Map"), QString(),
+                                                          tr("Height maps (*.csv *.txt *.log);;All files (*)"));
+        QString e;
+        if (!path.isEmpty() && !loadHeightMap(path, &e))
+            QMessageBox::warning(this, tr("Cannot load the height map"), e);
+    });
+    form->addRow(tr("Width:"), m_width);
+    form->addRow(tr("Left edge on the bed:"), m_x);
+    form->addRow(tr("Top edge on the bed:"), m_y);
+    form->addRow(tr("Ink order:"), m_order);
+    form->addRow(tr("Surface:"), m_surface);
+    form->addRow(QString(), loadMap);
+    left->addLayout(form);
+    m_prepare = new QPushButton(tr("&Prepare Job"), this);
+    m_prepare->setDefault(true);
+    m_cancel = new QPushButton(tr("Cancel"), this);
+    m_cancel->setEnabled(false);
+    auto* row = new QHBoxLayout;
+    row->addWidget(m_prepare);
+    row->addWidget(m_cancel);
+    left->addLayout(row);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 100);
+    left->addWidget(m_progress);
+    m_summary = new QLabel(this);
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    left->addWidget(m_summary, 1);
+    m_save = new QPushButton(tr("&Save Job…"), this);
+    m_export = new QPushButton(tr("&Export G-code…"), this);
+    m_save->setEnabled(false);
+    m_export->setEnabled(false);
+    auto* row2 = new QHBoxLayout;
+    row2->addWidget(m_save);
+    row2->addWidget(m_export);
+    left->addLayout(row2);
+    auto* close = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    connect(close, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    left->addWidget(close);
+    top->addLayout(left, 0);
+    auto* right = new QVBoxLayout;
+    m_inkView = new QComboBox(this);
+    m_inkView->setEnabled(false);
+    right->addWidget(m_inkView);
+    auto* scroll = new QScrollArea(this);
+    m_preview = new QLabel(scroll);
+    m_preview->setAlignment(Qt::AlignCenter);
+    scroll->setWidget(m_preview);
+    scroll->setWidgetResizable(true);
+    right->addWidget(scroll, 1);
+    top->addLayout(right, 1);
+
+    connect(m_prepare, &QPushButton::clicked, this, &FabricationDialog::prepare);
+    connect(m_cancel, &QPushButton::clicked, this, &FabricationDialog::cancel);
+    connect(m_save, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save Tattoo Job"), QString(), tr("Tattoo jobs (*.job.json *.json)"));
+        QString e;
+        if (!path.isEmpty() && !saveJob(path, &e)) QMessageBox::warning(this, tr("Cannot save the job"), e);
+    });
+    connect(m_export, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export G-code"), QString(), tr("G-code (*.nc *.gcode)"));
+        QString e;
+        if (!path.isEmpty() && !exportGcode(path, &e)) QMessageBox::warning(this, tr("Cannot export the G-code"), e);
+    });
+    connect(m_inkView, &QComboBox::currentIndexChanged, this, &FabricationDialog::showPreview);
+    for (QDoubleSpinBox* s : {m_width, m_x, m_y})
+        connect(s, &QDoubleSpinBox::valueChanged, this, &FabricationDialog::settingsChanged);
+    connect(m_order, &QLineEdit::textChanged, this, &FabricationDialog::settingsChanged);
+    connect(&m_watcher, &QFutureWatcher<void>::finished, this, &FabricationDialog::onFinished);
+    resize(1100, 620);
+}
+
+FabricationDialog::~FabricationDialog() {
+    if (m_run) m_run->cancel = true;
+    m_watcher.waitForFinished();
+}
+
+void FabricationDialog::setWidthMm(double mm) { m_width->setValue(mm); }
+void FabricationDialog::setInkOrder(const QString& ids) { m_order->setText(ids); }
+
+bool FabricationDialog::loadHeightMap(const QString& path, QString* error) {
+    auto text = readTextFile(path.toStdString(), 64u << 20);
+    Result<HeightMap> hm = text ? (text->find("[PRB:") != std::string::npos ? HeightMap::fromProbeReports(*text, path.toStdString())
+                                                                           : HeightMap::fromCsv(*text, path.toStdString()))
+                                : Result<HeightMap>(text.error());
+    if (!hm) {
+        if (error) *error = QString::fromStdString(hm.error().message);
+        return false;
+    }
+    m_heightMap = *hm;
+    m_surface->setText(tr("Height map %1: %2 x %3 points, %4 to %5 mm")
+                           .arg(QFileInfo(path).fileName()).arg(hm->nx).arg(hm->ny)
+                           .arg(hm->minZ(), 0, 'f', 2).arg(hm->maxZ(), 0, 'f', 2));
+    settingsChanged();
+    return true;
+}
+
+JobRequest FabricationDialog::request() const {
+    JobRequest r = m_base;
+    r.placement = {m_width->value(), m_x->value(), m_y->value()};
+    r.inkOrder.clear();
+    for (const QString& id : m_order->text().split(QLatin1Char(','), Qt::SkipEmptyParts))
+        r.inkOrder.push_back(id.trimmed().toStdString());
+    r.heightMap = m_heightMap;
+    return r;
+}
+
+void FabricationDialog::settingsChanged() {
+    if (isPreparing()) cancel();
+    m_job.reset();
+    m_save->setEnabled(false);
+    m_export->setEnabled(false);
+    const double h = m_design && m_design->width > 0 ? m_width->value() * m_design->height / m_design->width : 0;
+    m_summary->setText(tr("%1 x %2 mm. Press Prepare Job to plan the toolpaths and see the time.")
+                           .arg(m_width->value(), 0, 'f', 1).arg(h, 0, 'f', 1));
+}
+
+void FabricationDialog::prepare() {
+    if (isPreparing() || !m_design) return;
+    m_error.clear();
+    m_job.reset();
+    auto run = std::make_shared<Run>();
+    m_run = run;
+    const JobRequest r = request();
+    auto design = m_design;
+    m_prepare->setEnabled(false);
+    m_cancel->setEnabled(true);
+    m_progress->setValue(0);
+    m_summary->setText(tr("Preparing…"));
+    m_watcher.setFuture(QtConcurrent::run([this, run, r, design] {
+        run->result = buildJobBlocking(*design, r, &run->cancel, [this, run](double x, const QString& what) {
+            QMetaObject::invokeMethod(this, [this, run, x, what] {
+                if (m_run == run) {
+                    m_progress->setValue(int(x * 100));
+                    m_summary->setText(what);
+                }
+            }, Qt::QueuedConnection);
+        });
+    }));
+}
+
+void FabricationDialog::cancel() {
+    if (m_run) m_run->cancel = true;
+}
+
+bool FabricationDialog::isPreparing() const { return m_watcher.isRunning(); }
+
+void FabricationDialog::onFinished() {
+    m_prepare->setEnabled(true);
+    m_cancel->setEnabled(false);
+    const bool ok = m_run && m_run->result.ok();
+    if (ok) {
+        m_job = std::make_shared<TattooJob>(std::move(m_run->result).value());
+        m_progress->setValue(100);
+        m_inkView->blockSignals(true);
+        m_inkView->clear();
+        m_inkView->addItem(tr("All inks"));
+        for (const JobInk& i : m_job->inks) m_inkView->addItem(QString::fromStdString(i.name));
+        m_inkView->setEnabled(true);
+        m_inkView->blockSignals(false);
+        m_summary->setText(summaryText());
+        showPreview();
+    } else {
+        m_error = m_run ? QString::fromStdString(m_run->result.error().message) : QString();
+        m_summary->setText(tr("Not prepared: %1").arg(m_error));
+        m_progress->setValue(0);
+    }
+    m_save->setEnabled(ok);
+    m_export->setEnabled(ok);
+    emit prepared(ok);
+}
+
+QString FabricationDialog::summaryText() const {
+    if (!m_job) return QString();
+    QString s = tr("<b>Estimated time: %1</b> (machine time; add the pauses to apply and clean each ink).<br>"
+                   "%2 x %3 machine pixels, %4 x %5 mm at (%6, %7) mm.<br>%8.<br>")
+                    .arg(formatDuration(m_job->estimatedSeconds()))
+                    .arg(m_job->columns).arg(m_job->rows)
+                    .arg(m_job->placement.widthMm, 0, 'f', 1).arg(m_job->heightMm, 0, 'f', 1)
+                    .arg(m_job->placement.xMm, 0, 'f', 1).arg(m_job->placement.yMm, 0, 'f', 1)
+                    .arg(QString::fromStdString(m_job->surfaceNote));
+    for (const JobInk& i : m_job->inks)
+        s += tr("%1. %2: %3 pixels, %4<br>").arg(&i - m_job->inks.data() + 1).arg(QString::fromStdString(i.name))
+                 .arg(i.pixels).arg(formatDuration(i.estimatedSeconds));
+    s += tr("G-code: %1 kB (%2 bytes per inked pixel).")
+             .arg(double(m_job->gcodeBytes()) / 1024, 0, 'f', 0)
+             .arg(double(m_job->gcodeBytes()) / double(std::max<std::size_t>(1, m_job->inkedPixels())), 0, 'f', 1);
+    return s;
+}
+
+void FabricationDialog::showPreview() {
+    if (!m_job) {
+        m_preview->clear();
+        return;
+    }
+    const int ink = m_inkView->currentIndex() - 1;
+    const QSize size = ink < 0 ? QSize(300 * int(m_job->inks.size()), 360) : QSize(700, 520);
+    m_preview->setPixmap(QPixmap::fromImage(renderJobPreview(*m_job, ink, size)));
+}
+
+bool FabricationDialog::saveJob(const QString& path, QString* error) {
+    if (!m_job) return false;
+    if (Status s = saveJobFile(path.toStdString(), *m_job); !s) {
+        if (error) *error = QString::fromStdString(s.error().message);
+        return false;
+    }
+    return true;
+}
+
+bool FabricationDialog::exportGcode(const QString& path, QString* error) {
+    if (!m_job) return false;
+    if (Status s = writeFileAtomically(path.toStdString(), plainGcode(*m_job)); !s) {
+        if (error) *error = QString::fromStdString(s.error().message);
+        return false;
+    }
+    return true;
+}
+
+} // namespace skinscreen::ui

@@ -1,0 +1,75 @@
+#pragma once
+// Prepare Tattoo: the design's physical size and place on the bed, the ink order and the surface
+// (height map or flat), then the job is planned off the GUI thread (progress, cancel) and shown:
+// the toolpath per ink and the time estimate, before anything goes to the machine. The job can be
+// saved (for `skinscreen send` and the machine panel) or exported as plain G-code.
+
+#include "fabricationtask.h"
+
+#include <QDialog>
+#include <QFutureWatcher>
+
+#include <memory>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+
+namespace skinscreen::ui {
+
+class FabricationDialog : public QDialog {
+    Q_OBJECT
+public:
+    FabricationDialog(std::shared_ptr<const Image> design, const JobRequest& base, QWidget* parent = nullptr);
+    ~FabricationDialog() override;
+
+    void setWidthMm(double mm);
+    void setInkOrder(const QString& ids);
+    bool loadHeightMap(const QString& path, QString* error = nullptr);
+    void prepare();
+    void cancel();
+    bool isPreparing() const;
+    /// The last prepared job (nullptr before, or after a change of settings).
+    const TattooJob* job() const { return m_job.get(); }
+    QString lastError() const { return m_error; }
+    QString summaryText() const;
+    bool saveJob(const QString& path, QString* error = nullptr);
+    bool exportGcode(const QString& path, QString* error = nullptr);
+
+signals:
+    void prepared(bool ok);
+
+private:
+    void settingsChanged();
+    void onFinished();
+    void showPreview();
+    JobRequest request() const;
+
+    std::shared_ptr<const Image> m_design;
+    JobRequest m_base;
+    std::optional<HeightMap> m_heightMap;
+    std::shared_ptr<TattooJob> m_job;
+    struct Run;
+    std::shared_ptr<Run> m_run;
+    QFutureWatcher<void> m_watcher;
+    QString m_error;
+
+    QDoubleSpinBox* m_width = nullptr;
+    QDoubleSpinBox* m_x = nullptr;
+    QDoubleSpinBox* m_y = nullptr;
+    QLineEdit* m_order = nullptr;
+    QLabel* m_surface = nullptr;
+    QPushButton* m_prepare = nullptr;
+    QPushButton* m_cancel = nullptr;
+    QPushButton* m_save = nullptr;
+    QPushButton* m_export = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QLabel* m_summary = nullptr;
+    QComboBox* m_inkView = nullptr;
+    QLabel* m_preview = nullptr;
+};
+
+} // namespace skinscreen::ui
