@@ -30,9 +30,10 @@ int cmdGcode(const QStringList& args) {
     p.addOption({QStringLiteral("probe-log"), QStringLiteral("Surface from GRBL probe reports ([PRB:…]) of a probe-grid run."), QStringLiteral("LOG")});
     p.addOption({QStringLiteral("functional-ink"), QStringLiteral("Functional-ink mode: tattoo the mask with this ink id at --functional-liftoff-mm."), QStringLiteral("ID")});
     p.addOption({QStringLiteral("functional-liftoff-mm"), QStringLiteral("The constant liftoff of the functional ink (default 1.0)."), QStringLiteral("MM"), QStringLiteral("1.0")});
-    p.addOption({QStringLiteral("pitch-mm"), QStringLiteral("Pixel pitch along a row (default 0.209)."), QStringLiteral("MM"), QStringLiteral("0.209")});
-    p.addOption({QStringLiteral("line-spacing-mm"), QStringLiteral("Zig-zag line spacing (default 0.189)."), QStringLiteral("MM"), QStringLiteral("0.189")});
-    p.addOption({QStringLiteral("feed-mm-s"), QStringLiteral("Tattooing speed (default 5)."), QStringLiteral("MM_PER_S"), QStringLiteral("5")});
+    p.addOption({QStringLiteral("profile"), QStringLiteral("Machine profile JSON (see 'skinscreen machine-profile'); the options below override it."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("pitch-mm"), QStringLiteral("Pixel pitch along a row (default 0.209)."), QStringLiteral("MM")});
+    p.addOption({QStringLiteral("line-spacing-mm"), QStringLiteral("Zig-zag line spacing (default 0.189)."), QStringLiteral("MM")});
+    p.addOption({QStringLiteral("feed-mm-s"), QStringLiteral("Tattooing speed (default 5)."), QStringLiteral("MM_PER_S")});
     p.addOption({QStringLiteral("cartridge-offset"), QStringLiteral("INK=MM: that cartridge's needle is MM longer (repeatable)."), QStringLiteral("INK=MM")});
     p.addOption({QStringLiteral("nc"), QStringLiteral("Also write plain G-code for other senders (UGS, cncjs, Candle)."), QStringLiteral("FILE.nc")});
     p.addOption({QStringLiteral("preview"), QStringLiteral("Also draw what the needle will do, per ink (PNG)."), QStringLiteral("FILE.png")});
@@ -45,14 +46,22 @@ int cmdGcode(const QStringList& args) {
         return code;
     if (p.positionalArguments().size() != 1 || !p.isSet(QStringLiteral("width-mm")) || !p.isSet(QStringLiteral("output")))
         return fail(QStringLiteral("gcode needs IN, --width-mm W and -o JOB"));
-    bool ok[7] = {};
+    bool ok[7] = {true, true, true, true, true, true, true};
     ui::JobRequest r;
+    if (p.isSet(QStringLiteral("profile"))) {
+        const std::string path = p.value(QStringLiteral("profile")).toStdString();
+        auto text = readTextFile(path, 1u << 20);
+        if (!text) return fail(text.error());
+        auto prof = parseMachineProfileJson(*text, path);
+        if (!prof) return fail(prof.error());
+        r.profile = *prof;
+    }
     r.placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&ok[0]);
     r.placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&ok[1]);
     r.placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&ok[2]);
-    r.profile.pixelPitchMm = p.value(QStringLiteral("pitch-mm")).toDouble(&ok[3]);
-    r.profile.lineSpacingMm = p.value(QStringLiteral("line-spacing-mm")).toDouble(&ok[4]);
-    r.profile.tattooFeedMmPerMin = 60.0 * p.value(QStringLiteral("feed-mm-s")).toDouble(&ok[5]);
+    if (p.isSet(QStringLiteral("pitch-mm"))) r.profile.pixelPitchMm = p.value(QStringLiteral("pitch-mm")).toDouble(&ok[3]);
+    if (p.isSet(QStringLiteral("line-spacing-mm"))) r.profile.lineSpacingMm = p.value(QStringLiteral("line-spacing-mm")).toDouble(&ok[4]);
+    if (p.isSet(QStringLiteral("feed-mm-s"))) r.profile.tattooFeedMmPerMin = 60.0 * p.value(QStringLiteral("feed-mm-s")).toDouble(&ok[5]);
     const double fl = p.value(QStringLiteral("functional-liftoff-mm")).toDouble(&ok[6]);
     for (bool b : ok)
         if (!b) return fail(QStringLiteral("--width-mm, --x-mm, --y-mm, --pitch-mm, --line-spacing-mm, --feed-mm-s and --functional-liftoff-mm take numbers"));
@@ -132,6 +141,22 @@ int cmdGcode(const QStringList& args) {
         out(QStringLiteral("total about %1; %2 bytes of G-code (%3 per inked pixel); wrote %4\n")
                 .arg(ui::formatDuration(job->estimatedSeconds())).arg(job->gcodeBytes()).arg(num(bytesPerPixel, 2), outPath));
     }
+    return 0;
+}
+
+int cmdMachineProfile(const QStringList& args) {
+    QCommandLineParser p;
+    p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("Write to FILE instead of stdout."), QStringLiteral("FILE")});
+    int code = 0;
+    if (!parse(p, args, QStringLiteral("Prints the default machine profile (method 1) as JSON, to edit and pass to "
+                                       "'gcode --profile'."), code))
+        return code;
+    const std::string text = machineProfileToJson(MachineProfile{});
+    if (!p.isSet(QStringLiteral("output"))) {
+        out(QString::fromStdString(text));
+        return 0;
+    }
+    if (Status s = writeFileAtomically(p.value(QStringLiteral("output")).toStdString(), text); !s) return fail(s.error());
     return 0;
 }
 

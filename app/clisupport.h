@@ -51,5 +51,6 @@ int cmdFitSkin(const QStringList& args);
 // The fabrication commands (cli_fabrication.cpp).
 int cmdGcode(const QStringList& args);
 int cmdProbeGrid(const QStringList& args);
+int cmdMachineProfile(const QStringList& args);
 
 } // namespace skinscreen::app

@@ -536,6 +536,58 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>G-code: %1 kB (%2 bytes per inked pixel).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source> mm/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. C=0.1, K=0.05</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How much longer each cartridge&apos;s needle is than the calibrated one (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Functional ink: tattoo the dark parts of the design with one ink at one liftoff</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Machine Profile…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Machine Profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Machine profiles (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the machine profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pixel pitch:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Line spacing:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cartridge offsets:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Functional ink / liftoff:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>

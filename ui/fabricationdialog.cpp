@@ -2,6 +2,7 @@
 
 #include <skinscreen/io/csv.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -17,6 +18,8 @@
 #include <QScrollArea>
 #include <QSaveFile>
 #include <QVBoxLayout>
+
+#include <cmath>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace skinscreen::ui {
@@ -61,12 +64,44 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
         if (!path.isEmpty() && !loadHeightMap(path, &e))
             QMessageBox::warning(this, tr("Cannot load the height map"), e);
     });
+    auto spin = [this](double lo, double hi, int dec, double v, const QString& suffix) {
+        auto* b = new QDoubleSpinBox(this);
+        b->setRange(lo, hi);
+        b->setDecimals(dec);
+        b->setValue(v);
+        b->setSuffix(suffix);
+        return b;
+    };
+    m_pitch = spin(0.02, 5, 3, prof.pixelPitchMm, tr(" mm"));
+    m_spacing = spin(0.02, 5, 3, prof.lineSpacingMm, tr(" mm"));
+    m_feed = spin(0.1, prof.maxFeedMmPerMin / 60.0, 1, prof.tattooFeedMmPerMin / 60.0, tr(" mm/s"));
+    m_offsets = new QLineEdit(this);
+    m_offsets->setPlaceholderText(tr("e.g. C=0.1, K=0.05"));
+    m_offsets->setToolTip(tr("How much longer each cartridge's needle is than the calibrated one (mm)"));
+    m_functional = new QCheckBox(tr("Functional ink: tattoo the dark parts of the design with one ink at one liftoff"), this);
+    m_functionalInk = new QLineEdit(QStringLiteral("K"), this);
+    m_functionalLiftoff = spin(prof.liftoff.minMm, prof.liftoff.maxMm, 2, 1.0, tr(" mm"));
+    auto* loadProfile = new QPushButton(tr("Load Machine Profile…"), this);
+    connect(loadProfile, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load Machine Profile"), QString(), tr("Machine profiles (*.json)"));
+        QString e;
+        if (!path.isEmpty() && !loadMachineProfile(path, &e))
+            QMessageBox::warning(this, tr("Cannot load the machine profile"), e);
+    });
     form->addRow(tr("Width:"), m_width);
     form->addRow(tr("Left edge on the bed:"), m_x);
     form->addRow(tr("Top edge on the bed:"), m_y);
     form->addRow(tr("Ink order:"), m_order);
     form->addRow(tr("Surface:"), m_surface);
     form->addRow(QString(), loadMap);
+    form->addRow(tr("Pixel pitch:"), m_pitch);
+    form->addRow(tr("Line spacing:"), m_spacing);
+    form->addRow(tr("Speed:"), m_feed);
+    form->addRow(tr("Cartridge offsets:"), m_offsets);
+    form->addRow(QString(), loadProfile);
+    form->addRow(m_functional);
+    form->addRow(tr("Functional ink / liftoff:"), m_functionalInk);
+    form->addRow(QString(), m_functionalLiftoff);
     left->addLayout(form);
     m_prepare = new QPushButton(tr("&Prepare Job"), this);
     m_prepare->setDefault(true);
@@ -120,9 +155,11 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
         if (!path.isEmpty() && !exportGcode(path, &e)) QMessageBox::warning(this, tr("Cannot export the G-code"), e);
     });
     connect(m_inkView, &QComboBox::currentIndexChanged, this, &FabricationDialog::showPreview);
-    for (QDoubleSpinBox* s : {m_width, m_x, m_y})
+    for (QDoubleSpinBox* s : {m_width, m_x, m_y, m_pitch, m_spacing, m_feed, m_functionalLiftoff})
         connect(s, &QDoubleSpinBox::valueChanged, this, &FabricationDialog::settingsChanged);
-    connect(m_order, &QLineEdit::textChanged, this, &FabricationDialog::settingsChanged);
+    for (QLineEdit* e : {m_order, m_offsets, m_functionalInk})
+        connect(e, &QLineEdit::textChanged, this, &FabricationDialog::settingsChanged);
+    connect(m_functional, &QCheckBox::toggled, this, &FabricationDialog::settingsChanged);
     connect(&m_watcher, &QFutureWatcher<void>::finished, this, &FabricationDialog::onFinished);
     resize(1100, 620);
 }
@@ -152,8 +189,49 @@ bool FabricationDialog::loadHeightMap(const QString& path, QString* error) {
     return true;
 }
 
+bool FabricationDialog::loadMachineProfile(const QString& path, QString* error) {
+    auto text = readTextFile(path.toStdString(), 1u << 20);
+    auto prof = text ? parseMachineProfileJson(*text, path.toStdString()) : Result<MachineProfile>(text.error());
+    if (!prof) {
+        if (error) *error = QString::fromStdString(prof.error().message);
+        return false;
+    }
+    m_base.profile = *prof;
+    m_pitch->setValue(prof->pixelPitchMm);
+    m_spacing->setValue(prof->lineSpacingMm);
+    m_feed->setValue(prof->tattooFeedMmPerMin / 60.0);
+    QStringList offs;
+    for (const auto& [id, mm] : prof->cartridgeZOffsetMm) offs << QStringLiteral("%1=%2").arg(QString::fromStdString(id)).arg(mm);
+    m_offsets->setText(offs.join(QStringLiteral(", ")));
+    settingsChanged();
+    return true;
+}
+
+void FabricationDialog::setFunctionalInk(bool on, const QString& inkId, double liftoffMm) {
+    m_functionalInk->setText(inkId);
+    m_functionalLiftoff->setValue(liftoffMm);
+    m_functional->setChecked(on);
+}
+
+void FabricationDialog::setCartridgeOffsets(const QString& text) { m_offsets->setText(text); }
+
 JobRequest FabricationDialog::request() const {
     JobRequest r = m_base;
+    r.profile.pixelPitchMm = m_pitch->value();
+    r.profile.lineSpacingMm = m_spacing->value();
+    r.profile.tattooFeedMmPerMin = m_feed->value() * 60.0;
+    r.profile.cartridgeZOffsetMm.clear();
+    for (const QString& kv : m_offsets->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        const QStringList parts = kv.split(QLatin1Char('='));
+        bool ok = false;
+        const double v = parts.value(1).trimmed().toDouble(&ok);
+        // Unparseable entries are kept as NaN so that the profile check refuses them by name.
+        r.profile.cartridgeZOffsetMm.emplace_back(parts.value(0).trimmed().toStdString(), ok && parts.size() == 2 ? v : NAN);
+    }
+    if (m_functional->isChecked())
+        r.functionalInk = std::make_pair(m_functionalInk->text().trimmed().toStdString(), m_functionalLiftoff->value());
+    else
+        r.functionalInk.reset();
     r.placement = {m_width->value(), m_x->value(), m_y->value()};
     r.inkOrder.clear();
     for (const QString& id : m_order->text().split(QLatin1Char(','), Qt::SkipEmptyParts))

@@ -11,6 +11,7 @@
 
 #include <memory>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -29,6 +30,11 @@ public:
     void setWidthMm(double mm);
     void setInkOrder(const QString& ids);
     bool loadHeightMap(const QString& path, QString* error = nullptr);
+    bool loadMachineProfile(const QString& path, QString* error = nullptr);
+    /// Functional-ink mode: the design is a mask tattooed with `inkId` at `liftoffMm`.
+    void setFunctionalInk(bool on, const QString& inkId = QStringLiteral("K"), double liftoffMm = 1.0);
+    /// "C=0.1, K=0.05": per-cartridge needle-length offsets in mm.
+    void setCartridgeOffsets(const QString& text);
     void prepare();
     void cancel();
     bool isPreparing() const;
@@ -61,6 +67,13 @@ private:
     QDoubleSpinBox* m_x = nullptr;
     QDoubleSpinBox* m_y = nullptr;
     QLineEdit* m_order = nullptr;
+    QDoubleSpinBox* m_pitch = nullptr;
+    QDoubleSpinBox* m_spacing = nullptr;
+    QDoubleSpinBox* m_feed = nullptr;
+    QLineEdit* m_offsets = nullptr;
+    QCheckBox* m_functional = nullptr;
+    QLineEdit* m_functionalInk = nullptr;
+    QDoubleSpinBox* m_functionalLiftoff = nullptr;
     QLabel* m_surface = nullptr;
     QPushButton* m_prepare = nullptr;
     QPushButton* m_cancel = nullptr;

@@ -46,6 +46,23 @@ TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     QString error;
     EXPECT_FALSE(d->loadHeightMap(bad, &error));
     EXPECT_TRUE(error.contains(QStringLiteral("bad.csv")));
+    // Functional-ink mode with a cartridge offset: one ink, commanded higher by the offset.
+    d->setFunctionalInk(true, QStringLiteral("K"), 1.5);
+    d->setCartridgeOffsets(QStringLiteral("K=0.1"));
+    d->prepare();
+    ASSERT_TRUE(spy.wait(120000));
+    ASSERT_TRUE(spy.takeFirst().at(0).toBool()) << d->lastError().toStdString();
+    ASSERT_EQ(d->job()->inks.size(), 1u);
+    EXPECT_EQ(d->job()->inks[0].id, "K");
+    const auto& g = d->job()->inks[0].gcode;
+    EXPECT_NE(std::find(g.begin(), g.end(), std::string("G1 Z1.6 F120")), g.end());
+    d->setCartridgeOffsets(QStringLiteral("K=oops"));
+    d->prepare();
+    ASSERT_TRUE(spy.wait(120000));
+    EXPECT_FALSE(spy.takeFirst().at(0).toBool());
+    EXPECT_TRUE(d->lastError().contains(QStringLiteral("cartridge"))) << d->lastError().toStdString();
+    d->setFunctionalInk(false);
+    d->setCartridgeOffsets(QString());
     // Cancelling stops the preparation.
     d->setInkOrder(QString());
     d->prepare();

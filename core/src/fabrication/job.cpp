@@ -112,7 +112,57 @@ json profileJson(const MachineProfile& p) {
             {"cartridge_z_offset_mm", offsets}, {"gun_spindle_s", p.gunSpindleS}, {"gun_spin_up_s", p.gunSpinUpS}};
 }
 
+
+Result<MachineProfile> profileFromJson(const json& p, const std::string& src) {
+    MachineProfile m;
+    try {
+        m.name = p.at("name").get<std::string>();
+        m.bedWidthMm = p.at("bed_mm").at(0).get<double>();
+        m.bedHeightMm = p.at("bed_mm").at(1).get<double>();
+        m.pixelPitchMm = p.at("pixel_pitch_mm").get<double>();
+        m.lineSpacingMm = p.at("line_spacing_mm").get<double>();
+        m.tattooFeedMmPerMin = p.at("tattoo_feed_mm_per_min").get<double>();
+        m.maxFeedMmPerMin = p.at("max_feed_mm_per_min").get<double>();
+        m.rapidMmPerMin = p.at("rapid_mm_per_min").get<double>();
+        m.zFeedMmPerMin = p.at("z_feed_mm_per_min").get<double>();
+        m.zAccelMmPerS2 = p.at("z_accel_mm_per_s2").get<double>();
+        m.xyAccelMmPerS2 = p.at("xy_accel_mm_per_s2").get<double>();
+        m.liftoff = {p.at("liftoff_mm").at(0).get<double>(), p.at("liftoff_mm").at(1).get<double>()};
+        m.safeHeightMm = p.at("safe_height_mm").get<double>();
+        m.maxZMm = p.at("max_z_mm").get<double>();
+        m.zStepMm = p.at("z_step_mm").get<double>();
+        for (auto it = p.at("cartridge_z_offset_mm").begin(); it != p.at("cartridge_z_offset_mm").end(); ++it)
+            m.cartridgeZOffsetMm.emplace_back(it.key(), it.value().get<double>());
+        m.gunSpindleS = p.at("gun_spindle_s").get<int>();
+        m.gunSpinUpS = p.at("gun_spin_up_s").get<double>();
+    } catch (const json::exception& e) {
+        return makeError(ErrorCode::ParseError, src + ": machine profile: a field is missing or has the wrong type (" + e.what() + ")");
+    }
+    if (Status s = m.validate(); !s) return makeError(ErrorCode::ParseError, src + ": " + s.error().message);
+    return m;
+}
+
 } // namespace
+
+std::string machineProfileToJson(const MachineProfile& p) {
+    json d = profileJson(p);
+    d["format"] = "skinscreen.machine";
+    d["version"] = kJobFormatVersion;
+    return d.dump(1) + "\n";
+}
+
+Result<MachineProfile> parseMachineProfileJson(std::string_view text, std::string_view source) {
+    const std::string src(source);
+    json d;
+    try {
+        d = json::parse(text);
+    } catch (const json::parse_error& e) {
+        return makeError(ErrorCode::ParseError, src + ": not JSON (" + e.what() + ")");
+    }
+    if (!d.is_object() || d.value("format", "") != "skinscreen.machine")
+        return makeError(ErrorCode::ParseError, src + ": not a Skin-Screen machine profile (format skinscreen.machine)");
+    return profileFromJson(d, src);
+}
 
 std::string jobToJson(const TattooJob& j) {
     json inks = json::array();
@@ -154,28 +204,10 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
                                                          std::to_string(d.at("version").get<int>()) + "); update the studio");
         TattooJob j;
         field = "profile";
-        const json& p = d.at("profile");
-        MachineProfile& m = j.profile;
-        m.name = p.at("name").get<std::string>();
-        m.bedWidthMm = p.at("bed_mm").at(0).get<double>();
-        m.bedHeightMm = p.at("bed_mm").at(1).get<double>();
-        m.pixelPitchMm = p.at("pixel_pitch_mm").get<double>();
-        m.lineSpacingMm = p.at("line_spacing_mm").get<double>();
-        m.tattooFeedMmPerMin = p.at("tattoo_feed_mm_per_min").get<double>();
-        m.maxFeedMmPerMin = p.at("max_feed_mm_per_min").get<double>();
-        m.rapidMmPerMin = p.at("rapid_mm_per_min").get<double>();
-        m.zFeedMmPerMin = p.at("z_feed_mm_per_min").get<double>();
-        m.zAccelMmPerS2 = p.at("z_accel_mm_per_s2").get<double>();
-        m.xyAccelMmPerS2 = p.at("xy_accel_mm_per_s2").get<double>();
-        m.liftoff = {p.at("liftoff_mm").at(0).get<double>(), p.at("liftoff_mm").at(1).get<double>()};
-        m.safeHeightMm = p.at("safe_height_mm").get<double>();
-        m.maxZMm = p.at("max_z_mm").get<double>();
-        m.zStepMm = p.at("z_step_mm").get<double>();
-        for (auto it = p.at("cartridge_z_offset_mm").begin(); it != p.at("cartridge_z_offset_mm").end(); ++it)
-            m.cartridgeZOffsetMm.emplace_back(it.key(), it.value().get<double>());
-        m.gunSpindleS = p.at("gun_spindle_s").get<int>();
-        m.gunSpinUpS = p.at("gun_spin_up_s").get<double>();
-        if (Status s = m.validate(); !s) return makeError(ErrorCode::ParseError, src + ": " + s.error().message);
+        auto prof = profileFromJson(d.at("profile"), src);
+        if (!prof) return prof.error();
+        j.profile = *prof;
+
         field = "design";
         const json& ds = d.at("design");
         j.designSource = ds.at("source").get<std::string>();

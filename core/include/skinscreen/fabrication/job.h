@@ -53,6 +53,11 @@ Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profil
 /// SHA-1 of a design's pixels (OpenImageIO's pixel hash), to tie a job to its design.
 std::string designHash(const Image& design);
 
+/// A machine profile on its own (`{"format": "skinscreen.machine", "version": 1, …}`), the same
+/// fields as a job's "profile".
+std::string machineProfileToJson(const MachineProfile& profile);
+Result<MachineProfile> parseMachineProfileJson(std::string_view text, std::string_view source);
+
 std::string jobToJson(const TattooJob& job);
 Result<TattooJob> parseJobJson(std::string_view text, std::string_view source);
 Status saveJobFile(const std::string& path, const TattooJob& job);
