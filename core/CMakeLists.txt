@@ -25,6 +25,8 @@ add_library(skinscreen_core
     src/fabrication/fabrication.cpp
     src/fabrication/gcode.cpp
     src/fabrication/job.cpp
+    src/machine/grbl.cpp
+    src/machine/jobrunner.cpp
 )
 add_library(skinscreen::core ALIAS skinscreen_core)
 target_include_directories(skinscreen_core PUBLIC

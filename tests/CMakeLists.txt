@@ -1,6 +1,11 @@
 set(SKINSCREEN_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 if(SKINSCREEN_BUILD_TESTS)
+    # The GRBL 1.1 emulator the machine tests stream into.
+    add_library(grbl_emulator STATIC machine/grblemulator.cpp machine/grblemulator.h)
+    target_include_directories(grbl_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/machine)
+    target_link_libraries(grbl_emulator PUBLIC skinscreen::core)
+
     add_executable(core_tests
         core/colorimetry/ciede2000_test.cpp
         core/colorimetry/colorimeter_test.cpp
@@ -18,8 +23,10 @@ if(SKINSCREEN_BUILD_TESTS)
         core/lut/previewlut_test.cpp
         core/calibration/calibration_test.cpp
         core/fabrication/fabrication_test.cpp
+        machine/grbl_protocol_test.cpp
+        machine/jobrunner_test.cpp
     )
-    target_link_libraries(core_tests PRIVATE skinscreen::core GTest::gtest_main
+    target_link_libraries(core_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main
                           OpenImageIO::OpenImageIO PkgConfig::LCMS2 PkgConfig::OpenColorIO
                           nlohmann_json::nlohmann_json)
     target_compile_definitions(core_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")

@@ -139,7 +139,7 @@ Result<GcodeLine> parseGrblLine(std::string_view line) {
         static const std::string allowed = "GMXYZFSPN";
         if (allowed.find(letter) == std::string::npos) return fail(std::string("word ") + letter + " is not used by GRBL 1.1 here");
         if (letter == 'G') {
-            static const double gs[] = {0, 1, 4, 17, 21, 38.2, 90, 91, 94};
+            static const double gs[] = {0, 1, 4, 17, 21, 38.2, 54, 90, 91, 94};
             if (std::none_of(std::begin(gs), std::end(gs), [&](double x) { return std::abs(x - v) < 1e-9; }))
                 return fail("G" + std::string(code.substr(i + 1, j - i - 1)) + " is not a GRBL 1.1 command this program may use");
             if (v == 0 || v == 1 || std::abs(v - 38.2) < 1e-9) ++motionWords;

@@ -1,0 +1,131 @@
+#pragma once
+// The GRBL 1.1 protocol, byte level and without Qt: what the controller says (replies, status
+// reports, messages, settings, build info, the start-up banner), the machine state it implies,
+// and a character-counting streamer that keeps the controller's receive buffer full without ever
+// overflowing it (the scheme of GRBL's own stream.py, Candle and Universal Gcode Sender).
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skinscreen::grbl {
+
+/// GRBL's real-time commands: single bytes, sent out of band (never counted in the buffer).
+namespace rt {
+inline constexpr char kStatus = '?';
+inline constexpr char kFeedHold = '!';
+inline constexpr char kCycleStart = '~';
+inline constexpr char kSoftReset = 0x18;
+inline constexpr char kSafetyDoor = static_cast<char>(0x84);
+inline constexpr char kJogCancel = static_cast<char>(0x85);
+inline constexpr char kFeedOverrideReset = static_cast<char>(0x90);
+inline constexpr char kFeedOverridePlus10 = static_cast<char>(0x91);
+inline constexpr char kFeedOverrideMinus10 = static_cast<char>(0x92);
+inline constexpr char kSpindleStop = static_cast<char>(0x9E);
+} // namespace rt
+
+enum class MachineState { Disconnected, Unknown, Idle, Run, Hold, Jog, Alarm, Door, Check, Home, Sleep };
+std::string toString(MachineState s);
+std::optional<MachineState> parseMachineState(std::string_view name);
+
+/// The human text of GRBL 1.1's error:N and ALARM:N codes (from its documentation).
+std::string errorText(int code);
+std::string alarmText(int code);
+
+struct StatusReport {
+    MachineState state = MachineState::Unknown;
+    int subState = -1;                       ///< Hold:0/1, Door:0-3, -1 if absent
+    std::optional<std::array<double, 3>> mpos, wpos, wco;
+    std::optional<int> plannerBlocksFree, rxBytesFree; ///< Bf:
+    std::optional<double> feed, spindle;      ///< FS: or F:
+    std::optional<std::array<int, 3>> overrides; ///< Ov:
+    std::string pins;                         ///< Pn:
+    std::optional<long> lineNumber;           ///< Ln:
+    std::string accessories;                  ///< A:
+};
+
+/// What one line from the controller is.
+struct Reply {
+    enum class Kind { Ok, Error, Alarm, Status, Message, Probe, ParserState, Setting, BuildOption, Version,
+                      Welcome, Feedback, Unknown };
+    Kind kind = Kind::Unknown;
+    int code = 0;              ///< error:N, ALARM:N
+    std::string text;          ///< the message, the GC: words, the banner's version, the raw line
+    StatusReport status;
+    int settingNumber = -1;    ///< $N=value
+    double settingValue = 0;
+    std::array<double, 3> probe{};
+    bool probeOk = false;
+    int plannerBlocks = -1, rxBufferBytes = -1; ///< from [OPT:…,blocks,rx]
+};
+
+/// Parses a line (without its line ending). Never fails: what it cannot read is Kind::Unknown
+/// with the raw text, so that garbage bytes are reported, not fatal.
+Reply parseReply(std::string_view line);
+
+/// Splits an incoming byte stream into lines; \r, \n and \r\n end a line; bytes that are not
+/// printable ASCII are counted as garbage and dropped.
+class LineSplitter {
+public:
+    std::vector<std::string> feed(std::string_view bytes);
+    std::size_t garbageBytes() const { return m_garbage; }
+    void clear() { m_partial.clear(); }
+
+private:
+    std::string m_partial;
+    std::size_t m_garbage = 0;
+};
+
+/// Whether a line writes GRBL's EEPROM ($x=, $N, $RST, $I=, G10 L2/L20, G28.1, G30.1) and so
+/// must be sent alone, after everything before it is acknowledged (GRBL's documentation: EEPROM
+/// writes stall the serial receive).
+bool writesEeprom(std::string_view line);
+
+/// Character-counting flow control. Lines are queued; `next()` hands out the next line whenever
+/// it fits into what is left of the receive buffer (its length + 1 for the newline); every `ok`
+/// or `error` releases the oldest in-flight line.
+class Streamer {
+public:
+    /// GRBL's serial receive buffer is 128 bytes by default (127 usable); [OPT:…] reports it.
+    explicit Streamer(int rxBufferBytes = 127) : m_capacity(rxBufferBytes) {}
+
+    void setCapacity(int bytes) { m_capacity = bytes; }
+    int capacity() const { return m_capacity; }
+    /// Adds lines (each with an id the caller uses to track it, e.g. its job line index).
+    void enqueue(std::string line, long id);
+    /// The next line to write now, if it fits (and no EEPROM write is pending); it moves to the
+    /// in-flight list.
+    std::optional<std::pair<std::string, long>> next();
+    /// An ok or error arrived: the oldest in-flight line is done; returns its id (nullopt if
+    /// nothing was in flight: an unexpected reply).
+    std::optional<long> acknowledge();
+    void clear(); ///< drops queued and in-flight lines (after a reset)
+    int bytesInFlight() const { return m_inFlightBytes; }
+    std::size_t linesInFlight() const { return m_inFlight.size(); }
+    std::size_t queued() const { return m_queue.size(); }
+    bool idle() const { return m_queue.empty() && m_inFlight.empty(); }
+    /// The most bytes ever in flight: must never exceed the capacity.
+    int peakBytesInFlight() const { return m_peak; }
+
+private:
+    struct Item {
+        std::string line;
+        long id;
+    };
+    int m_capacity;
+    std::deque<Item> m_queue;
+    std::deque<std::pair<long, int>> m_inFlight; // id, bytes
+    int m_inFlightBytes = 0;
+    int m_peak = 0;
+    bool m_eepromPending = false;
+};
+
+/// Settings read with $$.
+using Settings = std::map<int, double>;
+
+} // namespace skinscreen::grbl

@@ -1,0 +1,119 @@
+#pragma once
+// Streams a tattoo job to a GRBL 1.1 controller, ink by ink, and knows at every moment how far
+// it got: which lines the controller acknowledged, which have surely been executed, where the
+// needle is. On any fault it stops in a checkpoint from which `resumePlan` continues without
+// repeating a tattooing move. No I/O and no Qt: the caller moves the bytes (ui/GrblWorker, the
+// tests' emulator).
+
+#include <skinscreen/fabrication/job.h>
+#include <skinscreen/machine/grbl.h>
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace skinscreen::grbl {
+
+/// Where a stopped job stands.
+struct Checkpoint {
+    int ink = 0;                   ///< index into job.inks
+    std::size_t acknowledged = 0;  ///< lines of that ink the controller acknowledged
+    std::size_t executed = 0;      ///< lines surely executed (acknowledged and out of the planner)
+    std::size_t sent = 0;          ///< lines written to the controller (some perhaps unacknowledged)
+    std::optional<std::size_t> refused; ///< a line the controller answered with error:N (not executed)
+    std::optional<std::array<double, 3>> position; ///< the last reported work position
+    bool positionExact = false;    ///< reported after the motion had stopped (hold complete, idle)
+    double positionAgeS = 0;       ///< how old the report was when the job stopped
+    bool gunOn = false;            ///< gun state at `executed`
+    /// The controller may have gone on executing what it had acknowledged (port lost, silent).
+    bool mayHaveContinued = false;
+    std::string reason;            ///< what stopped it, for the operator
+    std::string designSha1;        ///< the job it belongs to
+
+    std::string toJson() const;
+    static std::optional<Checkpoint> fromJson(std::string_view text);
+};
+
+/// How to continue a job from a checkpoint: first `preamble` (units, coordinates, gun off, safe
+/// height, travel to the resume point, gun on and re-plunge if it was tattooing, the remaining
+/// part of an interrupted move), then the ink's lines from `fromLine`.
+struct ResumePlan {
+    int ink = 0;
+    std::vector<std::string> preamble;
+    std::size_t fromLine = 0;
+    /// Without an exact stop position the resume point is moved ahead along the path by as far as
+    /// the needle can have travelled since the last report, so that nothing is tattooed twice;
+    /// this much of the path may be left untattooed (touch it up), 0 when the stop was exact.
+    double possibleGapMm = 0;
+    std::array<double, 3> resumeAt{}; ///< where the needle re-enters
+};
+ResumePlan resumePlan(const TattooJob& job, const Checkpoint& checkpoint);
+
+class JobRunner {
+public:
+    enum class Phase { Streaming, WaitingForInk, Finishing, Finished, Faulted };
+
+    /// From the start, or (with a plan) from a checkpoint.
+    explicit JobRunner(const TattooJob& job, int rxBufferBytes = 127, int plannerBlocks = 15);
+    JobRunner(const TattooJob& job, const ResumePlan& plan, int rxBufferBytes = 127, int plannerBlocks = 15);
+
+    Phase phase() const { return m_phase; }
+    int ink() const { return m_ink; }
+    /// The operator message for the ink that is waiting (Phase::WaitingForInk).
+    const std::string& inkMessage() const;
+    /// The operator has applied the ink: stream it.
+    void continueWithInk();
+
+    /// Lines to write now (each followed by '\n' on the wire).
+    std::vector<std::string> pump();
+    /// A line from the controller. Faults (error, alarm, an unexpected banner, an unexpected ok)
+    /// move to Phase::Faulted with a reason.
+    void onReply(const Reply& reply);
+    /// Marks a fault from outside (port gone, timeout, operator stop). When the controller may
+    /// have gone on running what it had (a vanished port, a silent controller), pass
+    /// `assumeAcknowledgedExecuted`: a resume then never repeats any of it.
+    void fault(const std::string& reason, bool assumeAcknowledgedExecuted = false);
+    /// The caller's clock (seconds, monotonic): status reports are time-stamped with it, so a
+    /// checkpoint knows how old its position is.
+    void setTime(double seconds) { m_now = seconds; }
+
+    Checkpoint checkpoint() const;
+    std::size_t linesAcknowledged() const { return m_acked; }
+    std::size_t linesTotal() const;
+    std::size_t linesDoneOverall() const; ///< over all inks, for progress
+    std::size_t linesOverall() const;
+    const std::string& faultReason() const { return m_reason; }
+    const Streamer& streamer() const { return m_streamer; }
+
+private:
+    void startInk(int ink, std::size_t fromLine, const std::vector<std::string>& preamble);
+    void updateExecuted();
+
+    const TattooJob& m_job;
+    Streamer m_streamer;
+    int m_plannerBlocks;
+    Phase m_phase = Phase::WaitingForInk;
+    int m_ink = 0;
+    std::size_t m_acked = 0;          // ink lines acknowledged (line index + 1)
+    std::size_t m_executed = 0;
+    std::size_t m_preambleLeft = 0;   // preamble lines not yet acknowledged
+    std::size_t m_fromLine = 0;
+    std::deque<long> m_ackedMotion;   // the latest acknowledged motion lines (planner depth)
+    std::vector<std::uint8_t> m_flags; // per ink line: 1 motion, 2 synchronising, 4 skipped
+    std::size_t m_sent = 0;
+    std::optional<std::size_t> m_refused;
+    std::optional<std::array<double, 3>> m_position;
+    bool m_positionExact = false;
+    bool m_assumeAcked = false;
+    bool m_sentAny = false;
+    bool m_frozen = false; // after a reset: the checkpoint no longer changes
+    std::optional<StatusReport> m_lastStatus;
+    double m_now = 0, m_statusTime = 0, m_faultTime = 0;
+    std::string m_reason;
+    std::size_t m_doneBefore = 0;
+};
+
+} // namespace skinscreen::grbl

@@ -1,0 +1,327 @@
+#include <skinscreen/machine/grbl.h>
+
+#include <skinscreen/common/text.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace skinscreen::grbl {
+namespace {
+
+bool toDouble(std::string_view s, double& v) {
+    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return ec == std::errc() && p == s.data() + s.size() && std::isfinite(v);
+}
+
+bool toInt(std::string_view s, int& v) {
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return ec == std::errc() && p == s.data() + s.size();
+}
+
+std::vector<std::string_view> split(std::string_view s, char sep) {
+    std::vector<std::string_view> out;
+    std::size_t pos = 0;
+    for (;;) {
+        const std::size_t e = s.find(sep, pos);
+        out.push_back(s.substr(pos, e == std::string_view::npos ? std::string_view::npos : e - pos));
+        if (e == std::string_view::npos) break;
+        pos = e + 1;
+    }
+    return out;
+}
+
+std::optional<std::array<double, 3>> triple(std::string_view s) {
+    const auto p = split(s, ',');
+    if (p.size() < 3) return std::nullopt;
+    std::array<double, 3> v{};
+    for (int i = 0; i < 3; ++i)
+        if (!toDouble(p[std::size_t(i)], v[std::size_t(i)])) return std::nullopt;
+    return v;
+}
+
+} // namespace
+
+std::string toString(MachineState s) {
+    switch (s) {
+    case MachineState::Disconnected: return "Disconnected";
+    case MachineState::Unknown: return "Unknown";
+    case MachineState::Idle: return "Idle";
+    case MachineState::Run: return "Run";
+    case MachineState::Hold: return "Hold";
+    case MachineState::Jog: return "Jog";
+    case MachineState::Alarm: return "Alarm";
+    case MachineState::Door: return "Door";
+    case MachineState::Check: return "Check";
+    case MachineState::Home: return "Home";
+    case MachineState::Sleep: return "Sleep";
+    }
+    return "Unknown";
+}
+
+std::optional<MachineState> parseMachineState(std::string_view n) {
+    static const std::pair<const char*, MachineState> names[] = {
+        {"Idle", MachineState::Idle}, {"Run", MachineState::Run}, {"Hold", MachineState::Hold},
+        {"Jog", MachineState::Jog}, {"Alarm", MachineState::Alarm}, {"Door", MachineState::Door},
+        {"Check", MachineState::Check}, {"Home", MachineState::Home}, {"Sleep", MachineState::Sleep}};
+    for (auto [name, st] : names)
+        if (n == name) return st;
+    return std::nullopt;
+}
+
+std::string errorText(int code) {
+    // GRBL 1.1 error codes (doc/csv/error_codes_en_US.csv of the GRBL repository).
+    static const char* const texts[] = {
+        nullptr,
+        "G-code words consist of a letter and a value. Letter was not found.",
+        "Numeric value format is not valid or missing an expected value.",
+        "Grbl '$' system command was not recognized or supported.",
+        "Negative value received for an expected positive value.",
+        "Homing cycle is not enabled via settings.",
+        "Minimum step pulse time must be greater than 3usec.",
+        "EEPROM read failed. Reset and restored to default values.",
+        "Grbl '$' command cannot be used unless Grbl is IDLE. Ensures smooth operation during a job.",
+        "G-code locked out during alarm or jog state.",
+        "Soft limits cannot be enabled without homing also enabled.",
+        "Max characters per line exceeded. Line was not processed and executed.",
+        "Grbl '$' setting value exceeds the maximum step rate supported.",
+        "Safety door detected as opened and door state initiated.",
+        "Build info or startup line exceeded EEPROM line length limit.",
+        "Jog target exceeds machine travel. Command ignored.",
+        "Jog command with no '=' or contains prohibited g-code.",
+        "Laser mode requires PWM output.",
+        nullptr,
+        nullptr,
+        "Unsupported or invalid g-code command found in block.",
+        "More than one g-code command from same modal group found in block.",
+        "Feed rate has not yet been set or is undefined.",
+        "G-code command in block requires an integer value.",
+        "Two G-code commands that both require the use of the XYZ axis words were detected in the block.",
+        "A G-code word was repeated in the block.",
+        "A G-code command implicitly or explicitly requires XYZ axis words in the block, but none were detected.",
+        "N line number value is not within the valid range of 1 - 9,999,999.",
+        "A G-code command was sent, but is missing some required P or L value words in the line.",
+        "Grbl supports six work coordinate systems G54-G59. G59.1, G59.2, and G59.3 are not supported.",
+        "The G53 G-code command requires either a G0 seek or G1 feed motion mode to be active.",
+        "There are unused axis words in the block and G80 motion mode cancel is active.",
+        "A G2 or G3 arc was commanded but there are no XYZ axis words in the selected plane to trace the arc.",
+        "The motion command has an invalid target. G2, G3, and G38.2 generates this error, if the arc is impossible to generate or if the probe target is the current position.",
+        "A G2 or G3 arc, traced with the radius definition, had a mathematical error when computing the arc geometry.",
+        "A G2 or G3 arc, traced with the offset definition, is missing the IJK offset word in the selected plane to trace the arc.",
+        "There are unused, leftover G-code words that aren't used by any command in the block.",
+        "The G43.1 dynamic tool length offset command cannot apply an offset to an axis other than its configured axis.",
+        "Tool number greater than max supported value."};
+    if (code >= 1 && code < int(std::size(texts)) && texts[code]) return texts[code];
+    return "Unknown GRBL error " + std::to_string(code) + ".";
+}
+
+std::string alarmText(int code) {
+    static const char* const texts[] = {
+        nullptr,
+        "Hard limit triggered. Machine position is likely lost due to sudden and immediate halt. Re-homing is highly recommended.",
+        "G-code motion target exceeds machine travel. Machine position safely retained. Alarm may be unlocked.",
+        "Reset while in motion. Grbl cannot guarantee position. Lost steps are likely. Re-homing is highly recommended.",
+        "Probe fail. The probe is not in the expected initial state before starting probe cycle.",
+        "Probe fail. Probe did not contact the workpiece within the programmed travel.",
+        "Homing fail. Reset during active homing cycle.",
+        "Homing fail. Safety door was opened during active homing cycle.",
+        "Homing fail. Cycle failed to clear limit switch when pulling off.",
+        "Homing fail. Could not find limit switch within search distance.",
+        "Homing fail. On dual axis machines, could not find the second limit switch for self-squaring."};
+    if (code >= 1 && code < int(std::size(texts))) return texts[code];
+    return "Unknown GRBL alarm " + std::to_string(code) + ".";
+}
+
+Reply parseReply(std::string_view line) {
+    Reply r;
+    r.text = std::string(line);
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
+    if (line == "ok") {
+        r.kind = Reply::Kind::Ok;
+        return r;
+    }
+    if (line.substr(0, 6) == "error:") {
+        if (toInt(line.substr(6), r.code)) r.kind = Reply::Kind::Error;
+        r.text = errorText(r.code);
+        return r;
+    }
+    if (line.substr(0, 6) == "ALARM:") {
+        if (toInt(line.substr(6), r.code)) r.kind = Reply::Kind::Alarm;
+        r.text = alarmText(r.code);
+        return r;
+    }
+    if (line.substr(0, 5) == "Grbl ") { // "Grbl 1.1h ['$' for help]"
+        r.kind = Reply::Kind::Welcome;
+        const std::size_t sp = line.find(' ', 5);
+        r.text = std::string(line.substr(5, sp == std::string_view::npos ? std::string_view::npos : sp - 5));
+        return r;
+    }
+    if (line.size() > 2 && line.front() == '<' && line.back() == '>') {
+        const auto fields = split(line.substr(1, line.size() - 2), '|');
+        const auto stateParts = split(fields[0], ':');
+        const auto st = parseMachineState(stateParts[0]);
+        if (!st) return r;
+        r.kind = Reply::Kind::Status;
+        StatusReport& s = r.status;
+        s.state = *st;
+        if (stateParts.size() > 1) {
+            int sub = 0;
+            if (toInt(stateParts[1], sub)) s.subState = sub;
+        }
+        for (std::size_t i = 1; i < fields.size(); ++i) {
+            const std::string_view f = fields[i];
+            const std::size_t c = f.find(':');
+            if (c == std::string_view::npos) continue;
+            const std::string_view key = f.substr(0, c), val = f.substr(c + 1);
+            if (key == "MPos") s.mpos = triple(val);
+            else if (key == "WPos") s.wpos = triple(val);
+            else if (key == "WCO") s.wco = triple(val);
+            else if (key == "Bf") {
+                const auto p = split(val, ',');
+                int a = 0, b = 0;
+                if (p.size() == 2 && toInt(p[0], a) && toInt(p[1], b)) {
+                    s.plannerBlocksFree = a;
+                    s.rxBytesFree = b;
+                }
+            } else if (key == "FS") {
+                const auto p = split(val, ',');
+                double a = 0, b = 0;
+                if (p.size() == 2 && toDouble(p[0], a) && toDouble(p[1], b)) {
+                    s.feed = a;
+                    s.spindle = b;
+                }
+            } else if (key == "F") {
+                double a = 0;
+                if (toDouble(val, a)) s.feed = a;
+            } else if (key == "Ov") {
+                const auto p = split(val, ',');
+                std::array<int, 3> o{};
+                if (p.size() == 3 && toInt(p[0], o[0]) && toInt(p[1], o[1]) && toInt(p[2], o[2])) s.overrides = o;
+            } else if (key == "Pn") s.pins = std::string(val);
+            else if (key == "Ln") {
+                int n = 0;
+                if (toInt(val, n)) s.lineNumber = n;
+            } else if (key == "A") s.accessories = std::string(val);
+        }
+        // Fill the missing one of MPos/WPos from the work offset when known.
+        if (s.mpos && s.wco && !s.wpos)
+            s.wpos = std::array<double, 3>{(*s.mpos)[0] - (*s.wco)[0], (*s.mpos)[1] - (*s.wco)[1], (*s.mpos)[2] - (*s.wco)[2]};
+        if (s.wpos && s.wco && !s.mpos)
+            s.mpos = std::array<double, 3>{(*s.wpos)[0] + (*s.wco)[0], (*s.wpos)[1] + (*s.wco)[1], (*s.wpos)[2] + (*s.wco)[2]};
+        return r;
+    }
+    if (line.size() > 2 && line.front() == '[' && line.back() == ']') {
+        const std::string_view body = line.substr(1, line.size() - 2);
+        if (body.substr(0, 4) == "MSG:") {
+            r.kind = Reply::Kind::Message;
+            r.text = std::string(body.substr(4));
+        } else if (body.substr(0, 4) == "PRB:") {
+            const auto p = split(body.substr(4), ':');
+            if (auto t = triple(p[0])) {
+                r.kind = Reply::Kind::Probe;
+                r.probe = *t;
+                r.probeOk = p.size() > 1 && p[1] == "1";
+            }
+        } else if (body.substr(0, 3) == "GC:") {
+            r.kind = Reply::Kind::ParserState;
+            r.text = std::string(body.substr(3));
+        } else if (body.substr(0, 4) == "OPT:") {
+            r.kind = Reply::Kind::BuildOption;
+            const auto p = split(body.substr(4), ',');
+            r.text = std::string(p[0]);
+            if (p.size() >= 3) {
+                int b = 0, x = 0;
+                if (toInt(p[1], b) && toInt(p[2], x)) {
+                    r.plannerBlocks = b;
+                    r.rxBufferBytes = x;
+                }
+            }
+        } else if (body.substr(0, 4) == "VER:") {
+            r.kind = Reply::Kind::Version;
+            r.text = std::string(body.substr(4));
+        } else {
+            r.kind = Reply::Kind::Feedback;
+            r.text = std::string(body);
+        }
+        return r;
+    }
+    if (line.size() > 2 && line.front() == '$' && std::isdigit(static_cast<unsigned char>(line[1]))) {
+        const std::size_t eq = line.find('=');
+        int n = 0;
+        double v = 0;
+        if (eq != std::string_view::npos && toInt(line.substr(1, eq - 1), n) && toDouble(line.substr(eq + 1), v)) {
+            r.kind = Reply::Kind::Setting;
+            r.settingNumber = n;
+            r.settingValue = v;
+        }
+        return r;
+    }
+    return r;
+}
+
+std::vector<std::string> LineSplitter::feed(std::string_view bytes) {
+    std::vector<std::string> lines;
+    for (char c : bytes) {
+        if (c == '\n' || c == '\r') {
+            if (!m_partial.empty()) lines.push_back(std::move(m_partial));
+            m_partial.clear();
+        } else if (static_cast<unsigned char>(c) >= 32 && static_cast<unsigned char>(c) < 127) {
+            if (m_partial.size() < 256) m_partial += c;
+            else ++m_garbage; // a line that never ends is noise
+        } else {
+            ++m_garbage;
+        }
+    }
+    return lines;
+}
+
+bool writesEeprom(std::string_view line) {
+    std::string u;
+    for (char c : line)
+        if (c != ' ') u += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (u.size() > 1 && u[0] == '$') {
+        if (std::isdigit(static_cast<unsigned char>(u[1])) && u.find('=') != std::string::npos) return true;
+        return u.rfind("$RST", 0) == 0 || u.rfind("$N", 0) == 0 || u.rfind("$I=", 0) == 0;
+    }
+    return u.find("G10L2") != std::string::npos || u.find("G10L20") != std::string::npos ||
+           u.find("G28.1") != std::string::npos || u.find("G30.1") != std::string::npos;
+}
+
+void Streamer::enqueue(std::string line, long id) { m_queue.push_back({std::move(line), id}); }
+
+std::optional<std::pair<std::string, long>> Streamer::next() {
+    if (m_queue.empty() || m_eepromPending) return std::nullopt;
+    const Item& it = m_queue.front();
+    const int bytes = int(it.line.size()) + 1;
+    const bool eeprom = writesEeprom(it.line);
+    if (eeprom && !m_inFlight.empty()) return std::nullopt; // alone, after the rest is done
+    if (m_inFlightBytes + bytes > m_capacity && !(m_inFlight.empty() && bytes <= m_capacity)) return std::nullopt;
+    if (bytes > m_capacity) return std::nullopt; // can never fit (the caller validated lengths)
+    auto out = std::make_pair(it.line, it.id);
+    m_inFlight.emplace_back(it.id, bytes);
+    m_inFlightBytes += bytes;
+    m_peak = std::max(m_peak, m_inFlightBytes);
+    m_eepromPending = eeprom;
+    m_queue.pop_front();
+    return out;
+}
+
+std::optional<long> Streamer::acknowledge() {
+    if (m_inFlight.empty()) return std::nullopt;
+    const auto [id, bytes] = m_inFlight.front();
+    m_inFlight.pop_front();
+    m_inFlightBytes -= bytes;
+    if (m_inFlight.empty()) m_eepromPending = false;
+    return id;
+}
+
+void Streamer::clear() {
+    m_queue.clear();
+    m_inFlight.clear();
+    m_inFlightBytes = 0;
+    m_eepromPending = false;
+}
+
+} // namespace skinscreen::grbl

@@ -1,0 +1,445 @@
+#include <skinscreen/machine/jobrunner.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace skinscreen::grbl {
+namespace {
+
+bool skipped(const std::string& line) {
+    // Comment-only lines need no round trip, and the studio replaces the job's M0 ink pauses with
+    // its own (the operator confirms in the app; other senders stop at the M0).
+    auto g = parseGrblLine(line);
+    if (!g) return false;
+    if (g->empty) return true;
+    return g->words.size() == 1 && g->words[0].first == 'M' && g->words[0].second == 0;
+}
+
+bool synchronising(const std::string& line) {
+    // GRBL empties its planner before a spindle change or a dwell: once such a line is
+    // acknowledged, everything before it has been executed.
+    auto g = parseGrblLine(line);
+    if (!g) return false;
+    for (auto [w, v] : g->words)
+        if ((w == 'M' && (v == 3 || v == 5)) || (w == 'G' && v == 4)) return true;
+    return false;
+}
+
+bool isMotion(const std::string& line) {
+    auto g = parseGrblLine(line);
+    if (!g) return false;
+    for (auto [w, v] : g->words)
+        if (w == 'X' || w == 'Y' || w == 'Z') return true;
+    return false;
+}
+
+struct Modal {
+    double x = NAN, y = NAN, z = NAN, feed = NAN, spindle = 0;
+    int motion = 0;
+    bool gun = false;
+    void apply(const std::string& line) {
+        auto g = parseGrblLine(line);
+        if (!g) return;
+        for (auto [w, v] : g->words) {
+            if (w == 'G' && (v == 0 || v == 1)) motion = int(v);
+            else if (w == 'M' && v == 3) gun = true;
+            else if (w == 'M' && v == 5) gun = false;
+            else if (w == 'S') spindle = v;
+            else if (w == 'F') feed = v;
+            else if (w == 'X') x = v;
+            else if (w == 'Y') y = v;
+            else if (w == 'Z') z = v;
+        }
+    }
+};
+
+std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", std::abs(v) < 5e-4 ? 0.0 : v);
+    std::string s(b);
+    while (!s.empty() && s.back() == '0') s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+}
+
+} // namespace
+
+std::string Checkpoint::toJson() const {
+    nlohmann::json j = {{"format", "skinscreen.checkpoint"}, {"version", 1}, {"ink", ink},
+                        {"acknowledged", acknowledged}, {"executed", executed}, {"sent", sent}, {"gun_on", gunOn},
+                        {"position_exact", positionExact}, {"position_age_s", positionAgeS}, {"may_have_continued", mayHaveContinued},
+                        {"reason", reason}, {"design_sha1", designSha1}};
+    if (position) j["position"] = {(*position)[0], (*position)[1], (*position)[2]};
+    if (refused) j["refused"] = *refused;
+    return j.dump(1) + "\n";
+}
+
+std::optional<Checkpoint> Checkpoint::fromJson(std::string_view text) {
+    try {
+        const auto j = nlohmann::json::parse(text);
+        if (j.at("format").get<std::string>() != "skinscreen.checkpoint") return std::nullopt;
+        Checkpoint c;
+        c.ink = j.at("ink").get<int>();
+        c.acknowledged = j.at("acknowledged").get<std::size_t>();
+        c.executed = j.at("executed").get<std::size_t>();
+        c.gunOn = j.at("gun_on").get<bool>();
+        c.positionExact = j.value("position_exact", false);
+        c.positionAgeS = j.value("position_age_s", 0.0);
+        c.mayHaveContinued = j.value("may_have_continued", false);
+        c.sent = j.value("sent", c.acknowledged);
+        if (j.contains("refused")) c.refused = j.at("refused").get<std::size_t>();
+        c.reason = j.at("reason").get<std::string>();
+        c.designSha1 = j.at("design_sha1").get<std::string>();
+        if (j.contains("position")) c.position = j.at("position").get<std::array<double, 3>>();
+        if (c.ink < 0 || c.executed > c.acknowledged) return std::nullopt;
+        return c;
+    } catch (const nlohmann::json::exception&) {
+        return std::nullopt;
+    }
+}
+
+ResumePlan resumePlan(const TattooJob& job, const Checkpoint& cp) {
+    ResumePlan plan;
+    plan.ink = std::clamp(cp.ink, 0, int(job.inks.size()) - 1);
+    const auto& lines = job.inks[std::size_t(plan.ink)].gcode;
+    const std::size_t executed = std::min(cp.executed, lines.size());
+    // Lines sent but unacknowledged may have run too (a lost ok, a vanished port).
+    const std::size_t acked = std::clamp(std::max(cp.acknowledged, cp.sent), executed, lines.size());
+    Modal m;
+    for (std::size_t i = 0; i < executed; ++i) m.apply(lines[i]);
+    const double safeZ = (job.heightMap ? job.heightMap->maxZ() : 0.0) + job.profile.safeHeightMm;
+
+    // The moves that may have run: from the first unexecuted line to the last acknowledged one.
+    struct Seg { std::size_t line; std::array<double, 3> a, b; Modal before, after; };
+    std::vector<Seg> segs;
+    {
+        Modal w = m;
+        for (std::size_t i = executed; i < acked; ++i) {
+            Modal next = w;
+            next.apply(lines[i]);
+            if (isMotion(lines[i]) && !std::isnan(w.x) && !std::isnan(w.z) && cp.refused != i)
+                segs.push_back({i, {w.x, w.y, w.z}, {next.x, next.y, next.z}, w, next});
+            w = next;
+        }
+    }
+    auto length = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+        return std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+    };
+    // Find the segment holding the reported position.
+    std::optional<std::pair<std::size_t, double>> onSeg; // segment index, distance along it
+    if (cp.position) {
+        const auto& p = *cp.position;
+        for (std::size_t k = 0; k < segs.size(); ++k) {
+            const auto& [line, a, b, before, after] = segs[k];
+            const double L = length(a, b);
+            const double t = L > 0 ? std::clamp(((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1]) + (p[2] - a[2]) * (b[2] - a[2])) / (L * L), 0.0, 1.0) : 1.0;
+            const std::array<double, 3> q{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+            if (length(p, q) < 0.02) {
+                onSeg = std::make_pair(k, t * L);
+                break;
+            }
+        }
+    }
+    Modal at = m;
+    std::array<double, 3> resumeAt{m.x, m.y, m.z};
+    std::optional<std::array<double, 3>> partialTarget;
+    plan.fromLine = executed;
+    if (cp.mayHaveContinued) {
+        // Everything acknowledged may have run: continue after it, never before it.
+        Modal w = m;
+        for (const Seg& sg : segs)
+            if (sg.before.gun) plan.possibleGapMm += length(sg.a, sg.b);
+        for (std::size_t i = executed; i < acked; ++i) w.apply(lines[i]);
+        at = w;
+        resumeAt = {w.x, w.y, w.z};
+        plan.fromLine = acked;
+    } else if (onSeg) {
+        // Ahead by what can have run since the report (0 for an exact stop).
+        double ahead = cp.positionExact ? 0.0 : job.profile.maxFeedMmPerMin / 60.0 * std::max(0.0, cp.positionAgeS) + 0.05;
+        plan.possibleGapMm = cp.positionExact ? 0.0 : ahead;
+        std::size_t k = onSeg->first;
+        double along = onSeg->second + ahead;
+        while (k < segs.size() && along >= length(segs[k].a, segs[k].b) - 1e-9) {
+            along -= length(segs[k].a, segs[k].b);
+            ++k;
+            if (k < segs.size()) along = std::max(0.0, along);
+        }
+        if (k >= segs.size()) {
+            // Past every acknowledged move: continue after them.
+            plan.fromLine = acked;
+            Modal w = m;
+            for (std::size_t i = executed; i < acked; ++i) w.apply(lines[i]);
+            at = w;
+            resumeAt = {w.x, w.y, w.z};
+        } else {
+            const Seg& sg = segs[k];
+            const double L = length(sg.a, sg.b), t = L > 0 ? along / L : 1.0;
+            at = sg.before;
+            at.motion = sg.after.motion;
+            at.feed = sg.after.feed;
+            resumeAt = {sg.a[0] + t * (sg.b[0] - sg.a[0]), sg.a[1] + t * (sg.b[1] - sg.a[1]), sg.a[2] + t * (sg.b[2] - sg.a[2])};
+            partialTarget = sg.b;
+            plan.fromLine = sg.line + 1;
+        }
+    } else if (executed < acked && m.gun && isMotion(lines[executed])) {
+        // No position at all: never redo the move that was tattooing; skip it and say so.
+        Modal next = m;
+        next.apply(lines[executed]);
+        if (!std::isnan(m.x)) plan.possibleGapMm = length({m.x, m.y, m.z}, {next.x, next.y, next.z});
+        plan.fromLine = executed + 1;
+        at = next;
+        resumeAt = {next.x, next.y, next.z};
+    }
+    plan.resumeAt = resumeAt;
+    auto& pre = plan.preamble;
+    pre = {"G21 G90 G94 G54", "M5", "G0 Z" + num(safeZ)};
+    if (cp.refused && *cp.refused < plan.fromLine && *cp.refused < lines.size() && isMotion(lines[*cp.refused])) {
+        // The controller refused a line but ran the ones after it: do that one move on its own
+        // first (from where it starts, at its depth), then go on where the needle stopped.
+        Modal b4;
+        for (std::size_t i = 0; i < *cp.refused; ++i) b4.apply(lines[i]);
+        Modal af = b4;
+        af.apply(lines[*cp.refused]);
+        if (!std::isnan(b4.x) && !std::isnan(b4.z)) {
+            pre.push_back("G0 X" + num(b4.x) + " Y" + num(b4.y));
+            if (b4.gun) {
+                pre.push_back("M3 S" + std::to_string(int(b4.spindle > 0 ? b4.spindle : job.profile.gunSpindleS)));
+                if (job.profile.gunSpinUpS > 0) {
+                    char b[32];
+                    std::snprintf(b, sizeof b, "G4 P%.2f", job.profile.gunSpinUpS);
+                    pre.push_back(b);
+                }
+                pre.push_back("G1 Z" + num(std::ceil(b4.z * 1000 - 1e-6) / 1000) + " F" + num(job.profile.zFeedMmPerMin));
+            }
+            const double feed = std::isnan(af.feed) ? job.profile.tattooFeedMmPerMin : af.feed;
+            pre.push_back((af.motion == 0 ? std::string("G0") : "G1") + " X" + num(af.x) + " Y" + num(af.y) + " Z" + num(af.z) +
+                          (af.motion == 0 ? "" : " F" + num(feed)));
+            pre.push_back("G1 Z" + num(safeZ) + " F" + num(job.profile.zFeedMmPerMin));
+            pre.push_back("M5");
+        }
+    }
+    if (!std::isnan(resumeAt[0]) && !std::isnan(resumeAt[1])) pre.push_back("G0 X" + num(resumeAt[0]) + " Y" + num(resumeAt[1]));
+    if (at.gun && !std::isnan(resumeAt[2])) {
+        pre.push_back("M3 S" + std::to_string(int(at.spindle > 0 ? at.spindle : job.profile.gunSpindleS)));
+        if (job.profile.gunSpinUpS > 0) {
+            char b[32];
+            std::snprintf(b, sizeof b, "G4 P%.2f", job.profile.gunSpinUpS);
+            pre.push_back(b);
+        }
+        // Back to the depth it stopped at, rounded up to the µm like the job.
+        pre.push_back("G1 Z" + num(std::ceil(resumeAt[2] * 1000 - 1e-6) / 1000) + " F" + num(job.profile.zFeedMmPerMin));
+    }
+    if (partialTarget && length(resumeAt, *partialTarget) > 1e-4) {
+        const double feed = std::isnan(at.feed) ? job.profile.tattooFeedMmPerMin : at.feed;
+        pre.push_back((at.motion == 0 ? std::string("G0") : "G1") + " X" + num((*partialTarget)[0]) + " Y" +
+                      num((*partialTarget)[1]) + " Z" + num((*partialTarget)[2]) + (at.motion == 0 ? "" : " F" + num(feed)));
+    }
+    // Restore the modal motion mode and feed the following lines rely on.
+    if (at.motion == 1) pre.push_back("G1 F" + num(std::isnan(at.feed) ? job.profile.tattooFeedMmPerMin : at.feed));
+    else pre.push_back("G0");
+    return plan;
+}
+
+JobRunner::JobRunner(const TattooJob& job, int rx, int planner) : m_job(job), m_streamer(rx), m_plannerBlocks(planner) {
+    m_phase = Phase::WaitingForInk;
+}
+
+JobRunner::JobRunner(const TattooJob& job, const ResumePlan& plan, int rx, int planner)
+    : m_job(job), m_streamer(rx), m_plannerBlocks(planner) {
+    m_ink = plan.ink;
+    for (int k = 0; k < m_ink; ++k) m_doneBefore += job.inks[std::size_t(k)].gcode.size();
+    // Resuming continues at once: the operator asked for it, the ink is on the skin already.
+    startInk(plan.ink, plan.fromLine, plan.preamble);
+}
+
+const std::string& JobRunner::inkMessage() const { return m_job.inks[std::size_t(m_ink)].operatorMessage; }
+
+std::size_t JobRunner::linesTotal() const { return m_job.inks[std::size_t(m_ink)].gcode.size(); }
+
+std::size_t JobRunner::linesOverall() const {
+    std::size_t n = 0;
+    for (const JobInk& i : m_job.inks) n += i.gcode.size();
+    return n;
+}
+
+std::size_t JobRunner::linesDoneOverall() const { return m_doneBefore + m_executed; }
+
+void JobRunner::continueWithInk() {
+    if (m_phase != Phase::WaitingForInk) return;
+    startInk(m_ink, 0, {});
+}
+
+void JobRunner::startInk(int ink, std::size_t fromLine, const std::vector<std::string>& preamble) {
+    m_ink = ink;
+    m_streamer.clear();
+    m_ackedMotion.clear();
+    m_refused.reset();
+    m_fromLine = fromLine;
+    m_acked = fromLine;
+    m_executed = fromLine;
+    m_preambleLeft = preamble.size();
+    m_positionExact = false;
+    for (std::size_t k = 0; k < preamble.size(); ++k) m_streamer.enqueue(preamble[k], -1 - long(k));
+    const auto& lines = m_job.inks[std::size_t(ink)].gcode;
+    m_flags.assign(lines.size(), 0);
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        m_flags[i] = std::uint8_t((isMotion(lines[i]) ? 1 : 0) | (synchronising(lines[i]) ? 2 : 0) | (skipped(lines[i]) ? 4 : 0));
+    m_sent = fromLine;
+    for (std::size_t i = fromLine; i < lines.size(); ++i)
+        if (!(m_flags[i] & 4)) m_streamer.enqueue(lines[i], long(i));
+    m_phase = Phase::Streaming;
+    m_frozen = false;
+    updateExecuted();
+}
+
+std::vector<std::string> JobRunner::pump() {
+    std::vector<std::string> out;
+    if (m_phase != Phase::Streaming) return out;
+    while (auto n = m_streamer.next()) {
+        out.push_back(n->first);
+        if (n->second >= 0) m_sent = std::size_t(n->second) + 1;
+    }
+    if (!out.empty()) m_sentAny = true;
+    return out;
+}
+
+void JobRunner::fault(const std::string& reason, bool assumeAcknowledgedExecuted) {
+    if (assumeAcknowledgedExecuted) m_assumeAcked = true;
+    if (m_phase == Phase::Faulted || m_phase == Phase::Finished) return;
+    m_phase = Phase::Faulted;
+    m_reason = reason;
+    m_faultTime = m_now;
+}
+
+void JobRunner::updateExecuted() {
+    const std::size_t total = m_flags.size();
+    // Lines skipped on the wire count as acknowledged and executed once everything before them is.
+    auto advanceSkipped = [&](std::size_t& n) {
+        while (n < total && (m_flags[n] & 4)) ++n;
+    };
+    if (m_preambleLeft == 0) advanceSkipped(m_acked);
+    if (m_executed == m_acked) advanceSkipped(m_executed);
+    if (m_acked > total) m_acked = total;
+}
+
+void JobRunner::onReply(const Reply& r) {
+    switch (r.kind) {
+    case Reply::Kind::Ok:
+    case Reply::Kind::Error: {
+        auto id = m_streamer.acknowledge();
+        if (!id) {
+            if (m_phase == Phase::Streaming || m_phase == Phase::Finishing)
+                fault("the controller acknowledged a line that was never sent (garbage on the line, or another sender?)");
+            return;
+        }
+        const auto& lines = m_job.inks[std::size_t(m_ink)].gcode;
+        if (*id < 0) {
+            if (m_preambleLeft) --m_preambleLeft;
+        } else if (r.kind == Reply::Kind::Error) {
+            m_refused = std::size_t(*id); // refused: not executed, and not counted as acknowledged
+        } else {
+            m_acked = std::max(m_acked, std::size_t(*id) + 1);
+            if (m_flags[std::size_t(*id)] & 1) {
+                m_ackedMotion.push_back(*id);
+                if (int(m_ackedMotion.size()) > m_plannerBlocks + 1) m_ackedMotion.pop_front();
+            }
+            if (m_flags[std::size_t(*id)] & 2) m_executed = std::max(m_executed, m_acked);
+        }
+        if (r.kind == Reply::Kind::Error) {
+            const std::string where = *id < 0 ? "resume line " + std::to_string(-*id) : "line " + std::to_string(*id + 1) + " '" + lines[std::size_t(*id)] + "'";
+            fault("GRBL refused " + where + ": error:" + std::to_string(r.code) + " (" + r.text + ")");
+            return;
+        }
+        updateExecuted();
+        if (m_phase == Phase::Streaming && m_streamer.idle()) m_phase = Phase::Finishing;
+        return;
+    }
+    case Reply::Kind::Alarm:
+        fault("ALARM:" + std::to_string(r.code) + " (" + r.text + ")");
+        return;
+    case Reply::Kind::Welcome:
+        // A banner before the first line went out is the controller's own start-up.
+        if (!m_sentAny) return;
+        if (m_phase == Phase::Streaming || m_phase == Phase::Finishing)
+            fault("the controller reset itself (start-up banner mid-job): power, cable or an emergency stop?");
+        // A reset drops whatever the controller had: nothing in flight will be acknowledged, and
+        // what happens from now on (unlock, raising the needle) is not part of the job, so the
+        // checkpoint stays as it was at the reset.
+        m_streamer.clear();
+        m_frozen = true;
+        return;
+    case Reply::Kind::Status: {
+        if (m_frozen) return;
+        const StatusReport& s = r.status;
+        m_lastStatus = s;
+        m_statusTime = m_now;
+        if (s.wpos) m_position = s.wpos;
+        // Motion has stopped (idle, hold complete, or an alarm, which halts it): the position is
+        // where the needle is.
+        m_positionExact = s.wpos && (s.state == MachineState::Idle || s.state == MachineState::Alarm ||
+                                     (s.state == MachineState::Hold && s.subState == 0));
+        if (s.state == MachineState::Alarm && m_phase != Phase::Faulted && m_phase != Phase::Finished) {
+            fault("the controller is in alarm");
+            return;
+        }
+        // Motion lines still in the planner have not (all) run.
+        if (s.plannerBlocksFree) {
+            const int inUse = std::max(0, m_plannerBlocks - *s.plannerBlocksFree);
+            if (inUse == 0 && m_streamer.linesInFlight() == 0) m_executed = std::max(m_executed, m_acked);
+            else if (inUse > 0 && inUse <= int(m_ackedMotion.size()))
+                m_executed = std::max(m_executed, std::size_t(m_ackedMotion[m_ackedMotion.size() - std::size_t(inUse)]));
+        }
+        updateExecuted();
+        if (m_phase == Phase::Finishing && s.state == MachineState::Idle && m_streamer.idle()) {
+            m_executed = m_acked;
+            updateExecuted();
+            if (m_executed >= linesTotal()) {
+                m_doneBefore += linesTotal();
+                if (m_ink + 1 < int(m_job.inks.size())) {
+                    ++m_ink;
+                    m_acked = m_executed = 0;
+                    m_phase = Phase::WaitingForInk;
+                } else {
+                    m_executed = linesTotal();
+                    m_doneBefore -= linesTotal();
+                    m_phase = Phase::Finished;
+                }
+            }
+        }
+        return;
+    }
+    case Reply::Kind::Unknown:
+        if (m_phase == Phase::Streaming || m_phase == Phase::Finishing)
+            fault("unreadable reply from the controller ('" + r.text.substr(0, 40) +
+                  "'): the serial line is garbled (cable, baud rate, another program on the port?)");
+        return;
+    default:
+        return;
+    }
+}
+
+Checkpoint JobRunner::checkpoint() const {
+    Checkpoint c;
+    c.ink = m_ink;
+    c.acknowledged = m_acked;
+    c.executed = std::min(m_executed, m_acked);
+    c.sent = std::max(m_sent, m_acked);
+    c.refused = m_refused;
+    c.position = m_position;
+    c.positionExact = m_positionExact && !m_assumeAcked;
+    c.mayHaveContinued = m_assumeAcked;
+    c.positionAgeS = std::max(0.0, (m_phase == Phase::Faulted ? m_faultTime : m_now) - m_statusTime);
+    Modal m;
+    const auto& lines = m_job.inks[std::size_t(m_ink)].gcode;
+    for (std::size_t i = 0; i < c.executed && i < lines.size(); ++i) m.apply(lines[i]);
+    c.gunOn = m.gun;
+    c.reason = m_reason;
+    c.designSha1 = m_job.designSha1;
+    return c;
+}
+
+} // namespace skinscreen::grbl

@@ -1,0 +1,306 @@
+#include "grblemulator.h"
+
+#include <skinscreen/fabrication/gcode.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace skinscreen::testing {
+
+using grbl::MachineState;
+
+GrblEmulator::GrblEmulator(Options o) : m_o(o) {}
+
+void GrblEmulator::boot() { say("Grbl 1.1h ['$' for help]"); }
+
+std::string GrblEmulator::takeOutput() {
+    std::string s;
+    s.swap(m_out);
+    return s;
+}
+
+std::array<double, 3> GrblEmulator::workPosition() const {
+    return {m_pos[0] - m_o.wco[0], m_pos[1] - m_o.wco[1], m_pos[2] - m_o.wco[2]};
+}
+
+std::string GrblEmulator::statusReport() const {
+    char buf[200];
+    std::string st = grbl::toString(m_state);
+    if (m_state == MachineState::Hold) st += ":" + std::to_string(m_holdSub);
+    std::snprintf(buf, sizeof buf, "<%s|MPos:%.3f,%.3f,%.3f|Bf:%d,%d|FS:%.0f,%d|WCO:%.3f,%.3f,%.3f>", st.c_str(), m_pos[0],
+                  m_pos[1], m_pos[2], m_o.plannerBlocks - int(m_planner.size()), m_o.rxBufferBytes - int(m_rx.size()),
+                  m_planner.empty() ? 0.0 : m_planner.front().feed, m_gun ? 600 : 0, m_o.wco[0], m_o.wco[1], m_o.wco[2]);
+    return buf;
+}
+
+void GrblEmulator::realtime(char c) {
+    // A controller that stopped answering still takes a soft reset (GRBL handles it in the
+    // serial interrupt); everything else goes unanswered.
+    if (m_silent && c != grbl::rt::kSoftReset) return;
+    switch (c) {
+    case grbl::rt::kStatus: say(statusReport()); break;
+    case grbl::rt::kFeedHold:
+        if (m_state == MachineState::Run || m_state == MachineState::Jog) {
+            m_state = MachineState::Hold;
+            m_holdSub = 1;
+            m_holdTimer = 0.05; // decelerating
+        }
+        break;
+    case grbl::rt::kCycleStart:
+        if (m_state == MachineState::Hold && m_holdSub == 0) {
+            m_state = m_planner.empty() ? MachineState::Idle : MachineState::Run;
+            m_holdSub = -1;
+        }
+        break;
+    case grbl::rt::kSoftReset: resetController(false); break;
+    case grbl::rt::kJogCancel:
+        if (m_state == MachineState::Jog) {
+            recordPartial();
+            m_planner.clear();
+            m_state = MachineState::Idle;
+        }
+        break;
+    default: break;
+    }
+}
+
+void GrblEmulator::recordPartial() {
+    if (m_planner.empty() || m_progress <= 0) return;
+    Block& b = m_planner.front();
+    const auto wp = workPosition();
+    Piece p{{b.a[0] - m_o.wco[0], b.a[1] - m_o.wco[1], b.a[2] - m_o.wco[2]}, wp, b.gun, b.rapid};
+    m_pieces.push_back(p);
+    b.a = m_pos;
+    m_progress = 0;
+}
+
+void GrblEmulator::resetController(bool spontaneous) {
+    m_silent = false; // a hung controller comes back after a reset
+    const bool moving = !m_planner.empty() && m_state != MachineState::Hold;
+    recordPartial();
+    m_planner.clear();
+    m_rx.clear();
+    m_gun = m_parserGun = false;
+    m_dwell = 0;
+    m_dwellOkPending = false;
+    m_target = m_pos;
+    m_feed = 0;
+    m_motion = 0;
+    m_holdSub = -1;
+    if (moving) say("ALARM:3");
+    say("");
+    say("Grbl 1.1h ['$' for help]");
+    m_state = moving ? MachineState::Alarm : MachineState::Idle;
+    if (moving) say("[MSG:'$H'|'$X' to unlock]");
+    (void)spontaneous;
+}
+
+void GrblEmulator::receive(std::string_view bytes) {
+    for (char c : bytes) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if (c == '?' || c == '!' || c == '~' || c == 0x18 || u >= 0x80) {
+            realtime(c);
+            continue;
+        }
+        if (int(m_rx.size()) >= m_o.rxBufferBytes) {
+            m_overflow = true; // GRBL would lose this byte
+            continue;
+        }
+        m_rx += c;
+        m_peakRx = std::max(m_peakRx, int(m_rx.size()));
+    }
+    processLines();
+}
+
+void GrblEmulator::processLines() {
+    for (;;) {
+        if (m_silent || m_dwellOkPending) return;
+        const std::size_t nl = m_rx.find('\n');
+        if (nl == std::string::npos) return;
+        std::string line = m_rx.substr(0, nl);
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (!processLine(line)) return; // stays in the buffer
+        m_rx.erase(0, nl + 1);
+    }
+}
+
+bool GrblEmulator::processLine(const std::string& line) {
+    std::string u;
+    for (char c : line)
+        if (c != ' ') u += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (u.empty()) { say("ok"); return true; }
+    if (u[0] == '$') {
+        if (u == "$X") {
+            if (m_state == MachineState::Alarm) say("[MSG:Caution: Unlocked]");
+            m_state = MachineState::Idle;
+        } else if (u == "$H") {
+            m_pos = {0, 0, 0};
+            m_target = m_pos;
+            m_state = MachineState::Idle;
+        } else if (u == "$$") {
+            say("$10=1");
+            say("$30=1000");
+            say("$110=3000.000");
+        } else if (u == "$I") {
+            say("[VER:1.1h.20190825:]");
+            say("[OPT:V," + std::to_string(m_o.plannerBlocks) + "," + std::to_string(m_o.rxBufferBytes) + "]");
+        } else if (u.rfind("$J=", 0) == 0) {
+            if (m_state == MachineState::Alarm) { say("error:9"); return true; }
+            auto g = parseGrblLine(u.substr(3));
+            if (!g) { say("error:16"); return true; }
+            bool rel = false;
+            std::array<double, 3> t = m_target;
+            double f = 0;
+            for (auto [w, v] : g->words) {
+                if (w == 'G' && v == 91) rel = true;
+                if (w == 'X') t[0] = (rel ? m_target[0] : m_o.wco[0]) + v;
+                if (w == 'Y') t[1] = (rel ? m_target[1] : m_o.wco[1]) + v;
+                if (w == 'Z') t[2] = (rel ? m_target[2] : m_o.wco[2]) + v;
+                if (w == 'F') f = v;
+            }
+            if (f <= 0) { say("error:22"); return true; }
+            m_planner.push_back({m_target, t, f, false, false});
+            m_target = t;
+            m_state = MachineState::Jog;
+        } else if (u.size() > 1 && std::isdigit(static_cast<unsigned char>(u[1]))) {
+            // a setting write: accepted
+        } else {
+            say("error:3");
+            return true;
+        }
+        say("ok");
+        return true;
+    }
+    if (m_state == MachineState::Alarm) { say("error:9"); return true; }
+    auto g = parseGrblLine(line);
+    if (!g) { say("error:20"); return true; }
+    if (g->empty) { say("ok"); return true; }
+    // Synchronising commands wait for the planner to empty.
+    bool sync = false, motionWords = false;
+    for (auto [w, v] : g->words) {
+        if ((w == 'M' && (v == 3 || v == 5 || v == 0)) || (w == 'G' && (v == 4 || v == 10))) sync = true;
+        if (w == 'X' || w == 'Y' || w == 'Z') motionWords = true;
+    }
+    if (sync && !m_planner.empty()) return false;
+    if (motionWords && int(m_planner.size()) >= m_o.plannerBlocks) return false;
+    ++m_lines;
+    if (m_fault.kind != Fault::Kind::None && m_lines == m_fault.line) {
+        const Fault f = m_fault;
+        m_fault = {};
+        switch (f.kind) {
+        case Fault::Kind::ErrorAt: say("error:" + std::to_string(f.code)); return true;
+        case Fault::Kind::AlarmAt:
+            recordPartial();
+            m_planner.clear();
+            m_state = MachineState::Alarm;
+            m_gun = false;
+            say("ALARM:" + std::to_string(f.code));
+            m_rx.clear();
+            return false;
+        case Fault::Kind::ResetAt: resetController(true); return false;
+        case Fault::Kind::SilenceAt: m_silent = true; return false;
+        case Fault::Kind::GarbageAt: {
+            std::string junk;
+            for (int i = 0; i < 24; ++i) junk += char(m_rng() % 256);
+            m_out += junk;
+            break;
+        }
+        default: break;
+        }
+    }
+    std::array<double, 3> t = m_target;
+    bool g10 = false;
+    double dwell = -1;
+    int motion = m_motion;
+    for (auto [w, v] : g->words) {
+        if (w == 'G' && (v == 0 || v == 1)) motion = int(v);
+        else if (w == 'G' && v == 90) m_absolute = true;
+        else if (w == 'G' && v == 91) m_absolute = false;
+        else if (w == 'G' && v == 21) m_mm = true;
+        else if (w == 'G' && v == 10) g10 = true;
+        else if (w == 'G' && v == 4) dwell = 0;
+        else if (w == 'P' && dwell >= 0) dwell = v;
+        else if (w == 'M' && v == 3) m_parserGun = true;
+        else if (w == 'M' && v == 5) m_parserGun = false;
+        else if (w == 'M' && v == 0) {
+            m_state = MachineState::Hold;
+            m_holdSub = 0;
+        } else if (w == 'F') m_feed = v;
+    }
+    if (g10) {
+        for (auto [w, v] : g->words) {
+            if (w == 'X') m_o.wco[0] = m_pos[0] - v;
+            if (w == 'Y') m_o.wco[1] = m_pos[1] - v;
+            if (w == 'Z') m_o.wco[2] = m_pos[2] - v;
+        }
+        say("ok");
+        return true;
+    }
+    for (auto [w, v] : g->words) {
+        const int axis = w == 'X' ? 0 : w == 'Y' ? 1 : w == 'Z' ? 2 : -1;
+        if (axis >= 0) t[std::size_t(axis)] = m_absolute ? v + m_o.wco[std::size_t(axis)] : t[std::size_t(axis)] + v;
+    }
+    m_motion = motion;
+    m_gun = m_parserGun; // synced: the planner is empty here when it changes
+    if (motionWords) {
+        if (motion == 1 && !(m_feed > 0)) { say("error:22"); return true; }
+        m_planner.push_back({m_target, t, motion == 0 ? m_o.rapidMmPerMin : m_feed, motion == 0, m_parserGun});
+        m_target = t;
+        if (m_state == MachineState::Idle) m_state = MachineState::Run;
+    }
+    if (dwell > 0) {
+        m_dwell = dwell;
+        m_dwellOkPending = true; // ok after the dwell
+        return true;
+    }
+    say("ok");
+    return true;
+}
+
+void GrblEmulator::tick(double dt) {
+    if (m_state == MachineState::Hold && m_holdSub == 1) {
+        m_holdTimer -= dt;
+        if (m_holdTimer <= 0) {
+            recordPartial();
+            m_holdSub = 0;
+        }
+        return;
+    }
+    if (m_dwell > 0) {
+        m_dwell -= dt;
+        if (m_dwell <= 0) {
+            m_dwell = 0;
+            if (m_dwellOkPending) {
+                m_dwellOkPending = false;
+                say("ok");
+            }
+        }
+    }
+    if (m_state == MachineState::Run || m_state == MachineState::Jog) {
+        double left = dt;
+        while (left > 0 && !m_planner.empty()) {
+            Block& b = m_planner.front();
+            const double L = std::sqrt((b.b[0] - b.a[0]) * (b.b[0] - b.a[0]) + (b.b[1] - b.a[1]) * (b.b[1] - b.a[1]) +
+                                       (b.b[2] - b.a[2]) * (b.b[2] - b.a[2]));
+            const double v = b.feed / 60.0;
+            const double need = (L - m_progress) / v;
+            if (need <= left) {
+                left -= need;
+                m_pos = b.b;
+                m_pieces.push_back({{b.a[0] - m_o.wco[0], b.a[1] - m_o.wco[1], b.a[2] - m_o.wco[2]},
+                                    {b.b[0] - m_o.wco[0], b.b[1] - m_o.wco[1], b.b[2] - m_o.wco[2]}, b.gun, b.rapid});
+                m_planner.pop_front();
+                m_progress = 0;
+            } else {
+                m_progress += v * left;
+                const double t = L > 0 ? m_progress / L : 1;
+                for (int i = 0; i < 3; ++i) m_pos[std::size_t(i)] = b.a[std::size_t(i)] + t * (b.b[std::size_t(i)] - b.a[std::size_t(i)]);
+                left = 0;
+            }
+        }
+        if (m_planner.empty()) m_state = MachineState::Idle;
+    }
+    processLines();
+}
+
+} // namespace skinscreen::testing

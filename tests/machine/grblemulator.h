@@ -1,0 +1,99 @@
+#pragma once
+// A GRBL 1.1 controller in software, for tests: the 128-byte serial receive buffer (a sender
+// that overflows it is caught), a 15-block planner executing moves in simulated time, ok /
+// error / ALARM replies, status reports, feed hold, cycle start, soft reset, $-commands, and
+// faults on demand. It logs every piece of motion it executes, so tests can check that a job
+// (and a resumed job) tattooed exactly what it should.
+
+#include <skinscreen/machine/grbl.h>
+
+#include <array>
+#include <deque>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skinscreen::testing {
+
+class GrblEmulator {
+public:
+    struct Options {
+        int rxBufferBytes = 128;
+        int plannerBlocks = 15;
+        double rapidMmPerMin = 3000;
+        std::array<double, 3> wco{0, 0, 0}; ///< work offset: MPos = WPos + WCO
+    };
+    struct Fault {
+        enum class Kind { None, ErrorAt, AlarmAt, ResetAt, GarbageAt, SilenceAt } kind = Kind::None;
+        long line = 0; ///< 1-based count of G-code lines processed
+        int code = 0;
+    };
+    struct Piece {
+        std::array<double, 3> a, b; ///< work coordinates
+        bool gun = false;
+        bool rapid = false;
+    };
+
+    GrblEmulator() : GrblEmulator(Options()) {}
+    explicit GrblEmulator(Options o);
+
+    void receive(std::string_view bytes);
+    std::string takeOutput();
+    void tick(double seconds);
+    void inject(Fault f) { m_fault = f; }
+    /// Power-on: the banner, as after plugging in.
+    void boot();
+
+    bool overflowed() const { return m_overflow; }
+    int peakRxBytes() const { return m_peakRx; }
+    const std::vector<Piece>& executed() const { return m_pieces; }
+    grbl::MachineState state() const { return m_state; }
+    int plannerDepth() const { return int(m_planner.size()); }
+    bool busy() const { return !m_planner.empty() || m_dwell > 0; }
+    long linesProcessed() const { return m_lines; }
+    bool silent() const { return m_silent; }
+    std::array<double, 3> workPosition() const;
+    bool gunOn() const { return m_gun; }
+    /// A complete line waits in the receive buffer (the sender is ahead of the planner).
+    bool rxHasLine() const { return m_rx.find('\n') != std::string::npos; }
+
+private:
+    struct Block {
+        std::array<double, 3> a, b; // machine coordinates
+        double feed;
+        bool rapid, gun;
+    };
+    void realtime(char c);
+    void processLines();
+    bool processLine(const std::string& line); // false: cannot process yet (planner full, sync)
+    void say(const std::string& s) { if (!m_silent) m_out += s + "\r\n"; }
+    void resetController(bool spontaneous);
+    void recordPartial();
+    std::string statusReport() const;
+
+    Options m_o;
+    std::string m_rx, m_out;
+    bool m_overflow = false;
+    int m_peakRx = 0;
+    std::deque<Block> m_planner;
+    double m_progress = 0; // mm along the front block
+    std::array<double, 3> m_pos{0, 0, 0}; // machine position
+    std::array<double, 3> m_target{0, 0, 0}; // where parsed motion ends (the parser's position)
+    grbl::MachineState m_state = grbl::MachineState::Idle;
+    int m_holdSub = -1;
+    double m_holdTimer = 0;
+    bool m_gun = false, m_parserGun = false;
+    double m_feed = 0;
+    int m_motion = 0;
+    bool m_absolute = true, m_mm = true;
+    double m_dwell = 0;
+    bool m_dwellOkPending = false;
+    long m_lines = 0;
+    Fault m_fault;
+    bool m_silent = false;
+    std::vector<Piece> m_pieces;
+    std::mt19937 m_rng{42};
+};
+
+} // namespace skinscreen::testing

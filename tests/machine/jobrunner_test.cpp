@@ -1,0 +1,266 @@
+// Streams jobs into the GRBL emulator with the core JobRunner: buffer use, order, starvation,
+// and every fault followed by a resume (in simulated time, no serial port).
+#include "grblemulator.h"
+
+#include <skinscreen/machine/jobrunner.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+using namespace skinscreen;
+using namespace skinscreen::grbl;
+using skinscreen::testing::GrblEmulator;
+
+namespace {
+
+TattooJob makeJob(int w, int h, int inks, unsigned seed, double density = 0.8, double feedMmPerMin = 300) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0, 1);
+    LiftoffMaps m;
+    m.width = w;
+    m.height = h;
+    for (int k = 0; k < inks; ++k) {
+        m.inkIds.push_back(std::string(1, "CMYK"[k]));
+        m.inkNames.push_back(m.inkIds.back());
+        std::vector<float> l(std::size_t(w) * h);
+        for (float& v : l) v = u(rng) < density ? 0.5f + 0.4f * std::floor(u(rng) * 5) : NAN;
+        m.liftoffMm.push_back(l);
+    }
+    MachineProfile p;
+    p.tattooFeedMmPerMin = feedMmPerMin;
+    auto job = buildJob(m, p, {w * 0.209, 5, 5}, {});
+    EXPECT_TRUE(job.ok()) << job.error().message;
+    return *job;
+}
+
+struct Bench {
+    GrblEmulator emu;
+    LineSplitter split;
+    double t = 0, lastPoll = -1, lastReply = 0;
+    double starved = 0, streamingTime = 0;
+    bool vanished = false;
+    std::size_t garbageSeen = 0;
+    std::vector<int> pieceInk; // which ink each executed piece belongs to
+
+    double dt = 0.005;
+    void step(JobRunner& r) {
+        r.setTime(t);
+        if (!vanished) {
+            for (const std::string& l : r.pump()) emu.receive(l + "\n");
+            if (t - lastPoll >= 0.2) { // 5 Hz status polling
+                emu.receive("?");
+                lastPoll = t;
+            }
+        }
+        const bool pending = emu.rxHasLine();
+        emu.tick(dt);
+        t += dt;
+        pieceInk.resize(emu.executed().size(), r.ink());
+        if (r.phase() == JobRunner::Phase::Streaming && emu.state() == MachineState::Run) {
+            streamingTime += dt;
+            // The planner ran short while the sender still had lines and GRBL had none waiting.
+            if (emu.plannerDepth() < 15 && !pending && r.streamer().queued() > 0 && !emu.busy()) starved += dt;
+        }
+        const std::string out = emu.takeOutput();
+        if (vanished) return;
+        if (!out.empty()) lastReply = t;
+        for (const std::string& line : split.feed(out)) r.onReply(parseReply(line));
+        if (split.garbageBytes() > garbageSeen) {
+            garbageSeen = split.garbageBytes();
+            r.fault("garbage bytes from the controller");
+        }
+        if (t - lastReply > 1.0 && r.phase() != JobRunner::Phase::Faulted && r.phase() != JobRunner::Phase::Finished)
+            r.fault("no reply within 1 s", true);
+    }
+    template <typename P> bool runUntil(JobRunner& r, P done, double maxSeconds) {
+        const double end = t + maxSeconds;
+        while (t < end) {
+            if (done()) return true;
+            step(r);
+        }
+        return done();
+    }
+    /// The stop of the issue: hold, reset, raise the needle.
+    void stop(JobRunner& r) {
+        emu.receive("!");
+        runUntil(r, [&] { return false; }, 0.3);
+        emu.receive(std::string(1, rt::kSoftReset));
+        runUntil(r, [&] { return false; }, 0.05);
+        emu.receive("$X\nG21 G90\nG0 Z5\n");
+        runUntil(r, [&] { return false; }, 0.5);
+        lastReply = t;
+    }
+};
+
+// The tattooed coverage: per row (y), the union of gun-on XY intervals, and any overlap.
+struct Coverage {
+    std::map<long, std::vector<std::pair<double, double>>> rows; // key: ink and row
+    double total = 0;
+    void add(const GrblEmulator::Piece& p, int ink) {
+        if (!p.gun || p.rapid || std::abs(p.a[1] - p.b[1]) > 1e-9 || std::abs(p.a[0] - p.b[0]) < 1e-9) return;
+        rows[ink * 100000000L + std::lround(p.a[1] * 1000)].emplace_back(std::min(p.a[0], p.b[0]), std::max(p.a[0], p.b[0]));
+        total += std::abs(p.a[0] - p.b[0]);
+    }
+    double unionLength() const {
+        double u = 0;
+        for (auto [y, v] : rows) {
+            std::sort(v.begin(), v.end());
+            double a = v[0].first, b = v[0].second;
+            for (std::size_t i = 1; i < v.size(); ++i) {
+                if (v[i].first > b + 1e-6) { u += b - a; a = v[i].first; b = v[i].second; }
+                else b = std::max(b, v[i].second);
+            }
+            u += b - a;
+        }
+        return u;
+    }
+};
+
+Coverage coverageOf(const Bench& b) {
+    Coverage c;
+    for (std::size_t i = 0; i < b.emu.executed().size(); ++i) c.add(b.emu.executed()[i], b.pieceInk[i]);
+    return c;
+}
+
+} // namespace
+
+TEST(GrblStreaming, AHundredThousandLinesWithoutOverflowLossOrStarvation) {
+    // At the profile's top speed, so that the simulation is short; the stream is the same.
+    const TattooJob job = makeJob(260, 160, 2, 3, 0.9, 3000);
+    std::size_t lines = 0;
+    for (const JobInk& i : job.inks) lines += i.gcode.size();
+    ASSERT_GE(lines, 100000u);
+    Bench b;
+    b.dt = 0.02;
+    b.emu.boot();
+    JobRunner r(job);
+    b.step(r); // the start-up banner
+    for (std::size_t k = 0; k < job.inks.size(); ++k) {
+        ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk; }, 5)) << k;
+        EXPECT_EQ(r.ink(), int(k));
+        EXPECT_FALSE(r.inkMessage().empty());
+        r.continueWithInk();
+        ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk || r.phase() == JobRunner::Phase::Finished ||
+                                               r.phase() == JobRunner::Phase::Faulted; }, 1e6));
+        ASSERT_NE(r.phase(), JobRunner::Phase::Faulted) << r.faultReason();
+    }
+    EXPECT_EQ(r.phase(), JobRunner::Phase::Finished);
+    EXPECT_FALSE(b.emu.overflowed());
+    EXPECT_LE(b.emu.peakRxBytes(), 128);
+    EXPECT_GE(b.emu.peakRxBytes(), 100); // kept full
+    EXPECT_LE(r.streamer().peakBytesInFlight(), 127);
+    // Every line executed once, in order: the executed path is exactly the job's.
+    const Coverage c = coverageOf(b);
+    double expected = 0;
+    for (const JobInk& i : job.inks) expected += i.tattooLengthMm;
+    EXPECT_NEAR(c.total, expected, 1e-3 * expected);
+    const double starvedShare = b.starved / b.streamingTime;
+    std::printf("%zu lines, %.0f s simulated, planner starved %.3f %% of the streaming time, peak rx %d bytes\n",
+                lines, b.t, 100 * starvedShare, b.emu.peakRxBytes());
+    EXPECT_LT(starvedShare, 0.01);
+}
+
+namespace {
+
+struct FaultCase {
+    const char* name;
+    GrblEmulator::Fault fault;
+    bool vanish = false;
+};
+
+} // namespace
+
+TEST(GrblStreaming, EveryFaultStopsSafelyAndTheResumeFinishesWithoutRepeating) {
+    const TattooJob job = makeJob(40, 30, 2, 9, 0.7);
+    // The reference: the same job without faults.
+    Coverage ref;
+    {
+        Bench b;
+        JobRunner r(job);
+        while (r.phase() != JobRunner::Phase::Finished) {
+            ASSERT_NE(r.phase(), JobRunner::Phase::Faulted) << r.faultReason();
+            if (r.phase() == JobRunner::Phase::WaitingForInk) r.continueWithInk();
+            b.step(r);
+        }
+        ref = coverageOf(b);
+    }
+    using K = GrblEmulator::Fault::Kind;
+    const FaultCase cases[] = {
+        {"error mid-job", {K::ErrorAt, 900, 22}},
+        {"alarm mid-job", {K::AlarmAt, 900, 1}},
+        {"controller reset (banner)", {K::ResetAt, 900, 0}},
+        {"garbage bytes", {K::GarbageAt, 900, 0}},
+        {"no reply (timeout)", {K::SilenceAt, 900, 0}},
+        {"port vanished", {}, true},
+    };
+    for (long at : {900L, 1377L, 2950L}) // while plunging, mid-row, and in the second ink
+    for (FaultCase fc : cases) {
+        fc.fault.line = at;
+        SCOPED_TRACE(std::string(fc.name) + " at line " + std::to_string(at));
+        Bench b;
+        b.emu.inject(fc.fault);
+        JobRunner r(job);
+        r.continueWithInk();
+        bool vanishedOnce = false;
+        while (r.phase() != JobRunner::Phase::Faulted) {
+            ASSERT_NE(r.phase(), JobRunner::Phase::Finished) << "the fault never happened";
+            if (r.phase() == JobRunner::Phase::WaitingForInk) r.continueWithInk();
+            if (fc.vanish && !vanishedOnce && b.emu.linesProcessed() >= at) {
+                b.vanished = vanishedOnce = true;
+                r.fault("the serial port disappeared", true);
+            }
+            b.step(r);
+        }
+        if (fc.vanish) { // the controller ran on; then the port comes back (and resets it)
+            for (int i = 0; i < 20000; ++i) b.step(r);
+            b.vanished = false;
+        }
+        b.stop(r);
+        // A safe state: gun off, needle up.
+        EXPECT_FALSE(b.emu.gunOn());
+        EXPECT_GE(b.emu.workPosition()[2], 5.0 - 1e-9);
+        const Checkpoint cp = r.checkpoint();
+        const auto back = Checkpoint::fromJson(cp.toJson());
+        ASSERT_TRUE(back);
+        EXPECT_EQ(back->executed, cp.executed);
+        const ResumePlan plan = resumePlan(job, *back);
+        // The preamble is a safe program start.
+        std::vector<std::string> prog = plan.preamble;
+        const auto& lines = job.inks[std::size_t(plan.ink)].gcode;
+        prog.insert(prog.end(), lines.begin() + long(plan.fromLine), lines.end());
+        EXPECT_TRUE(checkProgram(prog, job.profile, nullptr, 0).ok()) << checkProgram(prog, job.profile, nullptr, 0).error().message;
+        if (std::getenv("SKINSCREEN_DEBUG_RESUME")) {
+            std::printf("refused %ld acked %zu sent %zu executed %zu from %zu\n", cp.refused ? long(*cp.refused) : -1L, cp.acknowledged, cp.sent, cp.executed, plan.fromLine);
+            for (const auto& l : plan.preamble) std::printf("  %s\n", l.c_str());
+            for (std::size_t i = cp.executed > 3 ? cp.executed - 3 : 0; i < cp.executed + 3 && i < lines.size(); ++i) std::printf("  [%zu] %s\n", i, lines[i].c_str());
+        }
+        const std::size_t resumeFrom = b.emu.executed().size();
+        if (std::getenv("SKINSCREEN_DEBUG_RESUME")) std::printf("resume starts at piece %zu\n", resumeFrom);
+        JobRunner resumed(job, plan);
+        while (resumed.phase() != JobRunner::Phase::Finished) {
+            ASSERT_NE(resumed.phase(), JobRunner::Phase::Faulted) << resumed.faultReason();
+            if (resumed.phase() == JobRunner::Phase::WaitingForInk) resumed.continueWithInk();
+            b.step(resumed);
+        }
+        const Coverage got = coverageOf(b);
+        if (std::getenv("SKINSCREEN_DEBUG_RESUME"))
+            for (std::size_t i = 0; i < b.emu.executed().size(); ++i) {
+                const auto& pc = b.emu.executed()[i];
+                if (i + 12 >= resumeFrom && i < resumeFrom + 4)
+                    std::printf("  piece %zu: %.3f,%.3f,%.3f -> %.3f,%.3f,%.3f gun %d rapid %d\n", i, pc.a[0], pc.a[1], pc.a[2], pc.b[0], pc.b[1], pc.b[2], pc.gun, pc.rapid);
+            }
+        const double overlap = got.total - got.unionLength();
+        std::printf("%-26s stopped at ink %d line %zu (exact %d), resumed at %zu, possible gap %.3f mm, tattooed %.3f of %.3f mm, overlap %.4f mm\n",
+                    fc.name, cp.ink, cp.executed, int(cp.positionExact), plan.fromLine, plan.possibleGapMm, got.unionLength(),
+                    ref.unionLength(), overlap);
+        EXPECT_LT(overlap, 1e-3) << "a tattooing move was repeated";
+        EXPECT_LE(got.unionLength(), ref.unionLength() + 1e-3);
+        EXPECT_GE(got.unionLength(), ref.unionLength() - plan.possibleGapMm - 1e-3);
+        if (cp.positionExact) {
+            EXPECT_NEAR(got.unionLength(), ref.unionLength(), 1e-3) << "an exact stop resumes exactly";
+        }
+    }
+}
