@@ -2,9 +2,10 @@ set(SKINSCREEN_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 if(SKINSCREEN_BUILD_TESTS)
     # The GRBL 1.1 emulator the machine tests stream into.
-    add_library(grbl_emulator STATIC machine/grblemulator.cpp machine/grblemulator.h)
+    add_library(grbl_emulator STATIC machine/grblemulator.cpp machine/grblemulator.h
+                                     machine/ptygrbl.cpp machine/ptygrbl.h)
     target_include_directories(grbl_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/machine)
-    target_link_libraries(grbl_emulator PUBLIC skinscreen::core)
+    target_link_libraries(grbl_emulator PUBLIC skinscreen::core util)
 
     add_executable(core_tests
         core/colorimetry/ciede2000_test.cpp
@@ -34,9 +35,10 @@ if(SKINSCREEN_BUILD_TESTS)
 
     if(SKINSCREEN_BUILD_UI)
         add_executable(ui_tests ui/ui_main.cpp ui/mainwindow_test.cpp ui/designloader_test.cpp
-                               ui/calibrationwizard_test.cpp ui/fabricationdialog_test.cpp)
+                               ui/calibrationwizard_test.cpp ui/fabricationdialog_test.cpp
+                               ui/machine_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
-        target_link_libraries(ui_tests PRIVATE skinscreen::ui GTest::gtest Qt6::Test)
+        target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")
         gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
             PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

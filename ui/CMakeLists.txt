@@ -9,6 +9,7 @@ add_library(skinscreen_ui STATIC
     calibrationwizard.cpp calibrationwizard.h
     fabricationtask.cpp fabricationtask.h
     fabricationdialog.cpp fabricationdialog.h
+    grblworker.cpp grblworker.h
     mainwindow.cpp mainwindow.h
     previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h
@@ -17,4 +18,4 @@ add_library(skinscreen::ui ALIAS skinscreen_ui)
 set_target_properties(skinscreen_ui PROPERTIES AUTOMOC ON)
 target_include_directories(skinscreen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(skinscreen_ui PRIVATE -Wall -Wextra -Wno-sign-compare)
-target_link_libraries(skinscreen_ui PUBLIC skinscreen::core Qt6::Widgets Qt6::Concurrent Qt6::Svg)
+target_link_libraries(skinscreen_ui PUBLIC skinscreen::core Qt6::Widgets Qt6::Concurrent Qt6::Svg Qt6::SerialPort)

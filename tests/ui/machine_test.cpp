@@ -1,0 +1,144 @@
+// The real QSerialPort path: the worker on its thread, a pseudo-terminal, the GRBL emulator.
+#include <grblworker.h>
+#include <ptygrbl.h>
+
+#include <skinscreen/io/csv.h>
+#include <skinscreen/machine/jobrunner.h>
+
+#include <QSignalSpy>
+#include <QTest>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace skinscreen;
+using namespace skinscreen::ui;
+using skinscreen::testing::PtyGrbl;
+using skinscreen::testing::GrblEmulator;
+
+namespace {
+
+std::shared_ptr<const TattooJob> smallJob() {
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<float> u(0, 1);
+    LiftoffMaps m;
+    m.width = 30;
+    m.height = 24;
+    m.inkIds = {"C", "K"};
+    m.inkNames = {"Cyan", "Black"};
+    for (int k = 0; k < 2; ++k) {
+        std::vector<float> l(std::size_t(m.width) * m.height);
+        for (float& v : l) v = u(rng) < 0.7f ? 0.5f + 0.4f * std::floor(u(rng) * 5) : NAN;
+        m.liftoffMm.push_back(l);
+    }
+    MachineProfile p;
+    p.gunSpinUpS = 0.1;
+    auto job = buildJob(m, p, {30 * 0.209, 5, 5}, {});
+    EXPECT_TRUE(job.ok());
+    return std::make_shared<const TattooJob>(*job);
+}
+
+double tattooedLength(PtyGrbl& pty) {
+    return pty.with([](GrblEmulator& e) {
+        double L = 0;
+        for (const auto& p : e.executed())
+            if (p.gun && !p.rapid) L += std::hypot(p.b[0] - p.a[0], p.b[1] - p.a[1]);
+        return L;
+    });
+}
+
+bool connectTo(MachineConnection& mc, PtyGrbl& pty) {
+    QSignalSpy spy(mc.worker(), &GrblWorker::connected);
+    const QString dev = QString::fromStdString(pty.devicePath());
+    mc.call([w = mc.worker(), dev] { w->openPort(dev, 115200); });
+    return spy.wait(10000) && spy.takeFirst().at(1).toInt() == 127;
+}
+
+// Answers every ink pause at once, as an operator pressing Continue.
+void autoContinue(MachineConnection& mc) {
+    QObject::connect(mc.worker(), &GrblWorker::waitingForInk, mc.worker(), [&mc](int, const QString&, const QString&) {
+        mc.call([w = mc.worker()] { w->continueWithInk(); });
+    });
+}
+
+} // namespace
+
+TEST(MachineWorker, ConnectsAndStreamsAJobOverAPseudoTerminal) {
+    PtyGrbl pty(200.0);
+    ASSERT_TRUE(pty.ok());
+    MachineConnection mc;
+    ASSERT_TRUE(connectTo(mc, pty));
+    auto job = smallJob();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("j.job.json"));
+    autoContinue(mc);
+    QSignalSpy done(mc.worker(), &GrblWorker::jobFinished);
+    QSignalSpy prog(mc.worker(), &GrblWorker::progress);
+    mc.call([w = mc.worker(), job, path] { w->startJob(job, path); });
+    ASSERT_TRUE(done.wait(120000));
+    EXPECT_FALSE(pty.with([](GrblEmulator& e) { return e.overflowed(); }));
+    double expected = 0;
+    for (const JobInk& i : job->inks) expected += i.tattooLengthMm;
+    EXPECT_NEAR(tattooedLength(pty), expected, 1e-3 * expected);
+    EXPECT_GT(prog.count(), 0);
+    QFile log(path + QStringLiteral(".log"));
+    ASSERT_TRUE(log.open(QIODevice::ReadOnly));
+    const QByteArray text = log.readAll();
+    EXPECT_TRUE(text.contains("> G21 G90 G94"));
+    EXPECT_TRUE(text.contains("< ok"));
+}
+
+TEST(MachineWorker, AnAlarmStopsSafelyAndTheCheckpointResumesWithoutRepeating) {
+    PtyGrbl pty(100.0);
+    ASSERT_TRUE(pty.ok());
+    pty.with([](GrblEmulator& e) { e.inject({GrblEmulator::Fault::Kind::AlarmAt, 700, 1}); return 0; });
+    MachineConnection mc;
+    ASSERT_TRUE(connectTo(mc, pty));
+    auto job = smallJob();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("j.job.json"));
+    autoContinue(mc);
+    QSignalSpy stopped(mc.worker(), &GrblWorker::jobStopped);
+    mc.call([w = mc.worker(), job, path] { w->startJob(job, path); });
+    ASSERT_TRUE(stopped.wait(60000));
+    const QList<QVariant> args = stopped.takeFirst();
+    EXPECT_TRUE(args.at(0).toString().contains(QStringLiteral("ALARM:1"))) << args.at(0).toString().toStdString();
+    const QString cpPath = args.at(1).toString();
+    ASSERT_FALSE(cpPath.isEmpty());
+    // Safe: the gun is off and the needle up.
+    EXPECT_FALSE(pty.with([](GrblEmulator& e) { return e.gunOn(); }));
+    EXPECT_GE(pty.with([](GrblEmulator& e) { return e.workPosition()[2]; }), 5.0 - 1e-6);
+    auto text = readTextFile(cpPath.toStdString());
+    ASSERT_TRUE(text.ok());
+    auto cp = grbl::Checkpoint::fromJson(*text);
+    ASSERT_TRUE(cp);
+    QSignalSpy done(mc.worker(), &GrblWorker::jobFinished);
+    mc.call([w = mc.worker(), job, path, c = *cp] { w->resumeJob(job, path, c); });
+    ASSERT_TRUE(done.wait(120000));
+    double expected = 0;
+    for (const JobInk& i : job->inks) expected += i.tattooLengthMm;
+    // Everything tattooed once: the total equals the job (a repeat would exceed it, a gap fall short).
+    EXPECT_NEAR(tattooedLength(pty), expected, 1e-3 * expected + 1e-3);
+}
+
+TEST(MachineWorker, AVanishedPortEndsTheJobWithACheckpoint) {
+    PtyGrbl pty(100.0);
+    ASSERT_TRUE(pty.ok());
+    MachineConnection mc;
+    ASSERT_TRUE(connectTo(mc, pty));
+    auto job = smallJob();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("j.job.json"));
+    autoContinue(mc);
+    QSignalSpy stopped(mc.worker(), &GrblWorker::jobStopped);
+    QSignalSpy gone(mc.worker(), &GrblWorker::disconnected);
+    mc.call([w = mc.worker(), job, path] { w->startJob(job, path); });
+    for (int i = 0; i < 200 && pty.with([](GrblEmulator& e) { return e.linesProcessed(); }) < 300; ++i) QTest::qWait(20);
+    pty.vanish();
+    ASSERT_TRUE(stopped.wait(20000));
+    EXPECT_FALSE(stopped.takeFirst().at(1).toString().isEmpty());
+    EXPECT_GE(gone.count() + (gone.wait(2000) ? 1 : 0), 1);
+}

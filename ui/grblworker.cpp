@@ -1,0 +1,446 @@
+#include "grblworker.h"
+
+#include <skinscreen/io/csv.h>
+
+#include <QDateTime>
+#include <QFileInfo>
+#include <QSerialPort>
+#include <QTimer>
+
+namespace skinscreen::ui {
+
+using grbl::JobRunner;
+using grbl::MachineState;
+using grbl::Reply;
+
+GrblWorker::GrblWorker(QObject* parent) : QObject(parent) {
+    qRegisterMetaType<std::shared_ptr<const TattooJob>>();
+    m_clock.start();
+}
+
+GrblWorker::~GrblWorker() = default;
+
+bool GrblWorker::jobActive() const {
+    return m_runner && m_runner->phase() != JobRunner::Phase::Finished && m_runner->phase() != JobRunner::Phase::Faulted;
+}
+
+void GrblWorker::logText(const QString& dir, const QString& text) {
+    const QString line = QStringLiteral("%1 %2 %3").arg(m_clock.elapsed() / 1000.0, 10, 'f', 3).arg(dir, text);
+    if (m_log.isOpen()) {
+        m_log.write(line.toUtf8());
+        m_log.write("\n");
+    }
+    emit logLine(line);
+}
+
+void GrblWorker::openLog(const QString& jobPath) {
+    if (m_log.isOpen()) m_log.close();
+    if (jobPath.isEmpty()) return;
+    m_log.setFileName(jobPath + QStringLiteral(".log"));
+    if (m_log.open(QIODevice::Append | QIODevice::Text))
+        logText(QStringLiteral("#"), QStringLiteral("job %1 started %2").arg(QFileInfo(jobPath).fileName(),
+                                                                           QDateTime::currentDateTime().toString(Qt::ISODate)));
+    else
+        emit message(tr("Cannot write the job log %1: %2").arg(m_log.fileName(), m_log.errorString()));
+}
+
+void GrblWorker::openPort(const QString& name, int baud) {
+    closePort();
+    m_port = new QSerialPort(this);
+    m_port->setPortName(name);
+    m_port->setBaudRate(baud);
+    m_port->setDataBits(QSerialPort::Data8);
+    m_port->setParity(QSerialPort::NoParity);
+    m_port->setStopBits(QSerialPort::OneStop);
+    m_port->setFlowControl(QSerialPort::NoFlowControl);
+    if (!m_port->open(QIODevice::ReadWrite)) {
+        const QString why = tr("Cannot open %1: %2").arg(name, m_port->errorString());
+        delete m_port;
+        m_port = nullptr;
+        emit disconnected(why);
+        return;
+    }
+    connect(m_port, &QSerialPort::readyRead, this, &GrblWorker::onReadyRead);
+    connect(m_port, &QSerialPort::errorOccurred, this, &GrblWorker::onError);
+    if (!m_poll) {
+        m_poll = new QTimer(this);
+        connect(m_poll, &QTimer::timeout, this, &GrblWorker::onPoll);
+    }
+    m_poll->start(m_options.statusIntervalMs);
+    m_splitter.clear();
+    m_garbageSeen = m_splitter.garbageBytes();
+    m_link = Link::WaitingForBanner;
+    m_lastByte.start();
+    // A soft reset: a known state and a banner, whether or not the board reset on opening.
+    write(QByteArray(1, grbl::rt::kSoftReset));
+}
+
+void GrblWorker::closePort() {
+    if (m_poll) m_poll->stop();
+    if (m_port) {
+        if (jobActive()) {
+            m_runner->fault("the port was closed during the job", true);
+            finishStop();
+        }
+        m_port->close();
+        delete m_port;
+        m_port = nullptr;
+        m_link = Link::Closed;
+        m_state = MachineState::Disconnected;
+        emit stateChanged(QString::fromStdString(grbl::toString(m_state)));
+        emit disconnected(tr("Disconnected."));
+    }
+}
+
+void GrblWorker::write(const QByteArray& bytes, bool log) {
+    if (!m_port || !m_port->isOpen()) return;
+    m_port->write(bytes);
+    if (log) {
+        QString shown;
+        for (char c : bytes) {
+            const unsigned char u = static_cast<unsigned char>(c);
+            shown += (u < 32 || u >= 127) ? QStringLiteral("<0x%1>").arg(u, 2, 16, QLatin1Char('0')) : QString(QLatin1Char(c));
+        }
+        logText(QStringLiteral(">"), shown.trimmed());
+    }
+}
+
+void GrblWorker::writeLine(const std::string& line) {
+    write(QByteArray::fromStdString(line + "\n"));
+}
+
+void GrblWorker::onError() {
+    if (!m_port) return;
+    const auto e = m_port->error();
+    if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) return;
+    const QString why = tr("The serial port failed: %1").arg(m_port->errorString());
+    if (e == QSerialPort::ResourceError || e == QSerialPort::DeviceNotFoundError || e == QSerialPort::PermissionError) {
+        // The port is gone (cable pulled, board powered off): no stop sequence is possible.
+        if (jobActive()) m_runner->fault(why.toStdString(), true);
+        m_poll->stop();
+        m_port->close();
+        m_port->deleteLater();
+        m_port = nullptr;
+        m_link = Link::Closed;
+        m_state = MachineState::Disconnected;
+        emit stateChanged(QString::fromStdString(grbl::toString(m_state)));
+        if (m_runner && m_runner->phase() == JobRunner::Phase::Faulted) {
+            m_stopReason = why;
+            finishStop();
+        }
+        emit disconnected(why);
+    } else {
+        emit message(why);
+    }
+}
+
+void GrblWorker::onReadyRead() {
+    const QByteArray bytes = m_port->readAll();
+    m_lastByte.restart();
+    for (const std::string& line : m_splitter.feed(std::string_view(bytes.constData(), std::size_t(bytes.size()))))
+        handleLine(line);
+    if (m_splitter.garbageBytes() != m_garbageSeen) {
+        const std::size_t n = m_splitter.garbageBytes() - m_garbageSeen;
+        m_garbageSeen = m_splitter.garbageBytes();
+        logText(QStringLiteral("<"), tr("(%1 unreadable bytes)").arg(n));
+        if (jobActive() && m_stop == Stop::None)
+            faultJob(tr("%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, "
+                        "another program on the port?)").arg(n), false);
+    }
+    pumpJob();
+}
+
+void GrblWorker::onPoll() {
+    if (!m_port) return;
+    const qint64 silent = m_lastByte.elapsed();
+    if (m_link == Link::WaitingForBanner || m_link == Link::Configuring) {
+        if (silent > m_options.connectTimeoutMs) {
+            const QString why = tr("No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.")
+                                    .arg(m_port->portName());
+            closePort();
+            emit disconnected(why);
+        }
+        return;
+    }
+    if (m_link != Link::Ready) return;
+    write(QByteArray(1, grbl::rt::kStatus), false);
+    if (m_stop != Stop::None) {
+        stopSequenceStep(nullptr);
+        return;
+    }
+    if (silent > m_options.replyTimeoutMs && jobActive())
+        faultJob(tr("The controller sent nothing for %1 s.").arg(silent / 1000.0, 0, 'f', 1), true);
+    if (m_runner && m_runner->phase() == JobRunner::Phase::Streaming) {
+        const double elapsed = m_jobClock.elapsed() / 1000.0;
+        const auto done = qint64(m_runner->linesDoneOverall()), total = qint64(m_runner->linesOverall());
+        const double eta = done > 0 ? elapsed * double(total - done) / double(done) : m_job->estimatedSeconds();
+        emit progress(done, total, elapsed, eta, m_runner->ink());
+    }
+    pumpJob();
+}
+
+void GrblWorker::handleLine(const std::string& line) {
+    const Reply r = grbl::parseReply(line);
+    if (r.kind != Reply::Kind::Status) logText(QStringLiteral("<"), QString::fromStdString(line));
+    if (m_runner) m_runner->setTime(m_clock.elapsed() / 1000.0);
+    switch (r.kind) {
+    case Reply::Kind::Welcome:
+        m_version = QString::fromStdString(r.text);
+        if (m_link == Link::WaitingForBanner) {
+            m_link = Link::Configuring;
+            m_configReplies = 0;
+            writeLine("$$");
+            writeLine("$I");
+            return;
+        }
+        break;
+    case Reply::Kind::BuildOption:
+        if (r.rxBufferBytes > 16) m_rxBuffer = r.rxBufferBytes - 1;
+        if (r.plannerBlocks > 0) m_planner = r.plannerBlocks;
+        break;
+    case Reply::Kind::Status: {
+        if (r.status.state != m_state) {
+            m_state = r.status.state;
+            emit stateChanged(QString::fromStdString(grbl::toString(m_state)) +
+                              (r.status.subState >= 0 ? QStringLiteral(":%1").arg(r.status.subState) : QString()));
+        }
+        if (r.status.wpos) emit position((*r.status.wpos)[0], (*r.status.wpos)[1], (*r.status.wpos)[2]);
+        if (m_pendingJob) {
+            auto job = std::move(m_pendingJob);
+            m_pendingJob.reset();
+            startJob(std::move(job), m_pendingPath);
+        }
+        break;
+    }
+    case Reply::Kind::Alarm:
+        emit message(tr("ALARM:%1 — %2").arg(r.code).arg(QString::fromStdString(r.text)));
+        break;
+    case Reply::Kind::Message:
+        emit message(QString::fromStdString(r.text));
+        break;
+    default: break;
+    }
+    if (m_link == Link::Configuring && (r.kind == Reply::Kind::Ok || r.kind == Reply::Kind::Error)) {
+        if (++m_configReplies == 2) {
+            m_link = Link::Ready;
+            m_state = MachineState::Unknown;
+            write(QByteArray(1, grbl::rt::kStatus), false);
+            emit connected(m_version, m_rxBuffer);
+        }
+        return;
+    }
+    const bool streaming = m_runner && (m_runner->phase() == JobRunner::Phase::Streaming || m_runner->phase() == JobRunner::Phase::Finishing);
+    if ((r.kind == Reply::Kind::Ok || r.kind == Reply::Kind::Error) && m_manualInFlight > 0 && !streaming) {
+        --m_manualInFlight;
+        if (r.kind == Reply::Kind::Error) emit message(tr("error:%1 — %2").arg(r.code).arg(QString::fromStdString(r.text)));
+        if (m_stop != Stop::None) stopSequenceStep(&r);
+        return;
+    }
+    if (m_runner) {
+        const auto before = m_runner->phase();
+        m_runner->onReply(r);
+        const auto after = m_runner->phase();
+        if (after == JobRunner::Phase::Faulted && m_stop == Stop::None && before != JobRunner::Phase::Faulted)
+            faultJob(QString::fromStdString(m_runner->faultReason()), false);
+        else if (after == JobRunner::Phase::WaitingForInk && before != after) {
+            const JobInk& ink = m_job->inks[std::size_t(m_runner->ink())];
+            emit waitingForInk(m_runner->ink(), QString::fromStdString(ink.name), QString::fromStdString(ink.operatorMessage));
+        } else if (after == JobRunner::Phase::Finished && before != after) {
+            logText(QStringLiteral("#"), QStringLiteral("job finished"));
+            emit jobFinished();
+        }
+    }
+    if (m_stop != Stop::None) stopSequenceStep(&r);
+}
+
+void GrblWorker::pumpJob() {
+    if (!m_runner || m_link != Link::Ready || m_stop != Stop::None) return;
+    for (const std::string& l : m_runner->pump()) writeLine(l);
+}
+
+void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& jobPath) {
+    if (m_link != Link::Ready) {
+        emit message(tr("Connect to the machine first."));
+        return;
+    }
+    if (jobActive()) {
+        emit message(tr("A job is already running."));
+        return;
+    }
+    if (m_state == MachineState::Unknown || m_state == MachineState::Disconnected) {
+        // Just connected: start once the first status report says what the machine is doing.
+        m_pendingJob = std::move(job);
+        m_pendingPath = jobPath;
+        write(QByteArray(1, grbl::rt::kStatus), false);
+        return;
+    }
+    if (m_state != MachineState::Idle) {
+        emit message(tr("The machine is %1; it must be Idle to start (unlock or home it).").arg(QString::fromStdString(grbl::toString(m_state))));
+        return;
+    }
+    m_job = std::move(job);
+    m_jobPath = jobPath;
+    openLog(jobPath);
+    m_runner = std::make_unique<JobRunner>(*m_job, m_rxBuffer, m_planner);
+    m_jobClock.start();
+    const JobInk& ink = m_job->inks.front();
+    emit waitingForInk(0, QString::fromStdString(ink.name), QString::fromStdString(ink.operatorMessage));
+}
+
+void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& jobPath, const grbl::Checkpoint& cp) {
+    if (m_link != Link::Ready || jobActive()) {
+        emit message(tr("Connect to an idle machine to resume."));
+        return;
+    }
+    if (cp.designSha1 != job->designSha1) {
+        emit message(tr("This checkpoint belongs to another job; nothing was sent."));
+        return;
+    }
+    m_job = std::move(job);
+    m_jobPath = jobPath;
+    openLog(jobPath);
+    const grbl::ResumePlan plan = grbl::resumePlan(*m_job, cp);
+    logText(QStringLiteral("#"), QStringLiteral("resuming ink %1 at line %2 (possible gap %3 mm)")
+                                     .arg(plan.ink).arg(plan.fromLine).arg(plan.possibleGapMm, 0, 'f', 3));
+    m_runner = std::make_unique<JobRunner>(*m_job, plan, m_rxBuffer, m_planner);
+    m_jobClock.start();
+    pumpJob();
+}
+
+void GrblWorker::continueWithInk() {
+    if (!m_runner || m_runner->phase() != JobRunner::Phase::WaitingForInk) return;
+    m_runner->continueWithInk();
+    pumpJob();
+}
+
+void GrblWorker::feedHold() { write(QByteArray(1, grbl::rt::kFeedHold)); }
+void GrblWorker::cycleStart() { write(QByteArray(1, grbl::rt::kCycleStart)); }
+
+void GrblWorker::stop() {
+    if (jobActive()) {
+        m_runner->fault("stopped by the operator");
+        faultJob(tr("Stopped by the operator."), false);
+    } else if (m_port) {
+        m_stopReason.clear();
+        beginStopSequence();
+    }
+}
+
+void GrblWorker::emergencyStop() {
+    // Reset at once: GRBL stops the motors and the spindle output immediately.
+    write(QByteArray(1, grbl::rt::kSoftReset));
+    if (jobActive()) m_runner->fault("emergency stop");
+    m_stopReason = tr("Emergency stop.");
+    m_stop = Stop::Resetting;
+    m_stopClock.start();
+}
+
+void GrblWorker::faultJob(const QString& reason, bool mayHaveContinued) {
+    if (m_runner) m_runner->fault(reason.toStdString(), mayHaveContinued);
+    m_stopReason = reason;
+    logText(QStringLiteral("#"), QStringLiteral("fault: ") + reason);
+    if (m_port && m_link == Link::Ready) beginStopSequence();
+    else finishStop();
+}
+
+void GrblWorker::beginStopSequence() {
+    write(QByteArray(1, grbl::rt::kFeedHold));
+    write(QByteArray(1, grbl::rt::kStatus), false);
+    m_stop = Stop::Holding;
+    m_stopClock.start();
+}
+
+void GrblWorker::stopSequenceStep(const Reply* r) {
+    switch (m_stop) {
+    case Stop::None: return;
+    case Stop::Holding: {
+        const bool stopped = r && r->kind == Reply::Kind::Status &&
+                             ((r->status.state == MachineState::Hold && r->status.subState == 0) ||
+                              r->status.state == MachineState::Idle || r->status.state == MachineState::Alarm);
+        if (stopped || m_stopClock.elapsed() > 2000) {
+            write(QByteArray(1, grbl::rt::kSoftReset)); // the planner is dropped; the needle stays where it is
+            m_stop = Stop::Resetting;
+            m_stopClock.restart();
+        }
+        return;
+    }
+    case Stop::Resetting:
+        if ((r && r->kind == Reply::Kind::Welcome) || m_stopClock.elapsed() > 2500) {
+            const double safeZ = m_job ? (m_job->heightMap ? m_job->heightMap->maxZ() : 0.0) + m_job->profile.safeHeightMm
+                                       : MachineProfile{}.safeHeightMm;
+            char z[48];
+            std::snprintf(z, sizeof z, "G0 Z%.3f", safeZ);
+            m_manualInFlight += 3;
+            for (const std::string& l : {std::string("$X"), std::string("G21 G90"), std::string(z)}) writeLine(l);
+            m_stop = Stop::Raising;
+            m_stopClock.restart();
+        }
+        return;
+    case Stop::Raising:
+        if (m_manualInFlight <= 0 || m_stopClock.elapsed() > 3000) {
+            m_manualInFlight = 0;
+            finishStop();
+        }
+        return;
+    }
+}
+
+void GrblWorker::finishStop() {
+    m_stop = Stop::None;
+    if (!m_runner || !m_job) {
+        emit jobStopped(m_stopReason, QString(), 0);
+        return;
+    }
+    const grbl::Checkpoint cp = m_runner->checkpoint();
+    QString path;
+    double gap = 0;
+    if (!m_jobPath.isEmpty()) {
+        path = m_jobPath + QStringLiteral(".checkpoint.json");
+        if (Status s = writeFileAtomically(path.toStdString(), cp.toJson()); !s) {
+            emit message(tr("Cannot save the checkpoint: %1").arg(QString::fromStdString(s.error().message)));
+            path.clear();
+        }
+    }
+    gap = grbl::resumePlan(*m_job, cp).possibleGapMm;
+    logText(QStringLiteral("#"), QStringLiteral("stopped at ink %1, line %2 executed, %3 acknowledged; checkpoint %4")
+                                     .arg(cp.ink).arg(cp.executed).arg(cp.acknowledged).arg(path));
+    emit jobStopped(m_stopReason, path, gap);
+}
+
+void GrblWorker::jog(double dx, double dy, double dz, double feed) {
+    if (jobActive() || m_link != Link::Ready) return;
+    char b[96];
+    std::snprintf(b, sizeof b, "$J=G21 G91 X%.3f Y%.3f Z%.3f F%.0f", dx, dy, dz, feed);
+    ++m_manualInFlight;
+    writeLine(b);
+}
+
+void GrblWorker::jogCancel() { write(QByteArray(1, grbl::rt::kJogCancel)); }
+
+void GrblWorker::sendLine(const QString& line) {
+    if (jobActive() || m_link != Link::Ready) {
+        emit message(tr("Not now: a job is running or the machine is not connected."));
+        return;
+    }
+    ++m_manualInFlight;
+    writeLine(line.toStdString());
+}
+
+void GrblWorker::home() { sendLine(QStringLiteral("$H")); }
+void GrblWorker::unlock() { sendLine(QStringLiteral("$X")); }
+void GrblWorker::setWorkZero() { sendLine(QStringLiteral("G10 L20 P1 X0 Y0 Z0")); }
+
+MachineConnection::MachineConnection(QObject* parent) : QObject(parent), m_worker(new GrblWorker) {
+    m_thread.setObjectName(QStringLiteral("grbl"));
+    m_worker->moveToThread(&m_thread);
+    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    m_thread.start();
+}
+
+MachineConnection::~MachineConnection() {
+    QMetaObject::invokeMethod(m_worker, &GrblWorker::closePort, Qt::BlockingQueuedConnection);
+    m_thread.quit();
+    m_thread.wait();
+}
+
+} // namespace skinscreen::ui
