@@ -52,5 +52,7 @@ int cmdFitSkin(const QStringList& args);
 int cmdGcode(const QStringList& args);
 int cmdProbeGrid(const QStringList& args);
 int cmdMachineProfile(const QStringList& args);
+// The machine command (cli_machine.cpp).
+int cmdSend(const QStringList& args);
 
 } // namespace skinscreen::app

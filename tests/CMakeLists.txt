@@ -44,7 +44,7 @@ if(SKINSCREEN_BUILD_TESTS)
             PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
         add_executable(cli_tests integration/cli_test.cpp)
-        target_link_libraries(cli_tests PRIVATE skinscreen::core GTest::gtest_main Qt6::Gui)
+        target_link_libraries(cli_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main Qt6::Gui)
         target_compile_definitions(cli_tests PRIVATE
             SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
             SKINSCREEN_CLI="$<TARGET_FILE:skinscreen>"

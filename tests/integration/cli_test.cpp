@@ -9,6 +9,11 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QThread>
+
+#include <ptygrbl.h>
+
+#include <csignal>
 
 #include <gtest/gtest.h>
 
@@ -37,7 +42,7 @@ TEST(Cli, HelpListsEveryCommand) {
     const CliRun r = cli({QStringLiteral("--help")});
     EXPECT_EQ(r.code, 0);
     for (const char* c : {"preview", "gamut", "substrates", "colorimetry", "delta-e", "make-library", "target",
-                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid"})
+                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid", "send"})
         EXPECT_TRUE(r.out.contains(QLatin1String(c))) << c;
     EXPECT_EQ(cli({QStringLiteral("frobnicate")}).code, 2);
     EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral("--help")}).code, 0);
@@ -250,4 +255,44 @@ TEST(Cli, GcodeWritesAJobPlainGcodeAndAPreview) {
     EXPECT_EQ(b.code, 1);
     EXPECT_TRUE(b.err.contains(QStringLiteral("bed"))) << b.err.toStdString();
     EXPECT_FALSE(QFile::exists(big));
+}
+
+TEST(Cli, SendStreamsAJobStopsOnCtrlCAndResumes) {
+    using skinscreen::testing::GrblEmulator;
+    skinscreen::testing::PtyGrbl pty(100.0);
+    ASSERT_TRUE(pty.ok());
+    QTemporaryDir dir;
+    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                          QStringLiteral("--width-mm"), QStringLiteral("12"), QStringLiteral("-o"), job});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    // Ctrl-C mid-job: a safe stop and a checkpoint, exit 1.
+    QProcess p;
+    p.start(QStringLiteral(SKINSCREEN_CLI), {QStringLiteral("send"), job, QStringLiteral("--port"),
+                                             QString::fromStdString(pty.devicePath()), QStringLiteral("--yes")});
+    ASSERT_TRUE(p.waitForStarted());
+    for (int i = 0; i < 500 && pty.with([](GrblEmulator& e) { return e.linesProcessed(); }) < 400; ++i) QThread::msleep(20);
+    ::kill(pid_t(p.processId()), SIGINT);
+    ASSERT_TRUE(p.waitForFinished(60000));
+    const QString err1 = QString::fromUtf8(p.readAllStandardError());
+    EXPECT_EQ(p.exitCode(), 1) << err1.toStdString();
+    EXPECT_TRUE(err1.contains(QStringLiteral("stopped"))) << err1.toStdString();
+    EXPECT_FALSE(pty.with([](GrblEmulator& e) { return e.gunOn(); }));
+    const QString cp = job + QStringLiteral(".checkpoint.json");
+    ASSERT_TRUE(QFile::exists(cp));
+    // Resume: the rest of the job, exit 0, and the log next to the job.
+    QProcess r;
+    r.start(QStringLiteral(SKINSCREEN_CLI), {QStringLiteral("send"), job, QStringLiteral("--port"),
+                                             QString::fromStdString(pty.devicePath()), QStringLiteral("--yes"),
+                                             QStringLiteral("--resume"), cp});
+    ASSERT_TRUE(r.waitForFinished(180000));
+    const QString err2 = QString::fromUtf8(r.readAllStandardError());
+    EXPECT_EQ(r.exitCode(), 0) << err2.toStdString();
+    EXPECT_TRUE(err2.contains(QStringLiteral("job finished"))) << err2.toStdString();
+    EXPECT_TRUE(QFile::exists(job + QStringLiteral(".log")));
+    EXPECT_FALSE(pty.with([](GrblEmulator& e) { return e.overflowed(); }));
+    // A port that is not there: a clear message and exit 1.
+    const CliRun bad = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QStringLiteral("/dev/nonexistent-tty")});
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_TRUE(bad.err.contains(QStringLiteral("nonexistent"))) << bad.err.toStdString();
 }

@@ -1,0 +1,122 @@
+// `skinscreen send`: stream a job to a GRBL controller from the command line.
+
+#include "clisupport.h"
+
+#include <grblworker.h>
+
+#include <skinscreen/io/csv.h>
+
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QSocketNotifier>
+#include <QTimer>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+namespace skinscreen::app {
+namespace {
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onSendInterrupt(int) { g_interrupted = 1; }
+} // namespace
+
+int cmdSend(const QStringList& args) {
+    QCommandLineParser p;
+    p.addPositionalArgument(QStringLiteral("JOB"), QStringLiteral("A job file from 'skinscreen gcode'."));
+    p.addOption({QStringLiteral("port"), QStringLiteral("Serial port of the GRBL controller, e.g. /dev/ttyUSB0."), QStringLiteral("DEV")});
+    p.addOption({QStringLiteral("baud"), QStringLiteral("Baud rate (default 115200)."), QStringLiteral("N"), QStringLiteral("115200")});
+    p.addOption({QStringLiteral("resume"), QStringLiteral("Continue from a checkpoint written when the job stopped."), QStringLiteral("CHECKPOINT")});
+    p.addOption({QStringLiteral("yes"), QStringLiteral("Do not wait for Enter at the ink changes (the inks are already applied; for tests).")});
+    int code = 0;
+    if (!parse(p, args, QStringLiteral("Streams a tattoo job to a GRBL 1.1 controller ink by ink with a progress line. "
+                                       "At each ink change it waits for Enter. Ctrl-C holds the feed and stops safely "
+                                       "(hold, reset, needle up) and writes a checkpoint. Exits 1 on an error, alarm or "
+                                       "stop."), code))
+        return code;
+    if (p.positionalArguments().size() != 1 || !p.isSet(QStringLiteral("port")))
+        return fail(QStringLiteral("send needs JOB and --port DEV"));
+    const QString jobPath = p.positionalArguments().front();
+    auto job = loadJobFile(jobPath.toStdString());
+    if (!job) return fail(job.error());
+    bool ok = false;
+    const int baud = p.value(QStringLiteral("baud")).toInt(&ok);
+    if (!ok || baud <= 0) return fail(QStringLiteral("--baud takes a positive number"));
+    std::optional<grbl::Checkpoint> checkpoint;
+    if (p.isSet(QStringLiteral("resume"))) {
+        auto text = readTextFile(p.value(QStringLiteral("resume")).toStdString(), 1u << 20);
+        if (!text) return fail(text.error());
+        checkpoint = grbl::Checkpoint::fromJson(*text);
+        if (!checkpoint) return fail(QStringLiteral("'%1' is not a Skin-Screen checkpoint").arg(p.value(QStringLiteral("resume"))));
+        if (checkpoint->designSha1 != job->designSha1) return fail(QStringLiteral("the checkpoint belongs to another job"));
+    }
+    auto shared = std::make_shared<const TattooJob>(std::move(*job));
+    const bool autoYes = p.isSet(QStringLiteral("yes"));
+    ui::MachineConnection mc;
+    ui::GrblWorker* w = mc.worker();
+    QEventLoop loop;
+    int exitCode = 0;
+    QObject::connect(w, &ui::GrblWorker::disconnected, &loop, [&](const QString& why) {
+        err(QStringLiteral("\n%1\n").arg(why));
+        exitCode = 1;
+        loop.quit();
+    });
+    QObject::connect(w, &ui::GrblWorker::message, &loop, [](const QString& m) { err(QStringLiteral("\n%1\n").arg(m)); });
+    QObject::connect(w, &ui::GrblWorker::connected, &loop, [&](const QString& version, int rx) {
+        err(QStringLiteral("connected: GRBL %1, %2-byte receive buffer\n").arg(version).arg(rx));
+        if (checkpoint)
+            mc.call([w, shared, jobPath, c = *checkpoint] { w->resumeJob(shared, jobPath, c); });
+        else
+            mc.call([w, shared, jobPath] { w->startJob(shared, jobPath); });
+    });
+    QObject::connect(w, &ui::GrblWorker::waitingForInk, &loop, [&](int ink, const QString& name, const QString& msg) {
+        err(QStringLiteral("\nink %1 of %2 (%3): %4\n").arg(ink + 1).arg(shared->inks.size()).arg(name, msg));
+        if (!autoYes) {
+            err(QStringLiteral("Press Enter to continue, Ctrl-C to stop. "));
+            std::string line;
+            std::getline(std::cin, line);
+            if (g_interrupted || !std::cin) {
+                mc.call([w] { w->stop(); });
+                return;
+            }
+        }
+        mc.call([w] { w->continueWithInk(); });
+    });
+    QObject::connect(w, &ui::GrblWorker::progress, &loop, [&](qint64 done, qint64 total, double elapsed, double eta, int ink) {
+        err(QStringLiteral("\r%1 %  line %2/%3  ink %4  %5 s elapsed  ETA %6 s   ")
+                .arg(total ? 100.0 * double(done) / double(total) : 0.0, 5, 'f', 1).arg(done).arg(total).arg(ink + 1)
+                .arg(elapsed, 0, 'f', 0).arg(eta, 0, 'f', 0));
+    });
+    QObject::connect(w, &ui::GrblWorker::jobFinished, &loop, [&] {
+        err(QStringLiteral("\njob finished\n"));
+        loop.quit();
+    });
+    QObject::connect(w, &ui::GrblWorker::jobStopped, &loop, [&](const QString& reason, const QString& cp, double gap) {
+        err(QStringLiteral("\nstopped: %1\n").arg(reason));
+        if (!cp.isEmpty())
+            err(QStringLiteral("checkpoint: %1 (resume with --resume %1)%2\n")
+                    .arg(cp, gap > 0 ? QStringLiteral("; up to %1 mm of the path may need a touch-up").arg(gap, 0, 'f', 2) : QString()));
+        exitCode = 1;
+        loop.quit();
+    });
+    // Ctrl-C: hold and stop through the worker (the signal handler only sets a flag).
+    g_interrupted = 0;
+    auto previous = std::signal(SIGINT, onSendInterrupt);
+    QTimer sigPoll;
+    QObject::connect(&sigPoll, &QTimer::timeout, &loop, [&] {
+        if (g_interrupted == 1) {
+            g_interrupted = 2;
+            err(QStringLiteral("\ninterrupted: holding the feed and stopping...\n"));
+            mc.call([w] { w->stop(); });
+        }
+    });
+    sigPoll.start(50);
+    const QString port = p.value(QStringLiteral("port"));
+    mc.call([w, port, baud] { w->openPort(port, baud); });
+    loop.exec();
+    std::signal(SIGINT, previous);
+    return exitCode;
+}
+
+} // namespace skinscreen::app
