@@ -601,6 +601,239 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::GrblWorker</name>
+    <message>
+        <source>Cannot write the job log %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The serial port failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(%1 unreadable bytes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The controller sent nothing for %1 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ALARM:%1 — %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>error:%1 — %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect to the machine first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A job is already running.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect to an idle machine to resume.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This checkpoint belongs to another job; nothing was sent.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped by the operator.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Emergency stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the checkpoint: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not now: a job is running or the machine is not connected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::MachinePanel</name>
+    <message>
+        <source>↻</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refresh the port list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> mm/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unlock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set Work Zero</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make the needle&apos;s current position X0 Y0 Z0 (touch the skin surface first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No job: prepare one (Tools ▸ Prepare Tattoo Job) or load a job file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Job…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tattoo…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold, reset and raise the needle (Esc: emergency stop, reset at once)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Tattoo Job</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tattoo jobs (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the job</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connected: GRBL %1, %2-byte receive buffer.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ink %1: %2 of %3 lines, %4 elapsed, about %5 left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Job finished.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Job: %1 (%2 inks, about %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No job.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Pre-flight&lt;/b&gt;&lt;br&gt;Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)&lt;br&gt;Ink order: %7&lt;br&gt;Estimated machine time: %8 (plus applying and cleaning each ink)&lt;br&gt;Surface: %9&lt;br&gt;Liftoff %10–%11 mm, safe height %12 mm, speed %13 mm/s&lt;br&gt;&lt;br&gt;Is work zero set on the skin surface, the skin fixed, and the first ink applied?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prepare a job first (Tools ▸ Prepare Tattoo Job) or load one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect to the machine first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The checkpoint %1 cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ink %1 (%2): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ink %1 of %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The job stopped: %1
+The gun is off and the needle raised.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+A checkpoint was saved; fix the cause, then press Resume to continue where it stopped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+Up to %1 mm of the path may be left untattooed near the stop (touch it up).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Job stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::MainWindow</name>
     <message>
         <source>The client&apos;s skin (substrate)</source>
@@ -896,6 +1129,18 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>Open a design first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Machine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The job could not be saved for the machine: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Job ready in the Machine panel (%1).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -10,6 +10,7 @@ add_library(skinscreen_ui STATIC
     fabricationtask.cpp fabricationtask.h
     fabricationdialog.cpp fabricationdialog.h
     grblworker.cpp grblworker.h
+    machinepanel.cpp machinepanel.h
     mainwindow.cpp mainwindow.h
     previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h

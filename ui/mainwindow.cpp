@@ -2,6 +2,7 @@
 
 #include "calibrationwizard.h"
 #include "fabricationdialog.h"
+#include "machinepanel.h"
 
 #include "designloader.h"
 #include "gamutpanel.h"
@@ -14,7 +15,9 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDockWidget>
+#include <QStandardPaths>
 #include <QKeyEvent>
 #include <QDragEnterEvent>
 #include <QFileDialog>
@@ -144,6 +147,14 @@ MainWindow::MainWindow(QWidget* parent)
     dock->setObjectName(QStringLiteral("gamutDock"));
     dock->setWidget(m_gamutPanel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
+
+    m_machinePanel = new MachinePanel(this);
+    m_machineDock = new QDockWidget(tr("Machine"), this);
+    m_machineDock->setObjectName(QStringLiteral("machineDock"));
+    m_machineDock->setWidget(m_machinePanel);
+    addDockWidget(Qt::RightDockWidgetArea, m_machineDock);
+    tabifyDockWidget(dock, m_machineDock);
+    dock->raise();
 
     m_substrateBox = new QComboBox(this);
     m_substrateBox->setModel(m_substrates);
@@ -356,6 +367,20 @@ FabricationDialog* MainWindow::openFabricationDialog() {
     r.designSource = m_designPath;
     auto* d = new FabricationDialog(m_design, r, this);
     d->setAttribute(Qt::WA_DeleteOnClose);
+    // A prepared job goes to the machine panel, saved where its log and checkpoint can live.
+    connect(d, &FabricationDialog::prepared, this, [this, d](bool ok) {
+        if (!ok || !d->job()) return;
+        const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/jobs");
+        QDir().mkpath(dir);
+        const QString path = dir + QStringLiteral("/%1.job.json").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+        QString error;
+        if (!d->saveJob(path, &error)) {
+            statusBar()->showMessage(tr("The job could not be saved for the machine: %1").arg(error), 8000);
+            return;
+        }
+        m_machinePanel->setJob(std::make_shared<const TattooJob>(*d->job()), path);
+        statusBar()->showMessage(tr("Job ready in the Machine panel (%1).").arg(QFileInfo(path).fileName()), 8000);
+    });
     d->open();
     return d;
 }

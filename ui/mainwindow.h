@@ -16,6 +16,7 @@
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -26,6 +27,7 @@ namespace skinscreen::ui {
 
 class CalibrationWizard;
 class FabricationDialog;
+class MachinePanel;
 class GamutPanel;
 class SubstrateListModel;
 
@@ -46,6 +48,7 @@ public:
     /// Makes a device current (e.g. a fresh calibration); the preview follows.
     void useDevice(const Device& device);
     const Device& device() const { return m_device; }
+    MachinePanel* machinePanel() const { return m_machinePanel; }
     /// Adds a substrate to the skin list (replacing one with its id) and selects it.
     void useSubstrate(const Substrate& substrate);
     /// Tools ▸ Calibrate…: the calibration wizard, non-modal; its result is applied on Finish.
@@ -129,6 +132,8 @@ private:
     QComboBox* m_viewBox = nullptr;
     CompareView* m_view = nullptr;
     GamutPanel* m_gamutPanel = nullptr;
+    MachinePanel* m_machinePanel = nullptr;
+    QDockWidget* m_machineDock = nullptr;
     QLabel* m_statsLabel = nullptr;
     QLabel* m_deviceLabel = nullptr;
     QProgressBar* m_progress = nullptr;

@@ -1,4 +1,5 @@
 #include <fabricationdialog.h>
+#include <machinepanel.h>
 #include <mainwindow.h>
 
 #include <skinscreen/io/csv.h>
@@ -27,6 +28,8 @@ TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     EXPECT_NEAR(d->job()->placement.widthMm, 30, 0.21);
     EXPECT_TRUE(d->summaryText().contains(QStringLiteral("Estimated time")));
     EXPECT_TRUE(d->summaryText().contains(QStringLiteral("flat surface")));
+    // The prepared job is handed to the machine panel for Tattoo.
+    EXPECT_TRUE(main.machinePanel()->preflightText().contains(QStringLiteral("Ink order: Yellow")));
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("fish.job.json"));
     ASSERT_TRUE(d->saveJob(path));

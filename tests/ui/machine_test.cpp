@@ -1,5 +1,6 @@
 // The real QSerialPort path: the worker on its thread, a pseudo-terminal, the GRBL emulator.
 #include <grblworker.h>
+#include <machinepanel.h>
 #include <ptygrbl.h>
 
 #include <skinscreen/io/csv.h>
@@ -141,4 +142,29 @@ TEST(MachineWorker, AVanishedPortEndsTheJobWithACheckpoint) {
     ASSERT_TRUE(stopped.wait(20000));
     EXPECT_FALSE(stopped.takeFirst().at(1).toString().isEmpty());
     EXPECT_GE(gone.count() + (gone.wait(2000) ? 1 : 0), 1);
+}
+
+TEST(MachinePanel, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
+    PtyGrbl pty(200.0);
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    auto job = smallJob();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("p.job.json"));
+    ASSERT_TRUE(saveJobFile(path.toStdString(), *job).ok());
+    ASSERT_TRUE(panel.loadJob(path));
+    const QString pre = panel.preflightText();
+    EXPECT_TRUE(pre.contains(QStringLiteral("Ink order: Cyan")));
+    EXPECT_TRUE(pre.contains(QStringLiteral("flat, no height map")));
+    EXPECT_TRUE(pre.contains(QStringLiteral("Design on the bed: X 5.0")));
+    QSignalSpy finished(&panel, &MachinePanel::finished);
+    panel.tattoo(false);
+    EXPECT_TRUE(panel.isRunning());
+    EXPECT_TRUE(panel.stopButtonVisible());
+    ASSERT_TRUE(finished.wait(120000));
+    EXPECT_FALSE(panel.stopButtonVisible());
 }

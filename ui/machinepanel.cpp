@@ -1,0 +1,291 @@
+#include "machinepanel.h"
+
+#include "fabricationtask.h"
+
+#include <skinscreen/io/csv.h>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSerialPortInfo>
+#include <QShortcut>
+#include <QVBoxLayout>
+
+namespace skinscreen::ui {
+
+MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std::make_unique<MachineConnection>()) {
+    setObjectName(QStringLiteral("machinePanel"));
+    auto* v = new QVBoxLayout(this);
+    auto* portRow = new QHBoxLayout;
+    m_ports = new QComboBox(this);
+    m_ports->setEditable(true);
+    m_ports->setMinimumContentsLength(14);
+    m_baud = new QComboBox(this);
+    for (int b : {115200, 250000, 57600, 38400, 19200, 9600}) m_baud->addItem(QString::number(b), b);
+    auto* refresh = new QPushButton(tr("↻"), this);
+    refresh->setToolTip(tr("Refresh the port list"));
+    m_connect = new QPushButton(tr("Connect"), this);
+    portRow->addWidget(m_ports, 1);
+    portRow->addWidget(m_baud);
+    portRow->addWidget(refresh);
+    portRow->addWidget(m_connect);
+    v->addLayout(portRow);
+    m_state = new QLabel(tr("Disconnected"), this);
+    m_position = new QLabel(QStringLiteral("X —  Y —  Z —"), this);
+    QFont big = m_state->font();
+    big.setBold(true);
+    m_state->setFont(big);
+    v->addWidget(m_state);
+    v->addWidget(m_position);
+
+    // Jog pad: a jog runs while its button is held and is cancelled on release.
+    auto* pad = new QGridLayout;
+    struct J { const char* label; int row, col; double dx, dy, dz; };
+    const J jogs[] = {{"Y−", 0, 1, 0, -1, 0}, {"X−", 1, 0, -1, 0, 0}, {"X+", 1, 2, 1, 0, 0}, {"Y+", 2, 1, 0, 1, 0},
+                      {"Z+", 0, 3, 0, 0, 1}, {"Z−", 2, 3, 0, 0, -1}};
+    for (const J& j : jogs) {
+        auto* b = new QPushButton(QString::fromUtf8(j.label), this);
+        b->setAutoRepeat(false);
+        pad->addWidget(b, j.row, j.col);
+        connect(b, &QPushButton::pressed, this, [this, j] {
+            const double f = m_jogFeed->value() * 60.0;
+            // Far enough to keep moving while held; GRBL's soft limits (if set) bound it.
+            m_connection->call([w = m_connection->worker(), j, f] { w->jog(j.dx * 50, j.dy * 50, j.dz * 5, j.dz != 0 ? std::min(f, 120.0) : f); });
+        });
+        connect(b, &QPushButton::released, this, [this] { m_connection->call([w = m_connection->worker()] { w->jogCancel(); }); });
+        m_manual.push_back(b);
+    }
+    m_jogFeed = new QDoubleSpinBox(this);
+    m_jogFeed->setRange(0.1, 50);
+    m_jogFeed->setValue(5);
+    m_jogFeed->setSuffix(tr(" mm/s"));
+    pad->addWidget(new QLabel(tr("Jog speed:"), this), 3, 0, 1, 2);
+    pad->addWidget(m_jogFeed, 3, 2, 1, 2);
+    v->addLayout(pad);
+    auto* row = new QHBoxLayout;
+    auto* home = new QPushButton(tr("Home"), this);
+    auto* unlock = new QPushButton(tr("Unlock"), this);
+    auto* zero = new QPushButton(tr("Set Work Zero"), this);
+    zero->setToolTip(tr("Make the needle's current position X0 Y0 Z0 (touch the skin surface first)"));
+    for (QPushButton* b : {home, unlock, zero}) {
+        row->addWidget(b);
+        m_manual.push_back(b);
+    }
+    v->addLayout(row);
+    connect(home, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->home(); }); });
+    connect(unlock, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->unlock(); }); });
+    connect(zero, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->setWorkZero(); }); });
+
+    m_jobLabel = new QLabel(tr("No job: prepare one (Tools ▸ Prepare Tattoo Job) or load a job file."), this);
+    m_jobLabel->setWordWrap(true);
+    v->addWidget(m_jobLabel);
+    auto* jobRow = new QHBoxLayout;
+    auto* load = new QPushButton(tr("Load Job…"), this);
+    m_tattoo = new QPushButton(tr("Tattoo…"), this);
+    m_resume = new QPushButton(tr("Resume"), this);
+    m_resume->setEnabled(false);
+    jobRow->addWidget(load);
+    jobRow->addWidget(m_tattoo);
+    jobRow->addWidget(m_resume);
+    v->addLayout(jobRow);
+    m_manual.push_back(load);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 1000);
+    m_eta = new QLabel(this);
+    v->addWidget(m_progress);
+    v->addWidget(m_eta);
+    m_stop = new QPushButton(tr("STOP"), this);
+    m_stop->setMinimumHeight(64);
+    m_stop->setStyleSheet(QStringLiteral("QPushButton { background: #c62828; color: white; font-size: 22px; font-weight: bold; }"));
+    m_stop->setToolTip(tr("Hold, reset and raise the needle (Esc: emergency stop, reset at once)"));
+    m_stop->setVisible(false);
+    v->addWidget(m_stop);
+    m_log = new QPlainTextEdit(this);
+    m_log->setReadOnly(true);
+    m_log->setMaximumBlockCount(500);
+    v->addWidget(m_log, 1);
+
+    auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this, nullptr, nullptr, Qt::ApplicationShortcut);
+    connect(esc, &QShortcut::activated, this, [this] {
+        if (m_running) m_connection->call([w = m_connection->worker()] { w->emergencyStop(); });
+    });
+    connect(m_stop, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->stop(); }); });
+    connect(refresh, &QPushButton::clicked, this, &MachinePanel::refreshPorts);
+    connect(m_connect, &QPushButton::clicked, this, [this] {
+        if (m_connected) m_connection->call([w = m_connection->worker()] { w->closePort(); });
+        else connectTo(m_ports->currentText(), m_baud->currentData().toInt());
+    });
+    connect(load, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load Tattoo Job"), QString(), tr("Tattoo jobs (*.json)"));
+        QString e;
+        if (!path.isEmpty() && !loadJob(path, &e)) QMessageBox::warning(this, tr("Cannot load the job"), e);
+    });
+    connect(m_tattoo, &QPushButton::clicked, this, [this] { tattoo(true); });
+    connect(m_resume, &QPushButton::clicked, this, &MachinePanel::resumeFromCheckpoint);
+
+    GrblWorker* w = m_connection->worker();
+    connect(w, &GrblWorker::connected, this, [this](const QString& version, int rx) {
+        m_connected = true;
+        m_connect->setText(tr("Disconnect"));
+        m_log->appendPlainText(tr("Connected: GRBL %1, %2-byte receive buffer.").arg(version).arg(rx));
+    });
+    connect(w, &GrblWorker::disconnected, this, [this](const QString& why) {
+        m_connected = false;
+        m_connect->setText(tr("Connect"));
+        m_state->setText(tr("Disconnected"));
+        m_log->appendPlainText(why);
+    });
+    connect(w, &GrblWorker::stateChanged, this, [this](const QString& s) { m_state->setText(s); });
+    connect(w, &GrblWorker::position, this, [this](double x, double y, double z) {
+        m_position->setText(QStringLiteral("X %1  Y %2  Z %3").arg(x, 0, 'f', 3).arg(y, 0, 'f', 3).arg(z, 0, 'f', 3));
+    });
+    connect(w, &GrblWorker::progress, this, [this](qint64 done, qint64 total, double elapsed, double eta, int ink) {
+        m_progress->setValue(total ? int(1000 * done / total) : 0);
+        m_eta->setText(tr("Ink %1: %2 of %3 lines, %4 elapsed, about %5 left")
+                           .arg(ink + 1).arg(done).arg(total).arg(formatDuration(elapsed), formatDuration(eta)));
+    });
+    connect(w, &GrblWorker::waitingForInk, this, &MachinePanel::onWaitingForInk);
+    connect(w, &GrblWorker::jobFinished, this, [this] {
+        setRunning(false);
+        m_progress->setValue(1000);
+        m_log->appendPlainText(tr("Job finished."));
+        emit finished();
+    });
+    connect(w, &GrblWorker::jobStopped, this, &MachinePanel::onStopped);
+    connect(w, &GrblWorker::message, this, [this](const QString& m) { m_log->appendPlainText(m); });
+    refreshPorts();
+}
+
+MachinePanel::~MachinePanel() = default;
+
+void MachinePanel::refreshPorts() {
+    const QString current = m_ports->currentText();
+    m_ports->clear();
+    for (const QSerialPortInfo& p : QSerialPortInfo::availablePorts())
+        m_ports->addItem(p.systemLocation(), p.description());
+    if (!current.isEmpty()) m_ports->setCurrentText(current);
+}
+
+void MachinePanel::connectTo(const QString& port, int baud) {
+    m_ports->setCurrentText(port);
+    m_log->appendPlainText(tr("Connecting to %1…").arg(port));
+    m_connection->call([w = m_connection->worker(), port, baud] { w->openPort(port, baud); });
+}
+
+void MachinePanel::setJob(std::shared_ptr<const TattooJob> job, const QString& path) {
+    m_job = std::move(job);
+    m_jobPath = path;
+    m_checkpointPath.clear();
+    m_resume->setEnabled(false);
+    m_jobLabel->setText(m_job ? tr("Job: %1 (%2 inks, about %3)").arg(QFileInfo(path).fileName()).arg(m_job->inks.size())
+                                    .arg(formatDuration(m_job->estimatedSeconds()))
+                              : tr("No job."));
+}
+
+bool MachinePanel::loadJob(const QString& path, QString* error) {
+    auto job = loadJobFile(path.toStdString());
+    if (!job) {
+        if (error) *error = QString::fromStdString(job.error().message);
+        return false;
+    }
+    setJob(std::make_shared<const TattooJob>(std::move(*job)), path);
+    const QString cp = path + QStringLiteral(".checkpoint.json");
+    if (QFileInfo::exists(cp)) {
+        m_checkpointPath = cp;
+        m_resume->setEnabled(true);
+    }
+    return true;
+}
+
+QString MachinePanel::preflightText() const {
+    if (!m_job) return QString();
+    const TattooJob& j = *m_job;
+    QStringList inks;
+    for (const JobInk& i : j.inks) inks << QStringLiteral("%1 (%2)").arg(QString::fromStdString(i.name), formatDuration(i.estimatedSeconds));
+    return tr("<b>Pre-flight</b><br>Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)<br>"
+              "Ink order: %7<br>Estimated machine time: %8 (plus applying and cleaning each ink)<br>"
+              "Surface: %9<br>Liftoff %10–%11 mm, safe height %12 mm, speed %13 mm/s<br><br>"
+              "Is work zero set on the skin surface, the skin fixed, and the first ink applied?")
+        .arg(j.placement.xMm, 0, 'f', 1).arg(j.placement.xMm + j.placement.widthMm, 0, 'f', 1)
+        .arg(j.placement.yMm, 0, 'f', 1).arg(j.placement.yMm + j.heightMm, 0, 'f', 1)
+        .arg(j.profile.bedWidthMm).arg(j.profile.bedHeightMm)
+        .arg(inks.join(QStringLiteral(" → ")))
+        .arg(formatDuration(j.estimatedSeconds()))
+        .arg(QString::fromStdString(j.heightMap ? "height map " + j.heightMap->source : "flat, no height map"))
+        .arg(j.profile.liftoff.minMm).arg(j.profile.liftoff.maxMm).arg(j.profile.safeHeightMm)
+        .arg(j.profile.tattooFeedMmPerMin / 60.0, 0, 'f', 1);
+}
+
+void MachinePanel::tattoo(bool confirm) {
+    if (!m_job) {
+        QMessageBox::information(this, tr("Tattoo"), tr("Prepare a job first (Tools ▸ Prepare Tattoo Job) or load one."));
+        return;
+    }
+    if (!m_connected) {
+        QMessageBox::information(this, tr("Tattoo"), tr("Connect to the machine first."));
+        return;
+    }
+    if (confirm && QMessageBox::question(this, tr("Tattoo"), preflightText(), QMessageBox::Yes | QMessageBox::Cancel,
+                                         QMessageBox::Cancel) != QMessageBox::Yes)
+        return;
+    setRunning(true);
+    m_connection->call([w = m_connection->worker(), job = m_job, path = m_jobPath] { w->startJob(job, path); });
+}
+
+void MachinePanel::resumeFromCheckpoint() {
+    if (!m_job || m_checkpointPath.isEmpty()) return;
+    auto text = readTextFile(m_checkpointPath.toStdString(), 1u << 20);
+    const auto cp = text ? grbl::Checkpoint::fromJson(*text) : std::nullopt;
+    if (!cp) {
+        QMessageBox::warning(this, tr("Resume"), tr("The checkpoint %1 cannot be read.").arg(m_checkpointPath));
+        return;
+    }
+    setRunning(true);
+    m_connection->call([w = m_connection->worker(), job = m_job, path = m_jobPath, c = *cp] { w->resumeJob(job, path, c); });
+}
+
+void MachinePanel::setRunning(bool on) {
+    m_running = on;
+    m_stop->setVisible(on);
+    m_tattoo->setEnabled(!on);
+    m_resume->setEnabled(!on && !m_checkpointPath.isEmpty());
+    for (QPushButton* b : m_manual) b->setEnabled(!on);
+}
+
+bool MachinePanel::stopButtonVisible() const { return !m_stop->isHidden(); }
+
+QString MachinePanel::stateText() const { return m_state->text(); }
+
+void MachinePanel::onWaitingForInk(int ink, const QString& name, const QString& message) {
+    m_log->appendPlainText(tr("Ink %1 (%2): %3").arg(ink + 1).arg(name, message));
+    if (!m_autoContinue &&
+        QMessageBox::question(this, tr("Ink %1 of %2: %3").arg(ink + 1).arg(m_job ? m_job->inks.size() : 0).arg(name), message,
+                              QMessageBox::Ok | QMessageBox::Abort, QMessageBox::Ok) != QMessageBox::Ok) {
+        m_connection->call([w = m_connection->worker()] { w->stop(); });
+        return;
+    }
+    m_connection->call([w = m_connection->worker()] { w->continueWithInk(); });
+}
+
+void MachinePanel::onStopped(const QString& reason, const QString& checkpoint, double gap) {
+    m_checkpointPath = checkpoint;
+    setRunning(false);
+    QString text = tr("The job stopped: %1\nThe gun is off and the needle raised.").arg(reason);
+    if (!checkpoint.isEmpty()) {
+        text += tr("\nA checkpoint was saved; fix the cause, then press Resume to continue where it stopped.");
+        if (gap > 0) text += tr("\nUp to %1 mm of the path may be left untattooed near the stop (touch it up).").arg(gap, 0, 'f', 2);
+    }
+    m_log->appendPlainText(text);
+    emit stopped(reason);
+    if (!m_autoContinue) QMessageBox::warning(this, tr("Job stopped"), text);
+}
+
+} // namespace skinscreen::ui

@@ -1,0 +1,76 @@
+#pragma once
+// The machine panel: port, connect, state, position, jog pad, home / unlock / zero, and Tattoo,
+// which first shows a pre-flight summary and needs confirmation. While a job runs a big Stop
+// button is always visible (Esc is the emergency stop). Ink changes and stops are shown with
+// what to do next; a stopped job can be resumed from its checkpoint.
+
+#include "grblworker.h"
+
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+
+namespace skinscreen::ui {
+
+class MachinePanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit MachinePanel(QWidget* parent = nullptr);
+    ~MachinePanel() override;
+
+    MachineConnection& connection() { return *m_connection; }
+    void connectTo(const QString& port, int baud = 115200);
+    /// The job Tattoo will run (from Prepare Tattoo, or a job file).
+    void setJob(std::shared_ptr<const TattooJob> job, const QString& path);
+    bool loadJob(const QString& path, QString* error = nullptr);
+    /// The pre-flight summary shown before Tattoo.
+    QString preflightText() const;
+    /// Tattoo: with `confirm`, the pre-flight summary must be accepted first.
+    void tattoo(bool confirm = true);
+    void resumeFromCheckpoint();
+    /// Ink changes are confirmed in a dialog unless this is set (tests).
+    void setAutoContinue(bool on) { m_autoContinue = on; }
+    bool isRunning() const { return m_running; }
+    bool stopButtonVisible() const;
+    QString stateText() const;
+
+signals:
+    void finished();
+    void stopped(const QString& reason);
+
+private:
+    void refreshPorts();
+    void setRunning(bool on);
+    void onWaitingForInk(int ink, const QString& name, const QString& message);
+    void onStopped(const QString& reason, const QString& checkpoint, double gap);
+
+    std::unique_ptr<MachineConnection> m_connection;
+    std::shared_ptr<const TattooJob> m_job;
+    QString m_jobPath, m_checkpointPath;
+    bool m_running = false, m_connected = false, m_autoContinue = false;
+
+    QComboBox* m_ports = nullptr;
+    QComboBox* m_baud = nullptr;
+    QPushButton* m_connect = nullptr;
+    QLabel* m_state = nullptr;
+    QLabel* m_position = nullptr;
+    QDoubleSpinBox* m_jogFeed = nullptr;
+    QLabel* m_jobLabel = nullptr;
+    QPushButton* m_tattoo = nullptr;
+    QPushButton* m_resume = nullptr;
+    QPushButton* m_stop = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QLabel* m_eta = nullptr;
+    QPlainTextEdit* m_log = nullptr;
+    std::vector<QPushButton*> m_manual; // disabled while running
+};
+
+} // namespace skinscreen::ui
