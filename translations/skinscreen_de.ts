@@ -832,6 +832,14 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <source>Job stopped</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Feed Hold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resume Feed</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

@@ -102,6 +102,14 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     m_eta = new QLabel(this);
     v->addWidget(m_progress);
     v->addWidget(m_eta);
+    auto* holdRow = new QHBoxLayout;
+    m_hold = new QPushButton(tr("Feed Hold"), this);
+    m_cycle = new QPushButton(tr("Resume Feed"), this);
+    holdRow->addWidget(m_hold);
+    holdRow->addWidget(m_cycle);
+    v->addLayout(holdRow);
+    connect(m_hold, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->feedHold(); }); });
+    connect(m_cycle, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->cycleStart(); }); });
     m_stop = new QPushButton(tr("STOP"), this);
     m_stop->setMinimumHeight(64);
     m_stop->setStyleSheet(QStringLiteral("QPushButton { background: #c62828; color: white; font-size: 22px; font-weight: bold; }"));

@@ -67,6 +67,8 @@ private:
     QPushButton* m_tattoo = nullptr;
     QPushButton* m_resume = nullptr;
     QPushButton* m_stop = nullptr;
+    QPushButton* m_hold = nullptr;
+    QPushButton* m_cycle = nullptr;
     QProgressBar* m_progress = nullptr;
     QLabel* m_eta = nullptr;
     QPlainTextEdit* m_log = nullptr;

@@ -8,6 +8,7 @@
 
 #include <QSignalSpy>
 #include <QTest>
+#include <QElapsedTimer>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -167,4 +168,50 @@ TEST(MachinePanel, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
     EXPECT_TRUE(panel.stopButtonVisible());
     ASSERT_TRUE(finished.wait(120000));
     EXPECT_FALSE(panel.stopButtonVisible());
+}
+
+TEST(MachineWorker, AHundredThousandLineJobOverThePtyNeverOverflowsTheBuffer) {
+    // The real serial path with the emulated 128-byte buffer; simulated time runs 1000x.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0, 1);
+    LiftoffMaps m;
+    m.width = 260;
+    m.height = 160;
+    m.inkIds = {"C", "M"};
+    m.inkNames = {"Cyan", "Magenta"};
+    for (int k = 0; k < 2; ++k) {
+        std::vector<float> l(std::size_t(m.width) * m.height);
+        for (float& v : l) v = u(rng) < 0.9f ? 0.5f + 0.4f * std::floor(u(rng) * 5) : NAN;
+        m.liftoffMm.push_back(l);
+    }
+    MachineProfile p;
+    p.tattooFeedMmPerMin = 3000;
+    p.gunSpinUpS = 0.05;
+    auto built = buildJob(m, p, {m.width * 0.209, 5, 5}, {});
+    ASSERT_TRUE(built.ok());
+    auto job = std::make_shared<const TattooJob>(std::move(*built));
+    std::size_t lines = 0;
+    for (const JobInk& i : job->inks) lines += i.gcode.size();
+    ASSERT_GE(lines, 100000u);
+    PtyGrbl pty(1000.0);
+    ASSERT_TRUE(pty.ok());
+    MachineConnection mc;
+    ASSERT_TRUE(connectTo(mc, pty));
+    autoContinue(mc);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("big.job.json"));
+    QSignalSpy done(mc.worker(), &GrblWorker::jobFinished);
+    QSignalSpy stopped(mc.worker(), &GrblWorker::jobStopped);
+    QElapsedTimer t;
+    t.start();
+    mc.call([w = mc.worker(), job, path] { w->startJob(job, path); });
+    ASSERT_TRUE(done.wait(300000)) << (stopped.isEmpty() ? std::string("timeout") : stopped.first().at(0).toString().toStdString());
+    EXPECT_FALSE(pty.with([](GrblEmulator& e) { return e.overflowed(); }));
+    const int peak = pty.with([](GrblEmulator& e) { return e.peakRxBytes(); });
+    EXPECT_LE(peak, 128);
+    EXPECT_GE(peak, 100);
+    double expected = 0;
+    for (const JobInk& i : job->inks) expected += i.tattooLengthMm;
+    EXPECT_NEAR(tattooedLength(pty), expected, 1e-3 * expected);
+    std::printf("%zu lines over the pty in %.1f s, peak receive buffer %d bytes\n", lines, t.elapsed() / 1000.0, peak);
 }
