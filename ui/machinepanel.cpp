@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
@@ -55,11 +56,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         auto* b = new QPushButton(QString::fromUtf8(j.label), this);
         b->setAutoRepeat(false);
         pad->addWidget(b, j.row, j.col);
-        connect(b, &QPushButton::pressed, this, [this, j] {
-            const double f = m_jogFeed->value() * 60.0;
-            // Far enough to keep moving while held; GRBL's soft limits (if set) bound it.
-            m_connection->call([w = m_connection->worker(), j, f] { w->jog(j.dx * 50, j.dy * 50, j.dz * 5, j.dz != 0 ? std::min(f, 120.0) : f); });
-        });
+        connect(b, &QPushButton::pressed, this, [this, j] { startJog(j.dx, j.dy, j.dz); });
         connect(b, &QPushButton::released, this, [this] { m_connection->call([w = m_connection->worker()] { w->jogCancel(); }); });
         m_manual.push_back(b);
     }
@@ -173,6 +170,38 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
 }
 
 MachinePanel::~MachinePanel() = default;
+
+void MachinePanel::setJogSpeed(double mmPerS) { m_jogFeed->setValue(mmPerS); }
+
+void MachinePanel::startJog(double dx, double dy, double dz) {
+    if (m_running) return;
+    const double f = m_jogFeed->value() * 60.0;
+    // Far enough to keep moving while held; the release cancels it, GRBL's soft limits bound it.
+    m_connection->call([w = m_connection->worker(), dx, dy, dz, f] { w->jog(dx * 50, dy * 50, dz * 5, dz != 0 ? std::min(f, 120.0) : f); });
+}
+
+void MachinePanel::keyPressEvent(QKeyEvent* e) {
+    if (e->isAutoRepeat()) return;
+    switch (e->key()) {
+    case Qt::Key_Left: startJog(-1, 0, 0); return;
+    case Qt::Key_Right: startJog(1, 0, 0); return;
+    case Qt::Key_Up: startJog(0, -1, 0); return;
+    case Qt::Key_Down: startJog(0, 1, 0); return;
+    case Qt::Key_PageUp: startJog(0, 0, 1); return;
+    case Qt::Key_PageDown: startJog(0, 0, -1); return;
+    default: QWidget::keyPressEvent(e);
+    }
+}
+
+void MachinePanel::keyReleaseEvent(QKeyEvent* e) {
+    if (e->isAutoRepeat()) return;
+    switch (e->key()) {
+    case Qt::Key_Left: case Qt::Key_Right: case Qt::Key_Up: case Qt::Key_Down: case Qt::Key_PageUp: case Qt::Key_PageDown:
+        m_connection->call([w = m_connection->worker()] { w->jogCancel(); });
+        return;
+    default: QWidget::keyReleaseEvent(e);
+    }
+}
 
 void MachinePanel::refreshPorts() {
     const QString current = m_ports->currentText();

@@ -38,6 +38,7 @@ public:
     void resumeFromCheckpoint();
     /// Ink changes are confirmed in a dialog unless this is set (tests).
     void setAutoContinue(bool on) { m_autoContinue = on; }
+    void setJogSpeed(double mmPerS);
     bool isRunning() const { return m_running; }
     bool stopButtonVisible() const;
     QString stateText() const;
@@ -46,8 +47,14 @@ signals:
     void finished();
     void stopped(const QString& reason);
 
+protected:
+    /// Arrow keys jog X/Y, Page Up/Down jog Z while held; releasing the key cancels the jog.
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+
 private:
     void refreshPorts();
+    void startJog(double dx, double dy, double dz);
     void setRunning(bool on);
     void onWaitingForInk(int ink, const QString& name, const QString& message);
     void onStopped(const QString& reason, const QString& checkpoint, double gap);

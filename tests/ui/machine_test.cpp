@@ -162,6 +162,19 @@ TEST(MachinePanel, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
     EXPECT_TRUE(pre.contains(QStringLiteral("Ink order: Cyan")));
     EXPECT_TRUE(pre.contains(QStringLiteral("flat, no height map")));
     EXPECT_TRUE(pre.contains(QStringLiteral("Design on the bed: X 5.0")));
+    // Jogging with the keyboard: the move runs while the key is held and stops on release.
+    panel.setFocusPolicy(Qt::StrongFocus);
+    panel.setJogSpeed(0.1); // 50 mm would take 2.5 s here: the release comes first
+    QTest::keyPress(&panel, Qt::Key_Right);
+    for (int i = 0; i < 100 && pty.with([](GrblEmulator& e) { return e.state(); }) != grbl::MachineState::Jog; ++i) QTest::qWait(10);
+    EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.state(); }), grbl::MachineState::Jog);
+    QTest::keyRelease(&panel, Qt::Key_Right);
+    for (int i = 0; i < 100 && pty.with([](GrblEmulator& e) { return e.state(); }) != grbl::MachineState::Idle; ++i) QTest::qWait(10);
+    EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.state(); }), grbl::MachineState::Idle);
+    const double jogged = pty.with([](GrblEmulator& e) { return e.workPosition()[0]; });
+    EXPECT_GT(jogged, 0.0);
+    EXPECT_LT(jogged, 50.0); // cancelled before the end of the 50 mm jog
+    pty.with([](GrblEmulator& e) { e.receive("G10 L20 P1 X0 Y0 Z0\n"); return 0; });
     QSignalSpy finished(&panel, &MachinePanel::finished);
     panel.tattoo(false);
     EXPECT_TRUE(panel.isRunning());
