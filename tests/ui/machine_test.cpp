@@ -174,7 +174,6 @@ TEST(MachinePanel, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
     const double jogged = pty.with([](GrblEmulator& e) { return e.workPosition()[0]; });
     EXPECT_GT(jogged, 0.0);
     EXPECT_LT(jogged, 50.0); // cancelled before the end of the 50 mm jog
-    pty.with([](GrblEmulator& e) { e.receive("G10 L20 P1 X0 Y0 Z0\n"); return 0; });
     QSignalSpy finished(&panel, &MachinePanel::finished);
     panel.tattoo(false);
     EXPECT_TRUE(panel.isRunning());
