@@ -366,6 +366,14 @@ void GrblWorker::stopSequenceStep(const Reply* r) {
     }
     case Stop::Resetting:
         if ((r && r->kind == Reply::Kind::Welcome) || m_stopClock.elapsed() > 2500) {
+            // Ask where the needle is before anything moves again (the checkpoint takes it).
+            write(QByteArray(1, grbl::rt::kStatus), false);
+            m_stop = Stop::Locating;
+            m_stopClock.restart();
+        }
+        return;
+    case Stop::Locating:
+        if ((r && r->kind == Reply::Kind::Status) || m_stopClock.elapsed() > 1000) {
             const double safeZ = m_job ? (m_job->heightMap ? m_job->heightMap->maxZ() : 0.0) + m_job->profile.safeHeightMm
                                        : MachineProfile{}.safeHeightMm;
             char z[48];

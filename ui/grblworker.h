@@ -101,7 +101,7 @@ private:
     QString m_pendingPath;
     QFile m_log;
     // The stop sequence after a fault or on request.
-    enum class Stop { None, Holding, Resetting, Raising } m_stop = Stop::None;
+    enum class Stop { None, Holding, Resetting, Locating, Raising } m_stop = Stop::None;
     QString m_stopReason;
     bool m_mayHaveContinued = false;
     QElapsedTimer m_stopClock;

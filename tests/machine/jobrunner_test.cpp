@@ -88,7 +88,8 @@ struct Bench {
         emu.receive("!");
         runUntil(r, [&] { return false; }, 0.3);
         emu.receive(std::string(1, rt::kSoftReset));
-        runUntil(r, [&] { return false; }, 0.05);
+        // One status report after the reset, before anything moves: where the needle stopped.
+        runUntil(r, [&] { return false; }, 0.25);
         emu.receive("$X\nG21 G90\nG0 Z5\n");
         runUntil(r, [&] { return false; }, 0.5);
         lastReply = t;

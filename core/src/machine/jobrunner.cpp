@@ -293,6 +293,8 @@ void JobRunner::startInk(int ink, std::size_t fromLine, const std::vector<std::s
         if (!(m_flags[i] & 4)) m_streamer.enqueue(lines[i], long(i));
     m_phase = Phase::Streaming;
     m_frozen = false;
+    m_positionLost = false;
+    m_awaitPostResetStatus = false;
     updateExecuted();
 }
 
@@ -359,6 +361,7 @@ void JobRunner::onReply(const Reply& r) {
         return;
     }
     case Reply::Kind::Alarm:
+        if (r.code == 3) m_positionLost = true; // reset while in motion
         fault("ALARM:" + std::to_string(r.code) + " (" + r.text + ")");
         return;
     case Reply::Kind::Welcome:
@@ -371,9 +374,22 @@ void JobRunner::onReply(const Reply& r) {
         // checkpoint stays as it was at the reset.
         m_streamer.clear();
         m_frozen = true;
+        // A reset while the machine stood still keeps its position (GRBL reports ALARM:3 when it
+        // did not): the next status report then says exactly where the needle stopped.
+        m_awaitPostResetStatus = !m_positionLost;
         return;
     case Reply::Kind::Status: {
-        if (m_frozen) return;
+        if (m_frozen) {
+            if (m_awaitPostResetStatus && r.status.wpos &&
+                (r.status.state == MachineState::Idle || r.status.state == MachineState::Alarm)) {
+                m_position = r.status.wpos;
+                m_positionExact = true;
+                m_assumeAcked = false; // we know where it stopped, whatever it ran meanwhile
+                m_statusTime = m_faultTime = m_now;
+            }
+            m_awaitPostResetStatus = false;
+            return;
+        }
         const StatusReport& s = r.status;
         m_lastStatus = s;
         m_statusTime = m_now;

@@ -110,6 +110,7 @@ private:
     bool m_assumeAcked = false;
     bool m_sentAny = false;
     bool m_frozen = false; // after a reset: the checkpoint no longer changes
+    bool m_positionLost = false, m_awaitPostResetStatus = false;
     std::optional<StatusReport> m_lastStatus;
     double m_now = 0, m_statusTime = 0, m_faultTime = 0;
     std::string m_reason;
