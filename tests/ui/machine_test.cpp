@@ -23,19 +23,26 @@ using skinscreen::testing::GrblEmulator;
 
 namespace {
 
-std::shared_ptr<const TattooJob> smallJob() {
-    std::mt19937 rng(4);
+// Two inks, each pixel inked with probability `density` at one of five liftoffs (0.5–2.1 mm).
+LiftoffMaps randomMaps(int w, int h, unsigned seed, float density, std::vector<std::string> ids,
+                       std::vector<std::string> names) {
+    std::mt19937 rng(seed);
     std::uniform_real_distribution<float> u(0, 1);
     LiftoffMaps m;
-    m.width = 30;
-    m.height = 24;
-    m.inkIds = {"C", "K"};
-    m.inkNames = {"Cyan", "Black"};
-    for (int k = 0; k < 2; ++k) {
-        std::vector<float> l(std::size_t(m.width) * m.height);
-        for (float& v : l) v = u(rng) < 0.7f ? 0.5f + 0.4f * std::floor(u(rng) * 5) : NAN;
+    m.width = w;
+    m.height = h;
+    m.inkIds = std::move(ids);
+    m.inkNames = std::move(names);
+    for (std::size_t k = 0; k < m.inkIds.size(); ++k) {
+        std::vector<float> l(std::size_t(w) * h);
+        for (float& v : l) v = u(rng) < density ? 0.5f + 0.4f * std::floor(u(rng) * 5) : NAN;
         m.liftoffMm.push_back(l);
     }
+    return m;
+}
+
+std::shared_ptr<const TattooJob> smallJob() {
+    const LiftoffMaps m = randomMaps(30, 24, 4, 0.7f, {"C", "K"}, {"Cyan", "Black"});
     MachineProfile p;
     p.gunSpinUpS = 0.1;
     auto job = buildJob(m, p, {30 * 0.209, 5, 5}, {});
@@ -184,18 +191,7 @@ TEST(MachinePanel, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
 
 TEST(MachineWorker, AHundredThousandLineJobOverThePtyNeverOverflowsTheBuffer) {
     // The real serial path with the emulated 128-byte buffer; simulated time runs 1000x.
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<float> u(0, 1);
-    LiftoffMaps m;
-    m.width = 260;
-    m.height = 160;
-    m.inkIds = {"C", "M"};
-    m.inkNames = {"Cyan", "Magenta"};
-    for (int k = 0; k < 2; ++k) {
-        std::vector<float> l(std::size_t(m.width) * m.height);
-        for (float& v : l) v = u(rng) < 0.9f ? 0.5f + 0.4f * std::floor(u(rng) * 5) : NAN;
-        m.liftoffMm.push_back(l);
-    }
+    const LiftoffMaps m = randomMaps(260, 160, 11, 0.9f, {"C", "M"}, {"Cyan", "Magenta"});
     MachineProfile p;
     p.tattooFeedMmPerMin = 3000;
     p.gunSpinUpS = 0.05;

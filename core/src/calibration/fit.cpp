@@ -112,6 +112,15 @@ void addSmoothness(ceres::Problem& problem, double* x, double w) {
     }
 }
 
+// Solves with the options' limits and its cancel flag polled every iteration; false if cancelled.
+bool solveCancellable(ceres::Problem& problem, const CalibrationOptions& o, ceres::Solver::Summary& summary) {
+    ceres::Solver::Options so = solverOptions(o);
+    CancelCallback cb(o.cancel);
+    so.callbacks.push_back(&cb);
+    ceres::Solve(so, &problem, &summary);
+    return !cancelled(o);
+}
+
 Lab labOf(const Spectrum& R) {
     static const Colorimeter cm;
     return cm.lab(R);
@@ -404,12 +413,8 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
                 problem.SetParameterLowerBound(d, l, 0.0);
                 problem.SetParameterUpperBound(d, l, 1.0);
             }
-        ceres::Solver::Options so = solverOptions(o);
-        CancelCallback cb(o.cancel);
-        so.callbacks.push_back(&cb);
         ceres::Solver::Summary summary;
-        ceres::Solve(so, &problem, &summary);
-        if (cancelled(o))
+        if (!solveCancellable(problem, o, summary))
             return cancelledError();
         if (have && summary.final_cost >= best.cost)
             continue;
@@ -729,12 +734,8 @@ Result<SkinFit> fitSkin(const MatchedMeasurements& mm, const Device& device, con
                 problem.SetParameterLowerBound(&c[static_cast<std::size_t>(k)], 0, 0.0);
                 problem.SetParameterUpperBound(&c[static_cast<std::size_t>(k)], 0, 1.0);
             }
-        ceres::Solver::Options so = solverOptions(o);
-        CancelCallback cb(o.cancel);
-        so.callbacks.push_back(&cb);
         ceres::Solver::Summary summary;
-        ceres::Solve(so, &problem, &summary);
-        if (cancelled(o))
+        if (!solveCancellable(problem, o, summary))
             return cancelledError();
         if (summary.final_cost >= bestCost)
             continue;

@@ -75,10 +75,7 @@ Device virtualLabDevice() {
                    "the liftoff models of another cartridge. Not a measurement.";
     for (Ink& ink : d.inks)
         ink.material.S = Spectrum::constant(0.1);
-    auto linear = [](double cAtMin, double cAtMax, double minMm, double maxMm, double cap) {
-        const double slope = (cAtMax - cAtMin) / (maxMm - minMm);
-        return LiftoffModel{cAtMin - slope * minMm, slope, cap};
-    };
+    const auto linear = &LiftoffModel::through;
     d.inks[0].liftoff = linear(0.55, 0.02, 0.5, 2.4, 0.55); // cyan: deeper-reaching needle
     d.inks[1].liftoff = linear(0.48, 0.03, 0.5, 2.4, 0.48); // magenta
     d.inks[2].liftoff = linear(0.42, 0.02, 1.4, 2.4, 0.42); // yellow: saturates below 1.4 mm

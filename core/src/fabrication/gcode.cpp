@@ -10,9 +10,9 @@
 namespace skinscreen {
 namespace {
 
-// Millimetres with at most three decimals (1 µm, below the machine's 10 µm step), trailing
-// zeros dropped: the G-code stays short.
-std::string mm(double v) {
+} // namespace
+
+std::string formatMm(double v) {
     char buf[32];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, std::abs(v) < 5e-4 ? 0.0 : v, std::chars_format::fixed, 3);
     if (ec != std::errc()) return "0";
@@ -22,11 +22,16 @@ std::string mm(double v) {
     return std::string(buf, e);
 }
 
-std::string secs(double v) {
+std::string formatSeconds(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.2f", v);
     return buf;
 }
+
+namespace {
+
+std::string mm(double v) { return formatMm(v); }
+std::string secs(double v) { return formatSeconds(v); }
 
 // Keeps a GRBL comment printable and inside the line buffer.
 std::string commentSafe(std::string s, std::size_t max) {

@@ -113,6 +113,14 @@ json profileJson(const MachineProfile& p) {
 }
 
 
+Result<json> parseJson(std::string_view text, const std::string& src) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        return makeError(ErrorCode::ParseError, src + ": not JSON (" + e.what() + ")");
+    }
+}
+
 Result<MachineProfile> profileFromJson(const json& p, const std::string& src) {
     MachineProfile m;
     try {
@@ -153,12 +161,9 @@ std::string machineProfileToJson(const MachineProfile& p) {
 
 Result<MachineProfile> parseMachineProfileJson(std::string_view text, std::string_view source) {
     const std::string src(source);
-    json d;
-    try {
-        d = json::parse(text);
-    } catch (const json::parse_error& e) {
-        return makeError(ErrorCode::ParseError, src + ": not JSON (" + e.what() + ")");
-    }
+    auto parsed = parseJson(text, src);
+    if (!parsed) return parsed.error();
+    const json& d = *parsed;
     if (!d.is_object() || d.value("format", "") != "skinscreen.machine")
         return makeError(ErrorCode::ParseError, src + ": not a Skin-Screen machine profile (format skinscreen.machine)");
     return profileFromJson(d, src);
@@ -187,12 +192,9 @@ std::string jobToJson(const TattooJob& j) {
 
 Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
     const std::string src(source);
-    json d;
-    try {
-        d = json::parse(text);
-    } catch (const json::parse_error& e) {
-        return makeError(ErrorCode::ParseError, src + ": not JSON (" + e.what() + ")");
-    }
+    auto parsed = parseJson(text, src);
+    if (!parsed) return parsed.error();
+    const json& d = *parsed;
     std::string field;
     try {
         field = "format";

@@ -6,6 +6,11 @@
 
 namespace skinscreen {
 
+LiftoffModel LiftoffModel::through(double cA, double cB, double aMm, double bMm, double cap) {
+    const double slope = (cB - cA) / (bMm - aMm);
+    return {cA - slope * aMm, slope, cap};
+}
+
 double LiftoffModel::concentration(double liftoffMm) const {
     return std::clamp(intercept + slopePerMm * liftoffMm, 0.0, maxConcentration);
 }

@@ -40,11 +40,6 @@ Spectrum whiteSheetReflectance() {
     return R;
 }
 
-LiftoffModel linearModel(double cAtMin, double cAtMax, double minMm, double maxMm, double cap) {
-    const double slope = (cAtMax - cAtMin) / (maxMm - minMm);
-    return {cAtMin - slope * minMm, slope, cap};
-}
-
 double minLightness(const Device& d) {
     const Mixer mixer(d, d.base, Colorimeter());
     double best = 100;
@@ -95,9 +90,9 @@ ReferenceLibrary buildReferenceLibrary() {
         whiteSheetReflectance(), sheetS);
 
     const Spectrum inkS = Spectrum::constant(0.08);
-    const LiftoffModel cmk = linearModel(0.52, 0.02, d.limits.minMm, d.limits.maxMm, 0.52);
+    const LiftoffModel cmk = LiftoffModel::through(0.52, 0.02, d.limits.minMm, d.limits.maxMm, 0.52);
     // Yellow: linear from 0.02 at 2.4 mm up to its plateau of 0.45 at 1.3 mm (saturates).
-    const LiftoffModel yel = linearModel(0.45, 0.02, 1.3, d.limits.maxMm, 0.45);
+    const LiftoffModel yel = LiftoffModel::through(0.45, 0.02, 1.3, d.limits.maxMm, 0.45);
     d.inks = {
         {"C", "Cyan", {sampled(cyanShape, 1.0), inkS}, cmk},
         {"M", "Magenta", {sampled(magentaShape, 1.0), inkS}, cmk},

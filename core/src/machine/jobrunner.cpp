@@ -57,13 +57,14 @@ struct Modal {
     }
 };
 
-std::string num(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.3f", std::abs(v) < 5e-4 ? 0.0 : v);
-    std::string s(b);
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
+std::string num(double mm) { return formatMm(mm); } // as the job's G-code writes numbers
+
+// Gun on, spin up, and plunge to depth z (mm, rounded up to the µm like the job): re-entering
+// the skin at a resume point.
+void reenter(std::vector<std::string>& pre, const MachineProfile& profile, double spindle, double z) {
+    pre.push_back("M3 S" + std::to_string(int(spindle > 0 ? spindle : profile.gunSpindleS)));
+    if (profile.gunSpinUpS > 0) pre.push_back("G4 P" + formatSeconds(profile.gunSpinUpS));
+    pre.push_back("G1 Z" + num(std::ceil(z * 1000 - 1e-6) / 1000) + " F" + num(profile.zFeedMmPerMin));
 }
 
 } // namespace
@@ -206,15 +207,7 @@ ResumePlan resumePlan(const TattooJob& job, const Checkpoint& cp) {
         af.apply(lines[*cp.refused]);
         if (!std::isnan(b4.x) && !std::isnan(b4.z)) {
             pre.push_back("G0 X" + num(b4.x) + " Y" + num(b4.y));
-            if (b4.gun) {
-                pre.push_back("M3 S" + std::to_string(int(b4.spindle > 0 ? b4.spindle : job.profile.gunSpindleS)));
-                if (job.profile.gunSpinUpS > 0) {
-                    char b[32];
-                    std::snprintf(b, sizeof b, "G4 P%.2f", job.profile.gunSpinUpS);
-                    pre.push_back(b);
-                }
-                pre.push_back("G1 Z" + num(std::ceil(b4.z * 1000 - 1e-6) / 1000) + " F" + num(job.profile.zFeedMmPerMin));
-            }
+            if (b4.gun) reenter(pre, job.profile, b4.spindle, b4.z);
             const double feed = std::isnan(af.feed) ? job.profile.tattooFeedMmPerMin : af.feed;
             pre.push_back((af.motion == 0 ? std::string("G0") : "G1") + " X" + num(af.x) + " Y" + num(af.y) + " Z" + num(af.z) +
                           (af.motion == 0 ? "" : " F" + num(feed)));
@@ -223,16 +216,7 @@ ResumePlan resumePlan(const TattooJob& job, const Checkpoint& cp) {
         }
     }
     if (!std::isnan(resumeAt[0]) && !std::isnan(resumeAt[1])) pre.push_back("G0 X" + num(resumeAt[0]) + " Y" + num(resumeAt[1]));
-    if (at.gun && !std::isnan(resumeAt[2])) {
-        pre.push_back("M3 S" + std::to_string(int(at.spindle > 0 ? at.spindle : job.profile.gunSpindleS)));
-        if (job.profile.gunSpinUpS > 0) {
-            char b[32];
-            std::snprintf(b, sizeof b, "G4 P%.2f", job.profile.gunSpinUpS);
-            pre.push_back(b);
-        }
-        // Back to the depth it stopped at, rounded up to the µm like the job.
-        pre.push_back("G1 Z" + num(std::ceil(resumeAt[2] * 1000 - 1e-6) / 1000) + " F" + num(job.profile.zFeedMmPerMin));
-    }
+    if (at.gun && !std::isnan(resumeAt[2])) reenter(pre, job.profile, at.spindle, resumeAt[2]); // back to its depth
     if (partialTarget && length(resumeAt, *partialTarget) > 1e-4) {
         const double feed = std::isnan(at.feed) ? job.profile.tattooFeedMmPerMin : at.feed;
         pre.push_back((at.motion == 0 ? std::string("G0") : "G1") + " X" + num((*partialTarget)[0]) + " Y" +
@@ -414,14 +398,13 @@ void JobRunner::onReply(const Reply& r) {
             m_executed = m_acked;
             updateExecuted();
             if (m_executed >= linesTotal()) {
-                m_doneBefore += linesTotal();
+                m_executed = linesTotal();
                 if (m_ink + 1 < int(m_job.inks.size())) {
+                    m_doneBefore += linesTotal();
                     ++m_ink;
                     m_acked = m_executed = 0;
                     m_phase = Phase::WaitingForInk;
                 } else {
-                    m_executed = linesTotal();
-                    m_doneBefore -= linesTotal();
                     m_phase = Phase::Finished;
                 }
             }

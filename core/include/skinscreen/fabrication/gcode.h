@@ -9,6 +9,12 @@
 
 namespace skinscreen {
 
+/// Millimetres as the job's G-code writes them: at most three decimals (1 µm, a tenth of the
+/// machine's 10 µm step), trailing zeros dropped.
+std::string formatMm(double mm);
+/// A dwell in seconds, two decimals (`G4 P0.50`).
+std::string formatSeconds(double seconds);
+
 struct InkProgram {
     std::vector<std::string> lines;
     /// Lines where a row segment begins with the needle at safe height and the gun off: where a

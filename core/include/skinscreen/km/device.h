@@ -26,6 +26,9 @@ struct LiftoffModel {
     double slopePerMm = 0.0;
     double maxConcentration = 0.52;
 
+    /// The model through (liftoff aMm, concentration cA) and (bMm, cB), saturating at `cap`.
+    static LiftoffModel through(double cA, double cB, double aMm, double bMm, double cap);
+
     double concentration(double liftoffMm) const;
     /// The liftoff that deposits concentration c, within `limits`; nullopt for c ≤ 0 (ink off)
     /// and for c below half of what the largest liftoff deposits (the nearer choice is "off").
