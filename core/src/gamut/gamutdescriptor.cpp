@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 namespace skinscreen {
 namespace {
@@ -102,7 +103,65 @@ GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSa
 
 GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrate& substrate) {
     const Mixer mixer(device, substrate, Colorimeter());
-    return fromSamples(sampleGamut(mixer, device).colours, mixer.substrateLab());
+    GamutDescriptor g = fromSamples(sampleGamut(mixer, device).colours, mixer.substrateLab());
+    // The preview pipeline's separation settings (PreviewPipeline), so that what the core calls
+    // reachable is what the pipeline reaches.
+    SeparationOptions options;
+    options.warmStarts = 2;
+    g.buildMappingCore(Separator(mixer, device, options));
+    return g;
+}
+
+int GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance) {
+    auto core = std::make_shared<GamutDescriptor>(*this);
+    core->m_core.reset();
+    std::vector<int> narrowed(kHueSectors, 0);
+    auto sector = [&](int h) {
+        const double hue = (h + 0.5) * kSector;
+        for (int l = 0; l < kLightnessSlabs; ++l) {
+            Cell& c = core->cell(h, l);
+            if (c.empty())
+                continue;
+            // Interpolation between cell centres returns a cell's own interval at its centre,
+            // so that is where the cell is checked.
+            const double L = (l + 0.5) * kLightnessStep;
+            auto reached = [&](double C) {
+                const Lab target = lchToLab({L, C, hue});
+                return deltaE76(target, separator.separate(target).predicted) <= tolerance;
+            };
+            if (reached(c.cMax))
+                continue;
+            ++narrowed[static_cast<std::size_t>(h)];
+            if (!reached(c.cMin)) {
+                c.cMax = c.cMin; // the interval shrinks to a point; interpolation narrows toward it
+                continue;
+            }
+            double in = c.cMin, out = c.cMax;
+            for (int i = 0; i < 7; ++i) { // to 1/128 of the cell's interval
+                const double mid = 0.5 * (in + out);
+                (reached(mid) ? in : out) = mid;
+            }
+            c.cMax = static_cast<float>(in);
+        }
+    };
+    // Hue sectors are independent; Separator::separate is const and thread-safe. (std::thread
+    // rather than Qt Concurrent: the core has no Qt.)
+    const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+            for (int h = t; h < kHueSectors; h += threads)
+                sector(h);
+        });
+    for (auto& th : pool)
+        th.join();
+    for (int i = 0; i <= 200; ++i)
+        core->m_axisReached[static_cast<std::size_t>(i)] = core->axisReachedAt(i * 0.5);
+    m_core = std::move(core);
+    int total = 0;
+    for (int n : narrowed)
+        total += n;
+    return total;
 }
 
 GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, const Lab& white) {
@@ -283,8 +342,10 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
 }
 
 std::pair<double, double> GamutDescriptor::lightnessRange(double hueDeg) const {
-    // Linear between sector centres (continuous in hue), widened by one slab to match the
-    // one-cell dilation of the chroma extrema; an empty sector contributes its neighbour's.
+    // Linear between sector centres (continuous in hue); an empty sector contributes its
+    // neighbour's. No margin beyond the sampled extremes: the sampling reaches the lightest and
+    // darkest mixtures exactly (bare substrate, full coverage), and a margin there is colour no
+    // mixture makes, at the very top of a dark skin's gamut where light design colours land.
     const double x = wrapHue(hueDeg) / kSector - 0.5;
     const int h0 = static_cast<int>(std::floor(x));
     const double t = x - h0;
@@ -297,7 +358,7 @@ std::pair<double, double> GamutDescriptor::lightnessRange(double hueDeg) const {
         a = b;
     if (eb)
         b = a;
-    return {a.first + t * (b.first - a.first) - kLightnessStep, a.second + t * (b.second - a.second) + kLightnessStep};
+    return {a.first + t * (b.first - a.first), a.second + t * (b.second - a.second)};
 }
 
 std::optional<std::pair<double, double>> GamutDescriptor::chromaRange(double L, double hueDeg) const {
@@ -326,15 +387,6 @@ std::optional<std::pair<double, double>> GamutDescriptor::chromaRange(double L, 
         }
     if (!any || cmax <= 1e-12)
         return std::nullopt;
-    // Close each hue plane's section over its top slab instead of ending it in a vertical wall:
-    // above the last sampled colours (the one-slab margin of lightnessRange) the interval narrows
-    // linearly to its lower end. A wall makes constant-lightness mapping jump from a high-chroma
-    // boundary point to the focal point within a few hue degrees, which no LUT can follow; the
-    // taper also keeps the margin, which no sample supports, from overstating the gamut.
-    const double taper = std::clamp((hi - L) / kLightnessStep, 0.0, 1.0);
-    cmax = cmin + taper * (cmax - cmin);
-    if (cmax <= 1e-12)
-        return std::nullopt;
     return std::make_pair(cmin, cmax);
 }
 
@@ -357,9 +409,16 @@ bool GamutDescriptor::contains(const Lab& lab, double tol) const {
 }
 
 std::pair<double, double> GamutDescriptor::cusp(double hueDeg) const {
-    const int h = std::clamp(static_cast<int>(wrapHue(hueDeg) / kSector), 0, kHueSectors - 1);
-    const auto& c = m_cusps[static_cast<std::size_t>(h)];
-    return {c.first, std::max(0.f, c.second)};
+    // Linear between sector centres, like every other query: SGCK's focal point sits at the
+    // cusp's lightness, and a step at each sector border would make its mapping jump there.
+    const double x = wrapHue(hueDeg) / kSector - 0.5;
+    const int h0 = static_cast<int>(std::floor(x));
+    const double t = x - h0;
+    auto a = m_cusps[static_cast<std::size_t>((h0 + kHueSectors) % kHueSectors)];
+    auto b = m_cusps[static_cast<std::size_t>((h0 + 1) % kHueSectors)];
+    if (a.second < 0) a = b; // an empty sector takes its neighbour's
+    if (b.second < 0) b = a;
+    return {a.first + t * (b.first - a.first), std::max(0.0, a.second + t * (b.second - a.second))};
 }
 
 std::optional<Lab> GamutDescriptor::boundaryAlong(const Lab& inside, const Lab& toward) const {

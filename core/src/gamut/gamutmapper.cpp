@@ -80,10 +80,14 @@ std::string toString(MappingStrategy s) {
 
 GamutMapper::GamutMapper(MappingStrategy strategy, const GamutDescriptor& target,
                          const Lab& substrateWhite, MappingOptions options)
-    : m_strategy(strategy), m_target(target),
+    // Focal-point mapping clips onto the gamut's mapping core (GamutDescriptor::mappingCore);
+    // HPMINDE must leave every in-gamut colour alone, so it maps onto the whole gamut.
+    : m_strategy(strategy),
+      m_target(strategy == MappingStrategy::Hpminde || strategy == MappingStrategy::None ? target
+                                                                                         : target.mappingCore()),
       m_substrateWhiteXyz(labToXyz(substrateWhite, kD65WhiteSrgb)), m_options(options) {
-    for (double L = target.lightnessMin(); L <= target.lightnessMax(); L += 0.5) {
-        const Lab f = target.focalPoint(L);
+    for (double L = m_target.lightnessMin(); L <= m_target.lightnessMax(); L += 0.5) {
+        const Lab f = m_target.focalPoint(L);
         if (f.a == 0 && f.b == 0) {
             if (m_neutralHigh < m_neutralLow)
                 m_neutralLow = L;

@@ -10,7 +10,9 @@
 
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/km/mixing.h>
+#include <skinscreen/separation/separator.h>
 
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -40,8 +42,28 @@ public:
 
     /// Builds the descriptor from sampled colours; `white` is the bare substrate.
     static GamutDescriptor fromSamples(const std::vector<Lab>& colours, const Lab& white);
-    /// Samples the device on the substrate (D65, 2°) and builds the descriptor.
+    /// Samples the device on the substrate (D65, 2°), builds the descriptor and its mapping core
+    /// (reachableCore) for the separation the preview pipeline uses.
     static GamutDescriptor fromDevice(const Device& device, const Substrate& substrate);
+
+    /// The part of this gamut that focal-point mapping (Direct, Adapted, Morph, SGCK) maps onto.
+    ///
+    /// The descriptor itself errs outward so that it contains every reachable colour (the
+    /// out-of-gamut flag, HPMINDE's "in-gamut colours are untouched", volume and coverage need
+    /// that): a one-cell margin, and hue-plane sections filled in to the neutral axis. A mapped
+    /// colour in that excess cannot be reproduced; the separation then lands on another colour,
+    /// and which one changes abruptly from one input colour to the next, so that neither the
+    /// artist's preview nor a baked LUT can follow. The core keeps, in every cell, only the
+    /// chroma the separation reproduces at the cell's centre (within `tolerance` ΔE*ab), and
+    /// drops cells whose inner bound is not reproduced (a section that does not reach in to the
+    /// axis, as near the top of a dark skin's gamut): focal lines then run through reachable
+    /// colours only. A subset of this gamut. Without a core (fromSamples), this gamut itself.
+    const GamutDescriptor& mappingCore() const { return m_core ? *m_core : *this; }
+    bool hasMappingCore() const { return m_core != nullptr; }
+    /// Builds the mapping core from `separator` (a Separator for this device and substrate) and
+    /// keeps it; returns the number of cells it narrowed.
+    int buildMappingCore(const Separator& separator, double tolerance = kCoreTolerance);
+    static constexpr double kCoreTolerance = 0.3;
 
     /// Whether a colour is inside, with `chromaTolerance` of slack (ΔE*ab) on the chroma bounds.
     bool contains(const Lab& lab, double chromaTolerance = 1e-6) const;
@@ -86,6 +108,7 @@ private:
     Cell& cell(int h, int l) { return m_cells[static_cast<std::size_t>(h * kLightnessSlabs + l)]; }
 
     std::vector<Cell> m_cells;
+    std::shared_ptr<const GamutDescriptor> m_core;
     std::vector<std::pair<float, float>> m_hueLightness; // per sector: L min, L max
     std::vector<std::pair<float, float>> m_cusps;        // per sector: L, C
     std::vector<std::pair<double, double>> m_slabCentres; // per slab: mean a*, b* (NaN: empty)

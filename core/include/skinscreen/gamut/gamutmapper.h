@@ -32,7 +32,9 @@ struct MappingOptions {
 };
 
 /// Maps colours of an sRGB design (CIELAB, D65) into a target gamut. Immutable; thread-safe.
-/// Every output satisfies target().contains() (a final HPMINDE step guarantees it).
+/// Every output satisfies target().contains() (a final HPMINDE step guarantees it), and so is
+/// inside the gamut the mapper was given: target() is that gamut's mapping core for the
+/// focal-point strategies (Direct, Adapted, Morph, SGCK) and the gamut itself for HPMINDE.
 class GamutMapper {
 public:
     /// `target` is the gamut to map into (for Morph: the white sheet's), `substrateWhite` the
