@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <thread>
 
 namespace skinscreen {
 namespace {
@@ -144,17 +143,10 @@ int GamutDescriptor::buildMappingCore(const Separator& separator, double toleran
             c.cMax = static_cast<float>(in);
         }
     };
-    // Hue sectors are independent; Separator::separate is const and thread-safe. (std::thread
-    // rather than Qt Concurrent: the core has no Qt.)
-    const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] {
-            for (int h = t; h < kHueSectors; h += threads)
-                sector(h);
-        });
-    for (auto& th : pool)
-        th.join();
+    // One thread: the core starts none (architecture.md, Threads); callers build gamuts on
+    // their own workers.
+    for (int h = 0; h < kHueSectors; ++h)
+        sector(h);
     for (int i = 0; i <= 200; ++i)
         core->m_axisReached[static_cast<std::size_t>(i)] = core->axisReachedAt(i * 0.5);
     m_core = std::move(core);

@@ -94,3 +94,47 @@ TEST(GamutMapper, AdaptedMovesWhiteToTheSkinWhite) {
     EXPECT_TRUE(parseMappingStrategy("SGCK") == MappingStrategy::Sgck);
     EXPECT_FALSE(parseMappingStrategy("clip").has_value());
 }
+
+TEST(GamutMapper, FocalStrategiesMapOntoColoursTheSeparationReproduces) {
+    // The mapping core (GamutDescriptor::mappingCore): Direct, Adapted and SGCK clip onto the
+    // part of the gamut the pipeline's separation reaches, so that what the preview shows is
+    // what the inks make. The whole gamut errs outward (it must contain every sampled mixture);
+    // HPMINDE, which maps onto it, shows the size of that excess. Measured on 1000 random sRGB
+    // colours: Direct mean miss 0.19 / 0.37 / 0.41 ΔE*ab (monk-03 / -06 / -10), SGCK 0.04 / 0.17
+    // / 0.07; HPMINDE 2.4 / 2.4 / 1.2.
+    for (const char* skin : {"monk-03", "monk-06", "monk-10"}) {
+        const Substrate& s = *findSubstrate(skin);
+        const GamutDescriptor g = GamutDescriptor::fromDevice(referenceDevice(), s);
+        ASSERT_TRUE(g.hasMappingCore());
+        const Mixer mixer(referenceDevice(), s, Colorimeter());
+        SeparationOptions so;
+        so.warmStarts = 2;
+        const Separator sep(mixer, referenceDevice(), so);
+        auto meanMiss = [&](MappingStrategy st) {
+            const GamutMapper m(st, g, mixer.substrateLab());
+            double sum = 0;
+            const auto colours = randomSrgbColours(1000, 5);
+            for (const Lab& c : colours) {
+                const Lab mapped = m.map(c);
+                sum += deltaE76(mapped, sep.separate(mapped).predicted);
+            }
+            return sum / colours.size();
+        };
+        const double direct = meanMiss(MappingStrategy::Direct), sgck = meanMiss(MappingStrategy::Sgck);
+        const double hpminde = meanMiss(MappingStrategy::Hpminde);
+        EXPECT_LT(direct, 0.5) << skin;
+        EXPECT_LT(sgck, 0.5) << skin;
+        EXPECT_GT(hpminde, 1.0) << skin << ": the whole gamut's outward margin";
+        // The core is a subset: whatever it contains, the gamut contains.
+        const GamutDescriptor& core = g.mappingCore();
+        int inCore = 0;
+        for (const Lab& c : randomSrgbColours(3000, 8)) {
+            const Lab q{c.L, c.a * 0.4, c.b * 0.4}; // nearer the axis: more of them inside
+            if (core.contains(q)) {
+                ++inCore;
+                EXPECT_TRUE(g.contains(q, 1e-6)) << skin << " " << q.L << " " << q.a << " " << q.b;
+            }
+        }
+        EXPECT_GT(inCore, 30) << skin;
+    }
+}

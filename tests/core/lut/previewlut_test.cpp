@@ -46,11 +46,12 @@ Image realLookingImage(int w, int h, unsigned seed) {
 } // namespace
 
 TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
-    // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00. The rows with 1.0 meet it; a row with a
-    // larger bound does not yet (the exact pipeline's separation picks different ink mixtures for
-    // neighbouring colours there, which a 33³ LUT blurs) and are held at what they reach now so
-    // that they cannot get worse unnoticed.
-    struct Case { const char* skin; MappingStrategy strategy; double mean, p99; int size = 33; };
+    // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00. The rows with 1.0 meet it. The rows with
+    // a larger p99 bound do not yet and are held at what they reach now, so that they cannot get
+    // worse unnoticed: on dark skins the top of the gamut is a narrow, non-convex cap where light
+    // design colours land, and mapping into it changes faster than a 33³ grid can follow
+    // (HPMINDE also jumps across the neutral axis, where hue is undefined).
+    struct Case { const char* skin; MappingStrategy strategy; double mean, p99; int size = 33; unsigned seed = 13; };
     const Case cases[] = {
         {"monk-03", MappingStrategy::Direct, 0.3, 1.0},
         {"white-silicone", MappingStrategy::Direct, 0.3, 1.0},
@@ -59,14 +60,24 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
         {"monk-03", MappingStrategy::Adapted, 0.3, 1.0},
         {"monk-03", MappingStrategy::Sgck, 0.3, 1.0},
         {"monk-03", MappingStrategy::Hpminde, 0.3, 1.0},
-        {"monk-06", MappingStrategy::Direct, 0.3, 2.45},
-        {"monk-06", MappingStrategy::Direct, 0.3, 1.7, 65}, // the studio's high-accuracy option
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.0},
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.0, 65}, // the studio's high-accuracy option
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.0, 33, 7},
+        {"monk-06", MappingStrategy::Adapted, 0.3, 1.0},
+        {"monk-08", MappingStrategy::Sgck, 0.3, 1.0},
+        {"monk-10", MappingStrategy::Direct, 0.3, 1.0},
+        {"monk-10", MappingStrategy::Adapted, 0.3, 1.0},
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.2, 33, 21}, // 1.14
+        {"monk-08", MappingStrategy::Direct, 0.3, 1.5},         // 1.42
+        {"monk-06", MappingStrategy::Sgck, 0.3, 1.2},           // 1.13
+        {"monk-10", MappingStrategy::Sgck, 0.3, 1.4},           // 1.32
+        {"monk-06", MappingStrategy::Hpminde, 0.3, 2.05},       // 1.94
     };
     for (const Case& k : cases) {
         const PreviewPipeline pipe(referenceDevice(), *findSubstrate(k.skin), k.strategy);
         auto lut = bakeLut(pipe, k.size);
         ASSERT_TRUE(lut.ok());
-        const Image img = realLookingImage(96, 64, 13);
+        const Image img = realLookingImage(96, 64, k.seed);
         std::vector<double> errors;
         for (int y = 0; y < img.height; ++y)
             for (int x = 0; x < img.width; ++x) {
@@ -80,10 +91,10 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
         double mean = 0;
         for (double e : errors) mean += e / errors.size();
         const double p99 = errors[errors.size() * 99 / 100];
-        std::printf("LUT %d^3 vs exact, %s/%s: mean %.3f, p99 %.3f, max %.3f dE00\n", k.size, k.skin,
-                    toString(k.strategy).c_str(), mean, p99, errors.back());
-        EXPECT_LE(mean, k.mean) << k.skin << " " << toString(k.strategy);
-        EXPECT_LE(p99, k.p99) << k.skin << " " << toString(k.strategy);
+        std::printf("LUT %d^3 vs exact, %s/%s, image %u: mean %.3f, p99 %.3f, max %.3f dE00\n", k.size, k.skin,
+                    toString(k.strategy).c_str(), k.seed, mean, p99, errors.back());
+        EXPECT_LE(mean, k.mean) << k.skin << " " << toString(k.strategy) << " " << k.seed;
+        EXPECT_LE(p99, k.p99) << k.skin << " " << toString(k.strategy) << " " << k.seed;
     }
 }
 
