@@ -114,7 +114,7 @@ GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrat
 int GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance) {
     auto core = std::make_shared<GamutDescriptor>(*this);
     core->m_core.reset();
-    std::vector<int> narrowed(kHueSectors, 0);
+    int narrowed = 0;
     auto sector = [&](int h) {
         const double hue = (h + 0.5) * kSector;
         for (int l = 0; l < kLightnessSlabs; ++l) {
@@ -130,17 +130,20 @@ int GamutDescriptor::buildMappingCore(const Separator& separator, double toleran
             };
             if (reached(c.cMax))
                 continue;
-            ++narrowed[static_cast<std::size_t>(h)];
-            if (!reached(c.cMin)) {
-                c.cMax = c.cMin; // the interval shrinks to a point; interpolation narrows toward it
+            // Where the inner bound is not reproduced either, the cell stays as it is: which
+            // part of it is reachable is then not known without a scan, and narrowing it from
+            // inside opens holes that focal lines cross (measured: the mapping then jumps, and
+            // dropping such cells outright loses reachable colours, such as light yellows on
+            // medium skins).
+            if (!reached(c.cMin))
                 continue;
-            }
             double in = c.cMin, out = c.cMax;
             for (int i = 0; i < 7; ++i) { // to 1/128 of the cell's interval
                 const double mid = 0.5 * (in + out);
                 (reached(mid) ? in : out) = mid;
             }
             c.cMax = static_cast<float>(in);
+            ++narrowed;
         }
     };
     // One thread: the core starts none (architecture.md, Threads); callers build gamuts on
@@ -150,10 +153,7 @@ int GamutDescriptor::buildMappingCore(const Separator& separator, double toleran
     for (int i = 0; i <= 200; ++i)
         core->m_axisReached[static_cast<std::size_t>(i)] = core->axisReachedAt(i * 0.5);
     m_core = std::move(core);
-    int total = 0;
-    for (int n : narrowed)
-        total += n;
-    return total;
+    return narrowed;
 }
 
 GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, const Lab& white) {

@@ -60,17 +60,17 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
         {"monk-03", MappingStrategy::Adapted, 0.3, 1.0},
         {"monk-03", MappingStrategy::Sgck, 0.3, 1.0},
         {"monk-03", MappingStrategy::Hpminde, 0.3, 1.0},
-        {"monk-06", MappingStrategy::Direct, 0.3, 1.0},
         {"monk-06", MappingStrategy::Direct, 0.3, 1.0, 65}, // the studio's high-accuracy option
         {"monk-06", MappingStrategy::Direct, 0.3, 1.0, 33, 7},
         {"monk-06", MappingStrategy::Adapted, 0.3, 1.0},
-        {"monk-08", MappingStrategy::Sgck, 0.3, 1.0},
         {"monk-10", MappingStrategy::Direct, 0.3, 1.0},
         {"monk-10", MappingStrategy::Adapted, 0.3, 1.0},
-        {"monk-06", MappingStrategy::Direct, 0.3, 1.2, 33, 21}, // 1.14
-        {"monk-08", MappingStrategy::Direct, 0.3, 1.5},         // 1.42
-        {"monk-06", MappingStrategy::Sgck, 0.3, 1.2},           // 1.13
-        {"monk-10", MappingStrategy::Sgck, 0.3, 1.4},           // 1.32
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.85},        // 1.77
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.4, 33, 21}, // 1.30
+        {"monk-08", MappingStrategy::Direct, 0.3, 2.65},        // 2.55
+        {"monk-06", MappingStrategy::Sgck, 0.3, 1.35},          // 1.26
+        {"monk-08", MappingStrategy::Sgck, 0.3, 2.3},           // 2.18
+        {"monk-10", MappingStrategy::Sgck, 0.3, 1.65},          // 1.54
         {"monk-06", MappingStrategy::Hpminde, 0.3, 2.05},       // 1.94
     };
     for (const Case& k : cases) {

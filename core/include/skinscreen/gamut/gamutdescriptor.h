@@ -50,14 +50,12 @@ public:
     ///
     /// The descriptor itself errs outward so that it contains every reachable colour (the
     /// out-of-gamut flag, HPMINDE's "in-gamut colours are untouched", volume and coverage need
-    /// that): a one-cell margin, and hue-plane sections filled in to the neutral axis. A mapped
-    /// colour in that excess cannot be reproduced; the separation then lands on another colour,
-    /// and which one changes abruptly from one input colour to the next, so that neither the
-    /// artist's preview nor a baked LUT can follow. The core keeps, in every cell, only the
-    /// chroma the separation reproduces at the cell's centre (within `tolerance` ΔE*ab), and
-    /// drops cells whose inner bound is not reproduced (a section that does not reach in to the
-    /// axis, as near the top of a dark skin's gamut): focal lines then run through reachable
-    /// colours only. A subset of this gamut. Without a core (fromSamples), this gamut itself.
+    /// that): fromSamples() grows every cell by one cell. A mapped colour in that margin cannot
+    /// be reproduced; the separation then lands on another colour, and which one changes
+    /// abruptly from one input colour to the next, so that neither the preview nor a baked LUT
+    /// can follow. The core narrows every cell's outer chroma bound to what the separation
+    /// reproduces at the cell's centre (within `tolerance` ΔE*ab), wherever it reproduces the
+    /// inner bound. A subset of this gamut; without a core (fromSamples), this gamut itself.
     const GamutDescriptor& mappingCore() const { return m_core ? *m_core : *this; }
     bool hasMappingCore() const { return m_core != nullptr; }
     /// Builds the mapping core from `separator` (a Separator for this device and substrate) and
