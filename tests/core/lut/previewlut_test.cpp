@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <random>
 
 using namespace skinscreen;
@@ -43,6 +44,27 @@ Image realLookingImage(int w, int h, unsigned seed) {
     return img;
 }
 
+struct LutAccuracy { double mean, p99, max; };
+
+// The baked LUT against the exact per-pixel pipeline on one real-looking image, in ΔE00 between
+// the display colours.
+LutAccuracy measureLut(const PreviewPipeline& pipe, const PreviewLut& lut, unsigned seed) {
+    const Image img = realLookingImage(96, 64, seed);
+    std::vector<double> errors;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const float* p = img.pixel(x, y);
+            const Lab exact = pipe.evaluate(srgbToLab({p[0], p[1], p[2]})).predicted;
+            const Rgb exactDisplay = clampUnit(labToSrgb(exact));
+            const LutSample s = sampleLut(lut, p[0], p[1], p[2]);
+            errors.push_back(deltaE2000(srgbToLab(exactDisplay), srgbToLab({s.r, s.g, s.b})));
+        }
+    std::sort(errors.begin(), errors.end());
+    double mean = 0;
+    for (double e : errors) mean += e / errors.size();
+    return {mean, errors[errors.size() * 99 / 100], errors.back()};
+}
+
 } // namespace
 
 TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
@@ -77,25 +99,43 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
         const PreviewPipeline pipe(referenceDevice(), *findSubstrate(k.skin), k.strategy);
         auto lut = bakeLut(pipe, k.size);
         ASSERT_TRUE(lut.ok());
-        const Image img = realLookingImage(96, 64, k.seed);
-        std::vector<double> errors;
-        for (int y = 0; y < img.height; ++y)
-            for (int x = 0; x < img.width; ++x) {
-                const float* p = img.pixel(x, y);
-                const Lab exact = pipe.evaluate(srgbToLab({p[0], p[1], p[2]})).predicted;
-                const Rgb exactDisplay = clampUnit(labToSrgb(exact));
-                const LutSample s = sampleLut(*lut, p[0], p[1], p[2]);
-                errors.push_back(deltaE2000(srgbToLab(exactDisplay), srgbToLab({s.r, s.g, s.b})));
-            }
-        std::sort(errors.begin(), errors.end());
-        double mean = 0;
-        for (double e : errors) mean += e / errors.size();
-        const double p99 = errors[errors.size() * 99 / 100];
+        const auto [mean, p99, max] = measureLut(pipe, *lut, k.seed);
         std::printf("LUT %d^3 vs exact, %s/%s, image %u: mean %.3f, p99 %.3f, max %.3f dE00\n", k.size, k.skin,
-                    toString(k.strategy).c_str(), k.seed, mean, p99, errors.back());
+                    toString(k.strategy).c_str(), k.seed, mean, p99, max);
         EXPECT_LE(mean, k.mean) << k.skin << " " << toString(k.strategy) << " " << k.seed;
         EXPECT_LE(p99, k.p99) << k.skin << " " << toString(k.strategy) << " " << k.seed;
     }
+}
+
+// The wider sweep behind the accuracy figures in docs/architecture.md: six substrates, the five
+// strategies, three images, 33³ (about ten minutes on one core). Run it with
+//   core_tests --gtest_also_run_disabled_tests --gtest_filter=PreviewLut.DISABLED_AccuracySweep
+// It prints one line a case and counts the cases within the target.
+TEST(PreviewLut, DISABLED_AccuracySweep) {
+    int within = 0, total = 0;
+    double sumP99 = 0;
+    for (const char* skin : {"white-silicone", "monk-01", "monk-03", "monk-06", "monk-08", "monk-10"}) {
+        const auto gamut = std::make_shared<const GamutDescriptor>(
+            GamutDescriptor::fromDevice(referenceDevice(), *findSubstrate(skin)));
+        for (MappingStrategy st : {MappingStrategy::Direct, MappingStrategy::Adapted, MappingStrategy::Morph,
+                                   MappingStrategy::Sgck, MappingStrategy::Hpminde}) {
+            const PreviewPipeline pipe(referenceDevice(), *findSubstrate(skin), st, {},
+                                       st == MappingStrategy::Morph ? nullptr : gamut);
+            auto lut = bakeLut(pipe, 33);
+            ASSERT_TRUE(lut.ok());
+            for (unsigned seed : {13u, 7u, 21u}) {
+                const auto [mean, p99, max] = measureLut(pipe, *lut, seed);
+                const bool ok = mean <= 0.3 && p99 <= 1.0;
+                within += ok ? 1 : 0;
+                ++total;
+                sumP99 += p99;
+                std::printf("%-14s %-8s image %2u: mean %.3f p99 %.3f max %.3f%s\n", skin, toString(st).c_str(),
+                            seed, mean, p99, max, ok ? "" : "  (above target)");
+            }
+        }
+    }
+    std::printf("%d of %d cases within mean 0.3 / p99 1.0 dE00; p99 summed %.2f\n", within, total, sumP99);
+    EXPECT_GT(total, 0);
 }
 
 TEST(PreviewLut, AppliesToEightBitAndFloatImagesAlike) {
