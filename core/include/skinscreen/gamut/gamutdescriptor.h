@@ -43,7 +43,7 @@ public:
     /// Builds the descriptor from sampled colours; `white` is the bare substrate.
     static GamutDescriptor fromSamples(const std::vector<Lab>& colours, const Lab& white);
     /// Samples the device on the substrate (D65, 2°), builds the descriptor and its mapping core
-    /// (reachableCore) for the separation the preview pipeline uses.
+    /// (buildMappingCore) for the separation the preview pipeline uses.
     static GamutDescriptor fromDevice(const Device& device, const Substrate& substrate);
 
     /// The part of this gamut that focal-point mapping (Direct, Adapted, Morph, SGCK) maps onto.
