@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <string_view>
 #include <random>
 
 using namespace skinscreen;
@@ -108,10 +109,10 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
 }
 
 // The wider sweep behind the accuracy figures in docs/architecture.md: six substrates, the five
-// strategies, three images, 33³ (about ten minutes on one core). Run it with
-//   core_tests --gtest_also_run_disabled_tests --gtest_filter=PreviewLut.DISABLED_AccuracySweep
-// It prints one line a case and counts the cases within the target.
-TEST(PreviewLut, DISABLED_AccuracySweep) {
+// strategies, three images, 33³ (about 50 s). It prints one line a case and holds the count of
+// cases within the target (78 of 90 now; every light and medium skin's) and the summed
+// p99 (53.5 ΔE00 now) so that neither can get worse unnoticed.
+TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
     int within = 0, total = 0;
     double sumP99 = 0;
     for (const char* skin : {"white-silicone", "monk-01", "monk-03", "monk-06", "monk-08", "monk-10"}) {
@@ -126,6 +127,10 @@ TEST(PreviewLut, DISABLED_AccuracySweep) {
             for (unsigned seed : {13u, 7u, 21u}) {
                 const auto [mean, p99, max] = measureLut(pipe, *lut, seed);
                 const bool ok = mean <= 0.3 && p99 <= 1.0;
+                EXPECT_LE(mean, 0.3) << skin << " " << toString(st) << " " << seed;
+                if (std::string_view(skin) != "monk-06" && std::string_view(skin) != "monk-08" &&
+                    std::string_view(skin) != "monk-10")
+                    EXPECT_TRUE(ok) << skin << " " << toString(st) << " " << seed << ": light and medium skins meet the target";
                 within += ok ? 1 : 0;
                 ++total;
                 sumP99 += p99;
@@ -135,7 +140,9 @@ TEST(PreviewLut, DISABLED_AccuracySweep) {
         }
     }
     std::printf("%d of %d cases within mean 0.3 / p99 1.0 dE00; p99 summed %.2f\n", within, total, sumP99);
-    EXPECT_GT(total, 0);
+    EXPECT_EQ(total, 90);
+    EXPECT_GE(within, 78);
+    EXPECT_LE(sumP99, 55.0);
 }
 
 TEST(PreviewLut, AppliesToEightBitAndFloatImagesAlike) {
