@@ -37,6 +37,7 @@ int cmdGcode(const QStringList& args) {
     p.addOption({QStringLiteral("cartridge-offset"), QStringLiteral("INK=MM: that cartridge's needle is MM longer (repeatable)."), QStringLiteral("INK=MM")});
     p.addOption({QStringLiteral("nc"), QStringLiteral("Also write plain G-code for other senders (UGS, cncjs, Candle)."), QStringLiteral("FILE.nc")});
     p.addOption({QStringLiteral("preview"), QStringLiteral("Also draw what the needle will do, per ink (PNG)."), QStringLiteral("FILE.png")});
+    p.addOption({QStringLiteral("lut-size"), QStringLiteral("Grid of the 3D LUT the liftoffs come from: 33 (default) or 65 (closer to the exact separation, slower)."), QStringLiteral("N"), QStringLiteral("33")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print the job summary as JSON.")});
     int code = 0;
     if (!parse(p, args, QStringLiteral("Turns a design into a tattoo job: resampled to the machine grid, separated into "
@@ -75,6 +76,10 @@ int cmdGcode(const QStringList& args) {
     const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
     if (!strategy) return fail(QStringLiteral("unknown --strategy '%1'").arg(p.value(QStringLiteral("strategy"))));
     r.strategy = *strategy;
+    bool okSize = false;
+    r.lutSize = p.value(QStringLiteral("lut-size")).toInt(&okSize);
+    if (!okSize || r.lutSize < 2 || r.lutSize > 129)
+        return fail(QStringLiteral("--lut-size must be a number from 2 to 129 (33 or 65 are usual)"));
     auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
     if (!device) return fail(device.error());
     r.device = *device;
@@ -127,6 +132,7 @@ int cmdGcode(const QStringList& args) {
             {QStringLiteral("job"), outPath}, {QStringLiteral("columns"), job->columns}, {QStringLiteral("rows"), job->rows},
             {QStringLiteral("width_mm"), job->placement.widthMm}, {QStringLiteral("height_mm"), job->heightMm},
             {QStringLiteral("surface"), QString::fromStdString(job->surface)},
+            {QStringLiteral("lut_size"), r.lutSize},
             {QStringLiteral("surface_note"), QString::fromStdString(job->surfaceNote)},
             {QStringLiteral("estimated_seconds"), job->estimatedSeconds()},
             {QStringLiteral("gcode_bytes"), double(job->gcodeBytes())},

@@ -41,6 +41,8 @@ public:
     /// The last prepared job (nullptr before, or after a change of settings).
     const TattooJob* job() const { return m_job.get(); }
     QString lastError() const { return m_error; }
+    /// The LUT grid the job's liftoffs come from (the studio's preview setting: 33 or 65).
+    int lutSize() const { return m_base.lutSize; }
     QString summaryText() const;
     bool saveJob(const QString& path, QString* error = nullptr);
     bool exportGcode(const QString& path, QString* error = nullptr);

@@ -365,6 +365,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
     r.substrate = m_substrates->substrate(m_substrateRow);
     r.strategy = m_strategy;
     r.designSource = m_designPath;
+    r.lutSize = m_lutSize; // View ▸ High-Accuracy Preview plans the job from the same 65³ table
     auto* d = new FabricationDialog(m_design, r, this);
     d->setAttribute(Qt::WA_DeleteOnClose);
     // A prepared job goes to the machine panel, saved where its log and checkpoint can live.

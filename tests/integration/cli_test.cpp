@@ -248,6 +248,27 @@ TEST(Cli, GcodeWritesAJobPlainGcodeAndAPreview) {
                               QStringLiteral("--height-mm"), QStringLiteral("30"), QStringLiteral("--points"),
                               QStringLiteral("4x3"), QStringLiteral("-o"), dir.filePath(QStringLiteral("probe.nc"))});
     ASSERT_EQ(probe.code, 0) << probe.err.toStdString();
+    // The LUT grid the liftoffs come from: a finer one changes the liftoffs; a silly one is refused.
+    auto ncWith = [&](const QString& size) {
+        const QString nc = dir.filePath(QStringLiteral("lut%1.nc").arg(size));
+        const CliRun g = cli({QStringLiteral("gcode"), fish, QStringLiteral("--width-mm"), QStringLiteral("10"),
+                              QStringLiteral("--substrate"), QStringLiteral("monk-06"), QStringLiteral("--lut-size"), size,
+                              QStringLiteral("-o"), dir.filePath(QStringLiteral("lut%1.json").arg(size)),
+                              QStringLiteral("--nc"), nc, QStringLiteral("--json")});
+        EXPECT_EQ(g.code, 0) << g.err.toStdString();
+        EXPECT_EQ(QJsonDocument::fromJson(g.out.toUtf8()).object().value(QStringLiteral("lut_size")).toInt(), size.toInt());
+        QFile f(nc);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    const QByteArray coarse = ncWith(QStringLiteral("9")), fine = ncWith(QStringLiteral("33"));
+    EXPECT_FALSE(coarse.isEmpty());
+    EXPECT_NE(coarse, fine);
+    const CliRun badSize = cli({QStringLiteral("gcode"), fish, QStringLiteral("--width-mm"), QStringLiteral("10"),
+                                QStringLiteral("--lut-size"), QStringLiteral("1"), QStringLiteral("-o"),
+                                dir.filePath(QStringLiteral("bad.json"))});
+    EXPECT_NE(badSize.code, 0);
+    EXPECT_TRUE(badSize.err.contains(QStringLiteral("--lut-size"))) << badSize.err.toStdString();
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("bad.json"))));
     // Too large for the bed: a clear error, no job.
     const QString big = dir.filePath(QStringLiteral("big.json"));
     const CliRun b = cli({QStringLiteral("gcode"), fish, QStringLiteral("--width-mm"), QStringLiteral("400"),

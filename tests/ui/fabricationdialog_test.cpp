@@ -14,8 +14,16 @@ using namespace skinscreen::ui;
 
 TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     MainWindow main; // opens the sample design
+    // The job comes from the preview's LUT grid: View ▸ High-Accuracy Preview reaches it.
+    main.setLutSize(65);
+    FabricationDialog* fine = main.openFabricationDialog();
+    ASSERT_NE(fine, nullptr);
+    EXPECT_EQ(fine->lutSize(), 65);
+    fine->close();
+    main.setLutSize(33);
     FabricationDialog* d = main.openFabricationDialog();
     ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->lutSize(), 33);
     d->setWidthMm(30);
     d->setInkOrder(QStringLiteral("Y,M,C,K"));
     QSignalSpy spy(d, &FabricationDialog::prepared);
