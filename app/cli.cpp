@@ -159,13 +159,14 @@ int cmdPreview(const QStringList& args) {
         return fail(QStringLiteral("preview needs exactly one input image"));
     if (!p.isSet(QStringLiteral("output")))
         return fail(QStringLiteral("preview needs -o OUT"));
-    bool okBits = false, okSize = false;
+    bool okBits = false;
     const int bits = p.value(QStringLiteral("bits")).toInt(&okBits);
     if (!okBits || (bits != 8 && bits != 16))
         return fail(QStringLiteral("--bits must be 8 or 16"));
-    const int lutSize = p.value(QStringLiteral("lut-size")).toInt(&okSize);
-    if (!okSize || lutSize < 2 || lutSize > 129)
-        return fail(QStringLiteral("--lut-size must be a number from 2 to 129 (33 or 65 are usual)"));
+    const auto lutSizeOpt = lutSizeOption(p);
+    if (!lutSizeOpt)
+        return 1;
+    const int lutSize = *lutSizeOpt;
     const auto strategy = strategyOption(p);
     if (!strategy)
         return fail(QStringLiteral("unknown --strategy '%1' (use direct, adapted, morph, sgck, hpminde or none)")

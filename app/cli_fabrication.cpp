@@ -76,10 +76,10 @@ int cmdGcode(const QStringList& args) {
     const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
     if (!strategy) return fail(QStringLiteral("unknown --strategy '%1'").arg(p.value(QStringLiteral("strategy"))));
     r.strategy = *strategy;
-    bool okSize = false;
-    r.lutSize = p.value(QStringLiteral("lut-size")).toInt(&okSize);
-    if (!okSize || r.lutSize < 2 || r.lutSize > 129)
-        return fail(QStringLiteral("--lut-size must be a number from 2 to 129 (33 or 65 are usual)"));
+    const auto lutSize = lutSizeOption(p);
+    if (!lutSize)
+        return 1;
+    r.lutSize = *lutSize;
     auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
     if (!device) return fail(device.error());
     r.device = *device;

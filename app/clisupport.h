@@ -8,6 +8,7 @@
 #include <QStringList>
 
 #include <cstdio>
+#include <optional>
 
 namespace skinscreen::app {
 
@@ -41,6 +42,17 @@ inline bool parse(QCommandLineParser& p, const QStringList& args, const QString&
 }
 
 inline QString num(double v, int prec = 4) { return QString::number(v, 'f', prec); }
+
+// The --lut-size option of preview and gcode: a grid from 2 to 129; nullopt (after printing the
+// error) otherwise.
+inline std::optional<int> lutSizeOption(const QCommandLineParser& p) {
+    bool ok = false;
+    const int size = p.value(QStringLiteral("lut-size")).toInt(&ok);
+    if (ok && size >= 2 && size <= 129)
+        return size;
+    fail(QStringLiteral("--lut-size must be a number from 2 to 129 (33 or 65 are usual)"));
+    return std::nullopt;
+}
 
 
 // The calibration commands (cli_calibration.cpp).

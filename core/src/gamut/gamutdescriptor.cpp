@@ -1,5 +1,7 @@
 #include <skinscreen/gamut/gamutdescriptor.h>
 
+#include <skinscreen/separation/separator.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -103,19 +105,16 @@ GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSa
 GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrate& substrate) {
     const Mixer mixer(device, substrate, Colorimeter());
     GamutDescriptor g = fromSamples(sampleGamut(mixer, device).colours, mixer.substrateLab());
-    // The preview pipeline's separation settings (PreviewPipeline), so that what the core calls
-    // reachable is what the pipeline reaches.
-    SeparationOptions options;
-    options.warmStarts = 2;
-    g.buildMappingCore(Separator(mixer, device, options));
+    g.buildMappingCore(Separator(mixer, device, SeparationOptions::preview()));
     return g;
 }
 
-int GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance) {
+void GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance) {
+    // One thread: the core starts none (architecture.md, Threads); callers build gamuts on
+    // their own workers.
     auto core = std::make_shared<GamutDescriptor>(*this);
     core->m_core.reset();
-    int narrowed = 0;
-    auto sector = [&](int h) {
+    for (int h = 0; h < kHueSectors; ++h) {
         const double hue = (h + 0.5) * kSector;
         for (int l = 0; l < kLightnessSlabs; ++l) {
             Cell& c = core->cell(h, l);
@@ -128,14 +127,12 @@ int GamutDescriptor::buildMappingCore(const Separator& separator, double toleran
                 const Lab target = lchToLab({L, C, hue});
                 return deltaE76(target, separator.separate(target).predicted) <= tolerance;
             };
-            if (reached(c.cMax))
-                continue;
             // Where the inner bound is not reproduced either, the cell stays as it is: which
             // part of it is reachable is then not known without a scan, and narrowing it from
             // inside opens holes that focal lines cross (measured: the mapping then jumps, and
             // dropping such cells outright loses reachable colours, such as light yellows on
             // medium skins).
-            if (!reached(c.cMin))
+            if (reached(c.cMax) || !reached(c.cMin))
                 continue;
             double in = c.cMin, out = c.cMax;
             for (int i = 0; i < 7; ++i) { // to 1/128 of the cell's interval
@@ -143,17 +140,11 @@ int GamutDescriptor::buildMappingCore(const Separator& separator, double toleran
                 (reached(mid) ? in : out) = mid;
             }
             c.cMax = static_cast<float>(in);
-            ++narrowed;
         }
-    };
-    // One thread: the core starts none (architecture.md, Threads); callers build gamuts on
-    // their own workers.
-    for (int h = 0; h < kHueSectors; ++h)
-        sector(h);
+    }
     for (int i = 0; i <= 200; ++i)
         core->m_axisReached[static_cast<std::size_t>(i)] = core->axisReachedAt(i * 0.5);
     m_core = std::move(core);
-    return narrowed;
 }
 
 GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, const Lab& white) {

@@ -2,10 +2,6 @@
 
 namespace skinscreen {
 
-// Four starts make the separation pick the same minimum for neighbouring colours far more
-// consistently than one (measured: LUT-vs-exact p99 halves), which is what keeps the baked LUT close to the exact pipeline.
-constexpr int kPipelineWarmStarts = 2;
-
 PreviewPipeline::PreviewPipeline(const Device& device, const Substrate& substrate,
                                  MappingStrategy strategy, MappingOptions options,
                                  std::shared_ptr<const GamutDescriptor> gamut,
@@ -13,8 +9,7 @@ PreviewPipeline::PreviewPipeline(const Device& device, const Substrate& substrat
     : m_device(device), m_substrate(substrate), m_strategy(strategy), m_gamut(std::move(gamut)),
       m_whiteGamut(std::move(whiteGamut)) {
     m_mixer = std::make_unique<Mixer>(m_device, m_substrate, Colorimeter());
-    SeparationOptions sep;
-    sep.warmStarts = kPipelineWarmStarts;
+    const SeparationOptions sep = SeparationOptions::preview();
     m_separator = std::make_unique<Separator>(*m_mixer, m_device, sep);
     if (!m_gamut)
         m_gamut = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(m_device, m_substrate));

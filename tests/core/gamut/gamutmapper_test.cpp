@@ -1,5 +1,6 @@
 #include <skinscreen/gamut/gamutmapper.h>
 #include <skinscreen/library/library.h>
+#include <skinscreen/separation/separator.h>
 
 #include <gtest/gtest.h>
 
@@ -108,9 +109,7 @@ TEST(GamutMapper, FocalStrategiesMapOntoColoursTheSeparationReproduces) {
         const GamutDescriptor g = GamutDescriptor::fromDevice(referenceDevice(), s);
         ASSERT_TRUE(g.hasMappingCore());
         const Mixer mixer(referenceDevice(), s, Colorimeter());
-        SeparationOptions so;
-        so.warmStarts = 2;
-        const Separator sep(mixer, referenceDevice(), so);
+        const Separator sep(mixer, referenceDevice(), SeparationOptions::preview());
         auto meanMiss = [&](MappingStrategy st) {
             const GamutMapper m(st, g, mixer.substrateLab());
             double sum = 0;

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <string_view>
+#include <utility>
 #include <random>
 
 using namespace skinscreen;
@@ -115,7 +115,9 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
 TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
     int within = 0, total = 0;
     double sumP99 = 0;
-    for (const char* skin : {"white-silicone", "monk-01", "monk-03", "monk-06", "monk-08", "monk-10"}) {
+    const std::pair<const char*, bool> skins[] = {{"white-silicone", false}, {"monk-01", false}, {"monk-03", false},
+                                                  {"monk-06", true},         {"monk-08", true},  {"monk-10", true}};
+    for (const auto& [skin, dark] : skins) {
         const auto gamut = std::make_shared<const GamutDescriptor>(
             GamutDescriptor::fromDevice(referenceDevice(), *findSubstrate(skin)));
         for (MappingStrategy st : {MappingStrategy::Direct, MappingStrategy::Adapted, MappingStrategy::Morph,
@@ -128,8 +130,7 @@ TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
                 const auto [mean, p99, max] = measureLut(pipe, *lut, seed);
                 const bool ok = mean <= 0.3 && p99 <= 1.0;
                 EXPECT_LE(mean, 0.3) << skin << " " << toString(st) << " " << seed;
-                if (std::string_view(skin) != "monk-06" && std::string_view(skin) != "monk-08" &&
-                    std::string_view(skin) != "monk-10")
+                if (!dark)
                     EXPECT_TRUE(ok) << skin << " " << toString(st) << " " << seed << ": light and medium skins meet the target";
                 within += ok ? 1 : 0;
                 ++total;

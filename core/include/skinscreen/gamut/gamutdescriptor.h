@@ -10,7 +10,6 @@
 
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/km/mixing.h>
-#include <skinscreen/separation/separator.h>
 
 #include <memory>
 #include <optional>
@@ -18,6 +17,8 @@
 #include <vector>
 
 namespace skinscreen {
+
+class Separator;
 
 struct GamutSamplingOptions {
     double liftoffStepMm = 0.1; ///< liftoff levels from the minimum to the maximum liftoff
@@ -58,10 +59,11 @@ public:
     /// inner bound. A subset of this gamut; without a core (fromSamples), this gamut itself.
     const GamutDescriptor& mappingCore() const { return m_core ? *m_core : *this; }
     bool hasMappingCore() const { return m_core != nullptr; }
-    /// Builds the mapping core from `separator` (a Separator for this device and substrate) and
-    /// keeps it; returns the number of cells it narrowed.
-    int buildMappingCore(const Separator& separator, double tolerance = kCoreTolerance);
-    static constexpr double kCoreTolerance = 0.3;
+    /// Builds the mapping core from `separator` (a Separator for this device and substrate, with
+    /// SeparationOptions::preview()) and keeps it. `tolerance` in ΔE*ab.
+    void buildMappingCore(const Separator& separator, double tolerance = kCoreToleranceDeltaE);
+    static constexpr double kCoreToleranceDeltaE = 0.3; ///< ΔE*ab between a cell's point and its separation
+
 
     /// Whether a colour is inside, with `chromaTolerance` of slack (ΔE*ab) on the chroma bounds.
     bool contains(const Lab& lab, double chromaTolerance = 1e-6) const;

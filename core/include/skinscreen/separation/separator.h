@@ -29,6 +29,15 @@ struct SeparationOptions {
     /// neighbouring colours (what a baked LUT needs), at proportional cost.
     int warmStarts = 1;
 
+    /// The preview pipeline's settings, which the gamut's mapping core must share (what the core
+    /// calls reachable is what the pipeline reaches): two warm starts make neighbouring colours
+    /// pick the same minimum far more consistently than one (measured: LUT-vs-exact p99 halves).
+    static SeparationOptions preview() {
+        SeparationOptions o;
+        o.warmStarts = 2;
+        return o;
+    }
+
     bool isValid(std::string* why) const;
 };
 
