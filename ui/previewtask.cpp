@@ -49,6 +49,28 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
             bakeLutSlices(ctx->lut, *ctx->pipeline, b, b + 1);
             promise.setProgressValue(2 + ++done);
         });
+        // Local refinement where the grid cannot follow the pipeline, in chunks of points.
+        constexpr std::size_t kPointsPerChunk = 256;
+        LutRefiner refiner(ctx->lut);
+        int progress = 2 + n;
+        do {
+            if (promise.isCanceled())
+                return;
+            QList<std::size_t> chunks;
+            for (std::size_t p = 0; p < refiner.pointCount(); p += kPointsPerChunk)
+                chunks.push_back(p);
+            promise.setProgressRange(0, progress + int(chunks.size()));
+            std::atomic<int> chunksDone{0};
+            QtConcurrent::blockingMap(chunks, [&](std::size_t p) {
+                if (promise.isCanceled())
+                    return;
+                refiner.evaluate(*ctx->pipeline, p, p + kPointsPerChunk);
+                promise.setProgressValue(progress + ++chunksDone);
+            });
+            progress += int(chunks.size());
+        } while (refiner.nextStage());
+        if (!promise.isCanceled())
+            refiner.applyTo(ctx->lut);
     });
 }
 

@@ -94,14 +94,18 @@ void BM_LittleCmsDeviceLink33_12MP(benchmark::State& state) {
     state.counters["Mpixel_per_s"] = benchmark::Counter(double(kPixels) * state.iterations() / 1e6, benchmark::Counter::kIsRate);
 }
 
-// state.range(0): strategy; state.range(1): LUT size (17 = the studio's first look, 33).
+// state.range(0): strategy; state.range(1): LUT size (17 = the studio's first look, 33);
+// state.range(2): 0 Monk 05, 1 Monk 08 (a dark skin, where the refinement has most to do).
 void BM_LutBake_TwoThreads(benchmark::State& state) {
     const auto strategy = static_cast<MappingStrategy>(state.range(0));
     const int size = static_cast<int>(state.range(1));
-    const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-05"), strategy);
+    const char* skin = state.range(2) ? "monk-08" : "monk-05";
+    const PreviewPipeline pipe(referenceDevice(), *findSubstrate(skin), strategy);
+    std::size_t refined = 0;
     for (auto _ : state) {
         PreviewLut lut = PreviewLut::allocate(size, pipe.device().inkCount());
-        // Two workers take interleaved blue slices, as the studio's thread pool does.
+        // Two workers take interleaved blue slices, as the studio's thread pool does, then
+        // interleaved chunks of the refinement's points.
         auto work = [&](int first) {
             for (int b = first; b < size; b += 2)
                 bakeLutSlices(lut, pipe, b, b + 1);
@@ -109,9 +113,23 @@ void BM_LutBake_TwoThreads(benchmark::State& state) {
         std::thread t0(work, 0), t1(work, 1);
         t0.join();
         t1.join();
+        LutRefiner refiner(lut);
+        do {
+            constexpr std::size_t kChunk = 256;
+            auto refine = [&](std::size_t first) {
+                for (std::size_t p = first * kChunk; p < refiner.pointCount(); p += 2 * kChunk)
+                    refiner.evaluate(pipe, p, p + kChunk);
+            };
+            std::thread r0(refine, 0), r1(refine, 1);
+            r0.join();
+            r1.join();
+        } while (refiner.nextStage());
+        refiner.applyTo(lut);
+        refined = lut.refinedCells();
         benchmark::DoNotOptimize(lut.display.data());
     }
-    state.SetLabel(toString(strategy));
+    state.counters["refined_cells"] = double(refined);
+    state.SetLabel(toString(strategy) + " on " + skin);
 }
 
 void BM_PipelineBuild(benchmark::State& state) {
@@ -124,9 +142,11 @@ void BM_PipelineBuild(benchmark::State& state) {
 BENCHMARK(BM_LutApplyRgb8_12MP)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LittleCmsDeviceLink33_12MP)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LutBake_TwoThreads)
-    ->Args({static_cast<int>(MappingStrategy::Direct), 33})
-    ->Args({static_cast<int>(MappingStrategy::Morph), 33})
-    ->Args({static_cast<int>(MappingStrategy::Sgck), 33})
-    ->Args({static_cast<int>(MappingStrategy::Direct), 17})
+    ->Args({static_cast<int>(MappingStrategy::Direct), 33, 0})
+    ->Args({static_cast<int>(MappingStrategy::Morph), 33, 0})
+    ->Args({static_cast<int>(MappingStrategy::Sgck), 33, 0})
+    ->Args({static_cast<int>(MappingStrategy::Direct), 17, 0})
+    ->Args({static_cast<int>(MappingStrategy::Direct), 33, 1})
+    ->Args({static_cast<int>(MappingStrategy::Hpminde), 33, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_PipelineBuild)->Unit(benchmark::kMillisecond)->Iterations(3);

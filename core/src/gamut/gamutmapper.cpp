@@ -161,7 +161,15 @@ Lab GamutMapper::mapDirect(const Lab& lab) const {
     const double lMin = m_target.lightnessMin(), lMax = m_target.lightnessMax();
     const LCh src = labToLch(lab);
     const LCh p{sigmoidLightness(src.L, lMin, lMax), src.C, src.h};
-    const double fLo = lMin + 0.25 * (lMax - lMin), fHi = lMin + 0.75 * (lMax - lMin);
+    // The focal points at 25 % and 75 % of the lightness range of this hue plane. Where a hue
+    // plane ends below the gamut's top (light pinks on the white sheet end at L* 76, every hue
+    // but the skin's own on a dark skin), a colour above its end then maps down toward the upper
+    // focal point, onto the plane's top, instead of along chroma onto the near-neutral stem
+    // above it (which made chroma fall from 15 to 4 across L* 76).
+    const auto [hLo, hHi] = m_target.lightnessRange(src.h);
+    const bool plane = hHi > hLo;
+    const double fLo = plane ? hLo + 0.25 * (hHi - hLo) : lMin + 0.25 * (lMax - lMin);
+    const double fHi = plane ? hLo + 0.75 * (hHi - hLo) : lMin + 0.75 * (lMax - lMin);
     double fL = p.L > fHi ? fHi : (p.L < fLo ? fLo : p.L);
     if (m_neutralHigh >= m_neutralLow)
         fL = std::clamp(fL, m_neutralLow, m_neutralHigh);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <unordered_map>
 
 namespace skinscreen {
 namespace {
@@ -66,6 +67,67 @@ PreviewLut PreviewLut::allocate(int size, int inks) {
     return l;
 }
 
+namespace {
+
+// One colour of the pipeline at an encoded sRGB input, as the grid stores it.
+PipelineColour evaluateAt(const PreviewPipeline& pipeline, double r, double g, double b) {
+    return pipeline.evaluate(srgbToLab(Rgb{r, g, b}));
+}
+Rgb displayOf(const PipelineColour& c) { return clampUnit(labToSrgb(c.predicted)); }
+
+// A colour in block layout: display (3), ΔE00, in-gamut, concentrations.
+void storeBlockValues(const PipelineColour& c, int inks, float* out) {
+    const Rgb d = displayOf(c);
+    out[0] = float(d.r);
+    out[1] = float(d.g);
+    out[2] = float(d.b);
+    out[3] = float(c.deltaE00);
+    out[4] = c.intendedInGamut ? 1.f : 0.f;
+    for (int p = 0; p < inks; ++p)
+        out[5 + p] = float(c.concentrations(p));
+}
+
+// The grid's tetrahedral interpolation, in block layout, inside the cell with lowest node i.
+// `channels` 3: the display colour only.
+void interpolateGridCell(const PreviewLut& lut, std::size_t i, float fr, float fg, float fb, float* out,
+                         int channels = -1) {
+    const int N = lut.size;
+    tetra<3>(lut.display.data() + i * 3, 3, 1, N, N * N, fr, fg, fb, out);
+    if (channels == 3)
+        return;
+    tetra<1>(lut.deltaE00.data() + i, 1, 1, N, N * N, fr, fg, fb, out + 3);
+    tetra<1>(lut.inGamut.data() + i, 1, 1, N, N * N, fr, fg, fb, out + 4);
+    tetraN(lut.concentrations.data() + i * lut.inks, lut.inks, 1, N, N * N, fr, fg, fb, out + 5, lut.inks);
+}
+
+// Where a fraction of a refined cell falls among its `split` sub-cells.
+inline Coord subCoord(float f, int split) {
+    const float x = f * float(split);
+    const int j = std::min(static_cast<int>(x), split - 1);
+    return {j, x - float(j)};
+}
+
+// Tetrahedral interpolation of the first `channels` block values at (fr, fg, fb) in the cell
+// with lowest node `cell`, from its refined block if it has one. False if it has none.
+inline bool sampleBlock(const PreviewLut& lut, std::size_t cell, float fr, float fg, float fb, int first,
+                        int channels, float* out) {
+    if (lut.cellBlock.empty())
+        return false;
+    const std::int32_t block = lut.cellBlock[cell];
+    if (block < 0)
+        return false;
+    const PreviewLut::Block& info = lut.blockInfo[static_cast<std::size_t>(block)];
+    const int side = info.split + 1;
+    const Coord sr = subCoord(fr, info.split), sg = subCoord(fg, info.split), sb = subCoord(fb, info.split);
+    const int stride = lut.blockStride();
+    const float* p = lut.blocks.data() + info.offset +
+                     static_cast<std::size_t>((sb.i * side + sg.i) * side + sr.i) * stride + first;
+    tetraN(p, stride, 1, side, side * side, sr.f, sg.f, sb.f, out, channels);
+    return true;
+}
+
+} // namespace
+
 bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin, int bEnd,
                    const std::atomic<bool>* cancel) {
     const int N = lut.size;
@@ -75,9 +137,8 @@ bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin,
                 return false;
             for (int r = 0; r < N; ++r) {
                 const std::size_t i = (static_cast<std::size_t>(b) * N + g) * N + r;
-                const Rgb rgb{r / double(N - 1), g / double(N - 1), b / double(N - 1)};
-                const PipelineColour c = pipeline.evaluate(srgbToLab(rgb));
-                const Rgb d = clampUnit(labToSrgb(c.predicted));
+                const PipelineColour c = evaluateAt(pipeline, r / double(N - 1), g / double(N - 1), b / double(N - 1));
+                const Rgb d = displayOf(c);
                 lut.display[i * 3 + 0] = float(d.r);
                 lut.display[i * 3 + 1] = float(d.g);
                 lut.display[i * 3 + 2] = float(d.b);
@@ -94,12 +155,186 @@ bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin,
     return true;
 }
 
+LutRefiner::LutRefiner(const PreviewLut& lut, Options options) : m_lut(lut), m_options(options) {
+    const int N = lut.size;
+    if (N < 3)
+        return;
+    const std::size_t n = lut.nodeCount();
+    auto index = [N](int r, int g, int b) { return (static_cast<std::size_t>(b) * N + g) * N + r; };
+    // How badly a node's two neighbours along a line predict it: linear interpolation over twice
+    // the grid step. Over one step the miss is a quarter of that where the pipeline is smooth, up
+    // to a half at a kink. Below kNegligible (encoded sRGB, per channel) the miss is well under
+    // 1 ΔE00 even among the darkest colours, and the conversions are skipped: most of the cube.
+    constexpr float kNegligible = 0.004f;
+    auto miss = [&](std::size_t lo, std::size_t mid, std::size_t hi) {
+        const float* d = lut.display.data();
+        float m[3], worst = 0;
+        for (int c = 0; c < 3; ++c) {
+            m[c] = 0.5f * (d[lo * 3 + c] + d[hi * 3 + c]);
+            worst = std::max(worst, std::abs(m[c] - d[mid * 3 + c]));
+        }
+        if (worst < kNegligible)
+            return 0.0;
+        return deltaE2000(srgbToLab(Rgb{d[mid * 3], d[mid * 3 + 1], d[mid * 3 + 2]}), srgbToLab(Rgb{m[0], m[1], m[2]}));
+    };
+    std::vector<float> bend(n, 0.f);
+    for (int b = 1; b < N - 1; ++b)
+        for (int g = 1; g < N - 1; ++g)
+            for (int r = 1; r < N - 1; ++r) {
+                const std::size_t i = index(r, g, b);
+                bend[i] = float(std::max({miss(i - 1, i, i + 1), miss(index(r, g - 1, b), i, index(r, g + 1, b)),
+                                          miss(index(r, g, b - 1), i, index(r, g, b + 1)),
+                                          miss(index(r - 1, g - 1, b - 1), i, index(r + 1, g + 1, b + 1))}));
+            }
+    // Stage 1: the cells with a bent corner (nodes on the cube's faces have no second
+    // difference, so a cell there counts its inner corners), split in 2, the most bent first
+    // while the budget lasts.
+    const int C = N - 1;
+    std::vector<std::pair<float, std::uint32_t>> bentCells;
+    for (int b = 0; b < C; ++b)
+        for (int g = 0; g < C; ++g)
+            for (int r = 0; r < C; ++r) {
+                float worst = 0;
+                for (int k = 0; k < 8; ++k)
+                    worst = std::max(worst, bend[index(r + (k & 1), g + ((k >> 1) & 1), b + (k >> 2))]);
+                if (worst > m_options.candidateDeltaE)
+                    bentCells.emplace_back(worst, static_cast<std::uint32_t>(index(r, g, b)));
+            }
+    std::stable_sort(bentCells.begin(), bentCells.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    m_budget = static_cast<std::size_t>(m_options.pointBudget * double(n));
+    for (const auto& [worst, cell] : bentCells) {
+        if (m_points.size() >= m_budget)
+            break;
+        m_candidates.push_back(cell);
+        addSubNodes(cell, 2);
+    }
+    m_values.assign(m_points.size() * static_cast<std::size_t>(lut.blockStride()), 0.f);
+}
+
+template <typename F>
+void LutRefiner::forEachSubNode(std::uint32_t cell, int split, F&& f) const {
+    const int N = m_lut.size;
+    const int r0 = int(cell % N), g0 = int(cell / N % N), b0 = int(cell / (std::size_t(N) * N));
+    const int unit = kMaxSplit / split;
+    for (int z = 0; z <= split; ++z)
+        for (int y = 0; y <= split; ++y)
+            for (int x = 0; x <= split; ++x) {
+                const bool corner = (x == 0 || x == split) && (y == 0 || y == split) && (z == 0 || z == split);
+                f(x, y, z, corner, r0 * kMaxSplit + x * unit, g0 * kMaxSplit + y * unit, b0 * kMaxSplit + z * unit);
+            }
+}
+
+void LutRefiner::addSubNodes(std::uint32_t cell, int split) {
+    forEachSubNode(cell, split, [&](int, int, int, bool corner, int fr, int fg, int fb) {
+        if (!corner) // corners are grid nodes
+            pointAt(fr, fg, fb);
+    });
+}
+
+std::uint64_t LutRefiner::keyOf(int fr, int fg, int fb) const {
+    const std::uint64_t fine = static_cast<std::uint64_t>(kMaxSplit) * (m_lut.size - 1) + 1;
+    return (static_cast<std::uint64_t>(fb) * fine + static_cast<std::uint64_t>(fg)) * fine + static_cast<std::uint64_t>(fr);
+}
+
+std::uint32_t LutRefiner::pointAt(int fr, int fg, int fb) {
+    auto [it, inserted] = m_pointOf.try_emplace(keyOf(fr, fg, fb), static_cast<std::uint32_t>(m_points.size()));
+    if (inserted)
+        m_points.push_back({std::uint16_t(fr), std::uint16_t(fg), std::uint16_t(fb)});
+    return it->second;
+}
+
+bool LutRefiner::evaluate(const PreviewPipeline& pipeline, std::size_t begin, std::size_t end,
+                          const std::atomic<bool>* cancel) {
+    const double step = 1.0 / (double(m_lut.size - 1) * kMaxSplit);
+    const int stride = m_lut.blockStride();
+    end = std::min(end, pointCount());
+    for (std::size_t k = begin; k < end; ++k) {
+        if (cancel && (k - begin) % 64 == 0 && cancel->load(std::memory_order_relaxed))
+            return false;
+        const std::size_t p = m_stageBegin + k;
+        const auto& q = m_points[p];
+        storeBlockValues(evaluateAt(pipeline, q[0] * step, q[1] * step, q[2] * step), m_lut.inks,
+                         m_values.data() + p * stride);
+    }
+    return true;
+}
+
+bool LutRefiner::nextStage() {
+    if (m_stage != 1)
+        return false;
+    m_stage = 2;
+    const int stride = m_lut.blockStride();
+    m_stageBegin = m_points.size();
+    std::vector<std::pair<double, std::size_t>> deep; // miss, index into m_refined
+    for (std::uint32_t cell : m_candidates) {
+        // How far the halved cell's exact sub-nodes are from the grid's interpolation there.
+        double worst = 0;
+        forEachSubNode(cell, 2, [&](int x, int y, int z, bool corner, int fr, int fg, int fb) {
+            if (corner)
+                return;
+            const float* exact = m_values.data() + std::size_t(m_pointOf.at(keyOf(fr, fg, fb))) * stride;
+            float grid[3];
+            interpolateGridCell(m_lut, cell, x * 0.5f, y * 0.5f, z * 0.5f, grid, 3);
+            worst = std::max(worst, deltaE2000(srgbToLab(Rgb{exact[0], exact[1], exact[2]}),
+                                               srgbToLab(Rgb{grid[0], grid[1], grid[2]})));
+        });
+        if (!(worst > m_options.refineDeltaE))
+            continue;
+        if (worst > m_options.deepRefineDeltaE)
+            deep.emplace_back(worst, m_refined.size());
+        m_refined.emplace_back(cell, 2);
+    }
+    // Split in 4 where halving is far off, the worst first while the budget lasts.
+    std::stable_sort(deep.begin(), deep.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (const auto& [worst, k] : deep) {
+        if (m_points.size() >= m_budget)
+            break;
+        m_refined[k].second = 4;
+        addSubNodes(m_refined[k].first, 4);
+    }
+    m_values.resize(m_points.size() * static_cast<std::size_t>(stride), 0.f);
+    return pointCount() > 0;
+}
+
+void LutRefiner::applyTo(PreviewLut& lut) const {
+    lut.cellBlock.clear();
+    lut.blockInfo.clear();
+    lut.blocks.clear();
+    if (m_refined.empty())
+        return;
+    const int stride = lut.blockStride();
+    lut.cellBlock.assign(lut.nodeCount(), -1);
+    std::size_t floats = 0;
+    for (const auto& [cell, split] : m_refined)
+        floats += std::size_t(split + 1) * (split + 1) * (split + 1) * stride;
+    lut.blocks.reserve(floats);
+    for (const auto& [cell, split] : m_refined) {
+        lut.cellBlock[cell] = static_cast<std::int32_t>(lut.blockInfo.size());
+        lut.blockInfo.push_back({lut.blocks.size(), split});
+        forEachSubNode(cell, split, [&](int x, int y, int z, bool corner, int fr, int fg, int fb) {
+            const std::size_t at = lut.blocks.size();
+            lut.blocks.resize(at + stride);
+            if (corner)
+                interpolateGridCell(lut, cell, float(x) / split, float(y) / split, float(z) / split, lut.blocks.data() + at);
+            else
+                std::copy_n(m_values.data() + std::size_t(m_pointOf.at(keyOf(fr, fg, fb))) * stride, stride,
+                            lut.blocks.data() + at);
+        });
+    }
+}
+
 Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size, const std::atomic<bool>* cancel) {
     if (size < 2 || size > 129)
         return makeError(ErrorCode::InvalidArgument, "LUT size must be between 2 and 129, is " + std::to_string(size));
     PreviewLut lut = PreviewLut::allocate(size, pipeline.device().inkCount());
     if (!bakeLutSlices(lut, pipeline, 0, size, cancel))
         return makeError(ErrorCode::Cancelled, "LUT bake cancelled");
+    LutRefiner refiner(lut);
+    do {
+        if (!refiner.evaluate(pipeline, 0, refiner.pointCount(), cancel))
+            return makeError(ErrorCode::Cancelled, "LUT bake cancelled");
+    } while (refiner.nextStage());
+    refiner.applyTo(lut);
     return lut;
 }
 
@@ -107,24 +342,21 @@ LutSample sampleLut(const PreviewLut& lut, float r, float g, float b) {
     const int N = lut.size;
     const Coord cr = coord(r, N), cg = coord(g, N), cb = coord(b, N);
     const std::size_t i = (static_cast<std::size_t>(cb.i) * N + cg.i) * N + cr.i;
-    LutSample s;
-    float rgb[3], de[1], in[1];
-    tetra<3>(lut.display.data() + i * 3, 3, 1, N, N * N, cr.f, cg.f, cb.f, rgb);
-    tetra<1>(lut.deltaE00.data() + i, 1, 1, N, N * N, cr.f, cg.f, cb.f, de);
-    tetra<1>(lut.inGamut.data() + i, 1, 1, N, N * N, cr.f, cg.f, cb.f, in);
-    s.r = rgb[0];
-    s.g = rgb[1];
-    s.b = rgb[2];
-    s.deltaE00 = de[0];
-    s.inGamut = in[0];
-    return s;
+    float v[5];
+    if (!sampleBlock(lut, i, cr.f, cg.f, cb.f, 0, 5, v)) {
+        tetra<3>(lut.display.data() + i * 3, 3, 1, N, N * N, cr.f, cg.f, cb.f, v);
+        tetra<1>(lut.deltaE00.data() + i, 1, 1, N, N * N, cr.f, cg.f, cb.f, v + 3);
+        tetra<1>(lut.inGamut.data() + i, 1, 1, N, N * N, cr.f, cg.f, cb.f, v + 4);
+    }
+    return {v[0], v[1], v[2], v[3], v[4]};
 }
 
 void sampleLutConcentrations(const PreviewLut& lut, float r, float g, float b, float* out) {
     const int N = lut.size;
     const Coord cr = coord(r, N), cg = coord(g, N), cb = coord(b, N);
     const std::size_t i = (static_cast<std::size_t>(cb.i) * N + cg.i) * N + cr.i;
-    tetraN(lut.concentrations.data() + i * lut.inks, lut.inks, 1, N, N * N, cr.f, cg.f, cb.f, out, lut.inks);
+    if (!sampleBlock(lut, i, cr.f, cg.f, cb.f, 5, lut.inks, out))
+        tetraN(lut.concentrations.data() + i * lut.inks, lut.inks, 1, N, N * N, cr.f, cg.f, cb.f, out, lut.inks);
 }
 
 void applyLutRgb8(const PreviewLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
@@ -146,25 +378,73 @@ void applyLutRgb8(const PreviewLut& lut, const std::uint8_t* src, std::uint8_t* 
         offB[v] = c.i * N * N;
         frac[v] = c.f;
     }
-    const int dr = 1, dg = N, db = N * N;
-    // Indexed by (fr > fg) | (fg > fb) << 1 | (fr > fb) << 2; entries 3 and 4 cannot occur.
-    // first: the corner along the largest fraction; second: along the two largest.
-    const int first[8] = {db, db, dg, dr, dr, dr, dg, dr};
-    const int second[8] = {db + dg, db + dr, dg + db, dr + dg, dr + dg, dr + db, dg + dr, dr + dg};
+    // The tetrahedron's two intermediate corners, indexed by (fr > fg) | (fg > fb) << 1 |
+    // (fr > fb) << 2 (entries 3 and 4 cannot occur): first along the largest fraction, second
+    // along the two largest; for a grid of side `side`.
+    struct Corners {
+        int first[8], second[8], far;
+    };
+    auto cornersFor = [](int side) {
+        const int dr = 1, dg = side, db = side * side;
+        return Corners{{db, db, dg, dr, dr, dr, dg, dr},
+                       {db + dg, db + dr, dg + db, dr + dg, dr + dg, dr + db, dg + dr, dr + dg},
+                       dr + dg + db};
+    };
+    const Corners grid = cornersFor(N);
+
+    // Refined cells (split 2 or 4): their sub-nodes in the same padded form, and per split the
+    // sub-cell offsets and fractions of each 8-bit value.
+    const int stride = lut.blockStride();
+    std::vector<v4> blockTable(lut.blocks.size() / std::size_t(stride));
+    for (std::size_t i = 0; i < blockTable.size(); ++i) {
+        const float* v = lut.blocks.data() + i * stride;
+        blockTable[i] = v4{v[0] * 255.f, v[1] * 255.f, v[2] * 255.f, 0.f};
+    }
+    struct SubCells {
+        int offR[256], offG[256], offB[256];
+        float frac[256];
+        Corners corners;
+    };
+    std::vector<SubCells> sub(2);
+    for (int k = 0; k < 2; ++k) {
+        const int split = k == 0 ? 2 : 4, side = split + 1;
+        for (int v = 0; v < 256; ++v) {
+            const Coord c = subCoord(frac[v], split);
+            sub[k].offR[v] = c.i;
+            sub[k].offG[v] = c.i * side;
+            sub[k].offB[v] = c.i * side * side;
+            sub[k].frac[v] = c.f;
+        }
+        sub[k].corners = cornersFor(side);
+    }
+    const std::int32_t* cellBlock = lut.cellBlock.empty() ? nullptr : lut.cellBlock.data();
+
     const v4* t = table.data();
     for (std::size_t p = 0; p < pixels; ++p) {
         const std::uint8_t* s = src + p * srcChannels;
         std::uint8_t* d = dst + p * dstChannels;
-        const v4* base = t + offR[s[0]] + offG[s[1]] + offB[s[2]];
-        const float fr = frac[s[0]], fg = frac[s[1]], fb = frac[s[2]];
+        const std::size_t node = std::size_t(offR[s[0]] + offG[s[1]] + offB[s[2]]);
+        const v4* base = t + node;
+        float fr = frac[s[0]], fg = frac[s[1]], fb = frac[s[2]];
+        const Corners* corners = &grid;
+        if (cellBlock && cellBlock[node] >= 0) {
+            // A refined cell (rare, so the branch predicts well): its sub-cell instead.
+            const PreviewLut::Block& info = lut.blockInfo[std::size_t(cellBlock[node])];
+            const SubCells& sc = sub[info.split == 4 ? 1 : 0];
+            base = blockTable.data() + info.offset / std::size_t(stride) + (sc.offR[s[0]] + sc.offG[s[1]] + sc.offB[s[2]]);
+            fr = sc.frac[s[0]];
+            fg = sc.frac[s[1]];
+            fb = sc.frac[s[2]];
+            corners = &sc.corners;
+        }
         // Branch-free choice of the tetrahedron (photos make the branches unpredictable): the
         // ordering of the three fractions indexes the two intermediate corners.
         const int order = (fr > fg) | ((fg > fb) << 1) | ((fr > fb) << 2);
-        const int o1 = first[order], o2 = second[order];
+        const int o1 = corners->first[order], o2 = corners->second[order];
         const float w1 = std::max(fr, std::max(fg, fb)), w3 = std::min(fr, std::min(fg, fb));
         const float w2 = fr + fg + fb - w1 - w3;
         // c = c000 + w1 (c1 − c000) + w2 (c2 − c1) + w3 (c111 − c2), w1 ≥ w2 ≥ w3.
-        const v4 c0 = base[0], c1 = base[o1], c2 = base[o2], c3 = base[dr + dg + db];
+        const v4 c0 = base[0], c1 = base[o1], c2 = base[o2], c3 = base[corners->far];
         const v4 out = c0 + w1 * (c1 - c0) + w2 * (c2 - c1) + w3 * (c3 - c2) + 0.5f;
         d[0] = static_cast<std::uint8_t>(out[0]);
         d[1] = static_cast<std::uint8_t>(out[1]);

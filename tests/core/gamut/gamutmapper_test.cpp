@@ -164,3 +164,30 @@ TEST(GamutMapper, TheMappingCoreKeepsTheReachableColours) {
         }
     }
 }
+
+TEST(GamutMapper, DirectMapsColoursAboveTheirHuePlaneOntoItsTopContinuously) {
+    // On the white sheet the pink hue plane ends at L* 76 (the lightest pink a full needle
+    // deposit makes), below the sheet's white. With the focal points at 25 / 75 % of the gamut's
+    // overall lightness range, pinks compressed above L* 76 were mapped along chroma onto the
+    // near-neutral stem above it: chroma fell from 15 to 4 between neighbouring input colours
+    // (about 10 ΔE00). With the focal points taken from the hue plane's own range they map down
+    // onto its top, and the mapping is continuous along the line.
+    const Substrate& s = *findSubstrate("white-silicone");
+    const GamutDescriptor g = GamutDescriptor::fromDevice(referenceDevice(), s);
+    const Mixer mixer(referenceDevice(), s, Colorimeter());
+    const GamutMapper m(MappingStrategy::Direct, g.mappingCore(), mixer.substrateLab());
+    const Rgb from{0.72, 0.63, 0.70}, to{0.78, 0.645, 0.72};
+    double worst = 0, minChroma = 1e9;
+    Lab previous = m.map(srgbToLab(from));
+    for (int i = 1; i <= 200; ++i) {
+        const double t = i / 200.0;
+        const Lab mapped = m.map(srgbToLab({from.r + t * (to.r - from.r), from.g + t * (to.g - from.g),
+                                             from.b + t * (to.b - from.b)}));
+        worst = std::max(worst, deltaE2000(previous, mapped));
+        minChroma = std::min(minChroma, labToLch(mapped).C);
+        previous = mapped;
+    }
+    std::printf("white sheet pinks across L* 76: largest step %.3f dE00, least chroma %.1f\n", worst, minChroma);
+    EXPECT_LT(worst, 0.5) << "input steps are about 0.05 dE00";
+    EXPECT_GT(minChroma, 12.0) << "the pinks keep their chroma";
+}

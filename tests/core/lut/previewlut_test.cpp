@@ -66,14 +66,22 @@ LutAccuracy measureLut(const PreviewPipeline& pipe, const PreviewLut& lut, unsig
     return {mean, errors[errors.size() * 99 / 100], errors.back()};
 }
 
+// The same table without its refined cells.
+PreviewLut gridOnly(PreviewLut lut) {
+    lut.cellBlock.clear();
+    lut.blockInfo.clear();
+    lut.blocks.clear();
+    return lut;
+}
+
 } // namespace
 
 TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
-    // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00. The rows with 1.0 meet it. The rows with
-    // a larger p99 bound do not yet and are held at what they reach now, so that they cannot get
-    // worse unnoticed: on dark skins the top of the gamut is a narrow, non-convex cap where light
-    // design colours land, and mapping into it changes faster than a 33³ grid can follow
-    // (HPMINDE also jumps across the neutral axis, where hue is undefined).
+    // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00. The rows with 1.0 meet it (the comments
+    // give the grid alone, without refinement). The two rows with a larger bound do not yet and
+    // are held at what they reach now, so that they cannot get worse unnoticed: SGCK on the
+    // darkest skins maps light colours into the narrow, non-convex top of the gamut, where
+    // which colour the separation reaches changes within a fraction of a cell.
     struct Case { const char* skin; MappingStrategy strategy; double mean, p99; int size = 33; unsigned seed = 13; };
     const Case cases[] = {
         {"monk-03", MappingStrategy::Direct, 0.3, 1.0},
@@ -88,13 +96,13 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
         {"monk-06", MappingStrategy::Adapted, 0.3, 1.0},
         {"monk-10", MappingStrategy::Direct, 0.3, 1.0},
         {"monk-10", MappingStrategy::Adapted, 0.3, 1.0},
-        {"monk-06", MappingStrategy::Direct, 0.3, 1.85},        // 1.77
-        {"monk-06", MappingStrategy::Direct, 0.3, 1.4, 33, 21}, // 1.30
-        {"monk-08", MappingStrategy::Direct, 0.3, 2.65},        // 2.55
-        {"monk-06", MappingStrategy::Sgck, 0.3, 1.35},          // 1.26
-        {"monk-08", MappingStrategy::Sgck, 0.3, 2.3},           // 2.18
-        {"monk-10", MappingStrategy::Sgck, 0.3, 1.65},          // 1.54
-        {"monk-06", MappingStrategy::Hpminde, 0.3, 2.05},       // 1.94
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.0},         // grid alone 1.19
+        {"monk-06", MappingStrategy::Direct, 0.3, 1.0, 33, 21},
+        {"monk-08", MappingStrategy::Direct, 0.3, 1.0},         // grid alone 1.73
+        {"monk-06", MappingStrategy::Sgck, 0.3, 1.0},           // grid alone 1.26
+        {"monk-06", MappingStrategy::Hpminde, 0.3, 1.0},        // grid alone 1.94
+        {"monk-08", MappingStrategy::Sgck, 0.3, 1.55},          // 1.45; grid alone 2.18
+        {"monk-10", MappingStrategy::Sgck, 0.3, 1.25},          // 1.16; grid alone 1.54
     };
     for (const Case& k : cases) {
         const PreviewPipeline pipe(referenceDevice(), *findSubstrate(k.skin), k.strategy);
@@ -109,9 +117,9 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
 }
 
 // The wider sweep behind the accuracy figures in docs/architecture.md: six substrates, the five
-// strategies, three images, 33³ (about 50 s). It prints one line a case and holds the count of
-// cases within the issue's target (78 of 90 now; every light and medium skin's) and the summed
-// p99 (53.5 ΔE00 now) so that neither can get worse unnoticed.
+// strategies, three images, 33³ with refinement (about 50 s). It prints one line a case and holds
+// the count of cases within the issue's target (83 of 90 now; every light and medium skin's) and
+// the summed p99 (42.7 ΔE00 now) so that neither can get worse unnoticed.
 TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
     int within = 0, total = 0;
     double sumP99 = 0;
@@ -142,8 +150,8 @@ TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
     }
     std::printf("%d of %d cases within mean 0.3 / p99 1.0 dE00; p99 summed %.2f\n", within, total, sumP99);
     EXPECT_EQ(total, 90);
-    EXPECT_GE(within, 78);
-    EXPECT_LE(sumP99, 55.0);
+    EXPECT_GE(within, 83);
+    EXPECT_LE(sumP99, 44.0);
 }
 
 TEST(PreviewLut, AppliesToEightBitAndFloatImagesAlike) {
@@ -206,6 +214,7 @@ TEST(PreviewLut, CarriesInksLiftoffsAndTheOutOfGamutFlag) {
 }
 
 TEST(PreviewLut, CubeFileReadsBackThroughOpenColorIO) {
+    // A .cube holds one regular grid: the file carries the grid, not the refined cells.
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-06"), MappingStrategy::Adapted);
     auto lut = bakeLut(pipe, 17);
     ASSERT_TRUE(lut.ok());
@@ -220,12 +229,88 @@ TEST(PreviewLut, CubeFileReadsBackThroughOpenColorIO) {
     std::uniform_real_distribution<float> u(0, 1);
     for (int i = 0; i < 200; ++i) {
         float rgb[3] = {u(rng), u(rng), u(rng)};
-        const LutSample s = sampleLut(*lut, rgb[0], rgb[1], rgb[2]);
+        const LutSample s = sampleLut(gridOnly(*lut), rgb[0], rgb[1], rgb[2]);
         cpu->applyRGB(rgb);
         EXPECT_NEAR(rgb[0], s.r, 2e-4);
         EXPECT_NEAR(rgb[1], s.g, 2e-4);
         EXPECT_NEAR(rgb[2], s.b, 2e-4);
     }
+}
+
+TEST(PreviewLut, RefinedCellsFollowThePipelineWhereTheGridCannot) {
+    const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-08"), MappingStrategy::Direct);
+    constexpr int N = 33;
+    PreviewLut lut = PreviewLut::allocate(N, pipe.device().inkCount());
+    ASSERT_TRUE(bakeLutSlices(lut, pipe, 0, N));
+    const PreviewLut grid = lut;
+    LutRefiner refiner(lut);
+    ASSERT_GT(refiner.candidateCount(), 0u);
+    std::atomic<bool> cancel{true};
+    EXPECT_FALSE(refiner.evaluate(pipe, 0, refiner.pointCount(), &cancel));
+    do
+        ASSERT_TRUE(refiner.evaluate(pipe, 0, refiner.pointCount()));
+    while (refiner.nextStage());
+    refiner.applyTo(lut);
+    // The budget bounds the work (it is checked before each cell, so one cell may overrun it).
+    EXPECT_LE(refiner.evaluatedCount(), std::size_t(LutRefiner::Options{}.pointBudget * lut.nodeCount()) + 124);
+    int split2 = 0, split4 = 0;
+    for (const auto& b : lut.blockInfo)
+        (b.split == 4 ? split4 : split2) += 1;
+    std::printf("monk-08 direct: %zu candidates, %d cells halved, %d quartered, %zu evaluations\n",
+                refiner.candidateCount(), split2, split4, refiner.evaluatedCount());
+    EXPECT_GT(split2, 0);
+    EXPECT_GT(split4, 0);
+
+    // At a refined cell's sub-nodes the table is the exact pipeline, in every channel.
+    const int inks = lut.inks;
+    int checked = 0;
+    for (std::size_t cell = 0; cell < lut.nodeCount() && checked < 40; ++cell) {
+        if (lut.cellBlock[cell] < 0)
+            continue;
+        const int split = lut.blockInfo[std::size_t(lut.cellBlock[cell])].split;
+        const int r = int(cell % N), g = int(cell / N % N), b = int(cell / (N * N));
+        const float rgb[3] = {(r + 1.f / split) / (N - 1), (g + 1.f / split) / (N - 1), (b + 1.f / split) / (N - 1)};
+        const PipelineColour exact = pipe.evaluate(srgbToLab({rgb[0], rgb[1], rgb[2]}));
+        const Rgb d = clampUnit(labToSrgb(exact.predicted));
+        const LutSample s = sampleLut(lut, rgb[0], rgb[1], rgb[2]);
+        EXPECT_NEAR(s.r, d.r, 1e-4);
+        EXPECT_NEAR(s.g, d.g, 1e-4);
+        EXPECT_NEAR(s.b, d.b, 1e-4);
+        EXPECT_NEAR(s.deltaE00, exact.deltaE00, 1e-3);
+        std::vector<float> c(static_cast<std::size_t>(inks));
+        sampleLutConcentrations(lut, rgb[0], rgb[1], rgb[2], c.data());
+        for (int p = 0; p < inks; ++p)
+            EXPECT_NEAR(c[std::size_t(p)], exact.concentrations(p), 1e-4);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 40);
+
+    // The 8-bit fast path agrees with sampleLut inside refined cells of both splits.
+    std::vector<std::uint8_t> src, dst;
+    for (std::size_t cell = 0; cell < lut.nodeCount(); ++cell) {
+        if (lut.cellBlock.empty() || lut.cellBlock[cell] < 0)
+            continue;
+        const int r = int(cell % N), g = int(cell / N % N), b = int(cell / (N * N));
+        for (int k = 1; k < 8; k += 3) // three 8-bit values inside the cell along each axis
+            for (int v : {r, g, b})
+                src.push_back(std::uint8_t(std::lround((v + k / 8.0) * 255.0 / (N - 1))));
+    }
+    dst.resize(src.size());
+    applyLutRgb8(lut, src.data(), dst.data(), src.size() / 3, 3, 3);
+    for (std::size_t i = 0; i < src.size(); i += 3) {
+        const LutSample s = sampleLut(lut, src[i] / 255.f, src[i + 1] / 255.f, src[i + 2] / 255.f);
+        ASSERT_NEAR(dst[i], s.r * 255.f, 1.0) << i;
+        ASSERT_NEAR(dst[i + 1], s.g * 255.f, 1.0) << i;
+        ASSERT_NEAR(dst[i + 2], s.b * 255.f, 1.0) << i;
+    }
+
+    // And it is what brings this case within the target.
+    const auto [gMean, gP99, gMax] = measureLut(pipe, grid, 13);
+    const auto [rMean, rP99, rMax] = measureLut(pipe, lut, 13);
+    std::printf("monk-08 direct, image 13: grid p99 %.3f, refined p99 %.3f dE00\n", gP99, rP99);
+    EXPECT_GT(gP99, 1.0);
+    EXPECT_LE(rP99, 1.0);
+    EXPECT_LE(rMean, gMean);
 }
 
 TEST(PreviewLut, HeatColoursRiseWithTheError) {

@@ -3,15 +3,29 @@
 // more accuracy). Each node holds the predicted display colour, ΔE00 intended vs predicted,
 // whether the intended colour is in the skin's gamut, and the ink concentrations and liftoffs.
 // Applying it uses tetrahedral interpolation (as OpenColorIO and LittleCMS do). The core starts
-// no threads: bakeLutSlices() and applyLutRows() take a range so callers split the work.
+// no threads: bakeLutSlices(), LutRefiner::evaluate() and applyLutRows() take a range so callers
+// split the work.
+//
+// Where the pipeline bends faster than the grid can follow (on dark skins, the narrow top of the
+// gamut that light colours are compressed into), the table is refined locally (LutRefiner):
+// cells where the grid misses the pipeline are split in 2 or 4 per axis and their sub-nodes
+// evaluated exactly, so the table there is as accurate as a 2 or 4 times finer grid at a
+// fraction of its cost. Refined cells hold every channel but the liftoffs (nothing samples
+// those; jobs take concentrations). A refined cell's faces are exact, so where it meets an
+// unrefined cell the two can differ by what the unrefined cell's interpolation misses on that
+// face: small, as that cell's neighbourhood showed no bend worth refining (or the budget ran
+// out). A .cube export carries the grid.
 
 #include <skinscreen/io/image.h>
 #include <skinscreen/lut/previewpipeline.h>
 #include <skinscreen/preview/previewstats.h>
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace skinscreen {
@@ -26,14 +40,88 @@ struct PreviewLut {
     std::vector<float> concentrations; ///< inks per node
     std::vector<float> liftoffsMm;     ///< inks per node, 0 where the ink is off
 
+    // Local refinement (empty when no cell is refined). A cell is named by its lowest node.
+    struct Block {
+        std::size_t offset; ///< first float in `blocks`
+        int split;          ///< sub-cells per axis: 2 or 4
+    };
+    std::vector<std::int32_t> cellBlock; ///< per node: the block of the cell it is the lowest node of, or −1
+    std::vector<Block> blockInfo;
+    /// Per block (split + 1)³ sub-nodes, red fastest, blockStride() floats each: display (3),
+    /// ΔE00, in-gamut, concentrations (inks).
+    std::vector<float> blocks;
+
     static PreviewLut allocate(int size, int inks);
     std::size_t nodeCount() const { return static_cast<std::size_t>(size) * size * size; }
+    int blockStride() const { return 5 + inks; }
+    std::size_t refinedCells() const { return blockInfo.size(); }
 };
 
 /// Bakes the nodes with blue index in [bBegin, bEnd). False if cancelled.
 bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin, int bEnd,
                    const std::atomic<bool>* cancel = nullptr);
-/// The whole table on the calling thread. size in [2, 129].
+
+/// Refines a baked grid in two stages of exact evaluations, which callers may spread over
+/// threads (evaluate() is safe on disjoint ranges):
+///   1. candidates: cells with a corner that its two neighbours along an axis or the grey
+///      diagonal predict worse than `candidateDeltaE` (ΔE00, from the grid alone), most bent
+///      first; their halved sub-nodes are evaluated;
+///   2. the candidates whose halved sub-nodes the grid misses by more than `refineDeltaE` keep
+///      the halving, those missed by more than `deepRefineDeltaE` are split in 4 (worst first).
+/// Both stages stop at `pointBudget` evaluations, which bounds the bake time.
+/// Use: LutRefiner r(lut); do r.evaluate(pipeline, 0, r.pointCount()); while (r.nextStage());
+///      r.applyTo(lut);
+class LutRefiner {
+public:
+    struct Options {
+        double candidateDeltaE = 2.0;
+        double refineDeltaE = 0.4;
+        double deepRefineDeltaE = 2.0;
+        /// At most this many evaluations, as a share of the grid's nodes: 0.4 keeps a 33³ bake
+        /// within half a second on two cores (tests/benchmarks, BM_LutBake_TwoThreads).
+        double pointBudget = 0.4;
+    };
+    static constexpr int kMaxSplit = 4;
+
+    explicit LutRefiner(const PreviewLut& lut) : LutRefiner(lut, Options{}) {}
+    LutRefiner(const PreviewLut& lut, Options options);
+
+    /// Points to evaluate in the current stage.
+    std::size_t pointCount() const { return m_points.size() - m_stageBegin; }
+    /// Evaluates the current stage's points [begin, end). False if cancelled.
+    bool evaluate(const PreviewPipeline& pipeline, std::size_t begin, std::size_t end,
+                  const std::atomic<bool>* cancel = nullptr);
+    /// After stage 1 is evaluated: chooses which candidates keep their halving and which are
+    /// split in 4, and starts stage 2. False when there is nothing more to evaluate.
+    bool nextStage();
+    /// Writes the refined blocks into `lut` (the grid this refiner was made from).
+    void applyTo(PreviewLut& lut) const;
+
+    std::size_t candidateCount() const { return m_candidates.size(); }
+    std::size_t evaluatedCount() const { return m_points.size(); }
+
+private:
+    // Sub-node coordinates are in units of 1 / (kMaxSplit (size − 1)) of the RGB cube.
+    std::uint32_t pointAt(int fr, int fg, int fb);
+    std::uint64_t keyOf(int fr, int fg, int fb) const;
+    void addSubNodes(std::uint32_t cell, int split);
+    /// f(x, y, z, corner, fr, fg, fb) for each sub-node of `cell` split `split` times.
+    template <typename F>
+    void forEachSubNode(std::uint32_t cell, int split, F&& f) const;
+
+    const PreviewLut& m_lut;
+    Options m_options;
+    int m_stage = 1;
+    std::vector<std::uint32_t> m_candidates;
+    std::vector<std::pair<std::uint32_t, int>> m_refined; ///< cell, split
+    std::vector<std::array<std::uint16_t, 3>> m_points;
+    std::vector<float> m_values; ///< blockStride() floats per point
+    std::size_t m_stageBegin = 0;
+    std::size_t m_budget = 0;
+    std::unordered_map<std::uint64_t, std::uint32_t> m_pointOf;
+};
+
+/// The whole table, refinement included, on the calling thread. size in [2, 129].
 Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size = 33,
                            const std::atomic<bool>* cancel = nullptr);
 
