@@ -419,33 +419,32 @@ void applyLutRgb8(const PreviewLut& lut, const std::uint8_t* src, std::uint8_t* 
     }
     const std::int32_t* cellBlock = lut.cellBlock.empty() ? nullptr : lut.cellBlock.data();
 
+    // c = c000 + w1 (c1 − c000) + w2 (c2 − c1) + w3 (c111 − c2), w1 ≥ w2 ≥ w3, the tetrahedron
+    // chosen branch-free (photos make the branches unpredictable): the ordering of the three
+    // fractions indexes the two intermediate corners.
+    auto blend = [](const v4* base, float fr, float fg, float fb, const Corners& k) {
+        const int order = (fr > fg) | ((fg > fb) << 1) | ((fr > fb) << 2);
+        const float w1 = std::max(fr, std::max(fg, fb)), w3 = std::min(fr, std::min(fg, fb));
+        const float w2 = fr + fg + fb - w1 - w3;
+        const v4 c0 = base[0], c1 = base[k.first[order]], c2 = base[k.second[order]], c3 = base[k.far];
+        return c0 + w1 * (c1 - c0) + w2 * (c2 - c1) + w3 * (c3 - c2) + 0.5f;
+    };
     const v4* t = table.data();
     for (std::size_t p = 0; p < pixels; ++p) {
         const std::uint8_t* s = src + p * srcChannels;
         std::uint8_t* d = dst + p * dstChannels;
         const std::size_t node = std::size_t(offR[s[0]] + offG[s[1]] + offB[s[2]]);
-        const v4* base = t + node;
-        float fr = frac[s[0]], fg = frac[s[1]], fb = frac[s[2]];
-        const Corners* corners = &grid;
+        v4 out;
         if (cellBlock && cellBlock[node] >= 0) {
             // A refined cell (rare, so the branch predicts well): its sub-cell instead.
             const PreviewLut::Block& info = lut.blockInfo[std::size_t(cellBlock[node])];
             const SubCells& sc = sub[info.split == 4 ? 1 : 0];
-            base = blockTable.data() + info.offset / std::size_t(stride) + (sc.offR[s[0]] + sc.offG[s[1]] + sc.offB[s[2]]);
-            fr = sc.frac[s[0]];
-            fg = sc.frac[s[1]];
-            fb = sc.frac[s[2]];
-            corners = &sc.corners;
+            const v4* base = blockTable.data() + info.offset / std::size_t(stride) +
+                             (sc.offR[s[0]] + sc.offG[s[1]] + sc.offB[s[2]]);
+            out = blend(base, sc.frac[s[0]], sc.frac[s[1]], sc.frac[s[2]], sc.corners);
+        } else {
+            out = blend(t + node, frac[s[0]], frac[s[1]], frac[s[2]], grid);
         }
-        // Branch-free choice of the tetrahedron (photos make the branches unpredictable): the
-        // ordering of the three fractions indexes the two intermediate corners.
-        const int order = (fr > fg) | ((fg > fb) << 1) | ((fr > fb) << 2);
-        const int o1 = corners->first[order], o2 = corners->second[order];
-        const float w1 = std::max(fr, std::max(fg, fb)), w3 = std::min(fr, std::min(fg, fb));
-        const float w2 = fr + fg + fb - w1 - w3;
-        // c = c000 + w1 (c1 − c000) + w2 (c2 − c1) + w3 (c111 − c2), w1 ≥ w2 ≥ w3.
-        const v4 c0 = base[0], c1 = base[o1], c2 = base[o2], c3 = base[corners->far];
-        const v4 out = c0 + w1 * (c1 - c0) + w2 * (c2 - c1) + w3 * (c3 - c2) + 0.5f;
         d[0] = static_cast<std::uint8_t>(out[0]);
         d[1] = static_cast<std::uint8_t>(out[1]);
         d[2] = static_cast<std::uint8_t>(out[2]);
