@@ -201,9 +201,13 @@ LutRefiner::LutRefiner(const PreviewLut& lut, Options options) : m_lut(lut), m_o
                     bentCells.emplace_back(worst, static_cast<std::uint32_t>(index(r, g, b)));
             }
     std::stable_sort(bentCells.begin(), bentCells.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    // Stage 1 may take 60 % of the budget; the rest is kept for the cells that halving leaves
+    // far off (measured: with the whole budget for stage 1, nothing was left to split in 4,
+    // and Monk 06's HPMINDE p99 went from 0.95 to 1.02).
     m_budget = static_cast<std::size_t>(m_options.pointBudget * double(n));
+    const auto firstBudget = static_cast<std::size_t>(0.6 * double(m_budget));
     for (const auto& [worst, cell] : bentCells) {
-        if (m_points.size() >= m_budget)
+        if (m_points.size() >= firstBudget)
             break;
         m_candidates.push_back(cell);
         addSubNodes(cell, 2);

@@ -68,7 +68,7 @@ bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin,
 ///      first; their halved sub-nodes are evaluated;
 ///   2. the candidates whose halved sub-nodes the grid misses by more than `refineDeltaE` keep
 ///      the halving, those missed by more than `deepRefineDeltaE` are split in 4 (worst first).
-/// Both stages stop at `pointBudget` evaluations, which bounds the bake time.
+/// The stages stop at `pointBudget` evaluations, which bounds the bake time.
 /// Use: LutRefiner r(lut); do r.evaluate(pipeline, 0, r.pointCount()); while (r.nextStage());
 ///      r.applyTo(lut);
 class LutRefiner {
@@ -79,7 +79,7 @@ public:
         double deepRefineDeltaE = 2.0;
         /// At most this many evaluations, as a share of the grid's nodes: 0.4 keeps a 33³ bake
         /// within half a second on two cores (tests/benchmarks, BM_LutBake_TwoThreads).
-        double pointBudget = 0.4;
+        double pointBudget = 0.3;
     };
     static constexpr int kMaxSplit = 4;
 
