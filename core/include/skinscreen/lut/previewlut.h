@@ -77,8 +77,10 @@ public:
         double candidateDeltaE = 2.0;
         double refineDeltaE = 0.4;
         double deepRefineDeltaE = 2.0;
-        /// At most this many evaluations, as a share of the grid's nodes: 0.4 keeps a 33³ bake
-        /// within half a second on two cores (tests/benchmarks, BM_LutBake_TwoThreads).
+        /// At most this many evaluations, as a share of the grid's nodes (stage 1 takes up to
+        /// 60 % of it): 0.3 keeps a 33³ bake within half a second on two cores
+        /// (BM_LutBake_TwoThreads; a refined point costs about twice a grid node, being where
+        /// the mapping and the separation work hardest).
         double pointBudget = 0.3;
     };
     static constexpr int kMaxSplit = 4;
