@@ -54,8 +54,6 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
         LutRefiner refiner(ctx->lut);
         int progress = 2 + n;
         do {
-            if (promise.isCanceled())
-                return;
             QList<std::size_t> chunks;
             for (std::size_t p = 0; p < refiner.pointCount(); p += kPointsPerChunk)
                 chunks.push_back(p);
@@ -68,9 +66,9 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
                 promise.setProgressValue(progress + ++chunksDone);
             });
             progress += int(chunks.size());
-        } while (refiner.nextStage());
+        } while (!promise.isCanceled() && refiner.nextStage());
         if (!promise.isCanceled())
-            refiner.applyTo(ctx->lut);
+            refiner.apply();
     });
 }
 

@@ -124,7 +124,7 @@ void BM_LutBake_TwoThreads(benchmark::State& state) {
             r0.join();
             r1.join();
         } while (refiner.nextStage());
-        refiner.applyTo(lut);
+        refiner.apply();
         refined = lut.refinedCells();
         benchmark::DoNotOptimize(lut.display.data());
     }

@@ -1,8 +1,10 @@
 #include <designloader.h>
 #include <mainwindow.h>
+#include <previewtask.h>
 
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/io/image.h>
+#include <skinscreen/library/library.h>
 
 #include <QDir>
 #include <QTest>
@@ -176,4 +178,21 @@ TEST(MainWindow, HighAccuracyPreviewUsesA65GridAndIsRemembered) {
     MainWindow again;
     EXPECT_EQ(again.lutSize(), 65);
     QSettings().clear();
+}
+
+TEST(PreviewTask, TheStudioBakeRefinesTheTableLikeTheCore) {
+    // The pool's bake (blue slices, then the refinement's chunks on several threads) gives the
+    // table the core bakes on one thread, refined cells included.
+    const Device& device = referenceDevice();
+    const Substrate& skin = *findSubstrate("monk-08");
+    auto ctx = PreviewContext::create(device, skin, MappingStrategy::Direct, 33);
+    startLutBake(ctx).waitForFinished();
+    const PreviewPipeline pipe(device, skin, MappingStrategy::Direct);
+    const PreviewLut core = *bakeLut(pipe, 33);
+    ASSERT_GT(core.refinedCells(), 0u);
+    EXPECT_EQ(ctx->lut.refinedCells(), core.refinedCells());
+    EXPECT_EQ(ctx->lut.cellBlock, core.cellBlock);
+    ASSERT_EQ(ctx->lut.blocks.size(), core.blocks.size());
+    for (std::size_t i = 0; i < core.blocks.size(); ++i)
+        ASSERT_NEAR(ctx->lut.blocks[i], core.blocks[i], 1e-6) << i;
 }

@@ -166,10 +166,12 @@ Lab GamutMapper::mapDirect(const Lab& lab) const {
     // but the skin's own on a dark skin), a colour above its end then maps down toward the upper
     // focal point, onto the plane's top, instead of along chroma onto the near-neutral stem
     // above it (which made chroma fall from 15 to 4 across L* 76).
-    const auto [hLo, hHi] = m_target.lightnessRange(src.h);
-    const bool plane = hHi > hLo;
-    const double fLo = plane ? hLo + 0.25 * (hHi - hLo) : lMin + 0.25 * (lMax - lMin);
-    const double fHi = plane ? hLo + 0.75 * (hHi - hLo) : lMin + 0.75 * (lMax - lMin);
+    auto [lo, hi] = m_target.lightnessRange(src.h);
+    if (!(hi > lo)) { // an empty hue plane: the whole gamut's range
+        lo = lMin;
+        hi = lMax;
+    }
+    const double fLo = lo + 0.25 * (hi - lo), fHi = lo + 0.75 * (hi - lo);
     double fL = p.L > fHi ? fHi : (p.L < fLo ? fLo : p.L);
     if (m_neutralHigh >= m_neutralLow)
         fL = std::clamp(fL, m_neutralLow, m_neutralHigh);

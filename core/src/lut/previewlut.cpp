@@ -87,8 +87,8 @@ void storeBlockValues(const PipelineColour& c, int inks, float* out) {
         out[5 + p] = float(c.concentrations(p));
 }
 
-// The grid's tetrahedral interpolation, in block layout, inside the cell with lowest node i.
-// `channels` 3: the display colour only.
+// The grid's tetrahedral interpolation, in block layout, inside the cell with lowest node i:
+// the first `channels` values (3: the display colour; 5: with ΔE00 and in-gamut; all by default).
 void interpolateGridCell(const PreviewLut& lut, std::size_t i, float fr, float fg, float fb, float* out,
                          int channels = -1) {
     const int N = lut.size;
@@ -97,6 +97,8 @@ void interpolateGridCell(const PreviewLut& lut, std::size_t i, float fr, float f
         return;
     tetra<1>(lut.deltaE00.data() + i, 1, 1, N, N * N, fr, fg, fb, out + 3);
     tetra<1>(lut.inGamut.data() + i, 1, 1, N, N * N, fr, fg, fb, out + 4);
+    if (channels == 5)
+        return;
     tetraN(lut.concentrations.data() + i * lut.inks, lut.inks, 1, N, N * N, fr, fg, fb, out + 5, lut.inks);
 }
 
@@ -155,7 +157,7 @@ bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin,
     return true;
 }
 
-LutRefiner::LutRefiner(const PreviewLut& lut, Options options) : m_lut(lut), m_options(options) {
+LutRefiner::LutRefiner(PreviewLut& lut, Options options) : m_lut(lut), m_options(options) {
     const int N = lut.size;
     if (N < 3)
         return;
@@ -300,7 +302,8 @@ bool LutRefiner::nextStage() {
     return pointCount() > 0;
 }
 
-void LutRefiner::applyTo(PreviewLut& lut) const {
+void LutRefiner::apply() {
+    PreviewLut& lut = m_lut;
     lut.cellBlock.clear();
     lut.blockInfo.clear();
     lut.blocks.clear();
@@ -338,7 +341,7 @@ Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size, const std:
         if (!refiner.evaluate(pipeline, 0, refiner.pointCount(), cancel))
             return makeError(ErrorCode::Cancelled, "LUT bake cancelled");
     } while (refiner.nextStage());
-    refiner.applyTo(lut);
+    refiner.apply();
     return lut;
 }
 
@@ -347,11 +350,8 @@ LutSample sampleLut(const PreviewLut& lut, float r, float g, float b) {
     const Coord cr = coord(r, N), cg = coord(g, N), cb = coord(b, N);
     const std::size_t i = (static_cast<std::size_t>(cb.i) * N + cg.i) * N + cr.i;
     float v[5];
-    if (!sampleBlock(lut, i, cr.f, cg.f, cb.f, 0, 5, v)) {
-        tetra<3>(lut.display.data() + i * 3, 3, 1, N, N * N, cr.f, cg.f, cb.f, v);
-        tetra<1>(lut.deltaE00.data() + i, 1, 1, N, N * N, cr.f, cg.f, cb.f, v + 3);
-        tetra<1>(lut.inGamut.data() + i, 1, 1, N, N * N, cr.f, cg.f, cb.f, v + 4);
-    }
+    if (!sampleBlock(lut, i, cr.f, cg.f, cb.f, 0, 5, v))
+        interpolateGridCell(lut, i, cr.f, cg.f, cb.f, v, 5);
     return {v[0], v[1], v[2], v[3], v[4]};
 }
 

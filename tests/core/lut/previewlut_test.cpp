@@ -250,7 +250,7 @@ TEST(PreviewLut, RefinedCellsFollowThePipelineWhereTheGridCannot) {
     do
         ASSERT_TRUE(refiner.evaluate(pipe, 0, refiner.pointCount()));
     while (refiner.nextStage());
-    refiner.applyTo(lut);
+    refiner.apply();
     // The budget bounds the work (it is checked before each cell, so one cell may overrun it).
     EXPECT_LE(refiner.evaluatedCount(), std::size_t(LutRefiner::Options{}.pointBudget * lut.nodeCount()) + 124);
     int split2 = 0, split4 = 0;

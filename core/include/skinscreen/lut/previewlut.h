@@ -70,7 +70,7 @@ bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin,
 ///      the halving, those missed by more than `deepRefineDeltaE` are split in 4 (worst first).
 /// The stages stop at `pointBudget` evaluations, which bounds the bake time.
 /// Use: LutRefiner r(lut); do r.evaluate(pipeline, 0, r.pointCount()); while (r.nextStage());
-///      r.applyTo(lut);
+///      r.apply();
 class LutRefiner {
 public:
     struct Options {
@@ -85,8 +85,9 @@ public:
     };
     static constexpr int kMaxSplit = 4;
 
-    explicit LutRefiner(const PreviewLut& lut) : LutRefiner(lut, Options{}) {}
-    LutRefiner(const PreviewLut& lut, Options options);
+    /// `lut`, with its grid baked, must outlive the refiner; apply() writes into it.
+    explicit LutRefiner(PreviewLut& lut) : LutRefiner(lut, Options{}) {}
+    LutRefiner(PreviewLut& lut, Options options);
 
     /// Points to evaluate in the current stage.
     std::size_t pointCount() const { return m_points.size() - m_stageBegin; }
@@ -96,8 +97,8 @@ public:
     /// After stage 1 is evaluated: chooses which candidates keep their halving and which are
     /// split in 4, and starts stage 2. False when there is nothing more to evaluate.
     bool nextStage();
-    /// Writes the refined blocks into `lut` (the grid this refiner was made from).
-    void applyTo(PreviewLut& lut) const;
+    /// Writes the refined blocks into the LUT.
+    void apply();
 
     std::size_t candidateCount() const { return m_candidates.size(); }
     std::size_t evaluatedCount() const { return m_points.size(); }
@@ -111,7 +112,7 @@ private:
     template <typename F>
     void forEachSubNode(std::uint32_t cell, int split, F&& f) const;
 
-    const PreviewLut& m_lut;
+    PreviewLut& m_lut;
     Options m_options;
     int m_stage = 1;
     std::vector<std::uint32_t> m_candidates;
