@@ -433,30 +433,28 @@ std::optional<Lab> GamutDescriptor::boundaryAlong(const Lab& inside, const Lab& 
     return at(tIn);
 }
 
-Lab GamutDescriptor::nearestInHuePlane(const Lab& lab) const {
-    if (contains(lab))
-        return lab;
-    const LCh p = labToLch(lab);
-    auto best = [&](double hue) {
-        const auto [lo, hi] = lightnessRange(hue);
-        double bestD = 1e300;
-        LCh bestP{p.L, 0, hue};
-        for (double L = lo; L <= hi + 1e-9; L += 0.25) {
-            const auto r = chromaRange(L, hue);
-            if (!r)
-                continue;
-            const double C = std::clamp(p.C, r->first, r->second);
-            const double d = (L - p.L) * (L - p.L) + (C - p.C) * (C - p.C);
-            if (d < bestD) {
-                bestD = d;
-                bestP = {L, C, hue};
-            }
+std::pair<double, LCh> GamutDescriptor::nearestInPlane(double L, double C, double hueDeg) const {
+    // The plane's lightness range in 0.25 L* steps, each step's chroma interval clamping C.
+    const auto [lo, hi] = lightnessRange(hueDeg);
+    double bestD = 1e300;
+    LCh bestP{L, 0, hueDeg};
+    for (double l = lo; l <= hi + 1e-9; l += 0.25) {
+        const auto r = chromaRange(l, hueDeg);
+        if (!r)
+            continue;
+        const double c = std::clamp(C, r->first, r->second);
+        const double d = (l - L) * (l - L) + (c - C) * (c - C);
+        if (d < bestD) {
+            bestD = d;
+            bestP = {l, c, hueDeg};
         }
-        return std::make_pair(bestD, bestP);
-    };
-    auto [d, q] = best(p.h);
-    if (d > 1e299) // this hue has no colours at all (dark skins): fall back to the white
-        return m_white;
+    }
+    return {bestD, bestP};
+}
+
+Lab GamutDescriptor::insideOrOnBoundary(const LCh& q) const {
+    // The plane's interpolated bounds can put the nearest point a hair outside contains()'s
+    // reading (the near-axis rule, 1e-3 of tolerance): pull it in from the white.
     Lab out = lchToLab(q);
     if (!contains(out, 1e-3)) {
         auto b = boundaryAlong(m_white, out);
@@ -464,6 +462,36 @@ Lab GamutDescriptor::nearestInHuePlane(const Lab& lab) const {
             out = *b;
     }
     return out;
+}
+
+Lab GamutDescriptor::nearestInHuePlane(const Lab& lab) const {
+    if (contains(lab))
+        return lab;
+    const LCh p = labToLch(lab);
+    const auto [d, q] = nearestInPlane(p.L, p.C, p.h);
+    if (d > 1e299) // this hue has no colours at all (dark skins): fall back to the white
+        return m_white;
+    return insideOrOnBoundary(q);
+}
+
+Lab GamutDescriptor::nearestToNeutral(double L) const {
+    const Lab neutral{L, 0, 0};
+    if (contains(neutral))
+        return neutral;
+    // Every hue plane is equally near the axis point, so the nearest colour overall is the
+    // nearest of the planes' own (at the sector centres, which the descriptor interpolates).
+    double bestD = 1e300;
+    LCh best{L, 0, 0};
+    for (int h = 0; h < kHueSectors; ++h) {
+        const auto [d, q] = nearestInPlane(L, 0, (h + 0.5) * kSector);
+        if (d < bestD) {
+            bestD = d;
+            best = q;
+        }
+    }
+    if (bestD > 1e299)
+        return m_white;
+    return insideOrOnBoundary(best);
 }
 
 bool GamutDescriptor::axisReachedAt(double L) const {

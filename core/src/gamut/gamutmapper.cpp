@@ -94,6 +94,9 @@ GamutMapper::GamutMapper(MappingStrategy strategy, const GamutDescriptor& target
             m_neutralHigh = L;
         }
     }
+    if (m_strategy == MappingStrategy::Hpminde)
+        for (int L = 0; L <= 100; ++L)
+            m_nearestToNeutral.push_back(m_target.nearestToNeutral(L));
 }
 
 double GamutMapper::sigmoidLightness(double L, double lMin, double lMax) {
@@ -152,7 +155,7 @@ Lab GamutMapper::map(const Lab& source) const {
     case MappingStrategy::Sgck:
         return guard(mapSgck(source));
     case MappingStrategy::Hpminde:
-        return guard(m_target.nearestInHuePlane(source));
+        return guard(mapHpminde(source));
     }
     return guard(source);
 }
@@ -215,6 +218,26 @@ Lab GamutMapper::mapSgck(const Lab& lab) const {
         return m_target.contains(q) ? q : *m_target.boundaryAlong(f, q);
     const double dNew = 0.9 * dr + 0.1 * dr * (d - 0.9 * dr) / (dOut - 0.9 * dr);
     return lerp(f, q, dNew / d);
+}
+
+Lab GamutMapper::mapHpminde(const Lab& lab) const {
+    if (m_target.contains(lab))
+        return lab;
+    const Lab inPlane = m_target.nearestInHuePlane(lab);
+    // Below kHpmindeNeutralChroma, and below the distance the colour moves (so that one just
+    // outside the gamut stays continuous with the untouched ones inside), blend toward the
+    // nearest colour to this lightness's neutral with a smoothstep of the chroma: the result no
+    // longer depends on a near-neutral colour's hue, and stays continuous.
+    const double C = std::hypot(lab.a, lab.b);
+    const double reach = std::min(kHpmindeNeutralChroma, deltaE76(lab, inPlane));
+    if (!(C < reach))
+        return inPlane;
+    const double s = std::clamp(lab.L, 0.0, 100.0);
+    const int i = std::min(static_cast<int>(s), 99);
+    const Lab neutral = lerp(m_nearestToNeutral[static_cast<std::size_t>(i)],
+                             m_nearestToNeutral[static_cast<std::size_t>(i + 1)], s - i);
+    const double t = C / reach;
+    return lerp(neutral, inPlane, t * t * (3 - 2 * t));
 }
 
 Lab GamutMapper::guard(const Lab& lab) const {

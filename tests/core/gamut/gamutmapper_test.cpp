@@ -50,11 +50,45 @@ TEST(GamutMapper, HpmindeLeavesInGamutColoursAndHueAlone) {
         if (g.contains(c)) {
             ++inside;
             EXPECT_LT(deltaE76(out, c), 1e-12);
-        } else if (labToLch(c).C > 5 && labToLch(out).C > 1) {
+        } else if (labToLch(c).C >= GamutMapper::kHpmindeNeutralChroma && labToLch(out).C > 1) {
             EXPECT_NEAR(std::remainder(labToLch(out).h - labToLch(c).h, 360.0), 0.0, 0.5);
         }
     }
     EXPECT_GT(inside, 10) << "some random colours are reachable";
+}
+
+TEST(GamutMapper, HpmindeDoesNotTurnAGreysNoiseIntoColour) {
+    // Dark skins' gamuts leave the neutral axis above mid lightness, and each hue plane ends at
+    // a different colour there. A light grey picked its plane by the hue of its noise, so grey
+    // shading came out as coloured speckle: mapped greys of chroma ≤ 1.5 spread 11–21 ΔE00 at
+    // L* 52–90 on Monk 08 and 10 (measured before the near-neutral blend). Now they spread no
+    // more than the greys themselves (4.2 ΔE00: chroma 1.5 at opposite hues).
+    for (const char* skin : {"monk-08", "monk-10"}) {
+        const GamutDescriptor g = GamutDescriptor::fromDevice(referenceDevice(), *findSubstrate(skin));
+        const GamutMapper m(MappingStrategy::Hpminde, g, g.white());
+        for (double L : {52.0, 68.0, 90.0}) {
+            ASSERT_FALSE(g.contains({L, 0, 0})) << skin << " L* " << L << ": the test needs a grey outside";
+            std::mt19937 rng(3);
+            std::uniform_real_distribution<double> u(0, 1);
+            std::vector<Lab> greys, mapped;
+            for (int i = 0; i < 200; ++i) {
+                greys.push_back(lchToLab({L, 1.5 * u(rng), 360 * u(rng)}));
+                mapped.push_back(m.map(greys.back()));
+            }
+            double spreadIn = 0, spreadOut = 0;
+            for (std::size_t i = 0; i < greys.size(); ++i)
+                for (std::size_t j = 0; j < i; ++j) {
+                    spreadIn = std::max(spreadIn, deltaE2000(greys[i], greys[j]));
+                    spreadOut = std::max(spreadOut, deltaE2000(mapped[i], mapped[j]));
+                }
+            EXPECT_LE(spreadOut, spreadIn) << skin << " L* " << L;
+            // …and they land on the gamut's colour nearest that grey, not on its white.
+            const Lab nearest = g.nearestToNeutral(L);
+            EXPECT_LT(deltaE2000(m.map({L, 0, 0}), nearest), 1e-6) << skin << " L* " << L;
+            EXPECT_TRUE(g.contains(nearest, 1e-3));
+            EXPECT_LT(deltaE76(nearest, Lab{L, 0, 0}), deltaE76(g.white(), Lab{L, 0, 0}) + 1e-9);
+        }
+    }
 }
 
 TEST(GamutMapper, DirectAndSgckKeepHueAndCompressLightness) {

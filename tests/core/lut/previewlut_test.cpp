@@ -100,7 +100,7 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
         {"monk-06", MappingStrategy::Direct, 0.3, 1.0, 33, 21},
         {"monk-08", MappingStrategy::Direct, 0.3, 1.0},         // grid alone 1.73
         {"monk-06", MappingStrategy::Sgck, 0.3, 1.0},           // grid alone 1.26
-        {"monk-06", MappingStrategy::Hpminde, 0.3, 1.0},        // grid alone 1.94
+        {"monk-06", MappingStrategy::Hpminde, 0.3, 1.0},        // 0.95; grid alone 1.94
         {"monk-08", MappingStrategy::Sgck, 0.3, 1.35},          // 1.24; grid alone 2.18
         {"monk-10", MappingStrategy::Sgck, 0.3, 1.45},          // 1.34; grid alone 1.54
     };
@@ -118,8 +118,8 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
 
 // The wider sweep behind the accuracy figures in docs/architecture.md: six substrates, the five
 // strategies, three images, 33³ with refinement (about 50 s). It prints one line a case and holds
-// the count of cases within the target (83 of 90 now; every light and medium skin's) and
-// the summed p99 (43.5 ΔE00 now) so that neither can get worse unnoticed.
+// the count of cases within the target (84 of 90 now; every light and medium skin's) and
+// the summed p99 (42.8 ΔE00 now) so that neither can get worse unnoticed.
 TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
     int within = 0, total = 0;
     double sumP99 = 0;
@@ -150,8 +150,8 @@ TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
     }
     std::printf("%d of %d cases within mean 0.3 / p99 1.0 dE00; p99 summed %.2f\n", within, total, sumP99);
     EXPECT_EQ(total, 90);
-    EXPECT_GE(within, 83);
-    EXPECT_LE(sumP99, 45.0);
+    EXPECT_GE(within, 84);
+    EXPECT_LE(sumP99, 44.0);
 }
 
 TEST(PreviewLut, AppliesToEightBitAndFloatImagesAlike) {

@@ -79,6 +79,9 @@ public:
     std::optional<Lab> boundaryAlong(const Lab& inside, const Lab& toward) const;
     /// The nearest in-gamut point in the same hue plane (Euclidean in L–C): HPMINDE's target.
     Lab nearestInHuePlane(const Lab& lab) const;
+    /// The in-gamut colour nearest (ΔE*ab) to the neutral (L, 0, 0): that neutral itself where
+    /// the gamut holds it. Where a hue has no meaning, this is HPMINDE's target (GamutMapper).
+    Lab nearestToNeutral(double L) const;
 
     /// A focal point for mapping at lightness L: the neutral (L, 0, 0) where the gamut holds it,
     /// else the centroid of the gamut's colours near that lightness (dark skins). Depends on L
@@ -114,6 +117,10 @@ private:
     std::vector<std::pair<double, double>> m_slabCentres; // per slab: mean a*, b* (NaN: empty)
     std::vector<bool> m_axisReached;                       // per 0.5 L*: neutral usable as focal
     bool axisReachedAt(double L) const;
+    /// The squared L–C distance to, and the point of, the nearest in-gamut point of one hue
+    /// plane to (L, C) in it (distance 1e300 where the plane is empty).
+    std::pair<double, LCh> nearestInPlane(double L, double C, double hueDeg) const;
+    Lab insideOrOnBoundary(const LCh& q) const;
     double m_lMin = 0, m_lMax = 0;
     Lab m_white;
     double m_whiteOffset = 0;

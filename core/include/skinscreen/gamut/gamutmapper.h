@@ -50,9 +50,20 @@ public:
     /// onto [lMin, lMax].
     static double sigmoidLightness(double L, double lMin, double lMax);
 
+    /// HPMINDE keeps the hue of out-of-gamut colours of at least this chroma (ΔE*ab; below it a
+    /// colour reads as a grey). Below it the hue-plane point is blended toward the gamut's
+    /// colour nearest the neutral of that lightness (GamutDescriptor::nearestToNeutral), fully
+    /// so at the axis; a colour only just outside keeps its plane. Where a skin's gamut leaves
+    /// the neutral axis (dark skins: above L* 36 on Monk 10) each hue plane ends somewhere
+    /// else, so a light grey's plane, picked by a hue it has only through noise, decided
+    /// between colours up to 14 ΔE00 apart: grey shading came out as coloured noise, and no
+    /// table could follow it. (10 instead of 5 spreads the blend wider and measured worse.)
+    static constexpr double kHpmindeNeutralChroma = 5.0;
+
 private:
     Lab mapDirect(const Lab& lab) const;
     Lab mapSgck(const Lab& lab) const;
+    Lab mapHpminde(const Lab& lab) const;
     Lab guard(const Lab& lab) const;
 
     MappingStrategy m_strategy;
@@ -62,6 +73,7 @@ private:
     // The lightness range over which the neutral axis is inside the target (focal points are
     // kept within it where it exists, so that mapping stays in the hue plane).
     double m_neutralLow = 0, m_neutralHigh = -1;
+    std::vector<Lab> m_nearestToNeutral; // HPMINDE: per source L* 0, 1, …, 100
 };
 
 } // namespace skinscreen
