@@ -30,11 +30,13 @@ struct SeparationOptions {
     int warmStarts = 1;
 
     /// The preview pipeline's settings, which the gamut's mapping core must share (what the core
-    /// calls reachable is what the pipeline reaches): two warm starts make neighbouring colours
-    /// pick the same minimum far more consistently than one (measured: LUT-vs-exact p99 halves).
+    /// calls reachable is what the pipeline reaches). One warm start: since the mapping core
+    /// keeps mapped colours reachable, a second start changed 0 and 1 of 4913 separations by
+    /// more than 0.05 ΔE00 (Monk 08, SGCK and HPMINDE, a 17³ input grid) and left every LUT
+    /// accuracy figure unchanged, at 60 % more time per colour (13.3 against 8.2 µs).
     static SeparationOptions preview() {
         SeparationOptions o;
-        o.warmStarts = 2;
+        o.warmStarts = 1;
         return o;
     }
 
