@@ -296,6 +296,9 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
                     }
             }
     }
+    for (const Cell& c : g.m_cells)
+        if (!c.empty())
+            g.m_chromaMax = std::max(g.m_chromaMax, double(c.cMax));
     // Where the neutral axis can serve as focal point, on a 0.5 L* grid (focalPoint()).
     for (int i = 0; i <= 200; ++i)
         g.m_axisReached.push_back(g.axisReachedAt(i * 0.5));
@@ -410,20 +413,40 @@ std::optional<Lab> GamutDescriptor::boundaryAlong(const Lab& inside, const Lab& 
     if (contains(toward))
         return toward;
     const double len = deltaE76(inside, toward);
-    // 1 ΔE*ab steps: half the descriptor's cell size, then bisection to 1e-9 of the segment.
-    const int steps = std::max(2, static_cast<int>(std::ceil(len / 1.0)));
     auto at = [&](double t) {
         return Lab{inside.L + t * (toward.L - inside.L), inside.a + t * (toward.a - inside.a),
                    inside.b + t * (toward.b - inside.b)};
     };
+    // Nothing outside the gamut's bounding cylinder (its L* range, its largest chroma) is
+    // inside, so the search ends where the segment leaves the cylinder: a colour far outside a
+    // dark skin's small gamut then costs a few steps instead of one per ΔE*ab of its distance
+    // (the mapping's largest cost). The cylinder is convex and holds `inside`, so the segment
+    // leaves it once, at tEnd.
+    double tEnd = 1.0;
+    const double dL = toward.L - inside.L, da = toward.a - inside.a, db = toward.b - inside.b;
+    constexpr double kSlackL = 0.01;
+    if (dL > 0)
+        tEnd = std::min(tEnd, (m_lMax + kSlackL - inside.L) / dL);
+    else if (dL < 0)
+        tEnd = std::min(tEnd, (m_lMin - kSlackL - inside.L) / dL);
+    const double A = da * da + db * db;
+    if (A > 0) { // |ab(t)|² = R² at the larger root (`inside` has |ab| ≤ R, so it is real)
+        const double R = m_chromaMax + 2e-3, B = inside.a * da + inside.b * db;
+        const double Cq = inside.a * inside.a + inside.b * inside.b - R * R;
+        tEnd = std::min(tEnd, (-B + std::sqrt(std::max(0.0, B * B - A * Cq))) / A);
+    }
+    tEnd = std::clamp(tEnd, 0.0, 1.0);
+    // 1 ΔE*ab steps: half the descriptor's cell size, then bisection to 1e-9 of the segment.
+    const int steps = std::max(2, static_cast<int>(std::ceil(len * tEnd / 1.0)));
+    const double dt = tEnd / steps;
     // The farthest crossing, not the first: a skin gamut is not star-shaped around every focal
     // point, and stopping at a dent would make the mapping jump between neighbouring colours.
-    double tIn = 0, tOut = 1.0 / steps;
+    double tIn = 0, tOut = dt;
     for (int i = 1; i <= steps; ++i) {
-        const double t = double(i) / steps;
+        const double t = i * dt;
         if (contains(at(t))) {
             tIn = t;
-            tOut = std::min(1.0, t + 1.0 / steps);
+            tOut = std::min(1.0, t + dt);
         }
     }
     for (int i = 0; i < 16; ++i) { // the 1 ΔE step shrinks to 1.5e-5 ΔE

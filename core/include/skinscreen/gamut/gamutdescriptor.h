@@ -122,6 +122,7 @@ private:
     std::pair<double, LCh> nearestInPlane(double L, double C, double hueDeg) const;
     Lab insideOrOnBoundary(const LCh& q) const;
     double m_lMin = 0, m_lMax = 0;
+    double m_chromaMax = 0; // the largest chroma bound of any cell (the core's is no larger)
     Lab m_white;
     double m_whiteOffset = 0;
     std::vector<std::pair<double, double>> m_footprint;
