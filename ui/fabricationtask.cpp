@@ -58,7 +58,9 @@ Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& r, con
         // On the calling thread: this runs inside a pool task itself, and waiting there for
         // further pool tasks (startLutBake) could starve the pool.
         const PreviewPipeline pipeline(r.device, r.substrate, r.strategy);
-        auto lut = bakeLut(pipeline, r.lutSize, cancel);
+        // Refined where this design's colours are, as the studio's preview is.
+        const LutFocus focus = LutFocus::ofImage(g, r.lutSize);
+        auto lut = bakeLut(pipeline, r.lutSize, cancel, &focus);
         if (!lut) return lut.error();
         step(0.5, FabricationText::tr("Turning colours into liftoffs"));
         maps = liftoffMapsFromDesign(g, *lut, r.device, cancel);

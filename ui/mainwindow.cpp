@@ -492,12 +492,19 @@ void MainWindow::startPreviewJob() {
     m_progress->setVisible(true);
     m_cancelButton->setVisible(true);
     if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
-        startApply(m_ctx, m_proxy != nullptr, m_proxy ? Stage::ProxyApply : Stage::FullApply);
+        if (m_proxy) // a first look through the table as it is, refined for the last design
+            startApply(m_ctx, true, Stage::ProxyApply);
+        else if (m_ctx->focus != m_design)
+            startRefocus();
+        else
+            startApply(m_ctx, false, Stage::FullApply);
         return;
     }
     const Substrate& substrate = m_substrates->substrate(m_substrateRow);
     m_ctx = PreviewContext::create(m_device, substrate, m_strategy, m_lutSize);
     m_quickCtx = PreviewContext::create(m_device, substrate, m_strategy, 17);
+    m_ctx->focus = m_design; // refined where the design's colours are
+    m_quickCtx->focus = m_design;
     if (auto it = m_gamutCache.find({m_deviceVersion, m_substrateRow}); it != m_gamutCache.end())
         m_quickCtx->skinGamut = it->second;
     if (m_whiteGamut)
@@ -507,6 +514,13 @@ void MainWindow::startPreviewJob() {
     m_statsLabel->setText(tr("Preparing %1 on %2…").arg(strategyName(m_strategy), QString::fromStdString(substrate.name)));
     m_stage = Stage::QuickBake;
     m_bake = startLutBake(m_quickCtx);
+    m_bakeWatcher.setFuture(m_bake);
+}
+
+void MainWindow::startRefocus() {
+    m_ctx = refocusedContext(*m_ctx, m_design);
+    m_stage = Stage::FullBake;
+    m_bake = startLutBake(m_ctx);
     m_bakeWatcher.setFuture(m_bake);
 }
 
@@ -568,6 +582,8 @@ void MainWindow::onApplyFinished() {
             m_stage = Stage::FullBake;
             m_bake = startLutBake(m_ctx);
             m_bakeWatcher.setFuture(m_bake);
+        } else if (m_ctxBaked && m_ctx->focus != m_design) {
+            startRefocus();
         } else {
             startApply(m_ctx, false, Stage::FullApply);
         }

@@ -73,6 +73,8 @@ public:
     /// True until the shown full-resolution prediction matches the design, skin, strategy and
     /// device.
     bool isPreviewRunning() const;
+    /// The full-size preview's settings and table (refined for the design last previewed).
+    std::shared_ptr<const PreviewContext> previewContext() const { return m_ctx; }
     /// The last finished full-resolution preview, its overlay, heat map and statistics.
     const QImage& predictedImage() const { return m_predictedImage; }
     const QImage& heatMapImage() const { return m_heatImage; }
@@ -105,6 +107,9 @@ private:
     void onBakeFinished();
     void onApplyFinished();
     void startApply(std::shared_ptr<PreviewContext> ctx, bool onProxy, Stage stage);
+    /// The LUT is baked for these settings but refined for another design: refine it for this
+    /// one (a copy; the grid is kept), then apply.
+    void startRefocus();
     void cancelPreview();
     void exportPreview();
     void exportLut();

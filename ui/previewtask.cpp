@@ -38,20 +38,32 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
                                                               ctx->options, ctx->skinGamut, ctx->whiteGamut);
         ctx->skinGamut = ctx->pipeline->sharedGamut();
         promise.setProgressValue(2);
-        QList<int> slices;
-        for (int b = 0; b < n; ++b)
-            slices.push_back(b);
-        std::atomic<int> done{0};
-        // blockingMap lets this pool thread work on slices too, so nothing waits idle.
-        QtConcurrent::blockingMap(slices, [&](int b) {
+        if (!ctx->gridBaked) {
+            QList<int> slices;
+            for (int b = 0; b < n; ++b)
+                slices.push_back(b);
+            std::atomic<int> done{0};
+            // blockingMap lets this pool thread work on slices too, so nothing waits idle.
+            QtConcurrent::blockingMap(slices, [&](int b) {
+                if (promise.isCanceled())
+                    return;
+                bakeLutSlices(ctx->lut, *ctx->pipeline, b, b + 1);
+                promise.setProgressValue(2 + ++done);
+            });
             if (promise.isCanceled())
                 return;
-            bakeLutSlices(ctx->lut, *ctx->pipeline, b, b + 1);
-            promise.setProgressValue(2 + ++done);
-        });
-        // Local refinement where the grid cannot follow the pipeline, in chunks of points.
+            ctx->gridBaked = true;
+        }
+        // Local refinement where the grid cannot follow the pipeline (and the design has
+        // colours), in chunks of points.
         constexpr std::size_t kPointsPerChunk = 256;
-        LutRefiner refiner(ctx->lut);
+        LutFocus focus;
+        LutRefiner::Options options;
+        if (ctx->focus) {
+            focus = LutFocus::ofImage(*ctx->focus, n);
+            options.focus = &focus;
+        }
+        LutRefiner refiner(ctx->lut, options);
         int progress = 2 + n;
         do {
             QList<std::size_t> chunks;
@@ -70,6 +82,12 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
         if (!promise.isCanceled())
             refiner.apply();
     });
+}
+
+std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, std::shared_ptr<const Image> design) {
+    auto ctx = std::make_shared<PreviewContext>(baked);
+    ctx->focus = std::move(design);
+    return ctx;
 }
 
 PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_ptr<const Image> design) {
@@ -96,6 +114,7 @@ PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_
 }
 
 PreviewJob computePreviewBlocking(std::shared_ptr<PreviewContext> ctx, std::shared_ptr<const Image> design) {
+    ctx->focus = design;
     startLutBake(ctx).waitForFinished();
     PreviewJob job = startLutApply(ctx, std::move(design));
     job.future.waitForFinished();

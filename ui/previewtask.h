@@ -23,6 +23,11 @@ struct PreviewContext {
     /// read-only; contexts of different LUT sizes for one setting share it.
     std::shared_ptr<PreviewPipeline> pipeline;
     PreviewLut lut;
+    /// Set once the grid is baked: a bake of a copy of this context for another design then
+    /// only redoes the refinement.
+    bool gridBaked = false;
+    /// The design the refinement concentrates on (LutFocus); none: the whole cube.
+    std::shared_ptr<const Image> focus;
     /// The substrate's and the white sheet's gamuts: reused when given, else built by the bake.
     std::shared_ptr<const GamutDescriptor> skinGamut;
     std::shared_ptr<const GamutDescriptor> whiteGamut;
@@ -32,9 +37,14 @@ struct PreviewContext {
                                                   MappingOptions options = {});
 };
 
-/// Builds the pipeline and bakes ctx->lut on the pool; progress counts blue slices, cancel()
-/// stops at the next slice.
+/// Builds the pipeline and bakes ctx->lut on the pool (the grid unless ctx->gridBaked, then
+/// the refinement for ctx->focus); progress counts blue slices and refinement chunks, cancel()
+/// stops at the next one.
 QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx);
+
+/// A copy of a baked context whose refinement is to follow `design` (bake it again to refine:
+/// only the refinement runs). The original stays as it is for whoever still reads it.
+std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, std::shared_ptr<const Image> design);
 
 struct PreviewJob {
     std::shared_ptr<const PreviewContext> context;
@@ -46,7 +56,7 @@ struct PreviewJob {
 /// Applies a baked LUT to `design` (returns at once).
 PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_ptr<const Image> design);
 
-/// Bake and apply on the pool, waiting for both (for the CLI and tests).
+/// Bake (refined for `design`) and apply on the pool, waiting for both (for the CLI and tests).
 PreviewJob computePreviewBlocking(std::shared_ptr<PreviewContext> ctx, std::shared_ptr<const Image> design);
 
 /// A copy of `design` scaled so its long side is at most `longSide` (for a fast first look).

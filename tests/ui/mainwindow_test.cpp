@@ -180,6 +180,32 @@ TEST(MainWindow, HighAccuracyPreviewUsesA65GridAndIsRemembered) {
     QSettings().clear();
 }
 
+TEST(MainWindow, ANewDesignRefinesTheTableForItsColoursWithoutRebakingTheGrid) {
+    QSettings().clear();
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("teal.png"));
+    Image teal = Image::filled(40, 30, 0.46f, 0.61f, 0.56f);
+    for (int x = 0; x < 40; ++x) // a ramp, so that it spans several cells
+        teal.pixel(x, 0)[0] = 0.3f + 0.01f * x;
+    ASSERT_TRUE(saveImage(png.toStdString(), teal, 8).ok());
+    MainWindow w;
+    ASSERT_TRUE(waitForPreview(w));
+    const auto first = w.previewContext();
+    ASSERT_TRUE(first && first->focus);
+    EXPECT_EQ(first->focus->width, sampleDesign().width) << "the first table is refined for the sample";
+    ASSERT_TRUE(w.openDesign(png));
+    ASSERT_TRUE(waitForPreview(w));
+    const auto second = w.previewContext();
+    ASSERT_NE(second, first) << "a refocused copy: whoever still reads the first keeps it";
+    ASSERT_TRUE(second->focus);
+    EXPECT_EQ(second->focus->width, 40);
+    EXPECT_EQ(second->lut.display, first->lut.display) << "the grid is kept";
+    const LutFocus focus = LutFocus::ofImage(*second->focus, second->lutSize);
+    for (std::size_t cell = 0; cell < second->lut.cellBlock.size(); ++cell)
+        if (second->lut.cellBlock[cell] >= 0)
+            EXPECT_TRUE(focus.covers(cell)) << cell;
+}
+
 TEST(PreviewTask, TheStudioBakeRefinesTheTableLikeTheCore) {
     // The pool's bake (blue slices, then the refinement's chunks on several threads) gives the
     // table the core bakes on one thread, refined cells included.
@@ -195,4 +221,37 @@ TEST(PreviewTask, TheStudioBakeRefinesTheTableLikeTheCore) {
     ASSERT_EQ(ctx->lut.blocks.size(), core.blocks.size());
     for (std::size_t i = 0; i < core.blocks.size(); ++i)
         ASSERT_NEAR(ctx->lut.blocks[i], core.blocks[i], 1e-6) << i;
+}
+
+TEST(PreviewTask, ARefocusedBakeRefinesForTheNewDesignOnTheSameGrid) {
+    const Device& device = referenceDevice();
+    const Substrate& skin = *findSubstrate("monk-10");
+    const PreviewPipeline pipe(device, skin, MappingStrategy::Sgck);
+    auto design = [](float g) {
+        Image img = Image::filled(64, 8, 0.8f, g, 0.6f);
+        for (int x = 0; x < 64; ++x)
+            for (int y = 0; y < 8; ++y) {
+                img.pixel(x, y)[0] = 0.5f + 0.5f * x / 63.f;
+                img.pixel(x, y)[2] = 0.3f + 0.08f * y;
+            }
+        return std::make_shared<const Image>(img);
+    };
+    const auto a = design(0.55f), b = design(0.75f);
+    auto ctx = PreviewContext::create(device, skin, MappingStrategy::Sgck, 33);
+    ctx->focus = a;
+    startLutBake(ctx).waitForFinished();
+    ASSERT_TRUE(ctx->gridBaked);
+    auto again = refocusedContext(*ctx, b);
+    startLutBake(again).waitForFinished();
+    for (const auto& [c, img] : {std::pair{ctx, a}, std::pair{again, b}}) {
+        const LutFocus f = LutFocus::ofImage(*img, 33);
+        const PreviewLut core = *bakeLut(pipe, 33, nullptr, &f);
+        ASSERT_GT(core.refinedCells(), 0u);
+        EXPECT_EQ(c->lut.display, core.display);
+        EXPECT_EQ(c->lut.cellBlock, core.cellBlock);
+        ASSERT_EQ(c->lut.blocks.size(), core.blocks.size());
+        for (std::size_t i = 0; i < core.blocks.size(); ++i)
+            ASSERT_NEAR(c->lut.blocks[i], core.blocks[i], 1e-6) << i;
+    }
+    EXPECT_NE(ctx->lut.cellBlock, again->lut.cellBlock) << "each design its own cells";
 }

@@ -162,6 +162,8 @@ LutRefiner::LutRefiner(PreviewLut& lut, Options options) : m_lut(lut), m_options
     if (N < 3)
         return;
     const std::size_t n = lut.nodeCount();
+    const LutFocus* focus = options.focus && options.focus->size == N ? options.focus : nullptr;
+    m_deepRefineDeltaE = focus ? options.focusDeepRefineDeltaE : options.deepRefineDeltaE;
     auto index = [N](int r, int g, int b) { return (static_cast<std::size_t>(b) * N + g) * N + r; };
     // How badly a node's two neighbours along a line predict it: linear interpolation over twice
     // the grid step. Over one step the miss is a quarter of that where the pipeline is smooth, up
@@ -199,8 +201,11 @@ LutRefiner::LutRefiner(PreviewLut& lut, Options options) : m_lut(lut), m_options
                 float worst = 0;
                 for (int k = 0; k < 8; ++k)
                     worst = std::max(worst, bend[index(r + (k & 1), g + ((k >> 1) & 1), b + (k >> 2))]);
-                if (worst > m_options.candidateDeltaE)
-                    bentCells.emplace_back(worst, static_cast<std::uint32_t>(index(r, g, b)));
+                const std::size_t cell = index(r, g, b);
+                if (focus && !focus->covers(cell))
+                    continue;
+                if (worst > (focus ? m_options.focusCandidateDeltaE : m_options.candidateDeltaE))
+                    bentCells.emplace_back(worst, static_cast<std::uint32_t>(cell));
             }
     std::stable_sort(bentCells.begin(), bentCells.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
     // Stage 1 may take 60 % of the budget; the rest is kept for the cells that halving leaves
@@ -286,7 +291,7 @@ bool LutRefiner::nextStage() {
         });
         if (!(worst > m_options.refineDeltaE))
             continue;
-        if (worst > m_options.deepRefineDeltaE)
+        if (worst > m_deepRefineDeltaE)
             deep.emplace_back(worst, m_refined.size());
         m_refined.emplace_back(cell, 2);
     }
@@ -330,13 +335,36 @@ void LutRefiner::apply() {
     }
 }
 
-Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size, const std::atomic<bool>* cancel) {
+LutFocus LutFocus::ofImage(const Image& design, int lutSize) {
+    LutFocus f;
+    f.size = lutSize;
+    if (lutSize < 2)
+        return f;
+    const int N = lutSize;
+    f.used.assign(static_cast<std::size_t>(N) * N * N, 0);
+    // The cell each pixel samples, exactly as sampleLut and the 8-bit path find it.
+    for (std::size_t i = 0; i < design.pixelCount(); ++i) {
+        const float* p = design.rgba.data() + i * 4;
+        if (!(p[3] > 0.f))
+            continue;
+        const Coord r = coord(p[0], N), g = coord(p[1], N), b = coord(p[2], N);
+        f.used[(static_cast<std::size_t>(b.i) * N + g.i) * N + r.i] = 1;
+    }
+    return f;
+}
+
+std::size_t LutFocus::cellCount() const { return static_cast<std::size_t>(std::count(used.begin(), used.end(), 1)); }
+
+Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size, const std::atomic<bool>* cancel,
+                           const LutFocus* focus) {
     if (size < 2 || size > 129)
         return makeError(ErrorCode::InvalidArgument, "LUT size must be between 2 and 129, is " + std::to_string(size));
     PreviewLut lut = PreviewLut::allocate(size, pipeline.device().inkCount());
     if (!bakeLutSlices(lut, pipeline, 0, size, cancel))
         return makeError(ErrorCode::Cancelled, "LUT bake cancelled");
-    LutRefiner refiner(lut);
+    LutRefiner::Options options;
+    options.focus = focus;
+    LutRefiner refiner(lut, options);
     do {
         if (!refiner.evaluate(pipeline, 0, refiner.pointCount(), cancel))
             return makeError(ErrorCode::Cancelled, "LUT bake cancelled");

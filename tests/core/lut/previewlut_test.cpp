@@ -77,11 +77,12 @@ PreviewLut gridOnly(PreviewLut lut) {
 } // namespace
 
 TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
-    // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00. The rows with 1.0 meet it (the comments
-    // give the grid alone, without refinement). The two rows with a larger bound do not yet and
-    // are held at what they reach now, so that they cannot get worse unnoticed: SGCK on the
-    // darkest skins maps light colours into the narrow, non-convex top of the gamut, where
-    // which colour the separation reaches changes within a fraction of a cell.
+    // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00, for the table as the preview bakes it:
+    // refined where the design's colours are (LutFocus). The comments give the grid alone and,
+    // where it misses the target, the table refined over the whole cube (as without a design):
+    // SGCK on the darkest skins maps light colours into the narrow, non-convex top of the
+    // gamut, where the pipeline bends within a fraction of a cell in more cells than the
+    // whole-cube budget reaches.
     struct Case { const char* skin; MappingStrategy strategy; double mean, p99; int size = 33; unsigned seed = 13; };
     const Case cases[] = {
         {"monk-03", MappingStrategy::Direct, 0.3, 1.0},
@@ -101,12 +102,13 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
         {"monk-08", MappingStrategy::Direct, 0.3, 1.0},         // grid alone 1.73
         {"monk-06", MappingStrategy::Sgck, 0.3, 1.0},           // grid alone 1.26
         {"monk-06", MappingStrategy::Hpminde, 0.3, 1.0},        // 0.95; grid alone 1.94
-        {"monk-08", MappingStrategy::Sgck, 0.3, 1.35},          // 1.24; grid alone 2.18
-        {"monk-10", MappingStrategy::Sgck, 0.3, 1.45},          // 1.34; grid alone 1.54
+        {"monk-08", MappingStrategy::Sgck, 0.3, 1.0},           // whole cube 1.24; grid alone 2.18
+        {"monk-10", MappingStrategy::Sgck, 0.3, 1.0},           // whole cube 1.34; grid alone 1.54
     };
     for (const Case& k : cases) {
         const PreviewPipeline pipe(referenceDevice(), *findSubstrate(k.skin), k.strategy);
-        auto lut = bakeLut(pipe, k.size);
+        const LutFocus focus = LutFocus::ofImage(realLookingImage(96, 64, k.seed), k.size);
+        auto lut = bakeLut(pipe, k.size, nullptr, &focus);
         ASSERT_TRUE(lut.ok());
         const auto [mean, p99, max] = measureLut(pipe, *lut, k.seed);
         std::printf("LUT %d^3 vs exact, %s/%s, image %u: mean %.3f, p99 %.3f, max %.3f dE00\n", k.size, k.skin,
@@ -117,12 +119,23 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
 }
 
 // The wider sweep behind the accuracy figures in docs/architecture.md: six substrates, the five
-// strategies, three images, 33³ with refinement (about 50 s). It prints one line a case and holds
-// the count of cases within the issue's target (84 of 90 now; every light and medium skin's) and
-// the summed p99 (42.8 ΔE00 now) so that neither can get worse unnoticed.
+// strategies, three images, 33³ (about 70 s). Each case twice: refined for the image, as the
+// studio, `skinscreen preview` and job preparation bake it, which must meet the issue's target in
+// every case (p99 summed 23.3 now); and refined over the whole cube, as without a design (84 of 90
+// within now, every light and medium skin's; p99 summed 42.8), held so that neither can get worse
+// unnoticed.
 TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
     int within = 0, total = 0;
-    double sumP99 = 0;
+    double sumP99 = 0, focusedSumP99 = 0;
+    auto refine = [](PreviewLut& lut, const PreviewPipeline& pipe, const LutFocus* focus) {
+        LutRefiner::Options o;
+        o.focus = focus;
+        LutRefiner r(lut, o);
+        do
+            ASSERT_TRUE(r.evaluate(pipe, 0, r.pointCount()));
+        while (r.nextStage());
+        r.apply();
+    };
     const std::pair<const char*, bool> skins[] = {{"white-silicone", false}, {"monk-01", false}, {"monk-03", false},
                                                   {"monk-06", true},         {"monk-08", true},  {"monk-10", true}};
     for (const auto& [skin, dark] : skins) {
@@ -132,10 +145,19 @@ TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
                                    MappingStrategy::Sgck, MappingStrategy::Hpminde}) {
             const PreviewPipeline pipe(referenceDevice(), *findSubstrate(skin), st, {},
                                        st == MappingStrategy::Morph ? nullptr : gamut);
-            auto lut = bakeLut(pipe, 33);
-            ASSERT_TRUE(lut.ok());
+            PreviewLut grid = PreviewLut::allocate(33, pipe.device().inkCount());
+            ASSERT_TRUE(bakeLutSlices(grid, pipe, 0, 33));
+            PreviewLut whole = grid;
+            refine(whole, pipe, nullptr);
             for (unsigned seed : {13u, 7u, 21u}) {
-                const auto [mean, p99, max] = measureLut(pipe, *lut, seed);
+                const LutFocus focus = LutFocus::ofImage(realLookingImage(96, 64, seed), 33);
+                PreviewLut focused = grid;
+                refine(focused, pipe, &focus);
+                const LutAccuracy f = measureLut(pipe, focused, seed);
+                EXPECT_LE(f.mean, 0.3) << skin << " " << toString(st) << " " << seed << ", refined for the image";
+                EXPECT_LE(f.p99, 1.0) << skin << " " << toString(st) << " " << seed << ", refined for the image";
+                focusedSumP99 += f.p99;
+                const auto [mean, p99, max] = measureLut(pipe, whole, seed);
                 const bool ok = mean <= 0.3 && p99 <= 1.0;
                 EXPECT_LE(mean, 0.3) << skin << " " << toString(st) << " " << seed;
                 if (!dark)
@@ -143,15 +165,51 @@ TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
                 within += ok ? 1 : 0;
                 ++total;
                 sumP99 += p99;
-                std::printf("%-14s %-8s image %2u: mean %.3f p99 %.3f max %.3f%s\n", skin, toString(st).c_str(),
-                            seed, mean, p99, max, ok ? "" : "  (above target)");
+                std::printf("%-14s %-8s image %2u: for the image mean %.3f p99 %.3f max %.3f; whole cube mean %.3f p99 %.3f max %.3f%s\n",
+                            skin, toString(st).c_str(), seed, f.mean, f.p99, f.max, mean, p99, max,
+                            ok ? "" : "  (above target)");
             }
         }
     }
-    std::printf("%d of %d cases within mean 0.3 / p99 1.0 dE00; p99 summed %.2f\n", within, total, sumP99);
+    std::printf("refined for the image: p99 summed %.2f; whole cube: %d of %d cases within mean 0.3 / p99 1.0 dE00, p99 summed %.2f\n",
+                focusedSumP99, within, total, sumP99);
     EXPECT_EQ(total, 90);
+    EXPECT_LE(focusedSumP99, 25.0);
     EXPECT_GE(within, 84);
     EXPECT_LE(sumP99, 44.0);
+}
+
+TEST(PreviewLut, AFocusRefinesOnlyTheCellsTheDesignUses) {
+    const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-08"), MappingStrategy::Sgck);
+    // The footprint is the cell each pixel samples: 1.0 falls in the last cell, as in sampleLut;
+    // transparent pixels do not count.
+    Image tiny = Image::filled(2, 1, 1.f, 0.5f, 0.f, 1.f);
+    tiny.pixel(1, 0)[3] = 0.f;
+    const LutFocus f = LutFocus::ofImage(tiny, 33);
+    EXPECT_EQ(f.cellCount(), 1u);
+    EXPECT_TRUE(f.covers((std::size_t(0) * 33 + 16) * 33 + 31));
+    EXPECT_EQ(LutFocus::ofImage(Image::filled(4, 4, 0.3f, 0.6f, 0.9f, 0.f), 33).cellCount(), 0u);
+
+    const Image a = realLookingImage(96, 64, 13), b = realLookingImage(96, 64, 21);
+    const LutFocus fa = LutFocus::ofImage(a, 33), fb = LutFocus::ofImage(b, 33);
+    const PreviewLut la = *bakeLut(pipe, 33, nullptr, &fa), lb = *bakeLut(pipe, 33, nullptr, &fb);
+    const PreviewLut whole = *bakeLut(pipe, 33);
+    ASSERT_GT(la.refinedCells(), 50u);
+    ASSERT_GT(lb.refinedCells(), 50u);
+    std::size_t onlyInB = 0;
+    for (std::size_t cell = 0; cell < la.nodeCount(); ++cell) {
+        if (la.cellBlock[cell] >= 0)
+            EXPECT_TRUE(fa.covers(cell)) << cell;
+        if (lb.cellBlock[cell] >= 0) {
+            EXPECT_TRUE(fb.covers(cell)) << cell;
+            onlyInB += la.cellBlock[cell] < 0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(onlyInB, 10u) << "another design, other cells";
+    // The grid is the same; only the refinement moved, and it pays off on its own design.
+    EXPECT_EQ(la.display, whole.display);
+    EXPECT_LT(measureLut(pipe, la, 13).p99, measureLut(pipe, whole, 13).p99 - 0.2);
+    EXPECT_LE(measureLut(pipe, la, 13).p99, 1.0);
 }
 
 TEST(PreviewLut, AppliesToEightBitAndFloatImagesAlike) {

@@ -57,6 +57,17 @@ struct PreviewLut {
     std::size_t refinedCells() const { return blockInfo.size(); }
 };
 
+/// The grid cells a design's colours fall in: its footprint in the RGB cube, for a LUT of one
+/// size. The refinement then spends its evaluations where the design is (LutRefiner::Options).
+/// Transparent pixels show the bare skin and do not count.
+struct LutFocus {
+    int size = 0;
+    std::vector<std::uint8_t> used; ///< per cell, named by its lowest node: 1 where a pixel falls
+    static LutFocus ofImage(const Image& design, int lutSize);
+    bool covers(std::size_t cell) const { return cell < used.size() && used[cell] != 0; }
+    std::size_t cellCount() const;
+};
+
 /// Bakes the nodes with blue index in [bBegin, bEnd). False if cancelled.
 bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin, int bEnd,
                    const std::atomic<bool>* cancel = nullptr);
@@ -71,6 +82,8 @@ bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin,
 /// The stages stop at `pointBudget` evaluations, which bounds the bake time.
 /// Use: LutRefiner r(lut); do r.evaluate(pipeline, 0, r.pointCount()); while (r.nextStage());
 ///      r.apply();
+struct LutFocus;
+
 class LutRefiner {
 public:
     struct Options {
@@ -82,6 +95,14 @@ public:
         /// (BM_LutBake_TwoThreads; a refined point costs about twice a grid node, being where
         /// the mapping and the separation work hardest).
         double pointBudget = 0.3;
+        /// With a design's footprint (LutFocus), only the cells its colours fall in are
+        /// candidates, from a bend of focusCandidateDeltaE, and they are split in 4 beyond
+        /// focusDeepRefineDeltaE: the budget the whole cube would share goes to the few hundred
+        /// cells a design uses (measured on Monk 08 and 10: every SGCK and HPMINDE case within
+        /// p99 1.0 ΔE00, against 6 of 12 refining the whole cube).
+        const LutFocus* focus = nullptr;
+        double focusCandidateDeltaE = 0.5;
+        double focusDeepRefineDeltaE = 1.0;
     };
     static constexpr int kMaxSplit = 4;
 
@@ -121,12 +142,14 @@ private:
     std::vector<float> m_values; ///< blockStride() floats per point
     std::size_t m_stageBegin = 0;
     std::size_t m_budget = 0;
+    double m_deepRefineDeltaE = 0;
     std::unordered_map<std::uint64_t, std::uint32_t> m_pointOf;
 };
 
-/// The whole table, refinement included, on the calling thread. size in [2, 129].
+/// The whole table, refinement included, on the calling thread. size in [2, 129]. With a
+/// `focus` (of the same size), the refinement goes where that design's colours are.
 Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size = 33,
-                           const std::atomic<bool>* cancel = nullptr);
+                           const std::atomic<bool>* cancel = nullptr, const LutFocus* focus = nullptr);
 
 struct LutSample {
     float r, g, b;  ///< predicted display colour
