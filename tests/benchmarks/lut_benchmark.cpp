@@ -1,6 +1,7 @@
 // Preview LUT: applying a baked 33³ table to a 12-megapixel RGB8 image (target ≥ 100 Mpixel/s
 // per core), beside LittleCMS 2 applying an equivalent 33³ device link; and baking the table on
-// 2 cores (target ≤ 0.5 s). Run: build/default/tests/skinscreen_benchmarks --benchmark_filter=Lut
+// 2 cores (target ≤ 0.5 s), and refining it for a new design. Run:
+// build/default/tests/skinscreen_benchmarks --benchmark_filter=Lut
 #include <skinscreen/library/library.h>
 #include <skinscreen/lut/previewlut.h>
 
@@ -94,6 +95,25 @@ void BM_LittleCmsDeviceLink33_12MP(benchmark::State& state) {
     state.counters["Mpixel_per_s"] = benchmark::Counter(double(kPixels) * state.iterations() / 1e6, benchmark::Counter::kIsRate);
 }
 
+// The refinement's two stages on two workers, in interleaved chunks of points as on the studio's
+// thread pool.
+void refineOnTwoThreads(PreviewLut& lut, const PreviewPipeline& pipe, const LutFocus* focus) {
+    LutRefiner::Options options;
+    options.focus = focus;
+    LutRefiner refiner(lut, options);
+    do {
+        constexpr std::size_t kChunk = 256;
+        auto refine = [&](std::size_t first) {
+            for (std::size_t p = first * kChunk; p < refiner.pointCount(); p += 2 * kChunk)
+                refiner.evaluate(pipe, p, p + kChunk);
+        };
+        std::thread r0(refine, 0), r1(refine, 1);
+        r0.join();
+        r1.join();
+    } while (refiner.nextStage());
+    refiner.apply();
+}
+
 // state.range(0): strategy; state.range(1): LUT size (17 = the studio's first look, 33);
 // state.range(2): 0 Monk 05, 1 Monk 08 (a dark skin, where the refinement has most to do).
 void BM_LutBake_TwoThreads(benchmark::State& state) {
@@ -113,23 +133,53 @@ void BM_LutBake_TwoThreads(benchmark::State& state) {
         std::thread t0(work, 0), t1(work, 1);
         t0.join();
         t1.join();
-        LutRefiner refiner(lut);
-        do {
-            constexpr std::size_t kChunk = 256;
-            auto refine = [&](std::size_t first) {
-                for (std::size_t p = first * kChunk; p < refiner.pointCount(); p += 2 * kChunk)
-                    refiner.evaluate(pipe, p, p + kChunk);
-            };
-            std::thread r0(refine, 0), r1(refine, 1);
-            r0.join();
-            r1.join();
-        } while (refiner.nextStage());
-        refiner.apply();
+        refineOnTwoThreads(lut, pipe, nullptr);
         refined = lut.refinedCells();
         benchmark::DoNotOptimize(lut.display.data());
     }
     state.counters["refined_cells"] = double(refined);
     state.SetLabel(toString(strategy) + " on " + skin);
+}
+
+// What a new design costs once the grid is baked (the studio keeps it): the design's footprint
+// over a 12 MP image and the refinement for it, on two threads. state.range(0): strategy, on
+// Monk 08.
+void BM_LutRefocus12MP_TwoThreads(benchmark::State& state) {
+    const auto strategy = static_cast<MappingStrategy>(state.range(0));
+    const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-08"), strategy);
+    PreviewLut grid = PreviewLut::allocate(33, pipe.device().inkCount());
+    bakeLutSlices(grid, pipe, 0, 33);
+    static const Image design = [] {
+        const auto& bytes = image12mp();
+        Image img = Image::filled(4000, 3000, 0, 0, 0, 1);
+        for (std::size_t i = 0; i < kPixels; ++i)
+            for (int c = 0; c < 3; ++c)
+                img.rgba[i * 4 + c] = bytes[i * 3 + c] / 255.f;
+        return img;
+    }();
+    std::size_t refined = 0, footprint = 0;
+    for (auto _ : state) {
+        PreviewLut lut = grid;
+        const LutFocus focus = LutFocus::ofImage(design, 33);
+        refineOnTwoThreads(lut, pipe, &focus);
+        refined = lut.refinedCells();
+        footprint = focus.cellCount();
+        benchmark::DoNotOptimize(lut.blocks.data());
+    }
+    state.counters["footprint_cells"] = double(footprint);
+    state.counters["refined_cells"] = double(refined);
+    state.SetLabel(toString(strategy) + " on monk-08");
+}
+
+void BM_LutFocus12MP(benchmark::State& state) {
+    const auto& bytes = image12mp();
+    Image img = Image::filled(4000, 3000, 0, 0, 0, 1);
+    for (std::size_t i = 0; i < kPixels; ++i)
+        for (int c = 0; c < 3; ++c)
+            img.rgba[i * 4 + c] = bytes[i * 3 + c] / 255.f;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(LutFocus::ofImage(img, 33).used.data());
+    state.counters["Mpixel_per_s"] = benchmark::Counter(double(kPixels) * state.iterations() / 1e6, benchmark::Counter::kIsRate);
 }
 
 void BM_PipelineBuild(benchmark::State& state) {
@@ -149,4 +199,9 @@ BENCHMARK(BM_LutBake_TwoThreads)
     ->Args({static_cast<int>(MappingStrategy::Direct), 33, 1})
     ->Args({static_cast<int>(MappingStrategy::Hpminde), 33, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_LutRefocus12MP_TwoThreads)
+    ->Arg(static_cast<int>(MappingStrategy::Sgck))
+    ->Arg(static_cast<int>(MappingStrategy::Hpminde))
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_LutFocus12MP)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_PipelineBuild)->Unit(benchmark::kMillisecond)->Iterations(3);
