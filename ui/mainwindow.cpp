@@ -504,7 +504,7 @@ void MainWindow::startPreviewJob() {
     m_ctx = PreviewContext::create(m_device, substrate, m_strategy, m_lutSize);
     m_quickCtx = PreviewContext::create(m_device, substrate, m_strategy, 17);
     m_ctx->focus = m_design; // refined where the design's colours are
-    m_quickCtx->focus = m_design;
+    m_quickCtx->focus = m_proxy ? m_proxy : m_design; // what the first look is applied to
     if (auto it = m_gamutCache.find({m_deviceVersion, m_substrateRow}); it != m_gamutCache.end())
         m_quickCtx->skinGamut = it->second;
     if (m_whiteGamut)

@@ -10,7 +10,8 @@
 // gamut that light colours are compressed into), the table is refined locally (LutRefiner):
 // cells where the grid misses the pipeline are split in 2 or 4 per axis and their sub-nodes
 // evaluated exactly, so the table there is as accurate as a 2 or 4 times finer grid at a
-// fraction of its cost. Refined cells hold every channel but the liftoffs (nothing samples
+// fraction of its cost; where the preview knows its design, only in the cells the design's colours
+// fall in (LutFocus). Refined cells hold every channel but the liftoffs (nothing samples
 // those; jobs take concentrations). A refined cell's faces are exact, so where it meets an
 // unrefined cell the two can differ by what the unrefined cell's interpolation misses on that
 // face: small, as that cell's neighbourhood showed no bend worth refining (or the budget ran
@@ -82,8 +83,6 @@ bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin,
 /// The stages stop at `pointBudget` evaluations, which bounds the bake time.
 /// Use: LutRefiner r(lut); do r.evaluate(pipeline, 0, r.pointCount()); while (r.nextStage());
 ///      r.apply();
-struct LutFocus;
-
 class LutRefiner {
 public:
     struct Options {
@@ -99,7 +98,8 @@ public:
         /// candidates, from a bend of focusCandidateDeltaE, and they are split in 4 beyond
         /// focusDeepRefineDeltaE: the budget the whole cube would share goes to the few hundred
         /// cells a design uses (measured on Monk 08 and 10: every SGCK and HPMINDE case within
-        /// p99 1.0 ΔE00, against 6 of 12 refining the whole cube).
+        /// p99 1.0 ΔE00, against 6 of 12 refining the whole cube). Read by the constructor only;
+        /// a footprint of another LUT size is ignored (the whole cube is refined).
         const LutFocus* focus = nullptr;
         double focusCandidateDeltaE = 0.5;
         double focusDeepRefineDeltaE = 1.0;
