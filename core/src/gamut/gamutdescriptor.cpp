@@ -349,6 +349,11 @@ std::pair<double, double> GamutDescriptor::lightnessRange(double hueDeg) const {
 
 std::optional<std::pair<double, double>> GamutDescriptor::chromaRange(double L, double hueDeg) const {
     const auto [lo, hi] = lightnessRange(hueDeg);
+    return chromaRangeWithin(L, hueDeg, lo, hi);
+}
+
+std::optional<std::pair<double, double>> GamutDescriptor::chromaRangeWithin(double L, double hueDeg, double lo,
+                                                                             double hi) const {
     if (!(L >= lo - 1e-9 && L <= hi + 1e-9))
         return std::nullopt;
     const double x = wrapHue(hueDeg) / kSector - 0.5;
@@ -424,13 +429,14 @@ std::optional<Lab> GamutDescriptor::boundaryAlong(const Lab& inside, const Lab& 
     // leaves it once, at tEnd.
     double tEnd = 1.0;
     const double dL = toward.L - inside.L, da = toward.a - inside.a, db = toward.b - inside.b;
-    constexpr double kSlackL = 0.01;
+    constexpr double kSlackL = 0.01; // L*: float rounding of the per-sector lightness extents
     if (dL > 0)
         tEnd = std::min(tEnd, (m_lMax + kSlackL - inside.L) / dL);
     else if (dL < 0)
         tEnd = std::min(tEnd, (m_lMin - kSlackL - inside.L) / dL);
     const double A = da * da + db * db;
     if (A > 0) { // |ab(t)|² = R² at the larger root (`inside` has |ab| ≤ R, so it is real)
+        // C*: above the largest cell bound plus contains()'s largest tolerance (1e-3).
         const double R = m_chromaMax + 2e-3, B = inside.a * da + inside.b * db;
         const double Cq = inside.a * inside.a + inside.b * inside.b - R * R;
         tEnd = std::min(tEnd, (-B + std::sqrt(std::max(0.0, B * B - A * Cq))) / A);
@@ -462,7 +468,7 @@ std::pair<double, LCh> GamutDescriptor::nearestInPlane(double L, double C, doubl
     double bestD = 1e300;
     LCh bestP{L, 0, hueDeg};
     for (double l = lo; l <= hi + 1e-9; l += 0.25) {
-        const auto r = chromaRange(l, hueDeg);
+        const auto r = chromaRangeWithin(l, hueDeg, lo, hi);
         if (!r)
             continue;
         const double c = std::clamp(C, r->first, r->second);

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-#include <unordered_map>
 
 namespace skinscreen {
 namespace {
@@ -50,6 +49,16 @@ inline Coord coord(float v, int size) {
     const float x = std::clamp(std::isfinite(v) ? v : 0.f, 0.f, 1.f) * float(size - 1);
     const int i = std::min(static_cast<int>(x), size - 2);
     return {i, x - float(i)};
+}
+
+// The cell an encoded sRGB colour samples (named by its lowest node) and where in it.
+struct CellPos {
+    std::size_t cell;
+    float fr, fg, fb;
+};
+inline CellPos locate(float r, float g, float b, int size) {
+    const Coord cr = coord(r, size), cg = coord(g, size), cb = coord(b, size);
+    return {(static_cast<std::size_t>(cb.i) * size + cg.i) * size + cr.i, cr.f, cg.f, cb.f};
 }
 
 } // namespace
@@ -198,12 +207,12 @@ LutRefiner::LutRefiner(PreviewLut& lut, Options options) : m_lut(lut), m_options
     for (int b = 0; b < C; ++b)
         for (int g = 0; g < C; ++g)
             for (int r = 0; r < C; ++r) {
-                float worst = 0;
-                for (int k = 0; k < 8; ++k)
-                    worst = std::max(worst, bend[index(r + (k & 1), g + ((k >> 1) & 1), b + (k >> 2))]);
                 const std::size_t cell = index(r, g, b);
                 if (focus && !focus->covers(cell))
                     continue;
+                float worst = 0;
+                for (int k = 0; k < 8; ++k)
+                    worst = std::max(worst, bend[index(r + (k & 1), g + ((k >> 1) & 1), b + (k >> 2))]);
                 if (worst > (focus ? m_options.focusCandidateDeltaE : m_options.candidateDeltaE))
                     bentCells.emplace_back(worst, static_cast<std::uint32_t>(cell));
             }
@@ -347,8 +356,7 @@ LutFocus LutFocus::ofImage(const Image& design, int lutSize) {
         const float* p = design.rgba.data() + i * 4;
         if (!(p[3] > 0.f))
             continue;
-        const Coord r = coord(p[0], N), g = coord(p[1], N), b = coord(p[2], N);
-        f.used[(static_cast<std::size_t>(b.i) * N + g.i) * N + r.i] = 1;
+        f.used[locate(p[0], p[1], p[2], N).cell] = 1;
     }
     return f;
 }
@@ -374,21 +382,18 @@ Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size, const std:
 }
 
 LutSample sampleLut(const PreviewLut& lut, float r, float g, float b) {
-    const int N = lut.size;
-    const Coord cr = coord(r, N), cg = coord(g, N), cb = coord(b, N);
-    const std::size_t i = (static_cast<std::size_t>(cb.i) * N + cg.i) * N + cr.i;
+    const CellPos c = locate(r, g, b, lut.size);
     float v[5];
-    if (!sampleBlock(lut, i, cr.f, cg.f, cb.f, 0, 5, v))
-        interpolateGridCell(lut, i, cr.f, cg.f, cb.f, v, 5);
+    if (!sampleBlock(lut, c.cell, c.fr, c.fg, c.fb, 0, 5, v))
+        interpolateGridCell(lut, c.cell, c.fr, c.fg, c.fb, v, 5);
     return {v[0], v[1], v[2], v[3], v[4]};
 }
 
 void sampleLutConcentrations(const PreviewLut& lut, float r, float g, float b, float* out) {
     const int N = lut.size;
-    const Coord cr = coord(r, N), cg = coord(g, N), cb = coord(b, N);
-    const std::size_t i = (static_cast<std::size_t>(cb.i) * N + cg.i) * N + cr.i;
-    if (!sampleBlock(lut, i, cr.f, cg.f, cb.f, 5, lut.inks, out))
-        tetraN(lut.concentrations.data() + i * lut.inks, lut.inks, 1, N, N * N, cr.f, cg.f, cb.f, out, lut.inks);
+    const CellPos c = locate(r, g, b, N);
+    if (!sampleBlock(lut, c.cell, c.fr, c.fg, c.fb, 5, lut.inks, out))
+        tetraN(lut.concentrations.data() + c.cell * lut.inks, lut.inks, 1, N, N * N, c.fr, c.fg, c.fb, out, lut.inks);
 }
 
 void applyLutRgb8(const PreviewLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,

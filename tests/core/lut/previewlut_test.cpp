@@ -208,8 +208,9 @@ TEST(PreviewLut, AFocusRefinesOnlyTheCellsTheDesignUses) {
     EXPECT_GT(onlyInB, 10u) << "another design, other cells";
     // The grid is the same; only the refinement moved, and it pays off on its own design.
     EXPECT_EQ(la.display, whole.display);
-    EXPECT_LT(measureLut(pipe, la, 13).p99, measureLut(pipe, whole, 13).p99 - 0.2);
-    EXPECT_LE(measureLut(pipe, la, 13).p99, 1.0);
+    const double focusedP99 = measureLut(pipe, la, 13).p99;
+    EXPECT_LT(focusedP99, measureLut(pipe, whole, 13).p99 - 0.2);
+    EXPECT_LE(focusedP99, 1.0);
 }
 
 TEST(PreviewLut, AppliesToEightBitAndFloatImagesAlike) {

@@ -64,7 +64,6 @@ public:
     void buildMappingCore(const Separator& separator, double tolerance = kCoreToleranceDeltaE);
     static constexpr double kCoreToleranceDeltaE = 0.3; ///< ΔE*ab between a cell's point and its separation
 
-
     /// Whether a colour is inside, with `chromaTolerance` of slack (ΔE*ab) on the chroma bounds.
     bool contains(const Lab& lab, double chromaTolerance = 1e-6) const;
     /// The chroma interval [Cmin, Cmax] at lightness L and hue (degrees); nullopt where empty.
@@ -117,6 +116,8 @@ private:
     std::vector<std::pair<double, double>> m_slabCentres; // per slab: mean a*, b* (NaN: empty)
     std::vector<bool> m_axisReached;                       // per 0.5 L*: neutral usable as focal
     bool axisReachedAt(double L) const;
+    /// chromaRange() with the hue's lightness range [lo, hi] already known.
+    std::optional<std::pair<double, double>> chromaRangeWithin(double L, double hueDeg, double lo, double hi) const;
     /// The squared L–C distance to, and the point of, the nearest in-gamut point of one hue
     /// plane to (L, C) in it (distance 1e300 where the plane is empty).
     std::pair<double, LCh> nearestInPlane(double L, double C, double hueDeg) const;

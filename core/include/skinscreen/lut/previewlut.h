@@ -96,7 +96,7 @@ public:
         double pointBudget = 0.3;
         /// With a design's footprint (LutFocus), only the cells its colours fall in are
         /// candidates, from a bend of focusCandidateDeltaE, and they are split in 4 beyond
-        /// focusDeepRefineDeltaE: the budget the whole cube would share goes to the few hundred
+        /// focusDeepRefineDeltaE (both ΔE00, like the three above): the budget the whole cube would share goes to the few hundred
         /// cells a design uses (measured on Monk 08 and 10: every SGCK and HPMINDE case within
         /// p99 1.0 ΔE00, against 6 of 12 refining the whole cube). Read by the constructor only;
         /// a footprint of another LUT size is ignored (the whole cube is refined).
