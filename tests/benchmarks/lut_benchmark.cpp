@@ -42,6 +42,19 @@ const std::vector<std::uint8_t>& image12mp() {
     return img;
 }
 
+// The same 12 MP image as a design (float RGBA), for the footprint and the refocus.
+const Image& design12mp() {
+    static const Image img = [] {
+        const auto& bytes = image12mp();
+        Image d = Image::filled(4000, 3000, 0, 0, 0, 1);
+        for (std::size_t i = 0; i < kPixels; ++i)
+            for (int c = 0; c < 3; ++c)
+                d.rgba[i * 4 + c] = bytes[i * 3 + c] / 255.f;
+        return d;
+    }();
+    return img;
+}
+
 void BM_LutApplyRgb8_12MP(benchmark::State& state) {
     const PreviewLut& lut = sharedLut();
     const auto& src = image12mp();
@@ -149,14 +162,7 @@ void BM_LutRefocus12MP_TwoThreads(benchmark::State& state) {
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-08"), strategy);
     PreviewLut grid = PreviewLut::allocate(33, pipe.device().inkCount());
     bakeLutSlices(grid, pipe, 0, 33);
-    static const Image design = [] {
-        const auto& bytes = image12mp();
-        Image img = Image::filled(4000, 3000, 0, 0, 0, 1);
-        for (std::size_t i = 0; i < kPixels; ++i)
-            for (int c = 0; c < 3; ++c)
-                img.rgba[i * 4 + c] = bytes[i * 3 + c] / 255.f;
-        return img;
-    }();
+    const Image& design = design12mp();
     std::size_t refined = 0, footprint = 0;
     for (auto _ : state) {
         PreviewLut lut = grid;
@@ -172,11 +178,7 @@ void BM_LutRefocus12MP_TwoThreads(benchmark::State& state) {
 }
 
 void BM_LutFocus12MP(benchmark::State& state) {
-    const auto& bytes = image12mp();
-    Image img = Image::filled(4000, 3000, 0, 0, 0, 1);
-    for (std::size_t i = 0; i < kPixels; ++i)
-        for (int c = 0; c < 3; ++c)
-            img.rgba[i * 4 + c] = bytes[i * 3 + c] / 255.f;
+    const Image& img = design12mp();
     for (auto _ : state)
         benchmark::DoNotOptimize(LutFocus::ofImage(img, 33).used.data());
     state.counters["Mpixel_per_s"] = benchmark::Counter(double(kPixels) * state.iterations() / 1e6, benchmark::Counter::kIsRate);
