@@ -8,6 +8,7 @@
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/io/cgats.h>
 #include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
 

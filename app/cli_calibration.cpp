@@ -7,7 +7,7 @@
 #include <skinscreen/calibration/fit.h>
 #include <skinscreen/calibration/virtuallab.h>
 #include <skinscreen/colorimetry/cie.h>
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
 

@@ -5,7 +5,7 @@
 #include <designloader.h>
 #include <fabricationtask.h>
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 
 #include <QJsonArray>

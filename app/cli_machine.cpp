@@ -4,7 +4,7 @@
 
 #include <grblworker.h>
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 
 #include <QCoreApplication>
 #include <QEventLoop>

@@ -1,6 +1,7 @@
 # skinscreen::core — every model and algorithm, no Qt (style.md).
 add_library(skinscreen_core
     src/common/embedded.cpp
+    src/common/numbers.cpp
     src/spectral/spectrum.cpp
     src/spectral/upsampling.cpp
     src/colorimetry/color.cpp
@@ -10,6 +11,7 @@ add_library(skinscreen_core
     src/km/mixer.cpp
     src/separation/separator.cpp
     src/io/csv.cpp
+    src/io/files.cpp
     src/io/cgats.cpp
     src/io/image.cpp
     src/io/materialio.cpp
@@ -25,6 +27,7 @@ add_library(skinscreen_core
     src/fabrication/fabrication.cpp
     src/fabrication/gcode.cpp
     src/fabrication/job.cpp
+    src/project/project.cpp
     src/machine/grbl.cpp
     src/machine/jobrunner.cpp
 )

@@ -10,7 +10,7 @@ PACKAGES=(
     libeigen3-dev libceres-dev nlohmann-json3-dev
     libopenimageio-dev openimageio-tools libopencolorio-dev liblcms2-dev
     libgtest-dev libgmock-dev libbenchmark-dev
-    xvfb xauth
+    xvfb xauth locales
 )
 
 missing=()
@@ -20,14 +20,23 @@ for p in "${PACKAGES[@]}"; do
     fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-    echo "install-deps: all ${#PACKAGES[@]} packages present"
-    exit 0
-fi
-
-echo "install-deps: installing ${missing[*]}"
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+
+if [ ${#missing[@]} -eq 0 ]; then
+    echo "install-deps: all ${#PACKAGES[@]} packages present"
+else
+    echo "install-deps: installing ${missing[*]}"
+    $SUDO apt-get update -q
+    $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# The locale tests write every file, G-code and serial line under a German and a French locale
+# (both write "0,5") and compare the bytes with the C locale's.
+for loc in de_DE fr_FR; do
+    if ! locale -a 2>/dev/null | grep -qix "$loc.utf-\?8"; then
+        echo "install-deps: generating the $loc.UTF-8 locale"
+        $SUDO localedef -i "$loc" -f UTF-8 "$loc.UTF-8"
+    fi
+done

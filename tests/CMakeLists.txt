@@ -8,6 +8,7 @@ if(SKINSCREEN_BUILD_TESTS)
     target_link_libraries(grbl_emulator PUBLIC skinscreen::core util)
 
     add_executable(core_tests
+        core/common/locale_test.cpp
         core/colorimetry/ciede2000_test.cpp
         core/colorimetry/colorimeter_test.cpp
         core/spectral/spectrum_test.cpp
@@ -30,6 +31,7 @@ if(SKINSCREEN_BUILD_TESTS)
     target_link_libraries(core_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main
                           OpenImageIO::OpenImageIO PkgConfig::LCMS2 PkgConfig::OpenColorIO
                           nlohmann_json::nlohmann_json)
+    target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(core_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")
     gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 

@@ -3,7 +3,7 @@
 #include "calibrationplots.h"
 
 #include <skinscreen/calibration/virtuallab.h>
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
 

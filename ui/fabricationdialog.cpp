@@ -1,6 +1,6 @@
 #include "fabricationdialog.h"
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 
 #include <QCheckBox>
 #include <QComboBox>

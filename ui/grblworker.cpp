@@ -1,6 +1,6 @@
 #include "grblworker.h"
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 
 #include <QDateTime>
 #include <QFileInfo>
@@ -376,10 +376,8 @@ void GrblWorker::stopSequenceStep(const Reply* r) {
         if ((r && r->kind == Reply::Kind::Status) || m_stopClock.elapsed() > 1000) {
             const double safeZ = m_job ? (m_job->heightMap ? m_job->heightMap->maxZ() : 0.0) + m_job->profile.safeHeightMm
                                        : MachineProfile{}.safeHeightMm;
-            char z[48];
-            std::snprintf(z, sizeof z, "G0 Z%.3f", safeZ);
             m_manualInFlight += 3;
-            for (const std::string& l : {std::string("$X"), std::string("G21 G90"), std::string(z)}) writeLine(l);
+            for (const std::string& l : {std::string("$X"), std::string("G21 G90"), grbl::raiseLine(safeZ)}) writeLine(l);
             m_stop = Stop::Raising;
             m_stopClock.restart();
         }
@@ -417,10 +415,8 @@ void GrblWorker::finishStop() {
 
 void GrblWorker::jog(double dx, double dy, double dz, double feed) {
     if (jobActive() || m_link != Link::Ready) return;
-    char b[96];
-    std::snprintf(b, sizeof b, "$J=G21 G91 X%.3f Y%.3f Z%.3f F%.0f", dx, dy, dz, feed);
     ++m_manualInFlight;
-    writeLine(b);
+    writeLine(grbl::jogLine(dx, dy, dz, feed));
 }
 
 void GrblWorker::jogCancel() { write(QByteArray(1, grbl::rt::kJogCancel)); }

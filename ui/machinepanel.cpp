@@ -2,7 +2,7 @@
 
 #include "fabricationtask.h"
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

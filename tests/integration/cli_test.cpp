@@ -26,8 +26,14 @@ struct CliRun {
     QString out, err;
 };
 
-CliRun cli(const QStringList& args) {
+CliRun cli(const QStringList& args, const QString& lcAll = QString()) {
     QProcess p;
+    if (!lcAll.isEmpty()) {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("LC_ALL"), lcAll);
+        env.insert(QStringLiteral("LANG"), lcAll);
+        p.setProcessEnvironment(env);
+    }
     p.start(QStringLiteral(SKINSCREEN_CLI), args);
     p.waitForFinished(120000);
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
@@ -35,6 +41,11 @@ CliRun cli(const QStringList& args) {
 }
 
 QString data(const char* name) { return QStringLiteral(SKINSCREEN_TEST_DATA "/") + QLatin1String(name); }
+
+QByteArray fileBytes(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
 
 } // namespace
 
@@ -316,4 +327,48 @@ TEST(Cli, SendStreamsAJobStopsOnCtrlCAndResumes) {
     const CliRun bad = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QStringLiteral("/dev/nonexistent-tty")});
     EXPECT_EQ(bad.code, 1);
     EXPECT_TRUE(bad.err.contains(QStringLiteral("nonexistent"))) << bad.err.toStdString();
+}
+
+// The defect: on a German desktop `gcode` stopped at "G4 P0,50" and `preview --lut` wrote
+// "0,286592". Every file the CLI writes must be byte-identical under de_DE, fr_FR and C.
+TEST(Cli, FilesAreTheSameOnGermanAndFrenchDesktops) {
+    QTemporaryDir dir;
+    const QString fish = QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg");
+    const QString profile = dir.filePath(QStringLiteral("profile.json"));
+    {
+        const CliRun r = cli({QStringLiteral("machine-profile"), QStringLiteral("-o"), profile});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        QByteArray text = fileBytes(profile);
+        ASSERT_TRUE(text.contains("\"gun_spin_up_s\": 0.5")) << text.toStdString(); // the "G4 P0,50"
+    }
+    auto outputs = [&](const QString& locale) {
+        const QString sub = dir.filePath(locale.isEmpty() ? QStringLiteral("C") : locale);
+        QDir().mkpath(sub);
+        const QString job = sub + QStringLiteral("/fish.job.json"), nc = sub + QStringLiteral("/fish.nc");
+        const QString cube = sub + QStringLiteral("/fish.cube"), probe = sub + QStringLiteral("/probe.nc");
+        const CliRun g = cli({QStringLiteral("gcode"), fish, QStringLiteral("--width-mm"), QStringLiteral("12.5"),
+                              QStringLiteral("--x-mm"), QStringLiteral("10.25"), QStringLiteral("--profile"), profile,
+                              QStringLiteral("--substrate"), QStringLiteral("monk-05"), QStringLiteral("-o"), job,
+                              QStringLiteral("--nc"), nc},
+                             locale);
+        EXPECT_EQ(g.code, 0) << locale.toStdString() << ": " << g.err.toStdString();
+        const CliRun p = cli({QStringLiteral("preview"), fish, QStringLiteral("-o"), sub + QStringLiteral("/p.png"),
+                              QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--lut"), cube},
+                             locale);
+        EXPECT_EQ(p.code, 0) << locale.toStdString() << ": " << p.err.toStdString();
+        const CliRun pg = cli({QStringLiteral("probe-grid"), QStringLiteral("--width-mm"), QStringLiteral("10.5"),
+                               QStringLiteral("--height-mm"), QStringLiteral("7.25"), QStringLiteral("-o"), probe},
+                              locale);
+        EXPECT_EQ(pg.code, 0) << locale.toStdString() << ": " << pg.err.toStdString();
+        return std::vector<QByteArray>{fileBytes(job), fileBytes(nc), fileBytes(cube), fileBytes(probe)};
+    };
+    const auto reference = outputs(QString());
+    for (const QByteArray& b : reference)
+        ASSERT_FALSE(b.isEmpty());
+    EXPECT_TRUE(reference[1].contains("G4 P0.50"));
+    for (const char* loc : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+        const auto got = outputs(QString::fromLatin1(loc));
+        for (std::size_t i = 0; i < reference.size(); ++i)
+            EXPECT_TRUE(got[i] == reference[i]) << loc << ": output " << i << " differs";
+    }
 }

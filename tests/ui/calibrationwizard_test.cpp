@@ -2,7 +2,7 @@
 #include <mainwindow.h>
 
 #include <skinscreen/calibration/virtuallab.h>
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 
 #include <QApplication>

@@ -2,7 +2,7 @@
 #include <machinepanel.h>
 #include <mainwindow.h>
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 
 #include <QSignalSpy>
 #include <QTemporaryDir>

@@ -3,7 +3,7 @@
 #include <machinepanel.h>
 #include <ptygrbl.h>
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/machine/jobrunner.h>
 
 #include <QSignalSpy>

@@ -1,5 +1,6 @@
 #include <skinscreen/calibration/target.h>
 
+#include <skinscreen/common/numbers.h>
 #include <skinscreen/common/text.h>
 
 #include <cmath>
@@ -89,11 +90,7 @@ CalibrationTarget emptyTarget(TargetKind kind, const Device& prior, const Target
     return t;
 }
 
-std::string formatMm(double mm) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%.2f", mm);
-    return buf;
-}
+std::string formatMm(double mm) { return formatFixed(mm, 2); }
 
 } // namespace
 

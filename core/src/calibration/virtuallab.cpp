@@ -1,5 +1,6 @@
 #include <skinscreen/calibration/virtuallab.h>
 
+#include <skinscreen/common/numbers.h>
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/km/mixing.h>
 #include <skinscreen/library/library.h>
@@ -105,14 +106,11 @@ std::string measurementsToCgats(const CalibrationTarget& t, const SpectralMeasur
     for (int b = 0; b < Spectrum::kBands; ++b)
         os << " SPECTRAL_NM" << static_cast<int>(SpectralGrid::wavelengthNm(b));
     os << "\nEND_DATA_FORMAT\nNUMBER_OF_SETS " << m.samples.size() << "\nBEGIN_DATA\n";
-    char buf[32];
     for (const SpectralSample& s : m.samples) {
         const TargetPatch* p = t.find(s.id);
         os << s.id << " \"" << (p ? p->label : s.id) << "\"";
-        for (int b = 0; b < Spectrum::kBands; ++b) {
-            std::snprintf(buf, sizeof buf, " %.5f", s.reflectance[b]);
-            os << buf;
-        }
+        for (int b = 0; b < Spectrum::kBands; ++b)
+            os << ' ' << formatFixed(s.reflectance[b], 5);
         os << '\n';
     }
     os << "END_DATA\n";

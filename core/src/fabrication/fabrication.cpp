@@ -1,5 +1,7 @@
 #include <skinscreen/fabrication/fabrication.h>
 
+#include <skinscreen/common/numbers.h>
+
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/io/csv.h>
 #include <skinscreen/km/mixing.h>
@@ -271,10 +273,28 @@ Result<HeightMap> HeightMap::fromProbeReports(std::string_view log, std::string_
         ++line;
         const std::size_t at = l.find("[PRB:");
         if (at == std::string_view::npos) continue;
-        double x, y, z;
+        // [PRB:x,y,z:ok], read in the C locale whatever the desktop's.
+        const std::string_view body = l.substr(at + 5);
+        const std::size_t colon = body.find(':'), close = body.find(']');
+        std::optional<double> xyz[3];
         int ok = 0;
-        if (std::sscanf(std::string(l.substr(at)).c_str(), "[PRB:%lf,%lf,%lf:%d]", &x, &y, &z, &ok) != 4)
+        bool wellFormed = colon != std::string_view::npos && close != std::string_view::npos && colon < close;
+        if (wellFormed) {
+            const std::string_view nums = body.substr(0, colon), flag = body.substr(colon + 1, close - colon - 1);
+            std::size_t from = 0;
+            for (int k = 0; k < 3 && wellFormed; ++k) {
+                const std::size_t comma = k < 2 ? nums.find(',', from) : nums.size();
+                wellFormed = comma != std::string_view::npos;
+                if (wellFormed) xyz[k] = parseNumber(nums.substr(from, comma - from));
+                wellFormed = wellFormed && xyz[k].has_value();
+                from = comma + 1;
+            }
+            wellFormed = wellFormed && (flag == "0" || flag == "1");
+            ok = flag == "1";
+        }
+        if (!wellFormed)
             return makeError(ErrorCode::ParseError, std::string(source) + ":" + std::to_string(line) + ": malformed probe report");
+        const double x = *xyz[0], y = *xyz[1], z = *xyz[2];
         if (ok != 1)
             return makeError(ErrorCode::ParseError, std::string(source) + ":" + std::to_string(line) +
                                                         ": the probe did not touch the surface there; check the probe and the grid");
@@ -286,18 +306,14 @@ Result<HeightMap> HeightMap::fromProbeReports(std::string_view log, std::string_
 std::vector<std::string> probeGridGcode(double x0, double y0, double width, double height, int nx, int ny,
                                         const MachineProfile& profile, double probeDepthMm) {
     std::vector<std::string> g = {"(Skin-Screen surface probe grid)", "G21 G90 G94", "M5"};
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "G0 Z%.3f", profile.safeHeightMm);
-    g.push_back(buf);
+    const std::string safe = "G0 Z" + formatFixed(profile.safeHeightMm, 3);
+    g.push_back(safe);
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             const double x = x0 + (nx > 1 ? width * i / (nx - 1) : 0), y = y0 + (ny > 1 ? height * j / (ny - 1) : 0);
-            std::snprintf(buf, sizeof buf, "G0 X%.3f Y%.3f", x, y);
-            g.push_back(buf);
-            std::snprintf(buf, sizeof buf, "G38.2 Z%.3f F%.0f", -probeDepthMm, std::min(60.0, profile.zFeedMmPerMin));
-            g.push_back(buf);
-            std::snprintf(buf, sizeof buf, "G0 Z%.3f", profile.safeHeightMm);
-            g.push_back(buf);
+            g.push_back("G0 X" + formatFixed(x, 3) + " Y" + formatFixed(y, 3));
+            g.push_back("G38.2 Z" + formatFixed(-probeDepthMm, 3) + " F" + formatFixed(std::min(60.0, profile.zFeedMmPerMin), 0));
+            g.push_back(safe);
         }
     return g;
 }

@@ -1,5 +1,7 @@
 #include <skinscreen/fabrication/gcode.h>
 
+#include <skinscreen/common/numbers.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -22,11 +24,7 @@ std::string formatMm(double v) {
     return std::string(buf, e);
 }
 
-std::string formatSeconds(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-    return buf;
-}
+std::string formatSeconds(double v) { return formatFixed(v, 2); }
 
 namespace {
 
@@ -91,9 +89,7 @@ InkProgram gcodeForInk(const InkToolpath& path, const MachineProfile& profile, c
         if (Y != sy) line += (line.empty() ? "Y" : " Y") + Y;
         if (Z != sz) line += (line.empty() ? "Z" : " Z") + Z;
         if (!rapid && m.feed != feed) {
-            char f[24];
-            std::snprintf(f, sizeof f, "%.0f", m.feed);
-            line += (line.empty() ? "F" : " F") + std::string(f);
+            line += (line.empty() ? "F" : " F") + formatFixed(m.feed, 0);
             feed = m.feed;
         }
         if (line.empty() || line == "G0" || line == "G1") continue; // no motion

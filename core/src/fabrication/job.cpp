@@ -1,6 +1,6 @@
 #include <skinscreen/fabrication/job.h>
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -1,6 +1,6 @@
 #include <skinscreen/io/cgats.h>
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/io/files.h>
 
 #include <algorithm>
 #include <cctype>

@@ -1,6 +1,7 @@
 #include <skinscreen/io/materialio.h>
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/common/numbers.h>
+#include <skinscreen/io/files.h>
 
 #include <nlohmann/json.hpp>
 
@@ -152,11 +153,9 @@ struct Reader {
 json spectrumJson(const Spectrum& s) {
     json a = json::array();
     for (int b = 0; b < Spectrum::kBands; ++b) {
-        // 9 significant digits keep files readable and round-trip within 1e-9.
-        std::ostringstream os;
-        os.precision(9);
-        os << s[b];
-        a.push_back(std::stod(os.str()));
+        // 9 significant digits keep files readable and round-trip within 1e-9 (std::stod would
+        // read "0.123" as 0 on a desktop whose locale writes "0,123").
+        a.push_back(*parseNumber(formatSignificant(s[b], 9)));
     }
     return a;
 }

@@ -1,6 +1,7 @@
 #include <skinscreen/lut/previewlut.h>
 
-#include <skinscreen/io/csv.h>
+#include <skinscreen/common/numbers.h>
+#include <skinscreen/io/files.h>
 
 #include <algorithm>
 #include <cmath>
@@ -573,12 +574,9 @@ Status writeCubeFile(const std::string& path, const PreviewLut& lut, const std::
     std::string t = title;
     std::replace(t.begin(), t.end(), '"', '\'');
     os << "TITLE \"" << t << "\"\nLUT_3D_SIZE " << lut.size << "\nDOMAIN_MIN 0 0 0\nDOMAIN_MAX 1 1 1\n";
-    char line[64];
-    for (std::size_t i = 0; i < lut.nodeCount(); ++i) {
-        std::snprintf(line, sizeof line, "%.6f %.6f %.6f\n", lut.display[i * 3], lut.display[i * 3 + 1],
-                      lut.display[i * 3 + 2]);
-        os << line;
-    }
+    for (std::size_t i = 0; i < lut.nodeCount(); ++i)
+        os << formatFixed(lut.display[i * 3], 6) << ' ' << formatFixed(lut.display[i * 3 + 1], 6) << ' '
+           << formatFixed(lut.display[i * 3 + 2], 6) << '\n';
     return writeFileAtomically(path, os.str());
 }
 

@@ -1,5 +1,6 @@
 #include <skinscreen/machine/grbl.h>
 
+#include <skinscreen/common/numbers.h>
 #include <skinscreen/common/text.h>
 
 #include <charconv>
@@ -275,6 +276,13 @@ std::vector<std::string> LineSplitter::feed(std::string_view bytes) {
         }
     }
     return lines;
+}
+
+std::string raiseLine(double zMm) { return "G0 Z" + formatFixed(zMm, 3); }
+
+std::string jogLine(double dxMm, double dyMm, double dzMm, double feedMmPerMin) {
+    return "$J=G21 G91 X" + formatFixed(dxMm, 3) + " Y" + formatFixed(dyMm, 3) + " Z" + formatFixed(dzMm, 3) + " F" +
+           formatFixed(feedMmPerMin, 0);
 }
 
 bool writesEeprom(std::string_view line) {

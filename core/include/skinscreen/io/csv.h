@@ -26,11 +26,4 @@ struct CsvTable {
 /// are empty or start with '#' are skipped. `source` names the file in error messages.
 Result<CsvTable> parseNumericCsv(std::string_view text, std::string_view source);
 
-/// Reads a whole file into a string; the error says which file and why.
-Result<std::string> readTextFile(const std::string& path, std::size_t maxBytes = 256u << 20);
-
-/// Writes `contents` to `path` atomically: to a temporary file beside it, then renamed over it,
-/// so a failure never leaves a half-written file.
-Status writeFileAtomically(const std::string& path, std::string_view contents);
-
 } // namespace skinscreen

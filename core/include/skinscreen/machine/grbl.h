@@ -81,6 +81,11 @@ private:
     std::size_t m_garbage = 0;
 };
 
+/// The lines the studio sends by itself, outside a job's G-code (numbers in the C locale,
+/// whatever the desktop's): a rapid raise to machine height `zMm`, and a relative jog.
+std::string raiseLine(double zMm);
+std::string jogLine(double dxMm, double dyMm, double dzMm, double feedMmPerMin);
+
 /// Whether a line writes GRBL's EEPROM ($x=, $N, $RST, $I=, G10 L2/L20, G28.1, G30.1) and so
 /// must be sent alone, after everything before it is acknowledged (GRBL's documentation: EEPROM
 /// writes stall the serial receive).

@@ -1,0 +1,87 @@
+#pragma once
+// A studio project (`*.skinscreen`): everything an artist edits, in one versioned JSON file
+// (docs/file-formats.md). The design is embedded (its file's bytes, base64) or linked (its path
+// and the SHA-1 of its bytes, checked on open); skin, device, strategy, LUT size, placement on
+// the bed and machine profile are stored in full, so that a project opened elsewhere gives the
+// same preview and the same job.
+//
+//   {"format": "skinscreen.project", "version": 1, "generator": "...",
+//    "design": {"storage": "embedded"|"linked"|"sample", "file_name", "path", "sha1",
+//               "data_base64"},
+//    "substrate": "monk-05", "user_substrates": [{substrate}], "device": {device},
+//    "strategy": "direct", "lut_size": 33,
+//    "placement": {"width_mm", "x_mm", "y_mm"}, "profile": {machine profile}}
+
+#include <skinscreen/common/result.h>
+#include <skinscreen/fabrication/fabrication.h>
+#include <skinscreen/gamut/gamutmapper.h>
+#include <skinscreen/km/device.h>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skinscreen {
+
+inline constexpr int kProjectFormatVersion = 1;
+inline constexpr const char* kProjectSuffix = ".skinscreen";
+/// Projects larger than this are refused before parsing (a design embeds at most 64 MB).
+inline constexpr std::size_t kMaxProjectBytes = std::size_t(160) << 20;
+
+struct ProjectDesign {
+    enum class Storage {
+        Sample,   ///< the bundled sample design; nothing stored
+        Embedded, ///< the file's bytes are in the project
+        Linked,   ///< only the path and the hash; the file is read on open
+    };
+    Storage storage = Storage::Sample;
+    std::string fileName; ///< the original file's name, e.g. "fish.svg": its suffix picks the loader
+    std::string path;     ///< where it was loaded from (absolute); for Linked the file to read
+    std::string sha1;     ///< SHA-1 of the file's bytes (hex), empty for the sample
+    std::string bytes;    ///< the file's bytes (Embedded only)
+
+    bool operator==(const ProjectDesign&) const = default;
+};
+
+struct Project {
+    ProjectDesign design;
+    std::string substrateId;                 ///< a library id or one of userSubstrates
+    std::vector<Substrate> userSubstrates;   ///< measured, fitted or photo-picked skins
+    Device device;
+    MappingStrategy strategy = MappingStrategy::Direct;
+    int lutSize = 33;                        ///< 33 or 65
+    Placement placement;
+    MachineProfile profile;
+
+    /// The chosen substrate: from userSubstrates, else the library; nullptr when neither has it.
+    const Substrate* substrate() const;
+};
+
+/// A new project for a design file's bytes (embedded), with the defaults of a new studio window.
+Project newProject(std::string fileName, std::string path, std::string bytes);
+
+std::string projectToJson(const Project& project);
+/// Refuses other formats, newer versions, unknown ids and malformed members with a message
+/// that names the file and the member.
+Result<Project> parseProjectJson(std::string_view text, std::string_view source);
+/// Written atomically (temporary file, then rename): never half a project.
+Status saveProjectFile(const std::string& path, const Project& project);
+Result<Project> loadProjectFile(const std::string& path);
+
+/// The design file's bytes: embedded ones as stored; linked ones read from `design.path` (or,
+/// when that is gone, from beside the project), with `changed` set when their hash is not the
+/// one recorded. A missing linked file is an error that says where it was expected.
+Result<std::string> projectDesignBytes(const Project& project, const std::string& projectPath,
+                                       bool* changed = nullptr);
+
+/// SHA-1 of bytes, in hex (OpenImageIO's).
+std::string sha1Hex(std::string_view bytes);
+
+/// Base64 (RFC 4648, with padding). Decoding refuses anything but the alphabet, padding and
+/// line breaks.
+std::string base64Encode(std::string_view bytes);
+Result<std::string> base64Decode(std::string_view text);
+
+std::string toString(ProjectDesign::Storage storage);
+
+} // namespace skinscreen

@@ -1,0 +1,227 @@
+#include <skinscreen/project/project.h>
+
+#include <skinscreen/fabrication/job.h>
+#include <skinscreen/io/files.h>
+#include <skinscreen/io/materialio.h>
+#include <skinscreen/library/library.h>
+
+#include <OpenImageIO/hash.h>
+#include <OpenImageIO/strutil.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+
+namespace skinscreen {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kFormat = "skinscreen.project";
+
+std::optional<ProjectDesign::Storage> parseStorage(const std::string& s) {
+    if (s == "sample") return ProjectDesign::Storage::Sample;
+    if (s == "embedded") return ProjectDesign::Storage::Embedded;
+    if (s == "linked") return ProjectDesign::Storage::Linked;
+    return std::nullopt;
+}
+
+// Embeds a document written by another of the core's writers as a JSON member.
+json member(const std::string& text) { return json::parse(text); }
+
+bool isSha1Hex(const std::string& s) {
+    return s.size() == 40 && s.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+} // namespace
+
+std::string toString(ProjectDesign::Storage s) {
+    switch (s) {
+    case ProjectDesign::Storage::Sample: return "sample";
+    case ProjectDesign::Storage::Embedded: return "embedded";
+    case ProjectDesign::Storage::Linked: return "linked";
+    }
+    return "sample";
+}
+
+const Substrate* Project::substrate() const {
+    for (const Substrate& s : userSubstrates)
+        if (s.id == substrateId) return &s;
+    return findSubstrate(substrateId);
+}
+
+Project newProject(std::string fileName, std::string path, std::string bytes) {
+    Project p;
+    p.design.storage = ProjectDesign::Storage::Embedded;
+    p.design.fileName = std::move(fileName);
+    p.design.path = std::move(path);
+    p.design.sha1 = sha1Hex(bytes);
+    p.design.bytes = std::move(bytes);
+    p.substrateId = kDefaultSubstrateId;
+    p.device = referenceDevice();
+    return p;
+}
+
+std::string sha1Hex(std::string_view bytes) {
+    std::string hex = OIIO::SHA1::digest(bytes.data(), bytes.size());
+    for (char& c : hex) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return hex;
+}
+
+std::string base64Encode(std::string_view bytes) { return OIIO::Strutil::base64_encode(bytes); }
+
+// Hand-written: OpenImageIO (already linked) encodes base64 but has no decoder, and a project
+// must refuse a damaged member instead of decoding garbage.
+Result<std::string> base64Decode(std::string_view text) {
+    std::array<int, 256> value;
+    value.fill(-1);
+    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (int i = 0; i < 64; ++i) value[static_cast<unsigned char>(alphabet[i])] = i;
+    std::string out;
+    out.reserve(text.size() / 4 * 3);
+    unsigned buffer = 0;
+    int bits = 0, padding = 0;
+    std::size_t symbols = 0;
+    for (char ch : text) {
+        if (ch == '\n' || ch == '\r') continue;
+        if (ch == '=') {
+            ++padding;
+            ++symbols;
+            continue;
+        }
+        const int v = value[static_cast<unsigned char>(ch)];
+        if (v < 0 || padding > 0)
+            return makeError(ErrorCode::ParseError, "base64 data holds a character that is not base64");
+        buffer = (buffer << 6) | unsigned(v);
+        bits += 6;
+        ++symbols;
+        if (bits >= 8) {
+            bits -= 8;
+            out.push_back(static_cast<char>((buffer >> bits) & 0xFF));
+        }
+    }
+    if (symbols % 4 != 0 || padding > 2)
+        return makeError(ErrorCode::ParseError, "base64 data is truncated");
+    return out;
+}
+
+std::string projectToJson(const Project& p) {
+    json design = {{"storage", toString(p.design.storage)}, {"file_name", p.design.fileName},
+                   {"path", p.design.path}, {"sha1", p.design.sha1}};
+    if (p.design.storage == ProjectDesign::Storage::Embedded) design["data_base64"] = base64Encode(p.design.bytes);
+    json users = json::array();
+    for (const Substrate& s : p.userSubstrates) users.push_back(member(substrateToJson(s)));
+    json d = {{"format", kFormat},
+              {"version", kProjectFormatVersion},
+              {"generator", "Skin-Screen Studio"},
+              {"design", design},
+              {"substrate", p.substrateId},
+              {"user_substrates", users},
+              {"device", member(deviceToJson(p.device))},
+              {"strategy", toString(p.strategy)},
+              {"lut_size", p.lutSize},
+              {"placement", {{"width_mm", p.placement.widthMm}, {"x_mm", p.placement.xMm}, {"y_mm", p.placement.yMm}}},
+              {"profile", member(machineProfileToJson(p.profile))}};
+    return d.dump(1) + "\n";
+}
+
+Result<Project> parseProjectJson(std::string_view text, std::string_view source) {
+    const std::string src(source);
+    auto fail = [&](const std::string& what) { return makeError(ErrorCode::ParseError, src + ": " + what); };
+    if (text.size() > kMaxProjectBytes) return makeError(ErrorCode::TooLarge, src + ": larger than any project the studio writes");
+    json d;
+    try {
+        d = json::parse(text);
+    } catch (const json::parse_error& e) {
+        return fail(std::string("not a project: the JSON is malformed or truncated (") + e.what() + ")");
+    }
+    if (!d.is_object() || d.value("format", std::string()) != kFormat)
+        return fail("not a Skin-Screen project (format skinscreen.project)");
+    if (!d.contains("version") || !d.at("version").is_number_integer())
+        return fail("the project has no version");
+    if (const int v = d.at("version").get<int>(); v > kProjectFormatVersion)
+        return makeError(ErrorCode::Unsupported, src + ": the project was written by a newer Skin-Screen Studio (format version " +
+                                                     std::to_string(v) + "); update the studio to open it");
+    else if (v < 1)
+        return fail("version " + std::to_string(v) + " is not a project version");
+    Project p;
+    try {
+        const json& ds = d.at("design");
+        const auto storage = parseStorage(ds.at("storage").get<std::string>());
+        if (!storage) return fail("design.storage must be sample, embedded or linked");
+        p.design.storage = *storage;
+        p.design.fileName = ds.at("file_name").get<std::string>();
+        p.design.path = ds.at("path").get<std::string>();
+        p.design.sha1 = ds.at("sha1").get<std::string>();
+        if (p.design.storage != ProjectDesign::Storage::Sample && !isSha1Hex(p.design.sha1))
+            return fail("design.sha1 is not a SHA-1 in hex");
+        if (p.design.storage == ProjectDesign::Storage::Embedded) {
+            auto bytes = base64Decode(ds.at("data_base64").get<std::string>());
+            if (!bytes) return fail("design.data_base64: " + bytes.error().message);
+            if (sha1Hex(*bytes) != p.design.sha1)
+                return fail("the embedded design is damaged (its SHA-1 is not the one recorded)");
+            p.design.bytes = std::move(bytes).value();
+        }
+        for (std::size_t i = 0; i < d.at("user_substrates").size(); ++i) {
+            auto s = parseSubstrateJson(d.at("user_substrates").at(i).dump(), src + ": user_substrates[" + std::to_string(i) + "]");
+            if (!s) return s.error();
+            p.userSubstrates.push_back(std::move(s).value());
+        }
+        p.substrateId = d.at("substrate").get<std::string>();
+        auto device = parseDeviceJson(d.at("device").dump(), src + ": device");
+        if (!device) return device.error();
+        p.device = std::move(device).value();
+        const auto strategy = parseMappingStrategy(d.at("strategy").get<std::string>());
+        if (!strategy) return fail("strategy '" + d.at("strategy").get<std::string>() + "' is not one the studio knows");
+        p.strategy = *strategy;
+        p.lutSize = d.at("lut_size").get<int>();
+        const json& pl = d.at("placement");
+        p.placement = {pl.at("width_mm").get<double>(), pl.at("x_mm").get<double>(), pl.at("y_mm").get<double>()};
+        auto profile = parseMachineProfileJson(d.at("profile").dump(), src + ": profile");
+        if (!profile) return profile.error();
+        p.profile = std::move(profile).value();
+    } catch (const json::exception& e) {
+        return fail(std::string("a member is missing or has the wrong type (") + e.what() + ")");
+    }
+    if (p.lutSize != 33 && p.lutSize != 65) return fail("lut_size must be 33 or 65, is " + std::to_string(p.lutSize));
+    if (!(std::isfinite(p.placement.widthMm) && p.placement.widthMm > 0 && std::isfinite(p.placement.xMm) &&
+          std::isfinite(p.placement.yMm)))
+        return fail("placement: the width must be a positive number of mm and x, y finite");
+    if (!p.substrate()) return fail("the skin '" + p.substrateId + "' is neither in the library nor in the project");
+    return p;
+}
+
+Status saveProjectFile(const std::string& path, const Project& project) {
+    return writeFileAtomically(path, projectToJson(project));
+}
+
+Result<Project> loadProjectFile(const std::string& path) {
+    auto text = readTextFile(path, kMaxProjectBytes);
+    if (!text) return text.error();
+    return parseProjectJson(*text, path);
+}
+
+Result<std::string> projectDesignBytes(const Project& project, const std::string& projectPath, bool* changed) {
+    if (changed) *changed = false;
+    const ProjectDesign& d = project.design;
+    if (d.storage == ProjectDesign::Storage::Embedded) return d.bytes;
+    if (d.storage == ProjectDesign::Storage::Sample)
+        return makeError(ErrorCode::InvalidArgument, "the project uses the bundled sample design");
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    std::string where = d.path;
+    if (!fs::exists(where, ec)) { // moved together with the project?
+        const fs::path beside = fs::path(projectPath).parent_path() / d.fileName;
+        if (!d.fileName.empty() && fs::exists(beside, ec)) where = beside.string();
+    }
+    if (!fs::exists(where, ec))
+        return makeError(ErrorCode::IoError, "the linked design '" + d.fileName + "' is missing: it was at " + d.path +
+                                                 ". Put it back, or open the design and save the project again");
+    auto bytes = readTextFile(where, std::size_t(64) << 20);
+    if (!bytes) return bytes.error();
+    if (changed) *changed = sha1Hex(*bytes) != d.sha1;
+    return bytes;
+}
+
+} // namespace skinscreen
