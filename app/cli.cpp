@@ -134,13 +134,9 @@ int cmdSubstrates(const QStringList& args) {
     return 0;
 }
 
-std::optional<MappingStrategy> strategyOption(const QCommandLineParser& p) {
-    return parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
-}
-
 int cmdPreview(const QStringList& args) {
     QCommandLineParser p;
-    p.addPositionalArgument(QStringLiteral("IN"), QStringLiteral("Design image (PNG, JPEG, TIFF, PSD, EXR, SVG)."));
+    p.addPositionalArgument(QStringLiteral("IN"), QStringLiteral("Design image (PNG, JPEG, TIFF, PSD, EXR, SVG) or project (.skinscreen: its design and settings, unless an option overrides them)."));
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("Predicted image to write (.png, .tif)."), QStringLiteral("OUT")});
     p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id (see 'skinscreen substrates') or substrate JSON file. Default: %1.").arg(QLatin1String(kDefaultSubstrateId)), QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
     p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
@@ -164,29 +160,29 @@ int cmdPreview(const QStringList& args) {
     const int bits = p.value(QStringLiteral("bits")).toInt(&okBits);
     if (!okBits || (bits != 8 && bits != 16))
         return fail(QStringLiteral("--bits must be 8 or 16"));
-    const auto lutSizeOpt = lutSizeOption(p);
+    const QString in = p.positionalArguments().front();
+    auto input = loadDesignInput(in);
+    if (!input)
+        return fail(input.error());
+    const auto lutSizeOpt = lutSizeFor(p, *input);
     if (!lutSizeOpt)
         return 1;
     const int lutSize = *lutSizeOpt;
-    const auto strategy = strategyOption(p);
+    const auto strategy = strategyFor(p, *input);
     if (!strategy)
         return fail(QStringLiteral("unknown --strategy '%1' (use direct, adapted, morph, sgck, hpminde or none)")
                         .arg(p.value(QStringLiteral("strategy"))));
-    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
+    auto device = deviceFor(p, *input);
     if (!device)
         return fail(device.error());
-    auto substrate = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
+    auto substrate = substrateFor(p, *input);
     if (!substrate)
         return fail(substrate.error());
-    const QString in = p.positionalArguments().front();
-    ImageInfo info;
-    auto design = ui::loadDesign(in, &info);
-    if (!design)
-        return fail(design.error());
+    const ImageInfo& info = input->info;
     MappingOptions options;
     options.knee = p.isSet(QStringLiteral("knee"));
     auto ctx = ui::PreviewContext::create(*device, *substrate, *strategy, lutSize, options);
-    auto designPtr = std::make_shared<const Image>(std::move(design).value());
+    auto designPtr = std::make_shared<const Image>(std::move(input->design));
     const ui::PreviewJob job = ui::computePreviewBlocking(ctx, designPtr);
     const PreviewStats stats = job.future.result();
     const QString outPath = p.value(QStringLiteral("output"));
@@ -327,6 +323,7 @@ const std::vector<Command>& commands() {
         {"send", "stream a job to a GRBL controller (--port), with ink pauses, Ctrl-C stop and resume", cmdSend},
         {"machine-profile", "print the default machine profile JSON (for gcode --profile)", cmdMachineProfile},
         {"probe-grid", "an opt-in surface probe program (G38.2) for a height map", cmdProbeGrid},
+        {"project", "new DESIGN -o FILE.skinscreen, show FILE: studio projects on the command line", cmdProject},
         {"make-library", "regenerate the reference device and substrate library files", cmdMakeLibrary},
     };
     return cmds;

@@ -17,8 +17,8 @@ namespace skinscreen::app {
 
 int cmdGcode(const QStringList& args) {
     QCommandLineParser p;
-    p.addPositionalArgument(QStringLiteral("IN"), QStringLiteral("The design (PNG, JPEG, TIFF, PSD, SVG…), or with --functional-ink a mask."));
-    p.addOption({QStringLiteral("width-mm"), QStringLiteral("Physical width of the design; its height follows the aspect."), QStringLiteral("MM")});
+    p.addPositionalArgument(QStringLiteral("IN"), QStringLiteral("The design (PNG, JPEG, TIFF, PSD, SVG…) or a project (.skinscreen: its design, skin, device, strategy, placement and machine profile unless an option overrides them), or with --functional-ink a mask."));
+    p.addOption({QStringLiteral("width-mm"), QStringLiteral("Physical width of the design; its height follows the aspect (a project's by default)."), QStringLiteral("MM")});
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The job file to write (JSON)."), QStringLiteral("JOB")});
     p.addOption({QStringLiteral("substrate"), QStringLiteral("Skin: library id or substrate file (default monk-03)."), QStringLiteral("ID|FILE"), QStringLiteral("monk-03")});
     p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON (default: the reference device)."), QStringLiteral("FILE")});
@@ -45,10 +45,19 @@ int cmdGcode(const QStringList& args) {
                                        "G-code with a pause between inks, time and length estimates, checked against "
                                        "the safety invariants (method 1, 8)."), code))
         return code;
-    if (p.positionalArguments().size() != 1 || !p.isSet(QStringLiteral("width-mm")) || !p.isSet(QStringLiteral("output")))
+    if (p.positionalArguments().size() != 1 || !p.isSet(QStringLiteral("output")))
+        return fail(QStringLiteral("gcode needs IN, --width-mm W and -o JOB"));
+    const QString in = p.positionalArguments().front();
+    auto input = loadDesignInput(in);
+    if (!input) return fail(input.error());
+    if (!input->project && !p.isSet(QStringLiteral("width-mm")))
         return fail(QStringLiteral("gcode needs IN, --width-mm W and -o JOB"));
     bool ok[7] = {true, true, true, true, true, true, true};
     ui::JobRequest r;
+    if (input->project) {
+        r.profile = input->project->profile;
+        r.placement = input->project->placement;
+    }
     if (p.isSet(QStringLiteral("profile"))) {
         const std::string path = p.value(QStringLiteral("profile")).toStdString();
         auto text = readTextFile(path, 1u << 20);
@@ -57,9 +66,9 @@ int cmdGcode(const QStringList& args) {
         if (!prof) return fail(prof.error());
         r.profile = *prof;
     }
-    r.placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&ok[0]);
-    r.placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&ok[1]);
-    r.placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&ok[2]);
+    if (!input->project || p.isSet(QStringLiteral("width-mm"))) r.placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&ok[0]);
+    if (!input->project || p.isSet(QStringLiteral("x-mm"))) r.placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&ok[1]);
+    if (!input->project || p.isSet(QStringLiteral("y-mm"))) r.placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&ok[2]);
     if (p.isSet(QStringLiteral("pitch-mm"))) r.profile.pixelPitchMm = p.value(QStringLiteral("pitch-mm")).toDouble(&ok[3]);
     if (p.isSet(QStringLiteral("line-spacing-mm"))) r.profile.lineSpacingMm = p.value(QStringLiteral("line-spacing-mm")).toDouble(&ok[4]);
     if (p.isSet(QStringLiteral("feed-mm-s"))) r.profile.tattooFeedMmPerMin = 60.0 * p.value(QStringLiteral("feed-mm-s")).toDouble(&ok[5]);
@@ -73,17 +82,17 @@ int cmdGcode(const QStringList& args) {
         if (kv.size() != 2 || !okv) return fail(QStringLiteral("--cartridge-offset takes INK=MM, e.g. C=0.1"));
         r.profile.cartridgeZOffsetMm.emplace_back(kv[0].toStdString(), v);
     }
-    const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
+    const auto strategy = strategyFor(p, *input);
     if (!strategy) return fail(QStringLiteral("unknown --strategy '%1'").arg(p.value(QStringLiteral("strategy"))));
     r.strategy = *strategy;
-    const auto lutSize = lutSizeOption(p);
+    const auto lutSize = lutSizeFor(p, *input);
     if (!lutSize)
         return 1;
     r.lutSize = *lutSize;
-    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
+    auto device = deviceFor(p, *input);
     if (!device) return fail(device.error());
     r.device = *device;
-    auto substrate = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
+    auto substrate = substrateFor(p, *input);
     if (!substrate) return fail(substrate.error());
     r.substrate = *substrate;
     if (p.isSet(QStringLiteral("ink-order")))
@@ -102,11 +111,8 @@ int cmdGcode(const QStringList& args) {
     }
     if (p.isSet(QStringLiteral("functional-ink")))
         r.functionalInk = std::make_pair(p.value(QStringLiteral("functional-ink")).toStdString(), fl);
-    const QString in = p.positionalArguments().front();
-    r.designSource = in;
-    auto design = ui::loadDesign(in);
-    if (!design) return fail(design.error());
-    auto job = ui::buildJobBlocking(*design, r);
+    r.designSource = input->source;
+    auto job = ui::buildJobBlocking(input->design, r);
     if (!job) return fail(job.error());
     const QString outPath = p.value(QStringLiteral("output"));
     if (Status s = saveJobFile(outPath.toStdString(), *job); !s) return fail(s.error());

@@ -2,6 +2,9 @@
 // Helpers shared by the CLI's command files: output, failure and option parsing.
 
 #include <skinscreen/common/result.h>
+#include <skinscreen/io/image.h>
+#include <skinscreen/km/device.h>
+#include <skinscreen/project/project.h>
 
 #include <QCommandLineParser>
 #include <QString>
@@ -54,7 +57,25 @@ inline std::optional<int> lutSizeOption(const QCommandLineParser& p) {
     return std::nullopt;
 }
 
+// IN of a design-taking command: a design file or a project (*.skinscreen). With a project, the
+// design is its design and the settings below default to the project's.
+struct DesignInput {
+    Image design;
+    ImageInfo info;
+    std::optional<Project> project;
+    QString source;  ///< the design's path (a project's design path when it has one)
+    QString warning; ///< e.g. a linked design that changed (already printed)
+};
+Result<DesignInput> loadDesignInput(const QString& in);
+/// --substrate, --device, --strategy, --lut-size: the option when given, else the project's, else
+/// the option's default.
+Result<Substrate> substrateFor(const QCommandLineParser& p, const DesignInput& in);
+Result<Device> deviceFor(const QCommandLineParser& p, const DesignInput& in);
+std::optional<MappingStrategy> strategyFor(const QCommandLineParser& p, const DesignInput& in);
+std::optional<int> lutSizeFor(const QCommandLineParser& p, const DesignInput& in);
 
+// The project command (cli_project.cpp).
+int cmdProject(const QStringList& args);
 // The calibration commands (cli_calibration.cpp).
 int cmdTarget(const QStringList& args);
 int cmdVirtualLab(const QStringList& args);

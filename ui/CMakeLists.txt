@@ -14,6 +14,18 @@ add_library(skinscreen_ui STATIC
     mainwindow.cpp mainwindow.h
     previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h
+    studiodocument.cpp studiodocument.h
+    previewcontroller.cpp previewcontroller.h
+    autosave.cpp autosave.h
+    commands/documentvaluecommand.h
+    commands/addsubstratecommand.cpp commands/addsubstratecommand.h
+    commands/setdesigncommand.cpp commands/setdesigncommand.h
+    commands/setdevicecommand.cpp commands/setdevicecommand.h
+    commands/setlutsizecommand.cpp commands/setlutsizecommand.h
+    commands/setmachineprofilecommand.cpp commands/setmachineprofilecommand.h
+    commands/setplacementcommand.cpp commands/setplacementcommand.h
+    commands/setstrategycommand.cpp commands/setstrategycommand.h
+    commands/setsubstratecommand.cpp commands/setsubstratecommand.h
 )
 add_library(skinscreen::ui ALIAS skinscreen_ui)
 set_target_properties(skinscreen_ui PROPERTIES AUTOMOC ON)

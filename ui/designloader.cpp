@@ -8,6 +8,7 @@
 #include <QImage>
 #include <QPainter>
 #include <QSvgRenderer>
+#include <QTemporaryDir>
 
 namespace skinscreen::ui {
 
@@ -58,16 +59,61 @@ Result<Image> loadDesign(const QString& path, ImageInfo* info) {
             return makeError(ErrorCode::IoError,
                              QCoreApplication::translate("DesignLoader", "Cannot open '%1': %2")
                                  .arg(path, f.errorString()).toStdString());
-        QByteArray data = f.readAll();
+        return loadDesignData(f.readAll(), path, info);
+    }
+    return loadImage(path.toStdString(), info);
+}
+
+namespace {
+
+bool isSvgName(const QString& name) {
+    const QString suffix = QFileInfo(name).suffix();
+    return suffix.compare(QLatin1String("svg"), Qt::CaseInsensitive) == 0 ||
+           suffix.compare(QLatin1String("svgz"), Qt::CaseInsensitive) == 0;
+}
+
+} // namespace
+
+Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, ImageInfo* info) {
+    if (isSvgName(fileName)) {
         if (info) {
             *info = ImageInfo{};
             info->format = "svg";
             info->hadAlpha = true;
             info->colourNote = "SVG colours taken as sRGB";
         }
-        return rasteriseSvg(data, path);
+        return rasteriseSvg(data, fileName);
     }
-    return loadImage(path.toStdString(), info);
+    // OpenImageIO 2.4 reads only some formats from memory (IOProxy support is per format), so a
+    // raster design's bytes go through a private temporary file of the same suffix.
+    QTemporaryDir dir;
+    const QString name = QFileInfo(fileName).fileName().isEmpty() ? QStringLiteral("design.png") : QFileInfo(fileName).fileName();
+    QFile f(dir.filePath(name));
+    if (!dir.isValid() || !f.open(QIODevice::WriteOnly) || f.write(data) != data.size() || !f.flush())
+        return makeError(ErrorCode::IoError, QCoreApplication::translate("DesignLoader", "Cannot unpack the design '%1': %2")
+                                                 .arg(fileName, f.errorString()).toStdString());
+    f.close();
+    auto img = loadImage(f.fileName().toStdString(), info);
+    if (!img) // name the design, not the temporary file
+        return makeError(img.error().code, QString::fromStdString(img.error().message)
+                                               .replace(f.fileName(), fileName).toStdString());
+    return img;
+}
+
+Result<Image> loadProjectDesign(const Project& project, const QString& projectPath, ImageInfo* info, QString* warning) {
+    if (warning) warning->clear();
+    if (project.design.storage == ProjectDesign::Storage::Sample) {
+        if (info) *info = ImageInfo{"svg", 4, 8, true, false, "the bundled sample design"};
+        return sampleDesign();
+    }
+    bool changed = false;
+    auto bytes = projectDesignBytes(project, projectPath.toStdString(), &changed);
+    if (!bytes) return bytes.error();
+    if (changed && warning)
+        *warning = QCoreApplication::translate("DesignLoader", "The linked design '%1' has changed since the project was saved; "
+                                                               "the project now uses the file as it is.")
+                       .arg(QString::fromStdString(project.design.fileName));
+    return loadDesignData(QByteArray::fromStdString(*bytes), QString::fromStdString(project.design.fileName), info);
 }
 
 Image sampleDesign() {

@@ -3,6 +3,7 @@
 // core's OpenImageIO loader.
 
 #include <skinscreen/io/image.h>
+#include <skinscreen/project/project.h>
 
 #include <QByteArray>
 #include <QString>
@@ -14,11 +15,19 @@ inline constexpr int kDefaultSvgLongSide = 1280;
 
 /// Loads PNG, JPEG, TIFF, PSD, EXR … via the core, SVG via QSvgRenderer.
 Result<Image> loadDesign(const QString& path, ImageInfo* info = nullptr);
+/// Loads a design from its file's bytes; `fileName`'s suffix says what it is.
+Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, ImageInfo* info = nullptr);
+/// A project's design (embedded, linked or the sample). A linked file whose hash changed loads
+/// with `warning` saying so; a missing one is an error that says where it was.
+Result<Image> loadProjectDesign(const Project& project, const QString& projectPath, ImageInfo* info = nullptr,
+                                QString* warning = nullptr);
 /// Rasterises SVG data so that its longest side is `longSide` pixels (transparent background).
 Result<Image> rasteriseSvg(const QByteArray& svg, const QString& name, int longSide = kDefaultSvgLongSide);
 /// The bundled sample design (a fish: black outline, cyan body, yellow belly).
 Image sampleDesign();
 
+/// Whether a file name is a project (*.skinscreen).
+inline bool isProjectFile(const QString& path) { return path.endsWith(QLatin1String(kProjectSuffix), Qt::CaseInsensitive); }
 /// Whether a file name looks like something loadDesign() opens (for drag and drop and dialogs).
 bool isSupportedDesignFile(const QString& path);
 /// File-dialog filter string for designs, translated.

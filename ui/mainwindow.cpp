@@ -1,13 +1,21 @@
 #include "mainwindow.h"
 
 #include "calibrationwizard.h"
+#include "commands/addsubstratecommand.h"
+#include "commands/setdesigncommand.h"
+#include "commands/setdevicecommand.h"
+#include "commands/setlutsizecommand.h"
+#include "commands/setmachineprofilecommand.h"
+#include "commands/setplacementcommand.h"
+#include "commands/setstrategycommand.h"
+#include "commands/setsubstratecommand.h"
+#include "designloader.h"
 #include "fabricationdialog.h"
+#include "gamutpanel.h"
 #include "machinepanel.h"
 
-#include "designloader.h"
-#include "gamutpanel.h"
-#include "substratelistmodel.h"
-
+#include <skinscreen/fabrication/job.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
 
@@ -17,84 +25,29 @@
 #include <QComboBox>
 #include <QDateTime>
 #include <QDockWidget>
-#include <QStandardPaths>
-#include <QKeyEvent>
 #include <QDragEnterEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QSettings>
 #include <QSignalBlocker>
-#include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
-#include <QUndoCommand>
 #include <QUndoStack>
 
 namespace skinscreen::ui {
 
-QImage toQImage(const Image& image) {
-    QImage out(image.width, image.height, QImage::Format_RGBA8888);
-    for (int y = 0; y < image.height; ++y) {
-        uchar* line = out.scanLine(y);
-        const float* src = image.pixel(0, y);
-        for (int x = 0; x < image.width * 4; ++x)
-            line[x] = static_cast<uchar>(std::lround(std::clamp(src[x], 0.f, 1.f) * 255.f));
-    }
-    return out;
-}
-
-// Undoable: replace the design (open, drop, recent file).
-class SetDesignCommand : public QUndoCommand {
-public:
-    SetDesignCommand(MainWindow* w, std::shared_ptr<const Image> design, QString path)
-        : m_w(w), m_new(std::move(design)), m_newPath(std::move(path)), m_old(w->m_design),
-          m_oldPath(w->m_designPath) {
-        setText(QCoreApplication::translate("MainWindow", "Open %1").arg(QFileInfo(m_newPath).fileName()));
-    }
-    void redo() override { m_w->setDesign(m_new, m_newPath); }
-    void undo() override { m_w->setDesign(m_old, m_oldPath); }
-
-private:
-    MainWindow* m_w;
-    std::shared_ptr<const Image> m_new;
-    QString m_newPath;
-    std::shared_ptr<const Image> m_old;
-    QString m_oldPath;
-};
-
-// Undoable: a change of a preview setting (skin, strategy), as two closures.
-class SettingCommand : public QUndoCommand {
-public:
-    SettingCommand(const QString& text, std::function<void()> redo, std::function<void()> undo)
-        : m_redo(std::move(redo)), m_undo(std::move(undo)) {
-        setText(text);
-    }
-    void redo() override { m_redo(); }
-    void undo() override { m_undo(); }
-
-private:
-    std::function<void()> m_redo, m_undo;
-};
-
 namespace {
 
-QString strategyName(MappingStrategy s) {
-    switch (s) {
-    case MappingStrategy::Direct: return MainWindow::tr("Direct");
-    case MappingStrategy::Adapted: return MainWindow::tr("White-point adapted");
-    case MappingStrategy::Morph: return MainWindow::tr("Substrate morphing");
-    case MappingStrategy::Sgck: return MainWindow::tr("SGCK (CIE 156)");
-    case MappingStrategy::Hpminde: return MainWindow::tr("HPMINDE (CIE 156)");
-    case MappingStrategy::None: return MainWindow::tr("No mapping (separation only)");
-    }
-    return {};
-}
+// Designs up to this size are embedded in the project; larger files are linked (path and hash).
+constexpr qint64 kEmbedLimitBytes = qint64(32) << 20;
 
 // A few hundred distinct colours of a design, for the gamut panel.
 std::vector<Lab> designColours(const Image& img) {
@@ -117,27 +70,18 @@ std::vector<Lab> designColours(const Image& img) {
     return out;
 }
 
-QImage overlayImage(const QImage& predicted, const PreviewImages& images) {
-    QImage out = predicted.convertToFormat(QImage::Format_RGBA8888);
-    for (int y = 0; y < out.height(); ++y) {
-        uchar* line = out.scanLine(y);
-        for (int x = 0; x < out.width(); ++x)
-            if (images.outOfGamut[static_cast<std::size_t>(y) * out.width() + x] && ((x + y) / 4) % 2 == 0) {
-                line[x * 4 + 0] = 255;
-                line[x * 4 + 1] = 0;
-                line[x * 4 + 2] = 255;
-            }
-    }
-    return out;
-}
+QString projectFilter() { return MainWindow::tr("Skin-Screen projects (*.skinscreen)"); }
 
 } // namespace
 
-MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), m_device(referenceDevice()), m_substrates(new SubstrateListModel(this)),
-      m_undo(new QUndoStack(this)) {
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioDocument(this)) {
     setAcceptDrops(true);
     resize(1280, 760);
+    if (QSettings().value(QStringLiteral("highAccuracyPreview"), false).toBool())
+        m_doc->setLutSize(65); // the preference for new documents, not an edit
+    m_preview = new PreviewController(m_doc, this);
+    m_autosave = new Autosave(m_doc, Autosave::defaultFolder(), this);
+    connect(m_autosave, &Autosave::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
 
     m_view = new CompareView(this);
     setCentralWidget(m_view);
@@ -157,13 +101,13 @@ MainWindow::MainWindow(QWidget* parent)
     dock->raise();
 
     m_substrateBox = new QComboBox(this);
-    m_substrateBox->setModel(m_substrates);
+    m_substrateBox->setModel(m_doc->substrateModel());
     m_substrateBox->setToolTip(tr("The client's skin (substrate)"));
     m_substrateBox->setMinimumContentsLength(20);
 
     m_strategyBox = new QComboBox(this);
     for (MappingStrategy st : allMappingStrategies())
-        m_strategyBox->addItem(strategyName(st), static_cast<int>(st));
+        m_strategyBox->addItem(strategyDisplayName(st), static_cast<int>(st));
     m_strategyBox->setToolTip(tr("How colours the skin cannot show are brought into its gamut"));
 
     m_viewBox = new QComboBox(this);
@@ -189,66 +133,101 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addPermanentWidget(m_deviceLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancelButton);
-    connect(m_cancelButton, &QToolButton::clicked, this, &MainWindow::cancelPreview);
+    connect(m_cancelButton, &QToolButton::clicked, m_preview, &PreviewController::cancel);
 
     buildActions();
 
-    for (auto* w : {static_cast<QFutureWatcherBase*>(&m_bakeWatcher), static_cast<QFutureWatcherBase*>(&m_applyWatcher)}) {
-        connect(w, &QFutureWatcherBase::progressRangeChanged, m_progress, &QProgressBar::setRange);
-        connect(w, &QFutureWatcherBase::progressValueChanged, m_progress, &QProgressBar::setValue);
-    }
-    connect(&m_bakeWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onBakeFinished);
-    connect(&m_applyWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onApplyFinished);
+    // The preview's work, shown.
+    connect(m_preview, &PreviewController::progressRange, m_progress, &QProgressBar::setRange);
+    connect(m_preview, &PreviewController::progressValue, m_progress, &QProgressBar::setValue);
+    connect(m_preview, &PreviewController::busyChanged, this, [this](bool busy) {
+        m_progress->setVisible(busy);
+        m_cancelButton->setVisible(busy);
+    });
+    connect(m_preview, &PreviewController::statusText, m_statsLabel, &QLabel::setText);
+    connect(m_preview, &PreviewController::imagesReady, this,
+            [this](const QImage& predicted, const QImage& overlay, const QImage& heat, bool) {
+                m_view->setPrediction(predicted, overlay, heat);
+            });
+    connect(m_preview, &PreviewController::gamutsReady, m_gamutPanel, &GamutPanel::setGamuts);
+    connect(m_preview, &PreviewController::finished, this, &MainWindow::previewFinished);
 
-    m_substrateRow = std::max(0, m_substrates->rowOf(QString::fromLatin1(kDefaultSubstrateId)));
-    m_substrateBox->setCurrentIndex(m_substrateRow);
+    // The document, shown; user edits become commands.
     connect(m_substrateBox, &QComboBox::currentIndexChanged, this, [this](int row) {
-        if (m_applyingUndo || row < 0 || row == m_substrateRow)
-            return;
-        const int from = m_substrateRow;
-        m_undo->push(new SettingCommand(
-            tr("Change skin to %1").arg(QString::fromStdString(m_substrates->substrate(row).name)),
-            [this, row] { applySubstrateRow(row); }, [this, from] { applySubstrateRow(from); }));
+        if (row < 0) return;
+        const QString id = QString::fromStdString(m_doc->substrateModel()->substrate(row).id);
+        if (id != m_doc->substrateId()) m_doc->undoStack()->push(new SetSubstrateCommand(m_doc, id));
     });
     connect(m_strategyBox, &QComboBox::currentIndexChanged, this, [this](int i) {
         const auto st = static_cast<MappingStrategy>(m_strategyBox->itemData(i).toInt());
-        if (m_applyingUndo || st == m_strategy)
-            return;
-        const MappingStrategy from = m_strategy;
-        m_undo->push(new SettingCommand(tr("Use %1 mapping").arg(strategyName(st)),
-                                        [this, st] { applyStrategy(st); }, [this, from] { applyStrategy(from); }));
+        if (st != m_doc->strategy()) m_doc->undoStack()->push(new SetStrategyCommand(m_doc, st, strategyDisplayName(st)));
     });
-
-    m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_device.name)));
-    if (QSettings().value(QStringLiteral("highAccuracyPreview"), false).toBool()) {
-        m_lutSize = 65;
+    connect(m_doc, &StudioDocument::designChanged, this, &MainWindow::onDesignChanged);
+    connect(m_doc, &StudioDocument::substrateChanged, this, [this] {
+        syncSubstrateBox();
+        m_view->setOriginal(toQImage(*m_doc->design()), SubstrateListModel::swatch(m_doc->substrate()));
+        updateTitle();
+    });
+    connect(m_doc, &StudioDocument::userSubstratesChanged, this, &MainWindow::syncSubstrateBox);
+    connect(m_doc, &StudioDocument::strategyChanged, this, &MainWindow::syncStrategyBox);
+    connect(m_doc, &StudioDocument::deviceChanged, this, [this] {
+        m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_doc->device().name)));
+    });
+    connect(m_doc, &StudioDocument::lutSizeChanged, this, [this] {
         const QSignalBlocker block(m_highAccuracy);
-        m_highAccuracy->setChecked(true);
+        m_highAccuracy->setChecked(m_doc->lutSize() == 65);
+    });
+    connect(m_doc, &StudioDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_doc, &StudioDocument::filePathChanged, this, &MainWindow::updateTitle);
+
+    m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_doc->device().name)));
+    {
+        const QSignalBlocker block(m_highAccuracy);
+        m_highAccuracy->setChecked(m_doc->lutSize() == 65);
     }
+    syncSubstrateBox();
+    syncStrategyBox();
     m_view->setToolTip(tr("Sample design. Open your own with File ▸ Open or drop it here."));
-    setDesign(std::make_shared<const Image>(sampleDesign()), QString());
+    onDesignChanged();
 }
 
-MainWindow::~MainWindow() {
-    m_bake.cancel();
-    m_job.future.cancel();
-    m_bake.waitForFinished();
-    m_job.future.waitForFinished();
-}
+MainWindow::~MainWindow() { m_preview->shutdown(); }
+
+QUndoStack* MainWindow::undoStack() const { return m_doc->undoStack(); }
 
 void MainWindow::buildActions() {
+    QUndoStack* stack = m_doc->undoStack();
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open Design…"), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open Design"), QString(), designFileFilter());
+    QAction* open = file->addAction(tr("&Open…"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open Design or Project"), QString(),
+            tr("Designs and projects (*.skinscreen *.png *.jpg *.jpeg *.tif *.tiff *.psd *.exr *.svg *.svgz *.bmp "
+               "*.tga *.webp);;") +
+                projectFilter() + QStringLiteral(";;") + designFileFilter());
         if (!path.isEmpty())
-            openDesign(path);
+            openFile(path);
     });
     open->setShortcut(QKeySequence::Open);
+    open->setToolTip(tr("Open a design to start a new project, or a saved project"));
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     rebuildRecentMenu();
-    QAction* exportAct = file->addAction(tr("&Export Preview…"), this, &MainWindow::exportPreview);
+    QAction* save = file->addAction(tr("&Save Project"), this, &MainWindow::saveProject);
+    save->setShortcut(QKeySequence::Save);
+    QAction* saveAs = file->addAction(tr("Save Project &As…"), this, [this] {
+        const QString suggested = m_doc->filePath().isEmpty()
+                                      ? QFileInfo(m_doc->designName()).completeBaseName() + QLatin1String(kProjectSuffix)
+                                      : m_doc->filePath();
+        QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggested, projectFilter());
+        if (path.isEmpty()) return;
+        if (!path.endsWith(QLatin1String(kProjectSuffix))) path += QLatin1String(kProjectSuffix);
+        saveProjectAs(path);
+    });
+    saveAs->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QMenu* exportMenu = file->addMenu(tr("&Export"));
+    QAction* exportAct = exportMenu->addAction(tr("&Prediction…"), this, &MainWindow::exportPreview);
     exportAct->setShortcut(QKeySequence(tr("Ctrl+E")));
-    file->addAction(tr("Export Soft-Proof &LUT (.cube)…"), this, &MainWindow::exportLut);
+    exportMenu->addAction(tr("Soft-Proof &LUT (.cube)…"), this, &MainWindow::exportLut);
     file->addSeparator();
     file->addAction(tr("Load &Skin File…"), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Load Skin (Substrate) File"), QString(),
@@ -260,8 +239,7 @@ void MainWindow::buildActions() {
             showError(tr("Cannot load skin"), QString::fromStdString(s.error().message));
             return;
         }
-        const int row = m_substrates->addSubstrate(*s);
-        m_substrateBox->setCurrentIndex(row);
+        useSubstrate(*s);
     });
     file->addAction(tr("Load &Device File…"), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Load Device File"), QString(),
@@ -269,14 +247,26 @@ void MainWindow::buildActions() {
         if (!path.isEmpty())
             openDevice(path);
     });
+    file->addAction(tr("Load &Machine Profile…"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load Machine Profile"), QString(),
+                                                          tr("Machine profiles (*.json);;All files (*)"));
+        if (path.isEmpty()) return;
+        auto text = readTextFile(path.toStdString(), 1u << 20);
+        auto profile = text ? parseMachineProfileJson(*text, path.toStdString()) : Result<MachineProfile>(text.error());
+        if (!profile) {
+            showError(tr("Cannot load the machine profile"), QString::fromStdString(profile.error().message));
+            return;
+        }
+        m_doc->undoStack()->push(new SetMachineProfileCommand(m_doc, *profile));
+    });
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = m_undo->createUndoAction(this, tr("&Undo"));
+    QAction* undo = stack->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = m_undo->createRedoAction(this, tr("&Redo"));
+    QAction* redo = stack->createRedoAction(this, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
@@ -311,6 +301,7 @@ void MainWindow::buildActions() {
     QToolBar* bar = addToolBar(tr("Main"));
     bar->setObjectName(QStringLiteral("mainToolBar"));
     bar->addAction(open);
+    bar->addAction(save);
     bar->addSeparator();
     bar->addWidget(new QLabel(tr("Skin: "), this));
     bar->addWidget(m_substrateBox);
@@ -323,6 +314,24 @@ void MainWindow::buildActions() {
     bar->addAction(redo);
 }
 
+void MainWindow::syncSubstrateBox() {
+    const QSignalBlocker block(m_substrateBox);
+    m_substrateBox->setCurrentIndex(m_doc->substrateModel()->rowOf(m_doc->substrateId()));
+}
+
+void MainWindow::syncStrategyBox() {
+    const QSignalBlocker block(m_strategyBox);
+    m_strategyBox->setCurrentIndex(m_strategyBox->findData(static_cast<int>(m_doc->strategy())));
+}
+
+void MainWindow::onDesignChanged() {
+    m_view->setOriginal(toQImage(*m_doc->design()), SubstrateListModel::swatch(m_doc->substrate()));
+    m_gamutPanel->setDesignColours(designColours(*m_doc->design()));
+    updateTitle();
+}
+
+bool MainWindow::openFile(const QString& path) { return isProjectFile(path) ? openProject(path) : openDesign(path); }
+
 bool MainWindow::openDesign(const QString& path) {
     ImageInfo info;
     auto img = loadDesign(path, &info);
@@ -330,19 +339,134 @@ bool MainWindow::openDesign(const QString& path) {
         showError(tr("Cannot open design"), QString::fromStdString(img.error().message));
         return false;
     }
-    m_undo->push(new SetDesignCommand(this, std::make_shared<const Image>(std::move(img).value()), path));
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        showError(tr("Cannot open design"), tr("Cannot read '%1': %2").arg(path, f.errorString()));
+        return false;
+    }
+    const QByteArray bytes = f.readAll();
+    ProjectDesign source;
+    source.fileName = QFileInfo(path).fileName().toStdString();
+    source.path = QFileInfo(path).absoluteFilePath().toStdString();
+    source.sha1 = sha1Hex(std::string_view(bytes.constData(), std::size_t(bytes.size())));
+    if (bytes.size() <= kEmbedLimitBytes) {
+        source.storage = ProjectDesign::Storage::Embedded;
+        source.bytes = bytes.toStdString();
+    } else {
+        source.storage = ProjectDesign::Storage::Linked; // too large to embed: path and hash
+    }
+    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source));
     addRecentFile(path);
-    statusBar()->showMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(),
-                                                      QString::fromStdString(info.colourNote)), 6000);
+    statusBar()->showMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(), QString::fromStdString(info.colourNote)), 6000);
+    return true;
+}
+
+bool MainWindow::openProject(const QString& path) {
+    if (!maybeSave()) return false;
+    auto project = loadProjectFile(path.toStdString());
+    if (!project) {
+        showError(tr("Cannot open project"), QString::fromStdString(project.error().message));
+        return false;
+    }
+    QString warning;
+    auto design = loadProjectDesign(*project, path, nullptr, &warning);
+    if (!design) {
+        showError(tr("Cannot open project"), QString::fromStdString(design.error().message));
+        return false;
+    }
+    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), path);
+    addRecentFile(path);
+    statusBar()->showMessage(warning.isEmpty() ? tr("Opened project %1.").arg(QFileInfo(path).fileName()) : warning, 8000);
+    if (!warning.isEmpty()) showError(tr("The design has changed"), warning);
+    return true;
+}
+
+bool MainWindow::saveProject() {
+    if (m_doc->filePath().isEmpty()) {
+        const QString suggested = QFileInfo(m_doc->designName()).completeBaseName() + QLatin1String(kProjectSuffix);
+        QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggested, projectFilter());
+        if (path.isEmpty()) return false;
+        if (!path.endsWith(QLatin1String(kProjectSuffix))) path += QLatin1String(kProjectSuffix);
+        return saveProjectAs(path);
+    }
+    return saveProjectAs(m_doc->filePath());
+}
+
+bool MainWindow::saveProjectAs(const QString& path) {
+    if (Status s = m_doc->saveAs(path); !s) {
+        showError(tr("Cannot save the project"), QString::fromStdString(s.error().message));
+        return false;
+    }
+    addRecentFile(path);
+    statusBar()->showMessage(tr("Saved %1.").arg(QFileInfo(path).fileName()), 4000);
+    return true;
+}
+
+QMessageBox::StandardButton MainWindow::ask(const QString& title, const QString& question, QMessageBox::StandardButtons buttons,
+                                            QMessageBox::StandardButton fallback) {
+    if (m_promptAnswer) return m_promptAnswer(question);
+    if (QApplication::platformName() == QLatin1String("offscreen")) return fallback; // nobody to answer
+    return QMessageBox::question(this, title, question, buttons, fallback);
+}
+
+bool MainWindow::maybeSave() {
+    if (!m_doc->isModified()) return true;
+    const auto answer = ask(tr("Unsaved changes"),
+                            tr("The project '%1' has unsaved changes. Save them first?").arg(m_doc->designName()),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return saveProject();
+    return answer == QMessageBox::Discard;
+}
+
+bool MainWindow::offerRecovery(const QString& folder) {
+    bool recovered = false;
+    for (const Autosave::Recovery& r : Autosave::pendingRecoveries(folder)) {
+        const QString when = QLocale().toString(r.savedAt.toLocalTime(), QLocale::ShortFormat);
+        const auto answer = ask(tr("Recover unsaved work"),
+                                tr("Skin-Screen Studio did not close properly. Recover the unsaved work on '%1' "
+                                   "(autosaved %2)?").arg(r.designName, when),
+                                QMessageBox::Yes | QMessageBox::No | QMessageBox::Ignore, QMessageBox::Ignore);
+        if (answer == QMessageBox::Yes && !recovered) {
+            recovered = recover(r);
+        } else if (answer == QMessageBox::No) {
+            Autosave::removeRecovery(r); // declined: forget it
+        } // Ignore: ask again next time
+    }
+    return recovered;
+}
+
+bool MainWindow::recover(const Autosave::Recovery& r) {
+    auto project = loadProjectFile(r.autosavePath.toStdString());
+    if (!project) {
+        showError(tr("Cannot recover"), QString::fromStdString(project.error().message));
+        return false;
+    }
+    auto design = loadProjectDesign(*project, r.originalPath.isEmpty() ? r.autosavePath : r.originalPath);
+    if (!design) {
+        showError(tr("Cannot recover"), QString::fromStdString(design.error().message));
+        return false;
+    }
+    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), r.originalPath);
+    m_doc->undoStack()->resetClean(); // recovered work is unsaved until the artist saves it
+    Autosave::removeRecovery(r);      // this session's autosave protects it from here on
+    statusBar()->showMessage(tr("Recovered the unsaved work on %1.").arg(r.designName), 8000);
     return true;
 }
 
 bool MainWindow::selectSubstrate(const QString& id) {
-    const int row = m_substrates->rowOf(id);
-    if (row < 0)
+    if (m_doc->substrateModel()->rowOf(id) < 0)
         return false;
-    m_substrateBox->setCurrentIndex(row);
+    if (id != m_doc->substrateId()) m_doc->undoStack()->push(new SetSubstrateCommand(m_doc, id));
     return true;
+}
+
+void MainWindow::selectStrategy(MappingStrategy strategy) {
+    if (strategy != m_doc->strategy())
+        m_doc->undoStack()->push(new SetStrategyCommand(m_doc, strategy, strategyDisplayName(strategy)));
+}
+
+void MainWindow::setLutSize(int size) {
+    if (size != m_doc->lutSize()) m_doc->undoStack()->push(new SetLutSizeCommand(m_doc, size));
 }
 
 bool MainWindow::openDevice(const QString& path) {
@@ -355,22 +479,31 @@ bool MainWindow::openDevice(const QString& path) {
     return true;
 }
 
+void MainWindow::useDevice(const Device& device) { m_doc->undoStack()->push(new SetDeviceCommand(m_doc, device)); }
+
+void MainWindow::useSubstrate(const Substrate& substrate) {
+    m_doc->undoStack()->push(new AddSubstrateCommand(m_doc, substrate));
+}
+
 FabricationDialog* MainWindow::openFabricationDialog() {
-    if (!m_design) {
-        showError(tr("Nothing to tattoo"), tr("Open a design first."));
-        return nullptr;
-    }
     JobRequest r;
-    r.device = m_device;
-    r.substrate = m_substrates->substrate(m_substrateRow);
-    r.strategy = m_strategy;
-    r.designSource = m_designPath;
-    r.lutSize = m_lutSize; // View ▸ High-Accuracy Preview plans the job from the same 65³ table
-    auto* d = new FabricationDialog(m_design, r, this);
+    r.device = m_doc->device();
+    r.substrate = m_doc->substrate();
+    r.strategy = m_doc->strategy();
+    r.designSource = designPath();
+    r.lutSize = m_doc->lutSize(); // View ▸ High-Accuracy Preview plans the job from the same 65³ table
+    r.profile = m_doc->machineProfile();
+    r.placement = m_doc->placement();
+    auto* d = new FabricationDialog(m_doc->design(), r, this);
     d->setAttribute(Qt::WA_DeleteOnClose);
-    // A prepared job goes to the machine panel, saved where its log and checkpoint can live.
+    // A prepared job goes to the machine panel, saved where its log and checkpoint can live; the
+    // placement it was prepared at becomes the document's.
     connect(d, &FabricationDialog::prepared, this, [this, d](bool ok) {
         if (!ok || !d->job()) return;
+        const Placement pl = d->job()->placement;
+        const Placement cur = m_doc->placement();
+        if (pl.widthMm != cur.widthMm || pl.xMm != cur.xMm || pl.yMm != cur.yMm)
+            m_doc->undoStack()->push(new SetPlacementCommand(m_doc, pl));
         const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/jobs");
         QDir().mkpath(dir);
         const QString path = dir + QStringLiteral("/%1.job.json").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
@@ -387,7 +520,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
 }
 
 CalibrationWizard* MainWindow::openCalibrationWizard() {
-    auto* w = new CalibrationWizard(m_device, this);
+    auto* w = new CalibrationWizard(m_doc->device(), this);
     w->setAttribute(Qt::WA_DeleteOnClose);
     connect(w, &QDialog::accepted, this, [this, w] {
         if (!w->useInStudio())
@@ -401,246 +534,31 @@ CalibrationWizard* MainWindow::openCalibrationWizard() {
     return w;
 }
 
-void MainWindow::useSubstrate(const Substrate& substrate) {
-    const int row = m_substrates->addSubstrate(substrate);
-    m_gamutCache.clear();
-    m_substrateBox->setCurrentIndex(row);
-}
-
-void MainWindow::useDevice(const Device& device) {
-    m_device = device;
-    ++m_deviceVersion;
-    m_whiteGamut.reset();
-    m_gamutCache.clear();
-    m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_device.name)));
-    schedulePreview();
-}
-
-QString MainWindow::currentSubstrateId() const {
-    return QString::fromStdString(m_substrates->substrate(m_substrateRow).id);
-}
-
-bool MainWindow::isPreviewRunning() const { return m_shownGeneration != m_generation; }
-
-void MainWindow::setDesign(std::shared_ptr<const Image> design, const QString& path) {
-    m_design = std::move(design);
-    m_designPath = path;
-    // Large designs get a view-sized proxy shown first, then the full resolution.
-    m_proxy = m_design->pixelCount() > 1'500'000
-                  ? std::make_shared<const Image>(proxyOf(*m_design, 1024))
-                  : nullptr;
-    m_view->setOriginal(toQImage(*m_design), SubstrateListModel::swatch(m_substrates->substrate(m_substrateRow)));
-    m_gamutPanel->setDesignColours(designColours(*m_design));
-    updateTitle();
-    schedulePreview();
-}
-
-void MainWindow::applySubstrateRow(int row) {
-    m_substrateRow = row;
-    m_applyingUndo = true;
-    m_substrateBox->setCurrentIndex(row);
-    m_applyingUndo = false;
-    m_view->setOriginal(toQImage(*m_design), SubstrateListModel::swatch(m_substrates->substrate(row)));
-    updateTitle();
-    schedulePreview();
-}
-
-void MainWindow::selectStrategy(MappingStrategy strategy) {
-    m_strategyBox->setCurrentIndex(m_strategyBox->findData(static_cast<int>(strategy)));
-}
-
-void MainWindow::applyStrategy(MappingStrategy strategy) {
-    m_strategy = strategy;
-    m_applyingUndo = true;
-    m_strategyBox->setCurrentIndex(m_strategyBox->findData(static_cast<int>(strategy)));
-    m_applyingUndo = false;
-    schedulePreview();
-}
-
-void MainWindow::setLutSize(int size) {
-    if (size == m_lutSize)
-        return;
-    m_lutSize = size;
-    if (m_highAccuracy && m_highAccuracy->isChecked() != (size == 65)) {
-        const QSignalBlocker block(m_highAccuracy);
-        m_highAccuracy->setChecked(size == 65);
-    }
-    schedulePreview();
-}
-
 void MainWindow::setViewMode(CompareView::Mode mode) {
     m_viewBox->setCurrentIndex(m_viewBox->findData(static_cast<int>(mode)));
 }
 
-bool MainWindow::busy() const { return m_bake.isRunning() || m_job.future.isRunning(); }
-
-void MainWindow::schedulePreview() {
-    if (!m_design)
-        return;
-    ++m_generation;
-    if (busy()) { // the running work stops at its next slice; finished() starts the new one
-        m_bake.cancel();
-        m_job.future.cancel();
-    } else {
-        startPreviewJob();
-    }
-}
-
-void MainWindow::startPreviewJob() {
-    m_jobGeneration = m_generation;
-    const Key key{m_substrateRow, m_strategy, m_deviceVersion, m_lutSize};
-    m_progress->setVisible(true);
-    m_cancelButton->setVisible(true);
-    if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
-        if (m_proxy) // a first look through the table as it is, refined for the last design
-            startApply(m_ctx, true, Stage::ProxyApply);
-        else if (m_ctx->focus != m_design)
-            startRefocus();
-        else
-            startApply(m_ctx, false, Stage::FullApply);
-        return;
-    }
-    const Substrate& substrate = m_substrates->substrate(m_substrateRow);
-    m_ctx = PreviewContext::create(m_device, substrate, m_strategy, m_lutSize);
-    m_quickCtx = PreviewContext::create(m_device, substrate, m_strategy, 17);
-    m_ctx->focus = m_design; // refined where the design's colours are
-    m_quickCtx->focus = m_proxy ? m_proxy : m_design; // what the first look is applied to
-    if (auto it = m_gamutCache.find({m_deviceVersion, m_substrateRow}); it != m_gamutCache.end())
-        m_quickCtx->skinGamut = it->second;
-    if (m_whiteGamut)
-        m_quickCtx->whiteGamut = m_whiteGamut;
-    m_ctxKey = key;
-    m_ctxBaked = false;
-    m_statsLabel->setText(tr("Preparing %1 on %2…").arg(strategyName(m_strategy), QString::fromStdString(substrate.name)));
-    m_stage = Stage::QuickBake;
-    m_bake = startLutBake(m_quickCtx);
-    m_bakeWatcher.setFuture(m_bake);
-}
-
-void MainWindow::startRefocus() {
-    m_ctx = refocusedContext(*m_ctx, m_design);
-    m_stage = Stage::FullBake;
-    m_bake = startLutBake(m_ctx);
-    m_bakeWatcher.setFuture(m_bake);
-}
-
-void MainWindow::startApply(std::shared_ptr<PreviewContext> ctx, bool onProxy, Stage stage) {
-    m_stage = stage;
-    m_job = startLutApply(std::move(ctx), onProxy ? m_proxy : m_design);
-    m_applyWatcher.setFuture(m_job.future);
-}
-
-void MainWindow::onBakeFinished() {
-    if (m_jobGeneration != m_generation) {
-        startPreviewJob();
-        return;
-    }
-    if (m_bake.isCanceled()) {
-        m_progress->setVisible(false);
-        m_cancelButton->setVisible(false);
-        m_stage = Stage::Idle;
-        m_shownGeneration = m_generation; // the user chose to stop; nothing more is coming
-        m_statsLabel->setText(tr("Preview cancelled."));
-        return;
-    }
-    if (m_stage == Stage::QuickBake) {
-        // Share what the quick bake built with the full one and with later settings.
-        m_ctx->pipeline = m_quickCtx->pipeline;
-        m_ctx->skinGamut = m_quickCtx->skinGamut;
-        m_ctx->whiteGamut = m_quickCtx->whiteGamut;
-        m_whiteGamut = m_quickCtx->whiteGamut;
-        m_gamutCache[{m_deviceVersion, m_substrateRow}] = m_quickCtx->pipeline->sharedGamut();
-        updateGamutPanel();
-        startApply(m_quickCtx, m_proxy != nullptr, Stage::QuickApply);
-        return;
-    }
-    m_ctxBaked = true;
-    startApply(m_ctx, false, Stage::FullApply);
-}
-
-void MainWindow::onApplyFinished() {
-    if (m_jobGeneration != m_generation) {
-        startPreviewJob();
-        return;
-    }
-    if (m_job.future.isCanceled()) {
-        m_progress->setVisible(false);
-        m_cancelButton->setVisible(false);
-        m_stage = Stage::Idle;
-        m_shownGeneration = m_generation;
-        m_statsLabel->setText(tr("Preview cancelled."));
-        return;
-    }
-    const PreviewImages& out = *m_job.output;
-    const QImage predicted = toQImage(out.predicted);
-    const QImage heat = toQImage(skinscreen::heatMapImage(out, *m_job.design));
-    const QImage overlay = overlayImage(predicted, out);
-    m_view->setPrediction(predicted, overlay, heat);
-    if (m_stage == Stage::QuickApply || m_stage == Stage::ProxyApply) {
-        ++m_proxyShown; // a first look: 17³ LUT and/or view-sized proxy
-        if (m_stage == Stage::QuickApply) {
-            m_stage = Stage::FullBake;
-            m_bake = startLutBake(m_ctx);
-            m_bakeWatcher.setFuture(m_bake);
-        } else if (m_ctxBaked && m_ctx->focus != m_design) {
-            startRefocus();
-        } else {
-            startApply(m_ctx, false, Stage::FullApply);
-        }
-        return;
-    }
-    m_stage = Stage::Idle;
-    m_progress->setVisible(false);
-    m_cancelButton->setVisible(false);
-    m_shownGeneration = m_jobGeneration;
-    m_predictedImage = predicted;
-    m_heatImage = heat;
-    m_overlayImage = overlay;
-    m_lastStats = m_job.future.result();
-    std::size_t oog = 0;
-    for (std::uint8_t v : out.outOfGamut)
-        oog += v;
-    m_statsLabel->setText(tr("%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show")
-                              .arg(strategyName(m_ctx->strategy), QString::fromStdString(m_ctx->substrate.name))
-                              .arg(m_lastStats.meanDeltaE00(), 0, 'f', 2)
-                              .arg(m_lastStats.stdDeltaE00(), 0, 'f', 2)
-                              .arg(m_lastStats.maxDeltaE00, 0, 'f', 2)
-                              .arg(m_lastStats.pixels ? 100.0 * double(oog) / double(m_lastStats.pixels) : 0.0, 0, 'f', 1));
-    emit previewFinished();
-}
-
-void MainWindow::updateGamutPanel() {
-    if (!m_ctx || !m_ctx->pipeline)
-        return;
-    std::shared_ptr<const GamutDescriptor> skin(m_ctx, &m_ctx->pipeline->gamut());
-    m_gamutPanel->setGamuts(skin, QString::fromStdString(m_ctx->substrate.name), m_ctx->whiteGamut);
-}
-
-void MainWindow::cancelPreview() {
-    m_jobGeneration = m_generation; // a pending change is cancelled too
-    m_bake.cancel();
-    m_job.future.cancel();
-}
-
 void MainWindow::exportLut() {
-    if (!m_ctx || !m_ctxBaked) {
+    if (!m_preview->isBaked()) {
         showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
         return;
     }
-    const QString name = QStringLiteral("%1-%2.cube").arg(QString::fromStdString(m_ctx->substrate.id),
-                                                          QString::fromStdString(toString(m_ctx->strategy)));
+    const auto ctx = m_preview->context();
+    const QString name = QStringLiteral("%1-%2.cube").arg(QString::fromStdString(ctx->substrate.id),
+                                                          QString::fromStdString(toString(ctx->strategy)));
     const QString path = QFileDialog::getSaveFileName(this, tr("Export Soft-Proof LUT"), name, tr("3D LUT (*.cube)"));
     if (path.isEmpty())
         return;
-    const std::string title = "Skin-Screen: " + m_ctx->substrate.name + ", " + toString(m_ctx->strategy);
-    if (Status s = writeCubeFile(path.toStdString(), m_ctx->lut, title); !s)
+    const std::string title = "Skin-Screen: " + ctx->substrate.name + ", " + toString(ctx->strategy);
+    if (Status s = writeCubeFile(path.toStdString(), ctx->lut, title); !s)
         showError(tr("Cannot export"), QString::fromStdString(s.error().message));
     else
         statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
 }
 
 void MainWindow::exportPreview() {
-    if (m_predictedImage.isNull() || !m_job.output) {
+    const auto output = m_preview->lastOutput();
+    if (!output) {
         showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
         return;
     }
@@ -648,7 +566,7 @@ void MainWindow::exportPreview() {
                                                       tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
     if (path.isEmpty())
         return;
-    if (Status s = saveImage(path.toStdString(), m_job.output->predicted, 8); !s)
+    if (Status s = saveImage(path.toStdString(), output->predicted, 8); !s)
         showError(tr("Cannot export"), QString::fromStdString(s.error().message));
     else
         statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
@@ -663,7 +581,7 @@ void MainWindow::addRecentFile(const QString& path) {
     const QString abs = QFileInfo(path).absoluteFilePath();
     list.removeAll(abs);
     list.prepend(abs);
-    while (list.size() > 8)
+    while (list.size() > 10)
         list.removeLast();
     QSettings().setValue(QStringLiteral("recentFiles"), list);
     rebuildRecentMenu();
@@ -673,14 +591,15 @@ void MainWindow::rebuildRecentMenu() {
     m_recentMenu->clear();
     const QStringList list = recentFiles();
     for (const QString& f : list)
-        m_recentMenu->addAction(QFileInfo(f).fileName(), this, [this, f] { openDesign(f); })->setToolTip(f);
+        m_recentMenu->addAction(QFileInfo(f).fileName(), this, [this, f] { openFile(f); })->setToolTip(f);
     m_recentMenu->setEnabled(!list.isEmpty());
 }
 
 void MainWindow::updateTitle() {
-    const QString name = m_designPath.isEmpty() ? tr("Sample: fish") : QFileInfo(m_designPath).fileName();
-    setWindowTitle(tr("%1 on %2 — Skin-Screen Studio")
-                       .arg(name, QString::fromStdString(m_substrates->substrate(m_substrateRow).name)));
+    // "[*]" is where Qt puts the unsaved mark while the window is modified.
+    const QString name = m_doc->filePath().isEmpty() ? m_doc->designName() : QFileInfo(m_doc->filePath()).fileName();
+    setWindowTitle(tr("%1[*] on %2 — Skin-Screen Studio").arg(name, QString::fromStdString(m_doc->substrate().name)));
+    setWindowModified(m_doc->isModified());
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {
@@ -695,15 +614,15 @@ void MainWindow::showError(const QString& title, const QString& message) {
 
 bool MainWindow::canAcceptUrls(const QList<QUrl>& urls) {
     for (const QUrl& url : urls)
-        if (url.isLocalFile() && isSupportedDesignFile(url.toLocalFile()))
+        if (url.isLocalFile() && (isSupportedDesignFile(url.toLocalFile()) || isProjectFile(url.toLocalFile())))
             return true;
     return false;
 }
 
 bool MainWindow::openDroppedUrls(const QList<QUrl>& urls) {
     for (const QUrl& url : urls)
-        if (url.isLocalFile() && isSupportedDesignFile(url.toLocalFile()))
-            return openDesign(url.toLocalFile());
+        if (url.isLocalFile() && (isSupportedDesignFile(url.toLocalFile()) || isProjectFile(url.toLocalFile())))
+            return openFile(url.toLocalFile());
     return false;
 }
 
@@ -718,11 +637,12 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    m_jobGeneration = m_generation;
-    m_bake.cancel();
-    m_job.future.cancel();
-    m_bake.waitForFinished();
-    m_job.future.waitForFinished();
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    m_preview->shutdown();
+    m_autosave->discard(); // a clean exit: nothing to recover
     event->accept();
 }
 

@@ -65,4 +65,17 @@ int SubstrateListModel::addSubstrate(const Substrate& s) {
     return row;
 }
 
+void SubstrateListModel::setUserSubstrates(const std::vector<Substrate>& user) {
+    beginResetModel();
+    m_items = substrateLibrary();
+    for (const Substrate& s : user) {
+        auto it = std::find_if(m_items.begin(), m_items.end(), [&](const Substrate& e) { return e.id == s.id; });
+        if (it != m_items.end())
+            *it = s;
+        else
+            m_items.push_back(s);
+    }
+    endResetModel();
+}
+
 } // namespace skinscreen::ui

@@ -25,6 +25,8 @@ public:
     int rowOf(const QString& id) const;
     /// Adds (or replaces, by id) a substrate loaded from a file; returns its row.
     int addSubstrate(const Substrate& substrate);
+    /// The library followed by these skins (one with a library id replaces that entry).
+    void setUserSubstrates(const std::vector<Substrate>& user);
 
     /// The bare substrate's colour as sRGB for swatches.
     static QColor swatch(const Substrate& substrate);

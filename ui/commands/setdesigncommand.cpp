@@ -1,0 +1,16 @@
+#include "setdesigncommand.h"
+
+#include <QCoreApplication>
+
+namespace skinscreen::ui {
+
+SetDesignCommand::SetDesignCommand(StudioDocument* document, std::shared_ptr<const Image> design, ProjectDesign source)
+    : m_document(document), m_new(std::move(design)), m_old(document->design()), m_newSource(std::move(source)),
+      m_oldSource(document->designSource()) {
+    setText(QCoreApplication::translate("Commands", "Open %1").arg(QString::fromStdString(m_newSource.fileName)));
+}
+
+void SetDesignCommand::redo() { m_document->setDesign(m_new, m_newSource); }
+void SetDesignCommand::undo() { m_document->setDesign(m_old, m_oldSource); }
+
+} // namespace skinscreen::ui

@@ -1,0 +1,13 @@
+#include "setplacementcommand.h"
+
+#include <QCoreApplication>
+
+namespace skinscreen::ui {
+
+SetPlacementCommand::SetPlacementCommand(StudioDocument* document, const Placement& placement)
+    : DocumentValueCommand(document, document->placement(), placement,
+                           QCoreApplication::translate("Commands", "Place the tattoo (%1 mm wide)")
+                               .arg(placement.widthMm, 0, 'f', 1),
+                           PlacementCommandId) {}
+
+} // namespace skinscreen::ui

@@ -1,0 +1,155 @@
+#include "studiodocument.h"
+
+#include "designloader.h"
+
+#include <skinscreen/library/library.h>
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QUndoStack>
+
+namespace skinscreen::ui {
+
+StudioDocument::StudioDocument(QObject* parent)
+    : QObject(parent), m_device(referenceDevice()), m_substrateId(QString::fromLatin1(kDefaultSubstrateId)),
+      m_model(new SubstrateListModel(this)), m_undo(new QUndoStack(this)) {
+    m_design = std::make_shared<const Image>(sampleDesign());
+    connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+    connect(m_undo, &QUndoStack::indexChanged, this, [this] { emit changed(); });
+}
+
+StudioDocument::~StudioDocument() = default;
+
+QString StudioDocument::designName() const {
+    if (m_source.storage == ProjectDesign::Storage::Sample) return tr("Sample: fish");
+    return QString::fromStdString(m_source.fileName);
+}
+
+const Substrate& StudioDocument::substrate() const {
+    const int row = m_model->rowOf(m_substrateId);
+    return m_model->substrate(row >= 0 ? row : 0);
+}
+
+void StudioDocument::setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source) {
+    m_design = std::move(design);
+    m_source = source;
+    emit designChanged();
+}
+
+bool StudioDocument::setSubstrateId(const QString& id) {
+    if (m_model->rowOf(id) < 0) return false;
+    if (id == m_substrateId) return true;
+    m_substrateId = id;
+    emit substrateChanged();
+    return true;
+}
+
+void StudioDocument::putUserSubstrate(const Substrate& substrate) {
+    const QString id = QString::fromStdString(substrate.id);
+    auto it = std::find_if(m_userSubstrates.begin(), m_userSubstrates.end(), [&](const Substrate& s) { return s.id == substrate.id; });
+    if (it != m_userSubstrates.end())
+        *it = substrate;
+    else
+        m_userSubstrates.push_back(substrate);
+    m_model->setUserSubstrates(m_userSubstrates);
+    emit userSubstratesChanged();
+    if (id == m_substrateId) emit substrateChanged(); // the same id, another spectrum
+}
+
+void StudioDocument::removeUserSubstrate(const QString& id) {
+    const auto before = m_userSubstrates.size();
+    std::erase_if(m_userSubstrates, [&](const Substrate& s) { return QString::fromStdString(s.id) == id; });
+    if (m_userSubstrates.size() == before) return;
+    m_model->setUserSubstrates(m_userSubstrates);
+    emit userSubstratesChanged();
+    if (m_model->rowOf(m_substrateId) < 0) { // the current skin went with it
+        m_substrateId = QString::fromLatin1(kDefaultSubstrateId);
+        emit substrateChanged();
+    } else if (id == m_substrateId) {
+        emit substrateChanged(); // back to the library's skin of that id
+    }
+}
+
+void StudioDocument::setStrategy(MappingStrategy strategy) {
+    if (strategy == m_strategy) return;
+    m_strategy = strategy;
+    emit strategyChanged();
+}
+
+void StudioDocument::setDevice(const Device& device) {
+    m_device = device;
+    ++m_deviceVersion;
+    emit deviceChanged();
+}
+
+void StudioDocument::setLutSize(int size) {
+    if (size == m_lutSize) return;
+    m_lutSize = size;
+    emit lutSizeChanged();
+}
+
+void StudioDocument::setPlacement(const Placement& placement) {
+    m_placement = placement;
+    emit placementChanged();
+}
+
+void StudioDocument::setMachineProfile(const MachineProfile& profile) {
+    m_profile = profile;
+    emit machineProfileChanged();
+}
+
+Project StudioDocument::toProject() const {
+    Project p;
+    p.design = m_source;
+    p.substrateId = m_substrateId.toStdString();
+    p.userSubstrates = m_userSubstrates;
+    p.device = m_device;
+    p.strategy = m_strategy;
+    p.lutSize = m_lutSize;
+    p.placement = m_placement;
+    p.profile = m_profile;
+    return p;
+}
+
+void StudioDocument::loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path) {
+    m_undo->clear();
+    m_userSubstrates = project.userSubstrates;
+    m_model->setUserSubstrates(m_userSubstrates);
+    m_substrateId = QString::fromStdString(project.substrateId);
+    m_device = project.device;
+    ++m_deviceVersion;
+    m_strategy = project.strategy;
+    m_lutSize = project.lutSize;
+    m_placement = project.placement;
+    m_profile = project.profile;
+    m_design = std::move(design);
+    m_source = project.design;
+    m_filePath = path;
+    emit userSubstratesChanged();
+    emit deviceChanged();
+    emit substrateChanged();
+    emit strategyChanged();
+    emit lutSizeChanged();
+    emit placementChanged();
+    emit machineProfileChanged();
+    emit designChanged();
+    emit filePathChanged(m_filePath);
+    emit modifiedChanged(false);
+    emit changed();
+}
+
+Status StudioDocument::saveAs(const QString& path) {
+    if (Status s = saveProjectFile(path.toStdString(), toProject()); !s) return s;
+    const bool wasModified = isModified();
+    m_undo->setClean();
+    if (path != m_filePath) {
+        m_filePath = path;
+        emit filePathChanged(m_filePath);
+    }
+    if (wasModified) emit modifiedChanged(false);
+    return {};
+}
+
+bool StudioDocument::isModified() const { return !m_undo->isClean(); }
+
+} // namespace skinscreen::ui

@@ -1,0 +1,109 @@
+#pragma once
+// The studio's document: everything the artist edits (the design and where it came from, the
+// skin and the user's own skins, the device, the mapping strategy, the preview's LUT size, the
+// placement on the bed and the machine profile) and the undo stack of those edits, as Tiled's
+// Document owns its QUndoStack. Every edit is a command under ui/commands/ acting on the setters
+// below; widgets and the preview controller only listen to the signals.
+//
+// A document saves to and opens from a project file (core/project/project.h); its undo stack's
+// clean state is the saved state.
+
+#include "substratelistmodel.h"
+
+#include <skinscreen/io/image.h>
+#include <skinscreen/project/project.h>
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+
+class QUndoStack;
+
+namespace skinscreen::ui {
+
+class StudioDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit StudioDocument(QObject* parent = nullptr);
+    ~StudioDocument() override;
+
+    // What the artist edits.
+    std::shared_ptr<const Image> design() const { return m_design; }
+    /// Where the design came from (embedded bytes, linked path, or the sample).
+    const ProjectDesign& designSource() const { return m_source; }
+    /// The design's file name for titles ("Sample: fish" for the sample).
+    QString designName() const;
+    const Device& device() const { return m_device; }
+    /// Bumped whenever the device changes (caches key on it).
+    quint64 deviceVersion() const { return m_deviceVersion; }
+    QString substrateId() const { return m_substrateId; }
+    const Substrate& substrate() const;
+    /// The skins the user added (measured, fitted, picked from a photo), saved with the project.
+    const std::vector<Substrate>& userSubstrates() const { return m_userSubstrates; }
+    /// The library and the user's skins, for pickers.
+    SubstrateListModel* substrateModel() const { return m_model; }
+    MappingStrategy strategy() const { return m_strategy; }
+    int lutSize() const { return m_lutSize; }
+    Placement placement() const { return m_placement; }
+    const MachineProfile& machineProfile() const { return m_profile; }
+
+    QUndoStack* undoStack() const { return m_undo; }
+
+    // The setters the commands call (no undo entry of their own).
+    void setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source);
+    /// False (and nothing changes) for an id that is neither in the library nor a user skin.
+    bool setSubstrateId(const QString& id);
+    /// Adds a user skin, or replaces the one with its id.
+    void putUserSubstrate(const Substrate& substrate);
+    void removeUserSubstrate(const QString& id);
+    void setStrategy(MappingStrategy strategy);
+    void setDevice(const Device& device);
+    void setLutSize(int size);
+    void setPlacement(const Placement& placement);
+    void setMachineProfile(const MachineProfile& profile);
+
+    // The project file.
+    /// The document as a project (the design embedded or linked as it was loaded).
+    Project toProject() const;
+    /// Replaces the whole document (a project was opened or recovered); clears the undo stack.
+    /// `design` is the project's design, already loaded.
+    void loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path);
+    /// Saves atomically to `path` and marks the document clean there.
+    Status saveAs(const QString& path);
+    QString filePath() const { return m_filePath; }
+    bool isModified() const;
+
+signals:
+    void designChanged();
+    void substrateChanged();
+    void userSubstratesChanged();
+    void strategyChanged();
+    void deviceChanged();
+    void lutSizeChanged();
+    void placementChanged();
+    void machineProfileChanged();
+    /// Any edit, undo or redo (autosave listens).
+    void changed();
+    void modifiedChanged(bool modified);
+    void filePathChanged(const QString& path);
+
+private:
+    void touch();
+
+    std::shared_ptr<const Image> m_design;
+    ProjectDesign m_source;
+    Device m_device;
+    quint64 m_deviceVersion = 0;
+    QString m_substrateId;
+    std::vector<Substrate> m_userSubstrates;
+    MappingStrategy m_strategy = MappingStrategy::Direct;
+    int m_lutSize = 33;
+    Placement m_placement;
+    MachineProfile m_profile;
+    QString m_filePath;
+    SubstrateListModel* m_model = nullptr;
+    QUndoStack* m_undo = nullptr;
+};
+
+} // namespace skinscreen::ui
