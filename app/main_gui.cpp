@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
                 "For the headless tools, run 'skinscreen --help'."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("design"),
-                                 QCoreApplication::translate("main", "Design to open (optional)."));
+    parser.addPositionalArgument(QStringLiteral("file"),
+                                 QCoreApplication::translate("main", "Design or project (.skinscreen) to open (optional)."));
     const QCommandLineOption substrate(QStringLiteral("substrate"),
                                        QCoreApplication::translate("main", "Skin to start on (library id)."),
                                        QStringLiteral("id"));
@@ -46,8 +46,11 @@ int main(int argc, char** argv) {
     if (parser.isSet(substrate) && !window.selectSubstrate(parser.value(substrate)))
         qWarning("unknown substrate '%s'", qPrintable(parser.value(substrate)));
     if (!parser.positionalArguments().isEmpty())
-        window.openDesign(parser.positionalArguments().front());
+        window.openFile(parser.positionalArguments().front());
     window.show();
+    // Work a crashed studio left behind is offered back once the window is up.
+    if (!parser.isSet(screenshot))
+        QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     if (parser.isSet(screenshot)) {
         const QString path = parser.value(screenshot);
         auto grab = [&window, path] {

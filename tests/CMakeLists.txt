@@ -39,10 +39,11 @@ if(SKINSCREEN_BUILD_TESTS)
     if(SKINSCREEN_BUILD_UI)
         add_executable(ui_tests ui/ui_main.cpp ui/mainwindow_test.cpp ui/designloader_test.cpp
                                ui/calibrationwizard_test.cpp ui/fabricationdialog_test.cpp
-                               ui/machine_test.cpp)
+                               ui/machine_test.cpp ui/document_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test)
-        target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")
+        target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
+                                   SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
         gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
             PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

@@ -153,12 +153,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_preview, &PreviewController::finished, this, &MainWindow::previewFinished);
 
     // The document, shown; user edits become commands.
-    connect(m_substrateBox, &QComboBox::currentIndexChanged, this, [this](int row) {
+    connect(m_substrateBox, &QComboBox::activated, this, [this](int row) { // the user chose (not a model reset)
         if (row < 0) return;
         const QString id = QString::fromStdString(m_doc->substrateModel()->substrate(row).id);
         if (id != m_doc->substrateId()) m_doc->undoStack()->push(new SetSubstrateCommand(m_doc, id));
     });
-    connect(m_strategyBox, &QComboBox::currentIndexChanged, this, [this](int i) {
+    connect(m_strategyBox, &QComboBox::activated, this, [this](int i) {
         const auto st = static_cast<MappingStrategy>(m_strategyBox->itemData(i).toInt());
         if (st != m_doc->strategy()) m_doc->undoStack()->push(new SetStrategyCommand(m_doc, st, strategyDisplayName(st)));
     });

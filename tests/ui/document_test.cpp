@@ -1,0 +1,281 @@
+// The studio's document: every edit undoes and redoes to the identical document (the saved
+// project's bytes), projects round-trip, bad projects are refused with the open work intact, and
+// an autosave survives a killed studio and is offered back.
+#include <autosave.h>
+#include <commands/addsubstratecommand.h>
+#include <commands/setdesigncommand.h>
+#include <commands/setdevicecommand.h>
+#include <commands/setlutsizecommand.h>
+#include <commands/setmachineprofilecommand.h>
+#include <commands/setplacementcommand.h>
+#include <commands/setstrategycommand.h>
+#include <commands/setsubstratecommand.h>
+#include <designloader.h>
+#include <mainwindow.h>
+#include <studiodocument.h>
+
+#include <skinscreen/io/files.h>
+#include <skinscreen/library/library.h>
+
+#include <QFile>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+
+using namespace skinscreen;
+using namespace skinscreen::ui;
+
+namespace {
+
+std::string bytesOf(const StudioDocument& d) { return projectToJson(d.toProject()); }
+
+QString fish() { return QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"); }
+
+// Every kind of edit, as the studio makes them.
+std::vector<std::function<QUndoCommand*(StudioDocument*)>> everyEdit() {
+    return {
+        [](StudioDocument* d) {
+            QFile f(fish());
+            EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+            const QByteArray bytes = f.readAll();
+            ProjectDesign src;
+            src.storage = ProjectDesign::Storage::Embedded;
+            src.fileName = "fish.svg";
+            src.path = fish().toStdString();
+            src.bytes = bytes.toStdString();
+            src.sha1 = sha1Hex(src.bytes);
+            return new SetDesignCommand(d, std::make_shared<const Image>(*loadDesignData(bytes, QStringLiteral("fish.svg"))), src);
+        },
+        [](StudioDocument* d) { return new SetSubstrateCommand(d, QStringLiteral("monk-08")); },
+        [](StudioDocument* d) {
+            Substrate s = *findSubstrate("monk-05");
+            s.id = "client-forearm";
+            s.name = "Client's forearm";
+            s.material.K[3] *= 1.2;
+            return new AddSubstrateCommand(d, s);
+        },
+        [](StudioDocument* d) { return new SetStrategyCommand(d, MappingStrategy::Hpminde, QStringLiteral("HPMINDE")); },
+        [](StudioDocument* d) {
+            Device dev = d->device();
+            dev.name = "My calibrated CMYK";
+            dev.inks[0].material.K[5] *= 1.1;
+            return new SetDeviceCommand(d, dev);
+        },
+        [](StudioDocument* d) { return new SetLutSizeCommand(d, 65); },
+        [](StudioDocument* d) { return new SetPlacementCommand(d, Placement{62.5, 20, 30}); },
+        [](StudioDocument* d) {
+            MachineProfile p = d->machineProfile();
+            p.name = "Slow gantry";
+            p.tattooFeedMmPerMin = 180;
+            return new SetMachineProfileCommand(d, p);
+        },
+    };
+}
+
+} // namespace
+
+TEST(StudioDocument, EveryEditUndoesAndRedoesToTheIdenticalDocument) {
+    StudioDocument doc;
+    std::vector<std::string> states{bytesOf(doc)};
+    for (const auto& edit : everyEdit()) {
+        doc.undoStack()->push(edit(&doc));
+        states.push_back(bytesOf(doc));
+        EXPECT_NE(states.back(), states[states.size() - 2]) << "an edit that changes nothing: " << doc.undoStack()->text(doc.undoStack()->index() - 1).toStdString();
+        EXPECT_TRUE(doc.isModified());
+    }
+    for (std::size_t i = states.size() - 1; i > 0; --i) {
+        doc.undoStack()->undo();
+        EXPECT_EQ(bytesOf(doc), states[i - 1]) << "undo of edit " << i;
+    }
+    EXPECT_FALSE(doc.isModified());
+    for (std::size_t i = 1; i < states.size(); ++i) {
+        doc.undoStack()->redo();
+        EXPECT_EQ(bytesOf(doc), states[i]) << "redo of edit " << i;
+    }
+}
+
+TEST(StudioDocument, PlacementDragsMergeIntoOneUndoStep) {
+    StudioDocument doc;
+    const std::string before = bytesOf(doc);
+    for (double w = 51; w <= 60; w += 1)
+        doc.undoStack()->push(new SetPlacementCommand(&doc, Placement{w, 10, 10}));
+    EXPECT_EQ(doc.undoStack()->count(), 1);
+    EXPECT_DOUBLE_EQ(doc.placement().widthMm, 60);
+    doc.undoStack()->undo();
+    EXPECT_EQ(bytesOf(doc), before);
+    // Dragged back to where it started: nothing to undo.
+    doc.undoStack()->push(new SetPlacementCommand(&doc, Placement{70, 10, 10}));
+    doc.undoStack()->push(new SetPlacementCommand(&doc, Placement{50, 10, 10}));
+    EXPECT_EQ(doc.undoStack()->count(), 0);
+}
+
+TEST(StudioDocument, SaveOpenRoundTripAndTheTitleShowsTheUnsavedMark) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("fish.skinscreen"));
+    std::string saved;
+    {
+        MainWindow w;
+        ASSERT_TRUE(w.openDesign(fish()));
+        ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-06")));
+        w.selectStrategy(MappingStrategy::Sgck);
+        EXPECT_TRUE(w.isWindowModified());
+        EXPECT_TRUE(w.windowTitle().startsWith(QStringLiteral("fish.svg[*]")));
+        ASSERT_TRUE(w.saveProjectAs(path));
+        EXPECT_FALSE(w.isWindowModified());
+        EXPECT_TRUE(w.windowTitle().startsWith(QStringLiteral("fish.skinscreen[*]"))) << w.windowTitle().toStdString();
+        EXPECT_TRUE(w.recentFiles().contains(QFileInfo(path).absoluteFilePath()));
+        saved = bytesOf(*w.document());
+        w.selectStrategy(MappingStrategy::Direct);
+        EXPECT_TRUE(w.isWindowModified());
+        w.undoStack()->undo(); // back at the saved state
+        EXPECT_FALSE(w.isWindowModified());
+    }
+    auto text = readTextFile(path.toStdString());
+    ASSERT_TRUE(text.ok());
+    EXPECT_EQ(*text, saved);
+    MainWindow w2;
+    ASSERT_TRUE(w2.openFile(path));
+    EXPECT_EQ(bytesOf(*w2.document()), saved);
+    EXPECT_EQ(w2.currentSubstrateId(), QStringLiteral("monk-06"));
+    EXPECT_EQ(w2.currentStrategy(), MappingStrategy::Sgck);
+    EXPECT_EQ(w2.document()->design()->width, loadDesign(fish())->width);
+    EXPECT_FALSE(w2.document()->isModified());
+    EXPECT_EQ(w2.undoStack()->count(), 0);
+}
+
+TEST(StudioDocument, CorruptTruncatedAndFutureProjectsAreRefusedAndTheOpenWorkStays) {
+    QTemporaryDir dir;
+    MainWindow w;
+    ASSERT_TRUE(w.openDesign(fish()));
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-07")));
+    w.setPromptAnswer([](const QString&) { return QMessageBox::Discard; }); // would discard, if it got that far
+    const std::string before = bytesOf(*w.document());
+    const int undoCount = w.undoStack()->count();
+    const std::string good = projectToJson(w.document()->toProject());
+    std::string future = good;
+    future.replace(future.rfind("\n \"version\": 1"), 14, "\n \"version\": 2");
+    const std::vector<std::pair<const char*, std::string>> bad = {
+        {"truncated.skinscreen", good.substr(0, good.size() * 2 / 3)},
+        {"corrupt.skinscreen", "{\"format\": \"skinscreen.project\", \"version\": 1, \"design\": 12}"},
+        {"future.skinscreen", future},
+        {"empty.skinscreen", ""},
+    };
+    for (const auto& [name, text] : bad) {
+        const QString path = dir.filePath(QLatin1String(name));
+        ASSERT_TRUE(writeFileAtomically(path.toStdString(), text).ok());
+        EXPECT_FALSE(w.openFile(path)) << name;
+        EXPECT_EQ(bytesOf(*w.document()), before) << name;
+        EXPECT_EQ(w.undoStack()->count(), undoCount) << name;
+        EXPECT_TRUE(w.document()->isModified()) << name;
+    }
+    EXPECT_FALSE(w.openFile(dir.filePath(QStringLiteral("missing.skinscreen"))));
+    EXPECT_EQ(bytesOf(*w.document()), before);
+}
+
+TEST(StudioDocument, OpeningAnotherProjectAsksBeforeDiscardingChanges) {
+    QTemporaryDir dir;
+    const QString other = dir.filePath(QStringLiteral("other.skinscreen"));
+    {
+        StudioDocument d;
+        d.setSubstrateId(QStringLiteral("monk-09"));
+        ASSERT_TRUE(d.saveAs(other).ok());
+    }
+    MainWindow w;
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-02")));
+    QStringList asked;
+    w.setPromptAnswer([&](const QString& q) { asked << q; return QMessageBox::Cancel; });
+    EXPECT_FALSE(w.openFile(other));
+    EXPECT_EQ(asked.size(), 1);
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-02"));
+    w.setPromptAnswer([&](const QString& q) { asked << q; return QMessageBox::Discard; });
+    EXPECT_TRUE(w.openFile(other));
+    EXPECT_EQ(asked.size(), 2);
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-09"));
+    // Closing with changes asks too; Cancel keeps the window open.
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-01")));
+    w.setPromptAnswer([&](const QString& q) { asked << q; return QMessageBox::Cancel; });
+    w.show();
+    EXPECT_FALSE(w.close());
+    EXPECT_EQ(asked.size(), 3);
+    w.setPromptAnswer([&](const QString&) { return QMessageBox::Discard; });
+    EXPECT_TRUE(w.close());
+}
+
+// The child half of the crash test: edits, autosaves, says so, and waits to be killed.
+TEST(StudioDocumentCrashChild, EditsAutosavesAndWaits) {
+    const QByteArray expectedPath = qgetenv("SKINSCREEN_CRASH_CHILD");
+    if (expectedPath.isEmpty()) GTEST_SKIP() << "run by StudioDocument.AnAutosaveSurvivesAKilledStudio";
+    MainWindow w;
+    ASSERT_TRUE(w.openDesign(fish()));
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-08")));
+    w.selectStrategy(MappingStrategy::Hpminde);
+    w.document()->undoStack()->push(new SetPlacementCommand(w.document(), Placement{44, 12, 14}));
+    ASSERT_TRUE(w.autosave()->saveNow());
+    ASSERT_TRUE(writeFileAtomically(expectedPath.toStdString(), bytesOf(*w.document())).ok());
+    std::printf("AUTOSAVED\n");
+    std::fflush(stdout);
+    for (;;) QTest::qWait(1000); // killed here
+}
+
+TEST(StudioDocument, AnAutosaveSurvivesAKilledStudioAndIsOfferedBack) {
+    QTemporaryDir data;
+    const QString expected = data.filePath(QStringLiteral("expected.json"));
+    QProcess child;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_DATA_HOME"), data.path());
+    env.insert(QStringLiteral("SKINSCREEN_CRASH_CHILD"), expected);
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    child.setProcessEnvironment(env);
+    child.start(QCoreApplication::applicationFilePath(), {QStringLiteral("--gtest_filter=StudioDocumentCrashChild.*")});
+    ASSERT_TRUE(child.waitForStarted());
+    QByteArray out;
+    for (int i = 0; i < 600 && !out.contains("AUTOSAVED"); ++i) {
+        child.waitForReadyRead(100);
+        out += child.readAllStandardOutput();
+    }
+    ASSERT_TRUE(out.contains("AUTOSAVED")) << out.toStdString() << child.readAllStandardError().toStdString();
+    ::kill(pid_t(child.processId()), SIGKILL); // a crash: no clean-up of any kind
+    ASSERT_TRUE(child.waitForFinished(10000));
+    EXPECT_EQ(child.exitStatus(), QProcess::CrashExit);
+
+    const QString folder = data.filePath(QStringLiteral("Skin-Screen-Tests/ui_tests/autosave"));
+    const auto pending = Autosave::pendingRecoveries(folder);
+    ASSERT_EQ(pending.size(), 1) << folder.toStdString();
+    EXPECT_EQ(pending.front().designName, QStringLiteral("fish.svg"));
+    MainWindow w;
+    QStringList asked;
+    w.setPromptAnswer([&](const QString& q) { asked << q; return QMessageBox::Yes; });
+    ASSERT_TRUE(w.offerRecovery(folder));
+    EXPECT_EQ(asked.size(), 1);
+    EXPECT_TRUE(asked.front().contains(QStringLiteral("fish.svg")));
+    auto want = readTextFile(expected.toStdString());
+    ASSERT_TRUE(want.ok());
+    EXPECT_EQ(bytesOf(*w.document()), *want) << "the recovered document is the one that was autosaved";
+    EXPECT_TRUE(w.document()->isModified()) << "recovered work is unsaved";
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-08"));
+    EXPECT_TRUE(Autosave::pendingRecoveries(folder).isEmpty()) << "offered once, then it is this session's";
+}
+
+TEST(StudioDocument, ACleanExitLeavesNothingToRecover) {
+    QTemporaryDir data;
+    {
+        StudioDocument doc;
+        Autosave a(&doc, data.path());
+        doc.undoStack()->push(new SetSubstrateCommand(&doc, QStringLiteral("monk-04")));
+        ASSERT_TRUE(a.saveNow());
+        EXPECT_TRUE(QFileInfo::exists(a.path()));
+        EXPECT_TRUE(Autosave::pendingRecoveries(data.path()).isEmpty()) << "its studio still runs";
+        ASSERT_TRUE(doc.saveAs(data.filePath(QStringLiteral("saved.skinscreen"))).ok());
+        EXPECT_FALSE(QFileInfo::exists(a.path())) << "saved: the autosave is not needed";
+        doc.undoStack()->push(new SetSubstrateCommand(&doc, QStringLiteral("monk-05")));
+        ASSERT_TRUE(a.saveNow());
+        a.discard(); // what a clean close does
+    }
+    EXPECT_TRUE(Autosave::pendingRecoveries(data.path()).isEmpty());
+}
