@@ -28,6 +28,7 @@ add_library(skinscreen_core
     src/fabrication/gcode.cpp
     src/fabrication/job.cpp
     src/project/project.cpp
+    src/skin/photoskin.cpp
     src/machine/grbl.cpp
     src/machine/jobrunner.cpp
 )

@@ -26,6 +26,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/calibration/calibration_test.cpp
         core/fabrication/fabrication_test.cpp
         core/project/project_test.cpp
+        core/skin/photoskin_test.cpp
         machine/grbl_protocol_test.cpp
         machine/jobrunner_test.cpp
     )
@@ -39,7 +40,8 @@ if(SKINSCREEN_BUILD_TESTS)
     if(SKINSCREEN_BUILD_UI)
         add_executable(ui_tests ui/ui_main.cpp ui/mainwindow_test.cpp ui/designloader_test.cpp
                                ui/calibrationwizard_test.cpp ui/fabricationdialog_test.cpp
-                               ui/machine_test.cpp ui/document_test.cpp)
+                               ui/machine_test.cpp ui/document_test.cpp
+                               ui/skin_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"

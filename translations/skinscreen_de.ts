@@ -29,6 +29,45 @@
     </message>
 </context>
 <context>
+    <name>Commands</name>
+    <message>
+        <source>Use skin %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use device %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>High-accuracy preview</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Standard preview</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use machine profile %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place the tattoo (%1 mm wide)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use %1 mapping</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change skin to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>DesignLoader</name>
     <message>
         <source>&apos;%1&apos; is not a valid SVG drawing.</source>
@@ -44,6 +83,14 @@
     </message>
     <message>
         <source>Designs (*.png *.jpg *.jpeg *.tif *.tiff *.psd *.exr *.svg *.svgz *.bmp *.tga *.webp);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot unpack the design &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The linked design &apos;%1&apos; has changed since the project was saved; the project now uses the file as it is.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -108,7 +155,27 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <source>Open %1</source>
+        <source>Direct</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White-point adapted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Substrate morphing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SGCK (CIE 156)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HPMINDE (CIE 156)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No mapping (separation only)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -120,15 +187,22 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Design to open (optional).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Skin to start on (library id).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Save a screenshot of the window once the preview is ready, then quit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Design or project (.skinscreen) to open (optional).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::Autosave</name>
+    <message>
+        <source>Autosave failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -864,19 +938,7 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&amp;Open Design…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open Design</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Export Preview…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -964,10 +1026,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Preview cancelled.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Nothing to export</source>
         <translation type="unfinished"></translation>
     </message>
@@ -992,39 +1050,7 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Sample: fish</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 on %2 — Skin-Screen Studio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Sample design. Open your own with File ▸ Open or drop it here.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Direct</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>White-point adapted</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Substrate morphing</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>SGCK (CIE 156)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>HPMINDE (CIE 156)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No mapping (separation only)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1056,31 +1082,11 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Change skin to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Use %1 mapping</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export Soft-Proof &amp;LUT (.cube)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source> Mapping: </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source> View: </source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Preparing %1 on %2…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1132,14 +1138,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Nothing to tattoo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open a design first.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Machine</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1149,6 +1147,281 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>Job ready in the Machine panel (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin-Screen projects (*.skinscreen)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open Design or Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Designs and projects (*.skinscreen *.png *.jpg *.jpeg *.tif *.tiff *.psd *.exr *.svg *.svgz *.bmp *.tga *.webp);;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a design to start a new project, or a saved project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Project &amp;As…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Prediction…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Soft-Proof &amp;LUT (.cube)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load &amp;Machine Profile…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Machine Profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Machine profiles (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the machine profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot read &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened project %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The design has changed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The project &apos;%1&apos; has unsaved changes. Save them first?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin-Screen Studio did not close properly. Recover the unsaved work on &apos;%1&apos; (autosaved %2)?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot recover</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recovered the unsaved work on %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1[*] on %2 — Skin-Screen Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Measured Skin Spectrum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spectral measurements (*.txt *.cgats *.ti3 *.it8);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick from &amp;Photo…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+P</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Measured &amp;Spectrum…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Skin &amp;File…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot import the spectrum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has %2 samples; there is no sample %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample &apos;%1&apos; of &apos;%2&apos; is not a skin reflectance (a value at %3 nm is %4).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::PhotoPickView</name>
+    <message>
+        <source>Open a photo of the client&apos;s skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::PreviewController</name>
+    <message>
+        <source>Preparing %1 on %2…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preview cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::SkinFromPhotoDialog</name>
+    <message>
+        <source>Pick the Skin from a Photo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open Photo…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open Photo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick &amp;bare skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick a &amp;white or grey reference (optional)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click or drag over bare skin in the photo.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Client skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The name of this skin in the studio and in the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use This Skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin L* %1, a* %2, b* %3%4 (spectral fit within %5 ΔE00).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, white-balanced on the reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::SkinPanel</name>
+    <message>
+        <source>The client&apos;s skin as the studio predicts on it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search skins (Monk, TCS, your own)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a swatch to predict on that skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick from &amp;Photo…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click bare skin in a photo of the client (optionally a white card for white balance)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import &amp;Spectrum…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A spectrometer&apos;s measurement of the bare skin (CGATS, i1Profiler, ArgyllCMS .ti3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Skin &amp;File…</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::StudioDocument</name>
+    <message>
+        <source>Sample: fish</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -17,6 +17,8 @@ add_library(skinscreen_ui STATIC
     studiodocument.cpp studiodocument.h
     previewcontroller.cpp previewcontroller.h
     autosave.cpp autosave.h
+    skinpanel.cpp skinpanel.h
+    skinfromphotodialog.cpp skinfromphotodialog.h
     commands/documentvaluecommand.h
     commands/addsubstratecommand.cpp commands/addsubstratecommand.h
     commands/setdesigncommand.cpp commands/setdesigncommand.h

@@ -13,8 +13,11 @@
 #include "fabricationdialog.h"
 #include "gamutpanel.h"
 #include "machinepanel.h"
+#include "skinfromphotodialog.h"
+#include "skinpanel.h"
 
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/io/cgats.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
@@ -91,6 +94,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     dock->setObjectName(QStringLiteral("gamutDock"));
     dock->setWidget(m_gamutPanel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
+
+    m_skinPanel = new SkinPanel(m_doc, this);
+    auto* skinDock = new QDockWidget(tr("Skin"), this);
+    skinDock->setObjectName(QStringLiteral("skinDock"));
+    skinDock->setWidget(m_skinPanel);
+    addDockWidget(Qt::LeftDockWidgetArea, skinDock);
+    connect(m_skinPanel, &SkinPanel::skinChosen, this, &MainWindow::selectSubstrate);
+    connect(m_skinPanel, &SkinPanel::pickFromPhotoRequested, this, &MainWindow::openSkinFromPhoto);
+    connect(m_skinPanel, &SkinPanel::importSpectrumRequested, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import Measured Skin Spectrum"), QString(),
+                                                          tr("Spectral measurements (*.txt *.cgats *.ti3 *.it8);;All files (*)"));
+        if (!path.isEmpty()) importSkinSpectrum(path);
+    });
+    connect(m_skinPanel, &SkinPanel::loadSkinFileRequested, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load Skin (Substrate) File"), QString(),
+                                                          tr("Substrates (*.json);;All files (*)"));
+        if (!path.isEmpty()) loadSkinFile(path);
+    });
 
     m_machinePanel = new MachinePanel(this);
     m_machineDock = new QDockWidget(tr("Machine"), this);
@@ -229,18 +250,7 @@ void MainWindow::buildActions() {
     exportAct->setShortcut(QKeySequence(tr("Ctrl+E")));
     exportMenu->addAction(tr("Soft-Proof &LUT (.cube)…"), this, &MainWindow::exportLut);
     file->addSeparator();
-    file->addAction(tr("Load &Skin File…"), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Load Skin (Substrate) File"), QString(),
-                                                          tr("Substrates (*.json);;All files (*)"));
-        if (path.isEmpty())
-            return;
-        auto s = loadSubstrateFile(path.toStdString());
-        if (!s) {
-            showError(tr("Cannot load skin"), QString::fromStdString(s.error().message));
-            return;
-        }
-        useSubstrate(*s);
-    });
+    file->addAction(tr("Load &Skin File…"), m_skinPanel, &SkinPanel::loadSkinFileRequested);
     file->addAction(tr("Load &Device File…"), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Load Device File"), QString(),
                                                           tr("Devices (*.json);;All files (*)"));
@@ -279,6 +289,11 @@ void MainWindow::buildActions() {
         QSettings().setValue(QStringLiteral("highAccuracyPreview"), on);
         setLutSize(on ? 65 : 33);
     });
+
+    QMenu* skin = menuBar()->addMenu(tr("&Skin"));
+    skin->addAction(tr("Pick from &Photo…"), this, &MainWindow::openSkinFromPhoto)->setShortcut(QKeySequence(tr("Ctrl+Shift+P")));
+    skin->addAction(tr("Import Measured &Spectrum…"), m_skinPanel, &SkinPanel::importSpectrumRequested);
+    skin->addAction(tr("Load Skin &File…"), m_skinPanel, &SkinPanel::loadSkinFileRequested);
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     QAction* prepareTattoo = tools->addAction(tr("Prepare &Tattoo Job…"), this, &MainWindow::openFabricationDialog);
@@ -514,6 +529,56 @@ FabricationDialog* MainWindow::openFabricationDialog() {
         }
         m_machinePanel->setJob(std::make_shared<const TattooJob>(*d->job()), path);
         statusBar()->showMessage(tr("Job ready in the Machine panel (%1).").arg(QFileInfo(path).fileName()), 8000);
+    });
+    d->open();
+    return d;
+}
+
+bool MainWindow::loadSkinFile(const QString& path) {
+    auto s = loadSubstrateFile(path.toStdString());
+    if (!s) {
+        showError(tr("Cannot load skin"), QString::fromStdString(s.error().message));
+        return false;
+    }
+    useSubstrate(*s);
+    return true;
+}
+
+bool MainWindow::importSkinSpectrum(const QString& path, int sample) {
+    auto m = loadSpectralMeasurements(path.toStdString());
+    if (!m) {
+        showError(tr("Cannot import the spectrum"), QString::fromStdString(m.error().message));
+        return false;
+    }
+    if (sample < 0 || sample >= int(m->samples.size())) {
+        showError(tr("Cannot import the spectrum"), tr("'%1' has %2 samples; there is no sample %3.")
+                                                        .arg(path).arg(m->samples.size()).arg(sample + 1));
+        return false;
+    }
+    const SpectralSample& s = m->samples[std::size_t(sample)];
+    for (int b = 0; b < Spectrum::kBands; ++b)
+        if (!(s.reflectance[b] > 0 && s.reflectance[b] <= 1.5)) {
+            showError(tr("Cannot import the spectrum"), tr("Sample '%1' of '%2' is not a skin reflectance (a value at %3 nm is %4).")
+                                                            .arg(QString::fromStdString(s.id), path)
+                                                            .arg(SpectralGrid::wavelengthNm(b))
+                                                            .arg(s.reflectance[b]));
+            return false;
+        }
+    const QString base = QFileInfo(path).completeBaseName();
+    const std::string id = ("measured-" + base + "-" + QString::fromStdString(s.id)).toLower().toStdString();
+    useSubstrate(Substrate::fromReflectance(
+        id, (base + QStringLiteral(" ") + QString::fromStdString(s.id)).toStdString(),
+        "Measured bare-skin reflectance, sample " + s.id + " of " + QFileInfo(path).fileName().toStdString() +
+            "; S of the device's white base, K = S(1-R)^2/(2R) (method section 6).",
+        s.reflectance, m_doc->device().base.material.S));
+    return true;
+}
+
+SkinFromPhotoDialog* MainWindow::openSkinFromPhoto() {
+    auto* d = new SkinFromPhotoDialog(m_doc->device(), this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    connect(d, &QDialog::accepted, this, [this, d] {
+        if (auto r = d->result()) useSubstrate(r->substrate);
     });
     d->open();
     return d;

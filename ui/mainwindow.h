@@ -76,6 +76,14 @@ public:
     MachinePanel* machinePanel() const { return m_machinePanel; }
     /// Adds a substrate to the document's skins (replacing one with its id) and selects it.
     void useSubstrate(const Substrate& substrate);
+    /// Loads a skin (substrate) file into the document's skins and selects it (undoable).
+    bool loadSkinFile(const QString& path);
+    /// Imports a measured bare-skin spectrum (CGATS, i1Profiler, .ti3; sample `sample` of the
+    /// file) as a skin of the document (S of the device's base sheet, K from R: method §6).
+    bool importSkinSpectrum(const QString& path, int sample = 0);
+    /// Skin ▸ Pick from Photo…: the dialog, non-modal; Use This Skin adds the skin (undoable).
+    class SkinFromPhotoDialog* openSkinFromPhoto();
+    class SkinPanel* skinPanel() const { return m_skinPanel; }
     /// Tools ▸ Calibrate…: the calibration wizard, non-modal; its result is applied on Finish.
     CalibrationWizard* openCalibrationWizard();
     /// Tools ▸ Prepare Tattoo Job…: size, place and plan the current design (nullptr without one).
@@ -140,6 +148,7 @@ private:
     QComboBox* m_viewBox = nullptr;
     CompareView* m_view = nullptr;
     GamutPanel* m_gamutPanel = nullptr;
+    SkinPanel* m_skinPanel = nullptr;
     MachinePanel* m_machinePanel = nullptr;
     QDockWidget* m_machineDock = nullptr;
     QLabel* m_statsLabel = nullptr;

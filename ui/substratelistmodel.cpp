@@ -33,7 +33,7 @@ QVariant SubstrateListModel::data(const QModelIndex& index, int role) const {
     case Qt::ToolTipRole:
         return QString::fromStdString(s.id + "\n" + s.provenance);
     case Qt::DecorationRole: {
-        QPixmap px(16, 16);
+        QPixmap px(32, 32);
         px.fill(swatch(s));
         return px;
     }
