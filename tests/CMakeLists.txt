@@ -41,7 +41,7 @@ if(SKINSCREEN_BUILD_TESTS)
         add_executable(ui_tests ui/ui_main.cpp ui/mainwindow_test.cpp ui/designloader_test.cpp
                                ui/calibrationwizard_test.cpp ui/fabricationdialog_test.cpp
                                ui/machine_test.cpp ui/document_test.cpp
-                               ui/skin_test.cpp)
+                               ui/skin_test.cpp ui/compareview_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"

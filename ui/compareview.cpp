@@ -1,7 +1,13 @@
 #include "compareview.h"
 
+#include <QKeyEvent>
+#include <QLocale>
 #include <QMouseEvent>
+#include <QNativeGestureEvent>
 #include <QPainter>
+#include <QWheelEvent>
+
+#include <cmath>
 
 namespace skinscreen::ui {
 
@@ -9,9 +15,15 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent), m_skin(60, 60, 60) 
     setMinimumSize(320, 240);
     setAttribute(Qt::WA_OpaquePaintEvent);
     setMouseTracking(false);
+    setFocusPolicy(Qt::StrongFocus); // keyboard zoom and pan
 }
 
+namespace {
+constexpr double kMinZoom = 1.0 / 64, kMaxZoom = 64.0, kStep = 1.25;
+} // namespace
+
 void CompareView::setOriginal(const QImage& image, const QColor& skin) {
+    if (image.size() != m_original.size()) m_fit = true; // another design: start fitted
     m_original = image;
     m_skin = skin;
     update();
@@ -39,21 +51,144 @@ void CompareView::setSplit(double f) {
     update();
 }
 
+QRect CompareView::paneBody(const QRect& area) const {
+    const int ch = fontMetrics().height() + 8;
+    const int ruler = m_widthMm > 0 ? 18 : 0;
+    return area.adjusted(8 + ruler, ch + ruler, -8, -8);
+}
+
+QRect CompareView::firstPaneBody() const {
+    return paneBody(m_mode == Mode::SideBySide ? QRect(0, 0, width() / 2, height()) : rect());
+}
+
+double CompareView::fitScale() const {
+    const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
+    const QRect body = firstPaneBody();
+    if (img.isEmpty() || body.isEmpty()) return 1.0;
+    return std::min(double(body.width()) / img.width(), double(body.height()) / img.height());
+}
+
+double CompareView::zoom() const { return m_fit ? fitScale() : m_zoom; }
+
+QPointF CompareView::centre() const {
+    const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
+    return m_fit ? QPointF(img.width() / 2.0, img.height() / 2.0) : m_centre;
+}
+
+void CompareView::setZoom(double factor) {
+    const QPointF c = centre();
+    m_zoom = std::clamp(factor, kMinZoom, kMaxZoom);
+    m_centre = c;
+    m_fit = false;
+    update();
+}
+
+void CompareView::zoomIn() { setZoom(zoom() * kStep); }
+void CompareView::zoomOut() { setZoom(zoom() / kStep); }
+
+void CompareView::fitToWindow() {
+    m_fit = true;
+    update();
+}
+
+void CompareView::zoomAbout(double factor, const QPointF& screen) {
+    // Keep the design pixel under `screen` where it is.
+    const QRect body = firstPaneBody();
+    const QPointF offset = screen - QPointF(body.center());
+    const double before = zoom();
+    const QPointF under = centre() + offset / before;
+    const double after = std::clamp(before * factor, kMinZoom, kMaxZoom);
+    m_centre = under - offset / after;
+    m_zoom = after;
+    m_fit = false;
+    update();
+}
+
+void CompareView::panBy(const QPointF& delta) {
+    const QPointF c = centre();
+    const double z = zoom();
+    m_zoom = z;
+    m_centre = c - delta / z;
+    m_fit = false;
+    update();
+}
+
+void CompareView::setPhysicalWidthMm(double mm) {
+    m_widthMm = std::isfinite(mm) && mm > 0 ? mm : 0;
+    update();
+}
+
+double CompareView::rulerStepMm(double pixelsPerMm) {
+    if (!(pixelsPerMm > 0)) return 1.0;
+    double step = std::pow(10.0, std::floor(std::log10(8.0 / pixelsPerMm)));
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (step * m * pixelsPerMm >= 8.0) return step * m;
+    return step * 10.0;
+}
+
 QRect CompareView::fitted(const QRect& area, const QSize& image) const {
     if (image.isEmpty())
         return area;
-    QRect r(QPoint(0, 0), image.scaled(area.size(), Qt::KeepAspectRatio));
-    r.moveCenter(area.center());
-    return r;
+    if (m_fit) {
+        QRect r(QPoint(0, 0), image.scaled(area.size(), Qt::KeepAspectRatio));
+        r.moveCenter(area.center());
+        return r;
+    }
+    const QSizeF s = QSizeF(image) * m_zoom;
+    const QPointF topLeft = QPointF(area.center()) - m_centre * m_zoom;
+    return QRectF(topLeft, s).toAlignedRect();
+}
+
+void CompareView::drawRuler(QPainter& p, const QRect& body, const QRect& image) {
+    const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
+    if (m_widthMm <= 0 || img.isEmpty() || image.isEmpty()) return;
+    const double pxPerMm = double(image.width()) / m_widthMm;
+    const double step = rulerStepMm(pxPerMm);
+    const double heightMm = m_widthMm * img.height() / img.width();
+    p.save();
+    p.setPen(QColor(200, 200, 200));
+    QFont f = p.font();
+    f.setPointSizeF(std::max(6.0, f.pointSizeF() * 0.8));
+    p.setFont(f);
+    const QRect top(body.left(), body.top() - 18, body.width(), 18), left(body.left() - 18, body.top(), 18, body.height());
+    p.fillRect(top, QColor(60, 60, 64));
+    p.fillRect(left, QColor(60, 60, 64));
+    const int labelEvery = step * pxPerMm >= 40 ? 1 : (step * pxPerMm >= 16 ? 5 : 10);
+    for (int i = 0; i * step <= m_widthMm + 1e-9; ++i) {
+        const int x = image.left() + int(std::lround(i * step * pxPerMm));
+        if (x < top.left() || x > top.right()) continue;
+        const bool major = i % labelEvery == 0;
+        p.drawLine(x, top.bottom(), x, top.bottom() - (major ? 8 : 4));
+        if (major) p.drawText(x + 2, top.top() + 10, QLocale().toString(i * step, 'g', 4));
+    }
+    for (int i = 0; i * step <= heightMm + 1e-9; ++i) {
+        const int y = image.top() + int(std::lround(i * step * pxPerMm));
+        if (y < left.top() || y > left.bottom()) continue;
+        const bool major = i % labelEvery == 0;
+        p.drawLine(left.right(), y, left.right() - (major ? 8 : 4), y);
+        if (major) {
+            p.save();
+            p.translate(left.left() + 9, y + 2);
+            p.rotate(90);
+            p.drawText(0, 0, QLocale().toString(i * step, 'g', 4));
+            p.restore();
+        }
+    }
+    p.drawText(top.adjusted(0, 0, -4, 0), Qt::AlignRight | Qt::AlignVCenter, tr("mm"));
+    p.restore();
 }
 
 void CompareView::drawPane(QPainter& p, const QRect& area, const QImage& img, const QString& caption) {
     const int ch = fontMetrics().height() + 8;
-    const QRect body = area.adjusted(8, ch, -8, -8);
+    const QRect body = paneBody(area);
     if (!img.isNull()) {
         const QRect t = fitted(body, img.size());
+        p.save();
+        p.setClipRect(body);
         p.fillRect(t, m_skin);
         p.drawImage(t, img);
+        p.restore();
+        drawRuler(p, body, t);
     }
     p.setPen(QColor(230, 230, 230));
     p.drawText(QRect(area.left() + 8, area.top() + 4, area.width() - 16, ch - 4), Qt::AlignLeft | Qt::AlignVCenter, caption);
@@ -83,12 +218,12 @@ void CompareView::paintEvent(QPaintEvent*) {
         break;
     case Mode::Split: {
         drawPane(p, rect(), m_predicted, tr("Design | prediction (drag the divider)"));
-        const int ch = fontMetrics().height() + 8;
-        const QRect t = fitted(rect().adjusted(8, ch, -8, -8), m_predicted.size());
+        const QRect body = paneBody(rect());
+        const QRect t = fitted(body, m_predicted.size());
         if (!m_original.isNull() && !m_predicted.isNull()) {
             const int splitX = t.left() + int(m_split * t.width());
             p.save();
-            p.setClipRect(QRect(t.left(), t.top(), splitX - t.left(), t.height()));
+            p.setClipRect(QRect(t.left(), t.top(), splitX - t.left(), t.height()).intersected(body));
             p.fillRect(t, m_skin);
             p.drawImage(t, m_original);
             p.restore();
@@ -101,6 +236,14 @@ void CompareView::paintEvent(QPaintEvent*) {
 }
 
 void CompareView::mousePressEvent(QMouseEvent* e) {
+    // Space-drag and middle-drag pan in every mode; a plain drag pans where it has no other use.
+    m_panning = e->button() == Qt::MiddleButton || m_spaceHeld ||
+                (e->button() == Qt::LeftButton && m_mode != Mode::Split && m_mode != Mode::Toggle);
+    m_lastPos = e->position();
+    if (m_panning) {
+        setCursor(Qt::ClosedHandCursor);
+        return;
+    }
     if (m_mode == Mode::Toggle) {
         setShowingOriginal(!m_showOriginal);
         return;
@@ -109,12 +252,70 @@ void CompareView::mousePressEvent(QMouseEvent* e) {
 }
 
 void CompareView::mouseMoveEvent(QMouseEvent* e) {
+    if (m_panning) {
+        panBy(e->position() - m_lastPos);
+        m_lastPos = e->position();
+        return;
+    }
     if (m_mode != Mode::Split)
         return;
-    const int ch = fontMetrics().height() + 8;
-    const QRect t = fitted(rect().adjusted(8, ch, -8, -8), m_predicted.size());
+    const QRect t = fitted(paneBody(rect()), m_predicted.size());
     if (t.width() > 0)
         setSplit(double(e->position().x() - t.left()) / t.width());
+}
+
+void CompareView::mouseReleaseEvent(QMouseEvent*) {
+    if (m_panning) unsetCursor();
+    m_panning = false;
+}
+
+void CompareView::wheelEvent(QWheelEvent* e) {
+    const double steps = e->angleDelta().y() / 120.0;
+    if (steps == 0) return;
+    zoomAbout(std::pow(kStep, steps), e->position());
+    e->accept();
+}
+
+bool CompareView::event(QEvent* e) {
+    if (e->type() == QEvent::NativeGesture) { // pinch on a touchpad
+        auto* g = static_cast<QNativeGestureEvent*>(e);
+        if (g->gestureType() == Qt::ZoomNativeGesture) {
+            zoomAbout(1.0 + g->value(), g->position());
+            return true;
+        }
+    }
+    return QWidget::event(e);
+}
+
+void CompareView::keyPressEvent(QKeyEvent* e) {
+    const double step = 40.0;
+    switch (e->key()) {
+    case Qt::Key_Space:
+        if (!e->isAutoRepeat()) m_spaceHeld = true;
+        return;
+    case Qt::Key_Left: panBy({step, 0}); return;
+    case Qt::Key_Right: panBy({-step, 0}); return;
+    case Qt::Key_Up: panBy({0, step}); return;
+    case Qt::Key_Down: panBy({0, -step}); return;
+    default: break;
+    }
+    if (e->matches(QKeySequence::ZoomIn) || (e->key() == Qt::Key_Plus && e->modifiers() & Qt::ControlModifier)) {
+        zoomIn();
+        return;
+    }
+    if (e->matches(QKeySequence::ZoomOut)) {
+        zoomOut();
+        return;
+    }
+    QWidget::keyPressEvent(e);
+}
+
+void CompareView::keyReleaseEvent(QKeyEvent* e) {
+    if (e->key() == Qt::Key_Space && !e->isAutoRepeat()) {
+        m_spaceHeld = false;
+        return;
+    }
+    QWidget::keyReleaseEvent(e);
 }
 
 } // namespace skinscreen::ui

@@ -1,6 +1,8 @@
 #pragma once
 // Shows a design and its prediction in one of the studio's view modes: side by side, a split
-// slider, a toggle, the out-of-gamut overlay, or the ΔE00 heat map.
+// slider, a toggle, the out-of-gamut overlay, or the ΔE00 heat map. Zoom (wheel, pinch,
+// Ctrl+/−), pan (drag, space-drag, middle-drag, arrow keys), fit and 1:1 act on every pane alike;
+// a ruler in mm along the top and left edges shows the design at its physical size on the bed.
 
 #include <QImage>
 #include <QWidget>
@@ -27,15 +29,45 @@ public:
     void setSplit(double fraction);
     double split() const { return m_split; }
 
+    /// Screen pixels per design pixel: the fitted scale until the artist zooms.
+    double zoom() const;
+    bool isFitted() const { return m_fit; }
+    /// Zooms to `factor` (1 = one screen pixel per design pixel) about the view's centre.
+    void setZoom(double factor);
+    void zoomIn();
+    void zoomOut();
+    void fitToWindow();
+    void actualSize() { setZoom(1.0); }
+    /// The design pixel shown at the centre of each pane.
+    QPointF centre() const;
+    /// Moves the view by `delta` screen pixels (a drag, an arrow key).
+    void panBy(const QPointF& delta);
+    /// The design's physical width on the bed (the ruler's scale); 0 hides the ruler.
+    void setPhysicalWidthMm(double mm);
+    double physicalWidthMm() const { return m_widthMm; }
+    /// The ruler's tick step, in mm, for a scale of `pixelsPerMm`: 1, 2 or 5 × 10^k, ticks at
+    /// least 8 screen pixels apart.
+    static double rulerStepMm(double pixelsPerMm);
+
     QSize sizeHint() const override { return {960, 600}; }
 
 protected:
+    bool event(QEvent* event) override;
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
 
 private:
     QRect fitted(const QRect& area, const QSize& image) const;
+    QRect paneBody(const QRect& area) const;
+    QRect firstPaneBody() const;
+    double fitScale() const;
+    void zoomAbout(double factor, const QPointF& screenPoint);
+    void drawRuler(class QPainter& p, const QRect& body, const QRect& image);
     void drawPane(class QPainter& p, const QRect& area, const QImage& img, const QString& caption);
 
     QImage m_original, m_predicted, m_overlay, m_heat;
@@ -43,6 +75,13 @@ private:
     Mode m_mode = Mode::SideBySide;
     bool m_showOriginal = false;
     double m_split = 0.5;
+    bool m_fit = true;
+    double m_zoom = 1.0;      // when not fitted
+    QPointF m_centre;         // design pixel at the pane centre, when not fitted
+    double m_widthMm = 0;
+    bool m_spaceHeld = false;
+    bool m_panning = false;
+    QPointF m_lastPos;
 };
 
 } // namespace skinscreen::ui

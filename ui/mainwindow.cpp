@@ -282,6 +282,24 @@ void MainWindow::buildActions() {
     edit->addAction(redo);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* zoomIn = view->addAction(tr("Zoom &In"), m_view, &CompareView::zoomIn);
+    zoomIn->setShortcuts({QKeySequence::ZoomIn, QKeySequence(tr("Ctrl+="))});
+    view->addAction(tr("Zoom &Out"), m_view, &CompareView::zoomOut)->setShortcut(QKeySequence::ZoomOut);
+    view->addAction(tr("&Fit in Window"), m_view, &CompareView::fitToWindow)->setShortcut(QKeySequence(tr("Ctrl+0")));
+    view->addAction(tr("&Actual Pixels (1:1)"), m_view, &CompareView::actualSize)->setShortcut(QKeySequence(tr("Ctrl+1")));
+    QAction* ruler = view->addAction(tr("Show &Ruler (mm)"));
+    ruler->setCheckable(true);
+    ruler->setChecked(QSettings().value(QStringLiteral("showRuler"), true).toBool());
+    ruler->setToolTip(tr("A ruler in mm at the tattoo's size on the bed (Prepare Tattoo Job sets the size)"));
+    connect(ruler, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("showRuler"), on);
+        m_view->setPhysicalWidthMm(on ? m_doc->placement().widthMm : 0.0);
+    });
+    connect(m_doc, &StudioDocument::placementChanged, this, [this, ruler] {
+        m_view->setPhysicalWidthMm(ruler->isChecked() ? m_doc->placement().widthMm : 0.0);
+    });
+    m_view->setPhysicalWidthMm(ruler->isChecked() ? m_doc->placement().widthMm : 0.0);
+    view->addSeparator();
     m_highAccuracy = view->addAction(tr("&High-Accuracy Preview (65³ LUT)"));
     m_highAccuracy->setCheckable(true);
     m_highAccuracy->setToolTip(tr("Bake the preview on a 65³ grid: slower to prepare, closer to the exact prediction"));
