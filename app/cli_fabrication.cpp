@@ -8,6 +8,7 @@
 #include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -38,6 +39,7 @@ int cmdGcode(const QStringList& args) {
     p.addOption({QStringLiteral("nc"), QStringLiteral("Also write plain G-code for other senders (UGS, cncjs, Candle)."), QStringLiteral("FILE.nc")});
     p.addOption({QStringLiteral("preview"), QStringLiteral("Also draw what the needle will do, per ink (PNG)."), QStringLiteral("FILE.png")});
     p.addOption({QStringLiteral("lut-size"), QStringLiteral("Grid of the 3D LUT the liftoffs come from: 33 (default) or 65 (closer to the exact separation, slower)."), QStringLiteral("N"), QStringLiteral("33")});
+    p.addOption({QStringLiteral("maps"), QStringLiteral("Also write per-ink concentration and liftoff maps (16-bit TIFF on the machine grid, with a legend) into DIR."), QStringLiteral("DIR")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print the job summary as JSON.")});
     int code = 0;
     if (!parse(p, args, QStringLiteral("Turns a design into a tattoo job: resampled to the machine grid, separated into "
@@ -53,7 +55,7 @@ int cmdGcode(const QStringList& args) {
     if (!input->project && !p.isSet(QStringLiteral("width-mm")))
         return fail(QStringLiteral("gcode needs IN, --width-mm W and -o JOB"));
     bool ok[7] = {true, true, true, true, true, true, true};
-    ui::JobRequest r;
+    JobRequest r;
     if (input->project) {
         r.profile = input->project->profile;
         r.placement = input->project->placement;
@@ -111,9 +113,17 @@ int cmdGcode(const QStringList& args) {
     }
     if (p.isSet(QStringLiteral("functional-ink")))
         r.functionalInk = std::make_pair(p.value(QStringLiteral("functional-ink")).toStdString(), fl);
-    r.designSource = input->source;
-    auto job = ui::buildJobBlocking(input->design, r);
+    r.designSource = input->source.toStdString();
+    DesignSeparation separation;
+    auto job = buildJobFromDesign(input->design, r, nullptr, {}, p.isSet(QStringLiteral("maps")) ? &separation : nullptr);
     if (!job) return fail(job.error());
+    if (p.isSet(QStringLiteral("maps"))) {
+        if (r.functionalInk) return fail(QStringLiteral("--maps needs a colour design (not --functional-ink)"));
+        const QString base = QFileInfo(in).completeBaseName();
+        auto files = writeInkMaps(separation, p.value(QStringLiteral("maps")).toStdString(), base.toStdString(),
+                                  QFileInfo(in).fileName().toStdString() + " on " + r.substrate.id + ", " + toString(r.strategy));
+        if (!files) return fail(files.error());
+    }
     const QString outPath = p.value(QStringLiteral("output"));
     if (Status s = saveJobFile(outPath.toStdString(), *job); !s) return fail(s.error());
     if (p.isSet(QStringLiteral("nc")))

@@ -479,6 +479,10 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>Design | prediction (drag the divider)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>mm</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>
@@ -1186,10 +1190,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&amp;Prediction…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Soft-Proof &amp;LUT (.cube)…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1303,6 +1303,66 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>Sample &apos;%1&apos; of &apos;%2&apos; is not a skin reflectance (a value at %3 nm is %4).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Prediction (16-bit PNG/TIFF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Ink Maps (concentration and liftoff, 16-bit TIFF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Ink Maps into</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tattoo &amp;Job…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prepare the job, then save it or export plain G-code from the dialog</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom &amp;In</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+=</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom &amp;Out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Fit in Window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Actual Pixels (1:1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show &amp;Ruler (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A ruler in mm at the tattoo&apos;s size on the bed (Prepare Tattoo Job sets the size)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1 ink maps and their legend to %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1,6 +1,5 @@
 #include "fabricationtask.h"
 
-#include <skinscreen/lut/previewpipeline.h>
 
 #include <QCoreApplication>
 #include <QPainter>
@@ -15,66 +14,22 @@ struct FabricationText {
 };
 } // namespace
 
-Result<std::vector<int>> parseInkOrder(const std::vector<std::string>& order, const Device& device) {
-    std::vector<int> idx;
-    for (const std::string& id : order) {
-        int found = -1;
-        for (int k = 0; k < device.inkCount(); ++k)
-            if (device.inks[std::size_t(k)].id == id) found = k;
-        if (found < 0)
-            return makeError(ErrorCode::InvalidArgument, "ink order: the device has no ink '" + id + "'");
-        idx.push_back(found);
+QString jobStageName(JobStage stage) {
+    switch (stage) {
+    case JobStage::Resampling: return FabricationText::tr("Resampling to the machine grid");
+    case JobStage::Baking: return FabricationText::tr("Baking the separation for this skin");
+    case JobStage::Liftoffs: return FabricationText::tr("Turning colours into liftoffs");
+    case JobStage::Planning: return FabricationText::tr("Planning toolpaths and writing G-code");
+    case JobStage::Done: return FabricationText::tr("Done");
     }
-    if (idx.empty())
-        idx = lightToDarkOrder(device);
-    return idx;
+    return {};
 }
 
 Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& r, const std::atomic<bool>* cancel,
                                    const std::function<void(double, const QString&)>& progress) {
-    auto step = [&](double x, const QString& what) {
-        if (progress) progress(x, what);
-    };
-    if (design.empty()) return makeError(ErrorCode::InvalidArgument, "the design is empty");
-    auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
-    if (!grid) return grid.error();
-    step(0.05, FabricationText::tr("Resampling to the machine grid"));
-    const Image g = resampleToGrid(design, grid->columns, grid->rows);
-    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
-    LiftoffMaps maps;
-    JobOptions o;
-    o.designSource = r.designSource.toStdString();
-    o.designSha1 = designHash(design);
-    o.deviceName = r.device.name;
-    o.substrateId = r.substrate.id;
-    o.heightMap = r.heightMap ? &*r.heightMap : nullptr;
-    if (r.functionalInk) {
-        auto f = functionalInkMap(g, r.functionalInk->first, r.functionalInk->second, r.profile);
-        if (!f) return f.error();
-        maps = std::move(*f);
-        o.strategy = "functional";
-    } else {
-        step(0.1, FabricationText::tr("Baking the separation for this skin"));
-        // On the calling thread: this runs inside a pool task itself, and waiting there for
-        // further pool tasks (startLutBake) could starve the pool.
-        const PreviewPipeline pipeline(r.device, r.substrate, r.strategy);
-        // Refined where this design's colours are, as the studio's preview is.
-        const LutFocus focus = LutFocus::ofImage(g, r.lutSize);
-        auto lut = bakeLut(pipeline, r.lutSize, cancel, &focus);
-        if (!lut) return lut.error();
-        step(0.5, FabricationText::tr("Turning colours into liftoffs"));
-        maps = liftoffMapsFromDesign(g, *lut, r.device, cancel);
-        auto order = parseInkOrder(r.inkOrder, r.device);
-        if (!order) return order.error();
-        o.inkOrder = *order;
-        o.strategy = toString(r.strategy);
-    }
-    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
-    step(0.6, FabricationText::tr("Planning toolpaths and writing G-code"));
-    Placement pl = r.placement;
-    auto job = buildJob(maps, r.profile, pl, o, cancel);
-    step(1.0, FabricationText::tr("Done"));
-    return job;
+    return buildJobFromDesign(design, r, cancel, [&](double x, JobStage s) {
+        if (progress) progress(x, jobStageName(s));
+    });
 }
 
 QString formatDuration(double s) {

@@ -17,6 +17,7 @@
 #include "skinpanel.h"
 
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/io/cgats.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
@@ -246,9 +247,15 @@ void MainWindow::buildActions() {
     saveAs->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
     QMenu* exportMenu = file->addMenu(tr("&Export"));
-    QAction* exportAct = exportMenu->addAction(tr("&Prediction…"), this, &MainWindow::exportPreview);
+    QAction* exportAct = exportMenu->addAction(tr("&Prediction (16-bit PNG/TIFF)…"), this, &MainWindow::exportPreview);
     exportAct->setShortcut(QKeySequence(tr("Ctrl+E")));
+    exportMenu->addAction(tr("&Ink Maps (concentration and liftoff, 16-bit TIFF)…"), this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Export Ink Maps into"));
+        if (!dir.isEmpty()) exportInkMaps(dir);
+    });
     exportMenu->addAction(tr("Soft-Proof &LUT (.cube)…"), this, &MainWindow::exportLut);
+    exportMenu->addAction(tr("Tattoo &Job…"), this, &MainWindow::openFabricationDialog)
+        ->setToolTip(tr("Prepare the job, then save it or export plain G-code from the dialog"));
     file->addSeparator();
     file->addAction(tr("Load &Skin File…"), m_skinPanel, &SkinPanel::loadSkinFileRequested);
     file->addAction(tr("Load &Device File…"), this, [this] {
@@ -523,7 +530,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
     r.device = m_doc->device();
     r.substrate = m_doc->substrate();
     r.strategy = m_doc->strategy();
-    r.designSource = designPath();
+    r.designSource = designPath().toStdString();
     r.lutSize = m_doc->lutSize(); // View ▸ High-Accuracy Preview plans the job from the same 65³ table
     r.profile = m_doc->machineProfile();
     r.placement = m_doc->placement();
@@ -649,10 +656,36 @@ void MainWindow::exportPreview() {
                                                       tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
     if (path.isEmpty())
         return;
-    if (Status s = saveImage(path.toStdString(), output->predicted, 8); !s)
+    if (Status s = saveImage(path.toStdString(), output->predicted, 16); !s)
         showError(tr("Cannot export"), QString::fromStdString(s.error().message));
     else
         statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
+}
+
+QStringList MainWindow::exportInkMaps(const QString& dir) {
+    if (!m_preview->isBaked()) {
+        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+        return {};
+    }
+    const auto ctx = m_preview->context();
+    const Image& design = *m_doc->design();
+    auto grid = machineGrid(design.width, design.height, m_doc->placement(), m_doc->machineProfile());
+    if (!grid) {
+        showError(tr("Cannot export"), QString::fromStdString(grid.error().message));
+        return {};
+    }
+    const DesignSeparation s = separateDesign(resampleToGrid(design, grid->columns, grid->rows), ctx->lut, ctx->device);
+    const QString base = QFileInfo(m_doc->designName()).completeBaseName();
+    auto files = writeInkMaps(s, dir.toStdString(), base.toStdString(),
+                              m_doc->designName().toStdString() + " on " + ctx->substrate.id + ", " + toString(ctx->strategy));
+    if (!files) {
+        showError(tr("Cannot export"), QString::fromStdString(files.error().message));
+        return {};
+    }
+    QStringList out;
+    for (const std::string& f : *files) out << QString::fromStdString(f);
+    statusBar()->showMessage(tr("Exported %1 ink maps and their legend to %2").arg(out.size() - 1).arg(dir), 6000);
+    return out;
 }
 
 QStringList MainWindow::recentFiles() const {

@@ -93,6 +93,9 @@ public:
     void setLutSize(int size);
     int lutSize() const { return m_doc->lutSize(); }
 
+    /// File ▸ Export ▸ Ink Maps: per-ink concentration and liftoff maps of the design on the
+    /// machine grid at the document's placement, through the preview's table; the files written.
+    QStringList exportInkMaps(const QString& dir);
     /// Opens the first supported design or project among dropped URLs; false if none is one.
     bool openDroppedUrls(const QList<QUrl>& urls);
     /// Whether a drag carrying these URLs should be accepted.

@@ -2,7 +2,9 @@
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/io/image.h>
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -53,7 +55,7 @@ TEST(Cli, HelpListsEveryCommand) {
     const CliRun r = cli({QStringLiteral("--help")});
     EXPECT_EQ(r.code, 0);
     for (const char* c : {"preview", "gamut", "substrates", "colorimetry", "delta-e", "make-library", "target",
-                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid", "send"})
+                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid", "send", "project"})
         EXPECT_TRUE(r.out.contains(QLatin1String(c))) << c;
     EXPECT_EQ(cli({QStringLiteral("frobnicate")}).code, 2);
     EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral("--help")}).code, 0);
@@ -371,4 +373,59 @@ TEST(Cli, FilesAreTheSameOnGermanAndFrenchDesktops) {
         for (std::size_t i = 0; i < reference.size(); ++i)
             EXPECT_TRUE(got[i] == reference[i]) << loc << ": output " << i << " differs";
     }
+}
+
+// skinscreen project new/show, and a project wherever a design goes: the same settings give
+// exactly the same files as on the design.
+TEST(Cli, ProjectsWorkWhereverADesignDoes) {
+    QTemporaryDir dir;
+    const QString fish = QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg");
+    const QString project = dir.filePath(QStringLiteral("fish.skinscreen"));
+    const CliRun made = cli({QStringLiteral("project"), QStringLiteral("new"), fish, QStringLiteral("--substrate"),
+                             QStringLiteral("monk-08"), QStringLiteral("--strategy"), QStringLiteral("hpminde"),
+                             QStringLiteral("--width-mm"), QStringLiteral("30"), QStringLiteral("-o"), project});
+    ASSERT_EQ(made.code, 0) << made.err.toStdString();
+    const CliRun shown = cli({QStringLiteral("project"), QStringLiteral("show"), project, QStringLiteral("--json")});
+    ASSERT_EQ(shown.code, 0) << shown.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(shown.out.toUtf8()).object();
+    EXPECT_EQ(o.value(QStringLiteral("substrate")).toString(), QStringLiteral("monk-08"));
+    EXPECT_EQ(o.value(QStringLiteral("strategy")).toString(), QStringLiteral("hpminde"));
+    EXPECT_EQ(o.value(QStringLiteral("design")).toObject().value(QStringLiteral("storage")).toString(), QStringLiteral("embedded"));
+    EXPECT_DOUBLE_EQ(o.value(QStringLiteral("placement")).toObject().value(QStringLiteral("width_mm")).toDouble(), 30.0);
+
+    auto run = [&](QStringList args) {
+        const CliRun r = cli(args);
+        EXPECT_EQ(r.code, 0) << args.join(QLatin1Char(' ')).toStdString() << ": " << r.err.toStdString();
+    };
+    const QStringList same = {QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--strategy"), QStringLiteral("hpminde")};
+    run({QStringLiteral("preview"), project, QStringLiteral("-o"), dir.filePath(QStringLiteral("p.png"))});
+    run(QStringList{QStringLiteral("preview"), fish, QStringLiteral("-o"), dir.filePath(QStringLiteral("d.png"))} + same);
+    EXPECT_EQ(fileBytes(dir.filePath(QStringLiteral("p.png"))), fileBytes(dir.filePath(QStringLiteral("d.png"))));
+    run({QStringLiteral("gcode"), project, QStringLiteral("-o"), dir.filePath(QStringLiteral("p.job.json")), QStringLiteral("--nc"),
+         dir.filePath(QStringLiteral("p.nc")), QStringLiteral("--maps"), dir.filePath(QStringLiteral("maps"))});
+    run(QStringList{QStringLiteral("gcode"), fish, QStringLiteral("--width-mm"), QStringLiteral("30"), QStringLiteral("-o"),
+                    dir.filePath(QStringLiteral("d.job.json")), QStringLiteral("--nc"), dir.filePath(QStringLiteral("d.nc"))} + same);
+    EXPECT_FALSE(fileBytes(dir.filePath(QStringLiteral("p.nc"))).isEmpty());
+    EXPECT_EQ(fileBytes(dir.filePath(QStringLiteral("p.nc"))), fileBytes(dir.filePath(QStringLiteral("d.nc"))));
+    EXPECT_EQ(fileBytes(dir.filePath(QStringLiteral("p.job.json"))), fileBytes(dir.filePath(QStringLiteral("d.job.json"))));
+    EXPECT_EQ(QDir(dir.filePath(QStringLiteral("maps"))).entryList(QDir::Files).size(), 9); // 4 inks × 2 + legend
+    // An option overrides the project's setting.
+    run({QStringLiteral("preview"), project, QStringLiteral("--substrate"), QStringLiteral("monk-02"), QStringLiteral("-o"),
+         dir.filePath(QStringLiteral("o.png"))});
+    EXPECT_NE(fileBytes(dir.filePath(QStringLiteral("o.png"))), fileBytes(dir.filePath(QStringLiteral("p.png"))));
+
+    // Bad input: a clear message, exit 1, nothing written.
+    QFile bad(dir.filePath(QStringLiteral("bad.skinscreen")));
+    ASSERT_TRUE(bad.open(QIODevice::WriteOnly));
+    bad.write(fileBytes(project).left(200));
+    bad.close();
+    const CliRun refused = cli({QStringLiteral("preview"), bad.fileName(), QStringLiteral("-o"), dir.filePath(QStringLiteral("x.png"))});
+    EXPECT_EQ(refused.code, 1);
+    EXPECT_TRUE(refused.err.contains(QStringLiteral("truncated"))) << refused.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath(QStringLiteral("x.png"))));
+    const CliRun missing = cli({QStringLiteral("project"), QStringLiteral("new"), dir.filePath(QStringLiteral("none.png")),
+                                QStringLiteral("-o"), dir.filePath(QStringLiteral("none.skinscreen"))});
+    EXPECT_EQ(missing.code, 1);
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath(QStringLiteral("none.skinscreen"))));
+    EXPECT_EQ(cli({QStringLiteral("project"), QStringLiteral("frob")}).code, 2);
 }

@@ -279,3 +279,17 @@ TEST(StudioDocument, ACleanExitLeavesNothingToRecover) {
     }
     EXPECT_TRUE(Autosave::pendingRecoveries(data.path()).isEmpty());
 }
+
+TEST(StudioDocument, ExportsInkMapsOfTheDocumentsPlacementThroughThePreviewTable) {
+    QTemporaryDir dir;
+    MainWindow w;
+    EXPECT_TRUE(w.exportInkMaps(dir.path()).isEmpty()) << "nothing before the preview is baked";
+    QSignalSpy spy(&w, &MainWindow::previewFinished);
+    for (int i = 0; i < 600 && w.isPreviewRunning(); ++i) spy.wait(100);
+    ASSERT_FALSE(w.isPreviewRunning());
+    w.document()->undoStack()->push(new SetPlacementCommand(w.document(), Placement{20, 10, 10}));
+    const QStringList files = w.exportInkMaps(dir.path());
+    ASSERT_EQ(files.size(), 9) << "4 inks x (concentration, liftoff) + legend";
+    for (const QString& f : files) EXPECT_GT(QFileInfo(f).size(), 0) << f.toStdString();
+    EXPECT_TRUE(files.last().endsWith(QStringLiteral("-legend.txt")));
+}

@@ -1,0 +1,70 @@
+#pragma once
+// A design becomes a tattoo job: bake the preview LUT for the (device, skin, strategy), resample
+// the design to the machine grid, turn its colours into per-ink concentrations and liftoffs, plan
+// the toolpaths and write the G-code. Shared by the studio's Prepare Tattoo dialog (on a worker
+// thread) and `skinscreen gcode`; also writes the per-ink maps for File ▸ Export ▸ Ink Maps and
+// `gcode --maps`.
+
+#include <skinscreen/fabrication/job.h>
+#include <skinscreen/gamut/gamutmapper.h>
+#include <skinscreen/km/device.h>
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace skinscreen {
+
+struct PreviewLut;
+
+struct JobRequest {
+    Device device;
+    Substrate substrate;
+    MappingStrategy strategy = MappingStrategy::Direct;
+    MachineProfile profile;
+    Placement placement;
+    std::vector<std::string> inkOrder; ///< ink ids; empty: light to dark
+    std::optional<HeightMap> heightMap;
+    /// Functional-ink mode: the design is a mask tattooed with this ink at this liftoff.
+    std::optional<std::pair<std::string, double>> functionalInk;
+    std::string designSource;
+    int lutSize = 33;
+};
+
+/// Where the work stands, for progress displays (which name the stages in their own language).
+enum class JobStage { Resampling, Baking, Liftoffs, Planning, Done };
+using JobProgress = std::function<void(double fraction, JobStage stage)>;
+
+/// "Y,M,C,K" ids against a device's inks, as indices (empty: light to dark).
+Result<std::vector<int>> parseInkOrder(const std::vector<std::string>& order, const Device& device);
+
+/// The design on the machine grid, separated: per ink, the concentration (0–1, NaN where the
+/// pixel gets no ink) and the liftoff (mm; NaN: off).
+struct DesignSeparation {
+    Image grid;
+    LiftoffMaps liftoffs;
+    std::vector<std::vector<float>> concentrations;
+};
+
+/// Resamples and separates (bakes the LUT on the calling thread, refined for this design).
+Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& request,
+                                        const std::atomic<bool>* cancel = nullptr, const JobProgress& progress = {});
+/// The same through an already baked LUT of the request's settings (the studio's preview table).
+DesignSeparation separateDesign(const Image& gridDesign, const PreviewLut& lut, const Device& device,
+                                const std::atomic<bool>* cancel = nullptr);
+
+/// The whole job (blocks; cancellable). `separation`, when given, receives the per-ink maps the
+/// job was planned from (not in functional-ink mode).
+Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& request,
+                                     const std::atomic<bool>* cancel = nullptr, const JobProgress& progress = {},
+                                     DesignSeparation* separation = nullptr);
+
+/// Per ink, `DIR/BASE-INK-concentration.tif` and `DIR/BASE-INK-liftoff.tif` (16-bit grey TIFF on
+/// the machine grid: concentration = value / 65535, liftoff mm = value / 10000 with 0 = no ink),
+/// and `DIR/BASE-legend.txt` saying so. Each file is written atomically. Returns the files written.
+Result<std::vector<std::string>> writeInkMaps(const DesignSeparation& separation, const std::string& dir,
+                                              const std::string& base, const std::string& about);
+
+} // namespace skinscreen

@@ -1,0 +1,175 @@
+#include <skinscreen/fabrication/jobbuilder.h>
+
+#include <skinscreen/common/numbers.h>
+#include <skinscreen/io/files.h>
+#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/previewpipeline.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace skinscreen {
+
+Result<std::vector<int>> parseInkOrder(const std::vector<std::string>& order, const Device& device) {
+    std::vector<int> idx;
+    for (const std::string& id : order) {
+        int found = -1;
+        for (int k = 0; k < device.inkCount(); ++k)
+            if (device.inks[std::size_t(k)].id == id) found = k;
+        if (found < 0)
+            return makeError(ErrorCode::InvalidArgument, "ink order: the device has no ink '" + id + "'");
+        idx.push_back(found);
+    }
+    if (idx.empty())
+        idx = lightToDarkOrder(device);
+    return idx;
+}
+
+DesignSeparation separateDesign(const Image& g, const PreviewLut& lut, const Device& device, const std::atomic<bool>* cancel) {
+    DesignSeparation s;
+    s.grid = g;
+    s.liftoffs = liftoffMapsFromDesign(g, lut, device, cancel);
+    const float off = std::numeric_limits<float>::quiet_NaN();
+    s.concentrations.assign(std::size_t(device.inkCount()), std::vector<float>(g.pixelCount(), off));
+    float c[Device::kMaxInks];
+    for (int y = 0; y < g.height; ++y) {
+        if (cancel && cancel->load()) break;
+        for (int x = 0; x < g.width; ++x) {
+            const float* p = g.pixel(x, y);
+            if (!(p[3] >= 0.5f)) continue;
+            sampleLutConcentrations(lut, p[0], p[1], p[2], c);
+            for (int k = 0; k < device.inkCount(); ++k)
+                s.concentrations[std::size_t(k)][std::size_t(y) * g.width + x] = c[k];
+        }
+    }
+    return s;
+}
+
+Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& r, const std::atomic<bool>* cancel,
+                                        const JobProgress& progress) {
+    auto step = [&](double x, JobStage s) {
+        if (progress) progress(x, s);
+    };
+    if (design.empty()) return makeError(ErrorCode::InvalidArgument, "the design is empty");
+    auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
+    if (!grid) return grid.error();
+    step(0.05, JobStage::Resampling);
+    const Image g = resampleToGrid(design, grid->columns, grid->rows);
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
+    step(0.1, JobStage::Baking);
+    // On the calling thread: the studio runs this inside a pool task itself.
+    const PreviewPipeline pipeline(r.device, r.substrate, r.strategy);
+    // Refined where this design's colours are, as the studio's preview is.
+    const LutFocus focus = LutFocus::ofImage(g, r.lutSize);
+    auto lut = bakeLut(pipeline, r.lutSize, cancel, &focus);
+    if (!lut) return lut.error();
+    step(0.5, JobStage::Liftoffs);
+    DesignSeparation s = separateDesign(g, *lut, r.device, cancel);
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
+    return s;
+}
+
+Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, const std::atomic<bool>* cancel,
+                                     const JobProgress& progress, DesignSeparation* separation) {
+    auto step = [&](double x, JobStage s) {
+        if (progress) progress(x, s);
+    };
+    JobOptions o;
+    o.designSource = r.designSource;
+    o.designSha1 = designHash(design);
+    o.deviceName = r.device.name;
+    o.substrateId = r.substrate.id;
+    o.heightMap = r.heightMap ? &*r.heightMap : nullptr;
+    LiftoffMaps maps;
+    if (r.functionalInk) {
+        if (design.empty()) return makeError(ErrorCode::InvalidArgument, "the design is empty");
+        auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
+        if (!grid) return grid.error();
+        step(0.05, JobStage::Resampling);
+        const Image g = resampleToGrid(design, grid->columns, grid->rows);
+        auto f = functionalInkMap(g, r.functionalInk->first, r.functionalInk->second, r.profile);
+        if (!f) return f.error();
+        maps = std::move(*f);
+        o.strategy = "functional";
+    } else {
+        auto order = parseInkOrder(r.inkOrder, r.device);
+        if (!order) return order.error();
+        auto s = separateDesign(design, r, cancel, progress);
+        if (!s) return s.error();
+        maps = s->liftoffs;
+        if (separation) *separation = std::move(s).value();
+        o.inkOrder = *order;
+        o.strategy = toString(r.strategy);
+    }
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
+    step(0.6, JobStage::Planning);
+    auto job = buildJob(maps, r.profile, r.placement, o, cancel);
+    step(1.0, JobStage::Done);
+    return job;
+}
+
+namespace {
+
+// One 16-bit grey TIFF, written beside its target and renamed (never half a file).
+Status writeGrey16Tiff(const std::string& path, int w, int h, const std::vector<std::uint16_t>& px, const std::string& description) {
+    const std::string tmp = path + ".part.tif";
+    auto out = OIIO::ImageOutput::create(tmp);
+    if (!out) return makeError(ErrorCode::IoError, "cannot write TIFF files (" + OIIO::geterror() + ")");
+    OIIO::ImageSpec spec(w, h, 1, OIIO::TypeDesc::UINT16);
+    spec.attribute("ImageDescription", description);
+    spec.attribute("Software", "Skin-Screen Studio");
+    spec.attribute("compression", "zip");
+    if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT16, px.data()) || !out->close()) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        return makeError(ErrorCode::IoError, "cannot write '" + path + "': " + out->geterror());
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) return makeError(ErrorCode::IoError, "cannot replace '" + path + "': " + ec.message());
+    return {};
+}
+
+} // namespace
+
+Result<std::vector<std::string>> writeInkMaps(const DesignSeparation& s, const std::string& dir, const std::string& base,
+                                              const std::string& about) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return makeError(ErrorCode::IoError, "cannot create '" + dir + "': " + ec.message());
+    const int w = s.grid.width, h = s.grid.height;
+    std::vector<std::string> written;
+    std::string legend = "Skin-Screen Studio ink maps: " + about + "\n" + std::to_string(w) + " x " + std::to_string(h) +
+                         " machine pixels (one needle footprint each), rows top to bottom.\n\n"
+                         "*-concentration.tif  16-bit grey: ink concentration = value / 65535 (0 = no ink)\n"
+                         "*-liftoff.tif        16-bit grey: needle liftoff in mm = value / 10000 (0 = no ink)\n\n";
+    for (std::size_t k = 0; k < s.liftoffs.inkIds.size(); ++k) {
+        const std::string ink = s.liftoffs.inkIds[k];
+        std::vector<std::uint16_t> conc(s.grid.pixelCount()), lift(s.grid.pixelCount());
+        std::size_t inked = 0;
+        for (std::size_t i = 0; i < conc.size(); ++i) {
+            const float l = s.liftoffs.liftoffMm[k][i];
+            const float c = s.concentrations[k][i];
+            const bool on = std::isfinite(l);
+            inked += on;
+            lift[i] = on ? std::uint16_t(std::clamp(std::lround(double(l) * 10000.0), 1L, 65535L)) : 0;
+            conc[i] = on && std::isfinite(c) ? std::uint16_t(std::clamp(std::lround(double(c) * 65535.0), 0L, 65535L)) : 0;
+        }
+        const std::string cPath = (fs::path(dir) / (base + "-" + ink + "-concentration.tif")).string();
+        const std::string lPath = (fs::path(dir) / (base + "-" + ink + "-liftoff.tif")).string();
+        if (Status st = writeGrey16Tiff(cPath, w, h, conc, "ink " + ink + " concentration = value / 65535"); !st) return st.error();
+        if (Status st = writeGrey16Tiff(lPath, w, h, lift, "ink " + ink + " liftoff mm = value / 10000, 0 = no ink"); !st) return st.error();
+        written.push_back(cPath);
+        written.push_back(lPath);
+        legend += ink + " (" + s.liftoffs.inkNames[k] + "): " + std::to_string(inked) + " inked pixels\n";
+    }
+    const std::string lg = (fs::path(dir) / (base + "-legend.txt")).string();
+    if (Status st = writeFileAtomically(lg, legend); !st) return st.error();
+    written.push_back(lg);
+    return written;
+}
+
+} // namespace skinscreen
