@@ -5,6 +5,7 @@
 #include <QCommandLineParser>
 #include <QLibraryInfo>
 #include <QLocale>
+#include <QSettings>
 #include <QTimer>
 #include <QTranslator>
 
@@ -15,11 +16,16 @@ int main(int argc, char** argv) {
     QCoreApplication::setApplicationVersion(QStringLiteral(SKINSCREEN_VERSION));
     QGuiApplication::setDesktopFileName(QStringLiteral("skinscreen-studio"));
 
+    // The language chosen in Preferences, else the system's (text for people only: numbers in
+    // files and G-code never follow the locale).
+    const QString language = QSettings().value(QStringLiteral("language")).toString();
+    const QLocale uiLocale = language.isEmpty() ? QLocale() : QLocale(language);
+    QLocale::setDefault(uiLocale);
     QTranslator qtTranslator, appTranslator;
-    if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
+    if (qtTranslator.load(uiLocale, QStringLiteral("qtbase"), QStringLiteral("_"),
                           QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         app.installTranslator(&qtTranslator);
-    if (appTranslator.load(QLocale(), QStringLiteral("skinscreen"), QStringLiteral("_"),
+    if (appTranslator.load(uiLocale, QStringLiteral("skinscreen"), QStringLiteral("_"),
                            QStringLiteral(":/i18n")))
         app.installTranslator(&appTranslator);
 

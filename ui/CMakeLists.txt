@@ -18,6 +18,7 @@ add_library(skinscreen_ui STATIC
     previewcontroller.cpp previewcontroller.h
     autosave.cpp autosave.h
     skinpanel.cpp skinpanel.h
+    preferences.cpp preferences.h
     skinfromphotodialog.cpp skinfromphotodialog.h
     commands/documentvaluecommand.h
     commands/addsubstratecommand.cpp commands/addsubstratecommand.h

@@ -118,6 +118,11 @@ void CompareView::setPhysicalWidthMm(double mm) {
     update();
 }
 
+void CompareView::setRulerInches(bool inches) {
+    m_inches = inches;
+    update();
+}
+
 double CompareView::rulerStepMm(double pixelsPerMm) {
     if (!(pixelsPerMm > 0)) return 1.0;
     double step = std::pow(10.0, std::floor(std::log10(8.0 / pixelsPerMm)));
@@ -142,9 +147,12 @@ QRect CompareView::fitted(const QRect& area, const QSize& image) const {
 void CompareView::drawRuler(QPainter& p, const QRect& body, const QRect& image) {
     const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
     if (m_widthMm <= 0 || img.isEmpty() || image.isEmpty()) return;
-    const double pxPerMm = double(image.width()) / m_widthMm;
+    // In the ruler's unit (mm or inches): "Mm" below is that unit.
+    const double unitMm = m_inches ? 25.4 : 1.0;
+    const double pxPerMm = double(image.width()) / m_widthMm * unitMm;
     const double step = rulerStepMm(pxPerMm);
-    const double heightMm = m_widthMm * img.height() / img.width();
+    const double heightMm = m_widthMm * img.height() / img.width() / unitMm;
+    const double widthUnits = m_widthMm / unitMm;
     p.save();
     p.setPen(QColor(200, 200, 200));
     QFont f = p.font();
@@ -154,7 +162,7 @@ void CompareView::drawRuler(QPainter& p, const QRect& body, const QRect& image) 
     p.fillRect(top, QColor(60, 60, 64));
     p.fillRect(left, QColor(60, 60, 64));
     const int labelEvery = step * pxPerMm >= 40 ? 1 : (step * pxPerMm >= 16 ? 5 : 10);
-    for (int i = 0; i * step <= m_widthMm + 1e-9; ++i) {
+    for (int i = 0; i * step <= widthUnits + 1e-9; ++i) {
         const int x = image.left() + int(std::lround(i * step * pxPerMm));
         if (x < top.left() || x > top.right()) continue;
         const bool major = i % labelEvery == 0;
@@ -174,7 +182,7 @@ void CompareView::drawRuler(QPainter& p, const QRect& body, const QRect& image) 
             p.restore();
         }
     }
-    p.drawText(top.adjusted(0, 0, -4, 0), Qt::AlignRight | Qt::AlignVCenter, tr("mm"));
+    p.drawText(top.adjusted(0, 0, -4, 0), Qt::AlignRight | Qt::AlignVCenter, m_inches ? tr("in") : tr("mm"));
     p.restore();
 }
 

@@ -44,6 +44,9 @@ public:
     void panBy(const QPointF& delta);
     /// The design's physical width on the bed (the ruler's scale); 0 hides the ruler.
     void setPhysicalWidthMm(double mm);
+    /// The ruler's labels in inches instead of mm (Preferences).
+    void setRulerInches(bool inches);
+    bool rulerInches() const { return m_inches; }
     double physicalWidthMm() const { return m_widthMm; }
     /// The ruler's tick step, in mm, for a scale of `pixelsPerMm`: 1, 2 or 5 × 10^k, ticks at
     /// least 8 screen pixels apart.
@@ -79,6 +82,7 @@ private:
     double m_zoom = 1.0;      // when not fitted
     QPointF m_centre;         // design pixel at the pane centre, when not fitted
     double m_widthMm = 0;
+    bool m_inches = false;
     bool m_spaceHeld = false;
     bool m_panning = false;
     QPointF m_lastPos;

@@ -13,6 +13,7 @@
 #include "fabricationdialog.h"
 #include "gamutpanel.h"
 #include "machinepanel.h"
+#include "preferences.h"
 #include "skinfromphotodialog.h"
 #include "skinpanel.h"
 
@@ -81,8 +82,8 @@ QString projectFilter() { return MainWindow::tr("Skin-Screen projects (*.skinscr
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioDocument(this)) {
     setAcceptDrops(true);
     resize(1280, 760);
-    if (QSettings().value(QStringLiteral("highAccuracyPreview"), false).toBool())
-        m_doc->setLutSize(65); // the preference for new documents, not an edit
+    QString prefWarning;
+    Preferences::load().applyTo(*m_doc, &prefWarning); // defaults of a new document, not edits
     m_preview = new PreviewController(m_doc, this);
     m_autosave = new Autosave(m_doc, Autosave::defaultFolder(), this);
     connect(m_autosave, &Autosave::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
@@ -203,6 +204,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_doc, &StudioDocument::filePathChanged, this, &MainWindow::updateTitle);
 
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_doc->device().name)));
+    if (!prefWarning.isEmpty()) statusBar()->showMessage(prefWarning, 10000);
     {
         const QSignalBlocker block(m_highAccuracy);
         m_highAccuracy->setChecked(m_doc->lutSize() == 65);
@@ -287,6 +289,18 @@ void MainWindow::buildActions() {
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    QAction* prefs = edit->addAction(tr("&Preferences…"), this, [this] {
+        auto* d = new PreferencesDialog(Preferences::load(), this);
+        d->setAttribute(Qt::WA_DeleteOnClose);
+        connect(d, &QDialog::accepted, this, [this, d] {
+            d->preferences().save();
+            m_view->setRulerInches(d->preferences().inches);
+            statusBar()->showMessage(tr("Preferences saved; they apply to new projects (the language after a restart)."), 6000);
+        });
+        d->open();
+    });
+    prefs->setShortcut(QKeySequence::Preferences);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* zoomIn = view->addAction(tr("Zoom &In"), m_view, &CompareView::zoomIn);
@@ -306,6 +320,7 @@ void MainWindow::buildActions() {
         m_view->setPhysicalWidthMm(ruler->isChecked() ? m_doc->placement().widthMm : 0.0);
     });
     m_view->setPhysicalWidthMm(ruler->isChecked() ? m_doc->placement().widthMm : 0.0);
+    m_view->setRulerInches(Preferences::load().inches);
     view->addSeparator();
     m_highAccuracy = view->addAction(tr("&High-Accuracy Preview (65³ LUT)"));
     m_highAccuracy->setCheckable(true);

@@ -12,8 +12,10 @@
 #include <commands/setsubstratecommand.h>
 #include <designloader.h>
 #include <mainwindow.h>
+#include <preferences.h>
 #include <studiodocument.h>
 
+#include <skinscreen/fabrication/job.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 
@@ -292,4 +294,44 @@ TEST(StudioDocument, ExportsInkMapsOfTheDocumentsPlacementThroughThePreviewTable
     ASSERT_EQ(files.size(), 9) << "4 inks x (concentration, liftoff) + legend";
     for (const QString& f : files) EXPECT_GT(QFileInfo(f).size(), 0) << f.toStdString();
     EXPECT_TRUE(files.last().endsWith(QStringLiteral("-legend.txt")));
+}
+
+TEST(StudioDocument, PreferencesAreWhatANewProjectStartsWith) {
+    QTemporaryDir dir;
+    const Preferences saved = Preferences::load();
+    MachineProfile slow;
+    slow.name = "Slow gantry";
+    slow.tattooFeedMmPerMin = 150;
+    const QString profilePath = dir.filePath(QStringLiteral("slow.json"));
+    ASSERT_TRUE(writeFileAtomically(profilePath.toStdString(), machineProfileToJson(slow)).ok());
+    Preferences p;
+    p.profilePath = profilePath;
+    p.strategy = MappingStrategy::Morph;
+    p.lutSize = 65;
+    p.inches = true;
+    p.language = QStringLiteral("de");
+    p.save();
+    const Preferences back = Preferences::load();
+    EXPECT_EQ(back.profilePath, profilePath);
+    EXPECT_EQ(back.strategy, MappingStrategy::Morph);
+    EXPECT_EQ(back.lutSize, 65);
+    EXPECT_TRUE(back.inches);
+    EXPECT_EQ(back.language, QStringLiteral("de"));
+    {
+        MainWindow w;
+        EXPECT_EQ(w.currentStrategy(), MappingStrategy::Morph);
+        EXPECT_EQ(w.lutSize(), 65);
+        EXPECT_EQ(w.document()->machineProfile().name, "Slow gantry");
+        EXPECT_TRUE(w.compareView()->rulerInches());
+        EXPECT_FALSE(w.document()->isModified()) << "defaults are not edits";
+        EXPECT_EQ(w.undoStack()->count(), 0);
+    }
+    // A default file that went missing is skipped with a warning, not an error.
+    p.devicePath = dir.filePath(QStringLiteral("gone.json"));
+    StudioDocument d;
+    QString warning;
+    p.applyTo(d, &warning);
+    EXPECT_TRUE(warning.contains(QStringLiteral("gone.json"))) << warning.toStdString();
+    EXPECT_EQ(d.device().name, referenceDevice().name);
+    saved.save();
 }
