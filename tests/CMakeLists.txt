@@ -78,4 +78,9 @@ if(SKINSCREEN_BUILD_BENCHMARKS)
                                          benchmarks/fabrication_benchmark.cpp)
     target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main
                           PkgConfig::LCMS2)
+    if(SKINSCREEN_BUILD_UI)
+        # The studio's GUI-thread stalls under load (an event-loop latency probe).
+        add_executable(studio_benchmarks benchmarks/studio_benchmark.cpp)
+        target_link_libraries(studio_benchmarks PRIVATE skinscreen::ui benchmark::benchmark Qt6::Test)
+    endif()
 endif()

@@ -180,6 +180,13 @@
     </message>
 </context>
 <context>
+    <name>Preferences</name>
+    <message>
+        <source>A default in Preferences was skipped: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Skin-Screen Studio: predict and fabricate colour tattoos on any skin.
@@ -481,6 +488,10 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>in</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1365,11 +1376,106 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <source>Exported %1 ink maps and their legend to %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preferences saved; they apply to new projects (the language after a restart).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
     <message>
         <source>Open a photo of the client&apos;s skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::PreferencesDialog</name>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bundled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the bundled reference device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the default machine profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default &amp;device:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default Device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Devices (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default &amp;machine profile:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default Machine Profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Machine profiles (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default &amp;mapping:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Standard (33³ LUT)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>High accuracy (65³ LUT, slower)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Preview:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Millimetres</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ruler &amp;units:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>System language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new language applies when the studio is restarted. Devices, profiles, mapping and preview apply to new projects.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

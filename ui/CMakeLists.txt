@@ -19,6 +19,7 @@ add_library(skinscreen_ui STATIC
     autosave.cpp autosave.h
     skinpanel.cpp skinpanel.h
     preferences.cpp preferences.h
+    studiopool.h
     skinfromphotodialog.cpp skinfromphotodialog.h
     commands/documentvaluecommand.h
     commands/addsubstratecommand.cpp commands/addsubstratecommand.h

@@ -1,4 +1,5 @@
 #include "calibrationwizard.h"
+#include "studiopool.h"
 
 #include "calibrationplots.h"
 
@@ -356,7 +357,7 @@ void CalibrationWizard::startFit() {
     const CalibrationTarget* pt = &m_primaries;
     const CalibrationTarget* rt = &m_ramps;
     const CalibrationTarget* st = &m_skin;
-    m_watcher.setFuture(QtConcurrent::run([=] {
+    m_watcher.setFuture(QtConcurrent::run(studioPool(), [=] {
         if (mode == Mode::Device) {
             auto mp = matchMeasurements(*pt, *primaries, "primaries");
             std::optional<MatchedMeasurements> mr;

@@ -22,14 +22,30 @@ namespace {
 constexpr double kMinZoom = 1.0 / 64, kMaxZoom = 64.0, kStep = 1.25;
 } // namespace
 
-void CompareView::setOriginal(const QImage& image, const QColor& skin) {
+ViewImage ViewImage::of(QImage full) {
+    ViewImage v{std::move(full), {}};
+    if (std::max(v.full.width(), v.full.height()) > kSmallLongSide)
+        v.small = v.full.scaled(kSmallLongSide, kSmallLongSide, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+    return v;
+}
+
+const QImage& ViewImage::forSize(const QSize& onScreen) const {
+    return !small.isNull() && onScreen.width() <= small.width() && onScreen.height() <= small.height() ? small : full;
+}
+
+void CompareView::setOriginal(const ViewImage& image, const QColor& skin) {
     if (image.size() != m_original.size()) m_fit = true; // another design: start fitted
     m_original = image;
     m_skin = skin;
     update();
 }
 
-void CompareView::setPrediction(const QImage& predicted, const QImage& overlay, const QImage& heat) {
+void CompareView::setSkin(const QColor& skin) {
+    m_skin = skin;
+    update();
+}
+
+void CompareView::setPrediction(const ViewImage& predicted, const ViewImage& overlay, const ViewImage& heat) {
     m_predicted = predicted;
     m_overlay = overlay;
     m_heat = heat;
@@ -186,7 +202,7 @@ void CompareView::drawRuler(QPainter& p, const QRect& body, const QRect& image) 
     p.restore();
 }
 
-void CompareView::drawPane(QPainter& p, const QRect& area, const QImage& img, const QString& caption) {
+void CompareView::drawPane(QPainter& p, const QRect& area, const ViewImage& img, const QString& caption) {
     const int ch = fontMetrics().height() + 8;
     const QRect body = paneBody(area);
     if (!img.isNull()) {
@@ -194,7 +210,7 @@ void CompareView::drawPane(QPainter& p, const QRect& area, const QImage& img, co
         p.save();
         p.setClipRect(body);
         p.fillRect(t, m_skin);
-        p.drawImage(t, img);
+        p.drawImage(t, img.forSize(t.size()));
         p.restore();
         drawRuler(p, body, t);
     }
@@ -233,7 +249,7 @@ void CompareView::paintEvent(QPaintEvent*) {
             p.save();
             p.setClipRect(QRect(t.left(), t.top(), splitX - t.left(), t.height()).intersected(body));
             p.fillRect(t, m_skin);
-            p.drawImage(t, m_original);
+            p.drawImage(t, m_original.forSize(t.size()));
             p.restore();
             p.setPen(QPen(Qt::white, 2));
             p.drawLine(splitX, t.top(), splitX, t.bottom());

@@ -9,6 +9,20 @@
 
 namespace skinscreen::ui {
 
+/// An image to show and, for a large one, a copy at most kSmallLongSide pixels on its long side
+/// that the view draws whenever the image appears no larger than that: scaling 12 MP on every
+/// paint would stall the GUI thread.
+struct ViewImage {
+    static constexpr int kSmallLongSide = 2048;
+    QImage full, small;
+    /// Makes `small` when `full` is large (a smooth downscale: call it off the GUI thread).
+    static ViewImage of(QImage full);
+    bool isNull() const { return full.isNull(); }
+    QSize size() const { return full.size(); }
+    /// What to draw at `onScreen` pixels.
+    const QImage& forSize(const QSize& onScreen) const;
+};
+
 class CompareView : public QWidget {
     Q_OBJECT
 public:
@@ -17,9 +31,15 @@ public:
 
     explicit CompareView(QWidget* parent = nullptr);
 
-    void setOriginal(const QImage& image, const QColor& skin);
+    void setOriginal(const ViewImage& image, const QColor& skin);
+    void setOriginal(const QImage& image, const QColor& skin) { setOriginal(ViewImage{image, {}}, skin); }
+    /// The colour behind the design (the bare skin).
+    void setSkin(const QColor& skin);
     /// The prediction, the out-of-gamut overlay and the heat map, all the design's size.
-    void setPrediction(const QImage& predicted, const QImage& overlay, const QImage& heatMap);
+    void setPrediction(const ViewImage& predicted, const ViewImage& overlay, const ViewImage& heatMap);
+    void setPrediction(const QImage& predicted, const QImage& overlay, const QImage& heatMap) {
+        setPrediction(ViewImage{predicted, {}}, ViewImage{overlay, {}}, ViewImage{heatMap, {}});
+    }
     void setMode(Mode mode);
     Mode mode() const { return m_mode; }
     /// Toggle mode: show the original instead of the prediction.
@@ -71,9 +91,9 @@ private:
     double fitScale() const;
     void zoomAbout(double factor, const QPointF& screenPoint);
     void drawRuler(class QPainter& p, const QRect& body, const QRect& image);
-    void drawPane(class QPainter& p, const QRect& area, const QImage& img, const QString& caption);
+    void drawPane(class QPainter& p, const QRect& area, const ViewImage& img, const QString& caption);
 
-    QImage m_original, m_predicted, m_overlay, m_heat;
+    ViewImage m_original, m_predicted, m_overlay, m_heat;
     QColor m_skin;
     Mode m_mode = Mode::SideBySide;
     bool m_showOriginal = false;

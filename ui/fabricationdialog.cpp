@@ -1,4 +1,5 @@
 #include "fabricationdialog.h"
+#include "studiopool.h"
 
 #include <skinscreen/io/files.h>
 
@@ -262,7 +263,7 @@ void FabricationDialog::prepare() {
     m_cancel->setEnabled(true);
     m_progress->setValue(0);
     m_summary->setText(tr("Preparing…"));
-    m_watcher.setFuture(QtConcurrent::run([this, run, r, design] {
+    m_watcher.setFuture(QtConcurrent::run(studioPool(), [this, run, r, design] {
         run->result = buildJobBlocking(*design, r, &run->cancel, [this, run](double x, const QString& what) {
             QMetaObject::invokeMethod(this, [this, run, x, what] {
                 if (m_run == run) {

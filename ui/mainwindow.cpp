@@ -1,4 +1,5 @@
 #include "mainwindow.h"
+#include "studiopool.h"
 
 #include "calibrationwizard.h"
 #include "commands/addsubstratecommand.h"
@@ -46,6 +47,7 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
+#include <QtConcurrent/QtConcurrentRun>
 
 namespace skinscreen::ui {
 
@@ -169,7 +171,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     });
     connect(m_preview, &PreviewController::statusText, m_statsLabel, &QLabel::setText);
     connect(m_preview, &PreviewController::imagesReady, this,
-            [this](const QImage& predicted, const QImage& overlay, const QImage& heat, bool) {
+            [this](const ViewImage& predicted, const ViewImage& overlay, const ViewImage& heat, bool) {
                 m_view->setPrediction(predicted, overlay, heat);
             });
     connect(m_preview, &PreviewController::gamutsReady, m_gamutPanel, &GamutPanel::setGamuts);
@@ -188,7 +190,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_doc, &StudioDocument::designChanged, this, &MainWindow::onDesignChanged);
     connect(m_doc, &StudioDocument::substrateChanged, this, [this] {
         syncSubstrateBox();
-        m_view->setOriginal(toQImage(*m_doc->design()), SubstrateListModel::swatch(m_doc->substrate()));
+        m_view->setSkin(SubstrateListModel::swatch(m_doc->substrate()));
         updateTitle();
     });
     connect(m_doc, &StudioDocument::userSubstratesChanged, this, &MainWindow::syncSubstrateBox);
@@ -380,7 +382,17 @@ void MainWindow::syncStrategyBox() {
 }
 
 void MainWindow::onDesignChanged() {
-    m_view->setOriginal(toQImage(*m_doc->design()), SubstrateListModel::swatch(m_doc->substrate()));
+    const auto design = m_doc->design();
+    if (design->pixelCount() <= 1'500'000) {
+        m_view->setOriginal(toQImage(*design), SubstrateListModel::swatch(m_doc->substrate()));
+    } else { // a large design is converted for display on the pool, not on the GUI thread
+        auto* watcher = new QFutureWatcher<ViewImage>(this);
+        connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, design] {
+            if (m_doc->design() == design) m_view->setOriginal(watcher->result(), SubstrateListModel::swatch(m_doc->substrate()));
+            watcher->deleteLater();
+        });
+        watcher->setFuture(QtConcurrent::run(studioPool(), [design] { return ViewImage::of(toQImage(*design)); }));
+    }
     m_gamutPanel->setDesignColours(designColours(*m_doc->design()));
     updateTitle();
 }
@@ -689,7 +701,7 @@ QStringList MainWindow::exportInkMaps(const QString& dir) {
         showError(tr("Cannot export"), QString::fromStdString(grid.error().message));
         return {};
     }
-    const DesignSeparation s = separateDesign(resampleToGrid(design, grid->columns, grid->rows), ctx->lut, ctx->device);
+    const DesignSeparation s = separateDesign(resampleArea(design, grid->columns, grid->rows), ctx->lut, ctx->device);
     const QString base = QFileInfo(m_doc->designName()).completeBaseName();
     auto files = writeInkMaps(s, dir.toStdString(), base.toStdString(),
                               m_doc->designName().toStdString() + " on " + ctx->substrate.id + ", " + toString(ctx->strategy));

@@ -1,8 +1,10 @@
 #include "previewcontroller.h"
+#include "studiopool.h"
 
 #include "studiodocument.h"
 
 #include <QCoreApplication>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
@@ -57,6 +59,8 @@ PreviewController::PreviewController(StudioDocument* document, QObject* parent) 
     }
     connect(&m_bakeWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onBakeFinished);
     connect(&m_applyWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onApplyFinished);
+    connect(&m_proxyWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onProxyFinished);
+    connect(&m_displayWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onDisplayReady);
     connect(document, &StudioDocument::designChanged, this, &PreviewController::onDesignChanged);
     connect(document, &StudioDocument::userSubstratesChanged, this, [this] { ++m_substrateRevision; });
     for (auto signal : {&StudioDocument::substrateChanged, &StudioDocument::strategyChanged, &StudioDocument::deviceChanged,
@@ -73,17 +77,33 @@ void PreviewController::shutdown() {
     m_job.future.cancel();
     m_bake.waitForFinished();
     m_job.future.waitForFinished();
+    m_proxyWatcher.waitForFinished();
+    m_displayWatcher.waitForFinished();
 }
+
+namespace {
+constexpr std::size_t kProxyFromPixels = 1'500'000;
+} // namespace
 
 void PreviewController::onDesignChanged() {
     m_design = m_doc->design();
-    // Large designs get a view-sized proxy shown first, then the full resolution.
-    m_proxy = m_design && m_design->pixelCount() > 1'500'000 ? std::make_shared<const Image>(proxyOf(*m_design, 1024))
-                                                              : nullptr;
+    // Large designs get a view-sized proxy shown first (made on the pool), then the full resolution.
+    if (!m_design || m_design->pixelCount() <= kProxyFromPixels) m_proxy = m_proxyOf = nullptr;
     schedule();
 }
 
-bool PreviewController::busy() const { return m_bake.isRunning() || m_job.future.isRunning(); }
+bool PreviewController::busy() const {
+    return m_bake.isRunning() || m_job.future.isRunning() || m_proxyWatcher.isRunning();
+}
+
+void PreviewController::onProxyFinished() {
+    const ProxyResult r = m_proxyWatcher.result();
+    if (r.first == m_design) {
+        m_proxyOf = r.first;
+        m_proxy = r.second;
+    }
+    startJob(); // for whatever the document now says
+}
 
 PreviewController::Key PreviewController::currentKey() const {
     return {m_doc->substrateId(), m_substrateRevision, m_doc->strategy(), m_doc->deviceVersion(), m_doc->lutSize()};
@@ -104,6 +124,13 @@ void PreviewController::startJob() {
     m_jobGeneration = m_generation;
     const Key key = currentKey();
     emit busyChanged(true);
+    if (m_design->pixelCount() > kProxyFromPixels && m_proxyOf != m_design) {
+        m_stage = Stage::Proxy;
+        m_proxyWatcher.setFuture(QtConcurrent::run(studioPool(), [d = m_design] {
+            return ProxyResult{d, std::make_shared<const Image>(downscaleToFit(*d, 1024))};
+        }));
+        return;
+    }
     if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
         if (m_proxy) // a first look through the table as it is, refined for the last design
             startApply(m_ctx, true, Stage::ProxyApply);
@@ -186,12 +213,33 @@ void PreviewController::onApplyFinished() {
         stopped();
         return;
     }
-    const PreviewImages& out = *m_job.output;
-    const QImage predicted = toQImage(out.predicted);
-    const QImage heat = toQImage(skinscreen::heatMapImage(out, *m_job.design));
-    const QImage overlay = overlayImage(predicted, out);
-    if (m_stage == Stage::QuickApply || m_stage == Stage::ProxyApply) {
-        emit imagesReady(predicted, overlay, heat, false);
+    const bool final = !(m_stage == Stage::QuickApply || m_stage == Stage::ProxyApply);
+    // The images for display are made on the pool; onDisplayReady shows them.
+    m_displayWatcher.setFuture(QtConcurrent::run(studioPool(), 
+        [output = std::shared_ptr<const PreviewImages>(m_job.output), design = m_job.design, final,
+         generation = m_jobGeneration, stats = m_job.future.result(), strategy = m_job.context->strategy,
+         skin = m_job.context->substrate.name] {
+            Display d;
+            d.final = final;
+            d.generation = generation;
+            d.output = output;
+            d.stats = stats;
+            const QImage predicted = toQImage(output->predicted);
+            d.heat = ViewImage::of(toQImage(skinscreen::heatMapImage(*output, *design)));
+            d.overlay = ViewImage::of(overlayImage(predicted, *output));
+            d.predicted = ViewImage::of(predicted);
+            std::size_t oog = 0;
+            for (std::uint8_t v : output->outOfGamut)
+                oog += v;
+            d.status = tr("%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show")
+                           .arg(strategyDisplayName(strategy), QString::fromStdString(skin))
+                           .arg(stats.meanDeltaE00(), 0, 'f', 2)
+                           .arg(stats.stdDeltaE00(), 0, 'f', 2)
+                           .arg(stats.maxDeltaE00, 0, 'f', 2)
+                           .arg(stats.pixels ? 100.0 * double(oog) / double(stats.pixels) : 0.0, 0, 'f', 1);
+            return d;
+        }));
+    if (!final) {
         ++m_proxyShown; // a first look: 17³ LUT and/or view-sized proxy
         if (m_stage == Stage::QuickApply) {
             m_stage = Stage::FullBake;
@@ -204,24 +252,22 @@ void PreviewController::onApplyFinished() {
         }
         return;
     }
-    m_stage = Stage::Idle;
-    m_shownGeneration = m_jobGeneration;
-    m_predictedImage = predicted;
-    m_heatImage = heat;
-    m_overlayImage = overlay;
-    m_lastOutput = m_job.output;
-    m_lastStats = m_job.future.result();
-    std::size_t oog = 0;
-    for (std::uint8_t v : out.outOfGamut)
-        oog += v;
-    emit imagesReady(predicted, overlay, heat, true);
+    m_stage = Stage::Idle; // shown when its images are ready (onDisplayReady)
+}
+
+void PreviewController::onDisplayReady() {
+    const Display d = m_displayWatcher.result();
+    if (d.generation != m_generation) return; // the document changed meanwhile: new work is under way
+    emit imagesReady(d.predicted, d.overlay, d.heat, d.final);
+    if (!d.final) return;
+    m_shownGeneration = d.generation;
+    m_predictedImage = d.predicted.full;
+    m_heatImage = d.heat.full;
+    m_overlayImage = d.overlay.full;
+    m_lastOutput = d.output;
+    m_lastStats = d.stats;
     emit busyChanged(false);
-    emit statusText(tr("%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show")
-                        .arg(strategyDisplayName(m_ctx->strategy), QString::fromStdString(m_ctx->substrate.name))
-                        .arg(m_lastStats.meanDeltaE00(), 0, 'f', 2)
-                        .arg(m_lastStats.stdDeltaE00(), 0, 'f', 2)
-                        .arg(m_lastStats.maxDeltaE00, 0, 'f', 2)
-                        .arg(m_lastStats.pixels ? 100.0 * double(oog) / double(m_lastStats.pixels) : 0.0, 0, 'f', 1));
+    emit statusText(d.status);
     emit finished();
 }
 

@@ -5,6 +5,7 @@
 // at its next slice, keeps the per-skin gamut cache and the contexts, and hands finished images
 // to whoever shows them. Nothing here blocks the GUI thread.
 
+#include "compareview.h"
 #include "previewtask.h"
 
 #include <QFutureWatcher>
@@ -46,8 +47,9 @@ public:
     void shutdown();
 
 signals:
-    /// A first look or the final image: predicted, out-of-gamut overlay, heat map.
-    void imagesReady(const QImage& predicted, const QImage& overlay, const QImage& heat, bool final);
+    /// A first look or the final image: predicted, out-of-gamut overlay, heat map (converted
+    /// for display on the pool, with view-sized copies of large images).
+    void imagesReady(const ViewImage& predicted, const ViewImage& overlay, const ViewImage& heat, bool final);
     /// The skin's (and the white sheet's) gamut is known for the current settings.
     void gamutsReady(std::shared_ptr<const GamutDescriptor> skin, const QString& skinName,
                      std::shared_ptr<const GamutDescriptor> white);
@@ -59,7 +61,17 @@ signals:
     void finished();
 
 private:
-    enum class Stage { Idle, QuickBake, QuickApply, FullBake, ProxyApply, FullApply };
+    enum class Stage { Idle, Proxy, QuickBake, QuickApply, FullBake, ProxyApply, FullApply };
+    // An apply's output made ready for display, off the GUI thread.
+    struct Display {
+        ViewImage predicted, overlay, heat;
+        bool final = false;
+        quint64 generation = 0;
+        std::shared_ptr<const PreviewImages> output;
+        PreviewStats stats;
+        QString status;
+    };
+    using ProxyResult = std::pair<std::shared_ptr<const Image>, std::shared_ptr<const Image>>; // (design, its proxy)
     struct Key {
         QString substrateId;
         quint64 substrateRevision = 0;
@@ -76,6 +88,8 @@ private:
     void startApply(std::shared_ptr<PreviewContext> ctx, bool onProxy, Stage stage);
     void onBakeFinished();
     void onApplyFinished();
+    void onProxyFinished();
+    void onDisplayReady();
     void stopped();
     bool busy() const;
     Key currentKey() const;
@@ -83,6 +97,9 @@ private:
     StudioDocument* m_doc;
     std::shared_ptr<const Image> m_design;
     std::shared_ptr<const Image> m_proxy;
+    std::shared_ptr<const Image> m_proxyOf; // the design m_proxy was made from
+    QFutureWatcher<ProxyResult> m_proxyWatcher;
+    QFutureWatcher<Display> m_displayWatcher;
     quint64 m_substrateRevision = 0; // bumped when the user's skins change
     std::shared_ptr<PreviewContext> m_ctx, m_quickCtx;
     Key m_ctxKey;

@@ -1,4 +1,5 @@
 #include "previewtask.h"
+#include "studiopool.h"
 
 #include <QtConcurrent/QtConcurrentMap>
 #include <QtConcurrent/QtConcurrentRun>
@@ -21,12 +22,12 @@ std::shared_ptr<PreviewContext> PreviewContext::create(const Device& device, con
 }
 
 QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
-    return QtConcurrent::run([ctx](QPromise<void>& promise) {
+    return QtConcurrent::run(studioPool(), [ctx](QPromise<void>& promise) {
         const int n = ctx->lutSize;
         promise.setProgressRange(0, n + 2);
         if (!ctx->whiteGamut) {
             // Build the white sheet's gamut beside the skin's, on another pool thread.
-            QFuture<std::shared_ptr<const GamutDescriptor>> white = QtConcurrent::run([ctx] {
+            QFuture<std::shared_ptr<const GamutDescriptor>> white = QtConcurrent::run(studioPool(), [ctx] {
                 return std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(ctx->device, ctx->device.base));
             });
             if (!ctx->skinGamut && ctx->strategy != MappingStrategy::Morph)
@@ -44,7 +45,7 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
                 slices.push_back(b);
             std::atomic<int> done{0};
             // blockingMap lets this pool thread work on slices too, so nothing waits idle.
-            QtConcurrent::blockingMap(slices, [&](int b) {
+            QtConcurrent::blockingMap(studioPool(), slices, [&](int b) {
                 if (promise.isCanceled())
                     return;
                 bakeLutSlices(ctx->lut, *ctx->pipeline, b, b + 1);
@@ -71,7 +72,7 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
                 chunks.push_back(p);
             promise.setProgressRange(0, progress + int(chunks.size()));
             std::atomic<int> chunksDone{0};
-            QtConcurrent::blockingMap(chunks, [&](std::size_t p) {
+            QtConcurrent::blockingMap(studioPool(), chunks, [&](std::size_t p) {
                 if (promise.isCanceled())
                     return;
                 refiner.evaluate(*ctx->pipeline, p, p + kPointsPerChunk);
@@ -94,22 +95,29 @@ PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_
     PreviewJob job;
     job.context = ctx;
     job.design = design;
-    job.output = std::make_shared<PreviewImages>(PreviewImages::allocate(design->width, design->height));
-    constexpr int kRowsPerBlock = 32;
-    QList<int> blocks;
-    for (int y = 0; y < design->height; y += kRowsPerBlock)
-        blocks.push_back(y);
+    job.output = std::make_shared<PreviewImages>(); // allocated on the pool: 12 MP zeroed is 0.2 s
     auto out = job.output;
-    const Lab bare = ctx->pipeline->substrateLab();
-    job.future = QtConcurrent::mappedReduced<PreviewStats>(
-        blocks,
-        [ctx, design, out, bare](int y0) {
-            PreviewStats s;
-            applyLutRows(ctx->lut, bare, *design, y0, std::min(y0 + kRowsPerBlock, design->height), *out, s);
-            return s;
-        },
-        [](PreviewStats& total, const PreviewStats& part) { total.merge(part); },
-        QtConcurrent::UnorderedReduce);
+    job.future = QtConcurrent::run(studioPool(), [ctx, design, out](QPromise<PreviewStats>& promise) {
+        *out = PreviewImages::allocate(design->width, design->height);
+        constexpr int kRowsPerBlock = 32;
+        QList<int> blocks;
+        for (int y = 0; y < design->height; y += kRowsPerBlock)
+            blocks.push_back(y);
+        promise.setProgressRange(0, int(blocks.size()));
+        const Lab bare = ctx->pipeline->substrateLab();
+        std::atomic<int> done{0};
+        const PreviewStats total = QtConcurrent::blockingMappedReduced<PreviewStats>(
+            studioPool(), blocks,
+            [&](int y0) {
+                PreviewStats s;
+                if (promise.isCanceled()) return s;
+                applyLutRows(ctx->lut, bare, *design, y0, std::min(y0 + kRowsPerBlock, design->height), *out, s);
+                promise.setProgressValue(++done);
+                return s;
+            },
+            [](PreviewStats& t, const PreviewStats& part) { t.merge(part); }, QtConcurrent::UnorderedReduce);
+        promise.addResult(total);
+    });
     return job;
 }
 
@@ -119,30 +127,6 @@ PreviewJob computePreviewBlocking(std::shared_ptr<PreviewContext> ctx, std::shar
     PreviewJob job = startLutApply(ctx, std::move(design));
     job.future.waitForFinished();
     return job;
-}
-
-Image proxyOf(const Image& design, int longSide) {
-    const int maxSide = std::max(design.width, design.height);
-    if (maxSide <= longSide)
-        return design;
-    const double s = double(longSide) / maxSide;
-    const int w = std::max(1, int(design.width * s)), h = std::max(1, int(design.height * s));
-    Image out = Image::filled(w, h, 0, 0, 0, 0);
-    // Box filter over the source pixels of each proxy pixel.
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const int x0 = int(x / s), x1 = std::max(x0 + 1, int((x + 1) / s));
-            const int y0 = int(y / s), y1 = std::max(y0 + 1, int((y + 1) / s));
-            float acc[4] = {0, 0, 0, 0};
-            int n = 0;
-            for (int yy = y0; yy < std::min(y1, design.height); ++yy)
-                for (int xx = x0; xx < std::min(x1, design.width); ++xx, ++n)
-                    for (int c = 0; c < 4; ++c)
-                        acc[c] += design.pixel(xx, yy)[c];
-            for (int c = 0; c < 4; ++c)
-                out.pixel(x, y)[c] = n ? acc[c] / n : 0.f;
-        }
-    return out;
 }
 
 } // namespace skinscreen::ui

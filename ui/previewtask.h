@@ -59,7 +59,4 @@ PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_
 /// Bake (refined for `design`) and apply on the pool, waiting for both (for the CLI and tests).
 PreviewJob computePreviewBlocking(std::shared_ptr<PreviewContext> ctx, std::shared_ptr<const Image> design);
 
-/// A copy of `design` scaled so its long side is at most `longSide` (for a fast first look).
-Image proxyOf(const Image& design, int longSide);
-
 } // namespace skinscreen::ui

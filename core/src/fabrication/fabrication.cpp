@@ -95,36 +95,6 @@ Result<MachineGrid> machineGrid(int w, int h, const Placement& pl, const Machine
     return g;
 }
 
-Image resampleToGrid(const Image& src, int columns, int rows) {
-    Image out = Image::filled(columns, rows, 0, 0, 0, 0);
-    const double sx = double(src.width) / columns, sy = double(src.height) / rows;
-    for (int y = 0; y < rows; ++y) {
-        const double y0 = y * sy, y1 = (y + 1) * sy;
-        for (int x = 0; x < columns; ++x) {
-            const double x0 = x * sx, x1 = (x + 1) * sx;
-            double acc[4] = {0, 0, 0, 0}, area = 0;
-            for (int j = int(std::floor(y0)); j < int(std::ceil(y1)) && j < src.height; ++j) {
-                const double wy = std::min(y1, j + 1.0) - std::max(y0, double(j));
-                for (int i = int(std::floor(x0)); i < int(std::ceil(x1)) && i < src.width; ++i) {
-                    const double w = wy * (std::min(x1, i + 1.0) - std::max(x0, double(i)));
-                    const float* p = src.pixel(i, j);
-                    const double a = std::isfinite(p[3]) ? std::clamp(p[3], 0.f, 1.f) : 0.0;
-                    for (int c = 0; c < 3; ++c)
-                        acc[c] += w * a * (std::isfinite(p[c]) ? std::clamp(p[c], 0.f, 1.f) : 0.f);
-                    acc[3] += w * a;
-                    area += w;
-                }
-            }
-            float* o = out.pixel(x, y);
-            const double alpha = area > 0 ? acc[3] / area : 0;
-            for (int c = 0; c < 3; ++c)
-                o[c] = acc[3] > 0 ? float(acc[c] / acc[3]) : 0.f;
-            o[3] = float(alpha);
-        }
-    }
-    return out;
-}
-
 LiftoffMaps liftoffMapsFromDesign(const Image& g, const PreviewLut& lut, const Device& device,
                                   const std::atomic<bool>* cancel) {
     LiftoffMaps m;

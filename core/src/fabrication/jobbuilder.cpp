@@ -56,7 +56,7 @@ Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& r
     auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
     if (!grid) return grid.error();
     step(0.05, JobStage::Resampling);
-    const Image g = resampleToGrid(design, grid->columns, grid->rows);
+    const Image g = resampleArea(design, grid->columns, grid->rows);
     if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
     step(0.1, JobStage::Baking);
     // On the calling thread: the studio runs this inside a pool task itself.
@@ -88,7 +88,7 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
         auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
         if (!grid) return grid.error();
         step(0.05, JobStage::Resampling);
-        const Image g = resampleToGrid(design, grid->columns, grid->rows);
+        const Image g = resampleArea(design, grid->columns, grid->rows);
         auto f = functionalInkMap(g, r.functionalInk->first, r.functionalInk->second, r.profile);
         if (!f) return f.error();
         maps = std::move(*f);

@@ -236,7 +236,7 @@ TEST(Fabrication, DesignsBecomeLiftoffMapsAndFunctionalInkMasks) {
     ASSERT_TRUE(lut.ok());
     Image design = Image::filled(40, 20, 0.1f, 0.3f, 0.8f, 1.f);
     for (int y = 0; y < 20; ++y) design.pixel(0, y)[3] = 0.f;
-    const Image grid = resampleToGrid(design, 20, 10);
+    const Image grid = resampleArea(design, 20, 10);
     EXPECT_NEAR(grid.pixel(5, 5)[2], 0.8f, 1e-5);
     EXPECT_NEAR(grid.pixel(0, 5)[3], 0.5f, 1e-5); // half the footprint is transparent
     const LiftoffMaps maps = liftoffMapsFromDesign(grid, *lut, referenceDevice());

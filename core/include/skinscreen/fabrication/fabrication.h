@@ -74,11 +74,6 @@ struct MachineGrid {
 };
 Result<MachineGrid> machineGrid(int w, int h, const Placement& placement, const MachineProfile& profile);
 
-/// Area-averages a straight-alpha RGBA design onto the machine grid (premultiplied, so edges
-/// do not darken). Hand-written: the grid is exact (one output pixel per needle footprint) and
-/// OpenImageIO's resize filters need premultiplied input and would blur beyond one footprint.
-Image resampleToGrid(const Image& design, int columns, int rows);
-
 /// Liftoff maps of a design through a baked preview LUT (its concentrations, tetrahedral) and the
 /// device's liftoff models. Pixels with alpha < 0.5 get no ink.
 LiftoffMaps liftoffMapsFromDesign(const Image& gridDesign, const PreviewLut& lut, const Device& device,

@@ -50,6 +50,15 @@ struct ImageLoadOptions {
 Result<Image> loadImage(const std::string& path, ImageInfo* info = nullptr,
                         const ImageLoadOptions& options = {});
 
+/// Area-averages a straight-alpha image onto `columns` × `rows` pixels, premultiplied so that
+/// transparent edges do not darken; non-finite values count as transparent black. Hand-written:
+/// the result must be exact area coverage (the machine grid is one needle footprint a pixel), and
+/// OpenImageIO's resize filters need premultiplied input and blur beyond one output pixel.
+Image resampleArea(const Image& image, int columns, int rows);
+/// The same scaled so that its long side is at most `longSide` (a copy when it already is): the
+/// studio's view-sized proxy of a large design.
+Image downscaleToFit(const Image& image, int longSide);
+
 /// Writes PNG or TIFF (chosen by the extension) with 8 or 16 bits per channel, RGBA.
 /// Written to a temporary file and renamed, so a failure leaves no half-written file.
 Status saveImage(const std::string& path, const Image& image, int bitsPerChannel = 8);
