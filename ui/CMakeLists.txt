@@ -1,25 +1,35 @@
-# skinscreen::ui — Qt Widgets windows, item models, background tasks, and Qt glue.
-
-add_library(skinscreen_ui STATIC
+# skinscreen::qt — the Qt glue the CLI shares with the studio, without Widgets: design loading
+# (SVG through QtSvg), the preview's pool tasks, job previews and plots drawn into QImages, and
+# the GRBL worker on a serial port.
+add_library(skinscreen_qt STATIC
     designloader.cpp designloader.h
-    compareview.cpp compareview.h
-    gamutpanel.cpp gamutpanel.h
     gamutplot.cpp gamutplot.h
     calibrationplots.cpp calibrationplots.h
-    calibrationwizard.cpp calibrationwizard.h
     fabricationtask.cpp fabricationtask.h
-    fabricationdialog.cpp fabricationdialog.h
     grblworker.cpp grblworker.h
+    previewtask.cpp previewtask.h
+    studiopool.h
+)
+add_library(skinscreen::qt ALIAS skinscreen_qt)
+set_target_properties(skinscreen_qt PROPERTIES AUTOMOC ON)
+target_include_directories(skinscreen_qt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(skinscreen_qt PRIVATE -Wall -Wextra -Wno-sign-compare)
+target_link_libraries(skinscreen_qt PUBLIC skinscreen::core Qt6::Gui Qt6::Concurrent Qt6::Svg Qt6::SerialPort)
+
+# skinscreen::ui — the studio's windows, widgets, item models, document and commands.
+add_library(skinscreen_ui STATIC
+    compareview.cpp compareview.h
+    gamutpanel.cpp gamutpanel.h
+    calibrationwizard.cpp calibrationwizard.h
+    fabricationdialog.cpp fabricationdialog.h
     machinepanel.cpp machinepanel.h
     mainwindow.cpp mainwindow.h
-    previewtask.cpp previewtask.h
     substratelistmodel.cpp substratelistmodel.h
     studiodocument.cpp studiodocument.h
     previewcontroller.cpp previewcontroller.h
     autosave.cpp autosave.h
     skinpanel.cpp skinpanel.h
     preferences.cpp preferences.h
-    studiopool.h
     skinfromphotodialog.cpp skinfromphotodialog.h
     commands/documentvaluecommand.h
     commands/addsubstratecommand.cpp commands/addsubstratecommand.h
@@ -35,4 +45,4 @@ add_library(skinscreen::ui ALIAS skinscreen_ui)
 set_target_properties(skinscreen_ui PROPERTIES AUTOMOC ON)
 target_include_directories(skinscreen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(skinscreen_ui PRIVATE -Wall -Wextra -Wno-sign-compare)
-target_link_libraries(skinscreen_ui PUBLIC skinscreen::core Qt6::Widgets Qt6::Concurrent Qt6::Svg Qt6::SerialPort)
+target_link_libraries(skinscreen_ui PUBLIC skinscreen::qt Qt6::Widgets)

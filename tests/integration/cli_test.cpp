@@ -429,3 +429,47 @@ TEST(Cli, ProjectsWorkWhereverADesignDoes) {
     EXPECT_FALSE(QFileInfo::exists(dir.filePath(QStringLiteral("none.skinscreen"))));
     EXPECT_EQ(cli({QStringLiteral("project"), QStringLiteral("frob")}).code, 2);
 }
+
+// The CLI needs no display, and the commands that draw nothing need no Qt platform plugin at all:
+// with a platform that does not exist any QGuiApplication would abort, a QCoreApplication does
+// not care. Commands that draw text (SVG designs, plots) pick the offscreen platform themselves.
+TEST(Cli, RunsWithNoDisplayAndNoPlatformPlugin) {
+    QTemporaryDir dir;
+    const Image design = [] {
+        Image img = Image::filled(60, 40, 0.0f, 0.66f, 0.88f, 1.0f);
+        for (int x = 0; x < 60; ++x) img.pixel(x, 0)[3] = 0;
+        return img;
+    }();
+    const QString png = dir.filePath(QStringLiteral("d.png"));
+    ASSERT_TRUE(saveImage(png.toStdString(), design, 8).ok());
+    auto headless = [](const QStringList& args, const char* platform) {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        for (const char* v : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) env.remove(QLatin1String(v));
+        if (platform) env.insert(QStringLiteral("QT_QPA_PLATFORM"), QLatin1String(platform));
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(SKINSCREEN_CLI), args);
+        p.waitForFinished(120000);
+        return CliRun{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+                      QString::fromUtf8(p.readAllStandardError())};
+    };
+    const QString project = dir.filePath(QStringLiteral("d.skinscreen"));
+    const std::vector<QStringList> plain = {
+        {QStringLiteral("substrates")},
+        {QStringLiteral("preview"), png, QStringLiteral("-o"), dir.filePath(QStringLiteral("p.png")), QStringLiteral("--substrate"), QStringLiteral("monk-08")},
+        {QStringLiteral("gcode"), png, QStringLiteral("--width-mm"), QStringLiteral("12"), QStringLiteral("-o"), dir.filePath(QStringLiteral("j.json"))},
+        {QStringLiteral("project"), QStringLiteral("new"), png, QStringLiteral("-o"), project},
+        {QStringLiteral("project"), QStringLiteral("show"), project},
+        {QStringLiteral("preview"), project, QStringLiteral("-o"), dir.filePath(QStringLiteral("q.png"))},
+        {QStringLiteral("delta-e"), QStringLiteral("--csv"), data("ciede2000_sharma.csv")},
+    };
+    for (const QStringList& args : plain) {
+        const CliRun r = headless(args, "no-such-platform");
+        EXPECT_EQ(r.code, 0) << args.join(QLatin1Char(' ')).toStdString() << ": " << r.err.toStdString();
+    }
+    const CliRun svg = headless({QStringLiteral("preview"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                                 QStringLiteral("-o"), dir.filePath(QStringLiteral("s.png"))},
+                                nullptr);
+    EXPECT_EQ(svg.code, 0) << svg.err.toStdString();
+    EXPECT_TRUE(QFileInfo::exists(dir.filePath(QStringLiteral("s.png"))));
+}
