@@ -7,7 +7,7 @@
 
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/io/cgats.h>
-#include <skinscreen/io/csv.h>
+#include <skinscreen/common/csv.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
@@ -184,7 +184,7 @@ int cmdPreview(const QStringList& args) {
     auto ctx = ui::PreviewContext::create(*device, *substrate, *strategy, lutSize, options);
     auto designPtr = std::make_shared<const Image>(std::move(input->design));
     const ui::PreviewJob job = ui::computePreviewBlocking(ctx, designPtr);
-    const PreviewStats stats = job.future.result();
+    const PreviewStats stats = job.task.result();
     const QString outPath = p.value(QStringLiteral("output"));
     if (Status s = saveImage(outPath.toStdString(), job.output->predicted, bits); !s)
         return fail(s.error());

@@ -228,25 +228,23 @@ int cmdCalibrate(const QStringList& args) {
     const int folds = p.value(QStringLiteral("folds")).toInt(&ok);
     if (!ok || folds < 0 || folds == 1 || folds > 20)
         return fail(QStringLiteral("--folds takes 0 or 2-20"));
-    auto pt = primariesTarget(*prior);
-    auto rt = rampsTarget(*prior);
-    if (!pt || !rt)
-        return fail(pt ? rt.error() : pt.error());
-    std::vector<std::unique_ptr<SpectralMeasurements>> keep;
-    auto pm = load(p.value(QStringLiteral("primaries")), *pt, keep);
+    const std::string primariesPath = p.value(QStringLiteral("primaries")).toStdString();
+    auto pm = loadSpectralMeasurements(primariesPath);
     if (!pm)
         return fail(pm.error());
-    std::optional<MatchedMeasurements> rm;
+    std::optional<SpectralMeasurements> rm;
+    const std::string rampsPath = p.value(QStringLiteral("ramps")).toStdString();
     if (p.isSet(QStringLiteral("ramps"))) {
-        auto r = load(p.value(QStringLiteral("ramps")), *rt, keep);
+        auto r = loadSpectralMeasurements(rampsPath);
         if (!r)
             return fail(r.error());
-        rm = *r;
+        rm = std::move(r).value();
     }
     const bool json = p.isSet(QStringLiteral("json"));
     g_cancel = false;
     auto previous = std::signal(SIGINT, onInterrupt);
-    auto cal = calibrateDevice(*pm, rm ? &*rm : nullptr, *prior, folds, cliOptions(json));
+    const NamedMeasurements primaries{&*pm, primariesPath}, ramps{rm ? &*rm : nullptr, rampsPath};
+    auto cal = calibrateDeviceFromMeasurements(primaries, rm ? &ramps : nullptr, *prior, folds, cliOptions(json));
     std::signal(SIGINT, previous);
     if (!json)
         err(QStringLiteral("\n"));

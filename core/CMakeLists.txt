@@ -3,14 +3,14 @@ add_library(skinscreen_core
     src/common/embedded.cpp
     src/common/numbers.cpp
     src/spectral/spectrum.cpp
-    src/spectral/upsampling.cpp
+    src/colorimetry/upsampling.cpp
     src/colorimetry/color.cpp
     src/colorimetry/cie.cpp
     src/km/material.cpp
     src/km/device.cpp
     src/km/mixer.cpp
     src/separation/separator.cpp
-    src/io/csv.cpp
+    src/common/csv.cpp
     src/io/files.cpp
     src/io/cgats.cpp
     src/io/image.cpp
@@ -20,7 +20,7 @@ add_library(skinscreen_core
     src/gamut/gamutdescriptor.cpp
     src/gamut/gamutmapper.cpp
     src/lut/previewpipeline.cpp
-    src/lut/previewlut.cpp
+    src/lut/separationlut.cpp
     src/calibration/target.cpp
     src/calibration/fit.cpp
     src/calibration/virtuallab.cpp

@@ -12,7 +12,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/colorimetry/ciede2000_test.cpp
         core/colorimetry/colorimeter_test.cpp
         core/spectral/spectrum_test.cpp
-        core/spectral/upsampling_test.cpp
+        core/colorimetry/upsampling_test.cpp
         core/km/mixer_test.cpp
         core/km/device_test.cpp
         core/io/materialio_test.cpp
@@ -22,7 +22,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/separation/separator_test.cpp
         core/gamut/gamutdescriptor_test.cpp
         core/gamut/gamutmapper_test.cpp
-        core/lut/previewlut_test.cpp
+        core/lut/separationlut_test.cpp
         core/calibration/calibration_test.cpp
         core/fabrication/fabrication_test.cpp
         core/fabrication/jobbuilder_test.cpp
@@ -38,11 +38,16 @@ if(SKINSCREEN_BUILD_TESTS)
     target_compile_definitions(core_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}")
     gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
+    # The core's modules form a pipeline without cycles.
+    add_test(NAME core_layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/core_layers.cmake)
+
     if(SKINSCREEN_BUILD_UI)
         add_executable(ui_tests ui/ui_main.cpp ui/mainwindow_test.cpp ui/designloader_test.cpp
                                ui/calibrationwizard_test.cpp ui/fabricationdialog_test.cpp
                                ui/machine_test.cpp ui/document_test.cpp
-                               ui/skin_test.cpp ui/compareview_test.cpp)
+                               ui/skin_test.cpp ui/compareview_test.cpp
+                               ui/backgroundtask_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"

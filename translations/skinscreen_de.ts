@@ -455,6 +455,14 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>primaries</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ramps</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::CompareView</name>

@@ -1,5 +1,4 @@
 #include "calibrationwizard.h"
-#include "studiopool.h"
 
 #include "calibrationplots.h"
 
@@ -29,7 +28,6 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QWizardPage>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace skinscreen::ui {
 
@@ -90,12 +88,16 @@ CalibrationWizard::CalibrationWizard(const Device& current, QWidget* parent) : Q
     m_ramps = *rampsTarget(prior);
     m_skin = *skinTarget(prior);
     buildPages();
-    connect(&m_watcher, &QFutureWatcher<void>::finished, this, &CalibrationWizard::onFitDone);
+    connect(&m_watcher, &QFutureWatcherBase::finished, this, &CalibrationWizard::onFitDone);
+    connect(&m_watcher, &QFutureWatcherBase::progressValueChanged, this, [this](int v) { m_progress->setValue(v); });
+    connect(&m_watcher, &QFutureWatcherBase::progressTextChanged, this, [this](const QString& t) {
+        if (!t.isEmpty()) m_fitStatus->setText(t);
+    });
     resize(820, 640);
 }
 
 CalibrationWizard::~CalibrationWizard() {
-    m_cancel = true;
+    m_task.cancel();
     m_watcher.waitForFinished();
 }
 
@@ -332,43 +334,28 @@ void CalibrationWizard::useVirtualLab() {
 void CalibrationWizard::startFit() {
     if (isFitting())
         return;
-    m_cancel = false;
     m_error.clear();
-    auto result = std::make_shared<FitResult>();
     m_result.reset();
     m_progress->setValue(0);
     m_fitStatus->setText(tr("Fitting…"));
     m_cancelButton->setEnabled(true);
-    CalibrationOptions o;
-    o.cancel = &m_cancel;
-    // Called on the worker thread; the wizard outlives the fit (done() and the destructor wait).
-    o.progress = [this](double x, const std::string& what) {
-        const QString text = QString::fromStdString(what);
-        QMetaObject::invokeMethod(this, [this, x, text] {
-            if (isFitting()) {
-                m_progress->setValue(int(x * 1000));
-                m_fitStatus->setText(text);
-            }
-        }, Qt::QueuedConnection);
-    };
     const Mode mode = m_mode;
     const Device current = m_current;
     auto primaries = m_inputs[0], ramps = m_inputs[1], skin = m_inputs[2];
-    const CalibrationTarget* pt = &m_primaries;
-    const CalibrationTarget* rt = &m_ramps;
+    const QString primariesName = m_inputPaths[0].isEmpty() ? tr("primaries") : m_inputPaths[0];
+    const QString rampsName = m_inputPaths[1].isEmpty() ? tr("ramps") : m_inputPaths[1];
     const CalibrationTarget* st = &m_skin;
-    m_watcher.setFuture(QtConcurrent::run(studioPool(), [=] {
+    using Task = BackgroundTask<std::shared_ptr<FitResult>>;
+    m_task = Task::start([=](const std::atomic<bool>& cancel, const Task::Progress& progress) {
+        auto result = std::make_shared<FitResult>();
+        CalibrationOptions o;
+        o.cancel = &cancel;
+        o.progress = [&progress](double x, const std::string& what) { progress(x, QString::fromStdString(what)); };
         if (mode == Mode::Device) {
-            auto mp = matchMeasurements(*pt, *primaries, "primaries");
-            std::optional<MatchedMeasurements> mr;
-            if (ramps)
-                if (auto r = matchMeasurements(*rt, *ramps, "ramps"); r)
-                    mr = *r;
-            if (!mp) {
-                result->error = mp.error();
-                return;
-            }
-            auto cal = calibrateDevice(*mp, mr ? &*mr : nullptr, current.validate() ? current : referenceDevice(), 5, o);
+            // The CLI's flow: a ramps set that does not match is an error, never dropped.
+            const NamedMeasurements p{&*primaries, primariesName.toStdString()};
+            const NamedMeasurements r{ramps ? &*ramps : nullptr, rampsName.toStdString()};
+            auto cal = calibrateDeviceFromMeasurements(p, ramps ? &r : nullptr, current.validate() ? current : referenceDevice(), 5, o);
             if (cal)
                 result->device = std::move(*cal);
             else
@@ -377,7 +364,7 @@ void CalibrationWizard::startFit() {
             auto ms = matchMeasurements(*st, *skin, "skin");
             if (!ms) {
                 result->error = ms.error();
-                return;
+                return result;
             }
             auto fit = fitSkin(*ms, current, "new-skin", "New skin", o);
             if (fit)
@@ -385,17 +372,19 @@ void CalibrationWizard::startFit() {
             else
                 result->error = fit.error();
         }
-    }));
-    m_result = result;
+        return result;
+    });
+    m_watcher.setFuture(m_task.future());
     m_fitPage->changed();
 }
 
-void CalibrationWizard::cancelFit() { m_cancel = true; }
+void CalibrationWizard::cancelFit() { m_task.cancel(); }
 
 bool CalibrationWizard::isFitting() const { return m_watcher.isRunning(); }
 
 void CalibrationWizard::onFitDone() {
     m_cancelButton->setEnabled(false);
+    m_result = m_task.result();
     const bool ok = m_result && !m_result->error;
     if (ok) {
         m_progress->setValue(1000);
@@ -510,7 +499,7 @@ bool CalibrationWizard::saveTargetFiles(const QString& dirPath, QString* error) 
 
 void CalibrationWizard::done(int result) {
     if (isFitting()) {
-        m_cancel = true;
+        m_task.cancel();
         m_watcher.waitForFinished();
     }
     QWizard::done(result);

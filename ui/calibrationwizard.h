@@ -4,6 +4,8 @@
 // library. Calibrates either the machine (primaries and ramps: a new device) or a new skin
 // (the skin set, with the current device's inks held fixed).
 
+#include "backgroundtask.h"
+
 #include <skinscreen/calibration/fit.h>
 
 #include <QFutureWatcher>
@@ -79,8 +81,8 @@ private:
     std::optional<SpectralMeasurements> m_inputs[3];
     QString m_inputPaths[3];
     std::shared_ptr<FitResult> m_result;
-    std::atomic<bool> m_cancel{false};
-    QFutureWatcher<void> m_watcher;
+    BackgroundTask<std::shared_ptr<FitResult>> m_task;
+    QFutureWatcher<std::shared_ptr<FitResult>> m_watcher;
     QString m_error;
 
     QRadioButton* m_deviceMode = nullptr;

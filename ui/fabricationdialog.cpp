@@ -1,5 +1,4 @@
 #include "fabricationdialog.h"
-#include "studiopool.h"
 
 #include <skinscreen/io/files.h>
 
@@ -21,14 +20,9 @@
 #include <QVBoxLayout>
 
 #include <cmath>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace skinscreen::ui {
 
-struct FabricationDialog::Run {
-    std::atomic<bool> cancel{false};
-    Result<TattooJob> result = makeError(ErrorCode::Cancelled, "not run");
-};
 
 FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const JobRequest& base, QWidget* parent)
     : QDialog(parent), m_design(std::move(design)), m_base(base) {
@@ -161,12 +155,16 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
     for (QLineEdit* e : {m_order, m_offsets, m_functionalInk})
         connect(e, &QLineEdit::textChanged, this, &FabricationDialog::settingsChanged);
     connect(m_functional, &QCheckBox::toggled, this, &FabricationDialog::settingsChanged);
-    connect(&m_watcher, &QFutureWatcher<void>::finished, this, &FabricationDialog::onFinished);
+    connect(&m_watcher, &QFutureWatcherBase::finished, this, &FabricationDialog::onFinished);
+    connect(&m_watcher, &QFutureWatcherBase::progressValueChanged, this, [this](int v) { m_progress->setValue(v / 10); });
+    connect(&m_watcher, &QFutureWatcherBase::progressTextChanged, this, [this](const QString& t) {
+        if (!t.isEmpty()) m_summary->setText(t);
+    });
     resize(1100, 620);
 }
 
 FabricationDialog::~FabricationDialog() {
-    if (m_run) m_run->cancel = true;
+    m_task.cancel();
     m_watcher.waitForFinished();
 }
 
@@ -255,28 +253,21 @@ void FabricationDialog::prepare() {
     if (isPreparing() || !m_design) return;
     m_error.clear();
     m_job.reset();
-    auto run = std::make_shared<Run>();
-    m_run = run;
     const JobRequest r = request();
     auto design = m_design;
     m_prepare->setEnabled(false);
     m_cancel->setEnabled(true);
     m_progress->setValue(0);
     m_summary->setText(tr("Preparing…"));
-    m_watcher.setFuture(QtConcurrent::run(studioPool(), [this, run, r, design] {
-        run->result = buildJobBlocking(*design, r, &run->cancel, [this, run](double x, const QString& what) {
-            QMetaObject::invokeMethod(this, [this, run, x, what] {
-                if (m_run == run) {
-                    m_progress->setValue(int(x * 100));
-                    m_summary->setText(what);
-                }
-            }, Qt::QueuedConnection);
+    m_task = BackgroundTask<Result<TattooJob>>::start(
+        [r, design](const std::atomic<bool>& cancel, const BackgroundTask<Result<TattooJob>>::Progress& progress) {
+            return buildJobBlocking(*design, r, &cancel, progress);
         });
-    }));
+    m_watcher.setFuture(m_task.future());
 }
 
 void FabricationDialog::cancel() {
-    if (m_run) m_run->cancel = true;
+    m_task.cancel();
 }
 
 bool FabricationDialog::isPreparing() const { return m_watcher.isRunning(); }
@@ -284,9 +275,10 @@ bool FabricationDialog::isPreparing() const { return m_watcher.isRunning(); }
 void FabricationDialog::onFinished() {
     m_prepare->setEnabled(true);
     m_cancel->setEnabled(false);
-    const bool ok = m_run && m_run->result.ok();
+    Result<TattooJob> result = m_task.result();
+    const bool ok = result.ok();
     if (ok) {
-        m_job = std::make_shared<TattooJob>(std::move(m_run->result).value());
+        m_job = std::make_shared<TattooJob>(std::move(result).value());
         m_progress->setValue(100);
         m_inkView->blockSignals(true);
         m_inkView->clear();
@@ -297,7 +289,7 @@ void FabricationDialog::onFinished() {
         m_summary->setText(summaryText());
         showPreview();
     } else {
-        m_error = m_run ? QString::fromStdString(m_run->result.error().message) : QString();
+        m_error = QString::fromStdString(result.error().message);
         m_summary->setText(tr("Not prepared: %1").arg(m_error));
         m_progress->setValue(0);
     }

@@ -4,6 +4,7 @@
 // the toolpath per ink and the time estimate, before anything goes to the machine. The job can be
 // saved (for `skinscreen send` and the machine panel) or exported as plain G-code.
 
+#include "backgroundtask.h"
 #include "fabricationtask.h"
 
 #include <QDialog>
@@ -60,9 +61,8 @@ private:
     JobRequest m_base;
     std::optional<HeightMap> m_heightMap;
     std::shared_ptr<TattooJob> m_job;
-    struct Run;
-    std::shared_ptr<Run> m_run;
-    QFutureWatcher<void> m_watcher;
+    BackgroundTask<Result<TattooJob>> m_task;
+    QFutureWatcher<Result<TattooJob>> m_watcher;
     QString m_error;
 
     QDoubleSpinBox* m_width = nullptr;

@@ -4,7 +4,7 @@
 
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/fabrication/jobbuilder.h>
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 
 #include <QImage>
 #include <QString>

@@ -1,5 +1,4 @@
 #include "mainwindow.h"
-#include "studiopool.h"
 
 #include "calibrationwizard.h"
 #include "commands/addsubstratecommand.h"
@@ -47,7 +46,6 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace skinscreen::ui {
 
@@ -391,7 +389,9 @@ void MainWindow::onDesignChanged() {
             if (m_doc->design() == design) m_view->setOriginal(watcher->result(), SubstrateListModel::swatch(m_doc->substrate()));
             watcher->deleteLater();
         });
-        watcher->setFuture(QtConcurrent::run(studioPool(), [design] { return ViewImage::of(toQImage(*design)); }));
+        watcher->setFuture(BackgroundTask<ViewImage>::start([design](const std::atomic<bool>&, const auto&) {
+            return ViewImage::of(toQImage(*design));
+        }).future());
     }
     m_gamutPanel->setDesignColours(designColours(*m_doc->design()));
     updateTitle();

@@ -1,10 +1,8 @@
 #include "previewcontroller.h"
-#include "studiopool.h"
 
 #include "studiodocument.h"
 
 #include <QCoreApplication>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
@@ -74,9 +72,9 @@ PreviewController::~PreviewController() { shutdown(); }
 void PreviewController::shutdown() {
     m_jobGeneration = m_generation;
     m_bake.cancel();
-    m_job.future.cancel();
+    m_job.task.cancel();
     m_bake.waitForFinished();
-    m_job.future.waitForFinished();
+    m_job.task.waitForFinished();
     m_proxyWatcher.waitForFinished();
     m_displayWatcher.waitForFinished();
 }
@@ -93,7 +91,7 @@ void PreviewController::onDesignChanged() {
 }
 
 bool PreviewController::busy() const {
-    return m_bake.isRunning() || m_job.future.isRunning() || m_proxyWatcher.isRunning();
+    return m_bake.isRunning() || m_job.task.isRunning() || m_proxyWatcher.isRunning();
 }
 
 void PreviewController::onProxyFinished() {
@@ -114,7 +112,7 @@ void PreviewController::schedule() {
     ++m_generation;
     if (busy()) { // the running work stops at its next slice; finished() starts the new one
         m_bake.cancel();
-        m_job.future.cancel();
+        m_job.task.cancel();
     } else {
         startJob();
     }
@@ -126,9 +124,9 @@ void PreviewController::startJob() {
     emit busyChanged(true);
     if (m_design->pixelCount() > kProxyFromPixels && m_proxyOf != m_design) {
         m_stage = Stage::Proxy;
-        m_proxyWatcher.setFuture(QtConcurrent::run(studioPool(), [d = m_design] {
+        m_proxyWatcher.setFuture(BackgroundTask<ProxyResult>::start([d = m_design](const std::atomic<bool>&, const auto&) {
             return ProxyResult{d, std::make_shared<const Image>(downscaleToFit(*d, 1024))};
-        }));
+        }).future());
         return;
     }
     if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
@@ -154,20 +152,20 @@ void PreviewController::startJob() {
     emit statusText(tr("Preparing %1 on %2…").arg(strategyDisplayName(m_doc->strategy()), QString::fromStdString(substrate.name)));
     m_stage = Stage::QuickBake;
     m_bake = startLutBake(m_quickCtx);
-    m_bakeWatcher.setFuture(m_bake);
+    m_bakeWatcher.setFuture(m_bake.future());
 }
 
 void PreviewController::startRefocus() {
     m_ctx = refocusedContext(*m_ctx, m_design);
     m_stage = Stage::FullBake;
     m_bake = startLutBake(m_ctx);
-    m_bakeWatcher.setFuture(m_bake);
+    m_bakeWatcher.setFuture(m_bake.future());
 }
 
 void PreviewController::startApply(std::shared_ptr<PreviewContext> ctx, bool onProxy, Stage stage) {
     m_stage = stage;
     m_job = startLutApply(std::move(ctx), onProxy ? m_proxy : m_design);
-    m_applyWatcher.setFuture(m_job.future);
+    m_applyWatcher.setFuture(m_job.task.future());
 }
 
 void PreviewController::stopped() {
@@ -182,7 +180,7 @@ void PreviewController::onBakeFinished() {
         startJob();
         return;
     }
-    if (m_bake.isCanceled()) {
+    if (m_bake.cancelRequested() || !m_bake.result()) {
         stopped();
         return;
     }
@@ -209,16 +207,16 @@ void PreviewController::onApplyFinished() {
         startJob();
         return;
     }
-    if (m_job.future.isCanceled()) {
+    if (m_job.task.cancelRequested()) {
         stopped();
         return;
     }
     const bool final = !(m_stage == Stage::QuickApply || m_stage == Stage::ProxyApply);
     // The images for display are made on the pool; onDisplayReady shows them.
-    m_displayWatcher.setFuture(QtConcurrent::run(studioPool(), 
+    m_displayWatcher.setFuture(BackgroundTask<Display>::start(
         [output = std::shared_ptr<const PreviewImages>(m_job.output), design = m_job.design, final,
-         generation = m_jobGeneration, stats = m_job.future.result(), strategy = m_job.context->strategy,
-         skin = m_job.context->substrate.name] {
+         generation = m_jobGeneration, stats = m_job.task.result(), strategy = m_job.context->strategy,
+         skin = m_job.context->substrate.name](const std::atomic<bool>&, const auto&) {
             Display d;
             d.final = final;
             d.generation = generation;
@@ -238,13 +236,13 @@ void PreviewController::onApplyFinished() {
                            .arg(stats.maxDeltaE00, 0, 'f', 2)
                            .arg(stats.pixels ? 100.0 * double(oog) / double(stats.pixels) : 0.0, 0, 'f', 1);
             return d;
-        }));
+        }).future());
     if (!final) {
         ++m_proxyShown; // a first look: 17³ LUT and/or view-sized proxy
         if (m_stage == Stage::QuickApply) {
             m_stage = Stage::FullBake;
             m_bake = startLutBake(m_ctx);
-            m_bakeWatcher.setFuture(m_bake);
+            m_bakeWatcher.setFuture(m_bake.future());
         } else if (m_ctxBaked && m_ctx->focus != m_design) {
             startRefocus();
         } else {
@@ -274,7 +272,7 @@ void PreviewController::onDisplayReady() {
 void PreviewController::cancel() {
     m_jobGeneration = m_generation; // a pending change is cancelled too
     m_bake.cancel();
-    m_job.future.cancel();
+    m_job.task.cancel();
 }
 
 } // namespace skinscreen::ui

@@ -109,8 +109,8 @@ private:
     std::map<std::tuple<quint64, QString, quint64>, std::shared_ptr<const GamutDescriptor>> m_gamutCache;
     std::shared_ptr<const GamutDescriptor> m_whiteGamut;
     quint64 m_whiteDevice = ~quint64(0);
-    QFuture<void> m_bake;
-    QFutureWatcher<void> m_bakeWatcher;
+    BackgroundTask<bool> m_bake; // true when it ran to the end
+    QFutureWatcher<bool> m_bakeWatcher;
     PreviewJob m_job;
     QFutureWatcher<PreviewStats> m_applyWatcher;
     quint64 m_generation = 0;      // bumped on every change that needs a new preview

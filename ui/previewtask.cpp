@@ -1,5 +1,4 @@
 #include "previewtask.h"
-#include "studiopool.h"
 
 #include <QtConcurrent/QtConcurrentMap>
 #include <QtConcurrent/QtConcurrentRun>
@@ -17,14 +16,13 @@ std::shared_ptr<PreviewContext> PreviewContext::create(const Device& device, con
     ctx->strategy = strategy;
     ctx->options = options;
     ctx->lutSize = lutSize;
-    ctx->lut = PreviewLut::allocate(lutSize, device.inkCount());
+    ctx->lut = SeparationLut::allocate(lutSize, device.inkCount());
     return ctx;
 }
 
-QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
-    return QtConcurrent::run(studioPool(), [ctx](QPromise<void>& promise) {
+BackgroundTask<bool> startLutBake(std::shared_ptr<PreviewContext> ctx) {
+    return BackgroundTask<bool>::start([ctx](const std::atomic<bool>& cancel, const BackgroundTask<bool>::Progress& progress) {
         const int n = ctx->lutSize;
-        promise.setProgressRange(0, n + 2);
         if (!ctx->whiteGamut) {
             // Build the white sheet's gamut beside the skin's, on another pool thread.
             QFuture<std::shared_ptr<const GamutDescriptor>> white = QtConcurrent::run(studioPool(), [ctx] {
@@ -38,7 +36,8 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
             ctx->pipeline = std::make_shared<PreviewPipeline>(ctx->device, ctx->substrate, ctx->strategy,
                                                               ctx->options, ctx->skinGamut, ctx->whiteGamut);
         ctx->skinGamut = ctx->pipeline->sharedGamut();
-        promise.setProgressValue(2);
+        // Progress: 10 % the gamut and pipeline, 60 % the grid's blue slices, 30 % the refinement.
+        progress(0.1, QString());
         if (!ctx->gridBaked) {
             QList<int> slices;
             for (int b = 0; b < n; ++b)
@@ -46,18 +45,17 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
             std::atomic<int> done{0};
             // blockingMap lets this pool thread work on slices too, so nothing waits idle.
             QtConcurrent::blockingMap(studioPool(), slices, [&](int b) {
-                if (promise.isCanceled())
+                if (cancel)
                     return;
                 bakeLutSlices(ctx->lut, *ctx->pipeline, b, b + 1);
-                promise.setProgressValue(2 + ++done);
+                progress(0.1 + 0.6 * double(++done) / n, QString());
             });
-            if (promise.isCanceled())
-                return;
+            if (cancel)
+                return false;
             ctx->gridBaked = true;
         }
         // Local refinement where the grid cannot follow the pipeline (and the design has
-        // colours), in chunks of points.
-        constexpr std::size_t kPointsPerChunk = 256;
+        // colours, when it has a focus): two stages of chunks, cancellable between chunks.
         LutFocus focus;
         LutRefiner::Options options;
         if (ctx->focus) {
@@ -65,23 +63,25 @@ QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx) {
             options.focus = &focus;
         }
         LutRefiner refiner(ctx->lut, options);
-        int progress = 2 + n;
+        constexpr std::size_t kPointsPerChunk = 256;
+        int stage = 0;
         do {
             QList<std::size_t> chunks;
             for (std::size_t p = 0; p < refiner.pointCount(); p += kPointsPerChunk)
                 chunks.push_back(p);
-            promise.setProgressRange(0, progress + int(chunks.size()));
             std::atomic<int> chunksDone{0};
             QtConcurrent::blockingMap(studioPool(), chunks, [&](std::size_t p) {
-                if (promise.isCanceled())
+                if (cancel)
                     return;
                 refiner.evaluate(*ctx->pipeline, p, p + kPointsPerChunk);
-                promise.setProgressValue(progress + ++chunksDone);
+                progress(0.7 + 0.15 * (stage + double(++chunksDone) / std::max<qsizetype>(1, chunks.size())), QString());
             });
-            progress += int(chunks.size());
-        } while (!promise.isCanceled() && refiner.nextStage());
-        if (!promise.isCanceled())
-            refiner.apply();
+            ++stage;
+        } while (!cancel && refiner.nextStage());
+        if (cancel)
+            return false;
+        refiner.apply();
+        return true;
     });
 }
 
@@ -97,26 +97,25 @@ PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_
     job.design = design;
     job.output = std::make_shared<PreviewImages>(); // allocated on the pool: 12 MP zeroed is 0.2 s
     auto out = job.output;
-    job.future = QtConcurrent::run(studioPool(), [ctx, design, out](QPromise<PreviewStats>& promise) {
+    job.task = BackgroundTask<PreviewStats>::start([ctx, design, out](const std::atomic<bool>& cancel,
+                                                                       const BackgroundTask<PreviewStats>::Progress& progress) {
         *out = PreviewImages::allocate(design->width, design->height);
         constexpr int kRowsPerBlock = 32;
         QList<int> blocks;
         for (int y = 0; y < design->height; y += kRowsPerBlock)
             blocks.push_back(y);
-        promise.setProgressRange(0, int(blocks.size()));
         const Lab bare = ctx->pipeline->substrateLab();
         std::atomic<int> done{0};
-        const PreviewStats total = QtConcurrent::blockingMappedReduced<PreviewStats>(
+        return QtConcurrent::blockingMappedReduced<PreviewStats>(
             studioPool(), blocks,
             [&](int y0) {
                 PreviewStats s;
-                if (promise.isCanceled()) return s;
+                if (cancel) return s;
                 applyLutRows(ctx->lut, bare, *design, y0, std::min(y0 + kRowsPerBlock, design->height), *out, s);
-                promise.setProgressValue(++done);
+                progress(double(++done) / blocks.size(), QString());
                 return s;
             },
             [](PreviewStats& t, const PreviewStats& part) { t.merge(part); }, QtConcurrent::UnorderedReduce);
-        promise.addResult(total);
     });
     return job;
 }
@@ -125,7 +124,7 @@ PreviewJob computePreviewBlocking(std::shared_ptr<PreviewContext> ctx, std::shar
     ctx->focus = design;
     startLutBake(ctx).waitForFinished();
     PreviewJob job = startLutApply(ctx, std::move(design));
-    job.future.waitForFinished();
+    job.task.waitForFinished();
     return job;
 }
 

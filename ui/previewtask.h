@@ -3,7 +3,9 @@
 // cancellation: bake the (device, substrate, strategy) pipeline into a 3D LUT, in blue slices;
 // then apply the LUT to the design, in row blocks. The GUI watches the futures; the CLI waits.
 
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
+
+#include "backgroundtask.h"
 
 #include <QFuture>
 
@@ -22,7 +24,7 @@ struct PreviewContext {
     /// Built by the bake unless given (it samples the gamut, which takes a moment), then
     /// read-only; contexts of different LUT sizes for one setting share it.
     std::shared_ptr<PreviewPipeline> pipeline;
-    PreviewLut lut;
+    SeparationLut lut;
     /// Set once the grid is baked: a bake of a copy of this context for another design then
     /// only redoes the refinement.
     bool gridBaked = false;
@@ -40,7 +42,7 @@ struct PreviewContext {
 /// Builds the pipeline and bakes ctx->lut on the pool (the grid unless ctx->gridBaked, then
 /// the refinement for ctx->focus); progress counts blue slices and refinement chunks, cancel()
 /// stops at the next one.
-QFuture<void> startLutBake(std::shared_ptr<PreviewContext> ctx);
+BackgroundTask<bool> startLutBake(std::shared_ptr<PreviewContext> ctx);
 
 /// A copy of a baked context whose refinement is to follow `design` (bake it again to refine:
 /// only the refinement runs). The original stays as it is for whoever still reads it.
@@ -49,8 +51,8 @@ std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, st
 struct PreviewJob {
     std::shared_ptr<const PreviewContext> context;
     std::shared_ptr<const Image> design;
-    std::shared_ptr<PreviewImages> output; ///< read after the future finishes
-    QFuture<PreviewStats> future;
+    std::shared_ptr<PreviewImages> output; ///< read after the task finishes
+    BackgroundTask<PreviewStats> task;
 };
 
 /// Applies a baked LUT to `design` (returns at once).

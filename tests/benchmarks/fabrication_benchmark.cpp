@@ -1,7 +1,7 @@
 // A full-bed design (1435 x 952 machine pixels, four inks) becomes a job (issue: ≤ 2 s).
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/library/library.h>
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 #include <skinscreen/lut/previewpipeline.h>
 
 #include <benchmark/benchmark.h>
@@ -16,7 +16,7 @@ struct FullBed {
     LiftoffMaps maps;
     FullBed() {
         const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-03"), MappingStrategy::Direct);
-        const PreviewLut lut = *bakeLut(pipe, 17);
+        const SeparationLut lut = *bakeLut(pipe, 17);
         Image img = Image::filled(1435, 952, 0, 0, 0, 1);
         // Smooth colour fields with flat regions and transparent holes: a busy, real-looking
         // design that covers the whole bed.
@@ -60,7 +60,7 @@ BENCHMARK(BM_FullBedJob)->Unit(benchmark::kMillisecond);
 // The liftoff maps of the same design from a baked LUT.
 void BM_FullBedLiftoffMaps(benchmark::State& state) {
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-03"), MappingStrategy::Direct);
-    const PreviewLut lut = *bakeLut(pipe, 17);
+    const SeparationLut lut = *bakeLut(pipe, 17);
     const Image img = Image::filled(1435, 952, 0.3f, 0.5f, 0.7f, 1);
     for (auto _ : state)
         benchmark::DoNotOptimize(liftoffMapsFromDesign(img, lut, referenceDevice()));

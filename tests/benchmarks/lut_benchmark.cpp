@@ -3,7 +3,7 @@
 // 2 cores (target ≤ 0.5 s), and refining it for a new design. Run:
 // build/default/tests/skinscreen_benchmarks --benchmark_filter=Lut
 #include <skinscreen/library/library.h>
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 
 #include <benchmark/benchmark.h>
 #include <lcms2.h>
@@ -18,8 +18,8 @@ namespace {
 
 constexpr std::size_t kPixels = 4000 * 3000; // 12 MP
 
-const PreviewLut& sharedLut() {
-    static const PreviewLut lut = [] {
+const SeparationLut& sharedLut() {
+    static const SeparationLut lut = [] {
         const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct);
         return bakeLut(pipe, 33).value();
     }();
@@ -56,7 +56,7 @@ const Image& design12mp() {
 }
 
 void BM_LutApplyRgb8_12MP(benchmark::State& state) {
-    const PreviewLut& lut = sharedLut();
+    const SeparationLut& lut = sharedLut();
     const auto& src = image12mp();
     std::vector<std::uint8_t> dst(src.size());
     for (auto _ : state) {
@@ -71,7 +71,7 @@ struct LcmsCloser {
 };
 
 void BM_LittleCmsDeviceLink33_12MP(benchmark::State& state) {
-    const PreviewLut& lut = sharedLut();
+    const SeparationLut& lut = sharedLut();
     // The same 33³ table as a LittleCMS device link (RGB → RGB CLUT stage).
     const int N = lut.size;
     std::vector<cmsUInt16Number> table(lut.nodeCount() * 3);
@@ -110,7 +110,7 @@ void BM_LittleCmsDeviceLink33_12MP(benchmark::State& state) {
 
 // The refinement's two stages on two workers, in interleaved chunks of points as on the studio's
 // thread pool.
-void refineOnTwoThreads(PreviewLut& lut, const PreviewPipeline& pipe, const LutFocus* focus) {
+void refineOnTwoThreads(SeparationLut& lut, const PreviewPipeline& pipe, const LutFocus* focus) {
     LutRefiner::Options options;
     options.focus = focus;
     LutRefiner refiner(lut, options);
@@ -136,7 +136,7 @@ void BM_LutBake_TwoThreads(benchmark::State& state) {
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate(skin), strategy);
     std::size_t refined = 0;
     for (auto _ : state) {
-        PreviewLut lut = PreviewLut::allocate(size, pipe.device().inkCount());
+        SeparationLut lut = SeparationLut::allocate(size, pipe.device().inkCount());
         // Two workers take interleaved blue slices, as the studio's thread pool does, then
         // interleaved chunks of the refinement's points.
         auto work = [&](int first) {
@@ -160,12 +160,12 @@ void BM_LutBake_TwoThreads(benchmark::State& state) {
 void BM_LutRefocus12MP_TwoThreads(benchmark::State& state) {
     const auto strategy = static_cast<MappingStrategy>(state.range(0));
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-08"), strategy);
-    PreviewLut grid = PreviewLut::allocate(33, pipe.device().inkCount());
+    SeparationLut grid = SeparationLut::allocate(33, pipe.device().inkCount());
     bakeLutSlices(grid, pipe, 0, 33);
     const Image& design = design12mp();
     std::size_t refined = 0, footprint = 0;
     for (auto _ : state) {
-        PreviewLut lut = grid;
+        SeparationLut lut = grid;
         const LutFocus focus = LutFocus::ofImage(design, 33);
         refineOnTwoThreads(lut, pipe, &focus);
         refined = lut.refinedCells();

@@ -473,3 +473,14 @@ TEST(Cli, RunsWithNoDisplayAndNoPlatformPlugin) {
     EXPECT_EQ(svg.code, 0) << svg.err.toStdString();
     EXPECT_TRUE(QFileInfo::exists(dir.filePath(QStringLiteral("s.png"))));
 }
+
+TEST(Cli, CalibrateRefusesARampsFileOfAnotherTarget) {
+    QTemporaryDir dir;
+    const QString lab = QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/virtual-lab/");
+    const QString out = dir.filePath(QStringLiteral("dev.json"));
+    const CliRun r = cli({QStringLiteral("calibrate"), QStringLiteral("--primaries"), lab + QStringLiteral("primaries.txt"),
+                          QStringLiteral("--ramps"), lab + QStringLiteral("skin-monk-05.txt"), QStringLiteral("-o"), out});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("skin-monk-05.txt"))) << r.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(out));
+}

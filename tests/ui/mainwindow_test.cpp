@@ -214,7 +214,7 @@ TEST(PreviewTask, TheStudioBakeRefinesTheTableLikeTheCore) {
     auto ctx = PreviewContext::create(device, skin, MappingStrategy::Direct, 33);
     startLutBake(ctx).waitForFinished();
     const PreviewPipeline pipe(device, skin, MappingStrategy::Direct);
-    const PreviewLut core = *bakeLut(pipe, 33);
+    const SeparationLut core = *bakeLut(pipe, 33);
     ASSERT_GT(core.refinedCells(), 0u);
     EXPECT_EQ(ctx->lut.refinedCells(), core.refinedCells());
     EXPECT_EQ(ctx->lut.cellBlock, core.cellBlock);
@@ -245,7 +245,7 @@ TEST(PreviewTask, ARefocusedBakeRefinesForTheNewDesignOnTheSameGrid) {
     startLutBake(again).waitForFinished();
     for (const auto& [c, img] : {std::pair{ctx, a}, std::pair{again, b}}) {
         const LutFocus f = LutFocus::ofImage(*img, 33);
-        const PreviewLut core = *bakeLut(pipe, 33, nullptr, &f);
+        const SeparationLut core = *bakeLut(pipe, 33, nullptr, &f);
         ASSERT_GT(core.refinedCells(), 0u);
         EXPECT_EQ(c->lut.display, core.display);
         EXPECT_EQ(c->lut.cellBlock, core.cellBlock);

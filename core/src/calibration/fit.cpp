@@ -834,4 +834,26 @@ Result<DeviceCalibration> calibrateDevice(const MatchedMeasurements& primaries, 
     return out;
 }
 
+Result<DeviceCalibration> calibrateDeviceFromMeasurements(const NamedMeasurements& primaries,
+                                                          const NamedMeasurements* ramps, const Device& prior,
+                                                          int folds, const CalibrationOptions& options) {
+    if (!primaries.measurements)
+        return makeError(ErrorCode::InvalidArgument, "the calibration needs the measurements of the primaries target");
+    auto pt = primariesTarget(prior);
+    if (!pt) return pt.error();
+    auto pm = matchMeasurements(*pt, *primaries.measurements, primaries.source);
+    if (!pm) return pm.error();
+    std::optional<CalibrationTarget> rt;
+    std::optional<MatchedMeasurements> rm;
+    if (ramps && ramps->measurements) {
+        auto t = rampsTarget(prior);
+        if (!t) return t.error();
+        rt = std::move(t).value();
+        auto m = matchMeasurements(*rt, *ramps->measurements, ramps->source);
+        if (!m) return makeError(m.error().code, m.error().message + " (the ramps measurements; remove them to calibrate from the primaries alone)");
+        rm = std::move(m).value();
+    }
+    return calibrateDevice(*pm, rm ? &*rm : nullptr, prior, folds, options);
+}
+
 } // namespace skinscreen

@@ -2,7 +2,7 @@
 
 #include <skinscreen/common/embedded.h>
 #include <skinscreen/common/text.h>
-#include <skinscreen/io/csv.h>
+#include <skinscreen/common/csv.h>
 
 #include <algorithm>
 #include <cctype>

@@ -3,9 +3,9 @@
 #include <skinscreen/common/numbers.h>
 
 #include <skinscreen/colorimetry/cie.h>
-#include <skinscreen/io/csv.h>
+#include <skinscreen/common/csv.h>
 #include <skinscreen/km/mixing.h>
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 
 #include <algorithm>
 #include <cmath>
@@ -95,7 +95,7 @@ Result<MachineGrid> machineGrid(int w, int h, const Placement& pl, const Machine
     return g;
 }
 
-LiftoffMaps liftoffMapsFromDesign(const Image& g, const PreviewLut& lut, const Device& device,
+LiftoffMaps liftoffMapsFromDesign(const Image& g, const SeparationLut& lut, const Device& device,
                                   const std::atomic<bool>* cancel) {
     LiftoffMaps m;
     m.width = g.width;

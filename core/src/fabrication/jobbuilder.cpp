@@ -2,7 +2,7 @@
 
 #include <skinscreen/common/numbers.h>
 #include <skinscreen/io/files.h>
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 #include <skinscreen/lut/previewpipeline.h>
 
 #include <OpenImageIO/imageio.h>
@@ -27,7 +27,7 @@ Result<std::vector<int>> parseInkOrder(const std::vector<std::string>& order, co
     return idx;
 }
 
-DesignSeparation separateDesign(const Image& g, const PreviewLut& lut, const Device& device, const std::atomic<bool>* cancel) {
+DesignSeparation separateDesign(const Image& g, const SeparationLut& lut, const Device& device, const std::atomic<bool>* cancel) {
     DesignSeparation s;
     s.grid = g;
     s.liftoffs = liftoffMapsFromDesign(g, lut, device, cancel);

@@ -2,7 +2,7 @@
 
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/km/mixing.h>
-#include <skinscreen/spectral/upsampling.h>
+#include <skinscreen/colorimetry/upsampling.h>
 
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include <skinscreen/skin/photoskin.h>
 
 #include <skinscreen/colorimetry/cie.h>
-#include <skinscreen/spectral/upsampling.h>
+#include <skinscreen/colorimetry/upsampling.h>
 
 #include <cmath>
 #include <sstream>

@@ -258,3 +258,25 @@ TEST(Calibration, LiftoffModelFindsThePlateau) {
     std::vector<double> rising = {0.1, 0.2, 0.3};
     EXPECT_FALSE(fitLiftoffModel({0.5, 1.0, 1.5}, rising, 0.5));
 }
+
+// The wizard and the CLI share one flow: a ramps set that does not match its target is an error
+// naming the file (the wizard used to drop it silently), and nothing is fitted.
+TEST(Calibration, AMismatchedRampsFileIsAnErrorInTheSharedFlow) {
+    const Device& prior = referenceDevice();
+    const SpectralMeasurements primaries = simulateMeasurements(targets().primaries, virtualLabDevice(), virtualLabDevice().base,
+                                                                VirtualLabOptions::noiseFree());
+    const SpectralMeasurements skin = simulateMeasurements(targets().skin, virtualLabDevice(), virtualLabDevice().base,
+                                                           VirtualLabOptions::noiseFree());
+    const NamedMeasurements p{&primaries, "primaries.txt"}, wrong{&skin, "skin-set-by-mistake.txt"};
+    std::atomic<bool> cancel{false};
+    CalibrationOptions o;
+    o.cancel = &cancel;
+    auto r = calibrateDeviceFromMeasurements(p, &wrong, prior, 0, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("skin-set-by-mistake.txt"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find("ramps"), std::string::npos) << r.error().message;
+    const NamedMeasurements noPrimaries{&skin, "wrong-primaries.txt"};
+    auto q = calibrateDeviceFromMeasurements(noPrimaries, nullptr, prior, 0, o);
+    ASSERT_FALSE(q.ok());
+    EXPECT_NE(q.error().message.find("wrong-primaries.txt"), std::string::npos) << q.error().message;
+}

@@ -1,6 +1,6 @@
 // CIEDE2000 against the 34 Sharma–Wu–Dalal (2005) test pairs, in both argument orders.
 #include <skinscreen/colorimetry/color.h>
-#include <skinscreen/io/csv.h>
+#include <skinscreen/common/csv.h>
 #include <skinscreen/io/files.h>
 
 #include <gtest/gtest.h>

@@ -10,7 +10,7 @@
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 #include <skinscreen/machine/grbl.h>
 
 #include <gtest/gtest.h>
@@ -64,7 +64,7 @@ std::string workerLines() {
 }
 
 std::string cubeFile(const std::filesystem::path& dir) {
-    PreviewLut lut = PreviewLut::allocate(3, 4);
+    SeparationLut lut = SeparationLut::allocate(3, 4);
     for (std::size_t i = 0; i < lut.display.size(); ++i)
         lut.display[i] = 0.286592f + 0.01f * float(i % 7);
     const auto path = (dir / "t.cube").string();

@@ -1,6 +1,6 @@
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/library/library.h>
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 #include <skinscreen/lut/previewpipeline.h>
 
 #include <gtest/gtest.h>

@@ -147,4 +147,17 @@ Result<DeviceCalibration> calibrateDevice(const MatchedMeasurements& primaries,
                                           const MatchedMeasurements* ramps, const Device& prior,
                                           int folds, const CalibrationOptions& options = {});
 
+/// A measurement file's contents and its name for messages.
+struct NamedMeasurements {
+    const SpectralMeasurements* measurements = nullptr;
+    std::string source;
+};
+/// The one way from measurement files to a device calibration, for the studio's wizard and
+/// `skinscreen calibrate` alike: the primaries (required) and the ramps (optional) are matched to
+/// the targets `prior` makes, and a file that does not match its target is an error naming it,
+/// never dropped; then calibrateDevice.
+Result<DeviceCalibration> calibrateDeviceFromMeasurements(const NamedMeasurements& primaries,
+                                                          const NamedMeasurements* ramps, const Device& prior,
+                                                          int folds, const CalibrationOptions& options = {});
+
 } // namespace skinscreen

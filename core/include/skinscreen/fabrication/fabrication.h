@@ -19,7 +19,7 @@
 
 namespace skinscreen {
 
-struct PreviewLut;
+struct SeparationLut;
 
 struct MachineProfile {
     std::string name = "Skin-Screen gantry";
@@ -76,7 +76,7 @@ Result<MachineGrid> machineGrid(int w, int h, const Placement& placement, const 
 
 /// Liftoff maps of a design through a baked preview LUT (its concentrations, tetrahedral) and the
 /// device's liftoff models. Pixels with alpha < 0.5 get no ink.
-LiftoffMaps liftoffMapsFromDesign(const Image& gridDesign, const PreviewLut& lut, const Device& device,
+LiftoffMaps liftoffMapsFromDesign(const Image& gridDesign, const SeparationLut& lut, const Device& device,
                                   const std::atomic<bool>* cancel = nullptr);
 
 /// Functional-ink mode: one ink at one constant liftoff wherever the mask is dark and opaque

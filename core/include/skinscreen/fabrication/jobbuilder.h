@@ -17,7 +17,7 @@
 
 namespace skinscreen {
 
-struct PreviewLut;
+struct SeparationLut;
 
 struct JobRequest {
     Device device;
@@ -52,7 +52,7 @@ struct DesignSeparation {
 Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& request,
                                         const std::atomic<bool>* cancel = nullptr, const JobProgress& progress = {});
 /// The same through an already baked LUT of the request's settings (the studio's preview table).
-DesignSeparation separateDesign(const Image& gridDesign, const PreviewLut& lut, const Device& device,
+DesignSeparation separateDesign(const Image& gridDesign, const SeparationLut& lut, const Device& device,
                                 const std::atomic<bool>* cancel = nullptr);
 
 /// The whole job (blocks; cancellable). `separation`, when given, receives the per-ink maps the

@@ -1,7 +1,7 @@
 #pragma once
 // The whole "design colour → healed colour on this skin" pipeline for one (device, substrate,
 // strategy): gamut mapping (method §7), separation (Eq. 8), liftoffs (§4) and prediction
-// (Eq. 1–3). Exact per colour; PreviewLut bakes it over the RGB cube.
+// (Eq. 1–3). Exact per colour; SeparationLut bakes it over the RGB cube.
 
 #include <skinscreen/gamut/gamutmapper.h>
 #include <skinscreen/separation/separator.h>

@@ -1,5 +1,5 @@
 #include <skinscreen/library/library.h>
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 
 #include <OpenColorIO/OpenColorIO.h>
 #include <gtest/gtest.h>
@@ -49,7 +49,7 @@ struct LutAccuracy { double mean, p99, max; };
 
 // The baked LUT against the exact per-pixel pipeline on one real-looking image, in ΔE00 between
 // the display colours.
-LutAccuracy measureLut(const PreviewPipeline& pipe, const PreviewLut& lut, unsigned seed) {
+LutAccuracy measureLut(const PreviewPipeline& pipe, const SeparationLut& lut, unsigned seed) {
     const Image img = realLookingImage(96, 64, seed);
     std::vector<double> errors;
     for (int y = 0; y < img.height; ++y)
@@ -67,7 +67,7 @@ LutAccuracy measureLut(const PreviewPipeline& pipe, const PreviewLut& lut, unsig
 }
 
 // The same table without its refined cells.
-PreviewLut gridOnly(PreviewLut lut) {
+SeparationLut gridOnly(SeparationLut lut) {
     lut.cellBlock.clear();
     lut.blockInfo.clear();
     lut.blocks.clear();
@@ -76,7 +76,7 @@ PreviewLut gridOnly(PreviewLut lut) {
 
 } // namespace
 
-TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
+TEST(SeparationLut, MatchesTheExactPipelineOnRealLookingImages) {
     // Issue 3's target is mean ≤ 0.3 and p99 ≤ 1.0 ΔE00, for the table as the preview bakes it:
     // refined where the design's colours are (LutFocus). The comments give the grid alone and,
     // where it misses the target, the table refined over the whole cube (as without a design):
@@ -124,10 +124,10 @@ TEST(PreviewLut, MatchesTheExactPipelineOnRealLookingImages) {
 // every case (p99 summed 23.3 now); and refined over the whole cube, as without a design (84 of 90
 // within now, every light and medium skin's; p99 summed 42.8), held so that neither can get worse
 // unnoticed.
-TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
+TEST(SeparationLut, AccuracySweepOverSkinsStrategiesAndImages) {
     int within = 0, total = 0;
     double sumP99 = 0, focusedSumP99 = 0;
-    auto refine = [](PreviewLut& lut, const PreviewPipeline& pipe, const LutFocus* focus) {
+    auto refine = [](SeparationLut& lut, const PreviewPipeline& pipe, const LutFocus* focus) {
         LutRefiner::Options o;
         o.focus = focus;
         LutRefiner r(lut, o);
@@ -145,13 +145,13 @@ TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
                                    MappingStrategy::Sgck, MappingStrategy::Hpminde}) {
             const PreviewPipeline pipe(referenceDevice(), *findSubstrate(skin), st, {},
                                        st == MappingStrategy::Morph ? nullptr : gamut);
-            PreviewLut grid = PreviewLut::allocate(33, pipe.device().inkCount());
+            SeparationLut grid = SeparationLut::allocate(33, pipe.device().inkCount());
             ASSERT_TRUE(bakeLutSlices(grid, pipe, 0, 33));
-            PreviewLut whole = grid;
+            SeparationLut whole = grid;
             refine(whole, pipe, nullptr);
             for (unsigned seed : {13u, 7u, 21u}) {
                 const LutFocus focus = LutFocus::ofImage(realLookingImage(96, 64, seed), 33);
-                PreviewLut focused = grid;
+                SeparationLut focused = grid;
                 refine(focused, pipe, &focus);
                 const LutAccuracy f = measureLut(pipe, focused, seed);
                 EXPECT_LE(f.mean, 0.3) << skin << " " << toString(st) << " " << seed << ", refined for the image";
@@ -179,7 +179,7 @@ TEST(PreviewLut, AccuracySweepOverSkinsStrategiesAndImages) {
     EXPECT_LE(sumP99, 44.0);
 }
 
-TEST(PreviewLut, AFocusRefinesOnlyTheCellsTheDesignUses) {
+TEST(SeparationLut, AFocusRefinesOnlyTheCellsTheDesignUses) {
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-08"), MappingStrategy::Sgck);
     // The footprint is the cell each pixel samples: 1.0 falls in the last cell, as in sampleLut;
     // transparent pixels do not count.
@@ -192,8 +192,8 @@ TEST(PreviewLut, AFocusRefinesOnlyTheCellsTheDesignUses) {
 
     const Image a = realLookingImage(96, 64, 13), b = realLookingImage(96, 64, 21);
     const LutFocus fa = LutFocus::ofImage(a, 33), fb = LutFocus::ofImage(b, 33);
-    const PreviewLut la = *bakeLut(pipe, 33, nullptr, &fa), lb = *bakeLut(pipe, 33, nullptr, &fb);
-    const PreviewLut whole = *bakeLut(pipe, 33);
+    const SeparationLut la = *bakeLut(pipe, 33, nullptr, &fa), lb = *bakeLut(pipe, 33, nullptr, &fb);
+    const SeparationLut whole = *bakeLut(pipe, 33);
     ASSERT_GT(la.refinedCells(), 50u);
     ASSERT_GT(lb.refinedCells(), 50u);
     std::size_t onlyInB = 0;
@@ -213,7 +213,7 @@ TEST(PreviewLut, AFocusRefinesOnlyTheCellsTheDesignUses) {
     EXPECT_LE(focusedP99, 1.0);
 }
 
-TEST(PreviewLut, AppliesToEightBitAndFloatImagesAlike) {
+TEST(SeparationLut, AppliesToEightBitAndFloatImagesAlike) {
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct);
     auto lut = bakeLut(pipe, 17);
     ASSERT_TRUE(lut.ok());
@@ -252,7 +252,7 @@ TEST(PreviewLut, AppliesToEightBitAndFloatImagesAlike) {
     EXPECT_EQ(c.error().code, ErrorCode::Cancelled);
 }
 
-TEST(PreviewLut, CarriesInksLiftoffsAndTheOutOfGamutFlag) {
+TEST(SeparationLut, CarriesInksLiftoffsAndTheOutOfGamutFlag) {
     const Device& d = referenceDevice();
     const PreviewPipeline pipe(d, *findSubstrate("monk-08"), MappingStrategy::Direct);
     auto lut = bakeLut(pipe, 9);
@@ -272,7 +272,7 @@ TEST(PreviewLut, CarriesInksLiftoffsAndTheOutOfGamutFlag) {
     EXPECT_EQ(lut->inGamut[0], 0.f) << "sRGB black is darker than this skin allows";
 }
 
-TEST(PreviewLut, CubeFileReadsBackThroughOpenColorIO) {
+TEST(SeparationLut, CubeFileReadsBackThroughOpenColorIO) {
     // A .cube holds one regular grid: the file carries the grid, not the refined cells.
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-06"), MappingStrategy::Adapted);
     auto lut = bakeLut(pipe, 17);
@@ -296,12 +296,12 @@ TEST(PreviewLut, CubeFileReadsBackThroughOpenColorIO) {
     }
 }
 
-TEST(PreviewLut, RefinedCellsFollowThePipelineWhereTheGridCannot) {
+TEST(SeparationLut, RefinedCellsFollowThePipelineWhereTheGridCannot) {
     const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-08"), MappingStrategy::Direct);
     constexpr int N = 33;
-    PreviewLut lut = PreviewLut::allocate(N, pipe.device().inkCount());
+    SeparationLut lut = SeparationLut::allocate(N, pipe.device().inkCount());
     ASSERT_TRUE(bakeLutSlices(lut, pipe, 0, N));
-    const PreviewLut grid = lut;
+    const SeparationLut grid = lut;
     LutRefiner refiner(lut);
     ASSERT_GT(refiner.candidateCount(), 0u);
     std::atomic<bool> cancel{true};
@@ -372,7 +372,7 @@ TEST(PreviewLut, RefinedCellsFollowThePipelineWhereTheGridCannot) {
     EXPECT_LE(rMean, gMean);
 }
 
-TEST(PreviewLut, HeatColoursRiseWithTheError) {
+TEST(SeparationLut, HeatColoursRiseWithTheError) {
     EXPECT_LT(heatColour(0).r, 0.2);
     EXPECT_GT(heatColour(5).g, 0.8);
     EXPECT_GT(heatColour(20).r, 0.8);

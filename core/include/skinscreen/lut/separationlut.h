@@ -19,7 +19,7 @@
 
 #include <skinscreen/io/image.h>
 #include <skinscreen/lut/previewpipeline.h>
-#include <skinscreen/preview/previewstats.h>
+#include <skinscreen/lut/previewstats.h>
 
 #include <array>
 #include <atomic>
@@ -31,7 +31,7 @@
 
 namespace skinscreen {
 
-struct PreviewLut {
+struct SeparationLut {
     int size = 0;
     int inks = 0;
     // Node (r, g, b) is at index (b · size + g) · size + r: red varies fastest, as in .cube.
@@ -52,7 +52,7 @@ struct PreviewLut {
     /// ΔE00, in-gamut, concentrations (inks).
     std::vector<float> blocks;
 
-    static PreviewLut allocate(int size, int inks);
+    static SeparationLut allocate(int size, int inks);
     std::size_t nodeCount() const { return static_cast<std::size_t>(size) * size * size; }
     int blockStride() const { return 5 + inks; }
     std::size_t refinedCells() const { return blockInfo.size(); }
@@ -70,7 +70,7 @@ struct LutFocus {
 };
 
 /// Bakes the nodes with blue index in [bBegin, bEnd). False if cancelled.
-bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin, int bEnd,
+bool bakeLutSlices(SeparationLut& lut, const PreviewPipeline& pipeline, int bBegin, int bEnd,
                    const std::atomic<bool>* cancel = nullptr);
 
 /// Refines a baked grid in two stages of exact evaluations, which callers may spread over
@@ -107,8 +107,8 @@ public:
     static constexpr int kMaxSplit = 4;
 
     /// `lut`, with its grid baked, must outlive the refiner; apply() writes into it.
-    explicit LutRefiner(PreviewLut& lut) : LutRefiner(lut, Options{}) {}
-    LutRefiner(PreviewLut& lut, Options options);
+    explicit LutRefiner(SeparationLut& lut) : LutRefiner(lut, Options{}) {}
+    LutRefiner(SeparationLut& lut, Options options);
 
     /// Points to evaluate in the current stage.
     std::size_t pointCount() const { return m_points.size() - m_stageBegin; }
@@ -133,7 +133,7 @@ private:
     template <typename F>
     void forEachSubNode(std::uint32_t cell, int split, F&& f) const;
 
-    PreviewLut& m_lut;
+    SeparationLut& m_lut;
     Options m_options;
     int m_stage = 1;
     std::vector<std::uint32_t> m_candidates;
@@ -148,7 +148,7 @@ private:
 
 /// The whole table, refinement included, on the calling thread. size in [2, 129]. With a
 /// `focus` (of the same size), the refinement goes where that design's colours are.
-Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size = 33,
+Result<SeparationLut> bakeLut(const PreviewPipeline& pipeline, int size = 33,
                            const std::atomic<bool>* cancel = nullptr, const LutFocus* focus = nullptr);
 
 struct LutSample {
@@ -157,14 +157,14 @@ struct LutSample {
     float inGamut;  ///< < 0.5: the intended colour cannot be tattooed on this skin
 };
 /// Tetrahedral interpolation at an encoded sRGB colour (components clamped to [0, 1]).
-LutSample sampleLut(const PreviewLut& lut, float r, float g, float b);
+LutSample sampleLut(const SeparationLut& lut, float r, float g, float b);
 /// The ink concentrations at a colour (lut.inks values into `out`), tetrahedral like sampleLut.
 /// Concentrations, not liftoffs, are interpolated: a liftoff has no meaning where an ink is off.
-void sampleLutConcentrations(const PreviewLut& lut, float r, float g, float b, float* out);
+void sampleLutConcentrations(const SeparationLut& lut, float r, float g, float b, float* out);
 
 /// RGB8 fast path for display: `pixels` pixels of `srcChannels` bytes (3 or 4, RGB first) to
 /// `dstChannels` bytes (3 or 4; alpha copied or 255).
-void applyLutRgb8(const PreviewLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
+void applyLutRgb8(const SeparationLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
                   int srcChannels, int dstChannels);
 
 /// Per-pixel outputs of a preview: the healed prediction, ΔE00 and the out-of-gamut mask.
@@ -176,7 +176,7 @@ struct PreviewImages {
 };
 /// Applies the LUT to rows [y0, y1) of a design (8/16-bit or float, as float RGBA). Transparent
 /// pixels show the bare skin; partial alpha blends prediction and skin in linear light.
-void applyLutRows(const PreviewLut& lut, const Lab& bareSkin, const Image& design, int y0, int y1,
+void applyLutRows(const SeparationLut& lut, const Lab& bareSkin, const Image& design, int y0, int y1,
                   PreviewImages& out, PreviewStats& stats);
 
 /// A ΔE00 heat map colour: 0 dark blue, 2 green, 5 yellow, ≥ 10 red (encoded sRGB).
@@ -187,6 +187,6 @@ Image heatMapImage(const PreviewImages& images, const Image& design);
 /// Writes the display part of the LUT as an Adobe/Resolve `.cube` 3D LUT (LUT_3D_SIZE,
 /// DOMAIN 0–1, red fastest), atomically. Hand-written because OpenColorIO's Baker bakes an OCIO
 /// processor, not a table we already have; the test reads the file back through OCIO.
-Status writeCubeFile(const std::string& path, const PreviewLut& lut, const std::string& title);
+Status writeCubeFile(const std::string& path, const SeparationLut& lut, const std::string& title);
 
 } // namespace skinscreen

@@ -1,4 +1,4 @@
-#include <skinscreen/spectral/upsampling.h>
+#include <skinscreen/colorimetry/upsampling.h>
 
 #include <ceres/ceres.h>
 

@@ -1,4 +1,4 @@
-#include <skinscreen/lut/previewlut.h>
+#include <skinscreen/lut/separationlut.h>
 
 #include <skinscreen/common/numbers.h>
 #include <skinscreen/io/files.h>
@@ -64,8 +64,8 @@ inline CellPos locate(float r, float g, float b, int size) {
 
 } // namespace
 
-PreviewLut PreviewLut::allocate(int size, int inks) {
-    PreviewLut l;
+SeparationLut SeparationLut::allocate(int size, int inks) {
+    SeparationLut l;
     l.size = size;
     l.inks = inks;
     const std::size_t n = l.nodeCount();
@@ -99,7 +99,7 @@ void storeBlockValues(const PipelineColour& c, int inks, float* out) {
 
 // The grid's tetrahedral interpolation, in block layout, inside the cell with lowest node i:
 // the first `channels` values (3: the display colour; 5: with ΔE00 and in-gamut; all by default).
-void interpolateGridCell(const PreviewLut& lut, std::size_t i, float fr, float fg, float fb, float* out,
+void interpolateGridCell(const SeparationLut& lut, std::size_t i, float fr, float fg, float fb, float* out,
                          int channels = -1) {
     const int N = lut.size;
     tetra<3>(lut.display.data() + i * 3, 3, 1, N, N * N, fr, fg, fb, out);
@@ -121,14 +121,14 @@ inline Coord subCoord(float f, int split) {
 
 // Tetrahedral interpolation of the first `channels` block values at (fr, fg, fb) in the cell
 // with lowest node `cell`, from its refined block if it has one. False if it has none.
-inline bool sampleBlock(const PreviewLut& lut, std::size_t cell, float fr, float fg, float fb, int first,
+inline bool sampleBlock(const SeparationLut& lut, std::size_t cell, float fr, float fg, float fb, int first,
                         int channels, float* out) {
     if (lut.cellBlock.empty())
         return false;
     const std::int32_t block = lut.cellBlock[cell];
     if (block < 0)
         return false;
-    const PreviewLut::Block& info = lut.blockInfo[static_cast<std::size_t>(block)];
+    const SeparationLut::Block& info = lut.blockInfo[static_cast<std::size_t>(block)];
     const int side = info.split + 1;
     const Coord sr = subCoord(fr, info.split), sg = subCoord(fg, info.split), sb = subCoord(fb, info.split);
     const int stride = lut.blockStride();
@@ -140,7 +140,7 @@ inline bool sampleBlock(const PreviewLut& lut, std::size_t cell, float fr, float
 
 } // namespace
 
-bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin, int bEnd,
+bool bakeLutSlices(SeparationLut& lut, const PreviewPipeline& pipeline, int bBegin, int bEnd,
                    const std::atomic<bool>* cancel) {
     const int N = lut.size;
     for (int b = bBegin; b < bEnd; ++b) {
@@ -167,7 +167,7 @@ bool bakeLutSlices(PreviewLut& lut, const PreviewPipeline& pipeline, int bBegin,
     return true;
 }
 
-LutRefiner::LutRefiner(PreviewLut& lut, Options options) : m_lut(lut), m_options(options) {
+LutRefiner::LutRefiner(SeparationLut& lut, Options options) : m_lut(lut), m_options(options) {
     const int N = lut.size;
     if (N < 3)
         return;
@@ -318,7 +318,7 @@ bool LutRefiner::nextStage() {
 }
 
 void LutRefiner::apply() {
-    PreviewLut& lut = m_lut;
+    SeparationLut& lut = m_lut;
     lut.cellBlock.clear();
     lut.blockInfo.clear();
     lut.blocks.clear();
@@ -364,11 +364,11 @@ LutFocus LutFocus::ofImage(const Image& design, int lutSize) {
 
 std::size_t LutFocus::cellCount() const { return static_cast<std::size_t>(std::count(used.begin(), used.end(), 1)); }
 
-Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size, const std::atomic<bool>* cancel,
+Result<SeparationLut> bakeLut(const PreviewPipeline& pipeline, int size, const std::atomic<bool>* cancel,
                            const LutFocus* focus) {
     if (size < 2 || size > 129)
         return makeError(ErrorCode::InvalidArgument, "LUT size must be between 2 and 129, is " + std::to_string(size));
-    PreviewLut lut = PreviewLut::allocate(size, pipeline.device().inkCount());
+    SeparationLut lut = SeparationLut::allocate(size, pipeline.device().inkCount());
     if (!bakeLutSlices(lut, pipeline, 0, size, cancel))
         return makeError(ErrorCode::Cancelled, "LUT bake cancelled");
     LutRefiner::Options options;
@@ -382,7 +382,7 @@ Result<PreviewLut> bakeLut(const PreviewPipeline& pipeline, int size, const std:
     return lut;
 }
 
-LutSample sampleLut(const PreviewLut& lut, float r, float g, float b) {
+LutSample sampleLut(const SeparationLut& lut, float r, float g, float b) {
     const CellPos c = locate(r, g, b, lut.size);
     float v[5];
     if (!sampleBlock(lut, c.cell, c.fr, c.fg, c.fb, 0, 5, v))
@@ -390,14 +390,14 @@ LutSample sampleLut(const PreviewLut& lut, float r, float g, float b) {
     return {v[0], v[1], v[2], v[3], v[4]};
 }
 
-void sampleLutConcentrations(const PreviewLut& lut, float r, float g, float b, float* out) {
+void sampleLutConcentrations(const SeparationLut& lut, float r, float g, float b, float* out) {
     const int N = lut.size;
     const CellPos c = locate(r, g, b, N);
     if (!sampleBlock(lut, c.cell, c.fr, c.fg, c.fb, 5, lut.inks, out))
         tetraN(lut.concentrations.data() + c.cell * lut.inks, lut.inks, 1, N, N * N, c.fr, c.fg, c.fb, out, lut.inks);
 }
 
-void applyLutRgb8(const PreviewLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
+void applyLutRgb8(const SeparationLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
                   int srcChannels, int dstChannels) {
     // 8-bit fast path: the table padded to four floats a node (one SIMD register), per-value
     // tables of node offsets and fractions so the inner loop has no multiplications or
@@ -475,7 +475,7 @@ void applyLutRgb8(const PreviewLut& lut, const std::uint8_t* src, std::uint8_t* 
         v4 out;
         if (cellBlock && cellBlock[node] >= 0) {
             // A refined cell (rare, so the branch predicts well): its sub-cell instead.
-            const PreviewLut::Block& info = lut.blockInfo[std::size_t(cellBlock[node])];
+            const SeparationLut::Block& info = lut.blockInfo[std::size_t(cellBlock[node])];
             const SubCells& sc = sub[info.split == 4 ? 1 : 0];
             const v4* base = blockTable.data() + info.offset / std::size_t(stride) +
                              (sc.offR[s[0]] + sc.offG[s[1]] + sc.offB[s[2]]);
@@ -499,7 +499,7 @@ PreviewImages PreviewImages::allocate(int width, int height) {
     return p;
 }
 
-void applyLutRows(const PreviewLut& lut, const Lab& bareSkin, const Image& design, int y0, int y1,
+void applyLutRows(const SeparationLut& lut, const Lab& bareSkin, const Image& design, int y0, int y1,
                   PreviewImages& out, PreviewStats& stats) {
     const Rgb bare = clampUnit(labToSrgb(bareSkin));
     const Rgb bareLinear = srgbDecode(bare);
@@ -568,7 +568,7 @@ Image heatMapImage(const PreviewImages& images, const Image& design) {
     return out;
 }
 
-Status writeCubeFile(const std::string& path, const PreviewLut& lut, const std::string& title) {
+Status writeCubeFile(const std::string& path, const SeparationLut& lut, const std::string& title) {
     std::ostringstream os;
     os << "# Skin-Screen Studio soft-proof LUT: encoded sRGB in, predicted healed tattoo out\n";
     std::string t = title;

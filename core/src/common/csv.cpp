@@ -1,4 +1,4 @@
-#include <skinscreen/io/csv.h>
+#include <skinscreen/common/csv.h>
 
 #include <algorithm>
 #include <cctype>
