@@ -504,6 +504,125 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::DocumentManager</name>
+    <message>
+        <source>Skin-Screen projects (*.skinscreen)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open design</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot read &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened %1 (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened project %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The design has changed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The project &apos;%1&apos; has unsaved changes. Save them first?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skin-Screen Studio did not close properly. Recover the unsaved work on &apos;%1&apos; (autosaved %2)?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot recover</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recovered the unsaved work on %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot import the spectrum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has %2 samples; there is no sample %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample &apos;%1&apos; of &apos;%2&apos; is not a skin reflectance (a value at %3 nm is %4).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wait until the preview has been computed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Soft-Proof LUT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3D LUT (*.cube)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Preview</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG (*.png);;TIFF (*.tif *.tiff)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1 ink maps and their legend to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::FabricationDialog</name>
     <message>
         <source>Prepare Tattoo</source>
@@ -981,10 +1100,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Cannot load skin</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Load &amp;Device File…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1037,39 +1152,7 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Cannot open design</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Opened %1 (%2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Cannot load device</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Nothing to export</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Wait until the preview has been computed.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export Preview</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>PNG (*.png);;TIFF (*.tif *.tiff)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot export</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Exported %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1110,14 +1193,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source> View: </source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export Soft-Proof LUT</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>3D LUT (*.cube)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1173,10 +1248,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Skin-Screen projects (*.skinscreen)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;Open…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1229,54 +1300,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Cannot read &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot open project</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Opened project %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The design has changed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot save the project</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Saved %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The project &apos;%1&apos; has unsaved changes. Save them first?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recover unsaved work</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Skin-Screen Studio did not close properly. Recover the unsaved work on &apos;%1&apos; (autosaved %2)?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot recover</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recovered the unsaved work on %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1[*] on %2 — Skin-Screen Studio</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1310,18 +1333,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>Load Skin &amp;File…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot import the spectrum</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&apos;%1&apos; has %2 samples; there is no sample %3.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sample &apos;%1&apos; of &apos;%2&apos; is not a skin reflectance (a value at %3 nm is %4).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1378,10 +1389,6 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>A ruler in mm at the tattoo&apos;s size on the bed (Prepare Tattoo Job sets the size)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Exported %1 ink maps and their legend to %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

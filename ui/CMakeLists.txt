@@ -28,6 +28,7 @@ add_library(skinscreen_ui STATIC
     studiodocument.cpp studiodocument.h
     previewcontroller.cpp previewcontroller.h
     autosave.cpp autosave.h
+    documentmanager.cpp documentmanager.h
     skinpanel.cpp skinpanel.h
     preferences.cpp preferences.h
     skinfromphotodialog.cpp skinfromphotodialog.h

@@ -2,7 +2,6 @@
 
 #include "calibrationwizard.h"
 #include "commands/addsubstratecommand.h"
-#include "commands/setdesigncommand.h"
 #include "commands/setdevicecommand.h"
 #include "commands/setlutsizecommand.h"
 #include "commands/setmachineprofilecommand.h"
@@ -10,6 +9,7 @@
 #include "commands/setstrategycommand.h"
 #include "commands/setsubstratecommand.h"
 #include "designloader.h"
+#include "documentmanager.h"
 #include "fabricationdialog.h"
 #include "gamutpanel.h"
 #include "machinepanel.h"
@@ -19,7 +19,6 @@
 
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/fabrication/jobbuilder.h>
-#include <skinscreen/io/cgats.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
@@ -31,7 +30,6 @@
 #include <QDateTime>
 #include <QDockWidget>
 #include <QDragEnterEvent>
-#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QKeyEvent>
@@ -50,9 +48,6 @@
 namespace skinscreen::ui {
 
 namespace {
-
-// Designs up to this size are embedded in the project; larger files are linked (path and hash).
-constexpr qint64 kEmbedLimitBytes = qint64(32) << 20;
 
 // A few hundred distinct colours of a design, for the gamut panel.
 std::vector<Lab> designColours(const Image& img) {
@@ -75,8 +70,6 @@ std::vector<Lab> designColours(const Image& img) {
     return out;
 }
 
-QString projectFilter() { return MainWindow::tr("Skin-Screen projects (*.skinscreen)"); }
-
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioDocument(this)) {
@@ -85,6 +78,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     QString prefWarning;
     Preferences::load().applyTo(*m_doc, &prefWarning); // defaults of a new document, not edits
     m_preview = new PreviewController(m_doc, this);
+    m_files = new DocumentManager(m_doc, m_preview, this);
     m_autosave = new Autosave(m_doc, Autosave::defaultFolder(), this);
     connect(m_autosave, &Autosave::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
 
@@ -159,6 +153,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_cancelButton, &QToolButton::clicked, m_preview, &PreviewController::cancel);
 
     buildActions();
+    connect(m_files, &DocumentManager::statusMessage, this, [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
+    connect(m_files, &DocumentManager::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
 
     // The preview's work, shown.
     connect(m_preview, &PreviewController::progressRange, m_progress, &QProgressBar::setRange);
@@ -227,7 +223,7 @@ void MainWindow::buildActions() {
             this, tr("Open Design or Project"), QString(),
             tr("Designs and projects (*.skinscreen *.png *.jpg *.jpeg *.tif *.tiff *.psd *.exr *.svg *.svgz *.bmp "
                "*.tga *.webp);;") +
-                projectFilter() + QStringLiteral(";;") + designFileFilter());
+                DocumentManager::projectFilter() + QStringLiteral(";;") + designFileFilter());
         if (!path.isEmpty())
             openFile(path);
     });
@@ -241,7 +237,7 @@ void MainWindow::buildActions() {
         const QString suggested = m_doc->filePath().isEmpty()
                                       ? QFileInfo(m_doc->designName()).completeBaseName() + QLatin1String(kProjectSuffix)
                                       : m_doc->filePath();
-        QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggested, projectFilter());
+        QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggested, DocumentManager::projectFilter());
         if (path.isEmpty()) return;
         if (!path.endsWith(QLatin1String(kProjectSuffix))) path += QLatin1String(kProjectSuffix);
         saveProjectAs(path);
@@ -249,13 +245,13 @@ void MainWindow::buildActions() {
     saveAs->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
     QMenu* exportMenu = file->addMenu(tr("&Export"));
-    QAction* exportAct = exportMenu->addAction(tr("&Prediction (16-bit PNG/TIFF)…"), this, &MainWindow::exportPreview);
+    QAction* exportAct = exportMenu->addAction(tr("&Prediction (16-bit PNG/TIFF)…"), m_files, &DocumentManager::exportPreview);
     exportAct->setShortcut(QKeySequence(tr("Ctrl+E")));
     exportMenu->addAction(tr("&Ink Maps (concentration and liftoff, 16-bit TIFF)…"), this, [this] {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Export Ink Maps into"));
         if (!dir.isEmpty()) exportInkMaps(dir);
     });
-    exportMenu->addAction(tr("Soft-Proof &LUT (.cube)…"), this, &MainWindow::exportLut);
+    exportMenu->addAction(tr("Soft-Proof &LUT (.cube)…"), m_files, &DocumentManager::exportLut);
     exportMenu->addAction(tr("Tattoo &Job…"), this, &MainWindow::openFabricationDialog)
         ->setToolTip(tr("Prepare the job, then save it or export plain G-code from the dialog"));
     file->addSeparator();
@@ -397,128 +393,14 @@ void MainWindow::onDesignChanged() {
     updateTitle();
 }
 
-bool MainWindow::openFile(const QString& path) { return isProjectFile(path) ? openProject(path) : openDesign(path); }
 
-bool MainWindow::openDesign(const QString& path) {
-    ImageInfo info;
-    auto img = loadDesign(path, &info);
-    if (!img) {
-        showError(tr("Cannot open design"), QString::fromStdString(img.error().message));
-        return false;
-    }
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        showError(tr("Cannot open design"), tr("Cannot read '%1': %2").arg(path, f.errorString()));
-        return false;
-    }
-    const QByteArray bytes = f.readAll();
-    ProjectDesign source;
-    source.fileName = QFileInfo(path).fileName().toStdString();
-    source.path = QFileInfo(path).absoluteFilePath().toStdString();
-    source.sha1 = sha1Hex(std::string_view(bytes.constData(), std::size_t(bytes.size())));
-    if (bytes.size() <= kEmbedLimitBytes) {
-        source.storage = ProjectDesign::Storage::Embedded;
-        source.bytes = bytes.toStdString();
-    } else {
-        source.storage = ProjectDesign::Storage::Linked; // too large to embed: path and hash
-    }
-    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source));
-    addRecentFile(path);
-    statusBar()->showMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(), QString::fromStdString(info.colourNote)), 6000);
-    return true;
-}
 
-bool MainWindow::openProject(const QString& path) {
-    if (!maybeSave()) return false;
-    auto project = loadProjectFile(path.toStdString());
-    if (!project) {
-        showError(tr("Cannot open project"), QString::fromStdString(project.error().message));
-        return false;
-    }
-    QString warning;
-    auto design = loadProjectDesign(*project, path, nullptr, &warning);
-    if (!design) {
-        showError(tr("Cannot open project"), QString::fromStdString(design.error().message));
-        return false;
-    }
-    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), path);
-    addRecentFile(path);
-    statusBar()->showMessage(warning.isEmpty() ? tr("Opened project %1.").arg(QFileInfo(path).fileName()) : warning, 8000);
-    if (!warning.isEmpty()) showError(tr("The design has changed"), warning);
-    return true;
-}
 
-bool MainWindow::saveProject() {
-    if (m_doc->filePath().isEmpty()) {
-        const QString suggested = QFileInfo(m_doc->designName()).completeBaseName() + QLatin1String(kProjectSuffix);
-        QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggested, projectFilter());
-        if (path.isEmpty()) return false;
-        if (!path.endsWith(QLatin1String(kProjectSuffix))) path += QLatin1String(kProjectSuffix);
-        return saveProjectAs(path);
-    }
-    return saveProjectAs(m_doc->filePath());
-}
 
-bool MainWindow::saveProjectAs(const QString& path) {
-    if (Status s = m_doc->saveAs(path); !s) {
-        showError(tr("Cannot save the project"), QString::fromStdString(s.error().message));
-        return false;
-    }
-    addRecentFile(path);
-    statusBar()->showMessage(tr("Saved %1.").arg(QFileInfo(path).fileName()), 4000);
-    return true;
-}
 
-QMessageBox::StandardButton MainWindow::ask(const QString& title, const QString& question, QMessageBox::StandardButtons buttons,
-                                            QMessageBox::StandardButton fallback) {
-    if (m_promptAnswer) return m_promptAnswer(question);
-    if (QApplication::platformName() == QLatin1String("offscreen")) return fallback; // nobody to answer
-    return QMessageBox::question(this, title, question, buttons, fallback);
-}
 
-bool MainWindow::maybeSave() {
-    if (!m_doc->isModified()) return true;
-    const auto answer = ask(tr("Unsaved changes"),
-                            tr("The project '%1' has unsaved changes. Save them first?").arg(m_doc->designName()),
-                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
-    if (answer == QMessageBox::Save) return saveProject();
-    return answer == QMessageBox::Discard;
-}
 
-bool MainWindow::offerRecovery(const QString& folder) {
-    bool recovered = false;
-    for (const Autosave::Recovery& r : Autosave::pendingRecoveries(folder)) {
-        const QString when = QLocale().toString(r.savedAt.toLocalTime(), QLocale::ShortFormat);
-        const auto answer = ask(tr("Recover unsaved work"),
-                                tr("Skin-Screen Studio did not close properly. Recover the unsaved work on '%1' "
-                                   "(autosaved %2)?").arg(r.designName, when),
-                                QMessageBox::Yes | QMessageBox::No | QMessageBox::Ignore, QMessageBox::Ignore);
-        if (answer == QMessageBox::Yes && !recovered) {
-            recovered = recover(r);
-        } else if (answer == QMessageBox::No) {
-            Autosave::removeRecovery(r); // declined: forget it
-        } // Ignore: ask again next time
-    }
-    return recovered;
-}
 
-bool MainWindow::recover(const Autosave::Recovery& r) {
-    auto project = loadProjectFile(r.autosavePath.toStdString());
-    if (!project) {
-        showError(tr("Cannot recover"), QString::fromStdString(project.error().message));
-        return false;
-    }
-    auto design = loadProjectDesign(*project, r.originalPath.isEmpty() ? r.autosavePath : r.originalPath);
-    if (!design) {
-        showError(tr("Cannot recover"), QString::fromStdString(design.error().message));
-        return false;
-    }
-    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), r.originalPath);
-    m_doc->undoStack()->resetClean(); // recovered work is unsaved until the artist saves it
-    Autosave::removeRecovery(r);      // this session's autosave protects it from here on
-    statusBar()->showMessage(tr("Recovered the unsaved work on %1.").arg(r.designName), 8000);
-    return true;
-}
 
 bool MainWindow::selectSubstrate(const QString& id) {
     if (m_doc->substrateModel()->rowOf(id) < 0)
@@ -586,45 +468,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
     return d;
 }
 
-bool MainWindow::loadSkinFile(const QString& path) {
-    auto s = loadSubstrateFile(path.toStdString());
-    if (!s) {
-        showError(tr("Cannot load skin"), QString::fromStdString(s.error().message));
-        return false;
-    }
-    useSubstrate(*s);
-    return true;
-}
 
-bool MainWindow::importSkinSpectrum(const QString& path, int sample) {
-    auto m = loadSpectralMeasurements(path.toStdString());
-    if (!m) {
-        showError(tr("Cannot import the spectrum"), QString::fromStdString(m.error().message));
-        return false;
-    }
-    if (sample < 0 || sample >= int(m->samples.size())) {
-        showError(tr("Cannot import the spectrum"), tr("'%1' has %2 samples; there is no sample %3.")
-                                                        .arg(path).arg(m->samples.size()).arg(sample + 1));
-        return false;
-    }
-    const SpectralSample& s = m->samples[std::size_t(sample)];
-    for (int b = 0; b < Spectrum::kBands; ++b)
-        if (!(s.reflectance[b] > 0 && s.reflectance[b] <= 1.5)) {
-            showError(tr("Cannot import the spectrum"), tr("Sample '%1' of '%2' is not a skin reflectance (a value at %3 nm is %4).")
-                                                            .arg(QString::fromStdString(s.id), path)
-                                                            .arg(SpectralGrid::wavelengthNm(b))
-                                                            .arg(s.reflectance[b]));
-            return false;
-        }
-    const QString base = QFileInfo(path).completeBaseName();
-    const std::string id = ("measured-" + base + "-" + QString::fromStdString(s.id)).toLower().toStdString();
-    useSubstrate(Substrate::fromReflectance(
-        id, (base + QStringLiteral(" ") + QString::fromStdString(s.id)).toStdString(),
-        "Measured bare-skin reflectance, sample " + s.id + " of " + QFileInfo(path).fileName().toStdString() +
-            "; S of the device's white base, K = S(1-R)^2/(2R) (method section 6).",
-        s.reflectance, m_doc->device().base.material.S));
-    return true;
-}
 
 SkinFromPhotoDialog* MainWindow::openSkinFromPhoto() {
     auto* d = new SkinFromPhotoDialog(m_doc->device(), this);
@@ -655,80 +499,10 @@ void MainWindow::setViewMode(CompareView::Mode mode) {
     m_viewBox->setCurrentIndex(m_viewBox->findData(static_cast<int>(mode)));
 }
 
-void MainWindow::exportLut() {
-    if (!m_preview->isBaked()) {
-        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
-        return;
-    }
-    const auto ctx = m_preview->context();
-    const QString name = QStringLiteral("%1-%2.cube").arg(QString::fromStdString(ctx->substrate.id),
-                                                          QString::fromStdString(toString(ctx->strategy)));
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Soft-Proof LUT"), name, tr("3D LUT (*.cube)"));
-    if (path.isEmpty())
-        return;
-    const std::string title = "Skin-Screen: " + ctx->substrate.name + ", " + toString(ctx->strategy);
-    if (Status s = writeCubeFile(path.toStdString(), ctx->lut, title); !s)
-        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
-    else
-        statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
-}
 
-void MainWindow::exportPreview() {
-    const auto output = m_preview->lastOutput();
-    if (!output) {
-        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
-        return;
-    }
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Preview"), QStringLiteral("preview.png"),
-                                                      tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
-    if (path.isEmpty())
-        return;
-    if (Status s = saveImage(path.toStdString(), output->predicted, 16); !s)
-        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
-    else
-        statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
-}
 
-QStringList MainWindow::exportInkMaps(const QString& dir) {
-    if (!m_preview->isBaked()) {
-        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
-        return {};
-    }
-    const auto ctx = m_preview->context();
-    const Image& design = *m_doc->design();
-    auto grid = machineGrid(design.width, design.height, m_doc->placement(), m_doc->machineProfile());
-    if (!grid) {
-        showError(tr("Cannot export"), QString::fromStdString(grid.error().message));
-        return {};
-    }
-    const DesignSeparation s = separateDesign(resampleArea(design, grid->columns, grid->rows), ctx->lut, ctx->device);
-    const QString base = QFileInfo(m_doc->designName()).completeBaseName();
-    auto files = writeInkMaps(s, dir.toStdString(), base.toStdString(),
-                              m_doc->designName().toStdString() + " on " + ctx->substrate.id + ", " + toString(ctx->strategy));
-    if (!files) {
-        showError(tr("Cannot export"), QString::fromStdString(files.error().message));
-        return {};
-    }
-    QStringList out;
-    for (const std::string& f : *files) out << QString::fromStdString(f);
-    statusBar()->showMessage(tr("Exported %1 ink maps and their legend to %2").arg(out.size() - 1).arg(dir), 6000);
-    return out;
-}
 
-QStringList MainWindow::recentFiles() const {
-    return QSettings().value(QStringLiteral("recentFiles")).toStringList();
-}
 
-void MainWindow::addRecentFile(const QString& path) {
-    QStringList list = recentFiles();
-    const QString abs = QFileInfo(path).absoluteFilePath();
-    list.removeAll(abs);
-    list.prepend(abs);
-    while (list.size() > 10)
-        list.removeLast();
-    QSettings().setValue(QStringLiteral("recentFiles"), list);
-    rebuildRecentMenu();
-}
 
 void MainWindow::rebuildRecentMenu() {
     m_recentMenu->clear();
@@ -745,15 +519,6 @@ void MainWindow::updateTitle() {
     setWindowModified(m_doc->isModified());
 }
 
-void MainWindow::showError(const QString& title, const QString& message) {
-    if (QApplication::platformName() == QLatin1String("offscreen")) {
-        // Tests and headless runs: no modal dialog that nobody can close.
-        statusBar()->showMessage(title + QStringLiteral(": ") + message);
-        qWarning("%s: %s", qPrintable(title), qPrintable(message));
-        return;
-    }
-    QMessageBox::warning(this, title, message);
-}
 
 bool MainWindow::canAcceptUrls(const QList<QUrl>& urls) {
     for (const QUrl& url : urls)

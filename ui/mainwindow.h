@@ -5,6 +5,7 @@
 
 #include "autosave.h"
 #include "compareview.h"
+#include "documentmanager.h"
 #include "previewcontroller.h"
 #include "studiodocument.h"
 
@@ -40,29 +41,24 @@ public:
     PreviewController* preview() const { return m_preview; }
     Autosave* autosave() const { return m_autosave; }
 
-    /// Opens a design or a project (by its suffix); on failure shows the message and keeps
-    /// what was open.
-    bool openFile(const QString& path);
-    /// Opens a design file (undoable); on failure shows the message and keeps the current design.
-    bool openDesign(const QString& path);
-    /// Opens a project, after asking to keep unsaved changes; a corrupt, truncated or newer
-    /// project is refused with a message and the open document stays as it was.
-    bool openProject(const QString& path);
-    /// File ▸ Save: to the project's file, or Save As when it has none. False if not saved.
-    bool saveProject();
-    /// File ▸ Save As… with a given path (the dialog's answer).
-    bool saveProjectAs(const QString& path);
-    /// The autosaves a crashed studio left behind, offered one by one (in tests answered by
-    /// setPromptAnswer). Returns whether a project was recovered.
-    bool offerRecovery(const QString& folder = Autosave::defaultFolder());
-    /// Recovers one autosave: the document becomes it, unsaved, with the original's file path.
-    bool recover(const Autosave::Recovery& recovery);
-    /// Asks before unsaved changes are discarded; true to go on.
-    bool maybeSave();
-    /// Tests and scripts: answer the studio's questions (save changes? recover?) without a dialog.
+    /// The file side of the document (open, save, recover, import, export): see DocumentManager.
+    DocumentManager* files() const { return m_files; }
+    bool openFile(const QString& path) { return m_files->openFile(path); }
+    bool openDesign(const QString& path) { return m_files->openDesign(path); }
+    bool openProject(const QString& path) { return m_files->openProject(path); }
+    bool saveProject() { return m_files->saveProject(); }
+    bool saveProjectAs(const QString& path) { return m_files->saveProjectAs(path); }
+    bool offerRecovery(const QString& folder = Autosave::defaultFolder()) { return m_files->offerRecovery(folder); }
+    bool recover(const Autosave::Recovery& recovery) { return m_files->recover(recovery); }
+    bool maybeSave() { return m_files->maybeSave(); }
     void setPromptAnswer(std::function<QMessageBox::StandardButton(const QString& question)> answer) {
-        m_promptAnswer = std::move(answer);
+        m_files->setPromptAnswer(std::move(answer));
     }
+    bool loadSkinFile(const QString& path) { return m_files->loadSkinFile(path); }
+    bool importSkinSpectrum(const QString& path, int sample = 0) { return m_files->importSkinSpectrum(path, sample); }
+    QStringList exportInkMaps(const QString& dir) { return m_files->exportInkMaps(dir); }
+    /// Recently opened designs and projects, newest first.
+    QStringList recentFiles() const { return m_files->recentFiles(); }
 
     /// Selects a substrate by library id (undoable). Returns false for an unknown id.
     bool selectSubstrate(const QString& id);
@@ -76,11 +72,6 @@ public:
     MachinePanel* machinePanel() const { return m_machinePanel; }
     /// Adds a substrate to the document's skins (replacing one with its id) and selects it.
     void useSubstrate(const Substrate& substrate);
-    /// Loads a skin (substrate) file into the document's skins and selects it (undoable).
-    bool loadSkinFile(const QString& path);
-    /// Imports a measured bare-skin spectrum (CGATS, i1Profiler, .ti3; sample `sample` of the
-    /// file) as a skin of the document (S of the device's base sheet, K from R: method §6).
-    bool importSkinSpectrum(const QString& path, int sample = 0);
     /// Skin ▸ Pick from Photo…: the dialog, non-modal; Use This Skin adds the skin (undoable).
     class SkinFromPhotoDialog* openSkinFromPhoto();
     class SkinPanel* skinPanel() const { return m_skinPanel; }
@@ -93,9 +84,6 @@ public:
     void setLutSize(int size);
     int lutSize() const { return m_doc->lutSize(); }
 
-    /// File ▸ Export ▸ Ink Maps: per-ink concentration and liftoff maps of the design on the
-    /// machine grid at the document's placement, through the preview's table; the files written.
-    QStringList exportInkMaps(const QString& dir);
     /// Opens the first supported design or project among dropped URLs; false if none is one.
     bool openDroppedUrls(const QList<QUrl>& urls);
     /// Whether a drag carrying these URLs should be accepted.
@@ -114,8 +102,6 @@ public:
     const QImage& outOfGamutImage() const { return m_preview->outOfGamutImage(); }
     const PreviewStats& lastStats() const { return m_preview->lastStats(); }
     int proxyPreviewsShown() const { return m_preview->proxyPreviewsShown(); }
-    /// Recently opened designs and projects, newest first.
-    QStringList recentFiles() const;
 
 signals:
     void previewFinished();
@@ -131,19 +117,14 @@ private:
     void syncSubstrateBox();
     void syncStrategyBox();
     void onDesignChanged();
-    void exportPreview();
-    void exportLut();
-    void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void updateTitle();
-    void showError(const QString& title, const QString& message);
-    QMessageBox::StandardButton ask(const QString& title, const QString& question, QMessageBox::StandardButtons buttons,
-                                    QMessageBox::StandardButton fallback);
+    void showError(const QString& title, const QString& message) { m_files->showError(title, message); }
 
     StudioDocument* m_doc = nullptr;
     PreviewController* m_preview = nullptr;
     Autosave* m_autosave = nullptr;
-    std::function<QMessageBox::StandardButton(const QString&)> m_promptAnswer;
+    DocumentManager* m_files = nullptr;
 
     QAction* m_highAccuracy = nullptr;
     QComboBox* m_substrateBox = nullptr;

@@ -1,0 +1,283 @@
+#include "documentmanager.h"
+
+#include "commands/addsubstratecommand.h"
+#include "commands/setdesigncommand.h"
+#include "designloader.h"
+#include "previewcontroller.h"
+#include "studiodocument.h"
+
+#include <skinscreen/fabrication/jobbuilder.h>
+#include <skinscreen/io/cgats.h>
+#include <skinscreen/io/materialio.h>
+
+#include <QApplication>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLocale>
+#include <QSettings>
+#include <QUndoStack>
+
+namespace skinscreen::ui {
+
+namespace {
+
+// Designs up to this size are embedded in the project; larger files are linked (path and hash).
+constexpr qint64 kEmbedLimitBytes = qint64(32) << 20;
+
+} // namespace
+
+QString DocumentManager::projectFilter() { return tr("Skin-Screen projects (*.skinscreen)"); }
+
+DocumentManager::DocumentManager(StudioDocument* document, PreviewController* preview, QWidget* dialogParent)
+    : QObject(dialogParent), m_doc(document), m_preview(preview), m_parent(dialogParent) {}
+
+bool DocumentManager::openFile(const QString& path) { return isProjectFile(path) ? openProject(path) : openDesign(path); }
+
+bool DocumentManager::openDesign(const QString& path) {
+    ImageInfo info;
+    auto img = loadDesign(path, &info);
+    if (!img) {
+        showError(tr("Cannot open design"), QString::fromStdString(img.error().message));
+        return false;
+    }
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        showError(tr("Cannot open design"), tr("Cannot read '%1': %2").arg(path, f.errorString()));
+        return false;
+    }
+    const QByteArray bytes = f.readAll();
+    ProjectDesign source;
+    source.fileName = QFileInfo(path).fileName().toStdString();
+    source.path = QFileInfo(path).absoluteFilePath().toStdString();
+    source.sha1 = sha1Hex(std::string_view(bytes.constData(), std::size_t(bytes.size())));
+    if (bytes.size() <= kEmbedLimitBytes) {
+        source.storage = ProjectDesign::Storage::Embedded;
+        source.bytes = bytes.toStdString();
+    } else {
+        source.storage = ProjectDesign::Storage::Linked; // too large to embed: path and hash
+    }
+    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source));
+    addRecentFile(path);
+    emit statusMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(), QString::fromStdString(info.colourNote)), 6000);
+    return true;
+}
+
+bool DocumentManager::openProject(const QString& path) {
+    if (!maybeSave()) return false;
+    auto project = loadProjectFile(path.toStdString());
+    if (!project) {
+        showError(tr("Cannot open project"), QString::fromStdString(project.error().message));
+        return false;
+    }
+    QString warning;
+    auto design = loadProjectDesign(*project, path, nullptr, &warning);
+    if (!design) {
+        showError(tr("Cannot open project"), QString::fromStdString(design.error().message));
+        return false;
+    }
+    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), path);
+    addRecentFile(path);
+    emit statusMessage(warning.isEmpty() ? tr("Opened project %1.").arg(QFileInfo(path).fileName()) : warning, 8000);
+    if (!warning.isEmpty()) showError(tr("The design has changed"), warning);
+    return true;
+}
+
+bool DocumentManager::saveProject() {
+    if (m_doc->filePath().isEmpty()) {
+        const QString suggested = QFileInfo(m_doc->designName()).completeBaseName() + QLatin1String(kProjectSuffix);
+        QString path = QFileDialog::getSaveFileName(m_parent, tr("Save Project"), suggested, projectFilter());
+        if (path.isEmpty()) return false;
+        if (!path.endsWith(QLatin1String(kProjectSuffix))) path += QLatin1String(kProjectSuffix);
+        return saveProjectAs(path);
+    }
+    return saveProjectAs(m_doc->filePath());
+}
+
+bool DocumentManager::saveProjectAs(const QString& path) {
+    if (Status s = m_doc->saveAs(path); !s) {
+        showError(tr("Cannot save the project"), QString::fromStdString(s.error().message));
+        return false;
+    }
+    addRecentFile(path);
+    emit statusMessage(tr("Saved %1.").arg(QFileInfo(path).fileName()), 4000);
+    return true;
+}
+
+QMessageBox::StandardButton DocumentManager::ask(const QString& title, const QString& question, QMessageBox::StandardButtons buttons,
+                                            QMessageBox::StandardButton fallback) {
+    if (m_promptAnswer) return m_promptAnswer(question);
+    if (QApplication::platformName() == QLatin1String("offscreen")) return fallback; // nobody to answer
+    return QMessageBox::question(m_parent, title, question, buttons, fallback);
+}
+
+bool DocumentManager::maybeSave() {
+    if (!m_doc->isModified()) return true;
+    const auto answer = ask(tr("Unsaved changes"),
+                            tr("The project '%1' has unsaved changes. Save them first?").arg(m_doc->designName()),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return saveProject();
+    return answer == QMessageBox::Discard;
+}
+
+bool DocumentManager::offerRecovery(const QString& folder) {
+    bool recovered = false;
+    for (const Autosave::Recovery& r : Autosave::pendingRecoveries(folder)) {
+        const QString when = QLocale().toString(r.savedAt.toLocalTime(), QLocale::ShortFormat);
+        const auto answer = ask(tr("Recover unsaved work"),
+                                tr("Skin-Screen Studio did not close properly. Recover the unsaved work on '%1' "
+                                   "(autosaved %2)?").arg(r.designName, when),
+                                QMessageBox::Yes | QMessageBox::No | QMessageBox::Ignore, QMessageBox::Ignore);
+        if (answer == QMessageBox::Yes && !recovered) {
+            recovered = recover(r);
+        } else if (answer == QMessageBox::No) {
+            Autosave::removeRecovery(r); // declined: forget it
+        } // Ignore: ask again next time
+    }
+    return recovered;
+}
+
+bool DocumentManager::recover(const Autosave::Recovery& r) {
+    auto project = loadProjectFile(r.autosavePath.toStdString());
+    if (!project) {
+        showError(tr("Cannot recover"), QString::fromStdString(project.error().message));
+        return false;
+    }
+    auto design = loadProjectDesign(*project, r.originalPath.isEmpty() ? r.autosavePath : r.originalPath);
+    if (!design) {
+        showError(tr("Cannot recover"), QString::fromStdString(design.error().message));
+        return false;
+    }
+    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), r.originalPath);
+    m_doc->undoStack()->resetClean(); // recovered work is unsaved until the artist saves it
+    Autosave::removeRecovery(r);      // this session's autosave protects it from here on
+    emit statusMessage(tr("Recovered the unsaved work on %1.").arg(r.designName), 8000);
+    return true;
+}
+
+bool DocumentManager::loadSkinFile(const QString& path) {
+    auto s = loadSubstrateFile(path.toStdString());
+    if (!s) {
+        showError(tr("Cannot load skin"), QString::fromStdString(s.error().message));
+        return false;
+    }
+    m_doc->undoStack()->push(new AddSubstrateCommand(m_doc, *s));
+    return true;
+}
+
+bool DocumentManager::importSkinSpectrum(const QString& path, int sample) {
+    auto m = loadSpectralMeasurements(path.toStdString());
+    if (!m) {
+        showError(tr("Cannot import the spectrum"), QString::fromStdString(m.error().message));
+        return false;
+    }
+    if (sample < 0 || sample >= int(m->samples.size())) {
+        showError(tr("Cannot import the spectrum"), tr("'%1' has %2 samples; there is no sample %3.")
+                                                        .arg(path).arg(m->samples.size()).arg(sample + 1));
+        return false;
+    }
+    const SpectralSample& s = m->samples[std::size_t(sample)];
+    for (int b = 0; b < Spectrum::kBands; ++b)
+        if (!(s.reflectance[b] > 0 && s.reflectance[b] <= 1.5)) {
+            showError(tr("Cannot import the spectrum"), tr("Sample '%1' of '%2' is not a skin reflectance (a value at %3 nm is %4).")
+                                                            .arg(QString::fromStdString(s.id), path)
+                                                            .arg(SpectralGrid::wavelengthNm(b))
+                                                            .arg(s.reflectance[b]));
+            return false;
+        }
+    const QString base = QFileInfo(path).completeBaseName();
+    const std::string id = ("measured-" + base + "-" + QString::fromStdString(s.id)).toLower().toStdString();
+    m_doc->undoStack()->push(new AddSubstrateCommand(m_doc, Substrate::fromReflectance(
+        id, (base + QStringLiteral(" ") + QString::fromStdString(s.id)).toStdString(),
+        "Measured bare-skin reflectance, sample " + s.id + " of " + QFileInfo(path).fileName().toStdString() +
+            "; S of the device's white base, K = S(1-R)^2/(2R) (method section 6).",
+        s.reflectance, m_doc->device().base.material.S)));
+    return true;
+}
+
+void DocumentManager::exportLut() {
+    if (!m_preview->isBaked()) {
+        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+        return;
+    }
+    const auto ctx = m_preview->context();
+    const QString name = QStringLiteral("%1-%2.cube").arg(QString::fromStdString(ctx->substrate.id),
+                                                          QString::fromStdString(toString(ctx->strategy)));
+    const QString path = QFileDialog::getSaveFileName(m_parent, tr("Export Soft-Proof LUT"), name, tr("3D LUT (*.cube)"));
+    if (path.isEmpty())
+        return;
+    const std::string title = "Skin-Screen: " + ctx->substrate.name + ", " + toString(ctx->strategy);
+    if (Status s = writeCubeFile(path.toStdString(), ctx->lut, title); !s)
+        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+    else
+        emit statusMessage(tr("Exported %1").arg(path), 4000);
+}
+
+void DocumentManager::exportPreview() {
+    const auto output = m_preview->lastOutput();
+    if (!output) {
+        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+        return;
+    }
+    const QString path = QFileDialog::getSaveFileName(m_parent, tr("Export Preview"), QStringLiteral("preview.png"),
+                                                      tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
+    if (path.isEmpty())
+        return;
+    if (Status s = saveImage(path.toStdString(), output->predicted, 16); !s)
+        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+    else
+        emit statusMessage(tr("Exported %1").arg(path), 4000);
+}
+
+QStringList DocumentManager::exportInkMaps(const QString& dir) {
+    if (!m_preview->isBaked()) {
+        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+        return {};
+    }
+    const auto ctx = m_preview->context();
+    const Image& design = *m_doc->design();
+    auto grid = machineGrid(design.width, design.height, m_doc->placement(), m_doc->machineProfile());
+    if (!grid) {
+        showError(tr("Cannot export"), QString::fromStdString(grid.error().message));
+        return {};
+    }
+    const DesignSeparation s = separateDesign(resampleArea(design, grid->columns, grid->rows), ctx->lut, ctx->device);
+    const QString base = QFileInfo(m_doc->designName()).completeBaseName();
+    auto files = writeInkMaps(s, dir.toStdString(), base.toStdString(),
+                              m_doc->designName().toStdString() + " on " + ctx->substrate.id + ", " + toString(ctx->strategy));
+    if (!files) {
+        showError(tr("Cannot export"), QString::fromStdString(files.error().message));
+        return {};
+    }
+    QStringList out;
+    for (const std::string& f : *files) out << QString::fromStdString(f);
+    emit statusMessage(tr("Exported %1 ink maps and their legend to %2").arg(out.size() - 1).arg(dir), 6000);
+    return out;
+}
+
+QStringList DocumentManager::recentFiles() const {
+    return QSettings().value(QStringLiteral("recentFiles")).toStringList();
+}
+
+void DocumentManager::addRecentFile(const QString& path) {
+    QStringList list = recentFiles();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    list.removeAll(abs);
+    list.prepend(abs);
+    while (list.size() > 10)
+        list.removeLast();
+    QSettings().setValue(QStringLiteral("recentFiles"), list);
+    emit recentFilesChanged();
+}
+
+void DocumentManager::showError(const QString& title, const QString& message) {
+    if (QApplication::platformName() == QLatin1String("offscreen")) {
+        // Tests and headless runs: no modal dialog that nobody can close.
+        emit statusMessage(title + QStringLiteral(": ") + message, 0);
+        qWarning("%s: %s", qPrintable(title), qPrintable(message));
+        return;
+    }
+    QMessageBox::warning(m_parent, title, message);
+}
+
+} // namespace skinscreen::ui

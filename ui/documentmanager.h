@@ -1,0 +1,80 @@
+#pragma once
+// How the studio's document meets files (after Tiled's DocumentManager): opening designs and
+// projects, saving, asking before unsaved changes are lost, offering autosaves back after a
+// crash, adding skins from files, exporting, and the recent-files list. The window calls it from
+// its actions and shows its messages; tests answer its questions with setPromptAnswer.
+
+#include "autosave.h"
+
+#include <QMessageBox>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+
+class QWidget;
+
+namespace skinscreen::ui {
+
+class PreviewController;
+class StudioDocument;
+
+class DocumentManager : public QObject {
+    Q_OBJECT
+public:
+    /// `dialogParent` parents the file and question dialogs.
+    DocumentManager(StudioDocument* document, PreviewController* preview, QWidget* dialogParent);
+
+    /// Opens a design or a project (by its suffix); on failure says why and keeps what was open.
+    bool openFile(const QString& path);
+    /// Opens a design (undoable); the document embeds its bytes (up to 32 MB) or links it.
+    bool openDesign(const QString& path);
+    /// Opens a project, after asking to keep unsaved changes; a corrupt, truncated or newer
+    /// project is refused and the open document stays as it was.
+    bool openProject(const QString& path);
+    /// Save: to the project's file, or asks for one. False if not saved.
+    bool saveProject();
+    bool saveProjectAs(const QString& path);
+    /// Asks before unsaved changes are discarded; true to go on.
+    bool maybeSave();
+    /// The autosaves a crashed studio left behind, offered one by one. True if one was recovered.
+    bool offerRecovery(const QString& folder = Autosave::defaultFolder());
+    /// The document becomes the autosave, unsaved, with the original's file path.
+    bool recover(const Autosave::Recovery& recovery);
+
+    bool loadSkinFile(const QString& path);
+    bool importSkinSpectrum(const QString& path, int sample = 0);
+
+    /// File ▸ Export: asks for the file.
+    void exportPreview();
+    void exportLut();
+    /// Ink maps of the document's placement through the preview's table; the files written.
+    QStringList exportInkMaps(const QString& dir);
+
+    static QString projectFilter();
+    QStringList recentFiles() const;
+    void addRecentFile(const QString& path);
+
+    /// Tests and scripts: answer the questions (save changes? recover?) without a dialog.
+    void setPromptAnswer(std::function<QMessageBox::StandardButton(const QString& question)> answer) {
+        m_promptAnswer = std::move(answer);
+    }
+    /// A message box, or on the offscreen platform a status message and a log line.
+    void showError(const QString& title, const QString& message);
+
+signals:
+    void statusMessage(const QString& text, int timeoutMs);
+    void recentFilesChanged();
+
+private:
+    QMessageBox::StandardButton ask(const QString& title, const QString& question, QMessageBox::StandardButtons buttons,
+                                    QMessageBox::StandardButton fallback);
+
+    StudioDocument* m_doc;
+    PreviewController* m_preview;
+    QWidget* m_parent;
+    std::function<QMessageBox::StandardButton(const QString&)> m_promptAnswer;
+};
+
+} // namespace skinscreen::ui
