@@ -61,10 +61,7 @@ int cmdGcode(const QStringList& args) {
         r.placement = input->project->placement;
     }
     if (p.isSet(QStringLiteral("profile"))) {
-        const std::string path = p.value(QStringLiteral("profile")).toStdString();
-        auto text = readTextFile(path, 1u << 20);
-        if (!text) return fail(text.error());
-        auto prof = parseMachineProfileJson(*text, path);
+        auto prof = loadMachineProfileFile(p.value(QStringLiteral("profile")).toStdString());
         if (!prof) return fail(prof.error());
         r.profile = *prof;
     }

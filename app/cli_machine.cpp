@@ -28,6 +28,7 @@ int cmdSend(const QStringList& args) {
     p.addOption({QStringLiteral("port"), QStringLiteral("Serial port of the GRBL controller, e.g. /dev/ttyUSB0."), QStringLiteral("DEV")});
     p.addOption({QStringLiteral("baud"), QStringLiteral("Baud rate (default 115200)."), QStringLiteral("N"), QStringLiteral("115200")});
     p.addOption({QStringLiteral("resume"), QStringLiteral("Continue from a checkpoint written when the job stopped."), QStringLiteral("CHECKPOINT")});
+    p.addOption({QStringLiteral("profile"), QStringLiteral("The machine profile in use (default: the studio's default); the job is checked against it, whatever profile the job file carries."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("yes"), QStringLiteral("Do not wait for Enter at the ink changes (the inks are already applied; for tests).")});
     int code = 0;
     if (!parse(p, args, QStringLiteral("Streams a tattoo job to a GRBL 1.1 controller ink by ink with a progress line. "
@@ -51,6 +52,15 @@ int cmdSend(const QStringList& args) {
         if (!checkpoint) return fail(QStringLiteral("'%1' is not a Skin-Screen checkpoint").arg(p.value(QStringLiteral("resume"))));
         if (checkpoint->designSha1 != job->designSha1) return fail(QStringLiteral("the checkpoint belongs to another job"));
     }
+    MachineProfile allowed;
+    if (p.isSet(QStringLiteral("profile"))) {
+        auto prof = loadMachineProfileFile(p.value(QStringLiteral("profile")).toStdString());
+        if (!prof) return fail(prof.error());
+        allowed = *prof;
+    }
+    // Before the port opens: an edited job's own profile must not widen what this machine allows.
+    if (Status s = checkJobWithin(*job, allowed); !s)
+        return fail(QStringLiteral("%1: %2; nothing was sent").arg(jobPath, QString::fromStdString(s.error().message)));
     auto shared = std::make_shared<const TattooJob>(std::move(*job));
     const bool autoYes = p.isSet(QStringLiteral("yes"));
     ui::MachineConnection mc;
@@ -88,6 +98,11 @@ int cmdSend(const QStringList& args) {
                 .arg(total ? 100.0 * double(done) / double(total) : 0.0, 5, 'f', 1).arg(done).arg(total).arg(ink + 1)
                 .arg(elapsed, 0, 'f', 0).arg(eta, 0, 'f', 0));
     });
+    QObject::connect(w, &ui::GrblWorker::jobRefused, &loop, [&](const QString& reason) {
+        err(QStringLiteral("\n%1; nothing was sent\n").arg(reason));
+        exitCode = 1;
+        loop.quit();
+    });
     QObject::connect(w, &ui::GrblWorker::jobFinished, &loop, [&] {
         err(QStringLiteral("\njob finished\n"));
         loop.quit();
@@ -113,6 +128,7 @@ int cmdSend(const QStringList& args) {
     });
     sigPoll.start(50);
     const QString port = p.value(QStringLiteral("port"));
+    mc.call([w, allowed] { w->setMachineProfile(allowed); });
     mc.call([w, port, baud] { w->openPort(port, baud); });
     loop.exec();
     std::signal(SIGINT, previous);

@@ -120,10 +120,7 @@ int projectNew(const QStringList& args) {
     if (!w || !x || !y || *w <= 0) return fail(QStringLiteral("--width-mm (> 0), --x-mm and --y-mm take numbers of mm"));
     project.placement = {*w, *x, *y};
     if (p.isSet(QStringLiteral("profile"))) {
-        const std::string path = p.value(QStringLiteral("profile")).toStdString();
-        auto text = readTextFile(path, 1u << 20);
-        if (!text) return fail(text.error());
-        auto prof = parseMachineProfileJson(*text, path);
+        auto prof = loadMachineProfileFile(p.value(QStringLiteral("profile")).toStdString());
         if (!prof) return fail(prof.error());
         project.profile = *prof;
     }

@@ -894,6 +894,26 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>Not now: a job is running or the machine is not connected.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>(%1 bytes before the reset, dropped)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The job was not started: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MachinePanel</name>
@@ -1054,6 +1074,10 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>Resume Feed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Job not started</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

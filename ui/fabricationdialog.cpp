@@ -189,8 +189,7 @@ bool FabricationDialog::loadHeightMap(const QString& path, QString* error) {
 }
 
 bool FabricationDialog::loadMachineProfile(const QString& path, QString* error) {
-    auto text = readTextFile(path.toStdString(), 1u << 20);
-    auto prof = text ? parseMachineProfileJson(*text, path.toStdString()) : Result<MachineProfile>(text.error());
+    auto prof = loadMachineProfileFile(path.toStdString());
     if (!prof) {
         if (error) *error = QString::fromStdString(prof.error().message);
         return false;

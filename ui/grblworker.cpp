@@ -7,7 +7,17 @@
 #include <QSerialPort>
 #include <QTimer>
 
+#include <unistd.h>
+
 namespace skinscreen::ui {
+
+namespace {
+// After the port opens: the line must be quiet this long before the soft reset, or the drain
+// ends after the maximum (a board printing at a wrong baud).
+constexpr qint64 kDrainMaxMs = 2500;
+constexpr int kConnectPollMs = 25; // while connecting: the drain and the banner are watched closely
+constexpr int kConnectAttempts = 3; // soft resets before a connect gives up
+} // namespace
 
 using grbl::JobRunner;
 using grbl::MachineState;
@@ -27,8 +37,8 @@ bool GrblWorker::jobActive() const {
 void GrblWorker::logText(const QString& dir, const QString& text) {
     const QString line = QStringLiteral("%1 %2 %3").arg(m_clock.elapsed() / 1000.0, 10, 'f', 3).arg(dir, text);
     if (m_log.isOpen()) {
-        m_log.write(line.toUtf8());
-        m_log.write("\n");
+        m_log.write(line.toUtf8() + '\n');
+        m_log.flush(); // written through line by line: a crash of the studio keeps every line sent
     }
     emit logLine(line);
 }
@@ -46,6 +56,7 @@ void GrblWorker::openLog(const QString& jobPath) {
 
 void GrblWorker::openPort(const QString& name, int baud) {
     closePort();
+    m_lastPortError.clear();
     m_port = new QSerialPort(this);
     m_port->setPortName(name);
     m_port->setBaudRate(baud);
@@ -66,16 +77,17 @@ void GrblWorker::openPort(const QString& name, int baud) {
         m_poll = new QTimer(this);
         connect(m_poll, &QTimer::timeout, this, &GrblWorker::onPoll);
     }
-    m_poll->start(m_options.statusIntervalMs);
+    m_poll->start(kConnectPollMs);
     m_splitter.clear();
     m_garbageSeen = m_splitter.garbageBytes();
-    m_link = Link::WaitingForBanner;
+    m_link = Link::Draining;
+    m_connectAttempts = 0;
     m_lastByte.start();
-    // A soft reset: a known state and a banner, whether or not the board reset on opening.
-    write(QByteArray(1, grbl::rt::kSoftReset));
+    m_drainClock.start();
+    logText(QStringLiteral("#"), QStringLiteral("port %1 opened at %2 baud; waiting for the line to be quiet").arg(name).arg(baud));
 }
 
-void GrblWorker::closePort() {
+void GrblWorker::closePortBecause(const QString& why) {
     if (m_poll) m_poll->stop();
     if (m_port) {
         if (jobActive()) {
@@ -88,7 +100,7 @@ void GrblWorker::closePort() {
         m_link = Link::Closed;
         m_state = MachineState::Disconnected;
         emit stateChanged(QString::fromStdString(grbl::toString(m_state)));
-        emit disconnected(tr("Disconnected."));
+        emit disconnected(why);
     }
 }
 
@@ -114,6 +126,8 @@ void GrblWorker::onError() {
     const auto e = m_port->error();
     if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) return;
     const QString why = tr("The serial port failed: %1").arg(m_port->errorString());
+    if (why == m_lastPortError) return; // a failing port repeats itself; say it once
+    m_lastPortError = why;
     if (e == QSerialPort::ResourceError || e == QSerialPort::DeviceNotFoundError || e == QSerialPort::PermissionError) {
         // The port is gone (cable pulled, board powered off): no stop sequence is possible.
         if (jobActive()) m_runner->fault(why.toStdString(), true);
@@ -137,6 +151,10 @@ void GrblWorker::onError() {
 void GrblWorker::onReadyRead() {
     const QByteArray bytes = m_port->readAll();
     m_lastByte.restart();
+    if (m_link == Link::Draining) { // before our reset: nothing here answers us
+        logText(QStringLiteral("<"), tr("(%1 bytes before the reset, dropped)").arg(bytes.size()));
+        return;
+    }
     for (const std::string& line : m_splitter.feed(std::string_view(bytes.constData(), std::size_t(bytes.size()))))
         handleLine(line);
     if (m_splitter.garbageBytes() != m_garbageSeen) {
@@ -153,12 +171,31 @@ void GrblWorker::onReadyRead() {
 void GrblWorker::onPoll() {
     if (!m_port) return;
     const qint64 silent = m_lastByte.elapsed();
+    if (m_link == Link::Draining) {
+        // Quiet for a moment (or long enough: a board that keeps talking at a wrong baud): reset.
+        if (silent >= m_options.drainQuietMs || m_drainClock.elapsed() >= kDrainMaxMs) {
+            m_splitter.clear();
+            m_garbageSeen = m_splitter.garbageBytes();
+            m_link = Link::WaitingForBanner;
+            m_lastByte.restart();
+            // A soft reset: a known state and a banner, whether or not the board reset on opening.
+            write(QByteArray(1, grbl::rt::kSoftReset));
+        }
+        return;
+    }
     if (m_link == Link::WaitingForBanner || m_link == Link::Configuring) {
+        if (silent > m_options.connectTimeoutMs && ++m_connectAttempts < kConnectAttempts) {
+            emit message(tr("No answer from the controller on %1 (attempt %2 of %3); resetting it again.")
+                             .arg(m_port->portName()).arg(m_connectAttempts).arg(kConnectAttempts));
+            m_link = Link::WaitingForBanner;
+            m_lastByte.restart();
+            write(QByteArray(1, grbl::rt::kSoftReset));
+            return;
+        }
         if (silent > m_options.connectTimeoutMs) {
             const QString why = tr("No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.")
                                     .arg(m_port->portName());
-            closePort();
-            emit disconnected(why);
+            closePortBecause(why);
         }
         return;
     }
@@ -186,13 +223,21 @@ void GrblWorker::handleLine(const std::string& line) {
     switch (r.kind) {
     case Reply::Kind::Welcome:
         m_version = QString::fromStdString(r.text);
-        if (m_link == Link::WaitingForBanner) {
+        // A banner while configuring: the board reset (it does when the port opens, and a banner
+        // may already have been waiting): what was sent went to a resetting board; ask again.
+        if (m_link == Link::WaitingForBanner || m_link == Link::Configuring) {
+            if (m_link == Link::Configuring) logText(QStringLiteral("#"), QStringLiteral("the controller reset while connecting; asking again"));
             m_link = Link::Configuring;
             m_configReplies = 0;
+            m_settings.clear();
+            m_wco.reset();
             writeLine("$$");
             writeLine("$I");
             return;
         }
+        break;
+    case Reply::Kind::Setting:
+        if (m_link == Link::Configuring) m_settings[r.settingNumber] = r.settingValue;
         break;
     case Reply::Kind::BuildOption:
         if (r.rxBufferBytes > 16) m_rxBuffer = r.rxBufferBytes - 1;
@@ -204,6 +249,7 @@ void GrblWorker::handleLine(const std::string& line) {
             emit stateChanged(QString::fromStdString(grbl::toString(m_state)) +
                               (r.status.subState >= 0 ? QStringLiteral(":%1").arg(r.status.subState) : QString()));
         }
+        if (r.status.wco) m_wco = r.status.wco;
         if (r.status.wpos) emit position((*r.status.wpos)[0], (*r.status.wpos)[1], (*r.status.wpos)[2]);
         if (m_pendingJob) {
             auto job = std::move(m_pendingJob);
@@ -216,13 +262,18 @@ void GrblWorker::handleLine(const std::string& line) {
         emit message(tr("ALARM:%1 — %2").arg(r.code).arg(QString::fromStdString(r.text)));
         break;
     case Reply::Kind::Message:
-        emit message(QString::fromStdString(r.text));
+        if (r.text.find("to unlock") != std::string::npos)
+            emit message(tr("The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) "
+                            "before a job, after checking that nothing is in the way."));
+        else
+            emit message(QString::fromStdString(r.text));
         break;
     default: break;
     }
     if (m_link == Link::Configuring && (r.kind == Reply::Kind::Ok || r.kind == Reply::Kind::Error)) {
         if (++m_configReplies == 2) {
             m_link = Link::Ready;
+            m_poll->start(m_options.statusIntervalMs);
             m_state = MachineState::Unknown;
             write(QByteArray(1, grbl::rt::kStatus), false);
             emit connected(m_version, m_rxBuffer);
@@ -246,6 +297,8 @@ void GrblWorker::handleLine(const std::string& line) {
             const JobInk& ink = m_job->inks[std::size_t(m_runner->ink())];
             emit waitingForInk(m_runner->ink(), QString::fromStdString(ink.name), QString::fromStdString(ink.operatorMessage));
         } else if (after == JobRunner::Phase::Finished && before != after) {
+            const auto total = qint64(m_runner->linesOverall());
+            emit progress(total, total, m_jobClock.elapsed() / 1000.0, 0.0, m_runner->ink()); // 100 %: the last line ran
             logText(QStringLiteral("#"), QStringLiteral("job finished"));
             emit jobFinished();
         }
@@ -260,11 +313,11 @@ void GrblWorker::pumpJob() {
 
 void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& jobPath) {
     if (m_link != Link::Ready) {
-        emit message(tr("Connect to the machine first."));
+        emit jobRefused(tr("Connect to the machine first."));
         return;
     }
     if (jobActive()) {
-        emit message(tr("A job is already running."));
+        emit jobRefused(tr("A job is already running."));
         return;
     }
     if (m_state == MachineState::Unknown || m_state == MachineState::Disconnected) {
@@ -275,9 +328,10 @@ void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& j
         return;
     }
     if (m_state != MachineState::Idle) {
-        emit message(tr("The machine is %1; it must be Idle to start (unlock or home it).").arg(QString::fromStdString(grbl::toString(m_state))));
+        emit jobRefused(tr("The machine is %1; it must be Idle to start (unlock or home it).").arg(QString::fromStdString(grbl::toString(m_state))));
         return;
     }
+    if (!admitJob(*job)) return;
     m_job = std::move(job);
     m_jobPath = jobPath;
     openLog(jobPath);
@@ -289,13 +343,14 @@ void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& j
 
 void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& jobPath, const grbl::Checkpoint& cp) {
     if (m_link != Link::Ready || jobActive()) {
-        emit message(tr("Connect to an idle machine to resume."));
+        emit jobRefused(tr("Connect to an idle machine to resume."));
         return;
     }
     if (cp.designSha1 != job->designSha1) {
-        emit message(tr("This checkpoint belongs to another job; nothing was sent."));
+        emit jobRefused(tr("This checkpoint belongs to another job; nothing was sent."));
         return;
     }
+    if (!admitJob(*job)) return;
     m_job = std::move(job);
     m_jobPath = jobPath;
     openLog(jobPath);
@@ -305,6 +360,22 @@ void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& 
     m_runner = std::make_unique<JobRunner>(*m_job, plan, m_rxBuffer, m_planner);
     m_jobClock.start();
     pumpJob();
+}
+
+bool GrblWorker::admitJob(const TattooJob& job) {
+    if (Status s = checkJobWithin(job, m_allowed); !s) {
+        emit jobRefused(tr("The job was not started: %1").arg(QString::fromStdString(s.error().message)));
+        return false;
+    }
+    const grbl::ControllerCheck c = grbl::checkJobAgainstController(job, m_settings, m_wco);
+    if (!c.ok()) {
+        QStringList why;
+        for (const std::string& r : c.refusals) why << QString::fromStdString(r);
+        emit jobRefused(tr("The job was not started: %1").arg(why.join(QStringLiteral("; "))));
+        return false;
+    }
+    for (const std::string& w : c.warnings) emit message(tr("Note: %1").arg(QString::fromStdString(w)));
+    return true;
 }
 
 void GrblWorker::continueWithInk() {
@@ -410,6 +481,7 @@ void GrblWorker::finishStop() {
     gap = grbl::resumePlan(*m_job, cp).possibleGapMm;
     logText(QStringLiteral("#"), QStringLiteral("stopped at ink %1, line %2 executed, %3 acknowledged; checkpoint %4")
                                      .arg(cp.ink).arg(cp.executed).arg(cp.acknowledged).arg(path));
+    if (m_log.isOpen()) ::fsync(m_log.handle()); // the log is on the disk with its checkpoint
     emit jobStopped(m_stopReason, path, gap);
 }
 

@@ -34,12 +34,18 @@ public:
         int replyTimeoutMs = 3000;   ///< no byte at all for this long while active: a fault
         int connectTimeoutMs = 4000; ///< the banner after the reset
         int statusIntervalMs = 200;  ///< 5 Hz
+        int drainQuietMs = 250;      ///< after opening: the line quiet this long before the reset
     };
     void setOptions(const Options& o) { m_options = o; }
+    /// The controller's settings as read with $$ at connect.
+    const grbl::Settings& settings() const { return m_settings; }
 
 public slots:
+    /// The machine profile in use: a job is checked against it (not only against the profile
+    /// the job file carries) and against the controller's settings before its first line.
+    void setMachineProfile(const skinscreen::MachineProfile& profile) { m_allowed = profile; }
     void openPort(const QString& name, int baud);
-    void closePort();
+    void closePort() { closePortBecause(tr("Disconnected.")); }
     /// `jobPath` names the files written beside it (log, checkpoint).
     void startJob(std::shared_ptr<const skinscreen::TattooJob> job, const QString& jobPath);
     void resumeJob(std::shared_ptr<const skinscreen::TattooJob> job, const QString& jobPath,
@@ -65,6 +71,8 @@ signals:
     void waitingForInk(int ink, const QString& name, const QString& message);
     void jobFinished();
     void jobStopped(const QString& reason, const QString& checkpointPath, double possibleGapMm);
+    /// The job was not started (nothing of it was sent): the reason, for the operator.
+    void jobRefused(const QString& reason);
     void message(const QString& text);
     void logLine(const QString& line);
 
@@ -73,6 +81,11 @@ private:
     void onError();
     void onPoll();
     void handleLine(const std::string& line);
+    /// The job against the profile in use and the controller's settings; false (and jobRefused)
+    /// when it must not run. Warnings go out as messages.
+    bool admitJob(const TattooJob& job);
+    /// Closes the port and says why, once (the reason, not a bare "Disconnected." before it).
+    void closePortBecause(const QString& why);
     void write(const QByteArray& bytes, bool log = true);
     void writeLine(const std::string& line);
     void pumpJob();
@@ -90,8 +103,17 @@ private:
     QElapsedTimer m_clock, m_lastByte, m_jobClock;
     grbl::LineSplitter m_splitter;
     std::size_t m_garbageSeen = 0;
-    enum class Link { Closed, WaitingForBanner, Configuring, Ready } m_link = Link::Closed;
+    QString m_lastPortError; // each port failure is reported once
+    // Draining: after the port opens, whatever arrives (a banner already queued, a board's own
+    // reset banner, garbage at a wrong baud) is read and dropped until the line is quiet; only
+    // then the soft reset whose banner starts the configuration.
+    enum class Link { Closed, Draining, WaitingForBanner, Configuring, Ready } m_link = Link::Closed;
+    QElapsedTimer m_drainClock;
+    int m_connectAttempts = 0;
     int m_rxBuffer = 127, m_planner = 15;
+    grbl::Settings m_settings;                 // $$ at connect
+    std::optional<std::array<double, 3>> m_wco; // the last WCO: reported
+    MachineProfile m_allowed;                  // the machine profile in use
     QString m_version;
     grbl::MachineState m_state = grbl::MachineState::Disconnected;
     std::shared_ptr<const TattooJob> m_job;

@@ -165,6 +165,12 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         emit finished();
     });
     connect(w, &GrblWorker::jobStopped, this, &MachinePanel::onStopped);
+    connect(w, &GrblWorker::jobRefused, this, [this](const QString& reason) {
+        setRunning(false);
+        m_log->appendPlainText(reason);
+        emit stopped(reason);
+        if (!m_autoContinue) QMessageBox::warning(this, tr("Job not started"), reason);
+    });
     connect(w, &GrblWorker::message, this, [this](const QString& m) { m_log->appendPlainText(m); });
     refreshPorts();
 }
@@ -310,6 +316,10 @@ void MachinePanel::onWaitingForInk(int ink, const QString& name, const QString& 
         return;
     }
     m_connection->call([w = m_connection->worker()] { w->continueWithInk(); });
+}
+
+void MachinePanel::setMachineProfile(const MachineProfile& profile) {
+    m_connection->call([w = m_connection->worker(), profile] { w->setMachineProfile(profile); });
 }
 
 void MachinePanel::onStopped(const QString& reason, const QString& checkpoint, double gap) {

@@ -30,6 +30,8 @@ public:
     void connectTo(const QString& port, int baud = 115200);
     /// The job Tattoo will run (from Prepare Tattoo, or a job file).
     void setJob(std::shared_ptr<const TattooJob> job, const QString& path);
+    /// The machine profile in use: jobs are checked against it before their first line.
+    void setMachineProfile(const MachineProfile& profile);
     bool loadJob(const QString& path, QString* error = nullptr);
     /// The pre-flight summary shown before Tattoo.
     QString preflightText() const;

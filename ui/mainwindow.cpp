@@ -19,7 +19,6 @@
 
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/fabrication/jobbuilder.h>
-#include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
 
@@ -197,6 +196,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
         m_highAccuracy->setChecked(m_doc->lutSize() == 65);
     });
     connect(m_doc, &StudioDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    // The machine checks every job against the document's machine profile.
+    connect(m_doc, &StudioDocument::machineProfileChanged, this, [this] { m_machinePanel->setMachineProfile(m_doc->machineProfile()); });
+    m_machinePanel->setMachineProfile(m_doc->machineProfile());
     connect(m_doc, &StudioDocument::filePathChanged, this, &MainWindow::updateTitle);
 
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_doc->device().name)));
@@ -266,8 +268,7 @@ void MainWindow::buildActions() {
         const QString path = QFileDialog::getOpenFileName(this, tr("Load Machine Profile"), QString(),
                                                           tr("Machine profiles (*.json);;All files (*)"));
         if (path.isEmpty()) return;
-        auto text = readTextFile(path.toStdString(), 1u << 20);
-        auto profile = text ? parseMachineProfileJson(*text, path.toStdString()) : Result<MachineProfile>(text.error());
+        auto profile = loadMachineProfileFile(path.toStdString());
         if (!profile) {
             showError(tr("Cannot load the machine profile"), QString::fromStdString(profile.error().message));
             return;

@@ -4,7 +4,6 @@
 #include "studiodocument.h"
 
 #include <skinscreen/fabrication/job.h>
-#include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 
 #include <QComboBox>
@@ -52,8 +51,7 @@ void Preferences::applyTo(StudioDocument& doc, QString* warning) const {
             problems << QString::fromStdString(d.error().message);
     }
     if (!profilePath.isEmpty()) {
-        auto text = readTextFile(profilePath.toStdString(), 1u << 20);
-        auto p = text ? parseMachineProfileJson(*text, profilePath.toStdString()) : Result<MachineProfile>(text.error());
+        auto p = loadMachineProfileFile(profilePath.toStdString());
         if (p)
             doc.setMachineProfile(*p);
         else

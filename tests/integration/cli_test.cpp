@@ -1,6 +1,8 @@
 // Runs the real `skinscreen` binary, as a user would.
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/io/image.h>
+#include <skinscreen/io/files.h>
+#include <skinscreen/fabrication/job.h>
 
 #include <QDir>
 #include <QFile>
@@ -323,6 +325,7 @@ TEST(Cli, SendStreamsAJobStopsOnCtrlCAndResumes) {
     const QString err2 = QString::fromUtf8(r.readAllStandardError());
     EXPECT_EQ(r.exitCode(), 0) << err2.toStdString();
     EXPECT_TRUE(err2.contains(QStringLiteral("job finished"))) << err2.toStdString();
+    EXPECT_TRUE(err2.contains(QStringLiteral("100.0 %"))) << "progress reaches 100 % when the last line ran";
     EXPECT_TRUE(QFile::exists(job + QStringLiteral(".log")));
     EXPECT_FALSE(pty.with([](GrblEmulator& e) { return e.overflowed(); }));
     // A port that is not there: a clear message and exit 1.
@@ -483,4 +486,86 @@ TEST(Cli, CalibrateRefusesARampsFileOfAnotherTarget) {
     EXPECT_EQ(r.code, 1);
     EXPECT_TRUE(r.err.contains(QStringLiteral("skin-monk-05.txt"))) << r.err.toStdString();
     EXPECT_FALSE(QFileInfo::exists(out));
+}
+
+// An edited job whose bed is wider than the machine profile's, or whose moves exceed the
+// controller's $130, is refused before anything is sent.
+TEST(Cli, SendRefusesEditedJobsBeforeAnythingIsSent) {
+    using skinscreen::testing::GrblEmulator;
+    QTemporaryDir dir;
+    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                          QStringLiteral("--width-mm"), QStringLiteral("12"), QStringLiteral("-o"), job});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    auto loaded = loadJobFile(job.toStdString());
+    ASSERT_TRUE(loaded.ok());
+    // 1. The job file's own profile widened to a 500 mm bed with a move to X400.
+    TattooJob wide = *loaded;
+    wide.profile.bedWidthMm = 500;
+    wide.inks[0].gcode.insert(wide.inks[0].gcode.begin() + 4, "G0 X400");
+    const QString widePath = dir.filePath(QStringLiteral("wide.job.json"));
+    ASSERT_TRUE(saveJobFile(widePath.toStdString(), wide).ok());
+    {
+        skinscreen::testing::PtyGrbl pty(100.0);
+        ASSERT_TRUE(pty.ok());
+        const CliRun r = cli({QStringLiteral("send"), widePath, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
+                              QStringLiteral("--yes")});
+        EXPECT_EQ(r.code, 1);
+        EXPECT_TRUE(r.err.contains(QStringLiteral("larger bed"))) << r.err.toStdString();
+        EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.linesProcessed(); }), 0) << "the port was never opened";
+    }
+    // 2. A controller whose X travel ($130) is shorter than the job's extent, the machine
+    // profile allowing it: refused after $$, before the first line of the job.
+    MachineProfile big;
+    big.bedWidthMm = 500;
+    const QString bigProfile = dir.filePath(QStringLiteral("big.json"));
+    ASSERT_TRUE(writeFileAtomically(bigProfile.toStdString(), machineProfileToJson(big)).ok());
+    GrblEmulator::Options o;
+    o.maxTravelMm = {300, 180, 30};
+    skinscreen::testing::PtyGrbl pty(100.0, o);
+    ASSERT_TRUE(pty.ok());
+    const CliRun r = cli({QStringLiteral("send"), widePath, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
+                          QStringLiteral("--yes"), QStringLiteral("--profile"), bigProfile});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("$130"))) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("nothing was sent"))) << r.err.toStdString();
+    EXPECT_TRUE(pty.with([](GrblEmulator& e) { return e.executed().empty(); })) << "no motion at all";
+}
+
+// The job log is written through line by line: a studio killed mid-job leaves a log holding every
+// line it sent.
+TEST(Cli, TheJobLogOfAKilledSendHoldsEveryLineSent) {
+    using skinscreen::testing::GrblEmulator;
+    skinscreen::testing::PtyGrbl pty(50.0);
+    ASSERT_TRUE(pty.ok());
+    QTemporaryDir dir;
+    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                          QStringLiteral("--width-mm"), QStringLiteral("12"), QStringLiteral("-o"), job});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    auto loaded = loadJobFile(job.toStdString());
+    ASSERT_TRUE(loaded.ok());
+    QProcess p;
+    p.start(QStringLiteral(SKINSCREEN_CLI), {QStringLiteral("send"), job, QStringLiteral("--port"),
+                                             QString::fromStdString(pty.devicePath()), QStringLiteral("--yes")});
+    ASSERT_TRUE(p.waitForStarted());
+    for (int i = 0; i < 1000 && pty.with([](GrblEmulator& e) { return e.linesProcessed(); }) < 300; ++i) QThread::msleep(10);
+    ::kill(pid_t(p.processId()), SIGKILL); // no clean-up of any kind
+    ASSERT_TRUE(p.waitForFinished(10000));
+    const long received = pty.with([](GrblEmulator& e) { return e.linesProcessed(); });
+    ASSERT_GE(received, 300);
+    QFile log(job + QStringLiteral(".log"));
+    ASSERT_TRUE(log.open(QIODevice::ReadOnly));
+    QStringList sent;
+    for (const QByteArray& l : log.readAll().split('\n')) {
+        const int at = l.indexOf(" > ");
+        if (at >= 0) sent << QString::fromUtf8(l.mid(at + 3));
+    }
+    // Every G-code line the controller received was logged before the kill.
+    EXPECT_GE(sent.size(), received) << received << " lines received";
+    // And they are the job's lines, in its order.
+    const auto& gcode = loaded->inks.front().gcode;
+    ASSERT_FALSE(sent.isEmpty());
+    EXPECT_TRUE(std::find(gcode.begin(), gcode.end(), sent.last().toStdString()) != gcode.end() ||
+                loaded->inks.size() > 1) << sent.last().toStdString();
 }

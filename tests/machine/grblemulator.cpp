@@ -1,5 +1,7 @@
 #include "grblemulator.h"
 
+#include <skinscreen/common/numbers.h>
+
 #include <skinscreen/fabrication/gcode.h>
 
 #include <cmath>
@@ -9,9 +11,18 @@ namespace skinscreen::testing {
 
 using grbl::MachineState;
 
-GrblEmulator::GrblEmulator(Options o) : m_o(o) {}
+GrblEmulator::GrblEmulator(Options o) : m_o(o) {
+    if (m_o.alarmLocked) m_state = MachineState::Alarm;
+    if (m_o.bannerQueued) boot();
+}
 
-void GrblEmulator::boot() { say("Grbl 1.1h ['$' for help]"); }
+void GrblEmulator::boot() {
+    say("Grbl 1.1h ['$' for help]");
+    if (m_o.alarmLocked) {
+        m_state = MachineState::Alarm;
+        say("[MSG:'$H'|'$X' to unlock]");
+    }
+}
 
 std::string GrblEmulator::takeOutput() {
     std::string s;
@@ -90,12 +101,17 @@ void GrblEmulator::resetController(bool spontaneous) {
     if (moving) say("ALARM:3");
     say("");
     say("Grbl 1.1h ['$' for help]");
-    m_state = moving ? MachineState::Alarm : MachineState::Idle;
-    if (moving) say("[MSG:'$H'|'$X' to unlock]");
+    m_state = moving || m_o.alarmLocked ? MachineState::Alarm : MachineState::Idle;
+    if (moving || m_o.alarmLocked) say("[MSG:'$H'|'$X' to unlock]");
     (void)spontaneous;
 }
 
 void GrblEmulator::receive(std::string_view bytes) {
+    if (m_o.resetOnOpenS > 0 && !m_opened) { // the port opened: DTR pulls the board into reset
+        m_opened = true;
+        m_rebooting = m_o.resetOnOpenS;
+    }
+    if (m_rebooting > 0) return; // a resetting board hears nothing
     for (char c : bytes) {
         const unsigned char u = static_cast<unsigned char>(c);
         if (c == '?' || c == '!' || c == '~' || c == 0x18 || u >= 0x80) {
@@ -139,8 +155,15 @@ bool GrblEmulator::processLine(const std::string& line) {
             m_state = MachineState::Idle;
         } else if (u == "$$") {
             say("$10=1");
+            say("$20=" + std::string(m_o.softLimits ? "1" : "0"));
             say("$30=1000");
             say("$110=3000.000");
+            say("$111=3000.000");
+            say("$112=120.000");
+            say("$120=200.000");
+            say("$121=200.000");
+            say("$122=50.000");
+            for (int a = 0; a < 3; ++a) say("$" + std::to_string(130 + a) + "=" + formatFixed(m_o.maxTravelMm[std::size_t(a)], 3));
         } else if (u == "$I") {
             say("[VER:1.1h.20190825:]");
             say("[OPT:V," + std::to_string(m_o.plannerBlocks) + "," + std::to_string(m_o.rxBufferBytes) + "]");
@@ -258,6 +281,15 @@ bool GrblEmulator::processLine(const std::string& line) {
 }
 
 void GrblEmulator::tick(double dt) {
+    if (m_rebooting > 0) {
+        m_rebooting -= dt;
+        if (m_rebooting <= 0) {
+            m_rebooting = 0;
+            m_rx.clear();
+            boot();
+        }
+        return;
+    }
     if (m_state == MachineState::Hold && m_holdSub == 1) {
         m_holdTimer -= dt;
         if (m_holdTimer <= 0) {

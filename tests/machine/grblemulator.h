@@ -23,6 +23,13 @@ public:
         int plannerBlocks = 15;
         double rapidMmPerMin = 3000;
         std::array<double, 3> wco{0, 0, 0}; ///< work offset: MPos = WPos + WCO
+        std::array<double, 3> maxTravelMm{300, 180, 30}; ///< $130-$132, reported by $$
+        bool softLimits = false;                         ///< $20, reported by $$ (not enforced)
+        // As strict as a real board (issue: what GRBL 1.1h does that a polite emulator does not):
+        bool bannerQueued = false;  ///< a banner is already waiting when the port opens
+        double resetOnOpenS = 0;    ///< > 0: the board resets when the port opens (Arduino DTR):
+                                    ///< input is discarded for this long, then the banner
+        bool alarmLocked = false;   ///< starts (and comes back from a reset) locked in Alarm
     };
     struct Fault {
         enum class Kind { None, ErrorAt, AlarmAt, ResetAt, GarbageAt, SilenceAt } kind = Kind::None;
@@ -88,6 +95,8 @@ private:
     int m_motion = 0;
     bool m_absolute = true, m_mm = true;
     double m_dwell = 0;
+    bool m_opened = false;      // the first byte came (resetOnOpenS)
+    double m_rebooting = 0;     // seconds left of a reset on open, input discarded
     bool m_dwellOkPending = false;
     long m_lines = 0;
     Fault m_fault;

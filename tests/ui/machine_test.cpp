@@ -223,3 +223,53 @@ TEST(MachineWorker, AHundredThousandLineJobOverThePtyNeverOverflowsTheBuffer) {
     EXPECT_NEAR(tattooedLength(pty), expected, 1e-3 * expected);
     std::printf("%zu lines over the pty in %.1f s, peak receive buffer %d bytes\n", lines, t.elapsed() / 1000.0, peak);
 }
+
+// What a real board does at connect (issue: 3 of 3 first connections failed): a banner already
+// waiting when the port opens, a board that resets when the port opens (input lost while it
+// reboots, then its banner), and a board locked in Alarm. Every connect succeeds, reads $$ and
+// says when the controller is locked.
+TEST(MachineWorker, ConnectsToStrictBoardsEveryTime) {
+    struct Case {
+        const char* name;
+        GrblEmulator::Options options;
+        int times;
+    };
+    GrblEmulator::Options queued, dtr, alarm;
+    queued.bannerQueued = true;
+    dtr.resetOnOpenS = 1.5;   // simulated seconds, like an Arduino's bootloader
+    dtr.bannerQueued = true;  // and the last banner still waiting
+    alarm.alarmLocked = true;
+    const std::vector<Case> cases = {{"banner queued", queued, 100}, {"reset on open", dtr, 100}, {"alarm-locked", alarm, 100}};
+    for (const Case& c : cases) {
+        int ok = 0, lockedSaid = 0;
+        for (int i = 0; i < c.times; ++i) {
+            PtyGrbl pty(100.0, c.options);
+            ASSERT_TRUE(pty.ok());
+            MachineConnection mc;
+            GrblWorker::Options wo;
+            wo.drainQuietMs = 40; // the emulator runs 100x real time; a board's quiet moment is shorter here
+            mc.call([w = mc.worker(), wo] { w->setOptions(wo); });
+            QSignalSpy connected(mc.worker(), &GrblWorker::connected);
+            QSignalSpy messages(mc.worker(), &GrblWorker::message);
+            QSignalSpy gone(mc.worker(), &GrblWorker::disconnected);
+            const QString dev = QString::fromStdString(pty.devicePath());
+            mc.call([w = mc.worker(), dev] { w->openPort(dev, 115200); });
+            if (connected.wait(10000)) ++ok;
+            else ADD_FAILURE() << c.name << ": connect " << i << " failed: "
+                               << (gone.isEmpty() ? std::string("(no reason)") : gone.first().at(0).toString().toStdString());
+            QTest::qWait(30);
+            for (const auto& m : messages)
+                if (m.at(0).toString().contains(QStringLiteral("locked"))) ++lockedSaid;
+            EXPECT_TRUE(gone.isEmpty()) << c.name;
+            // The controller's settings were read.
+            bool travel = false;
+            QMetaObject::invokeMethod(mc.worker(), [w = mc.worker(), &travel] { travel = w->settings().count(130) == 1; },
+                                      Qt::BlockingQueuedConnection);
+            mc.call([w = mc.worker()] { w->closePort(); });
+            QTest::qWait(5);
+            EXPECT_TRUE(travel) << c.name << " " << i;
+        }
+        EXPECT_EQ(ok, c.times) << c.name;
+        if (c.options.alarmLocked) EXPECT_GE(lockedSaid, c.times) << "every alarm-locked connect says so";
+    }
+}

@@ -96,7 +96,9 @@ Result<MachineGrid> machineGrid(int w, int h, const Placement& pl, const Machine
 }
 
 LiftoffMaps liftoffMapsFromDesign(const Image& g, const SeparationLut& lut, const Device& device,
-                                  const std::atomic<bool>* cancel) {
+                                  const std::atomic<bool>* cancel, std::vector<std::vector<float>>* concentrations) {
+    if (concentrations)
+        concentrations->assign(std::size_t(device.inkCount()), std::vector<float>(g.pixelCount(), kOff));
     LiftoffMaps m;
     m.width = g.width;
     m.height = g.height;
@@ -114,6 +116,9 @@ LiftoffMaps liftoffMapsFromDesign(const Image& g, const SeparationLut& lut, cons
             if (!(p[3] >= 0.5f)) continue;
             sampleLutConcentrations(lut, p[0], p[1], p[2], c);
             for (int k = 0; k < device.inkCount(); ++k) cd[k] = c[k];
+            if (concentrations)
+                for (int k = 0; k < device.inkCount(); ++k)
+                    (*concentrations)[std::size_t(k)][std::size_t(y) * g.width + x] = c[k];
             const auto l = device.liftoffsFor(std::span<const double>(cd, static_cast<std::size_t>(device.inkCount())));
             for (int k = 0; k < device.inkCount(); ++k)
                 if (l[static_cast<std::size_t>(k)])

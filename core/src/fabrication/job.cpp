@@ -169,6 +169,58 @@ Result<MachineProfile> parseMachineProfileJson(std::string_view text, std::strin
     return profileFromJson(d, src);
 }
 
+Status checkJobWithin(const TattooJob& job, const MachineProfile& allowed) {
+    const MachineProfile& p = job.profile;
+    auto refuse = [&](const std::string& what) {
+        return Status(makeError(ErrorCode::InvalidArgument,
+                                "the job's own machine profile " + what + " than the machine profile in use ('" + allowed.name +
+                                    "') allows; prepare the job again for this machine"));
+    };
+    constexpr double eps = 1e-9;
+    if (p.bedWidthMm > allowed.bedWidthMm + eps || p.bedHeightMm > allowed.bedHeightMm + eps)
+        return refuse("has a larger bed (" + formatMm(p.bedWidthMm) + " x " + formatMm(p.bedHeightMm) + " mm, not " +
+                      formatMm(allowed.bedWidthMm) + " x " + formatMm(allowed.bedHeightMm) + " mm)");
+    if (p.liftoff.minMm < allowed.liftoff.minMm - eps || p.liftoff.maxMm > allowed.liftoff.maxMm + eps)
+        return refuse("has wider liftoff limits (" + formatMm(p.liftoff.minMm) + "-" + formatMm(p.liftoff.maxMm) + " mm, not " +
+                      formatMm(allowed.liftoff.minMm) + "-" + formatMm(allowed.liftoff.maxMm) + " mm)");
+    if (p.maxZMm > allowed.maxZMm + eps) return refuse("has more Z travel (" + formatMm(p.maxZMm) + " mm)");
+    if (p.maxFeedMmPerMin > allowed.maxFeedMmPerMin + eps) return refuse("allows a faster feed");
+    if (p.safeHeightMm < allowed.safeHeightMm - eps) return refuse("travels lower (safe height " + formatMm(p.safeHeightMm) + " mm)");
+    // The moves themselves, against the limits in use (the job's cartridge offsets and surface).
+    MachineProfile limits = allowed;
+    limits.cartridgeZOffsetMm = p.cartridgeZOffsetMm;
+    const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
+    for (const JobInk& ink : job.inks)
+        if (Status s = checkProgram(ink.gcode, limits, hm, limits.cartridgeOffset(ink.id)); !s)
+            return makeError(ErrorCode::InvalidArgument, "ink " + ink.id + ", against the machine profile in use: " + s.error().message);
+    return {};
+}
+
+JobExtent jobExtent(const TattooJob& job) {
+    JobExtent e;
+    bool seen[3] = {false, false, false};
+    for (const JobInk& ink : job.inks)
+        for (const std::string& line : ink.gcode) {
+            auto g = parseGrblLine(line);
+            if (!g || g->empty) continue;
+            for (auto [w, v] : g->words) {
+                const int a = w == 'X' ? 0 : w == 'Y' ? 1 : w == 'Z' ? 2 : -1;
+                if (a < 0) continue;
+                e.min[a] = seen[a] ? std::min(e.min[a], v) : v;
+                e.max[a] = seen[a] ? std::max(e.max[a], v) : v;
+                seen[a] = true;
+            }
+        }
+    e.empty = !(seen[0] && seen[1] && seen[2]);
+    return e;
+}
+
+Result<MachineProfile> loadMachineProfileFile(const std::string& path) {
+    auto text = readTextFile(path, std::size_t(1) << 20);
+    if (!text) return text.error();
+    return parseMachineProfileJson(*text, path);
+}
+
 std::string jobToJson(const TattooJob& j) {
     json inks = json::array();
     for (const JobInk& i : j.inks)

@@ -30,20 +30,7 @@ Result<std::vector<int>> parseInkOrder(const std::vector<std::string>& order, co
 DesignSeparation separateDesign(const Image& g, const SeparationLut& lut, const Device& device, const std::atomic<bool>* cancel) {
     DesignSeparation s;
     s.grid = g;
-    s.liftoffs = liftoffMapsFromDesign(g, lut, device, cancel);
-    const float off = std::numeric_limits<float>::quiet_NaN();
-    s.concentrations.assign(std::size_t(device.inkCount()), std::vector<float>(g.pixelCount(), off));
-    float c[Device::kMaxInks];
-    for (int y = 0; y < g.height; ++y) {
-        if (cancel && cancel->load()) break;
-        for (int x = 0; x < g.width; ++x) {
-            const float* p = g.pixel(x, y);
-            if (!(p[3] >= 0.5f)) continue;
-            sampleLutConcentrations(lut, p[0], p[1], p[2], c);
-            for (int k = 0; k < device.inkCount(); ++k)
-                s.concentrations[std::size_t(k)][std::size_t(y) * g.width + x] = c[k];
-        }
-    }
+    s.liftoffs = liftoffMapsFromDesign(g, lut, device, cancel, &s.concentrations); // one LUT pass for both
     return s;
 }
 

@@ -332,4 +332,47 @@ void Streamer::clear() {
     m_eepromPending = false;
 }
 
+ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& settings,
+                                          const std::optional<std::array<double, 3>>& wco) {
+    ControllerCheck c;
+    auto setting = [&](int n) -> std::optional<double> {
+        auto it = settings.find(n);
+        return it == settings.end() ? std::nullopt : std::optional<double>(it->second);
+    };
+    const JobExtent e = jobExtent(job);
+    const char axes[3] = {'X', 'Y', 'Z'};
+    for (int a = 0; a < 3 && !e.empty; ++a) {
+        const auto travel = setting(130 + a);
+        if (!travel) {
+            c.warnings.push_back("the controller did not report its " + std::string(1, axes[a]) + " travel ($" +
+                                 std::to_string(130 + a) + "); only the machine profile limits the job");
+            continue;
+        }
+        const double off = wco ? (*wco)[std::size_t(a)] : 0.0;
+        const double lo = e.min[a] + off, hi = e.max[a] + off;
+        if (e.max[a] - e.min[a] > *travel + 1e-6 || std::max(std::abs(lo), std::abs(hi)) > *travel + 1e-6)
+            c.refusals.push_back("the job moves " + std::string(1, axes[a]) + " to " + formatMm(std::abs(lo) > std::abs(hi) ? lo : hi) +
+                                 " mm (machine position), beyond the controller's " + formatMm(*travel) + " mm travel ($" +
+                                 std::to_string(130 + a) + "); check the machine profile and the work zero");
+    }
+    if (const auto soft = setting(20); !soft)
+        c.warnings.push_back("the controller did not report soft limits ($20)");
+    else if (*soft == 0)
+        c.warnings.push_back("soft limits are off ($20=0): the controller will not stop a move outside its travel; "
+                             "the studio checked the job's extent against $130-$132");
+    const MachineProfile& p = job.profile;
+    auto slower = [&](int n, double assumed, const char* what, const char* unit) {
+        if (const auto v = setting(n); v && *v + 1e-6 < assumed)
+            c.warnings.push_back(std::string(what) + " $" + std::to_string(n) + "=" + formatMm(*v) + " " + unit +
+                                 " is below the " + formatMm(assumed) + " the time estimate assumed: the job takes longer");
+    };
+    slower(110, std::max(p.rapidMmPerMin, p.tattooFeedMmPerMin), "the X max rate", "mm/min");
+    slower(111, std::max(p.rapidMmPerMin, p.tattooFeedMmPerMin), "the Y max rate", "mm/min");
+    slower(112, p.zFeedMmPerMin, "the Z max rate", "mm/min");
+    slower(120, p.xyAccelMmPerS2, "the X acceleration", "mm/s2");
+    slower(121, p.xyAccelMmPerS2, "the Y acceleration", "mm/s2");
+    slower(122, p.zAccelMmPerS2, "the Z acceleration", "mm/s2");
+    return c;
+}
+
 } // namespace skinscreen::grbl

@@ -1,4 +1,5 @@
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/machine/grbl.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/lut/separationlut.h>
 #include <skinscreen/lut/previewpipeline.h>
@@ -291,4 +292,53 @@ TEST(Fabrication, JobFilesRoundTripAndEditedUnsafeJobsAreRefused) {
         pos = e + 1;
     }
     EXPECT_TRUE(checkProgram(lines, MachineProfile{}, nullptr, 0).ok());
+}
+
+// A job file's own profile can never widen the machine profile in use; the controller's travel
+// must hold the job (issue: a job edited to bed_mm [500, 180] with X400 ran to MPos:400).
+TEST(Fabrication, AJobIsCheckedAgainstTheMachineProfileInUseAndTheControllersTravel) {
+    auto job = buildJob(smallMaps(), MachineProfile{}, {1.045, 10, 10}, {});
+    ASSERT_TRUE(job.ok());
+    EXPECT_TRUE(checkJobWithin(*job, MachineProfile{}).ok());
+    // Edited: a wider bed and a move to X400 (what checkProgram with the job's own profile accepts).
+    TattooJob edited = *job;
+    edited.profile.bedWidthMm = 500;
+    edited.inks[0].gcode.insert(edited.inks[0].gcode.begin() + 4, "G0 X400");
+    auto widened = checkJobWithin(edited, MachineProfile{});
+    ASSERT_FALSE(widened.ok());
+    EXPECT_NE(widened.error().message.find("larger bed"), std::string::npos) << widened.error().message;
+    // Same bed, but the move itself leaves the bed in use.
+    TattooJob moved = *job;
+    moved.inks[0].gcode.insert(moved.inks[0].gcode.begin() + 4, "G0 X400");
+    auto outside = checkJobWithin(moved, MachineProfile{});
+    ASSERT_FALSE(outside.ok());
+    EXPECT_NE(outside.error().message.find("against the machine profile in use"), std::string::npos) << outside.error().message;
+    for (auto edit : {+[](MachineProfile& p) { p.liftoff.minMm = 0.2; }, +[](MachineProfile& p) { p.safeHeightMm = 2.0; },
+                      +[](MachineProfile& p) { p.maxZMm = 60; }, +[](MachineProfile& p) { p.maxFeedMmPerMin = 9000; }}) {
+        TattooJob e = *job;
+        edit(e.profile);
+        EXPECT_FALSE(checkJobWithin(e, MachineProfile{}).ok());
+    }
+    // The controller's own travel ($130-$132) and soft limits ($20).
+    const JobExtent ext = jobExtent(*job);
+    ASSERT_FALSE(ext.empty);
+    EXPECT_NEAR(ext.min[0], 10.0, 1e-9);
+    EXPECT_GT(ext.max[2], 4.9); // the safe height
+    grbl::Settings s{{20, 1}, {130, 300}, {131, 180}, {132, 30}, {110, 3000}, {111, 3000}, {112, 120}, {120, 200}, {121, 200}, {122, 50}};
+    auto fine = grbl::checkJobAgainstController(*job, s);
+    EXPECT_TRUE(fine.ok());
+    EXPECT_TRUE(fine.warnings.empty()) << fine.warnings.front();
+    auto far = grbl::checkJobAgainstController(moved, s);
+    ASSERT_FALSE(far.ok());
+    EXPECT_NE(far.refusals.front().find("$130"), std::string::npos) << far.refusals.front();
+    // A work offset that puts the job beyond the travel is caught too.
+    EXPECT_FALSE(grbl::checkJobAgainstController(*job, s, std::array<double, 3>{295, 0, 0}).ok());
+    // Timing-only differences and missing settings are warnings, not refusals.
+    grbl::Settings slow = s;
+    slow[120] = 50;
+    slow[20] = 0;
+    slow.erase(132);
+    auto w = grbl::checkJobAgainstController(*job, slow);
+    EXPECT_TRUE(w.ok());
+    EXPECT_EQ(w.warnings.size(), 3u);
 }

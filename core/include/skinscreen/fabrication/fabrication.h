@@ -76,8 +76,10 @@ Result<MachineGrid> machineGrid(int w, int h, const Placement& placement, const 
 
 /// Liftoff maps of a design through a baked preview LUT (its concentrations, tetrahedral) and the
 /// device's liftoff models. Pixels with alpha < 0.5 get no ink.
+/// `concentrations`, when given, receives per ink the concentration of every pixel (NaN: no ink).
 LiftoffMaps liftoffMapsFromDesign(const Image& gridDesign, const SeparationLut& lut, const Device& device,
-                                  const std::atomic<bool>* cancel = nullptr);
+                                  const std::atomic<bool>* cancel = nullptr,
+                                  std::vector<std::vector<float>>* concentrations = nullptr);
 
 /// Functional-ink mode: one ink at one constant liftoff wherever the mask is dark and opaque
 /// (luminance < 0.5, alpha ≥ 0.5), e.g. conductive traces.

@@ -57,11 +57,26 @@ std::string designHash(const Image& design);
 /// fields as a job's "profile".
 std::string machineProfileToJson(const MachineProfile& profile);
 Result<MachineProfile> parseMachineProfileJson(std::string_view text, std::string_view source);
+/// A machine profile file (at most 1 MB), the error naming the file.
+Result<MachineProfile> loadMachineProfileFile(const std::string& path);
 
 std::string jobToJson(const TattooJob& job);
 Result<TattooJob> parseJobJson(std::string_view text, std::string_view source);
 Status saveJobFile(const std::string& path, const TattooJob& job);
 Result<TattooJob> loadJobFile(const std::string& path);
+
+/// A job file carries its own machine profile, and a file can be edited: this checks the job
+/// against the machine profile in use, so that the job's profile can never widen what `allowed`
+/// permits. Its bed, liftoff limits, Z travel, feeds and safe height must lie within `allowed`'s,
+/// and every ink's G-code passes checkProgram with `allowed`'s limits.
+Status checkJobWithin(const TattooJob& job, const MachineProfile& allowed);
+
+/// Where a job's G-code goes, in work coordinates (mm): the box of every position it commands.
+struct JobExtent {
+    double min[3] = {0, 0, 0}, max[3] = {0, 0, 0};
+    bool empty = true;
+};
+JobExtent jobExtent(const TattooJob& job);
 
 /// All inks as one program with the operator pauses between them, for other senders.
 std::string plainGcode(const TattooJob& job);

@@ -4,6 +4,8 @@
 // and a character-counting streamer that keeps the controller's receive buffer full without ever
 // overflowing it (the scheme of GRBL's own stream.py, Candle and Universal Gcode Sender).
 
+#include <skinscreen/fabrication/job.h>
+
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -132,5 +134,19 @@ private:
 
 /// Settings read with $$.
 using Settings = std::map<int, double>;
+
+/// What the controller's own settings say about a job, before its first line is sent.
+struct ControllerCheck {
+    std::vector<std::string> refusals; ///< the job cannot run on this controller as set up
+    std::vector<std::string> warnings; ///< it can, but the time estimate assumed other values
+    bool ok() const { return refusals.empty(); }
+};
+
+/// The job's extent against the controller's travel ($130–$132; with the work offset `wco` when
+/// known, machine position = work position + WCO, and |machine position| ≤ max travel), soft
+/// limits ($20), and the rates ($110–$112) and accelerations ($120–$122) against the machine
+/// profile the estimate assumed. Settings the controller did not report are warnings.
+ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& settings,
+                                          const std::optional<std::array<double, 3>>& wco = std::nullopt);
 
 } // namespace skinscreen::grbl
