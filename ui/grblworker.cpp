@@ -231,6 +231,7 @@ void GrblWorker::handleLine(const std::string& line) {
             m_configReplies = 0;
             m_settings.clear();
             m_wco.reset();
+            m_tracker.clear();
             writeLine("$$");
             writeLine("$I");
             return;
@@ -249,8 +250,9 @@ void GrblWorker::handleLine(const std::string& line) {
             emit stateChanged(QString::fromStdString(grbl::toString(m_state)) +
                               (r.status.subState >= 0 ? QStringLiteral(":%1").arg(r.status.subState) : QString()));
         }
-        if (r.status.wco) m_wco = r.status.wco;
-        if (r.status.wpos) emit position((*r.status.wpos)[0], (*r.status.wpos)[1], (*r.status.wpos)[2]);
+        const grbl::StatusReport s = m_tracker.complete(r.status);
+        if (s.wco) m_wco = s.wco;
+        if (s.wpos) emit position((*s.wpos)[0], (*s.wpos)[1], (*s.wpos)[2]);
         if (m_pendingJob) {
             auto job = std::move(m_pendingJob);
             m_pendingJob.reset();

@@ -113,6 +113,7 @@ private:
     int m_rxBuffer = 127, m_planner = 15;
     grbl::Settings m_settings;                 // $$ at connect
     std::optional<std::array<double, 3>> m_wco; // the last WCO: reported
+    grbl::StatusTracker m_tracker;
     MachineProfile m_allowed;                  // the machine profile in use
     QString m_version;
     grbl::MachineState m_state = grbl::MachineState::Disconnected;

@@ -35,13 +35,26 @@ std::array<double, 3> GrblEmulator::workPosition() const {
 }
 
 std::string GrblEmulator::statusReport() const {
-    char buf[200];
+    char buf[256];
     std::string st = grbl::toString(m_state);
     if (m_state == MachineState::Hold) st += ":" + std::to_string(m_holdSub);
-    std::snprintf(buf, sizeof buf, "<%s|MPos:%.3f,%.3f,%.3f|Bf:%d,%d|FS:%.0f,%d|WCO:%.3f,%.3f,%.3f>", st.c_str(), m_pos[0],
-                  m_pos[1], m_pos[2], m_o.plannerBlocks - int(m_planner.size()), m_o.rxBufferBytes - int(m_rx.size()),
-                  m_planner.empty() ? 0.0 : m_planner.front().feed, m_gun ? 600 : 0, m_o.wco[0], m_o.wco[1], m_o.wco[2]);
-    return buf;
+    std::string out = "<" + st;
+    const std::array<double, 3> p = (m_o.statusMask & 1) ? m_pos : workPosition();
+    std::snprintf(buf, sizeof buf, "|%s:%.3f,%.3f,%.3f", (m_o.statusMask & 1) ? "MPos" : "WPos", p[0], p[1], p[2]);
+    out += buf;
+    if (m_o.statusMask & 2) {
+        std::snprintf(buf, sizeof buf, "|Bf:%d,%d", m_o.plannerBlocks - int(m_planner.size()), m_o.rxBufferBytes - int(m_rx.size()));
+        out += buf;
+    }
+    std::snprintf(buf, sizeof buf, "|FS:%.0f,%d", m_planner.empty() ? 0.0 : m_planner.front().feed, m_gun ? 600 : 0);
+    out += buf;
+    // Like GRBL, WCO: and Ov: only every so many reports (and in the first one).
+    if (m_reportCount++ % std::max(1, m_o.wcoEvery) == 0) {
+        std::snprintf(buf, sizeof buf, "|WCO:%.3f,%.3f,%.3f", m_o.wco[0], m_o.wco[1], m_o.wco[2]);
+        out += buf;
+        if (m_o.wcoEvery > 1) out += "|Ov:100,100,100";
+    }
+    return out + ">";
 }
 
 void GrblEmulator::realtime(char c) {
@@ -87,6 +100,7 @@ void GrblEmulator::recordPartial() {
 
 void GrblEmulator::resetController(bool spontaneous) {
     m_silent = false; // a hung controller comes back after a reset
+    m_frozenRun = false;
     const bool moving = !m_planner.empty() && m_state != MachineState::Hold;
     recordPartial();
     m_planner.clear();
@@ -154,7 +168,7 @@ bool GrblEmulator::processLine(const std::string& line) {
             m_target = m_pos;
             m_state = MachineState::Idle;
         } else if (u == "$$") {
-            say("$10=1");
+            say("$10=" + std::to_string(m_o.statusMask));
             say("$20=" + std::string(m_o.softLimits ? "1" : "0"));
             say("$30=1000");
             say("$110=3000.000");
@@ -222,6 +236,7 @@ bool GrblEmulator::processLine(const std::string& line) {
             return false;
         case Fault::Kind::ResetAt: resetController(true); return false;
         case Fault::Kind::SilenceAt: m_silent = true; return false;
+        case Fault::Kind::FreezeAt: m_frozenRun = true; break; // the line is taken; nothing moves again
         case Fault::Kind::GarbageAt: {
             std::string junk;
             for (int i = 0; i < 24; ++i) junk += char(m_rng() % 256);
@@ -290,6 +305,7 @@ void GrblEmulator::tick(double dt) {
         }
         return;
     }
+    if (m_frozenRun) return; // says Run, moves nothing
     if (m_state == MachineState::Hold && m_holdSub == 1) {
         m_holdTimer -= dt;
         if (m_holdTimer <= 0) {

@@ -30,9 +30,16 @@ public:
         double resetOnOpenS = 0;    ///< > 0: the board resets when the port opens (Arduino DTR):
                                     ///< input is discarded for this long, then the banner
         bool alarmLocked = false;   ///< starts (and comes back from a reset) locked in Alarm
+        /// $10 as GRBL 1.1 reads it: bit 0 MPos (else WPos), bit 1 the buffer state (Bf:).
+        /// The polite default reports everything; GRBL's own default is 1 (MPos, no Bf:).
+        int statusMask = 3;
+        /// WCO: and Ov: every this many reports (GRBL: 10-30; 1 = every report, the polite default).
+        int wcoEvery = 1;
     };
     struct Fault {
-        enum class Kind { None, ErrorAt, AlarmAt, ResetAt, GarbageAt, SilenceAt } kind = Kind::None;
+        // FreezeAt: the planner stops moving but the controller still answers, reporting Run (a
+        // stepper driver fault, a stalled motor) — frozen until a reset.
+        enum class Kind { None, ErrorAt, AlarmAt, ResetAt, GarbageAt, SilenceAt, FreezeAt } kind = Kind::None;
         long line = 0; ///< 1-based count of G-code lines processed
         int code = 0;
     };
@@ -60,6 +67,7 @@ public:
     bool busy() const { return !m_planner.empty() || m_dwell > 0; }
     long linesProcessed() const { return m_lines; }
     bool silent() const { return m_silent; }
+    bool frozen() const { return m_frozenRun; }
     std::array<double, 3> workPosition() const;
     bool gunOn() const { return m_gun; }
     /// A complete line waits in the receive buffer (the sender is ahead of the planner).
@@ -97,6 +105,8 @@ private:
     double m_dwell = 0;
     bool m_opened = false;      // the first byte came (resetOnOpenS)
     double m_rebooting = 0;     // seconds left of a reset on open, input discarded
+    mutable int m_reportCount = 0;
+    bool m_frozenRun = false;   // FreezeAt: reports Run, moves nothing
     bool m_dwellOkPending = false;
     long m_lines = 0;
     Fault m_fault;

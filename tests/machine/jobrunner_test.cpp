@@ -37,6 +37,8 @@ TattooJob makeJob(int w, int h, int inks, unsigned seed, double density = 0.8, d
 }
 
 struct Bench {
+    Bench() = default;
+    explicit Bench(GrblEmulator::Options o) : emu(o) {}
     GrblEmulator emu;
     LineSplitter split;
     double t = 0, lastPoll = -1, lastReply = 0;
@@ -197,11 +199,18 @@ TEST(GrblStreaming, EveryFaultStopsSafelyAndTheResumeFinishesWithoutRepeating) {
         {"no reply (timeout)", {K::SilenceAt, 900, 0}},
         {"port vanished", {}, true},
     };
+    // As the polite emulator reports, and as GRBL 1.1h does by default ($10=1: MPos, no Bf:,
+    // WCO: only every 10th report, with a work offset that matters).
+    GrblEmulator::Options strict;
+    strict.statusMask = 1;
+    strict.wcoEvery = 10;
+    strict.wco = {12.5, -7.25, 1.5};
+    for (bool firmwareLike : {false, true})
     for (long at : {900L, 1377L, 2950L}) // while plunging, mid-row, and in the second ink
     for (FaultCase fc : cases) {
         fc.fault.line = at;
-        SCOPED_TRACE(std::string(fc.name) + " at line " + std::to_string(at));
-        Bench b;
+        SCOPED_TRACE(std::string(fc.name) + " at line " + std::to_string(at) + (firmwareLike ? ", $10=1" : ", polite"));
+        Bench b = firmwareLike ? Bench(strict) : Bench();
         b.emu.inject(fc.fault);
         JobRunner r(job);
         r.continueWithInk();
@@ -263,5 +272,37 @@ TEST(GrblStreaming, EveryFaultStopsSafelyAndTheResumeFinishesWithoutRepeating) {
         if (cp.positionExact) {
             EXPECT_NEAR(got.unionLength(), ref.unionLength(), 1e-3) << "an exact stop resumes exactly";
         }
+    }
+}
+
+// A controller that keeps answering, reports Run, and moves nothing (a stalled motor): stopped
+// within 5 s, safely, and resumable without repeating a tattooing move.
+TEST(GrblStreaming, AFrozenControllerIsStoppedWithinFiveSeconds) {
+    const TattooJob job = makeJob(40, 30, 2, 9, 0.7);
+    for (bool firmwareLike : {false, true}) {
+        GrblEmulator::Options o;
+        if (firmwareLike) {
+            o.statusMask = 1;
+            o.wcoEvery = 10;
+        }
+        Bench b(o);
+        b.emu.inject({GrblEmulator::Fault::Kind::FreezeAt, 300, 0}); // mid-row of the first ink
+        JobRunner r(job);
+        r.continueWithInk();
+        double frozeAt = -1;
+        while (r.phase() != JobRunner::Phase::Faulted) {
+            ASSERT_NE(r.phase(), JobRunner::Phase::Finished) << "the freeze was never noticed";
+            if (r.phase() == JobRunner::Phase::WaitingForInk) r.continueWithInk();
+            if (frozeAt < 0 && b.emu.frozen()) frozeAt = b.t;
+            b.step(r);
+            ASSERT_LT(b.t, 600.0) << "phase " << int(r.phase()) << " state " << grbl::toString(b.emu.state()) << " frozen " << b.emu.frozen()
+                                  << " lines " << b.emu.linesProcessed() << " depth " << b.emu.plannerDepth() << " busy " << b.emu.busy()
+                                  << " pos " << b.emu.workPosition()[0] << "," << b.emu.workPosition()[1] << "," << b.emu.workPosition()[2];
+        }
+        ASSERT_GE(frozeAt, 0.0);
+        EXPECT_LT(b.t - frozeAt, 5.0) << (firmwareLike ? "$10=1" : "polite");
+        EXPECT_NE(r.faultReason().find("has not moved"), std::string::npos) << r.faultReason();
+        b.stop(r);
+        EXPECT_FALSE(b.emu.gunOn());
     }
 }

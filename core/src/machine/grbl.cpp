@@ -332,6 +332,18 @@ void Streamer::clear() {
     m_eepromPending = false;
 }
 
+StatusReport StatusTracker::complete(StatusReport s) {
+    if (s.wco) m_wco = s.wco;
+    else s.wco = m_wco;
+    if (s.overrides) m_overrides = s.overrides;
+    else s.overrides = m_overrides;
+    if (s.mpos && s.wco && !s.wpos)
+        s.wpos = std::array<double, 3>{(*s.mpos)[0] - (*s.wco)[0], (*s.mpos)[1] - (*s.wco)[1], (*s.mpos)[2] - (*s.wco)[2]};
+    if (s.wpos && s.wco && !s.mpos)
+        s.mpos = std::array<double, 3>{(*s.wpos)[0] + (*s.wco)[0], (*s.wpos)[1] + (*s.wco)[1], (*s.wpos)[2] + (*s.wco)[2]};
+    return s;
+}
+
 ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& settings,
                                           const std::optional<std::array<double, 3>>& wco) {
     ControllerCheck c;

@@ -1,5 +1,7 @@
 #include <skinscreen/machine/jobrunner.h>
 
+#include <skinscreen/common/numbers.h>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -9,6 +11,9 @@
 
 namespace skinscreen::grbl {
 namespace {
+
+// In Run, no change of position for this long (plus the job's spin-up dwell) is a stall.
+constexpr double kStallSeconds = 3.0;
 
 bool skipped(const std::string& line) {
     // Comment-only lines need no round trip, and the studio replaces the job's M0 ink pauses with
@@ -363,10 +368,13 @@ void JobRunner::onReply(const Reply& r) {
         m_awaitPostResetStatus = !m_positionLost;
         return;
     case Reply::Kind::Status: {
+        // With GRBL's default $10=1 a report has MPos and only every 10-30th one the WCO: the
+        // tracker completes each with the last offset, so every report gives a work position.
+        const StatusReport s = m_tracker.complete(r.status);
         if (m_frozen) {
-            if (m_awaitPostResetStatus && r.status.wpos &&
-                (r.status.state == MachineState::Idle || r.status.state == MachineState::Alarm)) {
-                m_position = r.status.wpos;
+            if (m_awaitPostResetStatus && s.wpos &&
+                (s.state == MachineState::Idle || s.state == MachineState::Alarm)) {
+                m_position = s.wpos;
                 m_positionExact = true;
                 m_assumeAcked = false; // we know where it stopped, whatever it ran meanwhile
                 m_statusTime = m_faultTime = m_now;
@@ -374,14 +382,31 @@ void JobRunner::onReply(const Reply& r) {
             m_awaitPostResetStatus = false;
             return;
         }
-        const StatusReport& s = r.status;
         m_lastStatus = s;
-        m_statusTime = m_now;
-        if (s.wpos) m_position = s.wpos;
+        // The position's age is that of the report it came from: a report without one (no WCO
+        // known yet) does not make an old position new.
+        if (s.wpos) {
+            m_position = s.wpos;
+            m_statusTime = m_now;
+        }
         // Motion has stopped (idle, hold complete, or an alarm, which halts it): the position is
         // where the needle is.
         m_positionExact = s.wpos && (s.state == MachineState::Idle || s.state == MachineState::Alarm ||
                                      (s.state == MachineState::Hold && s.subState == 0));
+        if (s.wpos) {
+            const bool moved = !m_lastMovePosition || s.state != MachineState::Run ||
+                               std::abs((*s.wpos)[0] - (*m_lastMovePosition)[0]) + std::abs((*s.wpos)[1] - (*m_lastMovePosition)[1]) +
+                                       std::abs((*s.wpos)[2] - (*m_lastMovePosition)[2]) > 1e-4;
+            if (moved) {
+                m_lastMovePosition = s.wpos;
+                m_lastMoveTime = m_now;
+            } else if ((m_phase == Phase::Streaming || m_phase == Phase::Finishing) &&
+                       m_now - m_lastMoveTime > kStallSeconds + m_job.profile.gunSpinUpS) {
+                fault("the controller reports Run but the needle has not moved for " + formatFixed(m_now - m_lastMoveTime, 1) +
+                      " s (a stalled motor or driver?)");
+                return;
+            }
+        }
         if (s.state == MachineState::Alarm && m_phase != Phase::Faulted && m_phase != Phase::Finished) {
             fault("the controller is in alarm");
             return;

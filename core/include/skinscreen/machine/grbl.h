@@ -51,6 +51,21 @@ struct StatusReport {
     std::string accessories;                  ///< A:
 };
 
+/// GRBL sends the work offset (WCO:) and the overrides (Ov:) only every 10-30 reports, and
+/// either MPos or WPos as $10 says: this keeps the last of each and completes every report with
+/// them, so that each report gives a work position (`wpos`) once an offset is known.
+class StatusTracker {
+public:
+    StatusReport complete(StatusReport report);
+    const std::optional<std::array<double, 3>>& wco() const { return m_wco; }
+    const std::optional<std::array<int, 3>>& overrides() const { return m_overrides; }
+    void clear() { m_wco.reset(), m_overrides.reset(); }
+
+private:
+    std::optional<std::array<double, 3>> m_wco;
+    std::optional<std::array<int, 3>> m_overrides;
+};
+
 /// What one line from the controller is.
 struct Reply {
     enum class Kind { Ok, Error, Alarm, Status, Message, Probe, ParserState, Setting, BuildOption, Version,

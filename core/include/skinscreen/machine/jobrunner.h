@@ -112,6 +112,11 @@ private:
     bool m_frozen = false; // after a reset: the checkpoint no longer changes
     bool m_positionLost = false, m_awaitPostResetStatus = false;
     std::optional<StatusReport> m_lastStatus;
+    StatusTracker m_tracker;
+    // Stall detection: in Run the position must change within this long (a dwell in the job
+    // adds its own length), or the controller is stuck though it still answers.
+    std::optional<std::array<double, 3>> m_lastMovePosition;
+    double m_lastMoveTime = 0;
     double m_now = 0, m_statusTime = 0, m_faultTime = 0;
     std::string m_reason;
     std::size_t m_doneBefore = 0;
