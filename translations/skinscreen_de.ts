@@ -914,6 +914,10 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>Note: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MachinePanel</name>
@@ -1078,6 +1082,30 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>Job not started</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Active inputs: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#c62828&apos;&gt;This job will not run:&lt;/b&gt; %1&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Controller: not connected; its settings are checked when the job starts.&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Controller: its travel, rates and accelerations ($$) fit the job.&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Controller notes (timing): %1&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The job was not started: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

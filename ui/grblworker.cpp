@@ -250,9 +250,23 @@ void GrblWorker::handleLine(const std::string& line) {
             emit stateChanged(QString::fromStdString(grbl::toString(m_state)) +
                               (r.status.subState >= 0 ? QStringLiteral(":%1").arg(r.status.subState) : QString()));
         }
-        const grbl::StatusReport s = m_tracker.complete(r.status);
-        if (s.wco) m_wco = s.wco;
+        const grbl::StatusReport s = m_tracker.complete(r.status, m_clock.elapsed() / 1000.0);
+        if (s.wco && s.wco != m_wco) {
+            m_wco = s.wco;
+            emit workOffset((*s.wco)[0], (*s.wco)[1], (*s.wco)[2]);
+        }
         if (s.wpos) emit position((*s.wpos)[0], (*s.wpos)[1], (*s.wpos)[2]);
+        if (s.pins != m_pins) { // GRBL omits Pn: when no pin is active: absent means released
+            m_pins = s.pins;
+            emit pinsChanged(QString::fromStdString(grbl::pinsText(m_pins)));
+        }
+        if (const auto interval = m_tracker.reportIntervalS();
+            interval && !m_intervalSaid && *interval > 2.5 * m_options.statusIntervalMs / 1000.0) {
+            m_intervalSaid = true;
+            emit message(tr("The controller reports its status every %1 s, not every %2 s as asked; positions and stall "
+                            "detection allow for it.")
+                             .arg(*interval, 0, 'f', 2).arg(m_options.statusIntervalMs / 1000.0, 0, 'f', 2));
+        }
         if (m_pendingJob) {
             auto job = std::move(m_pendingJob);
             m_pendingJob.reset();
@@ -275,6 +289,11 @@ void GrblWorker::handleLine(const std::string& line) {
     if (m_link == Link::Configuring && (r.kind == Reply::Kind::Ok || r.kind == Reply::Kind::Error)) {
         if (++m_configReplies == 2) {
             m_link = Link::Ready;
+            m_intervalSaid = false;
+            m_pins.clear();
+            QMap<int, double> settings;
+            for (auto [n, v] : m_settings) settings.insert(n, v);
+            emit controllerSettings(settings);
             m_poll->start(m_options.statusIntervalMs);
             m_state = MachineState::Unknown;
             write(QByteArray(1, grbl::rt::kStatus), false);

@@ -12,6 +12,7 @@
 
 #include <QElapsedTimer>
 #include <QFile>
+#include <QMap>
 #include <QObject>
 #include <QString>
 #include <QThread>
@@ -75,6 +76,12 @@ signals:
     void jobRefused(const QString& reason);
     void message(const QString& text);
     void logLine(const QString& line);
+    /// The controller's $$ settings, read at connect (for the pre-flight's controller check).
+    void controllerSettings(const QMap<int, double>& settings);
+    /// The work offset (WCO:) when it changes.
+    void workOffset(double x, double y, double z);
+    /// The active input pins for the operator ("X limit, door"), empty when none; on change.
+    void pinsChanged(const QString& pins);
 
 private:
     void onReadyRead();
@@ -113,6 +120,8 @@ private:
     int m_rxBuffer = 127, m_planner = 15;
     grbl::Settings m_settings;                 // $$ at connect
     std::optional<std::array<double, 3>> m_wco; // the last WCO: reported
+    std::string m_pins;                         // the last Pn: ("" none)
+    bool m_intervalSaid = false;                // a slow report interval is said once a connection
     grbl::StatusTracker m_tracker;
     MachineProfile m_allowed;                  // the machine profile in use
     QString m_version;

@@ -46,6 +46,10 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     m_state->setFont(big);
     v->addWidget(m_state);
     v->addWidget(m_position);
+    m_pins = new QLabel(this);
+    m_pins->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
+    m_pins->setVisible(false);
+    v->addWidget(m_pins);
 
     // Jog pad: a jog runs while its button is held and is cancelled on release.
     auto* pad = new QGridLayout;
@@ -142,8 +146,23 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_connect->setText(tr("Disconnect"));
         m_log->appendPlainText(tr("Connected: GRBL %1, %2-byte receive buffer.").arg(version).arg(rx));
     });
+    connect(w, &GrblWorker::controllerSettings, this, [this](const QMap<int, double>& s) {
+        m_controller.clear();
+        for (auto it = s.begin(); it != s.end(); ++it) m_controller[it.key()] = it.value();
+    });
+    connect(w, &GrblWorker::workOffset, this, [this](double x, double y, double z) { m_wco = std::array<double, 3>{x, y, z}; });
+    connect(w, &GrblWorker::pinsChanged, this, [this](const QString& pins) {
+        m_pinsText = pins;
+        m_pins->setText(tr("Active inputs: %1").arg(pins));
+        m_pins->setVisible(!pins.isEmpty());
+        if (!pins.isEmpty()) m_log->appendPlainText(tr("Active inputs: %1").arg(pins));
+    });
     connect(w, &GrblWorker::disconnected, this, [this](const QString& why) {
         m_connected = false;
+        m_controller.clear();
+        m_wco.reset();
+        m_pinsText.clear();
+        m_pins->setVisible(false);
         m_connect->setText(tr("Connect"));
         m_state->setText(tr("Disconnected"));
         m_log->appendPlainText(why);
@@ -248,12 +267,34 @@ bool MachinePanel::loadJob(const QString& path, QString* error) {
     return true;
 }
 
+MachinePanel::ControllerReview MachinePanel::reviewJob() const {
+    ControllerReview r;
+    if (!m_job) return r;
+    if (Status s = checkJobWithin(*m_job, m_profile); !s) r.refusals << QString::fromStdString(s.error().message);
+    if (!m_connected || m_controller.empty()) return r;
+    r.checked = true;
+    const grbl::ControllerCheck c = grbl::checkJobAgainstController(*m_job, m_controller, m_wco);
+    for (const std::string& s : c.refusals) r.refusals << QString::fromStdString(s);
+    for (const std::string& s : c.warnings) r.warnings << QString::fromStdString(s);
+    return r;
+}
+
 QString MachinePanel::preflightText() const {
     if (!m_job) return QString();
     const TattooJob& j = *m_job;
     QStringList inks;
     for (const JobInk& i : j.inks) inks << QStringLiteral("%1 (%2)").arg(QString::fromStdString(i.name), formatDuration(i.estimatedSeconds));
-    return tr("<b>Pre-flight</b><br>Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)<br>"
+    const ControllerReview review = reviewJob();
+    QString controller;
+    if (!review.refusals.isEmpty())
+        controller = tr("<b style='color:#c62828'>This job will not run:</b> %1<br>").arg(review.refusals.join(QStringLiteral("; ")).toHtmlEscaped());
+    if (!review.checked)
+        controller += tr("Controller: not connected; its settings are checked when the job starts.<br>");
+    else if (review.warnings.isEmpty())
+        controller += tr("Controller: its travel, rates and accelerations ($$) fit the job.<br>");
+    else
+        controller += tr("Controller notes (timing): %1<br>").arg(review.warnings.join(QStringLiteral("; ")).toHtmlEscaped());
+    return controller + tr("<b>Pre-flight</b><br>Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)<br>"
               "Ink order: %7<br>Estimated machine time: %8 (plus applying and cleaning each ink)<br>"
               "Surface: %9<br>Liftoff %10–%11 mm, safe height %12 mm, speed %13 mm/s<br><br>"
               "Is work zero set on the skin surface, the skin fixed, and the first ink applied?")
@@ -274,6 +315,13 @@ void MachinePanel::tattoo(bool confirm) {
     }
     if (!m_connected) {
         QMessageBox::information(this, tr("Tattoo"), tr("Connect to the machine first."));
+        return;
+    }
+    if (const ControllerReview review = reviewJob(); !review.refusals.isEmpty()) {
+        const QString reason = tr("The job was not started: %1").arg(review.refusals.join(QStringLiteral("; ")));
+        m_log->appendPlainText(reason);
+        emit stopped(reason);
+        if (confirm) QMessageBox::warning(this, tr("Job not started"), reason);
         return;
     }
     if (confirm && QMessageBox::question(this, tr("Tattoo"), preflightText(), QMessageBox::Yes | QMessageBox::Cancel,
@@ -319,6 +367,7 @@ void MachinePanel::onWaitingForInk(int ink, const QString& name, const QString& 
 }
 
 void MachinePanel::setMachineProfile(const MachineProfile& profile) {
+    m_profile = profile;
     m_connection->call([w = m_connection->worker(), profile] { w->setMachineProfile(profile); });
 }
 

@@ -33,8 +33,17 @@ public:
     /// The machine profile in use: jobs are checked against it before their first line.
     void setMachineProfile(const MachineProfile& profile);
     bool loadJob(const QString& path, QString* error = nullptr);
-    /// The pre-flight summary shown before Tattoo.
+    /// The pre-flight summary shown before Tattoo, with the controller check.
     QString preflightText() const;
+    /// The job against the machine profile in use and the connected controller's settings
+    /// ($130-$132 and $20 refuse; rates, accelerations, $11 and $100-$102 only warn).
+    struct ControllerReview {
+        QStringList refusals, warnings;
+        bool checked = false; ///< the controller's settings were known
+    };
+    ControllerReview reviewJob() const;
+    /// The active input pins as last reported ("" for none).
+    QString pinsText() const { return m_pinsText; }
     /// Tattoo: with `confirm`, the pre-flight summary must be accepted first.
     void tattoo(bool confirm = true);
     void resumeFromCheckpoint();
@@ -62,6 +71,11 @@ private:
     void onStopped(const QString& reason, const QString& checkpoint, double gap);
 
     std::unique_ptr<MachineConnection> m_connection;
+    MachineProfile m_profile;                     // the machine profile in use
+    grbl::Settings m_controller;                  // $$ of the connected controller
+    std::optional<std::array<double, 3>> m_wco;   // its work offset
+    QString m_pinsText;
+    QLabel* m_pins = nullptr;
     std::shared_ptr<const TattooJob> m_job;
     QString m_jobPath, m_checkpointPath;
     bool m_running = false, m_connected = false, m_autoContinue = false;

@@ -51,7 +51,21 @@ QByteArray fileBytes(const QString& path) {
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
+// The machine commands run against the polite emulator and one as strict as GRBL 1.1h.
+class CliSend : public ::testing::TestWithParam<bool> {
+protected:
+    static skinscreen::testing::GrblEmulator::Options board(skinscreen::testing::GrblEmulator::Options base = {}) {
+        if (!GetParam()) return base;
+        auto o = skinscreen::testing::GrblEmulator::Options::firmwareLike();
+        o.maxTravelMm = base.maxTravelMm;
+        return o;
+    }
+};
+
 } // namespace
+
+INSTANTIATE_TEST_SUITE_P(Emulator, CliSend, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "FirmwareLike" : "Polite"; });
 
 TEST(Cli, HelpListsEveryCommand) {
     const CliRun r = cli({QStringLiteral("--help")});
@@ -293,9 +307,9 @@ TEST(Cli, GcodeWritesAJobPlainGcodeAndAPreview) {
     EXPECT_FALSE(QFile::exists(big));
 }
 
-TEST(Cli, SendStreamsAJobStopsOnCtrlCAndResumes) {
+TEST_P(CliSend, StreamsAJobStopsOnCtrlCAndResumes) {
     using skinscreen::testing::GrblEmulator;
-    skinscreen::testing::PtyGrbl pty(100.0);
+    skinscreen::testing::PtyGrbl pty(100.0, board());
     ASSERT_TRUE(pty.ok());
     QTemporaryDir dir;
     const QString job = dir.filePath(QStringLiteral("fish.job.json"));
@@ -490,7 +504,7 @@ TEST(Cli, CalibrateRefusesARampsFileOfAnotherTarget) {
 
 // An edited job whose bed is wider than the machine profile's, or whose moves exceed the
 // controller's $130, is refused before anything is sent.
-TEST(Cli, SendRefusesEditedJobsBeforeAnythingIsSent) {
+TEST_P(CliSend, RefusesEditedJobsBeforeAnythingIsSent) {
     using skinscreen::testing::GrblEmulator;
     QTemporaryDir dir;
     const QString job = dir.filePath(QStringLiteral("fish.job.json"));
@@ -506,7 +520,7 @@ TEST(Cli, SendRefusesEditedJobsBeforeAnythingIsSent) {
     const QString widePath = dir.filePath(QStringLiteral("wide.job.json"));
     ASSERT_TRUE(saveJobFile(widePath.toStdString(), wide).ok());
     {
-        skinscreen::testing::PtyGrbl pty(100.0);
+        skinscreen::testing::PtyGrbl pty(100.0, board());
         ASSERT_TRUE(pty.ok());
         const CliRun r = cli({QStringLiteral("send"), widePath, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
                               QStringLiteral("--yes")});
@@ -522,7 +536,7 @@ TEST(Cli, SendRefusesEditedJobsBeforeAnythingIsSent) {
     ASSERT_TRUE(writeFileAtomically(bigProfile.toStdString(), machineProfileToJson(big)).ok());
     GrblEmulator::Options o;
     o.maxTravelMm = {300, 180, 30};
-    skinscreen::testing::PtyGrbl pty(100.0, o);
+    skinscreen::testing::PtyGrbl pty(100.0, board(o));
     ASSERT_TRUE(pty.ok());
     const CliRun r = cli({QStringLiteral("send"), widePath, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
                           QStringLiteral("--yes"), QStringLiteral("--profile"), bigProfile});
@@ -534,9 +548,9 @@ TEST(Cli, SendRefusesEditedJobsBeforeAnythingIsSent) {
 
 // The job log is written through line by line: a studio killed mid-job leaves a log holding every
 // line it sent.
-TEST(Cli, TheJobLogOfAKilledSendHoldsEveryLineSent) {
+TEST_P(CliSend, TheJobLogOfAKilledSendHoldsEveryLineSent) {
     using skinscreen::testing::GrblEmulator;
-    skinscreen::testing::PtyGrbl pty(50.0);
+    skinscreen::testing::PtyGrbl pty(50.0, board());
     ASSERT_TRUE(pty.ok());
     QTemporaryDir dir;
     const QString job = dir.filePath(QStringLiteral("fish.job.json"));

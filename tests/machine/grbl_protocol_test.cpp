@@ -111,3 +111,24 @@ TEST(GrblProtocol, CharacterCountingNeverOverfillsAndEepromWritesGoAlone) {
     EXPECT_FALSE(writesEeprom("G1 X10 F300"));
     EXPECT_FALSE(writesEeprom("$J=G91 X1 F100"));
 }
+
+// GRBL 1.1h sends WCO:/Ov: every 10-30 reports (kept) and Pn: only while a pin is active (absent
+// means released, never "as before"); the tracker also measures the interval the firmware keeps.
+TEST(GrblProtocol, TheTrackerKeepsOffsetsNotPinsAndMeasuresTheReportInterval) {
+    StatusTracker t;
+    auto s = t.complete(parseReply("<Idle|MPos:11.000,12.000,3.500|FS:0,0|WCO:1.000,2.000,0.500|Pn:XD>").status, 0.0);
+    EXPECT_EQ(s.pins, "XD");
+    EXPECT_EQ(pinsText(s.pins), "X limit, door");
+    s = t.complete(parseReply("<Idle|MPos:11.000,12.000,3.500|FS:0,0>").status, 0.5);
+    EXPECT_TRUE(s.pins.empty()) << "an absent Pn: is no pin active";
+    ASSERT_TRUE(s.wpos) << "the kept offset completes an MPos-only report";
+    EXPECT_DOUBLE_EQ((*s.wpos)[1], 10.0);
+    EXPECT_FALSE(t.reportIntervalS()) << "two reports are not enough to know the interval";
+    for (int i = 2; i < 12; ++i) t.complete(parseReply("<Run|MPos:0,0,0|FS:0,0>").status, 0.5 * i + (i % 2 ? 0.05 : 0.0));
+    ASSERT_TRUE(t.reportIntervalS());
+    EXPECT_NEAR(*t.reportIntervalS(), 0.5, 0.06) << "the median interval, robust to jitter";
+    t.complete(parseReply("<Run|MPos:0,0,0>").status, 1000.0); // one long gap does not move the median
+    EXPECT_NEAR(*t.reportIntervalS(), 0.5, 0.06);
+    EXPECT_EQ(pinsText("PHRS"), "probe, hold button, reset button, cycle-start button");
+    EXPECT_EQ(pinsText(""), "");
+}

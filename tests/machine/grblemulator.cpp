@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace skinscreen::testing {
 
@@ -48,6 +49,7 @@ std::string GrblEmulator::statusReport() const {
     }
     std::snprintf(buf, sizeof buf, "|FS:%.0f,%d", m_planner.empty() ? 0.0 : m_planner.front().feed, m_gun ? 600 : 0);
     out += buf;
+    if (!m_o.pins.empty()) out += "|Pn:" + m_o.pins;
     // Like GRBL, WCO: and Ov: only every so many reports (and in the first one).
     if (m_reportCount++ % std::max(1, m_o.wcoEvery) == 0) {
         std::snprintf(buf, sizeof buf, "|WCO:%.3f,%.3f,%.3f", m_o.wco[0], m_o.wco[1], m_o.wco[2]);
@@ -62,7 +64,14 @@ void GrblEmulator::realtime(char c) {
     // serial interrupt); everything else goes unanswered.
     if (m_silent && c != grbl::rt::kSoftReset) return;
     switch (c) {
-    case grbl::rt::kStatus: say(statusReport()); break;
+    case grbl::rt::kStatus:
+        if (m_sinceReport >= m_o.reportEveryS) {
+            say(statusReport());
+            m_sinceReport = 0;
+        } else {
+            m_reportPending = true;
+        }
+        break;
     case grbl::rt::kFeedHold:
         if (m_state == MachineState::Run || m_state == MachineState::Jog) {
             m_state = MachineState::Hold;
@@ -112,6 +121,7 @@ void GrblEmulator::resetController(bool spontaneous) {
     m_feed = 0;
     m_motion = 0;
     m_holdSub = -1;
+    m_reportPending = false;
     if (moving) say("ALARM:3");
     say("");
     say("Grbl 1.1h ['$' for help]");
@@ -168,16 +178,13 @@ bool GrblEmulator::processLine(const std::string& line) {
             m_target = m_pos;
             m_state = MachineState::Idle;
         } else if (u == "$$") {
-            say("$10=" + std::to_string(m_o.statusMask));
-            say("$20=" + std::string(m_o.softLimits ? "1" : "0"));
-            say("$30=1000");
-            say("$110=3000.000");
-            say("$111=3000.000");
-            say("$112=120.000");
-            say("$120=200.000");
-            say("$121=200.000");
-            say("$122=50.000");
-            for (int a = 0; a < 3; ++a) say("$" + std::to_string(130 + a) + "=" + formatFixed(m_o.maxTravelMm[std::size_t(a)], 3));
+            std::map<int, double> s = {{10, m_o.statusMask}, {11, 0.01}, {20, m_o.softLimits ? 1 : 0}, {30, 1000},
+                                       {100, 250}, {101, 250}, {102, 100}, {110, 3000}, {111, 3000}, {112, 120},
+                                       {120, 200}, {121, 200}, {122, 50}};
+            for (int a = 0; a < 3; ++a) s[130 + a] = m_o.maxTravelMm[std::size_t(a)];
+            for (auto [n, v] : m_o.settings) s[n] = v;
+            for (auto [n, v] : s)
+                say("$" + std::to_string(n) + "=" + (n == 10 || n == 20 || n == 30 ? std::to_string(long(v)) : formatFixed(v, 3)));
         } else if (u == "$I") {
             say("[VER:1.1h.20190825:]");
             say("[OPT:V," + std::to_string(m_o.plannerBlocks) + "," + std::to_string(m_o.rxBufferBytes) + "]");
@@ -296,6 +303,12 @@ bool GrblEmulator::processLine(const std::string& line) {
 }
 
 void GrblEmulator::tick(double dt) {
+    m_sinceReport += dt;
+    if (m_reportPending && m_sinceReport >= m_o.reportEveryS && m_rebooting <= 0) {
+        m_reportPending = false;
+        say(statusReport());
+        m_sinceReport = 0;
+    }
     if (m_rebooting > 0) {
         m_rebooting -= dt;
         if (m_rebooting <= 0) {

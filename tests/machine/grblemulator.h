@@ -35,6 +35,28 @@ public:
         int statusMask = 3;
         /// WCO: and Ov: every this many reports (GRBL: 10-30; 1 = every report, the polite default).
         int wcoEvery = 1;
+        /// The shortest interval between status reports: a `?` sooner than this is answered
+        /// when it has passed (one report for several requests), like a board whose main loop or
+        /// USB bridge is slower than the sender polls. 0: at once (the polite default).
+        double reportEveryS = 0;
+        std::string pins; ///< active input pins, reported as Pn: (GRBL leaves Pn: out when none)
+        /// $$ values that differ from the emulator's own (a board set up differently).
+        std::vector<std::pair<int, double>> settings;
+
+        /// Everything a real GRBL 1.1h board does that the polite emulator does not, at once: a
+        /// banner waiting when the port opens and a reset on open (DTR) that discards input,
+        /// $10=1 (MPos, no Bf:), WCO:/Ov: every 10th report with a work offset that matters,
+        /// reports at most every 50 ms.
+        static Options firmwareLike() {
+            Options o;
+            o.bannerQueued = true;
+            o.resetOnOpenS = 1.5;
+            o.statusMask = 1;
+            o.wcoEvery = 10;
+            o.wco = {2.5, -1.25, 0.5};
+            o.reportEveryS = 0.05;
+            return o;
+        }
     };
     struct Fault {
         // FreezeAt: the planner stops moving but the controller still answers, reporting Run (a
@@ -58,6 +80,7 @@ public:
     void inject(Fault f) { m_fault = f; }
     /// Power-on: the banner, as after plugging in.
     void boot();
+    void setPins(std::string pins) { m_o.pins = std::move(pins); }
 
     bool overflowed() const { return m_overflow; }
     int peakRxBytes() const { return m_peakRx; }
@@ -106,6 +129,8 @@ private:
     bool m_opened = false;      // the first byte came (resetOnOpenS)
     double m_rebooting = 0;     // seconds left of a reset on open, input discarded
     mutable int m_reportCount = 0;
+    double m_sinceReport = 1e9;  // simulated seconds since the last status report
+    bool m_reportPending = false;
     bool m_frozenRun = false;   // FreezeAt: reports Run, moves nothing
     bool m_dwellOkPending = false;
     long m_lines = 0;

@@ -41,13 +41,14 @@ struct Bench {
     explicit Bench(GrblEmulator::Options o) : emu(o) {}
     GrblEmulator emu;
     LineSplitter split;
-    double t = 0, lastPoll = -1, lastReply = 0;
+    double t = 0, lastPoll = -1, lastReply = 0, lastStatusAt = -1;
     double starved = 0, streamingTime = 0;
     bool vanished = false;
     std::size_t garbageSeen = 0;
     std::vector<int> pieceInk; // which ink each executed piece belongs to
 
     double dt = 0.005;
+    double replyTimeoutS = 1.0; // the harness's own "no reply" fault
     void step(JobRunner& r) {
         r.setTime(t);
         if (!vanished) {
@@ -69,12 +70,15 @@ struct Bench {
         const std::string out = emu.takeOutput();
         if (vanished) return;
         if (!out.empty()) lastReply = t;
-        for (const std::string& line : split.feed(out)) r.onReply(parseReply(line));
+        for (const std::string& line : split.feed(out)) {
+            if (!line.empty() && line[0] == '<') lastStatusAt = t;
+            r.onReply(parseReply(line));
+        }
         if (split.garbageBytes() > garbageSeen) {
             garbageSeen = split.garbageBytes();
             r.fault("garbage bytes from the controller");
         }
-        if (t - lastReply > 1.0 && r.phase() != JobRunner::Phase::Faulted && r.phase() != JobRunner::Phase::Finished)
+        if (t - lastReply > replyTimeoutS && r.phase() != JobRunner::Phase::Faulted && r.phase() != JobRunner::Phase::Finished)
             r.fault("no reply within 1 s", true);
     }
     template <typename P> bool runUntil(JobRunner& r, P done, double maxSeconds) {
@@ -201,9 +205,9 @@ TEST(GrblStreaming, EveryFaultStopsSafelyAndTheResumeFinishesWithoutRepeating) {
     };
     // As the polite emulator reports, and as GRBL 1.1h does by default ($10=1: MPos, no Bf:,
     // WCO: only every 10th report, with a work offset that matters).
-    GrblEmulator::Options strict;
-    strict.statusMask = 1;
-    strict.wcoEvery = 10;
+    GrblEmulator::Options strict = GrblEmulator::Options::firmwareLike();
+    strict.bannerQueued = false; // no connect here: the runner starts on an open line
+    strict.resetOnOpenS = 0;
     strict.wco = {12.5, -7.25, 1.5};
     for (bool firmwareLike : {false, true})
     for (long at : {900L, 1377L, 2950L}) // while plunging, mid-row, and in the second ink
@@ -282,8 +286,9 @@ TEST(GrblStreaming, AFrozenControllerIsStoppedWithinFiveSeconds) {
     for (bool firmwareLike : {false, true}) {
         GrblEmulator::Options o;
         if (firmwareLike) {
-            o.statusMask = 1;
-            o.wcoEvery = 10;
+            o = GrblEmulator::Options::firmwareLike();
+            o.bannerQueued = false;
+            o.resetOnOpenS = 0;
         }
         Bench b(o);
         b.emu.inject({GrblEmulator::Fault::Kind::FreezeAt, 300, 0}); // mid-row of the first ink
@@ -304,5 +309,84 @@ TEST(GrblStreaming, AFrozenControllerIsStoppedWithinFiveSeconds) {
         EXPECT_NE(r.faultReason().find("has not moved"), std::string::npos) << r.faultReason();
         b.stop(r);
         EXPECT_FALSE(b.emu.gunOn());
+    }
+}
+
+// A board that answers `?` only every 1.5 s ($10=1, sparse WCO:): the runner measures that
+// interval, does not take the long gaps between reports for a stall, and after an emergency stop
+// (a reset in motion, ALARM:3: the position is lost) the checkpoint carries the true age of its
+// last position, calls it inexact, and the resume starts far enough ahead to repeat nothing.
+TEST(GrblStreaming, ASlowReportingBoardGivesOldPositionsThatResumeAsInexact) {
+    const TattooJob job = makeJob(40, 30, 2, 9, 0.7);
+    GrblEmulator::Options o;
+    o.statusMask = 1;
+    o.wcoEvery = 10;
+    o.wco = {12.5, -7.25, 1.5};
+    o.reportEveryS = 1.5;
+    Coverage ref;
+    {
+        Bench b(o);
+        b.replyTimeoutS = 4.0;
+        JobRunner r(job);
+        while (r.phase() != JobRunner::Phase::Finished) {
+            ASSERT_NE(r.phase(), JobRunner::Phase::Faulted) << r.faultReason() << " (a slow board is not a stalled one)";
+            if (r.phase() == JobRunner::Phase::WaitingForInk) r.continueWithInk();
+            b.step(r);
+        }
+        ASSERT_TRUE(r.reportIntervalS());
+        EXPECT_NEAR(*r.reportIntervalS(), 1.5, 0.05);
+        EXPECT_GE(r.stallAllowanceS(), 3.0 + 2 * 1.5);
+        ref = coverageOf(b);
+    }
+    Bench b(o);
+    b.replyTimeoutS = 4.0;
+    JobRunner r(job);
+    r.continueWithInk();
+    while (b.emu.linesProcessed() < 1377) b.step(r); // mid-row
+    // The last report is a second old, and the needle is moving (not in a dwell).
+    while (b.t - b.lastStatusAt < 1.0 || b.emu.state() != MachineState::Run || b.emu.plannerDepth() == 0) b.step(r);
+    b.emu.receive(std::string(1, rt::kSoftReset));  // the emergency stop: reset at once
+    const double resetAt = b.t, reportAt = b.lastStatusAt;
+    b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::Faulted; }, 1.0);
+    ASSERT_EQ(r.phase(), JobRunner::Phase::Faulted);
+    b.emu.receive("$X\nG21 G90\nG0 Z5\n");
+    b.runUntil(r, [&] { return false; }, 3.0);
+    const Checkpoint cp = r.checkpoint();
+    EXPECT_FALSE(cp.positionExact) << "a position reported in motion, before a reset that lost it";
+    EXPECT_GE(cp.positionAgeS, resetAt - reportAt - 0.01) << "the age of the report, not of the last poll";
+    EXPECT_LE(cp.positionAgeS, resetAt - reportAt + 0.05);
+    const auto back = Checkpoint::fromJson(cp.toJson());
+    ASSERT_TRUE(back);
+    EXPECT_NEAR(back->positionAgeS, cp.positionAgeS, 1e-6);
+    const ResumePlan plan = resumePlan(job, *back);
+    EXPECT_GT(plan.possibleGapMm, job.profile.maxFeedMmPerMin / 60.0 * (resetAt - reportAt) - 1e-6)
+        << "ahead by as far as the needle can have gone since the report";
+    JobRunner resumed(job, plan);
+    while (resumed.phase() != JobRunner::Phase::Finished) {
+        ASSERT_NE(resumed.phase(), JobRunner::Phase::Faulted) << resumed.faultReason();
+        if (resumed.phase() == JobRunner::Phase::WaitingForInk) resumed.continueWithInk();
+        b.step(resumed);
+    }
+    const Coverage got = coverageOf(b);
+    EXPECT_LT(got.total - got.unionLength(), 1e-3) << "a tattooing move was repeated";
+    EXPECT_GE(got.unionLength(), ref.unionLength() - plan.possibleGapMm - 1e-3);
+}
+
+// An Idle report says where the needle was then: once job lines have gone out after it, that
+// position is no longer exact.
+TEST(GrblStreaming, AnIdlePositionIsInexactOnceLinesWentOutAfterIt) {
+    const TattooJob job = makeJob(12, 8, 1, 3, 0.9);
+    for (bool sendAfter : {false, true}) {
+        JobRunner r(job);
+        r.setTime(1.0);
+        r.onReply(parseReply("<Idle|WPos:0.000,0.000,5.000|Bf:15,127|FS:0,0>"));
+        r.continueWithInk();
+        if (sendAfter) EXPECT_FALSE(r.pump().empty());
+        r.setTime(1.2);
+        r.fault("stopped by the operator");
+        const Checkpoint cp = r.checkpoint();
+        ASSERT_TRUE(cp.position);
+        EXPECT_EQ(cp.positionExact, !sendAfter) << (sendAfter ? "lines sent after the report" : "nothing sent since");
+        EXPECT_NEAR(cp.positionAgeS, 0.2, 1e-9);
     }
 }

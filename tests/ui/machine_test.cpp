@@ -73,10 +73,31 @@ void autoContinue(MachineConnection& mc) {
     });
 }
 
+// Every machine test runs against the polite emulator and against one as strict as the GRBL 1.1h
+// firmware (banner waiting on open, reset on open, $10=1, sparse WCO:/Ov:, a report interval).
+class Board : public ::testing::TestWithParam<bool> {
+protected:
+    static GrblEmulator::Options options(GrblEmulator::Options base = {}) {
+        if (!GetParam()) return base;
+        GrblEmulator::Options o = GrblEmulator::Options::firmwareLike();
+        o.maxTravelMm = base.maxTravelMm;
+        o.settings = base.settings;
+        o.pins = base.pins;
+        return o;
+    }
+};
+using MachineWorkerOn = Board;
+using MachinePanelOn = Board;
+
 } // namespace
 
-TEST(MachineWorker, ConnectsAndStreamsAJobOverAPseudoTerminal) {
-    PtyGrbl pty(200.0);
+INSTANTIATE_TEST_SUITE_P(Emulator, MachineWorkerOn, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "FirmwareLike" : "Polite"; });
+INSTANTIATE_TEST_SUITE_P(Emulator, MachinePanelOn, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "FirmwareLike" : "Polite"; });
+
+TEST_P(MachineWorkerOn, ConnectsAndStreamsAJobOverAPseudoTerminal) {
+    PtyGrbl pty(200.0, options());
     ASSERT_TRUE(pty.ok());
     MachineConnection mc;
     ASSERT_TRUE(connectTo(mc, pty));
@@ -100,8 +121,8 @@ TEST(MachineWorker, ConnectsAndStreamsAJobOverAPseudoTerminal) {
     EXPECT_TRUE(text.contains("< ok"));
 }
 
-TEST(MachineWorker, AnAlarmStopsSafelyAndTheCheckpointResumesWithoutRepeating) {
-    PtyGrbl pty(100.0);
+TEST_P(MachineWorkerOn, AnAlarmStopsSafelyAndTheCheckpointResumesWithoutRepeating) {
+    PtyGrbl pty(100.0, options());
     ASSERT_TRUE(pty.ok());
     pty.with([](GrblEmulator& e) { e.inject({GrblEmulator::Fault::Kind::AlarmAt, 700, 1}); return 0; });
     MachineConnection mc;
@@ -133,8 +154,8 @@ TEST(MachineWorker, AnAlarmStopsSafelyAndTheCheckpointResumesWithoutRepeating) {
     EXPECT_NEAR(tattooedLength(pty), expected, 1e-3 * expected + 1e-3);
 }
 
-TEST(MachineWorker, AVanishedPortEndsTheJobWithACheckpoint) {
-    PtyGrbl pty(100.0);
+TEST_P(MachineWorkerOn, AVanishedPortEndsTheJobWithACheckpoint) {
+    PtyGrbl pty(100.0, options());
     ASSERT_TRUE(pty.ok());
     MachineConnection mc;
     ASSERT_TRUE(connectTo(mc, pty));
@@ -152,8 +173,8 @@ TEST(MachineWorker, AVanishedPortEndsTheJobWithACheckpoint) {
     EXPECT_GE(gone.count() + (gone.wait(2000) ? 1 : 0), 1);
 }
 
-TEST(MachinePanel, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
-    PtyGrbl pty(200.0);
+TEST_P(MachinePanelOn, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
+    PtyGrbl pty(200.0, options());
     ASSERT_TRUE(pty.ok());
     MachinePanel panel;
     panel.setAutoContinue(true);
@@ -172,13 +193,14 @@ TEST(MachinePanel, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
     // Jogging with the keyboard: the move runs while the key is held and stops on release.
     panel.setFocusPolicy(Qt::StrongFocus);
     panel.setJogSpeed(0.1); // 50 mm would take 2.5 s here: the release comes first
+    const double before = pty.with([](GrblEmulator& e) { return e.workPosition()[0]; });
     QTest::keyPress(&panel, Qt::Key_Right);
     for (int i = 0; i < 100 && pty.with([](GrblEmulator& e) { return e.state(); }) != grbl::MachineState::Jog; ++i) QTest::qWait(10);
     EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.state(); }), grbl::MachineState::Jog);
     QTest::keyRelease(&panel, Qt::Key_Right);
     for (int i = 0; i < 100 && pty.with([](GrblEmulator& e) { return e.state(); }) != grbl::MachineState::Idle; ++i) QTest::qWait(10);
     EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.state(); }), grbl::MachineState::Idle);
-    const double jogged = pty.with([](GrblEmulator& e) { return e.workPosition()[0]; });
+    const double jogged = pty.with([](GrblEmulator& e) { return e.workPosition()[0]; }) - before;
     EXPECT_GT(jogged, 0.0);
     EXPECT_LT(jogged, 50.0); // cancelled before the end of the 50 mm jog
     QSignalSpy finished(&panel, &MachinePanel::finished);
@@ -189,7 +211,7 @@ TEST(MachinePanel, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
     EXPECT_FALSE(panel.stopButtonVisible());
 }
 
-TEST(MachineWorker, AHundredThousandLineJobOverThePtyNeverOverflowsTheBuffer) {
+TEST_P(MachineWorkerOn, AHundredThousandLineJobOverThePtyNeverOverflowsTheBuffer) {
     // The real serial path with the emulated 128-byte buffer; simulated time runs 1000x.
     const LiftoffMaps m = randomMaps(260, 160, 11, 0.9f, {"C", "M"}, {"Cyan", "Magenta"});
     MachineProfile p;
@@ -201,7 +223,7 @@ TEST(MachineWorker, AHundredThousandLineJobOverThePtyNeverOverflowsTheBuffer) {
     std::size_t lines = 0;
     for (const JobInk& i : job->inks) lines += i.gcode.size();
     ASSERT_GE(lines, 100000u);
-    PtyGrbl pty(1000.0);
+    PtyGrbl pty(1000.0, options());
     ASSERT_TRUE(pty.ok());
     MachineConnection mc;
     ASSERT_TRUE(connectTo(mc, pty));
@@ -272,4 +294,63 @@ TEST(MachineWorker, ConnectsToStrictBoardsEveryTime) {
         EXPECT_EQ(ok, c.times) << c.name;
         if (c.options.alarmLocked) EXPECT_GE(lockedSaid, c.times) << "every alarm-locked connect says so";
     }
+}
+
+// The pre-flight holds the controller check: a board whose $110 is slower than the profile's rapid
+// rate is a timing note; one whose X travel ($130) the job leaves is refused before anything is
+// sent. Active input pins (Pn:) are shown while they are active and cleared when released.
+TEST_P(MachinePanelOn, PreflightChecksTheControllersSettingsAndShowsActivePins) {
+    auto job = smallJob();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("p.job.json"));
+    ASSERT_TRUE(saveJobFile(path.toStdString(), *job).ok());
+    {
+        GrblEmulator::Options base;
+        base.settings = {{110, 1500}, {11, 0.002}};
+        base.pins = "XD";
+        PtyGrbl pty(200.0, options(base));
+        ASSERT_TRUE(pty.ok());
+        MachinePanel panel;
+        panel.setAutoContinue(true);
+        EXPECT_TRUE(panel.reviewJob().refusals.isEmpty());
+        ASSERT_TRUE(panel.loadJob(path));
+        EXPECT_TRUE(panel.preflightText().contains(QStringLiteral("not connected"))) << panel.preflightText().toStdString();
+        QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+        panel.connectTo(QString::fromStdString(pty.devicePath()));
+        ASSERT_TRUE(connected.wait(10000));
+        QTest::qWait(100);
+        const MachinePanel::ControllerReview review = panel.reviewJob();
+        EXPECT_TRUE(review.checked);
+        EXPECT_TRUE(review.refusals.isEmpty()) << review.refusals.join(QStringLiteral("; ")).toStdString();
+        const QString pre = panel.preflightText();
+        EXPECT_TRUE(pre.contains(QStringLiteral("Controller notes (timing)"))) << pre.toStdString();
+        EXPECT_TRUE(pre.contains(QStringLiteral("$110=1500"))) << pre.toStdString();
+        EXPECT_TRUE(pre.contains(QStringLiteral("$11=0.002"))) << pre.toStdString();
+        for (int i = 0; i < 100 && panel.pinsText().isEmpty(); ++i) QTest::qWait(10);
+        EXPECT_EQ(panel.pinsText(), QStringLiteral("X limit, door"));
+        pty.with([](GrblEmulator& e) { e.setPins(""); return 0; });
+        for (int i = 0; i < 100 && !panel.pinsText().isEmpty(); ++i) QTest::qWait(10);
+        EXPECT_TRUE(panel.pinsText().isEmpty()) << "released pins are cleared (GRBL leaves Pn: out)";
+    }
+    GrblEmulator::Options narrow;
+    narrow.maxTravelMm = {8, 180, 30}; // the job reaches X 11.3
+    PtyGrbl pty(200.0, options(narrow));
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    ASSERT_TRUE(panel.loadJob(path));
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    QTest::qWait(100);
+    const QString pre = panel.preflightText();
+    EXPECT_TRUE(pre.contains(QStringLiteral("This job will not run"))) << pre.toStdString();
+    EXPECT_TRUE(pre.contains(QStringLiteral("$130"))) << pre.toStdString();
+    QSignalSpy stopped(&panel, &MachinePanel::stopped);
+    panel.tattoo(false);
+    EXPECT_FALSE(panel.isRunning());
+    ASSERT_EQ(stopped.count(), 1);
+    EXPECT_TRUE(stopped.first().at(0).toString().contains(QStringLiteral("$130")));
+    QTest::qWait(100);
+    EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.linesProcessed(); }), 0) << "nothing of the job was sent";
 }

@@ -51,6 +51,8 @@ Status MachineProfile::validate() const {
                             need(finitePositive(rapidMmPerMin) && finitePositive(zFeedMmPerMin) && zFeedMmPerMin <= maxFeedMmPerMin,
                                  "rapid and Z feeds must be positive, Z feed not above the maximum"),
                             need(finitePositive(zAccelMmPerS2) && finitePositive(xyAccelMmPerS2), "accelerations must be positive"),
+                            need(std::isfinite(junctionDeviationMm) && junctionDeviationMm >= 0 && junctionDeviationMm <= 1,
+                                 "junction_deviation_mm must be 0-1 mm"),
                             need(liftoff.minMm > 0 && liftoff.maxMm > liftoff.minMm && liftoff.maxMm < 20,
                                  "liftoff limits must satisfy 0 < min < max < 20 mm"),
                             need(std::isfinite(safeHeightMm) && safeHeightMm > liftoff.maxMm, "safe_height_mm must be above the largest liftoff"),

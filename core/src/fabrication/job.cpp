@@ -107,7 +107,7 @@ json profileJson(const MachineProfile& p) {
             {"line_spacing_mm", p.lineSpacingMm}, {"tattoo_feed_mm_per_min", p.tattooFeedMmPerMin},
             {"max_feed_mm_per_min", p.maxFeedMmPerMin}, {"rapid_mm_per_min", p.rapidMmPerMin},
             {"z_feed_mm_per_min", p.zFeedMmPerMin}, {"z_accel_mm_per_s2", p.zAccelMmPerS2},
-            {"xy_accel_mm_per_s2", p.xyAccelMmPerS2}, {"liftoff_mm", {p.liftoff.minMm, p.liftoff.maxMm}},
+            {"xy_accel_mm_per_s2", p.xyAccelMmPerS2}, {"junction_deviation_mm", p.junctionDeviationMm}, {"liftoff_mm", {p.liftoff.minMm, p.liftoff.maxMm}},
             {"safe_height_mm", p.safeHeightMm}, {"max_z_mm", p.maxZMm}, {"z_step_mm", p.zStepMm},
             {"cartridge_z_offset_mm", offsets}, {"gun_spindle_s", p.gunSpindleS}, {"gun_spin_up_s", p.gunSpinUpS}};
 }
@@ -135,6 +135,7 @@ Result<MachineProfile> profileFromJson(const json& p, const std::string& src) {
         m.zFeedMmPerMin = p.at("z_feed_mm_per_min").get<double>();
         m.zAccelMmPerS2 = p.at("z_accel_mm_per_s2").get<double>();
         m.xyAccelMmPerS2 = p.at("xy_accel_mm_per_s2").get<double>();
+        m.junctionDeviationMm = p.value("junction_deviation_mm", m.junctionDeviationMm); // added later: optional
         m.liftoff = {p.at("liftoff_mm").at(0).get<double>(), p.at("liftoff_mm").at(1).get<double>()};
         m.safeHeightMm = p.at("safe_height_mm").get<double>();
         m.maxZMm = p.at("max_z_mm").get<double>();
@@ -186,6 +187,12 @@ Status checkJobWithin(const TattooJob& job, const MachineProfile& allowed) {
     if (p.maxZMm > allowed.maxZMm + eps) return refuse("has more Z travel (" + formatMm(p.maxZMm) + " mm)");
     if (p.maxFeedMmPerMin > allowed.maxFeedMmPerMin + eps) return refuse("allows a faster feed");
     if (p.safeHeightMm < allowed.safeHeightMm - eps) return refuse("travels lower (safe height " + formatMm(p.safeHeightMm) + " mm)");
+    // A cartridge offset is added to every Z of its ink: one smaller than the machine's own
+    // (a hand edit, a job from another machine) drives that needle deeper than planned.
+    for (const JobInk& ink : job.inks)
+        if (p.cartridgeOffset(ink.id) < allowed.cartridgeOffset(ink.id) - 1e-6)
+            return refuse("has a smaller cartridge offset for ink " + ink.id + " (" + formatMm(p.cartridgeOffset(ink.id)) +
+                          " mm, not " + formatMm(allowed.cartridgeOffset(ink.id)) + " mm: the needle would go deeper)");
     // The moves themselves, against the limits in use (the job's cartridge offsets and surface).
     MachineProfile limits = allowed;
     limits.cartridgeZOffsetMm = p.cartridgeZOffsetMm;

@@ -3,6 +3,7 @@
 #include <skinscreen/common/numbers.h>
 #include <skinscreen/common/text.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -332,7 +333,12 @@ void Streamer::clear() {
     m_eepromPending = false;
 }
 
-StatusReport StatusTracker::complete(StatusReport s) {
+StatusReport StatusTracker::complete(StatusReport s, std::optional<double> arrivedAtS) {
+    if (arrivedAtS && std::isfinite(*arrivedAtS)) {
+        if (!m_arrivals.empty() && *arrivedAtS < m_arrivals.back()) m_arrivals.clear(); // a new clock
+        m_arrivals.push_back(*arrivedAtS);
+        while (m_arrivals.size() > 9) m_arrivals.pop_front();
+    }
     if (s.wco) m_wco = s.wco;
     else s.wco = m_wco;
     if (s.overrides) m_overrides = s.overrides;
@@ -342,6 +348,36 @@ StatusReport StatusTracker::complete(StatusReport s) {
     if (s.wpos && s.wco && !s.mpos)
         s.mpos = std::array<double, 3>{(*s.wpos)[0] + (*s.wco)[0], (*s.wpos)[1] + (*s.wco)[1], (*s.wpos)[2] + (*s.wco)[2]};
     return s;
+}
+
+std::optional<double> StatusTracker::reportIntervalS() const {
+    if (m_arrivals.size() < 3) return std::nullopt;
+    std::vector<double> d;
+    for (std::size_t i = 1; i < m_arrivals.size(); ++i) d.push_back(m_arrivals[i] - m_arrivals[i - 1]);
+    std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
+    return d[d.size() / 2];
+}
+
+std::string pinsText(std::string_view pins) {
+    std::string out;
+    for (char c : pins) {
+        const char* name = nullptr;
+        switch (c) {
+        case 'X': name = "X limit"; break;
+        case 'Y': name = "Y limit"; break;
+        case 'Z': name = "Z limit"; break;
+        case 'P': name = "probe"; break;
+        case 'D': name = "door"; break;
+        case 'H': name = "hold button"; break;
+        case 'R': name = "reset button"; break;
+        case 'S': name = "cycle-start button"; break;
+        default: break;
+        }
+        if (!name) continue;
+        if (!out.empty()) out += ", ";
+        out += name;
+    }
+    return out;
 }
 
 ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& settings,
@@ -384,6 +420,20 @@ ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& 
     slower(120, p.xyAccelMmPerS2, "the X acceleration", "mm/s2");
     slower(121, p.xyAccelMmPerS2, "the Y acceleration", "mm/s2");
     slower(122, p.zAccelMmPerS2, "the Z acceleration", "mm/s2");
+    // $11: a smaller junction deviation corners more slowly than the estimate assumed.
+    if (const auto jd = setting(11); jd && *jd + 1e-9 < p.junctionDeviationMm)
+        c.warnings.push_back("the junction deviation $11=" + formatFixed(*jd, 3) + " mm is below the " +
+                             formatFixed(p.junctionDeviationMm, 3) + " mm the time estimate assumed: corners are slower, the job takes longer");
+    // $100-$102: a machine step coarser than the job's resolution rounds its positions.
+    auto resolution = [&](int n, double neededMm, const char* what) {
+        if (const auto v = setting(n); v && *v > 0 && 1.0 / *v > neededMm + 1e-9)
+            c.warnings.push_back(std::string(what) + " $" + std::to_string(n) + "=" + formatFixed(*v, 3) + " steps/mm gives " +
+                                 formatFixed(1.0 / *v, 4) + " mm steps, coarser than the " + formatFixed(neededMm, 4) +
+                                 " mm the job was planned for: positions are rounded");
+    };
+    resolution(100, p.pixelPitchMm / 10.0, "X");
+    resolution(101, p.lineSpacingMm / 10.0, "Y");
+    resolution(102, p.zStepMm, "Z");
     return c;
 }
 

@@ -271,7 +271,6 @@ void JobRunner::startInk(int ink, std::size_t fromLine, const std::vector<std::s
     m_acked = fromLine;
     m_executed = fromLine;
     m_preambleLeft = preamble.size();
-    m_positionExact = false;
     for (std::size_t k = 0; k < preamble.size(); ++k) m_streamer.enqueue(preamble[k], -1 - long(k));
     const auto& lines = m_job.inks[std::size_t(ink)].gcode;
     m_flags.assign(lines.size(), 0);
@@ -294,7 +293,7 @@ std::vector<std::string> JobRunner::pump() {
         out.push_back(n->first);
         if (n->second >= 0) m_sent = std::size_t(n->second) + 1;
     }
-    if (!out.empty()) m_sentAny = true;
+    if (!out.empty()) m_sentAny = m_sentSinceReport = true;
     return out;
 }
 
@@ -370,12 +369,14 @@ void JobRunner::onReply(const Reply& r) {
     case Reply::Kind::Status: {
         // With GRBL's default $10=1 a report has MPos and only every 10-30th one the WCO: the
         // tracker completes each with the last offset, so every report gives a work position.
-        const StatusReport s = m_tracker.complete(r.status);
+        const StatusReport s = m_tracker.complete(r.status, m_now);
         if (m_frozen) {
             if (m_awaitPostResetStatus && s.wpos &&
                 (s.state == MachineState::Idle || s.state == MachineState::Alarm)) {
                 m_position = s.wpos;
                 m_positionExact = true;
+                m_sentSinceReport = false;
+                m_reportState = s.state;
                 m_assumeAcked = false; // we know where it stopped, whatever it ran meanwhile
                 m_statusTime = m_faultTime = m_now;
             }
@@ -388,6 +389,8 @@ void JobRunner::onReply(const Reply& r) {
         if (s.wpos) {
             m_position = s.wpos;
             m_statusTime = m_now;
+            m_sentSinceReport = false;
+            m_reportState = s.state;
         }
         // Motion has stopped (idle, hold complete, or an alarm, which halts it): the position is
         // where the needle is.
@@ -401,7 +404,7 @@ void JobRunner::onReply(const Reply& r) {
                 m_lastMovePosition = s.wpos;
                 m_lastMoveTime = m_now;
             } else if ((m_phase == Phase::Streaming || m_phase == Phase::Finishing) &&
-                       m_now - m_lastMoveTime > kStallSeconds + m_job.profile.gunSpinUpS) {
+                       m_now - m_lastMoveTime > stallAllowanceS()) {
                 fault("the controller reports Run but the needle has not moved for " + formatFixed(m_now - m_lastMoveTime, 1) +
                       " s (a stalled motor or driver?)");
                 return;
@@ -446,6 +449,12 @@ void JobRunner::onReply(const Reply& r) {
     }
 }
 
+double JobRunner::stallAllowanceS() const {
+    // A board that reports more slowly than it is asked gets two of its own intervals more: two
+    // reports a long interval apart can show the same position during a short pause.
+    return kStallSeconds + m_job.profile.gunSpinUpS + 2.0 * m_tracker.reportIntervalS().value_or(0.0);
+}
+
 Checkpoint JobRunner::checkpoint() const {
     Checkpoint c;
     c.ink = m_ink;
@@ -454,7 +463,8 @@ Checkpoint JobRunner::checkpoint() const {
     c.sent = std::max(m_sent, m_acked);
     c.refused = m_refused;
     c.position = m_position;
-    c.positionExact = m_positionExact && !m_assumeAcked;
+    // An Idle report is where the needle was then; lines sent after it may have moved it since.
+    c.positionExact = m_positionExact && !m_assumeAcked && !(m_sentSinceReport && m_reportState == MachineState::Idle);
     c.mayHaveContinued = m_assumeAcked;
     c.positionAgeS = std::max(0.0, (m_phase == Phase::Faulted ? m_faultTime : m_now) - m_statusTime);
     Modal m;

@@ -32,6 +32,7 @@ struct MachineProfile {
     double zFeedMmPerMin = 120;
     double zAccelMmPerS2 = 50;
     double xyAccelMmPerS2 = 200;
+    double junctionDeviationMm = 0.01; ///< GRBL's $11 the estimate assumes (its default)
     LiftoffLimits liftoff{0.5, 2.4};
     double safeHeightMm = 5.0;       ///< travel height above the highest surface point
     double maxZMm = 30.0;            ///< the top of Z travel

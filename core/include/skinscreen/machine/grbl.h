@@ -53,18 +53,29 @@ struct StatusReport {
 
 /// GRBL sends the work offset (WCO:) and the overrides (Ov:) only every 10-30 reports, and
 /// either MPos or WPos as $10 says: this keeps the last of each and completes every report with
-/// them, so that each report gives a work position (`wpos`) once an offset is known.
+/// them, so that each report gives a work position (`wpos`) once an offset is known. `Pn:` is
+/// the other way round: GRBL leaves it out when no pin is active, so an absent `Pn:` means "no
+/// pin", never "as before", and is not carried over.
+///
+/// Given the time a report arrived, it also measures the interval the firmware actually keeps
+/// (a board may answer `?` more slowly than it is asked: a busy main loop, a USB bridge).
 class StatusTracker {
 public:
-    StatusReport complete(StatusReport report);
+    StatusReport complete(StatusReport report, std::optional<double> arrivedAtS = std::nullopt);
     const std::optional<std::array<double, 3>>& wco() const { return m_wco; }
     const std::optional<std::array<int, 3>>& overrides() const { return m_overrides; }
-    void clear() { m_wco.reset(), m_overrides.reset(); }
+    /// The median of the last intervals between reports (seconds); nullopt before three reports.
+    std::optional<double> reportIntervalS() const;
+    void clear() { m_wco.reset(), m_overrides.reset(), m_arrivals.clear(); }
 
 private:
     std::optional<std::array<double, 3>> m_wco;
     std::optional<std::array<int, 3>> m_overrides;
+    std::deque<double> m_arrivals; // the last few report times
 };
+
+/// The active input pins of a `Pn:` field for the operator ("X limit, door"); empty for none.
+std::string pinsText(std::string_view pins);
 
 /// What one line from the controller is.
 struct Reply {
@@ -159,8 +170,9 @@ struct ControllerCheck {
 
 /// The job's extent against the controller's travel ($130–$132; with the work offset `wco` when
 /// known, machine position = work position + WCO, and |machine position| ≤ max travel), soft
-/// limits ($20), and the rates ($110–$112) and accelerations ($120–$122) against the machine
-/// profile the estimate assumed. Settings the controller did not report are warnings.
+/// limits ($20), and the rates ($110–$112), accelerations ($120–$122), junction deviation ($11)
+/// and resolution ($100–$102) against the machine profile the estimate assumed. Settings the
+/// controller did not report are warnings.
 ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& settings,
                                           const std::optional<std::array<double, 3>>& wco = std::nullopt);
 

@@ -87,6 +87,10 @@ public:
     std::size_t linesOverall() const;
     const std::string& faultReason() const { return m_reason; }
     const Streamer& streamer() const { return m_streamer; }
+    /// The interval between status reports the controller keeps (measured), if known.
+    std::optional<double> reportIntervalS() const { return m_tracker.reportIntervalS(); }
+    /// How long the position may stand still in Run before it is a stall.
+    double stallAllowanceS() const;
 
 private:
     void startInk(int ink, std::size_t fromLine, const std::vector<std::string>& preamble);
@@ -107,6 +111,8 @@ private:
     std::optional<std::size_t> m_refused;
     std::optional<std::array<double, 3>> m_position;
     bool m_positionExact = false;
+    bool m_sentSinceReport = false;  // lines went out after the last report with a position
+    MachineState m_reportState = MachineState::Unknown; // the state that report gave
     bool m_assumeAcked = false;
     bool m_sentAny = false;
     bool m_frozen = false; // after a reset: the checkpoint no longer changes
