@@ -341,4 +341,41 @@ TEST(Fabrication, AJobIsCheckedAgainstTheMachineProfileInUseAndTheControllersTra
     auto w = grbl::checkJobAgainstController(*job, slow);
     EXPECT_TRUE(w.ok());
     EXPECT_EQ(w.warnings.size(), 3u);
+    // $11 below the profile's junction deviation and steps/mm too coarse for the pitch or Z step.
+    grbl::Settings coarse = s;
+    coarse[11] = 0.002;
+    coarse[100] = 40;  // 0.025 mm steps, the pitch needs 0.0209
+    coarse[102] = 50;  // 0.02 mm steps, the Z step is 0.01
+    coarse[101] = 250; // fine
+    auto cw = grbl::checkJobAgainstController(*job, coarse);
+    EXPECT_TRUE(cw.ok());
+    ASSERT_EQ(cw.warnings.size(), 3u);
+    EXPECT_NE(cw.warnings[0].find("$11=0.002"), std::string::npos) << cw.warnings[0];
+    EXPECT_NE(cw.warnings[1].find("$100"), std::string::npos) << cw.warnings[1];
+    EXPECT_NE(cw.warnings[2].find("$102"), std::string::npos) << cw.warnings[2];
+}
+
+// A cartridge offset is added to that ink's every Z: a job whose offset is smaller than the
+// machine's own would drive that needle deeper, and is refused; a larger one (shallower) is not.
+TEST(Fabrication, AJobCannotDriveANeedleDeeperThroughItsCartridgeOffset) {
+    MachineProfile machine;
+    machine.cartridgeZOffsetMm = {{"C", 0.1}};
+    auto job = buildJob(smallMaps(), machine, {1.045, 10, 10}, {});
+    ASSERT_TRUE(job.ok());
+    ASSERT_TRUE(checkJobWithin(*job, machine).ok());
+    TattooJob deeper = *job;
+    deeper.profile.cartridgeZOffsetMm = {{"C", -0.3}};
+    auto refused = checkJobWithin(deeper, machine);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("cartridge offset for ink C"), std::string::npos) << refused.error().message;
+    // Against a machine without offsets, a job prepared with a longer needle is not deeper.
+    EXPECT_TRUE(checkJobWithin(*job, MachineProfile{}).ok());
+    // The profile's junction deviation round-trips, and an old profile without it reads the default.
+    MachineProfile jd;
+    jd.junctionDeviationMm = 0.02;
+    auto back = parseMachineProfileJson(machineProfileToJson(jd), "jd.json");
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_DOUBLE_EQ(back->junctionDeviationMm, 0.02);
+    jd.junctionDeviationMm = -1;
+    EXPECT_FALSE(jd.validate().ok());
 }
