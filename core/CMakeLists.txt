@@ -30,6 +30,9 @@ add_library(skinscreen_core
     src/fabrication/jobbuilder.cpp
     src/project/project.cpp
     src/skin/photoskin.cpp
+    src/recolour/harmony.cpp
+    src/recolour/palette.cpp
+    src/recolour/recolour.cpp
     src/machine/grbl.cpp
     src/machine/jobrunner.cpp
 )

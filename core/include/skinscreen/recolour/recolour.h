@@ -1,0 +1,93 @@
+#pragma once
+// Click-to-recolour (method §9, Eq. 9): which key colours will not show on a skin, and
+// harmonious replacements that will, searched in what the inks make on that skin.
+
+#include <skinscreen/colorimetry/color.h>
+#include <skinscreen/common/result.h>
+#include <skinscreen/lut/separationlut.h>
+#include <skinscreen/recolour/palette.h>
+
+#include <string>
+#include <vector>
+
+namespace skinscreen {
+
+/// The preview's answer for one design colour: the healed colour it shows on the skin. Built on
+/// the preview's own table (sampleLut), so that a colour proposed here previews as proposed.
+Lab predictedLab(const SeparationLut& lut, const Rgb& design);
+
+/// A key is a problem when
+///  - invisible: its prediction is within `invisible` of the bare skin, though the colour as
+///    drawn is not (a design colour that is the skin's own, white on the white sheet, is meant
+///    not to show);
+///  - shifted: the prediction is more than `shifted` from the colour as drawn, after black point
+///    compensation to the darkest colour the inks make on this skin (Adobe's BPC, as LittleCMS
+///    and Krita's soft proof apply it: a black that becomes the darkest tattoo black still looks
+///    like itself);
+///  - merges: its prediction is within `merges` of another key's.
+struct ProblemThresholds {
+    double invisible = 10; ///< ΔE00 to the bare skin below this: it will not show
+    double shifted = 15;   ///< ΔE00 from the (compensated) design colour above this: not itself
+    double merges = 5;     ///< ΔE00 to another key's prediction below this: the two merge
+};
+
+struct KeyReport {
+    Lab predicted;
+    double toSkin = 0;      ///< ΔE00 predicted vs bare skin
+    double shift = 0;       ///< ΔE00 design (black point compensated) vs predicted
+    int mergesWith = -1;    ///< the nearest other key's prediction, if within `merges`
+    double toNearest = 0;   ///< ΔE00 to the nearest other key's prediction
+    std::vector<std::string> reasons; ///< "invisible", "shifted", "merges"
+    bool problem() const { return !reasons.empty(); }
+    /// The reasons with their figures, for people ("invisible: 4.2 ΔE00 from the skin (< 10)").
+    std::string explanation(const ProblemThresholds& t) const;
+};
+
+/// Each key's prediction and the rules it breaks. `keyColours` (one per key) are the colours
+/// the keys have now (after earlier edits).
+std::vector<KeyReport> reviewKeys(const std::vector<Rgb>& keyColours, const SeparationLut& lut, const Lab& skin,
+                                  const ProblemThresholds& thresholds = {});
+
+/// The colours the inks make on the skin as the preview maps them: a grid of design colours
+/// (8-bit values, `levels` per channel) and what each previews as.
+struct SkinGamutSamples {
+    std::vector<Rgb> design;
+    std::vector<Lab> predicted;
+};
+SkinGamutSamples sampleGamut(const SeparationLut& lut, int levels = 33);
+
+struct ProposalOptions {
+    int count = 5;              ///< N best
+    double tOld = 15;           ///< ΔE00 at least this from the old colour as drawn
+    double tSkin = 20;          ///< ΔE00 at least this from the bare skin
+    double minSeparation = 10;  ///< ΔE00 between proposals
+    double wNrm = 0.054;        ///< Eq. 9's weight for each threshold met
+};
+
+struct Proposal {
+    Rgb design;                 ///< the colour to paint (8-bit values)
+    Lab predicted;              ///< what it shows on the skin
+    double score = 0;           ///< Eq. 9
+    int harmoniousPairs = 0;    ///< CH > 0 with the skin and the other keys
+    double harmonySum = 0;      ///< Σ CH, the tie-break
+    double harmonySkin = 0;     ///< CH with the bare skin
+    std::vector<double> harmony; ///< per key (the picked key's entry is NaN)
+    double deltaEOld = 0, deltaESkin = 0;
+};
+
+/// Eq. 9 for key `picked`: maximise the harmonious pairs (Ou–Luo CH > 0) with every other key's
+/// prediction and the skin, plus wNrm for each of ΔE00 ≥ tOld to the old colour and ΔE00 ≥ tSkin
+/// to the skin, ties by Σ CH; both distances are also required of every proposal (a colour that
+/// shows is the point). The best `count`, at least minSeparation apart. Fails with a message when
+/// the key is out of range or no colour of the gamut meets the thresholds.
+Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyColours, const std::vector<Lab>& keyDesignLab,
+                                                  const std::vector<KeyReport>& reports, int picked,
+                                                  const SkinGamutSamples& gamut, const Lab& skin,
+                                                  const ProposalOptions& options = {});
+
+/// Hex "#rrggbb" of an encoded sRGB colour (8-bit, rounded).
+std::string hexColour(const Rgb& c);
+/// The colour rounded to 8-bit values (what a design file can hold).
+Rgb round8(const Rgb& c);
+
+} // namespace skinscreen

@@ -1,0 +1,515 @@
+#include <skinscreen/recolour/palette.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace skinscreen {
+namespace {
+
+// The colour histogram the fit runs on: 6 bits per channel (steps of 4/255, under 2 ΔE76),
+// each bin holding the mean of its pixels, so a flat colour keeps its exact value.
+constexpr int kBits = 6;
+constexpr int kLevels = 1 << kBits;
+constexpr std::uint16_t kTransparent = 0xFFFF;
+constexpr float kInkedAlpha = 1.0f / 512.0f;
+
+int binOf(const float* p) {
+    auto q = [](float v) { return std::clamp(int(v * kLevels), 0, kLevels - 1); };
+    return (q(p[0]) << (2 * kBits)) | (q(p[1]) << kBits) | q(p[2]);
+}
+
+bool inked(const float* p) {
+    return p[3] > kInkedAlpha && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
+}
+
+struct Bin {
+    double w = 0;
+    Rgb srgb;
+    Lab lab;
+    int key = -1;
+    int blendA = -1, blendB = -1; // an anti-aliasing blend between these two keys
+    double modelDistance = 0;     // ΔE76 to the nearest key or two-key blend
+};
+
+double dist(const Lab& a, const Lab& b) { return deltaE76(a, b); }
+
+struct KMeans {
+    std::vector<Lab> centres;
+    double unexplained = 1; // weight share farther than 10 ΔE76 from every key and two-key blend
+};
+
+// The keys so far, with what the blends between each two look like: anti-aliasing mixes two keys
+// linearly in encoded sRGB, so a blend is a point on the sRGB segment between them, compared in
+// CIELAB (a table of 65 points along each segment).
+struct Model {
+    std::vector<Lab> centres;
+    std::vector<Rgb> srgb;
+    std::vector<std::vector<Lab>> segment; // [i * K + j], i < j
+    explicit Model(const std::vector<Lab>& c) : centres(c) {
+        for (const Lab& l : c) srgb.push_back(clampUnit(labToSrgb(l)));
+        const std::size_t K = c.size();
+        segment.resize(K * K);
+        for (std::size_t i = 0; i < K; ++i)
+            for (std::size_t j = i + 1; j < K; ++j)
+                for (int s = 0; s <= 64; ++s) {
+                    const double t = s / 64.0;
+                    segment[i * K + j].push_back(srgbToLab({srgb[i].r + t * (srgb[j].r - srgb[i].r), srgb[i].g + t * (srgb[j].g - srgb[i].g),
+                                                            srgb[i].b + t * (srgb[j].b - srgb[i].b)}));
+                }
+    }
+};
+
+// Assigns bins to the nearest key and marks blends (a bin much nearer a two-key blend than to
+// either key, in the middle of the blend). Returns the share the model leaves unexplained.
+double assign(std::vector<Bin>& bins, const std::vector<Lab>& centres, double total) {
+    const Model m(centres);
+    const std::size_t K = centres.size();
+    double unexplained = 0;
+    for (Bin& b : bins) {
+        double best = std::numeric_limits<double>::max();
+        for (std::size_t k = 0; k < K; ++k)
+            if (const double d = dist(b.lab, centres[k]); d < best) best = d, b.key = int(k);
+        b.blendA = b.blendB = -1;
+        double model = best;
+        for (std::size_t i = 0; i < K; ++i)
+            for (std::size_t j = i + 1; j < K; ++j) {
+                const Rgb& a = m.srgb[i];
+                const Rgb& c = m.srgb[j];
+                const double dx = c.r - a.r, dy = c.g - a.g, dz = c.b - a.b, len2 = dx * dx + dy * dy + dz * dz;
+                if (len2 <= 0) continue;
+                const double t = ((b.srgb.r - a.r) * dx + (b.srgb.g - a.g) * dy + (b.srgb.b - a.b) * dz) / len2;
+                if (!(t > 0.08 && t < 0.92)) continue;
+                const double d = dist(b.lab, m.segment[i * K + j][std::size_t(std::lround(t * 64))]);
+                if (d < 0.5 * best && d < 6.0 && d < model) {
+                    model = d;
+                    b.blendA = int(i), b.blendB = int(j);
+                }
+            }
+        b.modelDistance = model;
+        if (model > 10.0) unexplained += b.w;
+    }
+    return unexplained / total;
+}
+
+KMeans kmeans(std::vector<Bin>& bins, int k, double total) {
+    KMeans m;
+    // Deterministic seeding: the heaviest bin, then the bin farthest from what the keys so far
+    // (and their blends) explain, tiny bins discounted (anti-aliasing leaves many small ones).
+    std::size_t first = 0;
+    for (std::size_t i = 1; i < bins.size(); ++i)
+        if (bins[i].w > bins[first].w) first = i;
+    m.centres.push_back(bins[first].lab);
+    while (int(m.centres.size()) < k) {
+        assign(bins, m.centres, total);
+        double best = -1;
+        std::size_t pick = 0;
+        for (std::size_t i = 0; i < bins.size(); ++i) {
+            const double s = bins[i].modelDistance * std::min(1.0, bins[i].w / (0.002 * total));
+            if (s > best) best = s, pick = i;
+        }
+        if (best <= 0) break;
+        m.centres.push_back(bins[pick].lab);
+    }
+    for (int it = 0; it < 25; ++it) {
+        assign(bins, m.centres, total);
+        std::vector<double> w(m.centres.size(), 0), L(m.centres.size(), 0), A(m.centres.size(), 0), B(m.centres.size(), 0);
+        for (const Bin& b : bins) {
+            if (b.blendA >= 0) continue; // blends do not pull their keys
+            w[std::size_t(b.key)] += b.w;
+            L[std::size_t(b.key)] += b.w * b.lab.L;
+            A[std::size_t(b.key)] += b.w * b.lab.a;
+            B[std::size_t(b.key)] += b.w * b.lab.b;
+        }
+        double moved = 0;
+        for (std::size_t c = 0; c < m.centres.size(); ++c) {
+            if (w[c] <= 0) continue;
+            const Lab n{L[c] / w[c], A[c] / w[c], B[c] / w[c]};
+            moved = std::max(moved, dist(n, m.centres[c]));
+            m.centres[c] = n;
+        }
+        if (moved < 0.01) break;
+    }
+    m.unexplained = assign(bins, m.centres, total);
+    return m;
+}
+
+Rgb lerp(const Rgb& a, const Rgb& b, double t) { return {a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b)}; }
+
+// The cubic Bézier triangle's control points, P[a][b] for exponents (a, b, 3 − a − b).
+struct Sail {
+    Rgb P[4][4];
+};
+
+Sail controlPoints(const Triad& t, const std::array<Rgb, 3>& v) {
+    Sail s;
+    auto third = [&](int i, int j) { return lerp(v[std::size_t(i)], v[std::size_t(j)], 1.0 / 3.0); };
+    s.P[3][0] = v[0];
+    s.P[0][3] = v[1];
+    s.P[0][0] = v[2];
+    s.P[2][1] = third(0, 1);
+    s.P[1][2] = third(1, 0);
+    s.P[0][2] = third(1, 2); // (0, 2, 1)
+    s.P[0][1] = third(2, 1); // (0, 1, 2)
+    s.P[2][0] = third(0, 2); // (2, 0, 1)
+    s.P[1][0] = third(2, 0); // (1, 0, 2)
+    const auto& f = t.focal;
+    s.P[1][1] = {f[0] * v[0].r + f[1] * v[1].r + f[2] * v[2].r + t.billow.r,
+                 f[0] * v[0].g + f[1] * v[1].g + f[2] * v[2].g + t.billow.g,
+                 f[0] * v[0].b + f[1] * v[1].b + f[2] * v[2].b + t.billow.b};
+    return s;
+}
+
+std::array<float, 3> evaluate(const Sail& s, double b0, double b1, double b2) {
+    static constexpr double fact[4] = {1, 1, 2, 6};
+    double r = 0, g = 0, b = 0;
+    for (int a = 0; a <= 3; ++a)
+        for (int c = 0; c + a <= 3; ++c) {
+            const int e = 3 - a - c;
+            const double basis = 6.0 / (fact[a] * fact[c] * fact[e]) * std::pow(b0, a) * std::pow(b1, c) * std::pow(b2, e);
+            if (basis == 0) continue; // a vertex without weight contributes nothing, exactly
+            r += basis * s.P[a][c].r;
+            g += basis * s.P[a][c].g;
+            b += basis * s.P[a][c].b;
+        }
+    return {float(r), float(g), float(b)};
+}
+
+Rgb billowOf(const std::array<Rgb, 3>& v, double w) {
+    const double ux = v[1].r - v[0].r, uy = v[1].g - v[0].g, uz = v[1].b - v[0].b;
+    const double wx = v[2].r - v[0].r, wy = v[2].g - v[0].g, wz = v[2].b - v[0].b;
+    const double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+    const double nl = std::sqrt(nx * nx + ny * ny + nz * nz);
+    if (nl < 1e-9 || w == 0) return {0, 0, 0};
+    const double edge = (std::sqrt(ux * ux + uy * uy + uz * uz) + std::sqrt(wx * wx + wy * wy + wz * wz) +
+                         std::hypot(v[2].r - v[1].r, v[2].g - v[1].g, v[2].b - v[1].b)) / 3.0;
+    const double s = w * 0.5 * edge / nl;
+    return {s * nx, s * ny, s * nz};
+}
+
+Lab labOf(const std::array<float, 3>& c) {
+    return srgbToLab({std::clamp<double>(c[0], 0, 1), std::clamp<double>(c[1], 0, 1), std::clamp<double>(c[2], 0, 1)});
+}
+
+} // namespace
+
+Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, const PaletteOptions& options,
+                                         const std::atomic<bool>* cancel) {
+    if (!design || design->empty()) return makeError(ErrorCode::InvalidArgument, "the design is empty");
+    if (options.maxKeys < 1 || options.maxKeys > 12) return makeError(ErrorCode::InvalidArgument, "maxKeys must be 1-12");
+    if (options.keys < 0 || options.keys > 12)
+        return makeError(ErrorCode::InvalidArgument, "the number of key colours must be 1-12 (or 0: automatic)");
+    if (options.subdivisions < 2 || options.subdivisions > 40) return makeError(ErrorCode::InvalidArgument, "subdivisions must be 2-40");
+    const Image& img = *design;
+    DesignPalette p;
+    p.m_design = design;
+    p.m_width = img.width;
+    p.m_height = img.height;
+    p.m_n = options.subdivisions;
+
+    // 1. The histogram of the inked pixels.
+    std::vector<double> w(std::size_t(kLevels) * kLevels * kLevels, 0.0), sr(w.size(), 0.0), sg(w.size(), 0.0), sb(w.size(), 0.0);
+    double total = 0;
+    for (std::size_t i = 0; i < img.pixelCount(); ++i) {
+        const float* px = img.rgba.data() + 4 * i;
+        if (!inked(px)) continue;
+        const int bin = binOf(px);
+        w[std::size_t(bin)] += 1;
+        sr[std::size_t(bin)] += px[0], sg[std::size_t(bin)] += px[1], sb[std::size_t(bin)] += px[2];
+        total += 1;
+        if ((i & 0xFFFFF) == 0 && cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+    }
+    if (total == 0) return makeError(ErrorCode::InvalidArgument, "the design is fully transparent: there is no colour to recolour");
+    std::vector<Bin> bins;
+    std::vector<int> binIndex(w.size(), -1);
+    for (std::size_t b = 0; b < w.size(); ++b) {
+        if (w[b] == 0) continue;
+        Bin x;
+        x.w = w[b];
+        x.srgb = {sr[b] / w[b], sg[b] / w[b], sb[b] / w[b]};
+        x.lab = srgbToLab(clampUnit(x.srgb));
+        binIndex[b] = int(bins.size());
+        bins.push_back(x);
+    }
+
+    // 2. The keys: the smallest number that explains the design (every pixel within 10 ΔE76 of a
+    // key or of a blend of two) up to 1 %, or the number asked for.
+    const int maxKeys = std::min<int>(options.keys > 0 ? options.keys : options.maxKeys, int(bins.size()));
+    KMeans best;
+    if (options.keys > 0) {
+        best = kmeans(bins, maxKeys, total);
+    } else {
+        for (int k = 1; k <= maxKeys; ++k) {
+            if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+            KMeans m = kmeans(bins, k, total);
+            const bool better = k == 1 || m.unexplained < best.unexplained - 0.003;
+            if (better) best = m;
+            if (best.unexplained < 0.01 || !better) break;
+        }
+    }
+    assign(bins, best.centres, total);
+    // Each key's colour is the colour it is drawn in: its heaviest bin (a flat colour exactly), or
+    // its mean where no bin dominates (shading).
+    const std::size_t K = best.centres.size();
+    std::vector<double> keyWeight(K, 0);
+    std::vector<int> heaviest(K, -1);
+    for (std::size_t i = 0; i < bins.size(); ++i) {
+        const Bin& b = bins[i];
+        keyWeight[std::size_t(b.key)] += b.w;
+        if (b.blendA < 0 && (heaviest[std::size_t(b.key)] < 0 || b.w > bins[std::size_t(heaviest[std::size_t(b.key)])].w))
+            heaviest[std::size_t(b.key)] = int(i);
+    }
+    for (std::size_t k = 0; k < K; ++k) {
+        KeyColour key;
+        const int h = heaviest[k];
+        if (h >= 0 && dist(bins[std::size_t(h)].lab, best.centres[k]) < 5.0) {
+            key.srgb = clampUnit(bins[std::size_t(h)].srgb);
+        } else {
+            key.srgb = clampUnit(labToSrgb(best.centres[k]));
+        }
+        key.lab = srgbToLab(key.srgb);
+        key.share = keyWeight[k] / total;
+        p.m_keys.push_back(key);
+    }
+    // Order the keys by share (the artist's "mostly cyan, some yellow"), and remap the bins.
+    std::vector<int> order(K);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p.m_keys[std::size_t(a)].share > p.m_keys[std::size_t(b)].share; });
+    std::vector<int> rank(K);
+    std::vector<KeyColour> sorted;
+    for (std::size_t r = 0; r < K; ++r) {
+        rank[std::size_t(order[r])] = int(r);
+        sorted.push_back(p.m_keys[std::size_t(order[r])]);
+    }
+    p.m_keys = sorted;
+    std::vector<Lab> centres(K);
+    for (std::size_t k = 0; k < K; ++k) centres[k] = p.m_keys[k].lab;
+    assign(bins, centres, total);
+
+    // 3. Triads: keys grouped by how much they blend into each other (up to three a group).
+    std::vector<std::vector<double>> adj(K, std::vector<double>(K, 0));
+    for (const Bin& b : bins)
+        if (b.blendA >= 0) adj[std::size_t(b.blendA)][std::size_t(b.blendB)] += b.w, adj[std::size_t(b.blendB)][std::size_t(b.blendA)] += b.w;
+    std::vector<bool> used(K, false);
+    for (std::size_t seed = 0; seed < K; ++seed) {
+        if (used[seed]) continue;
+        std::vector<int> group{int(seed)};
+        used[seed] = true;
+        while (group.size() < 3) {
+            int pick = -1;
+            double score = -1;
+            for (std::size_t k = 0; k < K; ++k) {
+                if (used[k]) continue;
+                double s = 0;
+                for (int g : group) s += adj[std::size_t(g)][k];
+                // Without blends, the nearer colour (a shade of it) joins.
+                s = s * 1000.0 - dist(p.m_keys[k].lab, p.m_keys[seed].lab) * 1e-3;
+                if (s > score) score = s, pick = int(k);
+            }
+            if (pick < 0) break;
+            group.push_back(pick);
+            used[std::size_t(pick)] = true;
+        }
+        Triad t;
+        for (int v = 0; v < 3; ++v) t.keys[std::size_t(v)] = group[std::min<std::size_t>(std::size_t(v), group.size() - 1)];
+        for (int v = 0; v < 3; ++v) t.vertices[std::size_t(v)] = p.m_keys[std::size_t(t.keys[std::size_t(v)])].srgb;
+        for (std::size_t v = 0; v < group.size(); ++v) {
+            p.m_keys[std::size_t(group[v])].triad = int(p.m_triads.size());
+            p.m_keys[std::size_t(group[v])].vertex = int(v);
+        }
+        p.m_triads.push_back(t);
+    }
+
+    // The sail's discretisation: (i, j, k), i + j + k = n.
+    const int n = p.m_n;
+    for (int i = n; i >= 0; --i)
+        for (int j = n - i; j >= 0; --j) p.m_bary.push_back({std::uint8_t(i), std::uint8_t(j), std::uint8_t(n - i - j)});
+    const std::size_t perTriad = p.m_bary.size();
+    if (perTriad * p.m_triads.size() >= kTransparent) return makeError(ErrorCode::InvalidArgument, "too many sail colours");
+
+    auto sailLabs = [&](const Triad& t) {
+        const Sail s = controlPoints(t, t.vertices);
+        std::vector<Lab> labs;
+        labs.reserve(perTriad);
+        for (const auto& b : p.m_bary) labs.push_back(labOf(evaluate(s, double(b[0]) / n, double(b[1]) / n, double(b[2]) / n)));
+        return labs;
+    };
+    // 4. Each triad's inflation and focal point: the sail nearest its pixels (a flat sail unless
+    // another is clearly nearer).
+    for (std::size_t ti = 0; ti < p.m_triads.size(); ++ti) {
+        Triad& t = p.m_triads[ti];
+        if (t.keys[0] == t.keys[1] && t.keys[1] == t.keys[2]) continue; // a single key: a point
+        std::vector<const Bin*> members;
+        for (const Bin& b : bins)
+            if (p.m_keys[std::size_t(b.key)].triad == int(ti)) members.push_back(&b);
+        auto cost = [&](const Triad& c) {
+            const std::vector<Lab> labs = sailLabs(c);
+            double e = 0;
+            for (const Bin* b : members) {
+                double d = std::numeric_limits<double>::max();
+                for (const Lab& l : labs) d = std::min(d, dist(b->lab, l));
+                e += b->w * d;
+            }
+            return e;
+        };
+        const double flat = cost(t);
+        Triad bestT = t;
+        double bestCost = flat;
+        const std::array<double, 3> focals[] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
+        for (double infl : {-1.0, -0.5, 0.0, 0.5, 1.0})
+            for (const auto& f : focals) {
+                if (infl == 0 && f[0] == 1.0 / 3) continue;
+                Triad c = t;
+                c.inflation = infl;
+                c.focal = f;
+                c.billow = billowOf(c.vertices, infl);
+                const double e = cost(c);
+                if (e < bestCost * 0.99) bestCost = e, bestT = c;
+            }
+        t = bestT;
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+    }
+
+    // 5. Every bin to its nearest sail colour (over all triads), and its pixels with it.
+    const std::vector<std::array<float, 3>> sail = p.sailColours(p.originalColours());
+    std::vector<Lab> sailLab(sail.size());
+    for (std::size_t i = 0; i < sail.size(); ++i) sailLab[i] = labOf(sail[i]);
+    p.m_pointKey.assign(sail.size(), 0);
+    for (std::size_t ti = 0; ti < p.m_triads.size(); ++ti)
+        for (std::size_t k = 0; k < perTriad; ++k) {
+            const auto& b = p.m_bary[k];
+            const int v = b[0] >= b[1] && b[0] >= b[2] ? 0 : b[1] >= b[2] ? 1 : 2;
+            p.m_pointKey[ti * perTriad + k] = std::int8_t(p.m_triads[ti].keys[std::size_t(v)]);
+        }
+    std::vector<std::uint16_t> binPoint(bins.size(), 0);
+    double over10 = 0, sum = 0;
+    for (std::size_t i = 0; i < bins.size(); ++i) {
+        const Bin& b = bins[i];
+        // Its own key's triad first (the recolouring follows the key it belongs to), another
+        // triad only when clearly nearer.
+        const std::size_t own = std::size_t(p.m_keys[std::size_t(b.key)].triad);
+        double bestD = std::numeric_limits<double>::max();
+        std::size_t bestP = own * perTriad;
+        for (std::size_t k = own * perTriad; k < (own + 1) * perTriad; ++k)
+            if (const double d = dist(b.lab, sailLab[k]); d < bestD) bestD = d, bestP = k;
+        for (std::size_t k = 0; k < sail.size(); ++k)
+            if (k / perTriad != own)
+                if (const double d = dist(b.lab, sailLab[k]); d < bestD - 2.0) bestD = d, bestP = k;
+        binPoint[i] = std::uint16_t(bestP);
+        const double de = deltaE2000(b.lab, sailLab[bestP]);
+        sum += b.w * de;
+        if (de > 10.0) over10 += b.w;
+    }
+    p.m_shareOver10 = over10 / total;
+    p.m_meanSailDeltaE = sum / total;
+    p.m_point.assign(img.pixelCount(), kTransparent);
+    for (std::size_t i = 0; i < img.pixelCount(); ++i) {
+        const float* px = img.rgba.data() + 4 * i;
+        if (inked(px)) p.m_point[i] = binPoint[std::size_t(binIndex[std::size_t(binOf(px))])];
+    }
+    return p;
+}
+
+std::vector<Rgb> DesignPalette::originalColours() const {
+    std::vector<Rgb> c;
+    for (const KeyColour& k : m_keys) c.push_back(k.srgb);
+    return c;
+}
+
+std::vector<std::array<float, 3>> DesignPalette::sailColours(const std::vector<Rgb>& keyColours) const {
+    std::vector<std::array<float, 3>> out;
+    out.reserve(m_triads.size() * m_bary.size());
+    for (const Triad& t : m_triads) {
+        std::array<Rgb, 3> v;
+        for (std::size_t i = 0; i < 3; ++i) {
+            const std::size_t k = std::size_t(t.keys[i]);
+            v[i] = k < keyColours.size() ? keyColours[k] : t.vertices[i];
+        }
+        const Sail s = controlPoints(t, v);
+        for (const auto& b : m_bary) out.push_back(evaluate(s, double(b[0]) / m_n, double(b[1]) / m_n, double(b[2]) / m_n));
+    }
+    return out;
+}
+
+int DesignPalette::keyAt(int x, int y) const {
+    if (x < 0 || y < 0 || x >= m_width || y >= m_height) return -1;
+    const std::uint16_t pt = m_point[std::size_t(y) * m_width + x];
+    return pt == kTransparent ? -1 : m_pointKey[pt];
+}
+
+bool DesignPalette::dependsOn(int x, int y, int key) const {
+    if (x < 0 || y < 0 || x >= m_width || y >= m_height) return false;
+    const std::uint16_t pt = m_point[std::size_t(y) * m_width + x];
+    if (pt == kTransparent) return false;
+    const std::size_t perTriad = m_bary.size();
+    const Triad& t = m_triads[pt / perTriad];
+    const auto& b = m_bary[pt % perTriad];
+    for (std::size_t v = 0; v < 3; ++v)
+        if (t.keys[v] == key && b[v] > 0) return true;
+    return false;
+}
+
+namespace {
+
+void applyDelta(const float* src, float* dst, const std::array<float, 3>& delta) {
+    if (delta[0] == 0 && delta[1] == 0 && delta[2] == 0) {
+        std::copy(src, src + 4, dst);
+        return;
+    }
+    for (int c = 0; c < 3; ++c) dst[c] = std::clamp(src[c] + delta[std::size_t(c)], 0.0f, 1.0f);
+    dst[3] = src[3];
+}
+
+} // namespace
+
+void DesignPalette::renderRows(const std::vector<Rgb>& keyColours, int y0, int y1, Image& out) const {
+    const auto before = sailColours(originalColours());
+    const auto after = sailColours(keyColours);
+    std::vector<std::array<float, 3>> delta(before.size());
+    for (std::size_t i = 0; i < before.size(); ++i)
+        for (int c = 0; c < 3; ++c) delta[i][std::size_t(c)] = after[i][std::size_t(c)] - before[i][std::size_t(c)];
+    const Image& img = *m_design;
+    for (int y = std::max(0, y0); y < std::min(y1, m_height); ++y)
+        for (int x = 0; x < m_width; ++x) {
+            const std::size_t i = std::size_t(y) * m_width + x;
+            const float* src = img.rgba.data() + 4 * i;
+            float* dst = out.rgba.data() + 4 * i;
+            const std::uint16_t pt = m_point[i];
+            if (pt == kTransparent) std::copy(src, src + 4, dst);
+            else applyDelta(src, dst, delta[pt]);
+        }
+}
+
+Image DesignPalette::render(const std::vector<Rgb>& keyColours) const {
+    Image out;
+    out.width = m_width;
+    out.height = m_height;
+    out.rgba.resize(m_design->rgba.size());
+    renderRows(keyColours, 0, m_height, out);
+    return out;
+}
+
+void DesignPalette::renderProxy(const std::vector<Rgb>& keyColours, const Image& proxy, Image& out) const {
+    const auto before = sailColours(originalColours());
+    const auto after = sailColours(keyColours);
+    std::vector<std::array<float, 3>> delta(before.size());
+    for (std::size_t i = 0; i < before.size(); ++i)
+        for (int c = 0; c < 3; ++c) delta[i][std::size_t(c)] = after[i][std::size_t(c)] - before[i][std::size_t(c)];
+    out.width = proxy.width;
+    out.height = proxy.height;
+    out.rgba.resize(proxy.rgba.size());
+    for (int y = 0; y < proxy.height; ++y) {
+        const int sy = std::min(m_height - 1, int((y + 0.5) * m_height / proxy.height));
+        for (int x = 0; x < proxy.width; ++x) {
+            const int sx = std::min(m_width - 1, int((x + 0.5) * m_width / proxy.width));
+            const std::uint16_t pt = m_point[std::size_t(sy) * m_width + sx];
+            const float* src = proxy.pixel(x, y);
+            float* dst = out.pixel(x, y);
+            if (pt == kTransparent) std::copy(src, src + 4, dst);
+            else applyDelta(src, dst, delta[pt]);
+        }
+    }
+}
+
+} // namespace skinscreen

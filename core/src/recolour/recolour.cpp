@@ -1,0 +1,181 @@
+#include <skinscreen/recolour/recolour.h>
+
+#include <skinscreen/common/numbers.h>
+#include <skinscreen/recolour/harmony.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+
+namespace skinscreen {
+
+Lab predictedLab(const SeparationLut& lut, const Rgb& design) {
+    const LutSample s = sampleLut(lut, float(design.r), float(design.g), float(design.b));
+    return srgbToLab({s.r, s.g, s.b});
+}
+
+std::string KeyReport::explanation(const ProblemThresholds& t) const {
+    std::string out;
+    for (const std::string& r : reasons) {
+        if (!out.empty()) out += "; ";
+        if (r == "invisible") out += "invisible: " + formatFixed(toSkin, 1) + " ΔE00 from the bare skin (under " + formatFixed(t.invisible, 0) + ")";
+        else if (r == "shifted") out += "shifted: the skin moves it " + formatFixed(shift, 1) + " ΔE00 (over " + formatFixed(t.shifted, 0) + ")";
+        else if (r == "merges") out += "merges with key " + std::to_string(mergesWith) + ": " + formatFixed(toNearest, 1) + " ΔE00 apart (under " + formatFixed(t.merges, 0) + ")";
+    }
+    return out;
+}
+
+namespace {
+
+// Adobe's black point compensation in XYZ: the design's black (Y = 0) goes to the destination's
+// black luminance `blackY` (0–1 of white), white stays white, linearly between.
+Lab blackPointCompensated(const Lab& design, double blackY) {
+    const Xyz x = labToXyz(design, kD65WhiteSrgb);
+    const double k = std::clamp(blackY, 0.0, 0.99);
+    const Xyz y{(1 - k) * x.X + k * kD65WhiteSrgb.X, (1 - k) * x.Y + k * kD65WhiteSrgb.Y, (1 - k) * x.Z + k * kD65WhiteSrgb.Z};
+    return xyzToLab(y, kD65WhiteSrgb);
+}
+
+} // namespace
+
+std::vector<KeyReport> reviewKeys(const std::vector<Rgb>& keyColours, const SeparationLut& lut, const Lab& skin,
+                                  const ProblemThresholds& t) {
+    std::vector<KeyReport> out(keyColours.size());
+    // The darkest the inks make on this skin: where the preview puts black.
+    const double blackY = labToXyz(predictedLab(lut, {0, 0, 0}), kD65WhiteSrgb).Y / kD65WhiteSrgb.Y;
+    std::vector<bool> meantToShow(keyColours.size());
+    for (std::size_t k = 0; k < keyColours.size(); ++k) {
+        const Lab drawn = srgbToLab(keyColours[k]);
+        out[k].predicted = predictedLab(lut, keyColours[k]);
+        out[k].toSkin = deltaE2000(out[k].predicted, skin);
+        out[k].shift = deltaE2000(blackPointCompensated(drawn, blackY), out[k].predicted);
+        meantToShow[k] = deltaE2000(drawn, skin) >= t.invisible;
+    }
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        double nearest = std::numeric_limits<double>::infinity();
+        int who = -1;
+        for (std::size_t j = 0; j < out.size(); ++j)
+            if (j != k)
+                if (const double d = deltaE2000(out[k].predicted, out[j].predicted); d < nearest) nearest = d, who = int(j);
+        out[k].toNearest = who >= 0 ? nearest : 0.0;
+        if (out[k].toSkin < t.invisible && meantToShow[k]) out[k].reasons.push_back("invisible");
+        if (out[k].shift > t.shifted) out[k].reasons.push_back("shifted");
+        if (who >= 0 && nearest < t.merges) {
+            out[k].mergesWith = who;
+            out[k].reasons.push_back("merges");
+        }
+    }
+    return out;
+}
+
+Rgb round8(const Rgb& c) {
+    auto q = [](double v) { return std::round(std::clamp(v, 0.0, 1.0) * 255.0) / 255.0; };
+    return {q(c.r), q(c.g), q(c.b)};
+}
+
+std::string hexColour(const Rgb& c) {
+    const Rgb r = round8(c);
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", int(std::lround(r.r * 255)), int(std::lround(r.g * 255)), int(std::lround(r.b * 255)));
+    return buf;
+}
+
+SkinGamutSamples sampleGamut(const SeparationLut& lut, int levels) {
+    levels = std::clamp(levels, 2, 256);
+    SkinGamutSamples g;
+    const std::size_t n = std::size_t(levels) * levels * levels;
+    g.design.reserve(n);
+    g.predicted.reserve(n);
+    for (int b = 0; b < levels; ++b)
+        for (int gg = 0; gg < levels; ++gg)
+            for (int r = 0; r < levels; ++r) {
+                auto v = [&](int i) { return std::round(255.0 * i / (levels - 1)) / 255.0; };
+                const Rgb c{v(r), v(gg), v(b)};
+                g.design.push_back(c);
+                g.predicted.push_back(predictedLab(lut, c));
+            }
+    return g;
+}
+
+Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyColours, const std::vector<Lab>& keyDesignLab,
+                                                  const std::vector<KeyReport>& reports, int picked,
+                                                  const SkinGamutSamples& gamut, const Lab& skin,
+                                                  const ProposalOptions& o) {
+    const int K = int(keyColours.size());
+    if (picked < 0 || picked >= K)
+        return makeError(ErrorCode::InvalidArgument, "key " + std::to_string(picked) + " does not exist (the design has " +
+                                                         std::to_string(K) + " key colours, 0-" + std::to_string(K - 1) + ")");
+    if (int(reports.size()) != K || int(keyDesignLab.size()) != K)
+        return makeError(ErrorCode::InvalidArgument, "one report and one drawn colour per key are needed");
+    if (!(o.count >= 1 && o.count <= 50) || !std::isfinite(o.tOld) || !std::isfinite(o.tSkin) || o.tOld < 0 || o.tSkin < 0 ||
+        !std::isfinite(o.minSeparation) || o.minSeparation < 0)
+        return makeError(ErrorCode::InvalidArgument, "proposals must be 1-50 and the thresholds finite, non-negative ΔE00");
+    const Lab old = keyDesignLab[std::size_t(picked)];
+    struct Scored {
+        std::size_t i;
+        double score, sum;
+    };
+    std::vector<Scored> ok;
+    double bestSkin = 0;
+    for (std::size_t i = 0; i < gamut.predicted.size(); ++i) {
+        const Lab& c = gamut.predicted[i];
+        const double dSkin = deltaE2000(c, skin);
+        const double dOld = deltaE2000(c, old);
+        bestSkin = std::max(bestSkin, dSkin);
+        if (dSkin < o.tSkin || dOld < o.tOld) continue; // both required of a proposal (see header)
+        int pairs = 0;
+        double sum = 0;
+        const double hs = ouLuoHarmony(c, skin);
+        pairs += hs > 0;
+        sum += hs;
+        for (int k = 0; k < K; ++k) {
+            if (k == picked) continue;
+            const double h = ouLuoHarmony(c, reports[std::size_t(k)].predicted);
+            pairs += h > 0;
+            sum += h;
+        }
+        ok.push_back({i, pairs + o.wNrm * ((dOld >= o.tOld) + (dSkin >= o.tSkin)), sum});
+    }
+    if (ok.empty()) {
+        if (bestSkin < o.tSkin)
+            return makeError(ErrorCode::InvalidArgument, "no colour the inks make on this skin is " + formatFixed(o.tSkin, 1) +
+                                                             " ΔE00 from it (the farthest is " + formatFixed(bestSkin, 1) +
+                                                             "): lower --t-skin");
+        return makeError(ErrorCode::InvalidArgument, "no colour the inks make on this skin is both " + formatFixed(o.tSkin, 1) +
+                                                         " ΔE00 from it and " + formatFixed(o.tOld, 1) +
+                                                         " ΔE00 from the old colour: lower --t-old or --t-skin");
+    }
+    std::sort(ok.begin(), ok.end(), [](const Scored& a, const Scored& b) {
+        return a.score != b.score ? a.score > b.score : a.sum > b.sum;
+    });
+    std::vector<Proposal> out;
+    for (const Scored& s : ok) {
+        const Lab& c = gamut.predicted[s.i];
+        bool apart = true;
+        for (const Proposal& p : out)
+            if (deltaE2000(p.predicted, c) < o.minSeparation) { apart = false; break; }
+        if (!apart) continue;
+        Proposal p;
+        p.design = gamut.design[s.i];
+        p.predicted = c;
+        p.score = s.score;
+        p.harmonySum = s.sum;
+        p.harmonySkin = ouLuoHarmony(c, skin);
+        p.harmoniousPairs = p.harmonySkin > 0;
+        p.harmony.assign(std::size_t(K), std::numeric_limits<double>::quiet_NaN());
+        for (int k = 0; k < K; ++k)
+            if (k != picked) {
+                p.harmony[std::size_t(k)] = ouLuoHarmony(c, reports[std::size_t(k)].predicted);
+                p.harmoniousPairs += p.harmony[std::size_t(k)] > 0;
+            }
+        p.deltaEOld = deltaE2000(c, old);
+        p.deltaESkin = deltaE2000(c, skin);
+        out.push_back(p);
+        if (int(out.size()) == o.count) break;
+    }
+    return out;
+}
+
+} // namespace skinscreen
