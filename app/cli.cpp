@@ -311,6 +311,7 @@ int cmdMakeLibrary(const QStringList& args) {
 const std::vector<Command>& commands() {
     static const std::vector<Command> cmds = {
         {"preview", "predicted appearance of a design on a skin (PNG/TIFF), --json statistics", cmdPreview},
+        {"recolour", "key colours, the ones that will not show on a skin, and harmonious replacements (Eq. 9)", cmdRecolour},
         {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},
         {"substrates", "list the substrate library with each bare Lab", cmdSubstrates},
         {"colorimetry", "CGATS/.ti3 spectral measurements to CSV id,X,Y,Z,L,a,b", cmdColorimetry},

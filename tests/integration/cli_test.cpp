@@ -8,6 +8,8 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QPainter>
+#include <QPainterPath>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -582,4 +584,117 @@ TEST_P(CliSend, TheJobLogOfAKilledSendHoldsEveryLineSent) {
     ASSERT_FALSE(sent.isEmpty());
     EXPECT_TRUE(std::find(gcode.begin(), gcode.end(), sent.last().toStdString()) != gcode.end() ||
                 loaded->inks.size() > 1) << sent.last().toStdString();
+}
+
+namespace {
+
+// A fish painted with Qt's anti-aliasing: black outline, cyan body, yellow belly, transparent.
+QString paintFish(const QString& path) {
+    QImage img(320, 200, QImage::Format_ARGB32);
+    img.fill(Qt::transparent);
+    QPainter g(&img);
+    g.setRenderHint(QPainter::Antialiasing);
+    QPainterPath body;
+    body.addEllipse(QRectF(30, 30, 240, 140));
+    g.setPen(Qt::NoPen);
+    g.setBrush(QColor(0x00, 0xa8, 0xe0));
+    g.drawPath(body);
+    QPainterPath belly;
+    belly.moveTo(60, 120);
+    belly.quadTo(150, 190, 250, 120);
+    belly.quadTo(150, 140, 60, 120);
+    g.setBrush(QColor(0xff, 0xd5, 0x00));
+    g.drawPath(belly);
+    g.setPen(QPen(QColor(0x11, 0x11, 0x11), 8));
+    g.setBrush(Qt::NoBrush);
+    g.drawPath(body);
+    g.end();
+    img.save(path);
+    return path;
+}
+
+} // namespace
+
+// The artist's loop on the command line: the fish on Monk 08, its yellow flagged, replacements
+// that show, one applied; bad input refused with a message and nothing written.
+TEST(Cli, RecolourFlagsTheYellowOnMonk08AndAppliesAProposal) {
+    QTemporaryDir dir;
+    const QString fish = paintFish(dir.filePath(QStringLiteral("fish.png")));
+    const QStringList base = {QStringLiteral("recolour"), fish, QStringLiteral("--substrate"), QStringLiteral("monk-08"),
+                              QStringLiteral("--strategy"), QStringLiteral("adapted")};
+    const CliRun r = cli(base + QStringList{QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(o.value(QStringLiteral("substrate")).toString(), QStringLiteral("monk-08"));
+    EXPECT_EQ(o.value(QStringLiteral("skin_lab")).toArray().size(), 3);
+    const QJsonArray keys = o.value(QStringLiteral("keys")).toArray();
+    ASSERT_GE(keys.size(), 3);
+    int yellow = -1;
+    for (const QJsonValue& k : keys)
+        if (k.toObject().value(QStringLiteral("design_srgb")).toString() == QStringLiteral("#ffd500")) yellow = k.toObject().value(QStringLiteral("index")).toInt();
+    ASSERT_GE(yellow, 0) << r.out.toStdString();
+    const QJsonObject yk = keys.at(yellow).toObject();
+    EXPECT_TRUE(yk.value(QStringLiteral("problem")).toBool());
+    EXPECT_TRUE(yk.value(QStringLiteral("reasons")).toArray().contains(QStringLiteral("invisible")));
+    EXPECT_EQ(o.value(QStringLiteral("picked")).toInt(-1), yellow) << "the invisible key is the one to fix first";
+    const QJsonArray props = o.value(QStringLiteral("proposals")).toArray();
+    ASSERT_GE(props.size(), 1);
+    for (const QJsonValue& v : props) {
+        const QJsonObject pr = v.toObject();
+        EXPECT_TRUE(pr.value(QStringLiteral("design_srgb")).toString().startsWith(QLatin1Char('#')));
+        EXPECT_GE(pr.value(QStringLiteral("delta_e_skin")).toDouble(), 20.0);
+        EXPECT_GE(pr.value(QStringLiteral("delta_e_old")).toDouble(), 15.0);
+        const QJsonObject h = pr.value(QStringLiteral("harmony")).toObject();
+        EXPECT_TRUE(h.contains(QStringLiteral("skin")));
+        EXPECT_FALSE(h.contains(QString::number(yellow))) << "no harmony with itself";
+        EXPECT_EQ(h.size(), keys.size()) << "the skin and every other key";
+        EXPECT_GT(pr.value(QStringLiteral("score")).toDouble(), 0.0);
+    }
+    EXPECT_EQ(o.value(QStringLiteral("triad_fit")).toObject().value(QStringLiteral("triads")).toInt(), (keys.size() + 2) / 3);
+    // --pick on the belly picks the yellow; apply proposal 0.
+    const QString outPath = dir.filePath(QStringLiteral("recoloured.png"));
+    const CliRun a = cli(base + QStringList{QStringLiteral("--pick"), QStringLiteral("150,140"), QStringLiteral("--apply"), QStringLiteral("0"),
+                                            QStringLiteral("-o"), outPath, QStringLiteral("--json")});
+    ASSERT_EQ(a.code, 0) << a.err.toStdString();
+    const QJsonObject ao = QJsonDocument::fromJson(a.out.toUtf8()).object();
+    EXPECT_EQ(ao.value(QStringLiteral("picked")).toInt(-1), yellow);
+    const QString paint = ao.value(QStringLiteral("proposals")).toArray().at(0).toObject().value(QStringLiteral("design_srgb")).toString();
+    const QImage before(fish), after(outPath);
+    ASSERT_EQ(after.size(), before.size());
+    int same = 0, repainted = 0;
+    for (int y = 0; y < before.height(); ++y)
+        for (int x = 0; x < before.width(); ++x) {
+            const QRgb b = before.pixel(x, y), c = after.pixel(x, y);
+            EXPECT_EQ(qAlpha(b), qAlpha(c));
+            if (b == qRgba(0xff, 0xd5, 0x00, 255)) repainted += QColor(c).name() == paint;
+            else if (qRed(b) < 0x30 || (qRed(b) == 0 && qGreen(b) == 0xa8)) same += b == c; // black outline, cyan body
+        }
+    EXPECT_GT(repainted, 1000) << "the flat yellow is painted with the proposal";
+    EXPECT_GT(same, 10000);
+    // Bad input: a transparent pick, a key out of range, thresholds nothing meets, a blank design.
+    const CliRun t = cli(base + QStringList{QStringLiteral("--pick"), QStringLiteral("2,2")});
+    EXPECT_EQ(t.code, 1);
+    EXPECT_TRUE(t.err.contains(QStringLiteral("transparent"))) << t.err.toStdString();
+    const CliRun k = cli(base + QStringList{QStringLiteral("--key"), QStringLiteral("99")});
+    EXPECT_EQ(k.code, 1);
+    EXPECT_TRUE(k.err.contains(QStringLiteral("does not exist"))) << k.err.toStdString();
+    const QString never = dir.filePath(QStringLiteral("never.png"));
+    const CliRun f = cli(base + QStringList{QStringLiteral("--t-skin"), QStringLiteral("90"), QStringLiteral("--apply"), QStringLiteral("0"),
+                                            QStringLiteral("-o"), never});
+    EXPECT_EQ(f.code, 1);
+    EXPECT_TRUE(f.err.contains(QStringLiteral("--t-skin"))) << f.err.toStdString();
+    EXPECT_FALSE(QFile::exists(never));
+    QImage blank(16, 16, QImage::Format_ARGB32);
+    blank.fill(Qt::transparent);
+    blank.save(dir.filePath(QStringLiteral("blank.png")));
+    const CliRun bl = cli({QStringLiteral("recolour"), dir.filePath(QStringLiteral("blank.png"))});
+    EXPECT_EQ(bl.code, 1);
+    EXPECT_TRUE(bl.err.contains(QStringLiteral("transparent"))) << bl.err.toStdString();
+    // On the white sheet: no problem key, nothing picked.
+    const CliRun w = cli({QStringLiteral("recolour"), fish, QStringLiteral("--substrate"), QStringLiteral("white-silicone"), QStringLiteral("--json")});
+    ASSERT_EQ(w.code, 0) << w.err.toStdString();
+    const QJsonObject wo = QJsonDocument::fromJson(w.out.toUtf8()).object();
+    for (const QJsonValue& kk : wo.value(QStringLiteral("keys")).toArray())
+        EXPECT_FALSE(kk.toObject().value(QStringLiteral("problem")).toBool()) << kk.toObject().value(QStringLiteral("explanation")).toString().toStdString();
+    EXPECT_TRUE(wo.value(QStringLiteral("picked")).isNull());
 }

@@ -26,6 +26,7 @@ bool inked(const float* p) {
 
 struct Bin {
     double w = 0;
+    double interior = 0; // share of its pixels whose four neighbours are in the same bin
     Rgb srgb;
     Lab lab;
     int key = -1;
@@ -82,7 +83,9 @@ double assign(std::vector<Bin>& bins, const std::vector<Lab>& centres, double to
                 const double t = ((b.srgb.r - a.r) * dx + (b.srgb.g - a.g) * dy + (b.srgb.b - a.b) * dz) / len2;
                 if (!(t > 0.08 && t < 0.92)) continue;
                 const double d = dist(b.lab, m.segment[i * K + j][std::size_t(std::lround(t * 64))]);
-                if (d < 0.5 * best && d < 6.0 && d < model) {
+                // Anti-aliasing is a thin seam between two areas: a colour that also fills areas of
+                // its own (its pixels inside them) is a key, even if it lies between two keys.
+                if (b.interior < 0.25 && d < 0.5 * best && d < 6.0 && d < model) {
                     model = d;
                     b.blendA = int(i), b.blendB = int(j);
                 }
@@ -209,13 +212,21 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
     p.m_n = options.subdivisions;
 
     // 1. The histogram of the inked pixels.
-    std::vector<double> w(std::size_t(kLevels) * kLevels * kLevels, 0.0), sr(w.size(), 0.0), sg(w.size(), 0.0), sb(w.size(), 0.0);
+    std::vector<double> w(std::size_t(kLevels) * kLevels * kLevels, 0.0), sr(w.size(), 0.0), sg(w.size(), 0.0), sb(w.size(), 0.0),
+        inner(w.size(), 0.0);
     double total = 0;
     for (std::size_t i = 0; i < img.pixelCount(); ++i) {
         const float* px = img.rgba.data() + 4 * i;
         if (!inked(px)) continue;
         const int bin = binOf(px);
         w[std::size_t(bin)] += 1;
+        const int x = int(i % std::size_t(img.width)), y = int(i / std::size_t(img.width));
+        auto same = [&](int nx, int ny) {
+            if (nx < 0 || ny < 0 || nx >= img.width || ny >= img.height) return false;
+            const float* q = img.pixel(nx, ny);
+            return inked(q) && binOf(q) == bin;
+        };
+        if (same(x - 1, y) && same(x + 1, y) && same(x, y - 1) && same(x, y + 1)) inner[std::size_t(bin)] += 1;
         sr[std::size_t(bin)] += px[0], sg[std::size_t(bin)] += px[1], sb[std::size_t(bin)] += px[2];
         total += 1;
         if ((i & 0xFFFFF) == 0 && cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
@@ -227,6 +238,7 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         if (w[b] == 0) continue;
         Bin x;
         x.w = w[b];
+        x.interior = inner[b] / w[b];
         x.srgb = {sr[b] / w[b], sg[b] / w[b], sb[b] / w[b]};
         x.lab = srgbToLab(clampUnit(x.srgb));
         binIndex[b] = int(bins.size());

@@ -70,6 +70,13 @@ std::vector<KeyReport> reviewKeys(const std::vector<Rgb>& keyColours, const Sepa
     return out;
 }
 
+int firstProblem(const std::vector<KeyReport>& reports) {
+    for (const char* reason : {"invisible", "merges", "shifted"})
+        for (std::size_t k = 0; k < reports.size(); ++k)
+            if (std::find(reports[k].reasons.begin(), reports[k].reasons.end(), reason) != reports[k].reasons.end()) return int(k);
+    return -1;
+}
+
 Rgb round8(const Rgb& c) {
     auto q = [](double v) { return std::round(std::clamp(v, 0.0, 1.0) * 255.0) / 255.0; };
     return {q(c.r), q(c.g), q(c.b)};

@@ -48,6 +48,10 @@ struct KeyReport {
 std::vector<KeyReport> reviewKeys(const std::vector<Rgb>& keyColours, const SeparationLut& lut, const Lab& skin,
                                   const ProblemThresholds& thresholds = {});
 
+/// The key to fix first: the largest invisible one, else one that merges, else one shifted
+/// (keys come largest first); −1 when none is a problem.
+int firstProblem(const std::vector<KeyReport>& reports);
+
 /// The colours the inks make on the skin as the preview maps them: a grid of design colours
 /// (8-bit values, `levels` per channel) and what each previews as.
 struct SkinGamutSamples {
