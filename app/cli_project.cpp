@@ -10,6 +10,7 @@
 #include <skinscreen/io/files.h>
 #include <skinscreen/km/mixing.h>
 #include <skinscreen/library/library.h>
+#include <skinscreen/recolour/recolour.h>
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -27,6 +28,16 @@ Result<DesignInput> loadDesignInput(const QString& in) {
         auto design = ui::loadProjectDesign(*project, in, &d.info, &d.warning);
         if (!design) return design.error();
         d.design = std::move(design).value();
+        // The project's recoloured keys: what the studio previews and tattoos.
+        if (!project->colourEdits.empty()) {
+            std::vector<std::string> unmatched;
+            auto recoloured = applyColourEdits(std::make_shared<const Image>(std::move(d.design)), project->colourEdits, &unmatched);
+            if (!recoloured) return recoloured.error();
+            d.design = std::move(recoloured).value();
+            for (const std::string& u : unmatched)
+                err(QStringLiteral("skinscreen: warning: the project recolours %1, which is no key colour of its design any more\n")
+                        .arg(QString::fromStdString(u)));
+        }
         if (!project->design.path.empty()) d.source = QString::fromStdString(project->design.path);
         d.project = std::move(project).value();
         if (!d.warning.isEmpty()) err(QStringLiteral("skinscreen: warning: %1\n").arg(d.warning));

@@ -48,7 +48,7 @@ if(SKINSCREEN_BUILD_TESTS)
                                ui/calibrationwizard_test.cpp ui/fabricationdialog_test.cpp
                                ui/machine_test.cpp ui/document_test.cpp
                                ui/skin_test.cpp ui/compareview_test.cpp
-                               ui/backgroundtask_test.cpp)
+                               ui/backgroundtask_test.cpp ui/recolour_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
@@ -81,9 +81,11 @@ if(SKINSCREEN_BUILD_BENCHMARKS)
     add_executable(skinscreen_benchmarks benchmarks/separation_benchmark.cpp
                                          benchmarks/lut_benchmark.cpp
                                          benchmarks/calibration_benchmark.cpp
-                                         benchmarks/fabrication_benchmark.cpp)
+                                         benchmarks/fabrication_benchmark.cpp
+                                         benchmarks/recolour_benchmark.cpp)
     target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main
                           PkgConfig::LCMS2)
+    target_include_directories(skinscreen_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     if(SKINSCREEN_BUILD_UI)
         # The studio's GUI-thread stalls under load (an event-loop latency probe).
         add_executable(studio_benchmarks benchmarks/studio_benchmark.cpp)

@@ -66,6 +66,14 @@
         <source>Change skin to %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Recolour %1 → %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset Colours</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>DesignLoader</name>
@@ -619,6 +627,22 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>Exported %1 ink maps and their legend to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No colour of the design has been changed (Recolour panel).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wait until the recoloured design has been rendered.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Recoloured Design</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>-recoloured.png</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1451,6 +1475,18 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
         <source>Preferences saved; they apply to new projects (the language after a restart).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Recolour</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Recoloured Design (PNG/TIFF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The design with the colours changed in the Recolour panel, at its size, with its transparency</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -1558,6 +1594,144 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::RecolourController</name>
+    <message numerus="yes">
+        <source>%n key colour(s) in %1 triad(s); %2 % of the pixels farther than 10 ΔE00 from their sail</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Pick an inked pixel of the design.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wait until the preview has been computed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::RecolourPanel</name>
+    <message>
+        <source>will not show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shifted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merges with another key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitting the design&apos;s key colours…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Share</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>On this skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each key colour of the design: left half as drawn, right half as it will look healed on this skin. Click one, or click the design, to get replacements.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> ΔE00</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How different from the old colour a replacement must be</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How far from the bare skin a replacement must be to show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Differ from the old colour by:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stand out from the skin by:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick Colour…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a colour by hand; it is taken to the nearest colour the inks make on this skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset Colours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back to the design&apos;s own colours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(waiting for the preview)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shows (%1 ΔE00 from the skin)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n key colour(s) will not look right on this skin (hatched on the canvas). Click one to get replacements.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Every key colour shows on this skin.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a key colour, here or on the design, for replacements.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No replacement: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replacements for %1 (hover to preview, click to use):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
+Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.
+%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a key colour first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour for %1 (the nearest the inks make on this skin is used)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Painted %1: the nearest to the chosen colour this skin shows (%2 ΔE00 from it).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -30,10 +30,13 @@ add_library(skinscreen_ui STATIC
     autosave.cpp autosave.h
     documentmanager.cpp documentmanager.h
     skinpanel.cpp skinpanel.h
+    recolourcontroller.cpp recolourcontroller.h
+    recolourpanel.cpp recolourpanel.h
     preferences.cpp preferences.h
     skinfromphotodialog.cpp skinfromphotodialog.h
     commands/documentvaluecommand.h
     commands/addsubstratecommand.cpp commands/addsubstratecommand.h
+    commands/recolourcommand.cpp commands/recolourcommand.h
     commands/setdesigncommand.cpp commands/setdesigncommand.h
     commands/setdevicecommand.cpp commands/setdevicecommand.h
     commands/setlutsizecommand.cpp commands/setlutsizecommand.h

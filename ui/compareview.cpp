@@ -211,6 +211,7 @@ void CompareView::drawPane(QPainter& p, const QRect& area, const ViewImage& img,
         p.setClipRect(body);
         p.fillRect(t, m_skin);
         p.drawImage(t, img.forSize(t.size()));
+        if (!m_marks.isNull()) p.drawImage(t, m_marks);
         p.restore();
         drawRuler(p, body, t);
     }
@@ -259,7 +260,27 @@ void CompareView::paintEvent(QPaintEvent*) {
     }
 }
 
+void CompareView::setMarks(const QImage& marks) {
+    m_marks = marks;
+    update();
+}
+
+QPoint CompareView::designPixelAt(const QPointF& pos) const {
+    const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
+    if (img.isEmpty()) return {-1, -1};
+    QRect area = rect();
+    if (m_mode == Mode::SideBySide)
+        area = pos.x() < width() / 2 ? QRect(0, 0, width() / 2, height()) : QRect(width() / 2, 0, width() - width() / 2, height());
+    const QRect t = fitted(paneBody(area), img);
+    if (t.isEmpty() || !t.contains(pos.toPoint())) return {-1, -1};
+    const int x = std::clamp(int((pos.x() - t.left()) * img.width() / t.width()), 0, img.width() - 1);
+    const int y = std::clamp(int((pos.y() - t.top()) * img.height() / t.height()), 0, img.height() - 1);
+    return {x, y};
+}
+
 void CompareView::mousePressEvent(QMouseEvent* e) {
+    m_pressPos = e->position();
+    m_clickCandidate = e->button() == Qt::LeftButton && !m_spaceHeld && m_mode != Mode::Split && m_mode != Mode::Toggle;
     // Space-drag and middle-drag pan in every mode; a plain drag pans where it has no other use.
     m_panning = e->button() == Qt::MiddleButton || m_spaceHeld ||
                 (e->button() == Qt::LeftButton && m_mode != Mode::Split && m_mode != Mode::Toggle);
@@ -288,9 +309,14 @@ void CompareView::mouseMoveEvent(QMouseEvent* e) {
         setSplit(double(e->position().x() - t.left()) / t.width());
 }
 
-void CompareView::mouseReleaseEvent(QMouseEvent*) {
+void CompareView::mouseReleaseEvent(QMouseEvent* e) {
     if (m_panning) unsetCursor();
     m_panning = false;
+    if (m_clickCandidate && (e->position() - m_pressPos).manhattanLength() < 4) {
+        const QPoint px = designPixelAt(e->position());
+        if (px.x() >= 0) emit pixelClicked(px);
+    }
+    m_clickCandidate = false;
 }
 
 void CompareView::wheelEvent(QWheelEvent* e) {

@@ -72,7 +72,18 @@ public:
     /// least 8 screen pixels apart.
     static double rulerStepMm(double pixelsPerMm);
 
+    /// Marks drawn over the design and the prediction (the Recolour panel's problem keys): an
+    /// image of any size, stretched over the design; null for none.
+    void setMarks(const QImage& marks);
+    bool hasMarks() const { return !m_marks.isNull(); }
+    /// The design pixel under a point of the view (in either pane), or (−1, −1) off the design.
+    QPoint designPixelAt(const QPointF& viewPoint) const;
+
     QSize sizeHint() const override { return {960, 600}; }
+
+signals:
+    /// A click (press and release without a drag) on a pixel of the design or the prediction.
+    void pixelClicked(const QPoint& designPixel);
 
 protected:
     bool event(QEvent* event) override;
@@ -106,6 +117,9 @@ private:
     bool m_spaceHeld = false;
     bool m_panning = false;
     QPointF m_lastPos;
+    QPointF m_pressPos;
+    bool m_clickCandidate = false;
+    QImage m_marks;
 };
 
 } // namespace skinscreen::ui

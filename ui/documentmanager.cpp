@@ -213,6 +213,24 @@ void DocumentManager::exportLut() {
         emit statusMessage(tr("Exported %1").arg(path), 4000);
 }
 
+bool DocumentManager::exportRecolouredDesign(const QString& given) {
+    if (m_doc->colourEdits().empty() || !m_doc->hasRecolouredDesign()) {
+        showError(tr("Nothing to export"), m_doc->colourEdits().empty() ? tr("No colour of the design has been changed (Recolour panel).")
+                                                                        : tr("Wait until the recoloured design has been rendered."));
+        return false;
+    }
+    const QString path = !given.isEmpty() ? given : QFileDialog::getSaveFileName(
+        m_parent, tr("Export Recoloured Design"), QFileInfo(m_doc->designName()).completeBaseName() + tr("-recoloured.png"),
+        tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
+    if (path.isEmpty()) return false;
+    if (Status s = saveImage(path.toStdString(), *m_doc->effectiveDesign(), 8); !s) {
+        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+        return false;
+    }
+    emit statusMessage(tr("Exported %1").arg(path), 4000);
+    return true;
+}
+
 void DocumentManager::exportPreview() {
     const auto output = m_preview->lastOutput();
     if (!output) {
@@ -235,7 +253,7 @@ QStringList DocumentManager::exportInkMaps(const QString& dir) {
         return {};
     }
     const auto ctx = m_preview->context();
-    const Image& design = *m_doc->design();
+    const Image& design = *m_doc->effectiveDesign();
     auto grid = machineGrid(design.width, design.height, m_doc->placement(), m_doc->machineProfile());
     if (!grid) {
         showError(tr("Cannot export"), QString::fromStdString(grid.error().message));

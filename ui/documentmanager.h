@@ -49,6 +49,8 @@ public:
     /// File ▸ Export: asks for the file.
     void exportPreview();
     void exportLut();
+    /// The design as recoloured (PNG/TIFF, its size and alpha); with `path`, no dialog.
+    bool exportRecolouredDesign(const QString& path = QString());
     /// Ink maps of the document's placement through the preview's table; the files written.
     QStringList exportInkMaps(const QString& dir);
 

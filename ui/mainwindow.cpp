@@ -1,5 +1,8 @@
 #include "mainwindow.h"
 
+#include "recolourcontroller.h"
+#include "recolourpanel.h"
+
 #include "calibrationwizard.h"
 #include "commands/addsubstratecommand.h"
 #include "commands/setdevicecommand.h"
@@ -108,6 +111,36 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
         if (!path.isEmpty()) loadSkinFile(path);
     });
 
+    m_recolour = new RecolourController(m_doc, m_preview, this);
+    m_recolourPanel = new RecolourPanel(m_recolour, this);
+    m_recolourDock = new QDockWidget(tr("Recolour"), this);
+    m_recolourDock->setObjectName(QStringLiteral("recolourDock"));
+    m_recolourDock->setWidget(m_recolourPanel);
+    addDockWidget(Qt::LeftDockWidgetArea, m_recolourDock);
+    connect(m_view, &CompareView::pixelClicked, this, [this](const QPoint& px) {
+        const int key = m_recolour->keyAt(px);
+        if (key < 0) return; // bare skin
+        m_recolour->pick(key);
+        m_recolourDock->show();
+        m_recolourDock->raise();
+    });
+    connect(m_recolour, &RecolourController::marksChanged, m_view, &CompareView::setMarks);
+    connect(m_recolourPanel, &RecolourPanel::proposalHovered, this, [this](int i) {
+        if (i < 0) endRecolourPreview();
+        else showRecolourPreview(m_recolour->previewProposal(i));
+    });
+    connect(m_recolourPanel, &RecolourPanel::pickerColour, this, [this](const QColor& c) {
+        const int key = m_recolour->picked();
+        const auto near = c.isValid() && key >= 0 ? m_recolour->nearestInGamut({c.redF(), c.greenF(), c.blueF()}) : std::nullopt;
+        if (!near) {
+            endRecolourPreview();
+            return;
+        }
+        std::vector<Rgb> colours = m_recolour->currentColours();
+        colours[std::size_t(key)] = near->design;
+        showRecolourPreview(m_recolour->previewColours(colours));
+    });
+
     m_machinePanel = new MachinePanel(this);
     m_machineDock = new QDockWidget(tr("Machine"), this);
     m_machineDock->setObjectName(QStringLiteral("machineDock"));
@@ -165,6 +198,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_preview, &PreviewController::statusText, m_statsLabel, &QLabel::setText);
     connect(m_preview, &PreviewController::imagesReady, this,
             [this](const ViewImage& predicted, const ViewImage& overlay, const ViewImage& heat, bool) {
+                m_shownPredicted = predicted, m_shownOverlay = overlay, m_shownHeat = heat;
                 m_view->setPrediction(predicted, overlay, heat);
             });
     connect(m_preview, &PreviewController::gamutsReady, m_gamutPanel, &GamutPanel::setGamuts);
@@ -180,7 +214,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
         const auto st = static_cast<MappingStrategy>(m_strategyBox->itemData(i).toInt());
         if (st != m_doc->strategy()) m_doc->undoStack()->push(new SetStrategyCommand(m_doc, st, strategyDisplayName(st)));
     });
-    connect(m_doc, &StudioDocument::designChanged, this, &MainWindow::onDesignChanged);
+    connect(m_doc, &StudioDocument::effectiveDesignChanged, this, &MainWindow::onDesignChanged);
     connect(m_doc, &StudioDocument::substrateChanged, this, [this] {
         syncSubstrateBox();
         m_view->setSkin(SubstrateListModel::swatch(m_doc->substrate()));
@@ -254,6 +288,8 @@ void MainWindow::buildActions() {
         if (!dir.isEmpty()) exportInkMaps(dir);
     });
     exportMenu->addAction(tr("Soft-Proof &LUT (.cube)…"), m_files, &DocumentManager::exportLut);
+    exportMenu->addAction(tr("&Recoloured Design (PNG/TIFF)…"), this, [this] { m_files->exportRecolouredDesign(); })
+        ->setToolTip(tr("The design with the colours changed in the Recolour panel, at its size, with its transparency"));
     exportMenu->addAction(tr("Tattoo &Job…"), this, &MainWindow::openFabricationDialog)
         ->setToolTip(tr("Prepare the job, then save it or export plain G-code from the dialog"));
     file->addSeparator();
@@ -377,20 +413,24 @@ void MainWindow::syncStrategyBox() {
 }
 
 void MainWindow::onDesignChanged() {
-    const auto design = m_doc->design();
+    const auto design = m_doc->effectiveDesign(); // as recoloured
     if (design->pixelCount() <= 1'500'000) {
-        m_view->setOriginal(toQImage(*design), SubstrateListModel::swatch(m_doc->substrate()));
+        m_shownOriginal = ViewImage{toQImage(*design), {}};
+        m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
     } else { // a large design is converted for display on the pool, not on the GUI thread
         auto* watcher = new QFutureWatcher<ViewImage>(this);
         connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, design] {
-            if (m_doc->design() == design) m_view->setOriginal(watcher->result(), SubstrateListModel::swatch(m_doc->substrate()));
+            if (m_doc->effectiveDesign() == design) {
+                m_shownOriginal = watcher->result();
+                m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
+            }
             watcher->deleteLater();
         });
         watcher->setFuture(BackgroundTask<ViewImage>::start([design](const std::atomic<bool>&, const auto&) {
             return ViewImage::of(toQImage(*design));
         }).future());
     }
-    m_gamutPanel->setDesignColours(designColours(*m_doc->design()));
+    m_gamutPanel->setDesignColours(designColours(*design));
     updateTitle();
 }
 
@@ -402,6 +442,17 @@ void MainWindow::onDesignChanged() {
 
 
 
+
+void MainWindow::showRecolourPreview(const std::pair<QImage, QImage>& images) {
+    if (images.first.isNull()) return;
+    m_view->setOriginal(ViewImage{images.first, {}}, SubstrateListModel::swatch(m_doc->substrate()));
+    m_view->setPrediction(ViewImage{images.second, {}}, ViewImage{images.second, {}}, ViewImage{images.second, {}});
+}
+
+void MainWindow::endRecolourPreview() {
+    m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
+    m_view->setPrediction(m_shownPredicted, m_shownOverlay, m_shownHeat);
+}
 
 bool MainWindow::selectSubstrate(const QString& id) {
     if (m_doc->substrateModel()->rowOf(id) < 0)
@@ -444,7 +495,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
     r.lutSize = m_doc->lutSize(); // View ▸ High-Accuracy Preview plans the job from the same 65³ table
     r.profile = m_doc->machineProfile();
     r.placement = m_doc->placement();
-    auto* d = new FabricationDialog(m_doc->design(), r, this);
+    auto* d = new FabricationDialog(m_doc->effectiveDesign(), r, this); // as recoloured
     d->setAttribute(Qt::WA_DeleteOnClose);
     // A prepared job goes to the machine panel, saved where its log and checkpoint can live; the
     // placement it was prepared at becomes the document's.

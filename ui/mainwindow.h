@@ -75,6 +75,8 @@ public:
     /// Skin ▸ Pick from Photo…: the dialog, non-modal; Use This Skin adds the skin (undoable).
     class SkinFromPhotoDialog* openSkinFromPhoto();
     class SkinPanel* skinPanel() const { return m_skinPanel; }
+    class RecolourController* recolour() const { return m_recolour; }
+    class RecolourPanel* recolourPanel() const { return m_recolourPanel; }
     /// Tools ▸ Calibrate…: the calibration wizard, non-modal; its result is applied on Finish.
     CalibrationWizard* openCalibrationWizard();
     /// Tools ▸ Prepare Tattoo Job…: size, place and plan the current design (nullptr without one).
@@ -133,6 +135,13 @@ private:
     CompareView* m_view = nullptr;
     GamutPanel* m_gamutPanel = nullptr;
     SkinPanel* m_skinPanel = nullptr;
+    RecolourController* m_recolour = nullptr;
+    RecolourPanel* m_recolourPanel = nullptr;
+    QDockWidget* m_recolourDock = nullptr;
+    // What the view shows when no recolour preview is hovered.
+    ViewImage m_shownOriginal, m_shownPredicted, m_shownOverlay, m_shownHeat;
+    void showRecolourPreview(const std::pair<QImage, QImage>& images);
+    void endRecolourPreview();
     MachinePanel* m_machinePanel = nullptr;
     QDockWidget* m_machineDock = nullptr;
     QLabel* m_statsLabel = nullptr;

@@ -59,7 +59,8 @@ PreviewController::PreviewController(StudioDocument* document, QObject* parent) 
     connect(&m_applyWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onApplyFinished);
     connect(&m_proxyWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onProxyFinished);
     connect(&m_displayWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onDisplayReady);
-    connect(document, &StudioDocument::designChanged, this, &PreviewController::onDesignChanged);
+    // The design as recoloured (Recolour panel) is what the preview shows.
+    connect(document, &StudioDocument::effectiveDesignChanged, this, &PreviewController::onDesignChanged);
     connect(document, &StudioDocument::userSubstratesChanged, this, [this] { ++m_substrateRevision; });
     for (auto signal : {&StudioDocument::substrateChanged, &StudioDocument::strategyChanged, &StudioDocument::deviceChanged,
                         &StudioDocument::lutSizeChanged})
@@ -84,7 +85,7 @@ constexpr std::size_t kProxyFromPixels = 1'500'000;
 } // namespace
 
 void PreviewController::onDesignChanged() {
-    m_design = m_doc->design();
+    m_design = m_doc->effectiveDesign();
     // Large designs get a view-sized proxy shown first (made on the pool), then the full resolution.
     if (!m_design || m_design->pixelCount() <= kProxyFromPixels) m_proxy = m_proxyOf = nullptr;
     schedule();

@@ -25,7 +25,7 @@ BackgroundTask<bool> startLutBake(std::shared_ptr<PreviewContext> ctx) {
         const int n = ctx->lutSize;
         if (!ctx->whiteGamut) {
             // Build the white sheet's gamut beside the skin's, on another pool thread.
-            QFuture<std::shared_ptr<const GamutDescriptor>> white = QtConcurrent::run(studioPool(), [ctx] {
+            QFuture<std::shared_ptr<const GamutDescriptor>> white = QtConcurrent::run(studioWorkerPool(), [ctx] {
                 return std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(ctx->device, ctx->device.base));
             });
             if (!ctx->skinGamut && ctx->strategy != MappingStrategy::Morph)
@@ -43,8 +43,8 @@ BackgroundTask<bool> startLutBake(std::shared_ptr<PreviewContext> ctx) {
             for (int b = 0; b < n; ++b)
                 slices.push_back(b);
             std::atomic<int> done{0};
-            // blockingMap lets this pool thread work on slices too, so nothing waits idle.
-            QtConcurrent::blockingMap(studioPool(), slices, [&](int b) {
+            // The slices run on the worker pool (studiopool.h): this task only waits for them.
+            QtConcurrent::blockingMap(studioWorkerPool(), slices, [&](int b) {
                 if (cancel)
                     return;
                 bakeLutSlices(ctx->lut, *ctx->pipeline, b, b + 1);
@@ -70,7 +70,7 @@ BackgroundTask<bool> startLutBake(std::shared_ptr<PreviewContext> ctx) {
             for (std::size_t p = 0; p < refiner.pointCount(); p += kPointsPerChunk)
                 chunks.push_back(p);
             std::atomic<int> chunksDone{0};
-            QtConcurrent::blockingMap(studioPool(), chunks, [&](std::size_t p) {
+            QtConcurrent::blockingMap(studioWorkerPool(), chunks, [&](std::size_t p) {
                 if (cancel)
                     return;
                 refiner.evaluate(*ctx->pipeline, p, p + kPointsPerChunk);
@@ -107,7 +107,7 @@ PreviewJob startLutApply(std::shared_ptr<const PreviewContext> ctx, std::shared_
         const Lab bare = ctx->pipeline->substrateLab();
         std::atomic<int> done{0};
         return QtConcurrent::blockingMappedReduced<PreviewStats>(
-            studioPool(), blocks,
+            studioWorkerPool(), blocks,
             [&](int y0) {
                 PreviewStats s;
                 if (cancel) return s;

@@ -33,7 +33,30 @@ const Substrate& StudioDocument::substrate() const {
 void StudioDocument::setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source) {
     m_design = std::move(design);
     m_source = source;
+    m_recoloured.reset();
     emit designChanged();
+    emit effectiveDesignChanged();
+}
+
+std::shared_ptr<const Image> StudioDocument::effectiveDesign() const {
+    return m_recoloured && !m_colourEdits.empty() ? m_recoloured : m_design;
+}
+
+void StudioDocument::setColourEdits(const std::vector<ColourEdit>& edits) {
+    if (edits == m_colourEdits) return;
+    m_colourEdits = edits;
+    const bool had = m_recoloured != nullptr;
+    m_recoloured.reset(); // stale until the controller renders the new edits
+    emit colourEditsChanged();
+    if (had) emit effectiveDesignChanged();
+}
+
+void StudioDocument::setRecolouredDesign(std::shared_ptr<const Image> recoloured, std::shared_ptr<const Image> of) {
+    if (of != m_design) return; // rendered for a design that is gone
+    if (m_colourEdits.empty()) recoloured.reset();
+    if (recoloured == m_recoloured) return;
+    m_recoloured = std::move(recoloured);
+    emit effectiveDesignChanged();
 }
 
 bool StudioDocument::setSubstrateId(const QString& id) {
@@ -108,6 +131,7 @@ Project StudioDocument::toProject() const {
     p.lutSize = m_lutSize;
     p.placement = m_placement;
     p.profile = m_profile;
+    p.colourEdits = m_colourEdits;
     return p;
 }
 
@@ -122,6 +146,8 @@ void StudioDocument::loadProject(const Project& project, std::shared_ptr<const I
     m_lutSize = project.lutSize;
     m_placement = project.placement;
     m_profile = project.profile;
+    m_colourEdits = project.colourEdits;
+    m_recoloured.reset();
     m_design = std::move(design);
     m_source = project.design;
     m_filePath = path;
@@ -132,7 +158,9 @@ void StudioDocument::loadProject(const Project& project, std::shared_ptr<const I
     emit lutSizeChanged();
     emit placementChanged();
     emit machineProfileChanged();
+    emit colourEditsChanged();
     emit designChanged();
+    emit effectiveDesignChanged();
     emit filePathChanged(m_filePath);
     emit modifiedChanged(false);
     emit changed();

@@ -47,6 +47,13 @@ public:
     int lutSize() const { return m_lutSize; }
     Placement placement() const { return m_placement; }
     const MachineProfile& machineProfile() const { return m_profile; }
+    /// The key colours the artist recoloured (Recolour panel), in the order they were made.
+    const std::vector<ColourEdit>& colourEdits() const { return m_colourEdits; }
+    /// The design as the preview, the exports and the tattoo job use it: the design with its
+    /// colour edits applied once the recolour controller has rendered them, else the design.
+    std::shared_ptr<const Image> effectiveDesign() const;
+    /// Whether effectiveDesign() is the recoloured design (false while it is being rendered).
+    bool hasRecolouredDesign() const { return m_recoloured != nullptr; }
 
     QUndoStack* undoStack() const { return m_undo; }
 
@@ -62,6 +69,10 @@ public:
     void setLutSize(int size);
     void setPlacement(const Placement& placement);
     void setMachineProfile(const MachineProfile& profile);
+    void setColourEdits(const std::vector<ColourEdit>& edits);
+    /// The recolour controller's rendering of design() with colourEdits() (null: none). Not an
+    /// edit of its own: it follows the edits.
+    void setRecolouredDesign(std::shared_ptr<const Image> recoloured, std::shared_ptr<const Image> of);
 
     // The project file.
     /// The document as a project (the design embedded or linked as it was loaded).
@@ -83,6 +94,9 @@ signals:
     void lutSizeChanged();
     void placementChanged();
     void machineProfileChanged();
+    void colourEditsChanged();
+    /// effectiveDesign() changed (a recoloured rendering arrived or went).
+    void effectiveDesignChanged();
     /// Any edit, undo or redo (autosave listens).
     void changed();
     void modifiedChanged(bool modified);
@@ -101,6 +115,8 @@ private:
     int m_lutSize = 33;
     Placement m_placement;
     MachineProfile m_profile;
+    std::vector<ColourEdit> m_colourEdits;
+    std::shared_ptr<const Image> m_recoloured;
     QString m_filePath;
     SubstrateListModel* m_model = nullptr;
     QUndoStack* m_undo = nullptr;

@@ -17,4 +17,17 @@ inline QThreadPool* studioPool() {
     return pool;
 }
 
+/// The pool for the pieces a studio task splits its work into and waits for (a bake's slices,
+/// an apply's row blocks). Separate from studioPool(): a task waiting on the pool it runs on can
+/// hold every thread of it while its pieces wait in the queue (two windows' bakes, or a bake
+/// started while a cancelled apply still ran, deadlocked a two-thread pool that way).
+inline QThreadPool* studioWorkerPool() {
+    static QThreadPool* pool = [] {
+        auto* p = new QThreadPool;
+        p->setMaxThreadCount(std::max(2, QThread::idealThreadCount()));
+        return p;
+    }();
+    return pool;
+}
+
 } // namespace skinscreen::ui

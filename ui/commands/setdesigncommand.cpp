@@ -6,11 +6,17 @@ namespace skinscreen::ui {
 
 SetDesignCommand::SetDesignCommand(StudioDocument* document, std::shared_ptr<const Image> design, ProjectDesign source)
     : m_document(document), m_new(std::move(design)), m_old(document->design()), m_newSource(std::move(source)),
-      m_oldSource(document->designSource()) {
+      m_oldSource(document->designSource()), m_oldEdits(document->colourEdits()) {
     setText(QCoreApplication::translate("Commands", "Open %1").arg(QString::fromStdString(m_newSource.fileName)));
 }
 
-void SetDesignCommand::redo() { m_document->setDesign(m_new, m_newSource); }
-void SetDesignCommand::undo() { m_document->setDesign(m_old, m_oldSource); }
+void SetDesignCommand::redo() {
+    m_document->setColourEdits({});
+    m_document->setDesign(m_new, m_newSource);
+}
+void SetDesignCommand::undo() {
+    m_document->setDesign(m_old, m_oldSource);
+    m_document->setColourEdits(m_oldEdits);
+}
 
 } // namespace skinscreen::ui

@@ -17,6 +17,7 @@ private:
     StudioDocument* m_document;
     std::shared_ptr<const Image> m_new, m_old;
     ProjectDesign m_newSource, m_oldSource;
+    std::vector<ColourEdit> m_oldEdits; // the recoloured keys belong to the old design
 };
 
 } // namespace skinscreen::ui

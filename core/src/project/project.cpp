@@ -123,6 +123,11 @@ std::string projectToJson(const Project& p) {
               {"lut_size", p.lutSize},
               {"placement", {{"width_mm", p.placement.widthMm}, {"x_mm", p.placement.xMm}, {"y_mm", p.placement.yMm}}},
               {"profile", member(machineProfileToJson(p.profile))}};
+    if (!p.colourEdits.empty()) {
+        json edits = json::array();
+        for (const ColourEdit& e : p.colourEdits) edits.push_back({{"from", e.from}, {"to", e.to}});
+        d["colour_edits"] = edits;
+    }
     return d.dump(1) + "\n";
 }
 
@@ -181,6 +186,18 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
         auto profile = parseMachineProfileJson(d.at("profile").dump(), src + ": profile");
         if (!profile) return profile.error();
         p.profile = std::move(profile).value();
+        if (d.contains("colour_edits")) {
+            auto hex = [](const std::string& s) {
+                return s.size() == 7 && s[0] == '#' && s.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos;
+            };
+            const json& edits = d.at("colour_edits");
+            for (std::size_t i = 0; i < edits.size(); ++i) {
+                ColourEdit e{edits.at(i).at("from").get<std::string>(), edits.at(i).at("to").get<std::string>()};
+                if (!hex(e.from) || !hex(e.to))
+                    return fail("colour_edits[" + std::to_string(i) + "]: from and to must be colours like \"#ffd500\"");
+                p.colourEdits.push_back(e);
+            }
+        }
     } catch (const json::exception& e) {
         return fail(std::string("a member is missing or has the wrong type (") + e.what() + ")");
     }

@@ -4,6 +4,7 @@
 #include <skinscreen/recolour/harmony.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -68,6 +69,44 @@ std::vector<KeyReport> reviewKeys(const std::vector<Rgb>& keyColours, const Sepa
         }
     }
     return out;
+}
+
+std::optional<Rgb> parseHexColour(std::string_view hex) {
+    if (hex.size() != 7 || hex[0] != '#') return std::nullopt;
+    int v[3];
+    for (int c = 0; c < 3; ++c) {
+        const auto [p, ec] = std::from_chars(hex.data() + 1 + 2 * c, hex.data() + 3 + 2 * c, v[c], 16);
+        if (ec != std::errc() || p != hex.data() + 3 + 2 * c) return std::nullopt;
+    }
+    return Rgb{v[0] / 255.0, v[1] / 255.0, v[2] / 255.0};
+}
+
+std::vector<Rgb> coloursWithEdits(const DesignPalette& palette, const std::vector<ColourEdit>& edits,
+                                  std::vector<std::string>* unmatched) {
+    std::vector<Rgb> colours = palette.originalColours();
+    for (const ColourEdit& e : edits) {
+        const auto from = parseHexColour(e.from), to = parseHexColour(e.to);
+        int best = -1;
+        double d = 3.0;
+        if (from && to)
+            for (std::size_t k = 0; k < palette.keys().size(); ++k)
+                if (const double x = deltaE2000(palette.keys()[k].lab, srgbToLab(*from)); x < d) d = x, best = int(k);
+        if (best < 0) {
+            if (unmatched) unmatched->push_back(e.from);
+            continue;
+        }
+        colours[std::size_t(best)] = *to;
+    }
+    return colours;
+}
+
+Result<Image> applyColourEdits(std::shared_ptr<const Image> design, const std::vector<ColourEdit>& edits,
+                               std::vector<std::string>* unmatched) {
+    if (!design) return makeError(ErrorCode::InvalidArgument, "no design");
+    if (edits.empty()) return *design;
+    auto palette = DesignPalette::fit(design);
+    if (!palette) return palette.error();
+    return palette->render(coloursWithEdits(*palette, edits, unmatched));
 }
 
 int firstProblem(const std::vector<KeyReport>& reports) {

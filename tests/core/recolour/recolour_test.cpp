@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fishdesign.h>
+
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -17,43 +19,7 @@ using namespace skinscreen;
 
 namespace {
 
-// A fish drawn as renderers draw: 4×4 supersampled coverage, colours blended in encoded sRGB,
-// a transparent background. Body cyan #00a8e0, belly yellow #ffd500, outline black #111111,
-// an eye white #ffffff.
-std::shared_ptr<const Image> fishDesign(int w = 240, int h = 150) {
-    auto img = std::make_shared<Image>(Image::filled(w, h, 0, 0, 0, 0));
-    const float cyan[3] = {0.f, 168 / 255.f, 224 / 255.f}, yellow[3] = {1.f, 213 / 255.f, 0.f},
-                black[3] = {17 / 255.f, 17 / 255.f, 17 / 255.f}, white[3] = {1.f, 1.f, 1.f};
-    const double cx = w * 0.45, cy = h * 0.5, rx = w * 0.38, ry = h * 0.36;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            float acc[3] = {0, 0, 0}, cover = 0;
-            for (int sy = 0; sy < 4; ++sy)
-                for (int sx = 0; sx < 4; ++sx) {
-                    const double px = x + (sx + 0.5) / 4, py = y + (sy + 0.5) / 4;
-                    const double e = std::hypot((px - cx) / rx, (py - cy) / ry);
-                    const double tail = (px - (cx + rx * 0.9)) / (w * 0.12);
-                    const bool inTail = tail > 0 && tail < 1 && std::abs(py - cy) < tail * h * 0.3;
-                    const float* c = nullptr;
-                    if (e <= 1.0) {
-                        if (e > 0.9) c = black;
-                        else if (std::hypot(px - (cx - rx * 0.6), py - (cy - ry * 0.2)) < h * 0.06) c = white;
-                        else if (py > cy + ry * 0.25) c = yellow;
-                        else c = cyan;
-                    } else if (inTail) {
-                        c = cyan;
-                    }
-                    if (!c) continue;
-                    for (int k = 0; k < 3; ++k) acc[k] += c[k];
-                    cover += 1;
-                }
-            if (cover == 0) continue;
-            float* p = img->pixel(x, y);
-            for (int k = 0; k < 3; ++k) p[k] = acc[k] / cover; // straight alpha: the colour of what covers it
-            p[3] = cover / 16.f;
-        }
-    return img;
-}
+std::shared_ptr<const Image> fishDesign(int w = 240, int h = 150) { return skinscreen::testing::fishDesign(w, h); }
 
 struct SkinPreview {
     std::unique_ptr<PreviewPipeline> pipe;

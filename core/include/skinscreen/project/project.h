@@ -10,7 +10,8 @@
 //               "data_base64"},
 //    "substrate": "monk-05", "user_substrates": [{substrate}], "device": {device},
 //    "strategy": "direct", "lut_size": 33,
-//    "placement": {"width_mm", "x_mm", "y_mm"}, "profile": {machine profile}}
+//    "placement": {"width_mm", "x_mm", "y_mm"}, "profile": {machine profile},
+//    "colour_edits": [{"from": "#ffd500", "to": "#30bff7"}]}   (optional: the recoloured keys)
 
 #include <skinscreen/common/result.h>
 #include <skinscreen/fabrication/fabrication.h>
@@ -43,6 +44,13 @@ struct ProjectDesign {
     bool operator==(const ProjectDesign&) const = default;
 };
 
+/// A key colour of the design recoloured (core/recolour): the key drawn `from` is painted `to`
+/// (both "#rrggbb").
+struct ColourEdit {
+    std::string from, to;
+    bool operator==(const ColourEdit&) const = default;
+};
+
 struct Project {
     ProjectDesign design;
     std::string substrateId;                 ///< a library id or one of userSubstrates
@@ -52,6 +60,7 @@ struct Project {
     int lutSize = 33;                        ///< 33 or 65
     Placement placement;
     MachineProfile profile;
+    std::vector<ColourEdit> colourEdits;     ///< in the order they were made
 
     /// The chosen substrate: from userSubstrates, else the library; nullptr when neither has it.
     const Substrate* substrate() const;

@@ -5,9 +5,12 @@
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/common/result.h>
 #include <skinscreen/lut/separationlut.h>
+#include <skinscreen/project/project.h>
 #include <skinscreen/recolour/palette.h>
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace skinscreen {
@@ -88,6 +91,16 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
                                                   const std::vector<KeyReport>& reports, int picked,
                                                   const SkinGamutSamples& gamut, const Lab& skin,
                                                   const ProposalOptions& options = {});
+
+/// The keys' colours with a project's edits applied (each edit's `from` matched to the key drawn
+/// in that colour, within 3 ΔE00); the edits that match no key are listed in `unmatched`.
+std::vector<Rgb> coloursWithEdits(const DesignPalette& palette, const std::vector<ColourEdit>& edits,
+                                  std::vector<std::string>* unmatched = nullptr);
+/// The design with the edits applied (fits the palette; the design itself when there are none).
+Result<Image> applyColourEdits(std::shared_ptr<const Image> design, const std::vector<ColourEdit>& edits,
+                               std::vector<std::string>* unmatched = nullptr);
+/// "#rrggbb" to a colour; nullopt if it is not one.
+std::optional<Rgb> parseHexColour(std::string_view hex);
 
 /// Hex "#rrggbb" of an encoded sRGB colour (8-bit, rounded).
 std::string hexColour(const Rgb& c);

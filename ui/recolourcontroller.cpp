@@ -1,0 +1,235 @@
+#include "recolourcontroller.h"
+
+#include "commands/recolourcommand.h"
+#include "previewcontroller.h"
+#include "studiodocument.h"
+
+#include <skinscreen/io/image.h>
+
+#include <QCoreApplication>
+#include <QUndoStack>
+
+#include <algorithm>
+
+namespace skinscreen::ui {
+namespace {
+
+constexpr int kProxyLongSide = 1024;
+constexpr int kMarksLongSide = 1024;
+
+QString keyName(const Rgb& c) { return QString::fromStdString(hexColour(c)); }
+
+} // namespace
+
+RecolourController::RecolourController(StudioDocument* document, PreviewController* preview, QObject* parent)
+    : QObject(parent), m_doc(document), m_preview(preview) {
+    connect(m_doc, &StudioDocument::designChanged, this, &RecolourController::onDesignChanged);
+    connect(m_doc, &StudioDocument::colourEditsChanged, this, &RecolourController::onEditsChanged);
+    connect(m_preview, &PreviewController::finished, this, &RecolourController::onPreviewFinished);
+    connect(&m_fitWatcher, &QFutureWatcherBase::finished, this, [this] {
+        auto p = m_fitWatcher.future().result();
+        if (!p || &p->design() != m_doc->design().get()) return; // cancelled, or for a design that is gone
+        m_palette = std::move(p);
+        m_proxy = std::make_shared<const Image>(downscaleToFit(m_palette->design(), kProxyLongSide));
+        m_picked = -1;
+        m_proposals.clear();
+        emit paletteChanged();
+        emit statusText(tr("%n key colour(s) in %1 triad(s); %2 % of the pixels farther than 10 ΔE00 from their sail", "",
+                           int(m_palette->keys().size()))
+                            .arg(m_palette->triads().size())
+                            .arg(m_palette->shareOver10() * 100, 0, 'f', 1));
+        render();
+        review();
+    });
+    connect(&m_renderWatcher, &QFutureWatcherBase::finished, this, [this] {
+        auto img = m_renderWatcher.future().result();
+        if (!img || m_renderEdits != m_doc->colourEdits()) return; // superseded
+        m_doc->setRecolouredDesign(std::move(img), m_doc->design());
+    });
+    onDesignChanged();
+}
+
+RecolourController::~RecolourController() {
+    m_fit.cancel();
+    m_render.cancel();
+    m_fit.waitForFinished();
+    m_render.waitForFinished();
+}
+
+void RecolourController::onDesignChanged() {
+    const auto design = m_doc->design();
+    if (design == m_fitFor) return;
+    m_fitFor = design;
+    m_fit.cancel();
+    m_palette.reset();
+    m_reports.clear();
+    m_proposals.clear();
+    m_picked = -1;
+    m_marks = QImage();
+    emit paletteChanged();
+    emit marksChanged(m_marks);
+    m_fit = BackgroundTask<std::shared_ptr<const DesignPalette>>::start(
+        [design](const std::atomic<bool>& cancel, const auto&) -> std::shared_ptr<const DesignPalette> {
+            auto p = DesignPalette::fit(design, {}, &cancel);
+            if (!p) return nullptr; // a fully transparent design has nothing to recolour
+            return std::make_shared<const DesignPalette>(std::move(*p));
+        });
+    m_fitWatcher.setFuture(m_fit.future());
+}
+
+std::vector<Rgb> RecolourController::currentColours() const {
+    return m_palette ? coloursWithEdits(*m_palette, m_doc->colourEdits()) : std::vector<Rgb>{};
+}
+
+int RecolourController::keyAt(const QPoint& px) const { return m_palette ? m_palette->keyAt(px.x(), px.y()) : -1; }
+
+void RecolourController::onEditsChanged() {
+    render();
+    review();
+    if (m_picked >= 0) pick(m_picked);
+}
+
+void RecolourController::render() {
+    if (!m_palette) return;
+    m_render.cancel();
+    m_renderEdits = m_doc->colourEdits();
+    if (m_renderEdits.empty()) {
+        m_doc->setRecolouredDesign(nullptr, m_doc->design());
+        return;
+    }
+    const auto palette = m_palette;
+    const std::vector<Rgb> colours = currentColours();
+    // A design of a couple of megapixels renders in a few milliseconds: at once, not queued
+    // behind a preview bake on the pool.
+    if (palette->design().pixelCount() <= 2'000'000) {
+        m_doc->setRecolouredDesign(std::make_shared<const Image>(palette->render(colours)), m_doc->design());
+        return;
+    }
+    m_render = BackgroundTask<std::shared_ptr<const Image>>::start([palette, colours](const std::atomic<bool>&, const auto&) {
+        return std::make_shared<const Image>(palette->render(colours));
+    });
+    m_renderWatcher.setFuture(m_render.future());
+}
+
+void RecolourController::onPreviewFinished() { review(); }
+
+void RecolourController::review() {
+    const auto ctx = m_preview->context();
+    if (!m_palette || !ctx || !m_preview->isBaked()) return;
+    m_skin = ctx->pipeline ? ctx->pipeline->substrateLab() : Lab{};
+    m_reports = reviewKeys(currentColours(), ctx->lut, m_skin);
+    if (m_gamutOf != ctx) {
+        m_gamut = sampleGamut(ctx->lut);
+        m_gamutOf = ctx;
+    }
+    makeMarks();
+    emit reportsChanged();
+}
+
+void RecolourController::makeMarks() {
+    if (!m_palette || m_reports.empty()) return;
+    const int W = m_palette->width(), H = m_palette->height();
+    const double s = std::min(1.0, double(kMarksLongSide) / std::max(W, H));
+    const int w = std::max(1, int(W * s)), h = std::max(1, int(H * s));
+    QImage marks(w, h, QImage::Format_ARGB32_Premultiplied);
+    marks.fill(Qt::transparent);
+    bool any = false;
+    for (int y = 0; y < h; ++y) {
+        auto* line = reinterpret_cast<QRgb*>(marks.scanLine(y));
+        for (int x = 0; x < w; ++x) {
+            const int k = m_palette->keyAt(std::min(W - 1, int((x + 0.5) / s)), std::min(H - 1, int((y + 0.5) / s)));
+            if (k < 0 || !m_reports[std::size_t(k)].problem()) continue;
+            if ((x + y) % 8 < 2) { // diagonal hatching, as the out-of-gamut overlay
+                line[x] = qPremultiply(qRgba(230, 40, 40, 200));
+                any = true;
+            }
+        }
+    }
+    m_marks = any ? marks : QImage();
+    emit marksChanged(m_marks);
+}
+
+void RecolourController::setProposalOptions(const ProposalOptions& options) {
+    m_options = options;
+    if (m_picked >= 0) pick(m_picked);
+}
+
+void RecolourController::pick(int key) {
+    m_proposals.clear();
+    m_error.clear();
+    m_picked = -1;
+    if (!m_palette || key < 0 || key >= int(m_palette->keys().size())) {
+        m_error = tr("Pick an inked pixel of the design.");
+        emit proposalsChanged();
+        return;
+    }
+    m_picked = key;
+    if (m_reports.size() != m_palette->keys().size() || m_gamut.design.empty()) {
+        m_error = tr("Wait until the preview has been computed.");
+        emit proposalsChanged();
+        return;
+    }
+    std::vector<Lab> drawn;
+    for (const KeyColour& k : m_palette->keys()) drawn.push_back(k.lab);
+    auto r = proposeReplacements(currentColours(), drawn, m_reports, key, m_gamut, m_skin, m_options);
+    if (!r) m_error = QString::fromStdString(r.error().message);
+    else m_proposals = std::move(*r);
+    emit proposalsChanged();
+}
+
+void RecolourController::setKeyColour(int key, const Rgb& colour) {
+    if (!m_palette || key < 0 || key >= int(m_palette->keys().size())) return;
+    const std::string from = hexColour(m_palette->keys()[std::size_t(key)].srgb), to = hexColour(colour);
+    std::vector<ColourEdit> edits = m_doc->colourEdits();
+    std::erase_if(edits, [&](const ColourEdit& e) { return e.from == from; });
+    if (to != from) edits.push_back({from, to}); // painting a key its own colour undoes its edit
+    if (edits == m_doc->colourEdits()) return;
+    m_doc->undoStack()->push(new RecolourCommand(
+        m_doc, edits, QCoreApplication::translate("Commands", "Recolour %1 → %2").arg(QString::fromStdString(from), QString::fromStdString(to))));
+}
+
+bool RecolourController::accept(int index) {
+    if (m_picked < 0 || index < 0 || index >= int(m_proposals.size())) return false;
+    setKeyColour(m_picked, m_proposals[std::size_t(index)].design);
+    return true;
+}
+
+std::optional<Proposal> RecolourController::nearestInGamut(const Rgb& wanted) const {
+    if (m_gamut.design.empty()) return std::nullopt;
+    const Lab target = srgbToLab(wanted);
+    std::size_t best = 0;
+    double d = 1e9;
+    for (std::size_t i = 0; i < m_gamut.predicted.size(); ++i)
+        if (const double e = deltaE2000(m_gamut.predicted[i], target); e < d) d = e, best = i;
+    Proposal p;
+    p.design = m_gamut.design[best];
+    p.predicted = m_gamut.predicted[best];
+    p.deltaESkin = deltaE2000(p.predicted, m_skin);
+    p.deltaEOld = d; // here: how far from the wanted colour
+    return p;
+}
+
+void RecolourController::resetColours() {
+    if (m_doc->colourEdits().empty()) return;
+    m_doc->undoStack()->push(new RecolourCommand(m_doc, {}, QCoreApplication::translate("Commands", "Reset Colours")));
+}
+
+std::pair<QImage, QImage> RecolourController::previewColours(const std::vector<Rgb>& colours) const {
+    const auto ctx = m_preview->context();
+    if (!m_palette || !m_proxy || !ctx || !m_preview->isBaked()) return {};
+    Image design;
+    m_palette->renderProxy(colours, *m_proxy, design);
+    PreviewImages out = PreviewImages::allocate(design.width, design.height);
+    PreviewStats stats;
+    applyLutRows(ctx->lut, m_skin, design, 0, design.height, out, stats);
+    return {toQImage(design), toQImage(out.predicted)};
+}
+
+std::pair<QImage, QImage> RecolourController::previewProposal(int index) const {
+    if (m_picked < 0 || index < 0 || index >= int(m_proposals.size())) return {};
+    std::vector<Rgb> colours = currentColours();
+    colours[std::size_t(m_picked)] = m_proposals[std::size_t(index)].design;
+    return previewColours(colours);
+}
+
+} // namespace skinscreen::ui

@@ -1,0 +1,236 @@
+#include "recolourpanel.h"
+
+#include "recolourcontroller.h"
+
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPainter>
+#include <QPushButton>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace skinscreen::ui {
+namespace {
+
+QColor toColor(const Rgb& c) { return QColor::fromRgbF(float(std::clamp(c.r, 0.0, 1.0)), float(std::clamp(c.g, 0.0, 1.0)), float(std::clamp(c.b, 0.0, 1.0))); }
+QColor toColor(const Lab& l) { return toColor(clampUnit(labToSrgb(l))); }
+
+// Two halves: the colour to paint (left or top) and what it shows as on the skin.
+QIcon swatch(const QColor& design, const QColor& shown, const QSize& size, bool vertical) {
+    QPixmap pm(size);
+    pm.fill(Qt::transparent);
+    QPainter p(&pm);
+    if (vertical) {
+        p.fillRect(QRect(0, 0, size.width(), size.height() / 2), design);
+        p.fillRect(QRect(0, size.height() / 2, size.width(), size.height() - size.height() / 2), shown);
+    } else {
+        p.fillRect(QRect(0, 0, size.width() / 2, size.height()), design);
+        p.fillRect(QRect(size.width() / 2, 0, size.width() - size.width() / 2, size.height()), shown);
+    }
+    p.setPen(QColor(90, 90, 90));
+    p.drawRect(QRect(QPoint(0, 0), size - QSize(1, 1)));
+    return QIcon(pm);
+}
+
+QString reasonText(const std::string& r) {
+    if (r == "invisible") return RecolourPanel::tr("will not show");
+    if (r == "shifted") return RecolourPanel::tr("shifted");
+    if (r == "merges") return RecolourPanel::tr("merges with another key");
+    return QString::fromStdString(r);
+}
+
+} // namespace
+
+RecolourPanel::RecolourPanel(RecolourController* controller, QWidget* parent) : QWidget(parent), m_controller(controller) {
+    setObjectName(QStringLiteral("recolourPanel"));
+    auto* v = new QVBoxLayout(this);
+    m_status = new QLabel(tr("Fitting the design's key colours…"), this);
+    m_status->setWordWrap(true);
+    v->addWidget(m_status);
+    m_keys = new QTreeWidget(this);
+    m_keys->setColumnCount(3);
+    m_keys->setHeaderLabels({tr("Key"), tr("Share"), tr("On this skin")});
+    m_keys->setRootIsDecorated(false);
+    m_keys->setIconSize(QSize(36, 18));
+    m_keys->header()->setSectionResizeMode(2, QHeaderView::Stretch);
+    m_keys->setToolTip(tr("Each key colour of the design: left half as drawn, right half as it will look healed on this skin. "
+                          "Click one, or click the design, to get replacements."));
+    v->addWidget(m_keys, 1);
+    m_proposalTitle = new QLabel(this);
+    m_proposalTitle->setWordWrap(true);
+    v->addWidget(m_proposalTitle);
+    m_proposalBox = new QWidget(this);
+    m_proposalRow = new QHBoxLayout(m_proposalBox);
+    m_proposalRow->setContentsMargins(0, 0, 0, 0);
+    m_proposalRow->addStretch(1);
+    v->addWidget(m_proposalBox);
+    auto* form = new QFormLayout;
+    m_tOld = new QDoubleSpinBox(this);
+    m_tOld->setRange(0, 100);
+    m_tOld->setValue(m_controller->proposalOptions().tOld);
+    m_tOld->setSuffix(tr(" ΔE00"));
+    m_tOld->setToolTip(tr("How different from the old colour a replacement must be"));
+    m_tSkin = new QDoubleSpinBox(this);
+    m_tSkin->setRange(0, 100);
+    m_tSkin->setValue(m_controller->proposalOptions().tSkin);
+    m_tSkin->setSuffix(tr(" ΔE00"));
+    m_tSkin->setToolTip(tr("How far from the bare skin a replacement must be to show"));
+    form->addRow(tr("Differ from the old colour by:"), m_tOld);
+    form->addRow(tr("Stand out from the skin by:"), m_tSkin);
+    v->addLayout(form);
+    auto* buttons = new QHBoxLayout;
+    m_manual = new QPushButton(tr("Pick Colour…"), this);
+    m_manual->setToolTip(tr("Choose a colour by hand; it is taken to the nearest colour the inks make on this skin"));
+    m_reset = new QPushButton(tr("Reset Colours"), this);
+    m_reset->setToolTip(tr("Back to the design's own colours"));
+    buttons->addWidget(m_manual);
+    buttons->addWidget(m_reset);
+    v->addLayout(buttons);
+
+    auto options = [this] {
+        ProposalOptions o = m_controller->proposalOptions();
+        o.tOld = m_tOld->value();
+        o.tSkin = m_tSkin->value();
+        m_controller->setProposalOptions(o);
+    };
+    connect(m_tOld, &QDoubleSpinBox::editingFinished, this, options);
+    connect(m_tSkin, &QDoubleSpinBox::editingFinished, this, options);
+    connect(m_keys, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) { m_controller->pick(item->data(0, Qt::UserRole).toInt()); });
+    connect(m_manual, &QPushButton::clicked, this, &RecolourPanel::pickByHand);
+    connect(m_reset, &QPushButton::clicked, m_controller, &RecolourController::resetColours);
+    connect(m_controller, &RecolourController::paletteChanged, this, &RecolourPanel::refreshKeys);
+    connect(m_controller, &RecolourController::reportsChanged, this, &RecolourPanel::refreshKeys);
+    connect(m_controller, &RecolourController::proposalsChanged, this, &RecolourPanel::refreshProposals);
+    connect(m_controller, &RecolourController::statusText, m_status, &QLabel::setText);
+    refreshKeys();
+    refreshProposals();
+}
+
+int RecolourPanel::keyRows() const { return m_keys->topLevelItemCount(); }
+
+QString RecolourPanel::keyRowText(int row) const {
+    const QTreeWidgetItem* i = m_keys->topLevelItem(row);
+    return i ? QStringLiteral("%1 · %2 · %3").arg(i->text(0), i->text(1), i->text(2)) : QString();
+}
+
+int RecolourPanel::proposalButtons() const { return m_proposalBox->findChildren<QToolButton*>().size(); }
+
+QToolButton* RecolourPanel::proposalButton(int index) const {
+    for (QToolButton* b : m_proposalBox->findChildren<QToolButton*>())
+        if (b->property("proposal").toInt() == index) return b;
+    return nullptr;
+}
+
+void RecolourPanel::refreshKeys() {
+    m_keys->clear();
+    const auto palette = m_controller->palette();
+    m_manual->setEnabled(palette != nullptr);
+    if (!palette) return;
+    const auto& reports = m_controller->reports();
+    const std::vector<Rgb> colours = m_controller->currentColours();
+    int problems = 0;
+    for (std::size_t k = 0; k < palette->keys().size(); ++k) {
+        const bool reviewed = k < reports.size();
+        auto* item = new QTreeWidgetItem(m_keys);
+        item->setData(0, Qt::UserRole, int(k));
+        item->setText(0, QString::fromStdString(hexColour(colours[k])));
+        item->setText(1, QStringLiteral("%1 %").arg(palette->keys()[k].share * 100, 0, 'f', 1));
+        item->setIcon(0, swatch(toColor(colours[k]), reviewed ? toColor(reports[k].predicted) : toColor(colours[k]), QSize(36, 18), false));
+        if (!reviewed) {
+            item->setText(2, tr("(waiting for the preview)"));
+            continue;
+        }
+        const KeyReport& r = reports[k];
+        QStringList why;
+        for (const std::string& s : r.reasons) why << reasonText(s);
+        item->setText(2, r.problem() ? QStringLiteral("⚠ ") + why.join(QStringLiteral(", "))
+                                     : tr("shows (%1 ΔE00 from the skin)").arg(r.toSkin, 0, 'f', 1));
+        item->setToolTip(2, r.problem() ? QString::fromStdString(r.explanation({})) : item->text(2));
+        if (r.problem()) {
+            ++problems;
+            QFont f = item->font(2);
+            f.setBold(true);
+            item->setFont(2, f);
+            item->setForeground(2, QColor(200, 40, 40));
+        }
+        if (int(k) == m_controller->picked()) item->setSelected(true);
+    }
+    if (!reports.empty())
+        m_status->setText(problems ? tr("%n key colour(s) will not look right on this skin (hatched on the canvas). "
+                                        "Click one to get replacements.", "", problems)
+                                   : tr("Every key colour shows on this skin."));
+}
+
+void RecolourPanel::refreshProposals() {
+    for (QToolButton* b : m_proposalBox->findChildren<QToolButton*>()) b->deleteLater();
+    const int key = m_controller->picked();
+    const auto& props = m_controller->proposals();
+    if (key < 0) {
+        m_proposalTitle->setText(m_controller->lastError().isEmpty() ? tr("Click a key colour, here or on the design, for replacements.")
+                                                                     : m_controller->lastError());
+        return;
+    }
+    if (props.empty()) {
+        m_proposalTitle->setText(tr("No replacement: %1").arg(m_controller->lastError()));
+        return;
+    }
+    m_proposalTitle->setText(tr("Replacements for %1 (hover to preview, click to use):")
+                                 .arg(QString::fromStdString(hexColour(m_controller->currentColours()[std::size_t(key)]))));
+    for (std::size_t i = 0; i < props.size(); ++i) {
+        const Proposal& p = props[i];
+        auto* b = new QToolButton(m_proposalBox);
+        b->setProperty("proposal", int(i));
+        b->setIcon(swatch(toColor(p.design), toColor(p.predicted), QSize(40, 40), true));
+        b->setIconSize(QSize(40, 40));
+        b->setText(QString::number(p.score, 'f', 2));
+        b->setToolButtonStyle(Qt::ToolButtonTextUnderIcon);
+        b->setToolTip(tr("Paint %1; it shows as L* %2 a* %3 b* %4.\nScore %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.\n"
+                         "%7 ΔE00 from the old colour, %8 ΔE00 from the skin.")
+                          .arg(QString::fromStdString(hexColour(p.design)))
+                          .arg(p.predicted.L, 0, 'f', 1).arg(p.predicted.a, 0, 'f', 1).arg(p.predicted.b, 0, 'f', 1)
+                          .arg(p.score, 0, 'f', 3).arg(p.harmoniousPairs)
+                          .arg(p.deltaEOld, 0, 'f', 1).arg(p.deltaESkin, 0, 'f', 1));
+        b->installEventFilter(this);
+        connect(b, &QToolButton::clicked, this, [this, i] { m_controller->accept(int(i)); });
+        m_proposalRow->insertWidget(int(i), b);
+    }
+}
+
+bool RecolourPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (auto* b = qobject_cast<QToolButton*>(watched)) {
+        if (event->type() == QEvent::Enter) emit proposalHovered(b->property("proposal").toInt());
+        else if (event->type() == QEvent::Leave) emit proposalHovered(-1);
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void RecolourPanel::pickByHand() {
+    const int key = m_controller->picked();
+    if (key < 0) {
+        m_proposalTitle->setText(tr("Click a key colour first."));
+        return;
+    }
+    const Rgb start = m_controller->currentColours()[std::size_t(key)];
+    QColorDialog dialog(toColor(start), this);
+    dialog.setWindowTitle(tr("Colour for %1 (the nearest the inks make on this skin is used)").arg(QString::fromStdString(hexColour(start))));
+    connect(&dialog, &QColorDialog::currentColorChanged, this, &RecolourPanel::pickerColour);
+    if (dialog.exec() == QDialog::Accepted) {
+        const QColor c = dialog.selectedColor();
+        if (const auto near = m_controller->nearestInGamut({c.redF(), c.greenF(), c.blueF()})) {
+            m_controller->setKeyColour(key, near->design);
+            m_status->setText(tr("Painted %1: the nearest to the chosen colour this skin shows (%2 ΔE00 from it).")
+                                  .arg(QString::fromStdString(hexColour(near->design))).arg(near->deltaEOld, 0, 'f', 1));
+        }
+    }
+    emit pickerColour(QColor());
+}
+
+} // namespace skinscreen::ui
