@@ -1,5 +1,6 @@
 // skinscreen-studio: the design studio.
 #include <mainwindow.h>
+#include <recolourcontroller.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -44,8 +45,13 @@ int main(int argc, char** argv) {
                                         QCoreApplication::translate("main", "Save a screenshot of the window "
                                                                             "once the preview is ready, then quit."),
                                         QStringLiteral("png"));
+    const QCommandLineOption pick(QStringLiteral("pick"),
+                                  QCoreApplication::translate("main", "Pick the key colour at design pixel X,Y in the Recolour "
+                                                                      "panel once the preview is ready (for --screenshot)."),
+                                  QStringLiteral("x,y"));
     parser.addOption(substrate);
     parser.addOption(screenshot);
+    parser.addOption(pick);
     parser.process(app);
 
     skinscreen::ui::MainWindow window;
@@ -63,8 +69,15 @@ int main(int argc, char** argv) {
             window.grab().save(path);
             QCoreApplication::quit();
         };
-        QObject::connect(&window, &skinscreen::ui::MainWindow::previewFinished, &window,
-                         [grab] { QTimer::singleShot(300, grab); });
+        const QStringList xy = parser.value(pick).split(QLatin1Char(','));
+        QObject::connect(&window, &skinscreen::ui::MainWindow::previewFinished, &window, [grab, xy, &window] {
+            if (xy.size() == 2)
+                QTimer::singleShot(150, &window, [xy, &window] {
+                    auto* rc = window.recolour();
+                    rc->pick(rc->keyAt({xy[0].toInt(), xy[1].toInt()}));
+                });
+            QTimer::singleShot(400, grab);
+        });
         QTimer::singleShot(60000, grab); // never hang a headless run
     }
     return app.exec();

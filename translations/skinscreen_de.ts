@@ -213,6 +213,10 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>Design or project (.skinscreen) to open (optional).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Pick the key colour at design pixel X,Y in the Recolour panel once the preview is ready (for --screenshot).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>

@@ -117,7 +117,13 @@ void RecolourController::review() {
     const auto ctx = m_preview->context();
     if (!m_palette || !ctx || !m_preview->isBaked()) return;
     m_skin = ctx->pipeline ? ctx->pipeline->substrateLab() : Lab{};
-    m_reports = reviewKeys(currentColours(), ctx->lut, m_skin);
+    const std::vector<Rgb> colours = currentColours();
+    m_reports = reviewKeys(colours, ctx->lut, m_skin);
+    // A key the artist recoloured was chosen for how it shows: it is judged by that (showing,
+    // merging), not by how far its new design colour is from its prediction.
+    const std::vector<Rgb> drawn = m_palette->originalColours();
+    for (std::size_t k = 0; k < m_reports.size(); ++k)
+        if (hexColour(colours[k]) != hexColour(drawn[k])) std::erase(m_reports[k].reasons, std::string("shifted"));
     if (m_gamutOf != ctx) {
         m_gamut = sampleGamut(ctx->lut);
         m_gamutOf = ctx;

@@ -165,12 +165,20 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
     };
     std::vector<Scored> ok;
     double bestSkin = 0;
+    std::size_t merging = 0;
     for (std::size_t i = 0; i < gamut.predicted.size(); ++i) {
         const Lab& c = gamut.predicted[i];
         const double dSkin = deltaE2000(c, skin);
         const double dOld = deltaE2000(c, old);
         bestSkin = std::max(bestSkin, dSkin);
         if (dSkin < o.tSkin || dOld < o.tOld) continue; // both required of a proposal (see header)
+        bool contrasts = true;
+        for (int k = 0; k < K && contrasts; ++k)
+            if (k != picked && deltaE2000(c, reports[std::size_t(k)].predicted) < o.minKeyContrast) contrasts = false;
+        if (!contrasts) {
+            ++merging;
+            continue;
+        }
         int pairs = 0;
         double sum = 0;
         const double hs = ouLuoHarmony(c, skin);
@@ -189,6 +197,11 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
             return makeError(ErrorCode::InvalidArgument, "no colour the inks make on this skin is " + formatFixed(o.tSkin, 1) +
                                                              " ΔE00 from it (the farthest is " + formatFixed(bestSkin, 1) +
                                                              "): lower --t-skin");
+        if (merging > 0)
+            return makeError(ErrorCode::InvalidArgument, "every colour the inks make on this skin that is " + formatFixed(o.tSkin, 1) +
+                                                             " ΔE00 from it and " + formatFixed(o.tOld, 1) +
+                                                             " ΔE00 from the old colour looks like another key of the design (under " +
+                                                             formatFixed(o.minKeyContrast, 1) + " ΔE00 apart): lower --t-skin or --t-old");
         return makeError(ErrorCode::InvalidArgument, "no colour the inks make on this skin is both " + formatFixed(o.tSkin, 1) +
                                                          " ΔE00 from it and " + formatFixed(o.tOld, 1) +
                                                          " ΔE00 from the old colour: lower --t-old or --t-skin");

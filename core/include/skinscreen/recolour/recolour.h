@@ -68,6 +68,9 @@ struct ProposalOptions {
     double tOld = 15;           ///< ΔE00 at least this from the old colour as drawn
     double tSkin = 20;          ///< ΔE00 at least this from the bare skin
     double minSeparation = 10;  ///< ΔE00 between proposals
+    /// ΔE00 at least this from every other key's prediction: a replacement keeps the design's
+    /// contrasts (it must not merge into the body it sits on, the "merges" rule's 5 doubled).
+    double minKeyContrast = 10;
     double wNrm = 0.054;        ///< Eq. 9's weight for each threshold met
 };
 
@@ -85,7 +88,7 @@ struct Proposal {
 /// Eq. 9 for key `picked`: maximise the harmonious pairs (Ou–Luo CH > 0) with every other key's
 /// prediction and the skin, plus wNrm for each of ΔE00 ≥ tOld to the old colour and ΔE00 ≥ tSkin
 /// to the skin, ties by Σ CH; both distances are also required of every proposal (a colour that
-/// shows is the point). The best `count`, at least minSeparation apart. Fails with a message when
+/// shows is the point), and minKeyContrast from every other key's prediction. The best `count`, at least minSeparation apart. Fails with a message when
 /// the key is out of range or no colour of the gamut meets the thresholds.
 Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyColours, const std::vector<Lab>& keyDesignLab,
                                                   const std::vector<KeyReport>& reports, int picked,
