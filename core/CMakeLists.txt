@@ -33,6 +33,7 @@ add_library(skinscreen_core
     src/recolour/harmony.cpp
     src/recolour/palette.cpp
     src/recolour/recolour.cpp
+    src/coverup/coverup.cpp
     src/machine/grbl.cpp
     src/machine/jobrunner.cpp
 )

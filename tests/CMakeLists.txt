@@ -29,6 +29,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/project/project_test.cpp
         core/skin/photoskin_test.cpp
         core/recolour/recolour_test.cpp
+        core/coverup/coverup_test.cpp
         machine/grbl_protocol_test.cpp
         machine/jobrunner_test.cpp
     )

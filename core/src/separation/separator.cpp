@@ -15,18 +15,18 @@ using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
 using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
 
 // Box-and-sum constraints on a step d from a feasible point c:
-//   −d_p ≤ c_p,  d_p ≤ u_p − c_p,  Σ d ≤ 1 − Σ c.
+//   −d_p ≤ c_p − l_p,  d_p ≤ u_p − c_p,  Σ d ≤ 1 − Σ c   (l = 0 but for cover-ups, Eq. 10).
 // Constraint i < n is the lower bound of ink i, n ≤ i < 2n the upper bound, 2n the sum.
 struct Constraints {
     int n;
-    Vec c, u;
+    Vec c, u, l;
     double rowDot(int i, const Vec& d) const {
         if (i < n) return -d(i);
         if (i < 2 * n) return d(i - n);
         return d.sum();
     }
     double rhs(int i) const {
-        if (i < n) return c(i);
+        if (i < n) return c(i) - l(i);
         if (i < 2 * n) return u(i - n) - c(i - n);
         return 1.0 - c.sum();
     }
@@ -142,6 +142,17 @@ void makeFeasible(Vec& c, const Vec& u) {
         c *= 1.0 / s;
 }
 
+// The same above lower bounds l (Σ l ≤ 1): what exceeds the sum comes off the parts above l.
+void makeFeasible(Vec& c, const Vec& u, const Vec& l) {
+    for (int p = 0; p < c.size(); ++p)
+        c(p) = std::clamp(c(p), l(p), std::max(l(p), u(p)));
+    const double s = c.sum();
+    if (s > 1.0) {
+        const double above = (c - l).sum();
+        if (above > 0) c = l + (c - l) * std::max(0.0, 1.0 - (s - 1.0) / above);
+    }
+}
+
 } // namespace
 
 bool SeparationOptions::isValid(std::string* why) const {
@@ -183,18 +194,19 @@ Separator::Separator(const Mixer& mixer, const Device& device, SeparationOptions
     }
 }
 
-double Separator::cost(const Lab& lab, const Lab& t, const Concentrations& c) const {
+double Separator::cost(const Lab& lab, const Lab& t, const Concentrations& c, const Concentrations* lower) const {
     const double dl = lab.L - t.L, da = lab.a - t.a, db = lab.b - t.b;
-    return dl * dl + da * da + db * db + m_options.inkRegularisation * c.squaredNorm();
+    return dl * dl + da * da + db * db + m_options.inkRegularisation * (lower ? (c - *lower).squaredNorm() : c.squaredNorm());
 }
 
 Separation Separator::refine(const Lab& target, Concentrations c, int maxIterations,
-                             double tolerance, double relativeTolerance) const {
+                             double tolerance, double relativeTolerance, const Concentrations* lower) const {
     const int n = m_mixer.inkCount();
     const double w = m_options.inkRegularisation;
+    const Vec l = lower ? Vec(*lower) : Vec(Vec::Zero(n));
     LabJacobian J(3, n);
     Lab lab = m_mixer.labWithJacobian(c, J);
-    double f = cost(lab, target, c);
+    double f = cost(lab, target, c, lower);
     double mu = -1;
     bool converged = false;
     int it = 0;
@@ -202,19 +214,20 @@ Separation Separator::refine(const Lab& target, Concentrations c, int maxIterati
         ++it;
         const Eigen::Vector3d r(lab.L - target.L, lab.a - target.a, lab.b - target.b);
         const Mat JtJ = J.transpose() * J + w * Mat::Identity(n, n);
-        const Vec g = J.transpose() * r + w * c;
+        const Vec g = J.transpose() * r + w * (c - l);
         if (mu < 0)
             mu = 1e-6 * JtJ.diagonal().maxCoeff();
-        const Constraints cons{n, c, m_upper};
+        const Constraints cons{n, c, m_upper, l};
         bool accepted = false;
         for (int tries = 0; tries < 12 && !accepted; ++tries) {
             const Mat H = JtJ + mu * Mat::Identity(n, n);
             const Vec d = solveStepQp(H, g, cons);
             Vec cNew = c + d;
-            makeFeasible(cNew, m_upper);
+            if (lower) makeFeasible(cNew, m_upper, l);
+            else makeFeasible(cNew, m_upper);
             LabJacobian Jn(3, n);
             const Lab labNew = m_mixer.labWithJacobian(cNew, Jn);
-            const double fNew = cost(labNew, target, cNew);
+            const double fNew = cost(labNew, target, cNew, lower);
             if (!(fNew < f)) {
                 mu = std::max(mu * 4.0, 1e-12);
                 if (d.norm() < 1e-12)
@@ -304,14 +317,59 @@ Separation Separator::separateReference(const Lab& target, int starts) const {
     Separation best;
     double bestCost = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < k; ++j) {
-        Separation s = refine(target, m_samples[order[j].second], 2000, 1e-14, 0.0);
-        const double c = cost(s.predicted, target, s.concentrations);
+        Separation s = refine(target, m_samples[order[j].second], 2000, 1e-14, 0.0, nullptr);
+        const double c = cost(s.predicted, target, s.concentrations, nullptr);
         if (c < bestCost) {
             bestCost = c;
             best = s;
         }
     }
     return best;
+}
+
+Separation Separator::separateAbove(const Lab& target, const Concentrations& lower,
+                                    const std::vector<Concentrations>& extraStarts, int starts, bool tight) const {
+    const int n = m_mixer.inkCount();
+    Vec l = lower;
+    for (int p = 0; p < n; ++p) l(p) = std::clamp(l(p), 0.0, 1.0);
+    if (l.sum() > 1.0) l *= 1.0 / l.sum();
+    // Starts: the old ink itself, the caller's (the rule of thumb's answer), and the warm-start
+    // samples nearest the target, each lifted onto the old ink.
+    std::vector<Vec> from{l};
+    for (const Concentrations& e : extraStarts) {
+        Vec c = e;
+        makeFeasible(c, m_upper, l);
+        from.push_back(c);
+    }
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < m_sampleLabs.size(); ++i) order.emplace_back(deltaE76(m_sampleLabs[i], target), i);
+    const std::size_t k = std::min<std::size_t>(std::size_t(std::max(starts, 0)), order.size());
+    std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(k), order.end());
+    for (std::size_t j = 0; j < k; ++j) {
+        Vec c = m_samples[order[j].second].cwiseMax(l);
+        makeFeasible(c, m_upper, l);
+        from.push_back(c);
+    }
+    // The best in ΔE00 (the figure reported), a start itself included (so a refined answer never
+    // loses to the rule of thumb's), and among those within 0.01 ΔE00 of it the least ink added.
+    std::vector<Separation> found;
+    for (const Vec& c : from) {
+        Separation start;
+        start.concentrations = c;
+        start.predicted = m_mixer.lab(c);
+        start.deltaE00 = deltaE2000(start.predicted, target);
+        start.converged = true;
+        found.push_back(start);
+        found.push_back(tight ? refine(target, c, 400, 1e-12, 0.0, &l)
+                              : refine(target, c, m_options.maxIterations, m_options.costTolerance, 1e-4, &l));
+    }
+    double bestDe = std::numeric_limits<double>::infinity();
+    for (const Separation& s : found) bestDe = std::min(bestDe, s.deltaE00);
+    const Separation* best = nullptr;
+    for (const Separation& s : found)
+        if (s.deltaE00 <= bestDe + 0.01 && (!best || (s.concentrations - l).sum() < (best->concentrations - l).sum() - 1e-9))
+            best = &s;
+    return *best;
 }
 
 } // namespace skinscreen

@@ -67,10 +67,18 @@ public:
     /// nearest warm-start samples with a tolerance of 1e-14 and keeps the best.
     Separation separateReference(const Lab& target, int starts = 16) const;
 
+    /// Eq. 10: the concentrations c ≥ `lower` (ink already in the skin cannot be removed), each
+    /// within its ink's maximum and Σ c ≤ 1, whose colour is closest to `target`; the least ink
+    /// added among equals. Refined from `lower` itself, from `extraStarts` (lifted onto it) and
+    /// from the `starts` nearest warm-start samples, keeping the one best in ΔE00. `tight`: a
+    /// tightly converged solve (the tests' reference).
+    Separation separateAbove(const Lab& target, const Concentrations& lower,
+                             const std::vector<Concentrations>& extraStarts = {}, int starts = 4, bool tight = false) const;
+
 private:
     Separation refine(const Lab& target, Concentrations c, int maxIterations, double tolerance,
-                      double relativeTolerance) const;
-    double cost(const Lab& lab, const Lab& target, const Concentrations& c) const;
+                      double relativeTolerance, const Concentrations* lower = nullptr) const;
+    double cost(const Lab& lab, const Lab& target, const Concentrations& c, const Concentrations* lower = nullptr) const;
 
     Mixer m_mixer;
     SeparationOptions m_options;

@@ -1,0 +1,114 @@
+// Cover-ups (method §9, Eq. 10): the plan against the artists' rule of thumb, its constraints,
+// and the cases an artist knows (already reachable, the same design again, black under yellow).
+#include <skinscreen/colorimetry/cie.h>
+#include <skinscreen/coverup/coverup.h>
+#include <skinscreen/library/library.h>
+#include <skinscreen/separation/separator.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace skinscreen;
+
+namespace {
+
+// Left half `a`, right half `b` (alpha 0 where a colour is null), w × h.
+Image halves(int w, int h, const std::optional<Rgb>& a, const std::optional<Rgb>& b) {
+    Image img = Image::filled(w, h, 0, 0, 0, 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const auto& c = x < w / 2 ? a : b;
+            if (!c) continue;
+            float* p = img.pixel(x, y);
+            p[0] = float(c->r), p[1] = float(c->g), p[2] = float(c->b), p[3] = 1;
+        }
+    return img;
+}
+
+struct Skin {
+    Skin(const char* id) : substrate(*findSubstrate(id)), mixer(referenceDevice(), substrate, Colorimeter()),
+                           pipeline(referenceDevice(), substrate, MappingStrategy::Direct) {}
+    Substrate substrate;
+    Mixer mixer;
+    PreviewPipeline pipeline;
+};
+
+Rgb hex(unsigned v) { return {((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0, (v & 255) / 255.0}; }
+
+} // namespace
+
+TEST(Coverup, RedOverGreenBeatsTheRuleOfThumbWithinTheConstraints) {
+    const Skin skin("monk-02");
+    const Device& dev = referenceDevice();
+    // Old: green over the whole left and right; new: reds and an orange, and red where the old
+    // tattoo has no ink.
+    Image old = halves(64, 32, hex(0x2e8b3e), hex(0x3a9a50));
+    for (int y = 24; y < 32; ++y)
+        for (int x = 0; x < 64; ++x) old.pixel(x, y)[3] = 0; // bare skin at the bottom
+    const Image fresh = halves(64, 32, hex(0xa04a40), hex(0xb86a50)); // a muted red and a brick, both tattooable here
+    auto plan = planCoverup(old, skin.pipeline, fresh, skin.mixer, dev);
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    ASSERT_EQ(plan->pairs.size(), 4u) << "two colour pairs over green, two over bare skin";
+    const Separator reference(skin.mixer, dev);
+    for (const CoverupPair& pr : plan->pairs) {
+        std::printf("%s over %s: plan %.2f, rule %.2f dE00, %zu px\n", pr.oldColour ? "green" : "bare", "red/orange", pr.deltaE,
+                    pr.naiveDeltaE, pr.pixels);
+        for (int p = 0; p < dev.inkCount(); ++p) {
+            EXPECT_GE(pr.plan(p), pr.oldConcentrations(p) - 1e-9) << "ink already in the skin cannot be removed";
+            EXPECT_LE(pr.plan(p), dev.maxConcentration(p) + 1e-9);
+        }
+        EXPECT_LE(pr.plan.sum(), 1.0 + 1e-9);
+        EXPECT_LE(pr.deltaE, pr.naiveDeltaE + 0.05) << "never worse than the rule";
+        EXPECT_NEAR(deltaE2000(skin.mixer.lab(pr.plan), pr.target), pr.deltaE, 1e-6) << "the figure is the model's";
+        // A many-start reference (tight Eq. 10 from 32 starts, each polished the same way in
+        // ΔE00) finds nothing more than 0.3 ΔE00 better.
+        const Separation tight = reference.separateAbove(pr.target, pr.oldConcentrations, {}, 32, true);
+        EXPECT_GT(tight.deltaE00, pr.deltaE - 0.3) << "a many-start reference finds nothing much better";
+        if (!pr.oldColour) EXPECT_TRUE(pr.oldConcentrations.isZero());
+    }
+    std::printf("cover-up mean: plan %.2f, rule %.2f dE00 (margin %.2f); max %.2f vs %.2f\n", plan->meanDeltaE,
+                plan->naiveMeanDeltaE, plan->naiveMeanDeltaE - plan->meanDeltaE, plan->maxDeltaE, plan->naiveMaxDeltaE);
+    EXPECT_LT(plan->meanDeltaE, plan->naiveMeanDeltaE) << "the plan beats the rule on the mean";
+    EXPECT_EQ(plan->inkedPixels, 64u * 32u);
+    EXPECT_GT(plan->addedInk, 0.0);
+}
+
+TEST(Coverup, NoInkWhereNoneIsNeededAndBlackUnderYellowIsUnreachable) {
+    const Skin skin("monk-03");
+    const Device& dev = referenceDevice();
+    // The same design again: no ink at all.
+    const Image same = halves(32, 16, hex(0x2060c0), hex(0xc02040));
+    auto again = planCoverup(same, skin.pipeline, same, skin.mixer, dev);
+    ASSERT_TRUE(again.ok());
+    EXPECT_NEAR(again->addedInk, 0.0, 1e-12);
+    for (const CoverupPair& pr : again->pairs) EXPECT_TRUE(pr.noInkNeeded);
+    // A colour the old ink already shows gets none.
+    const Concentrations oldC = skin.pipeline.evaluate(srgbToLab(hex(0x2060c0))).concentrations;
+    const Lab shows = skin.mixer.lab(oldC);
+    const Rgb asShown = clampUnit(labToSrgb(shows));
+    auto reach = planCoverup(halves(32, 16, hex(0x2060c0), hex(0x2060c0)), skin.pipeline, halves(32, 16, asShown, asShown),
+                             skin.mixer, dev);
+    ASSERT_TRUE(reach.ok());
+    for (const CoverupPair& pr : reach->pairs) EXPECT_TRUE(pr.noInkNeeded) << pr.deltaE;
+    // Black under yellow: the plan says it cannot be reached.
+    auto black = planCoverup(halves(32, 16, hex(0x111111), hex(0x111111)), skin.pipeline, halves(32, 16, hex(0xffd500), hex(0xffd500)),
+                             skin.mixer, dev);
+    ASSERT_TRUE(black.ok());
+    ASSERT_EQ(black->pairs.size(), 1u);
+    EXPECT_FALSE(black->pairs[0].reachable) << black->pairs[0].deltaE;
+    EXPECT_EQ(black->unreachablePixels, 32u * 16u);
+}
+
+TEST(Coverup, BadInputGetsAClearError) {
+    const Skin skin("monk-03");
+    const Image a = halves(32, 16, hex(0x2060c0), std::nullopt), b = halves(40, 16, hex(0xc02040), std::nullopt);
+    auto sizes = planCoverup(a, skin.pipeline, b, skin.mixer, referenceDevice());
+    ASSERT_FALSE(sizes.ok());
+    EXPECT_NE(sizes.error().message.find("offset and scale"), std::string::npos) << sizes.error().message;
+    CoverupRegistration r;
+    r.dx = 4;
+    EXPECT_TRUE(planCoverup(a, skin.pipeline, b, skin.mixer, referenceDevice(), r).ok()) << "registered, sizes may differ";
+    r.scale = 0;
+    EXPECT_FALSE(planCoverup(a, skin.pipeline, b, skin.mixer, referenceDevice(), r).ok());
+}
