@@ -312,6 +312,7 @@ const std::vector<Command>& commands() {
     static const std::vector<Command> cmds = {
         {"preview", "predicted appearance of a design on a skin (PNG/TIFF), --json statistics", cmdPreview},
         {"recolour", "key colours, the ones that will not show on a skin, and harmonious replacements (Eq. 9)", cmdRecolour},
+        {"coverup", "plan a new design over an old tattoo (Eq. 10) against the rule of thumb", cmdCoverup},
         {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},
         {"substrates", "list the substrate library with each bare Lab", cmdSubstrates},
         {"colorimetry", "CGATS/.ti3 spectral measurements to CSV id,X,Y,Z,L,a,b", cmdColorimetry},

@@ -74,6 +74,8 @@ Result<Device> deviceFor(const QCommandLineParser& p, const DesignInput& in);
 std::optional<MappingStrategy> strategyFor(const QCommandLineParser& p, const DesignInput& in);
 std::optional<int> lutSizeFor(const QCommandLineParser& p, const DesignInput& in);
 
+// The cover-up command (cli_coverup.cpp).
+int cmdCoverup(const QStringList& args);
 // The recolour command (cli_recolour.cpp).
 int cmdRecolour(const QStringList& args);
 // The project command (cli_project.cpp).

@@ -698,3 +698,57 @@ TEST(Cli, RecolourFlagsTheYellowOnMonk08AndAppliesAProposal) {
         EXPECT_FALSE(kk.toObject().value(QStringLiteral("problem")).toBool()) << kk.toObject().value(QStringLiteral("explanation")).toString().toStdString();
     EXPECT_TRUE(wo.value(QStringLiteral("picked")).isNull());
 }
+
+// A cover-up on the command line: red over a green square, the plan against the rule of thumb,
+// the JSON the issue asks for, and sizes that do not match refused.
+TEST(Cli, CoverupPlansRedOverGreenAgainstTheRuleOfThumb) {
+    QTemporaryDir dir;
+    QImage old(60, 40, QImage::Format_ARGB32), fresh(60, 40, QImage::Format_ARGB32);
+    old.fill(Qt::transparent);
+    fresh.fill(QColor(0xa0, 0x4a, 0x40));
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) old.setPixelColor(x, y, QColor(0x2e, 0x8b, 0x3e));
+    const QString oldPath = dir.filePath(QStringLiteral("old.png")), newPath = dir.filePath(QStringLiteral("new.png"));
+    ASSERT_TRUE(old.save(oldPath));
+    ASSERT_TRUE(fresh.save(newPath));
+    const QString outPath = dir.filePath(QStringLiteral("result.png"));
+    const CliRun r = cli({QStringLiteral("coverup"), oldPath, newPath, QStringLiteral("--substrate"), QStringLiteral("monk-02"),
+                          QStringLiteral("-o"), outPath, QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(o.value(QStringLiteral("substrate")).toString(), QStringLiteral("monk-02"));
+    EXPECT_LE(o.value(QStringLiteral("mean_delta_e")).toDouble(), o.value(QStringLiteral("naive_mean_delta_e")).toDouble());
+    const QJsonArray pairs = o.value(QStringLiteral("pairs")).toArray();
+    ASSERT_EQ(pairs.size(), 2) << "red over green, red over bare skin";
+    int bare = 0;
+    for (const QJsonValue& v : pairs) {
+        const QJsonObject pr = v.toObject();
+        bare += pr.value(QStringLiteral("old_srgb")).isNull();
+        EXPECT_EQ(pr.value(QStringLiteral("new_srgb")).toString(), QStringLiteral("#a04a40"));
+        const QJsonArray oldC = pr.value(QStringLiteral("old_concentrations")).toArray(), c = pr.value(QStringLiteral("concentrations")).toArray();
+        ASSERT_EQ(c.size(), 4);
+        double sum = 0;
+        for (int i = 0; i < 4; ++i) {
+            EXPECT_GE(c[i].toDouble(), oldC[i].toDouble() - 1e-4);
+            sum += c[i].toDouble();
+        }
+        EXPECT_LE(sum, 1.0 + 1e-3);
+        EXPECT_EQ(pr.value(QStringLiteral("predicted_lab")).toArray().size(), 3);
+        EXPECT_EQ(pr.value(QStringLiteral("target_lab")).toArray().size(), 3);
+        EXPECT_LE(pr.value(QStringLiteral("delta_e")).toDouble(), pr.value(QStringLiteral("naive_delta_e")).toDouble() + 0.05);
+    }
+    EXPECT_EQ(bare, 1);
+    EXPECT_EQ(QImage(outPath).size(), QSize(60, 40));
+    // Sizes that do not match, without an offset.
+    QImage small(30, 20, QImage::Format_ARGB32);
+    small.fill(QColor(0x2e, 0x8b, 0x3e));
+    ASSERT_TRUE(small.save(dir.filePath(QStringLiteral("small.png"))));
+    const QString never = dir.filePath(QStringLiteral("never.png"));
+    const CliRun bad = cli({QStringLiteral("coverup"), dir.filePath(QStringLiteral("small.png")), newPath, QStringLiteral("-o"), never});
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_TRUE(bad.err.contains(QStringLiteral("offset and scale"))) << bad.err.toStdString();
+    EXPECT_FALSE(QFile::exists(never));
+    const CliRun placed = cli({QStringLiteral("coverup"), dir.filePath(QStringLiteral("small.png")), newPath, QStringLiteral("--offset"),
+                               QStringLiteral("10,10"), QStringLiteral("--json")});
+    EXPECT_EQ(placed.code, 0) << placed.err.toStdString();
+}
