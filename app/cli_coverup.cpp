@@ -37,7 +37,7 @@ int cmdCoverup(const QStringList& args) {
     p.addOption({QStringLiteral("old-substrate"), QStringLiteral("The skin the old tattoo's separation was planned on (default: --substrate)."), QStringLiteral("NAME|FILE")});
     p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("strategy"), QStringLiteral("The gamut mapping the old tattoo was separated with (default direct)."), QStringLiteral("NAME"), QStringLiteral("direct")});
-    p.addOption({QStringLiteral("old-kind"), QStringLiteral("What OLD is: image (default)."), QStringLiteral("KIND"), QStringLiteral("image")});
+    p.addOption({QStringLiteral("old-kind"), QStringLiteral("What OLD is: image (the old design, default) or photo (the healed tattoo on this skin)."), QStringLiteral("KIND"), QStringLiteral("image")});
     p.addOption({QStringLiteral("offset"), QStringLiteral("Where the old design's top-left lies on the new one, in new pixels."), QStringLiteral("DX,DY")});
     p.addOption({QStringLiteral("scale"), QStringLiteral("New pixels per old pixel (default 1)."), QStringLiteral("S"), QStringLiteral("1")});
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The predicted result of the plan (.png, .tif)."), QStringLiteral("OUT")});
@@ -49,8 +49,11 @@ int cmdCoverup(const QStringList& args) {
                                        "difference of the two separations)."), code))
         return code;
     if (p.positionalArguments().size() != 2) return fail(QStringLiteral("coverup needs OLD and NEW"));
-    if (p.value(QStringLiteral("old-kind")) != QLatin1String("image"))
-        return fail(QStringLiteral("--old-kind %1 is not supported yet (use an image of the old design)").arg(p.value(QStringLiteral("old-kind"))));
+    CoverupOptions co;
+    if (p.value(QStringLiteral("old-kind")) == QLatin1String("photo")) co.oldKind = CoverupOptions::OldKind::Photo;
+    else if (p.value(QStringLiteral("old-kind")) != QLatin1String("image"))
+        return fail(QStringLiteral("--old-kind %1 is not supported (use image or photo; a job file as the old tattoo is not supported yet)")
+                        .arg(p.value(QStringLiteral("old-kind"))));
     CoverupRegistration reg;
     bool ok = true;
     if (p.isSet(QStringLiteral("offset"))) {
@@ -79,8 +82,9 @@ int cmdCoverup(const QStringList& args) {
     if (!strategy) return fail(QStringLiteral("unknown --strategy '%1'").arg(p.value(QStringLiteral("strategy"))));
     const PreviewPipeline oldPipeline(*device, oldSkin, *strategy);
     const Mixer skin(*device, *substrate, Colorimeter());
-    auto plan = planCoverup(oldIn->design, oldPipeline, newIn->design, skin, *device, reg);
+    auto plan = planCoverup(oldIn->design, oldPipeline, newIn->design, skin, *device, reg, co);
     if (!plan) return fail(plan.error());
+    if (!plan->warning.empty()) err(QStringLiteral("skinscreen: warning: %1\n").arg(QString::fromStdString(plan->warning)));
     if (p.isSet(QStringLiteral("output")))
         if (Status s = saveImage(p.value(QStringLiteral("output")).toStdString(), coverupResultImage(*plan, skin, oldIn->design, oldPipeline, reg), 8); !s)
             return fail(s.error());
@@ -112,6 +116,7 @@ int cmdCoverup(const QStringList& args) {
                                                         {QStringLiteral("unreachable_pixels"), double(plan->unreachablePixels)},
                                                         {QStringLiteral("added_ink"), r2(plan->addedInk)},
                                                         {QStringLiteral("naive_added_ink"), r2(plan->naiveAddedInk)},
+                                                        {QStringLiteral("warning"), QString::fromStdString(plan->warning)},
                                                         {QStringLiteral("pairs"), pairs}})
                                   .toJson()));
         return 0;

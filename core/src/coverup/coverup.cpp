@@ -101,13 +101,39 @@ Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& o
     plan.pairOf.assign(newDesign.pixelCount(), -1);
     // 1. The distinct (old, new) pairs.
     std::unordered_map<std::uint64_t, std::int32_t> index;
+    std::unordered_map<std::uint32_t, bool> photoBare;
+    const Lab skinLab = skin.substrateLab();
+    if (options.oldKind == CoverupOptions::OldKind::Photo) {
+        // The photo's border (its outer twentieth) is taken as bare skin: it should match the skin.
+        double sum = 0;
+        std::size_t count = 0;
+        const int bx = std::max(1, oldDesign.width / 20), by = std::max(1, oldDesign.height / 20);
+        for (int y = 0; y < oldDesign.height; ++y)
+            for (int x = 0; x < oldDesign.width; ++x) {
+                if (x >= bx && x < oldDesign.width - bx && y >= by && y < oldDesign.height - by) continue;
+                const float* q = oldDesign.pixel(x, y);
+                if (!inked(q)) continue;
+                sum += deltaE2000(srgbToLab({q[0], q[1], q[2]}), skinLab);
+                ++count;
+            }
+        plan.photoBorderDeltaE = count ? sum / double(count) : 0.0;
+        if (plan.photoBorderDeltaE > 8.0)
+            plan.warning = "the photo's border is " + std::to_string(int(std::lround(plan.photoBorderDeltaE))) +
+                           " ΔE00 from the chosen skin on average: was it taken on this skin, colour-true (a grey card, no filter)?";
+    }
     for (int y = 0; y < newDesign.height; ++y) {
         if (cancel && (y & 63) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
         for (int x = 0; x < newDesign.width; ++x) {
             const float* np = newDesign.pixel(x, y);
             if (!inked(np)) continue;
             const float* op = oldPixel(oldDesign, reg, x, y);
-            const std::uint32_t o = op && inked(op) ? rgb8(op) : kNoOld;
+            std::uint32_t o = op && inked(op) ? rgb8(op) : kNoOld;
+            if (o != kNoOld && options.oldKind == CoverupOptions::OldKind::Photo) {
+                auto it = photoBare.find(o);
+                if (it == photoBare.end())
+                    it = photoBare.emplace(o, deltaE2000(srgbToLab(toRgb(o)), skinLab) <= options.photoSkinDeltaE).first;
+                if (it->second) o = kNoOld; // bare skin in the photo: no old ink
+            }
             const std::uint64_t key = (std::uint64_t(o) << 32) | rgb8(np);
             auto [it, added] = index.try_emplace(key, std::int32_t(plan.pairs.size()));
             if (added) {
@@ -138,7 +164,10 @@ Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& o
             const std::uint32_t k = (std::uint32_t(std::lround(oc.r * 255)) << 16) | (std::uint32_t(std::lround(oc.g * 255)) << 8) |
                                     std::uint32_t(std::lround(oc.b * 255));
             auto it = oldInk.find(k);
-            if (it == oldInk.end()) it = oldInk.emplace(k, oldPipeline.evaluate(srgbToLab(oc)).concentrations).first;
+            if (it == oldInk.end())
+                it = oldInk.emplace(k, options.oldKind == CoverupOptions::OldKind::Photo
+                                           ? bare.separate(srgbToLab(oc)).concentrations // what the photo shows, on this skin
+                                           : oldPipeline.evaluate(srgbToLab(oc)).concentrations).first;
             pr.oldConcentrations = it->second;
         }
         const Concentrations sepOld = pr.oldColour ? bareSeparation(*pr.oldColour) : Concentrations(Concentrations::Zero(n));

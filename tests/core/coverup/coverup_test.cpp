@@ -112,3 +112,46 @@ TEST(Coverup, BadInputGetsAClearError) {
     r.scale = 0;
     EXPECT_FALSE(planCoverup(a, skin.pipeline, b, skin.mixer, referenceDevice(), r).ok());
 }
+
+// The old tattoo from a photo of it healed on this skin: its colours separated on the skin give
+// the old ink, bare-skin pixels none; a photo whose border is not this skin is warned about.
+TEST(Coverup, APhotoOfTheHealedTattooGivesItsOldInk) {
+    const Skin skin("monk-02");
+    const Device& dev = referenceDevice();
+    Image old = Image::filled(64, 32, 0, 0, 0, 0); // a green patch inside bare skin
+    for (int y = 8; y < 24; ++y)
+        for (int x = 12; x < 52; ++x) {
+            float* p = old.pixel(x, y);
+            p[0] = 0x2e / 255.f, p[1] = 0x8b / 255.f, p[2] = 0x3e / 255.f, p[3] = 1;
+        }
+    const Image fresh = halves(64, 32, hex(0xa04a40), hex(0xa04a40));
+    auto byDesign = planCoverup(old, skin.pipeline, fresh, skin.mixer, dev);
+    ASSERT_TRUE(byDesign.ok());
+    // The photo: what the old design shows healed on the skin, bare skin around it.
+    const Image photo = coverupResultImage(*planCoverup(old, skin.pipeline, Image::filled(64, 32, 0, 0, 0, 0), skin.mixer, dev),
+                                           skin.mixer, old, skin.pipeline);
+    CoverupOptions o;
+    o.oldKind = CoverupOptions::OldKind::Photo;
+    auto byPhoto = planCoverup(photo, skin.pipeline, fresh, skin.mixer, dev, {}, o);
+    ASSERT_TRUE(byPhoto.ok()) << byPhoto.error().message;
+    EXPECT_TRUE(byPhoto->warning.empty()) << byPhoto->warning << " border " << byPhoto->photoBorderDeltaE;
+    ASSERT_EQ(byPhoto->pairs.size(), 2u) << "red over the photographed green, red over bare skin";
+    for (const CoverupPair& pr : byPhoto->pairs) {
+        const CoverupPair* same = nullptr;
+        for (const CoverupPair& q : byDesign->pairs)
+            if (bool(q.oldColour) == bool(pr.oldColour)) same = &q;
+        ASSERT_TRUE(same);
+        EXPECT_NEAR(pr.deltaE, same->deltaE, 1.0) << "the photo's old ink plans like the design's";
+    }
+    // A photo taken on another (dark, Monk 08-like) skin.
+    Image white = photo;
+    for (int y = 0; y < white.height; ++y)
+        for (int x = 0; x < white.width; ++x)
+            if (x < 4 || y < 2 || x >= white.width - 4 || y >= white.height - 2) {
+                float* p = white.pixel(x, y);
+                p[0] = 0x60 / 255.f, p[1] = 0x41 / 255.f, p[2] = 0x34 / 255.f;
+            }
+    auto warned = planCoverup(white, skin.pipeline, fresh, skin.mixer, dev, {}, o);
+    ASSERT_TRUE(warned.ok());
+    EXPECT_NE(warned->warning.find("this skin"), std::string::npos) << warned->warning;
+}

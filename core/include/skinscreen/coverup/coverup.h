@@ -14,6 +14,7 @@
 #include <skinscreen/lut/previewpipeline.h>
 
 #include <atomic>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct CoverupRegistration {
 };
 
 struct CoverupOptions {
+    /// What the old image is: the old tattoo's design (its ink is what a job of it separated), or
+    /// a photo of the healed tattoo on this skin (its colours are separated with the skin as the
+    /// substrate; pixels within `photoSkinDeltaE` of the bare skin hold no old ink).
+    enum class OldKind { Design, Photo } oldKind = OldKind::Design;
+    double photoSkinDeltaE = 3;
     double unreachableDeltaE = 5; ///< a pair planned farther than this from its new colour cannot be reached
     int starts = 4;               ///< warm starts of the Eq. 10 solve besides the old ink and the rule
     /// The old ink alone within this of the new colour: nothing is added (a difference nobody sees
@@ -56,6 +62,10 @@ struct CoverupPlan {
     double meanDeltaE = 0, maxDeltaE = 0, naiveMeanDeltaE = 0, naiveMaxDeltaE = 0;
     std::size_t unreachablePixels = 0, inkedPixels = 0;
     double addedInk = 0, naiveAddedInk = 0; ///< Σ over pixels of Σ_p (c_p − old_p)
+    /// For a photo: the mean ΔE00 of its border (taken as bare skin) to the chosen skin, and a
+    /// warning when that is above 8 (the photo was not taken on this skin, or not colour-true).
+    double photoBorderDeltaE = 0;
+    std::string warning;
 };
 
 /// Plans a cover-up of `oldDesign` (tattooed on the same skin and device; its concentrations
