@@ -76,6 +76,8 @@ public:
     /// image of any size, stretched over the design; null for none.
     void setMarks(const QImage& marks);
     bool hasMarks() const { return !m_marks.isNull(); }
+    /// The design image shown (a recolour preview while one is hovered).
+    const ViewImage& originalImage() const { return m_original; }
     /// The design pixel under a point of the view (in either pane), or (−1, −1) off the design.
     QPoint designPixelAt(const QPointF& viewPoint) const;
 

@@ -8,6 +8,8 @@
 #include <skinscreen/io/image.h>
 #include <skinscreen/project/project.h>
 
+#include <QCoreApplication>
+#include <QEvent>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -99,6 +101,19 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     const auto [proxyDesign, proxyPredicted] = rc.previewProposal(0);
     ASSERT_FALSE(proxyDesign.isNull());
     EXPECT_LE(std::max(proxyDesign.width(), proxyDesign.height()), 1024);
+    // Hover: the canvas shows the proposal on the design (the belly in the proposal's colour);
+    // leaving restores the design.
+    auto bellyShown = [&] {
+        const QImage& img = view->originalImage().full;
+        const QPoint at(belly.x() * img.width() / design->width, belly.y() * img.height() / design->height);
+        return QColor(img.pixel(at)).name().toStdString();
+    };
+    EXPECT_EQ(bellyShown(), "#ffd500");
+    QEvent enter(QEvent::Enter), leave(QEvent::Leave);
+    QCoreApplication::sendEvent(panel.proposalButton(0), &enter);
+    EXPECT_EQ(bellyShown(), hexColour(rc.proposals()[0].design)) << "hovering shows the proposal on the canvas";
+    QCoreApplication::sendEvent(panel.proposalButton(0), &leave);
+    EXPECT_EQ(bellyShown(), "#ffd500") << "leaving restores the view";
 
     // Accept: one undoable command; the recoloured design follows; other keys' pixels are the same.
     const int commands = w.undoStack()->count();
