@@ -15,10 +15,6 @@
 namespace skinscreen::app {
 namespace {
 
-QJsonArray labJson(const Lab& l) {
-    auto r = [](double v) { return std::round(v * 100) / 100; };
-    return {r(l.L), r(l.a), r(l.b)};
-}
 QJsonArray concJson(const Concentrations& c) {
     QJsonArray a;
     for (int p = 0; p < c.size(); ++p) a.append(std::round(c(p) * 10000) / 10000);

@@ -17,10 +17,6 @@
 namespace skinscreen::app {
 namespace {
 
-QJsonArray labJson(const Lab& l) {
-    auto r = [](double v) { return std::round(v * 100) / 100; };
-    return {r(l.L), r(l.a), r(l.b)};
-}
 
 double round3(double v) { return std::round(v * 1000) / 1000; }
 

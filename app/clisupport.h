@@ -1,15 +1,18 @@
 #pragma once
 // Helpers shared by the CLI's command files: output, failure and option parsing.
 
+#include <skinscreen/colorimetry/color.h>
 #include <skinscreen/common/result.h>
 #include <skinscreen/io/image.h>
 #include <skinscreen/km/device.h>
 #include <skinscreen/project/project.h>
 
 #include <QCommandLineParser>
+#include <QJsonArray>
 #include <QString>
 #include <QStringList>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -45,6 +48,12 @@ inline bool parse(QCommandLineParser& p, const QStringList& args, const QString&
 }
 
 inline QString num(double v, int prec = 4) { return QString::number(v, 'f', prec); }
+
+/// A CIELAB colour for JSON output, rounded to 0.01.
+inline QJsonArray labJson(const Lab& l) {
+    auto r = [](double v) { return std::round(v * 100) / 100; };
+    return {r(l.L), r(l.a), r(l.b)};
+}
 
 // The --lut-size option of preview and gcode: a grid from 2 to 129; nullopt (after printing the
 // error) otherwise.

@@ -1,5 +1,6 @@
 #include <skinscreen/coverup/coverup.h>
 
+#include <skinscreen/recolour/recolour.h>
 #include <skinscreen/separation/separator.h>
 
 #include <algorithm>
@@ -29,10 +30,7 @@ const float* oldPixel(const Image& old, const CoverupRegistration& r, int x, int
 
 constexpr std::uint32_t kNoOld = 0xFF000000u;
 
-bool hexEqual(const Rgb& a, const Rgb& b) {
-    return std::lround(a.r * 255) == std::lround(b.r * 255) && std::lround(a.g * 255) == std::lround(b.g * 255) &&
-           std::lround(a.b * 255) == std::lround(b.b * 255);
-}
+bool hexEqual(const Rgb& a, const Rgb& b) { return hexColour(a) == hexColour(b); }
 
 // Eq. 10 is solved in CIELAB (Gauss–Newton has its Jacobian there); the figure reported is ΔE00,
 // whose weighting differs, so the answer is polished in ΔE00 by a projected pattern search

@@ -475,12 +475,17 @@ void applyDelta(const float* src, float* dst, const std::array<float, 3>& delta)
 
 } // namespace
 
-void DesignPalette::renderRows(const std::vector<Rgb>& keyColours, int y0, int y1, Image& out) const {
+std::vector<std::array<float, 3>> DesignPalette::sailChanges(const std::vector<Rgb>& keyColours) const {
     const auto before = sailColours(originalColours());
     const auto after = sailColours(keyColours);
     std::vector<std::array<float, 3>> delta(before.size());
     for (std::size_t i = 0; i < before.size(); ++i)
         for (int c = 0; c < 3; ++c) delta[i][std::size_t(c)] = after[i][std::size_t(c)] - before[i][std::size_t(c)];
+    return delta;
+}
+
+void DesignPalette::renderRows(const std::vector<Rgb>& keyColours, int y0, int y1, Image& out) const {
+    const auto delta = sailChanges(keyColours);
     const Image& img = *m_design;
     for (int y = std::max(0, y0); y < std::min(y1, m_height); ++y)
         for (int x = 0; x < m_width; ++x) {
@@ -503,11 +508,7 @@ Image DesignPalette::render(const std::vector<Rgb>& keyColours) const {
 }
 
 void DesignPalette::renderProxy(const std::vector<Rgb>& keyColours, const Image& proxy, Image& out) const {
-    const auto before = sailColours(originalColours());
-    const auto after = sailColours(keyColours);
-    std::vector<std::array<float, 3>> delta(before.size());
-    for (std::size_t i = 0; i < before.size(); ++i)
-        for (int c = 0; c < 3; ++c) delta[i][std::size_t(c)] = after[i][std::size_t(c)] - before[i][std::size_t(c)];
+    const auto delta = sailChanges(keyColours);
     out.width = proxy.width;
     out.height = proxy.height;
     out.rgba.resize(proxy.rgba.size());

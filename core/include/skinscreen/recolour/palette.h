@@ -93,6 +93,10 @@ public:
     std::vector<std::array<float, 3>> sailColours(const std::vector<Rgb>& keyColours) const;
 
 private:
+    /// Each sail colour's change (encoded sRGB) from the design's key colours to `keyColours`:
+    /// exactly 0 where a colour does not depend on a changed key.
+    std::vector<std::array<float, 3>> sailChanges(const std::vector<Rgb>& keyColours) const;
+
     std::shared_ptr<const Image> m_design;
     int m_width = 0, m_height = 0;
     int m_n = 16;
