@@ -3,6 +3,7 @@
 
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/coverup/coverup.h>
+#include <skinscreen/fabrication/job.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/recolour/recolour.h>
 
@@ -26,18 +27,24 @@ double r2(double v) { return std::round(v * 100) / 100; }
 
 int cmdCoverup(const QStringList& args) {
     QCommandLineParser p;
-    p.addPositionalArgument(QStringLiteral("OLD"), QStringLiteral("The old tattoo's design (an image)."));
+    p.addPositionalArgument(QStringLiteral("OLD"), QStringLiteral("The old tattoo: its design (an image), a job file of this studio, or a photo of it healed."));
     p.addPositionalArgument(QStringLiteral("NEW"), QStringLiteral("The new design to tattoo over it."));
     p.addOption({QStringLiteral("substrate"), QStringLiteral("The client's skin: library id or substrate file. Default: %1.").arg(QLatin1String(kDefaultSubstrateId)),
                  QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
     p.addOption({QStringLiteral("old-substrate"), QStringLiteral("The skin the old tattoo's separation was planned on (default: --substrate)."), QStringLiteral("NAME|FILE")});
     p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("strategy"), QStringLiteral("The gamut mapping the old tattoo was separated with (default direct)."), QStringLiteral("NAME"), QStringLiteral("direct")});
-    p.addOption({QStringLiteral("old-kind"), QStringLiteral("What OLD is: image (the old design, default) or photo (the healed tattoo on this skin)."), QStringLiteral("KIND"), QStringLiteral("image")});
+    p.addOption({QStringLiteral("old-kind"), QStringLiteral("What OLD is: image (the old design), job (a job file: its G-code gives the old ink) or photo (the healed tattoo on this skin). Default: job for a .json file, else image."), QStringLiteral("KIND")});
     p.addOption({QStringLiteral("offset"), QStringLiteral("Where the old design's top-left lies on the new one, in new pixels."), QStringLiteral("DX,DY")});
     p.addOption({QStringLiteral("scale"), QStringLiteral("New pixels per old pixel (default 1)."), QStringLiteral("S"), QStringLiteral("1")});
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The predicted result of the plan (.png, .tif)."), QStringLiteral("OUT")});
     p.addOption({QStringLiteral("naive-output"), QStringLiteral("The predicted result of the rule of thumb."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("heatmap"), QStringLiteral("The plan's dE00 to the new design per pixel (blue 0, green 2, yellow 5, red >= 10)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("job"), QStringLiteral("Also write the job for the added ink only (pixels that need no ink are skipped)."), QStringLiteral("JOB.json")});
+    p.addOption({QStringLiteral("width-mm"), QStringLiteral("The new design's physical width for --job (default: an old job's width)."), QStringLiteral("MM")});
+    p.addOption({QStringLiteral("x-mm"), QStringLiteral("Left edge on the bed for --job (default: an old job's, else 10)."), QStringLiteral("MM")});
+    p.addOption({QStringLiteral("y-mm"), QStringLiteral("Top edge on the bed for --job (default: an old job's, else 10)."), QStringLiteral("MM")});
+    p.addOption({QStringLiteral("profile"), QStringLiteral("Machine profile JSON for --job (default: an old job's, else the built-in one)."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print the plan per colour pair and over the design as JSON.")});
     int code = 0;
     if (!parse(p, args, QStringLiteral("Plans a cover-up: for each new colour over the old ink, the concentrations "
@@ -46,10 +53,12 @@ int cmdCoverup(const QStringList& args) {
         return code;
     if (p.positionalArguments().size() != 2) return fail(QStringLiteral("coverup needs OLD and NEW"));
     CoverupOptions co;
-    if (p.value(QStringLiteral("old-kind")) == QLatin1String("photo")) co.oldKind = CoverupOptions::OldKind::Photo;
-    else if (p.value(QStringLiteral("old-kind")) != QLatin1String("image"))
-        return fail(QStringLiteral("--old-kind %1 is not supported (use image or photo; a job file as the old tattoo is not supported yet)")
-                        .arg(p.value(QStringLiteral("old-kind"))));
+    QString kind = p.value(QStringLiteral("old-kind"));
+    if (kind.isEmpty()) kind = p.positionalArguments()[0].endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ? QStringLiteral("job") : QStringLiteral("image");
+    if (kind == QLatin1String("photo")) co.oldKind = CoverupOptions::OldKind::Photo;
+    else if (kind != QLatin1String("image") && kind != QLatin1String("job"))
+        return fail(QStringLiteral("--old-kind %1 is not supported (use image, job or photo)").arg(kind));
+    const bool oldIsJob = kind == QLatin1String("job");
     CoverupRegistration reg;
     bool ok = true;
     if (p.isSet(QStringLiteral("offset"))) {
@@ -60,8 +69,17 @@ int cmdCoverup(const QStringList& args) {
     }
     reg.scale = p.value(QStringLiteral("scale")).toDouble(&ok);
     if (!ok || !(reg.scale > 0)) return fail(QStringLiteral("--scale must be a positive number"));
-    auto oldIn = loadDesignInput(p.positionalArguments()[0]);
-    if (!oldIn) return fail(oldIn.error());
+    std::optional<DesignInput> oldImage;
+    std::optional<TattooJob> oldJob;
+    if (oldIsJob) {
+        auto j = loadJobFile(p.positionalArguments()[0].toStdString());
+        if (!j) return fail(j.error());
+        oldJob = std::move(j).value();
+    } else {
+        auto in = loadDesignInput(p.positionalArguments()[0]);
+        if (!in) return fail(in.error());
+        oldImage = std::move(in).value();
+    }
     auto newIn = loadDesignInput(p.positionalArguments()[1]);
     if (!newIn) return fail(newIn.error());
     auto device = deviceFor(p, *newIn);
@@ -73,21 +91,74 @@ int cmdCoverup(const QStringList& args) {
         auto s = resolveSubstrate(p.value(QStringLiteral("old-substrate")).toStdString());
         if (!s) return fail(s.error());
         oldSkin = *s;
+    } else if (oldJob && !oldJob->substrateId.empty()) {
+        if (auto s = resolveSubstrate(oldJob->substrateId)) oldSkin = *s; // the skin the job was planned on
     }
     const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
     if (!strategy) return fail(QStringLiteral("unknown --strategy '%1'").arg(p.value(QStringLiteral("strategy"))));
-    const PreviewPipeline oldPipeline(*device, oldSkin, *strategy);
     const Mixer skin(*device, *substrate, Colorimeter());
-    auto plan = planCoverup(oldIn->design, oldPipeline, newIn->design, skin, *device, reg, co);
+    const int w = newIn->design.width, h = newIn->design.height;
+    Result<OldInk> old = makeError(ErrorCode::InvalidArgument, "no old tattoo");
+    if (oldJob) {
+        old = oldInkFromJob(*oldJob, *device, Mixer(*device, oldSkin, Colorimeter()), w, h, reg);
+    } else if (co.oldKind == CoverupOptions::OldKind::Photo) {
+        old = oldInkFromPhoto(oldImage->design, skin, *device, w, h, reg, co);
+    } else {
+        const PreviewPipeline oldPipeline(*device, oldSkin, *strategy);
+        old = oldInkFromDesign(oldImage->design, oldPipeline, w, h, reg);
+    }
+    if (!old) return fail(old.error());
+    auto plan = planCoverup(*old, newIn->design, skin, *device, co);
     if (!plan) return fail(plan.error());
     if (!plan->warning.empty()) err(QStringLiteral("skinscreen: warning: %1\n").arg(QString::fromStdString(plan->warning)));
-    if (p.isSet(QStringLiteral("output")))
-        if (Status s = saveImage(p.value(QStringLiteral("output")).toStdString(), coverupResultImage(*plan, skin, oldIn->design, oldPipeline, reg), 8); !s)
-            return fail(s.error());
-    if (p.isSet(QStringLiteral("naive-output")))
-        if (Status s = saveImage(p.value(QStringLiteral("naive-output")).toStdString(),
-                                 coverupResultImage(*plan, skin, oldIn->design, oldPipeline, reg, true), 8); !s)
-            return fail(s.error());
+    // The job first: an error there writes nothing at all.
+    std::optional<TattooJob> job;
+    if (p.isSet(QStringLiteral("job"))) {
+        MachineProfile profile = oldJob ? oldJob->profile : MachineProfile{};
+        if (p.isSet(QStringLiteral("profile"))) {
+            auto prof = loadMachineProfileFile(p.value(QStringLiteral("profile")).toStdString());
+            if (!prof) return fail(prof.error());
+            profile = *prof;
+        }
+        Placement placement = oldJob ? oldJob->placement : Placement{};
+        bool okW = true, okX = true, okY = true;
+        if (p.isSet(QStringLiteral("width-mm"))) placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&okW);
+        else if (!oldJob) return fail(QStringLiteral("--job needs --width-mm W (the new design's width on the skin)"));
+        if (p.isSet(QStringLiteral("x-mm"))) placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&okX);
+        if (p.isSet(QStringLiteral("y-mm"))) placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&okY);
+        if (!okW || !okX || !okY) return fail(QStringLiteral("--width-mm, --x-mm and --y-mm take numbers"));
+        JobOptions jo;
+        jo.designSource = newIn->source.toStdString();
+        jo.designSha1 = designHash(newIn->design);
+        jo.substrateId = substrate->id;
+        jo.strategy = "coverup";
+        auto built = buildCoverupJob(*plan, *device, profile, placement, jo);
+        if (!built) return fail(built.error());
+        job = std::move(built).value();
+    }
+    auto save = [&](const QString& option, const Image& image) -> bool {
+        if (!p.isSet(option)) return true;
+        if (Status s = saveImage(p.value(option).toStdString(), image, 8); !s) {
+            fail(s.error());
+            return false;
+        }
+        return true;
+    };
+    if (!save(QStringLiteral("output"), coverupResultImage(*plan, skin, *old)) ||
+        !save(QStringLiteral("naive-output"), coverupResultImage(*plan, skin, *old, true)) ||
+        !save(QStringLiteral("heatmap"), coverupHeatMap(*plan, skin)))
+        return 1;
+    QJsonObject jobJson;
+    if (job) {
+        if (Status s = saveJobFile(p.value(QStringLiteral("job")).toStdString(), *job); !s) return fail(s.error());
+        QJsonArray inks;
+        for (const JobInk& i : job->inks)
+            inks.append(QJsonObject{{QStringLiteral("id"), QString::fromStdString(i.id)}, {QStringLiteral("pixels"), double(i.pixels)},
+                                    {QStringLiteral("estimated_seconds"), r2(i.estimatedSeconds)}});
+        jobJson = {{QStringLiteral("path"), p.value(QStringLiteral("job"))}, {QStringLiteral("columns"), job->columns},
+                   {QStringLiteral("rows"), job->rows}, {QStringLiteral("inked_pixels"), double(job->inkedPixels())},
+                   {QStringLiteral("estimated_seconds"), r2(job->estimatedSeconds())}, {QStringLiteral("inks"), inks}};
+    }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonArray pairs;
         for (const CoverupPair& pr : plan->pairs)
@@ -113,6 +184,8 @@ int cmdCoverup(const QStringList& args) {
                                                         {QStringLiteral("added_ink"), r2(plan->addedInk)},
                                                         {QStringLiteral("naive_added_ink"), r2(plan->naiveAddedInk)},
                                                         {QStringLiteral("warning"), QString::fromStdString(plan->warning)},
+                                                        {QStringLiteral("old_kind"), kind},
+                                                        {QStringLiteral("job"), job ? QJsonValue(jobJson) : QJsonValue()},
                                                         {QStringLiteral("pairs"), pairs}})
                                   .toJson()));
         return 0;
@@ -127,6 +200,9 @@ int cmdCoverup(const QStringList& args) {
                      pr.oldColour ? QString::fromStdString(hexColour(*pr.oldColour)) : QStringLiteral("bare skin"))
                 .arg(pr.pixels).arg(num(pr.deltaE, 2), num(pr.naiveDeltaE, 2))
                 .arg(pr.reachable ? QString() : QStringLiteral(" — cannot be reached over the old ink")));
+    if (job)
+        out(QStringLiteral("added-ink job: %1 (%2 inks, %3 inked machine pixels, about %4 min)\n")
+                .arg(p.value(QStringLiteral("job"))).arg(job->inks.size()).arg(job->inkedPixels()).arg(num(job->estimatedSeconds() / 60.0, 1)));
     return 0;
 }
 

@@ -26,6 +26,7 @@ add_library(skinscreen_core
     src/calibration/virtuallab.cpp
     src/fabrication/fabrication.cpp
     src/fabrication/gcode.cpp
+    src/fabrication/gcodeinterpreter.cpp
     src/fabrication/job.cpp
     src/fabrication/jobbuilder.cpp
     src/project/project.cpp

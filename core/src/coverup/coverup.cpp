@@ -3,7 +3,12 @@
 #include <skinscreen/recolour/recolour.h>
 #include <skinscreen/separation/separator.h>
 
+#include <skinscreen/fabrication/fabrication.h>
+#include <skinscreen/lut/separationlut.h>
+
 #include <algorithm>
+#include <map>
+#include <span>
 #include <cmath>
 #include <unordered_map>
 
@@ -28,7 +33,6 @@ const float* oldPixel(const Image& old, const CoverupRegistration& r, int x, int
     return old.pixel(ox, oy);
 }
 
-constexpr std::uint32_t kNoOld = 0xFF000000u;
 
 bool hexEqual(const Rgb& a, const Rgb& b) { return hexColour(a) == hexColour(b); }
 
@@ -72,22 +76,207 @@ Concentrations ruleOfThumb(const Concentrations& old, const Concentrations& sepO
     return (old + add).cwiseMin(maxima.cwiseMax(old));
 }
 
-Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& oldPipeline, const Image& newDesign,
-                                const Mixer& skin, const Device& device, const CoverupRegistration& reg,
-                                const CoverupOptions& options, const std::atomic<bool>* cancel) {
-    if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
-    if (oldDesign.empty()) return makeError(ErrorCode::InvalidArgument, "the old tattoo is empty");
+namespace {
+
+Status checkRegistration(const CoverupRegistration& reg) {
     if (!(reg.scale > 0) || !std::isfinite(reg.scale) || !std::isfinite(reg.dx) || !std::isfinite(reg.dy))
         return makeError(ErrorCode::InvalidArgument, "the old tattoo's offset and scale must be finite, the scale positive");
-    if (reg.identity() && (oldDesign.width != newDesign.width || oldDesign.height != newDesign.height))
-        return makeError(ErrorCode::InvalidArgument, "the old tattoo is " + std::to_string(oldDesign.width) + " x " +
-                                                         std::to_string(oldDesign.height) + " pixels and the new design " +
-                                                         std::to_string(newDesign.width) + " x " + std::to_string(newDesign.height) +
+    return {};
+}
+
+Status checkSizes(int oldW, int oldH, int w, int h, const CoverupRegistration& reg) {
+    if (w <= 0 || h <= 0) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
+    if (oldW <= 0 || oldH <= 0) return makeError(ErrorCode::InvalidArgument, "the old tattoo is empty");
+    if (reg.identity() && (oldW != w || oldH != h))
+        return makeError(ErrorCode::InvalidArgument, "the old tattoo is " + std::to_string(oldW) + " x " + std::to_string(oldH) +
+                                                         " pixels and the new design " + std::to_string(w) + " x " + std::to_string(h) +
                                                          ": give the old one's offset and scale on the new one");
-    if (oldPipeline.device().inkCount() != device.inkCount() || skin.inkCount() != device.inkCount())
-        return makeError(ErrorCode::InvalidArgument, "the old tattoo was planned with " + std::to_string(oldPipeline.device().inkCount()) +
-                                                         " inks and the cover-up has " + std::to_string(device.inkCount()) +
-                                                         ": both must use the same device");
+    return {};
+}
+
+std::uint32_t key8(const Rgb& c) {
+    auto q = [](double v) { return std::uint32_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+    return (q(c.r) << 16) | (q(c.g) << 8) | q(c.b);
+}
+
+// The old image's distinct inked colours on the new grid; `ink` gives each colour's old ink (or
+// nullopt for none: bare skin in a photo).
+template <typename InkOf>
+Result<OldInk> oldInkOfImage(const Image& old, int w, int h, const CoverupRegistration& reg, OldInk::Source source, InkOf&& ink,
+                             const std::atomic<bool>* cancel) {
+    if (Status s = checkRegistration(reg); !s) return s.error();
+    if (Status s = checkSizes(old.width, old.height, w, h, reg); !s) return s.error();
+    OldInk o;
+    o.source = source;
+    o.width = w;
+    o.height = h;
+    o.index.assign(std::size_t(w) * h, -1);
+    std::unordered_map<std::uint32_t, std::int32_t> entryOf;
+    for (int y = 0; y < h; ++y) {
+        if (cancel && (y & 63) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        for (int x = 0; x < w; ++x) {
+            const float* op = oldPixel(old, reg, x, y);
+            if (!op || !inked(op)) continue;
+            const std::uint32_t k = rgb8(op);
+            auto it = entryOf.find(k);
+            if (it == entryOf.end()) {
+                std::optional<Concentrations> c = ink(toRgb(k));
+                std::int32_t e = -1;
+                if (c) {
+                    e = std::int32_t(o.entries.size());
+                    o.entries.push_back({*c, toRgb(k)});
+                }
+                it = entryOf.emplace(k, e).first;
+            }
+            o.index[std::size_t(y) * w + x] = it->second;
+        }
+    }
+    return o;
+}
+
+} // namespace
+
+Result<OldInk> oldInkFromDesign(const Image& oldDesign, const PreviewPipeline& oldPipeline, int w, int h,
+                                const CoverupRegistration& reg, const std::atomic<bool>* cancel) {
+    return oldInkOfImage(oldDesign, w, h, reg, OldInk::Source::Design,
+                         [&](const Rgb& c) -> std::optional<Concentrations> { return oldPipeline.evaluate(srgbToLab(c)).concentrations; },
+                         cancel);
+}
+
+Result<OldInk> oldInkFromPhoto(const Image& photo, const Mixer& skin, const Device& device, int w, int h,
+                               const CoverupRegistration& reg, const CoverupOptions& options, const std::atomic<bool>* cancel) {
+    if (skin.inkCount() != device.inkCount())
+        return makeError(ErrorCode::InvalidArgument, "the skin's mixer and the device have different inks");
+    const Separator bare(skin, device, SeparationOptions::preview());
+    const Lab skinLab = skin.substrateLab();
+    auto o = oldInkOfImage(photo, w, h, reg, OldInk::Source::Photo,
+                           [&](const Rgb& c) -> std::optional<Concentrations> {
+                               // Within a few ΔE00 of the bare skin: no old ink there.
+                               if (deltaE2000(srgbToLab(c), skinLab) <= options.photoSkinDeltaE) return std::nullopt;
+                               return bare.separate(srgbToLab(c)).concentrations; // what the photo shows, on this skin
+                           },
+                           cancel);
+    if (!o) return o;
+    // The photo's border (its outer twentieth) is taken as bare skin: it should match the skin.
+    double sum = 0;
+    std::size_t count = 0;
+    const int bx = std::max(1, photo.width / 20), by = std::max(1, photo.height / 20);
+    for (int y = 0; y < photo.height; ++y)
+        for (int x = 0; x < photo.width; ++x) {
+            if (x >= bx && x < photo.width - bx && y >= by && y < photo.height - by) continue;
+            const float* q = photo.pixel(x, y);
+            if (!inked(q)) continue;
+            sum += deltaE2000(srgbToLab({q[0], q[1], q[2]}), skinLab);
+            ++count;
+        }
+    o->photoBorderDeltaE = count ? sum / double(count) : 0.0;
+    if (o->photoBorderDeltaE > 8.0)
+        o->warning = "the photo's border is " + std::to_string(int(std::lround(o->photoBorderDeltaE))) +
+                     " ΔE00 from the chosen skin on average: was it taken on this skin, colour-true (a grey card, no filter)?";
+    return o;
+}
+
+Result<OldInk> oldInkFromJob(const TattooJob& job, const Device& device, const Mixer& oldSkin, int w, int h,
+                             const CoverupRegistration& reg, const std::atomic<bool>* cancel) {
+    if (Status s = checkRegistration(reg); !s) return s.error();
+    if (w <= 0 || h <= 0) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
+    if (!job.deviceName.empty() && job.deviceName != device.name)
+        return makeError(ErrorCode::InvalidArgument, "the old job was made for the device '" + job.deviceName + "' and the cover-up uses '" +
+                                                         device.name + "': choose the device the old tattoo was made with");
+    std::vector<int> inkOf; // job ink → device ink
+    for (const JobInk& ji : job.inks) {
+        int found = -1;
+        for (int k = 0; k < device.inkCount(); ++k)
+            if (device.inks[std::size_t(k)].id == ji.id) found = k;
+        if (found < 0)
+            return makeError(ErrorCode::InvalidArgument, "the old job has an ink '" + ji.id + "' that the device '" + device.name +
+                                                             "' does not: choose the device the old tattoo was made with");
+        inkOf.push_back(found);
+    }
+    if (oldSkin.inkCount() != device.inkCount())
+        return makeError(ErrorCode::InvalidArgument, "the skin's mixer and the device have different inks");
+    auto maps = liftoffMapsFromJob(job, cancel);
+    if (!maps) return maps.error();
+    const int cols = maps->width, rows = maps->height;
+    const double pitch = job.profile.pixelPitchMm, ls = job.profile.lineSpacingMm;
+    const double oldHSquare = rows * ls / pitch; // the old tattoo's height in square pixels one column wide
+    if (reg.identity()) {
+        // The job's frame on the new design's: the aspects must agree (to a machine row).
+        const double expectedH = w * oldHSquare / cols;
+        if (std::abs(expectedH - h) > std::max(1.0, 0.02 * h) + double(w) / cols * ls / pitch)
+            return makeError(ErrorCode::InvalidArgument, "the old job is " + std::to_string(cols) + " x " + std::to_string(rows) +
+                                                             " machine pixels, a different shape from the new design's " + std::to_string(w) +
+                                                             " x " + std::to_string(h) + ": give the old one's offset and scale on the new one");
+    }
+    OldInk o;
+    o.source = OldInk::Source::Job;
+    o.width = w;
+    o.height = h;
+    o.index.assign(std::size_t(w) * h, -1);
+    // Per machine pixel, its entry (distinct liftoff combinations, to the µm).
+    std::vector<std::int32_t> entryOfPixel(std::size_t(cols) * rows, -1);
+    std::map<std::vector<int>, std::int32_t> entryOf;
+    const int n = device.inkCount();
+    for (std::size_t i = 0; i < entryOfPixel.size(); ++i) {
+        if (cancel && (i & 65535) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        std::vector<int> key(std::size_t(n), -1);
+        bool any = false;
+        for (std::size_t j = 0; j < inkOf.size(); ++j) {
+            const float l = maps->liftoffMm[j][i];
+            if (std::isnan(l)) continue;
+            key[std::size_t(inkOf[j])] = int(std::lround(double(l) * 1000.0));
+            any = true;
+        }
+        if (!any) continue;
+        auto it = entryOf.find(key);
+        if (it == entryOf.end()) {
+            Concentrations c = Concentrations::Zero(n);
+            for (int k = 0; k < n; ++k)
+                if (key[std::size_t(k)] >= 0) c(k) = device.inks[std::size_t(k)].liftoff.concentration(key[std::size_t(k)] / 1000.0);
+            const Rgb shown = toRgb(key8(clampUnit(labToSrgb(oldSkin.lab(c)))));
+            it = entryOf.emplace(key, std::int32_t(o.entries.size())).first;
+            o.entries.push_back({c, shown});
+        }
+        entryOfPixel[i] = it->second;
+    }
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            int c, r;
+            if (reg.identity()) {
+                c = int(std::floor((x + 0.5) / w * cols));
+                r = int(std::floor((y + 0.5) / h * rows));
+            } else {
+                const double u = (x + 0.5 - reg.dx) / reg.scale, v = (y + 0.5 - reg.dy) / reg.scale;
+                c = int(std::floor(u));
+                r = int(std::floor(v * pitch / ls));
+                if (u < 0 || v < 0) continue;
+            }
+            if (c < 0 || r < 0 || c >= cols || r >= rows) continue;
+            o.index[std::size_t(y) * w + x] = entryOfPixel[std::size_t(r) * cols + c];
+        }
+    return o;
+}
+
+std::optional<Concentrations> CoverupPlan::addedAt(int x, int y) const {
+    if (x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
+    const std::int32_t k = pairOf[std::size_t(y) * width + x];
+    if (k < 0 || pairs[std::size_t(k)].noInkNeeded) return std::nullopt;
+    const CoverupPair& pr = pairs[std::size_t(k)];
+    return Concentrations((pr.plan - pr.oldConcentrations).cwiseMax(0.0));
+}
+
+Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const Mixer& skin, const Device& device,
+                                const CoverupOptions& options, const std::atomic<bool>* cancel) {
+    if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
+    if (old.width != newDesign.width || old.height != newDesign.height || old.index.size() != newDesign.pixelCount())
+        return makeError(ErrorCode::InvalidArgument, "the old ink is not on the new design's grid");
+    if (skin.inkCount() != device.inkCount())
+        return makeError(ErrorCode::InvalidArgument, "the skin's mixer and the device have different inks");
+    for (const OldInk::Entry& e : old.entries)
+        if (e.concentrations.size() != device.inkCount())
+            return makeError(ErrorCode::InvalidArgument, "the old tattoo was planned with " + std::to_string(e.concentrations.size()) +
+                                                             " inks and the cover-up has " + std::to_string(device.inkCount()) +
+                                                             ": both must use the same device");
     const int n = device.inkCount();
     Concentrations maxima(n);
     for (int p = 0; p < n; ++p) maxima(p) = std::clamp(device.maxConcentration(p), 0.0, 1.0);
@@ -97,46 +286,22 @@ Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& o
     plan.width = newDesign.width;
     plan.height = newDesign.height;
     plan.pairOf.assign(newDesign.pixelCount(), -1);
+    plan.photoBorderDeltaE = old.photoBorderDeltaE;
+    plan.warning = old.warning;
     // 1. The distinct (old, new) pairs.
     std::unordered_map<std::uint64_t, std::int32_t> index;
-    std::unordered_map<std::uint32_t, bool> photoBare;
-    const Lab skinLab = skin.substrateLab();
-    if (options.oldKind == CoverupOptions::OldKind::Photo) {
-        // The photo's border (its outer twentieth) is taken as bare skin: it should match the skin.
-        double sum = 0;
-        std::size_t count = 0;
-        const int bx = std::max(1, oldDesign.width / 20), by = std::max(1, oldDesign.height / 20);
-        for (int y = 0; y < oldDesign.height; ++y)
-            for (int x = 0; x < oldDesign.width; ++x) {
-                if (x >= bx && x < oldDesign.width - bx && y >= by && y < oldDesign.height - by) continue;
-                const float* q = oldDesign.pixel(x, y);
-                if (!inked(q)) continue;
-                sum += deltaE2000(srgbToLab({q[0], q[1], q[2]}), skinLab);
-                ++count;
-            }
-        plan.photoBorderDeltaE = count ? sum / double(count) : 0.0;
-        if (plan.photoBorderDeltaE > 8.0)
-            plan.warning = "the photo's border is " + std::to_string(int(std::lround(plan.photoBorderDeltaE))) +
-                           " ΔE00 from the chosen skin on average: was it taken on this skin, colour-true (a grey card, no filter)?";
-    }
     for (int y = 0; y < newDesign.height; ++y) {
         if (cancel && (y & 63) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
         for (int x = 0; x < newDesign.width; ++x) {
             const float* np = newDesign.pixel(x, y);
             if (!inked(np)) continue;
-            const float* op = oldPixel(oldDesign, reg, x, y);
-            std::uint32_t o = op && inked(op) ? rgb8(op) : kNoOld;
-            if (o != kNoOld && options.oldKind == CoverupOptions::OldKind::Photo) {
-                auto it = photoBare.find(o);
-                if (it == photoBare.end())
-                    it = photoBare.emplace(o, deltaE2000(srgbToLab(toRgb(o)), skinLab) <= options.photoSkinDeltaE).first;
-                if (it->second) o = kNoOld; // bare skin in the photo: no old ink
-            }
-            const std::uint64_t key = (std::uint64_t(o) << 32) | rgb8(np);
+            const std::int32_t e = old.index[std::size_t(y) * newDesign.width + x];
+            const std::uint64_t key = (std::uint64_t(std::uint32_t(e + 1)) << 32) | rgb8(np);
             auto [it, added] = index.try_emplace(key, std::int32_t(plan.pairs.size()));
             if (added) {
                 CoverupPair pr;
-                if (o != kNoOld) pr.oldColour = toRgb(o);
+                if (e >= 0) pr.oldColour = old.entries[std::size_t(e)].colour;
+                pr.oldConcentrations = e >= 0 ? old.entries[std::size_t(e)].concentrations : Concentrations(Concentrations::Zero(n));
                 pr.newColour = toRgb(rgb8(np));
                 plan.pairs.push_back(pr);
             }
@@ -144,37 +309,28 @@ Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& o
             ++plan.pairs[std::size_t(it->second)].pixels;
         }
     }
-    // 2. Each pair: the old ink (the old job's separation), Eq. 10 and the rule.
-    std::unordered_map<std::uint32_t, Concentrations> oldInk, bareSep;
+    // 2. Each pair: Eq. 10 and the rule.
+    std::unordered_map<std::uint32_t, Concentrations> bareSep;
     auto bareSeparation = [&](const Rgb& c) {
-        const std::uint32_t k = (std::uint32_t(std::lround(c.r * 255)) << 16) | (std::uint32_t(std::lround(c.g * 255)) << 8) |
-                                std::uint32_t(std::lround(c.b * 255));
+        const std::uint32_t k = key8(c);
         auto it = bareSep.find(k);
         if (it == bareSep.end()) it = bareSep.emplace(k, bare.separate(srgbToLab(c)).concentrations).first;
         return it->second;
     };
+    // A job does not record the colours it was drawn with: its old colour is how it shows, so
+    // "the same colour again" is only known for a design or a photo.
+    const bool oldColourIsDrawn = old.source != OldInk::Source::Job;
     for (CoverupPair& pr : plan.pairs) {
         if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
         pr.target = srgbToLab(pr.newColour);
-        pr.oldConcentrations = Concentrations::Zero(n);
-        if (pr.oldColour) {
-            const Rgb& oc = *pr.oldColour;
-            const std::uint32_t k = (std::uint32_t(std::lround(oc.r * 255)) << 16) | (std::uint32_t(std::lround(oc.g * 255)) << 8) |
-                                    std::uint32_t(std::lround(oc.b * 255));
-            auto it = oldInk.find(k);
-            if (it == oldInk.end())
-                it = oldInk.emplace(k, options.oldKind == CoverupOptions::OldKind::Photo
-                                           ? bare.separate(srgbToLab(oc)).concentrations // what the photo shows, on this skin
-                                           : oldPipeline.evaluate(srgbToLab(oc)).concentrations).first;
-            pr.oldConcentrations = it->second;
-        }
         const Concentrations sepOld = pr.oldColour ? bareSeparation(*pr.oldColour) : Concentrations(Concentrations::Zero(n));
         pr.naive = ruleOfThumb(pr.oldConcentrations, sepOld, bareSeparation(pr.newColour), maxima);
         pr.naivePredicted = skin.lab(pr.naive);
         pr.naiveDeltaE = deltaE2000(pr.naivePredicted, pr.target);
         const Lab oldShows = skin.lab(pr.oldConcentrations);
         // The same colour again, or one the old ink already shows: no ink is added.
-        if ((pr.oldColour && hexEqual(*pr.oldColour, pr.newColour)) || deltaE2000(oldShows, pr.target) <= options.noInkDeltaE) {
+        if ((oldColourIsDrawn && pr.oldColour && hexEqual(*pr.oldColour, pr.newColour)) ||
+            deltaE2000(oldShows, pr.target) <= options.noInkDeltaE) {
             pr.plan = pr.oldConcentrations;
             pr.predicted = oldShows;
             pr.deltaE = deltaE2000(oldShows, pr.target);
@@ -206,30 +362,134 @@ Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& o
     return plan;
 }
 
-Image coverupResultImage(const CoverupPlan& plan, const Mixer& skin, const Image& oldDesign, const PreviewPipeline& oldPipeline,
-                         const CoverupRegistration& reg, bool naive) {
-    Image out = Image::filled(plan.width, plan.height, 0, 0, 0, 1);
+Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& oldPipeline, const Image& newDesign,
+                                const Mixer& skin, const Device& device, const CoverupRegistration& reg,
+                                const CoverupOptions& options, const std::atomic<bool>* cancel) {
+    if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
+    if (oldPipeline.device().inkCount() != device.inkCount() || skin.inkCount() != device.inkCount())
+        return makeError(ErrorCode::InvalidArgument, "the old tattoo was planned with " + std::to_string(oldPipeline.device().inkCount()) +
+                                                         " inks and the cover-up has " + std::to_string(device.inkCount()) +
+                                                         ": both must use the same device");
+    auto old = options.oldKind == CoverupOptions::OldKind::Photo
+                   ? oldInkFromPhoto(oldDesign, skin, device, newDesign.width, newDesign.height, reg, options, cancel)
+                   : oldInkFromDesign(oldDesign, oldPipeline, newDesign.width, newDesign.height, reg, cancel);
+    if (!old) return old.error();
+    return planCoverup(*old, newDesign, skin, device, options, cancel);
+}
+
+Image oldInkImage(const OldInk& old, const Mixer& skin) {
+    Image out = Image::filled(old.width, old.height, 0, 0, 0, 1);
     const Rgb bare = clampUnit(labToSrgb(skin.substrateLab()));
+    std::vector<Rgb> shown;
+    for (const OldInk::Entry& e : old.entries) shown.push_back(clampUnit(labToSrgb(skin.lab(e.concentrations))));
+    for (std::size_t i = 0; i < old.index.size(); ++i) {
+        const Rgb& c = old.index[i] >= 0 ? shown[std::size_t(old.index[i])] : bare;
+        float* p = out.rgba.data() + 4 * i;
+        p[0] = float(c.r), p[1] = float(c.g), p[2] = float(c.b);
+    }
+    return out;
+}
+
+Image coverupResultImage(const CoverupPlan& plan, const Mixer& skin, const OldInk& old, bool naive) {
+    Image out = oldInkImage(old, skin);
     std::vector<Rgb> pairColour;
     for (const CoverupPair& pr : plan.pairs) pairColour.push_back(clampUnit(labToSrgb(naive ? pr.naivePredicted : pr.predicted)));
-    std::unordered_map<std::uint32_t, Rgb> oldShown;
-    for (int y = 0; y < plan.height; ++y)
-        for (int x = 0; x < plan.width; ++x) {
-            float* p = out.pixel(x, y);
-            const std::int32_t k = plan.pairOf[std::size_t(y) * plan.width + x];
-            Rgb c = bare;
-            if (k >= 0) {
-                c = pairColour[std::size_t(k)];
-            } else if (const float* op = oldPixel(oldDesign, reg, x, y); op && inked(op)) {
-                const std::uint32_t key = rgb8(op);
-                auto it = oldShown.find(key);
-                if (it == oldShown.end())
-                    it = oldShown.emplace(key, clampUnit(labToSrgb(skin.lab(oldPipeline.evaluate(srgbToLab(toRgb(key))).concentrations)))).first;
-                c = it->second;
-            }
-            p[0] = float(c.r), p[1] = float(c.g), p[2] = float(c.b);
-        }
+    for (std::size_t i = 0; i < plan.pairOf.size() && i < out.pixelCount(); ++i) {
+        const std::int32_t k = plan.pairOf[i];
+        if (k < 0) continue;
+        const Rgb& c = pairColour[std::size_t(k)];
+        float* p = out.rgba.data() + 4 * i;
+        p[0] = float(c.r), p[1] = float(c.g), p[2] = float(c.b);
+    }
     return out;
+}
+
+Image coverupHeatMap(const CoverupPlan& plan, const Mixer& skin) {
+    Image out = Image::filled(plan.width, plan.height, 0, 0, 0, 1);
+    const Rgb bare = clampUnit(labToSrgb(skin.substrateLab()));
+    const Rgb dim{bare.r * 0.35, bare.g * 0.35, bare.b * 0.35};
+    std::vector<Rgb> pairColour;
+    for (const CoverupPair& pr : plan.pairs) pairColour.push_back(heatColour(pr.deltaE));
+    for (std::size_t i = 0; i < plan.pairOf.size(); ++i) {
+        const std::int32_t k = plan.pairOf[i];
+        const Rgb& c = k >= 0 ? pairColour[std::size_t(k)] : dim;
+        float* p = out.rgba.data() + 4 * i;
+        p[0] = float(c.r), p[1] = float(c.g), p[2] = float(c.b);
+    }
+    return out;
+}
+
+Result<LiftoffMaps> coverupLiftoffMaps(const CoverupPlan& plan, const Device& device, const MachineProfile& profile,
+                                       const Placement& placement, std::vector<std::vector<float>>* concentrations) {
+    if (plan.width <= 0 || plan.height <= 0) return makeError(ErrorCode::InvalidArgument, "the cover-up plan is empty");
+    auto grid = machineGrid(plan.width, plan.height, placement, profile);
+    if (!grid) return grid.error();
+    const int cols = grid->columns, rows = grid->rows, n = device.inkCount();
+    for (const CoverupPair& pr : plan.pairs)
+        if (pr.plan.size() != n) return makeError(ErrorCode::InvalidArgument, "the cover-up was planned for another device");
+    const float off = std::numeric_limits<float>::quiet_NaN();
+    LiftoffMaps m;
+    m.width = cols;
+    m.height = rows;
+    for (const Ink& ink : device.inks) {
+        m.inkIds.push_back(ink.id);
+        m.inkNames.push_back(ink.name);
+        m.liftoffMm.emplace_back(std::size_t(cols) * rows, off);
+    }
+    if (concentrations) concentrations->assign(std::size_t(n), std::vector<float>(std::size_t(cols) * rows, off));
+    // The added ink per pair, once.
+    std::vector<Concentrations> add;
+    for (const CoverupPair& pr : plan.pairs)
+        add.push_back(pr.noInkNeeded ? Concentrations(Concentrations::Zero(n)) : Concentrations((pr.plan - pr.oldConcentrations).cwiseMax(0.0)));
+    std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
+    for (int r = 0; r < rows; ++r) {
+        const int y0 = int(std::ceil(double(r) * plan.height / rows - 0.5)), y1 = int(std::ceil(double(r + 1) * plan.height / rows - 0.5));
+        for (int c = 0; c < cols; ++c) {
+            const int x0 = int(std::ceil(double(c) * plan.width / cols - 0.5)), x1 = int(std::ceil(double(c + 1) * plan.width / cols - 0.5));
+            std::fill(sum.begin(), sum.end(), 0.0);
+            int count = 0, inkedCount = 0;
+            auto take = [&](int x, int y) {
+                ++count;
+                const std::int32_t k = plan.pairOf[std::size_t(y) * plan.width + x];
+                if (k < 0) return;
+                ++inkedCount;
+                for (int p = 0; p < n; ++p) sum[std::size_t(p)] += add[std::size_t(k)](p);
+            };
+            if (x1 > x0 && y1 > y0) {
+                for (int y = std::max(0, y0); y < std::min(plan.height, y1); ++y)
+                    for (int x = std::max(0, x0); x < std::min(plan.width, x1); ++x) take(x, y);
+            } else {
+                take(std::clamp(int((c + 0.5) * plan.width / cols), 0, plan.width - 1), std::clamp(int((r + 0.5) * plan.height / rows), 0, plan.height - 1));
+            }
+            if (inkedCount == 0 || count == 0) continue;
+            double cd[Device::kMaxInks];
+            for (int p = 0; p < n; ++p) cd[p] = sum[std::size_t(p)] / count;
+            const auto l = device.liftoffsFor(std::span<const double>(cd, std::size_t(n)));
+            const std::size_t i = std::size_t(r) * cols + c;
+            for (int p = 0; p < n; ++p) {
+                if (!l[std::size_t(p)]) continue;
+                m.liftoffMm[std::size_t(p)][i] = float(*l[std::size_t(p)]);
+                if (concentrations) (*concentrations)[std::size_t(p)][i] = float(cd[p]);
+            }
+        }
+    }
+    return m;
+}
+
+Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Device& device, const MachineProfile& profile,
+                                  const Placement& placement, const JobOptions& options, const std::atomic<bool>* cancel) {
+    auto maps = coverupLiftoffMaps(plan, device, profile, placement);
+    if (!maps) return maps.error();
+    std::size_t inked = 0;
+    for (int k = 0; k < maps->inkCount(); ++k) inked += maps->inkedPixels(k);
+    if (inked == 0)
+        return makeError(ErrorCode::InvalidArgument, "the cover-up adds no ink anywhere: the old tattoo already shows the new design "
+                                                     "as closely as the inks can");
+    JobOptions o = options;
+    if (o.inkOrder.empty()) o.inkOrder = lightToDarkOrder(device);
+    if (o.deviceName.empty()) o.deviceName = device.name;
+    if (o.strategy.empty()) o.strategy = "coverup";
+    return buildJob(*maps, profile, placement, o, cancel);
 }
 
 } // namespace skinscreen

@@ -1,6 +1,7 @@
 #include <skinscreen/fabrication/gcode.h>
 
 #include <skinscreen/common/numbers.h>
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 
 #include <algorithm>
 #include <charconv>
@@ -162,10 +163,7 @@ Result<GcodeLine> parseGrblLine(std::string_view line) {
 
 Status checkProgram(const std::vector<std::string>& lines, const MachineProfile& profile, const HeightMap* hm,
                     double cartridgeOffsetMm) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    double x = nan, y = nan, z = nan, feed = nan;
-    bool mmUnits = false, absolute = false, gun = false, spindleSet = false;
-    int motion = -1;
+    GcodeInterpreter gi;
     const double safeZ = (hm ? hm->maxZ() : 0.0) + profile.safeHeightMm;
     auto surf = [&](double px, double py) { return hm ? hm->at(px, py) : 0.0; };
     for (std::size_t n = 0; n < lines.size(); ++n) {
@@ -174,65 +172,57 @@ Status checkProgram(const std::vector<std::string>& lines, const MachineProfile&
         };
         auto parsed = parseGrblLine(lines[n]);
         if (!parsed) return fail(parsed.error().message);
-        if (parsed->empty) continue;
-        double nx = x, ny = y, nz = z;
-        bool hasAxis = false, dwell = false;
         for (auto [w, v] : parsed->words) {
-            switch (w) {
-            case 'G':
-                if (v == 21) mmUnits = true;
-                else if (v == 90) absolute = true;
-                else if (v == 91) return fail("incremental mode is not used by Skin-Screen jobs");
-                else if (v == 0 || v == 1) motion = int(v);
-                else if (v == 4) dwell = true;
-                else if (std::abs(v - 38.2) < 1e-9) return fail("probing belongs in a probe program, not a tattoo job");
-                break;
-            case 'M':
-                if (v == 3) gun = true;
-                else if (v == 5) gun = false;
-                break;
-            case 'S': spindleSet = v > 0; break;
-            case 'F':
-                if (!(v > 0) || v > profile.maxFeedMmPerMin + 1e-9) return fail("feed above the profile's limit");
-                feed = v;
-                break;
-            case 'X': nx = v; hasAxis = true; break;
-            case 'Y': ny = v; hasAxis = true; break;
-            case 'Z': nz = v; hasAxis = true; break;
-            default: break;
-            }
+            if (w == 'G' && v == 91) return fail("incremental mode is not used by Skin-Screen jobs");
+            if (w == 'G' && std::abs(v - 38.2) < 1e-9) return fail("probing belongs in a probe program, not a tattoo job");
+            if (w == 'F' && (!(v > 0) || v > profile.maxFeedMmPerMin + 1e-9)) return fail("feed above the profile's limit");
         }
-        if (gun && !spindleSet) return fail("M3 without a gun speed (S)");
-        if (dwell || !hasAxis) continue;
-        if (!mmUnits || !absolute) return fail("motion before G21 and G90");
-        if (motion < 0) return fail("motion without G0 or G1");
-        if (motion == 1 && std::isnan(feed)) return fail("G1 without a feed rate");
-        auto changed = [](double a, double b) { return !(std::isnan(a) && std::isnan(b)) && a != b; };
-        if (std::isnan(z) && (std::isnan(nz) || changed(nx, x) || changed(ny, y)))
+        const bool axisWords = std::any_of(parsed->words.begin(), parsed->words.end(),
+                                           [](const auto& w) { return w.first == 'X' || w.first == 'Y' || w.first == 'Z'; });
+        const bool dwellLine = std::any_of(parsed->words.begin(), parsed->words.end(),
+                                           [](const auto& w) { return w.first == 'G' && w.second == 4; });
+        if (axisWords && !dwellLine && (!gi.state().millimetres || !gi.state().absolute)) {
+            // Before the units and mode of this line take effect, as the old check read it.
+            bool mm = gi.state().millimetres, abs = gi.state().absolute;
+            for (auto [w, v] : parsed->words) {
+                if (w == 'G' && v == 21) mm = true;
+                if (w == 'G' && v == 90) abs = true;
+            }
+            if (!mm || !abs) return fail("motion before G21 and G90");
+        }
+        auto step = gi.execute(lines[n]);
+        if (!step) return fail(step.error().message);
+        const GcodeState& st = gi.state();
+        if (st.gun && !(st.spindle > 0)) return fail("M3 without a gun speed (S)");
+        if (!step->motion()) continue;
+        const double* from = step->from;
+        const double* to = step->to;
+        if (std::isnan(from[2]) && (std::isnan(to[2]) || step->movesXY()))
             return fail("the first move must raise the needle (G0 Z…) alone");
-        if (!std::isnan(nx) && (nx < -1e-9 || nx > profile.bedWidthMm + 1e-9)) return fail("X outside the bed");
-        if (!std::isnan(ny) && (ny < -1e-9 || ny > profile.bedHeightMm + 1e-9)) return fail("Y outside the bed");
-        if (nz > profile.maxZMm + 1e-9) return fail("Z above the machine's travel");
-        const bool xyMotion = changed(nx, x) || changed(ny, y);
-        if (motion == 0 && gun) return fail("travel (G0) with the gun on");
-        if (motion == 0 && xyMotion && nz < safeZ - 1e-6) return fail("travel below the safe height");
-        if (!std::isnan(nx) && !std::isnan(ny)) {
+        if (!std::isnan(to[0]) && (to[0] < -1e-9 || to[0] > profile.bedWidthMm + 1e-9)) return fail("X outside the bed");
+        if (!std::isnan(to[1]) && (to[1] < -1e-9 || to[1] > profile.bedHeightMm + 1e-9)) return fail("Y outside the bed");
+        if (to[2] > profile.maxZMm + 1e-9) return fail("Z above the machine's travel");
+        const bool rapid = step->kind == GcodeStep::Kind::Rapid;
+        if (rapid && step->gun) return fail("travel (G0) with the gun on");
+        if (rapid && step->movesXY() && to[2] < safeZ - 1e-6) return fail("travel below the safe height");
+        if (!std::isnan(to[0]) && !std::isnan(to[1])) {
             // The tip along the move: at both ends (the tip and a flat surface are both linear
             // along a move), and over a height map every quarter of its grid spacing.
-            const double len = std::isnan(x) ? 0 : std::hypot(nx - x, ny - y);
+            const bool startKnown = !std::isnan(from[0]) && !std::isnan(from[1]);
+            const double len = startKnown ? std::hypot(to[0] - from[0], to[1] - from[1]) : 0;
             const int samples = hm ? std::max(1, int(std::ceil(len / (0.25 * std::min(hm->dx, hm->dy))))) : 1;
             for (int s = 0; s <= samples; ++s) {
                 const double t = double(s) / samples;
-                const double px = std::isnan(x) ? nx : x + t * (nx - x), py = std::isnan(y) ? ny : y + t * (ny - y);
-                const double pz = std::isnan(z) ? nz : z + t * (nz - z);
+                const double px = startKnown ? from[0] + t * (to[0] - from[0]) : to[0];
+                const double py = startKnown ? from[1] + t * (to[1] - from[1]) : to[1];
+                const double pz = std::isnan(from[2]) ? to[2] : from[2] + t * (to[2] - from[2]);
                 // 1 µm of slack: coordinates are written to the µm (a tenth of a machine step).
                 if (pz - cartridgeOffsetMm < surf(px, py) + profile.liftoff.minMm - 1e-3)
                     return fail("the needle would go below the minimum liftoff above the surface");
             }
         }
-        x = nx; y = ny; z = nz;
     }
-    if (gun) return Status(makeError(ErrorCode::InvalidArgument, "the program ends with the gun on"));
+    if (gi.state().gun) return Status(makeError(ErrorCode::InvalidArgument, "the program ends with the gun on"));
     return {};
 }
 

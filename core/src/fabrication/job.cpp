@@ -1,5 +1,6 @@
 #include <skinscreen/fabrication/job.h>
 
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/io/files.h>
 
 #include <OpenImageIO/imagebuf.h>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace skinscreen {
@@ -332,6 +334,59 @@ Result<TattooJob> loadJobFile(const std::string& path) {
     auto t = readTextFile(path, 1u << 30);
     if (!t) return t.error();
     return parseJobJson(*t, path);
+}
+
+Result<LiftoffMaps> liftoffMapsFromJob(const TattooJob& job, const std::atomic<bool>* cancel) {
+    const MachineProfile& p = job.profile;
+    if (job.columns <= 0 || job.rows <= 0 || std::size_t(job.columns) * std::size_t(job.rows) > (std::size_t(1) << 28))
+        return makeError(ErrorCode::InvalidArgument, "the job's machine grid (" + std::to_string(job.columns) + " x " +
+                                                         std::to_string(job.rows) + ") is empty or too large");
+    LiftoffMaps m;
+    m.width = job.columns;
+    m.height = job.rows;
+    const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
+    const double pitch = p.pixelPitchMm, ls = p.lineSpacingMm, x0 = job.placement.xMm, y0 = job.placement.yMm;
+    for (const JobInk& ink : job.inks) {
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        m.inkIds.push_back(ink.id);
+        m.inkNames.push_back(ink.name);
+        std::vector<float> L(std::size_t(m.width) * m.height, std::numeric_limits<float>::quiet_NaN());
+        const double off = p.cartridgeOffset(ink.id);
+        GcodeInterpreter gi;
+        for (std::size_t n = 0; n < ink.gcode.size(); ++n) {
+            auto fail = [&](const std::string& why) {
+                return makeError(ErrorCode::InvalidArgument, "ink " + ink.id + ", G-code line " + std::to_string(n + 1) + ": " + why);
+            };
+            auto st = gi.execute(ink.gcode[n]);
+            if (!st) return fail(st.error().message);
+            if (st->kind != GcodeStep::Kind::Linear || !st->gun || !st->movesXY()) continue;
+            const double* a = st->from;
+            const double* b = st->to;
+            if (std::isnan(a[0]) || std::isnan(a[1]) || std::isnan(a[2])) return fail("a tattooing move from an unknown position");
+            // The tip above the surface less the cartridge's extra length, at a point of the move.
+            auto liftoffAt = [&](double t) {
+                const double x = a[0] + t * (b[0] - a[0]), y = a[1] + t * (b[1] - a[1]);
+                return a[2] + t * (b[2] - a[2]) - off - (hm ? hm->at(x, y) : 0.0);
+            };
+            const bool touches = std::min(liftoffAt(0), liftoffAt(1)) <= p.liftoff.maxMm + 1e-3;
+            if (!touches) continue; // a hover: the gun runs, the needle does not reach the skin
+            if (std::abs(b[1] - a[1]) > 1e-6) return fail("the needle touches the skin on a move that does not follow a machine row");
+            const double rowF = (a[1] - y0) / ls - 0.5;
+            const int r = int(std::lround(rowF));
+            if (r < 0 || r >= m.height || std::abs(rowF - r) > 0.25) return fail("a tattooing move between the job's machine rows");
+            const double lo = std::min(a[0], b[0]), hi = std::max(a[0], b[0]);
+            const int c0 = std::max(0, int(std::ceil((lo - x0) / pitch - 0.5))), c1 = std::min(m.width - 1, int(std::floor((hi - x0) / pitch - 0.5)));
+            for (int c = c0; c <= c1; ++c) {
+                const double cx = x0 + (c + 0.5) * pitch;
+                const double t = b[0] == a[0] ? 0.0 : (cx - a[0]) / (b[0] - a[0]);
+                const double l = liftoffAt(t);
+                if (l > p.liftoff.maxMm + 1e-3) continue;
+                L[std::size_t(r) * m.width + c] = float(l);
+            }
+        }
+        m.liftoffMm.push_back(std::move(L));
+    }
+    return m;
 }
 
 std::string plainGcode(const TattooJob& job) {

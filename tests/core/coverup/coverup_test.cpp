@@ -128,8 +128,7 @@ TEST(Coverup, APhotoOfTheHealedTattooGivesItsOldInk) {
     auto byDesign = planCoverup(old, skin.pipeline, fresh, skin.mixer, dev);
     ASSERT_TRUE(byDesign.ok());
     // The photo: what the old design shows healed on the skin, bare skin around it.
-    const Image photo = coverupResultImage(*planCoverup(old, skin.pipeline, Image::filled(64, 32, 0, 0, 0, 0), skin.mixer, dev),
-                                           skin.mixer, old, skin.pipeline);
+    const Image photo = oldInkImage(*oldInkFromDesign(old, skin.pipeline, 64, 32), skin.mixer);
     CoverupOptions o;
     o.oldKind = CoverupOptions::OldKind::Photo;
     auto byPhoto = planCoverup(photo, skin.pipeline, fresh, skin.mixer, dev, {}, o);

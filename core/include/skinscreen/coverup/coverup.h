@@ -9,6 +9,7 @@
 // design of many megapixels plans in about the time it takes to read its pixels.
 
 #include <skinscreen/common/result.h>
+#include <skinscreen/fabrication/job.h>
 #include <skinscreen/io/image.h>
 #include <skinscreen/km/mixing.h>
 #include <skinscreen/lut/previewpipeline.h>
@@ -40,8 +41,39 @@ struct CoverupOptions {
     double noInkDeltaE = 0.5;
 };
 
+/// The old tattoo as ink in the skin, on the new design's pixel grid.
+struct OldInk {
+    enum class Source { Design, Photo, Job } source = Source::Design;
+    struct Entry {
+        Concentrations concentrations; ///< in the skin
+        Rgb colour;                    ///< as drawn (design), as photographed (photo), as the model shows it (job); 8-bit
+    };
+    int width = 0, height = 0;
+    std::vector<std::int32_t> index; ///< per new pixel: into `entries`, −1 where the skin holds no old ink
+    std::vector<Entry> entries;
+    /// For a photo: the mean ΔE00 of its border (taken as bare skin) to the chosen skin, and a
+    /// warning when that is above 8 (the photo was not taken on this skin, or not colour-true).
+    double photoBorderDeltaE = 0;
+    std::string warning;
+};
+
+/// (a) The old design, tattooed through `oldPipeline` (the device, skin and strategy of its job).
+Result<OldInk> oldInkFromDesign(const Image& oldDesign, const PreviewPipeline& oldPipeline, int width, int height,
+                                const CoverupRegistration& registration = {}, const std::atomic<bool>* cancel = nullptr);
+/// (c) A photo of the healed tattoo on `skin`: its colours separated with the skin as substrate.
+Result<OldInk> oldInkFromPhoto(const Image& photo, const Mixer& skin, const Device& device, int width, int height,
+                               const CoverupRegistration& registration = {}, const CoverupOptions& options = {},
+                               const std::atomic<bool>* cancel = nullptr);
+/// (b) A previous job of this studio: its G-code read back into liftoff maps
+/// (liftoffMapsFromJob), each liftoff turned into its concentration by the device's liftoff
+/// model. The job's frame covers the new design's unless a registration is given, in which the
+/// old tattoo's pixels are square, one machine column wide. The job must have been made with
+/// `device` (its name and ink ids); `oldSkin` shows how the old ink looks.
+Result<OldInk> oldInkFromJob(const TattooJob& job, const Device& device, const Mixer& oldSkin, int width, int height,
+                             const CoverupRegistration& registration = {}, const std::atomic<bool>* cancel = nullptr);
+
 struct CoverupPair {
-    std::optional<Rgb> oldColour;  ///< as drawn (8-bit); none where there was no old ink
+    std::optional<Rgb> oldColour;  ///< the old ink's colour (OldInk::Entry::colour); none where there was no old ink
     Rgb newColour;                 ///< as drawn (8-bit)
     std::size_t pixels = 0;
     Concentrations oldConcentrations; ///< in the skin already
@@ -62,11 +94,16 @@ struct CoverupPlan {
     double meanDeltaE = 0, maxDeltaE = 0, naiveMeanDeltaE = 0, naiveMaxDeltaE = 0;
     std::size_t unreachablePixels = 0, inkedPixels = 0;
     double addedInk = 0, naiveAddedInk = 0; ///< Σ over pixels of Σ_p (c_p − old_p)
-    /// For a photo: the mean ΔE00 of its border (taken as bare skin) to the chosen skin, and a
-    /// warning when that is above 8 (the photo was not taken on this skin, or not colour-true).
-    double photoBorderDeltaE = 0;
+    double photoBorderDeltaE = 0; ///< from the OldInk
     std::string warning;
+    /// The ink to add at a new pixel (plan − old), or nullopt where it gets none.
+    std::optional<Concentrations> addedAt(int x, int y) const;
 };
+
+/// Plans a cover-up of the old ink by `newDesign` on the `skin` mixer's substrate (Eq. 10 per
+/// distinct (old, new) pair). The old ink must be on the new design's grid.
+Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const Mixer& skin, const Device& device,
+                                const CoverupOptions& options = {}, const std::atomic<bool>* cancel = nullptr);
 
 /// Plans a cover-up of `oldDesign` (tattooed on the same skin and device; its concentrations
 /// come from `oldPipeline`, the separation a job of it used) by `newDesign` on the `skin`
@@ -82,7 +119,23 @@ Concentrations ruleOfThumb(const Concentrations& old, const Concentrations& sepa
 
 /// The predicted result of a plan (`naive`: of the rule) on the skin, the new design's size;
 /// pixels without new ink show the old tattoo (or the bare skin).
-Image coverupResultImage(const CoverupPlan& plan, const Mixer& skin, const Image& oldDesign, const PreviewPipeline& oldPipeline,
-                         const CoverupRegistration& registration = {}, bool naive = false);
+Image coverupResultImage(const CoverupPlan& plan, const Mixer& skin, const OldInk& old, bool naive = false);
+/// The old tattoo as it shows on the skin today (bare skin where there is no old ink).
+Image oldInkImage(const OldInk& old, const Mixer& skin);
+/// Per new pixel, the plan's ΔE00 to the new colour as drawn (heatColour: blue 0, green 2,
+/// yellow 5, red ≥ 10); pixels without new ink are the bare skin's colour, dimmed.
+Image coverupHeatMap(const CoverupPlan& plan, const Mixer& skin);
+
+/// The added ink of a plan on the machine grid of the new design at `placement`: per machine
+/// pixel the mean over the design pixels it covers of plan − old (the nearest design pixel when
+/// it covers none), its liftoff from the device's liftoff model; pixels needing no ink (or less
+/// than the machine deposits) are off. `concentrations`, when given, receives the added ink per
+/// ink and machine pixel (NaN: off).
+Result<LiftoffMaps> coverupLiftoffMaps(const CoverupPlan& plan, const Device& device, const MachineProfile& profile,
+                                       const Placement& placement, std::vector<std::vector<float>>* concentrations = nullptr);
+/// The job for the added ink only (buildJob: toolpaths, G-code, safety check); an error when the
+/// plan adds no ink anywhere.
+Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Device& device, const MachineProfile& profile,
+                                  const Placement& placement, const JobOptions& options, const std::atomic<bool>* cancel = nullptr);
 
 } // namespace skinscreen

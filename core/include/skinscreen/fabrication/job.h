@@ -78,6 +78,14 @@ struct JobExtent {
 };
 JobExtent jobExtent(const TattooJob& job);
 
+/// What a job tattoos, read back from its G-code (through the one G-code interpreter): per ink,
+/// the liftoff at the centre of every machine pixel the needle tattoos with the gun on and the
+/// tip within the liftoff limits above the surface (less the cartridge offset), NaN elsewhere.
+/// For a job of this studio this is its liftoff maps quantised as written (to the µm, rounded up);
+/// a tattooing move that does not follow a machine row is an error (the job was not planned
+/// here, or was edited).
+Result<LiftoffMaps> liftoffMapsFromJob(const TattooJob& job, const std::atomic<bool>* cancel = nullptr);
+
 /// All inks as one program with the operator pauses between them, for other senders.
 std::string plainGcode(const TattooJob& job);
 

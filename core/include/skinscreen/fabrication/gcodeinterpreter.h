@@ -1,0 +1,57 @@
+#pragma once
+// One G-code interpreter for the GRBL 1.1 dialect the studio writes: the modal state (motion
+// mode, units, distance mode, feed, gun) and, line by line, what each line makes the machine do.
+// The safety check (checkProgram) and the replay of a job into its liftoff maps (cover-ups) read
+// G-code through it, so that a move is understood the same way everywhere.
+//
+// Order within a line follows GRBL (and RS274/NGC): feed and spindle words, then M3/M5, then a
+// dwell, then units and distance mode, then the motion. A line with a motion mode but no axis
+// word sets the mode only.
+
+#include <skinscreen/common/result.h>
+
+#include <limits>
+#include <string>
+#include <string_view>
+
+namespace skinscreen {
+
+struct GcodeState {
+    static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+    double x = kUnknown, y = kUnknown, z = kUnknown; ///< work coordinates (mm); unknown until commanded
+    double feed = kUnknown;                          ///< mm/min
+    double spindle = 0;                              ///< the last S word
+    enum class Motion { None, Rapid, Linear, Probe } motion = Motion::None;
+    bool millimetres = false; ///< G21 seen (GRBL's default, but jobs state it)
+    bool absolute = false;    ///< G90 seen; false before any distance mode and after G91
+    bool incremental = false; ///< G91 in force
+    bool gun = false;         ///< M3 in force
+};
+
+/// What one line did.
+struct GcodeStep {
+    enum class Kind { None, Rapid, Linear, Probe, Dwell, Pause } kind = Kind::None;
+    double from[3] = {GcodeState::kUnknown, GcodeState::kUnknown, GcodeState::kUnknown};
+    double to[3] = {GcodeState::kUnknown, GcodeState::kUnknown, GcodeState::kUnknown};
+    double feed = 0;         ///< mm/min of a Linear or Probe move
+    double seconds = 0;      ///< of a Dwell
+    bool gun = false;        ///< the gun during this step
+    bool pause = false;      ///< M0 on this line (after its motion, if any)
+    std::string message;     ///< a (MSG, …) comment
+    bool motion() const { return kind == Kind::Rapid || kind == Kind::Linear || kind == Kind::Probe; }
+    /// Whether the move changes X or Y (an unknown start counts as a change).
+    bool movesXY() const;
+};
+
+class GcodeInterpreter {
+public:
+    /// Interprets one line (parseGrblLine's rules); an error leaves the state unchanged and says
+    /// what GRBL would refuse (a G1 without a feed rate, a motion without a motion mode).
+    Result<GcodeStep> execute(std::string_view line);
+    const GcodeState& state() const { return m_state; }
+
+private:
+    GcodeState m_state;
+};
+
+} // namespace skinscreen
