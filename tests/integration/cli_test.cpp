@@ -752,3 +752,94 @@ TEST(Cli, CoverupPlansRedOverGreenAgainstTheRuleOfThumb) {
                                QStringLiteral("10,10"), QStringLiteral("--json")});
     EXPECT_EQ(placed.code, 0) << placed.err.toStdString();
 }
+
+// A cover-up of a previous job (its G-code gives the old ink), with the added-ink job and the
+// heat map written; the recolour and cover-up writers give the same bytes (files and JSON) on
+// German and French desktops; an old job for another device is refused and nothing is written.
+TEST(Cli, CoverupOfAnOldJobWritesTheAddedInkJobTheSameOnEveryDesktop) {
+    QTemporaryDir dir;
+    QImage old(60, 40, QImage::Format_ARGB32), fresh(60, 40, QImage::Format_ARGB32);
+    old.fill(Qt::transparent);
+    fresh.fill(QColor(0xa0, 0x4a, 0x40));
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 30; ++x) {
+            old.setPixelColor(x, y, QColor(0x2e, 0x8b, 0x3e));
+            fresh.setPixelColor(x, y, QColor(0x2e, 0x8b, 0x3e)); // the green kept on the left
+        }
+    const QString oldPath = dir.filePath(QStringLiteral("old.png")), newPath = dir.filePath(QStringLiteral("new.png"));
+    ASSERT_TRUE(old.save(oldPath));
+    ASSERT_TRUE(fresh.save(newPath));
+    const QString oldJob = dir.filePath(QStringLiteral("old.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), oldPath, QStringLiteral("--width-mm"), QStringLiteral("15"), QStringLiteral("--substrate"),
+                          QStringLiteral("monk-02"), QStringLiteral("-o"), oldJob});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    const QString fish = QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg");
+    auto outputs = [&](const QString& locale) {
+        const QString sub = dir.filePath(locale.isEmpty() ? QStringLiteral("C") : locale);
+        QDir().mkpath(sub);
+        const CliRun c = cli({QStringLiteral("coverup"), oldJob, newPath, QStringLiteral("--substrate"), QStringLiteral("monk-02"),
+                              QStringLiteral("--job"), sub + QStringLiteral("/add.json"), QStringLiteral("--heatmap"),
+                              sub + QStringLiteral("/heat.png"), QStringLiteral("-o"), sub + QStringLiteral("/result.png"), QStringLiteral("--json")},
+                             locale);
+        EXPECT_EQ(c.code, 0) << locale.toStdString() << ": " << c.err.toStdString();
+        const CliRun r = cli({QStringLiteral("recolour"), fish, QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--apply"),
+                              QStringLiteral("0"), QStringLiteral("-o"), sub + QStringLiteral("/recoloured.png"), QStringLiteral("--json")},
+                             locale);
+        EXPECT_EQ(r.code, 0) << locale.toStdString() << ": " << r.err.toStdString();
+        QString coverJson = c.out;
+        coverJson.replace(sub, QStringLiteral("DIR")); // the job's path is in the JSON
+        QString recolourJson = r.out;
+        recolourJson.replace(sub, QStringLiteral("DIR"));
+        return std::vector<QByteArray>{fileBytes(sub + QStringLiteral("/add.json")), fileBytes(sub + QStringLiteral("/heat.png")),
+                                       fileBytes(sub + QStringLiteral("/result.png")), coverJson.toUtf8(),
+                                       fileBytes(sub + QStringLiteral("/recoloured.png")), recolourJson.toUtf8()};
+    };
+    const auto reference = outputs(QString());
+    for (const QByteArray& b : reference) ASSERT_FALSE(b.isEmpty());
+    const QJsonObject o = QJsonDocument::fromJson(reference[3]).object();
+    EXPECT_EQ(o.value(QStringLiteral("old_kind")).toString(), QStringLiteral("job"));
+    const QJsonObject job = o.value(QStringLiteral("job")).toObject();
+    EXPECT_GT(job.value(QStringLiteral("inked_pixels")).toDouble(), 0);
+    // The old job's green kept where the new design keeps it: no ink is added there. The pair
+    // over the old green whose new colour is green again plans (almost) nothing.
+    bool greenAgain = false;
+    for (const QJsonValue& v : o.value(QStringLiteral("pairs")).toArray()) {
+        const QJsonObject pr = v.toObject();
+        if (pr.value(QStringLiteral("new_srgb")).toString() != QLatin1String("#2e8b3e") || pr.value(QStringLiteral("old_srgb")).isNull()) continue;
+        greenAgain = true;
+        const QJsonArray oldC = pr.value(QStringLiteral("old_concentrations")).toArray(), c = pr.value(QStringLiteral("concentrations")).toArray();
+        for (int i = 0; i < 4; ++i) EXPECT_GE(c[i].toDouble(), oldC[i].toDouble() - 1e-4);
+    }
+    EXPECT_TRUE(greenAgain);
+    const QJsonObject added = QJsonDocument::fromJson(reference[0]).object();
+    EXPECT_EQ(added.value(QStringLiteral("format")).toString(), QStringLiteral("skinscreen.job"));
+    EXPECT_EQ(added.value(QStringLiteral("strategy")).toString(), QStringLiteral("coverup"));
+    EXPECT_DOUBLE_EQ(added.value(QStringLiteral("design")).toObject().value(QStringLiteral("width_mm")).toDouble(),
+                     QJsonDocument::fromJson(fileBytes(oldJob)).object().value(QStringLiteral("design")).toObject().value(QStringLiteral("width_mm")).toDouble())
+        << "an old job's size and place by default";
+    EXPECT_EQ(QImage(dir.filePath(QStringLiteral("C/heat.png"))).size(), QSize(60, 40));
+    for (const char* loc : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+        const auto got = outputs(QString::fromLatin1(loc));
+        for (std::size_t i = 0; i < reference.size(); ++i) EXPECT_TRUE(got[i] == reference[i]) << loc << ": output " << i << " differs";
+    }
+    // An old job for another device: refused, nothing written.
+    QJsonObject other = QJsonDocument::fromJson(fileBytes(oldJob)).object();
+    other[QStringLiteral("device")] = QStringLiteral("Another ink set");
+    const QString otherJob = dir.filePath(QStringLiteral("other.json"));
+    {
+        QFile f(otherJob);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(other).toJson());
+    }
+    const QString never = dir.filePath(QStringLiteral("never.json")), neverPng = dir.filePath(QStringLiteral("never.png"));
+    const CliRun bad = cli({QStringLiteral("coverup"), otherJob, newPath, QStringLiteral("--job"), never, QStringLiteral("-o"), neverPng});
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_TRUE(bad.err.contains(QStringLiteral("device"))) << bad.err.toStdString();
+    EXPECT_FALSE(QFile::exists(never));
+    EXPECT_FALSE(QFile::exists(neverPng));
+    // An image as the old tattoo with --job needs the new design's width.
+    const CliRun noWidth = cli({QStringLiteral("coverup"), oldPath, newPath, QStringLiteral("--job"), never});
+    EXPECT_EQ(noWidth.code, 1);
+    EXPECT_TRUE(noWidth.err.contains(QStringLiteral("--width-mm"))) << noWidth.err.toStdString();
+    EXPECT_FALSE(QFile::exists(never));
+}

@@ -2,11 +2,14 @@
 // and the cases an artist knows (already reachable, the same design again, black under yellow).
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/coverup/coverup.h>
+#include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/separation/separator.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using namespace skinscreen;
@@ -153,4 +156,143 @@ TEST(Coverup, APhotoOfTheHealedTattooGivesItsOldInk) {
     auto warned = planCoverup(white, skin.pipeline, fresh, skin.mixer, dev, {}, o);
     ASSERT_TRUE(warned.ok());
     EXPECT_NE(warned->warning.find("this skin"), std::string::npos) << warned->warning;
+}
+
+namespace {
+
+// A job of `design` on `skin` at `widthMm`, as `skinscreen gcode` makes it.
+TattooJob jobOf(const Image& design, const char* substrate, double widthMm) {
+    JobRequest r;
+    r.device = referenceDevice();
+    r.substrate = *findSubstrate(substrate);
+    r.placement.widthMm = widthMm;
+    r.designSource = "old.png";
+    auto job = buildJobFromDesign(design, r);
+    EXPECT_TRUE(job.ok()) << job.error().message;
+    return job.ok() ? *job : TattooJob{};
+}
+
+// Green blocks with a bare border, 80 × 48 pixels.
+Image greenBlocks() {
+    Image old = Image::filled(80, 48, 0, 0, 0, 0);
+    for (int y = 6; y < 42; ++y)
+        for (int x = 6; x < 74; ++x) {
+            float* p = old.pixel(x, y);
+            const Rgb c = x < 40 ? hex(0x2e8b3e) : hex(0x3a9a50);
+            p[0] = float(c.r), p[1] = float(c.g), p[2] = float(c.b), p[3] = 1;
+        }
+    return old;
+}
+
+} // namespace
+
+// The round trip: a job of this studio as the old tattoo (its G-code read back, each
+// liftoff turned into its concentration) plans the same cover-up as the design it was made from.
+TEST(Coverup, AJobAsTheOldTattooPlansAsItsDesignDoes) {
+    const Skin skin("monk-02");
+    const Device& dev = referenceDevice();
+    const Image old = greenBlocks();
+    const Image fresh = halves(80, 48, hex(0xa04a40), hex(0xb86a50));
+    const TattooJob job = jobOf(old, "monk-02", 24.0);
+    ASSERT_FALSE(job.inks.empty());
+    auto fromJob = oldInkFromJob(job, dev, skin.mixer, 80, 48);
+    ASSERT_TRUE(fromJob.ok()) << fromJob.error().message;
+    auto fromDesign = oldInkFromDesign(old, skin.pipeline, 80, 48);
+    ASSERT_TRUE(fromDesign.ok());
+    auto byJob = planCoverup(*fromJob, fresh, skin.mixer, dev);
+    auto byDesign = planCoverup(*fromDesign, fresh, skin.mixer, dev);
+    ASSERT_TRUE(byJob.ok() && byDesign.ok());
+    // Pixel by pixel: the old ink and the plan agree (away from the blocks' edges, where the
+    // machine grid mixes two colours).
+    std::size_t same = 0, inked = 0, sameOld = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 80; ++x) {
+            const auto& a = byJob->pairs[std::size_t(byJob->pairOf[std::size_t(y) * 80 + x])];
+            const auto& b = byDesign->pairs[std::size_t(byDesign->pairOf[std::size_t(y) * 80 + x])];
+            ++inked;
+            same += (a.plan - b.plan).cwiseAbs().maxCoeff() <= 0.02;
+            sameOld += (a.oldConcentrations - b.oldConcentrations).cwiseAbs().maxCoeff() <= 0.01;
+        }
+    std::printf("job vs design: old ink within 0.01 on %.1f %%, plan within 0.02 on %.1f %% of %zu pixels; mean %.3f vs %.3f dE00\n",
+                100.0 * sameOld / inked, 100.0 * same / inked, inked, byJob->meanDeltaE, byDesign->meanDeltaE);
+    EXPECT_GE(double(sameOld) / inked, 0.93);
+    EXPECT_GE(double(same) / inked, 0.93);
+    EXPECT_NEAR(byJob->meanDeltaE, byDesign->meanDeltaE, 0.15);
+    EXPECT_NEAR(byJob->maxDeltaE, byDesign->maxDeltaE, 0.5);
+}
+
+TEST(Coverup, AnOldJobMustBeOfThisDeviceAndShape) {
+    const Skin skin("monk-02");
+    const TattooJob job = jobOf(greenBlocks(), "monk-02", 24.0);
+    Device other = referenceDevice();
+    other.name = "Another ink set";
+    auto wrong = oldInkFromJob(job, other, skin.mixer, 80, 48);
+    ASSERT_FALSE(wrong.ok());
+    EXPECT_NE(wrong.error().message.find("device"), std::string::npos) << wrong.error().message;
+    Device renamed = referenceDevice();
+    renamed.inks[0].id = "X";
+    auto ink = oldInkFromJob(job, renamed, skin.mixer, 80, 48);
+    ASSERT_FALSE(ink.ok());
+    EXPECT_NE(ink.error().message.find("ink"), std::string::npos) << ink.error().message;
+    auto shape = oldInkFromJob(job, referenceDevice(), skin.mixer, 80, 80);
+    ASSERT_FALSE(shape.ok());
+    EXPECT_NE(shape.error().message.find("offset and scale"), std::string::npos) << shape.error().message;
+    CoverupRegistration r;
+    r.dx = 3;
+    EXPECT_TRUE(oldInkFromJob(job, referenceDevice(), skin.mixer, 80, 80, r).ok()) << "registered, shapes may differ";
+}
+
+// The job for the added ink only: no needle where the old ink already is the new colour, every
+// machine pixel within c >= old, c <= the ink maximum, sum <= 1, liftoffs within 0.5-2.4 mm.
+TEST(Coverup, TheAddedInkJobSkipsPixelsThatNeedNone) {
+    const Skin skin("monk-02");
+    const Device& dev = referenceDevice();
+    const Image old = halves(80, 48, hex(0x2e8b3e), std::nullopt);  // green left, bare right
+    const Image fresh = halves(80, 48, hex(0x2e8b3e), hex(0xa04a40)); // the green kept, red on the bare skin
+    auto oldInk = oldInkFromDesign(old, skin.pipeline, 80, 48);
+    ASSERT_TRUE(oldInk.ok());
+    auto plan = planCoverup(*oldInk, fresh, skin.mixer, dev);
+    ASSERT_TRUE(plan.ok());
+    MachineProfile profile;
+    Placement placement;
+    placement.widthMm = 24.0;
+    auto job = buildCoverupJob(*plan, dev, profile, placement, {});
+    ASSERT_TRUE(job.ok()) << job.error().message;
+    EXPECT_TRUE(checkJobWithin(*job, profile).ok());
+    auto back = liftoffMapsFromJob(*job);
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    const int cols = back->width, rows = back->height;
+    std::size_t leftInked = 0, rightInked = 0, rightPixels = 0;
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const std::size_t i = std::size_t(r) * cols + c;
+            const bool left = c < cols / 2 - 1, right = c > cols / 2 + 1;
+            // What is in the skin after: the old ink under this machine pixel plus what is added.
+            const int dx = std::clamp(int((c + 0.5) * 80 / cols), 0, 79), dy = std::clamp(int((r + 0.5) * 48 / rows), 0, 47);
+            const std::int32_t e = oldInk->index[std::size_t(dy) * 80 + dx];
+            Concentrations after = e >= 0 ? oldInk->entries[std::size_t(e)].concentrations : Concentrations(Concentrations::Zero(4));
+            bool any = false;
+            for (int k = 0; k < back->inkCount(); ++k) {
+                const float l = back->liftoffMm[std::size_t(k)][i];
+                if (std::isnan(l)) continue;
+                any = true;
+                EXPECT_GE(l, 0.5 - 1e-3);
+                EXPECT_LE(l, 2.4 + 1e-3);
+                int p = 0;
+                while (dev.inks[std::size_t(p)].id != back->inkIds[std::size_t(k)]) ++p;
+                after(p) += dev.inks[std::size_t(p)].liftoff.concentration(l);
+            }
+            for (int p = 0; p < 4; ++p) EXPECT_LE(after(p), dev.maxConcentration(p) + 0.01);
+            EXPECT_LE(after.sum(), 1.0 + 0.01);
+            if (left) leftInked += any;
+            if (right) rightInked += any, ++rightPixels;
+        }
+    EXPECT_EQ(leftInked, 0u) << "the green that stays needs no needle";
+    EXPECT_EQ(rightInked, rightPixels) << "the red on bare skin is tattooed everywhere";
+    // The same design again: no job at all, said so.
+    auto again = planCoverup(*oldInk, old, skin.mixer, dev);
+    ASSERT_TRUE(again.ok());
+    auto none = buildCoverupJob(*again, dev, profile, placement, {});
+    ASSERT_FALSE(none.ok());
+    EXPECT_NE(none.error().message.find("no ink"), std::string::npos) << none.error().message;
 }

@@ -1,3 +1,4 @@
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/machine/grbl.h>
 #include <skinscreen/library/library.h>
@@ -378,4 +379,120 @@ TEST(Fabrication, AJobCannotDriveANeedleDeeperThroughItsCartridgeOffset) {
     EXPECT_DOUBLE_EQ(back->junctionDeviationMm, 0.02);
     jd.junctionDeviationMm = -1;
     EXPECT_FALSE(jd.validate().ok());
+}
+
+// The one G-code interpreter: modal state, what each line does, and what GRBL would refuse.
+TEST(GcodeInterpreter, TracksTheModalStateAndSaysWhatEachLineDoes) {
+    GcodeInterpreter gi;
+    auto run = [&](const char* line) {
+        auto s = gi.execute(line);
+        EXPECT_TRUE(s.ok()) << line << ": " << (s.ok() ? "" : s.error().message);
+        return s.ok() ? *s : GcodeStep{};
+    };
+    EXPECT_EQ(run("(a comment)").kind, GcodeStep::Kind::None);
+    run("G21 G90 G94");
+    EXPECT_TRUE(gi.state().millimetres && gi.state().absolute);
+    EXPECT_FALSE(gi.execute("X1").ok()) << "motion without a motion mode";
+    GcodeStep s = run("G0 Z5");
+    EXPECT_EQ(s.kind, GcodeStep::Kind::Rapid);
+    EXPECT_TRUE(std::isnan(s.from[2]));
+    EXPECT_DOUBLE_EQ(s.to[2], 5);
+    EXPECT_TRUE(std::isnan(s.to[0])) << "X stays unknown until commanded";
+    s = run("X10 Y10.095");
+    EXPECT_EQ(s.kind, GcodeStep::Kind::Rapid) << "G0 is modal";
+    EXPECT_TRUE(s.movesXY());
+    s = run("M0 (MSG,apply C ink)");
+    EXPECT_EQ(s.kind, GcodeStep::Kind::Pause);
+    EXPECT_EQ(s.message, "apply C ink");
+    run("M3 S600");
+    EXPECT_TRUE(gi.state().gun);
+    EXPECT_DOUBLE_EQ(gi.state().spindle, 600);
+    s = run("G4 P0.50");
+    EXPECT_EQ(s.kind, GcodeStep::Kind::Dwell);
+    EXPECT_DOUBLE_EQ(s.seconds, 0.5);
+    const GcodeState before = gi.state();
+    EXPECT_FALSE(gi.execute("G1 Z1").ok()) << "G1 without a feed rate";
+    EXPECT_EQ(gi.state().motion, before.motion) << "a refused line changes nothing";
+    s = run("G1 Z1 F120");
+    EXPECT_EQ(s.kind, GcodeStep::Kind::Linear);
+    EXPECT_FALSE(s.movesXY());
+    EXPECT_TRUE(s.gun);
+    EXPECT_DOUBLE_EQ(s.feed, 120);
+    s = run("X10.408 F300");
+    EXPECT_DOUBLE_EQ(s.from[0], 10);
+    EXPECT_DOUBLE_EQ(s.to[0], 10.408);
+    EXPECT_DOUBLE_EQ(s.to[2], 1);
+    s = run("X10.5");
+    EXPECT_DOUBLE_EQ(s.feed, 300) << "F is modal";
+    run("G91");
+    s = run("X0.25 Z-0.5");
+    EXPECT_DOUBLE_EQ(s.to[0], 10.75);
+    EXPECT_DOUBLE_EQ(s.to[2], 0.5);
+    run("G90 M5");
+    EXPECT_FALSE(gi.state().gun);
+    s = run("G0 Z5 M0");
+    EXPECT_EQ(s.kind, GcodeStep::Kind::Rapid);
+    EXPECT_TRUE(s.pause) << "M0 after the motion on its line";
+    EXPECT_FALSE(gi.execute("G1 X1 F0").ok());
+    EXPECT_FALSE(gi.execute("G2 X1").ok()) << "arcs are not in the studio's dialect";
+}
+
+// A job reads back into its liftoff maps: the same pixels inked, each at its liftoff as planned
+// (quantised to the Z step, written to the µm), flat or over a height map with cartridge offsets.
+TEST(Fabrication, AJobReadsBackIntoItsLiftoffMaps) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0, 1);
+    HeightMap hm;
+    hm.x0 = 0; hm.y0 = 0; hm.dx = 3; hm.dy = 2; hm.nx = 14; hm.ny = 12;
+    for (int i = 0; i < hm.nx * hm.ny; ++i) hm.z.push_back(0.8 * std::sin(i * 0.7) + 0.3);
+    hm.source = "test";
+    int checked = 0;
+    for (int trial = 0; trial < 24; ++trial) {
+        MachineProfile p;
+        p.cartridgeZOffsetMm = {{"C", 0.08}, {"K", 0.05}};
+        LiftoffMaps m;
+        m.width = 3 + int(u(rng) * 40);
+        m.height = 2 + int(u(rng) * 30);
+        m.inkIds = {"C", "M", "Y", "K"};
+        m.inkNames = m.inkIds;
+        const float density = 0.2f + 0.7f * u(rng);
+        for (int k = 0; k < 4; ++k) {
+            std::vector<float> l(std::size_t(m.width) * m.height);
+            for (float& v : l) v = u(rng) < density ? 0.5f + 1.9f * u(rng) : N;
+            m.liftoffMm.push_back(l);
+        }
+        JobOptions o;
+        o.heightMap = trial % 2 ? &hm : nullptr;
+        const Placement pl{m.width * p.pixelPitchMm, 1 + u(rng) * 20, 1 + u(rng) * 10};
+        auto job = buildJob(m, p, pl, o);
+        ASSERT_TRUE(job.ok()) << job.error().message;
+        auto back = liftoffMapsFromJob(*job);
+        ASSERT_TRUE(back.ok()) << back.error().message;
+        ASSERT_EQ(back->width, m.width);
+        ASSERT_EQ(back->height, m.height);
+        for (int j = 0; j < back->inkCount(); ++j) {
+            int k = 0;
+            while (m.inkIds[std::size_t(k)] != back->inkIds[std::size_t(j)]) ++k;
+            for (std::size_t i = 0; i < m.liftoffMm[std::size_t(k)].size(); ++i) {
+                const float want = m.liftoffMm[std::size_t(k)][i], got = back->liftoffMm[std::size_t(j)][i];
+                ASSERT_EQ(std::isnan(want), std::isnan(got)) << "ink " << m.inkIds[std::size_t(k)] << " pixel " << i;
+                if (std::isnan(want)) continue;
+                const double planned = std::round(want / p.zStepMm) * p.zStepMm;
+                // 1 µm: heights are written rounded up to the µm at both ends of a move; over a
+                // height map the ends' X, written to the µm, also shift the tip by the slope.
+                EXPECT_NEAR(got, planned, o.heightMap ? 1.5e-3 : 1.0e-3 + 1e-6) << "ink " << m.inkIds[std::size_t(k)] << " pixel " << i;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 1000);
+    // An edited job whose needle touches the skin off a machine row is not read as this studio's.
+    auto job = buildJob(smallMaps(), MachineProfile{}, {1.045, 10, 10}, {});
+    ASSERT_TRUE(job.ok());
+    TattooJob edited = *job;
+    auto& g = edited.inks[0].gcode;
+    g.insert(g.begin() + 10, "X10.42 Y10.2");
+    auto bad = liftoffMapsFromJob(edited);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("row"), std::string::npos) << bad.error().message;
 }
