@@ -49,7 +49,8 @@ if(SKINSCREEN_BUILD_TESTS)
                                ui/calibrationwizard_test.cpp ui/fabricationdialog_test.cpp
                                ui/machine_test.cpp ui/document_test.cpp
                                ui/skin_test.cpp ui/compareview_test.cpp
-                               ui/backgroundtask_test.cpp ui/recolour_test.cpp)
+                               ui/backgroundtask_test.cpp ui/recolour_test.cpp
+                               ui/coverup_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"

@@ -516,6 +516,257 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::CoverupController</name>
+    <message>
+        <source>Reading the old tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the old job&apos;s G-code</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Separating the old ink</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning the new ink over the old (Eq. 10)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drawing the results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Old Tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Align Old Tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set Old Tattoo&apos;s Skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Old Tattoo Is a Photo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Old Tattoo Is Its Design</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove Old Tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning the cover-up was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::CoverupPane</name>
+    <message>
+        <source>—</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::CoverupPanel</name>
+    <message>
+        <source>Load Old Tattoo…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The tattoo to cover: an image of its design, a job file of this studio, or a photo of it healed on the skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No cover-up: the design is tattooed on bare skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No old tattoo: load one to plan a cover-up.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The old design (as it was tattooed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A photo of the healed tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A job file of this studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The old image is:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The skin the old tattoo&apos;s separation was planned on (for an old design or job)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Old tattoo planned on:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> ×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Offset (x, y):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How strongly the new design is drawn over the old tattoo, to align them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New design over old:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Old on skin (new design over it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New, as planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New, by the rule of thumb</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00 of the plan: blue 0, green 2, yellow 5, red ≥ 10</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Old</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pixels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan ΔE00</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rule ΔE00</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning… %p%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The client&apos;s skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Old Tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Old tattoos: designs, photos and jobs (*.png *.jpg *.jpeg *.tif *.tiff *.psd *.svg *.webp *.json);;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>;;Tattoo jobs (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the old tattoo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1
+
+Choose an image of the old design, a photo of it healed, or a job file of this studio.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>job</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>photo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>design</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Old tattoo: %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan (Eq. 10): mean %1 ΔE00 (max %2) · rule of thumb: mean %3 (max %4) · %5 of %6 pixels cannot be reached (&gt; 5 ΔE00)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bare skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot be reached over the old ink</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no ink needed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::DocumentManager</name>
     <message>
         <source>Skin-Screen projects (*.skinscreen)</source>
@@ -830,6 +1081,18 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>Functional ink / liftoff:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prepare Tattoo: Cover-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Placing the added ink on the machine grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Cover-up:&lt;/b&gt; only the ink added over the old tattoo (pixels that need none are skipped).&lt;br&gt;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1489,6 +1752,30 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>The design with the colours changed in the Recolour panel, at its size, with its transparency</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cover-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan a C&amp;over-up…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load the old tattoo this design goes over (its design, a job file or a photo) and plan the new ink over the old</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The cover-up is still being planned; prepare the job when the Cover-up panel shows its figures.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot prepare the cover-up job</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The cover-up has not been planned.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -32,11 +32,14 @@ add_library(skinscreen_ui STATIC
     skinpanel.cpp skinpanel.h
     recolourcontroller.cpp recolourcontroller.h
     recolourpanel.cpp recolourpanel.h
+    coverupcontroller.cpp coverupcontroller.h
+    coveruppanel.cpp coveruppanel.h
     preferences.cpp preferences.h
     skinfromphotodialog.cpp skinfromphotodialog.h
     commands/documentvaluecommand.h
     commands/addsubstratecommand.cpp commands/addsubstratecommand.h
     commands/recolourcommand.cpp commands/recolourcommand.h
+    commands/coverupcommand.cpp commands/coverupcommand.h
     commands/setdesigncommand.cpp commands/setdesigncommand.h
     commands/setdevicecommand.cpp commands/setdevicecommand.h
     commands/setlutsizecommand.cpp commands/setlutsizecommand.h

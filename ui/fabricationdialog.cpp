@@ -248,6 +248,12 @@ void FabricationDialog::settingsChanged() {
                            .arg(m_width->value(), 0, 'f', 1).arg(h, 0, 'f', 1));
 }
 
+void FabricationDialog::setCoverupPlan(std::shared_ptr<const CoverupPlan> plan) {
+    m_coverup = std::move(plan);
+    setWindowTitle(m_coverup ? tr("Prepare Tattoo: Cover-up") : tr("Prepare Tattoo"));
+    settingsChanged();
+}
+
 void FabricationDialog::prepare() {
     if (isPreparing() || !m_design) return;
     m_error.clear();
@@ -258,10 +264,33 @@ void FabricationDialog::prepare() {
     m_cancel->setEnabled(true);
     m_progress->setValue(0);
     m_summary->setText(tr("Preparing…"));
-    m_task = BackgroundTask<Result<TattooJob>>::start(
-        [r, design](const std::atomic<bool>& cancel, const BackgroundTask<Result<TattooJob>>::Progress& progress) {
-            return buildJobBlocking(*design, r, &cancel, progress);
-        });
+    if (m_coverup && !r.functionalInk) {
+        // The added ink of the cover-up plan only (core/coverup), on the machine grid.
+        m_task = BackgroundTask<Result<TattooJob>>::start(
+            [r, design, plan = m_coverup](const std::atomic<bool>& cancel, const BackgroundTask<Result<TattooJob>>::Progress& progress)
+                -> Result<TattooJob> {
+                progress(0.1, tr("Placing the added ink on the machine grid"));
+                auto order = parseInkOrder(r.inkOrder, r.device);
+                if (!order) return order.error();
+                JobOptions o;
+                o.inkOrder = *order;
+                o.heightMap = r.heightMap ? &*r.heightMap : nullptr;
+                o.designSource = r.designSource;
+                o.designSha1 = designHash(*design);
+                o.deviceName = r.device.name;
+                o.substrateId = r.substrate.id;
+                o.strategy = "coverup";
+                progress(0.4, jobStageName(JobStage::Planning));
+                auto job = buildCoverupJob(*plan, r.device, r.profile, r.placement, o, &cancel);
+                progress(1.0, jobStageName(JobStage::Done));
+                return job;
+            });
+    } else {
+        m_task = BackgroundTask<Result<TattooJob>>::start(
+            [r, design](const std::atomic<bool>& cancel, const BackgroundTask<Result<TattooJob>>::Progress& progress) {
+                return buildJobBlocking(*design, r, &cancel, progress);
+            });
+    }
     m_watcher.setFuture(m_task.future());
 }
 
@@ -299,7 +328,10 @@ void FabricationDialog::onFinished() {
 
 QString FabricationDialog::summaryText() const {
     if (!m_job) return QString();
-    QString s = tr("<b>Estimated time: %1</b> (machine time; add the pauses to apply and clean each ink).<br>"
+    QString s = m_coverup && m_job->strategy == "coverup"
+                    ? tr("<b>Cover-up:</b> only the ink added over the old tattoo (pixels that need none are skipped).<br>")
+                    : QString();
+    s += tr("<b>Estimated time: %1</b> (machine time; add the pauses to apply and clean each ink).<br>"
                    "%2 x %3 machine pixels, %4 x %5 mm at (%6, %7) mm.<br>%8.<br>")
                     .arg(formatDuration(m_job->estimatedSeconds()))
                     .arg(m_job->columns).arg(m_job->rows)

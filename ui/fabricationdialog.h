@@ -7,6 +7,8 @@
 #include "backgroundtask.h"
 #include "fabricationtask.h"
 
+#include <skinscreen/coverup/coverup.h>
+
 #include <QDialog>
 #include <QFutureWatcher>
 
@@ -36,6 +38,10 @@ public:
     void setFunctionalInk(bool on, const QString& inkId = QStringLiteral("K"), double liftoffMm = 1.0);
     /// "C=0.1, K=0.05": per-cartridge needle-length offsets in mm.
     void setCartridgeOffsets(const QString& text);
+    /// A cover-up: the job is for the plan's added ink only (pixels that need none are skipped);
+    /// null: the whole design on bare skin.
+    void setCoverupPlan(std::shared_ptr<const CoverupPlan> plan);
+    bool isCoverup() const { return m_coverup != nullptr; }
     void prepare();
     void cancel();
     bool isPreparing() const;
@@ -58,6 +64,7 @@ private:
     JobRequest request() const;
 
     std::shared_ptr<const Image> m_design;
+    std::shared_ptr<const CoverupPlan> m_coverup;
     JobRequest m_base;
     std::optional<HeightMap> m_heightMap;
     std::shared_ptr<TattooJob> m_job;

@@ -2,6 +2,8 @@
 
 #include "recolourcontroller.h"
 #include "recolourpanel.h"
+#include "coverupcontroller.h"
+#include "coveruppanel.h"
 
 #include "calibrationwizard.h"
 #include "commands/addsubstratecommand.h"
@@ -139,6 +141,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
         std::vector<Rgb> colours = m_recolour->currentColours();
         colours[std::size_t(key)] = near->design;
         showRecolourPreview(m_recolour->previewColours(colours));
+    });
+
+    m_coverup = new CoverupController(m_doc, this);
+    m_coverupPanel = new CoverupPanel(m_coverup, m_doc, this);
+    m_coverupDock = new QDockWidget(tr("Cover-up"), this);
+    m_coverupDock->setObjectName(QStringLiteral("coverupDock"));
+    m_coverupDock->setWidget(m_coverupPanel);
+    addDockWidget(Qt::LeftDockWidgetArea, m_coverupDock);
+    tabifyDockWidget(m_recolourDock, m_coverupDock);
+    m_recolourDock->raise();
+    connect(m_doc, &StudioDocument::coverupChanged, this, [this] {
+        if (m_doc->coverup()) {
+            m_coverupDock->show();
+            m_coverupDock->raise();
+        }
     });
 
     m_machinePanel = new MachinePanel(this);
@@ -372,6 +389,12 @@ void MainWindow::buildActions() {
     QAction* prepareTattoo = tools->addAction(tr("Prepare &Tattoo Job…"), this, &MainWindow::openFabricationDialog);
     prepareTattoo->setShortcut(QKeySequence(tr("Ctrl+Shift+T")));
     prepareTattoo->setToolTip(tr("Size and place the design on the bed, plan the toolpaths and see the time"));
+    QAction* coverupAct = tools->addAction(tr("Plan a C&over-up…"), this, [this] {
+        m_coverupDock->show();
+        m_coverupDock->raise();
+        m_coverupPanel->chooseOldTattoo();
+    });
+    coverupAct->setToolTip(tr("Load the old tattoo this design goes over (its design, a job file or a photo) and plan the new ink over the old"));
     QAction* calibrate = tools->addAction(tr("&Calibrate…"), this, &MainWindow::openCalibrationWizard);
     calibrate->setShortcut(QKeySequence(tr("Ctrl+Shift+K")));
     calibrate->setToolTip(tr("Calibrate the machine and inks, or add a skin, from measured patches"));
@@ -495,7 +518,23 @@ FabricationDialog* MainWindow::openFabricationDialog() {
     r.lutSize = m_doc->lutSize(); // View ▸ High-Accuracy Preview plans the job from the same 65³ table
     r.profile = m_doc->machineProfile();
     r.placement = m_doc->placement();
+    std::shared_ptr<const CoverupPlan> coverupPlan;
+    if (m_doc->coverup()) {
+        // A cover-up tattoos the plan's added ink: it must be planned for the design as it is.
+        if (!m_coverup->isCurrent()) {
+            if (m_coverup->isPlanning())
+                statusBar()->showMessage(tr("The cover-up is still being planned; prepare the job when the Cover-up panel shows its figures."), 8000);
+            else
+                showError(tr("Cannot prepare the cover-up job"),
+                          m_coverup->lastError().isEmpty() ? tr("The cover-up has not been planned.") : m_coverup->lastError());
+            m_coverupDock->show();
+            m_coverupDock->raise();
+            return nullptr;
+        }
+        coverupPlan = m_coverup->outcome()->plan;
+    }
     auto* d = new FabricationDialog(m_doc->effectiveDesign(), r, this); // as recoloured
+    if (coverupPlan) d->setCoverupPlan(coverupPlan);
     d->setAttribute(Qt::WA_DeleteOnClose);
     // A prepared job goes to the machine panel, saved where its log and checkpoint can live; the
     // placement it was prepared at becomes the document's.

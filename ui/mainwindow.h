@@ -77,6 +77,8 @@ public:
     class SkinPanel* skinPanel() const { return m_skinPanel; }
     class RecolourController* recolour() const { return m_recolour; }
     class RecolourPanel* recolourPanel() const { return m_recolourPanel; }
+    class CoverupController* coverup() const { return m_coverup; }
+    class CoverupPanel* coverupPanel() const { return m_coverupPanel; }
     /// Tools ▸ Calibrate…: the calibration wizard, non-modal; its result is applied on Finish.
     CalibrationWizard* openCalibrationWizard();
     /// Tools ▸ Prepare Tattoo Job…: size, place and plan the current design (nullptr without one).
@@ -138,6 +140,9 @@ private:
     RecolourController* m_recolour = nullptr;
     RecolourPanel* m_recolourPanel = nullptr;
     QDockWidget* m_recolourDock = nullptr;
+    CoverupController* m_coverup = nullptr;
+    CoverupPanel* m_coverupPanel = nullptr;
+    QDockWidget* m_coverupDock = nullptr;
     // What the view shows when no recolour preview is hovered.
     ViewImage m_shownOriginal, m_shownPredicted, m_shownOverlay, m_shownHeat;
     void showRecolourPreview(const std::pair<QImage, QImage>& images);

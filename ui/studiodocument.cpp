@@ -116,6 +116,12 @@ void StudioDocument::setPlacement(const Placement& placement) {
     emit placementChanged();
 }
 
+void StudioDocument::setCoverup(const std::optional<ProjectCoverup>& coverup) {
+    if (coverup == m_coverup) return;
+    m_coverup = coverup;
+    emit coverupChanged();
+}
+
 void StudioDocument::setMachineProfile(const MachineProfile& profile) {
     m_profile = profile;
     emit machineProfileChanged();
@@ -132,6 +138,7 @@ Project StudioDocument::toProject() const {
     p.placement = m_placement;
     p.profile = m_profile;
     p.colourEdits = m_colourEdits;
+    p.coverup = m_coverup;
     return p;
 }
 
@@ -147,6 +154,7 @@ void StudioDocument::loadProject(const Project& project, std::shared_ptr<const I
     m_placement = project.placement;
     m_profile = project.profile;
     m_colourEdits = project.colourEdits;
+    m_coverup = project.coverup;
     m_recoloured.reset();
     m_design = std::move(design);
     m_source = project.design;
@@ -159,6 +167,7 @@ void StudioDocument::loadProject(const Project& project, std::shared_ptr<const I
     emit placementChanged();
     emit machineProfileChanged();
     emit colourEditsChanged();
+    emit coverupChanged();
     emit designChanged();
     emit effectiveDesignChanged();
     emit filePathChanged(m_filePath);

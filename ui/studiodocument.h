@@ -49,6 +49,8 @@ public:
     const MachineProfile& machineProfile() const { return m_profile; }
     /// The key colours the artist recoloured (Recolour panel), in the order they were made.
     const std::vector<ColourEdit>& colourEdits() const { return m_colourEdits; }
+    /// The old tattoo this design covers (Cover-up panel), or none.
+    const std::optional<ProjectCoverup>& coverup() const { return m_coverup; }
     /// The design as the preview, the exports and the tattoo job use it: the design with its
     /// colour edits applied once the recolour controller has rendered them, else the design.
     std::shared_ptr<const Image> effectiveDesign() const;
@@ -70,6 +72,7 @@ public:
     void setPlacement(const Placement& placement);
     void setMachineProfile(const MachineProfile& profile);
     void setColourEdits(const std::vector<ColourEdit>& edits);
+    void setCoverup(const std::optional<ProjectCoverup>& coverup);
     /// The recolour controller's rendering of design() with colourEdits() (null: none). Not an
     /// edit of its own: it follows the edits.
     void setRecolouredDesign(std::shared_ptr<const Image> recoloured, std::shared_ptr<const Image> of);
@@ -95,6 +98,7 @@ signals:
     void placementChanged();
     void machineProfileChanged();
     void colourEditsChanged();
+    void coverupChanged();
     /// effectiveDesign() changed (a recoloured rendering arrived or went).
     void effectiveDesignChanged();
     /// Any edit, undo or redo (autosave listens).
@@ -116,6 +120,7 @@ private:
     Placement m_placement;
     MachineProfile m_profile;
     std::vector<ColourEdit> m_colourEdits;
+    std::optional<ProjectCoverup> m_coverup;
     std::shared_ptr<const Image> m_recoloured;
     QString m_filePath;
     SubstrateListModel* m_model = nullptr;

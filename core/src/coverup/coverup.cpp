@@ -266,7 +266,8 @@ std::optional<Concentrations> CoverupPlan::addedAt(int x, int y) const {
 }
 
 Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const Mixer& skin, const Device& device,
-                                const CoverupOptions& options, const std::atomic<bool>* cancel) {
+                                const CoverupOptions& options, const std::atomic<bool>* cancel,
+                                const std::function<void(double)>& progress) {
     if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
     if (old.width != newDesign.width || old.height != newDesign.height || old.index.size() != newDesign.pixelCount())
         return makeError(ErrorCode::InvalidArgument, "the old ink is not on the new design's grid");
@@ -320,8 +321,10 @@ Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const
     // A job does not record the colours it was drawn with: its old colour is how it shows, so
     // "the same colour again" is only known for a design or a photo.
     const bool oldColourIsDrawn = old.source != OldInk::Source::Job;
-    for (CoverupPair& pr : plan.pairs) {
+    for (std::size_t pi = 0; pi < plan.pairs.size(); ++pi) {
+        CoverupPair& pr = plan.pairs[pi];
         if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        if (progress) progress(double(pi) / double(plan.pairs.size()));
         pr.target = srgbToLab(pr.newColour);
         const Concentrations sepOld = pr.oldColour ? bareSeparation(*pr.oldColour) : Concentrations(Concentrations::Zero(n));
         pr.naive = ruleOfThumb(pr.oldConcentrations, sepOld, bareSeparation(pr.newColour), maxima);

@@ -45,6 +45,22 @@ std::string toString(ProjectDesign::Storage s) {
     return "sample";
 }
 
+std::string toString(ProjectCoverup::OldKind k) {
+    switch (k) {
+    case ProjectCoverup::OldKind::Image: return "image";
+    case ProjectCoverup::OldKind::Job: return "job";
+    case ProjectCoverup::OldKind::Photo: return "photo";
+    }
+    return "image";
+}
+
+std::optional<ProjectCoverup::OldKind> parseCoverupKind(std::string_view t) {
+    if (t == "image") return ProjectCoverup::OldKind::Image;
+    if (t == "job") return ProjectCoverup::OldKind::Job;
+    if (t == "photo") return ProjectCoverup::OldKind::Photo;
+    return std::nullopt;
+}
+
 const Substrate* Project::substrate() const {
     for (const Substrate& s : userSubstrates)
         if (s.id == substrateId) return &s;
@@ -128,6 +144,12 @@ std::string projectToJson(const Project& p) {
         for (const ColourEdit& e : p.colourEdits) edits.push_back({{"from", e.from}, {"to", e.to}});
         d["colour_edits"] = edits;
     }
+    if (p.coverup) {
+        const ProjectCoverup& c = *p.coverup;
+        d["coverup"] = {{"old_kind", toString(c.oldKind)}, {"file_name", c.fileName}, {"sha1", c.sha1},
+                        {"data_base64", base64Encode(c.bytes)}, {"old_substrate", c.oldSubstrateId},
+                        {"offset_px", {c.dx, c.dy}}, {"scale", c.scale}, {"opacity", c.opacity}};
+    }
     return d.dump(1) + "\n";
 }
 
@@ -198,8 +220,36 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
                 p.colourEdits.push_back(e);
             }
         }
+        if (d.contains("coverup")) {
+            const json& c = d.at("coverup");
+            ProjectCoverup cu;
+            const auto kind = parseCoverupKind(c.at("old_kind").get<std::string>());
+            if (!kind) return fail("coverup.old_kind must be image, job or photo");
+            cu.oldKind = *kind;
+            cu.fileName = c.at("file_name").get<std::string>();
+            cu.sha1 = c.at("sha1").get<std::string>();
+            auto bytes = base64Decode(c.at("data_base64").get<std::string>());
+            if (!bytes) return fail("coverup.data_base64: " + bytes.error().message);
+            if (!isSha1Hex(cu.sha1) || sha1Hex(*bytes) != cu.sha1)
+                return fail("the embedded old tattoo is damaged (its SHA-1 is not the one recorded)");
+            cu.bytes = std::move(bytes).value();
+            cu.oldSubstrateId = c.value("old_substrate", std::string());
+            cu.dx = c.at("offset_px").at(0).get<double>();
+            cu.dy = c.at("offset_px").at(1).get<double>();
+            cu.scale = c.at("scale").get<double>();
+            cu.opacity = c.value("opacity", 0.5);
+            if (!(std::isfinite(cu.dx) && std::isfinite(cu.dy) && std::isfinite(cu.scale) && cu.scale > 0 && cu.scale < 1000))
+                return fail("coverup: the offset must be finite and the scale a positive number");
+            if (!(cu.opacity >= 0 && cu.opacity <= 1)) return fail("coverup.opacity must be from 0 to 1");
+            p.coverup = std::move(cu);
+        }
     } catch (const json::exception& e) {
         return fail(std::string("a member is missing or has the wrong type (") + e.what() + ")");
+    }
+    if (p.coverup && !p.coverup->oldSubstrateId.empty()) {
+        bool known = findSubstrate(p.coverup->oldSubstrateId) != nullptr;
+        for (const Substrate& s : p.userSubstrates) known = known || s.id == p.coverup->oldSubstrateId;
+        if (!known) return fail("coverup.old_substrate '" + p.coverup->oldSubstrateId + "' is neither in the library nor in the project");
     }
     if (p.lutSize != 33 && p.lutSize != 65) return fail("lut_size must be 33 or 65, is " + std::to_string(p.lutSize));
     if (!(std::isfinite(p.placement.widthMm) && p.placement.widthMm > 0 && std::isfinite(p.placement.xMm) &&

@@ -137,3 +137,45 @@ TEST(Project, LinkedDesignsAreCheckedByHashAndFoundBesideTheProject) {
     EXPECT_NE(got.error().message.find("missing"), std::string::npos);
     EXPECT_NE(got.error().message.find("/nowhere/d.png"), std::string::npos);
 }
+
+// A cover-up travels with the project: the old tattoo's file embedded, its kind, skin and
+// alignment; a damaged or out-of-range cover-up is refused with a reason.
+TEST(Project, ACoverupRoundTripsAndABadOneIsRefused) {
+    Project p = aProject();
+    ProjectCoverup c;
+    c.oldKind = ProjectCoverup::OldKind::Job;
+    c.fileName = "old.job.json";
+    c.bytes = someBytes(777, 3);
+    c.sha1 = sha1Hex(c.bytes);
+    c.oldSubstrateId = "monk-04";
+    c.dx = 12.5;
+    c.dy = -3;
+    c.scale = 1.25;
+    c.opacity = 0.7;
+    p.coverup = c;
+    const std::string text = projectToJson(p);
+    auto back = parseProjectJson(text, "p.skinscreen");
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    ASSERT_TRUE(back->coverup.has_value());
+    EXPECT_EQ(*back->coverup, c);
+    EXPECT_EQ(projectToJson(*back), text);
+    EXPECT_FALSE(parseProjectJson(projectToJson(aProject()), "p").value().coverup.has_value()) << "optional";
+    auto refused = [&](std::string t, const char* needle) {
+        auto r = parseProjectJson(t, "p.skinscreen");
+        ASSERT_FALSE(r.ok());
+        EXPECT_NE(r.error().message.find(needle), std::string::npos) << needle << ": " << r.error().message;
+    };
+    std::string badKind = text;
+    badKind.replace(badKind.find("\"old_kind\": \"job\""), 17, "\"old_kind\": \"jab\"");
+    refused(badKind, "old_kind");
+    std::string badScale = text;
+    badScale.replace(badScale.find("\"scale\": 1.25"), 13, "\"scale\": -1.0");
+    refused(badScale, "scale");
+    std::string badSkin = text;
+    badSkin.replace(badSkin.find("\"old_substrate\": \"monk-04\""), 26, "\"old_substrate\": \"monk-99\"");
+    refused(badSkin, "monk-99");
+    std::string damaged = text;
+    const std::size_t at = damaged.rfind("\"data_base64\": \"") + 20;
+    damaged[at] = damaged[at] == 'A' ? 'B' : 'A';
+    refused(damaged, "old tattoo is damaged");
+}

@@ -15,6 +15,7 @@
 #include <skinscreen/lut/previewpipeline.h>
 
 #include <atomic>
+#include <functional>
 #include <string>
 #include <optional>
 #include <vector>
@@ -102,8 +103,10 @@ struct CoverupPlan {
 
 /// Plans a cover-up of the old ink by `newDesign` on the `skin` mixer's substrate (Eq. 10 per
 /// distinct (old, new) pair). The old ink must be on the new design's grid.
+/// `progress`, when given, hears the fraction of the pairs solved (from any one thread: the caller's).
 Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const Mixer& skin, const Device& device,
-                                const CoverupOptions& options = {}, const std::atomic<bool>* cancel = nullptr);
+                                const CoverupOptions& options = {}, const std::atomic<bool>* cancel = nullptr,
+                                const std::function<void(double)>& progress = {});
 
 /// Plans a cover-up of `oldDesign` (tattooed on the same skin and device; its concentrations
 /// come from `oldPipeline`, the separation a job of it used) by `newDesign` on the `skin`

@@ -11,13 +11,16 @@
 //    "substrate": "monk-05", "user_substrates": [{substrate}], "device": {device},
 //    "strategy": "direct", "lut_size": 33,
 //    "placement": {"width_mm", "x_mm", "y_mm"}, "profile": {machine profile},
-//    "colour_edits": [{"from": "#ffd500", "to": "#30bff7"}]}   (optional: the recoloured keys)
+//    "colour_edits": [{"from": "#ffd500", "to": "#30bff7"}],   (optional: the recoloured keys)
+//    "coverup": {"old_kind": "image"|"job"|"photo", "file_name", "sha1", "data_base64",
+//                "old_substrate", "offset_px": [dx, dy], "scale", "opacity"}}   (optional)
 
 #include <skinscreen/common/result.h>
 #include <skinscreen/fabrication/fabrication.h>
 #include <skinscreen/gamut/gamutmapper.h>
 #include <skinscreen/km/device.h>
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,6 +54,22 @@ struct ColourEdit {
     bool operator==(const ColourEdit&) const = default;
 };
 
+/// A cover-up (core/coverup): the old tattoo the design goes over, its file embedded, and how it
+/// lies on the design (new pixel (x, y) sees old ((x − dx) / scale, (y − dy) / scale)).
+struct ProjectCoverup {
+    enum class OldKind { Image, Job, Photo };
+    OldKind oldKind = OldKind::Image;
+    std::string fileName;       ///< the old file's name, e.g. "old.png" or "old.job.json"
+    std::string sha1;           ///< of its bytes
+    std::string bytes;          ///< the old file (embedded, so the project travels whole)
+    std::string oldSubstrateId; ///< the skin the old tattoo was planned on; empty: the project's
+    double dx = 0, dy = 0, scale = 1;
+    double opacity = 0.5;       ///< of the old tattoo over the design in the Cover-up panel
+    bool operator==(const ProjectCoverup&) const = default;
+};
+std::string toString(ProjectCoverup::OldKind kind);
+std::optional<ProjectCoverup::OldKind> parseCoverupKind(std::string_view text);
+
 struct Project {
     ProjectDesign design;
     std::string substrateId;                 ///< a library id or one of userSubstrates
@@ -61,6 +80,7 @@ struct Project {
     Placement placement;
     MachineProfile profile;
     std::vector<ColourEdit> colourEdits;     ///< in the order they were made
+    std::optional<ProjectCoverup> coverup;   ///< the old tattoo this design covers
 
     /// The chosen substrate: from userSubstrates, else the library; nullptr when neither has it.
     const Substrate* substrate() const;
