@@ -1,4 +1,5 @@
 // skinscreen-studio: the design studio.
+#include <coverupcontroller.h>
 #include <mainwindow.h>
 #include <recolourcontroller.h>
 
@@ -49,9 +50,17 @@ int main(int argc, char** argv) {
                                   QCoreApplication::translate("main", "Pick the key colour at design pixel X,Y in the Recolour "
                                                                       "panel once the preview is ready (for --screenshot)."),
                                   QStringLiteral("x,y"));
+    const QCommandLineOption coverup(QStringLiteral("coverup"),
+                                     QCoreApplication::translate("main", "Plan a cover-up over this old tattoo (its design, a job "
+                                                                         "file, or with --old-photo a photo of it healed)."),
+                                     QStringLiteral("old"));
+    const QCommandLineOption oldPhoto(QStringLiteral("old-photo"),
+                                      QCoreApplication::translate("main", "The --coverup file is a photo of the healed tattoo."));
     parser.addOption(substrate);
     parser.addOption(screenshot);
     parser.addOption(pick);
+    parser.addOption(coverup);
+    parser.addOption(oldPhoto);
     parser.process(app);
 
     skinscreen::ui::MainWindow window;
@@ -60,6 +69,12 @@ int main(int argc, char** argv) {
     if (!parser.positionalArguments().isEmpty())
         window.openFile(parser.positionalArguments().front());
     window.show();
+    if (parser.isSet(coverup)) {
+        QString error;
+        const auto kind = parser.isSet(oldPhoto) ? std::optional(skinscreen::ProjectCoverup::OldKind::Photo) : std::nullopt;
+        if (!window.coverup()->loadOld(parser.value(coverup), kind, &error))
+            qWarning("%s", qPrintable(error));
+    }
     // Work a crashed studio left behind is offered back once the window is up.
     if (!parser.isSet(screenshot))
         QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
@@ -67,9 +82,16 @@ int main(int argc, char** argv) {
         const QString path = parser.value(screenshot);
         auto grab = [&window, path] {
             window.grab().save(path);
-            QCoreApplication::quit();
+            QCoreApplication::exit(0); // not quit(): that asks each window, and an edited document would ask to be saved
         };
         const QStringList xy = parser.value(pick).split(QLatin1Char(','));
+        if (window.document()->coverup()) {
+            // Once the cover-up has been planned (and the preview under it is ready).
+            auto* c = window.coverup();
+            QObject::connect(c, &skinscreen::ui::CoverupController::outcomeChanged, &window, [c, grab] {
+                if (c->outcome() && !c->isPlanning()) QTimer::singleShot(600, grab);
+            });
+        } else
         QObject::connect(&window, &skinscreen::ui::MainWindow::previewFinished, &window, [grab, xy, &window] {
             if (xy.size() == 2)
                 QTimer::singleShot(150, &window, [xy, &window] {

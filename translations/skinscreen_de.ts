@@ -217,6 +217,14 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <source>Pick the key colour at design pixel X,Y in the Recolour panel once the preview is ready (for --screenshot).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Plan a cover-up over this old tattoo (its design, a job file, or with --old-photo a photo of it healed).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The --coverup file is a photo of the healed tattoo.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -664,10 +672,6 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>ΔE00 of the plan: blue 0, green 2, yellow 5, red ≥ 10</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Old</source>
         <translation type="unfinished"></translation>
     </message>
@@ -763,6 +767,10 @@ Choose an image of the old design, a photo of it healed, or a job file of this s
     </message>
     <message>
         <source>no ink needed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00 of the plan (red ≥ 10)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -126,7 +126,7 @@ CoverupPanel::CoverupPanel(CoverupController* controller, StudioDocument* docume
 
     auto* grid = new QGridLayout;
     const QString titles[4] = {tr("Old on skin (new design over it)"), tr("New, as planned"), tr("New, by the rule of thumb"),
-                               tr("ΔE00 of the plan: blue 0, green 2, yellow 5, red ≥ 10")};
+                               tr("ΔE00 of the plan (red ≥ 10)")};
     for (int i = 0; i < 4; ++i) {
         m_panes[i] = new CoverupPane(titles[i], this);
         grid->addWidget(m_panes[i], i / 2, i % 2);

@@ -175,7 +175,7 @@ TEST(Project, ACoverupRoundTripsAndABadOneIsRefused) {
     badSkin.replace(badSkin.find("\"old_substrate\": \"monk-04\""), 26, "\"old_substrate\": \"monk-99\"");
     refused(badSkin, "monk-99");
     std::string damaged = text;
-    const std::size_t at = damaged.rfind("\"data_base64\": \"") + 20;
+    const std::size_t at = damaged.find("\"data_base64\": \"", damaged.find("\"coverup\"")) + 20;
     damaged[at] = damaged[at] == 'A' ? 'B' : 'A';
     refused(damaged, "old tattoo is damaged");
 }
