@@ -132,11 +132,20 @@ int cmdGcode(const QStringList& args) {
             return fail(QStringLiteral("cannot write '%1': %2").arg(f.fileName(), f.errorString()));
     }
     const double bytesPerPixel = double(job->gcodeBytes()) / double(std::max<std::size_t>(1, job->inkedPixels()));
+    // The machine time by what the machine does (GRBL's planner), and the needle's own time.
+    auto timeJson = [&](const MachineTime& t, std::size_t pixels) {
+        return QJsonObject{{QStringLiteral("tattooing_s"), t.tattooing}, {QStringLiteral("hovering_s"), t.hovering},
+                           {QStringLiteral("travel_s"), t.travel}, {QStringLiteral("z_s"), t.z},
+                           {QStringLiteral("spin_up_s"), t.spinUp}, {QStringLiteral("dwell_s"), t.dwell},
+                           {QStringLiteral("operator_pauses"), t.pauses},
+                           {QStringLiteral("needle_s"), double(pixels) * job->profile.pixelPitchMm / (job->profile.tattooFeedMmPerMin / 60.0)}};
+    };
     if (p.isSet(QStringLiteral("json"))) {
         QJsonArray inks;
         for (const JobInk& i : job->inks)
             inks.append(QJsonObject{{QStringLiteral("id"), QString::fromStdString(i.id)},
                                     {QStringLiteral("estimated_seconds"), i.estimatedSeconds},
+                                    {QStringLiteral("time"), timeJson(i.time, i.pixels)},
                                     {QStringLiteral("tattoo_length_mm"), i.tattooLengthMm},
                                     {QStringLiteral("travel_length_mm"), i.travelLengthMm},
                                     {QStringLiteral("pixels"), double(i.pixels)}, {QStringLiteral("rows"), i.rows},
@@ -148,6 +157,7 @@ int cmdGcode(const QStringList& args) {
             {QStringLiteral("lut_size"), r.lutSize},
             {QStringLiteral("surface_note"), QString::fromStdString(job->surfaceNote)},
             {QStringLiteral("estimated_seconds"), job->estimatedSeconds()},
+            {QStringLiteral("time"), timeJson(job->machineTime(), job->inkedPixels())},
             {QStringLiteral("gcode_bytes"), double(job->gcodeBytes())},
             {QStringLiteral("bytes_per_inked_pixel"), bytesPerPixel}, {QStringLiteral("inks"), inks}}).toJson()));
     } else {
@@ -155,8 +165,10 @@ int cmdGcode(const QStringList& args) {
                 .arg(job->columns).arg(job->rows).arg(num(job->placement.widthMm, 1), num(job->heightMm, 1),
                      num(job->placement.xMm, 1), num(job->placement.yMm, 1), QString::fromStdString(job->surfaceNote)));
         for (const JobInk& i : job->inks)
-            out(QStringLiteral("  ink %1: %2 pixels in %3 rows, %4 mm tattooed, about %5\n")
-                    .arg(QString::fromStdString(i.id)).arg(i.pixels).arg(i.rows).arg(num(i.tattooLengthMm, 0), ui::formatDuration(i.estimatedSeconds)));
+            out(QStringLiteral("  ink %1: %2 pixels in %3 rows, %4 mm tattooed, about %5 (tattooing %6, Z %7, hovering %8, travel %9)\n")
+                    .arg(QString::fromStdString(i.id)).arg(i.pixels).arg(i.rows)
+                    .arg(num(i.tattooLengthMm, 0), ui::formatDuration(i.estimatedSeconds), ui::formatDuration(i.time.tattooing),
+                         ui::formatDuration(i.time.z), ui::formatDuration(i.time.hovering), ui::formatDuration(i.time.travel + i.time.spinUp)));
         out(QStringLiteral("total about %1; %2 bytes of G-code (%3 per inked pixel); wrote %4\n")
                 .arg(ui::formatDuration(job->estimatedSeconds())).arg(job->gcodeBytes()).arg(num(bytesPerPixel, 2), outPath));
     }

@@ -27,6 +27,7 @@ add_library(skinscreen_core
     src/fabrication/fabrication.cpp
     src/fabrication/gcode.cpp
     src/fabrication/gcodeinterpreter.cpp
+    src/fabrication/timeestimate.cpp
     src/fabrication/job.cpp
     src/fabrication/jobbuilder.cpp
     src/project/project.cpp

@@ -91,7 +91,7 @@ if(SKINSCREEN_BUILD_BENCHMARKS)
     target_include_directories(skinscreen_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     if(SKINSCREEN_BUILD_UI)
         # The studio's GUI-thread stalls under load (an event-loop latency probe).
-        add_executable(studio_benchmarks benchmarks/studio_benchmark.cpp)
+        add_executable(studio_benchmarks benchmarks/studio_benchmark.cpp benchmarks/machinetime_benchmark.cpp)
         target_link_libraries(studio_benchmarks PRIVATE skinscreen::ui benchmark::benchmark Qt6::Test)
     endif()
 endif()

@@ -1032,10 +1032,6 @@ Choose an image of the old design, a photo of it healed, or a job file of this s
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1. %2: %3 pixels, %4&lt;br&gt;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>G-code: %1 kB (%2 bytes per inked pixel).</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1101,6 +1097,14 @@ Choose an image of the old design, a photo of it healed, or a job file of this s
     </message>
     <message>
         <source>&lt;b&gt;Cover-up:&lt;/b&gt; only the ink added over the old tattoo (pixels that need none are skipped).&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tattooing %1 · onto and off the skin (Z) %2 · hovering %3 · travel and spin-up %4; the needle&apos;s own time %5 (×%6).&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1. %2: %3 pixels, %4 (tattooing %5, Z %6, hovering %7)&lt;br&gt;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -338,9 +338,16 @@ QString FabricationDialog::summaryText() const {
                     .arg(m_job->placement.widthMm, 0, 'f', 1).arg(m_job->heightMm, 0, 'f', 1)
                     .arg(m_job->placement.xMm, 0, 'f', 1).arg(m_job->placement.yMm, 0, 'f', 1)
                     .arg(QString::fromStdString(m_job->surfaceNote));
+    const MachineTime all = m_job->machineTime();
+    const double needle = double(m_job->inkedPixels()) * m_job->profile.pixelPitchMm / (m_job->profile.tattooFeedMmPerMin / 60.0);
+    s += tr("Tattooing %1 · onto and off the skin (Z) %2 · hovering %3 · travel and spin-up %4; the needle's own time %5 (×%6).<br>")
+             .arg(formatDuration(all.tattooing), formatDuration(all.z), formatDuration(all.hovering),
+                  formatDuration(all.travel + all.spinUp + all.dwell), formatDuration(needle))
+             .arg(needle > 0 ? all.total() / needle : 0.0, 0, 'f', 2);
     for (const JobInk& i : m_job->inks)
-        s += tr("%1. %2: %3 pixels, %4<br>").arg(&i - m_job->inks.data() + 1).arg(QString::fromStdString(i.name))
-                 .arg(i.pixels).arg(formatDuration(i.estimatedSeconds));
+        s += tr("%1. %2: %3 pixels, %4 (tattooing %5, Z %6, hovering %7)<br>").arg(&i - m_job->inks.data() + 1).arg(QString::fromStdString(i.name))
+                 .arg(i.pixels).arg(formatDuration(i.estimatedSeconds), formatDuration(i.time.tattooing), formatDuration(i.time.z),
+                      formatDuration(i.time.hovering));
     s += tr("G-code: %1 kB (%2 bytes per inked pixel).")
              .arg(double(m_job->gcodeBytes()) / 1024, 0, 'f', 0)
              .arg(double(m_job->gcodeBytes()) / double(std::max<std::size_t>(1, m_job->inkedPixels())), 0, 'f', 1);

@@ -102,12 +102,15 @@ struct Bench {
     }
 };
 
-// The tattooed coverage: per row (y), the union of gun-on XY intervals, and any overlap.
+// The tattooed coverage: per row (y), the union of gun-on XY intervals with the needle in the
+// skin (the tip within the largest liftoff, 2.4 mm, on these flat jobs: hovering is not
+// tattooing), and any overlap.
 struct Coverage {
     std::map<long, std::vector<std::pair<double, double>>> rows; // key: ink and row
     double total = 0;
     void add(const GrblEmulator::Piece& p, int ink) {
         if (!p.gun || p.rapid || std::abs(p.a[1] - p.b[1]) > 1e-9 || std::abs(p.a[0] - p.b[0]) < 1e-9) return;
+        if (std::max(p.a[2], p.b[2]) > 2.4 + 2e-3) return;
         rows[ink * 100000000L + std::lround(p.a[1] * 1000)].emplace_back(std::min(p.a[0], p.b[0]), std::max(p.a[0], p.b[0]));
         total += std::abs(p.a[0] - p.b[0]);
     }

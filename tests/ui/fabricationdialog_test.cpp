@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace skinscreen;
 using namespace skinscreen::ui;
 
@@ -66,7 +68,9 @@ TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     ASSERT_EQ(d->job()->inks.size(), 1u);
     EXPECT_EQ(d->job()->inks[0].id, "K");
     const auto& g = d->job()->inks[0].gcode;
-    EXPECT_NE(std::find(g.begin(), g.end(), std::string("G1 Z1.6 F120")), g.end());
+    // Onto the skin within the first step at 1.5 + 0.1 mm, never at the uncorrected 1.5.
+    EXPECT_TRUE(std::any_of(g.begin(), g.end(), [](const std::string& l) { return l.find(" Z1.6 F1800") != std::string::npos; }));
+    EXPECT_TRUE(std::none_of(g.begin(), g.end(), [](const std::string& l) { return l.find("Z1.5") != std::string::npos; }));
     d->setCartridgeOffsets(QStringLiteral("K=oops"));
     d->prepare();
     ASSERT_TRUE(spy.wait(120000));

@@ -34,6 +34,22 @@ double moveSeconds(double d, double v, double a) {
 
 } // namespace
 
+double MachineProfile::hoverBreakEvenMm() const {
+    // Hovering a gap d costs t_h(d); retracting costs two Z moves between hover and safe height,
+    // the spin-up and a rapid t_r(d). Both grow with d; hovering is slower per mm only when the
+    // hover feed is below the rapid rate. Bisection on t_h(d) − t_r(d) (monotone in d).
+    const double vh = hoverFeedMmPerMin / 60.0, vr = rapidMmPerMin / 60.0;
+    const double fixed = 2 * moveSeconds(safeHeightMm - hoverHeightMm, zFeedMmPerMin / 60.0, zAccelMmPerS2) + gunSpinUpS;
+    auto excess = [&](double d) { return moveSeconds(d, vh, xyAccelMmPerS2) - (fixed + moveSeconds(d, vr, xyAccelMmPerS2)); };
+    if (excess(hoverMaxGapMm) <= 0) return hoverMaxGapMm;
+    double lo = 0, hi = hoverMaxGapMm;
+    for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (excess(mid) <= 0 ? lo : hi) = mid;
+    }
+    return lo;
+}
+
 double MachineProfile::cartridgeOffset(std::string_view inkId) const {
     for (const auto& [id, mm] : cartridgeZOffsetMm)
         if (id == inkId) return mm;
@@ -56,6 +72,11 @@ Status MachineProfile::validate() const {
                             need(liftoff.minMm > 0 && liftoff.maxMm > liftoff.minMm && liftoff.maxMm < 20,
                                  "liftoff limits must satisfy 0 < min < max < 20 mm"),
                             need(std::isfinite(safeHeightMm) && safeHeightMm > liftoff.maxMm, "safe_height_mm must be above the largest liftoff"),
+                            need(std::isfinite(hoverHeightMm) && hoverHeightMm >= liftoff.maxMm + 0.5 - 1e-9 && hoverHeightMm < safeHeightMm,
+                                 "hover_height_mm must be at least 0.5 mm above the largest liftoff and below the safe height"),
+                            need(finitePositive(hoverFeedMmPerMin) && hoverFeedMmPerMin <= maxFeedMmPerMin,
+                                 "hover_feed_mm_per_min must be positive and not above max_feed_mm_per_min"),
+                            need(std::isfinite(hoverMaxGapMm) && hoverMaxGapMm >= 0 && hoverMaxGapMm <= 1000, "hover_max_gap_mm must be 0-1000 mm"),
                             need(std::isfinite(maxZMm) && maxZMm >= safeHeightMm, "max_z_mm must be at least the safe height"),
                             need(zStepMm >= 0.001 && zStepMm <= 0.1 && zStepMm * 4 < pixelPitchMm, "z_step_mm must be 0.001-0.1 mm and well below the pixel pitch"),
                             need(gunSpindleS > 0 && gunSpindleS <= 100000, "gun_spindle_s must be 1-100000"),
@@ -369,16 +390,17 @@ Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const Ma
                 // The tattooed line's length (in XY); the time follows the feed along the path.
                 path.tattooLengthMm += std::isnan(px) ? 0.0 : std::hypot(m.x - px, m.y - py);
                 path.estimatedSeconds += d / (m.feed / 60.0);
-            } else if (m.kind == MoveKind::Travel) {
+            } else if (m.kind == MoveKind::Travel || m.kind == MoveKind::Hover) {
                 path.travelLengthMm += d;
-                path.estimatedSeconds += moveSeconds(d, profile.rapidMmPerMin / 60.0, profile.xyAccelMmPerS2);
+                path.estimatedSeconds += moveSeconds(d, (m.kind == MoveKind::Hover ? m.feed : profile.rapidMmPerMin) / 60.0, profile.xyAccelMmPerS2);
             } else if (m.kind == MoveKind::Plunge || m.kind == MoveKind::Retract) {
                 path.travelLengthMm += d;
                 path.estimatedSeconds += moveSeconds(d, profile.zFeedMmPerMin / 60.0, profile.zAccelMmPerS2);
             } else if (m.kind == MoveKind::GunOn || m.kind == MoveKind::Dwell) {
                 path.estimatedSeconds += m.seconds;
             }
-            if (m.kind == MoveKind::Travel || m.kind == MoveKind::Plunge || m.kind == MoveKind::Tattoo || m.kind == MoveKind::Retract) {
+            if (m.kind == MoveKind::Travel || m.kind == MoveKind::Plunge || m.kind == MoveKind::Tattoo || m.kind == MoveKind::Retract ||
+                m.kind == MoveKind::Hover) {
                 px = m.x; py = m.y; pz = m.z;
             }
             path.moves.push_back(m);
@@ -399,55 +421,139 @@ Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const Ma
             }
             push({MoveKind::Tattoo, x1, y, surf(x1, y) + l + off, profile.tattooFeedMmPerMin, 0, row});
         };
-        bool leftToRight = true;
-        for (int r = 0; r < maps.height; ++r) {
-            const float* rowL = L.data() + std::size_t(r) * maps.width;
-            std::vector<std::pair<int, int>> segs; // inclusive pixel ranges with ink
-            for (int x = 0; x < maps.width;) {
-                if (std::isnan(rowL[x])) { ++x; continue; }
-                int e = x;
-                while (e + 1 < maps.width && !std::isnan(rowL[e + 1])) ++e;
-                segs.emplace_back(x, e);
-                x = e + 1;
-            }
-            if (segs.empty()) continue; // rows with nothing to do are skipped
-            ++path.rows;
-            const int dir = leftToRight ? 1 : -1;
-            if (!leftToRight) {
-                std::reverse(segs.begin(), segs.end());
-                for (auto& s : segs) std::swap(s.first, s.second);
-            }
-            const double y = o.originYMm + (r + 0.5) * ls;
-            auto entry = [&](int c) { return o.originXMm + (dir > 0 ? c : c + 1) * pitch; };
-            auto exitEdge = [&](int c) { return o.originXMm + (dir > 0 ? c + 1 : c) * pitch; };
-            for (auto [a, b] : segs) {
-                const double xa = entry(a);
-                push({MoveKind::Travel, xa, y, safeZ, 0, 0, r});
-                push({MoveKind::GunOn, xa, y, safeZ, 0, profile.gunSpinUpS, r});
-                double l = quantised(rowL[a]);
-                push({MoveKind::Plunge, xa, y, surf(xa, y) + l + off, profile.zFeedMmPerMin, 0, r});
-                for (int c = a;;) {
-                    int e = c; // run of equal (quantised) liftoff
-                    while (e != b && quantised(rowL[e + dir]) == l) e += dir;
-                    path.pixels += std::size_t(std::abs(e - c) + 1);
-                    if (e == b) {
-                        tattooTo(exitEdge(e), y, l, r);
-                        break;
-                    }
-                    // Hold until the last step of the run, change height across that step and
-                    // the first step of the next pixel (method §1).
-                    tattooTo(exitEdge(e) - dir * step, y, l, r);
-                    const double ln = quantised(rowL[e + dir]);
-                    const double xn = exitEdge(e) + dir * step;
-                    push({MoveKind::Tattoo, xn, y, surf(xn, y) + ln + off, profile.tattooFeedMmPerMin, 0, r});
-                    l = ln;
-                    c = e + dir;
+        // The work of this ink in cells: runs of consecutive rows, one run per row, each
+        // overlapping (8-connected) the one above and nothing else (a boustrophedon
+        // decomposition of its inked area: a ring becomes its two walls and two caps). Each cell
+        // is a zig-zag of its own; cells are visited nearest first, so a far-apart detail costs
+        // one travel, not one per row, and rows without this ink cost nothing.
+        struct Run { int row, a, b; };
+        std::vector<std::vector<Run>> cells;
+        {
+            std::vector<int> open; // cells continued from the previous row
+            for (int r = 0; r < maps.height; ++r) {
+                const float* rowL = L.data() + std::size_t(r) * maps.width;
+                std::vector<Run> segs;
+                for (int x = 0; x < maps.width;) {
+                    if (std::isnan(rowL[x])) { ++x; continue; }
+                    int e = x;
+                    while (e + 1 < maps.width && !std::isnan(rowL[e + 1])) ++e;
+                    segs.push_back({r, x, e});
+                    x = e + 1;
                 }
-                push({MoveKind::Retract, px, y, safeZ, profile.zFeedMmPerMin, 0, r});
-                push({MoveKind::GunOff, px, y, safeZ, 0, 0, r});
-                path.estimatedSeconds += 2 * (profile.tattooFeedMmPerMin / 60.0) / profile.xyAccelMmPerS2;
+                auto touches = [](const Run& p, const Run& q) { return q.a <= p.b + 1 && q.b >= p.a - 1; };
+                std::vector<int> next;
+                for (const Run& sg : segs) {
+                    int parent = -1, parents = 0;
+                    for (int c : open)
+                        if (touches(cells[std::size_t(c)].back(), sg)) parent = c, ++parents;
+                    bool only = parents == 1;
+                    if (only)
+                        for (const Run& other : segs)
+                            if (&other != &sg && touches(cells[std::size_t(parent)].back(), other)) only = false;
+                    if (only) {
+                        cells[std::size_t(parent)].push_back(sg);
+                        next.push_back(parent);
+                    } else {
+                        cells.push_back({sg});
+                        next.push_back(int(cells.size()) - 1);
+                    }
+                }
+                open = std::move(next);
             }
-            leftToRight = !leftToRight;
+        }
+        path.rows = 0;
+        {
+            std::vector<char> rowUsed(std::size_t(maps.height), 0);
+            for (const auto& c : cells)
+                for (const Run& rn : c) rowUsed[std::size_t(rn.row)] = 1;
+            for (char u : rowUsed) path.rows += u;
+        }
+        const double hoverZ = (hm ? hm->maxZ() : 0.0) + profile.hoverHeightMm + off;
+        const double breakEven = profile.hoverBreakEvenMm();
+        const double hoverFeed = profile.hoverFeedMmPerMin, zFeed = profile.zFeedMmPerMin;
+        bool gunOn = false;
+        auto rowY = [&](int r) { return o.originYMm + (r + 0.5) * ls; };
+        auto edge = [&](int c) { return o.originXMm + c * pitch; };
+        // One run of a cell's zig-zag, in direction dir: onto its first pixel within the first
+        // machine step (from hover or safe height), the pixels with their height changes across
+        // pixel edges (method §1), and up to hover within the last step.
+        auto tattooRun = [&](const Run& rn, int dir) {
+            const double y = rowY(rn.row);
+            const int first = dir > 0 ? rn.a : rn.b, last = dir > 0 ? rn.b : rn.a;
+            const double xa = dir > 0 ? edge(rn.a) : edge(rn.b + 1);
+            const double xb = dir > 0 ? edge(rn.b + 1) : edge(rn.a);
+            const float* rowL = L.data() + std::size_t(rn.row) * maps.width;
+            const double gap = std::isnan(px) ? 1e300 : std::hypot(xa - px, y - py);
+            if (!gunOn || gap > breakEven) {
+                if (gunOn) {
+                    push({MoveKind::Retract, px, py, safeZ, zFeed, 0, rn.row});
+                    push({MoveKind::GunOff, px, py, safeZ, 0, 0, rn.row});
+                    gunOn = false;
+                }
+                push({MoveKind::Travel, xa, y, safeZ, 0, 0, rn.row});
+                push({MoveKind::GunOn, xa, y, safeZ, 0, profile.gunSpinUpS, rn.row});
+                gunOn = true;
+                push({MoveKind::Retract, xa, y, hoverZ, zFeed, 0, rn.row}); // down to hover, over the run's edge
+            } else if (std::abs(px - xa) > 1e-9 || std::abs(py - y) > 1e-9) {
+                push({MoveKind::Hover, xa, y, hoverZ, hoverFeed, 0, rn.row});
+            }
+            double l = quantised(rowL[first]);
+            const double x1 = xa + dir * step;
+            push({MoveKind::Plunge, x1, y, surf(x1, y) + l + off, zFeed, 0, rn.row});
+            for (int c = first;;) {
+                int e = c; // run of equal (quantised) liftoff
+                while (e != last && quantised(rowL[e + dir]) == l) e += dir;
+                path.pixels += std::size_t(std::abs(e - c) + 1);
+                const double exitX = dir > 0 ? edge(e + 1) : edge(e);
+                // Hold until the last step of the run of equal height.
+                tattooTo(exitX - dir * step, y, l, rn.row);
+                if (e == last) break;
+                const double ln = quantised(rowL[e + dir]);
+                const double xn = exitX + dir * step;
+                // Across the edge the needle keeps the tattoo feed in X (the feed is along the
+                // path, so it is raised by the path's slope; GRBL holds Z to its maximum rate):
+                // the two steps get no more ink than any other, and a height change costs what
+                // the Z axis needs, not its length at 5 mm/s.
+                const double zn = surf(xn, y) + ln + off, dz = zn - pz, dxy = std::hypot(xn - px, y - py);
+                const double slopeFeed = dxy > 0 ? profile.tattooFeedMmPerMin * std::sqrt(dxy * dxy + dz * dz) / dxy : profile.tattooFeedMmPerMin;
+                push({MoveKind::Tattoo, xn, y, zn, std::min(profile.maxFeedMmPerMin, std::round(slopeFeed)), 0, rn.row});
+                l = ln;
+                c = e + dir;
+            }
+            push({MoveKind::Retract, xb, y, hoverZ, zFeed, 0, rn.row}); // up within the last step
+        };
+        // Visit the cells nearest first; each from whichever of its four corners is nearest.
+        std::vector<char> done(cells.size(), 0);
+        for (std::size_t visited = 0; visited < cells.size(); ++visited) {
+            if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job generation cancelled");
+            const double cx = std::isnan(px) ? o.originXMm : px, cy = std::isnan(py) ? o.originYMm : py;
+            double best = 1e300;
+            std::size_t bestCell = 0;
+            bool bestUp = false;
+            int bestDir = 1;
+            for (std::size_t k = 0; k < cells.size(); ++k) {
+                if (done[k]) continue;
+                const auto& c = cells[k];
+                for (bool up : {false, true}) {
+                    const Run& start = up ? c.back() : c.front();
+                    for (int dir : {1, -1}) {
+                        const double sx = dir > 0 ? edge(start.a) : edge(start.b + 1);
+                        const double d = std::hypot(sx - cx, rowY(start.row) - cy);
+                        if (d < best - 1e-12) best = d, bestCell = k, bestUp = up, bestDir = dir;
+                    }
+                }
+            }
+            done[bestCell] = 1;
+            const auto& c = cells[bestCell];
+            int dir = bestDir;
+            for (std::size_t i = 0; i < c.size(); ++i) {
+                tattooRun(c[bestUp ? c.size() - 1 - i : i], dir);
+                dir = -dir;
+            }
+        }
+        if (gunOn) {
+            push({MoveKind::Retract, px, py, safeZ, zFeed, 0, -1});
+            push({MoveKind::GunOff, px, py, safeZ, 0, 0, -1});
         }
         out.push_back(std::move(path));
     }

@@ -217,8 +217,15 @@ Status checkProgram(const std::vector<std::string>& lines, const MachineProfile&
                 const double py = startKnown ? from[1] + t * (to[1] - from[1]) : to[1];
                 const double pz = std::isnan(from[2]) ? to[2] : from[2] + t * (to[2] - from[2]);
                 // 1 µm of slack: coordinates are written to the µm (a tenth of a machine step).
-                if (pz - cartridgeOffsetMm < surf(px, py) + profile.liftoff.minMm - 1e-3)
+                const double tip = pz - cartridgeOffsetMm - surf(px, py);
+                if (tip < profile.liftoff.minMm - 1e-3)
                     return fail("the needle would go below the minimum liftoff above the surface");
+                // With the gun on, an XY move either tattoos (the tip within the liftoff limits)
+                // or hovers (at or above the hover height); only the short moves onto and off
+                // the skin within a pixel's first or last machine steps pass in between.
+                if (step->gun && step->movesXY() && startKnown && len > 2.5 * profile.zStepMm + 1e-6 &&
+                    tip > profile.liftoff.maxMm + 5e-3 && tip < profile.hoverHeightMm - 1e-3) // higher is safer: slack for rounding
+                    return fail("with the gun on, the needle moves between the largest liftoff and the hover height");
             }
         }
     }

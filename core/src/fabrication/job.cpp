@@ -19,6 +19,12 @@ double TattooJob::estimatedSeconds() const {
     return s;
 }
 
+MachineTime TattooJob::machineTime() const {
+    MachineTime t;
+    for (const JobInk& i : inks) t += i.time;
+    return t;
+}
+
 std::size_t TattooJob::gcodeBytes() const {
     std::size_t b = 0;
     for (const JobInk& i : inks)
@@ -77,7 +83,8 @@ Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profil
         ink.operatorMessage = prog.operatorMessage;
         ink.gcode = std::move(prog.lines);
         ink.resumePoints = std::move(prog.resumePoints);
-        ink.estimatedSeconds = p.estimatedSeconds;
+        ink.time = estimateMachineTime(ink.gcode, profile, o.heightMap, profile.cartridgeOffset(p.inkId));
+        ink.estimatedSeconds = ink.time.total();
         ink.tattooLengthMm = p.tattooLengthMm;
         ink.travelLengthMm = p.travelLengthMm;
         ink.pixels = p.pixels;
@@ -110,7 +117,8 @@ json profileJson(const MachineProfile& p) {
             {"max_feed_mm_per_min", p.maxFeedMmPerMin}, {"rapid_mm_per_min", p.rapidMmPerMin},
             {"z_feed_mm_per_min", p.zFeedMmPerMin}, {"z_accel_mm_per_s2", p.zAccelMmPerS2},
             {"xy_accel_mm_per_s2", p.xyAccelMmPerS2}, {"junction_deviation_mm", p.junctionDeviationMm}, {"liftoff_mm", {p.liftoff.minMm, p.liftoff.maxMm}},
-            {"safe_height_mm", p.safeHeightMm}, {"max_z_mm", p.maxZMm}, {"z_step_mm", p.zStepMm},
+            {"safe_height_mm", p.safeHeightMm}, {"hover_height_mm", p.hoverHeightMm}, {"hover_feed_mm_per_min", p.hoverFeedMmPerMin},
+            {"hover_max_gap_mm", p.hoverMaxGapMm}, {"max_z_mm", p.maxZMm}, {"z_step_mm", p.zStepMm},
             {"cartridge_z_offset_mm", offsets}, {"gun_spindle_s", p.gunSpindleS}, {"gun_spin_up_s", p.gunSpinUpS}};
 }
 
@@ -140,6 +148,10 @@ Result<MachineProfile> profileFromJson(const json& p, const std::string& src) {
         m.junctionDeviationMm = p.value("junction_deviation_mm", m.junctionDeviationMm); // added later: optional
         m.liftoff = {p.at("liftoff_mm").at(0).get<double>(), p.at("liftoff_mm").at(1).get<double>()};
         m.safeHeightMm = p.at("safe_height_mm").get<double>();
+        // Added with hovering: optional, so older profiles and jobs still load.
+        m.hoverHeightMm = p.value("hover_height_mm", m.hoverHeightMm);
+        m.hoverFeedMmPerMin = p.value("hover_feed_mm_per_min", m.hoverFeedMmPerMin);
+        m.hoverMaxGapMm = p.value("hover_max_gap_mm", m.hoverMaxGapMm);
         m.maxZMm = p.at("max_z_mm").get<double>();
         m.zStepMm = p.at("z_step_mm").get<double>();
         for (auto it = p.at("cartridge_z_offset_mm").begin(); it != p.at("cartridge_z_offset_mm").end(); ++it)
@@ -189,6 +201,7 @@ Status checkJobWithin(const TattooJob& job, const MachineProfile& allowed) {
     if (p.maxZMm > allowed.maxZMm + eps) return refuse("has more Z travel (" + formatMm(p.maxZMm) + " mm)");
     if (p.maxFeedMmPerMin > allowed.maxFeedMmPerMin + eps) return refuse("allows a faster feed");
     if (p.safeHeightMm < allowed.safeHeightMm - eps) return refuse("travels lower (safe height " + formatMm(p.safeHeightMm) + " mm)");
+    if (p.hoverHeightMm < allowed.hoverHeightMm - eps) return refuse("hovers lower (hover height " + formatMm(p.hoverHeightMm) + " mm)");
     // A cartridge offset is added to every Z of its ink: one smaller than the machine's own
     // (a hand edit, a job from another machine) drives that needle deeper than planned.
     for (const JobInk& ink : job.inks)
@@ -236,6 +249,9 @@ std::string jobToJson(const TattooJob& j) {
         inks.push_back({{"id", i.id}, {"name", i.name}, {"operator_message", i.operatorMessage},
                         {"estimated_seconds", i.estimatedSeconds}, {"tattoo_length_mm", i.tattooLengthMm},
                         {"travel_length_mm", i.travelLengthMm}, {"pixels", i.pixels}, {"rows", i.rows},
+                        {"time", {{"tattooing_s", i.time.tattooing}, {"hovering_s", i.time.hovering}, {"travel_s", i.time.travel},
+                                  {"z_s", i.time.z}, {"spin_up_s", i.time.spinUp}, {"dwell_s", i.time.dwell},
+                                  {"operator_pauses", i.time.pauses}}},
                         {"resume_points", i.resumePoints}, {"gcode", i.gcode}});
     json surface = {{"kind", j.surface}, {"note", j.surfaceNote}};
     if (j.heightMap)
@@ -312,6 +328,16 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
             ink.travelLengthMm = i.at("travel_length_mm").get<double>();
             ink.pixels = i.at("pixels").get<std::size_t>();
             ink.rows = i.at("rows").get<int>();
+            if (i.contains("time")) { // added with the planner's clock: optional
+                const json& tm = i.at("time");
+                ink.time.tattooing = tm.value("tattooing_s", 0.0);
+                ink.time.hovering = tm.value("hovering_s", 0.0);
+                ink.time.travel = tm.value("travel_s", 0.0);
+                ink.time.z = tm.value("z_s", 0.0);
+                ink.time.spinUp = tm.value("spin_up_s", 0.0);
+                ink.time.dwell = tm.value("dwell_s", 0.0);
+                ink.time.pauses = tm.value("operator_pauses", 0);
+            }
             for (std::size_t r : ink.resumePoints)
                 if (r >= ink.gcode.size()) return makeError(ErrorCode::ParseError, src + ": " + field + ".resume_points: past the end of the G-code");
             // A job file is checked again on load: an edited file must not move the needle

@@ -191,14 +191,21 @@ ResumePlan resumePlan(const TattooJob& job, const Checkpoint& cp) {
             partialTarget = sg.b;
             plan.fromLine = sg.line + 1;
         }
-    } else if (executed < acked && m.gun && isMotion(lines[executed])) {
-        // No position at all: never redo the move that was tattooing; skip it and say so.
-        Modal next = m;
-        next.apply(lines[executed]);
-        if (!std::isnan(m.x)) plan.possibleGapMm = length({m.x, m.y, m.z}, {next.x, next.y, next.z});
-        plan.fromLine = executed + 1;
-        at = next;
-        resumeAt = {next.x, next.y, next.z};
+    } else if (executed < acked && std::any_of(segs.begin(), segs.end(), [](const Seg& sg) { return sg.before.gun; })) {
+        // No position at all, and the needle may have been anywhere from the last line surely
+        // run to the last acknowledged one: never redo a move that may have tattooed; continue
+        // after them and say how much may be missing.
+        const double off = job.profile.cartridgeOffset(job.inks[std::size_t(plan.ink)].id);
+        for (const Seg& sg : segs) {
+            const double surface = job.heightMap ? job.heightMap->at(sg.b[0], sg.b[1]) : 0.0;
+            const bool inSkin = std::min(sg.a[2], sg.b[2]) - off - surface <= job.profile.liftoff.maxMm + 1e-3; // not hovering
+            if (sg.before.gun && inSkin) plan.possibleGapMm += std::hypot(sg.b[0] - sg.a[0], sg.b[1] - sg.a[1]);
+        }
+        Modal w = m;
+        for (std::size_t i = executed; i < acked; ++i) w.apply(lines[i]);
+        at = w;
+        resumeAt = {w.x, w.y, w.z};
+        plan.fromLine = acked;
     }
     plan.resumeAt = resumeAt;
     auto& pre = plan.preamble;
@@ -420,6 +427,11 @@ void JobRunner::onReply(const Reply& r) {
             if (inUse == 0 && m_streamer.linesInFlight() == 0) m_executed = std::max(m_executed, m_acked);
             else if (inUse > 0 && inUse <= int(m_ackedMotion.size()))
                 m_executed = std::max(m_executed, std::size_t(m_ackedMotion[m_ackedMotion.size() - std::size_t(inUse)]));
+        } else if (m_ackedMotion.size() > std::size_t(m_plannerBlocks) + 1) {
+            // No Bf: (GRBL's default $10=1): the planner holds at most its blocks and the stepper
+            // one more, so every acknowledged motion line before those has run. With the gun
+            // running through an ink there are no spindle changes to synchronise on.
+            m_executed = std::max(m_executed, std::size_t(m_ackedMotion[m_ackedMotion.size() - std::size_t(m_plannerBlocks) - 2]));
         }
         updateExecuted();
         if (m_phase == Phase::Finishing && s.state == MachineState::Idle && m_streamer.idle()) {

@@ -1,5 +1,6 @@
 #include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/fabrication/timeestimate.h>
 #include <skinscreen/machine/grbl.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/lut/separationlut.h>
@@ -39,26 +40,36 @@ TEST(Fabrication, GoldenJobForASmallDesign) {
     auto job = buildJob(smallMaps(), profile, {1.045, 10, 10}, {});
     ASSERT_TRUE(job.ok()) << job.error().message;
     ASSERT_EQ(job->inks.size(), 2u);
-    // Row 0 left to right: a 2-pixel run at 1.0 mm merged into one move that ends one Z step
-    // before the pixel edge, the height change across the edge's two steps, the gap crossed at
-    // safe height with the gun off; row 1 has no cyan and is skipped; row 2 right to left.
+    // One cell per connected part, zig-zagged, the gun running throughout: row 0 left to right
+    // (a 2-pixel run at 1.0 mm merged into one move, onto the skin within the first 0.01 mm step,
+    // the height change across the edge's two steps at the tattoo feed in X, off the skin within
+    // the last step), the 1-pixel gap crossed at the hover height (3 mm), the last pixel of the
+    // row; row 1 has no cyan; row 2 right to left after a hover down the right edge. Nothing
+    // between goes back to the safe height or spins the gun up again.
     const std::vector<std::string> expected = {
         "(Skin-Screen Studio: ink C Cyan)", "G21 G90 G94", "M5", "G0 Z5", "M0 (MSG,apply C ink)",
-        "X10 Y10.095", "M3 S600", "G4 P0.50", "G1 Z1 F120", "X10.408 F300", "X10.428 Z1.2", "X10.627",
-        "Z5 F120", "M5", "G0 X10.836", "M3 S600", "G4 P0.50", "G1 Z0.8", "X11.045 F300", "Z5 F120", "M5",
-        "G0 Y10.473", "M3 S600", "G4 P0.50", "G1 Z2", "X10 F300", "Z5 F120", "M5", "G0 Z5"};
+        "X10 Y10.095", "M3 S600", "G4 P0.50", "G1 Z3 F1800", "X10.01 Z1", "X10.408 F300", "X10.428 Z1.2 F3000",
+        "X10.617 F300", "X10.627 Z3 F1800", "X10.836 F3000", "X10.846 Z0.8 F1800", "X11.035 F300", "X11.045 Z3 F1800",
+        "Y10.473 F3000", "X11.035 Z2 F1800", "X10.01 F300", "X10 Z3 F1800", "Z5", "M5", "G0 Z5"};
     EXPECT_EQ(job->inks[0].gcode, expected);
-    EXPECT_EQ(job->inks[0].resumePoints, (std::vector<std::size_t>{5, 14, 21}));
+    EXPECT_EQ(job->inks[0].resumePoints, (std::vector<std::size_t>{5}));
     EXPECT_EQ(job->inks[0].pixels, 9u);
     EXPECT_EQ(job->inks[0].rows, 2);
     // The second ink's pause names the cleaning of the first.
     EXPECT_EQ(job->inks[1].gcode[4], "M0 (MSG,clean Cyan, apply M ink)");
     EXPECT_NE(job->inks[1].operatorMessage.find("Wipe off the surplus Cyan"), std::string::npos);
     EXPECT_NE(job->surfaceNote.find("flat"), std::string::npos);
-    // Time: 9 pixels of 0.209 mm at 5 mm/s plus travel, plunges and three 0.5 s spin-ups.
-    EXPECT_GT(job->inks[0].estimatedSeconds, 1.5 + 1.88 / 5);
-    EXPECT_LT(job->inks[0].estimatedSeconds, 30);
-    EXPECT_NEAR(job->inks[0].tattooLengthMm, 9 * 0.209, 0.05);
+    // Time (GRBL's planner): one spin-up, the 9 pixels at 5 mm/s less the steps on and off
+    // the skin, the Z moves and the hovers.
+    const MachineTime& t = job->inks[0].time;
+    EXPECT_DOUBLE_EQ(t.spinUp, 0.5);
+    EXPECT_EQ(t.pauses, 1);
+    EXPECT_GT(t.tattooing, (9 * 0.209 - 6 * 0.01) / 5);
+    EXPECT_GT(t.hovering, 0);
+    EXPECT_GT(t.z, 0);
+    EXPECT_NEAR(job->inks[0].estimatedSeconds, t.total(), 1e-9);
+    EXPECT_LT(job->inks[0].estimatedSeconds, 5);
+    EXPECT_NEAR(job->inks[0].tattooLengthMm, 9 * 0.209 - 3 * 2 * 0.01, 1e-6);
 }
 
 TEST(Fabrication, EveryLineIsAcceptedByAGrblParserAndBadLinesAreNot) {
@@ -93,6 +104,9 @@ TEST(Fabrication, TheSafetyCheckCatchesEveryViolation) {
         return v;
     };
     EXPECT_TRUE(checkProgram(with({"M3 S600", "G1 Z1 F120", "G1 X11 F300", "G1 Z5", "M5"}), p, nullptr, 0).ok());
+    // Hovering with the gun on at the hover height, onto the skin within one 0.01 mm step.
+    EXPECT_TRUE(checkProgram(with({"M3 S600", "G1 Z3 F1800", "G1 X12 F3000", "G1 X12.01 Z1", "G1 X13 F300", "G1 X13.01 Z3 F1800",
+                                   "G1 Z5", "M5"}), p, nullptr, 0).ok());
     struct Bad { std::vector<std::string> tail; const char* why; };
     const Bad bad[] = {
         {{"M3 S600", "G1 Z0.4 F120", "M5"}, "minimum liftoff"},
@@ -105,6 +119,8 @@ TEST(Fabrication, TheSafetyCheckCatchesEveryViolation) {
         {{"G0 Z45"}, "Z above"},
         {{"M3 S600", "G1 Z1 F120"}, "ends with the gun on"},
         {{"G91", "G0 X1"}, "incremental"},
+        // With the gun on, moving in XY between the largest liftoff and the hover height.
+        {{"M3 S600", "G1 Z2.7 F1800", "G1 X12 F300", "G1 Z5", "M5"}, "hover height"},
     };
     for (const Bad& b : bad) {
         const Status s = checkProgram(with(b.tail), p, nullptr, 0);
@@ -276,9 +292,9 @@ TEST(Fabrication, JobFilesRoundTripAndEditedUnsafeJobsAreRefused) {
     EXPECT_EQ(back->designSha1, job->designSha1);
     EXPECT_EQ(jobToJson(*back), text);
     std::string unsafe = text;
-    const std::size_t at = unsafe.find("\"G1 Z1 F120\"");
+    const std::size_t at = unsafe.find("\"X10.01 Z1\"");
     ASSERT_NE(at, std::string::npos);
-    unsafe.replace(at, 12, "\"G1 Z0 F120\"");
+    unsafe.replace(at, 11, "\"X10.01 Z0\"");
     auto refused = parseJobJson(unsafe, "edited.json");
     ASSERT_FALSE(refused.ok());
     EXPECT_NE(refused.error().message.find("minimum liftoff"), std::string::npos);
@@ -325,7 +341,7 @@ TEST(Fabrication, AJobIsCheckedAgainstTheMachineProfileInUseAndTheControllersTra
     ASSERT_FALSE(ext.empty);
     EXPECT_NEAR(ext.min[0], 10.0, 1e-9);
     EXPECT_GT(ext.max[2], 4.9); // the safe height
-    grbl::Settings s{{20, 1}, {130, 300}, {131, 180}, {132, 30}, {110, 3000}, {111, 3000}, {112, 120}, {120, 200}, {121, 200}, {122, 50}};
+    grbl::Settings s{{20, 1}, {130, 300}, {131, 180}, {132, 30}, {110, 3000}, {111, 3000}, {112, 1800}, {120, 200}, {121, 200}, {122, 1500}};
     auto fine = grbl::checkJobAgainstController(*job, s);
     EXPECT_TRUE(fine.ok());
     EXPECT_TRUE(fine.warnings.empty()) << fine.warnings.front();
@@ -495,4 +511,39 @@ TEST(Fabrication, AJobReadsBackIntoItsLiftoffMaps) {
     auto bad = liftoffMapsFromJob(edited);
     ASSERT_FALSE(bad.ok());
     EXPECT_NE(bad.error().message.find("row"), std::string::npos) << bad.error().message;
+}
+
+// The planner's clock (GRBL 1.1): a move from rest to rest is a trapezoid; a straight line split
+// in two keeps its speed through the junction; a corner slows by the junction deviation; a dwell
+// and a spindle change empty the planner; a pause is counted, not timed.
+TEST(MachineTimeEstimate, FollowsGrblsPlanner) {
+    MachineProfile p;
+    p.xyAccelMmPerS2 = 200;
+    const std::vector<std::string> head = {"G21 G90 G94", "G0 Z5", "G0 X10 Y10"};
+    auto run = [&](std::vector<std::string> tail) {
+        std::vector<std::string> v = head;
+        v.insert(v.end(), tail.begin(), tail.end());
+        return estimateMachineTime(v, p, nullptr, 0);
+    };
+    const MachineTime base = run({});
+    // 20 mm at 600 mm/min (10 mm/s) with 200 mm/s²: d/v + v/a = 2 + 0.05 s.
+    const MachineTime one = run({"G1 X30 F600"});
+    EXPECT_NEAR(one.total() - base.total(), 20.0 / 10 + 10.0 / 200, 1e-9);
+    const MachineTime split = run({"G1 X20 F600", "G1 X30"});
+    EXPECT_NEAR(split.total(), one.total(), 1e-9) << "no slowdown on a straight line";
+    const MachineTime corner = run({"G1 X20 F600", "G1 Y20"});
+    EXPECT_GT(corner.total(), one.total() + 1e-3) << "a right angle slows down";
+    EXPECT_LT(corner.total(), one.total() + 2 * 10.0 / 200) << "but not to a full stop (junction deviation 0.01 mm)";
+    const MachineTime stop = run({"G1 X20 F600", "G4 P0.25", "G1 X30"});
+    EXPECT_NEAR(stop.total() - one.total(), 0.25 + 10.0 / 200, 1e-9) << "a dwell stops the planner";
+    const MachineTime gun = run({"M3 S600", "G4 P0.5", "M5", "M0"});
+    EXPECT_DOUBLE_EQ(gun.spinUp, 0.5);
+    EXPECT_EQ(gun.pauses, 1);
+    // A long line of short moves cannot outrun what the buffer lets it stop from: with one
+    // block of lookahead every block must stop; with 15 they flow.
+    std::vector<std::string> many;
+    for (int i = 1; i <= 200; ++i) many.push_back("G1 X" + formatMm(10 + 0.1 * i) + " F3000");
+    const double flowing = estimateMachineTime([&] { auto v = head; v.insert(v.end(), many.begin(), many.end()); return v; }(), p, nullptr, 0, 15).total();
+    const double starved = estimateMachineTime([&] { auto v = head; v.insert(v.end(), many.begin(), many.end()); return v; }(), p, nullptr, 0, 1).total();
+    EXPECT_GT(starved, 1.5 * flowing);
 }

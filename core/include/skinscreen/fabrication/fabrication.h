@@ -29,12 +29,23 @@ struct MachineProfile {
     double tattooFeedMmPerMin = 300; ///< 5 mm/s (method §1)
     double maxFeedMmPerMin = 3000;   ///< no G1 may ask for more
     double rapidMmPerMin = 3000;     ///< what G0 reaches, for the time estimate
-    double zFeedMmPerMin = 120;
-    double zAccelMmPerS2 = 50;
+    /// Z: the gun carriage (a few hundred grams) on a 2 mm-lead screw driven by a NEMA 17 takes
+    /// 30 mm/s (900 rpm) and 1500 mm/s² (under 1 N) — GRBL's $112 and $122 must allow them. The
+    /// Z moves at every run's ends and height changes are most of the time that is not tattooing.
+    double zFeedMmPerMin = 1800;
+    double zAccelMmPerS2 = 1500;
     double xyAccelMmPerS2 = 200;
     double junctionDeviationMm = 0.01; ///< GRBL's $11 the estimate assumes (its default)
     LiftoffLimits liftoff{0.5, 2.4};
     double safeHeightMm = 5.0;       ///< travel height above the highest surface point
+    /// With the gun running, gaps within an ink's pass are crossed at this height above the
+    /// highest surface point (G1 at the hover feed): at least 0.5 mm above the largest liftoff,
+    /// below the safe height.
+    double hoverHeightMm = 3.0;
+    double hoverFeedMmPerMin = 3000;
+    /// Gaps longer than this (or than the break-even length, if shorter) are crossed at the safe
+    /// height with the gun off: a gun running over the skin for long only spatters ink.
+    double hoverMaxGapMm = 25;
     double maxZMm = 30.0;            ///< the top of Z travel
     double zStepMm = 0.01;           ///< one machine step: heights change within it (§1)
     /// Per ink (by id): how much longer that cartridge's needle is than the calibrated one; it
@@ -44,6 +55,10 @@ struct MachineProfile {
     double gunSpinUpS = 0.5;         ///< dwell after switching the gun on
 
     double cartridgeOffset(std::string_view inkId) const;
+    /// The gap length above which retracting to the safe height, travelling at the rapid rate and
+    /// spinning the gun up again is quicker than hovering across (from the Z feed and
+    /// acceleration, the rapid and hover rates and the spin-up time), capped by hoverMaxGapMm.
+    double hoverBreakEvenMm() const;
     /// Checks every field; the message names it.
     Status validate() const;
 };
@@ -108,7 +123,10 @@ struct HeightMap {
 std::vector<std::string> probeGridGcode(double x0, double y0, double width, double height, int nx, int ny,
                                         const MachineProfile& profile, double probeDepthMm = 5.0);
 
-enum class MoveKind { Travel, Plunge, Tattoo, Retract, GunOn, GunOff, Dwell, Pause };
+/// Travel: G0 at the safe height, gun off. Hover: G1 at the hover height, gun on. Plunge and
+/// Retract: the Z moves (down to a run's first pixel within its first machine step, up from its
+/// last within its last step, or between hover and safe height).
+enum class MoveKind { Travel, Plunge, Tattoo, Retract, GunOn, GunOff, Dwell, Pause, Hover };
 
 struct Move {
     MoveKind kind = MoveKind::Travel;

@@ -5,6 +5,7 @@
 // senders (Universal Gcode Sender, cncjs, Candle) is exported from it.
 
 #include <skinscreen/fabrication/gcode.h>
+#include <skinscreen/fabrication/timeestimate.h>
 
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct JobInk {
     std::vector<std::string> gcode;
     std::vector<std::size_t> resumePoints;
     double estimatedSeconds = 0, tattooLengthMm = 0, travelLengthMm = 0;
+    /// estimatedSeconds by what the machine does (GRBL's planner, estimateMachineTime).
+    MachineTime time;
     std::size_t pixels = 0;
     int rows = 0;
 };
@@ -36,6 +39,7 @@ struct TattooJob {
     std::vector<JobInk> inks;
 
     double estimatedSeconds() const;
+    MachineTime machineTime() const;
     std::size_t gcodeBytes() const;
     std::size_t inkedPixels() const;
 };

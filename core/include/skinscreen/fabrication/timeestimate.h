@@ -1,0 +1,34 @@
+#pragma once
+// An honest clock: how long GRBL 1.1 takes to run a program, from its planner as documented
+// (grbl/planner.c): per block a trapezoid limited by the axes' accelerations, entry speeds from
+// the junction deviation ($11) and the block's and its neighbour's nominal speeds, lookahead over
+// the planner's block buffer (the last buffered block must be able to stop), the buffer emptied
+// before a spindle change, a dwell and a pause; dwells take their time. Per-axis maximum rates:
+// X and Y the rapid rate, Z the profile's Z feed.
+
+#include <skinscreen/fabrication/fabrication.h>
+
+#include <string>
+#include <vector>
+
+namespace skinscreen {
+
+/// Machine time of a program by what the machine is doing (seconds).
+struct MachineTime {
+    double tattooing = 0; ///< gun on, the tip within the liftoff limits, moving along a row
+    double hovering = 0;  ///< gun on, crossing a gap at the hover height
+    double travel = 0;    ///< gun off, moving in X and Y (at the safe height)
+    double z = 0;         ///< moves that are (almost) only Z: onto and off the skin, up and down
+    double spinUp = 0;    ///< the dwell after the gun is switched on
+    double dwell = 0;     ///< other dwells
+    int pauses = 0;       ///< operator pauses (M0): the operator's time, not in total()
+    double tattooLengthMm = 0, hoverLengthMm = 0, travelLengthMm = 0;
+    double total() const { return tattooing + hovering + travel + z + spinUp + dwell; }
+    MachineTime& operator+=(const MachineTime& o);
+};
+
+/// `plannerBlocks`: GRBL 1.1's buffer holds 16 blocks, 15 usable.
+MachineTime estimateMachineTime(const std::vector<std::string>& lines, const MachineProfile& profile,
+                                const HeightMap* heightMap, double cartridgeOffsetMm, int plannerBlocks = 15);
+
+} // namespace skinscreen

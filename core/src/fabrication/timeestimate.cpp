@@ -1,0 +1,163 @@
+#include <skinscreen/fabrication/timeestimate.h>
+
+#include <skinscreen/fabrication/gcode.h>
+#include <skinscreen/fabrication/gcodeinterpreter.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace skinscreen {
+namespace {
+
+enum class Category { Tattooing, Hovering, Travel, Z };
+
+struct Block {
+    double length = 0, nominal = 0, accel = 0; // mm, mm/s, mm/s²
+    double maxEntrySqr = 0;                    // from the junction with the previous block
+    bool afterSync = true;                     // the planner was empty before it
+    bool beforeSync = false;                   // the planner empties after it
+    Category category = Category::Travel;
+};
+
+// GRBL's limit_value_by_axis_maximum: the largest value along `u` no axis exceeds.
+double limitByAxes(const std::array<double, 3>& maxima, const std::array<double, 3>& u) {
+    double v = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a)
+        if (std::abs(u[a]) > 1e-12) v = std::min(v, maxima[a] / std::abs(u[a]));
+    return v;
+}
+
+double trapezoidSeconds(double L, double v0, double v1, double vn, double a) {
+    if (L <= 0) return 0;
+    v0 = std::min(v0, vn), v1 = std::min(v1, vn);
+    const double da = (vn * vn - v0 * v0) / (2 * a), dd = (vn * vn - v1 * v1) / (2 * a);
+    if (da + dd <= L) return (vn - v0) / a + (vn - v1) / a + (L - da - dd) / vn;
+    const double vp = std::sqrt(std::max(0.0, (2 * a * L + v0 * v0 + v1 * v1) / 2));
+    return std::max(0.0, (vp - v0) / a) + std::max(0.0, (vp - v1) / a);
+}
+
+} // namespace
+
+MachineTime& MachineTime::operator+=(const MachineTime& o) {
+    tattooing += o.tattooing, hovering += o.hovering, travel += o.travel, z += o.z, spinUp += o.spinUp, dwell += o.dwell;
+    pauses += o.pauses;
+    tattooLengthMm += o.tattooLengthMm, hoverLengthMm += o.hoverLengthMm, travelLengthMm += o.travelLengthMm;
+    return *this;
+}
+
+MachineTime estimateMachineTime(const std::vector<std::string>& lines, const MachineProfile& profile, const HeightMap* hm,
+                                double cartridgeOffsetMm, int plannerBlocks) {
+    MachineTime t;
+    const std::array<double, 3> maxRate{profile.rapidMmPerMin / 60.0, profile.rapidMmPerMin / 60.0, profile.zFeedMmPerMin / 60.0};
+    const std::array<double, 3> accel{profile.xyAccelMmPerS2, profile.xyAccelMmPerS2, profile.zAccelMmPerS2};
+    const double jd = profile.junctionDeviationMm;
+    std::vector<Block> blocks;
+    std::array<double, 3> prevUnit{0, 0, 0};
+    double prevNominal = 0;
+    bool sync = true, lastWasGunOn = false;
+    GcodeInterpreter gi;
+    for (const std::string& line : lines) {
+        auto st = gi.execute(line);
+        if (!st) continue; // a program that passed checkProgram has none
+        const bool spindleChange = [&] {
+            auto g = parseGrblLine(line);
+            if (!g) return false;
+            for (auto [w, v] : g->words)
+                if (w == 'M' && (v == 3 || v == 5)) return true;
+            return false;
+        }();
+        if (spindleChange || st->kind == GcodeStep::Kind::Dwell || st->kind == GcodeStep::Kind::Pause || st->pause) {
+            if (!blocks.empty()) blocks.back().beforeSync = true;
+            sync = true;
+        }
+        if (st->kind == GcodeStep::Kind::Dwell) (lastWasGunOn ? t.spinUp : t.dwell) += st->seconds;
+        if (st->kind == GcodeStep::Kind::Pause || st->pause) ++t.pauses;
+        if (spindleChange) lastWasGunOn = st->gun;
+        else if (st->kind != GcodeStep::Kind::None) lastWasGunOn = false;
+        if (!st->motion()) continue;
+        const double* a = st->from;
+        const double* b = st->to;
+        if (std::isnan(a[0]) || std::isnan(a[1]) || std::isnan(a[2]) || std::isnan(b[0]) || std::isnan(b[1]) || std::isnan(b[2])) {
+            sync = true; // from an unknown position: nothing to plan it against
+            continue;
+        }
+        const std::array<double, 3> d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        const double L = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        if (L < 1e-9) continue;
+        const std::array<double, 3> u{d[0] / L, d[1] / L, d[2] / L};
+        Block blk;
+        blk.length = L;
+        const double rapid = limitByAxes(maxRate, u);
+        blk.nominal = st->kind == GcodeStep::Kind::Rapid ? rapid : std::min(st->feed / 60.0, rapid);
+        blk.accel = limitByAxes(accel, u);
+        const double xy = std::hypot(d[0], d[1]);
+        const double tip = std::max(a[2], b[2]) - cartridgeOffsetMm - (hm ? hm->at(b[0], b[1]) : 0.0);
+        if (xy <= 2.5 * profile.zStepMm && std::abs(d[2]) > 1e-9) blk.category = Category::Z;
+        else if (!st->gun || st->kind == GcodeStep::Kind::Rapid) blk.category = Category::Travel;
+        else if (tip <= profile.liftoff.maxMm + 1e-3) blk.category = Category::Tattooing;
+        else blk.category = Category::Hovering;
+        if (blk.category == Category::Tattooing) t.tattooLengthMm += xy;
+        else if (blk.category == Category::Hovering) t.hoverLengthMm += xy;
+        else if (blk.category == Category::Travel) t.travelLengthMm += L;
+        blk.afterSync = sync;
+        if (sync) {
+            blk.maxEntrySqr = 0;
+        } else {
+            // GRBL 1.1's junction speed from the junction deviation (planner.c, plan_buffer_line).
+            const double cosTheta = -(prevUnit[0] * u[0] + prevUnit[1] * u[1] + prevUnit[2] * u[2]);
+            double junctionSqr;
+            if (cosTheta > 0.999999) {
+                junctionSqr = 0; // a reversal
+            } else if (cosTheta < -0.999999) {
+                junctionSqr = std::numeric_limits<double>::infinity(); // straight on
+            } else {
+                std::array<double, 3> ju{u[0] - prevUnit[0], u[1] - prevUnit[1], u[2] - prevUnit[2]};
+                const double n = std::sqrt(ju[0] * ju[0] + ju[1] * ju[1] + ju[2] * ju[2]);
+                for (double& c : ju) c /= n;
+                const double ja = limitByAxes(accel, ju);
+                const double sinHalf = std::sqrt(0.5 * (1.0 - cosTheta));
+                junctionSqr = ja * jd * sinHalf / (1.0 - sinHalf);
+            }
+            blk.maxEntrySqr = std::min({junctionSqr, prevNominal * prevNominal, blk.nominal * blk.nominal});
+        }
+        sync = false;
+        prevUnit = u;
+        prevNominal = blk.nominal;
+        blocks.push_back(blk);
+    }
+    if (!blocks.empty()) blocks.back().beforeSync = true;
+    // Entry speeds: forward from the block before, backward from a stop at the end of what the
+    // planner holds when the block starts (its buffer, or the next synchronisation).
+    const std::size_t n = blocks.size(), B = std::size_t(std::max(1, plannerBlocks));
+    std::vector<double> entrySqr(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        double e = blocks[i].maxEntrySqr;
+        if (i > 0 && !blocks[i].afterSync)
+            e = std::min(e, entrySqr[i - 1] + 2 * blocks[i - 1].accel * blocks[i - 1].length);
+        else
+            e = 0;
+        std::size_t j = i;
+        while (j + 1 < n && j + 1 < i + B && !blocks[j].beforeSync) ++j;
+        double exitSqr = 0; // the last block held must stop
+        for (std::size_t k = j + 1; k-- > i + 1;) exitSqr = std::min(blocks[k].maxEntrySqr, exitSqr + 2 * blocks[k].accel * blocks[k].length);
+        e = std::min(e, exitSqr + 2 * blocks[i].accel * blocks[i].length);
+        entrySqr[i] = e;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const Block& b = blocks[i];
+        const double v0 = std::sqrt(entrySqr[i]);
+        const double v1 = (b.beforeSync || i + 1 == n) ? 0.0 : std::sqrt(entrySqr[i + 1]);
+        const double s = trapezoidSeconds(b.length, v0, v1, b.nominal, b.accel);
+        switch (b.category) {
+        case Category::Tattooing: t.tattooing += s; break;
+        case Category::Hovering: t.hovering += s; break;
+        case Category::Travel: t.travel += s; break;
+        case Category::Z: t.z += s; break;
+        }
+    }
+    return t;
+}
+
+} // namespace skinscreen
