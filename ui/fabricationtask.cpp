@@ -1,5 +1,7 @@
 #include "fabricationtask.h"
 
+#include <skinscreen/fabrication/gcodeinterpreter.h>
+
 
 #include <QCoreApplication>
 #include <QPainter>
@@ -66,35 +68,26 @@ QImage renderJobPreview(const TattooJob& job, int ink, QSize size) {
                    FabricationText::tr("%1: %2 px, %3").arg(QString::fromStdString(ji.name)).arg(ji.pixels).arg(formatDuration(ji.estimatedSeconds)));
         const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
         const double off = job.profile.cartridgeOffset(ji.id);
-        double x = NAN, y = NAN, z = NAN;
-        bool rapid = true, gun = false;
         const QPen travel(QColor(120, 160, 220, 90), 0);
+        const QPen hover(QColor(230, 140, 40, 110), 0); // the gun running above the skin
+        // Replayed through the one G-code interpreter, as the safety check and the clock read it.
+        GcodeInterpreter gi;
         for (const std::string& line : ji.gcode) {
-            auto g = parseGrblLine(line);
-            if (!g || g->empty) continue;
-            double nx = x, ny = y, nz = z;
-            bool moved = false;
-            for (auto [wd, v] : g->words) {
-                if (wd == 'G' && (v == 0 || v == 1)) rapid = v == 0;
-                else if (wd == 'M') gun = v == 3;
-                else if (wd == 'X') { nx = v; moved = true; }
-                else if (wd == 'Y') { ny = v; moved = true; }
-                else if (wd == 'Z') { nz = v; moved = true; }
+            auto st = gi.execute(line);
+            if (!st || !st->motion() || !st->movesXY()) continue;
+            const double* a = st->from;
+            const double* b = st->to;
+            if (std::isnan(a[0]) || std::isnan(a[1]) || std::isnan(b[0]) || std::isnan(b[1])) continue;
+            const double lift = std::min(a[2], b[2]) - off - (hm ? hm->at(b[0], b[1]) : 0.0);
+            if (st->gun && st->kind == GcodeStep::Kind::Linear && lift <= job.profile.liftoff.maxMm + 1e-3) {
+                // Depth: 0.5 mm liftoff (deepest, most ink) dark, 2.4 mm light.
+                const double t = std::clamp((lift - job.profile.liftoff.minMm) / (job.profile.liftoff.maxMm - job.profile.liftoff.minMm), 0.0, 1.0);
+                const int v = int(30 + 190 * t);
+                p.setPen(QPen(QColor(v, v, v), std::max(1.0, job.profile.lineSpacingMm * scale)));
+            } else {
+                p.setPen(st->gun ? hover : travel);
             }
-            if (moved && !std::isnan(x) && !std::isnan(y) && !std::isnan(nx) && !std::isnan(ny) && (nx != x || ny != y)) {
-                if (gun && !rapid) {
-                    // Depth: 0.5 mm liftoff (deepest, most ink) dark, 2.4 mm light.
-                    const double lift = nz - off - (hm ? hm->at(nx, ny) : 0.0);
-                    const double t = std::clamp((lift - job.profile.liftoff.minMm) /
-                                                    (job.profile.liftoff.maxMm - job.profile.liftoff.minMm), 0.0, 1.0);
-                    const int v = int(30 + 190 * t);
-                    p.setPen(QPen(QColor(v, v, v), std::max(1.0, job.profile.lineSpacingMm * scale)));
-                } else {
-                    p.setPen(travel);
-                }
-                p.drawLine(map(x, y), map(nx, ny));
-            }
-            x = nx; y = ny; z = nz;
+            p.drawLine(map(a[0], a[1]), map(b[0], b[1]));
         }
     }
     return img;

@@ -23,7 +23,8 @@ Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& reques
 QString jobStageName(JobStage stage);
 
 /// What the needle will do for one ink (or every ink, side by side, for ink < 0), replayed from
-/// the job's G-code: tattooing moves shaded by depth (dark = deep), travel as thin lines.
+/// the job's G-code: tattooing moves shaded by depth (dark = deep), hovering (the gun running above
+/// the skin) as thin orange lines, travel as thin blue ones.
 QImage renderJobPreview(const TattooJob& job, int ink, QSize size);
 
 /// "2 h 14 min" style.

@@ -1,6 +1,7 @@
 #include <skinscreen/machine/jobrunner.h>
 
 #include <skinscreen/common/numbers.h>
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 
 #include <nlohmann/json.hpp>
 
@@ -42,23 +43,17 @@ bool isMotion(const std::string& line) {
     return false;
 }
 
+// The modal state after some lines, read through the one G-code interpreter.
 struct Modal {
     double x = NAN, y = NAN, z = NAN, feed = NAN, spindle = 0;
     int motion = 0;
     bool gun = false;
+    GcodeInterpreter gi;
     void apply(const std::string& line) {
-        auto g = parseGrblLine(line);
-        if (!g) return;
-        for (auto [w, v] : g->words) {
-            if (w == 'G' && (v == 0 || v == 1)) motion = int(v);
-            else if (w == 'M' && v == 3) gun = true;
-            else if (w == 'M' && v == 5) gun = false;
-            else if (w == 'S') spindle = v;
-            else if (w == 'F') feed = v;
-            else if (w == 'X') x = v;
-            else if (w == 'Y') y = v;
-            else if (w == 'Z') z = v;
-        }
+        if (!gi.execute(line)) return;
+        const GcodeState& s = gi.state();
+        x = s.x, y = s.y, z = s.z, feed = s.feed, spindle = s.spindle, gun = s.gun;
+        motion = s.motion == GcodeState::Motion::Linear ? 1 : 0;
     }
 };
 
