@@ -4,6 +4,7 @@
 
 #include <skinscreen/fabrication/gcode.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -112,6 +113,7 @@ void GrblEmulator::resetController(bool spontaneous) {
     m_frozenRun = false;
     const bool moving = !m_planner.empty() && m_state != MachineState::Hold;
     recordPartial();
+    m_speed = 0;
     m_planner.clear();
     m_rx.clear();
     m_gun = m_parserGun = false;
@@ -203,7 +205,7 @@ bool GrblEmulator::processLine(const std::string& line) {
                 if (w == 'F') f = v;
             }
             if (f <= 0) { say("error:22"); return true; }
-            m_planner.push_back({m_target, t, f, false, false});
+            addBlock({m_target, t, f, false, false});
             m_target = t;
             m_state = MachineState::Jog;
         } else if (u.size() > 1 && std::isdigit(static_cast<unsigned char>(u[1]))) {
@@ -289,7 +291,7 @@ bool GrblEmulator::processLine(const std::string& line) {
     m_gun = m_parserGun; // synced: the planner is empty here when it changes
     if (motionWords) {
         if (motion == 1 && !(m_feed > 0)) { say("error:22"); return true; }
-        m_planner.push_back({m_target, t, motion == 0 ? m_o.rapidMmPerMin : m_feed, motion == 0, m_parserGun});
+        addBlock({m_target, t, motion == 0 ? m_o.rapidMmPerMin : m_feed, motion == 0, m_parserGun});
         m_target = t;
         if (m_state == MachineState::Idle) m_state = MachineState::Run;
     }
@@ -300,6 +302,62 @@ bool GrblEmulator::processLine(const std::string& line) {
     }
     say("ok");
     return true;
+}
+
+void GrblEmulator::addBlock(Block b) {
+    if (m_o.kinematics.on) {
+        const auto& k = m_o.kinematics;
+        double d[3], L2 = 0;
+        for (int i = 0; i < 3; ++i) d[i] = b.b[std::size_t(i)] - b.a[std::size_t(i)], L2 += d[i] * d[i];
+        b.length = std::sqrt(L2);
+        if (b.length < 1e-9) return; // GRBL drops a zero-length block
+        const std::array<double, 3> u{d[0] / b.length, d[1] / b.length, d[2] / b.length};
+        // Each axis's rate and acceleration bound the block along its direction.
+        double rate = 1e300, acc = 1e300;
+        for (int i = 0; i < 3; ++i)
+            if (std::abs(u[std::size_t(i)]) > 1e-12) {
+                rate = std::min(rate, k.maxRate[i] / 60.0 / std::abs(u[std::size_t(i)]));
+                acc = std::min(acc, k.accel[i] / std::abs(u[std::size_t(i)]));
+            }
+        b.nominal = b.rapid ? rate : std::min(b.feed / 60.0, rate);
+        b.accel = acc;
+        if (m_planner.empty() && m_speed <= 0) {
+            b.maxEntrySqr = 0; // from rest
+        } else {
+            // The junction: the speed whose centripetal acceleration on a circle that deviates
+            // $11 from the corner stays within the acceleration along the corner's bisector.
+            const double c = -(m_lastUnit[0] * u[0] + m_lastUnit[1] * u[1] + m_lastUnit[2] * u[2]);
+            double vj2;
+            if (c > 0.999999) {
+                vj2 = 0;
+            } else if (c < -0.999999) {
+                vj2 = 1e300;
+            } else {
+                double j[3], n = 0;
+                for (int i = 0; i < 3; ++i) j[i] = u[std::size_t(i)] - m_lastUnit[std::size_t(i)], n += j[i] * j[i];
+                n = std::sqrt(n);
+                double ja = 1e300;
+                for (int i = 0; i < 3; ++i)
+                    if (std::abs(j[i] / n) > 1e-12) ja = std::min(ja, k.accel[i] / std::abs(j[i] / n));
+                const double sh = std::sqrt(0.5 * (1 - c));
+                vj2 = ja * k.junctionDeviation * sh / (1 - sh);
+            }
+            b.maxEntrySqr = std::min({vj2, m_lastNominal * m_lastNominal, b.nominal * b.nominal});
+        }
+        m_lastUnit = u;
+        m_lastNominal = b.nominal;
+    }
+    m_planner.push_back(b);
+}
+
+// The front block's exit speed², planned backward from a stop at the last block held.
+double GrblEmulator::frontExitSqr() const {
+    double exit = 0;
+    for (std::size_t k = m_planner.size(); k-- > 1;) {
+        const Block& b = m_planner[k];
+        exit = std::min(b.maxEntrySqr, exit + 2 * b.accel * b.length);
+    }
+    return m_planner.size() > 1 ? exit : 0.0;
 }
 
 void GrblEmulator::tick(double dt) {
@@ -337,29 +395,75 @@ void GrblEmulator::tick(double dt) {
             }
         }
     }
+    if (m_dwell > 0 || ((m_state == MachineState::Run || m_state == MachineState::Jog) && !m_planner.empty())) m_busySeconds += dt;
     if (m_state == MachineState::Run || m_state == MachineState::Jog) {
         double left = dt;
-        while (left > 0 && !m_planner.empty()) {
+        auto finishFront = [&] {
             Block& b = m_planner.front();
+            m_pos = b.b;
+            m_pieces.push_back({{b.a[0] - m_o.wco[0], b.a[1] - m_o.wco[1], b.a[2] - m_o.wco[2]},
+                                {b.b[0] - m_o.wco[0], b.b[1] - m_o.wco[1], b.b[2] - m_o.wco[2]}, b.gun, b.rapid});
+            m_planner.pop_front();
+            m_progress = 0;
+        };
+        auto placeAlong = [&](const Block& b) {
             const double L = std::sqrt((b.b[0] - b.a[0]) * (b.b[0] - b.a[0]) + (b.b[1] - b.a[1]) * (b.b[1] - b.a[1]) +
                                        (b.b[2] - b.a[2]) * (b.b[2] - b.a[2]));
-            const double v = b.feed / 60.0;
-            const double need = (L - m_progress) / v;
-            if (need <= left) {
-                left -= need;
-                m_pos = b.b;
-                m_pieces.push_back({{b.a[0] - m_o.wco[0], b.a[1] - m_o.wco[1], b.a[2] - m_o.wco[2]},
-                                    {b.b[0] - m_o.wco[0], b.b[1] - m_o.wco[1], b.b[2] - m_o.wco[2]}, b.gun, b.rapid});
-                m_planner.pop_front();
-                m_progress = 0;
-            } else {
-                m_progress += v * left;
-                const double t = L > 0 ? m_progress / L : 1;
-                for (int i = 0; i < 3; ++i) m_pos[std::size_t(i)] = b.a[std::size_t(i)] + t * (b.b[std::size_t(i)] - b.a[std::size_t(i)]);
-                left = 0;
+            const double t = L > 0 ? m_progress / L : 1;
+            for (int i = 0; i < 3; ++i) m_pos[std::size_t(i)] = b.a[std::size_t(i)] + t * (b.b[std::size_t(i)] - b.a[std::size_t(i)]);
+        };
+        while (left > 0 && !m_planner.empty()) {
+            Block& b = m_planner.front();
+            if (!m_o.kinematics.on) {
+                const double L = std::sqrt((b.b[0] - b.a[0]) * (b.b[0] - b.a[0]) + (b.b[1] - b.a[1]) * (b.b[1] - b.a[1]) +
+                                           (b.b[2] - b.a[2]) * (b.b[2] - b.a[2]));
+                const double v = b.feed / 60.0;
+                const double need = (L - m_progress) / v;
+                if (need <= left) {
+                    left -= need;
+                    finishFront();
+                } else {
+                    m_progress += v * left;
+                    placeAlong(b);
+                    left = 0;
+                }
+                continue;
             }
+            // The rest of the front block from the current speed: up to the peak its length
+            // allows (at most nominal), cruise, down to the exit speed the blocks behind it allow
+            // now (replanned every tick, as GRBL replans when blocks arrive); exact per phase.
+            const double R = std::max(0.0, b.length - m_progress), a = b.accel, vn = b.nominal;
+            const double ve = std::sqrt(std::min(frontExitSqr(), vn * vn));
+            const double v = std::min(m_speed, vn);
+            double vp = std::min(vn, std::sqrt(std::max(0.0, (2 * a * R + v * v + ve * ve) / 2)));
+            if (vp < v) vp = v; // too fast to make the exit: brake from here
+            const double d1 = (vp * vp - v * v) / (2 * a), d3 = std::max(0.0, (vp * vp - ve * ve) / (2 * a));
+            const double d2 = std::max(0.0, R - d1 - d3);
+            const double t1 = (vp - v) / a, t2 = vp > 0 ? d2 / vp : 0, t3 = std::max(0.0, (vp - ve) / a);
+            if (t1 + t2 + t3 <= left) {
+                left -= t1 + t2 + t3;
+                m_speed = ve;
+                finishFront();
+                continue;
+            }
+            double s = 0;
+            const double tau = left;
+            if (tau <= t1) {
+                s = v * tau + 0.5 * a * tau * tau, m_speed = v + a * tau;
+            } else if (tau <= t1 + t2) {
+                s = d1 + vp * (tau - t1), m_speed = vp;
+            } else {
+                const double u = tau - t1 - t2;
+                s = d1 + d2 + vp * u - 0.5 * a * u * u, m_speed = std::max(ve, vp - a * u);
+            }
+            m_progress += std::min(s, R);
+            placeAlong(b);
+            left = 0;
         }
-        if (m_planner.empty()) m_state = MachineState::Idle;
+        if (m_planner.empty()) {
+            m_state = MachineState::Idle;
+            m_speed = 0;
+        }
     }
     processLines();
 }

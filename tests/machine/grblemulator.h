@@ -42,6 +42,16 @@ public:
         std::string pins; ///< active input pins, reported as Pn: (GRBL leaves Pn: out when none)
         /// $$ values that differ from the emulator's own (a board set up differently).
         std::vector<std::pair<int, double>> settings;
+        /// GRBL's motion planning instead of constant speed: per block a trapezoid with the axes'
+        /// accelerations (below), entry speeds limited by the junction deviation and by a stop
+        /// at the last block it holds, replanned as blocks arrive. Written from GRBL 1.1's
+        /// documented behaviour (planner.c, stepper.c), apart from the studio's estimator.
+        struct Kinematics {
+            bool on = false;
+            double maxRate[3] = {3000, 3000, 1800}; ///< $110-$112, mm/min
+            double accel[3] = {200, 200, 1500};     ///< $120-$122, mm/s²
+            double junctionDeviation = 0.01;        ///< $11, mm
+        } kinematics;
 
         /// Everything a real GRBL 1.1h board does that the polite emulator does not, at once: a
         /// banner waiting when the port opens and a reset on open (DTR) that discards input,
@@ -95,13 +105,24 @@ public:
     bool gunOn() const { return m_gun; }
     /// A complete line waits in the receive buffer (the sender is ahead of the planner).
     bool rxHasLine() const { return m_rx.find('\n') != std::string::npos; }
+    /// Simulated seconds spent moving or dwelling (the machine's own time for what it ran).
+    double busySeconds() const { return m_busySeconds; }
 
 private:
     struct Block {
         std::array<double, 3> a, b; // machine coordinates
         double feed;
         bool rapid, gun;
+        // With kinematics: length (mm), nominal speed (mm/s), acceleration (mm/s²) and the
+        // largest entry speed² its junction with the block before allows.
+        double length = 0, nominal = 0, accel = 0, maxEntrySqr = 0;
     };
+    void addBlock(Block b);
+    double frontExitSqr() const;
+    std::array<double, 3> m_lastUnit{0, 0, 0};
+    double m_lastNominal = 0;
+    double m_speed = 0; // mm/s along the front block (kinematics)
+    double m_busySeconds = 0;
     void realtime(char c);
     void processLines();
     bool processLine(const std::string& line); // false: cannot process yet (planner full, sync)

@@ -393,3 +393,36 @@ TEST(GrblStreaming, AnIdlePositionIsInexactOnceLinesWentOutAfterIt) {
         EXPECT_NEAR(cp.positionAgeS, 0.2, 1e-9);
     }
 }
+
+// The honest clock (issue 17): the estimate (core, GRBL's planner from its documentation) and
+// the emulator running the whole job with its own planner kinematics (a second implementation)
+// agree within 3 % per ink, streamed by the runner as at the machine.
+TEST(GrblStreaming, TheEstimateAgreesWithTheEmulatorsPlannerWithinThreePercent) {
+    const TattooJob job = makeJob(90, 60, 2, 5, 0.5);
+    GrblEmulator::Options o;
+    o.kinematics.on = true;
+    const MachineProfile& p = job.profile;
+    o.kinematics.maxRate[0] = o.kinematics.maxRate[1] = p.rapidMmPerMin;
+    o.kinematics.maxRate[2] = p.zFeedMmPerMin;
+    o.kinematics.accel[0] = o.kinematics.accel[1] = p.xyAccelMmPerS2;
+    o.kinematics.accel[2] = p.zAccelMmPerS2;
+    o.kinematics.junctionDeviation = p.junctionDeviationMm;
+    Bench b(o);
+    b.dt = 0.002;
+    b.emu.boot();
+    JobRunner r(job);
+    b.step(r);
+    for (std::size_t k = 0; k < job.inks.size(); ++k) {
+        ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk; }, 5)) << k;
+        r.continueWithInk();
+        const double before = b.emu.busySeconds();
+        ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk || r.phase() == JobRunner::Phase::Finished ||
+                                               r.phase() == JobRunner::Phase::Faulted; }, 1e5));
+        ASSERT_NE(r.phase(), JobRunner::Phase::Faulted) << r.faultReason();
+        const double ran = b.emu.busySeconds() - before, estimated = job.inks[k].estimatedSeconds;
+        std::printf("ink %s: estimate %.2f s, emulator %.2f s (%+.2f %%)\n", job.inks[k].id.c_str(), estimated, ran,
+                    100 * (estimated - ran) / ran);
+        EXPECT_NEAR(estimated, ran, 0.03 * ran) << "ink " << job.inks[k].id;
+    }
+    EXPECT_EQ(r.phase(), JobRunner::Phase::Finished);
+}
