@@ -294,7 +294,13 @@ QString MachinePanel::preflightText() const {
         controller += tr("Controller: its travel, rates and accelerations ($$) fit the job.<br>");
     else
         controller += tr("Controller notes (timing): %1<br>").arg(review.warnings.join(QStringLiteral("; ")).toHtmlEscaped());
-    return controller + tr("<b>Pre-flight</b><br>Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)<br>"
+    const MachineTime t = j.machineTime();
+    const QString split = tr("Machine time by what it does: tattooing %1, onto and off the skin %2, hovering %3, travel and spin-up %4; "
+                             "%5 operator pauses (not in the time)<br>")
+                              .arg(formatDuration(t.tattooing), formatDuration(t.z), formatDuration(t.hovering),
+                                   formatDuration(t.travel + t.spinUp + t.dwell))
+                              .arg(t.pauses);
+    return controller + tr("<b>Pre-flight</b><br>") + split + tr("Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)<br>"
               "Ink order: %7<br>Estimated machine time: %8 (plus applying and cleaning each ink)<br>"
               "Surface: %9<br>Liftoff %10–%11 mm, safe height %12 mm, speed %13 mm/s<br><br>"
               "Is work zero set on the skin surface, the skin fixed, and the first ink applied?")

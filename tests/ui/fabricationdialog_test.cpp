@@ -40,6 +40,8 @@ TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     EXPECT_TRUE(d->summaryText().contains(QStringLiteral("flat surface")));
     // The prepared job is handed to the machine panel for Tattoo.
     EXPECT_TRUE(main.machinePanel()->preflightText().contains(QStringLiteral("Ink order: Yellow")));
+    EXPECT_TRUE(main.machinePanel()->preflightText().contains(QStringLiteral("hovering"))) << "the machine time split by what it does";
+    EXPECT_TRUE(d->summaryText().contains(QStringLiteral("the needle's own time"))) << d->summaryText().toStdString();
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("fish.job.json"));
     ASSERT_TRUE(d->saveJob(path));
