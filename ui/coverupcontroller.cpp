@@ -22,6 +22,12 @@ constexpr qint64 kMaxOldBytes = qint64(256) << 20;
 
 CoverupRegistration registrationOf(const ProjectCoverup& c) { return {c.dx, c.dy, c.scale}; }
 
+// Whether two set-ups plan the same: the opacity is a view setting, drawn, not planned.
+bool samePlan(ProjectCoverup a, ProjectCoverup b) {
+    a.opacity = b.opacity = 0;
+    return a == b;
+}
+
 } // namespace
 
 Result<ProjectCoverup> coverupFromFile(const QString& path, std::optional<ProjectCoverup::OldKind> kind, const Image& design) {
@@ -176,9 +182,7 @@ void CoverupController::cancel() {
 
 bool CoverupController::isCurrent() const {
     if (!m_outcome || !m_doc->coverup()) return false;
-    ProjectCoverup a = m_outcome->setup, b = *m_doc->coverup();
-    a.opacity = b.opacity = 0; // a view setting: does not change the plan
-    return a == b && m_outcome->design == m_doc->effectiveDesign() && !isPlanning();
+    return samePlan(m_outcome->setup, *m_doc->coverup()) && m_outcome->design == m_doc->effectiveDesign() && !isPlanning();
 }
 
 CoverupRequest CoverupController::request() const {
@@ -210,9 +214,7 @@ void CoverupController::schedule() {
         return;
     }
     if (m_outcome) {
-        ProjectCoverup a = m_outcome->setup, b = *m_doc->coverup();
-        a.opacity = b.opacity = 0;
-        if (a == b && m_outcome->design == m_doc->effectiveDesign() && !m_running) {
+        if (samePlan(m_outcome->setup, *m_doc->coverup()) && m_outcome->design == m_doc->effectiveDesign() && !m_running) {
             emit outcomeChanged(); // the opacity: drawn, not planned
             return;
         }

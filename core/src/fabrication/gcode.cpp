@@ -223,7 +223,7 @@ Status checkProgram(const std::vector<std::string>& lines, const MachineProfile&
                 // With the gun on, an XY move either tattoos (the tip within the liftoff limits)
                 // or hovers (at or above the hover height); only the short moves onto and off
                 // the skin within a pixel's first or last machine steps pass in between.
-                if (step->gun && step->movesXY() && startKnown && len > 2.5 * profile.zStepMm + 1e-6 &&
+                if (step->gun && step->movesXY() && startKnown && len > profile.skinTransitionMm() + 1e-6 &&
                     tip > profile.liftoff.maxMm + 5e-3 && tip < profile.hoverHeightMm - 1e-3) // higher is safer: slack for rounding
                     return fail("with the gun on, the needle moves between the largest liftoff and the hover height");
             }

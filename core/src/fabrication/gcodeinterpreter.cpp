@@ -37,8 +37,8 @@ Result<GcodeStep> GcodeInterpreter::execute(std::string_view line) {
             else if (v == 91) s.absolute = false, s.incremental = true;
             break; // G17, G54, G94: the only plane, work system and feed mode the studio uses
         case 'M':
-            if (v == 3) s.gun = true;
-            else if (v == 5) s.gun = false;
+            if (v == 3) s.gun = true, step.spindleChange = true;
+            else if (v == 5) s.gun = false, step.spindleChange = true;
             else if (v == 0) pause = true;
             break;
         case 'S': s.spindle = v; break;

@@ -1,6 +1,5 @@
 #include <skinscreen/fabrication/timeestimate.h>
 
-#include <skinscreen/fabrication/gcode.h>
 #include <skinscreen/fabrication/gcodeinterpreter.h>
 
 #include <algorithm>
@@ -61,13 +60,7 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
     for (const std::string& line : lines) {
         auto st = gi.execute(line);
         if (!st) continue; // a program that passed checkProgram has none
-        const bool spindleChange = [&] {
-            auto g = parseGrblLine(line);
-            if (!g) return false;
-            for (auto [w, v] : g->words)
-                if (w == 'M' && (v == 3 || v == 5)) return true;
-            return false;
-        }();
+        const bool spindleChange = st->spindleChange;
         if (spindleChange || st->kind == GcodeStep::Kind::Dwell || st->kind == GcodeStep::Kind::Pause || st->pause) {
             if (!blocks.empty()) blocks.back().beforeSync = true;
             sync = true;
@@ -94,7 +87,7 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
         blk.accel = limitByAxes(accel, u);
         const double xy = std::hypot(d[0], d[1]);
         const double tip = std::max(a[2], b[2]) - cartridgeOffsetMm - (hm ? hm->at(b[0], b[1]) : 0.0);
-        if (xy <= 2.5 * profile.zStepMm && std::abs(d[2]) > 1e-9) blk.category = Category::Z;
+        if (xy <= profile.skinTransitionMm() && std::abs(d[2]) > 1e-9) blk.category = Category::Z;
         else if (!st->gun || st->kind == GcodeStep::Kind::Rapid) blk.category = Category::Travel;
         else if (tip <= profile.liftoff.maxMm + 1e-3) blk.category = Category::Tattooing;
         else blk.category = Category::Hovering;

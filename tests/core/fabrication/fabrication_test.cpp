@@ -420,7 +420,7 @@ TEST(GcodeInterpreter, TracksTheModalStateAndSaysWhatEachLineDoes) {
     s = run("M0 (MSG,apply C ink)");
     EXPECT_EQ(s.kind, GcodeStep::Kind::Pause);
     EXPECT_EQ(s.message, "apply C ink");
-    run("M3 S600");
+    EXPECT_TRUE(run("M3 S600").spindleChange);
     EXPECT_TRUE(gi.state().gun);
     EXPECT_DOUBLE_EQ(gi.state().spindle, 600);
     s = run("G4 P0.50");

@@ -59,6 +59,10 @@ struct MachineProfile {
     /// spinning the gun up again is quicker than hovering across (from the Z feed and
     /// acceleration, the rapid and hover rates and the spin-up time), capped by hoverMaxGapMm.
     double hoverBreakEvenMm() const;
+    /// The longest XY move (mm) that may pass between the liftoff limits and the hover height
+    /// with the gun on: onto or off the skin within one machine step, or a height change across
+    /// a pixel edge (two steps), with rounding to the µm.
+    double skinTransitionMm() const { return 2.5 * zStepMm; }
     /// Checks every field; the message names it.
     Status validate() const;
 };

@@ -37,6 +37,7 @@ struct GcodeStep {
     double seconds = 0;      ///< of a Dwell
     bool gun = false;        ///< the gun during this step
     bool pause = false;      ///< M0 on this line (after its motion, if any)
+    bool spindleChange = false; ///< M3 or M5 on this line (GRBL empties its planner first)
     std::string message;     ///< a (MSG, …) comment
     bool motion() const { return kind == Kind::Rapid || kind == Kind::Linear || kind == Kind::Probe; }
     /// Whether the move changes X or Y (an unknown start counts as a change).
