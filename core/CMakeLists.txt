@@ -28,6 +28,7 @@ add_library(skinscreen_core
     src/fabrication/gcode.cpp
     src/fabrication/gcodeinterpreter.cpp
     src/fabrication/timeestimate.cpp
+    src/fabrication/machineruns.cpp
     src/fabrication/job.cpp
     src/fabrication/jobbuilder.cpp
     src/project/project.cpp
@@ -38,6 +39,7 @@ add_library(skinscreen_core
     src/coverup/coverup.cpp
     src/machine/grbl.cpp
     src/machine/jobrunner.cpp
+    src/machine/checkrunner.cpp
 )
 add_library(skinscreen::core ALIAS skinscreen_core)
 target_include_directories(skinscreen_core PUBLIC

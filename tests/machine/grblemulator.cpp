@@ -3,6 +3,7 @@
 #include <skinscreen/common/numbers.h>
 
 #include <skinscreen/fabrication/gcode.h>
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,14 +49,20 @@ std::string GrblEmulator::statusReport() const {
         std::snprintf(buf, sizeof buf, "|Bf:%d,%d", m_o.plannerBlocks - int(m_planner.size()), m_o.rxBufferBytes - int(m_rx.size()));
         out += buf;
     }
-    std::snprintf(buf, sizeof buf, "|FS:%.0f,%d", m_planner.empty() ? 0.0 : m_planner.front().feed, m_gun ? 600 : 0);
+    const double feedNow = m_planner.empty() ? 0.0 : m_planner.front().feed * (m_planner.front().rapid ? m_rapidOv : m_feedOv) / 100.0;
+    std::snprintf(buf, sizeof buf, "|FS:%.0f,%d", feedNow, m_gun ? 600 * m_spindleOv / 100 : 0);
     out += buf;
     if (!m_o.pins.empty()) out += "|Pn:" + m_o.pins;
     // Like GRBL, WCO: and Ov: only every so many reports (and in the first one).
-    if (m_reportCount++ % std::max(1, m_o.wcoEvery) == 0) {
+    const bool full = m_reportCount++ % std::max(1, m_o.wcoEvery) == 0;
+    if (full) {
         std::snprintf(buf, sizeof buf, "|WCO:%.3f,%.3f,%.3f", m_o.wco[0], m_o.wco[1], m_o.wco[2]);
         out += buf;
-        if (m_o.wcoEvery > 1) out += "|Ov:100,100,100";
+    }
+    if (full || m_overridesChanged) {
+        std::snprintf(buf, sizeof buf, "|Ov:%d,%d,%d", m_feedOv, m_rapidOv, m_spindleOv);
+        out += buf;
+        m_overridesChanged = false;
     }
     return out + ">";
 }
@@ -87,6 +94,19 @@ void GrblEmulator::realtime(char c) {
         }
         break;
     case grbl::rt::kSoftReset: resetController(false); break;
+    case grbl::rt::kFeedOverrideReset: setOverrides(100, m_rapidOv, m_spindleOv); break;
+    case grbl::rt::kFeedOverridePlus10: setOverrides(m_feedOv + 10, m_rapidOv, m_spindleOv); break;
+    case grbl::rt::kFeedOverrideMinus10: setOverrides(m_feedOv - 10, m_rapidOv, m_spindleOv); break;
+    case grbl::rt::kFeedOverridePlus1: setOverrides(m_feedOv + 1, m_rapidOv, m_spindleOv); break;
+    case grbl::rt::kFeedOverrideMinus1: setOverrides(m_feedOv - 1, m_rapidOv, m_spindleOv); break;
+    case grbl::rt::kRapidOverrideReset: setOverrides(m_feedOv, 100, m_spindleOv); break;
+    case grbl::rt::kRapidOverrideMedium: setOverrides(m_feedOv, 50, m_spindleOv); break;
+    case grbl::rt::kRapidOverrideLow: setOverrides(m_feedOv, 25, m_spindleOv); break;
+    case grbl::rt::kSpindleOverrideReset: setOverrides(m_feedOv, m_rapidOv, 100); break;
+    case grbl::rt::kSpindleOverridePlus10: setOverrides(m_feedOv, m_rapidOv, m_spindleOv + 10); break;
+    case grbl::rt::kSpindleOverrideMinus10: setOverrides(m_feedOv, m_rapidOv, m_spindleOv - 10); break;
+    case grbl::rt::kSpindleOverridePlus1: setOverrides(m_feedOv, m_rapidOv, m_spindleOv + 1); break;
+    case grbl::rt::kSpindleOverrideMinus1: setOverrides(m_feedOv, m_rapidOv, m_spindleOv - 1); break;
     case grbl::rt::kJogCancel:
         if (m_state == MachineState::Jog) {
             recordPartial();
@@ -96,6 +116,28 @@ void GrblEmulator::realtime(char c) {
         break;
     default: break;
     }
+}
+
+void GrblEmulator::setOverrides(int feed, int rapid, int spindle) {
+    // GRBL's limits: feed and spindle 10-200 %, rapid 25, 50 or 100 %.
+    feed = std::clamp(feed, 10, 200), spindle = std::clamp(spindle, 10, 200);
+    if (feed == m_feedOv && rapid == m_rapidOv && spindle == m_spindleOv) return;
+    m_feedOv = feed, m_rapidOv = rapid, m_spindleOv = spindle;
+    m_overridesChanged = true; // the next report carries Ov: (GRBL reports a change at once)
+    // GRBL recomputes the planned blocks' nominal speeds (plan_update_velocity_profile_parameters).
+    double prevNominal = -1;
+    for (Block& b : m_planner) {
+        b.nominal = nominalOf(b);
+        if (b.length > 0) b.maxEntrySqr = std::min({b.junctionSqr, b.nominal * b.nominal,
+                                                    prevNominal >= 0 ? prevNominal * prevNominal : b.junctionSqr});
+        prevNominal = b.nominal;
+    }
+    if (!m_planner.empty()) m_lastNominal = m_planner.back().nominal;
+}
+
+double GrblEmulator::nominalOf(const Block& b) const {
+    if (b.rapid) return b.rate * m_rapidOv / 100.0;
+    return std::min(b.feed / 60.0 * m_feedOv / 100.0, b.rate);
 }
 
 void GrblEmulator::recordPartial() {
@@ -116,12 +158,12 @@ void GrblEmulator::resetController(bool spontaneous) {
     m_speed = 0;
     m_planner.clear();
     m_rx.clear();
-    m_gun = m_parserGun = false;
+    m_gun = false;
+    m_gi = GcodeInterpreter(GcodeInterpreter::grblPowerOn());
+    m_feedOv = m_rapidOv = m_spindleOv = 100; // a reset restores the overrides
     m_dwell = 0;
     m_dwellOkPending = false;
     m_target = m_pos;
-    m_feed = 0;
-    m_motion = 0;
     m_holdSub = -1;
     m_reportPending = false;
     if (moving) say("ALARM:3");
@@ -172,7 +214,18 @@ bool GrblEmulator::processLine(const std::string& line) {
         if (c != ' ') u += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     if (u.empty()) { say("ok"); return true; }
     if (u[0] == '$') {
-        if (u == "$X") {
+        if (u == "$C") {
+            // Check mode (GRBL's $C): from Idle only; leaving it resets the controller.
+            if (m_state == MachineState::Check) {
+                say("[MSG:Disabled]");
+                say("ok");
+                resetController(false);
+                return true;
+            }
+            if (m_state != MachineState::Idle) { say("error:8"); return true; }
+            m_state = MachineState::Check;
+            say("[MSG:Enabled]");
+        } else if (u == "$X") {
             if (m_state == MachineState::Alarm) say("[MSG:Caution: Unlocked]");
             m_state = MachineState::Idle;
         } else if (u == "$H") {
@@ -218,8 +271,25 @@ bool GrblEmulator::processLine(const std::string& line) {
         return true;
     }
     if (m_state == MachineState::Alarm) { say("error:9"); return true; }
+    if (u.rfind("G10L20P1", 0) == 0) {
+        // The studio's Zero: the work offset from where the machine is (synchronised, like GRBL).
+        if (!m_planner.empty()) return false;
+        auto g = parseGrblLine(u.substr(8));
+        if (!g) { say("error:20"); return true; }
+        if (m_state != MachineState::Check)
+            for (auto [w, v] : g->words) {
+                const int axis = w == 'X' ? 0 : w == 'Y' ? 1 : w == 'Z' ? 2 : -1;
+                if (axis >= 0) m_o.wco[std::size_t(axis)] = m_pos[std::size_t(axis)] - v;
+            }
+        say("ok");
+        return true;
+    }
     auto g = parseGrblLine(line);
-    if (!g) { say("error:20"); return true; }
+    if (!g) {
+        (void)m_gi.execute(line); // the number GRBL answers with
+        say("error:" + std::to_string(m_gi.refusalCode()));
+        return true;
+    }
     if (g->empty) { say("ok"); return true; }
     // Synchronising commands wait for the planner to empty.
     bool sync = false, motionWords = false;
@@ -255,48 +325,39 @@ bool GrblEmulator::processLine(const std::string& line) {
         default: break;
         }
     }
+    // The G-code itself through the studio's one interpreter (GRBL's modal rules as the job
+    // writer and the safety check read them); the emulator keeps machine coordinates (MPos =
+    // WPos + WCO) and the parser's position, which a jog or homing moves too.
+    const auto work = [&](const std::array<double, 3>& m) {
+        return std::array<double, 3>{m[0] - m_o.wco[0], m[1] - m_o.wco[1], m[2] - m_o.wco[2]};
+    };
+    const auto wp = work(m_target);
+    m_gi.setPosition(wp[0], wp[1], wp[2]);
+    auto st = m_gi.execute(line);
+    if (!st) { say("error:" + std::to_string(m_gi.refusalCode())); return true; }
     std::array<double, 3> t = m_target;
-    bool g10 = false;
-    double dwell = -1;
-    int motion = m_motion;
-    for (auto [w, v] : g->words) {
-        if (w == 'G' && (v == 0 || v == 1)) motion = int(v);
-        else if (w == 'G' && v == 90) m_absolute = true;
-        else if (w == 'G' && v == 91) m_absolute = false;
-        else if (w == 'G' && v == 21) m_mm = true;
-        else if (w == 'G' && v == 10) g10 = true;
-        else if (w == 'G' && v == 4) dwell = 0;
-        else if (w == 'P' && dwell >= 0) dwell = v;
-        else if (w == 'M' && v == 3) m_parserGun = true;
-        else if (w == 'M' && v == 5) m_parserGun = false;
-        else if (w == 'M' && v == 0) {
-            m_state = MachineState::Hold;
-            m_holdSub = 0;
-        } else if (w == 'F') m_feed = v;
-    }
-    if (g10) {
-        for (auto [w, v] : g->words) {
-            if (w == 'X') m_o.wco[0] = m_pos[0] - v;
-            if (w == 'Y') m_o.wco[1] = m_pos[1] - v;
-            if (w == 'Z') m_o.wco[2] = m_pos[2] - v;
-        }
+    if (st->motion())
+        for (int a = 0; a < 3; ++a) t[std::size_t(a)] = st->to[a] + m_o.wco[std::size_t(a)];
+    if (m_state == MachineState::Check) {
+        // Check mode: parsed and answered, nothing moves, dwells and pauses are skipped, the gun
+        // stays off (GRBL's gc_execute_line and mc_dwell in STATE_CHECK_MODE).
+        m_target = t;
         say("ok");
         return true;
     }
-    for (auto [w, v] : g->words) {
-        const int axis = w == 'X' ? 0 : w == 'Y' ? 1 : w == 'Z' ? 2 : -1;
-        if (axis >= 0) t[std::size_t(axis)] = m_absolute ? v + m_o.wco[std::size_t(axis)] : t[std::size_t(axis)] + v;
-    }
-    m_motion = motion;
-    m_gun = m_parserGun; // synced: the planner is empty here when it changes
-    if (motionWords) {
-        if (motion == 1 && !(m_feed > 0)) { say("error:22"); return true; }
-        addBlock({m_target, t, motion == 0 ? m_o.rapidMmPerMin : m_feed, motion == 0, m_parserGun});
+    if (st->spindleChange) m_gun = st->gun; // synced: the planner is empty here when it changes
+    if (st->motion()) {
+        const bool rapid = st->kind != GcodeStep::Kind::Linear;
+        addBlock({m_target, t, rapid ? m_o.rapidMmPerMin : st->feed, rapid, st->gun});
         m_target = t;
         if (m_state == MachineState::Idle) m_state = MachineState::Run;
     }
-    if (dwell > 0) {
-        m_dwell = dwell;
+    if (st->pause) {
+        m_state = MachineState::Hold;
+        m_holdSub = 0;
+    }
+    if (st->kind == GcodeStep::Kind::Dwell && st->seconds > 0) {
+        m_dwell = st->seconds;
         m_dwellOkPending = true; // ok after the dwell
         return true;
     }
@@ -319,7 +380,8 @@ void GrblEmulator::addBlock(Block b) {
                 rate = std::min(rate, k.maxRate[i] / 60.0 / std::abs(u[std::size_t(i)]));
                 acc = std::min(acc, k.accel[i] / std::abs(u[std::size_t(i)]));
             }
-        b.nominal = b.rapid ? rate : std::min(b.feed / 60.0, rate);
+        b.rate = rate;
+        b.nominal = nominalOf(b); // the programmed speed with the feed or rapid override
         b.accel = acc;
         if (m_planner.empty() && m_speed <= 0) {
             b.maxEntrySqr = 0; // from rest
@@ -342,6 +404,7 @@ void GrblEmulator::addBlock(Block b) {
                 const double sh = std::sqrt(0.5 * (1 - c));
                 vj2 = ja * k.junctionDeviation * sh / (1 - sh);
             }
+            b.junctionSqr = vj2;
             b.maxEntrySqr = std::min({vj2, m_lastNominal * m_lastNominal, b.nominal * b.nominal});
         }
         m_lastUnit = u;
@@ -417,7 +480,7 @@ void GrblEmulator::tick(double dt) {
             if (!m_o.kinematics.on) {
                 const double L = std::sqrt((b.b[0] - b.a[0]) * (b.b[0] - b.a[0]) + (b.b[1] - b.a[1]) * (b.b[1] - b.a[1]) +
                                            (b.b[2] - b.a[2]) * (b.b[2] - b.a[2]));
-                const double v = b.feed / 60.0;
+                const double v = b.feed / 60.0 * (b.rapid ? m_rapidOv : m_feedOv) / 100.0;
                 const double need = (L - m_progress) / v;
                 if (need <= left) {
                     left -= need;

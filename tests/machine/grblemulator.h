@@ -5,6 +5,7 @@
 // faults on demand. It logs every piece of motion it executes, so tests can check that a job
 // (and a resumed job) tattooed exactly what it should.
 
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/machine/grbl.h>
 
 #include <array>
@@ -97,6 +98,8 @@ public:
     const std::vector<Piece>& executed() const { return m_pieces; }
     grbl::MachineState state() const { return m_state; }
     int plannerDepth() const { return int(m_planner.size()); }
+    /// GRBL's overrides in percent (real-time 0x90-0x9D): feed, rapid, spindle.
+    std::array<int, 3> overrides() const { return {m_feedOv, m_rapidOv, m_spindleOv}; }
     bool busy() const { return !m_planner.empty() || m_dwell > 0; }
     long linesProcessed() const { return m_lines; }
     bool silent() const { return m_silent; }
@@ -116,7 +119,12 @@ private:
         // With kinematics: length (mm), nominal speed (mm/s), acceleration (mm/s²) and the
         // largest entry speed² its junction with the block before allows.
         double length = 0, nominal = 0, accel = 0, maxEntrySqr = 0;
+        double rate = 0, junctionSqr = 0; // the axes' limit along it (mm/s); the junction's own bound
     };
+    void setOverrides(int feed, int rapid, int spindle);
+    double nominalOf(const Block& b) const;
+    int m_feedOv = 100, m_rapidOv = 100, m_spindleOv = 100;
+    mutable bool m_overridesChanged = false;
     void addBlock(Block b);
     double frontExitSqr() const;
     std::array<double, 3> m_lastUnit{0, 0, 0};
@@ -142,10 +150,8 @@ private:
     grbl::MachineState m_state = grbl::MachineState::Idle;
     int m_holdSub = -1;
     double m_holdTimer = 0;
-    bool m_gun = false, m_parserGun = false;
-    double m_feed = 0;
-    int m_motion = 0;
-    bool m_absolute = true, m_mm = true;
+    bool m_gun = false;
+    GcodeInterpreter m_gi{GcodeInterpreter::grblPowerOn()}; // the parser's modal state
     double m_dwell = 0;
     bool m_opened = false;      // the first byte came (resetOnOpenS)
     double m_rebooting = 0;     // seconds left of a reset on open, input discarded

@@ -11,9 +11,27 @@ bool GcodeStep::movesXY() const {
     return changed(from[0], to[0]) || changed(from[1], to[1]);
 }
 
+GcodeState GcodeInterpreter::grblPowerOn() {
+    GcodeState s;
+    s.motion = GcodeState::Motion::Rapid;
+    s.millimetres = true;
+    s.absolute = true;
+    return s;
+}
+
 Result<GcodeStep> GcodeInterpreter::execute(std::string_view line) {
+    m_refusal = 20; // GRBL's "unsupported or invalid g-code command", unless run() says better
+    auto r = run(line);
+    if (r) m_refusal = 0;
+    return r;
+}
+
+Result<GcodeStep> GcodeInterpreter::run(std::string_view line) {
     auto parsed = parseGrblLine(line);
-    if (!parsed) return parsed.error();
+    if (!parsed) {
+        if (parsed.error().message.find("valid number") != std::string::npos) m_refusal = 2; // bad number format
+        return parsed.error();
+    }
     GcodeState s = m_state;
     GcodeStep step;
     step.message = parsed->message;
@@ -43,7 +61,10 @@ Result<GcodeStep> GcodeInterpreter::execute(std::string_view line) {
             break;
         case 'S': s.spindle = v; break;
         case 'F':
-            if (!(v > 0)) return makeError(ErrorCode::InvalidArgument, "a feed rate must be positive");
+            if (!(v > 0)) {
+                m_refusal = v < 0 ? 4 : 22; // a negative value; F0 leaves the feed undefined
+                return makeError(ErrorCode::InvalidArgument, "a feed rate must be positive");
+            }
             s.feed = v;
             break;
         case 'P': p = v; break;
@@ -60,8 +81,10 @@ Result<GcodeStep> GcodeInterpreter::execute(std::string_view line) {
         step.seconds = p;
     } else if (axis[0] || axis[1] || axis[2]) {
         if (s.motion == GcodeState::Motion::None) return makeError(ErrorCode::InvalidArgument, "motion without G0 or G1");
-        if (s.motion != GcodeState::Motion::Rapid && std::isnan(s.feed))
+        if (s.motion != GcodeState::Motion::Rapid && std::isnan(s.feed)) {
+            m_refusal = 22; // feed rate has not yet been set
             return makeError(ErrorCode::InvalidArgument, "G1 without a feed rate");
+        }
         double* pos[3] = {&s.x, &s.y, &s.z};
         for (int a = 0; a < 3; ++a) {
             step.from[a] = *pos[a];

@@ -18,6 +18,8 @@ struct Block {
     bool afterSync = true;                     // the planner was empty before it
     bool beforeSync = false;                   // the planner empties after it
     Category category = Category::Travel;
+    std::size_t line = 0;
+    bool rapid = false;
 };
 
 // GRBL's limit_value_by_axis_maximum: the largest value along `u` no axis exceeds.
@@ -47,8 +49,9 @@ MachineTime& MachineTime::operator+=(const MachineTime& o) {
 }
 
 MachineTime estimateMachineTime(const std::vector<std::string>& lines, const MachineProfile& profile, const HeightMap* hm,
-                                double cartridgeOffsetMm, int plannerBlocks) {
+                                double cartridgeOffsetMm, int plannerBlocks, std::vector<LineTime>* perLine) {
     MachineTime t;
+    if (perLine) perLine->assign(lines.size(), LineTime{});
     const std::array<double, 3> maxRate{profile.rapidMmPerMin / 60.0, profile.rapidMmPerMin / 60.0, profile.zFeedMmPerMin / 60.0};
     const std::array<double, 3> accel{profile.xyAccelMmPerS2, profile.xyAccelMmPerS2, profile.zAccelMmPerS2};
     const double jd = profile.junctionDeviationMm;
@@ -57,15 +60,19 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
     double prevNominal = 0;
     bool sync = true, lastWasGunOn = false;
     GcodeInterpreter gi;
-    for (const std::string& line : lines) {
-        auto st = gi.execute(line);
+    for (std::size_t ln = 0; ln < lines.size(); ++ln) {
+        auto st = gi.execute(lines[ln]);
         if (!st) continue; // a program that passed checkProgram has none
         const bool spindleChange = st->spindleChange;
         if (spindleChange || st->kind == GcodeStep::Kind::Dwell || st->kind == GcodeStep::Kind::Pause || st->pause) {
             if (!blocks.empty()) blocks.back().beforeSync = true;
             sync = true;
         }
-        if (st->kind == GcodeStep::Kind::Dwell) (lastWasGunOn ? t.spinUp : t.dwell) += st->seconds;
+        if (st->kind == GcodeStep::Kind::Dwell) {
+            (lastWasGunOn ? t.spinUp : t.dwell) += st->seconds;
+            if (perLine)
+                (*perLine)[ln] = {float(st->seconds), lastWasGunOn ? LineTime::What::SpinUp : LineTime::What::Dwell, false};
+        }
         if (st->kind == GcodeStep::Kind::Pause || st->pause) ++t.pauses;
         if (spindleChange) lastWasGunOn = st->gun;
         else if (st->kind != GcodeStep::Kind::None) lastWasGunOn = false;
@@ -82,6 +89,8 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
         const std::array<double, 3> u{d[0] / L, d[1] / L, d[2] / L};
         Block blk;
         blk.length = L;
+        blk.line = ln;
+        blk.rapid = st->kind == GcodeStep::Kind::Rapid;
         const double rapid = limitByAxes(maxRate, u);
         blk.nominal = st->kind == GcodeStep::Kind::Rapid ? rapid : std::min(st->feed / 60.0, rapid);
         blk.accel = limitByAxes(accel, u);
@@ -143,11 +152,33 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
         const double v0 = std::sqrt(entrySqr[i]);
         const double v1 = (b.beforeSync || i + 1 == n) ? 0.0 : std::sqrt(entrySqr[i + 1]);
         const double s = trapezoidSeconds(b.length, v0, v1, b.nominal, b.accel);
+        LineTime::What what = LineTime::What::Travel;
         switch (b.category) {
-        case Category::Tattooing: t.tattooing += s; break;
-        case Category::Hovering: t.hovering += s; break;
+        case Category::Tattooing: t.tattooing += s, what = LineTime::What::Tattooing; break;
+        case Category::Hovering: t.hovering += s, what = LineTime::What::Hovering; break;
         case Category::Travel: t.travel += s; break;
-        case Category::Z: t.z += s; break;
+        case Category::Z: t.z += s, what = LineTime::What::Z; break;
+        }
+        if (perLine) (*perLine)[b.line] = {float(s), what, b.rapid};
+    }
+    return t;
+}
+
+MachineTime remainingTime(const std::vector<LineTime>& perLine, std::size_t from, double feedPct, double rapidPct) {
+    MachineTime t;
+    const double feed = 100.0 / std::clamp(feedPct, 1.0, 1000.0), rapid = 100.0 / std::clamp(rapidPct, 1.0, 1000.0);
+    for (std::size_t i = from; i < perLine.size(); ++i) {
+        const LineTime& l = perLine[i];
+        const double s = l.what == LineTime::What::SpinUp || l.what == LineTime::What::Dwell ? l.seconds
+                                                                                            : l.seconds * (l.rapid ? rapid : feed);
+        switch (l.what) {
+        case LineTime::What::Nothing: break;
+        case LineTime::What::Tattooing: t.tattooing += s; break;
+        case LineTime::What::Hovering: t.hovering += s; break;
+        case LineTime::What::Travel: t.travel += s; break;
+        case LineTime::What::Z: t.z += s; break;
+        case LineTime::What::SpinUp: t.spinUp += s; break;
+        case LineTime::What::Dwell: t.dwell += s; break;
         }
     }
     return t;

@@ -46,13 +46,28 @@ struct GcodeStep {
 
 class GcodeInterpreter {
 public:
+    /// Starts knowing nothing (a program must set its units, mode and position itself).
+    GcodeInterpreter() = default;
+    explicit GcodeInterpreter(const GcodeState& state) : m_state(state) {}
+    /// The parser state of GRBL 1.1 after power-on or a reset: G0 G21 G90, gun off, no feed
+    /// (GRBL's gc_init; a G1 before an F is error:22). The position stays unknown.
+    static GcodeState grblPowerOn();
+
     /// Interprets one line (parseGrblLine's rules); an error leaves the state unchanged and says
     /// what GRBL would refuse (a G1 without a feed rate, a motion without a motion mode).
     Result<GcodeStep> execute(std::string_view line);
     const GcodeState& state() const { return m_state; }
+    /// The number GRBL 1.1 answers the last refused line with (error:N): 22 a G1 without a feed
+    /// rate, 2 a bad number, 20 an unsupported or invalid command (the rest); 0 after a success.
+    int refusalCode() const { return m_refusal; }
+    /// Where the machine is, when something other than the program moved it (a jog, homing, a
+    /// new work zero): the next incremental move starts here.
+    void setPosition(double x, double y, double z) { m_state.x = x, m_state.y = y, m_state.z = z; }
 
 private:
+    Result<GcodeStep> run(std::string_view line);
     GcodeState m_state;
+    int m_refusal = 0;
 };
 
 } // namespace skinscreen

@@ -8,6 +8,7 @@
 
 #include <skinscreen/fabrication/fabrication.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,26 @@ struct MachineTime {
     MachineTime& operator+=(const MachineTime& o);
 };
 
-/// `plannerBlocks`: GRBL 1.1's buffer holds 16 blocks, 15 usable.
+/// One line's share of a program's machine time: what it makes the machine do and for how long.
+struct LineTime {
+    enum class What : std::uint8_t { Nothing, Tattooing, Hovering, Travel, Z, SpinUp, Dwell };
+    float seconds = 0;
+    What what = What::Nothing;
+    bool rapid = false; ///< a G0: GRBL's rapid override scales it, the feed override does not
+};
+
+/// `plannerBlocks`: GRBL 1.1's buffer holds 16 blocks, 15 usable. With `perLine`, each line's
+/// share too (one entry per line; the shares add up to the total).
 MachineTime estimateMachineTime(const std::vector<std::string>& lines, const MachineProfile& profile,
-                                const HeightMap* heightMap, double cartridgeOffsetMm, int plannerBlocks = 15);
+                                const HeightMap* heightMap, double cartridgeOffsetMm, int plannerBlocks = 15,
+                                std::vector<LineTime>* perLine = nullptr);
+
+/// What is left of a program from line `from` on (the lines' shares from estimateMachineTime),
+/// with GRBL's overrides in percent: the feed override (10-200) scales every G1, the rapid
+/// override (25, 50, 100) every G0; dwells keep their time. A move's time scales with its speed
+/// only approximately (its acceleration phases do not), which is what GRBL's own overrides do
+/// to a cruise-dominated job.
+MachineTime remainingTime(const std::vector<LineTime>& perLine, std::size_t from, double feedOverridePct = 100,
+                          double rapidOverridePct = 100);
 
 } // namespace skinscreen

@@ -28,6 +28,16 @@ inline constexpr char kJogCancel = static_cast<char>(0x85);
 inline constexpr char kFeedOverrideReset = static_cast<char>(0x90);
 inline constexpr char kFeedOverridePlus10 = static_cast<char>(0x91);
 inline constexpr char kFeedOverrideMinus10 = static_cast<char>(0x92);
+inline constexpr char kFeedOverridePlus1 = static_cast<char>(0x93);
+inline constexpr char kFeedOverrideMinus1 = static_cast<char>(0x94);
+inline constexpr char kRapidOverrideReset = static_cast<char>(0x95); ///< 100 %
+inline constexpr char kRapidOverrideMedium = static_cast<char>(0x96); ///< 50 %
+inline constexpr char kRapidOverrideLow = static_cast<char>(0x97);    ///< 25 %
+inline constexpr char kSpindleOverrideReset = static_cast<char>(0x99);
+inline constexpr char kSpindleOverridePlus10 = static_cast<char>(0x9A);
+inline constexpr char kSpindleOverrideMinus10 = static_cast<char>(0x9B);
+inline constexpr char kSpindleOverridePlus1 = static_cast<char>(0x9C);
+inline constexpr char kSpindleOverrideMinus1 = static_cast<char>(0x9D);
 inline constexpr char kSpindleStop = static_cast<char>(0x9E);
 } // namespace rt
 

@@ -82,6 +82,8 @@ public:
 
     Checkpoint checkpoint() const;
     std::size_t linesAcknowledged() const { return m_acked; }
+    /// Lines of the current ink surely executed (acknowledged and out of the planner).
+    std::size_t linesExecuted() const { return m_executed; }
     std::size_t linesTotal() const;
     std::size_t linesDoneOverall() const; ///< over all inks, for progress
     std::size_t linesOverall() const;
@@ -126,6 +128,41 @@ private:
     double m_now = 0, m_statusTime = 0, m_faultTime = 0;
     std::string m_reason;
     std::size_t m_doneBefore = 0;
+};
+
+/// A dry run on the controller itself: GRBL's check mode ($C) parses every line of every ink
+/// and answers ok or error:N without moving, switching the gun or dwelling. It enters check
+/// mode, streams all the job's lines (character counting, no ink pauses), collects each refused
+/// line, and leaves check mode (GRBL then resets itself: its banner ends the run).
+class CheckRunner {
+public:
+    enum class Phase { Entering, Streaming, Leaving, Finished, Faulted };
+    struct Refusal {
+        int ink = 0;
+        std::size_t line = 0; ///< 0-based in that ink's G-code
+        int code = 0;
+        std::string text;     ///< the line
+    };
+
+    explicit CheckRunner(const TattooJob& job, int rxBufferBytes = 127);
+    Phase phase() const { return m_phase; }
+    std::vector<std::string> pump();
+    void onReply(const Reply& reply);
+    void fault(const std::string& reason);
+    const std::vector<Refusal>& refusals() const { return m_refusals; }
+    std::size_t linesChecked() const { return m_checked; }
+    std::size_t linesTotal() const { return m_total; }
+    const std::string& faultReason() const { return m_reason; }
+    bool active() const { return m_phase != Phase::Finished && m_phase != Phase::Faulted; }
+
+private:
+    const TattooJob& m_job;
+    Streamer m_streamer;
+    Phase m_phase = Phase::Entering;
+    bool m_commandSent = false, m_leaveAcked = false;
+    std::size_t m_checked = 0, m_total = 0;
+    std::vector<Refusal> m_refusals;
+    std::string m_reason;
 };
 
 } // namespace skinscreen::grbl
