@@ -29,6 +29,9 @@ int cmdSend(const QStringList& args) {
     p.addOption({QStringLiteral("baud"), QStringLiteral("Baud rate (default 115200)."), QStringLiteral("N"), QStringLiteral("115200")});
     p.addOption({QStringLiteral("resume"), QStringLiteral("Continue from a checkpoint written when the job stopped."), QStringLiteral("CHECKPOINT")});
     p.addOption({QStringLiteral("profile"), QStringLiteral("The machine profile in use (default: the studio's default); the job is checked against it, whatever profile the job file carries."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("frame"), QStringLiteral("Do not tattoo: trace the outline of where the job tattoos at the safe height with the gun off ('box' its bounding box, 'hull' its convex hull)."), QStringLiteral("box|hull")});
+    p.addOption({QStringLiteral("air"), QStringLiteral("Do not tattoo: run the whole job at the safe height with the gun off (the route and its time).")});
+    p.addOption({QStringLiteral("check"), QStringLiteral("Do not tattoo: stream the job in GRBL's check mode ($C); the controller parses every line and nothing moves. Exits 1 if it refuses a line.")});
     p.addOption({QStringLiteral("yes"), QStringLiteral("Do not wait for Enter at the ink changes (the inks are already applied; for tests).")});
     int code = 0;
     if (!parse(p, args, QStringLiteral("Streams a tattoo job to a GRBL 1.1 controller ink by ink with a progress line. "
@@ -52,6 +55,16 @@ int cmdSend(const QStringList& args) {
         if (!checkpoint) return fail(QStringLiteral("'%1' is not a Skin-Screen checkpoint").arg(p.value(QStringLiteral("resume"))));
         if (checkpoint->designSha1 != job->designSha1) return fail(QStringLiteral("the checkpoint belongs to another job"));
     }
+    const bool air = p.isSet(QStringLiteral("air")), check = p.isSet(QStringLiteral("check"));
+    std::optional<FrameShape> frame;
+    if (p.isSet(QStringLiteral("frame"))) {
+        const QString f = p.value(QStringLiteral("frame"));
+        if (f == QLatin1String("box")) frame = FrameShape::BoundingBox;
+        else if (f == QLatin1String("hull")) frame = FrameShape::ConvexHull;
+        else return fail(QStringLiteral("--frame takes 'box' or 'hull'"));
+    }
+    if (int(frame.has_value()) + int(air) + int(check) + int(p.isSet(QStringLiteral("resume"))) > 1)
+        return fail(QStringLiteral("--frame, --air, --check and --resume exclude each other"));
     MachineProfile allowed;
     if (p.isSet(QStringLiteral("profile"))) {
         auto prof = loadMachineProfileFile(p.value(QStringLiteral("profile")).toStdString());
@@ -77,6 +90,12 @@ int cmdSend(const QStringList& args) {
         err(QStringLiteral("connected: GRBL %1, %2-byte receive buffer\n").arg(version).arg(rx));
         if (checkpoint)
             mc.call([w, shared, jobPath, c = *checkpoint] { w->resumeJob(shared, jobPath, c); });
+        else if (frame)
+            mc.call([w, shared, f = *frame] { w->frame(shared, f); });
+        else if (air)
+            mc.call([w, shared] { w->airRun(shared); });
+        else if (check)
+            mc.call([w, shared] { w->dryRun(shared); });
         else
             mc.call([w, shared, jobPath] { w->startJob(shared, jobPath); });
     });
@@ -104,7 +123,15 @@ int cmdSend(const QStringList& args) {
         loop.quit();
     });
     QObject::connect(w, &ui::GrblWorker::jobFinished, &loop, [&] {
-        err(QStringLiteral("\njob finished\n"));
+        err(frame ? QStringLiteral("\nframe traced\n") : air ? QStringLiteral("\nair run finished\n") : QStringLiteral("\njob finished\n"));
+        loop.quit();
+    });
+    QObject::connect(w, &ui::GrblWorker::dryRunFinished, &loop,
+                     [&](bool ok, qint64 checked, const QStringList& refusals, const QString& reason) {
+        if (!ok) err(QStringLiteral("\ndry run stopped after %1 lines: %2\n").arg(checked).arg(reason));
+        else err(QStringLiteral("\ndry run: %1 lines checked in check mode, %2 refused\n").arg(checked).arg(refusals.size()));
+        for (const QString& r : refusals) err(QStringLiteral("  %1\n").arg(r));
+        exitCode = ok && refusals.isEmpty() ? 0 : 1;
         loop.quit();
     });
     QObject::connect(w, &ui::GrblWorker::jobStopped, &loop, [&](const QString& reason, const QString& cp, double gap) {

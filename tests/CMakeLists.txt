@@ -25,6 +25,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/lut/separationlut_test.cpp
         core/calibration/calibration_test.cpp
         core/fabrication/fabrication_test.cpp
+        core/fabrication/machineruns_test.cpp
         core/fabrication/jobbuilder_test.cpp
         core/project/project_test.cpp
         core/skin/photoskin_test.cpp

@@ -23,6 +23,7 @@ add_library(skinscreen_ui STATIC
     calibrationwizard.cpp calibrationwizard.h
     fabricationdialog.cpp fabricationdialog.h
     machinepanel.cpp machinepanel.h
+    machineconsole.cpp machineconsole.h
     mainwindow.cpp mainwindow.h
     substratelistmodel.cpp substratelistmodel.h
     studiodocument.cpp studiodocument.h

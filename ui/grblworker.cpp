@@ -25,13 +25,20 @@ using grbl::Reply;
 
 GrblWorker::GrblWorker(QObject* parent) : QObject(parent) {
     qRegisterMetaType<std::shared_ptr<const TattooJob>>();
+    qRegisterMetaType<MachineTime>();
+    qRegisterMetaType<FrameShape>();
     m_clock.start();
 }
 
 GrblWorker::~GrblWorker() = default;
 
-bool GrblWorker::jobActive() const {
+bool GrblWorker::runnerActive() const {
     return m_runner && m_runner->phase() != JobRunner::Phase::Finished && m_runner->phase() != JobRunner::Phase::Faulted;
+}
+
+bool GrblWorker::jobActive() const {
+    return (m_runner && m_runner->phase() != JobRunner::Phase::Finished && m_runner->phase() != JobRunner::Phase::Faulted) ||
+           (m_check && m_check->active());
 }
 
 void GrblWorker::logText(const QString& dir, const QString& text) {
@@ -90,10 +97,11 @@ void GrblWorker::openPort(const QString& name, int baud) {
 void GrblWorker::closePortBecause(const QString& why) {
     if (m_poll) m_poll->stop();
     if (m_port) {
-        if (jobActive()) {
+        if (runnerActive()) {
             m_runner->fault("the port was closed during the job", true);
             finishStop();
         }
+        failDryRun(tr("The port was closed during the dry run."));
         m_port->close();
         delete m_port;
         m_port = nullptr;
@@ -130,7 +138,8 @@ void GrblWorker::onError() {
     m_lastPortError = why;
     if (e == QSerialPort::ResourceError || e == QSerialPort::DeviceNotFoundError || e == QSerialPort::PermissionError) {
         // The port is gone (cable pulled, board powered off): no stop sequence is possible.
-        if (jobActive()) m_runner->fault(why.toStdString(), true);
+        if (runnerActive()) m_runner->fault(why.toStdString(), true);
+        failDryRun(why);
         m_poll->stop();
         m_port->close();
         m_port->deleteLater();
@@ -161,7 +170,8 @@ void GrblWorker::onReadyRead() {
         const std::size_t n = m_splitter.garbageBytes() - m_garbageSeen;
         m_garbageSeen = m_splitter.garbageBytes();
         logText(QStringLiteral("<"), tr("(%1 unreadable bytes)").arg(n));
-        if (jobActive() && m_stop == Stop::None)
+        failDryRun(tr("Unreadable bytes from the controller: the serial line is garbled."));
+        if (runnerActive() && m_stop == Stop::None)
             faultJob(tr("%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, "
                         "another program on the port?)").arg(n), false);
     }
@@ -205,13 +215,20 @@ void GrblWorker::onPoll() {
         stopSequenceStep(nullptr);
         return;
     }
-    if (silent > m_options.replyTimeoutMs && jobActive())
+    if (silent > m_options.replyTimeoutMs && m_check && m_check->active())
+        failDryRun(tr("The controller sent nothing for %1 s.").arg(silent / 1000.0, 0, 'f', 1));
+    if (silent > m_options.replyTimeoutMs && runnerActive())
         faultJob(tr("The controller sent nothing for %1 s.").arg(silent / 1000.0, 0, 'f', 1), true);
     if (m_runner && m_runner->phase() == JobRunner::Phase::Streaming) {
+        // The ETA from GRBL's planner over what is left (not extrapolated from the lines done:
+        // the lines differ in length by a thousand times), with the overrides in force.
         const double elapsed = m_jobClock.elapsed() / 1000.0;
         const auto done = qint64(m_runner->linesDoneOverall()), total = qint64(m_runner->linesOverall());
-        const double eta = done > 0 ? elapsed * double(total - done) / double(done) : m_job->estimatedSeconds();
-        emit progress(done, total, elapsed, eta, m_runner->ink());
+        const MachineTime l = left();
+        emit progress(done, total, elapsed, l.total(), m_runner->ink());
+        emit timeLeft(l);
+    } else if (m_check && m_check->active()) {
+        emit progress(qint64(m_check->linesChecked()), qint64(m_check->linesTotal()), m_jobClock.elapsed() / 1000.0, 0.0, 0);
     }
     pumpJob();
 }
@@ -238,7 +255,7 @@ void GrblWorker::handleLine(const std::string& line) {
         }
         break;
     case Reply::Kind::Setting:
-        if (m_link == Link::Configuring) m_settings[r.settingNumber] = r.settingValue;
+        if (m_link == Link::Configuring || m_readingSettings) m_settings[r.settingNumber] = r.settingValue;
         break;
     case Reply::Kind::BuildOption:
         if (r.rxBufferBytes > 16) m_rxBuffer = r.rxBufferBytes - 1;
@@ -256,6 +273,10 @@ void GrblWorker::handleLine(const std::string& line) {
             emit workOffset((*s.wco)[0], (*s.wco)[1], (*s.wco)[2]);
         }
         if (s.wpos) emit position((*s.wpos)[0], (*s.wpos)[1], (*s.wpos)[2]);
+        if (s.overrides && *s.overrides != m_overrides) {
+            m_overrides = *s.overrides;
+            emit overridesChanged(m_overrides[0], m_overrides[1], m_overrides[2]);
+        }
         if (s.pins != m_pins) { // GRBL omits Pn: when no pin is active: absent means released
             m_pins = s.pins;
             emit pinsChanged(QString::fromStdString(grbl::pinsText(m_pins)));
@@ -270,7 +291,7 @@ void GrblWorker::handleLine(const std::string& line) {
         if (m_pendingJob) {
             auto job = std::move(m_pendingJob);
             m_pendingJob.reset();
-            startJob(std::move(job), m_pendingPath);
+            startRun(std::move(job), m_pendingPath, m_pendingAuto);
         }
         break;
     }
@@ -301,9 +322,21 @@ void GrblWorker::handleLine(const std::string& line) {
         }
         return;
     }
+    if (m_check && m_check->active()) {
+        m_check->onReply(r);
+        if (m_check->active()) pumpCheck();
+        else finishDryRun();
+        return;
+    }
     const bool streaming = m_runner && (m_runner->phase() == JobRunner::Phase::Streaming || m_runner->phase() == JobRunner::Phase::Finishing);
     if ((r.kind == Reply::Kind::Ok || r.kind == Reply::Kind::Error) && m_manualInFlight > 0 && !streaming) {
         --m_manualInFlight;
+        if (m_readingSettings) {
+            m_readingSettings = false;
+            QMap<int, double> settings;
+            for (auto [n, v] : m_settings) settings.insert(n, v);
+            emit controllerSettings(settings);
+        }
         if (r.kind == Reply::Kind::Error) emit message(tr("error:%1 — %2").arg(r.code).arg(QString::fromStdString(r.text)));
         if (m_stop != Stop::None) stopSequenceStep(&r);
         return;
@@ -314,7 +347,9 @@ void GrblWorker::handleLine(const std::string& line) {
         const auto after = m_runner->phase();
         if (after == JobRunner::Phase::Faulted && m_stop == Stop::None && before != JobRunner::Phase::Faulted)
             faultJob(QString::fromStdString(m_runner->faultReason()), false);
-        else if (after == JobRunner::Phase::WaitingForInk && before != after) {
+        else if (after == JobRunner::Phase::WaitingForInk && before != after && m_autoInks) {
+            m_runner->continueWithInk(); // a frame or an air run: nothing to apply
+        } else if (after == JobRunner::Phase::WaitingForInk && before != after) {
             const JobInk& ink = m_job->inks[std::size_t(m_runner->ink())];
             emit waitingForInk(m_runner->ink(), QString::fromStdString(ink.name), QString::fromStdString(ink.operatorMessage));
         } else if (after == JobRunner::Phase::Finished && before != after) {
@@ -328,11 +363,121 @@ void GrblWorker::handleLine(const std::string& line) {
 }
 
 void GrblWorker::pumpJob() {
+    if (m_check && m_check->active()) {
+        pumpCheck();
+        return;
+    }
     if (!m_runner || m_link != Link::Ready || m_stop != Stop::None) return;
     for (const std::string& l : m_runner->pump()) writeLine(l);
 }
 
-void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& jobPath) {
+void GrblWorker::pumpCheck() {
+    if (!m_check || m_link != Link::Ready) return;
+    for (const std::string& l : m_check->pump()) writeLine(l);
+}
+
+void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& jobPath) { startRun(std::move(job), jobPath, false); }
+
+void GrblWorker::frame(std::shared_ptr<const TattooJob> job, FrameShape shape) {
+    auto f = frameJob(*job, shape);
+    if (!f) {
+        emit jobRefused(tr("No frame: %1").arg(QString::fromStdString(f.error().message)));
+        return;
+    }
+    startRun(std::make_shared<const TattooJob>(std::move(*f)), QString(), true);
+}
+
+void GrblWorker::airRun(std::shared_ptr<const TattooJob> job) {
+    auto a = airRunJob(*job);
+    if (!a) {
+        emit jobRefused(tr("No air run: %1").arg(QString::fromStdString(a.error().message)));
+        return;
+    }
+    startRun(std::make_shared<const TattooJob>(std::move(*a)), QString(), true);
+}
+
+void GrblWorker::dryRun(std::shared_ptr<const TattooJob> job) {
+    if (m_link != Link::Ready) {
+        emit jobRefused(tr("Connect to the machine first."));
+        return;
+    }
+    if (jobActive()) {
+        emit jobRefused(tr("A job is already running."));
+        return;
+    }
+    if (m_state != MachineState::Idle) {
+        emit jobRefused(tr("The machine is %1; it must be Idle for a dry run (unlock or home it).")
+                            .arg(QString::fromStdString(grbl::toString(m_state))));
+        return;
+    }
+    // The job is checked here as for a real run: a dry run of a job that may not run is pointless.
+    if (!admitJob(*job)) return;
+    m_checkJob = std::move(job);
+    m_check = std::make_unique<grbl::CheckRunner>(*m_checkJob, m_rxBuffer);
+    m_jobClock.start();
+    logText(QStringLiteral("#"), QStringLiteral("dry run in check mode ($C): %1 lines").arg(m_check->linesTotal()));
+    pumpCheck();
+}
+
+void GrblWorker::failDryRun(const QString& why) {
+    if (!m_check || !m_check->active()) return;
+    m_check->fault(why.toStdString());
+    finishDryRun();
+}
+
+void GrblWorker::finishDryRun() {
+    QStringList refusals;
+    for (const grbl::CheckRunner::Refusal& f : m_check->refusals())
+        refusals << tr("ink %1, line %2 '%3': error:%4 — %5")
+                        .arg(f.ink + 1).arg(f.line + 1).arg(QString::fromStdString(f.text)).arg(f.code)
+                        .arg(QString::fromStdString(grbl::errorText(f.code)));
+    const bool ok = m_check->phase() == grbl::CheckRunner::Phase::Finished;
+    const QString reason = QString::fromStdString(m_check->faultReason());
+    logText(QStringLiteral("#"), QStringLiteral("dry run %1: %2 of %3 lines checked, %4 refused %5")
+                                     .arg(ok ? QStringLiteral("finished") : QStringLiteral("failed"))
+                                     .arg(m_check->linesChecked()).arg(m_check->linesTotal()).arg(refusals.size()).arg(reason));
+    emit dryRunFinished(ok, qint64(m_check->linesChecked()), refusals, reason);
+}
+
+void GrblWorker::overrideFeed(int step) {
+    const char c = step == 0 ? grbl::rt::kFeedOverrideReset : step >= 10 ? grbl::rt::kFeedOverridePlus10
+                 : step <= -10 ? grbl::rt::kFeedOverrideMinus10 : step > 0 ? grbl::rt::kFeedOverridePlus1 : grbl::rt::kFeedOverrideMinus1;
+    write(QByteArray(1, c));
+}
+
+void GrblWorker::overrideGun(int step) {
+    const char c = step == 0 ? grbl::rt::kSpindleOverrideReset : step >= 10 ? grbl::rt::kSpindleOverridePlus10
+                 : step <= -10 ? grbl::rt::kSpindleOverrideMinus10 : step > 0 ? grbl::rt::kSpindleOverridePlus1
+                                                                             : grbl::rt::kSpindleOverrideMinus1;
+    write(QByteArray(1, c));
+}
+
+void GrblWorker::overrideRapid(int percent) {
+    write(QByteArray(1, percent <= 25 ? grbl::rt::kRapidOverrideLow : percent <= 50 ? grbl::rt::kRapidOverrideMedium
+                                                                                    : grbl::rt::kRapidOverrideReset));
+}
+
+void GrblWorker::prepareClock() {
+    m_lineTimes.clear();
+    const HeightMap* hm = m_job->heightMap ? &*m_job->heightMap : nullptr;
+    for (const JobInk& ink : m_job->inks) {
+        std::vector<LineTime> t;
+        const double off = m_job->strategy == "frame" ? 0.0 : m_job->profile.cartridgeOffset(ink.id);
+        estimateMachineTime(ink.gcode, m_job->profile, hm, off, m_planner, &t);
+        m_lineTimes.push_back(std::move(t));
+    }
+}
+
+MachineTime GrblWorker::left() const {
+    MachineTime t;
+    if (!m_runner || m_lineTimes.size() != m_job->inks.size()) return t;
+    const int ink = m_runner->ink();
+    for (std::size_t k = std::size_t(std::max(0, ink)); k < m_lineTimes.size(); ++k)
+        t += remainingTime(m_lineTimes[k], int(k) == ink ? m_runner->linesExecuted() : 0, m_overrides[0], m_overrides[1]);
+    return t;
+}
+
+void GrblWorker::startRun(std::shared_ptr<const TattooJob> job, const QString& jobPath, bool autoInks) {
     if (m_link != Link::Ready) {
         emit jobRefused(tr("Connect to the machine first."));
         return;
@@ -345,6 +490,7 @@ void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& j
         // Just connected: start once the first status report says what the machine is doing.
         m_pendingJob = std::move(job);
         m_pendingPath = jobPath;
+        m_pendingAuto = autoInks;
         write(QByteArray(1, grbl::rt::kStatus), false);
         return;
     }
@@ -357,7 +503,16 @@ void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& j
     m_jobPath = jobPath;
     openLog(jobPath);
     m_runner = std::make_unique<JobRunner>(*m_job, m_rxBuffer, m_planner);
+    m_autoInks = autoInks;
+    m_check.reset();
+    prepareClock();
     m_jobClock.start();
+    if (autoInks) {
+        logText(QStringLiteral("#"), QStringLiteral("%1: %2 lines, gun off").arg(QString::fromStdString(m_job->strategy)).arg(m_runner->linesOverall()));
+        m_runner->continueWithInk();
+        pumpJob();
+        return;
+    }
     const JobInk& ink = m_job->inks.front();
     emit waitingForInk(0, QString::fromStdString(ink.name), QString::fromStdString(ink.operatorMessage));
 }
@@ -379,6 +534,9 @@ void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& 
     logText(QStringLiteral("#"), QStringLiteral("resuming ink %1 at line %2 (possible gap %3 mm)")
                                      .arg(plan.ink).arg(plan.fromLine).arg(plan.possibleGapMm, 0, 'f', 3));
     m_runner = std::make_unique<JobRunner>(*m_job, plan, m_rxBuffer, m_planner);
+    m_autoInks = false;
+    m_check.reset();
+    prepareClock();
     m_jobClock.start();
     pumpJob();
 }
@@ -409,6 +567,13 @@ void GrblWorker::feedHold() { write(QByteArray(1, grbl::rt::kFeedHold)); }
 void GrblWorker::cycleStart() { write(QByteArray(1, grbl::rt::kCycleStart)); }
 
 void GrblWorker::stop() {
+    if (m_check && m_check->active()) {
+        // A dry run moves nothing: a soft reset ends check mode at once.
+        m_check->fault("stopped by the operator");
+        write(QByteArray(1, grbl::rt::kSoftReset));
+        finishDryRun();
+        return;
+    }
     if (jobActive()) {
         m_runner->fault("stopped by the operator");
         faultJob(tr("Stopped by the operator."), false);
@@ -421,7 +586,8 @@ void GrblWorker::stop() {
 void GrblWorker::emergencyStop() {
     // Reset at once: GRBL stops the motors and the spindle output immediately.
     write(QByteArray(1, grbl::rt::kSoftReset));
-    if (jobActive()) m_runner->fault("emergency stop");
+    failDryRun(tr("Emergency stop."));
+    if (runnerActive()) m_runner->fault("emergency stop");
     m_stopReason = tr("Emergency stop.");
     m_stop = Stop::Resetting;
     m_stopClock.start();
@@ -519,8 +685,23 @@ void GrblWorker::sendLine(const QString& line) {
         emit message(tr("Not now: a job is running or the machine is not connected."));
         return;
     }
+    if (line.trimmed() == QLatin1String("$$")) {
+        readSettings(); // the settings view follows what the operator read
+        return;
+    }
     ++m_manualInFlight;
     writeLine(line.toStdString());
+}
+
+void GrblWorker::readSettings() {
+    if (jobActive() || m_link != Link::Ready) {
+        emit message(tr("Not now: a job is running or the machine is not connected."));
+        return;
+    }
+    m_settings.clear();
+    m_readingSettings = true;
+    ++m_manualInFlight;
+    writeLine("$$");
 }
 
 void GrblWorker::home() { sendLine(QStringLiteral("$H")); }

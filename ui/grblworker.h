@@ -8,6 +8,8 @@
 // received goes to a log next to the job.
 
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/fabrication/machineruns.h>
+#include <skinscreen/fabrication/timeestimate.h>
 #include <skinscreen/machine/jobrunner.h>
 
 #include <QElapsedTimer>
@@ -49,6 +51,18 @@ public slots:
     void closePort() { closePortBecause(tr("Disconnected.")); }
     /// `jobPath` names the files written beside it (log, checkpoint).
     void startJob(std::shared_ptr<const skinscreen::TattooJob> job, const QString& jobPath);
+    /// Traces the job's outline (frameJob) at the safe height with the gun off.
+    void frame(std::shared_ptr<const skinscreen::TattooJob> job, skinscreen::FrameShape shape);
+    /// The whole job in the air (airRunJob): gun off, at the safe height, no ink pauses.
+    void airRun(std::shared_ptr<const skinscreen::TattooJob> job);
+    /// The job through GRBL's check mode ($C): every line parsed by the controller, nothing
+    /// moves; dryRunFinished says what it refused.
+    void dryRun(std::shared_ptr<const skinscreen::TattooJob> job);
+    /// GRBL's real-time overrides: `step` +10, -10, +1, -1, or 0 for 100 %.
+    void overrideFeed(int step);
+    void overrideGun(int step);
+    /// 100, 50 or 25 %.
+    void overrideRapid(int percent);
     void resumeJob(std::shared_ptr<const skinscreen::TattooJob> job, const QString& jobPath,
                    const skinscreen::grbl::Checkpoint& checkpoint);
     void continueWithInk();
@@ -62,6 +76,8 @@ public slots:
     void unlock();
     void setWorkZero();
     void sendLine(const QString& line); ///< a manual command (not while a job runs)
+    /// Reads the controller's settings again ($$); controllerSettings follows.
+    void readSettings();
 
 signals:
     void connected(const QString& version, int rxBuffer);
@@ -69,6 +85,12 @@ signals:
     void stateChanged(const QString& state);
     void position(double x, double y, double z);
     void progress(qint64 done, qint64 total, double elapsedS, double etaS, int ink);
+    /// What is left of the run by what the machine does (GRBL's planner, the overrides in force).
+    void timeLeft(const skinscreen::MachineTime& left);
+    /// GRBL's overrides (Ov:) when they change: feed, rapid and spindle (gun) in percent.
+    void overridesChanged(int feed, int rapid, int gun);
+    /// A dry run ended: `ok` when the controller took it to the end (refusals or none).
+    void dryRunFinished(bool ok, qint64 checked, const QStringList& refusals, const QString& reason);
     void waitingForInk(int ink, const QString& name, const QString& message);
     void jobFinished();
     void jobStopped(const QString& reason, const QString& checkpointPath, double possibleGapMm);
@@ -102,7 +124,14 @@ private:
     void finishStop();
     void openLog(const QString& jobPath);
     void logText(const QString& dir, const QString& text);
-    bool jobActive() const;
+    bool jobActive() const;    ///< a job, a frame, an air run or a dry run is running
+    bool runnerActive() const; ///< a job, a frame or an air run (the JobRunner) is running
+    void failDryRun(const QString& why);
+    void startRun(std::shared_ptr<const TattooJob> job, const QString& jobPath, bool autoInks);
+    void prepareClock(); // the per-line machine time of the job just started
+    MachineTime left() const;
+    void pumpCheck();
+    void finishDryRun();
 
     Options m_options;
     QSerialPort* m_port = nullptr;
@@ -131,6 +160,12 @@ private:
     QString m_jobPath;
     std::shared_ptr<const TattooJob> m_pendingJob;
     QString m_pendingPath;
+    bool m_pendingAuto = false;
+    bool m_autoInks = false;                       // a frame or an air run: no ink pauses
+    std::vector<std::vector<LineTime>> m_lineTimes; // per ink of m_job: each line's share
+    std::array<int, 3> m_overrides{100, 100, 100};  // feed, rapid, spindle (%)
+    std::unique_ptr<grbl::CheckRunner> m_check;     // a dry run in check mode
+    std::shared_ptr<const TattooJob> m_checkJob;
     QFile m_log;
     // The stop sequence after a fault or on request.
     enum class Stop { None, Holding, Resetting, Locating, Raising } m_stop = Stop::None;
@@ -139,6 +174,7 @@ private:
     QElapsedTimer m_stopClock;
     int m_configReplies = 0;
     int m_manualInFlight = 0;
+    bool m_readingSettings = false; // a $$ after connecting: its $N=v lines replace m_settings
 };
 
 /// Owns the worker's thread; the GUI's handle on the machine. Calls are queued to the worker.
@@ -159,3 +195,5 @@ private:
 } // namespace skinscreen::ui
 
 Q_DECLARE_METATYPE(std::shared_ptr<const skinscreen::TattooJob>)
+Q_DECLARE_METATYPE(skinscreen::MachineTime)
+Q_DECLARE_METATYPE(skinscreen::FrameShape)

@@ -18,6 +18,7 @@
 #include <QPushButton>
 #include <QSerialPortInfo>
 #include <QShortcut>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace skinscreen::ui {
@@ -98,11 +99,56 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     jobRow->addWidget(m_resume);
     v->addLayout(jobRow);
     m_manual.push_back(load);
+    // Checks before the needle: the outline on the skin, the route in the air, the controller's
+    // own parse of every line (check mode).
+    auto* checkRow = new QHBoxLayout;
+    auto* frameButton = new QPushButton(tr("Frame"), this);
+    frameButton->setToolTip(tr("Trace the outline of where the job tattoos at the safe height, gun off"));
+    m_frameShape = new QComboBox(this);
+    m_frameShape->addItem(tr("Bounding box"), int(FrameShape::BoundingBox));
+    m_frameShape->addItem(tr("Convex hull"), int(FrameShape::ConvexHull));
+    auto* air = new QPushButton(tr("Air Run"), this);
+    air->setToolTip(tr("Run the whole job at the safe height with the gun off: the route and its time"));
+    auto* dry = new QPushButton(tr("Dry Run ($C)"), this);
+    dry->setToolTip(tr("Stream the job in GRBL's check mode: the controller parses every line, nothing moves"));
+    checkRow->addWidget(frameButton);
+    checkRow->addWidget(m_frameShape);
+    checkRow->addWidget(air);
+    checkRow->addWidget(dry);
+    v->addLayout(checkRow);
+    for (QPushButton* b : {frameButton, air, dry}) m_manual.push_back(b);
+    connect(frameButton, &QPushButton::clicked, this, [this] { frame(FrameShape(m_frameShape->currentData().toInt())); });
+    connect(air, &QPushButton::clicked, this, &MachinePanel::airRun);
+    connect(dry, &QPushButton::clicked, this, &MachinePanel::dryRun);
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 1000);
     m_eta = new QLabel(this);
     v->addWidget(m_progress);
     v->addWidget(m_eta);
+    m_timeLeft = new QLabel(this);
+    m_timeLeft->setWordWrap(true);
+    v->addWidget(m_timeLeft);
+    // GRBL's real-time overrides: the feed (every G1: tattooing and hovering) and the gun (the
+    // spindle output's PWM), as Candle and UGS offer them.
+    auto* ovRow = new QHBoxLayout;
+    m_feedOv = new QLabel(this);
+    m_gunOv = new QLabel(this);
+    ovRow->addWidget(m_feedOv);
+    struct O { const char* label; int step; bool gun; };
+    const O ovs[] = {{"−10", -10, false}, {"−1", -1, false}, {"100 %", 0, false}, {"+1", 1, false}, {"+10", 10, false},
+                     {"−10", -10, true}, {"100 %", 0, true}, {"+10", 10, true}};
+    for (const O& o : ovs) {
+        if (o.gun && o.step == -10) ovRow->addWidget(m_gunOv);
+        auto* b = new QPushButton(QString::fromUtf8(o.label), this);
+        b->setToolTip(o.gun ? tr("Gun speed override (GRBL's spindle override)") : tr("Feed override (GRBL's feed override)"));
+        b->setMaximumWidth(56);
+        ovRow->addWidget(b);
+        m_overrideButtons.push_back(b);
+        connect(b, &QPushButton::clicked, this, [this, o] { o.gun ? overrideGun(o.step) : overrideFeed(o.step); });
+    }
+    ovRow->addStretch(1);
+    v->addLayout(ovRow);
+    updateOverrides();
     auto* holdRow = new QHBoxLayout;
     m_hold = new QPushButton(tr("Feed Hold"), this);
     m_cycle = new QPushButton(tr("Resume Feed"), this);
@@ -117,10 +163,21 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     m_stop->setToolTip(tr("Hold, reset and raise the needle (Esc: emergency stop, reset at once)"));
     m_stop->setVisible(false);
     v->addWidget(m_stop);
+    auto* tabs = new QTabWidget(this);
     m_log = new QPlainTextEdit(this);
     m_log->setReadOnly(true);
     m_log->setMaximumBlockCount(500);
-    v->addWidget(m_log, 1);
+    m_console = new MachineConsole(this);
+    m_settingsView = new ControllerSettingsView(this);
+    tabs->addTab(m_log, tr("Messages"));
+    tabs->addTab(m_console, tr("Console"));
+    tabs->addTab(m_settingsView, tr("Controller Settings"));
+    v->addWidget(tabs, 1);
+    connect(m_console, &MachineConsole::commandEntered, this, [this](const QString& line) {
+        m_connection->call([w = m_connection->worker(), line] { w->sendLine(line); });
+    });
+    connect(m_settingsView, &ControllerSettingsView::refreshRequested, this,
+            [this] { m_connection->call([w = m_connection->worker()] { w->readSettings(); }); });
 
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this, nullptr, nullptr, Qt::ApplicationShortcut);
     connect(esc, &QShortcut::activated, this, [this] {
@@ -145,10 +202,13 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_connected = true;
         m_connect->setText(tr("Disconnect"));
         m_log->appendPlainText(tr("Connected: GRBL %1, %2-byte receive buffer.").arg(version).arg(rx));
+        m_console->setCommandEnabled(!m_running);
+        updateOverrides();
     });
     connect(w, &GrblWorker::controllerSettings, this, [this](const QMap<int, double>& s) {
         m_controller.clear();
         for (auto it = s.begin(); it != s.end(); ++it) m_controller[it.key()] = it.value();
+        m_settingsView->setSettings(m_controller);
     });
     connect(w, &GrblWorker::workOffset, this, [this](double x, double y, double z) { m_wco = std::array<double, 3>{x, y, z}; });
     connect(w, &GrblWorker::pinsChanged, this, [this](const QString& pins) {
@@ -166,6 +226,10 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_connect->setText(tr("Connect"));
         m_state->setText(tr("Disconnected"));
         m_log->appendPlainText(why);
+        m_settingsView->setSettings({});
+        m_console->setCommandEnabled(false);
+        m_overrides = {100, 100, 100};
+        updateOverrides();
     });
     connect(w, &GrblWorker::stateChanged, this, [this](const QString& s) { m_state->setText(s); });
     connect(w, &GrblWorker::position, this, [this](double x, double y, double z) {
@@ -176,11 +240,40 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_eta->setText(tr("Ink %1: %2 of %3 lines, %4 elapsed, about %5 left")
                            .arg(ink + 1).arg(done).arg(total).arg(formatDuration(elapsed), formatDuration(eta)));
     });
+    connect(w, &GrblWorker::timeLeft, this, [this](const MachineTime& t) {
+        m_timeLeft->setText(tr("Left: tattooing %1, onto and off the skin %2, hovering %3, travel and spin-up %4")
+                                .arg(formatDuration(t.tattooing), formatDuration(t.z), formatDuration(t.hovering),
+                                     formatDuration(t.travel + t.spinUp + t.dwell)));
+    });
+    connect(w, &GrblWorker::overridesChanged, this, [this](int feed, int rapid, int gun) {
+        m_overrides = {feed, rapid, gun};
+        updateOverrides();
+        m_log->appendPlainText(tr("Overrides: feed %1 %, gun %2 %.").arg(feed).arg(gun));
+    });
+    connect(w, &GrblWorker::logLine, m_console, &MachineConsole::addLogLine);
+    connect(w, &GrblWorker::dryRunFinished, this, [this](bool ok, qint64 checked, const QStringList& refusals, const QString& reason) {
+        setRunning(false);
+        if (!ok)
+            m_dryRunText = tr("The dry run stopped after %1 lines: %2").arg(checked).arg(reason);
+        else if (refusals.isEmpty())
+            m_dryRunText = tr("Dry run: the controller accepted all %1 lines in check mode.").arg(checked);
+        else
+            m_dryRunText = tr("Dry run: the controller refused %1 of %2 lines:\n%3")
+                               .arg(refusals.size()).arg(checked).arg(refusals.join(QLatin1Char('\n')));
+        m_log->appendPlainText(m_dryRunText);
+        if (ok && refusals.isEmpty()) emit finished();
+        else emit stopped(m_dryRunText);
+        if (!m_autoContinue) {
+            if (ok && refusals.isEmpty()) QMessageBox::information(this, tr("Dry Run"), m_dryRunText);
+            else QMessageBox::warning(this, tr("Dry Run"), m_dryRunText);
+        }
+    });
     connect(w, &GrblWorker::waitingForInk, this, &MachinePanel::onWaitingForInk);
     connect(w, &GrblWorker::jobFinished, this, [this] {
+        const Run run = m_run;
         setRunning(false);
         m_progress->setValue(1000);
-        m_log->appendPlainText(tr("Job finished."));
+        m_log->appendPlainText(run == Run::Frame ? tr("Frame traced.") : run == Run::Air ? tr("Air run finished.") : tr("Job finished."));
         emit finished();
     });
     connect(w, &GrblWorker::jobStopped, this, &MachinePanel::onStopped);
@@ -333,6 +426,7 @@ void MachinePanel::tattoo(bool confirm) {
     if (confirm && QMessageBox::question(this, tr("Tattoo"), preflightText(), QMessageBox::Yes | QMessageBox::Cancel,
                                          QMessageBox::Cancel) != QMessageBox::Yes)
         return;
+    m_run = Run::Tattoo;
     setRunning(true);
     m_connection->call([w = m_connection->worker(), job = m_job, path = m_jobPath] { w->startJob(job, path); });
 }
@@ -345,12 +439,69 @@ void MachinePanel::resumeFromCheckpoint() {
         QMessageBox::warning(this, tr("Resume"), tr("The checkpoint %1 cannot be read.").arg(m_checkpointPath));
         return;
     }
+    m_run = Run::Tattoo;
     setRunning(true);
     m_connection->call([w = m_connection->worker(), job = m_job, path = m_jobPath, c = *cp] { w->resumeJob(job, path, c); });
 }
 
+bool MachinePanel::readyForRun(const QString& title) {
+    if (!m_job) {
+        QMessageBox::information(this, title, tr("Prepare a job first (Tools ▸ Prepare Tattoo Job) or load one."));
+        return false;
+    }
+    if (!m_connected) {
+        QMessageBox::information(this, title, tr("Connect to the machine first."));
+        return false;
+    }
+    return !m_running;
+}
+
+void MachinePanel::frame(FrameShape shape) {
+    if (!readyForRun(tr("Frame"))) return;
+    m_run = Run::Frame;
+    setRunning(true);
+    m_log->appendPlainText(shape == FrameShape::ConvexHull ? tr("Framing the job (convex hull) at the safe height, gun off…")
+                                                           : tr("Framing the job (bounding box) at the safe height, gun off…"));
+    m_connection->call([w = m_connection->worker(), job = m_job, shape] { w->frame(job, shape); });
+}
+
+void MachinePanel::airRun() {
+    if (!readyForRun(tr("Air Run"))) return;
+    m_run = Run::Air;
+    setRunning(true);
+    m_log->appendPlainText(tr("Air run: the whole job at the safe height, gun off…"));
+    m_connection->call([w = m_connection->worker(), job = m_job] { w->airRun(job); });
+}
+
+void MachinePanel::dryRun() {
+    if (!readyForRun(tr("Dry Run"))) return;
+    m_run = Run::Dry;
+    m_dryRunText.clear();
+    setRunning(true);
+    m_log->appendPlainText(tr("Dry run in check mode ($C): nothing moves…"));
+    m_connection->call([w = m_connection->worker(), job = m_job] { w->dryRun(job); });
+}
+
+void MachinePanel::overrideFeed(int step) {
+    m_connection->call([w = m_connection->worker(), step] { w->overrideFeed(step); });
+}
+
+void MachinePanel::overrideGun(int step) {
+    m_connection->call([w = m_connection->worker(), step] { w->overrideGun(step); });
+}
+
+void MachinePanel::updateOverrides() {
+    m_feedOv->setText(tr("Feed %1 %").arg(m_overrides[0]));
+    m_gunOv->setText(tr("Gun %1 %").arg(m_overrides[2]));
+    for (QPushButton* b : m_overrideButtons) b->setEnabled(m_connected);
+}
+
+QString MachinePanel::timeLeftText() const { return m_timeLeft->text(); }
+
 void MachinePanel::setRunning(bool on) {
+    if (!on) m_run = Run::None;
     m_running = on;
+    m_console->setCommandEnabled(!on && m_connected);
     m_stop->setVisible(on);
     m_tattoo->setEnabled(!on);
     m_resume->setEnabled(!on && !m_checkpointPath.isEmpty());
@@ -374,10 +525,20 @@ void MachinePanel::onWaitingForInk(int ink, const QString& name, const QString& 
 
 void MachinePanel::setMachineProfile(const MachineProfile& profile) {
     m_profile = profile;
+    m_settingsView->setMachineProfile(profile);
     m_connection->call([w = m_connection->worker(), profile] { w->setMachineProfile(profile); });
 }
 
 void MachinePanel::onStopped(const QString& reason, const QString& checkpoint, double gap) {
+    if (m_run == Run::Frame || m_run == Run::Air) { // nothing was tattooed: the job's own checkpoint stays
+        const QString text = tr("The %1 stopped: %2\nThe gun is off and the needle raised.")
+                                 .arg(m_run == Run::Frame ? tr("frame") : tr("air run"), reason);
+        setRunning(false);
+        m_log->appendPlainText(text);
+        emit stopped(reason);
+        if (!m_autoContinue) QMessageBox::warning(this, tr("Stopped"), text);
+        return;
+    }
     m_checkpointPath = checkpoint;
     setRunning(false);
     QString text = tr("The job stopped: %1\nThe gun is off and the needle raised.").arg(reason);

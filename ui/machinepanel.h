@@ -5,6 +5,7 @@
 // what to do next; a stopped job can be resumed from its checkpoint.
 
 #include "grblworker.h"
+#include "machineconsole.h"
 
 #include <QWidget>
 
@@ -47,6 +48,22 @@ public:
     /// Tattoo: with `confirm`, the pre-flight summary must be accepted first.
     void tattoo(bool confirm = true);
     void resumeFromCheckpoint();
+    /// Before the tattoo: trace the outline at the safe height (gun off), run the whole job in
+    /// the air, or stream it through GRBL's check mode. None needs the ink or the skin.
+    void frame(FrameShape shape);
+    void airRun();
+    void dryRun();
+    /// The result of the last dry run, as shown.
+    QString dryRunText() const { return m_dryRunText; }
+    /// GRBL's feed and gun overrides during a job (+10, -10, +1, -1; 0 back to 100 %).
+    void overrideFeed(int step);
+    void overrideGun(int step);
+    int feedOverride() const { return m_overrides[0]; }
+    int gunOverride() const { return m_overrides[2]; }
+    /// What is left of the running job by what the machine does, as shown.
+    QString timeLeftText() const;
+    MachineConsole* console() const { return m_console; }
+    ControllerSettingsView* settingsView() const { return m_settingsView; }
     /// Ink changes are confirmed in a dialog unless this is set (tests).
     void setAutoContinue(bool on) { m_autoContinue = on; }
     void setJogSpeed(double mmPerS);
@@ -69,6 +86,9 @@ private:
     void setRunning(bool on);
     void onWaitingForInk(int ink, const QString& name, const QString& message);
     void onStopped(const QString& reason, const QString& checkpoint, double gap);
+    bool readyForRun(const QString& title);
+    void updateOverrides();
+    enum class Run { None, Tattoo, Frame, Air, Dry } m_run = Run::None;
 
     std::unique_ptr<MachineConnection> m_connection;
     MachineProfile m_profile;                     // the machine profile in use
@@ -95,6 +115,15 @@ private:
     QProgressBar* m_progress = nullptr;
     QLabel* m_eta = nullptr;
     QPlainTextEdit* m_log = nullptr;
+    MachineConsole* m_console = nullptr;
+    ControllerSettingsView* m_settingsView = nullptr;
+    QLabel* m_timeLeft = nullptr;
+    QLabel* m_feedOv = nullptr;
+    QLabel* m_gunOv = nullptr;
+    QComboBox* m_frameShape = nullptr;
+    std::vector<QPushButton*> m_overrideButtons; // enabled while connected
+    std::array<int, 3> m_overrides{100, 100, 100};
+    QString m_dryRunText;
     std::vector<QPushButton*> m_manual; // disabled while running
 };
 

@@ -2,10 +2,13 @@
 // and every fault followed by a resume (in simulated time, no serial port).
 #include "grblemulator.h"
 
+#include <skinscreen/fabrication/gcode.h>
+#include <skinscreen/fabrication/timeestimate.h>
 #include <skinscreen/machine/jobrunner.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -425,4 +428,177 @@ TEST(GrblStreaming, TheEstimateAgreesWithTheEmulatorsPlannerWithinThreePercent) 
         EXPECT_NEAR(estimated, ran, 0.03 * ran) << "ink " << job.inks[k].id;
     }
     EXPECT_EQ(r.phase(), JobRunner::Phase::Finished);
+}
+
+namespace {
+GrblEmulator::Options kinematicsOf(const MachineProfile& p) {
+    GrblEmulator::Options o;
+    o.kinematics.on = true;
+    o.kinematics.maxRate[0] = o.kinematics.maxRate[1] = p.rapidMmPerMin;
+    o.kinematics.maxRate[2] = p.zFeedMmPerMin;
+    o.kinematics.accel[0] = o.kinematics.accel[1] = p.xyAccelMmPerS2;
+    o.kinematics.accel[2] = p.zAccelMmPerS2;
+    o.kinematics.junctionDeviation = p.junctionDeviationMm;
+    return o;
+}
+} // namespace
+
+TEST(MachineTimeEstimate, EachLinesShareAddsUpAndTheFeedOverrideScalesWhatIsLeft) {
+    // Two solid blocks 52 mm apart: runs along the rows, hovering within a block, the gap between
+    // them at the safe height (G0).
+    LiftoffMaps m;
+    m.width = 300, m.height = 12, m.inkIds = {"K"}, m.inkNames = {"Black"};
+    m.liftoffMm.assign(1, std::vector<float>(std::size_t(m.width) * m.height, NAN));
+    for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x)
+            if (x < 25 || x >= 275) m.liftoffMm[0][std::size_t(y) * m.width + x] = (x % 7 == 3) ? NAN : 1.3f;
+    auto built = buildJob(m, MachineProfile{}, {m.width * 0.209, 5, 5}, {});
+    ASSERT_TRUE(built.ok()) << built.error().message;
+    const TattooJob& job = *built;
+    const JobInk& ink = job.inks.front();
+    std::vector<LineTime> per;
+    const MachineTime t = estimateMachineTime(ink.gcode, job.profile, nullptr, 0.0, 15, &per);
+    ASSERT_EQ(per.size(), ink.gcode.size());
+    const MachineTime all = remainingTime(per, 0);
+    EXPECT_NEAR(all.total(), t.total(), 1e-3);
+    EXPECT_NEAR(all.tattooing, t.tattooing, 1e-3);
+    EXPECT_NEAR(all.hovering, t.hovering, 1e-3);
+    EXPECT_NEAR(all.z, t.z, 1e-3);
+    EXPECT_NEAR(all.spinUp, t.spinUp, 1e-4);
+    // From the middle: what is left and what was done add up.
+    const std::size_t mid = per.size() / 2;
+    double done = 0;
+    for (std::size_t i = 0; i < mid; ++i) done += per[i].seconds;
+    EXPECT_NEAR(done + remainingTime(per, mid).total(), t.total(), 1e-3);
+    // At 50 % feed the tattooing (cruising along the rows) takes twice as long, the hovering
+    // (mostly accelerating) longer but less than twice; rapids and the spin-up do not change.
+    const MachineTime half = remainingTime(per, 0, 50, 100);
+    EXPECT_GT(half.tattooing, 1.9 * t.tattooing);
+    EXPECT_LE(half.tattooing, 2 * t.tattooing + 1e-3);
+    EXPECT_GE(half.hovering, t.hovering - 1e-6); // short gaps never reach even half the hover feed
+    EXPECT_LE(half.hovering, 2 * t.hovering + 1e-3);
+    EXPECT_NEAR(half.travel, t.travel, 1e-3);
+    EXPECT_NEAR(half.spinUp, t.spinUp, 1e-4);
+    double rapid = 0;
+    for (const LineTime& l : per) rapid += l.rapid ? l.seconds : 0.0;
+    EXPECT_GT(rapid, 0.0);
+    const MachineTime slowRapids = remainingTime(per, 0, 100, 50);
+    EXPECT_NEAR(slowRapids.tattooing, t.tattooing, 1e-3);
+    EXPECT_GT(slowRapids.total(), t.total() + 0.2 * rapid);
+    EXPECT_LE(slowRapids.total(), t.total() + rapid + 1e-3);
+}
+
+TEST(GrblStreaming, UnderAFeedOverrideTheEstimateOfWhatIsLeftAgreesWithTheEmulatorWithinFivePercent) {
+    // Halfway through an ink the operator turns the feed down to 60 %: the time left that the
+    // worker shows (remainingTime at the override) against the emulator's planner running it.
+    const TattooJob job = makeJob(60, 40, 1, 12, 0.5);
+    Bench b(kinematicsOf(job.profile));
+    b.dt = 0.002;
+    b.emu.boot();
+    JobRunner r(job);
+    b.step(r);
+    ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk; }, 5));
+    r.continueWithInk();
+    std::vector<LineTime> per;
+    estimateMachineTime(job.inks[0].gcode, job.profile, nullptr, 0.0, 15, &per);
+    ASSERT_TRUE(b.runUntil(r, [&] { return r.linesExecuted() >= per.size() / 2; }, 1e4));
+    for (int i = 0; i < 4; ++i) b.emu.receive(std::string(1, rt::kFeedOverrideMinus10));
+    ASSERT_EQ(b.emu.overrides()[0], 60);
+    const std::size_t from = r.linesExecuted();
+    // The planner already holds up to 15 blocks planned at 100 %: GRBL replans them, so does the emulator.
+    const double estimated = remainingTime(per, from, 60, 100).total();
+    const double before = b.emu.busySeconds();
+    ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::Finished || r.phase() == JobRunner::Phase::Faulted; }, 1e5));
+    ASSERT_EQ(r.phase(), JobRunner::Phase::Finished) << r.faultReason();
+    const double ran = b.emu.busySeconds() - before;
+    std::printf("time left at 60 %% feed: estimate %.2f s, emulator %.2f s (%+.2f %%); at 100 %% it was %.2f s\n", estimated, ran,
+                100 * (estimated - ran) / ran, remainingTime(per, from).total());
+    EXPECT_NEAR(estimated, ran, 0.05 * ran);
+    EXPECT_GT(ran, 1.3 * remainingTime(per, from).total()); // the override really slowed it
+}
+
+TEST(GrblStreaming, ADryRunInCheckModeParsesEveryLineMovesNothingAndNamesTheRefusedLine) {
+    const TattooJob job = makeJob(20, 12, 2, 13, 0.6);
+    std::size_t lines = 0;
+    for (const JobInk& i : job.inks) lines += i.gcode.size();
+    for (bool refuse : {false, true}) {
+        Bench b;
+        b.emu.boot();
+        b.emu.takeOutput(); // the banner belongs to the connection, before the dry run
+        CheckRunner c(job);
+        // The emulator counts the G-code lines it processes (not comments): the 7th of ink 2.
+        auto counted = [](const JobInk& ink) {
+            return std::count_if(ink.gcode.begin(), ink.gcode.end(), [](const std::string& l) { return !parseGrblLine(l)->empty; });
+        };
+        std::size_t refusedLine = 0;
+        for (int seen = 0; refusedLine < job.inks[1].gcode.size(); ++refusedLine)
+            if (!parseGrblLine(job.inks[1].gcode[refusedLine])->empty && ++seen == 7) break;
+        if (refuse) b.emu.inject({GrblEmulator::Fault::Kind::ErrorAt, long(counted(job.inks[0])) + 7, 33});
+        double t = 0;
+        while (c.active() && t < 60) {
+            for (const std::string& l : c.pump()) b.emu.receive(l + "\n");
+            if (std::fmod(t, 0.2) < 0.005) b.emu.receive("?");
+            b.emu.tick(0.005);
+            t += 0.005;
+            for (const std::string& line : b.split.feed(b.emu.takeOutput())) {
+                const Reply rep = parseReply(line);
+                if (rep.kind == Reply::Kind::Status && c.phase() == CheckRunner::Phase::Streaming)
+                    EXPECT_EQ(rep.status.state, MachineState::Check);
+                c.onReply(rep);
+            }
+        }
+        ASSERT_EQ(c.phase(), CheckRunner::Phase::Finished) << c.faultReason();
+        EXPECT_EQ(c.linesChecked(), lines);
+        EXPECT_TRUE(b.emu.executed().empty()) << "check mode moved the machine";
+        EXPECT_FALSE(b.emu.gunOn());
+        EXPECT_EQ(b.emu.state(), MachineState::Idle); // left check mode with a reset
+        if (!refuse) {
+            EXPECT_TRUE(c.refusals().empty());
+        } else {
+            ASSERT_EQ(c.refusals().size(), 1u);
+            EXPECT_EQ(c.refusals()[0].ink, 1);
+            EXPECT_EQ(c.refusals()[0].line, refusedLine);
+            EXPECT_EQ(c.refusals()[0].code, 33);
+            EXPECT_EQ(c.refusals()[0].text, job.inks[1].gcode[refusedLine]);
+        }
+    }
+    // A controller that is not Idle does not enter check mode: the dry run says so.
+    GrblEmulator::Options locked;
+    locked.alarmLocked = true;
+    Bench b(locked);
+    CheckRunner c(job);
+    for (int i = 0; i < 20 && c.active(); ++i) {
+        for (const std::string& l : c.pump()) b.emu.receive(l + "\n");
+        b.emu.tick(0.01);
+        for (const std::string& line : b.split.feed(b.emu.takeOutput())) c.onReply(parseReply(line));
+    }
+    EXPECT_EQ(c.phase(), CheckRunner::Phase::Faulted);
+    EXPECT_NE(c.faultReason().find("check mode"), std::string::npos) << c.faultReason();
+}
+
+TEST(GrblSettings, TheControllersSettingsBesideTheProfileSayWhatADisagreementDoes) {
+    MachineProfile p;
+    Settings s = {{11, 0.01}, {20, 1}, {30, 1000}, {32, 0}, {100, 250}, {101, 250}, {102, 100},
+                  {110, 3000}, {111, 3000}, {112, 1800}, {120, 200}, {121, 200}, {122, 1500},
+                  {130, 300}, {131, 180}, {132, 30}};
+    auto all = compareSettings(s, p);
+    ASSERT_EQ(all.size(), 16u);
+    for (const auto& c : all) EXPECT_TRUE(c.ok) << "$" << c.number << ": " << c.note;
+    s[112] = 120;  // GRBL's default Z rate: far below the profile's 1800 mm/min
+    s[32] = 1;     // laser mode
+    s[30] = 255;   // below the gun's S600
+    s.erase(131);  // not reported
+    all = compareSettings(s, p);
+    std::map<int, SettingComparison> by;
+    for (const auto& c : all) by[c.number] = c;
+    EXPECT_FALSE(by[112].ok);
+    EXPECT_NE(by[112].note.find("takes longer"), std::string::npos) << by[112].note;
+    EXPECT_FALSE(by[32].ok);
+    EXPECT_NE(by[32].note.find("laser mode"), std::string::npos);
+    EXPECT_FALSE(by[30].ok);
+    EXPECT_NE(by[30].note.find("S600"), std::string::npos) << by[30].note;
+    EXPECT_FALSE(by[131].ok);
+    EXPECT_FALSE(by[131].controller.has_value());
+    EXPECT_TRUE(by[110].ok);
+    EXPECT_EQ(settingName(112), "Z-axis maximum rate");
 }

@@ -30,6 +30,9 @@ std::string formatSeconds(double v) { return formatFixed(v, 2); }
 namespace {
 
 std::string mm(double v) { return formatMm(v); }
+// A height written to the µm, rounded up: never below what was planned (the safe height over a
+// height map is rarely a whole number of µm, and a travel a fraction of a µm below it is refused).
+std::string mmUp(double v) { return formatMm(std::ceil(v * 1000.0 - 1e-6) / 1000.0); }
 std::string secs(double v) { return formatSeconds(v); }
 
 // Keeps a GRBL comment printable and inside the line buffer.
@@ -53,10 +56,10 @@ InkProgram gcodeForInk(const InkToolpath& path, const MachineProfile& profile, c
     g.push_back("(Skin-Screen Studio: ink " + commentSafe(path.inkId + " " + path.inkName, 40) + ")");
     g.push_back("G21 G90 G94");
     g.push_back("M5");
-    g.push_back("G0 Z" + mm(safeZ));
+    g.push_back("G0 Z" + mmUp(safeZ));
     g.push_back("M0 (MSG," + commentSafe((previousInk.empty() ? "" : "clean " + previousInk + ", ") + "apply " + path.inkId + " ink", 50) + ")");
     int motion = 0; // 0 G0, 1 G1
-    std::string sx, sy, sz = mm(safeZ); // the last written coordinates, as written
+    std::string sx, sy, sz = mmUp(safeZ); // the last written coordinates, as written
     double feed = -1;
     bool gun = false;
     for (const Move& m : path.moves) {
@@ -85,7 +88,7 @@ InkProgram gcodeForInk(const InkToolpath& path, const MachineProfile& profile, c
         if (rapid != (motion == 0)) line = rapid ? "G0" : "G1";
         motion = rapid ? 0 : 1;
         // Needle heights are written rounded up to the µm, never below what was planned.
-        std::string X = mm(m.x), Y = mm(m.y), Z = mm(rapid ? m.z : std::ceil(m.z * 1000.0 - 1e-6) / 1000.0);
+        std::string X = mm(m.x), Y = mm(m.y), Z = mmUp(m.z);
         if (X != sx) line += (line.empty() ? "X" : " X") + X;
         if (Y != sy) line += (line.empty() ? "Y" : " Y") + Y;
         if (Z != sz) line += (line.empty() ? "Z" : " Z") + Z;
@@ -99,7 +102,7 @@ InkProgram gcodeForInk(const InkToolpath& path, const MachineProfile& profile, c
         sx = std::move(X); sy = std::move(Y); sz = std::move(Z);
     }
     if (gun) g.push_back("M5");
-    g.push_back("G0 Z" + mm(safeZ));
+    g.push_back("G0 Z" + mmUp(safeZ));
     return prog;
 }
 

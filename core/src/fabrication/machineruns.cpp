@@ -11,7 +11,10 @@
 namespace skinscreen {
 namespace {
 
-double safeZOf(const TattooJob& job) { return (job.heightMap ? job.heightMap->maxZ() : 0.0) + job.profile.safeHeightMm; }
+// The safe height as the job's G-code writes it: to the µm, rounded up.
+double safeZOf(const TattooJob& job) {
+    return std::ceil(((job.heightMap ? job.heightMap->maxZ() : 0.0) + job.profile.safeHeightMm) * 1000.0 - 1e-6) / 1000.0;
+}
 
 // The derived job: the original's identity (profile, design, placement) with new inks, each
 // estimated like a built job's (GRBL's planner) and checked like one.
@@ -95,7 +98,7 @@ Result<TattooJob> frameJob(const TattooJob& job, FrameShape shape, double feed) 
     ink.id = "frame";
     ink.name = "Frame";
     ink.gcode = {"(Skin-Screen frame: " + std::string(shape == FrameShape::ConvexHull ? "convex hull" : "bounding box") +
-                     " of the tattooed area at the safe height, gun off)",
+                     ", safe height, gun off)",
                  "G21 G90 G94", "M5", "G0 Z" + mm(safeZOf(job)),
                  "G0 X" + mm(outline[0][0]) + " Y" + mm(outline[0][1])};
     for (std::size_t i = 1; i <= outline.size(); ++i) {

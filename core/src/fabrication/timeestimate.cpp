@@ -20,6 +20,7 @@ struct Block {
     Category category = Category::Travel;
     std::size_t line = 0;
     bool rapid = false;
+    double rate = 0; // the axes' limit along it
 };
 
 // GRBL's limit_value_by_axis_maximum: the largest value along `u` no axis exceeds.
@@ -93,6 +94,7 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
         blk.rapid = st->kind == GcodeStep::Kind::Rapid;
         const double rapid = limitByAxes(maxRate, u);
         blk.nominal = st->kind == GcodeStep::Kind::Rapid ? rapid : std::min(st->feed / 60.0, rapid);
+        blk.rate = rapid;
         blk.accel = limitByAxes(accel, u);
         const double xy = std::hypot(d[0], d[1]);
         const double tip = std::max(a[2], b[2]) - cartridgeOffsetMm - (hm ? hm->at(b[0], b[1]) : 0.0);
@@ -159,18 +161,25 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
         case Category::Travel: t.travel += s; break;
         case Category::Z: t.z += s, what = LineTime::What::Z; break;
         }
-        if (perLine) (*perLine)[b.line] = {float(s), what, b.rapid};
+        if (perLine)
+            (*perLine)[b.line] = {float(s), what, b.rapid, float(b.length), float(b.nominal), float(b.rate), float(v0), float(v1),
+                                  float(b.accel)};
     }
     return t;
 }
 
 MachineTime remainingTime(const std::vector<LineTime>& perLine, std::size_t from, double feedPct, double rapidPct) {
     MachineTime t;
-    const double feed = 100.0 / std::clamp(feedPct, 1.0, 1000.0), rapid = 100.0 / std::clamp(rapidPct, 1.0, 1000.0);
+    const double feed = std::clamp(feedPct, 1.0, 1000.0) / 100.0, rapid = std::clamp(rapidPct, 1.0, 1000.0) / 100.0;
     for (std::size_t i = from; i < perLine.size(); ++i) {
         const LineTime& l = perLine[i];
-        const double s = l.what == LineTime::What::SpinUp || l.what == LineTime::What::Dwell ? l.seconds
-                                                                                            : l.seconds * (l.rapid ? rapid : feed);
+        double s = l.seconds;
+        const double k = l.rapid ? rapid : feed;
+        if (l.length > 0 && l.accel > 0 && k != 1.0) {
+            // GRBL scales the programmed speed (a G0's is the axes' rate) and keeps it within the rates.
+            const double vn = std::min(double(l.nominal) * k, double(l.rate));
+            s = trapezoidSeconds(l.length, std::min<double>(l.entry, vn), std::min<double>(l.exit, vn), vn, l.accel);
+        }
         switch (l.what) {
         case LineTime::What::Nothing: break;
         case LineTime::What::Tattooing: t.tattooing += s; break;

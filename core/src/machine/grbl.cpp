@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 
 namespace skinscreen::grbl {
 namespace {
@@ -408,33 +409,101 @@ ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& 
     else if (*soft == 0)
         c.warnings.push_back("soft limits are off ($20=0): the controller will not stop a move outside its travel; "
                              "the studio checked the job's extent against $130-$132");
-    const MachineProfile& p = job.profile;
-    auto slower = [&](int n, double assumed, const char* what, const char* unit) {
-        if (const auto v = setting(n); v && *v + 1e-6 < assumed)
-            c.warnings.push_back(std::string(what) + " $" + std::to_string(n) + "=" + formatMm(*v) + " " + unit +
-                                 " is below the " + formatMm(assumed) + " the time estimate assumed: the job takes longer");
-    };
-    slower(110, std::max(p.rapidMmPerMin, p.tattooFeedMmPerMin), "the X max rate", "mm/min");
-    slower(111, std::max(p.rapidMmPerMin, p.tattooFeedMmPerMin), "the Y max rate", "mm/min");
-    slower(112, p.zFeedMmPerMin, "the Z max rate", "mm/min");
-    slower(120, p.xyAccelMmPerS2, "the X acceleration", "mm/s2");
-    slower(121, p.xyAccelMmPerS2, "the Y acceleration", "mm/s2");
-    slower(122, p.zAccelMmPerS2, "the Z acceleration", "mm/s2");
-    // $11: a smaller junction deviation corners more slowly than the estimate assumed.
-    if (const auto jd = setting(11); jd && *jd + 1e-9 < p.junctionDeviationMm)
-        c.warnings.push_back("the junction deviation $11=" + formatFixed(*jd, 3) + " mm is below the " +
-                             formatFixed(p.junctionDeviationMm, 3) + " mm the time estimate assumed: corners are slower, the job takes longer");
-    // $100-$102: a machine step coarser than the job's resolution rounds its positions.
-    auto resolution = [&](int n, double neededMm, const char* what) {
-        if (const auto v = setting(n); v && *v > 0 && 1.0 / *v > neededMm + 1e-9)
-            c.warnings.push_back(std::string(what) + " $" + std::to_string(n) + "=" + formatFixed(*v, 3) + " steps/mm gives " +
-                                 formatFixed(1.0 / *v, 4) + " mm steps, coarser than the " + formatFixed(neededMm, 4) +
-                                 " mm the job was planned for: positions are rounded");
-    };
-    resolution(100, p.pixelPitchMm / 10.0, "X");
-    resolution(101, p.lineSpacingMm / 10.0, "Y");
-    resolution(102, p.zStepMm, "Z");
+    // Rates, accelerations and $11 (timing) and steps/mm (resolution): one table with the
+    // controller settings view (compareSettings); a reported value that disagrees is a warning.
+    for (const SettingComparison& sc : compareSettings(settings, job.profile))
+        if (sc.controller && !sc.ok && (sc.effect == SettingComparison::Effect::Timing || sc.effect == SettingComparison::Effect::Resolution))
+            c.warnings.push_back(sc.note);
     return c;
+}
+
+std::string settingName(int n) {
+    static const std::map<int, std::string> names = {
+        {0, "Step pulse time"}, {1, "Step idle delay"}, {2, "Step pulse invert"}, {3, "Step direction invert"},
+        {4, "Invert step enable pin"}, {5, "Invert limit pins"}, {6, "Invert probe pin"}, {10, "Status report options"},
+        {11, "Junction deviation"}, {12, "Arc tolerance"}, {13, "Report in inches"}, {20, "Soft limits enable"},
+        {21, "Hard limits enable"}, {22, "Homing cycle enable"}, {23, "Homing direction invert"}, {24, "Homing locate feed rate"},
+        {25, "Homing search seek rate"}, {26, "Homing switch debounce delay"}, {27, "Homing switch pull-off distance"},
+        {30, "Maximum spindle speed"}, {31, "Minimum spindle speed"}, {32, "Laser-mode enable"},
+        {100, "X-axis travel resolution"}, {101, "Y-axis travel resolution"}, {102, "Z-axis travel resolution"},
+        {110, "X-axis maximum rate"}, {111, "Y-axis maximum rate"}, {112, "Z-axis maximum rate"},
+        {120, "X-axis acceleration"}, {121, "Y-axis acceleration"}, {122, "Z-axis acceleration"},
+        {130, "X-axis maximum travel"}, {131, "Y-axis maximum travel"}, {132, "Z-axis maximum travel"}};
+    auto it = names.find(n);
+    return it == names.end() ? std::string() : it->second;
+}
+
+std::vector<SettingComparison> compareSettings(const Settings& settings, const MachineProfile& p) {
+    using E = SettingComparison::Effect;
+    using N = SettingComparison::Need;
+    std::vector<SettingComparison> out;
+    auto add = [&](int n, const char* unit, double need, N kind, E effect) {
+        SettingComparison sc;
+        sc.number = n, sc.name = settingName(n), sc.unit = unit, sc.profile = need, sc.need = kind, sc.effect = effect;
+        if (auto it = settings.find(n); it != settings.end()) sc.controller = it->second;
+        const std::string at = "$" + std::to_string(n);
+        if (!sc.controller) {
+            sc.ok = false;
+            sc.note = "the controller did not report " + at;
+            out.push_back(sc);
+            return;
+        }
+        const double v = *sc.controller;
+        sc.ok = kind == N::Equal ? std::abs(v - need) < 1e-9
+                : n >= 100 && n <= 102 ? !(v > 0 && 1.0 / v > 1.0 / need + 1e-9) // steps/mm: a step no coarser
+                : n == 11 ? v + 1e-9 >= need
+                          : v + 1e-6 >= need;
+        if (sc.ok) {
+            out.push_back(sc);
+            return;
+        }
+        static const char* axes[] = {"X", "Y", "Z"};
+        switch (n) {
+        case 11:
+            sc.note = "the junction deviation $11=" + formatFixed(v, 3) + " mm is below the " + formatFixed(need, 3) +
+                      " mm the time estimate assumed: corners are slower, the job takes longer";
+            break;
+        case 20: sc.note = "soft limits are off ($20=0): the controller will not stop a move outside its travel"; break;
+        case 30:
+            sc.note = "$30=" + formatMm(v) + " is below the gun's S" + formatMm(need) +
+                      ": GRBL clamps the S word and the gun runs slower than calibrated";
+            break;
+        case 32: sc.note = "laser mode is on ($32=1): GRBL switches the spindle output (the gun) by the motion; turn it off"; break;
+        case 100: case 101: case 102:
+            sc.note = std::string(axes[n - 100]) + " " + at + "=" + formatFixed(v, 3) + " steps/mm gives " + formatFixed(1.0 / v, 4) +
+                      " mm steps, coarser than the " + formatFixed(1.0 / need, 4) + " mm the job was planned for: positions are rounded";
+            break;
+        case 110: case 111: case 112:
+            sc.note = std::string("the ") + axes[n - 110] + " max rate " + at + "=" + formatMm(v) + " mm/min is below the " +
+                      formatMm(need) + " the time estimate assumed: the job takes longer";
+            break;
+        case 120: case 121: case 122:
+            sc.note = std::string("the ") + axes[n - 120] + " acceleration " + at + "=" + formatMm(v) + " mm/s2 is below the " +
+                      formatMm(need) + " the time estimate assumed: the job takes longer";
+            break;
+        default:
+            sc.note = std::string("the ") + axes[n - 130] + " travel " + at + "=" + formatMm(v) + " mm is shorter than the profile's " +
+                      formatMm(need) + " mm: a job near the bed's far edge is refused";
+        }
+        out.push_back(sc);
+    };
+    add(11, "mm", p.junctionDeviationMm, N::AtLeast, E::Timing);
+    add(20, "", 1, N::Equal, E::Safety);
+    add(30, "", p.gunSpindleS, N::AtLeast, E::Safety);
+    add(32, "", 0, N::Equal, E::Safety);
+    add(100, "steps/mm", 10.0 / p.pixelPitchMm, N::AtLeast, E::Resolution);
+    add(101, "steps/mm", 10.0 / p.lineSpacingMm, N::AtLeast, E::Resolution);
+    add(102, "steps/mm", 1.0 / p.zStepMm, N::AtLeast, E::Resolution);
+    add(110, "mm/min", std::max(p.rapidMmPerMin, p.tattooFeedMmPerMin), N::AtLeast, E::Timing);
+    add(111, "mm/min", std::max(p.rapidMmPerMin, p.tattooFeedMmPerMin), N::AtLeast, E::Timing);
+    add(112, "mm/min", p.zFeedMmPerMin, N::AtLeast, E::Timing);
+    add(120, "mm/s2", p.xyAccelMmPerS2, N::AtLeast, E::Timing);
+    add(121, "mm/s2", p.xyAccelMmPerS2, N::AtLeast, E::Timing);
+    add(122, "mm/s2", p.zAccelMmPerS2, N::AtLeast, E::Timing);
+    add(130, "mm", p.bedWidthMm, N::AtLeast, E::Travel);
+    add(131, "mm", p.bedHeightMm, N::AtLeast, E::Travel);
+    add(132, "mm", p.maxZMm, N::AtLeast, E::Travel);
+    return out;
 }
 
 } // namespace skinscreen::grbl

@@ -34,6 +34,9 @@ struct LineTime {
     float seconds = 0;
     What what = What::Nothing;
     bool rapid = false; ///< a G0: GRBL's rapid override scales it, the feed override does not
+    /// A move's trapezoid as planned: length (mm), nominal speed, the axes' limit along it,
+    /// entry and exit speed (mm/s) and acceleration (mm/s²), to replan it under an override.
+    float length = 0, nominal = 0, rate = 0, entry = 0, exit = 0, accel = 0;
 };
 
 /// `plannerBlocks`: GRBL 1.1's buffer holds 16 blocks, 15 usable. With `perLine`, each line's
@@ -43,10 +46,11 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
                                 std::vector<LineTime>* perLine = nullptr);
 
 /// What is left of a program from line `from` on (the lines' shares from estimateMachineTime),
-/// with GRBL's overrides in percent: the feed override (10-200) scales every G1, the rapid
-/// override (25, 50, 100) every G0; dwells keep their time. A move's time scales with its speed
-/// only approximately (its acceleration phases do not), which is what GRBL's own overrides do
-/// to a cruise-dominated job.
+/// with GRBL's overrides in percent: the feed override (10-200) scales every G1's nominal speed
+/// (within the axes' rates), the rapid override (25, 50, 100) every G0's, as GRBL replans them
+/// (plan_update_velocity_profile_parameters); each move's trapezoid is recomputed at its new
+/// nominal speed with its planned entry and exit speeds (no faster than it); dwells keep their
+/// time. Short moves limited by acceleration barely change, long cruises scale with 1/override.
 MachineTime remainingTime(const std::vector<LineTime>& perLine, std::size_t from, double feedOverridePct = 100,
                           double rapidOverridePct = 100);
 

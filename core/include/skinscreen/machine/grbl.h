@@ -186,4 +186,22 @@ struct ControllerCheck {
 ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& settings,
                                           const std::optional<std::array<double, 3>>& wco = std::nullopt);
 
+/// GRBL 1.1's name of setting $N (from its documentation), "" if unknown.
+std::string settingName(int number);
+
+/// One controller setting beside the machine profile's value it must agree with.
+struct SettingComparison {
+    int number = 0;
+    std::string name, unit;
+    std::optional<double> controller; ///< as read with $$ (nullopt: not reported)
+    double profile = 0;               ///< what the profile needs
+    enum class Need { AtLeast, Equal } need = Need::AtLeast;
+    enum class Effect { Timing, Resolution, Travel, Safety } effect = Effect::Timing;
+    bool ok = true;                   ///< reported and agreeing
+    std::string note;                 ///< what a disagreement does (empty when ok)
+};
+/// The settings that matter to the studio's jobs, in $-number order: junction deviation, soft
+/// limits, the gun's spindle range and laser mode, steps/mm, rates, accelerations and travel.
+std::vector<SettingComparison> compareSettings(const Settings& settings, const MachineProfile& profile);
+
 } // namespace skinscreen::grbl
