@@ -9,6 +9,8 @@
 
 #include <unistd.h>
 
+#include <utility>
+
 namespace skinscreen::ui {
 
 namespace {
@@ -293,6 +295,7 @@ void GrblWorker::handleLine(const std::string& line) {
             m_pendingJob.reset();
             startRun(std::move(job), m_pendingPath, m_pendingAuto);
         }
+        if (m_pendingDry) dryRun(std::exchange(m_pendingDry, nullptr));
         break;
     }
     case Reply::Kind::Alarm:
@@ -403,6 +406,12 @@ void GrblWorker::dryRun(std::shared_ptr<const TattooJob> job) {
     }
     if (jobActive()) {
         emit jobRefused(tr("A job is already running."));
+        return;
+    }
+    if (m_state == MachineState::Unknown || m_state == MachineState::Disconnected) {
+        // Just connected: start once the first status report says what the machine is doing.
+        m_pendingDry = std::move(job);
+        write(QByteArray(1, grbl::rt::kStatus), false);
         return;
     }
     if (m_state != MachineState::Idle) {

@@ -166,6 +166,7 @@ private:
     std::array<int, 3> m_overrides{100, 100, 100};  // feed, rapid, spindle (%)
     std::unique_ptr<grbl::CheckRunner> m_check;     // a dry run in check mode
     std::shared_ptr<const TattooJob> m_checkJob;
+    std::shared_ptr<const TattooJob> m_pendingDry; // a dry run asked for before the first status report
     QFile m_log;
     // The stop sequence after a fault or on request.
     enum class Stop { None, Holding, Resetting, Locating, Raising } m_stop = Stop::None;

@@ -122,6 +122,8 @@ void MachineConsole::setCommandEnabled(bool on) {
     m_command->setToolTip(on ? QString() : tr("Connect, and wait for the job to end, to send a command by hand."));
 }
 
+bool MachineConsole::commandEnabled() const { return m_command->isEnabled(); }
+
 QStringList MachineConsole::shownLines() const {
     const QString text = m_view->toPlainText();
     return text.isEmpty() ? QStringList() : text.split(QLatin1Char('\n'));

@@ -34,6 +34,7 @@ public:
     void setShown(bool sent, bool received, bool notes);
     /// The manual command line is usable (connected, no job).
     void setCommandEnabled(bool on);
+    bool commandEnabled() const;
     /// What is shown now, one entry per line (for tests).
     QStringList shownLines() const;
     /// Sends the command line's text (as Enter does).

@@ -843,3 +843,43 @@ TEST(Cli, CoverupOfAnOldJobWritesTheAddedInkJobTheSameOnEveryDesktop) {
     EXPECT_TRUE(noWidth.err.contains(QStringLiteral("--width-mm"))) << noWidth.err.toStdString();
     EXPECT_FALSE(QFile::exists(never));
 }
+
+// Before the needle, from the command line: `send --check` streams the job in GRBL's check mode
+// (nothing moves), `--frame hull` traces the outline and `--air` the route, both gun off at the
+// safe height; none writes a checkpoint.
+TEST_P(CliSend, ChecksFramesAndAirRunsAJobWithoutTheNeedle) {
+    using skinscreen::testing::GrblEmulator;
+    skinscreen::testing::PtyGrbl pty(400.0, board());
+    ASSERT_TRUE(pty.ok());
+    QTemporaryDir dir;
+    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                          QStringLiteral("--width-mm"), QStringLiteral("10"), QStringLiteral("-o"), job});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    const QString dev = QString::fromStdString(pty.devicePath());
+    const CliRun check = cli({QStringLiteral("send"), job, QStringLiteral("--port"), dev, QStringLiteral("--check")});
+    EXPECT_EQ(check.code, 0) << check.err.toStdString();
+    EXPECT_TRUE(check.err.contains(QStringLiteral("0 refused"))) << check.err.toStdString();
+    EXPECT_TRUE(pty.with([](GrblEmulator& e) { return e.executed().empty(); })) << "check mode moved the machine";
+    EXPECT_GT(pty.with([](GrblEmulator& e) { return e.linesProcessed(); }), 100);
+    for (const char* kind : {"frame", "air"}) {
+        const std::size_t from = pty.with([](GrblEmulator& e) { return e.executed().size(); });
+        const QStringList args = kind == std::string("frame") ? QStringList{QStringLiteral("--frame"), QStringLiteral("hull")}
+                                                              : QStringList{QStringLiteral("--air")};
+        const CliRun r = cli(QStringList{QStringLiteral("send"), job, QStringLiteral("--port"), dev} + args);
+        EXPECT_EQ(r.code, 0) << r.err.toStdString();
+        EXPECT_TRUE(r.err.contains(kind == std::string("frame") ? QStringLiteral("frame traced") : QStringLiteral("air run finished")))
+            << r.err.toStdString();
+        const auto pieces = pty.with([](GrblEmulator& e) { return e.executed(); });
+        EXPECT_GT(pieces.size(), from + 3) << kind;
+        for (std::size_t i = from; i < pieces.size(); ++i) {
+            EXPECT_FALSE(pieces[i].gun) << kind;
+            if (std::hypot(pieces[i].b[0] - pieces[i].a[0], pieces[i].b[1] - pieces[i].a[1]) > 1e-9)
+                EXPECT_GE(std::min(pieces[i].a[2], pieces[i].b[2]), 5.0 - 1e-6) << kind;
+        }
+    }
+    EXPECT_FALSE(QFile::exists(job + QStringLiteral(".checkpoint.json")));
+    const CliRun bad = cli({QStringLiteral("send"), job, QStringLiteral("--port"), dev, QStringLiteral("--frame"), QStringLiteral("circle")});
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_TRUE(bad.err.contains(QStringLiteral("box"))) << bad.err.toStdString();
+}

@@ -233,13 +233,13 @@ bool GrblEmulator::processLine(const std::string& line) {
             m_target = m_pos;
             m_state = MachineState::Idle;
         } else if (u == "$$") {
-            std::map<int, double> s = {{10, m_o.statusMask}, {11, 0.01}, {20, m_o.softLimits ? 1 : 0}, {30, 1000},
+            std::map<int, double> s = {{10, m_o.statusMask}, {11, 0.01}, {20, m_o.softLimits ? 1 : 0}, {30, 1000}, {32, 0},
                                        {100, 250}, {101, 250}, {102, 100}, {110, 3000}, {111, 3000}, {112, 120},
                                        {120, 200}, {121, 200}, {122, 50}};
             for (int a = 0; a < 3; ++a) s[130 + a] = m_o.maxTravelMm[std::size_t(a)];
             for (auto [n, v] : m_o.settings) s[n] = v;
             for (auto [n, v] : s)
-                say("$" + std::to_string(n) + "=" + (n == 10 || n == 20 || n == 30 ? std::to_string(long(v)) : formatFixed(v, 3)));
+                say("$" + std::to_string(n) + "=" + (n == 10 || n == 20 || n == 30 || n == 32 ? std::to_string(long(v)) : formatFixed(v, 3)));
         } else if (u == "$I") {
             say("[VER:1.1h.20190825:]");
             say("[OPT:V," + std::to_string(m_o.plannerBlocks) + "," + std::to_string(m_o.rxBufferBytes) + "]");

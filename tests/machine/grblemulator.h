@@ -92,6 +92,11 @@ public:
     /// Power-on: the banner, as after plugging in.
     void boot();
     void setPins(std::string pins) { m_o.pins = std::move(pins); }
+    /// A $N=value as if written by hand (reported by the next $$).
+    void setSetting(int n, double v) {
+        if (n == 20) m_o.softLimits = v != 0;
+        m_o.settings.emplace_back(n, v);
+    }
 
     bool overflowed() const { return m_overflow; }
     int peakRxBytes() const { return m_peakRx; }

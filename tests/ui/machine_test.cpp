@@ -3,10 +3,12 @@
 #include <machinepanel.h>
 #include <ptygrbl.h>
 
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/machine/jobrunner.h>
 
 #include <QSignalSpy>
+#include <QTableWidget>
 #include <QTest>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
@@ -366,4 +368,205 @@ TEST_P(MachinePanelOn, PreflightChecksTheControllersSettingsAndShowsActivePins) 
     EXPECT_TRUE(stopped.first().at(0).toString().contains(QStringLiteral("$130")));
     QTest::qWait(100);
     EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.linesProcessed(); }), 0) << "nothing of the job was sent";
+}
+
+namespace {
+// What the emulator executed from piece `from` on.
+std::vector<GrblEmulator::Piece> piecesFrom(PtyGrbl& pty, std::size_t from) {
+    return pty.with([from](GrblEmulator& e) {
+        const auto& all = e.executed();
+        return std::vector<GrblEmulator::Piece>(all.begin() + std::ptrdiff_t(std::min(from, all.size())), all.end());
+    });
+}
+std::size_t pieceCount(PtyGrbl& pty) { return pty.with([](GrblEmulator& e) { return e.executed().size(); }); }
+} // namespace
+
+// Before the needle: the frame traces the tattooed area's outline and the air run the job's route,
+// both at the safe height with the gun off; the dry run streams every line in check mode and
+// moves nothing, and names a line the controller refuses.
+TEST_P(MachinePanelOn, FramesAirRunsAndDryRunsTheJobWithoutTheNeedleInTheSkin) {
+    PtyGrbl pty(200.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    auto job = smallJob();
+    panel.setJob(job, QString());
+    const double safe = job->profile.safeHeightMm;
+    QSignalSpy finished(&panel, &MachinePanel::finished);
+    QSignalSpy stopped(&panel, &MachinePanel::stopped);
+
+    // Frame: the bounding box of the tattooed points, gun off, at the safe height.
+    const auto pts = tattooedPoints(*job);
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const auto& q : pts) x0 = std::min(x0, q[0]), x1 = std::max(x1, q[0]), y0 = std::min(y0, q[1]), y1 = std::max(y1, q[1]);
+    std::size_t from = pieceCount(pty);
+    panel.frame(FrameShape::BoundingBox);
+    EXPECT_TRUE(panel.isRunning());
+    EXPECT_TRUE(panel.stopButtonVisible());
+    EXPECT_FALSE(panel.console()->commandEnabled());
+    ASSERT_TRUE(finished.wait(60000)) << (stopped.isEmpty() ? std::string() : stopped.first().at(0).toString().toStdString());
+    double fx0 = 1e9, fx1 = -1e9, fy0 = 1e9, fy1 = -1e9;
+    for (const auto& p : piecesFrom(pty, from)) {
+        EXPECT_FALSE(p.gun);
+        if (std::hypot(p.b[0] - p.a[0], p.b[1] - p.a[1]) < 1e-9) continue;
+        EXPECT_NEAR(p.a[2], safe, 1e-6);
+        EXPECT_NEAR(p.b[2], safe, 1e-6);
+        fx0 = std::min(fx0, p.b[0]), fx1 = std::max(fx1, p.b[0]), fy0 = std::min(fy0, p.b[1]), fy1 = std::max(fy1, p.b[1]);
+    }
+    EXPECT_NEAR(fx0, x0, 1e-3);
+    EXPECT_NEAR(fx1, x1, 1e-3);
+    EXPECT_NEAR(fy0, y0, 1e-3);
+    EXPECT_NEAR(fy1, y1, 1e-3);
+    EXPECT_TRUE(panel.console()->commandEnabled());
+
+    // Air run: the job's XY route, all of it, gun off at the safe height.
+    double route = 0;
+    for (const JobInk& ink : job->inks) {
+        GcodeInterpreter gi;
+        for (const std::string& l : ink.gcode)
+            if (auto st = gi.execute(l); st && st->motion() && !std::isnan(st->from[0]) && !std::isnan(st->from[1]))
+                route += std::hypot(st->to[0] - st->from[0], st->to[1] - st->from[1]);
+    }
+    from = pieceCount(pty);
+    finished.clear();
+    panel.airRun();
+    ASSERT_TRUE(finished.wait(120000));
+    double flown = 0;
+    for (const auto& p : piecesFrom(pty, from)) {
+        EXPECT_FALSE(p.gun);
+        const double xy = std::hypot(p.b[0] - p.a[0], p.b[1] - p.a[1]);
+        if (xy > 1e-9) EXPECT_NEAR(std::min(p.a[2], p.b[2]), safe, 1e-6);
+        flown += xy;
+    }
+    // The route from the frame's last corner to the job's first point is the only addition.
+    EXPECT_GE(flown, route - 1e-3);
+    EXPECT_LE(flown, route + std::hypot(x1 - x0, y1 - y0) + 1e-3);
+
+    // Dry run: every line in check mode, nothing moves.
+    from = pieceCount(pty);
+    finished.clear();
+    panel.dryRun();
+    ASSERT_TRUE(finished.wait(60000)) << panel.dryRunText().toStdString();
+    EXPECT_TRUE(panel.dryRunText().contains(QStringLiteral("accepted all"))) << panel.dryRunText().toStdString();
+    EXPECT_EQ(pieceCount(pty), from);
+    for (int i = 0; i < 100 && panel.stateText() != QLatin1String("Idle"); ++i) QTest::qWait(10);
+    EXPECT_EQ(panel.stateText(), QStringLiteral("Idle"));
+    // A line the controller refuses is named with GRBL's meaning of the error.
+    pty.with([](GrblEmulator& e) {
+        e.inject({GrblEmulator::Fault::Kind::ErrorAt, e.linesProcessed() + 12, 33});
+        return 0;
+    });
+    stopped.clear();
+    panel.dryRun();
+    ASSERT_TRUE(stopped.wait(60000));
+    EXPECT_TRUE(panel.dryRunText().contains(QStringLiteral("refused 1 of"))) << panel.dryRunText().toStdString();
+    EXPECT_TRUE(panel.dryRunText().contains(QString::fromStdString(grbl::errorText(33)))) << panel.dryRunText().toStdString();
+    EXPECT_EQ(pieceCount(pty), from);
+}
+
+// The feed override during a job: sent as GRBL's real-time bytes, reported back (Ov:), shown, and
+// the time left follows it.
+TEST_P(MachineWorkerOn, TheFeedOverrideIsShownAndTheTimeLeftFollowsIt) {
+    PtyGrbl pty(4.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    auto job = smallJob();
+    panel.setJob(job, QString());
+    QSignalSpy left(panel.connection().worker(), &GrblWorker::timeLeft);
+    QSignalSpy ov(panel.connection().worker(), &GrblWorker::overridesChanged);
+    panel.tattoo(false);
+    ASSERT_TRUE(left.wait(10000));
+    ASSERT_TRUE(left.wait(10000));
+    const MachineTime before = left.last().at(0).value<MachineTime>();
+    EXPECT_GT(before.tattooing, 10.0);
+    EXPECT_LE(before.total(), job->estimatedSeconds() + 1e-6);
+    EXPECT_TRUE(panel.timeLeftText().contains(QStringLiteral("tattooing"))) << panel.timeLeftText().toStdString();
+    for (int i = 0; i < 5; ++i) panel.overrideFeed(-10);
+    for (int i = 0; i < 200 && panel.feedOverride() != 50; ++i) QTest::qWait(10);
+    EXPECT_EQ(panel.feedOverride(), 50);
+    EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.overrides()[0]; }), 50);
+    left.clear();
+    ASSERT_TRUE(left.wait(10000));
+    const MachineTime after = left.last().at(0).value<MachineTime>();
+    // Cruising along the rows at half the feed: the tattooing left nearly doubles (a second or two
+    // of it ran in between).
+    EXPECT_GT(after.tattooing, 1.6 * before.tattooing) << before.tattooing << " -> " << after.tattooing;
+    EXPECT_LT(after.tattooing, 2.0 * before.tattooing + 1e-6);
+    panel.overrideFeed(0);
+    for (int i = 0; i < 200 && panel.feedOverride() != 100; ++i) QTest::qWait(10);
+    EXPECT_EQ(panel.feedOverride(), 100);
+    panel.overrideGun(10);
+    for (int i = 0; i < 200 && panel.gunOverride() != 110; ++i) QTest::qWait(10);
+    EXPECT_EQ(panel.gunOverride(), 110);
+    QSignalSpy stopped(&panel, &MachinePanel::stopped);
+    panel.connection().call([w = panel.connection().worker()] { w->stop(); });
+    ASSERT_TRUE(stopped.wait(20000));
+}
+
+// The console: every line sent and received, filterable, GRBL's error numbers in words, a command
+// sent by hand; the controller's $$ beside the profile, disagreements marked.
+TEST_P(MachinePanelOn, TheConsoleFiltersExplainsAndSendsCommandsAndTheSettingsSitBesideTheProfile) {
+    PtyGrbl pty(200.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    panel.setMachineProfile(MachineProfile{});
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    QTest::qWait(100);
+    MachineConsole* c = panel.console();
+    auto any = [&](const QString& needle) {
+        const QStringList l = c->shownLines();
+        return std::any_of(l.begin(), l.end(), [&](const QString& s) { return s.contains(needle); });
+    };
+    EXPECT_TRUE(any(QStringLiteral("> $$")));
+    EXPECT_TRUE(any(QStringLiteral("< $112=")));
+    EXPECT_TRUE(c->commandEnabled());
+    // A G1 without a feed rate: GRBL's error:22, said in words.
+    c->submit(QStringLiteral("G1 X1"));
+    for (int i = 0; i < 200 && !any(QStringLiteral("error:22")); ++i) QTest::qWait(10);
+    EXPECT_TRUE(any(QStringLiteral("error:22  — ") + QString::fromStdString(grbl::errorText(22))));
+    EXPECT_EQ(MachineConsole::explained(QStringLiteral("ALARM:2")),
+              QStringLiteral("ALARM:2  — ") + QString::fromStdString(grbl::alarmText(2)));
+    c->setFilter(QStringLiteral("error"));
+    ASSERT_FALSE(c->shownLines().isEmpty());
+    for (const QString& l : c->shownLines()) EXPECT_TRUE(l.contains(QStringLiteral("error"), Qt::CaseInsensitive)) << l.toStdString();
+    c->setFilter(QString());
+    c->setShown(true, false, false);
+    ASSERT_FALSE(c->shownLines().isEmpty());
+    for (const QString& l : c->shownLines()) EXPECT_TRUE(l.contains(QStringLiteral(" > "))) << l.toStdString();
+    c->setShown(true, true, true);
+    // The emulator's $112=120 and $122=50 (GRBL's defaults) are far below the profile's Z, and
+    // its soft limits are off.
+    ControllerSettingsView* sv = panel.settingsView();
+    EXPECT_EQ(sv->disagreements(), 3);
+    bool z = false;
+    for (int r = 0; r < sv->table()->rowCount(); ++r)
+        if (sv->table()->item(r, 0)->text() == QLatin1String("$112")) {
+            z = true;
+            EXPECT_EQ(sv->table()->item(r, 2)->text(), QStringLiteral("120 mm/min"));
+            EXPECT_EQ(sv->table()->item(r, 3)->text(), QStringLiteral("at least 1800 mm/min"));
+            EXPECT_TRUE(sv->table()->item(r, 4)->text().contains(QStringLiteral("takes longer")));
+        }
+    EXPECT_TRUE(z);
+    // $$ by hand reads the settings again: a board whose Z was set up in the meantime agrees.
+    pty.with([](GrblEmulator& e) {
+        e.setSetting(112, 1800);
+        e.setSetting(122, 1500);
+        e.setSetting(20, 1);
+        return 0;
+    });
+    QSignalSpy settings(panel.connection().worker(), &GrblWorker::controllerSettings);
+    c->submit(QStringLiteral("$$"));
+    ASSERT_TRUE(settings.wait(5000));
+    QTest::qWait(20);
+    EXPECT_EQ(sv->disagreements(), 0);
 }
