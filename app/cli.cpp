@@ -322,7 +322,7 @@ const std::vector<Command>& commands() {
         {"calibrate", "fit a device from measured primaries (and ramps), with cross-validation", cmdCalibrate},
         {"fit-skin", "fit a skin substrate from its five measured patches (Eq. 6)", cmdFitSkin},
         {"gcode", "a design to a tattoo job: liftoff maps, toolpaths, GRBL G-code, time estimate", cmdGcode},
-        {"send", "stream a job to a GRBL controller (--port), with ink pauses, Ctrl-C stop and resume", cmdSend},
+        {"send", "stream a job to a GRBL controller (--port), with ink pauses, Ctrl-C stop and resume; or frame it, run it in the air, or check it in $C mode", cmdSend},
         {"machine-profile", "print the default machine profile JSON (for gcode --profile)", cmdMachineProfile},
         {"probe-grid", "an opt-in surface probe program (G38.2) for a height map", cmdProbeGrid},
         {"project", "new DESIGN -o FILE.skinscreen, show FILE: studio projects on the command line", cmdProject},

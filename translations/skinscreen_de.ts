@@ -524,6 +524,49 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::ControllerSettingsView</name>
+    <message>
+        <source>Setting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Meaning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Machine profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read Settings Again ($$)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>at least %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not reported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>agrees</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::CoverupController</name>
     <message>
         <source>Reading the old tattoo</source>
@@ -1221,6 +1264,65 @@ Choose an image of the old design, a photo of it healed, or a job file of this s
         <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The port was closed during the dry run.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No frame: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No air run: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::MachineConsole</name>
+    <message>
+        <source>Filter (text in the line)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Received</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A command for the controller, e.g. $$, $#, $G, G0 Z10</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1  — %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect, and wait for the job to end, to send a command by hand.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MachinePanel</name>
@@ -1417,6 +1519,136 @@ Up to %1 mm of the path may be left untattooed near the stop (touch it up).</sou
     </message>
     <message>
         <source>Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)&lt;br&gt;Ink order: %7&lt;br&gt;Estimated machine time: %8 (plus applying and cleaning each ink)&lt;br&gt;Surface: %9&lt;br&gt;Liftoff %10–%11 mm, safe height %12 mm, speed %13 mm/s&lt;br&gt;&lt;br&gt;Is work zero set on the skin surface, the skin fixed, and the first ink applied?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace the outline of where the job tattoos at the safe height, gun off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bounding box</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Convex hull</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Air Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run the whole job at the safe height with the gun off: the route and its time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dry Run ($C)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stream the job in GRBL&apos;s check mode: the controller parses every line, nothing moves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gun speed override (GRBL&apos;s spindle override)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feed override (GRBL&apos;s feed override)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Console</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Controller Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left: tattooing %1, onto and off the skin %2, hovering %3, travel and spin-up %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Overrides: feed %1 %, gun %2 %.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The dry run stopped after %1 lines: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dry run: the controller accepted all %1 lines in check mode.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dry run: the controller refused %1 of %2 lines:
+%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dry Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame traced.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Air run finished.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2: tattooing %3, onto and off the skin %4, hovering %5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Framing the job (convex hull) at the safe height, gun off…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Framing the job (bounding box) at the safe height, gun off…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Air run: the whole job at the safe height, gun off…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dry run in check mode ($C): nothing moves…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feed %1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gun %1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 stopped: %2
+The gun is off and the needle raised.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>air run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

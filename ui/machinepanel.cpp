@@ -376,7 +376,10 @@ QString MachinePanel::preflightText() const {
     if (!m_job) return QString();
     const TattooJob& j = *m_job;
     QStringList inks;
-    for (const JobInk& i : j.inks) inks << QStringLiteral("%1 (%2)").arg(QString::fromStdString(i.name), formatDuration(i.estimatedSeconds));
+    for (const JobInk& i : j.inks)
+        inks << tr("%1 (%2: tattooing %3, onto and off the skin %4, hovering %5)")
+                    .arg(QString::fromStdString(i.name), formatDuration(i.estimatedSeconds), formatDuration(i.time.tattooing),
+                         formatDuration(i.time.z), formatDuration(i.time.hovering));
     const ControllerReview review = reviewJob();
     QString controller;
     if (!review.refusals.isEmpty())
