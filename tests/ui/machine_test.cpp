@@ -492,6 +492,7 @@ TEST_P(MachineWorkerOn, TheFeedOverrideIsShownAndTheTimeLeftFollowsIt) {
     for (int i = 0; i < 200 && panel.feedOverride() != 50; ++i) QTest::qWait(10);
     EXPECT_EQ(panel.feedOverride(), 50);
     EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.overrides()[0]; }), 50);
+    EXPECT_GE(ov.count(), 1);
     left.clear();
     ASSERT_TRUE(left.wait(10000));
     const MachineTime after = left.last().at(0).value<MachineTime>();
@@ -566,7 +567,8 @@ TEST_P(MachinePanelOn, TheConsoleFiltersExplainsAndSendsCommandsAndTheSettingsSi
     });
     QSignalSpy settings(panel.connection().worker(), &GrblWorker::controllerSettings);
     c->submit(QStringLiteral("$$"));
-    ASSERT_TRUE(settings.wait(5000));
+    // The worker's signal may come before wait() starts (it is emitted on the worker's thread).
+    ASSERT_TRUE(settings.count() > 0 || settings.wait(5000)) << c->shownLines().join(QLatin1Char('\n')).toStdString();
     QTest::qWait(20);
     EXPECT_EQ(sv->disagreements(), 0);
 }
