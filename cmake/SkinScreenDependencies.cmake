@@ -1,4 +1,5 @@
 # Third-party dependencies, all from Debian 12 packages (packaging/install-deps.sh installs them).
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

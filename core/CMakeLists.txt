@@ -49,7 +49,7 @@ target_compile_options(skinscreen_core PRIVATE -Wall -Wextra -Wno-sign-compare)
 target_link_libraries(skinscreen_core
     PUBLIC Eigen3::Eigen
     PRIVATE Ceres::ceres nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
-            PkgConfig::LCMS2 PkgConfig::OpenColorIO)
+            PkgConfig::LCMS2 PkgConfig::OpenColorIO Threads::Threads)
 set_target_properties(skinscreen_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Data compiled into the library. The device and substrate files are produced by

@@ -43,8 +43,9 @@ void BM_FullBedJob(benchmark::State& state) {
     o.inkOrder = lightToDarkOrder(referenceDevice());
     std::size_t bytes = 0, pixels = 0;
     double hours = 0;
+    const FullBed& b = bed(); // the design's maps are made once, outside the timing
     for (auto _ : state) {
-        auto job = buildJob(bed().maps, profile, {1435 * 0.209, 0, 0}, o);
+        auto job = buildJob(b.maps, profile, {1435 * 0.209, 0, 0}, o);
         bytes = job->gcodeBytes();
         pixels = job->inkedPixels();
         hours = job->estimatedSeconds() / 3600;

@@ -193,7 +193,7 @@ Status checkProgram(const std::vector<std::string>& lines, const MachineProfile&
             }
             if (!mm || !abs) return fail("motion before G21 and G90");
         }
-        auto step = gi.execute(lines[n]);
+        auto step = gi.execute(*parsed); // the line read once, for the policy above and the interpreter
         if (!step) return fail(step.error().message);
         const GcodeState& st = gi.state();
         if (st.gun && !(st.spindle > 0)) return fail("M3 without a gun speed (S)");

@@ -20,18 +20,24 @@ GcodeState GcodeInterpreter::grblPowerOn() {
 }
 
 Result<GcodeStep> GcodeInterpreter::execute(std::string_view line) {
-    m_refusal = 20; // GRBL's "unsupported or invalid g-code command", unless run() says better
-    auto r = run(line);
+    auto parsed = parseGrblLine(line);
+    if (!parsed) {
+        // GRBL's "bad number format", or its "unsupported or invalid g-code command".
+        m_refusal = parsed.error().message.find("valid number") != std::string::npos ? 2 : 20;
+        return parsed.error();
+    }
+    return execute(*parsed);
+}
+
+Result<GcodeStep> GcodeInterpreter::execute(const GcodeLine& parsed) {
+    m_refusal = 20; // unless run() says better
+    auto r = run(parsed);
     if (r) m_refusal = 0;
     return r;
 }
 
-Result<GcodeStep> GcodeInterpreter::run(std::string_view line) {
-    auto parsed = parseGrblLine(line);
-    if (!parsed) {
-        if (parsed.error().message.find("valid number") != std::string::npos) m_refusal = 2; // bad number format
-        return parsed.error();
-    }
+Result<GcodeStep> GcodeInterpreter::run(const GcodeLine& line) {
+    const GcodeLine* parsed = &line;
     GcodeState s = m_state;
     GcodeStep step;
     step.message = parsed->message;

@@ -7,9 +7,13 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 namespace skinscreen {
 
@@ -71,12 +75,24 @@ Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profil
         job.surface = "flat";
         job.surfaceNote = "no height map: assumes a flat surface at Z = 0; set work zero on the skin surface";
     }
-    std::string previous;
-    for (const InkToolpath& p : *paths) {
-        InkProgram prog = gcodeForInk(p, profile, o.heightMap, previous);
-        if (Status s = checkProgram(prog.lines, profile, o.heightMap, profile.cartridgeOffset(p.inkId)); !s)
-            return makeError(ErrorCode::InvalidArgument, "internal safety check failed for ink " + p.inkId + ": " +
-                                                             s.error().message + " (no job written; please report this)");
+    // The operator message names the ink to clean off: the last earlier ink that has pixels.
+    const std::size_t n = paths->size();
+    std::vector<std::string> previousOf(n);
+    for (std::size_t i = 0, named = 0; i < n; ++i) {
+        if (named) previousOf[i] = (*paths)[named - 1].inkName;
+        if ((*paths)[i].pixels) named = i + 1;
+    }
+    std::vector<std::optional<JobInk>> inks(n);
+    std::vector<std::optional<Error>> errors(n);
+    auto work = [&](std::size_t i) {
+        const InkToolpath& p = (*paths)[i];
+        if (!p.pixels || (cancel && cancel->load())) return;
+        InkProgram prog = gcodeForInk(p, profile, o.heightMap, previousOf[i]);
+        if (Status s = checkProgram(prog.lines, profile, o.heightMap, profile.cartridgeOffset(p.inkId)); !s) {
+            errors[i] = makeError(ErrorCode::InvalidArgument, "internal safety check failed for ink " + p.inkId + ": " +
+                                                                  s.error().message + " (no job written; please report this)");
+            return;
+        }
         JobInk ink;
         ink.id = p.inkId;
         ink.name = p.inkName;
@@ -89,10 +105,26 @@ Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profil
         ink.travelLengthMm = p.travelLengthMm;
         ink.pixels = p.pixels;
         ink.rows = p.rows;
-        if (ink.pixels) {
-            job.inks.push_back(std::move(ink));
-            previous = p.inkName;
-        }
+        inks[i] = std::move(ink);
+    };
+    // Each ink's G-code, safety check and machine time are independent of the others': one
+    // thread per core over the inks (plain std::thread: the core has no Qt, and a handful of
+    // inks needs no pool). A full bed's four inks took 2.7 s one after another.
+    {
+        const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(1, n));
+        std::atomic<std::size_t> next{0};
+        auto loop = [&] {
+            for (std::size_t i; (i = next++) < n;) work(i);
+        };
+        std::vector<std::thread> pool;
+        for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(loop);
+        loop();
+        for (std::thread& t : pool) t.join();
+    }
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+    for (std::size_t i = 0; i < n; ++i) {
+        if (errors[i]) return *errors[i];
+        if (inks[i]) job.inks.push_back(std::move(*inks[i]));
     }
     if (job.inks.empty())
         return makeError(ErrorCode::InvalidArgument, "the design needs no ink on this skin (everything is transparent or matches the skin)");

@@ -57,6 +57,7 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
     const std::array<double, 3> accel{profile.xyAccelMmPerS2, profile.xyAccelMmPerS2, profile.zAccelMmPerS2};
     const double jd = profile.junctionDeviationMm;
     std::vector<Block> blocks;
+    blocks.reserve(lines.size());
     std::array<double, 3> prevUnit{0, 0, 0};
     double prevNominal = 0;
     bool sync = true, lastWasGunOn = false;

@@ -44,6 +44,8 @@ struct GcodeStep {
     bool movesXY() const;
 };
 
+struct GcodeLine; // gcode.h: the words of a line as parseGrblLine reads them
+
 class GcodeInterpreter {
 public:
     /// Starts knowing nothing (a program must set its units, mode and position itself).
@@ -56,6 +58,9 @@ public:
     /// Interprets one line (parseGrblLine's rules); an error leaves the state unchanged and says
     /// what GRBL would refuse (a G1 without a feed rate, a motion without a motion mode).
     Result<GcodeStep> execute(std::string_view line);
+    /// The same for a line already read by parseGrblLine (a caller that looks at the words
+    /// itself, as checkProgram does, reads each line once).
+    Result<GcodeStep> execute(const GcodeLine& parsed);
     const GcodeState& state() const { return m_state; }
     /// The number GRBL 1.1 answers the last refused line with (error:N): 22 a G1 without a feed
     /// rate, 2 a bad number, 20 an unsupported or invalid command (the rest); 0 after a success.
@@ -65,7 +70,7 @@ public:
     void setPosition(double x, double y, double z) { m_state.x = x, m_state.y = y, m_state.z = z; }
 
 private:
-    Result<GcodeStep> run(std::string_view line);
+    Result<GcodeStep> run(const GcodeLine& parsed);
     GcodeState m_state;
     int m_refusal = 0;
 };
