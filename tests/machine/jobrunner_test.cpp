@@ -3,6 +3,7 @@
 #include "grblemulator.h"
 
 #include <skinscreen/fabrication/gcode.h>
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/fabrication/timeestimate.h>
 #include <skinscreen/machine/jobrunner.h>
 
@@ -215,8 +216,29 @@ TEST(GrblStreaming, EveryFaultStopsSafelyAndTheResumeFinishesWithoutRepeating) {
     strict.bannerQueued = false; // no connect here: the runner starts on an open line
     strict.resetOnOpenS = 0;
     strict.wco = {12.5, -7.25, 1.5};
+    // And while hovering: the emulator's count (G-code lines, not comments) of the first hover
+    // move (gun on, XY, at the hover height) after line 600 of the first ink and in the second.
+    std::vector<long> positions = {900L, 1377L, 2950L}; // while plunging, mid-row, and in the second ink
+    {
+        long counted = 0;
+        for (std::size_t k = 0; k < job.inks.size(); ++k) {
+            GcodeInterpreter gi;
+            bool found = false;
+            for (const std::string& l : job.inks[k].gcode) {
+                auto st = gi.execute(l);
+                ASSERT_TRUE(st.ok());
+                if (!parseGrblLine(l)->empty) ++counted;
+                if (!found && counted > (k == 0 ? 600 : 0) && st->kind == GcodeStep::Kind::Linear && st->gun && st->movesXY() &&
+                    st->to[2] >= job.profile.hoverHeightMm - 1e-6) {
+                    positions.push_back(counted);
+                    found = true;
+                }
+            }
+            ASSERT_TRUE(found) << "ink " << k << " never hovers";
+        }
+    }
     for (bool firmwareLike : {false, true})
-    for (long at : {900L, 1377L, 2950L}) // while plunging, mid-row, and in the second ink
+    for (long at : positions)
     for (FaultCase fc : cases) {
         fc.fault.line = at;
         SCOPED_TRACE(std::string(fc.name) + " at line " + std::to_string(at) + (firmwareLike ? ", $10=1" : ", polite"));
@@ -601,4 +623,52 @@ TEST(GrblSettings, TheControllersSettingsBesideTheProfileSayWhatADisagreementDoe
     EXPECT_FALSE(by[131].controller.has_value());
     EXPECT_TRUE(by[110].ok);
     EXPECT_EQ(settingName(112), "Z-axis maximum rate");
+}
+
+// The clock's property test: random designs, flat and over height maps (with a cartridge
+// offset), each ink's estimate against the emulator's planner running it, within 3 %.
+TEST(GrblStreaming, OnRandomDesignsFlatAndOverHeightMapsTheEstimateIsWithinThreePercentOfTheEmulator) {
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<float> u(0, 1);
+    double worst = 0;
+    for (int trial = 0; trial < 4; ++trial) {
+        const bool curved = trial % 2 == 1;
+        LiftoffMaps m;
+        m.width = 30 + int(u(rng) * 40), m.height = 20 + int(u(rng) * 20), m.inkIds = {"C", "K"}, m.inkNames = {"Cyan", "Black"};
+        const float density = 0.2f + 0.6f * u(rng);
+        for (int k = 0; k < 2; ++k) {
+            std::vector<float> l(std::size_t(m.width) * m.height);
+            for (float& v : l) v = u(rng) < density ? 0.5f + 0.4f * std::floor(u(rng) * 5) : NAN;
+            m.liftoffMm.push_back(l);
+        }
+        MachineProfile p;
+        p.cartridgeZOffsetMm = {{"K", 0.3}};
+        HeightMap hm;
+        JobOptions o;
+        if (curved) {
+            hm.nx = 8, hm.ny = 6, hm.dx = 3, hm.dy = 2.5, hm.source = "property test";
+            const double ax = 0.2 + 0.3 * u(rng), ay = 0.2 + 0.3 * u(rng);
+            for (int j = 0; j < hm.ny; ++j)
+                for (int i = 0; i < hm.nx; ++i) hm.z.push_back(1.2 * std::sin(ax * i) * std::cos(ay * j));
+            o.heightMap = &hm;
+        }
+        auto job = buildJob(m, p, {m.width * 0.209, 5, 5}, o);
+        ASSERT_TRUE(job.ok()) << job.error().message;
+        Bench b(kinematicsOf(job->profile));
+        b.dt = 0.002;
+        JobRunner r(*job);
+        b.step(r);
+        for (std::size_t k = 0; k < job->inks.size(); ++k) {
+            ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk; }, 5)) << k;
+            r.continueWithInk();
+            const double before = b.emu.busySeconds();
+            ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk || r.phase() == JobRunner::Phase::Finished ||
+                                                   r.phase() == JobRunner::Phase::Faulted; }, 1e5));
+            ASSERT_NE(r.phase(), JobRunner::Phase::Faulted) << r.faultReason();
+            const double ran = b.emu.busySeconds() - before, estimated = job->inks[k].estimatedSeconds;
+            worst = std::max(worst, std::abs(estimated - ran) / ran);
+            EXPECT_NEAR(estimated, ran, 0.03 * ran) << "trial " << trial << (curved ? " (height map)" : " (flat)") << ", ink " << k;
+        }
+    }
+    std::printf("worst estimate error over 8 inks: %.2f %%\n", 100 * worst);
 }
