@@ -119,7 +119,9 @@ void GrblWorker::write(const QByteArray& bytes, bool log) {
     m_port->write(bytes);
     if (log) {
         QString shown;
-        for (char c : bytes) {
+        // A line's own newline is not shown; every other control byte (real-time commands) is.
+        const QByteArray text = bytes.endsWith('\n') && bytes.size() > 1 ? bytes.chopped(1) : bytes;
+        for (char c : text) {
             const unsigned char u = static_cast<unsigned char>(c);
             shown += (u < 32 || u >= 127) ? QStringLiteral("<0x%1>").arg(u, 2, 16, QLatin1Char('0')) : QString(QLatin1Char(c));
         }

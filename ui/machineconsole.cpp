@@ -14,6 +14,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <set>
 
 namespace skinscreen::ui {
@@ -189,6 +190,7 @@ void ControllerSettingsView::rebuild() {
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             if (bad) item->setForeground(QColor(0xc6, 0x28, 0x28));
+            if (!note.isEmpty()) item->setToolTip(note);
             m_table->setItem(r, c, item);
         }
     };
@@ -197,8 +199,8 @@ void ControllerSettingsView::rebuild() {
     for (const grbl::SettingComparison& sc : grbl::compareSettings(m_settings, m_profile)) {
         compared.insert(sc.number);
         const QString unit = sc.unit.empty() ? QString() : QLatin1Char(' ') + QString::fromStdString(sc.unit);
-        const QString need = sc.need == grbl::SettingComparison::Need::AtLeast ? tr("at least %1").arg(number(sc.profile) + unit)
-                                                                                : number(sc.profile) + unit;
+        const QString needed = QString::fromStdString(formatSignificant(sc.profile, 4)); // 47.85 steps/mm, not 47.846889…
+        const QString need = sc.need == grbl::SettingComparison::Need::AtLeast ? tr("at least %1").arg(needed + unit) : needed + unit;
         const QString got = sc.controller ? number(*sc.controller) + unit : connected ? tr("not reported") : tr("—");
         const bool bad = connected && !sc.ok;
         if (bad) ++m_disagreements;
@@ -207,6 +209,8 @@ void ControllerSettingsView::rebuild() {
     for (auto [n, v] : m_settings)
         if (!compared.count(n)) addRow(n, number(v), QString(), QString(), false);
     m_table->resizeColumnsToContents();
+    m_table->setColumnWidth(4, std::max(m_table->columnWidth(4), 240));
+    m_table->resizeRowsToContents();
     m_refresh->setEnabled(connected);
 }
 
