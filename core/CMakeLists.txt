@@ -23,6 +23,7 @@ add_library(skinscreen_core
     src/lut/separationlut.cpp
     src/calibration/target.cpp
     src/calibration/fit.cpp
+    src/calibration/inklab.cpp
     src/calibration/virtuallab.cpp
     src/fabrication/fabrication.cpp
     src/fabrication/gcode.cpp

@@ -24,6 +24,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/gamut/gamutmapper_test.cpp
         core/lut/separationlut_test.cpp
         core/calibration/calibration_test.cpp
+        core/calibration/inklab_test.cpp
         core/fabrication/fabrication_test.cpp
         core/fabrication/machineruns_test.cpp
         core/fabrication/jobbuilder_test.cpp

@@ -3,6 +3,8 @@
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/km/mixing.h>
 
+#include "ceressupport.h"
+
 #include <ceres/ceres.h>
 
 #include <algorithm>
@@ -16,15 +18,8 @@
 namespace skinscreen {
 namespace {
 
-constexpr int kB = Spectrum::kBands;
-constexpr double kDl = SpectralGrid::kStepNm; // dλ of the integrals, nm
-constexpr double kL1Epsilon = 1e-6;       // smooth-L1 corner, in nm⁻² (K'' of smooth inks ~1e-4)
+using namespace calibration_detail;
 
-// Eq. 3, with α nudged off 0 where √ has no derivative.
-template <typename T> T kmReflectance(const T& K, const T& S) {
-    const T a = K / S + T(1e-9);
-    return T(1.0) + a - sqrt(a * a + T(2.0) * a);
-}
 
 // Eq. 4's data term for one patch and one band. Parameter blocks: K_s, S_s (1 each), then per
 // ink printed in the patch K_p, S_p (1 each) and the ink's level increments δ_p (levels), where
@@ -64,25 +59,6 @@ struct SumPenalty {
     }
 };
 
-// A second difference over wavelength (per nm²): Eq. 4's K'' and S''.
-struct SecondDifference {
-    template <typename T> bool operator()(const T* a, const T* b, const T* c, T* r) const {
-        r[0] = (a[0] - T(2.0) * b[0] + c[0]) / T(kDl * kDl);
-        return true;
-    }
-};
-
-class CancelCallback : public ceres::IterationCallback {
-public:
-    explicit CancelCallback(const std::atomic<bool>* cancel) : m_cancel(cancel) {}
-    ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-        return m_cancel && m_cancel->load() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
-    }
-
-private:
-    const std::atomic<bool>* m_cancel;
-};
-
 bool cancelled(const CalibrationOptions& o) { return o.cancel && o.cancel->load(); }
 
 Error cancelledError() { return makeError(ErrorCode::Cancelled, "calibration cancelled; nothing was changed"); }
@@ -98,18 +74,6 @@ ceres::Solver::Options solverOptions(const CalibrationOptions& o) {
     s.logging_type = ceres::SILENT;
     s.minimizer_progress_to_stdout = false;
     return s;
-}
-
-// Adds Eq. 4's L1 smoothness (a smooth L1: Ceres' SoftLOneLoss is ≈ ε|d| beyond ε) of the
-// spectrum x, weighted w per material.
-void addSmoothness(ceres::Problem& problem, double* x, double w) {
-    for (int b = 1; b + 1 < kB; ++b) {
-        auto* cost = new ceres::AutoDiffCostFunction<SecondDifference, 1, 1, 1, 1>(new SecondDifference);
-        // ½ρ(d²) ≈ ε|d|; scaled so the term is w ∫|x''| dλ = w Σ |d| dλ.
-        auto* loss = new ceres::ScaledLoss(new ceres::SoftLOneLoss(kL1Epsilon), w * kDl / kL1Epsilon,
-                                           ceres::TAKE_OWNERSHIP);
-        problem.AddResidualBlock(cost, loss, x + b - 1, x + b, x + b + 1);
-    }
 }
 
 // Solves with the options' limits and its cancel flag polled every iteration; false if cancelled.
