@@ -314,6 +314,7 @@ const std::vector<Command>& commands() {
         {"recolour", "key colours, the ones that will not show on a skin, and harmonious replacements (Eq. 9)", cmdRecolour},
         {"coverup", "plan a new design over an old tattoo (Eq. 10) against the rule of thumb", cmdCoverup},
         {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},
+        {"ink-lab", "design a new ink for a skin (Eq. 11): the device with it, the gamut before and after", cmdInkLab},
         {"substrates", "list the substrate library with each bare Lab", cmdSubstrates},
         {"colorimetry", "CGATS/.ti3 spectral measurements to CSV id,X,Y,Z,L,a,b", cmdColorimetry},
         {"delta-e", "CIEDE2000 for each row of a CSV of Lab pairs", cmdDeltaE},

@@ -100,5 +100,7 @@ int cmdProbeGrid(const QStringList& args);
 int cmdMachineProfile(const QStringList& args);
 // The machine command (cli_machine.cpp).
 int cmdSend(const QStringList& args);
+// The lab (cli_lab.cpp).
+int cmdInkLab(const QStringList& args);
 
 } // namespace skinscreen::app

@@ -73,7 +73,7 @@ TEST(Cli, HelpListsEveryCommand) {
     const CliRun r = cli({QStringLiteral("--help")});
     EXPECT_EQ(r.code, 0);
     for (const char* c : {"preview", "gamut", "substrates", "colorimetry", "delta-e", "make-library", "target",
-                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid", "send", "project"})
+                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid", "send", "project", "ink-lab"})
         EXPECT_TRUE(r.out.contains(QLatin1String(c))) << c;
     EXPECT_EQ(cli({QStringLiteral("frobnicate")}).code, 2);
     EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral("--help")}).code, 0);
@@ -882,4 +882,50 @@ TEST_P(CliSend, ChecksFramesAndAirRunsAJobWithoutTheNeedle) {
     const CliRun bad = cli({QStringLiteral("send"), job, QStringLiteral("--port"), dev, QStringLiteral("--frame"), QStringLiteral("circle")});
     EXPECT_EQ(bad.code, 1);
     EXPECT_TRUE(bad.err.contains(QStringLiteral("box"))) << bad.err.toStdString();
+}
+
+// The ink lab on the command line: a fifth ink for a dark skin, its device, and that device through
+// gcode and send unchanged (five passes, five ink pauses).
+TEST(Cli, InkLabDesignsAFifthInkThatGoesThroughGcodeAndSend) {
+    using skinscreen::testing::GrblEmulator;
+    QTemporaryDir dir;
+    const QString dev = dir.filePath(QStringLiteral("dev5.json")), cg = dir.filePath(QStringLiteral("ks.txt"));
+    const CliRun r = cli({QStringLiteral("ink-lab"), QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("-o"), dev,
+                          QStringLiteral("--cgats"), cg, QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    for (const char* k : {"volume_before", "volume_after", "srgb_share_before", "srgb_share_after", "targets_mean_delta_e_before",
+                          "targets_mean_delta_e_after", "K", "S"})
+        EXPECT_TRUE(j.contains(QLatin1String(k))) << k;
+    EXPECT_GT(j[QStringLiteral("volume_after")].toDouble(), j[QStringLiteral("volume_before")].toDouble());
+    EXPECT_LT(j[QStringLiteral("targets_mean_delta_e_after")].toDouble(), j[QStringLiteral("targets_mean_delta_e_before")].toDouble());
+    EXPECT_EQ(j[QStringLiteral("K")].toArray().size(), 36);
+    for (const QJsonValue& s : j[QStringLiteral("S")].toArray()) EXPECT_LE(s.toDouble(), 0.1 + 1e-9);
+    ASSERT_TRUE(QFile::exists(dev));
+    ASSERT_TRUE(QFile::exists(cg));
+    // The five-ink device: gcode writes five passes, send pauses five times.
+    const QString job = dir.filePath(QStringLiteral("five.job.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"), QStringLiteral("--device"), dev,
+                          QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--width-mm"), QStringLiteral("8"),
+                          QStringLiteral("-o"), job, QStringLiteral("--json")});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    auto loaded = loadJobFile(job.toStdString());
+    ASSERT_TRUE(loaded.ok());
+    ASSERT_EQ(loaded->inks.size(), 5u);
+    EXPECT_TRUE(std::any_of(loaded->inks.begin(), loaded->inks.end(), [](const JobInk& i) { return i.id == "N"; }));
+    skinscreen::testing::PtyGrbl pty(1000.0);
+    ASSERT_TRUE(pty.ok());
+    const CliRun s = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()), QStringLiteral("--yes")});
+    EXPECT_EQ(s.code, 0) << s.err.toStdString();
+    EXPECT_EQ(s.err.count(QStringLiteral(" of 5 (")), 5) << s.err.toStdString();
+    // Bad targets: a clear error naming the file and line.
+    const QString bad = dir.filePath(QStringLiteral("bad.txt"));
+    {
+        QFile f(bad);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("50, 10, -20\n50, ten, 0\n");
+    }
+    const CliRun b = cli({QStringLiteral("ink-lab"), QStringLiteral("--targets"), bad});
+    EXPECT_EQ(b.code, 1);
+    EXPECT_TRUE(b.err.contains(QStringLiteral("line 2"))) << b.err.toStdString();
 }

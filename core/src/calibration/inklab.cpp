@@ -208,8 +208,9 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
         res.maxBefore = std::max(res.maxBefore, before.back().deltaE00);
         res.meanBefore += before.back().deltaE00 / double(targets.size());
     }
-    const GamutDescriptor g0 = GamutDescriptor::fromSamples(sampleGamut(mixer, device).colours, mixer.substrateLab());
-    res.before = figuresOf(g0);
+    auto g0 = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromSamples(sampleGamut(mixer, device).colours, mixer.substrateLab()));
+    res.before = figuresOf(*g0);
+    res.beforeGamut = g0;
     res.ink.id = o.inkId;
     res.ink.name = o.inkName;
     if (res.maxBefore <= o.nothingToGainDeltaE) {
@@ -218,6 +219,7 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
                    " ΔE00 on this skin (mean " + formatFixed(res.meanBefore, 2) + "): a new ink has nothing to gain";
         res.device = device;
         res.after = res.before;
+        res.afterGamut = g0;
         res.meanAfter = res.meanBefore, res.maxAfter = res.maxBefore;
         for (std::size_t t = 0; t < targets.size(); ++t)
             res.targets.push_back({targets[t], before[t].predicted, before[t].predicted, before[t].deltaE00, before[t].deltaE00, 0});
@@ -346,8 +348,9 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
         res.meanAfter += a.deltaE00 / double(targets.size());
     }
     if (cancelled()) return cancelledError;
-    const GamutDescriptor g1 = GamutDescriptor::fromSamples(sampleGamut(mixer5, res.device).colours, mixer5.substrateLab());
-    res.after = figuresOf(g1);
+    auto g1 = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromSamples(sampleGamut(mixer5, res.device).colours, mixer5.substrateLab()));
+    res.after = figuresOf(*g1);
+    res.afterGamut = g1;
     if (o.boundScatter && *std::max_element(best.S.begin(), best.S.end()) > o.scatterMax - 1e-3)
         res.note = "the scattering bound S ≤ " + formatShortest(o.scatterMax) + " is reached: lifting it may help more";
     progress(1, "done");

@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,7 @@
 namespace skinscreen {
 
 struct Image;
+class GamutDescriptor;
 
 struct InkLabOptions {
     double maxConcentration = 0.52; ///< c_new ≤ 0.52, the most a needle deposits (method §4)
@@ -59,6 +61,7 @@ struct InkLabResult {
     Ink ink;                    ///< the new ink (its liftoff model assumed: measure a ramp, Eq. 5)
     Device device;              ///< the device with the new ink added (inks + 1)
     GamutFigures before, after;
+    std::shared_ptr<const GamutDescriptor> beforeGamut, afterGamut; ///< for drawing the outlines
     std::vector<InkLabTarget> targets;
     double meanBefore = 0, maxBefore = 0, meanAfter = 0, maxAfter = 0; ///< ΔE00 over the targets
     double cost = 0;            ///< Eq. 11 at the solution
