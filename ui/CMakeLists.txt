@@ -24,6 +24,7 @@ add_library(skinscreen_ui STATIC
     fabricationdialog.cpp fabricationdialog.h
     machinepanel.cpp machinepanel.h
     machineconsole.cpp machineconsole.h
+    inklabdialog.cpp inklabdialog.h
     mainwindow.cpp mainwindow.h
     substratelistmodel.cpp substratelistmodel.h
     studiodocument.cpp studiodocument.h

@@ -17,6 +17,7 @@
 #include "documentmanager.h"
 #include "fabricationdialog.h"
 #include "gamutpanel.h"
+#include "inklabdialog.h"
 #include "machinepanel.h"
 #include "preferences.h"
 #include "skinfromphotodialog.h"
@@ -395,6 +396,8 @@ void MainWindow::buildActions() {
         m_coverupPanel->chooseOldTattoo();
     });
     coverupAct->setToolTip(tr("Load the old tattoo this design goes over (its design, a job file or a photo) and plan the new ink over the old"));
+    QAction* inkLab = tools->addAction(tr("&Ink Lab…"), this, &MainWindow::openInkLab);
+    inkLab->setToolTip(tr("Design a new ink that helps most on this skin (Eq. 11) and see how far the gamut grows"));
     QAction* calibrate = tools->addAction(tr("&Calibrate…"), this, &MainWindow::openCalibrationWizard);
     calibrate->setShortcut(QKeySequence(tr("Ctrl+Shift+K")));
     calibrate->setToolTip(tr("Calibrate the machine and inks, or add a skin, from measured patches"));
@@ -584,6 +587,14 @@ CalibrationWizard* MainWindow::openCalibrationWizard() {
     });
     w->open();
     return w;
+}
+
+InkLabDialog* MainWindow::openInkLab() {
+    auto* d = new InkLabDialog(m_doc->device(), m_doc->substrate(), m_doc->effectiveDesign(), this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    connect(d, &InkLabDialog::useDevice, this, &MainWindow::useDevice);
+    d->show();
+    return d;
 }
 
 void MainWindow::setViewMode(CompareView::Mode mode) {

@@ -81,6 +81,8 @@ public:
     class CoverupPanel* coverupPanel() const { return m_coverupPanel; }
     /// Tools ▸ Calibrate…: the calibration wizard, non-modal; its result is applied on Finish.
     CalibrationWizard* openCalibrationWizard();
+    /// Tools ▸ Ink Lab…: a new ink for the current skin (non-modal).
+    class InkLabDialog* openInkLab();
     /// Tools ▸ Prepare Tattoo Job…: size, place and plan the current design (nullptr without one).
     FabricationDialog* openFabricationDialog();
     void setViewMode(CompareView::Mode mode);

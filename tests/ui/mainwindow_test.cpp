@@ -1,4 +1,5 @@
 #include <designloader.h>
+#include <inklabdialog.h>
 #include <mainwindow.h>
 #include <previewtask.h>
 
@@ -254,4 +255,42 @@ TEST(PreviewTask, ARefocusedBakeRefinesForTheNewDesignOnTheSameGrid) {
             ASSERT_NEAR(c->lut.blocks[i], core.blocks[i], 1e-6) << i;
     }
     EXPECT_NE(ctx->lut.cellBlock, again->lut.cellBlock) << "each design its own cells";
+}
+
+// Tools ▸ Ink Lab…: on a dark skin, the design's missed colours give a fifth ink; running is off
+// the GUI thread with progress, Cancel stops it and changes nothing, "Use This Device" makes the
+// five-ink device current (undoable) and the preview uses it.
+TEST(MainWindow, TheInkLabDesignsAFifthInkForTheSkinAndItsDeviceIsUndoable) {
+    MainWindow w;
+    ASSERT_TRUE(waitForPreview(w));
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-08")));
+    ASSERT_TRUE(waitForPreview(w));
+    InkLabDialog* lab = w.openInkLab();
+    ASSERT_NE(lab, nullptr);
+    QSignalSpy done(lab, &InkLabDialog::runFinished);
+    // Cancel at once: nothing changes.
+    lab->setTargets(InkLabDialog::Targets::ColorChecker);
+    lab->run();
+    EXPECT_TRUE(lab->isRunning());
+    lab->cancel();
+    ASSERT_TRUE(done.wait(60000));
+    EXPECT_FALSE(lab->result().has_value());
+    EXPECT_TRUE(lab->resultText().contains(QStringLiteral("Cancelled"))) << lab->resultText().toStdString();
+    // The design's colours this skin misses.
+    lab->setTargets(InkLabDialog::Targets::Design);
+    lab->run();
+    ASSERT_TRUE(done.wait(120000));
+    ASSERT_TRUE(lab->result().has_value()) << lab->resultText().toStdString();
+    const InkLabResult& r = *lab->result();
+    EXPECT_FALSE(r.nothingToGain);
+    EXPECT_GT(r.after.volume, r.before.volume);
+    EXPECT_LT(r.meanAfter, r.meanBefore);
+    EXPECT_FALSE(lab->plot().isNull());
+    EXPECT_TRUE(lab->resultText().contains(QStringLiteral("→")));
+    lab->useResult();
+    EXPECT_EQ(w.device().inkCount(), 5);
+    ASSERT_TRUE(waitForPreview(w));
+    w.undoStack()->undo();
+    EXPECT_EQ(w.device().inkCount(), 4);
+    lab->close();
 }
