@@ -34,6 +34,7 @@ add_library(skinscreen_core
     src/fabrication/jobbuilder.cpp
     src/project/project.cpp
     src/skin/photoskin.cpp
+    src/skin/replicate.cpp
     src/recolour/harmony.cpp
     src/recolour/palette.cpp
     src/recolour/recolour.cpp

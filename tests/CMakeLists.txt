@@ -30,6 +30,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/fabrication/jobbuilder_test.cpp
         core/project/project_test.cpp
         core/skin/photoskin_test.cpp
+        core/skin/replicate_test.cpp
         core/recolour/recolour_test.cpp
         core/coverup/coverup_test.cpp
         machine/grbl_protocol_test.cpp
