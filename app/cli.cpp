@@ -315,6 +315,7 @@ const std::vector<Command>& commands() {
         {"coverup", "plan a new design over an old tattoo (Eq. 10) against the rule of thumb", cmdCoverup},
         {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},
         {"ink-lab", "design a new ink for a skin (Eq. 11): the device with it, the gamut before and after", cmdInkLab},
+        {"replicate", "reproduce a photographed skin region on a substrate: prediction, dE00 map, statistics, --job", cmdReplicate},
         {"substrates", "list the substrate library with each bare Lab", cmdSubstrates},
         {"colorimetry", "CGATS/.ti3 spectral measurements to CSV id,X,Y,Z,L,a,b", cmdColorimetry},
         {"delta-e", "CIEDE2000 for each row of a CSV of Lab pairs", cmdDeltaE},

@@ -7,7 +7,12 @@
 #include <skinscreen/gamut/gamutdescriptor.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
+#include <skinscreen/fabrication/job.h>
+#include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/library/library.h>
+#include <skinscreen/lut/separationlut.h>
+#include <skinscreen/skin/photoskin.h>
+#include <skinscreen/skin/replicate.h>
 
 #include <QFile>
 #include <QJsonArray>
@@ -128,6 +133,97 @@ int cmdInkLab(const QStringList& args) {
                 .arg(num(r->before.volume, 0), num(r->after.volume, 0), num(100 * r->before.srgbShare, 2), num(100 * r->after.srgbShare, 2),
                      num(r->before.lightnessMin, 1), num(r->before.lightnessMax, 1), num(r->after.lightnessMin, 1), num(r->after.lightnessMax, 1)));
         if (!r->note.empty()) out(QStringLiteral("  %1\n").arg(QString::fromStdString(r->note)));
+    }
+    return 0;
+}
+
+int cmdReplicate(const QStringList& args) {
+    QCommandLineParser p;
+    p.addPositionalArgument(QStringLiteral("PHOTO"), QStringLiteral("A photo of the skin region to reproduce."));
+    p.addOption({QStringLiteral("substrate"), QStringLiteral("Where it is tattooed: a skin-toned sheet or the client's skin (library id or file)."), QStringLiteral("NAME|FILE"), QStringLiteral("monk-03")});
+    p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("white"), QStringLiteral("A white or grey card in the photo at pixel X,Y (a 5 x 5 box is averaged): the photo is white-balanced on it."), QStringLiteral("X,Y")});
+    p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The predicted result (.png, .tif)."), QStringLiteral("OUT")});
+    p.addOption({QStringLiteral("heatmap"), QStringLiteral("dE00 of the prediction against the photo per pixel (blue 0, green 2, yellow 5, red >= 10)."), QStringLiteral("MAP.png")});
+    p.addOption({QStringLiteral("job"), QStringLiteral("Also write the job that tattoos it."), QStringLiteral("JOB.json")});
+    p.addOption({QStringLiteral("width-mm"), QStringLiteral("The region's physical width for --job."), QStringLiteral("MM")});
+    p.addOption({QStringLiteral("x-mm"), QStringLiteral("Left edge on the bed for --job (default 10)."), QStringLiteral("MM"), QStringLiteral("10")});
+    p.addOption({QStringLiteral("y-mm"), QStringLiteral("Top edge on the bed for --job (default 10)."), QStringLiteral("MM"), QStringLiteral("10")});
+    p.addOption({QStringLiteral("json"), QStringLiteral("Print the statistics as JSON.")});
+    int code = 0;
+    if (!parse(p, args, QStringLiteral("Replicates a photographed skin region (method 9, the medical application): the photo, "
+                                       "white-balanced, separated colorimetrically on the substrate, its dE00 map and statistics, "
+                                       "overall and outside the shadows darker than the gamut's L*min."), code))
+        return code;
+    if (p.positionalArguments().size() != 1) return fail(QStringLiteral("replicate needs PHOTO"));
+    if (p.isSet(QStringLiteral("job")) && !p.isSet(QStringLiteral("width-mm"))) return fail(QStringLiteral("--job needs --width-mm"));
+    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
+    if (!device) return fail(device.error());
+    auto skin = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
+    if (!skin) return fail(skin.error());
+    auto photo = loadImage(p.positionalArguments().front().toStdString());
+    if (!photo) return fail(photo.error());
+    ReplicationOptions o;
+    if (p.isSet(QStringLiteral("white"))) {
+        const QStringList xy = p.value(QStringLiteral("white")).split(QLatin1Char(','));
+        bool a = false, b = false;
+        const int x = xy.size() == 2 ? xy[0].toInt(&a) : 0, y = xy.size() == 2 ? xy[1].toInt(&b) : 0;
+        if (!a || !b) return fail(QStringLiteral("--white takes the pixel X,Y of the card"));
+        const PixelBox box{std::max(0, x - 2), std::max(0, y - 2), 5, 5};
+        auto c = meanColour(*photo, box);
+        if (!c) return fail(c.error());
+        o.whiteReference = *c;
+    }
+    const bool json = p.isSet(QStringLiteral("json"));
+    if (!json) o.progress = [](double f) { err(QStringLiteral("\rreplicating %1 %   ").arg(100 * f, 5, 'f', 1)); };
+    auto r = replicateSkin(*photo, *device, *skin, o);
+    if (!json) err(QStringLiteral("\n"));
+    if (!r) return fail(r.error());
+    // The job first: a refused job writes nothing at all.
+    std::optional<TattooJob> job;
+    if (p.isSet(QStringLiteral("job"))) {
+        JobRequest req;
+        req.device = *device;
+        req.substrate = *skin;
+        req.strategy = MappingStrategy::Hpminde;
+        bool a = false, b = false, c = false;
+        req.placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&a);
+        req.placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&b);
+        req.placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&c);
+        if (!a || !b || !c) return fail(QStringLiteral("--width-mm, --x-mm and --y-mm take numbers"));
+        req.designSource = p.positionalArguments().front().toStdString();
+        auto built = buildJobFromDesign(r->target, req);
+        if (!built) return fail(built.error());
+        job = std::move(*built);
+    }
+    if (p.isSet(QStringLiteral("output")))
+        if (Status s = saveImage(p.value(QStringLiteral("output")).toStdString(), r->predicted); !s) return fail(s.error());
+    if (p.isSet(QStringLiteral("heatmap"))) {
+        Image map = r->predicted;
+        for (std::size_t i = 0; i < map.pixelCount(); ++i) {
+            const Rgb h = heatColour(r->deltaE00[i]);
+            float* q = map.rgba.data() + 4 * i;
+            q[0] = float(h.r), q[1] = float(h.g), q[2] = float(h.b), q[3] = 1;
+        }
+        if (Status s = saveImage(p.value(QStringLiteral("heatmap")).toStdString(), map); !s) return fail(s.error());
+    }
+    if (job)
+        if (Status s = saveJobFile(p.value(QStringLiteral("job")).toStdString(), *job); !s) return fail(s.error());
+    const ReplicationStats& st = r->stats;
+    if (json) {
+        out(QString::fromUtf8(QJsonDocument(QJsonObject{
+            {QStringLiteral("substrate"), QString::fromStdString(skin->id)},
+            {QStringLiteral("pixels"), double(st.pixels)},
+            {QStringLiteral("mean_delta_e"), r2(st.mean)}, {QStringLiteral("std_delta_e"), r2(st.std)}, {QStringLiteral("max_delta_e"), r2(st.max)},
+            {QStringLiteral("mean_delta_e_reachable"), r2(st.meanReachable)}, {QStringLiteral("std_delta_e_reachable"), r2(st.stdReachable)},
+            {QStringLiteral("max_delta_e_reachable"), r2(st.maxReachable)},
+            {QStringLiteral("unreachable_share"), std::round(st.unreachableShare * 1e5) / 1e5},
+            {QStringLiteral("lightness_min"), r2(st.lightnessMin)},
+            {QStringLiteral("white_balanced"), o.whiteReference.has_value()}}).toJson()));
+    } else {
+        out(QStringLiteral("%1 pixels on %2: dE00 mean %3, std %4, max %5; outside the shadows below L* %6 (%7 % of the pixels): mean %8, std %9, max %10\n")
+                .arg(st.pixels).arg(QString::fromStdString(skin->id), num(st.mean, 2), num(st.std, 2), num(st.max, 2), num(st.lightnessMin, 1),
+                     num(100 * st.unreachableShare, 1), num(st.meanReachable, 2), num(st.stdReachable, 2)).arg(num(st.maxReachable, 2)));
     }
     return 0;
 }

@@ -102,5 +102,6 @@ int cmdMachineProfile(const QStringList& args);
 int cmdSend(const QStringList& args);
 // The lab (cli_lab.cpp).
 int cmdInkLab(const QStringList& args);
+int cmdReplicate(const QStringList& args);
 
 } // namespace skinscreen::app

@@ -3,6 +3,9 @@
 #include <skinscreen/io/image.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/colorimetry/cie.h>
+#include <skinscreen/km/mixing.h>
+#include <skinscreen/library/library.h>
 
 #include <QDir>
 #include <QFile>
@@ -928,4 +931,57 @@ TEST(Cli, InkLabDesignsAFifthInkThatGoesThroughGcodeAndSend) {
     const CliRun b = cli({QStringLiteral("ink-lab"), QStringLiteral("--targets"), bad});
     EXPECT_EQ(b.code, 1);
     EXPECT_TRUE(b.err.contains(QStringLiteral("line 2"))) << b.err.toStdString();
+}
+
+// `replicate`: a skin photo made from the model (a mottled birthmark on Monk 03 with a dark crease
+// along one edge, under a warm light with a white card in it) replicates, white-balanced on the
+// card, within 1 dE00 outside the crease; the crease is unreachable and counted apart; the job,
+// prediction and heat map are written.
+TEST(Cli, ReplicateReproducesAModelSkinPhotoAndCountsTheShadowsApart) {
+    QTemporaryDir dir;
+    const QString photo = dir.filePath(QStringLiteral("birthmark.png"));
+    {
+        const Substrate& skin = *findSubstrate("monk-03");
+        const Mixer mixer(referenceDevice(), skin, Colorimeter());
+        const Rgb card{0.93, 0.86, 0.72};
+        const Xyz cx = linearSrgbToXyz(srgbDecode(card));
+        const Xyz warm{cx.X / cx.Y * 100, 100, cx.Z / cx.Y * 100};
+        const int w = 120, h = 90;
+        Image img = Image::filled(w, h, 0, 0, 0, 1);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const double r = std::hypot(x - 60.0, (y - 45.0) * 1.2) / 30.0, m = std::max(0.0, 1 - r * r);
+                Concentrations c(4);
+                c << 0.004 + 0.01 * m, 0.01 + 0.03 * m * (0.6 + 0.4 * std::sin(x * 0.4)), 0.02 + 0.05 * m, 0.005 + 0.02 * m * m;
+                Lab lab = mixer.lab(c);
+                if (x > w - 12) lab.L *= 0.15 + 0.03 * (w - x); // a crease in shadow
+                Rgb e = srgbEncode(xyzToLinearSrgb(bradfordAdapt(labToXyz(lab, kD65WhiteSrgb), kD65WhiteSrgb, warm)));
+                if (x < 8 && y < 8) e = srgbEncode(xyzToLinearSrgb(bradfordAdapt(labToXyz({92, 0, 0}, kD65WhiteSrgb), kD65WhiteSrgb, warm)));
+                float* p = img.pixel(x, y);
+                p[0] = float(std::clamp(e.r, 0.0, 1.0)), p[1] = float(std::clamp(e.g, 0.0, 1.0)), p[2] = float(std::clamp(e.b, 0.0, 1.0));
+            }
+        ASSERT_TRUE(saveImage(photo.toStdString(), img, 16).ok());
+    }
+    const QString out = dir.filePath(QStringLiteral("pred.png")), map = dir.filePath(QStringLiteral("map.png")), job = dir.filePath(QStringLiteral("j.json"));
+    const CliRun r = cli({QStringLiteral("replicate"), photo, QStringLiteral("--substrate"), QStringLiteral("monk-03"), QStringLiteral("--white"),
+                          QStringLiteral("3,3"), QStringLiteral("-o"), out, QStringLiteral("--heatmap"), map, QStringLiteral("--job"), job,
+                          QStringLiteral("--width-mm"), QStringLiteral("20"), QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    std::printf("%s\n", r.out.toStdString().c_str());
+    for (const char* k : {"mean_delta_e", "std_delta_e", "max_delta_e", "mean_delta_e_reachable", "unreachable_share"})
+        EXPECT_TRUE(j.contains(QLatin1String(k))) << k;
+    EXPECT_LT(j[QStringLiteral("mean_delta_e_reachable")].toDouble(), 1.0);
+    EXPECT_GT(j[QStringLiteral("unreachable_share")].toDouble(), 0.03);
+    EXPECT_LT(j[QStringLiteral("unreachable_share")].toDouble(), 0.1);
+    EXPECT_GT(j[QStringLiteral("mean_delta_e")].toDouble(), j[QStringLiteral("mean_delta_e_reachable")].toDouble());
+    for (const QString& f : {out, map, job}) EXPECT_TRUE(QFile::exists(f)) << f.toStdString();
+    EXPECT_EQ(QImage(map).size(), QSize(120, 90));
+    auto loaded = loadJobFile(job.toStdString());
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->substrateId, "monk-03");
+    // A --job without --width-mm writes nothing.
+    const CliRun bad = cli({QStringLiteral("replicate"), photo, QStringLiteral("--job"), dir.filePath(QStringLiteral("x.json"))});
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("x.json"))));
 }
