@@ -25,6 +25,7 @@ add_library(skinscreen_ui STATIC
     machinepanel.cpp machinepanel.h
     machineconsole.cpp machineconsole.h
     inklabdialog.cpp inklabdialog.h
+    replicatedialog.cpp replicatedialog.h
     mainwindow.cpp mainwindow.h
     substratelistmodel.cpp substratelistmodel.h
     studiodocument.cpp studiodocument.h

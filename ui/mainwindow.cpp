@@ -7,6 +7,7 @@
 
 #include "calibrationwizard.h"
 #include "commands/addsubstratecommand.h"
+#include "commands/setdesigncommand.h"
 #include "commands/setdevicecommand.h"
 #include "commands/setlutsizecommand.h"
 #include "commands/setmachineprofilecommand.h"
@@ -20,6 +21,7 @@
 #include "inklabdialog.h"
 #include "machinepanel.h"
 #include "preferences.h"
+#include "replicatedialog.h"
 #include "skinfromphotodialog.h"
 #include "skinpanel.h"
 
@@ -396,6 +398,8 @@ void MainWindow::buildActions() {
         m_coverupPanel->chooseOldTattoo();
     });
     coverupAct->setToolTip(tr("Load the old tattoo this design goes over (its design, a job file or a photo) and plan the new ink over the old"));
+    QAction* replicate = tools->addAction(tr("&Replicate Skin…"), this, &MainWindow::openReplicateSkin);
+    replicate->setToolTip(tr("Reproduce a photographed skin region (birthmark, scar, areola, vitiligo) on this skin"));
     QAction* inkLab = tools->addAction(tr("&Ink Lab…"), this, &MainWindow::openInkLab);
     inkLab->setToolTip(tr("Design a new ink that helps most on this skin (Eq. 11) and see how far the gamut grows"));
     QAction* calibrate = tools->addAction(tr("&Calibrate…"), this, &MainWindow::openCalibrationWizard);
@@ -595,6 +599,32 @@ InkLabDialog* MainWindow::openInkLab() {
     connect(d, &InkLabDialog::useDevice, this, &MainWindow::useDevice);
     d->show();
     return d;
+}
+
+ReplicateDialog* MainWindow::openReplicateSkin() {
+    auto* d = new ReplicateDialog(m_doc->device(), m_doc->substrate(), this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    connect(d, &ReplicateDialog::useDesign, this,
+            [this](const QByteArray& png, const QString& name) { useDesignImage(png, name, MappingStrategy::Hpminde); });
+    d->show();
+    return d;
+}
+
+void MainWindow::useDesignImage(const QByteArray& png, const QString& fileName, std::optional<MappingStrategy> strategy) {
+    auto img = loadDesignData(png, fileName);
+    if (!img) {
+        QMessageBox::warning(this, tr("Cannot use the image"), QString::fromStdString(img.error().message));
+        return;
+    }
+    ProjectDesign source;
+    source.storage = ProjectDesign::Storage::Embedded;
+    source.fileName = fileName.toStdString();
+    source.bytes = png.toStdString();
+    source.sha1 = sha1Hex(source.bytes);
+    m_doc->undoStack()->beginMacro(tr("Use %1 as the design").arg(fileName));
+    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source));
+    if (strategy && *strategy != m_doc->strategy()) m_doc->undoStack()->push(new SetStrategyCommand(m_doc, *strategy, strategyDisplayName(*strategy)));
+    m_doc->undoStack()->endMacro();
 }
 
 void MainWindow::setViewMode(CompareView::Mode mode) {

@@ -83,6 +83,11 @@ public:
     CalibrationWizard* openCalibrationWizard();
     /// Tools ▸ Ink Lab…: a new ink for the current skin (non-modal).
     class InkLabDialog* openInkLab();
+    /// Tools ▸ Replicate Skin…: a photographed skin region on the current skin (non-modal).
+    class ReplicateDialog* openReplicateSkin();
+    /// Makes an image (PNG bytes) the design, embedded in the project; one undo step with the
+    /// strategy (replication separates colorimetrically, HPMINDE).
+    void useDesignImage(const QByteArray& png, const QString& fileName, std::optional<MappingStrategy> strategy = std::nullopt);
     /// Tools ▸ Prepare Tattoo Job…: size, place and plan the current design (nullptr without one).
     FabricationDialog* openFabricationDialog();
     void setViewMode(CompareView::Mode mode);

@@ -1,9 +1,12 @@
 #include <designloader.h>
 #include <inklabdialog.h>
+#include <replicatedialog.h>
 #include <mainwindow.h>
 #include <previewtask.h>
 
+#include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/colorimetry/color.h>
+#include <skinscreen/km/mixing.h>
 #include <skinscreen/io/image.h>
 #include <skinscreen/library/library.h>
 
@@ -293,4 +296,62 @@ TEST(MainWindow, TheInkLabDesignsAFifthInkForTheSkinAndItsDeviceIsUndoable) {
     w.undoStack()->undo();
     EXPECT_EQ(w.device().inkCount(), 4);
     lab->close();
+}
+
+// Tools ▸ Replicate Skin…: a photo of model skin (a mottled birthmark with a dark crease under a
+// warm light, a white card in the corner), white-balanced on the card, replicates outside the
+// crease within 1 ΔE00; "Use as Design" makes it the design with the colorimetric mapping, in one
+// undo step.
+TEST(MainWindow, ReplicateSkinShowsThePredictionAndHeatMapAndUsesThePhotoAsTheDesign) {
+    MainWindow w;
+    ASSERT_TRUE(waitForPreview(w));
+    const QSize sampleSize = w.predictedImage().size();
+    const Substrate& skin = *findSubstrate("monk-03");
+    const Mixer mixer(referenceDevice(), skin, Colorimeter());
+    const Rgb card{0.93, 0.86, 0.72};
+    const Xyz cx = linearSrgbToXyz(srgbDecode(card));
+    const Xyz warm{cx.X / cx.Y * 100, 100, cx.Z / cx.Y * 100};
+    Image photo = Image::filled(100, 80, 0, 0, 0, 1);
+    for (int y = 0; y < 80; ++y)
+        for (int x = 0; x < 100; ++x) {
+            const double r = std::hypot(x - 50.0, (y - 40.0) * 1.2) / 28.0, m = std::max(0.0, 1 - r * r);
+            Concentrations c(4);
+            c << 0.004 + 0.01 * m, 0.01 + 0.03 * m, 0.02 + 0.05 * m, 0.005 + 0.02 * m * m;
+            Lab lab = mixer.lab(c);
+            if (x > 90) lab.L *= 0.15 + 0.03 * (100 - x);
+            if (x < 8 && y < 8) lab = {92, 0, 0};
+            const Rgb e = srgbEncode(xyzToLinearSrgb(bradfordAdapt(labToXyz(lab, kD65WhiteSrgb), kD65WhiteSrgb, warm)));
+            float* p = photo.pixel(x, y);
+            p[0] = float(std::clamp(e.r, 0.0, 1.0)), p[1] = float(std::clamp(e.g, 0.0, 1.0)), p[2] = float(std::clamp(e.b, 0.0, 1.0));
+        }
+    ReplicateDialog* d = w.openReplicateSkin();
+    d->setPhoto(photo, QStringLiteral("birthmark.png"));
+    EXPECT_FALSE(d->setWhiteReference(QPoint(200, 3)));
+    ASSERT_TRUE(d->setWhiteReference(QPoint(3, 3)));
+    QSignalSpy done(d, &ReplicateDialog::runFinished);
+    d->run();
+    EXPECT_TRUE(d->isRunning());
+    ASSERT_TRUE(done.wait(60000));
+    ASSERT_TRUE(d->result().has_value()) << d->statsText().toStdString();
+    const ReplicationStats& s = d->result()->stats;
+    EXPECT_LT(s.meanReachable, 1.0);
+    EXPECT_GT(s.unreachableShare, 0.02);
+    EXPECT_GT(s.mean, s.meanReachable);
+    EXPECT_TRUE(d->statsText().contains(QStringLiteral("no ink reaches"))) << d->statsText().toStdString();
+    // SKINSCREEN_DOC_IMAGES=DIR regenerates the user guide's picture of the dialog.
+    if (const QString docs = qEnvironmentVariable("SKINSCREEN_DOC_IMAGES"); !docs.isEmpty()) {
+        d->show();
+        QTest::qWait(100);
+        d->grab().save(docs + QStringLiteral("/replicate-skin.png"));
+    }
+    const MappingStrategy before = w.currentStrategy();
+    d->useResult();
+    EXPECT_EQ(w.currentStrategy(), MappingStrategy::Hpminde);
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_EQ(w.predictedImage().size(), QSize(100, 80));
+    w.undoStack()->undo(); // one step: design and strategy
+    EXPECT_EQ(w.currentStrategy(), before);
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_EQ(w.predictedImage().size(), sampleSize);
+    d->close();
 }
