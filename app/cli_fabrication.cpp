@@ -5,6 +5,7 @@
 #include <designloader.h>
 #include <fabricationtask.h>
 
+#include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 
@@ -13,6 +14,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
+
+#include <cmath>
 
 namespace skinscreen::app {
 
@@ -31,6 +34,12 @@ int cmdGcode(const QStringList& args) {
     p.addOption({QStringLiteral("probe-log"), QStringLiteral("Surface from GRBL probe reports ([PRB:…]) of a probe-grid run."), QStringLiteral("LOG")});
     p.addOption({QStringLiteral("functional-ink"), QStringLiteral("Functional-ink mode: tattoo the mask with this ink id at --functional-liftoff-mm."), QStringLiteral("ID")});
     p.addOption({QStringLiteral("functional-liftoff-mm"), QStringLiteral("The constant liftoff of the functional ink (default 1.0)."), QStringLiteral("MM"), QStringLiteral("1.0")});
+    p.addOption({QStringLiteral("trace"), QStringLiteral("A functional trace beside the colours: an SVG path or a mask image drawn on the design's canvas, tattooed last in its own pass at --trace-liftoff-mm."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("trace-ink"), QStringLiteral("The trace's ink id (default E)."), QStringLiteral("ID"), QStringLiteral("E")});
+    p.addOption({QStringLiteral("trace-liftoff-mm"), QStringLiteral("The trace's constant liftoff (default 1.0)."), QStringLiteral("MM"), QStringLiteral("1.0")});
+    p.addOption({QStringLiteral("trace-width-mm"), QStringLiteral("The trace's line width, for its length and resistance (default 0.5)."), QStringLiteral("MM"), QStringLiteral("0.5")});
+    p.addOption({QStringLiteral("sheet-resistance"), QStringLiteral("The cured conductive ink's sheet resistance in ohm per square: the trace's resistance is estimated from it."), QStringLiteral("OHM")});
+    p.addOption({QStringLiteral("trace-clearance-mm"), QStringLiteral("No colour ink within this distance of the trace (default 0)."), QStringLiteral("MM"), QStringLiteral("0")});
     p.addOption({QStringLiteral("profile"), QStringLiteral("Machine profile JSON (see 'skinscreen machine-profile'); the options below override it."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("pitch-mm"), QStringLiteral("Pixel pitch along a row (default 0.209)."), QStringLiteral("MM")});
     p.addOption({QStringLiteral("line-spacing-mm"), QStringLiteral("Zig-zag line spacing (default 0.189)."), QStringLiteral("MM")});
@@ -110,6 +119,21 @@ int cmdGcode(const QStringList& args) {
     }
     if (p.isSet(QStringLiteral("functional-ink")))
         r.functionalInk = std::make_pair(p.value(QStringLiteral("functional-ink")).toStdString(), fl);
+    if (p.isSet(QStringLiteral("trace"))) {
+        if (r.functionalInk) return fail(QStringLiteral("--trace goes beside a colour design, not with --functional-ink"));
+        auto mask = ui::loadTraceMask(p.value(QStringLiteral("trace")), input->design.width, input->design.height);
+        if (!mask) return fail(mask.error());
+        TraceRequest t;
+        t.mask = std::move(*mask);
+        t.inkId = p.value(QStringLiteral("trace-ink")).toStdString();
+        bool a = false, b = false, c = false, d = true;
+        t.liftoffMm = p.value(QStringLiteral("trace-liftoff-mm")).toDouble(&a);
+        t.lineWidthMm = p.value(QStringLiteral("trace-width-mm")).toDouble(&b);
+        t.clearanceMm = p.value(QStringLiteral("trace-clearance-mm")).toDouble(&c);
+        if (p.isSet(QStringLiteral("sheet-resistance"))) t.sheetResistanceOhmPerSquare = p.value(QStringLiteral("sheet-resistance")).toDouble(&d);
+        if (!a || !b || !c || !d) return fail(QStringLiteral("--trace-liftoff-mm, --trace-width-mm, --trace-clearance-mm and --sheet-resistance take numbers"));
+        r.trace = std::move(t);
+    }
     r.designSource = input->source.toStdString();
     DesignSeparation separation;
     auto job = buildJobFromDesign(input->design, r, nullptr, {}, p.isSet(QStringLiteral("maps")) ? &separation : nullptr);
@@ -159,7 +183,14 @@ int cmdGcode(const QStringList& args) {
             {QStringLiteral("estimated_seconds"), job->estimatedSeconds()},
             {QStringLiteral("time"), timeJson(job->machineTime(), job->inkedPixels())},
             {QStringLiteral("gcode_bytes"), double(job->gcodeBytes())},
-            {QStringLiteral("bytes_per_inked_pixel"), bytesPerPixel}, {QStringLiteral("inks"), inks}}).toJson()));
+            {QStringLiteral("bytes_per_inked_pixel"), bytesPerPixel}, {QStringLiteral("inks"), inks},
+            {QStringLiteral("trace"), job->trace ? QJsonValue(QJsonObject{
+                                                         {QStringLiteral("ink"), QString::fromStdString(job->trace->inkId)},
+                                                         {QStringLiteral("length_mm"), std::round(job->trace->lengthMm * 100) / 100},
+                                                         {QStringLiteral("width_mm"), job->trace->widthMm},
+                                                         {QStringLiteral("squares"), std::round(job->trace->squares * 100) / 100},
+                                                         {QStringLiteral("resistance_ohm"), std::round(job->trace->resistanceOhm * 10) / 10}})
+                                                 : QJsonValue()}}).toJson()));
     } else {
         out(QStringLiteral("%1 x %2 machine pixels (%3 x %4 mm at %5, %6 mm); %7\n")
                 .arg(job->columns).arg(job->rows).arg(num(job->placement.widthMm, 1), num(job->heightMm, 1),
@@ -169,6 +200,11 @@ int cmdGcode(const QStringList& args) {
                     .arg(QString::fromStdString(i.id)).arg(i.pixels).arg(i.rows)
                     .arg(num(i.tattooLengthMm, 0), ui::formatDuration(i.estimatedSeconds), ui::formatDuration(i.time.tattooing),
                          ui::formatDuration(i.time.z), ui::formatDuration(i.time.hovering), ui::formatDuration(i.time.travel + i.time.spinUp)));
+        if (job->trace)
+            out(QStringLiteral("  trace (ink %1): about %2 mm long, %3 mm wide, %4 squares%5\n")
+                    .arg(QString::fromStdString(job->trace->inkId), num(job->trace->lengthMm, 1), num(job->trace->widthMm, 2), num(job->trace->squares, 1),
+                         job->trace->resistanceOhm > 0 ? QStringLiteral(": about %1 ohm at %2 ohm per square").arg(num(job->trace->resistanceOhm, 0), num(job->trace->sheetResistanceOhmPerSquare, 1))
+                                                       : QString()));
         out(QStringLiteral("total about %1; %2 bytes of G-code (%3 per inked pixel); wrote %4\n")
                 .arg(ui::formatDuration(job->estimatedSeconds())).arg(job->gcodeBytes()).arg(num(bytesPerPixel, 2), outPath));
     }

@@ -27,6 +27,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/calibration/inklab_test.cpp
         core/fabrication/fabrication_test.cpp
         core/fabrication/machineruns_test.cpp
+        core/fabrication/trace_test.cpp
         core/fabrication/jobbuilder_test.cpp
         core/project/project_test.cpp
         core/skin/photoskin_test.cpp

@@ -137,4 +137,24 @@ QString designFileFilter() {
                                        "*.svgz *.bmp *.tga *.webp);;All files (*)");
 }
 
+Result<Image> loadTraceMask(const QString& path, int width, int height) {
+    if (width <= 0 || height <= 0) return makeError(ErrorCode::InvalidArgument, "there is no design to put the trace on");
+    Result<Image> img = path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive) || path.endsWith(QLatin1String(".svgz"), Qt::CaseInsensitive)
+                            ? [&]() -> Result<Image> {
+                                  QFile f(path);
+                                  if (!f.open(QIODevice::ReadOnly))
+                                      return makeError(ErrorCode::IoError, QCoreApplication::translate("DesignLoader", "Cannot read '%1': %2")
+                                                                               .arg(path, f.errorString()).toStdString());
+                                  return rasteriseSvg(f.readAll(), QFileInfo(path).fileName(), std::max(width, height));
+                              }()
+                            : loadDesign(path);
+    if (!img) return img;
+    const double a = double(img->width) / img->height, b = double(width) / height;
+    if (std::abs(a / b - 1) > 0.02)
+        return makeError(ErrorCode::InvalidArgument,
+                         QCoreApplication::translate("DesignLoader", "The trace '%1' is %2 × %3, not the design's shape (%4 × %5): draw it on the design's canvas.")
+                             .arg(QFileInfo(path).fileName()).arg(img->width).arg(img->height).arg(width).arg(height).toStdString());
+    return img->width == width && img->height == height ? img : Result<Image>(resampleArea(*img, width, height));
+}
+
 } // namespace skinscreen::ui

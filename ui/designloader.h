@@ -23,6 +23,10 @@ Result<Image> loadProjectDesign(const Project& project, const QString& projectPa
                                 QString* warning = nullptr);
 /// Rasterises SVG data so that its longest side is `longSide` pixels (transparent background).
 Result<Image> rasteriseSvg(const QByteArray& svg, const QString& name, int longSide = kDefaultSvgLongSide);
+/// A functional trace's mask over a design of `width` × `height` pixels: an SVG path (its stroke,
+/// rasterised at the design's size) or a mask image (dark, opaque pixels are the trace), with the
+/// design's aspect ratio (within 2 %).
+Result<Image> loadTraceMask(const QString& path, int width, int height);
 /// The bundled sample design (a fish: black outline, cyan body, yellow belly).
 Image sampleDesign();
 

@@ -985,3 +985,44 @@ TEST(Cli, ReplicateReproducesAModelSkinPhotoAndCountsTheShadowsApart) {
     EXPECT_EQ(bad.code, 1);
     EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("x.json"))));
 }
+
+// `gcode --trace`: an SVG path on the fish's canvas becomes a conductive trace in its own pass,
+// with its length and resistance said before anything is tattooed.
+TEST(Cli, GcodeWithATraceWritesItsOwnPassAndItsResistance) {
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("button.svg"));
+    {
+        QFile f(svg);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("<svg xmlns='http://www.w3.org/2000/svg' width='640' height='400' viewBox='0 0 640 400'>"
+                "<path d='M 40 360 L 600 360 L 600 60' fill='none' stroke='black' stroke-width='8'/></svg>");
+    }
+    const QString job = dir.filePath(QStringLiteral("t.job.json"));
+    const CliRun r = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"), QStringLiteral("--width-mm"),
+                          QStringLiteral("40"), QStringLiteral("--trace"), svg, QStringLiteral("--trace-width-mm"), QStringLiteral("0.5"),
+                          QStringLiteral("--sheet-resistance"), QStringLiteral("20"), QStringLiteral("--trace-clearance-mm"), QStringLiteral("0.4"),
+                          QStringLiteral("-o"), job, QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject t = QJsonDocument::fromJson(r.out.toUtf8()).object()[QStringLiteral("trace")].toObject();
+    ASSERT_FALSE(t.isEmpty()) << r.out.toStdString();
+    // The path is (560 + 300) / 640 of the 40 mm width long: 53.75 mm; the mask's own width
+    // (8 / 640 × 40 = 0.5 mm) matches --trace-width-mm, so the estimate is near it.
+    EXPECT_NEAR(t[QStringLiteral("length_mm")].toDouble(), 53.75, 5.0);
+    EXPECT_NEAR(t[QStringLiteral("resistance_ohm")].toDouble(), 20 * t[QStringLiteral("length_mm")].toDouble() / 0.5, 1.0);
+    auto loaded = loadJobFile(job.toStdString());
+    ASSERT_TRUE(loaded.ok());
+    EXPECT_EQ(loaded->inks.back().id, "E");
+    // The wrong shape of canvas: refused, nothing written.
+    const QString tall = dir.filePath(QStringLiteral("tall.svg"));
+    {
+        QFile f(tall);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("<svg xmlns='http://www.w3.org/2000/svg' width='100' height='400'><path d='M 10 10 L 10 390' stroke='black' stroke-width='8'/></svg>");
+    }
+    const QString job2 = dir.filePath(QStringLiteral("t2.job.json"));
+    const CliRun bad = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"), QStringLiteral("--width-mm"),
+                            QStringLiteral("40"), QStringLiteral("--trace"), tall, QStringLiteral("-o"), job2});
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_TRUE(bad.err.contains(QStringLiteral("canvas"))) << bad.err.toStdString();
+    EXPECT_FALSE(QFile::exists(job2));
+}

@@ -296,6 +296,11 @@ std::string jobToJson(const TattooJob& j) {
                             {"width_mm", j.placement.widthMm}, {"height_mm", j.heightMm},
                             {"origin_mm", {j.placement.xMm, j.placement.yMm}}}},
                 {"surface", surface}, {"estimated_seconds", j.estimatedSeconds()}, {"inks", inks}};
+    if (j.trace)
+        doc["trace"] = {{"ink", j.trace->inkId}, {"liftoff_mm", j.trace->liftoffMm}, {"width_mm", j.trace->widthMm},
+                        {"length_mm", j.trace->lengthMm}, {"squares", j.trace->squares},
+                        {"sheet_resistance_ohm_per_square", j.trace->sheetResistanceOhmPerSquare},
+                        {"resistance_ohm", j.trace->resistanceOhm}, {"clearance_mm", j.trace->clearanceMm}};
     return doc.dump(1) + "\n";
 }
 
@@ -380,6 +385,22 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
             j.inks.push_back(std::move(ink));
         }
         if (j.inks.empty()) return makeError(ErrorCode::ParseError, src + ": the job has no inks");
+        if (d.contains("trace")) {
+            field = "trace";
+            const json& t = d.at("trace");
+            JobTrace jt;
+            jt.inkId = t.at("ink").get<std::string>();
+            jt.liftoffMm = t.at("liftoff_mm").get<double>();
+            jt.widthMm = t.at("width_mm").get<double>();
+            jt.lengthMm = t.at("length_mm").get<double>();
+            jt.squares = t.at("squares").get<double>();
+            jt.sheetResistanceOhmPerSquare = t.at("sheet_resistance_ohm_per_square").get<double>();
+            jt.resistanceOhm = t.at("resistance_ohm").get<double>();
+            jt.clearanceMm = t.at("clearance_mm").get<double>();
+            if (std::none_of(j.inks.begin(), j.inks.end(), [&](const JobInk& i) { return i.id == jt.inkId; }))
+                return makeError(ErrorCode::ParseError, src + ": trace.ink '" + jt.inkId + "' is none of the job's inks");
+            j.trace = jt;
+        }
         return j;
     } catch (const json::exception& e) {
         return makeError(ErrorCode::ParseError, src + ": field '" + field + "' is missing or has the wrong type (" + e.what() + ")");

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 namespace skinscreen {
 
@@ -25,6 +26,61 @@ Result<std::vector<int>> parseInkOrder(const std::vector<std::string>& order, co
     if (idx.empty())
         idx = lightToDarkOrder(device);
     return idx;
+}
+
+TraceFigures traceFigures(std::size_t pixels, double pitch, double spacing, double width, double sheet) {
+    TraceFigures f;
+    f.pixels = pixels;
+    f.areaMm2 = double(pixels) * pitch * spacing;
+    f.widthMm = width;
+    if (width > 0) {
+        // A trace of uniform width: its length is its area over its width, and its resistance
+        // the sheet resistance times the squares it holds (length / width) — the thin-film rule.
+        f.lengthMm = f.areaMm2 / width;
+        f.squares = f.lengthMm / width;
+        f.resistanceOhm = sheet > 0 ? sheet * f.squares : 0;
+    }
+    return f;
+}
+
+Result<TraceFigures> addTrace(LiftoffMaps& maps, const Image& gridMask, const TraceRequest& t, const MachineProfile& profile) {
+    if (gridMask.width != maps.width || gridMask.height != maps.height)
+        return makeError(ErrorCode::InvalidArgument, "the trace's mask is not on the design's machine grid");
+    if (!(t.lineWidthMm > 0) || !(t.clearanceMm >= 0) || !(t.sheetResistanceOhmPerSquare >= 0))
+        return makeError(ErrorCode::InvalidArgument, "the trace's width must be positive, its clearance and sheet resistance not negative");
+    for (const std::string& id : maps.inkIds)
+        if (id == t.inkId) return makeError(ErrorCode::InvalidArgument, "the trace's ink '" + t.inkId + "' is also a colour ink");
+    auto f = functionalInkMap(gridMask, t.inkId, t.liftoffMm, profile);
+    if (!f) return f.error();
+    const std::vector<float>& trace = f->liftoffMm[0];
+    std::size_t pixels = 0;
+    for (float v : trace) pixels += std::isfinite(v) ? 1 : 0;
+    if (!pixels) return makeError(ErrorCode::InvalidArgument, "the trace's mask has no dark, opaque pixel: nothing to tattoo");
+    TraceFigures fig = traceFigures(pixels, profile.pixelPitchMm, profile.lineSpacingMm, t.lineWidthMm, t.sheetResistanceOhmPerSquare);
+    // The colour inks off the trace and its clearance.
+    const int rx = int(std::ceil(t.clearanceMm / profile.pixelPitchMm)), ry = int(std::ceil(t.clearanceMm / profile.lineSpacingMm));
+    std::vector<std::uint8_t> keepOff(trace.size(), 0);
+    for (int y = 0; y < maps.height; ++y)
+        for (int x = 0; x < maps.width; ++x) {
+            if (!std::isfinite(trace[std::size_t(y) * maps.width + x])) continue;
+            for (int dy = -ry; dy <= ry; ++dy)
+                for (int dx = -rx; dx <= rx; ++dx) {
+                    const int u = x + dx, v = y + dy;
+                    if (u < 0 || v < 0 || u >= maps.width || v >= maps.height) continue;
+                    const double ex = dx * profile.pixelPitchMm, ey = dy * profile.lineSpacingMm;
+                    if (ex * ex + ey * ey <= t.clearanceMm * t.clearanceMm + 1e-12) keepOff[std::size_t(v) * maps.width + u] = 1;
+                }
+        }
+    for (auto& ink : maps.liftoffMm)
+        for (std::size_t i = 0; i < ink.size(); ++i)
+            if (keepOff[i] && std::isfinite(ink[i])) {
+                ink[i] = std::numeric_limits<float>::quiet_NaN();
+                ++fig.colourPixelsCleared;
+            }
+    maps.inkIds.push_back(t.inkId);
+    maps.inkNames.push_back(t.inkName);
+    maps.liftoffMm.push_back(trace);
+    return fig;
 }
 
 DesignSeparation separateDesign(const Image& g, const SeparationLut& lut, const Device& device, const std::atomic<bool>* cancel) {
@@ -90,9 +146,30 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
         o.inkOrder = *order;
         o.strategy = toString(r.strategy);
     }
+    std::optional<TraceFigures> trace;
+    if (r.trace && !r.functionalInk) {
+        // The trace's mask on the same grid as the design, tattooed last in its own pass.
+        const Image gm = resampleArea(r.trace->mask, maps.width, maps.height);
+        auto f = addTrace(maps, gm, *r.trace, r.profile);
+        if (!f) return f.error();
+        trace = *f;
+        if (!o.inkOrder.empty()) o.inkOrder.push_back(int(maps.inkIds.size()) - 1);
+    }
     if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
     step(0.6, JobStage::Planning);
     auto job = buildJob(maps, r.profile, r.placement, o, cancel);
+    if (job && trace) {
+        JobTrace jt;
+        jt.inkId = r.trace->inkId;
+        jt.liftoffMm = r.trace->liftoffMm;
+        jt.widthMm = trace->widthMm;
+        jt.lengthMm = trace->lengthMm;
+        jt.squares = trace->squares;
+        jt.sheetResistanceOhmPerSquare = r.trace->sheetResistanceOhmPerSquare;
+        jt.resistanceOhm = trace->resistanceOhm;
+        jt.clearanceMm = r.trace->clearanceMm;
+        job->trace = jt;
+    }
     step(1.0, JobStage::Done);
     return job;
 }

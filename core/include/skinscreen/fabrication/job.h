@@ -26,6 +26,14 @@ struct JobInk {
     int rows = 0;
 };
 
+/// A functional trace in the job (its ink is one of the job's inks): what was asked and what it
+/// is expected to measure, for the operator before tattooing.
+struct JobTrace {
+    std::string inkId;
+    double liftoffMm = 0, widthMm = 0, lengthMm = 0, squares = 0;
+    double sheetResistanceOhmPerSquare = 0, resistanceOhm = 0, clearanceMm = 0;
+};
+
 struct TattooJob {
     MachineProfile profile;
     std::string deviceName, substrateId, strategy;
@@ -37,6 +45,7 @@ struct TattooJob {
     std::string surfaceNote;            ///< e.g. "assumes a flat surface at Z = 0"
     std::optional<HeightMap> heightMap;
     std::vector<JobInk> inks;
+    std::optional<JobTrace> trace;
 
     double estimatedSeconds() const;
     MachineTime machineTime() const;

@@ -19,6 +19,32 @@ namespace skinscreen {
 
 struct SeparationLut;
 
+/// A functional trace beside the colour inks (method §9): a conductive ink along a path at one
+/// constant liftoff, in its own pass with its own pause. The mask (dark, opaque pixels; an SVG
+/// path rasterised by the caller at its stroke width) covers the design's area at any resolution.
+struct TraceRequest {
+    Image mask;
+    std::string inkId = "E", inkName = "Conductive ink";
+    double liftoffMm = 1.0;
+    double lineWidthMm = 0.5;             ///< the trace's width (the SVG stroke, or as drawn)
+    double sheetResistanceOhmPerSquare = 0; ///< Ω/□ of the cured ink; 0: unknown, no estimate
+    double clearanceMm = 0;               ///< no colour ink within this distance of the trace
+};
+
+/// What a trace is before it is tattooed: its inked area and, with its width, its length and
+/// number of squares (length / width), and the resistance sheet resistance × squares.
+struct TraceFigures {
+    std::size_t pixels = 0;
+    double areaMm2 = 0, lengthMm = 0, widthMm = 0, squares = 0, resistanceOhm = 0;
+    std::size_t colourPixelsCleared = 0; ///< colour-ink pixels removed for the clearance
+};
+TraceFigures traceFigures(std::size_t pixels, double pitchMm, double lineSpacingMm, double widthMm, double sheetResistance);
+
+/// Adds a trace (its mask on the machine grid already) to colour liftoff maps of the same grid:
+/// its ink at the constant liftoff on every trace pixel, the colour inks cleared on the trace
+/// and within the clearance (an ellipse of clearance/pitch by clearance/line spacing pixels).
+Result<TraceFigures> addTrace(LiftoffMaps& maps, const Image& gridMask, const TraceRequest& trace, const MachineProfile& profile);
+
 struct JobRequest {
     Device device;
     Substrate substrate;
@@ -31,6 +57,7 @@ struct JobRequest {
     std::optional<std::pair<std::string, double>> functionalInk;
     std::string designSource;
     int lutSize = 33;
+    std::optional<TraceRequest> trace;
 };
 
 /// Where the work stands, for progress displays (which name the stages in their own language).
