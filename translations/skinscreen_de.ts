@@ -101,6 +101,14 @@
         <source>The linked design &apos;%1&apos; has changed since the project was saved; the project now uses the file as it is.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Cannot read &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The trace &apos;%1&apos; is %2 × %3, not the design&apos;s shape (%4 × %5): draw it on the design&apos;s canvas.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>FabricationText</name>
@@ -1150,6 +1158,78 @@ Choose an image of the old design, a photo of it healed, or a job file of this s
         <source>%1. %2: %3 pixels, %4 (tattooing %5, Z %6, hovering %7)&lt;br&gt;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>No trace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Trace…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An SVG path or a mask image drawn on the design&apos;s canvas: a conductive ink at one liftoff, in its own pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Trace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> Ω/□</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The cured conductive ink&apos;s sheet resistance: the trace&apos;s resistance is estimated from it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No colour ink within this distance of the trace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace ink / liftoff:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace width:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sheet resistance:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour clearance:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Trace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the trace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Trace&lt;/b&gt; (ink %1 at %2 mm): about %3 mm long, %4 mm wide, %5 squares</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>: about %1 Ω at %2 Ω/□.&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (enter the ink&apos;s sheet resistance for an estimate of its resistance).&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>
@@ -1286,6 +1366,145 @@ Choose an image of the old design, a photo of it healed, or a job file of this s
     </message>
     <message>
         <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::InkLabDialog</name>
+    <message>
+        <source>Ink Lab — a new ink for %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Designs the K and S spectra of one more ink that, beside the %1 inks, brings the target colours closest on this skin (Eq. 11), and shows how far the gamut grows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours this skin misses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The 24 ColorChecker colours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CIELAB values from a file…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Targets:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bound the new ink&apos;s scattering (S ≤ 0.1, as inkjet inks)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Design the Ink</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use This Device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Device…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save K and S…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CIELAB Targets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Text files (*.txt *.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot read the targets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CIELAB values from %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a file of CIELAB values first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no design; choose the ColorChecker colours or a file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Designing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>finding the design&apos;s colours this skin misses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every colour of the design shows on this skin (within 5 ΔE00): a new ink has nothing to gain.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled; nothing was changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1 targets&lt;/b&gt;: ΔE00 mean %2 → %3, max %4 → %5&lt;br&gt;Gamut on this skin: volume %6 → %7 ΔE³, sRGB inside %8 % → %9 %, L* %10–%11 → %12–%13</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Nothing to gain&lt;/b&gt;: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;The new ink&apos;s liftoff model is assumed: once it exists, measure a ramp (Tools ▸ Calibrate).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 inks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>with the new ink</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Devices (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save K and S</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CGATS (*.txt *.cgats)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the spectra</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1649,6 +1868,14 @@ The gun is off and the needle raised.</source>
     </message>
     <message>
         <source>Stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trace: ink %1 at %2 mm, about %3 mm long and %4 mm wide (%5 squares)%6&lt;br&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, about %1 Ω when cured</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2030,6 +2257,30 @@ The gun is off and the needle raised.</source>
         <source>The cover-up has not been planned.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Replicate Skin…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reproduce a photographed skin region (birthmark, scar, areola, vitiligo) on this skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Ink Lab…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Design a new ink that helps most on this skin (Eq. 11) and see how far the gamut grows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot use the image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use %1 as the design</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -2275,6 +2526,73 @@ Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.
     </message>
     <message>
         <source>Painted %1: the nearest to the chosen colour this skin shows (%2 ΔE00 from it).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::ReplicateDialog</name>
+    <message>
+        <source>Replicate Skin on %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load a photo of the skin region to reproduce. Click a white or grey card in it to white-balance the photo (optional).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Photo (white-balanced)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicted on the skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ΔE00 (blue 0, green 2, yellow 5, red ≥ 10)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Photo…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use as Design</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make the white-balanced photo the design; Prepare Tattoo then writes the job that tattoos it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Photo of the Skin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the photo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White reference at %1, %2. Click elsewhere to move it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replicating…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;ΔE00 of the prediction against the photo&lt;/b&gt;: mean %1, std %2, max %3 over %4 pixels.&lt;br&gt;Outside the shadows below the gamut&apos;s L* %5 (%6 % of the pixels, which no ink reaches): mean %7, std %8, max %9.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1,5 +1,8 @@
 #include "fabricationdialog.h"
 
+#include "designloader.h"
+#include "previewcontroller.h"
+
 #include <skinscreen/io/files.h>
 
 #include <QCheckBox>
@@ -97,6 +100,35 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
     form->addRow(m_functional);
     form->addRow(tr("Functional ink / liftoff:"), m_functionalInk);
     form->addRow(QString(), m_functionalLiftoff);
+    // A conductive trace beside the colours (method §9: a touch button, a bend sensor).
+    m_traceLabel = new QLabel(tr("No trace"), this);
+    auto* loadTraceButton = new QPushButton(tr("Load Trace…"), this);
+    loadTraceButton->setToolTip(tr("An SVG path or a mask image drawn on the design's canvas: a conductive ink at one liftoff, in its own pass"));
+    auto* clearTraceButton = new QPushButton(tr("No Trace"), this);
+    m_traceInk = new QLineEdit(QStringLiteral("E"), this);
+    m_traceLiftoff = spin(prof.liftoff.minMm, prof.liftoff.maxMm, 2, 1.0, tr(" mm"));
+    m_traceWidth = spin(0.05, 20, 2, 0.5, tr(" mm"));
+    m_sheet = spin(0, 1e6, 2, 0, tr(" Ω/□"));
+    m_sheet->setSpecialValueText(tr("unknown"));
+    m_sheet->setToolTip(tr("The cured conductive ink's sheet resistance: the trace's resistance is estimated from it"));
+    m_clearance = spin(0, 10, 2, 0, tr(" mm"));
+    m_clearance->setToolTip(tr("No colour ink within this distance of the trace"));
+    auto* traceRow = new QHBoxLayout;
+    traceRow->addWidget(m_traceLabel, 1);
+    traceRow->addWidget(loadTraceButton);
+    traceRow->addWidget(clearTraceButton);
+    form->addRow(tr("Trace:"), traceRow);
+    form->addRow(tr("Trace ink / liftoff:"), m_traceInk);
+    form->addRow(QString(), m_traceLiftoff);
+    form->addRow(tr("Trace width:"), m_traceWidth);
+    form->addRow(tr("Sheet resistance:"), m_sheet);
+    form->addRow(tr("Colour clearance:"), m_clearance);
+    connect(loadTraceButton, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load Trace"), QString(), designFileFilter());
+        QString e;
+        if (!path.isEmpty() && !loadTrace(path, &e)) QMessageBox::warning(this, tr("Cannot load the trace"), e);
+    });
+    connect(clearTraceButton, &QPushButton::clicked, this, &FabricationDialog::clearTrace);
     left->addLayout(form);
     m_prepare = new QPushButton(tr("&Prepare Job"), this);
     m_prepare->setDefault(true);
@@ -150,9 +182,9 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
         if (!path.isEmpty() && !exportGcode(path, &e)) QMessageBox::warning(this, tr("Cannot export the G-code"), e);
     });
     connect(m_inkView, &QComboBox::currentIndexChanged, this, &FabricationDialog::showPreview);
-    for (QDoubleSpinBox* s : {m_width, m_x, m_y, m_pitch, m_spacing, m_feed, m_functionalLiftoff})
+    for (QDoubleSpinBox* s : {m_width, m_x, m_y, m_pitch, m_spacing, m_feed, m_functionalLiftoff, m_traceLiftoff, m_traceWidth, m_sheet, m_clearance})
         connect(s, &QDoubleSpinBox::valueChanged, this, &FabricationDialog::settingsChanged);
-    for (QLineEdit* e : {m_order, m_offsets, m_functionalInk})
+    for (QLineEdit* e : {m_order, m_offsets, m_functionalInk, m_traceInk})
         connect(e, &QLineEdit::textChanged, this, &FabricationDialog::settingsChanged);
     connect(m_functional, &QCheckBox::toggled, this, &FabricationDialog::settingsChanged);
     connect(&m_watcher, &QFutureWatcherBase::finished, this, &FabricationDialog::onFinished);
@@ -235,6 +267,17 @@ JobRequest FabricationDialog::request() const {
     for (const QString& id : m_order->text().split(QLatin1Char(','), Qt::SkipEmptyParts))
         r.inkOrder.push_back(id.trimmed().toStdString());
     r.heightMap = m_heightMap;
+    r.trace.reset();
+    if (m_traceMask) {
+        TraceRequest t;
+        t.mask = *m_traceMask;
+        t.inkId = m_traceInk->text().trimmed().toStdString();
+        t.liftoffMm = m_traceLiftoff->value();
+        t.lineWidthMm = m_traceWidth->value();
+        t.sheetResistanceOhmPerSquare = m_sheet->value();
+        t.clearanceMm = m_clearance->value();
+        r.trace = std::move(t);
+    }
     return r;
 }
 
@@ -348,15 +391,71 @@ QString FabricationDialog::summaryText() const {
         s += tr("%1. %2: %3 pixels, %4 (tattooing %5, Z %6, hovering %7)<br>").arg(&i - m_job->inks.data() + 1).arg(QString::fromStdString(i.name))
                  .arg(i.pixels).arg(formatDuration(i.estimatedSeconds), formatDuration(i.time.tattooing), formatDuration(i.time.z),
                       formatDuration(i.time.hovering));
+    if (m_job->trace) {
+        const JobTrace& t = *m_job->trace;
+        s += tr("<b>Trace</b> (ink %1 at %2 mm): about %3 mm long, %4 mm wide, %5 squares").arg(QString::fromStdString(t.inkId))
+                 .arg(t.liftoffMm, 0, 'f', 2).arg(t.lengthMm, 0, 'f', 1).arg(t.widthMm, 0, 'f', 2).arg(t.squares, 0, 'f', 1);
+        s += t.resistanceOhm > 0 ? tr(": about %1 Ω at %2 Ω/□.<br>").arg(t.resistanceOhm, 0, 'f', 0).arg(t.sheetResistanceOhmPerSquare, 0, 'f', 1)
+                                 : tr(" (enter the ink's sheet resistance for an estimate of its resistance).<br>");
+    }
     s += tr("G-code: %1 kB (%2 bytes per inked pixel).")
              .arg(double(m_job->gcodeBytes()) / 1024, 0, 'f', 0)
              .arg(double(m_job->gcodeBytes()) / double(std::max<std::size_t>(1, m_job->inkedPixels())), 0, 'f', 1);
     return s;
 }
 
+bool FabricationDialog::loadTrace(const QString& path, QString* error) {
+    if (!m_design) return false;
+    auto mask = loadTraceMask(path, m_design->width, m_design->height);
+    if (!mask) {
+        if (error) *error = QString::fromStdString(mask.error().message);
+        return false;
+    }
+    setTrace(*mask, QFileInfo(path).fileName());
+    return true;
+}
+
+void FabricationDialog::setTrace(const Image& mask, const QString& name) {
+    m_traceMask = mask;
+    m_traceName = name;
+    m_traceLabel->setText(name);
+    settingsChanged();
+    showPreview();
+}
+
+void FabricationDialog::clearTrace() {
+    m_traceMask.reset();
+    m_traceName.clear();
+    m_traceLabel->setText(tr("No trace"));
+    settingsChanged();
+    showPreview();
+}
+
+void FabricationDialog::setTraceParameters(double width, double sheet, double clearance, double liftoff) {
+    m_traceWidth->setValue(width);
+    m_sheet->setValue(sheet);
+    m_clearance->setValue(clearance);
+    m_traceLiftoff->setValue(liftoff);
+}
+
+QImage FabricationDialog::traceOverlay() const {
+    if (!m_design) return QImage();
+    QImage img = toQImage(*m_design).convertToFormat(QImage::Format_ARGB32);
+    if (!m_traceMask || m_traceMask->width != img.width() || m_traceMask->height != img.height()) return img;
+    // The trace in a colour no design uses for it: a translucent copper over the design.
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const float* p = m_traceMask->pixel(x, y);
+            if (p[3] >= 0.5f && 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2] < 0.5)
+                img.setPixelColor(x, y, QColor(214, 120, 40));
+        }
+    return img;
+}
+
 void FabricationDialog::showPreview() {
     if (!m_job) {
-        m_preview->clear();
+        if (m_traceMask) m_preview->setPixmap(QPixmap::fromImage(traceOverlay().scaled(700, 520, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
+        else m_preview->clear();
         return;
     }
     const int ink = m_inkView->currentIndex() - 1;

@@ -38,6 +38,15 @@ public:
     void setFunctionalInk(bool on, const QString& inkId = QStringLiteral("K"), double liftoffMm = 1.0);
     /// "C=0.1, K=0.05": per-cartridge needle-length offsets in mm.
     void setCartridgeOffsets(const QString& text);
+    /// A functional trace beside the colours (an SVG path or a mask on the design's canvas), its
+    /// own pass at one liftoff; shown over the design until the job is prepared.
+    bool loadTrace(const QString& path, QString* error = nullptr);
+    void setTrace(const Image& mask, const QString& name);
+    void clearTrace();
+    void setTraceParameters(double widthMm, double sheetResistanceOhmPerSquare, double clearanceMm, double liftoffMm);
+    bool hasTrace() const { return m_traceMask.has_value(); }
+    /// The design with the trace drawn over it (what the preview pane shows before a job).
+    QImage traceOverlay() const;
     /// A cover-up: the job is for the plan's added ink only (pixels that need none are skipped);
     /// null: the whole design on bare skin.
     void setCoverupPlan(std::shared_ptr<const CoverupPlan> plan);
@@ -83,6 +92,14 @@ private:
     QCheckBox* m_functional = nullptr;
     QLineEdit* m_functionalInk = nullptr;
     QDoubleSpinBox* m_functionalLiftoff = nullptr;
+    std::optional<Image> m_traceMask;
+    QString m_traceName;
+    QLabel* m_traceLabel = nullptr;
+    QLineEdit* m_traceInk = nullptr;
+    QDoubleSpinBox* m_traceWidth = nullptr;
+    QDoubleSpinBox* m_traceLiftoff = nullptr;
+    QDoubleSpinBox* m_sheet = nullptr;
+    QDoubleSpinBox* m_clearance = nullptr;
     QLabel* m_surface = nullptr;
     QPushButton* m_prepare = nullptr;
     QPushButton* m_cancel = nullptr;

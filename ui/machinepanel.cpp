@@ -396,7 +396,13 @@ QString MachinePanel::preflightText() const {
                               .arg(formatDuration(t.tattooing), formatDuration(t.z), formatDuration(t.hovering),
                                    formatDuration(t.travel + t.spinUp + t.dwell))
                               .arg(t.pauses);
-    return controller + tr("<b>Pre-flight</b><br>") + split + tr("Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)<br>"
+    QString trace;
+    if (j.trace)
+        trace = tr("Trace: ink %1 at %2 mm, about %3 mm long and %4 mm wide (%5 squares)%6<br>")
+                    .arg(QString::fromStdString(j.trace->inkId)).arg(j.trace->liftoffMm, 0, 'f', 2).arg(j.trace->lengthMm, 0, 'f', 1)
+                    .arg(j.trace->widthMm, 0, 'f', 2).arg(j.trace->squares, 0, 'f', 1)
+                    .arg(j.trace->resistanceOhm > 0 ? tr(", about %1 Ω when cured").arg(j.trace->resistanceOhm, 0, 'f', 0) : QString());
+    return controller + tr("<b>Pre-flight</b><br>") + split + trace + tr("Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)<br>"
               "Ink order: %7<br>Estimated machine time: %8 (plus applying and cleaning each ink)<br>"
               "Surface: %9<br>Liftoff %10–%11 mm, safe height %12 mm, speed %13 mm/s<br><br>"
               "Is work zero set on the skin surface, the skin fixed, and the first ink applied?")

@@ -4,6 +4,7 @@
 
 #include <skinscreen/io/files.h>
 
+#include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
@@ -87,4 +88,51 @@ TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     ASSERT_TRUE(spy.wait(120000));
     EXPECT_FALSE(spy.takeFirst().at(0).toBool());
     d->reject();
+}
+
+// A functional trace in Prepare Tattoo: shown over the design before the job, its own pass last,
+// its length and resistance in the summary and the Machine panel's pre-flight.
+TEST(FabricationDialog, ATraceIsShownOverTheDesignAndItsResistanceBeforeTattooing) {
+    MainWindow main;
+    FabricationDialog* d = main.openFabricationDialog();
+    ASSERT_NE(d, nullptr);
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("sensor.svg"));
+    {
+        QFile f(svg);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("<svg xmlns='http://www.w3.org/2000/svg' width='640' height='400' viewBox='0 0 640 400'>"
+                "<path d='M 40 370 L 600 370' fill='none' stroke='black' stroke-width='10'/></svg>");
+    }
+    QString e;
+    ASSERT_TRUE(d->loadTrace(svg, &e)) << e.toStdString();
+    EXPECT_TRUE(d->hasTrace());
+    const QImage overlay = d->traceOverlay();
+    EXPECT_EQ(overlay.pixelColor(overlay.width() / 2, overlay.height() * 370 / 400), QColor(214, 120, 40)) << "the trace is drawn over the design";
+    d->setWidthMm(32);
+    d->setTraceParameters(0.5, 15, 0.3, 1.2);
+    QSignalSpy spy(d, &FabricationDialog::prepared);
+    d->prepare();
+    ASSERT_TRUE(spy.wait(120000));
+    ASSERT_TRUE(spy.takeFirst().at(0).toBool()) << d->lastError().toStdString();
+    ASSERT_NE(d->job(), nullptr);
+    EXPECT_EQ(d->job()->inks.back().id, "E");
+    ASSERT_TRUE(d->job()->trace.has_value());
+    // 560 of 640 canvas units at 32 mm: 28 mm long, 0.5 mm wide: 56 squares, 840 ohm at 15 ohm/sq.
+    EXPECT_NEAR(d->job()->trace->lengthMm, 28.0, 3.0);
+    EXPECT_NEAR(d->job()->trace->resistanceOhm, 15 * d->job()->trace->lengthMm / 0.5, 1e-6);
+    EXPECT_TRUE(d->summaryText().contains(QStringLiteral("Trace"))) << d->summaryText().toStdString();
+    EXPECT_TRUE(d->summaryText().contains(QStringLiteral("Ω"))) << d->summaryText().toStdString();
+    EXPECT_TRUE(main.machinePanel()->preflightText().contains(QStringLiteral("Trace: ink E"))) << main.machinePanel()->preflightText().toStdString();
+    // A canvas of another shape is refused and the trace kept.
+    const QString tall = dir.filePath(QStringLiteral("tall.svg"));
+    {
+        QFile f(tall);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("<svg xmlns='http://www.w3.org/2000/svg' width='100' height='400'/>");
+    }
+    EXPECT_FALSE(d->loadTrace(tall, &e));
+    EXPECT_TRUE(e.contains(QStringLiteral("canvas"))) << e.toStdString();
+    EXPECT_TRUE(d->hasTrace());
+    d->close();
 }

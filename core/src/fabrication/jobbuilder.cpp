@@ -43,6 +43,53 @@ TraceFigures traceFigures(std::size_t pixels, double pitch, double spacing, doub
     return f;
 }
 
+// Zhang–Suen thinning (1984, with Lü and Wang's 1986 fix that keeps diagonals) of a binary grid
+// to a one-pixel skeleton, then the length of its links. Written here: thirty lines against pulling an image-processing library into the core
+// for one operation (OpenImageIO has no morphological thinning).
+double skeletonLengthMm(std::vector<std::uint8_t> on, int w, int h, double dx, double dy) {
+    auto at = [&](int x, int y) -> int { return x < 0 || y < 0 || x >= w || y >= h ? 0 : on[std::size_t(y) * w + x]; };
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (int pass = 0; pass < 2; ++pass) {
+            std::vector<std::size_t> drop;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    if (!at(x, y)) continue;
+                    const int p[8] = {at(x, y - 1), at(x + 1, y - 1), at(x + 1, y), at(x + 1, y + 1),
+                                      at(x, y + 1), at(x - 1, y + 1), at(x - 1, y), at(x - 1, y - 1)};
+                    int b = 0, a = 0;
+                    for (int k = 0; k < 8; ++k) b += p[k], a += (!p[k] && p[(k + 1) % 8]);
+                    if (b < 3 || b > 6 || a != 1) continue; // b ≥ 3: Lü and Wang's fix, diagonals survive
+                    if (pass == 0 ? (p[0] && p[2] && p[4]) || (p[2] && p[4] && p[6]) : (p[0] && p[2] && p[6]) || (p[0] && p[4] && p[6])) continue;
+                    drop.push_back(std::size_t(y) * w + x);
+                }
+            for (std::size_t i : drop) on[i] = 0;
+            changed |= !drop.empty();
+        }
+    }
+    // The corners of staircases (a pixel joining an orthogonal pair that touch diagonally) go,
+    // so that a slanted trace is counted along its diagonal, not around its steps.
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!at(x, y)) continue;
+            const int N = at(x, y - 1), NE = at(x + 1, y - 1), E = at(x + 1, y), SE = at(x + 1, y + 1), S = at(x, y + 1),
+                      SW = at(x - 1, y + 1), W = at(x - 1, y), NW = at(x - 1, y - 1);
+            if (N + NE + E + SE + S + SW + W + NW > 3) continue;
+            if ((N && E && !NE) || (E && S && !SE) || (S && W && !SW) || (W && N && !NW)) on[std::size_t(y) * w + x] = 0;
+        }
+    double L = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!at(x, y)) continue;
+            if (at(x + 1, y)) L += dx;
+            if (at(x, y + 1)) L += dy;
+            // A diagonal link only where no straight pair already joins the two pixels.
+            if (at(x + 1, y + 1) && !at(x + 1, y) && !at(x, y + 1)) L += std::hypot(dx, dy);
+            if (at(x - 1, y + 1) && !at(x - 1, y) && !at(x, y + 1)) L += std::hypot(dx, dy);
+        }
+    return L;
+}
+
 Result<TraceFigures> addTrace(LiftoffMaps& maps, const Image& gridMask, const TraceRequest& t, const MachineProfile& profile) {
     if (gridMask.width != maps.width || gridMask.height != maps.height)
         return makeError(ErrorCode::InvalidArgument, "the trace's mask is not on the design's machine grid");
@@ -57,6 +104,19 @@ Result<TraceFigures> addTrace(LiftoffMaps& maps, const Image& gridMask, const Tr
     for (float v : trace) pixels += std::isfinite(v) ? 1 : 0;
     if (!pixels) return makeError(ErrorCode::InvalidArgument, "the trace's mask has no dark, opaque pixel: nothing to tattoo");
     TraceFigures fig = traceFigures(pixels, profile.pixelPitchMm, profile.lineSpacingMm, t.lineWidthMm, t.sheetResistanceOhmPerSquare);
+    // The length along the trace's centre line (area / width undercounts when the machine grid
+    // rounds the width to whole rows): its skeleton, each link between skeleton pixels counted
+    // with its length on the grid.
+    {
+        std::vector<std::uint8_t> on(trace.size());
+        for (std::size_t i = 0; i < trace.size(); ++i) on[i] = std::isfinite(trace[i]) ? 1 : 0;
+        const double L = skeletonLengthMm(on, maps.width, maps.height, profile.pixelPitchMm, profile.lineSpacingMm);
+        if (L > 0) {
+            fig.lengthMm = L;
+            fig.squares = L / t.lineWidthMm;
+            fig.resistanceOhm = t.sheetResistanceOhmPerSquare > 0 ? t.sheetResistanceOhmPerSquare * fig.squares : 0;
+        }
+    }
     // The colour inks off the trace and its clearance.
     const int rx = int(std::ceil(t.clearanceMm / profile.pixelPitchMm)), ry = int(std::ceil(t.clearanceMm / profile.lineSpacingMm));
     std::vector<std::uint8_t> keepOff(trace.size(), 0);

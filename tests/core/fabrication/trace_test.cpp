@@ -39,6 +39,20 @@ TEST(Trace, ResistanceFollowsLengthOverWidthTimesSheetResistance) {
     EXPECT_EQ(traceFigures(1000, 0.209, 0.189, 0.5, 0).resistanceOhm, 0.0);
 }
 
+TEST(Trace, TheSkeletonMeasuresATracesLengthWhateverItsWidth) {
+    // A horizontal bar 100 pixels long, 1, 3 and 6 rows thick; a diagonal.
+    for (int thick : {1, 3, 6}) {
+        std::vector<std::uint8_t> on(120 * 20, 0);
+        for (int y = 5; y < 5 + thick; ++y)
+            for (int x = 10; x < 110; ++x) on[std::size_t(y) * 120 + x] = 1;
+        EXPECT_NEAR(skeletonLengthMm(on, 120, 20, 0.2, 0.2), 100 * 0.2, 8 * 0.2) << thick;
+    }
+    std::vector<std::uint8_t> diag(60 * 60, 0);
+    for (int i = 5; i < 55; ++i)
+        for (int k = 0; k < 4; ++k) diag[std::size_t(i) * 60 + i + k] = 1; // a 45° trace about 3 pixels wide
+    EXPECT_NEAR(skeletonLengthMm(diag, 60, 60, 0.2, 0.2), 50 * 0.2 * std::sqrt(2.0), 1.5);
+}
+
 TEST(Trace, TheTraceIsItsOwnPassAtOneLiftoffAndTheColoursKeepTheirClearance) {
     JobRequest r;
     r.device = referenceDevice();
@@ -89,9 +103,10 @@ TEST(Trace, TheTraceIsItsOwnPassAtOneLiftoffAndTheColoursKeepTheirClearance) {
         EXPECT_GT(tracePixels, 300u);
         EXPECT_EQ(colourOnTrace, 0u) << "no colour ink on the trace";
         EXPECT_EQ(colourNear, 0u) << "no colour ink within the clearance";
-        const TraceFigures f = traceFigures(tracePixels, pitch, ls, 0.6, 10);
-        EXPECT_NEAR(job->trace->resistanceOhm, f.resistanceOhm, 1e-6);
-        EXPECT_NEAR(job->trace->lengthMm, f.lengthMm, 1e-9);
+        // The L's centre line: about 14.7 mm across and 5.9 mm up (0.1 mm per design pixel).
+        EXPECT_NEAR(job->trace->lengthMm, 20.6, 1.5);
+        EXPECT_NEAR(job->trace->resistanceOhm, 10 * job->trace->lengthMm / 0.6, 1e-6);
+        EXPECT_NEAR(job->trace->squares, job->trace->lengthMm / 0.6, 1e-9);
         // The job file keeps the trace's figures.
         auto back = parseJobJson(jobToJson(*job), "t.json");
         ASSERT_TRUE(back.ok()) << back.error().message;

@@ -32,13 +32,16 @@ struct TraceRequest {
 };
 
 /// What a trace is before it is tattooed: its inked area and, with its width, its length and
-/// number of squares (length / width), and the resistance sheet resistance × squares.
+/// number of squares (length / width), and the resistance sheet resistance × squares. Here the
+/// length is area / width; addTrace measures it along the trace's skeleton instead.
 struct TraceFigures {
     std::size_t pixels = 0;
     double areaMm2 = 0, lengthMm = 0, widthMm = 0, squares = 0, resistanceOhm = 0;
     std::size_t colourPixelsCleared = 0; ///< colour-ink pixels removed for the clearance
 };
 TraceFigures traceFigures(std::size_t pixels, double pitchMm, double lineSpacingMm, double widthMm, double sheetResistance);
+/// The length (mm) of a binary grid's skeleton (Zhang–Suen thinning), links counted on the grid.
+double skeletonLengthMm(std::vector<std::uint8_t> on, int width, int height, double pitchMm, double lineSpacingMm);
 
 /// Adds a trace (its mask on the machine grid already) to colour liftoff maps of the same grid:
 /// its ink at the constant liftoff on every trace pixel, the colour inks cleared on the trace
