@@ -89,7 +89,8 @@ if(SKINSCREEN_BUILD_BENCHMARKS)
                                          benchmarks/calibration_benchmark.cpp
                                          benchmarks/fabrication_benchmark.cpp
                                          benchmarks/recolour_benchmark.cpp
-                                         benchmarks/coverup_benchmark.cpp)
+                                         benchmarks/coverup_benchmark.cpp
+                                         benchmarks/lab_benchmark.cpp)
     target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main
                           PkgConfig::LCMS2)
     target_include_directories(skinscreen_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
