@@ -13,3 +13,13 @@ foreach(t skinscreen skinscreen-studio)
     target_compile_definitions(${t} PRIVATE SKINSCREEN_VERSION="${PROJECT_VERSION}")
 endforeach()
 install(TARGETS skinscreen skinscreen-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# skinscreen(1), from the commands' own --help texts (packaging/make-manpage.cmake).
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/skinscreen.1
+    COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen
+            ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:skinscreen> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/skinscreen.1
+            -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/packaging/make-manpage.cmake
+    DEPENDS skinscreen ${PROJECT_SOURCE_DIR}/packaging/make-manpage.cmake
+    COMMENT "Writing the skinscreen(1) manual page from its --help texts")
+add_custom_target(skinscreen_manpage ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/skinscreen.1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/skinscreen.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

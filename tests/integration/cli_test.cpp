@@ -17,6 +17,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QThread>
 
@@ -1025,4 +1026,37 @@ TEST(Cli, GcodeWithATraceWritesItsOwnPassAndItsResistance) {
     EXPECT_EQ(bad.code, 1);
     EXPECT_TRUE(bad.err.contains(QStringLiteral("canvas"))) << bad.err.toStdString();
     EXPECT_FALSE(QFile::exists(job2));
+}
+
+// skinscreen(1) is written from the commands' own --help at build time: every command has its
+// section and every option its --help lists is in the page; groff reads it without a warning.
+TEST(Cli, TheManualPageHoldsEveryCommandAndOption) {
+    QFile f(QStringLiteral(SKINSCREEN_MANPAGE));
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly)) << SKINSCREEN_MANPAGE;
+    QString page = QString::fromUtf8(f.readAll());
+    EXPECT_TRUE(page.startsWith(QStringLiteral(".\\\" -*- coding: utf-8 -*-\n.TH SKINSCREEN 1")));
+    page.replace(QStringLiteral("\\-"), QStringLiteral("-")).replace(QStringLiteral("\\e"), QStringLiteral("\\"));
+    const CliRun usage = cli({QStringLiteral("--help")});
+    const QRegularExpression cmdLine(QStringLiteral("^  ([a-z-]+) "), QRegularExpression::MultilineOption);
+    int commands = 0;
+    for (auto it = cmdLine.globalMatch(usage.out); it.hasNext();) {
+        const QString c = it.next().captured(1);
+        ++commands;
+        EXPECT_TRUE(page.contains(QStringLiteral(".SS skinscreen ") + c + QLatin1Char('\n'))) << c.toStdString();
+        const CliRun help = cli({c, QStringLiteral("--help")});
+        const QRegularExpression opt(QStringLiteral("(--[a-z][a-z0-9-]*)"));
+        for (auto o = opt.globalMatch(help.out); o.hasNext();) {
+            const QString name = o.next().captured(1);
+            EXPECT_TRUE(page.contains(name)) << c.toStdString() << " " << name.toStdString();
+        }
+    }
+    EXPECT_GE(commands, 19);
+    if (QFile::exists(QStringLiteral("/usr/bin/groff"))) {
+        QProcess g;
+        g.start(QStringLiteral("/usr/bin/groff"), {QStringLiteral("-k"), QStringLiteral("-man"), QStringLiteral("-Tutf8"), QStringLiteral("-ww"),
+                                                   QStringLiteral("-z"), QStringLiteral(SKINSCREEN_MANPAGE)});
+        ASSERT_TRUE(g.waitForFinished(30000));
+        EXPECT_EQ(g.exitCode(), 0);
+        EXPECT_TRUE(g.readAllStandardError().isEmpty()) << "groff warns about the page";
+    }
 }
