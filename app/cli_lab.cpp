@@ -1,6 +1,7 @@
 // The lab on the command line: `skinscreen ink-lab` (Eq. 11, a new ink for a skin).
 #include "clisupport.h"
 
+#include <designloader.h>
 #include <gamutplot.h>
 
 #include <skinscreen/calibration/inklab.h>
@@ -161,7 +162,7 @@ int cmdReplicate(const QStringList& args) {
     if (!device) return fail(device.error());
     auto skin = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
     if (!skin) return fail(skin.error());
-    auto photo = loadImage(p.positionalArguments().front().toStdString());
+    auto photo = ui::loadDesign(p.positionalArguments().front()); // every format a design opens in
     if (!photo) return fail(photo.error());
     ReplicationOptions o;
     if (p.isSet(QStringLiteral("white"))) {

@@ -98,6 +98,7 @@ void GrblWorker::openPort(const QString& name, int baud) {
 
 void GrblWorker::closePortBecause(const QString& why) {
     if (m_poll) m_poll->stop();
+    m_pendingStart = nullptr; // a run waiting for the first status does not start on another connection
     if (m_port) {
         if (runnerActive()) {
             m_runner->fault("the port was closed during the job", true);
@@ -292,12 +293,7 @@ void GrblWorker::handleLine(const std::string& line) {
                             "detection allow for it.")
                              .arg(*interval, 0, 'f', 2).arg(m_options.statusIntervalMs / 1000.0, 0, 'f', 2));
         }
-        if (m_pendingJob) {
-            auto job = std::move(m_pendingJob);
-            m_pendingJob.reset();
-            startRun(std::move(job), m_pendingPath, m_pendingAuto);
-        }
-        if (m_pendingDry) dryRun(std::exchange(m_pendingDry, nullptr));
+        if (m_pendingStart) std::exchange(m_pendingStart, nullptr)();
         break;
     }
     case Reply::Kind::Alarm:
@@ -401,21 +397,26 @@ void GrblWorker::airRun(std::shared_ptr<const TattooJob> job) {
     startRun(std::make_shared<const TattooJob>(std::move(*a)), QString(), true);
 }
 
-void GrblWorker::dryRun(std::shared_ptr<const TattooJob> job) {
+bool GrblWorker::readyToStart(std::function<void()> retry) {
     if (m_link != Link::Ready) {
         emit jobRefused(tr("Connect to the machine first."));
-        return;
+        return false;
     }
     if (jobActive()) {
         emit jobRefused(tr("A job is already running."));
-        return;
+        return false;
     }
     if (m_state == MachineState::Unknown || m_state == MachineState::Disconnected) {
         // Just connected: start once the first status report says what the machine is doing.
-        m_pendingDry = std::move(job);
+        m_pendingStart = std::move(retry);
         write(QByteArray(1, grbl::rt::kStatus), false);
-        return;
+        return false;
     }
+    return true;
+}
+
+void GrblWorker::dryRun(std::shared_ptr<const TattooJob> job) {
+    if (!readyToStart([this, job] { dryRun(job); })) return;
     if (m_state != MachineState::Idle) {
         emit jobRefused(tr("The machine is %1; it must be Idle for a dry run (unlock or home it).")
                             .arg(QString::fromStdString(grbl::toString(m_state))));
@@ -489,22 +490,7 @@ MachineTime GrblWorker::left() const {
 }
 
 void GrblWorker::startRun(std::shared_ptr<const TattooJob> job, const QString& jobPath, bool autoInks) {
-    if (m_link != Link::Ready) {
-        emit jobRefused(tr("Connect to the machine first."));
-        return;
-    }
-    if (jobActive()) {
-        emit jobRefused(tr("A job is already running."));
-        return;
-    }
-    if (m_state == MachineState::Unknown || m_state == MachineState::Disconnected) {
-        // Just connected: start once the first status report says what the machine is doing.
-        m_pendingJob = std::move(job);
-        m_pendingPath = jobPath;
-        m_pendingAuto = autoInks;
-        write(QByteArray(1, grbl::rt::kStatus), false);
-        return;
-    }
+    if (!readyToStart([this, job, jobPath, autoInks] { startRun(job, jobPath, autoInks); })) return;
     if (m_state != MachineState::Idle) {
         emit jobRefused(tr("The machine is %1; it must be Idle to start (unlock or home it).").arg(QString::fromStdString(grbl::toString(m_state))));
         return;

@@ -19,6 +19,7 @@
 #include <QString>
 #include <QThread>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -128,6 +129,9 @@ private:
     bool runnerActive() const; ///< a job, a frame or an air run (the JobRunner) is running
     void failDryRun(const QString& why);
     void startRun(std::shared_ptr<const TattooJob> job, const QString& jobPath, bool autoInks);
+    /// Connected, no job running and the machine's state known; otherwise says why (jobRefused),
+    /// or keeps `retry` for the first status report after connecting. False: do not start now.
+    bool readyToStart(std::function<void()> retry);
     void prepareClock(); // the per-line machine time of the job just started
     MachineTime left() const;
     void pumpCheck();
@@ -158,15 +162,12 @@ private:
     std::shared_ptr<const TattooJob> m_job;
     std::unique_ptr<grbl::JobRunner> m_runner;
     QString m_jobPath;
-    std::shared_ptr<const TattooJob> m_pendingJob;
-    QString m_pendingPath;
-    bool m_pendingAuto = false;
+    std::function<void()> m_pendingStart; // a run asked for before the first status report
     bool m_autoInks = false;                       // a frame or an air run: no ink pauses
     std::vector<std::vector<LineTime>> m_lineTimes; // per ink of m_job: each line's share
     std::array<int, 3> m_overrides{100, 100, 100};  // feed, rapid, spindle (%)
     std::unique_ptr<grbl::CheckRunner> m_check;     // a dry run in check mode
     std::shared_ptr<const TattooJob> m_checkJob;
-    std::shared_ptr<const TattooJob> m_pendingDry; // a dry run asked for before the first status report
     QFile m_log;
     // The stop sequence after a fault or on request.
     enum class Stop { None, Holding, Resetting, Locating, Raising } m_stop = Stop::None;

@@ -1060,3 +1060,39 @@ TEST(Cli, TheManualPageHoldsEveryCommandAndOption) {
         EXPECT_TRUE(g.readAllStandardError().isEmpty()) << "groff warns about the page";
     }
 }
+
+// The lab's writers under German and French desktops: the ink lab's device and CGATS, its JSON,
+// replicate's JSON and a job with a trace are byte-identical to the C locale's.
+TEST(Cli, TheLabsFilesAreTheSameOnGermanAndFrenchDesktops) {
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("trace.svg"));
+    {
+        QFile f(svg);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("<svg xmlns='http://www.w3.org/2000/svg' width='640' height='400' viewBox='0 0 640 400'>"
+                "<path d='M 40 370 L 600 370' fill='none' stroke='black' stroke-width='10'/></svg>");
+    }
+    auto outputs = [&](const QString& locale) {
+        const QString tag = locale.isEmpty() ? QStringLiteral("C") : locale.left(2);
+        const QString dev = dir.filePath(tag + QStringLiteral("-dev.json")), cg = dir.filePath(tag + QStringLiteral("-ks.txt")),
+                      job = dir.filePath(tag + QStringLiteral("-job.json"));
+        const CliRun lab = cli({QStringLiteral("ink-lab"), QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("-o"), dev,
+                                QStringLiteral("--cgats"), cg, QStringLiteral("--json")}, locale);
+        EXPECT_EQ(lab.code, 0) << lab.err.toStdString();
+        const CliRun rep = cli({QStringLiteral("replicate"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                                QStringLiteral("--json")}, locale);
+        EXPECT_EQ(rep.code, 0) << rep.err.toStdString();
+        const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"), QStringLiteral("--width-mm"),
+                              QStringLiteral("12"), QStringLiteral("--trace"), svg, QStringLiteral("--sheet-resistance"), QStringLiteral("12.5"),
+                              QStringLiteral("-o"), job}, locale);
+        EXPECT_EQ(g.code, 0) << g.err.toStdString();
+        return std::vector<QByteArray>{fileBytes(dev), fileBytes(cg), lab.out.toUtf8(), rep.out.toUtf8(), fileBytes(job)};
+    };
+    const auto reference = outputs(QString());
+    for (const QByteArray& b : reference) ASSERT_FALSE(b.isEmpty());
+    EXPECT_TRUE(reference[1].contains(".")) << "CGATS numbers with a decimal point";
+    for (const char* loc : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+        const auto got = outputs(QString::fromLatin1(loc));
+        for (std::size_t i = 0; i < reference.size(); ++i) EXPECT_TRUE(got[i] == reference[i]) << loc << ": output " << i << " differs";
+    }
+}
