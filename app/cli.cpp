@@ -3,6 +3,7 @@
 
 #include <designloader.h>
 #include <gamutplot.h>
+#include <iccexport.h>
 #include <previewtask.h>
 
 #include <skinscreen/colorimetry/cie.h>
@@ -11,6 +12,7 @@
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
+#include <skinscreen/lut/iccprofile.h>
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -222,6 +224,69 @@ int cmdPreview(const QStringList& args) {
     return 0;
 }
 
+int cmdIcc(const QStringList& args) {
+    QCommandLineParser p;
+    p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("ICC profile to write (.icc)."), QStringLiteral("FILE.icc")});
+    p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id (see 'skinscreen substrates') or substrate JSON file. Default: %1.").arg(QLatin1String(kDefaultSubstrateId)), QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
+    p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("strategy"), QStringLiteral("Gamut mapping of the perceptual tables: direct (default), adapted, morph, sgck, hpminde or none."), QStringLiteral("NAME"), QStringLiteral("direct")});
+    p.addOption({QStringLiteral("knee"), QStringLiteral("direct/adapted/morph: knee compression instead of clipping.")});
+    p.addOption({QStringLiteral("grid"), QStringLiteral("Nodes per axis of the inverse (B2A) tables: 9 to 65 (default 33)."), QStringLiteral("N"), QStringLiteral("33")});
+    p.addOption({QStringLiteral("json"), QStringLiteral("Print what was written as JSON.")});
+    int code = 0;
+    if (!parse(p, args, QStringLiteral("Writes the tattoo on a skin as an ICC output profile (version 4.3, one channel per ink: "
+                                       "CMYK for a C, M, Y, K device) for soft-proofing in Krita, Photoshop, GIMP or Affinity: "
+                                       "A2B tables of the model (Eq. 1-3, D65 adapted to D50 with Bradford, the bare skin as "
+                                       "media white), B2A0 of the mapping and separation of --strategy, B2A1 of the colorimetric "
+                                       "separation (Eq. 8), and a gamut tag."), code))
+        return code;
+    if (!p.positionalArguments().isEmpty())
+        return fail(QStringLiteral("icc takes no file argument (the output is -o FILE.icc)"));
+    if (!p.isSet(QStringLiteral("output")))
+        return fail(QStringLiteral("icc needs -o FILE.icc"));
+    const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
+    if (!strategy)
+        return fail(QStringLiteral("unknown --strategy '%1' (use direct, adapted, morph, sgck, hpminde or none)")
+                        .arg(p.value(QStringLiteral("strategy"))));
+    bool okGrid = false;
+    IccProfileOptions options;
+    options.inverseGridPoints = p.value(QStringLiteral("grid")).toInt(&okGrid);
+    if (!okGrid || options.inverseGridPoints < 9 || options.inverseGridPoints > 65)
+        return fail(QStringLiteral("--grid must be a number from 9 to 65"));
+    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
+    if (!device)
+        return fail(device.error());
+    auto substrate = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
+    if (!substrate)
+        return fail(substrate.error());
+    MappingOptions mapping;
+    mapping.knee = p.isSet(QStringLiteral("knee"));
+    const PreviewPipeline pipeline(*device, *substrate, *strategy, mapping);
+    auto baked = ui::bakeIccProfile(pipeline, options);
+    if (!baked)
+        return fail(baked.error());
+    const QString path = p.value(QStringLiteral("output"));
+    if (Status s = writeFileAtomically(path.toStdString(), baked->bytes); !s)
+        return fail(s.error());
+    if (p.isSet(QStringLiteral("json"))) {
+        out(QString::fromUtf8(QJsonDocument(QJsonObject{
+            {QStringLiteral("output"), path},
+            {QStringLiteral("bytes"), static_cast<double>(baked->bytes.size())},
+            {QStringLiteral("description"), QString::fromStdString(baked->description)},
+            {QStringLiteral("device"), QString::fromStdString(device->name)},
+            {QStringLiteral("inks"), device->inkCount()},
+            {QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
+            {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
+            {QStringLiteral("media_white_is_bare_skin"), baked->whiteIsBareSkin},
+            {QStringLiteral("inverse_grid"), options.inverseGridPoints}}).toJson()));
+    } else {
+        err(QStringLiteral("%1: %2 (%3 KB)%4\n").arg(path, QString::fromStdString(baked->description)).arg(baked->bytes.size() / 1024)
+                .arg(baked->whiteIsBareSkin ? QString() : QStringLiteral("; inks reach colours lighter than the skin, so the media "
+                                                                           "white is the skin made as light as the lightest of them")));
+    }
+    return 0;
+}
+
 int cmdGamut(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id or substrate file; repeat for several (default: white-silicone)."), QStringLiteral("NAME|FILE")});
@@ -313,6 +378,7 @@ const std::vector<Command>& commands() {
         {"preview", "predicted appearance of a design on a skin (PNG/TIFF), --json statistics", cmdPreview},
         {"recolour", "key colours, the ones that will not show on a skin, and harmonious replacements (Eq. 9)", cmdRecolour},
         {"coverup", "plan a new design over an old tattoo (Eq. 10) against the rule of thumb", cmdCoverup},
+        {"icc", "the tattoo on a skin as an ICC output profile (CMYK / n-colour) for soft-proofing in Krita, Photoshop, GIMP", cmdIcc},
         {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},
         {"ink-lab", "design a new ink for a skin (Eq. 11): the device with it, the gamut before and after", cmdInkLab},
         {"replicate", "reproduce a photographed skin region on a substrate: prediction, dE00 map, statistics, --job", cmdReplicate},

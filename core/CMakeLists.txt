@@ -21,6 +21,7 @@ add_library(skinscreen_core
     src/gamut/gamutmapper.cpp
     src/lut/previewpipeline.cpp
     src/lut/separationlut.cpp
+    src/lut/iccprofile.cpp
     src/calibration/target.cpp
     src/calibration/fit.cpp
     src/calibration/inklab.cpp

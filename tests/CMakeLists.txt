@@ -23,6 +23,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/gamut/gamutdescriptor_test.cpp
         core/gamut/gamutmapper_test.cpp
         core/lut/separationlut_test.cpp
+        core/lut/iccprofile_test.cpp
         core/calibration/calibration_test.cpp
         core/calibration/inklab_test.cpp
         core/fabrication/fabrication_test.cpp
@@ -63,7 +64,8 @@ if(SKINSCREEN_BUILD_TESTS)
             PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
         add_executable(cli_tests integration/cli_test.cpp)
-        target_link_libraries(cli_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main Qt6::Gui)
+        target_link_libraries(cli_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main Qt6::Gui
+                              PkgConfig::LCMS2)
         target_compile_definitions(cli_tests PRIVATE
             SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
             SKINSCREEN_CLI="$<TARGET_FILE:skinscreen>"

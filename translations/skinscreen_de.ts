@@ -959,6 +959,38 @@ Choose an image of the old design, a photo of it healed, or a job file of this s
         <source>-recoloured.png</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>An ICC profile is being built already.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export ICC Profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ICC profiles (*.icc *.icm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Building the ICC profile for %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ICC profile cancelled; nothing was written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1: open it in your editor&apos;s Proof Setup (absolute colorimetric shows the skin).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1. The inks reach colours lighter than this skin, so its media white is the skin made as light as the lightest of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>
@@ -2279,6 +2311,14 @@ The gun is off and the needle raised.</source>
     </message>
     <message>
         <source>Use %1 as the design</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>I&amp;CC Profile for Soft-Proofing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The tattoo on this skin as an ICC output profile: Krita, Photoshop, GIMP and Affinity soft-proof with it in their Proof Setup</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

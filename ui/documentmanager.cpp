@@ -2,18 +2,23 @@
 
 #include "commands/addsubstratecommand.h"
 #include "commands/setdesigncommand.h"
+#include "backgroundtask.h"
 #include "designloader.h"
+#include "iccexport.h"
 #include "previewcontroller.h"
 #include "studiodocument.h"
 
 #include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/io/cgats.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 
 #include <QApplication>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
+#include <QProgressDialog>
 #include <QLocale>
 #include <QSettings>
 #include <QUndoStack>
@@ -211,6 +216,69 @@ void DocumentManager::exportLut() {
         showError(tr("Cannot export"), QString::fromStdString(s.error().message));
     else
         emit statusMessage(tr("Exported %1").arg(path), 4000);
+}
+
+void DocumentManager::exportIccProfile(const QString& given) {
+    const auto ctx = m_preview->context();
+    if (!m_preview->isBaked() || !ctx || !ctx->pipeline) {
+        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+        return;
+    }
+    if (m_exportingIcc) {
+        emit statusMessage(tr("An ICC profile is being built already."), 4000);
+        return;
+    }
+    QString path = given;
+    if (path.isEmpty()) {
+        const QString name = QStringLiteral("skinscreen-%1-%2.icc").arg(QString::fromStdString(ctx->substrate.id),
+                                                                        QString::fromStdString(toString(ctx->strategy)));
+        path = QFileDialog::getSaveFileName(m_parent, tr("Export ICC Profile"), name, tr("ICC profiles (*.icc *.icm)"));
+        if (path.isEmpty())
+            return;
+    }
+    m_exportingIcc = true;
+    // The pipeline is shared: a new preview setting builds a new one, this one lives until done.
+    const std::shared_ptr<const PreviewPipeline> pipeline = ctx->pipeline;
+    auto task = BackgroundTask<Result<IccBake>>::start(
+        [pipeline](const std::atomic<bool>& cancel, const BackgroundTask<Result<IccBake>>::Progress& progress) {
+            return bakeIccProfile(*pipeline, IccProfileOptions{}, &cancel,
+                                  [&progress](double x) { progress(x, QString()); });
+        });
+    auto* dialog = new QProgressDialog(tr("Building the ICC profile for %1…").arg(QString::fromStdString(ctx->substrate.name)),
+                                       tr("Cancel"), 0, 1000, m_parent);
+    dialog->setWindowTitle(tr("Export ICC Profile"));
+    dialog->setWindowModality(Qt::WindowModal);
+    dialog->setMinimumDuration(300);
+    auto* watcher = new QFutureWatcher<Result<IccBake>>(this);
+    connect(watcher, &QFutureWatcherBase::progressValueChanged, dialog, &QProgressDialog::setValue);
+    connect(dialog, &QProgressDialog::canceled, this, [task] { task.cancel(); });
+    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, dialog, task, path] {
+        watcher->deleteLater();
+        dialog->reset();
+        dialog->deleteLater();
+        m_exportingIcc = false;
+        const Result<IccBake> baked = task.result();
+        if (!baked) {
+            if (baked.error().code == ErrorCode::Cancelled)
+                emit statusMessage(tr("ICC profile cancelled; nothing was written."), 4000);
+            else
+                showError(tr("Cannot export"), QString::fromStdString(baked.error().message));
+            emit iccProfileExported(path, false);
+            return;
+        }
+        if (Status s = writeFileAtomically(path.toStdString(), baked->bytes); !s) {
+            showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+            emit iccProfileExported(path, false);
+            return;
+        }
+        emit statusMessage(baked->whiteIsBareSkin
+                               ? tr("Exported %1: open it in your editor's Proof Setup (absolute colorimetric shows the skin).").arg(path)
+                               : tr("Exported %1. The inks reach colours lighter than this skin, so its media white is the skin "
+                                    "made as light as the lightest of them.").arg(path),
+                           8000);
+        emit iccProfileExported(path, true);
+    });
+    watcher->setFuture(task.future());
 }
 
 bool DocumentManager::exportRecolouredDesign(const QString& given) {

@@ -49,6 +49,10 @@ public:
     /// File ▸ Export: asks for the file.
     void exportPreview();
     void exportLut();
+    /// The tattoo on this skin as an ICC output profile (Krita, Photoshop, GIMP, Affinity soft-proof
+    /// with it), built in the background with a progress dialog that can cancel; with `path`, no
+    /// file dialog. Says iccProfileExported when written.
+    void exportIccProfile(const QString& path = QString());
     /// The design as recoloured (PNG/TIFF, its size and alpha); with `path`, no dialog.
     bool exportRecolouredDesign(const QString& path = QString());
     /// Ink maps of the document's placement through the preview's table; the files written.
@@ -68,6 +72,8 @@ public:
 signals:
     void statusMessage(const QString& text, int timeoutMs);
     void recentFilesChanged();
+    /// `ok` false: it failed or was cancelled (the message said why); nothing was written then.
+    void iccProfileExported(const QString& path, bool ok);
 
 private:
     QMessageBox::StandardButton ask(const QString& title, const QString& question, QMessageBox::StandardButtons buttons,
@@ -77,6 +83,7 @@ private:
     PreviewController* m_preview;
     QWidget* m_parent;
     std::function<QMessageBox::StandardButton(const QString&)> m_promptAnswer;
+    bool m_exportingIcc = false;
 };
 
 } // namespace skinscreen::ui

@@ -308,6 +308,9 @@ void MainWindow::buildActions() {
         if (!dir.isEmpty()) exportInkMaps(dir);
     });
     exportMenu->addAction(tr("Soft-Proof &LUT (.cube)…"), m_files, &DocumentManager::exportLut);
+    exportMenu->addAction(tr("I&CC Profile for Soft-Proofing…"), this, [this] { m_files->exportIccProfile(); })
+        ->setToolTip(tr("The tattoo on this skin as an ICC output profile: Krita, Photoshop, GIMP and Affinity "
+                        "soft-proof with it in their Proof Setup"));
     exportMenu->addAction(tr("&Recoloured Design (PNG/TIFF)…"), this, [this] { m_files->exportRecolouredDesign(); })
         ->setToolTip(tr("The design with the colours changed in the Recolour panel, at its size, with its transparency"));
     exportMenu->addAction(tr("Tattoo &Job…"), this, &MainWindow::openFabricationDialog)

@@ -3,6 +3,7 @@
 // 2 cores (target ≤ 0.5 s), and refining it for a new design. Run:
 // build/default/tests/skinscreen_benchmarks --benchmark_filter=Lut
 #include <skinscreen/library/library.h>
+#include <skinscreen/lut/iccprofile.h>
 #include <skinscreen/lut/separationlut.h>
 
 #include <benchmark/benchmark.h>
@@ -184,6 +185,23 @@ void BM_LutFocus12MP(benchmark::State& state) {
     state.counters["Mpixel_per_s"] = benchmark::Counter(double(kPixels) * state.iterations() / 1e6, benchmark::Counter::kIsRate);
 }
 
+// The ICC output profile of a skin (File > Export > ICC Profile, `skinscreen icc`), on one thread:
+// the forward table (25^4 model evaluations) and the three 33^3 inverse tables (a pipeline
+// evaluation and a colorimetric separation per node). The studio spreads the inverse nodes over
+// its worker pool. state.range(0): strategy, on Monk 08.
+void BM_IccProfile(benchmark::State& state) {
+    const auto strategy = static_cast<MappingStrategy>(state.range(0));
+    const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-08"), strategy);
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        auto profile = buildIccProfile(pipe);
+        bytes = profile.ok() ? profile->size() : 0;
+        benchmark::DoNotOptimize(bytes);
+    }
+    state.counters["bytes"] = double(bytes);
+    state.SetLabel(toString(strategy) + " on monk-08");
+}
+
 void BM_PipelineBuild(benchmark::State& state) {
     for (auto _ : state)
         benchmark::DoNotOptimize(PreviewPipeline(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct));
@@ -206,4 +224,9 @@ BENCHMARK(BM_LutRefocus12MP_TwoThreads)
     ->Arg(static_cast<int>(MappingStrategy::Hpminde))
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_LutFocus12MP)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_IccProfile)
+    ->Arg(static_cast<int>(MappingStrategy::Direct))
+    ->Arg(static_cast<int>(MappingStrategy::Sgck))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 BENCHMARK(BM_PipelineBuild)->Unit(benchmark::kMillisecond)->Iterations(3);

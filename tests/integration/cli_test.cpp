@@ -26,6 +26,7 @@
 #include <csignal>
 
 #include <gtest/gtest.h>
+#include <lcms2.h>
 
 using namespace skinscreen;
 
@@ -1095,4 +1096,55 @@ TEST(Cli, TheLabsFilesAreTheSameOnGermanAndFrenchDesktops) {
         const auto got = outputs(QString::fromLatin1(loc));
         for (std::size_t i = 0; i < reference.size(); ++i) EXPECT_TRUE(got[i] == reference[i]) << loc << ": output " << i << " differs";
     }
+}
+
+TEST(Cli, IccWritesAProfileThatLittleCmsOpensTheSameOnEveryDesktop) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("monk08.icc"));
+    const CliRun r = cli({QStringLiteral("icc"), QStringLiteral("--substrate"), QStringLiteral("monk-08"),
+                          QStringLiteral("--strategy"), QStringLiteral("sgck"), QStringLiteral("-o"), path,
+                          QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(o.value(QStringLiteral("inks")).toInt(), 4);
+    EXPECT_FALSE(o.value(QStringLiteral("media_white_is_bare_skin")).toBool()) << "yellow is lighter than Monk 8";
+    const QByteArray bytes = fileBytes(path);
+    EXPECT_EQ(o.value(QStringLiteral("bytes")).toDouble(), double(bytes.size()));
+    cmsHPROFILE h = cmsOpenProfileFromMem(bytes.constData(), cmsUInt32Number(bytes.size()));
+    ASSERT_NE(h, nullptr);
+    EXPECT_EQ(cmsGetColorSpace(h), cmsSigCmykData);
+    EXPECT_EQ(cmsGetDeviceClass(h), cmsSigOutputClass);
+    char desc[256] = {};
+    cmsGetProfileInfoASCII(h, cmsInfoDescription, "en", "US", desc, sizeof desc);
+    EXPECT_NE(std::string(desc).find("Monk 8"), std::string::npos) << desc;
+    EXPECT_NE(std::string(desc).find("sgck"), std::string::npos) << desc;
+    cmsCloseProfile(h);
+
+    // Byte-identical under German and French desktops but for the creation date (header bytes
+    // 24-35) and the profile ID, the MD5 that covers the date (84-99).
+    auto masked = [](QByteArray b) {
+        if (b.size() > 100) {
+            b.replace(24, 12, QByteArray(12, '\0'));
+            b.replace(84, 16, QByteArray(16, '\0'));
+        }
+        return b;
+    };
+    for (const char* loc : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+        const QString other = dir.filePath(QStringLiteral("%1.icc").arg(QLatin1String(loc)));
+        ASSERT_EQ(cli({QStringLiteral("icc"), QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--strategy"),
+                       QStringLiteral("sgck"), QStringLiteral("-o"), other}, QLatin1String(loc)).code, 0);
+        EXPECT_TRUE(masked(fileBytes(other)) == masked(bytes)) << loc;
+    }
+
+    // Bad options: a clear message, exit code 1, nothing written.
+    const QString bad = dir.filePath(QStringLiteral("bad.icc"));
+    for (const QStringList& args : {QStringList{QStringLiteral("--grid"), QStringLiteral("5")},
+                                    QStringList{QStringLiteral("--strategy"), QStringLiteral("vivid")},
+                                    QStringList{QStringLiteral("--substrate"), QStringLiteral("nobody")}}) {
+        const CliRun b = cli(QStringList{QStringLiteral("icc"), QStringLiteral("-o"), bad} + args);
+        EXPECT_EQ(b.code, 1) << args.join(QLatin1Char(' ')).toStdString();
+        EXPECT_TRUE(b.err.startsWith(QStringLiteral("skinscreen: "))) << b.err.toStdString();
+        EXPECT_FALSE(QFile::exists(bad));
+    }
+    EXPECT_EQ(cli({QStringLiteral("icc")}).code, 1) << "-o is required";
 }

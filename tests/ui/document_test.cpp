@@ -11,6 +11,7 @@
 #include <commands/setstrategycommand.h>
 #include <commands/setsubstratecommand.h>
 #include <designloader.h>
+#include <documentmanager.h>
 #include <mainwindow.h>
 #include <preferences.h>
 #include <studiodocument.h>
@@ -21,6 +22,8 @@
 
 #include <QFile>
 #include <QProcess>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -294,6 +297,46 @@ TEST(StudioDocument, ExportsInkMapsOfTheDocumentsPlacementThroughThePreviewTable
     ASSERT_EQ(files.size(), 9) << "4 inks x (concentration, liftoff) + legend";
     for (const QString& f : files) EXPECT_GT(QFileInfo(f).size(), 0) << f.toStdString();
     EXPECT_TRUE(files.last().endsWith(QStringLiteral("-legend.txt")));
+}
+
+TEST(StudioDocument, ExportsAnIccProfileOfThePreviewAndACancelWritesNothing) {
+    QTemporaryDir dir;
+    MainWindow w;
+    QSignalSpy spy(&w, &MainWindow::previewFinished);
+    for (int i = 0; i < 600 && w.isPreviewRunning(); ++i) spy.wait(100);
+    ASSERT_FALSE(w.isPreviewRunning());
+    QSignalSpy exported(w.files(), &DocumentManager::iccProfileExported);
+    const QString path = dir.filePath(QStringLiteral("skin.icc"));
+    w.files()->exportIccProfile(path);
+    ASSERT_TRUE(exported.count() > 0 || exported.wait(60000));
+    EXPECT_TRUE(exported.at(0).at(1).toBool());
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    ASSERT_GT(bytes.size(), 128);
+    // ICC header: its size, the output class, CMYK for the reference device, the Lab PCS, 'acsp'.
+    const auto be32 = [&](int at) {
+        return quint32(quint8(bytes[at])) << 24 | quint32(quint8(bytes[at + 1])) << 16 | quint32(quint8(bytes[at + 2])) << 8 |
+               quint32(quint8(bytes[at + 3]));
+    };
+    EXPECT_EQ(be32(0), quint32(bytes.size()));
+    EXPECT_EQ(bytes.mid(12, 4), QByteArray("prtr"));
+    EXPECT_EQ(bytes.mid(16, 4), QByteArray("CMYK"));
+    EXPECT_EQ(bytes.mid(20, 4), QByteArray("Lab "));
+    EXPECT_EQ(bytes.mid(36, 4), QByteArray("acsp"));
+
+    // Cancelled from its progress dialog: nothing written.
+    const QString cancelled = dir.filePath(QStringLiteral("cancelled.icc"));
+    w.files()->exportIccProfile(cancelled);
+    const auto dialogs = w.findChildren<QProgressDialog*>(); // the first one may await its deletion
+    ASSERT_FALSE(dialogs.isEmpty());
+    QProgressDialog* dialog = dialogs.last();
+    auto* cancelButton = dialog->findChild<QPushButton*>();
+    ASSERT_NE(cancelButton, nullptr);
+    cancelButton->click(); // as the artist does
+    ASSERT_TRUE(exported.count() > 1 || exported.wait(60000));
+    EXPECT_FALSE(exported.at(1).at(1).toBool());
+    EXPECT_FALSE(QFile::exists(cancelled));
 }
 
 TEST(StudioDocument, PreferencesAreWhatANewProjectStartsWith) {
