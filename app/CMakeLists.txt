@@ -8,6 +8,9 @@ target_link_libraries(skinscreen PRIVATE skinscreen_cli)
 
 qt_add_executable(skinscreen-studio WIN32 main_gui.cpp)
 target_link_libraries(skinscreen-studio PRIVATE skinscreen::ui)
+qt_add_resources(skinscreen-studio "studio_icon" PREFIX "/icons"
+                 BASE ${PROJECT_SOURCE_DIR}/resources/icons
+                 FILES ${PROJECT_SOURCE_DIR}/resources/icons/org.skinscreen.studio.svg)
 
 foreach(t skinscreen skinscreen-studio)
     target_compile_definitions(${t} PRIVATE SKINSCREEN_VERSION="${PROJECT_VERSION}")

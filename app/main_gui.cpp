@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
@@ -16,7 +17,10 @@ int main(int argc, char** argv) {
     QCoreApplication::setApplicationName(QStringLiteral("Skin-Screen Studio"));
     QCoreApplication::setOrganizationName(QStringLiteral("Skin-Screen"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SKINSCREEN_VERSION));
-    QGuiApplication::setDesktopFileName(QStringLiteral("skinscreen-studio"));
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.skinscreen.studio"));
+    // The theme's icon where the desktop has it installed, else the one compiled in.
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("org.skinscreen.studio"),
+                                                 QIcon(QStringLiteral(":/icons/org.skinscreen.studio.svg"))));
 
     // The language chosen in Preferences, else the system's (text for people only: numbers in
     // files and G-code never follow the locale).
@@ -38,7 +42,7 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("file"),
-                                 QCoreApplication::translate("main", "Design or project (.skinscreen) to open (optional)."));
+                                 QCoreApplication::translate("main", "Design, project (.skinscreen) or tattoo job to open (optional)."));
     const QCommandLineOption substrate(QStringLiteral("substrate"),
                                        QCoreApplication::translate("main", "Skin to start on (library id)."),
                                        QStringLiteral("id"));

@@ -11,7 +11,7 @@ PACKAGES=(
     libopenimageio-dev openimageio-tools libopencolorio-dev liblcms2-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth locales
-    desktop-file-utils appstream dpkg-dev file
+    desktop-file-utils appstream shared-mime-info dpkg-dev file
 )
 
 missing=()

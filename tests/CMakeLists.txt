@@ -76,6 +76,15 @@ if(SKINSCREEN_BUILD_TESTS)
             PROPERTIES LABELS integration ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
         # The German .ts must hold every tr() string of the code (run update_translations).
+        # The desktop entry, AppStream metainfo, MIME types and icons (desktop_integration.cmake).
+        add_executable(skinscreen_mime_probe integration/mimeprobe.cpp)
+        target_link_libraries(skinscreen_mime_probe PRIVATE Qt6::Gui)
+        add_dependencies(skinscreen_mime_probe skinscreen_icons)
+        add_test(NAME desktop_integration
+                 COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -DVERSION=${PROJECT_VERSION}
+                         -DPROBE=$<TARGET_FILE:skinscreen_mime_probe> "-DSIZES=${SKINSCREEN_ICON_SIZES}"
+                         -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/desktop_integration.cmake)
         add_test(NAME translation_sync
             COMMAND ${CMAKE_COMMAND}
                 -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>

@@ -218,10 +218,6 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Design or project (.skinscreen) to open (optional).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Pick the key colour at design pixel X,Y in the Recolour panel once the preview is ready (for --screenshot).</source>
         <translation type="unfinished"></translation>
     </message>
@@ -231,6 +227,10 @@ For the headless tools, run &apos;skinscreen --help&apos;.</source>
     </message>
     <message>
         <source>The --coverup file is a photo of the healed tattoo.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Design, project (.skinscreen) or tattoo job to open (optional).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2319,6 +2319,14 @@ The gun is off and the needle raised.</source>
     </message>
     <message>
         <source>The tattoo on this skin as an ICC output profile: Krita, Photoshop, GIMP and Affinity soft-proof with it in their Proof Setup</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the job</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loaded the job %1 into the Machine panel</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

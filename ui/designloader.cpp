@@ -131,6 +131,16 @@ bool isSupportedDesignFile(const QString& path) {
     return ext.contains(QFileInfo(path).suffix().toLower());
 }
 
+bool isJobFile(const QString& path) {
+    if (QFileInfo(path).suffix().compare(QLatin1String("json"), Qt::CaseInsensitive) != 0)
+        return false;
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return false;
+    const QByteArray head = f.read(4096);
+    return head.trimmed().startsWith('{') && head.contains("\"skinscreen.job\"");
+}
+
 QString designFileFilter() {
     return QCoreApplication::translate("DesignLoader",
                                        "Designs (*.png *.jpg *.jpeg *.tif *.tiff *.psd *.exr *.svg "

@@ -32,6 +32,9 @@ Image sampleDesign();
 
 /// Whether a file name is a project (*.skinscreen).
 inline bool isProjectFile(const QString& path) { return path.endsWith(QLatin1String(kProjectSuffix), Qt::CaseInsensitive); }
+/// Whether a file is a tattoo job: JSON whose "format" is skinscreen.job within its first 4 KB
+/// (the job writer puts it after the design block), as the desktop's MIME type says too.
+bool isJobFile(const QString& path);
 /// Whether a file name looks like something loadDesign() opens (for drag and drop and dialogs).
 bool isSupportedDesignFile(const QString& path);
 /// File-dialog filter string for designs, translated.

@@ -657,14 +657,30 @@ void MainWindow::updateTitle() {
 
 bool MainWindow::canAcceptUrls(const QList<QUrl>& urls) {
     for (const QUrl& url : urls)
-        if (url.isLocalFile() && (isSupportedDesignFile(url.toLocalFile()) || isProjectFile(url.toLocalFile())))
+        if (url.isLocalFile() && (isSupportedDesignFile(url.toLocalFile()) || isProjectFile(url.toLocalFile()) ||
+                                  isJobFile(url.toLocalFile())))
             return true;
     return false;
 }
 
+bool MainWindow::openFile(const QString& path) {
+    if (!isJobFile(path))
+        return m_files->openFile(path);
+    QString error;
+    if (!m_machinePanel->loadJob(path, &error)) {
+        m_files->showError(tr("Cannot load the job"), error);
+        return false;
+    }
+    m_machineDock->show();
+    m_machineDock->raise();
+    statusBar()->showMessage(tr("Loaded the job %1 into the Machine panel").arg(QFileInfo(path).fileName()), 6000);
+    return true;
+}
+
 bool MainWindow::openDroppedUrls(const QList<QUrl>& urls) {
     for (const QUrl& url : urls)
-        if (url.isLocalFile() && (isSupportedDesignFile(url.toLocalFile()) || isProjectFile(url.toLocalFile())))
+        if (url.isLocalFile() && (isSupportedDesignFile(url.toLocalFile()) || isProjectFile(url.toLocalFile()) ||
+                                  isJobFile(url.toLocalFile())))
             return openFile(url.toLocalFile());
     return false;
 }

@@ -43,7 +43,8 @@ public:
 
     /// The file side of the document (open, save, recover, import, export): see DocumentManager.
     DocumentManager* files() const { return m_files; }
-    bool openFile(const QString& path) { return m_files->openFile(path); }
+    /// A design, a project, or a tattoo job (into the Machine panel, shown).
+    bool openFile(const QString& path);
     bool openDesign(const QString& path) { return m_files->openDesign(path); }
     bool openProject(const QString& path) { return m_files->openProject(path); }
     bool saveProject() { return m_files->saveProject(); }

@@ -1,12 +1,17 @@
 // The real QSerialPort path: the worker on its thread, a pseudo-terminal, the GRBL emulator.
+#include <designloader.h>
 #include <grblworker.h>
 #include <machinepanel.h>
+#include <mainwindow.h>
+#include <studiodocument.h>
 #include <ptygrbl.h>
 
 #include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/machine/jobrunner.h>
+#include <skinscreen/project/project.h>
 
+#include <QFile>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
@@ -571,4 +576,46 @@ TEST_P(MachinePanelOn, TheConsoleFiltersExplainsAndSendsCommandsAndTheSettingsSi
     ASSERT_TRUE(settings.count() > 0 || settings.wait(5000)) << c->shownLines().join(QLatin1Char('\n')).toStdString();
     QTest::qWait(20);
     EXPECT_EQ(sv->disagreements(), 0);
+}
+
+TEST(MainWindowJobs, AJobOpenedAsAFileGoesToTheMachinePanelAndABrokenOneChangesNothing) {
+    // What a double click on a job (application/x-skinscreen-job) does: skinscreen-studio FILE.
+    QTemporaryDir dir;
+    MainWindow w;
+    const auto job = smallJob();
+    const QString path = dir.filePath(QStringLiteral("fish.job.json"));
+    ASSERT_TRUE(saveJobFile(path.toStdString(), *job).ok());
+    const QString plain = dir.filePath(QStringLiteral("any-name.json"));
+    ASSERT_TRUE(QFile::copy(path, plain));
+    EXPECT_TRUE(isJobFile(path));
+    EXPECT_TRUE(isJobFile(plain));
+    ASSERT_TRUE(w.openFile(plain));
+    EXPECT_TRUE(w.machinePanel()->preflightText().contains(QStringLiteral("Ink order: Cyan")));
+    const QString before = w.machinePanel()->preflightText();
+
+    // A job cut short: refused with the reason, the loaded job and the design stay.
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    f.close();
+    const QString cut = dir.filePath(QStringLiteral("cut.job.json"));
+    QFile c(cut);
+    ASSERT_TRUE(c.open(QIODevice::WriteOnly));
+    c.write(bytes.left(bytes.size() / 2));
+    c.close();
+    EXPECT_TRUE(isJobFile(cut));
+    const std::string design = projectToJson(w.document()->toProject());
+    EXPECT_FALSE(w.openFile(cut));
+    EXPECT_EQ(w.machinePanel()->preflightText(), before);
+    EXPECT_EQ(projectToJson(w.document()->toProject()), design);
+
+    // Other JSON is not a job (and not a design either).
+    const QString other = dir.filePath(QStringLiteral("other.json"));
+    QFile o(other);
+    ASSERT_TRUE(o.open(QIODevice::WriteOnly));
+    o.write("{\"name\": \"not a job\"}\n");
+    o.close();
+    EXPECT_FALSE(isJobFile(other));
+    EXPECT_FALSE(w.openFile(other));
+    EXPECT_EQ(projectToJson(w.document()->toProject()), design);
 }
