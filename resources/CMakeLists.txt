@@ -8,7 +8,8 @@ install(FILES org.skinscreen.studio.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR
         RENAME org.skinscreen.studio.xml)
 install(FILES icons/org.skinscreen.studio.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(DIRECTORY devices substrates samples cie virtual-lab
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/skinscreen)
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/skinscreen
+        PATTERN "*.py" EXCLUDE)
 
 # The icon at the hicolor theme's standard sizes, rendered from the SVG at build time.
 if(SKINSCREEN_BUILD_UI)

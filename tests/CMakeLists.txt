@@ -85,6 +85,11 @@ if(SKINSCREEN_BUILD_TESTS)
                          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -DVERSION=${PROJECT_VERSION}
                          -DPROBE=$<TARGET_FILE:skinscreen_mime_probe> "-DSIZES=${SKINSCREEN_ICON_SIZES}"
                          -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/desktop_integration.cmake)
+        # The .deb unpacked into a scratch root, its dependencies checked, its binaries run.
+        add_test(NAME deb_package
+                 COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                         -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/deb_package.cmake)
+        set_tests_properties(deb_package PROPERTIES LABELS packaging TIMEOUT 600)
         add_test(NAME translation_sync
             COMMAND ${CMAKE_COMMAND}
                 -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
