@@ -43,6 +43,12 @@ foreach(type application/x-skinscreen-project application/x-skinscreen-job)
     endif()
 endforeach()
 
+# The Flatpak manifest names the same application and runs the studio.
+file(READ ${SOURCE_DIR}/packaging/${appid}.yml manifest)
+if(NOT manifest MATCHES "\nid: ${appid}\n" OR NOT manifest MATCHES "\ncommand: skinscreen-studio\n")
+    list(APPEND failures "packaging/${appid}.yml must have id: ${appid} and command: skinscreen-studio")
+endif()
+
 # MIME: the package in a scratch XDG data folder, asked through Qt's database as the desktop would.
 set(xdg ${WORK_DIR}/desktop_integration)
 file(REMOVE_RECURSE ${xdg})
