@@ -48,7 +48,7 @@ int cmdDeltaE(const QStringList& args) {
     if (!p.isSet(QStringLiteral("csv")))
         return fail(QStringLiteral("delta-e needs --csv FILE"));
     const std::string path = p.value(QStringLiteral("csv")).toStdString();
-    auto text = readTextFile(path);
+    auto text = readUtf8TextFile(path, 64u << 20);
     if (!text)
         return fail(text.error());
     auto table = parseNumericCsv(*text, path);

@@ -111,7 +111,7 @@ int cmdGcode(const QStringList& args) {
     for (const QString opt : {QStringLiteral("height-map"), QStringLiteral("probe-log")}) {
         if (!p.isSet(opt)) continue;
         const std::string path = p.value(opt).toStdString();
-        auto text = readTextFile(path, 64u << 20);
+        auto text = readUtf8TextFile(path, 64u << 20);
         if (!text) return fail(text.error());
         auto hm = opt == QLatin1String("height-map") ? HeightMap::fromCsv(*text, path) : HeightMap::fromProbeReports(*text, path);
         if (!hm) return fail(hm.error());

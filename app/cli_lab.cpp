@@ -70,7 +70,7 @@ int cmdInkLab(const QStringList& args) {
             return 0;
         }
     } else {
-        auto text = readTextFile(set.toStdString(), 1u << 20);
+        auto text = readUtf8TextFile(set.toStdString(), 1u << 20);
         if (!text) return fail(text.error());
         auto parsed = parseLabTargets(*text, set.toStdString());
         if (!parsed) return fail(parsed.error());

@@ -24,6 +24,10 @@
 #include <ptygrbl.h>
 
 #include <csignal>
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <lcms2.h>
@@ -1147,4 +1151,92 @@ TEST(Cli, IccWritesAProfileThatLittleCmsOpensTheSameOnEveryDesktop) {
         EXPECT_FALSE(QFile::exists(bad));
     }
     EXPECT_EQ(cli({QStringLiteral("icc")}).code, 1) << "-o is required";
+}
+
+namespace {
+
+// Runs the CLI with fork/exec and wait4, so that the child's peak memory (ru_maxrss) is known.
+struct MeasuredRun {
+    int code = -1;
+    std::string out;
+    long maxRssKb = 0;
+};
+MeasuredRun runMeasured(const std::vector<std::string>& args, const std::string& outputFile) {
+    MeasuredRun r;
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const int fd = ::open(outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        std::vector<char*> argv;
+        std::string exe = SKINSCREEN_CLI;
+        argv.push_back(exe.data());
+        for (const std::string& a : args)
+            argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(exe.c_str(), argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage usage {};
+    wait4(pid, &status, 0, &usage);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.maxRssKb = usage.ru_maxrss;
+    r.out = fileBytes(QString::fromStdString(outputFile)).toStdString();
+    return r;
+}
+
+} // namespace
+
+TEST(Cli, EveryBadFileIsRefusedWithItsNameAndNothingIsWritten) {
+    // tests/data/bad/: truncated, wrong grids, NaN, huge claimed sizes, decompression bombs, wrong
+    // encodings, a job edited out of the bed (bad-files.txt says which command reads each).
+    const QString dir = data("bad");
+    QFile table(dir + QStringLiteral("/bad-files.txt"));
+    ASSERT_TRUE(table.open(QIODevice::ReadOnly));
+    QTemporaryDir scratch;
+    const std::string fish = SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg";
+    int bad = 0, converted = 0;
+    long worstKb = 0;
+    for (const QString& line : QString::fromUtf8(table.readAll()).split(QLatin1Char('\n'))) {
+        if (line.isEmpty() || line.startsWith(QLatin1Char('#')))
+            continue;
+        QStringList cols = line.split(QLatin1Char('\t'));
+        ASSERT_EQ(cols.size(), 3) << line.toStdString();
+        const bool ok = cols[0].startsWith(QStringLiteral("ok "));
+        const QString name = ok ? cols[0].mid(3) : cols[0];
+        const std::string in = (dir + QLatin1Char('/') + name).toStdString();
+        ASSERT_TRUE(QFile::exists(QString::fromStdString(in))) << in;
+        // Each case writes into a folder of its own, which must stay empty when it fails.
+        const QString outDir = scratch.filePath(QStringLiteral("case%1").arg(bad + converted));
+        ASSERT_TRUE(QDir().mkpath(outDir));
+        const std::string out = (outDir + QStringLiteral("/result.png")).toStdString();
+        std::vector<std::string> args;
+        for (const QString& a : cols[1].split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+            std::string s = a.toStdString();
+            if (s == "{in}") s = in;
+            else if (s == "{out}") s = out;
+            else if (s == "{fish}") s = fish;
+            args.push_back(s);
+        }
+        const MeasuredRun r = runMeasured(args, scratch.filePath(QStringLiteral("log%1.txt").arg(bad + converted)).toStdString());
+        const std::string expected = cols[2].toStdString();
+        EXPECT_LT(r.maxRssKb, 400 * 1024) << name.toStdString() << ": " << r.maxRssKb / 1024 << " MB";
+        worstKb = std::max(worstKb, r.maxRssKb);
+        if (ok) {
+            ++converted;
+            EXPECT_EQ(r.code, 0) << name.toStdString() << ": " << r.out;
+            EXPECT_NE(r.out.find(expected), std::string::npos) << name.toStdString() << ": " << r.out;
+            continue;
+        }
+        ++bad;
+        EXPECT_EQ(r.code, 1) << name.toStdString() << ": " << r.out;
+        EXPECT_NE(r.out.find("skinscreen: "), std::string::npos) << name.toStdString() << ": " << r.out;
+        EXPECT_NE(r.out.find(name.toStdString()), std::string::npos) << "the message names the file: " << r.out;
+        EXPECT_NE(r.out.find(expected), std::string::npos) << name.toStdString() << " should say '" << expected << "': " << r.out;
+        EXPECT_TRUE(QDir(outDir).isEmpty()) << name.toStdString() << " left a file behind";
+    }
+    EXPECT_GE(bad, 20);
+    EXPECT_GE(converted, 3);
+    std::printf("%d bad files refused, %d converted; the most memory any took: %ld MB\n", bad, converted, worstKb / 1024);
 }

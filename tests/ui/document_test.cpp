@@ -20,7 +20,9 @@
 #include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -377,4 +379,24 @@ TEST(StudioDocument, PreferencesAreWhatANewProjectStartsWith) {
     EXPECT_TRUE(warning.contains(QStringLiteral("gone.json"))) << warning.toStdString();
     EXPECT_EQ(d.device().name, referenceDevice().name);
     saved.save();
+}
+
+TEST(StudioDocument, NoBadFileOfTheCorpusReplacesTheOpenWork) {
+    // tests/data/bad/: every design, project and job there is refused by the studio too, and the
+    // design that was open stays, undo history and all.
+    MainWindow w;
+    const std::string before = bytesOf(*w.document());
+    const int undoBefore = w.document()->undoStack()->count();
+    int tried = 0;
+    for (const QFileInfo& f : QDir(QStringLiteral(SKINSCREEN_TEST_DATA "/bad")).entryInfoList(QDir::Files)) {
+        const QString name = f.fileName();
+        if (!(name.endsWith(QLatin1String(".png")) || name.endsWith(QLatin1String(".tif")) || name.endsWith(QLatin1String(".psd")) ||
+              name.endsWith(QLatin1String(".skinscreen")) || name.endsWith(QLatin1String(".job.json"))))
+            continue;
+        ++tried;
+        EXPECT_FALSE(w.openFile(f.filePath())) << name.toStdString();
+        EXPECT_EQ(bytesOf(*w.document()), before) << name.toStdString();
+        EXPECT_EQ(w.document()->undoStack()->count(), undoBefore) << name.toStdString();
+    }
+    EXPECT_GE(tried, 13);
 }

@@ -270,7 +270,7 @@ JobExtent jobExtent(const TattooJob& job) {
 }
 
 Result<MachineProfile> loadMachineProfileFile(const std::string& path) {
-    auto text = readTextFile(path, std::size_t(1) << 20);
+    auto text = readUtf8TextFile(path, std::size_t(1) << 20);
     if (!text) return text.error();
     return parseMachineProfileJson(*text, path);
 }
@@ -330,6 +330,11 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
         j.designSha1 = ds.at("sha1").get<std::string>();
         j.columns = ds.at("columns").get<int>();
         j.rows = ds.at("rows").get<int>();
+        // The machine grid of a whole bed is under 2000 x 2000: a claim of more is not a job
+        // anything here wrote, and reading it back would allocate that grid.
+        if (j.columns <= 0 || j.rows <= 0 || std::size_t(j.columns) * std::size_t(j.rows) > (std::size_t(1) << 28))
+            return makeError(ErrorCode::ParseError, src + ": design: a machine grid of " + std::to_string(j.columns) + " x " +
+                                                        std::to_string(j.rows) + " pixels is empty or far larger than any bed");
         j.placement = {ds.at("width_mm").get<double>(), ds.at("origin_mm").at(0).get<double>(), ds.at("origin_mm").at(1).get<double>()};
         j.heightMm = ds.at("height_mm").get<double>();
         j.deviceName = d.value("device", "");
@@ -410,7 +415,8 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
 Status saveJobFile(const std::string& path, const TattooJob& job) { return writeFileAtomically(path, jobToJson(job)); }
 
 Result<TattooJob> loadJobFile(const std::string& path) {
-    auto t = readTextFile(path, 1u << 30);
+    // A full-bed job of eight inks is under 200 MB; a larger file is not one of ours.
+    auto t = readUtf8TextFile(path, 256u << 20);
     if (!t) return t.error();
     return parseJobJson(*t, path);
 }

@@ -311,7 +311,7 @@ Result<SpectralMeasurements> readSpectralMeasurements(std::string_view text, std
 }
 
 Result<SpectralMeasurements> loadSpectralMeasurements(const std::string& path) {
-    auto text = readTextFile(path, 64u << 20);
+    auto text = readUtf8TextFile(path, 64u << 20);
     if (!text)
         return text.error();
     return readSpectralMeasurements(*text, path);

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <iconv.h>
 #include <unistd.h>
 
 namespace skinscreen {
@@ -29,6 +30,64 @@ Result<std::string> readTextFile(const std::string& path, std::size_t maxBytes) 
     if (!in)
         return makeError(ErrorCode::IoError, "error while reading '" + path + "'");
     return data;
+}
+
+namespace {
+
+// One conversion through iconv (glibc's, part of every Linux): false if the input is not valid
+// in `from`.
+bool convert(const char* from, std::string_view in, std::string& out) {
+    iconv_t cd = iconv_open("UTF-8", from);
+    if (cd == reinterpret_cast<iconv_t>(-1))
+        return false;
+    out.assign(in.size() * 3 + 16, '\0');
+    char* src = const_cast<char*>(in.data());
+    std::size_t srcLeft = in.size();
+    char* dst = out.data();
+    std::size_t dstLeft = out.size();
+    const std::size_t r = iconv(cd, &src, &srcLeft, &dst, &dstLeft);
+    iconv_close(cd);
+    if (r == static_cast<std::size_t>(-1) || srcLeft != 0)
+        return false;
+    out.resize(out.size() - dstLeft);
+    return true;
+}
+
+} // namespace
+
+Result<std::string> toUtf8Text(std::string bytes, const std::string& source, std::string* note) {
+    if (note)
+        note->clear();
+    auto starts = [&](std::string_view mark) { return bytes.size() >= mark.size() && std::string_view(bytes).substr(0, mark.size()) == mark; };
+    std::string out;
+    if (starts("\xEF\xBB\xBF"))
+        bytes.erase(0, 3);
+    else if (starts("\xFF\xFE") || starts("\xFE\xFF")) {
+        const bool little = bytes[0] == '\xFF';
+        if (!convert(little ? "UTF-16LE" : "UTF-16BE", std::string_view(bytes).substr(2), out))
+            return makeError(ErrorCode::ParseError, source + ": the file says it is UTF-16 but is not valid UTF-16; "
+                                                             "save it again as UTF-8 text");
+        if (note)
+            *note = "converted from UTF-16";
+        return out;
+    }
+    if (bytes.find('\0') != std::string::npos)
+        return makeError(ErrorCode::ParseError, source + ": not a text file (it holds zero bytes; UTF-16 without its "
+                                                         "byte-order mark?). Save it as UTF-8 text");
+    if (convert("UTF-8", bytes, out))
+        return bytes;
+    if (!convert("WINDOWS-1252", bytes, out) && !convert("ISO-8859-1", bytes, out))
+        return makeError(ErrorCode::ParseError, source + ": the text is neither UTF-8 nor Windows-1252; save it as UTF-8");
+    if (note)
+        *note = "converted from Windows-1252";
+    return out;
+}
+
+Result<std::string> readUtf8TextFile(const std::string& path, std::size_t maxBytes, std::string* note) {
+    auto bytes = readTextFile(path, maxBytes);
+    if (!bytes)
+        return bytes.error();
+    return toUtf8Text(std::move(*bytes), path, note);
 }
 
 Status writeFileAtomically(const std::string& path, std::string_view contents) {

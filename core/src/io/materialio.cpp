@@ -303,14 +303,14 @@ std::string deviceToJson(const Device& d) {
 }
 
 Result<Substrate> loadSubstrateFile(const std::string& path) {
-    auto text = readTextFile(path, 16u << 20);
+    auto text = readUtf8TextFile(path, 16u << 20);
     if (!text)
         return text.error();
     return parseSubstrateJson(*text, path);
 }
 
 Result<Device> loadDeviceFile(const std::string& path) {
-    auto text = readTextFile(path, 16u << 20);
+    auto text = readUtf8TextFile(path, 16u << 20);
     if (!text)
         return text.error();
     return parseDeviceJson(*text, path);

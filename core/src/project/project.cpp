@@ -264,7 +264,7 @@ Status saveProjectFile(const std::string& path, const Project& project) {
 }
 
 Result<Project> loadProjectFile(const std::string& path) {
-    auto text = readTextFile(path, kMaxProjectBytes);
+    auto text = readUtf8TextFile(path, kMaxProjectBytes);
     if (!text) return text.error();
     return parseProjectJson(*text, path);
 }
