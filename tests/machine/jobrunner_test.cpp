@@ -672,3 +672,208 @@ TEST(GrblStreaming, OnRandomDesignsFlatAndOverHeightMapsTheEstimateIsWithinThree
     }
     std::printf("worst estimate error over 8 inks: %.2f %%\n", 100 * worst);
 }
+
+// The soak test: one long job (three inks, about 60 000 lines) streamed to the emulator with a
+// random fault every 1 500-5 000 lines (an error, an alarm, a controller reset, garbage bytes,
+// silence, a stalled motor, the port vanishing), each followed by the stop and a resume from the
+// checkpoint, as the studio does. At the end: every tattooing move ran exactly once (the path
+// tattooed is the fault-free job's, less only the gaps inexact stops declared), no move left the
+// bed or went below the shallowest liftoff, every checkpoint survives its JSON, and the
+// segments' line ranges account for every line of every ink.
+TEST(GrblStreaming, SoakTestRandomFaultsEveryFewThousandLinesAndEveryMoveRunsOnce) {
+    const TattooJob job = makeJob(150, 90, 3, 21, 0.75, 1500);
+    std::size_t total = 0;
+    for (const JobInk& i : job.inks) total += i.gcode.size();
+    ASSERT_GE(total, 50000u);
+    Coverage ref;
+    {
+        Bench b;
+        b.dt = 0.01;
+        JobRunner r(job);
+        while (r.phase() != JobRunner::Phase::Finished) {
+            ASSERT_NE(r.phase(), JobRunner::Phase::Faulted) << r.faultReason();
+            if (r.phase() == JobRunner::Phase::WaitingForInk) r.continueWithInk();
+            b.step(r);
+        }
+        ref = coverageOf(b);
+    }
+    // Per ink and line, the length the line tattoos (gun on, a row move with the tip in the skin).
+    struct RowMove { double y = 0, x0 = 0, x1 = 0; };
+    std::vector<std::vector<RowMove>> moves(job.inks.size());
+    std::vector<std::vector<double>> tattoos(job.inks.size());
+    for (std::size_t k = 0; k < job.inks.size(); ++k) {
+        GcodeInterpreter gi;
+        for (const std::string& l : job.inks[k].gcode) {
+            auto st = gi.execute(l);
+            ASSERT_TRUE(st.ok()) << l;
+            const bool tattooing = st->kind == GcodeStep::Kind::Linear && st->gun && std::abs(st->from[1] - st->to[1]) < 1e-9 &&
+                                   std::max(st->from[2], st->to[2]) <= 2.4 + 2e-3;
+            tattoos[k].push_back(tattooing ? std::abs(st->to[0] - st->from[0]) : 0.0);
+            moves[k].push_back({st->to[1], std::min(st->from[0], st->to[0]), std::max(st->from[0], st->to[0])});
+        }
+    }
+    double skippedTattooing = 0;
+    using K = GrblEmulator::Fault::Kind;
+    const K kinds[] = {K::ErrorAt, K::AlarmAt, K::ResetAt, K::GarbageAt, K::SilenceAt, K::FreezeAt, K::None /* port vanishes */};
+    // SKINSCREEN_SOAK_SEED=N runs another fault sequence (by hand: for s in $(seq 1 50) ...).
+    const char* seedText = std::getenv("SKINSCREEN_SOAK_SEED");
+    std::mt19937 rng(seedText ? unsigned(std::strtoul(seedText, nullptr, 10)) : 20261217u);
+    // Each kind three times, in a random order.
+    std::vector<int> order;
+    for (int rep = 0; rep < 3; ++rep)
+        for (int k = 0; k < 7; ++k)
+            order.push_back(k);
+    std::shuffle(order.begin(), order.end(), rng);
+    const char* names[] = {"error", "alarm", "reset", "garbage", "silence", "stall", "vanished port"};
+    Bench b;
+    b.dt = 0.01;
+    double declaredGaps = 0, overlapBefore = 0;
+    int faults = 0;
+    std::map<int, int> byKind;
+    // Per ink, the line ranges [from, executed) each segment ran.
+    std::vector<std::vector<std::pair<std::size_t, std::size_t>>> ranges(job.inks.size());
+    std::unique_ptr<JobRunner> r = std::make_unique<JobRunner>(job);
+    std::size_t segmentFrom = 0;
+    int segmentInk = 0;
+    while (true) {
+        const long at = b.emu.linesProcessed() + 1500 + long(rng() % 3500);
+        const int kind = order[std::size_t(faults) % order.size()];
+        const bool vanish = kinds[kind] == K::None;
+        if (!vanish)
+            b.emu.inject({kinds[kind], at, kinds[kind] == K::ErrorAt ? 22 : kinds[kind] == K::AlarmAt ? 1 : 0});
+        bool vanishedOnce = false;
+        int lastInk = r->ink();
+        while (r->phase() != JobRunner::Phase::Faulted && r->phase() != JobRunner::Phase::Finished) {
+            if (r->phase() == JobRunner::Phase::WaitingForInk) {
+                if (r->ink() != lastInk) { // the previous ink ran to its end
+                    ranges[std::size_t(lastInk)].emplace_back(segmentFrom, job.inks[std::size_t(lastInk)].gcode.size());
+                    segmentFrom = 0;
+                    lastInk = r->ink();
+                }
+                segmentInk = r->ink();
+                r->continueWithInk();
+            }
+            if (vanish && !vanishedOnce && b.emu.linesProcessed() >= at) {
+                b.vanished = vanishedOnce = true;
+                r->fault("the serial port disappeared", true);
+            }
+            b.step(*r);
+            ASSERT_LT(b.t, 1e6);
+        }
+        if (r->phase() == JobRunner::Phase::Finished) {
+            ranges[std::size_t(r->ink())].emplace_back(segmentFrom, job.inks[std::size_t(r->ink())].gcode.size());
+            b.emu.inject({});
+            break;
+        }
+        ++faults;
+        ++byKind[kind];
+        {
+            // What the last resume added to the overlap: G-code is written to the micrometre, so a
+            // re-entry point can round up to 0.5 µm back along the row; more is a move run twice.
+            const Coverage c = coverageOf(b);
+            const double overlapNow = c.total - c.unionLength();
+            EXPECT_LT(overlapNow - overlapBefore, 1e-3) << "the resume before fault " << faults << " repeated a tattooing move";
+            overlapBefore = overlapNow;
+            if (std::getenv("SKINSCREEN_DEBUG_SOAK"))
+                std::printf("fault %d (%s) at line %ld: overlap so far %.4f mm\n", faults, names[kind], at, overlapNow);
+        }
+        if (vanish) {
+            for (int i = 0; i < 2000; ++i) b.step(*r);
+            b.vanished = false;
+        }
+        b.stop(*r);
+        EXPECT_FALSE(b.emu.gunOn()) << "fault " << faults;
+        EXPECT_GE(b.emu.workPosition()[2], job.profile.safeHeightMm - 1e-9) << "fault " << faults;
+        const Checkpoint cp = r->checkpoint();
+        const auto back = Checkpoint::fromJson(cp.toJson());
+        ASSERT_TRUE(back) << "fault " << faults;
+        EXPECT_EQ(back->executed, cp.executed);
+        EXPECT_EQ(back->ink, cp.ink);
+        const ResumePlan plan = resumePlan(job, *back);
+        // The segment ran [segmentFrom, executed) of its ink; the resume starts no later than
+        // one line past the executed count plus what an inexact stop skips ahead.
+        ASSERT_EQ(cp.ink, segmentInk);
+        ranges[std::size_t(cp.ink)].emplace_back(segmentFrom, cp.executed);
+        declaredGaps += plan.possibleGapMm;
+        // The lines the resume skips (the checkpoint's count is what GRBL surely finished; the
+        // stop position says how much further it went): each skipped line's tattooing was done
+        // before the stop, or lies within the gap the plan declares.
+        if (plan.ink == cp.ink && plan.fromLine > cp.executed) {
+            const Coverage before = coverageOf(b);
+            double undone = 0;
+            // The last one is the line in progress, which the preamble finishes from resumeAt.
+            for (std::size_t i = cp.executed; i + 1 < plan.fromLine; ++i) {
+                if (tattoos[std::size_t(cp.ink)][i] <= 0)
+                    continue;
+                const RowMove& m = moves[std::size_t(cp.ink)][i];
+                auto it = before.rows.find(cp.ink * 100000000L + std::lround(m.y * 1000));
+                std::vector<std::pair<double, double>> v = it == before.rows.end() ? decltype(v){} : it->second;
+                std::sort(v.begin(), v.end());
+                double done = 0, reach = m.x0;
+                for (const auto& [a0, a1] : v) {
+                    const double lo = std::max(a0, reach), hi = std::min(a1, m.x1);
+                    if (hi > lo) { done += hi - lo; reach = hi; }
+                }
+                undone += (m.x1 - m.x0) - done;
+                skippedTattooing += m.x1 - m.x0;
+            }
+            EXPECT_LE(undone, plan.possibleGapMm + 1e-3) << "fault " << faults << ": lines " << cp.executed << "-" << plan.fromLine;
+            ranges[std::size_t(cp.ink)].emplace_back(cp.executed, plan.fromLine); // accounted for
+        }
+        segmentFrom = plan.fromLine;
+        segmentInk = plan.ink;
+        if (plan.ink != cp.ink) // the stop came at the very end of an ink
+            ranges[std::size_t(cp.ink)].emplace_back(cp.executed, job.inks[std::size_t(cp.ink)].gcode.size());
+        if (std::getenv("SKINSCREEN_DEBUG_SOAK"))
+            std::printf("  checkpoint ink %d executed %zu exact %d -> resume line %zu gap %.3f at %.3f,%.3f,%.3f\n", cp.ink, cp.executed,
+                        int(cp.positionExact), plan.fromLine, plan.possibleGapMm, plan.resumeAt[0], plan.resumeAt[1], plan.resumeAt[2]);
+        if (std::getenv("SKINSCREEN_DEBUG_SOAK") && cp.position) {
+            std::printf("  reported %.3f,%.3f,%.3f age %.3f s; pieces:", (*cp.position)[0], (*cp.position)[1], (*cp.position)[2], cp.positionAgeS);
+            const auto& ex = b.emu.executed();
+            for (std::size_t i = ex.size() > 8 ? ex.size() - 8 : 0; i < ex.size(); ++i)
+                std::printf(" [%.3f,%.3f,%.3f g%d]", ex[i].b[0], ex[i].b[1], ex[i].b[2], int(ex[i].gun));
+            std::printf("\n");
+        }
+        r = std::make_unique<JobRunner>(job, plan);
+        ASSERT_LT(faults, 200) << "the job never finishes";
+    }
+    // Every move inside the bed, never below the shallowest liftoff (0.5 mm) nor above the safe
+    // height (the first move starts where the gantry powered up, at Z 0).
+    for (std::size_t i = 0; i < b.emu.executed().size(); ++i)
+        for (int end = i == 0 ? 1 : 0; end < 2; ++end) {
+            const auto& q = end ? b.emu.executed()[i].b : b.emu.executed()[i].a;
+            SCOPED_TRACE("piece " + std::to_string(i) + (end ? " end" : " start"));
+            ASSERT_GE(q[0], -1e-6);
+            ASSERT_LE(q[0], job.profile.bedWidthMm + 1e-6);
+            ASSERT_GE(q[1], -1e-6);
+            ASSERT_LE(q[1], job.profile.bedHeightMm + 1e-6);
+            ASSERT_GE(q[2], 0.5 - 1e-6);
+            ASSERT_LE(q[2], job.profile.safeHeightMm + 1e-6);
+        }
+    const Coverage got = coverageOf(b);
+    const double overlap = got.total - got.unionLength();
+    std::printf("soak: %zu lines, %d faults (", total, faults);
+    for (auto [k, n] : byKind) std::printf("%s%s x%d", k == byKind.begin()->first ? "" : ", ", names[k], n);
+    std::printf("), %.0f s simulated; tattooed %.2f of %.2f mm, declared gaps %.2f mm, overlap %.4f mm\n", b.t,
+                got.unionLength(), ref.unionLength(), declaredGaps, overlap);
+    EXPECT_GE(faults, 10);
+    EXPECT_EQ(byKind.size(), 7u) << "every kind of fault happened";
+    EXPECT_LT(overlap - overlapBefore, 1e-3) << "the last resume repeated a tattooing move";
+    EXPECT_LT(overlap, 1e-3 * faults) << "tattooing moves ran twice";
+    EXPECT_LE(got.unionLength(), ref.unionLength() + 1e-3);
+    EXPECT_GE(got.unionLength(), ref.unionLength() - declaredGaps - 1e-3);
+    // The line ranges of the segments, run or skipped with their tattooing declared, cover every
+    // line of every ink; where they overlap, the lines ran twice only as non-tattooing moves (the
+    // overlap above is zero).
+    std::printf("soak: the lines resumes skipped tattoo %.2f mm, done before their stops but for the declared gaps\n", skippedTattooing);
+    for (std::size_t k = 0; k < job.inks.size(); ++k) {
+        auto v = ranges[k];
+        std::sort(v.begin(), v.end());
+        std::size_t covered = 0;
+        for (const auto& [a, e] : v) {
+            EXPECT_LE(a, covered + 1) << "ink " << k << ": lines " << covered << "-" << a << " are not accounted for";
+            covered = std::max(covered, e);
+        }
+        EXPECT_EQ(covered, job.inks[k].gcode.size()) << "ink " << k;
+    }
+}

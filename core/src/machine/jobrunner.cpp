@@ -130,18 +130,23 @@ ResumePlan resumePlan(const TattooJob& job, const Checkpoint& cp) {
     auto length = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
         return std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
     };
-    // Find the segment holding the reported position.
+    // Find the segment holding the reported position: the nearest one within 20 µm (the first
+    // of equals). Not merely the first within reach: a position 10 µm into a move is also 10 µm
+    // from the end of the move before it, and resuming there tattooed those 10 µm twice (the soak
+    // test).
     std::optional<std::pair<std::size_t, double>> onSeg; // segment index, distance along it
     if (cp.position) {
         const auto& p = *cp.position;
+        double nearest = 0.02;
         for (std::size_t k = 0; k < segs.size(); ++k) {
             const auto& [line, a, b, before, after] = segs[k];
             const double L = length(a, b);
             const double t = L > 0 ? std::clamp(((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1]) + (p[2] - a[2]) * (b[2] - a[2])) / (L * L), 0.0, 1.0) : 1.0;
             const std::array<double, 3> q{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
-            if (length(p, q) < 0.02) {
+            const double d = length(p, q);
+            if (d < nearest - 1e-6) {
+                nearest = d;
                 onSeg = std::make_pair(k, t * L);
-                break;
             }
         }
     }
@@ -159,8 +164,15 @@ ResumePlan resumePlan(const TattooJob& job, const Checkpoint& cp) {
         resumeAt = {w.x, w.y, w.z};
         plan.fromLine = acked;
     } else if (onSeg) {
-        // Ahead by what can have run since the report (0 for an exact stop).
-        double ahead = cp.positionExact ? 0.0 : job.profile.maxFeedMmPerMin / 60.0 * std::max(0.0, cp.positionAgeS) + 0.05;
+        // Ahead by what can have run since the report (0 for an exact stop). The report's age is
+        // counted from when the host read it, which is later than when the controller sampled its
+        // position: a 100-byte report takes 9 ms on the wire at 115200 baud, and a report and the
+        // reset after it can arrive in one read, the same instant to the host. Without that
+        // allowance the soak test's reset in motion resumed 25 µm behind where the needle had
+        // stopped and tattooed them twice.
+        constexpr double kReportLatencyS = 0.025;
+        double ahead = cp.positionExact ? 0.0
+                                        : job.profile.maxFeedMmPerMin / 60.0 * (std::max(0.0, cp.positionAgeS) + kReportLatencyS) + 0.05;
         plan.possibleGapMm = cp.positionExact ? 0.0 : ahead;
         std::size_t k = onSeg->first;
         double along = onSeg->second + ahead;
