@@ -1,5 +1,33 @@
 set(SKINSCREEN_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# Fuzz targets (tests/fuzz): with SKINSCREEN_BUILD_FUZZERS (the fuzz preset, clang) libFuzzer runs
+# each from its seed corpus and its kept crashes for SKINSCREEN_FUZZ_SECONDS (test fuzz_<name>,
+# label fuzz; new inputs go to the build folder, not the source); in every other build the same
+# targets replay the seeds and the crashes (test fuzz_replay_<name>).
+set(SKINSCREEN_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz_<name> test fuzzes (the fuzz preset)")
+foreach(target measurements json grbl image)
+    set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+    set(kept ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
+    if(SKINSCREEN_BUILD_FUZZERS)
+        add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+        target_link_libraries(fuzz_${target} PRIVATE skinscreen::core)
+        target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+        set(work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/${target})
+        file(MAKE_DIRECTORY ${work} ${CMAKE_CURRENT_BINARY_DIR}/fuzz-crashes)
+        add_test(NAME fuzz_${target}
+                 COMMAND fuzz_${target} -max_total_time=${SKINSCREEN_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                         -max_len=65536 -print_final_stats=1
+                         -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/fuzz-crashes/${target}-
+                         ${work} ${seeds} ${kept})
+        set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz
+                             TIMEOUT 0 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    elseif(SKINSCREEN_BUILD_TESTS)
+        add_executable(fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+        target_link_libraries(fuzz_replay_${target} PRIVATE skinscreen::core)
+        add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${seeds} ${kept})
+    endif()
+endforeach()
+
 if(SKINSCREEN_BUILD_TESTS)
     # The GRBL 1.1 emulator the machine tests stream into.
     add_library(grbl_emulator STATIC machine/grblemulator.cpp machine/grblemulator.h
