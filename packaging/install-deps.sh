@@ -12,6 +12,7 @@ PACKAGES=(
     libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth locales
     desktop-file-utils appstream shared-mime-info dpkg-dev file
+    clang libclang-rt-14-dev
 )
 
 missing=()

@@ -5,6 +5,12 @@ set(SKINSCREEN_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # label fuzz; new inputs go to the build folder, not the source); in every other build the same
 # targets replay the seeds and the crashes (test fuzz_replay_<name>).
 set(SKINSCREEN_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz_<name> test fuzzes (the fuzz preset)")
+set(SKINSCREEN_FUZZ_RUNS 0 CACHE STRING "If > 0: fuzz this many inputs from seed 1 instead (repeatable)")
+if(SKINSCREEN_FUZZ_RUNS GREATER 0)
+    set(_fuzz_budget -seed=1 -runs=${SKINSCREEN_FUZZ_RUNS})
+else()
+    set(_fuzz_budget -max_total_time=${SKINSCREEN_FUZZ_SECONDS})
+endif()
 foreach(target measurements json grbl image)
     set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
     set(kept ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
@@ -15,7 +21,7 @@ foreach(target measurements json grbl image)
         set(work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/${target})
         file(MAKE_DIRECTORY ${work} ${CMAKE_CURRENT_BINARY_DIR}/fuzz-crashes)
         add_test(NAME fuzz_${target}
-                 COMMAND fuzz_${target} -max_total_time=${SKINSCREEN_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                 COMMAND fuzz_${target} ${_fuzz_budget} -timeout=10 -rss_limit_mb=2048
                          -max_len=65536 -print_final_stats=1
                          -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/fuzz-crashes/${target}-
                          ${work} ${seeds} ${kept})
@@ -27,6 +33,15 @@ foreach(target measurements json grbl image)
         add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${seeds} ${kept})
     endif()
 endforeach()
+if(SKINSCREEN_BUILD_TESTS AND NOT SKINSCREEN_BUILD_FUZZERS)
+    # A short, repeatable fuzz of every target in the default run (tests/integration/fuzz_short.cmake).
+    set(SKINSCREEN_FUZZ_SHORT_RUNS 4000 CACHE STRING "Inputs per target for the fuzz_short test (0: no such test)")
+    if(SKINSCREEN_FUZZ_SHORT_RUNS GREATER 0)
+        add_test(NAME fuzz_short COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DRUNS=${SKINSCREEN_FUZZ_SHORT_RUNS}
+                                         -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/fuzz_short.cmake)
+        set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 2400)
+    endif()
+endif()
 
 if(SKINSCREEN_BUILD_TESTS)
     # The GRBL 1.1 emulator the machine tests stream into.

@@ -158,7 +158,7 @@ json profileJson(const MachineProfile& p) {
 Result<json> parseJson(std::string_view text, const std::string& src) {
     try {
         return json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // parse_error, and out_of_range for a number like 1e400
         return makeError(ErrorCode::ParseError, src + ": not JSON (" + e.what() + ")");
     }
 }

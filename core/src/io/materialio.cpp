@@ -179,7 +179,10 @@ Result<json> parse(std::string_view text, const std::string& source) {
     } catch (const json::parse_error& e) {
         return makeError(ErrorCode::ParseError,
                          source + ": not valid JSON (byte " + std::to_string(e.byte) + "): " +
-                             e.what());
+                             e.what());    } catch (const json::exception& e) {
+        // A number too large for a double (1e400) is out_of_range, not a parse_error (found by
+        // fuzz_json; it terminated the studio).
+        return makeError(ErrorCode::ParseError, source + ": not valid JSON: " + e.what());
     }
 }
 

@@ -330,7 +330,10 @@ void LutRefiner::apply() {
     for (const auto& [cell, split] : m_refined)
         floats += std::size_t(split + 1) * (split + 1) * (split + 1) * stride;
     lut.blocks.reserve(floats);
-    for (const auto& [cell, split] : m_refined) {
+    for (const auto& refined : m_refined) {
+        // Named copies, not a structured binding: clang 14 (the fuzz preset) cannot capture one.
+        const std::uint32_t cell = refined.first;
+        const int split = refined.second;
         lut.cellBlock[cell] = static_cast<std::int32_t>(lut.blockInfo.size());
         lut.blockInfo.push_back({lut.blocks.size(), split});
         forEachSubNode(cell, split, [&](int x, int y, int z, bool corner, int fr, int fg, int fb) {

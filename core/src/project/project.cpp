@@ -160,7 +160,7 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
     json d;
     try {
         d = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // parse_error, and out_of_range for a number like 1e400
         return fail(std::string("not a project: the JSON is malformed or truncated (") + e.what() + ")");
     }
     if (!d.is_object() || d.value("format", std::string()) != kFormat)

@@ -97,6 +97,8 @@ write("truncated-device.json", text[: len(text) // 2])
 d = json.loads(text)
 d["inks"][0]["K"][3] = -1.0
 write("negative-k-device.json", json.dumps(d, indent=1))
+# A number beyond a double (found by fuzz_json: it terminated the program).
+write("huge-number-device.json", text.replace(json.dumps(device["inks"][0]["K"][0]), "0.25E0208465", 1))
 write("nan-device.json", text.replace(json.dumps(device["inks"][1]["S"][2]), "NaN", 1))
 s = json.loads(json.dumps(substrate))
 s["K"] = s["K"][:20]
