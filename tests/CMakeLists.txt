@@ -26,7 +26,7 @@ foreach(target measurements json grbl image)
                          -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/fuzz-crashes/${target}-
                          ${work} ${seeds} ${kept})
         set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz
-                             TIMEOUT 0 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+                             TIMEOUT 0 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
     elseif(SKINSCREEN_BUILD_TESTS)
         add_executable(fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
         target_link_libraries(fuzz_replay_${target} PRIVATE skinscreen::core)

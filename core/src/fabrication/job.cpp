@@ -1,4 +1,5 @@
 #include <skinscreen/fabrication/job.h>
+#include "../common/jsonint.h"
 
 #include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/io/files.h>
@@ -188,7 +189,7 @@ Result<MachineProfile> profileFromJson(const json& p, const std::string& src) {
         m.zStepMm = p.at("z_step_mm").get<double>();
         for (auto it = p.at("cartridge_z_offset_mm").begin(); it != p.at("cartridge_z_offset_mm").end(); ++it)
             m.cartridgeZOffsetMm.emplace_back(it.key(), it.value().get<double>());
-        m.gunSpindleS = p.at("gun_spindle_s").get<int>();
+        m.gunSpindleS = detail::integerOf<int>(p.at("gun_spindle_s"));
         m.gunSpinUpS = p.at("gun_spin_up_s").get<double>();
     } catch (const json::exception& e) {
         return makeError(ErrorCode::ParseError, src + ": machine profile: a field is missing or has the wrong type (" + e.what() + ")");
@@ -315,9 +316,9 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
         if (d.at("format").get<std::string>() != "skinscreen.job")
             return makeError(ErrorCode::ParseError, src + ": not a Skin-Screen job file");
         field = "version";
-        if (d.at("version").get<int>() > kJobFormatVersion)
+        if (detail::integerOf<int>(d.at("version")) > kJobFormatVersion)
             return makeError(ErrorCode::Unsupported, src + ": written by a newer Skin-Screen Studio (job version " +
-                                                         std::to_string(d.at("version").get<int>()) + "); update the studio");
+                                                         std::to_string(detail::integerOf<int>(d.at("version"))) + "); update the studio");
         TattooJob j;
         field = "profile";
         auto prof = profileFromJson(d.at("profile"), src);
@@ -328,8 +329,8 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
         const json& ds = d.at("design");
         j.designSource = ds.at("source").get<std::string>();
         j.designSha1 = ds.at("sha1").get<std::string>();
-        j.columns = ds.at("columns").get<int>();
-        j.rows = ds.at("rows").get<int>();
+        j.columns = detail::integerOf<int>(ds.at("columns"));
+        j.rows = detail::integerOf<int>(ds.at("rows"));
         // The machine grid of a whole bed is under 2000 x 2000: a claim of more is not a job
         // anything here wrote, and reading it back would allocate that grid.
         if (j.columns <= 0 || j.rows <= 0 || std::size_t(j.columns) * std::size_t(j.rows) > (std::size_t(1) << 28))
@@ -349,7 +350,7 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
             hm.source = h.at("source").get<std::string>();
             hm.x0 = h.at("x0").get<double>(); hm.y0 = h.at("y0").get<double>();
             hm.dx = h.at("dx").get<double>(); hm.dy = h.at("dy").get<double>();
-            hm.nx = h.at("nx").get<int>(); hm.ny = h.at("ny").get<int>();
+            hm.nx = detail::integerOf<int>(h.at("nx")); hm.ny = detail::integerOf<int>(h.at("ny"));
             hm.z = h.at("z").get<std::vector<double>>();
             if (hm.nx < 2 || hm.ny < 2 || hm.z.size() != std::size_t(hm.nx) * hm.ny)
                 return makeError(ErrorCode::ParseError, src + ": surface.height_map: z must hold nx x ny values");
@@ -368,8 +369,8 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
             ink.estimatedSeconds = i.at("estimated_seconds").get<double>();
             ink.tattooLengthMm = i.at("tattoo_length_mm").get<double>();
             ink.travelLengthMm = i.at("travel_length_mm").get<double>();
-            ink.pixels = i.at("pixels").get<std::size_t>();
-            ink.rows = i.at("rows").get<int>();
+            ink.pixels = detail::integerOf<std::size_t>(i.at("pixels"));
+            ink.rows = detail::integerOf<int>(i.at("rows"));
             if (i.contains("time")) { // added with the planner's clock: optional
                 const json& tm = i.at("time");
                 ink.time.tattooing = tm.value("tattooing_s", 0.0);
@@ -378,7 +379,7 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
                 ink.time.z = tm.value("z_s", 0.0);
                 ink.time.spinUp = tm.value("spin_up_s", 0.0);
                 ink.time.dwell = tm.value("dwell_s", 0.0);
-                ink.time.pauses = tm.value("operator_pauses", 0);
+                ink.time.pauses = (tm.contains("operator_pauses") ? detail::integerOf<int>(tm.at("operator_pauses")) : 0);
             }
             for (std::size_t r : ink.resumePoints)
                 if (r >= ink.gcode.size()) return makeError(ErrorCode::ParseError, src + ": " + field + ".resume_points: past the end of the G-code");

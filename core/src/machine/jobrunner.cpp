@@ -1,4 +1,5 @@
 #include <skinscreen/machine/jobrunner.h>
+#include "../common/jsonint.h"
 
 #include <skinscreen/common/numbers.h>
 #include <skinscreen/fabrication/gcodeinterpreter.h>
@@ -84,15 +85,15 @@ std::optional<Checkpoint> Checkpoint::fromJson(std::string_view text) {
         const auto j = nlohmann::json::parse(text);
         if (j.at("format").get<std::string>() != "skinscreen.checkpoint") return std::nullopt;
         Checkpoint c;
-        c.ink = j.at("ink").get<int>();
-        c.acknowledged = j.at("acknowledged").get<std::size_t>();
-        c.executed = j.at("executed").get<std::size_t>();
+        c.ink = detail::integerOf<int>(j.at("ink"));
+        c.acknowledged = detail::integerOf<std::size_t>(j.at("acknowledged"));
+        c.executed = detail::integerOf<std::size_t>(j.at("executed"));
         c.gunOn = j.at("gun_on").get<bool>();
         c.positionExact = j.value("position_exact", false);
         c.positionAgeS = j.value("position_age_s", 0.0);
         c.mayHaveContinued = j.value("may_have_continued", false);
         c.sent = j.value("sent", c.acknowledged);
-        if (j.contains("refused")) c.refused = j.at("refused").get<std::size_t>();
+        if (j.contains("refused")) c.refused = detail::integerOf<std::size_t>(j.at("refused"));
         c.reason = j.at("reason").get<std::string>();
         c.designSha1 = j.at("design_sha1").get<std::string>();
         if (j.contains("position")) c.position = j.at("position").get<std::array<double, 3>>();

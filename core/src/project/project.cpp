@@ -1,4 +1,5 @@
 #include <skinscreen/project/project.h>
+#include "../common/jsonint.h"
 
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/io/files.h>
@@ -167,7 +168,7 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
         return fail("not a Skin-Screen project (format skinscreen.project)");
     if (!d.contains("version") || !d.at("version").is_number_integer())
         return fail("the project has no version");
-    if (const int v = d.at("version").get<int>(); v > kProjectFormatVersion)
+    if (const std::int64_t v = d.at("version").get<std::int64_t>(); v > kProjectFormatVersion)
         return makeError(ErrorCode::Unsupported, src + ": the project was written by a newer Skin-Screen Studio (format version " +
                                                      std::to_string(v) + "); update the studio to open it");
     else if (v < 1)
@@ -202,7 +203,7 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
         const auto strategy = parseMappingStrategy(d.at("strategy").get<std::string>());
         if (!strategy) return fail("strategy '" + d.at("strategy").get<std::string>() + "' is not one the studio knows");
         p.strategy = *strategy;
-        p.lutSize = d.at("lut_size").get<int>();
+        p.lutSize = detail::integerOf<int>(d.at("lut_size"));
         const json& pl = d.at("placement");
         p.placement = {pl.at("width_mm").get<double>(), pl.at("x_mm").get<double>(), pl.at("y_mm").get<double>()};
         auto profile = parseMachineProfileJson(d.at("profile").dump(), src + ": profile");
