@@ -28,7 +28,7 @@ include(GNUInstallDirs)
 include(SkinScreenDependencies)
 include(SkinScreenEmbed)
 
-if(SKINSCREEN_BUILD_TESTS)
+if(SKINSCREEN_BUILD_TESTS OR SKINSCREEN_BUILD_FUZZERS)
     enable_testing()
 endif()
 

@@ -14,6 +14,11 @@ foreach(step "--preset;fuzz;-DSKINSCREEN_FUZZ_RUNS=${RUNS}" "--build;--preset;fu
         message(FATAL_ERROR "cmake ${step} failed (${rc}):\n${out}")
     endif()
 endforeach()
+# The inputs an earlier run added would change what this one fuzzes: start from the seeds alone.
+file(GLOB earlier ${SOURCE_DIR}/build/fuzz/tests/fuzz-corpus/*/*)
+if(earlier)
+    file(REMOVE ${earlier})
+endif()
 get_filename_component(bin ${CMAKE_COMMAND} DIRECTORY)
 execute_process(COMMAND ${bin}/ctest --preset fuzz WORKING_DIRECTORY ${SOURCE_DIR}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)

@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <string_view>
 #include <memory>
 #include <sstream>
 
@@ -80,11 +83,69 @@ Image Image::filled(int w, int h, float r, float g, float b, float a) {
     return img;
 }
 
+namespace {
+
+// OpenImageIO 2.4's PSD reader allocates what the file's section headers claim before anything
+// else is checked: a 200-byte file claiming 3 GB of colour-mode data made it allocate 3 GB in
+// ImageInput::open (found by fuzz_image). The header and the three section lengths are checked
+// here first, against the pixel limit and the bytes the file really has. Hand-written because it
+// must run before the library; the format is Adobe's "Photoshop File Formats Specification".
+Status checkPhotoshopHeader(const std::string& path, double maxMegapixels) {
+    std::ifstream in(path, std::ios::binary);
+    unsigned char h[26];
+    if (!in.read(reinterpret_cast<char*>(h), sizeof h) || std::string_view(reinterpret_cast<char*>(h), 4) != "8BPS")
+        return {}; // not a Photoshop file: the library says what it is
+    auto be = [](const unsigned char* p, int n) {
+        std::uint64_t v = 0;
+        for (int i = 0; i < n; ++i)
+            v = v << 8 | p[i];
+        return v;
+    };
+    const auto version = be(h + 4, 2), channels = be(h + 12, 2), height = be(h + 14, 4), width = be(h + 18, 4);
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    const auto bad = [&](const std::string& why) {
+        return makeError(ErrorCode::ParseError, "'" + path + "' is not a valid Photoshop file: " + why +
+                                                    ". Save it again from your editor, or export a PNG or TIFF.");
+    };
+    if (version != 1 && version != 2)
+        return bad("unknown version " + std::to_string(version));
+    if (channels < 1 || channels > 56 || width < 1 || height < 1)
+        return bad(std::to_string(width) + " × " + std::to_string(height) + " pixels in " + std::to_string(channels) + " channels");
+    if (double(width) * double(height) / 1e6 > maxMegapixels) {
+        std::ostringstream os;
+        os.precision(3);
+        os << "'" << path << "' is " << width << " × " << height << " pixels (" << double(width) * double(height) / 1e6
+           << " megapixels), above the limit of " << maxMegapixels << " megapixels. Scale the design down in your image editor first.";
+        return makeError(ErrorCode::TooLarge, os.str());
+    }
+    std::uint64_t at = sizeof h;
+    const char* names[] = {"colour-mode data", "image resources", "layer and mask information"};
+    for (int section = 0; section < 3; ++section) {
+        const int lengthBytes = section == 2 && version == 2 ? 8 : 4;
+        unsigned char l[8];
+        in.seekg(static_cast<std::streamoff>(at));
+        if (!in.read(reinterpret_cast<char*>(l), lengthBytes))
+            return bad("it ends before its " + std::string(names[section]));
+        const std::uint64_t length = be(l, lengthBytes);
+        at += static_cast<std::uint64_t>(lengthBytes);
+        if (length > size - std::min(size, at))
+            return bad("its " + std::string(names[section]) + " claim " + std::to_string(length) + " bytes, the file has " +
+                       std::to_string(size - std::min(size, at)) + " left");
+        at += length;
+    }
+    return {};
+}
+
+} // namespace
+
 Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const ImageLoadOptions& opt) {
     using namespace OIIO;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         return makeError(ErrorCode::IoError, "cannot open '" + path + "': no such file");
+    if (Status s = checkPhotoshopHeader(path, opt.maxMegapixels); !s)
+        return s.error();
     // Exceptions from OpenImageIO end here, at the adapter (style.md).
     try {
         auto in = ImageInput::open(path);

@@ -73,6 +73,9 @@ def psd_bomb(width, height):
     return head + sections + struct.pack(">H", 1) + counts + row * 4
 
 write("rle-bomb.psd", psd_bomb(30000, 30000))
+# claims-3gb.psd is not written here: it is fuzz_image's find (tests/fuzz/regressions/image/
+# psd-section-claims-gigabytes-1 without its first byte), a PSD whose colour-mode section claims
+# 3 GB, which OpenImageIO 2.4 allocated.
 
 # Measurements ------------------------------------------------------------------------------------
 with open(os.path.join(data, "tcs_i1profiler.txt"), encoding="utf-8") as f:
