@@ -33,6 +33,26 @@ foreach(target measurements json grbl image)
         add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${seeds} ${kept})
     endif()
 endforeach()
+if(SKINSCREEN_BUILD_FUZZERS)
+    # The machine tests and the core's file readers under ASan, UBSan and LeakSanitizer, in the
+    # same clang build (the fuzz preset), so that CI runs them sanitised within its budget; the
+    # whole suite runs sanitised by hand (the asan preset).
+    find_package(GTest REQUIRED)
+    add_library(grbl_emulator_sanitized STATIC machine/grblemulator.cpp machine/ptygrbl.cpp)
+    target_include_directories(grbl_emulator_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/machine)
+    target_link_libraries(grbl_emulator_sanitized PUBLIC skinscreen::core util)
+    add_executable(sanitized_tests machine/grbl_protocol_test.cpp machine/jobrunner_test.cpp
+                                   core/io/cgats_test.cpp core/io/materialio_test.cpp core/project/project_test.cpp)
+    target_link_libraries(sanitized_tests PRIVATE skinscreen::core grbl_emulator_sanitized GTest::gtest_main
+                          nlohmann_json::nlohmann_json)
+    target_include_directories(sanitized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_compile_definitions(sanitized_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
+                               SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_test(NAME sanitized_core_machine_tests COMMAND sanitized_tests)
+    set_tests_properties(sanitized_core_machine_tests PROPERTIES LABELS sanitized TIMEOUT 1200
+        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
 if(SKINSCREEN_BUILD_TESTS AND NOT SKINSCREEN_BUILD_FUZZERS)
     # A short, repeatable fuzz of every target in the default run (tests/integration/fuzz_short.cmake).
     set(SKINSCREEN_FUZZ_SHORT_RUNS 4000 CACHE STRING "Inputs per target for the fuzz_short test (0: no such test)")

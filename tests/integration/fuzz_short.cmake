@@ -1,5 +1,6 @@
 # The fuzz preset inside the default test run (CI): configures and builds the libFuzzer targets
-# with clang, ASan and UBSan (build/fuzz), then fuzzes each for RUNS inputs from seed 1, which
+# and the sanitised machine and file-reader tests with clang, ASan, UBSan and LeakSanitizer
+# (build/fuzz), runs those tests and fuzzes each target for RUNS inputs from seed 1, which
 # repeats exactly what passed here; crashes fail the test and are written to
 # build/fuzz/tests/fuzz-crashes/. By hand, longer: ctest --preset fuzz with
 # SKINSCREEN_FUZZ_SECONDS. -DSOURCE_DIR -DRUNS
