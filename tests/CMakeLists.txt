@@ -59,7 +59,8 @@ if(SKINSCREEN_BUILD_TESTS AND NOT SKINSCREEN_BUILD_FUZZERS)
     if(SKINSCREEN_FUZZ_SHORT_RUNS GREATER 0)
         add_test(NAME fuzz_short COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DRUNS=${SKINSCREEN_FUZZ_SHORT_RUNS}
                                          -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/fuzz_short.cmake)
-        set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 2400)
+        # Started first (a high COST), as it builds the fuzz preset: the other tests run beside it.
+        set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 2400 COST 100000)
     endif()
 endif()
 
@@ -152,7 +153,7 @@ if(SKINSCREEN_BUILD_TESTS)
         add_test(NAME deb_package
                  COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
                          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/deb_package.cmake)
-        set_tests_properties(deb_package PROPERTIES LABELS packaging TIMEOUT 600)
+        set_tests_properties(deb_package PROPERTIES LABELS packaging TIMEOUT 600 COST 1000)
         add_test(NAME translation_sync
             COMMAND ${CMAKE_COMMAND}
                 -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
