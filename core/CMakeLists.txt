@@ -2,6 +2,7 @@
 add_library(skinscreen_core
     src/common/embedded.cpp
     src/common/numbers.cpp
+    src/common/message.cpp
     src/spectral/spectrum.cpp
     src/colorimetry/upsampling.cpp
     src/colorimetry/color.cpp

@@ -127,6 +127,17 @@ if(SKINSCREEN_BUILD_TESTS)
         gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
             PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+        # The languages: complete .ts files, placeholders and shortcuts kept, core errors translated.
+        string(REPLACE ";" "," _languages_commas "${SKINSCREEN_LANGUAGES}")
+        add_executable(translation_tests ui/translations_test.cpp)
+        target_link_libraries(translation_tests PRIVATE skinscreen::ui GTest::gtest)
+        target_compile_definitions(translation_tests PRIVATE
+            SKINSCREEN_TS_DIR="${PROJECT_SOURCE_DIR}/translations"
+            SKINSCREEN_QM_DIR="${PROJECT_BINARY_DIR}/translations"
+            SKINSCREEN_LANGUAGES="${_languages_commas}")
+        add_dependencies(translation_tests skinscreen-studio_lrelease)
+        gtest_discover_tests(translation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
+
         add_executable(cli_tests integration/cli_test.cpp)
         target_link_libraries(cli_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main Qt6::Gui
                               PkgConfig::LCMS2)
@@ -158,7 +169,7 @@ if(SKINSCREEN_BUILD_TESTS)
             COMMAND ${CMAKE_COMMAND}
                 -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                -DTS_FILE=${PROJECT_SOURCE_DIR}/translations/skinscreen_de.ts
+                "-DLANGUAGES=${SKINSCREEN_LANGUAGES}"
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/translation_sync.cmake)
     endif()

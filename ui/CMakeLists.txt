@@ -8,6 +8,7 @@ add_library(skinscreen_qt STATIC
     fabricationtask.cpp fabricationtask.h
     grblworker.cpp grblworker.h
     previewtask.cpp previewtask.h
+    errortext.cpp errortext.h
     iccexport.cpp iccexport.h
     studiopool.h
 )

@@ -1,4 +1,5 @@
 #include "autosave.h"
+#include "errortext.h"
 
 #include "studiodocument.h"
 
@@ -63,14 +64,14 @@ bool Autosave::saveNow() {
     m_idle.stop();
     if (!m_dirty || !m_doc->isModified()) return true;
     if (Status s = saveProjectFile(m_path.toStdString(), m_doc->toProject()); !s) {
-        emit failed(tr("Autosave failed: %1").arg(QString::fromStdString(s.error().message)));
+        emit failed(tr("Autosave failed: %1").arg(errorText(s.error())));
         return false;
     }
     const QJsonObject meta{{QStringLiteral("original"), m_doc->filePath()},
                            {QStringLiteral("design"), m_doc->designName()},
                            {QStringLiteral("saved_at"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)}};
     if (Status s = writeFileAtomically(metaPathOf(m_folder, m_id).toStdString(), QJsonDocument(meta).toJson().toStdString()); !s) {
-        emit failed(tr("Autosave failed: %1").arg(QString::fromStdString(s.error().message)));
+        emit failed(tr("Autosave failed: %1").arg(errorText(s.error())));
         return false;
     }
     m_dirty = false;

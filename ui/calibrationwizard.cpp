@@ -1,4 +1,5 @@
 #include "calibrationwizard.h"
+#include "errortext.h"
 
 #include "calibrationplots.h"
 
@@ -230,7 +231,7 @@ void CalibrationWizard::buildPages() {
         else if (auto k = calibratedSkin())
             s = saveSubstrateFile(path.toStdString(), *k);
         if (!s)
-            QMessageBox::warning(this, tr("Cannot save"), QString::fromStdString(s.error().message));
+            QMessageBox::warning(this, tr("Cannot save"), errorText(s.error()));
     });
     sl->addRow(tr("Name:"), m_name);
     sl->addRow(tr("Skin id:"), m_skinId);
@@ -302,7 +303,7 @@ bool CalibrationWizard::loadMeasurements(Input input, const QString& path, QStri
             matched = mm.error();
     }
     if (!m || !matched) {
-        const QString e = QString::fromStdString(m ? matched.error().message : m.error().message);
+        const QString e = m ? errorText(matched.error()) : errorText(m.error());
         m_importStatus->setText(tr("Not imported: %1").arg(e));
         if (error)
             *error = e;
@@ -485,7 +486,7 @@ bool CalibrationWizard::saveTargetFiles(const QString& dirPath, QString* error) 
     for (const CalibrationTarget* t : targets) {
         const QString name = QString::fromStdString(toString(t->kind));
         if (Status s = writeFileAtomically(dir.filePath(name + QStringLiteral("-template.txt")).toStdString(), measurementTemplate(*t)); !s) {
-            if (error) *error = QString::fromStdString(s.error().message);
+            if (error) *error = errorText(s.error());
             return false;
         }
         QSaveFile f(dir.filePath(name + QStringLiteral("-layout.png")));

@@ -1,4 +1,5 @@
 #include "coverupcontroller.h"
+#include "errortext.h"
 
 #include "commands/coverupcommand.h"
 #include "designloader.h"
@@ -130,7 +131,7 @@ bool CoverupController::loadOld(const QString& path, std::optional<ProjectCoveru
     const auto design = m_doc->effectiveDesign();
     auto c = coverupFromFile(path, kind, design ? *design : Image{});
     if (!c) {
-        if (error) *error = QString::fromStdString(c.error().message);
+        if (error) *error = errorText(c.error());
         return false;
     }
     if (m_doc->coverup()) {
@@ -255,7 +256,7 @@ void CoverupController::onFinished() {
         m_error = tr("Planning the cover-up was cancelled.");
     } else {
         m_outcome.reset();
-        m_error = QString::fromStdString(r.error().message);
+        m_error = errorText(r.error());
     }
     emit outcomeChanged();
 }

@@ -1,4 +1,5 @@
 #include "designloader.h"
+#include "errortext.h"
 
 #include <skinscreen/common/embedded.h>
 
@@ -95,7 +96,7 @@ Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, Im
     f.close();
     auto img = loadImage(f.fileName().toStdString(), info);
     if (!img) // name the design, not the temporary file
-        return makeError(img.error().code, QString::fromStdString(img.error().message)
+        return makeError(img.error().code, errorText(img.error())
                                                .replace(f.fileName(), fileName).toStdString());
     return img;
 }

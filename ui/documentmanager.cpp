@@ -1,4 +1,5 @@
 #include "documentmanager.h"
+#include "errortext.h"
 
 #include "commands/addsubstratecommand.h"
 #include "commands/setdesigncommand.h"
@@ -43,7 +44,7 @@ bool DocumentManager::openDesign(const QString& path) {
     ImageInfo info;
     auto img = loadDesign(path, &info);
     if (!img) {
-        showError(tr("Cannot open design"), QString::fromStdString(img.error().message));
+        showError(tr("Cannot open design"), errorText(img.error()));
         return false;
     }
     QFile f(path);
@@ -72,13 +73,13 @@ bool DocumentManager::openProject(const QString& path) {
     if (!maybeSave()) return false;
     auto project = loadProjectFile(path.toStdString());
     if (!project) {
-        showError(tr("Cannot open project"), QString::fromStdString(project.error().message));
+        showError(tr("Cannot open project"), errorText(project.error()));
         return false;
     }
     QString warning;
     auto design = loadProjectDesign(*project, path, nullptr, &warning);
     if (!design) {
-        showError(tr("Cannot open project"), QString::fromStdString(design.error().message));
+        showError(tr("Cannot open project"), errorText(design.error()));
         return false;
     }
     m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), path);
@@ -101,7 +102,7 @@ bool DocumentManager::saveProject() {
 
 bool DocumentManager::saveProjectAs(const QString& path) {
     if (Status s = m_doc->saveAs(path); !s) {
-        showError(tr("Cannot save the project"), QString::fromStdString(s.error().message));
+        showError(tr("Cannot save the project"), errorText(s.error()));
         return false;
     }
     addRecentFile(path);
@@ -145,12 +146,12 @@ bool DocumentManager::offerRecovery(const QString& folder) {
 bool DocumentManager::recover(const Autosave::Recovery& r) {
     auto project = loadProjectFile(r.autosavePath.toStdString());
     if (!project) {
-        showError(tr("Cannot recover"), QString::fromStdString(project.error().message));
+        showError(tr("Cannot recover"), errorText(project.error()));
         return false;
     }
     auto design = loadProjectDesign(*project, r.originalPath.isEmpty() ? r.autosavePath : r.originalPath);
     if (!design) {
-        showError(tr("Cannot recover"), QString::fromStdString(design.error().message));
+        showError(tr("Cannot recover"), errorText(design.error()));
         return false;
     }
     m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), r.originalPath);
@@ -163,7 +164,7 @@ bool DocumentManager::recover(const Autosave::Recovery& r) {
 bool DocumentManager::loadSkinFile(const QString& path) {
     auto s = loadSubstrateFile(path.toStdString());
     if (!s) {
-        showError(tr("Cannot load skin"), QString::fromStdString(s.error().message));
+        showError(tr("Cannot load skin"), errorText(s.error()));
         return false;
     }
     m_doc->undoStack()->push(new AddSubstrateCommand(m_doc, *s));
@@ -173,7 +174,7 @@ bool DocumentManager::loadSkinFile(const QString& path) {
 bool DocumentManager::importSkinSpectrum(const QString& path, int sample) {
     auto m = loadSpectralMeasurements(path.toStdString());
     if (!m) {
-        showError(tr("Cannot import the spectrum"), QString::fromStdString(m.error().message));
+        showError(tr("Cannot import the spectrum"), errorText(m.error()));
         return false;
     }
     if (sample < 0 || sample >= int(m->samples.size())) {
@@ -213,7 +214,7 @@ void DocumentManager::exportLut() {
         return;
     const std::string title = "Skin-Screen: " + ctx->substrate.name + ", " + toString(ctx->strategy);
     if (Status s = writeCubeFile(path.toStdString(), ctx->lut, title); !s)
-        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+        showError(tr("Cannot export"), errorText(s.error()));
     else
         emit statusMessage(tr("Exported %1").arg(path), 4000);
 }
@@ -262,12 +263,12 @@ void DocumentManager::exportIccProfile(const QString& given) {
             if (baked.error().code == ErrorCode::Cancelled)
                 emit statusMessage(tr("ICC profile cancelled; nothing was written."), 4000);
             else
-                showError(tr("Cannot export"), QString::fromStdString(baked.error().message));
+                showError(tr("Cannot export"), errorText(baked.error()));
             emit iccProfileExported(path, false);
             return;
         }
         if (Status s = writeFileAtomically(path.toStdString(), baked->bytes); !s) {
-            showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+            showError(tr("Cannot export"), errorText(s.error()));
             emit iccProfileExported(path, false);
             return;
         }
@@ -292,7 +293,7 @@ bool DocumentManager::exportRecolouredDesign(const QString& given) {
         tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
     if (path.isEmpty()) return false;
     if (Status s = saveImage(path.toStdString(), *m_doc->effectiveDesign(), 8); !s) {
-        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+        showError(tr("Cannot export"), errorText(s.error()));
         return false;
     }
     emit statusMessage(tr("Exported %1").arg(path), 4000);
@@ -310,7 +311,7 @@ void DocumentManager::exportPreview() {
     if (path.isEmpty())
         return;
     if (Status s = saveImage(path.toStdString(), output->predicted, 16); !s)
-        showError(tr("Cannot export"), QString::fromStdString(s.error().message));
+        showError(tr("Cannot export"), errorText(s.error()));
     else
         emit statusMessage(tr("Exported %1").arg(path), 4000);
 }
@@ -324,7 +325,7 @@ QStringList DocumentManager::exportInkMaps(const QString& dir) {
     const Image& design = *m_doc->effectiveDesign();
     auto grid = machineGrid(design.width, design.height, m_doc->placement(), m_doc->machineProfile());
     if (!grid) {
-        showError(tr("Cannot export"), QString::fromStdString(grid.error().message));
+        showError(tr("Cannot export"), errorText(grid.error()));
         return {};
     }
     const DesignSeparation s = separateDesign(resampleArea(design, grid->columns, grid->rows), ctx->lut, ctx->device);
@@ -332,7 +333,7 @@ QStringList DocumentManager::exportInkMaps(const QString& dir) {
     auto files = writeInkMaps(s, dir.toStdString(), base.toStdString(),
                               m_doc->designName().toStdString() + " on " + ctx->substrate.id + ", " + toString(ctx->strategy));
     if (!files) {
-        showError(tr("Cannot export"), QString::fromStdString(files.error().message));
+        showError(tr("Cannot export"), errorText(files.error()));
         return {};
     }
     QStringList out;

@@ -1,4 +1,5 @@
 #include "fabricationdialog.h"
+#include "errortext.h"
 
 #include "designloader.h"
 #include "previewcontroller.h"
@@ -209,7 +210,7 @@ bool FabricationDialog::loadHeightMap(const QString& path, QString* error) {
                                                                            : HeightMap::fromCsv(*text, path.toStdString()))
                                 : Result<HeightMap>(text.error());
     if (!hm) {
-        if (error) *error = QString::fromStdString(hm.error().message);
+        if (error) *error = errorText(hm.error());
         return false;
     }
     m_heightMap = *hm;
@@ -223,7 +224,7 @@ bool FabricationDialog::loadHeightMap(const QString& path, QString* error) {
 bool FabricationDialog::loadMachineProfile(const QString& path, QString* error) {
     auto prof = loadMachineProfileFile(path.toStdString());
     if (!prof) {
-        if (error) *error = QString::fromStdString(prof.error().message);
+        if (error) *error = errorText(prof.error());
         return false;
     }
     m_base.profile = *prof;
@@ -360,7 +361,7 @@ void FabricationDialog::onFinished() {
         m_summary->setText(summaryText());
         showPreview();
     } else {
-        m_error = QString::fromStdString(result.error().message);
+        m_error = errorText(result.error());
         m_summary->setText(tr("Not prepared: %1").arg(m_error));
         m_progress->setValue(0);
     }
@@ -408,7 +409,7 @@ bool FabricationDialog::loadTrace(const QString& path, QString* error) {
     if (!m_design) return false;
     auto mask = loadTraceMask(path, m_design->width, m_design->height);
     if (!mask) {
-        if (error) *error = QString::fromStdString(mask.error().message);
+        if (error) *error = errorText(mask.error());
         return false;
     }
     setTrace(*mask, QFileInfo(path).fileName());
@@ -466,7 +467,7 @@ void FabricationDialog::showPreview() {
 bool FabricationDialog::saveJob(const QString& path, QString* error) {
     if (!m_job) return false;
     if (Status s = saveJobFile(path.toStdString(), *m_job); !s) {
-        if (error) *error = QString::fromStdString(s.error().message);
+        if (error) *error = errorText(s.error());
         return false;
     }
     return true;
@@ -475,7 +476,7 @@ bool FabricationDialog::saveJob(const QString& path, QString* error) {
 bool FabricationDialog::exportGcode(const QString& path, QString* error) {
     if (!m_job) return false;
     if (Status s = writeFileAtomically(path.toStdString(), plainGcode(*m_job)); !s) {
-        if (error) *error = QString::fromStdString(s.error().message);
+        if (error) *error = errorText(s.error());
         return false;
     }
     return true;

@@ -1,4 +1,5 @@
 #include "grblworker.h"
+#include "errortext.h"
 
 #include <skinscreen/io/files.h>
 
@@ -347,7 +348,7 @@ void GrblWorker::handleLine(const std::string& line) {
         m_runner->onReply(r);
         const auto after = m_runner->phase();
         if (after == JobRunner::Phase::Faulted && m_stop == Stop::None && before != JobRunner::Phase::Faulted)
-            faultJob(QString::fromStdString(m_runner->faultReason()), false);
+            faultJob(translated(m_runner->faultMessage()), false);
         else if (after == JobRunner::Phase::WaitingForInk && before != after && m_autoInks) {
             m_runner->continueWithInk(); // a frame or an air run: nothing to apply
         } else if (after == JobRunner::Phase::WaitingForInk && before != after) {
@@ -382,7 +383,7 @@ void GrblWorker::startJob(std::shared_ptr<const TattooJob> job, const QString& j
 void GrblWorker::frame(std::shared_ptr<const TattooJob> job, FrameShape shape) {
     auto f = frameJob(*job, shape);
     if (!f) {
-        emit jobRefused(tr("No frame: %1").arg(QString::fromStdString(f.error().message)));
+        emit jobRefused(tr("No frame: %1").arg(errorText(f.error())));
         return;
     }
     startRun(std::make_shared<const TattooJob>(std::move(*f)), QString(), true);
@@ -391,7 +392,7 @@ void GrblWorker::frame(std::shared_ptr<const TattooJob> job, FrameShape shape) {
 void GrblWorker::airRun(std::shared_ptr<const TattooJob> job) {
     auto a = airRunJob(*job);
     if (!a) {
-        emit jobRefused(tr("No air run: %1").arg(QString::fromStdString(a.error().message)));
+        emit jobRefused(tr("No air run: %1").arg(errorText(a.error())));
         return;
     }
     startRun(std::make_shared<const TattooJob>(std::move(*a)), QString(), true);
@@ -444,7 +445,7 @@ void GrblWorker::finishDryRun() {
                         .arg(f.ink + 1).arg(f.line + 1).arg(QString::fromStdString(f.text)).arg(f.code)
                         .arg(QString::fromStdString(grbl::errorText(f.code)));
     const bool ok = m_check->phase() == grbl::CheckRunner::Phase::Finished;
-    const QString reason = QString::fromStdString(m_check->faultReason());
+    const QString reason = translated(m_check->faultMessage());
     logText(QStringLiteral("#"), QStringLiteral("dry run %1: %2 of %3 lines checked, %4 refused %5")
                                      .arg(ok ? QStringLiteral("finished") : QStringLiteral("failed"))
                                      .arg(m_check->linesChecked()).arg(m_check->linesTotal()).arg(refusals.size()).arg(reason));
@@ -540,7 +541,7 @@ void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& 
 
 bool GrblWorker::admitJob(const TattooJob& job) {
     if (Status s = checkJobWithin(job, m_allowed); !s) {
-        emit jobRefused(tr("The job was not started: %1").arg(QString::fromStdString(s.error().message)));
+        emit jobRefused(tr("The job was not started: %1").arg(errorText(s.error())));
         return false;
     }
     const grbl::ControllerCheck c = grbl::checkJobAgainstController(job, m_settings, m_wco);
@@ -658,7 +659,7 @@ void GrblWorker::finishStop() {
     if (!m_jobPath.isEmpty()) {
         path = m_jobPath + QStringLiteral(".checkpoint.json");
         if (Status s = writeFileAtomically(path.toStdString(), cp.toJson()); !s) {
-            emit message(tr("Cannot save the checkpoint: %1").arg(QString::fromStdString(s.error().message)));
+            emit message(tr("Cannot save the checkpoint: %1").arg(errorText(s.error())));
             path.clear();
         }
     }

@@ -1,4 +1,5 @@
 #include "inklabdialog.h"
+#include "errortext.h"
 
 #include "gamutplot.h"
 
@@ -107,7 +108,7 @@ bool InkLabDialog::loadTargets(const QString& path, QString* error) {
     auto text = readTextFile(path.toStdString(), 1u << 20);
     auto parsed = text ? parseLabTargets(*text, QFileInfo(path).fileName().toStdString()) : Result<std::vector<Lab>>(text.error());
     if (!parsed) {
-        if (error) *error = QString::fromStdString(parsed.error().message);
+        if (error) *error = errorText(parsed.error());
         return false;
     }
     m_fileTargets = *parsed;
@@ -184,7 +185,7 @@ void InkLabDialog::onFinished() {
     const Result<InkLabResult> r = m_task.result();
     if (!r) {
         m_text->setText(r.error().code == ErrorCode::Cancelled ? tr("Cancelled; nothing was changed.")
-                                                               : QString::fromStdString(r.error().message).toHtmlEscaped());
+                                                               : errorText(r.error()).toHtmlEscaped());
         m_progress->setValue(0);
         m_progress->setFormat(QString());
         emit runFinished();
@@ -229,7 +230,7 @@ void InkLabDialog::saveDevice() {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save Device"), QStringLiteral("device-with-lab-ink.json"), tr("Devices (*.json)"));
     if (path.isEmpty()) return;
     if (Status s = saveDeviceFile(path.toStdString(), m_result->device); !s)
-        QMessageBox::warning(this, tr("Cannot save the device"), QString::fromStdString(s.error().message));
+        QMessageBox::warning(this, tr("Cannot save the device"), errorText(s.error()));
 }
 
 void InkLabDialog::saveSpectra() {
@@ -237,7 +238,7 @@ void InkLabDialog::saveSpectra() {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save K and S"), QStringLiteral("lab-ink.txt"), tr("CGATS (*.txt *.cgats)"));
     if (path.isEmpty()) return;
     if (Status s = writeFileAtomically(path.toStdString(), inkSpectraToCgats(m_result->ink)); !s)
-        QMessageBox::warning(this, tr("Cannot save the spectra"), QString::fromStdString(s.error().message));
+        QMessageBox::warning(this, tr("Cannot save the spectra"), errorText(s.error()));
 }
 
 } // namespace skinscreen::ui

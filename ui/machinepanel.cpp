@@ -1,4 +1,5 @@
 #include "machinepanel.h"
+#include "errortext.h"
 
 #include "fabricationtask.h"
 
@@ -348,7 +349,7 @@ void MachinePanel::setJob(std::shared_ptr<const TattooJob> job, const QString& p
 bool MachinePanel::loadJob(const QString& path, QString* error) {
     auto job = loadJobFile(path.toStdString());
     if (!job) {
-        if (error) *error = QString::fromStdString(job.error().message);
+        if (error) *error = errorText(job.error());
         return false;
     }
     setJob(std::make_shared<const TattooJob>(std::move(*job)), path);
@@ -363,7 +364,7 @@ bool MachinePanel::loadJob(const QString& path, QString* error) {
 MachinePanel::ControllerReview MachinePanel::reviewJob() const {
     ControllerReview r;
     if (!m_job) return r;
-    if (Status s = checkJobWithin(*m_job, m_profile); !s) r.refusals << QString::fromStdString(s.error().message);
+    if (Status s = checkJobWithin(*m_job, m_profile); !s) r.refusals << errorText(s.error());
     if (!m_connected || m_controller.empty()) return r;
     r.checked = true;
     const grbl::ControllerCheck c = grbl::checkJobAgainstController(*m_job, m_controller, m_wco);

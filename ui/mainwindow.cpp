@@ -1,4 +1,5 @@
 #include "mainwindow.h"
+#include "errortext.h"
 
 #include "recolourcontroller.h"
 #include "recolourpanel.h"
@@ -329,7 +330,7 @@ void MainWindow::buildActions() {
         if (path.isEmpty()) return;
         auto profile = loadMachineProfileFile(path.toStdString());
         if (!profile) {
-            showError(tr("Cannot load the machine profile"), QString::fromStdString(profile.error().message));
+            showError(tr("Cannot load the machine profile"), errorText(profile.error()));
             return;
         }
         m_doc->undoStack()->push(new SetMachineProfileCommand(m_doc, *profile));
@@ -506,7 +507,7 @@ void MainWindow::setLutSize(int size) {
 bool MainWindow::openDevice(const QString& path) {
     auto d = loadDeviceFile(path.toStdString());
     if (!d) {
-        showError(tr("Cannot load device"), QString::fromStdString(d.error().message));
+        showError(tr("Cannot load device"), errorText(d.error()));
         return false;
     }
     useDevice(*d);
@@ -616,7 +617,7 @@ ReplicateDialog* MainWindow::openReplicateSkin() {
 void MainWindow::useDesignImage(const QByteArray& png, const QString& fileName, std::optional<MappingStrategy> strategy) {
     auto img = loadDesignData(png, fileName);
     if (!img) {
-        QMessageBox::warning(this, tr("Cannot use the image"), QString::fromStdString(img.error().message));
+        QMessageBox::warning(this, tr("Cannot use the image"), errorText(img.error()));
         return;
     }
     ProjectDesign source;

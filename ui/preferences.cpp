@@ -1,4 +1,5 @@
 #include "preferences.h"
+#include "errortext.h"
 
 #include "previewcontroller.h"
 #include "studiodocument.h"
@@ -48,14 +49,14 @@ void Preferences::applyTo(StudioDocument& doc, QString* warning) const {
         if (auto d = loadDeviceFile(devicePath.toStdString()))
             doc.setDevice(*d);
         else
-            problems << QString::fromStdString(d.error().message);
+            problems << errorText(d.error());
     }
     if (!profilePath.isEmpty()) {
         auto p = loadMachineProfileFile(profilePath.toStdString());
         if (p)
             doc.setMachineProfile(*p);
         else
-            problems << QString::fromStdString(p.error().message);
+            problems << errorText(p.error());
     }
     doc.setStrategy(strategy);
     doc.setLutSize(lutSize);

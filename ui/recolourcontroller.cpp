@@ -1,4 +1,5 @@
 #include "recolourcontroller.h"
+#include "errortext.h"
 
 #include "commands/recolourcommand.h"
 #include "previewcontroller.h"
@@ -178,7 +179,7 @@ void RecolourController::pick(int key) {
     std::vector<Lab> drawn;
     for (const KeyColour& k : m_palette->keys()) drawn.push_back(k.lab);
     auto r = proposeReplacements(currentColours(), drawn, m_reports, key, m_gamut, m_skin, m_options);
-    if (!r) m_error = QString::fromStdString(r.error().message);
+    if (!r) m_error = errorText(r.error());
     else m_proposals = std::move(*r);
     emit proposalsChanged();
 }

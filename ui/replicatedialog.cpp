@@ -1,4 +1,5 @@
 #include "replicatedialog.h"
+#include "errortext.h"
 
 #include "designloader.h"
 #include "previewcontroller.h"
@@ -97,7 +98,7 @@ ReplicateDialog::~ReplicateDialog() {
 bool ReplicateDialog::loadPhoto(const QString& path, QString* error) {
     auto img = loadDesign(path);
     if (!img) {
-        if (error) *error = QString::fromStdString(img.error().message);
+        if (error) *error = errorText(img.error());
         return false; // the photo shown before stays
     }
     setPhoto(*img, QFileInfo(path).fileName());
@@ -170,7 +171,7 @@ void ReplicateDialog::run() {
     if (m_white) {
         auto c = meanColour(m_photo, PixelBox{std::max(0, m_white->x() - 2), std::max(0, m_white->y() - 2), 5, 5});
         if (!c) {
-            m_stats->setText(QString::fromStdString(c.error().message));
+            m_stats->setText(errorText(c.error()));
             return;
         }
         o.whiteReference = *c;
@@ -200,7 +201,7 @@ void ReplicateDialog::onFinished() {
     m_cancel->setEnabled(false);
     const Result<Replication> r = m_task.result();
     if (!r) {
-        m_stats->setText(r.error().code == ErrorCode::Cancelled ? tr("Cancelled.") : QString::fromStdString(r.error().message));
+        m_stats->setText(r.error().code == ErrorCode::Cancelled ? tr("Cancelled.") : errorText(r.error()));
         m_progress->setValue(0);
         emit runFinished();
         return;

@@ -1,4 +1,5 @@
 #include "skinfromphotodialog.h"
+#include "errortext.h"
 
 #include "designloader.h"
 #include "previewcontroller.h"
@@ -147,7 +148,7 @@ SkinFromPhotoDialog::SkinFromPhotoDialog(const Device& device, QWidget* parent) 
 bool SkinFromPhotoDialog::openPhoto(const QString& path) {
     auto img = loadDesign(path);
     if (!img) {
-        m_error = QString::fromStdString(img.error().message);
+        m_error = errorText(img.error());
         return false;
     }
     setPhoto(*img);
@@ -208,7 +209,7 @@ void SkinFromPhotoDialog::recompute() {
                             .arg(m_result->fitDeltaE00, 0, 'f', 2));
     } else if (m_skinBox) {
         m_swatch->clear();
-        m_info->setText(QString::fromStdString(m_result.error().message));
+        m_info->setText(errorText(m_result.error()));
     }
     m_ok->setEnabled(m_result.ok());
 }

@@ -1,10 +1,12 @@
-# Fails if a tr() string of the code is missing from the committed .ts file.
-# Runs lupdate into a scratch copy and compares the <source> strings.
-file(GLOB_RECURSE sources ${SOURCE_DIR}/ui/*.cpp ${SOURCE_DIR}/ui/*.h ${SOURCE_DIR}/app/*.cpp)
+# Fails if a tr() string of the code, or an error template of the core (SKS_MSG), is missing
+# from a committed .ts file. Runs lupdate, with the options of translations/CMakeLists.txt, into a
+# scratch file and compares the <source> strings with each language's.
+file(GLOB_RECURSE sources ${SOURCE_DIR}/ui/*.cpp ${SOURCE_DIR}/ui/*.h ${SOURCE_DIR}/app/*.cpp ${SOURCE_DIR}/core/src/*.cpp)
 set(scratch ${WORK_DIR}/translation_sync.ts)
-file(WRITE ${scratch} "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<!DOCTYPE TS>\n<TS version=\"2.1\" language=\"de_DE\">\n</TS>\n")
-execute_process(COMMAND ${LUPDATE} -silent -no-obsolete -locations none ${sources} -ts ${scratch}
-                RESULT_VARIABLE rc)
+file(WRITE ${scratch} "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<!DOCTYPE TS>\n<TS version=\"2.1\" language=\"de\">\n</TS>\n")
+execute_process(COMMAND ${LUPDATE} -silent -no-obsolete -locations none
+                        -tr-function-alias QT_TR_NOOP+=SKS_MSG,QT_TRANSLATE_NOOP+=SKS_MSG_IN ${sources} -ts ${scratch}
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
 if(NOT rc EQUAL 0)
     message(FATAL_ERROR "lupdate failed (${rc})")
 endif()
@@ -16,13 +18,19 @@ function(sources_of file out)
     set(${out} "${s}" PARENT_SCOPE)
 endfunction()
 sources_of(${scratch} fresh)
-sources_of(${TS_FILE} committed)
-set(missing ${fresh})
-list(REMOVE_ITEM missing ${committed})
 list(LENGTH fresh n)
-if(missing)
-    list(LENGTH missing m)
-    message(FATAL_ERROR "${m} of ${n} tr() strings are missing from ${TS_FILE}; run "
-                        "'cmake --build build/default --target update_translations'. First: ${missing}")
-endif()
-message(STATUS "translation_sync: all ${n} strings present")
+foreach(lang IN LISTS LANGUAGES)
+    set(ts ${SOURCE_DIR}/translations/skinscreen_${lang}.ts)
+    sources_of(${ts} committed)
+    set(missing ${fresh})
+    list(REMOVE_ITEM missing ${committed})
+    set(stale ${committed})
+    list(REMOVE_ITEM stale ${fresh})
+    if(missing OR stale)
+        list(LENGTH missing m)
+        list(LENGTH stale k)
+        message(FATAL_ERROR "${ts}: ${m} of the code's ${n} strings are missing and ${k} are no longer in the code; run "
+                            "'cmake --build build/default --target update_translations' and translate. Missing: ${missing} Stale: ${stale}")
+    endif()
+endforeach()
+message(STATUS "translation_sync: all ${n} strings present in ${LANGUAGES}")

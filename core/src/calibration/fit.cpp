@@ -61,7 +61,7 @@ struct SumPenalty {
 
 bool cancelled(const CalibrationOptions& o) { return o.cancel && o.cancel->load(); }
 
-Error cancelledError() { return makeError(ErrorCode::Cancelled, "calibration cancelled; nothing was changed"); }
+Error cancelledError() { return makeError(ErrorCode::Cancelled, SKS_MSG("calibration cancelled; nothing was changed")); }
 
 ceres::Solver::Options solverOptions(const CalibrationOptions& o) {
     ceres::Solver::Options s;
@@ -194,10 +194,7 @@ Result<MatchedMeasurements> matchMeasurements(const CalibrationTarget& target,
     std::map<std::string, const SpectralSample*> byId;
     for (const SpectralSample& s : m.samples) {
         if (!target.find(s.id))
-            return makeError(ErrorCode::ParseError,
-                             source + ":" + std::to_string(s.line) + ": SAMPLE_ID '" + s.id +
-                                 "' is not a patch of the " + toString(target.kind) +
-                                 " target; is this the measurement of another target?");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1:%2: SAMPLE_ID '%3' is not a patch of the %4 target; is this the measurement of another target?", source, s.line, s.id, toString(target.kind)));
         byId[s.id] = &s;
     }
     std::vector<std::string> missing;
@@ -215,10 +212,7 @@ Result<MatchedMeasurements> matchMeasurements(const CalibrationTarget& target,
             list += (i ? ", " : "") + missing[i];
         if (missing.size() > 8)
             list += ", …";
-        return makeError(ErrorCode::ParseError,
-                         source + ": " + std::to_string(missing.size()) + " patch(es) of the " +
-                             toString(target.kind) + " target are not measured (" + list +
-                             "); measure every patch, then import again");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: %2 patch(es) of the %3 target are not measured (%4); measure every patch, then import again", source, missing.size(), toString(target.kind), list));
     }
     return out;
 }
@@ -248,13 +242,11 @@ std::vector<PatchError> evaluatePrimaries(const PrimariesFit& fit, const Matched
 Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& prior,
                                   const CalibrationOptions& o, const std::vector<std::size_t>& useIn) {
     if (!mm.target || mm.target->kind != TargetKind::Primaries)
-        return makeError(ErrorCode::InvalidArgument, "Eq. 4 needs measurements of the primaries target");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("Eq. 4 needs measurements of the primaries target"));
     const CalibrationTarget& t = *mm.target;
     const int n = t.inkCount();
     if (n != prior.inkCount())
-        return makeError(ErrorCode::InvalidArgument, "the target has " + std::to_string(n) +
-                                                         " inks but the prior device " +
-                                                         std::to_string(prior.inkCount()));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the target has %1 inks but the prior device %2", n, prior.inkCount()));
     std::vector<std::size_t> use = useIn;
     if (use.empty()) {
         use.resize(t.patches.size());
@@ -263,16 +255,16 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
     const int levels = static_cast<int>(t.coverage.size());
     const int bare = barePatch(t);
     if (bare < 0 || std::find(use.begin(), use.end(), static_cast<std::size_t>(bare)) == use.end())
-        return makeError(ErrorCode::InvalidArgument, "Eq. 4 needs the bare substrate patch");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("Eq. 4 needs the bare substrate patch"));
     std::vector<int> strongest(static_cast<std::size_t>(n));
     for (int p = 0; p < n; ++p) {
         strongest[static_cast<std::size_t>(p)] = strongestLone(t, p);
         if (strongest[static_cast<std::size_t>(p)] < 0)
-            return makeError(ErrorCode::InvalidArgument, "Eq. 4 needs every ink alone at its strongest level");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("Eq. 4 needs every ink alone at its strongest level"));
     }
     // 10 unknowns per wavelength plus one per ink level (method §3): fewer patches cannot fit.
     if (use.size() < static_cast<std::size_t>(2 * (n + 1) + 1))
-        return makeError(ErrorCode::InvalidArgument, "too few patches for Eq. 4: " + std::to_string(use.size()));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("too few patches for Eq. 4: %1", use.size()));
 
     const Spectrum& Rbare = mm.reflectance[static_cast<std::size_t>(bare)];
     const double cStarts[] = {0.5, 0.35, 0.7, 0.25, 0.6, 0.45};
@@ -410,12 +402,11 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
         }
     }
     if (bestSummary.termination_type != ceres::CONVERGENCE) {
-        std::ostringstream os;
-        os << "the ink fit (Eq. 4) did not converge within " << o.maxIterations
-           << " iterations from any of " << starts << " starts (" << bestSummary.message
-           << "); the current device is unchanged. Check that the measurements belong to this "
-              "target and its liftoffs, or allow more iterations";
-        return makeError(ErrorCode::NotConverged, os.str());
+        return makeError(ErrorCode::NotConverged,
+                         SKS_MSG("the ink fit (Eq. 4) did not converge within %1 iterations from any of %2 starts (%3); the current "
+                                 "device is unchanged. Check that the measurements belong to this target and its liftoffs, or allow "
+                                 "more iterations",
+                                 o.maxIterations, starts, bestSummary.message));
     }
     canonicaliseInkScale(best, t, o);
     best.training = evaluatePrimaries(best, mm, use);
@@ -427,10 +418,10 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
 Result<CrossValidation> crossValidatePrimaries(const MatchedMeasurements& mm, const Device& prior, int folds,
                                                const CalibrationOptions& o) {
     if (!mm.target)
-        return makeError(ErrorCode::InvalidArgument, "no target");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("no target"));
     const CalibrationTarget& t = *mm.target;
     if (folds < 2)
-        return makeError(ErrorCode::InvalidArgument, "cross-validation needs at least 2 folds");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("cross-validation needs at least 2 folds"));
     std::set<std::size_t> kept;
     if (const int b = barePatch(t); b >= 0)
         kept.insert(static_cast<std::size_t>(b));
@@ -441,7 +432,7 @@ Result<CrossValidation> crossValidatePrimaries(const MatchedMeasurements& mm, co
     for (std::size_t i = 0; i < t.patches.size(); ++i)
         if (!kept.count(i)) rest.push_back(i);
     if (rest.size() < static_cast<std::size_t>(folds))
-        return makeError(ErrorCode::InvalidArgument, "fewer patches than folds");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("fewer patches than folds"));
     std::mt19937 rng(20230801u); // fixed: the same folds every run
     std::shuffle(rest.begin(), rest.end(), rng);
     CrossValidation cv;
@@ -538,10 +529,10 @@ struct RampBand {
 
 Result<RampsFit> fitRamps(const MatchedMeasurements& mm, const Device& device, const CalibrationOptions& o) {
     if (!mm.target || mm.target->kind != TargetKind::Ramps)
-        return makeError(ErrorCode::InvalidArgument, "Eq. 5 needs measurements of the ramps target");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("Eq. 5 needs measurements of the ramps target"));
     const CalibrationTarget& t = *mm.target;
     if (t.inkCount() != device.inkCount())
-        return makeError(ErrorCode::InvalidArgument, "the ramps target and the device have different inks");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the ramps target and the device have different inks"));
     RampsFit out;
     out.inks.resize(static_cast<std::size_t>(t.inkCount()));
     const Material& sub = device.base.material;
@@ -592,10 +583,7 @@ Result<RampsFit> fitRamps(const MatchedMeasurements& mm, const Device& device, c
         InkRamp& r = out.inks[k];
         auto model = fitLiftoffModel(r.liftoffMm, r.concentration, device.limits.minMm, &r.saturatedPoints);
         if (!model)
-            return makeError(ErrorCode::NotConverged,
-                             "the liftoff model of ink " + t.inkIds[k] +
-                                 " could not be fitted: its ramp must show less ink at larger "
-                                 "liftoffs over at least three patches; the device is unchanged");
+            return makeError(ErrorCode::NotConverged, SKS_MSG("the liftoff model of ink %1 could not be fitted: its ramp must show less ink at larger liftoffs over at least three patches; the device is unchanged", t.inkIds[k]));
         r.model = *model;
         fitted.inks[k].liftoff = *model;
     }
@@ -636,14 +624,14 @@ struct SkinBand {
 Result<SkinFit> fitSkin(const MatchedMeasurements& mm, const Device& device, const std::string& id,
                         const std::string& name, const CalibrationOptions& o) {
     if (!mm.target || mm.target->kind != TargetKind::Skin)
-        return makeError(ErrorCode::InvalidArgument, "Eq. 6 needs measurements of the skin target");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("Eq. 6 needs measurements of the skin target"));
     const CalibrationTarget& t = *mm.target;
     const int n = t.inkCount();
     if (n != device.inkCount())
-        return makeError(ErrorCode::InvalidArgument, "the skin target and the device have different inks");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the skin target and the device have different inks"));
     const int bare = barePatch(t);
     if (bare < 0)
-        return makeError(ErrorCode::InvalidArgument, "the skin target has no bare patch");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the skin target has no bare patch"));
     double baseS = 0;
     for (int b = 0; b < kB; ++b) baseS += device.base.material.S[b] / kB;
     const double sMax = std::max(o.inkScatterMax, o.skinScatterFactor * baseS);
@@ -714,8 +702,7 @@ Result<SkinFit> fitSkin(const MatchedMeasurements& mm, const Device& device, con
         best.concentrations = c;
     }
     if (bestSummary.termination_type != ceres::CONVERGENCE)
-        return makeError(ErrorCode::NotConverged, "the skin fit (Eq. 6) did not converge (" + bestSummary.message +
-                                                      "); the library is unchanged");
+        return makeError(ErrorCode::NotConverged, SKS_MSG("the skin fit (Eq. 6) did not converge (%1); the library is unchanged", bestSummary.message));
     const Mixer mixer(device, best.substrate, Colorimeter());
     for (std::size_t i = 0; i < t.patches.size(); ++i) {
         Concentrations c = Concentrations::Zero(n);
@@ -769,10 +756,7 @@ Result<DeviceCalibration> calibrateDevice(const MatchedMeasurements& primaries, 
             auto m = fitLiftoffModel(t.levelLiftoffsMm[static_cast<std::size_t>(k)],
                                      fit->levelConcentrations[static_cast<std::size_t>(k)], prior.limits.minMm);
             if (!m)
-                return makeError(ErrorCode::NotConverged,
-                                 "ink " + t.inkIds[static_cast<std::size_t>(k)] +
-                                     ": the level concentrations do not fall with liftoff, so no "
-                                     "liftoff model fits; measure the ramps target too");
+                return makeError(ErrorCode::NotConverged, SKS_MSG("ink %1: the level concentrations do not fall with liftoff, so no liftoff model fits; measure the ramps target too", t.inkIds[static_cast<std::size_t>(k)]));
             out.device.inks[static_cast<std::size_t>(k)].liftoff = *m;
         }
     }
@@ -792,7 +776,7 @@ Result<DeviceCalibration> calibrateDevice(const MatchedMeasurements& primaries, 
     out.device.base.provenance = "Fitted with the inks (method Eq. 4); S's mean held at " +
                                  std::to_string(o.substrateScatter) + " to fix the KM scale.";
     if (Status s = out.device.validate(); !s)
-        return makeError(ErrorCode::NotConverged, "the fitted device is not usable: " + s.error().message);
+        return makeError(ErrorCode::NotConverged, SKS_MSG("the fitted device is not usable: %1", s.error()));
     if (o.progress)
         o.progress(1.0, "calibration done");
     return out;
@@ -802,7 +786,7 @@ Result<DeviceCalibration> calibrateDeviceFromMeasurements(const NamedMeasurement
                                                           const NamedMeasurements* ramps, const Device& prior,
                                                           int folds, const CalibrationOptions& options) {
     if (!primaries.measurements)
-        return makeError(ErrorCode::InvalidArgument, "the calibration needs the measurements of the primaries target");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the calibration needs the measurements of the primaries target"));
     auto pt = primariesTarget(prior);
     if (!pt) return pt.error();
     auto pm = matchMeasurements(*pt, *primaries.measurements, primaries.source);
@@ -814,7 +798,7 @@ Result<DeviceCalibration> calibrateDeviceFromMeasurements(const NamedMeasurement
         if (!t) return t.error();
         rt = std::move(t).value();
         auto m = matchMeasurements(*rt, *ramps->measurements, ramps->source);
-        if (!m) return makeError(m.error().code, m.error().message + " (the ramps measurements; remove them to calibrate from the primaries alone)");
+        if (!m) return makeError(m.error().code, SKS_MSG("%1 (the ramps measurements; remove them to calibrate from the primaries alone)", m.error()));
         rm = std::move(m).value();
     }
     return calibrateDevice(*pm, rm ? &*rm : nullptr, prior, folds, options);

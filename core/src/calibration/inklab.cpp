@@ -161,41 +161,41 @@ Result<std::vector<Lab>> parseLabTargets(std::string_view text, std::string_view
         std::vector<std::string> w;
         for (std::string x; words >> x;) w.push_back(x);
         if (w.empty()) continue;
-        auto fail = [&](const std::string& why) {
-            return makeError(ErrorCode::ParseError, std::string(source) + ", line " + std::to_string(n) + ": " + why);
+        auto fail = [&](const Message& why) {
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1, line %2: %3", std::string(source), n, why));
         };
-        if (w.size() != 3) return fail("expected three numbers L*, a*, b*");
+        if (w.size() != 3) return fail(SKS_MSG("expected three numbers L*, a*, b*"));
         std::array<double, 3> v{};
         for (int k = 0; k < 3; ++k) {
             auto x = parseNumber(w[std::size_t(k)]);
-            if (!x || !std::isfinite(*x)) return fail("'" + w[std::size_t(k)] + "' is not a number");
+            if (!x || !std::isfinite(*x)) return fail(SKS_MSG("'%1' is not a number", w[std::size_t(k)]));
             v[std::size_t(k)] = *x;
         }
-        if (v[0] < 0 || v[0] > 100 || std::abs(v[1]) > 200 || std::abs(v[2]) > 200) return fail("L* must be 0-100 and a*, b* within ±200");
+        if (v[0] < 0 || v[0] > 100 || std::abs(v[1]) > 200 || std::abs(v[2]) > 200) return fail(SKS_MSG("L* must be 0-100 and a*, b* within ±200"));
         out.push_back({v[0], v[1], v[2]});
-        if (out.size() > 1000) return fail("more than 1000 targets");
+        if (out.size() > 1000) return fail(SKS_MSG("more than 1000 targets"));
     }
-    if (out.empty()) return makeError(ErrorCode::ParseError, std::string(source) + ": no CIELAB targets");
+    if (out.empty()) return makeError(ErrorCode::ParseError, SKS_MSG("%1: no CIELAB targets", std::string(source)));
     return out;
 }
 
 Result<InkLabResult> designInk(const Device& device, const Substrate& substrate, const std::vector<Lab>& targets,
                                const InkLabOptions& o) {
-    if (targets.empty()) return makeError(ErrorCode::InvalidArgument, "the ink lab needs at least one target colour");
+    if (targets.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the ink lab needs at least one target colour"));
     if (device.inkCount() >= Device::kMaxInks)
-        return makeError(ErrorCode::InvalidArgument, "the device already has " + std::to_string(device.inkCount()) + " inks, the most the studio handles");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the device already has %1 inks, the most the studio handles", device.inkCount()));
     if (!(o.maxConcentration > 0 && o.maxConcentration <= 1) || !(o.scatterMax > 0) || !(o.wReg >= 0))
-        return makeError(ErrorCode::InvalidArgument, "the ink lab's bounds must be positive (c ≤ 1)");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the ink lab's bounds must be positive (c ≤ 1)"));
     for (const Lab& t : targets)
         if (!std::isfinite(t.L) || !std::isfinite(t.a) || !std::isfinite(t.b))
-            return makeError(ErrorCode::InvalidArgument, "a target colour is not a number");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("a target colour is not a number"));
     for (const Ink& i : device.inks)
-        if (i.id == o.inkId) return makeError(ErrorCode::InvalidArgument, "the device already has an ink '" + o.inkId + "'");
+        if (i.id == o.inkId) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the device already has an ink '%1'", o.inkId));
     auto progress = [&](double f, const std::string& what) {
         if (o.progress) o.progress(f, what);
     };
     auto cancelled = [&] { return o.cancel && o.cancel->load(); };
-    const Error cancelledError = makeError(ErrorCode::Cancelled, "the ink lab was cancelled");
+    const Error cancelledError = makeError(ErrorCode::Cancelled, SKS_MSG("the ink lab was cancelled"));
 
     InkLabResult res;
     const Colorimeter cm;

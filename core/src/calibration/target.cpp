@@ -59,19 +59,16 @@ namespace {
 Status place(CalibrationTarget& t, int perRow) {
     const TargetLayoutOptions& o = t.layout;
     if (!(o.patchMm >= 2 && o.patchMm <= 50) || !(o.gapMm >= 0 && o.gapMm <= 50) || perRow < 1)
-        return makeError(ErrorCode::InvalidArgument, "calibration target layout: patches must be "
-                                                     "2-50 mm with gaps of 0-50 mm");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("calibration target layout: patches must be 2-50 mm with gaps of 0-50 mm"));
     const double pitch = o.patchMm + o.gapMm;
     for (std::size_t i = 0; i < t.patches.size(); ++i) {
         t.patches[i].xMm = o.originXMm + static_cast<double>(i % perRow) * pitch;
         t.patches[i].yMm = o.originYMm + static_cast<double>(i / perRow) * pitch;
     }
     if (o.originXMm < 0 || o.originYMm < 0 || t.widthMm() > o.bedWidthMm || t.heightMm() > o.bedHeightMm) {
-        std::ostringstream os;
-        os << "the " << toString(t.kind) << " target needs " << t.widthMm() << " x " << t.heightMm()
-           << " mm but the bed is " << o.bedWidthMm << " x " << o.bedHeightMm
-           << " mm; use smaller patches or gaps";
-        return makeError(ErrorCode::InvalidArgument, os.str());
+        return makeError(ErrorCode::InvalidArgument,
+                         SKS_MSG("the %1 target needs %2 x %3 mm but the bed is %4 x %5 mm; use smaller patches or gaps",
+                                 toString(t.kind), t.widthMm(), t.heightMm(), o.bedWidthMm, o.bedHeightMm));
     }
     return {};
 }
@@ -139,7 +136,7 @@ Result<CalibrationTarget> rampsTarget(const Device& prior, double stepMm, const 
     if (Status s = prior.validate(); !s)
         return s.error();
     if (!(stepMm >= 0.01 && stepMm <= 1.0))
-        return makeError(ErrorCode::InvalidArgument, "the ramp step must be 0.01-1 mm");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the ramp step must be 0.01-1 mm"));
     CalibrationTarget t = emptyTarget(TargetKind::Ramps, prior, layout);
     const int steps = static_cast<int>(std::floor((prior.limits.maxMm - prior.limits.minMm) / stepMm + 1e-6)) + 1;
     for (int i = 0; i < prior.inkCount(); ++i)
@@ -190,7 +187,7 @@ Result<CalibrationTarget> makeTarget(TargetKind kind, const Device& prior, const
     case TargetKind::Ramps: return rampsTarget(prior, 0.1, layout);
     case TargetKind::Skin: return skinTarget(prior, layout);
     }
-    return makeError(ErrorCode::InvalidArgument, "unknown target kind");
+    return makeError(ErrorCode::InvalidArgument, SKS_MSG("unknown target kind"));
 }
 
 std::string measurementTemplate(const CalibrationTarget& t) {

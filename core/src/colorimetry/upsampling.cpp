@@ -33,11 +33,9 @@ Spectrum sigmoidPolynomialSpectrum(const std::array<double, 3>& c) {
 
 Result<UpsampledSpectrum> upsampleSigmoidPolynomial(const Lab& target, const Colorimeter& cm) {
     if (!std::isfinite(target.L) || !std::isfinite(target.a) || !std::isfinite(target.b))
-        return makeError(ErrorCode::InvalidArgument, "colour to upsample is not finite");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("colour to upsample is not finite"));
     if (!(target.L > 0 && target.L <= 100))
-        return makeError(ErrorCode::InvalidArgument,
-                         "colour to upsample needs 0 < L* ≤ 100, has L* = " +
-                             std::to_string(target.L));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("colour to upsample needs 0 < L* ≤ 100, has L* = %1", target.L));
     // Start from the flat spectrum with the target's luminance factor: x = 2s / sqrt(1 − 4s²).
     const double Y = std::clamp(labToXyz(target, cm.white()).Y / cm.white().Y, 1e-3, 1 - 1e-3);
     const double s = Y - 0.5;

@@ -84,10 +84,8 @@ Result<CsvTable> parseNumericCsv(std::string_view text, std::string_view source)
         }
         const auto cells = split(line, sep);
         if (cells.size() != table.header.size()) {
-            std::ostringstream os;
-            os << source << ":" << lineNo << ": expected " << table.header.size()
-               << " columns, found " << cells.size();
-            return makeError(ErrorCode::ParseError, os.str());
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1:%2: expected %3 columns, found %4", std::string(source), lineNo,
+                                                            table.header.size(), cells.size()));
         }
         std::vector<double> row(cells.size());
         for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -101,10 +99,8 @@ Result<CsvTable> parseNumericCsv(std::string_view text, std::string_view source)
                 ++b;
             auto [ptr, ec] = std::from_chars(b, e, row[c]);
             if (ec != std::errc() || ptr != e || !std::isfinite(row[c])) {
-                std::ostringstream os;
-                os << source << ":" << lineNo << ": column '" << table.header[c] << "': '"
-                   << cells[c] << "' is not a finite number";
-                return makeError(ErrorCode::ParseError, os.str());
+                return makeError(ErrorCode::ParseError, SKS_MSG("%1:%2: column '%3': '%4' is not a finite number", std::string(source),
+                                                                lineNo, table.header[c], std::string(cells[c])));
             }
         }
         table.rows.push_back(std::move(row));
@@ -113,7 +109,7 @@ Result<CsvTable> parseNumericCsv(std::string_view text, std::string_view source)
             break;
     }
     if (table.header.empty())
-        return makeError(ErrorCode::ParseError, std::string(source) + ": the file is empty");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: the file is empty", std::string(source)));
     return table;
 }
 

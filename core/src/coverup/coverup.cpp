@@ -80,17 +80,15 @@ namespace {
 
 Status checkRegistration(const CoverupRegistration& reg) {
     if (!(reg.scale > 0) || !std::isfinite(reg.scale) || !std::isfinite(reg.dx) || !std::isfinite(reg.dy))
-        return makeError(ErrorCode::InvalidArgument, "the old tattoo's offset and scale must be finite, the scale positive");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old tattoo's offset and scale must be finite, the scale positive"));
     return {};
 }
 
 Status checkSizes(int oldW, int oldH, int w, int h, const CoverupRegistration& reg) {
-    if (w <= 0 || h <= 0) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
-    if (oldW <= 0 || oldH <= 0) return makeError(ErrorCode::InvalidArgument, "the old tattoo is empty");
+    if (w <= 0 || h <= 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the new design is empty"));
+    if (oldW <= 0 || oldH <= 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old tattoo is empty"));
     if (reg.identity() && (oldW != w || oldH != h))
-        return makeError(ErrorCode::InvalidArgument, "the old tattoo is " + std::to_string(oldW) + " x " + std::to_string(oldH) +
-                                                         " pixels and the new design " + std::to_string(w) + " x " + std::to_string(h) +
-                                                         ": give the old one's offset and scale on the new one");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old tattoo is %1 x %2 pixels and the new design %3 x %4: give the old one's offset and scale on the new one", oldW, oldH, w, h));
     return {};
 }
 
@@ -113,7 +111,7 @@ Result<OldInk> oldInkOfImage(const Image& old, int w, int h, const CoverupRegist
     o.index.assign(std::size_t(w) * h, -1);
     std::unordered_map<std::uint32_t, std::int32_t> entryOf;
     for (int y = 0; y < h; ++y) {
-        if (cancel && (y & 63) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        if (cancel && (y & 63) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("cancelled"));
         for (int x = 0; x < w; ++x) {
             const float* op = oldPixel(old, reg, x, y);
             if (!op || !inked(op)) continue;
@@ -146,7 +144,7 @@ Result<OldInk> oldInkFromDesign(const Image& oldDesign, const PreviewPipeline& o
 Result<OldInk> oldInkFromPhoto(const Image& photo, const Mixer& skin, const Device& device, int w, int h,
                                const CoverupRegistration& reg, const CoverupOptions& options, const std::atomic<bool>* cancel) {
     if (skin.inkCount() != device.inkCount())
-        return makeError(ErrorCode::InvalidArgument, "the skin's mixer and the device have different inks");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the skin's mixer and the device have different inks"));
     const Separator bare(skin, device, SeparationOptions::preview());
     const Lab skinLab = skin.substrateLab();
     auto o = oldInkOfImage(photo, w, h, reg, OldInk::Source::Photo,
@@ -179,22 +177,20 @@ Result<OldInk> oldInkFromPhoto(const Image& photo, const Mixer& skin, const Devi
 Result<OldInk> oldInkFromJob(const TattooJob& job, const Device& device, const Mixer& oldSkin, int w, int h,
                              const CoverupRegistration& reg, const std::atomic<bool>* cancel) {
     if (Status s = checkRegistration(reg); !s) return s.error();
-    if (w <= 0 || h <= 0) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
+    if (w <= 0 || h <= 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the new design is empty"));
     if (!job.deviceName.empty() && job.deviceName != device.name)
-        return makeError(ErrorCode::InvalidArgument, "the old job was made for the device '" + job.deviceName + "' and the cover-up uses '" +
-                                                         device.name + "': choose the device the old tattoo was made with");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old job was made for the device '%1' and the cover-up uses '%2': choose the device the old tattoo was made with", job.deviceName, device.name));
     std::vector<int> inkOf; // job ink → device ink
     for (const JobInk& ji : job.inks) {
         int found = -1;
         for (int k = 0; k < device.inkCount(); ++k)
             if (device.inks[std::size_t(k)].id == ji.id) found = k;
         if (found < 0)
-            return makeError(ErrorCode::InvalidArgument, "the old job has an ink '" + ji.id + "' that the device '" + device.name +
-                                                             "' does not: choose the device the old tattoo was made with");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old job has an ink '%1' that the device '%2' does not: choose the device the old tattoo was made with", ji.id, device.name));
         inkOf.push_back(found);
     }
     if (oldSkin.inkCount() != device.inkCount())
-        return makeError(ErrorCode::InvalidArgument, "the skin's mixer and the device have different inks");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the skin's mixer and the device have different inks"));
     auto maps = liftoffMapsFromJob(job, cancel);
     if (!maps) return maps.error();
     const int cols = maps->width, rows = maps->height;
@@ -204,9 +200,7 @@ Result<OldInk> oldInkFromJob(const TattooJob& job, const Device& device, const M
         // The job's frame on the new design's: the aspects must agree (to a machine row).
         const double expectedH = w * oldHSquare / cols;
         if (std::abs(expectedH - h) > std::max(1.0, 0.02 * h) + double(w) / cols * ls / pitch)
-            return makeError(ErrorCode::InvalidArgument, "the old job is " + std::to_string(cols) + " x " + std::to_string(rows) +
-                                                             " machine pixels, a different shape from the new design's " + std::to_string(w) +
-                                                             " x " + std::to_string(h) + ": give the old one's offset and scale on the new one");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old job is %1 x %2 machine pixels, a different shape from the new design's %3 x %4: give the old one's offset and scale on the new one", cols, rows, w, h));
     }
     OldInk o;
     o.source = OldInk::Source::Job;
@@ -218,7 +212,7 @@ Result<OldInk> oldInkFromJob(const TattooJob& job, const Device& device, const M
     std::map<std::vector<int>, std::int32_t> entryOf;
     const int n = device.inkCount();
     for (std::size_t i = 0; i < entryOfPixel.size(); ++i) {
-        if (cancel && (i & 65535) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        if (cancel && (i & 65535) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("cancelled"));
         std::vector<int> key(std::size_t(n), -1);
         bool any = false;
         for (std::size_t j = 0; j < inkOf.size(); ++j) {
@@ -268,16 +262,14 @@ std::optional<Concentrations> CoverupPlan::addedAt(int x, int y) const {
 Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const Mixer& skin, const Device& device,
                                 const CoverupOptions& options, const std::atomic<bool>* cancel,
                                 const std::function<void(double)>& progress) {
-    if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
+    if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the new design is empty"));
     if (old.width != newDesign.width || old.height != newDesign.height || old.index.size() != newDesign.pixelCount())
-        return makeError(ErrorCode::InvalidArgument, "the old ink is not on the new design's grid");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old ink is not on the new design's grid"));
     if (skin.inkCount() != device.inkCount())
-        return makeError(ErrorCode::InvalidArgument, "the skin's mixer and the device have different inks");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the skin's mixer and the device have different inks"));
     for (const OldInk::Entry& e : old.entries)
         if (e.concentrations.size() != device.inkCount())
-            return makeError(ErrorCode::InvalidArgument, "the old tattoo was planned with " + std::to_string(e.concentrations.size()) +
-                                                             " inks and the cover-up has " + std::to_string(device.inkCount()) +
-                                                             ": both must use the same device");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old tattoo was planned with %1 inks and the cover-up has %2: both must use the same device", e.concentrations.size(), device.inkCount()));
     const int n = device.inkCount();
     Concentrations maxima(n);
     for (int p = 0; p < n; ++p) maxima(p) = std::clamp(device.maxConcentration(p), 0.0, 1.0);
@@ -292,7 +284,7 @@ Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const
     // 1. The distinct (old, new) pairs.
     std::unordered_map<std::uint64_t, std::int32_t> index;
     for (int y = 0; y < newDesign.height; ++y) {
-        if (cancel && (y & 63) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        if (cancel && (y & 63) == 0 && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("cancelled"));
         for (int x = 0; x < newDesign.width; ++x) {
             const float* np = newDesign.pixel(x, y);
             if (!inked(np)) continue;
@@ -323,7 +315,7 @@ Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const
     const bool oldColourIsDrawn = old.source != OldInk::Source::Job;
     for (std::size_t pi = 0; pi < plan.pairs.size(); ++pi) {
         CoverupPair& pr = plan.pairs[pi];
-        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("cancelled"));
         if (progress) progress(double(pi) / double(plan.pairs.size()));
         pr.target = srgbToLab(pr.newColour);
         const Concentrations sepOld = pr.oldColour ? bareSeparation(*pr.oldColour) : Concentrations(Concentrations::Zero(n));
@@ -368,11 +360,9 @@ Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const
 Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& oldPipeline, const Image& newDesign,
                                 const Mixer& skin, const Device& device, const CoverupRegistration& reg,
                                 const CoverupOptions& options, const std::atomic<bool>* cancel) {
-    if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, "the new design is empty");
+    if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the new design is empty"));
     if (oldPipeline.device().inkCount() != device.inkCount() || skin.inkCount() != device.inkCount())
-        return makeError(ErrorCode::InvalidArgument, "the old tattoo was planned with " + std::to_string(oldPipeline.device().inkCount()) +
-                                                         " inks and the cover-up has " + std::to_string(device.inkCount()) +
-                                                         ": both must use the same device");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old tattoo was planned with %1 inks and the cover-up has %2: both must use the same device", oldPipeline.device().inkCount(), device.inkCount()));
     auto old = options.oldKind == CoverupOptions::OldKind::Photo
                    ? oldInkFromPhoto(oldDesign, skin, device, newDesign.width, newDesign.height, reg, options, cancel)
                    : oldInkFromDesign(oldDesign, oldPipeline, newDesign.width, newDesign.height, reg, cancel);
@@ -424,12 +414,12 @@ Image coverupHeatMap(const CoverupPlan& plan, const Mixer& skin) {
 
 Result<LiftoffMaps> coverupLiftoffMaps(const CoverupPlan& plan, const Device& device, const MachineProfile& profile,
                                        const Placement& placement, std::vector<std::vector<float>>* concentrations) {
-    if (plan.width <= 0 || plan.height <= 0) return makeError(ErrorCode::InvalidArgument, "the cover-up plan is empty");
+    if (plan.width <= 0 || plan.height <= 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the cover-up plan is empty"));
     auto grid = machineGrid(plan.width, plan.height, placement, profile);
     if (!grid) return grid.error();
     const int cols = grid->columns, rows = grid->rows, n = device.inkCount();
     for (const CoverupPair& pr : plan.pairs)
-        if (pr.plan.size() != n) return makeError(ErrorCode::InvalidArgument, "the cover-up was planned for another device");
+        if (pr.plan.size() != n) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the cover-up was planned for another device"));
     const float off = std::numeric_limits<float>::quiet_NaN();
     LiftoffMaps m;
     m.width = cols;
@@ -486,8 +476,7 @@ Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Device& device,
     std::size_t inked = 0;
     for (int k = 0; k < maps->inkCount(); ++k) inked += maps->inkedPixels(k);
     if (inked == 0)
-        return makeError(ErrorCode::InvalidArgument, "the cover-up adds no ink anywhere: the old tattoo already shows the new design "
-                                                     "as closely as the inks can");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the cover-up adds no ink anywhere: the old tattoo already shows the new design as closely as the inks can"));
     JobOptions o = options;
     if (o.inkOrder.empty()) o.inkOrder = lightToDarkOrder(device);
     if (o.deviceName.empty()) o.deviceName = device.name;

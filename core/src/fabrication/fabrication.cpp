@@ -20,7 +20,7 @@ namespace {
 
 constexpr float kOff = std::numeric_limits<float>::quiet_NaN();
 
-Error invalid(const std::string& m) { return makeError(ErrorCode::InvalidArgument, m); }
+Error invalid(const Message& m) { return makeError(ErrorCode::InvalidArgument, m); }
 
 bool finitePositive(double v) { return std::isfinite(v) && v > 0; }
 
@@ -57,34 +57,27 @@ double MachineProfile::cartridgeOffset(std::string_view inkId) const {
 }
 
 Status MachineProfile::validate() const {
-    auto need = [](bool ok, const std::string& what) { return ok ? Status() : Status(invalid("machine profile: " + what)); };
-    for (const Status& s : {need(finitePositive(bedWidthMm) && finitePositive(bedHeightMm) && bedWidthMm <= 2000 && bedHeightMm <= 2000,
-                                 "bed_mm must be two positive sizes up to 2000 mm"),
-                            need(pixelPitchMm >= 0.02 && pixelPitchMm <= 5, "pixel_pitch_mm must be 0.02-5"),
-                            need(lineSpacingMm >= 0.02 && lineSpacingMm <= 5, "line_spacing_mm must be 0.02-5"),
-                            need(finitePositive(tattooFeedMmPerMin) && finitePositive(maxFeedMmPerMin) && tattooFeedMmPerMin <= maxFeedMmPerMin,
-                                 "tattoo_feed_mm_per_min must be positive and not above max_feed_mm_per_min"),
-                            need(finitePositive(rapidMmPerMin) && finitePositive(zFeedMmPerMin) && zFeedMmPerMin <= maxFeedMmPerMin,
-                                 "rapid and Z feeds must be positive, Z feed not above the maximum"),
-                            need(finitePositive(zAccelMmPerS2) && finitePositive(xyAccelMmPerS2), "accelerations must be positive"),
-                            need(std::isfinite(junctionDeviationMm) && junctionDeviationMm >= 0 && junctionDeviationMm <= 1,
-                                 "junction_deviation_mm must be 0-1 mm"),
-                            need(liftoff.minMm > 0 && liftoff.maxMm > liftoff.minMm && liftoff.maxMm < 20,
-                                 "liftoff limits must satisfy 0 < min < max < 20 mm"),
-                            need(std::isfinite(safeHeightMm) && safeHeightMm > liftoff.maxMm, "safe_height_mm must be above the largest liftoff"),
-                            need(std::isfinite(hoverHeightMm) && hoverHeightMm >= liftoff.maxMm + 0.5 - 1e-9 && hoverHeightMm < safeHeightMm,
-                                 "hover_height_mm must be at least 0.5 mm above the largest liftoff and below the safe height"),
-                            need(finitePositive(hoverFeedMmPerMin) && hoverFeedMmPerMin <= maxFeedMmPerMin,
-                                 "hover_feed_mm_per_min must be positive and not above max_feed_mm_per_min"),
-                            need(std::isfinite(hoverMaxGapMm) && hoverMaxGapMm >= 0 && hoverMaxGapMm <= 1000, "hover_max_gap_mm must be 0-1000 mm"),
-                            need(std::isfinite(maxZMm) && maxZMm >= safeHeightMm, "max_z_mm must be at least the safe height"),
-                            need(zStepMm >= 0.001 && zStepMm <= 0.1 && zStepMm * 4 < pixelPitchMm, "z_step_mm must be 0.001-0.1 mm and well below the pixel pitch"),
-                            need(gunSpindleS > 0 && gunSpindleS <= 100000, "gun_spindle_s must be 1-100000"),
-                            need(gunSpinUpS >= 0 && gunSpinUpS <= 10, "gun_spin_up_s must be 0-10 s")})
+    auto need = [](bool ok, const Message& what) { return ok ? Status() : Status(invalid(SKS_MSG_IN("skinscreen", "machine profile: %1").with(what))); };
+    for (const Status& s : {need(finitePositive(bedWidthMm) && finitePositive(bedHeightMm) && bedWidthMm <= 2000 && bedHeightMm <= 2000, SKS_MSG_IN("skinscreen", "bed_mm must be two positive sizes up to 2000 mm")),
+                            need(pixelPitchMm >= 0.02 && pixelPitchMm <= 5, SKS_MSG_IN("skinscreen", "pixel_pitch_mm must be 0.02-5")),
+                            need(lineSpacingMm >= 0.02 && lineSpacingMm <= 5, SKS_MSG_IN("skinscreen", "line_spacing_mm must be 0.02-5")),
+                            need(finitePositive(tattooFeedMmPerMin) && finitePositive(maxFeedMmPerMin) && tattooFeedMmPerMin <= maxFeedMmPerMin, SKS_MSG_IN("skinscreen", "tattoo_feed_mm_per_min must be positive and not above max_feed_mm_per_min")),
+                            need(finitePositive(rapidMmPerMin) && finitePositive(zFeedMmPerMin) && zFeedMmPerMin <= maxFeedMmPerMin, SKS_MSG_IN("skinscreen", "rapid and Z feeds must be positive, Z feed not above the maximum")),
+                            need(finitePositive(zAccelMmPerS2) && finitePositive(xyAccelMmPerS2), SKS_MSG_IN("skinscreen", "accelerations must be positive")),
+                            need(std::isfinite(junctionDeviationMm) && junctionDeviationMm >= 0 && junctionDeviationMm <= 1, SKS_MSG_IN("skinscreen", "junction_deviation_mm must be 0-1 mm")),
+                            need(liftoff.minMm > 0 && liftoff.maxMm > liftoff.minMm && liftoff.maxMm < 20, SKS_MSG_IN("skinscreen", "liftoff limits must satisfy 0 < min < max < 20 mm")),
+                            need(std::isfinite(safeHeightMm) && safeHeightMm > liftoff.maxMm, SKS_MSG_IN("skinscreen", "safe_height_mm must be above the largest liftoff")),
+                            need(std::isfinite(hoverHeightMm) && hoverHeightMm >= liftoff.maxMm + 0.5 - 1e-9 && hoverHeightMm < safeHeightMm, SKS_MSG_IN("skinscreen", "hover_height_mm must be at least 0.5 mm above the largest liftoff and below the safe height")),
+                            need(finitePositive(hoverFeedMmPerMin) && hoverFeedMmPerMin <= maxFeedMmPerMin, SKS_MSG_IN("skinscreen", "hover_feed_mm_per_min must be positive and not above max_feed_mm_per_min")),
+                            need(std::isfinite(hoverMaxGapMm) && hoverMaxGapMm >= 0 && hoverMaxGapMm <= 1000, SKS_MSG_IN("skinscreen", "hover_max_gap_mm must be 0-1000 mm")),
+                            need(std::isfinite(maxZMm) && maxZMm >= safeHeightMm, SKS_MSG_IN("skinscreen", "max_z_mm must be at least the safe height")),
+                            need(zStepMm >= 0.001 && zStepMm <= 0.1 && zStepMm * 4 < pixelPitchMm, SKS_MSG_IN("skinscreen", "z_step_mm must be 0.001-0.1 mm and well below the pixel pitch")),
+                            need(gunSpindleS > 0 && gunSpindleS <= 100000, SKS_MSG_IN("skinscreen", "gun_spindle_s must be 1-100000")),
+                            need(gunSpinUpS >= 0 && gunSpinUpS <= 10, SKS_MSG_IN("skinscreen", "gun_spin_up_s must be 0-10 s"))})
         if (!s) return s;
     for (const auto& [id, mm] : cartridgeZOffsetMm)
         if (!std::isfinite(mm) || std::abs(mm) > 1.0)
-            return invalid("machine profile: cartridge Z offset of ink '" + id + "' must be within +-1 mm");
+            return invalid(SKS_MSG_IN("skinscreen", "machine profile: cartridge Z offset of ink '%1' must be within +-1 mm").with(id));
     return {};
 }
 
@@ -97,23 +90,20 @@ std::size_t LiftoffMaps::inkedPixels(int ink) const {
 
 Result<MachineGrid> machineGrid(int w, int h, const Placement& pl, const MachineProfile& profile) {
     if (Status s = profile.validate(); !s) return s.error();
-    if (w <= 0 || h <= 0) return invalid("the design is empty");
+    if (w <= 0 || h <= 0) return invalid(SKS_MSG("the design is empty"));
     if (!finitePositive(pl.widthMm) || !std::isfinite(pl.xMm) || !std::isfinite(pl.yMm))
-        return invalid("the design needs a positive width in mm and a finite position");
+        return invalid(SKS_MSG("the design needs a positive width in mm and a finite position"));
     MachineGrid g;
     g.heightMm = pl.widthMm * h / w;
     g.columns = static_cast<int>(std::lround(pl.widthMm / profile.pixelPitchMm));
     g.rows = static_cast<int>(std::lround(g.heightMm / profile.lineSpacingMm));
     if (g.columns < 1 || g.rows < 1)
-        return invalid("the design is smaller than one needle footprint; make it larger");
+        return invalid(SKS_MSG("the design is smaller than one needle footprint; make it larger"));
     const double wMm = g.columns * profile.pixelPitchMm, hMm = g.rows * profile.lineSpacingMm;
     if (pl.xMm < 0 || pl.yMm < 0 || pl.xMm + wMm > profile.bedWidthMm + 1e-9 || pl.yMm + hMm > profile.bedHeightMm + 1e-9) {
-        std::ostringstream os;
-        os.precision(4);
-        os << "the design (" << wMm << " x " << hMm << " mm at " << pl.xMm << ", " << pl.yMm
-           << " mm) does not fit on the " << profile.bedWidthMm << " x " << profile.bedHeightMm
-           << " mm bed; make it smaller or move it";
-        return invalid(os.str());
+        const auto mm = [](double v) { return Message::number(v, 4); };
+        return invalid(SKS_MSG("the design (%1 x %2 mm at %3, %4 mm) does not fit on the %5 x %6 mm bed; make it smaller or move it",
+                               mm(wMm), mm(hMm), mm(pl.xMm), mm(pl.yMm), mm(profile.bedWidthMm), mm(profile.bedHeightMm)));
     }
     return g;
 }
@@ -154,8 +144,7 @@ LiftoffMaps liftoffMapsFromDesign(const Image& g, const SeparationLut& lut, cons
 Result<LiftoffMaps> functionalInkMap(const Image& mask, const std::string& inkId, double liftoffMm,
                                      const MachineProfile& profile) {
     if (!(liftoffMm >= profile.liftoff.minMm && liftoffMm <= profile.liftoff.maxMm))
-        return invalid("the functional-ink liftoff must be within the machine's " + std::to_string(profile.liftoff.minMm) +
-                       "-" + std::to_string(profile.liftoff.maxMm) + " mm");
+        return invalid(SKS_MSG("the functional-ink liftoff must be within the machine's %1-%2 mm", profile.liftoff.minMm, profile.liftoff.maxMm));
     LiftoffMaps m;
     m.width = mask.width;
     m.height = mask.height;
@@ -191,7 +180,7 @@ Result<HeightMap> gridFromPoints(std::vector<std::array<double, 4>> pts, std::st
     // pts: x, y, z, line
     const std::string src(source);
     if (pts.size() < 4)
-        return makeError(ErrorCode::ParseError, src + ": a height map needs at least a 2 x 2 grid of points");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: a height map needs at least a 2 x 2 grid of points", src));
     std::vector<double> xs, ys;
     for (const auto& p : pts) { xs.push_back(p[0]); ys.push_back(p[1]); }
     auto uniq = [](std::vector<double> v) {
@@ -208,31 +197,28 @@ Result<HeightMap> gridFromPoints(std::vector<std::array<double, 4>> pts, std::st
     h.nx = int(xs.size());
     h.ny = int(ys.size());
     if (h.nx < 2 || h.ny < 2 || std::size_t(h.nx) * h.ny != pts.size())
-        return makeError(ErrorCode::ParseError, src + ": the points are not a complete regular grid (" +
-                                                    std::to_string(xs.size()) + " x positions, " + std::to_string(ys.size()) +
-                                                    " y positions, " + std::to_string(pts.size()) + " points)");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: the points are not a complete regular grid (%2 x positions, %3 y positions, %4 points)", src, xs.size(), ys.size(), pts.size()));
     h.x0 = xs.front();
     h.y0 = ys.front();
     h.dx = (xs.back() - xs.front()) / (h.nx - 1);
     h.dy = (ys.back() - ys.front()) / (h.ny - 1);
     for (int i = 0; i < h.nx; ++i)
         if (std::abs(xs[std::size_t(i)] - (h.x0 + i * h.dx)) > 1e-3 * h.dx)
-            return makeError(ErrorCode::ParseError, src + ": x positions are not evenly spaced");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: x positions are not evenly spaced", src));
     for (int j = 0; j < h.ny; ++j)
         if (std::abs(ys[std::size_t(j)] - (h.y0 + j * h.dy)) > 1e-3 * h.dy)
-            return makeError(ErrorCode::ParseError, src + ": y positions are not evenly spaced");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: y positions are not evenly spaced", src));
     h.z.assign(std::size_t(h.nx) * h.ny, std::numeric_limits<double>::quiet_NaN());
     for (const auto& p : pts) {
         const int i = int(std::lround((p[0] - h.x0) / h.dx)), j = int(std::lround((p[1] - h.y0) / h.dy));
         double& z = h.z[std::size_t(j) * h.nx + i];
         if (!std::isnan(z))
-            return makeError(ErrorCode::ParseError, src + ":" + std::to_string(int(p[3])) + ": a second point at the same x, y");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1:%2: a second point at the same x, y", src, int(p[3])));
         z = p[2];
     }
     const double span = h.maxZ() - h.minZ();
     if (span > 20)
-        return makeError(ErrorCode::ParseError, src + ": the surface varies by " + std::to_string(span) +
-                                                    " mm; a height map in millimetres should vary by a few mm at most");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: the surface varies by %2 mm; a height map in millimetres should vary by a few mm at most", src, span));
     return h;
 }
 
@@ -246,14 +232,13 @@ Result<HeightMap> HeightMap::fromCsv(std::string_view text, std::string_view sou
     const int cz = t->column("z_mm") >= 0 ? t->column("z_mm") : t->column("z");
     const std::string src(source);
     if (cx < 0 || cy < 0 || cz < 0)
-        return makeError(ErrorCode::ParseError, src + ": expected columns x_mm, y_mm, z_mm");
+        return makeError(ErrorCode::ParseError, SKS_MSG_IN("skinscreen", "%1: expected columns x_mm, y_mm, z_mm").with(src));
     std::vector<std::array<double, 4>> pts;
     for (std::size_t r = 0; r < t->rows.size(); ++r) {
         const auto& row = t->rows[r];
         const double x = row[std::size_t(cx)], y = row[std::size_t(cy)], z = row[std::size_t(cz)];
         if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || std::abs(z) > 100 || std::abs(x) > 5000 || std::abs(y) > 5000)
-            return makeError(ErrorCode::ParseError, src + ":" + std::to_string(t->lines[r]) +
-                                                        ": x, y and z must be finite millimetres (z within +-100)");
+            return makeError(ErrorCode::ParseError, SKS_MSG_IN("skinscreen", "%1:%2: x, y and z must be finite millimetres (z within +-100)").with(src, t->lines[r]));
         pts.push_back({x, y, z, double(t->lines[r])});
     }
     return gridFromPoints(std::move(pts), source);
@@ -291,11 +276,10 @@ Result<HeightMap> HeightMap::fromProbeReports(std::string_view log, std::string_
             ok = flag == "1";
         }
         if (!wellFormed)
-            return makeError(ErrorCode::ParseError, std::string(source) + ":" + std::to_string(line) + ": malformed probe report");
+            return makeError(ErrorCode::ParseError, SKS_MSG_IN("skinscreen", "%1:%2: malformed probe report").with(std::string(source), line));
         const double x = *xyz[0], y = *xyz[1], z = *xyz[2];
         if (ok != 1)
-            return makeError(ErrorCode::ParseError, std::string(source) + ":" + std::to_string(line) +
-                                                        ": the probe did not touch the surface there; check the probe and the grid");
+            return makeError(ErrorCode::ParseError, SKS_MSG_IN("skinscreen", "%1:%2: the probe did not touch the surface there; check the probe and the grid").with(std::string(source), line));
         pts.push_back({x, y, z, double(line)});
     }
     return gridFromPoints(std::move(pts), source);
@@ -334,16 +318,16 @@ Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const Ma
                                                const ToolpathOptions& o, const std::atomic<bool>* cancel) {
     if (Status s = profile.validate(); !s) return s.error();
     if (maps.width <= 0 || maps.height <= 0 || maps.inkCount() == 0)
-        return invalid("nothing to tattoo: the liftoff maps are empty");
+        return invalid(SKS_MSG("nothing to tattoo: the liftoff maps are empty"));
     const double pitch = profile.pixelPitchMm, ls = profile.lineSpacingMm, step = profile.zStepMm;
     const double wMm = maps.width * pitch, hMm = maps.height * ls;
     if (o.originXMm < 0 || o.originYMm < 0 || o.originXMm + wMm > profile.bedWidthMm + 1e-9 ||
         o.originYMm + hMm > profile.bedHeightMm + 1e-9)
-        return invalid("the design does not fit on the bed at its position; make it smaller or move it");
+        return invalid(SKS_MSG("the design does not fit on the bed at its position; make it smaller or move it"));
     const HeightMap* hm = o.heightMap;
     const double safeZ = (hm ? hm->maxZ() : 0.0) + profile.safeHeightMm;
     if (safeZ > profile.maxZMm)
-        return invalid("the safe travel height above the highest surface point exceeds the Z travel (max_z_mm)");
+        return invalid(SKS_MSG("the safe travel height above the highest surface point exceeds the Z travel (max_z_mm)"));
     std::vector<int> order = o.inkOrder;
     if (order.empty()) {
         order.resize(std::size_t(maps.inkCount()));
@@ -353,7 +337,7 @@ Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const Ma
         std::vector<int> seen(std::size_t(maps.inkCount()), 0);
         for (int k : order) {
             if (k < 0 || k >= maps.inkCount() || seen[std::size_t(k)]++)
-                return invalid("the ink order must name each ink at most once");
+                return invalid(SKS_MSG("the ink order must name each ink at most once"));
         }
     }
     // Liftoffs: quantised to the machine's Z step (so equal-looking pixels merge into one move)
@@ -365,18 +349,16 @@ Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const Ma
             if (std::isnan(l)) continue;
             const double q = quantised(l);
             if (!std::isfinite(l) || q < profile.liftoff.minMm - 1e-9 || q > profile.liftoff.maxMm + 1e-9) {
-                std::ostringstream os;
-                os << "ink " << maps.inkIds[std::size_t(k)] << ", pixel (" << i % maps.width << ", " << i / maps.width
-                   << "): liftoff " << l << " mm is outside the machine's " << profile.liftoff.minMm << "-"
-                   << profile.liftoff.maxMm << " mm";
-                return invalid(os.str());
+                return invalid(SKS_MSG("ink %1, pixel (%2, %3): liftoff %4 mm is outside the machine's %5-%6 mm",
+                                       maps.inkIds[std::size_t(k)], i % maps.width, i / maps.width, l, profile.liftoff.minMm,
+                                       profile.liftoff.maxMm));
             }
         }
     auto surf = [&](double x, double y) { return hm ? hm->at(x, y) : 0.0; };
 
     std::vector<InkToolpath> out;
     for (int k : order) {
-        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job generation cancelled");
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job generation cancelled"));
         InkToolpath path;
         path.ink = k;
         path.inkId = maps.inkIds[std::size_t(k)];
@@ -525,7 +507,7 @@ Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const Ma
         // Visit the cells nearest first; each from whichever of its four corners is nearest.
         std::vector<char> done(cells.size(), 0);
         for (std::size_t visited = 0; visited < cells.size(); ++visited) {
-            if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job generation cancelled");
+            if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job generation cancelled"));
             const double cx = std::isnan(px) ? o.originXMm : px, cy = std::isnan(py) ? o.originYMm : py;
             double best = 1e300;
             std::size_t bestCell = 0;

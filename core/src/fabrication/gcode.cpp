@@ -108,16 +108,16 @@ InkProgram gcodeForInk(const InkToolpath& path, const MachineProfile& profile, c
 
 Result<GcodeLine> parseGrblLine(std::string_view line) {
     GcodeLine out;
-    auto fail = [](const std::string& m) { return makeError(ErrorCode::ParseError, m); };
-    if (line.size() >= 80) return fail("longer than GRBL's 80-character line buffer");
+    auto fail = [](const Message& m) { return makeError(ErrorCode::ParseError, m); };
+    if (line.size() >= 80) return fail(SKS_MSG("longer than GRBL's 80-character line buffer"));
     std::string code;
     for (std::size_t i = 0; i < line.size(); ++i) {
         const char c = line[i];
         if (static_cast<unsigned char>(c) > 126 || (static_cast<unsigned char>(c) < 32 && c != '\t' && c != '\r'))
-            return fail("a byte GRBL does not accept");
+            return fail(SKS_MSG("a byte GRBL does not accept"));
         if (c == '(') {
             const std::size_t e = line.find(')', i);
-            if (e == std::string_view::npos) return fail("a comment without ')'");
+            if (e == std::string_view::npos) return fail(SKS_MSG("a comment without ')'"));
             const std::string_view body = line.substr(i + 1, e - i - 1);
             if (body.size() >= 4 && (body.substr(0, 4) == "MSG," || body.substr(0, 4) == "msg,")) out.message = std::string(body.substr(4));
             i = e;
@@ -131,7 +131,7 @@ Result<GcodeLine> parseGrblLine(std::string_view line) {
     int motionWords = 0;
     for (std::size_t i = 0; i < code.size();) {
         const char letter = code[i];
-        if (letter < 'A' || letter > 'Z') return fail(std::string("expected a letter, found '") + letter + "'");
+        if (letter < 'A' || letter > 'Z') return fail(SKS_MSG("expected a letter, found '%1'", letter));
         std::size_t j = i + 1;
         while (j < code.size() && (std::isdigit(static_cast<unsigned char>(code[j])) || code[j] == '.' || code[j] == '-' || code[j] == '+')) ++j;
         double v = 0;
@@ -140,23 +140,23 @@ Result<GcodeLine> parseGrblLine(std::string_view line) {
         if (b < e && *b == '+') ++b;
         auto [p, ec] = std::from_chars(b, e, v);
         if (j == i + 1 || ec != std::errc() || p != e || !std::isfinite(v))
-            return fail(std::string("word ") + letter + " has no valid number");
+            return fail(SKS_MSG("word %1 has no valid number", letter));
         static const std::string allowed = "GMXYZFSPN";
-        if (allowed.find(letter) == std::string::npos) return fail(std::string("word ") + letter + " is not used by GRBL 1.1 here");
+        if (allowed.find(letter) == std::string::npos) return fail(SKS_MSG("word %1 is not used by GRBL 1.1 here", letter));
         if (letter == 'G') {
             static const double gs[] = {0, 1, 4, 17, 21, 38.2, 54, 90, 91, 94};
             if (std::none_of(std::begin(gs), std::end(gs), [&](double x) { return std::abs(x - v) < 1e-9; }))
-                return fail("G" + std::string(code.substr(i + 1, j - i - 1)) + " is not a GRBL 1.1 command this program may use");
+                return fail(SKS_MSG("G%1 is not a GRBL 1.1 command this program may use", std::string(code.substr(i + 1, j - i - 1))));
             if (v == 0 || v == 1 || std::abs(v - 38.2) < 1e-9) ++motionWords;
         } else if (letter == 'M') {
-            if (v != 0 && v != 3 && v != 5) return fail("M" + std::string(code.substr(i + 1, j - i - 1)) + " is not expected");
-            if (seen & (1u << ('M' - 'A'))) return fail("two M words on one line");
+            if (v != 0 && v != 3 && v != 5) return fail(SKS_MSG("M%1 is not expected", std::string(code.substr(i + 1, j - i - 1))));
+            if (seen & (1u << ('M' - 'A'))) return fail(SKS_MSG("two M words on one line"));
             seen |= 1u << ('M' - 'A');
         } else {
-            if (seen & (1u << (letter - 'A'))) return fail(std::string("word ") + letter + " repeated");
+            if (seen & (1u << (letter - 'A'))) return fail(SKS_MSG("word %1 repeated", letter));
             seen |= 1u << (letter - 'A');
         }
-        if (motionWords > 1) return fail("two motion commands on one line");
+        if (motionWords > 1) return fail(SKS_MSG("two motion commands on one line"));
         out.words.emplace_back(letter, v);
         i = j;
     }
@@ -170,15 +170,15 @@ Status checkProgram(const std::vector<std::string>& lines, const MachineProfile&
     const double safeZ = (hm ? hm->maxZ() : 0.0) + profile.safeHeightMm;
     auto surf = [&](double px, double py) { return hm ? hm->at(px, py) : 0.0; };
     for (std::size_t n = 0; n < lines.size(); ++n) {
-        auto fail = [&](const std::string& m) {
-            return Status(makeError(ErrorCode::InvalidArgument, "G-code line " + std::to_string(n + 1) + " '" + lines[n] + "': " + m));
+        auto fail = [&](const Message& m) {
+            return Status(makeError(ErrorCode::InvalidArgument, SKS_MSG("G-code line %1 '%2': %3", n + 1, lines[n], m)));
         };
         auto parsed = parseGrblLine(lines[n]);
-        if (!parsed) return fail(parsed.error().message);
+        if (!parsed) return fail(parsed.error());
         for (auto [w, v] : parsed->words) {
-            if (w == 'G' && v == 91) return fail("incremental mode is not used by Skin-Screen jobs");
-            if (w == 'G' && std::abs(v - 38.2) < 1e-9) return fail("probing belongs in a probe program, not a tattoo job");
-            if (w == 'F' && (!(v > 0) || v > profile.maxFeedMmPerMin + 1e-9)) return fail("feed above the profile's limit");
+            if (w == 'G' && v == 91) return fail(SKS_MSG("incremental mode is not used by Skin-Screen jobs"));
+            if (w == 'G' && std::abs(v - 38.2) < 1e-9) return fail(SKS_MSG("probing belongs in a probe program, not a tattoo job"));
+            if (w == 'F' && (!(v > 0) || v > profile.maxFeedMmPerMin + 1e-9)) return fail(SKS_MSG("feed above the profile's limit"));
         }
         const bool axisWords = std::any_of(parsed->words.begin(), parsed->words.end(),
                                            [](const auto& w) { return w.first == 'X' || w.first == 'Y' || w.first == 'Z'; });
@@ -191,23 +191,23 @@ Status checkProgram(const std::vector<std::string>& lines, const MachineProfile&
                 if (w == 'G' && v == 21) mm = true;
                 if (w == 'G' && v == 90) abs = true;
             }
-            if (!mm || !abs) return fail("motion before G21 and G90");
+            if (!mm || !abs) return fail(SKS_MSG("motion before G21 and G90"));
         }
         auto step = gi.execute(*parsed); // the line read once, for the policy above and the interpreter
-        if (!step) return fail(step.error().message);
+        if (!step) return fail(step.error());
         const GcodeState& st = gi.state();
-        if (st.gun && !(st.spindle > 0)) return fail("M3 without a gun speed (S)");
+        if (st.gun && !(st.spindle > 0)) return fail(SKS_MSG("M3 without a gun speed (S)"));
         if (!step->motion()) continue;
         const double* from = step->from;
         const double* to = step->to;
         if (std::isnan(from[2]) && (std::isnan(to[2]) || step->movesXY()))
-            return fail("the first move must raise the needle (G0 Z…) alone");
-        if (!std::isnan(to[0]) && (to[0] < -1e-9 || to[0] > profile.bedWidthMm + 1e-9)) return fail("X outside the bed");
-        if (!std::isnan(to[1]) && (to[1] < -1e-9 || to[1] > profile.bedHeightMm + 1e-9)) return fail("Y outside the bed");
-        if (to[2] > profile.maxZMm + 1e-9) return fail("Z above the machine's travel");
+            return fail(SKS_MSG("the first move must raise the needle (G0 Z…) alone"));
+        if (!std::isnan(to[0]) && (to[0] < -1e-9 || to[0] > profile.bedWidthMm + 1e-9)) return fail(SKS_MSG("X outside the bed"));
+        if (!std::isnan(to[1]) && (to[1] < -1e-9 || to[1] > profile.bedHeightMm + 1e-9)) return fail(SKS_MSG("Y outside the bed"));
+        if (to[2] > profile.maxZMm + 1e-9) return fail(SKS_MSG("Z above the machine's travel"));
         const bool rapid = step->kind == GcodeStep::Kind::Rapid;
-        if (rapid && step->gun) return fail("travel (G0) with the gun on");
-        if (rapid && step->movesXY() && to[2] < safeZ - 1e-6) return fail("travel below the safe height");
+        if (rapid && step->gun) return fail(SKS_MSG("travel (G0) with the gun on"));
+        if (rapid && step->movesXY() && to[2] < safeZ - 1e-6) return fail(SKS_MSG("travel below the safe height"));
         if (!std::isnan(to[0]) && !std::isnan(to[1])) {
             // The tip along the move: at both ends (the tip and a flat surface are both linear
             // along a move), and over a height map every quarter of its grid spacing.
@@ -222,17 +222,17 @@ Status checkProgram(const std::vector<std::string>& lines, const MachineProfile&
                 // 1 µm of slack: coordinates are written to the µm (a tenth of a machine step).
                 const double tip = pz - cartridgeOffsetMm - surf(px, py);
                 if (tip < profile.liftoff.minMm - 1e-3)
-                    return fail("the needle would go below the minimum liftoff above the surface");
+                    return fail(SKS_MSG("the needle would go below the minimum liftoff above the surface"));
                 // With the gun on, an XY move either tattoos (the tip within the liftoff limits)
                 // or hovers (at or above the hover height); only the short moves onto and off
                 // the skin within a pixel's first or last machine steps pass in between.
                 if (step->gun && step->movesXY() && startKnown && len > profile.skinTransitionMm() + 1e-6 &&
                     tip > profile.liftoff.maxMm + 5e-3 && tip < profile.hoverHeightMm - 1e-3) // higher is safer: slack for rounding
-                    return fail("with the gun on, the needle moves between the largest liftoff and the hover height");
+                    return fail(SKS_MSG("with the gun on, the needle moves between the largest liftoff and the hover height"));
             }
         }
     }
-    if (gi.state().gun) return Status(makeError(ErrorCode::InvalidArgument, "the program ends with the gun on"));
+    if (gi.state().gun) return Status(makeError(ErrorCode::InvalidArgument, SKS_MSG("the program ends with the gun on")));
     return {};
 }
 

@@ -69,7 +69,7 @@ Result<GcodeStep> GcodeInterpreter::run(const GcodeLine& line) {
         case 'F':
             if (!(v > 0)) {
                 m_refusal = v < 0 ? 4 : 22; // a negative value; F0 leaves the feed undefined
-                return makeError(ErrorCode::InvalidArgument, "a feed rate must be positive");
+                return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "a feed rate must be positive"));
             }
             s.feed = v;
             break;
@@ -82,21 +82,21 @@ Result<GcodeStep> GcodeInterpreter::run(const GcodeLine& line) {
     }
     step.gun = s.gun;
     if (dwell) {
-        if (!(p >= 0)) return makeError(ErrorCode::InvalidArgument, "a dwell needs P seconds >= 0");
+        if (!(p >= 0)) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "a dwell needs P seconds >= 0"));
         step.kind = GcodeStep::Kind::Dwell;
         step.seconds = p;
     } else if (axis[0] || axis[1] || axis[2]) {
-        if (s.motion == GcodeState::Motion::None) return makeError(ErrorCode::InvalidArgument, "motion without G0 or G1");
+        if (s.motion == GcodeState::Motion::None) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "motion without G0 or G1"));
         if (s.motion != GcodeState::Motion::Rapid && std::isnan(s.feed)) {
             m_refusal = 22; // feed rate has not yet been set
-            return makeError(ErrorCode::InvalidArgument, "G1 without a feed rate");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "G1 without a feed rate"));
         }
         double* pos[3] = {&s.x, &s.y, &s.z};
         for (int a = 0; a < 3; ++a) {
             step.from[a] = *pos[a];
             if (!axis[a]) continue;
             if (s.incremental && std::isnan(*pos[a]))
-                return makeError(ErrorCode::InvalidArgument, "an incremental move from an unknown position");
+                return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "an incremental move from an unknown position"));
             *pos[a] = s.incremental ? *pos[a] + target[a] : target[a];
         }
         for (int a = 0; a < 3; ++a) step.to[a] = *pos[a];

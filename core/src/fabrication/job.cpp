@@ -90,8 +90,7 @@ Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profil
         if (!p.pixels || (cancel && cancel->load())) return;
         InkProgram prog = gcodeForInk(p, profile, o.heightMap, previousOf[i]);
         if (Status s = checkProgram(prog.lines, profile, o.heightMap, profile.cartridgeOffset(p.inkId)); !s) {
-            errors[i] = makeError(ErrorCode::InvalidArgument, "internal safety check failed for ink " + p.inkId + ": " +
-                                                                  s.error().message + " (no job written; please report this)");
+            errors[i] = makeError(ErrorCode::InvalidArgument, SKS_MSG("internal safety check failed for ink %1: %2 (no job written; please report this)", p.inkId, s.error()));
             return;
         }
         JobInk ink;
@@ -122,13 +121,13 @@ Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profil
         loop();
         for (std::thread& t : pool) t.join();
     }
-    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("cancelled"));
     for (std::size_t i = 0; i < n; ++i) {
         if (errors[i]) return *errors[i];
         if (inks[i]) job.inks.push_back(std::move(*inks[i]));
     }
     if (job.inks.empty())
-        return makeError(ErrorCode::InvalidArgument, "the design needs no ink on this skin (everything is transparent or matches the skin)");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the design needs no ink on this skin (everything is transparent or matches the skin)"));
     return job;
 }
 
@@ -160,7 +159,7 @@ Result<json> parseJson(std::string_view text, const std::string& src) {
     try {
         return json::parse(text);
     } catch (const json::exception& e) { // parse_error, and out_of_range for a number like 1e400
-        return makeError(ErrorCode::ParseError, src + ": not JSON (" + e.what() + ")");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: not JSON (%2)", src, e.what()));
     }
 }
 
@@ -192,9 +191,9 @@ Result<MachineProfile> profileFromJson(const json& p, const std::string& src) {
         m.gunSpindleS = detail::integerOf<int>(p.at("gun_spindle_s"));
         m.gunSpinUpS = p.at("gun_spin_up_s").get<double>();
     } catch (const json::exception& e) {
-        return makeError(ErrorCode::ParseError, src + ": machine profile: a field is missing or has the wrong type (" + e.what() + ")");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: machine profile: a field is missing or has the wrong type (%2)", src, e.what()));
     }
-    if (Status s = m.validate(); !s) return makeError(ErrorCode::ParseError, src + ": " + s.error().message);
+    if (Status s = m.validate(); !s) return makeError(ErrorCode::ParseError, SKS_MSG("%1: %2", src, s.error()));
     return m;
 }
 
@@ -213,16 +212,14 @@ Result<MachineProfile> parseMachineProfileJson(std::string_view text, std::strin
     if (!parsed) return parsed.error();
     const json& d = *parsed;
     if (!d.is_object() || d.value("format", "") != "skinscreen.machine")
-        return makeError(ErrorCode::ParseError, src + ": not a Skin-Screen machine profile (format skinscreen.machine)");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: not a Skin-Screen machine profile (format skinscreen.machine)", src));
     return profileFromJson(d, src);
 }
 
 Status checkJobWithin(const TattooJob& job, const MachineProfile& allowed) {
     const MachineProfile& p = job.profile;
     auto refuse = [&](const std::string& what) {
-        return Status(makeError(ErrorCode::InvalidArgument,
-                                "the job's own machine profile " + what + " than the machine profile in use ('" + allowed.name +
-                                    "') allows; prepare the job again for this machine"));
+        return Status(makeError(ErrorCode::InvalidArgument, SKS_MSG("the job's own machine profile %1 than the machine profile in use ('%2') allows; prepare the job again for this machine", what, allowed.name)));
     };
     constexpr double eps = 1e-9;
     if (p.bedWidthMm > allowed.bedWidthMm + eps || p.bedHeightMm > allowed.bedHeightMm + eps)
@@ -247,7 +244,7 @@ Status checkJobWithin(const TattooJob& job, const MachineProfile& allowed) {
     const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
     for (const JobInk& ink : job.inks)
         if (Status s = checkProgram(ink.gcode, limits, hm, limits.cartridgeOffset(ink.id)); !s)
-            return makeError(ErrorCode::InvalidArgument, "ink " + ink.id + ", against the machine profile in use: " + s.error().message);
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("ink %1, against the machine profile in use: %2", ink.id, s.error()));
     return {};
 }
 
@@ -314,11 +311,10 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
     try {
         field = "format";
         if (d.at("format").get<std::string>() != "skinscreen.job")
-            return makeError(ErrorCode::ParseError, src + ": not a Skin-Screen job file");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: not a Skin-Screen job file", src));
         field = "version";
         if (detail::integerOf<int>(d.at("version")) > kJobFormatVersion)
-            return makeError(ErrorCode::Unsupported, src + ": written by a newer Skin-Screen Studio (job version " +
-                                                         std::to_string(detail::integerOf<int>(d.at("version"))) + "); update the studio");
+            return makeError(ErrorCode::Unsupported, SKS_MSG("%1: written by a newer Skin-Screen Studio (job version %2); update the studio", src, detail::integerOf<int>(d.at("version"))));
         TattooJob j;
         field = "profile";
         auto prof = profileFromJson(d.at("profile"), src);
@@ -334,8 +330,7 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
         // The machine grid of a whole bed is under 2000 x 2000: a claim of more is not a job
         // anything here wrote, and reading it back would allocate that grid.
         if (j.columns <= 0 || j.rows <= 0 || std::size_t(j.columns) * std::size_t(j.rows) > (std::size_t(1) << 28))
-            return makeError(ErrorCode::ParseError, src + ": design: a machine grid of " + std::to_string(j.columns) + " x " +
-                                                        std::to_string(j.rows) + " pixels is empty or far larger than any bed");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: design: a machine grid of %2 x %3 pixels is empty or far larger than any bed", src, j.columns, j.rows));
         j.placement = {ds.at("width_mm").get<double>(), ds.at("origin_mm").at(0).get<double>(), ds.at("origin_mm").at(1).get<double>()};
         j.heightMm = ds.at("height_mm").get<double>();
         j.deviceName = d.value("device", "");
@@ -353,7 +348,7 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
             hm.nx = detail::integerOf<int>(h.at("nx")); hm.ny = detail::integerOf<int>(h.at("ny"));
             hm.z = h.at("z").get<std::vector<double>>();
             if (hm.nx < 2 || hm.ny < 2 || hm.z.size() != std::size_t(hm.nx) * hm.ny)
-                return makeError(ErrorCode::ParseError, src + ": surface.height_map: z must hold nx x ny values");
+                return makeError(ErrorCode::ParseError, SKS_MSG("%1: surface.height_map: z must hold nx x ny values", src));
             j.heightMap = hm;
         }
         const json& inks = d.at("inks");
@@ -382,15 +377,15 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
                 ink.time.pauses = (tm.contains("operator_pauses") ? detail::integerOf<int>(tm.at("operator_pauses")) : 0);
             }
             for (std::size_t r : ink.resumePoints)
-                if (r >= ink.gcode.size()) return makeError(ErrorCode::ParseError, src + ": " + field + ".resume_points: past the end of the G-code");
+                if (r >= ink.gcode.size()) return makeError(ErrorCode::ParseError, SKS_MSG("%1: %2.resume_points: past the end of the G-code", src, field));
             // A job file is checked again on load: an edited file must not move the needle
             // outside the safe envelope.
             const HeightMap* hm = j.heightMap ? &*j.heightMap : nullptr;
             if (Status s = checkProgram(ink.gcode, j.profile, hm, j.profile.cartridgeOffset(ink.id)); !s)
-                return makeError(ErrorCode::ParseError, src + ": " + field + ": " + s.error().message);
+                return makeError(ErrorCode::ParseError, SKS_MSG("%1: %2: %3", src, field, s.error()));
             j.inks.push_back(std::move(ink));
         }
-        if (j.inks.empty()) return makeError(ErrorCode::ParseError, src + ": the job has no inks");
+        if (j.inks.empty()) return makeError(ErrorCode::ParseError, SKS_MSG("%1: the job has no inks", src));
         if (d.contains("trace")) {
             field = "trace";
             const json& t = d.at("trace");
@@ -404,12 +399,12 @@ Result<TattooJob> parseJobJson(std::string_view text, std::string_view source) {
             jt.resistanceOhm = t.at("resistance_ohm").get<double>();
             jt.clearanceMm = t.at("clearance_mm").get<double>();
             if (std::none_of(j.inks.begin(), j.inks.end(), [&](const JobInk& i) { return i.id == jt.inkId; }))
-                return makeError(ErrorCode::ParseError, src + ": trace.ink '" + jt.inkId + "' is none of the job's inks");
+                return makeError(ErrorCode::ParseError, SKS_MSG("%1: trace.ink '%2' is none of the job's inks", src, jt.inkId));
             j.trace = jt;
         }
         return j;
     } catch (const json::exception& e) {
-        return makeError(ErrorCode::ParseError, src + ": field '" + field + "' is missing or has the wrong type (" + e.what() + ")");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: field '%2' is missing or has the wrong type (%3)", src, field, e.what()));
     }
 }
 
@@ -425,30 +420,29 @@ Result<TattooJob> loadJobFile(const std::string& path) {
 Result<LiftoffMaps> liftoffMapsFromJob(const TattooJob& job, const std::atomic<bool>* cancel) {
     const MachineProfile& p = job.profile;
     if (job.columns <= 0 || job.rows <= 0 || std::size_t(job.columns) * std::size_t(job.rows) > (std::size_t(1) << 28))
-        return makeError(ErrorCode::InvalidArgument, "the job's machine grid (" + std::to_string(job.columns) + " x " +
-                                                         std::to_string(job.rows) + ") is empty or too large");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the job's machine grid (%1 x %2) is empty or too large", job.columns, job.rows));
     LiftoffMaps m;
     m.width = job.columns;
     m.height = job.rows;
     const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
     const double pitch = p.pixelPitchMm, ls = p.lineSpacingMm, x0 = job.placement.xMm, y0 = job.placement.yMm;
     for (const JobInk& ink : job.inks) {
-        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("cancelled"));
         m.inkIds.push_back(ink.id);
         m.inkNames.push_back(ink.name);
         std::vector<float> L(std::size_t(m.width) * m.height, std::numeric_limits<float>::quiet_NaN());
         const double off = p.cartridgeOffset(ink.id);
         GcodeInterpreter gi;
         for (std::size_t n = 0; n < ink.gcode.size(); ++n) {
-            auto fail = [&](const std::string& why) {
-                return makeError(ErrorCode::InvalidArgument, "ink " + ink.id + ", G-code line " + std::to_string(n + 1) + ": " + why);
+            auto fail = [&](const Message& why) {
+                return makeError(ErrorCode::InvalidArgument, SKS_MSG("ink %1, G-code line %2: %3", ink.id, n + 1, why));
             };
             auto st = gi.execute(ink.gcode[n]);
-            if (!st) return fail(st.error().message);
+            if (!st) return fail(st.error());
             if (st->kind != GcodeStep::Kind::Linear || !st->gun || !st->movesXY()) continue;
             const double* a = st->from;
             const double* b = st->to;
-            if (std::isnan(a[0]) || std::isnan(a[1]) || std::isnan(a[2])) return fail("a tattooing move from an unknown position");
+            if (std::isnan(a[0]) || std::isnan(a[1]) || std::isnan(a[2])) return fail(SKS_MSG("a tattooing move from an unknown position"));
             // The tip above the surface less the cartridge's extra length, at a point of the move.
             auto liftoffAt = [&](double t) {
                 const double x = a[0] + t * (b[0] - a[0]), y = a[1] + t * (b[1] - a[1]);
@@ -456,10 +450,10 @@ Result<LiftoffMaps> liftoffMapsFromJob(const TattooJob& job, const std::atomic<b
             };
             const bool touches = std::min(liftoffAt(0), liftoffAt(1)) <= p.liftoff.maxMm + 1e-3;
             if (!touches) continue; // a hover: the gun runs, the needle does not reach the skin
-            if (std::abs(b[1] - a[1]) > 1e-6) return fail("the needle touches the skin on a move that does not follow a machine row");
+            if (std::abs(b[1] - a[1]) > 1e-6) return fail(SKS_MSG("the needle touches the skin on a move that does not follow a machine row"));
             const double rowF = (a[1] - y0) / ls - 0.5;
             const int r = int(std::lround(rowF));
-            if (r < 0 || r >= m.height || std::abs(rowF - r) > 0.25) return fail("a tattooing move between the job's machine rows");
+            if (r < 0 || r >= m.height || std::abs(rowF - r) > 0.25) return fail(SKS_MSG("a tattooing move between the job's machine rows"));
             const double lo = std::min(a[0], b[0]), hi = std::max(a[0], b[0]);
             const int c0 = std::max(0, int(std::ceil((lo - x0) / pitch - 0.5))), c1 = std::min(m.width - 1, int(std::floor((hi - x0) / pitch - 0.5)));
             for (int c = c0; c <= c1; ++c) {

@@ -20,7 +20,7 @@ Result<std::vector<int>> parseInkOrder(const std::vector<std::string>& order, co
         for (int k = 0; k < device.inkCount(); ++k)
             if (device.inks[std::size_t(k)].id == id) found = k;
         if (found < 0)
-            return makeError(ErrorCode::InvalidArgument, "ink order: the device has no ink '" + id + "'");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("ink order: the device has no ink '%1'", id));
         idx.push_back(found);
     }
     if (idx.empty())
@@ -92,17 +92,17 @@ double skeletonLengthMm(std::vector<std::uint8_t> on, int w, int h, double dx, d
 
 Result<TraceFigures> addTrace(LiftoffMaps& maps, const Image& gridMask, const TraceRequest& t, const MachineProfile& profile) {
     if (gridMask.width != maps.width || gridMask.height != maps.height)
-        return makeError(ErrorCode::InvalidArgument, "the trace's mask is not on the design's machine grid");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the trace's mask is not on the design's machine grid"));
     if (!(t.lineWidthMm > 0) || !(t.clearanceMm >= 0) || !(t.sheetResistanceOhmPerSquare >= 0))
-        return makeError(ErrorCode::InvalidArgument, "the trace's width must be positive, its clearance and sheet resistance not negative");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the trace's width must be positive, its clearance and sheet resistance not negative"));
     for (const std::string& id : maps.inkIds)
-        if (id == t.inkId) return makeError(ErrorCode::InvalidArgument, "the trace's ink '" + t.inkId + "' is also a colour ink");
+        if (id == t.inkId) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the trace's ink '%1' is also a colour ink", t.inkId));
     auto f = functionalInkMap(gridMask, t.inkId, t.liftoffMm, profile);
     if (!f) return f.error();
     const std::vector<float>& trace = f->liftoffMm[0];
     std::size_t pixels = 0;
     for (float v : trace) pixels += std::isfinite(v) ? 1 : 0;
-    if (!pixels) return makeError(ErrorCode::InvalidArgument, "the trace's mask has no dark, opaque pixel: nothing to tattoo");
+    if (!pixels) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the trace's mask has no dark, opaque pixel: nothing to tattoo"));
     TraceFigures fig = traceFigures(pixels, profile.pixelPitchMm, profile.lineSpacingMm, t.lineWidthMm, t.sheetResistanceOhmPerSquare);
     // The length along the trace's centre line (area / width undercounts when the machine grid
     // rounds the width to whole rows): its skeleton, each link between skeleton pixels counted
@@ -155,12 +155,12 @@ Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& r
     auto step = [&](double x, JobStage s) {
         if (progress) progress(x, s);
     };
-    if (design.empty()) return makeError(ErrorCode::InvalidArgument, "the design is empty");
+    if (design.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the design is empty"));
     auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
     if (!grid) return grid.error();
     step(0.05, JobStage::Resampling);
     const Image g = resampleArea(design, grid->columns, grid->rows);
-    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job preparation cancelled"));
     step(0.1, JobStage::Baking);
     // On the calling thread: the studio runs this inside a pool task itself.
     const PreviewPipeline pipeline(r.device, r.substrate, r.strategy);
@@ -170,7 +170,7 @@ Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& r
     if (!lut) return lut.error();
     step(0.5, JobStage::Liftoffs);
     DesignSeparation s = separateDesign(g, *lut, r.device, cancel);
-    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job preparation cancelled"));
     return s;
 }
 
@@ -187,7 +187,7 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
     o.heightMap = r.heightMap ? &*r.heightMap : nullptr;
     LiftoffMaps maps;
     if (r.functionalInk) {
-        if (design.empty()) return makeError(ErrorCode::InvalidArgument, "the design is empty");
+        if (design.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the design is empty"));
         auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
         if (!grid) return grid.error();
         step(0.05, JobStage::Resampling);
@@ -215,7 +215,7 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
         trace = *f;
         if (!o.inkOrder.empty()) o.inkOrder.push_back(int(maps.inkIds.size()) - 1);
     }
-    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "job preparation cancelled");
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job preparation cancelled"));
     step(0.6, JobStage::Planning);
     auto job = buildJob(maps, r.profile, r.placement, o, cancel);
     if (job && trace) {
@@ -240,7 +240,7 @@ namespace {
 Status writeGrey16Tiff(const std::string& path, int w, int h, const std::vector<std::uint16_t>& px, const std::string& description) {
     const std::string tmp = path + ".part.tif";
     auto out = OIIO::ImageOutput::create(tmp);
-    if (!out) return makeError(ErrorCode::IoError, "cannot write TIFF files (" + OIIO::geterror() + ")");
+    if (!out) return makeError(ErrorCode::IoError, SKS_MSG("cannot write TIFF files (%1)", OIIO::geterror()));
     OIIO::ImageSpec spec(w, h, 1, OIIO::TypeDesc::UINT16);
     spec.attribute("ImageDescription", description);
     spec.attribute("Software", "Skin-Screen Studio");
@@ -248,11 +248,11 @@ Status writeGrey16Tiff(const std::string& path, int w, int h, const std::vector<
     if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT16, px.data()) || !out->close()) {
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
-        return makeError(ErrorCode::IoError, "cannot write '" + path + "': " + out->geterror());
+        return makeError(ErrorCode::IoError, SKS_MSG("cannot write '%1': %2", path, out->geterror()));
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) return makeError(ErrorCode::IoError, "cannot replace '" + path + "': " + ec.message());
+    if (ec) return makeError(ErrorCode::IoError, SKS_MSG("cannot replace '%1': %2", path, ec.message()));
     return {};
 }
 
@@ -263,7 +263,7 @@ Result<std::vector<std::string>> writeInkMaps(const DesignSeparation& s, const s
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec) return makeError(ErrorCode::IoError, "cannot create '" + dir + "': " + ec.message());
+    if (ec) return makeError(ErrorCode::IoError, SKS_MSG("cannot create '%1': %2", dir, ec.message()));
     const int w = s.grid.width, h = s.grid.height;
     std::vector<std::string> written;
     std::string legend = "Skin-Screen Studio ink maps: " + about + "\n" + std::to_string(w) + " x " + std::to_string(h) +

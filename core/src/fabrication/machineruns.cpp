@@ -81,9 +81,9 @@ std::vector<std::array<double, 2>> convexHull(std::vector<std::array<double, 2>>
 }
 
 Result<TattooJob> frameJob(const TattooJob& job, FrameShape shape, double feed) {
-    if (!(feed > 0)) return makeError(ErrorCode::InvalidArgument, "the frame's feed must be positive");
+    if (!(feed > 0)) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the frame's feed must be positive"));
     std::vector<std::array<double, 2>> pts = tattooedPoints(job);
-    if (pts.empty()) return makeError(ErrorCode::InvalidArgument, "the job tattoos nothing: there is no outline to frame");
+    if (pts.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the job tattoos nothing: there is no outline to frame"));
     std::vector<std::array<double, 2>> outline;
     if (shape == FrameShape::ConvexHull) {
         outline = convexHull(std::move(pts));
@@ -117,8 +117,7 @@ Result<TattooJob> airRunJob(const TattooJob& job) {
         for (std::size_t n = 0; n < src.gcode.size(); ++n) {
             auto parsed = parseGrblLine(src.gcode[n]);
             if (!parsed)
-                return makeError(ErrorCode::InvalidArgument,
-                                 "ink " + src.id + ", G-code line " + std::to_string(n + 1) + ": " + parsed.error().message);
+                return makeError(ErrorCode::InvalidArgument, SKS_MSG("ink %1, G-code line %2: %3", src.id, n + 1, parsed.error()));
             if (parsed->empty) {
                 ink.gcode.push_back(src.gcode[n]); // comments and messages as they were
                 continue;

@@ -84,8 +84,8 @@ Result<CgatsTable> parseCgats(std::string_view text, std::string_view source) {
     enum class Mode { Header, Format, Data, Done } mode = Mode::Header;
     int lineNo = 0;
     std::size_t pos = 0;
-    auto err = [&](const std::string& m) {
-        return makeError(ErrorCode::ParseError, std::string(source) + ":" + std::to_string(lineNo) + ": " + m);
+    auto err = [&](const Message& m) {
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1:%2: %3", std::string(source), lineNo, m));
     };
     bool first = true;
     while (pos < text.size()) {
@@ -105,7 +105,7 @@ Result<CgatsTable> parseCgats(std::string_view text, std::string_view source) {
             if (key == "BEGIN_DATA_FORMAT") { mode = Mode::Format; continue; }
             if (key == "BEGIN_DATA") {
                 if (t.fields.empty())
-                    return err("BEGIN_DATA before any BEGIN_DATA_FORMAT: the file names no fields");
+                    return err(SKS_MSG("BEGIN_DATA before any BEGIN_DATA_FORMAT: the file names no fields"));
                 mode = Mode::Data;
                 continue;
             }
@@ -125,30 +125,25 @@ Result<CgatsTable> parseCgats(std::string_view text, std::string_view source) {
         } else if (mode == Mode::Data) {
             if (key == "END_DATA") { mode = Mode::Done; continue; }
             if (tok.size() != t.fields.size())
-                return err("expected " + std::to_string(t.fields.size()) + " values (one per field of "
-                           "BEGIN_DATA_FORMAT), found " + std::to_string(tok.size()));
+                return err(SKS_MSG("expected %1 values (one per field of BEGIN_DATA_FORMAT), found %2", t.fields.size(), tok.size()));
             t.rows.push_back(std::move(tok));
             t.rowLines.push_back(lineNo);
         } else {
             // Only one data block is read; further keywords after END_DATA are ignored.
             if (key == "BEGIN_DATA")
-                return err("a second data block is not supported; split the file");
+                return err(SKS_MSG("a second data block is not supported; split the file"));
         }
     }
     if (mode == Mode::Format)
-        return err("file ends inside BEGIN_DATA_FORMAT (END_DATA_FORMAT missing)");
+        return err(SKS_MSG("file ends inside BEGIN_DATA_FORMAT (END_DATA_FORMAT missing)"));
     if (mode == Mode::Data)
-        return err("file ends inside BEGIN_DATA (END_DATA missing): is it truncated?");
+        return err(SKS_MSG("file ends inside BEGIN_DATA (END_DATA missing): is it truncated?"));
     if (t.fields.empty())
-        return makeError(ErrorCode::ParseError, std::string(source) +
-                                                    ": not a CGATS file (no BEGIN_DATA_FORMAT block)");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: not a CGATS file (no BEGIN_DATA_FORMAT block)", std::string(source)));
     if (auto it = t.keywords.find("NUMBER_OF_SETS"); it != t.keywords.end()) {
         double n;
         if (parseNumber(it->second, n) && static_cast<std::size_t>(n) != t.rows.size())
-            return makeError(ErrorCode::ParseError,
-                             std::string(source) + ": NUMBER_OF_SETS says " + it->second +
-                                 " but the data block has " + std::to_string(t.rows.size()) +
-                                 " rows: is the file truncated?");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: NUMBER_OF_SETS says %2 but the data block has %3 rows: is the file truncated?", std::string(source), it->second, t.rows.size()));
     }
     return t;
 }
@@ -192,15 +187,13 @@ Result<CgatsTable> parseDelimitedSpectra(std::string_view text, std::string_view
             continue;
         }
         if (cells.size() != t.fields.size())
-            return makeError(ErrorCode::ParseError, src + ":" + std::to_string(lineNo) + ": " +
-                                                        std::to_string(cells.size()) + " cells, but the header has " +
-                                                        std::to_string(t.fields.size()));
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1:%2: %3 cells, but the header has %4", src, lineNo, cells.size(), t.fields.size()));
         t.rows.push_back(std::move(cells));
         t.rowLines.push_back(lineNo);
         if (pos > text.size()) break;
     }
     if (t.fields.empty())
-        return makeError(ErrorCode::ParseError, src + ": the file is empty");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: the file is empty", src));
     // The id column: SAMPLE_ID, id, name, patch or sample; else the first non-spectral column.
     for (std::string& f : t.fields) {
         const std::string u = upper(f);
@@ -238,17 +231,13 @@ Result<SpectralMeasurements> readSpectralMeasurements(std::string_view text, std
         }
     }
     if (spectral.size() < 2)
-        return makeError(ErrorCode::ParseError,
-                         src + ": no spectral fields found (expected e.g. SPECTRAL_NM380, nm380 or "
-                               "SPEC_380 in BEGIN_DATA_FORMAT); export spectral data, not Lab only");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: no spectral fields found (expected e.g. SPECTRAL_NM380, nm380 or SPEC_380 in BEGIN_DATA_FORMAT); export spectral data, not Lab only", src));
     std::sort(spectral.begin(), spectral.end());
     for (std::size_t i = 1; i < spectral.size(); ++i)
         if (spectral[i].first == spectral[i - 1].first)
-            return makeError(ErrorCode::ParseError, src + ": wavelength " +
-                                                        std::to_string(spectral[i].first) +
-                                                        " nm appears in two fields");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: wavelength %2 nm appears in two fields", src, spectral[i].first));
     if (t.rows.empty())
-        return makeError(ErrorCode::ParseError, src + ": the data block is empty");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: the data block is empty", src));
 
     SpectralMeasurements out;
     for (auto& s : spectral)
@@ -258,8 +247,7 @@ Result<SpectralMeasurements> readSpectralMeasurements(std::string_view text, std
     if (auto it = t.keywords.find("SPECTRAL_NORM"); it != t.keywords.end()) {
         double n;
         if (!parseNumber(it->second, n) || !(n > 0))
-            return makeError(ErrorCode::ParseError, src + ": SPECTRAL_NORM '" + it->second +
-                                                        "' is not a positive number");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: SPECTRAL_NORM '%2' is not a positive number", src, it->second));
         scale = n;
     } else if (argyll) {
         scale = 100;
@@ -271,9 +259,7 @@ Result<SpectralMeasurements> readSpectralMeasurements(std::string_view text, std
             double v;
             const std::string& cell = t.rows[r][col];
             if (!parseNumber(cell, v) || !std::isfinite(v))
-                return makeError(ErrorCode::ParseError,
-                                 src + ":" + std::to_string(t.rowLines[r]) + ": field " +
-                                     t.fields[col] + ": '" + cell + "' is not a finite number");
+                return makeError(ErrorCode::ParseError, SKS_MSG("%1:%2: field %3: '%4' is not a finite number", src, t.rowLines[r], t.fields[col], cell));
             values[r].push_back(v);
             maxValue = std::max(maxValue, v);
         }
@@ -283,27 +269,26 @@ Result<SpectralMeasurements> readSpectralMeasurements(std::string_view text, std
     out.scale = scale;
     std::set<std::string> seen;
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
-        const std::string where = src + ":" + std::to_string(t.rowLines[r]);
+        const std::string where = src + ":" + std::to_string(t.rowLines[r]); // file:line, the same in every language
         SpectralSample s;
         s.id = idCol >= 0 ? t.rows[r][static_cast<std::size_t>(idCol)] : std::to_string(r + 1);
         s.line = t.rowLines[r];
         if (!seen.insert(s.id).second)
-            return makeError(ErrorCode::ParseError, where + ": SAMPLE_ID '" + s.id +
-                                                        "' appears twice; every patch needs its own id");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: SAMPLE_ID '%2' appears twice; every patch needs its own id", where, s.id));
         for (std::size_t k = 0; k < values[r].size(); ++k) {
             values[r][k] /= scale;
             if (values[r][k] < -0.02 || values[r][k] > 1.5) {
-                std::ostringstream os;
-                os << where << ": field " << t.fields[spectral[k].second] << ": reflectance "
-                   << values[r][k] << " is outside 0–1.5"
-                   << (scale == 1 ? " (is the file in percent? add SPECTRAL_NORM 100)" : "");
-                return makeError(ErrorCode::ParseError, os.str());
+                const Message what = scale == 1 ? SKS_MSG("%1: field %2: reflectance %3 is outside 0–1.5 (is the file in percent? add SPECTRAL_NORM 100)",
+                                                          where, t.fields[spectral[k].second], values[r][k])
+                                                  : SKS_MSG("%1: field %2: reflectance %3 is outside 0–1.5", where,
+                                                          t.fields[spectral[k].second], values[r][k]);
+                return makeError(ErrorCode::ParseError, what);
             }
             values[r][k] = std::max(0.0, values[r][k]); // tiny negative readings are noise
         }
         auto sp = Spectrum::resampled(out.sourceWavelengthsNm, values[r]);
         if (!sp)
-            return makeError(ErrorCode::ParseError, where + ": " + sp.error().message);
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: %2", where, sp.error()));
         s.reflectance = *sp;
         out.samples.push_back(std::move(s));
     }

@@ -16,19 +16,16 @@ Result<std::string> readTextFile(const std::string& path, std::size_t maxBytes) 
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
     if (ec)
-        return makeError(ErrorCode::IoError, "cannot read '" + path + "': " + ec.message());
+        return makeError(ErrorCode::IoError, SKS_MSG("cannot read '%1': %2", path, ec.message()));
     if (size > maxBytes)
-        return makeError(ErrorCode::TooLarge, "'" + path + "' is " + std::to_string(size) +
-                                                  " bytes, more than the " +
-                                                  std::to_string(maxBytes) + " allowed");
+        return makeError(ErrorCode::TooLarge, SKS_MSG("'%1' is %2 bytes, more than the %3 allowed", path, size, maxBytes));
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        return makeError(ErrorCode::IoError,
-                         "cannot open '" + path + "': " + std::strerror(errno));
+        return makeError(ErrorCode::IoError, SKS_MSG("cannot open '%1': %2", path, std::strerror(errno)));
     std::string data(size, '\0');
     in.read(data.data(), static_cast<std::streamsize>(size));
     if (!in)
-        return makeError(ErrorCode::IoError, "error while reading '" + path + "'");
+        return makeError(ErrorCode::IoError, SKS_MSG("error while reading '%1'", path));
     return data;
 }
 
@@ -65,19 +62,17 @@ Result<std::string> toUtf8Text(std::string bytes, const std::string& source, std
     else if (starts("\xFF\xFE") || starts("\xFE\xFF")) {
         const bool little = bytes[0] == '\xFF';
         if (!convert(little ? "UTF-16LE" : "UTF-16BE", std::string_view(bytes).substr(2), out))
-            return makeError(ErrorCode::ParseError, source + ": the file says it is UTF-16 but is not valid UTF-16; "
-                                                             "save it again as UTF-8 text");
+            return makeError(ErrorCode::ParseError, SKS_MSG("%1: the file says it is UTF-16 but is not valid UTF-16; save it again as UTF-8 text", source));
         if (note)
             *note = "converted from UTF-16";
         return out;
     }
     if (bytes.find('\0') != std::string::npos)
-        return makeError(ErrorCode::ParseError, source + ": not a text file (it holds zero bytes; UTF-16 without its "
-                                                         "byte-order mark?). Save it as UTF-8 text");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: not a text file (it holds zero bytes; UTF-16 without its byte-order mark?). Save it as UTF-8 text", source));
     if (convert("UTF-8", bytes, out))
         return bytes;
     if (!convert("WINDOWS-1252", bytes, out) && !convert("ISO-8859-1", bytes, out))
-        return makeError(ErrorCode::ParseError, source + ": the text is neither UTF-8 nor Windows-1252; save it as UTF-8");
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: the text is neither UTF-8 nor Windows-1252; save it as UTF-8", source));
     if (note)
         *note = "converted from Windows-1252";
     return out;
@@ -100,8 +95,7 @@ Status writeFileAtomically(const std::string& path, std::string_view contents) {
         // without it a crash right after the rename can leave an empty file on ext4.
         const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
         if (fd < 0)
-            return makeError(ErrorCode::IoError, "cannot write '" + tmp.string() +
-                                                     "': " + std::strerror(errno));
+            return makeError(ErrorCode::IoError, SKS_MSG("cannot write '%1': %2", tmp.string(), std::strerror(errno)));
         const char* p = contents.data();
         std::size_t left = contents.size();
         bool ok = true;
@@ -119,7 +113,7 @@ Status writeFileAtomically(const std::string& path, std::string_view contents) {
         if (!ok) {
             std::error_code ignored;
             fs::remove(tmp, ignored);
-            return makeError(ErrorCode::IoError, "error while writing '" + path + "' (disk full?)");
+            return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1' (disk full?)", path));
         }
     }
     std::error_code ec;
@@ -127,7 +121,7 @@ Status writeFileAtomically(const std::string& path, std::string_view contents) {
     if (ec) {
         std::error_code ignored;
         fs::remove(tmp, ignored);
-        return makeError(ErrorCode::IoError, "cannot replace '" + path + "': " + ec.message());
+        return makeError(ErrorCode::IoError, SKS_MSG("cannot replace '%1': %2", path, ec.message()));
     }
     return {};
 }

@@ -104,20 +104,19 @@ Status checkPhotoshopHeader(const std::string& path, double maxMegapixels) {
     const auto version = be(h + 4, 2), channels = be(h + 12, 2), height = be(h + 14, 4), width = be(h + 18, 4);
     std::error_code ec;
     const std::uint64_t size = std::filesystem::file_size(path, ec);
-    const auto bad = [&](const std::string& why) {
-        return makeError(ErrorCode::ParseError, "'" + path + "' is not a valid Photoshop file: " + why +
-                                                    ". Save it again from your editor, or export a PNG or TIFF.");
+    const auto bad = [&](const Message& why) {
+        return makeError(ErrorCode::ParseError, SKS_MSG("'%1' is not a valid Photoshop file: %2. Save it again from your editor, or export a PNG or TIFF.", path, why));
     };
     if (version != 1 && version != 2)
-        return bad("unknown version " + std::to_string(version));
+        return bad(SKS_MSG("unknown version %1", version));
     if (channels < 1 || channels > 56 || width < 1 || height < 1)
-        return bad(std::to_string(width) + " × " + std::to_string(height) + " pixels in " + std::to_string(channels) + " channels");
+        return bad(SKS_MSG("%1 × %2 pixels in %3 channels", width, height, channels));
     if (double(width) * double(height) / 1e6 > maxMegapixels) {
-        std::ostringstream os;
-        os.precision(3);
-        os << "'" << path << "' is " << width << " × " << height << " pixels (" << double(width) * double(height) / 1e6
-           << " megapixels), above the limit of " << maxMegapixels << " megapixels. Scale the design down in your image editor first.";
-        return makeError(ErrorCode::TooLarge, os.str());
+        return makeError(ErrorCode::TooLarge,
+                         SKS_MSG("'%1' is %2 × %3 pixels (%4 megapixels), above the limit of %5 megapixels. Scale the design "
+                                 "down in your image editor first.",
+                                 path, width, height, Message::number(double(width) * double(height) / 1e6, 3),
+                                 Message::number(maxMegapixels, 3)));
     }
     std::uint64_t at = sizeof h;
     const char* names[] = {"colour-mode data", "image resources", "layer and mask information"};
@@ -126,12 +125,11 @@ Status checkPhotoshopHeader(const std::string& path, double maxMegapixels) {
         unsigned char l[8];
         in.seekg(static_cast<std::streamoff>(at));
         if (!in.read(reinterpret_cast<char*>(l), lengthBytes))
-            return bad("it ends before its " + std::string(names[section]));
+            return bad(SKS_MSG("it ends before its %1", std::string(names[section])));
         const std::uint64_t length = be(l, lengthBytes);
         at += static_cast<std::uint64_t>(lengthBytes);
         if (length > size - std::min(size, at))
-            return bad("its " + std::string(names[section]) + " claim " + std::to_string(length) + " bytes, the file has " +
-                       std::to_string(size - std::min(size, at)) + " left");
+            return bad(SKS_MSG("its %1 claim %2 bytes, the file has %3 left", std::string(names[section]), length, size - std::min(size, at)));
         at += length;
     }
     return {};
@@ -143,7 +141,7 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
     using namespace OIIO;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
-        return makeError(ErrorCode::IoError, "cannot open '" + path + "': no such file");
+        return makeError(ErrorCode::IoError, SKS_MSG("cannot open '%1': no such file", path));
     if (Status s = checkPhotoshopHeader(path, opt.maxMegapixels); !s)
         return s.error();
     // Exceptions from OpenImageIO end here, at the adapter (style.md).
@@ -151,39 +149,29 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
         auto in = ImageInput::open(path);
         if (!in) {
             std::string err = OIIO::geterror();
-            return makeError(ErrorCode::Unsupported,
-                             "cannot read '" + path + "' as an image" +
-                                 (err.empty() ? "" : " (" + err + ")") +
-                                 ". Is the file damaged or in an unsupported format? Supported: "
-                                 "PNG, JPEG, TIFF, PSD, EXR, SVG.");
+            return makeError(ErrorCode::Unsupported, SKS_MSG("cannot read '%1' as an image%2. Is the file damaged or in an unsupported format? Supported: PNG, JPEG, TIFF, PSD, EXR, SVG.", path, (err.empty() ? "" : " (" + err + ")")));
         }
         const ImageSpec& spec = in->spec();
         const double mp = double(spec.width) * double(spec.height) / 1e6;
         if (spec.width <= 0 || spec.height <= 0)
-            return makeError(ErrorCode::ParseError, "'" + path + "' has no pixels");
+            return makeError(ErrorCode::ParseError, SKS_MSG("'%1' has no pixels", path));
         if (mp > opt.maxMegapixels) {
-            std::ostringstream os;
-            os.precision(3);
-            os << "'" << path << "' is " << spec.width << " × " << spec.height << " pixels ("
-               << mp << " megapixels), above the limit of " << opt.maxMegapixels
-               << " megapixels. Scale the design down in your image editor first (the machine's "
-                  "209 µm pixels need only 1435 × 952 for the whole bed).";
-            return makeError(ErrorCode::TooLarge, os.str());
+            return makeError(ErrorCode::TooLarge,
+                             SKS_MSG("'%1' is %2 × %3 pixels (%4 megapixels), above the limit of %5 megapixels. Scale the design "
+                                     "down in your image editor first (the machine's 209 µm pixels need only 1435 × 952 for the "
+                                     "whole bed).",
+                                     path, spec.width, spec.height, Message::number(mp, 3), Message::number(opt.maxMegapixels, 3)));
         }
         const int nch = spec.nchannels;
         const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
         const bool cmyk = nch >= 4 && spec.channelnames.size() >= 4 &&
                           (spec.channelnames[0] == "C" || spec.get_string_attribute("photometric") == "separated");
         if (cmyk)
-            return makeError(ErrorCode::Unsupported,
-                             "'" + path + "' is a CMYK image; export the design as RGB (sRGB) "
-                             "and open that instead.");
+            return makeError(ErrorCode::Unsupported, SKS_MSG("'%1' is a CMYK image; export the design as RGB (sRGB) and open that instead.", path));
         std::vector<float> buf(static_cast<std::size_t>(spec.width) * spec.height * nch);
         if (!in->read_image(0, 0, 0, nch, TypeDesc::FLOAT, buf.data())) {
             std::string err = in->geterror();
-            return makeError(ErrorCode::ParseError, "'" + path + "' could not be decoded" +
-                                                        (err.empty() ? "" : " (" + err + ")") +
-                                                        "; the file may be truncated or damaged.");
+            return makeError(ErrorCode::ParseError, SKS_MSG("'%1' could not be decoded%2; the file may be truncated or damaged.", path, (err.empty() ? "" : " (" + err + ")")));
         }
         ImageInfo info;
         info.format = in->format_name();
@@ -231,8 +219,7 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
             *infoOut = info;
         return img;
     } catch (const std::exception& e) {
-        return makeError(ErrorCode::ParseError,
-                         "'" + path + "' could not be read: " + e.what());
+        return makeError(ErrorCode::ParseError, SKS_MSG("'%1' could not be read: %2", path, e.what()));
     }
 }
 
@@ -240,41 +227,40 @@ Status saveImage(const std::string& path, const Image& image, int bits) {
     using namespace OIIO;
     const std::string ext = lowerExt(path);
     if (ext != ".png" && ext != ".tif" && ext != ".tiff")
-        return makeError(ErrorCode::Unsupported,
-                         "cannot write '" + path + "': use a .png, .tif or .tiff file name");
+        return makeError(ErrorCode::Unsupported, SKS_MSG("cannot write '%1': use a .png, .tif or .tiff file name", path));
     if (bits != 8 && bits != 16)
-        return makeError(ErrorCode::InvalidArgument, "bit depth must be 8 or 16");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("bit depth must be 8 or 16"));
     if (image.empty() || image.rgba.size() != image.pixelCount() * 4)
-        return makeError(ErrorCode::InvalidArgument, "cannot write an empty image");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("cannot write an empty image"));
     namespace fs = std::filesystem;
     const fs::path target(path);
     fs::path tmp = target.parent_path() / (target.stem().string() + ".part" + ext);
     try {
         auto out = ImageOutput::create(tmp.string());
         if (!out)
-            return makeError(ErrorCode::Unsupported, "no writer for '" + path + "'");
+            return makeError(ErrorCode::Unsupported, SKS_MSG("no writer for '%1'", path));
         ImageSpec spec(image.width, image.height, 4, bits == 8 ? TypeDesc::UINT8 : TypeDesc::UINT16);
         spec.alpha_channel = 3;
         spec.attribute("oiio:ColorSpace", "sRGB");
         if (!out->open(tmp.string(), spec))
-            return makeError(ErrorCode::IoError, "cannot write '" + path + "': " + out->geterror());
+            return makeError(ErrorCode::IoError, SKS_MSG("cannot write '%1': %2", path, out->geterror()));
         const bool ok = out->write_image(TypeDesc::FLOAT, image.rgba.data());
         const bool closed = out->close();
         if (!ok || !closed) {
             std::error_code ignored;
             fs::remove(tmp, ignored);
-            return makeError(ErrorCode::IoError, "error while writing '" + path + "': " + out->geterror());
+            return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", path, out->geterror()));
         }
     } catch (const std::exception& e) {
         std::error_code ignored;
         fs::remove(tmp, ignored);
-        return makeError(ErrorCode::IoError, "error while writing '" + path + "': " + e.what());
+        return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", path, e.what()));
     }
     std::error_code ec;
     fs::rename(tmp, target, ec);
     if (ec) {
         fs::remove(tmp, ec);
-        return makeError(ErrorCode::IoError, "cannot replace '" + path + "'");
+        return makeError(ErrorCode::IoError, SKS_MSG("cannot replace '%1'", path));
     }
     return {};
 }

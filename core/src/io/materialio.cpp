@@ -17,16 +17,16 @@ using nlohmann::json;
 struct Reader {
     std::string source;
 
-    Error fail(const std::string& path, const std::string& what) const {
-        return makeError(ErrorCode::ParseError, source + ": " + path + ": " + what);
+    Error fail(const std::string& path, const Message& what) const {
+        return makeError(ErrorCode::ParseError, SKS_MSG_IN("skinscreen", "%1: %2: %3").with(source, path, what));
     }
 
     Result<const json*> member(const json& obj, const std::string& path, const char* key) const {
         if (!obj.is_object())
-            return fail(path, "expected an object");
+            return fail(path, SKS_MSG_IN("skinscreen", "expected an object"));
         auto it = obj.find(key);
         if (it == obj.end())
-            return fail(path.empty() ? key : path + "." + key, "required field is missing");
+            return fail(path.empty() ? key : path + "." + key, SKS_MSG_IN("skinscreen", "required field is missing"));
         return &*it;
     }
 
@@ -35,7 +35,7 @@ struct Reader {
         if (!m)
             return m.error();
         if (!(*m)->is_string())
-            return fail(join(path, key), "expected a string");
+            return fail(join(path, key), SKS_MSG_IN("skinscreen", "expected a string"));
         return (*m)->get<std::string>();
     }
 
@@ -44,10 +44,10 @@ struct Reader {
         if (!m)
             return m.error();
         if (!(*m)->is_number())
-            return fail(join(path, key), "expected a number");
+            return fail(join(path, key), SKS_MSG_IN("skinscreen", "expected a number"));
         const double v = (*m)->get<double>();
         if (!std::isfinite(v))
-            return fail(join(path, key), "is not a finite number");
+            return fail(join(path, key), SKS_MSG_IN("skinscreen", "is not a finite number"));
         return v;
     }
 
@@ -58,21 +58,20 @@ struct Reader {
             return m.error();
         const std::string p = join(path, key);
         if (!(*m)->is_array())
-            return fail(p, "expected an array of 36 numbers");
+            return fail(p, SKS_MSG_IN("skinscreen", "expected an array of 36 numbers"));
         if ((*m)->size() != Spectrum::kBands)
-            return fail(p, "expected 36 values (380–730 nm in 10 nm steps), found " +
-                               std::to_string((*m)->size()));
+            return fail(p, SKS_MSG_IN("skinscreen", "expected 36 values (380–730 nm in 10 nm steps), found %1").with((*m)->size()));
         Spectrum s;
         for (int b = 0; b < Spectrum::kBands; ++b) {
             const json& v = (**m)[static_cast<std::size_t>(b)];
             const std::string pb = p + "[" + std::to_string(b) + "]";
             if (!v.is_number())
-                return fail(pb, "expected a number (JSON has no NaN; use a finite value)");
+                return fail(pb, SKS_MSG_IN("skinscreen", "expected a number (JSON has no NaN; use a finite value)"));
             const double x = v.get<double>();
             if (!std::isfinite(x) || x < 0)
-                return fail(pb, "must be a finite number ≥ 0, is " + v.dump());
+                return fail(pb, SKS_MSG_IN("skinscreen", "must be a finite number ≥ 0, is %1").with(v.dump()));
             if (x > maxValue)
-                return fail(pb, "is " + v.dump() + ", implausibly large");
+                return fail(pb, SKS_MSG_IN("skinscreen", "is %1, implausibly large").with(v.dump()));
             s[b] = x;
         }
         return s;
@@ -83,17 +82,14 @@ struct Reader {
         if (!f)
             return f.error();
         if (*f != format)
-            return fail("format", "is '" + *f + "', expected '" + format + "'");
+            return fail("format", SKS_MSG_IN("skinscreen", "is '%1', expected '%2'").with(*f, format));
         auto v = number(root, "", "version");
         if (!v)
             return v.error();
         if (*v != std::floor(*v) || *v < 1)
-            return fail("version", "must be a positive whole number");
+            return fail("version", SKS_MSG_IN("skinscreen", "must be a positive whole number"));
         if (*v > kMaterialFormatVersion)
-            return fail("version", "is " + std::to_string(static_cast<int>(*v)) +
-                                       "; this build reads up to version " +
-                                       std::to_string(kMaterialFormatVersion) +
-                                       ". Update Skin-Screen Studio.");
+            return fail("version", SKS_MSG_IN("skinscreen", "is %1; this build reads up to version %2. Update Skin-Screen Studio.").with(static_cast<int>(*v), kMaterialFormatVersion));
         return grid(root);
     }
 
@@ -109,11 +105,10 @@ struct Reader {
         if (!count) return count.error();
         if (*start != SpectralGrid::kStartNm || *step != SpectralGrid::kStepNm ||
             *count != SpectralGrid::kBands) {
-            std::ostringstream os;
-            os << "grid is start " << *start << " nm, step " << *step << " nm, count " << *count
-               << "; the studio needs 380–730 nm in 10 nm steps (36 bands). Resample the data "
-                  "first (skinscreen resamples measurement files on import).";
-            return fail("wavelengths_nm", os.str());
+            return fail("wavelengths_nm", SKS_MSG_IN("skinscreen", "grid is start %1 nm, step %2 nm, count %3; the studio needs "
+                                                               "380–730 nm in 10 nm steps (36 bands). Resample the data first "
+                                                               "(skinscreen resamples measurement files on import).")
+                                              .with(*start, *step, *count));
         }
         return {};
     }
@@ -140,8 +135,7 @@ struct Reader {
         if (!m) return m.error();
         for (int b = 0; b < Spectrum::kBands; ++b)
             if (!(m->S[b] > 0))
-                return fail(join(path, "S") + "[" + std::to_string(b) + "]",
-                            "a substrate must scatter: S must be > 0 at every wavelength");
+                return fail(join(path, "S") + "[" + std::to_string(b) + "]", SKS_MSG_IN("skinscreen", "a substrate must scatter: S must be > 0 at every wavelength"));
         return Substrate{*id, *name, *prov, *m};
     }
 
@@ -177,12 +171,10 @@ Result<json> parse(std::string_view text, const std::string& source) {
     try {
         return json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
-        return makeError(ErrorCode::ParseError,
-                         source + ": not valid JSON (byte " + std::to_string(e.byte) + "): " +
-                             e.what());    } catch (const json::exception& e) {
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: not valid JSON (byte %2): %3", source, e.byte, e.what()));    } catch (const json::exception& e) {
         // A number too large for a double (1e400) is out_of_range, not a parse_error (found by
         // fuzz_json; it terminated the studio).
-        return makeError(ErrorCode::ParseError, source + ": not valid JSON: " + e.what());
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: not valid JSON: %2", source, e.what()));
     }
 }
 
@@ -220,7 +212,7 @@ Result<Device> parseDeviceJson(std::string_view text, std::string_view source) {
     auto lmax = r.number(**lim, "liftoff_limits_mm", "max");
     if (!lmax) return lmax.error();
     if (!(*lmin > 0 && *lmax > *lmin))
-        return r.fail("liftoff_limits_mm", "needs 0 < min < max");
+        return r.fail("liftoff_limits_mm", SKS_MSG("needs 0 < min < max"));
     d.limits = {*lmin, *lmax};
     auto base = r.member(root, "", "base");
     if (!base) return base.error();
@@ -230,10 +222,9 @@ Result<Device> parseDeviceJson(std::string_view text, std::string_view source) {
     auto inks = r.member(root, "", "inks");
     if (!inks) return inks.error();
     if (!(*inks)->is_array() || (*inks)->empty())
-        return r.fail("inks", "expected a non-empty array of inks");
+        return r.fail("inks", SKS_MSG("expected a non-empty array of inks"));
     if ((*inks)->size() > static_cast<std::size_t>(Device::kMaxInks))
-        return r.fail("inks", "has " + std::to_string((*inks)->size()) + " inks; at most " +
-                                  std::to_string(Device::kMaxInks) + " are supported");
+        return r.fail("inks", SKS_MSG("has %1 inks; at most %2 are supported", (*inks)->size(), Device::kMaxInks));
     for (std::size_t i = 0; i < (*inks)->size(); ++i) {
         const std::string p = "inks[" + std::to_string(i) + "]";
         const json& j = (**inks)[i];
@@ -250,7 +241,7 @@ Result<Device> parseDeviceJson(std::string_view text, std::string_view source) {
         auto model = r.string(**lo, lp, "model");
         if (!model) return model.error();
         if (*model != "linear-clamped")
-            return r.fail(lp + ".model", "is '" + *model + "'; only 'linear-clamped' is known");
+            return r.fail(lp + ".model", SKS_MSG("is '%1'; only 'linear-clamped' is known", *model));
         auto a = r.number(**lo, lp, "intercept");
         if (!a) return a.error();
         auto b = r.number(**lo, lp, "slope_per_mm");
@@ -258,12 +249,12 @@ Result<Device> parseDeviceJson(std::string_view text, std::string_view source) {
         auto cmax = r.number(**lo, lp, "max_concentration");
         if (!cmax) return cmax.error();
         if (!(*b < 0))
-            return r.fail(lp + ".slope_per_mm", "must be negative (a deeper needle deposits more ink)");
+            return r.fail(lp + ".slope_per_mm", SKS_MSG("must be negative (a deeper needle deposits more ink)"));
         if (!(*cmax > 0 && *cmax <= 1))
-            return r.fail(lp + ".max_concentration", "must be in (0, 1]");
+            return r.fail(lp + ".max_concentration", SKS_MSG("must be in (0, 1]"));
         for (const Ink& other : d.inks)
             if (other.id == *id)
-                return r.fail(p + ".id", "ink id '" + *id + "' is used twice");
+                return r.fail(p + ".id", SKS_MSG("ink id '%1' is used twice", *id));
         ink.id = *id;
         ink.name = *nm;
         ink.material = *m;
@@ -271,7 +262,7 @@ Result<Device> parseDeviceJson(std::string_view text, std::string_view source) {
         d.inks.push_back(std::move(ink));
     }
     if (Status s = d.validate(); !s)
-        return makeError(ErrorCode::ParseError, r.source + ": " + s.error().message);
+        return makeError(ErrorCode::ParseError, SKS_MSG("%1: %2", r.source, s.error()));
     return d;
 }
 

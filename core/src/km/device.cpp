@@ -43,14 +43,13 @@ std::vector<std::optional<double>> Device::liftoffsFor(std::span<const double> c
 }
 
 Status Device::validate() const {
-    auto fail = [](const std::string& m) { return Status(makeError(ErrorCode::InvalidArgument, m)); };
+    auto fail = [](const Message& m) { return Status(makeError(ErrorCode::InvalidArgument, m)); };
     if (inks.empty())
-        return fail("device '" + name + "' has no inks; it needs at least one");
+        return fail(SKS_MSG_IN("skinscreen", "device '%1' has no inks; it needs at least one").with(name));
     if (inkCount() > kMaxInks)
-        return fail("device '" + name + "' has " + std::to_string(inkCount()) +
-                    " inks; at most " + std::to_string(kMaxInks) + " are supported");
+        return fail(SKS_MSG_IN("skinscreen", "device '%1' has %2 inks; at most %3 are supported").with(name, inkCount(), kMaxInks));
     if (!(limits.minMm > 0) || !(limits.maxMm > limits.minMm) || !std::isfinite(limits.maxMm))
-        return fail("liftoff limits must satisfy 0 < liftoff_min_mm < liftoff_max_mm");
+        return fail(SKS_MSG_IN("skinscreen", "liftoff limits must satisfy 0 < liftoff_min_mm < liftoff_max_mm"));
     const SpectrumLimits nonNegative{0.0, 1e6};
     for (const Ink& ink : inks) {
         const std::string where = "ink '" + ink.id + "'";
@@ -60,10 +59,9 @@ Status Device::validate() const {
             return s;
         const LiftoffModel& m = ink.liftoff;
         if (!std::isfinite(m.intercept) || !std::isfinite(m.slopePerMm) || !(m.slopePerMm < 0))
-            return fail(where + " liftoff model: slope_per_mm must be a negative number "
-                                "(deeper needle, more ink)");
+            return fail(SKS_MSG_IN("skinscreen", "ink '%1' liftoff model: slope_per_mm must be a negative number (deeper needle, more ink)").with(ink.id));
         if (!(m.maxConcentration > 0 && m.maxConcentration <= 1))
-            return fail(where + " liftoff model: max_concentration must be in (0, 1]");
+            return fail(SKS_MSG_IN("skinscreen", "ink '%1' liftoff model: max_concentration must be in (0, 1]").with(ink.id));
     }
     if (Status s = base.material.K.validate("base substrate K", nonNegative); !s)
         return s;
@@ -71,10 +69,8 @@ Status Device::validate() const {
         return s;
     for (int b = 0; b < Spectrum::kBands; ++b)
         if (!(base.material.S[b] > 0)) {
-            std::ostringstream os;
-            os << "base substrate S must be positive; it is " << base.material.S[b] << " at "
-               << SpectralGrid::wavelengthNm(b) << " nm";
-            return fail(os.str());
+            return fail(SKS_MSG_IN("skinscreen", "base substrate S must be positive; it is %1 at %2 nm")
+                            .with(base.material.S[b], SpectralGrid::wavelengthNm(b)));
         }
     return {};
 }

@@ -71,9 +71,7 @@ Result<Substrate> resolveSubstrate(const std::string& idOrPath) {
     std::string ids;
     for (const Substrate& s : substrateLibrary())
         ids += (ids.empty() ? "" : ", ") + s.id;
-    return makeError(ErrorCode::InvalidArgument,
-                     "unknown substrate '" + idOrPath +
-                         "': not a library id and no such file. Library ids: " + ids);
+    return makeError(ErrorCode::InvalidArgument, SKS_MSG("unknown substrate '%1': not a library id and no such file. Library ids: %2", idOrPath, ids));
 }
 
 Result<Device> resolveDevice(const std::string& pathOrEmpty) {

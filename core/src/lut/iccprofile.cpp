@@ -290,17 +290,14 @@ IccProfileBuilder::~IccProfileBuilder() = default;
 
 Status IccProfileBuilder::validateOptions() const {
     if (m_options.inverseGridPoints < 9 || m_options.inverseGridPoints > 65)
-        return makeError(ErrorCode::InvalidArgument, "the ICC profile's inverse grid must have 9 to 65 points per axis, not " +
-                                                         std::to_string(m_options.inverseGridPoints));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the ICC profile's inverse grid must have 9 to 65 points per axis, not %1").with(m_options.inverseGridPoints));
     if (m_forwardPoints < 2 || m_forwardPoints > 255)
-        return makeError(ErrorCode::InvalidArgument, "the ICC profile's forward grid must have 2 to 255 points per ink, not " +
-                                                         std::to_string(m_forwardPoints));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the ICC profile's forward grid must have 2 to 255 points per ink, not %1").with(m_forwardPoints));
     double nodes = 1;
     for (int p = 0; p < m_inks; ++p)
         nodes *= m_forwardPoints;
     if (nodes > 4e6)
-        return makeError(ErrorCode::TooLarge, "an ICC forward table of " + std::to_string(m_forwardPoints) + " points for " +
-                                                  std::to_string(m_inks) + " inks is too large (at most 4 million nodes)");
+        return makeError(ErrorCode::TooLarge, SKS_MSG_IN("skinscreen", "an ICC forward table of %1 points for %2 inks is too large (at most 4 million nodes)").with(m_forwardPoints, m_inks));
     return {};
 }
 
@@ -348,20 +345,19 @@ Result<std::string> IccProfileBuilder::build() const {
     if (Status s = validateOptions(); !s)
         return s.error();
     if (std::find(m_done.begin(), m_done.end(), std::uint8_t{0}) != m_done.end())
-        return makeError(ErrorCode::InvalidArgument, "the ICC profile's inverse tables are not all evaluated");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the ICC profile's inverse tables are not all evaluated"));
 
     LcmsErrors errors;
     std::unique_ptr<std::remove_pointer_t<cmsContext>, ContextDeleter> ctx(cmsCreateContext(nullptr, &errors));
     if (!ctx)
-        return makeError(ErrorCode::IoError, "LittleCMS could not start");
+        return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "LittleCMS could not start"));
     cmsSetLogErrorHandlerTHR(ctx.get(), collectError);
     std::unique_ptr<void, ProfileDeleter> h(cmsCreateProfilePlaceholder(ctx.get()));
-    auto failed = [&](const std::string& what) {
-        return makeError(ErrorCode::IoError, "cannot build the ICC profile (" + what + ")" +
-                                                 (errors.first.empty() ? std::string() : ": " + errors.first));
+    auto failed = [&](const Message& what) {
+        return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "cannot build the ICC profile (%1)%2").with(what, (errors.first.empty() ? std::string() : ": " + errors.first)));
     };
     if (!h)
-        return failed("no profile");
+        return failed(SKS_MSG_IN("skinscreen", "no profile"));
     const Device& device = m_pipeline.device();
     cmsSetProfileVersion(h.get(), 4.3);
     cmsSetDeviceClass(h.get(), cmsSigOutputClass);
@@ -378,11 +374,11 @@ Result<std::string> IccProfileBuilder::build() const {
                        toString(m_pipeline.strategy()) +
                        (m_whiteIsBareSkin ? ", media white: the bare skin"
                                           : ", media white: the bare skin made as light as the lightest ink colour")))
-        return failed("text tags");
+        return failed(SKS_MSG_IN("skinscreen", "text tags"));
 
     const cmsCIEXYZ white{m_mediaWhite.X / 100.0, m_mediaWhite.Y / 100.0, m_mediaWhite.Z / 100.0};
     if (!cmsWriteTag(h.get(), cmsSigMediaWhitePointTag, &white))
-        return failed("media white");
+        return failed(SKS_MSG_IN("skinscreen", "media white"));
     // chad: the Bradford matrix from the model's D65 to the PCS's D50 (columns: the adapted axes).
     double chad[9];
     for (int col = 0; col < 3; ++col) {
@@ -393,7 +389,7 @@ Result<std::string> IccProfileBuilder::build() const {
         chad[2 * 3 + col] = m.Z;
     }
     if (!cmsWriteTag(h.get(), cmsSigChromaticAdaptationTag, chad))
-        return failed("chromatic adaptation");
+        return failed(SKS_MSG_IN("skinscreen", "chromatic adaptation"));
 
     const int g = m_options.inverseGridPoints;
     auto forward = clutPipeline(ctx.get(), m_inks, 3, m_forwardPoints, m_forward);
@@ -401,19 +397,19 @@ Result<std::string> IccProfileBuilder::build() const {
     auto colorimetric = clutPipeline(ctx.get(), 3, m_inks, g, m_colorimetric, &m_shapers);
     auto gamut = clutPipeline(ctx.get(), 3, 1, g, m_gamut, &m_shapers);
     if (!forward || !perceptual || !colorimetric || !gamut)
-        return failed("tables");
+        return failed(SKS_MSG_IN("skinscreen", "tables"));
     // One forward table serves the three intents and the perceptual table the saturation intent
     // too: linked tags (ICC.1 §7.3.2), stored once.
     if (!cmsWriteTag(h.get(), cmsSigAToB0Tag, forward.get()) || !cmsLinkTag(h.get(), cmsSigAToB1Tag, cmsSigAToB0Tag) ||
         !cmsLinkTag(h.get(), cmsSigAToB2Tag, cmsSigAToB0Tag) || !cmsWriteTag(h.get(), cmsSigBToA0Tag, perceptual.get()) ||
         !cmsWriteTag(h.get(), cmsSigBToA1Tag, colorimetric.get()) || !cmsLinkTag(h.get(), cmsSigBToA2Tag, cmsSigBToA0Tag) ||
         !cmsWriteTag(h.get(), cmsSigGamutTag, gamut.get()))
-        return failed("writing the tables");
+        return failed(SKS_MSG_IN("skinscreen", "writing the tables"));
 
     // Colorant table: each ink's name and its colour at full strength on the skin (media-relative).
     cmsNAMEDCOLORLIST* colorants = cmsAllocNamedColorList(ctx.get(), static_cast<cmsUInt32Number>(m_inks), 0, "", "");
     if (!colorants)
-        return failed("colorant table");
+        return failed(SKS_MSG_IN("skinscreen", "colorant table"));
     for (int p = 0; p < m_inks; ++p) {
         std::vector<double> v(static_cast<std::size_t>(m_inks), 0.0);
         v[static_cast<std::size_t>(p)] = 1.0;
@@ -430,16 +426,16 @@ Result<std::string> IccProfileBuilder::build() const {
     const bool colorantsOk = cmsWriteTag(h.get(), cmsSigColorantTableTag, colorants);
     cmsFreeNamedColorList(colorants);
     if (!colorantsOk)
-        return failed("colorant table");
+        return failed(SKS_MSG_IN("skinscreen", "colorant table"));
 
     if (!cmsMD5computeID(h.get()))
-        return failed("profile ID");
+        return failed(SKS_MSG_IN("skinscreen", "profile ID"));
     cmsUInt32Number size = 0;
     if (!cmsSaveProfileToMem(h.get(), nullptr, &size) || size == 0)
-        return failed("size");
+        return failed(SKS_MSG_IN("skinscreen", "size"));
     std::string bytes(size, '\0');
     if (!cmsSaveProfileToMem(h.get(), bytes.data(), &size))
-        return failed("saving");
+        return failed(SKS_MSG_IN("skinscreen", "saving"));
     bytes.resize(size);
     return bytes;
 }
@@ -450,7 +446,7 @@ Result<std::string> buildIccProfile(const PreviewPipeline& pipeline, const IccPr
     if (Status s = builder.validateOptions(); !s)
         return s.error();
     if (!builder.evaluate(0, builder.nodeCount(), cancel))
-        return makeError(ErrorCode::Cancelled, "the ICC profile was cancelled");
+        return makeError(ErrorCode::Cancelled, SKS_MSG("the ICC profile was cancelled"));
     return builder.build();
 }
 

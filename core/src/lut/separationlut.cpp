@@ -370,16 +370,16 @@ std::size_t LutFocus::cellCount() const { return static_cast<std::size_t>(std::c
 Result<SeparationLut> bakeLut(const PreviewPipeline& pipeline, int size, const std::atomic<bool>* cancel,
                            const LutFocus* focus) {
     if (size < 2 || size > 129)
-        return makeError(ErrorCode::InvalidArgument, "LUT size must be between 2 and 129, is " + std::to_string(size));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("LUT size must be between 2 and 129, is %1", size));
     SeparationLut lut = SeparationLut::allocate(size, pipeline.device().inkCount());
     if (!bakeLutSlices(lut, pipeline, 0, size, cancel))
-        return makeError(ErrorCode::Cancelled, "LUT bake cancelled");
+        return makeError(ErrorCode::Cancelled, SKS_MSG("LUT bake cancelled"));
     LutRefiner::Options options;
     options.focus = focus;
     LutRefiner refiner(lut, options);
     do {
         if (!refiner.evaluate(pipeline, 0, refiner.pointCount(), cancel))
-            return makeError(ErrorCode::Cancelled, "LUT bake cancelled");
+            return makeError(ErrorCode::Cancelled, SKS_MSG("LUT bake cancelled"));
     } while (refiner.nextStage());
     refiner.apply();
     return lut;

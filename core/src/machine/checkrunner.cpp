@@ -25,19 +25,20 @@ std::vector<std::string> CheckRunner::pump() {
     return out;
 }
 
-void CheckRunner::fault(const std::string& reason) {
+void CheckRunner::fault(const Message& reason) {
     if (!active()) return;
     m_phase = Phase::Faulted;
-    m_reason = reason;
+    m_reason = reason.english();
+    m_reasonMessage = reason;
 }
 
 void CheckRunner::onReply(const Reply& r) {
     if (!active()) return;
     switch (r.kind) {
-    case Reply::Kind::Alarm: fault("ALARM:" + std::to_string(r.code) + " during the dry run: " + alarmText(r.code)); return;
+    case Reply::Kind::Alarm: fault(SKS_MSG_IN("skinscreen", "ALARM:%1 during the dry run: %2").with(r.code, alarmText(r.code))); return;
     case Reply::Kind::Welcome:
         if (m_phase == Phase::Leaving && m_leaveAcked) m_phase = Phase::Finished; // GRBL resets on leaving check mode
-        else fault("the controller reset during the dry run");
+        else fault(SKS_MSG_IN("skinscreen", "the controller reset during the dry run"));
         return;
     case Reply::Kind::Ok:
     case Reply::Kind::Error: break;
@@ -45,8 +46,7 @@ void CheckRunner::onReply(const Reply& r) {
     }
     if (m_phase == Phase::Entering) {
         if (r.kind == Reply::Kind::Error) {
-            fault("the controller did not enter check mode ($C): error:" + std::to_string(r.code) + " " + errorText(r.code) +
-                  " (it must be Idle)");
+            fault(SKS_MSG_IN("skinscreen", "the controller did not enter check mode ($C): error:%1 %2 (it must be Idle)").with(r.code, errorText(r.code)));
             return;
         }
         m_phase = Phase::Streaming;
@@ -63,7 +63,7 @@ void CheckRunner::onReply(const Reply& r) {
     }
     const auto id = m_streamer.acknowledge();
     if (!id) {
-        fault("an unexpected reply during the dry run");
+        fault(SKS_MSG_IN("skinscreen", "an unexpected reply during the dry run"));
         return;
     }
     ++m_checked;

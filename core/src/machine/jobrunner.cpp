@@ -312,11 +312,12 @@ std::vector<std::string> JobRunner::pump() {
     return out;
 }
 
-void JobRunner::fault(const std::string& reason, bool assumeAcknowledgedExecuted) {
+void JobRunner::fault(const Message& reason, bool assumeAcknowledgedExecuted) {
     if (assumeAcknowledgedExecuted) m_assumeAcked = true;
     if (m_phase == Phase::Faulted || m_phase == Phase::Finished) return;
     m_phase = Phase::Faulted;
-    m_reason = reason;
+    m_reason = reason.english();
+    m_reasonMessage = reason;
     m_faultTime = m_now;
 }
 
@@ -338,7 +339,7 @@ void JobRunner::onReply(const Reply& r) {
         auto id = m_streamer.acknowledge();
         if (!id) {
             if (m_phase == Phase::Streaming || m_phase == Phase::Finishing)
-                fault("the controller acknowledged a line that was never sent (garbage on the line, or another sender?)");
+                fault(SKS_MSG_IN("skinscreen", "the controller acknowledged a line that was never sent (garbage on the line, or another sender?)"));
             return;
         }
         const auto& lines = m_job.inks[std::size_t(m_ink)].gcode;
@@ -355,8 +356,10 @@ void JobRunner::onReply(const Reply& r) {
             if (m_flags[std::size_t(*id)] & 2) m_executed = std::max(m_executed, m_acked);
         }
         if (r.kind == Reply::Kind::Error) {
-            const std::string where = *id < 0 ? "resume line " + std::to_string(-*id) : "line " + std::to_string(*id + 1) + " '" + lines[std::size_t(*id)] + "'";
-            fault("GRBL refused " + where + ": error:" + std::to_string(r.code) + " (" + r.text + ")");
+            if (*id < 0)
+                fault(SKS_MSG_IN("skinscreen", "GRBL refused resume line %1: error:%2 (%3)").with(-*id, r.code, r.text));
+            else
+                fault(SKS_MSG_IN("skinscreen", "GRBL refused line %1 '%2': error:%3 (%4)").with(*id + 1, lines[std::size_t(*id)], r.code, r.text));
             return;
         }
         updateExecuted();
@@ -365,13 +368,13 @@ void JobRunner::onReply(const Reply& r) {
     }
     case Reply::Kind::Alarm:
         if (r.code == 3) m_positionLost = true; // reset while in motion
-        fault("ALARM:" + std::to_string(r.code) + " (" + r.text + ")");
+        fault(SKS_MSG_IN("skinscreen", "ALARM:%1 (%2)").with(r.code, r.text));
         return;
     case Reply::Kind::Welcome:
         // A banner before the first line went out is the controller's own start-up.
         if (!m_sentAny) return;
         if (m_phase == Phase::Streaming || m_phase == Phase::Finishing)
-            fault("the controller reset itself (start-up banner mid-job): power, cable or an emergency stop?");
+            fault(SKS_MSG_IN("skinscreen", "the controller reset itself (start-up banner mid-job): power, cable or an emergency stop?"));
         // A reset drops whatever the controller had: nothing in flight will be acknowledged, and
         // what happens from now on (unlock, raising the needle) is not part of the job, so the
         // checkpoint stays as it was at the reset.
@@ -420,13 +423,12 @@ void JobRunner::onReply(const Reply& r) {
                 m_lastMoveTime = m_now;
             } else if ((m_phase == Phase::Streaming || m_phase == Phase::Finishing) &&
                        m_now - m_lastMoveTime > stallAllowanceS()) {
-                fault("the controller reports Run but the needle has not moved for " + formatFixed(m_now - m_lastMoveTime, 1) +
-                      " s (a stalled motor or driver?)");
+                fault(SKS_MSG_IN("skinscreen", "the controller reports Run but the needle has not moved for %1 s (a stalled motor or driver?)").with(formatFixed(m_now - m_lastMoveTime, 1)));
                 return;
             }
         }
         if (s.state == MachineState::Alarm && m_phase != Phase::Faulted && m_phase != Phase::Finished) {
-            fault("the controller is in alarm");
+            fault(SKS_MSG_IN("skinscreen", "the controller is in alarm"));
             return;
         }
         // Motion lines still in the planner have not (all) run.
@@ -461,8 +463,7 @@ void JobRunner::onReply(const Reply& r) {
     }
     case Reply::Kind::Unknown:
         if (m_phase == Phase::Streaming || m_phase == Phase::Finishing)
-            fault("unreadable reply from the controller ('" + r.text.substr(0, 40) +
-                  "'): the serial line is garbled (cable, baud rate, another program on the port?)");
+            fault(SKS_MSG_IN("skinscreen", "unreadable reply from the controller ('%1'): the serial line is garbled (cable, baud rate, another program on the port?)").with(r.text.substr(0, 40)));
         return;
     default:
         return;

@@ -109,7 +109,7 @@ Result<std::string> base64Decode(std::string_view text) {
         }
         const int v = value[static_cast<unsigned char>(ch)];
         if (v < 0 || padding > 0)
-            return makeError(ErrorCode::ParseError, "base64 data holds a character that is not base64");
+            return makeError(ErrorCode::ParseError, SKS_MSG("base64 data holds a character that is not base64"));
         buffer = (buffer << 6) | unsigned(v);
         bits += 6;
         ++symbols;
@@ -119,7 +119,7 @@ Result<std::string> base64Decode(std::string_view text) {
         }
     }
     if (symbols % 4 != 0 || padding > 2)
-        return makeError(ErrorCode::ParseError, "base64 data is truncated");
+        return makeError(ErrorCode::ParseError, SKS_MSG("base64 data is truncated"));
     return out;
 }
 
@@ -156,39 +156,38 @@ std::string projectToJson(const Project& p) {
 
 Result<Project> parseProjectJson(std::string_view text, std::string_view source) {
     const std::string src(source);
-    auto fail = [&](const std::string& what) { return makeError(ErrorCode::ParseError, src + ": " + what); };
-    if (text.size() > kMaxProjectBytes) return makeError(ErrorCode::TooLarge, src + ": larger than any project the studio writes");
+    auto fail = [&](const Message& what) { return makeError(ErrorCode::ParseError, SKS_MSG("%1: %2", src, what)); };
+    if (text.size() > kMaxProjectBytes) return makeError(ErrorCode::TooLarge, SKS_MSG("%1: larger than any project the studio writes", src));
     json d;
     try {
         d = json::parse(text);
     } catch (const json::exception& e) { // parse_error, and out_of_range for a number like 1e400
-        return fail(std::string("not a project: the JSON is malformed or truncated (") + e.what() + ")");
+        return fail(SKS_MSG("not a project: the JSON is malformed or truncated (%1)", e.what()));
     }
     if (!d.is_object() || d.value("format", std::string()) != kFormat)
-        return fail("not a Skin-Screen project (format skinscreen.project)");
+        return fail(SKS_MSG("not a Skin-Screen project (format skinscreen.project)"));
     if (!d.contains("version") || !d.at("version").is_number_integer())
-        return fail("the project has no version");
+        return fail(SKS_MSG("the project has no version"));
     if (const std::int64_t v = d.at("version").get<std::int64_t>(); v > kProjectFormatVersion)
-        return makeError(ErrorCode::Unsupported, src + ": the project was written by a newer Skin-Screen Studio (format version " +
-                                                     std::to_string(v) + "); update the studio to open it");
+        return makeError(ErrorCode::Unsupported, SKS_MSG("%1: the project was written by a newer Skin-Screen Studio (format version %2); update the studio to open it", src, v));
     else if (v < 1)
-        return fail("version " + std::to_string(v) + " is not a project version");
+        return fail(SKS_MSG("version %1 is not a project version", v));
     Project p;
     try {
         const json& ds = d.at("design");
         const auto storage = parseStorage(ds.at("storage").get<std::string>());
-        if (!storage) return fail("design.storage must be sample, embedded or linked");
+        if (!storage) return fail(SKS_MSG("design.storage must be sample, embedded or linked"));
         p.design.storage = *storage;
         p.design.fileName = ds.at("file_name").get<std::string>();
         p.design.path = ds.at("path").get<std::string>();
         p.design.sha1 = ds.at("sha1").get<std::string>();
         if (p.design.storage != ProjectDesign::Storage::Sample && !isSha1Hex(p.design.sha1))
-            return fail("design.sha1 is not a SHA-1 in hex");
+            return fail(SKS_MSG("design.sha1 is not a SHA-1 in hex"));
         if (p.design.storage == ProjectDesign::Storage::Embedded) {
             auto bytes = base64Decode(ds.at("data_base64").get<std::string>());
-            if (!bytes) return fail("design.data_base64: " + bytes.error().message);
+            if (!bytes) return fail(SKS_MSG("design.data_base64: %1", bytes.error()));
             if (sha1Hex(*bytes) != p.design.sha1)
-                return fail("the embedded design is damaged (its SHA-1 is not the one recorded)");
+                return fail(SKS_MSG("the embedded design is damaged (its SHA-1 is not the one recorded)"));
             p.design.bytes = std::move(bytes).value();
         }
         for (std::size_t i = 0; i < d.at("user_substrates").size(); ++i) {
@@ -201,7 +200,7 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
         if (!device) return device.error();
         p.device = std::move(device).value();
         const auto strategy = parseMappingStrategy(d.at("strategy").get<std::string>());
-        if (!strategy) return fail("strategy '" + d.at("strategy").get<std::string>() + "' is not one the studio knows");
+        if (!strategy) return fail(SKS_MSG("strategy '%1' is not one the studio knows", d.at("strategy").get<std::string>()));
         p.strategy = *strategy;
         p.lutSize = detail::integerOf<int>(d.at("lut_size"));
         const json& pl = d.at("placement");
@@ -217,7 +216,7 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
             for (std::size_t i = 0; i < edits.size(); ++i) {
                 ColourEdit e{edits.at(i).at("from").get<std::string>(), edits.at(i).at("to").get<std::string>()};
                 if (!hex(e.from) || !hex(e.to))
-                    return fail("colour_edits[" + std::to_string(i) + "]: from and to must be colours like \"#ffd500\"");
+                    return fail(SKS_MSG("colour_edits[%1]: from and to must be colours like \"#ffd500\"", i));
                 p.colourEdits.push_back(e);
             }
         }
@@ -225,14 +224,14 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
             const json& c = d.at("coverup");
             ProjectCoverup cu;
             const auto kind = parseCoverupKind(c.at("old_kind").get<std::string>());
-            if (!kind) return fail("coverup.old_kind must be image, job or photo");
+            if (!kind) return fail(SKS_MSG("coverup.old_kind must be image, job or photo"));
             cu.oldKind = *kind;
             cu.fileName = c.at("file_name").get<std::string>();
             cu.sha1 = c.at("sha1").get<std::string>();
             auto bytes = base64Decode(c.at("data_base64").get<std::string>());
-            if (!bytes) return fail("coverup.data_base64: " + bytes.error().message);
+            if (!bytes) return fail(SKS_MSG("coverup.data_base64: %1", bytes.error()));
             if (!isSha1Hex(cu.sha1) || sha1Hex(*bytes) != cu.sha1)
-                return fail("the embedded old tattoo is damaged (its SHA-1 is not the one recorded)");
+                return fail(SKS_MSG("the embedded old tattoo is damaged (its SHA-1 is not the one recorded)"));
             cu.bytes = std::move(bytes).value();
             cu.oldSubstrateId = c.value("old_substrate", std::string());
             cu.dx = c.at("offset_px").at(0).get<double>();
@@ -240,23 +239,23 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
             cu.scale = c.at("scale").get<double>();
             cu.opacity = c.value("opacity", 0.5);
             if (!(std::isfinite(cu.dx) && std::isfinite(cu.dy) && std::isfinite(cu.scale) && cu.scale > 0 && cu.scale < 1000))
-                return fail("coverup: the offset must be finite and the scale a positive number");
-            if (!(cu.opacity >= 0 && cu.opacity <= 1)) return fail("coverup.opacity must be from 0 to 1");
+                return fail(SKS_MSG("coverup: the offset must be finite and the scale a positive number"));
+            if (!(cu.opacity >= 0 && cu.opacity <= 1)) return fail(SKS_MSG("coverup.opacity must be from 0 to 1"));
             p.coverup = std::move(cu);
         }
     } catch (const json::exception& e) {
-        return fail(std::string("a member is missing or has the wrong type (") + e.what() + ")");
+        return fail(SKS_MSG("a member is missing or has the wrong type (%1)", e.what()));
     }
     if (p.coverup && !p.coverup->oldSubstrateId.empty()) {
         bool known = findSubstrate(p.coverup->oldSubstrateId) != nullptr;
         for (const Substrate& s : p.userSubstrates) known = known || s.id == p.coverup->oldSubstrateId;
-        if (!known) return fail("coverup.old_substrate '" + p.coverup->oldSubstrateId + "' is neither in the library nor in the project");
+        if (!known) return fail(SKS_MSG("coverup.old_substrate '%1' is neither in the library nor in the project", p.coverup->oldSubstrateId));
     }
-    if (p.lutSize != 33 && p.lutSize != 65) return fail("lut_size must be 33 or 65, is " + std::to_string(p.lutSize));
+    if (p.lutSize != 33 && p.lutSize != 65) return fail(SKS_MSG("lut_size must be 33 or 65, is %1", p.lutSize));
     if (!(std::isfinite(p.placement.widthMm) && p.placement.widthMm > 0 && std::isfinite(p.placement.xMm) &&
           std::isfinite(p.placement.yMm)))
-        return fail("placement: the width must be a positive number of mm and x, y finite");
-    if (!p.substrate()) return fail("the skin '" + p.substrateId + "' is neither in the library nor in the project");
+        return fail(SKS_MSG("placement: the width must be a positive number of mm and x, y finite"));
+    if (!p.substrate()) return fail(SKS_MSG("the skin '%1' is neither in the library nor in the project", p.substrateId));
     return p;
 }
 
@@ -275,7 +274,7 @@ Result<std::string> projectDesignBytes(const Project& project, const std::string
     const ProjectDesign& d = project.design;
     if (d.storage == ProjectDesign::Storage::Embedded) return d.bytes;
     if (d.storage == ProjectDesign::Storage::Sample)
-        return makeError(ErrorCode::InvalidArgument, "the project uses the bundled sample design");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the project uses the bundled sample design"));
     namespace fs = std::filesystem;
     std::error_code ec;
     std::string where = d.path;
@@ -284,8 +283,7 @@ Result<std::string> projectDesignBytes(const Project& project, const std::string
         if (!d.fileName.empty() && fs::exists(beside, ec)) where = beside.string();
     }
     if (!fs::exists(where, ec))
-        return makeError(ErrorCode::IoError, "the linked design '" + d.fileName + "' is missing: it was at " + d.path +
-                                                 ". Put it back, or open the design and save the project again");
+        return makeError(ErrorCode::IoError, SKS_MSG("the linked design '%1' is missing: it was at %2. Put it back, or open the design and save the project again", d.fileName, d.path));
     auto bytes = readTextFile(where, std::size_t(64) << 20);
     if (!bytes) return bytes.error();
     if (changed) *changed = sha1Hex(*bytes) != d.sha1;

@@ -199,11 +199,11 @@ Lab labOf(const std::array<float, 3>& c) {
 
 Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, const PaletteOptions& options,
                                          const std::atomic<bool>* cancel) {
-    if (!design || design->empty()) return makeError(ErrorCode::InvalidArgument, "the design is empty");
-    if (options.maxKeys < 1 || options.maxKeys > 12) return makeError(ErrorCode::InvalidArgument, "maxKeys must be 1-12");
+    if (!design || design->empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is empty"));
+    if (options.maxKeys < 1 || options.maxKeys > 12) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "maxKeys must be 1-12"));
     if (options.keys < 0 || options.keys > 12)
-        return makeError(ErrorCode::InvalidArgument, "the number of key colours must be 1-12 (or 0: automatic)");
-    if (options.subdivisions < 2 || options.subdivisions > 40) return makeError(ErrorCode::InvalidArgument, "subdivisions must be 2-40");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the number of key colours must be 1-12 (or 0: automatic)"));
+    if (options.subdivisions < 2 || options.subdivisions > 40) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "subdivisions must be 2-40"));
     const Image& img = *design;
     DesignPalette p;
     p.m_design = design;
@@ -229,9 +229,9 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         if (same(x - 1, y) && same(x + 1, y) && same(x, y - 1) && same(x, y + 1)) inner[std::size_t(bin)] += 1;
         sr[std::size_t(bin)] += px[0], sg[std::size_t(bin)] += px[1], sb[std::size_t(bin)] += px[2];
         total += 1;
-        if ((i & 0xFFFFF) == 0 && cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        if ((i & 0xFFFFF) == 0 && cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled"));
     }
-    if (total == 0) return makeError(ErrorCode::InvalidArgument, "the design is fully transparent: there is no colour to recolour");
+    if (total == 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is fully transparent: there is no colour to recolour"));
     std::vector<Bin> bins;
     std::vector<int> binIndex(w.size(), -1);
     for (std::size_t b = 0; b < w.size(); ++b) {
@@ -253,7 +253,7 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         best = kmeans(bins, maxKeys, total);
     } else {
         for (int k = 1; k <= maxKeys; ++k) {
-            if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+            if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled"));
             KMeans m = kmeans(bins, k, total);
             const bool better = k == 1 || m.unexplained < best.unexplained - 0.003;
             if (better) best = m;
@@ -338,7 +338,7 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
     for (int i = n; i >= 0; --i)
         for (int j = n - i; j >= 0; --j) p.m_bary.push_back({std::uint8_t(i), std::uint8_t(j), std::uint8_t(n - i - j)});
     const std::size_t perTriad = p.m_bary.size();
-    if (perTriad * p.m_triads.size() >= kTransparent) return makeError(ErrorCode::InvalidArgument, "too many sail colours");
+    if (perTriad * p.m_triads.size() >= kTransparent) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "too many sail colours"));
 
     auto sailLabs = [&](const Triad& t) {
         const Sail s = controlPoints(t, t.vertices);
@@ -380,7 +380,7 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
                 if (e < bestCost * 0.99) bestCost = e, bestT = c;
             }
         t = bestT;
-        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, "cancelled");
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled"));
     }
 
     // 5. Every bin to its nearest sail colour (over all triads), and its pixels with it.

@@ -102,7 +102,7 @@ std::vector<Rgb> coloursWithEdits(const DesignPalette& palette, const std::vecto
 
 Result<Image> applyColourEdits(std::shared_ptr<const Image> design, const std::vector<ColourEdit>& edits,
                                std::vector<std::string>* unmatched) {
-    if (!design) return makeError(ErrorCode::InvalidArgument, "no design");
+    if (!design) return makeError(ErrorCode::InvalidArgument, SKS_MSG("no design"));
     if (edits.empty()) return *design;
     auto palette = DesignPalette::fit(design);
     if (!palette) return palette.error();
@@ -151,13 +151,12 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
                                                   const ProposalOptions& o) {
     const int K = int(keyColours.size());
     if (picked < 0 || picked >= K)
-        return makeError(ErrorCode::InvalidArgument, "key " + std::to_string(picked) + " does not exist (the design has " +
-                                                         std::to_string(K) + " key colours, 0-" + std::to_string(K - 1) + ")");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("key %1 does not exist (the design has %2 key colours, 0-%3)", picked, K, K - 1));
     if (int(reports.size()) != K || int(keyDesignLab.size()) != K)
-        return makeError(ErrorCode::InvalidArgument, "one report and one drawn colour per key are needed");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("one report and one drawn colour per key are needed"));
     if (!(o.count >= 1 && o.count <= 50) || !std::isfinite(o.tOld) || !std::isfinite(o.tSkin) || o.tOld < 0 || o.tSkin < 0 ||
         !std::isfinite(o.minSeparation) || o.minSeparation < 0)
-        return makeError(ErrorCode::InvalidArgument, "proposals must be 1-50 and the thresholds finite, non-negative ΔE00");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("proposals must be 1-50 and the thresholds finite, non-negative ΔE00"));
     const Lab old = keyDesignLab[std::size_t(picked)];
     struct Scored {
         std::size_t i;
@@ -194,17 +193,10 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
     }
     if (ok.empty()) {
         if (bestSkin < o.tSkin)
-            return makeError(ErrorCode::InvalidArgument, "no colour the inks make on this skin is " + formatFixed(o.tSkin, 1) +
-                                                             " ΔE00 from it (the farthest is " + formatFixed(bestSkin, 1) +
-                                                             "): lower --t-skin");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("no colour the inks make on this skin is %1 ΔE00 from it (the farthest is %2): lower --t-skin", formatFixed(o.tSkin, 1), formatFixed(bestSkin, 1)));
         if (merging > 0)
-            return makeError(ErrorCode::InvalidArgument, "every colour the inks make on this skin that is " + formatFixed(o.tSkin, 1) +
-                                                             " ΔE00 from it and " + formatFixed(o.tOld, 1) +
-                                                             " ΔE00 from the old colour looks like another key of the design (under " +
-                                                             formatFixed(o.minKeyContrast, 1) + " ΔE00 apart): lower --t-skin or --t-old");
-        return makeError(ErrorCode::InvalidArgument, "no colour the inks make on this skin is both " + formatFixed(o.tSkin, 1) +
-                                                         " ΔE00 from it and " + formatFixed(o.tOld, 1) +
-                                                         " ΔE00 from the old colour: lower --t-old or --t-skin");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour looks like another key of the design (under %3 ΔE00 apart): lower --t-skin or --t-old", formatFixed(o.tSkin, 1), formatFixed(o.tOld, 1), formatFixed(o.minKeyContrast, 1)));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("no colour the inks make on this skin is both %1 ΔE00 from it and %2 ΔE00 from the old colour: lower --t-old or --t-skin", formatFixed(o.tSkin, 1), formatFixed(o.tOld, 1)));
     }
     std::sort(ok.begin(), ok.end(), [](const Scored& a, const Scored& b) {
         return a.score != b.score ? a.score > b.score : a.sum > b.sum;

@@ -156,15 +156,15 @@ void makeFeasible(Vec& c, const Vec& u, const Vec& l) {
 } // namespace
 
 bool SeparationOptions::isValid(std::string* why) const {
-    auto fail = [&](const char* m) {
-        if (why) *why = m;
+    auto fail = [&](const Message& m) {
+        if (why) *why = m.english();
         return false;
     };
-    if (maxIterations < 1) return fail("maxIterations must be at least 1");
-    if (!(costTolerance > 0)) return fail("costTolerance must be positive");
+    if (maxIterations < 1) return fail(SKS_MSG_IN("skinscreen", "maxIterations must be at least 1"));
+    if (!(costTolerance > 0)) return fail(SKS_MSG_IN("skinscreen", "costTolerance must be positive"));
     if (!(inkRegularisation >= 0) || !std::isfinite(inkRegularisation))
-        return fail("inkRegularisation must be a finite number ≥ 0");
-    if (warmStartLevels < 2) return fail("warmStartLevels must be at least 2");
+        return fail(SKS_MSG_IN("skinscreen", "inkRegularisation must be a finite number ≥ 0"));
+    if (warmStartLevels < 2) return fail(SKS_MSG_IN("skinscreen", "warmStartLevels must be at least 2"));
     return true;
 }
 

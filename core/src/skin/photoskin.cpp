@@ -11,7 +11,7 @@ namespace skinscreen {
 Result<Rgb> meanColour(const Image& photo, const PixelBox& box) {
     if (box.width < 1 || box.height < 1 || box.x < 0 || box.y < 0 || box.x + box.width > photo.width ||
         box.y + box.height > photo.height)
-        return makeError(ErrorCode::InvalidArgument, "the picked area lies outside the photo");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the picked area lies outside the photo"));
     double sum[3] = {0, 0, 0};
     std::size_t n = 0;
     for (int y = box.y; y < box.y + box.height; ++y)
@@ -24,7 +24,7 @@ Result<Rgb> meanColour(const Image& photo, const PixelBox& box) {
             sum[2] += lin.b;
             ++n;
         }
-    if (n == 0) return makeError(ErrorCode::InvalidArgument, "the picked area of the photo is transparent; pick bare skin");
+    if (n == 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the picked area of the photo is transparent; pick bare skin"));
     return srgbEncode(Rgb{sum[0] / double(n), sum[1] / double(n), sum[2] / double(n)});
 }
 
@@ -32,19 +32,19 @@ Result<PhotoSkin> substrateFromPhotoColour(const Rgb& skin, const std::optional<
                                            std::string id, std::string name) {
     for (double v : {skin.r, skin.g, skin.b})
         if (!std::isfinite(v) || v < 0 || v > 1)
-            return makeError(ErrorCode::InvalidArgument, "the picked skin colour is not an sRGB colour (0-1)");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("the picked skin colour is not an sRGB colour (0-1)"));
     Xyz xyz = linearSrgbToXyz(srgbDecode(skin));
     if (whiteReference) {
         const Xyz ref = linearSrgbToXyz(srgbDecode(*whiteReference));
         if (!(ref.Y > 1.0))
-            return makeError(ErrorCode::InvalidArgument, "the white reference is black; click a white or grey card in the photo");
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("the white reference is black; click a white or grey card in the photo"));
         // The reference is neutral: its chromaticity, at its own luminance, is the scene white.
         const Xyz source{ref.X / ref.Y * 100.0, 100.0, ref.Z / ref.Y * 100.0};
         xyz = bradfordAdapt(xyz, source, kD65WhiteSrgb);
     }
     const Lab lab = xyzToLab(xyz, kD65WhiteSrgb);
     if (!(lab.L > 1.0))
-        return makeError(ErrorCode::InvalidArgument, "the picked skin is black in the photo (under-exposed?); pick a lit area");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the picked skin is black in the photo (under-exposed?); pick a lit area"));
     const Colorimeter cm; // D65, 2°: the studio's viewing conditions
     auto up = upsampleSigmoidPolynomial(lab, cm);
     if (!up) return up.error();

@@ -14,9 +14,9 @@ namespace skinscreen {
 
 Result<Image> whiteBalanced(const Image& photo, const Rgb& ref) {
     for (double v : {ref.r, ref.g, ref.b})
-        if (!std::isfinite(v) || v < 0 || v > 1) return makeError(ErrorCode::InvalidArgument, "the white reference is not an sRGB colour (0-1)");
+        if (!std::isfinite(v) || v < 0 || v > 1) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the white reference is not an sRGB colour (0-1)"));
     const Xyz r = linearSrgbToXyz(srgbDecode(ref));
-    if (!(r.Y > 1.0)) return makeError(ErrorCode::InvalidArgument, "the white reference is black; pick a white or grey card in the photo");
+    if (!(r.Y > 1.0)) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the white reference is black; pick a white or grey card in the photo"));
     const Xyz source{r.X / r.Y * 100.0, 100.0, r.Z / r.Y * 100.0};
     Image out = photo;
     for (std::size_t i = 0; i < out.pixelCount(); ++i) {
@@ -58,7 +58,7 @@ ReplicationStats replicationStats(const Image& target, const std::vector<float>&
 }
 
 Result<Replication> replicateSkin(const Image& photo, const Device& device, const Substrate& substrate, const ReplicationOptions& o) {
-    if (photo.empty() || photo.rgba.size() != photo.pixelCount() * 4) return makeError(ErrorCode::InvalidArgument, "the photo is empty");
+    if (photo.empty() || photo.rgba.size() != photo.pixelCount() * 4) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the photo is empty"));
     Replication r;
     if (o.whiteReference) {
         auto wb = whiteBalanced(photo, *o.whiteReference);
@@ -115,7 +115,7 @@ Result<Replication> replicateSkin(const Image& photo, const Device& device, cons
         work(true);
         for (std::thread& t : pool) t.join();
     }
-    if (o.cancel && o.cancel->load()) return makeError(ErrorCode::Cancelled, "the replication was cancelled");
+    if (o.cancel && o.cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("the replication was cancelled"));
     r.predicted = r.target;
     r.deltaE00.assign(r.target.pixelCount(), 0.f);
     const Rgb skin = labToSrgb(Mixer(device, substrate, Colorimeter()).substrateLab());

@@ -96,23 +96,17 @@ double monotoneCubicAt(std::span<const double> xs, std::span<const double> ys, d
 
 Result<Spectrum> Spectrum::resampled(std::span<const double> wl, std::span<const double> v) {
     if (wl.size() != v.size())
-        return makeError(ErrorCode::InvalidArgument,
-                         "spectrum has " + std::to_string(wl.size()) + " wavelengths but " +
-                             std::to_string(v.size()) + " values");
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "spectrum has %1 wavelengths but %2 values").with(wl.size(), v.size()));
     if (wl.size() < 2)
-        return makeError(ErrorCode::InvalidArgument,
-                         "a spectrum needs at least 2 samples, got " + std::to_string(wl.size()));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "a spectrum needs at least 2 samples, got %1").with(wl.size()));
     for (std::size_t i = 0; i < wl.size(); ++i) {
         if (!std::isfinite(wl[i]) || !std::isfinite(v[i])) {
-            std::ostringstream os;
-            os << "spectrum sample " << i + 1 << " (" << wl[i] << " nm) is not a finite number";
-            return makeError(ErrorCode::InvalidArgument, os.str());
+            return makeError(ErrorCode::InvalidArgument,
+                             SKS_MSG_IN("skinscreen", "spectrum sample %1 (%2 nm) is not a finite number").with(i + 1, wl[i]));
         }
         if (i > 0 && !(wl[i] > wl[i - 1])) {
-            std::ostringstream os;
-            os << "spectrum wavelengths must increase; " << wl[i] << " nm follows " << wl[i - 1]
-               << " nm";
-            return makeError(ErrorCode::InvalidArgument, os.str());
+            return makeError(ErrorCode::InvalidArgument,
+                             SKS_MSG_IN("skinscreen", "spectrum wavelengths must increase; %1 nm follows %2 nm").with(wl[i], wl[i - 1]));
         }
     }
     Spectrum out;
@@ -130,20 +124,15 @@ Result<Spectrum> Spectrum::resampled(std::span<const double> wl, std::span<const
 Status Spectrum::validate(const std::string& what, SpectrumLimits limits) const {
     for (int b = 0; b < kBands; ++b) {
         const double x = m_values[static_cast<std::size_t>(b)];
-        std::ostringstream os;
-        os << what << ": value at " << SpectralGrid::wavelengthNm(b) << " nm ";
-        if (!std::isfinite(x)) {
-            os << "is not a finite number";
-            return makeError(ErrorCode::InvalidArgument, os.str());
-        }
-        if (x < limits.min) {
-            os << "is " << x << ", below " << limits.min;
-            return makeError(ErrorCode::InvalidArgument, os.str());
-        }
-        if (x > limits.max) {
-            os << "is " << x << ", above " << limits.max;
-            return makeError(ErrorCode::InvalidArgument, os.str());
-        }
+        const double nm = SpectralGrid::wavelengthNm(b);
+        if (!std::isfinite(x))
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "%1: value at %2 nm is not a finite number").with(what, nm));
+        if (x < limits.min)
+            return makeError(ErrorCode::InvalidArgument,
+                             SKS_MSG_IN("skinscreen", "%1: value at %2 nm is %3, below %4").with(what, nm, x, limits.min));
+        if (x > limits.max)
+            return makeError(ErrorCode::InvalidArgument,
+                             SKS_MSG_IN("skinscreen", "%1: value at %2 nm is %3, above %4").with(what, nm, x, limits.max));
     }
     return {};
 }

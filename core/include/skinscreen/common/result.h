@@ -2,6 +2,8 @@
 // Result<T>: a value or an Error. The core reports every failure through this type and never
 // throws across its API (C++23 std::expected is not in GCC 12's libstdc++).
 
+#include "skinscreen/common/message.h"
+
 #include <cassert>
 #include <string>
 #include <utility>
@@ -20,13 +22,23 @@ enum class ErrorCode {
     Cancelled,       ///< the caller asked to stop
 };
 
-/// An English, user-facing error message plus a code. The UI translates the fixed prefixes.
+/// What went wrong: a code, the words (a translatable Message; the studio says them in the
+/// artist's language through ui/errortext.h) and the same words in English for the CLI, logs
+/// and tests. Make one with makeError.
 struct Error {
     ErrorCode code = ErrorCode::InvalidArgument;
-    std::string message;
+    std::string message; ///< English: detail.english()
+    Message detail;
 };
 
-inline Error makeError(ErrorCode code, std::string message) { return Error{code, std::move(message)}; }
+inline Error makeError(ErrorCode code, Message detail) {
+    std::string english = detail.english();
+    return Error{code, std::move(english), std::move(detail)};
+}
+
+inline Message::Message(const Error& nested) {
+    *this = nested.detail.kind() == Kind::Verbatim && nested.detail.text().empty() ? Message(nested.message) : nested.detail;
+}
 
 /// Either a T or an Error. Check with ok() / operator bool before value().
 template <typename T> class [[nodiscard]] Result {

@@ -75,7 +75,7 @@ public:
     /// Marks a fault from outside (port gone, timeout, operator stop). When the controller may
     /// have gone on running what it had (a vanished port, a silent controller), pass
     /// `assumeAcknowledgedExecuted`: a resume then never repeats any of it.
-    void fault(const std::string& reason, bool assumeAcknowledgedExecuted = false);
+    void fault(const Message& reason, bool assumeAcknowledgedExecuted = false);
     /// The caller's clock (seconds, monotonic): status reports are time-stamped with it, so a
     /// checkpoint knows how old its position is.
     void setTime(double seconds) { m_now = seconds; }
@@ -87,7 +87,8 @@ public:
     std::size_t linesTotal() const;
     std::size_t linesDoneOverall() const; ///< over all inks, for progress
     std::size_t linesOverall() const;
-    const std::string& faultReason() const { return m_reason; }
+    const std::string& faultReason() const { return m_reason; } ///< in English (logs, checkpoints)
+    const Message& faultMessage() const { return m_reasonMessage; } ///< to translate (ui/errortext.h)
     const Streamer& streamer() const { return m_streamer; }
     /// The interval between status reports the controller keeps (measured), if known.
     std::optional<double> reportIntervalS() const { return m_tracker.reportIntervalS(); }
@@ -127,6 +128,7 @@ private:
     double m_lastMoveTime = 0;
     double m_now = 0, m_statusTime = 0, m_faultTime = 0;
     std::string m_reason;
+    Message m_reasonMessage;
     std::size_t m_doneBefore = 0;
 };
 
@@ -148,11 +150,12 @@ public:
     Phase phase() const { return m_phase; }
     std::vector<std::string> pump();
     void onReply(const Reply& reply);
-    void fault(const std::string& reason);
+    void fault(const Message& reason);
     const std::vector<Refusal>& refusals() const { return m_refusals; }
     std::size_t linesChecked() const { return m_checked; }
     std::size_t linesTotal() const { return m_total; }
-    const std::string& faultReason() const { return m_reason; }
+    const std::string& faultReason() const { return m_reason; } ///< in English (logs, checkpoints)
+    const Message& faultMessage() const { return m_reasonMessage; } ///< to translate (ui/errortext.h)
     bool active() const { return m_phase != Phase::Finished && m_phase != Phase::Faulted; }
 
 private:
@@ -163,6 +166,7 @@ private:
     std::size_t m_checked = 0, m_total = 0;
     std::vector<Refusal> m_refusals;
     std::string m_reason;
+    Message m_reasonMessage;
 };
 
 } // namespace skinscreen::grbl
