@@ -12,6 +12,8 @@
 #include <QTimer>
 #include <QTranslator>
 
+#include <memory>
+
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("Skin-Screen Studio"));
@@ -96,14 +98,25 @@ int main(int argc, char** argv) {
                 if (c->outcome() && !c->isPlanning()) QTimer::singleShot(600, grab);
             });
         } else
-        QObject::connect(&window, &skinscreen::ui::MainWindow::previewFinished, &window, [grab, xy, &window] {
-            if (xy.size() == 2)
-                QTimer::singleShot(150, &window, [xy, &window] {
-                    auto* rc = window.recolour();
-                    rc->pick(rc->keyAt({xy[0].toInt(), xy[1].toInt()}));
-                });
-            QTimer::singleShot(400, grab);
-        });
+        if (xy.size() == 2) {
+            // Once the key colours are reviewed on this skin, pick one; grab once its
+            // replacements are proposed.
+            auto* rc = window.recolour();
+            auto picked = std::make_shared<bool>(false);
+            QObject::connect(rc, &skinscreen::ui::RecolourController::reportsChanged, &window, [rc, xy, picked] {
+                if (*picked) return;
+                const int key = rc->keyAt({xy[0].toInt(), xy[1].toInt()});
+                if (key < 0) return;
+                *picked = true;
+                rc->pick(key);
+            });
+            QObject::connect(rc, &skinscreen::ui::RecolourController::proposalsChanged, &window, [grab, picked] {
+                if (*picked) QTimer::singleShot(400, grab);
+            });
+        } else {
+            QObject::connect(&window, &skinscreen::ui::MainWindow::previewFinished, &window,
+                             [grab] { QTimer::singleShot(400, grab); });
+        }
         QTimer::singleShot(60000, grab); // never hang a headless run
     }
     return app.exec();

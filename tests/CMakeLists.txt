@@ -134,6 +134,8 @@ if(SKINSCREEN_BUILD_TESTS)
         target_compile_definitions(translation_tests PRIVATE
             SKINSCREEN_TS_DIR="${PROJECT_SOURCE_DIR}/translations"
             SKINSCREEN_QM_DIR="${PROJECT_BINARY_DIR}/translations"
+            SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+            SKINSCREEN_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
             SKINSCREEN_LANGUAGES="${_languages_commas}")
         add_dependencies(translation_tests skinscreen-studio_lrelease)
         gtest_discover_tests(translation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
@@ -165,13 +167,11 @@ if(SKINSCREEN_BUILD_TESTS)
                  COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
                          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/deb_package.cmake)
         set_tests_properties(deb_package PROPERTIES LABELS packaging TIMEOUT 600 COST 1000)
-        add_test(NAME translation_sync
-            COMMAND ${CMAKE_COMMAND}
-                -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
-                -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                "-DLANGUAGES=${SKINSCREEN_LANGUAGES}"
-                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/translation_sync.cmake)
+        # The documentation's screenshots in two languages, by their script under xvfb-run.
+        add_test(NAME docs_screenshots
+                 COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/docs_screenshots.cmake)
+        set_tests_properties(docs_screenshots PROPERTIES LABELS integration TIMEOUT 600)
     endif()
 endif()
 

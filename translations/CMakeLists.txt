@@ -1,6 +1,7 @@
 # Translations: `cmake --build build/default --target update_translations` refreshes the .ts
 # sources from the code (lupdate); the .qm files are compiled into the studio as
-# :/i18n/skinscreen_<lang>.qm. The translation_sync test fails if a tr() string is missing.
+# :/i18n/skinscreen_<lang>.qm. The translation_tests (tests/ui/translations_test.cpp) fail if a string is missing, untranslated,
+# obsolete, or loses a placeholder or shortcut marker.
 # The core's error messages are read too: SKS_MSG / SKS_MSG_IN mark their English templates
 # (core/include/skinscreen/common/message.h), which ui/errortext.cpp translates.
 file(GLOB_RECURSE _tr_sources CONFIGURE_DEPENDS

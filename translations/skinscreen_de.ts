@@ -3750,8 +3750,8 @@ Das Tätowiergerät ist aus und die Nadel angehoben.</translation>
         <translation>Vorschau abgebrochen.</translation>
     </message>
     <message>
-        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show</source>
-        <translation>%1 auf %2: ΔE00 Mittel %3, Std.-abw. %4, max. %5; %6 % der eingefärbten Fläche kann nicht erscheinen</translation>
+        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area is outside this skin&apos;s gamut</source>
+        <translation>%1 auf %2: ΔE00 Mittel %3, Std.-abw. %4, max. %5; %6 % der eingefärbten Fläche liegt außerhalb des Gamuts dieser Haut</translation>
     </message>
 </context>
 <context>

@@ -3750,8 +3750,8 @@ El dermógrafo está apagado y la aguja levantada.</translation>
         <translation>Vista previa cancelada.</translation>
     </message>
     <message>
-        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show</source>
-        <translation>%1 sobre %2: ΔE00 media %3, desv. %4, máx. %5; el %6 % del área entintada no puede verse</translation>
+        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area is outside this skin&apos;s gamut</source>
+        <translation>%1 sobre %2: ΔE00 media %3, desv. %4, máx. %5; el %6 % del área entintada está fuera de la gama de esta piel</translation>
     </message>
 </context>
 <context>

@@ -3750,8 +3750,8 @@ Le dermographe est arrêté et l’aiguille levée.</translation>
         <translation>Aperçu annulé.</translation>
     </message>
     <message>
-        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show</source>
-        <translation>%1 sur %2 : ΔE00 moyenne %3, écart type %4, max. %5 ; %6 % de la surface encrée ne peut pas apparaître</translation>
+        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area is outside this skin&apos;s gamut</source>
+        <translation>%1 sur %2 : ΔE00 moyenne %3, écart type %4, max. %5 ; %6 % de la surface encrée est hors du gamut de cette peau</translation>
     </message>
 </context>
 <context>

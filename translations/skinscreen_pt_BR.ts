@@ -3750,8 +3750,8 @@ O dermógrafo está desligado e a agulha levantada.</translation>
         <translation>Pré-visualização cancelada.</translation>
     </message>
     <message>
-        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show</source>
-        <translation>%1 em %2: ΔE00 média %3, desvio %4, máx. %5; %6 % da área com tinta não pode aparecer</translation>
+        <source>%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area is outside this skin&apos;s gamut</source>
+        <translation>%1 em %2: ΔE00 média %3, desvio %4, máx. %5; %6 % da área com tinta está fora da gama desta pele</translation>
     </message>
 </context>
 <context>

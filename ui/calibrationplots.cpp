@@ -3,6 +3,7 @@
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/km/mixing.h>
 
+#include <QLocale>
 #include <QCoreApplication>
 #include <QPainter>
 #include <QPainterPath>
@@ -43,8 +44,8 @@ QImage renderTargetPicture(const CalibrationTarget& t, const Device& prior, doub
                CalibrationPlots::tr("Skin-Screen %1 target, %2 patches, %3 x %4 mm (bed origin top left)")
                    .arg(QString::fromStdString(toString(t.kind)))
                    .arg(t.patches.size())
-                   .arg(t.widthMm(), 0, 'f', 0)
-                   .arg(t.heightMm(), 0, 'f', 0));
+                   .arg(QLocale().toString(t.widthMm(), 'f', 0))
+                   .arg(QLocale().toString(t.heightMm(), 'f', 0)));
     f.setPixelSize(std::max(5, int(pxPerMm * 0.75)));
     p.setFont(f);
     for (const TargetPatch& patch : t.patches) {
@@ -87,7 +88,7 @@ QImage renderSpectraPlot(const Device& d, QSize size) {
         p.drawText(QRectF(area.left(), 2, area.width(), 20), Qt::AlignCenter,
                    panel == 0 ? CalibrationPlots::tr("Absorption K(λ)") : CalibrationPlots::tr("Scattering S(λ)"));
         p.drawText(QRectF(area.left(), area.bottom() + 4, area.width(), 20), Qt::AlignCenter, CalibrationPlots::tr("380–730 nm"));
-        p.drawText(QRectF(area.left() - 44, area.top() - 6, 42, 14), Qt::AlignRight, QString::number(vmax, 'g', 3));
+        p.drawText(QRectF(area.left() - 44, area.top() - 6, 42, 14), Qt::AlignRight, QLocale().toString(vmax, 'g', 3));
         p.drawText(QRectF(area.left() - 44, area.bottom() - 8, 42, 14), Qt::AlignRight, QStringLiteral("0"));
         for (int m = -1; m < d.inkCount(); ++m) {
             QPainterPath path;
@@ -126,7 +127,7 @@ QImage renderSwatches(const std::vector<PatchError>& errors, QSize size) {
         p.fillRect(QRectF(sw.center().x(), sw.top(), sw.width() / 2, sw.height()), displayColour(errors[i].predicted));
         p.setPen(errors[i].deltaE00 > 3 ? Qt::red : Qt::black);
         p.drawText(QRectF(cell.left(), sw.bottom(), cell.width(), cell.height() * 0.3), Qt::AlignCenter,
-                   QStringLiteral("%1 %2").arg(QString::fromStdString(errors[i].id)).arg(errors[i].deltaE00, 0, 'f', 2));
+                   QStringLiteral("%1 %2").arg(QString::fromStdString(errors[i].id)).arg(QLocale().toString(errors[i].deltaE00, 'f', 2)));
     }
     return img;
 }
@@ -146,7 +147,7 @@ QImage renderErrorHistogram(const std::vector<PatchError>& errors, QSize size) {
     p.setPen(Qt::black);
     p.drawText(QRectF(0, 4, size.width(), 20), Qt::AlignCenter,
                CalibrationPlots::tr("ΔE00 per patch: mean %1, std %2, max %3 (%4 patches)")
-                   .arg(s.mean, 0, 'f', 2).arg(s.std, 0, 'f', 2).arg(s.max, 0, 'f', 2).arg(s.count));
+                   .arg(QLocale().toString(s.mean, 'f', 2)).arg(QLocale().toString(s.std, 'f', 2)).arg(QLocale().toString(s.max, 'f', 2)).arg(s.count));
     for (int b = 0; b < bins; ++b) {
         const double h = area.height() * counts[std::size_t(b)] / cmax;
         p.fillRect(QRectF(area.left() + area.width() * b / bins + 1, area.bottom() - h, area.width() / bins - 2, h),
@@ -154,7 +155,7 @@ QImage renderErrorHistogram(const std::vector<PatchError>& errors, QSize size) {
     }
     p.drawLine(area.bottomLeft(), area.bottomRight());
     p.drawText(QRectF(area.left() - 10, area.bottom() + 4, 40, 16), Qt::AlignLeft, QStringLiteral("0"));
-    p.drawText(QRectF(area.right() - 40, area.bottom() + 4, 50, 16), Qt::AlignRight, QString::number(top, 'f', 1));
+    p.drawText(QRectF(area.right() - 40, area.bottom() + 4, 50, 16), Qt::AlignRight, QLocale().toString(top, 'f', 1));
     p.drawText(QRectF(area.left() - 38, area.top() - 6, 34, 14), Qt::AlignRight, QString::number(cmax));
     return img;
 }

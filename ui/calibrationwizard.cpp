@@ -8,6 +8,7 @@
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
 
+#include <QLocale>
 #include <QCheckBox>
 #include <QDateTime>
 #include <QFileInfo>
@@ -74,7 +75,7 @@ QLabel* wrapLabel(const QString& text, QWidget* parent) {
 }
 
 QString labText(const Lab& l) {
-    return QStringLiteral("%1, %2, %3").arg(l.L, 0, 'f', 1).arg(l.a, 0, 'f', 1).arg(l.b, 0, 'f', 1);
+    return QStringLiteral("%1 / %2 / %3") /* not commas: the decimal comma of many languages */.arg(QLocale().toString(l.L, 'f', 1)).arg(QLocale().toString(l.a, 'f', 1)).arg(QLocale().toString(l.b, 'f', 1));
 }
 
 } // namespace
@@ -390,7 +391,7 @@ void CalibrationWizard::onFitDone() {
     if (ok) {
         m_progress->setValue(1000);
         const ErrorStats s = reviewStats();
-        m_fitStatus->setText(tr("Done: mean %1, max %2 ΔE00. Continue to review the fit.").arg(s.mean, 0, 'f', 2).arg(s.max, 0, 'f', 2));
+        m_fitStatus->setText(tr("Done: mean %1, max %2 ΔE00. Continue to review the fit.").arg(QLocale().toString(s.mean, 'f', 2)).arg(QLocale().toString(s.max, 'f', 2)));
     } else {
         m_error = m_result && m_result->error ? QString::fromStdString(m_result->error->message) : tr("no result");
         m_fitStatus->setText(tr("The fit did not succeed: %1").arg(m_error));
@@ -421,17 +422,17 @@ void CalibrationWizard::fillReview() {
         shown = c.crossValidation ? c.crossValidation->heldOut : c.primaries.training;
         dev = &c.device;
         const ErrorStats t = ErrorStats::of(c.primaries.training);
-        summary = tr("Fit: mean %1, std %2, max %3 ΔE00 over %4 patches.").arg(t.mean, 0, 'f', 2).arg(t.std, 0, 'f', 2).arg(t.max, 0, 'f', 2).arg(t.count);
+        summary = tr("Fit: mean %1, std %2, max %3 ΔE00 over %4 patches.").arg(QLocale().toString(t.mean, 'f', 2)).arg(QLocale().toString(t.std, 'f', 2)).arg(QLocale().toString(t.max, 'f', 2)).arg(t.count);
         if (c.crossValidation) {
             const ErrorStats& s = c.crossValidation->stats;
             summary += QLatin1Char(' ') + tr("%1-fold cross-validation: mean %2, std %3, max %4 ΔE00 (the paper reports 2.6 / 1.1 / 5.2).")
-                                              .arg(c.crossValidation->folds).arg(s.mean, 0, 'f', 2).arg(s.std, 0, 'f', 2).arg(s.max, 0, 'f', 2);
+                                              .arg(c.crossValidation->folds).arg(QLocale().toString(s.mean, 'f', 2)).arg(QLocale().toString(s.std, 'f', 2)).arg(QLocale().toString(s.max, 'f', 2));
         }
     } else {
         shown = m_result->skin->errors;
         const ErrorStats& s = m_result->skin->stats;
         summary = tr("Skin fit: mean %1, std %2, max %3 ΔE00 over the five patches (the paper reports 0.84 / 0.64 / 2.22).")
-                      .arg(s.mean, 0, 'f', 2).arg(s.std, 0, 'f', 2).arg(s.max, 0, 'f', 2);
+                      .arg(QLocale().toString(s.mean, 'f', 2)).arg(QLocale().toString(s.std, 'f', 2)).arg(QLocale().toString(s.max, 'f', 2));
     }
     m_reviewSummary->setText(summary);
     m_swatches->setPixmap(QPixmap::fromImage(renderSwatches(shown, {760, 420})));

@@ -6,6 +6,7 @@
 
 #include <skinscreen/io/files.h>
 
+#include <QLocale>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -216,7 +217,7 @@ bool FabricationDialog::loadHeightMap(const QString& path, QString* error) {
     m_heightMap = *hm;
     m_surface->setText(tr("Height map %1: %2 x %3 points, %4 to %5 mm")
                            .arg(QFileInfo(path).fileName()).arg(hm->nx).arg(hm->ny)
-                           .arg(hm->minZ(), 0, 'f', 2).arg(hm->maxZ(), 0, 'f', 2));
+                           .arg(QLocale().toString(hm->minZ(), 'f', 2)).arg(QLocale().toString(hm->maxZ(), 'f', 2)));
     settingsChanged();
     return true;
 }
@@ -289,7 +290,7 @@ void FabricationDialog::settingsChanged() {
     m_export->setEnabled(false);
     const double h = m_design && m_design->width > 0 ? m_width->value() * m_design->height / m_design->width : 0;
     m_summary->setText(tr("%1 x %2 mm. Press Prepare Job to plan the toolpaths and see the time.")
-                           .arg(m_width->value(), 0, 'f', 1).arg(h, 0, 'f', 1));
+                           .arg(QLocale().toString(m_width->value(), 'f', 1)).arg(QLocale().toString(h, 'f', 1)));
 }
 
 void FabricationDialog::setCoverupPlan(std::shared_ptr<const CoverupPlan> plan) {
@@ -379,15 +380,15 @@ QString FabricationDialog::summaryText() const {
                    "%2 x %3 machine pixels, %4 x %5 mm at (%6, %7) mm.<br>%8.<br>")
                     .arg(formatDuration(m_job->estimatedSeconds()))
                     .arg(m_job->columns).arg(m_job->rows)
-                    .arg(m_job->placement.widthMm, 0, 'f', 1).arg(m_job->heightMm, 0, 'f', 1)
-                    .arg(m_job->placement.xMm, 0, 'f', 1).arg(m_job->placement.yMm, 0, 'f', 1)
+                    .arg(QLocale().toString(m_job->placement.widthMm, 'f', 1)).arg(QLocale().toString(m_job->heightMm, 'f', 1))
+                    .arg(QLocale().toString(m_job->placement.xMm, 'f', 1)).arg(QLocale().toString(m_job->placement.yMm, 'f', 1))
                     .arg(QString::fromStdString(m_job->surfaceNote));
     const MachineTime all = m_job->machineTime();
     const double needle = double(m_job->inkedPixels()) * m_job->profile.pixelPitchMm / (m_job->profile.tattooFeedMmPerMin / 60.0);
     s += tr("Tattooing %1 · onto and off the skin (Z) %2 · hovering %3 · travel and spin-up %4; the needle's own time %5 (×%6).<br>")
              .arg(formatDuration(all.tattooing), formatDuration(all.z), formatDuration(all.hovering),
                   formatDuration(all.travel + all.spinUp + all.dwell), formatDuration(needle))
-             .arg(needle > 0 ? all.total() / needle : 0.0, 0, 'f', 2);
+             .arg(QLocale().toString(needle > 0 ? all.total() / needle : 0.0, 'f', 2));
     for (const JobInk& i : m_job->inks)
         s += tr("%1. %2: %3 pixels, %4 (tattooing %5, Z %6, hovering %7)<br>").arg(&i - m_job->inks.data() + 1).arg(QString::fromStdString(i.name))
                  .arg(i.pixels).arg(formatDuration(i.estimatedSeconds), formatDuration(i.time.tattooing), formatDuration(i.time.z),
@@ -395,13 +396,13 @@ QString FabricationDialog::summaryText() const {
     if (m_job->trace) {
         const JobTrace& t = *m_job->trace;
         s += tr("<b>Trace</b> (ink %1 at %2 mm): about %3 mm long, %4 mm wide, %5 squares").arg(QString::fromStdString(t.inkId))
-                 .arg(t.liftoffMm, 0, 'f', 2).arg(t.lengthMm, 0, 'f', 1).arg(t.widthMm, 0, 'f', 2).arg(t.squares, 0, 'f', 1);
-        s += t.resistanceOhm > 0 ? tr(": about %1 Ω at %2 Ω/□.<br>").arg(t.resistanceOhm, 0, 'f', 0).arg(t.sheetResistanceOhmPerSquare, 0, 'f', 1)
+                 .arg(QLocale().toString(t.liftoffMm, 'f', 2)).arg(QLocale().toString(t.lengthMm, 'f', 1)).arg(QLocale().toString(t.widthMm, 'f', 2)).arg(QLocale().toString(t.squares, 'f', 1));
+        s += t.resistanceOhm > 0 ? tr(": about %1 Ω at %2 Ω/□.<br>").arg(QLocale().toString(t.resistanceOhm, 'f', 0)).arg(QLocale().toString(t.sheetResistanceOhmPerSquare, 'f', 1))
                                  : tr(" (enter the ink's sheet resistance for an estimate of its resistance).<br>");
     }
     s += tr("G-code: %1 kB (%2 bytes per inked pixel).")
-             .arg(double(m_job->gcodeBytes()) / 1024, 0, 'f', 0)
-             .arg(double(m_job->gcodeBytes()) / double(std::max<std::size_t>(1, m_job->inkedPixels())), 0, 'f', 1);
+             .arg(QLocale().toString(double(m_job->gcodeBytes()) / 1024, 'f', 0))
+             .arg(QLocale().toString(double(m_job->gcodeBytes()) / double(std::max<std::size_t>(1, m_job->inkedPixels())), 'f', 1));
     return s;
 }
 

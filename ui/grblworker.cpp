@@ -3,6 +3,7 @@
 
 #include <skinscreen/io/files.h>
 
+#include <QLocale>
 #include <QDateTime>
 #include <QFileInfo>
 #include <QSerialPort>
@@ -222,9 +223,9 @@ void GrblWorker::onPoll() {
         return;
     }
     if (silent > m_options.replyTimeoutMs && m_check && m_check->active())
-        failDryRun(tr("The controller sent nothing for %1 s.").arg(silent / 1000.0, 0, 'f', 1));
+        failDryRun(tr("The controller sent nothing for %1 s.").arg(QLocale().toString(silent / 1000.0, 'f', 1)));
     if (silent > m_options.replyTimeoutMs && runnerActive())
-        faultJob(tr("The controller sent nothing for %1 s.").arg(silent / 1000.0, 0, 'f', 1), true);
+        faultJob(tr("The controller sent nothing for %1 s.").arg(QLocale().toString(silent / 1000.0, 'f', 1)), true);
     if (m_runner && m_runner->phase() == JobRunner::Phase::Streaming) {
         // The ETA from GRBL's planner over what is left (not extrapolated from the lines done:
         // the lines differ in length by a thousand times), with the overrides in force.
@@ -292,7 +293,7 @@ void GrblWorker::handleLine(const std::string& line) {
             m_intervalSaid = true;
             emit message(tr("The controller reports its status every %1 s, not every %2 s as asked; positions and stall "
                             "detection allow for it.")
-                             .arg(*interval, 0, 'f', 2).arg(m_options.statusIntervalMs / 1000.0, 0, 'f', 2));
+                             .arg(QLocale().toString(*interval, 'f', 2)).arg(QLocale().toString(m_options.statusIntervalMs / 1000.0, 'f', 2)));
         }
         if (m_pendingStart) std::exchange(m_pendingStart, nullptr)();
         break;
@@ -530,7 +531,7 @@ void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& 
     openLog(jobPath);
     const grbl::ResumePlan plan = grbl::resumePlan(*m_job, cp);
     logText(QStringLiteral("#"), QStringLiteral("resuming ink %1 at line %2 (possible gap %3 mm)")
-                                     .arg(plan.ink).arg(plan.fromLine).arg(plan.possibleGapMm, 0, 'f', 3));
+                                     .arg(plan.ink).arg(plan.fromLine).arg(QLocale().toString(plan.possibleGapMm, 'f', 3)));
     m_runner = std::make_unique<JobRunner>(*m_job, plan, m_rxBuffer, m_planner);
     m_autoInks = false;
     m_check.reset();

@@ -7,6 +7,7 @@
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
 
+#include <QLocale>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -193,14 +194,14 @@ void InkLabDialog::onFinished() {
     }
     m_result = *r;
     const InkLabResult& x = *m_result;
-    auto pct = [](double v) { return QString::number(100 * v, 'f', 2); };
+    auto pct = [](double v) { return QLocale().toString(100 * v, 'f', 2); };
     QString t = tr("<b>%1 targets</b>: ΔE00 mean %2 → %3, max %4 → %5<br>"
                    "Gamut on this skin: volume %6 → %7 ΔE³, sRGB inside %8 % → %9 %, L* %10–%11 → %12–%13")
                     .arg(x.targets.size())
-                    .arg(x.meanBefore, 0, 'f', 2).arg(x.meanAfter, 0, 'f', 2).arg(x.maxBefore, 0, 'f', 2).arg(x.maxAfter, 0, 'f', 2)
-                    .arg(x.before.volume, 0, 'f', 0).arg(x.after.volume, 0, 'f', 0).arg(pct(x.before.srgbShare), pct(x.after.srgbShare))
-                    .arg(x.before.lightnessMin, 0, 'f', 1).arg(x.before.lightnessMax, 0, 'f', 1)
-                    .arg(x.after.lightnessMin, 0, 'f', 1).arg(x.after.lightnessMax, 0, 'f', 1);
+                    .arg(QLocale().toString(x.meanBefore, 'f', 2)).arg(QLocale().toString(x.meanAfter, 'f', 2)).arg(QLocale().toString(x.maxBefore, 'f', 2)).arg(QLocale().toString(x.maxAfter, 'f', 2))
+                    .arg(QLocale().toString(x.before.volume, 'f', 0)).arg(QLocale().toString(x.after.volume, 'f', 0)).arg(pct(x.before.srgbShare), pct(x.after.srgbShare))
+                    .arg(QLocale().toString(x.before.lightnessMin, 'f', 1)).arg(QLocale().toString(x.before.lightnessMax, 'f', 1))
+                    .arg(QLocale().toString(x.after.lightnessMin, 'f', 1)).arg(QLocale().toString(x.after.lightnessMax, 'f', 1));
     if (x.nothingToGain) t = tr("<b>Nothing to gain</b>: %1").arg(QString::fromStdString(x.note).toHtmlEscaped());
     else if (!x.note.empty()) t += QStringLiteral("<br>") + QString::fromStdString(x.note).toHtmlEscaped();
     if (!x.nothingToGain)

@@ -5,6 +5,7 @@
 
 #include <skinscreen/io/files.h>
 
+#include <QLocale>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -234,7 +235,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     });
     connect(w, &GrblWorker::stateChanged, this, [this](const QString& s) { m_state->setText(s); });
     connect(w, &GrblWorker::position, this, [this](double x, double y, double z) {
-        m_position->setText(QStringLiteral("X %1  Y %2  Z %3").arg(x, 0, 'f', 3).arg(y, 0, 'f', 3).arg(z, 0, 'f', 3));
+        m_position->setText(QStringLiteral("X %1  Y %2  Z %3").arg(QLocale().toString(x, 'f', 3)).arg(QLocale().toString(y, 'f', 3)).arg(QLocale().toString(z, 'f', 3)));
     });
     connect(w, &GrblWorker::progress, this, [this](qint64 done, qint64 total, double elapsed, double eta, int ink) {
         m_progress->setValue(total ? int(1000 * done / total) : 0);
@@ -400,21 +401,21 @@ QString MachinePanel::preflightText() const {
     QString trace;
     if (j.trace)
         trace = tr("Trace: ink %1 at %2 mm, about %3 mm long and %4 mm wide (%5 squares)%6<br>")
-                    .arg(QString::fromStdString(j.trace->inkId)).arg(j.trace->liftoffMm, 0, 'f', 2).arg(j.trace->lengthMm, 0, 'f', 1)
-                    .arg(j.trace->widthMm, 0, 'f', 2).arg(j.trace->squares, 0, 'f', 1)
-                    .arg(j.trace->resistanceOhm > 0 ? tr(", about %1 Ω when cured").arg(j.trace->resistanceOhm, 0, 'f', 0) : QString());
+                    .arg(QString::fromStdString(j.trace->inkId)).arg(QLocale().toString(j.trace->liftoffMm, 'f', 2)).arg(QLocale().toString(j.trace->lengthMm, 'f', 1))
+                    .arg(QLocale().toString(j.trace->widthMm, 'f', 2)).arg(QLocale().toString(j.trace->squares, 'f', 1))
+                    .arg(j.trace->resistanceOhm > 0 ? tr(", about %1 Ω when cured").arg(QLocale().toString(j.trace->resistanceOhm, 'f', 0)) : QString());
     return controller + tr("<b>Pre-flight</b><br>") + split + trace + tr("Design on the bed: X %1–%2 mm, Y %3–%4 mm (bed %5 × %6 mm)<br>"
               "Ink order: %7<br>Estimated machine time: %8 (plus applying and cleaning each ink)<br>"
               "Surface: %9<br>Liftoff %10–%11 mm, safe height %12 mm, speed %13 mm/s<br><br>"
               "Is work zero set on the skin surface, the skin fixed, and the first ink applied?")
-        .arg(j.placement.xMm, 0, 'f', 1).arg(j.placement.xMm + j.placement.widthMm, 0, 'f', 1)
-        .arg(j.placement.yMm, 0, 'f', 1).arg(j.placement.yMm + j.heightMm, 0, 'f', 1)
+        .arg(QLocale().toString(j.placement.xMm, 'f', 1)).arg(QLocale().toString(j.placement.xMm + j.placement.widthMm, 'f', 1))
+        .arg(QLocale().toString(j.placement.yMm, 'f', 1)).arg(QLocale().toString(j.placement.yMm + j.heightMm, 'f', 1))
         .arg(j.profile.bedWidthMm).arg(j.profile.bedHeightMm)
         .arg(inks.join(QStringLiteral(" → ")))
         .arg(formatDuration(j.estimatedSeconds()))
         .arg(QString::fromStdString(j.heightMap ? "height map " + j.heightMap->source : "flat, no height map"))
         .arg(j.profile.liftoff.minMm).arg(j.profile.liftoff.maxMm).arg(j.profile.safeHeightMm)
-        .arg(j.profile.tattooFeedMmPerMin / 60.0, 0, 'f', 1);
+        .arg(QLocale().toString(j.profile.tattooFeedMmPerMin / 60.0, 'f', 1));
 }
 
 void MachinePanel::tattoo(bool confirm) {
@@ -554,7 +555,7 @@ void MachinePanel::onStopped(const QString& reason, const QString& checkpoint, d
     QString text = tr("The job stopped: %1\nThe gun is off and the needle raised.").arg(reason);
     if (!checkpoint.isEmpty()) {
         text += tr("\nA checkpoint was saved; fix the cause, then press Resume to continue where it stopped.");
-        if (gap > 0) text += tr("\nUp to %1 mm of the path may be left untattooed near the stop (touch it up).").arg(gap, 0, 'f', 2);
+        if (gap > 0) text += tr("\nUp to %1 mm of the path may be left untattooed near the stop (touch it up).").arg(QLocale().toString(gap, 'f', 2));
     }
     m_log->appendPlainText(text);
     emit stopped(reason);

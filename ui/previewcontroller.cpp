@@ -2,6 +2,7 @@
 
 #include "studiodocument.h"
 
+#include <QLocale>
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -230,12 +231,12 @@ void PreviewController::onApplyFinished() {
             std::size_t oog = 0;
             for (std::uint8_t v : output->outOfGamut)
                 oog += v;
-            d.status = tr("%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area cannot show")
+            d.status = tr("%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area is outside this skin's gamut")
                            .arg(strategyDisplayName(strategy), QString::fromStdString(skin))
-                           .arg(stats.meanDeltaE00(), 0, 'f', 2)
-                           .arg(stats.stdDeltaE00(), 0, 'f', 2)
-                           .arg(stats.maxDeltaE00, 0, 'f', 2)
-                           .arg(stats.pixels ? 100.0 * double(oog) / double(stats.pixels) : 0.0, 0, 'f', 1);
+                           .arg(QLocale().toString(stats.meanDeltaE00(), 'f', 2))
+                           .arg(QLocale().toString(stats.stdDeltaE00(), 'f', 2))
+                           .arg(QLocale().toString(stats.maxDeltaE00, 'f', 2))
+                           .arg(QLocale().toString(stats.pixels ? 100.0 * double(oog) / double(stats.pixels) : 0.0, 'f', 1));
             return d;
         }).future());
     if (!final) {

@@ -7,6 +7,7 @@
 
 #include <skinscreen/io/image.h>
 
+#include <QLocale>
 #include <QCoreApplication>
 #include <QUndoStack>
 
@@ -38,7 +39,7 @@ RecolourController::RecolourController(StudioDocument* document, PreviewControll
         emit statusText(tr("%n key colour(s) in %1 triad(s); %2 % of the pixels farther than 10 ΔE00 from their sail", "",
                            int(m_palette->keys().size()))
                             .arg(m_palette->triads().size())
-                            .arg(m_palette->shareOver10() * 100, 0, 'f', 1));
+                            .arg(QLocale().toString(m_palette->shareOver10() * 100, 'f', 1)));
         render();
         review();
     });

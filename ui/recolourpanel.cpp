@@ -2,6 +2,7 @@
 
 #include "recolourcontroller.h"
 
+#include <QLocale>
 #include <QColorDialog>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -142,7 +143,7 @@ void RecolourPanel::refreshKeys() {
         auto* item = new QTreeWidgetItem(m_keys);
         item->setData(0, Qt::UserRole, int(k));
         item->setText(0, QString::fromStdString(hexColour(colours[k])));
-        item->setText(1, QStringLiteral("%1 %").arg(palette->keys()[k].share * 100, 0, 'f', 1));
+        item->setText(1, QStringLiteral("%1 %").arg(QLocale().toString(palette->keys()[k].share * 100, 'f', 1)));
         item->setIcon(0, swatch(toColor(colours[k]), reviewed ? toColor(reports[k].predicted) : toColor(colours[k]), QSize(36, 18), false));
         if (!reviewed) {
             item->setText(2, tr("(waiting for the preview)"));
@@ -152,7 +153,7 @@ void RecolourPanel::refreshKeys() {
         QStringList why;
         for (const std::string& s : r.reasons) why << reasonText(s);
         item->setText(2, r.problem() ? QStringLiteral("⚠ ") + why.join(QStringLiteral(", "))
-                                     : tr("shows (%1 ΔE00 from the skin)").arg(r.toSkin, 0, 'f', 1));
+                                     : tr("shows (%1 ΔE00 from the skin)").arg(QLocale().toString(r.toSkin, 'f', 1)));
         item->setToolTip(2, r.problem() ? QString::fromStdString(r.explanation({})) : item->text(2));
         if (r.problem()) {
             ++problems;
@@ -190,14 +191,14 @@ void RecolourPanel::refreshProposals() {
         b->setProperty("proposal", int(i));
         b->setIcon(swatch(toColor(p.design), toColor(p.predicted), QSize(40, 40), true));
         b->setIconSize(QSize(40, 40));
-        b->setText(QString::number(p.score, 'f', 2));
+        b->setText(QLocale().toString(p.score, 'f', 2));
         b->setToolButtonStyle(Qt::ToolButtonTextUnderIcon);
         b->setToolTip(tr("Paint %1; it shows as L* %2 a* %3 b* %4.\nScore %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.\n"
                          "%7 ΔE00 from the old colour, %8 ΔE00 from the skin.")
                           .arg(QString::fromStdString(hexColour(p.design)))
-                          .arg(p.predicted.L, 0, 'f', 1).arg(p.predicted.a, 0, 'f', 1).arg(p.predicted.b, 0, 'f', 1)
-                          .arg(p.score, 0, 'f', 3).arg(p.harmoniousPairs)
-                          .arg(p.deltaEOld, 0, 'f', 1).arg(p.deltaESkin, 0, 'f', 1));
+                          .arg(QLocale().toString(p.predicted.L, 'f', 1)).arg(QLocale().toString(p.predicted.a, 'f', 1)).arg(QLocale().toString(p.predicted.b, 'f', 1))
+                          .arg(QLocale().toString(p.score, 'f', 3)).arg(p.harmoniousPairs)
+                          .arg(QLocale().toString(p.deltaEOld, 'f', 1)).arg(QLocale().toString(p.deltaESkin, 'f', 1)));
         b->installEventFilter(this);
         connect(b, &QToolButton::clicked, this, [this, i] { m_controller->accept(int(i)); });
         m_proposalRow->insertWidget(int(i), b);
@@ -227,7 +228,7 @@ void RecolourPanel::pickByHand() {
         if (const auto near = m_controller->nearestInGamut({c.redF(), c.greenF(), c.blueF()})) {
             m_controller->setKeyColour(key, near->design);
             m_status->setText(tr("Painted %1: the nearest to the chosen colour this skin shows (%2 ΔE00 from it).")
-                                  .arg(QString::fromStdString(hexColour(near->design))).arg(near->deltaEOld, 0, 'f', 1));
+                                  .arg(QString::fromStdString(hexColour(near->design))).arg(QLocale().toString(near->deltaEOld, 'f', 1)));
         }
     }
     emit pickerColour(QColor());

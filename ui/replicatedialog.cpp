@@ -7,6 +7,7 @@
 #include <skinscreen/lut/separationlut.h>
 #include <skinscreen/skin/photoskin.h>
 
+#include <QLocale>
 #include <QBuffer>
 #include <QDialogButtonBox>
 #include <QFileDialog>
@@ -212,9 +213,9 @@ void ReplicateDialog::onFinished() {
     m_stats->setText(tr("<b>ΔE00 of the prediction against the photo</b>: mean %1, std %2, max %3 over %4 pixels.<br>"
                         "Outside the shadows below the gamut's L* %5 (%6 % of the pixels, which no ink reaches): "
                         "mean %7, std %8, max %9.")
-                         .arg(s.mean, 0, 'f', 2).arg(s.std, 0, 'f', 2).arg(s.max, 0, 'f', 2).arg(s.pixels)
-                         .arg(s.lightnessMin, 0, 'f', 1).arg(100 * s.unreachableShare, 0, 'f', 1)
-                         .arg(s.meanReachable, 0, 'f', 2).arg(s.stdReachable, 0, 'f', 2).arg(s.maxReachable, 0, 'f', 2));
+                         .arg(QLocale().toString(s.mean, 'f', 2)).arg(QLocale().toString(s.std, 'f', 2)).arg(QLocale().toString(s.max, 'f', 2)).arg(s.pixels)
+                         .arg(QLocale().toString(s.lightnessMin, 'f', 1)).arg(QLocale().toString(100 * s.unreachableShare, 'f', 1))
+                         .arg(QLocale().toString(s.meanReachable, 'f', 2)).arg(QLocale().toString(s.stdReachable, 'f', 2)).arg(QLocale().toString(s.maxReachable, 'f', 2)));
     m_use->setEnabled(true);
     showImages();
     emit runFinished();

@@ -6,6 +6,7 @@
 
 #include <skinscreen/colorimetry/color.h>
 
+#include <QLocale>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QHBoxLayout>
@@ -202,11 +203,11 @@ void SkinFromPhotoDialog::recompute() {
         px.fill(QColor::fromRgbF(float(c.r), float(c.g), float(c.b)));
         m_swatch->setPixmap(px);
         m_info->setText(tr("Skin L* %1, a* %2, b* %3%4 (spectral fit within %5 ΔE00).")
-                            .arg(m_result->pickedLab.L, 0, 'f', 1)
-                            .arg(m_result->pickedLab.a, 0, 'f', 1)
-                            .arg(m_result->pickedLab.b, 0, 'f', 1)
+                            .arg(QLocale().toString(m_result->pickedLab.L, 'f', 1))
+                            .arg(QLocale().toString(m_result->pickedLab.a, 'f', 1))
+                            .arg(QLocale().toString(m_result->pickedLab.b, 'f', 1))
                             .arg(m_refBox ? tr(", white-balanced on the reference") : QString())
-                            .arg(m_result->fitDeltaE00, 0, 'f', 2));
+                            .arg(QLocale().toString(m_result->fitDeltaE00, 'f', 2)));
     } else if (m_skinBox) {
         m_swatch->clear();
         m_info->setText(errorText(m_result.error()));

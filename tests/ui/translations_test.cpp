@@ -11,6 +11,9 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QDirIterator>
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QFile>
 #include <QLocale>
 #include <QRegularExpression>
@@ -20,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 using namespace skinscreen;
 using skinscreen::ui::errorText;
@@ -147,6 +151,49 @@ TEST(Translations, EveryFileIsCompleteAndKeepsPlaceholdersAndShortcuts) {
         }
     }
     for (const auto& [lang, n] : counts) EXPECT_EQ(n, counts.begin()->second) << lang.toStdString() << " has another set of strings";
+}
+
+TEST(Translations, EveryStringOfTheCodeIsInEveryFileAndNoOtherIs) {
+    // lupdate, with the options of translations/CMakeLists.txt, into a scratch file.
+    QStringList sources;
+    const QString root = QStringLiteral(SKINSCREEN_SOURCE_DIR);
+    for (const QString& dir : {QStringLiteral("/ui"), QStringLiteral("/app"), QStringLiteral("/core/src")}) {
+        const QStringList filters = dir == QLatin1String("/ui") ? QStringList{QStringLiteral("*.cpp"), QStringLiteral("*.h")}
+                                                                 : QStringList{QStringLiteral("*.cpp")};
+        for (QDirIterator it(root + dir, filters, QDir::Files, QDirIterator::Subdirectories); it.hasNext();) sources << it.next();
+    }
+    ASSERT_GT(sources.size(), 50);
+    QTemporaryDir tmp;
+    ASSERT_TRUE(tmp.isValid());
+    const QString scratch = tmp.filePath(QStringLiteral("fresh.ts"));
+    QProcess lupdate;
+    lupdate.start(QStringLiteral(SKINSCREEN_LUPDATE),
+                  QStringList{QStringLiteral("-silent"), QStringLiteral("-no-obsolete"), QStringLiteral("-locations"), QStringLiteral("none"),
+                              QStringLiteral("-tr-function-alias"), QStringLiteral("QT_TR_NOOP+=SKS_MSG,QT_TRANSLATE_NOOP+=SKS_MSG_IN")}
+                      + sources + QStringList{QStringLiteral("-ts"), scratch});
+    ASSERT_TRUE(lupdate.waitForFinished(120000));
+    ASSERT_EQ(lupdate.exitCode(), 0) << lupdate.readAllStandardError().toStdString();
+    const TsFile fresh = readTs(scratch);
+    ASSERT_TRUE(fresh.error.isEmpty()) << fresh.error.toStdString();
+    auto keysOf = [](const TsFile& ts) {
+        std::set<std::pair<QString, QString>> keys;
+        for (const TsMessage& m : ts.messages) keys.insert({m.context, m.source + QLatin1Char('|') + m.comment});
+        return keys;
+    };
+    const auto code = keysOf(fresh);
+    EXPECT_GT(code.size(), 900u);
+    for (const QString& lang : languages()) {
+        const auto committed = keysOf(readTs(tsPath(lang)));
+        int shown = 0;
+        for (const auto& k : code)
+            if (!committed.count(k) && shown++ < 10)
+                ADD_FAILURE() << lang.toStdString() << ": the code's [" << k.first.toStdString() << "] \"" << k.second.toStdString()
+                              << "\" is not in the .ts file: run the update_translations target and translate it";
+        for (const auto& k : committed)
+            if (!code.count(k) && shown++ < 10)
+                ADD_FAILURE() << lang.toStdString() << ": [" << k.first.toStdString() << "] \"" << k.second.toStdString()
+                              << "\" is no longer in the code: run the update_translations target";
+    }
 }
 
 TEST(Translations, TheCoreMessagesAreAllInTheContextErrorTextReads) {

@@ -1,5 +1,6 @@
 #include "setplacementcommand.h"
 
+#include <QLocale>
 #include <QCoreApplication>
 
 namespace skinscreen::ui {
@@ -7,7 +8,7 @@ namespace skinscreen::ui {
 SetPlacementCommand::SetPlacementCommand(StudioDocument* document, const Placement& placement)
     : DocumentValueCommand(document, document->placement(), placement,
                            QCoreApplication::translate("Commands", "Place the tattoo (%1 mm wide)")
-                               .arg(placement.widthMm, 0, 'f', 1),
+                               .arg(QLocale().toString(placement.widthMm, 'f', 1)),
                            PlacementCommandId) {}
 
 } // namespace skinscreen::ui

@@ -1,5 +1,6 @@
 #include <skinscreen/lut/iccprofile.h>
 
+#include <iconv.h>
 #include <lcms2.h>
 
 #include <algorithm>
@@ -34,28 +35,25 @@ std::uint16_t unit16(double v) {
 }
 
 // UTF-8 → wchar_t for LittleCMS's localised text (cmsMLUsetUTF8 arrived in LittleCMS 2.16;
-// Debian 12 has 2.14). Hand-written because the standard's converters are deprecated or follow
-// the process locale; malformed bytes become U+FFFD.
+// Debian 12 has 2.14), through glibc's iconv as io/files.cpp converts text files (the
+// standard's converters are deprecated or follow the process locale). Output never has more
+// characters than the input has bytes.
 std::wstring wideOf(const std::string& s) {
-    std::wstring w;
-    for (std::size_t i = 0; i < s.size();) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        int extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
-        if (extra < 0 || i + static_cast<std::size_t>(extra) >= s.size() + (extra == 0 ? 1 : 0)) {
-            w.push_back(L'\uFFFD');
-            ++i;
-            continue;
+    std::wstring w(s.size() + 1, L'\0');
+    if (iconv_t cd = iconv_open("WCHAR_T", "UTF-8"); cd != reinterpret_cast<iconv_t>(-1)) {
+        char* src = const_cast<char*>(s.data());
+        std::size_t srcLeft = s.size();
+        char* dst = reinterpret_cast<char*>(w.data());
+        std::size_t dstLeft = w.size() * sizeof(wchar_t);
+        const std::size_t r = iconv(cd, &src, &srcLeft, &dst, &dstLeft);
+        iconv_close(cd);
+        if (r != static_cast<std::size_t>(-1) && srcLeft == 0) {
+            w.resize(w.size() - dstLeft / sizeof(wchar_t));
+            return w;
         }
-        char32_t cp = extra == 0 ? c : c & (0x3F >> extra);
-        bool ok = true;
-        for (int k = 1; k <= extra; ++k) {
-            const unsigned char d = static_cast<unsigned char>(s[i + k]);
-            ok = ok && (d >> 6) == 2;
-            cp = (cp << 6) | (d & 0x3F);
-        }
-        w.push_back(ok ? static_cast<wchar_t>(cp) : L'\uFFFD');
-        i += ok ? extra + 1 : 1;
     }
+    w.clear(); // not UTF-8 (names come from JSON, which is): its ASCII
+    for (const char c : s) w.push_back(static_cast<unsigned char>(c) < 0x80 ? static_cast<wchar_t>(c) : L'?');
     return w;
 }
 

@@ -427,3 +427,17 @@ TEST(IccProfile, TheShaperIsMonotoneAndInvertsItself) {
             EXPECT_NEAR(s.inverse(30.0 / 32), hi, 1e-12);
     }
 }
+
+TEST(IccProfile, NamesOutsideAsciiReachTheTextTagsIntact) {
+    // The description is UTF-8 in the studio and wchar_t in LittleCMS (iconv between them).
+    Device device = referenceDevice();
+    device.name = "Encres spéciales Ω — Größe 5";
+    const Built& b = built("monk-05", MappingStrategy::Direct, device, "non-ascii");
+    Profile prof(b.bytes);
+    ASSERT_NE(prof.h, nullptr);
+    auto* mlu = static_cast<cmsMLU*>(cmsReadTag(prof.h, cmsSigProfileDescriptionTag));
+    ASSERT_NE(mlu, nullptr);
+    wchar_t buf[512] = {};
+    cmsMLUgetWide(mlu, "en", "US", buf, sizeof buf);
+    EXPECT_NE(std::wstring(buf).find(L"Encres sp\u00e9ciales \u03a9 \u2014 Gr\u00f6\u00dfe 5"), std::wstring::npos);
+}

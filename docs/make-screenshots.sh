@@ -1,0 +1,48 @@
+#!/bin/sh
+# The documentation's screenshots of the studio, each in English and German (and any other of
+# the studio's languages given with LANGUAGES), taken under xvfb-run so that no display is needed:
+#
+#   docs/make-screenshots.sh [BUILD_DIR] [OUT_DIR]      (defaults: build/default, docs/images)
+#   LANGUAGES="en de fr" docs/make-screenshots.sh
+#
+# Each run uses a scratch settings folder, so that the language comes from the environment
+# (LANG, as on an artist's desktop) and no Preferences or recent files of yours show.
+# The test docs_screenshots runs this script into a scratch folder and checks the pictures.
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$here/build/default}
+out=${2:-$here/docs/images}
+studio=$build/app/skinscreen-studio
+[ -x "$studio" ] || { echo "make-screenshots: no studio at $studio; build it first" >&2; exit 1; }
+command -v xvfb-run >/dev/null || { echo "make-screenshots: xvfb-run is missing (Debian: apt-get install xvfb xauth)" >&2; exit 1; }
+mkdir -p "$out"
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT INT TERM
+
+locale_of() {
+    case "$1" in
+        en) echo C.UTF-8 ;;
+        de) echo de_DE.UTF-8 ;;
+        es) echo es_ES.UTF-8 ;;
+        fr) echo fr_FR.UTF-8 ;;
+        pt_BR) echo pt_BR.UTF-8 ;;
+        *) echo "make-screenshots: unknown language '$1'" >&2; exit 1 ;;
+    esac
+}
+
+shoot() { # language, picture name, studio arguments...
+    lang=$1; name=$2; shift 2
+    home=$scratch/home-$lang-$name
+    mkdir -p "$home"
+    # LANGUAGE is cleared: it would override LANG for Qt's translations.
+    env -u LANGUAGE HOME="$home" XDG_CONFIG_HOME="$home/.config" XDG_DATA_HOME="$home/.local/share" \
+        LANG="$(locale_of "$lang")" LC_ALL="$(locale_of "$lang")" QT_QPA_PLATFORM=xcb \
+        xvfb-run -a -s "-screen 0 1600x1000x24" "$studio" "$@" --screenshot "$out/$name-$lang.png"
+    [ -s "$out/$name-$lang.png" ] || { echo "make-screenshots: $name-$lang.png was not written" >&2; exit 1; }
+    echo "$out/$name-$lang.png"
+}
+
+for lang in ${LANGUAGES:-en de}; do
+    shoot "$lang" studio --substrate monk-06
+    shoot "$lang" recolour --substrate monk-08 --pick 300,250
+done
