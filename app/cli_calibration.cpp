@@ -72,10 +72,10 @@ CalibrationOptions cliOptions(bool quiet) {
     o.cancel = &g_cancel;
     o.threads = 2;
     if (!quiet)
-        o.progress = [last = -1](double x, const std::string& what) mutable {
+        o.progress = [last = -1](double x, const Message& what) mutable {
             const int pct = int(x * 100);
             if (pct / 5 != last / 5) {
-                err(QStringLiteral("\r%1 %  %2").arg(pct, 3).arg(q(what).left(70), -70));
+                err(QStringLiteral("\r%1 %  %2").arg(pct, 3).arg(q(what.english()).left(70), -70));
                 last = pct;
             }
         };

@@ -85,7 +85,7 @@ int cmdInkLab(const QStringList& args) {
     o.inkName = p.value(QStringLiteral("name")).toStdString();
     if (o.inkId.empty() || o.inkId.size() > 8) return fail(QStringLiteral("--id takes 1 to 8 characters"));
     const bool json = p.isSet(QStringLiteral("json"));
-    if (!json) o.progress = [](double f, const std::string& what) { err(QStringLiteral("\r%1 %  %2        ").arg(100 * f, 5, 'f', 1).arg(QString::fromStdString(what))); };
+    if (!json) o.progress = [](double f, const Message& what) { err(QStringLiteral("\r%1 %  %2        ").arg(100 * f, 5, 'f', 1).arg(QString::fromStdString(what.english()))); };
     auto r = designInk(*device, *skin, targets, o);
     if (!json) err(QStringLiteral("\n"));
     if (!r) return fail(r.error());
@@ -112,7 +112,7 @@ int cmdInkLab(const QStringList& args) {
         QJsonObject j{{QStringLiteral("substrate"), QString::fromStdString(skin->id)},
                       {QStringLiteral("targets"), ts},
                       {QStringLiteral("nothing_to_gain"), r->nothingToGain},
-                      {QStringLiteral("note"), QString::fromStdString(r->note)},
+                      {QStringLiteral("note"), QString::fromStdString(r->note.english())},
                       {QStringLiteral("volume_before"), std::round(r->before.volume)},
                       {QStringLiteral("volume_after"), std::round(r->after.volume)},
                       {QStringLiteral("srgb_share_before"), std::round(r->before.srgbShare * 1e5) / 1e5},
@@ -133,7 +133,7 @@ int cmdInkLab(const QStringList& args) {
         out(QStringLiteral("  gamut volume %1 -> %2, sRGB inside %3 % -> %4 %, L* %5-%6 -> %7-%8\n")
                 .arg(num(r->before.volume, 0), num(r->after.volume, 0), num(100 * r->before.srgbShare, 2), num(100 * r->after.srgbShare, 2),
                      num(r->before.lightnessMin, 1), num(r->before.lightnessMax, 1), num(r->after.lightnessMin, 1), num(r->after.lightnessMax, 1)));
-        if (!r->note.empty()) out(QStringLiteral("  %1\n").arg(QString::fromStdString(r->note)));
+        if (!r->note.english().empty()) out(QStringLiteral("  %1\n").arg(QString::fromStdString(r->note.english())));
     }
     return 0;
 }

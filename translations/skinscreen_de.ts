@@ -1541,6 +1541,114 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>unreadable reply from the controller (&apos;%1&apos;): the serial line is garbled (cable, baud rate, another program on the port?)</source>
         <translation>unlesbare Antwort der Steuerung („%1“): die serielle Leitung ist gestört (Kabel, Baudrate, ein anderes Programm am Port?)</translation>
     </message>
+    <message>
+        <source>Eq. 4 fit, start %1 of %2</source>
+        <translation>Anpassung nach Gl. 4, Start %1 von %2</translation>
+    </message>
+    <message>
+        <source>Eq. 4 fit done</source>
+        <translation>Anpassung nach Gl. 4 fertig</translation>
+    </message>
+    <message>
+        <source>cross-validation fold %1 of %2: %3</source>
+        <translation>Kreuzvalidierung, Teilmenge %1 von %2: %3</translation>
+    </message>
+    <message>
+        <source>Eq. 5: concentration per ramp patch</source>
+        <translation>Gl. 5: Konzentration je Rampenfeld</translation>
+    </message>
+    <message>
+        <source>calibration done</source>
+        <translation>Kalibrierung fertig</translation>
+    </message>
+    <message>
+        <source>the targets on the skin with the present inks</source>
+        <translation>die Zielfarben auf der Haut mit den vorhandenen Farben</translation>
+    </message>
+    <message>
+        <source>every target is already reproduced within %1 ΔE00 on this skin (mean %2): a new ink has nothing to gain</source>
+        <translation>jede Zielfarbe wird auf dieser Haut bereits innerhalb %1 ΔE00 wiedergegeben (Mittel %2): eine neue Farbe hat nichts zu gewinnen</translation>
+    </message>
+    <message>
+        <source>nothing to gain</source>
+        <translation>nichts zu gewinnen</translation>
+    </message>
+    <message>
+        <source>the gamut with the new ink</source>
+        <translation>der Gamut mit der neuen Farbe</translation>
+    </message>
+    <message>
+        <source>the scattering bound S ≤ %1 is reached: lifting it may help more</source>
+        <translation>die Streuungsgrenze S ≤ %1 ist erreicht: sie anzuheben hilft vielleicht mehr</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>fertig</translation>
+    </message>
+    <message>
+        <source>invisible: %1 ΔE00 from the bare skin (under %2)</source>
+        <translation>unsichtbar: %1 ΔE00 von der bloßen Haut (unter %2)</translation>
+    </message>
+    <message>
+        <source>shifted: the skin moves it %1 ΔE00 (over %2)</source>
+        <translation>verschoben: die Haut verschiebt sie um %1 ΔE00 (über %2)</translation>
+    </message>
+    <message>
+        <source>merges with key %1: %2 ΔE00 apart (under %3)</source>
+        <translation>verschmilzt mit Hauptfarbe %1: %2 ΔE00 Abstand (unter %3)</translation>
+    </message>
+    <message>
+        <source>the controller did not report its %1 travel ($%2); only the machine profile limits the job</source>
+        <translation>die Steuerung hat ihren %1-Verfahrweg ($%2) nicht gemeldet; nur das Maschinenprofil begrenzt den Auftrag</translation>
+    </message>
+    <message>
+        <source>the job moves %1 to %2 mm (machine position), beyond the controller&apos;s %3 mm travel ($%4); check the machine profile and the work zero</source>
+        <translation>der Auftrag fährt %1 auf %2 mm (Maschinenposition), über den Verfahrweg der Steuerung von %3 mm ($%4) hinaus; prüfen Sie Maschinenprofil und Werkstücknullpunkt</translation>
+    </message>
+    <message>
+        <source>the controller did not report soft limits ($20)</source>
+        <translation>die Steuerung hat die Software-Endschalter ($20) nicht gemeldet</translation>
+    </message>
+    <message>
+        <source>soft limits are off ($20=0): the controller will not stop a move outside its travel; the studio checked the job&apos;s extent against $130-$132</source>
+        <translation>die Software-Endschalter sind aus ($20=0): die Steuerung hält eine Bewegung außerhalb ihres Verfahrwegs nicht an; das Studio hat die Ausdehnung des Auftrags gegen $130–$132 geprüft</translation>
+    </message>
+    <message>
+        <source>the controller did not report $%1</source>
+        <translation>die Steuerung hat $%1 nicht gemeldet</translation>
+    </message>
+    <message>
+        <source>the junction deviation $11=%1 mm is below the %2 mm the time estimate assumed: corners are slower, the job takes longer</source>
+        <translation>die Bahnabweichung $11=%1 mm liegt unter den %2 mm, die die Zeitschätzung annahm: Ecken sind langsamer, der Auftrag dauert länger</translation>
+    </message>
+    <message>
+        <source>soft limits are off ($20=0): the controller will not stop a move outside its travel</source>
+        <translation>die Software-Endschalter sind aus ($20=0): die Steuerung hält eine Bewegung außerhalb ihres Verfahrwegs nicht an</translation>
+    </message>
+    <message>
+        <source>$30=%1 is below the gun&apos;s S%2: GRBL clamps the S word and the gun runs slower than calibrated</source>
+        <translation>$30=%1 liegt unter dem S%2 des Tätowiergeräts: GRBL begrenzt das S-Wort und das Gerät läuft langsamer als kalibriert</translation>
+    </message>
+    <message>
+        <source>laser mode is on ($32=1): GRBL switches the spindle output (the gun) by the motion; turn it off</source>
+        <translation>der Lasermodus ist an ($32=1): GRBL schaltet den Spindelausgang (das Tätowiergerät) mit der Bewegung; schalten Sie ihn aus</translation>
+    </message>
+    <message>
+        <source>%1 %2=%3 steps/mm gives %4 mm steps, coarser than the %5 mm the job was planned for: positions are rounded</source>
+        <translation>%1 %2=%3 Schritte/mm ergibt Schritte von %4 mm, gröber als die %5 mm, für die der Auftrag geplant wurde: Positionen werden gerundet</translation>
+    </message>
+    <message>
+        <source>the %1 max rate %2=%3 mm/min is below the %4 the time estimate assumed: the job takes longer</source>
+        <translation>die Höchstgeschwindigkeit %1 %2=%3 mm/min liegt unter den %4, die die Zeitschätzung annahm: der Auftrag dauert länger</translation>
+    </message>
+    <message>
+        <source>the %1 acceleration %2=%3 mm/s2 is below the %4 the time estimate assumed: the job takes longer</source>
+        <translation>die Beschleunigung %1 %2=%3 mm/s2 liegt unter den %4, die die Zeitschätzung annahm: der Auftrag dauert länger</translation>
+    </message>
+    <message>
+        <source>the %1 travel %2=%3 mm is shorter than the profile&apos;s %4 mm: a job near the bed&apos;s far edge is refused</source>
+        <translation>der Verfahrweg %1 %2=%3 mm ist kürzer als die %4 mm des Profils: ein Auftrag nahe dem fernen Rand des Betts wird abgelehnt</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3224,6 +3332,14 @@ Das Tätowiergerät ist aus und die Nadel angehoben.</translation>
     <message>
         <source>, about %1 Ω when cured</source>
         <translation>, etwa %1 Ω nach dem Aushärten</translation>
+    </message>
+    <message>
+        <source>height map %1</source>
+        <translation>Höhenkarte %1</translation>
+    </message>
+    <message>
+        <source>flat, no height map</source>
+        <translation>eben, keine Höhenkarte</translation>
     </message>
 </context>
 <context>

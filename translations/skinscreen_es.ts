@@ -1541,6 +1541,114 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>unreadable reply from the controller (&apos;%1&apos;): the serial line is garbled (cable, baud rate, another program on the port?)</source>
         <translation>respuesta ilegible del controlador («%1»): la línea serie está alterada (¿cable, velocidad en baudios, otro programa en el puerto?)</translation>
     </message>
+    <message>
+        <source>Eq. 4 fit, start %1 of %2</source>
+        <translation>ajuste de la Ec. 4, inicio %1 de %2</translation>
+    </message>
+    <message>
+        <source>Eq. 4 fit done</source>
+        <translation>ajuste de la Ec. 4 hecho</translation>
+    </message>
+    <message>
+        <source>cross-validation fold %1 of %2: %3</source>
+        <translation>validación cruzada, partición %1 de %2: %3</translation>
+    </message>
+    <message>
+        <source>Eq. 5: concentration per ramp patch</source>
+        <translation>Ec. 5: concentración por parche de rampa</translation>
+    </message>
+    <message>
+        <source>calibration done</source>
+        <translation>calibración hecha</translation>
+    </message>
+    <message>
+        <source>the targets on the skin with the present inks</source>
+        <translation>los colores objetivo sobre la piel con las tintas actuales</translation>
+    </message>
+    <message>
+        <source>every target is already reproduced within %1 ΔE00 on this skin (mean %2): a new ink has nothing to gain</source>
+        <translation>cada color objetivo ya se reproduce dentro de %1 ΔE00 en esta piel (media %2): una tinta nueva no tiene nada que ganar</translation>
+    </message>
+    <message>
+        <source>nothing to gain</source>
+        <translation>nada que ganar</translation>
+    </message>
+    <message>
+        <source>the gamut with the new ink</source>
+        <translation>la gama con la tinta nueva</translation>
+    </message>
+    <message>
+        <source>the scattering bound S ≤ %1 is reached: lifting it may help more</source>
+        <translation>se alcanza el límite de dispersión S ≤ %1: levantarlo puede ayudar más</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>hecho</translation>
+    </message>
+    <message>
+        <source>invisible: %1 ΔE00 from the bare skin (under %2)</source>
+        <translation>invisible: a %1 ΔE00 de la piel desnuda (menos de %2)</translation>
+    </message>
+    <message>
+        <source>shifted: the skin moves it %1 ΔE00 (over %2)</source>
+        <translation>desplazado: la piel lo mueve %1 ΔE00 (más de %2)</translation>
+    </message>
+    <message>
+        <source>merges with key %1: %2 ΔE00 apart (under %3)</source>
+        <translation>se funde con el color clave %1: a %2 ΔE00 (menos de %3)</translation>
+    </message>
+    <message>
+        <source>the controller did not report its %1 travel ($%2); only the machine profile limits the job</source>
+        <translation>el controlador no indicó su recorrido en %1 ($%2); solo el perfil de máquina limita el trabajo</translation>
+    </message>
+    <message>
+        <source>the job moves %1 to %2 mm (machine position), beyond the controller&apos;s %3 mm travel ($%4); check the machine profile and the work zero</source>
+        <translation>el trabajo mueve %1 a %2 mm (posición de máquina), más allá del recorrido de %3 mm del controlador ($%4); revise el perfil de máquina y el cero de trabajo</translation>
+    </message>
+    <message>
+        <source>the controller did not report soft limits ($20)</source>
+        <translation>el controlador no indicó los límites por software ($20)</translation>
+    </message>
+    <message>
+        <source>soft limits are off ($20=0): the controller will not stop a move outside its travel; the studio checked the job&apos;s extent against $130-$132</source>
+        <translation>los límites por software están desactivados ($20=0): el controlador no detendrá un movimiento fuera de su recorrido; el estudio comprobó la extensión del trabajo frente a $130–$132</translation>
+    </message>
+    <message>
+        <source>the controller did not report $%1</source>
+        <translation>el controlador no indicó $%1</translation>
+    </message>
+    <message>
+        <source>the junction deviation $11=%1 mm is below the %2 mm the time estimate assumed: corners are slower, the job takes longer</source>
+        <translation>la desviación de unión $11=%1 mm está por debajo de los %2 mm que supuso la estimación de tiempo: las esquinas son más lentas, el trabajo tarda más</translation>
+    </message>
+    <message>
+        <source>soft limits are off ($20=0): the controller will not stop a move outside its travel</source>
+        <translation>los límites por software están desactivados ($20=0): el controlador no detendrá un movimiento fuera de su recorrido</translation>
+    </message>
+    <message>
+        <source>$30=%1 is below the gun&apos;s S%2: GRBL clamps the S word and the gun runs slower than calibrated</source>
+        <translation>$30=%1 está por debajo del S%2 del dermógrafo: GRBL limita la palabra S y el dermógrafo gira más despacio de lo calibrado</translation>
+    </message>
+    <message>
+        <source>laser mode is on ($32=1): GRBL switches the spindle output (the gun) by the motion; turn it off</source>
+        <translation>el modo láser está activado ($32=1): GRBL conmuta la salida del husillo (el dermógrafo) con el movimiento; desactívelo</translation>
+    </message>
+    <message>
+        <source>%1 %2=%3 steps/mm gives %4 mm steps, coarser than the %5 mm the job was planned for: positions are rounded</source>
+        <translation>%1 %2=%3 pasos/mm da pasos de %4 mm, más gruesos que los %5 mm para los que se planificó el trabajo: las posiciones se redondean</translation>
+    </message>
+    <message>
+        <source>the %1 max rate %2=%3 mm/min is below the %4 the time estimate assumed: the job takes longer</source>
+        <translation>la velocidad máxima en %1 %2=%3 mm/min está por debajo de los %4 que supuso la estimación de tiempo: el trabajo tarda más</translation>
+    </message>
+    <message>
+        <source>the %1 acceleration %2=%3 mm/s2 is below the %4 the time estimate assumed: the job takes longer</source>
+        <translation>la aceleración en %1 %2=%3 mm/s2 está por debajo de los %4 que supuso la estimación de tiempo: el trabajo tarda más</translation>
+    </message>
+    <message>
+        <source>the %1 travel %2=%3 mm is shorter than the profile&apos;s %4 mm: a job near the bed&apos;s far edge is refused</source>
+        <translation>el recorrido en %1 %2=%3 mm es más corto que los %4 mm del perfil: se rechaza un trabajo cerca del borde lejano de la cama</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3224,6 +3332,14 @@ El dermógrafo está apagado y la aguja levantada.</translation>
     <message>
         <source>, about %1 Ω when cured</source>
         <translation>, unos %1 Ω una vez curada</translation>
+    </message>
+    <message>
+        <source>height map %1</source>
+        <translation>mapa de alturas %1</translation>
+    </message>
+    <message>
+        <source>flat, no height map</source>
+        <translation>plana, sin mapa de alturas</translation>
     </message>
 </context>
 <context>

@@ -1541,6 +1541,114 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>unreadable reply from the controller (&apos;%1&apos;): the serial line is garbled (cable, baud rate, another program on the port?)</source>
         <translation>réponse illisible du contrôleur (« %1 ») : la liaison série est brouillée (câble, débit en bauds, un autre programme sur le port ?)</translation>
     </message>
+    <message>
+        <source>Eq. 4 fit, start %1 of %2</source>
+        <translation>ajustement de l’éq. 4, départ %1 sur %2</translation>
+    </message>
+    <message>
+        <source>Eq. 4 fit done</source>
+        <translation>ajustement de l’éq. 4 terminé</translation>
+    </message>
+    <message>
+        <source>cross-validation fold %1 of %2: %3</source>
+        <translation>validation croisée, bloc %1 sur %2 : %3</translation>
+    </message>
+    <message>
+        <source>Eq. 5: concentration per ramp patch</source>
+        <translation>éq. 5 : concentration par plage de rampe</translation>
+    </message>
+    <message>
+        <source>calibration done</source>
+        <translation>étalonnage terminé</translation>
+    </message>
+    <message>
+        <source>the targets on the skin with the present inks</source>
+        <translation>les cibles sur la peau avec les encres actuelles</translation>
+    </message>
+    <message>
+        <source>every target is already reproduced within %1 ΔE00 on this skin (mean %2): a new ink has nothing to gain</source>
+        <translation>chaque cible est déjà reproduite à %1 ΔE00 près sur cette peau (moyenne %2) : une nouvelle encre n’a rien à apporter</translation>
+    </message>
+    <message>
+        <source>nothing to gain</source>
+        <translation>rien à apporter</translation>
+    </message>
+    <message>
+        <source>the gamut with the new ink</source>
+        <translation>le gamut avec la nouvelle encre</translation>
+    </message>
+    <message>
+        <source>the scattering bound S ≤ %1 is reached: lifting it may help more</source>
+        <translation>la borne de diffusion S ≤ %1 est atteinte : la relever aiderait peut-être davantage</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>terminé</translation>
+    </message>
+    <message>
+        <source>invisible: %1 ΔE00 from the bare skin (under %2)</source>
+        <translation>invisible : à %1 ΔE00 de la peau nue (moins de %2)</translation>
+    </message>
+    <message>
+        <source>shifted: the skin moves it %1 ΔE00 (over %2)</source>
+        <translation>décalée : la peau la déplace de %1 ΔE00 (plus de %2)</translation>
+    </message>
+    <message>
+        <source>merges with key %1: %2 ΔE00 apart (under %3)</source>
+        <translation>se confond avec la couleur clé %1 : à %2 ΔE00 (moins de %3)</translation>
+    </message>
+    <message>
+        <source>the controller did not report its %1 travel ($%2); only the machine profile limits the job</source>
+        <translation>le contrôleur n’a pas signalé sa course en %1 ($%2) ; seul le profil de machine limite le travail</translation>
+    </message>
+    <message>
+        <source>the job moves %1 to %2 mm (machine position), beyond the controller&apos;s %3 mm travel ($%4); check the machine profile and the work zero</source>
+        <translation>le travail déplace %1 jusqu’à %2 mm (position machine), au-delà de la course de %3 mm du contrôleur ($%4) ; vérifiez le profil de machine et le zéro pièce</translation>
+    </message>
+    <message>
+        <source>the controller did not report soft limits ($20)</source>
+        <translation>le contrôleur n’a pas signalé les limites logicielles ($20)</translation>
+    </message>
+    <message>
+        <source>soft limits are off ($20=0): the controller will not stop a move outside its travel; the studio checked the job&apos;s extent against $130-$132</source>
+        <translation>les limites logicielles sont désactivées ($20=0) : le contrôleur n’arrêtera pas un mouvement hors de sa course ; le studio a vérifié l’étendue du travail par rapport à $130–$132</translation>
+    </message>
+    <message>
+        <source>the controller did not report $%1</source>
+        <translation>le contrôleur n’a pas signalé $%1</translation>
+    </message>
+    <message>
+        <source>the junction deviation $11=%1 mm is below the %2 mm the time estimate assumed: corners are slower, the job takes longer</source>
+        <translation>la déviation de jonction $11=%1 mm est inférieure aux %2 mm supposés par l’estimation de durée : les angles sont plus lents, le travail dure plus longtemps</translation>
+    </message>
+    <message>
+        <source>soft limits are off ($20=0): the controller will not stop a move outside its travel</source>
+        <translation>les limites logicielles sont désactivées ($20=0) : le contrôleur n’arrêtera pas un mouvement hors de sa course</translation>
+    </message>
+    <message>
+        <source>$30=%1 is below the gun&apos;s S%2: GRBL clamps the S word and the gun runs slower than calibrated</source>
+        <translation>$30=%1 est inférieur au S%2 du dermographe : GRBL plafonne le mot S et le dermographe tourne moins vite qu’étalonné</translation>
+    </message>
+    <message>
+        <source>laser mode is on ($32=1): GRBL switches the spindle output (the gun) by the motion; turn it off</source>
+        <translation>le mode laser est activé ($32=1) : GRBL commute la sortie de broche (le dermographe) selon le mouvement ; désactivez-le</translation>
+    </message>
+    <message>
+        <source>%1 %2=%3 steps/mm gives %4 mm steps, coarser than the %5 mm the job was planned for: positions are rounded</source>
+        <translation>%1 %2=%3 pas/mm donne des pas de %4 mm, plus grossiers que les %5 mm pour lesquels le travail a été planifié : les positions sont arrondies</translation>
+    </message>
+    <message>
+        <source>the %1 max rate %2=%3 mm/min is below the %4 the time estimate assumed: the job takes longer</source>
+        <translation>la vitesse maximale en %1 %2=%3 mm/min est inférieure aux %4 supposés par l’estimation de durée : le travail dure plus longtemps</translation>
+    </message>
+    <message>
+        <source>the %1 acceleration %2=%3 mm/s2 is below the %4 the time estimate assumed: the job takes longer</source>
+        <translation>l’accélération en %1 %2=%3 mm/s2 est inférieure aux %4 supposés par l’estimation de durée : le travail dure plus longtemps</translation>
+    </message>
+    <message>
+        <source>the %1 travel %2=%3 mm is shorter than the profile&apos;s %4 mm: a job near the bed&apos;s far edge is refused</source>
+        <translation>la course en %1 %2=%3 mm est plus courte que les %4 mm du profil : un travail près du bord éloigné du plateau est refusé</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3224,6 +3332,14 @@ Le dermographe est arrêté et l’aiguille levée.</translation>
     <message>
         <source>, about %1 Ω when cured</source>
         <translation>, environ %1 Ω une fois durcie</translation>
+    </message>
+    <message>
+        <source>height map %1</source>
+        <translation>carte des hauteurs %1</translation>
+    </message>
+    <message>
+        <source>flat, no height map</source>
+        <translation>plane, sans carte des hauteurs</translation>
     </message>
 </context>
 <context>

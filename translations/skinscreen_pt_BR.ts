@@ -1541,6 +1541,114 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>unreadable reply from the controller (&apos;%1&apos;): the serial line is garbled (cable, baud rate, another program on the port?)</source>
         <translation>resposta ilegível do controlador (“%1”): a linha serial está corrompida (cabo, taxa de transmissão, outro programa na porta?)</translation>
     </message>
+    <message>
+        <source>Eq. 4 fit, start %1 of %2</source>
+        <translation>ajuste da Eq. 4, início %1 de %2</translation>
+    </message>
+    <message>
+        <source>Eq. 4 fit done</source>
+        <translation>ajuste da Eq. 4 concluído</translation>
+    </message>
+    <message>
+        <source>cross-validation fold %1 of %2: %3</source>
+        <translation>validação cruzada, partição %1 de %2: %3</translation>
+    </message>
+    <message>
+        <source>Eq. 5: concentration per ramp patch</source>
+        <translation>Eq. 5: concentração por amostra de rampa</translation>
+    </message>
+    <message>
+        <source>calibration done</source>
+        <translation>calibração concluída</translation>
+    </message>
+    <message>
+        <source>the targets on the skin with the present inks</source>
+        <translation>as cores-alvo na pele com as tintas atuais</translation>
+    </message>
+    <message>
+        <source>every target is already reproduced within %1 ΔE00 on this skin (mean %2): a new ink has nothing to gain</source>
+        <translation>toda cor-alvo já é reproduzida dentro de %1 ΔE00 nesta pele (média %2): uma tinta nova não tem nada a ganhar</translation>
+    </message>
+    <message>
+        <source>nothing to gain</source>
+        <translation>nada a ganhar</translation>
+    </message>
+    <message>
+        <source>the gamut with the new ink</source>
+        <translation>a gama com a tinta nova</translation>
+    </message>
+    <message>
+        <source>the scattering bound S ≤ %1 is reached: lifting it may help more</source>
+        <translation>o limite de espalhamento S ≤ %1 foi atingido: aumentá-lo pode ajudar mais</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>concluído</translation>
+    </message>
+    <message>
+        <source>invisible: %1 ΔE00 from the bare skin (under %2)</source>
+        <translation>invisível: a %1 ΔE00 da pele nua (menos de %2)</translation>
+    </message>
+    <message>
+        <source>shifted: the skin moves it %1 ΔE00 (over %2)</source>
+        <translation>deslocada: a pele a desloca %1 ΔE00 (mais de %2)</translation>
+    </message>
+    <message>
+        <source>merges with key %1: %2 ΔE00 apart (under %3)</source>
+        <translation>se confunde com a cor-chave %1: a %2 ΔE00 (menos de %3)</translation>
+    </message>
+    <message>
+        <source>the controller did not report its %1 travel ($%2); only the machine profile limits the job</source>
+        <translation>o controlador não informou seu curso em %1 ($%2); só o perfil de máquina limita o trabalho</translation>
+    </message>
+    <message>
+        <source>the job moves %1 to %2 mm (machine position), beyond the controller&apos;s %3 mm travel ($%4); check the machine profile and the work zero</source>
+        <translation>o trabalho move %1 até %2 mm (posição de máquina), além do curso de %3 mm do controlador ($%4); verifique o perfil de máquina e o zero da peça</translation>
+    </message>
+    <message>
+        <source>the controller did not report soft limits ($20)</source>
+        <translation>o controlador não informou os limites por software ($20)</translation>
+    </message>
+    <message>
+        <source>soft limits are off ($20=0): the controller will not stop a move outside its travel; the studio checked the job&apos;s extent against $130-$132</source>
+        <translation>os limites por software estão desligados ($20=0): o controlador não vai parar um movimento fora do seu curso; o estúdio verificou a extensão do trabalho contra $130–$132</translation>
+    </message>
+    <message>
+        <source>the controller did not report $%1</source>
+        <translation>o controlador não informou $%1</translation>
+    </message>
+    <message>
+        <source>the junction deviation $11=%1 mm is below the %2 mm the time estimate assumed: corners are slower, the job takes longer</source>
+        <translation>o desvio de junção $11=%1 mm está abaixo dos %2 mm que a estimativa de tempo supôs: as curvas são mais lentas, o trabalho demora mais</translation>
+    </message>
+    <message>
+        <source>soft limits are off ($20=0): the controller will not stop a move outside its travel</source>
+        <translation>os limites por software estão desligados ($20=0): o controlador não vai parar um movimento fora do seu curso</translation>
+    </message>
+    <message>
+        <source>$30=%1 is below the gun&apos;s S%2: GRBL clamps the S word and the gun runs slower than calibrated</source>
+        <translation>$30=%1 está abaixo do S%2 do dermógrafo: o GRBL limita a palavra S e o dermógrafo gira mais devagar que o calibrado</translation>
+    </message>
+    <message>
+        <source>laser mode is on ($32=1): GRBL switches the spindle output (the gun) by the motion; turn it off</source>
+        <translation>o modo laser está ligado ($32=1): o GRBL chaveia a saída do spindle (o dermógrafo) conforme o movimento; desligue-o</translation>
+    </message>
+    <message>
+        <source>%1 %2=%3 steps/mm gives %4 mm steps, coarser than the %5 mm the job was planned for: positions are rounded</source>
+        <translation>%1 %2=%3 passos/mm dá passos de %4 mm, mais grossos que os %5 mm para os quais o trabalho foi planejado: as posições são arredondadas</translation>
+    </message>
+    <message>
+        <source>the %1 max rate %2=%3 mm/min is below the %4 the time estimate assumed: the job takes longer</source>
+        <translation>a velocidade máxima em %1 %2=%3 mm/min está abaixo dos %4 que a estimativa de tempo supôs: o trabalho demora mais</translation>
+    </message>
+    <message>
+        <source>the %1 acceleration %2=%3 mm/s2 is below the %4 the time estimate assumed: the job takes longer</source>
+        <translation>a aceleração em %1 %2=%3 mm/s2 está abaixo dos %4 que a estimativa de tempo supôs: o trabalho demora mais</translation>
+    </message>
+    <message>
+        <source>the %1 travel %2=%3 mm is shorter than the profile&apos;s %4 mm: a job near the bed&apos;s far edge is refused</source>
+        <translation>o curso em %1 %2=%3 mm é mais curto que os %4 mm do perfil: um trabalho perto da borda distante da mesa é recusado</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3224,6 +3332,14 @@ O dermógrafo está desligado e a agulha levantada.</translation>
     <message>
         <source>, about %1 Ω when cured</source>
         <translation>, cerca de %1 Ω depois de curada</translation>
+    </message>
+    <message>
+        <source>height map %1</source>
+        <translation>mapa de alturas %1</translation>
+    </message>
+    <message>
+        <source>flat, no height map</source>
+        <translation>plana, sem mapa de alturas</translation>
     </message>
 </context>
 <context>

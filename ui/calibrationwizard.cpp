@@ -352,7 +352,7 @@ void CalibrationWizard::startFit() {
         auto result = std::make_shared<FitResult>();
         CalibrationOptions o;
         o.cancel = &cancel;
-        o.progress = [&progress](double x, const std::string& what) { progress(x, QString::fromStdString(what)); };
+        o.progress = [&progress](double x, const Message& what) { progress(x, translated(what)); };
         if (mode == Mode::Device) {
             // The CLI's flow: a ramps set that does not match is an error, never dropped.
             const NamedMeasurements p{&*primaries, primariesName.toStdString()};
@@ -393,7 +393,7 @@ void CalibrationWizard::onFitDone() {
         const ErrorStats s = reviewStats();
         m_fitStatus->setText(tr("Done: mean %1, max %2 ΔE00. Continue to review the fit.").arg(QLocale().toString(s.mean, 'f', 2)).arg(QLocale().toString(s.max, 'f', 2)));
     } else {
-        m_error = m_result && m_result->error ? QString::fromStdString(m_result->error->message) : tr("no result");
+        m_error = m_result && m_result->error ? errorText(*m_result->error) : tr("no result");
         m_fitStatus->setText(tr("The fit did not succeed: %1").arg(m_error));
     }
     m_fitPage->changed();

@@ -548,11 +548,11 @@ bool GrblWorker::admitJob(const TattooJob& job) {
     const grbl::ControllerCheck c = grbl::checkJobAgainstController(job, m_settings, m_wco);
     if (!c.ok()) {
         QStringList why;
-        for (const std::string& r : c.refusals) why << QString::fromStdString(r);
+        for (const Message& r : c.refusals) why << translated(r);
         emit jobRefused(tr("The job was not started: %1").arg(why.join(QStringLiteral("; "))));
         return false;
     }
-    for (const std::string& w : c.warnings) emit message(tr("Note: %1").arg(QString::fromStdString(w)));
+    for (const Message& w : c.warnings) emit message(tr("Note: %1").arg(translated(w)));
     return true;
 }
 

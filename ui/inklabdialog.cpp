@@ -165,7 +165,7 @@ void InkLabDialog::run() {
                                      tr("Every colour of the design shows on this skin (within 5 ΔE00): a new ink has nothing to gain.").toStdString());
             }
             o.cancel = &cancel;
-            o.progress = [&progress](double f, const std::string& what) { progress(f, QString::fromStdString(what)); };
+            o.progress = [&progress](double f, const Message& what) { progress(f, translated(what)); };
             return designInk(device, skin, targets, o);
         });
     m_watcher.setFuture(m_task.future());
@@ -202,8 +202,8 @@ void InkLabDialog::onFinished() {
                     .arg(QLocale().toString(x.before.volume, 'f', 0)).arg(QLocale().toString(x.after.volume, 'f', 0)).arg(pct(x.before.srgbShare), pct(x.after.srgbShare))
                     .arg(QLocale().toString(x.before.lightnessMin, 'f', 1)).arg(QLocale().toString(x.before.lightnessMax, 'f', 1))
                     .arg(QLocale().toString(x.after.lightnessMin, 'f', 1)).arg(QLocale().toString(x.after.lightnessMax, 'f', 1));
-    if (x.nothingToGain) t = tr("<b>Nothing to gain</b>: %1").arg(QString::fromStdString(x.note).toHtmlEscaped());
-    else if (!x.note.empty()) t += QStringLiteral("<br>") + QString::fromStdString(x.note).toHtmlEscaped();
+    if (x.nothingToGain) t = tr("<b>Nothing to gain</b>: %1").arg(translated(x.note).toHtmlEscaped());
+    else if (!x.note.english().empty()) t += QStringLiteral("<br>") + translated(x.note).toHtmlEscaped();
     if (!x.nothingToGain)
         t += tr("<br>The new ink's liftoff model is assumed: once it exists, measure a ramp (Tools ▸ Calibrate).");
     m_text->setText(t);

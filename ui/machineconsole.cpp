@@ -1,4 +1,5 @@
 #include "machineconsole.h"
+#include "errortext.h"
 
 #include <skinscreen/common/numbers.h>
 
@@ -204,7 +205,7 @@ void ControllerSettingsView::rebuild() {
         const QString got = sc.controller ? number(*sc.controller) + unit : connected ? tr("not reported") : tr("—");
         const bool bad = connected && !sc.ok;
         if (bad) ++m_disagreements;
-        addRow(sc.number, got, need, bad ? QString::fromStdString(sc.note) : connected ? tr("agrees") : QString(), bad);
+        addRow(sc.number, got, need, bad ? translated(sc.note) : connected ? tr("agrees") : QString(), bad);
     }
     for (auto [n, v] : m_settings)
         if (!compared.count(n)) addRow(n, number(v), QString(), QString(), false);

@@ -369,8 +369,8 @@ MachinePanel::ControllerReview MachinePanel::reviewJob() const {
     if (!m_connected || m_controller.empty()) return r;
     r.checked = true;
     const grbl::ControllerCheck c = grbl::checkJobAgainstController(*m_job, m_controller, m_wco);
-    for (const std::string& s : c.refusals) r.refusals << QString::fromStdString(s);
-    for (const std::string& s : c.warnings) r.warnings << QString::fromStdString(s);
+    for (const Message& s : c.refusals) r.refusals << translated(s);
+    for (const Message& s : c.warnings) r.warnings << translated(s);
     return r;
 }
 
@@ -413,7 +413,7 @@ QString MachinePanel::preflightText() const {
         .arg(j.profile.bedWidthMm).arg(j.profile.bedHeightMm)
         .arg(inks.join(QStringLiteral(" → ")))
         .arg(formatDuration(j.estimatedSeconds()))
-        .arg(QString::fromStdString(j.heightMap ? "height map " + j.heightMap->source : "flat, no height map"))
+        .arg(j.heightMap ? tr("height map %1").arg(QString::fromStdString(j.heightMap->source)) : tr("flat, no height map"))
         .arg(j.profile.liftoff.minMm).arg(j.profile.liftoff.maxMm).arg(j.profile.safeHeightMm)
         .arg(QLocale().toString(j.profile.tattooFeedMmPerMin / 60.0, 'f', 1));
 }

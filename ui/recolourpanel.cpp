@@ -1,4 +1,5 @@
 #include "recolourpanel.h"
+#include "errortext.h"
 
 #include "recolourcontroller.h"
 
@@ -154,7 +155,9 @@ void RecolourPanel::refreshKeys() {
         for (const std::string& s : r.reasons) why << reasonText(s);
         item->setText(2, r.problem() ? QStringLiteral("⚠ ") + why.join(QStringLiteral(", "))
                                      : tr("shows (%1 ΔE00 from the skin)").arg(QLocale().toString(r.toSkin, 'f', 1)));
-        item->setToolTip(2, r.problem() ? QString::fromStdString(r.explanation({})) : item->text(2));
+        QStringList figures;
+        for (const Message& m : r.reasonMessages({})) figures << translated(m);
+        item->setToolTip(2, r.problem() ? figures.join(QStringLiteral("; ")) : item->text(2));
         if (r.problem()) {
             ++problems;
             QFont f = item->font(2);

@@ -605,7 +605,7 @@ TEST(GrblSettings, TheControllersSettingsBesideTheProfileSayWhatADisagreementDoe
                   {130, 300}, {131, 180}, {132, 30}};
     auto all = compareSettings(s, p);
     ASSERT_EQ(all.size(), 16u);
-    for (const auto& c : all) EXPECT_TRUE(c.ok) << "$" << c.number << ": " << c.note;
+    for (const auto& c : all) EXPECT_TRUE(c.ok) << "$" << c.number << ": " << c.note.english();
     s[112] = 120;  // GRBL's default Z rate: far below the profile's 1800 mm/min
     s[32] = 1;     // laser mode
     s[30] = 255;   // below the gun's S600
@@ -614,11 +614,11 @@ TEST(GrblSettings, TheControllersSettingsBesideTheProfileSayWhatADisagreementDoe
     std::map<int, SettingComparison> by;
     for (const auto& c : all) by[c.number] = c;
     EXPECT_FALSE(by[112].ok);
-    EXPECT_NE(by[112].note.find("takes longer"), std::string::npos) << by[112].note;
+    EXPECT_NE(by[112].note.english().find("takes longer"), std::string::npos) << by[112].note.english();
     EXPECT_FALSE(by[32].ok);
-    EXPECT_NE(by[32].note.find("laser mode"), std::string::npos);
+    EXPECT_NE(by[32].note.english().find("laser mode"), std::string::npos);
     EXPECT_FALSE(by[30].ok);
-    EXPECT_NE(by[30].note.find("S600"), std::string::npos) << by[30].note;
+    EXPECT_NE(by[30].note.english().find("S600"), std::string::npos) << by[30].note.english();
     EXPECT_FALSE(by[131].ok);
     EXPECT_FALSE(by[131].controller.has_value());
     EXPECT_TRUE(by[110].ok);

@@ -278,7 +278,7 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
         if (cancelled(o))
             return cancelledError();
         if (o.progress)
-            o.progress(double(s) / starts, "Eq. 4 fit, start " + std::to_string(s + 1) + " of " + std::to_string(starts));
+            o.progress(double(s) / starts, SKS_MSG("Eq. 4 fit, start %1 of %2", s + 1, starts));
         // Initial guess: the substrate from the bare patch (S at the gauge, K from Eq. 3
         // inverted), each ink from its strongest lone patch at an assumed concentration.
         std::vector<double> K(static_cast<std::size_t>((n + 1) * kB)), S(K.size()), delta(static_cast<std::size_t>(n * levels));
@@ -411,7 +411,7 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
     canonicaliseInkScale(best, t, o);
     best.training = evaluatePrimaries(best, mm, use);
     if (o.progress)
-        o.progress(1.0, "Eq. 4 fit done");
+        o.progress(1.0, SKS_MSG("Eq. 4 fit done"));
     return best;
 }
 
@@ -445,9 +445,8 @@ Result<CrossValidation> crossValidatePrimaries(const MatchedMeasurements& mm, co
         std::sort(test.begin(), test.end());
         CalibrationOptions fo = o;
         if (o.progress)
-            fo.progress = [&](double x, const std::string& what) {
-                o.progress((f + x) / folds, "cross-validation fold " + std::to_string(f + 1) + " of " +
-                                                std::to_string(folds) + ": " + what);
+            fo.progress = [&](double x, const Message& what) {
+                o.progress((f + x) / folds, SKS_MSG("cross-validation fold %1 of %2: %3", f + 1, folds, what));
             };
         auto fit = fitPrimaries(mm, prior, fo, train);
         if (!fit)
@@ -576,7 +575,7 @@ Result<RampsFit> fitRamps(const MatchedMeasurements& mm, const Device& device, c
         r.liftoffMm.push_back(*p.liftoffsMm[static_cast<std::size_t>(ink)]);
         r.concentration.push_back(c);
         if (o.progress)
-            o.progress(double(i + 1) / t.patches.size(), "Eq. 5: concentration per ramp patch");
+            o.progress(double(i + 1) / t.patches.size(), SKS_MSG("Eq. 5: concentration per ramp patch"));
     }
     Device fitted = device;
     for (std::size_t k = 0; k < out.inks.size(); ++k) {
@@ -729,7 +728,7 @@ Result<DeviceCalibration> calibrateDevice(const MatchedMeasurements& primaries, 
     auto stage = [&](double from, double span) {
         CalibrationOptions so = o;
         if (o.progress)
-            so.progress = [&o, from, span](double x, const std::string& what) { o.progress(from + span * x, what); };
+            so.progress = [&o, from, span](double x, const Message& what) { o.progress(from + span * x, what); };
         return so;
     };
     if (folds >= 2) {
@@ -778,7 +777,7 @@ Result<DeviceCalibration> calibrateDevice(const MatchedMeasurements& primaries, 
     if (Status s = out.device.validate(); !s)
         return makeError(ErrorCode::NotConverged, SKS_MSG("the fitted device is not usable: %1", s.error()));
     if (o.progress)
-        o.progress(1.0, "calibration done");
+        o.progress(1.0, SKS_MSG("calibration done"));
     return out;
 }
 

@@ -191,7 +191,7 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
             return makeError(ErrorCode::InvalidArgument, SKS_MSG("a target colour is not a number"));
     for (const Ink& i : device.inks)
         if (i.id == o.inkId) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the device already has an ink '%1'", o.inkId));
-    auto progress = [&](double f, const std::string& what) {
+    auto progress = [&](double f, const Message& what) {
         if (o.progress) o.progress(f, what);
     };
     auto cancelled = [&] { return o.cancel && o.cancel->load(); };
@@ -201,7 +201,7 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
     const Colorimeter cm;
     const Mixer mixer(device, substrate, cm);
     const Separator sep(mixer, device, SeparationOptions::preview());
-    progress(0.02, "the targets on the skin with the present inks");
+    progress(0.02, SKS_MSG("the targets on the skin with the present inks"));
     std::vector<Separation> before;
     for (const Lab& t : targets) {
         before.push_back(sep.separateReference(t, 4));
@@ -215,15 +215,15 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
     res.ink.name = o.inkName;
     if (res.maxBefore <= o.nothingToGainDeltaE) {
         res.nothingToGain = true;
-        res.note = "every target is already reproduced within " + formatFixed(res.maxBefore, 2) +
-                   " ΔE00 on this skin (mean " + formatFixed(res.meanBefore, 2) + "): a new ink has nothing to gain";
+        res.note = SKS_MSG("every target is already reproduced within %1 ΔE00 on this skin (mean %2): a new ink has nothing to gain",
+                           Message::number(res.maxBefore, 3), Message::number(res.meanBefore, 3));
         res.device = device;
         res.after = res.before;
         res.afterGamut = g0;
         res.meanAfter = res.meanBefore, res.maxAfter = res.maxBefore;
         for (std::size_t t = 0; t < targets.size(); ++t)
             res.targets.push_back({targets[t], before[t].predicted, before[t].predicted, before[t].deltaE00, before[t].deltaE00, 0});
-        progress(1, "nothing to gain");
+        progress(1, SKS_MSG("nothing to gain"));
         return res;
     }
     if (cancelled()) return cancelledError;
@@ -324,7 +324,7 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
     }
 
     // The device with the new ink; every target separated again with all inks.
-    progress(0.88, "the gamut with the new ink");
+    progress(0.88, SKS_MSG("the gamut with the new ink"));
     for (int b = 0; b < kB; ++b) res.ink.material.K[b] = best.K[std::size_t(b)], res.ink.material.S[b] = best.S[std::size_t(b)];
     res.ink.liftoff = assumedLiftoff(device, o.maxConcentration);
     res.device = device;
@@ -352,8 +352,8 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
     res.after = figuresOf(*g1);
     res.afterGamut = g1;
     if (o.boundScatter && *std::max_element(best.S.begin(), best.S.end()) > o.scatterMax - 1e-3)
-        res.note = "the scattering bound S ≤ " + formatShortest(o.scatterMax) + " is reached: lifting it may help more";
-    progress(1, "done");
+        res.note = SKS_MSG("the scattering bound S ≤ %1 is reached: lifting it may help more", o.scatterMax);
+    progress(1, SKS_MSG("done"));
     return res;
 }
 

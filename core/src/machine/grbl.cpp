@@ -393,22 +393,20 @@ ControllerCheck checkJobAgainstController(const TattooJob& job, const Settings& 
     for (int a = 0; a < 3 && !e.empty; ++a) {
         const auto travel = setting(130 + a);
         if (!travel) {
-            c.warnings.push_back("the controller did not report its " + std::string(1, axes[a]) + " travel ($" +
-                                 std::to_string(130 + a) + "); only the machine profile limits the job");
+            c.warnings.push_back(SKS_MSG_IN("skinscreen", "the controller did not report its %1 travel ($%2); only the machine profile limits the job").with(axes[a], 130 + a));
             continue;
         }
         const double off = wco ? (*wco)[std::size_t(a)] : 0.0;
         const double lo = e.min[a] + off, hi = e.max[a] + off;
         if (e.max[a] - e.min[a] > *travel + 1e-6 || std::max(std::abs(lo), std::abs(hi)) > *travel + 1e-6)
-            c.refusals.push_back("the job moves " + std::string(1, axes[a]) + " to " + formatMm(std::abs(lo) > std::abs(hi) ? lo : hi) +
-                                 " mm (machine position), beyond the controller's " + formatMm(*travel) + " mm travel ($" +
-                                 std::to_string(130 + a) + "); check the machine profile and the work zero");
+            c.refusals.push_back(SKS_MSG_IN("skinscreen", "the job moves %1 to %2 mm (machine position), beyond the controller's %3 mm travel ($%4); "
+                                         "check the machine profile and the work zero").with(axes[a], std::abs(lo) > std::abs(hi) ? lo : hi, *travel, 130 + a));
     }
     if (const auto soft = setting(20); !soft)
-        c.warnings.push_back("the controller did not report soft limits ($20)");
+        c.warnings.push_back(SKS_MSG_IN("skinscreen", "the controller did not report soft limits ($20)"));
     else if (*soft == 0)
-        c.warnings.push_back("soft limits are off ($20=0): the controller will not stop a move outside its travel; "
-                             "the studio checked the job's extent against $130-$132");
+        c.warnings.push_back(SKS_MSG_IN("skinscreen", "soft limits are off ($20=0): the controller will not stop a move outside its travel; "
+                                     "the studio checked the job's extent against $130-$132"));
     // Rates, accelerations and $11 (timing) and steps/mm (resolution): one table with the
     // controller settings view (compareSettings); a reported value that disagrees is a warning.
     for (const SettingComparison& sc : compareSettings(settings, job.profile))
@@ -444,7 +442,7 @@ std::vector<SettingComparison> compareSettings(const Settings& settings, const M
         const std::string at = "$" + std::to_string(n);
         if (!sc.controller) {
             sc.ok = false;
-            sc.note = "the controller did not report " + at;
+            sc.note = SKS_MSG_IN("skinscreen", "the controller did not report $%1").with(n);
             out.push_back(sc);
             return;
         }
@@ -457,33 +455,30 @@ std::vector<SettingComparison> compareSettings(const Settings& settings, const M
             out.push_back(sc);
             return;
         }
-        static const char* axes[] = {"X", "Y", "Z"};
+        // "$n=value" stays as GRBL reads it (C locale); the other numbers are for the reader.
+        static const char axes[] = {'X', 'Y', 'Z'};
+        const auto mm = [](double x) { return Message::number(x, 6); };
         switch (n) {
         case 11:
-            sc.note = "the junction deviation $11=" + formatFixed(v, 3) + " mm is below the " + formatFixed(need, 3) +
-                      " mm the time estimate assumed: corners are slower, the job takes longer";
+            sc.note = SKS_MSG_IN("skinscreen", "the junction deviation $11=%1 mm is below the %2 mm the time estimate assumed: corners are slower, "
+                              "the job takes longer").with(formatFixed(v, 3), Message::number(need, 3));
             break;
-        case 20: sc.note = "soft limits are off ($20=0): the controller will not stop a move outside its travel"; break;
+        case 20: sc.note = SKS_MSG_IN("skinscreen", "soft limits are off ($20=0): the controller will not stop a move outside its travel"); break;
         case 30:
-            sc.note = "$30=" + formatMm(v) + " is below the gun's S" + formatMm(need) +
-                      ": GRBL clamps the S word and the gun runs slower than calibrated";
+            sc.note = SKS_MSG_IN("skinscreen", "$30=%1 is below the gun's S%2: GRBL clamps the S word and the gun runs slower than calibrated").with(formatMm(v), formatMm(need));
             break;
-        case 32: sc.note = "laser mode is on ($32=1): GRBL switches the spindle output (the gun) by the motion; turn it off"; break;
+        case 32: sc.note = SKS_MSG_IN("skinscreen", "laser mode is on ($32=1): GRBL switches the spindle output (the gun) by the motion; turn it off"); break;
         case 100: case 101: case 102:
-            sc.note = std::string(axes[n - 100]) + " " + at + "=" + formatFixed(v, 3) + " steps/mm gives " + formatFixed(1.0 / v, 4) +
-                      " mm steps, coarser than the " + formatFixed(1.0 / need, 4) + " mm the job was planned for: positions are rounded";
+            sc.note = SKS_MSG_IN("skinscreen", "%1 %2=%3 steps/mm gives %4 mm steps, coarser than the %5 mm the job was planned for: positions are rounded").with(axes[n - 100], at, formatFixed(v, 3), Message::number(1.0 / v, 4), Message::number(1.0 / need, 4));
             break;
         case 110: case 111: case 112:
-            sc.note = std::string("the ") + axes[n - 110] + " max rate " + at + "=" + formatMm(v) + " mm/min is below the " +
-                      formatMm(need) + " the time estimate assumed: the job takes longer";
+            sc.note = SKS_MSG_IN("skinscreen", "the %1 max rate %2=%3 mm/min is below the %4 the time estimate assumed: the job takes longer").with(axes[n - 110], at, formatMm(v), mm(need));
             break;
         case 120: case 121: case 122:
-            sc.note = std::string("the ") + axes[n - 120] + " acceleration " + at + "=" + formatMm(v) + " mm/s2 is below the " +
-                      formatMm(need) + " the time estimate assumed: the job takes longer";
+            sc.note = SKS_MSG_IN("skinscreen", "the %1 acceleration %2=%3 mm/s2 is below the %4 the time estimate assumed: the job takes longer").with(axes[n - 120], at, formatMm(v), mm(need));
             break;
         default:
-            sc.note = std::string("the ") + axes[n - 130] + " travel " + at + "=" + formatMm(v) + " mm is shorter than the profile's " +
-                      formatMm(need) + " mm: a job near the bed's far edge is refused";
+            sc.note = SKS_MSG_IN("skinscreen", "the %1 travel %2=%3 mm is shorter than the profile's %4 mm: a job near the bed's far edge is refused").with(axes[n - 130], at, formatMm(v), mm(need));
         }
         out.push_back(sc);
     };

@@ -17,14 +17,23 @@ Lab predictedLab(const SeparationLut& lut, const Rgb& design) {
     return srgbToLab({s.r, s.g, s.b});
 }
 
+std::vector<Message> KeyReport::reasonMessages(const ProblemThresholds& t) const {
+    const auto de = [](double v, int decimals) { return Message::number(v, decimals + (std::abs(v) >= 10 ? 2 : 1)); };
+    std::vector<Message> out;
+    for (const std::string& r : reasons) {
+        if (r == "invisible")
+            out.push_back(SKS_MSG_IN("skinscreen", "invisible: %1 ΔE00 from the bare skin (under %2)").with(de(toSkin, 1), t.invisible));
+        else if (r == "shifted")
+            out.push_back(SKS_MSG_IN("skinscreen", "shifted: the skin moves it %1 ΔE00 (over %2)").with(de(shift, 1), t.shifted));
+        else if (r == "merges")
+            out.push_back(SKS_MSG_IN("skinscreen", "merges with key %1: %2 ΔE00 apart (under %3)").with(mergesWith, de(toNearest, 1), t.merges));
+    }
+    return out;
+}
+
 std::string KeyReport::explanation(const ProblemThresholds& t) const {
     std::string out;
-    for (const std::string& r : reasons) {
-        if (!out.empty()) out += "; ";
-        if (r == "invisible") out += "invisible: " + formatFixed(toSkin, 1) + " ΔE00 from the bare skin (under " + formatFixed(t.invisible, 0) + ")";
-        else if (r == "shifted") out += "shifted: the skin moves it " + formatFixed(shift, 1) + " ΔE00 (over " + formatFixed(t.shifted, 0) + ")";
-        else if (r == "merges") out += "merges with key " + std::to_string(mergesWith) + ": " + formatFixed(toNearest, 1) + " ΔE00 apart (under " + formatFixed(t.merges, 0) + ")";
-    }
+    for (const Message& m : reasonMessages(t)) out += (out.empty() ? "" : "; ") + m.english();
     return out;
 }
 

@@ -21,7 +21,7 @@ TEST(InkLab, OnADarkSkinTheNewInkGrowsTheGamutAndBringsTheTargetsCloser) {
     ASSERT_EQ(targets.size(), 24u);
     InkLabOptions o;
     int calls = 0;
-    o.progress = [&](double, const std::string&) { ++calls; };
+    o.progress = [&](double, const Message&) { ++calls; };
     const auto t0 = std::chrono::steady_clock::now();
     auto r = designInk(referenceDevice(), skin, targets, o);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -76,7 +76,7 @@ TEST(InkLab, TargetsTheInksAlreadyReachLeaveNothingToGain) {
     auto r = designInk(referenceDevice(), skin, reachable);
     ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_TRUE(r->nothingToGain);
-    EXPECT_NE(r->note.find("nothing to gain"), std::string::npos) << r->note;
+    EXPECT_NE(r->note.english().find("nothing to gain"), std::string::npos) << r->note.english();
     EXPECT_EQ(r->device.inkCount(), 4);
     EXPECT_LT(r->maxBefore, 2.0);
     // Bad input: clear errors.

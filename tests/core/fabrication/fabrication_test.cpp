@@ -344,10 +344,10 @@ TEST(Fabrication, AJobIsCheckedAgainstTheMachineProfileInUseAndTheControllersTra
     grbl::Settings s{{20, 1}, {130, 300}, {131, 180}, {132, 30}, {110, 3000}, {111, 3000}, {112, 1800}, {120, 200}, {121, 200}, {122, 1500}};
     auto fine = grbl::checkJobAgainstController(*job, s);
     EXPECT_TRUE(fine.ok());
-    EXPECT_TRUE(fine.warnings.empty()) << fine.warnings.front();
+    EXPECT_TRUE(fine.warnings.empty()) << fine.warnings.front().english();
     auto far = grbl::checkJobAgainstController(moved, s);
     ASSERT_FALSE(far.ok());
-    EXPECT_NE(far.refusals.front().find("$130"), std::string::npos) << far.refusals.front();
+    EXPECT_NE(far.refusals.front().english().find("$130"), std::string::npos) << far.refusals.front().english();
     // A work offset that puts the job beyond the travel is caught too.
     EXPECT_FALSE(grbl::checkJobAgainstController(*job, s, std::array<double, 3>{295, 0, 0}).ok());
     // Timing-only differences and missing settings are warnings, not refusals.
@@ -367,9 +367,9 @@ TEST(Fabrication, AJobIsCheckedAgainstTheMachineProfileInUseAndTheControllersTra
     auto cw = grbl::checkJobAgainstController(*job, coarse);
     EXPECT_TRUE(cw.ok());
     ASSERT_EQ(cw.warnings.size(), 3u);
-    EXPECT_NE(cw.warnings[0].find("$11=0.002"), std::string::npos) << cw.warnings[0];
-    EXPECT_NE(cw.warnings[1].find("$100"), std::string::npos) << cw.warnings[1];
-    EXPECT_NE(cw.warnings[2].find("$102"), std::string::npos) << cw.warnings[2];
+    EXPECT_NE(cw.warnings[0].english().find("$11=0.002"), std::string::npos) << cw.warnings[0].english();
+    EXPECT_NE(cw.warnings[1].english().find("$100"), std::string::npos) << cw.warnings[1].english();
+    EXPECT_NE(cw.warnings[2].english().find("$102"), std::string::npos) << cw.warnings[2].english();
 }
 
 // A cartridge offset is added to that ink's every Z: a job whose offset is smaller than the

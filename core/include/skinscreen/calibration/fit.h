@@ -40,7 +40,7 @@ struct CalibrationOptions {
     int threads = 1;
     const std::atomic<bool>* cancel = nullptr;
     /// Called with the share done (0–1) and a short English description of the stage.
-    std::function<void(double, const std::string&)> progress;
+    std::function<void(double, const Message&)> progress; ///< fraction done, and what (to translate: ui/errortext.h)
 };
 
 /// One patch: what was measured against what the fitted model predicts.

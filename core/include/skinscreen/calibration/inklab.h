@@ -38,7 +38,7 @@ struct InkLabOptions {
     double nothingToGainDeltaE = 2.0;
     const std::atomic<bool>* cancel = nullptr;
     /// The share done (0–1) and a short English description of the stage.
-    std::function<void(double, const std::string&)> progress;
+    std::function<void(double, const Message&)> progress; ///< fraction done, and what (to translate: ui/errortext.h)
 };
 
 /// A gamut on one skin, as the ink lab reports it.
@@ -57,7 +57,7 @@ struct InkLabTarget {
 
 struct InkLabResult {
     bool nothingToGain = false;
-    std::string note;           ///< why there is nothing to gain, or what limited the fit
+    Message note;               ///< why there is nothing to gain, or what limited the fit
     Ink ink;                    ///< the new ink (its liftoff model assumed: measure a ramp, Eq. 5)
     Device device;              ///< the device with the new ink added (inks + 1)
     GamutFigures before, after;

@@ -173,8 +173,8 @@ using Settings = std::map<int, double>;
 
 /// What the controller's own settings say about a job, before its first line is sent.
 struct ControllerCheck {
-    std::vector<std::string> refusals; ///< the job cannot run on this controller as set up
-    std::vector<std::string> warnings; ///< it can, but the time estimate assumed other values
+    std::vector<Message> refusals; ///< the job cannot run on this controller as set up
+    std::vector<Message> warnings; ///< it can, but the time estimate assumed other values
     bool ok() const { return refusals.empty(); }
 };
 
@@ -198,7 +198,7 @@ struct SettingComparison {
     enum class Need { AtLeast, Equal } need = Need::AtLeast;
     enum class Effect { Timing, Resolution, Travel, Safety } effect = Effect::Timing;
     bool ok = true;                   ///< reported and agreeing
-    std::string note;                 ///< what a disagreement does (empty when ok)
+    Message note;                     ///< what a disagreement does (empty when ok; to translate: ui/errortext.h)
 };
 /// The settings that matter to the studio's jobs, in $-number order: junction deviation, soft
 /// limits, the gun's spindle range and laser mode, steps/mm, rates, accelerations and travel.

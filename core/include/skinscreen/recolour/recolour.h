@@ -43,7 +43,8 @@ struct KeyReport {
     std::vector<std::string> reasons; ///< "invisible", "shifted", "merges"
     bool problem() const { return !reasons.empty(); }
     /// The reasons with their figures, for people ("invisible: 4.2 ΔE00 from the skin (< 10)").
-    std::string explanation(const ProblemThresholds& t) const;
+    std::string explanation(const ProblemThresholds& t) const; ///< the reasons in English, "; " between
+    std::vector<Message> reasonMessages(const ProblemThresholds& t) const; ///< each reason with its figures, to translate
 };
 
 /// Each key's prediction and the rules it breaks. `keyColours` (one per key) are the colours
