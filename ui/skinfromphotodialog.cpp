@@ -180,7 +180,7 @@ void SkinFromPhotoDialog::setSkinName(const QString& name) { m_name->setText(nam
 
 void SkinFromPhotoDialog::recompute() {
     m_view->setBoxes(m_skinBox, m_refBox);
-    m_result = Error{ErrorCode::InvalidArgument, "no skin picked yet"};
+    m_result = makeError(ErrorCode::InvalidArgument, "no skin picked yet");
     if (m_skinBox) {
         auto skin = meanColour(m_photo, *m_skinBox);
         std::optional<Rgb> ref;

@@ -41,7 +41,7 @@ private:
     Device m_device;
     Image m_photo;
     std::optional<PixelBox> m_skinBox, m_refBox;
-    Result<PhotoSkin> m_result = Error{ErrorCode::InvalidArgument, "no skin picked yet"};
+    Result<PhotoSkin> m_result = makeError(ErrorCode::InvalidArgument, "no skin picked yet");
     QString m_error;
     PhotoPickView* m_view = nullptr;
     QRadioButton* m_pickSkin = nullptr;
