@@ -1188,6 +1188,15 @@ MeasuredRun runMeasured(const std::vector<std::string>& args, const std::string&
 
 } // namespace
 
+// The peak memory any bad file may take: 400 MB (a 3 GB claim must never be believed). Under
+// AddressSanitizer the same run starts at ~500 MB (shadow memory, the 256 MB quarantine), so the
+// asan preset allows 1 GB: it still catches a claim believed.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long kBadFileMemoryBoundKb = 1024 * 1024;
+#else
+constexpr long kBadFileMemoryBoundKb = 400 * 1024;
+#endif
+
 TEST(Cli, EveryBadFileIsRefusedWithItsNameAndNothingIsWritten) {
     // tests/data/bad/: truncated, wrong grids, NaN, huge claimed sizes, decompression bombs, wrong
     // encodings, a job edited out of the bed (bad-files.txt says which command reads each).
@@ -1221,7 +1230,7 @@ TEST(Cli, EveryBadFileIsRefusedWithItsNameAndNothingIsWritten) {
         }
         const MeasuredRun r = runMeasured(args, scratch.filePath(QStringLiteral("log%1.txt").arg(bad + converted)).toStdString());
         const std::string expected = cols[2].toStdString();
-        EXPECT_LT(r.maxRssKb, 400 * 1024) << name.toStdString() << ": " << r.maxRssKb / 1024 << " MB";
+        EXPECT_LT(r.maxRssKb, kBadFileMemoryBoundKb) << name.toStdString() << ": " << r.maxRssKb / 1024 << " MB";
         worstKb = std::max(worstKb, r.maxRssKb);
         if (ok) {
             ++converted;
