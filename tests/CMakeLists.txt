@@ -136,6 +136,7 @@ if(SKINSCREEN_BUILD_TESTS)
             SKINSCREEN_QM_DIR="${PROJECT_BINARY_DIR}/translations"
             SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
             SKINSCREEN_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
+            SKINSCREEN_LUPDATE_ALIASES="${SKINSCREEN_LUPDATE_ALIASES}"
             SKINSCREEN_LANGUAGES="${_languages_commas}")
         add_dependencies(translation_tests skinscreen-studio_lrelease)
         gtest_discover_tests(translation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)

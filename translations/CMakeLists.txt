@@ -9,6 +9,8 @@ file(GLOB_RECURSE _tr_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/app/*.cpp
     ${PROJECT_SOURCE_DIR}/core/src/*.cpp)
 set(SKINSCREEN_LANGUAGES de es fr pt_BR CACHE INTERNAL "The studio's translations besides English")
+# How lupdate reads the core's SKS_MSG / SKS_MSG_IN; translation_tests runs lupdate with the same.
+set(SKINSCREEN_LUPDATE_ALIASES "QT_TR_NOOP+=SKS_MSG,QT_TRANSLATE_NOOP+=SKS_MSG_IN" CACHE INTERNAL "")
 set(_ts_files)
 foreach(_lang IN LISTS SKINSCREEN_LANGUAGES)
     list(APPEND _ts_files ${CMAKE_CURRENT_SOURCE_DIR}/skinscreen_${_lang}.ts)
@@ -18,4 +20,4 @@ qt_add_translations(skinscreen-studio
     SOURCES ${_tr_sources}
     RESOURCE_PREFIX /i18n
     LUPDATE_OPTIONS -no-obsolete -locations none -silent
-                    -tr-function-alias QT_TR_NOOP+=SKS_MSG,QT_TRANSLATE_NOOP+=SKS_MSG_IN)
+                    -tr-function-alias ${SKINSCREEN_LUPDATE_ALIASES})

@@ -21,9 +21,6 @@ QString translated(const Message& message) {
     return QString::fromStdString(Message::substitute(templ.toStdString(), args));
 }
 
-QString errorText(const Error& error) {
-    if (error.detail.kind() == Message::Kind::Verbatim && error.detail.text().empty()) return QString::fromStdString(error.message);
-    return translated(error.detail);
-}
+QString errorText(const Error& error) { return translated(Message(error)); } // Message(Error): its words, or its English
 
 } // namespace skinscreen::ui

@@ -169,7 +169,7 @@ TEST(Translations, EveryStringOfTheCodeIsInEveryFileAndNoOtherIs) {
     QProcess lupdate;
     lupdate.start(QStringLiteral(SKINSCREEN_LUPDATE),
                   QStringList{QStringLiteral("-silent"), QStringLiteral("-no-obsolete"), QStringLiteral("-locations"), QStringLiteral("none"),
-                              QStringLiteral("-tr-function-alias"), QStringLiteral("QT_TR_NOOP+=SKS_MSG,QT_TRANSLATE_NOOP+=SKS_MSG_IN")}
+                              QStringLiteral("-tr-function-alias"), QStringLiteral(SKINSCREEN_LUPDATE_ALIASES)}
                       + sources + QStringList{QStringLiteral("-ts"), scratch});
     ASSERT_TRUE(lupdate.waitForFinished(120000));
     ASSERT_EQ(lupdate.exitCode(), 0) << lupdate.readAllStandardError().toStdString();
