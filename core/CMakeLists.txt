@@ -7,6 +7,8 @@ add_library(skinscreen_core
     src/colorimetry/upsampling.cpp
     src/colorimetry/color.cpp
     src/colorimetry/cie.cpp
+    src/colormanagement/ocio.cpp
+    src/colormanagement/monitor.cpp
     src/km/material.cpp
     src/km/device.cpp
     src/km/mixer.cpp
@@ -23,6 +25,7 @@ add_library(skinscreen_core
     src/lut/previewpipeline.cpp
     src/lut/separationlut.cpp
     src/lut/iccprofile.cpp
+    src/lut/ocioexport.cpp
     src/calibration/target.cpp
     src/calibration/fit.cpp
     src/calibration/inklab.cpp

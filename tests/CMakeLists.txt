@@ -77,6 +77,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/colorimetry/colorimeter_test.cpp
         core/spectral/spectrum_test.cpp
         core/colorimetry/upsampling_test.cpp
+        core/colormanagement/colormanagement_test.cpp
         core/km/mixer_test.cpp
         core/km/device_test.cpp
         core/io/materialio_test.cpp

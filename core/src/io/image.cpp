@@ -39,7 +39,7 @@ struct TransformCloser {
 
 // Converts the RGB (or grey, replicated) channels of `img` from the embedded profile to sRGB.
 // Returns false, leaving the pixels untouched, when LittleCMS cannot use the profile.
-bool applyIccProfile(Image& img, const void* icc, std::size_t size, std::string& note) {
+bool applyIccProfile(Image& img, const void* icc, std::size_t size, std::string& note, std::string& name) {
     std::unique_ptr<void, ProfileCloser> src(cmsOpenProfileFromMem(icc, static_cast<cmsUInt32Number>(size)));
     if (!src) {
         note = "embedded ICC profile could not be read; the image is taken as sRGB";
@@ -64,6 +64,7 @@ bool applyIccProfile(Image& img, const void* icc, std::size_t size, std::string&
     char desc[256] = {0};
     cmsGetProfileInfoASCII(src.get(), cmsInfoDescription, "en", "US", desc, sizeof desc);
     note = std::string("embedded ICC profile '") + desc + "' converted to sRGB";
+    name = desc[0] ? desc : "embedded ICC profile";
     return true;
 }
 
@@ -179,7 +180,9 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
         info.sourceBitsPerChannel = static_cast<int>(spec.format.size() * 8);
         const int alphaCh = spec.alpha_channel >= 0 ? spec.alpha_channel : (nch == 2 ? 1 : (nch >= 4 ? 3 : -1));
         info.hadAlpha = alphaCh >= 0;
-        const bool linear = spec.format.is_floating_point() &&
+        info.sceneData = spec.format.is_floating_point() || spec.format.size() >= 2;
+        const bool throughOcio = !opt.inputColourSpace.empty();
+        const bool linear = !throughOcio && spec.format.is_floating_point() &&
                             (cs.empty() || cs == "Linear" || cs == "linear" || cs == "lin_srgb" ||
                              lowerExt(path) == ".exr" || lowerExt(path) == ".hdr");
         Image img;
@@ -197,6 +200,14 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
                 b = s[2];
             }
             float a = alphaCh >= 0 ? s[alphaCh] : 1.f;
+            if (throughOcio) {
+                // Kept as stored (scene-linear values above 1 too); OCIO converts them below.
+                img.rgba[i * 4 + 0] = std::isfinite(r) ? r : 0.f;
+                img.rgba[i * 4 + 1] = std::isfinite(g) ? g : 0.f;
+                img.rgba[i * 4 + 2] = std::isfinite(b) ? b : 0.f;
+                img.rgba[i * 4 + 3] = std::isfinite(a) ? std::clamp(a, 0.f, 1.f) : 0.f;
+                continue;
+            }
             if (linear) {
                 r = encodeSrgb(r);
                 g = encodeSrgb(g);
@@ -209,10 +220,24 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
             img.rgba[i * 4 + 3] = clean(a);
         }
         info.colourNote = linear ? "linear float data encoded as sRGB" : "taken as sRGB (untagged)";
-        if (const ParamValue* p = spec.find_attribute("ICCProfile"); p && !linear) {
+        info.colourSource = linear ? ImageInfo::ColourSource::Linear : ImageInfo::ColourSource::Untagged;
+        info.colourSpace = linear ? "Linear Rec.709" : "sRGB";
+        if (throughOcio) {
+            const OcioConfig config = opt.ocio ? *opt.ocio : OcioConfig::builtin();
+            if (Status s = config.toWorkingSpace(img.rgba.data(), img.pixelCount(), opt.inputColourSpace); !s)
+                return s.error();
+            for (float& v : img.rgba)
+                v = std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f;
+            info.colourSource = ImageInfo::ColourSource::Ocio;
+            info.colourSpace = opt.inputColourSpace;
+            info.colourNote = "'" + opt.inputColourSpace + "' converted to sRGB through OpenColorIO (" +
+                              (config.isBuiltin() ? std::string("built-in config") : config.path()) + ")";
+        } else if (const ParamValue* p = spec.find_attribute("ICCProfile"); p && !linear) {
             const auto bytes = p->type().size();
             if (bytes > 0)
-                info.iccProfileApplied = applyIccProfile(img, p->data(), bytes, info.colourNote);
+                info.iccProfileApplied = applyIccProfile(img, p->data(), bytes, info.colourNote, info.colourSpace);
+            if (info.iccProfileApplied)
+                info.colourSource = ImageInfo::ColourSource::Embedded;
         }
         in->close();
         if (infoOut)

@@ -4,9 +4,11 @@
 // embeds an ICC profile, and writing PNG/TIFF in 8 or 16 bits. (SVG is rasterised by the Qt
 // layer, ui/svgimage.h, and handed over as an Image.)
 
+#include <skinscreen/colormanagement/ocio.h>
 #include <skinscreen/common/result.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,11 +39,31 @@ struct ImageInfo {
     bool hadAlpha = false;
     bool iccProfileApplied = false;
     std::string colourNote;    ///< e.g. "embedded ICC profile 'Adobe RGB (1998)' converted to sRGB"
+    /// Where the pixels' colour space came from.
+    enum class ColourSource {
+        Untagged, ///< no profile: taken as sRGB
+        Embedded, ///< the file's ICC profile (colourSpace is its description)
+        Linear,   ///< float data without a profile: taken as linear Rec.709
+        Ocio,     ///< the input colour space chosen, through OpenColorIO
+    };
+    ColourSource colourSource = ColourSource::Untagged;
+    /// What the pixels were taken as: "sRGB", the embedded profile's name, "Linear Rec.709" or
+    /// the OCIO colour space.
+    std::string colourSpace = "sRGB";
+    /// Float or 16-bit data, the kind a colour-managed pipeline writes: its input colour space
+    /// can be chosen (ImageLoadOptions::inputColourSpace).
+    bool sceneData = false;
 };
 
 struct ImageLoadOptions {
     /// Larger images are refused (TooLarge) before any pixel is decoded.
     double maxMegapixels = 100.0;
+    /// When set, the pixels are read as stored (no embedded profile, no curve) and converted from
+    /// this colour space of `ocio` to encoded sRGB through OpenColorIO. Empty: automatic (the
+    /// embedded ICC profile, else sRGB; float data as linear Rec.709).
+    std::string inputColourSpace;
+    /// The config `inputColourSpace` is in; the built-in one when not set.
+    std::optional<OcioConfig> ocio;
 };
 
 /// Loads a raster image; untagged images are taken as sRGB, linear float formats (EXR, HDR)
