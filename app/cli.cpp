@@ -6,6 +6,7 @@
 #include <iccexport.h>
 #include <previewtask.h>
 
+#include <skinscreen/lut/ocioexport.h>
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/io/cgats.h>
 #include <skinscreen/common/csv.h>
@@ -149,6 +150,7 @@ int cmdPreview(const QStringList& args) {
     p.addOption({QStringLiteral("heatmap"), QStringLiteral("Also write the ΔE00 heat map (intended vs predicted)."), QStringLiteral("FILE.png")});
     p.addOption({QStringLiteral("bits"), QStringLiteral("Bits per channel of OUT: 8 (default) or 16."), QStringLiteral("N"), QStringLiteral("8")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print summary statistics as JSON on stdout.")});
+    addColourSpaceOptions(p);
     int code = 0;
     if (!parse(p, args, QStringLiteral("Writes the predicted healed appearance of a design on a substrate: gamut "
                                        "mapping (method 7), separation (Eq. 8), prediction (Eq. 1-3), baked into a "
@@ -163,7 +165,10 @@ int cmdPreview(const QStringList& args) {
     if (!okBits || (bits != 8 && bits != 16))
         return fail(QStringLiteral("--bits must be 8 or 16"));
     const QString in = p.positionalArguments().front();
-    auto input = loadDesignInput(in);
+    const auto colour = colourSpaceOptions(p);
+    if (!colour)
+        return fail(colour.error());
+    auto input = loadDesignInput(in, *colour);
     if (!input)
         return fail(input.error());
     const auto lutSizeOpt = lutSizeFor(p, *input);
@@ -214,7 +219,8 @@ int cmdPreview(const QStringList& args) {
                       {QStringLiteral("mean_delta_e00"), stats.meanDeltaE00()},
                       {QStringLiteral("std_delta_e00"), stats.stdDeltaE00()},
                       {QStringLiteral("max_delta_e00"), stats.maxDeltaE00},
-                      {QStringLiteral("colour_note"), QString::fromStdString(info.colourNote)}};
+                      {QStringLiteral("colour_note"), QString::fromStdString(info.colourNote)},
+                      {QStringLiteral("colour_space"), QString::fromStdString(info.colourSpace)}};
         out(QString::fromUtf8(QJsonDocument(o).toJson()));
     } else {
         err(QStringLiteral("%1 → %2 on %3 (%4): mean ΔE00 %5, max %6\n")
@@ -283,6 +289,71 @@ int cmdIcc(const QStringList& args) {
         err(QStringLiteral("%1: %2 (%3 KB)%4\n").arg(path, QString::fromStdString(baked->description)).arg(baked->bytes.size() / 1024)
                 .arg(baked->whiteIsBareSkin ? QString() : QStringLiteral("; inks reach colours lighter than the skin, so the media "
                                                                            "white is the skin made as light as the lightest of them")));
+    }
+    return 0;
+}
+
+int cmdOcioConfig(const QStringList& args) {
+    QCommandLineParser p;
+    p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("Folder to write config.ocio and its .cube into (made if missing)."), QStringLiteral("DIR")});
+    p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id (see 'skinscreen substrates') or substrate JSON file. Default: %1.").arg(QLatin1String(kDefaultSubstrateId)), QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
+    p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("strategy"), QStringLiteral("Gamut mapping: direct (default), adapted, morph, sgck, hpminde or none."), QStringLiteral("NAME"), QStringLiteral("direct")});
+    p.addOption({QStringLiteral("knee"), QStringLiteral("direct/adapted/morph: knee compression instead of clipping.")});
+    p.addOption({QStringLiteral("lut-size"), QStringLiteral("Grid of the baked 3D LUT: 33 (default) or 65."), QStringLiteral("N"), QStringLiteral("33")});
+    p.addOption({QStringLiteral("json"), QStringLiteral("Print what was written as JSON.")});
+    int code = 0;
+    if (!parse(p, args, QStringLiteral("Writes the tattoo on a skin as an OpenColorIO config for Krita, Blender and other OCIO "
+                                       "tools: DIR/config.ocio with the colour spaces sRGB and Linear Rec.709 and a display sRGB "
+                                       "whose views are 'Design' and 'Tattoo on SKIN', the latter through a look named after the "
+                                       "skin that applies the baked soft-proof table (DIR/tattoo-on-SKIN.cube). The config is "
+                                       "checked with OpenColorIO's own validation before this returns."), code))
+        return code;
+    if (!p.positionalArguments().isEmpty())
+        return fail(QStringLiteral("ocio-config takes no file argument (the output is -o DIR)"));
+    if (!p.isSet(QStringLiteral("output")))
+        return fail(QStringLiteral("ocio-config needs -o DIR"));
+    const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
+    if (!strategy)
+        return fail(QStringLiteral("unknown --strategy '%1' (use direct, adapted, morph, sgck, hpminde or none)")
+                        .arg(p.value(QStringLiteral("strategy"))));
+    const auto lutSize = lutSizeOption(p);
+    if (!lutSize)
+        return 1;
+    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
+    if (!device)
+        return fail(device.error());
+    auto substrate = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
+    if (!substrate)
+        return fail(substrate.error());
+    MappingOptions mapping;
+    mapping.knee = p.isSet(QStringLiteral("knee"));
+    auto ctx = ui::PreviewContext::create(*device, *substrate, *strategy, *lutSize, mapping);
+    auto bake = ui::startLutBake(ctx);
+    bake.waitForFinished();
+    if (!bake.future().result())
+        return fail(QStringLiteral("the soft-proof table could not be baked"));
+    const std::string description = "Skin-Screen Studio: " + device->name + " on " + substrate->name + ", " +
+                                    toString(*strategy) + " mapping";
+    auto written = writeOcioConfig(p.value(QStringLiteral("output")).toStdString(), ctx->lut, substrate->id, description);
+    if (!written)
+        return fail(written.error());
+    if (p.isSet(QStringLiteral("json"))) {
+        out(QString::fromUtf8(QJsonDocument(QJsonObject{
+            {QStringLiteral("config"), QString::fromStdString(written->configPath)},
+            {QStringLiteral("lut"), QString::fromStdString(written->lutPath)},
+            {QStringLiteral("look"), QString::fromStdString(written->lookName)},
+            {QStringLiteral("display"), QStringLiteral("sRGB")},
+            {QStringLiteral("views"), QJsonArray{QStringLiteral("Design"), QString::fromStdString(written->viewName)}},
+            {QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
+            {QStringLiteral("device"), QString::fromStdString(device->name)},
+            {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
+            {QStringLiteral("lut_size"), *lutSize},
+            {QStringLiteral("validated"), true}}).toJson()));
+    } else {
+        err(QStringLiteral("%1: display sRGB, views 'Design' and '%2' (look %3, %4); validated by OpenColorIO\n")
+                .arg(QString::fromStdString(written->configPath), QString::fromStdString(written->viewName),
+                     QString::fromStdString(written->lookName), QFileInfo(QString::fromStdString(written->lutPath)).fileName()));
     }
     return 0;
 }
@@ -379,6 +450,7 @@ const std::vector<Command>& commands() {
         {"recolour", "key colours, the ones that will not show on a skin, and harmonious replacements (Eq. 9)", cmdRecolour},
         {"coverup", "plan a new design over an old tattoo (Eq. 10) against the rule of thumb", cmdCoverup},
         {"icc", "the tattoo on a skin as an ICC output profile (CMYK / n-colour) for soft-proofing in Krita, Photoshop, GIMP", cmdIcc},
+        {"ocio-config", "the tattoo on a skin as an OpenColorIO config (display sRGB, views Design and 'Tattoo on SKIN') for Krita, Blender", cmdOcioConfig},
         {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},
         {"ink-lab", "design a new ink for a skin (Eq. 11): the device with it, the gamut before and after", cmdInkLab},
         {"replicate", "reproduce a photographed skin region on a substrate: prediction, dE00 map, statistics, --job", cmdReplicate},

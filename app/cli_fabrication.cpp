@@ -50,6 +50,7 @@ int cmdGcode(const QStringList& args) {
     p.addOption({QStringLiteral("lut-size"), QStringLiteral("Grid of the 3D LUT the liftoffs come from: 33 (default) or 65 (closer to the exact separation, slower)."), QStringLiteral("N"), QStringLiteral("33")});
     p.addOption({QStringLiteral("maps"), QStringLiteral("Also write per-ink concentration and liftoff maps (16-bit TIFF on the machine grid, with a legend) into DIR."), QStringLiteral("DIR")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print the job summary as JSON.")});
+    addColourSpaceOptions(p);
     int code = 0;
     if (!parse(p, args, QStringLiteral("Turns a design into a tattoo job: resampled to the machine grid, separated into "
                                        "per-ink liftoffs on the skin, zig-zag toolpaths per ink (light to dark), GRBL "
@@ -59,7 +60,9 @@ int cmdGcode(const QStringList& args) {
     if (p.positionalArguments().size() != 1 || !p.isSet(QStringLiteral("output")))
         return fail(QStringLiteral("gcode needs IN, --width-mm W and -o JOB"));
     const QString in = p.positionalArguments().front();
-    auto input = loadDesignInput(in);
+    const auto colour = colourSpaceOptions(p);
+    if (!colour) return fail(colour.error());
+    auto input = loadDesignInput(in, *colour);
     if (!input) return fail(input.error());
     if (!input->project && !p.isSet(QStringLiteral("width-mm")))
         return fail(QStringLiteral("gcode needs IN, --width-mm W and -o JOB"));

@@ -13,18 +13,60 @@
 #include <skinscreen/recolour/recolour.h>
 
 #include <QFileInfo>
+
+#include <cstdlib>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
 namespace skinscreen::app {
 
-Result<DesignInput> loadDesignInput(const QString& in) {
+void addColourSpaceOptions(QCommandLineParser& p) {
+    p.addOption({QStringLiteral("ocio-config"), QStringLiteral("OpenColorIO config that --input-space is in (default: $OCIO when set, else the built-in config: sRGB, Linear Rec.709, Display P3, ACEScg, ACES2065-1)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("input-space"), QStringLiteral("Read the design's pixels as this colour space of the OCIO config (EXR and 16-bit TIFF from a colour-managed pipeline) and convert them to sRGB. Default: the file's embedded profile, else sRGB (float data: Linear Rec.709)."), QStringLiteral("NAME")});
+}
+
+Result<ImageLoadOptions> colourSpaceOptions(const QCommandLineParser& p) {
+    ImageLoadOptions o;
+    const bool hasConfig = p.isSet(QStringLiteral("ocio-config"));
+    if (!p.isSet(QStringLiteral("input-space"))) {
+        if (hasConfig)
+            return makeError(ErrorCode::InvalidArgument, Message("--ocio-config needs --input-space NAME (the colour space the design is in)"));
+        return o;
+    }
+    o.inputColourSpace = p.value(QStringLiteral("input-space")).toStdString();
+    std::optional<OcioConfig> config;
+    if (hasConfig) {
+        auto c = OcioConfig::fromFile(p.value(QStringLiteral("ocio-config")).toStdString());
+        if (!c) return c.error();
+        config = *c;
+    } else if (const char* env = std::getenv("OCIO"); env && *env) {
+        auto c = OcioConfig::fromFile(env);
+        if (!c) return c.error();
+        config = *c;
+    }
+    const OcioConfig& use = config ? *config : OcioConfig::builtin();
+    if (!use.hasSpace(o.inputColourSpace)) {
+        std::string list;
+        for (const std::string& s : use.inputSpaces()) list += (list.empty() ? "" : ", ") + s;
+        return makeError(ErrorCode::InvalidArgument,
+                         Message("--input-space '" + o.inputColourSpace + "' is not a colour space of " +
+                                 (use.isBuiltin() ? std::string("the built-in config") : "'" + use.path() + "'") + " (it has: " + list + ")"));
+    }
+    if (config) o.ocio = *config;
+    return o;
+}
+
+Result<DesignInput> loadDesignInput(const QString& in, const ImageLoadOptions& colour) {
     DesignInput d;
     d.source = in;
     if (ui::isProjectFile(in)) {
         auto project = loadProjectFile(in.toStdString());
         if (!project) return project.error();
+        if (!colour.inputColourSpace.empty()) {
+            project->design.inputColourSpace = colour.inputColourSpace;
+            project->design.ocioConfig = colour.ocio ? colour.ocio->path() : std::string();
+        }
         auto design = ui::loadProjectDesign(*project, in, &d.info, &d.warning);
         if (!design) return design.error();
         d.design = std::move(design).value();
@@ -43,7 +85,7 @@ Result<DesignInput> loadDesignInput(const QString& in) {
         if (!d.warning.isEmpty()) err(QStringLiteral("skinscreen: warning: %1\n").arg(d.warning));
         return d;
     }
-    auto design = ui::loadDesign(in, &d.info);
+    auto design = ui::loadDesign(in, &d.info, colour);
     if (!design) return design.error();
     d.design = std::move(design).value();
     return d;

@@ -48,6 +48,7 @@ int cmdRecolour(const QStringList& args) {
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The recoloured design (.png, .tif; same size and alpha)."), QStringLiteral("OUT")});
     p.addOption({QStringLiteral("bits"), QStringLiteral("Bits per channel of OUT: 8 (default) or 16."), QStringLiteral("N"), QStringLiteral("8")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print the keys, problems and proposals as JSON.")});
+    addColourSpaceOptions(p);
     int code = 0;
     if (!parse(p, args, QStringLiteral("Reduces a design to its key colours, says which will not show on the skin "
                                        "(invisible, shifted, merging), and proposes harmonious replacements that do "
@@ -72,7 +73,9 @@ int cmdRecolour(const QStringList& args) {
         return fail(QStringLiteral("--t-old and --t-skin must be non-negative ΔE00 values"));
 
     const QString in = p.positionalArguments().front();
-    auto input = loadDesignInput(in);
+    const auto colour = colourSpaceOptions(p);
+    if (!colour) return fail(colour.error());
+    auto input = loadDesignInput(in, *colour);
     if (!input) return fail(input.error());
     const auto lutSize = lutSizeFor(p, *input);
     if (!lutSize) return 1;

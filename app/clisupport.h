@@ -75,7 +75,15 @@ struct DesignInput {
     QString source;  ///< the design's path (a project's design path when it has one)
     QString warning; ///< e.g. a linked design that changed (already printed)
 };
-Result<DesignInput> loadDesignInput(const QString& in);
+/// `colour`: the --ocio-config/--input-space choice (colourSpaceOptions), which overrides a
+/// project's own.
+Result<DesignInput> loadDesignInput(const QString& in, const ImageLoadOptions& colour = {});
+/// --ocio-config FILE and --input-space NAME, for every command that reads a design.
+void addColourSpaceOptions(QCommandLineParser& p);
+/// Their load options: the space of the config given, else of $OCIO when set, else of the
+/// built-in config. An error when the config cannot be used, the space is not in it, or
+/// --ocio-config is given without --input-space.
+Result<ImageLoadOptions> colourSpaceOptions(const QCommandLineParser& p);
 /// --substrate, --device, --strategy, --lut-size: the option when given, else the project's, else
 /// the option's default.
 Result<Substrate> substrateFor(const QCommandLineParser& p, const DesignInput& in);

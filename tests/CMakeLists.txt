@@ -143,8 +143,8 @@ if(SKINSCREEN_BUILD_TESTS)
         gtest_discover_tests(translation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
 
         add_executable(cli_tests integration/cli_test.cpp)
-        target_link_libraries(cli_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main Qt6::Gui
-                              PkgConfig::LCMS2)
+        target_link_libraries(cli_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main Qt6::Gui Qt6::Svg
+                              PkgConfig::LCMS2 PkgConfig::OpenColorIO OpenImageIO::OpenImageIO)
         target_compile_definitions(cli_tests PRIVATE
             SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
             SKINSCREEN_CLI="$<TARGET_FILE:skinscreen>"

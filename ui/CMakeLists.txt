@@ -9,6 +9,7 @@ add_library(skinscreen_qt STATIC
     grblworker.cpp grblworker.h
     previewtask.cpp previewtask.h
     errortext.cpp errortext.h
+    displaycolour.cpp displaycolour.h
     iccexport.cpp iccexport.h
     studiopool.h
 )
@@ -17,6 +18,13 @@ set_target_properties(skinscreen_qt PROPERTIES AUTOMOC ON)
 target_include_directories(skinscreen_qt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(skinscreen_qt PRIVATE -Wall -Wextra -Wno-sign-compare)
 target_link_libraries(skinscreen_qt PUBLIC skinscreen::core Qt6::Gui Qt6::Concurrent Qt6::Svg Qt6::SerialPort)
+# The monitor's profile on X11 (displaycolour.cpp): the root window's _ICC_PROFILE, through xcb.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XCB IMPORTED_TARGET xcb)
+if(XCB_FOUND)
+    target_link_libraries(skinscreen_qt PRIVATE PkgConfig::XCB)
+    target_compile_definitions(skinscreen_qt PRIVATE SKINSCREEN_HAVE_XCB=1)
+endif()
 
 # skinscreen::ui — the studio's windows, widgets, item models, document and commands.
 add_library(skinscreen_ui STATIC
@@ -40,6 +48,7 @@ add_library(skinscreen_ui STATIC
     coverupcontroller.cpp coverupcontroller.h
     coveruppanel.cpp coveruppanel.h
     preferences.cpp preferences.h
+    designcolourbutton.cpp designcolourbutton.h
     skinfromphotodialog.cpp skinfromphotodialog.h
     commands/documentvaluecommand.h
     commands/addsubstratecommand.cpp commands/addsubstratecommand.h

@@ -1,4 +1,5 @@
 #include "calibrationwizard.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "calibrationplots.h"
@@ -269,7 +270,7 @@ void CalibrationWizard::setMode(Mode mode) {
 void CalibrationWizard::refreshTargetPage() {
     const CalibrationTarget& t = m_mode == Mode::Device ? m_primaries : m_skin;
     const Device& prior = m_current.validate() ? m_current : referenceDevice();
-    m_targetPicture->setPixmap(QPixmap::fromImage(renderTargetPicture(t, prior, 7.0)));
+    m_targetPicture->setPixmap(displayPixmap(renderTargetPicture(t, prior, 7.0)));
     m_targetNote->setText(m_mode == Mode::Device
                               ? tr("Primaries: %1 patches of 6 mm (each ink at 25/50/75/100 % coverage, combined up to 100 %). "
                                    "Ramps: %2 patches, each ink alone from 0.5 to 2.4 mm. Save the target files, tattoo "
@@ -435,9 +436,9 @@ void CalibrationWizard::fillReview() {
                       .arg(QLocale().toString(s.mean, 'f', 2)).arg(QLocale().toString(s.std, 'f', 2)).arg(QLocale().toString(s.max, 'f', 2));
     }
     m_reviewSummary->setText(summary);
-    m_swatches->setPixmap(QPixmap::fromImage(renderSwatches(shown, {760, 420})));
-    m_histogram->setPixmap(QPixmap::fromImage(renderErrorHistogram(shown, {700, 320})));
-    m_spectra->setPixmap(dev ? QPixmap::fromImage(renderSpectraPlot(*dev, {760, 320})) : QPixmap());
+    m_swatches->setPixmap(displayPixmap(renderSwatches(shown, {760, 420})));
+    m_histogram->setPixmap(displayPixmap(renderErrorHistogram(shown, {700, 320})));
+    m_spectra->setPixmap(dev ? displayPixmap(renderSpectraPlot(*dev, {760, 320})) : QPixmap());
     m_reviewTabs->setTabEnabled(3, dev != nullptr);
     m_table->setSortingEnabled(false);
     m_table->setRowCount(int(shown.size()));

@@ -1,4 +1,5 @@
 #include "coverupcontroller.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "commands/coverupcommand.h"
@@ -99,11 +100,11 @@ Result<CoverupOutcome> planStudioCoverup(const CoverupRequest& r, const std::ato
     CoverupOutcome out;
     out.setup = c;
     out.design = r.design;
-    out.oldOnSkin = toQImage(oldInkImage(*old, skin));
-    out.planned = toQImage(coverupResultImage(*plan, skin, *old));
-    out.rule = toQImage(coverupResultImage(*plan, skin, *old, true));
-    out.heat = toQImage(coverupHeatMap(*plan, skin));
-    out.designImage = toQImage(design);
+    out.oldOnSkin = toDisplayImage(oldInkImage(*old, skin));
+    out.planned = toDisplayImage(coverupResultImage(*plan, skin, *old));
+    out.rule = toDisplayImage(coverupResultImage(*plan, skin, *old, true));
+    out.heat = toDisplayImage(coverupHeatMap(*plan, skin));
+    out.designImage = toDisplayImage(design);
     out.plan = std::make_shared<const CoverupPlan>(std::move(plan).value());
     step(1.0, CoverupController::tr("Done"));
     return out;

@@ -1,4 +1,5 @@
 #include "coveruppanel.h"
+#include "displaycolour.h"
 
 #include "coverupcontroller.h"
 #include "designloader.h"
@@ -273,7 +274,7 @@ void CoverupPanel::showOutcome() {
     if (pairs.size() > 60) pairs.resize(60); // the largest; an antialiased edge has many tiny ones
     auto swatch = [](const Rgb& c) {
         QPixmap px(16, 16);
-        px.fill(QColor::fromRgbF(float(c.r), float(c.g), float(c.b)));
+        px.fill(displayColor(c));
         return QIcon(px);
     };
     for (const CoverupPair* pr : pairs) {

@@ -48,7 +48,7 @@ Result<Image> rasteriseSvg(const QByteArray& svg, const QString& name, int longS
     return out;
 }
 
-Result<Image> loadDesign(const QString& path, ImageInfo* info) {
+Result<Image> loadDesign(const QString& path, ImageInfo* info, const ImageLoadOptions& options) {
     if (QFileInfo(path).suffix().compare(QLatin1String("svg"), Qt::CaseInsensitive) == 0 ||
         QFileInfo(path).suffix().compare(QLatin1String("svgz"), Qt::CaseInsensitive) == 0) {
         QFile f(path);
@@ -62,7 +62,7 @@ Result<Image> loadDesign(const QString& path, ImageInfo* info) {
                                  .arg(path, f.errorString()).toStdString());
         return loadDesignData(f.readAll(), path, info);
     }
-    return loadImage(path.toStdString(), info);
+    return loadImage(path.toStdString(), info, options);
 }
 
 namespace {
@@ -75,7 +75,7 @@ bool isSvgName(const QString& name) {
 
 } // namespace
 
-Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, ImageInfo* info) {
+Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, ImageInfo* info, const ImageLoadOptions& options) {
     if (isSvgName(fileName)) {
         if (info) {
             *info = ImageInfo{};
@@ -94,7 +94,7 @@ Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, Im
         return makeError(ErrorCode::IoError, QCoreApplication::translate("DesignLoader", "Cannot unpack the design '%1': %2")
                                                  .arg(fileName, f.errorString()).toStdString());
     f.close();
-    auto img = loadImage(f.fileName().toStdString(), info);
+    auto img = loadImage(f.fileName().toStdString(), info, options);
     if (!img) // name the design, not the temporary file
         return makeError(img.error().code, errorText(img.error())
                                                .replace(f.fileName(), fileName).toStdString());
@@ -114,7 +114,43 @@ Result<Image> loadProjectDesign(const Project& project, const QString& projectPa
         *warning = QCoreApplication::translate("DesignLoader", "The linked design '%1' has changed since the project was saved; "
                                                                "the project now uses the file as it is.")
                        .arg(QString::fromStdString(project.design.fileName));
-    return loadDesignData(QByteArray::fromStdString(*bytes), QString::fromStdString(project.design.fileName), info);
+    QString optionsWarning;
+    const ImageLoadOptions options = designLoadOptions(project.design, &optionsWarning);
+    if (!optionsWarning.isEmpty() && warning)
+        *warning = warning->isEmpty() ? optionsWarning : *warning + QLatin1Char(' ') + optionsWarning;
+    return loadDesignData(QByteArray::fromStdString(*bytes), QString::fromStdString(project.design.fileName), info, options);
+}
+
+ImageLoadOptions designLoadOptions(const ProjectDesign& design, QString* warning) {
+    ImageLoadOptions options;
+    if (design.inputColourSpace.empty())
+        return options;
+    const QString space = QString::fromStdString(design.inputColourSpace);
+    if (!design.ocioConfig.empty()) {
+        auto config = OcioConfig::fromFile(design.ocioConfig);
+        if (config && config->hasSpace(design.inputColourSpace)) {
+            options.ocio = *config;
+            options.inputColourSpace = design.inputColourSpace;
+            return options;
+        }
+        const QString why = config ? QCoreApplication::translate("DesignLoader", "it has no colour space '%1'").arg(space)
+                                   : errorText(config.error());
+        if (OcioConfig::builtin().hasSpace(design.inputColourSpace)) {
+            options.inputColourSpace = design.inputColourSpace;
+            if (warning)
+                *warning = QCoreApplication::translate("DesignLoader", "The OpenColorIO config '%1' cannot be used (%2); the design is read as '%3' of the built-in config.")
+                               .arg(QString::fromStdString(design.ocioConfig), why, space);
+        } else if (warning) {
+            *warning = QCoreApplication::translate("DesignLoader", "The OpenColorIO config '%1' cannot be used (%2); the design is read as its file says.")
+                           .arg(QString::fromStdString(design.ocioConfig), why);
+        }
+        return options;
+    }
+    if (OcioConfig::builtin().hasSpace(design.inputColourSpace))
+        options.inputColourSpace = design.inputColourSpace;
+    else if (warning)
+        *warning = QCoreApplication::translate("DesignLoader", "The built-in OpenColorIO config has no colour space '%1'; the design is read as its file says.").arg(space);
+    return options;
 }
 
 Image sampleDesign() {

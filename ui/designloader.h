@@ -13,10 +13,16 @@ namespace skinscreen::ui {
 /// Longest side, in pixels, an SVG is rasterised at when it does not say (and the cap).
 inline constexpr int kDefaultSvgLongSide = 1280;
 
-/// Loads PNG, JPEG, TIFF, PSD, EXR … via the core, SVG via QSvgRenderer.
-Result<Image> loadDesign(const QString& path, ImageInfo* info = nullptr);
+/// Loads PNG, JPEG, TIFF, PSD, EXR … via the core, SVG via QSvgRenderer. `options` may name an
+/// input colour space (OpenColorIO); SVG ignores it (its colours are sRGB).
+Result<Image> loadDesign(const QString& path, ImageInfo* info = nullptr, const ImageLoadOptions& options = {});
 /// Loads a design from its file's bytes; `fileName`'s suffix says what it is.
-Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, ImageInfo* info = nullptr);
+Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, ImageInfo* info = nullptr,
+                             const ImageLoadOptions& options = {});
+/// The load options a design's recorded input colour space stands for. A config file that no
+/// longer opens, or lacks the space, falls back to the built-in config (when it has the space)
+/// or to automatic, with `warning` saying so: the design still opens.
+ImageLoadOptions designLoadOptions(const ProjectDesign& design, QString* warning = nullptr);
 /// A project's design (embedded, linked or the sample). A linked file whose hash changed loads
 /// with `warning` saying so; a missing one is an error that says where it was.
 Result<Image> loadProjectDesign(const Project& project, const QString& projectPath, ImageInfo* info = nullptr,

@@ -9,6 +9,7 @@
 #include "previewcontroller.h"
 #include "studiodocument.h"
 
+#include <skinscreen/lut/ocioexport.h>
 #include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/io/cgats.h>
 #include <skinscreen/io/files.h>
@@ -63,7 +64,7 @@ bool DocumentManager::openDesign(const QString& path) {
     } else {
         source.storage = ProjectDesign::Storage::Linked; // too large to embed: path and hash
     }
-    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source));
+    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source, info));
     addRecentFile(path);
     emit statusMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(), QString::fromStdString(info.colourNote)), 6000);
     return true;
@@ -77,12 +78,13 @@ bool DocumentManager::openProject(const QString& path) {
         return false;
     }
     QString warning;
-    auto design = loadProjectDesign(*project, path, nullptr, &warning);
+    ImageInfo info;
+    auto design = loadProjectDesign(*project, path, &info, &warning);
     if (!design) {
         showError(tr("Cannot open project"), errorText(design.error()));
         return false;
     }
-    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), path);
+    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), path, info);
     addRecentFile(path);
     emit statusMessage(warning.isEmpty() ? tr("Opened project %1.").arg(QFileInfo(path).fileName()) : warning, 8000);
     if (!warning.isEmpty()) showError(tr("The design has changed"), warning);
@@ -149,12 +151,13 @@ bool DocumentManager::recover(const Autosave::Recovery& r) {
         showError(tr("Cannot recover"), errorText(project.error()));
         return false;
     }
-    auto design = loadProjectDesign(*project, r.originalPath.isEmpty() ? r.autosavePath : r.originalPath);
+    ImageInfo info;
+    auto design = loadProjectDesign(*project, r.originalPath.isEmpty() ? r.autosavePath : r.originalPath, &info);
     if (!design) {
         showError(tr("Cannot recover"), errorText(design.error()));
         return false;
     }
-    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), r.originalPath);
+    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), r.originalPath, info);
     m_doc->undoStack()->resetClean(); // recovered work is unsaved until the artist saves it
     Autosave::removeRecovery(r);      // this session's autosave protects it from here on
     emit statusMessage(tr("Recovered the unsaved work on %1.").arg(r.designName), 8000);
@@ -217,6 +220,31 @@ void DocumentManager::exportLut() {
         showError(tr("Cannot export"), errorText(s.error()));
     else
         emit statusMessage(tr("Exported %1").arg(path), 4000);
+}
+
+QString DocumentManager::exportOcioConfig(const QString& given) {
+    if (!m_preview->isBaked()) {
+        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+        return {};
+    }
+    const auto ctx = m_preview->context();
+    QString dir = given;
+    if (dir.isEmpty()) {
+        dir = QFileDialog::getExistingDirectory(m_parent, tr("Export OCIO Config (choose or make a folder)"));
+        if (dir.isEmpty())
+            return {};
+    }
+    // The .cube of a 33³ or 65³ table and a short config: milliseconds, no background task needed.
+    const std::string description = "Skin-Screen Studio: " + m_doc->device().name + " on " + ctx->substrate.name + ", " +
+                                    toString(ctx->strategy) + " mapping";
+    auto written = writeOcioConfig(dir.toStdString(), ctx->lut, ctx->substrate.id, description);
+    if (!written) {
+        showError(tr("Cannot export"), errorText(written.error()));
+        return {};
+    }
+    emit statusMessage(tr("Exported the OCIO config %1 (view '%2')").arg(QString::fromStdString(written->configPath),
+                                                                        QString::fromStdString(written->viewName)), 6000);
+    return QString::fromStdString(written->configPath);
 }
 
 void DocumentManager::exportIccProfile(const QString& given) {

@@ -49,6 +49,9 @@ public:
     /// File ▸ Export: asks for the file.
     void exportPreview();
     void exportLut();
+    /// File ▸ Export ▸ OCIO Config: DIR/config.ocio and its .cube (lut/ocioexport.h), for Krita
+    /// and Blender. `dir` empty: asks. Returns the config's path, empty when nothing was written.
+    QString exportOcioConfig(const QString& dir = QString());
     /// The tattoo on this skin as an ICC output profile (Krita, Photoshop, GIMP, Affinity soft-proof
     /// with it), built in the background with a progress dialog that can cancel; with `path`, no
     /// file dialog. Says iccProfileExported when written.

@@ -1,4 +1,5 @@
 #include "fabricationdialog.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "designloader.h"
@@ -442,7 +443,7 @@ void FabricationDialog::setTraceParameters(double width, double sheet, double cl
 
 QImage FabricationDialog::traceOverlay() const {
     if (!m_design) return QImage();
-    QImage img = toQImage(*m_design).convertToFormat(QImage::Format_ARGB32);
+    QImage img = toDisplayImage(*m_design).convertToFormat(QImage::Format_ARGB32);
     if (!m_traceMask || m_traceMask->width != img.width() || m_traceMask->height != img.height()) return img;
     // The trace in a colour no design uses for it: a translucent copper over the design.
     for (int y = 0; y < img.height(); ++y)
@@ -456,13 +457,13 @@ QImage FabricationDialog::traceOverlay() const {
 
 void FabricationDialog::showPreview() {
     if (!m_job) {
-        if (m_traceMask) m_preview->setPixmap(QPixmap::fromImage(traceOverlay().scaled(700, 520, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
+        if (m_traceMask) m_preview->setPixmap(displayPixmap(traceOverlay().scaled(700, 520, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
         else m_preview->clear();
         return;
     }
     const int ink = m_inkView->currentIndex() - 1;
     const QSize size = ink < 0 ? QSize(300 * int(m_job->inks.size()), 360) : QSize(700, 520);
-    m_preview->setPixmap(QPixmap::fromImage(renderJobPreview(*m_job, ink, size)));
+    m_preview->setPixmap(displayPixmap(renderJobPreview(*m_job, ink, size)));
 }
 
 bool FabricationDialog::saveJob(const QString& path, QString* error) {

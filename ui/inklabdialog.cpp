@@ -1,4 +1,5 @@
 #include "inklabdialog.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "gamutplot.h"
@@ -214,7 +215,7 @@ void InkLabDialog::onFinished() {
         std::vector<Lab> dots;
         for (const InkLabTarget& tg : x.targets) dots.push_back(tg.target);
         m_plotImage = renderGamutPlot(series, QSize(1000, 500), true, dots);
-        m_plot->setPixmap(QPixmap::fromImage(m_plotImage).scaled(m_plot->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+        m_plot->setPixmap(displayPixmap(m_plotImage).scaled(m_plot->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
     }
     for (QPushButton* b : {m_use, m_saveDevice, m_saveSpectra}) b->setEnabled(!x.nothingToGain);
     emit runFinished();

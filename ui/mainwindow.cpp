@@ -1,4 +1,7 @@
 #include "mainwindow.h"
+#include "designcolourbutton.h"
+#include "displaycolour.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "recolourcontroller.h"
@@ -86,6 +89,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     QString prefWarning;
     Preferences::load().applyTo(*m_doc, &prefWarning); // defaults of a new document, not edits
     m_preview = new PreviewController(m_doc, this);
+    applyMonitorPreference(&prefWarning);
+    // Everything on screen goes through the monitor transform: draw it all again when it changes.
+    connect(DisplayColour::instance(), &DisplayColour::monitorChanged, this, [this] {
+        onDesignChanged();
+        m_preview->redraw();
+        for (QWidget* w : findChildren<QWidget*>()) w->update();
+    });
     m_files = new DocumentManager(m_doc, m_preview, this);
     m_autosave = new Autosave(m_doc, Autosave::defaultFolder(), this);
     connect(m_autosave, &Autosave::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
@@ -200,6 +210,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_cancelButton->setToolTip(tr("Stop computing the preview"));
     m_cancelButton->setVisible(false);
     statusBar()->addWidget(m_statsLabel, 1);
+    m_designColour = new DesignColourButton(m_doc, this);
+    statusBar()->addPermanentWidget(m_designColour);
     statusBar()->addPermanentWidget(m_deviceLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancelButton);
@@ -309,6 +321,7 @@ void MainWindow::buildActions() {
         if (!dir.isEmpty()) exportInkMaps(dir);
     });
     exportMenu->addAction(tr("Soft-Proof &LUT (.cube)…"), m_files, &DocumentManager::exportLut);
+    exportMenu->addAction(tr("&OCIO Config (Krita, Blender)…"), this, [this] { m_files->exportOcioConfig(); });
     exportMenu->addAction(tr("I&CC Profile for Soft-Proofing…"), this, [this] { m_files->exportIccProfile(); })
         ->setToolTip(tr("The tattoo on this skin as an ICC output profile: Krita, Photoshop, GIMP and Affinity "
                         "soft-proof with it in their Proof Setup"));
@@ -353,6 +366,9 @@ void MainWindow::buildActions() {
         connect(d, &QDialog::accepted, this, [this, d] {
             d->preferences().save();
             m_view->setRulerInches(d->preferences().inches);
+            QString warning;
+            applyMonitorPreference(&warning);
+            if (!warning.isEmpty()) QMessageBox::warning(this, tr("Monitor profile"), warning);
             statusBar()->showMessage(tr("Preferences saved; they apply to new projects (the language after a restart)."), 6000);
         });
         d->open();
@@ -441,6 +457,17 @@ void MainWindow::syncSubstrateBox() {
     m_substrateBox->setCurrentIndex(m_doc->substrateModel()->rowOf(m_doc->substrateId()));
 }
 
+void MainWindow::applyMonitorPreference(QString* warning) {
+    const QString choice = Preferences::load().monitorProfile;
+    auto t = DisplayColour::forChoice(choice, windowHandle());
+    if (!t) {
+        if (warning) *warning = tr("The monitor profile cannot be used: %1").arg(errorText(t.error()));
+        DisplayColour::setMonitor(nullptr);
+        return;
+    }
+    DisplayColour::setMonitor(*t);
+}
+
 void MainWindow::syncStrategyBox() {
     const QSignalBlocker block(m_strategyBox);
     m_strategyBox->setCurrentIndex(m_strategyBox->findData(static_cast<int>(m_doc->strategy())));
@@ -449,7 +476,7 @@ void MainWindow::syncStrategyBox() {
 void MainWindow::onDesignChanged() {
     const auto design = m_doc->effectiveDesign(); // as recoloured
     if (design->pixelCount() <= 1'500'000) {
-        m_shownOriginal = ViewImage{toQImage(*design), {}};
+        m_shownOriginal = ViewImage{toDisplayImage(*design), {}};
         m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
     } else { // a large design is converted for display on the pool, not on the GUI thread
         auto* watcher = new QFutureWatcher<ViewImage>(this);
@@ -461,7 +488,7 @@ void MainWindow::onDesignChanged() {
             watcher->deleteLater();
         });
         watcher->setFuture(BackgroundTask<ViewImage>::start([design](const std::atomic<bool>&, const auto&) {
-            return ViewImage::of(toQImage(*design));
+            return ViewImage::of(toDisplayImage(*design));
         }).future());
     }
     m_gamutPanel->setDesignColours(designColours(*design));
@@ -615,7 +642,8 @@ ReplicateDialog* MainWindow::openReplicateSkin() {
 }
 
 void MainWindow::useDesignImage(const QByteArray& png, const QString& fileName, std::optional<MappingStrategy> strategy) {
-    auto img = loadDesignData(png, fileName);
+    ImageInfo info;
+    auto img = loadDesignData(png, fileName, &info);
     if (!img) {
         QMessageBox::warning(this, tr("Cannot use the image"), errorText(img.error()));
         return;
@@ -626,7 +654,7 @@ void MainWindow::useDesignImage(const QByteArray& png, const QString& fileName, 
     source.bytes = png.toStdString();
     source.sha1 = sha1Hex(source.bytes);
     m_doc->undoStack()->beginMacro(tr("Use %1 as the design").arg(fileName));
-    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source));
+    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source, info));
     if (strategy && *strategy != m_doc->strategy()) m_doc->undoStack()->push(new SetStrategyCommand(m_doc, *strategy, strategyDisplayName(*strategy)));
     m_doc->undoStack()->endMacro();
 }

@@ -88,6 +88,9 @@ public:
     class ReplicateDialog* openReplicateSkin();
     /// Makes an image (PNG bytes) the design, embedded in the project; one undo step with the
     /// strategy (replication separates colorimetrically, HPMINDE).
+    /// Puts Preferences' monitor profile in force (sRGB, with `warning`, when it cannot be used).
+    void applyMonitorPreference(QString* warning = nullptr);
+    class DesignColourButton* designColourButton() const { return m_designColour; }
     void useDesignImage(const QByteArray& png, const QString& fileName, std::optional<MappingStrategy> strategy = std::nullopt);
     /// Tools ▸ Prepare Tattoo Job…: size, place and plan the current design (nullptr without one).
     FabricationDialog* openFabricationDialog();
@@ -160,6 +163,7 @@ private:
     QLabel* m_statsLabel = nullptr;
     QLabel* m_deviceLabel = nullptr;
     QProgressBar* m_progress = nullptr;
+    class DesignColourButton* m_designColour = nullptr;
     QToolButton* m_cancelButton = nullptr;
     QMenu* m_recentMenu = nullptr;
 };

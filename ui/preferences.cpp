@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -30,6 +31,7 @@ Preferences Preferences::load() {
     p.lutSize = s.value(QStringLiteral("highAccuracyPreview"), false).toBool() ? 65 : 33;
     p.inches = s.value(QStringLiteral("units")).toString() == QLatin1String("in");
     p.language = s.value(QStringLiteral("language")).toString();
+    p.monitorProfile = s.value(QStringLiteral("monitorProfile"), QStringLiteral("system")).toString();
     return p;
 }
 
@@ -41,6 +43,7 @@ void Preferences::save() const {
     s.setValue(QStringLiteral("highAccuracyPreview"), lutSize == 65);
     s.setValue(QStringLiteral("units"), inches ? QStringLiteral("in") : QStringLiteral("mm"));
     s.setValue(QStringLiteral("language"), language);
+    s.setValue(QStringLiteral("monitorProfile"), monitorProfile);
 }
 
 void Preferences::applyTo(StudioDocument& doc, QString* warning) const {
@@ -117,6 +120,32 @@ PreferencesDialog::PreferencesDialog(const Preferences& p, QWidget* parent) : QD
     m_language->addItem(QStringLiteral("Português (Brasil)"), QStringLiteral("pt_BR"));
     m_language->setCurrentIndex(std::max(0, m_language->findData(p.language)));
     form->addRow(tr("&Language:"), m_language);
+    m_monitor = new QComboBox(this);
+    m_monitor->addItem(tr("System (sRGB when the system reports none)"), QStringLiteral("system"));
+    m_monitor->addItem(QStringLiteral("sRGB"), QStringLiteral("srgb"));
+    m_monitor->addItem(QStringLiteral("Display P3"), QStringLiteral("display-p3"));
+    m_monitor->addItem(QStringLiteral("Adobe RGB (1998)"), QStringLiteral("adobe-rgb"));
+    if (m_monitor->findData(p.monitorProfile) < 0 && !p.monitorProfile.isEmpty())
+        m_monitor->addItem(QFileInfo(p.monitorProfile).fileName(), p.monitorProfile);
+    m_monitor->addItem(tr("ICC profile file…"), QStringLiteral("<file>"));
+    m_monitor->setCurrentIndex(std::max(0, m_monitor->findData(p.monitorProfile)));
+    connect(m_monitor, &QComboBox::activated, this, [this, previous = m_monitor->currentIndex()](int index) mutable {
+        if (m_monitor->itemData(index).toString() != QLatin1String("<file>")) {
+            previous = index;
+            return;
+        }
+        const QString path = QFileDialog::getOpenFileName(this, tr("Monitor Profile"), QStringLiteral("/usr/share/color/icc"),
+                                                          tr("ICC profiles (*.icc *.icm)"));
+        if (path.isEmpty()) {
+            m_monitor->setCurrentIndex(previous);
+            return;
+        }
+        m_monitor->insertItem(index, QFileInfo(path).fileName(), path);
+        m_monitor->setCurrentIndex(index);
+        previous = index;
+    });
+    m_monitor->setToolTip(tr("The colour space of your monitor: the design and the prediction are converted to it before they are shown, so that a wide-gamut or calibrated display shows them right."));
+    form->addRow(tr("M&onitor profile:"), m_monitor);
     form->addRow(QString(), new QLabel(tr("A new language applies when the studio is restarted. Devices, profiles, "
                                           "mapping and preview apply to new projects."), this));
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
@@ -133,6 +162,7 @@ Preferences PreferencesDialog::preferences() const {
     p.lutSize = m_lut->currentData().toInt();
     p.inches = m_units->currentData().toBool();
     p.language = m_language->currentData().toString();
+    p.monitorProfile = m_monitor->currentData().toString();
     return p;
 }
 

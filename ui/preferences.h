@@ -1,6 +1,7 @@
 #pragma once
 // The studio's preferences (QSettings): what a new document starts with (device, machine
-// profile, strategy, preview LUT size), the ruler's units and the language. Edit ▸ Preferences…
+// profile, strategy, preview LUT size), the ruler's units, the language and the monitor's
+// colour profile. Edit ▸ Preferences…
 
 #include <skinscreen/gamut/gamutmapper.h>
 
@@ -21,6 +22,9 @@ struct Preferences {
     int lutSize = 33;
     bool inches = false;  ///< the ruler in inches instead of mm
     QString language;     ///< "de", "es", "fr", "pt_BR"…; empty: the system's
+    /// The monitor's colour space (ui/displaycolour.h): "system" (what the platform reports, else
+    /// sRGB), "srgb", "display-p3", "adobe-rgb", or an ICC file's path. Applies at once.
+    QString monitorProfile = QStringLiteral("system");
 
     static Preferences load();
     void save() const;
@@ -42,6 +46,7 @@ private:
     QComboBox* m_lut = nullptr;
     QComboBox* m_units = nullptr;
     QComboBox* m_language = nullptr;
+    QComboBox* m_monitor = nullptr;
 };
 
 } // namespace skinscreen::ui

@@ -1,4 +1,5 @@
 #include "previewcontroller.h"
+#include "displaycolour.h"
 
 #include "studiodocument.h"
 
@@ -9,17 +10,6 @@
 #include <cmath>
 
 namespace skinscreen::ui {
-
-QImage toQImage(const Image& image) {
-    QImage out(image.width, image.height, QImage::Format_RGBA8888);
-    for (int y = 0; y < image.height; ++y) {
-        uchar* line = out.scanLine(y);
-        const float* src = image.pixel(0, y);
-        for (int x = 0; x < image.width * 4; ++x)
-            line[x] = static_cast<uchar>(std::lround(std::clamp(src[x], 0.f, 1.f) * 255.f));
-    }
-    return out;
-}
 
 QString strategyDisplayName(MappingStrategy s) {
     switch (s) {
@@ -224,8 +214,8 @@ void PreviewController::onApplyFinished() {
             d.generation = generation;
             d.output = output;
             d.stats = stats;
-            const QImage predicted = toQImage(output->predicted);
-            d.heat = ViewImage::of(toQImage(skinscreen::heatMapImage(*output, *design)));
+            const QImage predicted = toDisplayImage(output->predicted);
+            d.heat = ViewImage::of(toDisplayImage(skinscreen::heatMapImage(*output, *design)));
             d.overlay = ViewImage::of(overlayImage(predicted, *output));
             d.predicted = ViewImage::of(predicted);
             std::size_t oog = 0;

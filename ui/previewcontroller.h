@@ -6,6 +6,7 @@
 // to whoever shows them. Nothing here blocks the GUI thread.
 
 #include "compareview.h"
+#include "displaycolour.h"
 #include "previewtask.h"
 
 #include <QFutureWatcher>
@@ -43,6 +44,9 @@ public:
 
     /// Stops the running work; a pending change is dropped too.
     void cancel();
+    /// Computes and shows the preview again for what the document says (the monitor changed;
+    /// the tables are reused).
+    void redraw() { schedule(); }
     /// Waits for the pool's work to stop (window close).
     void shutdown();
 
@@ -122,8 +126,6 @@ private:
     int m_proxyShown = 0;
 };
 
-/// Converts the core's float RGBA image to QImage (8-bit RGBA).
-QImage toQImage(const Image& image);
 /// The studio's name for a strategy, translated.
 QString strategyDisplayName(MappingStrategy strategy);
 

@@ -1,4 +1,5 @@
 #include "recolourcontroller.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "commands/recolourcommand.h"
@@ -230,7 +231,7 @@ std::pair<QImage, QImage> RecolourController::previewColours(const std::vector<R
     PreviewImages out = PreviewImages::allocate(design.width, design.height);
     PreviewStats stats;
     applyLutRows(ctx->lut, m_skin, design, 0, design.height, out, stats);
-    return {toQImage(design), toQImage(out.predicted)};
+    return {toDisplayImage(design), toDisplayImage(out.predicted)};
 }
 
 std::pair<QImage, QImage> RecolourController::previewProposal(int index) const {

@@ -1,4 +1,5 @@
 #include "recolourpanel.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "recolourcontroller.h"
@@ -24,6 +25,9 @@ namespace {
 
 QColor toColor(const Rgb& c) { return QColor::fromRgbF(float(std::clamp(c.r, 0.0, 1.0)), float(std::clamp(c.g, 0.0, 1.0)), float(std::clamp(c.b, 0.0, 1.0))); }
 QColor toColor(const Lab& l) { return toColor(clampUnit(labToSrgb(l))); }
+/// For the swatches: as the monitor must be sent them (toColor is the colour itself, for the picker).
+QColor shown(const Rgb& c) { return displayColor(c); }
+QColor shown(const Lab& l) { return displayColor(clampUnit(labToSrgb(l))); }
 
 // Two halves: the colour to paint (left or top) and what it shows as on the skin.
 QIcon swatch(const QColor& design, const QColor& shown, const QSize& size, bool vertical) {
@@ -145,7 +149,7 @@ void RecolourPanel::refreshKeys() {
         item->setData(0, Qt::UserRole, int(k));
         item->setText(0, QString::fromStdString(hexColour(colours[k])));
         item->setText(1, QStringLiteral("%1 %").arg(QLocale().toString(palette->keys()[k].share * 100, 'f', 1)));
-        item->setIcon(0, swatch(toColor(colours[k]), reviewed ? toColor(reports[k].predicted) : toColor(colours[k]), QSize(36, 18), false));
+        item->setIcon(0, swatch(shown(colours[k]), reviewed ? shown(reports[k].predicted) : shown(colours[k]), QSize(36, 18), false));
         if (!reviewed) {
             item->setText(2, tr("(waiting for the preview)"));
             continue;
@@ -192,7 +196,7 @@ void RecolourPanel::refreshProposals() {
         const Proposal& p = props[i];
         auto* b = new QToolButton(m_proposalBox);
         b->setProperty("proposal", int(i));
-        b->setIcon(swatch(toColor(p.design), toColor(p.predicted), QSize(40, 40), true));
+        b->setIcon(swatch(shown(p.design), shown(p.predicted), QSize(40, 40), true));
         b->setIconSize(QSize(40, 40));
         b->setText(QLocale().toString(p.score, 'f', 2));
         b->setToolButtonStyle(Qt::ToolButtonTextUnderIcon);

@@ -1,4 +1,5 @@
 #include "replicatedialog.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "designloader.h"
@@ -26,7 +27,7 @@ namespace skinscreen::ui {
 
 namespace {
 constexpr int kPane = 300; // each pane's side in pixels
-QPixmap paneOf(const QImage& img) { return QPixmap::fromImage(img.scaled(kPane, kPane, Qt::KeepAspectRatio, Qt::SmoothTransformation)); }
+QPixmap paneOf(const QImage& img) { return displayPixmap(img.scaled(kPane, kPane, Qt::KeepAspectRatio, Qt::SmoothTransformation)); }
 } // namespace
 
 ReplicateDialog::ReplicateDialog(const Device& device, const Substrate& skin, QWidget* parent)

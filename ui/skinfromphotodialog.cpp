@@ -1,4 +1,5 @@
 #include "skinfromphotodialog.h"
+#include "displaycolour.h"
 #include "errortext.h"
 
 #include "designloader.h"
@@ -30,7 +31,7 @@ public:
         setCursor(Qt::CrossCursor);
     }
     void setImage(const QImage& img) {
-        m_image = img;
+        m_image = toDisplay(img);
         update();
     }
     void setBoxes(const std::optional<PixelBox>& skin, const std::optional<PixelBox>& ref) {
@@ -200,7 +201,7 @@ void SkinFromPhotoDialog::recompute() {
     if (m_result) {
         const Rgb c = clampUnit(labToSrgb(m_result->pickedLab));
         QPixmap px(48, 48);
-        px.fill(QColor::fromRgbF(float(c.r), float(c.g), float(c.b)));
+        px.fill(displayColor(c));
         m_swatch->setPixmap(px);
         m_info->setText(tr("Skin L* %1, a* %2, b* %3%4 (spectral fit within %5 ΔE00).")
                             .arg(QLocale().toString(m_result->pickedLab.L, 'f', 1))

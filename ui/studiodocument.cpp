@@ -30,9 +30,10 @@ const Substrate& StudioDocument::substrate() const {
     return m_model->substrate(row >= 0 ? row : 0);
 }
 
-void StudioDocument::setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source) {
+void StudioDocument::setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info) {
     m_design = std::move(design);
     m_source = source;
+    m_info = info;
     m_recoloured.reset();
     emit designChanged();
     emit effectiveDesignChanged();
@@ -142,7 +143,7 @@ Project StudioDocument::toProject() const {
     return p;
 }
 
-void StudioDocument::loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path) {
+void StudioDocument::loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path, const ImageInfo& info) {
     m_undo->clear();
     m_userSubstrates = project.userSubstrates;
     m_model->setUserSubstrates(m_userSubstrates);
@@ -158,6 +159,7 @@ void StudioDocument::loadProject(const Project& project, std::shared_ptr<const I
     m_recoloured.reset();
     m_design = std::move(design);
     m_source = project.design;
+    m_info = info;
     m_filePath = path;
     emit userSubstratesChanged();
     emit deviceChanged();

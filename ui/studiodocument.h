@@ -32,6 +32,9 @@ public:
     std::shared_ptr<const Image> design() const { return m_design; }
     /// Where the design came from (embedded bytes, linked path, or the sample).
     const ProjectDesign& designSource() const { return m_source; }
+    /// What the loader found in the design's file: its colour space (embedded profile, untagged
+    /// sRGB, OCIO input space), bit depth, whether its input space can be chosen.
+    const ImageInfo& designInfo() const { return m_info; }
     /// The design's file name for titles ("Sample: fish" for the sample).
     QString designName() const;
     const Device& device() const { return m_device; }
@@ -60,7 +63,7 @@ public:
     QUndoStack* undoStack() const { return m_undo; }
 
     // The setters the commands call (no undo entry of their own).
-    void setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source);
+    void setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info = {});
     /// False (and nothing changes) for an id that is neither in the library nor a user skin.
     bool setSubstrateId(const QString& id);
     /// Adds a user skin, or replaces the one with its id.
@@ -82,7 +85,7 @@ public:
     Project toProject() const;
     /// Replaces the whole document (a project was opened or recovered); clears the undo stack.
     /// `design` is the project's design, already loaded.
-    void loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path);
+    void loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path, const ImageInfo& info = {});
     /// Saves atomically to `path` and marks the document clean there.
     Status saveAs(const QString& path);
     QString filePath() const { return m_filePath; }
@@ -111,6 +114,7 @@ private:
 
     std::shared_ptr<const Image> m_design;
     ProjectDesign m_source;
+    ImageInfo m_info;
     Device m_device;
     quint64 m_deviceVersion = 0;
     QString m_substrateId;

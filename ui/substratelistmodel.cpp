@@ -1,4 +1,5 @@
 #include "substratelistmodel.h"
+#include "displaycolour.h"
 
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/library/library.h>
@@ -19,8 +20,7 @@ QColor SubstrateListModel::swatch(const Substrate& s) {
     Spectrum R;
     for (int b = 0; b < Spectrum::kBands; ++b)
         R[b] = kubelkaMunkReflectance(s.material.K[b] / s.material.S[b]);
-    const Rgb rgb = clampUnit(labToSrgb(cm.lab(R)));
-    return QColor::fromRgbF(float(rgb.r), float(rgb.g), float(rgb.b));
+    return displayColor(clampUnit(labToSrgb(cm.lab(R))));
 }
 
 QVariant SubstrateListModel::data(const QModelIndex& index, int role) const {

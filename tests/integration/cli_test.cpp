@@ -18,6 +18,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QThread>
 
@@ -31,6 +32,8 @@
 
 #include <gtest/gtest.h>
 #include <lcms2.h>
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imageio.h>
 
 using namespace skinscreen;
 
@@ -1248,4 +1251,117 @@ TEST(Cli, EveryBadFileIsRefusedWithItsNameAndNothingIsWritten) {
     EXPECT_GE(bad, 20);
     EXPECT_GE(converted, 3);
     std::printf("%d bad files refused, %d converted; the most memory any took: %ld MB\n", bad, converted, worstKb / 1024);
+}
+
+namespace {
+
+/// The sample design as a PNG (QSvgRenderer at the studio's 1280 px, straight alpha), so that the
+/// OCIO processor and `skinscreen preview` see the same pixels.
+QString samplePng(const QTemporaryDir& dir) {
+    QSvgRenderer svg(QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"));
+    QSizeF size = svg.defaultSize();
+    const double scale = 1280.0 / std::max(size.width(), size.height());
+    QImage img(QSize(qRound(size.width() * scale), qRound(size.height() * scale)), QImage::Format_RGBA8888);
+    img.fill(Qt::transparent);
+    {
+        QPainter p(&img);
+        p.setRenderHint(QPainter::Antialiasing);
+        svg.render(&p);
+    }
+    const QString path = dir.filePath(QStringLiteral("fish.png"));
+    img.save(path);
+    return path;
+}
+
+} // namespace
+
+TEST(Cli, OcioConfigCarriesTheStudiosPreviewToOtherTools) {
+    // Issue 20: the config validates, and its 'Tattoo on monk-05' view applied with OpenColorIO
+    // to the sample design agrees with `skinscreen preview` of it within 0.5 ΔE00 on average.
+    QTemporaryDir dir;
+    const QString cfgDir = dir.filePath(QStringLiteral("ocio"));
+    const CliRun r = cli({QStringLiteral("ocio-config"), QStringLiteral("--substrate"), QStringLiteral("monk-05"),
+                          QStringLiteral("-o"), cfgDir, QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(o.value(QStringLiteral("look")).toString(), QStringLiteral("monk-05"));
+    EXPECT_EQ(o.value(QStringLiteral("views")).toArray().at(1).toString(), QStringLiteral("Tattoo on monk-05"));
+    const std::string configPath = o.value(QStringLiteral("config")).toString().toStdString();
+    namespace OCIO = OCIO_NAMESPACE;
+    auto config = OCIO::Config::CreateFromFile(configPath.c_str());
+    ASSERT_NO_THROW(config->validate());
+    auto t = OCIO::DisplayViewTransform::Create();
+    t->setSrc("sRGB");
+    t->setDisplay("sRGB");
+    t->setView("Tattoo on monk-05");
+    auto cpu = config->getProcessor(t)->getDefaultCPUProcessor();
+
+    const QString design = samplePng(dir);
+    const QString predicted = dir.filePath(QStringLiteral("pred.png"));
+    const CliRun pr = cli({QStringLiteral("preview"), design, QStringLiteral("--substrate"), QStringLiteral("monk-05"),
+                           QStringLiteral("--bits"), QStringLiteral("16"), QStringLiteral("-o"), predicted});
+    ASSERT_EQ(pr.code, 0) << pr.err.toStdString();
+    auto in = loadImage(design.toStdString());
+    auto want = loadImage(predicted.toStdString());
+    ASSERT_TRUE(in.ok() && want.ok());
+    ASSERT_EQ(in->pixelCount(), want->pixelCount());
+    double sum = 0, worst = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < in->pixelCount(); ++i) {
+        const float* d = in->rgba.data() + i * 4;
+        if (d[3] < 1.f) continue; // the inked, opaque pixels
+        float rgb[3] = {d[0], d[1], d[2]};
+        cpu->applyRGB(rgb);
+        const float* p = want->rgba.data() + i * 4;
+        const double e = deltaE2000(srgbToLab({rgb[0], rgb[1], rgb[2]}), srgbToLab({p[0], p[1], p[2]}));
+        sum += e;
+        worst = std::max(worst, e);
+        ++n;
+    }
+    ASSERT_GT(n, 10000u);
+    std::printf("OCIO 'Tattoo on monk-05' vs skinscreen preview on the sample design: mean %.3f, max %.3f ΔE00 over %zu pixels\n",
+                sum / n, worst, n);
+    EXPECT_LT(sum / n, 0.5);
+
+    EXPECT_EQ(cli({QStringLiteral("ocio-config"), QStringLiteral("--substrate"), QStringLiteral("no-such-skin"), QStringLiteral("-o"), cfgDir}).code, 1);
+    EXPECT_EQ(cli({QStringLiteral("ocio-config")}).code, 1) << "-o DIR is needed";
+}
+
+TEST(Cli, PreviewReadsADesignThroughAnOcioInputSpace) {
+    QTemporaryDir dir;
+    const QString exr = dir.filePath(QStringLiteral("cg.exr"));
+    {
+        auto outImg = OIIO::ImageOutput::create(exr.toStdString());
+        ASSERT_TRUE(outImg);
+        OIIO::ImageSpec spec(32, 16, 3, OIIO::TypeDesc::HALF);
+        std::vector<float> px(32 * 16 * 3);
+        for (std::size_t i = 0; i < px.size(); i += 3) { px[i] = 0.4f; px[i + 1] = 0.1f; px[i + 2] = 0.05f; }
+        ASSERT_TRUE(outImg->open(exr.toStdString(), spec));
+        ASSERT_TRUE(outImg->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+        outImg->close();
+    }
+    const QString out = dir.filePath(QStringLiteral("p.png"));
+    auto run = [&](QStringList extra) {
+        QStringList args{QStringLiteral("preview"), exr, QStringLiteral("-o"), out, QStringLiteral("--json")};
+        return cli(args + extra);
+    };
+    const CliRun automatic = run({});
+    ASSERT_EQ(automatic.code, 0) << automatic.err.toStdString();
+    EXPECT_EQ(QJsonDocument::fromJson(automatic.out.toUtf8()).object().value(QStringLiteral("colour_space")).toString(),
+              QStringLiteral("Linear Rec.709"));
+    const CliRun cg = run({QStringLiteral("--input-space"), QStringLiteral("ACEScg")});
+    ASSERT_EQ(cg.code, 0) << cg.err.toStdString();
+    EXPECT_EQ(QJsonDocument::fromJson(cg.out.toUtf8()).object().value(QStringLiteral("colour_space")).toString(), QStringLiteral("ACEScg"));
+    const CliRun unknown = run({QStringLiteral("--input-space"), QStringLiteral("Rec.2020")});
+    EXPECT_EQ(unknown.code, 1);
+    EXPECT_TRUE(unknown.err.contains(QStringLiteral("ACEScg"))) << "lists the spaces there are: " << unknown.err.toStdString();
+    EXPECT_EQ(run({QStringLiteral("--ocio-config"), dir.filePath(QStringLiteral("none.ocio")), QStringLiteral("--input-space"), QStringLiteral("ACEScg")}).code, 1);
+    EXPECT_EQ(run({QStringLiteral("--ocio-config"), dir.filePath(QStringLiteral("none.ocio"))}).code, 1) << "a config needs a space";
+    // A user config by file gives the same as the built-in one for the same space.
+    const QString cfgDir = dir.filePath(QStringLiteral("cfg"));
+    ASSERT_EQ(cli({QStringLiteral("ocio-config"), QStringLiteral("-o"), cfgDir, QStringLiteral("--lut-size"), QStringLiteral("9")}).code, 0);
+    const CliRun viaFile = run({QStringLiteral("--ocio-config"), cfgDir + QStringLiteral("/config.ocio"), QStringLiteral("--input-space"), QStringLiteral("Linear Rec.709")});
+    ASSERT_EQ(viaFile.code, 0) << viaFile.err.toStdString();
+    EXPECT_NEAR(QJsonDocument::fromJson(viaFile.out.toUtf8()).object().value(QStringLiteral("mean_delta_e00")).toDouble(),
+                QJsonDocument::fromJson(automatic.out.toUtf8()).object().value(QStringLiteral("mean_delta_e00")).toDouble(), 0.05);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Replaces the design (open, drop, recent file, or a recoloured design later).
+// Replaces the design (open, drop, recent file), or reads it again in another input colour space.
 
 #include "../studiodocument.h"
 
@@ -9,7 +9,9 @@ namespace skinscreen::ui {
 
 class SetDesignCommand : public QUndoCommand {
 public:
-    SetDesignCommand(StudioDocument* document, std::shared_ptr<const Image> design, ProjectDesign source);
+    /// `text`: the Edit menu's words; empty: "Open <file name>".
+    SetDesignCommand(StudioDocument* document, std::shared_ptr<const Image> design, ProjectDesign source, ImageInfo info = {},
+                     const QString& text = {});
     void redo() override;
     void undo() override;
 
@@ -17,6 +19,7 @@ private:
     StudioDocument* m_document;
     std::shared_ptr<const Image> m_new, m_old;
     ProjectDesign m_newSource, m_oldSource;
+    ImageInfo m_newInfo, m_oldInfo;
     std::vector<ColourEdit> m_oldEdits; // the recoloured keys belong to the old design
 };
 

@@ -77,15 +77,17 @@ OCIO::ColorSpaceRcPtr colourSpace(const char* name, const char* family, const ch
 }
 
 /// The spaces both the built-in and the exported config have: sRGB and Linear Rec.709.
-void addSrgbAndLinear(OCIO::Config& config) {
+void addSrgbAndLinear(OCIO::Config& config, bool aliases) {
     auto lin = colourSpace(kOcioLinearRec709, "Scene-linear", "Linear Rec.709 (sRGB primaries, D65): the reference space");
-    lin->setEncoding("scene-linear");
-    lin->addAlias("lin_rec709");
-    lin->addAlias("Linear");
-    config.addColorSpace(lin);
     auto srgb = colourSpace(kOcioSrgb, "Display-encoded", "sRGB (IEC 61966-2-1): the Skin-Screen Studio working space");
-    srgb->setEncoding("sdr-video");
-    srgb->addAlias("srgb_tx");
+    if (aliases) {
+        lin->setEncoding("scene-linear");
+        lin->addAlias("lin_rec709");
+        lin->addAlias("Linear");
+        srgb->setEncoding("sdr-video");
+        srgb->addAlias("srgb_tx");
+    }
+    config.addColorSpace(lin);
     srgb->setTransform(srgbCurve(), OCIO::COLORSPACE_DIR_TO_REFERENCE);
     config.addColorSpace(srgb);
 }
@@ -101,7 +103,7 @@ OCIO::ConstConfigRcPtr makeBuiltinConfig() {
     config->setMajorVersion(2);
     config->setMinorVersion(0);
     config->setDescription("Skin-Screen Studio built-in input config");
-    addSrgbAndLinear(*config);
+    addSrgbAndLinear(*config, true);
     auto p3 = colourSpace(kOcioDisplayP3, "Display-encoded", "Display P3: P3 primaries, D65 white, the sRGB curve");
     p3->setEncoding("sdr-video");
     auto p3ToRef = OCIO::GroupTransform::Create();

@@ -20,6 +20,8 @@ OCIO::MatrixTransformRcPtr matrixTransform(const std::array<double, 9>& m);
 OCIO::ExponentWithLinearTransformRcPtr srgbCurve();
 OCIO::ColorSpaceRcPtr colourSpace(const char* name, const char* family, const char* description);
 /// The spaces both the built-in and the exported config have: sRGB and Linear Rec.709 (the reference).
-void addSrgbAndLinear(OCIO::Config& config);
+/// `aliases`: give them their aliases and encodings (OCIO 2.1); the exported config leaves them
+/// out so that OCIO 2.0 readers (Krita 5.0, Blender 2.93) read it too.
+void addSrgbAndLinear(OCIO::Config& config, bool aliases);
 
 } // namespace skinscreen::ociosupport

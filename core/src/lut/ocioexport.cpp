@@ -53,7 +53,7 @@ Result<OcioExport> writeOcioConfig(const std::string& dir, const SeparationLut& 
         config->setName(("skinscreen-" + ex.lookName).c_str());
         config->setDescription(description.c_str());
         config->setSearchPath(".");
-        addSrgbAndLinear(*config);
+        addSrgbAndLinear(*config, false);
         // Blender's non-colour data (normal maps, masks) needs a data space; Krita ignores it.
         auto raw = colourSpace("Raw", "Utility", "Data: no colour conversion");
         raw->setIsData(true);

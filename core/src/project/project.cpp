@@ -127,6 +127,10 @@ std::string projectToJson(const Project& p) {
     json design = {{"storage", toString(p.design.storage)}, {"file_name", p.design.fileName},
                    {"path", p.design.path}, {"sha1", p.design.sha1}};
     if (p.design.storage == ProjectDesign::Storage::Embedded) design["data_base64"] = base64Encode(p.design.bytes);
+    if (!p.design.inputColourSpace.empty()) {
+        design["input_colour_space"] = p.design.inputColourSpace;
+        if (!p.design.ocioConfig.empty()) design["ocio_config"] = p.design.ocioConfig;
+    }
     json users = json::array();
     for (const Substrate& s : p.userSubstrates) users.push_back(member(substrateToJson(s)));
     json d = {{"format", kFormat},
@@ -190,6 +194,11 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
                 return fail(SKS_MSG("the embedded design is damaged (its SHA-1 is not the one recorded)"));
             p.design.bytes = std::move(bytes).value();
         }
+        if (ds.contains("input_colour_space")) {
+            p.design.inputColourSpace = ds.at("input_colour_space").get<std::string>();
+            if (p.design.inputColourSpace.empty()) return fail(SKS_MSG("design.input_colour_space is empty (leave it out for automatic)"));
+        }
+        if (ds.contains("ocio_config")) p.design.ocioConfig = ds.at("ocio_config").get<std::string>();
         for (std::size_t i = 0; i < d.at("user_substrates").size(); ++i) {
             auto s = parseSubstrateJson(d.at("user_substrates").at(i).dump(), src + ": user_substrates[" + std::to_string(i) + "]");
             if (!s) return s.error();

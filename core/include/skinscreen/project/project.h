@@ -7,7 +7,7 @@
 //
 //   {"format": "skinscreen.project", "version": 1, "generator": "...",
 //    "design": {"storage": "embedded"|"linked"|"sample", "file_name", "path", "sha1",
-//               "data_base64"},
+//               "data_base64", "input_colour_space", "ocio_config"},   (the last two optional)
 //    "substrate": "monk-05", "user_substrates": [{substrate}], "device": {device},
 //    "strategy": "direct", "lut_size": 33,
 //    "placement": {"width_mm", "x_mm", "y_mm"}, "profile": {machine profile},
@@ -43,6 +43,11 @@ struct ProjectDesign {
     std::string path;     ///< where it was loaded from (absolute); for Linked the file to read
     std::string sha1;     ///< SHA-1 of the file's bytes (hex), empty for the sample
     std::string bytes;    ///< the file's bytes (Embedded only)
+    /// The colour space its pixels are read as, through OpenColorIO (ImageLoadOptions); empty:
+    /// automatic (the embedded profile, else sRGB; float data as linear Rec.709).
+    std::string inputColourSpace;
+    /// The OCIO config that space is in (a path); empty: the built-in config.
+    std::string ocioConfig;
 
     bool operator==(const ProjectDesign&) const = default;
 };
