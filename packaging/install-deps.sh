@@ -8,7 +8,7 @@ PACKAGES=(
     qt6-base-dev qt6-base-dev-tools qt6-serialport-dev qt6-svg-dev
     qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev
     libeigen3-dev libceres-dev nlohmann-json3-dev
-    libopenimageio-dev openimageio-tools libopencolorio-dev liblcms2-dev
+    libopenimageio-dev openimageio-tools libopencolorio-dev liblcms2-dev libxcb1-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth locales
     desktop-file-utils appstream shared-mime-info dpkg-dev file

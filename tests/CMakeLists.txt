@@ -120,9 +120,10 @@ if(SKINSCREEN_BUILD_TESTS)
                                ui/machine_test.cpp ui/document_test.cpp
                                ui/skin_test.cpp ui/compareview_test.cpp
                                ui/backgroundtask_test.cpp ui/recolour_test.cpp
-                               ui/coverup_test.cpp)
+                               ui/coverup_test.cpp ui/colourmanagement_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
-        target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test)
+        target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test
+                              OpenImageIO::OpenImageIO PkgConfig::LCMS2)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
                                    SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
         gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60

@@ -109,6 +109,22 @@
         <source>The trace &apos;%1&apos; is %2 × %3, not the design&apos;s shape (%4 × %5): draw it on the design&apos;s canvas.</source>
         <translation>Die Leiterbahn „%1“ ist %2 × %3, nicht im Format des Motivs (%4 × %5): Zeichnen Sie sie auf der Leinwand des Motivs.</translation>
     </message>
+    <message>
+        <source>it has no colour space &apos;%1&apos;</source>
+        <translation>er hat keinen Farbraum „%1“</translation>
+    </message>
+    <message>
+        <source>The OpenColorIO config &apos;%1&apos; cannot be used (%2); the design is read as &apos;%3&apos; of the built-in config.</source>
+        <translation>Die OpenColorIO-Konfiguration „%1“ ist nicht verwendbar (%2); das Motiv wird als „%3“ der eingebauten Konfiguration gelesen.</translation>
+    </message>
+    <message>
+        <source>The OpenColorIO config &apos;%1&apos; cannot be used (%2); the design is read as its file says.</source>
+        <translation>Die OpenColorIO-Konfiguration „%1“ ist nicht verwendbar (%2); das Motiv wird so gelesen, wie seine Datei es angibt.</translation>
+    </message>
+    <message>
+        <source>The built-in OpenColorIO config has no colour space &apos;%1&apos;; the design is read as its file says.</source>
+        <translation>Die eingebaute OpenColorIO-Konfiguration hat keinen Farbraum „%1“; das Motiv wird so gelesen, wie seine Datei es angibt.</translation>
+    </message>
 </context>
 <context>
     <name>FabricationText</name>
@@ -1649,6 +1665,78 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>the %1 travel %2=%3 mm is shorter than the profile&apos;s %4 mm: a job near the bed&apos;s far edge is refused</source>
         <translation>der Verfahrweg %1 %2=%3 mm ist kürzer als die %4 mm des Profils: ein Auftrag nahe dem fernen Rand des Betts wird abgelehnt</translation>
     </message>
+    <message>
+        <source>this is not an ICC profile LittleCMS can read; the monitor stays sRGB</source>
+        <translation>das ist kein ICC-Profil, das LittleCMS lesen kann; der Monitor bleibt sRGB</translation>
+    </message>
+    <message>
+        <source>the ICC profile &apos;%1&apos; is not an RGB profile, so it cannot describe a monitor; the monitor stays sRGB</source>
+        <translation>das ICC-Profil „%1“ ist kein RGB-Profil und kann daher keinen Monitor beschreiben; der Monitor bleibt sRGB</translation>
+    </message>
+    <message>
+        <source>the ICC profile &apos;%1&apos; is not a display profile; choose the monitor&apos;s profile (the monitor stays sRGB)</source>
+        <translation>das ICC-Profil „%1“ ist kein Monitorprofil; wählen Sie das Profil des Monitors (der Monitor bleibt sRGB)</translation>
+    </message>
+    <message>
+        <source>LittleCMS cannot convert sRGB to the ICC profile &apos;%1&apos;; the monitor stays sRGB</source>
+        <translation>LittleCMS kann sRGB nicht in das ICC-Profil „%1“ umrechnen; der Monitor bleibt sRGB</translation>
+    </message>
+    <message>
+        <source>cannot open the OpenColorIO config &apos;%1&apos;: no such file</source>
+        <translation>die OpenColorIO-Konfiguration „%1“ lässt sich nicht öffnen: keine solche Datei</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; has neither an sRGB colour space (named sRGB, sRGB - Texture or srgb_tx) nor the aces_interchange role, so designs cannot be brought to the studio&apos;s sRGB through it; add one of them to the config</source>
+        <translation>die OpenColorIO-Konfiguration „%1“ hat weder einen sRGB-Farbraum (namens sRGB, sRGB - Texture oder srgb_tx) noch die Rolle aces_interchange, also lassen sich Motive über sie nicht in das sRGB des Studios bringen; ergänzen Sie eines davon in der Konfiguration</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; cannot be used: %2</source>
+        <translation>die OpenColorIO-Konfiguration „%1“ ist nicht verwendbar: %2</translation>
+    </message>
+    <message>
+        <source>the OCIO environment variable is not set</source>
+        <translation>die Umgebungsvariable OCIO ist nicht gesetzt</translation>
+    </message>
+    <message>
+        <source>the built-in OpenColorIO config has no colour space &apos;%1&apos; (it has sRGB, Linear Rec.709, Display P3, ACEScg and ACES2065-1)</source>
+        <translation>die eingebaute OpenColorIO-Konfiguration hat keinen Farbraum „%1“ (sie hat sRGB, Linear Rec.709, Display P3, ACEScg und ACES2065-1)</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; has no colour space &apos;%2&apos;</source>
+        <translation>die OpenColorIO-Konfiguration „%1“ hat keinen Farbraum „%2“</translation>
+    </message>
+    <message>
+        <source>OpenColorIO cannot convert &apos;%1&apos; to sRGB: %2</source>
+        <translation>OpenColorIO kann „%1“ nicht in sRGB umrechnen: %2</translation>
+    </message>
+    <message>
+        <source>there is no baked soft-proof table to export yet</source>
+        <translation>es gibt noch keine berechnete Softproof-Tabelle zum Exportieren</translation>
+    </message>
+    <message>
+        <source>cannot create the folder &apos;%1&apos;</source>
+        <translation>der Ordner „%1“ lässt sich nicht anlegen</translation>
+    </message>
+    <message>
+        <source>cannot make the OpenColorIO config: %1</source>
+        <translation>die OpenColorIO-Konfiguration lässt sich nicht erstellen: %1</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; does not validate: %2</source>
+        <translation>die OpenColorIO-Konfiguration „%1“ besteht die Prüfung nicht: %2</translation>
+    </message>
+    <message>
+        <source>design.input_colour_space is empty (leave it out for automatic)</source>
+        <translation>design.input_colour_space ist leer (für automatisch weglassen)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is too large for an ICC profile</source>
+        <translation>„%1“ ist zu groß für ein ICC-Profil</translation>
+    </message>
+    <message>
+        <source>cannot open the monitor profile &apos;%1&apos;: %2</source>
+        <translation>das Monitorprofil „%1“ lässt sich nicht öffnen: %2</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2244,6 +2332,89 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::DesignColourButton</name>
+    <message>
+        <source>sRGB (untagged)</source>
+        <translation>sRGB (ohne Profil)</translation>
+    </message>
+    <message>
+        <source>%1 (embedded profile)</source>
+        <translation>%1 (eingebettetes Profil)</translation>
+    </message>
+    <message>
+        <source>Linear Rec.709 (float data)</source>
+        <translation>Linear Rec.709 (Gleitkommadaten)</translation>
+    </message>
+    <message>
+        <source>%1 (OpenColorIO)</source>
+        <translation>%1 (OpenColorIO)</translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours are read as %1 and converted to the studio&apos;s sRGB. Click to choose its input colour space (OpenColorIO).</source>
+        <translation>Die Farben des Motivs werden als %1 gelesen und in das sRGB des Studios umgerechnet. Klicken, um seinen Eingangsfarbraum zu wählen (OpenColorIO).</translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours are read as %1 and converted to the studio&apos;s sRGB. The input colour space can be chosen for float and 16-bit designs (EXR, TIFF).</source>
+        <translation>Die Farben des Motivs werden als %1 gelesen und in das sRGB des Studios umgerechnet. Der Eingangsfarbraum lässt sich für Gleitkomma- und 16-Bit-Motive (EXR, TIFF) wählen.</translation>
+    </message>
+    <message>
+        <source>As the File Says</source>
+        <translation>Wie die Datei es angibt</translation>
+    </message>
+    <message>
+        <source>Built-in OCIO config</source>
+        <translation>Eingebaute OCIO-Konfiguration</translation>
+    </message>
+    <message>
+        <source>OCIO config %1</source>
+        <translation>OCIO-Konfiguration %1</translation>
+    </message>
+    <message>
+        <source>Cannot read the design that way</source>
+        <translation>Das Motiv lässt sich so nicht lesen</translation>
+    </message>
+    <message>
+        <source>Open OCIO Config…</source>
+        <translation>OCIO-Konfiguration öffnen…</translation>
+    </message>
+    <message>
+        <source>Use the Built-in Config</source>
+        <translation>Eingebaute Konfiguration verwenden</translation>
+    </message>
+    <message>
+        <source>Use $OCIO (%1)</source>
+        <translation>$OCIO verwenden (%1)</translation>
+    </message>
+    <message>
+        <source>Cannot use the OCIO config</source>
+        <translation>Die OCIO-Konfiguration ist nicht verwendbar</translation>
+    </message>
+    <message>
+        <source>Open OCIO Config</source>
+        <translation>OCIO-Konfiguration öffnen</translation>
+    </message>
+    <message>
+        <source>OpenColorIO configs (*.ocio)</source>
+        <translation>OpenColorIO-Konfigurationen (*.ocio)</translation>
+    </message>
+    <message>
+        <source>The sample design is sRGB.</source>
+        <translation>Das Beispielmotiv ist sRGB.</translation>
+    </message>
+    <message>
+        <source>The OCIO config has no colour space &apos;%1&apos;.</source>
+        <translation>Die OCIO-Konfiguration hat keinen Farbraum „%1“.</translation>
+    </message>
+    <message>
+        <source>Read the Design as Its File Says</source>
+        <translation>Motiv lesen, wie die Datei es angibt</translation>
+    </message>
+    <message>
+        <source>Read the Design as %1</source>
+        <translation>Motiv als %1 lesen</translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::DocumentManager</name>
     <message>
         <source>Skin-Screen projects (*.skinscreen)</source>
@@ -2408,6 +2579,14 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>Exported %1. The inks reach colours lighter than this skin, so its media white is the skin made as light as the lightest of them.</source>
         <translation>%1 exportiert. Die Farben erreichen hellere Farben als diese Haut, daher ist ihr Medienweiß die Haut, so hell gemacht wie die hellste von ihnen.</translation>
+    </message>
+    <message>
+        <source>Export OCIO Config (choose or make a folder)</source>
+        <translation>OCIO-Konfiguration exportieren (Ordner wählen oder anlegen)</translation>
+    </message>
+    <message>
+        <source>Exported the OCIO config %1 (view &apos;%2&apos;)</source>
+        <translation>OCIO-Konfiguration %1 exportiert (Ansicht „%2“)</translation>
     </message>
 </context>
 <context>
@@ -3760,6 +3939,18 @@ Das Tätowiergerät ist aus und die Nadel angehoben.</translation>
         <source>Loaded the job %1 into the Machine panel</source>
         <translation>Den Auftrag %1 in den Maschinenbereich geladen</translation>
     </message>
+    <message>
+        <source>&amp;OCIO Config (Krita, Blender)…</source>
+        <translation>&amp;OCIO-Konfiguration (Krita, Blender)…</translation>
+    </message>
+    <message>
+        <source>Monitor profile</source>
+        <translation>Monitorprofil</translation>
+    </message>
+    <message>
+        <source>The monitor profile cannot be used: %1</source>
+        <translation>Das Monitorprofil ist nicht verwendbar: %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -3853,6 +4044,30 @@ Das Tätowiergerät ist aus und die Nadel angehoben.</translation>
     <message>
         <source>A new language applies when the studio is restarted. Devices, profiles, mapping and preview apply to new projects.</source>
         <translation>Eine neue Sprache gilt nach einem Neustart des Studios. Geräte, Profile, Abbildung und Vorschau gelten für neue Projekte.</translation>
+    </message>
+    <message>
+        <source>System (sRGB when the system reports none)</source>
+        <translation>System (sRGB, wenn das System keines meldet)</translation>
+    </message>
+    <message>
+        <source>ICC profile file…</source>
+        <translation>ICC-Profildatei…</translation>
+    </message>
+    <message>
+        <source>Monitor Profile</source>
+        <translation>Monitorprofil</translation>
+    </message>
+    <message>
+        <source>ICC profiles (*.icc *.icm)</source>
+        <translation>ICC-Profile (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>The colour space of your monitor: the design and the prediction are converted to it before they are shown, so that a wide-gamut or calibrated display shows them right.</source>
+        <translation>Der Farbraum Ihres Monitors: Motiv und Vorhersage werden vor der Anzeige in ihn umgerechnet, damit ein Wide-Gamut- oder kalibrierter Bildschirm sie richtig zeigt.</translation>
+    </message>
+    <message>
+        <source>M&amp;onitor profile:</source>
+        <translation>M&amp;onitorprofil:</translation>
     </message>
 </context>
 <context>

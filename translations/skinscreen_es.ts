@@ -109,6 +109,22 @@
         <source>The trace &apos;%1&apos; is %2 × %3, not the design&apos;s shape (%4 × %5): draw it on the design&apos;s canvas.</source>
         <translation>La pista «%1» mide %2 × %3, no la forma del diseño (%4 × %5): dibújela sobre el lienzo del diseño.</translation>
     </message>
+    <message>
+        <source>it has no colour space &apos;%1&apos;</source>
+        <translation>no tiene el espacio de color «%1»</translation>
+    </message>
+    <message>
+        <source>The OpenColorIO config &apos;%1&apos; cannot be used (%2); the design is read as &apos;%3&apos; of the built-in config.</source>
+        <translation>La configuración de OpenColorIO «%1» no se puede usar (%2); el diseño se lee como «%3» de la configuración integrada.</translation>
+    </message>
+    <message>
+        <source>The OpenColorIO config &apos;%1&apos; cannot be used (%2); the design is read as its file says.</source>
+        <translation>La configuración de OpenColorIO «%1» no se puede usar (%2); el diseño se lee como indica su archivo.</translation>
+    </message>
+    <message>
+        <source>The built-in OpenColorIO config has no colour space &apos;%1&apos;; the design is read as its file says.</source>
+        <translation>La configuración integrada de OpenColorIO no tiene el espacio de color «%1»; el diseño se lee como indica su archivo.</translation>
+    </message>
 </context>
 <context>
     <name>FabricationText</name>
@@ -1649,6 +1665,78 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>the %1 travel %2=%3 mm is shorter than the profile&apos;s %4 mm: a job near the bed&apos;s far edge is refused</source>
         <translation>el recorrido en %1 %2=%3 mm es más corto que los %4 mm del perfil: se rechaza un trabajo cerca del borde lejano de la cama</translation>
     </message>
+    <message>
+        <source>this is not an ICC profile LittleCMS can read; the monitor stays sRGB</source>
+        <translation>no es un perfil ICC que LittleCMS pueda leer; el monitor sigue en sRGB</translation>
+    </message>
+    <message>
+        <source>the ICC profile &apos;%1&apos; is not an RGB profile, so it cannot describe a monitor; the monitor stays sRGB</source>
+        <translation>el perfil ICC «%1» no es un perfil RGB, así que no puede describir un monitor; el monitor sigue en sRGB</translation>
+    </message>
+    <message>
+        <source>the ICC profile &apos;%1&apos; is not a display profile; choose the monitor&apos;s profile (the monitor stays sRGB)</source>
+        <translation>el perfil ICC «%1» no es un perfil de pantalla; elija el perfil del monitor (el monitor sigue en sRGB)</translation>
+    </message>
+    <message>
+        <source>LittleCMS cannot convert sRGB to the ICC profile &apos;%1&apos;; the monitor stays sRGB</source>
+        <translation>LittleCMS no puede convertir sRGB al perfil ICC «%1»; el monitor sigue en sRGB</translation>
+    </message>
+    <message>
+        <source>cannot open the OpenColorIO config &apos;%1&apos;: no such file</source>
+        <translation>no se puede abrir la configuración de OpenColorIO «%1»: el archivo no existe</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; has neither an sRGB colour space (named sRGB, sRGB - Texture or srgb_tx) nor the aces_interchange role, so designs cannot be brought to the studio&apos;s sRGB through it; add one of them to the config</source>
+        <translation>la configuración de OpenColorIO «%1» no tiene ni un espacio de color sRGB (llamado sRGB, sRGB - Texture o srgb_tx) ni el rol aces_interchange, así que no puede llevar los diseños al sRGB del estudio; añada uno de los dos a la configuración</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; cannot be used: %2</source>
+        <translation>la configuración de OpenColorIO «%1» no se puede usar: %2</translation>
+    </message>
+    <message>
+        <source>the OCIO environment variable is not set</source>
+        <translation>la variable de entorno OCIO no está definida</translation>
+    </message>
+    <message>
+        <source>the built-in OpenColorIO config has no colour space &apos;%1&apos; (it has sRGB, Linear Rec.709, Display P3, ACEScg and ACES2065-1)</source>
+        <translation>la configuración integrada de OpenColorIO no tiene el espacio de color «%1» (tiene sRGB, Linear Rec.709, Display P3, ACEScg y ACES2065-1)</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; has no colour space &apos;%2&apos;</source>
+        <translation>la configuración de OpenColorIO «%1» no tiene el espacio de color «%2»</translation>
+    </message>
+    <message>
+        <source>OpenColorIO cannot convert &apos;%1&apos; to sRGB: %2</source>
+        <translation>OpenColorIO no puede convertir «%1» a sRGB: %2</translation>
+    </message>
+    <message>
+        <source>there is no baked soft-proof table to export yet</source>
+        <translation>todavía no hay una tabla de prueba en pantalla calculada que exportar</translation>
+    </message>
+    <message>
+        <source>cannot create the folder &apos;%1&apos;</source>
+        <translation>no se puede crear la carpeta «%1»</translation>
+    </message>
+    <message>
+        <source>cannot make the OpenColorIO config: %1</source>
+        <translation>no se puede crear la configuración de OpenColorIO: %1</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; does not validate: %2</source>
+        <translation>la configuración de OpenColorIO «%1» no supera la validación: %2</translation>
+    </message>
+    <message>
+        <source>design.input_colour_space is empty (leave it out for automatic)</source>
+        <translation>design.input_colour_space está vacío (omítalo para automático)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is too large for an ICC profile</source>
+        <translation>«%1» es demasiado grande para un perfil ICC</translation>
+    </message>
+    <message>
+        <source>cannot open the monitor profile &apos;%1&apos;: %2</source>
+        <translation>no se puede abrir el perfil del monitor «%1»: %2</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2244,6 +2332,89 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::DesignColourButton</name>
+    <message>
+        <source>sRGB (untagged)</source>
+        <translation>sRGB (sin perfil)</translation>
+    </message>
+    <message>
+        <source>%1 (embedded profile)</source>
+        <translation>%1 (perfil incrustado)</translation>
+    </message>
+    <message>
+        <source>Linear Rec.709 (float data)</source>
+        <translation>Linear Rec.709 (datos en coma flotante)</translation>
+    </message>
+    <message>
+        <source>%1 (OpenColorIO)</source>
+        <translation>%1 (OpenColorIO)</translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours are read as %1 and converted to the studio&apos;s sRGB. Click to choose its input colour space (OpenColorIO).</source>
+        <translation>Los colores del diseño se leen como %1 y se convierten al sRGB del estudio. Haga clic para elegir su espacio de color de entrada (OpenColorIO).</translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours are read as %1 and converted to the studio&apos;s sRGB. The input colour space can be chosen for float and 16-bit designs (EXR, TIFF).</source>
+        <translation>Los colores del diseño se leen como %1 y se convierten al sRGB del estudio. El espacio de color de entrada se puede elegir en diseños de coma flotante y de 16 bits (EXR, TIFF).</translation>
+    </message>
+    <message>
+        <source>As the File Says</source>
+        <translation>Como indica el archivo</translation>
+    </message>
+    <message>
+        <source>Built-in OCIO config</source>
+        <translation>Configuración OCIO integrada</translation>
+    </message>
+    <message>
+        <source>OCIO config %1</source>
+        <translation>Configuración OCIO %1</translation>
+    </message>
+    <message>
+        <source>Cannot read the design that way</source>
+        <translation>No se puede leer el diseño así</translation>
+    </message>
+    <message>
+        <source>Open OCIO Config…</source>
+        <translation>Abrir configuración OCIO…</translation>
+    </message>
+    <message>
+        <source>Use the Built-in Config</source>
+        <translation>Usar la configuración integrada</translation>
+    </message>
+    <message>
+        <source>Use $OCIO (%1)</source>
+        <translation>Usar $OCIO (%1)</translation>
+    </message>
+    <message>
+        <source>Cannot use the OCIO config</source>
+        <translation>No se puede usar la configuración OCIO</translation>
+    </message>
+    <message>
+        <source>Open OCIO Config</source>
+        <translation>Abrir configuración OCIO</translation>
+    </message>
+    <message>
+        <source>OpenColorIO configs (*.ocio)</source>
+        <translation>Configuraciones de OpenColorIO (*.ocio)</translation>
+    </message>
+    <message>
+        <source>The sample design is sRGB.</source>
+        <translation>El diseño de ejemplo es sRGB.</translation>
+    </message>
+    <message>
+        <source>The OCIO config has no colour space &apos;%1&apos;.</source>
+        <translation>La configuración OCIO no tiene el espacio de color «%1».</translation>
+    </message>
+    <message>
+        <source>Read the Design as Its File Says</source>
+        <translation>Leer el diseño como indica su archivo</translation>
+    </message>
+    <message>
+        <source>Read the Design as %1</source>
+        <translation>Leer el diseño como %1</translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::DocumentManager</name>
     <message>
         <source>Skin-Screen projects (*.skinscreen)</source>
@@ -2408,6 +2579,14 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>Exported %1. The inks reach colours lighter than this skin, so its media white is the skin made as light as the lightest of them.</source>
         <translation>Exportado %1. Las tintas alcanzan colores más claros que esta piel, así que su blanco del medio es la piel aclarada hasta el más claro de ellos.</translation>
+    </message>
+    <message>
+        <source>Export OCIO Config (choose or make a folder)</source>
+        <translation>Exportar configuración OCIO (elija o cree una carpeta)</translation>
+    </message>
+    <message>
+        <source>Exported the OCIO config %1 (view &apos;%2&apos;)</source>
+        <translation>Configuración OCIO %1 exportada (vista «%2»)</translation>
     </message>
 </context>
 <context>
@@ -3760,6 +3939,18 @@ El dermógrafo está apagado y la aguja levantada.</translation>
         <source>Loaded the job %1 into the Machine panel</source>
         <translation>Cargado el trabajo %1 en el panel Máquina</translation>
     </message>
+    <message>
+        <source>&amp;OCIO Config (Krita, Blender)…</source>
+        <translation>Configuración &amp;OCIO (Krita, Blender)…</translation>
+    </message>
+    <message>
+        <source>Monitor profile</source>
+        <translation>Perfil del monitor</translation>
+    </message>
+    <message>
+        <source>The monitor profile cannot be used: %1</source>
+        <translation>No se puede usar el perfil del monitor: %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -3853,6 +4044,30 @@ El dermógrafo está apagado y la aguja levantada.</translation>
     <message>
         <source>A new language applies when the studio is restarted. Devices, profiles, mapping and preview apply to new projects.</source>
         <translation>Un idioma nuevo se aplica al reiniciar el estudio. Dispositivos, perfiles, mapeo y vista previa se aplican a los proyectos nuevos.</translation>
+    </message>
+    <message>
+        <source>System (sRGB when the system reports none)</source>
+        <translation>Sistema (sRGB si el sistema no indica ninguno)</translation>
+    </message>
+    <message>
+        <source>ICC profile file…</source>
+        <translation>Archivo de perfil ICC…</translation>
+    </message>
+    <message>
+        <source>Monitor Profile</source>
+        <translation>Perfil del monitor</translation>
+    </message>
+    <message>
+        <source>ICC profiles (*.icc *.icm)</source>
+        <translation>Perfiles ICC (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>The colour space of your monitor: the design and the prediction are converted to it before they are shown, so that a wide-gamut or calibrated display shows them right.</source>
+        <translation>El espacio de color de su monitor: el diseño y la predicción se convierten a él antes de mostrarse, para que una pantalla de gama amplia o calibrada los muestre bien.</translation>
+    </message>
+    <message>
+        <source>M&amp;onitor profile:</source>
+        <translation>Perfil del m&amp;onitor:</translation>
     </message>
 </context>
 <context>

@@ -109,6 +109,22 @@
         <source>The trace &apos;%1&apos; is %2 × %3, not the design&apos;s shape (%4 × %5): draw it on the design&apos;s canvas.</source>
         <translation>La piste « %1 » fait %2 × %3, pas la forme du motif (%4 × %5) : dessinez-la sur le canevas du motif.</translation>
     </message>
+    <message>
+        <source>it has no colour space &apos;%1&apos;</source>
+        <translation>il n’a pas d’espace colorimétrique « %1 »</translation>
+    </message>
+    <message>
+        <source>The OpenColorIO config &apos;%1&apos; cannot be used (%2); the design is read as &apos;%3&apos; of the built-in config.</source>
+        <translation>La configuration OpenColorIO « %1 » est inutilisable (%2) ; le motif est lu comme « %3 » de la configuration intégrée.</translation>
+    </message>
+    <message>
+        <source>The OpenColorIO config &apos;%1&apos; cannot be used (%2); the design is read as its file says.</source>
+        <translation>La configuration OpenColorIO « %1 » est inutilisable (%2) ; le motif est lu comme son fichier l’indique.</translation>
+    </message>
+    <message>
+        <source>The built-in OpenColorIO config has no colour space &apos;%1&apos;; the design is read as its file says.</source>
+        <translation>La configuration OpenColorIO intégrée n’a pas d’espace colorimétrique « %1 » ; le motif est lu comme son fichier l’indique.</translation>
+    </message>
 </context>
 <context>
     <name>FabricationText</name>
@@ -1649,6 +1665,78 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>the %1 travel %2=%3 mm is shorter than the profile&apos;s %4 mm: a job near the bed&apos;s far edge is refused</source>
         <translation>la course en %1 %2=%3 mm est plus courte que les %4 mm du profil : un travail près du bord éloigné du plateau est refusé</translation>
     </message>
+    <message>
+        <source>this is not an ICC profile LittleCMS can read; the monitor stays sRGB</source>
+        <translation>ce n’est pas un profil ICC que LittleCMS sait lire ; l’écran reste en sRGB</translation>
+    </message>
+    <message>
+        <source>the ICC profile &apos;%1&apos; is not an RGB profile, so it cannot describe a monitor; the monitor stays sRGB</source>
+        <translation>le profil ICC « %1 » n’est pas un profil RVB et ne peut donc pas décrire un écran ; l’écran reste en sRGB</translation>
+    </message>
+    <message>
+        <source>the ICC profile &apos;%1&apos; is not a display profile; choose the monitor&apos;s profile (the monitor stays sRGB)</source>
+        <translation>le profil ICC « %1 » n’est pas un profil d’écran ; choisissez le profil de l’écran (l’écran reste en sRGB)</translation>
+    </message>
+    <message>
+        <source>LittleCMS cannot convert sRGB to the ICC profile &apos;%1&apos;; the monitor stays sRGB</source>
+        <translation>LittleCMS ne peut pas convertir le sRGB vers le profil ICC « %1 » ; l’écran reste en sRGB</translation>
+    </message>
+    <message>
+        <source>cannot open the OpenColorIO config &apos;%1&apos;: no such file</source>
+        <translation>impossible d’ouvrir la configuration OpenColorIO « %1 » : fichier introuvable</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; has neither an sRGB colour space (named sRGB, sRGB - Texture or srgb_tx) nor the aces_interchange role, so designs cannot be brought to the studio&apos;s sRGB through it; add one of them to the config</source>
+        <translation>la configuration OpenColorIO « %1 » n’a ni espace colorimétrique sRGB (nommé sRGB, sRGB - Texture ou srgb_tx) ni le rôle aces_interchange : elle ne peut donc pas amener les motifs au sRGB du studio ; ajoutez l’un des deux à la configuration</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; cannot be used: %2</source>
+        <translation>la configuration OpenColorIO « %1 » est inutilisable : %2</translation>
+    </message>
+    <message>
+        <source>the OCIO environment variable is not set</source>
+        <translation>la variable d’environnement OCIO n’est pas définie</translation>
+    </message>
+    <message>
+        <source>the built-in OpenColorIO config has no colour space &apos;%1&apos; (it has sRGB, Linear Rec.709, Display P3, ACEScg and ACES2065-1)</source>
+        <translation>la configuration OpenColorIO intégrée n’a pas d’espace colorimétrique « %1 » (elle a sRGB, Linear Rec.709, Display P3, ACEScg et ACES2065-1)</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; has no colour space &apos;%2&apos;</source>
+        <translation>la configuration OpenColorIO « %1 » n’a pas d’espace colorimétrique « %2 »</translation>
+    </message>
+    <message>
+        <source>OpenColorIO cannot convert &apos;%1&apos; to sRGB: %2</source>
+        <translation>OpenColorIO ne peut pas convertir « %1 » en sRGB : %2</translation>
+    </message>
+    <message>
+        <source>there is no baked soft-proof table to export yet</source>
+        <translation>il n’y a pas encore de table d’épreuvage calculée à exporter</translation>
+    </message>
+    <message>
+        <source>cannot create the folder &apos;%1&apos;</source>
+        <translation>impossible de créer le dossier « %1 »</translation>
+    </message>
+    <message>
+        <source>cannot make the OpenColorIO config: %1</source>
+        <translation>impossible de créer la configuration OpenColorIO : %1</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; does not validate: %2</source>
+        <translation>la configuration OpenColorIO « %1 » ne passe pas la validation : %2</translation>
+    </message>
+    <message>
+        <source>design.input_colour_space is empty (leave it out for automatic)</source>
+        <translation>design.input_colour_space est vide (omettez-le pour automatique)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is too large for an ICC profile</source>
+        <translation>« %1 » est trop grand pour un profil ICC</translation>
+    </message>
+    <message>
+        <source>cannot open the monitor profile &apos;%1&apos;: %2</source>
+        <translation>impossible d’ouvrir le profil d’écran « %1 » : %2</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2244,6 +2332,89 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::DesignColourButton</name>
+    <message>
+        <source>sRGB (untagged)</source>
+        <translation>sRGB (sans profil)</translation>
+    </message>
+    <message>
+        <source>%1 (embedded profile)</source>
+        <translation>%1 (profil incorporé)</translation>
+    </message>
+    <message>
+        <source>Linear Rec.709 (float data)</source>
+        <translation>Linear Rec.709 (données flottantes)</translation>
+    </message>
+    <message>
+        <source>%1 (OpenColorIO)</source>
+        <translation>%1 (OpenColorIO)</translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours are read as %1 and converted to the studio&apos;s sRGB. Click to choose its input colour space (OpenColorIO).</source>
+        <translation>Les couleurs du motif sont lues comme %1 et converties dans le sRGB du studio. Cliquez pour choisir son espace colorimétrique d’entrée (OpenColorIO).</translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours are read as %1 and converted to the studio&apos;s sRGB. The input colour space can be chosen for float and 16-bit designs (EXR, TIFF).</source>
+        <translation>Les couleurs du motif sont lues comme %1 et converties dans le sRGB du studio. L’espace colorimétrique d’entrée se choisit pour les motifs flottants et 16 bits (EXR, TIFF).</translation>
+    </message>
+    <message>
+        <source>As the File Says</source>
+        <translation>Comme l’indique le fichier</translation>
+    </message>
+    <message>
+        <source>Built-in OCIO config</source>
+        <translation>Configuration OCIO intégrée</translation>
+    </message>
+    <message>
+        <source>OCIO config %1</source>
+        <translation>Configuration OCIO %1</translation>
+    </message>
+    <message>
+        <source>Cannot read the design that way</source>
+        <translation>Impossible de lire le motif ainsi</translation>
+    </message>
+    <message>
+        <source>Open OCIO Config…</source>
+        <translation>Ouvrir une configuration OCIO…</translation>
+    </message>
+    <message>
+        <source>Use the Built-in Config</source>
+        <translation>Utiliser la configuration intégrée</translation>
+    </message>
+    <message>
+        <source>Use $OCIO (%1)</source>
+        <translation>Utiliser $OCIO (%1)</translation>
+    </message>
+    <message>
+        <source>Cannot use the OCIO config</source>
+        <translation>Configuration OCIO inutilisable</translation>
+    </message>
+    <message>
+        <source>Open OCIO Config</source>
+        <translation>Ouvrir une configuration OCIO</translation>
+    </message>
+    <message>
+        <source>OpenColorIO configs (*.ocio)</source>
+        <translation>Configurations OpenColorIO (*.ocio)</translation>
+    </message>
+    <message>
+        <source>The sample design is sRGB.</source>
+        <translation>Le motif d’exemple est en sRGB.</translation>
+    </message>
+    <message>
+        <source>The OCIO config has no colour space &apos;%1&apos;.</source>
+        <translation>La configuration OCIO n’a pas d’espace colorimétrique « %1 ».</translation>
+    </message>
+    <message>
+        <source>Read the Design as Its File Says</source>
+        <translation>Lire le motif comme l’indique son fichier</translation>
+    </message>
+    <message>
+        <source>Read the Design as %1</source>
+        <translation>Lire le motif comme %1</translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::DocumentManager</name>
     <message>
         <source>Skin-Screen projects (*.skinscreen)</source>
@@ -2408,6 +2579,14 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>Exported %1. The inks reach colours lighter than this skin, so its media white is the skin made as light as the lightest of them.</source>
         <translation>%1 exporté. Les encres atteignent des couleurs plus claires que cette peau : son blanc du support est donc la peau éclaircie jusqu’à la plus claire d’entre elles.</translation>
+    </message>
+    <message>
+        <source>Export OCIO Config (choose or make a folder)</source>
+        <translation>Exporter une configuration OCIO (choisissez ou créez un dossier)</translation>
+    </message>
+    <message>
+        <source>Exported the OCIO config %1 (view &apos;%2&apos;)</source>
+        <translation>Configuration OCIO %1 exportée (vue « %2 »)</translation>
     </message>
 </context>
 <context>
@@ -3760,6 +3939,18 @@ Le dermographe est arrêté et l’aiguille levée.</translation>
         <source>Loaded the job %1 into the Machine panel</source>
         <translation>Travail %1 chargé dans le panneau Machine</translation>
     </message>
+    <message>
+        <source>&amp;OCIO Config (Krita, Blender)…</source>
+        <translation>Configuration &amp;OCIO (Krita, Blender)…</translation>
+    </message>
+    <message>
+        <source>Monitor profile</source>
+        <translation>Profil d’écran</translation>
+    </message>
+    <message>
+        <source>The monitor profile cannot be used: %1</source>
+        <translation>Le profil d’écran est inutilisable : %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -3853,6 +4044,30 @@ Le dermographe est arrêté et l’aiguille levée.</translation>
     <message>
         <source>A new language applies when the studio is restarted. Devices, profiles, mapping and preview apply to new projects.</source>
         <translation>Une nouvelle langue s’applique au redémarrage du studio. Appareils, profils, mappage et aperçu s’appliquent aux nouveaux projets.</translation>
+    </message>
+    <message>
+        <source>System (sRGB when the system reports none)</source>
+        <translation>Système (sRGB si le système n’en indique aucun)</translation>
+    </message>
+    <message>
+        <source>ICC profile file…</source>
+        <translation>Fichier de profil ICC…</translation>
+    </message>
+    <message>
+        <source>Monitor Profile</source>
+        <translation>Profil d’écran</translation>
+    </message>
+    <message>
+        <source>ICC profiles (*.icc *.icm)</source>
+        <translation>Profils ICC (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>The colour space of your monitor: the design and the prediction are converted to it before they are shown, so that a wide-gamut or calibrated display shows them right.</source>
+        <translation>L’espace colorimétrique de votre écran : le motif et la prédiction y sont convertis avant l’affichage, pour qu’un écran à large gamut ou étalonné les montre justes.</translation>
+    </message>
+    <message>
+        <source>M&amp;onitor profile:</source>
+        <translation>Profil d’éc&amp;ran :</translation>
     </message>
 </context>
 <context>

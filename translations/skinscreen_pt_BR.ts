@@ -109,6 +109,22 @@
         <source>The trace &apos;%1&apos; is %2 × %3, not the design&apos;s shape (%4 × %5): draw it on the design&apos;s canvas.</source>
         <translation>A trilha “%1” tem %2 × %3, não o formato do desenho (%4 × %5): desenhe-a na tela do desenho.</translation>
     </message>
+    <message>
+        <source>it has no colour space &apos;%1&apos;</source>
+        <translation>ela não tem o espaço de cor “%1”</translation>
+    </message>
+    <message>
+        <source>The OpenColorIO config &apos;%1&apos; cannot be used (%2); the design is read as &apos;%3&apos; of the built-in config.</source>
+        <translation>A configuração OpenColorIO “%1” não pode ser usada (%2); o desenho é lido como “%3” da configuração embutida.</translation>
+    </message>
+    <message>
+        <source>The OpenColorIO config &apos;%1&apos; cannot be used (%2); the design is read as its file says.</source>
+        <translation>A configuração OpenColorIO “%1” não pode ser usada (%2); o desenho é lido como o arquivo indica.</translation>
+    </message>
+    <message>
+        <source>The built-in OpenColorIO config has no colour space &apos;%1&apos;; the design is read as its file says.</source>
+        <translation>A configuração OpenColorIO embutida não tem o espaço de cor “%1”; o desenho é lido como o arquivo indica.</translation>
+    </message>
 </context>
 <context>
     <name>FabricationText</name>
@@ -1649,6 +1665,78 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>the %1 travel %2=%3 mm is shorter than the profile&apos;s %4 mm: a job near the bed&apos;s far edge is refused</source>
         <translation>o curso em %1 %2=%3 mm é mais curto que os %4 mm do perfil: um trabalho perto da borda distante da mesa é recusado</translation>
     </message>
+    <message>
+        <source>this is not an ICC profile LittleCMS can read; the monitor stays sRGB</source>
+        <translation>este não é um perfil ICC que o LittleCMS consiga ler; o monitor continua sRGB</translation>
+    </message>
+    <message>
+        <source>the ICC profile &apos;%1&apos; is not an RGB profile, so it cannot describe a monitor; the monitor stays sRGB</source>
+        <translation>o perfil ICC “%1” não é um perfil RGB, então não pode descrever um monitor; o monitor continua sRGB</translation>
+    </message>
+    <message>
+        <source>the ICC profile &apos;%1&apos; is not a display profile; choose the monitor&apos;s profile (the monitor stays sRGB)</source>
+        <translation>o perfil ICC “%1” não é um perfil de tela; escolha o perfil do monitor (o monitor continua sRGB)</translation>
+    </message>
+    <message>
+        <source>LittleCMS cannot convert sRGB to the ICC profile &apos;%1&apos;; the monitor stays sRGB</source>
+        <translation>o LittleCMS não consegue converter sRGB para o perfil ICC “%1”; o monitor continua sRGB</translation>
+    </message>
+    <message>
+        <source>cannot open the OpenColorIO config &apos;%1&apos;: no such file</source>
+        <translation>não é possível abrir a configuração OpenColorIO “%1”: o arquivo não existe</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; has neither an sRGB colour space (named sRGB, sRGB - Texture or srgb_tx) nor the aces_interchange role, so designs cannot be brought to the studio&apos;s sRGB through it; add one of them to the config</source>
+        <translation>a configuração OpenColorIO “%1” não tem nem um espaço de cor sRGB (chamado sRGB, sRGB - Texture ou srgb_tx) nem o papel aces_interchange, então não leva os desenhos ao sRGB do estúdio; acrescente um deles à configuração</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; cannot be used: %2</source>
+        <translation>a configuração OpenColorIO “%1” não pode ser usada: %2</translation>
+    </message>
+    <message>
+        <source>the OCIO environment variable is not set</source>
+        <translation>a variável de ambiente OCIO não está definida</translation>
+    </message>
+    <message>
+        <source>the built-in OpenColorIO config has no colour space &apos;%1&apos; (it has sRGB, Linear Rec.709, Display P3, ACEScg and ACES2065-1)</source>
+        <translation>a configuração OpenColorIO embutida não tem o espaço de cor “%1” (ela tem sRGB, Linear Rec.709, Display P3, ACEScg e ACES2065-1)</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; has no colour space &apos;%2&apos;</source>
+        <translation>a configuração OpenColorIO “%1” não tem o espaço de cor “%2”</translation>
+    </message>
+    <message>
+        <source>OpenColorIO cannot convert &apos;%1&apos; to sRGB: %2</source>
+        <translation>o OpenColorIO não consegue converter “%1” para sRGB: %2</translation>
+    </message>
+    <message>
+        <source>there is no baked soft-proof table to export yet</source>
+        <translation>ainda não há uma tabela de prova na tela calculada para exportar</translation>
+    </message>
+    <message>
+        <source>cannot create the folder &apos;%1&apos;</source>
+        <translation>não é possível criar a pasta “%1”</translation>
+    </message>
+    <message>
+        <source>cannot make the OpenColorIO config: %1</source>
+        <translation>não é possível criar a configuração OpenColorIO: %1</translation>
+    </message>
+    <message>
+        <source>the OpenColorIO config &apos;%1&apos; does not validate: %2</source>
+        <translation>a configuração OpenColorIO “%1” não passa na validação: %2</translation>
+    </message>
+    <message>
+        <source>design.input_colour_space is empty (leave it out for automatic)</source>
+        <translation>design.input_colour_space está vazio (omita-o para automático)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is too large for an ICC profile</source>
+        <translation>“%1” é grande demais para um perfil ICC</translation>
+    </message>
+    <message>
+        <source>cannot open the monitor profile &apos;%1&apos;: %2</source>
+        <translation>não é possível abrir o perfil do monitor “%1”: %2</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2244,6 +2332,89 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::DesignColourButton</name>
+    <message>
+        <source>sRGB (untagged)</source>
+        <translation>sRGB (sem perfil)</translation>
+    </message>
+    <message>
+        <source>%1 (embedded profile)</source>
+        <translation>%1 (perfil incorporado)</translation>
+    </message>
+    <message>
+        <source>Linear Rec.709 (float data)</source>
+        <translation>Linear Rec.709 (dados em ponto flutuante)</translation>
+    </message>
+    <message>
+        <source>%1 (OpenColorIO)</source>
+        <translation>%1 (OpenColorIO)</translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours are read as %1 and converted to the studio&apos;s sRGB. Click to choose its input colour space (OpenColorIO).</source>
+        <translation>As cores do desenho são lidas como %1 e convertidas para o sRGB do estúdio. Clique para escolher o espaço de cor de entrada (OpenColorIO).</translation>
+    </message>
+    <message>
+        <source>The design&apos;s colours are read as %1 and converted to the studio&apos;s sRGB. The input colour space can be chosen for float and 16-bit designs (EXR, TIFF).</source>
+        <translation>As cores do desenho são lidas como %1 e convertidas para o sRGB do estúdio. O espaço de cor de entrada pode ser escolhido em desenhos de ponto flutuante e 16 bits (EXR, TIFF).</translation>
+    </message>
+    <message>
+        <source>As the File Says</source>
+        <translation>Como o arquivo indica</translation>
+    </message>
+    <message>
+        <source>Built-in OCIO config</source>
+        <translation>Configuração OCIO embutida</translation>
+    </message>
+    <message>
+        <source>OCIO config %1</source>
+        <translation>Configuração OCIO %1</translation>
+    </message>
+    <message>
+        <source>Cannot read the design that way</source>
+        <translation>Não é possível ler o desenho assim</translation>
+    </message>
+    <message>
+        <source>Open OCIO Config…</source>
+        <translation>Abrir configuração OCIO…</translation>
+    </message>
+    <message>
+        <source>Use the Built-in Config</source>
+        <translation>Usar a configuração embutida</translation>
+    </message>
+    <message>
+        <source>Use $OCIO (%1)</source>
+        <translation>Usar $OCIO (%1)</translation>
+    </message>
+    <message>
+        <source>Cannot use the OCIO config</source>
+        <translation>Não é possível usar a configuração OCIO</translation>
+    </message>
+    <message>
+        <source>Open OCIO Config</source>
+        <translation>Abrir configuração OCIO</translation>
+    </message>
+    <message>
+        <source>OpenColorIO configs (*.ocio)</source>
+        <translation>Configurações OpenColorIO (*.ocio)</translation>
+    </message>
+    <message>
+        <source>The sample design is sRGB.</source>
+        <translation>O desenho de exemplo é sRGB.</translation>
+    </message>
+    <message>
+        <source>The OCIO config has no colour space &apos;%1&apos;.</source>
+        <translation>A configuração OCIO não tem o espaço de cor “%1”.</translation>
+    </message>
+    <message>
+        <source>Read the Design as Its File Says</source>
+        <translation>Ler o desenho como o arquivo indica</translation>
+    </message>
+    <message>
+        <source>Read the Design as %1</source>
+        <translation>Ler o desenho como %1</translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::DocumentManager</name>
     <message>
         <source>Skin-Screen projects (*.skinscreen)</source>
@@ -2408,6 +2579,14 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>Exported %1. The inks reach colours lighter than this skin, so its media white is the skin made as light as the lightest of them.</source>
         <translation>%1 exportado. As tintas alcançam cores mais claras que esta pele, então seu branco da mídia é a pele clareada até a mais clara delas.</translation>
+    </message>
+    <message>
+        <source>Export OCIO Config (choose or make a folder)</source>
+        <translation>Exportar configuração OCIO (escolha ou crie uma pasta)</translation>
+    </message>
+    <message>
+        <source>Exported the OCIO config %1 (view &apos;%2&apos;)</source>
+        <translation>Configuração OCIO %1 exportada (visualização “%2”)</translation>
     </message>
 </context>
 <context>
@@ -3760,6 +3939,18 @@ O dermógrafo está desligado e a agulha levantada.</translation>
         <source>Loaded the job %1 into the Machine panel</source>
         <translation>O trabalho %1 foi carregado no painel Máquina</translation>
     </message>
+    <message>
+        <source>&amp;OCIO Config (Krita, Blender)…</source>
+        <translation>Configuração &amp;OCIO (Krita, Blender)…</translation>
+    </message>
+    <message>
+        <source>Monitor profile</source>
+        <translation>Perfil do monitor</translation>
+    </message>
+    <message>
+        <source>The monitor profile cannot be used: %1</source>
+        <translation>O perfil do monitor não pode ser usado: %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -3853,6 +4044,30 @@ O dermógrafo está desligado e a agulha levantada.</translation>
     <message>
         <source>A new language applies when the studio is restarted. Devices, profiles, mapping and preview apply to new projects.</source>
         <translation>Um idioma novo vale depois de reiniciar o estúdio. Dispositivos, perfis, mapeamento e pré-visualização valem para projetos novos.</translation>
+    </message>
+    <message>
+        <source>System (sRGB when the system reports none)</source>
+        <translation>Sistema (sRGB quando o sistema não informa nenhum)</translation>
+    </message>
+    <message>
+        <source>ICC profile file…</source>
+        <translation>Arquivo de perfil ICC…</translation>
+    </message>
+    <message>
+        <source>Monitor Profile</source>
+        <translation>Perfil do monitor</translation>
+    </message>
+    <message>
+        <source>ICC profiles (*.icc *.icm)</source>
+        <translation>Perfis ICC (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>The colour space of your monitor: the design and the prediction are converted to it before they are shown, so that a wide-gamut or calibrated display shows them right.</source>
+        <translation>O espaço de cor do seu monitor: o desenho e a previsão são convertidos para ele antes de serem mostrados, para que uma tela de gama ampla ou calibrada os mostre certo.</translation>
+    </message>
+    <message>
+        <source>M&amp;onitor profile:</source>
+        <translation>Perfil do m&amp;onitor:</translation>
     </message>
 </context>
 <context>

@@ -73,7 +73,7 @@ void DesignColourButton::rebuildMenu() {
         QAction* a = m->addAction(space, this, [this, space] {
             QString error;
             if (!setInputColourSpace(space, QString(), &error))
-                QMessageBox::warning(this, tr("Cannot read the design so"), error);
+                QMessageBox::warning(this, tr("Cannot read the design that way"), error);
         });
         a->setCheckable(true);
         a->setChecked(source.inputColourSpace == name && source.ocioConfig == m_config.path());

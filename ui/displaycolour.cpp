@@ -3,7 +3,11 @@
 #include <QColorSpace>
 #include <QFile>
 #include <QGuiApplication>
+#include <QThreadPool>
 #include <QWindow>
+#include <QtConcurrent/QtConcurrentMap>
+
+#include <vector>
 
 #include <algorithm>
 #include <cmath>
@@ -128,14 +132,31 @@ Result<std::shared_ptr<const MonitorTransform>> DisplayColour::forChoice(const Q
     return std::make_shared<const MonitorTransform>(std::move(t).value());
 }
 
+/// Runs f(firstRow, endRow) over `rows` in chunks on the global pool (the calling thread joins
+/// in), for images worth it; small ones in one go.
+template <typename F> void forRowChunks(int rows, std::size_t pixels, F f) {
+    if (pixels < (std::size_t(1) << 18) || rows < 8) {
+        f(0, rows);
+        return;
+    }
+    const int chunks = std::max(2, std::min(rows / 4, QThreadPool::globalInstance()->maxThreadCount() * 2));
+    std::vector<std::pair<int, int>> ranges;
+    for (int c = 0; c < chunks; ++c)
+        ranges.emplace_back(rows * c / chunks, rows * (c + 1) / chunks);
+    QtConcurrent::blockingMap(QThreadPool::globalInstance(), ranges, [&f](const std::pair<int, int>& r) { f(r.first, r.second); });
+}
+
 QImage toQImage(const Image& image) {
     QImage out(image.width, image.height, QImage::Format_RGBA8888);
-    for (int y = 0; y < image.height; ++y) {
-        uchar* line = out.scanLine(y);
-        const float* src = image.pixel(0, y);
-        for (int x = 0; x < image.width * 4; ++x)
-            line[x] = static_cast<uchar>(std::lround(std::clamp(src[x], 0.f, 1.f) * 255.f));
-    }
+    forRowChunks(image.height, image.pixelCount(), [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            uchar* line = out.scanLine(y);
+            const float* src = image.pixel(0, y);
+            // v · 255 + 0.5 truncated: std::lround for v in [0, 1], without its call.
+            for (int x = 0; x < image.width * 4; ++x)
+                line[x] = static_cast<uchar>(std::clamp(src[x], 0.f, 1.f) * 255.f + 0.5f);
+        }
+    });
     return out;
 }
 
@@ -144,16 +165,28 @@ QImage toDisplay(const QImage& image) {
     if (monitor->isIdentity() || image.isNull())
         return image;
     QImage out = image.convertToFormat(QImage::Format_RGBA8888);
-    for (int y = 0; y < out.height(); ++y) // lines may be padded
-        monitor->applyRgba8(out.scanLine(y), static_cast<std::size_t>(out.width()));
+    forRowChunks(out.height(), std::size_t(out.width()) * out.height(), [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) // lines may be padded
+            monitor->applyRgba8(out.scanLine(y), static_cast<std::size_t>(out.width()));
+    });
     return out;
 }
 
 QImage toDisplayImage(const Image& image) {
-    QImage out = toQImage(image);
     const auto monitor = DisplayColour::monitor();
-    if (!monitor->isIdentity()) // RGBA8888 with 4-byte pixels: no padding, one call
-        monitor->applyRgba8(out.bits(), static_cast<std::size_t>(out.width()) * out.height());
+    QImage out(image.width, image.height, QImage::Format_RGBA8888);
+    // One pass per chunk: quantise the rows, then send them through the monitor transform while
+    // they are in cache.
+    forRowChunks(image.height, image.pixelCount(), [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            uchar* line = out.scanLine(y);
+            const float* src = image.pixel(0, y);
+            for (int x = 0; x < image.width * 4; ++x)
+                line[x] = static_cast<uchar>(std::clamp(src[x], 0.f, 1.f) * 255.f + 0.5f);
+            if (!monitor->isIdentity())
+                monitor->applyRgba8(line, static_cast<std::size_t>(image.width));
+        }
+    });
     return out;
 }
 

@@ -5,7 +5,12 @@
 // QT_QPA_PLATFORM=offscreen build/default/tests/studio_benchmarks
 #include <commands/setdesigncommand.h>
 #include <commands/setsubstratecommand.h>
+#include <displaycolour.h>
 #include <mainwindow.h>
+#include <previewtask.h>
+
+#include <skinscreen/colormanagement/monitor.h>
+#include <skinscreen/library/library.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -89,6 +94,50 @@ void BM_StudioStallsWhileA12MPDesignPreviews(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_StudioStallsWhileA12MPDesignPreviews)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
+
+// The monitor transform's cost on the preview (issue 20): the LUT apply of a design, then the
+// display conversion of its prediction (toDisplayImage: 8-bit QImage, then LittleCMS to the
+// monitor), with an sRGB monitor (the identity: nothing to do) and a Display P3 one.
+// Arguments: monitor (0 sRGB, 1 Display P3), long side of the design (1024: the proxy of a large
+// design; 4000: a 12 MP design at full size).
+void BM_PreviewApplyAndDisplay(benchmark::State& state) {
+    const bool p3 = state.range(0) == 1;
+    const int side = int(state.range(1));
+    static const Image full = design12mp();
+    const auto design = std::make_shared<const Image>(side >= 4000 ? full : downscaleToFit(full, side));
+    auto ctx = PreviewContext::create(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct, 33);
+    ctx->focus = design;
+    startLutBake(ctx).waitForFinished();
+    if (p3) {
+        auto t = MonitorTransform::fromIccProfile(standardIccProfile(StandardRgb::DisplayP3));
+        DisplayColour::setMonitor(std::make_shared<const MonitorTransform>(std::move(t).value()));
+    } else {
+        DisplayColour::setMonitor(nullptr);
+    }
+    double applyMs = 0, displayMs = 0;
+    for (auto _ : state) {
+        QElapsedTimer clock;
+        clock.start();
+        PreviewJob job = startLutApply(ctx, design);
+        job.task.waitForFinished();
+        applyMs += clock.nsecsElapsed() / 1e6;
+        clock.restart();
+        QImage shown = toDisplayImage(job.output->predicted);
+        benchmark::DoNotOptimize(shown.constBits());
+        displayMs += clock.nsecsElapsed() / 1e6;
+    }
+    DisplayColour::setMonitor(nullptr);
+    const double n = double(state.iterations());
+    state.counters["apply_ms"] = applyMs / n;
+    state.counters["display_ms"] = displayMs / n;
+    state.counters["MPix"] = design->pixelCount() / 1e6;
+    state.SetLabel(p3 ? "Display P3 monitor" : "sRGB monitor");
+}
+BENCHMARK(BM_PreviewApplyAndDisplay)
+    ->ArgsProduct({{0, 1}, {1024, 4000}})
+    ->ArgNames({"p3", "side"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 } // namespace
 
