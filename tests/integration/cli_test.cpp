@@ -85,7 +85,7 @@ TEST(Cli, HelpListsEveryCommand) {
     const CliRun r = cli({QStringLiteral("--help")});
     EXPECT_EQ(r.code, 0);
     for (const char* c : {"preview", "gamut", "substrates", "colorimetry", "delta-e", "make-library", "target",
-                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid", "send", "project", "ink-lab"})
+                          "virtual-lab", "calibrate", "fit-skin", "gcode", "probe-grid", "send", "project", "ink-lab", "icc", "ocio-config"})
         EXPECT_TRUE(r.out.contains(QLatin1String(c))) << c;
     EXPECT_EQ(cli({QStringLiteral("frobnicate")}).code, 2);
     EXPECT_EQ(cli({QStringLiteral("preview"), QStringLiteral("--help")}).code, 0);
@@ -1364,4 +1364,22 @@ TEST(Cli, PreviewReadsADesignThroughAnOcioInputSpace) {
     ASSERT_EQ(viaFile.code, 0) << viaFile.err.toStdString();
     EXPECT_NEAR(QJsonDocument::fromJson(viaFile.out.toUtf8()).object().value(QStringLiteral("mean_delta_e00")).toDouble(),
                 QJsonDocument::fromJson(automatic.out.toUtf8()).object().value(QStringLiteral("mean_delta_e00")).toDouble(), 0.05);
+}
+
+TEST(Cli, TheOcioConfigIsTheSameOnGermanAndFrenchDesktops) {
+    QTemporaryDir dir;
+    auto write = [&](const QString& locale) {
+        const QString out = dir.filePath(QStringLiteral("ocio-") + (locale.isEmpty() ? QStringLiteral("C") : locale));
+        const CliRun r = cli({QStringLiteral("ocio-config"), QStringLiteral("--lut-size"), QStringLiteral("9"), QStringLiteral("-o"), out}, locale);
+        EXPECT_EQ(r.code, 0) << locale.toStdString() << ": " << r.err.toStdString();
+        return std::make_pair(fileBytes(out + QStringLiteral("/config.ocio")), fileBytes(out + QStringLiteral("/tattoo-on-monk-03.cube")));
+    };
+    const auto c = write(QStringLiteral("C"));
+    ASSERT_FALSE(c.first.isEmpty());
+    ASSERT_FALSE(c.second.isEmpty());
+    for (const char* locale : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+        const auto l = write(QLatin1String(locale));
+        EXPECT_EQ(l.first, c.first) << locale;
+        EXPECT_EQ(l.second, c.second) << locale;
+    }
 }

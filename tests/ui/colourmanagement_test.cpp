@@ -159,22 +159,16 @@ TEST(DisplayColour, ThePreviewIsDrawnAgainForANewMonitor) {
     MainWindow w;
     w.show();
     ASSERT_TRUE(waitForPreview(w));
+    ASSERT_TRUE(w.preview()->lastOutput());
+    EXPECT_EQ(w.predictedImage(), toQImage(w.preview()->lastOutput()->predicted)) << "sRGB monitor: the prediction as it is";
     const QImage srgbView = w.predictedImage();
     DisplayColour::setMonitor(p3Monitor());
+    for (int i = 0; i < 100 && (w.isPreviewRunning() || w.predictedImage() == srgbView); ++i) QTest::qWait(100);
     ASSERT_TRUE(waitForPreview(w));
-    for (int i = 0; i < 50 && w.predictedImage() == srgbView; ++i) QTest::qWait(100);
-    const QImage p3View = w.predictedImage();
-    ASSERT_NE(p3View, srgbView);
-    const QImage expected = toDisplay(srgbView);
-    int far = 0;
-    for (int y = 0; y < p3View.height(); y += 7)
-        for (int x = 0; x < p3View.width(); x += 7)
-            for (int c = 0; c < 3; ++c) {
-                const QColor a = p3View.pixelColor(x, y), b = expected.pixelColor(x, y);
-                far += std::abs(a.red() - b.red()) > 1 || std::abs(a.green() - b.green()) > 1 || std::abs(a.blue() - b.blue()) > 1;
-            }
-    EXPECT_EQ(far, 0) << "the prediction shown is the sRGB prediction through the monitor transform";
-    EXPECT_NE(w.compareView()->originalImage().full, toQImage(*w.document()->effectiveDesign())) << "the design too";
+    // What is shown is the (final) prediction through the monitor transform.
+    EXPECT_EQ(w.predictedImage(), toDisplayImage(w.preview()->lastOutput()->predicted));
+    EXPECT_NE(w.predictedImage(), toQImage(w.preview()->lastOutput()->predicted));
+    EXPECT_EQ(w.compareView()->originalImage().full, toDisplayImage(*w.document()->effectiveDesign())) << "the design too";
 }
 
 TEST(DesignColour, AnEmbeddedDisplayP3OrAdobeRgbDesignPreviewsAsItsSrgbConversion) {

@@ -154,7 +154,10 @@ std::string findWorkingSpace(const OCIO::ConstConfigRcPtr& config) {
 }
 
 OCIO::ConstConfigRcPtr builtinConfig() {
-    static const OCIO::ConstConfigRcPtr config = makeBuiltinConfig();
+    static const OCIO::ConstConfigRcPtr config = [] {
+        const ClassicGlobalLocale classic;
+        return makeBuiltinConfig();
+    }();
     return config;
 }
 
@@ -169,6 +172,7 @@ Result<OcioConfig> OcioConfig::fromFile(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "cannot open the OpenColorIO config '%1': no such file").with(path));
+    const ClassicGlobalLocale classic;
     // Exceptions from OpenColorIO end here, at the adapter (style.md).
     try {
         auto config = OCIO::Config::CreateFromFile(path.c_str());
@@ -228,6 +232,7 @@ Status OcioConfig::toWorkingSpace(float* rgba, std::size_t pixels, const std::st
         return makeError(ErrorCode::InvalidArgument,
                          isBuiltin() ? SKS_MSG_IN("skinscreen", "the built-in OpenColorIO config has no colour space '%1' (it has sRGB, Linear Rec.709, Display P3, ACEScg and ACES2065-1)").with(space)
                                      : SKS_MSG_IN("skinscreen", "the OpenColorIO config '%1' has no colour space '%2'").with(path(), space));
+    const ClassicGlobalLocale classic; // a FileTransform of a user config reads its LUT here
     try {
         OCIO::ConstProcessorRcPtr proc =
             m_impl->working.empty()

@@ -9,11 +9,38 @@
 
 #include <array>
 #include <exception>
+#include <locale>
 #include <string>
 
 namespace skinscreen::ociosupport {
 
 namespace OCIO = OCIO_NAMESPACE;
+
+/// OpenColorIO 2.1 reads and writes its YAML with streams of the C++ global locale: under a
+/// German one it writes "luma: [0,2126, …]" and cannot read its own file back (test
+/// OcioExport.TheConfigAndItsTableAreTheSameOnGermanAndFrenchDesktops). Qt leaves the C++ global
+/// locale classic (it sets only the C one, which OCIO does not use), but a plugin may not; for the
+/// length of a scope this makes it classic when it is not. std::locale::global is process-wide:
+/// a stream another thread makes meanwhile gets the classic locale too, which is what every
+/// writer of the studio wants anyway.
+class ClassicGlobalLocale {
+public:
+    ClassicGlobalLocale() {
+        if (std::locale() != std::locale::classic()) {
+            m_previous = std::locale::global(std::locale::classic());
+            m_changed = true;
+        }
+    }
+    ~ClassicGlobalLocale() {
+        if (m_changed) std::locale::global(m_previous);
+    }
+    ClassicGlobalLocale(const ClassicGlobalLocale&) = delete;
+    ClassicGlobalLocale& operator=(const ClassicGlobalLocale&) = delete;
+
+private:
+    std::locale m_previous;
+    bool m_changed = false;
+};
 
 OCIO::MatrixTransformRcPtr matrixTransform(const std::array<double, 9>& m);
 /// The sRGB curve as OCIO writes it: encoded → linear in the forward direction.

@@ -46,6 +46,7 @@ Result<OcioExport> writeOcioConfig(const std::string& dir, const SeparationLut& 
     ex.lutPath = (fs::path(dir) / lutFile).string();
     ex.configPath = (fs::path(dir) / "config.ocio").string();
     std::string text;
+    const ClassicGlobalLocale classic;
     try {
         auto config = OCIO::Config::Create();
         config->setMajorVersion(2);
@@ -98,6 +99,7 @@ Result<OcioExport> writeOcioConfig(const std::string& dir, const SeparationLut& 
 }
 
 Status validateOcioConfig(const std::string& path) {
+    const ClassicGlobalLocale classic;
     try {
         auto config = OCIO::Config::CreateFromFile(path.c_str());
         config->validate();

@@ -13,9 +13,13 @@
 
 #include <gtest/gtest.h>
 
+#include "localeguard.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <locale>
 #include <random>
 
 using namespace skinscreen;
@@ -405,4 +409,45 @@ TEST(OcioExport, LookNamesAreSafeAndBadInputIsRefused) {
     const fs::path broken = tempDir("bad3") / "config.ocio";
     std::ofstream(broken) << "ocio_profile_version: 2\nlooks:\n  - !<Look> {name: x, process_space: nowhere}\n";
     EXPECT_FALSE(validateOcioConfig(broken.string()).ok());
+}
+
+TEST(OcioExport, TheConfigAndItsTableAreTheSameOnGermanAndFrenchDesktops) {
+    // Numbers in files never follow the desktop's locale: the config (OpenColorIO's YAML writer)
+    // and the .cube (the studio's) byte for byte as under the C locale, and the C++ global
+    // locale set too, as a Qt application on such a desktop may have it.
+    const PreviewPipeline pipe(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct);
+    auto lut = bakeLut(pipe, 9);
+    ASSERT_TRUE(lut.ok());
+    auto read = [](const std::string& p) {
+        std::ifstream f(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(f), {});
+    };
+    auto c = writeOcioConfig(tempDir("locale-c").string(), *lut, "monk-05", "locale test 0.5");
+    ASSERT_TRUE(c.ok());
+    const std::string config = read(c->configPath), cube = read(c->lutPath);
+    ASSERT_NE(config.find("0.055"), std::string::npos) << "the sRGB curve's offset is in the config";
+    for (const char* name : skinscreen::test::kCommaLocales) {
+        skinscreen::test::LocaleGuard guard(name);
+        if (!guard.ok()) {
+            ADD_FAILURE() << name << " is not installed (packaging/install-deps.sh generates it)";
+            continue;
+        }
+        for (const bool cxxToo : {false, true}) {
+            const std::locale previous = cxxToo ? std::locale::global(std::locale(name)) : std::locale();
+            auto l = writeOcioConfig(tempDir(std::string("locale-") + name).string(), *lut, "monk-05", "locale test 0.5");
+            auto read1 = l.ok() ? read(l->configPath) : std::string();
+            auto read2 = l.ok() ? read(l->lutPath) : std::string();
+            // Reading configs and converting through them under the same locale.
+            auto back = l.ok() ? OcioConfig::fromFile(l->configPath) : Result<OcioConfig>(makeError(ErrorCode::IoError, Message("")));
+            float px[4] = {0.18f, 0.18f, 0.18f, 1.f};
+            const bool converted = back.ok() && back->toWorkingSpace(px, 1, "Linear Rec.709").ok();
+            if (cxxToo) std::locale::global(previous);
+            ASSERT_TRUE(l.ok()) << name << (cxxToo ? " (C and C++ locales)" : " (C locale)") << ": " << l.error().message;
+            EXPECT_EQ(read1, config) << name;
+            EXPECT_EQ(read2, cube) << name;
+            ASSERT_TRUE(back.ok()) << back.error().message;
+            EXPECT_TRUE(converted);
+            EXPECT_NEAR(px[0], srgbEncode(0.18), 1e-4) << name;
+        }
+    }
 }
