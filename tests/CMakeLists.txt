@@ -128,6 +128,19 @@ if(SKINSCREEN_BUILD_TESTS)
                                    SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
         gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
             PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+        # The monitor's profile as X11 reports it, on a real X server.
+        pkg_check_modules(XCB_TEST IMPORTED_TARGET xcb)
+        find_program(XVFB_RUN xvfb-run)
+        if(XCB_TEST_FOUND)
+            target_link_libraries(ui_tests PRIVATE PkgConfig::XCB_TEST)
+            target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_XCB=1)
+            if(XVFB_RUN)
+                add_test(NAME x11_monitor_profile
+                         COMMAND ${XVFB_RUN} -a $<TARGET_FILE:ui_tests> --gtest_filter=DisplayColour.TheSystemProfile*)
+                set_tests_properties(x11_monitor_profile PROPERTIES LABELS ui TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                                     FAIL_REGULAR_EXPRESSION "SKIPPED|No tests ran")
+            endif()
+        endif()
 
         # The languages: complete .ts files, placeholders and shortcuts kept, core errors translated.
         string(REPLACE ";" "," _languages_commas "${SKINSCREEN_LANGUAGES}")

@@ -475,7 +475,9 @@ void MainWindow::syncStrategyBox() {
 
 void MainWindow::onDesignChanged() {
     const auto design = m_doc->effectiveDesign(); // as recoloured
-    if (design->pixelCount() <= 1'500'000) {
+    // Small designs are converted here; a large one, or a mid-sized one through a monitor
+    // transform (LittleCMS adds about 13 ns a pixel), on the pool.
+    if (design->pixelCount() <= (DisplayColour::monitor()->isIdentity() ? 1'500'000u : 400'000u)) {
         m_shownOriginal = ViewImage{toDisplayImage(*design), {}};
         m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
     } else { // a large design is converted for display on the pool, not on the GUI thread

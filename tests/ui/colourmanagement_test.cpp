@@ -264,3 +264,47 @@ TEST(DesignColour, TheStudioExportsItsPreviewAsAnOcioConfig) {
     EXPECT_TRUE(validateOcioConfig(path.toStdString()).ok());
     EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("ocio/tattoo-on-%1.cube").arg(w.currentSubstrateId()))));
 }
+
+#if SKINSCREEN_TEST_XCB
+#include <QGuiApplication>
+#include <xcb/xcb.h>
+
+TEST(DisplayColour, TheSystemProfileIsTheOneTheColourManagerSetOnX11) {
+    // Run on a real X server (test x11_monitor_profile, under xvfb-run): a colour manager
+    // (colord, DisplayCAL) puts the monitor's profile in the root window's _ICC_PROFILE.
+    if (QGuiApplication::platformName() != QLatin1String("xcb"))
+        GTEST_SKIP() << "needs the xcb platform (the x11_monitor_profile test runs it under xvfb-run)";
+    MonitorGuard guard;
+    auto* x11 = qGuiApp->nativeInterface<QNativeInterface::QX11Application>();
+    ASSERT_TRUE(x11 && x11->connection());
+    xcb_connection_t* c = x11->connection();
+    const xcb_window_t root = xcb_setup_roots_iterator(xcb_get_setup(c)).data->root;
+    xcb_intern_atom_reply_t* atom = xcb_intern_atom_reply(c, xcb_intern_atom(c, 0, 12, "_ICC_PROFILE"), nullptr);
+    ASSERT_TRUE(atom);
+    const xcb_atom_t a = atom->atom;
+    free(atom);
+    EXPECT_TRUE(DisplayColour::systemProfile(nullptr).isEmpty()) << "a fresh X server has no profile";
+    auto none = DisplayColour::forChoice(QStringLiteral("system"));
+    ASSERT_TRUE(none.ok());
+    EXPECT_TRUE((*none)->isIdentity());
+    const std::string p3 = standardIccProfile(StandardRgb::DisplayP3);
+    xcb_change_property(c, XCB_PROP_MODE_REPLACE, root, a, XCB_ATOM_CARDINAL, 8, uint32_t(p3.size()), p3.data());
+    xcb_flush(c);
+    EXPECT_EQ(DisplayColour::systemProfile(nullptr).toStdString(), p3);
+    auto system = DisplayColour::forChoice(QStringLiteral("system"));
+    ASSERT_TRUE(system.ok()) << system.error().message;
+    EXPECT_EQ((*system)->name(), "Display P3");
+    {
+        MainWindow w; // "system" is the default preference
+        const Preferences saved = Preferences::load();
+        Preferences p = saved;
+        p.monitorProfile = QStringLiteral("system");
+        p.save();
+        w.applyMonitorPreference();
+        EXPECT_EQ(DisplayColour::monitor()->name(), "Display P3");
+        saved.save();
+    }
+    xcb_delete_property(c, root, a);
+    xcb_flush(c);
+}
+#endif

@@ -15,6 +15,8 @@
 
 #include "localeguard.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -271,6 +273,63 @@ TEST(EmbeddedIcc, DisplayP3AndAdobeRgbDesignsAreConvertedAndNamed) {
     EXPECT_EQ(info.colourSource, ImageInfo::ColourSource::Untagged);
     EXPECT_EQ(info.colourSpace, "sRGB");
     EXPECT_FALSE(info.sceneData);
+}
+
+namespace {
+
+void putBe(std::string& out, std::uint32_t v, int bytes) {
+    for (int i = bytes - 1; i >= 0; --i) out += char((v >> (8 * i)) & 0xff);
+}
+
+/// A minimal Photoshop file (RGB, 8 bits, raw planar image data) with its ICC profile in image
+/// resource 1039, as Photoshop saves "Embed Color Profile" (Adobe Photoshop File Formats
+/// Specification: header, colour mode data, image resources, layer and mask info, image data).
+std::string photoshopFile(int w, int h, const std::vector<float>& rgb, const std::string& icc) {
+    std::string f = "8BPS";
+    putBe(f, 1, 2);           // version
+    f.append(6, '\0');        // reserved
+    putBe(f, 3, 2);           // channels
+    putBe(f, std::uint32_t(h), 4);
+    putBe(f, std::uint32_t(w), 4);
+    putBe(f, 8, 2);           // depth
+    putBe(f, 3, 2);           // RGB
+    putBe(f, 0, 4);           // colour mode data
+    std::string res = "8BIM";
+    putBe(res, 1039, 2);      // ICC profile
+    putBe(res, 0, 2);         // empty Pascal name, padded to even
+    putBe(res, std::uint32_t(icc.size()), 4);
+    res += icc;
+    if (icc.size() % 2) res += '\0';
+    putBe(f, std::uint32_t(res.size()), 4);
+    f += res;
+    putBe(f, 0, 4);           // layer and mask information
+    putBe(f, 0, 2);           // raw image data
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < w * h; ++i)
+            f += char(std::lround(std::clamp(rgb[std::size_t(i) * 3 + c], 0.f, 1.f) * 255));
+    return f;
+}
+
+} // namespace
+
+TEST(EmbeddedIcc, APhotoshopFilesEmbeddedProfileIsHonouredToo) {
+    const fs::path dir = tempDir("psd");
+    const std::vector<float> rgb = {0.9f, 0.2f, 0.1f, 0.2f, 0.7f, 0.3f, 0.25f, 0.35f, 0.8f, 0.5f, 0.5f, 0.5f};
+    const std::string icc = standardIccProfile(StandardRgb::DisplayP3);
+    const std::string path = (dir / "design.psd").string();
+    std::ofstream(path, std::ios::binary) << photoshopFile(4, 1, rgb, icc);
+    ImageInfo info;
+    auto img = loadImage(path, &info);
+    ASSERT_TRUE(img.ok()) << img.error().message;
+    EXPECT_EQ(info.format, "psd");
+    EXPECT_EQ(info.colourSource, ImageInfo::ColourSource::Embedded) << info.colourNote;
+    EXPECT_EQ(info.colourSpace, "Display P3");
+    for (int i = 0; i < 4; ++i) {
+        const auto q = [&](int c) { return std::lround(rgb[i * 3 + c] * 255) / 255.0; }; // as stored
+        const Rgb want = clampUnit(lcmsToSrgb(icc, {q(0), q(1), q(2)}));
+        const float* got = img->pixel(i, 0);
+        EXPECT_LT(deltaE2000(labOf(got[0], got[1], got[2]), srgbToLab(want)), 0.3) << "pixel " << i;
+    }
 }
 
 TEST(Monitor, AnSrgbMonitorIsTheIdentity) {
