@@ -230,13 +230,41 @@ int cmdPreview(const QStringList& args) {
     return 0;
 }
 
+// The skin table of the icc and ocio-config commands: --substrate, --device, --strategy, --knee.
+void addSkinTableOptions(QCommandLineParser& p, const QString& strategyHelp) {
+    p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id (see 'skinscreen substrates') or substrate JSON file. Default: %1.").arg(QLatin1String(kDefaultSubstrateId)), QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
+    p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("strategy"), strategyHelp, QStringLiteral("NAME"), QStringLiteral("direct")});
+    p.addOption({QStringLiteral("knee"), QStringLiteral("direct/adapted/morph: knee compression instead of clipping.")});
+}
+
+struct SkinTable {
+    Device device;
+    Substrate substrate;
+    MappingStrategy strategy = MappingStrategy::Direct;
+    MappingOptions mapping;
+};
+
+Result<SkinTable> skinTableOptions(const QCommandLineParser& p) {
+    const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
+    if (!strategy)
+        return makeError(ErrorCode::InvalidArgument, Message("unknown --strategy '" + p.value(QStringLiteral("strategy")).toStdString() +
+                                                             "' (use direct, adapted, morph, sgck, hpminde or none)"));
+    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
+    if (!device)
+        return device.error();
+    auto substrate = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
+    if (!substrate)
+        return substrate.error();
+    SkinTable t{std::move(device).value(), std::move(substrate).value(), *strategy, {}};
+    t.mapping.knee = p.isSet(QStringLiteral("knee"));
+    return t;
+}
+
 int cmdIcc(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("ICC profile to write (.icc)."), QStringLiteral("FILE.icc")});
-    p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id (see 'skinscreen substrates') or substrate JSON file. Default: %1.").arg(QLatin1String(kDefaultSubstrateId)), QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
-    p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
-    p.addOption({QStringLiteral("strategy"), QStringLiteral("Gamut mapping of the perceptual tables: direct (default), adapted, morph, sgck, hpminde or none."), QStringLiteral("NAME"), QStringLiteral("direct")});
-    p.addOption({QStringLiteral("knee"), QStringLiteral("direct/adapted/morph: knee compression instead of clipping.")});
+    addSkinTableOptions(p, QStringLiteral("Gamut mapping of the perceptual tables: direct (default), adapted, morph, sgck, hpminde or none."));
     p.addOption({QStringLiteral("grid"), QStringLiteral("Nodes per axis of the inverse (B2A) tables: 9 to 65 (default 33)."), QStringLiteral("N"), QStringLiteral("33")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print what was written as JSON.")});
     int code = 0;
@@ -250,24 +278,16 @@ int cmdIcc(const QStringList& args) {
         return fail(QStringLiteral("icc takes no file argument (the output is -o FILE.icc)"));
     if (!p.isSet(QStringLiteral("output")))
         return fail(QStringLiteral("icc needs -o FILE.icc"));
-    const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
-    if (!strategy)
-        return fail(QStringLiteral("unknown --strategy '%1' (use direct, adapted, morph, sgck, hpminde or none)")
-                        .arg(p.value(QStringLiteral("strategy"))));
+    const auto table = skinTableOptions(p);
+    if (!table)
+        return fail(table.error());
+    const SkinTable& t = *table;
     bool okGrid = false;
     IccProfileOptions options;
     options.inverseGridPoints = p.value(QStringLiteral("grid")).toInt(&okGrid);
     if (!okGrid || options.inverseGridPoints < 9 || options.inverseGridPoints > 65)
         return fail(QStringLiteral("--grid must be a number from 9 to 65"));
-    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
-    if (!device)
-        return fail(device.error());
-    auto substrate = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
-    if (!substrate)
-        return fail(substrate.error());
-    MappingOptions mapping;
-    mapping.knee = p.isSet(QStringLiteral("knee"));
-    const PreviewPipeline pipeline(*device, *substrate, *strategy, mapping);
+    const PreviewPipeline pipeline(t.device, t.substrate, t.strategy, t.mapping);
     auto baked = ui::bakeIccProfile(pipeline, options);
     if (!baked)
         return fail(baked.error());
@@ -279,10 +299,10 @@ int cmdIcc(const QStringList& args) {
             {QStringLiteral("output"), path},
             {QStringLiteral("bytes"), static_cast<double>(baked->bytes.size())},
             {QStringLiteral("description"), QString::fromStdString(baked->description)},
-            {QStringLiteral("device"), QString::fromStdString(device->name)},
-            {QStringLiteral("inks"), device->inkCount()},
-            {QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
-            {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
+            {QStringLiteral("device"), QString::fromStdString(t.device.name)},
+            {QStringLiteral("inks"), t.device.inkCount()},
+            {QStringLiteral("substrate"), QString::fromStdString(t.substrate.id)},
+            {QStringLiteral("strategy"), QString::fromStdString(toString(t.strategy))},
             {QStringLiteral("media_white_is_bare_skin"), baked->whiteIsBareSkin},
             {QStringLiteral("inverse_grid"), options.inverseGridPoints}}).toJson()));
     } else {
@@ -296,10 +316,7 @@ int cmdIcc(const QStringList& args) {
 int cmdOcioConfig(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("Folder to write config.ocio and its .cube into (made if missing)."), QStringLiteral("DIR")});
-    p.addOption({QStringLiteral("substrate"), QStringLiteral("Library id (see 'skinscreen substrates') or substrate JSON file. Default: %1.").arg(QLatin1String(kDefaultSubstrateId)), QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
-    p.addOption({QStringLiteral("device"), QStringLiteral("Device JSON file (default: the reference device)."), QStringLiteral("FILE")});
-    p.addOption({QStringLiteral("strategy"), QStringLiteral("Gamut mapping: direct (default), adapted, morph, sgck, hpminde or none."), QStringLiteral("NAME"), QStringLiteral("direct")});
-    p.addOption({QStringLiteral("knee"), QStringLiteral("direct/adapted/morph: knee compression instead of clipping.")});
+    addSkinTableOptions(p, QStringLiteral("Gamut mapping: direct (default), adapted, morph, sgck, hpminde or none."));
     p.addOption({QStringLiteral("lut-size"), QStringLiteral("Grid of the baked 3D LUT: 33 (default) or 65."), QStringLiteral("N"), QStringLiteral("33")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print what was written as JSON.")});
     int code = 0;
@@ -313,29 +330,21 @@ int cmdOcioConfig(const QStringList& args) {
         return fail(QStringLiteral("ocio-config takes no file argument (the output is -o DIR)"));
     if (!p.isSet(QStringLiteral("output")))
         return fail(QStringLiteral("ocio-config needs -o DIR"));
-    const auto strategy = parseMappingStrategy(p.value(QStringLiteral("strategy")).toStdString());
-    if (!strategy)
-        return fail(QStringLiteral("unknown --strategy '%1' (use direct, adapted, morph, sgck, hpminde or none)")
-                        .arg(p.value(QStringLiteral("strategy"))));
     const auto lutSize = lutSizeOption(p);
     if (!lutSize)
         return 1;
-    auto device = resolveDevice(p.value(QStringLiteral("device")).toStdString());
-    if (!device)
-        return fail(device.error());
-    auto substrate = resolveSubstrate(p.value(QStringLiteral("substrate")).toStdString());
-    if (!substrate)
-        return fail(substrate.error());
-    MappingOptions mapping;
-    mapping.knee = p.isSet(QStringLiteral("knee"));
-    auto ctx = ui::PreviewContext::create(*device, *substrate, *strategy, *lutSize, mapping);
+    const auto table = skinTableOptions(p);
+    if (!table)
+        return fail(table.error());
+    const SkinTable& t = *table;
+    auto ctx = ui::PreviewContext::create(t.device, t.substrate, t.strategy, *lutSize, t.mapping);
     auto bake = ui::startLutBake(ctx);
     bake.waitForFinished();
     if (!bake.future().result())
         return fail(QStringLiteral("the soft-proof table could not be baked"));
-    const std::string description = "Skin-Screen Studio: " + device->name + " on " + substrate->name + ", " +
-                                    toString(*strategy) + " mapping";
-    auto written = writeOcioConfig(p.value(QStringLiteral("output")).toStdString(), ctx->lut, substrate->id, description);
+    const std::string description = "Skin-Screen Studio: " + t.device.name + " on " + t.substrate.name + ", " +
+                                    toString(t.strategy) + " mapping";
+    auto written = writeOcioConfig(p.value(QStringLiteral("output")).toStdString(), ctx->lut, t.substrate.id, description);
     if (!written)
         return fail(written.error());
     if (p.isSet(QStringLiteral("json"))) {
@@ -345,9 +354,9 @@ int cmdOcioConfig(const QStringList& args) {
             {QStringLiteral("look"), QString::fromStdString(written->lookName)},
             {QStringLiteral("display"), QStringLiteral("sRGB")},
             {QStringLiteral("views"), QJsonArray{QStringLiteral("Design"), QString::fromStdString(written->viewName)}},
-            {QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
-            {QStringLiteral("device"), QString::fromStdString(device->name)},
-            {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
+            {QStringLiteral("substrate"), QString::fromStdString(t.substrate.id)},
+            {QStringLiteral("device"), QString::fromStdString(t.device.name)},
+            {QStringLiteral("strategy"), QString::fromStdString(toString(t.strategy))},
             {QStringLiteral("lut_size"), *lutSize},
             {QStringLiteral("validated"), true}}).toJson()));
     } else {

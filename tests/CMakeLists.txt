@@ -124,6 +124,7 @@ if(SKINSCREEN_BUILD_TESTS)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test
                               OpenImageIO::OpenImageIO PkgConfig::LCMS2)
+        target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
         target_compile_definitions(ui_tests PRIVATE SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
                                    SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
         gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60

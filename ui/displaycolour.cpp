@@ -146,8 +146,11 @@ template <typename F> void forRowChunks(int rows, std::size_t pixels, F f) {
     QtConcurrent::blockingMap(QThreadPool::globalInstance(), ranges, [&f](const std::pair<int, int>& r) { f(r.first, r.second); });
 }
 
-QImage toQImage(const Image& image) {
+/// The core image (straight alpha, 0–1) as 8-bit RGBA, each row through `monitor` when given.
+QImage quantised(const Image& image, const MonitorTransform* monitor) {
     QImage out(image.width, image.height, QImage::Format_RGBA8888);
+    // One pass per chunk: quantise the rows, then send them through the monitor transform while
+    // they are in cache.
     forRowChunks(image.height, image.pixelCount(), [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
             uchar* line = out.scanLine(y);
@@ -155,10 +158,14 @@ QImage toQImage(const Image& image) {
             // v · 255 + 0.5 truncated: std::lround for v in [0, 1], without its call.
             for (int x = 0; x < image.width * 4; ++x)
                 line[x] = static_cast<uchar>(std::clamp(src[x], 0.f, 1.f) * 255.f + 0.5f);
+            if (monitor)
+                monitor->applyRgba8(line, static_cast<std::size_t>(image.width));
         }
     });
     return out;
 }
+
+QImage toQImage(const Image& image) { return quantised(image, nullptr); }
 
 QImage toDisplay(const QImage& image) {
     const auto monitor = DisplayColour::monitor();
@@ -174,20 +181,7 @@ QImage toDisplay(const QImage& image) {
 
 QImage toDisplayImage(const Image& image) {
     const auto monitor = DisplayColour::monitor();
-    QImage out(image.width, image.height, QImage::Format_RGBA8888);
-    // One pass per chunk: quantise the rows, then send them through the monitor transform while
-    // they are in cache.
-    forRowChunks(image.height, image.pixelCount(), [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y) {
-            uchar* line = out.scanLine(y);
-            const float* src = image.pixel(0, y);
-            for (int x = 0; x < image.width * 4; ++x)
-                line[x] = static_cast<uchar>(std::clamp(src[x], 0.f, 1.f) * 255.f + 0.5f);
-            if (!monitor->isIdentity())
-                monitor->applyRgba8(line, static_cast<std::size_t>(image.width));
-        }
-    });
-    return out;
+    return quantised(image, monitor->isIdentity() ? nullptr : monitor.get());
 }
 
 QPixmap displayPixmap(const QImage& image) { return QPixmap::fromImage(toDisplay(image)); }

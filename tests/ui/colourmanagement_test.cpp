@@ -22,17 +22,14 @@
 
 #include <gtest/gtest.h>
 
+#include "studiowait.h"
+
 using namespace skinscreen;
 using namespace skinscreen::ui;
 
 namespace {
 
-bool waitForPreview(MainWindow& w) {
-    QSignalSpy spy(&w, &MainWindow::previewFinished);
-    for (int i = 0; i < 600 && w.isPreviewRunning(); ++i)
-        spy.wait(100);
-    return !w.isPreviewRunning() && !w.predictedImage().isNull();
-}
+using skinscreen::test::waitForPreview;
 
 /// Puts the sRGB monitor back whatever a test did.
 struct MonitorGuard {

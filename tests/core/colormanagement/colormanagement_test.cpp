@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "localeguard.h"
+#include "lutgrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -64,12 +65,7 @@ Rgb lcmsToSrgb(const std::string& icc, const Rgb& in) {
     return {o[0], o[1], o[2]};
 }
 
-SeparationLut gridOnly(SeparationLut lut) {
-    lut.cellBlock.clear();
-    lut.blockInfo.clear();
-    lut.blocks.clear();
-    return lut;
-}
+using skinscreen::test::gridOnly;
 
 } // namespace
 

@@ -4,6 +4,8 @@
 #include <OpenColorIO/OpenColorIO.h>
 #include <gtest/gtest.h>
 
+#include "lutgrid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -67,12 +69,7 @@ LutAccuracy measureLut(const PreviewPipeline& pipe, const SeparationLut& lut, un
 }
 
 // The same table without its refined cells.
-SeparationLut gridOnly(SeparationLut lut) {
-    lut.cellBlock.clear();
-    lut.blockInfo.clear();
-    lut.blocks.clear();
-    return lut;
-}
+using skinscreen::test::gridOnly;
 
 } // namespace
 
