@@ -2413,6 +2413,18 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <source>Read the Design as %1</source>
         <translation>Motiv als %1 lesen</translation>
     </message>
+    <message>
+        <source>Reading the design as %1…</source>
+        <translation>Motiv wird als %1 gelesen…</translation>
+    </message>
+    <message>
+        <source>its file says</source>
+        <translation>seine Datei angibt</translation>
+    </message>
+    <message>
+        <source>The design changed meanwhile; it was not read again.</source>
+        <translation>Das Motiv hat sich inzwischen geändert; es wurde nicht neu gelesen.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::DocumentManager</name>

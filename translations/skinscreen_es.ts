@@ -2413,6 +2413,18 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <source>Read the Design as %1</source>
         <translation>Leer el diseño como %1</translation>
     </message>
+    <message>
+        <source>Reading the design as %1…</source>
+        <translation>Leyendo el diseño como %1…</translation>
+    </message>
+    <message>
+        <source>its file says</source>
+        <translation>indica su archivo</translation>
+    </message>
+    <message>
+        <source>The design changed meanwhile; it was not read again.</source>
+        <translation>El diseño cambió mientras tanto; no se volvió a leer.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::DocumentManager</name>

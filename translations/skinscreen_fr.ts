@@ -2413,6 +2413,18 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <source>Read the Design as %1</source>
         <translation>Lire le motif comme %1</translation>
     </message>
+    <message>
+        <source>Reading the design as %1…</source>
+        <translation>Lecture du motif comme %1…</translation>
+    </message>
+    <message>
+        <source>its file says</source>
+        <translation>l’indique son fichier</translation>
+    </message>
+    <message>
+        <source>The design changed meanwhile; it was not read again.</source>
+        <translation>Le motif a changé entre-temps ; il n’a pas été relu.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::DocumentManager</name>

@@ -2413,6 +2413,18 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <source>Read the Design as %1</source>
         <translation>Ler o desenho como %1</translation>
     </message>
+    <message>
+        <source>Reading the design as %1…</source>
+        <translation>Lendo o desenho como %1…</translation>
+    </message>
+    <message>
+        <source>its file says</source>
+        <translation>o arquivo indica</translation>
+    </message>
+    <message>
+        <source>The design changed meanwhile; it was not read again.</source>
+        <translation>O desenho mudou nesse meio-tempo; não foi lido de novo.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::DocumentManager</name>

@@ -1,5 +1,6 @@
 #include "designcolourbutton.h"
 
+#include "backgroundtask.h"
 #include "commands/setdesigncommand.h"
 #include "designloader.h"
 #include "errortext.h"
@@ -11,6 +12,7 @@
 #include <QApplication>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QMenu>
 #include <QMessageBox>
 #include <QUndoStack>
@@ -20,6 +22,10 @@
 namespace skinscreen::ui {
 
 DesignColourButton::DesignColourButton(StudioDocument* document, QWidget* parent) : QToolButton(parent), m_doc(document) {
+    connect(this, &DesignColourButton::inputColourSpaceRead, this, [this](bool ok, const QString& error) {
+        if (!ok && !error.isEmpty() && QApplication::platformName() != QLatin1String("offscreen"))
+            QMessageBox::warning(this, tr("Cannot read the design that way"), error);
+    });
     setAutoRaise(true);
     setPopupMode(QToolButton::InstantPopup);
     setMenu(new QMenu(this));
@@ -47,7 +53,7 @@ void DesignColourButton::refresh() {
         if (auto c = OcioConfig::fromFile(source.ocioConfig))
             m_config = *c;
     const bool choosable = info.sceneData && info.format != "svg" && source.storage != ProjectDesign::Storage::Sample;
-    setEnabled(true);
+    setEnabled(!m_reading);
     setPopupMode(choosable ? QToolButton::InstantPopup : QToolButton::DelayedPopup);
     setToolTip(choosable ? tr("The design's colours are read as %1 and converted to the studio's sRGB. Click to choose its input colour space (OpenColorIO).").arg(space)
                          : tr("The design's colours are read as %1 and converted to the studio's sRGB. The input colour space can be chosen for float and 16-bit designs (EXR, TIFF).").arg(space));
@@ -63,18 +69,14 @@ void DesignColourButton::rebuildMenu() {
     }
     const ProjectDesign& source = m_doc->designSource();
     auto* group = new QActionGroup(m);
-    QAction* automatic = m->addAction(tr("As the File Says"), this, [this] { setInputColourSpace(QString()); });
+    QAction* automatic = m->addAction(tr("As the File Says"), this, [this] { chooseInputColourSpace(QString()); });
     automatic->setCheckable(true);
     automatic->setChecked(source.inputColourSpace.empty());
     group->addAction(automatic);
     m->addSection(m_config.isBuiltin() ? tr("Built-in OCIO config") : tr("OCIO config %1").arg(QFileInfo(QString::fromStdString(m_config.path())).fileName()));
     for (const std::string& name : m_config.inputSpaces()) {
         const QString space = QString::fromStdString(name);
-        QAction* a = m->addAction(space, this, [this, space] {
-            QString error;
-            if (!setInputColourSpace(space, QString(), &error))
-                QMessageBox::warning(this, tr("Cannot read the design that way"), error);
-        });
+        QAction* a = m->addAction(space, this, [this, space] { chooseInputColourSpace(space); });
         a->setCheckable(true);
         a->setChecked(source.inputColourSpace == name && source.ocioConfig == m_config.path());
         group->addAction(a);
@@ -106,10 +108,10 @@ void DesignColourButton::openConfig() {
     menu()->popup(mapToGlobal(QPoint(0, 0))); // the new config's spaces, at once
 }
 
-bool DesignColourButton::setInputColourSpace(const QString& space, const QString& configPath, QString* error) {
-    auto fail = [error](const QString& why) {
+std::optional<DesignColourButton::Reread> DesignColourButton::prepare(const QString& space, const QString& configPath, QString* error) {
+    auto fail = [error](const QString& why) -> std::optional<Reread> {
         if (error) *error = why;
-        return false;
+        return std::nullopt;
     };
     if (!configPath.isEmpty()) {
         if (configPath == QLatin1String("builtin")) {
@@ -120,29 +122,81 @@ bool DesignColourButton::setInputColourSpace(const QString& space, const QString
             m_config = *c;
         }
     }
-    ProjectDesign source = m_doc->designSource();
-    if (source.storage == ProjectDesign::Storage::Sample)
+    Reread r;
+    r.space = space;
+    r.source = m_doc->designSource();
+    if (r.source.storage == ProjectDesign::Storage::Sample)
         return fail(tr("The sample design is sRGB."));
     if (!space.isEmpty() && !m_config.hasSpace(space.toStdString()))
         return fail(tr("The OCIO config has no colour space '%1'.").arg(space));
-    source.inputColourSpace = space.toStdString();
-    source.ocioConfig = space.isEmpty() || m_config.isBuiltin() ? std::string() : m_config.path();
-    if (source.inputColourSpace == m_doc->designSource().inputColourSpace && source.ocioConfig == m_doc->designSource().ocioConfig)
-        return true; // nothing changes
-    auto bytes = projectDesignBytes(Project{.design = source}, m_doc->filePath().toStdString());
+    r.source.inputColourSpace = space.toStdString();
+    r.source.ocioConfig = space.isEmpty() || m_config.isBuiltin() ? std::string() : m_config.path();
+    if (r.source.inputColourSpace == m_doc->designSource().inputColourSpace && r.source.ocioConfig == m_doc->designSource().ocioConfig)
+        return r; // nothing changes: no bytes
+    auto bytes = projectDesignBytes(Project{.design = r.source}, m_doc->filePath().toStdString());
     if (!bytes) return fail(errorText(bytes.error()));
-    ImageLoadOptions options;
-    options.inputColourSpace = source.inputColourSpace;
-    if (!m_config.isBuiltin()) options.ocio = m_config;
-    ImageInfo info;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    auto img = loadDesignData(QByteArray::fromStdString(*bytes), QString::fromStdString(source.fileName), &info, options);
-    QApplication::restoreOverrideCursor();
-    if (!img) return fail(errorText(img.error()));
-    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source, info,
-                                                  space.isEmpty() ? tr("Read the Design as Its File Says")
-                                                                  : tr("Read the Design as %1").arg(space)));
+    r.bytes = std::move(bytes).value();
+    r.options.inputColourSpace = r.source.inputColourSpace;
+    if (!m_config.isBuiltin()) r.options.ocio = m_config;
+    return r;
+}
+
+DesignColourButton::Loaded DesignColourButton::load(const Reread& r) {
+    Loaded out;
+    auto img = loadDesignData(QByteArray::fromStdString(r.bytes), QString::fromStdString(r.source.fileName), &out.info, r.options);
+    if (img)
+        out.image = std::make_shared<const Image>(std::move(img).value());
+    else
+        out.error = errorText(img.error());
+    return out;
+}
+
+void DesignColourButton::apply(const Reread& r, const Loaded& loaded) {
+    m_doc->undoStack()->push(new SetDesignCommand(m_doc, loaded.image, r.source, loaded.info,
+                                                  r.space.isEmpty() ? tr("Read the Design as Its File Says")
+                                                                    : tr("Read the Design as %1").arg(r.space)));
+}
+
+bool DesignColourButton::setInputColourSpace(const QString& space, const QString& configPath, QString* error) {
+    const auto r = prepare(space, configPath, error);
+    if (!r) return false;
+    if (r->bytes.empty()) return true;
+    const Loaded loaded = load(*r);
+    if (!loaded.image) {
+        if (error) *error = loaded.error;
+        return false;
+    }
+    apply(*r, loaded);
     return true;
+}
+
+void DesignColourButton::chooseInputColourSpace(const QString& space) {
+    QString error;
+    auto r = prepare(space, QString(), &error);
+    if (!r || r->bytes.empty()) {
+        emit inputColourSpaceRead(r.has_value(), error);
+        return;
+    }
+    m_reading = true;
+    setEnabled(false);
+    setText(tr("Reading the design as %1…").arg(space.isEmpty() ? tr("its file says") : space));
+    const ProjectDesign before = m_doc->designSource();
+    const auto design = m_doc->design();
+    auto* watcher = new QFutureWatcher<Loaded>(this);
+    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, reread = *r, before, design] {
+        watcher->deleteLater();
+        m_reading = false;
+        const Loaded loaded = watcher->result();
+        const bool current = m_doc->design() == design && m_doc->designSource() == before;
+        if (current && loaded.image)
+            apply(reread, loaded);
+        refresh();
+        if (!loaded.image)
+            emit inputColourSpaceRead(false, loaded.error);
+        else
+            emit inputColourSpaceRead(current, current ? QString() : tr("The design changed meanwhile; it was not read again."));
+    });
+    watcher->setFuture(BackgroundTask<Loaded>::start([reread = *r](const std::atomic<bool>&, const auto&) { return load(reread); }).future());
 }
 
 } // namespace skinscreen::ui

@@ -7,9 +7,12 @@
 // is saved with the project.
 
 #include <skinscreen/colormanagement/ocio.h>
+#include <skinscreen/io/image.h>
+#include <skinscreen/project/project.h>
 
 #include <QToolButton>
 
+#include <memory>
 #include <optional>
 
 namespace skinscreen::ui {
@@ -25,16 +28,43 @@ public:
     /// lists now; "builtin": the built-in one); `space` empty: automatic. False, with `error`
     /// saying why, when the config or the space is not usable or the design cannot be re-read.
     bool setInputColourSpace(const QString& space, const QString& configPath = QString(), QString* error = nullptr);
+    /// The same on the studio's pool, as the menu does it (a 100-megapixel EXR takes seconds):
+    /// the button says so meanwhile; inputColourSpaceRead() reports the outcome. A design
+    /// changed meanwhile wins: the result is then dropped.
+    void chooseInputColourSpace(const QString& space);
+    bool isReading() const { return m_reading; }
     /// The config the menu lists (the design's own, else $OCIO, else the built-in one).
     const OcioConfig& config() const { return m_config; }
 
+signals:
+    /// After chooseInputColourSpace(): whether the design is now read as `space`, else why not.
+    void inputColourSpaceRead(bool ok, const QString& error);
+
 private:
+    /// What re-reading the design takes: its source with the new space, its bytes, the options.
+    struct Reread {
+        ProjectDesign source;
+        std::string bytes;
+        ImageLoadOptions options;
+        QString space;
+    };
+    struct Loaded {
+        std::shared_ptr<const Image> image;
+        ImageInfo info;
+        QString error; ///< empty on success
+    };
+    /// Checks the choice and gathers the bytes; nullopt (with `error`) when it cannot be done,
+    /// a Reread with empty bytes when nothing changes.
+    std::optional<Reread> prepare(const QString& space, const QString& configPath, QString* error);
+    static Loaded load(const Reread& r); // any thread
+    void apply(const Reread& r, const Loaded& loaded);
     void refresh();
     void rebuildMenu();
     void openConfig();
 
     StudioDocument* m_doc;
     OcioConfig m_config = OcioConfig::builtin();
+    bool m_reading = false;
 };
 
 } // namespace skinscreen::ui

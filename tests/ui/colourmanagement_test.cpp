@@ -246,6 +246,25 @@ TEST(DesignColour, AnExrsInputSpaceIsChosenUndoneAndSavedWithTheProject) {
     EXPECT_LT(meanDeltaE(linear, *w.document()->design()), 1e-6);
     EXPECT_TRUE(button->text().contains(QStringLiteral("Linear Rec.709")));
 
+    // The menu's way: on the pool, the button busy meanwhile.
+    QSignalSpy read(button, &DesignColourButton::inputColourSpaceRead);
+    button->chooseInputColourSpace(QStringLiteral("Display P3"));
+    EXPECT_TRUE(button->isReading());
+    EXPECT_FALSE(button->isEnabled());
+    ASSERT_TRUE(read.count() > 0 || read.wait(10000));
+    EXPECT_TRUE(read.at(0).at(0).toBool()) << read.at(0).at(1).toString().toStdString();
+    EXPECT_EQ(w.document()->designSource().inputColourSpace, "Display P3");
+    EXPECT_TRUE(button->isEnabled());
+    // A design opened meanwhile wins: the late result is dropped.
+    button->chooseInputColourSpace(QStringLiteral("ACEScg"));
+    w.undoStack()->undo(); // the design changes under the reading
+    ASSERT_TRUE(read.count() > 1 || read.wait(10000));
+    EXPECT_FALSE(read.at(1).at(0).toBool());
+    EXPECT_TRUE(w.document()->designSource().inputColourSpace.empty());
+    w.undoStack()->redo();
+    EXPECT_EQ(w.document()->designSource().inputColourSpace, "Display P3");
+    w.undoStack()->undo();
+
     // An 8-bit sRGB design offers no choice; the sample neither.
     MainWindow s;
     EXPECT_TRUE(s.designColourButton()->text().contains(QStringLiteral("sRGB")));
