@@ -222,6 +222,21 @@ TEST(OcioInput, AnExrInAcescgLoadsThroughTheChosenSpace) {
     EXPECT_GT(deltaE2000(labOf(img->pixel(1, 0)[0], img->pixel(1, 0)[1], img->pixel(1, 0)[2]),
                          labOf(automatic->pixel(1, 0)[0], automatic->pixel(1, 0)[1], automatic->pixel(1, 0)[2])),
               3.0);
+    // A 16-bit TIFF from a colour-managed pipeline: its space can be chosen too.
+    const std::string tif = (dir / "p3.tif").string();
+    writeFloatImage(tif, 4, 1, {0.9f, 0.2f, 0.1f, 0.2f, 0.7f, 0.3f, 0.25f, 0.35f, 0.8f, 0.5f, 0.5f, 0.5f}, OIIO::TypeDesc::UINT16);
+    ImageInfo tifInfo;
+    ASSERT_TRUE(loadImage(tif, &tifInfo).ok());
+    EXPECT_TRUE(tifInfo.sceneData);
+    EXPECT_EQ(tifInfo.colourSource, ImageInfo::ColourSource::Untagged);
+    ImageLoadOptions p3;
+    p3.inputColourSpace = kOcioDisplayP3;
+    auto asP3 = loadImage(tif, &tifInfo, p3);
+    ASSERT_TRUE(asP3.ok());
+    EXPECT_EQ(tifInfo.colourSpace, kOcioDisplayP3);
+    const Rgb red = clampUnit(lcmsToSrgb(standardIccProfile(StandardRgb::DisplayP3), {std::lround(0.9 * 65535) / 65535.0, std::lround(0.2 * 65535) / 65535.0, std::lround(0.1 * 65535) / 65535.0}));
+    EXPECT_LT(deltaE2000(labOf(asP3->pixel(0, 0)[0], asP3->pixel(0, 0)[1], asP3->pixel(0, 0)[2]), srgbToLab(red)), 0.3);
+
     opt.inputColourSpace = "No Such Space";
     auto wrong = loadImage(path, nullptr, opt);
     ASSERT_FALSE(wrong.ok());
