@@ -2453,10 +2453,6 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <translation>Projekt %1 geöffnet.</translation>
     </message>
     <message>
-        <source>The design has changed</source>
-        <translation>Das Motiv wurde geändert</translation>
-    </message>
-    <message>
         <source>Save Project</source>
         <translation>Projekt speichern</translation>
     </message>
@@ -2599,6 +2595,10 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>Exported the OCIO config %1 (view &apos;%2&apos;)</source>
         <translation>OCIO-Konfiguration %1 exportiert (Ansicht „%2“)</translation>
+    </message>
+    <message>
+        <source>Opened with a warning</source>
+        <translation>Mit einem Hinweis geöffnet</translation>
     </message>
 </context>
 <context>

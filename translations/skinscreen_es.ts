@@ -2453,10 +2453,6 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <translation>Abierto el proyecto %1.</translation>
     </message>
     <message>
-        <source>The design has changed</source>
-        <translation>El diseño ha cambiado</translation>
-    </message>
-    <message>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
@@ -2599,6 +2595,10 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>Exported the OCIO config %1 (view &apos;%2&apos;)</source>
         <translation>Configuración OCIO %1 exportada (vista «%2»)</translation>
+    </message>
+    <message>
+        <source>Opened with a warning</source>
+        <translation>Abierto con un aviso</translation>
     </message>
 </context>
 <context>

@@ -2453,10 +2453,6 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <translation>Projet %1 ouvert.</translation>
     </message>
     <message>
-        <source>The design has changed</source>
-        <translation>Le motif a changé</translation>
-    </message>
-    <message>
         <source>Save Project</source>
         <translation>Enregistrer le projet</translation>
     </message>
@@ -2599,6 +2595,10 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>Exported the OCIO config %1 (view &apos;%2&apos;)</source>
         <translation>Configuration OCIO %1 exportée (vue « %2 »)</translation>
+    </message>
+    <message>
+        <source>Opened with a warning</source>
+        <translation>Ouvert avec un avertissement</translation>
     </message>
 </context>
 <context>

@@ -2453,10 +2453,6 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <translation>Projeto %1 aberto.</translation>
     </message>
     <message>
-        <source>The design has changed</source>
-        <translation>O desenho mudou</translation>
-    </message>
-    <message>
         <source>Save Project</source>
         <translation>Salvar projeto</translation>
     </message>
@@ -2599,6 +2595,10 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>Exported the OCIO config %1 (view &apos;%2&apos;)</source>
         <translation>Configuração OCIO %1 exportada (visualização “%2”)</translation>
+    </message>
+    <message>
+        <source>Opened with a warning</source>
+        <translation>Aberto com um aviso</translation>
     </message>
 </context>
 <context>

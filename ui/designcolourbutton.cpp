@@ -49,7 +49,7 @@ void DesignColourButton::refresh() {
     }
     setText(text);
     const ProjectDesign& source = m_doc->designSource();
-    if (!source.ocioConfig.empty())
+    if (!source.ocioConfig.empty() && source.ocioConfig != m_config.path())
         if (auto c = OcioConfig::fromFile(source.ocioConfig))
             m_config = *c;
     const bool choosable = info.sceneData && info.format != "svg" && source.storage != ProjectDesign::Storage::Sample;
@@ -57,13 +57,13 @@ void DesignColourButton::refresh() {
     setPopupMode(choosable ? QToolButton::InstantPopup : QToolButton::DelayedPopup);
     setToolTip(choosable ? tr("The design's colours are read as %1 and converted to the studio's sRGB. Click to choose its input colour space (OpenColorIO).").arg(space)
                          : tr("The design's colours are read as %1 and converted to the studio's sRGB. The input colour space can be chosen for float and 16-bit designs (EXR, TIFF).").arg(space));
-    setProperty("choosable", choosable);
+    m_choosable = choosable;
 }
 
 void DesignColourButton::rebuildMenu() {
     QMenu* m = menu();
     m->clear();
-    if (!property("choosable").toBool()) {
+    if (!m_choosable) {
         m->addAction(toolTip())->setEnabled(false);
         return;
     }

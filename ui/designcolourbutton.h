@@ -65,6 +65,7 @@ private:
     StudioDocument* m_doc;
     OcioConfig m_config = OcioConfig::builtin();
     bool m_reading = false;
+    bool m_choosable = false; ///< float or 16-bit raster design: the menu lists input spaces
 };
 
 } // namespace skinscreen::ui

@@ -87,7 +87,7 @@ bool DocumentManager::openProject(const QString& path) {
     m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), path, info);
     addRecentFile(path);
     emit statusMessage(warning.isEmpty() ? tr("Opened project %1.").arg(QFileInfo(path).fileName()) : warning, 8000);
-    if (!warning.isEmpty()) showError(tr("The design has changed"), warning);
+    if (!warning.isEmpty()) showError(tr("Opened with a warning"), warning);
     return true;
 }
 

@@ -10,6 +10,9 @@
 
 #include <skinscreen/colormanagement/monitor.h>
 #include <skinscreen/lut/ocioexport.h>
+#include <skinscreen/project/project.h>
+
+#include <designloader.h>
 
 #include <OpenImageIO/imageio.h>
 #include <lcms2.h>
@@ -241,6 +244,31 @@ TEST(DesignColour, AnExrsInputSpaceIsChosenUndoneAndSavedWithTheProject) {
         EXPECT_LT(meanDeltaE(*again.document()->design(), *w.document()->design()), 1e-3) << "the project reads it the same way";
         EXPECT_TRUE(again.designColourButton()->text().contains(QStringLiteral("ACEScg")));
     }
+    // A project whose OCIO config went missing opens with the built-in space of that name, and says so.
+    {
+        ASSERT_TRUE(waitForPreview(w));
+        const QString cfg = w.files()->exportOcioConfig(dir.filePath(QStringLiteral("show")));
+        ASSERT_FALSE(cfg.isEmpty());
+        ASSERT_TRUE(button->setInputColourSpace(QStringLiteral("Linear Rec.709"), cfg, &error)) << error.toStdString();
+        EXPECT_EQ(w.document()->designSource().ocioConfig, cfg.toStdString());
+        const QString withConfig = dir.filePath(QStringLiteral("show.skinscreen"));
+        ASSERT_TRUE(w.saveProjectAs(withConfig));
+        ASSERT_TRUE(QFile::remove(cfg));
+        auto project = loadProjectFile(withConfig.toStdString());
+        ASSERT_TRUE(project.ok());
+        QString warning;
+        ImageInfo info;
+        auto design = loadProjectDesign(*project, withConfig, &info, &warning);
+        ASSERT_TRUE(design.ok()) << "the design still opens";
+        EXPECT_TRUE(warning.contains(QStringLiteral("built-in"))) << warning.toStdString();
+        EXPECT_EQ(info.colourSpace, "Linear Rec.709");
+        EXPECT_LT(meanDeltaE(*design, *w.document()->design()), 1e-4);
+    }
+    w.undoStack()->undo(); // back to ACEScg of the built-in config
+    EXPECT_EQ(w.document()->designSource().inputColourSpace, "ACEScg");
+    const int depth = w.undoStack()->count();
+    ASSERT_TRUE(button->setInputColourSpace(QStringLiteral("ACEScg"), QStringLiteral("builtin"))) << "the menu's config again";
+    EXPECT_EQ(w.undoStack()->index(), depth - 1) << "the same space again is no edit";
     w.undoStack()->undo();
     EXPECT_TRUE(w.document()->designSource().inputColourSpace.empty());
     EXPECT_LT(meanDeltaE(linear, *w.document()->design()), 1e-6);
