@@ -465,7 +465,8 @@ void MainWindow::applyMonitorPreference(QString* warning) {
         DisplayColour::setMonitor(nullptr);
         return;
     }
-    DisplayColour::setMonitor(*t);
+    if ((*t)->profile() != DisplayColour::monitor()->profile()) // the same monitor: nothing to redraw
+        DisplayColour::setMonitor(*t);
 }
 
 void MainWindow::syncStrategyBox() {

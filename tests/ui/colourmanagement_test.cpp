@@ -143,6 +143,9 @@ TEST(DisplayColour, PreferencesChooseTheMonitorProfile) {
     {
         MainWindow w;
         EXPECT_EQ(DisplayColour::monitor()->name(), "Display P3") << "the studio puts the preference in force";
+        QSignalSpy changed(DisplayColour::instance(), &DisplayColour::monitorChanged);
+        MainWindow second;
+        EXPECT_EQ(changed.count(), 0) << "another window on the same monitor redraws nothing";
         Preferences broken = p;
         broken.monitorProfile = dir.filePath(QStringLiteral("gone.icc"));
         broken.save();

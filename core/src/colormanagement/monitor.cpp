@@ -84,12 +84,18 @@ std::string iccProfileDescription(const std::string& bytes) {
 
 struct MonitorTransform::Impl {
     std::string name;
+    std::string profile;
     TransformPtr rgba8;   ///< sRGB → monitor, 8-bit RGBA
     TransformPtr forward; ///< sRGB → monitor, float RGB
     TransformPtr inverse; ///< monitor → sRGB, float RGB
 };
 
 MonitorTransform::MonitorTransform() = default;
+
+const std::string& MonitorTransform::profile() const {
+    static const std::string none;
+    return m_impl ? m_impl->profile : none;
+}
 
 const std::string& MonitorTransform::name() const {
     static const std::string srgb = "sRGB";
@@ -111,6 +117,7 @@ Result<MonitorTransform> MonitorTransform::fromIccProfile(const std::string& byt
     ProfilePtr srgb(cmsCreate_sRGBProfile());
     auto impl = std::make_shared<Impl>();
     impl->name = name.empty() ? std::string("ICC profile") : name;
+    impl->profile = bytes;
     const cmsUInt32Number flags = cmsFLAGS_NOCACHE; // shared by worker threads
     // In place and without cmsFLAGS_COPY_ALPHA: LittleCMS leaves the alpha bytes as they are,
     // 15 % faster than copying them (77 against 67 MP/s a thread here).

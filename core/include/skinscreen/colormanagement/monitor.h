@@ -41,6 +41,8 @@ public:
     bool isIdentity() const { return !m_impl; }
     /// The profile's description, "sRGB" for the identity.
     const std::string& name() const;
+    /// The ICC profile's bytes; empty for the identity. Two transforms of the same bytes are the same.
+    const std::string& profile() const;
 
     /// Converts 8-bit RGBA (R, G, B, A bytes, straight alpha; QImage::Format_RGBA8888) in place.
     void applyRgba8(std::uint8_t* pixels, std::size_t count) const;
