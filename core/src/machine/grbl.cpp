@@ -457,7 +457,6 @@ std::vector<SettingComparison> compareSettings(const Settings& settings, const M
         }
         // "$n=value" stays as GRBL reads it (C locale); the other numbers are for the reader.
         static const char axes[] = {'X', 'Y', 'Z'};
-        const auto mm = [](double x) { return Message::number(x, 6); };
         switch (n) {
         case 11:
             sc.note = SKS_MSG_IN("skinscreen", "the junction deviation $11=%1 mm is below the %2 mm the time estimate assumed: corners are slower, "
@@ -472,13 +471,13 @@ std::vector<SettingComparison> compareSettings(const Settings& settings, const M
             sc.note = SKS_MSG_IN("skinscreen", "%1 %2=%3 steps/mm gives %4 mm steps, coarser than the %5 mm the job was planned for: positions are rounded").with(axes[n - 100], at, formatFixed(v, 3), Message::number(1.0 / v, 4), Message::number(1.0 / need, 4));
             break;
         case 110: case 111: case 112:
-            sc.note = SKS_MSG_IN("skinscreen", "the %1 max rate %2=%3 mm/min is below the %4 the time estimate assumed: the job takes longer").with(axes[n - 110], at, formatMm(v), mm(need));
+            sc.note = SKS_MSG_IN("skinscreen", "the %1 max rate %2=%3 mm/min is below the %4 the time estimate assumed: the job takes longer").with(axes[n - 110], at, formatMm(v), need);
             break;
         case 120: case 121: case 122:
-            sc.note = SKS_MSG_IN("skinscreen", "the %1 acceleration %2=%3 mm/s2 is below the %4 the time estimate assumed: the job takes longer").with(axes[n - 120], at, formatMm(v), mm(need));
+            sc.note = SKS_MSG_IN("skinscreen", "the %1 acceleration %2=%3 mm/s2 is below the %4 the time estimate assumed: the job takes longer").with(axes[n - 120], at, formatMm(v), need);
             break;
         default:
-            sc.note = SKS_MSG_IN("skinscreen", "the %1 travel %2=%3 mm is shorter than the profile's %4 mm: a job near the bed's far edge is refused").with(axes[n - 130], at, formatMm(v), mm(need));
+            sc.note = SKS_MSG_IN("skinscreen", "the %1 travel %2=%3 mm is shorter than the profile's %4 mm: a job near the bed's far edge is refused").with(axes[n - 130], at, formatMm(v), need);
         }
         out.push_back(sc);
     };
