@@ -160,6 +160,7 @@ if(SKINSCREEN_BUILD_TESTS)
         add_executable(cli_tests integration/cli_test.cpp)
         target_link_libraries(cli_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main Qt6::Gui Qt6::Svg
                               PkgConfig::LCMS2 PkgConfig::OpenColorIO OpenImageIO::OpenImageIO)
+        target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
         target_compile_definitions(cli_tests PRIVATE
             SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
             SKINSCREEN_CLI="$<TARGET_FILE:skinscreen>"

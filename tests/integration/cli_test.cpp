@@ -31,6 +31,8 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "localeguard.h"
 #include <lcms2.h>
 #include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imageio.h>
@@ -399,7 +401,7 @@ TEST(Cli, FilesAreTheSameOnGermanAndFrenchDesktops) {
     for (const QByteArray& b : reference)
         ASSERT_FALSE(b.isEmpty());
     EXPECT_TRUE(reference[1].contains("G4 P0.50"));
-    for (const char* loc : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+    for (const char* loc : skinscreen::test::kCommaLocales) {
         const auto got = outputs(QString::fromLatin1(loc));
         for (std::size_t i = 0; i < reference.size(); ++i)
             EXPECT_TRUE(got[i] == reference[i]) << loc << ": output " << i << " differs";
@@ -830,7 +832,7 @@ TEST(Cli, CoverupOfAnOldJobWritesTheAddedInkJobTheSameOnEveryDesktop) {
                      QJsonDocument::fromJson(fileBytes(oldJob)).object().value(QStringLiteral("design")).toObject().value(QStringLiteral("width_mm")).toDouble())
         << "an old job's size and place by default";
     EXPECT_EQ(QImage(dir.filePath(QStringLiteral("C/heat.png"))).size(), QSize(60, 40));
-    for (const char* loc : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+    for (const char* loc : skinscreen::test::kCommaLocales) {
         const auto got = outputs(QString::fromLatin1(loc));
         for (std::size_t i = 0; i < reference.size(); ++i) EXPECT_TRUE(got[i] == reference[i]) << loc << ": output " << i << " differs";
     }
@@ -1099,7 +1101,7 @@ TEST(Cli, TheLabsFilesAreTheSameOnGermanAndFrenchDesktops) {
     const auto reference = outputs(QString());
     for (const QByteArray& b : reference) ASSERT_FALSE(b.isEmpty());
     EXPECT_TRUE(reference[1].contains(".")) << "CGATS numbers with a decimal point";
-    for (const char* loc : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+    for (const char* loc : skinscreen::test::kCommaLocales) {
         const auto got = outputs(QString::fromLatin1(loc));
         for (std::size_t i = 0; i < reference.size(); ++i) EXPECT_TRUE(got[i] == reference[i]) << loc << ": output " << i << " differs";
     }
@@ -1136,7 +1138,7 @@ TEST(Cli, IccWritesAProfileThatLittleCmsOpensTheSameOnEveryDesktop) {
         }
         return b;
     };
-    for (const char* loc : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+    for (const char* loc : skinscreen::test::kCommaLocales) {
         const QString other = dir.filePath(QStringLiteral("%1.icc").arg(QLatin1String(loc)));
         ASSERT_EQ(cli({QStringLiteral("icc"), QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--strategy"),
                        QStringLiteral("sgck"), QStringLiteral("-o"), other}, QLatin1String(loc)).code, 0);
@@ -1377,7 +1379,7 @@ TEST(Cli, TheOcioConfigIsTheSameOnGermanAndFrenchDesktops) {
     const auto c = write(QStringLiteral("C"));
     ASSERT_FALSE(c.first.isEmpty());
     ASSERT_FALSE(c.second.isEmpty());
-    for (const char* locale : {"de_DE.UTF-8", "fr_FR.UTF-8"}) {
+    for (const char* locale : skinscreen::test::kCommaLocales) {
         const auto l = write(QLatin1String(locale));
         EXPECT_EQ(l.first, c.first) << locale;
         EXPECT_EQ(l.second, c.second) << locale;
