@@ -51,19 +51,18 @@ Result<OcioExport> writeOcioConfig(const std::string& dir, const SeparationLut& 
         auto config = OCIO::Config::Create();
         config->setMajorVersion(2);
         config->setMinorVersion(0);
-        config->setName(("skinscreen-" + ex.lookName).c_str());
         config->setDescription(description.c_str());
         config->setSearchPath(".");
         addSrgbAndLinear(*config, false);
         // Blender's non-colour data (normal maps, masks) needs a data space; Krita ignores it.
-        auto raw = colourSpace("Raw", "Utility", "Data: no colour conversion");
+        // Named as Blender names it, since colour-space aliases need OCIO 2.1.
+        auto raw = colourSpace("Non-Color", "Utility", "Data (normal maps, masks): no colour conversion");
         raw->setIsData(true);
-        raw->addAlias("Non-Color");
         config->addColorSpace(raw);
         config->setRole(OCIO::ROLE_DEFAULT, kOcioSrgb);
         config->setRole(OCIO::ROLE_SCENE_LINEAR, kOcioLinearRec709);
         config->setRole(OCIO::ROLE_REFERENCE, kOcioLinearRec709);
-        config->setRole(OCIO::ROLE_DATA, "Raw");
+        config->setRole(OCIO::ROLE_DATA, "Non-Color");
         config->setRole(OCIO::ROLE_COLOR_PICKING, kOcioSrgb);
         config->setRole(OCIO::ROLE_TEXTURE_PAINT, kOcioSrgb);
         config->setRole(OCIO::ROLE_MATTE_PAINT, kOcioSrgb);

@@ -430,6 +430,12 @@ TEST(OcioExport, TheConfigValidatesAndItsViewIsTheStudiosTable) {
     ASSERT_TRUE(config->getColorSpace("sRGB"));
     ASSERT_TRUE(config->getColorSpace("Linear Rec.709"));
     ASSERT_TRUE(config->getLook("monk-05"));
+    ASSERT_TRUE(config->getColorSpace("Non-Color") && config->getColorSpace("Non-Color")->isData()) << "Blender's data space";
+    std::ifstream text(ex->configPath);
+    const std::string yaml((std::istreambuf_iterator<char>(text)), {});
+    EXPECT_EQ(yaml.find("aliases"), std::string::npos) << "no OCIO 2.1-only keys: Krita 5.0 and Blender 2.93 read OCIO 2.0";
+    EXPECT_EQ(yaml.find("encoding"), std::string::npos);
+    EXPECT_EQ(yaml.find("\nname:"), std::string::npos) << "a config name is OCIO 2.1 too";
     auto viewProcessor = [&](const char* src, const char* view) {
         auto t = OCIO::DisplayViewTransform::Create();
         t->setSrc(src);

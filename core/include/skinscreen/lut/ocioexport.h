@@ -1,7 +1,7 @@
 #pragma once
 // The studio's soft-proof as an OpenColorIO config other tools read (Krita's LUT management,
 // Blender): colour spaces sRGB (the studio's working space) and Linear Rec.709 (the reference),
-// Raw for data, a display sRGB with the views "Design" and "Tattoo on <skin>", the latter through
+// Non-Color for data, a display sRGB with the views "Design" and "Tattoo on <skin>", the latter through
 // a look named after the skin that applies the baked tattoo-on-skin table (the .cube of
 // writeCubeFile, encoded sRGB in and out) as a FileTransform, tetrahedral as the studio applies it.
 // docs/user-guide.md says how Krita and Blender load it.
