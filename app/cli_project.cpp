@@ -13,8 +13,6 @@
 #include <skinscreen/recolour/recolour.h>
 
 #include <QFileInfo>
-
-#include <cstdlib>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -40,8 +38,8 @@ Result<ImageLoadOptions> colourSpaceOptions(const QCommandLineParser& p) {
         auto c = OcioConfig::fromFile(p.value(QStringLiteral("ocio-config")).toStdString());
         if (!c) return c.error();
         config = *c;
-    } else if (const char* env = std::getenv("OCIO"); env && *env) {
-        auto c = OcioConfig::fromFile(env);
+    } else if (!OcioConfig::environmentPath().empty()) {
+        auto c = OcioConfig::fromEnvironment();
         if (!c) return c.error();
         config = *c;
     }

@@ -17,7 +17,6 @@
 #include <QMessageBox>
 #include <QUndoStack>
 
-#include <cstdlib>
 
 namespace skinscreen::ui {
 
@@ -31,9 +30,8 @@ DesignColourButton::DesignColourButton(StudioDocument* document, QWidget* parent
     setMenu(new QMenu(this));
     connect(menu(), &QMenu::aboutToShow, this, &DesignColourButton::rebuildMenu);
     connect(m_doc, &StudioDocument::designChanged, this, &DesignColourButton::refresh);
-    if (const char* env = std::getenv("OCIO"); env && *env)
-        if (auto c = OcioConfig::fromFile(env))
-            m_config = *c;
+    if (auto c = OcioConfig::fromEnvironment()) // else the built-in config
+        m_config = *c;
     refresh();
 }
 
@@ -85,9 +83,9 @@ void DesignColourButton::rebuildMenu() {
     m->addAction(tr("Open OCIO Config…"), this, &DesignColourButton::openConfig);
     if (!m_config.isBuiltin())
         m->addAction(tr("Use the Built-in Config"), this, [this] { m_config = OcioConfig::builtin(); });
-    if (const char* env = std::getenv("OCIO"); env && *env && m_config.path() != env)
-        m->addAction(tr("Use $OCIO (%1)").arg(QString::fromLocal8Bit(env)), this, [this, env] {
-            auto c = OcioConfig::fromFile(env);
+    if (const std::string env = OcioConfig::environmentPath(); !env.empty() && m_config.path() != env)
+        m->addAction(tr("Use $OCIO (%1)").arg(QString::fromStdString(env)), this, [this] {
+            auto c = OcioConfig::fromEnvironment();
             if (c)
                 m_config = *c;
             else

@@ -104,7 +104,7 @@ Result<Image> loadDesignData(const QByteArray& data, const QString& fileName, Im
 Result<Image> loadProjectDesign(const Project& project, const QString& projectPath, ImageInfo* info, QString* warning) {
     if (warning) warning->clear();
     if (project.design.storage == ProjectDesign::Storage::Sample) {
-        if (info) *info = ImageInfo{"svg", 4, 8, true, false, "the bundled sample design"};
+        if (info) *info = ImageInfo{"svg", 4, 8, true, "the bundled sample design"};
         return sampleDesign();
     }
     bool changed = false;

@@ -1,6 +1,6 @@
 #include <skinscreen/colormanagement/monitor.h>
 
-#include <lcms2.h>
+#include "lcmssupport.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,14 +10,7 @@ namespace skinscreen {
 
 namespace {
 
-struct ProfileCloser {
-    void operator()(void* p) const { if (p) cmsCloseProfile(p); }
-};
-struct TransformDeleter {
-    void operator()(void* t) const { if (t) cmsDeleteTransform(t); }
-};
-using ProfilePtr = std::unique_ptr<void, ProfileCloser>;
-using TransformPtr = std::unique_ptr<void, TransformDeleter>;
+using namespace lcmssupport;
 
 std::string saveProfile(cmsHPROFILE p) {
     cmsUInt32Number n = 0;
@@ -43,12 +36,6 @@ ProfilePtr rgbProfile(const RgbPrimaries& pr, const cmsToneCurve* curve, const c
     if (p)
         setDescription(p.get(), name);
     return p;
-}
-
-std::string describe(cmsHPROFILE p) {
-    char desc[256] = {};
-    cmsGetProfileInfoASCII(p, cmsInfoDescription, "en", "US", desc, sizeof desc);
-    return desc;
 }
 
 } // namespace

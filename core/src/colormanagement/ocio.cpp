@@ -130,7 +130,6 @@ OCIO::ConstConfigRcPtr makeBuiltinConfig() {
     return config;
 }
 
-std::string ocioWhat(const std::exception& e) { return e.what(); }
 
 } // namespace
 
@@ -185,13 +184,18 @@ Result<OcioConfig> OcioConfig::fromFile(const std::string& path) {
                                      "sRGB through it; add one of them to the config").with(path));
         return OcioConfig(std::make_shared<const Impl>(Impl{config, path, std::move(working)}));
     } catch (const std::exception& e) {
-        return makeError(ErrorCode::ParseError, SKS_MSG_IN("skinscreen", "the OpenColorIO config '%1' cannot be used: %2").with(path, ocioWhat(e)));
+        return makeError(ErrorCode::ParseError, SKS_MSG_IN("skinscreen", "the OpenColorIO config '%1' cannot be used: %2").with(path, std::string(e.what())));
     }
 }
 
-Result<OcioConfig> OcioConfig::fromEnvironment() {
+std::string OcioConfig::environmentPath() {
     const char* env = std::getenv("OCIO");
-    if (!env || !*env)
+    return env ? env : "";
+}
+
+Result<OcioConfig> OcioConfig::fromEnvironment() {
+    const std::string env = environmentPath();
+    if (env.empty())
         return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the OCIO environment variable is not set"));
     return fromFile(env);
 }
@@ -248,7 +252,7 @@ Status OcioConfig::toWorkingSpace(float* rgba, std::size_t pixels, const std::st
         }
         return {};
     } catch (const std::exception& e) {
-        return makeError(ErrorCode::Unsupported, SKS_MSG_IN("skinscreen", "OpenColorIO cannot convert '%1' to sRGB: %2").with(space, ocioWhat(e)));
+        return makeError(ErrorCode::Unsupported, SKS_MSG_IN("skinscreen", "OpenColorIO cannot convert '%1' to sRGB: %2").with(space, std::string(e.what())));
     }
 }
 

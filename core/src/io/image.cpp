@@ -1,7 +1,7 @@
 #include <skinscreen/io/image.h>
 
 #include <OpenImageIO/imageio.h>
-#include <lcms2.h>
+#include "../colormanagement/lcmssupport.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,17 +30,12 @@ std::string lowerExt(const std::string& path) {
     return e;
 }
 
-struct ProfileCloser {
-    void operator()(void* p) const { if (p) cmsCloseProfile(p); }
-};
-struct TransformCloser {
-    void operator()(void* t) const { if (t) cmsDeleteTransform(t); }
-};
+using namespace lcmssupport;
 
 // Converts the RGB (or grey, replicated) channels of `img` from the embedded profile to sRGB.
 // Returns false, leaving the pixels untouched, when LittleCMS cannot use the profile.
 bool applyIccProfile(Image& img, const void* icc, std::size_t size, std::string& note, std::string& name) {
-    std::unique_ptr<void, ProfileCloser> src(cmsOpenProfileFromMem(icc, static_cast<cmsUInt32Number>(size)));
+    ProfilePtr src(cmsOpenProfileFromMem(icc, static_cast<cmsUInt32Number>(size)));
     if (!src) {
         note = "embedded ICC profile could not be read; the image is taken as sRGB";
         return false;
@@ -49,8 +44,8 @@ bool applyIccProfile(Image& img, const void* icc, std::size_t size, std::string&
         note = "embedded ICC profile is not an RGB profile; the image is taken as sRGB";
         return false;
     }
-    std::unique_ptr<void, ProfileCloser> dst(cmsCreate_sRGBProfile());
-    std::unique_ptr<void, TransformCloser> xf(
+    ProfilePtr dst(cmsCreate_sRGBProfile());
+    TransformPtr xf(
         cmsCreateTransform(src.get(), TYPE_RGBA_FLT, dst.get(), TYPE_RGBA_FLT,
                            INTENT_RELATIVE_COLORIMETRIC, cmsFLAGS_COPY_ALPHA));
     if (!xf) {
@@ -61,10 +56,9 @@ bool applyIccProfile(Image& img, const void* icc, std::size_t size, std::string&
                    static_cast<cmsUInt32Number>(img.pixelCount()));
     for (float& v : img.rgba)
         v = std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f;
-    char desc[256] = {0};
-    cmsGetProfileInfoASCII(src.get(), cmsInfoDescription, "en", "US", desc, sizeof desc);
-    note = std::string("embedded ICC profile '") + desc + "' converted to sRGB";
-    name = desc[0] ? desc : "embedded ICC profile";
+    const std::string desc = describe(src.get());
+    note = "embedded ICC profile '" + desc + "' converted to sRGB";
+    name = desc.empty() ? "embedded ICC profile" : desc;
     return true;
 }
 
@@ -235,9 +229,8 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
         } else if (const ParamValue* p = spec.find_attribute("ICCProfile"); p && !linear) {
             const auto bytes = p->type().size();
             if (bytes > 0)
-                info.iccProfileApplied = applyIccProfile(img, p->data(), bytes, info.colourNote, info.colourSpace);
-            if (info.iccProfileApplied)
-                info.colourSource = ImageInfo::ColourSource::Embedded;
+                if (applyIccProfile(img, p->data(), bytes, info.colourNote, info.colourSpace))
+                    info.colourSource = ImageInfo::ColourSource::Embedded;
         }
         in->close();
         if (infoOut)

@@ -1,7 +1,7 @@
 #include <skinscreen/lut/iccprofile.h>
 
 #include <iconv.h>
-#include <lcms2.h>
+#include "../colormanagement/lcmssupport.h"
 
 #include <algorithm>
 #include <array>
@@ -57,9 +57,6 @@ std::wstring wideOf(const std::string& s) {
     return w;
 }
 
-struct ProfileDeleter {
-    void operator()(void* h) const { cmsCloseProfile(h); }
-};
 struct MluDeleter {
     void operator()(cmsMLU* m) const { cmsMLUfree(m); }
 };
@@ -350,7 +347,7 @@ Result<std::string> IccProfileBuilder::build() const {
     if (!ctx)
         return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "LittleCMS could not start"));
     cmsSetLogErrorHandlerTHR(ctx.get(), collectError);
-    std::unique_ptr<void, ProfileDeleter> h(cmsCreateProfilePlaceholder(ctx.get()));
+    lcmssupport::ProfilePtr h(cmsCreateProfilePlaceholder(ctx.get()));
     auto failed = [&](const Message& what) {
         return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "cannot build the ICC profile (%1)%2").with(what, (errors.first.empty() ? std::string() : ": " + errors.first)));
     };

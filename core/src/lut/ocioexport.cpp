@@ -14,10 +14,6 @@ namespace skinscreen {
 
 using namespace ociosupport;
 
-namespace {
-std::string ocioWhat(const std::exception& e) { return e.what(); }
-} // namespace
-
 std::string ocioLookName(const std::string& skinId) {
     std::string out;
     for (char ch : skinId)
@@ -86,7 +82,7 @@ Result<OcioExport> writeOcioConfig(const std::string& dir, const SeparationLut& 
         config->serialize(os);
         text = os.str();
     } catch (const std::exception& e) {
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("cannot make the OpenColorIO config: %1", ocioWhat(e)));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("cannot make the OpenColorIO config: %1", std::string(e.what())));
     }
     if (Status s = writeCubeFile(ex.lutPath, lut, description); !s)
         return s.error();
@@ -115,7 +111,7 @@ Status validateOcioConfig(const std::string& path) {
         }
         return {};
     } catch (const std::exception& e) {
-        return makeError(ErrorCode::ParseError, SKS_MSG("the OpenColorIO config '%1' does not validate: %2", path, ocioWhat(e)));
+        return makeError(ErrorCode::ParseError, SKS_MSG("the OpenColorIO config '%1' does not validate: %2", path, std::string(e.what())));
     }
 }
 

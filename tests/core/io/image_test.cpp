@@ -90,7 +90,7 @@ TEST(ImageIo, HonoursAnEmbeddedIccProfile) {
     ImageInfo info;
     auto img = loadImage(path, &info);
     ASSERT_TRUE(img.ok());
-    EXPECT_TRUE(info.iccProfileApplied) << info.colourNote;
+    EXPECT_TRUE(info.iccProfileApplied()) << info.colourNote;
     EXPECT_NEAR(img->pixel(0, 0)[1], 0.7354, 5e-3);
 }
 

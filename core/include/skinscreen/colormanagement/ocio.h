@@ -57,6 +57,8 @@ public:
     static Result<OcioConfig> fromFile(const std::string& path);
     /// The config $OCIO names; an error when it is unset or cannot be read.
     static Result<OcioConfig> fromEnvironment();
+    /// What $OCIO says; empty when it is unset.
+    static std::string environmentPath();
 
     bool isBuiltin() const;
     /// The file it was read from; empty for the built-in config.

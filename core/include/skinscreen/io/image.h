@@ -37,7 +37,6 @@ struct ImageInfo {
     int sourceChannels = 0;
     int sourceBitsPerChannel = 0; ///< 8, 16, 32 (float) …
     bool hadAlpha = false;
-    bool iccProfileApplied = false;
     std::string colourNote;    ///< e.g. "embedded ICC profile 'Adobe RGB (1998)' converted to sRGB"
     /// Where the pixels' colour space came from.
     enum class ColourSource {
@@ -53,6 +52,9 @@ struct ImageInfo {
     /// Float or 16-bit data, the kind a colour-managed pipeline writes: its input colour space
     /// can be chosen (ImageLoadOptions::inputColourSpace).
     bool sceneData = false;
+
+    /// Whether the file's embedded ICC profile was applied.
+    bool iccProfileApplied() const { return colourSource == ColourSource::Embedded; }
 };
 
 struct ImageLoadOptions {
