@@ -27,7 +27,7 @@ int cmdSend(const QStringList& args) {
     p.addPositionalArgument(QStringLiteral("JOB"), QStringLiteral("A job file from 'skinscreen gcode'."));
     p.addOption({QStringLiteral("port"), QStringLiteral("Serial port of the GRBL controller, e.g. /dev/ttyUSB0."), QStringLiteral("DEV")});
     p.addOption({QStringLiteral("baud"), QStringLiteral("Baud rate (default 115200)."), QStringLiteral("N"), QStringLiteral("115200")});
-    p.addOption({QStringLiteral("resume"), QStringLiteral("Continue from a checkpoint written when the job stopped."), QStringLiteral("CHECKPOINT")});
+    p.addOption({QStringLiteral("resume"), QStringLiteral("Continue from the checkpoint written when the job stopped: waits for Enter to re-apply the ink first. A checkpoint is used once: a finished job's is refused."), QStringLiteral("CHECKPOINT")});
     p.addOption({QStringLiteral("profile"), QStringLiteral("The machine profile in use (default: the studio's default); the job is checked against it, whatever profile the job file carries."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("frame"), QStringLiteral("Do not tattoo: trace the outline of where the job tattoos at the safe height with the gun off ('box' its bounding box, 'hull' its convex hull)."), QStringLiteral("box|hull")});
     p.addOption({QStringLiteral("air"), QStringLiteral("Do not tattoo: run the whole job at the safe height with the gun off (the route and its time).")});
@@ -53,7 +53,12 @@ int cmdSend(const QStringList& args) {
         if (!text) return fail(text.error());
         checkpoint = grbl::Checkpoint::fromJson(*text);
         if (!checkpoint) return fail(QStringLiteral("'%1' is not a Skin-Screen checkpoint").arg(p.value(QStringLiteral("resume"))));
-        if (checkpoint->designSha1 != job->designSha1) return fail(QStringLiteral("the checkpoint belongs to another job"));
+        // Before the port opens: a finished job's checkpoint, or one a run has used, moves nothing.
+        if (const auto why = grbl::resumeRefusal(*job, *checkpoint))
+            return fail(QStringLiteral("%1: %2; nothing was sent").arg(p.value(QStringLiteral("resume")), QString::fromStdString(why->english())));
+        // A copy made elsewhere is spent once the job's own checkpoint is (finished or used).
+        if (const auto why = grbl::spentCheckpointRefusal(*job, {grbl::checkpointPathFor(jobPath.toStdString())}))
+            return fail(QStringLiteral("%1: %2; nothing was sent").arg(jobPath + QStringLiteral(".checkpoint.json"), QString::fromStdString(why->english())));
     }
     const bool air = p.isSet(QStringLiteral("air")), check = p.isSet(QStringLiteral("check"));
     std::optional<FrameShape> frame;
@@ -89,7 +94,9 @@ int cmdSend(const QStringList& args) {
     QObject::connect(w, &ui::GrblWorker::connected, &loop, [&](const QString& version, int rx) {
         err(QStringLiteral("connected: GRBL %1, %2-byte receive buffer\n").arg(version).arg(rx));
         if (checkpoint)
-            mc.call([w, shared, jobPath, c = *checkpoint] { w->resumeJob(shared, jobPath, c); });
+            mc.call([w, shared, jobPath, c = *checkpoint, cpPath = p.value(QStringLiteral("resume"))] {
+                w->resumeJob(shared, jobPath, c, cpPath);
+            });
         else if (frame)
             mc.call([w, shared, f = *frame] { w->frame(shared, f); });
         else if (air)

@@ -1737,6 +1737,30 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>cannot open the monitor profile &apos;%1&apos;: %2</source>
         <translation>das Monitorprofil „%1“ lässt sich nicht öffnen: %2</translation>
     </message>
+    <message>
+        <source>the job finished at %1: its checkpoint is spent, and resuming would tattoo it again</source>
+        <translation>der Auftrag wurde am %1 beendet: sein Checkpoint ist verbraucht, und ein Fortsetzen würde ihn noch einmal tätowieren</translation>
+    </message>
+    <message>
+        <source>a run from this checkpoint started at %1 and did not stop cleanly, so where the needle got to is unknown: see the job&apos;s log, and prepare what is left as a new job</source>
+        <translation>ein Lauf ab diesem Checkpoint begann am %1 und endete nicht sauber, daher ist unbekannt, wie weit die Nadel kam: sehen Sie im Protokoll des Auftrags nach und bereiten Sie den Rest als neuen Auftrag vor</translation>
+    </message>
+    <message>
+        <source>the checkpoint belongs to another job</source>
+        <translation>der Checkpoint gehört zu einem anderen Auftrag</translation>
+    </message>
+    <message>
+        <source>the checkpoint names ink %1, but the job has %2</source>
+        <translation>der Checkpoint nennt Farbe %1, aber der Auftrag hat %2</translation>
+    </message>
+    <message>
+        <source>the checkpoint is past the end of ink %1 (%2 lines)</source>
+        <translation>der Checkpoint liegt hinter dem Ende von Farbe %1 (%2 Zeilen)</translation>
+    </message>
+    <message>
+        <source>the job stopped on another controller (%1; this one is %2): its work coordinates are not this machine&apos;s</source>
+        <translation>der Auftrag hielt an einer anderen Steuerung an (%1; diese ist %2): seine Werkstückkoordinaten sind nicht die dieser Maschine</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2942,10 +2966,6 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <translation>Verbinden Sie eine Maschine im Zustand Idle, um fortzusetzen.</translation>
     </message>
     <message>
-        <source>This checkpoint belongs to another job; nothing was sent.</source>
-        <translation>Dieser Prüfpunkt gehört zu einem anderen Auftrag; nichts wurde gesendet.</translation>
-    </message>
-    <message>
         <source>Stopped by the operator.</source>
         <translation>Vom Bediener angehalten.</translation>
     </message>
@@ -3008,6 +3028,26 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
         <translation>Farbe %1, Zeile %2 „%3“: error:%4 — %5</translation>
+    </message>
+    <message>
+        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
+        <translation>Der Auftrag wurde nicht gestartet: Der Checkpoint daneben kann nicht geschrieben werden (%1).</translation>
+    </message>
+    <message>
+        <source>Not resumed: %1. Nothing was sent.</source>
+        <translation>Nicht fortgesetzt: %1. Es wurde nichts gesendet.</translation>
+    </message>
+    <message>
+        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
+        <translation>Nicht fortgesetzt: Der Checkpoint kann nicht als benutzt markiert werden (%1). Es wurde nichts gesendet.</translation>
+    </message>
+    <message>
+        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
+        <translation>%1 wird ab Zeile %2 von %3 fortgesetzt. Tragen Sie die Farbe erneut auf, falls die Maschine gereinigt oder gewechselt wurde. %4</translation>
+    </message>
+    <message>
+        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
+        <translation>Der Auftrag ist beendet, aber sein Checkpoint %1 kann nicht als verbraucht markiert werden (%2): Löschen Sie ihn, damit niemand den beendeten Auftrag fortsetzt.</translation>
     </message>
 </context>
 <context>
@@ -3531,6 +3571,62 @@ Das Tätowiergerät ist aus und die Nadel angehoben.</translation>
     <message>
         <source>flat, no height map</source>
         <translation>eben, keine Höhenkarte</translation>
+    </message>
+    <message>
+        <source>Resume…</source>
+        <translation>Fortsetzen…</translation>
+    </message>
+    <message>
+        <source>
+
+This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
+        <translation>
+
+Dieser Auftrag hielt mittendrin an und kann fortgesetzt werden (Fortsetzen). Tätowieren beginnt ihn wieder ab seiner ersten Zeile, und sein Checkpoint ist dann verbraucht.</translation>
+    </message>
+    <message>
+        <source>There is no stopped job to resume.</source>
+        <translation>Es gibt keinen angehaltenen Auftrag zum Fortsetzen.</translation>
+    </message>
+    <message>
+        <source>A run is in progress.</source>
+        <translation>Ein Lauf ist im Gange.</translation>
+    </message>
+    <message>
+        <source>The job finished (%1): its checkpoint is spent, and resuming would tattoo it again.</source>
+        <translation>Der Auftrag ist beendet (%1): Sein Checkpoint ist verbraucht, und ein Fortsetzen würde ihn noch einmal tätowieren.</translation>
+    </message>
+    <message>
+        <source>time unknown</source>
+        <translation>Zeit unbekannt</translation>
+    </message>
+    <message>
+        <source>Cannot resume: %1.</source>
+        <translation>Fortsetzen nicht möglich: %1.</translation>
+    </message>
+    <message>
+        <source>Connect to the machine the job stopped on to resume it.</source>
+        <translation>Verbinden Sie sich mit der Maschine, an der der Auftrag anhielt, um ihn fortzusetzen.</translation>
+    </message>
+    <message>
+        <source>Continue the stopped job where it stopped</source>
+        <translation>Den angehaltenen Auftrag dort fortsetzen, wo er anhielt</translation>
+    </message>
+    <message>
+        <source>Resume ink %1 of %2 (%3) at line %4 of %5?
+
+It stopped because: %6
+
+The needle travels at the safe height to where it stopped; you will be asked to re-apply %3 before it tattoos again.</source>
+        <translation>Farbe %1 von %2 (%3) ab Zeile %4 von %5 fortsetzen?
+
+Angehalten wegen: %6
+
+Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, %3 erneut aufzutragen, bevor wieder tätowiert wird.</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
     </message>
 </context>
 <context>

@@ -1737,6 +1737,30 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>cannot open the monitor profile &apos;%1&apos;: %2</source>
         <translation>no se puede abrir el perfil del monitor «%1»: %2</translation>
     </message>
+    <message>
+        <source>the job finished at %1: its checkpoint is spent, and resuming would tattoo it again</source>
+        <translation>el trabajo terminó el %1: su punto de control está agotado, y reanudarlo lo tatuaría otra vez</translation>
+    </message>
+    <message>
+        <source>a run from this checkpoint started at %1 and did not stop cleanly, so where the needle got to is unknown: see the job&apos;s log, and prepare what is left as a new job</source>
+        <translation>una ejecución desde este punto de control empezó el %1 y no se detuvo limpiamente, así que no se sabe hasta dónde llegó la aguja: consulte el registro del trabajo y prepare lo que falta como un trabajo nuevo</translation>
+    </message>
+    <message>
+        <source>the checkpoint belongs to another job</source>
+        <translation>el punto de control pertenece a otro trabajo</translation>
+    </message>
+    <message>
+        <source>the checkpoint names ink %1, but the job has %2</source>
+        <translation>el punto de control indica la tinta %1, pero el trabajo tiene %2</translation>
+    </message>
+    <message>
+        <source>the checkpoint is past the end of ink %1 (%2 lines)</source>
+        <translation>el punto de control está más allá del final de la tinta %1 (%2 líneas)</translation>
+    </message>
+    <message>
+        <source>the job stopped on another controller (%1; this one is %2): its work coordinates are not this machine&apos;s</source>
+        <translation>el trabajo se detuvo en otro controlador (%1; este es %2): sus coordenadas de trabajo no son las de esta máquina</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2942,10 +2966,6 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <translation>Conecte una máquina en Idle para reanudar.</translation>
     </message>
     <message>
-        <source>This checkpoint belongs to another job; nothing was sent.</source>
-        <translation>Este punto de control pertenece a otro trabajo; no se envió nada.</translation>
-    </message>
-    <message>
         <source>Stopped by the operator.</source>
         <translation>Detenido por el operador.</translation>
     </message>
@@ -3008,6 +3028,26 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
         <translation>tinta %1, línea %2 «%3»: error:%4 — %5</translation>
+    </message>
+    <message>
+        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
+        <translation>El trabajo no se inició: no se puede escribir el punto de control junto a él (%1).</translation>
+    </message>
+    <message>
+        <source>Not resumed: %1. Nothing was sent.</source>
+        <translation>No se reanudó: %1. No se envió nada.</translation>
+    </message>
+    <message>
+        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
+        <translation>No se reanudó: no se puede marcar el punto de control como usado (%1). No se envió nada.</translation>
+    </message>
+    <message>
+        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
+        <translation>Reanudando %1 en la línea %2 de %3. Vuelva a aplicar la tinta si la máquina se limpió o se cambió. %4</translation>
+    </message>
+    <message>
+        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
+        <translation>El trabajo terminó, pero su punto de control %1 no se puede marcar como agotado (%2): bórrelo para que nadie reanude el trabajo terminado.</translation>
     </message>
 </context>
 <context>
@@ -3531,6 +3571,62 @@ El dermógrafo está apagado y la aguja levantada.</translation>
     <message>
         <source>flat, no height map</source>
         <translation>plana, sin mapa de alturas</translation>
+    </message>
+    <message>
+        <source>Resume…</source>
+        <translation>Reanudar…</translation>
+    </message>
+    <message>
+        <source>
+
+This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
+        <translation>
+
+Este trabajo se detuvo a mitad y se puede reanudar (Reanudar). Tatuar lo empieza de nuevo desde su primera línea, y su punto de control queda agotado.</translation>
+    </message>
+    <message>
+        <source>There is no stopped job to resume.</source>
+        <translation>No hay ningún trabajo detenido que reanudar.</translation>
+    </message>
+    <message>
+        <source>A run is in progress.</source>
+        <translation>Hay una ejecución en curso.</translation>
+    </message>
+    <message>
+        <source>The job finished (%1): its checkpoint is spent, and resuming would tattoo it again.</source>
+        <translation>El trabajo terminó (%1): su punto de control está agotado, y reanudarlo lo tatuaría otra vez.</translation>
+    </message>
+    <message>
+        <source>time unknown</source>
+        <translation>hora desconocida</translation>
+    </message>
+    <message>
+        <source>Cannot resume: %1.</source>
+        <translation>No se puede reanudar: %1.</translation>
+    </message>
+    <message>
+        <source>Connect to the machine the job stopped on to resume it.</source>
+        <translation>Conéctese a la máquina en la que se detuvo el trabajo para reanudarlo.</translation>
+    </message>
+    <message>
+        <source>Continue the stopped job where it stopped</source>
+        <translation>Continuar el trabajo detenido donde se detuvo</translation>
+    </message>
+    <message>
+        <source>Resume ink %1 of %2 (%3) at line %4 of %5?
+
+It stopped because: %6
+
+The needle travels at the safe height to where it stopped; you will be asked to re-apply %3 before it tattoos again.</source>
+        <translation>¿Reanudar la tinta %1 de %2 (%3) en la línea %4 de %5?
+
+Se detuvo por: %6
+
+La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que vuelva a aplicar %3 antes de tatuar de nuevo.</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>desconocido</translation>
     </message>
 </context>
 <context>

@@ -1737,6 +1737,30 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>cannot open the monitor profile &apos;%1&apos;: %2</source>
         <translation>impossible d’ouvrir le profil d’écran « %1 » : %2</translation>
     </message>
+    <message>
+        <source>the job finished at %1: its checkpoint is spent, and resuming would tattoo it again</source>
+        <translation>le travail s’est terminé le %1 : son point de reprise est consommé, et reprendre le tatouerait une seconde fois</translation>
+    </message>
+    <message>
+        <source>a run from this checkpoint started at %1 and did not stop cleanly, so where the needle got to is unknown: see the job&apos;s log, and prepare what is left as a new job</source>
+        <translation>une exécution depuis ce point de reprise a commencé le %1 et ne s’est pas arrêtée proprement : on ne sait pas jusqu’où l’aiguille est allée ; consultez le journal du travail et préparez ce qui reste comme un nouveau travail</translation>
+    </message>
+    <message>
+        <source>the checkpoint belongs to another job</source>
+        <translation>le point de reprise appartient à un autre travail</translation>
+    </message>
+    <message>
+        <source>the checkpoint names ink %1, but the job has %2</source>
+        <translation>le point de reprise indique l’encre %1, mais le travail en a %2</translation>
+    </message>
+    <message>
+        <source>the checkpoint is past the end of ink %1 (%2 lines)</source>
+        <translation>le point de reprise est au-delà de la fin de l’encre %1 (%2 lignes)</translation>
+    </message>
+    <message>
+        <source>the job stopped on another controller (%1; this one is %2): its work coordinates are not this machine&apos;s</source>
+        <translation>le travail s’est arrêté sur un autre contrôleur (%1 ; celui-ci est %2) : ses coordonnées de travail ne sont pas celles de cette machine</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2942,10 +2966,6 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <translation>Connectez une machine Idle pour reprendre.</translation>
     </message>
     <message>
-        <source>This checkpoint belongs to another job; nothing was sent.</source>
-        <translation>Ce point de reprise appartient à un autre travail ; rien n’a été envoyé.</translation>
-    </message>
-    <message>
         <source>Stopped by the operator.</source>
         <translation>Arrêté par l’opérateur.</translation>
     </message>
@@ -3008,6 +3028,26 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
         <translation>encre %1, ligne %2 « %3 » : error:%4 — %5</translation>
+    </message>
+    <message>
+        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
+        <translation>Le travail n’a pas démarré : le point de reprise à côté de lui ne peut pas être écrit (%1).</translation>
+    </message>
+    <message>
+        <source>Not resumed: %1. Nothing was sent.</source>
+        <translation>Non repris : %1. Rien n’a été envoyé.</translation>
+    </message>
+    <message>
+        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
+        <translation>Non repris : le point de reprise ne peut pas être marqué comme utilisé (%1). Rien n’a été envoyé.</translation>
+    </message>
+    <message>
+        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
+        <translation>Reprise de %1 à la ligne %2 sur %3. Remettez l’encre si la machine a été nettoyée ou changée. %4</translation>
+    </message>
+    <message>
+        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
+        <translation>Le travail est terminé, mais son point de reprise %1 ne peut pas être marqué comme consommé (%2) : supprimez-le, pour que personne ne reprenne le travail terminé.</translation>
     </message>
 </context>
 <context>
@@ -3531,6 +3571,62 @@ Le dermographe est arrêté et l’aiguille levée.</translation>
     <message>
         <source>flat, no height map</source>
         <translation>plane, sans carte des hauteurs</translation>
+    </message>
+    <message>
+        <source>Resume…</source>
+        <translation>Reprendre…</translation>
+    </message>
+    <message>
+        <source>
+
+This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
+        <translation>
+
+Ce travail s’est arrêté en cours de route et peut être repris (Reprendre). Tatouer le recommence depuis sa première ligne, et son point de reprise est alors consommé.</translation>
+    </message>
+    <message>
+        <source>There is no stopped job to resume.</source>
+        <translation>Il n’y a aucun travail arrêté à reprendre.</translation>
+    </message>
+    <message>
+        <source>A run is in progress.</source>
+        <translation>Une exécution est en cours.</translation>
+    </message>
+    <message>
+        <source>The job finished (%1): its checkpoint is spent, and resuming would tattoo it again.</source>
+        <translation>Le travail est terminé (%1) : son point de reprise est consommé, et reprendre le tatouerait une seconde fois.</translation>
+    </message>
+    <message>
+        <source>time unknown</source>
+        <translation>heure inconnue</translation>
+    </message>
+    <message>
+        <source>Cannot resume: %1.</source>
+        <translation>Reprise impossible : %1.</translation>
+    </message>
+    <message>
+        <source>Connect to the machine the job stopped on to resume it.</source>
+        <translation>Connectez-vous à la machine sur laquelle le travail s’est arrêté pour le reprendre.</translation>
+    </message>
+    <message>
+        <source>Continue the stopped job where it stopped</source>
+        <translation>Continuer le travail arrêté là où il s’est arrêté</translation>
+    </message>
+    <message>
+        <source>Resume ink %1 of %2 (%3) at line %4 of %5?
+
+It stopped because: %6
+
+The needle travels at the safe height to where it stopped; you will be asked to re-apply %3 before it tattoos again.</source>
+        <translation>Reprendre l’encre %1 sur %2 (%3) à la ligne %4 sur %5 ?
+
+Arrêt dû à : %6
+
+L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l’arrêt ; il vous sera demandé de remettre %3 avant de tatouer à nouveau.</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>inconnue</translation>
     </message>
 </context>
 <context>

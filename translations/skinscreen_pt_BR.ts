@@ -1737,6 +1737,30 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>cannot open the monitor profile &apos;%1&apos;: %2</source>
         <translation>não é possível abrir o perfil do monitor “%1”: %2</translation>
     </message>
+    <message>
+        <source>the job finished at %1: its checkpoint is spent, and resuming would tattoo it again</source>
+        <translation>o trabalho terminou em %1: seu ponto de retomada já foi usado, e retomá-lo tatuaria tudo de novo</translation>
+    </message>
+    <message>
+        <source>a run from this checkpoint started at %1 and did not stop cleanly, so where the needle got to is unknown: see the job&apos;s log, and prepare what is left as a new job</source>
+        <translation>uma execução a partir deste ponto de retomada começou em %1 e não parou de forma limpa, então não se sabe até onde a agulha chegou: veja o registro do trabalho e prepare o que falta como um novo trabalho</translation>
+    </message>
+    <message>
+        <source>the checkpoint belongs to another job</source>
+        <translation>o ponto de retomada pertence a outro trabalho</translation>
+    </message>
+    <message>
+        <source>the checkpoint names ink %1, but the job has %2</source>
+        <translation>o ponto de retomada indica a tinta %1, mas o trabalho tem %2</translation>
+    </message>
+    <message>
+        <source>the checkpoint is past the end of ink %1 (%2 lines)</source>
+        <translation>o ponto de retomada está além do fim da tinta %1 (%2 linhas)</translation>
+    </message>
+    <message>
+        <source>the job stopped on another controller (%1; this one is %2): its work coordinates are not this machine&apos;s</source>
+        <translation>o trabalho parou em outro controlador (%1; este é %2): suas coordenadas de trabalho não são as desta máquina</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2942,10 +2966,6 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <translation>Conecte uma máquina Idle para retomar.</translation>
     </message>
     <message>
-        <source>This checkpoint belongs to another job; nothing was sent.</source>
-        <translation>Este ponto de controle pertence a outro trabalho; nada foi enviado.</translation>
-    </message>
-    <message>
         <source>Stopped by the operator.</source>
         <translation>Parado pelo operador.</translation>
     </message>
@@ -3008,6 +3028,26 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
         <translation>tinta %1, linha %2 “%3”: error:%4 — %5</translation>
+    </message>
+    <message>
+        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
+        <translation>O trabalho não foi iniciado: o ponto de retomada ao lado dele não pode ser gravado (%1).</translation>
+    </message>
+    <message>
+        <source>Not resumed: %1. Nothing was sent.</source>
+        <translation>Não retomado: %1. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
+        <translation>Não retomado: o ponto de retomada não pode ser marcado como usado (%1). Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
+        <translation>Retomando %1 na linha %2 de %3. Reaplique a tinta se a máquina foi limpa ou trocada. %4</translation>
+    </message>
+    <message>
+        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
+        <translation>O trabalho terminou, mas seu ponto de retomada %1 não pode ser marcado como usado (%2): apague-o, para que ninguém retome o trabalho terminado.</translation>
     </message>
 </context>
 <context>
@@ -3531,6 +3571,62 @@ O dermógrafo está desligado e a agulha levantada.</translation>
     <message>
         <source>flat, no height map</source>
         <translation>plana, sem mapa de alturas</translation>
+    </message>
+    <message>
+        <source>Resume…</source>
+        <translation>Retomar…</translation>
+    </message>
+    <message>
+        <source>
+
+This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
+        <translation>
+
+Este trabalho parou no meio e pode ser retomado (Retomar). Tatuar o recomeça desde a primeira linha, e seu ponto de retomada fica então usado.</translation>
+    </message>
+    <message>
+        <source>There is no stopped job to resume.</source>
+        <translation>Não há trabalho parado para retomar.</translation>
+    </message>
+    <message>
+        <source>A run is in progress.</source>
+        <translation>Há uma execução em andamento.</translation>
+    </message>
+    <message>
+        <source>The job finished (%1): its checkpoint is spent, and resuming would tattoo it again.</source>
+        <translation>O trabalho terminou (%1): seu ponto de retomada já foi usado, e retomá-lo tatuaria tudo de novo.</translation>
+    </message>
+    <message>
+        <source>time unknown</source>
+        <translation>hora desconhecida</translation>
+    </message>
+    <message>
+        <source>Cannot resume: %1.</source>
+        <translation>Não é possível retomar: %1.</translation>
+    </message>
+    <message>
+        <source>Connect to the machine the job stopped on to resume it.</source>
+        <translation>Conecte-se à máquina em que o trabalho parou para retomá-lo.</translation>
+    </message>
+    <message>
+        <source>Continue the stopped job where it stopped</source>
+        <translation>Continuar o trabalho parado de onde parou</translation>
+    </message>
+    <message>
+        <source>Resume ink %1 of %2 (%3) at line %4 of %5?
+
+It stopped because: %6
+
+The needle travels at the safe height to where it stopped; you will be asked to re-apply %3 before it tattoos again.</source>
+        <translation>Retomar a tinta %1 de %2 (%3) na linha %4 de %5?
+
+Parou por: %6
+
+A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3 antes de tatuar de novo.</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>desconhecido</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <utility>
 
 namespace skinscreen::ui {
@@ -22,6 +23,9 @@ constexpr qint64 kDrainMaxMs = 2500;
 constexpr int kConnectPollMs = 25; // while connecting: the drain and the banner are watched closely
 constexpr int kConnectAttempts = 3; // soft resets before a connect gives up
 } // namespace
+
+// When a checkpoint was used or spent, for the operator and the log (UTC, ISO 8601).
+static std::string utcNow() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString(); }
 
 using grbl::JobRunner;
 using grbl::MachineState;
@@ -256,6 +260,7 @@ void GrblWorker::handleLine(const std::string& line) {
             m_settings.clear();
             m_wco.reset();
             m_tracker.clear();
+            m_controllerId.clear();
             writeLine("$$");
             writeLine("$I");
             return;
@@ -263,6 +268,9 @@ void GrblWorker::handleLine(const std::string& line) {
         break;
     case Reply::Kind::Setting:
         if (m_link == Link::Configuring || m_readingSettings) m_settings[r.settingNumber] = r.settingValue;
+        break;
+    case Reply::Kind::Version:
+        if (m_link == Link::Configuring) m_controllerId = r.text;
         break;
     case Reply::Kind::BuildOption:
         if (r.rxBufferBytes > 16) m_rxBuffer = r.rxBufferBytes - 1;
@@ -359,6 +367,7 @@ void GrblWorker::handleLine(const std::string& line) {
             const auto total = qint64(m_runner->linesOverall());
             emit progress(total, total, m_jobClock.elapsed() / 1000.0, 0.0, m_runner->ink()); // 100 %: the last line ran
             logText(QStringLiteral("#"), QStringLiteral("job finished"));
+            spendCheckpoints();
             emit jobFinished();
         }
     }
@@ -500,8 +509,17 @@ void GrblWorker::startRun(std::shared_ptr<const TattooJob> job, const QString& j
     if (!admitJob(*job)) return;
     m_job = std::move(job);
     m_jobPath = jobPath;
+    m_checkpointPaths.clear();
+    if (!autoInks && !jobPath.isEmpty()) m_checkpointPaths << jobPath + QStringLiteral(".checkpoint.json");
     openLog(jobPath);
     m_runner = std::make_unique<JobRunner>(*m_job, m_rxBuffer, m_planner);
+    // A checkpoint left from an earlier stop is spent by a new start: resuming it later would
+    // tattoo again what this run tattoos.
+    if (QString why; !writeCheckpoints(m_runner->checkpoint().marked(grbl::Checkpoint::Status::Running, utcNow()), &why)) {
+        m_runner.reset();
+        emit jobRefused(tr("The job was not started: the checkpoint beside it cannot be written (%1).").arg(why));
+        return;
+    }
     m_autoInks = autoInks;
     m_check.reset();
     prepareClock();
@@ -516,28 +534,79 @@ void GrblWorker::startRun(std::shared_ptr<const TattooJob> job, const QString& j
     emit waitingForInk(0, QString::fromStdString(ink.name), QString::fromStdString(ink.operatorMessage));
 }
 
-void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& jobPath, const grbl::Checkpoint& cp) {
+void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& jobPath, const grbl::Checkpoint& cp,
+                           const QString& checkpointPath) {
     if (m_link != Link::Ready || jobActive()) {
         emit jobRefused(tr("Connect to an idle machine to resume."));
         return;
     }
-    if (cp.designSha1 != job->designSha1) {
-        emit jobRefused(tr("This checkpoint belongs to another job; nothing was sent."));
+    if (const auto why = grbl::resumeRefusal(*job, cp, m_controllerId)) {
+        emit jobRefused(tr("Not resumed: %1. Nothing was sent.").arg(translated(*why)));
+        return;
+    }
+    // The files say more than the copy given: a finished or used one spends it.
+    if (const auto why = grbl::spentCheckpointRefusal(
+            *job, {jobPath.isEmpty() ? std::string() : grbl::checkpointPathFor(jobPath.toStdString()), checkpointPath.toStdString()})) {
+        emit jobRefused(tr("Not resumed: %1. Nothing was sent.").arg(translated(*why)));
         return;
     }
     if (!admitJob(*job)) return;
     m_job = std::move(job);
     m_jobPath = jobPath;
+    m_checkpointPaths.clear();
+    for (const QString& p : {jobPath.isEmpty() ? QString() : jobPath + QStringLiteral(".checkpoint.json"), checkpointPath})
+        if (!p.isEmpty() && std::none_of(m_checkpointPaths.begin(), m_checkpointPaths.end(), [&](const QString& q) {
+                return QFileInfo(q).absoluteFilePath() == QFileInfo(p).absoluteFilePath();
+            }))
+            m_checkpointPaths << p;
+    // Used from now on: if this run dies without a clean stop, no later resume starts from here.
+    if (QString why; !writeCheckpoints(cp.marked(grbl::Checkpoint::Status::Running, utcNow()), &why)) {
+        emit jobRefused(tr("Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.").arg(why));
+        return;
+    }
     openLog(jobPath);
     const grbl::ResumePlan plan = grbl::resumePlan(*m_job, cp);
     logText(QStringLiteral("#"), QStringLiteral("resuming ink %1 at line %2 (possible gap %3 mm)")
-                                     .arg(plan.ink).arg(plan.fromLine).arg(QLocale().toString(plan.possibleGapMm, 'f', 3)));
+                                     .arg(plan.ink).arg(plan.fromLine).arg(QLocale::c().toString(plan.possibleGapMm, 'f', 3)));
     m_runner = std::make_unique<JobRunner>(*m_job, plan, m_rxBuffer, m_planner);
     m_autoInks = false;
     m_check.reset();
     prepareClock();
     m_jobClock.start();
-    pumpJob();
+    // Nothing moves before the operator has re-applied the ink and confirmed (continueWithInk).
+    const JobInk& ink = m_job->inks[std::size_t(plan.ink)];
+    emit waitingForInk(plan.ink, QString::fromStdString(ink.name),
+                       tr("Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4")
+                           .arg(QString::fromStdString(ink.name))
+                           .arg(QLocale().toString(qulonglong(plan.fromLine + 1)))
+                           .arg(QLocale().toString(qulonglong(ink.gcode.size())))
+                           .arg(QString::fromStdString(ink.operatorMessage)));
+}
+
+bool GrblWorker::writeCheckpoints(grbl::Checkpoint cp, QString* error) {
+    if (cp.controller.empty()) cp.controller = m_controllerId;
+    const std::string text = cp.toJson();
+    bool ok = true;
+    for (const QString& path : m_checkpointPaths)
+        if (Status s = writeFileAtomically(path.toStdString(), text); !s) {
+            if (error) *error = errorText(s.error());
+            ok = false;
+        }
+    return ok;
+}
+
+void GrblWorker::spendCheckpoints() {
+    if (m_checkpointPaths.isEmpty() || !m_runner) return;
+    if (QString why; !writeCheckpoints(m_runner->checkpoint().marked(grbl::Checkpoint::Status::Finished, utcNow()), &why)) {
+        // It must not stay resumable: remove what cannot be rewritten.
+        for (const QString& path : std::as_const(m_checkpointPaths))
+            if (QFileInfo::exists(path) && !QFile::remove(path))
+                emit message(tr("The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, "
+                                "so that nobody resumes the finished job.")
+                                 .arg(path, why));
+    }
+    logText(QStringLiteral("#"), QStringLiteral("checkpoint spent: %1").arg(m_checkpointPaths.join(QStringLiteral(", "))));
+    m_checkpointPaths.clear();
 }
 
 bool GrblWorker::admitJob(const TattooJob& job) {
@@ -650,21 +719,18 @@ void GrblWorker::stopSequenceStep(const Reply* r) {
 
 void GrblWorker::finishStop() {
     m_stop = Stop::None;
-    if (!m_runner || !m_job) {
+    // A stop after the job ended (Esc, Stop, a lost port) stopped no job: its checkpoint, spent
+    // or written already, must not be rewritten as one to resume.
+    if (!m_runner || !m_job || m_runner->phase() == JobRunner::Phase::Finished || m_checkpointPaths.isEmpty()) {
         emit jobStopped(m_stopReason, QString(), 0);
         return;
     }
     const grbl::Checkpoint cp = m_runner->checkpoint();
     QString path;
-    double gap = 0;
-    if (!m_jobPath.isEmpty()) {
-        path = m_jobPath + QStringLiteral(".checkpoint.json");
-        if (Status s = writeFileAtomically(path.toStdString(), cp.toJson()); !s) {
-            emit message(tr("Cannot save the checkpoint: %1").arg(errorText(s.error())));
-            path.clear();
-        }
-    }
-    gap = grbl::resumePlan(*m_job, cp).possibleGapMm;
+    if (QString why; writeCheckpoints(cp, &why)) path = m_checkpointPaths.front();
+    else emit message(tr("Cannot save the checkpoint: %1").arg(why));
+    m_checkpointPaths.clear(); // written once: a second stop stops no job
+    const double gap = grbl::resumePlan(*m_job, cp).possibleGapMm;
     logText(QStringLiteral("#"), QStringLiteral("stopped at ink %1, line %2 executed, %3 acknowledged; checkpoint %4")
                                      .arg(cp.ink).arg(cp.executed).arg(cp.acknowledged).arg(path));
     if (m_log.isOpen()) ::fsync(m_log.handle()); // the log is on the disk with its checkpoint

@@ -64,8 +64,13 @@ public slots:
     void overrideGun(int step);
     /// 100, 50 or 25 %.
     void overrideRapid(int percent);
+    /// Continues a stopped job from `checkpoint` (read from `checkpointPath`, which may lie
+    /// elsewhere than beside the job): refused, with nothing sent, unless it is a stopped
+    /// checkpoint of this job on this controller (grbl::resumeRefusal). The resume waits for the
+    /// ink like a start (waitingForInk names where it continues); the checkpoint is marked used
+    /// at once, and spent when the job finishes, so that no second resume can tattoo it again.
     void resumeJob(std::shared_ptr<const skinscreen::TattooJob> job, const QString& jobPath,
-                   const skinscreen::grbl::Checkpoint& checkpoint);
+                   const skinscreen::grbl::Checkpoint& checkpoint, const QString& checkpointPath = QString());
     void continueWithInk();
     void feedHold();
     void cycleStart();
@@ -123,6 +128,11 @@ private:
     void beginStopSequence();
     void stopSequenceStep(const grbl::Reply* reply);
     void finishStop();
+    /// Writes `cp` (with this controller's identity) to every checkpoint file of the run; false
+    /// (and the reason in `error`) if one could not be written.
+    bool writeCheckpoints(grbl::Checkpoint cp, QString* error);
+    /// The run's end: its checkpoints are spent.
+    void spendCheckpoints();
     void openLog(const QString& jobPath);
     void logText(const QString& dir, const QString& text);
     bool jobActive() const;    ///< a job, a frame, an air run or a dry run is running
@@ -158,6 +168,8 @@ private:
     grbl::StatusTracker m_tracker;
     MachineProfile m_allowed;                  // the machine profile in use
     QString m_version;
+    std::string m_controllerId;    // $I's [VER:…]: the firmware's version and the board's build info
+    QStringList m_checkpointPaths; // the run's checkpoint files (beside the job, and the one resumed from)
     grbl::MachineState m_state = grbl::MachineState::Disconnected;
     std::shared_ptr<const TattooJob> m_job;
     std::unique_ptr<grbl::JobRunner> m_runner;

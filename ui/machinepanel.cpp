@@ -7,6 +7,7 @@
 
 #include <QLocale>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -94,7 +95,8 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     auto* jobRow = new QHBoxLayout;
     auto* load = new QPushButton(tr("Load Job…"), this);
     m_tattoo = new QPushButton(tr("Tattoo…"), this);
-    m_resume = new QPushButton(tr("Resume"), this);
+    m_resume = new QPushButton(tr("Resume…"), this);
+    m_resume->setObjectName(QStringLiteral("resumeButton"));
     m_resume->setEnabled(false);
     jobRow->addWidget(load);
     jobRow->addWidget(m_tattoo);
@@ -160,6 +162,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     connect(m_hold, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->feedHold(); }); });
     connect(m_cycle, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->cycleStart(); }); });
     m_stop = new QPushButton(tr("STOP"), this);
+    m_stop->setObjectName(QStringLiteral("stopButton"));
     m_stop->setMinimumHeight(64);
     m_stop->setStyleSheet(QStringLiteral("QPushButton { background: #c62828; color: white; font-size: 22px; font-weight: bold; }"));
     m_stop->setToolTip(tr("Hold, reset and raise the needle (Esc: emergency stop, reset at once)"));
@@ -206,6 +209,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_log->appendPlainText(tr("Connected: GRBL %1, %2-byte receive buffer.").arg(version).arg(rx));
         m_console->setCommandEnabled(!m_running);
         updateOverrides();
+        refreshResume();
     });
     connect(w, &GrblWorker::controllerSettings, this, [this](const QMap<int, double>& s) {
         m_controller.clear();
@@ -232,6 +236,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_console->setCommandEnabled(false);
         m_overrides = {100, 100, 100};
         updateOverrides();
+        refreshResume();
     });
     connect(w, &GrblWorker::stateChanged, this, [this](const QString& s) { m_state->setText(s); });
     connect(w, &GrblWorker::position, this, [this](double x, double y, double z) {
@@ -276,6 +281,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         setRunning(false);
         m_progress->setValue(1000);
         m_log->appendPlainText(run == Run::Frame ? tr("Frame traced.") : run == Run::Air ? tr("Air run finished.") : tr("Job finished."));
+        refreshResume(); // the worker has spent the checkpoint
         emit finished();
     });
     connect(w, &GrblWorker::jobStopped, this, &MachinePanel::onStopped);
@@ -341,7 +347,7 @@ void MachinePanel::setJob(std::shared_ptr<const TattooJob> job, const QString& p
     m_job = std::move(job);
     m_jobPath = path;
     m_checkpointPath.clear();
-    m_resume->setEnabled(false);
+    refreshResume();
     m_jobLabel->setText(m_job ? tr("Job: %1 (%2 inks, about %3)").arg(QFileInfo(path).fileName()).arg(m_job->inks.size())
                                     .arg(formatDuration(m_job->estimatedSeconds()))
                               : tr("No job."));
@@ -355,10 +361,8 @@ bool MachinePanel::loadJob(const QString& path, QString* error) {
     }
     setJob(std::make_shared<const TattooJob>(std::move(*job)), path);
     const QString cp = path + QStringLiteral(".checkpoint.json");
-    if (QFileInfo::exists(cp)) {
-        m_checkpointPath = cp;
-        m_resume->setEnabled(true);
-    }
+    if (QFileInfo::exists(cp)) m_checkpointPath = cp;
+    refreshResume();
     return true;
 }
 
@@ -434,7 +438,11 @@ void MachinePanel::tattoo(bool confirm) {
         if (confirm) QMessageBox::warning(this, tr("Job not started"), reason);
         return;
     }
-    if (confirm && QMessageBox::question(this, tr("Tattoo"), preflightText(), QMessageBox::Yes | QMessageBox::Cancel,
+    QString pre = preflightText();
+    if (canResume())
+        pre += tr("\n\nThis job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, "
+                  "and its checkpoint is then spent.");
+    if (confirm && QMessageBox::question(this, tr("Tattoo"), pre, QMessageBox::Yes | QMessageBox::Cancel,
                                          QMessageBox::Cancel) != QMessageBox::Yes)
         return;
     m_run = Run::Tattoo;
@@ -442,17 +450,75 @@ void MachinePanel::tattoo(bool confirm) {
     m_connection->call([w = m_connection->worker(), job = m_job, path = m_jobPath] { w->startJob(job, path); });
 }
 
-void MachinePanel::resumeFromCheckpoint() {
-    if (!m_job || m_checkpointPath.isEmpty()) return;
+std::optional<grbl::Checkpoint> MachinePanel::readCheckpoint(QString* why) const {
     auto text = readTextFile(m_checkpointPath.toStdString(), 1u << 20);
-    const auto cp = text ? grbl::Checkpoint::fromJson(*text) : std::nullopt;
-    if (!cp) {
-        QMessageBox::warning(this, tr("Resume"), tr("The checkpoint %1 cannot be read.").arg(m_checkpointPath));
+    if (!text) {
+        if (why) *why = errorText(text.error());
+        return std::nullopt;
+    }
+    auto cp = grbl::Checkpoint::fromJson(*text);
+    if (!cp && why) *why = tr("The checkpoint %1 cannot be read.").arg(m_checkpointPath);
+    return cp;
+}
+
+bool MachinePanel::canResume(QString* whyNot) const {
+    QString why;
+    bool ok = false;
+    if (!m_job || m_checkpointPath.isEmpty()) why = tr("There is no stopped job to resume.");
+    else if (m_running) why = tr("A run is in progress.");
+    else if (const auto cp = readCheckpoint(&why); !cp) {
+    } else if (cp->status == grbl::Checkpoint::Status::Finished && cp->designSha1 == m_job->designSha1) {
+        const QDateTime at = QDateTime::fromString(QString::fromStdString(cp->statusTime), Qt::ISODate);
+        why = tr("The job finished (%1): its checkpoint is spent, and resuming would tattoo it again.")
+                  .arg(at.isValid() ? QLocale().toString(at.toLocalTime(), QLocale::ShortFormat) : tr("time unknown"));
+    } else if (const auto refusal = grbl::resumeRefusal(*m_job, *cp)) {
+        why = tr("Cannot resume: %1.").arg(translated(*refusal));
+    } else if (!m_connected) {
+        why = tr("Connect to the machine the job stopped on to resume it.");
+    } else {
+        ok = true;
+    }
+    if (whyNot) *whyNot = why;
+    return ok;
+}
+
+void MachinePanel::refreshResume() {
+    QString why;
+    const bool ok = canResume(&why);
+    m_resume->setEnabled(ok);
+    m_resume->setToolTip(ok ? tr("Continue the stopped job where it stopped") : why);
+}
+
+void MachinePanel::resumeFromCheckpoint() {
+    QString why;
+    if (!canResume(&why)) {
+        // A finished job, a used checkpoint, no machine: say so and send nothing.
+        refreshResume();
+        m_log->appendPlainText(why);
+        emit stopped(why);
+        if (!m_autoContinue) QMessageBox::information(this, tr("Resume"), why);
         return;
     }
+    const auto cp = readCheckpoint(&why);
+    const grbl::ResumePlan plan = grbl::resumePlan(*m_job, *cp);
+    const JobInk& ink = m_job->inks[std::size_t(plan.ink)];
+    const QString question =
+        tr("Resume ink %1 of %2 (%3) at line %4 of %5?\n\nIt stopped because: %6\n\nThe needle travels at the safe height "
+           "to where it stopped; you will be asked to re-apply %3 before it tattoos again.")
+            .arg(plan.ink + 1).arg(m_job->inks.size()).arg(QString::fromStdString(ink.name))
+            .arg(QLocale().toString(qulonglong(plan.fromLine + 1))).arg(QLocale().toString(qulonglong(ink.gcode.size())))
+            .arg(cp->reason.empty() ? tr("unknown") : QString::fromStdString(cp->reason));
+    QString text = question;
+    if (plan.possibleGapMm > 0)
+        text += tr("\nUp to %1 mm of the path may be left untattooed near the stop (touch it up).").arg(QLocale().toString(plan.possibleGapMm, 'f', 2));
+    if (!m_autoContinue && QMessageBox::question(this, tr("Resume"), text, QMessageBox::Yes | QMessageBox::Cancel,
+                                                 QMessageBox::Cancel) != QMessageBox::Yes)
+        return;
     m_run = Run::Tattoo;
     setRunning(true);
-    m_connection->call([w = m_connection->worker(), job = m_job, path = m_jobPath, c = *cp] { w->resumeJob(job, path, c); });
+    m_connection->call([w = m_connection->worker(), job = m_job, path = m_jobPath, c = *cp, cpPath = m_checkpointPath] {
+        w->resumeJob(job, path, c, cpPath);
+    });
 }
 
 bool MachinePanel::readyForRun(const QString& title) {
@@ -515,7 +581,7 @@ void MachinePanel::setRunning(bool on) {
     m_console->setCommandEnabled(!on && m_connected);
     m_stop->setVisible(on);
     m_tattoo->setEnabled(!on);
-    m_resume->setEnabled(!on && !m_checkpointPath.isEmpty());
+    refreshResume();
     for (QPushButton* b : m_manual) b->setEnabled(!on);
 }
 

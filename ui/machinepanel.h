@@ -47,7 +47,12 @@ public:
     QString pinsText() const { return m_pinsText; }
     /// Tattoo: with `confirm`, the pre-flight summary must be accepted first.
     void tattoo(bool confirm = true);
+    /// Resume: only a stopped job's checkpoint, on a connected machine; it names the ink and the
+    /// line it continues from and asks to confirm (unless auto-continue), then the ink prompt
+    /// asks for the ink again before anything tattoos. A finished job's checkpoint is refused.
     void resumeFromCheckpoint();
+    /// Whether Resume is offered now, and why not (the button's tooltip).
+    bool canResume(QString* whyNot = nullptr) const;
     /// Before the tattoo: trace the outline at the safe height (gun off), run the whole job in
     /// the air, or stream it through GRBL's check mode. None needs the ink or the skin.
     void frame(FrameShape shape);
@@ -88,6 +93,9 @@ private:
     void onStopped(const QString& reason, const QString& checkpoint, double gap);
     bool readyForRun(const QString& title);
     void updateOverrides();
+    /// The checkpoint beside the job, read again (the worker rewrites it at each stop and end).
+    std::optional<grbl::Checkpoint> readCheckpoint(QString* why) const;
+    void refreshResume();
     enum class Run { None, Tattoo, Frame, Air, Dry } m_run = Run::None;
 
     std::unique_ptr<MachineConnection> m_connection;

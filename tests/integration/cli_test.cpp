@@ -346,6 +346,8 @@ TEST_P(CliSend, StreamsAJobStopsOnCtrlCAndResumes) {
     EXPECT_FALSE(pty.with([](GrblEmulator& e) { return e.gunOn(); }));
     const QString cp = job + QStringLiteral(".checkpoint.json");
     ASSERT_TRUE(QFile::exists(cp));
+    const QString copy = dir.filePath(QStringLiteral("elsewhere.checkpoint.json"));
+    ASSERT_TRUE(QFile::copy(cp, copy));
     // Resume: the rest of the job, exit 0, and the log next to the job.
     QProcess r;
     r.start(QStringLiteral(SKINSCREEN_CLI), {QStringLiteral("send"), job, QStringLiteral("--port"),
@@ -358,6 +360,21 @@ TEST_P(CliSend, StreamsAJobStopsOnCtrlCAndResumes) {
     EXPECT_TRUE(err2.contains(QStringLiteral("100.0 %"))) << "progress reaches 100 % when the last line ran";
     EXPECT_TRUE(QFile::exists(job + QStringLiteral(".log")));
     EXPECT_FALSE(pty.with([](GrblEmulator& e) { return e.overflowed(); }));
+    // Issue 31: the finished job's checkpoint is spent; resuming it again, or a copy of it made
+    // before, exits 1 before the port opens, and the machine receives nothing.
+    EXPECT_TRUE(fileBytes(cp).contains("\"status\": \"finished\"")) << fileBytes(cp).toStdString();
+    const long linesBefore = pty.with([](GrblEmulator& e) { return e.linesProcessed(); });
+    const auto piecesBefore = pty.with([](GrblEmulator& e) { return e.executed().size(); });
+    for (const QString& from : {cp, copy}) {
+        const CliRun again = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
+                                  QStringLiteral("--yes"), QStringLiteral("--resume"), from});
+        EXPECT_EQ(again.code, 1) << again.err.toStdString();
+        EXPECT_TRUE(again.err.contains(QStringLiteral("the job finished at"))) << again.err.toStdString();
+        EXPECT_TRUE(again.err.contains(QStringLiteral("nothing was sent"))) << again.err.toStdString();
+        EXPECT_FALSE(again.err.contains(QStringLiteral("connected"))) << "the port was opened";
+    }
+    EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.linesProcessed(); }), linesBefore);
+    EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.executed().size(); }), piecesBefore);
     // A port that is not there: a clear message and exit 1.
     const CliRun bad = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QStringLiteral("/dev/nonexistent-tty")});
     EXPECT_EQ(bad.code, 1);

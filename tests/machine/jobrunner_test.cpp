@@ -877,3 +877,95 @@ TEST(GrblStreaming, SoakTestRandomFaultsEveryFewThousandLinesAndEveryMoveRunsOnc
         EXPECT_EQ(covered, job.inks[k].gcode.size()) << "ink " << k;
     }
 }
+
+// Issue 31: a finished job was resumed and tattooed a second time. A checkpoint says whether its
+// job stopped, is being run from it, or finished; only a stopped one resumes.
+TEST(Checkpoints, KeepTheirStatusAndOnlyAStoppedOneOfTheSameJobResumes) {
+    const TattooJob job = makeJob(12, 8, 2, 3);
+    Checkpoint cp;
+    cp.ink = 1;
+    cp.executed = cp.acknowledged = cp.sent = 5;
+    cp.designSha1 = job.designSha1;
+    cp.controller = "1.1h.20190825:";
+    EXPECT_FALSE(resumeRefusal(job, cp, "1.1h.20190825:"));
+    EXPECT_FALSE(resumeRefusal(job, cp)) << "a controller not known yet does not refuse";
+
+    // Written before the status existed: a stopped job's checkpoint.
+    std::string old = cp.toJson();
+    const auto at = old.find(",\n \"status\": \"stopped\"");
+    ASSERT_NE(at, std::string::npos) << old;
+    old.erase(at, std::string(",\n \"status\": \"stopped\"").size());
+    const auto legacy = Checkpoint::fromJson(old);
+    ASSERT_TRUE(legacy) << old;
+    EXPECT_EQ(legacy->status, Checkpoint::Status::Stopped);
+
+    const Checkpoint finished = cp.marked(Checkpoint::Status::Finished, "2026-12-20T10:40:00Z");
+    const auto back = Checkpoint::fromJson(finished.toJson());
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->status, Checkpoint::Status::Finished);
+    EXPECT_EQ(back->statusTime, "2026-12-20T10:40:00Z");
+    EXPECT_EQ(back->controller, cp.controller);
+    const auto spent = resumeRefusal(job, *back);
+    ASSERT_TRUE(spent);
+    EXPECT_NE(spent->english().find("the job finished at 2026-12-20T10:40:00Z"), std::string::npos) << spent->english();
+
+    const auto used = resumeRefusal(job, *Checkpoint::fromJson(cp.marked(Checkpoint::Status::Running, "2026-12-20T10:00:00Z").toJson()));
+    ASSERT_TRUE(used);
+    EXPECT_NE(used->english().find("did not stop cleanly"), std::string::npos) << used->english();
+
+    std::string bad = cp.toJson();
+    bad.replace(bad.find("\"stopped\""), 9, "\"paused\"");
+    EXPECT_FALSE(Checkpoint::fromJson(bad)) << "an unknown status is not read as a stopped job";
+
+    Checkpoint other = cp;
+    other.designSha1 = "0000";
+    ASSERT_TRUE(resumeRefusal(job, other));
+    EXPECT_NE(resumeRefusal(job, other)->english().find("another job"), std::string::npos);
+    Checkpoint noInk = cp;
+    noInk.ink = 2;
+    ASSERT_TRUE(resumeRefusal(job, noInk));
+    EXPECT_EQ(resumeRefusal(job, noInk)->english(), "the checkpoint names ink 3, but the job has 2");
+    Checkpoint past = cp;
+    past.executed = past.acknowledged = job.inks[1].gcode.size() + 1;
+    EXPECT_TRUE(resumeRefusal(job, past));
+    const auto elsewhere = resumeRefusal(job, cp, "1.1f.20170801:");
+    ASSERT_TRUE(elsewhere);
+    EXPECT_NE(elsewhere->english().find("another controller"), std::string::npos) << elsewhere->english();
+}
+
+// A resume moves nothing until the operator has re-applied the ink; stopped again before that,
+// its checkpoint is the one it came from (the interrupted move it would finish is not lost).
+TEST(GrblStreaming, AResumeWaitsForTheInkAndSendsNothingBefore) {
+    const TattooJob job = makeJob(30, 20, 2, 5);
+    Bench b;
+    JobRunner r(job);
+    r.continueWithInk();
+    ASSERT_TRUE(b.runUntil(r, [&] { return b.emu.linesProcessed() > 120; }, 600));
+    r.fault("stopped by the operator");
+    b.stop(r);
+    const Checkpoint cp = r.checkpoint();
+    const ResumePlan plan = resumePlan(job, cp);
+    ASSERT_GT(plan.fromLine, 0u);
+
+    JobRunner resumed(job, plan);
+    EXPECT_EQ(resumed.phase(), JobRunner::Phase::WaitingForInk);
+    EXPECT_TRUE(resumed.resuming());
+    EXPECT_EQ(resumed.ink(), plan.ink);
+    EXPECT_EQ(resumed.resumeLine(), plan.fromLine);
+    EXPECT_TRUE(resumed.pump().empty()) << "nothing is sent before the ink is confirmed";
+    EXPECT_EQ(resumed.linesDoneOverall(), plan.fromLine) << "progress starts where the job stopped";
+    resumed.fault("the operator aborted at the ink prompt");
+    const Checkpoint again = resumed.checkpoint();
+    EXPECT_EQ(again.executed, cp.executed);
+    EXPECT_EQ(again.acknowledged, cp.acknowledged);
+    EXPECT_EQ(again.position, cp.position);
+    EXPECT_EQ(again.status, Checkpoint::Status::Stopped);
+    EXPECT_EQ(resumePlan(job, again).preamble, plan.preamble);
+
+    JobRunner confirmed(job, plan);
+    confirmed.continueWithInk();
+    EXPECT_FALSE(confirmed.resuming());
+    const auto first = confirmed.pump();
+    ASSERT_FALSE(first.empty());
+    EXPECT_EQ(first.front(), plan.preamble.front());
+}

@@ -12,6 +12,7 @@
 #include <skinscreen/project/project.h>
 
 #include <QFile>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
@@ -576,6 +577,135 @@ TEST_P(MachinePanelOn, TheConsoleFiltersExplainsAndSendsCommandsAndTheSettingsSi
     ASSERT_TRUE(settings.count() > 0 || settings.wait(5000)) << c->shownLines().join(QLatin1Char('\n')).toStdString();
     QTest::qWait(20);
     EXPECT_EQ(sv->disagreements(), 0);
+}
+
+namespace {
+grbl::Checkpoint checkpointAt(const QString& path) {
+    auto text = readTextFile(path.toStdString());
+    EXPECT_TRUE(text.ok()) << path.toStdString();
+    auto cp = text ? grbl::Checkpoint::fromJson(*text) : std::nullopt;
+    EXPECT_TRUE(cp) << path.toStdString();
+    return cp ? *cp : grbl::Checkpoint{};
+}
+long linesOf(PtyGrbl& pty) { return pty.with([](GrblEmulator& e) { return e.linesProcessed(); }); }
+} // namespace
+
+// Issue 31, the second resume: a resume waits for the ink before it moves; once the job has
+// finished its checkpoint is spent, and resuming it again (even from a copy held in memory or
+// made elsewhere) is refused with nothing sent.
+TEST_P(MachineWorkerOn, AResumeWaitsForTheInkAndAFinishedJobIsNeverResumedAgain) {
+    PtyGrbl pty(200.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachineConnection mc;
+    ASSERT_TRUE(connectTo(mc, pty));
+    auto job = smallJob();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("j.job.json"));
+    bool answerInks = true;
+    QObject::connect(mc.worker(), &GrblWorker::waitingForInk, mc.worker(), [&](int, const QString&, const QString&) {
+        if (answerInks) mc.call([w = mc.worker()] { w->continueWithInk(); });
+    });
+    QSignalSpy stopped(mc.worker(), &GrblWorker::jobStopped);
+    mc.call([w = mc.worker(), job, path] { w->startJob(job, path); });
+    for (int i = 0; i < 1000 && linesOf(pty) < 300; ++i) QTest::qWait(10);
+    mc.call([w = mc.worker()] { w->stop(); });
+    ASSERT_TRUE(stopped.wait(20000));
+    const QString cpPath = stopped.takeFirst().at(1).toString();
+    ASSERT_EQ(cpPath, path + QStringLiteral(".checkpoint.json"));
+    const grbl::Checkpoint cp = checkpointAt(cpPath);
+    EXPECT_EQ(cp.status, grbl::Checkpoint::Status::Stopped);
+    EXPECT_EQ(cp.controller, "1.1h.20190825:");
+    const QString copy = dir.filePath(QStringLiteral("copy.checkpoint.json"));
+    ASSERT_TRUE(QFile::copy(cpPath, copy));
+
+    // The resume asks for the ink again and sends nothing until it is confirmed.
+    answerInks = false;
+    QSignalSpy ink(mc.worker(), &GrblWorker::waitingForInk);
+    const long before = linesOf(pty);
+    mc.call([w = mc.worker(), job, path, cp, cpPath] { w->resumeJob(job, path, cp, cpPath); });
+    ASSERT_TRUE(ink.count() > 0 || ink.wait(5000));
+    EXPECT_TRUE(ink.first().at(2).toString().contains(QStringLiteral("Resuming"))) << ink.first().at(2).toString().toStdString();
+    QTest::qWait(400);
+    EXPECT_EQ(linesOf(pty), before) << "a resume moved before the ink was confirmed";
+    EXPECT_EQ(checkpointAt(cpPath).status, grbl::Checkpoint::Status::Running) << "a checkpoint in use cannot be resumed twice";
+    QSignalSpy done(mc.worker(), &GrblWorker::jobFinished);
+    answerInks = true;
+    mc.call([w = mc.worker()] { w->continueWithInk(); });
+    ASSERT_TRUE(done.wait(120000));
+    const grbl::Checkpoint spent = checkpointAt(cpPath);
+    EXPECT_EQ(spent.status, grbl::Checkpoint::Status::Finished);
+    EXPECT_FALSE(spent.statusTime.empty());
+
+    // Resume again: from the stale copy in memory, from the file, from a copy elsewhere.
+    QSignalSpy refused(mc.worker(), &GrblWorker::jobRefused);
+    const long after = linesOf(pty);
+    const std::size_t pieces = pieceCount(pty);
+    for (const QString& from : {cpPath, QString(), copy}) {
+        mc.call([w = mc.worker(), job, path, cp, from] { w->resumeJob(job, path, cp, from); });
+        // The worker's signal may come before wait() starts (it is emitted on the worker's thread).
+        ASSERT_TRUE(refused.count() > 0 || refused.wait(5000));
+        const QString why = refused.takeFirst().at(0).toString();
+        EXPECT_TRUE(why.contains(QStringLiteral("finished"))) << why.toStdString();
+        EXPECT_TRUE(why.contains(QStringLiteral("Nothing was sent"))) << why.toStdString();
+    }
+    QTest::qWait(300);
+    EXPECT_EQ(linesOf(pty), after);
+    EXPECT_EQ(pieceCount(pty), pieces);
+    // A stop after the end (Esc, Stop) writes no checkpoint to resume.
+    mc.call([w = mc.worker()] { w->stop(); });
+    ASSERT_TRUE(stopped.count() > 0 || stopped.wait(10000));
+    EXPECT_TRUE(stopped.takeFirst().at(1).toString().isEmpty());
+    EXPECT_EQ(checkpointAt(cpPath).status, grbl::Checkpoint::Status::Finished);
+}
+
+// The same in the panel: Tattoo, Stop, Resume to the end; Resume is then disabled and says why,
+// and pressed anyway it sends nothing.
+TEST_P(MachinePanelOn, ResumeIsOfferedOnlyForAStoppedJobAndNeverAgainOnceItFinished) {
+    PtyGrbl pty(200.0, options());
+    ASSERT_TRUE(pty.ok());
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("p.job.json"));
+    auto job = smallJob();
+    ASSERT_TRUE(saveJobFile(path.toStdString(), *job).ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    ASSERT_TRUE(panel.loadJob(path));
+    auto* resume = panel.findChild<QPushButton*>(QStringLiteral("resumeButton"));
+    auto* stop = panel.findChild<QPushButton*>(QStringLiteral("stopButton"));
+    ASSERT_TRUE(resume && stop);
+    EXPECT_FALSE(resume->isEnabled());
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    QTest::qWait(50);
+    EXPECT_FALSE(panel.canResume()) << "nothing has stopped yet";
+    QSignalSpy stopped(&panel, &MachinePanel::stopped);
+    QSignalSpy finished(&panel, &MachinePanel::finished);
+    panel.tattoo(false);
+    for (int i = 0; i < 1000 && linesOf(pty) < 300; ++i) QTest::qWait(10);
+    stop->click();
+    ASSERT_TRUE(stopped.wait(20000));
+    QTest::qWait(50);
+    EXPECT_TRUE(resume->isEnabled()) << resume->toolTip().toStdString();
+    QSignalSpy ink(panel.connection().worker(), &GrblWorker::waitingForInk);
+    resume->click();
+    ASSERT_TRUE(finished.wait(120000));
+    EXPECT_GE(ink.count(), 1) << "the resume asked for the ink again";
+    EXPECT_FALSE(resume->isEnabled());
+    EXPECT_TRUE(resume->toolTip().contains(QStringLiteral("finished"))) << resume->toolTip().toStdString();
+    // Pressed anyway (a shortcut, a stale button): refused, nothing sent.
+    const long after = linesOf(pty);
+    stopped.clear();
+    panel.resumeFromCheckpoint();
+    ASSERT_EQ(stopped.count(), 1);
+    EXPECT_TRUE(stopped.first().at(0).toString().contains(QStringLiteral("finished"))) << stopped.first().at(0).toString().toStdString();
+    EXPECT_FALSE(panel.isRunning());
+    QTest::qWait(300);
+    EXPECT_EQ(linesOf(pty), after);
+    // Reopened later, the finished job offers no Resume either.
+    MachinePanel reopened;
+    ASSERT_TRUE(reopened.loadJob(path));
+    EXPECT_FALSE(reopened.canResume());
 }
 
 TEST(MainWindowJobs, AJobOpenedAsAFileGoesToTheMachinePanelAndABrokenOneChangesNothing) {

@@ -3,12 +3,14 @@
 
 #include <skinscreen/common/numbers.h>
 #include <skinscreen/fabrication/gcodeinterpreter.h>
+#include <skinscreen/io/files.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 
 namespace skinscreen::grbl {
@@ -70,11 +72,75 @@ void reenter(std::vector<std::string>& pre, const MachineProfile& profile, doubl
 
 } // namespace
 
+namespace {
+const char* statusName(Checkpoint::Status s) {
+    switch (s) {
+    case Checkpoint::Status::Stopped: return "stopped";
+    case Checkpoint::Status::Running: return "running";
+    case Checkpoint::Status::Finished: return "finished";
+    }
+    return "stopped";
+}
+
+std::optional<Checkpoint::Status> statusFromName(const std::string& name) {
+    for (auto s : {Checkpoint::Status::Stopped, Checkpoint::Status::Running, Checkpoint::Status::Finished})
+        if (name == statusName(s)) return s;
+    return std::nullopt;
+}
+} // namespace
+
+Checkpoint Checkpoint::marked(Status s, std::string isoTime) const {
+    Checkpoint c = *this;
+    c.status = s;
+    c.statusTime = std::move(isoTime);
+    return c;
+}
+
+std::optional<Message> resumeRefusal(const TattooJob& job, const Checkpoint& cp, std::string_view controller) {
+    const std::string when = cp.statusTime.empty() ? std::string("an unknown time") : cp.statusTime;
+    switch (cp.status) {
+    case Checkpoint::Status::Finished:
+        return SKS_MSG_IN("skinscreen", "the job finished at %1: its checkpoint is spent, and resuming would tattoo it again").with(when);
+    case Checkpoint::Status::Running:
+        return SKS_MSG_IN("skinscreen", "a run from this checkpoint started at %1 and did not stop cleanly, so where the "
+                                         "needle got to is unknown: see the job's log, and prepare what is left as a new job")
+            .with(when);
+    case Checkpoint::Status::Stopped: break;
+    }
+    if (cp.designSha1 != job.designSha1) return SKS_MSG_IN("skinscreen", "the checkpoint belongs to another job");
+    if (cp.ink < 0 || std::size_t(cp.ink) >= job.inks.size())
+        return SKS_MSG_IN("skinscreen", "the checkpoint names ink %1, but the job has %2").with(cp.ink + 1, int(job.inks.size()));
+    const std::size_t lines = job.inks[std::size_t(cp.ink)].gcode.size();
+    if (cp.executed > lines || cp.acknowledged > lines)
+        return SKS_MSG_IN("skinscreen", "the checkpoint is past the end of ink %1 (%2 lines)").with(cp.ink + 1, lines);
+    if (!cp.controller.empty() && !controller.empty() && cp.controller != controller)
+        return SKS_MSG_IN("skinscreen", "the job stopped on another controller (%1; this one is %2): its work "
+                                         "coordinates are not this machine's")
+            .with(cp.controller, std::string(controller));
+    return std::nullopt;
+}
+
+std::string checkpointPathFor(const std::string& jobPath) { return jobPath + ".checkpoint.json"; }
+
+std::optional<Message> spentCheckpointRefusal(const TattooJob& job, const std::vector<std::string>& paths) {
+    for (const std::string& path : paths) {
+        std::error_code ec;
+        if (path.empty() || !std::filesystem::exists(path, ec)) continue;
+        const auto text = readTextFile(path, 1u << 20);
+        const auto onDisk = text ? Checkpoint::fromJson(*text) : std::nullopt;
+        if (onDisk && onDisk->designSha1 == job.designSha1 && onDisk->status != Checkpoint::Status::Stopped)
+            return resumeRefusal(job, *onDisk);
+    }
+    return std::nullopt;
+}
+
 std::string Checkpoint::toJson() const {
     nlohmann::json j = {{"format", "skinscreen.checkpoint"}, {"version", 1}, {"ink", ink},
                         {"acknowledged", acknowledged}, {"executed", executed}, {"sent", sent}, {"gun_on", gunOn},
                         {"position_exact", positionExact}, {"position_age_s", positionAgeS}, {"may_have_continued", mayHaveContinued},
-                        {"reason", reason}, {"design_sha1", designSha1}};
+                        {"reason", reason}, {"design_sha1", designSha1}, {"status", statusName(status)}};
+    if (!statusTime.empty()) j["status_time"] = statusTime;
+    if (!controller.empty()) j["controller"] = controller;
     if (position) j["position"] = {(*position)[0], (*position)[1], (*position)[2]};
     if (refused) j["refused"] = *refused;
     return j.dump(1) + "\n";
@@ -97,6 +163,12 @@ std::optional<Checkpoint> Checkpoint::fromJson(std::string_view text) {
         c.reason = j.at("reason").get<std::string>();
         c.designSha1 = j.at("design_sha1").get<std::string>();
         if (j.contains("position")) c.position = j.at("position").get<std::array<double, 3>>();
+        // Checkpoints written before the status existed are of stopped jobs.
+        const auto status = statusFromName(j.value("status", std::string("stopped")));
+        if (!status) return std::nullopt;
+        c.status = *status;
+        c.statusTime = j.value("status_time", std::string());
+        c.controller = j.value("controller", std::string());
         if (c.ink < 0 || c.executed > c.acknowledged) return std::nullopt;
         return c;
     } catch (const nlohmann::json::exception&) {
@@ -106,6 +178,7 @@ std::optional<Checkpoint> Checkpoint::fromJson(std::string_view text) {
 
 ResumePlan resumePlan(const TattooJob& job, const Checkpoint& cp) {
     ResumePlan plan;
+    plan.from = cp;
     plan.ink = std::clamp(cp.ink, 0, int(job.inks.size()) - 1);
     const auto& lines = job.inks[std::size_t(plan.ink)].gcode;
     const std::size_t executed = std::min(cp.executed, lines.size());
@@ -256,8 +329,11 @@ JobRunner::JobRunner(const TattooJob& job, const ResumePlan& plan, int rx, int p
     : m_job(job), m_streamer(rx), m_plannerBlocks(planner) {
     m_ink = plan.ink;
     for (int k = 0; k < m_ink; ++k) m_doneBefore += job.inks[std::size_t(k)].gcode.size();
-    // Resuming continues at once: the operator asked for it, the ink is on the skin already.
-    startInk(plan.ink, plan.fromLine, plan.preamble);
+    // Nothing moves until the operator has confirmed the ink again: after a stop the gun may
+    // have been cleaned, changed or refilled (issue 31: Resume moved the machine at once).
+    m_pendingResume = plan;
+    m_fromLine = m_acked = m_executed = std::min(plan.fromLine, job.inks[std::size_t(m_ink)].gcode.size());
+    m_phase = Phase::WaitingForInk;
 }
 
 const std::string& JobRunner::inkMessage() const { return m_job.inks[std::size_t(m_ink)].operatorMessage; }
@@ -274,6 +350,12 @@ std::size_t JobRunner::linesDoneOverall() const { return m_doneBefore + m_execut
 
 void JobRunner::continueWithInk() {
     if (m_phase != Phase::WaitingForInk) return;
+    if (m_pendingResume) {
+        const ResumePlan plan = std::move(*m_pendingResume);
+        m_pendingResume.reset();
+        startInk(plan.ink, plan.fromLine, plan.preamble);
+        return;
+    }
     startInk(m_ink, 0, {});
 }
 
@@ -477,6 +559,15 @@ double JobRunner::stallAllowanceS() const {
 }
 
 Checkpoint JobRunner::checkpoint() const {
+    if (m_pendingResume) {
+        // Stopped again before the resume sent anything: the checkpoint it came from still holds
+        // (a new one from here would lose the interrupted move the plan finishes).
+        Checkpoint c = m_pendingResume->from;
+        c.status = Checkpoint::Status::Stopped;
+        c.statusTime.clear();
+        if (!m_reason.empty()) c.reason = m_reason;
+        return c;
+    }
     Checkpoint c;
     c.ink = m_ink;
     c.acknowledged = m_acked;

@@ -13,12 +13,20 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace skinscreen::grbl {
 
-/// Where a stopped job stands.
+/// Where a stopped job stands. A checkpoint is used once: the run that starts from it marks it
+/// Running (a run that then dies without stopping cleanly leaves it so, and it cannot be resumed:
+/// where the needle got to is unknown), a stop writes a new Stopped one, and the end of the job
+/// marks it Finished. Only a Stopped checkpoint resumes (`resumeRefusal`).
 struct Checkpoint {
+    enum class Status { Stopped, Running, Finished };
+    Status status = Status::Stopped;
+    std::string statusTime;        ///< when it became Running or Finished (UTC, ISO 8601), for the operator
+    std::string controller;        ///< the controller it ran on (GRBL's version and build info), if known
     int ink = 0;                   ///< index into job.inks
     std::size_t acknowledged = 0;  ///< lines of that ink the controller acknowledged
     std::size_t executed = 0;      ///< lines surely executed (acknowledged and out of the planner)
@@ -35,7 +43,23 @@ struct Checkpoint {
 
     std::string toJson() const;
     static std::optional<Checkpoint> fromJson(std::string_view text);
+    /// The same checkpoint, marked as used by a run that started, or spent by the job's end, at
+    /// `isoTime` (UTC).
+    Checkpoint marked(Status s, std::string isoTime) const;
 };
+
+/// Why `checkpoint` cannot resume `job` on the controller `controller` (its version and build
+/// info as the connection reported them; empty if not known yet), or nullopt when it can: the job
+/// finished, a run from it did not stop cleanly, it belongs to another job or another controller,
+/// or it names an ink or a line the job does not have. English template, to translate in the UI.
+std::optional<Message> resumeRefusal(const TattooJob& job, const Checkpoint& checkpoint, std::string_view controller = {});
+
+/// The checkpoint file kept beside a job file: `JOB.checkpoint.json`.
+std::string checkpointPathFor(const std::string& jobPath);
+/// The files say more than a copy held in memory or made elsewhere: if one of `paths` (that
+/// exists and belongs to `job`; the job's own checkpoint and the one named, say) is finished or
+/// used, every copy is spent, and this says why.
+std::optional<Message> spentCheckpointRefusal(const TattooJob& job, const std::vector<std::string>& paths);
 
 /// How to continue a job from a checkpoint: first `preamble` (units, coordinates, gun off, safe
 /// height, travel to the resume point, gun on and re-plunge if it was tattooing, the remaining
@@ -49,6 +73,7 @@ struct ResumePlan {
     /// this much of the path may be left untattooed (touch it up), 0 when the stop was exact.
     double possibleGapMm = 0;
     std::array<double, 3> resumeAt{}; ///< where the needle re-enters
+    Checkpoint from;                  ///< the checkpoint it continues (it stands while the resume waits for the ink)
 };
 ResumePlan resumePlan(const TattooJob& job, const Checkpoint& checkpoint);
 
@@ -56,7 +81,9 @@ class JobRunner {
 public:
     enum class Phase { Streaming, WaitingForInk, Finishing, Finished, Faulted };
 
-    /// From the start, or (with a plan) from a checkpoint.
+    /// From the start, or (with a plan) from a checkpoint. A resume, like a start, waits for the
+    /// operator to (re-)apply the ink (Phase::WaitingForInk; `resuming()` says it is one), and
+    /// only then streams the plan's preamble and the rest of the ink.
     explicit JobRunner(const TattooJob& job, int rxBufferBytes = 127, int plannerBlocks = 15);
     JobRunner(const TattooJob& job, const ResumePlan& plan, int rxBufferBytes = 127, int plannerBlocks = 15);
 
@@ -64,8 +91,12 @@ public:
     int ink() const { return m_ink; }
     /// The operator message for the ink that is waiting (Phase::WaitingForInk).
     const std::string& inkMessage() const;
-    /// The operator has applied the ink: stream it.
+    /// The operator has applied the ink: stream it (from the resume point, for a resume).
     void continueWithInk();
+    /// A resume that waits for its ink: nothing has been sent yet.
+    bool resuming() const { return m_pendingResume.has_value(); }
+    /// The line of the current ink the job continues from (0 but for a resume).
+    std::size_t resumeLine() const { return m_fromLine; }
 
     /// Lines to write now (each followed by '\n' on the wire).
     std::vector<std::string> pump();
@@ -98,6 +129,8 @@ public:
 private:
     void startInk(int ink, std::size_t fromLine, const std::vector<std::string>& preamble);
     void updateExecuted();
+
+    std::optional<ResumePlan> m_pendingResume; // a resume not yet confirmed by the operator
 
     const TattooJob& m_job;
     Streamer m_streamer;
