@@ -3,8 +3,6 @@
 
 #include <designloader.h>
 #include <gamutplot.h>
-#include <iccexport.h>
-#include <previewtask.h>
 
 #include <skinscreen/lut/ocioexport.h>
 #include <skinscreen/colorimetry/cie.h>
@@ -14,6 +12,7 @@
 #include <skinscreen/io/materialio.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/lut/iccprofile.h>
+#include <skinscreen/preview/previewengine.h>
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -24,7 +23,6 @@
 #include <QJsonObject>
 #include <QFile>
 #include <QSaveFile>
-#include <QtConcurrent/QtConcurrentMap>
 
 #include <cstdio>
 #include <functional>
@@ -188,22 +186,22 @@ int cmdPreview(const QStringList& args) {
     const ImageInfo& info = input->info;
     MappingOptions options;
     options.knee = p.isSet(QStringLiteral("knee"));
-    auto ctx = ui::PreviewContext::create(*device, *substrate, *strategy, lutSize, options);
+    auto ctx = PreviewContext::create(*device, *substrate, *strategy, lutSize, options);
     auto designPtr = std::make_shared<const Image>(std::move(input->design));
-    const ui::PreviewJob job = ui::computePreviewBlocking(ctx, designPtr);
-    const PreviewStats stats = job.task.result();
+    const PreviewResult preview = computePreview(*ctx, designPtr);
+    const PreviewStats& stats = preview.stats;
     const QString outPath = p.value(QStringLiteral("output"));
-    if (Status s = saveImage(outPath.toStdString(), job.output->predicted, bits); !s)
+    if (Status s = saveImage(outPath.toStdString(), preview.images.predicted, bits); !s)
         return fail(s.error());
     if (p.isSet(QStringLiteral("heatmap")))
-        if (Status s = saveImage(p.value(QStringLiteral("heatmap")).toStdString(), heatMapImage(*job.output, *designPtr), 8); !s)
+        if (Status s = saveImage(p.value(QStringLiteral("heatmap")).toStdString(), heatMapImage(preview.images, *designPtr), 8); !s)
             return fail(s.error());
     if (p.isSet(QStringLiteral("lut")))
         if (Status s = writeCubeFile(p.value(QStringLiteral("lut")).toStdString(), ctx->lut,
                                      "Skin-Screen: " + substrate->name + ", " + toString(*strategy)); !s)
             return fail(s.error());
     std::size_t oog = 0;
-    for (std::uint8_t v : job.output->outOfGamut)
+    for (std::uint8_t v : preview.images.outOfGamut)
         oog += v;
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o{{QStringLiteral("input"), in},
@@ -212,8 +210,8 @@ int cmdPreview(const QStringList& args) {
                       {QStringLiteral("device"), QString::fromStdString(device->name)},
                       {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
                       {QStringLiteral("lut_size"), lutSize},
-                      {QStringLiteral("width"), job.output->predicted.width},
-                      {QStringLiteral("height"), job.output->predicted.height},
+                      {QStringLiteral("width"), preview.images.predicted.width},
+                      {QStringLiteral("height"), preview.images.predicted.height},
                       {QStringLiteral("ink_pixels"), static_cast<double>(stats.pixels)},
                       {QStringLiteral("out_of_gamut_pixels"), static_cast<double>(oog)},
                       {QStringLiteral("mean_delta_e00"), stats.meanDeltaE00()},
@@ -288,7 +286,7 @@ int cmdIcc(const QStringList& args) {
     if (!okGrid || options.inverseGridPoints < 9 || options.inverseGridPoints > 65)
         return fail(QStringLiteral("--grid must be a number from 9 to 65"));
     const PreviewPipeline pipeline(t.device, t.substrate, t.strategy, t.mapping);
-    auto baked = ui::bakeIccProfile(pipeline, options);
+    auto baked = bakeIccProfile(pipeline, options);
     if (!baked)
         return fail(baked.error());
     const QString path = p.value(QStringLiteral("output"));
@@ -337,10 +335,8 @@ int cmdOcioConfig(const QStringList& args) {
     if (!table)
         return fail(table.error());
     const SkinTable& t = *table;
-    auto ctx = ui::PreviewContext::create(t.device, t.substrate, t.strategy, *lutSize, t.mapping);
-    auto bake = ui::startLutBake(ctx);
-    bake.waitForFinished();
-    if (!bake.future().result())
+    auto ctx = PreviewContext::create(t.device, t.substrate, t.strategy, *lutSize, t.mapping);
+    if (!bakePreviewLut(*ctx, Executor::shared()))
         return fail(QStringLiteral("the soft-proof table could not be baked"));
     const std::string description = "Skin-Screen Studio: " + t.device.name + " on " + t.substrate.name + ", " +
                                     toString(t.strategy) + " mapping";
@@ -392,10 +388,7 @@ int cmdGamut(const QStringList& args) {
         subs.push_back(*s);
     }
     std::vector<GamutDescriptor> gamuts(subs.size());
-    QList<int> idx;
-    for (int i = 0; i < int(subs.size()); ++i)
-        idx << i;
-    QtConcurrent::blockingMap(idx, [&](int i) { gamuts[static_cast<std::size_t>(i)] = GamutDescriptor::fromDevice(*device, subs[static_cast<std::size_t>(i)]); });
+    Executor::shared().parallelFor(subs.size(), [&](std::size_t i) { gamuts[i] = GamutDescriptor::fromDevice(*device, subs[i]); });
     QJsonArray arr;
     if (!p.isSet(QStringLiteral("json")))
         out(QStringLiteral("substrate,L_min,L_max,volume,white_L,white_a,white_b,srgb_coverage,white_offset\n"));

@@ -2,7 +2,7 @@
 // replacements that will (method §9, Eq. 9); --apply writes the recoloured design.
 #include "clisupport.h"
 
-#include <previewtask.h>
+#include <skinscreen/preview/previewengine.h>
 
 #include <skinscreen/library/library.h>
 #include <skinscreen/recolour/harmony.h>
@@ -109,10 +109,9 @@ int cmdRecolour(const QStringList& args) {
 
     // The preview the studio shows (its table, refined where the design's colours are).
     MappingOptions mo;
-    auto ctx = ui::PreviewContext::create(*device, *substrate, *strategy, *lutSize, mo);
-    const ui::PreviewJob job = ui::computePreviewBlocking(ctx, design);
-    (void)job;
-    if (ctx->lut.size == 0) return fail(QStringLiteral("the preview could not be computed"));
+    auto ctx = PreviewContext::create(*device, *substrate, *strategy, *lutSize, mo);
+    ctx->focus = design;
+    if (!bakePreviewLut(*ctx, Executor::shared()) || ctx->lut.size == 0) return fail(QStringLiteral("the preview could not be computed"));
     const Lab skin = ctx->pipeline->substrateLab();
     const std::vector<Rgb> colours = palette->originalColours();
     const auto reports = reviewKeys(colours, ctx->lut, skin);

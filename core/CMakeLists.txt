@@ -3,6 +3,7 @@ add_library(skinscreen_core
     src/common/embedded.cpp
     src/common/numbers.cpp
     src/common/message.cpp
+    src/common/executor.cpp
     src/spectral/spectrum.cpp
     src/colorimetry/upsampling.cpp
     src/colorimetry/color.cpp
@@ -26,6 +27,9 @@ add_library(skinscreen_core
     src/lut/separationlut.cpp
     src/lut/iccprofile.cpp
     src/lut/ocioexport.cpp
+    src/preview/previewengine.cpp
+    src/preview/tiledimage.cpp
+    src/preview/tiledpreview.cpp
     src/calibration/target.cpp
     src/calibration/fit.cpp
     src/calibration/inklab.cpp

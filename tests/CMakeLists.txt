@@ -73,6 +73,9 @@ if(SKINSCREEN_BUILD_TESTS)
 
     add_executable(core_tests
         core/common/locale_test.cpp
+        core/common/executor_test.cpp
+        core/preview/previewengine_test.cpp
+        core/preview/tiledpreview_test.cpp
         core/colorimetry/ciede2000_test.cpp
         core/colorimetry/colorimeter_test.cpp
         core/spectral/spectrum_test.cpp
@@ -200,7 +203,8 @@ if(SKINSCREEN_BUILD_BENCHMARKS)
                                          benchmarks/fabrication_benchmark.cpp
                                          benchmarks/recolour_benchmark.cpp
                                          benchmarks/coverup_benchmark.cpp
-                                         benchmarks/lab_benchmark.cpp)
+                                         benchmarks/lab_benchmark.cpp
+                                         benchmarks/preview_benchmark.cpp)
     target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main
                           PkgConfig::LCMS2)
     target_include_directories(skinscreen_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)

@@ -2624,6 +2624,26 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <source>Opened with a warning</source>
         <translation>Mit einem Hinweis geöffnet</translation>
     </message>
+    <message>
+        <source>Still opening another file; try again when it is open.</source>
+        <translation>Eine andere Datei wird noch geöffnet; versuchen Sie es erneut, wenn sie offen ist.</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>%1 wird geöffnet…</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the open design stays.</source>
+        <translation>Das Öffnen von %1 wurde abgebrochen; das offene Motiv bleibt.</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the open project stays.</source>
+        <translation>Das Öffnen von %1 wurde abgebrochen; das offene Projekt bleibt.</translation>
+    </message>
+    <message>
+        <source>The design could not be read.</source>
+        <translation>Das Motiv konnte nicht gelesen werden.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>

@@ -2624,6 +2624,26 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <source>Opened with a warning</source>
         <translation>Abierto con un aviso</translation>
     </message>
+    <message>
+        <source>Still opening another file; try again when it is open.</source>
+        <translation>Todavía se está abriendo otro archivo; vuelva a intentarlo cuando esté abierto.</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>Abriendo %1…</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the open design stays.</source>
+        <translation>Se canceló la apertura de %1; el diseño abierto se mantiene.</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the open project stays.</source>
+        <translation>Se canceló la apertura de %1; el proyecto abierto se mantiene.</translation>
+    </message>
+    <message>
+        <source>The design could not be read.</source>
+        <translation>No se pudo leer el diseño.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>

@@ -2624,6 +2624,26 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <source>Opened with a warning</source>
         <translation>Ouvert avec un avertissement</translation>
     </message>
+    <message>
+        <source>Still opening another file; try again when it is open.</source>
+        <translation>Un autre fichier est encore en cours d’ouverture ; réessayez quand il sera ouvert.</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>Ouverture de %1…</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the open design stays.</source>
+        <translation>L’ouverture de %1 a été annulée ; le motif ouvert reste.</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the open project stays.</source>
+        <translation>L’ouverture de %1 a été annulée ; le projet ouvert reste.</translation>
+    </message>
+    <message>
+        <source>The design could not be read.</source>
+        <translation>Le motif n’a pas pu être lu.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>

@@ -2624,6 +2624,26 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <source>Opened with a warning</source>
         <translation>Aberto com um aviso</translation>
     </message>
+    <message>
+        <source>Still opening another file; try again when it is open.</source>
+        <translation>Outro arquivo ainda está sendo aberto; tente de novo quando ele estiver aberto.</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>Abrindo %1…</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the open design stays.</source>
+        <translation>A abertura de %1 foi cancelada; o desenho aberto continua.</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the open project stays.</source>
+        <translation>A abertura de %1 foi cancelada; o projeto aberto continua.</translation>
+    </message>
+    <message>
+        <source>The design could not be read.</source>
+        <translation>Não foi possível ler o desenho.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>

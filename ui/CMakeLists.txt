@@ -10,7 +10,6 @@ add_library(skinscreen_qt STATIC
     previewtask.cpp previewtask.h
     errortext.cpp errortext.h
     displaycolour.cpp displaycolour.h
-    iccexport.cpp iccexport.h
     studiopool.h
 )
 add_library(skinscreen::qt ALIAS skinscreen_qt)

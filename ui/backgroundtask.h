@@ -1,12 +1,15 @@
 #pragma once
 // The studio's one pattern for background work — the preview's bake and apply, job planning and
-// calibration alike: a function runs on the studio's pool with a cancel flag (which the core's
-// algorithms poll) and a progress callback; progress (0–1000, with a text) and the result come
-// back through a QFuture, so a QFutureWatcher delivers them on the GUI thread. Cancelling asks the
-// work to stop at its next check; the work still returns its (cancelled) result, so the watcher's
-// finished() always has one.
+// calibration alike: a function runs on the studio's pool with the core's RunControl (its cancel
+// flag, which the core's algorithms poll, and its progress reports); progress (0–1000, with the
+// report's Message translated) and the result come back through a QFuture, so a QFutureWatcher
+// delivers them on the GUI thread. Cancelling asks the work to stop at its next check; the work
+// still returns its (cancelled) result, so the watcher's finished() always has one.
 
+#include "errortext.h"
 #include "studiopool.h"
+
+#include <skinscreen/common/runcontrol.h>
 
 #include <QFuture>
 #include <QPromise>
@@ -15,38 +18,37 @@
 
 #include <algorithm>
 #include <atomic>
-#include <functional>
 #include <memory>
 
 namespace skinscreen::ui {
 
 template <typename T> class BackgroundTask {
 public:
-    /// Progress from the worker: a fraction 0–1 of the whole and what is being done.
-    using Progress = std::function<void(double fraction, const QString& what)>;
-
     BackgroundTask() = default;
 
-    /// Runs `work(cancel, progress)` on the studio's pool.
+    /// Runs `work(run)` on the studio's pool; `run` is cancelled by cancel(), and what it reports
+    /// becomes the future's progress value and text.
     template <typename Work> static BackgroundTask start(Work work) {
         BackgroundTask t;
-        t.m_cancel = std::make_shared<std::atomic<bool>>(false);
-        t.m_future = QtConcurrent::run(studioPool(), [work = std::move(work), cancel = t.m_cancel](QPromise<T>& promise) mutable {
+        // The listener reaches the promise only while the work runs (the work owns it).
+        auto promiseSlot = std::make_shared<std::atomic<QPromise<T>*>>(nullptr);
+        t.m_run = RunControl([promiseSlot](double fraction, const Message& what) {
+            if (QPromise<T>* p = promiseSlot->load())
+                p->setProgressValueAndText(int(std::clamp(fraction, 0.0, 1.0) * 1000), translated(what));
+        });
+        t.m_future = QtConcurrent::run(studioPool(), [work = std::move(work), run = t.m_run, promiseSlot](QPromise<T>& promise) mutable {
             promise.setProgressRange(0, 1000);
-            const Progress progress = [&promise](double x, const QString& what) {
-                promise.setProgressValueAndText(int(std::clamp(x, 0.0, 1.0) * 1000), what);
-            };
-            promise.addResult(work(static_cast<const std::atomic<bool>&>(*cancel), progress));
+            *promiseSlot = &promise;
+            promise.addResult(work(static_cast<const RunControl&>(run)));
+            *promiseSlot = nullptr;
         });
         return t;
     }
 
     QFuture<T> future() const { return m_future; }
     /// Asks the work to stop at its next check.
-    void cancel() const {
-        if (m_cancel) m_cancel->store(true);
-    }
-    bool cancelRequested() const { return m_cancel && m_cancel->load(); }
+    void cancel() const { m_run.cancel(); }
+    bool cancelRequested() const { return m_run.cancelled(); }
     bool isRunning() const { return m_future.isRunning(); }
     void waitForFinished() const {
         QFuture<T> f = m_future;
@@ -57,7 +59,7 @@ public:
 
 private:
     QFuture<T> m_future;
-    std::shared_ptr<std::atomic<bool>> m_cancel;
+    RunControl m_run;
 };
 
 } // namespace skinscreen::ui

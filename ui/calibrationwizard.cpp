@@ -349,11 +349,11 @@ void CalibrationWizard::startFit() {
     const QString rampsName = m_inputPaths[1].isEmpty() ? tr("ramps") : m_inputPaths[1];
     const CalibrationTarget* st = &m_skin;
     using Task = BackgroundTask<std::shared_ptr<FitResult>>;
-    m_task = Task::start([=](const std::atomic<bool>& cancel, const Task::Progress& progress) {
+    m_task = Task::start([=](const RunControl& run) {
         auto result = std::make_shared<FitResult>();
         CalibrationOptions o;
-        o.cancel = &cancel;
-        o.progress = [&progress](double x, const Message& what) { progress(x, translated(what)); };
+        o.cancel = run.cancelFlag();
+        o.progress = [&run](double x, const Message& what) { run.report(x, what); };
         if (mode == Mode::Device) {
             // The CLI's flow: a ramps set that does not match is an error, never dropped.
             const NamedMeasurements p{&*primaries, primariesName.toStdString()};

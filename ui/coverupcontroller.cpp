@@ -61,11 +61,9 @@ Result<ProjectCoverup> coverupFromFile(const QString& path, std::optional<Projec
     return c;
 }
 
-Result<CoverupOutcome> planStudioCoverup(const CoverupRequest& r, const std::atomic<bool>* cancel,
-                                         const std::function<void(double, const QString&)>& progress) {
-    auto step = [&](double x, const QString& what) {
-        if (progress) progress(x, what);
-    };
+Result<CoverupOutcome> planStudioCoverup(const CoverupRequest& r, const RunControl& run) {
+    const std::atomic<bool>* cancel = run.cancelFlag();
+    auto step = [&](double x, const QString& what) { run.report(x, what.toStdString()); };
     if (!r.design || r.design->empty()) return makeError(ErrorCode::InvalidArgument, "there is no design to tattoo over the old one");
     const ProjectCoverup& c = r.setup;
     const Image& design = *r.design;
@@ -236,9 +234,7 @@ void CoverupController::start() {
     emit planningStarted();
     m_running = true;
     m_task = BackgroundTask<Result<CoverupOutcome>>::start(
-        [r](const std::atomic<bool>& cancel, const BackgroundTask<Result<CoverupOutcome>>::Progress& progress) {
-            return planStudioCoverup(r, &cancel, progress);
-        });
+        [r](const RunControl& run) { return planStudioCoverup(r, run); });
     m_watcher.setFuture(m_task.future());
 }
 

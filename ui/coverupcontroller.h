@@ -42,8 +42,7 @@ struct CoverupRequest {
 };
 
 /// Plans a cover-up (blocking; cancellable). The error says what was wrong with the old tattoo.
-Result<CoverupOutcome> planStudioCoverup(const CoverupRequest& request, const std::atomic<bool>* cancel = nullptr,
-                                         const std::function<void(double, const QString&)>& progress = {});
+Result<CoverupOutcome> planStudioCoverup(const CoverupRequest& request, const RunControl& run = {});
 
 /// A cover-up set-up for the file at `path` (its bytes embedded), of `kind` or, when none is given,
 /// of the kind its name suggests (a .json file is a job, anything else an image of the design),

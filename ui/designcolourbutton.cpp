@@ -194,7 +194,7 @@ void DesignColourButton::chooseInputColourSpace(const QString& space) {
         else
             emit inputColourSpaceRead(current, current ? QString() : tr("The design changed meanwhile; it was not read again."));
     });
-    watcher->setFuture(BackgroundTask<Loaded>::start([reread = *r](const std::atomic<bool>&, const auto&) { return load(reread); }).future());
+    watcher->setFuture(BackgroundTask<Loaded>::start([reread = *r](const RunControl&) { return load(reread); }).future());
 }
 
 } // namespace skinscreen::ui

@@ -5,7 +5,6 @@
 #include "commands/setdesigncommand.h"
 #include "backgroundtask.h"
 #include "designloader.h"
-#include "iccexport.h"
 #include "previewcontroller.h"
 #include "studiodocument.h"
 
@@ -16,6 +15,7 @@
 #include <skinscreen/io/materialio.h>
 
 #include <QApplication>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -41,50 +41,137 @@ DocumentManager::DocumentManager(StudioDocument* document, PreviewController* pr
 
 bool DocumentManager::openFile(const QString& path) { return isProjectFile(path) ? openProject(path) : openDesign(path); }
 
-bool DocumentManager::openDesign(const QString& path) {
+template <typename T, typename Work> std::optional<T> DocumentManager::runWhileLive(const QString& label, Work work) {
+    if (m_opening) {
+        emit statusMessage(tr("Still opening another file; try again when it is open."), 4000);
+        return std::nullopt;
+    }
+    m_opening = true;
+    auto task = BackgroundTask<T>::start(std::move(work));
+    QProgressDialog dialog(label, tr("Cancel"), 0, 1000, m_parent);
+    dialog.setWindowModality(Qt::WindowModal);
+    dialog.setMinimumDuration(400); // a small file opens before it would show
+    dialog.setAutoClose(false);
+    dialog.setAutoReset(false);
+    QFutureWatcher<T> watcher;
+    QEventLoop loop;
+    bool cancelled = false;
+    m_cancelOpening = [&] {
+        cancelled = true;
+        task.cancel();
+        loop.quit();
+    };
+    connect(&dialog, &QProgressDialog::canceled, &loop, [this] { cancelOpening(); });
+    connect(&watcher, &QFutureWatcherBase::progressValueChanged, &dialog, &QProgressDialog::setValue);
+    connect(&watcher, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
+    watcher.setFuture(task.future());
+    if (!task.future().isFinished()) loop.exec();
+    m_cancelOpening = nullptr;
+    m_opening = false;
+    if (cancelled) return std::nullopt; // the decode still running finishes on the pool, unread
+    return task.result();
+}
+
+void DocumentManager::cancelOpening() {
+    if (m_cancelOpening) m_cancelOpening();
+}
+
+namespace {
+// What the pool reads of a design file: its pixels and its bytes with their hash.
+struct OpenedDesign {
+    std::optional<Result<Image>> image;
     ImageInfo info;
-    auto img = loadDesign(path, &info);
-    if (!img) {
-        showError(tr("Cannot open design"), errorText(img.error()));
+    QByteArray bytes;
+    QString readError;
+    std::string sha1;
+};
+} // namespace
+
+bool DocumentManager::openDesign(const QString& path) {
+    const auto opened = runWhileLive<std::shared_ptr<OpenedDesign>>(
+        tr("Opening %1…").arg(QFileInfo(path).fileName()), [path](const RunControl& run) {
+            auto d = std::make_shared<OpenedDesign>();
+            d->image = loadDesign(path, &d->info);
+            if (!*d->image || run.cancelled()) return d;
+            run.report(0.8);
+            QFile f(path);
+            if (!f.open(QIODevice::ReadOnly)) {
+                d->readError = f.errorString();
+                return d;
+            }
+            d->bytes = f.readAll();
+            d->sha1 = sha1Hex(std::string_view(d->bytes.constData(), std::size_t(d->bytes.size())));
+            run.report(1.0);
+            return d;
+        });
+    if (!opened) {
+        emit statusMessage(tr("Opening %1 was cancelled; the open design stays.").arg(QFileInfo(path).fileName()), 6000);
         return false;
     }
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        showError(tr("Cannot open design"), tr("Cannot read '%1': %2").arg(path, f.errorString()));
+    OpenedDesign& d = **opened;
+    if (!*d.image) {
+        showError(tr("Cannot open design"), errorText(d.image->error()));
         return false;
     }
-    const QByteArray bytes = f.readAll();
+    if (!d.readError.isEmpty()) {
+        showError(tr("Cannot open design"), tr("Cannot read '%1': %2").arg(path, d.readError));
+        return false;
+    }
+    const ImageInfo& info = d.info;
     ProjectDesign source;
     source.fileName = QFileInfo(path).fileName().toStdString();
     source.path = QFileInfo(path).absoluteFilePath().toStdString();
-    source.sha1 = sha1Hex(std::string_view(bytes.constData(), std::size_t(bytes.size())));
-    if (bytes.size() <= kEmbedLimitBytes) {
+    source.sha1 = d.sha1;
+    if (d.bytes.size() <= kEmbedLimitBytes) {
         source.storage = ProjectDesign::Storage::Embedded;
-        source.bytes = bytes.toStdString();
+        source.bytes = d.bytes.toStdString();
     } else {
         source.storage = ProjectDesign::Storage::Linked; // too large to embed: path and hash
     }
-    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source, info));
+    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(*d.image).value()), source, info));
     addRecentFile(path);
     emit statusMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(), QString::fromStdString(info.colourNote)), 6000);
     return true;
 }
 
+namespace {
+// What the pool reads of a project file: the project and its design.
+struct OpenedProject {
+    std::optional<Result<Project>> project;
+    std::optional<Result<Image>> design;
+    ImageInfo info;
+    QString warning;
+};
+} // namespace
+
 bool DocumentManager::openProject(const QString& path) {
     if (!maybeSave()) return false;
-    auto project = loadProjectFile(path.toStdString());
-    if (!project) {
-        showError(tr("Cannot open project"), errorText(project.error()));
+    const auto opened = runWhileLive<std::shared_ptr<OpenedProject>>(
+        tr("Opening %1…").arg(QFileInfo(path).fileName()), [path](const RunControl& run) {
+            auto o = std::make_shared<OpenedProject>();
+            o->project = loadProjectFile(path.toStdString());
+            if (!*o->project || run.cancelled()) return o;
+            run.report(0.3);
+            o->design = loadProjectDesign(**o->project, path, &o->info, &o->warning);
+            run.report(1.0);
+            return o;
+        });
+    if (!opened) {
+        emit statusMessage(tr("Opening %1 was cancelled; the open project stays.").arg(QFileInfo(path).fileName()), 6000);
         return false;
     }
-    QString warning;
-    ImageInfo info;
-    auto design = loadProjectDesign(*project, path, &info, &warning);
-    if (!design) {
-        showError(tr("Cannot open project"), errorText(design.error()));
+    OpenedProject& o = **opened;
+    if (!*o.project) {
+        showError(tr("Cannot open project"), errorText(o.project->error()));
         return false;
     }
-    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), path, info);
+    if (!o.design || !*o.design) {
+        showError(tr("Cannot open project"), o.design ? errorText(o.design->error()) : tr("The design could not be read."));
+        return false;
+    }
+    const QString warning = o.warning;
+    const ImageInfo& info = o.info;
+    m_doc->loadProject(**o.project, std::make_shared<const Image>(std::move(*o.design).value()), path, info);
     addRecentFile(path);
     emit statusMessage(warning.isEmpty() ? tr("Opened project %1.").arg(QFileInfo(path).fileName()) : warning, 8000);
     if (!warning.isEmpty()) showError(tr("Opened with a warning"), warning);
@@ -269,10 +356,7 @@ void DocumentManager::exportIccProfile(const QString& given) {
     // The pipeline is shared: a new preview setting builds a new one, this one lives until done.
     const std::shared_ptr<const PreviewPipeline> pipeline = ctx->pipeline;
     auto task = BackgroundTask<Result<IccBake>>::start(
-        [pipeline](const std::atomic<bool>& cancel, const BackgroundTask<Result<IccBake>>::Progress& progress) {
-            return bakeIccProfile(*pipeline, IccProfileOptions{}, &cancel,
-                                  [&progress](double x) { progress(x, QString()); });
-        });
+        [pipeline](const RunControl& run) { return bakeIccProfile(*pipeline, IccProfileOptions{}, studioExecutor(), run); });
     auto* dialog = new QProgressDialog(tr("Building the ICC profile for %1…").arg(QString::fromStdString(ctx->substrate.name)),
                                        tr("Cancel"), 0, 1000, m_parent);
     dialog->setWindowTitle(tr("Export ICC Profile"));

@@ -12,6 +12,7 @@
 #include <QStringList>
 
 #include <functional>
+#include <optional>
 
 class QWidget;
 
@@ -27,12 +28,17 @@ public:
     DocumentManager(StudioDocument* document, PreviewController* preview, QWidget* dialogParent);
 
     /// Opens a design or a project (by its suffix); on failure says why and keeps what was open.
+    /// The file is read and decoded on the studio's pool while the window stays live (a
+    /// progress dialog with Cancel appears if it takes a while); false when it failed, was
+    /// cancelled, or another file is still opening.
     bool openFile(const QString& path);
     /// Opens a design (undoable); the document embeds its bytes (up to 32 MB) or links it.
     bool openDesign(const QString& path);
     /// Opens a project, after asking to keep unsaved changes; a corrupt, truncated or newer
     /// project is refused and the open document stays as it was.
     bool openProject(const QString& path);
+    /// Whether a file is being read (its progress dialog is up).
+    bool isOpening() const { return m_opening; }
     /// Save: to the project's file, or asks for one. False if not saved.
     bool saveProject();
     bool saveProjectAs(const QString& path);
@@ -71,6 +77,8 @@ public:
     }
     /// A message box, or on the offscreen platform a status message and a log line.
     void showError(const QString& title, const QString& message);
+    /// Cancels the file being opened, as the progress dialog's Cancel does (tests).
+    void cancelOpening();
 
 signals:
     void statusMessage(const QString& text, int timeoutMs);
@@ -79,6 +87,10 @@ signals:
     void iccProfileExported(const QString& path, bool ok);
 
 private:
+    /// Runs `work` on the studio's pool while the event loop goes on (the window paints, the
+    /// preview runs), behind a progress dialog with Cancel shown after a moment; nullopt when
+    /// cancelled (the work's result, which may still come, is dropped).
+    template <typename T, typename Work> std::optional<T> runWhileLive(const QString& label, Work work);
     QMessageBox::StandardButton ask(const QString& title, const QString& question, QMessageBox::StandardButtons buttons,
                                     QMessageBox::StandardButton fallback);
 
@@ -87,6 +99,8 @@ private:
     QWidget* m_parent;
     std::function<QMessageBox::StandardButton(const QString&)> m_promptAnswer;
     bool m_exportingIcc = false;
+    bool m_opening = false;
+    std::function<void()> m_cancelOpening; // while opening: what the dialog's Cancel does
 };
 
 } // namespace skinscreen::ui

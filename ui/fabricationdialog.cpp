@@ -313,9 +313,8 @@ void FabricationDialog::prepare() {
     if (m_coverup && !r.functionalInk) {
         // The added ink of the cover-up plan only (core/coverup), on the machine grid.
         m_task = BackgroundTask<Result<TattooJob>>::start(
-            [r, design, plan = m_coverup](const std::atomic<bool>& cancel, const BackgroundTask<Result<TattooJob>>::Progress& progress)
-                -> Result<TattooJob> {
-                progress(0.1, tr("Placing the added ink on the machine grid"));
+            [r, design, plan = m_coverup](const RunControl& run) -> Result<TattooJob> {
+                run.report(0.1, tr("Placing the added ink on the machine grid").toStdString());
                 auto order = parseInkOrder(r.inkOrder, r.device);
                 if (!order) return order.error();
                 JobOptions o;
@@ -326,16 +325,14 @@ void FabricationDialog::prepare() {
                 o.deviceName = r.device.name;
                 o.substrateId = r.substrate.id;
                 o.strategy = "coverup";
-                progress(0.4, jobStageName(JobStage::Planning));
-                auto job = buildCoverupJob(*plan, r.device, r.profile, r.placement, o, &cancel);
-                progress(1.0, jobStageName(JobStage::Done));
+                run.report(0.4, jobStageName(JobStage::Planning).toStdString());
+                auto job = buildCoverupJob(*plan, r.device, r.profile, r.placement, o, run.cancelFlag());
+                run.report(1.0, jobStageName(JobStage::Done).toStdString());
                 return job;
             });
     } else {
         m_task = BackgroundTask<Result<TattooJob>>::start(
-            [r, design](const std::atomic<bool>& cancel, const BackgroundTask<Result<TattooJob>>::Progress& progress) {
-                return buildJobBlocking(*design, r, &cancel, progress);
-            });
+            [r, design](const RunControl& run) { return buildJobBlocking(*design, r, run); });
     }
     m_watcher.setFuture(m_task.future());
 }

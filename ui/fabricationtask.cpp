@@ -27,11 +27,8 @@ QString jobStageName(JobStage stage) {
     return {};
 }
 
-Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& r, const std::atomic<bool>* cancel,
-                                   const std::function<void(double, const QString&)>& progress) {
-    return buildJobFromDesign(design, r, cancel, [&](double x, JobStage s) {
-        if (progress) progress(x, jobStageName(s));
-    });
+Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& r, const RunControl& run) {
+    return buildJobFromDesign(design, r, run.cancelFlag(), [&](double x, JobStage s) { run.report(x, jobStageName(s).toStdString()); });
 }
 
 QString formatDuration(double s) {

@@ -3,6 +3,7 @@
 // Tattoo dialog, the toolpath preview drawing, and durations for people.
 
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/common/runcontrol.h>
 #include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/lut/separationlut.h>
 
@@ -16,9 +17,7 @@
 namespace skinscreen::ui {
 
 /// The core's job builder (core/fabrication/jobbuilder.h) with the stage names translated.
-Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& request,
-                                   const std::atomic<bool>* cancel = nullptr,
-                                   const std::function<void(double, const QString&)>& progress = {});
+Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& request, const RunControl& run = {});
 /// A stage's name for people.
 QString jobStageName(JobStage stage);
 

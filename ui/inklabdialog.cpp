@@ -157,16 +157,16 @@ void InkLabDialog::run() {
     m_progress->setValue(0);
     m_task = BackgroundTask<Result<InkLabResult>>::start(
         [device = m_device, skin = m_skin, design = m_design, targets = std::move(targets), which, o](
-            const std::atomic<bool>& cancel, const BackgroundTask<Result<InkLabResult>>::Progress& progress) mutable -> Result<InkLabResult> {
+            const RunControl& run) mutable -> Result<InkLabResult> {
             if (which == Targets::Design) {
-                progress(0.01, tr("finding the design's colours this skin misses"));
+                run.report(0.01, tr("finding the design's colours this skin misses").toStdString());
                 targets = missedDesignColours(*design, device, skin);
                 if (targets.empty())
                     return makeError(ErrorCode::InvalidArgument,
                                      tr("Every colour of the design shows on this skin (within 5 ΔE00): a new ink has nothing to gain.").toStdString());
             }
-            o.cancel = &cancel;
-            o.progress = [&progress](double f, const Message& what) { progress(f, translated(what)); };
+            o.cancel = run.cancelFlag();
+            o.progress = [&run](double f, const Message& what) { run.report(f, what); };
             return designInk(device, skin, targets, o);
         });
     m_watcher.setFuture(m_task.future());

@@ -490,7 +490,7 @@ void MainWindow::onDesignChanged() {
             }
             watcher->deleteLater();
         });
-        watcher->setFuture(BackgroundTask<ViewImage>::start([design](const std::atomic<bool>&, const auto&) {
+        watcher->setFuture(BackgroundTask<ViewImage>::start([design](const RunControl&) {
             return ViewImage::of(toDisplayImage(*design));
         }).future());
     }

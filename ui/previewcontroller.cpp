@@ -116,7 +116,7 @@ void PreviewController::startJob() {
     emit busyChanged(true);
     if (m_design->pixelCount() > kProxyFromPixels && m_proxyOf != m_design) {
         m_stage = Stage::Proxy;
-        m_proxyWatcher.setFuture(BackgroundTask<ProxyResult>::start([d = m_design](const std::atomic<bool>&, const auto&) {
+        m_proxyWatcher.setFuture(BackgroundTask<ProxyResult>::start([d = m_design](const RunControl&) {
             return ProxyResult{d, std::make_shared<const Image>(downscaleToFit(*d, 1024))};
         }).future());
         return;
@@ -208,7 +208,7 @@ void PreviewController::onApplyFinished() {
     m_displayWatcher.setFuture(BackgroundTask<Display>::start(
         [output = std::shared_ptr<const PreviewImages>(m_job.output), design = m_job.design, final,
          generation = m_jobGeneration, stats = m_job.task.result(), strategy = m_job.context->strategy,
-         skin = m_job.context->substrate.name](const std::atomic<bool>&, const auto&) {
+         skin = m_job.context->substrate.name](const RunControl&) {
             Display d;
             d.final = final;
             d.generation = generation;

@@ -72,8 +72,8 @@ void RecolourController::onDesignChanged() {
     emit paletteChanged();
     emit marksChanged(m_marks);
     m_fit = BackgroundTask<std::shared_ptr<const DesignPalette>>::start(
-        [design](const std::atomic<bool>& cancel, const auto&) -> std::shared_ptr<const DesignPalette> {
-            auto p = DesignPalette::fit(design, {}, &cancel);
+        [design](const RunControl& run) -> std::shared_ptr<const DesignPalette> {
+            auto p = DesignPalette::fit(design, {}, run.cancelFlag());
             if (!p) return nullptr; // a fully transparent design has nothing to recolour
             return std::make_shared<const DesignPalette>(std::move(*p));
         });
@@ -108,7 +108,7 @@ void RecolourController::render() {
         m_doc->setRecolouredDesign(std::make_shared<const Image>(palette->render(colours)), m_doc->design());
         return;
     }
-    m_render = BackgroundTask<std::shared_ptr<const Image>>::start([palette, colours](const std::atomic<bool>&, const auto&) {
+    m_render = BackgroundTask<std::shared_ptr<const Image>>::start([palette, colours](const RunControl&) {
         return std::make_shared<const Image>(palette->render(colours));
     });
     m_renderWatcher.setFuture(m_render.future());

@@ -184,10 +184,9 @@ void ReplicateDialog::run() {
     m_use->setEnabled(false);
     m_stats->setText(tr("Replicating…"));
     m_task = BackgroundTask<Result<Replication>>::start(
-        [photo = m_photo, device = m_device, skin = m_skin, o](const std::atomic<bool>& cancel,
-                                                                const BackgroundTask<Result<Replication>>::Progress& progress) mutable {
-            o.cancel = &cancel;
-            o.progress = [&progress](double f) { progress(f, QString()); };
+        [photo = m_photo, device = m_device, skin = m_skin, o](const RunControl& run) mutable {
+            o.cancel = run.cancelFlag();
+            o.progress = [&run](double f) { run.report(f); };
             return replicateSkin(photo, device, skin, o);
         });
     m_watcher.setFuture(m_task.future());

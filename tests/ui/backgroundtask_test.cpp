@@ -22,10 +22,10 @@ TEST(BackgroundTask, ProgressAndTheResultArriveOnTheGuiThread) {
     });
     QObject::connect(&watcher, &QFutureWatcherBase::progressTextChanged, [&](const QString& t) { texts << t; });
     QSignalSpy finished(&watcher, &QFutureWatcherBase::finished);
-    auto task = BackgroundTask<int>::start([](const std::atomic<bool>&, const BackgroundTask<int>::Progress& progress) {
+    auto task = BackgroundTask<int>::start([](const skinscreen::RunControl& run) {
         EXPECT_NE(QThread::currentThread(), qApp->thread());
         for (int i = 1; i <= 4; ++i) {
-            progress(i / 4.0, QStringLiteral("step %1").arg(i));
+            run.report(i / 4.0, QStringLiteral("step %1").arg(i).toStdString());
             QThread::msleep(20);
         }
         return 42;
@@ -41,14 +41,14 @@ TEST(BackgroundTask, ProgressAndTheResultArriveOnTheGuiThread) {
 
 TEST(BackgroundTask, CancelReachesTheWorkWhichStillReturnsItsResult) {
     std::atomic<bool> started{false};
-    auto task = BackgroundTask<int>::start([&](const std::atomic<bool>& cancel, const auto&) {
+    auto task = BackgroundTask<int>::start([&](const skinscreen::RunControl& run) {
         started = true;
         int spins = 0;
-        while (!cancel && spins < 500) {
+        while (!run.cancelled() && spins < 500) {
             QThread::msleep(10);
             ++spins;
         }
-        return cancel ? -1 : spins;
+        return run.cancelled() ? -1 : spins;
     });
     while (!started) QThread::msleep(1);
     EXPECT_TRUE(task.isRunning());

@@ -223,13 +223,13 @@ TEST(Coverup, PlanningIsCancellableAndAWrongJobSaysWhy) {
     r.setup.fileName = "old.png";
     r.setup.bytes = png.toStdString();
     r.setup.sha1 = sha1Hex(r.setup.bytes);
-    std::atomic<bool> cancel{true};
-    auto stopped = planStudioCoverup(r, &cancel);
+    RunControl cancelled;
+    cancelled.cancel();
+    auto stopped = planStudioCoverup(r, cancelled);
     ASSERT_FALSE(stopped.ok());
     EXPECT_EQ(stopped.error().code, ErrorCode::Cancelled);
-    cancel = false;
     std::vector<double> seen;
-    auto done = planStudioCoverup(r, &cancel, [&](double x, const QString&) { seen.push_back(x); });
+    auto done = planStudioCoverup(r, RunControl([&](double x, const Message&) { seen.push_back(x); }));
     ASSERT_TRUE(done.ok()) << done.error().message;
     ASSERT_GE(seen.size(), 3u);
     EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << "progress only goes forward";

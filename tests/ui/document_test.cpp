@@ -15,6 +15,7 @@
 #include <mainwindow.h>
 #include <preferences.h>
 #include <studiodocument.h>
+#include <studiopool.h>
 
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/io/files.h>
@@ -30,6 +31,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QTimer>
+#include <QElapsedTimer>
 
 #include <gtest/gtest.h>
 
@@ -399,4 +402,48 @@ TEST(StudioDocument, NoBadFileOfTheCorpusReplacesTheOpenWork) {
         EXPECT_EQ(w.document()->undoStack()->count(), undoBefore) << name.toStdString();
     }
     EXPECT_GE(tried, 13);
+}
+
+// Issue 29, opening off the GUI thread: a large design is read and decoded on the studio's pool
+// while the event loop goes on (a probe timer keeps firing), and Cancel keeps the open design.
+TEST(StudioDocument, ALargeDesignOpensWhileTheWindowStaysLiveAndCancelKeepsTheOpenOne) {
+    QTemporaryDir dir;
+    const QString big = dir.filePath(QStringLiteral("big.tif"));
+    {
+        // 2400 × 1600 16-bit RGBA with noise (no codec shortcut): a file that takes a while to decode.
+        Image img = Image::filled(2400, 1600, 0.2f, 0.5f, 0.7f, 1.f);
+        std::uint32_t state = 7;
+        for (float& v : img.rgba) {
+            state = state * 1664525u + 1013904223u;
+            v = float(state >> 8) / float(1u << 24);
+        }
+        ASSERT_TRUE(saveImage(big.toStdString(), img, 16).ok());
+    }
+    MainWindow w;
+    const std::string before = projectToJson(w.document()->toProject());
+    // Cancelled at once: the sample stays, nothing is pushed, the status line says so.
+    QSignalSpy status(w.files(), &DocumentManager::statusMessage);
+    QTimer::singleShot(0, w.files(), [&] { w.files()->cancelOpening(); });
+    EXPECT_FALSE(w.files()->openDesign(big));
+    EXPECT_FALSE(w.files()->isOpening());
+    EXPECT_EQ(projectToJson(w.document()->toProject()), before);
+    ASSERT_GE(status.count(), 1);
+    EXPECT_TRUE(status.last().at(0).toString().contains(QStringLiteral("cancelled"))) << status.last().at(0).toString().toStdString();
+    // Opened: the event loop ran all along (a 10 ms timer fired while it decoded).
+    int ticks = 0;
+    QTimer probe;
+    probe.setInterval(10);
+    QObject::connect(&probe, &QTimer::timeout, [&] { ++ticks; });
+    probe.start();
+    QElapsedTimer clock;
+    clock.start();
+    ASSERT_TRUE(w.files()->openDesign(big));
+    const qint64 ms = clock.elapsed();
+    probe.stop();
+    EXPECT_EQ(w.document()->design()->width, 2400);
+    EXPECT_GE(ticks, int(ms / 10 / 3)) << "the GUI thread was blocked while the design opened (" << ms << " ms, " << ticks << " ticks)";
+    EXPECT_GT(ms, 50) << "too quick to tell";
+    std::printf("opened a 3.8 MP 16-bit TIFF in %lld ms; the probe fired %d times\n", static_cast<long long>(ms), ticks);
+    // The cancelled decode went on unread on the pool: let it end before the file goes.
+    studioPool()->waitForDone();
 }

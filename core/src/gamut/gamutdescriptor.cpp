@@ -44,7 +44,9 @@ GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSa
     GamutSamples out;
     std::vector<std::size_t> idx(static_cast<std::size_t>(n), 0);
     Concentrations c(n);
+    auto cancelled = [&] { return o.cancel && (out.colours.size() & 4095) == 0 && o.cancel->load(); };
     for (;;) {
+        if (cancelled()) return out;
         double sum = 0;
         for (int p = 0; p < n; ++p) {
             c(p) = levels[static_cast<std::size_t>(p)][idx[static_cast<std::size_t>(p)]];
@@ -88,6 +90,7 @@ GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSa
                                           0.3952030549, 0.3731643838, 0.3571068087, 0.3448765581};
     const std::size_t extra = o.interiorSamples;
     for (std::size_t k = 1; k <= extra; ++k) {
+        if ((k & 4095) == 0 && o.cancel && o.cancel->load()) return out;
         for (int p = 0; p < n; ++p) {
             const double u = std::fmod(0.5 + phi[p] * double(k), 1.0);
             // 30 % of draws leave the ink off; the rest spread over the liftoff range.
@@ -102,19 +105,23 @@ GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSa
     return out;
 }
 
-GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrate& substrate) {
+GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrate& substrate, const std::atomic<bool>* cancel) {
     const Mixer mixer(device, substrate, Colorimeter());
-    GamutDescriptor g = fromSamples(sampleGamut(mixer, device).colours, mixer.substrateLab());
-    g.buildMappingCore(Separator(mixer, device, SeparationOptions::preview()));
+    GamutSamplingOptions o;
+    o.cancel = cancel;
+    GamutDescriptor g = fromSamples(sampleGamut(mixer, device, o).colours, mixer.substrateLab());
+    if (cancel && cancel->load()) return g;
+    g.buildMappingCore(Separator(mixer, device, SeparationOptions::preview()), kCoreToleranceDeltaE, cancel);
     return g;
 }
 
-void GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance) {
+void GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance, const std::atomic<bool>* cancel) {
     // One thread: the core starts none (architecture.md, Threads); callers build gamuts on
     // their own workers.
     auto core = std::make_shared<GamutDescriptor>(*this);
     core->m_core.reset();
     for (int h = 0; h < kHueSectors; ++h) {
+        if (cancel && cancel->load()) return;
         const double hue = (h + 0.5) * kSector;
         for (int l = 0; l < kLightnessSlabs; ++l) {
             Cell& c = core->cell(h, l);

@@ -11,6 +11,7 @@
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/km/mixing.h>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -26,6 +27,8 @@ struct GamutSamplingOptions {
     std::size_t maxCombinations = 400000;
     /// Further mixtures at continuous liftoffs between the grid levels.
     std::size_t interiorSamples = 150000;
+    /// Polled every few thousand mixtures: once set, the sampling stops (what it has is partial).
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Every reachable mixture of the sampling grid and its colour.
@@ -45,7 +48,8 @@ public:
     static GamutDescriptor fromSamples(const std::vector<Lab>& colours, const Lab& white);
     /// Samples the device on the substrate (D65, 2°), builds the descriptor and its mapping core
     /// (buildMappingCore) for the separation the preview pipeline uses.
-    static GamutDescriptor fromDevice(const Device& device, const Substrate& substrate);
+    /// Cancelled (`cancel` set): a partial descriptor, not to be used.
+    static GamutDescriptor fromDevice(const Device& device, const Substrate& substrate, const std::atomic<bool>* cancel = nullptr);
 
     /// The part of this gamut that focal-point mapping (Direct, Adapted, Morph, SGCK) maps onto.
     ///
@@ -61,7 +65,8 @@ public:
     bool hasMappingCore() const { return m_core != nullptr; }
     /// Builds the mapping core from `separator` (a Separator for this device and substrate, with
     /// SeparationOptions::preview()) and keeps it. `tolerance` in ΔE*ab.
-    void buildMappingCore(const Separator& separator, double tolerance = kCoreToleranceDeltaE);
+    void buildMappingCore(const Separator& separator, double tolerance = kCoreToleranceDeltaE,
+                          const std::atomic<bool>* cancel = nullptr);
     static constexpr double kCoreToleranceDeltaE = 0.3; ///< ΔE*ab between a cell's point and its separation
 
     /// Whether a colour is inside, with `chromaTolerance` of slack (ΔE*ab) on the chroma bounds.

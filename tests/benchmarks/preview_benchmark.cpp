@@ -1,0 +1,132 @@
+// The tiled preview engine (core/preview): building a design's tiles and pyramid, the whole
+// design's prediction tile by tile, and what a view needs after a skin change (the visible
+// tiles at the level it shows). Run: build/default/tests/skinscreen_benchmarks --benchmark_filter=Tiled
+#include <skinscreen/library/library.h>
+#include <skinscreen/preview/tiledpreview.h>
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <map>
+#include <thread>
+#include <random>
+
+using namespace skinscreen;
+
+namespace {
+
+Image designOf(int w, int h) {
+    Image img = Image::filled(w, h, 0, 0, 0, 0);
+    std::mt19937 rng(3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float* p = img.pixel(x, y);
+            const double dx = (x - w / 2.0) / (w * 0.45), dy = (y - h / 2.0) / (h * 0.45);
+            p[0] = float((x / 16 + rng() % 8) % 256) / 255.f;
+            p[1] = float((y / 12 + rng() % 8) % 256) / 255.f;
+            p[2] = float(((x + y) / 28 + rng() % 8) % 256) / 255.f;
+            p[3] = dx * dx + dy * dy < 1 ? 1.f : 0.f;
+        }
+    return img;
+}
+
+const std::shared_ptr<PreviewContext>& baked() {
+    static const std::shared_ptr<PreviewContext> ctx = [] {
+        auto c = PreviewContext::create(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct, 33);
+        bakePreviewLut(*c, Executor::shared());
+        return c;
+    }();
+    return ctx;
+}
+
+// Arguments: the design's long side (4000: 12 MP, 8000: 48 MP).
+const std::shared_ptr<const TiledImage>& tiledOf(int side) {
+    static std::map<int, std::shared_ptr<const TiledImage>> cache;
+    auto& t = cache[side];
+    if (!t) t = std::make_shared<const TiledImage>(TiledImage::fromImage(designOf(side, side * 3 / 4), SampleDepth::UInt8));
+    return t;
+}
+
+void BM_TiledImageBuild(benchmark::State& state) {
+    const Image img = designOf(int(state.range(0)), int(state.range(0)) * 3 / 4);
+    for (auto _ : state) {
+        TiledImage t = TiledImage::fromImage(img, SampleDepth::UInt8);
+        benchmark::DoNotOptimize(t.levels());
+    }
+    state.counters["MPix"] = img.pixelCount() / 1e6;
+}
+
+// The whole design at full resolution, the prediction alone, then with every plane.
+void BM_TiledPreviewWholeDesign(benchmark::State& state) {
+    const auto& design = tiledOf(int(state.range(0)));
+    const unsigned planes = state.range(1) ? TilePlanes::All : TilePlanes::Predicted;
+    const auto& ctx = baked(); // not timed: the table is baked once
+    for (auto _ : state) {
+        TiledPreview preview(ctx, design);
+        preview.render(0, {0, 0, design->width(), design->height()}, planes);
+        benchmark::DoNotOptimize(preview.bytes());
+    }
+    state.counters["MPix"] = double(design->width()) * design->height() / 1e6;
+}
+
+// After a skin change the view (1600 × 1000 screen pixels) shows the whole design fitted: the
+// tiles of the level that fits it, nothing more.
+void BM_TiledPreviewVisibleAfterASkinChange(benchmark::State& state) {
+    const auto& design = tiledOf(int(state.range(0)));
+    const double scale = std::min(1600.0 / design->width(), 1000.0 / design->height());
+    const int level = design->levelForScale(scale);
+    const auto& ctx = baked();
+    for (auto _ : state) {
+        TiledPreview preview(ctx, design);
+        preview.render(level, {0, 0, design->width(level), design->height(level)}, TilePlanes::Predicted);
+        benchmark::DoNotOptimize(preview.bytes());
+    }
+    state.counters["level"] = level;
+    state.SetLabel("fitted in 1600 x 1000");
+}
+
+// How long each long computation goes on after its RunControl is cancelled, cancelled at a few
+// moments into it (the worst of them is the counter; target: 0.2 s): the bake of a new skin
+// (its gamut sampling and mapping core, the grid, the refinement), the tiled preview of a 12 MP
+// design, and the ICC profile.
+template <typename Work> double worstLatency(Work work, std::initializer_list<int> afterMs) {
+    double worst = 0;
+    for (int ms : afterMs) {
+        RunControl run;
+        std::thread t([&] { work(run); });
+        std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+        const auto at = std::chrono::steady_clock::now();
+        run.cancel();
+        t.join();
+        worst = std::max(worst, std::chrono::duration<double>(std::chrono::steady_clock::now() - at).count());
+    }
+    return worst;
+}
+
+void BM_CancelLatency(benchmark::State& state) {
+    const auto& ctx = baked();
+    const auto& design = tiledOf(4000);
+    double bake = 0, tiles = 0, icc = 0;
+    for (auto _ : state) {
+        bake = worstLatency([](const RunControl& run) {
+            auto c = PreviewContext::create(referenceDevice(), *findSubstrate("monk-07"), MappingStrategy::Direct, 33);
+            bakePreviewLut(*c, Executor::shared(), run);
+        }, {50, 150, 300, 450, 600, 800});
+        tiles = worstLatency([&](const RunControl& run) {
+            TiledPreview p(ctx, design);
+            p.renderAll(TilePlanes::All, Executor::shared(), run);
+        }, {20, 80});
+        icc = worstLatency([&](const RunControl& run) { (void)bakeIccProfile(*ctx->pipeline, IccProfileOptions{}, Executor::shared(), run); },
+                           {50, 300});
+    }
+    state.counters["bake_s"] = bake;
+    state.counters["tiled_preview_s"] = tiles;
+    state.counters["icc_s"] = icc;
+}
+
+} // namespace
+
+BENCHMARK(BM_CancelLatency)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_TiledImageBuild)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_TiledPreviewWholeDesign)->ArgsProduct({{4000}, {0, 1}})->ArgNames({"side", "all_planes"})->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_TiledPreviewVisibleAfterASkinChange)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();

@@ -1,0 +1,111 @@
+// The preview engine in core (core/preview/previewengine.h): bake and apply on an Executor with a
+// RunControl, its results against the table applied whole, and its cancellation.
+#include <skinscreen/library/library.h>
+#include <skinscreen/preview/previewengine.h>
+#include <skinscreen/preview/tiledpreview.h>
+
+#include "fishdesign.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+using namespace skinscreen;
+
+namespace {
+
+std::shared_ptr<PreviewContext> monk(const char* id, MappingStrategy s = MappingStrategy::Direct, int size = 17) {
+    auto sub = findSubstrate(id);
+    EXPECT_NE(sub, nullptr);
+    return PreviewContext::create(referenceDevice(), *sub, s, size);
+}
+
+// How long `work(run)` goes on after `run` is cancelled, cancelled `after` into it.
+template <typename Work> double secondsAfterCancel(Work work, std::chrono::milliseconds after) {
+    RunControl run;
+    std::chrono::steady_clock::time_point cancelledAt{};
+    std::thread t([&] { work(run); });
+    std::this_thread::sleep_for(after);
+    cancelledAt = std::chrono::steady_clock::now();
+    run.cancel();
+    t.join();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelledAt).count();
+}
+
+} // namespace
+
+TEST(PreviewEngine, ComputesThePreviewWithProgressThatRisesToTheEnd) {
+    auto ctx = monk("monk-05");
+    auto design = skinscreen::testing::fishDesign(160, 100);
+    std::vector<double> heard;
+    const PreviewResult r = computePreview(*ctx, design, Executor::shared(), RunControl([&](double f, const Message&) { heard.push_back(f); }));
+    ASSERT_EQ(r.images.predicted.width, 160);
+    ASSERT_EQ(r.images.predicted.height, 100);
+    EXPECT_TRUE(ctx->gridBaked);
+    EXPECT_GT(r.stats.pixels, 1000u);
+    ASSERT_FALSE(heard.empty());
+    EXPECT_TRUE(std::is_sorted(heard.begin(), heard.end()));
+    EXPECT_DOUBLE_EQ(heard.back(), 1.0);
+    // The same table applied by the core's row function alone: the same pixels and statistics.
+    PreviewImages whole = PreviewImages::allocate(design->width, design->height);
+    PreviewStats s;
+    applyLutRows(ctx->lut, ctx->pipeline->substrateLab(), *design, 0, design->height, whole, s);
+    EXPECT_EQ(whole.predicted.rgba, r.images.predicted.rgba);
+    EXPECT_EQ(whole.outOfGamut, r.images.outOfGamut);
+    EXPECT_EQ(s.pixels, r.stats.pixels);
+    EXPECT_NEAR(s.meanDeltaE00(), r.stats.meanDeltaE00(), 1e-9);
+    // Twice the same: the statistics do not depend on which thread finished first.
+    PreviewImages again;
+    const PreviewStats s2 = applyPreviewLut(*ctx, *design, again, Executor::shared());
+    EXPECT_EQ(s2.meanDeltaE00(), r.stats.meanDeltaE00());
+}
+
+TEST(PreviewEngine, EveryStepStopsSoonAfterACancel) {
+    // The bake (gamut sampling, mapping core, grid, refinement), the apply of a 12 MP design
+    // whole and in tiles, the ICC profile's inverse tables: each stops soon after the cancel
+    // and says it did. (How soon is a benchmark's figure, BM_CancelLatency, target 0.2 s; the
+    // bound here only catches a step that does not stop, on a loaded machine too.)
+    const double bake = secondsAfterCancel([](const RunControl& run) {
+        auto ctx = monk("monk-07", MappingStrategy::Direct, 33);
+        EXPECT_FALSE(bakePreviewLut(*ctx, Executor::shared(), run));
+    }, std::chrono::milliseconds(300));
+    EXPECT_LT(bake, 1.0);
+
+    auto ctx = monk("monk-07");
+    ASSERT_TRUE(bakePreviewLut(*ctx, Executor::shared()));
+    const Image big = Image::filled(4000, 3000, 0.8f, 0.3f, 0.2f, 1.f);
+    // The whole-image apply, cancelled once it is applying (its 250 MB of output are allocated
+    // first, in one piece: 0.3 s of page faults that no cancel shortens; the tiled preview,
+    // tiledpreview.h, allocates per tile).
+    double apply = 0;
+    {
+        PreviewImages out;
+        std::atomic<bool> applying{false};
+        RunControl run([&](double, const Message&) { applying = true; });
+        std::chrono::steady_clock::time_point at{};
+        std::thread t([&] { applyPreviewLut(*ctx, big, out, Executor::shared(), run); });
+        while (!applying) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        at = std::chrono::steady_clock::now();
+        run.cancel();
+        t.join();
+        apply = std::chrono::duration<double>(std::chrono::steady_clock::now() - at).count();
+    }
+    EXPECT_LT(apply, 1.0);
+    const auto tiled = std::make_shared<const TiledImage>(TiledImage::fromImage(big, SampleDepth::UInt8));
+    TiledPreview preview(ctx, tiled);
+    const double tiles = secondsAfterCancel([&](const RunControl& run) {
+        EXPECT_FALSE(preview.renderAll(TilePlanes::All, Executor::shared(), run));
+    }, std::chrono::milliseconds(100));
+    EXPECT_LT(tiles, 1.0);
+
+    const double icc = secondsAfterCancel([&](const RunControl& run) {
+        auto baked = bakeIccProfile(*ctx->pipeline, IccProfileOptions{}, Executor::shared(), run);
+        ASSERT_FALSE(baked.ok());
+        EXPECT_EQ(baked.error().code, ErrorCode::Cancelled);
+    }, std::chrono::milliseconds(200));
+    EXPECT_LT(icc, 1.0);
+    std::printf("after the cancel: bake %.3f s, apply %.3f s, tiled preview %.3f s, ICC %.3f s\n", bake, apply, tiles, icc);
+}

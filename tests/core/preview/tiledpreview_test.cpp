@@ -1,0 +1,170 @@
+// The tiled design and its preview per tile (core/preview/tiledimage.h, tiledpreview.h): the same
+// pixels as the whole design through the LUT, at every depth, with alpha, in every strategy.
+#include <skinscreen/library/library.h>
+#include <skinscreen/preview/tiledpreview.h>
+
+#include "fishdesign.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace skinscreen;
+
+namespace {
+
+// A design whose values sit on the depth's own steps (as a file of that depth would give them),
+// with an anti-aliased fish, flat transparent background, and noise.
+Image designAt(int w, int h, SampleDepth depth, unsigned seed) {
+    Image img = *skinscreen::testing::fishDesign(w, h, 3);
+    std::mt19937 rng(seed);
+    const float steps = depth == SampleDepth::UInt8 ? 255.f : 65535.f;
+    for (std::size_t i = 0; i < img.pixelCount(); ++i) {
+        float* p = img.rgba.data() + i * 4;
+        if (p[3] > 0)
+            for (int c = 0; c < 3; ++c) p[c] = std::clamp(p[c] + float(int(rng() % 21) - 10) / 255.f, 0.f, 1.f);
+        for (int c = 0; c < 4; ++c) p[c] = std::round(p[c] * steps) / steps;
+    }
+    return img;
+}
+
+std::shared_ptr<PreviewContext> baked(const char* skin, MappingStrategy s, const Image& focus) {
+    auto ctx = PreviewContext::create(referenceDevice(), *findSubstrate(skin), s, 17);
+    ctx->focus = std::make_shared<const Image>(focus);
+    EXPECT_TRUE(bakePreviewLut(*ctx, Executor::shared()));
+    return ctx;
+}
+
+} // namespace
+
+TEST(TiledImage, KeepsTheDesignAtItsDepthWithAPyramid) {
+    for (SampleDepth d : {SampleDepth::UInt8, SampleDepth::UInt16, SampleDepth::Half}) {
+        const Image img = designAt(600, 300, d == SampleDepth::Half ? SampleDepth::UInt16 : d, 2);
+        const TiledImage t = TiledImage::fromImage(img, d);
+        ASSERT_EQ(t.levels(), 3); // 600 × 300, 300 × 150, and one tile
+        EXPECT_EQ(t.width(1), 300);
+        EXPECT_EQ(t.height(2), 75);
+        EXPECT_EQ(t.tilesX(0), 3);
+        EXPECT_EQ(t.tileRect(0, 2, 1), (PixelRect{512, 256, 88, 44}));
+        const Image back = t.toImage(0);
+        double worst = 0;
+        for (std::size_t i = 0; i < img.rgba.size(); ++i) worst = std::max(worst, double(std::abs(back.rgba[i] - img.rgba[i])));
+        const double allowed = d == SampleDepth::UInt8 ? 1e-6 : d == SampleDepth::UInt16 ? 1e-6 : 1.0 / 2048;
+        EXPECT_LE(worst, allowed) << "depth " << int(d);
+        EXPECT_EQ(t.bytes() > 0, true);
+        // Level 1 is the premultiplied area average, as resampleArea gives it.
+        const Image half = resampleArea(img, 300, 150), level1 = t.toImage(1);
+        double worstHalf = 0;
+        for (std::size_t i = 0; i < half.rgba.size(); ++i)
+            if (half.rgba[i - i % 4 + 3] > 0.01f) worstHalf = std::max(worstHalf, double(std::abs(half.rgba[i] - level1.rgba[i])));
+        EXPECT_LE(worstHalf, d == SampleDepth::UInt8 ? 0.6 / 255 : 2e-3);
+    }
+    EXPECT_EQ(TiledImage::fromImage(Image::filled(8000, 6000, 0, 0, 0, 0), SampleDepth::UInt8).levels(), 6);
+    const TiledImage t = TiledImage::fromImage(Image::filled(4000, 3000, 1, 1, 1, 1), SampleDepth::UInt8);
+    EXPECT_EQ(t.levelForScale(1.0), 0);
+    EXPECT_EQ(t.levelForScale(0.5), 1);
+    EXPECT_EQ(t.levelForScale(0.3), 1);
+    EXPECT_EQ(t.levelForScale(0.01), t.levels() - 1);
+    EXPECT_EQ(t.bytes(), std::size_t(4000) * 3000 * 4 + std::size_t(2000) * 1500 * 4 + std::size_t(1000) * 750 * 4 +
+                             std::size_t(500) * 375 * 4 + std::size_t(250) * 188 * 4);
+    // Non-finite values are stored as transparent black, never as garbage.
+    Image bad = Image::filled(3, 3, 0.5f, 0.5f, 0.5f, 1.f);
+    bad.pixel(1, 1)[0] = NAN;
+    bad.pixel(2, 2)[3] = INFINITY;
+    const Image clean = TiledImage::fromImage(bad, SampleDepth::UInt8).toImage();
+    EXPECT_EQ(clean.pixel(1, 1)[0], 0.f);
+    EXPECT_EQ(clean.pixel(2, 2)[3], 0.f);
+}
+
+// Tiled and whole-image results identical (≤ 1 LSB) for 8- and 16-bit designs with alpha, in
+// every plane (the view modes: prediction, heat map, problem marks) and every strategy.
+TEST(TiledPreview, TilesGiveTheWholeImagesPixelsInEveryPlaneAndStrategy) {
+    int k = 0;
+    for (MappingStrategy s : allMappingStrategies()) {
+        for (SampleDepth d : {SampleDepth::UInt8, SampleDepth::UInt16}) {
+            SCOPED_TRACE(toString(s) + (d == SampleDepth::UInt8 ? " 8-bit" : " 16-bit"));
+            const Image img = designAt(530, 290, d, unsigned(++k));
+            auto ctx = baked(k % 2 ? "monk-08" : "monk-03", s, img);
+            PreviewImages whole = PreviewImages::allocate(img.width, img.height);
+            PreviewStats wholeStats;
+            // What the tiles decode to is what the whole image is made of (the depth's steps).
+            const auto tiled = std::make_shared<const TiledImage>(TiledImage::fromImage(img, d));
+            const Image source = tiled->toImage();
+            applyLutRows(ctx->lut, ctx->pipeline->substrateLab(), source, 0, source.height, whole, wholeStats);
+            TiledPreview preview(ctx, tiled);
+            ASSERT_TRUE(preview.renderAll(TilePlanes::All));
+            ASSERT_TRUE(preview.statisticsComplete());
+            const PreviewImages t = preview.region(0, {0, 0, img.width, img.height});
+            int worst = 0;
+            for (std::size_t i = 0; i < whole.predicted.rgba.size(); ++i)
+                worst = std::max(worst, std::abs(int(std::lround(whole.predicted.rgba[i] * 255.f)) - int(std::lround(t.predicted.rgba[i] * 255.f))));
+            EXPECT_LE(worst, 1);
+            EXPECT_EQ(t.deltaE00, whole.deltaE00);
+            EXPECT_EQ(t.outOfGamut, whole.outOfGamut);
+            const PreviewStats st = preview.statistics();
+            EXPECT_EQ(st.pixels, wholeStats.pixels);
+            EXPECT_NEAR(st.meanDeltaE00(), wholeStats.meanDeltaE00(), 1e-9);
+            EXPECT_EQ(st.maxDeltaE00, wholeStats.maxDeltaE00);
+            // A coarser level is the preview of the pyramid's level, tile by tile.
+            const Image level1 = tiled->toImage(1);
+            PreviewImages coarse = PreviewImages::allocate(level1.width, level1.height);
+            PreviewStats unused;
+            applyLutRows(ctx->lut, ctx->pipeline->substrateLab(), level1, 0, level1.height, coarse, unused);
+            const PreviewImages c = preview.region(1, {0, 0, level1.width, level1.height}, TilePlanes::Predicted);
+            int worstCoarse = 0;
+            for (std::size_t i = 0; i < coarse.predicted.rgba.size(); ++i)
+                worstCoarse = std::max(worstCoarse, std::abs(int(std::lround(coarse.predicted.rgba[i] * 255.f)) - int(std::lround(c.predicted.rgba[i] * 255.f))));
+            EXPECT_LE(worstCoarse, 1);
+        }
+    }
+}
+
+TEST(TiledPreview, RendersWhatIsAskedForAndACancelLeavesNoHalfTile) {
+    const Image img = designAt(1400, 900, SampleDepth::UInt8, 9);
+    auto ctx = baked("monk-05", MappingStrategy::Direct, img);
+    auto tiled = std::make_shared<const TiledImage>(TiledImage::fromImage(img, SampleDepth::UInt8));
+    TiledPreview preview(ctx, tiled);
+    // A view of the middle at level 0: only its tiles, and only the prediction.
+    ASSERT_TRUE(preview.render(0, {600, 300, 200, 200}, TilePlanes::Predicted));
+    EXPECT_TRUE(preview.complete(0, {600, 300, 200, 200}, TilePlanes::Predicted));
+    EXPECT_FALSE(preview.complete(0, {0, 0, 1400, 900}, TilePlanes::Predicted));
+    EXPECT_TRUE(preview.tile(0, 2, 1));
+    EXPECT_FALSE(preview.tile(0, 2, 1, TilePlanes::DeltaE)) << "the heat map's plane was not asked for";
+    EXPECT_FALSE(preview.tile(0, 0, 0));
+    EXPECT_EQ(preview.tile(0, 2, 1)->deltaE00.size(), 0u);
+    // Asked again with the heat map: the tile now holds both.
+    ASSERT_TRUE(preview.render(0, {600, 300, 10, 10}, TilePlanes::DeltaE));
+    const auto both = preview.tile(0, 2, 1, TilePlanes::Predicted | TilePlanes::DeltaE);
+    ASSERT_TRUE(both);
+    EXPECT_EQ(both->deltaE00.size(), std::size_t(256 * 256));
+    // Cancelled while rendering everything (from its own listener, after a few tiles): each
+    // tile there is whole, or not there at all.
+    Executor ex(2);
+    TiledPreview fresh(ctx, tiled);
+    std::atomic<int> reports{0};
+    struct Holder {
+        RunControl r;
+    } h;
+    h.r = RunControl([&](double, const Message&) {
+        if (++reports == 4) h.r.cancel();
+    });
+    EXPECT_FALSE(fresh.render(0, {0, 0, 1400, 900}, TilePlanes::All, ex, h.r));
+    int whole = 0, missing = 0;
+    for (int ty = 0; ty < tiled->tilesY(); ++ty)
+        for (int tx = 0; tx < tiled->tilesX(); ++tx) {
+            const auto t = fresh.tile(0, tx, ty, 0);
+            if (!t) {
+                ++missing;
+                continue;
+            }
+            ++whole;
+            const std::size_t n = std::size_t(t->rect.width) * std::size_t(t->rect.height);
+            EXPECT_EQ(t->predicted.size(), n * 4);
+            EXPECT_EQ(t->deltaE00.size(), n);
+            EXPECT_EQ(t->outOfGamut.size(), n);
+        }
+    EXPECT_GE(whole, 4);
+    EXPECT_GT(missing, 0) << "the cancel stopped it early";
+    EXPECT_FALSE(fresh.statisticsComplete());
+}
