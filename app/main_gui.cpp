@@ -2,72 +2,102 @@
 #include <coverupcontroller.h>
 #include <mainwindow.h>
 #include <recolourcontroller.h>
+#include <studiotranslations.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
-#include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
 #include <QTimer>
-#include <QTranslator>
 
 #include <memory>
+#include <string_view>
 
-int main(int argc, char** argv) {
-    QApplication app(argc, argv);
+namespace {
+
+struct StudioOptions {
+    QCommandLineOption substrate{QStringLiteral("substrate"), QCoreApplication::translate("main", "Skin to start on (library id)."),
+                                 QStringLiteral("id")};
+    QCommandLineOption screenshot{QStringLiteral("screenshot"),
+                                  QCoreApplication::translate("main", "Save a screenshot of the window "
+                                                                      "once the preview is ready, then quit."),
+                                  QStringLiteral("png")};
+    QCommandLineOption pick{QStringLiteral("pick"),
+                            QCoreApplication::translate("main", "Pick the key colour at design pixel X,Y in the Recolour "
+                                                                "panel once the preview is ready (for --screenshot)."),
+                            QStringLiteral("x,y")};
+    QCommandLineOption coverup{QStringLiteral("coverup"),
+                               QCoreApplication::translate("main", "Plan a cover-up over this old tattoo (its design, a job "
+                                                                   "file, or with --old-photo a photo of it healed)."),
+                               QStringLiteral("old")};
+    QCommandLineOption oldPhoto{QStringLiteral("old-photo"),
+                                QCoreApplication::translate("main", "The --coverup file is a photo of the healed tattoo.")};
+
+    void describe(QCommandLineParser& parser) const {
+        parser.setApplicationDescription(QCoreApplication::translate(
+            "main", "Skin-Screen Studio: predict and fabricate colour tattoos on any skin.\n"
+                    "For the headless tools, run 'skinscreen --help'."));
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addPositionalArgument(QStringLiteral("file"),
+                                     QCoreApplication::translate("main", "Design, project (.skinscreen) or tattoo job to open (optional)."));
+        for (const QCommandLineOption* o : {&substrate, &screenshot, &pick, &coverup, &oldPhoto}) parser.addOption(*o);
+    }
+};
+
+void nameTheApplication() {
     QCoreApplication::setApplicationName(QStringLiteral("Skin-Screen Studio"));
     QCoreApplication::setOrganizationName(QStringLiteral("Skin-Screen"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SKINSCREEN_VERSION));
+}
+
+// The language chosen in Preferences, else the system's (text for people only: numbers in
+// files and G-code never follow the locale).
+void setUpLanguage(QCoreApplication& app) {
+    const QString language = QSettings().value(QStringLiteral("language")).toString();
+    const QLocale uiLocale = language.isEmpty() ? QLocale() : QLocale(language);
+    QLocale::setDefault(uiLocale);
+    skinscreen::ui::installStudioTranslations(app, uiLocale);
+}
+
+// --help and --version print and exit: they need no window, so they must not need a display
+// (QApplication aborts without one).
+bool onlyPrints(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view a(argv[i]);
+        if (a == "-h" || a == "--help" || a == "--help-all" || a == "-?" || a == "-v" || a == "--version") return true;
+    }
+    return false;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (onlyPrints(argc, argv)) {
+        QCoreApplication app(argc, argv);
+        nameTheApplication();
+        setUpLanguage(app);
+        QCommandLineParser parser;
+        const StudioOptions options;
+        options.describe(parser);
+        parser.process(app); // prints and exits
+        return 0;
+    }
+    QApplication app(argc, argv);
+    nameTheApplication();
     QGuiApplication::setDesktopFileName(QStringLiteral("org.skinscreen.studio"));
     // The theme's icon where the desktop has it installed, else the one compiled in.
     QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("org.skinscreen.studio"),
                                                  QIcon(QStringLiteral(":/icons/org.skinscreen.studio.svg"))));
-
-    // The language chosen in Preferences, else the system's (text for people only: numbers in
-    // files and G-code never follow the locale).
-    const QString language = QSettings().value(QStringLiteral("language")).toString();
-    const QLocale uiLocale = language.isEmpty() ? QLocale() : QLocale(language);
-    QLocale::setDefault(uiLocale);
-    QTranslator qtTranslator, appTranslator;
-    if (qtTranslator.load(uiLocale, QStringLiteral("qtbase"), QStringLiteral("_"),
-                          QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        app.installTranslator(&qtTranslator);
-    if (appTranslator.load(uiLocale, QStringLiteral("skinscreen"), QStringLiteral("_"),
-                           QStringLiteral(":/i18n")))
-        app.installTranslator(&appTranslator);
+    setUpLanguage(app);
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QCoreApplication::translate(
-        "main", "Skin-Screen Studio: predict and fabricate colour tattoos on any skin.\n"
-                "For the headless tools, run 'skinscreen --help'."));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("file"),
-                                 QCoreApplication::translate("main", "Design, project (.skinscreen) or tattoo job to open (optional)."));
-    const QCommandLineOption substrate(QStringLiteral("substrate"),
-                                       QCoreApplication::translate("main", "Skin to start on (library id)."),
-                                       QStringLiteral("id"));
-    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                        QCoreApplication::translate("main", "Save a screenshot of the window "
-                                                                            "once the preview is ready, then quit."),
-                                        QStringLiteral("png"));
-    const QCommandLineOption pick(QStringLiteral("pick"),
-                                  QCoreApplication::translate("main", "Pick the key colour at design pixel X,Y in the Recolour "
-                                                                      "panel once the preview is ready (for --screenshot)."),
-                                  QStringLiteral("x,y"));
-    const QCommandLineOption coverup(QStringLiteral("coverup"),
-                                     QCoreApplication::translate("main", "Plan a cover-up over this old tattoo (its design, a job "
-                                                                         "file, or with --old-photo a photo of it healed)."),
-                                     QStringLiteral("old"));
-    const QCommandLineOption oldPhoto(QStringLiteral("old-photo"),
-                                      QCoreApplication::translate("main", "The --coverup file is a photo of the healed tattoo."));
-    parser.addOption(substrate);
-    parser.addOption(screenshot);
-    parser.addOption(pick);
-    parser.addOption(coverup);
-    parser.addOption(oldPhoto);
+    const StudioOptions options;
+    options.describe(parser);
     parser.process(app);
+    const QCommandLineOption &substrate = options.substrate, &screenshot = options.screenshot, &pick = options.pick,
+                             &coverup = options.coverup, &oldPhoto = options.oldPhoto;
 
     skinscreen::ui::MainWindow window;
     if (parser.isSet(substrate) && !window.selectSubstrate(parser.value(substrate)))

@@ -167,9 +167,10 @@ if(SKINSCREEN_BUILD_TESTS)
         target_compile_definitions(cli_tests PRIVATE
             SKINSCREEN_TEST_DATA="${SKINSCREEN_TEST_DATA}"
             SKINSCREEN_CLI="$<TARGET_FILE:skinscreen>"
+            SKINSCREEN_STUDIO="$<TARGET_FILE:skinscreen-studio>"
             SKINSCREEN_MANPAGE="${PROJECT_BINARY_DIR}/app/skinscreen.1"
             SKINSCREEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-        add_dependencies(cli_tests skinscreen skinscreen_manpage)
+        add_dependencies(cli_tests skinscreen skinscreen-studio skinscreen_manpage)
         gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60
             PROPERTIES LABELS integration ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

@@ -2644,6 +2644,10 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <source>The design could not be read.</source>
         <translation>Das Motiv konnte nicht gelesen werden.</translation>
     </message>
+    <message>
+        <source>New project on the sample design.</source>
+        <translation>Neues Projekt mit dem Beispielmotiv.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>
@@ -4078,6 +4082,82 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
     <message>
         <source>The monitor profile cannot be used: %1</source>
         <translation>Das Monitorprofil ist nicht verwendbar: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Bedienfelder</translation>
+    </message>
+    <message>
+        <source>View &amp;Mode</source>
+        <translation>Ansichts&amp;modus</translation>
+    </message>
+    <message>
+        <source>Alt+%1</source>
+        <translation>Alt+%1</translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>Ctrl+/</source>
+        <translation>Ctrl+/</translation>
+    </message>
+    <message>
+        <source>Canvas: pan</source>
+        <translation>Zeichenfläche: verschieben</translation>
+    </message>
+    <message>
+        <source>Arrow keys, Space+drag</source>
+        <translation>Pfeiltasten, Leertaste+Ziehen</translation>
+    </message>
+    <message>
+        <source>Toggle view: original / prediction</source>
+        <translation>Umschaltansicht: Original / Vorhersage</translation>
+    </message>
+    <message>
+        <source>Machine: jog X/Y, Z</source>
+        <translation>Maschine: X/Y, Z verfahren</translation>
+    </message>
+    <message>
+        <source>Arrow keys, Page Up/Down (held)</source>
+        <translation>Pfeiltasten, Bild auf/ab (gedrückt halten)</translation>
+    </message>
+    <message>
+        <source>Machine: emergency stop</source>
+        <translation>Maschine: Not-Halt</translation>
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>User Guide</source>
+        <translation>Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <source>The user guide is missing from this build.</source>
+        <translation>Diesem Build fehlt das Benutzerhandbuch.</translation>
+    </message>
+    <message>
+        <source>Skin-Screen Studio User Guide</source>
+        <translation>Skin-Screen Studio – Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>&amp;Neues Projekt</translation>
+    </message>
+    <message>
+        <source>Start again on the sample design with the preferences&apos; settings (asks to save changes)</source>
+        <translation>Neu beginnen mit dem Beispielmotiv und den Einstellungen der Voreinstellungen (fragt, ob Änderungen gespeichert werden sollen)</translation>
+    </message>
+    <message>
+        <source>&amp;Close Window</source>
+        <translation>Fenster &amp;schließen</translation>
     </message>
 </context>
 <context>

@@ -2644,6 +2644,10 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <source>The design could not be read.</source>
         <translation>No se pudo leer el diseño.</translation>
     </message>
+    <message>
+        <source>New project on the sample design.</source>
+        <translation>Proyecto nuevo con el diseño de ejemplo.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>
@@ -4078,6 +4082,82 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
     <message>
         <source>The monitor profile cannot be used: %1</source>
         <translation>No se puede usar el perfil del monitor: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Paneles</translation>
+    </message>
+    <message>
+        <source>View &amp;Mode</source>
+        <translation>&amp;Modo de vista</translation>
+    </message>
+    <message>
+        <source>Alt+%1</source>
+        <translation>Alt+%1</translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Guía del usuario</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Atajos de teclado</translation>
+    </message>
+    <message>
+        <source>Ctrl+/</source>
+        <translation>Ctrl+/</translation>
+    </message>
+    <message>
+        <source>Canvas: pan</source>
+        <translation>Lienzo: desplazar</translation>
+    </message>
+    <message>
+        <source>Arrow keys, Space+drag</source>
+        <translation>Flechas, Espacio+arrastrar</translation>
+    </message>
+    <message>
+        <source>Toggle view: original / prediction</source>
+        <translation>Vista alterna: original / predicción</translation>
+    </message>
+    <message>
+        <source>Machine: jog X/Y, Z</source>
+        <translation>Máquina: mover X/Y, Z</translation>
+    </message>
+    <message>
+        <source>Arrow keys, Page Up/Down (held)</source>
+        <translation>Flechas, Re Pág/Av Pág (mantenidas)</translation>
+    </message>
+    <message>
+        <source>Machine: emergency stop</source>
+        <translation>Máquina: parada de emergencia</translation>
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Atajos de teclado</translation>
+    </message>
+    <message>
+        <source>User Guide</source>
+        <translation>Guía del usuario</translation>
+    </message>
+    <message>
+        <source>The user guide is missing from this build.</source>
+        <translation>Esta compilación no incluye la guía del usuario.</translation>
+    </message>
+    <message>
+        <source>Skin-Screen Studio User Guide</source>
+        <translation>Guía del usuario de Skin-Screen Studio</translation>
+    </message>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>Proyecto &amp;nuevo</translation>
+    </message>
+    <message>
+        <source>Start again on the sample design with the preferences&apos; settings (asks to save changes)</source>
+        <translation>Empezar de nuevo con el diseño de ejemplo y los ajustes de las preferencias (pregunta si guardar los cambios)</translation>
+    </message>
+    <message>
+        <source>&amp;Close Window</source>
+        <translation>&amp;Cerrar ventana</translation>
     </message>
 </context>
 <context>

@@ -2644,6 +2644,10 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <source>The design could not be read.</source>
         <translation>Le motif n’a pas pu être lu.</translation>
     </message>
+    <message>
+        <source>New project on the sample design.</source>
+        <translation>Nouveau projet sur le motif d’exemple.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>
@@ -4078,6 +4082,82 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
     <message>
         <source>The monitor profile cannot be used: %1</source>
         <translation>Le profil d’écran est inutilisable : %1</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Panneaux</translation>
+    </message>
+    <message>
+        <source>View &amp;Mode</source>
+        <translation>&amp;Mode d’affichage</translation>
+    </message>
+    <message>
+        <source>Alt+%1</source>
+        <translation>Alt+%1</translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Guide de l’utilisateur</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Raccourcis clavier</translation>
+    </message>
+    <message>
+        <source>Ctrl+/</source>
+        <translation>Ctrl+/</translation>
+    </message>
+    <message>
+        <source>Canvas: pan</source>
+        <translation>Canevas : déplacer</translation>
+    </message>
+    <message>
+        <source>Arrow keys, Space+drag</source>
+        <translation>Flèches, Espace+glisser</translation>
+    </message>
+    <message>
+        <source>Toggle view: original / prediction</source>
+        <translation>Vue alternée : original / prédiction</translation>
+    </message>
+    <message>
+        <source>Machine: jog X/Y, Z</source>
+        <translation>Machine : déplacer X/Y, Z</translation>
+    </message>
+    <message>
+        <source>Arrow keys, Page Up/Down (held)</source>
+        <translation>Flèches, Page préc./suiv. (maintenues)</translation>
+    </message>
+    <message>
+        <source>Machine: emergency stop</source>
+        <translation>Machine : arrêt d’urgence</translation>
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Raccourcis clavier</translation>
+    </message>
+    <message>
+        <source>User Guide</source>
+        <translation>Guide de l’utilisateur</translation>
+    </message>
+    <message>
+        <source>The user guide is missing from this build.</source>
+        <translation>Le guide de l’utilisateur manque dans cette version.</translation>
+    </message>
+    <message>
+        <source>Skin-Screen Studio User Guide</source>
+        <translation>Guide de l’utilisateur de Skin-Screen Studio</translation>
+    </message>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>&amp;Nouveau projet</translation>
+    </message>
+    <message>
+        <source>Start again on the sample design with the preferences&apos; settings (asks to save changes)</source>
+        <translation>Recommencer sur le motif d’exemple avec les réglages des préférences (demande s’il faut enregistrer les modifications)</translation>
+    </message>
+    <message>
+        <source>&amp;Close Window</source>
+        <translation>&amp;Fermer la fenêtre</translation>
     </message>
 </context>
 <context>

@@ -2644,6 +2644,10 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <source>The design could not be read.</source>
         <translation>Não foi possível ler o desenho.</translation>
     </message>
+    <message>
+        <source>New project on the sample design.</source>
+        <translation>Novo projeto com o desenho de exemplo.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::FabricationDialog</name>
@@ -4078,6 +4082,82 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
     <message>
         <source>The monitor profile cannot be used: %1</source>
         <translation>O perfil do monitor não pode ser usado: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Painéis</translation>
+    </message>
+    <message>
+        <source>View &amp;Mode</source>
+        <translation>&amp;Modo de exibição</translation>
+    </message>
+    <message>
+        <source>Alt+%1</source>
+        <translation>Alt+%1</translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Guia do usuário</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Atalhos de teclado</translation>
+    </message>
+    <message>
+        <source>Ctrl+/</source>
+        <translation>Ctrl+/</translation>
+    </message>
+    <message>
+        <source>Canvas: pan</source>
+        <translation>Tela: mover</translation>
+    </message>
+    <message>
+        <source>Arrow keys, Space+drag</source>
+        <translation>Setas, Espaço+arrastar</translation>
+    </message>
+    <message>
+        <source>Toggle view: original / prediction</source>
+        <translation>Vista alternada: original / previsão</translation>
+    </message>
+    <message>
+        <source>Machine: jog X/Y, Z</source>
+        <translation>Máquina: mover X/Y, Z</translation>
+    </message>
+    <message>
+        <source>Arrow keys, Page Up/Down (held)</source>
+        <translation>Setas, Page Up/Down (pressionadas)</translation>
+    </message>
+    <message>
+        <source>Machine: emergency stop</source>
+        <translation>Máquina: parada de emergência</translation>
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Atalhos de teclado</translation>
+    </message>
+    <message>
+        <source>User Guide</source>
+        <translation>Guia do usuário</translation>
+    </message>
+    <message>
+        <source>The user guide is missing from this build.</source>
+        <translation>Esta compilação não inclui o guia do usuário.</translation>
+    </message>
+    <message>
+        <source>Skin-Screen Studio User Guide</source>
+        <translation>Guia do usuário do Skin-Screen Studio</translation>
+    </message>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>&amp;Novo projeto</translation>
+    </message>
+    <message>
+        <source>Start again on the sample design with the preferences&apos; settings (asks to save changes)</source>
+        <translation>Recomeçar com o desenho de exemplo e as configurações das preferências (pergunta se deve salvar as alterações)</translation>
+    </message>
+    <message>
+        <source>&amp;Close Window</source>
+        <translation>&amp;Fechar janela</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,7 @@ add_library(skinscreen_qt STATIC
     grblworker.cpp grblworker.h
     previewtask.cpp previewtask.h
     errortext.cpp errortext.h
+    studiotranslations.cpp studiotranslations.h
     displaycolour.cpp displaycolour.h
     studiopool.h
 )
@@ -66,3 +67,6 @@ set_target_properties(skinscreen_ui PROPERTIES AUTOMOC ON)
 target_include_directories(skinscreen_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(skinscreen_ui PRIVATE -Wall -Wextra -Wno-sign-compare)
 target_link_libraries(skinscreen_ui PUBLIC skinscreen::qt Qt6::Widgets)
+# Help ▸ User Guide shows the guide compiled in: the studio needs no documentation folder.
+qt_add_resources(skinscreen_ui "user_guide" PREFIX "/docs" BASE ${PROJECT_SOURCE_DIR}/docs
+                 FILES ${PROJECT_SOURCE_DIR}/docs/user-guide.md)

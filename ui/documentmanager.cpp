@@ -5,6 +5,7 @@
 #include "commands/setdesigncommand.h"
 #include "backgroundtask.h"
 #include "designloader.h"
+#include "preferences.h"
 #include "previewcontroller.h"
 #include "studiodocument.h"
 
@@ -178,6 +179,15 @@ bool DocumentManager::openProject(const QString& path) {
     return true;
 }
 
+bool DocumentManager::newProject() {
+    if (!maybeSave()) return false;
+    StudioDocument fresh;
+    Preferences::load().applyTo(fresh);
+    m_doc->loadProject(fresh.toProject(), fresh.design(), QString(), fresh.designInfo());
+    emit statusMessage(tr("New project on the sample design."), 4000);
+    return true;
+}
+
 bool DocumentManager::saveProject() {
     if (m_doc->filePath().isEmpty()) {
         const QString suggested = QFileInfo(m_doc->designName()).completeBaseName() + QLatin1String(kProjectSuffix);
@@ -209,7 +219,7 @@ QMessageBox::StandardButton DocumentManager::ask(const QString& title, const QSt
 bool DocumentManager::maybeSave() {
     if (!m_doc->isModified()) return true;
     const auto answer = ask(tr("Unsaved changes"),
-                            tr("The project '%1' has unsaved changes. Save them first?").arg(m_doc->designName()),
+                            tr("The project '%1' has unsaved changes. Save them first?").arg(m_doc->displayName()),
                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
     if (answer == QMessageBox::Save) return saveProject();
     return answer == QMessageBox::Discard;

@@ -39,6 +39,9 @@ public:
     bool openProject(const QString& path);
     /// Whether a file is being read (its progress dialog is up).
     bool isOpening() const { return m_opening; }
+    /// File ▸ New Project: after asking to keep unsaved changes, an untitled project on the
+    /// sample design with the preferences' settings (as the studio starts).
+    bool newProject();
     /// Save: to the project's file, or asks for one. False if not saved.
     bool saveProject();
     bool saveProjectAs(const QString& path);

@@ -20,6 +20,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSerialPortInfo>
+#include <QSettings>
 #include <QShortcut>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -205,6 +206,9 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     GrblWorker* w = m_connection->worker();
     connect(w, &GrblWorker::connected, this, [this](const QString& version, int rx) {
         m_connected = true;
+        QSettings settings;
+        settings.setValue(QStringLiteral("machine/port"), m_ports->currentText());
+        settings.setValue(QStringLiteral("machine/baud"), m_connectedBaud);
         m_connect->setText(tr("Disconnect"));
         m_log->appendPlainText(tr("Connected: GRBL %1, %2-byte receive buffer.").arg(version).arg(rx));
         m_console->setCommandEnabled(!m_running);
@@ -292,6 +296,10 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         if (!m_autoContinue) QMessageBox::warning(this, tr("Job not started"), reason);
     });
     connect(w, &GrblWorker::message, this, [this](const QString& m) { m_log->appendPlainText(m); });
+    // The port and baud rate that connected last time (Candle and UGS remember them too).
+    const QSettings settings;
+    m_ports->setCurrentText(settings.value(QStringLiteral("machine/port")).toString());
+    if (const int i = m_baud->findData(settings.value(QStringLiteral("machine/baud"), 115200).toInt()); i >= 0) m_baud->setCurrentIndex(i);
     refreshPorts();
 }
 
@@ -339,6 +347,7 @@ void MachinePanel::refreshPorts() {
 
 void MachinePanel::connectTo(const QString& port, int baud) {
     m_ports->setCurrentText(port);
+    m_connectedBaud = baud;
     m_log->appendPlainText(tr("Connecting to %1…").arg(port));
     m_connection->call([w = m_connection->worker(), port, baud] { w->openPort(port, baud); });
 }
@@ -588,6 +597,8 @@ void MachinePanel::setRunning(bool on) {
 bool MachinePanel::stopButtonVisible() const { return !m_stop->isHidden(); }
 
 QString MachinePanel::stateText() const { return m_state->text(); }
+
+QString MachinePanel::portText() const { return m_ports->currentText(); }
 
 void MachinePanel::onWaitingForInk(int ink, const QString& name, const QString& message) {
     m_log->appendPlainText(tr("Ink %1 (%2): %3").arg(ink + 1).arg(name, message));

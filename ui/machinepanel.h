@@ -75,6 +75,8 @@ public:
     bool isRunning() const { return m_running; }
     bool stopButtonVisible() const;
     QString stateText() const;
+    /// The port the panel offers to connect to (the last one that connected, at first).
+    QString portText() const;
 
 signals:
     void finished();
@@ -107,6 +109,7 @@ private:
     std::shared_ptr<const TattooJob> m_job;
     QString m_jobPath, m_checkpointPath;
     bool m_running = false, m_connected = false, m_autoContinue = false;
+    int m_connectedBaud = 115200; // the baud rate of the last connect (remembered once connected)
 
     QComboBox* m_ports = nullptr;
     QComboBox* m_baud = nullptr;

@@ -35,6 +35,11 @@
 #include <skinscreen/library/library.h>
 
 #include <QAction>
+#include <QFile>
+#include <QVBoxLayout>
+#include <QTextBrowser>
+#include <QDialog>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -55,6 +60,8 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
+
+#include <functional>
 
 namespace skinscreen::ui {
 
@@ -278,15 +285,118 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     syncStrategyBox();
     m_view->setToolTip(tr("Sample design. Open your own with File ▸ Open or drop it here."));
     onDesignChanged();
+    restoreLayout();
 }
 
 MainWindow::~MainWindow() { m_preview->shutdown(); }
+
+namespace {
+// The window's layout in the settings: its geometry and where its docks and toolbar are. Bumped
+// when the docks change, so that an old layout is not forced on new panels.
+constexpr int kLayoutVersion = 1;
+} // namespace
+
+void MainWindow::restoreLayout() {
+    const QSettings settings;
+    if (const QByteArray g = settings.value(QStringLiteral("window/geometry")).toByteArray(); !g.isEmpty()) restoreGeometry(g);
+    if (const QByteArray s = settings.value(QStringLiteral("window/state")).toByteArray(); !s.isEmpty()) restoreState(s, kLayoutVersion);
+}
+
+void MainWindow::saveLayout() const {
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
+}
+
+void MainWindow::addPanelsAndModes(QMenu* view) {
+    // Every panel can come back from here (a closed dock was reachable only from a dock's
+    // context menu), and the view modes have menu items and shortcuts beside the toolbar's box.
+    QMenu* panels = view->addMenu(tr("&Panels"));
+    for (QDockWidget* d : findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly)) panels->addAction(d->toggleViewAction());
+    for (QToolBar* t : findChildren<QToolBar*>(QString(), Qt::FindDirectChildrenOnly)) panels->addAction(t->toggleViewAction());
+    QMenu* modes = view->addMenu(tr("View &Mode"));
+    auto* group = new QActionGroup(this);
+    for (int i = 0; i < m_viewBox->count(); ++i) {
+        QAction* a = modes->addAction(m_viewBox->itemText(i));
+        a->setCheckable(true);
+        a->setChecked(i == m_viewBox->currentIndex());
+        a->setShortcut(QKeySequence(tr("Alt+%1").arg(i + 1)));
+        a->setData(m_viewBox->itemData(i));
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, i] { m_viewBox->setCurrentIndex(i); });
+    }
+    connect(m_viewBox, &QComboBox::currentIndexChanged, group, [group](int i) {
+        if (i >= 0 && i < group->actions().size()) group->actions()[i]->setChecked(true);
+    });
+}
+
+void MainWindow::addHelpItems(QMenu* help) {
+    QAction* guide = help->addAction(tr("&User Guide"), this, &MainWindow::showUserGuide);
+    guide->setShortcut(QKeySequence::HelpContents);
+    help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts)->setShortcut(QKeySequence(tr("Ctrl+/")));
+    help->addSeparator();
+}
+
+QString MainWindow::shortcutsText() const {
+    // Read from the menus themselves, so that the list is never out of date.
+    QString html = QStringLiteral("<table>");
+    std::function<void(const QMenu*, const QString&)> walk = [&](const QMenu* menu, const QString& path) {
+        for (const QAction* a : menu->actions()) {
+            const QString name = a->text().remove(QLatin1Char('&'));
+            if (a->menu()) {
+                walk(a->menu(), path + name + QStringLiteral(" ▸ "));
+                continue;
+            }
+            for (const QKeySequence& k : a->shortcuts())
+                html += QStringLiteral("<tr><td>%1</td><td>&nbsp;&nbsp;<b>%2</b></td></tr>")
+                            .arg((path + name).toHtmlEscaped(), k.toString(QKeySequence::NativeText).toHtmlEscaped());
+        }
+    };
+    for (const QAction* top : menuBar()->actions())
+        if (top->menu()) walk(top->menu(), top->text().remove(QLatin1Char('&')) + QStringLiteral(" ▸ "));
+    html += QStringLiteral("<tr><td>%1</td><td>&nbsp;&nbsp;<b>%2</b></td></tr>").arg(tr("Canvas: pan"), tr("Arrow keys, Space+drag"));
+    html += QStringLiteral("<tr><td>%1</td><td>&nbsp;&nbsp;<b>%2</b></td></tr>").arg(tr("Toggle view: original / prediction"), QStringLiteral("T"));
+    html += QStringLiteral("<tr><td>%1</td><td>&nbsp;&nbsp;<b>%2</b></td></tr>").arg(tr("Machine: jog X/Y, Z"), tr("Arrow keys, Page Up/Down (held)"));
+    html += QStringLiteral("<tr><td>%1</td><td>&nbsp;&nbsp;<b>%2</b></td></tr>").arg(tr("Machine: emergency stop"), QStringLiteral("Esc"));
+    return html + QStringLiteral("</table>");
+}
+
+void MainWindow::showShortcuts() {
+    auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard Shortcuts"), shortcutsText(), QMessageBox::Close, this);
+    box->setTextFormat(Qt::RichText);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
+void MainWindow::showUserGuide() {
+    // The guide is compiled in (ui/CMakeLists.txt): the studio needs no documentation folder.
+    QFile f(QStringLiteral(":/docs/user-guide.md"));
+    if (!f.open(QIODevice::ReadOnly)) {
+        showError(tr("User Guide"), tr("The user guide is missing from this build."));
+        return;
+    }
+    auto* dialog = new QDialog(this);
+    dialog->setWindowTitle(tr("Skin-Screen Studio User Guide"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setObjectName(QStringLiteral("userGuide"));
+    auto* layout = new QVBoxLayout(dialog);
+    auto* text = new QTextBrowser(dialog);
+    text->setObjectName(QStringLiteral("userGuideText"));
+    text->setOpenExternalLinks(true);
+    text->setMarkdown(QString::fromUtf8(f.readAll()));
+    layout->addWidget(text);
+    dialog->resize(820, 720);
+    dialog->show();
+}
 
 QUndoStack* MainWindow::undoStack() const { return m_doc->undoStack(); }
 
 void MainWindow::buildActions() {
     QUndoStack* stack = m_doc->undoStack();
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newProject = file->addAction(tr("&New Project"), this, [this] { m_files->newProject(); });
+    newProject->setShortcut(QKeySequence::New);
+    newProject->setToolTip(tr("Start again on the sample design with the preferences' settings (asks to save changes)"));
     QAction* open = file->addAction(tr("&Open…"), this, [this] {
         const QString path = QFileDialog::getOpenFileName(
             this, tr("Open Design or Project"), QString(),
@@ -325,8 +435,14 @@ void MainWindow::buildActions() {
     exportMenu->addAction(tr("I&CC Profile for Soft-Proofing…"), this, [this] { m_files->exportIccProfile(); })
         ->setToolTip(tr("The tattoo on this skin as an ICC output profile: Krita, Photoshop, GIMP and Affinity "
                         "soft-proof with it in their Proof Setup"));
-    exportMenu->addAction(tr("&Recoloured Design (PNG/TIFF)…"), this, [this] { m_files->exportRecolouredDesign(); })
-        ->setToolTip(tr("The design with the colours changed in the Recolour panel, at its size, with its transparency"));
+    QAction* recoloured = exportMenu->addAction(tr("&Recoloured Design (PNG/TIFF)…"), this, [this] { m_files->exportRecolouredDesign(); });
+    recoloured->setObjectName(QStringLiteral("exportRecolouredAction"));
+    recoloured->setToolTip(tr("The design with the colours changed in the Recolour panel, at its size, with its transparency"));
+    // Offered once there is something to export: a colour changed and the design rendered with it.
+    auto offerRecoloured = [this, recoloured] { recoloured->setEnabled(!m_doc->colourEdits().empty() && m_doc->hasRecolouredDesign()); };
+    connect(m_doc, &StudioDocument::colourEditsChanged, recoloured, offerRecoloured);
+    connect(m_doc, &StudioDocument::effectiveDesignChanged, recoloured, offerRecoloured);
+    offerRecoloured();
     exportMenu->addAction(tr("Tattoo &Job…"), this, &MainWindow::openFabricationDialog)
         ->setToolTip(tr("Prepare the job, then save it or export plain G-code from the dialog"));
     file->addSeparator();
@@ -349,6 +465,7 @@ void MainWindow::buildActions() {
         m_doc->undoStack()->push(new SetMachineProfileCommand(m_doc, *profile));
     });
     file->addSeparator();
+    file->addAction(tr("&Close Window"), this, &QWidget::close)->setShortcut(QKeySequence::Close);
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 
@@ -427,6 +544,7 @@ void MainWindow::buildActions() {
     calibrate->setToolTip(tr("Calibrate the machine and inks, or add a skin, from measured patches"));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    addHelpItems(help);
     help->addAction(tr("&About Skin-Screen Studio"), this, [this] {
         QMessageBox::about(this, tr("About Skin-Screen Studio"),
                            tr("<b>Skin-Screen Studio %1</b><p>Predicts how a colour tattoo will look "
@@ -450,6 +568,8 @@ void MainWindow::buildActions() {
     bar->addSeparator();
     bar->addAction(undo);
     bar->addAction(redo);
+    view->addSeparator();
+    addPanelsAndModes(view); // once the docks and the toolbar exist
 }
 
 void MainWindow::syncSubstrateBox() {
@@ -681,8 +801,7 @@ void MainWindow::rebuildRecentMenu() {
 
 void MainWindow::updateTitle() {
     // "[*]" is where Qt puts the unsaved mark while the window is modified.
-    const QString name = m_doc->filePath().isEmpty() ? m_doc->designName() : QFileInfo(m_doc->filePath()).fileName();
-    setWindowTitle(tr("%1[*] on %2 — Skin-Screen Studio").arg(name, QString::fromStdString(m_doc->substrate().name)));
+    setWindowTitle(tr("%1[*] on %2 — Skin-Screen Studio").arg(m_doc->displayName(), QString::fromStdString(m_doc->substrate().name)));
     setWindowModified(m_doc->isModified());
 }
 
@@ -732,6 +851,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
+    saveLayout();
     m_preview->shutdown();
     m_autosave->discard(); // a clean exit: nothing to recover
     event->accept();

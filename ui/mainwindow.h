@@ -110,6 +110,12 @@ public:
     QString designPath() const { return QString::fromStdString(m_doc->designSource().path); }
     QUndoStack* undoStack() const;
     CompareView* compareView() const { return m_view; }
+    /// Help ▸ Keyboard Shortcuts: every menu item's shortcut, read from the menus, and the
+    /// canvas's and the machine's keys.
+    QString shortcutsText() const;
+    void showShortcuts();
+    /// Help ▸ User Guide (F1): the guide compiled into the studio.
+    void showUserGuide();
     bool isPreviewRunning() const { return m_preview->isRunning(); }
     std::shared_ptr<const PreviewContext> previewContext() const { return m_preview->context(); }
     const QImage& predictedImage() const { return m_preview->predictedImage(); }
@@ -129,6 +135,11 @@ protected:
 
 private:
     void buildActions();
+    void addPanelsAndModes(QMenu* view);
+    void addHelpItems(QMenu* help);
+    /// The window's geometry and its docks' places, remembered across runs (QSettings).
+    void restoreLayout();
+    void saveLayout() const;
     void syncSubstrateBox();
     void syncStrategyBox();
     void onDesignChanged();

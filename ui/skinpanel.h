@@ -19,11 +19,19 @@ class SkinPanel : public QWidget {
 public:
     explicit SkinPanel(StudioDocument* document, QWidget* parent = nullptr);
 
-    /// Narrows the swatches to names or ids containing `text` (case-insensitive).
+    /// Narrows the swatches to names or ids containing `text` (searchKey: case, separators and
+    /// leading zeros aside).
     void setFilter(const QString& text);
+    /// The list of swatches (keyboard focus, tests).
+    QListView* list() const { return m_list; }
     /// How many swatches the filter leaves.
     int visibleCount() const;
     QString currentName() const;
+
+protected:
+    /// Ctrl+Z and Ctrl+Shift+Z in the search field undo and redo the document's edits (the
+    /// field's own text undo took them: issue 31), not the typing.
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 signals:
     /// The artist chose a skin in the picker.
@@ -41,6 +49,11 @@ private:
     QLineEdit* m_search = nullptr;
     QListView* m_list = nullptr;
     QSortFilterProxyModel* m_filter = nullptr;
+    bool m_quiet = false; // the panel moves the list's current row itself
 };
+
+/// `text` as the skin search compares it: case-folded, runs of spaces, hyphens and underscores
+/// as one space, numbers without leading zeros ("Monk-08" → "monk 8").
+QString searchKey(const QString& text);
 
 } // namespace skinscreen::ui

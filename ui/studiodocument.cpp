@@ -25,6 +25,10 @@ QString StudioDocument::designName() const {
     return QString::fromStdString(m_source.fileName);
 }
 
+QString StudioDocument::displayName() const {
+    return m_filePath.isEmpty() ? designName() : QFileInfo(m_filePath).fileName();
+}
+
 const Substrate& StudioDocument::substrate() const {
     const int row = m_model->rowOf(m_substrateId);
     return m_model->substrate(row >= 0 ? row : 0);

@@ -37,6 +37,9 @@ public:
     const ImageInfo& designInfo() const { return m_info; }
     /// The design's file name for titles ("Sample: fish" for the sample).
     QString designName() const;
+    /// What the window and its questions call the work: the project's file name once it has
+    /// one, else the design's name.
+    QString displayName() const;
     const Device& device() const { return m_device; }
     /// Bumped whenever the device changes (caches key on it).
     quint64 deviceVersion() const { return m_deviceVersion; }

@@ -4,6 +4,7 @@
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/library/library.h>
 
+#include <QIcon>
 #include <QPixmap>
 
 namespace skinscreen::ui {
@@ -33,9 +34,12 @@ QVariant SubstrateListModel::data(const QModelIndex& index, int role) const {
     case Qt::ToolTipRole:
         return QString::fromStdString(s.id + "\n" + s.provenance);
     case Qt::DecorationRole: {
+        // The same pixmap when selected: the style's selected tint turned a brown skin grey.
         QPixmap px(32, 32);
         px.fill(swatch(s));
-        return px;
+        QIcon icon;
+        for (QIcon::Mode mode : {QIcon::Normal, QIcon::Selected, QIcon::Active}) icon.addPixmap(px, mode);
+        return icon;
     }
     case IdRole:
         return QString::fromStdString(s.id);

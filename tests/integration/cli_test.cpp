@@ -1402,3 +1402,34 @@ TEST(Cli, TheOcioConfigIsTheSameOnGermanAndFrenchDesktops) {
         EXPECT_EQ(l.second, c.second) << locale;
     }
 }
+
+// Issue 31, item 9: `skinscreen-studio --help` aborted without a display (QApplication needs
+// one); --help and --version print and exit with none, in the desktop's language.
+TEST(Studio, HelpAndVersionNeedNoDisplay) {
+    for (const QString& lang : {QStringLiteral("C"), QStringLiteral("de_DE.UTF-8")}) {
+        for (const QString& flag : {QStringLiteral("--help"), QStringLiteral("--version")}) {
+            QProcess p;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            for (const char* v : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) env.remove(QString::fromLatin1(v));
+            env.insert(QStringLiteral("LC_ALL"), lang);
+            env.insert(QStringLiteral("LANG"), lang);
+            // A settings file of its own: no stored language overrides LANG.
+            QTemporaryDir home;
+            env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.path());
+            p.setProcessEnvironment(env);
+            p.start(QStringLiteral(SKINSCREEN_STUDIO), {flag});
+            ASSERT_TRUE(p.waitForFinished(30000));
+            const QString out = QString::fromUtf8(p.readAllStandardOutput()), err = QString::fromUtf8(p.readAllStandardError());
+            EXPECT_EQ(p.exitStatus(), QProcess::NormalExit) << err.toStdString();
+            EXPECT_EQ(p.exitCode(), 0) << err.toStdString();
+            if (flag == QLatin1String("--help")) {
+                EXPECT_TRUE(out.contains(QStringLiteral("--screenshot"))) << out.toStdString() << err.toStdString();
+                EXPECT_TRUE(out.contains(QStringLiteral("skinscreen --help"))) << out.toStdString();
+                if (lang.startsWith(QLatin1String("de")))
+                    EXPECT_TRUE(out.contains(QStringLiteral("Optionen"))) << "Qt's own words in German: " << out.toStdString();
+            } else {
+                EXPECT_TRUE(out.contains(QStringLiteral("Skin-Screen Studio"))) << out.toStdString();
+            }
+        }
+    }
+}

@@ -16,6 +16,7 @@
 #include <preferences.h>
 #include <studiodocument.h>
 #include <studiopool.h>
+#include <studiotranslations.h>
 
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/io/files.h>
@@ -31,6 +32,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QTranslator>
+#include <QMessageBox>
 #include <QTimer>
 #include <QElapsedTimer>
 
@@ -446,4 +449,44 @@ TEST(StudioDocument, ALargeDesignOpensWhileTheWindowStaysLiveAndCancelKeepsTheOp
     std::printf("opened a 3.8 MP 16-bit TIFF in %lld ms; the probe fired %d times\n", static_cast<long long>(ms), ticks);
     // The cancelled decode went on unread on the pool: let it end before the file goes.
     studioPool()->waitForDone();
+}
+
+// Issue 31, item 8: the quit prompt named the design ('fish.svg') while the title showed the
+// project; both now say the project's file name once it has one.
+TEST(StudioDocument, TheQuitPromptNamesTheProjectTheTitleShows) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("anna-forearm.skinscreen"));
+    MainWindow w;
+    ASSERT_TRUE(w.files()->saveProjectAs(path));
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-07")));
+    EXPECT_TRUE(w.windowTitle().contains(QStringLiteral("anna-forearm.skinscreen"))) << w.windowTitle().toStdString();
+    QStringList asked;
+    w.setPromptAnswer([&](const QString& q) { asked << q; return QMessageBox::Discard; });
+    w.show();
+    EXPECT_TRUE(w.close());
+    ASSERT_EQ(asked.size(), 1);
+    EXPECT_TRUE(asked.front().contains(QStringLiteral("'anna-forearm.skinscreen'"))) << asked.front().toStdString();
+    EXPECT_FALSE(asked.front().contains(w.document()->designName())) << asked.front().toStdString();
+}
+
+// Issue 31, item 8: in German the Save/Discard/Cancel buttons stayed English (Qt's own strings
+// were not installed); they come with the studio's language now.
+TEST(StudioLanguage, QtsOwnButtonsFollowTheStudiosLanguage) {
+    const QList<QTranslator*> installed = installStudioTranslations(*QCoreApplication::instance(), QLocale(QLocale::German, QLocale::Germany));
+    ASSERT_FALSE(installed.isEmpty()) << "Qt's German strings (qt6-translations-l10n, packaging/install-deps.sh)";
+    {
+        QMessageBox box;
+        box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+        auto text = [&](QMessageBox::StandardButton b) { return box.button(b)->text().remove(QLatin1Char('&')); };
+        EXPECT_EQ(text(QMessageBox::Save), QStringLiteral("Speichern"));
+        EXPECT_EQ(text(QMessageBox::Cancel), QStringLiteral("Abbrechen"));
+        EXPECT_NE(text(QMessageBox::Discard), QStringLiteral("Discard"));
+    }
+    for (QTranslator* t : installed) {
+        QCoreApplication::removeTranslator(t);
+        delete t;
+    }
+    QMessageBox english;
+    english.setStandardButtons(QMessageBox::Save);
+    EXPECT_EQ(english.button(QMessageBox::Save)->text().remove(QLatin1Char('&')), QStringLiteral("Save"));
 }

@@ -13,6 +13,8 @@
 
 #include <QFile>
 #include <QPushButton>
+#include <QScopeGuard>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
@@ -748,4 +750,26 @@ TEST(MainWindowJobs, AJobOpenedAsAFileGoesToTheMachinePanelAndABrokenOneChangesN
     EXPECT_FALSE(isJobFile(other));
     EXPECT_FALSE(w.openFile(other));
     EXPECT_EQ(projectToJson(w.document()->toProject()), design);
+}
+
+// Issue 31, item 5: the serial port was not remembered; the panel offers the one that connected.
+TEST(MachinePanelSettings, ThePortThatConnectedIsOfferedNextTime) {
+    // Settings of its own: other tests' panels connect to their own pseudo-terminals meanwhile.
+    const QString app = QCoreApplication::applicationName();
+    QCoreApplication::setApplicationName(app + QStringLiteral("-port"));
+    const auto restoreName = qScopeGuard([&] { QCoreApplication::setApplicationName(app); });
+    QSettings().remove(QStringLiteral("machine"));
+    PtyGrbl pty(200.0, {});
+    ASSERT_TRUE(pty.ok());
+    const QString dev = QString::fromStdString(pty.devicePath());
+    {
+        MachinePanel panel;
+        QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+        panel.connectTo(dev, 115200);
+        ASSERT_TRUE(connected.count() > 0 || connected.wait(10000));
+        QTest::qWait(20);
+    }
+    MachinePanel next;
+    EXPECT_EQ(next.portText(), dev);
+    QSettings().remove(QStringLiteral("machine"));
 }

@@ -10,7 +10,14 @@
 #include <skinscreen/io/image.h>
 #include <skinscreen/library/library.h>
 
+#include <QAction>
 #include <QDir>
+#include <QScopeGuard>
+#include <QDockWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QTextBrowser>
 #include <QTest>
 #include <QMimeData>
 #include <QSettings>
@@ -351,4 +358,87 @@ TEST(MainWindow, ReplicateSkinShowsThePredictionAndHeatMapAndUsesThePhotoAsTheDe
     ASSERT_TRUE(waitForPreview(w));
     EXPECT_EQ(w.predictedImage().size(), sampleSize);
     d->close();
+}
+
+namespace {
+QAction* menuAction(QWidget* w, const QStringList& path) {
+    QList<QAction*> actions = static_cast<QMainWindow*>(w)->menuBar()->actions();
+    QAction* found = nullptr;
+    for (const QString& name : path) {
+        found = nullptr;
+        for (QAction* a : actions)
+            if (a->text().remove(QLatin1Char('&')) == name) found = a;
+        if (!found) return nullptr;
+        if (found->menu()) actions = found->menu()->actions();
+    }
+    return found;
+}
+} // namespace
+
+// Issue 31, items 5 and 9: the window's layout is remembered, View ▸ Panels brings a closed dock
+// back, the view modes are menu items with shortcuts, File ▸ New starts again, Help has the
+// user guide and the shortcuts.
+TEST(MainWindow, RemembersItsLayoutAndOffersPanelsModesNewProjectAndHelp) {
+    // Settings of its own: another test closing a window meanwhile saves its layout elsewhere.
+    const QString app = QCoreApplication::applicationName();
+    QCoreApplication::setApplicationName(app + QStringLiteral("-layout"));
+    const auto restoreName = qScopeGuard([&] { QCoreApplication::setApplicationName(app); });
+    QSettings().remove(QStringLiteral("window"));
+    QSize closedAt;
+    {
+        MainWindow a;
+        a.show();
+        a.resize(1530, 980); // not the 1280 × 760 a new window opens at (and above its minimum)
+        QTest::qWait(20);
+        closedAt = a.size();
+        EXPECT_NE(closedAt, QSize(1280, 760));
+        auto* machine = a.findChild<QDockWidget*>(QStringLiteral("machineDock"));
+        ASSERT_NE(machine, nullptr);
+        machine->close();
+        QTest::qWait(20);
+        EXPECT_TRUE(a.close());
+    }
+    {
+        MainWindow b;
+        b.show();
+        QTest::qWait(20);
+        EXPECT_EQ(b.size(), closedAt);
+        auto* machine = b.findChild<QDockWidget*>(QStringLiteral("machineDock"));
+        EXPECT_FALSE(machine->isVisible()) << "the closed dock stays closed";
+        QAction* panel = menuAction(&b, {QStringLiteral("View"), QStringLiteral("Panels"), QStringLiteral("Machine")});
+        ASSERT_NE(panel, nullptr);
+        panel->trigger();
+        EXPECT_TRUE(machine->isVisible()) << "View ▸ Panels brings it back";
+        // View ▸ View Mode: the heat map by its shortcut's action; the toolbar's box follows.
+        QAction* heat = menuAction(&b, {QStringLiteral("View"), QStringLiteral("View Mode"), QStringLiteral("ΔE00 heat map")});
+        ASSERT_NE(heat, nullptr);
+        EXPECT_EQ(heat->shortcut(), QKeySequence(QStringLiteral("Alt+5")));
+        heat->trigger();
+        EXPECT_EQ(b.compareView()->mode(), CompareView::Mode::HeatMap);
+        // Help: the shortcuts read from the menus, and the guide compiled in.
+        const QString keys = b.shortcutsText();
+        for (const QKeySequence& k : {QKeySequence(QKeySequence::New), QKeySequence(QKeySequence::Open), QKeySequence(QKeySequence::Undo),
+                                      QKeySequence(QKeySequence::HelpContents), QKeySequence(QStringLiteral("Alt+5"))})
+            EXPECT_TRUE(keys.contains(k.toString(QKeySequence::NativeText).toHtmlEscaped())) << k.toString().toStdString();
+        EXPECT_TRUE(keys.contains(QStringLiteral("File ▸ New Project")));
+        b.showUserGuide();
+        auto* guide = b.findChild<QTextBrowser*>(QStringLiteral("userGuideText"));
+        ASSERT_NE(guide, nullptr);
+        EXPECT_TRUE(guide->toPlainText().contains(QStringLiteral("Pick from Photo"))) << "the user guide is there";
+        // File ▸ New: asks about the changes, then the sample, untitled, nothing to undo.
+        ASSERT_TRUE(b.selectSubstrate(QStringLiteral("monk-08")));
+        QStringList asked;
+        b.setPromptAnswer([&](const QString& q) { asked << q; return QMessageBox::Discard; });
+        QAction* fresh = menuAction(&b, {QStringLiteral("File"), QStringLiteral("New Project")});
+        ASSERT_NE(fresh, nullptr);
+        EXPECT_EQ(fresh->shortcut(), QKeySequence(QKeySequence::New));
+        fresh->trigger();
+        EXPECT_EQ(asked.size(), 1);
+        EXPECT_EQ(b.document()->designSource().storage, ProjectDesign::Storage::Sample);
+        EXPECT_TRUE(b.document()->filePath().isEmpty());
+        EXPECT_EQ(b.undoStack()->count(), 0);
+        EXPECT_FALSE(b.document()->isModified());
+        EXPECT_NE(menuAction(&b, {QStringLiteral("File"), QStringLiteral("Close Window")}), nullptr);
+    }
+    QSettings().remove(QStringLiteral("window"));
 }

@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <QSettings>
+#include <QAction>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -120,6 +121,9 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     const std::string paint = hexColour(rc.proposals()[0].design);
     const Lab want = rc.proposals()[0].predicted;
     QSignalSpy effective(w.document(), &StudioDocument::effectiveDesignChanged);
+    auto* exportRecoloured = w.findChild<QAction*>(QStringLiteral("exportRecolouredAction"));
+    ASSERT_NE(exportRecoloured, nullptr);
+    EXPECT_FALSE(exportRecoloured->isEnabled()) << "nothing to export before a colour is changed (issue 31, item 9)";
     panel.proposalButton(0)->click();
     EXPECT_EQ(w.undoStack()->count(), commands + 1);
     ASSERT_EQ(w.document()->colourEdits().size(), 1u);
@@ -127,6 +131,7 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     EXPECT_EQ(w.document()->colourEdits()[0].to, paint);
     for (int i = 0; i < 100 && !w.document()->hasRecolouredDesign(); ++i) QTest::qWait(20);
     ASSERT_TRUE(w.document()->hasRecolouredDesign());
+    EXPECT_TRUE(exportRecoloured->isEnabled());
     const auto recoloured = w.document()->effectiveDesign();
     ASSERT_NE(recoloured, design);
     const float* b = recoloured->pixel(belly.x(), belly.y());

@@ -8,7 +8,12 @@
 #include <skinscreen/io/cgats.h>
 #include <skinscreen/km/mixing.h>
 
+#include <QIcon>
+#include <QLineEdit>
+#include <QListView>
+#include <QTest>
 #include <QUndoStack>
+#include <substratelistmodel.h>
 
 #include <gtest/gtest.h>
 
@@ -94,4 +99,58 @@ TEST(SkinPanel, AMeasuredSpectrumBecomesASkinShowingItsColour) {
     EXPECT_FALSE(w.importSkinSpectrum(file, last + 1));
     EXPECT_FALSE(w.importSkinSpectrum(QStringLiteral("/nonexistent.txt")));
     EXPECT_EQ(w.document()->userSubstrates().size(), 1u);
+}
+
+// Issue 31, item 7: the arrow keys moved the highlight but not the skin; "monk 08" found
+// nothing; the selection tinted the swatch.
+TEST(SkinPanel, ArrowKeysChooseAsTheyMoveTheSearchReadsNamesAsWrittenAndTheSwatchKeepsItsColour) {
+    MainWindow w;
+    SkinPanel* panel = w.skinPanel();
+    for (const char* written : {"monk 08", "Monk-8", "MONK_08", "monk-08", " monk  8 "}) {
+        panel->setFilter(QString::fromLatin1(written));
+        EXPECT_EQ(panel->visibleCount(), 1) << written;
+    }
+    panel->setFilter(QStringLiteral("monk 1"));
+    EXPECT_EQ(panel->visibleCount(), 2) << "Monk 1 and Monk 10";
+    EXPECT_EQ(searchKey(QStringLiteral("Monk 08 (#604134)")), QStringLiteral("monk 8 (#604134)"));
+    EXPECT_EQ(searchKey(QStringLiteral("cie-tcs13")), QStringLiteral("cie tcs13"));
+    EXPECT_EQ(searchKey(QStringLiteral("0.05 mm, 10")), QStringLiteral("0.05 mm, 10"));
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-03")) << "searching chose nothing";
+    panel->setFilter(QStringLiteral("monk"));
+    const QString before = w.currentSubstrateId();
+    QListView* list = panel->list();
+    for (int r = 0; r < list->model()->rowCount(); ++r)
+        if (list->model()->index(r, 0).data(SubstrateListModel::IdRole).toString() == before) list->setCurrentIndex(list->model()->index(r, 0));
+    ASSERT_EQ(list->currentIndex().data(SubstrateListModel::IdRole).toString(), before);
+    EXPECT_EQ(w.currentSubstrateId(), before) << "showing the current skin chooses nothing";
+    list->setFocus();
+    QTest::keyClick(list, Qt::Key_Down);
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-04")) << "the arrow key chose the next skin";
+    QTest::keyClick(list, Qt::Key_Down);
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-05"));
+    w.undoStack()->undo();
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-04"));
+    w.undoStack()->undo();
+    EXPECT_EQ(w.currentSubstrateId(), before);
+    // The swatch of the selected row is the skin's colour, not a highlight-tinted one.
+    const QModelIndex current = list->currentIndex();
+    const QIcon icon = current.data(Qt::DecorationRole).value<QIcon>();
+    ASSERT_FALSE(icon.isNull());
+    EXPECT_EQ(icon.pixmap(32, 32, QIcon::Selected).toImage().pixel(16, 16), icon.pixmap(32, 32, QIcon::Normal).toImage().pixel(16, 16));
+}
+
+// Issue 31, item 9: Ctrl+Z in the skin search undid the typing, not the last edit.
+TEST(SkinPanel, UndoInTheSearchFieldUndoesTheLastEdit) {
+    MainWindow w;
+    w.show();
+    w.activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-07")));
+    auto* search = w.skinPanel()->findChild<QLineEdit*>();
+    ASSERT_NE(search, nullptr);
+    search->setFocus();
+    QTest::keyClicks(search, QStringLiteral("monk"));
+    QTest::keyClick(search, Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(w.currentSubstrateId(), QStringLiteral("monk-03")) << "the skin change was undone";
+    EXPECT_EQ(search->text(), QStringLiteral("monk")) << "the typing stays";
 }
