@@ -33,8 +33,20 @@ const QImage& ViewImage::forSize(const QSize& onScreen) const {
     return !small.isNull() && onScreen.width() <= small.width() && onScreen.height() <= small.height() ? small : full;
 }
 
+QSize CompareView::designSize() const {
+    if (!m_designSize.isEmpty()) return m_designSize;
+    return m_original.isNull() ? m_predicted.size() : m_original.size();
+}
+
+void CompareView::setDesignSize(const QSize& size) {
+    if (size != m_designSize) m_fit = true; // another design: start fitted
+    m_designSize = size;
+    update();
+}
+
 void CompareView::setOriginal(const ViewImage& image, const QColor& skin) {
-    if (image.size() != m_original.size()) m_fit = true; // another design: start fitted
+    // Without a design size, the image's own size says whether it is another design.
+    if (m_designSize.isEmpty() && image.size() != m_original.size()) m_fit = true;
     m_original = image;
     m_skin = skin;
     update();
@@ -78,7 +90,7 @@ QRect CompareView::firstPaneBody() const {
 }
 
 double CompareView::fitScale() const {
-    const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
+    const QSize img = designSize();
     const QRect body = firstPaneBody();
     if (img.isEmpty() || body.isEmpty()) return 1.0;
     return std::min(double(body.width()) / img.width(), double(body.height()) / img.height());
@@ -87,7 +99,7 @@ double CompareView::fitScale() const {
 double CompareView::zoom() const { return m_fit ? fitScale() : m_zoom; }
 
 QPointF CompareView::centre() const {
-    const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
+    const QSize img = designSize();
     return m_fit ? QPointF(img.width() / 2.0, img.height() / 2.0) : m_centre;
 }
 
@@ -161,7 +173,7 @@ QRect CompareView::fitted(const QRect& area, const QSize& image) const {
 }
 
 void CompareView::drawRuler(QPainter& p, const QRect& body, const QRect& image) {
-    const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
+    const QSize img = designSize();
     if (m_widthMm <= 0 || img.isEmpty() || image.isEmpty()) return;
     // In the ruler's unit (mm or inches): "Mm" below is that unit.
     const double unitMm = m_inches ? 25.4 : 1.0;
@@ -206,7 +218,7 @@ void CompareView::drawPane(QPainter& p, const QRect& area, const ViewImage& img,
     const int ch = fontMetrics().height() + 8;
     const QRect body = paneBody(area);
     if (!img.isNull()) {
-        const QRect t = fitted(body, img.size());
+        const QRect t = fitted(body, designSize()); // a proxy fills the design's place
         p.save();
         p.setClipRect(body);
         p.fillRect(t, m_skin);
@@ -244,7 +256,7 @@ void CompareView::paintEvent(QPaintEvent*) {
     case Mode::Split: {
         drawPane(p, rect(), m_predicted, tr("Design | prediction (drag the divider)"));
         const QRect body = paneBody(rect());
-        const QRect t = fitted(body, m_predicted.size());
+        const QRect t = fitted(body, designSize());
         if (!m_original.isNull() && !m_predicted.isNull()) {
             const int splitX = t.left() + int(m_split * t.width());
             p.save();
@@ -266,7 +278,7 @@ void CompareView::setMarks(const QImage& marks) {
 }
 
 QPoint CompareView::designPixelAt(const QPointF& pos) const {
-    const QSize img = m_original.isNull() ? m_predicted.size() : m_original.size();
+    const QSize img = designSize();
     if (img.isEmpty()) return {-1, -1};
     QRect area = rect();
     if (m_mode == Mode::SideBySide)
@@ -304,7 +316,7 @@ void CompareView::mouseMoveEvent(QMouseEvent* e) {
     }
     if (m_mode != Mode::Split)
         return;
-    const QRect t = fitted(paneBody(rect()), m_predicted.size());
+    const QRect t = fitted(paneBody(rect()), designSize());
     if (t.width() > 0)
         setSplit(double(e->position().x() - t.left()) / t.width());
 }

@@ -31,6 +31,11 @@ public:
 
     explicit CompareView(QWidget* parent = nullptr);
 
+    /// The design's size in pixels: what zoom, pan and clicks are measured in. Every image shown
+    /// fills the design's place whatever its own size (a recolour preview is a smaller proxy),
+    /// so the view stays where it is; a new size (another design) fits the view again.
+    void setDesignSize(const QSize& size);
+    QSize designSize() const;
     void setOriginal(const ViewImage& image, const QColor& skin);
     void setOriginal(const QImage& image, const QColor& skin) { setOriginal(ViewImage{image, {}}, skin); }
     /// The colour behind the design (the bare skin).
@@ -122,6 +127,7 @@ private:
     QPointF m_pressPos;
     bool m_clickCandidate = false;
     QImage m_marks;
+    QSize m_designSize; // empty: the original's (or the prediction's) own size
 };
 
 } // namespace skinscreen::ui

@@ -596,6 +596,7 @@ void MainWindow::syncStrategyBox() {
 
 void MainWindow::onDesignChanged() {
     const auto design = m_doc->effectiveDesign(); // as recoloured
+    m_view->setDesignSize(QSize(design->width, design->height)); // a recolour keeps the view
     // Small designs are converted here; a large one, or a mid-sized one through a monitor
     // transform (LittleCMS adds about 13 ns a pixel), on the pool.
     if (design->pixelCount() <= (DisplayColour::monitor()->isIdentity() ? 1'500'000u : 400'000u)) {

@@ -110,6 +110,12 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
         return QColor(img.pixel(at)).name().toStdString();
     };
     EXPECT_EQ(bellyShown(), "#ffd500");
+    // The artist zoomed in and panned: hovering, leaving and applying keep the view (issue 31,
+    // item 3: applying reset it to Fit, as the proposal's smaller proxy looked like another design).
+    view->setZoom(1.7);
+    view->panBy(QPointF(25, -15));
+    const double zoomed = view->zoom();
+    const QPointF centred = view->centre();
     QEvent enter(QEvent::Enter), leave(QEvent::Leave);
     QCoreApplication::sendEvent(panel.proposalButton(0), &enter);
     EXPECT_EQ(bellyShown(), hexColour(rc.proposals()[0].design)) << "hovering shows the proposal on the canvas";
@@ -132,6 +138,10 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     for (int i = 0; i < 100 && !w.document()->hasRecolouredDesign(); ++i) QTest::qWait(20);
     ASSERT_TRUE(w.document()->hasRecolouredDesign());
     EXPECT_TRUE(exportRecoloured->isEnabled());
+    QTest::qWait(20);
+    EXPECT_FALSE(view->isFitted()) << "the view stayed where the artist put it";
+    EXPECT_DOUBLE_EQ(view->zoom(), zoomed);
+    EXPECT_EQ(view->centre(), centred);
     const auto recoloured = w.document()->effectiveDesign();
     ASSERT_NE(recoloured, design);
     const float* b = recoloured->pixel(belly.x(), belly.y());
