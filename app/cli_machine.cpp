@@ -8,6 +8,7 @@
 
 #include <QCoreApplication>
 #include <QEventLoop>
+#include <QFileInfo>
 #include <QSocketNotifier>
 #include <QTimer>
 
@@ -32,6 +33,7 @@ int cmdSend(const QStringList& args) {
     p.addOption({QStringLiteral("frame"), QStringLiteral("Do not tattoo: trace the outline of where the job tattoos at the safe height with the gun off ('box' its bounding box, 'hull' its convex hull)."), QStringLiteral("box|hull")});
     p.addOption({QStringLiteral("air"), QStringLiteral("Do not tattoo: run the whole job at the safe height with the gun off (the route and its time).")});
     p.addOption({QStringLiteral("check"), QStringLiteral("Do not tattoo: stream the job in GRBL's check mode ($C); the controller parses every line and nothing moves. Exits 1 if it refuses a line.")});
+    p.addOption({QStringLiteral("restart"), QStringLiteral("Tattoo the job from its first line although it has a checkpoint (it stopped, died or finished before): what it tattooed is tattooed again.")});
     p.addOption({QStringLiteral("yes"), QStringLiteral("Do not wait for Enter at the ink changes (the inks are already applied; for tests).")});
     int code = 0;
     if (!parse(p, args, QStringLiteral("Streams a tattoo job to a GRBL 1.1 controller ink by ink with a progress line. "
@@ -58,7 +60,25 @@ int cmdSend(const QStringList& args) {
             return fail(QStringLiteral("%1: %2; nothing was sent").arg(p.value(QStringLiteral("resume")), QString::fromStdString(why->english())));
         // A copy made elsewhere is spent once the job's own checkpoint is (finished or used).
         if (const auto why = grbl::spentCheckpointRefusal(*job, {grbl::checkpointPathFor(jobPath.toStdString())}))
-            return fail(QStringLiteral("%1: %2; nothing was sent").arg(jobPath + QStringLiteral(".checkpoint.json"), QString::fromStdString(why->english())));
+            return fail(QStringLiteral("%1: %2; nothing was sent").arg(QString::fromStdString(grbl::checkpointPathFor(jobPath.toStdString())),
+                                                                        QString::fromStdString(why->english())));
+    }
+    const bool tattooing = !p.isSet(QStringLiteral("resume")) && !p.isSet(QStringLiteral("frame")) && !p.isSet(QStringLiteral("air")) &&
+                           !p.isSet(QStringLiteral("check"));
+    if (tattooing && !p.isSet(QStringLiteral("restart"))) {
+        // A fresh start over a checkpoint of this job tattoos again what the job tattooed before.
+        const std::string own = grbl::checkpointPathFor(jobPath.toStdString());
+        const auto text = QFileInfo::exists(QString::fromStdString(own)) ? readTextFile(own, 1u << 20) : Result<std::string>(std::string());
+        if (const auto cp = text && !text->empty() ? grbl::Checkpoint::fromJson(*text) : std::nullopt; cp && cp->designSha1 == job->designSha1) {
+            const QString at = QString::fromStdString(own);
+            if (cp->status == grbl::Checkpoint::Status::Stopped)
+                return fail(QStringLiteral("the job stopped at ink %1, line %2 (%3): continue it with --resume %3, or start it again "
+                                           "from its first line with --restart (what it tattooed is tattooed again); nothing was sent")
+                                .arg(cp->ink + 1).arg(cp->executed + 1).arg(at));
+            return fail(QStringLiteral("%1 (%2); start it again from its first line only with --restart (what it tattooed is tattooed "
+                                       "again); nothing was sent")
+                            .arg(QString::fromStdString(grbl::resumeRefusal(*job, *cp)->english()), at));
+        }
     }
     const bool air = p.isSet(QStringLiteral("air")), check = p.isSet(QStringLiteral("check"));
     std::optional<FrameShape> frame;
@@ -68,8 +88,8 @@ int cmdSend(const QStringList& args) {
         else if (f == QLatin1String("hull")) frame = FrameShape::ConvexHull;
         else return fail(QStringLiteral("--frame takes 'box' or 'hull'"));
     }
-    if (int(frame.has_value()) + int(air) + int(check) + int(p.isSet(QStringLiteral("resume"))) > 1)
-        return fail(QStringLiteral("--frame, --air, --check and --resume exclude each other"));
+    if (int(frame.has_value()) + int(air) + int(check) + int(p.isSet(QStringLiteral("resume"))) + int(p.isSet(QStringLiteral("restart"))) > 1)
+        return fail(QStringLiteral("--frame, --air, --check, --resume and --restart exclude each other"));
     MachineProfile allowed;
     if (p.isSet(QStringLiteral("profile"))) {
         auto prof = loadMachineProfileFile(p.value(QStringLiteral("profile")).toStdString());

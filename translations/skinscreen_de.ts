@@ -3652,6 +3652,14 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
         <source>unknown</source>
         <translation>unbekannt</translation>
     </message>
+    <message>
+        <source>
+
+This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
+        <translation>
+
+Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab seiner ersten Zeile, über dem, was er tätowiert hat.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

@@ -3652,6 +3652,14 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
         <source>unknown</source>
         <translation>desconocido</translation>
     </message>
+    <message>
+        <source>
+
+This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
+        <translation>
+
+Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera línea, sobre lo que ya tatuó.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

@@ -3652,6 +3652,14 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
         <source>unknown</source>
         <translation>inconnue</translation>
     </message>
+    <message>
+        <source>
+
+This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
+        <translation>
+
+Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa première ligne, par-dessus ce qu’il a tatoué.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

@@ -3652,6 +3652,14 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
         <source>unknown</source>
         <translation>desconhecido</translation>
     </message>
+    <message>
+        <source>
+
+This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
+        <translation>
+
+Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, por cima do que já tatuou.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

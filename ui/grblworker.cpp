@@ -510,7 +510,7 @@ void GrblWorker::startRun(std::shared_ptr<const TattooJob> job, const QString& j
     m_job = std::move(job);
     m_jobPath = jobPath;
     m_checkpointPaths.clear();
-    if (!autoInks && !jobPath.isEmpty()) m_checkpointPaths << jobPath + QStringLiteral(".checkpoint.json");
+    if (!autoInks && !jobPath.isEmpty()) m_checkpointPaths << QString::fromStdString(grbl::checkpointPathFor(jobPath.toStdString()));
     openLog(jobPath);
     m_runner = std::make_unique<JobRunner>(*m_job, m_rxBuffer, m_planner);
     // A checkpoint left from an earlier stop is spent by a new start: resuming it later would
@@ -554,7 +554,7 @@ void GrblWorker::resumeJob(std::shared_ptr<const TattooJob> job, const QString& 
     m_job = std::move(job);
     m_jobPath = jobPath;
     m_checkpointPaths.clear();
-    for (const QString& p : {jobPath.isEmpty() ? QString() : jobPath + QStringLiteral(".checkpoint.json"), checkpointPath})
+    for (const QString& p : {jobPath.isEmpty() ? QString() : QString::fromStdString(grbl::checkpointPathFor(jobPath.toStdString())), checkpointPath})
         if (!p.isEmpty() && std::none_of(m_checkpointPaths.begin(), m_checkpointPaths.end(), [&](const QString& q) {
                 return QFileInfo(q).absoluteFilePath() == QFileInfo(p).absoluteFilePath();
             }))

@@ -369,7 +369,7 @@ bool MachinePanel::loadJob(const QString& path, QString* error) {
         return false;
     }
     setJob(std::make_shared<const TattooJob>(std::move(*job)), path);
-    const QString cp = path + QStringLiteral(".checkpoint.json");
+    const QString cp = QString::fromStdString(grbl::checkpointPathFor(path.toStdString()));
     if (QFileInfo::exists(cp)) m_checkpointPath = cp;
     refreshResume();
     return true;
@@ -451,6 +451,10 @@ void MachinePanel::tattoo(bool confirm) {
     if (canResume())
         pre += tr("\n\nThis job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, "
                   "and its checkpoint is then spent.");
+    else if (QString unused; m_job && !m_checkpointPath.isEmpty())
+        if (const auto cp = readCheckpoint(&unused); cp && cp->designSha1 == m_job->designSha1 && cp->status != grbl::Checkpoint::Status::Stopped)
+            pre += tr("\n\nThis job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.")
+                       .arg(translated(*grbl::resumeRefusal(*m_job, *cp)));
     if (confirm && QMessageBox::question(this, tr("Tattoo"), pre, QMessageBox::Yes | QMessageBox::Cancel,
                                          QMessageBox::Cancel) != QMessageBox::Yes)
         return;

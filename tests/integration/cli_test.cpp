@@ -348,6 +348,16 @@ TEST_P(CliSend, StreamsAJobStopsOnCtrlCAndResumes) {
     ASSERT_TRUE(QFile::exists(cp));
     const QString copy = dir.filePath(QStringLiteral("elsewhere.checkpoint.json"));
     ASSERT_TRUE(QFile::copy(cp, copy));
+    {
+        // Started afresh instead of resumed: refused, naming both ways on.
+        const long before = pty.with([](GrblEmulator& e) { return e.linesProcessed(); });
+        const CliRun again = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
+                                  QStringLiteral("--yes")});
+        EXPECT_EQ(again.code, 1) << again.err.toStdString();
+        EXPECT_TRUE(again.err.contains(QStringLiteral("--resume ") + cp)) << again.err.toStdString();
+        EXPECT_TRUE(again.err.contains(QStringLiteral("--restart"))) << again.err.toStdString();
+        EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.linesProcessed(); }), before);
+    }
     // Resume: the rest of the job, exit 0, and the log next to the job.
     QProcess r;
     r.start(QStringLiteral(SKINSCREEN_CLI), {QStringLiteral("send"), job, QStringLiteral("--port"),
@@ -373,10 +383,19 @@ TEST_P(CliSend, StreamsAJobStopsOnCtrlCAndResumes) {
         EXPECT_TRUE(again.err.contains(QStringLiteral("nothing was sent"))) << again.err.toStdString();
         EXPECT_FALSE(again.err.contains(QStringLiteral("connected"))) << "the port was opened";
     }
+    // Sent again from the start, the finished job would be tattooed over itself: refused
+    // unless --restart says so.
+    const CliRun fresh = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
+                              QStringLiteral("--yes")});
+    EXPECT_EQ(fresh.code, 1) << fresh.err.toStdString();
+    EXPECT_TRUE(fresh.err.contains(QStringLiteral("--restart"))) << fresh.err.toStdString();
+    EXPECT_TRUE(fresh.err.contains(QStringLiteral("nothing was sent"))) << fresh.err.toStdString();
     EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.linesProcessed(); }), linesBefore);
     EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.executed().size(); }), piecesBefore);
     // A port that is not there: a clear message and exit 1.
-    const CliRun bad = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QStringLiteral("/dev/nonexistent-tty")});
+    // (--restart: the job has its finished checkpoint beside it.)
+    const CliRun bad = cli({QStringLiteral("send"), job, QStringLiteral("--port"), QStringLiteral("/dev/nonexistent-tty"),
+                            QStringLiteral("--restart")});
     EXPECT_EQ(bad.code, 1);
     EXPECT_TRUE(bad.err.contains(QStringLiteral("nonexistent"))) << bad.err.toStdString();
 }
