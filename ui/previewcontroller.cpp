@@ -83,7 +83,10 @@ void PreviewController::onDesignChanged() {
 }
 
 bool PreviewController::busy() const {
-    return m_bake.isRunning() || m_job.task.isRunning() || m_proxyWatcher.isRunning();
+    // Not the tasks' own state: a task that has finished on the pool while its watcher's
+    // finished() is still queued counts as running. Starting a job then would let that stale
+    // notification act on the new job's stage (an unbaked table was applied: a crash).
+    return m_stage != Stage::Idle;
 }
 
 void PreviewController::onProxyFinished() {

@@ -18,6 +18,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QTextBrowser>
+#include <QThread>
 #include <QTest>
 #include <QMimeData>
 #include <QSettings>
@@ -441,4 +442,36 @@ TEST(MainWindow, RemembersItsLayoutAndOffersPanelsModesNewProjectAndHelp) {
         EXPECT_NE(menuAction(&b, {QStringLiteral("File"), QStringLiteral("Close Window")}), nullptr);
     }
     QSettings().remove(QStringLiteral("window"));
+}
+
+// A preview task that has finished on the pool while the window was busy has its finished()
+// still queued. A change then must not start the next job at once: the queued notification
+// acted on the new job's stage, and a table that was never baked was applied (a crash seen
+// under load in DesignColour.AnEmbeddedDisplayP3OrAdobeRgbDesignPreviewsAsItsSrgbConversion).
+// On a tiny design the first look's apply finishes at once: the window is made to look away
+// right after it starts (gamutsReady), then the skin changes.
+TEST(MainWindow, AChangeWhileAFinishedTaskIsUnnoticedRestartsThePreviewSafely) {
+    QTemporaryDir dir;
+    const QString tiny = dir.filePath(QStringLiteral("tiny.png"));
+    QImage img(48, 24, QImage::Format_ARGB32);
+    img.fill(QColor(20, 120, 200));
+    ASSERT_TRUE(img.save(tiny));
+    MainWindow w;
+    ASSERT_TRUE(w.openDesign(tiny));
+    ASSERT_TRUE(waitForPreview(w));
+    QStringList skins{QStringLiteral("monk-02"), QStringLiteral("monk-07"), QStringLiteral("monk-05"), QStringLiteral("monk-09"),
+                      QStringLiteral("monk-03")};
+    skins.removeAll(w.document()->substrateId()); // each selection a change
+    for (int round = 0; round < 4; ++round) {
+        QSignalSpy firstLook(w.preview(), &PreviewController::gamutsReady);
+        ASSERT_TRUE(w.selectSubstrate(skins[(2 * round) % skins.size()]));
+        ASSERT_TRUE(firstLook.wait(60000)); // returns as it is emitted, the first look's apply just started
+        QThread::msleep(100); // the first look's apply finishes; its finished() waits in the queue
+        const QString next = skins[(2 * round + 1) % skins.size()];
+        ASSERT_TRUE(w.selectSubstrate(next));
+        ASSERT_TRUE(waitForPreview(w)) << round;
+        ASSERT_TRUE(w.preview()->lastOutput());
+        ASSERT_TRUE(w.preview()->context() && w.preview()->context()->pipeline);
+        EXPECT_EQ(w.preview()->context()->substrate.id, next.toStdString()) << round;
+    }
 }
