@@ -264,9 +264,10 @@ int cmdIcc(const QStringList& args) {
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("ICC profile to write (.icc)."), QStringLiteral("FILE.icc")});
     addSkinTableOptions(p, QStringLiteral("Gamut mapping of the perceptual tables: direct (default), adapted, morph, sgck, hpminde or none."));
     p.addOption({QStringLiteral("grid"), QStringLiteral("Nodes per axis of the inverse (B2A) tables: 9 to 65 (default 33)."), QStringLiteral("N"), QStringLiteral("33")});
+    p.addOption({QStringLiteral("icc-version"), QStringLiteral("ICC version to write: 4 (4.3, default) or 2 (2.4, lut16 tables, for ArgyllCMS and other tools that read no version 4)."), QStringLiteral("2|4"), QStringLiteral("4")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print what was written as JSON.")});
     int code = 0;
-    if (!parse(p, args, QStringLiteral("Writes the tattoo on a skin as an ICC output profile (version 4.3, one channel per ink: "
+    if (!parse(p, args, QStringLiteral("Writes the tattoo on a skin as an ICC output profile (version 4.3, or 2.4 with --icc-version 2; one channel per ink: "
                                        "CMYK for a C, M, Y, K device) for soft-proofing in Krita, Photoshop, GIMP or Affinity: "
                                        "A2B tables of the model (Eq. 1-3, D65 adapted to D50 with Bradford, the bare skin as "
                                        "media white), B2A0 of the mapping and separation of --strategy, B2A1 of the colorimetric "
@@ -285,6 +286,10 @@ int cmdIcc(const QStringList& args) {
     options.inverseGridPoints = p.value(QStringLiteral("grid")).toInt(&okGrid);
     if (!okGrid || options.inverseGridPoints < 9 || options.inverseGridPoints > 65)
         return fail(QStringLiteral("--grid must be a number from 9 to 65"));
+    const QString version = p.value(QStringLiteral("icc-version")).trimmed();
+    if (version != QLatin1String("2") && version != QLatin1String("4"))
+        return fail(QStringLiteral("--icc-version must be 2 or 4, not '%1'").arg(version));
+    options.version = version.toInt();
     const PreviewPipeline pipeline(t.device, t.substrate, t.strategy, t.mapping);
     auto baked = bakeIccProfile(pipeline, options);
     if (!baked)
@@ -302,7 +307,8 @@ int cmdIcc(const QStringList& args) {
             {QStringLiteral("substrate"), QString::fromStdString(t.substrate.id)},
             {QStringLiteral("strategy"), QString::fromStdString(toString(t.strategy))},
             {QStringLiteral("media_white_is_bare_skin"), baked->whiteIsBareSkin},
-            {QStringLiteral("inverse_grid"), options.inverseGridPoints}}).toJson()));
+            {QStringLiteral("inverse_grid"), options.inverseGridPoints},
+            {QStringLiteral("icc_version"), options.version == 2 ? QStringLiteral("2.4") : QStringLiteral("4.3")}}).toJson()));
     } else {
         err(QStringLiteral("%1: %2 (%3 KB)%4\n").arg(path, QString::fromStdString(baked->description)).arg(baked->bytes.size() / 1024)
                 .arg(baked->whiteIsBareSkin ? QString() : QStringLiteral("; inks reach colours lighter than the skin, so the media "

@@ -139,9 +139,9 @@ int cmdSend(const QStringList& args) {
         }
         mc.call([w] { w->continueWithInk(); });
     });
-    QObject::connect(w, &ui::GrblWorker::progress, &loop, [&](qint64 done, qint64 total, double elapsed, double eta, int ink) {
+    QObject::connect(w, &ui::GrblWorker::progress, &loop, [&](double done, qint64 total, double elapsed, double eta, int ink) {
         err(QStringLiteral("\r%1 %  line %2/%3  ink %4  %5 s elapsed  ETA %6 s   ")
-                .arg(total ? 100.0 * double(done) / double(total) : 0.0, 5, 'f', 1).arg(done).arg(total).arg(ink + 1)
+                .arg(total ? 100.0 * done / double(total) : 0.0, 5, 'f', 1).arg(qint64(done)).arg(total).arg(ink + 1)
                 .arg(elapsed, 0, 'f', 0).arg(eta, 0, 'f', 0));
     });
     QObject::connect(w, &ui::GrblWorker::jobRefused, &loop, [&](const QString& reason) {

@@ -1761,6 +1761,10 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>the job stopped on another controller (%1; this one is %2): its work coordinates are not this machine&apos;s</source>
         <translation>der Auftrag hielt an einer anderen Steuerung an (%1; diese ist %2): seine Werkstückkoordinaten sind nicht die dieser Maschine</translation>
     </message>
+    <message>
+        <source>the ICC profile&apos;s version must be 2 or 4, not %1</source>
+        <translation>die Version des ICC-Profils muss 2 oder 4 sein, nicht %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2589,10 +2593,6 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <translation>ICC-Profil exportieren</translation>
     </message>
     <message>
-        <source>ICC profiles (*.icc *.icm)</source>
-        <translation>ICC-Profile (*.icc *.icm)</translation>
-    </message>
-    <message>
         <source>Building the ICC profile for %1…</source>
         <translation>ICC-Profil für %1 wird erstellt…</translation>
     </message>
@@ -2647,6 +2647,14 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>New project on the sample design.</source>
         <translation>Neues Projekt mit dem Beispielmotiv.</translation>
+    </message>
+    <message>
+        <source>ICC profiles, version 4.3 (*.icc *.icm)</source>
+        <translation>ICC-Profile, Version 4.3 (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)</source>
+        <translation>ICC-Profile, Version 2.4, für ArgyllCMS und ältere Programme (*.icc *.icm)</translation>
     </message>
 </context>
 <context>
@@ -3072,6 +3080,14 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
         <translation>Der Auftrag ist beendet, aber sein Checkpoint %1 kann nicht als verbraucht markiert werden (%2): Löschen Sie ihn, damit niemand den beendeten Auftrag fortsetzt.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
+        <translation>Der Prüfmodus der Steuerung ist an ($C): sie liest Zeilen, ohne sich zu bewegen.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
+        <translation>Der Prüfmodus der Steuerung ist aus: sie bewegt sich wieder (GRBL setzt sich beim Verlassen zurück).</translation>
     </message>
 </context>
 <context>
@@ -3660,6 +3676,22 @@ This job was tattooed before (%1). Tattoo starts it again from its first line, o
 
 Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab seiner ersten Zeile, über dem, was er tätowiert hat.</translation>
     </message>
+    <message>
+        <source>Dry run: %1 of %2 lines checked, %3 elapsed</source>
+        <translation>Trockenlauf: %1 von %2 Zeilen geprüft, %3 vergangen</translation>
+    </message>
+    <message>
+        <source>Frame: %1 of %2 lines, %3 elapsed</source>
+        <translation>Rahmen: %1 von %2 Zeilen, %3 vergangen</translation>
+    </message>
+    <message>
+        <source>Air run: %1 of %2 lines, %3 elapsed, about %4 left</source>
+        <translation>Luftlauf: %1 von %2 Zeilen, %3 vergangen, noch etwa %4</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Startet…</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>
@@ -4167,6 +4199,18 @@ Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab se
         <source>&amp;Close Window</source>
         <translation>Fenster &amp;schließen</translation>
     </message>
+    <message>
+        <source>Show &amp;Problem Marks</source>
+        <translation>&amp;Problemmarkierungen anzeigen</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+H</source>
+        <translation>Ctrl+Shift+H</translation>
+    </message>
+    <message>
+        <source>Hatch the key colours that will not look right on this skin (Recolour panel)</source>
+        <translation>Die Hauptfarben schraffieren, die auf dieser Haut nicht richtig aussehen werden (Umfärben-Bereich)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4405,10 +4449,6 @@ Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab se
         </translation>
     </message>
     <message>
-        <source>Every key colour shows on this skin.</source>
-        <translation>Jede Hauptfarbe erscheint auf dieser Haut.</translation>
-    </message>
-    <message>
         <source>Click a key colour, here or on the design, for replacements.</source>
         <translation>Klicken Sie auf eine Hauptfarbe, hier oder im Motiv, um Ersatzfarben zu erhalten.</translation>
     </message>
@@ -4421,14 +4461,6 @@ Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab se
         <translation>Ersatzfarben für %1 (zeigen für eine Vorschau, klicken zum Verwenden):</translation>
     </message>
     <message>
-        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
-Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.
-%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
-        <translation>Malen Sie %1; es erscheint als L* %2 a* %3 b* %4.
-Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfarben.
-%7 ΔE00 von der alten Farbe, %8 ΔE00 von der Haut.</translation>
-    </message>
-    <message>
         <source>Click a key colour first.</source>
         <translation>Klicken Sie zuerst auf eine Hauptfarbe.</translation>
     </message>
@@ -4439,6 +4471,22 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
     <message>
         <source>Painted %1: the nearest to the chosen colour this skin shows (%2 ΔE00 from it).</source>
         <translation>%1 gemalt: die Farbe, die diese Haut der gewählten am nächsten zeigt (%2 ΔE00 von ihr).</translation>
+    </message>
+    <message>
+        <source>Every key colour shows on this skin: as the preview maps it into what the inks make here, none is lost on the skin or merges with another, and none moves more than %1 ΔE00 (the largest move is %2 ΔE00).</source>
+        <translation>Jede Hauptfarbe erscheint auf dieser Haut: so, wie die Vorschau sie in das abbildet, was die Farben hier ergeben, geht keine auf der Haut verloren oder verschmilzt mit einer anderen, und keine verschiebt sich um mehr als %1 ΔE00 (die größte Verschiebung ist %2 ΔE00).</translation>
+    </message>
+    <message>
+        <source>%1 (Σ %2)</source>
+        <translation>%1 (Σ %2)</translation>
+    </message>
+    <message>
+        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
+Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys; equal scores are ranked by the sum of the harmonies (%9).
+%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
+        <translation>Malen Sie %1; es erscheint als L* %2 a* %3 b* %4.
+Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfarben; bei gleicher Bewertung entscheidet die Summe der Harmonien (%9).
+%7 ΔE00 von der alten Farbe, %8 ΔE00 von der Haut.</translation>
     </message>
 </context>
 <context>

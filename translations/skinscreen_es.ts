@@ -1761,6 +1761,10 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>the job stopped on another controller (%1; this one is %2): its work coordinates are not this machine&apos;s</source>
         <translation>el trabajo se detuvo en otro controlador (%1; este es %2): sus coordenadas de trabajo no son las de esta máquina</translation>
     </message>
+    <message>
+        <source>the ICC profile&apos;s version must be 2 or 4, not %1</source>
+        <translation>la versión del perfil ICC debe ser 2 o 4, no %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2589,10 +2593,6 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <translation>Exportar perfil ICC</translation>
     </message>
     <message>
-        <source>ICC profiles (*.icc *.icm)</source>
-        <translation>Perfiles ICC (*.icc *.icm)</translation>
-    </message>
-    <message>
         <source>Building the ICC profile for %1…</source>
         <translation>Construyendo el perfil ICC para %1…</translation>
     </message>
@@ -2647,6 +2647,14 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>New project on the sample design.</source>
         <translation>Proyecto nuevo con el diseño de ejemplo.</translation>
+    </message>
+    <message>
+        <source>ICC profiles, version 4.3 (*.icc *.icm)</source>
+        <translation>Perfiles ICC, versión 4.3 (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)</source>
+        <translation>Perfiles ICC, versión 2.4, para ArgyllCMS y herramientas más antiguas (*.icc *.icm)</translation>
     </message>
 </context>
 <context>
@@ -3072,6 +3080,14 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
         <translation>El trabajo terminó, pero su punto de control %1 no se puede marcar como agotado (%2): bórrelo para que nadie reanude el trabajo terminado.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
+        <translation>El modo de comprobación del controlador está activado ($C): analiza las líneas sin moverse.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
+        <translation>El modo de comprobación del controlador está desactivado: vuelve a moverse (GRBL se reinicia al salir de él).</translation>
     </message>
 </context>
 <context>
@@ -3660,6 +3676,22 @@ This job was tattooed before (%1). Tattoo starts it again from its first line, o
 
 Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera línea, sobre lo que ya tatuó.</translation>
     </message>
+    <message>
+        <source>Dry run: %1 of %2 lines checked, %3 elapsed</source>
+        <translation>Prueba en seco: %1 de %2 líneas comprobadas, %3 transcurrido</translation>
+    </message>
+    <message>
+        <source>Frame: %1 of %2 lines, %3 elapsed</source>
+        <translation>Marco: %1 de %2 líneas, %3 transcurrido</translation>
+    </message>
+    <message>
+        <source>Air run: %1 of %2 lines, %3 elapsed, about %4 left</source>
+        <translation>Recorrido en vacío: %1 de %2 líneas, %3 transcurrido, quedan unos %4</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Iniciando…</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>
@@ -4167,6 +4199,18 @@ Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera lín
         <source>&amp;Close Window</source>
         <translation>&amp;Cerrar ventana</translation>
     </message>
+    <message>
+        <source>Show &amp;Problem Marks</source>
+        <translation>Mostrar marcas de &amp;problemas</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+H</source>
+        <translation>Ctrl+Shift+H</translation>
+    </message>
+    <message>
+        <source>Hatch the key colours that will not look right on this skin (Recolour panel)</source>
+        <translation>Rayar los colores clave que no se verán bien en esta piel (panel Recolorear)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4405,10 +4449,6 @@ Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera lín
         </translation>
     </message>
     <message>
-        <source>Every key colour shows on this skin.</source>
-        <translation>Todos los colores clave se ven en esta piel.</translation>
-    </message>
-    <message>
         <source>Click a key colour, here or on the design, for replacements.</source>
         <translation>Haga clic en un color clave, aquí o en el diseño, para obtener sustitutos.</translation>
     </message>
@@ -4421,14 +4461,6 @@ Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera lín
         <translation>Sustitutos para %1 (pase el ratón para verlos, haga clic para usarlos):</translation>
     </message>
     <message>
-        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
-Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.
-%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
-        <translation>Pinte %1; se ve como L* %2 a* %3 b* %4.
-Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clave.
-%7 ΔE00 del color antiguo, %8 ΔE00 de la piel.</translation>
-    </message>
-    <message>
         <source>Click a key colour first.</source>
         <translation>Haga clic primero en un color clave.</translation>
     </message>
@@ -4439,6 +4471,22 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
     <message>
         <source>Painted %1: the nearest to the chosen colour this skin shows (%2 ΔE00 from it).</source>
         <translation>Pintado %1: el más cercano al color elegido que muestra esta piel (a %2 ΔE00 de él).</translation>
+    </message>
+    <message>
+        <source>Every key colour shows on this skin: as the preview maps it into what the inks make here, none is lost on the skin or merges with another, and none moves more than %1 ΔE00 (the largest move is %2 ΔE00).</source>
+        <translation>Todos los colores clave se ven en esta piel: tal como la vista previa los lleva a lo que las tintas logran aquí, ninguno se pierde en la piel ni se confunde con otro, y ninguno se desplaza más de %1 ΔE00 (el mayor desplazamiento es %2 ΔE00).</translation>
+    </message>
+    <message>
+        <source>%1 (Σ %2)</source>
+        <translation>%1 (Σ %2)</translation>
+    </message>
+    <message>
+        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
+Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys; equal scores are ranked by the sum of the harmonies (%9).
+%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
+        <translation>Pinte %1; se ve como L* %2 a* %3 b* %4.
+Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clave; a igual puntuación decide la suma de las armonías (%9).
+%7 ΔE00 del color antiguo, %8 ΔE00 de la piel.</translation>
     </message>
 </context>
 <context>

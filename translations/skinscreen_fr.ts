@@ -1761,6 +1761,10 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>the job stopped on another controller (%1; this one is %2): its work coordinates are not this machine&apos;s</source>
         <translation>le travail s’est arrêté sur un autre contrôleur (%1 ; celui-ci est %2) : ses coordonnées de travail ne sont pas celles de cette machine</translation>
     </message>
+    <message>
+        <source>the ICC profile&apos;s version must be 2 or 4, not %1</source>
+        <translation>la version du profil ICC doit être 2 ou 4, pas %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2589,10 +2593,6 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <translation>Exporter le profil ICC</translation>
     </message>
     <message>
-        <source>ICC profiles (*.icc *.icm)</source>
-        <translation>Profils ICC (*.icc *.icm)</translation>
-    </message>
-    <message>
         <source>Building the ICC profile for %1…</source>
         <translation>Construction du profil ICC pour %1…</translation>
     </message>
@@ -2647,6 +2647,14 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>New project on the sample design.</source>
         <translation>Nouveau projet sur le motif d’exemple.</translation>
+    </message>
+    <message>
+        <source>ICC profiles, version 4.3 (*.icc *.icm)</source>
+        <translation>Profils ICC, version 4.3 (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)</source>
+        <translation>Profils ICC, version 2.4, pour ArgyllCMS et les outils plus anciens (*.icc *.icm)</translation>
     </message>
 </context>
 <context>
@@ -3072,6 +3080,14 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
         <translation>Le travail est terminé, mais son point de reprise %1 ne peut pas être marqué comme consommé (%2) : supprimez-le, pour que personne ne reprenne le travail terminé.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
+        <translation>Le mode de vérification du contrôleur est activé ($C) : il analyse les lignes sans bouger.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
+        <translation>Le mode de vérification du contrôleur est désactivé : il bouge de nouveau (GRBL se réinitialise en le quittant).</translation>
     </message>
 </context>
 <context>
@@ -3660,6 +3676,22 @@ This job was tattooed before (%1). Tattoo starts it again from its first line, o
 
 Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa première ligne, par-dessus ce qu’il a tatoué.</translation>
     </message>
+    <message>
+        <source>Dry run: %1 of %2 lines checked, %3 elapsed</source>
+        <translation>Marche à vide : %1 lignes sur %2 vérifiées, %3 écoulé</translation>
+    </message>
+    <message>
+        <source>Frame: %1 of %2 lines, %3 elapsed</source>
+        <translation>Cadre : %1 lignes sur %2, %3 écoulé</translation>
+    </message>
+    <message>
+        <source>Air run: %1 of %2 lines, %3 elapsed, about %4 left</source>
+        <translation>Passage à vide : %1 lignes sur %2, %3 écoulé, environ %4 restant</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Démarrage…</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>
@@ -4167,6 +4199,18 @@ Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa premièr
         <source>&amp;Close Window</source>
         <translation>&amp;Fermer la fenêtre</translation>
     </message>
+    <message>
+        <source>Show &amp;Problem Marks</source>
+        <translation>Afficher les marques de &amp;problèmes</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+H</source>
+        <translation>Ctrl+Shift+H</translation>
+    </message>
+    <message>
+        <source>Hatch the key colours that will not look right on this skin (Recolour panel)</source>
+        <translation>Hachurer les couleurs clés qui ne rendront pas bien sur cette peau (panneau Recolorer)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4405,10 +4449,6 @@ Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa premièr
         </translation>
     </message>
     <message>
-        <source>Every key colour shows on this skin.</source>
-        <translation>Chaque couleur clé apparaît sur cette peau.</translation>
-    </message>
-    <message>
         <source>Click a key colour, here or on the design, for replacements.</source>
         <translation>Cliquez sur une couleur clé, ici ou sur le motif, pour obtenir des remplacements.</translation>
     </message>
@@ -4421,14 +4461,6 @@ Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa premièr
         <translation>Remplacements pour %1 (survolez pour prévisualiser, cliquez pour utiliser) :</translation>
     </message>
     <message>
-        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
-Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.
-%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
-        <translation>Peignez %1 ; il apparaît comme L* %2 a* %3 b* %4.
-Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs clés.
-%7 ΔE00 de l’ancienne couleur, %8 ΔE00 de la peau.</translation>
-    </message>
-    <message>
         <source>Click a key colour first.</source>
         <translation>Cliquez d’abord sur une couleur clé.</translation>
     </message>
@@ -4439,6 +4471,22 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
     <message>
         <source>Painted %1: the nearest to the chosen colour this skin shows (%2 ΔE00 from it).</source>
         <translation>%1 peint : la couleur la plus proche du choix que cette peau montre (à %2 ΔE00 de lui).</translation>
+    </message>
+    <message>
+        <source>Every key colour shows on this skin: as the preview maps it into what the inks make here, none is lost on the skin or merges with another, and none moves more than %1 ΔE00 (the largest move is %2 ΔE00).</source>
+        <translation>Chaque couleur clé apparaît sur cette peau : telle que l’aperçu la ramène à ce que les encres donnent ici, aucune ne se perd sur la peau ni ne se confond avec une autre, et aucune ne se déplace de plus de %1 ΔE00 (le plus grand déplacement est de %2 ΔE00).</translation>
+    </message>
+    <message>
+        <source>%1 (Σ %2)</source>
+        <translation>%1 (Σ %2)</translation>
+    </message>
+    <message>
+        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
+Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys; equal scores are ranked by the sum of the harmonies (%9).
+%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
+        <translation>Peignez %1 ; il apparaît comme L* %2 a* %3 b* %4.
+Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs clés ; à score égal, la somme des harmonies départage (%9).
+%7 ΔE00 de l’ancienne couleur, %8 ΔE00 de la peau.</translation>
     </message>
 </context>
 <context>

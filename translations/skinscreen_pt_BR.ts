@@ -1761,6 +1761,10 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>the job stopped on another controller (%1; this one is %2): its work coordinates are not this machine&apos;s</source>
         <translation>o trabalho parou em outro controlador (%1; este é %2): suas coordenadas de trabalho não são as desta máquina</translation>
     </message>
+    <message>
+        <source>the ICC profile&apos;s version must be 2 or 4, not %1</source>
+        <translation>a versão do perfil ICC deve ser 2 ou 4, não %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2589,10 +2593,6 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <translation>Exportar perfil ICC</translation>
     </message>
     <message>
-        <source>ICC profiles (*.icc *.icm)</source>
-        <translation>Perfis ICC (*.icc *.icm)</translation>
-    </message>
-    <message>
         <source>Building the ICC profile for %1…</source>
         <translation>Construindo o perfil ICC para %1…</translation>
     </message>
@@ -2647,6 +2647,14 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>New project on the sample design.</source>
         <translation>Novo projeto com o desenho de exemplo.</translation>
+    </message>
+    <message>
+        <source>ICC profiles, version 4.3 (*.icc *.icm)</source>
+        <translation>Perfis ICC, versão 4.3 (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)</source>
+        <translation>Perfis ICC, versão 2.4, para ArgyllCMS e ferramentas mais antigas (*.icc *.icm)</translation>
     </message>
 </context>
 <context>
@@ -3072,6 +3080,14 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
         <translation>O trabalho terminou, mas seu ponto de retomada %1 não pode ser marcado como usado (%2): apague-o, para que ninguém retome o trabalho terminado.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
+        <translation>O modo de verificação do controlador está ligado ($C): ele analisa as linhas sem se mover.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
+        <translation>O modo de verificação do controlador está desligado: ele volta a se mover (o GRBL se reinicia ao sair dele).</translation>
     </message>
 </context>
 <context>
@@ -3660,6 +3676,22 @@ This job was tattooed before (%1). Tattoo starts it again from its first line, o
 
 Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, por cima do que já tatuou.</translation>
     </message>
+    <message>
+        <source>Dry run: %1 of %2 lines checked, %3 elapsed</source>
+        <translation>Teste a seco: %1 de %2 linhas verificadas, %3 decorrido</translation>
+    </message>
+    <message>
+        <source>Frame: %1 of %2 lines, %3 elapsed</source>
+        <translation>Contorno: %1 de %2 linhas, %3 decorrido</translation>
+    </message>
+    <message>
+        <source>Air run: %1 of %2 lines, %3 elapsed, about %4 left</source>
+        <translation>Percurso no ar: %1 de %2 linhas, %3 decorrido, faltam cerca de %4</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Iniciando…</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>
@@ -4167,6 +4199,18 @@ Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, p
         <source>&amp;Close Window</source>
         <translation>&amp;Fechar janela</translation>
     </message>
+    <message>
+        <source>Show &amp;Problem Marks</source>
+        <translation>Mostrar marcas de &amp;problemas</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+H</source>
+        <translation>Ctrl+Shift+H</translation>
+    </message>
+    <message>
+        <source>Hatch the key colours that will not look right on this skin (Recolour panel)</source>
+        <translation>Hachurar as cores-chave que não ficarão bem nesta pele (painel Recolorir)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4405,10 +4449,6 @@ Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, p
         </translation>
     </message>
     <message>
-        <source>Every key colour shows on this skin.</source>
-        <translation>Todas as cores-chave aparecem nesta pele.</translation>
-    </message>
-    <message>
         <source>Click a key colour, here or on the design, for replacements.</source>
         <translation>Clique numa cor-chave, aqui ou no desenho, para obter substitutas.</translation>
     </message>
@@ -4421,14 +4461,6 @@ Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, p
         <translation>Substitutas para %1 (passe o mouse para ver, clique para usar):</translation>
     </message>
     <message>
-        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
-Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.
-%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
-        <translation>Pinte %1; ela aparece como L* %2 a* %3 b* %4.
-Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave.
-%7 ΔE00 da cor antiga, %8 ΔE00 da pele.</translation>
-    </message>
-    <message>
         <source>Click a key colour first.</source>
         <translation>Clique numa cor-chave primeiro.</translation>
     </message>
@@ -4439,6 +4471,22 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave.
     <message>
         <source>Painted %1: the nearest to the chosen colour this skin shows (%2 ΔE00 from it).</source>
         <translation>%1 pintada: a mais próxima da cor escolhida que esta pele mostra (a %2 ΔE00 dela).</translation>
+    </message>
+    <message>
+        <source>Every key colour shows on this skin: as the preview maps it into what the inks make here, none is lost on the skin or merges with another, and none moves more than %1 ΔE00 (the largest move is %2 ΔE00).</source>
+        <translation>Todas as cores-chave aparecem nesta pele: como a prévia as leva ao que as tintas fazem aqui, nenhuma se perde na pele nem se funde com outra, e nenhuma se desloca mais de %1 ΔE00 (o maior deslocamento é %2 ΔE00).</translation>
+    </message>
+    <message>
+        <source>%1 (Σ %2)</source>
+        <translation>%1 (Σ %2)</translation>
+    </message>
+    <message>
+        <source>Paint %1; it shows as L* %2 a* %3 b* %4.
+Score %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys; equal scores are ranked by the sum of the harmonies (%9).
+%7 ΔE00 from the old colour, %8 ΔE00 from the skin.</source>
+        <translation>Pinte %1; ela aparece como L* %2 a* %3 b* %4.
+Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave; com pontuação igual, decide a soma das harmonias (%9).
+%7 ΔE00 da cor antiga, %8 ΔE00 da pele.</translation>
     </message>
 </context>
 <context>

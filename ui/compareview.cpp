@@ -1,5 +1,6 @@
 #include "compareview.h"
 
+#include <QFontMetrics>
 #include <QKeyEvent>
 #include <QLocale>
 #include <QMouseEvent>
@@ -7,9 +8,17 @@
 #include <QPainter>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace skinscreen::ui {
+
+namespace {
+constexpr int kRulerWidth = 18; // the rulers' strips along the top and left of a pane
+// The vertical ruler's major tick: as long as the strip leaves beside a label (3 to 8 px).
+int rulerTickLength(const QFontMetrics& fm) { return std::clamp(kRulerWidth - fm.ascent() - fm.descent() - 2, 3, 8); }
+} // namespace
+
 
 CompareView::CompareView(QWidget* parent) : QWidget(parent), m_skin(60, 60, 60) {
     setMinimumSize(320, 240);
@@ -81,7 +90,7 @@ void CompareView::setSplit(double f) {
 
 QRect CompareView::paneBody(const QRect& area) const {
     const int ch = fontMetrics().height() + 8;
-    const int ruler = m_widthMm > 0 ? 18 : 0;
+    const int ruler = m_widthMm > 0 ? kRulerWidth : 0;
     return area.adjusted(8 + ruler, ch + ruler, -8, -8);
 }
 
@@ -186,7 +195,11 @@ void CompareView::drawRuler(QPainter& p, const QRect& body, const QRect& image) 
     QFont f = p.font();
     f.setPointSizeF(std::max(6.0, f.pointSizeF() * 0.8));
     p.setFont(f);
-    const QRect top(body.left(), body.top() - 18, body.width(), 18), left(body.left() - 18, body.top(), 18, body.height());
+    const QRect top(body.left(), body.top() - kRulerWidth, body.width(), kRulerWidth),
+        left(body.left() - kRulerWidth, body.top(), kRulerWidth, body.height());
+    // The vertical ruler's labels stand beside its ticks, not over them (they overlapped).
+    const QFontMetrics fm(f);
+    const int vTick = rulerTickLength(fm), vBaseline = kRulerWidth - vTick - 1 - fm.ascent();
     p.fillRect(top, QColor(60, 60, 64));
     p.fillRect(left, QColor(60, 60, 64));
     const int labelEvery = step * pxPerMm >= 40 ? 1 : (step * pxPerMm >= 16 ? 5 : 10);
@@ -201,10 +214,10 @@ void CompareView::drawRuler(QPainter& p, const QRect& body, const QRect& image) 
         const int y = image.top() + int(std::lround(i * step * pxPerMm));
         if (y < left.top() || y > left.bottom()) continue;
         const bool major = i % labelEvery == 0;
-        p.drawLine(left.right(), y, left.right() - (major ? 8 : 4), y);
+        p.drawLine(left.right(), y, left.right() - (major ? vTick : vTick / 2), y);
         if (major) {
             p.save();
-            p.translate(left.left() + 9, y + 2);
+            p.translate(left.left() + vBaseline, y + 2);
             p.rotate(90);
             p.drawText(0, 0, QLocale().toString(i * step, 'g', 4));
             p.restore();
@@ -223,7 +236,7 @@ void CompareView::drawPane(QPainter& p, const QRect& area, const ViewImage& img,
         p.setClipRect(body);
         p.fillRect(t, m_skin);
         p.drawImage(t, img.forSize(t.size()));
-        if (!m_marks.isNull()) p.drawImage(t, m_marks);
+        if (!m_marks.isNull() && m_marksVisible) drawMarks(p, t.intersected(body), t);
         p.restore();
         drawRuler(p, body, t);
     }
@@ -275,6 +288,44 @@ void CompareView::paintEvent(QPaintEvent*) {
 void CompareView::setMarks(const QImage& marks) {
     m_marks = marks;
     update();
+}
+
+void CompareView::setMarksVisible(bool visible) {
+    if (visible == m_marksVisible) return;
+    m_marksVisible = visible;
+    update();
+}
+
+void CompareView::drawMarks(QPainter& p, const QRect& visible, const QRect& image) {
+    if (visible.isEmpty()) return;
+    // Diagonal stripes two screen pixels wide every eight, anchored to the design so that they
+    // move with it when panning, kept where the mask (stretched over the design) is opaque.
+    QImage overlay(visible.size(), QImage::Format_ARGB32_Premultiplied);
+    overlay.fill(Qt::transparent);
+    {
+        QPainter o(&overlay);
+        o.drawImage(QRect(image.topLeft() - visible.topLeft(), image.size()), m_marks); // nearest: crisp edges
+        const int phase = ((image.left() + image.top()) % 8 + 8) % 8;
+        const QRgb stripe = qPremultiply(qRgba(230, 40, 40, 215));
+        for (int y = 0; y < overlay.height(); ++y) {
+            auto* line = reinterpret_cast<QRgb*>(overlay.scanLine(y));
+            const int gy = y + visible.top();
+            for (int x = 0; x < overlay.width(); ++x) {
+                const int d = ((x + visible.left() + gy - phase) % 8 + 8) % 8;
+                line[x] = d < 2 && qAlpha(line[x]) > 127 ? stripe : 0;
+            }
+        }
+    }
+    p.drawImage(visible.topLeft(), overlay);
+}
+
+std::pair<std::pair<int, int>, std::pair<int, int>> CompareView::verticalRulerColumns() const {
+    QFont f = font();
+    f.setPointSizeF(std::max(6.0, f.pointSizeF() * 0.8));
+    const QFontMetrics fm(f);
+    const int tick = rulerTickLength(fm);
+    const int baseline = kRulerWidth - tick - 1 - fm.ascent(); // glyphs reach ascent to its right (rotated 90°)
+    return {{baseline - fm.descent(), baseline + fm.ascent()}, {kRulerWidth - tick, kRulerWidth}};
 }
 
 QPoint CompareView::designPixelAt(const QPointF& pos) const {

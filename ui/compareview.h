@@ -7,6 +7,8 @@
 #include <QImage>
 #include <QWidget>
 
+#include <utility>
+
 namespace skinscreen::ui {
 
 /// An image to show and, for a large one, a copy at most kSmallLongSide pixels on its long side
@@ -77,10 +79,17 @@ public:
     /// least 8 screen pixels apart.
     static double rulerStepMm(double pixelsPerMm);
 
-    /// Marks drawn over the design and the prediction (the Recolour panel's problem keys): an
-    /// image of any size, stretched over the design; null for none.
+    /// Marks over the design and the prediction (the Recolour panel's problem keys): a mask of
+    /// any size (its opaque pixels), stretched over the design and hatched at the screen's
+    /// resolution, so that the hatching stays two pixels wide at every zoom and never looks like
+    /// part of the design; null for none.
     void setMarks(const QImage& marks);
     bool hasMarks() const { return !m_marks.isNull(); }
+    /// Whether the marks are drawn (View ▸ Problem Marks).
+    void setMarksVisible(bool visible);
+    bool marksVisible() const { return m_marksVisible; }
+    /// The vertical ruler's label and tick columns, in x within its strip (for tests): disjoint.
+    std::pair<std::pair<int, int>, std::pair<int, int>> verticalRulerColumns() const;
     /// The design image shown (a recolour preview while one is hovered).
     const ViewImage& originalImage() const { return m_original; }
     /// The design pixel under a point of the view (in either pane), or (−1, −1) off the design.
@@ -109,6 +118,7 @@ private:
     double fitScale() const;
     void zoomAbout(double factor, const QPointF& screenPoint);
     void drawRuler(class QPainter& p, const QRect& body, const QRect& image);
+    void drawMarks(class QPainter& p, const QRect& visible, const QRect& image);
     void drawPane(class QPainter& p, const QRect& area, const ViewImage& img, const QString& caption);
 
     ViewImage m_original, m_predicted, m_overlay, m_heat;
@@ -127,6 +137,7 @@ private:
     QPointF m_pressPos;
     bool m_clickCandidate = false;
     QImage m_marks;
+    bool m_marksVisible = true;
     QSize m_designSize; // empty: the original's (or the prediction's) own size
 };
 

@@ -344,7 +344,7 @@ QString DocumentManager::exportOcioConfig(const QString& given) {
     return QString::fromStdString(written->configPath);
 }
 
-void DocumentManager::exportIccProfile(const QString& given) {
+void DocumentManager::exportIccProfile(const QString& given, int version) {
     const auto ctx = m_preview->context();
     if (!m_preview->isBaked() || !ctx || !ctx->pipeline) {
         showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
@@ -358,15 +358,23 @@ void DocumentManager::exportIccProfile(const QString& given) {
     if (path.isEmpty()) {
         const QString name = QStringLiteral("skinscreen-%1-%2.icc").arg(QString::fromStdString(ctx->substrate.id),
                                                                         QString::fromStdString(toString(ctx->strategy)));
-        path = QFileDialog::getSaveFileName(m_parent, tr("Export ICC Profile"), name, tr("ICC profiles (*.icc *.icm)"));
+        const QString v4 = tr("ICC profiles, version 4.3 (*.icc *.icm)");
+        const QString v2 = tr("ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)");
+        QString chosen = v4;
+        path = QFileDialog::getSaveFileName(m_parent, tr("Export ICC Profile"), name, v4 + QStringLiteral(";;") + v2, &chosen);
         if (path.isEmpty())
             return;
+        version = chosen == v2 ? 2 : 4;
     }
     m_exportingIcc = true;
     // The pipeline is shared: a new preview setting builds a new one, this one lives until done.
     const std::shared_ptr<const PreviewPipeline> pipeline = ctx->pipeline;
     auto task = BackgroundTask<Result<IccBake>>::start(
-        [pipeline](const RunControl& run) { return bakeIccProfile(*pipeline, IccProfileOptions{}, studioExecutor(), run); });
+        [pipeline, version](const RunControl& run) {
+            IccProfileOptions options;
+            options.version = version;
+            return bakeIccProfile(*pipeline, options, studioExecutor(), run);
+        });
     auto* dialog = new QProgressDialog(tr("Building the ICC profile for %1…").arg(QString::fromStdString(ctx->substrate.name)),
                                        tr("Cancel"), 0, 1000, m_parent);
     dialog->setWindowTitle(tr("Export ICC Profile"));

@@ -64,7 +64,9 @@ public:
     /// The tattoo on this skin as an ICC output profile (Krita, Photoshop, GIMP, Affinity soft-proof
     /// with it), built in the background with a progress dialog that can cancel; with `path`, no
     /// file dialog. Says iccProfileExported when written.
-    void exportIccProfile(const QString& path = QString());
+    /// `version` 4 or 2 (for ArgyllCMS and other readers of version 2 only); with no path, the
+    /// save dialog asks, its file type choosing the version.
+    void exportIccProfile(const QString& path = QString(), int version = 4);
     /// The design as recoloured (PNG/TIFF, its size and alpha); with `path`, no dialog.
     bool exportRecolouredDesign(const QString& path = QString());
     /// Ink maps of the document's placement through the preview's table; the files written.

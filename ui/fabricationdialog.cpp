@@ -175,12 +175,16 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
     connect(m_prepare, &QPushButton::clicked, this, &FabricationDialog::prepare);
     connect(m_cancel, &QPushButton::clicked, this, &FabricationDialog::cancel);
     connect(m_save, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save Tattoo Job"), QString(), tr("Tattoo jobs (*.job.json *.json)"));
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save Tattoo Job"),
+                                                          m_suggestedName.isEmpty() ? QString() : m_suggestedName + QStringLiteral(".job.json"),
+                                                          tr("Tattoo jobs (*.job.json *.json)"));
         QString e;
         if (!path.isEmpty() && !saveJob(path, &e)) QMessageBox::warning(this, tr("Cannot save the job"), e);
     });
     connect(m_export, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export G-code"), QString(), tr("G-code (*.nc *.gcode)"));
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export G-code"),
+                                                          m_suggestedName.isEmpty() ? QString() : m_suggestedName + QStringLiteral(".nc"),
+                                                          tr("G-code (*.nc *.gcode)"));
         QString e;
         if (!path.isEmpty() && !exportGcode(path, &e)) QMessageBox::warning(this, tr("Cannot export the G-code"), e);
     });

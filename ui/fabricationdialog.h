@@ -57,6 +57,9 @@ public:
     /// The last prepared job (nullptr before, or after a change of settings).
     const TattooJob* job() const { return m_job.get(); }
     QString lastError() const { return m_error; }
+    /// The name the save dialogs suggest (without suffix): the design and the skin.
+    void setSuggestedName(const QString& name) { m_suggestedName = name; }
+    QString suggestedName() const { return m_suggestedName; }
     /// The LUT grid the job's liftoffs come from (the studio's preview setting: 33 or 65).
     int lutSize() const { return m_base.lutSize; }
     QString summaryText() const;
@@ -67,6 +70,7 @@ signals:
     void prepared(bool ok);
 
 private:
+    QString m_suggestedName;
     void settingsChanged();
     void onFinished();
     void showPreview();

@@ -234,12 +234,15 @@ void GrblWorker::onPoll() {
         // The ETA from GRBL's planner over what is left (not extrapolated from the lines done:
         // the lines differ in length by a thousand times), with the overrides in force.
         const double elapsed = m_jobClock.elapsed() / 1000.0;
-        const auto done = qint64(m_runner->linesDoneOverall()), total = qint64(m_runner->linesOverall());
+        // Where the needle is along the path (not only the lines GRBL has acknowledged), so that
+        // the bar and the time left move within a long row too.
+        const double done = double(m_runner->linesDoneOverall() - m_runner->linesExecuted()) + m_runner->linesAlongPath();
+        const auto total = qint64(m_runner->linesOverall());
         const MachineTime l = left();
         emit progress(done, total, elapsed, l.total(), m_runner->ink());
         emit timeLeft(l);
     } else if (m_check && m_check->active()) {
-        emit progress(qint64(m_check->linesChecked()), qint64(m_check->linesTotal()), m_jobClock.elapsed() / 1000.0, 0.0, 0);
+        emit progress(double(m_check->linesChecked()), qint64(m_check->linesTotal()), m_jobClock.elapsed() / 1000.0, 0.0, 0);
     }
     pumpJob();
 }
@@ -313,6 +316,12 @@ void GrblWorker::handleLine(const std::string& line) {
         if (r.text.find("to unlock") != std::string::npos)
             emit message(tr("The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) "
                             "before a job, after checking that nothing is in the way."));
+        // GRBL says only "Enabled" or "Disabled" when its check mode ($C) is switched: the words
+        // alone meant nothing in the panel's log.
+        else if (r.text == "Enabled")
+            emit message(tr("The controller's check mode is on ($C): it parses lines without moving."));
+        else if (r.text == "Disabled")
+            emit message(tr("The controller's check mode is off: it moves again (GRBL resets itself as it leaves it)."));
         else
             emit message(QString::fromStdString(r.text));
         break;
@@ -365,7 +374,7 @@ void GrblWorker::handleLine(const std::string& line) {
             emit waitingForInk(m_runner->ink(), QString::fromStdString(ink.name), QString::fromStdString(ink.operatorMessage));
         } else if (after == JobRunner::Phase::Finished && before != after) {
             const auto total = qint64(m_runner->linesOverall());
-            emit progress(total, total, m_jobClock.elapsed() / 1000.0, 0.0, m_runner->ink()); // 100 %: the last line ran
+            emit progress(double(total), total, m_jobClock.elapsed() / 1000.0, 0.0, m_runner->ink()); // 100 %: the last line ran
             logText(QStringLiteral("#"), QStringLiteral("job finished"));
             spendCheckpoints();
             emit jobFinished();
@@ -496,7 +505,7 @@ MachineTime GrblWorker::left() const {
     if (!m_runner || m_lineTimes.size() != m_job->inks.size()) return t;
     const int ink = m_runner->ink();
     for (std::size_t k = std::size_t(std::max(0, ink)); k < m_lineTimes.size(); ++k)
-        t += remainingTime(m_lineTimes[k], int(k) == ink ? m_runner->linesExecuted() : 0, m_overrides[0], m_overrides[1]);
+        t += remainingTimeAlong(m_lineTimes[k], int(k) == ink ? m_runner->linesAlongPath() : 0.0, m_overrides[0], m_overrides[1]);
     return t;
 }
 

@@ -90,7 +90,8 @@ signals:
     void disconnected(const QString& why);
     void stateChanged(const QString& state);
     void position(double x, double y, double z);
-    void progress(qint64 done, qint64 total, double elapsedS, double etaS, int ink);
+    /// `done`: lines run over all inks, fractional within the move the needle is on.
+    void progress(double done, qint64 total, double elapsedS, double etaS, int ink);
     /// What is left of the run by what the machine does (GRBL's planner, the overrides in force).
     void timeLeft(const skinscreen::MachineTime& left);
     /// GRBL's overrides (Ov:) when they change: feed, rapid and spindle (gun) in percent.

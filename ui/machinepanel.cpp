@@ -246,10 +246,25 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     connect(w, &GrblWorker::position, this, [this](double x, double y, double z) {
         m_position->setText(QStringLiteral("X %1  Y %2  Z %3").arg(QLocale().toString(x, 'f', 3)).arg(QLocale().toString(y, 'f', 3)).arg(QLocale().toString(z, 'f', 3)));
     });
-    connect(w, &GrblWorker::progress, this, [this](qint64 done, qint64 total, double elapsed, double eta, int ink) {
-        m_progress->setValue(total ? int(1000 * done / total) : 0);
-        m_eta->setText(tr("Ink %1: %2 of %3 lines, %4 elapsed, about %5 left")
-                           .arg(ink + 1).arg(done).arg(total).arg(formatDuration(elapsed), formatDuration(eta)));
+    connect(w, &GrblWorker::progress, this, [this](double done, qint64 total, double elapsed, double eta, int ink) {
+        m_progress->setValue(total ? int(1000 * done / double(total)) : 0);
+        // Each kind of run says what it is (a dry run showed the frame's "9 of 9 lines" before).
+        const qint64 lines = qint64(done);
+        switch (m_run) {
+        case Run::Dry:
+            m_eta->setText(tr("Dry run: %1 of %2 lines checked, %3 elapsed").arg(lines).arg(total).arg(formatDuration(elapsed)));
+            break;
+        case Run::Frame:
+            m_eta->setText(tr("Frame: %1 of %2 lines, %3 elapsed").arg(lines).arg(total).arg(formatDuration(elapsed)));
+            break;
+        case Run::Air:
+            m_eta->setText(tr("Air run: %1 of %2 lines, %3 elapsed, about %4 left")
+                               .arg(lines).arg(total).arg(formatDuration(elapsed), formatDuration(eta)));
+            break;
+        default:
+            m_eta->setText(tr("Ink %1: %2 of %3 lines, %4 elapsed, about %5 left")
+                               .arg(ink + 1).arg(lines).arg(total).arg(formatDuration(elapsed), formatDuration(eta)));
+        }
     });
     connect(w, &GrblWorker::timeLeft, this, [this](const MachineTime& t) {
         m_timeLeft->setText(tr("Left: tattooing %1, onto and off the skin %2, hovering %3, travel and spin-up %4")
@@ -351,6 +366,10 @@ void MachinePanel::connectTo(const QString& port, int baud) {
     m_log->appendPlainText(tr("Connecting to %1…").arg(port));
     m_connection->call([w = m_connection->worker(), port, baud] { w->openPort(port, baud); });
 }
+
+QString MachinePanel::jobText() const { return m_jobLabel->text(); }
+
+QString MachinePanel::progressText() const { return m_eta->text(); }
 
 void MachinePanel::setJob(std::shared_ptr<const TattooJob> job, const QString& path) {
     m_job = std::move(job);
@@ -590,6 +609,10 @@ QString MachinePanel::timeLeftText() const { return m_timeLeft->text(); }
 
 void MachinePanel::setRunning(bool on) {
     if (!on) m_run = Run::None;
+    if (on && !m_running) { // a new run: nothing of the last one's progress stays
+        m_progress->setValue(0);
+        m_eta->setText(tr("Starting…"));
+    }
     m_running = on;
     m_console->setCommandEnabled(!on && m_connected);
     m_stop->setVisible(on);

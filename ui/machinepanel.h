@@ -36,6 +36,10 @@ public:
     bool loadJob(const QString& path, QString* error = nullptr);
     /// The pre-flight summary shown before Tattoo, with the controller check.
     QString preflightText() const;
+    /// The job line: its name, inks and time.
+    QString jobText() const;
+    /// The progress line under the bar ("Ink 1: 120 of 774 lines, …", "Dry run: …").
+    QString progressText() const;
     /// The job against the machine profile in use and the connected controller's settings
     /// ($130-$132 and $20 refuse; rates, accelerations, $11 and $100-$102 only warn).
     struct ControllerReview {

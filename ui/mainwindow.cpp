@@ -53,6 +53,7 @@
 #include <QMenuBar>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStandardPaths>
@@ -88,6 +89,18 @@ std::vector<Lab> designColours(const Image& img) {
     return out;
 }
 
+} // namespace
+
+namespace {
+// A panel wider or taller than its dock scrolls in it (as Krita's dockers do), so that the docks
+// can start narrow and leave the width to the canvas.
+QWidget* scrollable(QWidget* panel) {
+    auto* area = new QScrollArea;
+    area->setFrameShape(QFrame::NoFrame);
+    area->setWidgetResizable(true);
+    area->setWidget(panel);
+    return area;
+}
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioDocument(this)) {
@@ -138,7 +151,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_recolourPanel = new RecolourPanel(m_recolour, this);
     m_recolourDock = new QDockWidget(tr("Recolour"), this);
     m_recolourDock->setObjectName(QStringLiteral("recolourDock"));
-    m_recolourDock->setWidget(m_recolourPanel);
+    m_recolourDock->setWidget(scrollable(m_recolourPanel));
     addDockWidget(Qt::LeftDockWidgetArea, m_recolourDock);
     connect(m_view, &CompareView::pixelClicked, this, [this](const QPoint& px) {
         const int key = m_recolour->keyAt(px);
@@ -168,7 +181,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_coverupPanel = new CoverupPanel(m_coverup, m_doc, this);
     m_coverupDock = new QDockWidget(tr("Cover-up"), this);
     m_coverupDock->setObjectName(QStringLiteral("coverupDock"));
-    m_coverupDock->setWidget(m_coverupPanel);
+    m_coverupDock->setWidget(scrollable(m_coverupPanel));
     addDockWidget(Qt::LeftDockWidgetArea, m_coverupDock);
     tabifyDockWidget(m_recolourDock, m_coverupDock);
     m_recolourDock->raise();
@@ -182,7 +195,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_machinePanel = new MachinePanel(this);
     m_machineDock = new QDockWidget(tr("Machine"), this);
     m_machineDock->setObjectName(QStringLiteral("machineDock"));
-    m_machineDock->setWidget(m_machinePanel);
+    m_machineDock->setWidget(scrollable(m_machinePanel));
     addDockWidget(Qt::RightDockWidgetArea, m_machineDock);
     tabifyDockWidget(dock, m_machineDock);
     dock->raise();
@@ -293,13 +306,26 @@ MainWindow::~MainWindow() { m_preview->shutdown(); }
 namespace {
 // The window's layout in the settings: its geometry and where its docks and toolbar are. Bumped
 // when the docks change, so that an old layout is not forced on new panels.
-constexpr int kLayoutVersion = 1;
+constexpr int kLayoutVersion = 2; // 2: the narrower default panels (issue 31, item 5)
 } // namespace
 
 void MainWindow::restoreLayout() {
     const QSettings settings;
     if (const QByteArray g = settings.value(QStringLiteral("window/geometry")).toByteArray(); !g.isEmpty()) restoreGeometry(g);
-    if (const QByteArray s = settings.value(QStringLiteral("window/state")).toByteArray(); !s.isEmpty()) restoreState(s, kLayoutVersion);
+    if (const QByteArray s = settings.value(QStringLiteral("window/state")).toByteArray(); !s.isEmpty() && restoreState(s, kLayoutVersion))
+        return;
+    // The canvas first (issue 31, item 5: at 1600 px the gamut plot took 570 px and the canvas
+    // 400): the panels on either side start at a fifth of the window each, the plot keeps its
+    // own aspect within its dock, and the artist widens what they need (remembered).
+    const int side = std::max(260, width() / 5), leftSide = std::max(320, side); // the Recolour panel's swatches fit
+    QList<QDockWidget*> left, right;
+    for (QDockWidget* d : findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly))
+        (dockWidgetArea(d) == Qt::LeftDockWidgetArea ? left : right) << d;
+    QList<QDockWidget*> docks;
+    QList<int> widths;
+    for (QDockWidget* d : left) docks << d, widths << leftSide;
+    for (QDockWidget* d : right) docks << d, widths << side;
+    resizeDocks(docks, widths, Qt::Horizontal);
 }
 
 void MainWindow::saveLayout() const {
@@ -511,6 +537,18 @@ void MainWindow::buildActions() {
     });
     m_view->setPhysicalWidthMm(ruler->isChecked() ? m_doc->placement().widthMm : 0.0);
     m_view->setRulerInches(Preferences::load().inches);
+    // The Recolour panel's hatching over the keys that will not show: hidden to judge the design.
+    QAction* marks = view->addAction(tr("Show &Problem Marks"));
+    marks->setObjectName(QStringLiteral("problemMarksAction"));
+    marks->setCheckable(true);
+    marks->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
+    marks->setToolTip(tr("Hatch the key colours that will not look right on this skin (Recolour panel)"));
+    marks->setChecked(QSettings().value(QStringLiteral("showProblemMarks"), true).toBool());
+    m_view->setMarksVisible(marks->isChecked());
+    connect(marks, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("showProblemMarks"), on);
+        m_view->setMarksVisible(on);
+    });
     view->addSeparator();
     m_highAccuracy = view->addAction(tr("&High-Accuracy Preview (65³ LUT)"));
     m_highAccuracy->setCheckable(true);
@@ -671,6 +709,20 @@ void MainWindow::useSubstrate(const Substrate& substrate) {
     m_doc->undoStack()->push(new AddSubstrateCommand(m_doc, substrate));
 }
 
+QString jobBaseName(const QString& designOrProject, const QString& skinId) {
+    // "fish.svg" or "Forearm koi.skinscreen" on Monk 08: "fish-monk-08", "Forearm-koi-monk-08";
+    // every run of characters other than letters, digits, '_' and '.' becomes one '-', so the
+    // name is a file name on every desktop.
+    const QString base = QFileInfo(designOrProject).completeBaseName();
+    QString name;
+    for (const QChar c : base + QLatin1Char('-') + skinId) {
+        if (c.isLetterOrNumber() || c == QLatin1Char('_') || c == QLatin1Char('.')) name += c;
+        else if (!name.isEmpty() && !name.endsWith(QLatin1Char('-'))) name += QLatin1Char('-');
+    }
+    while (name.endsWith(QLatin1Char('-'))) name.chop(1);
+    return name.isEmpty() ? QStringLiteral("tattoo") : name;
+}
+
 FabricationDialog* MainWindow::openFabricationDialog() {
     JobRequest r;
     r.device = m_doc->device();
@@ -696,6 +748,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
         coverupPlan = m_coverup->outcome()->plan;
     }
     auto* d = new FabricationDialog(m_doc->effectiveDesign(), r, this); // as recoloured
+    d->setSuggestedName(jobBaseName(m_doc->displayName(), m_doc->substrateId()));
     if (coverupPlan) d->setCoverupPlan(coverupPlan);
     d->setAttribute(Qt::WA_DeleteOnClose);
     // A prepared job goes to the machine panel, saved where its log and checkpoint can live; the
@@ -708,7 +761,9 @@ FabricationDialog* MainWindow::openFabricationDialog() {
             m_doc->undoStack()->push(new SetPlacementCommand(m_doc, pl));
         const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/jobs");
         QDir().mkpath(dir);
-        const QString path = dir + QStringLiteral("/%1.job.json").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+        // Named for what it tattoos (the Machine panel lists it by this name), the time after.
+        const QString path = dir + QStringLiteral("/%1-%2.job.json").arg(d->suggestedName(),
+                                                                      QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
         QString error;
         if (!d->saveJob(path, &error)) {
             statusBar()->showMessage(tr("The job could not be saved for the machine: %1").arg(error), 8000);

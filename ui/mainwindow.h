@@ -31,6 +31,10 @@ class FabricationDialog;
 class MachinePanel;
 class GamutPanel;
 
+/// The name a prepared job is saved and listed by: the design's (or project's) base name and the
+/// skin ("fish-monk-08").
+QString jobBaseName(const QString& designOrProject, const QString& skinId);
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:

@@ -148,10 +148,8 @@ void RecolourController::makeMarks() {
         for (int x = 0; x < w; ++x) {
             const int k = m_palette->keyAt(std::min(W - 1, int((x + 0.5) / s)), std::min(H - 1, int((y + 0.5) / s)));
             if (k < 0 || !m_reports[std::size_t(k)].problem()) continue;
-            if ((x + y) % 8 < 2) { // diagonal hatching, as the out-of-gamut overlay
-                line[x] = qPremultiply(qRgba(230, 40, 40, 200));
-                any = true;
-            }
+            line[x] = qRgba(230, 40, 40, 255); // a mask: the view hatches it at screen resolution
+            any = true;
         }
     }
     m_marks = any ? marks : QImage();
@@ -178,9 +176,13 @@ void RecolourController::pick(int key) {
         emit proposalsChanged();
         return;
     }
+    // Measured against the colours as drawn now: after an applied proposal, its replacements
+    // differ from it (not from the design's original colour, which would list the applied
+    // colour as its own replacement).
+    const std::vector<Rgb> colours = currentColours();
     std::vector<Lab> drawn;
-    for (const KeyColour& k : m_palette->keys()) drawn.push_back(k.lab);
-    auto r = proposeReplacements(currentColours(), drawn, m_reports, key, m_gamut, m_skin, m_options);
+    for (const Rgb& c : colours) drawn.push_back(srgbToLab(c));
+    auto r = proposeReplacements(colours, drawn, m_reports, key, m_gamut, m_skin, m_options);
     if (!r) m_error = errorText(r.error());
     else m_proposals = std::move(*r);
     emit proposalsChanged();

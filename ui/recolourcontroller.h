@@ -61,7 +61,8 @@ public:
     /// The same for proposal `index` applied to the picked key.
     std::pair<QImage, QImage> previewProposal(int index) const;
 
-    /// Hatched marks over the pixels of problem keys (view-sized, transparent elsewhere).
+    /// The pixels of problem keys (view-sized, opaque there, transparent elsewhere): the view
+    /// hatches them at its own resolution.
     QImage problemMarks() const { return m_marks; }
     bool isFitting() const { return m_fit.isRunning(); }
 

@@ -18,6 +18,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace skinscreen::ui {
@@ -69,6 +70,8 @@ RecolourPanel::RecolourPanel(RecolourController* controller, QWidget* parent) : 
     m_keys->header()->setSectionResizeMode(2, QHeaderView::Stretch);
     m_keys->setToolTip(tr("Each key colour of the design: left half as drawn, right half as it will look healed on this skin. "
                           "Click one, or click the design, to get replacements."));
+    // Room for five keys (a typical design's) however the docks share the height.
+    m_keys->setMinimumHeight(m_keys->header()->sizeHint().height() + 5 * 22 + 2 * m_keys->frameWidth());
     v->addWidget(m_keys, 1);
     m_proposalTitle = new QLabel(this);
     m_proposalTitle->setWordWrap(true);
@@ -77,6 +80,7 @@ RecolourPanel::RecolourPanel(RecolourController* controller, QWidget* parent) : 
     m_proposalRow = new QHBoxLayout(m_proposalBox);
     m_proposalRow->setContentsMargins(0, 0, 0, 0);
     m_proposalRow->addStretch(1);
+    m_proposalBox->setMinimumHeight(40 + 2 * fontMetrics().height() + 12); // a swatch, its score and tie-break
     v->addWidget(m_proposalBox);
     auto* form = new QFormLayout;
     m_tOld = new QDoubleSpinBox(this);
@@ -171,11 +175,24 @@ void RecolourPanel::refreshKeys() {
         }
         if (int(k) == m_controller->picked()) item->setSelected(true);
     }
-    if (!reports.empty())
-        m_status->setText(problems ? tr("%n key colour(s) will not look right on this skin (hatched on the canvas). "
-                                        "Click one to get replacements.", "", problems)
-                                   : tr("Every key colour shows on this skin."));
+    if (reports.empty()) return;
+    if (problems) {
+        m_status->setText(tr("%n key colour(s) will not look right on this skin (hatched on the canvas). "
+                             "Click one to get replacements.", "", problems));
+        return;
+    }
+    // Beside the status line's share of the inked area outside the gamut: the keys are judged
+    // as the preview shows them, mapped into the gamut, and none moved too far to be itself.
+    double largestShift = 0;
+    for (const KeyReport& r : reports) largestShift = std::max(largestShift, r.shift);
+    m_status->setText(tr("Every key colour shows on this skin: as the preview maps it into what the inks make here, "
+                         "none is lost on the skin or merges with another, and none moves more than %1 ΔE00 "
+                         "(the largest move is %2 ΔE00).")
+                          .arg(QLocale().toString(ProblemThresholds{}.shifted, 'f', 0))
+                          .arg(QLocale().toString(largestShift, 'f', 1)));
 }
+
+QString RecolourPanel::statusText() const { return m_status->text(); }
 
 void RecolourPanel::refreshProposals() {
     for (QToolButton* b : m_proposalBox->findChildren<QToolButton*>()) b->deleteLater();
@@ -198,14 +215,22 @@ void RecolourPanel::refreshProposals() {
         b->setProperty("proposal", int(i));
         b->setIcon(swatch(shown(p.design), shown(p.predicted), QSize(40, 40), true));
         b->setIconSize(QSize(40, 40));
-        b->setText(QLocale().toString(p.score, 'f', 2));
+        // Proposals often tie on Eq. 9's score (it counts harmonious pairs): the tie-break, the
+        // sum of the harmonies, is shown then.
+        bool tied = false;
+        for (std::size_t j = 0; j < props.size(); ++j)
+            tied = tied || (j != i && std::abs(props[j].score - p.score) < 1e-9);
+        b->setText(tied ? tr("%1 (Σ %2)").arg(QLocale().toString(p.score, 'f', 2), QLocale().toString(p.harmonySum, 'f', 2))
+                        : QLocale().toString(p.score, 'f', 2));
         b->setToolButtonStyle(Qt::ToolButtonTextUnderIcon);
-        b->setToolTip(tr("Paint %1; it shows as L* %2 a* %3 b* %4.\nScore %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys.\n"
+        b->setToolTip(tr("Paint %1; it shows as L* %2 a* %3 b* %4.\nScore %5 (Eq. 9): %6 harmonious pairs with the skin and the other keys; "
+                         "equal scores are ranked by the sum of the harmonies (%9).\n"
                          "%7 ΔE00 from the old colour, %8 ΔE00 from the skin.")
                           .arg(QString::fromStdString(hexColour(p.design)))
                           .arg(QLocale().toString(p.predicted.L, 'f', 1)).arg(QLocale().toString(p.predicted.a, 'f', 1)).arg(QLocale().toString(p.predicted.b, 'f', 1))
                           .arg(QLocale().toString(p.score, 'f', 3)).arg(p.harmoniousPairs)
-                          .arg(QLocale().toString(p.deltaEOld, 'f', 1)).arg(QLocale().toString(p.deltaESkin, 'f', 1)));
+                          .arg(QLocale().toString(p.deltaEOld, 'f', 1)).arg(QLocale().toString(p.deltaESkin, 'f', 1))
+                          .arg(QLocale().toString(p.harmonySum, 'f', 2)));
         b->installEventFilter(this);
         connect(b, &QToolButton::clicked, this, [this, i] { m_controller->accept(int(i)); });
         m_proposalRow->insertWidget(int(i), b);

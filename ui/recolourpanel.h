@@ -29,6 +29,8 @@ public:
     QString keyRowText(int row) const;
     int proposalButtons() const;
     QToolButton* proposalButton(int index) const;
+    /// What the panel says of the keys as a whole (under the list).
+    QString statusText() const;
 
 signals:
     /// A proposal is hovered (its index), or the pointer left them (−1).

@@ -1185,13 +1185,34 @@ TEST(Cli, IccWritesAProfileThatLittleCmsOpensTheSameOnEveryDesktop) {
     const QString bad = dir.filePath(QStringLiteral("bad.icc"));
     for (const QStringList& args : {QStringList{QStringLiteral("--grid"), QStringLiteral("5")},
                                     QStringList{QStringLiteral("--strategy"), QStringLiteral("vivid")},
-                                    QStringList{QStringLiteral("--substrate"), QStringLiteral("nobody")}}) {
+                                    QStringList{QStringLiteral("--substrate"), QStringLiteral("nobody")},
+                                    QStringList{QStringLiteral("--icc-version"), QStringLiteral("3")}}) {
         const CliRun b = cli(QStringList{QStringLiteral("icc"), QStringLiteral("-o"), bad} + args);
         EXPECT_EQ(b.code, 1) << args.join(QLatin1Char(' ')).toStdString();
         EXPECT_TRUE(b.err.startsWith(QStringLiteral("skinscreen: "))) << b.err.toStdString();
         EXPECT_FALSE(QFile::exists(bad));
     }
     EXPECT_EQ(cli({QStringLiteral("icc")}).code, 1) << "-o is required";
+
+    // Version 2.4 for ArgyllCMS (issue 31, item 14): its header says so, its tables are lut16.
+    const QString v2 = dir.filePath(QStringLiteral("monk08-v2.icc"));
+    const CliRun r2 = cli({QStringLiteral("icc"), QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--strategy"),
+                           QStringLiteral("sgck"), QStringLiteral("--icc-version"), QStringLiteral("2"), QStringLiteral("-o"), v2,
+                           QStringLiteral("--json")});
+    ASSERT_EQ(r2.code, 0) << r2.err.toStdString();
+    EXPECT_EQ(QJsonDocument::fromJson(r2.out.toUtf8()).object().value(QStringLiteral("icc_version")).toString(), QStringLiteral("2.4"));
+    EXPECT_EQ(o.value(QStringLiteral("icc_version")).toString(), QStringLiteral("4.3"));
+    const QByteArray v2bytes = fileBytes(v2);
+    ASSERT_GT(v2bytes.size(), 132);
+    EXPECT_EQ(quint8(v2bytes[8]), 0x02);
+    EXPECT_EQ(quint8(v2bytes[9]), 0x40);
+    EXPECT_EQ(quint8(bytes[8]), 0x04);
+    cmsHPROFILE h2 = cmsOpenProfileFromMem(v2bytes.constData(), cmsUInt32Number(v2bytes.size()));
+    ASSERT_NE(h2, nullptr);
+    char raw[4] = {};
+    EXPECT_EQ(cmsReadRawTag(h2, cmsSigAToB0Tag, raw, 4), 4u);
+    EXPECT_EQ(std::string(raw, 4), "mft2");
+    cmsCloseProfile(h2);
 }
 
 namespace {

@@ -1,6 +1,7 @@
 // Streams jobs into the GRBL emulator with the core JobRunner: buffer use, order, starvation,
 // and every fault followed by a resume (in simulated time, no serial port).
 #include "grblemulator.h"
+#include "rowjob.h"
 
 #include <skinscreen/fabrication/gcode.h>
 #include <skinscreen/fabrication/gcodeinterpreter.h>
@@ -537,6 +538,60 @@ TEST(GrblStreaming, UnderAFeedOverrideTheEstimateOfWhatIsLeftAgreesWithTheEmulat
                 100 * (estimated - ran) / ran, remainingTime(per, from).total());
     EXPECT_NEAR(estimated, ran, 0.05 * ran);
     EXPECT_GT(ran, 1.3 * remainingTime(per, from).total()); // the override really slowed it
+}
+
+// Issue 31, item 13: through a whole pass the progress said "8 of 774 lines" and the time left
+// stood still: both moved only as GRBL acknowledged lines, and a row is one long move. Here each
+// row is one 8 s move: where the needle is along it (from the status reports' positions) moves
+// the progress and the time left as the machine moves, and the time left is the emulator's own.
+TEST(GrblStreaming, TheTimeLeftMovesAsTheNeedleMovesWithinALongRow) {
+    auto job = skinscreen::testing::longRowJob(200, 4, 300, MachineProfile{}.gunSpinUpS);
+    ASSERT_TRUE(job.ok()) << job.error().message;
+    std::vector<LineTime> per;
+    estimateMachineTime(job->inks[0].gcode, job->profile, nullptr, 0.0, 15, &per);
+    double longest = 0;
+    for (const LineTime& l : per) longest = std::max(longest, double(l.seconds));
+    ASSERT_GT(longest, 6.0) << "a row is one long move";
+
+    Bench b(kinematicsOf(job->profile));
+    b.emu.boot();
+    JobRunner r(*job);
+    b.step(r);
+    ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk; }, 5));
+    r.continueWithInk();
+    struct Sample {
+        double busy, along, left;
+        std::size_t executed;
+    };
+    std::vector<Sample> samples;
+    while (r.phase() == JobRunner::Phase::Streaming || r.phase() == JobRunner::Phase::Finishing) {
+        b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::Finished || r.phase() == JobRunner::Phase::Faulted; }, 0.5);
+        samples.push_back({b.emu.busySeconds(), r.linesAlongPath(), remainingTimeAlong(per, r.linesAlongPath()).total(), r.linesExecuted()});
+        ASSERT_LT(b.t, 600.0);
+    }
+    ASSERT_EQ(r.phase(), JobRunner::Phase::Finished) << r.faultReason();
+    const double total = b.emu.busySeconds();
+    int moving = 0, stillAcknowledged = 0, checked = 0;
+    double worst = 0;
+    for (std::size_t k = 1; k + 1 < samples.size(); ++k) {
+        const Sample& a = samples[k - 1];
+        const Sample& c = samples[k];
+        if (c.busy - a.busy < 0.4) continue; // the machine stood (spin-up, the end)
+        EXPECT_GE(c.along, a.along) << "never back";
+        moving += c.along > a.along && c.left < a.left;
+        stillAcknowledged += c.executed == a.executed && c.along > a.along;
+        // The time left against what the emulator then still ran.
+        if (c.left > 1.0) {
+            worst = std::max(worst, std::abs(c.left - (total - c.busy)));
+            ++checked;
+        }
+    }
+    std::printf("%zu samples: the time left moved in %d, with the acknowledged lines standing still in %d; worst error %.2f s of %.1f s\n",
+                samples.size(), moving, stillAcknowledged, worst, total);
+    ASSERT_GT(checked, 20);
+    EXPECT_GE(moving, checked * 9 / 10) << "the time left moves every half second";
+    EXPECT_GT(stillAcknowledged, checked / 3) << "where the acknowledged lines alone stood still";
+    EXPECT_LT(worst, std::max(1.0, 0.05 * total)) << "and it is the machine's own";
 }
 
 TEST(GrblStreaming, ADryRunInCheckModeParsesEveryLineMovesNothingAndNamesTheRefusedLine) {

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace skinscreen::ui;
 
 namespace {
@@ -105,4 +107,59 @@ TEST(CompareView, RulerStepsAreOneTwoFiveAndAtLeastEightPixelsApart) {
     EXPECT_EQ(t.v.grab().toImage().pixelColor(300, caption + 12).rgb(), QColor(Qt::cyan).rgb()) << "the picture moved up";
     t.v.setPhysicalWidthMm(std::nan(""));
     EXPECT_DOUBLE_EQ(t.v.physicalWidthMm(), 0);
+}
+
+// Issue 31, item 6: the problem hatching was drawn in the marks image's own pixels and so grew
+// into thick red bands when zoomed in, looking like part of the design, and could not be hidden.
+// Now the mask is hatched at the screen's resolution: every red run along a row is two pixels
+// (three where a stripe meets the mask's edge) at every zoom, and View ▸ Problem Marks hides it.
+TEST(CompareView, ProblemMarksAreCrispAtEveryZoomAndCanBeHidden) {
+    View t;
+    QImage mask(80, 50, QImage::Format_ARGB32_Premultiplied); // a tenth of the design's size
+    mask.fill(Qt::transparent);
+    for (int y = 10; y < 40; ++y)
+        for (int x = 20; x < 60; ++x) mask.setPixel(x, y, qRgba(230, 40, 40, 255));
+    t.v.setMarks(mask);
+    ASSERT_TRUE(t.v.hasMarks());
+    auto redRuns = [&](int* longest) {
+        const QImage shot = t.v.grab().toImage().convertToFormat(QImage::Format_RGB32);
+        int runs = 0;
+        *longest = 0;
+        for (int y = 0; y < shot.height(); y += 3) {
+            int run = 0;
+            for (int x = 0; x <= shot.width(); ++x) {
+                const QColor c = x < shot.width() ? shot.pixelColor(x, y) : QColor(Qt::black);
+                const bool red = c.red() > 150 && c.green() < 110 && c.blue() < 110;
+                if (red) ++run;
+                else if (run) {
+                    ++runs;
+                    *longest = std::max(*longest, run);
+                    run = 0;
+                }
+            }
+        }
+        return runs;
+    };
+    for (double zoom : {0.5, 1.0, 4.0, 12.0}) {
+        t.v.setZoom(zoom);
+        int longest = 0;
+        const int runs = redRuns(&longest);
+        EXPECT_GT(runs, 10) << "zoom " << zoom;
+        EXPECT_LE(longest, 3) << "zoom " << zoom << ": the stripes stay two screen pixels wide";
+    }
+    t.v.setMarksVisible(false);
+    int longest = 0;
+    EXPECT_EQ(redRuns(&longest), 0) << "hidden";
+    t.v.setMarksVisible(true);
+    EXPECT_GT(redRuns(&longest), 10);
+}
+
+// The vertical ruler's labels overlapped its ticks: they now stand in a column of their own.
+TEST(CompareView, TheVerticalRulersLabelsStandBesideItsTicks) {
+    View t;
+    t.v.setPhysicalWidthMm(60);
+    const auto [label, ticks] = t.v.verticalRulerColumns();
+    EXPECT_GE(label.first, 0) << "inside the strip";
+    EXPECT_LT(label.second, ticks.first) << "labels end before the ticks begin";
+    EXPECT_GE(ticks.second - ticks.first, 3) << "ticks long enough to see";
 }

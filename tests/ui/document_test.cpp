@@ -332,6 +332,20 @@ TEST(StudioDocument, ExportsAnIccProfileOfThePreviewAndACancelWritesNothing) {
     EXPECT_EQ(bytes.mid(16, 4), QByteArray("CMYK"));
     EXPECT_EQ(bytes.mid(20, 4), QByteArray("Lab "));
     EXPECT_EQ(bytes.mid(36, 4), QByteArray("acsp"));
+    EXPECT_EQ(quint8(bytes[8]), 0x04) << "version 4.3 by default";
+
+    // Version 2.4 on request (the save dialog's second file type): the header says so.
+    const QString v2 = dir.filePath(QStringLiteral("skin-v2.icc"));
+    w.files()->exportIccProfile(v2, 2);
+    ASSERT_TRUE(exported.count() > 1 || exported.wait(60000));
+    EXPECT_TRUE(exported.at(1).at(1).toBool());
+    QFile f2(v2);
+    ASSERT_TRUE(f2.open(QIODevice::ReadOnly));
+    const QByteArray v2bytes = f2.readAll();
+    ASSERT_GT(v2bytes.size(), 128);
+    EXPECT_EQ(quint8(v2bytes[8]), 0x02);
+    EXPECT_EQ(quint8(v2bytes[9]), 0x40);
+    exported.clear();
 
     // Cancelled from its progress dialog: nothing written.
     const QString cancelled = dir.filePath(QStringLiteral("cancelled.icc"));
@@ -342,8 +356,8 @@ TEST(StudioDocument, ExportsAnIccProfileOfThePreviewAndACancelWritesNothing) {
     auto* cancelButton = dialog->findChild<QPushButton*>();
     ASSERT_NE(cancelButton, nullptr);
     cancelButton->click(); // as the artist does
-    ASSERT_TRUE(exported.count() > 1 || exported.wait(60000));
-    EXPECT_FALSE(exported.at(1).at(1).toBool());
+    ASSERT_TRUE(exported.count() > 0 || exported.wait(60000));
+    EXPECT_FALSE(exported.at(0).at(1).toBool());
     EXPECT_FALSE(QFile::exists(cancelled));
 }
 

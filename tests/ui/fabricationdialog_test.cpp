@@ -39,7 +39,15 @@ TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     EXPECT_NEAR(d->job()->placement.widthMm, 30, 0.21);
     EXPECT_TRUE(d->summaryText().contains(QStringLiteral("Estimated time")));
     EXPECT_TRUE(d->summaryText().contains(QStringLiteral("flat surface")));
-    // The prepared job is handed to the machine panel for Tattoo.
+    // The prepared job is handed to the machine panel for Tattoo, named for what it tattoos
+    // (issue 31, item 11: it was listed by a time stamp, and the save dialog suggested nothing).
+    const QString name = jobBaseName(main.document()->displayName(), main.document()->substrateId());
+    EXPECT_TRUE(name.contains(QStringLiteral("fish"))) << name.toStdString();
+    EXPECT_TRUE(name.endsWith(main.document()->substrateId())) << name.toStdString();
+    EXPECT_EQ(d->suggestedName(), name);
+    EXPECT_TRUE(main.machinePanel()->jobText().contains(name)) << main.machinePanel()->jobText().toStdString();
+    EXPECT_EQ(jobBaseName(QStringLiteral("Forearm: koi?.skinscreen"), QStringLiteral("monk-08")), QStringLiteral("Forearm-koi-monk-08"));
+    EXPECT_EQ(jobBaseName(QStringLiteral("fish.svg"), QStringLiteral("monk-08")), QStringLiteral("fish-monk-08"));
     EXPECT_TRUE(main.machinePanel()->preflightText().contains(QStringLiteral("Ink order: Yellow")));
     EXPECT_TRUE(main.machinePanel()->preflightText().contains(QStringLiteral("hovering"))) << "the machine time split by what it does";
     EXPECT_TRUE(d->summaryText().contains(QStringLiteral("the needle's own time"))) << d->summaryText().toStdString();

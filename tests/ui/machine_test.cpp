@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include "rowjob.h"
+
 #include <cmath>
 #include <random>
 
@@ -453,11 +455,21 @@ TEST_P(MachinePanelOn, FramesAirRunsAndDryRunsTheJobWithoutTheNeedleInTheSkin) {
     EXPECT_GE(flown, route - 1e-3);
     EXPECT_LE(flown, route + std::hypot(x1 - x0, y1 - y0) + 1e-3);
 
-    // Dry run: every line in check mode, nothing moves.
+    // Dry run: every line in check mode, nothing moves. Its progress line is its own, not the
+    // last run's (issue 31, item 12: it showed the frame's "9 of 9 lines").
     from = pieceCount(pty);
     finished.clear();
+    QSignalSpy dryProgress(panel.connection().worker(), &GrblWorker::progress);
+    QSignalSpy said(panel.connection().worker(), &GrblWorker::message);
     panel.dryRun();
+    EXPECT_EQ(panel.progressText(), QStringLiteral("Starting…")) << "nothing of the air run's progress stays";
     ASSERT_TRUE(finished.wait(60000)) << panel.dryRunText().toStdString();
+    if (!dryProgress.isEmpty()) EXPECT_TRUE(panel.progressText().startsWith(QStringLiteral("Dry run"))) << panel.progressText().toStdString();
+    // GRBL's bare "[MSG:Enabled]" is said in words.
+    QStringList messages;
+    for (const QList<QVariant>& m : said) messages << m.at(0).toString();
+    EXPECT_TRUE(messages.join(QLatin1Char('\n')).contains(QStringLiteral("check mode is on"))) << messages.join(QLatin1Char('|')).toStdString();
+    EXPECT_FALSE(messages.contains(QStringLiteral("Enabled")));
     EXPECT_TRUE(panel.dryRunText().contains(QStringLiteral("accepted all"))) << panel.dryRunText().toStdString();
     EXPECT_EQ(pieceCount(pty), from);
     for (int i = 0; i < 100 && panel.stateText() != QLatin1String("Idle"); ++i) QTest::qWait(10);
@@ -514,6 +526,45 @@ TEST_P(MachineWorkerOn, TheFeedOverrideIsShownAndTheTimeLeftFollowsIt) {
     panel.overrideGun(10);
     for (int i = 0; i < 200 && panel.gunOverride() != 110; ++i) QTest::qWait(10);
     EXPECT_EQ(panel.gunOverride(), 110);
+    QSignalSpy stopped(&panel, &MachinePanel::stopped);
+    panel.connection().call([w = panel.connection().worker()] { w->stop(); });
+    ASSERT_TRUE(stopped.wait(20000));
+}
+
+// Issue 31, item 13: the progress and the time left moved only as GRBL acknowledged lines, so
+// they stood still through a pass whose rows are single long moves. Over the pseudo-terminal, at
+// twice real time, a row of one 8 s move: the bar and the time left move with the needle.
+TEST_P(MachinePanelOn, TheBarAndTheTimeLeftMoveWithinALongRow) {
+    PtyGrbl pty(2.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    auto built = skinscreen::testing::longRowJob(200, 3, 300, 0.1);
+    ASSERT_TRUE(built.ok());
+    auto job = std::make_shared<const TattooJob>(*built);
+    panel.setJob(job, QString());
+    QSignalSpy prog(panel.connection().worker(), &GrblWorker::progress);
+    panel.tattoo(false);
+    // Half a row in: a few seconds of reports along one move.
+    ASSERT_TRUE(prog.wait(10000));
+    QTest::qWait(1500);
+    prog.clear();
+    QTest::qWait(2000);
+    ASSERT_GT(prog.count(), 5);
+    int moved = 0, sameLine = 0;
+    for (int i = 1; i < prog.count(); ++i) {
+        const double d0 = prog.at(i - 1).at(0).toDouble(), d1 = prog.at(i).at(0).toDouble();
+        const double e0 = prog.at(i - 1).at(3).toDouble(), e1 = prog.at(i).at(3).toDouble();
+        EXPECT_GE(d1, d0);
+        moved += d1 > d0 && e1 < e0;
+        sameLine += qint64(d1) == qint64(d0);
+    }
+    std::printf("%lld reports: %d moved the bar and the time left, %d within one line\n", qint64(prog.count()), moved, sameLine);
+    EXPECT_GE(moved, (prog.count() - 1) * 3 / 4) << "the time left moves as the needle does";
+    EXPECT_GE(sameLine, 1) << "within one line too";
     QSignalSpy stopped(&panel, &MachinePanel::stopped);
     panel.connection().call([w = panel.connection().worker()] { w->stop(); });
     ASSERT_TRUE(stopped.wait(20000));

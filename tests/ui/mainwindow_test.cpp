@@ -475,3 +475,22 @@ TEST(MainWindow, AChangeWhileAFinishedTaskIsUnnoticedRestartsThePreviewSafely) {
         EXPECT_EQ(w.preview()->context()->substrate.id, next.toStdString()) << round;
     }
 }
+
+// Issue 31, item 5: at 1600 px wide the canvas got ~400 px and the gamut plot ~570. A new
+// window gives the canvas most of its width, the panels a fifth each.
+TEST(MainWindow, TheCanvasComesFirstInANewWindow) {
+    QSettings().remove(QStringLiteral("window"));
+    MainWindow w;
+    w.resize(1600, 1000);
+    w.show();
+    QTest::qWait(50);
+    const int canvas = w.compareView()->width();
+    std::printf("at %d px: canvas %d px", w.width(), canvas);
+    for (QDockWidget* d : w.findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly))
+        if (d->isVisible() && !d->visibleRegion().isEmpty()) { // the front tab of each group
+            std::printf(", %s %d px (min %d)", d->objectName().toStdString().c_str(), d->width(), d->minimumSizeHint().width());
+            EXPECT_LE(d->width(), 1600 / 4) << d->objectName().toStdString();
+        }
+    std::printf("\n");
+    EXPECT_GE(canvas, 1600 / 2) << "the canvas first";
+}

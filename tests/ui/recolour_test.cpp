@@ -3,12 +3,17 @@
 // undoable command whose recoloured design the preview, the export and the project use.
 #include <mainwindow.h>
 #include <recolourcontroller.h>
+#include <designloader.h>
 #include <recolourpanel.h>
+
+#include <skinscreen/common/embedded.h>
+#include <skinscreen/recolour/palette.h>
 
 #include <skinscreen/io/image.h>
 #include <skinscreen/project/project.h>
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <QEvent>
 #include <QSettings>
 #include <QAction>
@@ -20,7 +25,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <cstdlib>
 
 using namespace skinscreen;
 using namespace skinscreen::ui;
@@ -97,6 +105,13 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     EXPECT_EQ(rc.picked(), yellow);
     ASSERT_FALSE(rc.proposals().empty()) << rc.lastError().toStdString();
     ASSERT_EQ(panel.proposalButtons(), int(rc.proposals().size()));
+    // Equal scores (Eq. 9 counts pairs) show their tie-break (issue 31, item 4).
+    for (int i = 0; i < panel.proposalButtons(); ++i)
+        for (int j = 0; j < panel.proposalButtons(); ++j)
+            if (i != j && std::abs(rc.proposals()[std::size_t(i)].score - rc.proposals()[std::size_t(j)].score) < 1e-9) {
+                EXPECT_TRUE(panel.proposalButton(i)->text().contains(QStringLiteral("Σ"))) << panel.proposalButton(i)->text().toStdString();
+                if (i < j) EXPECT_GE(rc.proposals()[std::size_t(i)].harmonySum, rc.proposals()[std::size_t(j)].harmonySum) << "ranked by it";
+            }
 
     // Hovering a proposal previews it on the canvas (a proxy); leaving restores the view.
     const auto [proxyDesign, proxyPredicted] = rc.previewProposal(0);
@@ -161,6 +176,17 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     EXPECT_LT(deltaE2000(shown, want), 1.0) << "the recoloured belly previews as the proposal";
     EXPECT_GE(deltaE2000(shown, rc.skinLab()), 20.0 - 1.0) << "the new colour shows on the skin";
     EXPECT_FALSE(rc.reports()[std::size_t(yellow)].reasons.size() && rc.reports()[std::size_t(yellow)].reasons[0] == "invisible");
+    // The panel after the apply (issue 31, item 3): the key is its new colour, its replacements
+    // are measured from that colour and never list it.
+    EXPECT_EQ(rc.picked(), yellow);
+    EXPECT_FALSE(rc.reports()[std::size_t(yellow)].problem()) << "the applied colour shows";
+    EXPECT_FALSE(panel.keyRowText(yellow).contains(QStringLiteral("⚠"))) << panel.keyRowText(yellow).toStdString();
+    const Lab applied = srgbToLab(*parseHexColour(paint));
+    for (const Proposal& p : rc.proposals()) {
+        EXPECT_NE(hexColour(p.design), paint) << "the applied colour is not its own replacement";
+        EXPECT_NEAR(p.deltaEOld, deltaE2000(p.predicted, applied), 1e-6) << "ΔE00 from the colour as drawn now";
+        EXPECT_GE(p.deltaEOld, rc.proposalOptions().tOld);
+    }
     // Exported at the design's size, with its alpha.
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("recoloured.png"));
@@ -202,4 +228,74 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
                                                        << (w2.recolour()->palette() != nullptr) << " fitting " << w2.recolour()->isFitting();
     const float* b2 = w2.document()->effectiveDesign()->pixel(belly.x(), belly.y());
     EXPECT_EQ(hexColour({b2[0], b2[1], b2[2]}), paint);
+}
+
+// Issue 31, item 2: in the studio, recolouring the sample's #006f99 changed anti-aliased pixels
+// along every black/cyan edge. The oracle is the drawing itself: the sample SVG rasterised with a
+// key's colour replaced by magenta and by green differs exactly where that key covers a part of a
+// pixel. Recolouring the key changes no pixel outside that set, and every pixel of it the key
+// covers by a tenth or more.
+TEST(Recolour, RecolouringAKeyOfTheSampleChangesOnlyWhatTheKeyIsPartOf) {
+    const auto svg = embeddedResource("samples/fish.svg");
+    ASSERT_TRUE(svg);
+    const QByteArray source(svg->data(), qsizetype(svg->size()));
+    auto render = [&](const char* from, const char* to) {
+        QByteArray text = source;
+        text.replace(from, to);
+        auto img = rasteriseSvg(text, QStringLiteral("fish.svg"), 960);
+        EXPECT_TRUE(img.ok());
+        return img.ok() ? std::move(img).value() : Image{};
+    };
+    const auto design = std::make_shared<const Image>(render("#", "#"));
+    auto palette = DesignPalette::fit(design);
+    ASSERT_TRUE(palette.ok()) << palette.error().message;
+    for (const char* hex : {"#111111", "#00a8e0", "#ffd500", "#006f99", "#ffffff"}) {
+        int key = -1;
+        for (std::size_t k = 0; k < palette->keys().size(); ++k)
+            if (hexColour(palette->keys()[k].srgb) == hex) key = int(k);
+        ASSERT_GE(key, 0) << hex << " is a key of the sample";
+        const Image magenta = render(hex, "#ff00ff"), green = render(hex, "#00ff00");
+        std::vector<Rgb> edited = palette->originalColours();
+        edited[std::size_t(key)] = {1.0, 0.0, 1.0};
+        const Image out = palette->render(edited);
+        int outside = 0, missed = 0, part = 0;
+        QString first;
+        for (int y = 0; y < design->height; ++y)
+            for (int x = 0; x < design->width; ++x) {
+                // Premultiplied, so that a faint edge pixel's difference is its share of the key.
+                auto premul = [&](const Image& im, int c) { return im.pixel(x, y)[c] * im.pixel(x, y)[3]; };
+                double spread = 0;
+                for (int c = 0; c < 3; ++c) spread = std::max(spread, double(std::abs(premul(magenta, c) - premul(green, c))));
+                const bool isPart = std::memcmp(magenta.pixel(x, y), green.pixel(x, y), 4 * sizeof(float)) != 0;
+                const bool changed = std::memcmp(design->pixel(x, y), out.pixel(x, y), 4 * sizeof(float)) != 0;
+                part += isPart;
+                if (changed && !isPart) {
+                    if (!outside++) first = QStringLiteral("%1,%2").arg(x).arg(y);
+                }
+                if (!changed && spread >= 0.1) ++missed; // the key covers a tenth of it or more
+            }
+        EXPECT_GT(part, 200) << hex;
+        EXPECT_EQ(outside, 0) << hex << ": pixels it is no part of changed, the first at " << first.toStdString();
+        EXPECT_EQ(missed, 0) << hex << ": pixels it covers by a tenth or more stayed";
+    }
+}
+
+// Issue 31, item 4: "Every key colour shows on this skin" stood beside "99.9 % of the inked area is
+// outside this skin's gamut" with nothing to say how both hold. On the white sheet no key is a
+// problem: the panel says they show as mapped into the gamut, with the largest move.
+TEST(Recolour, WhenEveryKeyShowsThePanelSaysHowFarTheMappingMovedThem) {
+    MainWindow w;
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("white-silicone")));
+    ASSERT_TRUE(waitForPreview(w));
+    ASSERT_TRUE(waitForReview(w));
+    RecolourController& rc = *w.recolour();
+    double largest = 0;
+    for (const KeyReport& r : rc.reports()) {
+        EXPECT_FALSE(r.problem());
+        largest = std::max(largest, r.shift);
+    }
+    const QString text = w.recolourPanel()->statusText();
+    EXPECT_TRUE(text.contains(QStringLiteral("Every key colour shows"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("maps it into"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QLocale().toString(largest, 'f', 1))) << text.toStdString();
 }

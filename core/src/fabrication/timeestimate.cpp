@@ -169,28 +169,48 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
     return t;
 }
 
+namespace {
+
+// A line's share at the overrides (fractions), added `weight` times into `t`.
+void addLine(MachineTime& t, const LineTime& l, double feed, double rapid, double weight) {
+    double s = l.seconds;
+    const double k = l.rapid ? rapid : feed;
+    if (l.length > 0 && l.accel > 0 && k != 1.0) {
+        // GRBL scales the programmed speed (a G0's is the axes' rate) and keeps it within the rates.
+        const double vn = std::min(double(l.nominal) * k, double(l.rate));
+        s = trapezoidSeconds(l.length, std::min<double>(l.entry, vn), std::min<double>(l.exit, vn), vn, l.accel);
+    }
+    s *= weight;
+    switch (l.what) {
+    case LineTime::What::Nothing: break;
+    case LineTime::What::Tattooing: t.tattooing += s; break;
+    case LineTime::What::Hovering: t.hovering += s; break;
+    case LineTime::What::Travel: t.travel += s; break;
+    case LineTime::What::Z: t.z += s; break;
+    case LineTime::What::SpinUp: t.spinUp += s; break;
+    case LineTime::What::Dwell: t.dwell += s; break;
+    }
+}
+
+double overrideFraction(double pct) { return std::clamp(pct, 1.0, 1000.0) / 100.0; }
+
+} // namespace
+
 MachineTime remainingTime(const std::vector<LineTime>& perLine, std::size_t from, double feedPct, double rapidPct) {
     MachineTime t;
-    const double feed = std::clamp(feedPct, 1.0, 1000.0) / 100.0, rapid = std::clamp(rapidPct, 1.0, 1000.0) / 100.0;
-    for (std::size_t i = from; i < perLine.size(); ++i) {
-        const LineTime& l = perLine[i];
-        double s = l.seconds;
-        const double k = l.rapid ? rapid : feed;
-        if (l.length > 0 && l.accel > 0 && k != 1.0) {
-            // GRBL scales the programmed speed (a G0's is the axes' rate) and keeps it within the rates.
-            const double vn = std::min(double(l.nominal) * k, double(l.rate));
-            s = trapezoidSeconds(l.length, std::min<double>(l.entry, vn), std::min<double>(l.exit, vn), vn, l.accel);
-        }
-        switch (l.what) {
-        case LineTime::What::Nothing: break;
-        case LineTime::What::Tattooing: t.tattooing += s; break;
-        case LineTime::What::Hovering: t.hovering += s; break;
-        case LineTime::What::Travel: t.travel += s; break;
-        case LineTime::What::Z: t.z += s; break;
-        case LineTime::What::SpinUp: t.spinUp += s; break;
-        case LineTime::What::Dwell: t.dwell += s; break;
-        }
-    }
+    const double feed = overrideFraction(feedPct), rapid = overrideFraction(rapidPct);
+    for (std::size_t i = from; i < perLine.size(); ++i) addLine(t, perLine[i], feed, rapid, 1.0);
+    return t;
+}
+
+MachineTime remainingTimeAlong(const std::vector<LineTime>& perLine, double along, double feedPct, double rapidPct) {
+    if (!(along > 0)) return remainingTime(perLine, 0, feedPct, rapidPct);
+    const auto i = static_cast<std::size_t>(along);
+    if (i >= perLine.size()) return {};
+    MachineTime t = remainingTime(perLine, i + 1, feedPct, rapidPct);
+    // Within a move the time is taken as proportional to the distance (its cruise dominates a
+    // row; the trapezoid's ends are a fraction of a second).
+    addLine(t, perLine[i], overrideFraction(feedPct), overrideFraction(rapidPct), 1.0 - (along - double(i)));
     return t;
 }
 

@@ -116,32 +116,53 @@ namespace {
 // around the CLUT).
 cmsStage* identityCurves(cmsContext ctx, int channels) { return cmsStageAllocToneCurves(ctx, channels, nullptr); }
 
+// The version 2 PCS Lab encoding is the version 4 one scaled by 0xFF00 / 0xFFFF on every axis
+// (L* = 100 at 0xFF00, a* = b* = 127 at 0xFF00): ICC.1:2001-04 Annex A.
+constexpr double kV2OfV4 = 65280.0 / 65535.0;
+
+// Three 4096-entry curves, f applied to each axis's normalised value.
+template <typename F>
+cmsStage* tabulatedCurves(cmsContext ctx, F f) {
+    std::vector<cmsUInt16Number> values(4096);
+    cmsToneCurve* curves[3] = {};
+    for (int axis = 0; axis < 3; ++axis) {
+        for (std::size_t i = 0; i < values.size(); ++i)
+            values[i] = unit16(f(axis, double(i) / double(values.size() - 1)));
+        curves[axis] = cmsBuildTabulatedToneCurve16(ctx, static_cast<cmsUInt32Number>(values.size()), values.data());
+    }
+    cmsStage* stage = curves[0] && curves[1] && curves[2] ? cmsStageAllocToneCurves(ctx, 3, curves) : nullptr;
+    for (cmsToneCurve* c : curves)
+        if (c)
+            cmsFreeToneCurve(c);
+    return stage;
+}
+
+// What a table is: from the inks to the PCS (A2B) or from the PCS to the inks or the gamut flag
+// (B2A, gamt). `version2` writes the PCS side in the version 2 encoding (the tables hold v4).
+enum class Direction { ToPcs, FromPcs };
+
 std::unique_ptr<cmsPipeline, PipelineDeleter> clutPipeline(cmsContext ctx, int in, int out, int points,
-                                                           const std::vector<std::uint16_t>& table,
+                                                           const std::vector<std::uint16_t>& table, Direction direction,
+                                                           bool version2,
                                                            const std::array<PcsShaper, 3>* shapers = nullptr) {
     std::unique_ptr<cmsPipeline, PipelineDeleter> p(cmsPipelineAlloc(ctx, in, out));
     if (!p)
         return nullptr;
     cmsStage* a = nullptr;
-    if (shapers) {
-        // The input curves of an mBA table: 4096-entry tables of each axis's shaper.
-        std::vector<cmsUInt16Number> values(4096);
-        cmsToneCurve* curves[3] = {};
-        for (int axis = 0; axis < 3; ++axis) {
-            for (std::size_t i = 0; i < values.size(); ++i)
-                values[i] = unit16((*shapers)[static_cast<std::size_t>(axis)].forward(double(i) / (values.size() - 1)));
-            curves[axis] = cmsBuildTabulatedToneCurve16(ctx, static_cast<cmsUInt32Number>(values.size()), values.data());
-        }
-        if (curves[0] && curves[1] && curves[2])
-            a = cmsStageAllocToneCurves(ctx, 3, curves);
-        for (cmsToneCurve* c : curves)
-            if (c)
-                cmsFreeToneCurve(c);
+    if (direction == Direction::FromPcs && (shapers || version2)) {
+        // The input curves: each axis's shaper (4096-entry tables), after the v2 code is read
+        // as the v4 code the grid was computed in.
+        a = tabulatedCurves(ctx, [&](int axis, double x) {
+            const double v4 = version2 ? std::min(1.0, x / kV2OfV4) : x;
+            return shapers ? (*shapers)[static_cast<std::size_t>(axis)].forward(v4) : v4;
+        });
     } else {
         a = identityCurves(ctx, in);
     }
     cmsStage* clut = cmsStageAllocCLut16bit(ctx, points, in, out, table.data());
-    cmsStage* b = identityCurves(ctx, out);
+    cmsStage* b = direction == Direction::ToPcs && version2
+                      ? tabulatedCurves(ctx, [](int, double x) { return x * kV2OfV4; })
+                      : identityCurves(ctx, out);
     if (!a || !clut || !b || !cmsPipelineInsertStage(p.get(), cmsAT_END, a) ||
         !cmsPipelineInsertStage(p.get(), cmsAT_END, clut) || !cmsPipelineInsertStage(p.get(), cmsAT_END, b))
         return nullptr;
@@ -286,6 +307,8 @@ IccProfileBuilder::~IccProfileBuilder() = default;
 Status IccProfileBuilder::validateOptions() const {
     if (m_options.inverseGridPoints < 9 || m_options.inverseGridPoints > 65)
         return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the ICC profile's inverse grid must have 9 to 65 points per axis, not %1").with(m_options.inverseGridPoints));
+    if (m_options.version != 2 && m_options.version != 4)
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the ICC profile's version must be 2 or 4, not %1").with(m_options.version));
     if (m_forwardPoints < 2 || m_forwardPoints > 255)
         return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the ICC profile's forward grid must have 2 to 255 points per ink, not %1").with(m_forwardPoints));
     double nodes = 1;
@@ -354,7 +377,8 @@ Result<std::string> IccProfileBuilder::build() const {
     if (!h)
         return failed(SKS_MSG_IN("skinscreen", "no profile"));
     const Device& device = m_pipeline.device();
-    cmsSetProfileVersion(h.get(), 4.3);
+    const bool v2 = m_options.version == 2;
+    cmsSetProfileVersion(h.get(), v2 ? 2.4 : 4.3);
     cmsSetDeviceClass(h.get(), cmsSigOutputClass);
     cmsSetColorSpace(h.get(), colourSpaceFor(device));
     cmsSetPCS(h.get(), cmsSigLabData);
@@ -387,10 +411,12 @@ Result<std::string> IccProfileBuilder::build() const {
         return failed(SKS_MSG_IN("skinscreen", "chromatic adaptation"));
 
     const int g = m_options.inverseGridPoints;
-    auto forward = clutPipeline(ctx.get(), m_inks, 3, m_forwardPoints, m_forward);
-    auto perceptual = clutPipeline(ctx.get(), 3, m_inks, g, m_perceptual);
-    auto colorimetric = clutPipeline(ctx.get(), 3, m_inks, g, m_colorimetric, &m_shapers);
-    auto gamut = clutPipeline(ctx.get(), 3, 1, g, m_gamut, &m_shapers);
+    // LittleCMS writes these as lutAtoBType/lutBtoAType in a version 4 profile, lut16Type in a
+    // version 2 one (the curve–CLUT–curve structure both can hold).
+    auto forward = clutPipeline(ctx.get(), m_inks, 3, m_forwardPoints, m_forward, Direction::ToPcs, v2);
+    auto perceptual = clutPipeline(ctx.get(), 3, m_inks, g, m_perceptual, Direction::FromPcs, v2);
+    auto colorimetric = clutPipeline(ctx.get(), 3, m_inks, g, m_colorimetric, Direction::FromPcs, v2, &m_shapers);
+    auto gamut = clutPipeline(ctx.get(), 3, 1, g, m_gamut, Direction::FromPcs, v2, &m_shapers);
     if (!forward || !perceptual || !colorimetric || !gamut)
         return failed(SKS_MSG_IN("skinscreen", "tables"));
     // One forward table serves the three intents and the perceptual table the saturation intent
@@ -402,29 +428,33 @@ Result<std::string> IccProfileBuilder::build() const {
         return failed(SKS_MSG_IN("skinscreen", "writing the tables"));
 
     // Colorant table: each ink's name and its colour at full strength on the skin (media-relative).
-    cmsNAMEDCOLORLIST* colorants = cmsAllocNamedColorList(ctx.get(), static_cast<cmsUInt32Number>(m_inks), 0, "", "");
-    if (!colorants)
-        return failed(SKS_MSG_IN("skinscreen", "colorant table"));
-    for (int p = 0; p < m_inks; ++p) {
-        std::vector<double> v(static_cast<std::size_t>(m_inks), 0.0);
-        v[static_cast<std::size_t>(p)] = 1.0;
-        const Lab rel = relativePcsLab(
-            modelLabToAbsoluteD50(m_pipeline.mixer().lab(concentrationsOfDeviceValues(device, v.data()))), m_mediaWhite);
-        const cmsCIELab lab{rel.L, rel.a, rel.b};
-        cmsUInt16Number pcs[3];
-        cmsFloat2LabEncoded(pcs, &lab);
-        std::string name = device.inks[static_cast<std::size_t>(p)].name.empty() ? device.inks[static_cast<std::size_t>(p)].id
-                                                                                : device.inks[static_cast<std::size_t>(p)].name;
-        name = name.substr(0, 31);
-        cmsAppendNamedColor(colorants, name.c_str(), pcs, nullptr);
+    // Version 2 has neither it nor a profile ID.
+    auto writeColorants = [&] {
+        cmsNAMEDCOLORLIST* colorants = cmsAllocNamedColorList(ctx.get(), static_cast<cmsUInt32Number>(m_inks), 0, "", "");
+        if (!colorants)
+            return false;
+        for (int p = 0; p < m_inks; ++p) {
+            std::vector<double> v(static_cast<std::size_t>(m_inks), 0.0);
+            v[static_cast<std::size_t>(p)] = 1.0;
+            const Lab rel = relativePcsLab(
+                modelLabToAbsoluteD50(m_pipeline.mixer().lab(concentrationsOfDeviceValues(device, v.data()))), m_mediaWhite);
+            const cmsCIELab lab{rel.L, rel.a, rel.b};
+            cmsUInt16Number pcs[3];
+            cmsFloat2LabEncoded(pcs, &lab);
+            const Ink& ink = device.inks[static_cast<std::size_t>(p)];
+            const std::string name = (ink.name.empty() ? ink.id : ink.name).substr(0, 31);
+            cmsAppendNamedColor(colorants, name.c_str(), pcs, nullptr);
+        }
+        const bool ok = cmsWriteTag(h.get(), cmsSigColorantTableTag, colorants);
+        cmsFreeNamedColorList(colorants);
+        return ok;
+    };
+    if (!v2) {
+        if (!writeColorants())
+            return failed(SKS_MSG_IN("skinscreen", "colorant table"));
+        if (!cmsMD5computeID(h.get()))
+            return failed(SKS_MSG_IN("skinscreen", "profile ID"));
     }
-    const bool colorantsOk = cmsWriteTag(h.get(), cmsSigColorantTableTag, colorants);
-    cmsFreeNamedColorList(colorants);
-    if (!colorantsOk)
-        return failed(SKS_MSG_IN("skinscreen", "colorant table"));
-
-    if (!cmsMD5computeID(h.get()))
-        return failed(SKS_MSG_IN("skinscreen", "profile ID"));
     cmsUInt32Number size = 0;
     if (!cmsSaveProfileToMem(h.get(), nullptr, &size) || size == 0)
         return failed(SKS_MSG_IN("skinscreen", "size"));

@@ -373,6 +373,15 @@ void JobRunner::startInk(int ink, std::size_t fromLine, const std::vector<std::s
     m_flags.assign(lines.size(), 0);
     for (std::size_t i = 0; i < lines.size(); ++i)
         m_flags[i] = std::uint8_t((isMotion(lines[i]) ? 1 : 0) | (synchronising(lines[i]) ? 2 : 0) | (skipped(lines[i]) ? 4 : 0));
+    // Where each line leaves the needle, through the one G-code interpreter (from the ink's
+    // first line, so a resume knows the modal state too).
+    m_ends.assign(lines.size(), {NAN, NAN, NAN});
+    GcodeInterpreter gi;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        (void)gi.execute(lines[i]); // a line it cannot read leaves the position as it was
+        m_ends[i] = {gi.state().x, gi.state().y, gi.state().z};
+    }
+    m_along = double(fromLine);
     m_sent = fromLine;
     for (std::size_t i = fromLine; i < lines.size(); ++i)
         if (!(m_flags[i] & 4)) m_streamer.enqueue(lines[i], long(i));
@@ -401,6 +410,36 @@ void JobRunner::fault(const Message& reason, bool assumeAcknowledgedExecuted) {
     m_reason = reason.english();
     m_reasonMessage = reason;
     m_faultTime = m_now;
+}
+
+void JobRunner::locate(const std::array<double, 3>& p) {
+    if (m_phase != Phase::Streaming && m_phase != Phase::Finishing) return;
+    // The moves that may be running: from the first line not surely executed to the last
+    // acknowledged. Zig-zag rows lie close together, so the first move (in program order) that
+    // passes through the position is taken, not merely the nearest; a position farther than
+    // half a millimetre from all of them (a report from before a jog) says nothing.
+    constexpr double kOnPathMm = 0.02, kFarMm = 0.5;
+    const std::size_t hi = std::min(m_acked, m_ends.size());
+    double best = kFarMm, along = -1;
+    for (std::size_t i = std::max<std::size_t>(m_executed, 1); i < hi; ++i) {
+        if (!(m_flags[i] & 1)) continue;
+        const auto& a = m_ends[i - 1];
+        const auto& b = m_ends[i];
+        if (!(std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]) && std::isfinite(b[0]) && std::isfinite(b[1]) &&
+              std::isfinite(b[2])))
+            continue;
+        const double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        const double len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        double t = 1;
+        if (len2 > 1e-12) t = std::clamp(((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1] + (p[2] - a[2]) * d[2]) / len2, 0.0, 1.0);
+        const double dist = std::hypot(p[0] - a[0] - t * d[0], p[1] - a[1] - t * d[1], p[2] - a[2] - t * d[2]);
+        if (dist <= kOnPathMm) {
+            along = double(i) + t;
+            break;
+        }
+        if (dist < best) best = dist, along = double(i) + t;
+    }
+    if (along >= 0) m_along = std::max(m_along, along);
 }
 
 void JobRunner::updateExecuted() {
@@ -526,6 +565,7 @@ void JobRunner::onReply(const Reply& r) {
             m_executed = std::max(m_executed, std::size_t(m_ackedMotion[m_ackedMotion.size() - std::size_t(m_plannerBlocks) - 2]));
         }
         updateExecuted();
+        if (s.wpos && !m_awaitPostResetStatus) locate(*s.wpos);
         if (m_phase == Phase::Finishing && s.state == MachineState::Idle && m_streamer.idle()) {
             m_executed = m_acked;
             updateExecuted();
@@ -535,6 +575,7 @@ void JobRunner::onReply(const Reply& r) {
                     m_doneBefore += linesTotal();
                     ++m_ink;
                     m_acked = m_executed = 0;
+                    m_along = 0;
                     m_phase = Phase::WaitingForInk;
                 } else {
                     m_phase = Phase::Finished;

@@ -1,9 +1,12 @@
 #include <skinscreen/recolour/palette.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <unordered_map>
 
 namespace skinscreen {
 namespace {
@@ -193,6 +196,78 @@ Rgb billowOf(const std::array<Rgb, 3>& v, double w) {
 
 Lab labOf(const std::array<float, 3>& c) {
     return srgbToLab({std::clamp<double>(c[0], 0, 1), std::clamp<double>(c[1], 0, 1), std::clamp<double>(c[2], 0, 1)});
+}
+
+// What a colour is made of: one key, an anti-aliased blend of two (a point on the encoded-sRGB
+// segment between them, as renderers compose) or of three (a point of their triangle, where
+// three areas meet). Distances are in encoded sRGB, the space the blends are linear in.
+struct Blend {
+    int size = 0; // 0: no blend of keys explains the colour
+    std::array<int, 3> keys{-1, -1, -1};
+    std::array<double, 3> weights{0, 0, 0};
+    double distance = std::numeric_limits<double>::max();
+};
+
+// A colour farther than this from every key and blend is shading or texture, left to the sail.
+constexpr double kExplained = 3.0 / 255.0;
+// A blend of fewer keys is preferred when it is within 8-bit rounding of a blend of more.
+constexpr double kRounding = 1.5 / 255.0;
+// An 8-bit design's colours are rounded premultiplied: a pixel of alpha α carries up to
+// ±0.5 / (255 α) per channel (its √3 as a distance), so a faint edge pixel's colour is noisy.
+double alphaNoise(double alpha) { return std::sqrt(3.0) * 0.5 / (255.0 * std::max(alpha, 1.0 / 255.0)); }
+
+double norm(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
+
+// Only the keys in `allowed` (a bit per key) are considered.
+Blend explain(const Rgb& c, double alpha, const std::vector<Rgb>& key, std::uint32_t allowed = ~0u) {
+    auto in = [allowed](int k) { return (allowed >> k) & 1u; };
+    const int K = int(key.size());
+    std::array<Blend, 4> best; // by the number of keys
+    for (int k = 0; k < K; ++k) {
+        if (!in(k)) continue;
+        const Rgb& a = key[std::size_t(k)];
+        const double d = norm(c.r - a.r, c.g - a.g, c.b - a.b);
+        if (d < best[1].distance) best[1] = {1, {k, -1, -1}, {1, 0, 0}, d};
+    }
+    for (int i = 0; i < K && best[1].distance > kRounding + alphaNoise(alpha); ++i)
+        for (int j = i + 1; j < K && in(i); ++j) {
+            if (!in(j)) continue;
+            const Rgb& a = key[std::size_t(i)];
+            const Rgb& b = key[std::size_t(j)];
+            const double ex = b.r - a.r, ey = b.g - a.g, ez = b.b - a.b, len2 = ex * ex + ey * ey + ez * ez;
+            if (len2 < 1e-12) continue;
+            const double t = ((c.r - a.r) * ex + (c.g - a.g) * ey + (c.b - a.b) * ez) / len2;
+            if (!(t > 0 && t < 1)) continue;
+            const double d = norm(c.r - a.r - t * ex, c.g - a.g - t * ey, c.b - a.b - t * ez);
+            if (d < best[2].distance) best[2] = {2, {i, j, -1}, {1 - t, t, 0}, d};
+        }
+    // Corners: every three keys' triangle, unless fewer keys already explain the colour.
+    const double noise = alphaNoise(alpha);
+    const double fewer = std::min(best[1].distance, best[2].distance);
+    if (fewer > kRounding + noise)
+        for (int i = 0; i < K; ++i)
+            for (int j = i + 1; j < K && in(i); ++j)
+                for (int l = j + 1; l < K && in(j); ++l) {
+                    if (!in(l)) continue;
+                    const Rgb& a = key[std::size_t(i)];
+                    const Rgb& b = key[std::size_t(j)];
+                    const Rgb& e = key[std::size_t(l)];
+                    const double e1[3] = {b.r - a.r, b.g - a.g, b.b - a.b}, e2[3] = {e.r - a.r, e.g - a.g, e.b - a.b},
+                                 r[3] = {c.r - a.r, c.g - a.g, c.b - a.b};
+                    auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+                    const double a11 = dot(e1, e1), a12 = dot(e1, e2), a22 = dot(e2, e2), det = a11 * a22 - a12 * a12;
+                    if (std::abs(det) < 1e-12) continue; // three keys on a line: their blends are pairs
+                    const double b1 = dot(e1, r), b2 = dot(e2, r);
+                    const double u = (a22 * b1 - a12 * b2) / det, v = (a11 * b2 - a12 * b1) / det, w = 1 - u - v;
+                    if (!(u > 0 && v > 0 && w > 0)) continue;
+                    const double d = norm(r[0] - u * e1[0] - v * e2[0], r[1] - u * e1[1] - v * e2[1], r[2] - u * e1[2] - v * e2[2]);
+                    if (d < best[3].distance) best[3] = {3, {i, j, l}, {w, u, v}, d};
+                }
+    const double dmin = std::min({best[1].distance, best[2].distance, best[3].distance});
+    if (dmin > kExplained + 2 * noise) return {};
+    for (int n = 1; n <= 3; ++n)
+        if (best[std::size_t(n)].distance <= dmin + kRounding + noise) return best[std::size_t(n)];
+    return {};
 }
 
 } // namespace
@@ -415,10 +490,136 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
     }
     p.m_shareOver10 = over10 / total;
     p.m_meanSailDeltaE = sum / total;
+
+    // 6. Every pixel to what its colour is made of: a key, a seam of two keys or a corner of
+    // three (stored as that blend, so it follows exactly those keys), else its bin's sail colour.
+    // A seam is made of the keys on either side of it: a pixel's blend is looked for among the
+    // keys whose own pixels lie within kNear pixels, then kMiddle and kFar (a seam of black and cyan can
+    // also be matched by a blend of yellow and the dark blue of the scales far away, as dark blue
+    // lies near the black–cyan line), and among all keys only when none of those explains it (a
+    // hairline no pixel of which is its own colour). The blends are quantised (1/64 along a
+    // seam, 1/32 in a corner; the residual keeps the design exact) and shared; an explanation is
+    // cached by the colour's 10-bit value, its alpha and the keys around it.
+    constexpr int kNear = 2, kMiddle = 8, kFar = 32;
+    const std::vector<Rgb> keyColours = p.originalColours();
+    const std::uint32_t allKeys = (1u << K) - 1u;
+    std::map<std::uint32_t, std::uint16_t> mixIndex; // (keys, weights) packed
+    auto pointOf = [&](const Blend& b) -> int {
+        std::array<int, 3> q{0, 0, 0};
+        if (b.size == 1) q = {64, 0, 0};
+        if (b.size == 2) {
+            q[1] = std::clamp(int(std::lround(b.weights[1] * 64)), 1, 63);
+            q[0] = 64 - q[1];
+        }
+        if (b.size == 3) {
+            q[0] = std::max(1, int(std::lround(b.weights[0] * 32)));
+            q[1] = std::max(1, int(std::lround(b.weights[1] * 32)));
+            q[2] = 32 - q[0] - q[1];
+            while (q[2] < 1) { // rounding took too much: from the larger of the other two
+                --q[q[0] >= q[1] ? 0 : 1];
+                ++q[2];
+            }
+        }
+        std::uint32_t packed = std::uint32_t(b.size);
+        for (int v = 0; v < 3; ++v) packed = packed * 16 + std::uint32_t(b.keys[std::size_t(v)] + 1);
+        for (int v = 0; v < 2; ++v) packed = packed * 128 + std::uint32_t(q[std::size_t(v)]);
+        if (auto it = mixIndex.find(packed); it != mixIndex.end()) return it->second;
+        const std::size_t index = p.sailCount() + p.m_mixes.size();
+        if (index >= kTransparent) return -1; // the table is full: the sail colour it is
+        Mix m;
+        const double whole = b.size == 3 ? 32.0 : 64.0;
+        int dominant = 0;
+        for (int v = 0; v < b.size; ++v) {
+            m.keys[std::size_t(v)] = std::int8_t(b.keys[std::size_t(v)]);
+            m.weights[std::size_t(v)] = float(q[std::size_t(v)] / whole);
+            if (q[std::size_t(v)] > q[std::size_t(dominant)]) dominant = v;
+        }
+        p.m_mixes.push_back(m);
+        p.m_pointKey.push_back(std::int8_t(b.keys[std::size_t(dominant)]));
+        mixIndex.emplace(packed, std::uint16_t(index));
+        return int(index);
+    };
+    auto colourKey = [](const float* px) {
+        auto q = [](float v, int levels) { return std::uint64_t(std::clamp(int(std::lround(v * float(levels))), 0, levels)); };
+        return (q(px[3], 255) << 30) | (q(px[0], 1023) << 20) | (q(px[1], 1023) << 10) | q(px[2], 1023);
+    };
+    // A pixel that is a key's own colour (within rounding), or −1.
+    std::unordered_map<std::uint64_t, std::int8_t> pureOf;
+    std::array<float, 4> lastPure{-1, -1, -1, -1};
+    int lastPureKey = -1;
+    auto pureKey = [&](const float* px) -> int {
+        if (std::equal(px, px + 4, lastPure.begin())) return lastPureKey; // runs of one colour
+        std::copy(px, px + 4, lastPure.begin());
+        lastPureKey = -1;
+        if (!inked(px)) return -1;
+        const std::uint64_t c = colourKey(px);
+        if (auto it = pureOf.find(c); it != pureOf.end()) return lastPureKey = it->second;
+        const double alpha = std::clamp<double>(px[3], 0, 1);
+        int key = -1;
+        double best = kRounding + alphaNoise(alpha);
+        for (std::size_t k = 0; k < K; ++k) {
+            const Rgb& a = keyColours[k];
+            if (const double d = norm(px[0] - a.r, px[1] - a.g, px[2] - a.b); d <= best) best = d, key = int(k);
+        }
+        pureOf.emplace(c, std::int8_t(key));
+        return lastPureKey = key;
+    };
+    // The keys whose own pixels lie in a window: the rows within kFar of the row being
+    // assigned are kept in a ring, a bit per key for each pixel.
+    const int W = img.width, H = img.height, R = 2 * kFar + 1;
+    std::vector<std::uint16_t> ring(std::size_t(R) * std::size_t(W), 0);
+    auto fillRow = [&](int y) {
+        std::uint16_t* out = ring.data() + std::size_t(y % R) * std::size_t(W);
+        for (int x = 0; x < W; ++x) {
+            const int k = y < H ? pureKey(img.pixel(x, y)) : -1;
+            out[x] = k >= 0 ? std::uint16_t(1u << k) : std::uint16_t(0);
+        }
+    };
+    auto keysAround = [&](int x, int y, int reach) {
+        std::uint32_t m = 0;
+        const int x0 = std::max(0, x - reach), x1 = std::min(W - 1, x + reach);
+        for (int r = std::max(0, y - reach); r <= std::min(H - 1, y + reach); ++r) {
+            const std::uint16_t* row = ring.data() + std::size_t(r % R) * std::size_t(W);
+            for (int c = x0; c <= x1; ++c) m |= row[c];
+        }
+        return m;
+    };
+    for (int y = 0; y < std::min(H, kFar); ++y) fillRow(y);
+    std::unordered_map<std::uint64_t, int> explained; // −1: not explained by those keys
+    auto pointAmong = [&](const float* px, std::uint32_t keys) -> int {
+        const std::uint64_t cacheKey = colourKey(px) | (std::uint64_t(keys) << 38);
+        if (auto it = explained.find(cacheKey); it != explained.end()) return it->second;
+        const Blend b = explain({px[0], px[1], px[2]}, std::clamp<double>(px[3], 0, 1), keyColours, keys);
+        const int point = b.size > 0 ? pointOf(b) : -1;
+        explained.emplace(cacheKey, point);
+        return point;
+    };
+    std::array<int, 16> keyPoint;
+    keyPoint.fill(-2);
+    auto pointFor = [&](int x, int y, const float* px) -> std::uint16_t {
+        // A key's own pixel (its bit in the ring).
+        if (const std::uint16_t bit = ring[std::size_t(y % R) * std::size_t(W) + std::size_t(x)]; bit) {
+            const int k = std::countr_zero(bit);
+            if (keyPoint[std::size_t(k)] == -2) keyPoint[std::size_t(k)] = pointOf({1, {k, -1, -1}, {1, 0, 0}, 0});
+            if (keyPoint[std::size_t(k)] >= 0) return std::uint16_t(keyPoint[std::size_t(k)]);
+        }
+        for (const int reach : {kNear, kMiddle, kFar}) // the keys nearby, then farther, then any
+            if (const std::uint32_t keys = keysAround(x, y, reach); keys)
+                if (const int point = pointAmong(px, keys); point >= 0) return std::uint16_t(point);
+        if (const int point = pointAmong(px, allKeys); point >= 0) return std::uint16_t(point);
+        return binPoint[std::size_t(binIndex[std::size_t(binOf(px))])];
+    };
     p.m_point.assign(img.pixelCount(), kTransparent);
-    for (std::size_t i = 0; i < img.pixelCount(); ++i) {
-        const float* px = img.rgba.data() + 4 * i;
-        if (inked(px)) p.m_point[i] = binPoint[std::size_t(binIndex[std::size_t(binOf(px))])];
+    for (int y = 0; y < H; ++y) {
+        if (y + kFar < H) fillRow(y + kFar);
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled"));
+        for (int x = 0; x < W; ++x) {
+            const float* px = img.pixel(x, y);
+            if (!inked(px)) continue;
+            const std::uint16_t point = pointFor(x, y, px);
+            p.m_point[std::size_t(y) * std::size_t(W) + std::size_t(x)] = point;
+            p.m_blendedPixels += point >= p.sailCount();
+        }
     }
     return p;
 }
@@ -454,6 +655,12 @@ bool DesignPalette::dependsOn(int x, int y, int key) const {
     if (x < 0 || y < 0 || x >= m_width || y >= m_height) return false;
     const std::uint16_t pt = m_point[std::size_t(y) * m_width + x];
     if (pt == kTransparent) return false;
+    if (pt >= sailCount()) {
+        const Mix& m = m_mixes[pt - sailCount()];
+        for (std::size_t v = 0; v < 3; ++v)
+            if (m.keys[v] == key && m.weights[v] > 0) return true;
+        return false;
+    }
     const std::size_t perTriad = m_bary.size();
     const Triad& t = m_triads[pt / perTriad];
     const auto& b = m_bary[pt % perTriad];
@@ -475,9 +682,25 @@ void applyDelta(const float* src, float* dst, const std::array<float, 3>& delta)
 
 } // namespace
 
-std::vector<std::array<float, 3>> DesignPalette::sailChanges(const std::vector<Rgb>& keyColours) const {
-    const auto before = sailColours(originalColours());
-    const auto after = sailColours(keyColours);
+std::vector<std::array<float, 3>> DesignPalette::pointColours(const std::vector<Rgb>& keyColours) const {
+    std::vector<std::array<float, 3>> out = sailColours(keyColours);
+    out.reserve(out.size() + m_mixes.size());
+    for (const Mix& m : m_mixes) {
+        double r = 0, g = 0, b = 0;
+        for (std::size_t v = 0; v < 3; ++v) {
+            if (m.keys[v] < 0) continue;
+            const std::size_t k = std::size_t(m.keys[v]);
+            const Rgb& c = k < keyColours.size() ? keyColours[k] : m_keys[k].srgb;
+            r += m.weights[v] * c.r, g += m.weights[v] * c.g, b += m.weights[v] * c.b;
+        }
+        out.push_back({float(r), float(g), float(b)});
+    }
+    return out;
+}
+
+std::vector<std::array<float, 3>> DesignPalette::pointChanges(const std::vector<Rgb>& keyColours) const {
+    const auto before = pointColours(originalColours());
+    const auto after = pointColours(keyColours);
     std::vector<std::array<float, 3>> delta(before.size());
     for (std::size_t i = 0; i < before.size(); ++i)
         for (int c = 0; c < 3; ++c) delta[i][std::size_t(c)] = after[i][std::size_t(c)] - before[i][std::size_t(c)];
@@ -485,7 +708,7 @@ std::vector<std::array<float, 3>> DesignPalette::sailChanges(const std::vector<R
 }
 
 void DesignPalette::renderRows(const std::vector<Rgb>& keyColours, int y0, int y1, Image& out) const {
-    const auto delta = sailChanges(keyColours);
+    const auto delta = pointChanges(keyColours);
     const Image& img = *m_design;
     for (int y = std::max(0, y0); y < std::min(y1, m_height); ++y)
         for (int x = 0; x < m_width; ++x) {
@@ -508,7 +731,7 @@ Image DesignPalette::render(const std::vector<Rgb>& keyColours) const {
 }
 
 void DesignPalette::renderProxy(const std::vector<Rgb>& keyColours, const Image& proxy, Image& out) const {
-    const auto delta = sailChanges(keyColours);
+    const auto delta = pointChanges(keyColours);
     out.width = proxy.width;
     out.height = proxy.height;
     out.rgba.resize(proxy.rgba.size());

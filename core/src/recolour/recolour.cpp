@@ -180,6 +180,9 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
         const double dOld = deltaE2000(c, old);
         bestSkin = std::max(bestSkin, dSkin);
         if (dSkin < o.tSkin || dOld < o.tOld) continue; // both required of a proposal (see header)
+        // A replacement must look different from what the key shows now (after an applied
+        // proposal, that proposal is not its own replacement).
+        if (deltaE2000(c, reports[std::size_t(picked)].predicted) < o.minSeparation) continue;
         bool contrasts = true;
         for (int k = 0; k < K && contrasts; ++k)
             if (k != picked && deltaE2000(c, reports[std::size_t(k)].predicted) < o.minKeyContrast) contrasts = false;

@@ -441,3 +441,95 @@ TEST(IccProfile, NamesOutsideAsciiReachTheTextTagsIntact) {
     cmsMLUgetWide(mlu, "en", "US", buf, sizeof buf);
     EXPECT_NE(std::wstring(buf).find(L"Encres sp\u00e9ciales \u03a9 \u2014 Gr\u00f6\u00dfe 5"), std::wstring::npos);
 }
+
+// Issue 31, item 14: ArgyllCMS's icclib and other version 2 tools refuse a version 4 profile.
+// The version 2.4 profile holds the same tables as lut16Type in the version 2 PCS encoding:
+// LittleCMS reads it back with the version 4 profile's colours, forward and inverse.
+TEST(IccProfile, AVersion2ProfileHasTheSameColoursAsVersion4InLut16Tables) {
+    const Built& b = built("monk-05");
+    IccProfileOptions o2;
+    o2.version = 2;
+    auto v2bytes = buildIccProfile(*b.pipeline, o2);
+    ASSERT_TRUE(v2bytes.ok()) << v2bytes.error().message;
+    Profile v4(b.bytes), v2(*v2bytes);
+    ASSERT_NE(v2.h, nullptr);
+    EXPECT_NEAR(cmsGetProfileVersion(v4.h), 4.3, 1e-9);
+    EXPECT_NEAR(cmsGetProfileVersion(v2.h), 2.4, 1e-9);
+    EXPECT_EQ(static_cast<unsigned char>((*v2bytes)[8]), 2) << "the header's major version byte";
+    auto tagType = [](cmsHPROFILE h, cmsTagSignature sig) {
+        char raw[4] = {};
+        if (cmsReadRawTag(h, sig, raw, 4) < 4) return std::string();
+        return std::string(raw, 4);
+    };
+    for (cmsTagSignature sig : {cmsSigAToB0Tag, cmsSigAToB1Tag, cmsSigAToB2Tag, cmsSigBToA0Tag, cmsSigBToA1Tag,
+                                cmsSigBToA2Tag, cmsSigGamutTag})
+        EXPECT_EQ(tagType(v2.h, sig), "mft2") << std::hex << sig;
+    EXPECT_EQ(tagType(v4.h, cmsSigAToB0Tag), "mAB ");
+    EXPECT_EQ(tagType(v2.h, cmsSigProfileDescriptionTag), "desc") << "textDescriptionType";
+    EXPECT_EQ(tagType(v2.h, cmsSigCopyrightTag), "text");
+    EXPECT_FALSE(cmsIsTag(v2.h, cmsSigColorantTableTag)) << "a version 4 tag";
+    EXPECT_EQ(tagText(v2.h, cmsSigProfileDescriptionTag), tagText(v4.h, cmsSigProfileDescriptionTag));
+
+    cmsHPROFILE lab = cmsCreateLab4Profile(nullptr);
+    cmsHPROFILE srgb = cmsCreate_sRGBProfile();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<double> forward, proof, inverse, againstStudio;
+    for (int intent : {INTENT_ABSOLUTE_COLORIMETRIC, INTENT_RELATIVE_COLORIMETRIC}) {
+        cmsHTRANSFORM a = cmsCreateTransform(v4.h, TYPE_CMYK_DBL, lab, TYPE_Lab_DBL, cmsUInt32Number(intent), cmsFLAGS_NOCACHE | cmsFLAGS_NOOPTIMIZE);
+        cmsHTRANSFORM c = cmsCreateTransform(v2.h, TYPE_CMYK_DBL, lab, TYPE_Lab_DBL, cmsUInt32Number(intent), cmsFLAGS_NOCACHE | cmsFLAGS_NOOPTIMIZE);
+        ASSERT_NE(a, nullptr);
+        ASSERT_NE(c, nullptr);
+        for (int i = 0; i < 300; ++i) {
+            const double dev[4] = {100 * u(rng), 100 * u(rng), 100 * u(rng), 100 * u(rng)}; // LittleCMS's CMYK_DBL is 0–100
+            cmsCIELab x, y;
+            cmsDoTransform(a, dev, &x, 1);
+            cmsDoTransform(c, dev, &y, 1);
+            forward.push_back(deltaE2000(lcmsLab(x), lcmsLab(y)));
+        }
+        cmsDeleteTransform(a);
+        cmsDeleteTransform(c);
+    }
+    for (int intent : {INTENT_PERCEPTUAL, INTENT_RELATIVE_COLORIMETRIC}) {
+        auto proofOf = [&](cmsHPROFILE h) {
+            return cmsCreateProofingTransform(srgb, TYPE_RGB_DBL, lab, TYPE_Lab_DBL, h, cmsUInt32Number(intent), INTENT_ABSOLUTE_COLORIMETRIC,
+                                              cmsFLAGS_SOFTPROOFING | cmsFLAGS_NOCACHE | cmsFLAGS_NOOPTIMIZE);
+        };
+        cmsHTRANSFORM a = proofOf(v4.h), c = proofOf(v2.h);
+        ASSERT_NE(a, nullptr);
+        ASSERT_NE(c, nullptr);
+        auto& into = intent == INTENT_PERCEPTUAL ? proof : inverse;
+        for (int i = 0; i < 300; ++i) {
+            const double rgb[3] = {u(rng), u(rng), u(rng)};
+            cmsCIELab x, y;
+            cmsDoTransform(a, rgb, &x, 1);
+            cmsDoTransform(c, rgb, &y, 1);
+            into.push_back(deltaE2000(lcmsLab(x), lcmsLab(y)));
+            if (intent == INTENT_PERCEPTUAL) {
+                const Lab studio = xyzToLab(modelLabToAbsoluteD50(b.pipeline->evaluate(srgbToLab(Rgb{rgb[0], rgb[1], rgb[2]})).predicted), kD50);
+                againstStudio.push_back(deltaE2000(lcmsLab(y), studio));
+            }
+        }
+        cmsDeleteTransform(a);
+        cmsDeleteTransform(c);
+    }
+    cmsCloseProfile(lab);
+    cmsCloseProfile(srgb);
+    for (auto* e : {&forward, &proof, &inverse, &againstStudio}) std::sort(e->begin(), e->end());
+    std::printf("v2 against v4: forward worst %.3f, perceptual proof median %.3f, p95 %.3f, worst %.3f, colorimetric proof worst %.3f dE00\n",
+                forward.back(), proof[proof.size() / 2], proof[proof.size() * 95 / 100], proof.back(), inverse.back());
+    EXPECT_LE(forward.back(), 0.5) << "A2B";
+    // The perceptual table spans the whole PCS in 33³ cells, and LittleCMS interpolates a
+    // version 2 table of Lab input otherwise than a version 4 one: single colours differ by up to
+    // 1.2 ΔE00 where the mapping bends, 95 % within 0.4.
+    EXPECT_LE(proof[proof.size() * 95 / 100], 0.5) << "B2A0 then A2B";
+    EXPECT_LE(proof.back(), 1.5) << "B2A0 then A2B";
+    EXPECT_LE(inverse.back(), 0.5) << "B2A1 then A2B";
+    // And its soft proof shows what the studio shows as closely as version 4's does.
+    EXPECT_LT(againstStudio[againstStudio.size() / 2], 0.5);
+    EXPECT_LT(againstStudio[againstStudio.size() * 95 / 100], 1.5);
+
+    IccProfileOptions three;
+    three.version = 3;
+    EXPECT_FALSE(buildIccProfile(*b.pipeline, three).ok()) << "only 2 and 4";
+}

@@ -10,8 +10,10 @@
 
 #include <fishdesign.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <map>
 #include <memory>
 
@@ -135,6 +137,50 @@ TEST(Recolour, AnUneditedTriadReproducesTheDesignExactlyAndEditsMoveOnlyTheirPix
     double maxMid = 0;
     for (std::size_t i = 0; i < mid.rgba.size(); ++i) maxMid = std::max(maxMid, double(std::abs(mid.rgba[i] - fish->rgba[i])));
     EXPECT_LE(maxMid, 0.15 + 1e-6);
+}
+
+// Issue 31: recolouring the belly moved the fin's dark-red/black seam and cyan/black seams far
+// from it. Each key of a fish with a red fin and dark-blue scales is recoloured in turn: the
+// pixels that change are exactly those the key covers a part of (its own, its seams with every
+// neighbour, its corners), known from the drawing itself, and no other.
+TEST(Recolour, RecolouringAKeyChangesExactlyItsOwnPixelsAndItsSeams) {
+    std::vector<std::uint8_t> mask;
+    const auto fish = skinscreen::testing::fishWithFin(320, 220, &mask);
+    auto p = DesignPalette::fit(fish);
+    ASSERT_TRUE(p.ok()) << p.error().message;
+    ASSERT_EQ(p->keys().size(), 6u) << "black, cyan, yellow, white, red and dark blue";
+    std::array<int, 6> keyOf{};
+    for (int c = 0; c < 6; ++c) {
+        const auto& col = skinscreen::testing::kFinFishColours[c];
+        keyOf[std::size_t(c)] = keyNear(*p, {col[0], col[1], col[2]});
+        ASSERT_GE(keyOf[std::size_t(c)], 0) << "colour " << c;
+    }
+    EXPECT_GT(p->blendedPixels(), std::size_t(fish->pixelCount() / 4)) << "a flat design is blends of its keys";
+    for (int c = 0; c < 6; ++c) {
+        const int key = keyOf[std::size_t(c)];
+        std::vector<Rgb> edited = p->originalColours();
+        const Rgb old = edited[std::size_t(key)];
+        edited[std::size_t(key)] = {1 - old.r, 1 - old.g, 0.5 + 0.5 * (old.b < 0.5 ? 1 : -1) * 0.8};
+        const Image out = p->render(edited);
+        int changedOutside = 0, unchangedInside = 0, inside = 0, dependsWrong = 0;
+        std::string firstWrong;
+        for (int y = 0; y < fish->height; ++y)
+            for (int x = 0; x < fish->width; ++x) {
+                const bool covers = mask[std::size_t(y) * std::size_t(fish->width) + std::size_t(x)] & (1u << c);
+                const bool changed = std::memcmp(fish->pixel(x, y), out.pixel(x, y), 4 * sizeof(float)) != 0;
+                inside += covers;
+                if (changed != covers && firstWrong.empty())
+                    firstWrong = std::to_string(x) + "," + std::to_string(y) + " mask " +
+                                 std::to_string(mask[std::size_t(y) * std::size_t(fish->width) + std::size_t(x)]);
+                changedOutside += changed && !covers;
+                unchangedInside += covers && !changed;
+                dependsWrong += p->dependsOn(x, y, key) != covers;
+            }
+        EXPECT_GT(inside, 30);
+        EXPECT_EQ(changedOutside, 0) << "colour " << c << ": pixels it does not cover changed, first " << firstWrong;
+        EXPECT_EQ(unchangedInside, 0) << "colour " << c << ": pixels it covers stayed, first " << firstWrong;
+        EXPECT_EQ(dependsWrong, 0) << "dependsOn() says what render() does";
+    }
 }
 
 TEST(Recolour, OnMonk08TheYellowIsInvisibleAndTheProposalsShow) {

@@ -53,5 +53,9 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
 /// time. Short moves limited by acceleration barely change, long cruises scale with 1/override.
 MachineTime remainingTime(const std::vector<LineTime>& perLine, std::size_t from, double feedOverridePct = 100,
                           double rapidOverridePct = 100);
+/// The same from a fractional line (`along` = i + t: t of line i has run, as
+/// JobRunner::linesAlongPath() says): line i's share counts for 1 − t.
+MachineTime remainingTimeAlong(const std::vector<LineTime>& perLine, double along, double feedOverridePct = 100,
+                               double rapidOverridePct = 100);
 
 } // namespace skinscreen

@@ -1,7 +1,11 @@
 #pragma once
 // The tattoo on one skin as an ICC output profile (ICC.1:2022, version 4.3), written with
 // LittleCMS, so that Krita, Photoshop, GIMP and Affinity soft-proof a design with their own
-// Proof Setup, as the studio's preview does.
+// Proof Setup, as the studio's preview does. Version 2.4 on request (IccProfileOptions::version)
+// for the tools that read no version 4 (ArgyllCMS's icclib: "ICC V4 not supported"): the same
+// tables as lut16Type (A2B0/1/2, B2A0/1/2, gamt) in the version 2 PCS Lab encoding
+// (L* = 100 at 0xFF00), text tags as textDescriptionType and textType, and no colorant table
+// or profile ID (both version 4).
 //
 // Device space: one channel per ink (CMYK for a C, M, Y, K device; n-colour otherwise). A device
 // value v ∈ [0, 1] of ink p means the concentration v · u_p, u_p the ink's maximum (Eq. 8);
@@ -49,6 +53,8 @@ struct IccProfileOptions {
     /// table missed the model by 1.3 ΔE00 next to the ink limit on Monk 9; at 25, 0.44.
     int forwardGridPoints = 0;
     std::string description; ///< empty: "Skin-Screen: <device> on <skin>, <strategy>"
+    /// The ICC version written: 4 (4.3, lutAtoBType/lutBtoAType tables) or 2 (2.4, lut16Type).
+    int version = 4;
     std::string copyright = "No copyright, use freely. Made by Skin-Screen Studio.";
 };
 

@@ -115,6 +115,12 @@ public:
     std::size_t linesAcknowledged() const { return m_acked; }
     /// Lines of the current ink surely executed (acknowledged and out of the planner).
     std::size_t linesExecuted() const { return m_executed; }
+    /// Where the needle is along the current ink's program, in lines: i + t when the last status
+    /// report put it t of the way along line i's move (among the lines that may be running: from
+    /// the first not surely executed to the last acknowledged). Never less than linesExecuted()
+    /// and never going back, so progress and the time left move as the machine moves, within a
+    /// row that is one line of a minute as well as over short lines.
+    double linesAlongPath() const { return std::max(double(m_executed), m_along); }
     std::size_t linesTotal() const;
     std::size_t linesDoneOverall() const; ///< over all inks, for progress
     std::size_t linesOverall() const;
@@ -129,6 +135,7 @@ public:
 private:
     void startInk(int ink, std::size_t fromLine, const std::vector<std::string>& preamble);
     void updateExecuted();
+    void locate(const std::array<double, 3>& workPosition);
 
     std::optional<ResumePlan> m_pendingResume; // a resume not yet confirmed by the operator
 
@@ -143,6 +150,8 @@ private:
     std::size_t m_fromLine = 0;
     std::deque<long> m_ackedMotion;   // the latest acknowledged motion lines (planner depth)
     std::vector<std::uint8_t> m_flags; // per ink line: 1 motion, 2 synchronising, 4 skipped
+    std::vector<std::array<double, 3>> m_ends; // per ink line: the work position after it (NaN: unknown)
+    double m_along = 0;                        // linesAlongPath() from the last report
     std::size_t m_sent = 0;
     std::optional<std::size_t> m_refused;
     std::optional<std::array<double, 3>> m_position;

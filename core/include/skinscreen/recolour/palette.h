@@ -14,10 +14,16 @@
 // anti-aliasing makes), and the centre control point the focal point's blend of the vertices,
 // pushed along the colour triangle's normal by w (its "billow", fixed when fitted, so that
 // editing a vertex moves every sail colour by at most what the vertex moved). The sail is
-// discretised into (n+1)(n+2)/2 colours; each pixel is stored as the index of its nearest sail
-// colour, its residual being the pixel minus that colour. Rendering with edited vertices adds
-// each sail colour's change to the pixels that use it: an unedited sail reproduces the design
-// bit for bit, and a pixel whose sail colour does not depend on an edited vertex is untouched.
+// discretised into (n+1)(n+2)/2 colours.
+//
+// Each pixel is stored as what its colour is made of, its residual being the pixel minus that:
+// a key's own colour, an anti-aliased seam between two keys (a point on the sRGB segment between
+// them) or a corner where three meet (a point of their triangle), when one of those explains it
+// within a few 8-bit levels, the fewest keys that do; otherwise (shading, texture) the nearest
+// colour of its key's sail. Rendering with edited keys adds each stored colour's change to the
+// pixels that use it: unedited keys reproduce the design bit for bit, and a pixel is changed
+// only when a key it is made of changed (a seam between the fin and the outline never moves when
+// the belly is recoloured, even where a sail colour leaning on the belly would be nearer).
 //
 // The sail works in encoded sRGB (where anti-aliasing blends are linear, as renderers compose);
 // distances for fitting and reporting are CIELAB (ΔE76 to fit, ΔE00 to report).
@@ -70,7 +76,9 @@ public:
 
     /// The key a pixel belongs to (the vertex its sail colour leans on most); −1 if transparent.
     int keyAt(int x, int y) const;
-    /// Whether a pixel's colour depends on a key (its sail colour has weight from that vertex).
+    /// Whether a pixel's colour depends on a key (the key is one it is made of, or its sail
+    /// colour has weight from that key's vertex): exactly the pixels render() changes when only
+    /// that key changes.
     bool dependsOn(int x, int y, int key) const;
     /// Color Sails' fit figure: the share of inked pixels farther than 10 ΔE00 from their sail colour.
     double shareOver10() const { return m_shareOver10; }
@@ -92,10 +100,21 @@ public:
     /// Sail colours for the given vertex colours (all triads, concatenated).
     std::vector<std::array<float, 3>> sailColours(const std::vector<Rgb>& keyColours) const;
 
+    /// How many pixels are stored as a blend of keys (the rest use their sail's colours).
+    std::size_t blendedPixels() const { return m_blendedPixels; }
+
 private:
-    /// Each sail colour's change (encoded sRGB) from the design's key colours to `keyColours`:
+    /// A colour made of one to three keys, with weights summing to 1.
+    struct Mix {
+        std::array<std::int8_t, 3> keys{-1, -1, -1};
+        std::array<float, 3> weights{0, 0, 0};
+    };
+    std::size_t sailCount() const { return m_triads.size() * m_bary.size(); }
+    /// Every stored colour for the given key colours: the sails' colours, then the mixes'.
+    std::vector<std::array<float, 3>> pointColours(const std::vector<Rgb>& keyColours) const;
+    /// Each stored colour's change (encoded sRGB) from the design's key colours to `keyColours`:
     /// exactly 0 where a colour does not depend on a changed key.
-    std::vector<std::array<float, 3>> sailChanges(const std::vector<Rgb>& keyColours) const;
+    std::vector<std::array<float, 3>> pointChanges(const std::vector<Rgb>& keyColours) const;
 
     std::shared_ptr<const Image> m_design;
     int m_width = 0, m_height = 0;
@@ -103,8 +122,10 @@ private:
     std::vector<KeyColour> m_keys;
     std::vector<Triad> m_triads;
     std::vector<std::array<std::uint8_t, 3>> m_bary; ///< per sail colour within a triad: (i, j, k), i + j + k = n
-    std::vector<std::uint16_t> m_point;              ///< per pixel: global sail colour index; 0xFFFF transparent
-    std::vector<std::int8_t> m_pointKey;             ///< per global sail colour: its dominant key
+    std::vector<Mix> m_mixes;                        ///< stored colour sailCount() + i
+    std::vector<std::uint16_t> m_point;              ///< per pixel: stored colour index; 0xFFFF transparent
+    std::vector<std::int8_t> m_pointKey;             ///< per stored colour: its dominant key
+    std::size_t m_blendedPixels = 0;
     double m_shareOver10 = 0, m_meanSailDeltaE = 0;
 };
 

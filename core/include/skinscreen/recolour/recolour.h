@@ -89,7 +89,8 @@ struct Proposal {
 /// Eq. 9 for key `picked`: maximise the harmonious pairs (Ou–Luo CH > 0) with every other key's
 /// prediction and the skin, plus wNrm for each of ΔE00 ≥ tOld to the old colour and ΔE00 ≥ tSkin
 /// to the skin, ties by Σ CH; both distances are also required of every proposal (a colour that
-/// shows is the point), and minKeyContrast from every other key's prediction. The best `count`, at least minSeparation apart. Fails with a message when
+/// shows is the point), minKeyContrast from every other key's prediction, and minSeparation
+/// from what the picked key shows now (`reports[picked].predicted`: never the colour it has). The best `count`, at least minSeparation apart. Fails with a message when
 /// the key is out of range or no colour of the gamut meets the thresholds.
 Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyColours, const std::vector<Lab>& keyDesignLab,
                                                   const std::vector<KeyReport>& reports, int picked,
