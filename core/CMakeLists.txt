@@ -38,6 +38,7 @@ add_library(skinscreen_core
     src/fabrication/gcode.cpp
     src/fabrication/gcodeinterpreter.cpp
     src/fabrication/timeestimate.cpp
+    src/fabrication/timedpath.cpp
     src/fabrication/machineruns.cpp
     src/fabrication/job.cpp
     src/fabrication/jobbuilder.cpp

@@ -98,6 +98,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/fabrication/machineruns_test.cpp
         core/fabrication/trace_test.cpp
         core/fabrication/jobbuilder_test.cpp
+        core/fabrication/timedpath_test.cpp
         core/project/project_test.cpp
         core/skin/photoskin_test.cpp
         core/skin/replicate_test.cpp

@@ -4653,4 +4653,23 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
         <translation>Beispiel: Fisch</translation>
     </message>
 </context>
+<context>
+    <name>skinscreen::ui::ToolpathView</name>
+    <message>
+        <source>The job on the bed: tattooing in the ink&apos;s colour, hovering dashed, travel grey; the red cross is the machine now, the ring where the needle will be at the scrubbed time</source>
+        <translation>Der Auftrag auf dem Bett: Tätowieren in der Farbe der Tinte, Schweben gestrichelt, Verfahren grau; das rote Kreuz ist die Maschine jetzt, der Ring, wo die Nadel zur gewählten Zeit sein wird</translation>
+    </message>
+    <message>
+        <source>Scrub through the shown ink&apos;s run</source>
+        <translation>Durch den Lauf der gezeigten Tinte blättern</translation>
+    </message>
+    <message>
+        <source>No job</source>
+        <translation>Kein Auftrag</translation>
+    </message>
+    <message>
+        <source>%1 at %2 of %3</source>
+        <translation>%1 bei %2 von %3</translation>
+    </message>
+</context>
 </TS>

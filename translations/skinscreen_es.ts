@@ -4653,4 +4653,23 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
         <translation>Ejemplo: pez</translation>
     </message>
 </context>
+<context>
+    <name>skinscreen::ui::ToolpathView</name>
+    <message>
+        <source>The job on the bed: tattooing in the ink&apos;s colour, hovering dashed, travel grey; the red cross is the machine now, the ring where the needle will be at the scrubbed time</source>
+        <translation>El trabajo en la cama: tatuado en el color de la tinta, vuelo discontinuo, desplazamiento gris; la cruz roja es la máquina ahora, el anillo donde estará la aguja en el momento elegido</translation>
+    </message>
+    <message>
+        <source>Scrub through the shown ink&apos;s run</source>
+        <translation>Recorrer la pasada de la tinta mostrada</translation>
+    </message>
+    <message>
+        <source>No job</source>
+        <translation>Sin trabajo</translation>
+    </message>
+    <message>
+        <source>%1 at %2 of %3</source>
+        <translation>%1 en %2 de %3</translation>
+    </message>
+</context>
 </TS>

@@ -4653,4 +4653,23 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
         <translation>Exemple : poisson</translation>
     </message>
 </context>
+<context>
+    <name>skinscreen::ui::ToolpathView</name>
+    <message>
+        <source>The job on the bed: tattooing in the ink&apos;s colour, hovering dashed, travel grey; the red cross is the machine now, the ring where the needle will be at the scrubbed time</source>
+        <translation>Le travail sur le plateau : le tatouage dans la couleur de l’encre, le survol en tirets, les déplacements en gris ; la croix rouge est la machine maintenant, l’anneau où sera l’aiguille au moment choisi</translation>
+    </message>
+    <message>
+        <source>Scrub through the shown ink&apos;s run</source>
+        <translation>Parcourir le passage de l’encre affichée</translation>
+    </message>
+    <message>
+        <source>No job</source>
+        <translation>Aucun travail</translation>
+    </message>
+    <message>
+        <source>%1 at %2 of %3</source>
+        <translation>%1 à %2 sur %3</translation>
+    </message>
+</context>
 </TS>

@@ -4653,4 +4653,23 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
         <translation>Exemplo: peixe</translation>
     </message>
 </context>
+<context>
+    <name>skinscreen::ui::ToolpathView</name>
+    <message>
+        <source>The job on the bed: tattooing in the ink&apos;s colour, hovering dashed, travel grey; the red cross is the machine now, the ring where the needle will be at the scrubbed time</source>
+        <translation>O trabalho na mesa: tatuagem na cor da tinta, pairar tracejado, deslocamento cinza; a cruz vermelha é a máquina agora, o anel onde a agulha estará no momento escolhido</translation>
+    </message>
+    <message>
+        <source>Scrub through the shown ink&apos;s run</source>
+        <translation>Percorrer a passada da tinta mostrada</translation>
+    </message>
+    <message>
+        <source>No job</source>
+        <translation>Sem trabalho</translation>
+    </message>
+    <message>
+        <source>%1 at %2 of %3</source>
+        <translation>%1 em %2 de %3</translation>
+    </message>
+</context>
 </TS>

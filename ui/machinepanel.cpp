@@ -1,4 +1,5 @@
 #include "machinepanel.h"
+#include "toolpathview.h"
 #include "errortext.h"
 
 #include "fabricationtask.h"
@@ -125,6 +126,9 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     connect(frameButton, &QPushButton::clicked, this, [this] { frame(FrameShape(m_frameShape->currentData().toInt())); });
     connect(air, &QPushButton::clicked, this, &MachinePanel::airRun);
     connect(dry, &QPushButton::clicked, this, &MachinePanel::dryRun);
+    m_toolpath = new ToolpathView(this);
+    m_toolpath->setObjectName(QStringLiteral("toolpathView"));
+    v->addWidget(m_toolpath, 1);
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 1000);
     m_eta = new QLabel(this);
@@ -244,10 +248,12 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     });
     connect(w, &GrblWorker::stateChanged, this, [this](const QString& s) { m_state->setText(s); });
     connect(w, &GrblWorker::position, this, [this](double x, double y, double z) {
+        m_toolpath->setToolPosition(QPointF(x, y)); // work coordinates, as the job's
         m_position->setText(QStringLiteral("X %1  Y %2  Z %3").arg(QLocale().toString(x, 'f', 3)).arg(QLocale().toString(y, 'f', 3)).arg(QLocale().toString(z, 'f', 3)));
     });
     connect(w, &GrblWorker::progress, this, [this](double done, qint64 total, double elapsed, double eta, int ink) {
         m_progress->setValue(total ? int(1000 * done / double(total)) : 0);
+        if (m_run == Run::Tattoo || m_run == Run::Air) m_toolpath->setInk(ink);
         // Each kind of run says what it is (a dry run showed the frame's "9 of 9 lines" before).
         const qint64 lines = qint64(done);
         switch (m_run) {
@@ -373,6 +379,7 @@ QString MachinePanel::progressText() const { return m_eta->text(); }
 
 void MachinePanel::setJob(std::shared_ptr<const TattooJob> job, const QString& path) {
     m_job = std::move(job);
+    m_toolpath->setJob(m_job);
     m_jobPath = path;
     m_checkpointPath.clear();
     refreshResume();

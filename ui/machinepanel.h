@@ -38,6 +38,8 @@ public:
     QString preflightText() const;
     /// The job line: its name, inks and time.
     QString jobText() const;
+    /// The job on the bed with the live tool position.
+    class ToolpathView* toolpathView() const { return m_toolpath; }
     /// The progress line under the bar ("Ink 1: 120 of 774 lines, …", "Dry run: …").
     QString progressText() const;
     /// The job against the machine profile in use and the connected controller's settings
@@ -122,6 +124,7 @@ private:
     QLabel* m_position = nullptr;
     QDoubleSpinBox* m_jogFeed = nullptr;
     QLabel* m_jobLabel = nullptr;
+    class ToolpathView* m_toolpath = nullptr;
     QPushButton* m_tattoo = nullptr;
     QPushButton* m_resume = nullptr;
     QPushButton* m_stop = nullptr;

@@ -2,6 +2,7 @@
 #include <designloader.h>
 #include <grblworker.h>
 #include <machinepanel.h>
+#include <toolpathview.h>
 #include <mainwindow.h>
 #include <studiodocument.h>
 #include <ptygrbl.h>
@@ -25,6 +26,7 @@
 
 #include "rowjob.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -563,6 +565,20 @@ TEST_P(MachinePanelOn, TheBarAndTheTimeLeftMoveWithinALongRow) {
         sameLine += qint64(d1) == qint64(d0);
     }
     std::printf("%lld reports: %d moved the bar and the time left, %d within one line\n", qint64(prog.count()), moved, sameLine);
+    // The live tool position on the job's path (issue 31, item 12): the cross is where the
+    // controller says the needle is, on a move of the ink.
+    ToolpathView* view = panel.toolpathView();
+    ASSERT_TRUE(view->toolPosition());
+    const QPointF at = *view->toolPosition();
+    double nearest = 1e9;
+    for (const TimedMove& m : view->paths()[0].moves) {
+        const QPointF a(m.from[0], m.from[1]), b(m.to[0], m.to[1]), d = b - a;
+        const double len2 = QPointF::dotProduct(d, d);
+        const double t = len2 > 0 ? std::clamp(QPointF::dotProduct(at - a, d) / len2, 0.0, 1.0) : 0.0;
+        const QPointF q = a + t * d;
+        nearest = std::min(nearest, std::hypot(at.x() - q.x(), at.y() - q.y()));
+    }
+    EXPECT_LT(nearest, 0.05) << "the cross stands on the path";
     EXPECT_GE(moved, (prog.count() - 1) * 3 / 4) << "the time left moves as the needle does";
     EXPECT_GE(sameLine, 1) << "within one line too";
     QSignalSpy stopped(&panel, &MachinePanel::stopped);
@@ -823,4 +839,42 @@ TEST(MachinePanelSettings, ThePortThatConnectedIsOfferedNextTime) {
     MachinePanel next;
     EXPECT_EQ(next.portText(), dev);
     QSettings().remove(QStringLiteral("machine"));
+}
+
+// The toolpath view (issue 31, item 11): the job's moves per ink, a scrubber on the planner's
+// clock, the live position drawn where it is.
+TEST(ToolpathView, ShowsThePathScrubsItsTimeAndDrawsTheToolWhereItIs) {
+    auto built = skinscreen::testing::longRowJob(60, 5, 300, 0.2);
+    ASSERT_TRUE(built.ok());
+    auto job = std::make_shared<const TattooJob>(*built);
+    ToolpathView view;
+    view.resize(400, 300);
+    view.show();
+    view.setJob(job);
+    ASSERT_EQ(view.paths().size(), 1u);
+    const TimedInkPath& p = view.paths()[0];
+    EXPECT_GT(p.length(LineTime::What::Tattooing), 0.0);
+    view.setScrub(0);
+    EXPECT_EQ(view.scrubPosition(), QPointF(p.moves.front().from[0], p.moves.front().from[1]));
+    view.setScrub(1);
+    EXPECT_EQ(view.scrubPosition(), QPointF(p.moves.back().to[0], p.moves.back().to[1]));
+    EXPECT_TRUE(view.scrubText().contains(QStringLiteral("Black"))) << view.scrubText().toStdString();
+    // The design's corners map inside the canvas, Y down.
+    const Placement& pl = job->placement;
+    const QPointF tl = view.toCanvas({pl.xMm, pl.yMm}), br = view.toCanvas({pl.xMm + pl.widthMm, pl.yMm + job->heightMm});
+    EXPECT_TRUE(view.canvas()->rect().contains(tl.toPoint()));
+    EXPECT_TRUE(view.canvas()->rect().contains(br.toPoint()));
+    EXPECT_LT(tl.y(), br.y()) << "Y runs down, as down the design's rows";
+    // The tool: a red cross at its place.
+    const QPointF tool(pl.xMm + pl.widthMm / 2, pl.yMm + job->heightMm / 2);
+    view.setToolPosition(tool);
+    const QImage shot = view.canvas()->grab().toImage();
+    if (const QByteArray keep = qgetenv("SKINSCREEN_KEEP_SHOT"); !keep.isEmpty()) shot.save(QString::fromLocal8Bit(keep));
+    const QPoint c = view.toCanvas(tool).toPoint();
+    const QColor seen = shot.pixelColor(c + QPoint(4, 0));
+    EXPECT_GT(seen.red(), 180) << "red at the cross";
+    EXPECT_LT(seen.green(), 90);
+    view.setToolPosition(std::nullopt);
+    const QColor after = view.canvas()->grab().toImage().pixelColor(c + QPoint(4, 0));
+    EXPECT_FALSE(after.red() > 180 && after.green() < 90) << "gone when hidden";
 }

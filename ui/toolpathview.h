@@ -1,0 +1,61 @@
+#pragma once
+// The job on the bed (issue 31, items 11-12): the path of each ink as the machine runs it,
+// tattooing drawn in the ink's colour, hovering dashed, travel thin and grey, the other inks
+// faint; the live tool position during a run (a red cross, from the status reports); and a time
+// scrubber that shows where the needle will be at a time of the ink's run (the planner's clock).
+// Y runs down the view, as it runs down the design's rows on the bed.
+
+#include <skinscreen/fabrication/timedpath.h>
+
+#include <QPointF>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+class QSlider;
+class QLabel;
+
+namespace skinscreen::ui {
+
+class ToolpathCanvas;
+
+class ToolpathView : public QWidget {
+    Q_OBJECT
+public:
+    explicit ToolpathView(QWidget* parent = nullptr);
+
+    /// Computes the paths (the planner's clock per ink). Null clears the view.
+    void setJob(std::shared_ptr<const TattooJob> job);
+    /// The ink drawn in front (the others faint); −1 shows every ink alike.
+    void setInk(int ink);
+    int ink() const { return m_ink; }
+    /// Where the machine is now (work X, Y); nullopt hides the cross.
+    void setToolPosition(std::optional<QPointF> workXY);
+    std::optional<QPointF> toolPosition() const { return m_tool; }
+    /// The scrubber, 0–1 of the shown ink's run: the marker stands where the needle will be.
+    void setScrub(double fraction);
+    QPointF scrubPosition() const;
+    /// Where a work position is drawn, in the canvas's coordinates (for tests).
+    QPointF toCanvas(const QPointF& workXY) const;
+    QWidget* canvas() const;
+    const std::vector<TimedInkPath>& paths() const { return m_paths; }
+    QString scrubText() const;
+
+private:
+    friend class ToolpathCanvas;
+    void paintCanvas(class QPainter& p, const QRect& area) const;
+    QRectF workBounds() const;
+    void refreshScrub();
+
+    std::shared_ptr<const TattooJob> m_job;
+    std::vector<TimedInkPath> m_paths;
+    int m_ink = 0;
+    std::optional<QPointF> m_tool;
+    double m_scrub = 0;
+    ToolpathCanvas* m_canvas = nullptr;
+    QSlider* m_slider = nullptr;
+    QLabel* m_scrubLabel = nullptr;
+};
+
+} // namespace skinscreen::ui
