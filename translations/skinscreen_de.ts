@@ -3692,6 +3692,10 @@ Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab se
         <source>Starting…</source>
         <translation>Startet…</translation>
     </message>
+    <message>
+        <source>Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job&apos;s placement on the bed is measured from this point.</source>
+        <translation>Werkstücknullpunkt dort gesetzt, wo die Nadel steht: X, Y und Z lesen von hier an 0 (G10 L20 P1); die Lage des Auftrags auf dem Bett wird von diesem Punkt aus gemessen.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

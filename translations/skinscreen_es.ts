@@ -3692,6 +3692,10 @@ Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera lín
         <source>Starting…</source>
         <translation>Iniciando…</translation>
     </message>
+    <message>
+        <source>Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job&apos;s placement on the bed is measured from this point.</source>
+        <translation>Cero de trabajo fijado donde está la aguja: X, Y y Z valen 0 desde aquí (G10 L20 P1); la colocación del trabajo en la cama se mide desde este punto.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

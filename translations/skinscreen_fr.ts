@@ -3692,6 +3692,10 @@ Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa premièr
         <source>Starting…</source>
         <translation>Démarrage…</translation>
     </message>
+    <message>
+        <source>Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job&apos;s placement on the bed is measured from this point.</source>
+        <translation>Zéro pièce fixé là où se trouve l’aiguille : X, Y et Z valent 0 à partir d’ici (G10 L20 P1) ; la place du travail sur le plateau se mesure depuis ce point.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

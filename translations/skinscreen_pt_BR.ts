@@ -3692,6 +3692,10 @@ Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, p
         <source>Starting…</source>
         <translation>Iniciando…</translation>
     </message>
+    <message>
+        <source>Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job&apos;s placement on the bed is measured from this point.</source>
+        <translation>Zero de trabalho definido onde a agulha está: X, Y e Z valem 0 a partir daqui (G10 L20 P1); a posição do trabalho na mesa é medida a partir deste ponto.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>

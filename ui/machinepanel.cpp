@@ -89,7 +89,17 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     v->addLayout(row);
     connect(home, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->home(); }); });
     connect(unlock, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->unlock(); }); });
-    connect(zero, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->setWorkZero(); }); });
+    zero->setObjectName(QStringLiteral("setWorkZeroButton"));
+    connect(zero, &QPushButton::clicked, this, [this] {
+        if (!m_connected) {
+            m_log->appendPlainText(tr("Connect to the machine first."));
+            return;
+        }
+        m_connection->call([w = m_connection->worker()] { w->setWorkZero(); });
+        // It said nothing before (issue 31, item 12): say what it did, and the position reads 0 next.
+        m_log->appendPlainText(tr("Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job's "
+                                  "placement on the bed is measured from this point."));
+    });
 
     m_jobLabel = new QLabel(tr("No job: prepare one (Tools ▸ Prepare Tattoo Job) or load a job file."), this);
     m_jobLabel->setWordWrap(true);
@@ -376,6 +386,10 @@ void MachinePanel::connectTo(const QString& port, int baud) {
 QString MachinePanel::jobText() const { return m_jobLabel->text(); }
 
 QString MachinePanel::progressText() const { return m_eta->text(); }
+
+QString MachinePanel::logText() const { return m_log->toPlainText(); }
+
+QString MachinePanel::positionText() const { return m_position->text(); }
 
 void MachinePanel::setJob(std::shared_ptr<const TattooJob> job, const QString& path) {
     m_job = std::move(job);

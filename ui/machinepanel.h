@@ -40,6 +40,9 @@ public:
     QString jobText() const;
     /// The job on the bed with the live tool position.
     class ToolpathView* toolpathView() const { return m_toolpath; }
+    /// The panel's log (what was done and said), and the work position line.
+    QString logText() const;
+    QString positionText() const;
     /// The progress line under the bar ("Ink 1: 120 of 774 lines, …", "Dry run: …").
     QString progressText() const;
     /// The job against the machine profile in use and the connected controller's settings

@@ -1,5 +1,6 @@
 #include "toolpathview.h"
 
+#include "backgroundtask.h"
 #include "fabricationtask.h"
 
 #include <QHBoxLayout>
@@ -64,6 +65,7 @@ ToolpathView::ToolpathView(QWidget* parent) : QWidget(parent) {
     row->addWidget(m_slider, 1);
     row->addWidget(m_scrubLabel);
     v->addLayout(row);
+    connect(&m_watcher, &QFutureWatcherBase::finished, this, &ToolpathView::onPathsComputed);
     connect(m_slider, &QSlider::valueChanged, this, [this](int v) {
         m_scrub = v / 1000.0;
         refreshScrub();
@@ -72,12 +74,31 @@ ToolpathView::ToolpathView(QWidget* parent) : QWidget(parent) {
 }
 
 void ToolpathView::setJob(std::shared_ptr<const TattooJob> job) {
-    m_job = std::move(job);
-    m_paths = m_job ? timedPathOf(*m_job) : std::vector<TimedInkPath>{};
-    m_ink = m_paths.empty() ? -1 : 0;
+    // A job of a hundred thousand lines is replanned in tens of milliseconds: on the pool, so
+    // that handing a job to the panel never stalls the window.
+    m_pending = std::move(job);
     m_tool.reset();
+    if (!m_pending) {
+        m_job.reset();
+        m_paths.clear();
+        m_ink = -1;
+        m_slider->setValue(0);
+        refreshScrub();
+        emit pathsReady();
+        return;
+    }
+    m_watcher.setFuture(BackgroundTask<std::vector<TimedInkPath>>::start(
+        [job = m_pending](const RunControl&) { return timedPathOf(*job); }).future());
+}
+
+void ToolpathView::onPathsComputed() {
+    if (!m_pending) return;
+    m_job = m_pending;
+    m_paths = m_watcher.result();
+    m_ink = m_paths.empty() ? -1 : std::clamp(m_ink, 0, int(m_paths.size()) - 1);
     m_slider->setValue(0);
     refreshScrub();
+    emit pathsReady();
 }
 
 void ToolpathView::setInk(int ink) {

@@ -7,6 +7,7 @@
 
 #include <skinscreen/fabrication/timedpath.h>
 
+#include <QFutureWatcher>
 #include <QPointF>
 #include <QWidget>
 
@@ -25,8 +26,10 @@ class ToolpathView : public QWidget {
 public:
     explicit ToolpathView(QWidget* parent = nullptr);
 
-    /// Computes the paths (the planner's clock per ink). Null clears the view.
+    /// Computes the paths (the planner's clock per ink) on the pool, then shows them
+    /// (pathsReady). Null clears the view.
     void setJob(std::shared_ptr<const TattooJob> job);
+    bool isComputing() const { return m_watcher.isRunning(); }
     /// The ink drawn in front (the others faint); −1 shows every ink alike.
     void setInk(int ink);
     int ink() const { return m_ink; }
@@ -42,14 +45,21 @@ public:
     const std::vector<TimedInkPath>& paths() const { return m_paths; }
     QString scrubText() const;
 
+signals:
+    /// The paths of the job last given are computed and shown.
+    void pathsReady();
+
 private:
     friend class ToolpathCanvas;
     void paintCanvas(class QPainter& p, const QRect& area) const;
     QRectF workBounds() const;
     void refreshScrub();
+    void onPathsComputed();
 
     std::shared_ptr<const TattooJob> m_job;
     std::vector<TimedInkPath> m_paths;
+    std::shared_ptr<const TattooJob> m_pending; // the job being computed
+    QFutureWatcher<std::vector<TimedInkPath>> m_watcher;
     int m_ink = 0;
     std::optional<QPointF> m_tool;
     double m_scrub = 0;

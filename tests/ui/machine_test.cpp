@@ -20,6 +20,7 @@
 #include <QTableWidget>
 #include <QTest>
 #include <QElapsedTimer>
+#include <QLocale>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -533,6 +534,26 @@ TEST_P(MachineWorkerOn, TheFeedOverrideIsShownAndTheTimeLeftFollowsIt) {
     ASSERT_TRUE(stopped.wait(20000));
 }
 
+// Set Work Zero said nothing (issue 31, item 12): it now says what it did, and the work
+// position then reads zero.
+TEST_P(MachinePanelOn, SetWorkZeroSaysWhatItDidAndThePositionReadsZero) {
+    PtyGrbl pty(50.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    auto* zero = panel.findChild<QPushButton*>(QStringLiteral("setWorkZeroButton"));
+    ASSERT_NE(zero, nullptr);
+    QSignalSpy moved(panel.connection().worker(), &GrblWorker::position);
+    zero->click();
+    EXPECT_TRUE(panel.logText().contains(QStringLiteral("Work zero set"))) << panel.logText().toStdString();
+    const QString zeros = QStringLiteral("X %1  Y %1  Z %1").arg(QLocale().toString(0.0, 'f', 3));
+    // A controller that sends its work offset only every few reports (GRBL: 10 to 30) shows it late.
+    for (int i = 0; i < 500 && panel.positionText() != zeros; ++i) QTest::qWait(20);
+    EXPECT_EQ(panel.positionText(), zeros);
+}
+
 // Issue 31, item 13: the progress and the time left moved only as GRBL acknowledged lines, so
 // they stood still through a pass whose rows are single long moves. Over the pseudo-terminal, at
 // twice real time, a row of one 8 s move: the bar and the time left move with the needle.
@@ -569,6 +590,7 @@ TEST_P(MachinePanelOn, TheBarAndTheTimeLeftMoveWithinALongRow) {
     // controller says the needle is, on a move of the ink.
     ToolpathView* view = panel.toolpathView();
     ASSERT_TRUE(view->toolPosition());
+    ASSERT_FALSE(view->paths().empty()) << "computed long since";
     const QPointF at = *view->toolPosition();
     double nearest = 1e9;
     for (const TimedMove& m : view->paths()[0].moves) {
@@ -850,7 +872,10 @@ TEST(ToolpathView, ShowsThePathScrubsItsTimeAndDrawsTheToolWhereItIs) {
     ToolpathView view;
     view.resize(400, 300);
     view.show();
+    QSignalSpy ready(&view, &ToolpathView::pathsReady);
     view.setJob(job);
+    EXPECT_TRUE(view.isComputing()) << "on the pool";
+    ASSERT_TRUE(ready.count() > 0 || ready.wait(10000));
     ASSERT_EQ(view.paths().size(), 1u);
     const TimedInkPath& p = view.paths()[0];
     EXPECT_GT(p.length(LineTime::What::Tattooing), 0.0);
