@@ -2927,6 +2927,10 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <source> (enter the ink&apos;s sheet resistance for an estimate of its resistance).&lt;br&gt;</source>
         <translation> (geben Sie den Flächenwiderstand der Farbe ein, um ihren Widerstand zu schätzen).&lt;br&gt;</translation>
     </message>
+    <message>
+        <source>× %1 mm high</source>
+        <translation>× %1 mm hoch</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>

@@ -2927,6 +2927,10 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <source> (enter the ink&apos;s sheet resistance for an estimate of its resistance).&lt;br&gt;</source>
         <translation> (introduzca la resistencia laminar de la tinta para estimar su resistencia).&lt;br&gt;</translation>
     </message>
+    <message>
+        <source>× %1 mm high</source>
+        <translation>× %1 mm de alto</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>

@@ -2927,6 +2927,10 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <source> (enter the ink&apos;s sheet resistance for an estimate of its resistance).&lt;br&gt;</source>
         <translation> (saisissez la résistance surfacique de l’encre pour une estimation de sa résistance).&lt;br&gt;</translation>
     </message>
+    <message>
+        <source>× %1 mm high</source>
+        <translation>× %1 mm de haut</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>

@@ -2927,6 +2927,10 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <source> (enter the ink&apos;s sheet resistance for an estimate of its resistance).&lt;br&gt;</source>
         <translation> (informe a resistência de folha da tinta para uma estimativa da sua resistência).&lt;br&gt;</translation>
     </message>
+    <message>
+        <source>× %1 mm high</source>
+        <translation>× %1 mm de altura</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>

@@ -89,7 +89,19 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
         if (!path.isEmpty() && !loadMachineProfile(path, &e))
             QMessageBox::warning(this, tr("Cannot load the machine profile"), e);
     });
-    form->addRow(tr("Width:"), m_width);
+    // The height follows the width (the design keeps its aspect): shown beside it, so the artist
+    // sees the tattoo's size on the skin before preparing (issue 31, item 11).
+    m_height = new QLabel(this);
+    m_height->setObjectName(QStringLiteral("designHeightLabel"));
+    auto* sizeRow = new QHBoxLayout;
+    sizeRow->addWidget(m_width, 1);
+    sizeRow->addWidget(m_height);
+    auto updateHeight = [this, aspect] {
+        m_height->setText(tr("× %1 mm high").arg(QLocale().toString(m_width->value() * aspect, 'f', 1)));
+    };
+    connect(m_width, &QDoubleSpinBox::valueChanged, this, updateHeight);
+    updateHeight();
+    form->addRow(tr("Width:"), sizeRow);
     form->addRow(tr("Left edge on the bed:"), m_x);
     form->addRow(tr("Top edge on the bed:"), m_y);
     form->addRow(tr("Ink order:"), m_order);
@@ -208,6 +220,8 @@ FabricationDialog::~FabricationDialog() {
 }
 
 void FabricationDialog::setWidthMm(double mm) { m_width->setValue(mm); }
+
+QString FabricationDialog::heightText() const { return m_height->text(); }
 void FabricationDialog::setInkOrder(const QString& ids) { m_order->setText(ids); }
 
 bool FabricationDialog::loadHeightMap(const QString& path, QString* error) {

@@ -57,6 +57,8 @@ public:
     /// The last prepared job (nullptr before, or after a change of settings).
     const TattooJob* job() const { return m_job.get(); }
     QString lastError() const { return m_error; }
+    /// The design's height at the width set ("× 37.5 mm high").
+    QString heightText() const;
     /// The name the save dialogs suggest (without suffix): the design and the skin.
     void setSuggestedName(const QString& name) { m_suggestedName = name; }
     QString suggestedName() const { return m_suggestedName; }
@@ -86,6 +88,7 @@ private:
     QString m_error;
 
     QDoubleSpinBox* m_width = nullptr;
+    class QLabel* m_height = nullptr;
     QDoubleSpinBox* m_x = nullptr;
     QDoubleSpinBox* m_y = nullptr;
     QLineEdit* m_order = nullptr;

@@ -5,6 +5,7 @@
 #include <skinscreen/io/files.h>
 
 #include <QFile>
+#include <QLocale>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
@@ -28,6 +29,11 @@ TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     ASSERT_NE(d, nullptr);
     EXPECT_EQ(d->lutSize(), 33);
     d->setWidthMm(30);
+    {
+        const auto design = main.document()->effectiveDesign();
+        const double high = 30.0 * design->height / design->width;
+        EXPECT_TRUE(d->heightText().contains(QLocale().toString(high, 'f', 1))) << "the height beside the width: " << d->heightText().toStdString();
+    }
     d->setInkOrder(QStringLiteral("Y,M,C,K"));
     QSignalSpy spy(d, &FabricationDialog::prepared);
     d->prepare();
