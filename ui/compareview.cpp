@@ -302,20 +302,19 @@ void CompareView::drawMarks(QPainter& p, const QRect& visible, const QRect& imag
     // move with it when panning, kept where the mask (stretched over the design) is opaque.
     QImage overlay(visible.size(), QImage::Format_ARGB32_Premultiplied);
     overlay.fill(Qt::transparent);
-    {
-        QPainter o(&overlay);
-        o.drawImage(QRect(image.topLeft() - visible.topLeft(), image.size()), m_marks); // nearest: crisp edges
-        const int phase = ((image.left() + image.top()) % 8 + 8) % 8;
-        const QRgb stripe = qPremultiply(qRgba(230, 40, 40, 215));
-        for (int y = 0; y < overlay.height(); ++y) {
-            auto* line = reinterpret_cast<QRgb*>(overlay.scanLine(y));
-            const int gy = y + visible.top();
-            for (int x = 0; x < overlay.width(); ++x) {
-                const int d = ((x + visible.left() + gy - phase) % 8 + 8) % 8;
-                line[x] = d < 2 && qAlpha(line[x]) > 127 ? stripe : 0;
-            }
-        }
-    }
+    static const QImage stripes = [] { // one 8 × 8 tile: a diagonal two pixels wide
+        QImage t(8, 8, QImage::Format_ARGB32_Premultiplied);
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x) t.setPixel(x, y, (x + y) % 8 < 2 ? qPremultiply(qRgba(230, 40, 40, 215)) : 0);
+        return t;
+    }();
+    QPainter o(&overlay);
+    o.drawImage(QRect(image.topLeft() - visible.topLeft(), image.size()), m_marks); // nearest: crisp edges
+    o.setCompositionMode(QPainter::CompositionMode_SourceIn); // the stripes where the mask is
+    QBrush brush(stripes);
+    brush.setTransform(QTransform::fromTranslate(image.left() - visible.left(), image.top() - visible.top()));
+    o.fillRect(overlay.rect(), brush);
+    o.end();
     p.drawImage(visible.topLeft(), overlay);
 }
 

@@ -236,7 +236,7 @@ void GrblWorker::onPoll() {
         const double elapsed = m_jobClock.elapsed() / 1000.0;
         // Where the needle is along the path (not only the lines GRBL has acknowledged), so that
         // the bar and the time left move within a long row too.
-        const double done = double(m_runner->linesDoneOverall() - m_runner->linesExecuted()) + m_runner->linesAlongPath();
+        const double done = m_runner->linesAlongPathOverall();
         const auto total = qint64(m_runner->linesOverall());
         const MachineTime l = left();
         emit progress(done, total, elapsed, l.total(), m_runner->ink());
@@ -494,8 +494,7 @@ void GrblWorker::prepareClock() {
     const HeightMap* hm = m_job->heightMap ? &*m_job->heightMap : nullptr;
     for (const JobInk& ink : m_job->inks) {
         std::vector<LineTime> t;
-        const double off = m_job->strategy == "frame" ? 0.0 : m_job->profile.cartridgeOffset(ink.id);
-        estimateMachineTime(ink.gcode, m_job->profile, hm, off, m_planner, &t);
+        estimateMachineTime(ink.gcode, m_job->profile, hm, inkCartridgeOffset(*m_job, ink), m_planner, &t);
         m_lineTimes.push_back(std::move(t));
     }
 }

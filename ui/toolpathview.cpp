@@ -50,6 +50,12 @@ constexpr int kMargin = 10;
 
 } // namespace
 
+static QRectF boundsOf(const std::vector<TimedInkPath>& paths, const TattooJob* job);
+
+namespace {
+
+} // namespace
+
 ToolpathView::ToolpathView(QWidget* parent) : QWidget(parent) {
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(0, 0, 0, 0);
@@ -81,6 +87,7 @@ void ToolpathView::setJob(std::shared_ptr<const TattooJob> job) {
     if (!m_pending) {
         m_job.reset();
         m_paths.clear();
+        m_bounds = boundsOf(m_paths, nullptr);
         m_ink = -1;
         m_slider->setValue(0);
         refreshScrub();
@@ -95,6 +102,7 @@ void ToolpathView::onPathsComputed() {
     if (!m_pending) return;
     m_job = m_pending;
     m_paths = m_watcher.result();
+    m_bounds = boundsOf(m_paths, m_job.get()); // once, not for every point painted
     m_ink = m_paths.empty() ? -1 : std::clamp(m_ink, 0, int(m_paths.size()) - 1);
     m_slider->setValue(0);
     refreshScrub();
@@ -134,19 +142,21 @@ void ToolpathView::refreshScrub() {
     m_canvas->update();
 }
 
-QRectF ToolpathView::workBounds() const {
+QRectF ToolpathView::workBounds() const { return m_bounds; }
+
+static QRectF boundsOf(const std::vector<TimedInkPath>& paths, const TattooJob* job) {
     QRectF r;
     bool any = false;
-    for (const TimedInkPath& p : m_paths)
+    for (const TimedInkPath& p : paths)
         for (const TimedMove& m : p.moves)
             for (const auto& pt : {m.from, m.to}) {
                 const QRectF dot(pt[0], pt[1], 0, 0);
                 r = any ? r.united(dot) : dot;
                 any = true;
             }
-    if (m_job) { // the design's own rectangle too: a sparse ink does not shrink the view
-        const Placement& pl = m_job->placement;
-        const QRectF design(pl.xMm, pl.yMm, pl.widthMm, m_job->heightMm);
+    if (job) { // the design's own rectangle too: a sparse ink does not shrink the view
+        const Placement& pl = job->placement;
+        const QRectF design(pl.xMm, pl.yMm, pl.widthMm, job->heightMm);
         r = any ? r.united(design) : design;
     }
     if (r.width() < 1) r.adjust(-0.5, 0, 0.5, 0);

@@ -52,12 +52,13 @@ signals:
 private:
     friend class ToolpathCanvas;
     void paintCanvas(class QPainter& p, const QRect& area) const;
-    QRectF workBounds() const;
+    QRectF workBounds() const; // computed with the paths (m_bounds)
     void refreshScrub();
     void onPathsComputed();
 
     std::shared_ptr<const TattooJob> m_job;
     std::vector<TimedInkPath> m_paths;
+    QRectF m_bounds; // the paths' and the design's extent on the bed (work mm)
     std::shared_ptr<const TattooJob> m_pending; // the job being computed
     QFutureWatcher<std::vector<TimedInkPath>> m_watcher;
     int m_ink = 0;

@@ -24,7 +24,7 @@ Result<TattooJob> finish(const TattooJob& job, std::vector<JobInk> inks, const s
     out.inks = std::move(inks);
     const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
     for (JobInk& ink : out.inks) {
-        const double off = strategy == "frame" ? 0.0 : job.profile.cartridgeOffset(ink.id);
+        const double off = inkCartridgeOffset(out, ink);
         if (Status s = checkProgram(ink.gcode, job.profile, hm, off); !s) return s.error();
         ink.time = estimateMachineTime(ink.gcode, job.profile, hm, off);
         ink.estimatedSeconds = ink.time.total();

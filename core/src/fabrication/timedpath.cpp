@@ -31,8 +31,7 @@ std::vector<TimedInkPath> timedPathOf(const TattooJob& job, int plannerBlocks) {
     for (const JobInk& ink : job.inks) {
         TimedInkPath path;
         std::vector<LineTime> per;
-        const double off = job.strategy == "frame" ? 0.0 : job.profile.cartridgeOffset(ink.id);
-        estimateMachineTime(ink.gcode, job.profile, hm, off, plannerBlocks, &per);
+        estimateMachineTime(ink.gcode, job.profile, hm, inkCartridgeOffset(job, ink), plannerBlocks, &per);
         GcodeInterpreter gi;
         double clock = 0;
         for (std::size_t i = 0; i < ink.gcode.size(); ++i) {

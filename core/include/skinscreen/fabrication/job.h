@@ -53,6 +53,12 @@ struct TattooJob {
     std::size_t inkedPixels() const;
 };
 
+/// The cartridge offset an ink of a job runs with: none for a frame (its outline is traced at
+/// the safe height). Every reader of a job's clock (estimate, worker, toolpath) takes it here.
+inline double inkCartridgeOffset(const TattooJob& job, const JobInk& ink) {
+    return job.strategy == "frame" ? 0.0 : job.profile.cartridgeOffset(ink.id);
+}
+
 struct JobOptions {
     std::vector<int> inkOrder;          ///< empty: as in the maps
     const HeightMap* heightMap = nullptr;

@@ -123,6 +123,8 @@ public:
     double linesAlongPath() const { return std::max(double(m_executed), m_along); }
     std::size_t linesTotal() const;
     std::size_t linesDoneOverall() const; ///< over all inks, for progress
+    /// linesAlongPath() over all inks (the inks before the current one whole), for progress.
+    double linesAlongPathOverall() const { return double(m_doneBefore) + linesAlongPath(); }
     std::size_t linesOverall() const;
     const std::string& faultReason() const { return m_reason; } ///< in English (logs, checkpoints)
     const Message& faultMessage() const { return m_reasonMessage; } ///< to translate (ui/errortext.h)
