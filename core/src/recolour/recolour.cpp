@@ -164,9 +164,19 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
     if (int(reports.size()) != K || int(keyDesignLab.size()) != K)
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("one report and one drawn colour per key are needed"));
     if (!(o.count >= 1 && o.count <= 50) || !std::isfinite(o.tOld) || !std::isfinite(o.tSkin) || o.tOld < 0 || o.tSkin < 0 ||
-        !std::isfinite(o.minSeparation) || o.minSeparation < 0)
+        !std::isfinite(o.minSeparation) || o.minSeparation < 0 || !(o.minChromaShare >= 0 && o.minChromaShare <= 1))
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("proposals must be 1-50 and the thresholds finite, non-negative ΔE00"));
     const Lab old = keyDesignLab[std::size_t(picked)];
+    const auto chroma = [](const Lab& c) { return std::hypot(c.a, c.b); };
+    // The chroma a chromatic key's replacement must reach: a share of the most chromatic colour
+    // the inks make on this skin that shows (tSkin from it).
+    double minChroma = 0;
+    if (o.minChromaShare > 0 && chroma(old) >= o.chromaticKey) {
+        for (const Lab& c : gamut.predicted)
+            if (deltaE2000(c, skin) >= o.tSkin) minChroma = std::max(minChroma, chroma(c));
+        minChroma *= o.minChromaShare;
+    }
+    std::size_t dull = 0;
     struct Scored {
         std::size_t i;
         double score, sum;
@@ -183,6 +193,10 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
         // A replacement must look different from what the key shows now (after an applied
         // proposal, that proposal is not its own replacement).
         if (deltaE2000(c, reports[std::size_t(picked)].predicted) < o.minSeparation) continue;
+        if (chroma(c) < minChroma) {
+            ++dull;
+            continue;
+        }
         bool contrasts = true;
         for (int k = 0; k < K && contrasts; ++k)
             if (k != picked && deltaE2000(c, reports[std::size_t(k)].predicted) < o.minKeyContrast) contrasts = false;
@@ -208,6 +222,8 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
             return makeError(ErrorCode::InvalidArgument, SKS_MSG("no colour the inks make on this skin is %1 ΔE00 from it (the farthest is %2): lower --t-skin", formatFixed(o.tSkin, 1), formatFixed(bestSkin, 1)));
         if (merging > 0)
             return makeError(ErrorCode::InvalidArgument, SKS_MSG("every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour looks like another key of the design (under %3 ΔE00 apart): lower --t-skin or --t-old", formatFixed(o.tSkin, 1), formatFixed(o.tOld, 1), formatFixed(o.minKeyContrast, 1)));
+        if (dull > 0)
+            return makeError(ErrorCode::InvalidArgument, SKS_MSG("every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old", formatFixed(o.tSkin, 1), formatFixed(o.tOld, 1), formatFixed(minChroma, 1), formatFixed(100 * o.minChromaShare, 0)));
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("no colour the inks make on this skin is both %1 ΔE00 from it and %2 ΔE00 from the old colour: lower --t-old or --t-skin", formatFixed(o.tSkin, 1), formatFixed(o.tOld, 1)));
     }
     std::sort(ok.begin(), ok.end(), [](const Scored& a, const Scored& b) {

@@ -10,6 +10,7 @@
 
 #include <fishdesign.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -229,6 +230,21 @@ TEST(Recolour, OnMonk08TheYellowIsInvisibleAndTheProposalsShow) {
         if (i > 0) EXPECT_LE(pr.score, (*props)[i - 1].score + 1e-12) << "best first";
         for (std::size_t j = 0; j < i; ++j) EXPECT_GE(deltaE2000(pr.predicted, (*props)[j].predicted), 10.0);
     }
+    // A yellow is replaced by a colour, not a grey (issue 31, item 4: on Monk 08 the proposals
+    // showed as dull grey beside the cyan body): each is at least 2/3 as colourful as the most
+    // colourful colour the inks make on this skin that shows; without the rule the best is greyer.
+    double gamutChroma = 0;
+    for (const Lab& c : gamut.predicted)
+        if (deltaE2000(c, s.skin) >= o.tSkin) gamutChroma = std::max(gamutChroma, std::hypot(c.a, c.b));
+    EXPECT_GT(gamutChroma, 20.0) << "Monk 08's inks reach a colourful blue";
+    for (const Proposal& pr : *props) EXPECT_GE(std::hypot(pr.predicted.a, pr.predicted.b), gamutChroma * 2 / 3 - 1e-9);
+    ProposalOptions anyChroma = o;
+    anyChroma.minChromaShare = 0;
+    auto greys = proposeReplacements(colours, drawn, reports, yellow, gamut, s.skin, anyChroma);
+    ASSERT_TRUE(greys.ok());
+    double dullest = 1e9;
+    for (const Proposal& pr : *greys) dullest = std::min(dullest, std::hypot(pr.predicted.a, pr.predicted.b));
+    EXPECT_LT(dullest, gamutChroma / 2) << "Eq. 9 alone proposes a grey here";
     // Applying the best: every pixel that does not depend on yellow stays bit-identical, and the
     // yellow region previews as the proposal.
     std::vector<Rgb> edited = colours;

@@ -72,6 +72,13 @@ struct ProposalOptions {
     /// ΔE00 at least this from every other key's prediction: a replacement keeps the design's
     /// contrasts (it must not merge into the body it sits on, the "merges" rule's 5 doubled).
     double minKeyContrast = 10;
+    /// A key drawn in colour (C*ab at least `chromaticKey`) is replaced by a colour: a proposal's
+    /// chroma must be at least this share of the most chromatic colour the inks make on the skin
+    /// (among those `tSkin` from it). Without it, on a dark skin greys win Eq. 9 (a grey is
+    /// harmonious with almost anything) and a yellow's replacements show as dull grey; the
+    /// paper's own example is a magenta replacing an invisible yellow. 0 turns it off.
+    double minChromaShare = 2.0 / 3.0;
+    double chromaticKey = 20;   ///< C*ab of the colour as drawn from which a key counts as chromatic
     double wNrm = 0.054;        ///< Eq. 9's weight for each threshold met
 };
 
@@ -90,7 +97,9 @@ struct Proposal {
 /// prediction and the skin, plus wNrm for each of ΔE00 ≥ tOld to the old colour and ΔE00 ≥ tSkin
 /// to the skin, ties by Σ CH; both distances are also required of every proposal (a colour that
 /// shows is the point), minKeyContrast from every other key's prediction, and minSeparation
-/// from what the picked key shows now (`reports[picked].predicted`: never the colour it has). The best `count`, at least minSeparation apart. Fails with a message when
+/// from what the picked key shows now (`reports[picked].predicted`: never the colour it has),
+/// and, for a chromatic key, minChromaShare of the gamut's chroma. The best `count`, at least
+/// minSeparation apart. Fails with a message when
 /// the key is out of range or no colour of the gamut meets the thresholds.
 Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyColours, const std::vector<Lab>& keyDesignLab,
                                                   const std::vector<KeyReport>& reports, int picked,
