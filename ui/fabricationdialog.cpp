@@ -4,6 +4,7 @@
 
 #include "designloader.h"
 #include "previewcontroller.h"
+#include "toolpathview.h"
 
 #include <skinscreen/io/files.h>
 
@@ -12,6 +13,7 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -23,6 +25,8 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSaveFile>
+#include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -176,13 +180,27 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
     m_inkView = new QComboBox(this);
     m_inkView->setEnabled(false);
     right->addWidget(m_inkView);
-    auto* scroll = new QScrollArea(this);
-    m_preview = new QLabel(scroll);
+    // The toolpath as the machine runs it (zig-zag, hover, travel, a time scrubber) and the
+    // liftoff maps (how deep each ink goes), both fitted to the pane (issue 31, item 11).
+    m_views = new QTabWidget(this);
+    m_views->setObjectName(QStringLiteral("jobViews"));
+    m_toolpath = new ToolpathView(m_views);
+    m_toolpath->setObjectName(QStringLiteral("jobToolpath"));
+    m_views->addTab(m_toolpath, tr("Toolpath"));
+    m_mapsArea = new QScrollArea(m_views);
+    m_preview = new QLabel(m_mapsArea);
     m_preview->setAlignment(Qt::AlignCenter);
-    scroll->setWidget(m_preview);
-    scroll->setWidgetResizable(true);
-    right->addWidget(scroll, 1);
+    m_mapsArea->setWidget(m_preview);
+    m_mapsArea->setWidgetResizable(true);
+    m_views->addTab(m_mapsArea, tr("Liftoff Maps"));
+    right->addWidget(m_views, 1);
     top->addLayout(right, 1);
+    // Re-rendered to the pane's size once a resize settles.
+    m_refit = new QTimer(this);
+    m_refit->setSingleShot(true);
+    m_refit->setInterval(80);
+    connect(m_refit, &QTimer::timeout, this, &FabricationDialog::showPreview);
+    m_mapsArea->viewport()->installEventFilter(this);
 
     connect(m_prepare, &QPushButton::clicked, this, &FabricationDialog::prepare);
     connect(m_cancel, &QPushButton::clicked, this, &FabricationDialog::cancel);
@@ -307,6 +325,8 @@ void FabricationDialog::settingsChanged() {
     m_job.reset();
     m_save->setEnabled(false);
     m_export->setEnabled(false);
+    if (m_toolpath) m_toolpath->setJob(nullptr); // the views show no job that the settings no longer make
+    if (m_preview && !m_traceMask) m_preview->clear();
     const double h = m_design && m_design->width > 0 ? m_width->value() * m_design->height / m_design->width : 0;
     m_summary->setText(tr("%1 x %2 mm. Press Prepare Job to plan the toolpaths and see the time.")
                            .arg(QLocale().toString(m_width->value(), 'f', 1)).arg(QLocale().toString(h, 'f', 1)));
@@ -376,6 +396,7 @@ void FabricationDialog::onFinished() {
         m_inkView->setEnabled(true);
         m_inkView->blockSignals(false);
         m_summary->setText(summaryText());
+        m_toolpath->setJob(m_job);
         showPreview();
     } else {
         m_error = errorText(result.error());
@@ -470,16 +491,32 @@ QImage FabricationDialog::traceOverlay() const {
     return img;
 }
 
+bool FabricationDialog::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == m_mapsArea->viewport() && event->type() == QEvent::Resize) m_refit->start();
+    return QDialog::eventFilter(watched, event);
+}
+
+QSize FabricationDialog::mapsSize() const {
+    // The pane's own size (no scroll bars: the whole path in view), never below a legible minimum.
+    const QSize v = m_mapsArea->viewport()->size();
+    return QSize(std::max(v.width(), 240), std::max(v.height(), 180));
+}
+
 void FabricationDialog::showPreview() {
+    const QSize size = mapsSize();
     if (!m_job) {
-        if (m_traceMask) m_preview->setPixmap(displayPixmap(traceOverlay().scaled(700, 520, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
+        if (m_traceMask) m_preview->setPixmap(displayPixmap(traceOverlay().scaled(size, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
         else m_preview->clear();
         return;
     }
     const int ink = m_inkView->currentIndex() - 1;
-    const QSize size = ink < 0 ? QSize(300 * int(m_job->inks.size()), 360) : QSize(700, 520);
+    m_toolpath->setInk(ink);
     m_preview->setPixmap(displayPixmap(renderJobPreview(*m_job, ink, size)));
 }
+
+void FabricationDialog::setPreviewInk(int ink) { m_inkView->setCurrentIndex(ink + 1); }
+
+QImage FabricationDialog::liftoffMapsImage() const { return m_preview->pixmap().toImage(); }
 
 bool FabricationDialog::saveJob(const QString& path, QString* error) {
     if (!m_job) return false;

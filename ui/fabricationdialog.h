@@ -21,6 +21,9 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
+class QScrollArea;
+class QTabWidget;
+class QTimer;
 
 namespace skinscreen::ui {
 
@@ -67,9 +70,20 @@ public:
     QString summaryText() const;
     bool saveJob(const QString& path, QString* error = nullptr);
     bool exportGcode(const QString& path, QString* error = nullptr);
+    /// The ink the job's views show in front (−1: every ink).
+    void setPreviewInk(int ink);
+    /// The toolpath of the prepared job (what the Toolpath tab shows).
+    class ToolpathView* toolpathView() const { return m_toolpath; }
+    /// The liftoff maps as drawn in their tab, fitted to it.
+    QImage liftoffMapsImage() const;
+    /// The size the liftoff maps are drawn at: the tab's viewport.
+    QSize mapsSize() const;
 
 signals:
     void prepared(bool ok);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     QString m_suggestedName;
@@ -116,6 +130,10 @@ private:
     QLabel* m_summary = nullptr;
     QComboBox* m_inkView = nullptr;
     QLabel* m_preview = nullptr;
+    QTabWidget* m_views = nullptr;
+    class ToolpathView* m_toolpath = nullptr;
+    QScrollArea* m_mapsArea = nullptr;
+    QTimer* m_refit = nullptr;
 };
 
 } // namespace skinscreen::ui

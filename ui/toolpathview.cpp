@@ -88,7 +88,6 @@ void ToolpathView::setJob(std::shared_ptr<const TattooJob> job) {
         m_job.reset();
         m_paths.clear();
         m_bounds = boundsOf(m_paths, nullptr);
-        m_ink = -1;
         m_slider->setValue(0);
         refreshScrub();
         emit pathsReady();
@@ -103,14 +102,15 @@ void ToolpathView::onPathsComputed() {
     m_job = m_pending;
     m_paths = m_watcher.result();
     m_bounds = boundsOf(m_paths, m_job.get()); // once, not for every point painted
-    m_ink = m_paths.empty() ? -1 : std::clamp(m_ink, 0, int(m_paths.size()) - 1);
+    m_ink = std::clamp(m_ink, -1, int(m_paths.size()) - 1); // the ink asked for, kept while computing
     m_slider->setValue(0);
     refreshScrub();
     emit pathsReady();
 }
 
 void ToolpathView::setInk(int ink) {
-    if (ink == m_ink || ink >= int(m_paths.size())) return;
+    // Kept even while the paths are computed (the caller's choice holds once they are ready).
+    if (ink == m_ink || ink < -1 || (!m_paths.empty() && ink >= int(m_paths.size()))) return;
     m_ink = ink;
     refreshScrub();
 }
@@ -207,11 +207,12 @@ void ToolpathView::paintCanvas(QPainter& p, const QRect& area) const {
         p.setPen(QPen(t, front ? 1.6 : 1.0));
         p.drawPath(tattoo);
     };
+    const bool one = m_ink >= 0 && m_ink < int(m_paths.size());
     for (int k = 0; k < int(m_paths.size()); ++k)
-        if (k != m_ink) drawInk(k, m_ink < 0);
-    if (m_ink >= 0) drawInk(m_ink, true);
+        if (k != m_ink) drawInk(k, !one);
+    if (one) drawInk(m_ink, true);
     // Where the needle will be at the scrubbed time: a ring.
-    if (m_ink >= 0) {
+    if (one) {
         p.setPen(QPen(QColor(30, 30, 30), 1.5));
         p.setBrush(Qt::NoBrush);
         p.drawEllipse(toCanvas(scrubPosition()), 5, 5);

@@ -1,5 +1,6 @@
 #include <fabricationdialog.h>
 #include <machinepanel.h>
+#include <toolpathview.h>
 #include <mainwindow.h>
 
 #include <skinscreen/io/files.h>
@@ -148,5 +149,55 @@ TEST(FabricationDialog, ATraceIsShownOverTheDesignAndItsResistanceBeforeTattooin
     EXPECT_FALSE(d->loadTrace(tall, &e));
     EXPECT_TRUE(e.contains(QStringLiteral("canvas"))) << e.toStdString();
     EXPECT_TRUE(d->hasTrace());
+    d->close();
+}
+
+// Issue 31, item 11: Prepare Tattoo shows the job as the machine runs it (the toolpath view, one
+// path per ink, a scrubber) and the liftoff maps fitted to their pane, the whole path in view (the
+// one-ink map was drawn at 700 × 520 in a smaller pane and cut off the fish's tail).
+TEST(FabricationDialog, TheJobIsShownAsItsToolpathAndWholeInItsPane) {
+    MainWindow main;
+    FabricationDialog* d = main.openFabricationDialog();
+    ASSERT_NE(d, nullptr);
+    d->show();
+    d->setWidthMm(16);
+    QSignalSpy spy(d, &FabricationDialog::prepared);
+    QSignalSpy paths(d->toolpathView(), &ToolpathView::pathsReady);
+    d->prepare();
+    ASSERT_TRUE(spy.wait(120000));
+    ASSERT_TRUE(spy.takeFirst().at(0).toBool()) << d->lastError().toStdString();
+    ASSERT_TRUE(paths.count() > 0 || paths.wait(60000));
+    const TattooJob& job = *d->job();
+    ASSERT_EQ(d->toolpathView()->paths().size(), job.inks.size());
+    for (int ink = -1; ink < int(job.inks.size()); ++ink) {
+        d->setPreviewInk(ink);
+        EXPECT_EQ(d->toolpathView()->ink(), ink);
+        QCoreApplication::processEvents();
+        const QImage img = d->liftoffMapsImage();
+        const QSize pane = d->mapsSize();
+        ASSERT_FALSE(img.isNull());
+        EXPECT_LE(img.width(), pane.width()) << "ink " << ink << ": no horizontal scrolling";
+        EXPECT_LE(img.height(), pane.height()) << "ink " << ink << ": no vertical scrolling";
+        // Every stroke lies inside the picture with its margin, and the path fills it (not a
+        // thumbnail): the painted extent spans most of the limiting side.
+        const QRgb bg = QColor(250, 250, 248).rgb();
+        int x0 = img.width(), x1 = -1, y0 = img.height(), y1 = -1;
+        for (int y = 22; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x)
+                if (img.pixel(x, y) != bg) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        ASSERT_GE(x1, 0);
+        if (ink >= 0) {
+            EXPECT_GT(x0, 2) << "ink " << ink;
+            EXPECT_LT(x1, img.width() - 3) << "ink " << ink << ": the tail is in view";
+            EXPECT_LT(y1, img.height() - 3) << "ink " << ink;
+            EXPECT_GT(std::max(double(x1 - x0) / img.width(), double(y1 - y0) / (img.height() - 24)), 0.8) << "ink " << ink;
+        }
+    }
+    d->setPreviewInk(0);
+    QCoreApplication::processEvents();
+    if (const QByteArray keep = qgetenv("SKINSCREEN_KEEP_SHOT"); !keep.isEmpty()) d->grab().save(QString::fromLocal8Bit(keep));
+    // A change of settings clears what no longer is the job.
+    d->setWidthMm(18);
+    EXPECT_TRUE(d->toolpathView()->paths().empty());
     d->close();
 }
