@@ -33,6 +33,7 @@ add_library(skinscreen_ui STATIC
     calibrationwizard.cpp calibrationwizard.h
     fabricationdialog.cpp fabricationdialog.h
     machinepanel.cpp machinepanel.h
+    preflightdialog.cpp preflightdialog.h
     toolpathview.cpp toolpathview.h
     machineconsole.cpp machineconsole.h
     inklabdialog.cpp inklabdialog.h

@@ -4,6 +4,7 @@
 #include <skinscreen/io/files.h>
 
 #include <QLocale>
+#include <QRegularExpression>
 #include <QDateTime>
 #include <QFileInfo>
 #include <QSerialPort>
@@ -357,7 +358,26 @@ void GrblWorker::handleLine(const std::string& line) {
             for (auto [n, v] : m_settings) settings.insert(n, v);
             emit controllerSettings(settings);
         }
-        if (r.kind == Reply::Kind::Error) emit message(tr("error:%1 — %2").arg(r.code).arg(QString::fromStdString(r.text)));
+        if (!m_settingWriting.isEmpty()) {
+            if (r.kind == Reply::Kind::Error)
+                emit message(tr("The controller refused %1: error:%2 — %3").arg(m_settingWriting).arg(r.code).arg(QString::fromStdString(r.text)));
+            else
+                emit message(tr("Written: %1").arg(m_settingWriting));
+            m_settingWriting.clear();
+            if (m_stop == Stop::None) {
+                if (!m_settingWrites.isEmpty()) {
+                    m_settingWriting = m_settingWrites.takeFirst();
+                    ++m_manualInFlight;
+                    writeLine(m_settingWriting.toStdString());
+                } else {
+                    readSettings(); // the table shows what the controller holds now
+                }
+            } else {
+                m_settingWrites.clear();
+            }
+        } else if (r.kind == Reply::Kind::Error) {
+            emit message(tr("error:%1 — %2").arg(r.code).arg(QString::fromStdString(r.text)));
+        }
         if (m_stop != Stop::None) stopSequenceStep(&r);
         return;
     }
@@ -775,6 +795,23 @@ void GrblWorker::readSettings() {
     m_readingSettings = true;
     ++m_manualInFlight;
     writeLine("$$");
+}
+
+void GrblWorker::writeSettings(const QStringList& lines) {
+    if (jobActive() || m_link != Link::Ready || !m_settingWriting.isEmpty()) {
+        emit message(tr("Not now: a job is running, settings are being written, or the machine is not connected."));
+        return;
+    }
+    for (const QString& l : lines)
+        if (!QRegularExpression(QStringLiteral("^\\$\\d{1,3}=-?\\d+(\\.\\d+)?$")).match(l).hasMatch()) {
+            emit message(tr("Not a setting: '%1' (expected $N=value)").arg(l));
+            return;
+        }
+    if (lines.isEmpty()) return;
+    m_settingWrites = lines;
+    m_settingWriting = m_settingWrites.takeFirst();
+    ++m_manualInFlight;
+    writeLine(m_settingWriting.toStdString());
 }
 
 void GrblWorker::home() { sendLine(QStringLiteral("$H")); }

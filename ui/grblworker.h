@@ -84,6 +84,10 @@ public slots:
     void sendLine(const QString& line); ///< a manual command (not while a job runs)
     /// Reads the controller's settings again ($$); controllerSettings follows.
     void readSettings();
+    /// Writes settings ("$20=1", …) one at a time, each after the last one's reply (GRBL stops
+    /// its serial interrupt while it writes EEPROM and may lose what arrives meanwhile), then
+    /// reads them all back ($$). A refused one is said (error:N) and the rest still written.
+    void writeSettings(const QStringList& lines);
 
 signals:
     void connected(const QString& version, int rxBuffer);
@@ -190,6 +194,8 @@ private:
     int m_configReplies = 0;
     int m_manualInFlight = 0;
     bool m_readingSettings = false; // a $$ after connecting: its $N=v lines replace m_settings
+    QStringList m_settingWrites;    // writeSettings: the lines still to send
+    QString m_settingWriting;       // the one whose reply is awaited
 };
 
 /// Owns the worker's thread; the GUI's handle on the machine. Calls are queued to the worker.

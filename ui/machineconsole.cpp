@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QMessageBox>
 #include <QRegularExpression>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -166,7 +167,16 @@ ControllerSettingsView::ControllerSettingsView(QWidget* parent) : QWidget(parent
     v->addWidget(m_table, 1);
     m_refresh = new QPushButton(tr("Read Settings Again ($$)"), this);
     connect(m_refresh, &QPushButton::clicked, this, &ControllerSettingsView::refreshRequested);
-    v->addWidget(m_refresh, 0, Qt::AlignRight);
+    m_write = new QPushButton(tr("Write the Profile's Values…"), this);
+    m_write->setObjectName(QStringLiteral("writeProfileValues"));
+    m_write->setToolTip(tr("Sets soft limits, laser mode, the gun's range, junction deviation, rates and accelerations to what the "
+                           "machine profile and the time estimates assume. Steps per mm and travel are the machine's own and are never written."));
+    connect(m_write, &QPushButton::clicked, this, [this] { writeProfileValues(true); });
+    auto* buttons = new QHBoxLayout;
+    buttons->addStretch(1);
+    buttons->addWidget(m_write);
+    buttons->addWidget(m_refresh);
+    v->addLayout(buttons);
     rebuild();
 }
 
@@ -213,6 +223,35 @@ void ControllerSettingsView::rebuild() {
     m_table->setColumnWidth(4, std::max(m_table->columnWidth(4), 240));
     m_table->resizeRowsToContents();
     m_refresh->setEnabled(connected);
+    m_write->setEnabled(!grbl::settingWritesFor(m_settings, m_profile).empty());
+}
+
+QStringList ControllerSettingsView::proposedWrites() const {
+    QStringList out;
+    for (const grbl::SettingWrite& w : grbl::settingWritesFor(m_settings, m_profile))
+        out << tr("$%1 %2: %3 → %4")
+                   .arg(w.number)
+                   .arg(QString::fromStdString(grbl::settingName(w.number)),
+                        w.from ? QString::fromStdString(formatShortest(*w.from)) : tr("not reported"),
+                        QString::fromStdString(formatShortest(w.to)));
+    return out;
+}
+
+void ControllerSettingsView::writeProfileValues(bool confirm) {
+    const auto writes = grbl::settingWritesFor(m_settings, m_profile);
+    if (writes.empty()) return;
+    if (confirm) {
+        QString text = tr("Write these settings into the controller (its EEPROM)?") + QStringLiteral("<ul>");
+        for (const QString& l : proposedWrites()) text += QStringLiteral("<li>") + l.toHtmlEscaped() + QStringLiteral("</li>");
+        text += QStringLiteral("</ul>") +
+                tr("Soft limits need homing ($22=1) on the controller; without it GRBL refuses $20=1 and says so.");
+        if (QMessageBox::question(this, tr("Write Controller Settings"), text, QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel) !=
+            QMessageBox::Yes)
+            return;
+    }
+    QStringList lines;
+    for (const grbl::SettingWrite& w : writes) lines << QString::fromStdString(w.line);
+    emit writeRequested(lines);
 }
 
 } // namespace skinscreen::ui

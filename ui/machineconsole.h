@@ -77,10 +77,18 @@ public:
     /// How many compared settings disagree with the profile (or were not reported).
     int disagreements() const { return m_disagreements; }
     QTableWidget* table() const { return m_table; }
+    /// The writes that make the controller agree with the profile (core: grbl::settingWritesFor),
+    /// one line each for people: "$20 Soft limits enable: 0 → 1".
+    QStringList proposedWrites() const;
+    /// Writes them (writeRequested) after a confirmation that lists each change (`confirm`);
+    /// nothing when there is nothing to write.
+    void writeProfileValues(bool confirm = true);
 
 signals:
     /// Ask the controller for its settings again ($$).
     void refreshRequested();
+    /// Write these settings ("$20=1", …) into the controller.
+    void writeRequested(const QStringList& lines);
 
 private:
     void rebuild();
@@ -89,6 +97,7 @@ private:
     int m_disagreements = 0;
     QTableWidget* m_table = nullptr;
     QPushButton* m_refresh = nullptr;
+    QPushButton* m_write = nullptr;
 };
 
 } // namespace skinscreen::ui

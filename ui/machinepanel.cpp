@@ -1,4 +1,5 @@
 #include "machinepanel.h"
+#include "preflightdialog.h"
 #include "toolpathview.h"
 #include "errortext.h"
 
@@ -57,13 +58,16 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     m_pins->setVisible(false);
     v->addWidget(m_pins);
 
-    // Jog pad: a jog runs while its button is held and is cancelled on release.
+    // Jog pad: a jog runs while its button is held and is cancelled on release. Laid out as
+    // Candle, UGS and LaserGRBL lay theirs: Y+ (away from the operator) on top, Z+ (up) on top.
     auto* pad = new QGridLayout;
-    struct J { const char* label; int row, col; double dx, dy, dz; };
-    const J jogs[] = {{"Y−", 0, 1, 0, -1, 0}, {"X−", 1, 0, -1, 0, 0}, {"X+", 1, 2, 1, 0, 0}, {"Y+", 2, 1, 0, 1, 0},
-                      {"Z+", 0, 3, 0, 0, 1}, {"Z−", 2, 3, 0, 0, -1}};
+    struct J { const char* label; const char* name; int row, col; double dx, dy, dz; };
+    const J jogs[] = {{"Y+", "jogYPlus", 0, 1, 0, 1, 0},   {"X−", "jogXMinus", 1, 0, -1, 0, 0}, {"X+", "jogXPlus", 1, 2, 1, 0, 0},
+                      {"Y−", "jogYMinus", 2, 1, 0, -1, 0}, {"Z+", "jogZPlus", 0, 3, 0, 0, 1},   {"Z−", "jogZMinus", 2, 3, 0, 0, -1}};
     for (const J& j : jogs) {
         auto* b = new QPushButton(QString::fromUtf8(j.label), this);
+        b->setObjectName(QString::fromLatin1(j.name));
+        b->setToolTip(tr("Hold to jog %1; release to stop").arg(QString::fromUtf8(j.label)));
         b->setAutoRepeat(false);
         pad->addWidget(b, j.row, j.col);
         connect(b, &QPushButton::pressed, this, [this, j] { startJog(j.dx, j.dy, j.dz); });
@@ -198,6 +202,10 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     });
     connect(m_settingsView, &ControllerSettingsView::refreshRequested, this,
             [this] { m_connection->call([w = m_connection->worker()] { w->readSettings(); }); });
+    connect(m_settingsView, &ControllerSettingsView::writeRequested, this, [this](const QStringList& lines) {
+        m_log->appendPlainText(tr("Writing %1 into the controller.").arg(lines.join(QStringLiteral(", "))));
+        m_connection->call([w = m_connection->worker(), lines] { w->writeSettings(lines); });
+    });
 
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this, nullptr, nullptr, Qt::ApplicationShortcut);
     connect(esc, &QShortcut::activated, this, [this] {
@@ -350,8 +358,8 @@ void MachinePanel::keyPressEvent(QKeyEvent* e) {
     switch (e->key()) {
     case Qt::Key_Left: startJog(-1, 0, 0); return;
     case Qt::Key_Right: startJog(1, 0, 0); return;
-    case Qt::Key_Up: startJog(0, -1, 0); return;
-    case Qt::Key_Down: startJog(0, 1, 0); return;
+    case Qt::Key_Up: startJog(0, 1, 0); return; // as the pad: Y+ up
+    case Qt::Key_Down: startJog(0, -1, 0); return;
     case Qt::Key_PageUp: startJog(0, 0, 1); return;
     case Qt::Key_PageDown: startJog(0, 0, -1); return;
     default: QWidget::keyPressEvent(e);
@@ -487,17 +495,21 @@ void MachinePanel::tattoo(bool confirm) {
         if (confirm) QMessageBox::warning(this, tr("Job not started"), reason);
         return;
     }
-    QString pre = preflightText();
+    QString note;
     if (canResume())
-        pre += tr("\n\nThis job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, "
+        note = tr("This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, "
                   "and its checkpoint is then spent.");
     else if (QString unused; m_job && !m_checkpointPath.isEmpty())
         if (const auto cp = readCheckpoint(&unused); cp && cp->designSha1 == m_job->designSha1 && cp->status != grbl::Checkpoint::Status::Stopped)
-            pre += tr("\n\nThis job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.")
+            note = tr("This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.")
                        .arg(translated(*grbl::resumeRefusal(*m_job, *cp)));
-    if (confirm && QMessageBox::question(this, tr("Tattoo"), pre, QMessageBox::Yes | QMessageBox::Cancel,
-                                         QMessageBox::Cancel) != QMessageBox::Yes)
-        return;
+    if (confirm) {
+        const ControllerReview review = reviewJob();
+        PreflightDialog d(*m_job, m_jobPath.isEmpty() ? tr("this job") : QFileInfo(m_jobPath).fileName(),
+                          {review.refusals, review.warnings, review.checked}, note, this);
+        emit preflightShown(&d);
+        if (d.exec() != QDialog::Accepted) return;
+    }
     m_run = Run::Tattoo;
     setRunning(true);
     m_connection->call([w = m_connection->worker(), job = m_job, path = m_jobPath] { w->startJob(job, path); });

@@ -90,6 +90,8 @@ public:
 signals:
     void finished();
     void stopped(const QString& reason);
+    /// Tattoo's pre-flight is about to be shown (modal); for tests and the guided tour.
+    void preflightShown(class PreflightDialog* dialog);
 
 protected:
     /// Arrow keys jog X/Y, Page Up/Down jog Z while held; releasing the key cancels the jog.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 namespace skinscreen::testing {
@@ -262,7 +263,19 @@ bool GrblEmulator::processLine(const std::string& line) {
             m_target = t;
             m_state = MachineState::Jog;
         } else if (u.size() > 1 && std::isdigit(static_cast<unsigned char>(u[1]))) {
-            // a setting write: accepted
+            // A setting write, $N=V, kept and reported by the next $$. As GRBL 1.1: soft limits
+            // need homing ($22=1), else error:10.
+            const std::size_t eq = u.find('=');
+            if (eq == std::string::npos) { say("error:3"); return true; }
+            const int n = std::atoi(u.substr(1, eq - 1).c_str());
+            const double v = std::atof(u.substr(eq + 1).c_str());
+            if (n == 20 && v != 0) {
+                double homing = 0;
+                for (auto [k, x] : m_o.settings)
+                    if (k == 22) homing = x;
+                if (homing != 1) { say("error:10"); return true; }
+            }
+            setSetting(n, v);
         } else {
             say("error:3");
             return true;

@@ -2,6 +2,7 @@
 #include <designloader.h>
 #include <grblworker.h>
 #include <machinepanel.h>
+#include <preflightdialog.h>
 #include <toolpathview.h>
 #include <mainwindow.h>
 #include <studiodocument.h>
@@ -19,6 +20,8 @@
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
+#include <QTimer>
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QLocale>
 #include <QTemporaryDir>
@@ -231,6 +234,45 @@ TEST_P(MachinePanelOn, TattooShowsThePreflightAndTheStopButtonWhileRunning) {
     const double jogged = pty.with([](GrblEmulator& e) { return e.workPosition()[0]; }) - before;
     EXPECT_GT(jogged, 0.0);
     EXPECT_LT(jogged, 50.0); // cancelled before the end of the 50 mm jog
+    // The pad as Candle's and UGS's: Y+ above Y− (issue 31, item 12), and the Up key is Y+.
+    panel.show();
+    auto* yPlus = panel.findChild<QPushButton*>(QStringLiteral("jogYPlus"));
+    auto* yMinus = panel.findChild<QPushButton*>(QStringLiteral("jogYMinus"));
+    ASSERT_TRUE(yPlus && yMinus);
+    EXPECT_LT(yPlus->mapTo(&panel, QPoint()).y(), yMinus->mapTo(&panel, QPoint()).y());
+    const double y0 = pty.with([](GrblEmulator& e) { return e.workPosition()[1]; });
+    QTest::keyPress(&panel, Qt::Key_Up);
+    for (int i = 0; i < 100 && pty.with([](GrblEmulator& e) { return e.state(); }) != grbl::MachineState::Jog; ++i) QTest::qWait(10);
+    QTest::qWait(30);
+    QTest::keyRelease(&panel, Qt::Key_Up);
+    for (int i = 0; i < 100 && pty.with([](GrblEmulator& e) { return e.state(); }) != grbl::MachineState::Idle; ++i) QTest::qWait(10);
+    EXPECT_GT(pty.with([](GrblEmulator& e) { return e.workPosition()[1]; }), y0) << "Up jogs Y+";
+    // Tattoo shows the pre-flight as a page with a checklist (issue 31, item 12: it was a dense
+    // message box): Start only once every item is ticked; Cancel sends nothing.
+    int shown = 0;
+    bool startedDisabled = false, enabledWhenTicked = false;
+    QString sections;
+    const auto conn = QObject::connect(&panel, &MachinePanel::preflightShown, &panel, [&](PreflightDialog* d) {
+        ++shown;
+        sections = d->text();
+        startedDisabled = !d->startButton()->isEnabled();
+        QTimer::singleShot(0, d, [&, d] {
+            d->tickAll();
+            enabledWhenTicked = d->startButton()->isEnabled();
+            d->reject();
+        });
+    });
+    const std::size_t sentBefore = pty.with([](GrblEmulator& e) { return e.executed().size(); });
+    panel.tattoo(true);
+    QObject::disconnect(conn);
+    EXPECT_EQ(shown, 1);
+    EXPECT_TRUE(startedDisabled) << "nothing ticked: no start";
+    EXPECT_TRUE(enabledWhenTicked);
+    EXPECT_FALSE(panel.isRunning()) << "cancelled";
+    EXPECT_EQ(pty.with([](GrblEmulator& e) { return e.executed().size(); }), sentBefore);
+    for (const char* part : {"Controller", "covers X 5.0", "Cyan", "Tattooing", "flat, no height map", "Work zero is set on the skin surface",
+                             "The first ink (Cyan) is in the cartridge"})
+        EXPECT_TRUE(sections.contains(QString::fromUtf8(part))) << part << "\n" << sections.toStdString();
     QSignalSpy finished(&panel, &MachinePanel::finished);
     panel.tattoo(false);
     EXPECT_TRUE(panel.isRunning());
@@ -670,6 +712,59 @@ TEST_P(MachinePanelOn, TheConsoleFiltersExplainsAndSendsCommandsAndTheSettingsSi
     EXPECT_EQ(sv->disagreements(), 0);
 }
 
+// Issue 31, item 12 (and 32): what the Controller Settings tab flags can be set from it. The
+// profile's values are written one at a time, each change listed first; the steps per mm and the
+// travel are never written; a setting GRBL refuses ($20=1 without homing) is said and the rest
+// still written; the table is read back.
+TEST_P(MachinePanelOn, TheControllerSettingsTabWritesTheProfilesValues) {
+    PtyGrbl pty(200.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    panel.setMachineProfile(MachineProfile{});
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    QSignalSpy settings(panel.connection().worker(), &GrblWorker::controllerSettings);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    ASSERT_TRUE(settings.count() > 0 || settings.wait(5000));
+    QTest::qWait(50);
+    ControllerSettingsView* sv = panel.settingsView();
+    EXPECT_EQ(sv->disagreements(), 3);
+    const QStringList writes = sv->proposedWrites();
+    ASSERT_EQ(writes.size(), 3) << writes.join(QLatin1Char('\n')).toStdString();
+    EXPECT_TRUE(writes.join(QLatin1Char('\n')).contains(QStringLiteral("$20 Soft limits enable: 0 → 1")));
+    EXPECT_TRUE(writes.join(QLatin1Char('\n')).contains(QStringLiteral("$112 Z-axis maximum rate: 120 → 1800")));
+    EXPECT_TRUE(sv->findChild<QPushButton*>(QStringLiteral("writeProfileValues"))->isEnabled());
+    // Without homing, GRBL refuses soft limits: said, and the rates are still written.
+    settings.clear();
+    sv->writeProfileValues(false);
+    for (int i = 0; i < 500 && settings.isEmpty(); ++i) QTest::qWait(10);
+    ASSERT_FALSE(settings.isEmpty()) << "read back after writing";
+    QTest::qWait(20);
+    EXPECT_EQ(sv->disagreements(), 1) << "only $20 is left";
+    EXPECT_TRUE(panel.logText().contains(QStringLiteral("refused $20=1: error:10"))) << panel.logText().toStdString();
+    EXPECT_TRUE(panel.logText().contains(QStringLiteral("Written: $112=1800"))) << panel.logText().toStdString();
+    // With homing on, soft limits go on too and everything agrees; nothing is left to write.
+    pty.with([](GrblEmulator& e) {
+        e.setSetting(22, 1);
+        return 0;
+    });
+    settings.clear();
+    sv->writeProfileValues(false);
+    for (int i = 0; i < 500 && settings.isEmpty(); ++i) QTest::qWait(10);
+    ASSERT_FALSE(settings.isEmpty());
+    QTest::qWait(20);
+    EXPECT_EQ(sv->disagreements(), 0);
+    EXPECT_TRUE(sv->proposedWrites().isEmpty());
+    EXPECT_FALSE(sv->findChild<QPushButton*>(QStringLiteral("writeProfileValues"))->isEnabled());
+    // Steps per mm and travel are the machine's own: a disagreeing $100 is flagged, never written.
+    const grbl::Settings coarse = {{100, 10}, {130, 5}, {20, 0}};
+    const auto fixes = grbl::settingWritesFor(coarse, MachineProfile{});
+    ASSERT_FALSE(fixes.empty());
+    EXPECT_TRUE(std::any_of(fixes.begin(), fixes.end(), [](const grbl::SettingWrite& w) { return w.line == "$20=1"; }));
+    EXPECT_TRUE(std::none_of(fixes.begin(), fixes.end(), [](const grbl::SettingWrite& w) { return w.number == 100 || w.number >= 130; }));
+}
+
 namespace {
 grbl::Checkpoint checkpointAt(const QString& path) {
     auto text = readTextFile(path.toStdString());
@@ -861,6 +956,24 @@ TEST(MachinePanelSettings, ThePortThatConnectedIsOfferedNextTime) {
     MachinePanel next;
     EXPECT_EQ(next.portText(), dev);
     QSettings().remove(QStringLiteral("machine"));
+}
+
+// A job the controller refuses cannot be started from the pre-flight, whatever is ticked.
+TEST(PreflightDialog, ARefusedJobCannotStartAndEveryItemMustBeTicked) {
+    auto job = smallJob();
+    PreflightDialog refused(*job, QStringLiteral("fish"), {{QStringLiteral("the job reaches X 300 mm, beyond the controller's travel")}, {}, true}, QString());
+    refused.tickAll();
+    EXPECT_FALSE(refused.canStart());
+    EXPECT_FALSE(refused.startButton()->isEnabled());
+    EXPECT_TRUE(refused.text().contains(QStringLiteral("This job will not run")));
+    PreflightDialog fine(*job, QStringLiteral("fish"), {{}, {}, false}, QString());
+    ASSERT_EQ(fine.checklist().size(), 3);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_FALSE(fine.canStart()) << k << " ticked";
+        fine.checklist()[k]->setChecked(true);
+    }
+    EXPECT_TRUE(fine.canStart());
+    EXPECT_TRUE(fine.text().contains(QStringLiteral("Not connected")));
 }
 
 // The toolpath view (issue 31, item 11): the job's moves per ink, a scrubber on the planner's

@@ -500,4 +500,21 @@ std::vector<SettingComparison> compareSettings(const Settings& settings, const M
     return out;
 }
 
+std::vector<SettingWrite> settingWritesFor(const Settings& settings, const MachineProfile& profile) {
+    std::vector<SettingWrite> out;
+    if (settings.empty()) return out;
+    for (const SettingComparison& sc : compareSettings(settings, profile)) {
+        const int n = sc.number;
+        const bool writable = n == 11 || n == 20 || n == 30 || n == 32 || (n >= 110 && n <= 112) || (n >= 120 && n <= 122);
+        if (sc.ok || !writable || !sc.controller) continue; // one it did not report may not exist on this firmware
+        SettingWrite w;
+        w.number = n;
+        w.from = sc.controller;
+        w.to = sc.profile;
+        w.line = "$" + std::to_string(n) + "=" + formatShortest(sc.profile);
+        out.push_back(std::move(w));
+    }
+    return out;
+}
+
 } // namespace skinscreen::grbl

@@ -140,6 +140,19 @@ TEST(Locale, WorkerRaiseAndJogLines) {
     expectSameUnderCommaLocales(workerLines);
 }
 
+TEST(Locale, ControllerSettingWrites) {
+    // The profile's values written into GRBL ($11=0.02, $122=1500): its own number format.
+    const auto lines = [] {
+        MachineProfile p;
+        p.junctionDeviationMm = 0.025;
+        std::string out;
+        for (const grbl::SettingWrite& w : grbl::settingWritesFor({{11, 0.01}, {20, 0}, {122, 50}}, p)) out += w.line + "\n";
+        return out;
+    };
+    EXPECT_EQ(lines(), "$11=0.025\n$20=1\n$122=1500\n");
+    expectSameUnderCommaLocales(lines);
+}
+
 TEST(Locale, CubeWriterGivesTheSameBytes) {
     const auto dir = std::filesystem::temp_directory_path() / ("skinscreen-locale-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);

@@ -204,4 +204,19 @@ struct SettingComparison {
 /// limits, the gun's spindle range and laser mode, steps/mm, rates, accelerations and travel.
 std::vector<SettingComparison> compareSettings(const Settings& settings, const MachineProfile& profile);
 
+/// A setting the studio offers to write into the controller: the profile's value where the
+/// controller disagrees with it.
+struct SettingWrite {
+    int number = 0;
+    std::optional<double> from; ///< the controller's value now (nullopt: not reported)
+    double to = 0;
+    std::string line;           ///< "$20=1", in GRBL's own number format (C locale)
+};
+/// The writes that make the controller agree with the profile: soft limits on ($20=1), laser mode
+/// off ($32=0), the gun's spindle range ($30), junction deviation ($11), rates ($110–$112) and
+/// accelerations ($120–$122). Never the steps per mm ($100–$102) nor the travel ($130–$132): those
+/// are the machine's own hardware, measured on it; the profile must follow them, not the reverse.
+/// Only settings the controller reported. Empty when not connected or when everything agrees.
+std::vector<SettingWrite> settingWritesFor(const Settings& settings, const MachineProfile& profile);
+
 } // namespace skinscreen::grbl
