@@ -172,6 +172,8 @@ int cmdCoverup(const QStringList& args) {
                 {QStringLiteral("target_lab"), labJson(pr.target)},
                 {QStringLiteral("delta_e"), r2(pr.deltaE)},
                 {QStringLiteral("reachable"), pr.reachable},
+                {QStringLiteral("bare_skin_delta_e"), r2(pr.bareDeltaE)},
+                {QStringLiteral("worse_than_bare_skin"), pr.worseThanBare},
                 {QStringLiteral("naive_concentrations"), concJson(pr.naive)},
                 {QStringLiteral("naive_predicted_lab"), labJson(pr.naivePredicted)},
                 {QStringLiteral("naive_delta_e"), r2(pr.naiveDeltaE)}});
@@ -181,6 +183,8 @@ int cmdCoverup(const QStringList& args) {
                                                         {QStringLiteral("naive_mean_delta_e"), r2(plan->naiveMeanDeltaE)},
                                                         {QStringLiteral("naive_max_delta_e"), r2(plan->naiveMaxDeltaE)},
                                                         {QStringLiteral("unreachable_pixels"), double(plan->unreachablePixels)},
+                                                        {QStringLiteral("worse_than_bare_skin_pixels"), double(plan->worseThanBarePixels)},
+                                                        {QStringLiteral("unreachable_on_bare_skin_pixels"), double(plan->unreachableOnBareSkinPixels)},
                                                         {QStringLiteral("added_ink"), r2(plan->addedInk)},
                                                         {QStringLiteral("naive_added_ink"), r2(plan->naiveAddedInk)},
                                                         {QStringLiteral("warning"), QString::fromStdString(plan->warning)},
@@ -194,6 +198,8 @@ int cmdCoverup(const QStringList& args) {
             .arg(QString::fromStdString(substrate->id), num(plan->meanDeltaE, 2), num(plan->maxDeltaE, 2), num(plan->naiveMeanDeltaE, 2),
                  num(plan->naiveMaxDeltaE, 2))
             .arg(plan->unreachablePixels).arg(plan->inkedPixels));
+    out(QStringLiteral("  the old ink: %1 pixels more than 5 ΔE00 worse than on bare skin; %2 unreachable on bare skin too (the skin's gamut)\n")
+            .arg(plan->worseThanBarePixels).arg(plan->unreachableOnBareSkinPixels));
     for (const CoverupPair& pr : plan->pairs)
         out(QStringLiteral("  %1 over %2 (%3 px): plan %4 ΔE00, rule %5%6\n")
                 .arg(QString::fromStdString(hexColour(pr.newColour)),

@@ -264,6 +264,12 @@ void CoverupPanel::showOutcome() {
                        .arg(loc.toString(pl.meanDeltaE, 'f', 2), loc.toString(pl.maxDeltaE, 'f', 2), loc.toString(pl.naiveMeanDeltaE, 'f', 2),
                             loc.toString(pl.naiveMaxDeltaE, 'f', 2), loc.toString(qulonglong(pl.unreachablePixels)),
                             loc.toString(qulonglong(pl.inkedPixels)));
+    // The second figure (issue 31, item 10): what the old ink does, told from what this skin
+    // cannot show whatever is under it.
+    text += QStringLiteral("\n") +
+            tr("The old ink: %1 pixels come out more than 5 ΔE00 worse than the same colours on bare skin; %2 of the unreachable "
+               "pixels cannot be reached on bare skin either (this skin's own gamut)")
+                .arg(loc.toString(qulonglong(pl.worseThanBarePixels)), loc.toString(qulonglong(pl.unreachableOnBareSkinPixels)));
     if (!m_controller->lastError().isEmpty()) text += QStringLiteral("\n") + m_controller->lastError();
     if (!pl.warning.empty()) text += QStringLiteral("\n") + tr("Warning: %1").arg(QString::fromStdString(pl.warning));
     m_figures->setText(text);

@@ -786,8 +786,16 @@ TEST(Cli, CoverupPlansRedOverGreenAgainstTheRuleOfThumb) {
         EXPECT_EQ(pr.value(QStringLiteral("predicted_lab")).toArray().size(), 3);
         EXPECT_EQ(pr.value(QStringLiteral("target_lab")).toArray().size(), 3);
         EXPECT_LE(pr.value(QStringLiteral("delta_e")).toDouble(), pr.value(QStringLiteral("naive_delta_e")).toDouble() + 0.05);
+        // The same red on bare skin, beside it: over bare skin the two are one.
+        ASSERT_TRUE(pr.value(QStringLiteral("bare_skin_delta_e")).isDouble());
+        if (pr.value(QStringLiteral("old_srgb")).isNull())
+            EXPECT_DOUBLE_EQ(pr.value(QStringLiteral("bare_skin_delta_e")).toDouble(), pr.value(QStringLiteral("delta_e")).toDouble());
+        EXPECT_EQ(pr.value(QStringLiteral("worse_than_bare_skin")).toBool(),
+                  pr.value(QStringLiteral("delta_e")).toDouble() - pr.value(QStringLiteral("bare_skin_delta_e")).toDouble() > 5.0);
     }
     EXPECT_EQ(bare, 1);
+    EXPECT_TRUE(o.value(QStringLiteral("worse_than_bare_skin_pixels")).isDouble());
+    EXPECT_TRUE(o.value(QStringLiteral("unreachable_on_bare_skin_pixels")).isDouble());
     EXPECT_EQ(QImage(outPath).size(), QSize(60, 40));
     // Sizes that do not match, without an offset.
     QImage small(30, 20, QImage::Format_ARGB32);

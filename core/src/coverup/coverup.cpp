@@ -337,6 +337,25 @@ Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const
         pr.reachable = pr.deltaE <= options.unreachableDeltaE;
         pr.noInkNeeded = (pr.plan - pr.oldConcentrations).cwiseAbs().maxCoeff() < 1e-9;
     }
+    // 2b. Each new colour on bare skin, the same solve with no old ink: what the skin alone
+    // allows, so that the old ink's effect can be told from the skin's gamut.
+    std::unordered_map<std::uint32_t, double> bareDeltaE;
+    const Concentrations none = Concentrations::Zero(n);
+    for (const CoverupPair& pr : plan.pairs)
+        if (!pr.oldColour) bareDeltaE.emplace(key8(pr.newColour), pr.deltaE);
+    for (CoverupPair& pr : plan.pairs) {
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("cancelled"));
+        auto it = bareDeltaE.find(key8(pr.newColour));
+        if (it == bareDeltaE.end()) {
+            const Concentrations start = bareSeparation(pr.newColour);
+            double d = 0;
+            const Separation s = bare.separateAbove(pr.target, none, {start}, options.starts);
+            polishInDeltaE00(skin, pr.target, s.concentrations, none, maxima, d);
+            it = bareDeltaE.emplace(key8(pr.newColour), d).first;
+        }
+        pr.bareDeltaE = it->second;
+        pr.worseThanBare = pr.oldColour && pr.deltaE - pr.bareDeltaE > options.worseThanBareDeltaE;
+    }
     // 3. Over the design.
     double sum = 0, naiveSum = 0;
     for (const CoverupPair& pr : plan.pairs) {
@@ -347,6 +366,8 @@ Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const
         plan.maxDeltaE = std::max(plan.maxDeltaE, pr.deltaE);
         plan.naiveMaxDeltaE = std::max(plan.naiveMaxDeltaE, pr.naiveDeltaE);
         if (!pr.reachable) plan.unreachablePixels += pr.pixels;
+        if (pr.worseThanBare) plan.worseThanBarePixels += pr.pixels;
+        if (!pr.reachable && pr.bareDeltaE > options.unreachableDeltaE) plan.unreachableOnBareSkinPixels += pr.pixels;
         plan.addedInk += w * (pr.plan - pr.oldConcentrations).sum();
         plan.naiveAddedInk += w * (pr.naive - pr.oldConcentrations).cwiseMax(0.0).sum();
     }

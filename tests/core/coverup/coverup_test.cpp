@@ -101,6 +101,53 @@ TEST(Coverup, NoInkWhereNoneIsNeededAndBlackUnderYellowIsUnreachable) {
     ASSERT_EQ(black->pairs.size(), 1u);
     EXPECT_FALSE(black->pairs[0].reachable) << black->pairs[0].deltaE;
     EXPECT_EQ(black->unreachablePixels, 32u * 16u);
+    // ... and most of that is the old black's doing: on bare skin the yellow comes far closer.
+    EXPECT_GT(black->pairs[0].deltaE - black->pairs[0].bareDeltaE, 5.0) << black->pairs[0].bareDeltaE;
+    EXPECT_TRUE(black->pairs[0].worseThanBare);
+    EXPECT_EQ(black->worseThanBarePixels, 32u * 16u);
+}
+
+// Issue 31, item 10: on a dark skin most colours cannot be reached with or without old ink;
+// the second figure tells the old ink's effect (worse than on bare skin by more than 5 ΔE00)
+// from the skin's own gamut.
+TEST(Coverup, TheOldInksEffectIsToldFromTheSkinsGamut) {
+    const Skin skin("monk-08");
+    const Device& dev = referenceDevice();
+    // Old: black on the left half only; new: the same light yellow everywhere, and a black.
+    const Image old = halves(40, 20, hex(0x111111), std::nullopt);
+    Image fresh = halves(40, 20, hex(0xffe070), hex(0xffe070));
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 40; ++x) {
+            float* p = fresh.pixel(x, y);
+            p[0] = p[1] = p[2] = float(0x11) / 255.f;
+        }
+    auto plan = planCoverup(old, skin.pipeline, fresh, skin.mixer, dev);
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    std::size_t yellowOverBlack = 0, yellowOnBare = 0, blackOnBare = 0;
+    for (const CoverupPair& pr : plan->pairs) {
+        std::printf("%s → %s: %.1f ΔE00 (bare skin %.1f), %zu px%s\n", pr.oldColour ? "black" : "bare", pr.newColour.r > 0.5 ? "yellow" : "black",
+                    pr.deltaE, pr.bareDeltaE, pr.pixels, pr.worseThanBare ? ", worse than bare" : "");
+        if (!pr.oldColour) EXPECT_DOUBLE_EQ(pr.bareDeltaE, pr.deltaE) << "no old ink: the plan is the bare-skin plan";
+        const bool yellow = pr.newColour.r > 0.5;
+        if (yellow && pr.oldColour) {
+            yellowOverBlack += pr.pixels;
+            EXPECT_TRUE(pr.worseThanBare);
+        }
+        if (!pr.oldColour) EXPECT_FALSE(pr.worseThanBare);
+        if (yellow && !pr.oldColour) {
+            yellowOnBare += pr.pixels;
+            EXPECT_FALSE(pr.reachable) << "Monk 08 cannot show a light yellow at all";
+        }
+        if (!yellow && !pr.oldColour) blackOnBare += pr.pixels;
+    }
+    EXPECT_GT(yellowOverBlack, 0u);
+    EXPECT_GT(yellowOnBare, 0u);
+    EXPECT_GT(blackOnBare, 0u);
+    // Only the yellow over the old black is the old ink's doing; the yellow on bare skin is the
+    // skin's gamut and counts as unreachable on bare skin too.
+    EXPECT_EQ(plan->worseThanBarePixels, yellowOverBlack);
+    EXPECT_GE(plan->unreachableOnBareSkinPixels, yellowOnBare);
+    EXPECT_GT(plan->unreachablePixels, plan->worseThanBarePixels);
 }
 
 TEST(Coverup, BadInputGetsAClearError) {

@@ -40,6 +40,10 @@ struct CoverupOptions {
     /// The old ink alone within this of the new colour: nothing is added (a difference nobody sees
     /// is not worth a needle pass).
     double noInkDeltaE = 0.5;
+    /// A pair whose plan is this much farther from its new colour than the same colour planned on
+    /// bare skin is held back by the old ink (the second figure: on a dark skin most colours
+    /// cannot be reached at all, old ink or not, and that is the skin's gamut, not the cover-up's).
+    double worseThanBareDeltaE = 5;
 };
 
 /// The old tattoo as ink in the skin, on the new design's pixel grid.
@@ -83,7 +87,11 @@ struct CoverupPair {
     Lab target;                    ///< the new colour's CIELAB as drawn
     Lab predicted, naivePredicted; ///< Eq. 1–3 of plan and naive on the skin
     double deltaE = 0, naiveDeltaE = 0;
+    /// The new colour planned on bare skin (no old ink): what the skin alone allows. Equal to
+    /// deltaE where there is no old ink.
+    double bareDeltaE = 0;
     bool reachable = true;         ///< deltaE ≤ the options' threshold
+    bool worseThanBare = false;    ///< deltaE − bareDeltaE > the options' worseThanBareDeltaE: the old ink's doing
     bool noInkNeeded = false;      ///< the old ink alone is the plan
 };
 
@@ -94,6 +102,10 @@ struct CoverupPlan {
     // Over the inked pixels of the new design.
     double meanDeltaE = 0, maxDeltaE = 0, naiveMeanDeltaE = 0, naiveMaxDeltaE = 0;
     std::size_t unreachablePixels = 0, inkedPixels = 0;
+    /// Pixels over old ink that come out worse than bare skin would by more than
+    /// worseThanBareDeltaE (the old ink's effect), and the unreachable pixels that bare skin
+    /// could not reach either (the skin's own gamut).
+    std::size_t worseThanBarePixels = 0, unreachableOnBareSkinPixels = 0;
     double addedInk = 0, naiveAddedInk = 0; ///< Σ over pixels of Σ_p (c_p − old_p)
     double photoBorderDeltaE = 0; ///< from the OldInk
     std::string warning;
