@@ -95,7 +95,7 @@ QRect CompareView::paneBody(const QRect& area) const {
 }
 
 QRect CompareView::firstPaneBody() const {
-    return paneBody(m_mode == Mode::SideBySide ? QRect(0, 0, width() / 2, height()) : rect());
+    return paneBody(twoPanes() ? QRect(0, 0, width() / 2, height()) : rect());
 }
 
 double CompareView::fitScale() const {
@@ -266,6 +266,26 @@ void CompareView::paintEvent(QPaintEvent*) {
     case Mode::HeatMap:
         drawPane(p, rect(), m_heat, tr("ΔE00 intended vs predicted: blue 0, green 2, yellow 5, red ≥ 10"));
         break;
+    case Mode::CoverupAlign:
+        drawCoverupAlign(p);
+        break;
+    case Mode::CoverupPlan:
+    case Mode::CoverupRule: {
+        const QRect left(0, 0, width() / 2, height()), right(width() / 2, 0, width() - width() / 2, height());
+        if (!hasCoverup()) {
+            p.setPen(QColor(230, 230, 230));
+            p.drawText(rect(), Qt::AlignCenter, tr("No cover-up: load the old tattoo in the Cover-up panel"));
+            break;
+        }
+        if (m_mode == Mode::CoverupPlan) {
+            drawPane(p, left, m_coOld, tr("Old tattoo on the skin"));
+            drawPane(p, right, m_coPlanned, tr("New design over it, as planned (Eq. 10)"));
+        } else {
+            drawPane(p, left, m_coPlanned, tr("As planned (Eq. 10)"));
+            drawPane(p, right, m_coRule, tr("By the rule of thumb"));
+        }
+        break;
+    }
     case Mode::Split: {
         drawPane(p, rect(), m_predicted, tr("Design | prediction (drag the divider)"));
         const QRect body = paneBody(rect());
@@ -283,6 +303,44 @@ void CompareView::paintEvent(QPaintEvent*) {
         break;
     }
     }
+}
+
+void CompareView::setCoverup(const ViewImage& oldOnSkin, const ViewImage& planned, const ViewImage& rule, const QImage& design, double opacity) {
+    m_coOld = oldOnSkin;
+    m_coPlanned = planned;
+    m_coRule = rule;
+    m_coDesign = design;
+    m_coOpacity = std::clamp(opacity, 0.0, 1.0);
+    if (!m_aligning) m_alignDrag = {}; // the new plan has the dragged alignment in it
+    update();
+}
+
+void CompareView::drawCoverupAlign(QPainter& p) {
+    if (!hasCoverup()) {
+        p.setPen(QColor(230, 230, 230));
+        p.drawText(rect(), Qt::AlignCenter, tr("No cover-up: load the old tattoo in the Cover-up panel"));
+        return;
+    }
+    // The old tattoo where it is being dragged to, the new design over it at the panel's opacity.
+    const QRect body = paneBody(rect());
+    const QRect t = fitted(body, designSize());
+    const double s = designSize().width() > 0 ? double(t.width()) / designSize().width() : 1.0;
+    const QRect moved = t.translated((m_alignDrag * s).toPoint());
+    p.save();
+    p.setClipRect(body);
+    p.fillRect(t, m_skin);
+    p.drawImage(moved, m_coOld.forSize(moved.size()));
+    p.setOpacity(m_coOpacity);
+    p.drawImage(t, m_coDesign);
+    p.setOpacity(1);
+    p.setPen(QPen(QColor(255, 255, 255, 160), 1, Qt::DashLine));
+    p.drawRect(moved.adjusted(0, 0, -1, -1));
+    p.restore();
+    drawRuler(p, body, t);
+    const int ch = fontMetrics().height() + 8;
+    p.setPen(QColor(230, 230, 230));
+    p.drawText(QRect(8, 4, width() - 16, ch - 4), Qt::AlignLeft | Qt::AlignVCenter,
+               tr("Old tattoo under the new design: drag to align it (opacity and scale in the Cover-up panel)"));
 }
 
 void CompareView::setMarks(const QImage& marks) {
@@ -331,7 +389,7 @@ QPoint CompareView::designPixelAt(const QPointF& pos) const {
     const QSize img = designSize();
     if (img.isEmpty()) return {-1, -1};
     QRect area = rect();
-    if (m_mode == Mode::SideBySide)
+    if (twoPanes())
         area = pos.x() < width() / 2 ? QRect(0, 0, width() / 2, height()) : QRect(width() / 2, 0, width() - width() / 2, height());
     const QRect t = fitted(paneBody(area), img);
     if (t.isEmpty() || !t.contains(pos.toPoint())) return {-1, -1};
@@ -342,6 +400,13 @@ QPoint CompareView::designPixelAt(const QPointF& pos) const {
 
 void CompareView::mousePressEvent(QMouseEvent* e) {
     m_pressPos = e->position();
+    if (m_mode == Mode::CoverupAlign && hasCoverup() && e->button() == Qt::LeftButton && !m_spaceHeld) {
+        m_aligning = true;
+        m_alignDrag = {};
+        m_lastPos = e->position();
+        setCursor(Qt::SizeAllCursor);
+        return;
+    }
     m_clickCandidate = e->button() == Qt::LeftButton && !m_spaceHeld && m_mode != Mode::Split && m_mode != Mode::Toggle;
     // Space-drag and middle-drag pan in every mode; a plain drag pans where it has no other use.
     m_panning = e->button() == Qt::MiddleButton || m_spaceHeld ||
@@ -359,6 +424,13 @@ void CompareView::mousePressEvent(QMouseEvent* e) {
 }
 
 void CompareView::mouseMoveEvent(QMouseEvent* e) {
+    if (m_aligning) {
+        const double z = zoom();
+        if (z > 0) m_alignDrag += (e->position() - m_lastPos) / z;
+        m_lastPos = e->position();
+        update();
+        return;
+    }
     if (m_panning) {
         panBy(e->position() - m_lastPos);
         m_lastPos = e->position();
@@ -372,6 +444,17 @@ void CompareView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void CompareView::mouseReleaseEvent(QMouseEvent* e) {
+    if (m_aligning) {
+        m_aligning = false;
+        unsetCursor();
+        // Whole design pixels, as the panel's offsets; the drawing keeps the drag until the new
+        // plan (with the alignment in it) arrives.
+        const QPointF delta(std::round(m_alignDrag.x()), std::round(m_alignDrag.y()));
+        if (delta.isNull()) m_alignDrag = {};
+        else emit oldTattooDragged(delta);
+        update();
+        return;
+    }
     if (m_panning) unsetCursor();
     m_panning = false;
     if (m_clickCandidate && (e->position() - m_pressPos).manhattanLength() < 4) {

@@ -28,7 +28,11 @@ struct ViewImage {
 class CompareView : public QWidget {
     Q_OBJECT
 public:
-    enum class Mode { SideBySide, Split, Toggle, OutOfGamut, HeatMap };
+    /// The cover-up modes (issue 31, item 10) show the Cover-up panel's plan on the canvas:
+    /// CoverupAlign the old tattoo on the skin under the new design (drag to align it),
+    /// CoverupPlan the old tattoo beside the new design as planned (Eq. 10), CoverupRule the plan
+    /// beside the artists' rule of thumb.
+    enum class Mode { SideBySide, Split, Toggle, OutOfGamut, HeatMap, CoverupAlign, CoverupPlan, CoverupRule };
     Q_ENUM(Mode)
 
     explicit CompareView(QWidget* parent = nullptr);
@@ -90,6 +94,13 @@ public:
     bool marksVisible() const { return m_marksVisible; }
     /// The vertical ruler's label and tick columns, in x within its strip (for tests): disjoint.
     std::pair<std::pair<int, int>, std::pair<int, int>> verticalRulerColumns() const;
+    /// The cover-up's pictures, all the design's size: the old tattoo on the skin (aligned), the
+    /// new design as planned and by the rule of thumb, and the new design as drawn (drawn over
+    /// the old tattoo at `opacity` in CoverupAlign). Null images: no cover-up.
+    void setCoverup(const ViewImage& oldOnSkin, const ViewImage& planned, const ViewImage& rule, const QImage& design, double opacity);
+    bool hasCoverup() const { return !m_coOld.isNull(); }
+    /// CoverupAlign: how far the old tattoo is being dragged now, in design pixels (0 when not).
+    QPointF alignDrag() const { return m_alignDrag; }
     /// The design image shown (a recolour preview while one is hovered).
     const ViewImage& originalImage() const { return m_original; }
     /// The design pixel under a point of the view (in either pane), or (−1, −1) off the design.
@@ -100,6 +111,8 @@ public:
 signals:
     /// A click (press and release without a drag) on a pixel of the design or the prediction.
     void pixelClicked(const QPoint& designPixel);
+    /// CoverupAlign: the old tattoo was dragged by `delta` design pixels (on release).
+    void oldTattooDragged(const QPointF& delta);
 
 protected:
     bool event(QEvent* event) override;
@@ -115,6 +128,8 @@ private:
     QRect fitted(const QRect& area, const QSize& image) const;
     QRect paneBody(const QRect& area) const;
     QRect firstPaneBody() const;
+    bool twoPanes() const { return m_mode == Mode::SideBySide || m_mode == Mode::CoverupPlan || m_mode == Mode::CoverupRule; }
+    void drawCoverupAlign(class QPainter& p);
     double fitScale() const;
     void zoomAbout(double factor, const QPointF& screenPoint);
     void drawRuler(class QPainter& p, const QRect& body, const QRect& image);
@@ -122,6 +137,11 @@ private:
     void drawPane(class QPainter& p, const QRect& area, const ViewImage& img, const QString& caption);
 
     ViewImage m_original, m_predicted, m_overlay, m_heat;
+    ViewImage m_coOld, m_coPlanned, m_coRule;
+    QImage m_coDesign;
+    double m_coOpacity = 0.5;
+    QPointF m_alignDrag; // design pixels, while (and after) dragging until the new plan arrives
+    bool m_aligning = false;
     QColor m_skin;
     Mode m_mode = Mode::SideBySide;
     bool m_showOriginal = false;

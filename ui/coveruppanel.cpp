@@ -75,8 +75,14 @@ CoverupPanel::CoverupPanel(CoverupController* controller, StudioDocument* docume
     m_load->setToolTip(tr("The tattoo to cover: an image of its design, a job file of this studio, or a photo of it healed on the skin"));
     m_remove = new QPushButton(tr("Remove"), this);
     m_remove->setToolTip(tr("No cover-up: the design is tattooed on bare skin"));
+    m_showOnCanvas = new QPushButton(tr("Show on Canvas"), this);
+    m_showOnCanvas->setObjectName(QStringLiteral("coverupShowOnCanvas"));
+    m_showOnCanvas->setToolTip(tr("The old tattoo under the new design on the main canvas: drag it there to align it; "
+                                  "View ▸ View Mode has the plan and the rule of thumb too"));
+    connect(m_showOnCanvas, &QPushButton::clicked, this, &CoverupPanel::showOnCanvasRequested);
     top->addWidget(m_load);
     top->addWidget(m_remove);
+    top->addWidget(m_showOnCanvas);
     top->addStretch();
     layout->addLayout(top);
     m_file = new QLabel(tr("No old tattoo: load one to plan a cover-up."), this);
@@ -205,7 +211,7 @@ void CoverupPanel::syncFromDocument() {
     m_syncing = true;
     const auto& c = m_doc->coverup();
     const bool on = c.has_value();
-    for (QWidget* w : std::initializer_list<QWidget*>{m_remove, m_kind, m_oldSkin, m_dx, m_dy, m_scale, m_opacity}) w->setEnabled(on);
+    for (QWidget* w : std::initializer_list<QWidget*>{m_remove, m_showOnCanvas, m_kind, m_oldSkin, m_dx, m_dy, m_scale, m_opacity}) w->setEnabled(on);
     if (on) {
         const QString kind = c->oldKind == ProjectCoverup::OldKind::Job     ? tr("job")
                              : c->oldKind == ProjectCoverup::OldKind::Photo ? tr("photo")

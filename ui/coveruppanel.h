@@ -57,6 +57,10 @@ public:
     QSlider* opacitySlider() const { return m_opacity; }
     QPushButton* cancelButton() const { return m_cancel; }
 
+signals:
+    /// Show on Canvas: the main canvas's cover-up view (the old tattoo under the new design).
+    void showOnCanvasRequested();
+
 private:
     void syncFromDocument();
     void showOutcome();
@@ -70,6 +74,7 @@ private:
     QComboBox* m_oldSkin = nullptr;
     QPushButton* m_load = nullptr;
     QPushButton* m_remove = nullptr;
+    QPushButton* m_showOnCanvas = nullptr;
     QDoubleSpinBox* m_dx = nullptr;
     QDoubleSpinBox* m_dy = nullptr;
     QDoubleSpinBox* m_scale = nullptr;

@@ -191,6 +191,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
             m_coverupDock->raise();
         }
     });
+    // The cover-up on the main canvas (issue 31, item 10): its pictures in the cover-up view
+    // modes, and a drag of the old tattoo there is an alignment edit (undoable, as the panel's).
+    connect(m_coverup, &CoverupController::outcomeChanged, this, [this] {
+        const auto o = m_coverup->outcome();
+        if (!m_doc->coverup() || !o) {
+            m_view->setCoverup({}, {}, {}, {}, 0);
+            return;
+        }
+        if (!m_coverup->isCurrent()) return; // the last plan stays until the new one is ready
+        m_view->setCoverup(ViewImage{o->oldOnSkin, {}}, ViewImage{o->planned, {}}, ViewImage{o->rule, {}}, o->designImage,
+                           m_doc->coverup()->opacity);
+    });
+    connect(m_view, &CompareView::oldTattooDragged, this, [this](const QPointF& d) {
+        if (const auto& c = m_doc->coverup()) m_coverup->setAlignment(c->dx + d.x(), c->dy + d.y(), c->scale);
+    });
+    connect(m_coverupPanel, &CoverupPanel::showOnCanvasRequested, this, [this] { setViewMode(CompareView::Mode::CoverupAlign); });
 
     m_machinePanel = new MachinePanel(this);
     m_machineDock = new QDockWidget(tr("Machine"), this);
@@ -216,6 +232,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_viewBox->addItem(tr("Toggle"), int(CompareView::Mode::Toggle));
     m_viewBox->addItem(tr("Out of gamut"), int(CompareView::Mode::OutOfGamut));
     m_viewBox->addItem(tr("ΔE00 heat map"), int(CompareView::Mode::HeatMap));
+    m_viewBox->addItem(tr("Cover-up: align"), int(CompareView::Mode::CoverupAlign));
+    m_viewBox->addItem(tr("Cover-up: plan"), int(CompareView::Mode::CoverupPlan));
+    m_viewBox->addItem(tr("Cover-up: plan vs rule of thumb"), int(CompareView::Mode::CoverupRule));
     connect(m_viewBox, &QComboBox::currentIndexChanged, this, [this](int i) {
         m_view->setMode(static_cast<CompareView::Mode>(m_viewBox->itemData(i).toInt()));
     });

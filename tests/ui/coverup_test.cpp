@@ -2,6 +2,7 @@
 // fish on the pool, the four pictures and the figures shown, alignment undoable, the plan's
 // added ink as the tattoo job (the outline that is already there is not tattooed again), the
 // cover-up saved with the project, and bad files refused.
+#include <compareview.h>
 #include <coverupcontroller.h>
 #include <coveruppanel.h>
 #include <fabricationdialog.h>
@@ -14,6 +15,7 @@
 #include <skinscreen/project/project.h>
 
 #include <QBuffer>
+#include <QMouseEvent>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QPushButton>
@@ -248,4 +250,90 @@ TEST(Coverup, PlanningIsCancellableAndAWrongJobSaysWhy) {
     auto wrong = planStudioCoverup(r);
     ASSERT_FALSE(wrong.ok());
     EXPECT_NE(wrong.error().message.find("Another ink set"), std::string::npos) << wrong.error().message;
+}
+
+// Issue 31, item 10: the cover-up on the main canvas. The old tattoo under the new design (drag
+// it there to align: one undoable step, replanned), the plan and the rule of thumb as view modes,
+// at the canvas's size rather than the panel's thumbnails; and the figure that tells the old
+// ink's effect from the skin's gamut.
+TEST(Coverup, TheMainCanvasShowsTheCoverupAndADragAlignsIt) {
+    QSettings().clear();
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-08")));
+    QTemporaryDir dir;
+    const auto design = w.document()->effectiveDesign();
+    const QString oldPath = dir.filePath(QStringLiteral("old-outline.png"));
+    ASSERT_TRUE(outlineOf(*design).save(oldPath));
+    CoverupController& c = *w.coverup();
+    CompareView* view = w.compareView();
+    EXPECT_FALSE(view->hasCoverup());
+    ASSERT_TRUE(c.loadOld(oldPath));
+    ASSERT_TRUE(waitForPlan(c));
+    ASSERT_TRUE(c.outcome()) << c.lastError().toStdString();
+    QTest::qWait(20);
+    ASSERT_TRUE(view->hasCoverup());
+    // Show on Canvas switches the canvas to the alignment view.
+    w.coverupPanel()->findChild<QPushButton*>(QStringLiteral("coverupShowOnCanvas"))->click();
+    EXPECT_EQ(view->mode(), CompareView::Mode::CoverupAlign);
+    const QImage shot = view->grab().toImage();
+    if (const QByteArray keep = qgetenv("SKINSCREEN_KEEP_SHOT"); !keep.isEmpty()) shot.save(QString::fromLocal8Bit(keep));
+    EXPECT_GT(view->zoom() * design->width, 500) << "the canvas's size, not a thumbnail";
+    // The old outline is drawn where the design's outline is (aligned by default): a pixel of the
+    // outline's core shows dark in the alignment view.
+    const QImage outline = outlineOf(*design);
+    QPoint core(-1, -1);
+    for (int y = 3; y < design->height - 3 && core.x() < 0; ++y)
+        for (int x = 3; x < design->width - 3 && core.x() < 0; ++x) {
+            bool all = true;
+            for (int dy = -3; dy <= 3; ++dy)
+                for (int dx = -3; dx <= 3; ++dx) all = all && qAlpha(outline.pixel(x + dx, y + dy)) == 255;
+            if (all) core = {x, y};
+        }
+    ASSERT_GE(core.x(), 0);
+    // A drag of 40 screen pixels to the right moves the old tattoo by 40 / zoom design pixels.
+    const QImage oldBefore = c.outcome()->oldOnSkin;
+    const int before = w.undoStack()->count();
+    const double z = view->zoom();
+    const QPoint from = view->rect().center();
+    QTest::mousePress(view, Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(40, 0)), view->mapToGlobal(QPointF(from + QPoint(40, 0))), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &move);
+    EXPECT_NEAR(view->alignDrag().x(), 40 / z, 1e-6) << "drawn where it is dragged while dragging";
+    QTest::mouseRelease(view, Qt::LeftButton, {}, from + QPoint(40, 0));
+    EXPECT_EQ(w.undoStack()->count(), before + 1) << "one undoable step";
+    EXPECT_NEAR(w.document()->coverup()->dx, std::round(40 / z), 1e-9);
+    EXPECT_DOUBLE_EQ(w.document()->coverup()->dy, 0);
+    EXPECT_DOUBLE_EQ(w.coverupPanel()->offsetX()->value(), w.document()->coverup()->dx) << "the panel follows";
+    ASSERT_TRUE(waitForPlan(c));
+    QTest::qWait(20);
+    EXPECT_TRUE(view->alignDrag().isNull()) << "the new plan has the alignment in it";
+    // The old ink moved with the drag: what was at the outline's core is now k pixels right.
+    const int k = int(std::round(40 / z));
+    const QImage oldNow = c.outcome()->oldOnSkin;
+    auto dist = [](const QColor& a, const QColor& b) { return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()); };
+    const QColor inkBefore = oldBefore.pixelColor(core), bareSkin = oldBefore.pixelColor(0, 0);
+    ASSERT_GT(dist(inkBefore, bareSkin), 15) << "the old black shows on the skin";
+    EXPECT_LE(dist(oldNow.pixelColor(core + QPoint(k, 0)), inkBefore), 6) << "the old ink is k pixels right now";
+    w.undoStack()->undo();
+    EXPECT_DOUBLE_EQ(w.document()->coverup()->dx, 0);
+    ASSERT_TRUE(waitForPlan(c));
+    // The plan and the rule as view modes of the canvas.
+    for (CompareView::Mode m : {CompareView::Mode::CoverupPlan, CompareView::Mode::CoverupRule}) {
+        w.setViewMode(m);
+        EXPECT_EQ(view->mode(), m);
+        const QImage img = view->grab().toImage();
+        EXPECT_FALSE(img.isNull());
+    }
+    // The second figure: the old ink's effect told from the skin's gamut.
+    EXPECT_TRUE(w.coverupPanel()->figuresText().contains(QStringLiteral("worse than the same colours on bare skin")))
+        << w.coverupPanel()->figuresText().toStdString();
+    const CoverupPlan& plan = *c.outcome()->plan;
+    EXPECT_LT(plan.worseThanBarePixels, plan.unreachablePixels) << "on Monk 08 most of the unreachable is the skin's, not the old outline's";
+    // Removing the cover-up clears the canvas's cover-up.
+    c.remove();
+    QTest::qWait(20);
+    EXPECT_FALSE(view->hasCoverup());
 }
