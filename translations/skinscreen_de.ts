@@ -1765,6 +1765,10 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>the ICC profile&apos;s version must be 2 or 4, not %1</source>
         <translation>die Version des ICC-Profils muss 2 oder 4 sein, nicht %1</translation>
     </message>
+    <message>
+        <source>every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old</source>
+        <translation>jede Farbe, die die Tinten auf dieser Haut ergeben und die %1 ΔE00 von ihr und %2 ΔE00 von der alten Farbe entfernt ist, ist grauer als C*ab %3 (%4 % der farbigsten): senken Sie --t-skin oder --t-old</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2062,6 +2066,30 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>in</source>
         <translation>in</translation>
     </message>
+    <message>
+        <source>No cover-up: load the old tattoo in the Cover-up panel</source>
+        <translation>Kein Cover-up: Laden Sie das alte Tattoo im Cover-up-Bereich</translation>
+    </message>
+    <message>
+        <source>Old tattoo on the skin</source>
+        <translation>Altes Tattoo auf der Haut</translation>
+    </message>
+    <message>
+        <source>New design over it, as planned (Eq. 10)</source>
+        <translation>Neues Motiv darüber, wie geplant (Gl. 10)</translation>
+    </message>
+    <message>
+        <source>As planned (Eq. 10)</source>
+        <translation>Wie geplant (Gl. 10)</translation>
+    </message>
+    <message>
+        <source>By the rule of thumb</source>
+        <translation>Nach der Faustregel</translation>
+    </message>
+    <message>
+        <source>Old tattoo under the new design: drag to align it (opacity and scale in the Cover-up panel)</source>
+        <translation>Altes Tattoo unter dem neuen Motiv: ziehen, um es auszurichten (Deckkraft und Maßstab im Cover-up-Bereich)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::ControllerSettingsView</name>
@@ -2104,6 +2132,30 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
     <message>
         <source>agrees</source>
         <translation>stimmt</translation>
+    </message>
+    <message>
+        <source>Write the Profile&apos;s Values…</source>
+        <translation>Werte des Profils schreiben…</translation>
+    </message>
+    <message>
+        <source>Sets soft limits, laser mode, the gun&apos;s range, junction deviation, rates and accelerations to what the machine profile and the time estimates assume. Steps per mm and travel are the machine&apos;s own and are never written.</source>
+        <translation>Setzt Software-Endschalter, Lasermodus, den Bereich der Maschine, Kurvenabweichung, Geschwindigkeiten und Beschleunigungen auf das, was das Maschinenprofil und die Zeitschätzungen annehmen. Schritte pro mm und Verfahrwege gehören zur Maschine und werden nie geschrieben.</translation>
+    </message>
+    <message>
+        <source>$%1 %2: %3 → %4</source>
+        <translation>$%1 %2: %3 → %4</translation>
+    </message>
+    <message>
+        <source>Write these settings into the controller (its EEPROM)?</source>
+        <translation>Diese Einstellungen in die Steuerung (ihr EEPROM) schreiben?</translation>
+    </message>
+    <message>
+        <source>Soft limits need homing ($22=1) on the controller; without it GRBL refuses $20=1 and says so.</source>
+        <translation>Software-Endschalter brauchen die Referenzfahrt ($22=1) auf der Steuerung; ohne sie lehnt GRBL $20=1 ab und sagt es.</translation>
+    </message>
+    <message>
+        <source>Write Controller Settings</source>
+        <translation>Steuerungseinstellungen schreiben</translation>
     </message>
 </context>
 <context>
@@ -2357,6 +2409,18 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>ΔE00 of the plan (red ≥ 10)</source>
         <translation>ΔE00 des Plans (rot ≥ 10)</translation>
+    </message>
+    <message>
+        <source>Show on Canvas</source>
+        <translation>Auf der Arbeitsfläche zeigen</translation>
+    </message>
+    <message>
+        <source>The old tattoo under the new design on the main canvas: drag it there to align it; View ▸ View Mode has the plan and the rule of thumb too</source>
+        <translation>Das alte Tattoo unter dem neuen Motiv auf der Arbeitsfläche: dort ziehen, um es auszurichten; Ansicht ▸ Ansichtsmodus zeigt auch den Plan und die Faustregel</translation>
+    </message>
+    <message>
+        <source>The old ink: %1 pixels come out more than 5 ΔE00 worse than the same colours on bare skin; %2 of the unreachable pixels cannot be reached on bare skin either (this skin&apos;s own gamut)</source>
+        <translation>Die alte Tinte: %1 Pixel werden mehr als 5 ΔE00 schlechter als dieselben Farben auf unbehandelter Haut; %2 der unerreichbaren Pixel sind auch auf unbehandelter Haut nicht erreichbar (der eigene Farbumfang dieser Haut)</translation>
     </message>
 </context>
 <context>
@@ -2931,6 +2995,14 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <source>× %1 mm high</source>
         <translation>× %1 mm hoch</translation>
     </message>
+    <message>
+        <source>Toolpath</source>
+        <translation>Werkzeugweg</translation>
+    </message>
+    <message>
+        <source>Liftoff Maps</source>
+        <translation>Liftoff-Karten</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>
@@ -3092,6 +3164,22 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
         <translation>Der Prüfmodus der Steuerung ist aus: sie bewegt sich wieder (GRBL setzt sich beim Verlassen zurück).</translation>
+    </message>
+    <message>
+        <source>The controller refused %1: error:%2 — %3</source>
+        <translation>Die Steuerung hat %1 abgelehnt: error:%2 — %3</translation>
+    </message>
+    <message>
+        <source>Written: %1</source>
+        <translation>Geschrieben: %1</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
+        <translation>Jetzt nicht: Ein Auftrag läuft, Einstellungen werden geschrieben, oder die Maschine ist nicht verbunden.</translation>
+    </message>
+    <message>
+        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
+        <translation>Keine Einstellung: „%1“ (erwartet $N=Wert)</translation>
     </message>
 </context>
 <context>
@@ -3621,14 +3709,6 @@ Das Tätowiergerät ist aus und die Nadel angehoben.</translation>
         <translation>Fortsetzen…</translation>
     </message>
     <message>
-        <source>
-
-This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
-        <translation>
-
-Dieser Auftrag hielt mittendrin an und kann fortgesetzt werden (Fortsetzen). Tätowieren beginnt ihn wieder ab seiner ersten Zeile, und sein Checkpoint ist dann verbraucht.</translation>
-    </message>
-    <message>
         <source>There is no stopped job to resume.</source>
         <translation>Es gibt keinen angehaltenen Auftrag zum Fortsetzen.</translation>
     </message>
@@ -3673,14 +3753,6 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
         <translation>unbekannt</translation>
     </message>
     <message>
-        <source>
-
-This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
-        <translation>
-
-Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab seiner ersten Zeile, über dem, was er tätowiert hat.</translation>
-    </message>
-    <message>
         <source>Dry run: %1 of %2 lines checked, %3 elapsed</source>
         <translation>Trockenlauf: %1 von %2 Zeilen geprüft, %3 vergangen</translation>
     </message>
@@ -3699,6 +3771,26 @@ Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab se
     <message>
         <source>Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job&apos;s placement on the bed is measured from this point.</source>
         <translation>Werkstücknullpunkt dort gesetzt, wo die Nadel steht: X, Y und Z lesen von hier an 0 (G10 L20 P1); die Lage des Auftrags auf dem Bett wird von diesem Punkt aus gemessen.</translation>
+    </message>
+    <message>
+        <source>Hold to jog %1; release to stop</source>
+        <translation>Halten, um %1 zu verfahren; loslassen zum Anhalten</translation>
+    </message>
+    <message>
+        <source>Writing %1 into the controller.</source>
+        <translation>Schreibe %1 in die Steuerung.</translation>
+    </message>
+    <message>
+        <source>This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
+        <translation>Dieser Auftrag wurde mittendrin angehalten und kann fortgesetzt werden (Fortsetzen). Tätowieren beginnt ihn wieder ab der ersten Zeile, und sein Prüfpunkt ist dann verbraucht.</translation>
+    </message>
+    <message>
+        <source>This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
+        <translation>Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab der ersten Zeile, über dem, was er tätowiert hat.</translation>
+    </message>
+    <message>
+        <source>this job</source>
+        <translation>dieser Auftrag</translation>
     </message>
 </context>
 <context>
@@ -4219,6 +4311,18 @@ Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab se
         <source>Hatch the key colours that will not look right on this skin (Recolour panel)</source>
         <translation>Die Hauptfarben schraffieren, die auf dieser Haut nicht richtig aussehen werden (Umfärben-Bereich)</translation>
     </message>
+    <message>
+        <source>Cover-up: align</source>
+        <translation>Cover-up: ausrichten</translation>
+    </message>
+    <message>
+        <source>Cover-up: plan</source>
+        <translation>Cover-up: Plan</translation>
+    </message>
+    <message>
+        <source>Cover-up: plan vs rule of thumb</source>
+        <translation>Cover-up: Plan gegen Faustregel</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4336,6 +4440,125 @@ Dieser Auftrag wurde schon tätowiert (%1). Tätowieren beginnt ihn wieder ab se
     <message>
         <source>M&amp;onitor profile:</source>
         <translation>M&amp;onitorprofil:</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::PreflightDialog</name>
+    <message>
+        <source>Before Tattooing: %1</source>
+        <translation>Vor dem Tätowieren: %1</translation>
+    </message>
+    <message>
+        <source>This job will not run:</source>
+        <translation>Dieser Auftrag läuft nicht:</translation>
+    </message>
+    <message>
+        <source>Not connected: its settings are checked when the job starts.</source>
+        <translation>Nicht verbunden: Ihre Einstellungen werden beim Start des Auftrags geprüft.</translation>
+    </message>
+    <message>
+        <source>Its travel, rates and accelerations ($$) fit the job.</source>
+        <translation>Ihre Verfahrwege, Geschwindigkeiten und Beschleunigungen ($$) passen zum Auftrag.</translation>
+    </message>
+    <message>
+        <source>Notes on the timing:</source>
+        <translation>Hinweise zur Zeit:</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Steuerung</translation>
+    </message>
+    <message>
+        <source>On the bed</source>
+        <translation>Auf dem Tisch</translation>
+    </message>
+    <message>
+        <source>The design covers X %1–%2 mm and Y %3–%4 mm of the %5 × %6 mm bed (%7 × %8 mm).</source>
+        <translation>Das Motiv belegt X %1–%2 mm und Y %3–%4 mm des %5 × %6 mm großen Tisches (%7 × %8 mm).</translation>
+    </message>
+    <message>
+        <source>Ink</source>
+        <translation>Tinte</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>Tattooing</source>
+        <translation>Tätowieren</translation>
+    </message>
+    <message>
+        <source>Onto and off the skin</source>
+        <translation>Auf die Haut und zurück</translation>
+    </message>
+    <message>
+        <source>Hovering</source>
+        <translation>Schweben</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;About %1 of machine time&lt;/b&gt; (travel and spin-up %2), plus applying and cleaning each ink: %3 pauses.</source>
+        <translation>&lt;b&gt;Etwa %1 Maschinenzeit&lt;/b&gt; (Verfahren und Anlauf %2), dazu Auftragen und Reinigen jeder Tinte: %3 Pausen.</translation>
+    </message>
+    <message>
+        <source>Inks, in order</source>
+        <translation>Tinten, der Reihe nach</translation>
+    </message>
+    <message>
+        <source>Surface: %1.</source>
+        <translation>Oberfläche: %1.</translation>
+    </message>
+    <message>
+        <source>height map %1</source>
+        <translation>Höhenkarte %1</translation>
+    </message>
+    <message>
+        <source>flat, no height map: work zero is the skin surface</source>
+        <translation>flach, keine Höhenkarte: der Werkstücknullpunkt ist die Hautoberfläche</translation>
+    </message>
+    <message>
+        <source>Liftoff %1–%2 mm, safe height %3 mm, tattooing at %4 mm/s.</source>
+        <translation>Liftoff %1–%2 mm, sichere Höhe %3 mm, Tätowieren mit %4 mm/s.</translation>
+    </message>
+    <message>
+        <source>Trace: ink %1 at %2 mm, about %3 mm long.</source>
+        <translation>Leiterbahn: Tinte %1 bei %2 mm, etwa %3 mm lang.</translation>
+    </message>
+    <message>
+        <source>Needle and surface</source>
+        <translation>Nadel und Oberfläche</translation>
+    </message>
+    <message>
+        <source>This job before</source>
+        <translation>Dieser Auftrag zuvor</translation>
+    </message>
+    <message>
+        <source>Checklist</source>
+        <translation>Checkliste</translation>
+    </message>
+    <message>
+        <source>Work zero is set on the skin surface at the design&apos;s origin</source>
+        <translation>Der Werkstücknullpunkt ist auf der Hautoberfläche am Ursprung des Motivs gesetzt</translation>
+    </message>
+    <message>
+        <source>The skin is fixed and cannot move</source>
+        <translation>Die Haut ist fixiert und kann sich nicht bewegen</translation>
+    </message>
+    <message>
+        <source>The first ink (%1) is in the cartridge</source>
+        <translation>Die erste Tinte (%1) ist in der Kartusche</translation>
+    </message>
+    <message>
+        <source>&amp;Start Tattooing</source>
+        <translation>Tätowieren &amp;starten</translation>
+    </message>
+    <message>
+        <source>The controller refuses this job (see above)</source>
+        <translation>Die Steuerung lehnt diesen Auftrag ab (siehe oben)</translation>
+    </message>
+    <message>
+        <source>Tick every item of the checklist first</source>
+        <translation>Haken Sie zuerst jeden Punkt der Checkliste ab</translation>
     </message>
 </context>
 <context>

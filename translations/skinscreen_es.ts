@@ -1765,6 +1765,10 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>the ICC profile&apos;s version must be 2 or 4, not %1</source>
         <translation>la versión del perfil ICC debe ser 2 o 4, no %1</translation>
     </message>
+    <message>
+        <source>every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old</source>
+        <translation>todo color que las tintas dan en esta piel a %1 ΔE00 de ella y a %2 ΔE00 del color antiguo es más gris que C*ab %3 (el %4 % del más colorido): baje --t-skin o --t-old</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2062,6 +2066,30 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>in</source>
         <translation>in</translation>
     </message>
+    <message>
+        <source>No cover-up: load the old tattoo in the Cover-up panel</source>
+        <translation>Sin tapado: cargue el tatuaje antiguo en el panel Tapado</translation>
+    </message>
+    <message>
+        <source>Old tattoo on the skin</source>
+        <translation>Tatuaje antiguo en la piel</translation>
+    </message>
+    <message>
+        <source>New design over it, as planned (Eq. 10)</source>
+        <translation>Diseño nuevo encima, según el plan (Ec. 10)</translation>
+    </message>
+    <message>
+        <source>As planned (Eq. 10)</source>
+        <translation>Según el plan (Ec. 10)</translation>
+    </message>
+    <message>
+        <source>By the rule of thumb</source>
+        <translation>Según la regla empírica</translation>
+    </message>
+    <message>
+        <source>Old tattoo under the new design: drag to align it (opacity and scale in the Cover-up panel)</source>
+        <translation>Tatuaje antiguo bajo el diseño nuevo: arrástrelo para alinearlo (opacidad y escala en el panel Tapado)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::ControllerSettingsView</name>
@@ -2104,6 +2132,30 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
     <message>
         <source>agrees</source>
         <translation>coincide</translation>
+    </message>
+    <message>
+        <source>Write the Profile&apos;s Values…</source>
+        <translation>Escribir los valores del perfil…</translation>
+    </message>
+    <message>
+        <source>Sets soft limits, laser mode, the gun&apos;s range, junction deviation, rates and accelerations to what the machine profile and the time estimates assume. Steps per mm and travel are the machine&apos;s own and are never written.</source>
+        <translation>Ajusta los límites por software, el modo láser, el rango de la máquina, la desviación en esquinas, las velocidades y aceleraciones a lo que suponen el perfil de la máquina y las estimaciones de tiempo. Los pasos por mm y el recorrido son de la máquina y nunca se escriben.</translation>
+    </message>
+    <message>
+        <source>$%1 %2: %3 → %4</source>
+        <translation>$%1 %2: %3 → %4</translation>
+    </message>
+    <message>
+        <source>Write these settings into the controller (its EEPROM)?</source>
+        <translation>¿Escribir estos ajustes en el controlador (su EEPROM)?</translation>
+    </message>
+    <message>
+        <source>Soft limits need homing ($22=1) on the controller; without it GRBL refuses $20=1 and says so.</source>
+        <translation>Los límites por software necesitan el homing ($22=1) en el controlador; sin él GRBL rechaza $20=1 y lo dice.</translation>
+    </message>
+    <message>
+        <source>Write Controller Settings</source>
+        <translation>Escribir ajustes del controlador</translation>
     </message>
 </context>
 <context>
@@ -2357,6 +2409,18 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>ΔE00 of the plan (red ≥ 10)</source>
         <translation>ΔE00 del plan (rojo ≥ 10)</translation>
+    </message>
+    <message>
+        <source>Show on Canvas</source>
+        <translation>Mostrar en el lienzo</translation>
+    </message>
+    <message>
+        <source>The old tattoo under the new design on the main canvas: drag it there to align it; View ▸ View Mode has the plan and the rule of thumb too</source>
+        <translation>El tatuaje antiguo bajo el diseño nuevo en el lienzo principal: arrástrelo allí para alinearlo; Ver ▸ Modo de vista tiene también el plan y la regla empírica</translation>
+    </message>
+    <message>
+        <source>The old ink: %1 pixels come out more than 5 ΔE00 worse than the same colours on bare skin; %2 of the unreachable pixels cannot be reached on bare skin either (this skin&apos;s own gamut)</source>
+        <translation>La tinta antigua: %1 píxeles quedan más de 5 ΔE00 peor que los mismos colores en piel sin tinta; %2 de los píxeles inalcanzables tampoco se alcanzan en piel sin tinta (la gama propia de esta piel)</translation>
     </message>
 </context>
 <context>
@@ -2931,6 +2995,14 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <source>× %1 mm high</source>
         <translation>× %1 mm de alto</translation>
     </message>
+    <message>
+        <source>Toolpath</source>
+        <translation>Trayectoria</translation>
+    </message>
+    <message>
+        <source>Liftoff Maps</source>
+        <translation>Mapas de liftoff</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>
@@ -3092,6 +3164,22 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
         <translation>El modo de comprobación del controlador está desactivado: vuelve a moverse (GRBL se reinicia al salir de él).</translation>
+    </message>
+    <message>
+        <source>The controller refused %1: error:%2 — %3</source>
+        <translation>El controlador rechazó %1: error:%2 — %3</translation>
+    </message>
+    <message>
+        <source>Written: %1</source>
+        <translation>Escrito: %1</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
+        <translation>Ahora no: hay un trabajo en marcha, se están escribiendo ajustes o la máquina no está conectada.</translation>
+    </message>
+    <message>
+        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
+        <translation>No es un ajuste: «%1» (se esperaba $N=valor)</translation>
     </message>
 </context>
 <context>
@@ -3621,14 +3709,6 @@ El dermógrafo está apagado y la aguja levantada.</translation>
         <translation>Reanudar…</translation>
     </message>
     <message>
-        <source>
-
-This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
-        <translation>
-
-Este trabajo se detuvo a mitad y se puede reanudar (Reanudar). Tatuar lo empieza de nuevo desde su primera línea, y su punto de control queda agotado.</translation>
-    </message>
-    <message>
         <source>There is no stopped job to resume.</source>
         <translation>No hay ningún trabajo detenido que reanudar.</translation>
     </message>
@@ -3673,14 +3753,6 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
         <translation>desconocido</translation>
     </message>
     <message>
-        <source>
-
-This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
-        <translation>
-
-Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera línea, sobre lo que ya tatuó.</translation>
-    </message>
-    <message>
         <source>Dry run: %1 of %2 lines checked, %3 elapsed</source>
         <translation>Prueba en seco: %1 de %2 líneas comprobadas, %3 transcurrido</translation>
     </message>
@@ -3699,6 +3771,26 @@ Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera lín
     <message>
         <source>Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job&apos;s placement on the bed is measured from this point.</source>
         <translation>Cero de trabajo fijado donde está la aguja: X, Y y Z valen 0 desde aquí (G10 L20 P1); la colocación del trabajo en la cama se mide desde este punto.</translation>
+    </message>
+    <message>
+        <source>Hold to jog %1; release to stop</source>
+        <translation>Mantenga pulsado para mover %1; suelte para parar</translation>
+    </message>
+    <message>
+        <source>Writing %1 into the controller.</source>
+        <translation>Escribiendo %1 en el controlador.</translation>
+    </message>
+    <message>
+        <source>This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
+        <translation>Este trabajo se detuvo a medias y se puede reanudar (Reanudar). Tatuar lo empieza de nuevo desde su primera línea, y su punto de control queda gastado.</translation>
+    </message>
+    <message>
+        <source>This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
+        <translation>Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera línea, sobre lo que ya tatuó.</translation>
+    </message>
+    <message>
+        <source>this job</source>
+        <translation>este trabajo</translation>
     </message>
 </context>
 <context>
@@ -4219,6 +4311,18 @@ Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera lín
         <source>Hatch the key colours that will not look right on this skin (Recolour panel)</source>
         <translation>Rayar los colores clave que no se verán bien en esta piel (panel Recolorear)</translation>
     </message>
+    <message>
+        <source>Cover-up: align</source>
+        <translation>Tapado: alinear</translation>
+    </message>
+    <message>
+        <source>Cover-up: plan</source>
+        <translation>Tapado: plan</translation>
+    </message>
+    <message>
+        <source>Cover-up: plan vs rule of thumb</source>
+        <translation>Tapado: plan frente a regla empírica</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4336,6 +4440,125 @@ Este trabajo ya se tatuó (%1). Tatuar lo empieza de nuevo desde su primera lín
     <message>
         <source>M&amp;onitor profile:</source>
         <translation>Perfil del m&amp;onitor:</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::PreflightDialog</name>
+    <message>
+        <source>Before Tattooing: %1</source>
+        <translation>Antes de tatuar: %1</translation>
+    </message>
+    <message>
+        <source>This job will not run:</source>
+        <translation>Este trabajo no se ejecutará:</translation>
+    </message>
+    <message>
+        <source>Not connected: its settings are checked when the job starts.</source>
+        <translation>No conectado: sus ajustes se comprueban al empezar el trabajo.</translation>
+    </message>
+    <message>
+        <source>Its travel, rates and accelerations ($$) fit the job.</source>
+        <translation>Su recorrido, velocidades y aceleraciones ($$) se ajustan al trabajo.</translation>
+    </message>
+    <message>
+        <source>Notes on the timing:</source>
+        <translation>Notas sobre el tiempo:</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Controlador</translation>
+    </message>
+    <message>
+        <source>On the bed</source>
+        <translation>En la cama</translation>
+    </message>
+    <message>
+        <source>The design covers X %1–%2 mm and Y %3–%4 mm of the %5 × %6 mm bed (%7 × %8 mm).</source>
+        <translation>El diseño ocupa X %1–%2 mm e Y %3–%4 mm de la cama de %5 × %6 mm (%7 × %8 mm).</translation>
+    </message>
+    <message>
+        <source>Ink</source>
+        <translation>Tinta</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Tiempo</translation>
+    </message>
+    <message>
+        <source>Tattooing</source>
+        <translation>Tatuando</translation>
+    </message>
+    <message>
+        <source>Onto and off the skin</source>
+        <translation>Hacia la piel y fuera de ella</translation>
+    </message>
+    <message>
+        <source>Hovering</source>
+        <translation>Sobrevolando</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;About %1 of machine time&lt;/b&gt; (travel and spin-up %2), plus applying and cleaning each ink: %3 pauses.</source>
+        <translation>&lt;b&gt;Unos %1 de tiempo de máquina&lt;/b&gt; (desplazamientos y arranque %2), más aplicar y limpiar cada tinta: %3 pausas.</translation>
+    </message>
+    <message>
+        <source>Inks, in order</source>
+        <translation>Tintas, en orden</translation>
+    </message>
+    <message>
+        <source>Surface: %1.</source>
+        <translation>Superficie: %1.</translation>
+    </message>
+    <message>
+        <source>height map %1</source>
+        <translation>mapa de alturas %1</translation>
+    </message>
+    <message>
+        <source>flat, no height map: work zero is the skin surface</source>
+        <translation>plana, sin mapa de alturas: el cero de trabajo es la superficie de la piel</translation>
+    </message>
+    <message>
+        <source>Liftoff %1–%2 mm, safe height %3 mm, tattooing at %4 mm/s.</source>
+        <translation>Liftoff %1–%2 mm, altura segura %3 mm, tatuando a %4 mm/s.</translation>
+    </message>
+    <message>
+        <source>Trace: ink %1 at %2 mm, about %3 mm long.</source>
+        <translation>Pista: tinta %1 a %2 mm, de unos %3 mm.</translation>
+    </message>
+    <message>
+        <source>Needle and surface</source>
+        <translation>Aguja y superficie</translation>
+    </message>
+    <message>
+        <source>This job before</source>
+        <translation>Este trabajo antes</translation>
+    </message>
+    <message>
+        <source>Checklist</source>
+        <translation>Lista de comprobación</translation>
+    </message>
+    <message>
+        <source>Work zero is set on the skin surface at the design&apos;s origin</source>
+        <translation>El cero de trabajo está en la superficie de la piel, en el origen del diseño</translation>
+    </message>
+    <message>
+        <source>The skin is fixed and cannot move</source>
+        <translation>La piel está fijada y no puede moverse</translation>
+    </message>
+    <message>
+        <source>The first ink (%1) is in the cartridge</source>
+        <translation>La primera tinta (%1) está en el cartucho</translation>
+    </message>
+    <message>
+        <source>&amp;Start Tattooing</source>
+        <translation>&amp;Empezar a tatuar</translation>
+    </message>
+    <message>
+        <source>The controller refuses this job (see above)</source>
+        <translation>El controlador rechaza este trabajo (véase arriba)</translation>
+    </message>
+    <message>
+        <source>Tick every item of the checklist first</source>
+        <translation>Marque primero cada punto de la lista</translation>
     </message>
 </context>
 <context>

@@ -1765,6 +1765,10 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>the ICC profile&apos;s version must be 2 or 4, not %1</source>
         <translation>la version du profil ICC doit être 2 ou 4, pas %1</translation>
     </message>
+    <message>
+        <source>every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old</source>
+        <translation>toute couleur que les encres donnent sur cette peau à %1 ΔE00 d’elle et à %2 ΔE00 de l’ancienne couleur est plus grise que C*ab %3 (%4 % de la plus colorée) : abaissez --t-skin ou --t-old</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2062,6 +2066,30 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>in</source>
         <translation>po</translation>
     </message>
+    <message>
+        <source>No cover-up: load the old tattoo in the Cover-up panel</source>
+        <translation>Pas de recouvrement : chargez l’ancien tatouage dans le panneau Recouvrement</translation>
+    </message>
+    <message>
+        <source>Old tattoo on the skin</source>
+        <translation>Ancien tatouage sur la peau</translation>
+    </message>
+    <message>
+        <source>New design over it, as planned (Eq. 10)</source>
+        <translation>Nouveau motif par-dessus, tel que planifié (éq. 10)</translation>
+    </message>
+    <message>
+        <source>As planned (Eq. 10)</source>
+        <translation>Tel que planifié (éq. 10)</translation>
+    </message>
+    <message>
+        <source>By the rule of thumb</source>
+        <translation>Selon la règle empirique</translation>
+    </message>
+    <message>
+        <source>Old tattoo under the new design: drag to align it (opacity and scale in the Cover-up panel)</source>
+        <translation>Ancien tatouage sous le nouveau motif : faites-le glisser pour l’aligner (opacité et échelle dans le panneau Recouvrement)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::ControllerSettingsView</name>
@@ -2104,6 +2132,30 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
     <message>
         <source>agrees</source>
         <translation>concorde</translation>
+    </message>
+    <message>
+        <source>Write the Profile&apos;s Values…</source>
+        <translation>Écrire les valeurs du profil…</translation>
+    </message>
+    <message>
+        <source>Sets soft limits, laser mode, the gun&apos;s range, junction deviation, rates and accelerations to what the machine profile and the time estimates assume. Steps per mm and travel are the machine&apos;s own and are never written.</source>
+        <translation>Règle les limites logicielles, le mode laser, la plage de la machine, la déviation aux jonctions, les vitesses et les accélérations sur ce que supposent le profil de la machine et les estimations de durée. Les pas par mm et la course sont propres à la machine et ne sont jamais écrits.</translation>
+    </message>
+    <message>
+        <source>$%1 %2: %3 → %4</source>
+        <translation>$%1 %2 : %3 → %4</translation>
+    </message>
+    <message>
+        <source>Write these settings into the controller (its EEPROM)?</source>
+        <translation>Écrire ces réglages dans le contrôleur (son EEPROM) ?</translation>
+    </message>
+    <message>
+        <source>Soft limits need homing ($22=1) on the controller; without it GRBL refuses $20=1 and says so.</source>
+        <translation>Les limites logicielles exigent la prise d’origine ($22=1) sur le contrôleur ; sans elle, GRBL refuse $20=1 et le dit.</translation>
+    </message>
+    <message>
+        <source>Write Controller Settings</source>
+        <translation>Écrire les réglages du contrôleur</translation>
     </message>
 </context>
 <context>
@@ -2357,6 +2409,18 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>ΔE00 of the plan (red ≥ 10)</source>
         <translation>ΔE00 du plan (rouge ≥ 10)</translation>
+    </message>
+    <message>
+        <source>Show on Canvas</source>
+        <translation>Afficher sur le canevas</translation>
+    </message>
+    <message>
+        <source>The old tattoo under the new design on the main canvas: drag it there to align it; View ▸ View Mode has the plan and the rule of thumb too</source>
+        <translation>L’ancien tatouage sous le nouveau motif sur le canevas principal : faites-le glisser pour l’aligner ; Affichage ▸ Mode d’affichage montre aussi le plan et la règle empirique</translation>
+    </message>
+    <message>
+        <source>The old ink: %1 pixels come out more than 5 ΔE00 worse than the same colours on bare skin; %2 of the unreachable pixels cannot be reached on bare skin either (this skin&apos;s own gamut)</source>
+        <translation>L’ancienne encre : %1 pixels sont plus de 5 ΔE00 moins bons que les mêmes couleurs sur peau nue ; %2 des pixels inatteignables ne le sont pas non plus sur peau nue (la gamme propre à cette peau)</translation>
     </message>
 </context>
 <context>
@@ -2931,6 +2995,14 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <source>× %1 mm high</source>
         <translation>× %1 mm de haut</translation>
     </message>
+    <message>
+        <source>Toolpath</source>
+        <translation>Trajectoire</translation>
+    </message>
+    <message>
+        <source>Liftoff Maps</source>
+        <translation>Cartes de liftoff</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>
@@ -3092,6 +3164,22 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
         <translation>Le mode de vérification du contrôleur est désactivé : il bouge de nouveau (GRBL se réinitialise en le quittant).</translation>
+    </message>
+    <message>
+        <source>The controller refused %1: error:%2 — %3</source>
+        <translation>Le contrôleur a refusé %1 : error:%2 — %3</translation>
+    </message>
+    <message>
+        <source>Written: %1</source>
+        <translation>Écrit : %1</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
+        <translation>Pas maintenant : une tâche est en cours, des réglages sont en cours d’écriture, ou la machine n’est pas connectée.</translation>
+    </message>
+    <message>
+        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
+        <translation>Pas un réglage : « %1 » ($N=valeur attendu)</translation>
     </message>
 </context>
 <context>
@@ -3621,14 +3709,6 @@ Le dermographe est arrêté et l’aiguille levée.</translation>
         <translation>Reprendre…</translation>
     </message>
     <message>
-        <source>
-
-This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
-        <translation>
-
-Ce travail s’est arrêté en cours de route et peut être repris (Reprendre). Tatouer le recommence depuis sa première ligne, et son point de reprise est alors consommé.</translation>
-    </message>
-    <message>
         <source>There is no stopped job to resume.</source>
         <translation>Il n’y a aucun travail arrêté à reprendre.</translation>
     </message>
@@ -3673,14 +3753,6 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
         <translation>inconnue</translation>
     </message>
     <message>
-        <source>
-
-This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
-        <translation>
-
-Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa première ligne, par-dessus ce qu’il a tatoué.</translation>
-    </message>
-    <message>
         <source>Dry run: %1 of %2 lines checked, %3 elapsed</source>
         <translation>Marche à vide : %1 lignes sur %2 vérifiées, %3 écoulé</translation>
     </message>
@@ -3699,6 +3771,26 @@ Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa premièr
     <message>
         <source>Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job&apos;s placement on the bed is measured from this point.</source>
         <translation>Zéro pièce fixé là où se trouve l’aiguille : X, Y et Z valent 0 à partir d’ici (G10 L20 P1) ; la place du travail sur le plateau se mesure depuis ce point.</translation>
+    </message>
+    <message>
+        <source>Hold to jog %1; release to stop</source>
+        <translation>Maintenez pour déplacer en %1 ; relâchez pour arrêter</translation>
+    </message>
+    <message>
+        <source>Writing %1 into the controller.</source>
+        <translation>Écriture de %1 dans le contrôleur.</translation>
+    </message>
+    <message>
+        <source>This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
+        <translation>Cette tâche s’est arrêtée en cours de route et peut être reprise (Reprendre). Tatouer la recommence à sa première ligne, et son point de reprise est alors consommé.</translation>
+    </message>
+    <message>
+        <source>This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
+        <translation>Cette tâche a déjà été tatouée (%1). Tatouer la recommence à sa première ligne, par-dessus ce qu’elle a tatoué.</translation>
+    </message>
+    <message>
+        <source>this job</source>
+        <translation>cette tâche</translation>
     </message>
 </context>
 <context>
@@ -4219,6 +4311,18 @@ Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa premièr
         <source>Hatch the key colours that will not look right on this skin (Recolour panel)</source>
         <translation>Hachurer les couleurs clés qui ne rendront pas bien sur cette peau (panneau Recolorer)</translation>
     </message>
+    <message>
+        <source>Cover-up: align</source>
+        <translation>Recouvrement : aligner</translation>
+    </message>
+    <message>
+        <source>Cover-up: plan</source>
+        <translation>Recouvrement : plan</translation>
+    </message>
+    <message>
+        <source>Cover-up: plan vs rule of thumb</source>
+        <translation>Recouvrement : plan contre règle empirique</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4336,6 +4440,125 @@ Ce travail a déjà été tatoué (%1). Tatouer le recommence depuis sa premièr
     <message>
         <source>M&amp;onitor profile:</source>
         <translation>Profil d’éc&amp;ran :</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::PreflightDialog</name>
+    <message>
+        <source>Before Tattooing: %1</source>
+        <translation>Avant de tatouer : %1</translation>
+    </message>
+    <message>
+        <source>This job will not run:</source>
+        <translation>Cette tâche ne s’exécutera pas :</translation>
+    </message>
+    <message>
+        <source>Not connected: its settings are checked when the job starts.</source>
+        <translation>Non connecté : ses réglages sont vérifiés au démarrage de la tâche.</translation>
+    </message>
+    <message>
+        <source>Its travel, rates and accelerations ($$) fit the job.</source>
+        <translation>Sa course, ses vitesses et ses accélérations ($$) conviennent à la tâche.</translation>
+    </message>
+    <message>
+        <source>Notes on the timing:</source>
+        <translation>Remarques sur la durée :</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Contrôleur</translation>
+    </message>
+    <message>
+        <source>On the bed</source>
+        <translation>Sur le plateau</translation>
+    </message>
+    <message>
+        <source>The design covers X %1–%2 mm and Y %3–%4 mm of the %5 × %6 mm bed (%7 × %8 mm).</source>
+        <translation>Le motif couvre X %1–%2 mm et Y %3–%4 mm du plateau de %5 × %6 mm (%7 × %8 mm).</translation>
+    </message>
+    <message>
+        <source>Ink</source>
+        <translation>Encre</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <source>Tattooing</source>
+        <translation>Tatouage</translation>
+    </message>
+    <message>
+        <source>Onto and off the skin</source>
+        <translation>Vers la peau et retour</translation>
+    </message>
+    <message>
+        <source>Hovering</source>
+        <translation>En survol</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;About %1 of machine time&lt;/b&gt; (travel and spin-up %2), plus applying and cleaning each ink: %3 pauses.</source>
+        <translation>&lt;b&gt;Environ %1 de temps machine&lt;/b&gt; (déplacements et démarrage %2), plus l’application et le nettoyage de chaque encre : %3 pauses.</translation>
+    </message>
+    <message>
+        <source>Inks, in order</source>
+        <translation>Encres, dans l’ordre</translation>
+    </message>
+    <message>
+        <source>Surface: %1.</source>
+        <translation>Surface : %1.</translation>
+    </message>
+    <message>
+        <source>height map %1</source>
+        <translation>carte des hauteurs %1</translation>
+    </message>
+    <message>
+        <source>flat, no height map: work zero is the skin surface</source>
+        <translation>plane, sans carte des hauteurs : le zéro pièce est la surface de la peau</translation>
+    </message>
+    <message>
+        <source>Liftoff %1–%2 mm, safe height %3 mm, tattooing at %4 mm/s.</source>
+        <translation>Liftoff %1–%2 mm, hauteur de sécurité %3 mm, tatouage à %4 mm/s.</translation>
+    </message>
+    <message>
+        <source>Trace: ink %1 at %2 mm, about %3 mm long.</source>
+        <translation>Piste : encre %1 à %2 mm, environ %3 mm de long.</translation>
+    </message>
+    <message>
+        <source>Needle and surface</source>
+        <translation>Aiguille et surface</translation>
+    </message>
+    <message>
+        <source>This job before</source>
+        <translation>Cette tâche auparavant</translation>
+    </message>
+    <message>
+        <source>Checklist</source>
+        <translation>Liste de contrôle</translation>
+    </message>
+    <message>
+        <source>Work zero is set on the skin surface at the design&apos;s origin</source>
+        <translation>Le zéro pièce est réglé sur la surface de la peau, à l’origine du motif</translation>
+    </message>
+    <message>
+        <source>The skin is fixed and cannot move</source>
+        <translation>La peau est fixée et ne peut pas bouger</translation>
+    </message>
+    <message>
+        <source>The first ink (%1) is in the cartridge</source>
+        <translation>La première encre (%1) est dans la cartouche</translation>
+    </message>
+    <message>
+        <source>&amp;Start Tattooing</source>
+        <translation>&amp;Commencer le tatouage</translation>
+    </message>
+    <message>
+        <source>The controller refuses this job (see above)</source>
+        <translation>Le contrôleur refuse cette tâche (voir ci-dessus)</translation>
+    </message>
+    <message>
+        <source>Tick every item of the checklist first</source>
+        <translation>Cochez d’abord chaque point de la liste</translation>
     </message>
 </context>
 <context>

@@ -1765,6 +1765,10 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>the ICC profile&apos;s version must be 2 or 4, not %1</source>
         <translation>a versão do perfil ICC deve ser 2 ou 4, não %1</translation>
     </message>
+    <message>
+        <source>every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old</source>
+        <translation>toda cor que as tintas fazem nesta pele a %1 ΔE00 dela e a %2 ΔE00 da cor antiga é mais cinza que C*ab %3 (%4 % da mais colorida): reduza --t-skin ou --t-old</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -2062,6 +2066,30 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>in</source>
         <translation>pol</translation>
     </message>
+    <message>
+        <source>No cover-up: load the old tattoo in the Cover-up panel</source>
+        <translation>Sem cobertura: carregue a tatuagem antiga no painel Cobertura</translation>
+    </message>
+    <message>
+        <source>Old tattoo on the skin</source>
+        <translation>Tatuagem antiga na pele</translation>
+    </message>
+    <message>
+        <source>New design over it, as planned (Eq. 10)</source>
+        <translation>Novo desenho por cima, como planejado (Eq. 10)</translation>
+    </message>
+    <message>
+        <source>As planned (Eq. 10)</source>
+        <translation>Como planejado (Eq. 10)</translation>
+    </message>
+    <message>
+        <source>By the rule of thumb</source>
+        <translation>Pela regra prática</translation>
+    </message>
+    <message>
+        <source>Old tattoo under the new design: drag to align it (opacity and scale in the Cover-up panel)</source>
+        <translation>Tatuagem antiga sob o novo desenho: arraste para alinhá-la (opacidade e escala no painel Cobertura)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::ControllerSettingsView</name>
@@ -2104,6 +2132,30 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
     <message>
         <source>agrees</source>
         <translation>confere</translation>
+    </message>
+    <message>
+        <source>Write the Profile&apos;s Values…</source>
+        <translation>Gravar os valores do perfil…</translation>
+    </message>
+    <message>
+        <source>Sets soft limits, laser mode, the gun&apos;s range, junction deviation, rates and accelerations to what the machine profile and the time estimates assume. Steps per mm and travel are the machine&apos;s own and are never written.</source>
+        <translation>Ajusta os limites por software, o modo laser, a faixa da máquina, o desvio nas junções, as velocidades e as acelerações ao que o perfil da máquina e as estimativas de tempo supõem. Passos por mm e curso são da própria máquina e nunca são gravados.</translation>
+    </message>
+    <message>
+        <source>$%1 %2: %3 → %4</source>
+        <translation>$%1 %2: %3 → %4</translation>
+    </message>
+    <message>
+        <source>Write these settings into the controller (its EEPROM)?</source>
+        <translation>Gravar estas configurações no controlador (na EEPROM dele)?</translation>
+    </message>
+    <message>
+        <source>Soft limits need homing ($22=1) on the controller; without it GRBL refuses $20=1 and says so.</source>
+        <translation>Os limites por software exigem o homing ($22=1) no controlador; sem ele o GRBL recusa $20=1 e avisa.</translation>
+    </message>
+    <message>
+        <source>Write Controller Settings</source>
+        <translation>Gravar configurações do controlador</translation>
     </message>
 </context>
 <context>
@@ -2357,6 +2409,18 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>ΔE00 of the plan (red ≥ 10)</source>
         <translation>ΔE00 do plano (vermelho ≥ 10)</translation>
+    </message>
+    <message>
+        <source>Show on Canvas</source>
+        <translation>Mostrar na tela</translation>
+    </message>
+    <message>
+        <source>The old tattoo under the new design on the main canvas: drag it there to align it; View ▸ View Mode has the plan and the rule of thumb too</source>
+        <translation>A tatuagem antiga sob o novo desenho na tela principal: arraste-a ali para alinhá-la; Exibir ▸ Modo de exibição também mostra o plano e a regra prática</translation>
+    </message>
+    <message>
+        <source>The old ink: %1 pixels come out more than 5 ΔE00 worse than the same colours on bare skin; %2 of the unreachable pixels cannot be reached on bare skin either (this skin&apos;s own gamut)</source>
+        <translation>A tinta antiga: %1 pixels ficam mais de 5 ΔE00 piores que as mesmas cores na pele nua; %2 dos pixels inalcançáveis também não são alcançados na pele nua (a gama da própria pele)</translation>
     </message>
 </context>
 <context>
@@ -2931,6 +2995,14 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <source>× %1 mm high</source>
         <translation>× %1 mm de altura</translation>
     </message>
+    <message>
+        <source>Toolpath</source>
+        <translation>Trajetória</translation>
+    </message>
+    <message>
+        <source>Liftoff Maps</source>
+        <translation>Mapas de liftoff</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::GamutPanel</name>
@@ -3092,6 +3164,22 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
         <translation>O modo de verificação do controlador está desligado: ele volta a se mover (o GRBL se reinicia ao sair dele).</translation>
+    </message>
+    <message>
+        <source>The controller refused %1: error:%2 — %3</source>
+        <translation>O controlador recusou %1: error:%2 — %3</translation>
+    </message>
+    <message>
+        <source>Written: %1</source>
+        <translation>Gravado: %1</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
+        <translation>Agora não: um trabalho está em andamento, configurações estão sendo gravadas ou a máquina não está conectada.</translation>
+    </message>
+    <message>
+        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
+        <translation>Não é uma configuração: &apos;%1&apos; (esperado $N=valor)</translation>
     </message>
 </context>
 <context>
@@ -3621,14 +3709,6 @@ O dermógrafo está desligado e a agulha levantada.</translation>
         <translation>Retomar…</translation>
     </message>
     <message>
-        <source>
-
-This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
-        <translation>
-
-Este trabalho parou no meio e pode ser retomado (Retomar). Tatuar o recomeça desde a primeira linha, e seu ponto de retomada fica então usado.</translation>
-    </message>
-    <message>
         <source>There is no stopped job to resume.</source>
         <translation>Não há trabalho parado para retomar.</translation>
     </message>
@@ -3673,14 +3753,6 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
         <translation>desconhecido</translation>
     </message>
     <message>
-        <source>
-
-This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
-        <translation>
-
-Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, por cima do que já tatuou.</translation>
-    </message>
-    <message>
         <source>Dry run: %1 of %2 lines checked, %3 elapsed</source>
         <translation>Teste a seco: %1 de %2 linhas verificadas, %3 decorrido</translation>
     </message>
@@ -3699,6 +3771,26 @@ Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, p
     <message>
         <source>Work zero set where the needle is: X, Y and Z read 0 from here (G10 L20 P1); the job&apos;s placement on the bed is measured from this point.</source>
         <translation>Zero de trabalho definido onde a agulha está: X, Y e Z valem 0 a partir daqui (G10 L20 P1); a posição do trabalho na mesa é medida a partir deste ponto.</translation>
+    </message>
+    <message>
+        <source>Hold to jog %1; release to stop</source>
+        <translation>Segure para mover %1; solte para parar</translation>
+    </message>
+    <message>
+        <source>Writing %1 into the controller.</source>
+        <translation>Gravando %1 no controlador.</translation>
+    </message>
+    <message>
+        <source>This job stopped part-way and can be resumed (Resume). Tattoo starts it again from its first line, and its checkpoint is then spent.</source>
+        <translation>Este trabalho parou no meio e pode ser retomado (Retomar). Tatuar o recomeça da primeira linha, e o ponto de controle dele é então consumido.</translation>
+    </message>
+    <message>
+        <source>This job was tattooed before (%1). Tattoo starts it again from its first line, over what it tattooed.</source>
+        <translation>Este trabalho já foi tatuado (%1). Tatuar o recomeça da primeira linha, sobre o que já tatuou.</translation>
+    </message>
+    <message>
+        <source>this job</source>
+        <translation>este trabalho</translation>
     </message>
 </context>
 <context>
@@ -4219,6 +4311,18 @@ Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, p
         <source>Hatch the key colours that will not look right on this skin (Recolour panel)</source>
         <translation>Hachurar as cores-chave que não ficarão bem nesta pele (painel Recolorir)</translation>
     </message>
+    <message>
+        <source>Cover-up: align</source>
+        <translation>Cobertura: alinhar</translation>
+    </message>
+    <message>
+        <source>Cover-up: plan</source>
+        <translation>Cobertura: plano</translation>
+    </message>
+    <message>
+        <source>Cover-up: plan vs rule of thumb</source>
+        <translation>Cobertura: plano x regra prática</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4336,6 +4440,125 @@ Este trabalho já foi tatuado (%1). Tatuar o recomeça desde a primeira linha, p
     <message>
         <source>M&amp;onitor profile:</source>
         <translation>Perfil do m&amp;onitor:</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::PreflightDialog</name>
+    <message>
+        <source>Before Tattooing: %1</source>
+        <translation>Antes de tatuar: %1</translation>
+    </message>
+    <message>
+        <source>This job will not run:</source>
+        <translation>Este trabalho não será executado:</translation>
+    </message>
+    <message>
+        <source>Not connected: its settings are checked when the job starts.</source>
+        <translation>Não conectado: as configurações dele são verificadas quando o trabalho começa.</translation>
+    </message>
+    <message>
+        <source>Its travel, rates and accelerations ($$) fit the job.</source>
+        <translation>O curso, as velocidades e as acelerações dele ($$) servem ao trabalho.</translation>
+    </message>
+    <message>
+        <source>Notes on the timing:</source>
+        <translation>Notas sobre o tempo:</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Controlador</translation>
+    </message>
+    <message>
+        <source>On the bed</source>
+        <translation>Na mesa</translation>
+    </message>
+    <message>
+        <source>The design covers X %1–%2 mm and Y %3–%4 mm of the %5 × %6 mm bed (%7 × %8 mm).</source>
+        <translation>O desenho ocupa X %1–%2 mm e Y %3–%4 mm da mesa de %5 × %6 mm (%7 × %8 mm).</translation>
+    </message>
+    <message>
+        <source>Ink</source>
+        <translation>Tinta</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Tempo</translation>
+    </message>
+    <message>
+        <source>Tattooing</source>
+        <translation>Tatuando</translation>
+    </message>
+    <message>
+        <source>Onto and off the skin</source>
+        <translation>Até a pele e de volta</translation>
+    </message>
+    <message>
+        <source>Hovering</source>
+        <translation>Pairando</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;About %1 of machine time&lt;/b&gt; (travel and spin-up %2), plus applying and cleaning each ink: %3 pauses.</source>
+        <translation>&lt;b&gt;Cerca de %1 de tempo de máquina&lt;/b&gt; (deslocamentos e partida %2), mais aplicar e limpar cada tinta: %3 pausas.</translation>
+    </message>
+    <message>
+        <source>Inks, in order</source>
+        <translation>Tintas, em ordem</translation>
+    </message>
+    <message>
+        <source>Surface: %1.</source>
+        <translation>Superfície: %1.</translation>
+    </message>
+    <message>
+        <source>height map %1</source>
+        <translation>mapa de alturas %1</translation>
+    </message>
+    <message>
+        <source>flat, no height map: work zero is the skin surface</source>
+        <translation>plana, sem mapa de alturas: o zero de trabalho é a superfície da pele</translation>
+    </message>
+    <message>
+        <source>Liftoff %1–%2 mm, safe height %3 mm, tattooing at %4 mm/s.</source>
+        <translation>Liftoff %1–%2 mm, altura segura %3 mm, tatuando a %4 mm/s.</translation>
+    </message>
+    <message>
+        <source>Trace: ink %1 at %2 mm, about %3 mm long.</source>
+        <translation>Trilha: tinta %1 a %2 mm, com cerca de %3 mm.</translation>
+    </message>
+    <message>
+        <source>Needle and surface</source>
+        <translation>Agulha e superfície</translation>
+    </message>
+    <message>
+        <source>This job before</source>
+        <translation>Este trabalho antes</translation>
+    </message>
+    <message>
+        <source>Checklist</source>
+        <translation>Lista de verificação</translation>
+    </message>
+    <message>
+        <source>Work zero is set on the skin surface at the design&apos;s origin</source>
+        <translation>O zero de trabalho está na superfície da pele, na origem do desenho</translation>
+    </message>
+    <message>
+        <source>The skin is fixed and cannot move</source>
+        <translation>A pele está fixada e não pode se mover</translation>
+    </message>
+    <message>
+        <source>The first ink (%1) is in the cartridge</source>
+        <translation>A primeira tinta (%1) está no cartucho</translation>
+    </message>
+    <message>
+        <source>&amp;Start Tattooing</source>
+        <translation>&amp;Começar a tatuar</translation>
+    </message>
+    <message>
+        <source>The controller refuses this job (see above)</source>
+        <translation>O controlador recusa este trabalho (veja acima)</translation>
+    </message>
+    <message>
+        <source>Tick every item of the checklist first</source>
+        <translation>Marque primeiro cada item da lista</translation>
     </message>
 </context>
 <context>
