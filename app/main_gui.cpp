@@ -1,4 +1,5 @@
 // skinscreen-studio: the design studio.
+#include <compareview.h>
 #include <coverupcontroller.h>
 #include <mainwindow.h>
 #include <recolourcontroller.h>
@@ -11,7 +12,10 @@
 #include <QSettings>
 #include <QTimer>
 
+#include <cstdio>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string_view>
 
 namespace {
@@ -33,6 +37,10 @@ struct StudioOptions {
                                QStringLiteral("old")};
     QCommandLineOption oldPhoto{QStringLiteral("old-photo"),
                                 QCoreApplication::translate("main", "The --coverup file is a photo of the healed tattoo.")};
+    QCommandLineOption viewMode{QStringLiteral("view-mode"),
+                                QCoreApplication::translate("main", "Start in this view mode: side-by-side, split, toggle, out-of-gamut, "
+                                                                    "heat-map, coverup-align, coverup-plan or coverup-rule."),
+                                QStringLiteral("mode")};
 
     void describe(QCommandLineParser& parser) const {
         parser.setApplicationDescription(QCoreApplication::translate(
@@ -42,7 +50,7 @@ struct StudioOptions {
         parser.addVersionOption();
         parser.addPositionalArgument(QStringLiteral("file"),
                                      QCoreApplication::translate("main", "Design, project (.skinscreen) or tattoo job to open (optional)."));
-        for (const QCommandLineOption* o : {&substrate, &screenshot, &pick, &coverup, &oldPhoto}) parser.addOption(*o);
+        for (const QCommandLineOption* o : {&substrate, &screenshot, &pick, &coverup, &oldPhoto, &viewMode}) parser.addOption(*o);
     }
 };
 
@@ -97,13 +105,29 @@ int main(int argc, char** argv) {
     options.describe(parser);
     parser.process(app);
     const QCommandLineOption &substrate = options.substrate, &screenshot = options.screenshot, &pick = options.pick,
-                             &coverup = options.coverup, &oldPhoto = options.oldPhoto;
+                             &coverup = options.coverup, &oldPhoto = options.oldPhoto, &viewMode = options.viewMode;
+    using Mode = skinscreen::ui::CompareView::Mode;
+    static const std::pair<const char*, Mode> modes[] = {
+        {"side-by-side", Mode::SideBySide}, {"split", Mode::Split},          {"toggle", Mode::Toggle},
+        {"out-of-gamut", Mode::OutOfGamut}, {"heat-map", Mode::HeatMap},     {"coverup-align", Mode::CoverupAlign},
+        {"coverup-plan", Mode::CoverupPlan}, {"coverup-rule", Mode::CoverupRule}};
+    std::optional<Mode> startMode;
+    if (parser.isSet(viewMode)) {
+        for (const auto& [name, m] : modes)
+            if (parser.value(viewMode) == QLatin1String(name)) startMode = m;
+        if (!startMode) {
+            std::fprintf(stderr, "skinscreen-studio: unknown --view-mode '%s' (side-by-side, split, toggle, out-of-gamut, heat-map, "
+                                 "coverup-align, coverup-plan, coverup-rule)\n", qPrintable(parser.value(viewMode)));
+            return 2;
+        }
+    }
 
     skinscreen::ui::MainWindow window;
     if (parser.isSet(substrate) && !window.selectSubstrate(parser.value(substrate)))
         qWarning("unknown substrate '%s'", qPrintable(parser.value(substrate)));
     if (!parser.positionalArguments().isEmpty())
         window.openFile(parser.positionalArguments().front());
+    if (startMode) window.setViewMode(*startMode);
     window.show();
     if (parser.isSet(coverup)) {
         QString error;

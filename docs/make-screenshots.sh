@@ -4,6 +4,7 @@
 #
 #   docs/make-screenshots.sh [BUILD_DIR] [OUT_DIR]      (defaults: build/default, docs/images)
 #   LANGUAGES="en de fr" docs/make-screenshots.sh
+#   COVERUP=old-outline.png docs/make-screenshots.sh   (the cover-up on the canvas too)
 #
 # Each run uses a scratch settings folder, so that the language comes from the environment
 # (LANG, as on an artist's desktop) and no Preferences or recent files of yours show.
@@ -42,7 +43,15 @@ shoot() { # language, picture name, studio arguments...
     echo "$out/$name-$lang.png"
 }
 
+# A job of the sample for the Machine panel.
+cli=$build/app/skinscreen
+sample=$here/resources/samples/fish.svg
+"$cli" gcode "$sample" --width-mm 40 --substrate monk-05 -o "$scratch/fish-monk-05.job.json" >/dev/null
+
 for lang in ${LANGUAGES:-en de}; do
     shoot "$lang" studio --substrate monk-06
     shoot "$lang" recolour --substrate monk-08 --pick 300,250
+    shoot "$lang" machine "$scratch/fish-monk-05.job.json" --substrate monk-05
 done
+# COVERUP=old.png: the cover-up on the canvas as well (the old tattoo under the sample).
+[ -z "${COVERUP:-}" ] || shoot en coverup-canvas "$sample" --substrate monk-08 --coverup "$COVERUP" --view-mode coverup-align

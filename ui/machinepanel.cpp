@@ -153,24 +153,28 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     v->addWidget(m_timeLeft);
     // GRBL's real-time overrides: the feed (every G1: tattooing and hovering) and the gun (the
     // spindle output's PWM), as Candle and UGS offer them.
-    auto* ovRow = new QHBoxLayout;
+    // Two rows, feed and gun: in one row they made the panel 640 px wide at the least.
+    auto* feedRow = new QHBoxLayout;
+    auto* gunRow = new QHBoxLayout;
     m_feedOv = new QLabel(this);
     m_gunOv = new QLabel(this);
-    ovRow->addWidget(m_feedOv);
+    feedRow->addWidget(m_feedOv);
+    gunRow->addWidget(m_gunOv);
     struct O { const char* label; int step; bool gun; };
     const O ovs[] = {{"−10", -10, false}, {"−1", -1, false}, {"100 %", 0, false}, {"+1", 1, false}, {"+10", 10, false},
                      {"−10", -10, true}, {"100 %", 0, true}, {"+10", 10, true}};
     for (const O& o : ovs) {
-        if (o.gun && o.step == -10) ovRow->addWidget(m_gunOv);
         auto* b = new QPushButton(QString::fromUtf8(o.label), this);
         b->setToolTip(o.gun ? tr("Gun speed override (GRBL's spindle override)") : tr("Feed override (GRBL's feed override)"));
         b->setMaximumWidth(56);
-        ovRow->addWidget(b);
+        (o.gun ? gunRow : feedRow)->addWidget(b);
         m_overrideButtons.push_back(b);
         connect(b, &QPushButton::clicked, this, [this, o] { o.gun ? overrideGun(o.step) : overrideFeed(o.step); });
     }
-    ovRow->addStretch(1);
-    v->addLayout(ovRow);
+    feedRow->addStretch(1);
+    gunRow->addStretch(1);
+    v->addLayout(feedRow);
+    v->addLayout(gunRow);
     updateOverrides();
     auto* holdRow = new QHBoxLayout;
     m_hold = new QPushButton(tr("Feed Hold"), this);

@@ -58,6 +58,7 @@
 #include <QSignalBlocker>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
@@ -118,7 +119,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     });
     m_files = new DocumentManager(m_doc, m_preview, this);
     m_autosave = new Autosave(m_doc, Autosave::defaultFolder(), this);
-    connect(m_autosave, &Autosave::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    connect(m_autosave, &Autosave::failed, this, [this](const QString& m) { showStatus(m, 8000); });
 
     m_view = new CompareView(this);
     setCentralWidget(m_view);
@@ -213,6 +214,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_machineDock->setObjectName(QStringLiteral("machineDock"));
     m_machineDock->setWidget(scrollable(m_machinePanel));
     addDockWidget(Qt::RightDockWidgetArea, m_machineDock);
+    // At the machine the panel is what matters: once raised, its dock is at least as wide as the
+    // panel's controls need (a fifth of the window cut off the jog pad and the job's buttons).
+    connect(m_machineDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (!visible || m_machineDock->isFloating()) return;
+        const int need = m_machinePanel->minimumSizeHint().width() + 24;
+        if (m_machineDock->width() < need) resizeDocks({m_machineDock}, {need}, Qt::Horizontal);
+    });
     tabifyDockWidget(dock, m_machineDock);
     dock->raise();
 
@@ -257,7 +265,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_cancelButton, &QToolButton::clicked, m_preview, &PreviewController::cancel);
 
     buildActions();
-    connect(m_files, &DocumentManager::statusMessage, this, [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
+    connect(m_files, &DocumentManager::statusMessage, this, [this](const QString& text, int ms) { showStatus(text, ms); });
     connect(m_files, &DocumentManager::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
 
     // The preview's work, shown.
@@ -308,7 +316,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_doc, &StudioDocument::filePathChanged, this, &MainWindow::updateTitle);
 
     m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_doc->device().name)));
-    if (!prefWarning.isEmpty()) statusBar()->showMessage(prefWarning, 10000);
+    if (!prefWarning.isEmpty()) showStatus(prefWarning, 10000);
     {
         const QSignalBlocker block(m_highAccuracy);
         m_highAccuracy->setChecked(m_doc->lutSize() == 65);
@@ -531,7 +539,7 @@ void MainWindow::buildActions() {
             QString warning;
             applyMonitorPreference(&warning);
             if (!warning.isEmpty()) QMessageBox::warning(this, tr("Monitor profile"), warning);
-            statusBar()->showMessage(tr("Preferences saved; they apply to new projects (the language after a restart)."), 6000);
+            showStatus(tr("Preferences saved; they apply to new projects (the language after a restart)."), 6000);
         });
         d->open();
     });
@@ -756,7 +764,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
         // A cover-up tattoos the plan's added ink: it must be planned for the design as it is.
         if (!m_coverup->isCurrent()) {
             if (m_coverup->isPlanning())
-                statusBar()->showMessage(tr("The cover-up is still being planned; prepare the job when the Cover-up panel shows its figures."), 8000);
+                showStatus(tr("The cover-up is still being planned; prepare the job when the Cover-up panel shows its figures."), 8000);
             else
                 showError(tr("Cannot prepare the cover-up job"),
                           m_coverup->lastError().isEmpty() ? tr("The cover-up has not been planned.") : m_coverup->lastError());
@@ -785,11 +793,11 @@ FabricationDialog* MainWindow::openFabricationDialog() {
                                                                       QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
         QString error;
         if (!d->saveJob(path, &error)) {
-            statusBar()->showMessage(tr("The job could not be saved for the machine: %1").arg(error), 8000);
+            showStatus(tr("The job could not be saved for the machine: %1").arg(error), 8000);
             return;
         }
         m_machinePanel->setJob(std::make_shared<const TattooJob>(*d->job()), path);
-        statusBar()->showMessage(tr("Job ready in the Machine panel (%1).").arg(QFileInfo(path).fileName()), 8000);
+        showStatus(tr("Job ready in the Machine panel (%1).").arg(QFileInfo(path).fileName()), 8000);
     });
     d->open();
     return d;
@@ -857,6 +865,14 @@ void MainWindow::useDesignImage(const QByteArray& png, const QString& fileName, 
     m_doc->undoStack()->endMacro();
 }
 
+void MainWindow::showStatus(const QString& text, int ms) {
+    // A message shown before the window is (a job or design opened from the command line) does
+    // not hide the status bar's own text (QStatusBar hides only visible widgets): it would be
+    // drawn over it. Shown once the window is up instead.
+    if (isVisible()) statusBar()->showMessage(text, ms);
+    else QTimer::singleShot(0, this, [this, text, ms] { statusBar()->showMessage(text, ms); });
+}
+
 void MainWindow::setViewMode(CompareView::Mode mode) {
     m_viewBox->setCurrentIndex(m_viewBox->findData(static_cast<int>(mode)));
 }
@@ -899,7 +915,7 @@ bool MainWindow::openFile(const QString& path) {
     }
     m_machineDock->show();
     m_machineDock->raise();
-    statusBar()->showMessage(tr("Loaded the job %1 into the Machine panel").arg(QFileInfo(path).fileName()), 6000);
+    showStatus(tr("Loaded the job %1 into the Machine panel").arg(QFileInfo(path).fileName()), 6000);
     return true;
 }
 

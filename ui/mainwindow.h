@@ -138,6 +138,8 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
 
 private:
+    /// A temporary message in the status bar (after the window is shown, if it is not yet).
+    void showStatus(const QString& text, int ms);
     void buildActions();
     void addPanelsAndModes(QMenu* view);
     void addHelpItems(QMenu* help);
