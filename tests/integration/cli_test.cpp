@@ -1221,6 +1221,15 @@ TEST(Cli, IccWritesAProfileThatLittleCmsOpensTheSameOnEveryDesktop) {
     EXPECT_EQ(cmsReadRawTag(h2, cmsSigAToB0Tag, raw, 4), 4u);
     EXPECT_EQ(std::string(raw, 4), "mft2");
     cmsCloseProfile(h2);
+    // The version 2 writer is locale-proof too: the same bytes on German and French desktops
+    // but for the creation date.
+    for (const char* loc : skinscreen::test::kCommaLocales) {
+        const QString other = dir.filePath(QStringLiteral("%1-v2.icc").arg(QLatin1String(loc)));
+        ASSERT_EQ(cli({QStringLiteral("icc"), QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--strategy"),
+                       QStringLiteral("sgck"), QStringLiteral("--icc-version"), QStringLiteral("2"), QStringLiteral("-o"), other},
+                      QLatin1String(loc)).code, 0);
+        EXPECT_TRUE(masked(fileBytes(other)) == masked(v2bytes)) << loc;
+    }
 }
 
 namespace {
@@ -1472,6 +1481,7 @@ TEST(Studio, HelpAndVersionNeedNoDisplay) {
             EXPECT_EQ(p.exitCode(), 0) << err.toStdString();
             if (flag == QLatin1String("--help")) {
                 EXPECT_TRUE(out.contains(QStringLiteral("--screenshot"))) << out.toStdString() << err.toStdString();
+                EXPECT_TRUE(out.contains(QStringLiteral("--view-mode"))) << out.toStdString();
                 EXPECT_TRUE(out.contains(QStringLiteral("skinscreen --help"))) << out.toStdString();
                 if (lang.startsWith(QLatin1String("de")))
                     EXPECT_TRUE(out.contains(QStringLiteral("Optionen"))) << "Qt's own words in German: " << out.toStdString();

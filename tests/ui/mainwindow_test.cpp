@@ -1,6 +1,7 @@
 #include <designloader.h>
 #include <inklabdialog.h>
 #include <replicatedialog.h>
+#include <machinepanel.h>
 #include <mainwindow.h>
 #include <previewtask.h>
 
@@ -493,4 +494,17 @@ TEST(MainWindow, TheCanvasComesFirstInANewWindow) {
         }
     std::printf("\n");
     EXPECT_GE(canvas, 1600 / 2) << "the canvas first";
+    // At the machine its panel is what matters: raised, the Machine dock is wide enough for its
+    // controls (a fifth of the window cut off the jog pad), and the canvas still has room.
+    QDockWidget* machine = w.findChild<QDockWidget*>(QStringLiteral("machineDock"));
+    ASSERT_NE(machine, nullptr);
+    machine->raise();
+    machine->show();
+    QTest::qWait(50);
+    auto* panel = w.machinePanel();
+    std::printf("machine dock %d px, its panel needs %d px; canvas %d px\n", machine->width(), panel->minimumSizeHint().width(),
+                w.compareView()->width());
+    EXPECT_GE(machine->width(), panel->minimumSizeHint().width()) << "no control cut off";
+    EXPECT_LE(panel->minimumSizeHint().width(), 480) << "the panel fits a narrow dock";
+    EXPECT_GE(w.compareView()->width(), 1600 / 3);
 }
