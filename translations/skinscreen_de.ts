@@ -250,6 +250,10 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>Design, project (.skinscreen) or tattoo job to open (optional).</source>
         <translation>Zu öffnendes Motiv, Projekt (.skinscreen) oder Tattoo-Auftrag (optional).</translation>
     </message>
+    <message>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan or coverup-rule.</source>
+        <translation>In diesem Ansichtsmodus starten: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan oder coverup-rule.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen</name>

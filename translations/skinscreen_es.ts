@@ -250,6 +250,10 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>Design, project (.skinscreen) or tattoo job to open (optional).</source>
         <translation>Diseño, proyecto (.skinscreen) o trabajo de tatuaje que abrir (opcional).</translation>
     </message>
+    <message>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan or coverup-rule.</source>
+        <translation>Empezar en este modo de vista: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan o coverup-rule.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen</name>

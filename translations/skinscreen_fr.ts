@@ -250,6 +250,10 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>Design, project (.skinscreen) or tattoo job to open (optional).</source>
         <translation>Motif, projet (.skinscreen) ou travail de tatouage à ouvrir (facultatif).</translation>
     </message>
+    <message>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan or coverup-rule.</source>
+        <translation>Démarrer dans ce mode d’affichage : side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan ou coverup-rule.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen</name>

@@ -250,6 +250,10 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>Design, project (.skinscreen) or tattoo job to open (optional).</source>
         <translation>Desenho, projeto (.skinscreen) ou trabalho de tatuagem a abrir (opcional).</translation>
     </message>
+    <message>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan or coverup-rule.</source>
+        <translation>Começar neste modo de exibição: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan ou coverup-rule.</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen</name>
