@@ -188,21 +188,41 @@ int cmdPreview(const QStringList& args) {
     options.knee = p.isSet(QStringLiteral("knee"));
     auto ctx = PreviewContext::create(*device, *substrate, *strategy, lutSize, options);
     auto designPtr = std::make_shared<const Image>(std::move(input->design));
-    const PreviewResult preview = computePreview(*ctx, designPtr);
-    const PreviewStats& stats = preview.stats;
+    ctx->focus = designPtr;
+    if (!bakePreviewLut(*ctx, Executor::shared()))
+        return fail(QStringLiteral("the preview could not be computed"));
+    // The prediction (and heat map) written a band of rows at a time as it is computed: a 48 MP
+    // design's prediction is never held whole (issue 29), and the bytes are saveImage's.
     const QString outPath = p.value(QStringLiteral("output"));
-    if (Status s = saveImage(outPath.toStdString(), preview.images.predicted, bits); !s)
+    auto writer = ImageWriter::open(outPath.toStdString(), designPtr->width, designPtr->height, bits);
+    if (!writer)
+        return fail(writer.error());
+    const bool wantHeat = p.isSet(QStringLiteral("heatmap"));
+    std::unique_ptr<ImageWriter> heatWriter;
+    if (wantHeat) {
+        auto h = ImageWriter::open(p.value(QStringLiteral("heatmap")).toStdString(), designPtr->width, designPtr->height, 8);
+        if (!h)
+            return fail(h.error());
+        heatWriter = std::move(*h);
+    }
+    auto streamed = streamPreviewLut(*ctx, *designPtr, wantHeat, [&](const PreviewBand& band) -> Status {
+        if (Status s = (*writer)->writeRows(band.predicted); !s)
+            return s;
+        return heatWriter ? heatWriter->writeRows(*band.heatMap) : Status{};
+    });
+    if (!streamed)
+        return fail(streamed.error());
+    if (Status s = (*writer)->commit(); !s)
         return fail(s.error());
-    if (p.isSet(QStringLiteral("heatmap")))
-        if (Status s = saveImage(p.value(QStringLiteral("heatmap")).toStdString(), heatMapImage(preview.images, *designPtr), 8); !s)
+    if (heatWriter)
+        if (Status s = heatWriter->commit(); !s)
             return fail(s.error());
+    const PreviewStats& stats = streamed->stats;
     if (p.isSet(QStringLiteral("lut")))
         if (Status s = writeCubeFile(p.value(QStringLiteral("lut")).toStdString(), ctx->lut,
                                      "Skin-Screen: " + substrate->name + ", " + toString(*strategy)); !s)
             return fail(s.error());
-    std::size_t oog = 0;
-    for (std::uint8_t v : preview.images.outOfGamut)
-        oog += v;
+    const std::size_t oog = streamed->outOfGamutPixels;
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o{{QStringLiteral("input"), in},
                       {QStringLiteral("output"), outPath},
@@ -210,8 +230,8 @@ int cmdPreview(const QStringList& args) {
                       {QStringLiteral("device"), QString::fromStdString(device->name)},
                       {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
                       {QStringLiteral("lut_size"), lutSize},
-                      {QStringLiteral("width"), preview.images.predicted.width},
-                      {QStringLiteral("height"), preview.images.predicted.height},
+                      {QStringLiteral("width"), designPtr->width},
+                      {QStringLiteral("height"), designPtr->height},
                       {QStringLiteral("ink_pixels"), static_cast<double>(stats.pixels)},
                       {QStringLiteral("out_of_gamut_pixels"), static_cast<double>(oog)},
                       {QStringLiteral("mean_delta_e00"), stats.meanDeltaE00()},

@@ -206,9 +206,16 @@ if(SKINSCREEN_BUILD_BENCHMARKS)
                                          benchmarks/recolour_benchmark.cpp
                                          benchmarks/coverup_benchmark.cpp
                                          benchmarks/lab_benchmark.cpp
-                                         benchmarks/preview_benchmark.cpp)
+                                         benchmarks/preview_benchmark.cpp
+                                         benchmarks/cli_benchmark.cpp)
     target_link_libraries(skinscreen_benchmarks PRIVATE skinscreen::core benchmark::benchmark_main
                           PkgConfig::LCMS2)
+    if(TARGET skinscreen)
+        target_compile_definitions(skinscreen_benchmarks PRIVATE SKINSCREEN_CLI="$<TARGET_FILE:skinscreen>")
+        add_dependencies(skinscreen_benchmarks skinscreen)
+    else()
+        target_compile_definitions(skinscreen_benchmarks PRIVATE SKINSCREEN_CLI="skinscreen")
+    endif()
     target_include_directories(skinscreen_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     if(SKINSCREEN_BUILD_UI)
         # The studio's GUI-thread stalls under load (an event-loop latency probe).

@@ -14,6 +14,7 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QJsonArray>
+#include <QImageReader>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -31,6 +32,8 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include <fishdesign.h>
 
 #include "localeguard.h"
 #include <lcms2.h>
@@ -1266,6 +1269,32 @@ MeasuredRun runMeasured(const std::vector<std::string>& args, const std::string&
 }
 
 } // namespace
+
+// Issue 29: `skinscreen preview` of a 48 MP design (8000 × 6000) within 1.2 GB resident: the
+// design is decoded a band at a time and the prediction written a band at a time (it was 1.88 GB:
+// the file's channels, the design and the whole prediction with its planes at once). The time
+// against oiiotool is BM_CliPreview48MPAgainstOiiotool's.
+TEST(Cli, APreviewOfA48MegapixelDesignStaysWithinItsMemoryBound) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer's shadow memory is not the program's";
+#endif
+    QTemporaryDir dir;
+    const std::string in = dir.filePath(QStringLiteral("fish-48mp.png")).toStdString();
+    {
+        const auto fish = skinscreen::testing::fishDesign(8000, 6000, 1);
+        ASSERT_TRUE(saveImage(in, *fish, 8).ok());
+    }
+    const QString out = dir.filePath(QStringLiteral("preview.png"));
+    const MeasuredRun r = runMeasured({"preview", in, "--substrate", "monk-05", "-o", out.toStdString(), "--json"},
+                                      dir.filePath(QStringLiteral("log.txt")).toStdString());
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::printf("skinscreen preview of 48 MP: %ld MB resident at most\n", r.maxRssKb / 1024);
+    EXPECT_LT(r.maxRssKb, 1200L * 1024) << r.maxRssKb / 1024 << " MB";
+    EXPECT_EQ(QImageReader(out).size(), QSize(8000, 6000));
+    const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(r.out.substr(r.out.find('{')))).object();
+    EXPECT_EQ(o.value(QStringLiteral("width")).toInt(), 8000);
+    EXPECT_GT(o.value(QStringLiteral("ink_pixels")).toDouble(), 1e7);
+}
 
 // The peak memory any bad file may take: 400 MB (a 3 GB claim must never be believed). Under
 // AddressSanitizer the same run starts at ~500 MB (shadow memory, the 256 MB quarantine), so the

@@ -163,11 +163,6 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
                           (spec.channelnames[0] == "C" || spec.get_string_attribute("photometric") == "separated");
         if (cmyk)
             return makeError(ErrorCode::Unsupported, SKS_MSG("'%1' is a CMYK image; export the design as RGB (sRGB) and open that instead.", path));
-        std::vector<float> buf(static_cast<std::size_t>(spec.width) * spec.height * nch);
-        if (!in->read_image(0, 0, 0, nch, TypeDesc::FLOAT, buf.data())) {
-            std::string err = in->geterror();
-            return makeError(ErrorCode::ParseError, SKS_MSG("'%1' could not be decoded%2; the file may be truncated or damaged.", path, (err.empty() ? "" : " (" + err + ")")));
-        }
         ImageInfo info;
         info.format = in->format_name();
         info.sourceChannels = nch;
@@ -183,36 +178,53 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
         img.width = spec.width;
         img.height = spec.height;
         img.rgba.resize(img.pixelCount() * 4);
-        for (std::size_t i = 0; i < img.pixelCount(); ++i) {
-            const float* s = buf.data() + i * nch;
-            float r, g, b;
-            if (nch <= 2) {
-                r = g = b = s[0];
-            } else {
-                r = s[0];
-                g = s[1];
-                b = s[2];
+        // Decoded a band of rows at a time (the same conversion to float as a whole-image read):
+        // the file's own channels are never held whole beside the RGBA image (768 MB more for a
+        // 48 MP design). A tiled file is read whole, as its reader wants.
+        const int band = spec.tile_width > 0 ? spec.height : std::clamp(int((std::size_t(16) << 20) / (std::size_t(spec.width) * nch * sizeof(float) + 1)), 1, spec.height);
+        std::vector<float> buf(static_cast<std::size_t>(spec.width) * std::size_t(band) * nch);
+        for (int y0 = 0; y0 < spec.height; y0 += band) {
+            const int y1 = std::min(spec.height, y0 + band);
+            const bool read = spec.tile_width > 0 ? in->read_image(0, 0, 0, nch, TypeDesc::FLOAT, buf.data())
+                                                  : in->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, nch, TypeDesc::FLOAT, buf.data());
+            if (!read) {
+                std::string err = in->geterror();
+                return makeError(ErrorCode::ParseError, SKS_MSG("'%1' could not be decoded%2; the file may be truncated or damaged.", path, (err.empty() ? "" : " (" + err + ")")));
             }
-            float a = alphaCh >= 0 ? s[alphaCh] : 1.f;
-            if (throughOcio) {
-                // Kept as stored (scene-linear values above 1 too); OCIO converts them below.
-                img.rgba[i * 4 + 0] = std::isfinite(r) ? r : 0.f;
-                img.rgba[i * 4 + 1] = std::isfinite(g) ? g : 0.f;
-                img.rgba[i * 4 + 2] = std::isfinite(b) ? b : 0.f;
-                img.rgba[i * 4 + 3] = std::isfinite(a) ? std::clamp(a, 0.f, 1.f) : 0.f;
-                continue;
+            const std::size_t first = std::size_t(y0) * std::size_t(spec.width), count = std::size_t(y1 - y0) * std::size_t(spec.width);
+            for (std::size_t j = 0; j < count; ++j) {
+                const std::size_t i = first + j;
+                const float* s = buf.data() + j * nch;
+                float r, g, b;
+                if (nch <= 2) {
+                    r = g = b = s[0];
+                } else {
+                    r = s[0];
+                    g = s[1];
+                    b = s[2];
+                }
+                float a = alphaCh >= 0 ? s[alphaCh] : 1.f;
+                if (throughOcio) {
+                    // Kept as stored (scene-linear values above 1 too); OCIO converts them below.
+                    img.rgba[i * 4 + 0] = std::isfinite(r) ? r : 0.f;
+                    img.rgba[i * 4 + 1] = std::isfinite(g) ? g : 0.f;
+                    img.rgba[i * 4 + 2] = std::isfinite(b) ? b : 0.f;
+                    img.rgba[i * 4 + 3] = std::isfinite(a) ? std::clamp(a, 0.f, 1.f) : 0.f;
+                    continue;
+                }
+                if (linear) {
+                    r = encodeSrgb(r);
+                    g = encodeSrgb(g);
+                    b = encodeSrgb(b);
+                }
+                auto clean = [](float v) { return std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f; };
+                img.rgba[i * 4 + 0] = clean(r);
+                img.rgba[i * 4 + 1] = clean(g);
+                img.rgba[i * 4 + 2] = clean(b);
+                img.rgba[i * 4 + 3] = clean(a);
             }
-            if (linear) {
-                r = encodeSrgb(r);
-                g = encodeSrgb(g);
-                b = encodeSrgb(b);
-            }
-            auto clean = [](float v) { return std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f; };
-            img.rgba[i * 4 + 0] = clean(r);
-            img.rgba[i * 4 + 1] = clean(g);
-            img.rgba[i * 4 + 2] = clean(b);
-            img.rgba[i * 4 + 3] = clean(a);
         }
+        buf = {};
         info.colourNote = linear ? "linear float data encoded as sRGB" : "taken as sRGB (untagged)";
         info.colourSource = linear ? ImageInfo::ColourSource::Linear : ImageInfo::ColourSource::Untagged;
         info.colourSpace = linear ? "Linear Rec.709" : "sRGB";
@@ -241,46 +253,107 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
     }
 }
 
-Status saveImage(const std::string& path, const Image& image, int bits) {
+struct ImageWriter::Impl {
+    std::unique_ptr<OIIO::ImageOutput> out;
+};
+
+Result<std::unique_ptr<ImageWriter>> ImageWriter::open(const std::string& path, int width, int height, int bits) {
     using namespace OIIO;
     const std::string ext = lowerExt(path);
     if (ext != ".png" && ext != ".tif" && ext != ".tiff")
         return makeError(ErrorCode::Unsupported, SKS_MSG("cannot write '%1': use a .png, .tif or .tiff file name", path));
     if (bits != 8 && bits != 16)
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("bit depth must be 8 or 16"));
-    if (image.empty() || image.rgba.size() != image.pixelCount() * 4)
+    if (width <= 0 || height <= 0)
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("cannot write an empty image"));
     namespace fs = std::filesystem;
     const fs::path target(path);
-    fs::path tmp = target.parent_path() / (target.stem().string() + ".part" + ext);
+    std::unique_ptr<ImageWriter> w(new ImageWriter);
+    w->m_impl = std::make_unique<Impl>();
+    w->m_path = path;
+    w->m_tmp = (target.parent_path() / (target.stem().string() + ".part" + ext)).string();
+    w->m_width = width;
+    w->m_height = height;
     try {
-        auto out = ImageOutput::create(tmp.string());
-        if (!out)
+        w->m_impl->out = ImageOutput::create(w->m_tmp);
+        if (!w->m_impl->out)
             return makeError(ErrorCode::Unsupported, SKS_MSG("no writer for '%1'", path));
-        ImageSpec spec(image.width, image.height, 4, bits == 8 ? TypeDesc::UINT8 : TypeDesc::UINT16);
+        ImageSpec spec(width, height, 4, bits == 8 ? TypeDesc::UINT8 : TypeDesc::UINT16);
         spec.alpha_channel = 3;
         spec.attribute("oiio:ColorSpace", "sRGB");
-        if (!out->open(tmp.string(), spec))
-            return makeError(ErrorCode::IoError, SKS_MSG("cannot write '%1': %2", path, out->geterror()));
-        const bool ok = out->write_image(TypeDesc::FLOAT, image.rgba.data());
-        const bool closed = out->close();
-        if (!ok || !closed) {
+        if (!w->m_impl->out->open(w->m_tmp, spec)) {
+            const std::string e = w->m_impl->out->geterror();
+            w->m_impl->out.reset();
             std::error_code ignored;
-            fs::remove(tmp, ignored);
-            return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", path, out->geterror()));
+            fs::remove(w->m_tmp, ignored);
+            return makeError(ErrorCode::IoError, SKS_MSG("cannot write '%1': %2", path, e));
         }
     } catch (const std::exception& e) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
         return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", path, e.what()));
     }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return makeError(ErrorCode::IoError, SKS_MSG("cannot replace '%1'", path));
+    return w;
+}
+
+ImageWriter::~ImageWriter() {
+    if (m_committed) return;
+    try {
+        if (m_impl && m_impl->out) m_impl->out->close();
+    } catch (const std::exception&) {
     }
+    std::error_code ignored;
+    if (!m_tmp.empty()) std::filesystem::remove(m_tmp, ignored);
+}
+
+Status ImageWriter::writeRows(const Image& rows) {
+    if (!m_impl || !m_impl->out || m_committed)
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("error while writing '%1': %2", m_path, "the file is closed"));
+    if (rows.width != m_width || rows.height <= 0 || m_next + rows.height > m_height || rows.rgba.size() != rows.pixelCount() * 4)
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("error while writing '%1': %2", m_path, "rows of the wrong size"));
+    try {
+        if (!m_impl->out->write_scanlines(m_next, m_next + rows.height, 0, OIIO::TypeDesc::FLOAT, rows.rgba.data()))
+            return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", m_path, m_impl->out->geterror()));
+    } catch (const std::exception& e) {
+        return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", m_path, e.what()));
+    }
+    m_next += rows.height;
     return {};
+}
+
+Status ImageWriter::commit() {
+    namespace fs = std::filesystem;
+    if (!m_impl || !m_impl->out || m_committed)
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("error while writing '%1': %2", m_path, "the file is closed"));
+    if (m_next != m_height)
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("error while writing '%1': %2", m_path, "not every row was written"));
+    bool closed = false;
+    std::string why;
+    try {
+        closed = m_impl->out->close();
+        if (!closed) why = m_impl->out->geterror();
+    } catch (const std::exception& e) {
+        why = e.what();
+    }
+    m_impl->out.reset();
+    if (!closed) return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", m_path, why));
+    std::error_code ec;
+    fs::rename(m_tmp, m_path, ec);
+    if (ec) return makeError(ErrorCode::IoError, SKS_MSG("cannot replace '%1'", m_path));
+    m_committed = true;
+    return {};
+}
+
+Status saveImage(const std::string& path, const Image& image, int bits) {
+    if (image.empty() || image.rgba.size() != image.pixelCount() * 4) {
+        const std::string ext = lowerExt(path);
+        if (ext != ".png" && ext != ".tif" && ext != ".tiff")
+            return makeError(ErrorCode::Unsupported, SKS_MSG("cannot write '%1': use a .png, .tif or .tiff file name", path));
+        if (bits != 8 && bits != 16) return makeError(ErrorCode::InvalidArgument, SKS_MSG("bit depth must be 8 or 16"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("cannot write an empty image"));
+    }
+    auto w = ImageWriter::open(path, image.width, image.height, bits);
+    if (!w) return w.error();
+    if (Status s = (*w)->writeRows(image); !s) return s;
+    return (*w)->commit();
 }
 
 Image resampleArea(const Image& src, int columns, int rows) {

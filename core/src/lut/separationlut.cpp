@@ -503,14 +503,14 @@ PreviewImages PreviewImages::allocate(int width, int height) {
 }
 
 void applyLutRows(const SeparationLut& lut, const Lab& bareSkin, const Image& design, int y0, int y1,
-                  PreviewImages& out, PreviewStats& stats) {
+                  PreviewImages& out, PreviewStats& stats, int outRow0) {
     const Rgb bare = clampUnit(labToSrgb(bareSkin));
     const Rgb bareLinear = srgbDecode(bare);
     for (int y = y0; y < y1; ++y)
         for (int x = 0; x < design.width; ++x) {
             const float* p = design.pixel(x, y);
-            float* o = out.predicted.pixel(x, y);
-            const std::size_t i = static_cast<std::size_t>(y) * design.width + x;
+            float* o = out.predicted.pixel(x, y - outRow0);
+            const std::size_t i = static_cast<std::size_t>(y - outRow0) * design.width + x;
             const float a = p[3];
             o[3] = 1.f;
             if (!(a > 0.f)) {

@@ -117,6 +117,51 @@ PreviewStats applyPreviewLut(const PreviewContext& ctx, const Image& design, Pre
     return total;
 }
 
+Result<StreamedPreview> streamPreviewLut(const PreviewContext& ctx, const Image& design, bool heatMap,
+                                         const std::function<Status(const PreviewBand&)>& sink, Executor& executor,
+                                         const RunControl& run) {
+    constexpr int kRowsPerBlock = 32; // applyPreviewLut's blocks: the same partial sums, merged in the same order
+    constexpr int kBlocksPerBand = 8;
+    constexpr int kBand = kRowsPerBlock * kBlocksPerBand;
+    const Lab bare = ctx.pipeline->substrateLab();
+    StreamedPreview total;
+    PreviewImages band = PreviewImages::allocate(design.width, std::min(kBand, std::max(design.height, 1)));
+    Image heat;
+    for (int y0 = 0; y0 < design.height; y0 += kBand) {
+        if (run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG("the preview was cancelled"));
+        const int rows = std::min(kBand, design.height - y0);
+        if (rows != band.predicted.height) {
+            band = PreviewImages::allocate(design.width, rows); // the last band
+        } else {
+            // Only pixels with ink get these planes: the last band's must not stay.
+            std::fill(band.deltaE00.begin(), band.deltaE00.end(), 0.f);
+            std::fill(band.outOfGamut.begin(), band.outOfGamut.end(), std::uint8_t(0));
+        }
+        const std::size_t blocks = std::size_t((rows + kRowsPerBlock - 1) / kRowsPerBlock);
+        std::vector<PreviewStats> parts(blocks);
+        executor.parallelFor(blocks, [&](std::size_t k) {
+            const int b0 = y0 + int(k) * kRowsPerBlock;
+            applyLutRows(ctx.lut, bare, design, b0, std::min(b0 + kRowsPerBlock, y0 + rows), band, parts[k], y0);
+        });
+        for (const PreviewStats& p : parts) total.stats.merge(p);
+        for (std::uint8_t v : band.outOfGamut) total.outOfGamutPixels += v;
+        if (heatMap) {
+            // heatMapImage's colours, for these rows of the design.
+            heat = Image::filled(design.width, rows, 0.2f, 0.2f, 0.2f, 1.f);
+            for (int r = 0; r < rows; ++r)
+                for (int x = 0; x < design.width; ++x) {
+                    if (!(design.pixel(x, y0 + r)[3] >= 0.5f)) continue;
+                    const Rgb c = heatColour(band.deltaE00[std::size_t(r) * design.width + x]);
+                    float* o = heat.pixel(x, r);
+                    o[0] = float(c.r), o[1] = float(c.g), o[2] = float(c.b);
+                }
+        }
+        if (Status s = sink(PreviewBand{y0, band.predicted, heatMap ? &heat : nullptr}); !s) return s.error();
+        run.report(double(y0 + rows) / double(design.height));
+    }
+    return total;
+}
+
 PreviewResult computePreview(PreviewContext& ctx, std::shared_ptr<const Image> design, Executor& executor, const RunControl& run) {
     ctx.focus = design;
     PreviewResult r;

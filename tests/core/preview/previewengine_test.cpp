@@ -1,5 +1,6 @@
 // The preview engine in core (core/preview/previewengine.h): bake and apply on an Executor with a
 // RunControl, its results against the table applied whole, and its cancellation.
+#include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/preview/previewengine.h>
 #include <skinscreen/preview/tiledpreview.h>
@@ -9,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <filesystem>
+#include <unistd.h>
 #include <chrono>
 #include <thread>
 
@@ -60,6 +63,81 @@ TEST(PreviewEngine, ComputesThePreviewWithProgressThatRisesToTheEnd) {
     PreviewImages again;
     const PreviewStats s2 = applyPreviewLut(*ctx, *design, again, Executor::shared());
     EXPECT_EQ(s2.meanDeltaE00(), r.stats.meanDeltaE00());
+}
+
+// Issue 29: the CLI writes the prediction a band of rows at a time (a 48 MP design's prediction is
+// never held whole). The bands are applyPreviewLut's pixels, statistics and out-of-gamut count
+// exactly, the heat map heatMapImage's; and ImageWriter's bytes are saveImage's.
+TEST(PreviewEngine, TheStreamedPreviewIsTheWholeOneBandByBand) {
+    auto ctx = monk("monk-08");
+    // 530 rows: two full bands of 256 and a short one; alpha edges and transparent pixels.
+    auto design = skinscreen::testing::fishDesign(300, 530);
+    ctx->focus = design;
+    ASSERT_TRUE(bakePreviewLut(*ctx, Executor::shared()));
+    PreviewImages whole;
+    const PreviewStats stats = applyPreviewLut(*ctx, *design, whole, Executor::shared());
+    const Image heat = heatMapImage(whole, *design);
+    std::vector<float> predicted, heatRows;
+    std::vector<int> starts;
+    auto streamed = streamPreviewLut(*ctx, *design, true, [&](const PreviewBand& b) -> Status {
+        starts.push_back(b.y0);
+        EXPECT_EQ(b.y0, int(predicted.size() / (4 * 300)));
+        predicted.insert(predicted.end(), b.predicted.rgba.begin(), b.predicted.rgba.end());
+        EXPECT_NE(b.heatMap, nullptr);
+        heatRows.insert(heatRows.end(), b.heatMap->rgba.begin(), b.heatMap->rgba.end());
+        return {};
+    });
+    ASSERT_TRUE(streamed.ok()) << streamed.error().message;
+    EXPECT_EQ(starts, (std::vector<int>{0, 256, 512}));
+    EXPECT_EQ(predicted, whole.predicted.rgba) << "bit-identical pixels";
+    EXPECT_EQ(heatRows, heat.rgba);
+    EXPECT_EQ(streamed->stats.pixels, stats.pixels);
+    EXPECT_EQ(streamed->stats.sumDeltaE00, stats.sumDeltaE00) << "the same sums in the same order";
+    EXPECT_EQ(streamed->stats.maxDeltaE00, stats.maxDeltaE00);
+    std::size_t oog = 0;
+    for (std::uint8_t v : whole.outOfGamut) oog += v;
+    EXPECT_GT(oog, 0u) << "Monk 08 cannot show all of the fish";
+    EXPECT_EQ(streamed->outOfGamutPixels, oog);
+    // A sink's error stops it and comes back; a cancel too.
+    int bands = 0;
+    auto stopped = streamPreviewLut(*ctx, *design, false, [&](const PreviewBand&) -> Status {
+        ++bands;
+        return makeError(ErrorCode::IoError, SKS_MSG("disk full"));
+    });
+    ASSERT_FALSE(stopped.ok());
+    EXPECT_EQ(bands, 1);
+    EXPECT_NE(stopped.error().message.find("disk full"), std::string::npos);
+    RunControl run;
+    run.cancel();
+    auto cancelled = streamPreviewLut(*ctx, *design, false, [](const PreviewBand&) { return Status{}; }, Executor::shared(), run);
+    ASSERT_FALSE(cancelled.ok());
+    EXPECT_EQ(cancelled.error().code, ErrorCode::Cancelled);
+
+    // ImageWriter band by band gives saveImage's bytes; unfinished, it leaves no file.
+    const auto dir = std::filesystem::temp_directory_path() / ("skinscreen-writer-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string whole8 = (dir / "whole.png").string(), banded = (dir / "banded.png").string();
+    ASSERT_TRUE(saveImage(whole8, whole.predicted, 8).ok());
+    {
+        auto w = ImageWriter::open(banded, 300, 530, 8);
+        ASSERT_TRUE(w.ok()) << w.error().message;
+        ASSERT_TRUE(streamPreviewLut(*ctx, *design, false, [&](const PreviewBand& b) { return (*w)->writeRows(b.predicted); }).ok());
+        EXPECT_FALSE((*w)->writeRows(Image::filled(300, 1, 0, 0, 0, 1)).ok()) << "no row beyond the last";
+        ASSERT_TRUE((*w)->commit().ok());
+    }
+    auto bytes = [](const std::string& p) { return readTextFile(p, 64u << 20); };
+    ASSERT_TRUE(bytes(banded).ok());
+    EXPECT_TRUE(*bytes(banded) == *bytes(whole8)) << "the same PNG bytes";
+    const std::string unfinished = (dir / "unfinished.png").string();
+    {
+        auto w = ImageWriter::open(unfinished, 300, 530, 8);
+        ASSERT_TRUE(w.ok());
+        ASSERT_TRUE((*w)->writeRows(Image::filled(300, 10, 0, 0, 0, 1)).ok());
+        EXPECT_FALSE((*w)->commit().ok()) << "not every row was written";
+    }
+    EXPECT_FALSE(std::filesystem::exists(unfinished));
+    EXPECT_FALSE(std::filesystem::exists(dir / "unfinished.part.png")) << "no half-written file";
+    std::filesystem::remove_all(dir);
 }
 
 TEST(PreviewEngine, EveryStepStopsSoonAfterACancel) {

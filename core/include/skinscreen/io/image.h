@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -86,5 +87,30 @@ Image downscaleToFit(const Image& image, int longSide);
 /// Writes PNG or TIFF (chosen by the extension) with 8 or 16 bits per channel, RGBA.
 /// Written to a temporary file and renamed, so a failure leaves no half-written file.
 Status saveImage(const std::string& path, const Image& image, int bitsPerChannel = 8);
+
+/// What saveImage writes, a band of rows at a time, so that a large result need never be held
+/// whole (`skinscreen preview` of a 48 MP design): the same bytes, to the same temporary file,
+/// renamed over the target by commit(). Destroyed uncommitted (an error, a cancel), it leaves
+/// nothing behind.
+class ImageWriter {
+public:
+    static Result<std::unique_ptr<ImageWriter>> open(const std::string& path, int width, int height, int bitsPerChannel = 8);
+    ~ImageWriter();
+    ImageWriter(const ImageWriter&) = delete;
+    ImageWriter& operator=(const ImageWriter&) = delete;
+    /// The next rows, top to bottom: `rows` is the image's width wide.
+    Status writeRows(const Image& rows);
+    /// After the last row: closes the file and renames it over the target.
+    Status commit();
+    int rowsWritten() const { return m_next; }
+
+private:
+    ImageWriter() = default;
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+    std::string m_path, m_tmp;
+    int m_width = 0, m_height = 0, m_next = 0;
+    bool m_committed = false;
+};
 
 } // namespace skinscreen

@@ -176,8 +176,9 @@ struct PreviewImages {
 };
 /// Applies the LUT to rows [y0, y1) of a design (8/16-bit or float, as float RGBA). Transparent
 /// pixels show the bare skin; partial alpha blends prediction and skin in linear light.
+/// `outRow0`: the design row that `out`'s first row holds (a band of a larger design).
 void applyLutRows(const SeparationLut& lut, const Lab& bareSkin, const Image& design, int y0, int y1,
-                  PreviewImages& out, PreviewStats& stats);
+                  PreviewImages& out, PreviewStats& stats, int outRow0 = 0);
 
 /// A ΔE00 heat map colour: 0 dark blue, 2 green, 5 yellow, ≥ 10 red (encoded sRGB).
 Rgb heatColour(double deltaE00);

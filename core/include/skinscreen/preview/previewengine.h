@@ -15,6 +15,7 @@
 #include <skinscreen/lut/previewstats.h>
 #include <skinscreen/lut/separationlut.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -58,6 +59,26 @@ std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, st
 /// Cancelled: `out` is partly written and the statistics partial; check `run.cancelled()`.
 PreviewStats applyPreviewLut(const PreviewContext& ctx, const Image& design, PreviewImages& out, Executor& executor,
                              const RunControl& run = {});
+
+/// A band of the prediction as streamPreviewLut hands it on: rows [y0, y0 + predicted.height)
+/// of the design; the heat map of the same rows when it was asked for.
+struct PreviewBand {
+    int y0 = 0;
+    const Image& predicted;
+    const Image* heatMap = nullptr;
+};
+struct StreamedPreview {
+    PreviewStats stats;
+    std::size_t outOfGamutPixels = 0;
+};
+/// applyPreviewLut a band of rows at a time (256: eight of its blocks), each band handed to
+/// `sink` in order and then dropped, so that neither the prediction nor its planes are ever held
+/// whole (`skinscreen preview` of a 48 MP design). The pixels, the statistics (merged block by
+/// block in the same order) and the out-of-gamut count are applyPreviewLut's. An error from the
+/// sink stops it and is returned; cancelled: an error of kind Cancelled.
+Result<StreamedPreview> streamPreviewLut(const PreviewContext& ctx, const Image& design, bool heatMap,
+                                         const std::function<Status(const PreviewBand&)>& sink,
+                                         Executor& executor = Executor::shared(), const RunControl& run = {});
 
 /// Bake (refined for `design`) and apply, for the CLI and tests.
 struct PreviewResult {
