@@ -15,6 +15,7 @@ add_library(skinscreen_core
     src/km/mixer.cpp
     src/separation/separator.cpp
     src/common/csv.cpp
+    src/common/encoding.cpp
     src/io/files.cpp
     src/io/cgats.cpp
     src/io/image.cpp

@@ -1,6 +1,8 @@
 #include <skinscreen/colorimetry/color.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 
@@ -197,6 +199,28 @@ Xyz bradfordAdapt(const Xyz& xyz, const Xyz& src, const Xyz& dst) {
     const Xyz s = mul(kBradford, src), d = mul(kBradford, dst), v = mul(kBradford, xyz);
     const Xyz adapted{v.X * d.X / s.X, v.Y * d.Y / s.Y, v.Z * d.Z / s.Z};
     return mul(kBradfordInv, adapted);
+}
+
+std::optional<Rgb> parseHexColour(std::string_view hex) {
+    if (hex.size() != 7 || hex[0] != '#') return std::nullopt;
+    int v[3];
+    for (int c = 0; c < 3; ++c) {
+        const auto [p, ec] = std::from_chars(hex.data() + 1 + 2 * c, hex.data() + 3 + 2 * c, v[c], 16);
+        if (ec != std::errc() || p != hex.data() + 3 + 2 * c) return std::nullopt;
+    }
+    return Rgb{v[0] / 255.0, v[1] / 255.0, v[2] / 255.0};
+}
+
+Rgb round8(const Rgb& c) {
+    auto q = [](double v) { return std::round(std::clamp(v, 0.0, 1.0) * 255.0) / 255.0; };
+    return {q(c.r), q(c.g), q(c.b)};
+}
+
+std::string hexColour(const Rgb& c) {
+    const Rgb r = round8(c);
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", int(std::lround(r.r * 255)), int(std::lround(r.g * 255)), int(std::lround(r.b * 255)));
+    return buf;
 }
 
 } // namespace skinscreen

@@ -1,6 +1,6 @@
 #include <skinscreen/coverup/coverup.h>
 
-#include <skinscreen/recolour/recolour.h>
+#include <skinscreen/colorimetry/color.h>
 #include <skinscreen/separation/separator.h>
 
 #include <skinscreen/fabrication/fabrication.h>

@@ -80,15 +80,6 @@ std::vector<KeyReport> reviewKeys(const std::vector<Rgb>& keyColours, const Sepa
     return out;
 }
 
-std::optional<Rgb> parseHexColour(std::string_view hex) {
-    if (hex.size() != 7 || hex[0] != '#') return std::nullopt;
-    int v[3];
-    for (int c = 0; c < 3; ++c) {
-        const auto [p, ec] = std::from_chars(hex.data() + 1 + 2 * c, hex.data() + 3 + 2 * c, v[c], 16);
-        if (ec != std::errc() || p != hex.data() + 3 + 2 * c) return std::nullopt;
-    }
-    return Rgb{v[0] / 255.0, v[1] / 255.0, v[2] / 255.0};
-}
 
 std::vector<Rgb> coloursWithEdits(const DesignPalette& palette, const std::vector<ColourEdit>& edits,
                                   std::vector<std::string>* unmatched) {
@@ -125,17 +116,7 @@ int firstProblem(const std::vector<KeyReport>& reports) {
     return -1;
 }
 
-Rgb round8(const Rgb& c) {
-    auto q = [](double v) { return std::round(std::clamp(v, 0.0, 1.0) * 255.0) / 255.0; };
-    return {q(c.r), q(c.g), q(c.b)};
-}
 
-std::string hexColour(const Rgb& c) {
-    const Rgb r = round8(c);
-    char buf[8];
-    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", int(std::lround(r.r * 255)), int(std::lround(r.g * 255)), int(std::lround(r.b * 255)));
-    return buf;
-}
 
 SkinGamutSamples sampleGamut(const SeparationLut& lut, int levels) {
     levels = std::clamp(levels, 2, 256);

@@ -4,6 +4,9 @@
 // XYZ is scaled so that Y of the perfect white reflector is 100.
 
 #include <array>
+#include <optional>
+#include <string>
+#include <string_view>
 
 namespace skinscreen {
 
@@ -53,5 +56,14 @@ double deltaE76(const Lab& a, const Lab& b);
 /// Bradford chromatic adaptation of `xyz` seen under `sourceWhite` to `destinationWhite`
 /// (von Kries in the Bradford cone space, method §10).
 Xyz bradfordAdapt(const Xyz& xyz, const Xyz& sourceWhite, const Xyz& destinationWhite);
+
+// Design colours as files and people write them.
+/// "#rrggbb" to a colour; nullopt if it is not one.
+std::optional<Rgb> parseHexColour(std::string_view hex);
+
+/// Hex "#rrggbb" of an encoded sRGB colour (8-bit, rounded).
+std::string hexColour(const Rgb& c);
+/// The colour rounded to 8-bit values (what a design file can hold).
+Rgb round8(const Rgb& c);
 
 } // namespace skinscreen

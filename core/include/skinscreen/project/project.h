@@ -15,6 +15,8 @@
 //    "coverup": {"old_kind": "image"|"job"|"photo", "file_name", "sha1", "data_base64",
 //                "old_substrate", "offset_px": [dx, dy], "scale", "opacity"}}   (optional)
 
+#include <skinscreen/common/encoding.h>
+#include <skinscreen/recolour/colouredit.h>
 #include <skinscreen/common/result.h>
 #include <skinscreen/fabrication/fabrication.h>
 #include <skinscreen/gamut/gamutmapper.h>
@@ -50,13 +52,6 @@ struct ProjectDesign {
     std::string ocioConfig;
 
     bool operator==(const ProjectDesign&) const = default;
-};
-
-/// A key colour of the design recoloured (core/recolour): the key drawn `from` is painted `to`
-/// (both "#rrggbb").
-struct ColourEdit {
-    std::string from, to;
-    bool operator==(const ColourEdit&) const = default;
 };
 
 /// A cover-up (core/coverup): the old tattoo the design goes over, its file embedded, and how it
@@ -107,14 +102,6 @@ Result<Project> loadProjectFile(const std::string& path);
 /// one recorded. A missing linked file is an error that says where it was expected.
 Result<std::string> projectDesignBytes(const Project& project, const std::string& projectPath,
                                        bool* changed = nullptr);
-
-/// SHA-1 of bytes, in hex (OpenImageIO's).
-std::string sha1Hex(std::string_view bytes);
-
-/// Base64 (RFC 4648, with padding). Decoding refuses anything but the alphabet, padding and
-/// line breaks.
-std::string base64Encode(std::string_view bytes);
-Result<std::string> base64Decode(std::string_view text);
 
 std::string toString(ProjectDesign::Storage storage);
 

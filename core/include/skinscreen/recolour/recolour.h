@@ -5,7 +5,7 @@
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/common/result.h>
 #include <skinscreen/lut/separationlut.h>
-#include <skinscreen/project/project.h>
+#include <skinscreen/recolour/colouredit.h>
 #include <skinscreen/recolour/palette.h>
 
 #include <optional>
@@ -113,12 +113,5 @@ std::vector<Rgb> coloursWithEdits(const DesignPalette& palette, const std::vecto
 /// The design with the edits applied (fits the palette; the design itself when there are none).
 Result<Image> applyColourEdits(std::shared_ptr<const Image> design, const std::vector<ColourEdit>& edits,
                                std::vector<std::string>* unmatched = nullptr);
-/// "#rrggbb" to a colour; nullopt if it is not one.
-std::optional<Rgb> parseHexColour(std::string_view hex);
-
-/// Hex "#rrggbb" of an encoded sRGB colour (8-bit, rounded).
-std::string hexColour(const Rgb& c);
-/// The colour rounded to 8-bit values (what a design file can hold).
-Rgb round8(const Rgb& c);
 
 } // namespace skinscreen
