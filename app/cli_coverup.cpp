@@ -4,6 +4,7 @@
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/coverup/coverup.h>
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/recolour/recolour.h>
 
@@ -45,6 +46,8 @@ int cmdCoverup(const QStringList& args) {
     p.addOption({QStringLiteral("x-mm"), QStringLiteral("Left edge on the bed for --job (default: an old job's, else 10)."), QStringLiteral("MM")});
     p.addOption({QStringLiteral("y-mm"), QStringLiteral("Top edge on the bed for --job (default: an old job's, else 10)."), QStringLiteral("MM")});
     p.addOption({QStringLiteral("profile"), QStringLiteral("Machine profile JSON for --job (default: an old job's, else the built-in one)."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("ink-order"), QStringLiteral("Ink ids in tattooing order for --job, e.g. Y,M,C,K (default: light to dark)."), QStringLiteral("IDS")});
+    p.addOption({QStringLiteral("height-map"), QStringLiteral("Surface scan for --job: CSV x_mm,y_mm,z_mm on a regular grid."), QStringLiteral("CSV")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print the plan per colour pair and over the design as JSON.")});
     int code = 0;
     if (!parse(p, args, QStringLiteral("Plans a cover-up: for each new colour over the old ink, the concentrations "
@@ -127,12 +130,25 @@ int cmdCoverup(const QStringList& args) {
         if (p.isSet(QStringLiteral("x-mm"))) placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&okX);
         if (p.isSet(QStringLiteral("y-mm"))) placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&okY);
         if (!okW || !okX || !okY) return fail(QStringLiteral("--width-mm, --x-mm and --y-mm take numbers"));
-        JobOptions jo;
-        jo.designSource = newIn->source.toStdString();
-        jo.designSha1 = designHash(newIn->design);
-        jo.substrateId = substrate->id;
-        jo.strategy = "coverup";
-        auto built = buildCoverupJob(*plan, *device, profile, placement, jo);
+        // The one request a job takes, as Prepare Tattoo builds it (core: buildCoverupJob).
+        JobRequest request;
+        request.device = *device;
+        request.substrate = *substrate;
+        request.profile = profile;
+        request.placement = placement;
+        request.designSource = newIn->source.toStdString();
+        if (p.isSet(QStringLiteral("ink-order")))
+            for (const QString& id : p.value(QStringLiteral("ink-order")).split(QLatin1Char(','), Qt::SkipEmptyParts))
+                request.inkOrder.push_back(id.trimmed().toStdString());
+        if (p.isSet(QStringLiteral("height-map"))) {
+            const std::string path = p.value(QStringLiteral("height-map")).toStdString();
+            auto text = readUtf8TextFile(path, 64u << 20);
+            if (!text) return fail(text.error());
+            auto hm = HeightMap::fromCsv(*text, path);
+            if (!hm) return fail(hm.error());
+            request.heightMap = std::move(*hm);
+        }
+        auto built = buildCoverupJob(*plan, newIn->design, request);
         if (!built) return fail(built.error());
         job = std::move(built).value();
     }

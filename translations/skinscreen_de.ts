@@ -1070,18 +1070,6 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <translation>ein leeres Bild kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <source>no writer for &apos;%1&apos;</source>
-        <translation>kein Schreiber für „%1“</translation>
-    </message>
-    <message>
-        <source>error while writing &apos;%1&apos;: %2</source>
-        <translation>Fehler beim Schreiben von „%1“: %2</translation>
-    </message>
-    <message>
-        <source>cannot replace &apos;%1&apos;</source>
-        <translation>„%1“ kann nicht ersetzt werden</translation>
-    </message>
-    <message>
         <source>expected an object</source>
         <translation>Objekt erwartet</translation>
     </message>
@@ -1772,6 +1760,26 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
     <message>
         <source>every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old</source>
         <translation>jede Farbe, die die Tinten auf dieser Haut ergeben und die %1 ΔE00 von ihr und %2 ΔE00 von der alten Farbe entfernt ist, ist grauer als C*ab %3 (%4 % der farbigsten): senken Sie --t-skin oder --t-old</translation>
+    </message>
+    <message>
+        <source>a cover-up job tattoos the plan&apos;s added colour ink: functional inks and traces are jobs of their own</source>
+        <translation>ein Cover-up-Auftrag tätowiert die im Plan hinzugefügte Farbtinte: funktionelle Tinten und Leiterbahnen sind eigene Aufträge</translation>
+    </message>
+    <message>
+        <source>the preview was cancelled</source>
+        <translation>die Vorschau wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>no writer for &apos;%1&apos;</source>
+        <translation>kein Schreiber für „%1“</translation>
+    </message>
+    <message>
+        <source>error while writing &apos;%1&apos;: %2</source>
+        <translation>Fehler beim Schreiben von „%1“: %2</translation>
+    </message>
+    <message>
+        <source>cannot replace &apos;%1&apos;</source>
+        <translation>„%1“ kann nicht ersetzt werden</translation>
     </message>
 </context>
 <context>

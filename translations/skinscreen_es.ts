@@ -1070,18 +1070,6 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <translation>no se puede escribir una imagen vacía</translation>
     </message>
     <message>
-        <source>no writer for &apos;%1&apos;</source>
-        <translation>no hay escritor para «%1»</translation>
-    </message>
-    <message>
-        <source>error while writing &apos;%1&apos;: %2</source>
-        <translation>error al escribir «%1»: %2</translation>
-    </message>
-    <message>
-        <source>cannot replace &apos;%1&apos;</source>
-        <translation>no se puede reemplazar «%1»</translation>
-    </message>
-    <message>
         <source>expected an object</source>
         <translation>se esperaba un objeto</translation>
     </message>
@@ -1772,6 +1760,26 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
     <message>
         <source>every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old</source>
         <translation>todo color que las tintas dan en esta piel a %1 ΔE00 de ella y a %2 ΔE00 del color antiguo es más gris que C*ab %3 (el %4 % del más colorido): baje --t-skin o --t-old</translation>
+    </message>
+    <message>
+        <source>a cover-up job tattoos the plan&apos;s added colour ink: functional inks and traces are jobs of their own</source>
+        <translation>un trabajo de tapado tatúa la tinta de color que añade el plan: las tintas funcionales y las pistas son trabajos aparte</translation>
+    </message>
+    <message>
+        <source>the preview was cancelled</source>
+        <translation>la vista previa se canceló</translation>
+    </message>
+    <message>
+        <source>no writer for &apos;%1&apos;</source>
+        <translation>no hay escritor para «%1»</translation>
+    </message>
+    <message>
+        <source>error while writing &apos;%1&apos;: %2</source>
+        <translation>error al escribir «%1»: %2</translation>
+    </message>
+    <message>
+        <source>cannot replace &apos;%1&apos;</source>
+        <translation>no se puede reemplazar «%1»</translation>
     </message>
 </context>
 <context>

@@ -1070,18 +1070,6 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <translation>impossible d’écrire une image vide</translation>
     </message>
     <message>
-        <source>no writer for &apos;%1&apos;</source>
-        <translation>aucun module d’écriture pour « %1 »</translation>
-    </message>
-    <message>
-        <source>error while writing &apos;%1&apos;: %2</source>
-        <translation>erreur lors de l’écriture de « %1 » : %2</translation>
-    </message>
-    <message>
-        <source>cannot replace &apos;%1&apos;</source>
-        <translation>impossible de remplacer « %1 »</translation>
-    </message>
-    <message>
         <source>expected an object</source>
         <translation>objet attendu</translation>
     </message>
@@ -1772,6 +1760,26 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
     <message>
         <source>every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old</source>
         <translation>toute couleur que les encres donnent sur cette peau à %1 ΔE00 d’elle et à %2 ΔE00 de l’ancienne couleur est plus grise que C*ab %3 (%4 % de la plus colorée) : abaissez --t-skin ou --t-old</translation>
+    </message>
+    <message>
+        <source>a cover-up job tattoos the plan&apos;s added colour ink: functional inks and traces are jobs of their own</source>
+        <translation>une tâche de recouvrement tatoue l’encre de couleur ajoutée par le plan : les encres fonctionnelles et les pistes sont des tâches à part</translation>
+    </message>
+    <message>
+        <source>the preview was cancelled</source>
+        <translation>l’aperçu a été annulé</translation>
+    </message>
+    <message>
+        <source>no writer for &apos;%1&apos;</source>
+        <translation>aucun module d’écriture pour « %1 »</translation>
+    </message>
+    <message>
+        <source>error while writing &apos;%1&apos;: %2</source>
+        <translation>erreur lors de l’écriture de « %1 » : %2</translation>
+    </message>
+    <message>
+        <source>cannot replace &apos;%1&apos;</source>
+        <translation>impossible de remplacer « %1 »</translation>
     </message>
 </context>
 <context>

@@ -1070,18 +1070,6 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <translation>não é possível escrever uma imagem vazia</translation>
     </message>
     <message>
-        <source>no writer for &apos;%1&apos;</source>
-        <translation>não há gravador para “%1”</translation>
-    </message>
-    <message>
-        <source>error while writing &apos;%1&apos;: %2</source>
-        <translation>erro ao escrever “%1”: %2</translation>
-    </message>
-    <message>
-        <source>cannot replace &apos;%1&apos;</source>
-        <translation>não é possível substituir “%1”</translation>
-    </message>
-    <message>
         <source>expected an object</source>
         <translation>esperado um objeto</translation>
     </message>
@@ -1772,6 +1760,26 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
     <message>
         <source>every colour the inks make on this skin that is %1 ΔE00 from it and %2 ΔE00 from the old colour is greyer than C*ab %3 (%4 % of the most colourful one): lower --t-skin or --t-old</source>
         <translation>toda cor que as tintas fazem nesta pele a %1 ΔE00 dela e a %2 ΔE00 da cor antiga é mais cinza que C*ab %3 (%4 % da mais colorida): reduza --t-skin ou --t-old</translation>
+    </message>
+    <message>
+        <source>a cover-up job tattoos the plan&apos;s added colour ink: functional inks and traces are jobs of their own</source>
+        <translation>um trabalho de cobertura tatua a tinta colorida que o plano adiciona: tintas funcionais e trilhas são trabalhos à parte</translation>
+    </message>
+    <message>
+        <source>the preview was cancelled</source>
+        <translation>a pré-visualização foi cancelada</translation>
+    </message>
+    <message>
+        <source>no writer for &apos;%1&apos;</source>
+        <translation>não há gravador para “%1”</translation>
+    </message>
+    <message>
+        <source>error while writing &apos;%1&apos;: %2</source>
+        <translation>erro ao escrever “%1”: %2</translation>
+    </message>
+    <message>
+        <source>cannot replace &apos;%1&apos;</source>
+        <translation>não é possível substituir “%1”</translation>
     </message>
 </context>
 <context>

@@ -353,18 +353,7 @@ void FabricationDialog::prepare() {
         m_task = BackgroundTask<Result<TattooJob>>::start(
             [r, design, plan = m_coverup](const RunControl& run) -> Result<TattooJob> {
                 run.report(0.1, tr("Placing the added ink on the machine grid").toStdString());
-                auto order = parseInkOrder(r.inkOrder, r.device);
-                if (!order) return order.error();
-                JobOptions o;
-                o.inkOrder = *order;
-                o.heightMap = r.heightMap ? &*r.heightMap : nullptr;
-                o.designSource = r.designSource;
-                o.designSha1 = designHash(*design);
-                o.deviceName = r.device.name;
-                o.substrateId = r.substrate.id;
-                o.strategy = "coverup";
-                run.report(0.4, jobStageName(JobStage::Planning).toStdString());
-                auto job = buildCoverupJob(*plan, r.device, r.profile, r.placement, o, run.cancelFlag());
+                auto job = buildCoverupJob(*plan, *design, r, run.cancelFlag()); // as `skinscreen coverup --job` builds it
                 run.report(1.0, jobStageName(JobStage::Done).toStdString());
                 return job;
             });

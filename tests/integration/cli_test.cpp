@@ -875,6 +875,34 @@ TEST(Cli, CoverupOfAnOldJobWritesTheAddedInkJobTheSameOnEveryDesktop) {
     const QJsonObject added = QJsonDocument::fromJson(reference[0]).object();
     EXPECT_EQ(added.value(QStringLiteral("format")).toString(), QStringLiteral("skinscreen.job"));
     EXPECT_EQ(added.value(QStringLiteral("strategy")).toString(), QStringLiteral("coverup"));
+    // Built by the one function Prepare Tattoo uses (issue 30, item 3): the device named, the
+    // skin, light to dark by default; --ink-order as in the studio.
+    EXPECT_EQ(added.value(QStringLiteral("device")).toString().toStdString(), referenceDevice().name);
+    EXPECT_EQ(added.value(QStringLiteral("substrate")).toString(), QStringLiteral("monk-02"));
+    {
+        const QString ordered = dir.filePath(QStringLiteral("ordered.json"));
+        const CliRun o2 = cli({QStringLiteral("coverup"), oldJob, newPath, QStringLiteral("--substrate"), QStringLiteral("monk-02"),
+                               QStringLiteral("--job"), ordered, QStringLiteral("--ink-order"), QStringLiteral("K,C,M,Y")});
+        ASSERT_EQ(o2.code, 0) << o2.err.toStdString();
+        auto ids = [](const QByteArray& job) {
+            QString out;
+            for (const QJsonValue& v : QJsonDocument::fromJson(job).object().value(QStringLiteral("inks")).toArray())
+                out += v.toObject().value(QStringLiteral("id")).toString();
+            return out;
+        };
+        const QString asked = ids(fileBytes(ordered)), byDefault = ids(reference[0]);
+        std::printf("cover-up inks: %s by default, %s asked K,C,M,Y\n", qPrintable(byDefault), qPrintable(asked));
+        ASSERT_GE(asked.size(), 2);
+        QString wanted;
+        for (QChar c : QStringLiteral("KCMY"))
+            if (byDefault.contains(c)) wanted += c;
+        EXPECT_EQ(asked, wanted) << "the inks the plan adds, in the order asked for";
+        EXPECT_NE(asked, byDefault);
+        const CliRun badOrder = cli({QStringLiteral("coverup"), oldJob, newPath, QStringLiteral("--job"), dir.filePath(QStringLiteral("no.json")),
+                                     QStringLiteral("--ink-order"), QStringLiteral("K,Q")});
+        EXPECT_EQ(badOrder.code, 1);
+        EXPECT_TRUE(badOrder.err.contains(QStringLiteral("'Q'"))) << badOrder.err.toStdString();
+    }
     EXPECT_DOUBLE_EQ(added.value(QStringLiteral("design")).toObject().value(QStringLiteral("width_mm")).toDouble(),
                      QJsonDocument::fromJson(fileBytes(oldJob)).object().value(QStringLiteral("design")).toObject().value(QStringLiteral("width_mm")).toDouble())
         << "an old job's size and place by default";

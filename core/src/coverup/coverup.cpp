@@ -505,4 +505,21 @@ Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Device& device,
     return buildJob(*maps, profile, placement, o, cancel);
 }
 
+Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Image& newDesign, const JobRequest& r,
+                                  const std::atomic<bool>* cancel) {
+    if (r.functionalInk || r.trace)
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("a cover-up job tattoos the plan's added colour ink: functional inks and traces are jobs of their own"));
+    auto order = parseInkOrder(r.inkOrder, r.device);
+    if (!order) return order.error();
+    JobOptions o;
+    o.inkOrder = *order;
+    o.heightMap = r.heightMap ? &*r.heightMap : nullptr;
+    o.designSource = r.designSource;
+    o.designSha1 = designHash(newDesign);
+    o.deviceName = r.device.name;
+    o.substrateId = r.substrate.id;
+    o.strategy = "coverup";
+    return buildCoverupJob(plan, r.device, r.profile, r.placement, o, cancel);
+}
+
 } // namespace skinscreen

@@ -261,11 +261,11 @@ Result<std::unique_ptr<ImageWriter>> ImageWriter::open(const std::string& path, 
     using namespace OIIO;
     const std::string ext = lowerExt(path);
     if (ext != ".png" && ext != ".tif" && ext != ".tiff")
-        return makeError(ErrorCode::Unsupported, SKS_MSG("cannot write '%1': use a .png, .tif or .tiff file name", path));
+        return makeError(ErrorCode::Unsupported, SKS_MSG_IN("skinscreen", "cannot write '%1': use a .png, .tif or .tiff file name").with(path));
     if (bits != 8 && bits != 16)
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("bit depth must be 8 or 16"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "bit depth must be 8 or 16"));
     if (width <= 0 || height <= 0)
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("cannot write an empty image"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "cannot write an empty image"));
     namespace fs = std::filesystem;
     const fs::path target(path);
     std::unique_ptr<ImageWriter> w(new ImageWriter);
@@ -277,7 +277,7 @@ Result<std::unique_ptr<ImageWriter>> ImageWriter::open(const std::string& path, 
     try {
         w->m_impl->out = ImageOutput::create(w->m_tmp);
         if (!w->m_impl->out)
-            return makeError(ErrorCode::Unsupported, SKS_MSG("no writer for '%1'", path));
+            return makeError(ErrorCode::Unsupported, SKS_MSG_IN("skinscreen", "no writer for '%1'").with(path));
         ImageSpec spec(width, height, 4, bits == 8 ? TypeDesc::UINT8 : TypeDesc::UINT16);
         spec.alpha_channel = 3;
         spec.attribute("oiio:ColorSpace", "sRGB");
@@ -286,10 +286,10 @@ Result<std::unique_ptr<ImageWriter>> ImageWriter::open(const std::string& path, 
             w->m_impl->out.reset();
             std::error_code ignored;
             fs::remove(w->m_tmp, ignored);
-            return makeError(ErrorCode::IoError, SKS_MSG("cannot write '%1': %2", path, e));
+            return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "cannot write '%1': %2").with(path, e));
         }
     } catch (const std::exception& e) {
-        return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", path, e.what()));
+        return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "error while writing '%1': %2").with(path, e.what()));
     }
     return w;
 }
@@ -306,14 +306,14 @@ ImageWriter::~ImageWriter() {
 
 Status ImageWriter::writeRows(const Image& rows) {
     if (!m_impl || !m_impl->out || m_committed)
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("error while writing '%1': %2", m_path, "the file is closed"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "error while writing '%1': %2").with(m_path, "the file is closed"));
     if (rows.width != m_width || rows.height <= 0 || m_next + rows.height > m_height || rows.rgba.size() != rows.pixelCount() * 4)
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("error while writing '%1': %2", m_path, "rows of the wrong size"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "error while writing '%1': %2").with(m_path, "rows of the wrong size"));
     try {
         if (!m_impl->out->write_scanlines(m_next, m_next + rows.height, 0, OIIO::TypeDesc::FLOAT, rows.rgba.data()))
-            return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", m_path, m_impl->out->geterror()));
+            return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "error while writing '%1': %2").with(m_path, m_impl->out->geterror()));
     } catch (const std::exception& e) {
-        return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", m_path, e.what()));
+        return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "error while writing '%1': %2").with(m_path, e.what()));
     }
     m_next += rows.height;
     return {};
@@ -322,9 +322,9 @@ Status ImageWriter::writeRows(const Image& rows) {
 Status ImageWriter::commit() {
     namespace fs = std::filesystem;
     if (!m_impl || !m_impl->out || m_committed)
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("error while writing '%1': %2", m_path, "the file is closed"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "error while writing '%1': %2").with(m_path, "the file is closed"));
     if (m_next != m_height)
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("error while writing '%1': %2", m_path, "not every row was written"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "error while writing '%1': %2").with(m_path, "not every row was written"));
     bool closed = false;
     std::string why;
     try {
@@ -334,10 +334,10 @@ Status ImageWriter::commit() {
         why = e.what();
     }
     m_impl->out.reset();
-    if (!closed) return makeError(ErrorCode::IoError, SKS_MSG("error while writing '%1': %2", m_path, why));
+    if (!closed) return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "error while writing '%1': %2").with(m_path, why));
     std::error_code ec;
     fs::rename(m_tmp, m_path, ec);
-    if (ec) return makeError(ErrorCode::IoError, SKS_MSG("cannot replace '%1'", m_path));
+    if (ec) return makeError(ErrorCode::IoError, SKS_MSG_IN("skinscreen", "cannot replace '%1'").with(m_path));
     m_committed = true;
     return {};
 }

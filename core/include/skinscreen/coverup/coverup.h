@@ -9,6 +9,7 @@
 // design of many megapixels plans in about the time it takes to read its pixels.
 
 #include <skinscreen/common/result.h>
+#include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/io/image.h>
 #include <skinscreen/km/mixing.h>
@@ -152,5 +153,11 @@ Result<LiftoffMaps> coverupLiftoffMaps(const CoverupPlan& plan, const Device& de
 /// plan adds no ink anywhere.
 Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Device& device, const MachineProfile& profile,
                                   const Placement& placement, const JobOptions& options, const std::atomic<bool>* cancel = nullptr);
+/// The cover-up job as Prepare Tattoo and `skinscreen coverup --job` both build it, from the one
+/// request a job of a whole design takes (buildJobFromDesign): its device, skin, profile and
+/// placement, its ink order (empty: light to dark), height map and design source; `newDesign`
+/// names the job (its hash). Functional ink and traces are not for cover-ups: refused.
+Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Image& newDesign, const JobRequest& request,
+                                  const std::atomic<bool>* cancel = nullptr);
 
 } // namespace skinscreen
