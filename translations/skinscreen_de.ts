@@ -3804,6 +3804,14 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
         <source>this job</source>
         <translation>dieser Auftrag</translation>
     </message>
+    <message>
+        <source>about %1 on this controller; the profile says %2</source>
+        <translation>etwa %1 auf dieser Steuerung; das Profil sagt %2</translation>
+    </message>
+    <message>
+        <source>Job: %1 (%2 inks, %3)</source>
+        <translation>Auftrag: %1 (%2 Farben, %3)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>
@@ -4571,6 +4579,10 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
     <message>
         <source>Tick every item of the checklist first</source>
         <translation>Haken Sie zuerst jeden Punkt der Checkliste ab</translation>
+    </message>
+    <message>
+        <source>On the connected controller: %1.</source>
+        <translation>Auf der verbundenen Steuerung: %1.</translation>
     </message>
 </context>
 <context>

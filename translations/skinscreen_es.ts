@@ -3804,6 +3804,14 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
         <source>this job</source>
         <translation>este trabajo</translation>
     </message>
+    <message>
+        <source>about %1 on this controller; the profile says %2</source>
+        <translation>unos %1 en este controlador; el perfil dice %2</translation>
+    </message>
+    <message>
+        <source>Job: %1 (%2 inks, %3)</source>
+        <translation>Trabajo: %1 (%2 tintas, %3)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>
@@ -4571,6 +4579,10 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
     <message>
         <source>Tick every item of the checklist first</source>
         <translation>Marque primero cada punto de la lista</translation>
+    </message>
+    <message>
+        <source>On the connected controller: %1.</source>
+        <translation>En el controlador conectado: %1.</translation>
     </message>
 </context>
 <context>

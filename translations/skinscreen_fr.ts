@@ -3804,6 +3804,14 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
         <source>this job</source>
         <translation>cette tâche</translation>
     </message>
+    <message>
+        <source>about %1 on this controller; the profile says %2</source>
+        <translation>environ %1 sur ce contrôleur ; le profil indique %2</translation>
+    </message>
+    <message>
+        <source>Job: %1 (%2 inks, %3)</source>
+        <translation>Travail : %1 (%2 encres, %3)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>
@@ -4571,6 +4579,10 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
     <message>
         <source>Tick every item of the checklist first</source>
         <translation>Cochez d’abord chaque point de la liste</translation>
+    </message>
+    <message>
+        <source>On the connected controller: %1.</source>
+        <translation>Sur le contrôleur connecté : %1.</translation>
     </message>
 </context>
 <context>

@@ -3804,6 +3804,14 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
         <source>this job</source>
         <translation>este trabalho</translation>
     </message>
+    <message>
+        <source>about %1 on this controller; the profile says %2</source>
+        <translation>cerca de %1 neste controlador; o perfil diz %2</translation>
+    </message>
+    <message>
+        <source>Job: %1 (%2 inks, %3)</source>
+        <translation>Trabalho: %1 (%2 tintas, %3)</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::MainWindow</name>
@@ -4571,6 +4579,10 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
     <message>
         <source>Tick every item of the checklist first</source>
         <translation>Marque primeiro cada item da lista</translation>
+    </message>
+    <message>
+        <source>On the connected controller: %1.</source>
+        <translation>No controlador conectado: %1.</translation>
     </message>
 </context>
 <context>

@@ -245,6 +245,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_controller.clear();
         for (auto it = s.begin(); it != s.end(); ++it) m_controller[it.key()] = it.value();
         m_settingsView->setSettings(m_controller);
+        refreshJobLabel();
     });
     connect(w, &GrblWorker::workOffset, this, [this](double x, double y, double z) { m_wco = std::array<double, 3>{x, y, z}; });
     connect(w, &GrblWorker::pinsChanged, this, [this](const QString& pins) {
@@ -263,6 +264,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_state->setText(tr("Disconnected"));
         m_log->appendPlainText(why);
         m_settingsView->setSettings({});
+        refreshJobLabel();
         m_console->setCommandEnabled(false);
         m_overrides = {100, 100, 100};
         updateOverrides();
@@ -409,9 +411,27 @@ void MachinePanel::setJob(std::shared_ptr<const TattooJob> job, const QString& p
     m_jobPath = path;
     m_checkpointPath.clear();
     refreshResume();
-    m_jobLabel->setText(m_job ? tr("Job: %1 (%2 inks, about %3)").arg(QFileInfo(path).fileName()).arg(m_job->inks.size())
-                                    .arg(formatDuration(m_job->estimatedSeconds()))
-                              : tr("No job."));
+    refreshJobLabel();
+}
+
+QString MachinePanel::controllerEstimateText() const {
+    if (!m_job || m_controller.empty()) return QString();
+    // Issue 32: the time on the controller in use ($110-$112, $120-$122, $11), beside the
+    // profile's, where they differ (GRBL's stock Z rates double a small job's time).
+    const double here = grbl::jobTimeOnController(*m_job, m_controller).total(), profile = m_job->estimatedSeconds();
+    if (std::abs(here - profile) <= std::max(1.0, 0.05 * profile)) return QString();
+    return tr("about %1 on this controller; the profile says %2").arg(formatDuration(here), formatDuration(profile));
+}
+
+void MachinePanel::refreshJobLabel() {
+    if (!m_job) {
+        m_jobLabel->setText(tr("No job."));
+        return;
+    }
+    const QString here = controllerEstimateText();
+    m_jobLabel->setText(here.isEmpty() ? tr("Job: %1 (%2 inks, about %3)").arg(QFileInfo(m_jobPath).fileName()).arg(m_job->inks.size())
+                                             .arg(formatDuration(m_job->estimatedSeconds()))
+                                       : tr("Job: %1 (%2 inks, %3)").arg(QFileInfo(m_jobPath).fileName()).arg(m_job->inks.size()).arg(here));
 }
 
 bool MachinePanel::loadJob(const QString& path, QString* error) {
@@ -510,7 +530,7 @@ void MachinePanel::tattoo(bool confirm) {
     if (confirm) {
         const ControllerReview review = reviewJob();
         PreflightDialog d(*m_job, m_jobPath.isEmpty() ? tr("this job") : QFileInfo(m_jobPath).fileName(),
-                          {review.refusals, review.warnings, review.checked}, note, this);
+                          {review.refusals, review.warnings, review.checked, controllerEstimateText()}, note, this);
         emit preflightShown(&d);
         if (d.exec() != QDialog::Accepted) return;
     }

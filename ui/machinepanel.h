@@ -38,6 +38,9 @@ public:
     QString preflightText() const;
     /// The job line: its name, inks and time.
     QString jobText() const;
+    /// "about 41 min on this controller; the profile says 24 min" when the connected
+    /// controller's rates make the job take another time than the profile's; else empty.
+    QString controllerEstimateText() const;
     /// The job on the bed with the live tool position.
     class ToolpathView* toolpathView() const { return m_toolpath; }
     /// The panel's log (what was done and said), and the work position line.
@@ -99,6 +102,7 @@ protected:
     void keyReleaseEvent(QKeyEvent* event) override;
 
 private:
+    void refreshJobLabel();
     void refreshPorts();
     void startJog(double dx, double dy, double dz);
     void setRunning(bool on);

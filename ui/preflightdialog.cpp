@@ -90,6 +90,9 @@ PreflightDialog::PreflightDialog(const TattooJob& job, const QString& jobName, c
                 .arg(formatDuration(job.estimatedSeconds()), formatDuration(t.travel + t.spinUp + t.dwell))
                 .arg(t.pauses) +
             QStringLiteral("</p>");
+    if (!controller.estimate.isEmpty())
+        inks += QStringLiteral("<p><b>") + tr("On the connected controller: %1.").arg(controller.estimate.toHtmlEscaped()) +
+                QStringLiteral("</b></p>");
     add(tr("Inks, in order"), inks);
 
     QString needle = tr("Surface: %1.").arg(job.heightMap ? tr("height map %1").arg(QString::fromStdString(job.heightMap->source).toHtmlEscaped())

@@ -22,6 +22,7 @@ public:
     struct Controller {
         QStringList refusals, warnings;
         bool checked = false; ///< the controller's settings were known
+        QString estimate;     ///< the time on this controller where it differs from the profile's
     };
     /// `note`: what else the operator must know (a resumable or finished checkpoint), may be empty.
     PreflightDialog(const TattooJob& job, const QString& jobName, const Controller& controller, const QString& note,

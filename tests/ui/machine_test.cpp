@@ -1,6 +1,7 @@
 // The real QSerialPort path: the worker on its thread, a pseudo-terminal, the GRBL emulator.
 #include <designloader.h>
 #include <grblworker.h>
+#include <fabricationtask.h>
 #include <machinepanel.h>
 #include <preflightdialog.h>
 #include <toolpathview.h>
@@ -710,6 +711,54 @@ TEST_P(MachinePanelOn, TheConsoleFiltersExplainsAndSendsCommandsAndTheSettingsSi
     ASSERT_TRUE(settings.count() > 0 || settings.wait(5000)) << c->shownLines().join(QLatin1Char('\n')).toStdString();
     QTest::qWait(20);
     EXPECT_EQ(sv->disagreements(), 0);
+}
+
+// Issue 32: the job's time on the controller in use beside the profile's. GRBL's stock Z
+// ($112=120 mm/min, $122=50 mm/s², the emulator's) is far below the profile's 1800 and 1500:
+// every run's ends take longer, and the panel says by how much; once the controller agrees,
+// one figure again.
+TEST_P(MachinePanelOn, TheJobsTimeOnThisControllerStandsBesideTheProfiles) {
+    PtyGrbl pty(200.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    panel.setAutoContinue(true);
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    QSignalSpy settings(panel.connection().worker(), &GrblWorker::controllerSettings);
+    auto job = smallJob();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("t.job.json"));
+    ASSERT_TRUE(saveJobFile(path.toStdString(), *job).ok());
+    ASSERT_TRUE(panel.loadJob(path));
+    EXPECT_TRUE(panel.controllerEstimateText().isEmpty()) << "not connected: the profile's figure alone";
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    ASSERT_TRUE(connected.wait(10000));
+    ASSERT_TRUE(settings.count() > 0 || settings.wait(5000));
+    QTest::qWait(20);
+    const grbl::Settings stock = {{110, 3000}, {111, 3000}, {112, 120}, {120, 200}, {121, 200}, {122, 50}, {11, 0.01}};
+    const double here = grbl::jobTimeOnController(*job, stock).total(), profile = job->estimatedSeconds();
+    std::printf("small job: %.1f s on stock GRBL Z, %.1f s by the profile\n", here, profile);
+    EXPECT_GT(here, profile * 1.2) << "the slow Z costs time at every run's ends";
+    const MachineProfile onIt = grbl::profileOnController(job->profile, stock);
+    EXPECT_DOUBLE_EQ(onIt.zFeedMmPerMin, 120);
+    EXPECT_DOUBLE_EQ(onIt.zAccelMmPerS2, 50);
+    EXPECT_DOUBLE_EQ(onIt.xyAccelMmPerS2, 200);
+    const QString text = panel.controllerEstimateText();
+    EXPECT_TRUE(text.contains(QStringLiteral("on this controller"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(formatDuration(here))) << text.toStdString();
+    EXPECT_TRUE(text.contains(formatDuration(profile))) << text.toStdString();
+    EXPECT_TRUE(panel.jobText().contains(text)) << panel.jobText().toStdString();
+    // The controller set up as the profile: one figure again.
+    pty.with([](GrblEmulator& e) {
+        e.setSetting(112, 1800);
+        e.setSetting(122, 1500);
+        return 0;
+    });
+    settings.clear();
+    panel.console()->submit(QStringLiteral("$$"));
+    ASSERT_TRUE(settings.count() > 0 || settings.wait(5000));
+    QTest::qWait(20);
+    EXPECT_TRUE(panel.controllerEstimateText().isEmpty()) << panel.controllerEstimateText().toStdString();
+    EXPECT_TRUE(panel.jobText().contains(QStringLiteral("about"))) << panel.jobText().toStdString();
 }
 
 // Issue 31, item 12 (and 32): what the Controller Settings tab flags can be set from it. The

@@ -517,4 +517,27 @@ std::vector<SettingWrite> settingWritesFor(const Settings& settings, const Machi
     return out;
 }
 
+MachineProfile profileOnController(const MachineProfile& profile, const Settings& settings) {
+    MachineProfile p = profile;
+    auto get = [&](int n) -> std::optional<double> {
+        auto it = settings.find(n);
+        if (it == settings.end() || !std::isfinite(it->second) || it->second <= 0) return std::nullopt;
+        return it->second;
+    };
+    if (auto x = get(110), y = get(111); x || y) p.rapidMmPerMin = std::min(x.value_or(p.rapidMmPerMin), y.value_or(p.rapidMmPerMin));
+    if (auto z = get(112)) p.zFeedMmPerMin = *z;
+    if (auto x = get(120), y = get(121); x || y) p.xyAccelMmPerS2 = std::min(x.value_or(p.xyAccelMmPerS2), y.value_or(p.xyAccelMmPerS2));
+    if (auto z = get(122)) p.zAccelMmPerS2 = *z;
+    if (auto j = get(11)) p.junctionDeviationMm = *j;
+    return p;
+}
+
+MachineTime jobTimeOnController(const TattooJob& job, const Settings& settings) {
+    const MachineProfile p = profileOnController(job.profile, settings);
+    const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
+    MachineTime total;
+    for (const JobInk& ink : job.inks) total += estimateMachineTime(ink.gcode, p, hm, inkCartridgeOffset(job, ink));
+    return total;
+}
+
 } // namespace skinscreen::grbl

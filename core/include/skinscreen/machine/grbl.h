@@ -4,6 +4,7 @@
 // and a character-counting streamer that keeps the controller's receive buffer full without ever
 // overflowing it (the scheme of GRBL's own stream.py, Candle and Universal Gcode Sender).
 
+#include <skinscreen/fabrication/timeestimate.h>
 #include <skinscreen/fabrication/job.h>
 
 #include <array>
@@ -203,6 +204,14 @@ struct SettingComparison {
 /// The settings that matter to the studio's jobs, in $-number order: junction deviation, soft
 /// limits, the gun's spindle range and laser mode, steps/mm, rates, accelerations and travel.
 std::vector<SettingComparison> compareSettings(const Settings& settings, const MachineProfile& profile);
+
+/// The machine profile as this controller will run it: its rates ($110–$112: G0 at the slower of
+/// X and Y, Z at $112), accelerations ($120–$122) and junction deviation ($11) in place of the
+/// profile's, the rest as the profile has it (settings it did not report too).
+MachineProfile profileOnController(const MachineProfile& profile, const Settings& settings);
+/// The job's machine time on this controller (GRBL's planner with profileOnController), all
+/// inks: what the job will take here, beside job.estimatedSeconds(), the profile's figure.
+MachineTime jobTimeOnController(const TattooJob& job, const Settings& settings);
 
 /// A setting the studio offers to write into the controller: the profile's value where the
 /// controller disagrees with it.
