@@ -414,7 +414,9 @@ void MachinePanel::setJob(std::shared_ptr<const TattooJob> job, const QString& p
     refreshJobLabel();
 }
 
-QString MachinePanel::controllerEstimateText() const {
+QString MachinePanel::controllerEstimateText() const { return m_controllerEstimate; }
+
+QString MachinePanel::computeControllerEstimate() const {
     if (!m_job || m_controller.empty()) return QString();
     // Issue 32: the time on the controller in use ($110-$112, $120-$122, $11), beside the
     // profile's, where they differ (GRBL's stock Z rates double a small job's time).
@@ -424,11 +426,13 @@ QString MachinePanel::controllerEstimateText() const {
 }
 
 void MachinePanel::refreshJobLabel() {
+    // Replanned here only (a new job, the controller's settings read or gone), not per use.
+    m_controllerEstimate = computeControllerEstimate();
     if (!m_job) {
         m_jobLabel->setText(tr("No job."));
         return;
     }
-    const QString here = controllerEstimateText();
+    const QString& here = m_controllerEstimate;
     m_jobLabel->setText(here.isEmpty() ? tr("Job: %1 (%2 inks, about %3)").arg(QFileInfo(m_jobPath).fileName()).arg(m_job->inks.size())
                                              .arg(formatDuration(m_job->estimatedSeconds()))
                                        : tr("Job: %1 (%2 inks, %3)").arg(QFileInfo(m_jobPath).fileName()).arg(m_job->inks.size()).arg(here));

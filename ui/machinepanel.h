@@ -103,6 +103,7 @@ protected:
 
 private:
     void refreshJobLabel();
+    QString computeControllerEstimate() const;
     void refreshPorts();
     void startJog(double dx, double dy, double dz);
     void setRunning(bool on);
@@ -118,6 +119,7 @@ private:
     std::unique_ptr<MachineConnection> m_connection;
     MachineProfile m_profile;                     // the machine profile in use
     grbl::Settings m_controller;                  // $$ of the connected controller
+    QString m_controllerEstimate;                 // computeControllerEstimate() for m_job and m_controller
     std::optional<std::array<double, 3>> m_wco;   // its work offset
     QString m_pinsText;
     QLabel* m_pins = nullptr;

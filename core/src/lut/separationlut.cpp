@@ -558,18 +558,21 @@ Rgb heatColour(double de) {
     return {stops[3].r, stops[3].g, stops[3].b};
 }
 
-Image heatMapImage(const PreviewImages& images, const Image& design) {
-    Image out = Image::filled(design.width, design.height, 0.2f, 0.2f, 0.2f, 1.f);
+Image heatMapRows(const std::vector<float>& deltaE00, const Image& design, int y0, int rows) {
+    Image out = Image::filled(design.width, rows, 0.2f, 0.2f, 0.2f, 1.f);
+    const std::size_t first = std::size_t(y0) * std::size_t(design.width);
     for (std::size_t i = 0; i < out.pixelCount(); ++i) {
-        if (!(design.rgba[i * 4 + 3] >= 0.5f))
+        if (!(design.rgba[(first + i) * 4 + 3] >= 0.5f))
             continue;
-        const Rgb c = heatColour(images.deltaE00[i]);
+        const Rgb c = heatColour(deltaE00[i]);
         out.rgba[i * 4 + 0] = float(c.r);
         out.rgba[i * 4 + 1] = float(c.g);
         out.rgba[i * 4 + 2] = float(c.b);
     }
     return out;
 }
+
+Image heatMapImage(const PreviewImages& images, const Image& design) { return heatMapRows(images.deltaE00, design, 0, design.height); }
 
 Status writeCubeFile(const std::string& path, const SeparationLut& lut, const std::string& title) {
     std::ostringstream os;

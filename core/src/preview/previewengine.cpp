@@ -145,17 +145,7 @@ Result<StreamedPreview> streamPreviewLut(const PreviewContext& ctx, const Image&
         });
         for (const PreviewStats& p : parts) total.stats.merge(p);
         for (std::uint8_t v : band.outOfGamut) total.outOfGamutPixels += v;
-        if (heatMap) {
-            // heatMapImage's colours, for these rows of the design.
-            heat = Image::filled(design.width, rows, 0.2f, 0.2f, 0.2f, 1.f);
-            for (int r = 0; r < rows; ++r)
-                for (int x = 0; x < design.width; ++x) {
-                    if (!(design.pixel(x, y0 + r)[3] >= 0.5f)) continue;
-                    const Rgb c = heatColour(band.deltaE00[std::size_t(r) * design.width + x]);
-                    float* o = heat.pixel(x, r);
-                    o[0] = float(c.r), o[1] = float(c.g), o[2] = float(c.b);
-                }
-        }
+        if (heatMap) heat = heatMapRows(band.deltaE00, design, y0, rows);
         if (Status s = sink(PreviewBand{y0, band.predicted, heatMap ? &heat : nullptr}); !s) return s.error();
         run.report(double(y0 + rows) / double(design.height));
     }

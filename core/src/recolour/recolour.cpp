@@ -151,10 +151,12 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
     const auto chroma = [](const Lab& c) { return std::hypot(c.a, c.b); };
     // The chroma a chromatic key's replacement must reach: a share of the most chromatic colour
     // the inks make on this skin that shows (tSkin from it).
+    std::vector<double> toSkin(gamut.predicted.size()); // ΔE00 of each gamut sample to the skin, used twice
+    for (std::size_t i = 0; i < toSkin.size(); ++i) toSkin[i] = deltaE2000(gamut.predicted[i], skin);
     double minChroma = 0;
     if (o.minChromaShare > 0 && chroma(old) >= o.chromaticKey) {
-        for (const Lab& c : gamut.predicted)
-            if (deltaE2000(c, skin) >= o.tSkin) minChroma = std::max(minChroma, chroma(c));
+        for (std::size_t i = 0; i < toSkin.size(); ++i)
+            if (toSkin[i] >= o.tSkin) minChroma = std::max(minChroma, chroma(gamut.predicted[i]));
         minChroma *= o.minChromaShare;
     }
     std::size_t dull = 0;
@@ -167,7 +169,7 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
     std::size_t merging = 0;
     for (std::size_t i = 0; i < gamut.predicted.size(); ++i) {
         const Lab& c = gamut.predicted[i];
-        const double dSkin = deltaE2000(c, skin);
+        const double dSkin = toSkin[i];
         const double dOld = deltaE2000(c, old);
         bestSkin = std::max(bestSkin, dSkin);
         if (dSkin < o.tSkin || dOld < o.tOld) continue; // both required of a proposal (see header)

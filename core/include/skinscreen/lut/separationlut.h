@@ -184,6 +184,9 @@ void applyLutRows(const SeparationLut& lut, const Lab& bareSkin, const Image& de
 Rgb heatColour(double deltaE00);
 /// Renders the heat map of `images` as an opaque image.
 Image heatMapImage(const PreviewImages& images, const Image& design);
+/// The heat map of design rows [y0, y0 + rows) from their ΔE00 plane (`deltaE00`: those rows,
+/// row-major): what heatMapImage gives for them, for a prediction computed a band at a time.
+Image heatMapRows(const std::vector<float>& deltaE00, const Image& design, int y0, int rows);
 
 /// Writes the display part of the LUT as an Adobe/Resolve `.cube` 3D LUT (LUT_3D_SIZE,
 /// DOMAIN 0–1, red fastest), atomically. Hand-written because OpenColorIO's Baker bakes an OCIO
