@@ -49,6 +49,7 @@ int cmdGcode(const QStringList& args) {
     p.addOption({QStringLiteral("preview"), QStringLiteral("Also draw what the needle will do, per ink (PNG)."), QStringLiteral("FILE.png")});
     p.addOption({QStringLiteral("lut-size"), QStringLiteral("Grid of the 3D LUT the liftoffs come from: 33 (default) or 65 (closer to the exact separation, slower)."), QStringLiteral("N"), QStringLiteral("33")});
     p.addOption({QStringLiteral("maps"), QStringLiteral("Also write per-ink concentration and liftoff maps (16-bit TIFF on the machine grid, with a legend) into DIR."), QStringLiteral("DIR")});
+    p.addOption({QStringLiteral("merge-delta-e"), QStringLiteral("Leave out the moves the skin would not show: drop or trim an ink's faint runs, bridge short gaps at the largest liftoff and level flickering liftoffs, each where a pixel's predicted colour moves at most this many ΔE00 (default 1; 0 keeps every move of the separation)."), QStringLiteral("DE00"), QStringLiteral("1")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print the job summary as JSON.")});
     addColourSpaceOptions(p);
     int code = 0;
@@ -100,6 +101,12 @@ int cmdGcode(const QStringList& args) {
     if (!lutSize)
         return 1;
     r.lutSize = *lutSize;
+    {
+        bool ok = false;
+        const double m = p.value(QStringLiteral("merge-delta-e")).toDouble(&ok); // C-locale parse: "1.5", never "1,5"
+        if (!ok || !(m >= 0) || m > 10) return fail(QStringLiteral("--merge-delta-e takes a ΔE00 from 0 to 10"));
+        r.merge.toleranceDeltaE00 = m;
+    }
     auto device = deviceFor(p, *input);
     if (!device) return fail(device.error());
     r.device = *device;
@@ -139,7 +146,7 @@ int cmdGcode(const QStringList& args) {
     }
     r.designSource = input->source.toStdString();
     DesignSeparation separation;
-    auto job = buildJobFromDesign(input->design, r, nullptr, {}, p.isSet(QStringLiteral("maps")) ? &separation : nullptr);
+    auto job = buildJobFromDesign(input->design, r, nullptr, {}, &separation);
     if (!job) return fail(job.error());
     if (p.isSet(QStringLiteral("maps"))) {
         if (r.functionalInk) return fail(QStringLiteral("--maps needs a colour design (not --functional-ink)"));
@@ -187,6 +194,16 @@ int cmdGcode(const QStringList& args) {
             {QStringLiteral("time"), timeJson(job->machineTime(), job->inkedPixels())},
             {QStringLiteral("gcode_bytes"), double(job->gcodeBytes())},
             {QStringLiteral("bytes_per_inked_pixel"), bytesPerPixel}, {QStringLiteral("inks"), inks},
+            {QStringLiteral("merge"), QJsonObject{{QStringLiteral("tolerance_delta_e00"), r.merge.toleranceDeltaE00},
+                                                  {QStringLiteral("dropped_pixels"), double(separation.merge.droppedPixels)},
+                                                  {QStringLiteral("bridged_pixels"), double(separation.merge.bridgedPixels)},
+                                                  {QStringLiteral("levelled_pixels"), double(separation.merge.levelledPixels)},
+                                                  {QStringLiteral("runs_before"), double(separation.merge.runsBefore)},
+                                                  {QStringLiteral("runs_after"), double(separation.merge.runsAfter)},
+                                                  {QStringLiteral("height_changes_before"), double(separation.merge.changesBefore)},
+                                                  {QStringLiteral("height_changes_after"), double(separation.merge.changesAfter)},
+                                                  {QStringLiteral("mean_delta_e00"), std::round(separation.merge.meanDeltaE00 * 1000) / 1000},
+                                                  {QStringLiteral("max_delta_e00"), std::round(separation.merge.maxDeltaE00 * 1000) / 1000}}},
             {QStringLiteral("trace"), job->trace ? QJsonValue(QJsonObject{
                                                          {QStringLiteral("ink"), QString::fromStdString(job->trace->inkId)},
                                                          {QStringLiteral("length_mm"), std::round(job->trace->lengthMm * 100) / 100},

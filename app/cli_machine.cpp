@@ -2,6 +2,7 @@
 
 #include "clisupport.h"
 
+#include <fabricationtask.h>
 #include <grblworker.h>
 
 #include <skinscreen/io/files.h>
@@ -9,6 +10,9 @@
 #include <QCoreApplication>
 #include <QEventLoop>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSocketNotifier>
 #include <QTimer>
 
@@ -23,6 +27,82 @@ volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void onSendInterrupt(int) { g_interrupted = 1; }
 } // namespace
 
+namespace {
+
+// `send --estimate`: the handshake, $$ and status reports only; no line of the job is sent.
+int estimateOnPort(const TattooJob& job, const QString& port, int baud, bool json) {
+    ui::MachineConnection mc;
+    ui::GrblWorker* w = mc.worker();
+    QEventLoop loop;
+    int exitCode = 1;
+    bool ready = false, done = false;
+    grbl::Settings settings;
+    QString version;
+    QObject::connect(w, &ui::GrblWorker::disconnected, &loop, [&](const QString& why) {
+        if (done) return;
+        err(QStringLiteral("%1\n").arg(why));
+        loop.quit();
+    });
+    QObject::connect(w, &ui::GrblWorker::controllerSettings, &loop, [&](const QMap<int, double>& s) {
+        settings.clear();
+        for (auto it = s.begin(); it != s.end(); ++it) settings[it.key()] = it.value();
+    });
+    QObject::connect(w, &ui::GrblWorker::connected, &loop, [&](const QString& v, int) {
+        version = v;
+        ready = true;
+    });
+    QObject::connect(w, &ui::GrblWorker::position, &loop, [&](double x, double y, double z) {
+        if (!ready || done) return;
+        done = true;
+        const std::array<double, 3> at{x, y, z};
+        const grbl::ControllerEstimate e = grbl::estimateOnController(job, settings, at);
+        if (json) {
+            QJsonObject used;
+            for (int n : {11, 110, 111, 112, 120, 121, 122})
+                if (auto it = settings.find(n); it != settings.end()) used.insert(QStringLiteral("$%1").arg(n), it->second);
+            const QJsonObject o{{QStringLiteral("estimated_seconds"), std::round(e.controllerSeconds * 100) / 100},
+                                {QStringLiteral("profile_estimated_seconds"), std::round(e.profileSeconds * 100) / 100},
+                                {QStringLiteral("travel_to_start_seconds"), std::round(e.travelToStartSeconds * 100) / 100},
+                                {QStringLiteral("differs"), e.differs()},
+                                {QStringLiteral("controller"), version},
+                                {QStringLiteral("position_mm"), QJsonArray{x, y, z}},
+                                {QStringLiteral("settings"), used},
+                                {QStringLiteral("rates_used"),
+                                 QJsonObject{{QStringLiteral("xy_rapid_mm_per_min"), e.used.rapidMmPerMin},
+                                             {QStringLiteral("z_mm_per_min"), e.used.zFeedMmPerMin},
+                                             {QStringLiteral("xy_accel_mm_per_s2"), e.used.xyAccelMmPerS2},
+                                             {QStringLiteral("z_accel_mm_per_s2"), e.used.zAccelMmPerS2},
+                                             {QStringLiteral("junction_deviation_mm"), e.used.junctionDeviationMm}}}};
+            out(QString::fromUtf8(QJsonDocument(o).toJson()));
+        } else {
+            out(QStringLiteral("on this controller (GRBL %1): %2 (%3 s), of which %4 s from where it stands to the start\n")
+                    .arg(version, ui::formatDuration(e.controllerSeconds), num(e.controllerSeconds, 1), num(e.travelToStartSeconds, 1)));
+            out(QStringLiteral("by the machine profile: %1 (%2 s)%3\n")
+                    .arg(ui::formatDuration(e.profileSeconds), num(e.profileSeconds, 1),
+                         e.differs() ? QStringLiteral("; the controller's $110-$112, $120-$122 and $11 differ from the profile's "
+                                                      "(write the profile's values from the Controller Settings tab, or with $N=V)")
+                                     : QString()));
+        }
+        exitCode = 0;
+        loop.quit();
+    });
+    QTimer timeout;
+    timeout.setSingleShot(true);
+    QObject::connect(&timeout, &QTimer::timeout, &loop, [&] {
+        if (done) return;
+        err(ready ? QStringLiteral("the controller on %1 reported no position; nothing was moved\n").arg(port)
+                  : QStringLiteral("no answer from a GRBL controller on %1; nothing was moved\n").arg(port));
+        loop.quit();
+    });
+    timeout.start(30000);
+    mc.call([w, port, baud] { w->openPort(port, baud); });
+    loop.exec();
+    done = true;
+    return exitCode;
+}
+
+} // namespace
+
 int cmdSend(const QStringList& args) {
     QCommandLineParser p;
     p.addPositionalArgument(QStringLiteral("JOB"), QStringLiteral("A job file from 'skinscreen gcode'."));
@@ -35,6 +115,8 @@ int cmdSend(const QStringList& args) {
     p.addOption({QStringLiteral("check"), QStringLiteral("Do not tattoo: stream the job in GRBL's check mode ($C); the controller parses every line and nothing moves. Exits 1 if it refuses a line.")});
     p.addOption({QStringLiteral("restart"), QStringLiteral("Tattoo the job from its first line although it has a checkpoint (it stopped, died or finished before): what it tattooed is tattooed again.")});
     p.addOption({QStringLiteral("yes"), QStringLiteral("Do not wait for Enter at the ink changes (the inks are already applied; for tests).")});
+    p.addOption({QStringLiteral("estimate"), QStringLiteral("Do not tattoo: connect, read the controller's settings ($$) and position, move nothing, and print how long the job takes on this controller (its $110-$112, $120-$122 and $11, the travel from where it stands to the start included) beside the machine profile's figure.")});
+    p.addOption({QStringLiteral("json"), QStringLiteral("With --estimate: print the estimate as JSON (estimated_seconds on this controller, profile_estimated_seconds, travel_to_start_seconds, the position and the settings used).")});
     int code = 0;
     if (!parse(p, args, QStringLiteral("Streams a tattoo job to a GRBL 1.1 controller ink by ink with a progress line. "
                                        "At each ink change it waits for Enter. Ctrl-C holds the feed and stops safely "
@@ -62,6 +144,12 @@ int cmdSend(const QStringList& args) {
         if (const auto why = grbl::spentCheckpointRefusal(*job, {grbl::checkpointPathFor(jobPath.toStdString())}))
             return fail(QStringLiteral("%1: %2; nothing was sent").arg(QString::fromStdString(grbl::checkpointPathFor(jobPath.toStdString())),
                                                                         QString::fromStdString(why->english())));
+    }
+    if (p.isSet(QStringLiteral("json")) && !p.isSet(QStringLiteral("estimate"))) return fail(QStringLiteral("--json goes with --estimate"));
+    if (p.isSet(QStringLiteral("estimate"))) {
+        for (const char* other : {"resume", "frame", "air", "check", "restart"})
+            if (p.isSet(QString::fromLatin1(other))) return fail(QStringLiteral("--estimate moves nothing: it excludes --%1").arg(QLatin1String(other)));
+        return estimateOnPort(*job, p.value(QStringLiteral("port")), baud, p.isSet(QStringLiteral("json")));
     }
     const bool tattooing = !p.isSet(QStringLiteral("resume")) && !p.isSet(QStringLiteral("frame")) && !p.isSet(QStringLiteral("air")) &&
                            !p.isSet(QStringLiteral("check"));
@@ -111,6 +199,22 @@ int cmdSend(const QStringList& args) {
         loop.quit();
     });
     QObject::connect(w, &ui::GrblWorker::message, &loop, [](const QString& m) { err(QStringLiteral("\n%1\n").arg(m)); });
+    // Issue 32: the job's time on this controller's rates, from where it stands, once, beside
+    // the profile's where they differ (the progress line's ETA is on the controller's rates too).
+    grbl::Settings controller;
+    bool estimateSaid = false;
+    QObject::connect(w, &ui::GrblWorker::controllerSettings, &loop, [&](const QMap<int, double>& s) {
+        controller.clear();
+        for (auto it = s.begin(); it != s.end(); ++it) controller[it.key()] = it.value();
+    });
+    QObject::connect(w, &ui::GrblWorker::position, &loop, [&](double x, double y, double z) {
+        if (estimateSaid || controller.empty() || frame || air || check) return;
+        estimateSaid = true;
+        const grbl::ControllerEstimate e = grbl::estimateOnController(*shared, controller, std::array<double, 3>{x, y, z});
+        if (e.differs())
+            err(QStringLiteral("this job takes about %1 on this controller; the machine profile says %2\n")
+                    .arg(ui::formatDuration(e.controllerSeconds), ui::formatDuration(e.profileSeconds)));
+    });
     QObject::connect(w, &ui::GrblWorker::connected, &loop, [&](const QString& version, int rx) {
         err(QStringLiteral("connected: GRBL %1, %2-byte receive buffer\n").arg(version).arg(rx));
         if (checkpoint)

@@ -43,6 +43,7 @@ add_library(skinscreen_core
     src/fabrication/machineruns.cpp
     src/fabrication/job.cpp
     src/fabrication/jobbuilder.cpp
+    src/fabrication/liftoffmerge.cpp
     src/project/project.cpp
     src/skin/photoskin.cpp
     src/skin/replicate.cpp

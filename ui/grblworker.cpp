@@ -263,6 +263,7 @@ void GrblWorker::handleLine(const std::string& line) {
             m_configReplies = 0;
             m_settings.clear();
             m_wco.reset();
+            m_lastWpos.reset();
             m_tracker.clear();
             m_controllerId.clear();
             writeLine("$$");
@@ -291,7 +292,10 @@ void GrblWorker::handleLine(const std::string& line) {
             m_wco = s.wco;
             emit workOffset((*s.wco)[0], (*s.wco)[1], (*s.wco)[2]);
         }
-        if (s.wpos) emit position((*s.wpos)[0], (*s.wpos)[1], (*s.wpos)[2]);
+        if (s.wpos) {
+            m_lastWpos = s.wpos;
+            emit position((*s.wpos)[0], (*s.wpos)[1], (*s.wpos)[2]);
+        }
         if (s.overrides && *s.overrides != m_overrides) {
             m_overrides = *s.overrides;
             emit overridesChanged(m_overrides[0], m_overrides[1], m_overrides[2]);
@@ -510,12 +514,18 @@ void GrblWorker::overrideRapid(int percent) {
 }
 
 void GrblWorker::prepareClock() {
+    // Issue 32: the time left on this controller's rates ($110-$112, $120-$122, $11, read at
+    // connect), each ink from where the one before leaves the needle, the first from where the
+    // machine stands now (the travel to the start included).
     m_lineTimes.clear();
     const HeightMap* hm = m_job->heightMap ? &*m_job->heightMap : nullptr;
+    const MachineProfile onController = grbl::profileOnController(m_job->profile, m_settings);
+    std::optional<std::array<double, 3>> at = m_lastWpos;
     for (const JobInk& ink : m_job->inks) {
         std::vector<LineTime> t;
-        estimateMachineTime(ink.gcode, m_job->profile, hm, inkCartridgeOffset(*m_job, ink), m_planner, &t);
+        estimateMachineTime(ink.gcode, onController, hm, inkCartridgeOffset(*m_job, ink), m_planner, &t, at ? &*at : nullptr);
         m_lineTimes.push_back(std::move(t));
+        if (auto end = programEndPosition(ink.gcode)) at = end;
     }
 }
 

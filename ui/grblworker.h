@@ -171,6 +171,7 @@ private:
     std::string m_pins;                         // the last Pn: ("" none)
     bool m_intervalSaid = false;                // a slow report interval is said once a connection
     grbl::StatusTracker m_tracker;
+    std::optional<std::array<double, 3>> m_lastWpos; // the last reported work position
     MachineProfile m_allowed;                  // the machine profile in use
     QString m_version;
     std::string m_controllerId;    // $I's [VER:…]: the firmware's version and the board's build info

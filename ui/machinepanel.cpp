@@ -258,6 +258,7 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_connected = false;
         m_controller.clear();
         m_wco.reset();
+        m_lastPosition.reset();
         m_pinsText.clear();
         m_pins->setVisible(false);
         m_connect->setText(tr("Connect"));
@@ -274,6 +275,13 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     connect(w, &GrblWorker::position, this, [this](double x, double y, double z) {
         m_toolpath->setToolPosition(QPointF(x, y)); // work coordinates, as the job's
         m_position->setText(QStringLiteral("X %1  Y %2  Z %3").arg(QLocale().toString(x, 'f', 3)).arg(QLocale().toString(y, 'f', 3)).arg(QLocale().toString(z, 'f', 3)));
+        // The estimate's travel to the start follows the needle while nothing runs (jogged or
+        // homed), once it has moved a millimetre.
+        m_lastPosition = std::array<double, 3>{x, y, z};
+        const auto& e = m_estimatePosition;
+        if (m_run == Run::None && m_job && !m_controller.empty() &&
+            (!e || std::hypot(std::hypot((*e)[0] - x, (*e)[1] - y), (*e)[2] - z) > 1.0))
+            refreshJobLabel(false);
     });
     connect(w, &GrblWorker::progress, this, [this](double done, qint64 total, double elapsed, double eta, int ink) {
         m_progress->setValue(total ? int(1000 * done / double(total)) : 0);
@@ -418,15 +426,29 @@ QString MachinePanel::controllerEstimateText() const { return m_controllerEstima
 
 QString MachinePanel::computeControllerEstimate() const {
     if (!m_job || m_controller.empty()) return QString();
-    // Issue 32: the time on the controller in use ($110-$112, $120-$122, $11), beside the
-    // profile's, where they differ (GRBL's stock Z rates double a small job's time).
-    const double here = grbl::jobTimeOnController(*m_job, m_controller).total(), profile = m_job->estimatedSeconds();
-    if (std::abs(here - profile) <= std::max(1.0, 0.05 * profile)) return QString();
-    return tr("about %1 on this controller; the profile says %2").arg(formatDuration(here), formatDuration(profile));
+    // Issue 32: the time on the controller in use ($110-$112, $120-$122, $11) from where the
+    // machine stands, beside the profile's computed the same way, where they differ (GRBL's
+    // stock Z rates double a small job's time).
+    grbl::ControllerEstimate e;
+    e.controllerSeconds = m_jobSecondsHere;
+    e.profileSeconds = m_jobSecondsProfile;
+    if (m_estimatePosition) {
+        e.travelToStartSeconds = travelToStart(*m_job, m_onController, *m_estimatePosition).total();
+        e.controllerSeconds += e.travelToStartSeconds;
+        e.profileSeconds += travelToStart(*m_job, m_job->profile, *m_estimatePosition).total();
+    }
+    if (!e.differs()) return QString();
+    return tr("about %1 on this controller; the profile says %2").arg(formatDuration(e.controllerSeconds), formatDuration(e.profileSeconds));
 }
 
-void MachinePanel::refreshJobLabel() {
+void MachinePanel::refreshJobLabel(bool replan) {
     // Replanned here only (a new job, the controller's settings read or gone), not per use.
+    if (replan && m_job && !m_controller.empty()) {
+        m_onController = grbl::profileOnController(m_job->profile, m_controller);
+        m_jobSecondsHere = estimateJobTime(*m_job, m_onController).total();
+        m_jobSecondsProfile = estimateJobTime(*m_job, m_job->profile).total();
+    }
+    m_estimatePosition = m_lastPosition;
     m_controllerEstimate = computeControllerEstimate();
     if (!m_job) {
         m_jobLabel->setText(tr("No job."));

@@ -102,7 +102,9 @@ protected:
     void keyReleaseEvent(QKeyEvent* event) override;
 
 private:
-    void refreshJobLabel();
+    /// The job's label; `replan`: the job or the controller's settings changed, so both of its
+    /// clocks are computed again (once per job and settings, not per position).
+    void refreshJobLabel(bool replan = true);
     QString computeControllerEstimate() const;
     void refreshPorts();
     void startJog(double dx, double dy, double dz);
@@ -120,6 +122,12 @@ private:
     MachineProfile m_profile;                     // the machine profile in use
     grbl::Settings m_controller;                  // $$ of the connected controller
     QString m_controllerEstimate;                 // computeControllerEstimate() for m_job and m_controller
+    // The job's time chained over its inks on the controller's rates and on the profile's
+    // (estimateJobTime), and the controller's profile; the travel from the position is added per
+    // position (travelToStart), from m_estimatePosition.
+    double m_jobSecondsHere = 0, m_jobSecondsProfile = 0;
+    MachineProfile m_onController;
+    std::optional<std::array<double, 3>> m_lastPosition, m_estimatePosition;
     std::optional<std::array<double, 3>> m_wco;   // its work offset
     QString m_pinsText;
     QLabel* m_pins = nullptr;

@@ -3,12 +3,20 @@
 // (pixels × pitch) at the tattoo feed; "machine" is GRBL's planner's clock for the job
 // (estimateMachineTime), split by what the machine does. Reported, not timed:
 //   build/default/tests/studio_benchmarks --benchmark_filter=MachineTime
+// SKINSCREEN_MERGE_DELTA_E=0 measures the job without mergeLiftoffsForMachine (issue 32).
+// "runs" are the runs onto and off the skin, "height_changes" the liftoff changes along them,
+// "raster_bound" the ratio no raster of these runs can beat on the profile's X acceleration:
+// every run ends in a reversal from the tattoo feed to rest and back (2 v / a), before any Z.
 #include <designloader.h>
 
+#include <skinscreen/fabrication/gcodeinterpreter.h>
 #include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/library/library.h>
 
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
 
 namespace {
 
@@ -42,17 +50,54 @@ void machineTime(benchmark::State& state, const Image& design) {
     r.device = referenceDevice();
     r.substrate = *findSubstrate("monk-05");
     r.placement.widthMm = 60;
+    if (const char* m = std::getenv("SKINSCREEN_MERGE_DELTA_E")) r.merge.toleranceDeltaE00 = std::atof(m);
+    if (const char* m = std::getenv("SKINSCREEN_MERGE_BRIDGE")) r.merge.maxBridgePixels = std::atoi(m);
     MachineTime t;
     double pure = 0;
+    std::size_t runs = 0, changes = 0;
+    double zRuns = 0, zChanges = 0;
+    DesignSeparation sep;
     for (auto _ : state) {
-        auto job = buildJobFromDesign(design, r);
+        auto job = buildJobFromDesign(design, r, nullptr, {}, &sep);
         if (!job) {
             state.SkipWithError(job.error().message.c_str());
             return;
         }
         t = job->machineTime();
         pure = double(job->inkedPixels()) * r.profile.pixelPitchMm / (r.profile.tattooFeedMmPerMin / 60.0);
+        // What the Z time is made of: the runs onto and off the skin, the height changes along them.
+        runs = changes = 0;
+        zRuns = zChanges = 0;
+        for (const JobInk& ink : job->inks) {
+            GcodeInterpreter gi;
+            std::vector<LineTime> per;
+            estimateMachineTime(ink.gcode, job->profile, nullptr, r.profile.cartridgeOffset(ink.id), 15, &per);
+            for (std::size_t n = 0; n < ink.gcode.size(); ++n) {
+                auto st = gi.execute(ink.gcode[n]);
+                if (!st || !st->motion() || !st->gun || std::isnan(st->from[0])) continue;
+                const double xy = std::hypot(st->to[0] - st->from[0], st->to[1] - st->from[1]), dz = st->to[2] - st->from[2];
+                if (xy > r.profile.skinTransitionMm() || std::abs(dz) < 1e-6) continue;
+                const double top = std::max(st->from[2], st->to[2]) - r.profile.cartridgeOffset(ink.id);
+                if (top > r.profile.liftoff.maxMm + 1e-3) {
+                    runs += dz < 0;
+                    zRuns += per[n].seconds;
+                } else {
+                    ++changes;
+                    zChanges += per[n].seconds;
+                }
+            }
+        }
     }
+    const double v = r.profile.tattooFeedMmPerMin / 60.0;
+    state.counters["runs"] = double(runs);
+    state.counters["merge_dropped"] = double(sep.merge.droppedPixels);
+    state.counters["merge_bridged"] = double(sep.merge.bridgedPixels);
+    state.counters["merge_levelled"] = double(sep.merge.levelledPixels);
+    state.counters["merge_mean_de00"] = sep.merge.meanDeltaE00;
+    state.counters["height_changes"] = double(changes);
+    state.counters["z_runs_min"] = zRuns / 60;       // onto and off the skin
+    state.counters["z_changes_min"] = zChanges / 60; // height changes along runs
+    state.counters["raster_bound"] = (pure + double(runs) * 2 * v / r.profile.xyAccelMmPerS2) / pure;
     state.counters["machine_min"] = t.total() / 60;
     state.counters["pure_min"] = pure / 60;
     state.counters["ratio"] = t.total() / pure;

@@ -601,6 +601,59 @@ TEST_P(CliSend, RefusesEditedJobsBeforeAnythingIsSent) {
     EXPECT_TRUE(pty.with([](GrblEmulator& e) { return e.executed().empty(); })) << "no motion at all";
 }
 
+// Issue 32: `send --estimate --json` connects, reads $$ and the position, and moves nothing: the
+// bytes it wrote are the handshake (a soft reset, $$, $I) and status requests alone. On a board
+// at GRBL's stock Z ($112=600, $122=50) it says the job takes longer than the profile says, by
+// the same planner the studio uses, from where the board stands.
+TEST_P(CliSend, TheEstimateOnTheControllerReadsItsSettingsAndMovesNothing) {
+    using skinscreen::testing::GrblEmulator;
+    GrblEmulator::Options o = board();
+    o.settings = {{112, 600}, {122, 50}};
+    skinscreen::testing::PtyGrbl pty(20.0, o);
+    ASSERT_TRUE(pty.ok());
+    QTemporaryDir dir;
+    const QString jobPath = dir.filePath(QStringLiteral("fish.job.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                          QStringLiteral("--width-mm"), QStringLiteral("8"), QStringLiteral("-o"), jobPath});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    const CliRun r = cli({QStringLiteral("send"), jobPath, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
+                          QStringLiteral("--estimate"), QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    ASSERT_TRUE(j.contains(QStringLiteral("estimated_seconds"))) << r.out.toStdString();
+    const double here = j.value(QStringLiteral("estimated_seconds")).toDouble(), profile = j.value(QStringLiteral("profile_estimated_seconds")).toDouble();
+    EXPECT_EQ(j.value(QStringLiteral("settings")).toObject().value(QStringLiteral("$112")).toDouble(), 600);
+    EXPECT_EQ(j.value(QStringLiteral("settings")).toObject().value(QStringLiteral("$122")).toDouble(), 50);
+    EXPECT_EQ(j.value(QStringLiteral("rates_used")).toObject().value(QStringLiteral("z_mm_per_min")).toDouble(), 600);
+    EXPECT_TRUE(j.value(QStringLiteral("differs")).toBool());
+    EXPECT_GT(here, 1.2 * profile) << "the slow Z costs time at every run's ends";
+    EXPECT_GT(j.value(QStringLiteral("travel_to_start_seconds")).toDouble(), 0.3);
+    // The same figure as the core's, from the position it reported.
+    auto job = loadJobFile(jobPath.toStdString());
+    ASSERT_TRUE(job.ok());
+    const QJsonArray at = j.value(QStringLiteral("position_mm")).toArray();
+    ASSERT_EQ(at.size(), 3);
+    const grbl::Settings stock = {{110, 3000}, {111, 3000}, {112, 600}, {120, 200}, {121, 200}, {122, 50}, {11, 0.01}};
+    const grbl::ControllerEstimate e = grbl::estimateOnController(*job, stock, std::array<double, 3>{at[0].toDouble(), at[1].toDouble(), at[2].toDouble()});
+    EXPECT_NEAR(here, e.controllerSeconds, 0.01);
+    EXPECT_NEAR(profile, e.profileSeconds, 0.01);
+    // Nothing but the handshake and status requests went to the board; nothing moved.
+    std::string received = pty.with([](GrblEmulator& e) { return e.received(); });
+    for (const std::string& allowed : {std::string("$$\n"), std::string("$I\n"), std::string("?"), std::string(1, '\x18')})
+        for (std::size_t at2; (at2 = received.find(allowed)) != std::string::npos;) received.erase(at2, allowed.size());
+    EXPECT_TRUE(received.empty()) << "unexpected bytes: " << received;
+    EXPECT_TRUE(pty.with([](GrblEmulator& e) { return e.executed().empty(); }));
+    // Text for people without --json; --json alone is refused.
+    const CliRun text = cli({QStringLiteral("send"), jobPath, QStringLiteral("--port"), QString::fromStdString(pty.devicePath()),
+                             QStringLiteral("--estimate")});
+    EXPECT_EQ(text.code, 0) << text.err.toStdString();
+    EXPECT_TRUE(text.out.contains(QStringLiteral("on this controller"))) << text.out.toStdString();
+    EXPECT_TRUE(text.out.contains(QStringLiteral("by the machine profile"))) << text.out.toStdString();
+    EXPECT_EQ(cli({QStringLiteral("send"), jobPath, QStringLiteral("--port"), QStringLiteral("/dev/null"), QStringLiteral("--json")}).code, 1);
+    EXPECT_EQ(cli({QStringLiteral("send"), jobPath, QStringLiteral("--port"), QStringLiteral("/dev/null"), QStringLiteral("--estimate"),
+                   QStringLiteral("--air")}).code, 1);
+}
+
 // The job log is written through line by line: a studio killed mid-job leaves a log holding every
 // line it sent.
 TEST_P(CliSend, TheJobLogOfAKilledSendHoldsEveryLineSent) {

@@ -16,8 +16,17 @@ namespace skinscreen::testing {
 using grbl::MachineState;
 
 GrblEmulator::GrblEmulator(Options o) : m_o(o) {
+    for (auto [n, v] : m_o.settings) applyKinematicSetting(n, v);
     if (m_o.alarmLocked) m_state = MachineState::Alarm;
     if (m_o.bannerQueued) boot();
+}
+
+void GrblEmulator::applyKinematicSetting(int n, double v) {
+    if (!(v > 0)) return; // GRBL refuses a zero or negative rate; the report keeps what was asked
+    auto& k = m_o.kinematics;
+    if (n >= 110 && n <= 112) k.maxRate[n - 110] = v;
+    else if (n >= 120 && n <= 122) k.accel[n - 120] = v;
+    else if (n == 11) k.junctionDeviation = v;
 }
 
 void GrblEmulator::boot() {
@@ -176,6 +185,7 @@ void GrblEmulator::resetController(bool spontaneous) {
 }
 
 void GrblEmulator::receive(std::string_view bytes) {
+    m_received.append(bytes);
     if (m_o.resetOnOpenS > 0 && !m_opened) { // the port opened: DTR pulls the board into reset
         m_opened = true;
         m_rebooting = m_o.resetOnOpenS;
@@ -238,6 +248,13 @@ bool GrblEmulator::processLine(const std::string& line) {
                                        {100, 250}, {101, 250}, {102, 100}, {110, 3000}, {111, 3000}, {112, 120},
                                        {120, 200}, {121, 200}, {122, 50}};
             for (int a = 0; a < 3; ++a) s[130 + a] = m_o.maxTravelMm[std::size_t(a)];
+            if (m_o.kinematics.on) { // what it moves by
+                for (int a = 0; a < 3; ++a) {
+                    s[110 + a] = m_o.kinematics.maxRate[a];
+                    s[120 + a] = m_o.kinematics.accel[a];
+                }
+                s[11] = m_o.kinematics.junctionDeviation;
+            }
             for (auto [n, v] : m_o.settings) s[n] = v;
             for (auto [n, v] : s)
                 say("$" + std::to_string(n) + "=" + (n == 10 || n == 20 || n == 30 || n == 32 ? std::to_string(long(v)) : formatFixed(v, 3)));

@@ -92,11 +92,16 @@ public:
     /// Power-on: the banner, as after plugging in.
     void boot();
     void setPins(std::string pins) { m_o.pins = std::move(pins); }
-    /// A $N=value as if written by hand (reported by the next $$).
+    /// A $N=value as if written by hand (reported by the next $$). The rates, accelerations and
+    /// junction deviation ($110-$112, $120-$122, $11) are also what the kinematics move by, as on
+    /// a real board.
     void setSetting(int n, double v) {
         if (n == 20) m_o.softLimits = v != 0;
         m_o.settings.emplace_back(n, v);
+        applyKinematicSetting(n, v);
     }
+    /// Every byte the sender wrote, in order (real-time bytes included).
+    const std::string& received() const { return m_received; }
 
     bool overflowed() const { return m_overflow; }
     int peakRxBytes() const { return m_peakRx; }
@@ -127,6 +132,8 @@ private:
         double rate = 0, junctionSqr = 0; // the axes' limit along it (mm/s); the junction's own bound
     };
     void setOverrides(int feed, int rapid, int spindle);
+    void applyKinematicSetting(int n, double v);
+    std::string m_received;
     double nominalOf(const Block& b) const;
     int m_feedOv = 100, m_rapidOv = 100, m_spindleOv = 100;
     mutable bool m_overridesChanged = false;

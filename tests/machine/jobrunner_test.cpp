@@ -466,6 +466,57 @@ GrblEmulator::Options kinematicsOf(const MachineProfile& p) {
 }
 } // namespace
 
+// Issue 32: a board left at GRBL's stock Z ($112=600 mm/min, $122=50 mm/s², against the
+// profile's 1800 and 1500) and as strict as the firmware elsewhere (a work offset, MPos-only
+// reports). The job estimated from what its $$ and its first status report say, the travel from
+// where it stands to the start and between the inks included, agrees with its simulated run of
+// the whole job within 3 %; the profile's figure does not.
+TEST(GrblStreaming, TheEstimateOnTheControllersOwnSettingsAgreesWithItsRunWithinThreePercent) {
+    const TattooJob job = makeJob(40, 30, 2, 11, 0.6);
+    GrblEmulator::Options o = kinematicsOf(job.profile);
+    o.settings = {{112, 600}, {122, 50}};
+    o.wco = {2.5, -1.25, 0.5};
+    o.statusMask = 1;
+    Bench b(o);
+    b.dt = 0.002;
+    // What the studio reads at connect: $$ and a status report.
+    b.emu.receive("$$\n?");
+    b.emu.tick(0.01);
+    grbl::Settings settings;
+    std::optional<std::array<double, 3>> wpos;
+    for (const std::string& line : b.split.feed(b.emu.takeOutput())) {
+        const grbl::Reply r = parseReply(line);
+        if (r.kind == grbl::Reply::Kind::Setting) settings[r.settingNumber] = r.settingValue;
+        if (r.kind == grbl::Reply::Kind::Status) {
+            grbl::StatusTracker tracker; // MPos and WCO: the work position from both
+            wpos = tracker.complete(r.status).wpos;
+        }
+    }
+    ASSERT_EQ(settings.at(112), 600);
+    ASSERT_EQ(settings.at(122), 50);
+    ASSERT_TRUE(wpos);
+    EXPECT_NEAR((*wpos)[2], -0.5, 1e-9) << "MPos 0 less the work offset";
+    const grbl::ControllerEstimate e = grbl::estimateOnController(job, settings, *wpos);
+    EXPECT_GT(e.travelToStartSeconds, 0.5) << "up 5.5 mm at 10 mm/s, then across";
+    const double before = b.emu.busySeconds();
+    JobRunner r(job);
+    b.step(r);
+    for (std::size_t k = 0; k < job.inks.size(); ++k) {
+        ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk; }, 5)) << k;
+        r.continueWithInk();
+        ASSERT_TRUE(b.runUntil(r, [&] { return r.phase() == JobRunner::Phase::WaitingForInk || r.phase() == JobRunner::Phase::Finished ||
+                                               r.phase() == JobRunner::Phase::Faulted; }, 1e5));
+        ASSERT_NE(r.phase(), JobRunner::Phase::Faulted) << r.faultReason();
+    }
+    EXPECT_EQ(r.phase(), JobRunner::Phase::Finished);
+    const double ran = b.emu.busySeconds() - before;
+    std::printf("stock GRBL Z: estimate %.2f s on the controller (profile %.2f s), emulator %.2f s (%+.2f %%)\n", e.controllerSeconds,
+                e.profileSeconds, ran, 100 * (e.controllerSeconds - ran) / ran);
+    EXPECT_NEAR(e.controllerSeconds, ran, 0.03 * ran);
+    EXPECT_TRUE(e.differs());
+    EXPECT_LT(e.profileSeconds, 0.8 * ran) << "the profile's rates are not this board's";
+}
+
 TEST(MachineTimeEstimate, EachLinesShareAddsUpAndTheFeedOverrideScalesWhatIsLeft) {
     // Two solid blocks 52 mm apart: runs along the rows, hovering within a block, the gap between
     // them at the safe height (G0).

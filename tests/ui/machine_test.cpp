@@ -69,6 +69,15 @@ std::shared_ptr<const TattooJob> smallJob() {
     return std::make_shared<const TattooJob>(*job);
 }
 
+// The panel connected to the emulator behind `pty`, confirming ink changes by itself.
+::testing::AssertionResult connectPanel(MachinePanel& panel, PtyGrbl& pty) {
+    panel.setAutoContinue(true);
+    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
+    panel.connectTo(QString::fromStdString(pty.devicePath()));
+    if (!connected.wait(10000)) return ::testing::AssertionFailure() << "no connection to " << pty.devicePath();
+    return ::testing::AssertionSuccess();
+}
+
 double tattooedLength(PtyGrbl& pty) {
     return pty.with([](GrblEmulator& e) {
         double L = 0;
@@ -536,23 +545,25 @@ TEST_P(MachinePanelOn, FramesAirRunsAndDryRunsTheJobWithoutTheNeedleInTheSkin) {
 // The feed override during a job: sent as GRBL's real-time bytes, reported back (Ov:), shown, and
 // the time left follows it.
 TEST_P(MachineWorkerOn, TheFeedOverrideIsShownAndTheTimeLeftFollowsIt) {
-    PtyGrbl pty(4.0, options());
+    GrblEmulator::Options set; // a controller set up as the profile: the override alone changes the clock
+    set.settings = {{112, 1800}, {122, 1500}};
+    PtyGrbl pty(4.0, options(set));
     ASSERT_TRUE(pty.ok());
     MachinePanel panel;
-    panel.setAutoContinue(true);
-    QSignalSpy connected(panel.connection().worker(), &GrblWorker::connected);
-    panel.connectTo(QString::fromStdString(pty.devicePath()));
-    ASSERT_TRUE(connected.wait(10000));
+    ASSERT_TRUE(connectPanel(panel, pty));
     auto job = smallJob();
     panel.setJob(job, QString());
     QSignalSpy left(panel.connection().worker(), &GrblWorker::timeLeft);
     QSignalSpy ov(panel.connection().worker(), &GrblWorker::overridesChanged);
+    const auto at = pty.with([](GrblEmulator& e) { return e.workPosition(); });
     panel.tattoo(false);
     ASSERT_TRUE(left.wait(10000));
     ASSERT_TRUE(left.wait(10000));
     const MachineTime before = left.last().at(0).value<MachineTime>();
     EXPECT_GT(before.tattooing, 10.0);
-    EXPECT_LE(before.total(), job->estimatedSeconds() + 1e-6);
+    // The time left is on the controller's rates, from where it stood.
+    const grbl::Settings asProfile = {{110, 3000}, {111, 3000}, {112, 1800}, {120, 200}, {121, 200}, {122, 1500}, {11, 0.01}};
+    EXPECT_LE(before.total(), grbl::jobTimeOnController(*job, asProfile, at).total() + 1e-6);
     EXPECT_TRUE(panel.timeLeftText().contains(QStringLiteral("tattooing"))) << panel.timeLeftText().toStdString();
     for (int i = 0; i < 5; ++i) panel.overrideFeed(-10);
     for (int i = 0; i < 200 && panel.feedOverride() != 50; ++i) QTest::qWait(10);
@@ -735,7 +746,13 @@ TEST_P(MachinePanelOn, TheJobsTimeOnThisControllerStandsBesideTheProfiles) {
     ASSERT_TRUE(settings.count() > 0 || settings.wait(5000));
     QTest::qWait(20);
     const grbl::Settings stock = {{110, 3000}, {111, 3000}, {112, 120}, {120, 200}, {121, 200}, {122, 50}, {11, 0.01}};
-    const double here = grbl::jobTimeOnController(*job, stock).total(), profile = job->estimatedSeconds();
+    for (int i = 0; i < 100 && !panel.positionText().contains(QLatin1Char('0')); ++i) QTest::qWait(20);
+    QTest::qWait(100);
+    const auto at = pty.with([](GrblEmulator& e) { return e.workPosition(); });
+    const grbl::ControllerEstimate e = grbl::estimateOnController(*job, stock, at);
+    const double here = e.controllerSeconds, profile = e.profileSeconds;
+    EXPECT_GT(e.travelToStartSeconds, 0.1) << "from where the machine stands";
+    EXPECT_NEAR(here, grbl::jobTimeOnController(*job, stock, at).total(), 1e-9);
     std::printf("small job: %.1f s on stock GRBL Z, %.1f s by the profile\n", here, profile);
     EXPECT_GT(here, profile * 1.2) << "the slow Z costs time at every run's ends";
     const MachineProfile onIt = grbl::profileOnController(job->profile, stock);
@@ -759,6 +776,36 @@ TEST_P(MachinePanelOn, TheJobsTimeOnThisControllerStandsBesideTheProfiles) {
     QTest::qWait(20);
     EXPECT_TRUE(panel.controllerEstimateText().isEmpty()) << panel.controllerEstimateText().toStdString();
     EXPECT_TRUE(panel.jobText().contains(QStringLiteral("about"))) << panel.jobText().toStdString();
+}
+
+// Issue 32: the worker's ETA (the time left, and the progress line's ETA) is on the connected
+// controller's rates from where the machine stands, not on the profile's: on GRBL's stock Z the
+// first figure the artist sees is the controller's estimate, far above the profile's.
+TEST_P(MachineWorkerOn, TheTimeLeftIsOnTheControllersRates) {
+    PtyGrbl pty(4.0, options());
+    ASSERT_TRUE(pty.ok());
+    MachinePanel panel;
+    ASSERT_TRUE(connectPanel(panel, pty));
+    auto job = smallJob();
+    panel.setJob(job, QString());
+    QTest::qWait(300); // a status report or two: the position
+    const auto at = pty.with([](GrblEmulator& e) { return e.workPosition(); });
+    QSignalSpy left(panel.connection().worker(), &GrblWorker::timeLeft);
+    QSignalSpy prog(panel.connection().worker(), &GrblWorker::progress);
+    panel.tattoo(false);
+    ASSERT_TRUE(left.wait(10000));
+    const MachineTime first = left.first().at(0).value<MachineTime>();
+    const grbl::Settings stock = {{110, 3000}, {111, 3000}, {112, 120}, {120, 200}, {121, 200}, {122, 50}, {11, 0.01}};
+    const double here = grbl::jobTimeOnController(*job, stock, at).total();
+    std::printf("time left at the start: %.1f s; on this controller %.1f s; the profile %.1f s\n", first.total(), here,
+                job->estimatedSeconds());
+    EXPECT_NEAR(first.total(), here, 0.02 * here) << "a report or two into the job";
+    EXPECT_GT(first.total(), 1.2 * job->estimatedSeconds());
+    ASSERT_GE(prog.count(), 1);
+    EXPECT_NEAR(prog.first().at(3).toDouble(), first.total(), 0.02 * here) << "the progress line's ETA is the same clock";
+    QSignalSpy stopped(&panel, &MachinePanel::stopped);
+    panel.connection().call([w = panel.connection().worker()] { w->stop(); });
+    ASSERT_TRUE(stopped.wait(20000));
 }
 
 // Issue 31, item 12 (and 32): what the Controller Settings tab flags can be set from it. The

@@ -27,6 +27,36 @@ std::string formatMm(double v) {
 
 std::string formatSeconds(double v) { return formatFixed(v, 2); }
 
+std::vector<std::string> gcodeCommentLines(std::string_view text, std::size_t maxLine) {
+    const std::size_t width = std::max<std::size_t>(maxLine, 3) - 2; // the parentheses
+    std::vector<std::string> words;
+    std::string word;
+    for (char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '(' || c == ')' || c == ';' || u < 33 || u > 126) {
+            if (c == ';') word += ','; // a clause break reads on; ';' could end a line for some readers
+            if (!word.empty()) words.push_back(std::move(word)), word.clear();
+        } else {
+            word += c;
+        }
+    }
+    if (!word.empty()) words.push_back(std::move(word));
+    std::vector<std::string> lines;
+    std::string line;
+    for (std::string& w : words) {
+        while (w.size() > width) { // longer than a line: split it
+            if (!line.empty()) lines.push_back("(" + line + ")"), line.clear();
+            lines.push_back("(" + w.substr(0, width) + ")");
+            w.erase(0, width);
+        }
+        if (w.empty()) continue;
+        if (!line.empty() && line.size() + 1 + w.size() > width) lines.push_back("(" + line + ")"), line.clear();
+        line += (line.empty() ? "" : " ") + w;
+    }
+    if (!line.empty()) lines.push_back("(" + line + ")");
+    return lines;
+}
+
 namespace {
 
 std::string mm(double v) { return formatMm(v); }
@@ -149,7 +179,9 @@ Result<GcodeLine> parseGrblLine(std::string_view line) {
                 return fail(SKS_MSG("G%1 is not a GRBL 1.1 command this program may use", std::string(code.substr(i + 1, j - i - 1))));
             if (v == 0 || v == 1 || std::abs(v - 38.2) < 1e-9) ++motionWords;
         } else if (letter == 'M') {
-            if (v != 0 && v != 3 && v != 5) return fail(SKS_MSG("M%1 is not expected", std::string(code.substr(i + 1, j - i - 1))));
+            // M2 and M30 end a program (the exported .nc ends with M2, issue 32).
+            if (v != 0 && v != 2 && v != 3 && v != 5 && v != 30)
+                return fail(SKS_MSG("M%1 is not expected", std::string(code.substr(i + 1, j - i - 1))));
             if (seen & (1u << ('M' - 'A'))) return fail(SKS_MSG("two M words on one line"));
             seen |= 1u << ('M' - 'A');
         } else {

@@ -63,6 +63,7 @@ Result<GcodeStep> GcodeInterpreter::run(const GcodeLine& line) {
         case 'M':
             if (v == 3) s.gun = true, step.spindleChange = true;
             else if (v == 5) s.gun = false, step.spindleChange = true;
+            else if (v == 2 || v == 30) s.gun = false, step.spindleChange = true; // program end: GRBL stops the spindle
             else if (v == 0) pause = true;
             break;
         case 'S': s.spindle = v; break;

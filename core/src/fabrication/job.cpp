@@ -30,6 +30,49 @@ MachineTime TattooJob::machineTime() const {
     return t;
 }
 
+std::optional<std::array<double, 3>> programEndPosition(const std::vector<std::string>& gcode) {
+    GcodeInterpreter gi;
+    for (const std::string& line : gcode) (void)gi.execute(line);
+    const GcodeState& st = gi.state();
+    if (std::isnan(st.x) || std::isnan(st.y) || std::isnan(st.z)) return std::nullopt;
+    return std::array<double, 3>{st.x, st.y, st.z};
+}
+
+MachineTime estimateJobTime(const TattooJob& job, const MachineProfile& profile) {
+    const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
+    MachineTime total;
+    std::optional<std::array<double, 3>> at;
+    for (const JobInk& ink : job.inks) {
+        total += estimateMachineTime(ink.gcode, profile, hm, inkCartridgeOffset(job, ink), 15, nullptr, at ? &*at : nullptr);
+        if (auto end = programEndPosition(ink.gcode)) at = end;
+    }
+    return total;
+}
+
+MachineTime travelToStart(const TattooJob& job, const MachineProfile& profile, const std::array<double, 3>& position) {
+    if (job.inks.empty()) return {};
+    const JobInk& ink = job.inks.front();
+    // The first ink's lines up to its first move across: from where the machine stands that is
+    // the climb (or descent) to the safe height and the travel to the first row; from an unknown
+    // position neither is timed, so these lines' time is all the difference.
+    std::vector<std::string> head;
+    GcodeInterpreter gi;
+    for (const std::string& line : ink.gcode) {
+        head.push_back(line);
+        auto st = gi.execute(line);
+        if (st && st->motion() && st->movesXY()) break;
+    }
+    const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
+    const double off = inkCartridgeOffset(job, ink);
+    MachineTime from = estimateMachineTime(head, profile, hm, off, 15, nullptr, &position);
+    const MachineTime unknown = estimateMachineTime(head, profile, hm, off);
+    from.tattooing -= unknown.tattooing, from.hovering -= unknown.hovering, from.travel -= unknown.travel, from.z -= unknown.z;
+    from.spinUp -= unknown.spinUp, from.dwell -= unknown.dwell, from.pauses -= unknown.pauses;
+    from.tattooLengthMm -= unknown.tattooLengthMm, from.hoverLengthMm -= unknown.hoverLengthMm;
+    from.travelLengthMm -= unknown.travelLengthMm;
+    return from;
+}
+
 std::size_t TattooJob::gcodeBytes() const {
     std::size_t b = 0;
     for (const JobInk& i : inks)
@@ -83,6 +126,17 @@ Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profil
         if (named) previousOf[i] = (*paths)[named - 1].inkName;
         if ((*paths)[i].pixels) named = i + 1;
     }
+    // Each ink's clock starts where the ink before it (with pixels) left the needle: its last
+    // move, as the G-code writes it (to the µm).
+    std::vector<std::optional<std::array<double, 3>>> startOf(n);
+    for (std::size_t i = 0, last = 0; i < n; ++i) {
+        if (last && !(*paths)[last - 1].moves.empty()) {
+            const Move& m = (*paths)[last - 1].moves.back();
+            auto um = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+            startOf[i] = std::array<double, 3>{um(m.x), um(m.y), std::ceil(m.z * 1000.0 - 1e-6) / 1000.0};
+        }
+        if ((*paths)[i].pixels) last = i + 1;
+    }
     std::vector<std::optional<JobInk>> inks(n);
     std::vector<std::optional<Error>> errors(n);
     auto work = [&](std::size_t i) {
@@ -99,7 +153,8 @@ Result<TattooJob> buildJob(const LiftoffMaps& maps, const MachineProfile& profil
         ink.operatorMessage = prog.operatorMessage;
         ink.gcode = std::move(prog.lines);
         ink.resumePoints = std::move(prog.resumePoints);
-        ink.time = estimateMachineTime(ink.gcode, profile, o.heightMap, profile.cartridgeOffset(p.inkId));
+        ink.time = estimateMachineTime(ink.gcode, profile, o.heightMap, profile.cartridgeOffset(p.inkId), 15, nullptr,
+                                       startOf[i] ? &*startOf[i] : nullptr);
         ink.estimatedSeconds = ink.time.total();
         ink.tattooLengthMm = p.tattooLengthMm;
         ink.travelLengthMm = p.travelLengthMm;
@@ -470,16 +525,18 @@ Result<LiftoffMaps> liftoffMapsFromJob(const TattooJob& job, const std::atomic<b
 }
 
 std::string plainGcode(const TattooJob& job) {
-    std::string s = "(Skin-Screen Studio job: " + std::to_string(job.inks.size()) + " inks, design sha1 " + job.designSha1.substr(0, 12) + ")\n";
-    std::string note = job.surfaceNote.substr(0, 70);
-    for (char& c : note)
-        if (c == '(' || c == ')') c = ' ';
-    s += "(" + note + ")\n";
+    std::string s;
+    // The header and the surface note wrapped between words, each line within GRBL's buffer.
+    for (const std::string& l : gcodeCommentLines("Skin-Screen Studio job: " + std::to_string(job.inks.size()) +
+                                                  " inks, design sha1 " + job.designSha1.substr(0, 12)))
+        s += l + '\n';
+    for (const std::string& l : gcodeCommentLines(job.surfaceNote)) s += l + '\n';
     for (const JobInk& i : job.inks)
         for (const std::string& l : i.gcode) {
             s += l;
             s += '\n';
         }
+    s += "M2\n"; // program end: other interpreters (LinuxCNC's rs274) expect one
     return s;
 }
 

@@ -201,6 +201,7 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
         if (!order) return order.error();
         auto s = separateDesign(design, r, cancel, progress);
         if (!s) return s.error();
+        s->merge = mergeLiftoffsForMachine(s->liftoffs, r.device, r.substrate, r.profile, r.merge, &s->concentrations);
         maps = s->liftoffs;
         if (separation) *separation = std::move(s).value();
         o.inkOrder = *order;

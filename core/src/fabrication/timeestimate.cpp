@@ -50,7 +50,8 @@ MachineTime& MachineTime::operator+=(const MachineTime& o) {
 }
 
 MachineTime estimateMachineTime(const std::vector<std::string>& lines, const MachineProfile& profile, const HeightMap* hm,
-                                double cartridgeOffsetMm, int plannerBlocks, std::vector<LineTime>* perLine) {
+                                double cartridgeOffsetMm, int plannerBlocks, std::vector<LineTime>* perLine,
+                                const std::array<double, 3>* start) {
     MachineTime t;
     if (perLine) perLine->assign(lines.size(), LineTime{});
     const std::array<double, 3> maxRate{profile.rapidMmPerMin / 60.0, profile.rapidMmPerMin / 60.0, profile.zFeedMmPerMin / 60.0};
@@ -62,6 +63,7 @@ MachineTime estimateMachineTime(const std::vector<std::string>& lines, const Mac
     double prevNominal = 0;
     bool sync = true, lastWasGunOn = false;
     GcodeInterpreter gi;
+    if (start) gi.setPosition((*start)[0], (*start)[1], (*start)[2]);
     for (std::size_t ln = 0; ln < lines.size(); ++ln) {
         auto st = gi.execute(lines[ln]);
         if (!st) continue; // a program that passed checkProgram has none

@@ -532,12 +532,25 @@ MachineProfile profileOnController(const MachineProfile& profile, const Settings
     return p;
 }
 
-MachineTime jobTimeOnController(const TattooJob& job, const Settings& settings) {
+MachineTime jobTimeOnController(const TattooJob& job, const Settings& settings, const std::optional<std::array<double, 3>>& position) {
     const MachineProfile p = profileOnController(job.profile, settings);
-    const HeightMap* hm = job.heightMap ? &*job.heightMap : nullptr;
-    MachineTime total;
-    for (const JobInk& ink : job.inks) total += estimateMachineTime(ink.gcode, p, hm, inkCartridgeOffset(job, ink));
-    return total;
+    MachineTime t = estimateJobTime(job, p);
+    if (position) t += travelToStart(job, p, *position);
+    return t;
+}
+
+bool ControllerEstimate::differs() const {
+    return std::abs(controllerSeconds - profileSeconds) > std::max(1.0, 0.05 * profileSeconds);
+}
+
+ControllerEstimate estimateOnController(const TattooJob& job, const Settings& settings, const std::optional<std::array<double, 3>>& position) {
+    ControllerEstimate e;
+    e.used = profileOnController(job.profile, settings);
+    const double travel = position ? travelToStart(job, e.used, *position).total() : 0.0;
+    e.travelToStartSeconds = travel;
+    e.controllerSeconds = estimateJobTime(job, e.used).total() + travel;
+    e.profileSeconds = estimateJobTime(job, job.profile).total() + (position ? travelToStart(job, job.profile, *position).total() : 0.0);
+    return e;
 }
 
 } // namespace skinscreen::grbl

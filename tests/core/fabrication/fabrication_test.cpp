@@ -547,3 +547,75 @@ TEST(MachineTimeEstimate, FollowsGrblsPlanner) {
     const double starved = estimateMachineTime([&] { auto v = head; v.insert(v.end(), many.begin(), many.end()); return v; }(), p, nullptr, 0, 1).total();
     EXPECT_GT(starved, 1.5 * flowing);
 }
+
+// Issue 32: the job's clock from where the machine stands. Each ink starts where the one before
+// left the needle (its first travel timed, not skipped), and the travel from a position to the
+// first row is the climb to the safe height and the move across, each from rest to rest.
+TEST(MachineTimeEstimate, TheJobsTimeIncludesTheTravelBetweenInksAndToTheStart) {
+    const MachineProfile p;
+    auto job = buildJob(smallMaps(), p, {1.045, 10, 10}, {});
+    ASSERT_TRUE(job.ok()) << job.error().message;
+    ASSERT_EQ(job->inks.size(), 2u);
+    // The second ink's first travel (from where the cyan ended, at the safe height) is timed.
+    const MachineTime alone = estimateMachineTime(job->inks[1].gcode, p, nullptr, 0);
+    EXPECT_GT(job->inks[1].time.travel, alone.travel + 1e-3);
+    EXPECT_NEAR(job->inks[1].time.total(), estimateJobTime(*job, p).total() - job->inks[0].time.total(), 1e-9);
+    const auto end0 = programEndPosition(job->inks[0].gcode);
+    ASSERT_TRUE(end0);
+    EXPECT_DOUBLE_EQ((*end0)[2], 5.0) << "an ink ends at the safe height";
+    // From (0, 0, 0): up 5 mm at Z's 30 mm/s and 1500 mm/s², then to (10, 10.095) with each axis
+    // within its 50 mm/s and 200 mm/s² (GRBL's limits per axis: more along the diagonal).
+    auto trapezoid = [](double L, double v, double a) { return L >= v * v / a ? L / v + v / a : 2 * std::sqrt(L / a); };
+    const double diag = std::hypot(10, 10.095), along = std::max(10.0, 10.095) / diag;
+    const double up = trapezoid(5, 1800 / 60.0, 1500), across = trapezoid(diag, 3000 / 60.0 / along, 200 / along);
+    const MachineTime t = travelToStart(*job, p, {0, 0, 0});
+    EXPECT_NEAR(t.z + t.travel, up + across, 1e-6);
+    EXPECT_NEAR(t.tattooing + t.hovering + t.spinUp + t.dwell, 0.0, 1e-9) << "nothing but the travel";
+    // Already above the first row at the safe height: nothing to travel.
+    EXPECT_NEAR(travelToStart(*job, p, {10, 10.095, 5}).total(), 0.0, 1e-9);
+    // On a controller with GRBL's stock Z ($112=600 mm/min, $122=50 mm/s²) the climb is slower.
+    MachineProfile stock = p;
+    stock.zFeedMmPerMin = 600, stock.zAccelMmPerS2 = 50;
+    EXPECT_NEAR(travelToStart(*job, stock, {0, 0, 0}).z, trapezoid(5, 10, 50), 1e-6);
+}
+
+// Issue 32: the exported .nc ends with a program end and wraps its comments between words
+// within GRBL's 80-character line (LinuxCNC's rs274 said "File ended with no percent sign or
+// program end"; a note was cut mid-word: "set work zero on the s)").
+TEST(Fabrication, TheExportedProgramEndsWithM2AndWrapsItsCommentsBetweenWords) {
+    auto job = buildJob(smallMaps(), MachineProfile{}, {1.045, 10, 10}, {});
+    ASSERT_TRUE(job.ok());
+    const std::string nc = plainGcode(*job);
+    std::vector<std::string> lines;
+    for (std::size_t pos = 0; pos < nc.size();) {
+        const std::size_t e = nc.find('\n', pos);
+        lines.push_back(nc.substr(pos, e - pos));
+        pos = e + 1;
+    }
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines.back(), "M2");
+    for (const std::string& l : lines) EXPECT_LT(l.size(), 80u) << l;
+    // The note's lines follow the header, up to the first ink's own comment.
+    ASSERT_EQ(lines[0].rfind("(Skin-Screen Studio job: 2 inks", 0), 0u) << lines[0];
+    std::string comments;
+    for (std::size_t i = 1; i < lines.size() && lines[i].rfind("(Skin-Screen Studio: ink", 0) != 0; ++i) {
+        ASSERT_TRUE(lines[i].front() == '(' && lines[i].back() == ')') << lines[i];
+        comments += (comments.empty() ? "" : " ") + lines[i].substr(1, lines[i].size() - 2);
+    }
+    std::string words; // the note as a comment can hold it: '(' ')' are word breaks, ';' a comma
+    for (char c : job->surfaceNote) {
+        const bool gap = c == '(' || c == ')' || c == ' ';
+        if (c == ';') words += ',';
+        if (!gap && c != ';') words += c;
+        else if (!words.empty() && words.back() != ' ') words += ' ';
+    }
+    EXPECT_GT(job->surfaceNote.size(), 77u) << "the note needs two lines";
+    EXPECT_EQ(comments, words) << "every word of the note, none cut";
+    EXPECT_TRUE(checkProgram(lines, MachineProfile{}, nullptr, 0).ok());
+    // The wrapping itself: between words, a word longer than a line split, forbidden bytes out.
+    EXPECT_EQ(gcodeCommentLines("set work zero on the skin surface", 20),
+              (std::vector<std::string>{"(set work zero on)", "(the skin surface)"}));
+    EXPECT_EQ(gcodeCommentLines("a (b) c;d", 79), (std::vector<std::string>{"(a b c, d)"}));
+    EXPECT_EQ(gcodeCommentLines(std::string(30, 'x'), 12), (std::vector<std::string>{"(xxxxxxxxxx)", "(xxxxxxxxxx)", "(xxxxxxxxxx)"}));
+    EXPECT_TRUE(gcodeCommentLines("   ").empty());
+}

@@ -15,6 +15,12 @@ std::string formatMm(double mm);
 /// A dwell in seconds, two decimals (`G4 P0.50`).
 std::string formatSeconds(double seconds);
 
+/// Text as G-code comment lines "(…)" of at most `maxLine` characters (GRBL's 80-character line
+/// buffer less the newline), wrapped between words (a word longer than a line is split); the
+/// characters a comment cannot hold ("(", ")", control and non-ASCII bytes) become spaces, and a
+/// ";" (a comment's start to some readers) a comma.
+std::vector<std::string> gcodeCommentLines(std::string_view text, std::size_t maxLine = 79);
+
 struct InkProgram {
     std::vector<std::string> lines;
     /// Lines where a row segment begins with the needle at safe height and the gun off: where a

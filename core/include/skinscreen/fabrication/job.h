@@ -59,6 +59,20 @@ inline double inkCartridgeOffset(const TattooJob& job, const JobInk& ink) {
     return job.strategy == "frame" ? 0.0 : job.profile.cartridgeOffset(ink.id);
 }
 
+/// Where a program leaves the needle (work coordinates), if its moves say.
+std::optional<std::array<double, 3>> programEndPosition(const std::vector<std::string>& gcode);
+
+/// The job's machine time on `profile` (GRBL's planner; the controller's rates through
+/// grbl::profileOnController): each ink from where the ink before it left the needle (the
+/// travel between inks included), the first from its own first known position. The operator's
+/// pauses are not in it.
+MachineTime estimateJobTime(const TattooJob& job, const MachineProfile& profile);
+/// The moves from `position` (work coordinates: where the machine stands) to where the first ink
+/// starts: to the safe height, then across to the first row, each from rest to rest as GRBL
+/// runs them (an operator pause and the gun's spin-up stand on either side).
+/// estimateJobTime(job, p) + travelToStart(job, p, position) is the job's time from `position`.
+MachineTime travelToStart(const TattooJob& job, const MachineProfile& profile, const std::array<double, 3>& position);
+
 struct JobOptions {
     std::vector<int> inkOrder;          ///< empty: as in the maps
     const HeightMap* heightMap = nullptr;

@@ -6,6 +6,7 @@
 // `gcode --maps`.
 
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/fabrication/liftoffmerge.h>
 #include <skinscreen/gamut/gamutmapper.h>
 #include <skinscreen/km/device.h>
 
@@ -61,6 +62,9 @@ struct JobRequest {
     std::string designSource;
     int lutSize = 33;
     std::optional<TraceRequest> trace;
+    /// What the machine need not do (issue 32): moves the skin would not show (within this
+    /// ΔE00 of the separation's colour per pixel) are left out; tolerance 0 keeps every move.
+    LiftoffMergeOptions merge;
 };
 
 /// Where the work stands, for progress displays (which name the stages in their own language).
@@ -76,6 +80,7 @@ struct DesignSeparation {
     Image grid;
     LiftoffMaps liftoffs;
     std::vector<std::vector<float>> concentrations;
+    LiftoffMergeStats merge; ///< what mergeLiftoffsForMachine left out (buildJobFromDesign)
 };
 
 /// Resamples and separates (bakes the LUT on the calling thread, refined for this design).

@@ -8,6 +8,7 @@
 
 #include <skinscreen/fabrication/fabrication.h>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,10 +41,12 @@ struct LineTime {
 };
 
 /// `plannerBlocks`: GRBL 1.1's buffer holds 16 blocks, 15 usable. With `perLine`, each line's
-/// share too (one entry per line; the shares add up to the total).
+/// share too (one entry per line; the shares add up to the total). `start`: where the needle
+/// stands before the first line (work coordinates); without it the program's first moves start
+/// from an unknown position and are not timed until its position is known.
 MachineTime estimateMachineTime(const std::vector<std::string>& lines, const MachineProfile& profile,
                                 const HeightMap* heightMap, double cartridgeOffsetMm, int plannerBlocks = 15,
-                                std::vector<LineTime>* perLine = nullptr);
+                                std::vector<LineTime>* perLine = nullptr, const std::array<double, 3>* start = nullptr);
 
 /// What is left of a program from line `from` on (the lines' shares from estimateMachineTime),
 /// with GRBL's overrides in percent: the feed override (10-200) scales every G1's nominal speed

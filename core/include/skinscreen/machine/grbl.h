@@ -210,8 +210,23 @@ std::vector<SettingComparison> compareSettings(const Settings& settings, const M
 /// profile's, the rest as the profile has it (settings it did not report too).
 MachineProfile profileOnController(const MachineProfile& profile, const Settings& settings);
 /// The job's machine time on this controller (GRBL's planner with profileOnController), all
-/// inks: what the job will take here, beside job.estimatedSeconds(), the profile's figure.
-MachineTime jobTimeOnController(const TattooJob& job, const Settings& settings);
+/// inks, each from where the one before left the needle (estimateJobTime), and from `position`
+/// (work coordinates, where the machine stands) when given: what the job will take here.
+MachineTime jobTimeOnController(const TattooJob& job, const Settings& settings,
+                                const std::optional<std::array<double, 3>>& position = std::nullopt);
+
+/// Both figures of a job at the machine (issue 32), computed the same way (inks chained, the
+/// travel from where the machine stands when known), differing only in the rates they use.
+struct ControllerEstimate {
+    double controllerSeconds = 0; ///< with the controller's $110-$112, $120-$122, $11
+    double profileSeconds = 0;    ///< with the machine profile's
+    double travelToStartSeconds = 0; ///< of controllerSeconds: from the position to the first row
+    MachineProfile used;          ///< the profile with the controller's values in place
+    /// Whether the two figures differ enough to show both (more than 5 %, at least a second).
+    bool differs() const;
+};
+ControllerEstimate estimateOnController(const TattooJob& job, const Settings& settings,
+                                        const std::optional<std::array<double, 3>>& position = std::nullopt);
 
 /// A setting the studio offers to write into the controller: the profile's value where the
 /// controller disagrees with it.
