@@ -22,8 +22,10 @@
 namespace skinscreen::app {
 namespace {
 
-std::atomic<bool> g_cancel{false};
-extern "C" void onInterrupt(int) { g_cancel = true; }
+// Ctrl-C cancels the fit: RunControl::cancel() is one store to a lock-free atomic, safe in a
+// signal handler.
+RunControl g_run;
+extern "C" void onInterrupt(int) { g_run.cancel(); }
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
@@ -69,16 +71,18 @@ Result<MatchedMeasurements> load(const QString& path, const CalibrationTarget& t
 
 CalibrationOptions cliOptions(bool quiet) {
     CalibrationOptions o;
-    o.cancel = &g_cancel;
     o.threads = 2;
     if (!quiet)
-        o.progress = [last = -1](double x, const Message& what) mutable {
+        g_run = RunControl([last = -1](double x, const Message& what) mutable {
             const int pct = int(x * 100);
             if (pct / 5 != last / 5) {
                 err(QStringLiteral("\r%1 %  %2").arg(pct, 3).arg(q(what.english()).left(70), -70));
                 last = pct;
             }
-        };
+        });
+    else
+        g_run = RunControl();
+    o.run = g_run;
     return o;
 }
 
@@ -241,7 +245,7 @@ int cmdCalibrate(const QStringList& args) {
         rm = std::move(r).value();
     }
     const bool json = p.isSet(QStringLiteral("json"));
-    g_cancel = false;
+    g_run = RunControl();
     auto previous = std::signal(SIGINT, onInterrupt);
     const NamedMeasurements primaries{&*pm, primariesPath}, ramps{rm ? &*rm : nullptr, rampsPath};
     auto cal = calibrateDeviceFromMeasurements(primaries, rm ? &ramps : nullptr, *prior, folds, cliOptions(json));

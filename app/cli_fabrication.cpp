@@ -146,7 +146,7 @@ int cmdGcode(const QStringList& args) {
     }
     r.designSource = input->source.toStdString();
     DesignSeparation separation;
-    auto job = buildJobFromDesign(input->design, r, nullptr, {}, &separation);
+    auto job = buildJobFromDesign(input->design, r, {}, &separation);
     if (!job) return fail(job.error());
     if (p.isSet(QStringLiteral("maps"))) {
         if (r.functionalInk) return fail(QStringLiteral("--maps needs a colour design (not --functional-ink)"));

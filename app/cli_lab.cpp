@@ -85,7 +85,7 @@ int cmdInkLab(const QStringList& args) {
     o.inkName = p.value(QStringLiteral("name")).toStdString();
     if (o.inkId.empty() || o.inkId.size() > 8) return fail(QStringLiteral("--id takes 1 to 8 characters"));
     const bool json = p.isSet(QStringLiteral("json"));
-    if (!json) o.progress = [](double f, const Message& what) { err(QStringLiteral("\r%1 %  %2        ").arg(100 * f, 5, 'f', 1).arg(QString::fromStdString(what.english()))); };
+    if (!json) o.run = RunControl([](double f, const Message& what) { err(QStringLiteral("\r%1 %  %2        ").arg(100 * f, 5, 'f', 1).arg(QString::fromStdString(what.english()))); });
     auto r = designInk(*device, *skin, targets, o);
     if (!json) err(QStringLiteral("\n"));
     if (!r) return fail(r.error());
@@ -176,7 +176,7 @@ int cmdReplicate(const QStringList& args) {
         o.whiteReference = *c;
     }
     const bool json = p.isSet(QStringLiteral("json"));
-    if (!json) o.progress = [](double f) { err(QStringLiteral("\rreplicating %1 %   ").arg(100 * f, 5, 'f', 1)); };
+    if (!json) o.run = RunControl([](double f, const Message&) { err(QStringLiteral("\rreplicating %1 %   ").arg(100 * f, 5, 'f', 1)); });
     auto r = replicateSkin(*photo, *device, *skin, o);
     if (!json) err(QStringLiteral("\n"));
     if (!r) return fail(r.error());

@@ -74,6 +74,7 @@ if(SKINSCREEN_BUILD_TESTS)
     add_executable(core_tests
         core/common/locale_test.cpp
         core/common/executor_test.cpp
+        core/common/cancellation_test.cpp
         core/preview/previewengine_test.cpp
         core/preview/tiledpreview_test.cpp
         core/colorimetry/ciede2000_test.cpp

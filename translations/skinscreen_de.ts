@@ -129,26 +129,6 @@
 <context>
     <name>FabricationText</name>
     <message>
-        <source>Resampling to the machine grid</source>
-        <translation>Umrechnen auf das Maschinenraster</translation>
-    </message>
-    <message>
-        <source>Baking the separation for this skin</source>
-        <translation>Separation für diese Haut berechnen</translation>
-    </message>
-    <message>
-        <source>Turning colours into liftoffs</source>
-        <translation>Farben in Liftoffs umwandeln</translation>
-    </message>
-    <message>
-        <source>Planning toolpaths and writing G-code</source>
-        <translation>Werkzeugwege planen und G-Code schreiben</translation>
-    </message>
-    <message>
-        <source>Done</source>
-        <translation>Fertig</translation>
-    </message>
-    <message>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
@@ -1781,6 +1761,26 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>cannot replace &apos;%1&apos;</source>
         <translation>„%1“ kann nicht ersetzt werden</translation>
     </message>
+    <message>
+        <source>Resampling to the machine grid</source>
+        <translation>Umrechnen auf das Maschinenraster</translation>
+    </message>
+    <message>
+        <source>Baking the separation for this skin</source>
+        <translation>Separation für diese Haut berechnen</translation>
+    </message>
+    <message>
+        <source>Turning colours into liftoffs</source>
+        <translation>Farben in Liftoffs umwandeln</translation>
+    </message>
+    <message>
+        <source>Planning toolpaths and writing G-code</source>
+        <translation>Werkzeugwege planen und G-Code schreiben</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Fertig</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3014,6 +3014,14 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>Liftoff Maps</source>
         <translation>Liftoff-Karten</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Fertig</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;About %1 on the connected controller&lt;/b&gt; (its rates and accelerations, $110-$122); the profile says %2.&lt;br&gt;</source>
+        <translation>&lt;b&gt;Etwa %1 an der verbundenen Steuerung&lt;/b&gt; (ihre Geschwindigkeiten und Beschleunigungen, $110-$122); das Profil sagt %2.&lt;br&gt;</translation>
     </message>
 </context>
 <context>

@@ -129,26 +129,6 @@
 <context>
     <name>FabricationText</name>
     <message>
-        <source>Resampling to the machine grid</source>
-        <translation>Remuestreando a la rejilla de la máquina</translation>
-    </message>
-    <message>
-        <source>Baking the separation for this skin</source>
-        <translation>Calculando la separación para esta piel</translation>
-    </message>
-    <message>
-        <source>Turning colours into liftoffs</source>
-        <translation>Convirtiendo colores en liftoffs</translation>
-    </message>
-    <message>
-        <source>Planning toolpaths and writing G-code</source>
-        <translation>Planificando trayectorias y escribiendo G-code</translation>
-    </message>
-    <message>
-        <source>Done</source>
-        <translation>Hecho</translation>
-    </message>
-    <message>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
@@ -1781,6 +1761,26 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>cannot replace &apos;%1&apos;</source>
         <translation>no se puede reemplazar «%1»</translation>
     </message>
+    <message>
+        <source>Resampling to the machine grid</source>
+        <translation>Remuestreando a la rejilla de la máquina</translation>
+    </message>
+    <message>
+        <source>Baking the separation for this skin</source>
+        <translation>Calculando la separación para esta piel</translation>
+    </message>
+    <message>
+        <source>Turning colours into liftoffs</source>
+        <translation>Convirtiendo colores en liftoffs</translation>
+    </message>
+    <message>
+        <source>Planning toolpaths and writing G-code</source>
+        <translation>Planificando trayectorias y escribiendo G-code</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Hecho</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3014,6 +3014,14 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>Liftoff Maps</source>
         <translation>Mapas de liftoff</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Hecho</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;About %1 on the connected controller&lt;/b&gt; (its rates and accelerations, $110-$122); the profile says %2.&lt;br&gt;</source>
+        <translation>&lt;b&gt;Unos %1 en el controlador conectado&lt;/b&gt; (sus velocidades y aceleraciones, $110-$122); el perfil dice %2.&lt;br&gt;</translation>
     </message>
 </context>
 <context>

@@ -129,26 +129,6 @@
 <context>
     <name>FabricationText</name>
     <message>
-        <source>Resampling to the machine grid</source>
-        <translation>Rééchantillonnage sur la grille de la machine</translation>
-    </message>
-    <message>
-        <source>Baking the separation for this skin</source>
-        <translation>Calcul de la séparation pour cette peau</translation>
-    </message>
-    <message>
-        <source>Turning colours into liftoffs</source>
-        <translation>Conversion des couleurs en liftoffs</translation>
-    </message>
-    <message>
-        <source>Planning toolpaths and writing G-code</source>
-        <translation>Planification des trajectoires et écriture du G-code</translation>
-    </message>
-    <message>
-        <source>Done</source>
-        <translation>Terminé</translation>
-    </message>
-    <message>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
@@ -1781,6 +1761,26 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>cannot replace &apos;%1&apos;</source>
         <translation>impossible de remplacer « %1 »</translation>
     </message>
+    <message>
+        <source>Resampling to the machine grid</source>
+        <translation>Rééchantillonnage sur la grille de la machine</translation>
+    </message>
+    <message>
+        <source>Baking the separation for this skin</source>
+        <translation>Calcul de la séparation pour cette peau</translation>
+    </message>
+    <message>
+        <source>Turning colours into liftoffs</source>
+        <translation>Conversion des couleurs en liftoffs</translation>
+    </message>
+    <message>
+        <source>Planning toolpaths and writing G-code</source>
+        <translation>Planification des trajectoires et écriture du G-code</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Terminé</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3014,6 +3014,14 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>Liftoff Maps</source>
         <translation>Cartes de liftoff</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Terminé</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;About %1 on the connected controller&lt;/b&gt; (its rates and accelerations, $110-$122); the profile says %2.&lt;br&gt;</source>
+        <translation>&lt;b&gt;Environ %1 sur le contrôleur connecté&lt;/b&gt; (ses vitesses et accélérations, $110-$122) ; le profil indique %2.&lt;br&gt;</translation>
     </message>
 </context>
 <context>

@@ -129,26 +129,6 @@
 <context>
     <name>FabricationText</name>
     <message>
-        <source>Resampling to the machine grid</source>
-        <translation>Reamostrando para a grade da máquina</translation>
-    </message>
-    <message>
-        <source>Baking the separation for this skin</source>
-        <translation>Calculando a separação para esta pele</translation>
-    </message>
-    <message>
-        <source>Turning colours into liftoffs</source>
-        <translation>Convertendo cores em liftoffs</translation>
-    </message>
-    <message>
-        <source>Planning toolpaths and writing G-code</source>
-        <translation>Planejando trajetórias e escrevendo o G-code</translation>
-    </message>
-    <message>
-        <source>Done</source>
-        <translation>Concluído</translation>
-    </message>
-    <message>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
@@ -1781,6 +1761,26 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>cannot replace &apos;%1&apos;</source>
         <translation>não é possível substituir “%1”</translation>
     </message>
+    <message>
+        <source>Resampling to the machine grid</source>
+        <translation>Reamostrando para a grade da máquina</translation>
+    </message>
+    <message>
+        <source>Baking the separation for this skin</source>
+        <translation>Calculando a separação para esta pele</translation>
+    </message>
+    <message>
+        <source>Turning colours into liftoffs</source>
+        <translation>Convertendo cores em liftoffs</translation>
+    </message>
+    <message>
+        <source>Planning toolpaths and writing G-code</source>
+        <translation>Planejando trajetórias e escrevendo o G-code</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Concluído</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3014,6 +3014,14 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>Liftoff Maps</source>
         <translation>Mapas de liftoff</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Concluído</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;About %1 on the connected controller&lt;/b&gt; (its rates and accelerations, $110-$122); the profile says %2.&lt;br&gt;</source>
+        <translation>&lt;b&gt;Cerca de %1 no controlador conectado&lt;/b&gt; (suas velocidades e acelerações, $110-$122); o perfil diz %2.&lt;br&gt;</translation>
     </message>
 </context>
 <context>

@@ -58,7 +58,7 @@ void machineTime(benchmark::State& state, const Image& design) {
     double zRuns = 0, zChanges = 0;
     DesignSeparation sep;
     for (auto _ : state) {
-        auto job = buildJobFromDesign(design, r, nullptr, {}, &sep);
+        auto job = buildJobFromDesign(design, r, {}, &sep);
         if (!job) {
             state.SkipWithError(job.error().message.c_str());
             return;

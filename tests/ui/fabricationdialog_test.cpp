@@ -201,3 +201,29 @@ TEST(FabricationDialog, TheJobIsShownAsItsToolpathAndWholeInItsPane) {
     EXPECT_TRUE(d->toolpathView()->paths().empty());
     d->close();
 }
+
+// Issue 32: with a controller connected, Prepare Tattoo also gives the job's time on its rates and
+// accelerations (GRBL's stock Z here: far slower than the profile's), computed with the job on the
+// pool; without one, the profile's figure alone.
+TEST(FabricationDialog, TheJobsTimeOnTheConnectedControllerStandsBesideTheProfiles) {
+    MainWindow main;
+    FabricationDialog* d = main.openFabricationDialog();
+    ASSERT_NE(d, nullptr);
+    d->setWidthMm(12);
+    const grbl::Settings stock = {{110, 3000}, {111, 3000}, {112, 120}, {120, 200}, {121, 200}, {122, 50}, {11, 0.01}};
+    d->setControllerSettings(stock);
+    QSignalSpy spy(d, &FabricationDialog::prepared);
+    d->prepare();
+    ASSERT_TRUE(spy.wait(120000));
+    ASSERT_TRUE(spy.takeFirst().at(0).toBool()) << d->lastError().toStdString();
+    const grbl::ControllerEstimate e = grbl::estimateOnController(*d->job(), stock);
+    EXPECT_GT(e.controllerSeconds, 1.5 * e.profileSeconds);
+    const QString s = d->summaryText();
+    EXPECT_TRUE(s.contains(QStringLiteral("on the connected controller"))) << s.toStdString();
+    EXPECT_TRUE(s.contains(formatDuration(e.controllerSeconds))) << s.toStdString();
+    d->setControllerSettings({});
+    d->prepare();
+    ASSERT_TRUE(spy.wait(120000));
+    EXPECT_FALSE(d->summaryText().contains(QStringLiteral("on the connected controller")));
+    d->close();
+}

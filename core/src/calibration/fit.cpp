@@ -59,7 +59,7 @@ struct SumPenalty {
     }
 };
 
-bool cancelled(const CalibrationOptions& o) { return o.cancel && o.cancel->load(); }
+bool cancelled(const CalibrationOptions& o) { return o.run.cancelled(); }
 
 Error cancelledError() { return makeError(ErrorCode::Cancelled, SKS_MSG("calibration cancelled; nothing was changed")); }
 
@@ -79,7 +79,7 @@ ceres::Solver::Options solverOptions(const CalibrationOptions& o) {
 // Solves with the options' limits and its cancel flag polled every iteration; false if cancelled.
 bool solveCancellable(ceres::Problem& problem, const CalibrationOptions& o, ceres::Solver::Summary& summary) {
     ceres::Solver::Options so = solverOptions(o);
-    CancelCallback cb(o.cancel);
+    CancelCallback cb(o.run.cancelFlag());
     so.callbacks.push_back(&cb);
     ceres::Solve(so, &problem, &summary);
     return !cancelled(o);
@@ -277,8 +277,7 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
     for (int s = 0; s < starts; ++s) {
         if (cancelled(o))
             return cancelledError();
-        if (o.progress)
-            o.progress(double(s) / starts, SKS_MSG("Eq. 4 fit, start %1 of %2", s + 1, starts));
+        o.run.report(double(s) / starts, SKS_MSG("Eq. 4 fit, start %1 of %2", s + 1, starts));
         // Initial guess: the substrate from the bare patch (S at the gauge, K from Eq. 3
         // inverted), each ink from its strongest lone patch at an assumed concentration.
         std::vector<double> K(static_cast<std::size_t>((n + 1) * kB)), S(K.size()), delta(static_cast<std::size_t>(n * levels));
@@ -410,8 +409,7 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
     }
     canonicaliseInkScale(best, t, o);
     best.training = evaluatePrimaries(best, mm, use);
-    if (o.progress)
-        o.progress(1.0, SKS_MSG("Eq. 4 fit done"));
+    o.run.report(1.0, SKS_MSG("Eq. 4 fit done"));
     return best;
 }
 
@@ -444,10 +442,9 @@ Result<CrossValidation> crossValidatePrimaries(const MatchedMeasurements& mm, co
         std::sort(train.begin(), train.end());
         std::sort(test.begin(), test.end());
         CalibrationOptions fo = o;
-        if (o.progress)
-            fo.progress = [&](double x, const Message& what) {
-                o.progress((f + x) / folds, SKS_MSG("cross-validation fold %1 of %2: %3", f + 1, folds, what));
-            };
+        fo.run = o.run.part(double(f) / folds, double(f + 1) / folds, [f, folds](const Message& what) {
+            return SKS_MSG("cross-validation fold %1 of %2: %3", f + 1, folds, what);
+        });
         auto fit = fitPrimaries(mm, prior, fo, train);
         if (!fit)
             return fit.error();
@@ -574,8 +571,7 @@ Result<RampsFit> fitRamps(const MatchedMeasurements& mm, const Device& device, c
         r.ink = t.inkIds[static_cast<std::size_t>(ink)];
         r.liftoffMm.push_back(*p.liftoffsMm[static_cast<std::size_t>(ink)]);
         r.concentration.push_back(c);
-        if (o.progress)
-            o.progress(double(i + 1) / t.patches.size(), SKS_MSG("Eq. 5: concentration per ramp patch"));
+        o.run.report(double(i + 1) / t.patches.size(), SKS_MSG("Eq. 5: concentration per ramp patch"));
     }
     Device fitted = device;
     for (std::size_t k = 0; k < out.inks.size(); ++k) {
@@ -727,8 +723,7 @@ Result<DeviceCalibration> calibrateDevice(const MatchedMeasurements& primaries, 
     const double cvShare = folds >= 2 ? 0.7 : 0.0, fullShare = (ramps ? 0.95 : 1.0) - cvShare;
     auto stage = [&](double from, double span) {
         CalibrationOptions so = o;
-        if (o.progress)
-            so.progress = [&o, from, span](double x, const Message& what) { o.progress(from + span * x, what); };
+        so.run = o.run.part(from, from + span);
         return so;
     };
     if (folds >= 2) {
@@ -776,8 +771,7 @@ Result<DeviceCalibration> calibrateDevice(const MatchedMeasurements& primaries, 
                                  std::to_string(o.substrateScatter) + " to fix the KM scale.";
     if (Status s = out.device.validate(); !s)
         return makeError(ErrorCode::NotConverged, SKS_MSG("the fitted device is not usable: %1", s.error()));
-    if (o.progress)
-        o.progress(1.0, SKS_MSG("calibration done"));
+    o.run.report(1.0, SKS_MSG("calibration done"));
     return out;
 }
 

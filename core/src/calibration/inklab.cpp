@@ -191,10 +191,8 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
             return makeError(ErrorCode::InvalidArgument, SKS_MSG("a target colour is not a number"));
     for (const Ink& i : device.inks)
         if (i.id == o.inkId) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the device already has an ink '%1'", o.inkId));
-    auto progress = [&](double f, const Message& what) {
-        if (o.progress) o.progress(f, what);
-    };
-    auto cancelled = [&] { return o.cancel && o.cancel->load(); };
+    auto progress = [&](double f, const Message& what) { o.run.report(f, what); };
+    auto cancelled = [&] { return o.run.cancelled(); };
     const Error cancelledError = makeError(ErrorCode::Cancelled, SKS_MSG("the ink lab was cancelled"));
 
     InkLabResult res;
@@ -203,12 +201,17 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
     const Separator sep(mixer, device, SeparationOptions::preview());
     progress(0.02, SKS_MSG("the targets on the skin with the present inks"));
     std::vector<Separation> before;
+    GamutSamplingOptions sampling; // the gamuts' sampling polls the cancel too
+    sampling.cancel = o.run.cancelFlag();
     for (const Lab& t : targets) {
+        if (cancelled()) return cancelledError;
         before.push_back(sep.separateReference(t, 4));
         res.maxBefore = std::max(res.maxBefore, before.back().deltaE00);
         res.meanBefore += before.back().deltaE00 / double(targets.size());
     }
-    auto g0 = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromSamples(sampleGamut(mixer, device).colours, mixer.substrateLab()));
+    auto samples0 = sampleGamut(mixer, device, sampling);
+    if (cancelled()) return cancelledError;
+    auto g0 = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromSamples(samples0.colours, mixer.substrateLab()));
     res.before = figuresOf(*g0);
     res.beforeGamut = g0;
     res.ink.id = o.inkId;
@@ -314,7 +317,7 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
         so.function_tolerance = 1e-9;
         so.parameter_tolerance = 1e-10;
         so.logging_type = ceres::SILENT;
-        CancelCallback cb(o.cancel);
+        CancelCallback cb(o.run.cancelFlag());
         so.callbacks.push_back(&cb);
         ceres::Solver::Summary summary;
         ceres::Solve(so, &problem, &summary);
@@ -348,7 +351,9 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
         res.meanAfter += a.deltaE00 / double(targets.size());
     }
     if (cancelled()) return cancelledError;
-    auto g1 = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromSamples(sampleGamut(mixer5, res.device).colours, mixer5.substrateLab()));
+    auto samples1 = sampleGamut(mixer5, res.device, sampling);
+    if (cancelled()) return cancelledError;
+    auto g1 = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromSamples(samples1.colours, mixer5.substrateLab()));
     res.after = figuresOf(*g1);
     res.afterGamut = g1;
     if (o.boundScatter && *std::max_element(best.S.begin(), best.S.end()) > o.scatterMax - 1e-3)

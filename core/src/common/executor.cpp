@@ -12,7 +12,7 @@ void RunControl::report(double fraction, const Message& what) const {
     std::lock_guard lock(m_state->mutex);
     // Parts finishing out of order: the whole never goes back (what it does may still change).
     m_state->last = std::max(m_state->last, f);
-    if (m_state->listener) m_state->listener(m_state->last, what);
+    if (m_state->listener) m_state->listener(m_state->last, m_describe ? (*m_describe)(what) : what);
 }
 
 double RunControl::fraction() const {
@@ -20,10 +20,18 @@ double RunControl::fraction() const {
     return m_state->last;
 }
 
-RunControl RunControl::part(double from, double to) const {
+RunControl RunControl::part(double from, double to, Describe describe) const {
     RunControl p = *this;
     p.m_from = m_from + (m_to - m_from) * std::clamp(from, 0.0, 1.0);
     p.m_to = m_from + (m_to - m_from) * std::clamp(to, 0.0, 1.0);
+    if (describe) {
+        if (m_describe)
+            p.m_describe = std::make_shared<const Describe>([outer = m_describe, inner = std::move(describe)](const Message& m) {
+                return (*outer)(inner(m));
+            });
+        else
+            p.m_describe = std::make_shared<const Describe>(std::move(describe));
+    }
     return p;
 }
 

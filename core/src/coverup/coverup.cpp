@@ -260,8 +260,8 @@ std::optional<Concentrations> CoverupPlan::addedAt(int x, int y) const {
 }
 
 Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const Mixer& skin, const Device& device,
-                                const CoverupOptions& options, const std::atomic<bool>* cancel,
-                                const std::function<void(double)>& progress) {
+                                const CoverupOptions& options, const RunControl& run) {
+    const std::atomic<bool>* cancel = run.cancelFlag();
     if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the new design is empty"));
     if (old.width != newDesign.width || old.height != newDesign.height || old.index.size() != newDesign.pixelCount())
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old ink is not on the new design's grid"));
@@ -316,7 +316,7 @@ Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const
     for (std::size_t pi = 0; pi < plan.pairs.size(); ++pi) {
         CoverupPair& pr = plan.pairs[pi];
         if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("cancelled"));
-        if (progress) progress(double(pi) / double(plan.pairs.size()));
+        run.report(double(pi) / double(plan.pairs.size()));
         pr.target = srgbToLab(pr.newColour);
         const Concentrations sepOld = pr.oldColour ? bareSeparation(*pr.oldColour) : Concentrations(Concentrations::Zero(n));
         pr.naive = ruleOfThumb(pr.oldConcentrations, sepOld, bareSeparation(pr.newColour), maxima);
@@ -380,7 +380,8 @@ Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const
 
 Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& oldPipeline, const Image& newDesign,
                                 const Mixer& skin, const Device& device, const CoverupRegistration& reg,
-                                const CoverupOptions& options, const std::atomic<bool>* cancel) {
+                                const CoverupOptions& options, const RunControl& run) {
+    const std::atomic<bool>* cancel = run.cancelFlag();
     if (newDesign.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the new design is empty"));
     if (oldPipeline.device().inkCount() != device.inkCount() || skin.inkCount() != device.inkCount())
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old tattoo was planned with %1 inks and the cover-up has %2: both must use the same device", oldPipeline.device().inkCount(), device.inkCount()));
@@ -388,7 +389,7 @@ Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& o
                    ? oldInkFromPhoto(oldDesign, skin, device, newDesign.width, newDesign.height, reg, options, cancel)
                    : oldInkFromDesign(oldDesign, oldPipeline, newDesign.width, newDesign.height, reg, cancel);
     if (!old) return old.error();
-    return planCoverup(*old, newDesign, skin, device, options, cancel);
+    return planCoverup(*old, newDesign, skin, device, options, run);
 }
 
 Image oldInkImage(const OldInk& old, const Mixer& skin) {
@@ -505,8 +506,7 @@ Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Device& device,
     return buildJob(*maps, profile, placement, o, cancel);
 }
 
-Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Image& newDesign, const JobRequest& r,
-                                  const std::atomic<bool>* cancel) {
+Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Image& newDesign, const JobRequest& r, const RunControl& run) {
     if (r.functionalInk || r.trace)
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("a cover-up job tattoos the plan's added colour ink: functional inks and traces are jobs of their own"));
     auto order = parseInkOrder(r.inkOrder, r.device);
@@ -519,7 +519,7 @@ Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Image& newDesig
     o.deviceName = r.device.name;
     o.substrateId = r.substrate.id;
     o.strategy = "coverup";
-    return buildCoverupJob(plan, r.device, r.profile, r.placement, o, cancel);
+    return buildCoverupJob(plan, r.device, r.profile, r.placement, o, run.cancelFlag());
 }
 
 } // namespace skinscreen

@@ -150,35 +150,35 @@ DesignSeparation separateDesign(const Image& g, const SeparationLut& lut, const 
     return s;
 }
 
-Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& r, const std::atomic<bool>* cancel,
-                                        const JobProgress& progress) {
-    auto step = [&](double x, JobStage s) {
-        if (progress) progress(x, s);
-    };
+Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& r, const RunControl& run) {
+    const std::atomic<bool>* cancel = run.cancelFlag();
     if (design.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the design is empty"));
     auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
     if (!grid) return grid.error();
-    step(0.05, JobStage::Resampling);
+    run.report(0.05, SKS_MSG("Resampling to the machine grid"));
     const Image g = resampleArea(design, grid->columns, grid->rows);
     if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job preparation cancelled"));
-    step(0.1, JobStage::Baking);
-    // On the calling thread: the studio runs this inside a pool task itself.
-    const PreviewPipeline pipeline(r.device, r.substrate, r.strategy);
+    run.report(0.1, SKS_MSG("Baking the separation for this skin"));
+    // On the calling thread: the studio runs this inside a pool task itself. The gamut
+    // descriptors first, cancellably (they are most of the pipeline's construction).
+    auto gamut = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(r.device, r.substrate, cancel));
+    std::shared_ptr<const GamutDescriptor> white;
+    if (r.strategy == MappingStrategy::Morph && !(cancel && cancel->load()))
+        white = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(r.device, r.device.base, cancel));
+    if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job preparation cancelled"));
+    const PreviewPipeline pipeline(r.device, r.substrate, r.strategy, {}, gamut, white);
     // Refined where this design's colours are, as the studio's preview is.
     const LutFocus focus = LutFocus::ofImage(g, r.lutSize);
     auto lut = bakeLut(pipeline, r.lutSize, cancel, &focus);
     if (!lut) return lut.error();
-    step(0.5, JobStage::Liftoffs);
+    run.report(0.5, SKS_MSG("Turning colours into liftoffs"));
     DesignSeparation s = separateDesign(g, *lut, r.device, cancel);
     if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job preparation cancelled"));
     return s;
 }
 
-Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, const std::atomic<bool>* cancel,
-                                     const JobProgress& progress, DesignSeparation* separation) {
-    auto step = [&](double x, JobStage s) {
-        if (progress) progress(x, s);
-    };
+Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, const RunControl& run, DesignSeparation* separation) {
+    const std::atomic<bool>* cancel = run.cancelFlag();
     JobOptions o;
     o.designSource = r.designSource;
     o.designSha1 = designHash(design);
@@ -190,7 +190,7 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
         if (design.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the design is empty"));
         auto grid = machineGrid(design.width, design.height, r.placement, r.profile);
         if (!grid) return grid.error();
-        step(0.05, JobStage::Resampling);
+        run.report(0.05, SKS_MSG("Resampling to the machine grid"));
         const Image g = resampleArea(design, grid->columns, grid->rows);
         auto f = functionalInkMap(g, r.functionalInk->first, r.functionalInk->second, r.profile);
         if (!f) return f.error();
@@ -199,7 +199,7 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
     } else {
         auto order = parseInkOrder(r.inkOrder, r.device);
         if (!order) return order.error();
-        auto s = separateDesign(design, r, cancel, progress);
+        auto s = separateDesign(design, r, run.part(0, 0.6));
         if (!s) return s.error();
         s->merge = mergeLiftoffsForMachine(s->liftoffs, r.device, r.substrate, r.profile, r.merge, &s->concentrations);
         maps = s->liftoffs;
@@ -217,7 +217,7 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
         if (!o.inkOrder.empty()) o.inkOrder.push_back(int(maps.inkIds.size()) - 1);
     }
     if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job preparation cancelled"));
-    step(0.6, JobStage::Planning);
+    run.report(0.6, SKS_MSG("Planning toolpaths and writing G-code"));
     auto job = buildJob(maps, r.profile, r.placement, o, cancel);
     if (job && trace) {
         JobTrace jt;
@@ -231,7 +231,7 @@ Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& r, c
         jt.clearanceMm = r.trace->clearanceMm;
         job->trace = jt;
     }
-    step(1.0, JobStage::Done);
+    run.report(1.0, SKS_MSG("Done"));
     return job;
 }
 

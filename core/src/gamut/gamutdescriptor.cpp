@@ -72,7 +72,8 @@ GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSa
     };
     for (int p = 0; p < n; ++p)
         for (int q = p; q < n; ++q)
-            for (int i = 0; i <= fine; ++i)
+            for (int i = 0; i <= fine; ++i) {
+                if (o.cancel && o.cancel->load()) return out; // a row of up to `fine` mixtures between polls
                 for (int j = (p == q ? 0 : 0); j <= (p == q ? 0 : fine); ++j) {
                     c.setZero();
                     c(p) = fineLevel(p, i);
@@ -83,6 +84,7 @@ GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSa
                     out.colours.push_back(mixer.lab(c));
                     out.concentrations.push_back(c);
                 }
+            }
     // And mixtures at continuous liftoffs in between the grid levels (a fixed, reproducible
     // low-discrepancy sequence: additive recurrence with irrational steps), which fill the
     // interior where few grid points fall, such as light, low-chroma colours.
@@ -109,7 +111,9 @@ GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrat
     const Mixer mixer(device, substrate, Colorimeter());
     GamutSamplingOptions o;
     o.cancel = cancel;
-    GamutDescriptor g = fromSamples(sampleGamut(mixer, device, o).colours, mixer.substrateLab());
+    GamutSamples samples = sampleGamut(mixer, device, o);
+    if (cancel && cancel->load()) return {}; // partial samples: no hull worth building (the caller discards it)
+    GamutDescriptor g = fromSamples(samples.colours, mixer.substrateLab());
     if (cancel && cancel->load()) return g;
     g.buildMappingCore(Separator(mixer, device, SeparationOptions::preview()), kCoreToleranceDeltaE, cancel);
     return g;

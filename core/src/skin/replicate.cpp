@@ -102,9 +102,10 @@ Result<Replication> replicateSkin(const Image& photo, const Device& device, cons
     };
     auto work = [&](bool report) {
         for (std::size_t c; (c = next.fetch_add(64)) < colours.size();) {
-            if (o.cancel && o.cancel->load()) return;
+            if (o.run.cancelled()) return;
             chunk(c);
-            if (report && o.progress) o.progress(std::min(1.0, double(done.load()) / double(std::max<std::size_t>(1, colours.size()))));
+            if (report)
+                o.run.report(std::min(1.0, double(done.load()) / double(std::max<std::size_t>(1, colours.size()))));
         }
     };
     {
@@ -115,7 +116,7 @@ Result<Replication> replicateSkin(const Image& photo, const Device& device, cons
         work(true);
         for (std::thread& t : pool) t.join();
     }
-    if (o.cancel && o.cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("the replication was cancelled"));
+    if (o.run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG("the replication was cancelled"));
     r.predicted = r.target;
     r.deltaE00.assign(r.target.pixelCount(), 0.f);
     const Rgb skin = labToSrgb(Mixer(device, substrate, Colorimeter()).substrateLab());

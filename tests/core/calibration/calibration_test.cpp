@@ -226,9 +226,8 @@ TEST(Calibration, ReportsNonConvergenceAndCancellation) {
     ASSERT_FALSE(f.ok());
     EXPECT_EQ(f.error().code, ErrorCode::NotConverged);
     EXPECT_NE(f.error().message.find("unchanged"), std::string::npos);
-    std::atomic<bool> cancel{true};
     CalibrationOptions c;
-    c.cancel = &cancel;
+    c.run.cancel(); // cancelled before it starts
     auto g = fitPrimaries(p, referenceDevice(), c);
     ASSERT_FALSE(g.ok());
     EXPECT_EQ(g.error().code, ErrorCode::Cancelled);
@@ -268,9 +267,7 @@ TEST(Calibration, AMismatchedRampsFileIsAnErrorInTheSharedFlow) {
     const SpectralMeasurements skin = simulateMeasurements(targets().skin, virtualLabDevice(), virtualLabDevice().base,
                                                            VirtualLabOptions::noiseFree());
     const NamedMeasurements p{&primaries, "primaries.txt"}, wrong{&skin, "skin-set-by-mistake.txt"};
-    std::atomic<bool> cancel{false};
     CalibrationOptions o;
-    o.cancel = &cancel;
     auto r = calibrateDeviceFromMeasurements(p, &wrong, prior, 0, o);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().message.find("skin-set-by-mistake.txt"), std::string::npos) << r.error().message;

@@ -21,7 +21,7 @@ TEST(InkLab, OnADarkSkinTheNewInkGrowsTheGamutAndBringsTheTargetsCloser) {
     ASSERT_EQ(targets.size(), 24u);
     InkLabOptions o;
     int calls = 0;
-    o.progress = [&](double, const Message&) { ++calls; };
+    o.run = RunControl([&](double, const Message&) { ++calls; });
     const auto t0 = std::chrono::steady_clock::now();
     auto r = designInk(referenceDevice(), skin, targets, o);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

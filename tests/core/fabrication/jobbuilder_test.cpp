@@ -54,7 +54,7 @@ TEST(JobBuilder, InkMapsHoldTheJobsLiftoffsAndConcentrationsWithTheirUnits) {
     r.substrate = *findSubstrate("monk-03");
     r.placement = {8.36, 10, 10}; // 40 machine columns
     DesignSeparation s;
-    auto job = buildJobFromDesign(smallDesign(), r, nullptr, {}, &s);
+    auto job = buildJobFromDesign(smallDesign(), r, {}, &s);
     ASSERT_TRUE(job.ok()) << job.error().message;
     ASSERT_EQ(s.liftoffs.inkIds.size(), 4u);
     const fs::path dir = fs::temp_directory_path() / ("skinscreen-maps-" + std::to_string(std::random_device{}()));
@@ -202,7 +202,7 @@ TEST(LiftoffMerge, TheFishAsTattooedStaysWithinOneDeltaEOfItsSeparation) {
     JobRequest exact = r;
     exact.merge.toleranceDeltaE00 = 0;
     DesignSeparation sep;
-    auto merged = buildJobFromDesign(*fish, r, nullptr, {}, &sep);
+    auto merged = buildJobFromDesign(*fish, r, {}, &sep);
     auto plain = buildJobFromDesign(*fish, exact);
     ASSERT_TRUE(merged.ok()) << merged.error().message;
     ASSERT_TRUE(plain.ok()) << plain.error().message;

@@ -17,6 +17,7 @@
 
 #include <skinscreen/calibration/target.h>
 #include <skinscreen/colorimetry/color.h>
+#include <skinscreen/common/runcontrol.h>
 #include <skinscreen/io/cgats.h>
 #include <skinscreen/km/device.h>
 
@@ -38,9 +39,9 @@ struct CalibrationOptions {
     int starts = 4;                ///< multi-start: different initial ink strengths and scatter
     int maxIterations = 200;
     int threads = 1;
-    const std::atomic<bool>* cancel = nullptr;
-    /// Called with the share done (0–1) and a short English description of the stage.
-    std::function<void(double, const Message&)> progress; ///< fraction done, and what (to translate: ui/errortext.h)
+    /// Cancels the fit and hears the share done (0–1) with what it is doing (to translate:
+    /// ui/common/errortext.h).
+    RunControl run;
 };
 
 /// One patch: what was measured against what the fitted model predicts.

@@ -13,6 +13,7 @@
 
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/common/result.h>
+#include <skinscreen/common/runcontrol.h>
 #include <skinscreen/km/device.h>
 
 #include <atomic>
@@ -36,9 +37,9 @@ struct InkLabOptions {
     std::string inkId = "N", inkName = "Lab ink";
     /// Targets already reproduced this closely (max ΔE00) leave nothing to gain: no fit.
     double nothingToGainDeltaE = 2.0;
-    const std::atomic<bool>* cancel = nullptr;
-    /// The share done (0–1) and a short English description of the stage.
-    std::function<void(double, const Message&)> progress; ///< fraction done, and what (to translate: ui/errortext.h)
+    /// Cancels the fit and hears the share done (0–1) with what it is doing (to translate:
+    /// ui/common/errortext.h).
+    RunControl run;
 };
 
 /// A gamut on one skin, as the ink lab reports it.

@@ -1,6 +1,6 @@
 #pragma once
 // Message: the words of a core error, kept as an English template and its arguments so that the
-// studio can say it in the artist's language (ui/errortext.h, the one place that translates it)
+// studio can say it in the artist's language (ui/common/errortext.h, the one place that translates it)
 // while the CLI, logs and tests read the English. The core has no Qt: SKS_MSG marks a template
 // for lupdate, which reads it as QT_TR_NOOP (translations/CMakeLists.txt passes
 // -tr-function-alias), so every template of the core lands in the .ts files in the context

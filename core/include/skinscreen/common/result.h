@@ -23,7 +23,7 @@ enum class ErrorCode {
 };
 
 /// What went wrong: a code, the words (a translatable Message; the studio says them in the
-/// artist's language through ui/errortext.h) and the same words in English for the CLI, logs
+/// artist's language through ui/common/errortext.h) and the same words in English for the CLI, logs
 /// and tests. Make one with makeError.
 struct Error {
     ErrorCode code = ErrorCode::InvalidArgument;

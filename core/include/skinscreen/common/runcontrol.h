@@ -42,7 +42,10 @@ public:
     double fraction() const;
 
     /// A control for the part [from, to) of this one's range: the same cancel flag and listener.
-    RunControl part(double from, double to) const;
+    /// With `describe`, what the part reports is said through it first (a step that names its
+    /// own stages inside the whole's: "fold 2 of 5: …").
+    using Describe = std::function<Message(const Message&)>;
+    RunControl part(double from, double to, Describe describe = {}) const;
 
 private:
     struct State {
@@ -53,6 +56,7 @@ private:
     };
     std::shared_ptr<State> m_state;
     double m_from = 0, m_to = 1;
+    std::shared_ptr<const Describe> m_describe; // this part's, already composed with its parents
 };
 
 } // namespace skinscreen

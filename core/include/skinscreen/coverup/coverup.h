@@ -116,17 +116,16 @@ struct CoverupPlan {
 
 /// Plans a cover-up of the old ink by `newDesign` on the `skin` mixer's substrate (Eq. 10 per
 /// distinct (old, new) pair). The old ink must be on the new design's grid.
-/// `progress`, when given, hears the fraction of the pairs solved (from any one thread: the caller's).
+/// `run` cancels it and hears the fraction of the pairs solved (from the caller's thread).
 Result<CoverupPlan> planCoverup(const OldInk& old, const Image& newDesign, const Mixer& skin, const Device& device,
-                                const CoverupOptions& options = {}, const std::atomic<bool>* cancel = nullptr,
-                                const std::function<void(double)>& progress = {});
+                                const CoverupOptions& options = {}, const RunControl& run = {});
 
 /// Plans a cover-up of `oldDesign` (tattooed on the same skin and device; its concentrations
 /// come from `oldPipeline`, the separation a job of it used) by `newDesign` on the `skin`
 /// pipeline's substrate. Sizes must match unless a registration is given.
 Result<CoverupPlan> planCoverup(const Image& oldDesign, const PreviewPipeline& oldPipeline, const Image& newDesign,
                                 const Mixer& skin, const Device& device, const CoverupRegistration& registration = {},
-                                const CoverupOptions& options = {}, const std::atomic<bool>* cancel = nullptr);
+                                const CoverupOptions& options = {}, const RunControl& run = {});
 
 /// The rule of thumb for one pixel: old + max(0, sep(new) − sep(old)), the addition scaled down
 /// as a whole if the sum would exceed 1 (the old ink stays), each ink clamped to its maximum.
@@ -158,6 +157,6 @@ Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Device& device,
 /// placement, its ink order (empty: light to dark), height map and design source; `newDesign`
 /// names the job (its hash). Functional ink and traces are not for cover-ups: refused.
 Result<TattooJob> buildCoverupJob(const CoverupPlan& plan, const Image& newDesign, const JobRequest& request,
-                                  const std::atomic<bool>* cancel = nullptr);
+                                  const RunControl& run = {});
 
 } // namespace skinscreen

@@ -6,6 +6,7 @@
 // `gcode --maps`.
 
 #include <skinscreen/fabrication/job.h>
+#include <skinscreen/common/runcontrol.h>
 #include <skinscreen/fabrication/liftoffmerge.h>
 #include <skinscreen/gamut/gamutmapper.h>
 #include <skinscreen/km/device.h>
@@ -67,9 +68,6 @@ struct JobRequest {
     LiftoffMergeOptions merge;
 };
 
-/// Where the work stands, for progress displays (which name the stages in their own language).
-enum class JobStage { Resampling, Baking, Liftoffs, Planning, Done };
-using JobProgress = std::function<void(double fraction, JobStage stage)>;
 
 /// "Y,M,C,K" ids against a device's inks, as indices (empty: light to dark).
 Result<std::vector<int>> parseInkOrder(const std::vector<std::string>& order, const Device& device);
@@ -84,16 +82,16 @@ struct DesignSeparation {
 };
 
 /// Resamples and separates (bakes the LUT on the calling thread, refined for this design).
-Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& request,
-                                        const std::atomic<bool>* cancel = nullptr, const JobProgress& progress = {});
+/// `run` cancels it and hears each stage (resampling, baking, liftoffs) with its share.
+Result<DesignSeparation> separateDesign(const Image& design, const JobRequest& request, const RunControl& run = {});
 /// The same through an already baked LUT of the request's settings (the studio's preview table).
 DesignSeparation separateDesign(const Image& gridDesign, const SeparationLut& lut, const Device& device,
                                 const std::atomic<bool>* cancel = nullptr);
 
-/// The whole job (blocks; cancellable). `separation`, when given, receives the per-ink maps the
-/// job was planned from (not in functional-ink mode).
-Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& request,
-                                     const std::atomic<bool>* cancel = nullptr, const JobProgress& progress = {},
+/// The whole job (blocks). `run` cancels it and hears its stages (resampling, baking, liftoffs,
+/// planning) with their shares. `separation`, when given, receives the per-ink maps the job was
+/// planned from (not in functional-ink mode).
+Result<TattooJob> buildJobFromDesign(const Image& design, const JobRequest& request, const RunControl& run = {},
                                      DesignSeparation* separation = nullptr);
 
 /// Per ink, `DIR/BASE-INK-concentration.tif` and `DIR/BASE-INK-liftoff.tif` (16-bit grey TIFF on

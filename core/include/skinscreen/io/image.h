@@ -2,7 +2,7 @@
 // Design images: loading through OpenImageIO (PNG, JPEG, TIFF, PSD, EXR, … in 8/16-bit and
 // float, grey/RGB with or without alpha), colour-managed to sRGB with LittleCMS 2 when the file
 // embeds an ICC profile, and writing PNG/TIFF in 8 or 16 bits. (SVG is rasterised by the Qt
-// layer, ui/svgimage.h, and handed over as an Image.)
+// layer, ui/document/designloader.h, and handed over as an Image.)
 
 #include <skinscreen/colormanagement/ocio.h>
 #include <skinscreen/common/result.h>

@@ -199,7 +199,7 @@ struct SettingComparison {
     enum class Need { AtLeast, Equal } need = Need::AtLeast;
     enum class Effect { Timing, Resolution, Travel, Safety } effect = Effect::Timing;
     bool ok = true;                   ///< reported and agreeing
-    Message note;                     ///< what a disagreement does (empty when ok; to translate: ui/errortext.h)
+    Message note;                     ///< what a disagreement does (empty when ok; to translate: ui/common/errortext.h)
 };
 /// The settings that matter to the studio's jobs, in $-number order: junction deviation, soft
 /// limits, the gun's spindle range and laser mode, steps/mm, rates, accelerations and travel.

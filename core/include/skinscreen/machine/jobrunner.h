@@ -127,7 +127,7 @@ public:
     double linesAlongPathOverall() const { return double(m_doneBefore) + linesAlongPath(); }
     std::size_t linesOverall() const;
     const std::string& faultReason() const { return m_reason; } ///< in English (logs, checkpoints)
-    const Message& faultMessage() const { return m_reasonMessage; } ///< to translate (ui/errortext.h)
+    const Message& faultMessage() const { return m_reasonMessage; } ///< to translate (ui/common/errortext.h)
     const Streamer& streamer() const { return m_streamer; }
     /// The interval between status reports the controller keeps (measured), if known.
     std::optional<double> reportIntervalS() const { return m_tracker.reportIntervalS(); }
@@ -199,7 +199,7 @@ public:
     std::size_t linesChecked() const { return m_checked; }
     std::size_t linesTotal() const { return m_total; }
     const std::string& faultReason() const { return m_reason; } ///< in English (logs, checkpoints)
-    const Message& faultMessage() const { return m_reasonMessage; } ///< to translate (ui/errortext.h)
+    const Message& faultMessage() const { return m_reasonMessage; } ///< to translate (ui/common/errortext.h)
     bool active() const { return m_phase != Phase::Finished && m_phase != Phase::Faulted; }
 
 private:

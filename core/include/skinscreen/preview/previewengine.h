@@ -1,6 +1,6 @@
 #pragma once
 // The preview engine: one (device, substrate, strategy) baked into a 3D LUT and applied to a
-// design, on an Executor with a RunControl. The studio (on its own pool, ui/previewtask.h) and
+// design, on an Executor with a RunControl. The studio (on its own pool, ui/preview/previewtask.h) and
 // every CLI command use it; nothing here knows about Qt.
 //
 // A bake has three steps: the gamut descriptors and the pipeline (10 % of the progress), the

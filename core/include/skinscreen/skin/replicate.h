@@ -10,6 +10,7 @@
 
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/common/result.h>
+#include <skinscreen/common/runcontrol.h>
 #include <skinscreen/io/image.h>
 #include <skinscreen/km/device.h>
 
@@ -44,8 +45,7 @@ struct Replication {
 struct ReplicationOptions {
     std::optional<Rgb> whiteReference; ///< the photo's colour of a white or grey card
     int threads = 0;                   ///< 0: one per core
-    const std::atomic<bool>* cancel = nullptr;
-    std::function<void(double)> progress;
+    RunControl run; ///< cancels the replication and hears the share of the colours separated
 };
 
 /// Replicates a photo on a substrate. Each distinct 8-bit colour is separated once (exactly,

@@ -91,8 +91,9 @@ Result<CoverupOutcome> planStudioCoverup(const CoverupRequest& r, const RunContr
     }
     if (!old) return old.error();
     step(0.3, CoverupController::tr("Planning the new ink over the old (Eq. 10)"));
-    auto plan = planCoverup(*old, design, skin, r.device, options, cancel,
-                            [&](double x) { step(0.3 + 0.6 * x, CoverupController::tr("Planning the new ink over the old (Eq. 10)")); });
+    auto plan = planCoverup(*old, design, skin, r.device, options,
+                            run.part(0.3, 0.9, [what = CoverupController::tr("Planning the new ink over the old (Eq. 10)").toStdString()](
+                                                   const Message&) { return Message(what); }));
     if (!plan) return plan.error();
     step(0.92, CoverupController::tr("Drawing the results"));
     CoverupOutcome out;

@@ -352,8 +352,7 @@ void CalibrationWizard::startFit() {
     m_task = Task::start([=](const RunControl& run) {
         auto result = std::make_shared<FitResult>();
         CalibrationOptions o;
-        o.cancel = run.cancelFlag();
-        o.progress = [&run](double x, const Message& what) { run.report(x, what); };
+        o.run = run;
         if (mode == Mode::Device) {
             // The CLI's flow: a ramps set that does not match is an error, never dropped.
             const NamedMeasurements p{&*primaries, primariesName.toStdString()};

@@ -41,6 +41,8 @@ public:
     /// "about 41 min on this controller; the profile says 24 min" when the connected
     /// controller's rates make the job take another time than the profile's; else empty.
     QString controllerEstimateText() const;
+    /// The connected controller's $$ (empty when none is connected).
+    const grbl::Settings& controllerSettings() const { return m_controller; }
     /// The job on the bed with the live tool position.
     class ToolpathView* toolpathView() const { return m_toolpath; }
     /// The panel's log (what was done and said), and the work position line.

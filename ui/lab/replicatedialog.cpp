@@ -185,8 +185,7 @@ void ReplicateDialog::run() {
     m_stats->setText(tr("Replicating…"));
     m_task = BackgroundTask<Result<Replication>>::start(
         [photo = m_photo, device = m_device, skin = m_skin, o](const RunControl& run) mutable {
-            o.cancel = run.cancelFlag();
-            o.progress = [&run](double f) { run.report(f); };
+            o.run = run;
             return replicateSkin(photo, device, skin, o);
         });
     m_watcher.setFuture(m_task.future());

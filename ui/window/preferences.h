@@ -22,7 +22,7 @@ struct Preferences {
     int lutSize = 33;
     bool inches = false;  ///< the ruler in inches instead of mm
     QString language;     ///< "de", "es", "fr", "pt_BR"…; empty: the system's
-    /// The monitor's colour space (ui/displaycolour.h): "system" (what the platform reports, else
+    /// The monitor's colour space (ui/preview/displaycolour.h): "system" (what the platform reports, else
     /// sRGB), "srgb", "display-p3", "adobe-rgb", or an ICC file's path. Applies at once.
     QString monitorProfile = QStringLiteral("system");
 

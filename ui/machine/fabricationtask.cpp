@@ -17,19 +17,8 @@ struct FabricationText {
 };
 } // namespace
 
-QString jobStageName(JobStage stage) {
-    switch (stage) {
-    case JobStage::Resampling: return FabricationText::tr("Resampling to the machine grid");
-    case JobStage::Baking: return FabricationText::tr("Baking the separation for this skin");
-    case JobStage::Liftoffs: return FabricationText::tr("Turning colours into liftoffs");
-    case JobStage::Planning: return FabricationText::tr("Planning toolpaths and writing G-code");
-    case JobStage::Done: return FabricationText::tr("Done");
-    }
-    return {};
-}
-
 Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& r, const RunControl& run) {
-    return buildJobFromDesign(design, r, run.cancelFlag(), [&](double x, JobStage s) { run.report(x, jobStageName(s).toStdString()); });
+    return buildJobFromDesign(design, r, run); // its stages are said in the studio's language (errortext.h)
 }
 
 QString formatDuration(double s) {

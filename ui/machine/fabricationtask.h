@@ -16,10 +16,8 @@
 
 namespace skinscreen::ui {
 
-/// The core's job builder (core/fabrication/jobbuilder.h) with the stage names translated.
+/// The core's job builder (core/fabrication/jobbuilder.h).
 Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& request, const RunControl& run = {});
-/// A stage's name for people.
-QString jobStageName(JobStage stage);
 
 /// What the needle will do for one ink (or every ink, side by side, for ink < 0), replayed from
 /// the job's G-code: tattooing moves shaded by depth (dark = deep), hovering (the gun running above

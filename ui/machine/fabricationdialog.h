@@ -4,6 +4,7 @@
 // the toolpath per ink and the time estimate, before anything goes to the machine. The job can be
 // saved (for `skinscreen send` and the machine panel) or exported as plain G-code.
 
+#include <skinscreen/machine/grbl.h>
 #include "backgroundtask.h"
 #include "fabricationtask.h"
 
@@ -54,6 +55,9 @@ public:
     /// null: the whole design on bare skin.
     void setCoverupPlan(std::shared_ptr<const CoverupPlan> plan);
     bool isCoverup() const { return m_coverup != nullptr; }
+    /// The connected controller's $$ (the Machine panel's; empty: none): the prepared job is also
+    /// timed on its rates and accelerations (issue 32), beside the profile's figure.
+    void setControllerSettings(grbl::Settings settings) { m_controller = std::move(settings); }
     void prepare();
     void cancel();
     bool isPreparing() const;
@@ -98,6 +102,9 @@ private:
     std::optional<HeightMap> m_heightMap;
     std::shared_ptr<TattooJob> m_job;
     BackgroundTask<Result<TattooJob>> m_task;
+    grbl::Settings m_controller;
+    // The job on the controller (computed with the job, on the pool): the two figures.
+    std::shared_ptr<std::optional<grbl::ControllerEstimate>> m_onController;
     QFutureWatcher<Result<TattooJob>> m_watcher;
     QString m_error;
 

@@ -165,8 +165,7 @@ void InkLabDialog::run() {
                     return makeError(ErrorCode::InvalidArgument,
                                      tr("Every colour of the design shows on this skin (within 5 ΔE00): a new ink has nothing to gain.").toStdString());
             }
-            o.cancel = run.cancelFlag();
-            o.progress = [&run](double f, const Message& what) { run.report(f, what); };
+            o.run = run;
             return designInk(device, skin, targets, o);
         });
     m_watcher.setFuture(m_task.future());

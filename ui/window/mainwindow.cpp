@@ -775,6 +775,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
         coverupPlan = m_coverup->outcome()->plan;
     }
     auto* d = new FabricationDialog(m_doc->effectiveDesign(), r, this); // as recoloured
+    d->setControllerSettings(m_machinePanel->controllerSettings()); // the job's time on the machine connected now
     d->setSuggestedName(jobBaseName(m_doc->displayName(), m_doc->substrateId()));
     if (coverupPlan) d->setCoverupPlan(coverupPlan);
     d->setAttribute(Qt::WA_DeleteOnClose);

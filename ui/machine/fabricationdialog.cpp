@@ -348,18 +348,25 @@ void FabricationDialog::prepare() {
     m_cancel->setEnabled(true);
     m_progress->setValue(0);
     m_summary->setText(tr("Preparing…"));
+    auto onController = std::make_shared<std::optional<grbl::ControllerEstimate>>();
+    m_onController = onController;
+    // With the job, on the pool: its time on the connected controller's rates (issue 32).
+    auto timed = [onController, settings = m_controller](Result<TattooJob> job) {
+        if (job && !settings.empty()) *onController = grbl::estimateOnController(*job, settings);
+        return job;
+    };
     if (m_coverup && !r.functionalInk) {
         // The added ink of the cover-up plan only (core/coverup), on the machine grid.
         m_task = BackgroundTask<Result<TattooJob>>::start(
-            [r, design, plan = m_coverup](const RunControl& run) -> Result<TattooJob> {
+            [r, design, plan = m_coverup, timed](const RunControl& run) -> Result<TattooJob> {
                 run.report(0.1, tr("Placing the added ink on the machine grid").toStdString());
-                auto job = buildCoverupJob(*plan, *design, r, run.cancelFlag()); // as `skinscreen coverup --job` builds it
-                run.report(1.0, jobStageName(JobStage::Done).toStdString());
-                return job;
+                auto job = buildCoverupJob(*plan, *design, r, run); // as `skinscreen coverup --job` builds it
+                run.report(1.0, tr("Done").toStdString());
+                return timed(std::move(job));
             });
     } else {
         m_task = BackgroundTask<Result<TattooJob>>::start(
-            [r, design](const RunControl& run) { return buildJobBlocking(*design, r, run); });
+            [r, design, timed](const RunControl& run) { return timed(buildJobBlocking(*design, r, run)); });
     }
     m_watcher.setFuture(m_task.future());
 }
@@ -409,6 +416,9 @@ QString FabricationDialog::summaryText() const {
                     .arg(QLocale().toString(m_job->placement.widthMm, 'f', 1)).arg(QLocale().toString(m_job->heightMm, 'f', 1))
                     .arg(QLocale().toString(m_job->placement.xMm, 'f', 1)).arg(QLocale().toString(m_job->placement.yMm, 'f', 1))
                     .arg(QString::fromStdString(m_job->surfaceNote));
+    if (m_onController && *m_onController && (*m_onController)->differs())
+        s += tr("<b>About %1 on the connected controller</b> (its rates and accelerations, $110-$122); the profile says %2.<br>")
+                 .arg(formatDuration((*m_onController)->controllerSeconds), formatDuration((*m_onController)->profileSeconds));
     const MachineTime all = m_job->machineTime();
     const double needle = double(m_job->inkedPixels()) * m_job->profile.pixelPitchMm / (m_job->profile.tattooFeedMmPerMin / 60.0);
     s += tr("Tattooing %1 · onto and off the skin (Z) %2 · hovering %3 · travel and spin-up %4; the needle's own time %5 (×%6).<br>")
