@@ -24,6 +24,78 @@ QJsonArray concJson(const Concentrations& c) {
 }
 double r2(double v) { return std::round(v * 100) / 100; }
 
+// `--job`: the added ink as a job, from the one request Prepare Tattoo builds too.
+Result<TattooJob> coverupJobFor(const QCommandLineParser& p, const CoverupPlan& plan, const DesignInput& newIn, const Device& device,
+                                const Substrate& substrate, const std::optional<TattooJob>& oldJob) {
+    MachineProfile profile = oldJob ? oldJob->profile : MachineProfile{};
+    if (p.isSet(QStringLiteral("profile"))) {
+        auto prof = loadMachineProfileFile(p.value(QStringLiteral("profile")).toStdString());
+        if (!prof) return prof.error();
+        profile = *prof;
+    }
+    Placement placement = oldJob ? oldJob->placement : Placement{};
+    bool okW = true, okX = true, okY = true;
+    if (p.isSet(QStringLiteral("width-mm"))) placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&okW);
+    else if (!oldJob) return makeError(ErrorCode::InvalidArgument, "--job needs --width-mm W (the new design's width on the skin)");
+    if (p.isSet(QStringLiteral("x-mm"))) placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&okX);
+    if (p.isSet(QStringLiteral("y-mm"))) placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&okY);
+    if (!okW || !okX || !okY) return makeError(ErrorCode::InvalidArgument, "--width-mm, --x-mm and --y-mm take numbers");
+    // The one request a job takes, as Prepare Tattoo builds it (core: buildCoverupJob).
+    JobRequest request;
+    request.device = device;
+    request.substrate = substrate;
+    request.profile = profile;
+    request.placement = placement;
+    request.designSource = newIn.source.toStdString();
+    if (p.isSet(QStringLiteral("ink-order")))
+        for (const QString& id : p.value(QStringLiteral("ink-order")).split(QLatin1Char(','), Qt::SkipEmptyParts))
+            request.inkOrder.push_back(id.trimmed().toStdString());
+    if (p.isSet(QStringLiteral("height-map"))) {
+        const std::string path = p.value(QStringLiteral("height-map")).toStdString();
+        auto text = readUtf8TextFile(path, 64u << 20);
+        if (!text) return text.error();
+        auto hm = HeightMap::fromCsv(*text, path);
+        if (!hm) return hm.error();
+        request.heightMap = std::move(*hm);
+    }
+    return buildCoverupJob(plan, newIn.design, request);
+}
+
+// `--json`: the plan per (old, new) colour pair beside the rule of thumb, and the job.
+QJsonObject coverupSummaryJson(const CoverupPlan& plan, const std::string& substrateId, const QString& kind, const QJsonValue& job) {
+    QJsonArray pairs;
+    for (const CoverupPair& pr : plan.pairs)
+        pairs.append(QJsonObject{
+            {QStringLiteral("old_srgb"), pr.oldColour ? QJsonValue(QString::fromStdString(hexColour(*pr.oldColour))) : QJsonValue()},
+            {QStringLiteral("new_srgb"), QString::fromStdString(hexColour(pr.newColour))},
+            {QStringLiteral("pixels"), double(pr.pixels)},
+            {QStringLiteral("old_concentrations"), concJson(pr.oldConcentrations)},
+            {QStringLiteral("concentrations"), concJson(pr.plan)},
+            {QStringLiteral("predicted_lab"), labJson(pr.predicted)},
+            {QStringLiteral("target_lab"), labJson(pr.target)},
+            {QStringLiteral("delta_e"), r2(pr.deltaE)},
+            {QStringLiteral("reachable"), pr.reachable},
+            {QStringLiteral("bare_skin_delta_e"), r2(pr.bareDeltaE)},
+            {QStringLiteral("worse_than_bare_skin"), pr.worseThanBare},
+            {QStringLiteral("naive_concentrations"), concJson(pr.naive)},
+            {QStringLiteral("naive_predicted_lab"), labJson(pr.naivePredicted)},
+            {QStringLiteral("naive_delta_e"), r2(pr.naiveDeltaE)}});
+    return QJsonObject{{QStringLiteral("substrate"), QString::fromStdString(substrateId)},
+                                                    {QStringLiteral("mean_delta_e"), r2(plan.meanDeltaE)},
+                                                    {QStringLiteral("max_delta_e"), r2(plan.maxDeltaE)},
+                                                    {QStringLiteral("naive_mean_delta_e"), r2(plan.naiveMeanDeltaE)},
+                                                    {QStringLiteral("naive_max_delta_e"), r2(plan.naiveMaxDeltaE)},
+                                                    {QStringLiteral("unreachable_pixels"), double(plan.unreachablePixels)},
+                                                    {QStringLiteral("worse_than_bare_skin_pixels"), double(plan.worseThanBarePixels)},
+                                                    {QStringLiteral("unreachable_on_bare_skin_pixels"), double(plan.unreachableOnBareSkinPixels)},
+                                                    {QStringLiteral("added_ink"), r2(plan.addedInk)},
+                                                    {QStringLiteral("naive_added_ink"), r2(plan.naiveAddedInk)},
+                                                    {QStringLiteral("warning"), QString::fromStdString(plan.warning)},
+                                                    {QStringLiteral("old_kind"), kind},
+                                                    {QStringLiteral("job"), job},
+                                                    {QStringLiteral("pairs"), pairs}};
+}
+
 } // namespace
 
 int cmdCoverup(const QStringList& args) {
@@ -117,38 +189,7 @@ int cmdCoverup(const QStringList& args) {
     // The job first: an error there writes nothing at all.
     std::optional<TattooJob> job;
     if (p.isSet(QStringLiteral("job"))) {
-        MachineProfile profile = oldJob ? oldJob->profile : MachineProfile{};
-        if (p.isSet(QStringLiteral("profile"))) {
-            auto prof = loadMachineProfileFile(p.value(QStringLiteral("profile")).toStdString());
-            if (!prof) return fail(prof.error());
-            profile = *prof;
-        }
-        Placement placement = oldJob ? oldJob->placement : Placement{};
-        bool okW = true, okX = true, okY = true;
-        if (p.isSet(QStringLiteral("width-mm"))) placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&okW);
-        else if (!oldJob) return fail(QStringLiteral("--job needs --width-mm W (the new design's width on the skin)"));
-        if (p.isSet(QStringLiteral("x-mm"))) placement.xMm = p.value(QStringLiteral("x-mm")).toDouble(&okX);
-        if (p.isSet(QStringLiteral("y-mm"))) placement.yMm = p.value(QStringLiteral("y-mm")).toDouble(&okY);
-        if (!okW || !okX || !okY) return fail(QStringLiteral("--width-mm, --x-mm and --y-mm take numbers"));
-        // The one request a job takes, as Prepare Tattoo builds it (core: buildCoverupJob).
-        JobRequest request;
-        request.device = *device;
-        request.substrate = *substrate;
-        request.profile = profile;
-        request.placement = placement;
-        request.designSource = newIn->source.toStdString();
-        if (p.isSet(QStringLiteral("ink-order")))
-            for (const QString& id : p.value(QStringLiteral("ink-order")).split(QLatin1Char(','), Qt::SkipEmptyParts))
-                request.inkOrder.push_back(id.trimmed().toStdString());
-        if (p.isSet(QStringLiteral("height-map"))) {
-            const std::string path = p.value(QStringLiteral("height-map")).toStdString();
-            auto text = readUtf8TextFile(path, 64u << 20);
-            if (!text) return fail(text.error());
-            auto hm = HeightMap::fromCsv(*text, path);
-            if (!hm) return fail(hm.error());
-            request.heightMap = std::move(*hm);
-        }
-        auto built = buildCoverupJob(*plan, newIn->design, request);
+        auto built = coverupJobFor(p, *plan, *newIn, *device, *substrate, oldJob);
         if (!built) return fail(built.error());
         job = std::move(built).value();
     }
@@ -176,38 +217,7 @@ int cmdCoverup(const QStringList& args) {
                    {QStringLiteral("estimated_seconds"), r2(job->estimatedSeconds())}, {QStringLiteral("inks"), inks}};
     }
     if (p.isSet(QStringLiteral("json"))) {
-        QJsonArray pairs;
-        for (const CoverupPair& pr : plan->pairs)
-            pairs.append(QJsonObject{
-                {QStringLiteral("old_srgb"), pr.oldColour ? QJsonValue(QString::fromStdString(hexColour(*pr.oldColour))) : QJsonValue()},
-                {QStringLiteral("new_srgb"), QString::fromStdString(hexColour(pr.newColour))},
-                {QStringLiteral("pixels"), double(pr.pixels)},
-                {QStringLiteral("old_concentrations"), concJson(pr.oldConcentrations)},
-                {QStringLiteral("concentrations"), concJson(pr.plan)},
-                {QStringLiteral("predicted_lab"), labJson(pr.predicted)},
-                {QStringLiteral("target_lab"), labJson(pr.target)},
-                {QStringLiteral("delta_e"), r2(pr.deltaE)},
-                {QStringLiteral("reachable"), pr.reachable},
-                {QStringLiteral("bare_skin_delta_e"), r2(pr.bareDeltaE)},
-                {QStringLiteral("worse_than_bare_skin"), pr.worseThanBare},
-                {QStringLiteral("naive_concentrations"), concJson(pr.naive)},
-                {QStringLiteral("naive_predicted_lab"), labJson(pr.naivePredicted)},
-                {QStringLiteral("naive_delta_e"), r2(pr.naiveDeltaE)}});
-        out(QString::fromUtf8(QJsonDocument(QJsonObject{{QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
-                                                        {QStringLiteral("mean_delta_e"), r2(plan->meanDeltaE)},
-                                                        {QStringLiteral("max_delta_e"), r2(plan->maxDeltaE)},
-                                                        {QStringLiteral("naive_mean_delta_e"), r2(plan->naiveMeanDeltaE)},
-                                                        {QStringLiteral("naive_max_delta_e"), r2(plan->naiveMaxDeltaE)},
-                                                        {QStringLiteral("unreachable_pixels"), double(plan->unreachablePixels)},
-                                                        {QStringLiteral("worse_than_bare_skin_pixels"), double(plan->worseThanBarePixels)},
-                                                        {QStringLiteral("unreachable_on_bare_skin_pixels"), double(plan->unreachableOnBareSkinPixels)},
-                                                        {QStringLiteral("added_ink"), r2(plan->addedInk)},
-                                                        {QStringLiteral("naive_added_ink"), r2(plan->naiveAddedInk)},
-                                                        {QStringLiteral("warning"), QString::fromStdString(plan->warning)},
-                                                        {QStringLiteral("old_kind"), kind},
-                                                        {QStringLiteral("job"), job ? QJsonValue(jobJson) : QJsonValue()},
-                                                        {QStringLiteral("pairs"), pairs}})
-                                  .toJson()));
+        out(QString::fromUtf8(QJsonDocument(coverupSummaryJson(*plan, substrate->id, kind, job ? QJsonValue(jobJson) : QJsonValue())).toJson()));
         return 0;
     }
     out(QStringLiteral("cover-up on %1: plan mean %2 ΔE00 (max %3), rule of thumb mean %4 (max %5); %6 of %7 pixels cannot be reached\n")

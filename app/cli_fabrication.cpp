@@ -19,6 +19,99 @@
 
 namespace skinscreen::app {
 
+namespace {
+
+// --trace and its options: the trace's mask on the design's canvas and its figures.
+Result<TraceRequest> traceRequestFor(const QCommandLineParser& p, const Image& design) {
+    auto mask = ui::loadTraceMask(p.value(QStringLiteral("trace")), design.width, design.height);
+    if (!mask) return mask.error();
+    TraceRequest t;
+    t.mask = std::move(*mask);
+    t.inkId = p.value(QStringLiteral("trace-ink")).toStdString();
+    bool a = false, b = false, c = false, d = true;
+    t.liftoffMm = p.value(QStringLiteral("trace-liftoff-mm")).toDouble(&a);
+    t.lineWidthMm = p.value(QStringLiteral("trace-width-mm")).toDouble(&b);
+    t.clearanceMm = p.value(QStringLiteral("trace-clearance-mm")).toDouble(&c);
+    if (p.isSet(QStringLiteral("sheet-resistance"))) t.sheetResistanceOhmPerSquare = p.value(QStringLiteral("sheet-resistance")).toDouble(&d);
+    if (!a || !b || !c || !d)
+        return makeError(ErrorCode::InvalidArgument, "--trace-liftoff-mm, --trace-width-mm, --trace-clearance-mm and --sheet-resistance take numbers");
+    return t;
+}
+
+// `gcode --json`: the job, its machine time by what the machine does beside the needle's own,
+// and what the merge left out.
+QJsonObject gcodeSummaryJson(const TattooJob& j, const JobRequest& r, const DesignSeparation& sep, const QString& outPath) {
+    const TattooJob* job = &j;
+    const double bytesPerPixel = double(job->gcodeBytes()) / double(std::max<std::size_t>(1, job->inkedPixels()));
+    // The machine time by what the machine does (GRBL's planner), and the needle's own time.
+    auto timeJson = [&](const MachineTime& t, std::size_t pixels) {
+        return QJsonObject{{QStringLiteral("tattooing_s"), t.tattooing}, {QStringLiteral("hovering_s"), t.hovering},
+                           {QStringLiteral("travel_s"), t.travel}, {QStringLiteral("z_s"), t.z},
+                           {QStringLiteral("spin_up_s"), t.spinUp}, {QStringLiteral("dwell_s"), t.dwell},
+                           {QStringLiteral("operator_pauses"), t.pauses},
+                           {QStringLiteral("needle_s"), double(pixels) * job->profile.pixelPitchMm / (job->profile.tattooFeedMmPerMin / 60.0)}};
+    };
+    QJsonArray inks;
+    for (const JobInk& i : job->inks)
+        inks.append(QJsonObject{{QStringLiteral("id"), QString::fromStdString(i.id)},
+                                {QStringLiteral("estimated_seconds"), i.estimatedSeconds},
+                                {QStringLiteral("time"), timeJson(i.time, i.pixels)},
+                                {QStringLiteral("tattoo_length_mm"), i.tattooLengthMm},
+                                {QStringLiteral("travel_length_mm"), i.travelLengthMm},
+                                {QStringLiteral("pixels"), double(i.pixels)}, {QStringLiteral("rows"), i.rows},
+                                {QStringLiteral("lines"), double(i.gcode.size())}});
+    return QJsonObject{
+        {QStringLiteral("job"), outPath}, {QStringLiteral("columns"), job->columns}, {QStringLiteral("rows"), job->rows},
+        {QStringLiteral("width_mm"), job->placement.widthMm}, {QStringLiteral("height_mm"), job->heightMm},
+        {QStringLiteral("surface"), QString::fromStdString(job->surface)},
+        {QStringLiteral("lut_size"), r.lutSize},
+        {QStringLiteral("surface_note"), QString::fromStdString(job->surfaceNote)},
+        {QStringLiteral("estimated_seconds"), job->estimatedSeconds()},
+        {QStringLiteral("time"), timeJson(job->machineTime(), job->inkedPixels())},
+        {QStringLiteral("gcode_bytes"), double(job->gcodeBytes())},
+        {QStringLiteral("bytes_per_inked_pixel"), bytesPerPixel}, {QStringLiteral("inks"), inks},
+        {QStringLiteral("merge"), QJsonObject{{QStringLiteral("tolerance_delta_e00"), r.merge.toleranceDeltaE00},
+                                              {QStringLiteral("dropped_pixels"), double(sep.merge.droppedPixels)},
+                                              {QStringLiteral("bridged_pixels"), double(sep.merge.bridgedPixels)},
+                                              {QStringLiteral("levelled_pixels"), double(sep.merge.levelledPixels)},
+                                              {QStringLiteral("runs_before"), double(sep.merge.runsBefore)},
+                                              {QStringLiteral("runs_after"), double(sep.merge.runsAfter)},
+                                              {QStringLiteral("height_changes_before"), double(sep.merge.changesBefore)},
+                                              {QStringLiteral("height_changes_after"), double(sep.merge.changesAfter)},
+                                              {QStringLiteral("mean_delta_e00"), std::round(sep.merge.meanDeltaE00 * 1000) / 1000},
+                                              {QStringLiteral("max_delta_e00"), std::round(sep.merge.maxDeltaE00 * 1000) / 1000}}},
+        {QStringLiteral("trace"), job->trace ? QJsonValue(QJsonObject{
+                                                     {QStringLiteral("ink"), QString::fromStdString(job->trace->inkId)},
+                                                     {QStringLiteral("length_mm"), std::round(job->trace->lengthMm * 100) / 100},
+                                                     {QStringLiteral("width_mm"), job->trace->widthMm},
+                                                     {QStringLiteral("squares"), std::round(job->trace->squares * 100) / 100},
+                                                     {QStringLiteral("resistance_ohm"), std::round(job->trace->resistanceOhm * 10) / 10}})
+                                             : QJsonValue()}};
+}
+
+// `gcode`'s summary for people.
+void printGcodeSummary(const TattooJob& j, const QString& outPath) {
+    const TattooJob* job = &j;
+    const double bytesPerPixel = double(job->gcodeBytes()) / double(std::max<std::size_t>(1, job->inkedPixels()));
+    out(QStringLiteral("%1 x %2 machine pixels (%3 x %4 mm at %5, %6 mm); %7\n")
+            .arg(job->columns).arg(job->rows).arg(num(job->placement.widthMm, 1), num(job->heightMm, 1),
+                 num(job->placement.xMm, 1), num(job->placement.yMm, 1), QString::fromStdString(job->surfaceNote)));
+    for (const JobInk& i : job->inks)
+        out(QStringLiteral("  ink %1: %2 pixels in %3 rows, %4 mm tattooed, about %5 (tattooing %6, Z %7, hovering %8, travel %9)\n")
+                .arg(QString::fromStdString(i.id)).arg(i.pixels).arg(i.rows)
+                .arg(num(i.tattooLengthMm, 0), ui::formatDuration(i.estimatedSeconds), ui::formatDuration(i.time.tattooing),
+                     ui::formatDuration(i.time.z), ui::formatDuration(i.time.hovering), ui::formatDuration(i.time.travel + i.time.spinUp)));
+    if (job->trace)
+        out(QStringLiteral("  trace (ink %1): about %2 mm long, %3 mm wide, %4 squares%5\n")
+                .arg(QString::fromStdString(job->trace->inkId), num(job->trace->lengthMm, 1), num(job->trace->widthMm, 2), num(job->trace->squares, 1),
+                     job->trace->resistanceOhm > 0 ? QStringLiteral(": about %1 ohm at %2 ohm per square").arg(num(job->trace->resistanceOhm, 0), num(job->trace->sheetResistanceOhmPerSquare, 1))
+                                                   : QString()));
+    out(QStringLiteral("total about %1; %2 bytes of G-code (%3 per inked pixel); wrote %4\n")
+            .arg(ui::formatDuration(job->estimatedSeconds())).arg(job->gcodeBytes()).arg(num(bytesPerPixel, 2), outPath));
+}
+
+} // namespace
+
 int cmdGcode(const QStringList& args) {
     QCommandLineParser p;
     p.addPositionalArgument(QStringLiteral("IN"), QStringLiteral("The design (PNG, JPEG, TIFF, PSD, SVG…) or a project (.skinscreen: its design, skin, device, strategy, placement and machine profile unless an option overrides them), or with --functional-ink a mask."));
@@ -131,18 +224,9 @@ int cmdGcode(const QStringList& args) {
         r.functionalInk = std::make_pair(p.value(QStringLiteral("functional-ink")).toStdString(), fl);
     if (p.isSet(QStringLiteral("trace"))) {
         if (r.functionalInk) return fail(QStringLiteral("--trace goes beside a colour design, not with --functional-ink"));
-        auto mask = ui::loadTraceMask(p.value(QStringLiteral("trace")), input->design.width, input->design.height);
-        if (!mask) return fail(mask.error());
-        TraceRequest t;
-        t.mask = std::move(*mask);
-        t.inkId = p.value(QStringLiteral("trace-ink")).toStdString();
-        bool a = false, b = false, c = false, d = true;
-        t.liftoffMm = p.value(QStringLiteral("trace-liftoff-mm")).toDouble(&a);
-        t.lineWidthMm = p.value(QStringLiteral("trace-width-mm")).toDouble(&b);
-        t.clearanceMm = p.value(QStringLiteral("trace-clearance-mm")).toDouble(&c);
-        if (p.isSet(QStringLiteral("sheet-resistance"))) t.sheetResistanceOhmPerSquare = p.value(QStringLiteral("sheet-resistance")).toDouble(&d);
-        if (!a || !b || !c || !d) return fail(QStringLiteral("--trace-liftoff-mm, --trace-width-mm, --trace-clearance-mm and --sheet-resistance take numbers"));
-        r.trace = std::move(t);
+        auto t = traceRequestFor(p, input->design);
+        if (!t) return fail(t.error());
+        r.trace = std::move(t).value();
     }
     r.designSource = input->source.toStdString();
     DesignSeparation separation;
@@ -165,69 +249,10 @@ int cmdGcode(const QStringList& args) {
         if (!f.open(QIODevice::WriteOnly) || !img.save(&f, "PNG") || !f.commit())
             return fail(QStringLiteral("cannot write '%1': %2").arg(f.fileName(), f.errorString()));
     }
-    const double bytesPerPixel = double(job->gcodeBytes()) / double(std::max<std::size_t>(1, job->inkedPixels()));
-    // The machine time by what the machine does (GRBL's planner), and the needle's own time.
-    auto timeJson = [&](const MachineTime& t, std::size_t pixels) {
-        return QJsonObject{{QStringLiteral("tattooing_s"), t.tattooing}, {QStringLiteral("hovering_s"), t.hovering},
-                           {QStringLiteral("travel_s"), t.travel}, {QStringLiteral("z_s"), t.z},
-                           {QStringLiteral("spin_up_s"), t.spinUp}, {QStringLiteral("dwell_s"), t.dwell},
-                           {QStringLiteral("operator_pauses"), t.pauses},
-                           {QStringLiteral("needle_s"), double(pixels) * job->profile.pixelPitchMm / (job->profile.tattooFeedMmPerMin / 60.0)}};
-    };
-    if (p.isSet(QStringLiteral("json"))) {
-        QJsonArray inks;
-        for (const JobInk& i : job->inks)
-            inks.append(QJsonObject{{QStringLiteral("id"), QString::fromStdString(i.id)},
-                                    {QStringLiteral("estimated_seconds"), i.estimatedSeconds},
-                                    {QStringLiteral("time"), timeJson(i.time, i.pixels)},
-                                    {QStringLiteral("tattoo_length_mm"), i.tattooLengthMm},
-                                    {QStringLiteral("travel_length_mm"), i.travelLengthMm},
-                                    {QStringLiteral("pixels"), double(i.pixels)}, {QStringLiteral("rows"), i.rows},
-                                    {QStringLiteral("lines"), double(i.gcode.size())}});
-        out(QString::fromUtf8(QJsonDocument(QJsonObject{
-            {QStringLiteral("job"), outPath}, {QStringLiteral("columns"), job->columns}, {QStringLiteral("rows"), job->rows},
-            {QStringLiteral("width_mm"), job->placement.widthMm}, {QStringLiteral("height_mm"), job->heightMm},
-            {QStringLiteral("surface"), QString::fromStdString(job->surface)},
-            {QStringLiteral("lut_size"), r.lutSize},
-            {QStringLiteral("surface_note"), QString::fromStdString(job->surfaceNote)},
-            {QStringLiteral("estimated_seconds"), job->estimatedSeconds()},
-            {QStringLiteral("time"), timeJson(job->machineTime(), job->inkedPixels())},
-            {QStringLiteral("gcode_bytes"), double(job->gcodeBytes())},
-            {QStringLiteral("bytes_per_inked_pixel"), bytesPerPixel}, {QStringLiteral("inks"), inks},
-            {QStringLiteral("merge"), QJsonObject{{QStringLiteral("tolerance_delta_e00"), r.merge.toleranceDeltaE00},
-                                                  {QStringLiteral("dropped_pixels"), double(separation.merge.droppedPixels)},
-                                                  {QStringLiteral("bridged_pixels"), double(separation.merge.bridgedPixels)},
-                                                  {QStringLiteral("levelled_pixels"), double(separation.merge.levelledPixels)},
-                                                  {QStringLiteral("runs_before"), double(separation.merge.runsBefore)},
-                                                  {QStringLiteral("runs_after"), double(separation.merge.runsAfter)},
-                                                  {QStringLiteral("height_changes_before"), double(separation.merge.changesBefore)},
-                                                  {QStringLiteral("height_changes_after"), double(separation.merge.changesAfter)},
-                                                  {QStringLiteral("mean_delta_e00"), std::round(separation.merge.meanDeltaE00 * 1000) / 1000},
-                                                  {QStringLiteral("max_delta_e00"), std::round(separation.merge.maxDeltaE00 * 1000) / 1000}}},
-            {QStringLiteral("trace"), job->trace ? QJsonValue(QJsonObject{
-                                                         {QStringLiteral("ink"), QString::fromStdString(job->trace->inkId)},
-                                                         {QStringLiteral("length_mm"), std::round(job->trace->lengthMm * 100) / 100},
-                                                         {QStringLiteral("width_mm"), job->trace->widthMm},
-                                                         {QStringLiteral("squares"), std::round(job->trace->squares * 100) / 100},
-                                                         {QStringLiteral("resistance_ohm"), std::round(job->trace->resistanceOhm * 10) / 10}})
-                                                 : QJsonValue()}}).toJson()));
-    } else {
-        out(QStringLiteral("%1 x %2 machine pixels (%3 x %4 mm at %5, %6 mm); %7\n")
-                .arg(job->columns).arg(job->rows).arg(num(job->placement.widthMm, 1), num(job->heightMm, 1),
-                     num(job->placement.xMm, 1), num(job->placement.yMm, 1), QString::fromStdString(job->surfaceNote)));
-        for (const JobInk& i : job->inks)
-            out(QStringLiteral("  ink %1: %2 pixels in %3 rows, %4 mm tattooed, about %5 (tattooing %6, Z %7, hovering %8, travel %9)\n")
-                    .arg(QString::fromStdString(i.id)).arg(i.pixels).arg(i.rows)
-                    .arg(num(i.tattooLengthMm, 0), ui::formatDuration(i.estimatedSeconds), ui::formatDuration(i.time.tattooing),
-                         ui::formatDuration(i.time.z), ui::formatDuration(i.time.hovering), ui::formatDuration(i.time.travel + i.time.spinUp)));
-        if (job->trace)
-            out(QStringLiteral("  trace (ink %1): about %2 mm long, %3 mm wide, %4 squares%5\n")
-                    .arg(QString::fromStdString(job->trace->inkId), num(job->trace->lengthMm, 1), num(job->trace->widthMm, 2), num(job->trace->squares, 1),
-                         job->trace->resistanceOhm > 0 ? QStringLiteral(": about %1 ohm at %2 ohm per square").arg(num(job->trace->resistanceOhm, 0), num(job->trace->sheetResistanceOhmPerSquare, 1))
-                                                       : QString()));
-        out(QStringLiteral("total about %1; %2 bytes of G-code (%3 per inked pixel); wrote %4\n")
-                .arg(ui::formatDuration(job->estimatedSeconds())).arg(job->gcodeBytes()).arg(num(bytesPerPixel, 2), outPath));
-    }
+    if (p.isSet(QStringLiteral("json")))
+        out(QString::fromUtf8(QJsonDocument(gcodeSummaryJson(*job, r, separation, outPath)).toJson()));
+    else
+        printGcodeSummary(*job, outPath);
     return 0;
 }
 

@@ -27,6 +27,48 @@ bool parseDouble(const QCommandLineParser& p, const char* name, double& v) {
     return ok && std::isfinite(v) && v >= 0;
 }
 
+// `--json`: the design's key colours, each as it shows on the skin and why it is a problem.
+QJsonArray keysJson(const DesignPalette& palette, const std::vector<KeyReport>& reports) {
+    const int K = int(palette.keys().size());
+    QJsonArray keys;
+    for (int k = 0; k < K; ++k) {
+        const KeyColour& key = palette.keys()[std::size_t(k)];
+        const KeyReport& r = reports[std::size_t(k)];
+        QJsonArray reasons;
+        for (const std::string& s : r.reasons) reasons.append(QString::fromStdString(s));
+        keys.append(QJsonObject{{QStringLiteral("index"), k},
+                                {QStringLiteral("design_srgb"), QString::fromStdString(hexColour(key.srgb))},
+                                {QStringLiteral("design_lab"), labJson(key.lab)},
+                                {QStringLiteral("predicted_lab"), labJson(r.predicted)},
+                                {QStringLiteral("share"), round3(key.share)},
+                                {QStringLiteral("problem"), r.problem()},
+                                {QStringLiteral("reasons"), reasons},
+                                {QStringLiteral("delta_e_skin"), std::round(r.toSkin * 100) / 100},
+                                {QStringLiteral("delta_e_shift"), std::round(r.shift * 100) / 100},
+                                {QStringLiteral("explanation"), QString::fromStdString(r.explanation({}))},
+                                {QStringLiteral("triad"), key.triad}});
+    }
+    return keys;
+}
+
+// `--json`: the replacements proposed for the picked key, with their Eq. 9 scores.
+QJsonArray proposalsJson(const std::vector<Proposal>& proposals, int picked, int K) {
+    QJsonArray props;
+    for (const Proposal& pr : proposals) {
+        QJsonObject h{{QStringLiteral("skin"), round3(pr.harmonySkin)}};
+        for (int k = 0; k < K; ++k)
+            if (k != picked) h.insert(QString::number(k), round3(pr.harmony[std::size_t(k)]));
+        props.append(QJsonObject{{QStringLiteral("design_srgb"), QString::fromStdString(hexColour(pr.design))},
+                                 {QStringLiteral("predicted_lab"), labJson(pr.predicted)},
+                                 {QStringLiteral("score"), round3(pr.score)},
+                                 {QStringLiteral("harmonious_pairs"), pr.harmoniousPairs},
+                                 {QStringLiteral("harmony"), h},
+                                 {QStringLiteral("delta_e_old"), std::round(pr.deltaEOld * 10) / 10},
+                                 {QStringLiteral("delta_e_skin"), std::round(pr.deltaESkin * 10) / 10}});
+    }
+    return props;
+}
+
 } // namespace
 
 int cmdRecolour(const QStringList& args) {
@@ -138,37 +180,7 @@ int cmdRecolour(const QStringList& args) {
     }
 
     if (p.isSet(QStringLiteral("json"))) {
-        QJsonArray keys;
-        for (int k = 0; k < K; ++k) {
-            const KeyColour& key = palette->keys()[std::size_t(k)];
-            const KeyReport& r = reports[std::size_t(k)];
-            QJsonArray reasons;
-            for (const std::string& s : r.reasons) reasons.append(QString::fromStdString(s));
-            keys.append(QJsonObject{{QStringLiteral("index"), k},
-                                    {QStringLiteral("design_srgb"), QString::fromStdString(hexColour(key.srgb))},
-                                    {QStringLiteral("design_lab"), labJson(key.lab)},
-                                    {QStringLiteral("predicted_lab"), labJson(r.predicted)},
-                                    {QStringLiteral("share"), round3(key.share)},
-                                    {QStringLiteral("problem"), r.problem()},
-                                    {QStringLiteral("reasons"), reasons},
-                                    {QStringLiteral("delta_e_skin"), std::round(r.toSkin * 100) / 100},
-                                    {QStringLiteral("delta_e_shift"), std::round(r.shift * 100) / 100},
-                                    {QStringLiteral("explanation"), QString::fromStdString(r.explanation({}))},
-                                    {QStringLiteral("triad"), key.triad}});
-        }
-        QJsonArray props;
-        for (const Proposal& pr : proposals) {
-            QJsonObject h{{QStringLiteral("skin"), round3(pr.harmonySkin)}};
-            for (int k = 0; k < K; ++k)
-                if (k != picked) h.insert(QString::number(k), round3(pr.harmony[std::size_t(k)]));
-            props.append(QJsonObject{{QStringLiteral("design_srgb"), QString::fromStdString(hexColour(pr.design))},
-                                     {QStringLiteral("predicted_lab"), labJson(pr.predicted)},
-                                     {QStringLiteral("score"), round3(pr.score)},
-                                     {QStringLiteral("harmonious_pairs"), pr.harmoniousPairs},
-                                     {QStringLiteral("harmony"), h},
-                                     {QStringLiteral("delta_e_old"), std::round(pr.deltaEOld * 10) / 10},
-                                     {QStringLiteral("delta_e_skin"), std::round(pr.deltaESkin * 10) / 10}});
-        }
+        const QJsonArray keys = keysJson(*palette, reports), props = proposalsJson(proposals, picked, K);
         QJsonObject o{{QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
                       {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
                       {QStringLiteral("skin_lab"), labJson(skin)},

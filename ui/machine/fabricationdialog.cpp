@@ -41,6 +41,46 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
     auto* top = new QHBoxLayout(this);
     auto* left = new QVBoxLayout;
     auto* form = new QFormLayout;
+    buildSettingsForm(form);
+    left->addLayout(form);
+    m_prepare = new QPushButton(tr("&Prepare Job"), this);
+    m_prepare->setDefault(true);
+    m_cancel = new QPushButton(tr("Cancel"), this);
+    m_cancel->setEnabled(false);
+    auto* row = new QHBoxLayout;
+    row->addWidget(m_prepare);
+    row->addWidget(m_cancel);
+    left->addLayout(row);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 100);
+    left->addWidget(m_progress);
+    m_summary = new QLabel(this);
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    left->addWidget(m_summary, 1);
+    m_save = new QPushButton(tr("&Save Job…"), this);
+    m_export = new QPushButton(tr("&Export G-code…"), this);
+    m_save->setEnabled(false);
+    m_export->setEnabled(false);
+    auto* row2 = new QHBoxLayout;
+    row2->addWidget(m_save);
+    row2->addWidget(m_export);
+    left->addLayout(row2);
+    auto* close = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    connect(close, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    left->addWidget(close);
+    top->addLayout(left, 0);
+    auto* right = new QVBoxLayout;
+    buildJobPane(right);
+    top->addLayout(right, 1);
+
+    wireActions();
+    resize(1100, 620);
+}
+
+// The job's settings: size and place on the bed, the machine profile and height map, the ink
+// order and cartridge offsets, functional ink and a trace beside the colours.
+void FabricationDialog::buildSettingsForm(QFormLayout* form) {
     const MachineProfile& prof = m_base.profile;
     const double aspect = m_design && m_design->width > 0 ? double(m_design->height) / m_design->width : 1.0;
     m_width = new QDoubleSpinBox(this);
@@ -148,35 +188,10 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
         if (!path.isEmpty() && !loadTrace(path, &e)) QMessageBox::warning(this, tr("Cannot load the trace"), e);
     });
     connect(clearTraceButton, &QPushButton::clicked, this, &FabricationDialog::clearTrace);
-    left->addLayout(form);
-    m_prepare = new QPushButton(tr("&Prepare Job"), this);
-    m_prepare->setDefault(true);
-    m_cancel = new QPushButton(tr("Cancel"), this);
-    m_cancel->setEnabled(false);
-    auto* row = new QHBoxLayout;
-    row->addWidget(m_prepare);
-    row->addWidget(m_cancel);
-    left->addLayout(row);
-    m_progress = new QProgressBar(this);
-    m_progress->setRange(0, 100);
-    left->addWidget(m_progress);
-    m_summary = new QLabel(this);
-    m_summary->setWordWrap(true);
-    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    left->addWidget(m_summary, 1);
-    m_save = new QPushButton(tr("&Save Job…"), this);
-    m_export = new QPushButton(tr("&Export G-code…"), this);
-    m_save->setEnabled(false);
-    m_export->setEnabled(false);
-    auto* row2 = new QHBoxLayout;
-    row2->addWidget(m_save);
-    row2->addWidget(m_export);
-    left->addLayout(row2);
-    auto* close = new QDialogButtonBox(QDialogButtonBox::Close, this);
-    connect(close, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    left->addWidget(close);
-    top->addLayout(left, 0);
-    auto* right = new QVBoxLayout;
+}
+
+// The prepared job as the machine runs it: the ink shown, the toolpath and the liftoff maps.
+void FabricationDialog::buildJobPane(QVBoxLayout* right) {
     m_inkView = new QComboBox(this);
     m_inkView->setEnabled(false);
     right->addWidget(m_inkView);
@@ -194,14 +209,16 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
     m_mapsArea->setWidgetResizable(true);
     m_views->addTab(m_mapsArea, tr("Liftoff Maps"));
     right->addWidget(m_views, 1);
-    top->addLayout(right, 1);
     // Re-rendered to the pane's size once a resize settles.
     m_refit = new QTimer(this);
     m_refit->setSingleShot(true);
     m_refit->setInterval(80);
     connect(m_refit, &QTimer::timeout, this, &FabricationDialog::showPreview);
     m_mapsArea->viewport()->installEventFilter(this);
+}
 
+// Prepare, Cancel, Save, Export, and a new plan wanted whenever a setting changes.
+void FabricationDialog::wireActions() {
     connect(m_prepare, &QPushButton::clicked, this, &FabricationDialog::prepare);
     connect(m_cancel, &QPushButton::clicked, this, &FabricationDialog::cancel);
     connect(m_save, &QPushButton::clicked, this, [this] {
@@ -229,7 +246,6 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
     connect(&m_watcher, &QFutureWatcherBase::progressTextChanged, this, [this](const QString& t) {
         if (!t.isEmpty()) m_summary->setText(t);
     });
-    resize(1100, 620);
 }
 
 FabricationDialog::~FabricationDialog() {

@@ -26,6 +26,9 @@ class QScrollArea;
 class QTabWidget;
 class QTimer;
 
+class QFormLayout;
+class QVBoxLayout;
+
 namespace skinscreen::ui {
 
 class FabricationDialog : public QDialog {
@@ -90,6 +93,9 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    void buildSettingsForm(QFormLayout* form);
+    void buildJobPane(QVBoxLayout* right);
+    void wireActions();
     QString m_suggestedName;
     void settingsChanged();
     void onFinished();

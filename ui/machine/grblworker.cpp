@@ -248,6 +248,40 @@ void GrblWorker::onPoll() {
     pumpJob();
 }
 
+// A status report: the state, the work offset and position, GRBL's overrides, the active pins,
+// and how often the controller reports (said once when far slower than asked).
+void GrblWorker::onStatus(const grbl::StatusReport& report) {
+    if (report.state != m_state) {
+        m_state = report.state;
+        emit stateChanged(QString::fromStdString(grbl::toString(m_state)) +
+                          (report.subState >= 0 ? QStringLiteral(":%1").arg(report.subState) : QString()));
+    }
+    const grbl::StatusReport s = m_tracker.complete(report, m_clock.elapsed() / 1000.0);
+    if (s.wco && s.wco != m_wco) {
+        m_wco = s.wco;
+        emit workOffset((*s.wco)[0], (*s.wco)[1], (*s.wco)[2]);
+    }
+    if (s.wpos) {
+        m_lastWpos = s.wpos;
+        emit position((*s.wpos)[0], (*s.wpos)[1], (*s.wpos)[2]);
+    }
+    if (s.overrides && *s.overrides != m_overrides) {
+        m_overrides = *s.overrides;
+        emit overridesChanged(m_overrides[0], m_overrides[1], m_overrides[2]);
+    }
+    if (s.pins != m_pins) { // GRBL omits Pn: when no pin is active: absent means released
+        m_pins = s.pins;
+        emit pinsChanged(QString::fromStdString(grbl::pinsText(m_pins)));
+    }
+    if (const auto interval = m_tracker.reportIntervalS();
+        interval && !m_intervalSaid && *interval > 2.5 * m_options.statusIntervalMs / 1000.0) {
+        m_intervalSaid = true;
+        emit message(tr("The controller reports its status every %1 s, not every %2 s as asked; positions and stall "
+                        "detection allow for it.")
+                         .arg(QLocale().toString(*interval, 'f', 2)).arg(QLocale().toString(m_options.statusIntervalMs / 1000.0, 'f', 2)));
+    }
+}
+
 void GrblWorker::handleLine(const std::string& line) {
     const Reply r = grbl::parseReply(line);
     if (r.kind != Reply::Kind::Status) logText(QStringLiteral("<"), QString::fromStdString(line));
@@ -282,35 +316,7 @@ void GrblWorker::handleLine(const std::string& line) {
         if (r.plannerBlocks > 0) m_planner = r.plannerBlocks;
         break;
     case Reply::Kind::Status: {
-        if (r.status.state != m_state) {
-            m_state = r.status.state;
-            emit stateChanged(QString::fromStdString(grbl::toString(m_state)) +
-                              (r.status.subState >= 0 ? QStringLiteral(":%1").arg(r.status.subState) : QString()));
-        }
-        const grbl::StatusReport s = m_tracker.complete(r.status, m_clock.elapsed() / 1000.0);
-        if (s.wco && s.wco != m_wco) {
-            m_wco = s.wco;
-            emit workOffset((*s.wco)[0], (*s.wco)[1], (*s.wco)[2]);
-        }
-        if (s.wpos) {
-            m_lastWpos = s.wpos;
-            emit position((*s.wpos)[0], (*s.wpos)[1], (*s.wpos)[2]);
-        }
-        if (s.overrides && *s.overrides != m_overrides) {
-            m_overrides = *s.overrides;
-            emit overridesChanged(m_overrides[0], m_overrides[1], m_overrides[2]);
-        }
-        if (s.pins != m_pins) { // GRBL omits Pn: when no pin is active: absent means released
-            m_pins = s.pins;
-            emit pinsChanged(QString::fromStdString(grbl::pinsText(m_pins)));
-        }
-        if (const auto interval = m_tracker.reportIntervalS();
-            interval && !m_intervalSaid && *interval > 2.5 * m_options.statusIntervalMs / 1000.0) {
-            m_intervalSaid = true;
-            emit message(tr("The controller reports its status every %1 s, not every %2 s as asked; positions and stall "
-                            "detection allow for it.")
-                             .arg(QLocale().toString(*interval, 'f', 2)).arg(QLocale().toString(m_options.statusIntervalMs / 1000.0, 'f', 2)));
-        }
+        onStatus(r.status);
         if (m_pendingStart) std::exchange(m_pendingStart, nullptr)();
         break;
     }

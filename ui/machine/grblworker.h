@@ -121,6 +121,7 @@ private:
     void onError();
     void onPoll();
     void handleLine(const std::string& line);
+    void onStatus(const grbl::StatusReport& report);
     /// The job against the profile in use and the controller's settings; false (and jobRefused)
     /// when it must not run. Warnings go out as messages.
     bool admitJob(const TattooJob& job);

@@ -32,6 +32,21 @@ namespace skinscreen::ui {
 MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std::make_unique<MachineConnection>()) {
     setObjectName(QStringLiteral("machinePanel"));
     auto* v = new QVBoxLayout(this);
+    buildConnectionRows(v);
+    buildJogPad(v);
+    buildJobRows(v);
+    buildRunControls(v);
+    buildTabs(v);
+    wireWorker();
+    // The port and baud rate that connected last time (Candle and UGS remember them too).
+    const QSettings settings;
+    m_ports->setCurrentText(settings.value(QStringLiteral("machine/port")).toString());
+    if (const int i = m_baud->findData(settings.value(QStringLiteral("machine/baud"), 115200).toInt()); i >= 0) m_baud->setCurrentIndex(i);
+    refreshPorts();
+}
+
+// The port, baud rate and Connect; the state, position and active input pins.
+void MachinePanel::buildConnectionRows(QVBoxLayout* v) {
     auto* portRow = new QHBoxLayout;
     m_ports = new QComboBox(this);
     m_ports->setEditable(true);
@@ -58,6 +73,15 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     m_pins->setVisible(false);
     v->addWidget(m_pins);
 
+    connect(refresh, &QPushButton::clicked, this, &MachinePanel::refreshPorts);
+    connect(m_connect, &QPushButton::clicked, this, [this] {
+        if (m_connected) m_connection->call([w = m_connection->worker()] { w->closePort(); });
+        else connectTo(m_ports->currentText(), m_baud->currentData().toInt());
+    });
+}
+
+// The jog pad, Home, Unlock and Set Work Zero.
+void MachinePanel::buildJogPad(QVBoxLayout* v) {
     // Jog pad: a jog runs while its button is held and is cancelled on release. Laid out as
     // Candle, UGS and LaserGRBL lay theirs: Y+ (away from the operator) on top, Z+ (up) on top.
     auto* pad = new QGridLayout;
@@ -105,6 +129,10 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
                                   "placement on the bed is measured from this point."));
     });
 
+}
+
+// The job line, Load / Tattoo / Resume, the checks before the needle and the bed view.
+void MachinePanel::buildJobRows(QVBoxLayout* v) {
     m_jobLabel = new QLabel(tr("No job: prepare one (Tools ▸ Prepare Tattoo Job) or load a job file."), this);
     m_jobLabel->setWordWrap(true);
     v->addWidget(m_jobLabel);
@@ -143,6 +171,17 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     m_toolpath = new ToolpathView(this);
     m_toolpath->setObjectName(QStringLiteral("toolpathView"));
     v->addWidget(m_toolpath, 1);
+    connect(load, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load Tattoo Job"), QString(), tr("Tattoo jobs (*.json)"));
+        QString e;
+        if (!path.isEmpty() && !loadJob(path, &e)) QMessageBox::warning(this, tr("Cannot load the job"), e);
+    });
+    connect(m_tattoo, &QPushButton::clicked, this, [this] { tattoo(true); });
+    connect(m_resume, &QPushButton::clicked, this, &MachinePanel::resumeFromCheckpoint);
+}
+
+// While a job runs: progress, time left, GRBL's overrides, feed hold and STOP (Esc).
+void MachinePanel::buildRunControls(QVBoxLayout* v) {
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 1000);
     m_eta = new QLabel(this);
@@ -191,6 +230,15 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
     m_stop->setToolTip(tr("Hold, reset and raise the needle (Esc: emergency stop, reset at once)"));
     m_stop->setVisible(false);
     v->addWidget(m_stop);
+    auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this, nullptr, nullptr, Qt::ApplicationShortcut);
+    connect(esc, &QShortcut::activated, this, [this] {
+        if (m_running) m_connection->call([w = m_connection->worker()] { w->emergencyStop(); });
+    });
+    connect(m_stop, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->stop(); }); });
+}
+
+// Messages, the console and the controller's settings.
+void MachinePanel::buildTabs(QVBoxLayout* v) {
     auto* tabs = new QTabWidget(this);
     m_log = new QPlainTextEdit(this);
     m_log->setReadOnly(true);
@@ -211,24 +259,10 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         m_connection->call([w = m_connection->worker(), lines] { w->writeSettings(lines); });
     });
 
-    auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this, nullptr, nullptr, Qt::ApplicationShortcut);
-    connect(esc, &QShortcut::activated, this, [this] {
-        if (m_running) m_connection->call([w = m_connection->worker()] { w->emergencyStop(); });
-    });
-    connect(m_stop, &QPushButton::clicked, this, [this] { m_connection->call([w = m_connection->worker()] { w->stop(); }); });
-    connect(refresh, &QPushButton::clicked, this, &MachinePanel::refreshPorts);
-    connect(m_connect, &QPushButton::clicked, this, [this] {
-        if (m_connected) m_connection->call([w = m_connection->worker()] { w->closePort(); });
-        else connectTo(m_ports->currentText(), m_baud->currentData().toInt());
-    });
-    connect(load, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Load Tattoo Job"), QString(), tr("Tattoo jobs (*.json)"));
-        QString e;
-        if (!path.isEmpty() && !loadJob(path, &e)) QMessageBox::warning(this, tr("Cannot load the job"), e);
-    });
-    connect(m_tattoo, &QPushButton::clicked, this, [this] { tattoo(true); });
-    connect(m_resume, &QPushButton::clicked, this, &MachinePanel::resumeFromCheckpoint);
+}
 
+// What the worker says, shown.
+void MachinePanel::wireWorker() {
     GrblWorker* w = m_connection->worker();
     connect(w, &GrblWorker::connected, this, [this](const QString& version, int rx) {
         m_connected = true;
@@ -349,11 +383,6 @@ MachinePanel::MachinePanel(QWidget* parent) : QWidget(parent), m_connection(std:
         if (!m_autoContinue) QMessageBox::warning(this, tr("Job not started"), reason);
     });
     connect(w, &GrblWorker::message, this, [this](const QString& m) { m_log->appendPlainText(m); });
-    // The port and baud rate that connected last time (Candle and UGS remember them too).
-    const QSettings settings;
-    m_ports->setCurrentText(settings.value(QStringLiteral("machine/port")).toString());
-    if (const int i = m_baud->findData(settings.value(QStringLiteral("machine/baud"), 115200).toInt()); i >= 0) m_baud->setCurrentIndex(i);
-    refreshPorts();
 }
 
 MachinePanel::~MachinePanel() = default;

@@ -19,6 +19,8 @@ class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 
+class QVBoxLayout;
+
 namespace skinscreen::ui {
 
 class MachinePanel : public QWidget {
@@ -104,6 +106,12 @@ protected:
     void keyReleaseEvent(QKeyEvent* event) override;
 
 private:
+    void buildConnectionRows(QVBoxLayout* v);
+    void buildJogPad(QVBoxLayout* v);
+    void buildJobRows(QVBoxLayout* v);
+    void buildRunControls(QVBoxLayout* v);
+    void buildTabs(QVBoxLayout* v);
+    void wireWorker();
     /// The job's label; `replan`: the job or the controller's settings changed, so both of its
     /// clocks are computed again (once per job and settings, not per position).
     void refreshJobLabel(bool replan = true);

@@ -224,6 +224,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     tabifyDockWidget(dock, m_machineDock);
     dock->raise();
 
+    buildToolbarAndStatus();
+
+    buildActions();
+    connect(m_files, &DocumentManager::statusMessage, this, [this](const QString& text, int ms) { showStatus(text, ms); });
+    connect(m_files, &DocumentManager::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
+
+    wirePreview();
+    wireDocument();
+
+    m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_doc->device().name)));
+    if (!prefWarning.isEmpty()) showStatus(prefWarning, 10000);
+    {
+        const QSignalBlocker block(m_highAccuracy);
+        m_highAccuracy->setChecked(m_doc->lutSize() == 65);
+    }
+    syncSubstrateBox();
+    syncStrategyBox();
+    m_view->setToolTip(tr("Sample design. Open your own with File ▸ Open or drop it here."));
+    onDesignChanged();
+    restoreLayout();
+}
+
+// The skin, strategy and view choosers, and the status bar (statistics, device, progress, Cancel).
+void MainWindow::buildToolbarAndStatus() {
     m_substrateBox = new QComboBox(this);
     m_substrateBox->setModel(m_doc->substrateModel());
     m_substrateBox->setToolTip(tr("The client's skin (substrate)"));
@@ -263,12 +287,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancelButton);
     connect(m_cancelButton, &QToolButton::clicked, m_preview, &PreviewController::cancel);
+}
 
-    buildActions();
-    connect(m_files, &DocumentManager::statusMessage, this, [this](const QString& text, int ms) { showStatus(text, ms); });
-    connect(m_files, &DocumentManager::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
-
-    // The preview's work, shown.
+// The preview's work, shown.
+void MainWindow::wirePreview() {
     connect(m_preview, &PreviewController::progressRange, m_progress, &QProgressBar::setRange);
     connect(m_preview, &PreviewController::progressValue, m_progress, &QProgressBar::setValue);
     connect(m_preview, &PreviewController::busyChanged, this, [this](bool busy) {
@@ -283,8 +305,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
             });
     connect(m_preview, &PreviewController::gamutsReady, m_gamutPanel, &GamutPanel::setGamuts);
     connect(m_preview, &PreviewController::finished, this, &MainWindow::previewFinished);
+}
 
-    // The document, shown; user edits become commands.
+// The document, shown; user edits become commands.
+void MainWindow::wireDocument() {
     connect(m_substrateBox, &QComboBox::activated, this, [this](int row) { // the user chose (not a model reset)
         if (row < 0) return;
         const QString id = QString::fromStdString(m_doc->substrateModel()->substrate(row).id);
@@ -314,18 +338,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_doc, &StudioDocument::machineProfileChanged, this, [this] { m_machinePanel->setMachineProfile(m_doc->machineProfile()); });
     m_machinePanel->setMachineProfile(m_doc->machineProfile());
     connect(m_doc, &StudioDocument::filePathChanged, this, &MainWindow::updateTitle);
-
-    m_deviceLabel->setText(tr("Device: %1").arg(QString::fromStdString(m_doc->device().name)));
-    if (!prefWarning.isEmpty()) showStatus(prefWarning, 10000);
-    {
-        const QSignalBlocker block(m_highAccuracy);
-        m_highAccuracy->setChecked(m_doc->lutSize() == 65);
-    }
-    syncSubstrateBox();
-    syncStrategyBox();
-    m_view->setToolTip(tr("Sample design. Open your own with File ▸ Open or drop it here."));
-    onDesignChanged();
-    restoreLayout();
 }
 
 MainWindow::~MainWindow() { m_preview->shutdown(); }
@@ -445,7 +457,30 @@ void MainWindow::showUserGuide() {
 QUndoStack* MainWindow::undoStack() const { return m_doc->undoStack(); }
 
 void MainWindow::buildActions() {
-    QUndoStack* stack = m_doc->undoStack();
+    const auto [open, save] = buildFileMenu();
+    const auto [undo, redo] = buildEditMenu();
+    QMenu* view = buildViewMenu();
+    buildSkinToolsHelpMenus();
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("mainToolBar"));
+    bar->addAction(open);
+    bar->addAction(save);
+    bar->addSeparator();
+    bar->addWidget(new QLabel(tr("Skin: "), this));
+    bar->addWidget(m_substrateBox);
+    bar->addWidget(new QLabel(tr(" Mapping: "), this));
+    bar->addWidget(m_strategyBox);
+    bar->addWidget(new QLabel(tr(" View: "), this));
+    bar->addWidget(m_viewBox);
+    bar->addSeparator();
+    bar->addAction(undo);
+    bar->addAction(redo);
+    view->addSeparator();
+    addPanelsAndModes(view); // once the docks and the toolbar exist
+}
+
+// File: projects and designs, recent files, exports, quit. Returns Open and Save (the toolbar's).
+std::pair<QAction*, QAction*> MainWindow::buildFileMenu() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* newProject = file->addAction(tr("&New Project"), this, [this] { m_files->newProject(); });
     newProject->setShortcut(QKeySequence::New);
@@ -521,7 +556,12 @@ void MainWindow::buildActions() {
     file->addAction(tr("&Close Window"), this, &QWidget::close)->setShortcut(QKeySequence::Close);
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+    return {open, save};
+}
 
+// Edit: undo, redo and the document's edits. Returns Undo and Redo (the toolbar's).
+std::pair<QAction*, QAction*> MainWindow::buildEditMenu() {
+    QUndoStack* stack = m_doc->undoStack();
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = stack->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
@@ -544,7 +584,11 @@ void MainWindow::buildActions() {
         d->open();
     });
     prefs->setShortcut(QKeySequence::Preferences);
+    return {undo, redo};
+}
 
+// View: zoom, modes, marks, the preview's accuracy.
+QMenu* MainWindow::buildViewMenu() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* zoomIn = view->addAction(tr("Zoom &In"), m_view, &CompareView::zoomIn);
     zoomIn->setShortcuts({QKeySequence::ZoomIn, QKeySequence(tr("Ctrl+="))});
@@ -584,7 +628,11 @@ void MainWindow::buildActions() {
         QSettings().setValue(QStringLiteral("highAccuracyPreview"), on);
         setLutSize(on ? 65 : 33);
     });
+    return view;
+}
 
+// Skin, Tools and Help.
+void MainWindow::buildSkinToolsHelpMenus() {
     QMenu* skin = menuBar()->addMenu(tr("&Skin"));
     skin->addAction(tr("Pick from &Photo…"), this, &MainWindow::openSkinFromPhoto)->setShortcut(QKeySequence(tr("Ctrl+Shift+P")));
     skin->addAction(tr("Import Measured &Spectrum…"), m_skinPanel, &SkinPanel::importSpectrumRequested);
@@ -618,23 +666,6 @@ void MainWindow::buildActions() {
                               "virtual reference until you calibrate your own machine.</p>")
                                .arg(QApplication::applicationVersion()));
     });
-
-    QToolBar* bar = addToolBar(tr("Main"));
-    bar->setObjectName(QStringLiteral("mainToolBar"));
-    bar->addAction(open);
-    bar->addAction(save);
-    bar->addSeparator();
-    bar->addWidget(new QLabel(tr("Skin: "), this));
-    bar->addWidget(m_substrateBox);
-    bar->addWidget(new QLabel(tr(" Mapping: "), this));
-    bar->addWidget(m_strategyBox);
-    bar->addWidget(new QLabel(tr(" View: "), this));
-    bar->addWidget(m_viewBox);
-    bar->addSeparator();
-    bar->addAction(undo);
-    bar->addAction(redo);
-    view->addSeparator();
-    addPanelsAndModes(view); // once the docks and the toolbar exist
 }
 
 void MainWindow::syncSubstrateBox() {

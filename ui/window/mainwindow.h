@@ -138,6 +138,13 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
 
 private:
+    std::pair<QAction*, QAction*> buildFileMenu();
+    std::pair<QAction*, QAction*> buildEditMenu();
+    QMenu* buildViewMenu();
+    void buildSkinToolsHelpMenus();
+    void buildToolbarAndStatus();
+    void wirePreview();
+    void wireDocument();
     /// A temporary message in the status bar (after the window is shown, if it is not yet).
     void showStatus(const QString& text, int ms);
     void buildActions();

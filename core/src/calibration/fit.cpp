@@ -239,6 +239,81 @@ std::vector<PatchError> evaluatePrimaries(const PrimariesFit& fit, const Matched
     return out;
 }
 
+// Eq. 4's problem over the used patches: each patch's reflectance per band (KM of its inks'
+// level concentrations, the substrate the rest), a penalty on levels summing above 1, the
+// smoothness regulariser over wavelength (w_reg / |P|) and the bounds (K ≥ 0, ink S within the
+// method's limit, the substrate's S the fixed KM gauge, level increments within 0–1).
+void addPrimariesResiduals(ceres::Problem& problem, const CalibrationTarget& t, const MatchedMeasurements& mm,
+                           const std::vector<std::size_t>& use, const CalibrationOptions& o, std::vector<double>& K,
+                           std::vector<double>& S, std::vector<double>& delta) {
+    const int n = t.inkCount(), levels = static_cast<int>(t.coverage.size());
+    const double weight = std::sqrt(2.0 * kDl / static_cast<double>(use.size()));
+    for (std::size_t i : use) {
+        const TargetPatch& patch = t.patches[i];
+        std::vector<int> printed;
+        for (int p = 0; p < n; ++p)
+            if (patch.levels[static_cast<std::size_t>(p)]) printed.push_back(p);
+        for (int b = 0; b < kB; ++b) {
+            auto* f = new PatchBand;
+            f->measured = mm.reflectance[i][b];
+            f->weight = weight;
+            auto* cost = new ceres::DynamicAutoDiffCostFunction<PatchBand, 8>(f);
+            std::vector<double*> blocks{&K[static_cast<std::size_t>(b)], &S[static_cast<std::size_t>(b)]};
+            cost->AddParameterBlock(1);
+            cost->AddParameterBlock(1);
+            for (int p : printed) {
+                f->levels.push_back(patch.levels[static_cast<std::size_t>(p)]);
+                blocks.push_back(&K[static_cast<std::size_t>((p + 1) * kB + b)]);
+                blocks.push_back(&S[static_cast<std::size_t>((p + 1) * kB + b)]);
+                blocks.push_back(&delta[static_cast<std::size_t>(p * levels)]);
+                cost->AddParameterBlock(1);
+                cost->AddParameterBlock(1);
+                cost->AddParameterBlock(levels);
+            }
+            cost->SetNumResiduals(1);
+            problem.AddResidualBlock(cost, nullptr, blocks);
+        }
+        if (printed.size() > 1) {
+            auto* f = new SumPenalty;
+            auto* cost = new ceres::DynamicAutoDiffCostFunction<SumPenalty, 8>(f);
+            std::vector<double*> blocks;
+            for (int p : printed) {
+                f->levels.push_back(patch.levels[static_cast<std::size_t>(p)]);
+                blocks.push_back(&delta[static_cast<std::size_t>(p * levels)]);
+                cost->AddParameterBlock(levels);
+            }
+            cost->SetNumResiduals(1);
+            problem.AddResidualBlock(cost, nullptr, blocks);
+        }
+    }
+    const double w = o.wReg / (n + 1); // w_reg / |P|
+    for (int m = 0; m <= n; ++m) {
+        addSmoothness(problem, &K[static_cast<std::size_t>(m * kB)], w);
+        addSmoothness(problem, &S[static_cast<std::size_t>(m * kB)], w);
+    }
+    for (int m = 0; m <= n; ++m)
+        for (int b = 0; b < kB; ++b) {
+            double* k = &K[static_cast<std::size_t>(m * kB + b)];
+            double* sc = &S[static_cast<std::size_t>(m * kB + b)];
+            if (!problem.HasParameterBlock(k))
+                continue; // an ink no used patch prints (cannot happen: strongest are kept)
+            problem.SetParameterLowerBound(k, 0, 0.0);
+            problem.SetParameterLowerBound(sc, 0, 1e-4);
+            if (m > 0)
+                problem.SetParameterUpperBound(sc, 0, o.inkScatterMax);
+            else
+                problem.SetParameterBlockConstant(sc); // the KM scale, per band
+        }
+    for (int p = 0; p < n; ++p)
+        for (int l = 0; l < levels; ++l) {
+            double* d = &delta[static_cast<std::size_t>(p * levels)];
+            if (!problem.HasParameterBlock(d))
+                break;
+            problem.SetParameterLowerBound(d, l, 0.0);
+            problem.SetParameterUpperBound(d, l, 1.0);
+        }
+}
+
 Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& prior,
                                   const CalibrationOptions& o, const std::vector<std::size_t>& useIn) {
     if (!mm.target || mm.target->kind != TargetKind::Primaries)
@@ -303,71 +378,7 @@ Result<PrimariesFit> fitPrimaries(const MatchedMeasurements& mm, const Device& p
         }
 
         ceres::Problem problem;
-        const double weight = std::sqrt(2.0 * kDl / static_cast<double>(use.size()));
-        for (std::size_t i : use) {
-            const TargetPatch& patch = t.patches[i];
-            std::vector<int> printed;
-            for (int p = 0; p < n; ++p)
-                if (patch.levels[static_cast<std::size_t>(p)]) printed.push_back(p);
-            for (int b = 0; b < kB; ++b) {
-                auto* f = new PatchBand;
-                f->measured = mm.reflectance[i][b];
-                f->weight = weight;
-                auto* cost = new ceres::DynamicAutoDiffCostFunction<PatchBand, 8>(f);
-                std::vector<double*> blocks{&K[static_cast<std::size_t>(b)], &S[static_cast<std::size_t>(b)]};
-                cost->AddParameterBlock(1);
-                cost->AddParameterBlock(1);
-                for (int p : printed) {
-                    f->levels.push_back(patch.levels[static_cast<std::size_t>(p)]);
-                    blocks.push_back(&K[static_cast<std::size_t>((p + 1) * kB + b)]);
-                    blocks.push_back(&S[static_cast<std::size_t>((p + 1) * kB + b)]);
-                    blocks.push_back(&delta[static_cast<std::size_t>(p * levels)]);
-                    cost->AddParameterBlock(1);
-                    cost->AddParameterBlock(1);
-                    cost->AddParameterBlock(levels);
-                }
-                cost->SetNumResiduals(1);
-                problem.AddResidualBlock(cost, nullptr, blocks);
-            }
-            if (printed.size() > 1) {
-                auto* f = new SumPenalty;
-                auto* cost = new ceres::DynamicAutoDiffCostFunction<SumPenalty, 8>(f);
-                std::vector<double*> blocks;
-                for (int p : printed) {
-                    f->levels.push_back(patch.levels[static_cast<std::size_t>(p)]);
-                    blocks.push_back(&delta[static_cast<std::size_t>(p * levels)]);
-                    cost->AddParameterBlock(levels);
-                }
-                cost->SetNumResiduals(1);
-                problem.AddResidualBlock(cost, nullptr, blocks);
-            }
-        }
-        const double w = o.wReg / (n + 1); // w_reg / |P|
-        for (int m = 0; m <= n; ++m) {
-            addSmoothness(problem, &K[static_cast<std::size_t>(m * kB)], w);
-            addSmoothness(problem, &S[static_cast<std::size_t>(m * kB)], w);
-        }
-        for (int m = 0; m <= n; ++m)
-            for (int b = 0; b < kB; ++b) {
-                double* k = &K[static_cast<std::size_t>(m * kB + b)];
-                double* sc = &S[static_cast<std::size_t>(m * kB + b)];
-                if (!problem.HasParameterBlock(k))
-                    continue; // an ink no used patch prints (cannot happen: strongest are kept)
-                problem.SetParameterLowerBound(k, 0, 0.0);
-                problem.SetParameterLowerBound(sc, 0, 1e-4);
-                if (m > 0)
-                    problem.SetParameterUpperBound(sc, 0, o.inkScatterMax);
-                else
-                    problem.SetParameterBlockConstant(sc); // the KM scale, per band
-            }
-        for (int p = 0; p < n; ++p)
-            for (int l = 0; l < levels; ++l) {
-                double* d = &delta[static_cast<std::size_t>(p * levels)];
-                if (!problem.HasParameterBlock(d))
-                    break;
-                problem.SetParameterLowerBound(d, l, 0.0);
-                problem.SetParameterUpperBound(d, l, 1.0);
-            }
+        addPrimariesResiduals(problem, t, mm, use, o, K, S, delta);
         ceres::Solver::Summary summary;
         if (!solveCancellable(problem, o, summary))
             return cancelledError();

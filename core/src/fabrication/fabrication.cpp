@@ -314,210 +314,116 @@ std::vector<int> lightToDarkOrder(const Device& device) {
     return order;
 }
 
-Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const MachineProfile& profile,
-                                               const ToolpathOptions& o, const std::atomic<bool>* cancel) {
-    if (Status s = profile.validate(); !s) return s.error();
+namespace {
+
+// The checks before any planning: the profile, the maps, the bed and Z travel, the ink order
+// (empty: the maps' order) and every liftoff within the machine's limits.
+Status checkPlanInputs(const LiftoffMaps& maps, const MachineProfile& profile, const ToolpathOptions& o, std::vector<int>& order) {
+    if (Status s = profile.validate(); !s) return s;
     if (maps.width <= 0 || maps.height <= 0 || maps.inkCount() == 0)
         return invalid(SKS_MSG("nothing to tattoo: the liftoff maps are empty"));
-    const double pitch = profile.pixelPitchMm, ls = profile.lineSpacingMm, step = profile.zStepMm;
-    const double wMm = maps.width * pitch, hMm = maps.height * ls;
+    const double wMm = maps.width * profile.pixelPitchMm, hMm = maps.height * profile.lineSpacingMm;
     if (o.originXMm < 0 || o.originYMm < 0 || o.originXMm + wMm > profile.bedWidthMm + 1e-9 ||
         o.originYMm + hMm > profile.bedHeightMm + 1e-9)
         return invalid(SKS_MSG("the design does not fit on the bed at its position; make it smaller or move it"));
-    const HeightMap* hm = o.heightMap;
-    const double safeZ = (hm ? hm->maxZ() : 0.0) + profile.safeHeightMm;
-    if (safeZ > profile.maxZMm)
+    if ((o.heightMap ? o.heightMap->maxZ() : 0.0) + profile.safeHeightMm > profile.maxZMm)
         return invalid(SKS_MSG("the safe travel height above the highest surface point exceeds the Z travel (max_z_mm)"));
-    std::vector<int> order = o.inkOrder;
+    order = o.inkOrder;
     if (order.empty()) {
         order.resize(std::size_t(maps.inkCount()));
         std::iota(order.begin(), order.end(), 0);
     }
-    {
-        std::vector<int> seen(std::size_t(maps.inkCount()), 0);
-        for (int k : order) {
-            if (k < 0 || k >= maps.inkCount() || seen[std::size_t(k)]++)
-                return invalid(SKS_MSG("the ink order must name each ink at most once"));
-        }
-    }
+    std::vector<int> seen(std::size_t(maps.inkCount()), 0);
+    for (int k : order)
+        if (k < 0 || k >= maps.inkCount() || seen[std::size_t(k)]++)
+            return invalid(SKS_MSG("the ink order must name each ink at most once"));
     // Liftoffs: quantised to the machine's Z step (so equal-looking pixels merge into one move)
     // and checked against the machine's limits: never a tattooing move outside them.
-    auto quantised = [&](float l) { return std::round(double(l) / step) * step; };
     for (int k : order)
         for (std::size_t i = 0; i < maps.liftoffMm[std::size_t(k)].size(); ++i) {
             const float l = maps.liftoffMm[std::size_t(k)][i];
             if (std::isnan(l)) continue;
-            const double q = quantised(l);
-            if (!std::isfinite(l) || q < profile.liftoff.minMm - 1e-9 || q > profile.liftoff.maxMm + 1e-9) {
+            const double q = std::round(double(l) / profile.zStepMm) * profile.zStepMm;
+            if (!std::isfinite(l) || q < profile.liftoff.minMm - 1e-9 || q > profile.liftoff.maxMm + 1e-9)
                 return invalid(SKS_MSG("ink %1, pixel (%2, %3): liftoff %4 mm is outside the machine's %5-%6 mm",
                                        maps.inkIds[std::size_t(k)], i % maps.width, i / maps.width, l, profile.liftoff.minMm,
                                        profile.liftoff.maxMm));
-            }
         }
-    auto surf = [&](double x, double y) { return hm ? hm->at(x, y) : 0.0; };
+    return {};
+}
 
-    std::vector<InkToolpath> out;
-    for (int k : order) {
-        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job generation cancelled"));
-        InkToolpath path;
-        path.ink = k;
-        path.inkId = maps.inkIds[std::size_t(k)];
-        path.inkName = k < int(maps.inkNames.size()) ? maps.inkNames[std::size_t(k)] : path.inkId;
-        const double off = profile.cartridgeOffset(path.inkId);
-        const auto& L = maps.liftoffMm[std::size_t(k)];
-        double px = std::numeric_limits<double>::quiet_NaN(), py = px, pz = safeZ;
-        auto push = [&](Move m) {
-            const double d = std::isnan(px) ? 0.0 : std::sqrt((m.x - px) * (m.x - px) + (m.y - py) * (m.y - py) + (m.z - pz) * (m.z - pz));
-            if (m.kind == MoveKind::Tattoo) {
-                // The tattooed line's length (in XY); the time follows the feed along the path.
-                path.tattooLengthMm += std::isnan(px) ? 0.0 : std::hypot(m.x - px, m.y - py);
-                path.estimatedSeconds += d / (m.feed / 60.0);
-            } else if (m.kind == MoveKind::Travel || m.kind == MoveKind::Hover) {
-                path.travelLengthMm += d;
-                path.estimatedSeconds += moveSeconds(d, (m.kind == MoveKind::Hover ? m.feed : profile.rapidMmPerMin) / 60.0, profile.xyAccelMmPerS2);
-            } else if (m.kind == MoveKind::Plunge || m.kind == MoveKind::Retract) {
-                path.travelLengthMm += d;
-                path.estimatedSeconds += moveSeconds(d, profile.zFeedMmPerMin / 60.0, profile.zAccelMmPerS2);
-            } else if (m.kind == MoveKind::GunOn || m.kind == MoveKind::Dwell) {
-                path.estimatedSeconds += m.seconds;
-            }
-            if (m.kind == MoveKind::Travel || m.kind == MoveKind::Plunge || m.kind == MoveKind::Tattoo || m.kind == MoveKind::Retract ||
-                m.kind == MoveKind::Hover) {
-                px = m.x; py = m.y; pz = m.z;
-            }
-            path.moves.push_back(m);
-        };
-        // A tattoo move to (x1, y) at liftoff l, split where the height map's grid lines cross
-        // it (bilinear is linear in x along a row between them, so each piece is exact).
-        auto tattooTo = [&](double x1, double y, double l, int row) {
-            if (hm && hm->nx > 1) {
-                const double x0 = px;
-                const double lo = std::min(x0, x1), hi = std::max(x0, x1);
-                std::vector<double> cuts;
-                for (int i = 0; i < hm->nx; ++i) {
-                    const double gx = hm->x0 + i * hm->dx;
-                    if (gx > lo + 1e-9 && gx < hi - 1e-9) cuts.push_back(gx);
-                }
-                if (x1 < x0) std::reverse(cuts.begin(), cuts.end());
-                for (double c : cuts) push({MoveKind::Tattoo, c, y, surf(c, y) + l + off, profile.tattooFeedMmPerMin, 0, row});
-            }
-            push({MoveKind::Tattoo, x1, y, surf(x1, y) + l + off, profile.tattooFeedMmPerMin, 0, row});
-        };
-        // The work of this ink in cells: runs of consecutive rows, one run per row, each
-        // overlapping (8-connected) the one above and nothing else (a boustrophedon
-        // decomposition of its inked area: a ring becomes its two walls and two caps). Each cell
-        // is a zig-zag of its own; cells are visited nearest first, so a far-apart detail costs
-        // one travel, not one per row, and rows without this ink cost nothing.
-        struct Run { int row, a, b; };
-        std::vector<std::vector<Run>> cells;
-        {
-            std::vector<int> open; // cells continued from the previous row
-            for (int r = 0; r < maps.height; ++r) {
-                const float* rowL = L.data() + std::size_t(r) * maps.width;
-                std::vector<Run> segs;
-                for (int x = 0; x < maps.width;) {
-                    if (std::isnan(rowL[x])) { ++x; continue; }
-                    int e = x;
-                    while (e + 1 < maps.width && !std::isnan(rowL[e + 1])) ++e;
-                    segs.push_back({r, x, e});
-                    x = e + 1;
-                }
-                auto touches = [](const Run& p, const Run& q) { return q.a <= p.b + 1 && q.b >= p.a - 1; };
-                std::vector<int> next;
-                for (const Run& sg : segs) {
-                    int parent = -1, parents = 0;
-                    for (int c : open)
-                        if (touches(cells[std::size_t(c)].back(), sg)) parent = c, ++parents;
-                    bool only = parents == 1;
-                    if (only)
-                        for (const Run& other : segs)
-                            if (&other != &sg && touches(cells[std::size_t(parent)].back(), other)) only = false;
-                    if (only) {
-                        cells[std::size_t(parent)].push_back(sg);
-                        next.push_back(parent);
-                    } else {
-                        cells.push_back({sg});
-                        next.push_back(int(cells.size()) - 1);
-                    }
-                }
-                open = std::move(next);
+struct Run { int row, a, b; }; // pixels a..b of a machine row
+
+// The work of one ink in cells: runs of consecutive rows, one run per row, each overlapping
+// (8-connected) the one above and nothing else (a boustrophedon decomposition of its inked
+// area: a ring becomes its two walls and two caps). Each cell is a zig-zag of its own.
+std::vector<std::vector<Run>> cellsOf(const std::vector<float>& L, int width, int height) {
+    std::vector<std::vector<Run>> cells;
+    std::vector<int> open; // cells continued from the previous row
+    for (int r = 0; r < height; ++r) {
+        const float* rowL = L.data() + std::size_t(r) * width;
+        std::vector<Run> segs;
+        for (int x = 0; x < width;) {
+            if (std::isnan(rowL[x])) { ++x; continue; }
+            int e = x;
+            while (e + 1 < width && !std::isnan(rowL[e + 1])) ++e;
+            segs.push_back({r, x, e});
+            x = e + 1;
+        }
+        auto touches = [](const Run& p, const Run& q) { return q.a <= p.b + 1 && q.b >= p.a - 1; };
+        std::vector<int> next;
+        for (const Run& sg : segs) {
+            int parent = -1, parents = 0;
+            for (int c : open)
+                if (touches(cells[std::size_t(c)].back(), sg)) parent = c, ++parents;
+            bool only = parents == 1;
+            if (only)
+                for (const Run& other : segs)
+                    if (&other != &sg && touches(cells[std::size_t(parent)].back(), other)) only = false;
+            if (only) {
+                cells[std::size_t(parent)].push_back(sg);
+                next.push_back(parent);
+            } else {
+                cells.push_back({sg});
+                next.push_back(int(cells.size()) - 1);
             }
         }
-        path.rows = 0;
-        {
-            std::vector<char> rowUsed(std::size_t(maps.height), 0);
-            for (const auto& c : cells)
-                for (const Run& rn : c) rowUsed[std::size_t(rn.row)] = 1;
-            for (char u : rowUsed) path.rows += u;
-        }
-        const double hoverZ = (hm ? hm->maxZ() : 0.0) + profile.hoverHeightMm + off;
-        const double breakEven = profile.hoverBreakEvenMm();
-        const double hoverFeed = profile.hoverFeedMmPerMin, zFeed = profile.zFeedMmPerMin;
-        bool gunOn = false;
-        auto rowY = [&](int r) { return o.originYMm + (r + 0.5) * ls; };
-        auto edge = [&](int c) { return o.originXMm + c * pitch; };
-        // One run of a cell's zig-zag, in direction dir: onto its first pixel within the first
-        // machine step (from hover or safe height), the pixels with their height changes across
-        // pixel edges (method §1), and up to hover within the last step.
-        auto tattooRun = [&](const Run& rn, int dir) {
-            const double y = rowY(rn.row);
-            const int first = dir > 0 ? rn.a : rn.b, last = dir > 0 ? rn.b : rn.a;
-            const double xa = dir > 0 ? edge(rn.a) : edge(rn.b + 1);
-            const double xb = dir > 0 ? edge(rn.b + 1) : edge(rn.a);
-            const float* rowL = L.data() + std::size_t(rn.row) * maps.width;
-            const double gap = std::isnan(px) ? 1e300 : std::hypot(xa - px, y - py);
-            if (!gunOn || gap > breakEven) {
-                if (gunOn) {
-                    push({MoveKind::Retract, px, py, safeZ, zFeed, 0, rn.row});
-                    push({MoveKind::GunOff, px, py, safeZ, 0, 0, rn.row});
-                    gunOn = false;
-                }
-                push({MoveKind::Travel, xa, y, safeZ, 0, 0, rn.row});
-                push({MoveKind::GunOn, xa, y, safeZ, 0, profile.gunSpinUpS, rn.row});
-                gunOn = true;
-                push({MoveKind::Retract, xa, y, hoverZ, zFeed, 0, rn.row}); // down to hover, over the run's edge
-            } else if (std::abs(px - xa) > 1e-9 || std::abs(py - y) > 1e-9) {
-                push({MoveKind::Hover, xa, y, hoverZ, hoverFeed, 0, rn.row});
-            }
-            double l = quantised(rowL[first]);
-            const double x1 = xa + dir * step;
-            push({MoveKind::Plunge, x1, y, surf(x1, y) + l + off, zFeed, 0, rn.row});
-            for (int c = first;;) {
-                int e = c; // run of equal (quantised) liftoff
-                while (e != last && quantised(rowL[e + dir]) == l) e += dir;
-                path.pixels += std::size_t(std::abs(e - c) + 1);
-                const double exitX = dir > 0 ? edge(e + 1) : edge(e);
-                // Hold until the last step of the run of equal height.
-                tattooTo(exitX - dir * step, y, l, rn.row);
-                if (e == last) break;
-                const double ln = quantised(rowL[e + dir]);
-                const double xn = exitX + dir * step;
-                // Across the edge the needle keeps the tattoo feed in X (the feed is along the
-                // path, so it is raised by the path's slope; GRBL holds Z to its maximum rate):
-                // the two steps get no more ink than any other, and a height change costs what
-                // the Z axis needs, not its length at 5 mm/s.
-                const double zn = surf(xn, y) + ln + off, dz = zn - pz, dxy = std::hypot(xn - px, y - py);
-                const double slopeFeed = dxy > 0 ? profile.tattooFeedMmPerMin * std::sqrt(dxy * dxy + dz * dz) / dxy : profile.tattooFeedMmPerMin;
-                push({MoveKind::Tattoo, xn, y, zn, std::min(profile.maxFeedMmPerMin, std::round(slopeFeed)), 0, rn.row});
-                l = ln;
-                c = e + dir;
-            }
-            push({MoveKind::Retract, xb, y, hoverZ, zFeed, 0, rn.row}); // up within the last step
-        };
-        // Visit the cells nearest first; each from whichever of its four corners is nearest.
+        open = std::move(next);
+    }
+    return cells;
+}
+
+// One ink's toolpath, move by move: where the needle is, whether the gun runs, and the path's
+// lengths and time as it grows.
+class InkPlanner {
+public:
+    InkPlanner(const LiftoffMaps& maps, const MachineProfile& profile, const ToolpathOptions& o, int ink)
+        : m_maps(maps), m_p(profile), m_o(o), m_hm(o.heightMap), m_L(maps.liftoffMm[std::size_t(ink)]) {
+        m_path.ink = ink;
+        m_path.inkId = maps.inkIds[std::size_t(ink)];
+        m_path.inkName = ink < int(maps.inkNames.size()) ? maps.inkNames[std::size_t(ink)] : m_path.inkId;
+        m_off = profile.cartridgeOffset(m_path.inkId);
+        m_safeZ = (m_hm ? m_hm->maxZ() : 0.0) + profile.safeHeightMm;
+        m_hoverZ = (m_hm ? m_hm->maxZ() : 0.0) + profile.hoverHeightMm + m_off;
+        m_pz = m_safeZ;
+    }
+
+    /// Visits the cells nearest first, each from whichever of its four corners is nearest (a
+    /// far-apart detail costs one travel, not one per row); false if cancelled.
+    bool plan(const std::vector<std::vector<Run>>& cells, const std::atomic<bool>* cancel) {
+        countRows(cells);
         std::vector<char> done(cells.size(), 0);
         for (std::size_t visited = 0; visited < cells.size(); ++visited) {
-            if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job generation cancelled"));
-            const double cx = std::isnan(px) ? o.originXMm : px, cy = std::isnan(py) ? o.originYMm : py;
+            if (cancel && cancel->load()) return false;
+            const double cx = std::isnan(m_px) ? m_o.originXMm : m_px, cy = std::isnan(m_py) ? m_o.originYMm : m_py;
             double best = 1e300;
             std::size_t bestCell = 0;
             bool bestUp = false;
             int bestDir = 1;
             for (std::size_t k = 0; k < cells.size(); ++k) {
                 if (done[k]) continue;
-                const auto& c = cells[k];
                 for (bool up : {false, true}) {
-                    const Run& start = up ? c.back() : c.front();
+                    const Run& start = up ? cells[k].back() : cells[k].front();
                     for (int dir : {1, -1}) {
                         const double sx = dir > 0 ? edge(start.a) : edge(start.b + 1);
                         const double d = std::hypot(sx - cx, rowY(start.row) - cy);
@@ -533,11 +439,148 @@ Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const Ma
                 dir = -dir;
             }
         }
-        if (gunOn) {
-            push({MoveKind::Retract, px, py, safeZ, zFeed, 0, -1});
-            push({MoveKind::GunOff, px, py, safeZ, 0, 0, -1});
+        if (m_gunOn) {
+            push({MoveKind::Retract, m_px, m_py, m_safeZ, m_p.zFeedMmPerMin, 0, -1});
+            push({MoveKind::GunOff, m_px, m_py, m_safeZ, 0, 0, -1});
         }
-        out.push_back(std::move(path));
+        return true;
+    }
+    InkToolpath take() { return std::move(m_path); }
+
+private:
+    double quantised(float l) const { return std::round(double(l) / m_p.zStepMm) * m_p.zStepMm; }
+    double surf(double x, double y) const { return m_hm ? m_hm->at(x, y) : 0.0; }
+    double rowY(int r) const { return m_o.originYMm + (r + 0.5) * m_p.lineSpacingMm; }
+    double edge(int c) const { return m_o.originXMm + c * m_p.pixelPitchMm; }
+
+    void countRows(const std::vector<std::vector<Run>>& cells) {
+        std::vector<char> rowUsed(std::size_t(m_maps.height), 0);
+        for (const auto& c : cells)
+            for (const Run& rn : c) rowUsed[std::size_t(rn.row)] = 1;
+        m_path.rows = 0;
+        for (char u : rowUsed) m_path.rows += u;
+    }
+
+    void push(Move m) {
+        const double d = std::isnan(m_px) ? 0.0 : std::sqrt((m.x - m_px) * (m.x - m_px) + (m.y - m_py) * (m.y - m_py) + (m.z - m_pz) * (m.z - m_pz));
+        if (m.kind == MoveKind::Tattoo) {
+            // The tattooed line's length (in XY); the time follows the feed along the path.
+            m_path.tattooLengthMm += std::isnan(m_px) ? 0.0 : std::hypot(m.x - m_px, m.y - m_py);
+            m_path.estimatedSeconds += d / (m.feed / 60.0);
+        } else if (m.kind == MoveKind::Travel || m.kind == MoveKind::Hover) {
+            m_path.travelLengthMm += d;
+            m_path.estimatedSeconds += moveSeconds(d, (m.kind == MoveKind::Hover ? m.feed : m_p.rapidMmPerMin) / 60.0, m_p.xyAccelMmPerS2);
+        } else if (m.kind == MoveKind::Plunge || m.kind == MoveKind::Retract) {
+            m_path.travelLengthMm += d;
+            m_path.estimatedSeconds += moveSeconds(d, m_p.zFeedMmPerMin / 60.0, m_p.zAccelMmPerS2);
+        } else if (m.kind == MoveKind::GunOn || m.kind == MoveKind::Dwell) {
+            m_path.estimatedSeconds += m.seconds;
+        }
+        if (m.kind == MoveKind::Travel || m.kind == MoveKind::Plunge || m.kind == MoveKind::Tattoo || m.kind == MoveKind::Retract ||
+            m.kind == MoveKind::Hover) {
+            m_px = m.x, m_py = m.y, m_pz = m.z;
+        }
+        m_path.moves.push_back(m);
+    }
+
+    // A tattoo move to (x1, y) at liftoff l, split where the height map's grid lines cross it
+    // (bilinear is linear in x along a row between them, so each piece is exact).
+    void tattooTo(double x1, double y, double l, int row) {
+        if (m_hm && m_hm->nx > 1) {
+            const double x0 = m_px;
+            const double lo = std::min(x0, x1), hi = std::max(x0, x1);
+            std::vector<double> cuts;
+            for (int i = 0; i < m_hm->nx; ++i) {
+                const double gx = m_hm->x0 + i * m_hm->dx;
+                if (gx > lo + 1e-9 && gx < hi - 1e-9) cuts.push_back(gx);
+            }
+            if (x1 < x0) std::reverse(cuts.begin(), cuts.end());
+            for (double c : cuts) push({MoveKind::Tattoo, c, y, surf(c, y) + l + m_off, m_p.tattooFeedMmPerMin, 0, row});
+        }
+        push({MoveKind::Tattoo, x1, y, surf(x1, y) + l + m_off, m_p.tattooFeedMmPerMin, 0, row});
+    }
+
+    // Onto the run's first pixel: from the hover height across a short gap with the gun running,
+    // else (the first run, or a gap past the break-even length) up to the safe height, across
+    // with the gun off, the gun on and down to hover over the run's edge.
+    void approach(double xa, double y, int row) {
+        const double gap = std::isnan(m_px) ? 1e300 : std::hypot(xa - m_px, y - m_py);
+        if (!m_gunOn || gap > m_p.hoverBreakEvenMm()) {
+            if (m_gunOn) {
+                push({MoveKind::Retract, m_px, m_py, m_safeZ, m_p.zFeedMmPerMin, 0, row});
+                push({MoveKind::GunOff, m_px, m_py, m_safeZ, 0, 0, row});
+                m_gunOn = false;
+            }
+            push({MoveKind::Travel, xa, y, m_safeZ, 0, 0, row});
+            push({MoveKind::GunOn, xa, y, m_safeZ, 0, m_p.gunSpinUpS, row});
+            m_gunOn = true;
+            push({MoveKind::Retract, xa, y, m_hoverZ, m_p.zFeedMmPerMin, 0, row}); // down to hover, over the run's edge
+        } else if (std::abs(m_px - xa) > 1e-9 || std::abs(m_py - y) > 1e-9) {
+            push({MoveKind::Hover, xa, y, m_hoverZ, m_p.hoverFeedMmPerMin, 0, row});
+        }
+    }
+
+    // One run of a cell's zig-zag, in direction dir: onto its first pixel within the first
+    // machine step, the pixels with their height changes across pixel edges (method §1), and up
+    // to hover within the last step.
+    void tattooRun(const Run& rn, int dir) {
+        const double step = m_p.zStepMm;
+        const double y = rowY(rn.row);
+        const int first = dir > 0 ? rn.a : rn.b, last = dir > 0 ? rn.b : rn.a;
+        const double xa = dir > 0 ? edge(rn.a) : edge(rn.b + 1);
+        const double xb = dir > 0 ? edge(rn.b + 1) : edge(rn.a);
+        const float* rowL = m_L.data() + std::size_t(rn.row) * m_maps.width;
+        approach(xa, y, rn.row);
+        double l = quantised(rowL[first]);
+        const double x1 = xa + dir * step;
+        push({MoveKind::Plunge, x1, y, surf(x1, y) + l + m_off, m_p.zFeedMmPerMin, 0, rn.row});
+        for (int c = first;;) {
+            int e = c; // run of equal (quantised) liftoff
+            while (e != last && quantised(rowL[e + dir]) == l) e += dir;
+            m_path.pixels += std::size_t(std::abs(e - c) + 1);
+            const double exitX = dir > 0 ? edge(e + 1) : edge(e);
+            // Hold until the last step of the run of equal height.
+            tattooTo(exitX - dir * step, y, l, rn.row);
+            if (e == last) break;
+            const double ln = quantised(rowL[e + dir]);
+            const double xn = exitX + dir * step;
+            // Across the edge the needle keeps the tattoo feed in X (the feed is along the path,
+            // so it is raised by the path's slope; GRBL holds Z to its maximum rate): the two
+            // steps get no more ink than any other, and a height change costs what the Z axis
+            // needs, not its length at 5 mm/s.
+            const double zn = surf(xn, y) + ln + m_off, dz = zn - m_pz, dxy = std::hypot(xn - m_px, y - m_py);
+            const double slopeFeed = dxy > 0 ? m_p.tattooFeedMmPerMin * std::sqrt(dxy * dxy + dz * dz) / dxy : m_p.tattooFeedMmPerMin;
+            push({MoveKind::Tattoo, xn, y, zn, std::min(m_p.maxFeedMmPerMin, std::round(slopeFeed)), 0, rn.row});
+            l = ln;
+            c = e + dir;
+        }
+        push({MoveKind::Retract, xb, y, m_hoverZ, m_p.zFeedMmPerMin, 0, rn.row}); // up within the last step
+    }
+
+    const LiftoffMaps& m_maps;
+    const MachineProfile& m_p;
+    const ToolpathOptions& m_o;
+    const HeightMap* m_hm;
+    const std::vector<float>& m_L;
+    InkToolpath m_path;
+    double m_off = 0, m_safeZ = 0, m_hoverZ = 0;
+    double m_px = std::numeric_limits<double>::quiet_NaN(), m_py = m_px, m_pz = 0;
+    bool m_gunOn = false;
+};
+
+} // namespace
+
+Result<std::vector<InkToolpath>> planToolpaths(const LiftoffMaps& maps, const MachineProfile& profile,
+                                               const ToolpathOptions& o, const std::atomic<bool>* cancel) {
+    std::vector<int> order;
+    if (Status s = checkPlanInputs(maps, profile, o, order); !s) return s.error();
+    std::vector<InkToolpath> out;
+    for (int k : order) {
+        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG("job generation cancelled"));
+        InkPlanner planner(maps, profile, o, k);
+        if (!planner.plan(cellsOf(maps.liftoffMm[std::size_t(k)], maps.width, maps.height), cancel))
+            return makeError(ErrorCode::Cancelled, SKS_MSG("job generation cancelled"));
+        out.push_back(planner.take());
     }
     return out;
 }

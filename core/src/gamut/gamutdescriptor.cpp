@@ -208,37 +208,49 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
         g.m_slabCentres.emplace_back(n > 0 ? sa[static_cast<std::size_t>(l)] / n : std::nan(""),
                                      n > 0 ? sb[static_cast<std::size_t>(l)] / n : std::nan(""));
     }
+    g.closeSamplingGaps(reachOut);
+    g.smoothAcrossHueAndChroma();
+    // Where the neutral axis can serve as focal point, on a 0.5 L* grid (focalPoint()).
+    for (int i = 0; i <= 200; ++i)
+        g.m_axisReached.push_back(g.axisReachedAt(i * 0.5));
+    g.footprintFromWhite(colours, white);
+    return g;
+}
+
+// Closes the gaps the sampling grid leaves (within a sector, across hue) and lets the slabs whose
+// footprint surrounds the neutral axis reach it in every hue plane.
+void GamutDescriptor::closeSamplingGaps(const std::vector<double>& reachOut) {
     // Close the gaps the sampling grid leaves: within a sector, between its lowest and highest
     // slab; then empty sectors from their neighbours.
     for (int h = 0; h < kHueSectors; ++h) {
         int first = -1, last = -1;
         for (int l = 0; l < kLightnessSlabs; ++l)
-            if (!g.cell(h, l).empty()) {
+            if (!cell(h, l).empty()) {
                 if (first < 0) first = l;
                 last = l;
             }
         for (int l = first + 1; first >= 0 && l < last; ++l) {
-            if (!g.cell(h, l).empty())
+            if (!cell(h, l).empty())
                 continue;
             int lo = l - 1, hi = l + 1;
-            while (g.cell(h, hi).empty()) ++hi;
+            while (cell(h, hi).empty()) ++hi;
             const float t = float(l - lo) / float(hi - lo);
-            Cell& c = g.cell(h, l);
-            c.cMin = g.cell(h, lo).cMin + t * (g.cell(h, hi).cMin - g.cell(h, lo).cMin);
-            c.cMax = g.cell(h, lo).cMax + t * (g.cell(h, hi).cMax - g.cell(h, lo).cMax);
+            Cell& c = cell(h, l);
+            c.cMin = cell(h, lo).cMin + t * (cell(h, hi).cMin - cell(h, lo).cMin);
+            c.cMax = cell(h, lo).cMax + t * (cell(h, hi).cMax - cell(h, lo).cMax);
         }
         for (int l = 0; l < kLightnessSlabs; ++l)
-            if (!g.cell(h, l).empty() && g.cell(h, l).cMin < kAxisSnap)
-                g.cell(h, l).cMin = 0;
+            if (!cell(h, l).empty() && cell(h, l).cMin < kAxisSnap)
+                cell(h, l).cMin = 0;
     }
     // Close notches in each sector's lightness extent across hue as well (up to three sectors
     // on each side): sparse sampling leaves some sectors short of their neighbours' top.
     for (int k = 1; k <= 3; ++k) {
-        const auto hl = g.m_hueLightness;
+        const auto hl = m_hueLightness;
         for (int h = 0; h < kHueSectors; ++h) {
             const auto& a = hl[static_cast<std::size_t>((h - k + kHueSectors) % kHueSectors)];
             const auto& b = hl[static_cast<std::size_t>((h + k) % kHueSectors)];
-            auto& c = g.m_hueLightness[static_cast<std::size_t>(h)];
+            auto& c = m_hueLightness[static_cast<std::size_t>(h)];
             if (a.second < a.first || b.second < b.first || c.second < c.first)
                 continue;
             c.first = std::min(c.first, std::max(a.first, b.first));
@@ -252,22 +264,26 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
             surrounds = reachOut[static_cast<std::size_t>(l * kHueSectors + k)] > 0;
         if (surrounds)
             for (int h = 0; h < kHueSectors; ++h)
-                if (!g.cell(h, l).empty())
-                    g.cell(h, l).cMin = 0;
+                if (!cell(h, l).empty())
+                    cell(h, l).cMin = 0;
     }
+}
+
+// The boundary made smooth and safe for interpolation: hue notches closed, chroma dilated.
+void GamutDescriptor::smoothAcrossHueAndChroma() {
     // Across hue, close the notches the discrete ink levels leave (a sector whose neighbours on
     // both sides reach further): a one-dimensional morphological closing per slab.
     for (int pass = 1; pass <= 2; ++pass)
         for (int l = 0; l < kLightnessSlabs; ++l) {
             std::vector<Cell> row(kHueSectors);
             for (int h = 0; h < kHueSectors; ++h)
-                row[static_cast<std::size_t>(h)] = g.cell(h, l);
+                row[static_cast<std::size_t>(h)] = cell(h, l);
             for (int h = 0; h < kHueSectors; ++h) {
                 const Cell& a = row[static_cast<std::size_t>((h - pass + kHueSectors) % kHueSectors)];
                 const Cell& b = row[static_cast<std::size_t>((h + pass) % kHueSectors)];
                 if (a.empty() || b.empty())
                     continue;
-                Cell& c = g.cell(h, l);
+                Cell& c = cell(h, l);
                 const float reach = std::min(a.cMax, b.cMax), floor = std::max(a.cMin, b.cMin);
                 if (c.empty()) {
                     c.cMin = floor;
@@ -284,10 +300,10 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
     // hue and lightness), which gamut mapping and the baked LUT need. The price is an outward
     // margin of at most one cell (5°, 2 L*).
     {
-        const std::vector<Cell> orig = g.m_cells;
+        const std::vector<Cell> orig = m_cells;
         for (int h = 0; h < kHueSectors; ++h)
             for (int l = 0; l < kLightnessSlabs; ++l) {
-                Cell& c = g.cell(h, l);
+                Cell& c = cell(h, l);
                 // Empty cells next to occupied ones are grown into, so that interpolation
                 // toward the (now further out) empty cells never cuts an occupied one.
                 for (int dh = -1; dh <= 1; ++dh)
@@ -307,12 +323,13 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
                     }
             }
     }
-    for (const Cell& c : g.m_cells)
+    for (const Cell& c : m_cells)
         if (!c.empty())
-            g.m_chromaMax = std::max(g.m_chromaMax, double(c.cMax));
-    // Where the neutral axis can serve as focal point, on a 0.5 L* grid (focalPoint()).
-    for (int i = 0; i <= 200; ++i)
-        g.m_axisReached.push_back(g.axisReachedAt(i * 0.5));
+            m_chromaMax = std::max(m_chromaMax, double(c.cMax));
+}
+
+// The footprint seen from the white, and the white's offset from its centroid.
+void GamutDescriptor::footprintFromWhite(const std::vector<Lab>& colours, const Lab& white) {
     // The footprint seen from the white, for the white's offset.
     std::vector<double> reach(kHueSectors, 0.0);
     for (const Lab& lab : colours) {
@@ -324,18 +341,17 @@ GamutDescriptor GamutDescriptor::fromSamples(const std::vector<Lab>& colours, co
     for (int s = 0; s < kHueSectors; ++s) {
         const double r = reach[static_cast<std::size_t>(s)];
         const double a = (s + 0.5) * kSector * std::numbers::pi / 180;
-        g.m_footprint.emplace_back(white.a + r * std::cos(a), white.b + r * std::sin(a));
+        m_footprint.emplace_back(white.a + r * std::cos(a), white.b + r * std::sin(a));
     }
     // The white's offset from the footprint's centroid, relative to the footprint's mean radius.
     double ca = 0, cb = 0, meanR = 0;
-    for (const auto& [a, b] : g.m_footprint) {
+    for (const auto& [a, b] : m_footprint) {
         ca += a / kHueSectors;
         cb += b / kHueSectors;
     }
-    for (const auto& [a, b] : g.m_footprint)
+    for (const auto& [a, b] : m_footprint)
         meanR += std::hypot(a - ca, b - cb) / kHueSectors;
-    g.m_whiteOffset = meanR > 0 ? std::hypot(white.a - ca, white.b - cb) / meanR : 0.0;
-    return g;
+    m_whiteOffset = meanR > 0 ? std::hypot(white.a - ca, white.b - cb) / meanR : 0.0;
 }
 
 std::pair<double, double> GamutDescriptor::lightnessRange(double hueDeg) const {

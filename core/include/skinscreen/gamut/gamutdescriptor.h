@@ -107,6 +107,10 @@ public:
     const std::vector<std::pair<double, double>>& footprint() const { return m_footprint; }
 
 private:
+    // fromSamples' steps after binning the samples.
+    void closeSamplingGaps(const std::vector<double>& reachOut);
+    void smoothAcrossHueAndChroma();
+    void footprintFromWhite(const std::vector<Lab>& colours, const Lab& white);
     struct Cell {
         float cMin = 0, cMax = -1; // cMax < 0: empty
         bool empty() const { return cMax < 0; }
