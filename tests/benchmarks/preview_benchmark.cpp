@@ -1,7 +1,16 @@
 // The tiled preview engine (core/preview): building a design's tiles and pyramid, the whole
 // design's prediction tile by tile, and what a view needs after a skin change (the visible
 // tiles at the level it shows). Run: build/default/tests/skinscreen_benchmarks --benchmark_filter=Tiled
+#include <skinscreen/calibration/fit.h>
+#include <skinscreen/calibration/inklab.h>
+#include <skinscreen/calibration/target.h>
+#include <skinscreen/calibration/virtuallab.h>
+#include <skinscreen/coverup/coverup.h>
+#include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/library/library.h>
+#include <skinscreen/skin/replicate.h>
+
+#include <fishdesign.h>
 #include <skinscreen/preview/tiledpreview.h>
 
 #include <benchmark/benchmark.h>
@@ -124,9 +133,60 @@ void BM_CancelLatency(benchmark::State& state) {
     state.counters["icc_s"] = icc;
 }
 
+// The other long core computations through the same RunControl (issue 29): calibration, the ink
+// lab, replication, the cover-up plan and job building, each cancelled at several points of its
+// run; the worst latency of each (target 0.2 s).
+void BM_CancelLatencyOfEveryLongComputation(benchmark::State& state) {
+    const Device& device = referenceDevice();
+    const Substrate& monk08 = *findSubstrate("monk-08");
+    const SpectralMeasurements primaries =
+        simulateMeasurements(*primariesTarget(device), virtualLabDevice(), virtualLabDevice().base, VirtualLabOptions::noiseFree());
+    Image photo = Image::filled(400, 300, 0, 0, 0, 1), fresh = Image::filled(200, 150, 0, 0, 0, 1), old = fresh;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(0.05f, 0.95f);
+    for (Image* img : {&photo, &fresh, &old})
+        for (std::size_t i = 0; i < img->pixelCount(); ++i)
+            for (int c = 0; c < 3; ++c) img->rgba[4 * i + std::size_t(c)] = u(rng);
+    const Substrate& monk03 = *findSubstrate("monk-03");
+    const PreviewPipeline oldPipeline(device, monk03, MappingStrategy::Direct);
+    const Mixer mixer(device, monk03, Colorimeter());
+    const auto fish = skinscreen::testing::fishDesign(1200, 800);
+    JobRequest job;
+    job.device = device;
+    job.substrate = *findSubstrate("monk-05");
+    job.placement.widthMm = 120;
+    double calibration = 0, inkLab = 0, replication = 0, coverup = 0, building = 0;
+    for (auto _ : state) {
+        calibration = worstLatency([&](const RunControl& run) {
+            CalibrationOptions o;
+            o.run = run;
+            (void)calibrateDeviceFromMeasurements({&primaries, "primaries.txt"}, nullptr, device, 5, o);
+        }, {50, 400, 1500});
+        inkLab = worstLatency([&](const RunControl& run) {
+            InkLabOptions o;
+            o.run = run;
+            (void)designInk(device, monk08, colorCheckerTargets(), o);
+        }, {50, 400, 1500});
+        replication = worstLatency([&](const RunControl& run) {
+            ReplicationOptions o;
+            o.run = run;
+            (void)replicateSkin(photo, device, monk08, o);
+        }, {50, 300});
+        coverup = worstLatency([&](const RunControl& run) { (void)planCoverup(old, oldPipeline, fresh, mixer, device, {}, {}, run); },
+                               {50, 300});
+        building = worstLatency([&](const RunControl& run) { (void)buildJobFromDesign(*fish, job, run); }, {50, 300, 900});
+    }
+    state.counters["calibration_s"] = calibration;
+    state.counters["ink_lab_s"] = inkLab;
+    state.counters["replication_s"] = replication;
+    state.counters["coverup_s"] = coverup;
+    state.counters["job_building_s"] = building;
+}
+
 } // namespace
 
 BENCHMARK(BM_CancelLatency)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_CancelLatencyOfEveryLongComputation)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_TiledImageBuild)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_TiledPreviewWholeDesign)->ArgsProduct({{4000}, {0, 1}})->ArgNames({"side", "all_planes"})->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_TiledPreviewVisibleAfterASkinChange)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();

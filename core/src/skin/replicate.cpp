@@ -67,8 +67,11 @@ Result<Replication> replicateSkin(const Image& photo, const Device& device, cons
     } else {
         r.target = photo;
     }
-    // Colorimetric: reachable colours are kept (HPMINDE), so a skin that can be matched is.
-    const PreviewPipeline pipe(device, substrate, MappingStrategy::Hpminde);
+    // Colorimetric: reachable colours are kept (HPMINDE), so a skin that can be matched is. The
+    // gamut descriptor first, cancellably (it is most of the pipeline's construction).
+    auto gamut = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(device, substrate, o.run.cancelFlag()));
+    if (o.run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG("the replication was cancelled"));
+    const PreviewPipeline pipe(device, substrate, MappingStrategy::Hpminde, {}, gamut);
     const double lMin = pipe.gamut().lightnessMin();
     // The distinct 8-bit colours, each separated once.
     auto key = [](const float* p) {
