@@ -179,6 +179,62 @@ Result<std::vector<Lab>> parseLabTargets(std::string_view text, std::string_view
     return out;
 }
 
+// Eq. 11's starts: a light, scattering ink (what lifts a dark skin), a neutral mid ink, and each
+// present ink's own spectra (within the bounds). The best cost wins.
+std::vector<std::pair<std::array<double, kB>, std::array<double, kB>>> eq11Starts(const Device& device, double sMax) {
+    std::vector<std::pair<std::array<double, kB>, std::array<double, kB>>> starts;
+    std::array<double, kB> K{}, S{};
+    K.fill(0.01), S.fill(std::min(sMax, 0.1));
+    starts.emplace_back(K, S);
+    K.fill(0.3);
+    starts.emplace_back(K, S);
+    for (const Ink& i : device.inks) {
+        for (int b = 0; b < kB; ++b)
+            K[std::size_t(b)] = std::max(0.0, i.material.K[b]), S[std::size_t(b)] = std::clamp(i.material.S[b], 1e-4, sMax);
+        starts.emplace_back(K, S);
+    }
+    return starts;
+}
+
+// One Eq. 11 solve with the options' limits, cancelled through the run's flag.
+void solveEq11(ceres::Problem& problem, const InkLabOptions& o, ceres::Solver::Summary& summary) {
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_SCHUR;
+    so.max_num_iterations = o.maxIterations;
+    so.function_tolerance = 1e-9;
+    so.parameter_tolerance = 1e-10;
+    so.logging_type = ceres::SILENT;
+    CancelCallback cb(o.run.cancelFlag());
+    so.callbacks.push_back(&cb);
+    ceres::Solve(so, &problem, &summary);
+}
+
+// The fitted ink (its assumed liftoff model until a ramp is measured) and the device with it.
+void addNewInk(InkLabResult& res, const Device& device, const Substrate& substrate, const InkLabOptions& o, std::size_t targets,
+               const std::array<double, kB>& K, const std::array<double, kB>& S) {
+    for (int b = 0; b < kB; ++b) res.ink.material.K[b] = K[std::size_t(b)], res.ink.material.S[b] = S[std::size_t(b)];
+    res.ink.liftoff = assumedLiftoff(device, o.maxConcentration);
+    res.device = device;
+    res.device.inks.push_back(res.ink);
+    res.device.name = device.name + " + " + o.inkName;
+    res.device.provenance = device.provenance + "; ink " + o.inkId + " designed by the ink lab (Eq. 11) on " + substrate.id +
+                            " for " + std::to_string(targets) + " targets" + (o.boundScatter ? "" : ", scattering unbounded") +
+                            "; its liftoff model is assumed until a ramp is measured";
+}
+
+// Every target already shows within the bound: the device as it is, each target as it shows.
+void markNothingToGain(InkLabResult& res, const Device& device, const std::vector<Lab>& targets, const std::vector<Separation>& before) {
+    res.nothingToGain = true;
+    res.note = SKS_MSG("every target is already reproduced within %1 ΔE00 on this skin (mean %2): a new ink has nothing to gain",
+                       Message::number(res.maxBefore, 3), Message::number(res.meanBefore, 3));
+    res.device = device;
+    res.after = res.before;
+    res.afterGamut = res.beforeGamut; // the gamut as it is
+    res.meanAfter = res.meanBefore, res.maxAfter = res.maxBefore;
+    for (std::size_t t = 0; t < targets.size(); ++t)
+        res.targets.push_back({targets[t], before[t].predicted, before[t].predicted, before[t].deltaE00, before[t].deltaE00, 0});
+}
+
 Result<InkLabResult> designInk(const Device& device, const Substrate& substrate, const std::vector<Lab>& targets,
                                const InkLabOptions& o) {
     if (targets.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the ink lab needs at least one target colour"));
@@ -217,15 +273,7 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
     res.ink.id = o.inkId;
     res.ink.name = o.inkName;
     if (res.maxBefore <= o.nothingToGainDeltaE) {
-        res.nothingToGain = true;
-        res.note = SKS_MSG("every target is already reproduced within %1 ΔE00 on this skin (mean %2): a new ink has nothing to gain",
-                           Message::number(res.maxBefore, 3), Message::number(res.meanBefore, 3));
-        res.device = device;
-        res.after = res.before;
-        res.afterGamut = g0;
-        res.meanAfter = res.meanBefore, res.maxAfter = res.maxBefore;
-        for (std::size_t t = 0; t < targets.size(); ++t)
-            res.targets.push_back({targets[t], before[t].predicted, before[t].predicted, before[t].deltaE00, before[t].deltaE00, 0});
+        markNothingToGain(res, device, targets, before);
         progress(1, SKS_MSG("nothing to gain"));
         return res;
     }
@@ -247,21 +295,7 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
     upper[std::size_t(P)] = o.maxConcentration;
     const double sMax = o.boundScatter ? o.scatterMax : 10.0;
 
-    // Starts: a light, scattering ink (what lifts a dark skin), a neutral mid ink, and each
-    // present ink's own spectra (within the bounds). The best Eq. 11 cost wins.
-    std::vector<std::pair<std::array<double, kB>, std::array<double, kB>>> starts;
-    {
-        std::array<double, kB> K{}, S{};
-        K.fill(0.01), S.fill(std::min(sMax, 0.1));
-        starts.emplace_back(K, S);
-        K.fill(0.3);
-        starts.emplace_back(K, S);
-        for (const Ink& i : device.inks) {
-            for (int b = 0; b < kB; ++b)
-                K[std::size_t(b)] = std::max(0.0, i.material.K[b]), S[std::size_t(b)] = std::clamp(i.material.S[b], 1e-4, sMax);
-            starts.emplace_back(K, S);
-        }
-    }
+    const auto starts = eq11Starts(device, sMax); // the best Eq. 11 cost wins
     struct Solution {
         std::array<double, kB> K{}, S{};
         std::vector<std::vector<double>> c;
@@ -311,16 +345,8 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
         // term is ½Σ r² in Ceres; the regulariser is scaled to match Eq. 11's Σ r² + w_reg ||x''||_1.
         addBandSmoothness(problem, cur.K.data(), 0.5 * o.wReg);
         addBandSmoothness(problem, cur.S.data(), 0.5 * o.wReg);
-        ceres::Solver::Options so;
-        so.linear_solver_type = ceres::DENSE_SCHUR;
-        so.max_num_iterations = o.maxIterations;
-        so.function_tolerance = 1e-9;
-        so.parameter_tolerance = 1e-10;
-        so.logging_type = ceres::SILENT;
-        CancelCallback cb(o.run.cancelFlag());
-        so.callbacks.push_back(&cb);
         ceres::Solver::Summary summary;
-        ceres::Solve(so, &problem, &summary);
+        solveEq11(problem, o, summary);
         if (cancelled()) return cancelledError;
         cur.cost = 2 * summary.final_cost;
         if (cur.cost < best.cost) best = std::move(cur);
@@ -328,14 +354,7 @@ Result<InkLabResult> designInk(const Device& device, const Substrate& substrate,
 
     // The device with the new ink; every target separated again with all inks.
     progress(0.88, SKS_MSG("the gamut with the new ink"));
-    for (int b = 0; b < kB; ++b) res.ink.material.K[b] = best.K[std::size_t(b)], res.ink.material.S[b] = best.S[std::size_t(b)];
-    res.ink.liftoff = assumedLiftoff(device, o.maxConcentration);
-    res.device = device;
-    res.device.inks.push_back(res.ink);
-    res.device.name = device.name + " + " + o.inkName;
-    res.device.provenance = device.provenance + "; ink " + o.inkId + " designed by the ink lab (Eq. 11) on " + substrate.id +
-                            " for " + std::to_string(targets.size()) + " targets" + (o.boundScatter ? "" : ", scattering unbounded") +
-                            "; its liftoff model is assumed until a ramp is measured";
+    addNewInk(res, device, substrate, o, targets.size(), best.K, best.S);
     res.cost = best.cost;
     const Mixer mixer5(res.device, substrate, cm);
     const Separator sep5(mixer5, res.device, SeparationOptions::preview());
