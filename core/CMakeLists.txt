@@ -54,6 +54,7 @@ add_library(skinscreen_core
     src/machine/grbl.cpp
     src/machine/jobrunner.cpp
     src/machine/checkrunner.cpp
+    src/machine/session.cpp
 )
 add_library(skinscreen::core ALIAS skinscreen_core)
 target_include_directories(skinscreen_core PUBLIC

@@ -1,18 +1,16 @@
 #pragma once
-// The machine driver: a QObject living on its own QThread that creates and owns the QSerialPort,
-// driven by readyRead / errorOccurred / timers. The GUI (and `skinscreen send`) talk to it only
-// through queued slots and signals (MachineConnection wraps that). It connects (soft reset →
-// banner → $$ → $I → ready), polls status at 5 Hz, streams jobs with the core JobRunner, pauses
-// between inks, jogs, homes, unlocks, zeroes, and on every fault stops safely (feed hold, then
-// reset, then raise the needle) and writes a checkpoint to resume from. Every line sent and
-// received goes to a log next to the job.
+// The studio's serial pump: a QObject living on its own QThread that creates and owns the
+// QSerialPort and moves bytes between it and the core's GRBL session (core/machine/session.h),
+// which holds all of the protocol: the connect handshake, the settings check, status tracking,
+// the runs, the stop and resume sequences. The GUI talks to it only through queued slots and
+// signals (MachineConnection wraps that); the pump turns the session's events into those
+// signals and writes the run's log next to the job.
 
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/fabrication/machineruns.h>
 #include <skinscreen/fabrication/timeestimate.h>
-#include <skinscreen/machine/jobrunner.h>
+#include <skinscreen/machine/session.h>
 
-#include <QElapsedTimer>
 #include <QFile>
 #include <QMap>
 #include <QObject>
@@ -40,16 +38,16 @@ public:
         int statusIntervalMs = 200;  ///< 5 Hz
         int drainQuietMs = 250;      ///< after opening: the line quiet this long before the reset
     };
-    void setOptions(const Options& o) { m_options = o; }
+    void setOptions(const Options& o);
     /// The controller's settings as read with $$ at connect.
-    const grbl::Settings& settings() const { return m_settings; }
+    const grbl::Settings& settings() const { return m_session.settings(); }
 
 public slots:
     /// The machine profile in use: a job is checked against it (not only against the profile
     /// the job file carries) and against the controller's settings before its first line.
-    void setMachineProfile(const skinscreen::MachineProfile& profile) { m_allowed = profile; }
+    void setMachineProfile(const skinscreen::MachineProfile& profile) { m_session.setMachineProfile(profile); }
     void openPort(const QString& name, int baud);
-    void closePort() { closePortBecause(tr("Disconnected.")); }
+    void closePort();
     /// `jobPath` names the files written beside it (log, checkpoint).
     void startJob(std::shared_ptr<const skinscreen::TattooJob> job, const QString& jobPath);
     /// Traces the job's outline (frameJob) at the safe height with the gun off.
@@ -78,9 +76,9 @@ public slots:
     void emergencyStop(); ///< reset at once (then the needle is raised once unlocked)
     void jog(double dx, double dy, double dz, double feedMmPerMin);
     void jogCancel();
-    void home();
-    void unlock();
-    void setWorkZero();
+    void home() { sendLine(QStringLiteral("$H")); }
+    void unlock() { sendLine(QStringLiteral("$X")); }
+    void setWorkZero() { sendLine(QStringLiteral("G10 L20 P1 X0 Y0 Z0")); }
     void sendLine(const QString& line); ///< a manual command (not while a job runs)
     /// Reads the controller's settings again ($$); controllerSettings follows.
     void readSettings();
@@ -120,84 +118,16 @@ private:
     void onReadyRead();
     void onError();
     void onPoll();
-    void handleLine(const std::string& line);
-    void onStatus(const grbl::StatusReport& report);
-    /// The job against the profile in use and the controller's settings; false (and jobRefused)
-    /// when it must not run. Warnings go out as messages.
-    bool admitJob(const TattooJob& job);
-    /// Closes the port and says why, once (the reason, not a bare "Disconnected." before it).
-    void closePortBecause(const QString& why);
-    void write(const QByteArray& bytes, bool log = true);
-    void writeLine(const std::string& line);
-    void pumpJob();
-    void faultJob(const QString& reason, bool mayHaveContinued);
-    void beginStopSequence();
-    void stopSequenceStep(const grbl::Reply* reply);
-    void finishStop();
-    /// Writes `cp` (with this controller's identity) to every checkpoint file of the run; false
-    /// (and the reason in `error`) if one could not be written.
-    bool writeCheckpoints(grbl::Checkpoint cp, QString* error);
-    /// The run's end: its checkpoints are spent.
-    void spendCheckpoints();
-    void openLog(const QString& jobPath);
-    void logText(const QString& dir, const QString& text);
-    bool jobActive() const;    ///< a job, a frame, an air run or a dry run is running
-    bool runnerActive() const; ///< a job, a frame or an air run (the JobRunner) is running
-    void failDryRun(const QString& why);
-    void startRun(std::shared_ptr<const TattooJob> job, const QString& jobPath, bool autoInks);
-    /// Connected, no job running and the machine's state known; otherwise says why (jobRefused),
-    /// or keeps `retry` for the first status report after connecting. False: do not start now.
-    bool readyToStart(std::function<void()> retry);
-    void prepareClock(); // the per-line machine time of the job just started
-    MachineTime left() const;
-    void pumpCheck();
-    void finishDryRun();
+    /// Writes what the session wants written and turns its events into signals.
+    void flush();
+    void deliver(const grbl::Event& e);
 
     Options m_options;
     QSerialPort* m_port = nullptr;
     QTimer* m_poll = nullptr;
-    QElapsedTimer m_clock, m_lastByte, m_jobClock;
-    grbl::LineSplitter m_splitter;
-    std::size_t m_garbageSeen = 0;
+    grbl::Session m_session;
     QString m_lastPortError; // each port failure is reported once
-    // Draining: after the port opens, whatever arrives (a banner already queued, a board's own
-    // reset banner, garbage at a wrong baud) is read and dropped until the line is quiet; only
-    // then the soft reset whose banner starts the configuration.
-    enum class Link { Closed, Draining, WaitingForBanner, Configuring, Ready } m_link = Link::Closed;
-    QElapsedTimer m_drainClock;
-    int m_connectAttempts = 0;
-    int m_rxBuffer = 127, m_planner = 15;
-    grbl::Settings m_settings;                 // $$ at connect
-    std::optional<std::array<double, 3>> m_wco; // the last WCO: reported
-    std::string m_pins;                         // the last Pn: ("" none)
-    bool m_intervalSaid = false;                // a slow report interval is said once a connection
-    grbl::StatusTracker m_tracker;
-    std::optional<std::array<double, 3>> m_lastWpos; // the last reported work position
-    MachineProfile m_allowed;                  // the machine profile in use
-    QString m_version;
-    std::string m_controllerId;    // $I's [VER:…]: the firmware's version and the board's build info
-    QStringList m_checkpointPaths; // the run's checkpoint files (beside the job, and the one resumed from)
-    grbl::MachineState m_state = grbl::MachineState::Disconnected;
-    std::shared_ptr<const TattooJob> m_job;
-    std::unique_ptr<grbl::JobRunner> m_runner;
-    QString m_jobPath;
-    std::function<void()> m_pendingStart; // a run asked for before the first status report
-    bool m_autoInks = false;                       // a frame or an air run: no ink pauses
-    std::vector<std::vector<LineTime>> m_lineTimes; // per ink of m_job: each line's share
-    std::array<int, 3> m_overrides{100, 100, 100};  // feed, rapid, spindle (%)
-    std::unique_ptr<grbl::CheckRunner> m_check;     // a dry run in check mode
-    std::shared_ptr<const TattooJob> m_checkJob;
     QFile m_log;
-    // The stop sequence after a fault or on request.
-    enum class Stop { None, Holding, Resetting, Locating, Raising } m_stop = Stop::None;
-    QString m_stopReason;
-    bool m_mayHaveContinued = false;
-    QElapsedTimer m_stopClock;
-    int m_configReplies = 0;
-    int m_manualInFlight = 0;
-    bool m_readingSettings = false; // a $$ after connecting: its $N=v lines replace m_settings
-    QStringList m_settingWrites;    // writeSettings: the lines still to send
-    QString m_settingWriting;       // the one whose reply is awaited
 };
 
 /// Owns the worker's thread; the GUI's handle on the machine. Calls are queued to the worker.
