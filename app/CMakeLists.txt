@@ -1,7 +1,7 @@
 # The two executables: the studio GUI and the headless CLI (both thin: parsing and start-up).
 add_library(skinscreen_cli STATIC cli.cpp cli.h clisupport.h cli_calibration.cpp cli_fabrication.cpp cli_machine.cpp cli_project.cpp cli_recolour.cpp cli_coverup.cpp cli_lab.cpp)
 target_include_directories(skinscreen_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skinscreen_cli PUBLIC skinscreen::qt) # no Widgets: the CLI needs no display
+target_link_libraries(skinscreen_cli PUBLIC skinscreen::qt Qt6::SerialPort) # no Widgets: the CLI needs no display
 
 qt_add_executable(skinscreen main_cli.cpp)
 target_link_libraries(skinscreen PRIVATE skinscreen_cli)

@@ -2,23 +2,28 @@
 
 #include "clisupport.h"
 
-#include <fabricationtask.h>
-#include <grblworker.h>
 
+#include <skinscreen/fabrication/timeestimate.h>
 #include <skinscreen/io/files.h>
+#include <skinscreen/machine/session.h>
 
 #include <QCoreApplication>
 #include <QEventLoop>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSerialPort>
 #include <QSocketNotifier>
 #include <QTimer>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <unistd.h>
 
 namespace skinscreen::app {
@@ -29,62 +34,144 @@ extern "C" void onSendInterrupt(int) { g_interrupted = 1; }
 
 namespace {
 
+double steadySeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// The CLI's serial pump: the port on the CLI's own event loop, its bytes to and from the core's
+// GRBL session (core/machine/session.h: all of the protocol), the session's events to `onEvent`.
+// The studio's pump is ui/machine's GrblWorker, on a thread of its own; here one thread is
+// enough, since nothing blocks the loop (the ink prompt reads stdin through a notifier).
+class SerialSession {
+public:
+    explicit SerialSession(std::function<void(const grbl::Event&)> onEvent) : m_session(steadySeconds), m_onEvent(std::move(onEvent)) {
+        QObject::connect(&m_port, &QSerialPort::readyRead, [this] {
+            const QByteArray bytes = m_port.readAll();
+            m_session.received(std::string_view(bytes.constData(), std::size_t(bytes.size())));
+            flush();
+        });
+        QObject::connect(&m_port, &QSerialPort::errorOccurred, [this](QSerialPort::SerialPortError e) {
+            if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError || !m_port.isOpen()) return;
+            const bool gone = e == QSerialPort::ResourceError || e == QSerialPort::DeviceNotFoundError || e == QSerialPort::PermissionError;
+            m_session.portFailed(SKS_MSG("The serial port failed: %1", m_port.errorString().toStdString()), gone);
+            flush();
+        });
+        QObject::connect(&m_poll, &QTimer::timeout, [this] {
+            m_session.tick();
+            flush();
+        });
+    }
+    ~SerialSession() {
+        // The run is over for whoever listened: the port closes without a word.
+        m_onEvent = [](const grbl::Event&) {};
+        m_session.close(SKS_MSG("Disconnected."));
+        flush();
+    }
+    grbl::Session& session() { return m_session; }
+
+    /// Opens the port (8N1, no flow control) and starts the connect; false and `why` if it cannot.
+    bool open(const QString& name, int baud, QString* why) {
+        m_port.setPortName(name);
+        m_port.setBaudRate(baud);
+        m_port.setDataBits(QSerialPort::Data8);
+        m_port.setParity(QSerialPort::NoParity);
+        m_port.setStopBits(QSerialPort::OneStop);
+        m_port.setFlowControl(QSerialPort::NoFlowControl);
+        if (!m_port.open(QIODevice::ReadWrite)) {
+            *why = QStringLiteral("Cannot open %1: %2").arg(name, m_port.errorString());
+            return false;
+        }
+        m_session.opened(name.toStdString(), baud);
+        flush();
+        return true;
+    }
+    /// Writes what the session wants written and hands its events on (until it is quiet: a
+    /// handler may call the session again).
+    void flush() {
+        for (;;) {
+            const std::string out = m_session.takeOutput();
+            if (m_port.isOpen() && !out.empty()) m_port.write(out.data(), qint64(out.size()));
+            const std::vector<grbl::Event> events = m_session.takeEvents();
+            if (events.empty()) break;
+            for (const grbl::Event& e : events) {
+                if (std::holds_alternative<grbl::event::Disconnected>(e)) {
+                    m_poll.stop();
+                    m_port.close();
+                }
+                m_onEvent(e);
+            }
+        }
+        const int interval = int(m_session.pollIntervalS() * 1000.0 + 0.5);
+        if (m_port.isOpen() && (!m_poll.isActive() || m_poll.interval() != interval)) m_poll.start(interval);
+    }
+
+private:
+    QSerialPort m_port;
+    QTimer m_poll;
+    grbl::Session m_session;
+    std::function<void(const grbl::Event&)> m_onEvent;
+};
+
+QString qsay(const Message& m) { return QString::fromStdString(m.english()); }
+QString duration(double s) { return qsay(durationText(s)); }
+
+// The two figures of `send --estimate`, as text or JSON.
+void printEstimate(const TattooJob& job, const grbl::Settings& settings, const QString& version, const std::array<double, 3>& at,
+                   bool json) {
+    const auto [x, y, z] = at;
+    const grbl::ControllerEstimate e = grbl::estimateOnController(job, settings, at);
+    if (json) {
+        QJsonObject used;
+        for (int n : {11, 110, 111, 112, 120, 121, 122})
+            if (auto it = settings.find(n); it != settings.end()) used.insert(QStringLiteral("$%1").arg(n), it->second);
+        const QJsonObject o{{QStringLiteral("estimated_seconds"), std::round(e.controllerSeconds * 100) / 100},
+                            {QStringLiteral("profile_estimated_seconds"), std::round(e.profileSeconds * 100) / 100},
+                            {QStringLiteral("travel_to_start_seconds"), std::round(e.travelToStartSeconds * 100) / 100},
+                            {QStringLiteral("differs"), e.differs()},
+                            {QStringLiteral("controller"), version},
+                            {QStringLiteral("position_mm"), QJsonArray{x, y, z}},
+                            {QStringLiteral("settings"), used},
+                            {QStringLiteral("rates_used"),
+                             QJsonObject{{QStringLiteral("xy_rapid_mm_per_min"), e.used.rapidMmPerMin},
+                                         {QStringLiteral("z_mm_per_min"), e.used.zFeedMmPerMin},
+                                         {QStringLiteral("xy_accel_mm_per_s2"), e.used.xyAccelMmPerS2},
+                                         {QStringLiteral("z_accel_mm_per_s2"), e.used.zAccelMmPerS2},
+                                         {QStringLiteral("junction_deviation_mm"), e.used.junctionDeviationMm}}}};
+        out(QString::fromUtf8(QJsonDocument(o).toJson()));
+    } else {
+        out(QStringLiteral("on this controller (GRBL %1): %2 (%3 s), of which %4 s from where it stands to the start\n")
+                .arg(version, duration(e.controllerSeconds), num(e.controllerSeconds, 1), num(e.travelToStartSeconds, 1)));
+        out(QStringLiteral("by the machine profile: %1 (%2 s)%3\n")
+                .arg(duration(e.profileSeconds), num(e.profileSeconds, 1),
+                     e.differs() ? QStringLiteral("; the controller's $110-$112, $120-$122 and $11 differ from the profile's "
+                                                  "(write the profile's values from the Controller Settings tab, or with $N=V)")
+                                 : QString()));
+    }
+}
+
 // `send --estimate`: the handshake, $$ and status reports only; no line of the job is sent.
 int estimateOnPort(const TattooJob& job, const QString& port, int baud, bool json) {
-    ui::MachineConnection mc;
-    ui::GrblWorker* w = mc.worker();
+    namespace ev = grbl::event;
     QEventLoop loop;
     int exitCode = 1;
     bool ready = false, done = false;
     grbl::Settings settings;
     QString version;
-    QObject::connect(w, &ui::GrblWorker::disconnected, &loop, [&](const QString& why) {
-        if (done) return;
-        err(QStringLiteral("%1\n").arg(why));
-        loop.quit();
-    });
-    QObject::connect(w, &ui::GrblWorker::controllerSettings, &loop, [&](const QMap<int, double>& s) {
-        settings.clear();
-        for (auto it = s.begin(); it != s.end(); ++it) settings[it.key()] = it.value();
-    });
-    QObject::connect(w, &ui::GrblWorker::connected, &loop, [&](const QString& v, int) {
-        version = v;
-        ready = true;
-    });
-    QObject::connect(w, &ui::GrblWorker::position, &loop, [&](double x, double y, double z) {
-        if (!ready || done) return;
-        done = true;
-        const std::array<double, 3> at{x, y, z};
-        const grbl::ControllerEstimate e = grbl::estimateOnController(job, settings, at);
-        if (json) {
-            QJsonObject used;
-            for (int n : {11, 110, 111, 112, 120, 121, 122})
-                if (auto it = settings.find(n); it != settings.end()) used.insert(QStringLiteral("$%1").arg(n), it->second);
-            const QJsonObject o{{QStringLiteral("estimated_seconds"), std::round(e.controllerSeconds * 100) / 100},
-                                {QStringLiteral("profile_estimated_seconds"), std::round(e.profileSeconds * 100) / 100},
-                                {QStringLiteral("travel_to_start_seconds"), std::round(e.travelToStartSeconds * 100) / 100},
-                                {QStringLiteral("differs"), e.differs()},
-                                {QStringLiteral("controller"), version},
-                                {QStringLiteral("position_mm"), QJsonArray{x, y, z}},
-                                {QStringLiteral("settings"), used},
-                                {QStringLiteral("rates_used"),
-                                 QJsonObject{{QStringLiteral("xy_rapid_mm_per_min"), e.used.rapidMmPerMin},
-                                             {QStringLiteral("z_mm_per_min"), e.used.zFeedMmPerMin},
-                                             {QStringLiteral("xy_accel_mm_per_s2"), e.used.xyAccelMmPerS2},
-                                             {QStringLiteral("z_accel_mm_per_s2"), e.used.zAccelMmPerS2},
-                                             {QStringLiteral("junction_deviation_mm"), e.used.junctionDeviationMm}}}};
-            out(QString::fromUtf8(QJsonDocument(o).toJson()));
-        } else {
-            out(QStringLiteral("on this controller (GRBL %1): %2 (%3 s), of which %4 s from where it stands to the start\n")
-                    .arg(version, ui::formatDuration(e.controllerSeconds), num(e.controllerSeconds, 1), num(e.travelToStartSeconds, 1)));
-            out(QStringLiteral("by the machine profile: %1 (%2 s)%3\n")
-                    .arg(ui::formatDuration(e.profileSeconds), num(e.profileSeconds, 1),
-                         e.differs() ? QStringLiteral("; the controller's $110-$112, $120-$122 and $11 differ from the profile's "
-                                                      "(write the profile's values from the Controller Settings tab, or with $N=V)")
-                                     : QString()));
+    SerialSession serial([&](const grbl::Event& event) {
+        if (const auto* d = std::get_if<ev::Disconnected>(&event)) {
+            if (done) return;
+            err(QStringLiteral("%1\n").arg(qsay(d->why)));
+            loop.quit();
+        } else if (const auto* s = std::get_if<ev::ControllerSettings>(&event)) {
+            settings = s->settings;
+        } else if (const auto* c = std::get_if<ev::Connected>(&event)) {
+            version = QString::fromStdString(c->version);
+            ready = true;
+        } else if (const auto* p = std::get_if<ev::Position>(&event)) {
+            if (!ready || done) return;
+            done = true;
+            printEstimate(job, settings, version, p->work, json);
+            exitCode = 0;
+            loop.quit();
         }
-        exitCode = 0;
-        loop.quit();
     });
     QTimer timeout;
     timeout.setSingleShot(true);
@@ -95,7 +182,10 @@ int estimateOnPort(const TattooJob& job, const QString& port, int baud, bool jso
         loop.quit();
     });
     timeout.start(30000);
-    mc.call([w, port, baud] { w->openPort(port, baud); });
+    if (QString why; !serial.open(port, baud, &why)) {
+        err(why + QLatin1Char('\n'));
+        return 1;
+    }
     loop.exec();
     done = true;
     return exitCode;
@@ -133,98 +223,116 @@ struct SendRun {
     bool air = false, check = false, autoYes = false;
 };
 
-// Connects, runs the job (or its frame, air run, dry run or resume) through the GRBL worker with
+// Connects, runs the job (or its frame, air run, dry run or resume) through the GRBL session with
 // a progress line and ink prompts, and stops safely on Ctrl-C. The exit code.
 int streamJob(const SendRun& r) {
+    namespace ev = grbl::event;
     const auto& shared = r.job;
-    const QString& jobPath = r.jobPath;
     const auto& frame = r.frame;
-    const bool air = r.air, check = r.check, autoYes = r.autoYes;
-    ui::MachineConnection mc;
-    ui::GrblWorker* w = mc.worker();
+    const bool air = r.air, check = r.check;
     QEventLoop loop;
     int exitCode = 0;
-    QObject::connect(w, &ui::GrblWorker::disconnected, &loop, [&](const QString& why) {
-        err(QStringLiteral("\n%1\n").arg(why));
-        exitCode = 1;
-        loop.quit();
-    });
-    QObject::connect(w, &ui::GrblWorker::message, &loop, [](const QString& m) { err(QStringLiteral("\n%1\n").arg(m)); });
     // Issue 32: the job's time on this controller's rates, from where it stands, once, beside
     // the profile's where they differ (the progress line's ETA is on the controller's rates too).
     grbl::Settings controller;
     bool estimateSaid = false;
-    QObject::connect(w, &ui::GrblWorker::controllerSettings, &loop, [&](const QMap<int, double>& s) {
-        controller.clear();
-        for (auto it = s.begin(); it != s.end(); ++it) controller[it.key()] = it.value();
-    });
-    QObject::connect(w, &ui::GrblWorker::position, &loop, [&](double x, double y, double z) {
-        if (estimateSaid || controller.empty() || frame || air || check) return;
-        estimateSaid = true;
-        const grbl::ControllerEstimate e = grbl::estimateOnController(*shared, controller, std::array<double, 3>{x, y, z});
-        if (e.differs())
-            err(QStringLiteral("this job takes about %1 on this controller; the machine profile says %2\n")
-                    .arg(ui::formatDuration(e.controllerSeconds), ui::formatDuration(e.profileSeconds)));
-    });
-    QObject::connect(w, &ui::GrblWorker::connected, &loop, [&](const QString& version, int rx) {
-        err(QStringLiteral("connected: GRBL %1, %2-byte receive buffer\n").arg(version).arg(rx));
-        if (r.checkpoint)
-            mc.call([w, shared, jobPath, c = *r.checkpoint, cpPath = r.checkpointPath] {
-                w->resumeJob(shared, jobPath, c, cpPath);
-            });
-        else if (frame)
-            mc.call([w, shared, f = *frame] { w->frame(shared, f); });
-        else if (air)
-            mc.call([w, shared] { w->airRun(shared); });
-        else if (check)
-            mc.call([w, shared] { w->dryRun(shared); });
-        else
-            mc.call([w, shared, jobPath] { w->startJob(shared, jobPath); });
-    });
-    QObject::connect(w, &ui::GrblWorker::waitingForInk, &loop, [&](int ink, const QString& name, const QString& msg) {
-        err(QStringLiteral("\nink %1 of %2 (%3): %4\n").arg(ink + 1).arg(shared->inks.size()).arg(name, msg));
-        if (!autoYes) {
-            err(QStringLiteral("Press Enter to continue, Ctrl-C to stop. "));
-            std::string line;
-            std::getline(std::cin, line);
-            if (g_interrupted || !std::cin) {
-                mc.call([w] { w->stop(); });
+    // The ink prompt: Enter is read when it comes, the session polling meanwhile.
+    QSocketNotifier enter(STDIN_FILENO, QSocketNotifier::Read);
+    enter.setEnabled(false);
+    std::unique_ptr<SerialSession> serial;
+    const auto start = [&](grbl::Session& s) {
+        if (r.checkpoint) s.resumeJob(shared, r.jobPath.toStdString(), *r.checkpoint, r.checkpointPath.toStdString());
+        else if (frame) s.frame(shared, *frame);
+        else if (air) s.airRun(shared);
+        else if (check) s.dryRun(shared);
+        else s.startJob(shared, r.jobPath.toStdString());
+    };
+    const auto finish = [&](int code) {
+        exitCode = code;
+        loop.quit();
+    };
+    // The run's log beside the job, written through line by line (a killed send keeps every line).
+    QFile log;
+    const auto onEvent = [&](const grbl::Event& event) {
+        grbl::Session& s = serial->session();
+        if (const auto* d = std::get_if<ev::Disconnected>(&event)) {
+            err(QStringLiteral("\n%1\n").arg(qsay(d->why)));
+            finish(1);
+        } else if (const auto* n = std::get_if<ev::Note>(&event)) {
+            err(QStringLiteral("\n%1\n").arg(qsay(n->text)));
+        } else if (const auto* c = std::get_if<ev::ControllerSettings>(&event)) {
+            controller = c->settings;
+        } else if (const auto* p = std::get_if<ev::Position>(&event)) {
+            if (estimateSaid || controller.empty() || frame || air || check) return;
+            estimateSaid = true;
+            const grbl::ControllerEstimate e = grbl::estimateOnController(*shared, controller, p->work);
+            if (e.differs())
+                err(QStringLiteral("this job takes about %1 on this controller; the machine profile says %2\n")
+                        .arg(duration(e.controllerSeconds), duration(e.profileSeconds)));
+        } else if (const auto* c = std::get_if<ev::Connected>(&event)) {
+            err(QStringLiteral("connected: GRBL %1, %2-byte receive buffer\n").arg(QString::fromStdString(c->version)).arg(c->rxBuffer));
+            start(s);
+        } else if (const auto* w = std::get_if<ev::WaitingForInk>(&event)) {
+            err(QStringLiteral("\nink %1 of %2 (%3): %4\n").arg(w->ink + 1).arg(shared->inks.size())
+                    .arg(QString::fromStdString(w->name), qsay(w->message)));
+            if (r.autoYes) {
+                s.continueWithInk();
                 return;
             }
+            err(QStringLiteral("Press Enter to continue, Ctrl-C to stop. "));
+            enter.setEnabled(true);
+        } else if (const auto* g = std::get_if<ev::Progress>(&event)) {
+            err(QStringLiteral("\r%1 %  line %2/%3  ink %4  %5 s elapsed  ETA %6 s   ")
+                    .arg(g->total ? 100.0 * g->done / double(g->total) : 0.0, 5, 'f', 1).arg(qint64(g->done)).arg(g->total)
+                    .arg(g->ink + 1).arg(g->elapsedS, 0, 'f', 0).arg(g->etaS, 0, 'f', 0));
+        } else if (const auto* f = std::get_if<ev::JobRefused>(&event)) {
+            err(QStringLiteral("\n%1; nothing was sent\n").arg(qsay(f->reason)));
+            finish(1);
+        } else if (std::holds_alternative<ev::JobFinished>(event)) {
+            err(frame ? QStringLiteral("\nframe traced\n") : air ? QStringLiteral("\nair run finished\n") : QStringLiteral("\njob finished\n"));
+            finish(exitCode);
+        } else if (const auto* d = std::get_if<ev::DryRunFinished>(&event)) {
+            if (!d->ok) err(QStringLiteral("\ndry run stopped after %1 lines: %2\n").arg(d->checked).arg(qsay(d->reason)));
+            else err(QStringLiteral("\ndry run: %1 lines checked in check mode, %2 refused\n").arg(d->checked).arg(d->refusals.size()));
+            for (const Message& m : d->refusals) err(QStringLiteral("  %1\n").arg(qsay(m)));
+            finish(d->ok && d->refusals.empty() ? 0 : 1);
+        } else if (const auto* st = std::get_if<ev::JobStopped>(&event)) {
+            err(QStringLiteral("\nstopped: %1\n").arg(qsay(st->reason)));
+            if (!st->checkpointPath.empty())
+                err(QStringLiteral("checkpoint: %1 (resume with --resume %1)%2\n")
+                        .arg(QString::fromStdString(st->checkpointPath),
+                             st->possibleGapMm > 0 ? QStringLiteral("; up to %1 mm of the path may need a touch-up").arg(st->possibleGapMm, 0, 'f', 2)
+                                                   : QString()));
+            finish(1);
+        } else if (const auto* o = std::get_if<ev::OpenLog>(&event)) {
+            log.close();
+            if (o->path.empty()) return;
+            log.setFileName(QString::fromStdString(o->path));
+            if (log.open(QIODevice::Append | QIODevice::Text)) {
+                log.write(QByteArray::fromStdString(o->header) + '\n');
+                log.flush();
+            } else {
+                err(QStringLiteral("\nCannot write the job log %1: %2\n").arg(log.fileName(), log.errorString()));
+            }
+        } else if (const auto* l = std::get_if<ev::Log>(&event)) {
+            if (log.isOpen()) {
+                log.write(QByteArray::fromStdString(l->line) + '\n');
+                log.flush();
+            }
+        } else if (std::holds_alternative<ev::SyncLog>(event)) {
+            if (log.isOpen()) ::fsync(log.handle());
         }
-        mc.call([w] { w->continueWithInk(); });
+    };
+    serial = std::make_unique<SerialSession>(onEvent);
+    QObject::connect(&enter, &QSocketNotifier::activated, &loop, [&] {
+        enter.setEnabled(false);
+        std::string line;
+        std::getline(std::cin, line);
+        if (g_interrupted || !std::cin) serial->session().stop();
+        else serial->session().continueWithInk();
+        serial->flush();
     });
-    QObject::connect(w, &ui::GrblWorker::progress, &loop, [&](double done, qint64 total, double elapsed, double eta, int ink) {
-        err(QStringLiteral("\r%1 %  line %2/%3  ink %4  %5 s elapsed  ETA %6 s   ")
-                .arg(total ? 100.0 * done / double(total) : 0.0, 5, 'f', 1).arg(qint64(done)).arg(total).arg(ink + 1)
-                .arg(elapsed, 0, 'f', 0).arg(eta, 0, 'f', 0));
-    });
-    QObject::connect(w, &ui::GrblWorker::jobRefused, &loop, [&](const QString& reason) {
-        err(QStringLiteral("\n%1; nothing was sent\n").arg(reason));
-        exitCode = 1;
-        loop.quit();
-    });
-    QObject::connect(w, &ui::GrblWorker::jobFinished, &loop, [&] {
-        err(frame ? QStringLiteral("\nframe traced\n") : air ? QStringLiteral("\nair run finished\n") : QStringLiteral("\njob finished\n"));
-        loop.quit();
-    });
-    QObject::connect(w, &ui::GrblWorker::dryRunFinished, &loop,
-                     [&](bool ok, qint64 checked, const QStringList& refusals, const QString& reason) {
-        if (!ok) err(QStringLiteral("\ndry run stopped after %1 lines: %2\n").arg(checked).arg(reason));
-        else err(QStringLiteral("\ndry run: %1 lines checked in check mode, %2 refused\n").arg(checked).arg(refusals.size()));
-        for (const QString& r : refusals) err(QStringLiteral("  %1\n").arg(r));
-        exitCode = ok && refusals.isEmpty() ? 0 : 1;
-        loop.quit();
-    });
-    QObject::connect(w, &ui::GrblWorker::jobStopped, &loop, [&](const QString& reason, const QString& cp, double gap) {
-        err(QStringLiteral("\nstopped: %1\n").arg(reason));
-        if (!cp.isEmpty())
-            err(QStringLiteral("checkpoint: %1 (resume with --resume %1)%2\n")
-                    .arg(cp, gap > 0 ? QStringLiteral("; up to %1 mm of the path may need a touch-up").arg(gap, 0, 'f', 2) : QString()));
-        exitCode = 1;
-        loop.quit();
-    });
-    // Ctrl-C: hold and stop through the worker (the signal handler only sets a flag).
+    // Ctrl-C: hold and stop through the session (the signal handler only sets a flag).
     g_interrupted = 0;
     auto previous = std::signal(SIGINT, onSendInterrupt);
     QTimer sigPoll;
@@ -232,17 +340,22 @@ int streamJob(const SendRun& r) {
         if (g_interrupted == 1) {
             g_interrupted = 2;
             err(QStringLiteral("\ninterrupted: holding the feed and stopping...\n"));
-            mc.call([w] { w->stop(); });
+            enter.setEnabled(false);
+            serial->session().stop();
+            serial->flush();
         }
     });
     sigPoll.start(50);
-    mc.call([w, allowed = r.allowed] { w->setMachineProfile(allowed); });
-    mc.call([w, port = r.port, baud = r.baud] { w->openPort(port, baud); });
+    serial->session().setMachineProfile(r.allowed);
+    if (QString why; !serial->open(r.port, r.baud, &why)) {
+        std::signal(SIGINT, previous);
+        err(QStringLiteral("\n%1\n").arg(why));
+        return 1;
+    }
     loop.exec();
     std::signal(SIGINT, previous);
     return exitCode;
 }
-
 
 } // namespace
 

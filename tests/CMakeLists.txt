@@ -41,7 +41,7 @@ if(SKINSCREEN_BUILD_FUZZERS)
     add_library(grbl_emulator_sanitized STATIC machine/grblemulator.cpp machine/ptygrbl.cpp)
     target_include_directories(grbl_emulator_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/machine)
     target_link_libraries(grbl_emulator_sanitized PUBLIC skinscreen::core util)
-    add_executable(sanitized_tests machine/grbl_protocol_test.cpp machine/jobrunner_test.cpp
+    add_executable(sanitized_tests machine/grbl_protocol_test.cpp machine/jobrunner_test.cpp machine/session_test.cpp
                                    core/io/cgats_test.cpp core/io/materialio_test.cpp core/project/project_test.cpp)
     target_link_libraries(sanitized_tests PRIVATE skinscreen::core grbl_emulator_sanitized GTest::gtest_main
                           nlohmann_json::nlohmann_json)
@@ -107,6 +107,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/coverup/coverup_test.cpp
         machine/grbl_protocol_test.cpp
         machine/jobrunner_test.cpp
+        machine/session_test.cpp
     )
     target_link_libraries(core_tests PRIVATE skinscreen::core grbl_emulator GTest::gtest_main
                           OpenImageIO::OpenImageIO PkgConfig::LCMS2 PkgConfig::OpenColorIO

@@ -25,6 +25,7 @@
 
 #include <ptygrbl.h>
 
+#include <algorithm>
 #include <csignal>
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -559,6 +560,43 @@ TEST(Cli, CalibrateRefusesARampsFileOfAnotherTarget) {
 
 // An edited job whose bed is wider than the machine profile's, or whose moves exceed the
 // controller's $130, is refused before anything is sent.
+TEST_P(CliSend, AtEachInkItWaitsForEnterWhileTheControllerIsStillPolled) {
+    // The ink prompt blocks nothing: the session goes on polling the controller while the
+    // operator takes longer than the reply timeout (3 s) to press Enter, and the job then
+    // finishes instead of faulting on a "silent" controller.
+    using skinscreen::testing::GrblEmulator;
+    skinscreen::testing::PtyGrbl pty(200.0, board());
+    ASSERT_TRUE(pty.ok());
+    QTemporaryDir dir;
+    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                          QStringLiteral("--width-mm"), QStringLiteral("8"), QStringLiteral("-o"), job});
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    QProcess p;
+    p.start(QStringLiteral(SKINSCREEN_CLI), {QStringLiteral("send"), job, QStringLiteral("--port"), QString::fromStdString(pty.devicePath())});
+    ASSERT_TRUE(p.waitForStarted());
+    QString err;
+    int answered = 0;
+    for (int i = 0; i < 3000 && p.state() != QProcess::NotRunning; ++i) {
+        p.waitForReadyRead(50);
+        err += QString::fromUtf8(p.readAllStandardError());
+        if (err.count(QStringLiteral("Press Enter")) > answered) {
+            const long polls = pty.with([](GrblEmulator& e) { return long(std::count(e.received().begin(), e.received().end(), '?')); });
+            QThread::msleep(3600);
+            // Polled all along at about 5 Hz while it waited.
+            EXPECT_GE(pty.with([](GrblEmulator& e) { return long(std::count(e.received().begin(), e.received().end(), '?')); }) - polls, 10);
+            p.write("\n");
+            ++answered;
+        }
+    }
+    if (p.state() != QProcess::NotRunning) ASSERT_TRUE(p.waitForFinished(60000));
+    err += QString::fromUtf8(p.readAllStandardError());
+    EXPECT_EQ(p.exitCode(), 0) << err.toStdString();
+    EXPECT_GE(answered, 2);
+    EXPECT_TRUE(err.contains(QStringLiteral("job finished"))) << err.toStdString();
+    EXPECT_FALSE(err.contains(QStringLiteral("sent nothing"))) << err.toStdString();
+}
+
 TEST_P(CliSend, RefusesEditedJobsBeforeAnythingIsSent) {
     using skinscreen::testing::GrblEmulator;
     QTemporaryDir dir;

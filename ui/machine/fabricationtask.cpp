@@ -1,4 +1,5 @@
 #include "fabricationtask.h"
+#include "errortext.h"
 
 #include <skinscreen/fabrication/gcodeinterpreter.h>
 
@@ -21,13 +22,7 @@ Result<TattooJob> buildJobBlocking(const Image& design, const JobRequest& r, con
     return buildJobFromDesign(design, r, run); // its stages are said in the studio's language (errortext.h)
 }
 
-QString formatDuration(double s) {
-    const long total = std::lround(s);
-    if (total < 60) return FabricationText::tr("%1 s").arg(total);
-    const long h = total / 3600, m = (total % 3600) / 60;
-    if (h == 0) return FabricationText::tr("%1 min").arg(m);
-    return FabricationText::tr("%1 h %2 min").arg(h).arg(m);
-}
+QString formatDuration(double s) { return translated(durationText(s)); }
 
 namespace {
 

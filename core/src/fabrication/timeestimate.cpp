@@ -216,4 +216,12 @@ MachineTime remainingTimeAlong(const std::vector<LineTime>& perLine, double alon
     return t;
 }
 
+Message durationText(double s) {
+    const long total = std::lround(s);
+    if (total < 60) return SKS_MSG("%1 s", total);
+    const long h = total / 3600, m = (total % 3600) / 60;
+    if (h == 0) return SKS_MSG("%1 min", m);
+    return SKS_MSG("%1 h %2 min", h, m);
+}
+
 } // namespace skinscreen

@@ -6,6 +6,7 @@
 // before a spindle change, a dwell and a pause; dwells take their time. Per-axis maximum rates:
 // X and Y the rapid rate, Z the profile's Z feed.
 
+#include <skinscreen/common/message.h>
 #include <skinscreen/fabrication/fabrication.h>
 
 #include <array>
@@ -39,6 +40,10 @@ struct LineTime {
     /// entry and exit speed (mm/s) and acceleration (mm/s²), to replan it under an override.
     float length = 0, nominal = 0, rate = 0, entry = 0, exit = 0, accel = 0;
 };
+
+/// A duration for people, rounded to the second: "42 s", "17 min", "1 h 5 min" (to translate:
+/// ui/common/errortext.h; the CLI prints the English).
+Message durationText(double seconds);
 
 /// `plannerBlocks`: GRBL 1.1's buffer holds 16 blocks, 15 usable. With `perLine`, each line's
 /// share too (one entry per line; the shares add up to the total). `start`: where the needle
