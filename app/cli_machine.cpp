@@ -51,7 +51,7 @@ public:
         QObject::connect(&m_port, &QSerialPort::errorOccurred, [this](QSerialPort::SerialPortError e) {
             if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError || !m_port.isOpen()) return;
             const bool gone = e == QSerialPort::ResourceError || e == QSerialPort::DeviceNotFoundError || e == QSerialPort::PermissionError;
-            m_session.portFailed(SKS_MSG("The serial port failed: %1", m_port.errorString().toStdString()), gone);
+            m_session.portFailed(SKS_MSG_IN("skinscreen", "The serial port failed: %1").with(m_port.errorString().toStdString()), gone);
             flush();
         });
         QObject::connect(&m_poll, &QTimer::timeout, [this] {
@@ -62,7 +62,7 @@ public:
     ~SerialSession() {
         // The run is over for whoever listened: the port closes without a word.
         m_onEvent = [](const grbl::Event&) {};
-        m_session.close(SKS_MSG("Disconnected."));
+        m_session.close(SKS_MSG_IN("skinscreen", "Disconnected."));
         flush();
     }
     grbl::Session& session() { return m_session; }

@@ -129,18 +129,6 @@
 <context>
     <name>FabricationText</name>
     <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min</source>
-        <translation>%1 min</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min</source>
-        <translation>%1 h %2 min</translation>
-    </message>
-    <message>
         <source>%1: %2 px, %3</source>
         <translation>%1: %2 px, %3</translation>
     </message>
@@ -1781,6 +1769,186 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>Done</source>
         <translation>Fertig</translation>
     </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>Disconnected.</source>
+        <translation>Getrennt.</translation>
+    </message>
+    <message>
+        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
+        <translation>Unlesbare Bytes von der Steuerung: die serielle Leitung ist gestört.</translation>
+    </message>
+    <message>
+        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
+        <translation>%1 unlesbare Bytes von der Steuerung: die serielle Leitung ist gestört (Kabel, Baudrate, ein anderes Programm am Port?)</translation>
+    </message>
+    <message>
+        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
+        <translation>Keine Antwort der Steuerung auf %1 (Versuch %2 von %3); sie wird erneut zurückgesetzt.</translation>
+    </message>
+    <message>
+        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
+        <translation>Keine GRBL-Steuerung hat auf %1 geantwortet (keine Startmeldung); prüfen Sie Port und Baudrate.</translation>
+    </message>
+    <message>
+        <source>The controller sent nothing for %1 s.</source>
+        <translation>Die Steuerung hat %1 s lang nichts gesendet.</translation>
+    </message>
+    <message>
+        <source>the port was closed during the job</source>
+        <translation>der Port wurde während des Auftrags geschlossen</translation>
+    </message>
+    <message>
+        <source>The port was closed during the job.</source>
+        <translation>Der Port wurde während des Auftrags geschlossen.</translation>
+    </message>
+    <message>
+        <source>The port was closed during the dry run.</source>
+        <translation>Der Port wurde während des Trockenlaufs geschlossen.</translation>
+    </message>
+    <message>
+        <source>ALARM:%1 — %2</source>
+        <translation>ALARM:%1 — %2</translation>
+    </message>
+    <message>
+        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
+        <translation>Die Steuerung ist im Alarmzustand gesperrt: referenzieren (Home, $H) oder entsperren (Unlock, $X) Sie sie vor einem Auftrag, nachdem Sie geprüft haben, dass nichts im Weg ist.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
+        <translation>Der Prüfmodus der Steuerung ist an ($C): sie liest Zeilen, ohne sich zu bewegen.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
+        <translation>Der Prüfmodus der Steuerung ist aus: sie bewegt sich wieder (GRBL setzt sich beim Verlassen zurück).</translation>
+    </message>
+    <message>
+        <source>The controller refused %1: error:%2 — %3</source>
+        <translation>Die Steuerung hat %1 abgelehnt: error:%2 — %3</translation>
+    </message>
+    <message>
+        <source>Written: %1</source>
+        <translation>Geschrieben: %1</translation>
+    </message>
+    <message>
+        <source>error:%1 — %2</source>
+        <translation>error:%1 — %2</translation>
+    </message>
+    <message>
+        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
+        <translation>Die Steuerung meldet ihren Zustand alle %1 s, nicht wie verlangt alle %2 s; Positionen und Stillstandserkennung berücksichtigen das.</translation>
+    </message>
+    <message>
+        <source>The job was not started: %1</source>
+        <translation>Der Auftrag wurde nicht gestartet: %1</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation>Hinweis: %1</translation>
+    </message>
+    <message>
+        <source>Connect to the machine first.</source>
+        <translation>Verbinden Sie zuerst die Maschine.</translation>
+    </message>
+    <message>
+        <source>A job is already running.</source>
+        <translation>Es läuft bereits ein Auftrag.</translation>
+    </message>
+    <message>
+        <source>No frame: %1</source>
+        <translation>Kein Rahmen: %1</translation>
+    </message>
+    <message>
+        <source>No air run: %1</source>
+        <translation>Kein Luftlauf: %1</translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
+        <translation>Die Maschine ist %1; sie muss zum Starten Idle sein (entsperren oder referenzieren).</translation>
+    </message>
+    <message>
+        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
+        <translation>Der Auftrag wurde nicht gestartet: Der Checkpoint daneben kann nicht geschrieben werden (%1).</translation>
+    </message>
+    <message>
+        <source>Connect to an idle machine to resume.</source>
+        <translation>Verbinden Sie eine Maschine im Zustand Idle, um fortzusetzen.</translation>
+    </message>
+    <message>
+        <source>Not resumed: %1. Nothing was sent.</source>
+        <translation>Nicht fortgesetzt: %1. Es wurde nichts gesendet.</translation>
+    </message>
+    <message>
+        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
+        <translation>Nicht fortgesetzt: Der Checkpoint kann nicht als benutzt markiert werden (%1). Es wurde nichts gesendet.</translation>
+    </message>
+    <message>
+        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
+        <translation>%1 wird ab Zeile %2 von %3 fortgesetzt. Tragen Sie die Farbe erneut auf, falls die Maschine gereinigt oder gewechselt wurde. %4</translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
+        <translation>Die Maschine ist %1; sie muss für einen Trockenlauf Idle sein (entsperren oder referenzieren).</translation>
+    </message>
+    <message>
+        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
+        <translation>Farbe %1, Zeile %2 „%3“: error:%4 — %5</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running or the machine is not connected.</source>
+        <translation>Nicht jetzt: ein Auftrag läuft oder die Maschine ist nicht verbunden.</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
+        <translation>Jetzt nicht: Ein Auftrag läuft, Einstellungen werden geschrieben, oder die Maschine ist nicht verbunden.</translation>
+    </message>
+    <message>
+        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
+        <translation>Keine Einstellung: „%1“ (erwartet $N=Wert)</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>vom Bediener angehalten</translation>
+    </message>
+    <message>
+        <source>Stopped by the operator.</source>
+        <translation>Vom Bediener angehalten.</translation>
+    </message>
+    <message>
+        <source>Emergency stop.</source>
+        <translation>Not-Aus.</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>Not-Halt</translation>
+    </message>
+    <message>
+        <source>Cannot save the checkpoint: %1</source>
+        <translation>Der Prüfpunkt kann nicht gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
+        <translation>Der Auftrag ist beendet, aber sein Checkpoint %1 kann nicht als verbraucht markiert werden (%2): Löschen Sie ihn, damit niemand den beendeten Auftrag fortsetzt.</translation>
+    </message>
+    <message>
+        <source>The serial port failed: %1</source>
+        <translation>Der serielle Port ist ausgefallen: %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3044,162 +3212,6 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
-    </message>
-    <message>
-        <source>Disconnected.</source>
-        <translation>Getrennt.</translation>
-    </message>
-    <message>
-        <source>The serial port failed: %1</source>
-        <translation>Der serielle Port ist ausgefallen: %1</translation>
-    </message>
-    <message>
-        <source>(%1 unreadable bytes)</source>
-        <translation>(%1 unlesbare Bytes)</translation>
-    </message>
-    <message>
-        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
-        <translation>%1 unlesbare Bytes von der Steuerung: die serielle Leitung ist gestört (Kabel, Baudrate, ein anderes Programm am Port?)</translation>
-    </message>
-    <message>
-        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
-        <translation>Keine GRBL-Steuerung hat auf %1 geantwortet (keine Startmeldung); prüfen Sie Port und Baudrate.</translation>
-    </message>
-    <message>
-        <source>The controller sent nothing for %1 s.</source>
-        <translation>Die Steuerung hat %1 s lang nichts gesendet.</translation>
-    </message>
-    <message>
-        <source>ALARM:%1 — %2</source>
-        <translation>ALARM:%1 — %2</translation>
-    </message>
-    <message>
-        <source>error:%1 — %2</source>
-        <translation>error:%1 — %2</translation>
-    </message>
-    <message>
-        <source>Connect to the machine first.</source>
-        <translation>Verbinden Sie zuerst die Maschine.</translation>
-    </message>
-    <message>
-        <source>A job is already running.</source>
-        <translation>Es läuft bereits ein Auftrag.</translation>
-    </message>
-    <message>
-        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
-        <translation>Die Maschine ist %1; sie muss zum Starten Idle sein (entsperren oder referenzieren).</translation>
-    </message>
-    <message>
-        <source>Connect to an idle machine to resume.</source>
-        <translation>Verbinden Sie eine Maschine im Zustand Idle, um fortzusetzen.</translation>
-    </message>
-    <message>
-        <source>Stopped by the operator.</source>
-        <translation>Vom Bediener angehalten.</translation>
-    </message>
-    <message>
-        <source>Emergency stop.</source>
-        <translation>Not-Aus.</translation>
-    </message>
-    <message>
-        <source>Cannot save the checkpoint: %1</source>
-        <translation>Der Prüfpunkt kann nicht gespeichert werden: %1</translation>
-    </message>
-    <message>
-        <source>Not now: a job is running or the machine is not connected.</source>
-        <translation>Nicht jetzt: ein Auftrag läuft oder die Maschine ist nicht verbunden.</translation>
-    </message>
-    <message>
-        <source>(%1 bytes before the reset, dropped)</source>
-        <translation>(%1 Bytes vor dem Zurücksetzen, verworfen)</translation>
-    </message>
-    <message>
-        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
-        <translation>Keine Antwort der Steuerung auf %1 (Versuch %2 von %3); sie wird erneut zurückgesetzt.</translation>
-    </message>
-    <message>
-        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
-        <translation>Die Steuerung ist im Alarmzustand gesperrt: referenzieren (Home, $H) oder entsperren (Unlock, $X) Sie sie vor einem Auftrag, nachdem Sie geprüft haben, dass nichts im Weg ist.</translation>
-    </message>
-    <message>
-        <source>The job was not started: %1</source>
-        <translation>Der Auftrag wurde nicht gestartet: %1</translation>
-    </message>
-    <message>
-        <source>Note: %1</source>
-        <translation>Hinweis: %1</translation>
-    </message>
-    <message>
-        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
-        <translation>Die Steuerung meldet ihren Zustand alle %1 s, nicht wie verlangt alle %2 s; Positionen und Stillstandserkennung berücksichtigen das.</translation>
-    </message>
-    <message>
-        <source>The port was closed during the dry run.</source>
-        <translation>Der Port wurde während des Trockenlaufs geschlossen.</translation>
-    </message>
-    <message>
-        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
-        <translation>Unlesbare Bytes von der Steuerung: die serielle Leitung ist gestört.</translation>
-    </message>
-    <message>
-        <source>No frame: %1</source>
-        <translation>Kein Rahmen: %1</translation>
-    </message>
-    <message>
-        <source>No air run: %1</source>
-        <translation>Kein Luftlauf: %1</translation>
-    </message>
-    <message>
-        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
-        <translation>Die Maschine ist %1; sie muss für einen Trockenlauf Idle sein (entsperren oder referenzieren).</translation>
-    </message>
-    <message>
-        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
-        <translation>Farbe %1, Zeile %2 „%3“: error:%4 — %5</translation>
-    </message>
-    <message>
-        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
-        <translation>Der Auftrag wurde nicht gestartet: Der Checkpoint daneben kann nicht geschrieben werden (%1).</translation>
-    </message>
-    <message>
-        <source>Not resumed: %1. Nothing was sent.</source>
-        <translation>Nicht fortgesetzt: %1. Es wurde nichts gesendet.</translation>
-    </message>
-    <message>
-        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
-        <translation>Nicht fortgesetzt: Der Checkpoint kann nicht als benutzt markiert werden (%1). Es wurde nichts gesendet.</translation>
-    </message>
-    <message>
-        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
-        <translation>%1 wird ab Zeile %2 von %3 fortgesetzt. Tragen Sie die Farbe erneut auf, falls die Maschine gereinigt oder gewechselt wurde. %4</translation>
-    </message>
-    <message>
-        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
-        <translation>Der Auftrag ist beendet, aber sein Checkpoint %1 kann nicht als verbraucht markiert werden (%2): Löschen Sie ihn, damit niemand den beendeten Auftrag fortsetzt.</translation>
-    </message>
-    <message>
-        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
-        <translation>Der Prüfmodus der Steuerung ist an ($C): sie liest Zeilen, ohne sich zu bewegen.</translation>
-    </message>
-    <message>
-        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
-        <translation>Der Prüfmodus der Steuerung ist aus: sie bewegt sich wieder (GRBL setzt sich beim Verlassen zurück).</translation>
-    </message>
-    <message>
-        <source>The controller refused %1: error:%2 — %3</source>
-        <translation>Die Steuerung hat %1 abgelehnt: error:%2 — %3</translation>
-    </message>
-    <message>
-        <source>Written: %1</source>
-        <translation>Geschrieben: %1</translation>
-    </message>
-    <message>
-        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
-        <translation>Jetzt nicht: Ein Auftrag läuft, Einstellungen werden geschrieben, oder die Maschine ist nicht verbunden.</translation>
-    </message>
-    <message>
-        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
-        <translation>Keine Einstellung: „%1“ (erwartet $N=Wert)</translation>
     </message>
 </context>
 <context>

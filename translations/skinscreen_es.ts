@@ -129,18 +129,6 @@
 <context>
     <name>FabricationText</name>
     <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min</source>
-        <translation>%1 min</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min</source>
-        <translation>%1 h %2 min</translation>
-    </message>
-    <message>
         <source>%1: %2 px, %3</source>
         <translation>%1: %2 px, %3</translation>
     </message>
@@ -1781,6 +1769,186 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>Done</source>
         <translation>Hecho</translation>
     </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>Disconnected.</source>
+        <translation>Desconectado.</translation>
+    </message>
+    <message>
+        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
+        <translation>Bytes ilegibles del controlador: la línea serie está alterada.</translation>
+    </message>
+    <message>
+        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
+        <translation>%1 bytes ilegibles del controlador: la línea serie está alterada (¿cable, velocidad en baudios, otro programa en el puerto?)</translation>
+    </message>
+    <message>
+        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
+        <translation>Sin respuesta del controlador en %1 (intento %2 de %3); se reinicia otra vez.</translation>
+    </message>
+    <message>
+        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
+        <translation>Ningún controlador GRBL respondió en %1 (sin mensaje de arranque); compruebe el puerto y la velocidad en baudios.</translation>
+    </message>
+    <message>
+        <source>The controller sent nothing for %1 s.</source>
+        <translation>El controlador no envió nada durante %1 s.</translation>
+    </message>
+    <message>
+        <source>the port was closed during the job</source>
+        <translation>el puerto se cerró durante el trabajo</translation>
+    </message>
+    <message>
+        <source>The port was closed during the job.</source>
+        <translation>El puerto se cerró durante el trabajo.</translation>
+    </message>
+    <message>
+        <source>The port was closed during the dry run.</source>
+        <translation>El puerto se cerró durante la prueba en seco.</translation>
+    </message>
+    <message>
+        <source>ALARM:%1 — %2</source>
+        <translation>ALARM:%1 — %2</translation>
+    </message>
+    <message>
+        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
+        <translation>El controlador está bloqueado en estado de alarma: llévelo al origen (Home, $H) o desbloquéelo (Unlock, $X) antes de un trabajo, tras comprobar que nada estorba.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
+        <translation>El modo de comprobación del controlador está activado ($C): analiza las líneas sin moverse.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
+        <translation>El modo de comprobación del controlador está desactivado: vuelve a moverse (GRBL se reinicia al salir de él).</translation>
+    </message>
+    <message>
+        <source>The controller refused %1: error:%2 — %3</source>
+        <translation>El controlador rechazó %1: error:%2 — %3</translation>
+    </message>
+    <message>
+        <source>Written: %1</source>
+        <translation>Escrito: %1</translation>
+    </message>
+    <message>
+        <source>error:%1 — %2</source>
+        <translation>error:%1 — %2</translation>
+    </message>
+    <message>
+        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
+        <translation>El controlador informa de su estado cada %1 s, no cada %2 s como se pidió; las posiciones y la detección de bloqueos lo tienen en cuenta.</translation>
+    </message>
+    <message>
+        <source>The job was not started: %1</source>
+        <translation>El trabajo no se inició: %1</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation>Nota: %1</translation>
+    </message>
+    <message>
+        <source>Connect to the machine first.</source>
+        <translation>Conecte primero la máquina.</translation>
+    </message>
+    <message>
+        <source>A job is already running.</source>
+        <translation>Ya hay un trabajo en marcha.</translation>
+    </message>
+    <message>
+        <source>No frame: %1</source>
+        <translation>Sin marco: %1</translation>
+    </message>
+    <message>
+        <source>No air run: %1</source>
+        <translation>Sin recorrido en vacío: %1</translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
+        <translation>La máquina está en %1; debe estar en Idle para empezar (desbloquéela o llévela al origen).</translation>
+    </message>
+    <message>
+        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
+        <translation>El trabajo no se inició: no se puede escribir el punto de control junto a él (%1).</translation>
+    </message>
+    <message>
+        <source>Connect to an idle machine to resume.</source>
+        <translation>Conecte una máquina en Idle para reanudar.</translation>
+    </message>
+    <message>
+        <source>Not resumed: %1. Nothing was sent.</source>
+        <translation>No se reanudó: %1. No se envió nada.</translation>
+    </message>
+    <message>
+        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
+        <translation>No se reanudó: no se puede marcar el punto de control como usado (%1). No se envió nada.</translation>
+    </message>
+    <message>
+        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
+        <translation>Reanudando %1 en la línea %2 de %3. Vuelva a aplicar la tinta si la máquina se limpió o se cambió. %4</translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
+        <translation>La máquina está en %1; debe estar en Idle para una prueba en seco (desbloquéela o llévela al origen).</translation>
+    </message>
+    <message>
+        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
+        <translation>tinta %1, línea %2 «%3»: error:%4 — %5</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running or the machine is not connected.</source>
+        <translation>Ahora no: hay un trabajo en marcha o la máquina no está conectada.</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
+        <translation>Ahora no: hay un trabajo en marcha, se están escribiendo ajustes o la máquina no está conectada.</translation>
+    </message>
+    <message>
+        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
+        <translation>No es un ajuste: «%1» (se esperaba $N=valor)</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>detenido por el operador</translation>
+    </message>
+    <message>
+        <source>Stopped by the operator.</source>
+        <translation>Detenido por el operador.</translation>
+    </message>
+    <message>
+        <source>Emergency stop.</source>
+        <translation>Parada de emergencia.</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>parada de emergencia</translation>
+    </message>
+    <message>
+        <source>Cannot save the checkpoint: %1</source>
+        <translation>No se puede guardar el punto de control: %1</translation>
+    </message>
+    <message>
+        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
+        <translation>El trabajo terminó, pero su punto de control %1 no se puede marcar como agotado (%2): bórrelo para que nadie reanude el trabajo terminado.</translation>
+    </message>
+    <message>
+        <source>The serial port failed: %1</source>
+        <translation>Falló el puerto serie: %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3044,162 +3212,6 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>Cannot open %1: %2</source>
         <translation>No se puede abrir %1: %2</translation>
-    </message>
-    <message>
-        <source>Disconnected.</source>
-        <translation>Desconectado.</translation>
-    </message>
-    <message>
-        <source>The serial port failed: %1</source>
-        <translation>Falló el puerto serie: %1</translation>
-    </message>
-    <message>
-        <source>(%1 unreadable bytes)</source>
-        <translation>(%1 bytes ilegibles)</translation>
-    </message>
-    <message>
-        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
-        <translation>%1 bytes ilegibles del controlador: la línea serie está alterada (¿cable, velocidad en baudios, otro programa en el puerto?)</translation>
-    </message>
-    <message>
-        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
-        <translation>Ningún controlador GRBL respondió en %1 (sin mensaje de arranque); compruebe el puerto y la velocidad en baudios.</translation>
-    </message>
-    <message>
-        <source>The controller sent nothing for %1 s.</source>
-        <translation>El controlador no envió nada durante %1 s.</translation>
-    </message>
-    <message>
-        <source>ALARM:%1 — %2</source>
-        <translation>ALARM:%1 — %2</translation>
-    </message>
-    <message>
-        <source>error:%1 — %2</source>
-        <translation>error:%1 — %2</translation>
-    </message>
-    <message>
-        <source>Connect to the machine first.</source>
-        <translation>Conecte primero la máquina.</translation>
-    </message>
-    <message>
-        <source>A job is already running.</source>
-        <translation>Ya hay un trabajo en marcha.</translation>
-    </message>
-    <message>
-        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
-        <translation>La máquina está en %1; debe estar en Idle para empezar (desbloquéela o llévela al origen).</translation>
-    </message>
-    <message>
-        <source>Connect to an idle machine to resume.</source>
-        <translation>Conecte una máquina en Idle para reanudar.</translation>
-    </message>
-    <message>
-        <source>Stopped by the operator.</source>
-        <translation>Detenido por el operador.</translation>
-    </message>
-    <message>
-        <source>Emergency stop.</source>
-        <translation>Parada de emergencia.</translation>
-    </message>
-    <message>
-        <source>Cannot save the checkpoint: %1</source>
-        <translation>No se puede guardar el punto de control: %1</translation>
-    </message>
-    <message>
-        <source>Not now: a job is running or the machine is not connected.</source>
-        <translation>Ahora no: hay un trabajo en marcha o la máquina no está conectada.</translation>
-    </message>
-    <message>
-        <source>(%1 bytes before the reset, dropped)</source>
-        <translation>(%1 bytes antes del reinicio, descartados)</translation>
-    </message>
-    <message>
-        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
-        <translation>Sin respuesta del controlador en %1 (intento %2 de %3); se reinicia otra vez.</translation>
-    </message>
-    <message>
-        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
-        <translation>El controlador está bloqueado en estado de alarma: llévelo al origen (Home, $H) o desbloquéelo (Unlock, $X) antes de un trabajo, tras comprobar que nada estorba.</translation>
-    </message>
-    <message>
-        <source>The job was not started: %1</source>
-        <translation>El trabajo no se inició: %1</translation>
-    </message>
-    <message>
-        <source>Note: %1</source>
-        <translation>Nota: %1</translation>
-    </message>
-    <message>
-        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
-        <translation>El controlador informa de su estado cada %1 s, no cada %2 s como se pidió; las posiciones y la detección de bloqueos lo tienen en cuenta.</translation>
-    </message>
-    <message>
-        <source>The port was closed during the dry run.</source>
-        <translation>El puerto se cerró durante la prueba en seco.</translation>
-    </message>
-    <message>
-        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
-        <translation>Bytes ilegibles del controlador: la línea serie está alterada.</translation>
-    </message>
-    <message>
-        <source>No frame: %1</source>
-        <translation>Sin marco: %1</translation>
-    </message>
-    <message>
-        <source>No air run: %1</source>
-        <translation>Sin recorrido en vacío: %1</translation>
-    </message>
-    <message>
-        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
-        <translation>La máquina está en %1; debe estar en Idle para una prueba en seco (desbloquéela o llévela al origen).</translation>
-    </message>
-    <message>
-        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
-        <translation>tinta %1, línea %2 «%3»: error:%4 — %5</translation>
-    </message>
-    <message>
-        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
-        <translation>El trabajo no se inició: no se puede escribir el punto de control junto a él (%1).</translation>
-    </message>
-    <message>
-        <source>Not resumed: %1. Nothing was sent.</source>
-        <translation>No se reanudó: %1. No se envió nada.</translation>
-    </message>
-    <message>
-        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
-        <translation>No se reanudó: no se puede marcar el punto de control como usado (%1). No se envió nada.</translation>
-    </message>
-    <message>
-        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
-        <translation>Reanudando %1 en la línea %2 de %3. Vuelva a aplicar la tinta si la máquina se limpió o se cambió. %4</translation>
-    </message>
-    <message>
-        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
-        <translation>El trabajo terminó, pero su punto de control %1 no se puede marcar como agotado (%2): bórrelo para que nadie reanude el trabajo terminado.</translation>
-    </message>
-    <message>
-        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
-        <translation>El modo de comprobación del controlador está activado ($C): analiza las líneas sin moverse.</translation>
-    </message>
-    <message>
-        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
-        <translation>El modo de comprobación del controlador está desactivado: vuelve a moverse (GRBL se reinicia al salir de él).</translation>
-    </message>
-    <message>
-        <source>The controller refused %1: error:%2 — %3</source>
-        <translation>El controlador rechazó %1: error:%2 — %3</translation>
-    </message>
-    <message>
-        <source>Written: %1</source>
-        <translation>Escrito: %1</translation>
-    </message>
-    <message>
-        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
-        <translation>Ahora no: hay un trabajo en marcha, se están escribiendo ajustes o la máquina no está conectada.</translation>
-    </message>
-    <message>
-        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
-        <translation>No es un ajuste: «%1» (se esperaba $N=valor)</translation>
     </message>
 </context>
 <context>

@@ -129,18 +129,6 @@
 <context>
     <name>FabricationText</name>
     <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min</source>
-        <translation>%1 min</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min</source>
-        <translation>%1 h %2 min</translation>
-    </message>
-    <message>
         <source>%1: %2 px, %3</source>
         <translation>%1 : %2 px, %3</translation>
     </message>
@@ -1781,6 +1769,186 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>Done</source>
         <translation>Terminé</translation>
     </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>Disconnected.</source>
+        <translation>Déconnecté.</translation>
+    </message>
+    <message>
+        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
+        <translation>Octets illisibles du contrôleur : la liaison série est brouillée.</translation>
+    </message>
+    <message>
+        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
+        <translation>%1 octets illisibles du contrôleur : la liaison série est brouillée (câble, débit en bauds, un autre programme sur le port ?)</translation>
+    </message>
+    <message>
+        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
+        <translation>Aucune réponse du contrôleur sur %1 (tentative %2 sur %3) ; nouvelle réinitialisation.</translation>
+    </message>
+    <message>
+        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
+        <translation>Aucun contrôleur GRBL n’a répondu sur %1 (pas de message de démarrage) ; vérifiez le port et le débit en bauds.</translation>
+    </message>
+    <message>
+        <source>The controller sent nothing for %1 s.</source>
+        <translation>Le contrôleur n’a rien envoyé pendant %1 s.</translation>
+    </message>
+    <message>
+        <source>the port was closed during the job</source>
+        <translation>le port a été fermé pendant le travail</translation>
+    </message>
+    <message>
+        <source>The port was closed during the job.</source>
+        <translation>Le port a été fermé pendant le travail.</translation>
+    </message>
+    <message>
+        <source>The port was closed during the dry run.</source>
+        <translation>Le port a été fermé pendant la marche à vide.</translation>
+    </message>
+    <message>
+        <source>ALARM:%1 — %2</source>
+        <translation>ALARM:%1 — %2</translation>
+    </message>
+    <message>
+        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
+        <translation>Le contrôleur est bloqué en état d’alarme : faites une prise d’origine (Home, $H) ou déverrouillez-le (Unlock, $X) avant un travail, après avoir vérifié que rien ne gêne.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
+        <translation>Le mode de vérification du contrôleur est activé ($C) : il analyse les lignes sans bouger.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
+        <translation>Le mode de vérification du contrôleur est désactivé : il bouge de nouveau (GRBL se réinitialise en le quittant).</translation>
+    </message>
+    <message>
+        <source>The controller refused %1: error:%2 — %3</source>
+        <translation>Le contrôleur a refusé %1 : error:%2 — %3</translation>
+    </message>
+    <message>
+        <source>Written: %1</source>
+        <translation>Écrit : %1</translation>
+    </message>
+    <message>
+        <source>error:%1 — %2</source>
+        <translation>error:%1 — %2</translation>
+    </message>
+    <message>
+        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
+        <translation>Le contrôleur signale son état toutes les %1 s, et non toutes les %2 s comme demandé ; les positions et la détection de blocage en tiennent compte.</translation>
+    </message>
+    <message>
+        <source>The job was not started: %1</source>
+        <translation>Le travail n’a pas démarré : %1</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation>Remarque : %1</translation>
+    </message>
+    <message>
+        <source>Connect to the machine first.</source>
+        <translation>Connectez d’abord la machine.</translation>
+    </message>
+    <message>
+        <source>A job is already running.</source>
+        <translation>Un travail est déjà en cours.</translation>
+    </message>
+    <message>
+        <source>No frame: %1</source>
+        <translation>Pas de cadre : %1</translation>
+    </message>
+    <message>
+        <source>No air run: %1</source>
+        <translation>Pas de passage à vide : %1</translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
+        <translation>La machine est %1 ; elle doit être Idle pour démarrer (déverrouillez-la ou faites une prise d’origine).</translation>
+    </message>
+    <message>
+        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
+        <translation>Le travail n’a pas démarré : le point de reprise à côté de lui ne peut pas être écrit (%1).</translation>
+    </message>
+    <message>
+        <source>Connect to an idle machine to resume.</source>
+        <translation>Connectez une machine Idle pour reprendre.</translation>
+    </message>
+    <message>
+        <source>Not resumed: %1. Nothing was sent.</source>
+        <translation>Non repris : %1. Rien n’a été envoyé.</translation>
+    </message>
+    <message>
+        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
+        <translation>Non repris : le point de reprise ne peut pas être marqué comme utilisé (%1). Rien n’a été envoyé.</translation>
+    </message>
+    <message>
+        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
+        <translation>Reprise de %1 à la ligne %2 sur %3. Remettez l’encre si la machine a été nettoyée ou changée. %4</translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
+        <translation>La machine est %1 ; elle doit être Idle pour une marche à vide (déverrouillez-la ou faites une prise d’origine).</translation>
+    </message>
+    <message>
+        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
+        <translation>encre %1, ligne %2 « %3 » : error:%4 — %5</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running or the machine is not connected.</source>
+        <translation>Pas maintenant : un travail est en cours ou la machine n’est pas connectée.</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
+        <translation>Pas maintenant : une tâche est en cours, des réglages sont en cours d’écriture, ou la machine n’est pas connectée.</translation>
+    </message>
+    <message>
+        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
+        <translation>Pas un réglage : « %1 » ($N=valeur attendu)</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>arrêté par l’opérateur</translation>
+    </message>
+    <message>
+        <source>Stopped by the operator.</source>
+        <translation>Arrêté par l’opérateur.</translation>
+    </message>
+    <message>
+        <source>Emergency stop.</source>
+        <translation>Arrêt d’urgence.</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>arrêt d’urgence</translation>
+    </message>
+    <message>
+        <source>Cannot save the checkpoint: %1</source>
+        <translation>Impossible d’enregistrer le point de reprise : %1</translation>
+    </message>
+    <message>
+        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
+        <translation>Le travail est terminé, mais son point de reprise %1 ne peut pas être marqué comme consommé (%2) : supprimez-le, pour que personne ne reprenne le travail terminé.</translation>
+    </message>
+    <message>
+        <source>The serial port failed: %1</source>
+        <translation>Le port série a échoué : %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3044,162 +3212,6 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>Cannot open %1: %2</source>
         <translation>Impossible d’ouvrir %1 : %2</translation>
-    </message>
-    <message>
-        <source>Disconnected.</source>
-        <translation>Déconnecté.</translation>
-    </message>
-    <message>
-        <source>The serial port failed: %1</source>
-        <translation>Le port série a échoué : %1</translation>
-    </message>
-    <message>
-        <source>(%1 unreadable bytes)</source>
-        <translation>(%1 octets illisibles)</translation>
-    </message>
-    <message>
-        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
-        <translation>%1 octets illisibles du contrôleur : la liaison série est brouillée (câble, débit en bauds, un autre programme sur le port ?)</translation>
-    </message>
-    <message>
-        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
-        <translation>Aucun contrôleur GRBL n’a répondu sur %1 (pas de message de démarrage) ; vérifiez le port et le débit en bauds.</translation>
-    </message>
-    <message>
-        <source>The controller sent nothing for %1 s.</source>
-        <translation>Le contrôleur n’a rien envoyé pendant %1 s.</translation>
-    </message>
-    <message>
-        <source>ALARM:%1 — %2</source>
-        <translation>ALARM:%1 — %2</translation>
-    </message>
-    <message>
-        <source>error:%1 — %2</source>
-        <translation>error:%1 — %2</translation>
-    </message>
-    <message>
-        <source>Connect to the machine first.</source>
-        <translation>Connectez d’abord la machine.</translation>
-    </message>
-    <message>
-        <source>A job is already running.</source>
-        <translation>Un travail est déjà en cours.</translation>
-    </message>
-    <message>
-        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
-        <translation>La machine est %1 ; elle doit être Idle pour démarrer (déverrouillez-la ou faites une prise d’origine).</translation>
-    </message>
-    <message>
-        <source>Connect to an idle machine to resume.</source>
-        <translation>Connectez une machine Idle pour reprendre.</translation>
-    </message>
-    <message>
-        <source>Stopped by the operator.</source>
-        <translation>Arrêté par l’opérateur.</translation>
-    </message>
-    <message>
-        <source>Emergency stop.</source>
-        <translation>Arrêt d’urgence.</translation>
-    </message>
-    <message>
-        <source>Cannot save the checkpoint: %1</source>
-        <translation>Impossible d’enregistrer le point de reprise : %1</translation>
-    </message>
-    <message>
-        <source>Not now: a job is running or the machine is not connected.</source>
-        <translation>Pas maintenant : un travail est en cours ou la machine n’est pas connectée.</translation>
-    </message>
-    <message>
-        <source>(%1 bytes before the reset, dropped)</source>
-        <translation>(%1 octets avant la réinitialisation, ignorés)</translation>
-    </message>
-    <message>
-        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
-        <translation>Aucune réponse du contrôleur sur %1 (tentative %2 sur %3) ; nouvelle réinitialisation.</translation>
-    </message>
-    <message>
-        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
-        <translation>Le contrôleur est bloqué en état d’alarme : faites une prise d’origine (Home, $H) ou déverrouillez-le (Unlock, $X) avant un travail, après avoir vérifié que rien ne gêne.</translation>
-    </message>
-    <message>
-        <source>The job was not started: %1</source>
-        <translation>Le travail n’a pas démarré : %1</translation>
-    </message>
-    <message>
-        <source>Note: %1</source>
-        <translation>Remarque : %1</translation>
-    </message>
-    <message>
-        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
-        <translation>Le contrôleur signale son état toutes les %1 s, et non toutes les %2 s comme demandé ; les positions et la détection de blocage en tiennent compte.</translation>
-    </message>
-    <message>
-        <source>The port was closed during the dry run.</source>
-        <translation>Le port a été fermé pendant la marche à vide.</translation>
-    </message>
-    <message>
-        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
-        <translation>Octets illisibles du contrôleur : la liaison série est brouillée.</translation>
-    </message>
-    <message>
-        <source>No frame: %1</source>
-        <translation>Pas de cadre : %1</translation>
-    </message>
-    <message>
-        <source>No air run: %1</source>
-        <translation>Pas de passage à vide : %1</translation>
-    </message>
-    <message>
-        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
-        <translation>La machine est %1 ; elle doit être Idle pour une marche à vide (déverrouillez-la ou faites une prise d’origine).</translation>
-    </message>
-    <message>
-        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
-        <translation>encre %1, ligne %2 « %3 » : error:%4 — %5</translation>
-    </message>
-    <message>
-        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
-        <translation>Le travail n’a pas démarré : le point de reprise à côté de lui ne peut pas être écrit (%1).</translation>
-    </message>
-    <message>
-        <source>Not resumed: %1. Nothing was sent.</source>
-        <translation>Non repris : %1. Rien n’a été envoyé.</translation>
-    </message>
-    <message>
-        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
-        <translation>Non repris : le point de reprise ne peut pas être marqué comme utilisé (%1). Rien n’a été envoyé.</translation>
-    </message>
-    <message>
-        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
-        <translation>Reprise de %1 à la ligne %2 sur %3. Remettez l’encre si la machine a été nettoyée ou changée. %4</translation>
-    </message>
-    <message>
-        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
-        <translation>Le travail est terminé, mais son point de reprise %1 ne peut pas être marqué comme consommé (%2) : supprimez-le, pour que personne ne reprenne le travail terminé.</translation>
-    </message>
-    <message>
-        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
-        <translation>Le mode de vérification du contrôleur est activé ($C) : il analyse les lignes sans bouger.</translation>
-    </message>
-    <message>
-        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
-        <translation>Le mode de vérification du contrôleur est désactivé : il bouge de nouveau (GRBL se réinitialise en le quittant).</translation>
-    </message>
-    <message>
-        <source>The controller refused %1: error:%2 — %3</source>
-        <translation>Le contrôleur a refusé %1 : error:%2 — %3</translation>
-    </message>
-    <message>
-        <source>Written: %1</source>
-        <translation>Écrit : %1</translation>
-    </message>
-    <message>
-        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
-        <translation>Pas maintenant : une tâche est en cours, des réglages sont en cours d’écriture, ou la machine n’est pas connectée.</translation>
-    </message>
-    <message>
-        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
-        <translation>Pas un réglage : « %1 » ($N=valeur attendu)</translation>
     </message>
 </context>
 <context>

@@ -129,18 +129,6 @@
 <context>
     <name>FabricationText</name>
     <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min</source>
-        <translation>%1 min</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min</source>
-        <translation>%1 h %2 min</translation>
-    </message>
-    <message>
         <source>%1: %2 px, %3</source>
         <translation>%1: %2 px, %3</translation>
     </message>
@@ -1781,6 +1769,186 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>Done</source>
         <translation>Concluído</translation>
     </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>Disconnected.</source>
+        <translation>Desconectado.</translation>
+    </message>
+    <message>
+        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
+        <translation>Bytes ilegíveis do controlador: a linha serial está corrompida.</translation>
+    </message>
+    <message>
+        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
+        <translation>%1 bytes ilegíveis do controlador: a linha serial está corrompida (cabo, taxa de transmissão, outro programa na porta?)</translation>
+    </message>
+    <message>
+        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
+        <translation>Sem resposta do controlador em %1 (tentativa %2 de %3); reiniciando-o de novo.</translation>
+    </message>
+    <message>
+        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
+        <translation>Nenhum controlador GRBL respondeu em %1 (sem mensagem de partida); verifique a porta e a taxa de transmissão.</translation>
+    </message>
+    <message>
+        <source>The controller sent nothing for %1 s.</source>
+        <translation>O controlador não enviou nada por %1 s.</translation>
+    </message>
+    <message>
+        <source>the port was closed during the job</source>
+        <translation>a porta foi fechada durante o trabalho</translation>
+    </message>
+    <message>
+        <source>The port was closed during the job.</source>
+        <translation>A porta foi fechada durante o trabalho.</translation>
+    </message>
+    <message>
+        <source>The port was closed during the dry run.</source>
+        <translation>A porta foi fechada durante o teste a seco.</translation>
+    </message>
+    <message>
+        <source>ALARM:%1 — %2</source>
+        <translation>ALARM:%1 — %2</translation>
+    </message>
+    <message>
+        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
+        <translation>O controlador está travado em estado de alarme: leve-o à origem (Home, $H) ou desbloqueie-o (Unlock, $X) antes de um trabalho, depois de verificar que nada está no caminho.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
+        <translation>O modo de verificação do controlador está ligado ($C): ele analisa as linhas sem se mover.</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
+        <translation>O modo de verificação do controlador está desligado: ele volta a se mover (o GRBL se reinicia ao sair dele).</translation>
+    </message>
+    <message>
+        <source>The controller refused %1: error:%2 — %3</source>
+        <translation>O controlador recusou %1: error:%2 — %3</translation>
+    </message>
+    <message>
+        <source>Written: %1</source>
+        <translation>Gravado: %1</translation>
+    </message>
+    <message>
+        <source>error:%1 — %2</source>
+        <translation>error:%1 — %2</translation>
+    </message>
+    <message>
+        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
+        <translation>O controlador informa seu estado a cada %1 s, não a cada %2 s como pedido; as posições e a detecção de travamento levam isso em conta.</translation>
+    </message>
+    <message>
+        <source>The job was not started: %1</source>
+        <translation>O trabalho não foi iniciado: %1</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation>Observação: %1</translation>
+    </message>
+    <message>
+        <source>Connect to the machine first.</source>
+        <translation>Conecte a máquina primeiro.</translation>
+    </message>
+    <message>
+        <source>A job is already running.</source>
+        <translation>Um trabalho já está em execução.</translation>
+    </message>
+    <message>
+        <source>No frame: %1</source>
+        <translation>Sem contorno: %1</translation>
+    </message>
+    <message>
+        <source>No air run: %1</source>
+        <translation>Sem percurso no ar: %1</translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
+        <translation>A máquina está %1; ela deve estar Idle para começar (desbloqueie-a ou leve-a à origem).</translation>
+    </message>
+    <message>
+        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
+        <translation>O trabalho não foi iniciado: o ponto de retomada ao lado dele não pode ser gravado (%1).</translation>
+    </message>
+    <message>
+        <source>Connect to an idle machine to resume.</source>
+        <translation>Conecte uma máquina Idle para retomar.</translation>
+    </message>
+    <message>
+        <source>Not resumed: %1. Nothing was sent.</source>
+        <translation>Não retomado: %1. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
+        <translation>Não retomado: o ponto de retomada não pode ser marcado como usado (%1). Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
+        <translation>Retomando %1 na linha %2 de %3. Reaplique a tinta se a máquina foi limpa ou trocada. %4</translation>
+    </message>
+    <message>
+        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
+        <translation>A máquina está %1; ela deve estar Idle para um teste a seco (desbloqueie-a ou leve-a à origem).</translation>
+    </message>
+    <message>
+        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
+        <translation>tinta %1, linha %2 “%3”: error:%4 — %5</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running or the machine is not connected.</source>
+        <translation>Agora não: um trabalho está em execução ou a máquina não está conectada.</translation>
+    </message>
+    <message>
+        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
+        <translation>Agora não: um trabalho está em andamento, configurações estão sendo gravadas ou a máquina não está conectada.</translation>
+    </message>
+    <message>
+        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
+        <translation>Não é uma configuração: &apos;%1&apos; (esperado $N=valor)</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>parado pelo operador</translation>
+    </message>
+    <message>
+        <source>Stopped by the operator.</source>
+        <translation>Parado pelo operador.</translation>
+    </message>
+    <message>
+        <source>Emergency stop.</source>
+        <translation>Parada de emergência.</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>parada de emergência</translation>
+    </message>
+    <message>
+        <source>Cannot save the checkpoint: %1</source>
+        <translation>Não é possível salvar o ponto de controle: %1</translation>
+    </message>
+    <message>
+        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
+        <translation>O trabalho terminou, mas seu ponto de retomada %1 não pode ser marcado como usado (%2): apague-o, para que ninguém retome o trabalho terminado.</translation>
+    </message>
+    <message>
+        <source>The serial port failed: %1</source>
+        <translation>A porta serial falhou: %1</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::Autosave</name>
@@ -3044,162 +3212,6 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>Cannot open %1: %2</source>
         <translation>Não é possível abrir %1: %2</translation>
-    </message>
-    <message>
-        <source>Disconnected.</source>
-        <translation>Desconectado.</translation>
-    </message>
-    <message>
-        <source>The serial port failed: %1</source>
-        <translation>A porta serial falhou: %1</translation>
-    </message>
-    <message>
-        <source>(%1 unreadable bytes)</source>
-        <translation>(%1 bytes ilegíveis)</translation>
-    </message>
-    <message>
-        <source>%1 unreadable bytes from the controller: the serial line is garbled (cable, baud rate, another program on the port?)</source>
-        <translation>%1 bytes ilegíveis do controlador: a linha serial está corrompida (cabo, taxa de transmissão, outro programa na porta?)</translation>
-    </message>
-    <message>
-        <source>No GRBL controller answered on %1 (no start-up banner); check the port and the baud rate.</source>
-        <translation>Nenhum controlador GRBL respondeu em %1 (sem mensagem de partida); verifique a porta e a taxa de transmissão.</translation>
-    </message>
-    <message>
-        <source>The controller sent nothing for %1 s.</source>
-        <translation>O controlador não enviou nada por %1 s.</translation>
-    </message>
-    <message>
-        <source>ALARM:%1 — %2</source>
-        <translation>ALARM:%1 — %2</translation>
-    </message>
-    <message>
-        <source>error:%1 — %2</source>
-        <translation>error:%1 — %2</translation>
-    </message>
-    <message>
-        <source>Connect to the machine first.</source>
-        <translation>Conecte a máquina primeiro.</translation>
-    </message>
-    <message>
-        <source>A job is already running.</source>
-        <translation>Um trabalho já está em execução.</translation>
-    </message>
-    <message>
-        <source>The machine is %1; it must be Idle to start (unlock or home it).</source>
-        <translation>A máquina está %1; ela deve estar Idle para começar (desbloqueie-a ou leve-a à origem).</translation>
-    </message>
-    <message>
-        <source>Connect to an idle machine to resume.</source>
-        <translation>Conecte uma máquina Idle para retomar.</translation>
-    </message>
-    <message>
-        <source>Stopped by the operator.</source>
-        <translation>Parado pelo operador.</translation>
-    </message>
-    <message>
-        <source>Emergency stop.</source>
-        <translation>Parada de emergência.</translation>
-    </message>
-    <message>
-        <source>Cannot save the checkpoint: %1</source>
-        <translation>Não é possível salvar o ponto de controle: %1</translation>
-    </message>
-    <message>
-        <source>Not now: a job is running or the machine is not connected.</source>
-        <translation>Agora não: um trabalho está em execução ou a máquina não está conectada.</translation>
-    </message>
-    <message>
-        <source>(%1 bytes before the reset, dropped)</source>
-        <translation>(%1 bytes antes da reinicialização, descartados)</translation>
-    </message>
-    <message>
-        <source>No answer from the controller on %1 (attempt %2 of %3); resetting it again.</source>
-        <translation>Sem resposta do controlador em %1 (tentativa %2 de %3); reiniciando-o de novo.</translation>
-    </message>
-    <message>
-        <source>The controller is locked in an alarm state: home it (Home, $H) or unlock it (Unlock, $X) before a job, after checking that nothing is in the way.</source>
-        <translation>O controlador está travado em estado de alarme: leve-o à origem (Home, $H) ou desbloqueie-o (Unlock, $X) antes de um trabalho, depois de verificar que nada está no caminho.</translation>
-    </message>
-    <message>
-        <source>The job was not started: %1</source>
-        <translation>O trabalho não foi iniciado: %1</translation>
-    </message>
-    <message>
-        <source>Note: %1</source>
-        <translation>Observação: %1</translation>
-    </message>
-    <message>
-        <source>The controller reports its status every %1 s, not every %2 s as asked; positions and stall detection allow for it.</source>
-        <translation>O controlador informa seu estado a cada %1 s, não a cada %2 s como pedido; as posições e a detecção de travamento levam isso em conta.</translation>
-    </message>
-    <message>
-        <source>The port was closed during the dry run.</source>
-        <translation>A porta foi fechada durante o teste a seco.</translation>
-    </message>
-    <message>
-        <source>Unreadable bytes from the controller: the serial line is garbled.</source>
-        <translation>Bytes ilegíveis do controlador: a linha serial está corrompida.</translation>
-    </message>
-    <message>
-        <source>No frame: %1</source>
-        <translation>Sem contorno: %1</translation>
-    </message>
-    <message>
-        <source>No air run: %1</source>
-        <translation>Sem percurso no ar: %1</translation>
-    </message>
-    <message>
-        <source>The machine is %1; it must be Idle for a dry run (unlock or home it).</source>
-        <translation>A máquina está %1; ela deve estar Idle para um teste a seco (desbloqueie-a ou leve-a à origem).</translation>
-    </message>
-    <message>
-        <source>ink %1, line %2 &apos;%3&apos;: error:%4 — %5</source>
-        <translation>tinta %1, linha %2 “%3”: error:%4 — %5</translation>
-    </message>
-    <message>
-        <source>The job was not started: the checkpoint beside it cannot be written (%1).</source>
-        <translation>O trabalho não foi iniciado: o ponto de retomada ao lado dele não pode ser gravado (%1).</translation>
-    </message>
-    <message>
-        <source>Not resumed: %1. Nothing was sent.</source>
-        <translation>Não retomado: %1. Nada foi enviado.</translation>
-    </message>
-    <message>
-        <source>Not resumed: the checkpoint cannot be marked as used (%1). Nothing was sent.</source>
-        <translation>Não retomado: o ponto de retomada não pode ser marcado como usado (%1). Nada foi enviado.</translation>
-    </message>
-    <message>
-        <source>Resuming %1 at line %2 of %3. Re-apply the ink if the gun was cleaned or changed. %4</source>
-        <translation>Retomando %1 na linha %2 de %3. Reaplique a tinta se a máquina foi limpa ou trocada. %4</translation>
-    </message>
-    <message>
-        <source>The job finished, but its checkpoint %1 cannot be marked as spent (%2): delete it, so that nobody resumes the finished job.</source>
-        <translation>O trabalho terminou, mas seu ponto de retomada %1 não pode ser marcado como usado (%2): apague-o, para que ninguém retome o trabalho terminado.</translation>
-    </message>
-    <message>
-        <source>The controller&apos;s check mode is on ($C): it parses lines without moving.</source>
-        <translation>O modo de verificação do controlador está ligado ($C): ele analisa as linhas sem se mover.</translation>
-    </message>
-    <message>
-        <source>The controller&apos;s check mode is off: it moves again (GRBL resets itself as it leaves it).</source>
-        <translation>O modo de verificação do controlador está desligado: ele volta a se mover (o GRBL se reinicia ao sair dele).</translation>
-    </message>
-    <message>
-        <source>The controller refused %1: error:%2 — %3</source>
-        <translation>O controlador recusou %1: error:%2 — %3</translation>
-    </message>
-    <message>
-        <source>Written: %1</source>
-        <translation>Gravado: %1</translation>
-    </message>
-    <message>
-        <source>Not now: a job is running, settings are being written, or the machine is not connected.</source>
-        <translation>Agora não: um trabalho está em andamento, configurações estão sendo gravadas ou a máquina não está conectada.</translation>
-    </message>
-    <message>
-        <source>Not a setting: &apos;%1&apos; (expected $N=value)</source>
-        <translation>Não é uma configuração: &apos;%1&apos; (esperado $N=valor)</translation>
     </message>
 </context>
 <context>
