@@ -99,15 +99,15 @@ void printGcodeSummary(const TattooJob& j, const QString& outPath) {
     for (const JobInk& i : job->inks)
         out(QStringLiteral("  ink %1: %2 pixels in %3 rows, %4 mm tattooed, about %5 (tattooing %6, Z %7, hovering %8, travel %9)\n")
                 .arg(QString::fromStdString(i.id)).arg(i.pixels).arg(i.rows)
-                .arg(num(i.tattooLengthMm, 0), ui::formatDuration(i.estimatedSeconds), ui::formatDuration(i.time.tattooing),
-                     ui::formatDuration(i.time.z), ui::formatDuration(i.time.hovering), ui::formatDuration(i.time.travel + i.time.spinUp)));
+                .arg(num(i.tattooLengthMm, 0), duration(i.estimatedSeconds), duration(i.time.tattooing),
+                     duration(i.time.z), duration(i.time.hovering), duration(i.time.travel + i.time.spinUp)));
     if (job->trace)
         out(QStringLiteral("  trace (ink %1): about %2 mm long, %3 mm wide, %4 squares%5\n")
                 .arg(QString::fromStdString(job->trace->inkId), num(job->trace->lengthMm, 1), num(job->trace->widthMm, 2), num(job->trace->squares, 1),
                      job->trace->resistanceOhm > 0 ? QStringLiteral(": about %1 ohm at %2 ohm per square").arg(num(job->trace->resistanceOhm, 0), num(job->trace->sheetResistanceOhmPerSquare, 1))
                                                    : QString()));
     out(QStringLiteral("total about %1; %2 bytes of G-code (%3 per inked pixel); wrote %4\n")
-            .arg(ui::formatDuration(job->estimatedSeconds())).arg(job->gcodeBytes()).arg(num(bytesPerPixel, 2), outPath));
+            .arg(duration(job->estimatedSeconds())).arg(job->gcodeBytes()).arg(num(bytesPerPixel, 2), outPath));
 }
 
 } // namespace

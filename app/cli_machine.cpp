@@ -111,7 +111,6 @@ private:
 };
 
 QString qsay(const Message& m) { return QString::fromStdString(m.english()); }
-QString duration(double s) { return qsay(durationText(s)); }
 
 // The two figures of `send --estimate`, as text or JSON.
 void printEstimate(const TattooJob& job, const grbl::Settings& settings, const QString& version, const std::array<double, 3>& at,

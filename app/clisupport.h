@@ -7,6 +7,8 @@
 #include <skinscreen/km/device.h>
 #include <skinscreen/project/project.h>
 
+#include <skinscreen/fabrication/timeestimate.h>
+
 #include <QCommandLineParser>
 #include <QJsonArray>
 #include <QString>
@@ -48,6 +50,8 @@ inline bool parse(QCommandLineParser& p, const QStringList& args, const QString&
 }
 
 inline QString num(double v, int prec = 4) { return QString::number(v, 'f', prec); }
+/// A duration for the reader ("17 min"): the core's words, in English.
+inline QString duration(double seconds) { return QString::fromStdString(durationText(seconds).english()); }
 
 /// A CIELAB colour for JSON output, rounded to 0.01.
 inline QJsonArray labJson(const Lab& l) {

@@ -2,7 +2,6 @@
 #include "displaycolour.h"
 #include "errortext.h"
 
-#include "commands/coverupcommand.h"
 #include "designloader.h"
 #include "previewcontroller.h"
 #include "studiodocument.h"
@@ -138,7 +137,7 @@ bool CoverupController::loadOld(const QString& path, std::optional<ProjectCoveru
         c->opacity = m_doc->coverup()->opacity;
         c->oldSubstrateId = m_doc->coverup()->oldSubstrateId;
     }
-    m_doc->undoStack()->push(new CoverupCommand(m_doc, *c, tr("Load Old Tattoo")));
+    m_doc->editCoverup(*c, tr("Load Old Tattoo"));
     return true;
 }
 
@@ -146,33 +145,33 @@ void CoverupController::setAlignment(double dx, double dy, double scale) {
     if (!m_doc->coverup()) return;
     ProjectCoverup c = *m_doc->coverup();
     c.dx = dx, c.dy = dy, c.scale = scale;
-    m_doc->undoStack()->push(new CoverupCommand(m_doc, c, tr("Align Old Tattoo"), true));
+    m_doc->editCoverup(c, tr("Align Old Tattoo"), true);
 }
 
 void CoverupController::setOpacity(double opacity) {
     if (!m_doc->coverup()) return;
     ProjectCoverup c = *m_doc->coverup();
     c.opacity = std::clamp(opacity, 0.0, 1.0);
-    m_doc->undoStack()->push(new CoverupCommand(m_doc, c, tr("Align Old Tattoo"), true));
+    m_doc->editCoverup(c, tr("Align Old Tattoo"), true);
 }
 
 void CoverupController::setOldSubstrate(const QString& id) {
     if (!m_doc->coverup()) return;
     ProjectCoverup c = *m_doc->coverup();
     c.oldSubstrateId = id.toStdString();
-    m_doc->undoStack()->push(new CoverupCommand(m_doc, c, tr("Set Old Tattoo's Skin")));
+    m_doc->editCoverup(c, tr("Set Old Tattoo's Skin"));
 }
 
 void CoverupController::setOldKind(ProjectCoverup::OldKind kind) {
     if (!m_doc->coverup() || m_doc->coverup()->oldKind == ProjectCoverup::OldKind::Job || kind == ProjectCoverup::OldKind::Job) return;
     ProjectCoverup c = *m_doc->coverup();
     c.oldKind = kind;
-    m_doc->undoStack()->push(new CoverupCommand(m_doc, c, kind == ProjectCoverup::OldKind::Photo ? tr("Old Tattoo Is a Photo") : tr("Old Tattoo Is Its Design")));
+    m_doc->editCoverup(c, kind == ProjectCoverup::OldKind::Photo ? tr("Old Tattoo Is a Photo") : tr("Old Tattoo Is Its Design"));
 }
 
 void CoverupController::remove() {
     if (!m_doc->coverup()) return;
-    m_doc->undoStack()->push(new CoverupCommand(m_doc, std::nullopt, tr("Remove Old Tattoo")));
+    m_doc->editCoverup(std::nullopt, tr("Remove Old Tattoo"));
 }
 
 void CoverupController::cancel() {

@@ -1,8 +1,6 @@
 #include "documentmanager.h"
 #include "errortext.h"
 
-#include "commands/addsubstratecommand.h"
-#include "commands/setdesigncommand.h"
 #include "backgroundtask.h"
 #include "designloader.h"
 #include "preferences.h"
@@ -129,7 +127,7 @@ bool DocumentManager::openDesign(const QString& path) {
     } else {
         source.storage = ProjectDesign::Storage::Linked; // too large to embed: path and hash
     }
-    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(*d.image).value()), source, info));
+    m_doc->replaceDesign(std::make_shared<const Image>(std::move(*d.image).value()), source, info);
     addRecentFile(path);
     emit statusMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(), QString::fromStdString(info.colourNote)), 6000);
     return true;
@@ -267,7 +265,7 @@ bool DocumentManager::loadSkinFile(const QString& path) {
         showError(tr("Cannot load skin"), errorText(s.error()));
         return false;
     }
-    m_doc->undoStack()->push(new AddSubstrateCommand(m_doc, *s));
+    m_doc->addSkin(*s);
     return true;
 }
 
@@ -293,17 +291,21 @@ bool DocumentManager::importSkinSpectrum(const QString& path, int sample) {
         }
     const QString base = QFileInfo(path).completeBaseName();
     const std::string id = ("measured-" + base + "-" + QString::fromStdString(s.id)).toLower().toStdString();
-    m_doc->undoStack()->push(new AddSubstrateCommand(m_doc, Substrate::fromReflectance(
+    m_doc->addSkin(Substrate::fromReflectance(
         id, (base + QStringLiteral(" ") + QString::fromStdString(s.id)).toStdString(),
         "Measured bare-skin reflectance, sample " + s.id + " of " + QFileInfo(path).fileName().toStdString() +
             "; S of the device's white base, K = S(1-R)^2/(2R) (method section 6).",
-        s.reflectance, m_doc->device().base.material.S)));
+        s.reflectance, m_doc->device().base.material.S));
     return true;
 }
 
+bool DocumentManager::previewComputed(bool computed) {
+    if (!computed) showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+    return computed;
+}
+
 void DocumentManager::exportLut() {
-    if (!m_preview->isBaked()) {
-        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+    if (!previewComputed(m_preview->isBaked())) {
         return;
     }
     const auto ctx = m_preview->context();
@@ -320,8 +322,7 @@ void DocumentManager::exportLut() {
 }
 
 QString DocumentManager::exportOcioConfig(const QString& given) {
-    if (!m_preview->isBaked()) {
-        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+    if (!previewComputed(m_preview->isBaked())) {
         return {};
     }
     const auto ctx = m_preview->context();
@@ -346,8 +347,7 @@ QString DocumentManager::exportOcioConfig(const QString& given) {
 
 void DocumentManager::exportIccProfile(const QString& given, int version) {
     const auto ctx = m_preview->context();
-    if (!m_preview->isBaked() || !ctx || !ctx->pipeline) {
-        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+    if (!previewComputed(m_preview->isBaked() && ctx && ctx->pipeline)) {
         return;
     }
     if (m_exportingIcc) {
@@ -432,8 +432,7 @@ bool DocumentManager::exportRecolouredDesign(const QString& given) {
 
 void DocumentManager::exportPreview() {
     const auto output = m_preview->lastOutput();
-    if (!output) {
-        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+    if (!previewComputed(output != nullptr)) {
         return;
     }
     const QString path = QFileDialog::getSaveFileName(m_parent, tr("Export Preview"), QStringLiteral("preview.png"),
@@ -447,8 +446,7 @@ void DocumentManager::exportPreview() {
 }
 
 QStringList DocumentManager::exportInkMaps(const QString& dir) {
-    if (!m_preview->isBaked()) {
-        showError(tr("Nothing to export"), tr("Wait until the preview has been computed."));
+    if (!previewComputed(m_preview->isBaked())) {
         return {};
     }
     const auto ctx = m_preview->context();

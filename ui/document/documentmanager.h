@@ -92,6 +92,8 @@ signals:
     void iccProfileExported(const QString& path, bool ok);
 
 private:
+    /// Whether the preview an export needs has been computed; if not, says so ("Nothing to export").
+    bool previewComputed(bool computed);
     /// Runs `work` on the studio's pool while the event loop goes on (the window paints, the
     /// preview runs), behind a progress dialog with Cancel shown after a moment; nullopt when
     /// cancelled (the work's result, which may still come, is dropped).

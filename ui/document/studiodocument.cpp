@@ -1,6 +1,16 @@
 #include "studiodocument.h"
 
+#include "commands/addsubstratecommand.h"
+#include "commands/coverupcommand.h"
 #include "designloader.h"
+#include "commands/recolourcommand.h"
+#include "commands/setdesigncommand.h"
+#include "commands/setdevicecommand.h"
+#include "commands/setlutsizecommand.h"
+#include "commands/setmachineprofilecommand.h"
+#include "commands/setplacementcommand.h"
+#include "commands/setstrategycommand.h"
+#include "commands/setsubstratecommand.h"
 
 #include <skinscreen/library/library.h>
 
@@ -11,8 +21,10 @@
 namespace skinscreen::ui {
 
 StudioDocument::StudioDocument(QObject* parent)
-    : QObject(parent), m_device(referenceDevice()), m_substrateId(QString::fromLatin1(kDefaultSubstrateId)),
-      m_model(new SubstrateListModel(this)), m_undo(new QUndoStack(this)) {
+    : QObject(parent), m_model(new SubstrateListModel(this)), m_undo(new QUndoStack(this)) {
+    m_project.device = referenceDevice();
+    m_project.substrateId = kDefaultSubstrateId;
+    m_project.design.storage = ProjectDesign::Storage::Sample;
     m_design = std::make_shared<const Image>(sampleDesign());
     connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
     connect(m_undo, &QUndoStack::indexChanged, this, [this] { emit changed(); });
@@ -21,8 +33,8 @@ StudioDocument::StudioDocument(QObject* parent)
 StudioDocument::~StudioDocument() = default;
 
 QString StudioDocument::designName() const {
-    if (m_source.storage == ProjectDesign::Storage::Sample) return tr("Sample: fish");
-    return QString::fromStdString(m_source.fileName);
+    if (m_project.design.storage == ProjectDesign::Storage::Sample) return tr("Sample: fish");
+    return QString::fromStdString(m_project.design.fileName);
 }
 
 QString StudioDocument::displayName() const {
@@ -30,13 +42,13 @@ QString StudioDocument::displayName() const {
 }
 
 const Substrate& StudioDocument::substrate() const {
-    const int row = m_model->rowOf(m_substrateId);
+    const int row = m_model->rowOf(substrateId());
     return m_model->substrate(row >= 0 ? row : 0);
 }
 
 void StudioDocument::setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info) {
     m_design = std::move(design);
-    m_source = source;
+    m_project.design = source;
     m_info = info;
     m_recoloured.reset();
     emit designChanged();
@@ -44,12 +56,12 @@ void StudioDocument::setDesign(std::shared_ptr<const Image> design, const Projec
 }
 
 std::shared_ptr<const Image> StudioDocument::effectiveDesign() const {
-    return m_recoloured && !m_colourEdits.empty() ? m_recoloured : m_design;
+    return m_recoloured && !m_project.colourEdits.empty() ? m_recoloured : m_design;
 }
 
 void StudioDocument::setColourEdits(const std::vector<ColourEdit>& edits) {
-    if (edits == m_colourEdits) return;
-    m_colourEdits = edits;
+    if (edits == m_project.colourEdits) return;
+    m_project.colourEdits = edits;
     const bool had = m_recoloured != nullptr;
     m_recoloured.reset(); // stale until the controller renders the new edits
     emit colourEditsChanged();
@@ -58,7 +70,7 @@ void StudioDocument::setColourEdits(const std::vector<ColourEdit>& edits) {
 
 void StudioDocument::setRecolouredDesign(std::shared_ptr<const Image> recoloured, std::shared_ptr<const Image> of) {
     if (of != m_design) return; // rendered for a design that is gone
-    if (m_colourEdits.empty()) recoloured.reset();
+    if (m_project.colourEdits.empty()) recoloured.reset();
     if (recoloured == m_recoloured) return;
     m_recoloured = std::move(recoloured);
     emit effectiveDesignChanged();
@@ -66,103 +78,80 @@ void StudioDocument::setRecolouredDesign(std::shared_ptr<const Image> recoloured
 
 bool StudioDocument::setSubstrateId(const QString& id) {
     if (m_model->rowOf(id) < 0) return false;
-    if (id == m_substrateId) return true;
-    m_substrateId = id;
+    if (id == substrateId()) return true;
+    m_project.substrateId = id.toStdString();
     emit substrateChanged();
     return true;
 }
 
 void StudioDocument::putUserSubstrate(const Substrate& substrate) {
-    const QString id = QString::fromStdString(substrate.id);
-    auto it = std::find_if(m_userSubstrates.begin(), m_userSubstrates.end(), [&](const Substrate& s) { return s.id == substrate.id; });
-    if (it != m_userSubstrates.end())
+    std::vector<Substrate>& user = m_project.userSubstrates;
+    auto it = std::find_if(user.begin(), user.end(), [&](const Substrate& s) { return s.id == substrate.id; });
+    if (it != user.end())
         *it = substrate;
     else
-        m_userSubstrates.push_back(substrate);
-    m_model->setUserSubstrates(m_userSubstrates);
+        user.push_back(substrate);
+    m_model->setUserSubstrates(user);
     emit userSubstratesChanged();
-    if (id == m_substrateId) emit substrateChanged(); // the same id, another spectrum
+    if (substrate.id == m_project.substrateId) emit substrateChanged(); // the same id, another spectrum
 }
 
 void StudioDocument::removeUserSubstrate(const QString& id) {
-    const auto before = m_userSubstrates.size();
-    std::erase_if(m_userSubstrates, [&](const Substrate& s) { return QString::fromStdString(s.id) == id; });
-    if (m_userSubstrates.size() == before) return;
-    m_model->setUserSubstrates(m_userSubstrates);
+    std::vector<Substrate>& user = m_project.userSubstrates;
+    const auto before = user.size();
+    std::erase_if(user, [&](const Substrate& s) { return QString::fromStdString(s.id) == id; });
+    if (user.size() == before) return;
+    m_model->setUserSubstrates(user);
     emit userSubstratesChanged();
-    if (m_model->rowOf(m_substrateId) < 0) { // the current skin went with it
-        m_substrateId = QString::fromLatin1(kDefaultSubstrateId);
+    if (m_model->rowOf(substrateId()) < 0) { // the current skin went with it
+        m_project.substrateId = kDefaultSubstrateId;
         emit substrateChanged();
-    } else if (id == m_substrateId) {
+    } else if (id == substrateId()) {
         emit substrateChanged(); // back to the library's skin of that id
     }
 }
 
 void StudioDocument::setStrategy(MappingStrategy strategy) {
-    if (strategy == m_strategy) return;
-    m_strategy = strategy;
+    if (strategy == m_project.strategy) return;
+    m_project.strategy = strategy;
     emit strategyChanged();
 }
 
 void StudioDocument::setDevice(const Device& device) {
-    m_device = device;
+    m_project.device = device;
     ++m_deviceVersion;
     emit deviceChanged();
 }
 
 void StudioDocument::setLutSize(int size) {
-    if (size == m_lutSize) return;
-    m_lutSize = size;
+    if (size == m_project.lutSize) return;
+    m_project.lutSize = size;
     emit lutSizeChanged();
 }
 
 void StudioDocument::setPlacement(const Placement& placement) {
-    m_placement = placement;
+    m_project.placement = placement;
     emit placementChanged();
 }
 
 void StudioDocument::setCoverup(const std::optional<ProjectCoverup>& coverup) {
-    if (coverup == m_coverup) return;
-    m_coverup = coverup;
+    if (coverup == m_project.coverup) return;
+    m_project.coverup = coverup;
     emit coverupChanged();
 }
 
 void StudioDocument::setMachineProfile(const MachineProfile& profile) {
-    m_profile = profile;
+    m_project.profile = profile;
     emit machineProfileChanged();
-}
-
-Project StudioDocument::toProject() const {
-    Project p;
-    p.design = m_source;
-    p.substrateId = m_substrateId.toStdString();
-    p.userSubstrates = m_userSubstrates;
-    p.device = m_device;
-    p.strategy = m_strategy;
-    p.lutSize = m_lutSize;
-    p.placement = m_placement;
-    p.profile = m_profile;
-    p.colourEdits = m_colourEdits;
-    p.coverup = m_coverup;
-    return p;
 }
 
 void StudioDocument::loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path, const ImageInfo& info) {
     m_undo->clear();
-    m_userSubstrates = project.userSubstrates;
-    m_model->setUserSubstrates(m_userSubstrates);
-    m_substrateId = QString::fromStdString(project.substrateId);
-    m_device = project.device;
+    m_project = project;
+    m_model->setUserSubstrates(m_project.userSubstrates);
     ++m_deviceVersion;
-    m_strategy = project.strategy;
-    m_lutSize = project.lutSize;
-    m_placement = project.placement;
-    m_profile = project.profile;
-    m_colourEdits = project.colourEdits;
-    m_coverup = project.coverup;
     m_recoloured.reset();
     m_design = std::move(design);
-    m_source = project.design;
     m_info = info;
     m_filePath = path;
     emit userSubstratesChanged();
@@ -191,6 +180,50 @@ Status StudioDocument::saveAs(const QString& path) {
     }
     if (wasModified) emit modifiedChanged(false);
     return {};
+}
+
+void StudioDocument::replaceDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info,
+                                   const QString& text) {
+    m_undo->push(new SetDesignCommand(this, std::move(design), source, info, text));
+}
+
+void StudioDocument::replaceDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info,
+                                   std::optional<MappingStrategy> strategy, const QString& strategyName, const QString& text) {
+    m_undo->beginMacro(text);
+    m_undo->push(new SetDesignCommand(this, std::move(design), source, info));
+    if (strategy) chooseStrategy(*strategy, strategyName);
+    m_undo->endMacro();
+}
+
+void StudioDocument::chooseSkin(const QString& id) {
+    if (id != substrateId() && m_model->rowOf(id) >= 0) m_undo->push(new SetSubstrateCommand(this, id));
+}
+
+void StudioDocument::addSkin(const Substrate& substrate) { m_undo->push(new AddSubstrateCommand(this, substrate)); }
+
+void StudioDocument::chooseStrategy(MappingStrategy strategy, const QString& strategyName) {
+    if (strategy != m_project.strategy) m_undo->push(new SetStrategyCommand(this, strategy, strategyName));
+}
+
+void StudioDocument::chooseLutSize(int size) {
+    if (size != m_project.lutSize) m_undo->push(new SetLutSizeCommand(this, size));
+}
+
+void StudioDocument::useDevice(const Device& device) { m_undo->push(new SetDeviceCommand(this, device)); }
+
+void StudioDocument::useMachineProfile(const MachineProfile& profile) { m_undo->push(new SetMachineProfileCommand(this, profile)); }
+
+void StudioDocument::placeTattoo(const Placement& p) {
+    const Placement& cur = m_project.placement;
+    if (p.widthMm != cur.widthMm || p.xMm != cur.xMm || p.yMm != cur.yMm) m_undo->push(new SetPlacementCommand(this, p));
+}
+
+void StudioDocument::applyColourEdits(std::vector<ColourEdit> edits, const QString& text) {
+    if (edits != m_project.colourEdits) m_undo->push(new RecolourCommand(this, std::move(edits), text));
+}
+
+void StudioDocument::editCoverup(std::optional<ProjectCoverup> coverup, const QString& text, bool merge) {
+    m_undo->push(new CoverupCommand(this, std::move(coverup), text, merge));
 }
 
 bool StudioDocument::isModified() const { return !m_undo->isClean(); }

@@ -2,11 +2,14 @@
 // The studio's document: everything the artist edits (the design and where it came from, the
 // skin and the user's own skins, the device, the mapping strategy, the preview's LUT size, the
 // placement on the bed and the machine profile) and the undo stack of those edits, as Tiled's
-// Document owns its QUndoStack. Every edit is a command under ui/commands/ acting on the setters
-// below; widgets and the preview controller only listen to the signals.
+// Document owns its QUndoStack. What it edits is one core `Project` (core/project/project.h),
+// held as it is saved: nothing is kept twice. The window and the panels ask for an edit by its
+// intent (chooseSkin, applyColourEdits, placeTattoo, …); each makes its command under
+// document/commands/, which acts on the setters below; widgets and the preview controller only
+// listen to the signals.
 //
-// A document saves to and opens from a project file (core/project/project.h); its undo stack's
-// clean state is the saved state.
+// A document saves to and opens from a project file; its undo stack's clean state is the saved
+// state.
 
 #include "substratelistmodel.h"
 
@@ -17,6 +20,7 @@
 #include <QString>
 
 #include <memory>
+#include <optional>
 
 class QUndoStack;
 
@@ -31,7 +35,7 @@ public:
     // What the artist edits.
     std::shared_ptr<const Image> design() const { return m_design; }
     /// Where the design came from (embedded bytes, linked path, or the sample).
-    const ProjectDesign& designSource() const { return m_source; }
+    const ProjectDesign& designSource() const { return m_project.design; }
     /// What the loader found in the design's file: its colour space (embedded profile, untagged
     /// sRGB, OCIO input space), bit depth, whether its input space can be chosen.
     const ImageInfo& designInfo() const { return m_info; }
@@ -40,23 +44,23 @@ public:
     /// What the window and its questions call the work: the project's file name once it has
     /// one, else the design's name.
     QString displayName() const;
-    const Device& device() const { return m_device; }
+    const Device& device() const { return m_project.device; }
     /// Bumped whenever the device changes (caches key on it).
     quint64 deviceVersion() const { return m_deviceVersion; }
-    QString substrateId() const { return m_substrateId; }
+    QString substrateId() const { return QString::fromStdString(m_project.substrateId); }
     const Substrate& substrate() const;
     /// The skins the user added (measured, fitted, picked from a photo), saved with the project.
-    const std::vector<Substrate>& userSubstrates() const { return m_userSubstrates; }
+    const std::vector<Substrate>& userSubstrates() const { return m_project.userSubstrates; }
     /// The library and the user's skins, for pickers.
     SubstrateListModel* substrateModel() const { return m_model; }
-    MappingStrategy strategy() const { return m_strategy; }
-    int lutSize() const { return m_lutSize; }
-    Placement placement() const { return m_placement; }
-    const MachineProfile& machineProfile() const { return m_profile; }
+    MappingStrategy strategy() const { return m_project.strategy; }
+    int lutSize() const { return m_project.lutSize; }
+    Placement placement() const { return m_project.placement; }
+    const MachineProfile& machineProfile() const { return m_project.profile; }
     /// The key colours the artist recoloured (Recolour panel), in the order they were made.
-    const std::vector<ColourEdit>& colourEdits() const { return m_colourEdits; }
+    const std::vector<ColourEdit>& colourEdits() const { return m_project.colourEdits; }
     /// The old tattoo this design covers (Cover-up panel), or none.
-    const std::optional<ProjectCoverup>& coverup() const { return m_coverup; }
+    const std::optional<ProjectCoverup>& coverup() const { return m_project.coverup; }
     /// The design as the preview, the exports and the tattoo job use it: the design with its
     /// colour edits applied once the recolour controller has rendered them, else the design.
     std::shared_ptr<const Image> effectiveDesign() const;
@@ -64,6 +68,29 @@ public:
     bool hasRecolouredDesign() const { return m_recoloured != nullptr; }
 
     QUndoStack* undoStack() const { return m_undo; }
+
+    // The edits by their intent: each is one undo step (its command), none when nothing changes.
+    /// A new design (opened, dropped, pasted, re-read in another colour space); `text` names
+    /// the step ("Open <file name>" when empty).
+    void replaceDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info = {},
+                       const QString& text = {});
+    /// A new design and, when given, the mapping strategy that goes with it, as one step.
+    void replaceDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info,
+                       std::optional<MappingStrategy> strategy, const QString& strategyName, const QString& text);
+    /// The client's skin: a library id or a user skin's; an unknown id changes nothing.
+    void chooseSkin(const QString& id);
+    /// A skin measured, fitted or picked from a photo joins the project (and is chosen).
+    void addSkin(const Substrate& substrate);
+    void chooseStrategy(MappingStrategy strategy, const QString& strategyName);
+    void chooseLutSize(int size);
+    void useDevice(const Device& device);
+    void useMachineProfile(const MachineProfile& profile);
+    /// Where the tattoo goes on the bed, and how wide.
+    void placeTattoo(const Placement& placement);
+    /// The key colours recoloured as `edits` say (the whole list; empty resets every colour).
+    void applyColourEdits(std::vector<ColourEdit> edits, const QString& text);
+    /// The old tattoo a cover-up plans over (none: removed); `merge` folds a drag's steps into one.
+    void editCoverup(std::optional<ProjectCoverup> coverup, const QString& text, bool merge = false);
 
     // The setters the commands call (no undo entry of their own).
     void setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info = {});
@@ -85,7 +112,8 @@ public:
 
     // The project file.
     /// The document as a project (the design embedded or linked as it was loaded).
-    Project toProject() const;
+    const Project& project() const { return m_project; }
+    Project toProject() const { return m_project; }
     /// Replaces the whole document (a project was opened or recovered); clears the undo stack.
     /// `design` is the project's design, already loaded.
     void loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path, const ImageInfo& info = {});
@@ -115,19 +143,10 @@ signals:
 private:
     void touch();
 
-    std::shared_ptr<const Image> m_design;
-    ProjectDesign m_source;
+    Project m_project;                    // everything the artist edits, as saved
+    std::shared_ptr<const Image> m_design; // m_project.design, decoded
     ImageInfo m_info;
-    Device m_device;
     quint64 m_deviceVersion = 0;
-    QString m_substrateId;
-    std::vector<Substrate> m_userSubstrates;
-    MappingStrategy m_strategy = MappingStrategy::Direct;
-    int m_lutSize = 33;
-    Placement m_placement;
-    MachineProfile m_profile;
-    std::vector<ColourEdit> m_colourEdits;
-    std::optional<ProjectCoverup> m_coverup;
     std::shared_ptr<const Image> m_recoloured;
     QString m_filePath;
     SubstrateListModel* m_model = nullptr;

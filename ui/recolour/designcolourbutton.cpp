@@ -1,7 +1,6 @@
 #include "designcolourbutton.h"
 
 #include "backgroundtask.h"
-#include "commands/setdesigncommand.h"
 #include "designloader.h"
 #include "errortext.h"
 #include "studiodocument.h"
@@ -150,9 +149,8 @@ DesignColourButton::Loaded DesignColourButton::load(const Reread& r) {
 }
 
 void DesignColourButton::apply(const Reread& r, const Loaded& loaded) {
-    m_doc->undoStack()->push(new SetDesignCommand(m_doc, loaded.image, r.source, loaded.info,
-                                                  r.space.isEmpty() ? tr("Read the Design as Its File Says")
-                                                                    : tr("Read the Design as %1").arg(r.space)));
+    m_doc->replaceDesign(loaded.image, r.source, loaded.info,
+                         r.space.isEmpty() ? tr("Read the Design as Its File Says") : tr("Read the Design as %1").arg(r.space));
 }
 
 bool DesignColourButton::setInputColourSpace(const QString& space, const QString& configPath, QString* error) {

@@ -2,7 +2,6 @@
 #include "displaycolour.h"
 #include "errortext.h"
 
-#include "commands/recolourcommand.h"
 #include "previewcontroller.h"
 #include "studiodocument.h"
 
@@ -20,7 +19,6 @@ namespace {
 constexpr int kProxyLongSide = 1024;
 constexpr int kMarksLongSide = 1024;
 
-QString keyName(const Rgb& c) { return QString::fromStdString(hexColour(c)); }
 
 } // namespace
 
@@ -194,9 +192,8 @@ void RecolourController::setKeyColour(int key, const Rgb& colour) {
     std::vector<ColourEdit> edits = m_doc->colourEdits();
     std::erase_if(edits, [&](const ColourEdit& e) { return e.from == from; });
     if (to != from) edits.push_back({from, to}); // painting a key its own colour undoes its edit
-    if (edits == m_doc->colourEdits()) return;
-    m_doc->undoStack()->push(new RecolourCommand(
-        m_doc, edits, QCoreApplication::translate("Commands", "Recolour %1 → %2").arg(QString::fromStdString(from), QString::fromStdString(to))));
+    m_doc->applyColourEdits(
+        edits, QCoreApplication::translate("Commands", "Recolour %1 → %2").arg(QString::fromStdString(from), QString::fromStdString(to)));
 }
 
 bool RecolourController::accept(int index) {
@@ -222,7 +219,7 @@ std::optional<Proposal> RecolourController::nearestInGamut(const Rgb& wanted) co
 
 void RecolourController::resetColours() {
     if (m_doc->colourEdits().empty()) return;
-    m_doc->undoStack()->push(new RecolourCommand(m_doc, {}, QCoreApplication::translate("Commands", "Reset Colours")));
+    m_doc->applyColourEdits({}, QCoreApplication::translate("Commands", "Reset Colours"));
 }
 
 std::pair<QImage, QImage> RecolourController::previewColours(const std::vector<Rgb>& colours) const {

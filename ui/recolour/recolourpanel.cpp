@@ -25,7 +25,6 @@ namespace skinscreen::ui {
 namespace {
 
 QColor toColor(const Rgb& c) { return QColor::fromRgbF(float(std::clamp(c.r, 0.0, 1.0)), float(std::clamp(c.g, 0.0, 1.0)), float(std::clamp(c.b, 0.0, 1.0))); }
-QColor toColor(const Lab& l) { return toColor(clampUnit(labToSrgb(l))); }
 /// For the swatches: as the monitor must be sent them (toColor is the colour itself, for the picker).
 QColor shown(const Rgb& c) { return displayColor(c); }
 QColor shown(const Lab& l) { return displayColor(clampUnit(labToSrgb(l))); }

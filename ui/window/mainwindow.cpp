@@ -10,14 +10,6 @@
 #include "coveruppanel.h"
 
 #include "calibrationwizard.h"
-#include "commands/addsubstratecommand.h"
-#include "commands/setdesigncommand.h"
-#include "commands/setdevicecommand.h"
-#include "commands/setlutsizecommand.h"
-#include "commands/setmachineprofilecommand.h"
-#include "commands/setplacementcommand.h"
-#include "commands/setstrategycommand.h"
-#include "commands/setsubstratecommand.h"
 #include "designloader.h"
 #include "documentmanager.h"
 #include "fabricationdialog.h"
@@ -312,11 +304,11 @@ void MainWindow::wireDocument() {
     connect(m_substrateBox, &QComboBox::activated, this, [this](int row) { // the user chose (not a model reset)
         if (row < 0) return;
         const QString id = QString::fromStdString(m_doc->substrateModel()->substrate(row).id);
-        if (id != m_doc->substrateId()) m_doc->undoStack()->push(new SetSubstrateCommand(m_doc, id));
+        m_doc->chooseSkin(id);
     });
     connect(m_strategyBox, &QComboBox::activated, this, [this](int i) {
         const auto st = static_cast<MappingStrategy>(m_strategyBox->itemData(i).toInt());
-        if (st != m_doc->strategy()) m_doc->undoStack()->push(new SetStrategyCommand(m_doc, st, strategyDisplayName(st)));
+        m_doc->chooseStrategy(st, strategyDisplayName(st));
     });
     connect(m_doc, &StudioDocument::effectiveDesignChanged, this, &MainWindow::onDesignChanged);
     connect(m_doc, &StudioDocument::substrateChanged, this, [this] {
@@ -550,7 +542,7 @@ std::pair<QAction*, QAction*> MainWindow::buildFileMenu() {
             showError(tr("Cannot load the machine profile"), errorText(profile.error()));
             return;
         }
-        m_doc->undoStack()->push(new SetMachineProfileCommand(m_doc, *profile));
+        m_doc->useMachineProfile(*profile);
     });
     file->addSeparator();
     file->addAction(tr("&Close Window"), this, &QWidget::close)->setShortcut(QKeySequence::Close);
@@ -738,17 +730,16 @@ void MainWindow::endRecolourPreview() {
 bool MainWindow::selectSubstrate(const QString& id) {
     if (m_doc->substrateModel()->rowOf(id) < 0)
         return false;
-    if (id != m_doc->substrateId()) m_doc->undoStack()->push(new SetSubstrateCommand(m_doc, id));
+    m_doc->chooseSkin(id);
     return true;
 }
 
 void MainWindow::selectStrategy(MappingStrategy strategy) {
-    if (strategy != m_doc->strategy())
-        m_doc->undoStack()->push(new SetStrategyCommand(m_doc, strategy, strategyDisplayName(strategy)));
+    m_doc->chooseStrategy(strategy, strategyDisplayName(strategy));
 }
 
 void MainWindow::setLutSize(int size) {
-    if (size != m_doc->lutSize()) m_doc->undoStack()->push(new SetLutSizeCommand(m_doc, size));
+    m_doc->chooseLutSize(size);
 }
 
 bool MainWindow::openDevice(const QString& path) {
@@ -761,10 +752,10 @@ bool MainWindow::openDevice(const QString& path) {
     return true;
 }
 
-void MainWindow::useDevice(const Device& device) { m_doc->undoStack()->push(new SetDeviceCommand(m_doc, device)); }
+void MainWindow::useDevice(const Device& device) { m_doc->useDevice(device); }
 
 void MainWindow::useSubstrate(const Substrate& substrate) {
-    m_doc->undoStack()->push(new AddSubstrateCommand(m_doc, substrate));
+    m_doc->addSkin(substrate);
 }
 
 QString jobBaseName(const QString& designOrProject, const QString& skinId) {
@@ -814,10 +805,7 @@ FabricationDialog* MainWindow::openFabricationDialog() {
     // placement it was prepared at becomes the document's.
     connect(d, &FabricationDialog::prepared, this, [this, d](bool ok) {
         if (!ok || !d->job()) return;
-        const Placement pl = d->job()->placement;
-        const Placement cur = m_doc->placement();
-        if (pl.widthMm != cur.widthMm || pl.xMm != cur.xMm || pl.yMm != cur.yMm)
-            m_doc->undoStack()->push(new SetPlacementCommand(m_doc, pl));
+        m_doc->placeTattoo(d->job()->placement);
         const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/jobs");
         QDir().mkpath(dir);
         // Named for what it tattoos (the Machine panel lists it by this name), the time after.
@@ -891,10 +879,8 @@ void MainWindow::useDesignImage(const QByteArray& png, const QString& fileName, 
     source.fileName = fileName.toStdString();
     source.bytes = png.toStdString();
     source.sha1 = sha1Hex(source.bytes);
-    m_doc->undoStack()->beginMacro(tr("Use %1 as the design").arg(fileName));
-    m_doc->undoStack()->push(new SetDesignCommand(m_doc, std::make_shared<const Image>(std::move(img).value()), source, info));
-    if (strategy && *strategy != m_doc->strategy()) m_doc->undoStack()->push(new SetStrategyCommand(m_doc, *strategy, strategyDisplayName(*strategy)));
-    m_doc->undoStack()->endMacro();
+    m_doc->replaceDesign(std::make_shared<const Image>(std::move(img).value()), source, info, strategy,
+                         strategy ? strategyDisplayName(*strategy) : QString(), tr("Use %1 as the design").arg(fileName));
 }
 
 void MainWindow::showStatus(const QString& text, int ms) {

@@ -272,24 +272,61 @@ Blend explain(const Rgb& c, double alpha, const std::vector<Rgb>& key, std::uint
 
 } // namespace
 
-Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, const PaletteOptions& options,
-                                         const std::atomic<bool>* cancel) {
-    if (!design || design->empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is empty"));
-    if (options.maxKeys < 1 || options.maxKeys > 12) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "maxKeys must be 1-12"));
-    if (options.keys < 0 || options.keys > 12)
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the number of key colours must be 1-12 (or 0: automatic)"));
-    if (options.subdivisions < 2 || options.subdivisions > 40) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "subdivisions must be 2-40"));
-    const Image& img = *design;
-    DesignPalette p;
-    p.m_design = design;
-    p.m_width = img.width;
-    p.m_height = img.height;
-    p.m_n = options.subdivisions;
+// DesignPalette::fit in its named steps. A friend of DesignPalette: it fills the palette's
+// private tables (the keys, triads, sails, mixes and each pixel's stored colour).
+class PaletteFit {
+public:
+    PaletteFit(std::shared_ptr<const Image> design, const PaletteOptions& options, const std::atomic<bool>* cancel)
+        : m_img(*design), m_options(options), m_cancel(cancel) {
+        p.m_design = std::move(design);
+        p.m_width = m_img.width;
+        p.m_height = m_img.height;
+        p.m_n = options.subdivisions;
+    }
 
-    // 1. The histogram of the inked pixels.
+    Result<DesignPalette> run() {
+        if (Status s = histogram(); !s) return s.error();
+        if (Status s = chooseKeys(); !s) return s.error();
+        orderKeysByShare();
+        groupTriads();
+        if (Status s = shapeSails(); !s) return s.error();
+        assignBinsToSails();
+        if (Status s = assignPixels(); !s) return s.error();
+        return std::move(p);
+    }
+
+private:
+    class PixelAssignment;
+
+    bool cancelled() const { return m_cancel && m_cancel->load(); }
+    static Error cancelledError() { return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled")); }
+
+    Status histogram();
+    Status chooseKeys();
+    void orderKeysByShare();
+    void groupTriads();
+    std::vector<Lab> sailLabs(const Triad& t) const;
+    Status shapeSails();
+    void assignBinsToSails();
+    Status assignPixels();
+
+    DesignPalette p;
+    const Image& m_img;
+    PaletteOptions m_options;
+    const std::atomic<bool>* m_cancel;
+    std::vector<Bin> m_bins;
+    std::vector<int> m_binIndex; // histogram bin → m_bins index (−1: empty)
+    double m_total = 0;           // inked pixels
+    KMeans m_best;
+    std::size_t m_perTriad = 0;             // sail colours per triad
+    std::vector<std::uint16_t> m_binPoint; // per bin: its nearest sail colour
+};
+
+// 1. The histogram of the inked pixels.
+Status PaletteFit::histogram() {
+    const Image& img = m_img;
     std::vector<double> w(std::size_t(kLevels) * kLevels * kLevels, 0.0), sr(w.size(), 0.0), sg(w.size(), 0.0), sb(w.size(), 0.0),
         inner(w.size(), 0.0);
-    double total = 0;
     for (std::size_t i = 0; i < img.pixelCount(); ++i) {
         const float* px = img.rgba.data() + 4 * i;
         if (!inked(px)) continue;
@@ -303,12 +340,11 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         };
         if (same(x - 1, y) && same(x + 1, y) && same(x, y - 1) && same(x, y + 1)) inner[std::size_t(bin)] += 1;
         sr[std::size_t(bin)] += px[0], sg[std::size_t(bin)] += px[1], sb[std::size_t(bin)] += px[2];
-        total += 1;
-        if ((i & 0xFFFFF) == 0 && cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled"));
+        m_total += 1;
+        if ((i & 0xFFFFF) == 0 && cancelled()) return cancelledError();
     }
-    if (total == 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is fully transparent: there is no colour to recolour"));
-    std::vector<Bin> bins;
-    std::vector<int> binIndex(w.size(), -1);
+    if (m_total == 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is fully transparent: there is no colour to recolour"));
+    m_binIndex.assign(w.size(), -1);
     for (std::size_t b = 0; b < w.size(); ++b) {
         if (w[b] == 0) continue;
         Bin x;
@@ -316,67 +352,73 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         x.interior = inner[b] / w[b];
         x.srgb = {sr[b] / w[b], sg[b] / w[b], sb[b] / w[b]};
         x.lab = srgbToLab(clampUnit(x.srgb));
-        binIndex[b] = int(bins.size());
-        bins.push_back(x);
+        m_binIndex[b] = int(m_bins.size());
+        m_bins.push_back(x);
     }
+    return {};
+}
 
-    // 2. The keys: the smallest number that explains the design (every pixel within 10 ΔE76 of a
-    // key or of a blend of two) up to 1 %, or the number asked for.
-    const int maxKeys = std::min<int>(options.keys > 0 ? options.keys : options.maxKeys, int(bins.size()));
-    KMeans best;
-    if (options.keys > 0) {
-        best = kmeans(bins, maxKeys, total);
+// 2. The keys: the smallest number that explains the design (every pixel within 10 ΔE76 of a
+// key or of a blend of two) up to 1 %, or the number asked for. Each key's colour is the colour
+// it is drawn in: its heaviest bin (a flat colour exactly), or its mean where no bin dominates
+// (shading).
+Status PaletteFit::chooseKeys() {
+    const int maxKeys = std::min<int>(m_options.keys > 0 ? m_options.keys : m_options.maxKeys, int(m_bins.size()));
+    if (m_options.keys > 0) {
+        m_best = kmeans(m_bins, maxKeys, m_total);
     } else {
         for (int k = 1; k <= maxKeys; ++k) {
-            if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled"));
-            KMeans m = kmeans(bins, k, total);
-            const bool better = k == 1 || m.unexplained < best.unexplained - 0.003;
-            if (better) best = m;
-            if (best.unexplained < 0.01 || !better) break;
+            if (cancelled()) return cancelledError();
+            KMeans m = kmeans(m_bins, k, m_total);
+            const bool better = k == 1 || m.unexplained < m_best.unexplained - 0.003;
+            if (better) m_best = m;
+            if (m_best.unexplained < 0.01 || !better) break;
         }
     }
-    assign(bins, best.centres, total);
-    // Each key's colour is the colour it is drawn in: its heaviest bin (a flat colour exactly), or
-    // its mean where no bin dominates (shading).
-    const std::size_t K = best.centres.size();
+    assign(m_bins, m_best.centres, m_total);
+    const std::size_t K = m_best.centres.size();
     std::vector<double> keyWeight(K, 0);
     std::vector<int> heaviest(K, -1);
-    for (std::size_t i = 0; i < bins.size(); ++i) {
-        const Bin& b = bins[i];
+    for (std::size_t i = 0; i < m_bins.size(); ++i) {
+        const Bin& b = m_bins[i];
         keyWeight[std::size_t(b.key)] += b.w;
-        if (b.blendA < 0 && (heaviest[std::size_t(b.key)] < 0 || b.w > bins[std::size_t(heaviest[std::size_t(b.key)])].w))
+        if (b.blendA < 0 && (heaviest[std::size_t(b.key)] < 0 || b.w > m_bins[std::size_t(heaviest[std::size_t(b.key)])].w))
             heaviest[std::size_t(b.key)] = int(i);
     }
     for (std::size_t k = 0; k < K; ++k) {
         KeyColour key;
         const int h = heaviest[k];
-        if (h >= 0 && dist(bins[std::size_t(h)].lab, best.centres[k]) < 5.0) {
-            key.srgb = clampUnit(bins[std::size_t(h)].srgb);
+        if (h >= 0 && dist(m_bins[std::size_t(h)].lab, m_best.centres[k]) < 5.0) {
+            key.srgb = clampUnit(m_bins[std::size_t(h)].srgb);
         } else {
-            key.srgb = clampUnit(labToSrgb(best.centres[k]));
+            key.srgb = clampUnit(labToSrgb(m_best.centres[k]));
         }
         key.lab = srgbToLab(key.srgb);
-        key.share = keyWeight[k] / total;
+        key.share = keyWeight[k] / m_total;
         p.m_keys.push_back(key);
     }
-    // Order the keys by share (the artist's "mostly cyan, some yellow"), and remap the bins.
+    return {};
+}
+
+// The keys by share (the artist's "mostly cyan, some yellow"), and the bins remapped.
+void PaletteFit::orderKeysByShare() {
+    const std::size_t K = p.m_keys.size();
     std::vector<int> order(K);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p.m_keys[std::size_t(a)].share > p.m_keys[std::size_t(b)].share; });
-    std::vector<int> rank(K);
     std::vector<KeyColour> sorted;
-    for (std::size_t r = 0; r < K; ++r) {
-        rank[std::size_t(order[r])] = int(r);
-        sorted.push_back(p.m_keys[std::size_t(order[r])]);
-    }
+    for (std::size_t r = 0; r < K; ++r) sorted.push_back(p.m_keys[std::size_t(order[r])]);
     p.m_keys = sorted;
     std::vector<Lab> centres(K);
     for (std::size_t k = 0; k < K; ++k) centres[k] = p.m_keys[k].lab;
-    assign(bins, centres, total);
+    assign(m_bins, centres, m_total);
+}
 
-    // 3. Triads: keys grouped by how much they blend into each other (up to three a group).
+// 3. Triads: keys grouped by how much they blend into each other (up to three a group).
+void PaletteFit::groupTriads() {
+    const std::size_t K = p.m_keys.size();
     std::vector<std::vector<double>> adj(K, std::vector<double>(K, 0));
-    for (const Bin& b : bins)
+    for (const Bin& b : m_bins)
         if (b.blendA >= 0) adj[std::size_t(b.blendA)][std::size_t(b.blendB)] += b.w, adj[std::size_t(b.blendB)][std::size_t(b.blendA)] += b.w;
     std::vector<bool> used(K, false);
     for (std::size_t seed = 0; seed < K; ++seed) {
@@ -407,28 +449,30 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         }
         p.m_triads.push_back(t);
     }
+}
 
-    // The sail's discretisation: (i, j, k), i + j + k = n.
+std::vector<Lab> PaletteFit::sailLabs(const Triad& t) const {
+    const int n = p.m_n;
+    const Sail s = controlPoints(t, t.vertices);
+    std::vector<Lab> labs;
+    labs.reserve(m_perTriad);
+    for (const auto& b : p.m_bary) labs.push_back(labOf(evaluate(s, double(b[0]) / n, double(b[1]) / n, double(b[2]) / n)));
+    return labs;
+}
+
+// 4. The sail's discretisation, (i, j, k) with i + j + k = n, and each triad's inflation and
+// focal point: the sail nearest its pixels (a flat sail unless another is clearly nearer).
+Status PaletteFit::shapeSails() {
     const int n = p.m_n;
     for (int i = n; i >= 0; --i)
         for (int j = n - i; j >= 0; --j) p.m_bary.push_back({std::uint8_t(i), std::uint8_t(j), std::uint8_t(n - i - j)});
-    const std::size_t perTriad = p.m_bary.size();
-    if (perTriad * p.m_triads.size() >= kTransparent) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "too many sail colours"));
-
-    auto sailLabs = [&](const Triad& t) {
-        const Sail s = controlPoints(t, t.vertices);
-        std::vector<Lab> labs;
-        labs.reserve(perTriad);
-        for (const auto& b : p.m_bary) labs.push_back(labOf(evaluate(s, double(b[0]) / n, double(b[1]) / n, double(b[2]) / n)));
-        return labs;
-    };
-    // 4. Each triad's inflation and focal point: the sail nearest its pixels (a flat sail unless
-    // another is clearly nearer).
+    m_perTriad = p.m_bary.size();
+    if (m_perTriad * p.m_triads.size() >= kTransparent) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "too many sail colours"));
     for (std::size_t ti = 0; ti < p.m_triads.size(); ++ti) {
         Triad& t = p.m_triads[ti];
         if (t.keys[0] == t.keys[1] && t.keys[1] == t.keys[2]) continue; // a single key: a point
         std::vector<const Bin*> members;
-        for (const Bin& b : bins)
+        for (const Bin& b : m_bins)
             if (p.m_keys[std::size_t(b.key)].triad == int(ti)) members.push_back(&b);
         auto cost = [&](const Triad& c) {
             const std::vector<Lab> labs = sailLabs(c);
@@ -455,10 +499,14 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
                 if (e < bestCost * 0.99) bestCost = e, bestT = c;
             }
         t = bestT;
-        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled"));
+        if (cancelled()) return cancelledError();
     }
+    return {};
+}
 
-    // 5. Every bin to its nearest sail colour (over all triads), and its pixels with it.
+// 5. Every bin to its nearest sail colour (over all triads), and its pixels with it.
+void PaletteFit::assignBinsToSails() {
+    const std::size_t perTriad = m_perTriad;
     const std::vector<std::array<float, 3>> sail = p.sailColours(p.originalColours());
     std::vector<Lab> sailLab(sail.size());
     for (std::size_t i = 0; i < sail.size(); ++i) sailLab[i] = labOf(sail[i]);
@@ -469,10 +517,10 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
             const int v = b[0] >= b[1] && b[0] >= b[2] ? 0 : b[1] >= b[2] ? 1 : 2;
             p.m_pointKey[ti * perTriad + k] = std::int8_t(p.m_triads[ti].keys[std::size_t(v)]);
         }
-    std::vector<std::uint16_t> binPoint(bins.size(), 0);
+    m_binPoint.assign(m_bins.size(), 0);
     double over10 = 0, sum = 0;
-    for (std::size_t i = 0; i < bins.size(); ++i) {
-        const Bin& b = bins[i];
+    for (std::size_t i = 0; i < m_bins.size(); ++i) {
+        const Bin& b = m_bins[i];
         // Its own key's triad first (the recolouring follows the key it belongs to), another
         // triad only when clearly nearer.
         const std::size_t own = std::size_t(p.m_keys[std::size_t(b.key)].triad);
@@ -483,28 +531,60 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         for (std::size_t k = 0; k < sail.size(); ++k)
             if (k / perTriad != own)
                 if (const double d = dist(b.lab, sailLab[k]); d < bestD - 2.0) bestD = d, bestP = k;
-        binPoint[i] = std::uint16_t(bestP);
+        m_binPoint[i] = std::uint16_t(bestP);
         const double de = deltaE2000(b.lab, sailLab[bestP]);
         sum += b.w * de;
         if (de > 10.0) over10 += b.w;
     }
-    p.m_shareOver10 = over10 / total;
-    p.m_meanSailDeltaE = sum / total;
+    p.m_shareOver10 = over10 / m_total;
+    p.m_meanSailDeltaE = sum / m_total;
+}
 
-    // 6. Every pixel to what its colour is made of: a key, a seam of two keys or a corner of
-    // three (stored as that blend, so it follows exactly those keys), else its bin's sail colour.
-    // A seam is made of the keys on either side of it: a pixel's blend is looked for among the
-    // keys whose own pixels lie within kNear pixels, then kMiddle and kFar (a seam of black and cyan can
-    // also be matched by a blend of yellow and the dark blue of the scales far away, as dark blue
-    // lies near the black–cyan line), and among all keys only when none of those explains it (a
-    // hairline no pixel of which is its own colour). The blends are quantised (1/64 along a
-    // seam, 1/32 in a corner; the residual keeps the design exact) and shared; an explanation is
-    // cached by the colour's 10-bit value, its alpha and the keys around it.
-    constexpr int kNear = 2, kMiddle = 8, kFar = 32;
-    const std::vector<Rgb> keyColours = p.originalColours();
-    const std::uint32_t allKeys = (1u << K) - 1u;
-    std::map<std::uint32_t, std::uint16_t> mixIndex; // (keys, weights) packed
-    auto pointOf = [&](const Blend& b) -> int {
+// 6. Every pixel to what its colour is made of: a key, a seam of two keys or a corner of three
+// (stored as that blend, so it follows exactly those keys), else its bin's sail colour. A seam
+// is made of the keys on either side of it: a pixel's blend is looked for among the keys whose
+// own pixels lie within kNear pixels, then kMiddle and kFar (a seam of black and cyan can also
+// be matched by a blend of yellow and the dark blue of the scales far away, as dark blue lies
+// near the black–cyan line), and among all keys only when none of those explains it (a hairline
+// no pixel of which is its own colour). The blends are quantised (1/64 along a seam, 1/32 in a
+// corner; the residual keeps the design exact) and shared; an explanation is cached by the
+// colour's 10-bit value, its alpha and the keys around it.
+class PaletteFit::PixelAssignment {
+public:
+    static constexpr int kNear = 2, kMiddle = 8, kFar = 32;
+
+    explicit PixelAssignment(PaletteFit& fit)
+        : f(fit), p(fit.p), keyColours(p.originalColours()), allKeys((1u << p.m_keys.size()) - 1u), W(fit.m_img.width),
+          H(fit.m_img.height), ring(std::size_t(R) * std::size_t(W), 0) {
+        keyPoint.fill(-2);
+    }
+
+    Status run() {
+        const Image& img = f.m_img;
+        for (int y = 0; y < std::min(H, kFar); ++y) fillRow(y);
+        p.m_point.assign(img.pixelCount(), kTransparent);
+        for (int y = 0; y < H; ++y) {
+            if (y + kFar < H) fillRow(y + kFar);
+            if (f.cancelled()) return cancelledError();
+            for (int x = 0; x < W; ++x) {
+                const float* px = img.pixel(x, y);
+                if (!inked(px)) continue;
+                const std::uint16_t point = pointFor(x, y, px);
+                p.m_point[std::size_t(y) * std::size_t(W) + std::size_t(x)] = point;
+                p.m_blendedPixels += point >= p.sailCount();
+            }
+        }
+        return {};
+    }
+
+private:
+    static std::uint64_t colourKey(const float* px) {
+        auto q = [](float v, int levels) { return std::uint64_t(std::clamp(int(std::lround(v * float(levels))), 0, levels)); };
+        return (q(px[3], 255) << 30) | (q(px[0], 1023) << 20) | (q(px[1], 1023) << 10) | q(px[2], 1023);
+    }
+
+    // The stored colour of a blend (a new mix the first time), or −1 when the table is full.
+    int pointOf(const Blend& b) {
         std::array<int, 3> q{0, 0, 0};
         if (b.size == 1) q = {64, 0, 0};
         if (b.size == 2) {
@@ -526,7 +606,7 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         if (auto it = mixIndex.find(packed); it != mixIndex.end()) return it->second;
         const std::size_t index = p.sailCount() + p.m_mixes.size();
         if (index >= kTransparent) return -1; // the table is full: the sail colour it is
-        Mix m;
+        DesignPalette::Mix m;
         const double whole = b.size == 3 ? 32.0 : 64.0;
         int dominant = 0;
         for (int v = 0; v < b.size; ++v) {
@@ -538,16 +618,10 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         p.m_pointKey.push_back(std::int8_t(b.keys[std::size_t(dominant)]));
         mixIndex.emplace(packed, std::uint16_t(index));
         return int(index);
-    };
-    auto colourKey = [](const float* px) {
-        auto q = [](float v, int levels) { return std::uint64_t(std::clamp(int(std::lround(v * float(levels))), 0, levels)); };
-        return (q(px[3], 255) << 30) | (q(px[0], 1023) << 20) | (q(px[1], 1023) << 10) | q(px[2], 1023);
-    };
+    }
+
     // A pixel that is a key's own colour (within rounding), or −1.
-    std::unordered_map<std::uint64_t, std::int8_t> pureOf;
-    std::array<float, 4> lastPure{-1, -1, -1, -1};
-    int lastPureKey = -1;
-    auto pureKey = [&](const float* px) -> int {
+    int pureKey(const float* px) {
         if (std::equal(px, px + 4, lastPure.begin())) return lastPureKey; // runs of one colour
         std::copy(px, px + 4, lastPure.begin());
         lastPureKey = -1;
@@ -557,25 +631,24 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
         const double alpha = std::clamp<double>(px[3], 0, 1);
         int key = -1;
         double best = kRounding + alphaNoise(alpha);
-        for (std::size_t k = 0; k < K; ++k) {
+        for (std::size_t k = 0; k < keyColours.size(); ++k) {
             const Rgb& a = keyColours[k];
             if (const double d = norm(px[0] - a.r, px[1] - a.g, px[2] - a.b); d <= best) best = d, key = int(k);
         }
         pureOf.emplace(c, std::int8_t(key));
         return lastPureKey = key;
-    };
+    }
+
     // The keys whose own pixels lie in a window: the rows within kFar of the row being
     // assigned are kept in a ring, a bit per key for each pixel.
-    const int W = img.width, H = img.height, R = 2 * kFar + 1;
-    std::vector<std::uint16_t> ring(std::size_t(R) * std::size_t(W), 0);
-    auto fillRow = [&](int y) {
+    void fillRow(int y) {
         std::uint16_t* out = ring.data() + std::size_t(y % R) * std::size_t(W);
         for (int x = 0; x < W; ++x) {
-            const int k = y < H ? pureKey(img.pixel(x, y)) : -1;
+            const int k = y < H ? pureKey(f.m_img.pixel(x, y)) : -1;
             out[x] = k >= 0 ? std::uint16_t(1u << k) : std::uint16_t(0);
         }
-    };
-    auto keysAround = [&](int x, int y, int reach) {
+    }
+    std::uint32_t keysAround(int x, int y, int reach) const {
         std::uint32_t m = 0;
         const int x0 = std::max(0, x - reach), x1 = std::min(W - 1, x + reach);
         for (int r = std::max(0, y - reach); r <= std::min(H - 1, y + reach); ++r) {
@@ -583,20 +656,18 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
             for (int c = x0; c <= x1; ++c) m |= row[c];
         }
         return m;
-    };
-    for (int y = 0; y < std::min(H, kFar); ++y) fillRow(y);
-    std::unordered_map<std::uint64_t, int> explained; // −1: not explained by those keys
-    auto pointAmong = [&](const float* px, std::uint32_t keys) -> int {
+    }
+
+    int pointAmong(const float* px, std::uint32_t keys) {
         const std::uint64_t cacheKey = colourKey(px) | (std::uint64_t(keys) << 38);
         if (auto it = explained.find(cacheKey); it != explained.end()) return it->second;
         const Blend b = explain({px[0], px[1], px[2]}, std::clamp<double>(px[3], 0, 1), keyColours, keys);
         const int point = b.size > 0 ? pointOf(b) : -1;
         explained.emplace(cacheKey, point);
         return point;
-    };
-    std::array<int, 16> keyPoint;
-    keyPoint.fill(-2);
-    auto pointFor = [&](int x, int y, const float* px) -> std::uint16_t {
+    }
+
+    std::uint16_t pointFor(int x, int y, const float* px) {
         // A key's own pixel (its bit in the ring).
         if (const std::uint16_t bit = ring[std::size_t(y % R) * std::size_t(W) + std::size_t(x)]; bit) {
             const int k = std::countr_zero(bit);
@@ -607,21 +678,34 @@ Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, co
             if (const std::uint32_t keys = keysAround(x, y, reach); keys)
                 if (const int point = pointAmong(px, keys); point >= 0) return std::uint16_t(point);
         if (const int point = pointAmong(px, allKeys); point >= 0) return std::uint16_t(point);
-        return binPoint[std::size_t(binIndex[std::size_t(binOf(px))])];
-    };
-    p.m_point.assign(img.pixelCount(), kTransparent);
-    for (int y = 0; y < H; ++y) {
-        if (y + kFar < H) fillRow(y + kFar);
-        if (cancel && cancel->load()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "cancelled"));
-        for (int x = 0; x < W; ++x) {
-            const float* px = img.pixel(x, y);
-            if (!inked(px)) continue;
-            const std::uint16_t point = pointFor(x, y, px);
-            p.m_point[std::size_t(y) * std::size_t(W) + std::size_t(x)] = point;
-            p.m_blendedPixels += point >= p.sailCount();
-        }
+        return f.m_binPoint[std::size_t(f.m_binIndex[std::size_t(binOf(px))])];
     }
-    return p;
+
+    PaletteFit& f;
+    DesignPalette& p;
+    const std::vector<Rgb> keyColours;
+    const std::uint32_t allKeys;
+    const int W, H;
+    static constexpr int R = 2 * kFar + 1;
+    std::vector<std::uint16_t> ring;
+    std::map<std::uint32_t, std::uint16_t> mixIndex; // (keys, weights) packed
+    std::unordered_map<std::uint64_t, std::int8_t> pureOf;
+    std::array<float, 4> lastPure{-1, -1, -1, -1};
+    int lastPureKey = -1;
+    std::unordered_map<std::uint64_t, int> explained; // −1: not explained by those keys
+    std::array<int, 16> keyPoint;
+};
+
+Status PaletteFit::assignPixels() { return PixelAssignment(*this).run(); }
+
+Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, const PaletteOptions& options,
+                                         const std::atomic<bool>* cancel) {
+    if (!design || design->empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is empty"));
+    if (options.maxKeys < 1 || options.maxKeys > 12) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "maxKeys must be 1-12"));
+    if (options.keys < 0 || options.keys > 12)
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the number of key colours must be 1-12 (or 0: automatic)"));
+    if (options.subdivisions < 2 || options.subdivisions > 40) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "subdivisions must be 2-40"));
+    return PaletteFit(std::move(design), options, cancel).run();
 }
 
 std::vector<Rgb> DesignPalette::originalColours() const {

@@ -62,6 +62,8 @@ struct PaletteOptions {
     int subdivisions = 16; ///< sail colours per triad: (n+1)(n+2)/2
 };
 
+class PaletteFit;
+
 class DesignPalette {
 public:
     /// Fails (InvalidArgument) for an empty or fully transparent design, or keys out of range.
@@ -104,6 +106,7 @@ public:
     std::size_t blendedPixels() const { return m_blendedPixels; }
 
 private:
+    friend class PaletteFit; // fit's steps (palette.cpp)
     /// A colour made of one to three keys, with weights summing to 1.
     struct Mix {
         std::array<std::int8_t, 3> keys{-1, -1, -1};
