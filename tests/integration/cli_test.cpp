@@ -66,6 +66,15 @@ CliRun cli(const QStringList& args, const QString& lcAll = QString()) {
 
 QString data(const char* name) { return QStringLiteral(SKINSCREEN_TEST_DATA "/") + QLatin1String(name); }
 
+// The sample fish as a job `widthMm` wide in `dir` (skinscreen gcode): its path, "" if it failed.
+QString fishJob(const QTemporaryDir& dir, const char* widthMm) {
+    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
+    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
+                          QStringLiteral("--width-mm"), QString::fromLatin1(widthMm), QStringLiteral("-o"), job});
+    EXPECT_EQ(g.code, 0) << g.err.toStdString();
+    return g.code == 0 ? job : QString();
+}
+
 QByteArray fileBytes(const QString& path) {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
@@ -332,10 +341,8 @@ TEST_P(CliSend, StreamsAJobStopsOnCtrlCAndResumes) {
     skinscreen::testing::PtyGrbl pty(100.0, board());
     ASSERT_TRUE(pty.ok());
     QTemporaryDir dir;
-    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
-    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
-                          QStringLiteral("--width-mm"), QStringLiteral("12"), QStringLiteral("-o"), job});
-    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    const QString job = fishJob(dir, "12");
+    ASSERT_FALSE(job.isEmpty());
     // Ctrl-C mid-job: a safe stop and a checkpoint, exit 1.
     QProcess p;
     p.start(QStringLiteral(SKINSCREEN_CLI), {QStringLiteral("send"), job, QStringLiteral("--port"),
@@ -558,8 +565,6 @@ TEST(Cli, CalibrateRefusesARampsFileOfAnotherTarget) {
     EXPECT_FALSE(QFileInfo::exists(out));
 }
 
-// An edited job whose bed is wider than the machine profile's, or whose moves exceed the
-// controller's $130, is refused before anything is sent.
 TEST_P(CliSend, AtEachInkItWaitsForEnterWhileTheControllerIsStillPolled) {
     // The ink prompt blocks nothing: the session goes on polling the controller while the
     // operator takes longer than the reply timeout (3 s) to press Enter, and the job then
@@ -568,10 +573,8 @@ TEST_P(CliSend, AtEachInkItWaitsForEnterWhileTheControllerIsStillPolled) {
     skinscreen::testing::PtyGrbl pty(200.0, board());
     ASSERT_TRUE(pty.ok());
     QTemporaryDir dir;
-    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
-    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
-                          QStringLiteral("--width-mm"), QStringLiteral("8"), QStringLiteral("-o"), job});
-    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    const QString job = fishJob(dir, "8");
+    ASSERT_FALSE(job.isEmpty());
     QProcess p;
     p.start(QStringLiteral(SKINSCREEN_CLI), {QStringLiteral("send"), job, QStringLiteral("--port"), QString::fromStdString(pty.devicePath())});
     ASSERT_TRUE(p.waitForStarted());
@@ -597,13 +600,13 @@ TEST_P(CliSend, AtEachInkItWaitsForEnterWhileTheControllerIsStillPolled) {
     EXPECT_FALSE(err.contains(QStringLiteral("sent nothing"))) << err.toStdString();
 }
 
+// An edited job whose bed is wider than the machine profile's, or whose moves exceed the
+// controller's $130, is refused before anything is sent.
 TEST_P(CliSend, RefusesEditedJobsBeforeAnythingIsSent) {
     using skinscreen::testing::GrblEmulator;
     QTemporaryDir dir;
-    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
-    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
-                          QStringLiteral("--width-mm"), QStringLiteral("12"), QStringLiteral("-o"), job});
-    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    const QString job = fishJob(dir, "12");
+    ASSERT_FALSE(job.isEmpty());
     auto loaded = loadJobFile(job.toStdString());
     ASSERT_TRUE(loaded.ok());
     // 1. The job file's own profile widened to a 500 mm bed with a move to X400.
@@ -699,10 +702,8 @@ TEST_P(CliSend, TheJobLogOfAKilledSendHoldsEveryLineSent) {
     skinscreen::testing::PtyGrbl pty(50.0, board());
     ASSERT_TRUE(pty.ok());
     QTemporaryDir dir;
-    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
-    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
-                          QStringLiteral("--width-mm"), QStringLiteral("12"), QStringLiteral("-o"), job});
-    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    const QString job = fishJob(dir, "12");
+    ASSERT_FALSE(job.isEmpty());
     auto loaded = loadJobFile(job.toStdString());
     ASSERT_TRUE(loaded.ok());
     QProcess p;
@@ -1032,10 +1033,8 @@ TEST_P(CliSend, ChecksFramesAndAirRunsAJobWithoutTheNeedle) {
     skinscreen::testing::PtyGrbl pty(400.0, board());
     ASSERT_TRUE(pty.ok());
     QTemporaryDir dir;
-    const QString job = dir.filePath(QStringLiteral("fish.job.json"));
-    const CliRun g = cli({QStringLiteral("gcode"), QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"),
-                          QStringLiteral("--width-mm"), QStringLiteral("10"), QStringLiteral("-o"), job});
-    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    const QString job = fishJob(dir, "10");
+    ASSERT_FALSE(job.isEmpty());
     const QString dev = QString::fromStdString(pty.devicePath());
     const CliRun check = cli({QStringLiteral("send"), job, QStringLiteral("--port"), dev, QStringLiteral("--check")});
     EXPECT_EQ(check.code, 0) << check.err.toStdString();

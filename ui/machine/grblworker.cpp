@@ -199,54 +199,18 @@ void GrblWorker::writeSettings(const QStringList& lines) {
 }
 
 // The rest is the session's, and what it writes goes out at once.
-void GrblWorker::continueWithInk() {
-    m_session.continueWithInk();
-    flush();
-}
-void GrblWorker::overrideFeed(int step) {
-    m_session.overrideFeed(step);
-    flush();
-}
-void GrblWorker::overrideGun(int step) {
-    m_session.overrideGun(step);
-    flush();
-}
-void GrblWorker::overrideRapid(int percent) {
-    m_session.overrideRapid(percent);
-    flush();
-}
-void GrblWorker::feedHold() {
-    m_session.feedHold();
-    flush();
-}
-void GrblWorker::cycleStart() {
-    m_session.cycleStart();
-    flush();
-}
-void GrblWorker::stop() {
-    m_session.stop();
-    flush();
-}
-void GrblWorker::emergencyStop() {
-    m_session.emergencyStop();
-    flush();
-}
-void GrblWorker::jog(double dx, double dy, double dz, double feed) {
-    m_session.jog(dx, dy, dz, feed);
-    flush();
-}
-void GrblWorker::jogCancel() {
-    m_session.jogCancel();
-    flush();
-}
-void GrblWorker::sendLine(const QString& line) {
-    m_session.sendLine(line.toStdString());
-    flush();
-}
-void GrblWorker::readSettings() {
-    m_session.readSettings();
-    flush();
-}
+void GrblWorker::continueWithInk() { act([&](grbl::Session& s) { s.continueWithInk(); }); }
+void GrblWorker::overrideFeed(int step) { act([&](grbl::Session& s) { s.overrideFeed(step); }); }
+void GrblWorker::overrideGun(int step) { act([&](grbl::Session& s) { s.overrideGun(step); }); }
+void GrblWorker::overrideRapid(int percent) { act([&](grbl::Session& s) { s.overrideRapid(percent); }); }
+void GrblWorker::feedHold() { act([&](grbl::Session& s) { s.feedHold(); }); }
+void GrblWorker::cycleStart() { act([&](grbl::Session& s) { s.cycleStart(); }); }
+void GrblWorker::stop() { act([&](grbl::Session& s) { s.stop(); }); }
+void GrblWorker::emergencyStop() { act([&](grbl::Session& s) { s.emergencyStop(); }); }
+void GrblWorker::jog(double dx, double dy, double dz, double feed) { act([&](grbl::Session& s) { s.jog(dx, dy, dz, feed); }); }
+void GrblWorker::jogCancel() { act([&](grbl::Session& s) { s.jogCancel(); }); }
+void GrblWorker::readSettings() { act([&](grbl::Session& s) { s.readSettings(); }); }
+void GrblWorker::sendLine(const QString& line) { act([&](grbl::Session& s) { s.sendLine(line.toStdString()); }); }
 
 MachineConnection::MachineConnection(QObject* parent) : QObject(parent), m_worker(new GrblWorker) {
     m_thread.setObjectName(QStringLiteral("grbl"));

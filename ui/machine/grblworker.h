@@ -69,11 +69,12 @@ public slots:
     /// at once, and spent when the job finishes, so that no second resume can tattoo it again.
     void resumeJob(std::shared_ptr<const skinscreen::TattooJob> job, const QString& jobPath,
                    const skinscreen::grbl::Checkpoint& checkpoint, const QString& checkpointPath = QString());
+    // The operator's commands, as grbl::Session's of the same names.
     void continueWithInk();
     void feedHold();
     void cycleStart();
-    void stop();          ///< hold, reset, raise the needle; checkpoint
-    void emergencyStop(); ///< reset at once (then the needle is raised once unlocked)
+    void stop();
+    void emergencyStop();
     void jog(double dx, double dy, double dz, double feedMmPerMin);
     void jogCancel();
     void home() { sendLine(QStringLiteral("$H")); }
@@ -82,9 +83,7 @@ public slots:
     void sendLine(const QString& line); ///< a manual command (not while a job runs)
     /// Reads the controller's settings again ($$); controllerSettings follows.
     void readSettings();
-    /// Writes settings ("$20=1", …) one at a time, each after the last one's reply (GRBL stops
-    /// its serial interrupt while it writes EEPROM and may lose what arrives meanwhile), then
-    /// reads them all back ($$). A refused one is said (error:N) and the rest still written.
+    /// Writes settings ("$20=1", …) one at a time and reads them back (grbl::Session::writeSettings).
     void writeSettings(const QStringList& lines);
 
 signals:
@@ -120,6 +119,11 @@ private:
     void onPoll();
     /// Writes what the session wants written and turns its events into signals.
     void flush();
+    /// Does `f` with the session, then flushes.
+    template <typename F> void act(F f) {
+        f(m_session);
+        flush();
+    }
     void deliver(const grbl::Event& e);
 
     Options m_options;

@@ -163,27 +163,24 @@ private:
         }
         return runs;
     }
+    // Pixels a..b of ink k's row set to liftoff step `s`, if every one of them stays within the
+    // bound so (else none); how many were set.
+    std::size_t setWhereUnseen(int k, std::size_t row, int a, int b, std::uint8_t s) {
+        for (int x = a; x <= b; ++x)
+            if (!within(row + std::size_t(x), k, s)) return 0;
+        for (int x = a; x <= b; ++x) at(k, row, x) = s;
+        return std::size_t(b - a + 1);
+    }
     // 1. A run the skin would not miss: dropped whole.
     void dropInvisibleRuns(int k, std::size_t row, LiftoffMergeStats& st) {
-        for (auto [a, b] : runsOf(k, row)) {
-            bool all = true;
-            for (int x = a; x <= b && all; ++x) all = within(row + std::size_t(x), k, kOff);
-            if (!all) continue;
-            for (int x = a; x <= b; ++x) at(k, row, x) = kOff;
-            st.droppedPixels += std::size_t(b - a + 1);
-        }
+        for (auto [a, b] : runsOf(k, row)) st.droppedPixels += setWhereUnseen(k, row, a, b, kOff);
     }
     // 2. A short gap between two runs: tattooed faintly, one run instead of two.
     void bridgeShortGaps(int k, std::size_t row, LiftoffMergeStats& st) {
         const auto runs = runsOf(k, row);
         for (std::size_t r = 1; r < runs.size(); ++r) {
             const int a = runs[r - 1].second + 1, b = runs[r].first - 1;
-            if (b - a + 1 > m_o.maxBridgePixels) continue;
-            bool all = true;
-            for (int x = a; x <= b && all; ++x) all = within(row + std::size_t(x), k, m_maxStep);
-            if (!all) continue;
-            for (int x = a; x <= b; ++x) at(k, row, x) = m_maxStep;
-            st.bridgedPixels += std::size_t(b - a + 1);
+            if (b - a + 1 <= m_o.maxBridgePixels) st.bridgedPixels += setWhereUnseen(k, row, a, b, m_maxStep);
         }
     }
     // 3. A run's faint ends: trimmed while the skin would not miss them.
