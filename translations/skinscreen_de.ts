@@ -2964,10 +2964,6 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <translation>Auftrag &amp;vorbereiten</translation>
     </message>
     <message>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
-    </message>
-    <message>
         <source>&amp;Save Job…</source>
         <translation>Auftrag &amp;speichern…</translation>
     </message>
@@ -3247,10 +3243,6 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>Design the Ink</source>
         <translation>Farbe entwerfen</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
     </message>
     <message>
         <source>Use This Device</source>
@@ -4621,6 +4613,13 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::ProgressRow</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::RecolourController</name>
     <message numerus="yes">
         <source>%n key colour(s) in %1 triad(s); %2 % of the pixels farther than 10 ΔE00 from their sail</source>
@@ -4793,10 +4792,6 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
     <message>
         <source>Replicate</source>
         <translation>Nachbilden</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
     </message>
     <message>
         <source>Use as Design</source>

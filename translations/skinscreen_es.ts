@@ -2964,10 +2964,6 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <translation>&amp;Preparar trabajo</translation>
     </message>
     <message>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
-    </message>
-    <message>
         <source>&amp;Save Job…</source>
         <translation>&amp;Guardar trabajo…</translation>
     </message>
@@ -3247,10 +3243,6 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>Design the Ink</source>
         <translation>Diseñar la tinta</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
     </message>
     <message>
         <source>Use This Device</source>
@@ -4621,6 +4613,13 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::ProgressRow</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::RecolourController</name>
     <message numerus="yes">
         <source>%n key colour(s) in %1 triad(s); %2 % of the pixels farther than 10 ΔE00 from their sail</source>
@@ -4793,10 +4792,6 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
     <message>
         <source>Replicate</source>
         <translation>Replicar</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
     </message>
     <message>
         <source>Use as Design</source>

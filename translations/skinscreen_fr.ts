@@ -2964,10 +2964,6 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <translation>&amp;Préparer le travail</translation>
     </message>
     <message>
-        <source>Cancel</source>
-        <translation>Annuler</translation>
-    </message>
-    <message>
         <source>&amp;Save Job…</source>
         <translation>&amp;Enregistrer le travail…</translation>
     </message>
@@ -3247,10 +3243,6 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>Design the Ink</source>
         <translation>Concevoir l’encre</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Annuler</translation>
     </message>
     <message>
         <source>Use This Device</source>
@@ -4621,6 +4613,13 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::ProgressRow</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::RecolourController</name>
     <message numerus="yes">
         <source>%n key colour(s) in %1 triad(s); %2 % of the pixels farther than 10 ΔE00 from their sail</source>
@@ -4793,10 +4792,6 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
     <message>
         <source>Replicate</source>
         <translation>Répliquer</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Annuler</translation>
     </message>
     <message>
         <source>Use as Design</source>

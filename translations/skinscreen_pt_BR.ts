@@ -2964,10 +2964,6 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <translation>&amp;Preparar trabalho</translation>
     </message>
     <message>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
-    </message>
-    <message>
         <source>&amp;Save Job…</source>
         <translation>&amp;Salvar trabalho…</translation>
     </message>
@@ -3247,10 +3243,6 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>Design the Ink</source>
         <translation>Projetar a tinta</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
     </message>
     <message>
         <source>Use This Device</source>
@@ -4621,6 +4613,13 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
     </message>
 </context>
 <context>
+    <name>skinscreen::ui::ProgressRow</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+</context>
+<context>
     <name>skinscreen::ui::RecolourController</name>
     <message numerus="yes">
         <source>%n key colour(s) in %1 triad(s); %2 % of the pixels farther than 10 ΔE00 from their sail</source>
@@ -4793,10 +4792,6 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
     <message>
         <source>Replicate</source>
         <translation>Replicar</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
     </message>
     <message>
         <source>Use as Design</source>

@@ -33,6 +33,7 @@ endif()
 
 # skinscreen::ui — the studio's windows, widgets, item models, document and commands.
 add_library(skinscreen_ui STATIC
+    common/progressrow.cpp common/progressrow.h common/taskwatcher.h
     preview/compareview.cpp preview/compareview.h
     preview/gamutpanel.cpp preview/gamutpanel.h
     lab/calibrationwizard.cpp lab/calibrationwizard.h

@@ -1,7 +1,7 @@
 #include "documentmanager.h"
 #include "errortext.h"
 
-#include "backgroundtask.h"
+#include "taskwatcher.h"
 #include "designloader.h"
 #include "preferences.h"
 #include "previewcontroller.h"
@@ -380,15 +380,11 @@ void DocumentManager::exportIccProfile(const QString& given, int version) {
     dialog->setWindowTitle(tr("Export ICC Profile"));
     dialog->setWindowModality(Qt::WindowModal);
     dialog->setMinimumDuration(300);
-    auto* watcher = new QFutureWatcher<Result<IccBake>>(this);
-    connect(watcher, &QFutureWatcherBase::progressValueChanged, dialog, &QProgressDialog::setValue);
     connect(dialog, &QProgressDialog::canceled, this, [task] { task.cancel(); });
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, dialog, task, path] {
-        watcher->deleteLater();
+    auto* watcher = whenFinished(this, task, [this, dialog, path](const Result<IccBake>& baked) {
         dialog->reset();
         dialog->deleteLater();
         m_exportingIcc = false;
-        const Result<IccBake> baked = task.result();
         if (!baked) {
             if (baked.error().code == ErrorCode::Cancelled)
                 emit statusMessage(tr("ICC profile cancelled; nothing was written."), 4000);
@@ -409,7 +405,7 @@ void DocumentManager::exportIccProfile(const QString& given, int version) {
                            8000);
         emit iccProfileExported(path, true);
     });
-    watcher->setFuture(task.future());
+    connect(watcher, &QFutureWatcherBase::progressValueChanged, dialog, &QProgressDialog::setValue);
 }
 
 bool DocumentManager::exportRecolouredDesign(const QString& given) {

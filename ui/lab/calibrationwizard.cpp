@@ -91,17 +91,14 @@ CalibrationWizard::CalibrationWizard(const Device& current, QWidget* parent) : Q
     m_ramps = *rampsTarget(prior);
     m_skin = *skinTarget(prior);
     buildPages();
-    connect(&m_watcher, &QFutureWatcherBase::finished, this, &CalibrationWizard::onFitDone);
-    connect(&m_watcher, &QFutureWatcherBase::progressValueChanged, this, [this](int v) { m_progress->setValue(v); });
-    connect(&m_watcher, &QFutureWatcherBase::progressTextChanged, this, [this](const QString& t) {
+    m_task.onStep([this](const QString& t) {
         if (!t.isEmpty()) m_fitStatus->setText(t);
     });
     resize(820, 640);
 }
 
 CalibrationWizard::~CalibrationWizard() {
-    m_task.cancel();
-    m_watcher.waitForFinished();
+    m_task.cancelAndWait();
 }
 
 const CalibrationTarget& CalibrationWizard::targetFor(Input input) const {
@@ -179,14 +176,11 @@ void CalibrationWizard::buildPages() {
     m_fitPage->setTitle(tr("Fit"));
     m_fitPage->setSubTitle(tr("Kubelka–Munk fit with Ceres (method Eq. 4–6); the current device stays untouched until you save."));
     auto* fl = new QVBoxLayout(m_fitPage);
-    m_progress = new QProgressBar(m_fitPage);
-    m_progress->setRange(0, 1000);
+    m_progress = new ProgressRow(m_fitPage, tr("Cancel Fit"));
+    m_task.attach(m_progress);
     m_fitStatus = wrapLabel(QString(), m_fitPage);
-    m_cancelButton = new QPushButton(tr("Cancel Fit"), m_fitPage);
-    connect(m_cancelButton, &QPushButton::clicked, this, &CalibrationWizard::cancelFit);
     fl->addWidget(m_progress);
     fl->addWidget(m_fitStatus);
-    fl->addWidget(m_cancelButton, 0, Qt::AlignLeft);
     fl->addStretch(1);
     setPage(FitPageId, m_fitPage);
 
@@ -339,17 +333,14 @@ void CalibrationWizard::startFit() {
         return;
     m_error.clear();
     m_result.reset();
-    m_progress->setValue(0);
     m_fitStatus->setText(tr("Fitting…"));
-    m_cancelButton->setEnabled(true);
     const Mode mode = m_mode;
     const Device current = m_current;
     auto primaries = m_inputs[0], ramps = m_inputs[1], skin = m_inputs[2];
     const QString primariesName = m_inputPaths[0].isEmpty() ? tr("primaries") : m_inputPaths[0];
     const QString rampsName = m_inputPaths[1].isEmpty() ? tr("ramps") : m_inputPaths[1];
     const CalibrationTarget* st = &m_skin;
-    using Task = BackgroundTask<std::shared_ptr<FitResult>>;
-    m_task = Task::start([=](const RunControl& run) {
+    m_task.start([=](const RunControl& run) {
         auto result = std::make_shared<FitResult>();
         CalibrationOptions o;
         o.run = run;
@@ -376,20 +367,18 @@ void CalibrationWizard::startFit() {
         }
         return result;
     });
-    m_watcher.setFuture(m_task.future());
     m_fitPage->changed();
 }
 
 void CalibrationWizard::cancelFit() { m_task.cancel(); }
 
-bool CalibrationWizard::isFitting() const { return m_watcher.isRunning(); }
+bool CalibrationWizard::isFitting() const { return m_task.isRunning(); }
 
 void CalibrationWizard::onFitDone() {
-    m_cancelButton->setEnabled(false);
     m_result = m_task.result();
     const bool ok = m_result && !m_result->error;
+    m_progress->end(ok);
     if (ok) {
-        m_progress->setValue(1000);
         const ErrorStats s = reviewStats();
         m_fitStatus->setText(tr("Done: mean %1, max %2 ΔE00. Continue to review the fit.").arg(QLocale().toString(s.mean, 'f', 2)).arg(QLocale().toString(s.max, 'f', 2)));
     } else {
@@ -500,10 +489,7 @@ bool CalibrationWizard::saveTargetFiles(const QString& dirPath, QString* error) 
 }
 
 void CalibrationWizard::done(int result) {
-    if (isFitting()) {
-        m_task.cancel();
-        m_watcher.waitForFinished();
-    }
+    if (isFitting()) m_task.cancelAndWait();
     QWizard::done(result);
 }
 

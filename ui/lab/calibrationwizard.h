@@ -4,11 +4,10 @@
 // library. Calibrates either the machine (primaries and ramps: a new device) or a new skin
 // (the skin set, with the current device's inks held fixed).
 
-#include "backgroundtask.h"
+#include "taskwatcher.h"
 
 #include <skinscreen/calibration/fit.h>
 
-#include <QFutureWatcher>
 #include <QWizard>
 
 #include <atomic>
@@ -81,8 +80,7 @@ private:
     std::optional<SpectralMeasurements> m_inputs[3];
     QString m_inputPaths[3];
     std::shared_ptr<FitResult> m_result;
-    BackgroundTask<std::shared_ptr<FitResult>> m_task;
-    QFutureWatcher<std::shared_ptr<FitResult>> m_watcher;
+    TaskWatcher<std::shared_ptr<FitResult>> m_task{this, [this] { onFitDone(); }};
     QString m_error;
 
     QRadioButton* m_deviceMode = nullptr;
@@ -92,9 +90,8 @@ private:
     QLabel* m_inputLabels[3] = {};
     QPushButton* m_inputButtons[3] = {};
     QLabel* m_importStatus = nullptr;
-    QProgressBar* m_progress = nullptr;
+    ProgressRow* m_progress = nullptr;
     QLabel* m_fitStatus = nullptr;
-    QPushButton* m_cancelButton = nullptr;
     QLabel* m_reviewSummary = nullptr;
     QTabWidget* m_reviewTabs = nullptr;
     QLabel* m_spectra = nullptr;

@@ -46,17 +46,12 @@ InkLabDialog::InkLabDialog(const Device& device, const Substrate& skin, std::sha
     m_bound->setChecked(true);
     form->addRow(QString(), m_bound);
     v->addLayout(form);
-    auto* runRow = new QHBoxLayout;
     m_run = new QPushButton(tr("Design the Ink"), this);
     m_run->setDefault(true);
-    m_cancel = new QPushButton(tr("Cancel"), this);
-    m_cancel->setEnabled(false);
-    m_progress = new QProgressBar(this);
-    m_progress->setRange(0, 1000);
-    runRow->addWidget(m_run);
-    runRow->addWidget(m_cancel);
-    runRow->addWidget(m_progress, 1);
-    v->addLayout(runRow);
+    m_progress = new ProgressRow(this);
+    m_progress->row()->insertWidget(0, m_run);
+    m_task.attach(m_progress);
+    v->addWidget(m_progress);
     m_text = new QLabel(this);
     m_text->setWordWrap(true);
     m_text->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -82,7 +77,7 @@ InkLabDialog::InkLabDialog(const Device& device, const Substrate& skin, std::sha
         }
     });
     connect(m_run, &QPushButton::clicked, this, &InkLabDialog::run);
-    connect(m_cancel, &QPushButton::clicked, this, &InkLabDialog::cancel);
+    connect(m_progress->cancelButton(), &QPushButton::clicked, this, &InkLabDialog::cancel);
     connect(m_use, &QPushButton::clicked, this, [this] {
         useResult();
         accept();
@@ -90,18 +85,12 @@ InkLabDialog::InkLabDialog(const Device& device, const Substrate& skin, std::sha
     connect(m_saveDevice, &QPushButton::clicked, this, &InkLabDialog::saveDevice);
     connect(m_saveSpectra, &QPushButton::clicked, this, &InkLabDialog::saveSpectra);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    connect(&m_watcher, &QFutureWatcher<Result<InkLabResult>>::progressValueChanged, m_progress, &QProgressBar::setValue);
-    connect(&m_watcher, &QFutureWatcher<Result<InkLabResult>>::progressTextChanged, this, [this](const QString& t) { m_progress->setFormat(t); });
-    connect(&m_watcher, &QFutureWatcher<Result<InkLabResult>>::finished, this, &InkLabDialog::onFinished);
-    m_progress->setTextVisible(true);
-    m_progress->setFormat(QString());
 }
 
 InkLabDialog::~InkLabDialog() {
     // The work holds copies of everything it reads; it is asked to stop and waited for, so that
     // no result arrives at a dialog that is gone.
-    m_task.cancel();
-    m_task.waitForFinished();
+    m_task.cancelAndWait();
 }
 
 void InkLabDialog::setTargets(Targets t) { m_targets->setCurrentIndex(m_targets->findData(int(t))); }
@@ -153,9 +142,7 @@ void InkLabDialog::run() {
     m_text->setText(tr("Designing…"));
     m_running = true;
     m_run->setEnabled(false);
-    m_cancel->setEnabled(true);
-    m_progress->setValue(0);
-    m_task = BackgroundTask<Result<InkLabResult>>::start(
+    m_task.start(
         [device = m_device, skin = m_skin, design = m_design, targets = std::move(targets), which, o](
             const RunControl& run) mutable -> Result<InkLabResult> {
             if (which == Targets::Design) {
@@ -168,7 +155,6 @@ void InkLabDialog::run() {
             o.run = run;
             return designInk(device, skin, targets, o);
         });
-    m_watcher.setFuture(m_task.future());
 }
 
 void InkLabDialog::cancel() {
@@ -182,13 +168,10 @@ bool InkLabDialog::isRunning() const { return m_running; }
 void InkLabDialog::onFinished() {
     m_running = false;
     m_run->setEnabled(true);
-    m_cancel->setEnabled(false);
     const Result<InkLabResult> r = m_task.result();
     if (!r) {
         m_text->setText(r.error().code == ErrorCode::Cancelled ? tr("Cancelled; nothing was changed.")
                                                                : errorText(r.error()).toHtmlEscaped());
-        m_progress->setValue(0);
-        m_progress->setFormat(QString());
         emit runFinished();
         return;
     }

@@ -7,13 +7,12 @@
 // makes the device with the new ink current (undoable), or it is saved as a device file and
 // its K and S as CGATS.
 
-#include "backgroundtask.h"
+#include "taskwatcher.h"
 
 #include <skinscreen/calibration/inklab.h>
 #include <skinscreen/io/image.h>
 
 #include <QDialog>
-#include <QFutureWatcher>
 
 #include <memory>
 #include <optional>
@@ -66,16 +65,14 @@ private:
     std::vector<Lab> m_fileTargets;
     QString m_fileName;
     std::optional<InkLabResult> m_result;
-    BackgroundTask<Result<InkLabResult>> m_task;
-    QFutureWatcher<Result<InkLabResult>> m_watcher;
+    TaskWatcher<Result<InkLabResult>> m_task{this, [this] { onFinished(); }};
     bool m_running = false;
     QImage m_plotImage;
 
     QComboBox* m_targets = nullptr;
     QCheckBox* m_bound = nullptr;
     QPushButton* m_run = nullptr;
-    QPushButton* m_cancel = nullptr;
-    QProgressBar* m_progress = nullptr;
+    ProgressRow* m_progress = nullptr;
     QLabel* m_text = nullptr;
     QLabel* m_plot = nullptr;
     QPushButton* m_use = nullptr;

@@ -58,19 +58,14 @@ ReplicateDialog::ReplicateDialog(const Device& device, const Substrate& skin, QW
     m_stats->setWordWrap(true);
     m_stats->setTextInteractionFlags(Qt::TextSelectableByMouse);
     v->addWidget(m_stats);
-    auto* row = new QHBoxLayout;
     auto* load = new QPushButton(tr("Load Photo…"), this);
     m_run = new QPushButton(tr("Replicate"), this);
     m_run->setEnabled(false);
-    m_cancel = new QPushButton(tr("Cancel"), this);
-    m_cancel->setEnabled(false);
-    m_progress = new QProgressBar(this);
-    m_progress->setRange(0, 1000);
-    row->addWidget(load);
-    row->addWidget(m_run);
-    row->addWidget(m_cancel);
-    row->addWidget(m_progress, 1);
-    v->addLayout(row);
+    m_progress = new ProgressRow(this);
+    m_progress->row()->insertWidget(0, load);
+    m_progress->row()->insertWidget(1, m_run);
+    m_task.attach(m_progress);
+    v->addWidget(m_progress);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     m_use = buttons->addButton(tr("Use as Design"), QDialogButtonBox::AcceptRole);
     m_use->setToolTip(tr("Make the white-balanced photo the design; Prepare Tattoo then writes the job that tattoos it"));
@@ -82,19 +77,15 @@ ReplicateDialog::ReplicateDialog(const Device& device, const Substrate& skin, QW
         if (!path.isEmpty() && !loadPhoto(path, &e)) QMessageBox::warning(this, tr("Cannot open the photo"), e);
     });
     connect(m_run, &QPushButton::clicked, this, &ReplicateDialog::run);
-    connect(m_cancel, &QPushButton::clicked, this, &ReplicateDialog::cancel);
     connect(m_use, &QPushButton::clicked, this, [this] {
         useResult();
         accept();
     });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    connect(&m_watcher, &QFutureWatcher<Result<Replication>>::progressValueChanged, m_progress, &QProgressBar::setValue);
-    connect(&m_watcher, &QFutureWatcher<Result<Replication>>::finished, this, &ReplicateDialog::onFinished);
 }
 
 ReplicateDialog::~ReplicateDialog() {
-    m_task.cancel();
-    m_task.waitForFinished();
+    m_task.cancelAndWait();
 }
 
 bool ReplicateDialog::loadPhoto(const QString& path, QString* error) {
@@ -180,15 +171,13 @@ void ReplicateDialog::run() {
     }
     m_running = true;
     m_run->setEnabled(false);
-    m_cancel->setEnabled(true);
     m_use->setEnabled(false);
     m_stats->setText(tr("Replicating…"));
-    m_task = BackgroundTask<Result<Replication>>::start(
+    m_task.start(
         [photo = m_photo, device = m_device, skin = m_skin, o](const RunControl& run) mutable {
             o.run = run;
             return replicateSkin(photo, device, skin, o);
         });
-    m_watcher.setFuture(m_task.future());
 }
 
 void ReplicateDialog::cancel() {
@@ -198,16 +187,13 @@ void ReplicateDialog::cancel() {
 void ReplicateDialog::onFinished() {
     m_running = false;
     m_run->setEnabled(!m_photo.empty());
-    m_cancel->setEnabled(false);
     const Result<Replication> r = m_task.result();
     if (!r) {
         m_stats->setText(r.error().code == ErrorCode::Cancelled ? tr("Cancelled.") : errorText(r.error()));
-        m_progress->setValue(0);
         emit runFinished();
         return;
     }
     m_result = *r;
-    m_progress->setValue(1000);
     const ReplicationStats& s = m_result->stats;
     m_stats->setText(tr("<b>ΔE00 of the prediction against the photo</b>: mean %1, std %2, max %3 over %4 pixels.<br>"
                         "Outside the shadows below the gamut's L* %5 (%6 % of the pixels, which no ink reaches): "

@@ -7,12 +7,11 @@
 // "Use as Design" makes the white-balanced photo the design (undoable), separated
 // colorimetrically (HPMINDE), so Prepare Tattoo writes the job that tattoos it.
 
-#include "backgroundtask.h"
+#include "taskwatcher.h"
 
 #include <skinscreen/skin/replicate.h>
 
 #include <QDialog>
-#include <QFutureWatcher>
 #include <QPoint>
 
 #include <optional>
@@ -59,8 +58,7 @@ private:
     QString m_name;
     std::optional<QPoint> m_white;
     std::optional<Replication> m_result;
-    BackgroundTask<Result<Replication>> m_task;
-    QFutureWatcher<Result<Replication>> m_watcher;
+    TaskWatcher<Result<Replication>> m_task{this, [this] { onFinished(); }};
     bool m_running = false;
 
     QLabel* m_photoView = nullptr;
@@ -68,9 +66,8 @@ private:
     QLabel* m_heat = nullptr;
     QLabel* m_stats = nullptr;
     QLabel* m_hint = nullptr;
-    QProgressBar* m_progress = nullptr;
+    ProgressRow* m_progress = nullptr;
     QPushButton* m_run = nullptr;
-    QPushButton* m_cancel = nullptr;
     QPushButton* m_use = nullptr;
 };
 

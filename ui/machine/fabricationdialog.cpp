@@ -45,14 +45,9 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
     left->addLayout(form);
     m_prepare = new QPushButton(tr("&Prepare Job"), this);
     m_prepare->setDefault(true);
-    m_cancel = new QPushButton(tr("Cancel"), this);
-    m_cancel->setEnabled(false);
-    auto* row = new QHBoxLayout;
-    row->addWidget(m_prepare);
-    row->addWidget(m_cancel);
-    left->addLayout(row);
-    m_progress = new QProgressBar(this);
-    m_progress->setRange(0, 100);
+    m_progress = new ProgressRow(this);
+    m_progress->row()->insertWidget(0, m_prepare);
+    m_task.attach(m_progress);
     left->addWidget(m_progress);
     m_summary = new QLabel(this);
     m_summary->setWordWrap(true);
@@ -220,7 +215,6 @@ void FabricationDialog::buildJobPane(QVBoxLayout* right) {
 // Prepare, Cancel, Save, Export, and a new plan wanted whenever a setting changes.
 void FabricationDialog::wireActions() {
     connect(m_prepare, &QPushButton::clicked, this, &FabricationDialog::prepare);
-    connect(m_cancel, &QPushButton::clicked, this, &FabricationDialog::cancel);
     connect(m_save, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Save Tattoo Job"),
                                                           m_suggestedName.isEmpty() ? QString() : m_suggestedName + QStringLiteral(".job.json"),
@@ -241,16 +235,13 @@ void FabricationDialog::wireActions() {
     for (QLineEdit* e : {m_order, m_offsets, m_functionalInk, m_traceInk})
         connect(e, &QLineEdit::textChanged, this, &FabricationDialog::settingsChanged);
     connect(m_functional, &QCheckBox::toggled, this, &FabricationDialog::settingsChanged);
-    connect(&m_watcher, &QFutureWatcherBase::finished, this, &FabricationDialog::onFinished);
-    connect(&m_watcher, &QFutureWatcherBase::progressValueChanged, this, [this](int v) { m_progress->setValue(v / 10); });
-    connect(&m_watcher, &QFutureWatcherBase::progressTextChanged, this, [this](const QString& t) {
+    m_task.onStep([this](const QString& t) {
         if (!t.isEmpty()) m_summary->setText(t);
     });
 }
 
 FabricationDialog::~FabricationDialog() {
-    m_task.cancel();
-    m_watcher.waitForFinished();
+    m_task.cancelAndWait();
 }
 
 void FabricationDialog::setWidthMm(double mm) { m_width->setValue(mm); }
@@ -361,8 +352,6 @@ void FabricationDialog::prepare() {
     const JobRequest r = request();
     auto design = m_design;
     m_prepare->setEnabled(false);
-    m_cancel->setEnabled(true);
-    m_progress->setValue(0);
     m_summary->setText(tr("Preparing…"));
     auto onController = std::make_shared<std::optional<grbl::ControllerEstimate>>();
     m_onController = onController;
@@ -373,7 +362,7 @@ void FabricationDialog::prepare() {
     };
     if (m_coverup && !r.functionalInk) {
         // The added ink of the cover-up plan only (core/coverup), on the machine grid.
-        m_task = BackgroundTask<Result<TattooJob>>::start(
+        m_task.start(
             [r, design, plan = m_coverup, timed](const RunControl& run) -> Result<TattooJob> {
                 run.report(0.1, tr("Placing the added ink on the machine grid").toStdString());
                 auto job = buildCoverupJob(*plan, *design, r, run); // as `skinscreen coverup --job` builds it
@@ -381,26 +370,23 @@ void FabricationDialog::prepare() {
                 return timed(std::move(job));
             });
     } else {
-        m_task = BackgroundTask<Result<TattooJob>>::start(
+        m_task.start(
             [r, design, timed](const RunControl& run) { return timed(buildJobBlocking(*design, r, run)); });
     }
-    m_watcher.setFuture(m_task.future());
 }
 
 void FabricationDialog::cancel() {
     m_task.cancel();
 }
 
-bool FabricationDialog::isPreparing() const { return m_watcher.isRunning(); }
+bool FabricationDialog::isPreparing() const { return m_task.isRunning(); }
 
 void FabricationDialog::onFinished() {
     m_prepare->setEnabled(true);
-    m_cancel->setEnabled(false);
     Result<TattooJob> result = m_task.result();
     const bool ok = result.ok();
     if (ok) {
         m_job = std::make_shared<TattooJob>(std::move(result).value());
-        m_progress->setValue(100);
         m_inkView->blockSignals(true);
         m_inkView->clear();
         m_inkView->addItem(tr("All inks"));
@@ -413,7 +399,6 @@ void FabricationDialog::onFinished() {
     } else {
         m_error = errorText(result.error());
         m_summary->setText(tr("Not prepared: %1").arg(m_error));
-        m_progress->setValue(0);
     }
     m_save->setEnabled(ok);
     m_export->setEnabled(ok);

@@ -5,13 +5,12 @@
 // saved (for `skinscreen send` and the machine panel) or exported as plain G-code.
 
 #include <skinscreen/machine/grbl.h>
-#include "backgroundtask.h"
+#include "taskwatcher.h"
 #include "fabricationtask.h"
 
 #include <skinscreen/coverup/coverup.h>
 
 #include <QDialog>
-#include <QFutureWatcher>
 
 #include <memory>
 
@@ -107,11 +106,10 @@ private:
     JobRequest m_base;
     std::optional<HeightMap> m_heightMap;
     std::shared_ptr<TattooJob> m_job;
-    BackgroundTask<Result<TattooJob>> m_task;
     grbl::Settings m_controller;
     // The job on the controller (computed with the job, on the pool): the two figures.
     std::shared_ptr<std::optional<grbl::ControllerEstimate>> m_onController;
-    QFutureWatcher<Result<TattooJob>> m_watcher;
+    TaskWatcher<Result<TattooJob>> m_task{this, [this] { onFinished(); }};
     QString m_error;
 
     QDoubleSpinBox* m_width = nullptr;
@@ -136,10 +134,9 @@ private:
     QDoubleSpinBox* m_clearance = nullptr;
     QLabel* m_surface = nullptr;
     QPushButton* m_prepare = nullptr;
-    QPushButton* m_cancel = nullptr;
     QPushButton* m_save = nullptr;
     QPushButton* m_export = nullptr;
-    QProgressBar* m_progress = nullptr;
+    ProgressRow* m_progress = nullptr;
     QLabel* m_summary = nullptr;
     QComboBox* m_inkView = nullptr;
     QLabel* m_preview = nullptr;

@@ -1,4 +1,5 @@
 #include "mainwindow.h"
+#include "taskwatcher.h"
 #include "designcolourbutton.h"
 #include "displaycolour.h"
 #include "displaycolour.h"
@@ -691,17 +692,12 @@ void MainWindow::onDesignChanged() {
         m_shownOriginal = ViewImage{toDisplayImage(*design), {}};
         m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
     } else { // a large design is converted for display on the pool, not on the GUI thread
-        auto* watcher = new QFutureWatcher<ViewImage>(this);
-        connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, design] {
-            if (m_doc->effectiveDesign() == design) {
-                m_shownOriginal = watcher->result();
-                m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
-            }
-            watcher->deleteLater();
+        const auto task = BackgroundTask<ViewImage>::start([design](const RunControl&) { return ViewImage::of(toDisplayImage(*design)); });
+        whenFinished(this, task, [this, design](ViewImage shown) {
+            if (m_doc->effectiveDesign() != design) return; // another design came meanwhile
+            m_shownOriginal = std::move(shown);
+            m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
         });
-        watcher->setFuture(BackgroundTask<ViewImage>::start([design](const RunControl&) {
-            return ViewImage::of(toDisplayImage(*design));
-        }).future());
     }
     m_gamutPanel->setDesignColours(designColours(*design));
     updateTitle();
