@@ -5,6 +5,7 @@
 
 #include <designloader.h>
 
+#include <skinscreen/colormanagement/ocio.h>
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/io/files.h>
@@ -51,7 +52,7 @@ Result<ImageLoadOptions> colourSpaceOptions(const QCommandLineParser& p) {
                          Message("--input-space '" + o.inputColourSpace + "' is not a colour space of " +
                                  (use.isBuiltin() ? std::string("the built-in config") : "'" + use.path() + "'") + " (it has: " + list + ")"));
     }
-    if (config) o.ocio = *config;
+    if (config) o.ocio = std::make_shared<const OcioConfig>(*config);
     return o;
 }
 

@@ -1,6 +1,7 @@
 #include "designloader.h"
 #include "errortext.h"
 
+#include <skinscreen/colormanagement/ocio.h>
 #include <skinscreen/common/embedded.h>
 
 #include <QCoreApplication>
@@ -129,7 +130,7 @@ ImageLoadOptions designLoadOptions(const ProjectDesign& design, QString* warning
     if (!design.ocioConfig.empty()) {
         auto config = OcioConfig::fromFile(design.ocioConfig);
         if (config && config->hasSpace(design.inputColourSpace)) {
-            options.ocio = *config;
+            options.ocio = std::make_shared<const OcioConfig>(*config);
             options.inputColourSpace = design.inputColourSpace;
             return options;
         }

@@ -134,7 +134,7 @@ std::optional<DesignColourButton::Reread> DesignColourButton::prepare(const QStr
     if (!bytes) return fail(errorText(bytes.error()));
     r.bytes = std::move(bytes).value();
     r.options.inputColourSpace = r.source.inputColourSpace;
-    if (!m_config.isBuiltin()) r.options.ocio = m_config;
+    if (!m_config.isBuiltin()) r.options.ocio = std::make_shared<const OcioConfig>(m_config);
     return r;
 }
 

@@ -1,5 +1,7 @@
 #include <skinscreen/io/image.h>
 
+#include <skinscreen/colormanagement/ocio.h>
+
 #include <OpenImageIO/imageio.h>
 #include "../colormanagement/lcmssupport.h"
 

@@ -4,7 +4,6 @@
 // embeds an ICC profile, and writing PNG/TIFF in 8 or 16 bits. (SVG is rasterised by the Qt
 // layer, ui/document/designloader.h, and handed over as an Image.)
 
-#include <skinscreen/colormanagement/ocio.h>
 #include <skinscreen/common/result.h>
 
 #include <cstdint>
@@ -14,6 +13,8 @@
 #include <vector>
 
 namespace skinscreen {
+
+class OcioConfig; // colormanagement/ocio.h
 
 /// An RGBA image in encoded sRGB (0–1), straight (not premultiplied) alpha, rows top to bottom.
 /// Alpha 0 means "no ink here".
@@ -65,8 +66,9 @@ struct ImageLoadOptions {
     /// this colour space of `ocio` to encoded sRGB through OpenColorIO. Empty: automatic (the
     /// embedded ICC profile, else sRGB; float data as linear Rec.709).
     std::string inputColourSpace;
-    /// The config `inputColourSpace` is in; the built-in one when not set.
-    std::optional<OcioConfig> ocio;
+    /// The config `inputColourSpace` is in; the built-in one when not set. (Held by pointer, so
+    /// that image I/O's header needs nothing of OpenColorIO.)
+    std::shared_ptr<const OcioConfig> ocio;
 };
 
 /// Loads a raster image; untagged images are taken as sRGB, linear float formats (EXR, HDR)
