@@ -1,18 +1,26 @@
-// The studio's responsiveness: while a 12 MP design previews, the skin switches and the view
-// zooms, how long does the GUI thread stall? An event-loop latency probe (a 2 ms timer whose
-// lateness is the stall) runs through the whole scenario; the benchmark reports the maximum and
-// the 99th percentile stall in ms (target: no stall above 50 ms). Run:
+// The studio's responsiveness: while a 12 MP (and a 48 MP) design previews, the skin switches,
+// the view zooms and pans, the strategy changes and a key colour is dragged, how long does the
+// GUI thread stall? An event-loop latency probe (a 2 ms timer whose lateness is the stall) runs
+// through the whole scenario; the benchmark reports the maximum and the 99th percentile stall in
+// ms (targets: max ≤ 50, p99 ≤ 16), the time to the first look and, at 48 MP, the time to open
+// the file and the peak resident memory. Run:
 // QT_QPA_PLATFORM=offscreen build/default/tests/studio_benchmarks
-#include <commands/setdesigncommand.h>
-#include <commands/setsubstratecommand.h>
+#include <compareview.h>
 #include <displaycolour.h>
 #include <mainwindow.h>
+#include <previewcontroller.h>
 #include <previewtask.h>
+#include <recolourcontroller.h>
+
+#include <skinscreen/io/image.h>
 
 #include <skinscreen/colormanagement/monitor.h>
 #include <skinscreen/library/library.h>
 
 #include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTest>
@@ -22,6 +30,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 
 using namespace skinscreen;
@@ -29,19 +38,112 @@ using namespace skinscreen::ui;
 
 namespace {
 
-Image design12mp() {
-    Image img = Image::filled(4000, 3000, 0, 0, 0, 0);
+// A design of `w` × `h` with shading in every channel and a transparent surround.
+Image designOf(int w, int h) {
+    Image img = Image::filled(w, h, 0, 0, 0, 0);
     std::mt19937 rng(3);
+    const double sx = w / 4000.0, sy = h / 3000.0;
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
             float* p = img.pixel(x, y);
-            const bool inked = (x - 2000) * (x - 2000) / 4 + (y - 1500) * (y - 1500) < 1300 * 1300;
-            p[0] = float((x / 16 + rng() % 8) % 256) / 255.f;
-            p[1] = float((y / 12 + rng() % 8) % 256) / 255.f;
-            p[2] = float(((x + y) / 28 + rng() % 8) % 256) / 255.f;
+            const double dx = (x - w / 2) / sx, dy = (y - h / 2) / sy;
+            const bool inked = dx * dx / 4 + dy * dy < 1300.0 * 1300.0;
+            p[0] = float((int(x / sx) / 16 + rng() % 8) % 256) / 255.f;
+            p[1] = float((int(y / sy) / 12 + rng() % 8) % 256) / 255.f;
+            p[2] = float((int((x / sx + y / sy)) / 28 + rng() % 8) % 256) / 255.f;
             p[3] = inked ? 1.f : 0.f;
         }
     return img;
+}
+Image design12mp() { return designOf(4000, 3000); }
+
+// The process's peak resident memory (VmHWM) in MB; resetPeakMemory() starts it again from what
+// is resident now (Linux: clear_refs 5).
+double peakMemoryMb() {
+    QFile f(QStringLiteral("/proc/self/status"));
+    if (!f.open(QIODevice::ReadOnly)) return 0;
+    for (const QByteArray& line : f.readAll().split('\n'))
+        if (line.startsWith("VmHWM:")) return line.mid(6).trimmed().split(' ').front().toDouble() / 1024.0;
+    return 0;
+}
+void resetPeakMemory() {
+    QFile f(QStringLiteral("/proc/self/clear_refs"));
+    if (f.open(QIODevice::WriteOnly)) f.write("5");
+}
+
+// The GUI thread's stalls: a 2 ms precise timer whose lateness is the stall.
+class StallProbe {
+public:
+    StallProbe() {
+        m_clock.start();
+        m_last = m_clock.nsecsElapsed();
+        m_timer.setTimerType(Qt::PreciseTimer);
+        m_timer.setInterval(2);
+        QObject::connect(&m_timer, &QTimer::timeout, [this] {
+            const qint64 now = m_clock.nsecsElapsed();
+            m_stalls.push_back(std::max(0.0, (now - m_last) / 1e6 - 2.0));
+            if (qEnvironmentVariableIsSet("SKINSCREEN_STALL_TRACE") && m_stalls.back() > 30)
+                std::fprintf(stderr, "stall %.0f ms ending at %.3f s\n", m_stalls.back(), now / 1e9);
+            m_last = now;
+        });
+        m_timer.start();
+    }
+    double seconds() const { return m_clock.nsecsElapsed() / 1e9; }
+    void report(benchmark::State& state) {
+        m_timer.stop();
+        std::sort(m_stalls.begin(), m_stalls.end());
+        state.counters["max_stall_ms"] = m_stalls.empty() ? 0 : m_stalls.back();
+        state.counters["p99_stall_ms"] = m_stalls.empty() ? 0 : m_stalls[std::size_t(0.99 * double(m_stalls.size() - 1))];
+        state.counters["probes"] = double(m_stalls.size());
+    }
+
+private:
+    QElapsedTimer m_clock;
+    qint64 m_last = 0;
+    QTimer m_timer;
+    std::vector<double> m_stalls;
+};
+
+// What an artist does while a large design previews: the skin changes four times, the view zooms
+// and pans, the strategy changes, and a key colour is dragged through the picker (its live
+// previews) and let go. `opened` is measured from the file's open to the first look shown.
+void artistScenario(MainWindow& w, benchmark::State& state, double openedAt, QElapsedTimer& sinceOpen) {
+    bool firstLook = false;
+    QObject::connect(w.preview(), &PreviewController::imagesReady, &w, [&](const ViewImage&, const ViewImage&, const ViewImage&, bool) {
+        if (!firstLook) state.counters["open_to_first_look_s"] = openedAt + sinceOpen.nsecsElapsed() / 1e9;
+        firstLook = true;
+    });
+    QSignalSpy done(&w, &MainWindow::previewFinished);
+    const char* skins[] = {"monk-05", "monk-08", "cie-tcs13", "monk-02"};
+    for (int i = 0; i < 4; ++i) {
+        QTest::qWait(400);
+        w.document()->chooseSkin(QString::fromLatin1(skins[i]));
+        for (int z = 0; z < 3; ++z) {
+            w.compareView()->zoomIn();
+            QTest::qWait(30);
+        }
+        for (int k = 0; k < 5; ++k) {
+            w.compareView()->panBy(QPointF(40, 25));
+            QTest::qWait(16);
+        }
+        w.compareView()->fitToWindow();
+    }
+    w.document()->chooseStrategy(MappingStrategy::Sgck, QStringLiteral("SGCK"));
+    while (w.isPreviewRunning()) done.wait(20);
+    // The drag: the picker's live previews of the first key, then the release (an edit).
+    RecolourController* rc = w.recolour();
+    for (int i = 0; i < 200 && (!rc->palette() || rc->isFitting()); ++i) QTest::qWait(20);
+    if (rc->palette() && !rc->palette()->keys().empty()) {
+        std::vector<Rgb> colours = rc->currentColours();
+        for (int k = 0; k < 12; ++k) {
+            colours[0] = {0.2 + 0.05 * k, 0.3, 0.6 - 0.03 * k};
+            benchmark::DoNotOptimize(rc->previewColours(colours).first.constBits());
+            QTest::qWait(30);
+        }
+        rc->setKeyColour(0, colours[0]);
+    }
+    while (w.isPreviewRunning()) done.wait(20);
+    QTest::qWait(200);
 }
 
 void BM_StudioStallsWhileA12MPDesignPreviews(benchmark::State& state) {
@@ -52,48 +154,58 @@ void BM_StudioStallsWhileA12MPDesignPreviews(benchmark::State& state) {
         w.show();
         QSignalSpy done(&w, &MainWindow::previewFinished);
         while (w.isPreviewRunning()) done.wait(50); // the sample's first preview, not measured
-
-        std::vector<double> stalls;
-        QElapsedTimer clock;
-        clock.start();
-        qint64 last = clock.nsecsElapsed();
-        QTimer probe;
-        probe.setTimerType(Qt::PreciseTimer);
-        probe.setInterval(2);
-        QObject::connect(&probe, &QTimer::timeout, [&] {
-            const qint64 now = clock.nsecsElapsed();
-            stalls.push_back(std::max(0.0, (now - last) / 1e6 - 2.0));
-            last = now;
-        });
-        probe.start();
-
+        StallProbe probe;
         ProjectDesign src;
         src.storage = ProjectDesign::Storage::Embedded;
         src.fileName = "benchmark-12mp.png";
-        w.document()->undoStack()->push(new SetDesignCommand(w.document(), design, src));
-        // While it previews: switch skins and zoom the view, as an artist would.
-        const char* skins[] = {"monk-05", "monk-08", "cie-tcs13", "monk-02"};
-        for (int i = 0; i < 4; ++i) {
-            QTest::qWait(400);
-            w.document()->undoStack()->push(new SetSubstrateCommand(w.document(), QString::fromLatin1(skins[i])));
-            for (int z = 0; z < 3; ++z) {
-                w.compareView()->zoomIn();
-                QTest::qWait(30);
-            }
-            w.compareView()->fitToWindow();
-        }
-        while (w.isPreviewRunning()) done.wait(20);
-        QTest::qWait(200);
-        probe.stop();
-        std::sort(stalls.begin(), stalls.end());
-        const double p99 = stalls.empty() ? 0 : stalls[std::size_t(0.99 * double(stalls.size() - 1))];
-        state.counters["max_stall_ms"] = stalls.empty() ? 0 : stalls.back();
-        state.counters["p99_stall_ms"] = p99;
-        state.counters["probes"] = double(stalls.size());
-        state.SetIterationTime(clock.nsecsElapsed() / 1e9);
+        QElapsedTimer sinceSet;
+        sinceSet.start();
+        w.document()->replaceDesign(design, src);
+        artistScenario(w, state, 0.0, sinceSet);
+        probe.report(state);
+        state.SetIterationTime(probe.seconds());
     }
 }
 BENCHMARK(BM_StudioStallsWhileA12MPDesignPreviews)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
+
+// The same at 8000 × 6000 (48 MP, a forearm at 300 dpi drawn in Procreate), opened from its PNG
+// file as the artist opens it (File ▸ Open: decoded on the pool behind a progress dialog), with
+// the peak resident memory while it is open and previewed (target 1.5 GB).
+void BM_StudioStallsWhileA48MPDesignPreviews(benchmark::State& state) {
+    const QString path = QDir::temp().filePath(QStringLiteral("skinscreen-benchmark-48mp.png"));
+    if (!QFileInfo::exists(path)) {
+        if (Status s = saveImage(path.toStdString(), designOf(8000, 6000), 8); !s) {
+            state.SkipWithError(s.error().message.c_str());
+            return;
+        }
+    }
+    for (auto _ : state) {
+        MainWindow w;
+        w.resize(1280, 760);
+        w.show();
+        QSignalSpy done(&w, &MainWindow::previewFinished);
+        while (w.isPreviewRunning()) done.wait(50); // the sample's first preview, not measured
+        resetPeakMemory();
+        const double before = peakMemoryMb();
+        StallProbe probe;
+        QElapsedTimer open;
+        open.start();
+        if (!w.openDesign(path)) {
+            state.SkipWithError("the 48 MP design did not open");
+            return;
+        }
+        const double openedAt = open.nsecsElapsed() / 1e9;
+        state.counters["open_s"] = openedAt;
+        QElapsedTimer sinceOpen;
+        sinceOpen.start();
+        artistScenario(w, state, openedAt, sinceOpen);
+        probe.report(state);
+        state.counters["peak_rss_mb"] = peakMemoryMb();
+        state.counters["rss_before_mb"] = before;
+        state.SetIterationTime(probe.seconds());
+    }
+}
+BENCHMARK(BM_StudioStallsWhileA48MPDesignPreviews)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
 
 // The monitor transform's cost on the preview (issue 20): the LUT apply of a design, then the
 // display conversion of its prediction (toDisplayImage: 8-bit QImage, then LittleCMS to the
@@ -141,9 +253,29 @@ BENCHMARK(BM_PreviewApplyAndDisplay)
 
 } // namespace
 
+// With SKINSCREEN_STALL_TRACE set, every event that keeps the GUI thread over 30 ms is named
+// (its receiver's class and the event's type): where a stall comes from, measured, not guessed.
+class TracingApplication : public QApplication {
+public:
+    using QApplication::QApplication;
+    bool notify(QObject* receiver, QEvent* event) override {
+        if (!m_trace) return QApplication::notify(receiver, event);
+        QElapsedTimer t;
+        t.start();
+        const int type = int(event->type());
+        const char* cls = receiver->metaObject()->className();
+        const bool r = QApplication::notify(receiver, event);
+        if (t.elapsed() > 30) std::fprintf(stderr, "  %lld ms in %s, event %d\n", t.elapsed(), cls, type);
+        return r;
+    }
+
+private:
+    bool m_trace = qEnvironmentVariableIsSet("SKINSCREEN_STALL_TRACE");
+};
+
 int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
+    TracingApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("Skin-Screen-Benchmarks"));
     QCoreApplication::setApplicationName(QStringLiteral("studio_benchmarks"));
     benchmark::Initialize(&argc, argv);
