@@ -30,7 +30,14 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <thread>
+
+#include <execinfo.h>
+#include <pthread.h>
 #include <random>
 
 using namespace skinscreen;
@@ -255,22 +262,54 @@ BENCHMARK(BM_PreviewApplyAndDisplay)
 
 // With SKINSCREEN_STALL_TRACE set, every event that keeps the GUI thread over 30 ms is named
 // (its receiver's class and the event's type): where a stall comes from, measured, not guessed.
+// With SKINSCREEN_STALL_STACKS too, a watchdog prints the GUI thread's stack once an event has
+// held it for 150 ms.
+std::atomic<qint64> g_eventStartMs{-1};
+pthread_t g_guiThread;
+void printStack(int) {
+    void* frames[64];
+    const int n = backtrace(frames, 64);
+    backtrace_symbols_fd(frames, n, 2);
+}
 class TracingApplication : public QApplication {
 public:
-    using QApplication::QApplication;
+    TracingApplication(int& argc, char** argv) : QApplication(argc, argv) {
+        if (!qEnvironmentVariableIsSet("SKINSCREEN_STALL_STACKS")) return;
+        g_guiThread = pthread_self();
+        std::signal(SIGUSR1, printStack);
+        m_clock.start();
+        std::thread([this] {
+            for (;;) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                const qint64 start = g_eventStartMs.load();
+                if (start >= 0 && m_clock.elapsed() - start > 150 && m_lastDumped != start) {
+                    m_lastDumped = start;
+                    std::fprintf(stderr, "--- GUI thread held for over 150 ms:\n");
+                    pthread_kill(g_guiThread, SIGUSR1);
+                }
+            }
+        }).detach();
+    }
     bool notify(QObject* receiver, QEvent* event) override {
         if (!m_trace) return QApplication::notify(receiver, event);
         QElapsedTimer t;
         t.start();
+        const bool outer = m_depth++ == 0;
+        if (outer && m_clock.isValid()) g_eventStartMs = m_clock.elapsed();
         const int type = int(event->type());
         const char* cls = receiver->metaObject()->className();
         const bool r = QApplication::notify(receiver, event);
+        if (outer) g_eventStartMs = -1;
+        --m_depth;
         if (t.elapsed() > 30) std::fprintf(stderr, "  %lld ms in %s, event %d\n", t.elapsed(), cls, type);
         return r;
     }
 
 private:
     bool m_trace = qEnvironmentVariableIsSet("SKINSCREEN_STALL_TRACE");
+    int m_depth = 0;
+    QElapsedTimer m_clock;
+    qint64 m_lastDumped = -2;
 };
 
 int main(int argc, char** argv) {

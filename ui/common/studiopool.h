@@ -12,6 +12,12 @@ inline QThreadPool* studioPool() {
     static QThreadPool* pool = [] {
         auto* p = new QThreadPool; // lives as long as the process, like the global pool
         p->setMaxThreadCount(std::max(2, QThread::idealThreadCount()));
+        // Qt splits its own image work over the global pool: smooth scaling and format
+        // conversion (which the studio's tasks call) and the raster engine's fills (which the
+        // GUI thread's paints wait for). With threads to spare there, a paint never queues
+        // behind a task's conversion (48 MP: a 0.37 s stall in QRasterPaintEngine::drawLines).
+        QThreadPool* global = QThreadPool::globalInstance();
+        global->setMaxThreadCount(std::max(global->maxThreadCount(), 2 * std::max(2, QThread::idealThreadCount()) + 2));
         return p;
     }();
     return pool;

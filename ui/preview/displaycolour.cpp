@@ -1,4 +1,5 @@
 #include "displaycolour.h"
+#include "studiopool.h"
 
 #include <QColorSpace>
 #include <QFile>
@@ -132,18 +133,22 @@ Result<std::shared_ptr<const MonitorTransform>> DisplayColour::forChoice(const Q
     return std::make_shared<const MonitorTransform>(std::move(t).value());
 }
 
-/// Runs f(firstRow, endRow) over `rows` in chunks on the global pool (the calling thread joins
-/// in), for images worth it; small ones in one go.
+/// Runs f(firstRow, endRow) over `rows` in chunks on the studio's worker pool (the calling thread
+/// joins in), for images worth it; small ones in one go. Not the global pool: Qt's raster engine
+/// splits the GUI thread's own paints over it and waits for them, so a 48 MP conversion there
+/// held the window for 0.37 s (studio_benchmarks with SKINSCREEN_STALL_STACKS: QProgressBar's
+/// paint in QSemaphore::acquire under QRasterPaintEngine::drawLines).
 template <typename F> void forRowChunks(int rows, std::size_t pixels, F f) {
     if (pixels < (std::size_t(1) << 18) || rows < 8) {
         f(0, rows);
         return;
     }
-    const int chunks = std::max(2, std::min(rows / 4, QThreadPool::globalInstance()->maxThreadCount() * 2));
+    QThreadPool* pool = studioWorkerPool();
+    const int chunks = std::max(2, std::min(rows / 4, pool->maxThreadCount() * 2));
     std::vector<std::pair<int, int>> ranges;
     for (int c = 0; c < chunks; ++c)
         ranges.emplace_back(rows * c / chunks, rows * (c + 1) / chunks);
-    QtConcurrent::blockingMap(QThreadPool::globalInstance(), ranges, [&f](const std::pair<int, int>& r) { f(r.first, r.second); });
+    QtConcurrent::blockingMap(pool, ranges, [&f](const std::pair<int, int>& r) { f(r.first, r.second); });
 }
 
 /// The core image (straight alpha, 0–1) as 8-bit RGBA, each row through `monitor` when given.
