@@ -139,14 +139,22 @@ void artistScenario(MainWindow& w, benchmark::State& state, double openedAt, QEl
     while (w.isPreviewRunning()) done.wait(20);
     // The drag: the picker's live previews of the first key, then the release (an edit).
     RecolourController* rc = w.recolour();
-    for (int i = 0; i < 200 && (!rc->palette() || rc->isFitting()); ++i) QTest::qWait(20);
+    QElapsedTimer fitWait;
+    fitWait.start();
+    while (fitWait.elapsed() < 120000 && (!rc->palette() || rc->isFitting())) QTest::qWait(20);
+    state.counters["palette_wait_s"] = fitWait.nsecsElapsed() / 1e9; // the key colours fitted after the previews
     if (rc->palette() && !rc->palette()->keys().empty()) {
         std::vector<Rgb> colours = rc->currentColours();
+        double slowest = 0;
         for (int k = 0; k < 12; ++k) {
             colours[0] = {0.2 + 0.05 * k, 0.3, 0.6 - 0.03 * k};
+            QElapsedTimer t;
+            t.start();
             benchmark::DoNotOptimize(rc->previewColours(colours).first.constBits());
+            slowest = std::max(slowest, t.nsecsElapsed() / 1e6);
             QTest::qWait(30);
         }
+        state.counters["drag_preview_max_ms"] = slowest; // on the GUI thread, as the picker calls it
         rc->setKeyColour(0, colours[0]);
     }
     while (w.isPreviewRunning()) done.wait(20);

@@ -28,10 +28,10 @@ RecolourController::RecolourController(StudioDocument* document, PreviewControll
     connect(m_doc, &StudioDocument::colourEditsChanged, this, &RecolourController::onEditsChanged);
     connect(m_preview, &PreviewController::finished, this, &RecolourController::onPreviewFinished);
     connect(&m_fitWatcher, &QFutureWatcherBase::finished, this, [this] {
-        auto p = m_fitWatcher.future().result();
-        if (!p || &p->design() != m_doc->design().get()) return; // cancelled, or for a design that is gone
-        m_palette = std::move(p);
-        m_proxy = std::make_shared<const Image>(downscaleToFit(m_palette->design(), kProxyLongSide));
+        Fitted f = m_fitWatcher.future().result();
+        if (!f.palette || &f.palette->design() != m_doc->design().get()) return; // cancelled, or for a design that is gone
+        m_palette = std::move(f.palette);
+        m_proxy = std::move(f.proxy);
         m_picked = -1;
         m_proposals.clear();
         emit paletteChanged();
@@ -69,12 +69,11 @@ void RecolourController::onDesignChanged() {
     m_marks = QImage();
     emit paletteChanged();
     emit marksChanged(m_marks);
-    m_fit = BackgroundTask<std::shared_ptr<const DesignPalette>>::start(
-        [design](const RunControl& run) -> std::shared_ptr<const DesignPalette> {
-            auto p = DesignPalette::fit(design, {}, run.cancelFlag());
-            if (!p) return nullptr; // a fully transparent design has nothing to recolour
-            return std::make_shared<const DesignPalette>(std::move(*p));
-        });
+    m_fit = BackgroundTask<Fitted>::start([design](const RunControl& run) -> Fitted {
+        auto p = DesignPalette::fit(design, {}, run.cancelFlag());
+        if (!p) return {}; // a fully transparent design has nothing to recolour
+        return {std::make_shared<const DesignPalette>(std::move(*p)), std::make_shared<const Image>(downscaleToFit(*design, kProxyLongSide))};
+    });
     m_fitWatcher.setFuture(m_fit.future());
 }
 

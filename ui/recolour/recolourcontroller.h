@@ -86,8 +86,14 @@ private:
     std::shared_ptr<const Image> m_fitFor;      // the design the palette is (being) fitted for
     std::shared_ptr<const DesignPalette> m_palette;
     std::shared_ptr<const Image> m_proxy;       // the design, view-sized
-    BackgroundTask<std::shared_ptr<const DesignPalette>> m_fit;
-    QFutureWatcher<std::shared_ptr<const DesignPalette>> m_fitWatcher;
+    /// A fitted palette with its design's view-sized proxy (both made on the pool: a 48 MP
+    /// design's downscale held the GUI thread for 0.38 s).
+    struct Fitted {
+        std::shared_ptr<const DesignPalette> palette;
+        std::shared_ptr<const Image> proxy;
+    };
+    BackgroundTask<Fitted> m_fit;
+    QFutureWatcher<Fitted> m_fitWatcher;
     BackgroundTask<std::shared_ptr<const Image>> m_render;
     QFutureWatcher<std::shared_ptr<const Image>> m_renderWatcher;
     std::vector<ColourEdit> m_renderEdits;      // what the running render applies
