@@ -145,16 +145,15 @@ void artistScenario(MainWindow& w, benchmark::State& state, double openedAt, QEl
     state.counters["palette_wait_s"] = fitWait.nsecsElapsed() / 1e9; // the key colours fitted after the previews
     if (rc->palette() && !rc->palette()->keys().empty()) {
         std::vector<Rgb> colours = rc->currentColours();
-        double slowest = 0;
-        for (int k = 0; k < 12; ++k) {
+        QSignalSpy shown(rc, &RecolourController::livePreviewReady);
+        for (int k = 0; k < 12; ++k) { // the picker's colour every 30 ms, as a drag sends it
             colours[0] = {0.2 + 0.05 * k, 0.3, 0.6 - 0.03 * k};
-            QElapsedTimer t;
-            t.start();
-            benchmark::DoNotOptimize(rc->previewColours(colours).first.constBits());
-            slowest = std::max(slowest, t.nsecsElapsed() / 1e6);
+            rc->requestLivePreview(colours);
             QTest::qWait(30);
         }
-        state.counters["drag_preview_max_ms"] = slowest; // on the GUI thread, as the picker calls it
+        for (int i = 0; i < 100 && shown.isEmpty(); ++i) QTest::qWait(10);
+        state.counters["drag_previews_shown"] = double(shown.size()); // the latest colour wins: fewer than asked
+        rc->endLivePreview();
         rc->setKeyColour(0, colours[0]);
     }
     while (w.isPreviewRunning()) done.wait(20);

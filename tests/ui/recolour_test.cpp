@@ -132,10 +132,18 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     const double zoomed = view->zoom();
     const QPointF centred = view->centre();
     QEvent enter(QEvent::Enter), leave(QEvent::Leave);
+    QSignalSpy live(&rc, &RecolourController::livePreviewReady);
     QCoreApplication::sendEvent(panel.proposalButton(0), &enter);
+    // Computed on the pool (the GUI thread never waits for a hover's or a drag's preview).
+    EXPECT_TRUE(live.wait(5000)) << "the hovered proposal's preview arrives";
     EXPECT_EQ(bellyShown(), hexColour(rc.proposals()[0].design)) << "hovering shows the proposal on the canvas";
     QCoreApplication::sendEvent(panel.proposalButton(0), &leave);
     EXPECT_EQ(bellyShown(), "#ffd500") << "leaving restores the view";
+    // A hover left before its preview arrived: the late preview is dropped, never shown.
+    QCoreApplication::sendEvent(panel.proposalButton(0), &enter);
+    QCoreApplication::sendEvent(panel.proposalButton(0), &leave);
+    QTest::qWait(600);
+    EXPECT_EQ(bellyShown(), "#ffd500") << "a preview that came after the hover ended is not shown";
 
     // Accept: one undoable command; the recoloured design follows; other keys' pixels are the same.
     const int commands = w.undoStack()->count();

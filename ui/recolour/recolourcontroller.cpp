@@ -42,6 +42,13 @@ RecolourController::RecolourController(StudioDocument* document, PreviewControll
         render();
         review();
     });
+    connect(&m_liveWatcher, &QFutureWatcherBase::finished, this, [this] {
+        if (m_liveWanted) {
+            const auto images = m_live.result();
+            if (!images.first.isNull()) emit livePreviewReady(images.first, images.second);
+        }
+        if (m_liveWaiting) startLivePreview(*std::exchange(m_liveWaiting, std::nullopt));
+    });
     connect(&m_renderWatcher, &QFutureWatcherBase::finished, this, [this] {
         auto img = m_renderWatcher.future().result();
         if (!img || m_renderEdits != m_doc->colourEdits()) return; // superseded
@@ -55,6 +62,7 @@ RecolourController::~RecolourController() {
     m_render.cancel();
     m_fit.waitForFinished();
     m_render.waitForFinished();
+    m_live.waitForFinished();
 }
 
 void RecolourController::onDesignChanged() {
@@ -230,6 +238,39 @@ std::pair<QImage, QImage> RecolourController::previewColours(const std::vector<R
     PreviewStats stats;
     applyLutRows(ctx->lut, m_skin, design, 0, design.height, out, stats);
     return {toDisplayImage(design), toDisplayImage(out.predicted)};
+}
+
+void RecolourController::requestLivePreview(const std::vector<Rgb>& colours) {
+    m_liveWanted = true;
+    if (m_liveWatcher.isRunning()) m_liveWaiting = colours;
+    else startLivePreview(colours);
+}
+
+void RecolourController::requestProposalPreview(int index) {
+    if (m_picked < 0 || index < 0 || index >= int(m_proposals.size())) return;
+    std::vector<Rgb> colours = currentColours();
+    colours[std::size_t(m_picked)] = m_proposals[std::size_t(index)].design;
+    requestLivePreview(colours);
+}
+
+void RecolourController::endLivePreview() {
+    m_liveWanted = false;
+    m_liveWaiting.reset();
+}
+
+void RecolourController::startLivePreview(std::vector<Rgb> colours) {
+    const auto ctx = m_preview->context();
+    if (!m_palette || !m_proxy || !ctx || !m_preview->isBaked()) return;
+    m_live = BackgroundTask<std::pair<QImage, QImage>>::start(
+        [palette = m_palette, proxy = m_proxy, ctx, skin = m_skin, colours = std::move(colours)](const RunControl&) {
+            Image design;
+            palette->renderProxy(colours, *proxy, design);
+            PreviewImages out = PreviewImages::allocate(design.width, design.height);
+            PreviewStats stats;
+            applyLutRows(ctx->lut, skin, design, 0, design.height, out, stats);
+            return std::pair{toDisplayImage(design), toDisplayImage(out.predicted)};
+        });
+    m_liveWatcher.setFuture(m_live.future());
 }
 
 std::pair<QImage, QImage> RecolourController::previewProposal(int index) const {

@@ -15,6 +15,7 @@
 #include <QObject>
 
 #include <memory>
+#include <optional>
 
 namespace skinscreen::ui {
 
@@ -60,6 +61,13 @@ public:
     std::pair<QImage, QImage> previewColours(const std::vector<Rgb>& colours) const;
     /// The same for proposal `index` applied to the picked key.
     std::pair<QImage, QImage> previewProposal(int index) const;
+    /// previewColours on the pool, for a drag or a hover: livePreviewReady follows. A request
+    /// made while one is computed waits and replaces any waiting before it (the latest colour
+    /// wins), so a fast drag never queues up work and the GUI thread never computes.
+    void requestLivePreview(const std::vector<Rgb>& colours);
+    void requestProposalPreview(int index);
+    /// The drag or hover ended: what is computed or waiting is dropped, never shown.
+    void endLivePreview();
 
     /// The pixels of problem keys (view-sized, opaque there, transparent elsewhere): the view
     /// hatches them at its own resolution.
@@ -67,6 +75,7 @@ public:
     bool isFitting() const { return m_fit.isRunning(); }
 
 signals:
+    void livePreviewReady(const QImage& design, const QImage& predicted);
     void paletteChanged();
     void reportsChanged();
     void proposalsChanged();
@@ -94,6 +103,11 @@ private:
     };
     BackgroundTask<Fitted> m_fit;
     QFutureWatcher<Fitted> m_fitWatcher;
+    void startLivePreview(std::vector<Rgb> colours);
+    BackgroundTask<std::pair<QImage, QImage>> m_live;
+    QFutureWatcher<std::pair<QImage, QImage>> m_liveWatcher;
+    std::optional<std::vector<Rgb>> m_liveWaiting; // the latest colours asked for while one is computed
+    bool m_liveWanted = false;                     // false once the drag or hover ended
     BackgroundTask<std::shared_ptr<const Image>> m_render;
     QFutureWatcher<std::shared_ptr<const Image>> m_renderWatcher;
     std::vector<ColourEdit> m_renderEdits;      // what the running render applies

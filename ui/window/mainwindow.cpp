@@ -157,7 +157,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     connect(m_recolour, &RecolourController::marksChanged, m_view, &CompareView::setMarks);
     connect(m_recolourPanel, &RecolourPanel::proposalHovered, this, [this](int i) {
         if (i < 0) endRecolourPreview();
-        else showRecolourPreview(m_recolour->previewProposal(i));
+        else m_recolour->requestProposalPreview(i); // on the pool: livePreviewReady shows it
     });
     connect(m_recolourPanel, &RecolourPanel::pickerColour, this, [this](const QColor& c) {
         const int key = m_recolour->picked();
@@ -168,8 +168,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
         }
         std::vector<Rgb> colours = m_recolour->currentColours();
         colours[std::size_t(key)] = near->design;
-        showRecolourPreview(m_recolour->previewColours(colours));
+        m_recolour->requestLivePreview(colours); // on the pool: livePreviewReady shows it
     });
+    connect(m_recolour, &RecolourController::livePreviewReady, this,
+            [this](const QImage& design, const QImage& predicted) { showRecolourPreview({design, predicted}); });
 
     m_coverup = new CoverupController(m_doc, this);
     m_coverupPanel = new CoverupPanel(m_coverup, m_doc, this);
@@ -719,6 +721,7 @@ void MainWindow::showRecolourPreview(const std::pair<QImage, QImage>& images) {
 }
 
 void MainWindow::endRecolourPreview() {
+    m_recolour->endLivePreview();
     m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
     m_view->setPrediction(m_shownPredicted, m_shownOverlay, m_shownHeat);
 }
