@@ -2,6 +2,7 @@
 // straight into the emulator and the emulator's back, on a simulated clock. The same scenarios
 // run through the studio's serial pump over a pseudo-terminal in tests/ui/machine_test.cpp.
 #include "grblemulator.h"
+#include "localeguard.h"
 
 #include <skinscreen/fabrication/job.h>
 #include <skinscreen/io/files.h>
@@ -10,10 +11,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
 #include <random>
+#include <regex>
 
 using namespace skinscreen;
 using namespace skinscreen::grbl;
@@ -273,4 +276,40 @@ TEST(GrblSession, SettingsAreWrittenOneAtATimeThenReadBackAndABadLineIsRefusedBe
     EXPECT_DOUBLE_EQ(s.at(110), 2500);
     EXPECT_DOUBLE_EQ(s.at(112), 700);
     EXPECT_DOUBLE_EQ(rig.session.settings().at(110), 2500);
+}
+
+TEST(GrblSession, ItsLogAndCheckpointNumbersAreTheSameUnderACommaLocale) {
+    // The session writes numbers into the run's log (the time of each line, the resume's
+    // possible gap) and into checkpoints: C-locale digits whatever the desktop's locale.
+    for (const char* name : skinscreen::test::kCommaLocales) {
+        skinscreen::test::LocaleGuard locale(name);
+        if (!locale.ok()) GTEST_SKIP() << name << " is not installed (packaging/install-deps.sh generates it)";
+        Rig rig(GrblEmulator::Options{});
+        ASSERT_TRUE(rig.connect());
+        rig.emu.inject({GrblEmulator::Fault::Kind::AlarmAt, 300, 1});
+        const auto job = twoInkJob();
+        TempDir dir;
+        const std::string path = (dir.path / "j.job.json").string();
+        rig.session.startJob(job, path);
+        ASSERT_TRUE(rig.runUntil([&] { return rig.saw<event::JobStopped>(); }, 600));
+        const Checkpoint cp = readCheckpoint(rig.all<event::JobStopped>().front().checkpointPath);
+        rig.session.resumeJob(job, path, cp);
+        rig.collect();
+        bool sawGap = false;
+        for (const event::Log& l : rig.all<event::Log>()) {
+            EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(l.line[7])) && l.line[6] == '.') << name << ": " << l.line;
+            // A line written to the controller: no decimal comma in it (a comment may hold a comma).
+            if (l.line.find(" > G") != std::string::npos) EXPECT_FALSE(std::regex_search(l.line, std::regex(R"(\d,\d)"))) << name << ": " << l.line;
+            if (l.line.find("possible gap ") != std::string::npos) {
+                sawGap = true;
+                const std::string gap = l.line.substr(l.line.find("possible gap ") + 13);
+                EXPECT_NE(gap.find('.'), std::string::npos) << name << ": " << l.line;
+            }
+        }
+        EXPECT_TRUE(sawGap);
+        const auto text = readTextFile(checkpointPathFor(path));
+        ASSERT_TRUE(text.ok());
+        EXPECT_EQ(text->find(": -0,"), std::string::npos);
+        ASSERT_TRUE(Checkpoint::fromJson(*text).has_value()) << name;
+    }
 }

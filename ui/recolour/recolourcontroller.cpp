@@ -22,6 +22,19 @@ constexpr int kMarksLongSide = 1024;
 
 } // namespace
 
+namespace {
+// The proxy recoloured with `colours` and its prediction on the skin, ready for display.
+std::pair<QImage, QImage> livePreview(const DesignPalette& palette, const Image& proxy, const PreviewContext& ctx,
+                                      const Lab& skin, const std::vector<Rgb>& colours) {
+    Image design;
+    palette.renderProxy(colours, proxy, design);
+    PreviewImages out = PreviewImages::allocate(design.width, design.height);
+    PreviewStats stats;
+    applyLutRows(ctx.lut, skin, design, 0, design.height, out, stats);
+    return {toDisplayImage(design), toDisplayImage(out.predicted)};
+}
+} // namespace
+
 RecolourController::RecolourController(StudioDocument* document, PreviewController* preview, QObject* parent)
     : QObject(parent), m_doc(document), m_preview(preview) {
     connect(m_doc, &StudioDocument::designChanged, this, &RecolourController::onDesignChanged);
@@ -229,15 +242,11 @@ void RecolourController::resetColours() {
     m_doc->applyColourEdits({}, QCoreApplication::translate("Commands", "Reset Colours"));
 }
 
+
 std::pair<QImage, QImage> RecolourController::previewColours(const std::vector<Rgb>& colours) const {
     const auto ctx = m_preview->context();
     if (!m_palette || !m_proxy || !ctx || !m_preview->isBaked()) return {};
-    Image design;
-    m_palette->renderProxy(colours, *m_proxy, design);
-    PreviewImages out = PreviewImages::allocate(design.width, design.height);
-    PreviewStats stats;
-    applyLutRows(ctx->lut, m_skin, design, 0, design.height, out, stats);
-    return {toDisplayImage(design), toDisplayImage(out.predicted)};
+    return livePreview(*m_palette, *m_proxy, *ctx, m_skin, colours);
 }
 
 void RecolourController::requestLivePreview(const std::vector<Rgb>& colours) {
@@ -247,10 +256,14 @@ void RecolourController::requestLivePreview(const std::vector<Rgb>& colours) {
 }
 
 void RecolourController::requestProposalPreview(int index) {
-    if (m_picked < 0 || index < 0 || index >= int(m_proposals.size())) return;
+    if (auto colours = proposalColours(index)) requestLivePreview(*colours);
+}
+
+std::optional<std::vector<Rgb>> RecolourController::proposalColours(int index) const {
+    if (m_picked < 0 || index < 0 || index >= int(m_proposals.size())) return std::nullopt;
     std::vector<Rgb> colours = currentColours();
     colours[std::size_t(m_picked)] = m_proposals[std::size_t(index)].design;
-    requestLivePreview(colours);
+    return colours;
 }
 
 void RecolourController::endLivePreview() {
@@ -263,21 +276,14 @@ void RecolourController::startLivePreview(std::vector<Rgb> colours) {
     if (!m_palette || !m_proxy || !ctx || !m_preview->isBaked()) return;
     m_live = BackgroundTask<std::pair<QImage, QImage>>::start(
         [palette = m_palette, proxy = m_proxy, ctx, skin = m_skin, colours = std::move(colours)](const RunControl&) {
-            Image design;
-            palette->renderProxy(colours, *proxy, design);
-            PreviewImages out = PreviewImages::allocate(design.width, design.height);
-            PreviewStats stats;
-            applyLutRows(ctx->lut, skin, design, 0, design.height, out, stats);
-            return std::pair{toDisplayImage(design), toDisplayImage(out.predicted)};
+            return livePreview(*palette, *proxy, *ctx, skin, colours);
         });
     m_liveWatcher.setFuture(m_live.future());
 }
 
 std::pair<QImage, QImage> RecolourController::previewProposal(int index) const {
-    if (m_picked < 0 || index < 0 || index >= int(m_proposals.size())) return {};
-    std::vector<Rgb> colours = currentColours();
-    colours[std::size_t(m_picked)] = m_proposals[std::size_t(index)].design;
-    return previewColours(colours);
+    const auto colours = proposalColours(index);
+    return colours ? previewColours(*colours) : std::pair<QImage, QImage>{};
 }
 
 } // namespace skinscreen::ui

@@ -104,6 +104,8 @@ private:
     BackgroundTask<Fitted> m_fit;
     QFutureWatcher<Fitted> m_fitWatcher;
     void startLivePreview(std::vector<Rgb> colours);
+    /// The current colours with proposal `index` on the picked key (none without one).
+    std::optional<std::vector<Rgb>> proposalColours(int index) const;
     BackgroundTask<std::pair<QImage, QImage>> m_live;
     QFutureWatcher<std::pair<QImage, QImage>> m_liveWatcher;
     std::optional<std::vector<Rgb>> m_liveWaiting; // the latest colours asked for while one is computed

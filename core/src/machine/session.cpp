@@ -77,10 +77,15 @@ bool Session::runnerActive() const {
 
 bool Session::jobActive() const { return runnerActive() || (m_check && m_check->active()); }
 
-void Session::log(std::string_view dir, const std::string& text) {
+// A log line's time: seconds since the session began, right-aligned in 10 columns, C locale.
+std::string Session::stamp() const {
     std::string t = fixed(now() - m_start, 3);
     if (t.size() < 10) t.insert(0, 10 - t.size(), ' ');
-    emitEvent(event::Log{t + ' ' + std::string(dir) + ' ' + text});
+    return t;
+}
+
+void Session::log(std::string_view dir, const std::string& text) {
+    emitEvent(event::Log{stamp() + ' ' + std::string(dir) + ' ' + text});
 }
 
 void Session::write(std::string_view bytes, bool logged) {
@@ -199,7 +204,7 @@ void Session::portFailed(const Message& why, bool gone) {
     // The port is gone (cable pulled, board powered off): no stop sequence is possible.
     if (runnerActive()) m_runner->fault(why, true);
     failDryRun(why);
-    dropPort(why);
+    dropPort();
     if (m_runner && m_runner->phase() == JobRunner::Phase::Faulted) {
         m_stopReason = why;
         finishStop();
@@ -216,11 +221,11 @@ void Session::close(const Message& why) {
         finishStop();
     }
     failDryRun(SKS_MSG_IN("skinscreen", "The port was closed during the dry run."));
-    dropPort(why);
+    dropPort();
     emitEvent(event::Disconnected{why});
 }
 
-void Session::dropPort(const Message&) {
+void Session::dropPort() {
     m_pendingStart = nullptr;
     m_link = Link::Closed;
     m_stop = Stop::None;
@@ -450,10 +455,7 @@ void Session::openLog(const std::string& jobPath) {
     localtime_r(&t, &tm);
     char when[32];
     std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%S", &tm);
-    std::string header = fixed(now() - m_start, 3);
-    if (header.size() < 10) header.insert(0, 10 - header.size(), ' ');
-    header += " # job " + std::filesystem::path(jobPath).filename().string() + " started " + when;
-    emitEvent(event::OpenLog{jobPath + ".log", header});
+    emitEvent(event::OpenLog{jobPath + ".log", stamp() + " # job " + std::filesystem::path(jobPath).filename().string() + " started " + when});
 }
 
 void Session::prepareClock() {

@@ -165,6 +165,7 @@ private:
     void note(Message m) { emitEvent(event::Note{std::move(m)}); }
     void refuse(Message m) { emitEvent(event::JobRefused{std::move(m)}); }
     void log(std::string_view dir, const std::string& text);
+    std::string stamp() const;
     void write(std::string_view bytes, bool logged = true);
     void writeRealtime(char c, bool logged = true) { write(std::string_view(&c, 1), logged); }
     void writeLine(const std::string& line) { write(line + "\n"); }
@@ -196,7 +197,7 @@ private:
     void beginStopSequence();
     void stopSequenceStep(const Reply* reply);
     void finishStop();
-    void dropPort(const Message& why); // the port is gone or closed: the session ends
+    void dropPort(); // the port is gone or closed: the session ends
     bool writeCheckpoints(Checkpoint cp, Message* error);
     void spendCheckpoints();
 
