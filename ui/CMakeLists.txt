@@ -35,6 +35,7 @@ endif()
 add_library(skinscreen_ui STATIC
     common/progressrow.cpp common/progressrow.h common/taskwatcher.h
     preview/compareview.cpp preview/compareview.h
+    preview/tilepictures.cpp preview/tilepictures.h
     preview/gamutpanel.cpp preview/gamutpanel.h
     lab/calibrationwizard.cpp lab/calibrationwizard.h
     machine/fabricationdialog.cpp machine/fabricationdialog.h

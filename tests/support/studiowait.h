@@ -12,7 +12,7 @@ inline bool waitForPreview(ui::MainWindow& w) {
     QSignalSpy spy(&w, &ui::MainWindow::previewFinished);
     for (int i = 0; i < 600 && w.isPreviewRunning(); ++i)
         spy.wait(100);
-    return !w.isPreviewRunning() && !w.predictedImage().isNull();
+    return !w.isPreviewRunning() && w.hasPrediction();
 }
 
 } // namespace skinscreen::test

@@ -38,7 +38,7 @@ namespace {
 bool waitForPreview(MainWindow& w) {
     QSignalSpy spy(&w, &MainWindow::previewFinished);
     for (int i = 0; i < 600 && w.isPreviewRunning(); ++i) spy.wait(100);
-    return !w.isPreviewRunning() && !w.predictedImage().isNull();
+    return !w.isPreviewRunning() && w.hasPrediction();
 }
 
 // Waits until the recolour controller has reviewed the keys against the current preview.

@@ -427,18 +427,24 @@ bool DocumentManager::exportRecolouredDesign(const QString& given) {
 }
 
 void DocumentManager::exportPreview() {
-    const auto output = m_preview->lastOutput();
-    if (!previewComputed(output != nullptr)) {
+    const auto pictures = m_preview->finalPictures();
+    if (!previewComputed(pictures != nullptr)) {
         return;
     }
     const QString path = QFileDialog::getSaveFileName(m_parent, tr("Export Preview"), QStringLiteral("preview.png"),
                                                       tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
     if (path.isEmpty())
         return;
-    if (Status s = saveImage(path.toStdString(), output->predicted, 16); !s)
-        showError(tr("Cannot export"), errorText(s.error()));
-    else
-        emit statusMessage(tr("Exported %1").arg(path), 4000);
+    // The whole prediction is assembled from its tiles (what is missing computed) on the pool.
+    const auto task = BackgroundTask<Status>::start([pictures, file = path.toStdString()](const RunControl&) {
+        return saveImage(file, pictures->output().predicted, 16);
+    });
+    whenFinished(this, task, [this, path](const Status& s) {
+        if (!s)
+            showError(tr("Cannot export"), errorText(s.error()));
+        else
+            emit statusMessage(tr("Exported %1").arg(path), 4000);
+    });
 }
 
 QStringList DocumentManager::exportInkMaps(const QString& dir) {

@@ -42,6 +42,53 @@ const QImage& ViewImage::forSize(const QSize& onScreen) const {
     return !small.isNull() && onScreen.width() <= small.width() && onScreen.height() <= small.height() ? small : full;
 }
 
+void CompareView::drawImage(QPainter& p, const QRect& target, const QRect& visible, const ViewImage& img) const {
+    if (!img.tiles) {
+        p.drawImage(target, img.forSize(target.size()));
+        return;
+    }
+    // From tiles: the level the zoom needs, over the visible part only; where a tile is not made
+    // yet, the part of the coarsest-but-one ready tile above it (one of the coarsest levels is
+    // always made first). Tile edges are rounded once, so neighbours meet without a seam.
+    const ViewTiles& tiles = *img.tiles;
+    const QSize size0 = tiles.levelSize(0);
+    const QRect shown = visible.intersected(target);
+    if (size0.isEmpty() || shown.isEmpty()) return;
+    const double sx = double(target.width()) / size0.width(), sy = double(target.height()) / size0.height();
+    const QRectF wanted((shown.left() - target.left()) / sx, (shown.top() - target.top()) / sy, shown.width() / sx,
+                        shown.height() / sy);
+    tiles.want(sx, wanted);
+    const int level = tiles.levelForScale(sx);
+    const QSize sizeL = tiles.levelSize(level);
+    const double fx = double(size0.width()) / sizeL.width(), fy = double(size0.height()) / sizeL.height(); // design px per level px
+    const int ts = ViewTiles::kTileSize;
+    const auto screenX = [&](double levelX) { return target.left() + int(std::lround(levelX * fx * sx)); };
+    const auto screenY = [&](double levelY) { return target.top() + int(std::lround(levelY * fy * sy)); };
+    const int tx0 = std::max(0, int(wanted.left() / fx) / ts), ty0 = std::max(0, int(wanted.top() / fy) / ts);
+    const int tx1 = std::min((sizeL.width() - 1) / ts, int(wanted.right() / fx) / ts);
+    const int ty1 = std::min((sizeL.height() - 1) / ts, int(wanted.bottom() / fy) / ts);
+    for (int ty = ty0; ty <= ty1; ++ty)
+        for (int tx = tx0; tx <= tx1; ++tx) {
+            const int x0 = tx * ts, y0 = ty * ts;
+            const int x1 = std::min(sizeL.width(), x0 + ts), y1 = std::min(sizeL.height(), y0 + ts);
+            const QRect on(QPoint(screenX(x0), screenY(y0)), QPoint(screenX(x1) - 1, screenY(y1) - 1));
+            if (const QImage t = tiles.tile(level, tx, ty); !t.isNull()) {
+                p.drawImage(on, t);
+                continue;
+            }
+            for (int up = level + 1; up < tiles.levels(); ++up) { // a coarser tile's part meanwhile
+                const QSize sizeU = tiles.levelSize(up);
+                const double ux = double(sizeU.width()) / sizeL.width(), uy = double(sizeU.height()) / sizeL.height();
+                const QRectF src(x0 * ux, y0 * uy, (x1 - x0) * ux, (y1 - y0) * uy);
+                const int utx = int(src.left()) / ts, uty = int(src.top()) / ts;
+                const QImage t = tiles.tile(up, utx, uty);
+                if (t.isNull()) continue;
+                p.drawImage(QRectF(on), t, src.translated(-utx * ts, -uty * ts));
+                break;
+            }
+        }
+}
+
 QSize CompareView::designSize() const {
     if (!m_designSize.isEmpty()) return m_designSize;
     return m_original.isNull() ? m_predicted.size() : m_original.size();
@@ -235,7 +282,7 @@ void CompareView::drawPane(QPainter& p, const QRect& area, const ViewImage& img,
         p.save();
         p.setClipRect(body);
         p.fillRect(t, m_skin);
-        p.drawImage(t, img.forSize(t.size()));
+        drawImage(p, t, body, img);
         if (!m_marks.isNull() && m_marksVisible) drawMarks(p, t.intersected(body), t);
         p.restore();
         drawRuler(p, body, t);
@@ -295,7 +342,7 @@ void CompareView::paintEvent(QPaintEvent*) {
             p.save();
             p.setClipRect(QRect(t.left(), t.top(), splitX - t.left(), t.height()).intersected(body));
             p.fillRect(t, m_skin);
-            p.drawImage(t, m_original.forSize(t.size()));
+            drawImage(p, t, body, m_original);
             p.restore();
             p.setPen(QPen(Qt::white, 2));
             p.drawLine(splitX, t.top(), splitX, t.bottom());

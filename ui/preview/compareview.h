@@ -7,21 +7,43 @@
 #include <QImage>
 #include <QWidget>
 
+#include <memory>
 #include <utility>
 
 namespace skinscreen::ui {
 
+/// A picture the view draws from the tiles of a pyramid (TilePictures: a design and its
+/// prediction at real artwork sizes): each level's tiles ready for the screen, some not made yet.
+/// The view draws the level its zoom needs, a coarser level's tile where one is missing, and says
+/// what it shows (want()), so that what is missing is made, nearest the view's centre first.
+class ViewTiles {
+public:
+    static constexpr int kTileSize = 256;
+    virtual ~ViewTiles() = default;
+    virtual int levels() const = 0;
+    /// The size of `level` (level 0: the design's).
+    virtual QSize levelSize(int level) const = 0;
+    /// The level to draw at `scale` screen pixels per design pixel.
+    virtual int levelForScale(double scale) const = 0;
+    /// Tile (tx, ty) of `level`, ready to draw; null while it is not made.
+    virtual QImage tile(int level, int tx, int ty) const = 0;
+    /// The view shows `rect` (level 0's pixels) at `scale`: the tiles missing there are wanted.
+    virtual void want(double scale, const QRectF& rect) const = 0;
+};
+
 /// An image to show and, for a large one, a copy at most kSmallLongSide pixels on its long side
 /// that the view draws whenever the image appears no larger than that: scaling 12 MP on every
-/// paint would stall the GUI thread.
+/// paint would stall the GUI thread. Or, for a large design, tiles (no full-size image at all).
 struct ViewImage {
     static constexpr int kSmallLongSide = 2048;
     QImage full, small;
+    std::shared_ptr<const ViewTiles> tiles;
     /// Makes `small` when `full` is large (a smooth downscale: call it off the GUI thread).
     static ViewImage of(QImage full);
-    bool isNull() const { return full.isNull(); }
-    QSize size() const { return full.size(); }
-    /// What to draw at `onScreen` pixels.
+    static ViewImage ofTiles(std::shared_ptr<const ViewTiles> tiles) { return {{}, {}, std::move(tiles)}; }
+    bool isNull() const { return full.isNull() && !tiles; }
+    QSize size() const { return tiles ? tiles->levelSize(0) : full.size(); }
+    /// What to draw at `onScreen` pixels (not for tiles).
     const QImage& forSize(const QSize& onScreen) const;
 };
 
@@ -135,6 +157,8 @@ private:
     void drawRuler(class QPainter& p, const QRect& body, const QRect& image);
     void drawMarks(class QPainter& p, const QRect& visible, const QRect& image);
     void drawPane(class QPainter& p, const QRect& area, const ViewImage& img, const QString& caption);
+    /// Draws `img` over `target` (the whole design's place on screen), clipped to `visible`.
+    void drawImage(class QPainter& p, const QRect& target, const QRect& visible, const ViewImage& img) const;
 
     ViewImage m_original, m_predicted, m_overlay, m_heat;
     ViewImage m_coOld, m_coPlanned, m_coRule;

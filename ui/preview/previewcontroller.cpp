@@ -23,33 +23,13 @@ QString strategyDisplayName(MappingStrategy s) {
     return {};
 }
 
-namespace {
-
-QImage overlayImage(const QImage& predicted, const PreviewImages& images) {
-    QImage out = predicted.convertToFormat(QImage::Format_RGBA8888);
-    for (int y = 0; y < out.height(); ++y) {
-        uchar* line = out.scanLine(y);
-        for (int x = 0; x < out.width(); ++x)
-            if (images.outOfGamut[static_cast<std::size_t>(y) * out.width() + x] && ((x + y) / 4) % 2 == 0) {
-                line[x * 4 + 0] = 255;
-                line[x * 4 + 1] = 0;
-                line[x * 4 + 2] = 255;
-            }
-    }
-    return out;
-}
-
-} // namespace
-
 PreviewController::PreviewController(StudioDocument* document, QObject* parent) : QObject(parent), m_doc(document) {
-    for (auto* w : {static_cast<QFutureWatcherBase*>(&m_bakeWatcher), static_cast<QFutureWatcherBase*>(&m_applyWatcher)}) {
+    for (auto* w : {static_cast<QFutureWatcherBase*>(&m_bakeWatcher), static_cast<QFutureWatcherBase*>(&m_tilingWatcher)}) {
         connect(w, &QFutureWatcherBase::progressRangeChanged, this, &PreviewController::progressRange);
         connect(w, &QFutureWatcherBase::progressValueChanged, this, &PreviewController::progressValue);
     }
     connect(&m_bakeWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onBakeFinished);
-    connect(&m_applyWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onApplyFinished);
-    connect(&m_proxyWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onProxyFinished);
-    connect(&m_displayWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onDisplayReady);
+    connect(&m_tilingWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onTilingFinished);
     // The design as recoloured (Recolour panel) is what the preview shows.
     connect(document, &StudioDocument::effectiveDesignChanged, this, &PreviewController::onDesignChanged);
     connect(document, &StudioDocument::userSubstratesChanged, this, [this] { ++m_substrateRevision; });
@@ -64,11 +44,11 @@ PreviewController::~PreviewController() { shutdown(); }
 void PreviewController::shutdown() {
     m_jobGeneration = m_generation;
     m_bake.cancel();
-    m_job.task.cancel();
+    m_tiling.cancel();
     m_bake.waitForFinished();
-    m_job.task.waitForFinished();
-    m_proxyWatcher.waitForFinished();
-    m_displayWatcher.waitForFinished();
+    m_tiling.waitForFinished();
+    for (const auto& p : {m_look, m_shownPictures, m_finalPictures, m_designPictures})
+        if (p) p->stop();
 }
 
 namespace {
@@ -77,8 +57,6 @@ constexpr std::size_t kProxyFromPixels = 1'500'000;
 
 void PreviewController::onDesignChanged() {
     m_design = m_doc->effectiveDesign();
-    // Large designs get a view-sized proxy shown first (made on the pool), then the full resolution.
-    if (!m_design || m_design->pixelCount() <= kProxyFromPixels) m_proxy = m_proxyOf = nullptr;
     schedule();
 }
 
@@ -89,48 +67,80 @@ bool PreviewController::busy() const {
     return m_stage != Stage::Idle;
 }
 
-void PreviewController::onProxyFinished() {
-    const ProxyResult r = m_proxyWatcher.result();
-    if (r.first == m_design) {
-        m_proxyOf = r.first;
-        m_proxy = r.second;
-    }
-    startJob(); // for whatever the document now says
-}
-
 PreviewController::Key PreviewController::currentKey() const {
     return {m_doc->substrateId(), m_substrateRevision, m_doc->strategy(), m_doc->deviceVersion(), m_doc->lutSize()};
+}
+
+TilePictures::View PreviewController::currentView() const {
+    // What the canvas last showed of a design of this size; else the whole design at about a
+    // window's size.
+    if (m_shownPictures && m_tiled && m_shownPictures->design().width() == m_tiled->width() &&
+        m_shownPictures->design().height() == m_tiled->height())
+        return m_shownPictures->lastView();
+    TilePictures::View v;
+    if (m_tiled) v.scale = std::min(1.0, 1024.0 / std::max(m_tiled->width(), m_tiled->height()));
+    return v;
 }
 
 void PreviewController::schedule() {
     if (!m_design) return;
     ++m_generation;
-    if (busy()) { // the running work stops at its next slice; finished() starts the new one
-        m_bake.cancel();
-        m_job.task.cancel();
-    } else {
+    switch (m_stage) {
+    case Stage::Idle: startJob(); return;
+    case Stage::Tiling: // finished() starts the new work; the tiles go on if the design is the same
+        if (m_tilingFor != m_design) m_tiling.cancel();
+        return;
+    case Stage::QuickBake:
+    case Stage::FullBake: m_bake.cancel(); return; // at its next slice; finished() starts the new work
+    case Stage::QuickLook:
+    case Stage::ProxyLook:
+    case Stage::FullLook:
+    case Stage::Statistics:
+        stopLooks(); // within a tile
         startJob();
+        return;
     }
+}
+
+void PreviewController::stopLooks() {
+    if (m_look) m_look->stop();
+    m_look.reset();
+    // The shown pictures still serve the canvas (zoom, pan) until new ones replace them.
+    if (m_shownPictures) m_shownPictures->stopStatistics();
 }
 
 void PreviewController::startJob() {
     m_jobGeneration = m_generation;
     const Key key = currentKey();
     emit busyChanged(true);
-    if (m_design->pixelCount() > kProxyFromPixels && m_proxyOf != m_design) {
-        m_stage = Stage::Proxy;
-        m_proxyWatcher.setFuture(BackgroundTask<ProxyResult>::start([d = m_design](const RunControl&) {
-            return ProxyResult{d, std::make_shared<const Image>(downscaleToFit(*d, 1024))};
-        }).future());
+    if (m_tiledOf != m_design) {
+        // The design in tiles at its own depth with its pyramid, on the pool (48 MP: about a second).
+        m_stage = Stage::Tiling;
+        m_tilingFor = m_design;
+        const SampleDepth depth = sampleDepthFor(m_doc->designInfo().sourceBitsPerChannel);
+        m_tiling = BackgroundTask<Tiled>::start([d = m_design, depth](const RunControl& run) {
+            Tiled t;
+            t.design = d;
+            auto tiles = std::make_shared<const TiledImage>(TiledImage::fromImage(*d, depth, studioExecutor(), run));
+            if (tiles->empty()) return t; // cancelled
+            t.tiles = tiles;
+            if (d->pixelCount() > kProxyFromPixels) { // the quick table is refined for a coarse level
+                int level = 0;
+                while (level + 1 < tiles->levels() && std::max(tiles->width(level), tiles->height(level)) > 1024) ++level;
+                t.proxy = std::make_shared<const Image>(tiles->toImage(level));
+            }
+            return t;
+        });
+        m_tilingWatcher.setFuture(m_tiling.future());
         return;
     }
     if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
         if (m_proxy) // a first look through the table as it is, refined for the last design
-            startApply(m_ctx, true, Stage::ProxyApply);
+            startLook(m_ctx, Stage::ProxyLook);
         else if (m_ctx->focus != m_design)
             startRefocus();
         else
-            startApply(m_ctx, false, Stage::FullApply);
+            startLook(m_ctx, Stage::FullLook);
         return;
     }
     const Substrate& substrate = m_doc->substrate();
@@ -138,7 +148,7 @@ void PreviewController::startJob() {
     m_ctx = PreviewContext::create(device, substrate, m_doc->strategy(), m_doc->lutSize());
     m_quickCtx = PreviewContext::create(device, substrate, m_doc->strategy(), 17);
     m_ctx->focus = m_design;                          // refined where the design's colours are
-    m_quickCtx->focus = m_proxy ? m_proxy : m_design; // what the first look is applied to
+    m_quickCtx->focus = m_proxy ? m_proxy : m_design; // a coarse level's for a large design
     if (auto it = m_gamutCache.find({key.deviceVersion, key.substrateId, key.substrateRevision}); it != m_gamutCache.end())
         m_quickCtx->skinGamut = it->second;
     if (m_whiteGamut && m_whiteDevice == key.deviceVersion) m_quickCtx->whiteGamut = m_whiteGamut;
@@ -150,6 +160,24 @@ void PreviewController::startJob() {
     m_bakeWatcher.setFuture(m_bake.future());
 }
 
+void PreviewController::onTilingFinished() {
+    const Tiled t = m_tilingWatcher.result();
+    if (t.tiles && t.design == m_design) {
+        m_tiled = t.tiles;
+        m_tiledOf = t.design;
+        m_proxy = t.proxy;
+        TilePictures::View view = currentView();
+        view.kind = TilePictures::Kind::Design;
+        m_designPictures = TilePictures::create(m_tiled, nullptr, false, view);
+        emit designPictureReady(m_designPictures->picture(TilePictures::Kind::Design));
+    }
+    if (m_jobGeneration == m_generation && m_tiling.cancelRequested()) {
+        stopped(); // the user cancelled
+        return;
+    }
+    startJob(); // for whatever the document now says
+}
+
 void PreviewController::startRefocus() {
     m_ctx = refocusedContext(*m_ctx, m_design);
     m_stage = Stage::FullBake;
@@ -157,10 +185,17 @@ void PreviewController::startRefocus() {
     m_bakeWatcher.setFuture(m_bake.future());
 }
 
-void PreviewController::startApply(std::shared_ptr<PreviewContext> ctx, bool onProxy, Stage stage) {
+void PreviewController::startLook(std::shared_ptr<const PreviewContext> ctx, Stage stage) {
     m_stage = stage;
-    m_job = startLutApply(std::move(ctx), onProxy ? m_proxy : m_design);
-    m_applyWatcher.setFuture(m_job.task.future());
+    const bool final = stage == Stage::FullLook;
+    m_look = TilePictures::create(m_tiled, std::move(ctx), final, currentView());
+    TilePictures* pictures = m_look.get();
+    connect(pictures, &TilePictures::firstViewReady, this, [this, pictures] { onFirstView(pictures); });
+    if (!final) return;
+    connect(pictures, &TilePictures::statisticsReady, this, [this, pictures] { onStatistics(pictures); });
+    connect(pictures, &TilePictures::statisticsProgress, this, [this, pictures](int permille) {
+        if (pictures == m_shownPictures.get() && m_stage == Stage::Statistics) emit progressValue(permille);
+    });
 }
 
 void PreviewController::stopped() {
@@ -190,84 +225,86 @@ void PreviewController::onBakeFinished() {
             m_quickCtx->pipeline->sharedGamut();
         std::shared_ptr<const GamutDescriptor> skin(m_ctx, &m_ctx->pipeline->gamut());
         emit gamutsReady(skin, QString::fromStdString(m_ctx->substrate.name), m_ctx->whiteGamut);
-        startApply(m_quickCtx, m_proxy != nullptr, Stage::QuickApply);
+        startLook(m_quickCtx, Stage::QuickLook);
         return;
     }
     m_ctxBaked = true;
-    startApply(m_ctx, false, Stage::FullApply);
+    startLook(m_ctx, Stage::FullLook);
 }
 
-void PreviewController::onApplyFinished() {
-    if (m_jobGeneration != m_generation) {
-        startJob();
-        return;
-    }
-    if (m_job.task.cancelRequested()) {
-        stopped();
-        return;
-    }
-    const bool final = !(m_stage == Stage::QuickApply || m_stage == Stage::ProxyApply);
-    // The images for display are made on the pool; onDisplayReady shows them.
-    m_displayWatcher.setFuture(BackgroundTask<Display>::start(
-        [output = std::shared_ptr<const PreviewImages>(m_job.output), design = m_job.design, final,
-         generation = m_jobGeneration, stats = m_job.task.result(), strategy = m_job.context->strategy,
-         skin = m_job.context->substrate.name](const RunControl&) {
-            Display d;
-            d.final = final;
-            d.generation = generation;
-            d.output = output;
-            d.stats = stats;
-            const QImage predicted = toDisplayImage(output->predicted);
-            d.heat = ViewImage::of(toDisplayImage(skinscreen::heatMapImage(*output, *design)));
-            d.overlay = ViewImage::of(overlayImage(predicted, *output));
-            d.predicted = ViewImage::of(predicted);
-            std::size_t oog = 0;
-            for (std::uint8_t v : output->outOfGamut)
-                oog += v;
-            d.status = tr("%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area is outside this skin's gamut")
-                           .arg(strategyDisplayName(strategy), QString::fromStdString(skin))
-                           .arg(QLocale().toString(stats.meanDeltaE00(), 'f', 2))
-                           .arg(QLocale().toString(stats.stdDeltaE00(), 'f', 2))
-                           .arg(QLocale().toString(stats.maxDeltaE00, 'f', 2))
-                           .arg(QLocale().toString(stats.pixels ? 100.0 * double(oog) / double(stats.pixels) : 0.0, 'f', 1));
-            return d;
-        }).future());
+void PreviewController::onFirstView(TilePictures* pictures) {
+    if (!m_look || pictures != m_look.get()) return; // stopped meanwhile
+    m_shownPictures = std::move(m_look);
+    const bool final = m_stage == Stage::FullLook;
+    emit imagesReady(m_shownPictures->picture(TilePictures::Kind::Predicted), m_shownPictures->picture(TilePictures::Kind::Overlay),
+                     m_shownPictures->picture(TilePictures::Kind::Heat), final);
     if (!final) {
-        ++m_proxyShown; // a first look: 17³ LUT and/or view-sized proxy
-        if (m_stage == Stage::QuickApply) {
+        ++m_proxyShown; // a first look: the 17³ table, or the table of the design before
+        if (m_stage == Stage::QuickLook) {
             m_stage = Stage::FullBake;
             m_bake = startLutBake(m_ctx);
             m_bakeWatcher.setFuture(m_bake.future());
         } else if (m_ctxBaked && m_ctx->focus != m_design) {
             startRefocus();
         } else {
-            startApply(m_ctx, false, Stage::FullApply);
+            startLook(m_ctx, Stage::FullLook);
         }
         return;
     }
-    m_stage = Stage::Idle; // shown when its images are ready (onDisplayReady)
+    m_stage = Stage::Statistics; // every level-0 tile in the background, then onStatistics
+    emit progressRange(0, 1000);
+    emit progressValue(0);
 }
 
-void PreviewController::onDisplayReady() {
-    const Display d = m_displayWatcher.result();
-    if (d.generation != m_generation) return; // the document changed meanwhile: new work is under way
-    emit imagesReady(d.predicted, d.overlay, d.heat, d.final);
-    if (!d.final) return;
-    m_shownGeneration = d.generation;
-    m_predictedImage = d.predicted.full;
-    m_heatImage = d.heat.full;
-    m_overlayImage = d.overlay.full;
-    m_lastOutput = d.output;
-    m_lastStats = d.stats;
+void PreviewController::onStatistics(TilePictures* pictures) {
+    if (m_stage != Stage::Statistics || pictures != m_shownPictures.get()) return;
+    m_stage = Stage::Idle;
+    m_finalPictures = m_shownPictures;
+    m_shownGeneration = m_jobGeneration;
+    m_lastStats = pictures->statistics();
+    const PreviewStats& stats = m_lastStats;
+    const std::size_t oog = pictures->outOfGamutPixels();
+    const auto& ctx = *pictures->context();
     emit busyChanged(false);
-    emit statusText(d.status);
+    emit statusText(tr("%1 on %2: ΔE00 mean %3, std %4, max %5; %6 % of the inked area is outside this skin's gamut")
+                        .arg(strategyDisplayName(ctx.strategy), QString::fromStdString(ctx.substrate.name))
+                        .arg(QLocale().toString(stats.meanDeltaE00(), 'f', 2))
+                        .arg(QLocale().toString(stats.stdDeltaE00(), 'f', 2))
+                        .arg(QLocale().toString(stats.maxDeltaE00, 'f', 2))
+                        .arg(QLocale().toString(stats.pixels ? 100.0 * double(oog) / double(stats.pixels) : 0.0, 'f', 1)));
     emit finished();
 }
 
 void PreviewController::cancel() {
     m_jobGeneration = m_generation; // a pending change is cancelled too
     m_bake.cancel();
-    m_job.task.cancel();
+    m_tiling.cancel();
+    switch (m_stage) {
+    case Stage::QuickLook:
+    case Stage::ProxyLook:
+    case Stage::FullLook:
+    case Stage::Statistics:
+        stopLooks();
+        stopped();
+        break;
+    default: break; // a task's finished() says it stopped
+    }
+}
+
+QImage PreviewController::predictedImage() const {
+    return m_finalPictures ? m_finalPictures->assemble(TilePictures::Kind::Predicted) : QImage();
+}
+
+QImage PreviewController::heatMapImage() const {
+    return m_finalPictures ? m_finalPictures->assemble(TilePictures::Kind::Heat) : QImage();
+}
+
+QImage PreviewController::outOfGamutImage() const {
+    return m_finalPictures ? m_finalPictures->assemble(TilePictures::Kind::Overlay) : QImage();
+}
+
+std::shared_ptr<const PreviewImages> PreviewController::lastOutput() const {
+    return m_finalPictures ? std::make_shared<const PreviewImages>(m_finalPictures->output()) : nullptr;
 }
 
 } // namespace skinscreen::ui

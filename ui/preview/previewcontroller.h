@@ -1,13 +1,17 @@
 #pragma once
-// Schedules the studio's preview for the document: a quick 17³ look, then the 33³ (or 65³) table
-// refined for the design, then the full-resolution apply (a view-sized proxy first for large
-// designs), all on Qt's pool through previewtask. It listens to the document, cancels stale work
-// at its next slice, keeps the per-skin gamut cache and the contexts, and hands finished images
-// to whoever shows them. Nothing here blocks the GUI thread.
+// Schedules the studio's preview for the document: the design put in tiles with its pyramid
+// (core TiledImage, at the design's own depth), a quick 17³ look, then the 33³ (or 65³) table
+// refined for the design, all on the studio's pool. What the canvas shows is made from tiles
+// (TilePictures): the LUT applied for the level and the part the view shows, then, for the final
+// table, every level-0 tile's statistics in the background. It listens to the document, cancels
+// stale work at its next slice, keeps the per-skin gamut cache and the contexts, and hands the
+// pictures to whoever shows them. Nothing here blocks the GUI thread, and no full-size image of
+// the prediction is held.
 
 #include "compareview.h"
 #include "displaycolour.h"
 #include "previewtask.h"
+#include "tilepictures.h"
 
 #include <QFutureWatcher>
 #include <QImage>
@@ -32,14 +36,19 @@ public:
     std::shared_ptr<const PreviewContext> context() const { return m_ctx; }
     /// Whether context()'s table is baked (it can be exported).
     bool isBaked() const { return m_ctx && m_ctxBaked; }
-    const QImage& predictedImage() const { return m_predictedImage; }
-    const QImage& heatMapImage() const { return m_heatImage; }
-    const QImage& outOfGamutImage() const { return m_overlayImage; }
-    /// The last full-resolution output (float images, out-of-gamut mask, ΔE00 per pixel).
-    std::shared_ptr<const PreviewImages> lastOutput() const { return m_lastOutput; }
+    /// The shown prediction, its overlay and heat map as whole images the screen's way (made
+    /// from the tiles when asked: for tests and exports; null before the first final preview).
+    QImage predictedImage() const;
+    QImage heatMapImage() const;
+    QImage outOfGamutImage() const;
+    /// The final preview's float planes, made from its tiles when asked (File ▸ Export ▸
+    /// Preview, on the pool; tests), or null.
+    std::shared_ptr<const PreviewImages> lastOutput() const;
+    /// The final preview's pictures (its tiles), or null.
+    std::shared_ptr<TilePictures> finalPictures() const { return m_finalPictures; }
     const PreviewStats& lastStats() const { return m_lastStats; }
-    /// The view-sized proxy of a large design, or null.
-    std::shared_ptr<const Image> proxy() const { return m_proxy; }
+    /// The design in tiles (with its pyramid), or null while it is being made.
+    std::shared_ptr<const TiledImage> tiledDesign() const { return m_tiledOf == m_design ? m_tiled : nullptr; }
     int proxyPreviewsShown() const { return m_proxyShown; }
 
     /// Stops the running work; a pending change is dropped too.
@@ -51,9 +60,11 @@ public:
     void shutdown();
 
 signals:
-    /// A first look or the final image: predicted, out-of-gamut overlay, heat map (converted
-    /// for display on the pool, with view-sized copies of large images).
+    /// A first look or the final table's pictures: predicted, out-of-gamut overlay, heat map
+    /// (tiles, made for what the view shows; `final`: the full table's, whose statistics follow).
     void imagesReady(const ViewImage& predicted, const ViewImage& overlay, const ViewImage& heat, bool final);
+    /// The design itself in tiles (for the canvas's design pane).
+    void designPictureReady(const ViewImage& design);
     /// The skin's (and the white sheet's) gamut is known for the current settings.
     void gamutsReady(std::shared_ptr<const GamutDescriptor> skin, const QString& skinName,
                      std::shared_ptr<const GamutDescriptor> white);
@@ -65,17 +76,12 @@ signals:
     void finished();
 
 private:
-    enum class Stage { Idle, Proxy, QuickBake, QuickApply, FullBake, ProxyApply, FullApply };
-    // An apply's output made ready for display, off the GUI thread.
-    struct Display {
-        ViewImage predicted, overlay, heat;
-        bool final = false;
-        quint64 generation = 0;
-        std::shared_ptr<const PreviewImages> output;
-        PreviewStats stats;
-        QString status;
+    enum class Stage { Idle, Tiling, QuickBake, QuickLook, FullBake, ProxyLook, FullLook, Statistics };
+    struct Tiled {
+        std::shared_ptr<const Image> design;
+        std::shared_ptr<const TiledImage> tiles;
+        std::shared_ptr<const Image> proxy; // a coarse level, the quick table's focus (large designs)
     };
-    using ProxyResult = std::pair<std::shared_ptr<const Image>, std::shared_ptr<const Image>>; // (design, its proxy)
     struct Key {
         QString substrateId;
         quint64 substrateRevision = 0;
@@ -89,21 +95,29 @@ private:
     void schedule();
     void startJob();
     void startRefocus();
-    void startApply(std::shared_ptr<PreviewContext> ctx, bool onProxy, Stage stage);
+    void startLook(std::shared_ptr<const PreviewContext> ctx, Stage stage);
+    void onTilingFinished();
     void onBakeFinished();
-    void onApplyFinished();
-    void onProxyFinished();
-    void onDisplayReady();
+    void onFirstView(TilePictures* pictures);
+    void onStatistics(TilePictures* pictures);
+    void stopLooks();
     void stopped();
     bool busy() const;
     Key currentKey() const;
+    TilePictures::View currentView() const;
 
     StudioDocument* m_doc;
     std::shared_ptr<const Image> m_design;
+    std::shared_ptr<const Image> m_tiledOf; // the design m_tiled was made from
+    std::shared_ptr<const TiledImage> m_tiled;
     std::shared_ptr<const Image> m_proxy;
-    std::shared_ptr<const Image> m_proxyOf; // the design m_proxy was made from
-    QFutureWatcher<ProxyResult> m_proxyWatcher;
-    QFutureWatcher<Display> m_displayWatcher;
+    std::shared_ptr<const Image> m_tilingFor; // what the running tiling is of
+    BackgroundTask<Tiled> m_tiling;
+    QFutureWatcher<Tiled> m_tilingWatcher;
+    std::shared_ptr<TilePictures> m_designPictures;
+    std::shared_ptr<TilePictures> m_look;          // the pictures being made (their first view)
+    std::shared_ptr<TilePictures> m_shownPictures; // the pictures the canvas was last given
+    std::shared_ptr<TilePictures> m_finalPictures; // the last full table's, once its statistics are in
     quint64 m_substrateRevision = 0; // bumped when the user's skins change
     std::shared_ptr<PreviewContext> m_ctx, m_quickCtx;
     Key m_ctxKey;
@@ -115,14 +129,10 @@ private:
     quint64 m_whiteDevice = ~quint64(0);
     BackgroundTask<bool> m_bake; // true when it ran to the end
     QFutureWatcher<bool> m_bakeWatcher;
-    PreviewJob m_job;
-    QFutureWatcher<PreviewStats> m_applyWatcher;
     quint64 m_generation = 0;      // bumped on every change that needs a new preview
     quint64 m_shownGeneration = 0; // the generation the shown full preview was computed for
     quint64 m_jobGeneration = 0;   // the generation the running (or last) work computes
     PreviewStats m_lastStats;
-    std::shared_ptr<const PreviewImages> m_lastOutput;
-    QImage m_predictedImage, m_heatImage, m_overlayImage;
     int m_proxyShown = 0;
 };
 

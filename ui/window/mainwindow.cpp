@@ -62,6 +62,9 @@ namespace skinscreen::ui {
 
 namespace {
 
+// Designs larger than this are drawn from the preview's tiles of them (no whole display image).
+constexpr std::size_t kTiledOriginalFrom = 1'500'000;
+
 // A few hundred distinct colours of a design, for the gamut panel.
 std::vector<Lab> designColours(const Image& img) {
     std::vector<Lab> out;
@@ -298,6 +301,12 @@ void MainWindow::wirePreview() {
                 m_shownPredicted = predicted, m_shownOverlay = overlay, m_shownHeat = heat;
                 m_view->setPrediction(predicted, overlay, heat);
             });
+    connect(m_preview, &PreviewController::designPictureReady, this, [this](const ViewImage& design) {
+        const auto shown = m_doc->effectiveDesign();
+        if (!shown || shown->pixelCount() <= kTiledOriginalFrom || design.size() != QSize(shown->width, shown->height)) return;
+        m_shownOriginal = design;
+        m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
+    });
     connect(m_preview, &PreviewController::gamutsReady, m_gamutPanel, &GamutPanel::setGamuts);
     connect(m_preview, &PreviewController::finished, this, &MainWindow::previewFinished);
 }
@@ -688,12 +697,13 @@ void MainWindow::syncStrategyBox() {
 void MainWindow::onDesignChanged() {
     const auto design = m_doc->effectiveDesign(); // as recoloured
     m_view->setDesignSize(QSize(design->width, design->height)); // a recolour keeps the view
-    // Small designs are converted here; a large one, or a mid-sized one through a monitor
-    // transform (LittleCMS adds about 13 ns a pixel), on the pool.
+    // Small designs are converted here; a mid-sized one through a monitor transform (LittleCMS
+    // adds about 13 ns a pixel) on the pool; a large one is drawn from the preview's tiles of it
+    // (designPictureReady), never as a whole image.
     if (design->pixelCount() <= (DisplayColour::monitor()->isIdentity() ? 1'500'000u : 400'000u)) {
         m_shownOriginal = ViewImage{toDisplayImage(*design), {}};
         m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
-    } else { // a large design is converted for display on the pool, not on the GUI thread
+    } else if (design->pixelCount() <= kTiledOriginalFrom) {
         const auto task = BackgroundTask<ViewImage>::start([design](const RunControl&) { return ViewImage::of(toDisplayImage(*design)); });
         whenFinished(this, task, [this, design](ViewImage shown) {
             if (m_doc->effectiveDesign() != design) return; // another design came meanwhile

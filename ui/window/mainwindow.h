@@ -122,9 +122,12 @@ public:
     void showUserGuide();
     bool isPreviewRunning() const { return m_preview->isRunning(); }
     std::shared_ptr<const PreviewContext> previewContext() const { return m_preview->context(); }
-    const QImage& predictedImage() const { return m_preview->predictedImage(); }
-    const QImage& heatMapImage() const { return m_preview->heatMapImage(); }
-    const QImage& outOfGamutImage() const { return m_preview->outOfGamutImage(); }
+    /// The final preview as whole images (made from its tiles on each call: for tests).
+    QImage predictedImage() const { return m_preview->predictedImage(); }
+    QImage heatMapImage() const { return m_preview->heatMapImage(); }
+    QImage outOfGamutImage() const { return m_preview->outOfGamutImage(); }
+    /// Whether a final preview is shown (cheap, unlike predictedImage()).
+    bool hasPrediction() const { return m_preview->finalPictures() != nullptr; }
     const PreviewStats& lastStats() const { return m_preview->lastStats(); }
     int proxyPreviewsShown() const { return m_preview->proxyPreviewsShown(); }
 

@@ -30,9 +30,12 @@ std::shared_ptr<PreviewTile> TiledPreview::compute(int level, int tx, int ty, un
             tile->predicted[i] = std::uint8_t(std::clamp(out.predicted.rgba[i], 0.f, 1.f) * 255.f + 0.5f);
     }
     if (planes & TilePlanes::DeltaE) tile->deltaE00 = std::move(out.deltaE00);
-    if (planes & TilePlanes::Gamut) tile->outOfGamut = std::move(out.outOfGamut);
     // Statistics count design pixels, so only level 0's are the design's.
-    if ((planes & TilePlanes::Statistics) && level == 0) tile->stats = stats;
+    if ((planes & TilePlanes::Statistics) && level == 0) {
+        tile->stats = stats;
+        for (std::uint8_t v : out.outOfGamut) tile->outOfGamutPixels += v;
+    }
+    if (planes & TilePlanes::Gamut) tile->outOfGamut = std::move(out.outOfGamut);
     tile->planes = planes & (level == 0 ? TilePlanes::All : TilePlanes::All & ~TilePlanes::Statistics);
     return tile;
 }
@@ -106,6 +109,15 @@ PreviewStats TiledPreview::statistics() const {
     for (std::size_t i = 0; i < level0; ++i)
         if (m_tiles[i] && (m_tiles[i]->planes & TilePlanes::Statistics)) s.merge(m_tiles[i]->stats);
     return s;
+}
+
+std::size_t TiledPreview::outOfGamutPixels() const {
+    std::size_t n = 0;
+    std::lock_guard lock(m_mutex);
+    const std::size_t level0 = m_offsets.size() > 1 ? m_offsets[1] : m_tiles.size();
+    for (std::size_t i = 0; i < level0; ++i)
+        if (m_tiles[i] && (m_tiles[i]->planes & TilePlanes::Statistics)) n += m_tiles[i]->outOfGamutPixels;
+    return n;
 }
 
 bool TiledPreview::statisticsComplete() const { return complete(0, {0, 0, m_design->width(), m_design->height()}, TilePlanes::Statistics); }

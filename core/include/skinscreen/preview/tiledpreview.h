@@ -38,6 +38,7 @@ struct PreviewTile {
     std::vector<float> deltaE00;
     std::vector<std::uint8_t> outOfGamut;
     PreviewStats stats;
+    std::size_t outOfGamutPixels = 0;      ///< with the statistics: pixels that cannot show
 };
 
 class TiledPreview {
@@ -63,6 +64,8 @@ public:
     /// The statistics of the whole design: complete once every level-0 tile has them.
     PreviewStats statistics() const;
     bool statisticsComplete() const;
+    /// Of the design's pixels, how many cannot show (complete with the statistics).
+    std::size_t outOfGamutPixels() const;
 
     /// A region of `level` assembled from its tiles (the prediction as float RGBA, and the
     /// planes asked for), computing what is missing: what the CLI writes, and the tests compare.
