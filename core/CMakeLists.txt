@@ -29,6 +29,7 @@ add_library(skinscreen_core
     src/lut/iccprofile.cpp
     src/lut/ocioexport.cpp
     src/preview/previewengine.cpp
+    src/preview/rowproxy.cpp
     src/preview/tiledimage.cpp
     src/preview/tiledpreview.cpp
     src/calibration/target.cpp

@@ -115,15 +115,22 @@ private:
 // and pans, the strategy changes, and a key colour is dragged through the picker (its live
 // previews) and let go. `opened` is measured from the file's open to the first look shown.
 void artistScenario(MainWindow& w, benchmark::State& state, double openedAt, QElapsedTimer& sinceOpen) {
-    bool firstLook = false;
+    bool wholeLook = false;
+    QElapsedTimer sinceSkin;
+    std::vector<double> skinToLook;
     QObject::connect(w.preview(), &PreviewController::imagesReady, &w, [&](const ViewImage&, const ViewImage&, const ViewImage&, bool) {
-        if (!firstLook) state.counters["open_to_first_look_s"] = openedAt + sinceOpen.nsecsElapsed() / 1e9;
-        firstLook = true;
+        if (!wholeLook) state.counters["open_to_whole_look_s"] = openedAt + sinceOpen.nsecsElapsed() / 1e9;
+        wholeLook = true;
+        if (sinceSkin.isValid()) { // the first look after a skin change: the visible area at the view's level
+            skinToLook.push_back(sinceSkin.nsecsElapsed() / 1e6);
+            sinceSkin.invalidate();
+        }
     });
     QSignalSpy done(&w, &MainWindow::previewFinished);
     const char* skins[] = {"monk-05", "monk-08", "cie-tcs13", "monk-02"};
     for (int i = 0; i < 4; ++i) {
         QTest::qWait(400);
+        sinceSkin.start();
         w.document()->chooseSkin(QString::fromLatin1(skins[i]));
         for (int z = 0; z < 3; ++z) {
             w.compareView()->zoomIn();
@@ -158,6 +165,8 @@ void artistScenario(MainWindow& w, benchmark::State& state, double openedAt, QEl
     }
     while (w.isPreviewRunning()) done.wait(20);
     QTest::qWait(200);
+    std::sort(skinToLook.begin(), skinToLook.end());
+    state.counters["skin_to_visible_max_ms"] = skinToLook.empty() ? 0 : skinToLook.back();
 }
 
 void BM_StudioStallsWhileA12MPDesignPreviews(benchmark::State& state) {
@@ -204,6 +213,11 @@ void BM_StudioStallsWhileA48MPDesignPreviews(benchmark::State& state) {
         StallProbe probe;
         QElapsedTimer open;
         open.start();
+        bool firstLook = false; // of the rows decoded so far, or of the whole design
+        QObject::connect(w.preview(), &PreviewController::imagesReady, &w, [&](const ViewImage&, const ViewImage&, const ViewImage&, bool) {
+            if (!firstLook) state.counters["open_to_first_look_s"] = open.nsecsElapsed() / 1e9;
+            firstLook = true;
+        });
         if (!w.openDesign(path)) {
             state.SkipWithError("the 48 MP design did not open");
             return;
@@ -270,7 +284,7 @@ BENCHMARK(BM_PreviewApplyAndDisplay)
 // With SKINSCREEN_STALL_TRACE set, every event that keeps the GUI thread over 30 ms is named
 // (its receiver's class and the event's type): where a stall comes from, measured, not guessed.
 // With SKINSCREEN_STALL_STACKS too, a watchdog prints the GUI thread's stack once an event has
-// held it for 150 ms.
+// held it for 150 ms (or as many ms as the variable says).
 std::atomic<qint64> g_eventStartMs{-1};
 pthread_t g_guiThread;
 void printStack(int) {
@@ -285,13 +299,14 @@ public:
         g_guiThread = pthread_self();
         std::signal(SIGUSR1, printStack);
         m_clock.start();
-        std::thread([this] {
+        const int limitMs = qEnvironmentVariableIntValue("SKINSCREEN_STALL_STACKS") > 0 ? qEnvironmentVariableIntValue("SKINSCREEN_STALL_STACKS") : 150;
+        std::thread([this, limitMs] {
             for (;;) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                std::this_thread::sleep_for(std::chrono::milliseconds(std::min(20, limitMs / 4 + 1)));
                 const qint64 start = g_eventStartMs.load();
-                if (start >= 0 && m_clock.elapsed() - start > 150 && m_lastDumped != start) {
+                if (start >= 0 && m_clock.elapsed() - start > limitMs && m_lastDumped != start) {
                     m_lastDumped = start;
-                    std::fprintf(stderr, "--- GUI thread held for over 150 ms:\n");
+                    std::fprintf(stderr, "--- GUI thread held for over %d ms:\n", limitMs);
                     pthread_kill(g_guiThread, SIGUSR1);
                 }
             }

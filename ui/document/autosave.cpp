@@ -2,6 +2,7 @@
 #include "errortext.h"
 
 #include "studiodocument.h"
+#include "taskwatcher.h"
 
 #include <skinscreen/io/files.h>
 
@@ -37,10 +38,11 @@ Autosave::Autosave(StudioDocument* document, const QString& folder, QObject* par
     m_periodic.setInterval(kDefaultPeriodicMs);
     m_idle.setInterval(kDefaultIdleMs);
     m_idle.setSingleShot(true);
-    connect(&m_periodic, &QTimer::timeout, this, &Autosave::saveNow);
-    connect(&m_idle, &QTimer::timeout, this, &Autosave::saveNow);
+    connect(&m_periodic, &QTimer::timeout, this, &Autosave::saveInBackground);
+    connect(&m_idle, &QTimer::timeout, this, &Autosave::saveInBackground);
     connect(document, &StudioDocument::changed, this, [this] {
         m_dirty = true;
+        ++m_changes;
         m_idle.start();
         if (!m_periodic.isActive()) m_periodic.start();
     });
@@ -49,7 +51,7 @@ Autosave::Autosave(StudioDocument* document, const QString& folder, QObject* par
     });
 }
 
-Autosave::~Autosave() = default;
+Autosave::~Autosave() { m_saving.waitForFinished(); }
 
 QString Autosave::defaultFolder() {
     return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
@@ -60,17 +62,28 @@ void Autosave::setIntervals(int periodicMs, int idleMs) {
     m_idle.setInterval(idleMs);
 }
 
-bool Autosave::saveNow() {
-    m_idle.stop();
-    if (!m_dirty || !m_doc->isModified()) return true;
-    if (Status s = saveProjectFile(m_path.toStdString(), m_doc->toProject()); !s) {
-        emit failed(tr("Autosave failed: %1").arg(errorText(s.error())));
-        return false;
-    }
+namespace {
+
+// The autosave's two files: the project, then the note that says what it is an edit of.
+Status writeAutosave(const std::string& projectPath, const Project& project, const std::string& metaPath, const std::string& meta) {
+    if (Status s = saveProjectFile(projectPath, project); !s) return s;
+    return writeFileAtomically(metaPath, meta);
+}
+
+} // namespace
+
+std::string Autosave::metaJson() const {
     const QJsonObject meta{{QStringLiteral("original"), m_doc->filePath()},
                            {QStringLiteral("design"), m_doc->designName()},
                            {QStringLiteral("saved_at"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)}};
-    if (Status s = writeFileAtomically(metaPathOf(m_folder, m_id).toStdString(), QJsonDocument(meta).toJson().toStdString()); !s) {
+    return QJsonDocument(meta).toJson().toStdString();
+}
+
+bool Autosave::saveNow() {
+    m_idle.stop();
+    m_saving.waitForFinished();
+    if (!m_dirty || !m_doc->isModified()) return true;
+    if (Status s = writeAutosave(m_path.toStdString(), m_doc->toProject(), metaPathOf(m_folder, m_id).toStdString(), metaJson()); !s) {
         emit failed(tr("Autosave failed: %1").arg(errorText(s.error())));
         return false;
     }
@@ -79,7 +92,27 @@ bool Autosave::saveNow() {
     return true;
 }
 
+void Autosave::saveInBackground() {
+    m_idle.stop();
+    if (!m_dirty || !m_doc->isModified() || m_saving.isRunning()) return; // a running save: the next timer's turn
+    const quint64 changes = m_changes;
+    m_saving = BackgroundTask<Status>::start([project = m_doc->toProject(), path = m_path.toStdString(),
+                                              metaPath = metaPathOf(m_folder, m_id).toStdString(), meta = metaJson()](const RunControl&) {
+        return writeAutosave(path, project, metaPath, meta);
+    });
+    whenFinished(this, m_saving, [this, changes](const Status& s) {
+        if (!s) {
+            emit failed(tr("Autosave failed: %1").arg(errorText(s.error())));
+            return;
+        }
+        if (m_changes == changes) m_dirty = false;
+        if (m_doc->isModified()) emit saved(m_path);
+        else discard(); // saved meanwhile: nothing to recover
+    });
+}
+
 void Autosave::discard() {
+    m_saving.waitForFinished(); // a write under way would bring the files back
     QFile::remove(m_path);
     QFile::remove(metaPathOf(m_folder, m_id));
     m_periodic.stop();

@@ -5,6 +5,10 @@
 // process is gone). A clean exit removes both. At the next start, an autosave whose lock is stale
 // is a project to offer back.
 
+#include "backgroundtask.h"
+
+#include <skinscreen/common/result.h>
+
 #include <QDateTime>
 #include <QObject>
 #include <QString>
@@ -34,6 +38,9 @@ public:
     /// Writes the document now if it changed since the last autosave; false on a write error
     /// (the message goes to failed()).
     bool saveNow();
+    /// What the timers do: the document as it is now written on the pool (a project file and its
+    /// fsync held the window up to 83 ms at 48 MP); at most one write at a time, failures to failed().
+    void saveInBackground();
     /// Removes this session's autosave (a clean exit, or nothing left unsaved).
     void discard();
 
@@ -53,11 +60,15 @@ signals:
     void failed(const QString& message);
 
 private:
+    std::string metaJson() const;
+
     StudioDocument* m_doc;
     QString m_folder, m_id, m_path;
     std::unique_ptr<QLockFile> m_lock;
     QTimer m_periodic, m_idle;
     bool m_dirty = false;
+    quint64 m_changes = 0; // edits seen; a background save clears m_dirty only if none came since
+    BackgroundTask<Status> m_saving;
 };
 
 } // namespace skinscreen::ui

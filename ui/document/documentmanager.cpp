@@ -12,8 +12,11 @@
 #include <skinscreen/io/cgats.h>
 #include <skinscreen/io/files.h>
 #include <skinscreen/io/materialio.h>
+#include <skinscreen/preview/rowproxy.h>
 
 #include <QApplication>
+#include <QElapsedTimer>
+#include <QPointer>
 #include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
@@ -27,6 +30,9 @@
 namespace skinscreen::ui {
 
 namespace {
+
+// Designs from this size are shown while they decode (designDecoding).
+constexpr std::size_t kDecodingProxyFrom = 4'000'000;
 
 // Designs up to this size are embedded in the project; larger files are linked (path and hash).
 constexpr qint64 kEmbedLimitBytes = qint64(32) << 20;
@@ -87,10 +93,31 @@ struct OpenedDesign {
 } // namespace
 
 bool DocumentManager::openDesign(const QString& path) {
+    // A large design is shown as it decodes: a view-sized proxy of the rows so far, every
+    // quarter of a second (RowProxy on the loading thread, a few ms a band).
+    const quint64 serial = ++m_openSerial;
+    ImageLoadOptions options;
+    options.rowsDecoded = [self = QPointer<DocumentManager>(this), serial, proxy = std::shared_ptr<RowProxy>(),
+                           since = QElapsedTimer()](const Image& image, int rowsDone) mutable {
+        if (image.pixelCount() < kDecodingProxyFrom) return;
+        if (!proxy) {
+            proxy = std::make_shared<RowProxy>(image.width, image.height, 1024);
+            since.start();
+        }
+        proxy->addRows(image, proxy->rowsDone(), rowsDone);
+        if (since.elapsed() < 250 && rowsDone < image.height) return;
+        since.restart();
+        auto shown = std::make_shared<const Image>(proxy->snapshot());
+        const QSize size(image.width, image.height);
+        // `self` is only read on the GUI thread, where the manager lives.
+        QMetaObject::invokeMethod(qApp, [self, serial, shown, size] {
+            if (self && self->m_opening && self->m_openSerial == serial) emit self->designDecoding(shown, size);
+        }, Qt::QueuedConnection);
+    };
     const auto opened = runWhileLive<std::shared_ptr<OpenedDesign>>(
-        tr("Opening %1…").arg(QFileInfo(path).fileName()), [path](const RunControl& run) {
+        tr("Opening %1…").arg(QFileInfo(path).fileName()), [path, options](const RunControl& run) {
             auto d = std::make_shared<OpenedDesign>();
-            d->image = loadDesign(path, &d->info);
+            d->image = loadDesign(path, &d->info, options);
             if (!*d->image || run.cancelled()) return d;
             run.report(0.8);
             QFile f(path);

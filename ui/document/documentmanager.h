@@ -6,12 +6,16 @@
 
 #include "autosave.h"
 
+#include <skinscreen/io/image.h>
+
 #include <QMessageBox>
+#include <QSize>
 #include <QObject>
 #include <QString>
 #include <QStringList>
 
 #include <functional>
+#include <memory>
 #include <optional>
 
 class QWidget;
@@ -90,6 +94,10 @@ signals:
     void recentFilesChanged();
     /// `ok` false: it failed or was cancelled (the message said why); nothing was written then.
     void iccProfileExported(const QString& path, bool ok);
+    /// While a large design decodes (File ▸ Open): a view-sized proxy of the rows read so far
+    /// (the rest transparent), for the canvas to show before the design is open; `designSize` is
+    /// the whole design's. A few times a second, and never after the open has ended.
+    void designDecoding(std::shared_ptr<const Image> proxy, const QSize& designSize);
 
 private:
     /// Whether the preview an export needs has been computed; if not, says so ("Nothing to export").
@@ -107,6 +115,7 @@ private:
     std::function<QMessageBox::StandardButton(const QString&)> m_promptAnswer;
     bool m_exportingIcc = false;
     bool m_opening = false;
+    quint64 m_openSerial = 0; // counts opens: a late proxy of an ended one is dropped
     std::function<void()> m_cancelOpening; // while opening: what the dialog's Cancel does
 };
 

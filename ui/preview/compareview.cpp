@@ -32,7 +32,7 @@ constexpr double kMinZoom = 1.0 / 64, kMaxZoom = 64.0, kStep = 1.25;
 } // namespace
 
 ViewImage ViewImage::of(QImage full) {
-    ViewImage v{std::move(full), {}};
+    ViewImage v{std::move(full), {}, {}};
     if (std::max(v.full.width(), v.full.height()) > kSmallLongSide)
         v.small = v.full.scaled(kSmallLongSide, kSmallLongSide, Qt::KeepAspectRatio, Qt::SmoothTransformation);
     return v;

@@ -65,13 +65,13 @@ public:
     void setDesignSize(const QSize& size);
     QSize designSize() const;
     void setOriginal(const ViewImage& image, const QColor& skin);
-    void setOriginal(const QImage& image, const QColor& skin) { setOriginal(ViewImage{image, {}}, skin); }
+    void setOriginal(const QImage& image, const QColor& skin) { setOriginal(ViewImage{image, {}, {}}, skin); }
     /// The colour behind the design (the bare skin).
     void setSkin(const QColor& skin);
     /// The prediction, the out-of-gamut overlay and the heat map, all the design's size.
     void setPrediction(const ViewImage& predicted, const ViewImage& overlay, const ViewImage& heatMap);
     void setPrediction(const QImage& predicted, const QImage& overlay, const QImage& heatMap) {
-        setPrediction(ViewImage{predicted, {}}, ViewImage{overlay, {}}, ViewImage{heatMap, {}});
+        setPrediction(ViewImage{predicted, {}, {}}, ViewImage{overlay, {}, {}}, ViewImage{heatMap, {}, {}});
     }
     void setMode(Mode mode);
     Mode mode() const { return m_mode; }

@@ -2,6 +2,7 @@
 #include "displaycolour.h"
 
 #include "studiodocument.h"
+#include "taskwatcher.h"
 
 #include <QLocale>
 #include <QCoreApplication>
@@ -43,6 +44,8 @@ PreviewController::~PreviewController() { shutdown(); }
 
 void PreviewController::shutdown() {
     m_jobGeneration = m_generation;
+    m_decodingLook.cancel();
+    m_decodingLook.waitForFinished();
     m_bake.cancel();
     m_tiling.cancel();
     m_bake.waitForFinished();
@@ -57,7 +60,53 @@ constexpr std::size_t kProxyFromPixels = 1'500'000;
 
 void PreviewController::onDesignChanged() {
     m_design = m_doc->effectiveDesign();
+    ++m_designSerial; // a look of a proxy still decoding is not shown now
+    m_nextDecoding.reset();
     schedule();
+}
+
+namespace {
+
+// The prediction of a small image as the canvas shows it: predicted, out-of-gamut overlay, heat map.
+std::array<ViewImage, 3> lookOf(const PreviewContext& ctx, const Image& design, const RunControl& run) {
+    PreviewImages out;
+    applyPreviewLut(ctx, design, out, studioExecutor(), run);
+    if (run.cancelled()) return {};
+    QImage predicted = toDisplayImage(out.predicted);
+    QImage overlay = predicted.convertToFormat(QImage::Format_RGBA8888);
+    for (int y = 0; y < overlay.height(); ++y) {
+        uchar* line = overlay.scanLine(y);
+        for (int x = 0; x < overlay.width(); ++x)
+            if (out.outOfGamut[std::size_t(y) * std::size_t(overlay.width()) + std::size_t(x)] && ((x + y) / 4) % 2 == 0) {
+                line[x * 4 + 0] = 255;
+                line[x * 4 + 1] = 0;
+                line[x * 4 + 2] = 255;
+            }
+    }
+    return {ViewImage{std::move(predicted), {}, {}}, ViewImage{std::move(overlay), {}, {}},
+            ViewImage{toDisplayImage(heatMapImage(out, design)), {}, {}}};
+}
+
+} // namespace
+
+void PreviewController::previewDecoding(std::shared_ptr<const Image> proxy) {
+    // The table of the skin now chosen: the full one if baked, else the quick one once baked.
+    const std::shared_ptr<const PreviewContext> ctx = m_ctxBaked && m_ctxKey == currentKey() ? m_ctx : nullptr;
+    if (!ctx || !proxy) return; // nothing baked yet: the design's own tiles come soon after it opens
+    if (m_decodingLook.isRunning()) {
+        m_nextDecoding = std::move(proxy);
+        return;
+    }
+    m_decodingLook = BackgroundTask<std::array<ViewImage, 3>>::start(
+        [ctx, proxy](const RunControl& run) { return lookOf(*ctx, *proxy, run); });
+    whenFinished(this, m_decodingLook, [this, serial = m_designSerial](std::array<ViewImage, 3> look) {
+        if (serial != m_designSerial) return; // the design opened (or another came) meanwhile
+        if (!look[0].isNull()) {
+            ++m_proxyShown;
+            emit imagesReady(look[0], look[1], look[2], false);
+        }
+        if (auto next = std::exchange(m_nextDecoding, nullptr)) previewDecoding(std::move(next));
+    });
 }
 
 bool PreviewController::busy() const {

@@ -17,6 +17,7 @@
 #include <QImage>
 #include <QObject>
 
+#include <array>
 #include <map>
 #include <memory>
 
@@ -58,6 +59,10 @@ public:
     void redraw() { schedule(); }
     /// Waits for the pool's work to stop (window close).
     void shutdown();
+    /// A proxy of a design still decoding (DocumentManager::designDecoding): its look through the
+    /// table now baked for the skin, shown as a first look (imagesReady, not final) when it is
+    /// ready; the latest proxy wins, and none is shown once the design has changed.
+    void previewDecoding(std::shared_ptr<const Image> proxy);
 
 signals:
     /// A first look or the final table's pictures: predicted, out-of-gamut overlay, heat map
@@ -134,6 +139,10 @@ private:
     quint64 m_jobGeneration = 0;   // the generation the running (or last) work computes
     PreviewStats m_lastStats;
     int m_proxyShown = 0;
+    // The look of a design still decoding: one at a time, the latest proxy next.
+    BackgroundTask<std::array<ViewImage, 3>> m_decodingLook;
+    std::shared_ptr<const Image> m_nextDecoding;
+    quint64 m_designSerial = 0; // bumped when the document's design changes
 };
 
 /// The studio's name for a strategy, translated.

@@ -199,7 +199,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
             return;
         }
         if (!m_coverup->isCurrent()) return; // the last plan stays until the new one is ready
-        m_view->setCoverup(ViewImage{o->oldOnSkin, {}}, ViewImage{o->planned, {}}, ViewImage{o->rule, {}}, o->designImage,
+        m_view->setCoverup(ViewImage{o->oldOnSkin, {}, {}}, ViewImage{o->planned, {}, {}}, ViewImage{o->rule, {}, {}}, o->designImage,
                            m_doc->coverup()->opacity);
     });
     connect(m_view, &CompareView::oldTattooDragged, this, [this](const QPointF& d) {
@@ -227,6 +227,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     buildActions();
     connect(m_files, &DocumentManager::statusMessage, this, [this](const QString& text, int ms) { showStatus(text, ms); });
     connect(m_files, &DocumentManager::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
+    // A large design shows as it decodes: its rows so far, and their look on the skin.
+    connect(m_files, &DocumentManager::designDecoding, this, [this](std::shared_ptr<const Image> proxy, const QSize& size) {
+        m_view->setDesignSize(size);
+        m_shownOriginal = ViewImage{toDisplayImage(*proxy), {}, {}};
+        m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
+        m_preview->previewDecoding(std::move(proxy));
+    });
 
     wirePreview();
     wireDocument();
@@ -701,7 +708,7 @@ void MainWindow::onDesignChanged() {
     // adds about 13 ns a pixel) on the pool; a large one is drawn from the preview's tiles of it
     // (designPictureReady), never as a whole image.
     if (design->pixelCount() <= (DisplayColour::monitor()->isIdentity() ? 1'500'000u : 400'000u)) {
-        m_shownOriginal = ViewImage{toDisplayImage(*design), {}};
+        m_shownOriginal = ViewImage{toDisplayImage(*design), {}, {}};
         m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
     } else if (design->pixelCount() <= kTiledOriginalFrom) {
         const auto task = BackgroundTask<ViewImage>::start([design](const RunControl&) { return ViewImage::of(toDisplayImage(*design)); });
@@ -726,8 +733,8 @@ void MainWindow::onDesignChanged() {
 
 void MainWindow::showRecolourPreview(const std::pair<QImage, QImage>& images) {
     if (images.first.isNull()) return;
-    m_view->setOriginal(ViewImage{images.first, {}}, SubstrateListModel::swatch(m_doc->substrate()));
-    m_view->setPrediction(ViewImage{images.second, {}}, ViewImage{images.second, {}}, ViewImage{images.second, {}});
+    m_view->setOriginal(ViewImage{images.first, {}, {}}, SubstrateListModel::swatch(m_doc->substrate()));
+    m_view->setPrediction(ViewImage{images.second, {}, {}}, ViewImage{images.second, {}, {}}, ViewImage{images.second, {}, {}});
 }
 
 void MainWindow::endRecolourPreview() {

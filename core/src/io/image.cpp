@@ -185,6 +185,8 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
         // 48 MP design). A tiled file is read whole, as its reader wants.
         const int band = spec.tile_width > 0 ? spec.height : std::clamp(int((std::size_t(16) << 20) / (std::size_t(spec.width) * nch * sizeof(float) + 1)), 1, spec.height);
         std::vector<float> buf(static_cast<std::size_t>(spec.width) * std::size_t(band) * nch);
+        const ParamValue* icc = spec.find_attribute("ICCProfile");
+        const bool rowsFinal = !throughOcio && !(icc && !linear && icc->type().size() > 0) && spec.tile_width <= 0;
         for (int y0 = 0; y0 < spec.height; y0 += band) {
             const int y1 = std::min(spec.height, y0 + band);
             const bool read = spec.tile_width > 0 ? in->read_image(0, 0, 0, nch, TypeDesc::FLOAT, buf.data())
@@ -225,6 +227,7 @@ Result<Image> loadImage(const std::string& path, ImageInfo* infoOut, const Image
                 img.rgba[i * 4 + 2] = clean(b);
                 img.rgba[i * 4 + 3] = clean(a);
             }
+            if (rowsFinal && opt.rowsDecoded) opt.rowsDecoded(img, y1);
         }
         buf = {};
         info.colourNote = linear ? "linear float data encoded as sRGB" : "taken as sRGB (untagged)";

@@ -77,7 +77,7 @@ TEST(PreviewEngine, TheStreamedPreviewIsTheWholeOneBandByBand) {
     PreviewImages whole;
     const PreviewStats stats = applyPreviewLut(*ctx, *design, whole, Executor::shared());
     const Image heat = heatMapImage(whole, *design);
-    std::vector<float> predicted, heatRows;
+    PixelBuffer predicted, heatRows;
     std::vector<int> starts;
     auto streamed = streamPreviewLut(*ctx, *design, true, [&](const PreviewBand& b) -> Status {
         starts.push_back(b.y0);

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,10 +19,26 @@ class OcioConfig; // colormanagement/ocio.h
 
 /// An RGBA image in encoded sRGB (0–1), straight (not premultiplied) alpha, rows top to bottom.
 /// Alpha 0 means "no ink here".
+/// An allocator whose resize leaves new floats unwritten: whoever sizes an image writes every
+/// pixel right after, and zero-filling 768 MB (48 MP) first cost a second of page faults on the
+/// 2-core VM before the first row of a design was decoded.
+template <typename T> struct UninitialisedAllocator : std::allocator<T> {
+    template <typename U> struct rebind {
+        using other = UninitialisedAllocator<U>;
+    };
+    UninitialisedAllocator() = default;
+    template <typename U> UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+    template <typename U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+    template <typename U, typename... Args> void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+using PixelBuffer = std::vector<float, UninitialisedAllocator<float>>;
+
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<float> rgba; ///< width × height × 4
+    PixelBuffer rgba; ///< width × height × 4 (every pixel written by whoever sizes it)
 
     float* pixel(int x, int y) { return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4; }
     const float* pixel(int x, int y) const {
@@ -69,6 +86,11 @@ struct ImageLoadOptions {
     /// The config `inputColourSpace` is in; the built-in one when not set. (Held by pointer, so
     /// that image I/O's header needs nothing of OpenColorIO.)
     std::shared_ptr<const OcioConfig> ocio;
+    /// While it decodes, after each band of rows: `rowsDecoded(image, rowsDone)`, rows
+    /// [0, rowsDone) of `image` final (on the loading thread; `image` is not to be kept). A large
+    /// design is shown as it decodes this way. Not called when the whole image is converted after
+    /// its last row (an embedded ICC profile, an OpenColorIO input space).
+    std::function<void(const Image& image, int rowsDone)> rowsDecoded;
 };
 
 /// Loads a raster image; untagged images are taken as sRGB, linear float formats (EXR, HDR)
