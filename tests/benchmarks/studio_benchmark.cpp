@@ -16,6 +16,7 @@
 
 #include <skinscreen/colormanagement/monitor.h>
 #include <skinscreen/library/library.h>
+#include <skinscreen/preview/tiledpreview.h>
 
 #include <QApplication>
 #include <QDir>
@@ -235,16 +236,19 @@ void BM_StudioStallsWhileA48MPDesignPreviews(benchmark::State& state) {
 }
 BENCHMARK(BM_StudioStallsWhileA48MPDesignPreviews)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
 
-// The monitor transform's cost on the preview (issue 20): the LUT apply of a design, then the
-// display conversion of its prediction (toDisplayImage: 8-bit QImage, then LittleCMS to the
-// monitor), with an sRGB monitor (the identity: nothing to do) and a Display P3 one.
-// Arguments: monitor (0 sRGB, 1 Display P3), long side of the design (1024: the proxy of a large
-// design; 4000: a 12 MP design at full size).
+// The studio's preview of a design and the monitor transform's cost on it (issues 20, 29): the
+// LUT applied to every level-0 tile of the design (TiledPreview, the prediction and the
+// statistics, on the studio's executor: what the studio's canvas at 1:1 over the whole design
+// and its statistics need), then each tile made ready for the screen (its 8-bit sRGB bytes as a
+// QImage, through LittleCMS to the monitor), with an sRGB monitor (the identity: nothing to do)
+// and a Display P3 one. Arguments: monitor (0 sRGB, 1 Display P3), long side of the design (1024:
+// the proxy of a large design; 4000: a 12 MP design at full size).
 void BM_PreviewApplyAndDisplay(benchmark::State& state) {
     const bool p3 = state.range(0) == 1;
     const int side = int(state.range(1));
     static const Image full = design12mp();
     const auto design = std::make_shared<const Image>(side >= 4000 ? full : downscaleToFit(full, side));
+    const auto tiled = std::make_shared<const TiledImage>(TiledImage::fromImage(*design, SampleDepth::UInt8, studioExecutor()));
     auto ctx = PreviewContext::create(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct, 33);
     ctx->focus = design;
     startLutBake(ctx).waitForFinished();
@@ -256,14 +260,19 @@ void BM_PreviewApplyAndDisplay(benchmark::State& state) {
     }
     double applyMs = 0, displayMs = 0;
     for (auto _ : state) {
+        TiledPreview preview(ctx, tiled);
         QElapsedTimer clock;
         clock.start();
-        PreviewJob job = startLutApply(ctx, design);
-        job.task.waitForFinished();
+        preview.render(0, {0, 0, tiled->width(), tiled->height()}, TilePlanes::Predicted | TilePlanes::Statistics, studioExecutor());
         applyMs += clock.nsecsElapsed() / 1e6;
         clock.restart();
-        QImage shown = toDisplayImage(job.output->predicted);
-        benchmark::DoNotOptimize(shown.constBits());
+        const std::size_t tiles = std::size_t(tiled->tilesX()) * std::size_t(tiled->tilesY());
+        studioExecutor().parallelFor(tiles, [&](std::size_t k) {
+            const auto t = preview.tile(0, int(k % std::size_t(tiled->tilesX())), int(k / std::size_t(tiled->tilesX())));
+            const QImage bytes(t->predicted.data(), t->rect.width, t->rect.height, t->rect.width * 4, QImage::Format_RGBA8888);
+            const QImage shown = toDisplay(bytes);
+            benchmark::DoNotOptimize(shown.constBits());
+        });
         displayMs += clock.nsecsElapsed() / 1e6;
     }
     DisplayColour::setMonitor(nullptr);

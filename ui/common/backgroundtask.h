@@ -37,6 +37,7 @@ public:
                 p->setProgressValueAndText(int(std::clamp(fraction, 0.0, 1.0) * 1000), translated(what));
         });
         t.m_future = QtConcurrent::run(studioPool(), [work = std::move(work), run = t.m_run, promiseSlot](QPromise<T>& promise) mutable {
+            yieldToTheGuiThread();
             promise.setProgressRange(0, 1000);
             *promiseSlot = &promise;
             promise.addResult(work(static_cast<const RunControl&>(run)));

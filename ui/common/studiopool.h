@@ -6,7 +6,28 @@
 
 #include <QThreadPool>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace skinscreen::ui {
+
+/// Called by the studio's pool threads as they start a piece of work: on Linux the thread's nice
+/// value becomes 5 (nice is per thread there), so that on a machine with few cores the GUI thread
+/// is given the CPU first when both want it. Without it a whole-window repaint took 43-65 ms
+/// while a 48 MP design decoded and tiled on both cores of the VM (studio_benchmarks). Nice, not
+/// SCHED_IDLE: other busy processes must not starve the preview.
+inline void yieldToTheGuiThread() {
+#ifdef __linux__
+    thread_local bool lowered = false;
+    if (!lowered) {
+        lowered = true;
+        setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 5);
+    }
+#endif
+}
 
 inline QThreadPool* studioPool() {
     static QThreadPool* pool = [] {

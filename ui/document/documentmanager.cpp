@@ -21,10 +21,12 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QCryptographicHash>
 #include <QFutureWatcher>
 #include <QProgressDialog>
 #include <QLocale>
 #include <QSettings>
+#include <QTimer>
 #include <QUndoStack>
 
 namespace skinscreen::ui {
@@ -86,7 +88,8 @@ namespace {
 struct OpenedDesign {
     std::optional<Result<Image>> image;
     ImageInfo info;
-    QByteArray bytes;
+    QByteArray bytes; // when small enough to embed
+    qint64 size = 0;
     QString readError;
     std::string sha1;
 };
@@ -125,8 +128,21 @@ bool DocumentManager::openDesign(const QString& path) {
                 d->readError = f.errorString();
                 return d;
             }
-            d->bytes = f.readAll();
-            d->sha1 = sha1Hex(std::string_view(d->bytes.constData(), std::size_t(d->bytes.size())));
+            // Hashed as it is read; the bytes are kept only when they will be embedded (a 48 MP
+            // PNG's 84 MB were held beside its pixels for nothing).
+            QCryptographicHash hash(QCryptographicHash::Sha1);
+            const bool embed = f.size() <= kEmbedLimitBytes;
+            while (!f.atEnd()) {
+                const QByteArray chunk = f.read(qint64(4) << 20);
+                if (chunk.isEmpty() && f.error() != QFileDevice::NoError) {
+                    d->readError = f.errorString();
+                    return d;
+                }
+                hash.addData(chunk);
+                if (embed) d->bytes += chunk;
+            }
+            d->size = f.size();
+            d->sha1 = hash.result().toHex().toStdString();
             run.report(1.0);
             return d;
         });
@@ -148,14 +164,15 @@ bool DocumentManager::openDesign(const QString& path) {
     source.fileName = QFileInfo(path).fileName().toStdString();
     source.path = QFileInfo(path).absoluteFilePath().toStdString();
     source.sha1 = d.sha1;
-    if (d.bytes.size() <= kEmbedLimitBytes) {
+    if (d.size <= kEmbedLimitBytes) {
         source.storage = ProjectDesign::Storage::Embedded;
         source.bytes = d.bytes.toStdString();
     } else {
         source.storage = ProjectDesign::Storage::Linked; // too large to embed: path and hash
     }
     m_doc->replaceDesign(std::make_shared<const Image>(std::move(*d.image).value()), source, info);
-    addRecentFile(path);
+    // After this event: QSettings' write and fsync are a stall of their own, not part of the open's.
+    QTimer::singleShot(0, this, [this, path] { addRecentFile(path); });
     emit statusMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(), QString::fromStdString(info.colourNote)), 6000);
     return true;
 }

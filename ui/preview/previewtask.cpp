@@ -6,7 +6,12 @@ Executor& studioExecutor() {
     // The pieces a task splits its work into (a bake's slices, an apply's row blocks) go to the
     // worker pool, not to the pool the task itself runs on (studiopool.h says why).
     static Executor executor(studioWorkerPool()->maxThreadCount(),
-                             [](std::function<void()> piece) { studioWorkerPool()->start(std::move(piece)); });
+                             [](std::function<void()> piece) {
+                                 studioWorkerPool()->start([piece = std::move(piece)] {
+                                     yieldToTheGuiThread();
+                                     piece();
+                                 });
+                             });
     return executor;
 }
 

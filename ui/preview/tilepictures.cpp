@@ -7,6 +7,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -132,7 +133,10 @@ void TilePictures::startWorker() { // under m_mutex
     if (m_running || m_run.cancelled()) return;
     m_running = true;
     // `this` outlives the worker: the destructor stops it and waits.
-    m_worker = QtConcurrent::run(studioPool(), [this] { work(m_run); });
+    m_worker = QtConcurrent::run(studioPool(), [this] {
+        yieldToTheGuiThread();
+        work(m_run);
+    });
 }
 
 void TilePictures::work(const RunControl& run) {
@@ -168,32 +172,40 @@ void TilePictures::work(const RunControl& run) {
 }
 
 bool TilePictures::serve(const Request& r, const RunControl& run) {
+    // The coarsest level whole first (the canvas draws from it wherever a tile is still missing),
+    // then the view's tiles nearest its centre first, each made for the screen as soon as it is
+    // predicted, the canvas told every few tiles.
     const int top = m_design->levels() - 1;
+    const int ts = TiledImage::kTileSize;
     const unsigned planes = planesFor(r.view.kind);
-    // The coarsest level whole first: the canvas draws from it wherever a tile is still missing.
-    if (m_preview && (!m_preview->render(top, {0, 0, m_design->width(top), m_design->height(top)}, planes, studioExecutor(), run) ||
-                      !m_preview->render(r.level, r.rect, planes, studioExecutor(), run)))
-        return false;
-    struct Wanted { int level, tx, ty; };
+    struct Wanted { int level, tx, ty; double distance; };
     std::vector<Wanted> wanted;
     {
-        const int ts = TiledImage::kTileSize;
         std::lock_guard lock(m_mutex);
         const auto& shown = m_display[std::size_t(r.view.kind)];
         for (int ty = 0; ty < m_design->tilesY(top); ++ty)
             for (int tx = 0; tx < m_design->tilesX(top); ++tx)
-                if (shown[index(top, tx, ty)].isNull()) wanted.push_back({top, tx, ty});
+                if (shown[index(top, tx, ty)].isNull()) wanted.push_back({top, tx, ty, -1});
+        const double cx = r.rect.x + r.rect.width / 2.0, cy = r.rect.y + r.rect.height / 2.0;
         if (r.level != top)
             for (int ty = r.rect.y / ts; ty * ts < r.rect.y + r.rect.height; ++ty)
                 for (int tx = r.rect.x / ts; tx * ts < r.rect.x + r.rect.width; ++tx)
-                    if (shown[index(r.level, tx, ty)].isNull()) wanted.push_back({r.level, tx, ty});
+                    if (shown[index(r.level, tx, ty)].isNull())
+                        wanted.push_back({r.level, tx, ty, std::hypot((tx + 0.5) * ts - cx, (ty + 0.5) * ts - cy)});
     }
-    // The monitor transform per tile, kept with it.
+    std::stable_sort(wanted.begin(), wanted.end(), [](const Wanted& a, const Wanted& b) { return a.distance < b.distance; });
+    std::atomic<int> done{0};
     return studioExecutor().parallelFor(wanted.size(), [&](std::size_t k) {
         const Wanted& w = wanted[k];
-        QImage shown = makeDisplayTile(r.view.kind, w.level, w.tx, w.ty);
-        std::lock_guard lock(m_mutex);
-        m_display[std::size_t(r.view.kind)][index(w.level, w.tx, w.ty)] = std::move(shown);
+        if (m_preview && !m_preview->render(w.level, m_design->tileRect(w.level, w.tx, w.ty), planes, studioExecutor(), run)) // one tile: on this thread
+            return;
+        QImage shown = makeDisplayTile(r.view.kind, w.level, w.tx, w.ty); // with the monitor transform, kept
+        if (shown.isNull()) return;
+        {
+            std::lock_guard lock(m_mutex);
+            m_display[std::size_t(r.view.kind)][index(w.level, w.tx, w.ty)] = std::move(shown);
+        }
+        if (++done % 8 == 0) QMetaObject::invokeMethod(this, &TilePictures::tilesReady, Qt::QueuedConnection);
     }, run);
 }
 

@@ -98,13 +98,17 @@ void TiledImage::storeTile(int level, int tx, int ty, const Image& pixels) {
 }
 
 Image TiledImage::tileImage(int level, int tx, int ty) const {
-    const PixelRect r = tileRect(level, tx, ty);
     Image img;
+    readTile(level, tx, ty, img);
+    return img;
+}
+
+void TiledImage::readTile(int level, int tx, int ty, Image& img) const {
+    const PixelRect r = tileRect(level, tx, ty);
     img.width = r.width;
     img.height = r.height;
     img.rgba.resize(std::size_t(r.width) * std::size_t(r.height) * 4);
     decode(m_depth, tileData(level, tx, ty), img.rgba.data(), img.rgba.size());
-    return img;
 }
 
 Image TiledImage::region(int level, const PixelRect& rect) const {

@@ -17,10 +17,18 @@ TiledPreview::TiledPreview(std::shared_ptr<const PreviewContext> baked, std::sha
 }
 
 std::shared_ptr<PreviewTile> TiledPreview::compute(int level, int tx, int ty, unsigned planes) const {
-    const Image src = m_design->tileImage(level, tx, ty);
+    // Each worker thread's scratch images, reused from tile to tile: allocating (and page-faulting)
+    // 2.4 MB a tile was an eighth of a 12 MP preview's time.
+    thread_local Image src;
+    thread_local PreviewImages out;
+    m_design->readTile(level, tx, ty, src);
     auto tile = std::make_shared<PreviewTile>();
     tile->rect = m_design->tileRect(level, tx, ty);
-    PreviewImages out = PreviewImages::allocate(src.width, src.height);
+    out.predicted.width = src.width;
+    out.predicted.height = src.height;
+    out.predicted.rgba.resize(src.rgba.size()); // every pixel written by applyLutRows
+    out.deltaE00.assign(src.pixelCount(), 0.f); // written where ink is, 0 elsewhere
+    out.outOfGamut.assign(src.pixelCount(), 0);
     PreviewStats stats;
     applyLutRows(m_ctx->lut, m_ctx->pipeline->substrateLab(), src, 0, src.height, out, stats);
     const std::size_t n = src.pixelCount();
@@ -29,13 +37,13 @@ std::shared_ptr<PreviewTile> TiledPreview::compute(int level, int tx, int ty, un
         for (std::size_t i = 0; i < n * 4; ++i)
             tile->predicted[i] = std::uint8_t(std::clamp(out.predicted.rgba[i], 0.f, 1.f) * 255.f + 0.5f);
     }
-    if (planes & TilePlanes::DeltaE) tile->deltaE00 = std::move(out.deltaE00);
+    if (planes & TilePlanes::DeltaE) tile->deltaE00 = out.deltaE00;
     // Statistics count design pixels, so only level 0's are the design's.
     if ((planes & TilePlanes::Statistics) && level == 0) {
         tile->stats = stats;
         for (std::uint8_t v : out.outOfGamut) tile->outOfGamutPixels += v;
     }
-    if (planes & TilePlanes::Gamut) tile->outOfGamut = std::move(out.outOfGamut);
+    if (planes & TilePlanes::Gamut) tile->outOfGamut = out.outOfGamut;
     tile->planes = planes & (level == 0 ? TilePlanes::All : TilePlanes::All & ~TilePlanes::Statistics);
     return tile;
 }
@@ -66,10 +74,22 @@ bool TiledPreview::render(int level, const PixelRect& rect, unsigned planes, Exe
             std::lock_guard lock(m_mutex);
             if (const auto& have = m_tiles[index(level, w.tx, w.ty)]) all |= have->planes; // keep what it had
         }
-        std::shared_ptr<const PreviewTile> tile = compute(level, w.tx, w.ty, all);
+        std::shared_ptr<PreviewTile> tile = compute(level, w.tx, w.ty, all);
         {
             std::lock_guard lock(m_mutex);
             auto& slot = m_tiles[index(level, w.tx, w.ty)];
+            if (slot && (slot->planes & ~tile->planes)) {
+                // Another render gave the tile planes meanwhile (the statistics while the view
+                // asked for the heat map): the same pixels' planes, kept with the new ones.
+                if (!(tile->planes & TilePlanes::Predicted) && (slot->planes & TilePlanes::Predicted)) tile->predicted = slot->predicted;
+                if (!(tile->planes & TilePlanes::DeltaE) && (slot->planes & TilePlanes::DeltaE)) tile->deltaE00 = slot->deltaE00;
+                if (!(tile->planes & TilePlanes::Gamut) && (slot->planes & TilePlanes::Gamut)) tile->outOfGamut = slot->outOfGamut;
+                if (!(tile->planes & TilePlanes::Statistics) && (slot->planes & TilePlanes::Statistics)) {
+                    tile->stats = slot->stats;
+                    tile->outOfGamutPixels = slot->outOfGamutPixels;
+                }
+                tile->planes |= slot->planes;
+            }
             if (!slot || (slot->planes & tile->planes) != tile->planes) slot = std::move(tile);
         }
         run.report(double(++done) / double(wanted.size()));

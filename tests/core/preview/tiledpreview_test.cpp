@@ -1,6 +1,7 @@
 // The tiled design and its preview per tile (core/preview/tiledimage.h, tiledpreview.h): the same
 // pixels as the whole design through the LUT, at every depth, with alpha, in every strategy.
 #include <skinscreen/library/library.h>
+#include <skinscreen/preview/rowproxy.h>
 #include <skinscreen/preview/tiledpreview.h>
 
 #include "fishdesign.h"
@@ -167,4 +168,43 @@ TEST(TiledPreview, RendersWhatIsAskedForAndACancelLeavesNoHalfTile) {
     EXPECT_GE(whole, 4);
     EXPECT_GT(missing, 0) << "the cancel stopped it early";
     EXPECT_FALSE(fresh.statisticsComplete());
+}
+
+// A design shown while it decodes (core/preview/rowproxy.h): each proxy pixel the premultiplied
+// block average of the rows so far, the rows not yet covered transparent, and the whole proxy the
+// same however the rows were handed over.
+TEST(RowProxy, EachPixelIsItsBlocksAverageAndRowsNotYetReadStayTransparent) {
+    const Image design = designAt(1037, 611, SampleDepth::UInt8, 5); // not a multiple of the factor
+    RowProxy proxy(design.width, design.height, 256);
+    ASSERT_EQ(proxy.factor(), 5);
+    ASSERT_EQ(proxy.width(), 208);
+    ASSERT_EQ(proxy.height(), 123);
+    proxy.addRows(design, 0, 333); // mid-block: proxy rows 0..65 complete
+    const Image partial = proxy.snapshot();
+    EXPECT_EQ(proxy.rowsDone(), 333);
+    for (int y = 66; y < proxy.height(); ++y)
+        for (int x = 0; x < proxy.width(); ++x) ASSERT_EQ(partial.pixel(x, y)[3], 0.f) << "row " << y << " is not read yet";
+    for (int y0 = 333; y0 < design.height; y0 += 97) proxy.addRows(design, y0, std::min(design.height, y0 + 97));
+    const Image whole = proxy.snapshot();
+    RowProxy atOnce(design.width, design.height, 256);
+    atOnce.addRows(design, 0, design.height);
+    EXPECT_EQ(whole.rgba, atOnce.snapshot().rgba) << "the same however the rows came";
+    double worst = 0;
+    for (int y = 0; y < proxy.height(); ++y)
+        for (int x = 0; x < proxy.width(); ++x) {
+            double acc[4] = {0, 0, 0, 0};
+            int n = 0;
+            for (int j = y * 5; j < std::min(design.height, y * 5 + 5); ++j)
+                for (int i = x * 5; i < std::min(design.width, x * 5 + 5); ++i, ++n) {
+                    const float* p = design.pixel(i, j);
+                    for (int c = 0; c < 3; ++c) acc[c] += p[3] * p[c];
+                    acc[3] += p[3];
+                }
+            const float* o = whole.pixel(x, y);
+            worst = std::max(worst, std::abs(o[3] - acc[3] / n));
+            if (acc[3] > 0)
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(o[c] - acc[c] / acc[3]));
+            if (y < 66) ASSERT_EQ(partial.pixel(x, y)[0], o[0]) << "a complete row does not change";
+        }
+    EXPECT_LT(worst, 1e-5);
 }

@@ -48,6 +48,8 @@ public:
 
     /// Tile (tx, ty) of `level` as float RGBA (encoded sRGB 0–1, straight alpha).
     Image tileImage(int level, int tx, int ty) const;
+    /// The same into `out`, reusing its buffer (a worker's scratch image).
+    void readTile(int level, int tx, int ty, Image& out) const;
     /// A region of `level` as float RGBA, assembled from its tiles.
     Image region(int level, const PixelRect& rect) const;
     /// The whole of `level` (for tests and exports).
