@@ -29,7 +29,9 @@
 #include <QUrl>
 
 #include <gtest/gtest.h>
+#include <random>
 
+#include "fishdesign.h"
 #include "studiowait.h"
 
 using namespace skinscreen;
@@ -171,6 +173,45 @@ TEST(MainWindow, LargeDesignsShowAProxyFirst) {
     ASSERT_TRUE(waitForPreview(w));
     EXPECT_EQ(w.proxyPreviewsShown(), before + 1);
     EXPECT_EQ(w.predictedImage().size(), QSize(1800, 1000)) << "full resolution after the proxy";
+}
+
+// A large design shows while it decodes (File ▸ Open): the rows read so far as a view-sized
+// proxy and their look through the table already baked for the skin, before the open returns;
+// then the design pane draws from the preview's tiles, not from a whole image.
+TEST(MainWindow, ALargeDesignShowsWhileItDecodesThenFromTiles) {
+    QTemporaryDir dir;
+    const QString big = dir.filePath(QStringLiteral("big.png"));
+    Image design = *skinscreen::testing::fishDesign(3000, 2000, 1);
+    std::mt19937 rng(5); // texture: a file that takes a moment to decode, as artwork does
+    for (std::size_t i = 0; i < design.pixelCount() * 4; ++i)
+        if (i % 4 != 3) design.rgba[i] = std::clamp(design.rgba[i] + float(int(rng() % 9) - 4) / 255.f, 0.f, 1.f);
+    ASSERT_TRUE(saveImage(big.toStdString(), design, 8).ok());
+    MainWindow w;
+    w.resize(1200, 800);
+    w.show();
+    ASSERT_TRUE(waitForPreview(w));
+    std::vector<QSize> proxies, designSizes;
+    QObject::connect(w.files(), &DocumentManager::designDecoding, &w,
+                     [&](std::shared_ptr<const Image> proxy, const QSize& size) {
+                         proxies.emplace_back(proxy->width, proxy->height);
+                         designSizes.push_back(size);
+                     });
+    int looks = 0;
+    QObject::connect(w.preview(), &PreviewController::imagesReady, &w, [&](const ViewImage& p, const ViewImage&, const ViewImage&, bool final) {
+        if (!final && !p.tiles) ++looks; // a decoding look is a small image, not tiles
+    });
+    ASSERT_TRUE(w.openDesign(big));
+    ASSERT_FALSE(proxies.empty()) << "shown while it decodes";
+    EXPECT_EQ(proxies.back(), QSize(1000, 667)) << "a view-sized proxy (factor 3)";
+    EXPECT_EQ(designSizes.back(), QSize(3000, 2000));
+    for (int i = 0; i < 100 && looks == 0; ++i) QTest::qWait(20);
+    EXPECT_GE(looks, 1) << "its look on the skin through the baked table";
+    ASSERT_TRUE(waitForPreview(w));
+    EXPECT_TRUE(w.compareView()->originalImage().tiles) << "the design pane draws from tiles";
+    EXPECT_EQ(w.compareView()->originalImage().size(), QSize(3000, 2000));
+    EXPECT_EQ(w.predictedImage().size(), QSize(3000, 2000));
+    const QImage shot = w.compareView()->grab().toImage();
+    EXPECT_FALSE(shot.isNull());
 }
 
 TEST(MainWindow, HighAccuracyPreviewUsesA65GridAndIsRemembered) {

@@ -103,13 +103,11 @@ bool DocumentManager::openDesign(const QString& path) {
     options.rowsDecoded = [self = QPointer<DocumentManager>(this), serial, proxy = std::shared_ptr<RowProxy>(),
                            since = QElapsedTimer()](const Image& image, int rowsDone) mutable {
         if (image.pixelCount() < kDecodingProxyFrom) return;
-        if (!proxy) {
-            proxy = std::make_shared<RowProxy>(image.width, image.height, 1024);
-            since.start();
-        }
+        const bool first = !proxy;
+        if (first) proxy = std::make_shared<RowProxy>(image.width, image.height, 1024);
         proxy->addRows(image, proxy->rowsDone(), rowsDone);
-        if (since.elapsed() < 250 && rowsDone < image.height) return;
-        since.restart();
+        if (!first && since.elapsed() < 250 && rowsDone < image.height) return; // the first band at once
+        since.start();
         auto shown = std::make_shared<const Image>(proxy->snapshot());
         const QSize size(image.width, image.height);
         // `self` is only read on the GUI thread, where the manager lives.
