@@ -2,6 +2,7 @@
 #include "displaycolour.h"
 
 #include "studiodocument.h"
+#include "substratelistmodel.h"
 #include "taskwatcher.h"
 
 #include <QLocale>
@@ -46,6 +47,8 @@ void PreviewController::shutdown() {
     m_jobGeneration = m_generation;
     m_decodingLook.cancel();
     m_decodingLook.waitForFinished();
+    m_prewarm.cancel();
+    m_prewarm.waitForFinished();
     m_bake.cancel();
     m_tiling.cancel();
     m_bake.waitForFinished();
@@ -56,6 +59,7 @@ void PreviewController::shutdown() {
 
 namespace {
 constexpr std::size_t kProxyFromPixels = 1'500'000;
+constexpr std::size_t kQuickTables = 8; // quick tables kept (about 11 MB each)
 } // namespace
 
 void PreviewController::onDesignChanged() {
@@ -134,6 +138,7 @@ TilePictures::View PreviewController::currentView() const {
 void PreviewController::schedule() {
     if (!m_design) return;
     ++m_generation;
+    m_prewarm.cancel(); // the artist's change comes first
     switch (m_stage) {
     case Stage::Idle: startJob(); return;
     case Stage::Tiling: // finished() starts the new work; the tiles go on if the design is the same
@@ -204,9 +209,72 @@ void PreviewController::startJob() {
     m_ctxKey = key;
     m_ctxBaked = false;
     emit statusText(tr("Preparing %1 on %2…").arg(strategyDisplayName(m_doc->strategy()), QString::fromStdString(substrate.name)));
+    Key quick = key;
+    quick.lutSize = 17;
+    if (auto it = m_quickTables.find(quick); it != m_quickTables.end()) { // baked before: the first look at once
+        m_quickCtx = it->second;
+        adoptQuickTable();
+        startLook(m_quickCtx, Stage::QuickLook);
+        return;
+    }
     m_stage = Stage::QuickBake;
     m_bake = startLutBake(m_quickCtx);
     m_bakeWatcher.setFuture(m_bake.future());
+}
+
+void PreviewController::adoptQuickTable() {
+    // Share what the quick bake built with the full one and with later settings.
+    m_ctx->pipeline = m_quickCtx->pipeline;
+    m_ctx->skinGamut = m_quickCtx->skinGamut;
+    m_ctx->whiteGamut = m_quickCtx->whiteGamut;
+    m_whiteGamut = m_quickCtx->whiteGamut;
+    m_whiteDevice = m_ctxKey.deviceVersion;
+    m_gamutCache[{m_ctxKey.deviceVersion, m_ctxKey.substrateId, m_ctxKey.substrateRevision}] = m_quickCtx->pipeline->sharedGamut();
+    Key quick = m_ctxKey;
+    quick.lutSize = 17;
+    rememberQuickTable(quick, m_quickCtx);
+    std::shared_ptr<const GamutDescriptor> skin(m_ctx, &m_ctx->pipeline->gamut());
+    emit gamutsReady(skin, QString::fromStdString(m_ctx->substrate.name), m_ctx->whiteGamut);
+}
+
+void PreviewController::rememberQuickTable(const Key& key, std::shared_ptr<PreviewContext> ctx) {
+    // The latest few: the skins visited and their neighbours.
+    std::erase_if(m_quickOrder, [&](const Key& k) { return k == key; });
+    m_quickOrder.push_back(key);
+    m_quickTables[key] = std::move(ctx);
+    while (m_quickOrder.size() > kQuickTables) {
+        m_quickTables.erase(m_quickOrder.front());
+        m_quickOrder.erase(m_quickOrder.begin());
+    }
+}
+
+void PreviewController::prewarm() {
+    if (m_stage != Stage::Idle || m_prewarm.isRunning() || !m_design) return;
+    // The skins next to the current one in the list (the artist steps through a scale's shades),
+    // two each way: each table holds its skin's gamut samples (about 11 MB), so not every skin.
+    const SubstrateListModel* skins = m_doc->substrateModel();
+    const int current = skins->rowOf(m_doc->substrateId());
+    if (current < 0) return;
+    for (int step : {1, -1, 2, -2}) {
+        const int row = current + step;
+        if (row < 0 || row >= skins->rowCount()) continue;
+        const Substrate& substrate = skins->substrate(row);
+        const Key key{QString::fromStdString(substrate.id), m_substrateRevision, m_doc->strategy(), m_doc->deviceVersion(), 17};
+        if (m_quickTables.count(key)) continue;
+        auto ctx = PreviewContext::create(m_doc->device(), substrate, m_doc->strategy(), 17);
+        ctx->focus = m_proxy ? m_proxy : m_design;
+        if (auto it = m_gamutCache.find({key.deviceVersion, key.substrateId, key.substrateRevision}); it != m_gamutCache.end())
+            ctx->skinGamut = it->second;
+        if (m_whiteGamut && m_whiteDevice == key.deviceVersion) ctx->whiteGamut = m_whiteGamut;
+        m_prewarm = startLutBake(ctx); // nice'd like all the pool's work; cancelled by any change
+        whenFinished(this, m_prewarm, [this, ctx, key](bool baked) {
+            if (!baked || key.deviceVersion != m_doc->deviceVersion() || key.strategy != m_doc->strategy()) return;
+            rememberQuickTable(key, ctx);
+            m_gamutCache[{key.deviceVersion, key.substrateId, key.substrateRevision}] = ctx->pipeline->sharedGamut();
+            prewarm(); // the next skin, if the studio is still idle
+        });
+        return;
+    }
 }
 
 void PreviewController::onTilingFinished() {
@@ -264,16 +332,7 @@ void PreviewController::onBakeFinished() {
         return;
     }
     if (m_stage == Stage::QuickBake) {
-        // Share what the quick bake built with the full one and with later settings.
-        m_ctx->pipeline = m_quickCtx->pipeline;
-        m_ctx->skinGamut = m_quickCtx->skinGamut;
-        m_ctx->whiteGamut = m_quickCtx->whiteGamut;
-        m_whiteGamut = m_quickCtx->whiteGamut;
-        m_whiteDevice = m_ctxKey.deviceVersion;
-        m_gamutCache[{m_ctxKey.deviceVersion, m_ctxKey.substrateId, m_ctxKey.substrateRevision}] =
-            m_quickCtx->pipeline->sharedGamut();
-        std::shared_ptr<const GamutDescriptor> skin(m_ctx, &m_ctx->pipeline->gamut());
-        emit gamutsReady(skin, QString::fromStdString(m_ctx->substrate.name), m_ctx->whiteGamut);
+        adoptQuickTable();
         startLook(m_quickCtx, Stage::QuickLook);
         return;
     }
@@ -322,6 +381,7 @@ void PreviewController::onStatistics(TilePictures* pictures) {
                         .arg(QLocale().toString(stats.maxDeltaE00, 'f', 2))
                         .arg(QLocale().toString(stats.pixels ? 100.0 * double(oog) / double(stats.pixels) : 0.0, 'f', 1)));
     emit finished();
+    prewarm();
 }
 
 void PreviewController::cancel() {

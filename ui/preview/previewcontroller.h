@@ -20,6 +20,8 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <tuple>
+#include <vector>
 
 namespace skinscreen::ui {
 
@@ -94,6 +96,10 @@ private:
         quint64 deviceVersion = 0;
         int lutSize = 33;
         bool operator==(const Key&) const = default;
+        bool operator<(const Key& o) const {
+            return std::tie(substrateId, substrateRevision, strategy, deviceVersion, lutSize) <
+                   std::tie(o.substrateId, o.substrateRevision, o.strategy, o.deviceVersion, o.lutSize);
+        }
     };
 
     void onDesignChanged();
@@ -106,6 +112,9 @@ private:
     void onFirstView(TilePictures* pictures);
     void onStatistics(TilePictures* pictures);
     void stopLooks();
+    void adoptQuickTable();
+    void prewarm();
+    void rememberQuickTable(const Key& key, std::shared_ptr<PreviewContext> ctx);
     void stopped();
     bool busy() const;
     Key currentKey() const;
@@ -143,6 +152,12 @@ private:
     BackgroundTask<std::array<ViewImage, 3>> m_decodingLook;
     std::shared_ptr<const Image> m_nextDecoding;
     quint64 m_designSerial = 0; // bumped when the document's design changes
+    // Quick (17³) tables of the skins, by key (lutSize 17): the one a skin change finds here is
+    // shown at once. The skins visited, and the current one's neighbours in the list, baked in
+    // the background while the studio is idle.
+    std::map<Key, std::shared_ptr<PreviewContext>> m_quickTables;
+    std::vector<Key> m_quickOrder; // oldest first
+    BackgroundTask<bool> m_prewarm;
 };
 
 /// The studio's name for a strategy, translated.

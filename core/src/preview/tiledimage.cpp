@@ -7,6 +7,7 @@
 #include <cmath>
 #include <atomic>
 #include <cstring>
+#include <functional>
 
 namespace skinscreen {
 
@@ -147,42 +148,97 @@ TiledImage TiledImage::fromImage(const Image& image, SampleDepth depth, Executor
         w = (w + 1) / 2;
         h = (h + 1) / 2;
     }
-    for (std::size_t l = 0; l < t.m_levels.size(); ++l)
-        t.m_levels[l].tiles.resize(std::size_t(t.tilesX(int(l))) * std::size_t(t.tilesY(int(l))));
-    // Level 0 from the image, each coarser level from the one before's float pixels (so that
-    // rounding to the depth happens once a level, not once per halving).
-    // Level 0 is read from `image` itself (no copy of a 48 MP float image); each coarser level
-    // lives as floats only while the next is made from it.
-    Image previous, current;
-    for (int level = 0; level < t.levels(); ++level) {
-        const RunControl step = run.part(double(level) / t.levels(), double(level + 1) / t.levels());
-        const Image& before = level <= 1 ? image : previous;
-        if (level > 0) {
-            current.width = t.width(level);
-            current.height = t.height(level);
-            current.rgba.resize(std::size_t(current.width) * std::size_t(current.height) * 4);
-            executor.parallelFor(std::size_t(current.height), [&](std::size_t y) {
-                for (int x = 0; x < current.width; ++x) halve(before, x, int(y), current.pixel(x, int(y)));
-            }, step);
-        }
-        const Image& pixels = level == 0 ? image : current;
-        const int tx = t.tilesX(level), ty = t.tilesY(level);
-        std::atomic<int> done{0};
-        const bool ok = executor.parallelFor(std::size_t(tx) * std::size_t(ty), [&](std::size_t k) {
-            const int x = int(k % std::size_t(tx)), y = int(k / std::size_t(tx));
-            const PixelRect r = t.tileRect(level, x, y);
+    const int levels = t.levels();
+    for (int l = 0; l < levels; ++l)
+        t.m_levels[std::size_t(l)].tiles.resize(std::size_t(t.tilesX(l)) * std::size_t(t.tilesY(l)));
+    // A row of tiles of `level` from `rows`, whose row 0 is the level's row `y0` (a multiple of
+    // the tile size), in parallel.
+    auto storeTileRow = [&](int level, const Image& rows, int y0, const RunControl& step) {
+        const int ty = y0 / kTileSize;
+        return executor.parallelFor(std::size_t(t.tilesX(level)), [&](std::size_t k) {
+            const PixelRect r = t.tileRect(level, int(k), ty);
             Image tile;
             tile.width = r.width;
             tile.height = r.height;
             tile.rgba.resize(std::size_t(r.width) * std::size_t(r.height) * 4);
             for (int row = 0; row < r.height; ++row)
-                std::memcpy(tile.pixel(0, row), pixels.pixel(r.x, r.y + row), std::size_t(r.width) * 4 * sizeof(float));
+                std::memcpy(tile.pixel(0, row), rows.pixel(r.x, r.y - y0 + row), std::size_t(r.width) * 4 * sizeof(float));
             // Non-finite or out-of-range values are stored as encode() cleans them.
-            t.storeTile(level, x, y, tile);
-            step.report(double(++done) / double(tx * ty));
+            t.storeTile(level, int(k), ty, tile);
         }, step);
-        if (!ok) return TiledImage{};
-        if (level > 0) std::swap(previous, current);
+    };
+    // Each coarser level is made from the one before's float pixels (so that rounding to the
+    // depth happens once a level, not once per halving), a band of one tile row at a time: a
+    // level's floats live only as the band being tiled, never whole (a 48 MP design's level 1
+    // alone was 192 MB of floats beside it while the studio tiled it).
+    struct Band {
+        Image rows; // kTileSize rows of its level; `filled` of them hold rows [first, first + filled)
+        int filled = 0, first = 0;
+    };
+    std::vector<Band> bands(static_cast<std::size_t>(levels));
+    for (int l = 1; l < levels; ++l) {
+        Band& b = bands[std::size_t(l)];
+        b.rows.width = t.width(l);
+        b.rows.height = kTileSize;
+        b.rows.rgba.resize(std::size_t(t.width(l)) * kTileSize * 4);
+    }
+    const RunControl coarse = run.part(0.5, 1.0);
+    // Takes the next row of `level` (level ≥ 1): into its band, its pair halved into the next level.
+    std::function<bool(int, const float*)> push = [&](int level, const float* row) {
+        Band& b = bands[std::size_t(level)];
+        const int lw = t.width(level);
+        std::memcpy(b.rows.pixel(0, b.filled), row, std::size_t(lw) * 4 * sizeof(float));
+        ++b.filled;
+        const int y = b.first + b.filled - 1;
+        const bool last = y == t.height(level) - 1;
+        if (level + 1 < levels && (y % 2 == 1 || last)) {
+            Image pair; // rows y - 1 and y (or y alone at an odd end)
+            pair.width = lw;
+            pair.height = y % 2 == 1 ? 2 : 1;
+            const float* from = b.rows.pixel(0, b.filled - pair.height);
+            pair.rgba.assign(from, from + std::size_t(lw) * std::size_t(pair.height) * 4);
+            std::vector<float> next(std::size_t(t.width(level + 1)) * 4);
+            for (int x = 0; x < t.width(level + 1); ++x) halve(pair, x, 0, next.data() + std::size_t(x) * 4);
+            if (!push(level + 1, next.data())) return false;
+        }
+        if (b.filled == kTileSize || last) {
+            if (!storeTileRow(level, b.rows, b.first, coarse)) return false;
+            b.first += b.filled;
+            b.filled = 0;
+        }
+        return !coarse.cancelled();
+    };
+    // Level 0's tiles straight from the image (no copy of it), a row of tiles at a time, and
+    // level 1's rows under them halved from it in parallel.
+    Image level1;
+    if (levels > 1) {
+        level1.width = t.width(1);
+        level1.rgba.resize(std::size_t(level1.width) * (kTileSize / 2) * 4);
+    }
+    for (int y0 = 0; y0 < image.height; y0 += kTileSize) {
+        const int rows = std::min(kTileSize, image.height - y0);
+        if (!executor.parallelFor(std::size_t(t.tilesX(0)), [&](std::size_t k) {
+                const PixelRect r = t.tileRect(0, int(k), y0 / kTileSize);
+                Image tile;
+                tile.width = r.width;
+                tile.height = r.height;
+                tile.rgba.resize(std::size_t(r.width) * std::size_t(r.height) * 4);
+                for (int row = 0; row < r.height; ++row)
+                    std::memcpy(tile.pixel(0, row), image.pixel(r.x, r.y + row), std::size_t(r.width) * 4 * sizeof(float));
+                t.storeTile(0, int(k), y0 / kTileSize, tile);
+            }, run))
+            return TiledImage{};
+        if (levels > 1) {
+            const int y1first = y0 / 2, y1rows = (rows + 1) / 2;
+            level1.height = y1rows;
+            if (!executor.parallelFor(std::size_t(y1rows), [&](std::size_t j) {
+                    for (int x = 0; x < level1.width; ++x) halve(image, x, y1first + int(j), level1.pixel(x, int(j)));
+                }, run))
+                return TiledImage{};
+            for (int j = 0; j < y1rows; ++j)
+                if (!push(1, level1.pixel(0, j))) return TiledImage{};
+        }
+        run.report(double(std::min(image.height, y0 + kTileSize)) / image.height);
     }
     return t;
 }
