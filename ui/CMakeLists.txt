@@ -16,7 +16,7 @@ add_library(skinscreen_qt STATIC
     common/errortext.cpp common/errortext.h
     common/studiotranslations.cpp common/studiotranslations.h
     preview/displaycolour.cpp preview/displaycolour.h
-    common/studiopool.h
+    common/studiopool.cpp common/studiopool.h
 )
 add_library(skinscreen::qt ALIAS skinscreen_qt)
 set_target_properties(skinscreen_qt PROPERTIES AUTOMOC ON)

@@ -10,6 +10,7 @@
 #include <memory>
 #include <algorithm>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 namespace skinscreen::testing {
@@ -118,6 +119,20 @@ inline std::shared_ptr<const Image> fishWithFin(int w, int h, std::vector<std::u
             p[3] = cover / float(samples * samples);
             if (mask) (*mask)[std::size_t(y) * std::size_t(w) + std::size_t(x)] = bits;
         }
+    return img;
+}
+
+/// The fish with noise in its ink and every value on a file depth's own steps (`steps`: 255 for
+/// 8 bits, 65535 for 16), as a file of that depth gives them: what the tiles must keep exactly.
+inline Image fishOnSteps(int w, int h, float steps, unsigned seed) {
+    Image img = *fishDesign(w, h, 3);
+    std::mt19937 rng(seed);
+    for (std::size_t i = 0; i < img.pixelCount(); ++i) {
+        float* p = img.rgba.data() + i * 4;
+        if (p[3] > 0)
+            for (int c = 0; c < 3; ++c) p[c] = std::clamp(p[c] + float(int(rng() % 21) - 10) / 255.f, 0.f, 1.f);
+        for (int c = 0; c < 4; ++c) p[c] = std::round(p[c] * steps) / steps;
+    }
     return img;
 }
 

@@ -507,7 +507,9 @@ TEST(MainWindow, AChangeWhileAFinishedTaskIsUnnoticedRestartsThePreviewSafely) {
     for (int round = 0; round < 4; ++round) {
         QSignalSpy firstLook(w.preview(), &PreviewController::gamutsReady);
         ASSERT_TRUE(w.selectSubstrate(skins[(2 * round) % skins.size()]));
-        ASSERT_TRUE(firstLook.wait(60000)); // returns as it is emitted, the first look's apply just started
+        // Returns as it is emitted, the first look just started (at once for a skin whose quick
+        // table is kept: a neighbour baked while idle).
+        ASSERT_TRUE(!firstLook.isEmpty() || firstLook.wait(60000));
         QThread::msleep(100); // the first look's apply finishes; its finished() waits in the queue
         const QString next = skins[(2 * round + 1) % skins.size()];
         ASSERT_TRUE(w.selectSubstrate(next));

@@ -6,11 +6,6 @@
 
 #include <QThreadPool>
 
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
 
 namespace skinscreen::ui {
 
@@ -19,15 +14,7 @@ namespace skinscreen::ui {
 /// is given the CPU first when both want it. Without it a whole-window repaint took 43-65 ms
 /// while a 48 MP design decoded and tiled on both cores of the VM (studio_benchmarks). Nice, not
 /// SCHED_IDLE: other busy processes must not starve the preview.
-inline void yieldToTheGuiThread() {
-#ifdef __linux__
-    thread_local bool lowered = false;
-    if (!lowered) {
-        lowered = true;
-        setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 5);
-    }
-#endif
-}
+void yieldToTheGuiThread();
 
 inline QThreadPool* studioPool() {
     static QThreadPool* pool = [] {

@@ -29,7 +29,9 @@ public:
     /// Computes the paths (the planner's clock per ink) on the pool, then shows them
     /// (pathsReady). Null clears the view.
     void setJob(std::shared_ptr<const TattooJob> job);
-    bool isComputing() const { return m_watcher.isRunning(); }
+    /// Until the paths of the job last set are shown (not the task's own state: a task done on the
+    /// pool whose result is still queued is computing too; the test saw it finish before it asked).
+    bool isComputing() const { return m_pending && m_pending != m_job; }
     /// The ink drawn in front (the others faint); −1 shows every ink alike.
     void setInk(int ink);
     int ink() const { return m_ink; }

@@ -60,6 +60,7 @@ void PreviewController::shutdown() {
 namespace {
 constexpr std::size_t kProxyFromPixels = 1'500'000;
 constexpr std::size_t kQuickTables = 8; // quick tables kept (about 11 MB each)
+constexpr std::size_t kLookWhileTilingFrom = 4'000'000;
 } // namespace
 
 void PreviewController::onDesignChanged() {
@@ -67,6 +68,16 @@ void PreviewController::onDesignChanged() {
     ++m_designSerial; // a look of a proxy still decoding is not shown now
     m_nextDecoding.reset();
     schedule();
+    // A large design's first look does not wait for its tiles: a view-sized proxy of it through
+    // the table already baked, as while a file decodes (12 MP: tiling and the bakes took 2 s).
+    const bool decodedJustNow = m_sinceProxyLook.isValid() && m_sinceProxyLook.elapsed() < 1000;
+    if (m_design && m_design->pixelCount() >= kLookWhileTilingFrom && m_ctxBaked && !decodedJustNow) {
+        const auto proxyTask = BackgroundTask<std::shared_ptr<const Image>>::start(
+            [d = m_design](const RunControl&) { return std::make_shared<const Image>(downscaleToFit(*d, 1024)); });
+        whenFinished(this, proxyTask, [this, serial = m_designSerial](std::shared_ptr<const Image> proxy) {
+            if (serial == m_designSerial && m_stage == Stage::Tiling) previewProxy(std::move(proxy));
+        });
+    }
 }
 
 namespace {
@@ -93,7 +104,7 @@ std::array<ViewImage, 3> lookOf(const PreviewContext& ctx, const Image& design, 
 
 } // namespace
 
-void PreviewController::previewDecoding(std::shared_ptr<const Image> proxy) {
+void PreviewController::previewProxy(std::shared_ptr<const Image> proxy) {
     // The table of the skin now chosen: the full one if baked, else the quick one once baked.
     const std::shared_ptr<const PreviewContext> ctx = m_ctxBaked && m_ctxKey == currentKey() ? m_ctx : nullptr;
     if (!ctx || !proxy) return; // nothing baked yet: the design's own tiles come soon after it opens
@@ -107,9 +118,10 @@ void PreviewController::previewDecoding(std::shared_ptr<const Image> proxy) {
         if (serial != m_designSerial) return; // the design opened (or another came) meanwhile
         if (!look[0].isNull()) {
             ++m_proxyShown;
+            m_sinceProxyLook.start();
             emit imagesReady(look[0], look[1], look[2], false);
         }
-        if (auto next = std::exchange(m_nextDecoding, nullptr)) previewDecoding(std::move(next));
+        if (auto next = std::exchange(m_nextDecoding, nullptr)) previewProxy(std::move(next));
     });
 }
 

@@ -13,6 +13,7 @@
 #include "previewtask.h"
 #include "tilepictures.h"
 
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QImage>
 #include <QObject>
@@ -61,10 +62,11 @@ public:
     void redraw() { schedule(); }
     /// Waits for the pool's work to stop (window close).
     void shutdown();
-    /// A proxy of a design still decoding (DocumentManager::designDecoding): its look through the
-    /// table now baked for the skin, shown as a first look (imagesReady, not final) when it is
-    /// ready; the latest proxy wins, and none is shown once the design has changed.
-    void previewDecoding(std::shared_ptr<const Image> proxy);
+    /// A view-sized proxy of a design (of the rows decoded so far while a file opens, or of a
+    /// large design while it is being tiled): its look through the table now baked for the skin,
+    /// shown as a first look (imagesReady, not final) when it is ready; the latest proxy wins, and
+    /// none is shown once the design has changed.
+    void previewProxy(std::shared_ptr<const Image> proxy);
 
 signals:
     /// A first look or the final table's pictures: predicted, out-of-gamut overlay, heat map
@@ -152,6 +154,7 @@ private:
     BackgroundTask<std::array<ViewImage, 3>> m_decodingLook;
     std::shared_ptr<const Image> m_nextDecoding;
     quint64 m_designSerial = 0; // bumped when the document's design changes
+    QElapsedTimer m_sinceProxyLook; // a file's decoding looks make the tiling's proxy look needless
     // Quick (17³) tables of the skins, by key (lutSize 17): the one a skin change finds here is
     // shown at once. The skins visited, and the current one's neighbours in the list, baked in
     // the background while the studio is idle.

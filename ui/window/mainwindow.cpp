@@ -232,7 +232,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
         m_view->setDesignSize(size);
         m_shownOriginal = ViewImage{toDisplayImage(*proxy), {}, {}};
         m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
-        m_preview->previewDecoding(std::move(proxy));
+        m_preview->previewProxy(std::move(proxy));
     });
 
     wirePreview();

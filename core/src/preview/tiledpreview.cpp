@@ -17,10 +17,8 @@ TiledPreview::TiledPreview(std::shared_ptr<const PreviewContext> baked, std::sha
 }
 
 std::shared_ptr<PreviewTile> TiledPreview::compute(int level, int tx, int ty, unsigned planes) const {
-    // Each worker thread's scratch images, reused from tile to tile: allocating (and page-faulting)
-    // 2.4 MB a tile was an eighth of a 12 MP preview's time.
-    thread_local Image src;
-    thread_local PreviewImages out;
+    Image src;
+    PreviewImages out;
     m_design->readTile(level, tx, ty, src);
     auto tile = std::make_shared<PreviewTile>();
     tile->rect = m_design->tileRect(level, tx, ty);
@@ -37,13 +35,13 @@ std::shared_ptr<PreviewTile> TiledPreview::compute(int level, int tx, int ty, un
         for (std::size_t i = 0; i < n * 4; ++i)
             tile->predicted[i] = std::uint8_t(std::clamp(out.predicted.rgba[i], 0.f, 1.f) * 255.f + 0.5f);
     }
-    if (planes & TilePlanes::DeltaE) tile->deltaE00 = out.deltaE00;
+    if (planes & TilePlanes::DeltaE) tile->deltaE00 = std::move(out.deltaE00);
     // Statistics count design pixels, so only level 0's are the design's.
     if ((planes & TilePlanes::Statistics) && level == 0) {
         tile->stats = stats;
         for (std::uint8_t v : out.outOfGamut) tile->outOfGamutPixels += v;
     }
-    if (planes & TilePlanes::Gamut) tile->outOfGamut = out.outOfGamut;
+    if (planes & TilePlanes::Gamut) tile->outOfGamut = std::move(out.outOfGamut);
     tile->planes = planes & (level == 0 ? TilePlanes::All : TilePlanes::All & ~TilePlanes::Statistics);
     return tile;
 }

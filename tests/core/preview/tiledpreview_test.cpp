@@ -18,16 +18,7 @@ namespace {
 // A design whose values sit on the depth's own steps (as a file of that depth would give them),
 // with an anti-aliased fish, flat transparent background, and noise.
 Image designAt(int w, int h, SampleDepth depth, unsigned seed) {
-    Image img = *skinscreen::testing::fishDesign(w, h, 3);
-    std::mt19937 rng(seed);
-    const float steps = depth == SampleDepth::UInt8 ? 255.f : 65535.f;
-    for (std::size_t i = 0; i < img.pixelCount(); ++i) {
-        float* p = img.rgba.data() + i * 4;
-        if (p[3] > 0)
-            for (int c = 0; c < 3; ++c) p[c] = std::clamp(p[c] + float(int(rng() % 21) - 10) / 255.f, 0.f, 1.f);
-        for (int c = 0; c < 4; ++c) p[c] = std::round(p[c] * steps) / steps;
-    }
-    return img;
+    return skinscreen::testing::fishOnSteps(w, h, depth == SampleDepth::UInt8 ? 255.f : 65535.f, seed);
 }
 
 std::shared_ptr<PreviewContext> baked(const char* skin, MappingStrategy s, const Image& focus) {
