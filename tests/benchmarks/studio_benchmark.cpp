@@ -170,14 +170,19 @@ void artistScenario(MainWindow& w, benchmark::State& state, double openedAt, QEl
     state.counters["skin_to_visible_max_ms"] = skinToLook.empty() ? 0 : skinToLook.back();
 }
 
+// The window at the benchmarks' size, shown, its sample's first preview done (not measured).
+void settle(MainWindow& w) {
+    w.resize(1280, 760);
+    w.show();
+    QSignalSpy done(&w, &MainWindow::previewFinished);
+    while (w.isPreviewRunning()) done.wait(50);
+}
+
 void BM_StudioStallsWhileA12MPDesignPreviews(benchmark::State& state) {
     const auto design = std::make_shared<const Image>(design12mp());
     for (auto _ : state) {
         MainWindow w;
-        w.resize(1280, 760);
-        w.show();
-        QSignalSpy done(&w, &MainWindow::previewFinished);
-        while (w.isPreviewRunning()) done.wait(50); // the sample's first preview, not measured
+        settle(w);
         StallProbe probe;
         ProjectDesign src;
         src.storage = ProjectDesign::Storage::Embedded;
@@ -205,10 +210,7 @@ void BM_StudioStallsWhileA48MPDesignPreviews(benchmark::State& state) {
     }
     for (auto _ : state) {
         MainWindow w;
-        w.resize(1280, 760);
-        w.show();
-        QSignalSpy done(&w, &MainWindow::previewFinished);
-        while (w.isPreviewRunning()) done.wait(50); // the sample's first preview, not measured
+        settle(w);
         resetPeakMemory();
         const double before = peakMemoryMb();
         StallProbe probe;

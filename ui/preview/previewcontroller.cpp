@@ -45,8 +45,8 @@ PreviewController::~PreviewController() { shutdown(); }
 
 void PreviewController::shutdown() {
     m_jobGeneration = m_generation;
-    m_decodingLook.cancel();
-    m_decodingLook.waitForFinished();
+    m_proxyLook.cancel();
+    m_proxyLook.waitForFinished();
     m_prewarm.cancel();
     m_prewarm.waitForFinished();
     m_bake.cancel();
@@ -66,7 +66,7 @@ constexpr std::size_t kLookWhileTilingFrom = 4'000'000;
 void PreviewController::onDesignChanged() {
     m_design = m_doc->effectiveDesign();
     ++m_designSerial; // a look of a proxy still decoding is not shown now
-    m_nextDecoding.reset();
+    m_nextProxy.reset();
     schedule();
     // A large design's first look does not wait for its tiles: a view-sized proxy of it through
     // the table already baked, as while a file decodes (12 MP: tiling and the bakes took 2 s).
@@ -88,16 +88,8 @@ std::array<ViewImage, 3> lookOf(const PreviewContext& ctx, const Image& design, 
     applyPreviewLut(ctx, design, out, studioExecutor(), run);
     if (run.cancelled()) return {};
     QImage predicted = toDisplayImage(out.predicted);
-    QImage overlay = predicted.convertToFormat(QImage::Format_RGBA8888);
-    for (int y = 0; y < overlay.height(); ++y) {
-        uchar* line = overlay.scanLine(y);
-        for (int x = 0; x < overlay.width(); ++x)
-            if (out.outOfGamut[std::size_t(y) * std::size_t(overlay.width()) + std::size_t(x)] && ((x + y) / 4) % 2 == 0) {
-                line[x * 4 + 0] = 255;
-                line[x * 4 + 1] = 0;
-                line[x * 4 + 2] = 255;
-            }
-    }
+    QImage overlay = predicted;
+    hatchOutOfGamut(overlay, out.outOfGamut.data());
     return {ViewImage{std::move(predicted), {}, {}}, ViewImage{std::move(overlay), {}, {}},
             ViewImage{toDisplayImage(heatMapImage(out, design)), {}, {}}};
 }
@@ -108,20 +100,20 @@ void PreviewController::previewProxy(std::shared_ptr<const Image> proxy) {
     // The table of the skin now chosen: the full one if baked, else the quick one once baked.
     const std::shared_ptr<const PreviewContext> ctx = m_ctxBaked && m_ctxKey == currentKey() ? m_ctx : nullptr;
     if (!ctx || !proxy) return; // nothing baked yet: the design's own tiles come soon after it opens
-    if (m_decodingLook.isRunning()) {
-        m_nextDecoding = std::move(proxy);
+    if (m_proxyLook.isRunning()) {
+        m_nextProxy = std::move(proxy);
         return;
     }
-    m_decodingLook = BackgroundTask<std::array<ViewImage, 3>>::start(
+    m_proxyLook = BackgroundTask<std::array<ViewImage, 3>>::start(
         [ctx, proxy](const RunControl& run) { return lookOf(*ctx, *proxy, run); });
-    whenFinished(this, m_decodingLook, [this, serial = m_designSerial](std::array<ViewImage, 3> look) {
+    whenFinished(this, m_proxyLook, [this, serial = m_designSerial](std::array<ViewImage, 3> look) {
         if (serial != m_designSerial) return; // the design opened (or another came) meanwhile
         if (!look[0].isNull()) {
             ++m_proxyShown;
             m_sinceProxyLook.start();
             emit imagesReady(look[0], look[1], look[2], false);
         }
-        if (auto next = std::exchange(m_nextDecoding, nullptr)) previewProxy(std::move(next));
+        if (auto next = std::exchange(m_nextProxy, nullptr)) previewProxy(std::move(next));
     });
 }
 

@@ -51,8 +51,6 @@ public:
     /// The final preview's pictures (its tiles), or null.
     std::shared_ptr<TilePictures> finalPictures() const { return m_finalPictures; }
     const PreviewStats& lastStats() const { return m_lastStats; }
-    /// The design in tiles (with its pyramid), or null while it is being made.
-    std::shared_ptr<const TiledImage> tiledDesign() const { return m_tiledOf == m_design ? m_tiled : nullptr; }
     int proxyPreviewsShown() const { return m_proxyShown; }
 
     /// Stops the running work; a pending change is dropped too.
@@ -150,9 +148,9 @@ private:
     quint64 m_jobGeneration = 0;   // the generation the running (or last) work computes
     PreviewStats m_lastStats;
     int m_proxyShown = 0;
-    // The look of a design still decoding: one at a time, the latest proxy next.
-    BackgroundTask<std::array<ViewImage, 3>> m_decodingLook;
-    std::shared_ptr<const Image> m_nextDecoding;
+    // The look of a proxy (a design decoding or being tiled): one at a time, the latest next.
+    BackgroundTask<std::array<ViewImage, 3>> m_proxyLook;
+    std::shared_ptr<const Image> m_nextProxy;
     quint64 m_designSerial = 0; // bumped when the document's design changes
     QElapsedTimer m_sinceProxyLook; // a file's decoding looks make the tiling's proxy look needless
     // Quick (17³) tables of the skins, by key (lutSize 17): the one a skin change finds here is

@@ -209,6 +209,19 @@ bool TilePictures::serve(const Request& r, const RunControl& run) {
     }, run);
 }
 
+void hatchOutOfGamut(QImage& image, const std::uint8_t* outOfGamut, int x0, int y0) {
+    image = image.convertToFormat(QImage::Format_RGBA8888);
+    for (int y = 0; y < image.height(); ++y) {
+        uchar* line = image.scanLine(y);
+        for (int x = 0; x < image.width(); ++x)
+            if (outOfGamut[std::size_t(y) * std::size_t(image.width()) + std::size_t(x)] && ((x0 + x + y0 + y) / 4) % 2 == 0) {
+                line[x * 4 + 0] = 255;
+                line[x * 4 + 1] = 0;
+                line[x * 4 + 2] = 255;
+            }
+    }
+}
+
 namespace {
 
 // The tile's 8-bit sRGB prediction as a QImage over the tile's own bytes (no copy: the image
@@ -234,16 +247,7 @@ QImage TilePictures::makeDisplayTile(Kind kind, int level, int tx, int ty) const
         const auto tile = m_preview->tile(level, tx, ty, TilePlanes::Predicted | TilePlanes::Gamut);
         if (!tile) return {};
         QImage out = toDisplay(predictedImage(tile)).convertToFormat(QImage::Format_RGBA8888);
-        const PixelRect& rect = tile->rect;
-        for (int y = 0; y < rect.height; ++y) {
-            uchar* line = out.scanLine(y);
-            for (int x = 0; x < rect.width; ++x)
-                if (tile->outOfGamut[std::size_t(y) * std::size_t(rect.width) + std::size_t(x)] && ((rect.x + x + rect.y + y) / 4) % 2 == 0) {
-                    line[x * 4 + 0] = 255;
-                    line[x * 4 + 1] = 0;
-                    line[x * 4 + 2] = 255;
-                }
-        }
+        hatchOutOfGamut(out, tile->outOfGamut.data(), tile->rect.x, tile->rect.y);
         return out;
     }
     case Kind::Heat: {

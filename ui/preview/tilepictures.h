@@ -29,6 +29,11 @@
 
 namespace skinscreen::ui {
 
+/// The out-of-gamut overlay's hatching, in place: the pixels `outOfGamut` marks (row-major,
+/// `image`'s size) made magenta on every other 4-pixel diagonal band, counted from (x0, y0), where
+/// `image` sits in its level. One pattern for tiles and whole images alike.
+void hatchOutOfGamut(QImage& image, const std::uint8_t* outOfGamut, int x0 = 0, int y0 = 0);
+
 class TilePictures : public QObject, public std::enable_shared_from_this<TilePictures> {
     Q_OBJECT
 public:

@@ -151,10 +151,8 @@ TiledImage TiledImage::fromImage(const Image& image, SampleDepth depth, Executor
     const int levels = t.levels();
     for (int l = 0; l < levels; ++l)
         t.m_levels[std::size_t(l)].tiles.resize(std::size_t(t.tilesX(l)) * std::size_t(t.tilesY(l)));
-    // A row of tiles of `level` from `rows`, whose row 0 is the level's row `y0` (a multiple of
-    // the tile size), in parallel.
-    auto storeTileRow = [&](int level, const Image& rows, int y0, const RunControl& step) {
-        const int ty = y0 / kTileSize;
+    // Tile row `ty` of `level` from `rows`, whose row 0 is the level's row `y0`, in parallel.
+    auto storeTileRow = [&](int level, const Image& rows, int y0, int ty, const RunControl& step) {
         return executor.parallelFor(std::size_t(t.tilesX(level)), [&](std::size_t k) {
             const PixelRect r = t.tileRect(level, int(k), ty);
             Image tile;
@@ -202,7 +200,7 @@ TiledImage TiledImage::fromImage(const Image& image, SampleDepth depth, Executor
             if (!push(level + 1, next.data())) return false;
         }
         if (b.filled == kTileSize || last) {
-            if (!storeTileRow(level, b.rows, b.first, coarse)) return false;
+            if (!storeTileRow(level, b.rows, b.first, b.first / kTileSize, coarse)) return false;
             b.first += b.filled;
             b.filled = 0;
         }
@@ -217,17 +215,7 @@ TiledImage TiledImage::fromImage(const Image& image, SampleDepth depth, Executor
     }
     for (int y0 = 0; y0 < image.height; y0 += kTileSize) {
         const int rows = std::min(kTileSize, image.height - y0);
-        if (!executor.parallelFor(std::size_t(t.tilesX(0)), [&](std::size_t k) {
-                const PixelRect r = t.tileRect(0, int(k), y0 / kTileSize);
-                Image tile;
-                tile.width = r.width;
-                tile.height = r.height;
-                tile.rgba.resize(std::size_t(r.width) * std::size_t(r.height) * 4);
-                for (int row = 0; row < r.height; ++row)
-                    std::memcpy(tile.pixel(0, row), image.pixel(r.x, r.y + row), std::size_t(r.width) * 4 * sizeof(float));
-                t.storeTile(0, int(k), y0 / kTileSize, tile);
-            }, run))
-            return TiledImage{};
+        if (!storeTileRow(0, image, 0, y0 / kTileSize, run)) return TiledImage{};
         if (levels > 1) {
             const int y1first = y0 / 2, y1rows = (rows + 1) / 2;
             level1.height = y1rows;
