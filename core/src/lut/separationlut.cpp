@@ -400,98 +400,203 @@ void sampleLutConcentrations(const SeparationLut& lut, float r, float g, float b
         tetraN(lut.concentrations.data() + c.cell * lut.inks, lut.inks, 1, N, N * N, c.fr, c.fg, c.fb, out, lut.inks);
 }
 
-void applyLutRgb8(const SeparationLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
-                  int srcChannels, int dstChannels) {
-    // 8-bit fast path: the table padded to four floats a node (one SIMD register), per-value
-    // tables of node offsets and fractions so the inner loop has no multiplications or
-    // divisions, and GCC vector arithmetic for the four-node blend.
-    typedef float v4 __attribute__((vector_size(16)));
-    const int N = lut.size;
-    std::vector<v4> table(lut.nodeCount());
-    for (std::size_t i = 0; i < table.size(); ++i)
-        table[i] = v4{lut.display[i * 3] * 255.f, lut.display[i * 3 + 1] * 255.f, lut.display[i * 3 + 2] * 255.f, 0.f};
-    int offR[256], offG[256], offB[256];
-    float frac[256];
-    for (int v = 0; v < 256; ++v) {
-        const Coord c = coord(v / 255.f, N);
-        offR[v] = c.i;
-        offG[v] = c.i * N;
-        offB[v] = c.i * N * N;
-        frac[v] = c.f;
-    }
+namespace {
+
+// The 8-bit paths' tables: the grid and the refined blocks' sub-nodes padded to one vector a
+// node (V: four floats for the display colour, eight for the preview's five values), per 8-bit
+// value the node offset and fraction along one axis (so the inner loop has no multiplications
+// or divisions), and GCC vector arithmetic for the four-node blend. Hand-written rather than
+// LittleCMS's 8-bit device link: it carries ΔE00 and the gamut flag along, samples the refined
+// cells, and is 5-6x faster (BM_LutApplyRgb8_12MP against BM_LittleCmsDeviceLink33_12MP).
+template <typename V>
+struct Rgb8Tables {
     // The tetrahedron's two intermediate corners, indexed by (fr > fg) | (fg > fb) << 1 |
     // (fr > fb) << 2 (entries 3 and 4 cannot occur): first along the largest fraction, second
     // along the two largest; for a grid of side `side`.
     struct Corners {
         int first[8], second[8], far;
     };
-    auto cornersFor = [](int side) {
+    static Corners cornersFor(int side) {
         const int dr = 1, dg = side, db = side * side;
         return Corners{{db, db, dg, dr, dr, dr, dg, dr},
                        {db + dg, db + dr, dg + db, dr + dg, dr + dg, dr + db, dg + dr, dr + dg},
                        dr + dg + db};
-    };
-    const Corners grid = cornersFor(N);
-
-    // Refined cells (split 2 or 4): their sub-nodes in the same padded form, and per split the
-    // sub-cell offsets and fractions of each 8-bit value.
-    const int stride = lut.blockStride();
-    std::vector<v4> blockTable(lut.blocks.size() / std::size_t(stride));
-    for (std::size_t i = 0; i < blockTable.size(); ++i) {
-        const float* v = lut.blocks.data() + i * stride;
-        blockTable[i] = v4{v[0] * 255.f, v[1] * 255.f, v[2] * 255.f, 0.f};
     }
-    struct SubCells {
+    struct Axis {
         int offR[256], offG[256], offB[256];
         float frac[256];
         Corners corners;
     };
-    std::vector<SubCells> sub(2);
-    for (int k = 0; k < 2; ++k) {
-        const int split = k == 0 ? 2 : 4, side = split + 1;
-        for (int v = 0; v < 256; ++v) {
-            const Coord c = subCoord(frac[v], split);
-            sub[k].offR[v] = c.i;
-            sub[k].offG[v] = c.i * side;
-            sub[k].offB[v] = c.i * side * side;
-            sub[k].frac[v] = c.f;
-        }
-        sub[k].corners = cornersFor(side);
-    }
-    const std::int32_t* cellBlock = lut.cellBlock.empty() ? nullptr : lut.cellBlock.data();
 
-    // c = c000 + w1 (c1 − c000) + w2 (c2 − c1) + w3 (c111 − c2), w1 ≥ w2 ≥ w3, the tetrahedron
-    // chosen branch-free (photos make the branches unpredictable): the ordering of the three
-    // fractions indexes the two intermediate corners.
-    auto blend = [](const v4* base, float fr, float fg, float fb, const Corners& k) {
+    const SeparationLut& lut;
+    std::vector<V> table, blockTable;
+    Axis grid;
+    Axis sub[2]; // split 2 and split 4
+    const std::int32_t* cellBlock = nullptr;
+
+    // fromGrid(node, out), fromBlock(floats, out): one node's values into its vector (vectors are
+    // passed by reference throughout: eight floats by value would change the ABI without AVX).
+    // valueOf(v): the float an 8-bit value stands for (v / 255 for a file's bytes; the tiles
+    // decode v × (1 / 255), which differs in the last bit for some v).
+    template <typename FromGrid, typename FromBlock, typename ValueOf>
+    Rgb8Tables(const SeparationLut& l, FromGrid fromGrid, FromBlock fromBlock, ValueOf valueOf) : lut(l) {
+        const int N = lut.size;
+        table.resize(lut.nodeCount());
+        for (std::size_t i = 0; i < table.size(); ++i) fromGrid(i, table[i]);
+        for (int v = 0; v < 256; ++v) {
+            const Coord c = coord(valueOf(v), N);
+            grid.offR[v] = c.i;
+            grid.offG[v] = c.i * N;
+            grid.offB[v] = c.i * N * N;
+            grid.frac[v] = c.f;
+        }
+        grid.corners = cornersFor(N);
+        const int stride = lut.blockStride();
+        blockTable.resize(lut.blocks.size() / std::size_t(stride));
+        for (std::size_t i = 0; i < blockTable.size(); ++i) fromBlock(lut.blocks.data() + i * stride, blockTable[i]);
+        for (int k = 0; k < 2; ++k) {
+            const int split = k == 0 ? 2 : 4, side = split + 1;
+            for (int v = 0; v < 256; ++v) {
+                const Coord c = subCoord(grid.frac[v], split);
+                sub[k].offR[v] = c.i;
+                sub[k].offG[v] = c.i * side;
+                sub[k].offB[v] = c.i * side * side;
+                sub[k].frac[v] = c.f;
+            }
+            sub[k].corners = cornersFor(side);
+        }
+        cellBlock = lut.cellBlock.empty() ? nullptr : lut.cellBlock.data();
+    }
+
+    // c = (1 − f1) c000 + (f1 − f2) c1 + (f2 − f3) c2 + f3 c111 for the fractions sorted
+    // f1 ≥ f2 ≥ f3, the tetrahedron chosen branch-free (photos make the branches unpredictable):
+    // the ordering of the three fractions indexes the two intermediate corners. The same weights,
+    // products and sums in the same order as tetraN's, so the same floats as sampleLut.
+    static void blend(const V* base, float fr, float fg, float fb, const Corners& k, V& out) {
         const int order = (fr > fg) | ((fg > fb) << 1) | ((fr > fb) << 2);
-        const float w1 = std::max(fr, std::max(fg, fb)), w3 = std::min(fr, std::min(fg, fb));
-        const float w2 = fr + fg + fb - w1 - w3;
-        const v4 c0 = base[0], c1 = base[k.first[order]], c2 = base[k.second[order]], c3 = base[k.far];
-        return c0 + w1 * (c1 - c0) + w2 * (c2 - c1) + w3 * (c3 - c2) + 0.5f;
-    };
-    const v4* t = table.data();
-    for (std::size_t p = 0; p < pixels; ++p) {
-        const std::uint8_t* s = src + p * srcChannels;
-        std::uint8_t* d = dst + p * dstChannels;
-        const std::size_t node = std::size_t(offR[s[0]] + offG[s[1]] + offB[s[2]]);
-        v4 out;
+        const float f1 = std::max(fr, std::max(fg, fb)), f3 = std::min(fr, std::min(fg, fb));
+        const float f2 = std::max(std::min(fr, fg), std::min(std::max(fr, fg), fb)); // the median, exactly
+        const V c0 = base[0], c1 = base[k.first[order]], c2 = base[k.second[order]], c3 = base[k.far];
+        out = (1 - f1) * c0 + (f1 - f2) * c1 + (f2 - f3) * c2 + f3 * c3;
+    }
+
+    // The interpolated node values at an 8-bit colour, from the refined cell where there is one.
+    void at(const std::uint8_t* s, V& out) const {
+        const std::size_t node = std::size_t(grid.offR[s[0]] + grid.offG[s[1]] + grid.offB[s[2]]);
         if (cellBlock && cellBlock[node] >= 0) {
             // A refined cell (rare, so the branch predicts well): its sub-cell instead.
             const SeparationLut::Block& info = lut.blockInfo[std::size_t(cellBlock[node])];
-            const SubCells& sc = sub[info.split == 4 ? 1 : 0];
-            const v4* base = blockTable.data() + info.offset / std::size_t(stride) +
-                             (sc.offR[s[0]] + sc.offG[s[1]] + sc.offB[s[2]]);
-            out = blend(base, sc.frac[s[0]], sc.frac[s[1]], sc.frac[s[2]], sc.corners);
-        } else {
-            out = blend(t + node, frac[s[0]], frac[s[1]], frac[s[2]], grid);
+            const Axis& sc = sub[info.split == 4 ? 1 : 0];
+            const V* base = blockTable.data() + info.offset / std::size_t(lut.blockStride()) +
+                            (sc.offR[s[0]] + sc.offG[s[1]] + sc.offB[s[2]]);
+            blend(base, sc.frac[s[0]], sc.frac[s[1]], sc.frac[s[2]], sc.corners, out);
+            return;
         }
+        blend(table.data() + node, grid.frac[s[0]], grid.frac[s[1]], grid.frac[s[2]], grid.corners, out);
+    }
+};
+
+typedef float v4 __attribute__((vector_size(16)));
+typedef float v8 __attribute__((vector_size(32)));
+
+// Encoded sRGB 0–1 to 8 bits as the tiles hold it: clamped, rounded.
+inline std::uint8_t toByte(float v) { return std::uint8_t(std::clamp(v, 0.f, 1.f) * 255.f + 0.5f); }
+
+} // namespace
+
+void applyLutRgb8(const SeparationLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
+                  int srcChannels, int dstChannels) {
+    const Rgb8Tables<v4> tables(
+        lut,
+        [&](std::size_t i, v4& o) { o = v4{lut.display[i * 3] * 255.f, lut.display[i * 3 + 1] * 255.f, lut.display[i * 3 + 2] * 255.f, 0.f}; },
+        [](const float* v, v4& o) { o = v4{v[0] * 255.f, v[1] * 255.f, v[2] * 255.f, 0.f}; },
+        [](int v) { return v / 255.f; });
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const std::uint8_t* s = src + p * srcChannels;
+        std::uint8_t* d = dst + p * dstChannels;
+        v4 out;
+        tables.at(s, out);
+        out += 0.5f;
         d[0] = static_cast<std::uint8_t>(out[0]);
         d[1] = static_cast<std::uint8_t>(out[1]);
         d[2] = static_cast<std::uint8_t>(out[2]);
         if (dstChannels == 4)
             d[3] = srcChannels == 4 ? s[3] : 255;
     }
+}
+
+struct PreviewKernel8::Tables : Rgb8Tables<v8> {
+    using Rgb8Tables<v8>::Rgb8Tables;
+};
+
+PreviewKernel8::PreviewKernel8(const SeparationLut& lut, const Lab& bareSkin) {
+    m_tables = std::make_unique<const Tables>(
+        lut,
+        [&](std::size_t i, v8& o) {
+            o = v8{lut.display[i * 3], lut.display[i * 3 + 1], lut.display[i * 3 + 2], lut.deltaE00[i], lut.inGamut[i], 0.f, 0.f, 0.f};
+        },
+        [](const float* v, v8& o) { o = v8{v[0], v[1], v[2], v[3], v[4], 0.f, 0.f, 0.f}; },
+        [](int v) { return v * (1.f / 255.f); });
+    for (int v = 0; v < 256; ++v) m_alpha[std::size_t(v)] = v * (1.f / 255.f);
+    m_bare = clampUnit(labToSrgb(bareSkin));
+    m_bareLinear = srgbDecode(m_bare);
+    m_bareBytes = {toByte(float(m_bare.r)), toByte(float(m_bare.g)), toByte(float(m_bare.b))};
+}
+
+PreviewKernel8::~PreviewKernel8() = default;
+
+void PreviewKernel8::apply(const std::uint8_t* rgba, std::size_t pixels, std::uint8_t* predicted, float* deltaE00,
+                           std::uint8_t* outOfGamut, PreviewStats& stats, std::size_t& outOfGamutPixels) const {
+    // What applyLutRows gives for the tiles' 8-bit pixels (their floats are v × (1 / 255), as
+    // TiledImage decodes them), each step in the same order, so the same floats (the blend is
+    // sampleLut's, see Rgb8Tables::blend) and the same tests of alpha.
+    const Tables& t = *m_tables;
+    PreviewStats s;
+    std::size_t oog = 0;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const std::uint8_t* px = rgba + p * 4;
+        const float a = m_alpha[px[3]];
+        if (!(a > 0.f)) {
+            if (predicted) {
+                std::uint8_t* o = predicted + p * 4;
+                o[0] = m_bareBytes[0], o[1] = m_bareBytes[1], o[2] = m_bareBytes[2], o[3] = 255;
+            }
+            if (deltaE00) deltaE00[p] = 0.f;
+            if (outOfGamut) outOfGamut[p] = 0;
+            continue;
+        }
+        v8 v;
+        t.at(px, v);
+        if (predicted) {
+            std::uint8_t* o = predicted + p * 4;
+            if (a >= 1.f) {
+                o[0] = toByte(v[0]), o[1] = toByte(v[1]), o[2] = toByte(v[2]);
+            } else {
+                // Partial alpha (the design's edges): blended with the skin in linear light.
+                const Rgb lin = srgbDecode(Rgb{v[0], v[1], v[2]});
+                o[0] = toByte(float(srgbEncode(a * lin.r + (1 - a) * m_bareLinear.r)));
+                o[1] = toByte(float(srgbEncode(a * lin.g + (1 - a) * m_bareLinear.g)));
+                o[2] = toByte(float(srgbEncode(a * lin.b + (1 - a) * m_bareLinear.b)));
+            }
+            o[3] = 255;
+        }
+        if (a >= 0.5f) { // as applyLutRows counts
+            const float de = std::max(0.f, v[3]);
+            const bool out = v[4] < 0.5f;
+            if (deltaE00) deltaE00[p] = de;
+            if (outOfGamut) outOfGamut[p] = out ? 1 : 0;
+            oog += out;
+            s.pixels += 1;
+            s.sumDeltaE00 += de;
+            s.sumSquaredDeltaE00 += double(de) * de;
+            s.maxDeltaE00 = std::max(s.maxDeltaE00, double(de));
+        } else {
+            if (deltaE00) deltaE00[p] = 0.f;
+            if (outOfGamut) outOfGamut[p] = 0;
+        }
+    }
+    stats.merge(s);
+    outOfGamutPixels += oog;
 }
 
 PreviewImages PreviewImages::allocate(int width, int height) {

@@ -17,31 +17,50 @@ TiledPreview::TiledPreview(std::shared_ptr<const PreviewContext> baked, std::sha
 }
 
 std::shared_ptr<PreviewTile> TiledPreview::compute(int level, int tx, int ty, unsigned planes) const {
-    Image src;
-    PreviewImages out;
-    m_design->readTile(level, tx, ty, src);
     auto tile = std::make_shared<PreviewTile>();
     tile->rect = m_design->tileRect(level, tx, ty);
-    out.predicted.width = src.width;
-    out.predicted.height = src.height;
-    out.predicted.rgba.resize(src.rgba.size()); // every pixel written by applyLutRows
-    out.deltaE00.assign(src.pixelCount(), 0.f); // written where ink is, 0 elsewhere
-    out.outOfGamut.assign(src.pixelCount(), 0);
-    PreviewStats stats;
-    applyLutRows(m_ctx->lut, m_ctx->pipeline->substrateLab(), src, 0, src.height, out, stats);
-    const std::size_t n = src.pixelCount();
-    if (planes & TilePlanes::Predicted) {
-        tile->predicted.resize(n * 4);
-        for (std::size_t i = 0; i < n * 4; ++i)
-            tile->predicted[i] = std::uint8_t(std::clamp(out.predicted.rgba[i], 0.f, 1.f) * 255.f + 0.5f);
-    }
-    if (planes & TilePlanes::DeltaE) tile->deltaE00 = std::move(out.deltaE00);
+    const std::size_t n = std::size_t(tile->rect.width) * std::size_t(tile->rect.height);
     // Statistics count design pixels, so only level 0's are the design's.
-    if ((planes & TilePlanes::Statistics) && level == 0) {
-        tile->stats = stats;
-        for (std::uint8_t v : out.outOfGamut) tile->outOfGamutPixels += v;
+    const bool statistics = (planes & TilePlanes::Statistics) && level == 0;
+    if (m_design->depth() == SampleDepth::UInt8) {
+        // 8-bit tiles straight from their bytes into the planes asked for (PreviewKernel8: the
+        // same pixels as below within 1 LSB, about four times faster).
+        std::call_once(m_kernelOnce, [&] { m_kernel = std::make_unique<PreviewKernel8>(m_ctx->lut, m_ctx->pipeline->substrateLab()); });
+        if (planes & TilePlanes::Predicted) tile->predicted.resize(n * 4);
+        if (planes & TilePlanes::DeltaE) tile->deltaE00.resize(n);
+        if (planes & TilePlanes::Gamut) tile->outOfGamut.resize(n);
+        PreviewStats stats;
+        std::size_t outOfGamut = 0;
+        m_kernel->apply(m_design->tileData(level, tx, ty), n, tile->predicted.empty() ? nullptr : tile->predicted.data(),
+                        tile->deltaE00.empty() ? nullptr : tile->deltaE00.data(),
+                        tile->outOfGamut.empty() ? nullptr : tile->outOfGamut.data(), stats, outOfGamut);
+        if (statistics) {
+            tile->stats = stats;
+            tile->outOfGamutPixels = outOfGamut;
+        }
+    } else {
+        Image src;
+        PreviewImages out;
+        m_design->readTile(level, tx, ty, src);
+        out.predicted.width = src.width;
+        out.predicted.height = src.height;
+        out.predicted.rgba.resize(src.rgba.size()); // every pixel written by applyLutRows
+        out.deltaE00.assign(n, 0.f); // written where ink is, 0 elsewhere
+        out.outOfGamut.assign(n, 0);
+        PreviewStats stats;
+        applyLutRows(m_ctx->lut, m_ctx->pipeline->substrateLab(), src, 0, src.height, out, stats);
+        if (planes & TilePlanes::Predicted) {
+            tile->predicted.resize(n * 4);
+            for (std::size_t i = 0; i < n * 4; ++i)
+                tile->predicted[i] = std::uint8_t(std::clamp(out.predicted.rgba[i], 0.f, 1.f) * 255.f + 0.5f);
+        }
+        if (planes & TilePlanes::DeltaE) tile->deltaE00 = std::move(out.deltaE00);
+        if (statistics) {
+            tile->stats = stats;
+            for (std::uint8_t v : out.outOfGamut) tile->outOfGamutPixels += v;
+        }
+        if (planes & TilePlanes::Gamut) tile->outOfGamut = std::move(out.outOfGamut);
     }
-    if (planes & TilePlanes::Gamut) tile->outOfGamut = std::move(out.outOfGamut);
     tile->planes = planes & (level == 0 ? TilePlanes::All : TilePlanes::All & ~TilePlanes::Statistics);
     return tile;
 }

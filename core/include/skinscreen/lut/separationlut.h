@@ -24,6 +24,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -166,6 +167,31 @@ void sampleLutConcentrations(const SeparationLut& lut, float r, float g, float b
 /// `dstChannels` bytes (3 or 4; alpha copied or 255).
 void applyLutRgb8(const SeparationLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
                   int srcChannels, int dstChannels);
+
+/// The preview of 8-bit RGBA pixels as the tiles keep it: the floats applyLutRows gives for
+/// them, the prediction quantized to 8-bit sRGB, at about the speed of the 8-bit display path. Built once per table (its own copy of the grid, 32 bytes a node); thread-safe.
+class PreviewKernel8 {
+public:
+    PreviewKernel8(const SeparationLut& lut, const Lab& bareSkin);
+    ~PreviewKernel8();
+    PreviewKernel8(const PreviewKernel8&) = delete;
+    PreviewKernel8& operator=(const PreviewKernel8&) = delete;
+
+    /// `pixels` RGBA8 pixels (encoded sRGB, straight alpha; v stands for v × (1 / 255), as
+    /// TiledImage decodes it) into the planes that are not null:
+    /// the prediction (RGBA8, opaque: the skin where no ink), ΔE00 and the out-of-gamut flag (0
+    /// where alpha < 0.5); the statistics of the pixels with alpha ≥ 0.5 are added to `stats`,
+    /// and those that cannot show to `outOfGamutPixels`.
+    void apply(const std::uint8_t* rgba, std::size_t pixels, std::uint8_t* predicted, float* deltaE00,
+               std::uint8_t* outOfGamut, PreviewStats& stats, std::size_t& outOfGamutPixels) const;
+
+private:
+    struct Tables;
+    std::unique_ptr<const Tables> m_tables;
+    Rgb m_bare, m_bareLinear;
+    std::array<std::uint8_t, 3> m_bareBytes{};
+    std::array<float, 256> m_alpha{};
+};
 
 /// Per-pixel outputs of a preview: the healed prediction, ΔE00 and the out-of-gamut mask.
 struct PreviewImages {

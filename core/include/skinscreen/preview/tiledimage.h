@@ -58,12 +58,14 @@ public:
     /// Bytes held by every level's tiles.
     std::size_t bytes() const;
 
+    /// The bytes of tile (tx, ty) of `level`: RGBA at depth(), row-major, tileRect's width a row.
+    const std::uint8_t* tileData(int level, int tx, int ty) const;
+
 private:
     struct Level {
         int width = 0, height = 0;
         std::vector<std::vector<std::uint8_t>> tiles; // row-major tiles, each RGBA at m_depth
     };
-    const std::uint8_t* tileData(int level, int tx, int ty) const;
     void storeTile(int level, int tx, int ty, const Image& pixels);
     std::vector<Level> m_levels;
     SampleDepth m_depth = SampleDepth::UInt8;
