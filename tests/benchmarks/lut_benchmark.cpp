@@ -5,6 +5,7 @@
 #include <skinscreen/library/library.h>
 #include <skinscreen/lut/iccprofile.h>
 #include <skinscreen/lut/separationlut.h>
+#include <skinscreen/preview/previewengine.h>
 
 #include <benchmark/benchmark.h>
 #include <lcms2.h>
@@ -207,8 +208,27 @@ void BM_PipelineBuild(benchmark::State& state) {
         benchmark::DoNotOptimize(PreviewPipeline(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct));
 }
 
+// What a change to a skin the studio has not seen costs before its first look (issue 29): the
+// skin's gamut and the 17³ table, the white sheet's gamut already kept. arg 0: the sketch
+// (GamutSamplingOptions::sketch(), the grid unrefined); arg 1: the full gamut and refined table,
+// both now on the executor (the gamut was built on one thread inside the pipeline before).
+void BM_FirstTableOfANewSkin(benchmark::State& state) {
+    static const char* skins[] = {"monk-02", "monk-05", "monk-08"};
+    const char* skin = skins[state.range(1)];
+    const Device& device = referenceDevice();
+    static const auto white = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(device, device.base));
+    for (auto _ : state) {
+        auto ctx = PreviewContext::create(device, *findSubstrate(skin), MappingStrategy::Direct, 17);
+        ctx->sketch = state.range(0) == 0;
+        ctx->whiteGamut = white;
+        if (!bakePreviewLut(*ctx, Executor::shared())) state.SkipWithError("bake failed");
+    }
+    state.SetLabel(std::string(state.range(0) == 0 ? "sketch" : "full") + " on " + skin);
+}
+
 } // namespace
 
+BENCHMARK(BM_FirstTableOfANewSkin)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_LutApplyRgb8_12MP)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LittleCmsDeviceLink33_12MP)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LutBake_TwoThreads)

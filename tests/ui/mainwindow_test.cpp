@@ -508,7 +508,8 @@ TEST(MainWindow, AChangeWhileAFinishedTaskIsUnnoticedRestartsThePreviewSafely) {
         QSignalSpy firstLook(w.preview(), &PreviewController::gamutsReady);
         ASSERT_TRUE(w.selectSubstrate(skins[(2 * round) % skins.size()]));
         // Returns as it is emitted, the first look just started (at once for a skin whose quick
-        // table is kept: a neighbour baked while idle).
+        // table is kept: a neighbour baked while idle; for a skin not seen, after its sketch,
+        // as the full table's look starts).
         ASSERT_TRUE(!firstLook.isEmpty() || firstLook.wait(60000));
         QThread::msleep(100); // the first look's apply finishes; its finished() waits in the queue
         const QString next = skins[(2 * round + 1) % skins.size()];
@@ -518,6 +519,42 @@ TEST(MainWindow, AChangeWhileAFinishedTaskIsUnnoticedRestartsThePreviewSafely) {
         ASSERT_TRUE(w.preview()->context() && w.preview()->context()->pipeline);
         EXPECT_EQ(w.preview()->context()->substrate.id, next.toStdString()) << round;
     }
+}
+
+// Issue 29: a skin the studio has not seen (its gamut takes about 0.4 s to build) is shown first
+// as a sketch, whose gamut is built from a tenth of the mixtures, then by the full table; the
+// full gamut, not the sketch's, is what the gamut panel is given and the next contexts reuse.
+TEST(MainWindow, ASkinNotSeenIsSketchedFirstThenTheFullTableAndItsGamutAreKept) {
+    MainWindow w;
+    ASSERT_TRUE(waitForPreview(w));
+    const QString far = w.document()->substrateId() == QStringLiteral("monk-10") ? QStringLiteral("monk-01") : QStringLiteral("monk-10");
+    std::vector<bool> looks; // each look shown: final or not
+    QObject::connect(w.preview(), &PreviewController::imagesReady, &w,
+                     [&](const ViewImage&, const ViewImage&, const ViewImage&, bool final) { looks.push_back(final); });
+    std::vector<std::shared_ptr<const GamutDescriptor>> shown;
+    QObject::connect(w.preview(), &PreviewController::gamutsReady, &w,
+                     [&](std::shared_ptr<const GamutDescriptor> skin, const QString&, std::shared_ptr<const GamutDescriptor>) { shown.push_back(skin); });
+    ASSERT_TRUE(w.selectSubstrate(far));
+    ASSERT_TRUE(waitForPreview(w));
+    ASSERT_GE(looks.size(), 2u);
+    EXPECT_FALSE(looks.front()) << "a first look before the full table";
+    EXPECT_TRUE(looks.back());
+    const auto ctx = w.preview()->context();
+    ASSERT_TRUE(ctx && ctx->pipeline);
+    EXPECT_FALSE(ctx->sketch);
+    const GamutDescriptor full = GamutDescriptor::fromDevice(ctx->device, ctx->substrate);
+    EXPECT_EQ(ctx->pipeline->gamut().volume(), full.volume()) << "the full table's gamut is the full sampling's";
+    ASSERT_EQ(shown.size(), 1u) << "the panel is given the skin's gamut once, not the sketch's";
+    EXPECT_EQ(shown.front()->volume(), full.volume());
+    // Back and forth: the skin's gamut is kept, so its next first look is no sketch but the 17³
+    // table over the full gamut (whose volume it shares).
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-05") == far ? QStringLiteral("monk-06") : QStringLiteral("monk-05")));
+    ASSERT_TRUE(waitForPreview(w));
+    shown.clear();
+    ASSERT_TRUE(w.selectSubstrate(far));
+    ASSERT_TRUE(waitForPreview(w));
+    ASSERT_FALSE(shown.empty());
+    EXPECT_EQ(shown.front()->volume(), full.volume());
 }
 
 // Issue 31, item 5: at 1600 px wide the canvas got ~400 px and the gamut plot ~570. A new

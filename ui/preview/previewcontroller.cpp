@@ -221,9 +221,21 @@ void PreviewController::startJob() {
         startLook(m_quickCtx, Stage::QuickLook);
         return;
     }
+    // A skin whose gamut is not known yet (about 0.4 s to build): a sketch of it first, from a
+    // tenth of its mixtures, then the full table builds the gamut (GamutSamplingOptions::sketch).
+    m_sketch = !m_quickCtx->skinGamut;
+    m_quickCtx->sketch = m_sketch;
+    if (m_sketch && m_quickCtx->whiteGamut) m_ctx->whiteGamut = m_quickCtx->whiteGamut;
     m_stage = Stage::QuickBake;
     m_bake = startLutBake(m_quickCtx);
     m_bakeWatcher.setFuture(m_bake.future());
+}
+
+void PreviewController::adoptGamuts(const PreviewContext& ctx) {
+    m_whiteGamut = ctx.whiteGamut;
+    m_whiteDevice = m_ctxKey.deviceVersion;
+    m_gamutCache[{m_ctxKey.deviceVersion, m_ctxKey.substrateId, m_ctxKey.substrateRevision}] = ctx.pipeline->sharedGamut();
+    emit gamutsReady(ctx.pipeline->sharedGamut(), QString::fromStdString(ctx.substrate.name), ctx.whiteGamut);
 }
 
 void PreviewController::adoptQuickTable() {
@@ -231,14 +243,10 @@ void PreviewController::adoptQuickTable() {
     m_ctx->pipeline = m_quickCtx->pipeline;
     m_ctx->skinGamut = m_quickCtx->skinGamut;
     m_ctx->whiteGamut = m_quickCtx->whiteGamut;
-    m_whiteGamut = m_quickCtx->whiteGamut;
-    m_whiteDevice = m_ctxKey.deviceVersion;
-    m_gamutCache[{m_ctxKey.deviceVersion, m_ctxKey.substrateId, m_ctxKey.substrateRevision}] = m_quickCtx->pipeline->sharedGamut();
     Key quick = m_ctxKey;
     quick.lutSize = 17;
     rememberQuickTable(quick, m_quickCtx);
-    std::shared_ptr<const GamutDescriptor> skin(m_ctx, &m_ctx->pipeline->gamut());
-    emit gamutsReady(skin, QString::fromStdString(m_ctx->substrate.name), m_ctx->whiteGamut);
+    adoptGamuts(*m_ctx);
 }
 
 void PreviewController::rememberQuickTable(const Key& key, std::shared_ptr<PreviewContext> ctx) {
@@ -259,7 +267,7 @@ void PreviewController::prewarm() {
     const SubstrateListModel* skins = m_doc->substrateModel();
     const int current = skins->rowOf(m_doc->substrateId());
     if (current < 0) return;
-    for (int step : {1, -1, 2, -2}) {
+    for (int step : {0, 1, -1, 2, -2}) { // the current skin's own after a sketch
         const int row = current + step;
         if (row < 0 || row >= skins->rowCount()) continue;
         const Substrate& substrate = skins->substrate(row);
@@ -336,9 +344,13 @@ void PreviewController::onBakeFinished() {
         return;
     }
     if (m_stage == Stage::QuickBake) {
-        adoptQuickTable();
+        if (!m_sketch) adoptQuickTable(); // a sketch's table and gamuts are for its first look only
         startLook(m_quickCtx, Stage::QuickLook);
         return;
+    }
+    if (m_sketch) { // the full table built the skin's gamut
+        m_sketch = false;
+        adoptGamuts(*m_ctx);
     }
     m_ctxBaked = true;
     startLook(m_ctx, Stage::FullLook);

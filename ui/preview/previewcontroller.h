@@ -115,6 +115,7 @@ private:
     void adoptQuickTable();
     void prewarm();
     void rememberQuickTable(const Key& key, std::shared_ptr<PreviewContext> ctx);
+    void adoptGamuts(const PreviewContext& ctx); // kept for the next contexts, shown in the gamut panel
     void stopped();
     bool busy() const;
     Key currentKey() const;
@@ -159,6 +160,7 @@ private:
     std::map<Key, std::shared_ptr<PreviewContext>> m_quickTables;
     std::vector<Key> m_quickOrder; // oldest first
     BackgroundTask<bool> m_prewarm;
+    bool m_sketch = false; // the quick table is a sketch: the skin's gamut was not known
 };
 
 /// The studio's name for a strategy, translated.

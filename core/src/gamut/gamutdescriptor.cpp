@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 namespace skinscreen {
@@ -21,110 +22,218 @@ double wrapHue(double h) {
 
 } // namespace
 
-GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSamplingOptions& o) {
-    const int n = device.inkCount();
-    double step = o.liftoffStepMm;
-    std::vector<std::vector<double>> levels;
-    for (;;) {
-        levels.assign(static_cast<std::size_t>(n), {0.0});
-        double combos = 1;
-        for (int p = 0; p < n; ++p) {
-            auto& lv = levels[static_cast<std::size_t>(p)];
-            for (double l = device.limits.minMm; l <= device.limits.maxMm + 1e-9; l += step) {
-                const double c = device.inks[static_cast<std::size_t>(p)].liftoff.concentration(l);
-                if (c > 0 && std::none_of(lv.begin(), lv.end(), [&](double x) { return std::abs(x - c) < 1e-12; }))
-                    lv.push_back(c); // a saturated plateau gives the same concentration repeatedly
+namespace {
+
+// The sampling in ordered pieces (the grid's combinations a chunk at a time, the ridges a row
+// at a time, the interior a chunk at a time), so that the pieces can run on an executor and their
+// samples, joined in piece order, are those of one thread in its order.
+class GamutSampler {
+public:
+    GamutSampler(const Mixer& mixer, const Device& device, const GamutSamplingOptions& o) : m_mixer(mixer), m_device(device), m_o(o) {
+        const int n = device.inkCount();
+        double step = o.liftoffStepMm;
+        for (;;) {
+            m_levels.assign(static_cast<std::size_t>(n), {0.0});
+            double combos = 1;
+            for (int p = 0; p < n; ++p) {
+                auto& lv = m_levels[static_cast<std::size_t>(p)];
+                for (double l = device.limits.minMm; l <= device.limits.maxMm + 1e-9; l += step) {
+                    const double c = device.inks[static_cast<std::size_t>(p)].liftoff.concentration(l);
+                    if (c > 0 && std::none_of(lv.begin(), lv.end(), [&](double x) { return std::abs(x - c) < 1e-12; }))
+                        lv.push_back(c); // a saturated plateau gives the same concentration repeatedly
+                }
+                combos *= static_cast<double>(lv.size());
             }
-            combos *= static_cast<double>(lv.size());
+            if (combos <= static_cast<double>(o.maxCombinations) || step > 1.0)
+                break;
+            step *= 1.5;
         }
-        if (combos <= static_cast<double>(o.maxCombinations) || step > 1.0)
-            break;
-        step *= 1.5;
+        m_combos = 1;
+        for (const auto& lv : m_levels) m_combos *= lv.size();
+        m_gridPieces = (m_combos + kChunk - 1) / kChunk;
+        m_fine = 10 * static_cast<int>(std::lround((device.limits.maxMm - device.limits.minMm) / step));
+        for (int p = 0; p < n; ++p)
+            for (int q = p; q < n; ++q)
+                for (int i = 0; i <= m_fine; ++i) m_rows.push_back({p, q, i});
+        m_interiorPieces = (o.interiorSamples + kChunk - 1) / kChunk;
     }
-    GamutSamples out;
-    std::vector<std::size_t> idx(static_cast<std::size_t>(n), 0);
-    Concentrations c(n);
-    auto cancelled = [&] { return o.cancel && (out.colours.size() & 4095) == 0 && o.cancel->load(); };
-    for (;;) {
-        if (cancelled()) return out;
-        double sum = 0;
-        for (int p = 0; p < n; ++p) {
-            c(p) = levels[static_cast<std::size_t>(p)][idx[static_cast<std::size_t>(p)]];
-            sum += c(p);
-        }
-        if (sum <= 1.0 + 1e-12) {
-            out.colours.push_back(mixer.lab(c));
-            out.concentrations.push_back(c);
-        }
-        int p = 0;
-        while (p < n && ++idx[static_cast<std::size_t>(p)] == levels[static_cast<std::size_t>(p)].size())
-            idx[static_cast<std::size_t>(p++)] = 0;
-        if (p == n)
-            break;
+
+    std::size_t pieces() const { return m_gridPieces + m_rows.size() + m_interiorPieces; }
+
+    // Piece k's samples into `out` (appended); false if cancelled meanwhile.
+    bool run(std::size_t k, GamutSamples& out) const {
+        if (m_o.cancel && m_o.cancel->load()) return false;
+        if (k < m_gridPieces) return grid(k * kChunk, std::min(m_combos, (k + 1) * kChunk), out);
+        k -= m_gridPieces;
+        if (k < m_rows.size()) return ridge(m_rows[k], out);
+        k -= m_rows.size();
+        return interior(k * kChunk + 1, std::min(m_o.interiorSamples, (k + 1) * kChunk) + 1, out);
     }
+
+private:
+    static constexpr std::size_t kChunk = 4096; // also how often the grid and interior poll the cancel flag
+    struct Row { int p, q, i; };
+
+    void add(const Concentrations& c, GamutSamples& out) const {
+        out.colours.push_back(m_mixer.lab(c));
+        if (m_o.keepConcentrations) out.concentrations.push_back(c);
+    }
+
+    // Combinations [from, to) of the grid levels, the first ink's level changing fastest.
+    bool grid(std::size_t from, std::size_t to, GamutSamples& out) const {
+        const int n = m_device.inkCount();
+        Concentrations c(n);
+        for (std::size_t k = from; k < to; ++k) {
+            std::size_t rest = k;
+            double sum = 0;
+            for (int p = 0; p < n; ++p) {
+                const auto& lv = m_levels[static_cast<std::size_t>(p)];
+                c(p) = lv[rest % lv.size()];
+                rest /= lv.size();
+                sum += c(p);
+            }
+            if (sum <= 1.0 + 1e-12) add(c, out);
+        }
+        return true;
+    }
+
     // The gamut's outer ridges are mixtures of one or two inks (the rest of the inks only
     // darken and desaturate), so sample those ten times finer along the continuous liftoff
     // range: the boundary between grid levels bulges outward and would otherwise be cut.
-    const int fine = 10 * static_cast<int>(std::lround((device.limits.maxMm - device.limits.minMm) / step));
-    auto fineLevel = [&](int p, int k) {
-        const double l = device.limits.maxMm - (device.limits.maxMm - device.limits.minMm) * k / fine;
-        return device.inks[static_cast<std::size_t>(p)].liftoff.concentration(l);
-    };
-    for (int p = 0; p < n; ++p)
-        for (int q = p; q < n; ++q)
-            for (int i = 0; i <= fine; ++i) {
-                if (o.cancel && o.cancel->load()) return out; // a row of up to `fine` mixtures between polls
-                for (int j = (p == q ? 0 : 0); j <= (p == q ? 0 : fine); ++j) {
-                    c.setZero();
-                    c(p) = fineLevel(p, i);
-                    if (q != p)
-                        c(q) = fineLevel(q, j);
-                    if (c.sum() > 1.0 + 1e-12)
-                        continue;
-                    out.colours.push_back(mixer.lab(c));
-                    out.concentrations.push_back(c);
-                }
-            }
+    bool ridge(const Row& r, GamutSamples& out) const {
+        const int n = m_device.inkCount();
+        auto fineLevel = [&](int p, int k) {
+            const double l = m_device.limits.maxMm - (m_device.limits.maxMm - m_device.limits.minMm) * k / m_fine;
+            return m_device.inks[static_cast<std::size_t>(p)].liftoff.concentration(l);
+        };
+        Concentrations c(n);
+        for (int j = 0; j <= (r.p == r.q ? 0 : m_fine); ++j) {
+            c.setZero();
+            c(r.p) = fineLevel(r.p, r.i);
+            if (r.q != r.p)
+                c(r.q) = fineLevel(r.q, j);
+            if (c.sum() > 1.0 + 1e-12)
+                continue;
+            add(c, out);
+        }
+        return true;
+    }
+
     // And mixtures at continuous liftoffs in between the grid levels (a fixed, reproducible
     // low-discrepancy sequence: additive recurrence with irrational steps), which fill the
-    // interior where few grid points fall, such as light, low-chroma colours.
-    const double phi[Device::kMaxInks] = {0.7548776662, 0.5698402910, 0.4781221744, 0.4273980251,
-                                          0.3952030549, 0.3731643838, 0.3571068087, 0.3448765581};
-    const std::size_t extra = o.interiorSamples;
-    for (std::size_t k = 1; k <= extra; ++k) {
-        if ((k & 4095) == 0 && o.cancel && o.cancel->load()) return out;
-        for (int p = 0; p < n; ++p) {
-            const double u = std::fmod(0.5 + phi[p] * double(k), 1.0);
-            // 30 % of draws leave the ink off; the rest spread over the liftoff range.
-            c(p) = u < 0.3 ? 0.0 : device.inks[static_cast<std::size_t>(p)].liftoff.concentration(
-                                       device.limits.minMm + (u - 0.3) / 0.7 * (device.limits.maxMm - device.limits.minMm));
+    // interior where few grid points fall, such as light, low-chroma colours. Draws [from, to).
+    bool interior(std::size_t from, std::size_t to, GamutSamples& out) const {
+        static constexpr double phi[Device::kMaxInks] = {0.7548776662, 0.5698402910, 0.4781221744, 0.4273980251,
+                                                         0.3952030549, 0.3731643838, 0.3571068087, 0.3448765581};
+        const int n = m_device.inkCount();
+        Concentrations c(n);
+        for (std::size_t k = from; k < to; ++k) {
+            for (int p = 0; p < n; ++p) {
+                const double u = std::fmod(0.5 + phi[p] * double(k), 1.0);
+                // 30 % of draws leave the ink off; the rest spread over the liftoff range.
+                c(p) = u < 0.3 ? 0.0 : m_device.inks[static_cast<std::size_t>(p)].liftoff.concentration(
+                                           m_device.limits.minMm + (u - 0.3) / 0.7 * (m_device.limits.maxMm - m_device.limits.minMm));
+            }
+            if (c.sum() > 1.0)
+                continue;
+            add(c, out);
         }
-        if (c.sum() > 1.0)
-            continue;
-        out.colours.push_back(mixer.lab(c));
-        out.concentrations.push_back(c);
+        return true;
+    }
+
+    const Mixer& m_mixer;
+    const Device& m_device;
+    GamutSamplingOptions m_o;
+    std::vector<std::vector<double>> m_levels;
+    std::size_t m_combos = 1, m_gridPieces = 0, m_interiorPieces = 0;
+    int m_fine = 0;
+    std::vector<Row> m_rows;
+};
+
+GamutSamples joined(std::vector<GamutSamples>& parts) {
+    GamutSamples out;
+    std::size_t n = 0;
+    for (const auto& p : parts) n += p.colours.size();
+    out.colours.reserve(n);
+    out.concentrations.reserve(n);
+    for (auto& p : parts) {
+        out.colours.insert(out.colours.end(), p.colours.begin(), p.colours.end());
+        std::move(p.concentrations.begin(), p.concentrations.end(), std::back_inserter(out.concentrations));
     }
     return out;
 }
 
-GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrate& substrate, const std::atomic<bool>* cancel) {
-    const Mixer mixer(device, substrate, Colorimeter());
+} // namespace
+
+GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSamplingOptions& o) {
+    const GamutSampler sampler(mixer, device, o);
+    GamutSamples out;
+    for (std::size_t k = 0; k < sampler.pieces(); ++k)
+        if (!sampler.run(k, out)) break; // cancelled: what it has is partial
+    return out;
+}
+
+GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSamplingOptions& o, Executor& executor) {
+    const GamutSampler sampler(mixer, device, o);
+    std::vector<GamutSamples> parts(sampler.pieces());
+    executor.parallelFor(parts.size(), [&](std::size_t k) { sampler.run(k, parts[k]); });
+    return joined(parts);
+}
+
+GamutSamplingOptions GamutSamplingOptions::sketch() {
     GamutSamplingOptions o;
+    o.liftoffStepMm = 0.3;
+    o.interiorSamples = 20000;
+    o.coreBisections = 5;
+    return o;
+}
+
+namespace {
+
+GamutDescriptor descriptorOf(const Device& device, const Substrate& substrate, GamutSamplingOptions o,
+                             const std::atomic<bool>* cancel, Executor* executor) {
+    const Mixer mixer(device, substrate, Colorimeter());
     o.cancel = cancel;
-    GamutSamples samples = sampleGamut(mixer, device, o);
+    o.keepConcentrations = false;
+    GamutSamples samples = executor ? sampleGamut(mixer, device, o, *executor) : sampleGamut(mixer, device, o);
     if (cancel && cancel->load()) return {}; // partial samples: no hull worth building (the caller discards it)
-    GamutDescriptor g = fromSamples(samples.colours, mixer.substrateLab());
+    GamutDescriptor g = GamutDescriptor::fromSamples(samples.colours, mixer.substrateLab());
     if (cancel && cancel->load()) return g;
-    g.buildMappingCore(Separator(mixer, device, SeparationOptions::preview()), kCoreToleranceDeltaE, cancel);
+    const Separator separator(mixer, device, SeparationOptions::preview());
+    if (executor)
+        g.buildMappingCore(separator, GamutDescriptor::kCoreToleranceDeltaE, cancel, *executor, o.coreBisections);
+    else
+        g.buildMappingCore(separator, GamutDescriptor::kCoreToleranceDeltaE, cancel);
     return g;
 }
 
+} // namespace
+
+GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrate& substrate, const std::atomic<bool>* cancel) {
+    return descriptorOf(device, substrate, {}, cancel, nullptr);
+}
+
+GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrate& substrate, const GamutSamplingOptions& sampling,
+                                            Executor& executor) {
+    return descriptorOf(device, substrate, sampling, sampling.cancel, &executor);
+}
+
 void GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance, const std::atomic<bool>* cancel) {
-    // One thread: the core starts none (architecture.md, Threads); callers build gamuts on
-    // their own workers.
+    // On the calling thread: the core starts no threads of its own (architecture.md, Threads).
+    buildCoreSectors(separator, tolerance, cancel, nullptr, 7);
+}
+
+void GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance, const std::atomic<bool>* cancel,
+                                       Executor& executor, int bisections) {
+    buildCoreSectors(separator, tolerance, cancel, &executor, bisections);
+}
+
+void GamutDescriptor::buildCoreSectors(const Separator& separator, double tolerance, const std::atomic<bool>* cancel,
+                                       Executor* executor, int bisections) {
     auto core = std::make_shared<GamutDescriptor>(*this);
     core->m_core.reset();
-    for (int h = 0; h < kHueSectors; ++h) {
+    auto sector = [&](std::size_t sectorIndex) {
+        const int h = int(sectorIndex);
         if (cancel && cancel->load()) return;
         const double hue = (h + 0.5) * kSector;
         for (int l = 0; l < kLightnessSlabs; ++l) {
@@ -146,13 +255,18 @@ void GamutDescriptor::buildMappingCore(const Separator& separator, double tolera
             if (reached(c.cMax) || !reached(c.cMin))
                 continue;
             double in = c.cMin, out = c.cMax;
-            for (int i = 0; i < 7; ++i) { // to 1/128 of the cell's interval
+            for (int i = 0; i < bisections; ++i) { // to 1/2^bisections (1/128 by default) of the cell's interval
                 const double mid = 0.5 * (in + out);
                 (reached(mid) ? in : out) = mid;
             }
             c.cMax = static_cast<float>(in);
         }
-    }
+    };
+    if (executor)
+        executor->parallelFor(kHueSectors, sector); // each sector polls `cancel` itself
+    else
+        for (int h = 0; h < kHueSectors; ++h) sector(std::size_t(h));
+    if (cancel && cancel->load()) return;
     for (int i = 0; i <= 200; ++i)
         core->m_axisReached[static_cast<std::size_t>(i)] = core->axisReachedAt(i * 0.5);
     m_core = std::move(core);

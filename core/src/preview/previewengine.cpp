@@ -22,18 +22,22 @@ std::shared_ptr<PreviewContext> PreviewContext::create(const Device& device, con
 namespace {
 
 // The substrate's and the white sheet's gamut descriptors (side by side: each takes about as
-// long), and the pipeline over them. False if cancelled: the context keeps none of it.
+// long; each one's mapping core a hue sector an item), and the pipeline over them. False if
+// cancelled: the context keeps none of it.
 bool buildPipeline(PreviewContext& ctx, Executor& executor, const RunControl& run) {
-    if (!ctx.whiteGamut) {
-        std::shared_ptr<const GamutDescriptor> white, skin = ctx.skinGamut;
-        const bool needSkin = !skin && ctx.strategy != MappingStrategy::Morph;
-        executor.parallelFor(needSkin ? 2 : 1, [&](std::size_t k) {
-            if (k == 0) white = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(ctx.device, ctx.device.base, run.cancelFlag()));
-            else skin = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(ctx.device, ctx.substrate, run.cancelFlag()));
+    GamutSamplingOptions sampling = ctx.sketch ? GamutSamplingOptions::sketch() : GamutSamplingOptions{};
+    sampling.cancel = run.cancelFlag();
+    // Every strategy needs the skin's (the out-of-gamut flags); Morph maps on the white sheet's.
+    const bool needWhite = !ctx.whiteGamut, needSkin = !ctx.skinGamut && !ctx.pipeline;
+    if (needWhite || needSkin) {
+        std::shared_ptr<const GamutDescriptor> built[2];
+        const Substrate* on[2] = {needWhite ? &ctx.device.base : &ctx.substrate, &ctx.substrate};
+        executor.parallelFor(needWhite && needSkin ? 2 : 1, [&](std::size_t k) {
+            built[k] = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(ctx.device, *on[k], sampling, executor));
         });
         if (run.cancelled()) return false; // partial descriptors
-        ctx.whiteGamut = std::move(white);
-        ctx.skinGamut = std::move(skin);
+        if (needWhite) ctx.whiteGamut = built[0];
+        if (needSkin) ctx.skinGamut = built[needWhite ? 1 : 0];
     }
     if (!ctx.pipeline)
         ctx.pipeline = std::make_shared<PreviewPipeline>(ctx.device, ctx.substrate, ctx.strategy, ctx.options, ctx.skinGamut, ctx.whiteGamut);
@@ -88,6 +92,7 @@ bool bakePreviewLut(PreviewContext& ctx, Executor& executor, const RunControl& r
         if (!bakeGrid(ctx, executor, run.part(0.1, 0.7))) return false;
         ctx.gridBaked = true;
     }
+    if (ctx.sketch) return true; // a first look: the grid is enough (and the refinement's focus alone is 44 ms at 12 MP)
     return refine(ctx, executor, run.part(0.7, 1.0));
 }
 

@@ -25,13 +25,20 @@ std::shared_ptr<PreviewTile> TiledPreview::compute(int level, int tx, int ty, un
     if (m_design->depth() == SampleDepth::UInt8) {
         // 8-bit tiles straight from their bytes into the planes asked for (PreviewKernel8: the
         // same pixels as below within 1 LSB, about four times faster).
-        std::call_once(m_kernelOnce, [&] { m_kernel = std::make_unique<PreviewKernel8>(m_ctx->lut, m_ctx->pipeline->substrateLab()); });
+        const PreviewKernel8* kernel;
+        {
+            // A mutex, not std::call_once: libstdc++'s call_once keeps its callable in a
+            // thread_local, which made the studio need the dynamic loader's __tls_get_addr.
+            std::lock_guard lock(m_kernelMutex);
+            if (!m_kernel) m_kernel = std::make_unique<const PreviewKernel8>(m_ctx->lut, m_ctx->pipeline->substrateLab());
+            kernel = m_kernel.get();
+        }
         if (planes & TilePlanes::Predicted) tile->predicted.resize(n * 4);
         if (planes & TilePlanes::DeltaE) tile->deltaE00.resize(n);
         if (planes & TilePlanes::Gamut) tile->outOfGamut.resize(n);
         PreviewStats stats;
         std::size_t outOfGamut = 0;
-        m_kernel->apply(m_design->tileData(level, tx, ty), n, tile->predicted.empty() ? nullptr : tile->predicted.data(),
+        kernel->apply(m_design->tileData(level, tx, ty), n, tile->predicted.empty() ? nullptr : tile->predicted.data(),
                         tile->deltaE00.empty() ? nullptr : tile->deltaE00.data(),
                         tile->outOfGamut.empty() ? nullptr : tile->outOfGamut.data(), stats, outOfGamut);
         if (statistics) {

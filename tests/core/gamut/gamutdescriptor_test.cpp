@@ -57,6 +57,39 @@ TEST(GamutDescriptor, ContainsTheColoursItWasBuiltFromAndRejectsFarOnes) {
     EXPECT_GT(ok, 480);
 }
 
+// Issue 29: the studio builds a skin's gamut on its pool, the samples in pieces and the mapping
+// core a hue sector an item; that gives the one thread's samples in its order and its descriptor.
+TEST(GamutDescriptor, BuiltOnAnExecutorItIsTheOneThreadsOwn) {
+    const Device& d = referenceDevice();
+    const Substrate& skin = *findSubstrate("monk-08");
+    const Mixer mixer(d, skin, Colorimeter());
+    Executor pool(3);
+    const GamutSamples one = sampleGamut(mixer, d), many = sampleGamut(mixer, d, {}, pool);
+    ASSERT_EQ(one.colours.size(), many.colours.size());
+    ASSERT_EQ(one.concentrations.size(), many.concentrations.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < one.colours.size(); ++i)
+        differ += one.colours[i].L != many.colours[i].L || one.colours[i].a != many.colours[i].a || one.colours[i].b != many.colours[i].b ||
+                  one.concentrations[i] != many.concentrations[i];
+    EXPECT_EQ(differ, 0u);
+    const GamutDescriptor& serial = gamutOf("monk-08");
+    const GamutDescriptor parallel = GamutDescriptor::fromDevice(d, skin, GamutSamplingOptions{}, pool);
+    ASSERT_TRUE(parallel.hasMappingCore());
+    EXPECT_EQ(parallel.volume(), serial.volume());
+    int ranges = 0;
+    for (double L = 1; L < 100; L += 3)
+        for (double h = 0; h < 360; h += 5) {
+            EXPECT_EQ(parallel.chromaRange(L, h), serial.chromaRange(L, h)) << L << " " << h;
+            EXPECT_EQ(parallel.mappingCore().chromaRange(L, h), serial.mappingCore().chromaRange(L, h)) << L << " " << h;
+            ranges += serial.mappingCore().chromaRange(L, h) != serial.chromaRange(L, h);
+        }
+    EXPECT_GT(ranges, 0) << "the core narrows some cells, so comparing cores means something";
+    // A sketch's samples are about a tenth of them.
+    const GamutSamples sketch = sampleGamut(mixer, d, GamutSamplingOptions::sketch(), pool);
+    EXPECT_LT(sketch.colours.size(), one.colours.size() / 8);
+    EXPECT_GT(sketch.colours.size(), one.colours.size() / 20);
+}
+
 TEST(GamutDescriptor, DarkerSkinsHaveSmallerGamutsWithTheWhiteTowardTheBoundary) {
     // Monk 5 → 6 → 8 darken; TCS15 is darker than TCS13.
     const char* chain[] = {"white-silicone", "monk-05", "monk-06", "monk-08"};

@@ -65,6 +65,38 @@ TEST(PreviewEngine, ComputesThePreviewWithProgressThatRisesToTheEnd) {
     EXPECT_EQ(s2.meanDeltaE00(), r.stats.meanDeltaE00());
 }
 
+// Issue 29: the studio's first look at a skin it has not seen is a sketch (a tenth of the
+// gamut's mixtures, a coarser mapping core, the grid unrefined), close to the full table: what
+// the artist sees for the half second until the full table replaces it.
+TEST(PreviewEngine, ASketchOfASkinIsCloseToItsFullTable) {
+    for (const char* id : {"monk-02", "monk-08"})
+        for (MappingStrategy s : {MappingStrategy::Direct, MappingStrategy::Sgck}) {
+            SCOPED_TRACE(std::string(id) + " " + toString(s));
+            auto full = monk(id, s), sketch = monk(id, s);
+            ASSERT_TRUE(bakePreviewLut(*full, Executor::shared()));
+            sketch->sketch = true;
+            sketch->whiteGamut = full->whiteGamut; // kept by the studio from the first bake
+            ASSERT_TRUE(bakePreviewLut(*sketch, Executor::shared()));
+            EXPECT_TRUE(sketch->lut.blocks.empty()) << "a sketch is not refined";
+            EXPECT_FALSE(full->lut.blocks.empty());
+            EXPECT_NE(sketch->skinGamut->volume(), full->skinGamut->volume()) << "its own, coarser gamut";
+            double sum = 0, worst = 0;
+            const std::size_t n = full->lut.nodeCount();
+            for (std::size_t i = 0; i < n; ++i) {
+                const float* a = full->lut.display.data() + i * 3;
+                const float* b = sketch->lut.display.data() + i * 3;
+                const double d = deltaE2000(srgbToLab(Rgb{a[0], a[1], a[2]}), srgbToLab(Rgb{b[0], b[1], b[2]}));
+                sum += d;
+                worst = std::max(worst, d);
+            }
+            std::printf("%s %s: sketch vs full 17^3 table: mean %.2f, max %.2f dE00\n", id, toString(s).c_str(), sum / n, worst);
+            // Measured: Monk 02 0.14 / 0.22 mean, Monk 08 1.1 / 1.1 (the dark skin's gamut is
+            // the one a coarse sampling misses most), at most 8.
+            EXPECT_LT(sum / n, std::string(id) == "monk-02" ? 0.4 : 1.5);
+            EXPECT_LT(worst, 10.0);
+        }
+}
+
 // Issue 29: the CLI writes the prediction a band of rows at a time (a 48 MP design's prediction is
 // never held whole). The bands are applyPreviewLut's pixels, statistics and out-of-gamut count
 // exactly, the heat map heatMapImage's; and ImageWriter's bytes are saveImage's.

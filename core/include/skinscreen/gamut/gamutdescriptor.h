@@ -9,6 +9,7 @@
 // the skin's own hue. Queries interpolate bilinearly between sector centres.
 
 #include <skinscreen/colorimetry/color.h>
+#include <skinscreen/common/executor.h>
 #include <skinscreen/km/mixing.h>
 
 #include <atomic>
@@ -29,6 +30,19 @@ struct GamutSamplingOptions {
     std::size_t interiorSamples = 150000;
     /// Polled every few thousand mixtures: once set, the sampling stops (what it has is partial).
     const std::atomic<bool>* cancel = nullptr;
+    /// fromDevice's mapping core: each cell's outer bound found to 1/2^n of its interval.
+    int coreBisections = 7;
+    /// Whether GamutSamples keeps each mixture's concentrations (fromDevice needs only the
+    /// colours: a heap vector a mixture, 40 MB for the full sampling, left in the threads'
+    /// malloc arenas when sampled on an executor).
+    bool keepConcentrations = true;
+
+    /// About a tenth of the mixtures (liftoff levels 0.3 mm apart, 20,000 interior ones): the
+    /// studio's sketch of a skin it has not seen, a first look in well under 0.1 s while the full
+    /// gamut is built. Measured on Monk 02, 05 and 09 against the full sampling, the 17³ tables
+    /// differ by 0.06–0.7 ΔE00 mean (Direct), 0.08–1.5 (SGCK), 0.3–0.8 (HPMINDE), up to 13 at the
+    /// gamut's edge; a few in ten thousand nodes flip their out-of-gamut flag.
+    static GamutSamplingOptions sketch();
 };
 
 /// Every reachable mixture of the sampling grid and its colour.
@@ -37,6 +51,8 @@ struct GamutSamples {
     std::vector<Concentrations> concentrations;
 };
 GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSamplingOptions& options = {});
+/// The same samples in the same order, in pieces on `executor`.
+GamutSamples sampleGamut(const Mixer& mixer, const Device& device, const GamutSamplingOptions& options, Executor& executor);
 
 class GamutDescriptor {
 public:
@@ -50,6 +66,9 @@ public:
     /// (buildMappingCore) for the separation the preview pipeline uses.
     /// Cancelled (`cancel` set): a partial descriptor, not to be used.
     static GamutDescriptor fromDevice(const Device& device, const Substrate& substrate, const std::atomic<bool>* cancel = nullptr);
+    /// The same from `sampling`'s mixtures, the mapping core's hue sectors on `executor`.
+    static GamutDescriptor fromDevice(const Device& device, const Substrate& substrate, const GamutSamplingOptions& sampling,
+                                      Executor& executor);
 
     /// The part of this gamut that focal-point mapping (Direct, Adapted, Morph, SGCK) maps onto.
     ///
@@ -67,6 +86,9 @@ public:
     /// SeparationOptions::preview()) and keeps it. `tolerance` in ΔE*ab.
     void buildMappingCore(const Separator& separator, double tolerance = kCoreToleranceDeltaE,
                           const std::atomic<bool>* cancel = nullptr);
+    /// The same, a hue sector an item on `executor` (the same cells: each sector is its own).
+    void buildMappingCore(const Separator& separator, double tolerance, const std::atomic<bool>* cancel, Executor& executor,
+                          int bisections = 7);
     static constexpr double kCoreToleranceDeltaE = 0.3; ///< ΔE*ab between a cell's point and its separation
 
     /// Whether a colour is inside, with `chromaTolerance` of slack (ΔE*ab) on the chroma bounds.
@@ -107,6 +129,8 @@ public:
     const std::vector<std::pair<double, double>>& footprint() const { return m_footprint; }
 
 private:
+    void buildCoreSectors(const Separator& separator, double tolerance, const std::atomic<bool>* cancel, Executor* executor,
+                          int bisections);
     // fromSamples' steps after binning the samples.
     void closeSamplingGaps(const std::vector<double>& reachOut);
     void smoothAcrossHueAndChroma();

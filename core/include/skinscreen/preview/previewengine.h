@@ -41,6 +41,10 @@ struct PreviewContext {
     /// The substrate's and the white sheet's gamuts: reused when given, else built by the bake.
     std::shared_ptr<const GamutDescriptor> skinGamut;
     std::shared_ptr<const GamutDescriptor> whiteGamut;
+    /// A sketch: the gamuts it builds from GamutSamplingOptions::sketch()'s tenth of the
+    /// mixtures, and the grid without its refinement (the studio's first look at a skin it has
+    /// not seen, in about 0.1 s; its table is for those moments only, its gamuts not to be kept).
+    bool sketch = false;
 
     static std::shared_ptr<PreviewContext> create(const Device& device, const Substrate& substrate,
                                                   MappingStrategy strategy, int lutSize = 33,

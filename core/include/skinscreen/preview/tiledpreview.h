@@ -82,8 +82,8 @@ private:
     std::shared_ptr<const PreviewContext> m_ctx;
     std::shared_ptr<const TiledImage> m_design;
     std::vector<std::size_t> m_offsets; // first tile index of each level
-    mutable std::once_flag m_kernelOnce;
-    mutable std::unique_ptr<const PreviewKernel8> m_kernel; // 8-bit designs' tiles, built at the first
+    mutable std::mutex m_kernelMutex;
+    mutable std::unique_ptr<const PreviewKernel8> m_kernel; // 8-bit designs' tiles, built for the first
     mutable std::mutex m_mutex;
     std::vector<std::shared_ptr<const PreviewTile>> m_tiles;
 };
