@@ -1,12 +1,11 @@
 #include "displaycolour.h"
+#include "previewtask.h"
 #include "studiopool.h"
 
 #include <QColorSpace>
 #include <QFile>
 #include <QGuiApplication>
-#include <QThreadPool>
 #include <QWindow>
-#include <QtConcurrent/QtConcurrentMap>
 
 #include <vector>
 
@@ -133,22 +132,24 @@ Result<std::shared_ptr<const MonitorTransform>> DisplayColour::forChoice(const Q
     return std::make_shared<const MonitorTransform>(std::move(t).value());
 }
 
-/// Runs f(firstRow, endRow) over `rows` in chunks on the studio's worker pool (the calling thread
-/// joins in), for images worth it; small ones in one go. Not the global pool: Qt's raster engine
-/// splits the GUI thread's own paints over it and waits for them, so a 48 MP conversion there
-/// held the window for 0.37 s (studio_benchmarks with SKINSCREEN_STALL_STACKS: QProgressBar's
-/// paint in QSemaphore::acquire under QRasterPaintEngine::drawLines).
+/// Runs f(firstRow, endRow) over `rows` in chunks on the studio's executor, for images worth it;
+/// small ones in one go. The calling thread takes every chunk no pool thread is free for, so the
+/// GUI thread never waits behind the pool's queue: with QtConcurrent::blockingMap it did, and a
+/// decoding design's proxy held the window for 92 ms while a skin's gamut was built
+/// (studio_benchmarks with SKINSCREEN_STALL_STACKS: toDisplayImage in QFuture::waitForFinished).
+/// Not Qt's global pool either: its raster engine splits the GUI thread's own paints over it and
+/// waits for them, so a 48 MP conversion there held the window for 0.37 s (QProgressBar's paint
+/// in QSemaphore::acquire under QRasterPaintEngine::drawLines).
 template <typename F> void forRowChunks(int rows, std::size_t pixels, F f) {
     if (pixels < (std::size_t(1) << 18) || rows < 8) {
         f(0, rows);
         return;
     }
-    QThreadPool* pool = studioWorkerPool();
-    const int chunks = std::max(2, std::min(rows / 4, pool->maxThreadCount() * 2));
-    std::vector<std::pair<int, int>> ranges;
-    for (int c = 0; c < chunks; ++c)
-        ranges.emplace_back(rows * c / chunks, rows * (c + 1) / chunks);
-    QtConcurrent::blockingMap(pool, ranges, [&f](const std::pair<int, int>& r) { f(r.first, r.second); });
+    Executor& executor = studioExecutor();
+    const int chunks = std::max(2, std::min(rows / 4, executor.threadCount() * 4));
+    executor.parallelFor(std::size_t(chunks), [&](std::size_t c) {
+        f(int(std::size_t(rows) * c / std::size_t(chunks)), int(std::size_t(rows) * (c + 1) / std::size_t(chunks)));
+    });
 }
 
 /// The core image (straight alpha, 0–1) as 8-bit RGBA, each row through `monitor` when given.
