@@ -221,7 +221,7 @@ void PreviewController::startJob() {
         startLook(m_quickCtx, Stage::QuickLook);
         return;
     }
-    // A skin whose gamut is not known yet (about 0.4 s to build): a sketch of it first, from a
+    // A skin whose gamut is not known yet (0.15-0.25 s to build with its table): a sketch first, from a
     // tenth of its mixtures, then the full table builds the gamut (GamutSamplingOptions::sketch).
     m_sketch = !m_quickCtx->skinGamut;
     m_quickCtx->sketch = m_sketch;
