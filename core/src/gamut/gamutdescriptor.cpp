@@ -199,11 +199,8 @@ GamutDescriptor descriptorOf(const Device& device, const Substrate& substrate, G
     if (cancel && cancel->load()) return {}; // partial samples: no hull worth building (the caller discards it)
     GamutDescriptor g = GamutDescriptor::fromSamples(samples.colours, mixer.substrateLab());
     if (cancel && cancel->load()) return g;
-    const Separator separator(mixer, device, SeparationOptions::preview());
-    if (executor)
-        g.buildMappingCore(separator, GamutDescriptor::kCoreToleranceDeltaE, cancel, *executor, o.coreBisections);
-    else
-        g.buildMappingCore(separator, GamutDescriptor::kCoreToleranceDeltaE, cancel);
+    g.buildMappingCore(Separator(mixer, device, SeparationOptions::preview()), GamutDescriptor::kCoreToleranceDeltaE, cancel,
+                       executor, o.coreBisections);
     return g;
 }
 
@@ -218,18 +215,10 @@ GamutDescriptor GamutDescriptor::fromDevice(const Device& device, const Substrat
     return descriptorOf(device, substrate, sampling, sampling.cancel, &executor);
 }
 
-void GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance, const std::atomic<bool>* cancel) {
-    // On the calling thread: the core starts no threads of its own (architecture.md, Threads).
-    buildCoreSectors(separator, tolerance, cancel, nullptr, 7);
-}
-
 void GamutDescriptor::buildMappingCore(const Separator& separator, double tolerance, const std::atomic<bool>* cancel,
-                                       Executor& executor, int bisections) {
-    buildCoreSectors(separator, tolerance, cancel, &executor, bisections);
-}
-
-void GamutDescriptor::buildCoreSectors(const Separator& separator, double tolerance, const std::atomic<bool>* cancel,
                                        Executor* executor, int bisections) {
+    // Without an executor on the calling thread: the core starts no threads of its own
+    // (architecture.md, Threads).
     auto core = std::make_shared<GamutDescriptor>(*this);
     core->m_core.reset();
     auto sector = [&](std::size_t sectorIndex) {

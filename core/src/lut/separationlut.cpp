@@ -502,6 +502,14 @@ typedef float v8 __attribute__((vector_size(32)));
 // Encoded sRGB 0–1 to 8 bits as the tiles hold it: clamped, rounded.
 inline std::uint8_t toByte(float v) { return std::uint8_t(std::clamp(v, 0.f, 1.f) * 255.f + 0.5f); }
 
+// A prediction (encoded sRGB) at partial alpha `a` over the bare skin (linear light), encoded:
+// the design's anti-aliased edges, as applyLutRows and PreviewKernel8 blend them.
+inline Rgb overSkin(float r, float g, float b, float a, const Rgb& bareLinear) {
+    const Rgb lin = srgbDecode(Rgb{r, g, b});
+    return {srgbEncode(a * lin.r + (1 - a) * bareLinear.r), srgbEncode(a * lin.g + (1 - a) * bareLinear.g),
+            srgbEncode(a * lin.b + (1 - a) * bareLinear.b)};
+}
+
 } // namespace
 
 void applyLutRgb8(const SeparationLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,
@@ -538,9 +546,9 @@ PreviewKernel8::PreviewKernel8(const SeparationLut& lut, const Lab& bareSkin) {
         [](const float* v, v8& o) { o = v8{v[0], v[1], v[2], v[3], v[4], 0.f, 0.f, 0.f}; },
         [](int v) { return v * (1.f / 255.f); });
     for (int v = 0; v < 256; ++v) m_alpha[std::size_t(v)] = v * (1.f / 255.f);
-    m_bare = clampUnit(labToSrgb(bareSkin));
-    m_bareLinear = srgbDecode(m_bare);
-    m_bareBytes = {toByte(float(m_bare.r)), toByte(float(m_bare.g)), toByte(float(m_bare.b))};
+    const Rgb bare = clampUnit(labToSrgb(bareSkin));
+    m_bareLinear = srgbDecode(bare);
+    m_bareBytes = {toByte(float(bare.r)), toByte(float(bare.g)), toByte(float(bare.b))};
 }
 
 PreviewKernel8::~PreviewKernel8() = default;
@@ -556,13 +564,13 @@ void PreviewKernel8::apply(const std::uint8_t* rgba, std::size_t pixels, std::ui
     for (std::size_t p = 0; p < pixels; ++p) {
         const std::uint8_t* px = rgba + p * 4;
         const float a = m_alpha[px[3]];
+        if (deltaE00) deltaE00[p] = 0.f; // where alpha < 0.5, as applyLutRows leaves them
+        if (outOfGamut) outOfGamut[p] = 0;
         if (!(a > 0.f)) {
             if (predicted) {
                 std::uint8_t* o = predicted + p * 4;
                 o[0] = m_bareBytes[0], o[1] = m_bareBytes[1], o[2] = m_bareBytes[2], o[3] = 255;
             }
-            if (deltaE00) deltaE00[p] = 0.f;
-            if (outOfGamut) outOfGamut[p] = 0;
             continue;
         }
         v8 v;
@@ -572,11 +580,8 @@ void PreviewKernel8::apply(const std::uint8_t* rgba, std::size_t pixels, std::ui
             if (a >= 1.f) {
                 o[0] = toByte(v[0]), o[1] = toByte(v[1]), o[2] = toByte(v[2]);
             } else {
-                // Partial alpha (the design's edges): blended with the skin in linear light.
-                const Rgb lin = srgbDecode(Rgb{v[0], v[1], v[2]});
-                o[0] = toByte(float(srgbEncode(a * lin.r + (1 - a) * m_bareLinear.r)));
-                o[1] = toByte(float(srgbEncode(a * lin.g + (1 - a) * m_bareLinear.g)));
-                o[2] = toByte(float(srgbEncode(a * lin.b + (1 - a) * m_bareLinear.b)));
+                const Rgb c = overSkin(v[0], v[1], v[2], a, m_bareLinear);
+                o[0] = toByte(float(c.r)), o[1] = toByte(float(c.g)), o[2] = toByte(float(c.b));
             }
             o[3] = 255;
         }
@@ -590,9 +595,6 @@ void PreviewKernel8::apply(const std::uint8_t* rgba, std::size_t pixels, std::ui
             s.sumDeltaE00 += de;
             s.sumSquaredDeltaE00 += double(de) * de;
             s.maxDeltaE00 = std::max(s.maxDeltaE00, double(de));
-        } else {
-            if (deltaE00) deltaE00[p] = 0.f;
-            if (outOfGamut) outOfGamut[p] = 0;
         }
     }
     stats.merge(s);
@@ -630,10 +632,10 @@ void applyLutRows(const SeparationLut& lut, const Lab& bareSkin, const Image& de
                 o[1] = s.g;
                 o[2] = s.b;
             } else {
-                const Rgb lin = srgbDecode(Rgb{s.r, s.g, s.b});
-                o[0] = float(srgbEncode(a * lin.r + (1 - a) * bareLinear.r));
-                o[1] = float(srgbEncode(a * lin.g + (1 - a) * bareLinear.g));
-                o[2] = float(srgbEncode(a * lin.b + (1 - a) * bareLinear.b));
+                const Rgb c = overSkin(s.r, s.g, s.b, a, bareLinear);
+                o[0] = float(c.r);
+                o[1] = float(c.g);
+                o[2] = float(c.b);
             }
             if (a >= 0.5f) {
                 const double de = std::max(0.f, s.deltaE00);

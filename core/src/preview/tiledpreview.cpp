@@ -24,7 +24,7 @@ std::shared_ptr<PreviewTile> TiledPreview::compute(int level, int tx, int ty, un
     const bool statistics = (planes & TilePlanes::Statistics) && level == 0;
     if (m_design->depth() == SampleDepth::UInt8) {
         // 8-bit tiles straight from their bytes into the planes asked for (PreviewKernel8: the
-        // same pixels as below within 1 LSB, about four times faster).
+        // same floats as below, about four times faster).
         const PreviewKernel8* kernel;
         {
             // A mutex, not std::call_once: libstdc++'s call_once keeps its callable in a

@@ -37,11 +37,12 @@ struct GamutSamplingOptions {
     /// malloc arenas when sampled on an executor).
     bool keepConcentrations = true;
 
-    /// About a tenth of the mixtures (liftoff levels 0.3 mm apart, 20,000 interior ones): the
-    /// studio's sketch of a skin it has not seen, a first look in well under 0.1 s while the full
-    /// gamut is built. Measured on Monk 02, 05 and 09 against the full sampling, the 17³ tables
-    /// differ by 0.06–0.7 ΔE00 mean (Direct), 0.08–1.5 (SGCK), 0.3–0.8 (HPMINDE), up to 13 at the
-    /// gamut's edge; a few in ten thousand nodes flip their out-of-gamut flag.
+    /// About a tenth of the mixtures (liftoff levels 0.3 mm apart, 20,000 interior ones) and a
+    /// mapping core to 1/32 of each cell: the studio's sketch of a skin it has not seen, its 17³
+    /// table in 46–97 ms on two threads while the full gamut is built (BM_FirstTableOfANewSkin).
+    /// Measured on Monk 02, 05, 08 and CIE TCS 13 against the full sampling, the 17³ tables
+    /// differ by 0.14–1.09 ΔE00 mean (Direct), 0.16–1.08 (SGCK), 0.28–0.57 (HPMINDE), the dark
+    /// Monk 08 most, up to 7.9 at the gamut's edge.
     static GamutSamplingOptions sketch();
 };
 
@@ -84,11 +85,10 @@ public:
     bool hasMappingCore() const { return m_core != nullptr; }
     /// Builds the mapping core from `separator` (a Separator for this device and substrate, with
     /// SeparationOptions::preview()) and keeps it. `tolerance` in ΔE*ab.
+    /// The core's hue sectors an item on `executor` when given (the same cells: each sector is its
+    /// own), else on the calling thread; each cell's outer bound to 1/2^bisections of its interval.
     void buildMappingCore(const Separator& separator, double tolerance = kCoreToleranceDeltaE,
-                          const std::atomic<bool>* cancel = nullptr);
-    /// The same, a hue sector an item on `executor` (the same cells: each sector is its own).
-    void buildMappingCore(const Separator& separator, double tolerance, const std::atomic<bool>* cancel, Executor& executor,
-                          int bisections = 7);
+                          const std::atomic<bool>* cancel = nullptr, Executor* executor = nullptr, int bisections = 7);
     static constexpr double kCoreToleranceDeltaE = 0.3; ///< ΔE*ab between a cell's point and its separation
 
     /// Whether a colour is inside, with `chromaTolerance` of slack (ΔE*ab) on the chroma bounds.
@@ -129,8 +129,6 @@ public:
     const std::vector<std::pair<double, double>>& footprint() const { return m_footprint; }
 
 private:
-    void buildCoreSectors(const Separator& separator, double tolerance, const std::atomic<bool>* cancel, Executor* executor,
-                          int bisections);
     // fromSamples' steps after binning the samples.
     void closeSamplingGaps(const std::vector<double>& reachOut);
     void smoothAcrossHueAndChroma();

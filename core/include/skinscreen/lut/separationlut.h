@@ -188,7 +188,7 @@ public:
 private:
     struct Tables;
     std::unique_ptr<const Tables> m_tables;
-    Rgb m_bare, m_bareLinear;
+    Rgb m_bareLinear;
     std::array<std::uint8_t, 3> m_bareBytes{};
     std::array<float, 256> m_alpha{};
 };
