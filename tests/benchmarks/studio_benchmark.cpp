@@ -163,6 +163,12 @@ void artistScenario(MainWindow& w, benchmark::State& state, double openedAt, QEl
         state.counters["drag_previews_shown"] = double(shown.size()); // the latest colour wins: fewer than asked
         rc->endLivePreview();
         rc->setKeyColour(0, colours[0]);
+        // The edit's full-size rendering (on the pool for a large design), then its preview: both
+        // count in the time and in the peak memory.
+        QElapsedTimer renderWait;
+        renderWait.start();
+        while (renderWait.elapsed() < 60000 && !w.document()->hasRecolouredDesign()) QTest::qWait(20);
+        state.counters["recoloured_s"] = renderWait.nsecsElapsed() / 1e9;
     }
     while (w.isPreviewRunning()) done.wait(20);
     QTest::qWait(200);
