@@ -477,6 +477,7 @@ const std::vector<Command>& commands() {
         {"preview", "predicted appearance of a design on a skin (PNG/TIFF), --json statistics", cmdPreview},
         {"recolour", "key colours, the ones that will not show on a skin, and harmonious replacements (Eq. 9)", cmdRecolour},
         {"coverup", "plan a new design over an old tattoo (Eq. 10) against the rule of thumb", cmdCoverup},
+        {"tryon", "the predicted tattoo on a photo of the client's skin, and the client proof (PDF)", cmdTryOn},
         {"icc", "the tattoo on a skin as an ICC output profile (CMYK / n-colour) for soft-proofing in Krita, Photoshop, GIMP", cmdIcc},
         {"ocio-config", "the tattoo on a skin as an OpenColorIO config (display sRGB, views Design and 'Tattoo on SKIN') for Krita, Blender", cmdOcioConfig},
         {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},

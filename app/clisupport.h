@@ -97,6 +97,8 @@ std::optional<int> lutSizeFor(const QCommandLineParser& p, const DesignInput& in
 
 // The cover-up command (cli_coverup.cpp).
 int cmdCoverup(const QStringList& args);
+// The try-on and its client proof (cli_tryon.cpp).
+int cmdTryOn(const QStringList& args);
 // The recolour command (cli_recolour.cpp).
 int cmdRecolour(const QStringList& args);
 // The project command (cli_project.cpp).

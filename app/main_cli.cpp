@@ -28,7 +28,7 @@ bool isSvg(const std::string& name) {
 bool needsFonts(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--plot" || a == "--preview" || a == "--report" || (i == 1 && a == "target") || isSvg(a)) return true;
+        if (a == "--plot" || a == "--preview" || a == "--report" || a == "--proof" || (i == 1 && a == "target") || isSvg(a)) return true;
         if (a.size() > 11 && a.compare(a.size() - 11, 11, skinscreen::kProjectSuffix) == 0) {
             auto p = skinscreen::loadProjectFile(a); // a project whose design is an SVG
             if (p && (isSvg(p->design.fileName) || p->design.storage == skinscreen::ProjectDesign::Storage::Sample))

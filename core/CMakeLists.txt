@@ -47,6 +47,7 @@ add_library(skinscreen_core
     src/fabrication/liftoffmerge.cpp
     src/project/project.cpp
     src/skin/photoskin.cpp
+    src/tryon/tryon.cpp
     src/skin/replicate.cpp
     src/recolour/harmony.cpp
     src/recolour/palette.cpp

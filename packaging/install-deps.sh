@@ -10,7 +10,7 @@ PACKAGES=(
     libeigen3-dev libceres-dev nlohmann-json3-dev
     libopenimageio-dev openimageio-tools libopencolorio-dev liblcms2-dev libxcb1-dev
     libgtest-dev libgmock-dev libbenchmark-dev
-    xvfb xauth locales
+    xvfb xauth locales poppler-utils
     desktop-file-utils appstream shared-mime-info dpkg-dev file
     clang libclang-rt-14-dev
 )

@@ -1,6 +1,6 @@
 # Sources live in folders by the artist's workflow (each folder's README.md says what is in it);
 # every folder is on the include path, so a file includes another by its name alone.
-set(SKINSCREEN_UI_FOLDERS common document skin preview recolour coverup lab machine window)
+set(SKINSCREEN_UI_FOLDERS common document skin preview recolour coverup consult lab machine window)
 list(TRANSFORM SKINSCREEN_UI_FOLDERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE SKINSCREEN_UI_INCLUDE_DIRS)
 
 # skinscreen::qt — the Qt glue the CLI shares with the studio, without Widgets: design loading
@@ -17,6 +17,7 @@ add_library(skinscreen_qt STATIC
     common/studiotranslations.cpp common/studiotranslations.h
     preview/displaycolour.cpp preview/displaycolour.h
     common/studiopool.cpp common/studiopool.h
+    consult/clientproof.cpp consult/clientproof.h
 )
 add_library(skinscreen::qt ALIAS skinscreen_qt)
 set_target_properties(skinscreen_qt PROPERTIES AUTOMOC ON)

@@ -240,4 +240,24 @@ Result<std::vector<Proposal>> proposeReplacements(const std::vector<Rgb>& keyCol
     return out;
 }
 
+Message colourName(const Lab& lab) {
+    const LCh c = labToLch(lab);
+    if (c.L < 18 && c.C < 20) return SKS_MSG("black");
+    if (c.C < 8) return c.L > 88 ? SKS_MSG("white") : c.L < 35 ? SKS_MSG("dark grey") : SKS_MSG("grey");
+    const double h = std::fmod(c.h + 360.0, 360.0);
+    const bool dark = c.L < 40;
+    // CIELAB hue angles of the sRGB primaries and secondaries: red 40°, yellow 103°, green 136°,
+    // cyan 196°, blue 306°, magenta 328°.
+    if (h >= 355 || h < 50) return c.L > 70 ? SKS_MSG("pink") : dark ? SKS_MSG("dark red") : SKS_MSG("red");
+    if (h < 75) return c.L < 55 ? SKS_MSG("brown") : SKS_MSG("orange");
+    if (h < 108) return c.L < 55 ? SKS_MSG("olive") : SKS_MSG("yellow");
+    if (h < 130) return SKS_MSG("yellow-green");
+    if (h < 170) return dark ? SKS_MSG("dark green") : SKS_MSG("green");
+    if (h < 235) return SKS_MSG("turquoise");
+    if (h < 314) return c.L < 22 ? SKS_MSG("dark blue") : SKS_MSG("blue"); // sRGB's blue itself is L* 32
+    if (h < 324) return SKS_MSG("violet");
+    if (c.L < 45) return SKS_MSG("purple");
+    return SKS_MSG("magenta");
+}
+
 } // namespace skinscreen

@@ -47,6 +47,12 @@ struct KeyReport {
     std::vector<Message> reasonMessages(const ProblemThresholds& t) const; ///< each reason with its figures, to translate
 };
 
+/// A colour's everyday name ("yellow", "dark blue", "brown", "grey"), for the artist and the
+/// client proof: the CIELAB hue in eleven sectors, with lightness and chroma for black, white,
+/// grey, brown, pink and olive. Hand-written: nothing in the stack names colours, and these
+/// few names are what an artist says to a client (not the 267 ISCC-NBS categories).
+Message colourName(const Lab& lab);
+
 /// Each key's prediction and the rules it breaks. `keyColours` (one per key) are the colours
 /// the keys have now (after earlier edits).
 std::vector<KeyReport> reviewKeys(const std::vector<Rgb>& keyColours, const SeparationLut& lut, const Lab& skin,
