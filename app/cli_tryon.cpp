@@ -162,6 +162,7 @@ int cmdTryOn(const QStringList& args) {
         if (!(widthMm > 0)) return fail(QStringLiteral("--proof needs the design's size: --width-mm W or --ruler X1,Y1,X2,Y2,MM"));
         ClientProofInput proof;
         proof.designName = QFileInfo(input->source).fileName();
+        proof.locale = QLocale(QLocale::English, QLocale::UnitedKingdom); // the CLI speaks English
         proof.clientName = p.value(QStringLiteral("client"));
         proof.design = design;
         proof.tryOn = std::make_shared<const Image>(tried->image);

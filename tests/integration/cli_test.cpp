@@ -1638,3 +1638,108 @@ TEST(Studio, HelpAndVersionNeedNoDisplay) {
         }
     }
 }
+
+// skinscreen tryon: the fish on a photo of Monk 08's skin under a lighting gradient, the photo
+// untouched away from it, the skin from the option or picked from the photo, the same files on a
+// German desktop, the client proof a PDF whose text names the skin and the size and whose pages
+// hold the images; bad input refused with nothing written.
+TEST(Cli, TryOnPutsThePredictionOnThePhotoAndWritesTheClientProof) {
+    QTemporaryDir dir;
+    const QString fish = paintFish(dir.filePath(QStringLiteral("fish.png")));
+    const Substrate* monk08 = findSubstrate("monk-08");
+    ASSERT_NE(monk08, nullptr);
+    const Lab skin = Mixer(referenceDevice(), *monk08, Colorimeter()).substrateLab();
+    const Rgb lin = srgbDecode(clampUnit(labToSrgb(skin)));
+    Image photo = Image::filled(400, 300, 0, 0, 0, 1);
+    for (int y = 0; y < photo.height; ++y)
+        for (int x = 0; x < photo.width; ++x) {
+            const double g = 0.7 + 0.5 * x / 400.0;
+            float* p = photo.pixel(x, y);
+            for (int c = 0; c < 3; ++c) p[c] = float(std::round(srgbEncode(std::min(1.0, (&lin.r)[c] * g)) * 255) / 255);
+        }
+    const QString photoPath = dir.filePath(QStringLiteral("arm.png"));
+    ASSERT_TRUE(saveImage(photoPath.toStdString(), photo, 8));
+    const QString corners = QStringLiteral("120.5,60,330,80,320,230,110,210");
+    auto run = [&](const QString& sub, QStringList extra, const QString& locale = QString()) {
+        QDir().mkpath(dir.filePath(sub));
+        QStringList args{QStringLiteral("tryon"), fish, QStringLiteral("--photo"), photoPath, QStringLiteral("--corners"), corners,
+                         QStringLiteral("-o"), dir.filePath(sub + QStringLiteral("/out.png")), QStringLiteral("--json")};
+        return cli(args + extra, locale);
+    };
+    const CliRun r = run(QStringLiteral("c"), {QStringLiteral("--substrate"), QStringLiteral("monk-08"), QStringLiteral("--width-mm"),
+                                               QStringLiteral("60"), QStringLiteral("--proof"), dir.filePath(QStringLiteral("c/proof.pdf")),
+                                               QStringLiteral("--client"), QStringLiteral("Ana Lima")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(j.value(QStringLiteral("substrate")).toString(), QStringLiteral("monk-08"));
+    const QJsonArray lab = j.value(QStringLiteral("skin_lab")).toArray();
+    ASSERT_EQ(lab.size(), 3);
+    EXPECT_LT(deltaE2000(Lab{lab[0].toDouble(), lab[1].toDouble(), lab[2].toDouble()}, skin), 0.05);
+    const double tattooed = j.value(QStringLiteral("tattooed_pixels")).toDouble();
+    EXPECT_GT(tattooed, 11000); // the fish's body is about 0.45 of a ~205 × 160 px quad
+    EXPECT_LT(tattooed, 210.0 * 170.0);
+    EXPECT_DOUBLE_EQ(j.value(QStringLiteral("placement")).toObject().value(QStringLiteral("corners")).toArray()[0].toArray()[0].toDouble(), 120.5);
+    EXPECT_DOUBLE_EQ(j.value(QStringLiteral("placement")).toObject().value(QStringLiteral("width_mm")).toDouble(), 60);
+    // Away from the design the photo's bytes; under it, darker than the skin (the fish's inks).
+    auto out = loadImage(dir.filePath(QStringLiteral("c/out.png")).toStdString());
+    ASSERT_TRUE(out);
+    for (int y = 0; y < 300; y += 7)
+        for (int x = 0; x < 400; x += 7) {
+            if (x >= 108 && x <= 332 && y >= 58 && y <= 232) continue;
+            for (int c = 0; c < 3; ++c)
+                ASSERT_EQ(std::lround(out->pixel(x, y)[c] * 255), std::lround(photo.pixel(x, y)[c] * 255)) << x << "," << y;
+        }
+    const float* body = out->pixel(220, 140);
+    EXPECT_LT(body[0], photo.pixel(220, 140)[0] - 0.05f);
+    // The proof: a PDF whose text names the skin, the size and the client, and whose pages hold
+    // the try-on, the design and the prediction.
+    const QString pdf = dir.filePath(QStringLiteral("c/proof.pdf"));
+    EXPECT_TRUE(fileBytes(pdf).startsWith("%PDF-"));
+    QProcess text;
+    text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    ASSERT_TRUE(text.waitForFinished(60000)) << "pdftotext (poppler-utils) must be installed";
+    const QString words = QString::fromUtf8(text.readAllStandardOutput());
+    EXPECT_TRUE(words.contains(QString::fromStdString(monk08->name))) << words.toStdString();
+    EXPECT_TRUE(words.contains(QStringLiteral("60 × 38 mm"))) << words.toStdString(); // 320 × 200 px at 60 mm
+    EXPECT_TRUE(words.contains(QStringLiteral("Ana Lima")));
+    EXPECT_TRUE(words.contains(QStringLiteral("Estimated machine time")));
+    EXPECT_TRUE(words.contains(QStringLiteral("yellow"))) << "the key colours named";
+    QProcess images;
+    images.start(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+    ASSERT_TRUE(images.waitForFinished(60000));
+    const QStringList rows = QString::fromUtf8(images.readAllStandardOutput()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    int pictures = 0;
+    for (const QString& row : rows.mid(2)) pictures += row.simplified().section(QLatin1Char(' '), 2, 2) == QLatin1String("image");
+    EXPECT_GE(pictures, 3) << rows.join(QLatin1Char('\n')).toStdString();
+    // The same files on a German desktop.
+    const CliRun de = run(QStringLiteral("de"), {QStringLiteral("--substrate"), QStringLiteral("monk-08")}, QStringLiteral("de_DE.UTF-8"));
+    ASSERT_EQ(de.code, 0) << de.err.toStdString();
+    EXPECT_EQ(fileBytes(dir.filePath(QStringLiteral("de/out.png"))), fileBytes(dir.filePath(QStringLiteral("c/out.png"))));
+    // The skin picked from the photo at a lit spot: the skin there, balanced as it is.
+    const CliRun picked = run(QStringLiteral("pick"), {QStringLiteral("--skin-at"), QStringLiteral("380,20")});
+    ASSERT_EQ(picked.code, 0) << picked.err.toStdString();
+    const QJsonObject pj = QJsonDocument::fromJson(picked.out.toUtf8()).object();
+    EXPECT_EQ(pj.value(QStringLiteral("skin_source")).toString(), QStringLiteral("photo"));
+    const QJsonArray pl = pj.value(QStringLiteral("skin_lab")).toArray();
+    const float* spot = photo.pixel(380, 20);
+    EXPECT_LT(deltaE2000(Lab{pl[0].toDouble(), pl[1].toDouble(), pl[2].toDouble()}, srgbToLab(Rgb{spot[0], spot[1], spot[2]})), 1.5);
+    // Bad input: a message, exit 1, nothing written.
+    const QString none = dir.filePath(QStringLiteral("bad/out.png"));
+    QDir().mkpath(dir.filePath(QStringLiteral("bad")));
+    const CliRun crossed = cli({QStringLiteral("tryon"), fish, QStringLiteral("--photo"), photoPath, QStringLiteral("--corners"),
+                                QStringLiteral("120,60,320,230,330,80,110,210"), QStringLiteral("-o"), none});
+    EXPECT_EQ(crossed.code, 1);
+    EXPECT_TRUE(crossed.err.contains(QStringLiteral("do not make a quad"))) << crossed.err.toStdString();
+    const CliRun badPhoto = cli({QStringLiteral("tryon"), fish, QStringLiteral("--photo"), data("bad/truncated.png"), QStringLiteral("--corners"),
+                                 corners, QStringLiteral("-o"), none});
+    EXPECT_EQ(badPhoto.code, 1);
+    const CliRun both = cli({QStringLiteral("tryon"), fish, QStringLiteral("--photo"), photoPath, QStringLiteral("--corners"), corners,
+                             QStringLiteral("--substrate"), QStringLiteral("monk-02"), QStringLiteral("--skin-at"), QStringLiteral("1,1"),
+                             QStringLiteral("-o"), none});
+    EXPECT_EQ(both.code, 1);
+    const CliRun noSize = cli({QStringLiteral("tryon"), fish, QStringLiteral("--photo"), photoPath, QStringLiteral("--corners"), corners,
+                               QStringLiteral("--proof"), dir.filePath(QStringLiteral("bad/p.pdf")), QStringLiteral("-o"), none});
+    EXPECT_EQ(noSize.code, 1);
+    EXPECT_TRUE(noSize.err.contains(QStringLiteral("--width-mm"))) << noSize.err.toStdString();
+    EXPECT_TRUE(QDir(dir.filePath(QStringLiteral("bad"))).entryList(QDir::Files | QDir::Hidden).isEmpty());
+}

@@ -98,7 +98,7 @@ std::vector<KeyLine> keyLines(const ClientProofInput& in) {
 // next page (false: no more may be made).
 template <typename NewPage>
 void paintProof(QPainter& p, const ClientProofInput& in, double width, double height, double dpi, NewPage newPage) {
-    const QLocale locale;
+    const QLocale& locale = in.locale;
     const double mm = dpi / 25.4;
     const double margin = 15 * mm;
     const QRectF page(margin, margin, width - 2 * margin, height - 2 * margin);

@@ -11,6 +11,7 @@
 #include <skinscreen/io/image.h>
 
 #include <QDate>
+#include <QLocale>
 #include <QString>
 
 #include <memory>
@@ -39,6 +40,8 @@ struct ClientProofInput {
     double widthMm = 0, heightMm = 0;
     double machineSeconds = -1; ///< < 0: not known
     QDate date = QDate::currentDate();
+    /// How numbers and the date are written: the studio's language (the CLI's proof: English).
+    QLocale locale;
 };
 
 /// Writes the proof (.pdf, or .png) atomically: a failure leaves no half-written file.

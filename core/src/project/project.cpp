@@ -112,6 +112,20 @@ std::string projectToJson(const Project& p) {
                         {"data_base64", base64Encode(c.bytes)}, {"old_substrate", c.oldSubstrateId},
                         {"offset_px", {c.dx, c.dy}}, {"scale", c.scale}, {"opacity", c.opacity}};
     }
+    if (p.tryOn) {
+        const ProjectTryOn& t = *p.tryOn;
+        json corners = json::array();
+        for (const PhotoPoint& c : t.placement.corners) corners.push_back({c.x, c.y});
+        json placement = {{"corners_px", corners}, {"width_mm", t.placement.widthMm},
+                          {"bend_radius_mm", t.placement.bend.radiusMm},
+                          {"bend_axis", t.placement.bend.axis == TryOnBend::Axis::AlongHeight ? "height" : "width"}};
+        if (t.placement.ruler)
+            placement["ruler"] = {{"a_px", {t.placement.ruler->a.x, t.placement.ruler->a.y}},
+                                  {"b_px", {t.placement.ruler->b.x, t.placement.ruler->b.y}},
+                                  {"length_mm", t.placement.ruler->lengthMm}};
+        d["try_on"] = {{"file_name", t.fileName}, {"sha1", t.sha1}, {"data_base64", base64Encode(t.bytes)},
+                       {"placement", placement}, {"as_drawn", t.asDrawn}};
+    }
     return d.dump(1) + "\n";
 }
 
@@ -208,6 +222,39 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
                 return fail(SKS_MSG("coverup: the offset must be finite and the scale a positive number"));
             if (!(cu.opacity >= 0 && cu.opacity <= 1)) return fail(SKS_MSG("coverup.opacity must be from 0 to 1"));
             p.coverup = std::move(cu);
+        }
+        if (d.contains("try_on")) {
+            const json& t = d.at("try_on");
+            ProjectTryOn to;
+            to.fileName = t.at("file_name").get<std::string>();
+            to.sha1 = t.at("sha1").get<std::string>();
+            auto bytes = base64Decode(t.at("data_base64").get<std::string>());
+            if (!bytes) return fail(SKS_MSG("try_on.data_base64: %1", bytes.error()));
+            if (!isSha1Hex(to.sha1) || sha1Hex(*bytes) != to.sha1)
+                return fail(SKS_MSG("the embedded try-on photo is damaged (its SHA-1 is not the one recorded)"));
+            to.bytes = std::move(bytes).value();
+            const json& pl = t.at("placement");
+            const json& corners = pl.at("corners_px");
+            if (!corners.is_array() || corners.size() != 4) return fail(SKS_MSG("try_on.placement.corners_px must hold four [x, y] points"));
+            auto point = [](const json& j) { return PhotoPoint{j.at(0).get<double>(), j.at(1).get<double>()}; };
+            for (std::size_t i = 0; i < 4; ++i) to.placement.corners[i] = point(corners.at(i));
+            to.placement.widthMm = pl.value("width_mm", 0.0);
+            to.placement.bend.radiusMm = pl.value("bend_radius_mm", 0.0);
+            const std::string axis = pl.value("bend_axis", std::string("height"));
+            if (axis != "height" && axis != "width") return fail(SKS_MSG("try_on.placement.bend_axis must be height or width"));
+            to.placement.bend.axis = axis == "height" ? TryOnBend::Axis::AlongHeight : TryOnBend::Axis::AlongWidth;
+            if (pl.contains("ruler")) {
+                const json& r = pl.at("ruler");
+                to.placement.ruler = PhotoRuler{point(r.at("a_px")), point(r.at("b_px")), r.at("length_mm").get<double>()};
+                if (!(to.placement.ruler->mmPerPixel() > 0))
+                    return fail(SKS_MSG("try_on.placement.ruler needs two different ends and a positive length"));
+            }
+            bool finiteAll = std::isfinite(to.placement.widthMm) && to.placement.widthMm >= 0 &&
+                             std::isfinite(to.placement.bend.radiusMm) && to.placement.bend.radiusMm >= 0;
+            for (const PhotoPoint& c : to.placement.corners) finiteAll = finiteAll && std::isfinite(c.x) && std::isfinite(c.y);
+            if (!finiteAll) return fail(SKS_MSG("try_on.placement: the corners must be finite and the sizes 0 or positive"));
+            to.asDrawn = t.value("as_drawn", false);
+            p.tryOn = std::move(to);
         }
     } catch (const json::exception& e) {
         return fail(SKS_MSG("a member is missing or has the wrong type (%1)", e.what()));

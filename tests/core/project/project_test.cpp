@@ -179,3 +179,42 @@ TEST(Project, ACoverupRoundTripsAndABadOneIsRefused) {
     damaged[at] = damaged[at] == 'A' ? 'B' : 'A';
     refused(damaged, "old tattoo is damaged");
 }
+
+TEST(Project, ATryOnRoundTripsAndABadOneIsRefused) {
+    Project p = aProject();
+    ProjectTryOn t;
+    t.fileName = "forearm.jpg";
+    t.bytes = someBytes(1234, 7);
+    t.sha1 = sha1Hex(t.bytes);
+    t.placement.corners = {{{10.25, 20.5}, {300.75, 25}, {290, 210.125}, {15, 200}}};
+    t.placement.widthMm = 80;
+    t.placement.bend = {35.5, TryOnBend::Axis::AlongWidth};
+    t.placement.ruler = PhotoRuler{{1, 2}, {101, 2}, 25};
+    t.asDrawn = true;
+    p.tryOn = t;
+    const std::string text = projectToJson(p);
+    auto back = parseProjectJson(text, "p.skinscreen");
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    ASSERT_TRUE(back->tryOn.has_value());
+    EXPECT_EQ(*back->tryOn, t);
+    EXPECT_EQ(projectToJson(*back), text);
+    EXPECT_FALSE(parseProjectJson(projectToJson(aProject()), "p").value().tryOn.has_value()) << "optional";
+    auto refused = [&](std::string s, const char* needle) {
+        auto r = parseProjectJson(s, "p.skinscreen");
+        ASSERT_FALSE(r.ok());
+        EXPECT_NE(r.error().message.find(needle), std::string::npos) << needle << ": " << r.error().message;
+    };
+    std::string badAxis = text;
+    badAxis.replace(badAxis.find("\"bend_axis\": \"width\""), 20, "\"bend_axis\": \"diag\"");
+    refused(badAxis, "bend_axis");
+    std::string badRuler = text;
+    badRuler.replace(badRuler.find("\"length_mm\": 25"), 15, "\"length_mm\": -2");
+    refused(badRuler, "ruler");
+    std::string nanCorner = text;
+    nanCorner.replace(nanCorner.find("10.25"), 5, "null");
+    refused(nanCorner, "wrong type");
+    std::string damaged = text;
+    const std::size_t at = damaged.find("\"data_base64\": \"", damaged.find("\"try_on\"")) + 20;
+    damaged[at] = damaged[at] == 'A' ? 'B' : 'A';
+    refused(damaged, "try-on photo is damaged");
+}

@@ -21,6 +21,7 @@
 #include <skinscreen/fabrication/fabrication.h>
 #include <skinscreen/gamut/gamutmapper.h>
 #include <skinscreen/km/device.h>
+#include <skinscreen/tryon/tryon.h>
 
 #include <optional>
 #include <string>
@@ -70,6 +71,17 @@ struct ProjectCoverup {
 std::string toString(ProjectCoverup::OldKind kind);
 std::optional<ProjectCoverup::OldKind> parseCoverupKind(std::string_view text);
 
+/// The try-on (core/tryon): the client's photo, embedded so that the project travels whole, and
+/// where the design lies on it.
+struct ProjectTryOn {
+    std::string fileName; ///< the photo's name, e.g. "forearm.jpg": its suffix picks the loader
+    std::string sha1;     ///< of its bytes
+    std::string bytes;    ///< the photo file
+    TryOnPlacement placement;
+    bool asDrawn = false; ///< the design's own colours instead of the prediction
+    bool operator==(const ProjectTryOn&) const = default;
+};
+
 struct Project {
     ProjectDesign design;
     std::string substrateId;                 ///< a library id or one of userSubstrates
@@ -81,6 +93,7 @@ struct Project {
     MachineProfile profile;
     std::vector<ColourEdit> colourEdits;     ///< in the order they were made
     std::optional<ProjectCoverup> coverup;   ///< the old tattoo this design covers
+    std::optional<ProjectTryOn> tryOn;       ///< the client's photo and the design on it
 
     /// The chosen substrate: from userSubstrates, else the library; nullptr when neither has it.
     const Substrate* substrate() const;
