@@ -9,6 +9,7 @@
 #include <skinscreen/fabrication/jobbuilder.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/skin/replicate.h>
+#include <skinscreen/tryon/tryon.h>
 
 #include <fishdesign.h>
 #include <skinscreen/preview/tiledpreview.h>
@@ -190,3 +191,34 @@ BENCHMARK(BM_CancelLatencyOfEveryLongComputation)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_TiledImageBuild)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_TiledPreviewWholeDesign)->ArgsProduct({{4000}, {0, 1}})->ArgNames({"side", "all_planes"})->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_TiledPreviewVisibleAfterASkinChange)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+// Tools ▸ Try On…: one corner's move re-renders the view's copy of the photo (at most 1,600 px:
+// 1600 × 1067 of a 24 MP phone photo) with the layer shrunk to 1,024 px, the design over about
+// 40 % of it (target ≤ 50 ms on two cores). Each iteration moves the top-left corner a pixel.
+void BM_TryOnCornerMove(benchmark::State& state) {
+    const Image photo = Image::filled(1600, 1067, 0.55f, 0.40f, 0.31f, 1.f);
+    const Image design = *skinscreen::testing::fishDesign(2400, 1600);
+    Image predicted = design; // the layer's cost does not depend on its colours
+    for (std::size_t p = 0; p < predicted.pixelCount(); ++p) predicted.rgba[p * 4 + 3] = 1.f;
+    auto layer = TryOnLayer::fromPrediction(design, predicted, Lab{55, 14, 20});
+    if (!layer) {
+        state.SkipWithError(layer.error().message.c_str());
+        return;
+    }
+    const TryOnLayer shown = layer->shrunk(1024);
+    TryOnPlacement placement;
+    placement.corners = {{{300, 180}, {1290, 230}, {1250, 880}, {340, 850}}};
+    std::size_t tattooed = 0;
+    for (auto _ : state) {
+        placement.corners[0].x += 1;
+        auto r = renderTryOn(photo, shown, placement);
+        if (!r) {
+            state.SkipWithError(r.error().message.c_str());
+            return;
+        }
+        tattooed = r->tattooedPixels;
+        benchmark::DoNotOptimize(r->image.rgba.data());
+    }
+    state.counters["tattooed_pixels"] = double(tattooed);
+}
+BENCHMARK(BM_TryOnCornerMove)->Unit(benchmark::kMillisecond)->Iterations(20)->UseRealTime();

@@ -2,6 +2,7 @@
 
 #include "commands/addsubstratecommand.h"
 #include "commands/coverupcommand.h"
+#include "commands/tryoncommand.h"
 #include "designloader.h"
 #include "commands/recolourcommand.h"
 #include "commands/setdesigncommand.h"
@@ -134,6 +135,12 @@ void StudioDocument::setPlacement(const Placement& placement) {
     emit placementChanged();
 }
 
+void StudioDocument::setTryOn(const std::optional<ProjectTryOn>& tryOn) {
+    if (tryOn == m_project.tryOn) return;
+    m_project.tryOn = tryOn;
+    emit tryOnChanged();
+}
+
 void StudioDocument::setCoverup(const std::optional<ProjectCoverup>& coverup) {
     if (coverup == m_project.coverup) return;
     m_project.coverup = coverup;
@@ -163,6 +170,7 @@ void StudioDocument::loadProject(const Project& project, std::shared_ptr<const I
     emit machineProfileChanged();
     emit colourEditsChanged();
     emit coverupChanged();
+    emit tryOnChanged();
     emit designChanged();
     emit effectiveDesignChanged();
     emit filePathChanged(m_filePath);
@@ -220,6 +228,11 @@ void StudioDocument::placeTattoo(const Placement& p) {
 
 void StudioDocument::applyColourEdits(std::vector<ColourEdit> edits, const QString& text) {
     if (edits != m_project.colourEdits) m_undo->push(new RecolourCommand(this, std::move(edits), text));
+}
+
+void StudioDocument::editTryOn(std::optional<ProjectTryOn> tryOn, const QString& text, bool merge) {
+    if (tryOn == m_project.tryOn) return;
+    m_undo->push(new TryOnCommand(this, std::move(tryOn), text, merge));
 }
 
 void StudioDocument::editCoverup(std::optional<ProjectCoverup> coverup, const QString& text, bool merge) {

@@ -61,6 +61,8 @@ public:
     const std::vector<ColourEdit>& colourEdits() const { return m_project.colourEdits; }
     /// The old tattoo this design covers (Cover-up panel), or none.
     const std::optional<ProjectCoverup>& coverup() const { return m_project.coverup; }
+    /// The client's photo and the design's placement on it (Tools ▸ Try On…), or none.
+    const std::optional<ProjectTryOn>& tryOn() const { return m_project.tryOn; }
     /// The design as the preview, the exports and the tattoo job use it: the design with its
     /// colour edits applied once the recolour controller has rendered them, else the design.
     std::shared_ptr<const Image> effectiveDesign() const;
@@ -91,6 +93,8 @@ public:
     void applyColourEdits(std::vector<ColourEdit> edits, const QString& text);
     /// The old tattoo a cover-up plans over (none: removed); `merge` folds a drag's steps into one.
     void editCoverup(std::optional<ProjectCoverup> coverup, const QString& text, bool merge = false);
+    /// The try-on's photo and placement (one undo step; placements merge while `merge`).
+    void editTryOn(std::optional<ProjectTryOn> tryOn, const QString& text, bool merge = false);
 
     // The setters the commands call (no undo entry of their own).
     void setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info = {});
@@ -106,6 +110,7 @@ public:
     void setMachineProfile(const MachineProfile& profile);
     void setColourEdits(const std::vector<ColourEdit>& edits);
     void setCoverup(const std::optional<ProjectCoverup>& coverup);
+    void setTryOn(const std::optional<ProjectTryOn>& tryOn);
     /// The recolour controller's rendering of design() with colourEdits() (null: none). Not an
     /// edit of its own: it follows the edits.
     void setRecolouredDesign(std::shared_ptr<const Image> recoloured, std::shared_ptr<const Image> of);
@@ -133,6 +138,7 @@ signals:
     void machineProfileChanged();
     void colourEditsChanged();
     void coverupChanged();
+    void tryOnChanged();
     /// effectiveDesign() changed (a recoloured rendering arrived or went).
     void effectiveDesignChanged();
     /// Any edit, undo or redo (autosave listens).

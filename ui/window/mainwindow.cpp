@@ -16,6 +16,7 @@
 #include "fabricationdialog.h"
 #include "gamutpanel.h"
 #include "inklabdialog.h"
+#include "tryondialog.h"
 #include "machinepanel.h"
 #include "preferences.h"
 #include "replicatedialog.h"
@@ -542,6 +543,8 @@ std::pair<QAction*, QAction*> MainWindow::buildFileMenu() {
     connect(m_doc, &StudioDocument::colourEditsChanged, recoloured, offerRecoloured);
     connect(m_doc, &StudioDocument::effectiveDesignChanged, recoloured, offerRecoloured);
     offerRecoloured();
+    exportMenu->addAction(tr("&Client Proof (PDF)…"), this, [this] { openTryOn()->exportProof(); })
+        ->setToolTip(tr("A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time"));
     exportMenu->addAction(tr("Tattoo &Job…"), this, &MainWindow::openFabricationDialog)
         ->setToolTip(tr("Prepare the job, then save it or export plain G-code from the dialog"));
     file->addSeparator();
@@ -659,6 +662,9 @@ void MainWindow::buildSkinToolsHelpMenus() {
         m_coverupPanel->chooseOldTattoo();
     });
     coverupAct->setToolTip(tr("Load the old tattoo this design goes over (its design, a job file or a photo) and plan the new ink over the old"));
+    QAction* tryOn = tools->addAction(tr("Try &On…"), this, &MainWindow::openTryOn);
+    tryOn->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
+    tryOn->setToolTip(tr("See the predicted tattoo on a photo of the client's own skin, and send them a proof"));
     QAction* replicate = tools->addAction(tr("&Replicate Skin…"), this, &MainWindow::openReplicateSkin);
     replicate->setToolTip(tr("Reproduce a photographed skin region (birthmark, scar, areola, vitiligo) on this skin"));
     QAction* inkLab = tools->addAction(tr("&Ink Lab…"), this, &MainWindow::openInkLab);
@@ -872,6 +878,17 @@ InkLabDialog* MainWindow::openInkLab() {
     connect(d, &InkLabDialog::useDevice, this, &MainWindow::useDevice);
     d->show();
     return d;
+}
+
+TryOnDialog* MainWindow::openTryOn() {
+    if (!m_tryOn) {
+        m_tryOn = new TryOnDialog(m_doc, m_preview, this);
+        connect(m_preview, &PreviewController::finished, m_tryOn, &TryOnDialog::refreshLayer);
+    }
+    m_tryOn->show();
+    m_tryOn->raise();
+    m_tryOn->activateWindow();
+    return m_tryOn;
 }
 
 ReplicateDialog* MainWindow::openReplicateSkin() {

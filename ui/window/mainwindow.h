@@ -88,6 +88,9 @@ public:
     CalibrationWizard* openCalibrationWizard();
     /// Tools ▸ Ink Lab…: a new ink for the current skin (non-modal).
     class InkLabDialog* openInkLab();
+    /// Tools ▸ Try On…: the predicted tattoo on the client's photo, and the client proof
+    /// (non-modal; one dialog, raised when it is open).
+    class TryOnDialog* openTryOn();
     /// Tools ▸ Replicate Skin…: a photographed skin region on the current skin (non-modal).
     class ReplicateDialog* openReplicateSkin();
     /// Makes an image (PNG bytes) the design, embedded in the project; one undo step with the
@@ -180,6 +183,7 @@ private:
     QDockWidget* m_recolourDock = nullptr;
     CoverupController* m_coverup = nullptr;
     CoverupPanel* m_coverupPanel = nullptr;
+    class TryOnDialog* m_tryOn = nullptr;
     QDockWidget* m_coverupDock = nullptr;
     // What the view shows when no recolour preview is hovered.
     ViewImage m_shownOriginal, m_shownPredicted, m_shownOverlay, m_shownHeat;

@@ -1,0 +1,78 @@
+#pragma once
+// Tools ▸ Try On…: the client's photo with the predicted tattoo on it (core/tryon), placed by its
+// corners, sized by a ruler or its width, bent round a limb; "As drawn" for comparison; and the
+// client proof (File ▸ Export ▸ Client Proof…). The photo and the placement live in the document
+// (undoable, saved in the project); the prediction is the preview's table on the project's skin.
+
+#include "taskwatcher.h"
+
+#include <skinscreen/common/result.h>
+#include <skinscreen/tryon/tryon.h>
+
+#include <QDialog>
+
+#include <memory>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+
+namespace skinscreen {
+struct PreviewContext;
+}
+
+namespace skinscreen::ui {
+
+class StudioDocument;
+class PreviewController;
+class TryOnView;
+class ProgressRow;
+
+class TryOnDialog : public QDialog {
+    Q_OBJECT
+public:
+    TryOnDialog(StudioDocument* document, PreviewController* preview, QWidget* parent = nullptr);
+    ~TryOnDialog() override;
+
+    /// Opens a photo (no dialog when `path` is given): embedded in the document, one undo step.
+    bool openPhoto(const QString& path = QString());
+    /// Writes the client proof (no dialog when `path` is given) on the pool; proofWritten says how it went.
+    void exportProof(const QString& path = QString());
+    TryOnView* view() const { return m_view; }
+    bool isWorking() const;
+
+signals:
+    void proofWritten(const QString& path, const QString& error);
+    void layerReady();
+
+public slots:
+    /// The preview's table changed (another skin, strategy, design): the layer again.
+    void refreshLayer();
+
+private:
+    void syncFromDocument();
+    void editPlacement(const TryOnPlacement& p, bool merge);
+
+    StudioDocument* m_doc;
+    PreviewController* m_preview;
+    TryOnView* m_view;
+    QCheckBox* m_asDrawn;
+    QDoubleSpinBox* m_width;
+    QDoubleSpinBox* m_bend;
+    QComboBox* m_axis;
+    QLabel* m_status;
+    ProgressRow* m_progress;
+    std::string m_photoSha1; // of the photo the view shows
+    std::shared_ptr<const Image> m_photo;
+    struct Layer {
+        std::shared_ptr<const TryOnLayer> layer;
+    };
+    std::unique_ptr<TaskWatcher<Result<std::shared_ptr<const Image>>>> m_photoTask;
+    std::unique_ptr<TaskWatcher<Layer>> m_layerTask;
+    std::unique_ptr<TaskWatcher<Status>> m_proofTask;
+    bool m_layerAgain = false;
+    QString m_proofPath;
+};
+
+} // namespace skinscreen::ui
