@@ -29,6 +29,77 @@
     </message>
 </context>
 <context>
+    <name>ClientProof</name>
+    <message>
+        <source>A prediction by Skin-Screen Studio of the healed tattoo on this skin. Healed colours also depend on aftercare, sun and time; the photo&apos;s lighting is kept. %1</source>
+        <translation>Eine Vorhersage des abgeheilten Tattoos auf dieser Haut durch Skin-Screen Studio. Die abgeheilten Farben hängen auch von Pflege, Sonne und Zeit ab; die Beleuchtung des Fotos bleibt erhalten. %1</translation>
+    </message>
+    <message>
+        <source>Tattoo proof: %1</source>
+        <translation>Tattoo-Entwurf: %1</translation>
+    </message>
+    <message>
+        <source>For %1</source>
+        <translation>Für %1</translation>
+    </message>
+    <message>
+        <source>On your skin, as it will heal (predicted)</source>
+        <translation>Auf Ihrer Haut, wie es abheilen wird (Vorhersage)</translation>
+    </message>
+    <message>
+        <source>As drawn</source>
+        <translation>Wie gezeichnet</translation>
+    </message>
+    <message>
+        <source>Predicted on %1</source>
+        <translation>Vorhersage auf %1</translation>
+    </message>
+    <message>
+        <source>Size: %1 × %2 mm</source>
+        <translation>Größe: %1 × %2 mm</translation>
+    </message>
+    <message>
+        <source>Skin: %1 (L* %2, a* %3, b* %4)</source>
+        <translation>Haut: %1 (L* %2, a* %3, b* %4)</translation>
+    </message>
+    <message>
+        <source>Colour mapping: %1</source>
+        <translation>Farbabbildung: %1</translation>
+    </message>
+    <message>
+        <source>Estimated machine time: %1</source>
+        <translation>Geschätzte Maschinenzeit: %1</translation>
+    </message>
+    <message>
+        <source>Estimated machine time: not known</source>
+        <translation>Geschätzte Maschinenzeit: unbekannt</translation>
+    </message>
+    <message>
+        <source>The colours: as drawn and as they will heal on %1</source>
+        <translation>Die Farben: wie gezeichnet und wie sie auf %1 abheilen werden</translation>
+    </message>
+    <message>
+        <source>Every colour of the design shows on this skin.</source>
+        <translation>Jede Farbe des Motivs ist auf dieser Haut sichtbar.</translation>
+    </message>
+    <message>
+        <source>Colours that will not heal as drawn on this skin: %1 of %2. The artist can propose others that show.</source>
+        <translation>Farben, die auf dieser Haut nicht wie gezeichnet abheilen: %1 von %2. Der Künstler kann andere vorschlagen, die sichtbar sind.</translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the design): shows</source>
+        <translation>%1 (%2 % des Motivs): sichtbar</translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the design): a problem hue</source>
+        <translation>%1 (%2 % des Motivs): ein Problemfarbton</translation>
+    </message>
+    <message>
+        <source>Left: the colour as drawn. Right: as it is predicted to heal on this skin.</source>
+        <translation>Links: die Farbe wie gezeichnet. Rechts: wie sie auf dieser Haut voraussichtlich abheilt.</translation>
+    </message>
+</context>
+<context>
     <name>Commands</name>
     <message>
         <source>Use skin %1</source>
@@ -1298,10 +1369,6 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <translation>coverup.old_kind muss image, job oder photo sein</translation>
     </message>
     <message>
-        <source>coverup.data_base64: %1</source>
-        <translation>coverup.data_base64: %1</translation>
-    </message>
-    <message>
         <source>the embedded old tattoo is damaged (its SHA-1 is not the one recorded)</source>
         <translation>das eingebettete alte Tattoo ist beschädigt (sein SHA-1 ist nicht das gespeicherte)</translation>
     </message>
@@ -1948,6 +2015,170 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
     <message>
         <source>The serial port failed: %1</source>
         <translation>Der serielle Port ist ausgefallen: %1</translation>
+    </message>
+    <message>
+        <source>the embedded try-on photo is damaged (its SHA-1 is not the one recorded)</source>
+        <translation>das eingebettete Anprobe-Foto ist beschädigt (sein SHA-1 ist nicht das gespeicherte)</translation>
+    </message>
+    <message>
+        <source>try_on.placement.corners_px must hold four [x, y] points</source>
+        <translation>try_on.placement.corners_px muss vier [x, y]-Punkte enthalten</translation>
+    </message>
+    <message>
+        <source>try_on.placement.bend_axis must be height or width</source>
+        <translation>try_on.placement.bend_axis muss height oder width sein</translation>
+    </message>
+    <message>
+        <source>try_on.placement.ruler needs two different ends and a positive length</source>
+        <translation>try_on.placement.ruler braucht zwei verschiedene Enden und eine positive Länge</translation>
+    </message>
+    <message>
+        <source>try_on.placement: the corners must be finite and the sizes 0 or positive</source>
+        <translation>try_on.placement: die Ecken müssen endlich und die Größen 0 oder positiv sein</translation>
+    </message>
+    <message>
+        <source>black</source>
+        <translation>schwarz</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>weiß</translation>
+    </message>
+    <message>
+        <source>dark grey</source>
+        <translation>dunkelgrau</translation>
+    </message>
+    <message>
+        <source>grey</source>
+        <translation>grau</translation>
+    </message>
+    <message>
+        <source>pink</source>
+        <translation>rosa</translation>
+    </message>
+    <message>
+        <source>dark red</source>
+        <translation>dunkelrot</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rot</translation>
+    </message>
+    <message>
+        <source>brown</source>
+        <translation>braun</translation>
+    </message>
+    <message>
+        <source>orange</source>
+        <translation>orange</translation>
+    </message>
+    <message>
+        <source>olive</source>
+        <translation>oliv</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>gelb</translation>
+    </message>
+    <message>
+        <source>yellow-green</source>
+        <translation>gelbgrün</translation>
+    </message>
+    <message>
+        <source>dark green</source>
+        <translation>dunkelgrün</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>grün</translation>
+    </message>
+    <message>
+        <source>turquoise</source>
+        <translation>türkis</translation>
+    </message>
+    <message>
+        <source>dark blue</source>
+        <translation>dunkelblau</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blau</translation>
+    </message>
+    <message>
+        <source>violet</source>
+        <translation>violett</translation>
+    </message>
+    <message>
+        <source>purple</source>
+        <translation>lila</translation>
+    </message>
+    <message>
+        <source>magenta</source>
+        <translation>magenta</translation>
+    </message>
+    <message>
+        <source>the bend needs the design&apos;s size: draw a ruler on the photo or give the design&apos;s width in mm</source>
+        <translation>die Biegung braucht die Größe des Motivs: zeichnen Sie ein Lineal auf das Foto oder geben Sie die Breite des Motivs in mm an</translation>
+    </message>
+    <message>
+        <source>the design wraps more than half way round the limb at a %1 mm radius; give a larger radius</source>
+        <translation>bei %1 mm Radius reicht das Motiv mehr als halb um das Glied; geben Sie einen größeren Radius an</translation>
+    </message>
+    <message>
+        <source>there is no design to try on</source>
+        <translation>es gibt kein Motiv zum Anprobieren</translation>
+    </message>
+    <message>
+        <source>there is no photo to try the design on</source>
+        <translation>es gibt kein Foto, auf dem das Motiv anprobiert werden kann</translation>
+    </message>
+    <message>
+        <source>the try-on was cancelled</source>
+        <translation>die Anprobe wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>the design has no size to place</source>
+        <translation>das Motiv hat keine Größe zum Platzieren</translation>
+    </message>
+    <message>
+        <source>a corner of the placement is not a number</source>
+        <translation>eine Ecke der Platzierung ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the design&apos;s four corners do not make a quad (they cross, fold or lie on a line); drag them apart</source>
+        <translation>die vier Ecken des Motivs bilden kein Viereck (sie kreuzen sich, falten sich oder liegen auf einer Linie); ziehen Sie sie auseinander</translation>
+    </message>
+    <message>
+        <source>the prediction is not the design&apos;s size</source>
+        <translation>die Vorhersage hat nicht die Größe des Motivs</translation>
+    </message>
+    <message>
+        <source>the proof needs the design and its prediction</source>
+        <translation>der Entwurf braucht das Motiv und seine Vorhersage</translation>
+    </message>
+    <message>
+        <source>predicting the design on the skin</source>
+        <translation>Motiv auf der Haut vorhersagen</translation>
+    </message>
+    <message>
+        <source>putting the tattoo on the photo</source>
+        <translation>Tattoo auf das Foto setzen</translation>
+    </message>
+    <message>
+        <source>estimating the machine time</source>
+        <translation>Maschinenzeit schätzen</translation>
+    </message>
+    <message>
+        <source>the proof was cancelled</source>
+        <translation>der Entwurf wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>writing the proof</source>
+        <translation>Entwurf schreiben</translation>
+    </message>
+    <message>
+        <source>%1.data_base64: %2</source>
+        <translation>%1.data_base64: %2</translation>
     </message>
 </context>
 <context>
@@ -4355,6 +4586,26 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
         <source>Cover-up: plan vs rule of thumb</source>
         <translation>Cover-up: Plan gegen Faustregel</translation>
     </message>
+    <message>
+        <source>A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time</source>
+        <translation>Ein PDF für den Kunden: die Anprobe, das Motiv, seine vorhergesagten Farben, die Größe und die Maschinenzeit</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>See the predicted tattoo on a photo of the client&apos;s own skin, and send them a proof</source>
+        <translation>Das vorhergesagte Tattoo auf einem Foto der Haut des Kunden sehen und ihm einen Entwurf schicken</translation>
+    </message>
+    <message>
+        <source>Clie&amp;nt Proof (PDF)…</source>
+        <translation>&amp;Kundenentwurf (PDF)…</translation>
+    </message>
+    <message>
+        <source>Tr&amp;y On…</source>
+        <translation>&amp;Anprobe…</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4940,6 +5191,160 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
     <message>
         <source>%1 at %2 of %3</source>
         <translation>%1 bei %2 von %3</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::TryOnDialog</name>
+    <message>
+        <source>Try On</source>
+        <translation>Anprobe</translation>
+    </message>
+    <message>
+        <source>Open &amp;Photo…</source>
+        <translation>&amp;Foto öffnen…</translation>
+    </message>
+    <message>
+        <source>Draw &amp;Ruler</source>
+        <translation>&amp;Lineal zeichnen</translation>
+    </message>
+    <message>
+        <source>Click both ends of something of known length on the photo (a ruler held to the skin).</source>
+        <translation>Klicken Sie beide Enden von etwas bekannter Länge auf dem Foto an (ein an die Haut gehaltenes Lineal).</translation>
+    </message>
+    <message>
+        <source>&amp;As drawn</source>
+        <translation>&amp;Wie gezeichnet</translation>
+    </message>
+    <message>
+        <source>The design&apos;s own colours instead of the prediction, to compare.</source>
+        <translation>Die eigenen Farben des Motivs statt der Vorhersage, zum Vergleich.</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>from the ruler</source>
+        <translation>vom Lineal</translation>
+    </message>
+    <message>
+        <source>The design&apos;s width on the skin (the ruler gives it when one is drawn).</source>
+        <translation>Die Breite des Motivs auf der Haut (das Lineal gibt sie an, wenn eines gezeichnet ist).</translation>
+    </message>
+    <message>
+        <source>flat</source>
+        <translation>flach</translation>
+    </message>
+    <message>
+        <source>The limb&apos;s radius: the design wraps round it.</source>
+        <translation>Der Radius des Glieds: das Motiv legt sich darum.</translation>
+    </message>
+    <message>
+        <source>limb along the design&apos;s height</source>
+        <translation>Glied entlang der Höhe des Motivs</translation>
+    </message>
+    <message>
+        <source>limb along the design&apos;s width</source>
+        <translation>Glied entlang der Breite des Motivs</translation>
+    </message>
+    <message>
+        <source>Export Client &amp;Proof…</source>
+        <translation>Kunden&amp;entwurf exportieren…</translation>
+    </message>
+    <message>
+        <source>Width:</source>
+        <translation>Breite:</translation>
+    </message>
+    <message>
+        <source>Bend:</source>
+        <translation>Biegung:</translation>
+    </message>
+    <message>
+        <source>Client proof written: %1</source>
+        <translation>Kundenentwurf geschrieben: %1</translation>
+    </message>
+    <message>
+        <source>Ruler</source>
+        <translation>Lineal</translation>
+    </message>
+    <message>
+        <source>The length of the line you drew, in mm:</source>
+        <translation>Die Länge der gezeichneten Linie in mm:</translation>
+    </message>
+    <message>
+        <source>Show Design as Drawn</source>
+        <translation>Motiv wie gezeichnet zeigen</translation>
+    </message>
+    <message>
+        <source>Show Predicted Tattoo</source>
+        <translation>Vorhergesagtes Tattoo zeigen</translation>
+    </message>
+    <message>
+        <source>Open Photo of the Client&apos;s Skin</source>
+        <translation>Foto der Haut des Kunden öffnen</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
+        <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>%1 is larger than 64 MB; save the photo smaller.</source>
+        <translation>%1 ist größer als 64 MB; speichern Sie das Foto kleiner.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a photo the studio can read: %2</source>
+        <translation>%1 ist kein Foto, das das Studio lesen kann: %2</translation>
+    </message>
+    <message>
+        <source>Open Try-On Photo</source>
+        <translation>Anprobe-Foto öffnen</translation>
+    </message>
+    <message>
+        <source>Place Design on Photo</source>
+        <translation>Motiv auf dem Foto platzieren</translation>
+    </message>
+    <message>
+        <source>Open a photo of the body part where the tattoo goes.</source>
+        <translation>Öffnen Sie ein Foto der Körperstelle, an die das Tattoo kommt.</translation>
+    </message>
+    <message>
+        <source>%1 on %2: %3 × %4 mm</source>
+        <translation>%1 auf %2: %3 × %4 mm</translation>
+    </message>
+    <message>
+        <source>%1 on %2: give the design&apos;s width or draw a ruler for its size</source>
+        <translation>%1 auf %2: geben Sie die Breite des Motivs an oder zeichnen Sie ein Lineal für seine Größe</translation>
+    </message>
+    <message>
+        <source>The preview is not ready yet; export the proof when it shows.</source>
+        <translation>Die Vorschau ist noch nicht fertig; exportieren Sie den Entwurf, sobald sie erscheint.</translation>
+    </message>
+    <message>
+        <source>Export Client Proof</source>
+        <translation>Kundenentwurf exportieren</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;PNG image (*.png)</source>
+        <translation>PDF (*.pdf);;PNG-Bild (*.png)</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::TryOnView</name>
+    <message>
+        <source>Drag a corner to fit the design to the body, drag inside it to move it; the wheel scales it, Shift+wheel turns it.</source>
+        <translation>Ziehen Sie eine Ecke, um das Motiv an den Körper anzupassen, ziehen Sie darin, um es zu verschieben; das Mausrad skaliert es, Umschalt+Mausrad dreht es.</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Open a photo of the client&apos;s skin.</source>
+        <translation>Öffnen Sie ein Foto der Haut des Kunden.</translation>
     </message>
 </context>
 </TS>

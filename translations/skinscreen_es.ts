@@ -29,6 +29,77 @@
     </message>
 </context>
 <context>
+    <name>ClientProof</name>
+    <message>
+        <source>A prediction by Skin-Screen Studio of the healed tattoo on this skin. Healed colours also depend on aftercare, sun and time; the photo&apos;s lighting is kept. %1</source>
+        <translation>Una predicción de Skin-Screen Studio del tatuaje cicatrizado sobre esta piel. Los colores cicatrizados dependen también del cuidado, el sol y el tiempo; se conserva la iluminación de la foto. %1</translation>
+    </message>
+    <message>
+        <source>Tattoo proof: %1</source>
+        <translation>Prueba del tatuaje: %1</translation>
+    </message>
+    <message>
+        <source>For %1</source>
+        <translation>Para %1</translation>
+    </message>
+    <message>
+        <source>On your skin, as it will heal (predicted)</source>
+        <translation>Sobre tu piel, tal como cicatrizará (predicción)</translation>
+    </message>
+    <message>
+        <source>As drawn</source>
+        <translation>Tal como está dibujado</translation>
+    </message>
+    <message>
+        <source>Predicted on %1</source>
+        <translation>Predicción sobre %1</translation>
+    </message>
+    <message>
+        <source>Size: %1 × %2 mm</source>
+        <translation>Tamaño: %1 × %2 mm</translation>
+    </message>
+    <message>
+        <source>Skin: %1 (L* %2, a* %3, b* %4)</source>
+        <translation>Piel: %1 (L* %2, a* %3, b* %4)</translation>
+    </message>
+    <message>
+        <source>Colour mapping: %1</source>
+        <translation>Mapeo de color: %1</translation>
+    </message>
+    <message>
+        <source>Estimated machine time: %1</source>
+        <translation>Tiempo de máquina estimado: %1</translation>
+    </message>
+    <message>
+        <source>Estimated machine time: not known</source>
+        <translation>Tiempo de máquina estimado: desconocido</translation>
+    </message>
+    <message>
+        <source>The colours: as drawn and as they will heal on %1</source>
+        <translation>Los colores: tal como están dibujados y como cicatrizarán sobre %1</translation>
+    </message>
+    <message>
+        <source>Every colour of the design shows on this skin.</source>
+        <translation>Todos los colores del diseño se ven sobre esta piel.</translation>
+    </message>
+    <message>
+        <source>Colours that will not heal as drawn on this skin: %1 of %2. The artist can propose others that show.</source>
+        <translation>Colores que no cicatrizarán como están dibujados sobre esta piel: %1 de %2. El artista puede proponer otros que se vean.</translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the design): shows</source>
+        <translation>%1 (%2 % del diseño): se ve</translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the design): a problem hue</source>
+        <translation>%1 (%2 % del diseño): un tono problemático</translation>
+    </message>
+    <message>
+        <source>Left: the colour as drawn. Right: as it is predicted to heal on this skin.</source>
+        <translation>Izquierda: el color tal como está dibujado. Derecha: como se predice que cicatrizará sobre esta piel.</translation>
+    </message>
+</context>
+<context>
     <name>Commands</name>
     <message>
         <source>Use skin %1</source>
@@ -1298,10 +1369,6 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <translation>coverup.old_kind debe ser image, job o photo</translation>
     </message>
     <message>
-        <source>coverup.data_base64: %1</source>
-        <translation>coverup.data_base64: %1</translation>
-    </message>
-    <message>
         <source>the embedded old tattoo is damaged (its SHA-1 is not the one recorded)</source>
         <translation>el tatuaje antiguo incrustado está dañado (su SHA-1 no es el registrado)</translation>
     </message>
@@ -1948,6 +2015,170 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
     <message>
         <source>The serial port failed: %1</source>
         <translation>Falló el puerto serie: %1</translation>
+    </message>
+    <message>
+        <source>the embedded try-on photo is damaged (its SHA-1 is not the one recorded)</source>
+        <translation>la foto de prueba incrustada está dañada (su SHA-1 no es el registrado)</translation>
+    </message>
+    <message>
+        <source>try_on.placement.corners_px must hold four [x, y] points</source>
+        <translation>try_on.placement.corners_px debe contener cuatro puntos [x, y]</translation>
+    </message>
+    <message>
+        <source>try_on.placement.bend_axis must be height or width</source>
+        <translation>try_on.placement.bend_axis debe ser height o width</translation>
+    </message>
+    <message>
+        <source>try_on.placement.ruler needs two different ends and a positive length</source>
+        <translation>try_on.placement.ruler necesita dos extremos distintos y una longitud positiva</translation>
+    </message>
+    <message>
+        <source>try_on.placement: the corners must be finite and the sizes 0 or positive</source>
+        <translation>try_on.placement: las esquinas deben ser finitas y los tamaños 0 o positivos</translation>
+    </message>
+    <message>
+        <source>black</source>
+        <translation>negro</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>blanco</translation>
+    </message>
+    <message>
+        <source>dark grey</source>
+        <translation>gris oscuro</translation>
+    </message>
+    <message>
+        <source>grey</source>
+        <translation>gris</translation>
+    </message>
+    <message>
+        <source>pink</source>
+        <translation>rosa</translation>
+    </message>
+    <message>
+        <source>dark red</source>
+        <translation>rojo oscuro</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rojo</translation>
+    </message>
+    <message>
+        <source>brown</source>
+        <translation>marrón</translation>
+    </message>
+    <message>
+        <source>orange</source>
+        <translation>naranja</translation>
+    </message>
+    <message>
+        <source>olive</source>
+        <translation>oliva</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>amarillo</translation>
+    </message>
+    <message>
+        <source>yellow-green</source>
+        <translation>verde amarillento</translation>
+    </message>
+    <message>
+        <source>dark green</source>
+        <translation>verde oscuro</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>verde</translation>
+    </message>
+    <message>
+        <source>turquoise</source>
+        <translation>turquesa</translation>
+    </message>
+    <message>
+        <source>dark blue</source>
+        <translation>azul oscuro</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>azul</translation>
+    </message>
+    <message>
+        <source>violet</source>
+        <translation>violeta</translation>
+    </message>
+    <message>
+        <source>purple</source>
+        <translation>morado</translation>
+    </message>
+    <message>
+        <source>magenta</source>
+        <translation>magenta</translation>
+    </message>
+    <message>
+        <source>the bend needs the design&apos;s size: draw a ruler on the photo or give the design&apos;s width in mm</source>
+        <translation>la curvatura necesita el tamaño del diseño: dibuja una regla en la foto o indica el ancho del diseño en mm</translation>
+    </message>
+    <message>
+        <source>the design wraps more than half way round the limb at a %1 mm radius; give a larger radius</source>
+        <translation>con un radio de %1 mm el diseño rodea más de medio miembro; indica un radio mayor</translation>
+    </message>
+    <message>
+        <source>there is no design to try on</source>
+        <translation>no hay ningún diseño para probar</translation>
+    </message>
+    <message>
+        <source>there is no photo to try the design on</source>
+        <translation>no hay ninguna foto en la que probar el diseño</translation>
+    </message>
+    <message>
+        <source>the try-on was cancelled</source>
+        <translation>la prueba se canceló</translation>
+    </message>
+    <message>
+        <source>the design has no size to place</source>
+        <translation>el diseño no tiene tamaño para colocarlo</translation>
+    </message>
+    <message>
+        <source>a corner of the placement is not a number</source>
+        <translation>una esquina de la colocación no es un número</translation>
+    </message>
+    <message>
+        <source>the design&apos;s four corners do not make a quad (they cross, fold or lie on a line); drag them apart</source>
+        <translation>las cuatro esquinas del diseño no forman un cuadrilátero (se cruzan, se pliegan o están en una línea); sepáralas</translation>
+    </message>
+    <message>
+        <source>the prediction is not the design&apos;s size</source>
+        <translation>la predicción no tiene el tamaño del diseño</translation>
+    </message>
+    <message>
+        <source>the proof needs the design and its prediction</source>
+        <translation>la prueba necesita el diseño y su predicción</translation>
+    </message>
+    <message>
+        <source>predicting the design on the skin</source>
+        <translation>prediciendo el diseño sobre la piel</translation>
+    </message>
+    <message>
+        <source>putting the tattoo on the photo</source>
+        <translation>poniendo el tatuaje en la foto</translation>
+    </message>
+    <message>
+        <source>estimating the machine time</source>
+        <translation>estimando el tiempo de máquina</translation>
+    </message>
+    <message>
+        <source>the proof was cancelled</source>
+        <translation>la prueba se canceló</translation>
+    </message>
+    <message>
+        <source>writing the proof</source>
+        <translation>escribiendo la prueba</translation>
+    </message>
+    <message>
+        <source>%1.data_base64: %2</source>
+        <translation>%1.data_base64: %2</translation>
     </message>
 </context>
 <context>
@@ -4355,6 +4586,26 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
         <source>Cover-up: plan vs rule of thumb</source>
         <translation>Tapado: plan frente a regla empírica</translation>
     </message>
+    <message>
+        <source>A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time</source>
+        <translation>Un PDF para el cliente: la prueba, el diseño, sus colores predichos, el tamaño y el tiempo de máquina</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>See the predicted tattoo on a photo of the client&apos;s own skin, and send them a proof</source>
+        <translation>Ver el tatuaje predicho en una foto de la propia piel del cliente y enviarle una prueba</translation>
+    </message>
+    <message>
+        <source>Clie&amp;nt Proof (PDF)…</source>
+        <translation>Prueba para el &amp;cliente (PDF)…</translation>
+    </message>
+    <message>
+        <source>Tr&amp;y On…</source>
+        <translation>Pr&amp;obar…</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4940,6 +5191,160 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
     <message>
         <source>%1 at %2 of %3</source>
         <translation>%1 en %2 de %3</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::TryOnDialog</name>
+    <message>
+        <source>Try On</source>
+        <translation>Probar</translation>
+    </message>
+    <message>
+        <source>Open &amp;Photo…</source>
+        <translation>Abrir &amp;foto…</translation>
+    </message>
+    <message>
+        <source>Draw &amp;Ruler</source>
+        <translation>Dibujar &amp;regla</translation>
+    </message>
+    <message>
+        <source>Click both ends of something of known length on the photo (a ruler held to the skin).</source>
+        <translation>Haz clic en los dos extremos de algo de longitud conocida en la foto (una regla sobre la piel).</translation>
+    </message>
+    <message>
+        <source>&amp;As drawn</source>
+        <translation>T&amp;al como está dibujado</translation>
+    </message>
+    <message>
+        <source>The design&apos;s own colours instead of the prediction, to compare.</source>
+        <translation>Los colores propios del diseño en lugar de la predicción, para comparar.</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>from the ruler</source>
+        <translation>según la regla</translation>
+    </message>
+    <message>
+        <source>The design&apos;s width on the skin (the ruler gives it when one is drawn).</source>
+        <translation>El ancho del diseño sobre la piel (la regla lo da si se ha dibujado una).</translation>
+    </message>
+    <message>
+        <source>flat</source>
+        <translation>plano</translation>
+    </message>
+    <message>
+        <source>The limb&apos;s radius: the design wraps round it.</source>
+        <translation>El radio del miembro: el diseño lo rodea.</translation>
+    </message>
+    <message>
+        <source>limb along the design&apos;s height</source>
+        <translation>miembro a lo largo del alto del diseño</translation>
+    </message>
+    <message>
+        <source>limb along the design&apos;s width</source>
+        <translation>miembro a lo largo del ancho del diseño</translation>
+    </message>
+    <message>
+        <source>Export Client &amp;Proof…</source>
+        <translation>Exportar &amp;prueba para el cliente…</translation>
+    </message>
+    <message>
+        <source>Width:</source>
+        <translation>Ancho:</translation>
+    </message>
+    <message>
+        <source>Bend:</source>
+        <translation>Curvatura:</translation>
+    </message>
+    <message>
+        <source>Client proof written: %1</source>
+        <translation>Prueba para el cliente escrita: %1</translation>
+    </message>
+    <message>
+        <source>Ruler</source>
+        <translation>Regla</translation>
+    </message>
+    <message>
+        <source>The length of the line you drew, in mm:</source>
+        <translation>La longitud de la línea que dibujaste, en mm:</translation>
+    </message>
+    <message>
+        <source>Show Design as Drawn</source>
+        <translation>Mostrar el diseño tal como está dibujado</translation>
+    </message>
+    <message>
+        <source>Show Predicted Tattoo</source>
+        <translation>Mostrar el tatuaje predicho</translation>
+    </message>
+    <message>
+        <source>Open Photo of the Client&apos;s Skin</source>
+        <translation>Abrir foto de la piel del cliente</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
+        <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>%1 is larger than 64 MB; save the photo smaller.</source>
+        <translation>%1 ocupa más de 64 MB; guarda la foto más pequeña.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 no se puede leer: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a photo the studio can read: %2</source>
+        <translation>%1 no es una foto que el estudio pueda leer: %2</translation>
+    </message>
+    <message>
+        <source>Open Try-On Photo</source>
+        <translation>Abrir foto de prueba</translation>
+    </message>
+    <message>
+        <source>Place Design on Photo</source>
+        <translation>Colocar el diseño en la foto</translation>
+    </message>
+    <message>
+        <source>Open a photo of the body part where the tattoo goes.</source>
+        <translation>Abre una foto de la parte del cuerpo donde irá el tatuaje.</translation>
+    </message>
+    <message>
+        <source>%1 on %2: %3 × %4 mm</source>
+        <translation>%1 sobre %2: %3 × %4 mm</translation>
+    </message>
+    <message>
+        <source>%1 on %2: give the design&apos;s width or draw a ruler for its size</source>
+        <translation>%1 sobre %2: indica el ancho del diseño o dibuja una regla para su tamaño</translation>
+    </message>
+    <message>
+        <source>The preview is not ready yet; export the proof when it shows.</source>
+        <translation>La vista previa aún no está lista; exporta la prueba cuando aparezca.</translation>
+    </message>
+    <message>
+        <source>Export Client Proof</source>
+        <translation>Exportar prueba para el cliente</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;PNG image (*.png)</source>
+        <translation>PDF (*.pdf);;Imagen PNG (*.png)</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::TryOnView</name>
+    <message>
+        <source>Drag a corner to fit the design to the body, drag inside it to move it; the wheel scales it, Shift+wheel turns it.</source>
+        <translation>Arrastra una esquina para ajustar el diseño al cuerpo, arrastra dentro para moverlo; la rueda lo escala, Mayús+rueda lo gira.</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Open a photo of the client&apos;s skin.</source>
+        <translation>Abre una foto de la piel del cliente.</translation>
     </message>
 </context>
 </TS>

@@ -29,6 +29,77 @@
     </message>
 </context>
 <context>
+    <name>ClientProof</name>
+    <message>
+        <source>A prediction by Skin-Screen Studio of the healed tattoo on this skin. Healed colours also depend on aftercare, sun and time; the photo&apos;s lighting is kept. %1</source>
+        <translation>Une prédiction par Skin-Screen Studio du tatouage cicatrisé sur cette peau. Les couleurs cicatrisées dépendent aussi des soins, du soleil et du temps ; l&apos;éclairage de la photo est conservé. %1</translation>
+    </message>
+    <message>
+        <source>Tattoo proof: %1</source>
+        <translation>Épreuve du tatouage : %1</translation>
+    </message>
+    <message>
+        <source>For %1</source>
+        <translation>Pour %1</translation>
+    </message>
+    <message>
+        <source>On your skin, as it will heal (predicted)</source>
+        <translation>Sur votre peau, tel qu&apos;il cicatrisera (prédiction)</translation>
+    </message>
+    <message>
+        <source>As drawn</source>
+        <translation>Tel que dessiné</translation>
+    </message>
+    <message>
+        <source>Predicted on %1</source>
+        <translation>Prédiction sur %1</translation>
+    </message>
+    <message>
+        <source>Size: %1 × %2 mm</source>
+        <translation>Taille : %1 × %2 mm</translation>
+    </message>
+    <message>
+        <source>Skin: %1 (L* %2, a* %3, b* %4)</source>
+        <translation>Peau : %1 (L* %2, a* %3, b* %4)</translation>
+    </message>
+    <message>
+        <source>Colour mapping: %1</source>
+        <translation>Mappage des couleurs : %1</translation>
+    </message>
+    <message>
+        <source>Estimated machine time: %1</source>
+        <translation>Temps machine estimé : %1</translation>
+    </message>
+    <message>
+        <source>Estimated machine time: not known</source>
+        <translation>Temps machine estimé : inconnu</translation>
+    </message>
+    <message>
+        <source>The colours: as drawn and as they will heal on %1</source>
+        <translation>Les couleurs : telles que dessinées et telles qu&apos;elles cicatriseront sur %1</translation>
+    </message>
+    <message>
+        <source>Every colour of the design shows on this skin.</source>
+        <translation>Chaque couleur du motif se voit sur cette peau.</translation>
+    </message>
+    <message>
+        <source>Colours that will not heal as drawn on this skin: %1 of %2. The artist can propose others that show.</source>
+        <translation>Couleurs qui ne cicatriseront pas comme dessinées sur cette peau : %1 sur %2. L&apos;artiste peut en proposer d&apos;autres qui se voient.</translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the design): shows</source>
+        <translation>%1 (%2 % du motif) : se voit</translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the design): a problem hue</source>
+        <translation>%1 (%2 % du motif) : une teinte à problème</translation>
+    </message>
+    <message>
+        <source>Left: the colour as drawn. Right: as it is predicted to heal on this skin.</source>
+        <translation>À gauche : la couleur telle que dessinée. À droite : telle qu&apos;elle devrait cicatriser sur cette peau.</translation>
+    </message>
+</context>
+<context>
     <name>Commands</name>
     <message>
         <source>Use skin %1</source>
@@ -1298,10 +1369,6 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <translation>coverup.old_kind doit valoir image, job ou photo</translation>
     </message>
     <message>
-        <source>coverup.data_base64: %1</source>
-        <translation>coverup.data_base64 : %1</translation>
-    </message>
-    <message>
         <source>the embedded old tattoo is damaged (its SHA-1 is not the one recorded)</source>
         <translation>l’ancien tatouage incorporé est endommagé (son SHA-1 n’est pas celui enregistré)</translation>
     </message>
@@ -1948,6 +2015,170 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
     <message>
         <source>The serial port failed: %1</source>
         <translation>Le port série a échoué : %1</translation>
+    </message>
+    <message>
+        <source>the embedded try-on photo is damaged (its SHA-1 is not the one recorded)</source>
+        <translation>la photo d&apos;essayage intégrée est endommagée (son SHA-1 n&apos;est pas celui enregistré)</translation>
+    </message>
+    <message>
+        <source>try_on.placement.corners_px must hold four [x, y] points</source>
+        <translation>try_on.placement.corners_px doit contenir quatre points [x, y]</translation>
+    </message>
+    <message>
+        <source>try_on.placement.bend_axis must be height or width</source>
+        <translation>try_on.placement.bend_axis doit valoir height ou width</translation>
+    </message>
+    <message>
+        <source>try_on.placement.ruler needs two different ends and a positive length</source>
+        <translation>try_on.placement.ruler demande deux extrémités différentes et une longueur positive</translation>
+    </message>
+    <message>
+        <source>try_on.placement: the corners must be finite and the sizes 0 or positive</source>
+        <translation>try_on.placement : les coins doivent être finis et les tailles nulles ou positives</translation>
+    </message>
+    <message>
+        <source>black</source>
+        <translation>noir</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>blanc</translation>
+    </message>
+    <message>
+        <source>dark grey</source>
+        <translation>gris foncé</translation>
+    </message>
+    <message>
+        <source>grey</source>
+        <translation>gris</translation>
+    </message>
+    <message>
+        <source>pink</source>
+        <translation>rose</translation>
+    </message>
+    <message>
+        <source>dark red</source>
+        <translation>rouge foncé</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rouge</translation>
+    </message>
+    <message>
+        <source>brown</source>
+        <translation>brun</translation>
+    </message>
+    <message>
+        <source>orange</source>
+        <translation>orange</translation>
+    </message>
+    <message>
+        <source>olive</source>
+        <translation>olive</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>jaune</translation>
+    </message>
+    <message>
+        <source>yellow-green</source>
+        <translation>vert-jaune</translation>
+    </message>
+    <message>
+        <source>dark green</source>
+        <translation>vert foncé</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>vert</translation>
+    </message>
+    <message>
+        <source>turquoise</source>
+        <translation>turquoise</translation>
+    </message>
+    <message>
+        <source>dark blue</source>
+        <translation>bleu foncé</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>bleu</translation>
+    </message>
+    <message>
+        <source>violet</source>
+        <translation>violet</translation>
+    </message>
+    <message>
+        <source>purple</source>
+        <translation>pourpre</translation>
+    </message>
+    <message>
+        <source>magenta</source>
+        <translation>magenta</translation>
+    </message>
+    <message>
+        <source>the bend needs the design&apos;s size: draw a ruler on the photo or give the design&apos;s width in mm</source>
+        <translation>la courbure a besoin de la taille du motif : tracez une règle sur la photo ou indiquez la largeur du motif en mm</translation>
+    </message>
+    <message>
+        <source>the design wraps more than half way round the limb at a %1 mm radius; give a larger radius</source>
+        <translation>avec un rayon de %1 mm le motif fait plus d&apos;un demi-tour du membre ; indiquez un rayon plus grand</translation>
+    </message>
+    <message>
+        <source>there is no design to try on</source>
+        <translation>il n&apos;y a aucun motif à essayer</translation>
+    </message>
+    <message>
+        <source>there is no photo to try the design on</source>
+        <translation>il n&apos;y a aucune photo sur laquelle essayer le motif</translation>
+    </message>
+    <message>
+        <source>the try-on was cancelled</source>
+        <translation>l&apos;essayage a été annulé</translation>
+    </message>
+    <message>
+        <source>the design has no size to place</source>
+        <translation>le motif n&apos;a pas de taille à placer</translation>
+    </message>
+    <message>
+        <source>a corner of the placement is not a number</source>
+        <translation>un coin du placement n&apos;est pas un nombre</translation>
+    </message>
+    <message>
+        <source>the design&apos;s four corners do not make a quad (they cross, fold or lie on a line); drag them apart</source>
+        <translation>les quatre coins du motif ne forment pas un quadrilatère (ils se croisent, se replient ou sont alignés) ; écartez-les</translation>
+    </message>
+    <message>
+        <source>the prediction is not the design&apos;s size</source>
+        <translation>la prédiction n&apos;a pas la taille du motif</translation>
+    </message>
+    <message>
+        <source>the proof needs the design and its prediction</source>
+        <translation>l&apos;épreuve a besoin du motif et de sa prédiction</translation>
+    </message>
+    <message>
+        <source>predicting the design on the skin</source>
+        <translation>prédiction du motif sur la peau</translation>
+    </message>
+    <message>
+        <source>putting the tattoo on the photo</source>
+        <translation>pose du tatouage sur la photo</translation>
+    </message>
+    <message>
+        <source>estimating the machine time</source>
+        <translation>estimation du temps machine</translation>
+    </message>
+    <message>
+        <source>the proof was cancelled</source>
+        <translation>l&apos;épreuve a été annulée</translation>
+    </message>
+    <message>
+        <source>writing the proof</source>
+        <translation>écriture de l&apos;épreuve</translation>
+    </message>
+    <message>
+        <source>%1.data_base64: %2</source>
+        <translation>%1.data_base64 : %2</translation>
     </message>
 </context>
 <context>
@@ -4355,6 +4586,26 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
         <source>Cover-up: plan vs rule of thumb</source>
         <translation>Recouvrement : plan contre règle empirique</translation>
     </message>
+    <message>
+        <source>A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time</source>
+        <translation>Un PDF pour le client : l&apos;essayage, le motif, ses couleurs prédites, la taille et le temps machine</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>See the predicted tattoo on a photo of the client&apos;s own skin, and send them a proof</source>
+        <translation>Voir le tatouage prédit sur une photo de la peau du client et lui envoyer une épreuve</translation>
+    </message>
+    <message>
+        <source>Clie&amp;nt Proof (PDF)…</source>
+        <translation>Épreuve &amp;client (PDF)…</translation>
+    </message>
+    <message>
+        <source>Tr&amp;y On…</source>
+        <translation>&amp;Essayer…</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4940,6 +5191,160 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
     <message>
         <source>%1 at %2 of %3</source>
         <translation>%1 à %2 sur %3</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::TryOnDialog</name>
+    <message>
+        <source>Try On</source>
+        <translation>Essayer</translation>
+    </message>
+    <message>
+        <source>Open &amp;Photo…</source>
+        <translation>Ouvrir une &amp;photo…</translation>
+    </message>
+    <message>
+        <source>Draw &amp;Ruler</source>
+        <translation>Tracer une &amp;règle</translation>
+    </message>
+    <message>
+        <source>Click both ends of something of known length on the photo (a ruler held to the skin).</source>
+        <translation>Cliquez les deux extrémités d&apos;un objet de longueur connue sur la photo (une règle tenue contre la peau).</translation>
+    </message>
+    <message>
+        <source>&amp;As drawn</source>
+        <translation>&amp;Tel que dessiné</translation>
+    </message>
+    <message>
+        <source>The design&apos;s own colours instead of the prediction, to compare.</source>
+        <translation>Les couleurs du motif lui-même au lieu de la prédiction, pour comparer.</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>from the ruler</source>
+        <translation>d&apos;après la règle</translation>
+    </message>
+    <message>
+        <source>The design&apos;s width on the skin (the ruler gives it when one is drawn).</source>
+        <translation>La largeur du motif sur la peau (la règle la donne quand elle est tracée).</translation>
+    </message>
+    <message>
+        <source>flat</source>
+        <translation>plat</translation>
+    </message>
+    <message>
+        <source>The limb&apos;s radius: the design wraps round it.</source>
+        <translation>Le rayon du membre : le motif s&apos;enroule autour.</translation>
+    </message>
+    <message>
+        <source>limb along the design&apos;s height</source>
+        <translation>membre le long de la hauteur du motif</translation>
+    </message>
+    <message>
+        <source>limb along the design&apos;s width</source>
+        <translation>membre le long de la largeur du motif</translation>
+    </message>
+    <message>
+        <source>Export Client &amp;Proof…</source>
+        <translation>Exporter l&apos;é&amp;preuve client…</translation>
+    </message>
+    <message>
+        <source>Width:</source>
+        <translation>Largeur :</translation>
+    </message>
+    <message>
+        <source>Bend:</source>
+        <translation>Courbure :</translation>
+    </message>
+    <message>
+        <source>Client proof written: %1</source>
+        <translation>Épreuve client écrite : %1</translation>
+    </message>
+    <message>
+        <source>Ruler</source>
+        <translation>Règle</translation>
+    </message>
+    <message>
+        <source>The length of the line you drew, in mm:</source>
+        <translation>La longueur de la ligne tracée, en mm :</translation>
+    </message>
+    <message>
+        <source>Show Design as Drawn</source>
+        <translation>Montrer le motif tel que dessiné</translation>
+    </message>
+    <message>
+        <source>Show Predicted Tattoo</source>
+        <translation>Montrer le tatouage prédit</translation>
+    </message>
+    <message>
+        <source>Open Photo of the Client&apos;s Skin</source>
+        <translation>Ouvrir une photo de la peau du client</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
+        <translation>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>%1 is larger than 64 MB; save the photo smaller.</source>
+        <translation>%1 dépasse 64 Mo ; enregistrez la photo plus petite.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 ne peut pas être lu : %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a photo the studio can read: %2</source>
+        <translation>%1 n&apos;est pas une photo que le studio sait lire : %2</translation>
+    </message>
+    <message>
+        <source>Open Try-On Photo</source>
+        <translation>Ouvrir la photo d&apos;essayage</translation>
+    </message>
+    <message>
+        <source>Place Design on Photo</source>
+        <translation>Placer le motif sur la photo</translation>
+    </message>
+    <message>
+        <source>Open a photo of the body part where the tattoo goes.</source>
+        <translation>Ouvrez une photo de la partie du corps où ira le tatouage.</translation>
+    </message>
+    <message>
+        <source>%1 on %2: %3 × %4 mm</source>
+        <translation>%1 sur %2 : %3 × %4 mm</translation>
+    </message>
+    <message>
+        <source>%1 on %2: give the design&apos;s width or draw a ruler for its size</source>
+        <translation>%1 sur %2 : indiquez la largeur du motif ou tracez une règle pour sa taille</translation>
+    </message>
+    <message>
+        <source>The preview is not ready yet; export the proof when it shows.</source>
+        <translation>L&apos;aperçu n&apos;est pas encore prêt ; exportez l&apos;épreuve quand il s&apos;affiche.</translation>
+    </message>
+    <message>
+        <source>Export Client Proof</source>
+        <translation>Exporter l&apos;épreuve client</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;PNG image (*.png)</source>
+        <translation>PDF (*.pdf);;Image PNG (*.png)</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::TryOnView</name>
+    <message>
+        <source>Drag a corner to fit the design to the body, drag inside it to move it; the wheel scales it, Shift+wheel turns it.</source>
+        <translation>Faites glisser un coin pour ajuster le motif au corps, glissez à l&apos;intérieur pour le déplacer ; la molette le met à l&apos;échelle, Maj+molette le tourne.</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Open a photo of the client&apos;s skin.</source>
+        <translation>Ouvrez une photo de la peau du client.</translation>
     </message>
 </context>
 </TS>

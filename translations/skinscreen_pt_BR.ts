@@ -29,6 +29,77 @@
     </message>
 </context>
 <context>
+    <name>ClientProof</name>
+    <message>
+        <source>A prediction by Skin-Screen Studio of the healed tattoo on this skin. Healed colours also depend on aftercare, sun and time; the photo&apos;s lighting is kept. %1</source>
+        <translation>Uma previsão do Skin-Screen Studio da tatuagem cicatrizada nesta pele. As cores cicatrizadas também dependem dos cuidados, do sol e do tempo; a iluminação da foto é mantida. %1</translation>
+    </message>
+    <message>
+        <source>Tattoo proof: %1</source>
+        <translation>Prova da tatuagem: %1</translation>
+    </message>
+    <message>
+        <source>For %1</source>
+        <translation>Para %1</translation>
+    </message>
+    <message>
+        <source>On your skin, as it will heal (predicted)</source>
+        <translation>Na sua pele, como vai cicatrizar (previsão)</translation>
+    </message>
+    <message>
+        <source>As drawn</source>
+        <translation>Como desenhado</translation>
+    </message>
+    <message>
+        <source>Predicted on %1</source>
+        <translation>Previsão em %1</translation>
+    </message>
+    <message>
+        <source>Size: %1 × %2 mm</source>
+        <translation>Tamanho: %1 × %2 mm</translation>
+    </message>
+    <message>
+        <source>Skin: %1 (L* %2, a* %3, b* %4)</source>
+        <translation>Pele: %1 (L* %2, a* %3, b* %4)</translation>
+    </message>
+    <message>
+        <source>Colour mapping: %1</source>
+        <translation>Mapeamento de cor: %1</translation>
+    </message>
+    <message>
+        <source>Estimated machine time: %1</source>
+        <translation>Tempo de máquina estimado: %1</translation>
+    </message>
+    <message>
+        <source>Estimated machine time: not known</source>
+        <translation>Tempo de máquina estimado: desconhecido</translation>
+    </message>
+    <message>
+        <source>The colours: as drawn and as they will heal on %1</source>
+        <translation>As cores: como desenhadas e como vão cicatrizar em %1</translation>
+    </message>
+    <message>
+        <source>Every colour of the design shows on this skin.</source>
+        <translation>Todas as cores do desenho aparecem nesta pele.</translation>
+    </message>
+    <message>
+        <source>Colours that will not heal as drawn on this skin: %1 of %2. The artist can propose others that show.</source>
+        <translation>Cores que não vão cicatrizar como desenhadas nesta pele: %1 de %2. O artista pode propor outras que aparecem.</translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the design): shows</source>
+        <translation>%1 (%2 % do desenho): aparece</translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the design): a problem hue</source>
+        <translation>%1 (%2 % do desenho): um tom problemático</translation>
+    </message>
+    <message>
+        <source>Left: the colour as drawn. Right: as it is predicted to heal on this skin.</source>
+        <translation>Esquerda: a cor como desenhada. Direita: como se prevê que cicatrize nesta pele.</translation>
+    </message>
+</context>
+<context>
     <name>Commands</name>
     <message>
         <source>Use skin %1</source>
@@ -1298,10 +1369,6 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <translation>coverup.old_kind deve ser image, job ou photo</translation>
     </message>
     <message>
-        <source>coverup.data_base64: %1</source>
-        <translation>coverup.data_base64: %1</translation>
-    </message>
-    <message>
         <source>the embedded old tattoo is damaged (its SHA-1 is not the one recorded)</source>
         <translation>a tatuagem antiga incorporada está danificada (seu SHA-1 não é o registrado)</translation>
     </message>
@@ -1948,6 +2015,170 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
     <message>
         <source>The serial port failed: %1</source>
         <translation>A porta serial falhou: %1</translation>
+    </message>
+    <message>
+        <source>the embedded try-on photo is damaged (its SHA-1 is not the one recorded)</source>
+        <translation>a foto de prova incorporada está danificada (seu SHA-1 não é o registrado)</translation>
+    </message>
+    <message>
+        <source>try_on.placement.corners_px must hold four [x, y] points</source>
+        <translation>try_on.placement.corners_px deve conter quatro pontos [x, y]</translation>
+    </message>
+    <message>
+        <source>try_on.placement.bend_axis must be height or width</source>
+        <translation>try_on.placement.bend_axis deve ser height ou width</translation>
+    </message>
+    <message>
+        <source>try_on.placement.ruler needs two different ends and a positive length</source>
+        <translation>try_on.placement.ruler precisa de duas pontas diferentes e um comprimento positivo</translation>
+    </message>
+    <message>
+        <source>try_on.placement: the corners must be finite and the sizes 0 or positive</source>
+        <translation>try_on.placement: os cantos devem ser finitos e os tamanhos 0 ou positivos</translation>
+    </message>
+    <message>
+        <source>black</source>
+        <translation>preto</translation>
+    </message>
+    <message>
+        <source>white</source>
+        <translation>branco</translation>
+    </message>
+    <message>
+        <source>dark grey</source>
+        <translation>cinza-escuro</translation>
+    </message>
+    <message>
+        <source>grey</source>
+        <translation>cinza</translation>
+    </message>
+    <message>
+        <source>pink</source>
+        <translation>rosa</translation>
+    </message>
+    <message>
+        <source>dark red</source>
+        <translation>vermelho-escuro</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>vermelho</translation>
+    </message>
+    <message>
+        <source>brown</source>
+        <translation>marrom</translation>
+    </message>
+    <message>
+        <source>orange</source>
+        <translation>laranja</translation>
+    </message>
+    <message>
+        <source>olive</source>
+        <translation>oliva</translation>
+    </message>
+    <message>
+        <source>yellow</source>
+        <translation>amarelo</translation>
+    </message>
+    <message>
+        <source>yellow-green</source>
+        <translation>verde-amarelado</translation>
+    </message>
+    <message>
+        <source>dark green</source>
+        <translation>verde-escuro</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>verde</translation>
+    </message>
+    <message>
+        <source>turquoise</source>
+        <translation>turquesa</translation>
+    </message>
+    <message>
+        <source>dark blue</source>
+        <translation>azul-escuro</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>azul</translation>
+    </message>
+    <message>
+        <source>violet</source>
+        <translation>violeta</translation>
+    </message>
+    <message>
+        <source>purple</source>
+        <translation>roxo</translation>
+    </message>
+    <message>
+        <source>magenta</source>
+        <translation>magenta</translation>
+    </message>
+    <message>
+        <source>the bend needs the design&apos;s size: draw a ruler on the photo or give the design&apos;s width in mm</source>
+        <translation>a curvatura precisa do tamanho do desenho: desenhe uma régua na foto ou informe a largura do desenho em mm</translation>
+    </message>
+    <message>
+        <source>the design wraps more than half way round the limb at a %1 mm radius; give a larger radius</source>
+        <translation>com raio de %1 mm o desenho envolve mais da metade do membro; informe um raio maior</translation>
+    </message>
+    <message>
+        <source>there is no design to try on</source>
+        <translation>não há desenho para provar</translation>
+    </message>
+    <message>
+        <source>there is no photo to try the design on</source>
+        <translation>não há foto para provar o desenho</translation>
+    </message>
+    <message>
+        <source>the try-on was cancelled</source>
+        <translation>a prova foi cancelada</translation>
+    </message>
+    <message>
+        <source>the design has no size to place</source>
+        <translation>o desenho não tem tamanho para posicionar</translation>
+    </message>
+    <message>
+        <source>a corner of the placement is not a number</source>
+        <translation>um canto do posicionamento não é um número</translation>
+    </message>
+    <message>
+        <source>the design&apos;s four corners do not make a quad (they cross, fold or lie on a line); drag them apart</source>
+        <translation>os quatro cantos do desenho não formam um quadrilátero (cruzam-se, dobram-se ou estão em linha); afaste-os</translation>
+    </message>
+    <message>
+        <source>the prediction is not the design&apos;s size</source>
+        <translation>a previsão não tem o tamanho do desenho</translation>
+    </message>
+    <message>
+        <source>the proof needs the design and its prediction</source>
+        <translation>a prova precisa do desenho e da sua previsão</translation>
+    </message>
+    <message>
+        <source>predicting the design on the skin</source>
+        <translation>prevendo o desenho na pele</translation>
+    </message>
+    <message>
+        <source>putting the tattoo on the photo</source>
+        <translation>colocando a tatuagem na foto</translation>
+    </message>
+    <message>
+        <source>estimating the machine time</source>
+        <translation>estimando o tempo de máquina</translation>
+    </message>
+    <message>
+        <source>the proof was cancelled</source>
+        <translation>a prova foi cancelada</translation>
+    </message>
+    <message>
+        <source>writing the proof</source>
+        <translation>gravando a prova</translation>
+    </message>
+    <message>
+        <source>%1.data_base64: %2</source>
+        <translation>%1.data_base64: %2</translation>
     </message>
 </context>
 <context>
@@ -4355,6 +4586,26 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
         <source>Cover-up: plan vs rule of thumb</source>
         <translation>Cobertura: plano x regra prática</translation>
     </message>
+    <message>
+        <source>A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time</source>
+        <translation>Um PDF para o cliente: a prova, o desenho, as cores previstas, o tamanho e o tempo de máquina</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>See the predicted tattoo on a photo of the client&apos;s own skin, and send them a proof</source>
+        <translation>Ver a tatuagem prevista numa foto da pele do próprio cliente e enviar-lhe uma prova</translation>
+    </message>
+    <message>
+        <source>Clie&amp;nt Proof (PDF)…</source>
+        <translation>Prova para o &amp;cliente (PDF)…</translation>
+    </message>
+    <message>
+        <source>Tr&amp;y On…</source>
+        <translation>Pr&amp;ovar…</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -4940,6 +5191,160 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
     <message>
         <source>%1 at %2 of %3</source>
         <translation>%1 em %2 de %3</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::TryOnDialog</name>
+    <message>
+        <source>Try On</source>
+        <translation>Provar</translation>
+    </message>
+    <message>
+        <source>Open &amp;Photo…</source>
+        <translation>Abrir &amp;foto…</translation>
+    </message>
+    <message>
+        <source>Draw &amp;Ruler</source>
+        <translation>Desenhar &amp;régua</translation>
+    </message>
+    <message>
+        <source>Click both ends of something of known length on the photo (a ruler held to the skin).</source>
+        <translation>Clique nas duas pontas de algo de comprimento conhecido na foto (uma régua encostada à pele).</translation>
+    </message>
+    <message>
+        <source>&amp;As drawn</source>
+        <translation>Como &amp;desenhado</translation>
+    </message>
+    <message>
+        <source>The design&apos;s own colours instead of the prediction, to compare.</source>
+        <translation>As cores do próprio desenho em vez da previsão, para comparar.</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>from the ruler</source>
+        <translation>pela régua</translation>
+    </message>
+    <message>
+        <source>The design&apos;s width on the skin (the ruler gives it when one is drawn).</source>
+        <translation>A largura do desenho na pele (a régua a fornece quando desenhada).</translation>
+    </message>
+    <message>
+        <source>flat</source>
+        <translation>plano</translation>
+    </message>
+    <message>
+        <source>The limb&apos;s radius: the design wraps round it.</source>
+        <translation>O raio do membro: o desenho o envolve.</translation>
+    </message>
+    <message>
+        <source>limb along the design&apos;s height</source>
+        <translation>membro ao longo da altura do desenho</translation>
+    </message>
+    <message>
+        <source>limb along the design&apos;s width</source>
+        <translation>membro ao longo da largura do desenho</translation>
+    </message>
+    <message>
+        <source>Export Client &amp;Proof…</source>
+        <translation>Exportar &amp;prova para o cliente…</translation>
+    </message>
+    <message>
+        <source>Width:</source>
+        <translation>Largura:</translation>
+    </message>
+    <message>
+        <source>Bend:</source>
+        <translation>Curvatura:</translation>
+    </message>
+    <message>
+        <source>Client proof written: %1</source>
+        <translation>Prova para o cliente gravada: %1</translation>
+    </message>
+    <message>
+        <source>Ruler</source>
+        <translation>Régua</translation>
+    </message>
+    <message>
+        <source>The length of the line you drew, in mm:</source>
+        <translation>O comprimento da linha que você desenhou, em mm:</translation>
+    </message>
+    <message>
+        <source>Show Design as Drawn</source>
+        <translation>Mostrar o desenho como desenhado</translation>
+    </message>
+    <message>
+        <source>Show Predicted Tattoo</source>
+        <translation>Mostrar a tatuagem prevista</translation>
+    </message>
+    <message>
+        <source>Open Photo of the Client&apos;s Skin</source>
+        <translation>Abrir foto da pele do cliente</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
+        <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>%1 is larger than 64 MB; save the photo smaller.</source>
+        <translation>%1 tem mais de 64 MB; salve a foto menor.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 não pode ser lido: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a photo the studio can read: %2</source>
+        <translation>%1 não é uma foto que o estúdio consegue ler: %2</translation>
+    </message>
+    <message>
+        <source>Open Try-On Photo</source>
+        <translation>Abrir foto de prova</translation>
+    </message>
+    <message>
+        <source>Place Design on Photo</source>
+        <translation>Posicionar o desenho na foto</translation>
+    </message>
+    <message>
+        <source>Open a photo of the body part where the tattoo goes.</source>
+        <translation>Abra uma foto da parte do corpo onde vai a tatuagem.</translation>
+    </message>
+    <message>
+        <source>%1 on %2: %3 × %4 mm</source>
+        <translation>%1 em %2: %3 × %4 mm</translation>
+    </message>
+    <message>
+        <source>%1 on %2: give the design&apos;s width or draw a ruler for its size</source>
+        <translation>%1 em %2: informe a largura do desenho ou desenhe uma régua para o tamanho</translation>
+    </message>
+    <message>
+        <source>The preview is not ready yet; export the proof when it shows.</source>
+        <translation>A pré-visualização ainda não está pronta; exporte a prova quando ela aparecer.</translation>
+    </message>
+    <message>
+        <source>Export Client Proof</source>
+        <translation>Exportar prova para o cliente</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;PNG image (*.png)</source>
+        <translation>PDF (*.pdf);;Imagem PNG (*.png)</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::TryOnView</name>
+    <message>
+        <source>Drag a corner to fit the design to the body, drag inside it to move it; the wheel scales it, Shift+wheel turns it.</source>
+        <translation>Arraste um canto para ajustar o desenho ao corpo, arraste por dentro para movê-lo; a roda o redimensiona, Shift+roda o gira.</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Open a photo of the client&apos;s skin.</source>
+        <translation>Abra uma foto da pele do cliente.</translation>
     </message>
 </context>
 </TS>

@@ -236,7 +236,7 @@ std::vector<QImage> clientProofPages(const ClientProofInput& in, int dpi) {
 }
 
 Status writeClientProof(const QString& path, const ClientProofInput& in) {
-    if (!in.design || !in.predicted) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the proof needs the design and its prediction"));
+    if (!in.design || !in.predicted) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the proof needs the design and its prediction"));
     const QString suffix = QFileInfo(path).suffix().toLower();
     QSaveFile file(path);
     if (suffix == QLatin1String("png")) {

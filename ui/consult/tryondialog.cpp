@@ -293,24 +293,24 @@ void TryOnDialog::exportProof(const QString& given) {
     request.placement.widthMm = widthMm;
     std::shared_ptr<const Image> photo = tryOn ? m_photo : nullptr;
     m_proofTask->start([in, ctx, design, photo, tryOn, request, path](const RunControl& run) mutable -> Status {
-        run.report(0.05, SKS_MSG("predicting the design on the skin"));
+        run.report(0.05, SKS_MSG_IN("skinscreen", "predicting the design on the skin"));
         std::shared_ptr<const Image> predicted;
         auto layer = layerFor(*ctx, *design, false, &predicted);
         if (!layer) return layer.error();
         in.predicted = predicted;
         in.lut = &ctx->lut;
         if (photo && tryOn) {
-            run.report(0.2, SKS_MSG("putting the tattoo on the photo"));
+            run.report(0.2, SKS_MSG_IN("skinscreen", "putting the tattoo on the photo"));
             // The proof shows the prediction, whatever the view's "As drawn" shows.
             auto tried = renderTryOn(*photo, *layer, tryOn->placement, Executor::shared(), run);
             if (!tried) return tried.error();
             in.tryOn = std::make_shared<const Image>(std::move(tried->image));
         }
-        run.report(0.35, SKS_MSG("estimating the machine time"));
+        run.report(0.35, SKS_MSG_IN("skinscreen", "estimating the machine time"));
         auto job = buildJobFromDesign(*design, request, run.part(0.35, 0.85));
         in.machineSeconds = job ? job->estimatedSeconds() : -1; // a design too large for the bed: the time is not known
-        if (run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG("the proof was cancelled"));
-        run.report(0.9, SKS_MSG("writing the proof"));
+        if (run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "the proof was cancelled"));
+        run.report(0.9, SKS_MSG_IN("skinscreen", "writing the proof"));
         return writeClientProof(path, in);
     });
 }

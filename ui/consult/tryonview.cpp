@@ -109,7 +109,7 @@ void TryOnView::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.fillRect(rect(), palette().window());
     if (m_composite.isNull()) {
-        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, tr("Open a photo of the client's skin (File or drop it here)."));
+        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, tr("Open a photo of the client's skin."));
         return;
     }
     p.setRenderHint(QPainter::SmoothPixmapTransform);

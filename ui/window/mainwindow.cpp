@@ -543,7 +543,7 @@ std::pair<QAction*, QAction*> MainWindow::buildFileMenu() {
     connect(m_doc, &StudioDocument::colourEditsChanged, recoloured, offerRecoloured);
     connect(m_doc, &StudioDocument::effectiveDesignChanged, recoloured, offerRecoloured);
     offerRecoloured();
-    exportMenu->addAction(tr("&Client Proof (PDF)…"), this, [this] { openTryOn()->exportProof(); })
+    exportMenu->addAction(tr("Clie&nt Proof (PDF)…"), this, [this] { openTryOn()->exportProof(); })
         ->setToolTip(tr("A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time"));
     exportMenu->addAction(tr("Tattoo &Job…"), this, &MainWindow::openFabricationDialog)
         ->setToolTip(tr("Prepare the job, then save it or export plain G-code from the dialog"));
@@ -662,7 +662,7 @@ void MainWindow::buildSkinToolsHelpMenus() {
         m_coverupPanel->chooseOldTattoo();
     });
     coverupAct->setToolTip(tr("Load the old tattoo this design goes over (its design, a job file or a photo) and plan the new ink over the old"));
-    QAction* tryOn = tools->addAction(tr("Try &On…"), this, &MainWindow::openTryOn);
+    QAction* tryOn = tools->addAction(tr("Tr&y On…"), this, &MainWindow::openTryOn);
     tryOn->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
     tryOn->setToolTip(tr("See the predicted tattoo on a photo of the client's own skin, and send them a proof"));
     QAction* replicate = tools->addAction(tr("&Replicate Skin…"), this, &MainWindow::openReplicateSkin);

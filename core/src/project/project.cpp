@@ -129,6 +129,17 @@ std::string projectToJson(const Project& p) {
     return d.dump(1) + "\n";
 }
 
+namespace {
+// An embedded file's bytes (`data_base64`), checked against the SHA-1 recorded beside them.
+Result<std::string> embeddedBytes(const json& j, const std::string& section, const Message& damaged) {
+    auto bytes = base64Decode(j.at("data_base64").get<std::string>());
+    if (!bytes) return makeError(ErrorCode::ParseError, SKS_MSG("%1.data_base64: %2", section, bytes.error()));
+    const std::string sha1 = j.at("sha1").get<std::string>();
+    if (!isSha1Hex(sha1) || sha1Hex(*bytes) != sha1) return makeError(ErrorCode::ParseError, damaged);
+    return bytes;
+}
+} // namespace
+
 Result<Project> parseProjectJson(std::string_view text, std::string_view source) {
     const std::string src(source);
     auto fail = [&](const Message& what) { return makeError(ErrorCode::ParseError, SKS_MSG("%1: %2", src, what)); };
@@ -208,10 +219,8 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
             cu.oldKind = *kind;
             cu.fileName = c.at("file_name").get<std::string>();
             cu.sha1 = c.at("sha1").get<std::string>();
-            auto bytes = base64Decode(c.at("data_base64").get<std::string>());
-            if (!bytes) return fail(SKS_MSG("coverup.data_base64: %1", bytes.error()));
-            if (!isSha1Hex(cu.sha1) || sha1Hex(*bytes) != cu.sha1)
-                return fail(SKS_MSG("the embedded old tattoo is damaged (its SHA-1 is not the one recorded)"));
+            auto bytes = embeddedBytes(c, "coverup", SKS_MSG("the embedded old tattoo is damaged (its SHA-1 is not the one recorded)"));
+            if (!bytes) return fail(bytes.error());
             cu.bytes = std::move(bytes).value();
             cu.oldSubstrateId = c.value("old_substrate", std::string());
             cu.dx = c.at("offset_px").at(0).get<double>();
@@ -228,10 +237,8 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
             ProjectTryOn to;
             to.fileName = t.at("file_name").get<std::string>();
             to.sha1 = t.at("sha1").get<std::string>();
-            auto bytes = base64Decode(t.at("data_base64").get<std::string>());
-            if (!bytes) return fail(SKS_MSG("try_on.data_base64: %1", bytes.error()));
-            if (!isSha1Hex(to.sha1) || sha1Hex(*bytes) != to.sha1)
-                return fail(SKS_MSG("the embedded try-on photo is damaged (its SHA-1 is not the one recorded)"));
+            auto bytes = embeddedBytes(t, "try_on", SKS_MSG("the embedded try-on photo is damaged (its SHA-1 is not the one recorded)"));
+            if (!bytes) return fail(bytes.error());
             to.bytes = std::move(bytes).value();
             const json& pl = t.at("placement");
             const json& corners = pl.at("corners_px");

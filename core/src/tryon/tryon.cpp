@@ -94,9 +94,9 @@ Result<TryOnLayer> layerOf(const Image& design, const Lab& skin, const std::func
 
 Result<Homography> Homography::fromRectangle(double width, double height, const std::array<PhotoPoint, 4>& q) {
     if (!(width > 0) || !(height > 0) || !std::isfinite(width) || !std::isfinite(height))
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the design has no size to place"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design has no size to place"));
     for (const PhotoPoint& p : q)
-        if (!finite(p)) return makeError(ErrorCode::InvalidArgument, SKS_MSG("a corner of the placement is not a number"));
+        if (!finite(p)) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "a corner of the placement is not a number"));
     // A convex quad, corners in order: every turn the same way, and enough area to see.
     double turns[4];
     for (int i = 0; i < 4; ++i) turns[i] = cross(q[i], q[(i + 1) % 4], q[(i + 2) % 4]);
@@ -105,7 +105,7 @@ Result<Homography> Homography::fromRectangle(double width, double height, const 
     const double area = 0.5 * std::abs(cross(q[0], q[1], q[2]) + cross(q[0], q[2], q[3]));
     if (!(clockwise || anticlockwise) || area < 1.0)
         return makeError(ErrorCode::InvalidArgument,
-                         SKS_MSG("the design's four corners do not make a quad (they cross, fold or lie on a line); drag them apart"));
+                         SKS_MSG_IN("skinscreen", "the design's four corners do not make a quad (they cross, fold or lie on a line); drag them apart"));
     // The direct linear transform of the four correspondences: eight equations in h0 … h7. Eigen's
     // LU of the 8 × 8 system (OpenCV's getPerspectiveTransform solves the same one).
     const double src[4][2] = {{0, 0}, {width, 0}, {width, height}, {0, height}};
@@ -119,7 +119,7 @@ Result<Homography> Homography::fromRectangle(double width, double height, const 
         b(2 * i + 1) = y;
     }
     const Eigen::Matrix<double, 8, 1> h = A.fullPivLu().solve(b);
-    if (!h.allFinite()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the design's four corners do not make a quad (they cross, fold or lie on a line); drag them apart"));
+    if (!h.allFinite()) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design's four corners do not make a quad (they cross, fold or lie on a line); drag them apart"));
     Homography H;
     for (int i = 0; i < 8; ++i) H.m_h[std::size_t(i)] = h(i);
     H.m_h[8] = 1;
@@ -199,7 +199,7 @@ TryOnPlacement TryOnPlacement::scaled(double factor) const {
 
 Result<TryOnLayer> TryOnLayer::fromPrediction(const Image& design, const Image& predicted, const Lab& skin) {
     if (predicted.width != design.width || predicted.height != design.height)
-        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the prediction is not the design's size"));
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the prediction is not the design's size"));
     return layerOf(design, skin, [&](std::size_t p) {
         const float* c = predicted.rgba.data() + p * 4;
         return srgbDecode(clampUnit(Rgb{c[0], c[1], c[2]}));
