@@ -4,6 +4,7 @@
 #include <mainwindow.h>
 #include <recolourcontroller.h>
 #include <studiotranslations.h>
+#include <tryonpanel.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -39,8 +40,11 @@ struct StudioOptions {
                                 QCoreApplication::translate("main", "The --coverup file is a photo of the healed tattoo.")};
     QCommandLineOption viewMode{QStringLiteral("view-mode"),
                                 QCoreApplication::translate("main", "Start in this view mode: side-by-side, split, toggle, out-of-gamut, "
-                                                                    "heat-map, coverup-align, coverup-plan or coverup-rule."),
+                                                                    "heat-map, coverup-align, coverup-plan, coverup-rule or try-on."),
                                 QStringLiteral("mode")};
+    QCommandLineOption tryOn{QStringLiteral("try-on"),
+                             QCoreApplication::translate("main", "Try the design on this photo of the client's skin (Tools ▸ Try On…)."),
+                             QStringLiteral("photo")};
 
     void describe(QCommandLineParser& parser) const {
         parser.setApplicationDescription(QCoreApplication::translate(
@@ -50,7 +54,7 @@ struct StudioOptions {
         parser.addVersionOption();
         parser.addPositionalArgument(QStringLiteral("file"),
                                      QCoreApplication::translate("main", "Design, project (.skinscreen) or tattoo job to open (optional)."));
-        for (const QCommandLineOption* o : {&substrate, &screenshot, &pick, &coverup, &oldPhoto, &viewMode}) parser.addOption(*o);
+        for (const QCommandLineOption* o : {&substrate, &screenshot, &pick, &coverup, &oldPhoto, &viewMode, &tryOn}) parser.addOption(*o);
     }
 };
 
@@ -105,19 +109,21 @@ int main(int argc, char** argv) {
     options.describe(parser);
     parser.process(app);
     const QCommandLineOption &substrate = options.substrate, &screenshot = options.screenshot, &pick = options.pick,
-                             &coverup = options.coverup, &oldPhoto = options.oldPhoto, &viewMode = options.viewMode;
+                             &coverup = options.coverup, &oldPhoto = options.oldPhoto, &viewMode = options.viewMode,
+                             &tryOn = options.tryOn;
     using Mode = skinscreen::ui::CompareView::Mode;
     static const std::pair<const char*, Mode> modes[] = {
         {"side-by-side", Mode::SideBySide}, {"split", Mode::Split},          {"toggle", Mode::Toggle},
         {"out-of-gamut", Mode::OutOfGamut}, {"heat-map", Mode::HeatMap},     {"coverup-align", Mode::CoverupAlign},
         {"coverup-plan", Mode::CoverupPlan}, {"coverup-rule", Mode::CoverupRule}};
     std::optional<Mode> startMode;
-    if (parser.isSet(viewMode)) {
+    const bool startOnTryOn = parser.isSet(viewMode) && parser.value(viewMode) == QLatin1String("try-on");
+    if (parser.isSet(viewMode) && !startOnTryOn) {
         for (const auto& [name, m] : modes)
             if (parser.value(viewMode) == QLatin1String(name)) startMode = m;
         if (!startMode) {
             std::fprintf(stderr, "skinscreen-studio: unknown --view-mode '%s' (side-by-side, split, toggle, out-of-gamut, heat-map, "
-                                 "coverup-align, coverup-plan, coverup-rule)\n", qPrintable(parser.value(viewMode)));
+                                 "coverup-align, coverup-plan, coverup-rule, try-on)\n", qPrintable(parser.value(viewMode)));
             return 2;
         }
     }
@@ -129,6 +135,8 @@ int main(int argc, char** argv) {
         window.openFile(parser.positionalArguments().front());
     if (startMode) window.setViewMode(*startMode);
     window.show();
+    if (parser.isSet(tryOn)) window.openTryOn()->openPhoto(parser.value(tryOn));
+    else if (startOnTryOn) window.openTryOn();
     if (parser.isSet(coverup)) {
         QString error;
         const auto kind = parser.isSet(oldPhoto) ? std::optional(skinscreen::ProjectCoverup::OldKind::Photo) : std::nullopt;
@@ -145,7 +153,10 @@ int main(int argc, char** argv) {
             QCoreApplication::exit(0); // not quit(): that asks each window, and an edited document would ask to be saved
         };
         const QStringList xy = parser.value(pick).split(QLatin1Char(','));
-        if (window.document()->coverup()) {
+        if (window.document()->tryOn()) {
+            // Once the try-on shows the prediction on the photo.
+            QObject::connect(window.tryOnPanel(), &skinscreen::ui::TryOnPanel::layerReady, &window, [grab] { QTimer::singleShot(400, grab); });
+        } else if (window.document()->coverup()) {
             // Once the cover-up has been planned (and the preview under it is ready).
             auto* c = window.coverup();
             QObject::connect(c, &skinscreen::ui::CoverupController::outcomeChanged, &window, [c, grab] {

@@ -48,10 +48,15 @@ cli=$build/app/skinscreen
 sample=$here/resources/samples/fish.svg
 "$cli" gcode "$sample" --width-mm 40 --substrate monk-05 -o "$scratch/fish-monk-05.job.json" >/dev/null
 
+# For the try-on: a synthetic forearm-coloured photo lit from the right, with grain.
+oiiotool --pattern fill:topleft=0.42,0.28,0.2:topright=0.62,0.45,0.34:bottomleft=0.36,0.24,0.17:bottomright=0.55,0.39,0.29 1600x1000 3 \
+    --pattern noise:type=gaussian:mean=0:stddev=0.012 1600x1000 3 --add -d uint8 -o "$scratch/arm.jpg"
+
 for lang in ${LANGUAGES:-en de}; do
     shoot "$lang" studio --substrate monk-06
     shoot "$lang" recolour --substrate monk-08 --pick 300,250
     shoot "$lang" machine "$scratch/fish-monk-05.job.json" --substrate monk-05
+    shoot "$lang" tryon "$sample" --substrate monk-06 --try-on "$scratch/arm.jpg"
 done
 # COVERUP=old.png: the cover-up on the canvas as well (the old tattoo under the sample).
 [ -z "${COVERUP:-}" ] || shoot en coverup-canvas "$sample" --substrate monk-08 --coverup "$COVERUP" --view-mode coverup-align

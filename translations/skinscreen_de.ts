@@ -290,8 +290,12 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <translation>Zu öffnendes Motiv, Projekt (.skinscreen) oder Tattoo-Auftrag (optional).</translation>
     </message>
     <message>
-        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan or coverup-rule.</source>
-        <translation>In diesem Ansichtsmodus starten: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan oder coverup-rule.</translation>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule or try-on.</source>
+        <translation>In diesem Ansichtsmodus starten: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule oder try-on.</translation>
+    </message>
+    <message>
+        <source>Try the design on this photo of the client&apos;s skin (Tools ▸ Try On…).</source>
+        <translation>Das Motiv auf diesem Foto der Haut des Kunden anprobieren (Werkzeuge ▸ Anprobe…).</translation>
     </message>
 </context>
 <context>
@@ -4606,6 +4610,14 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
         <source>Tr&amp;y On…</source>
         <translation>&amp;Anprobe…</translation>
     </message>
+    <message>
+        <source>Try On</source>
+        <translation>Anprobe</translation>
+    </message>
+    <message>
+        <source>Try on: the client&apos;s photo</source>
+        <translation>Anprobe: das Foto des Kunden</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -5194,11 +5206,7 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
     </message>
 </context>
 <context>
-    <name>skinscreen::ui::TryOnDialog</name>
-    <message>
-        <source>Try On</source>
-        <translation>Anprobe</translation>
-    </message>
+    <name>skinscreen::ui::TryOnPanel</name>
     <message>
         <source>Open &amp;Photo…</source>
         <translation>&amp;Foto öffnen…</translation>
@@ -5252,6 +5260,10 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
         <translation>Kunden&amp;entwurf exportieren…</translation>
     </message>
     <message>
+        <source>A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time</source>
+        <translation>Ein PDF für den Kunden: die Anprobe, das Motiv, seine vorhergesagten Farben, die Größe und die Maschinenzeit</translation>
+    </message>
+    <message>
         <source>Width:</source>
         <translation>Breite:</translation>
     </message>
@@ -5286,6 +5298,10 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
     <message>
         <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
         <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Try On</source>
+        <translation>Anprobe</translation>
     </message>
     <message>
         <source>%1 is larger than 64 MB; save the photo smaller.</source>
@@ -5343,8 +5359,8 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
         <translation>%1 mm</translation>
     </message>
     <message>
-        <source>Open a photo of the client&apos;s skin.</source>
-        <translation>Öffnen Sie ein Foto der Haut des Kunden.</translation>
+        <source>Open a photo of the client&apos;s skin, or drop it here.</source>
+        <translation>Öffnen Sie ein Foto der Haut des Kunden oder legen Sie es hier ab.</translation>
     </message>
 </context>
 </TS>

@@ -290,8 +290,12 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <translation>Diseño, proyecto (.skinscreen) o trabajo de tatuaje que abrir (opcional).</translation>
     </message>
     <message>
-        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan or coverup-rule.</source>
-        <translation>Empezar en este modo de vista: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan o coverup-rule.</translation>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule or try-on.</source>
+        <translation>Empezar en este modo de vista: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule o try-on.</translation>
+    </message>
+    <message>
+        <source>Try the design on this photo of the client&apos;s skin (Tools ▸ Try On…).</source>
+        <translation>Probar el diseño en esta foto de la piel del cliente (Herramientas ▸ Probar…).</translation>
     </message>
 </context>
 <context>
@@ -4606,6 +4610,14 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
         <source>Tr&amp;y On…</source>
         <translation>Pr&amp;obar…</translation>
     </message>
+    <message>
+        <source>Try On</source>
+        <translation>Probar</translation>
+    </message>
+    <message>
+        <source>Try on: the client&apos;s photo</source>
+        <translation>Probar: la foto del cliente</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -5194,11 +5206,7 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
     </message>
 </context>
 <context>
-    <name>skinscreen::ui::TryOnDialog</name>
-    <message>
-        <source>Try On</source>
-        <translation>Probar</translation>
-    </message>
+    <name>skinscreen::ui::TryOnPanel</name>
     <message>
         <source>Open &amp;Photo…</source>
         <translation>Abrir &amp;foto…</translation>
@@ -5252,6 +5260,10 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
         <translation>Exportar &amp;prueba para el cliente…</translation>
     </message>
     <message>
+        <source>A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time</source>
+        <translation>Un PDF para el cliente: la prueba, el diseño, sus colores predichos, el tamaño y el tiempo de máquina</translation>
+    </message>
+    <message>
         <source>Width:</source>
         <translation>Ancho:</translation>
     </message>
@@ -5286,6 +5298,10 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
     <message>
         <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
         <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Try On</source>
+        <translation>Probar</translation>
     </message>
     <message>
         <source>%1 is larger than 64 MB; save the photo smaller.</source>
@@ -5343,8 +5359,8 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
         <translation>%1 mm</translation>
     </message>
     <message>
-        <source>Open a photo of the client&apos;s skin.</source>
-        <translation>Abre una foto de la piel del cliente.</translation>
+        <source>Open a photo of the client&apos;s skin, or drop it here.</source>
+        <translation>Abre una foto de la piel del cliente o suéltala aquí.</translation>
     </message>
 </context>
 </TS>

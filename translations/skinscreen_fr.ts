@@ -290,8 +290,12 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <translation>Motif, projet (.skinscreen) ou travail de tatouage à ouvrir (facultatif).</translation>
     </message>
     <message>
-        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan or coverup-rule.</source>
-        <translation>Démarrer dans ce mode d’affichage : side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan ou coverup-rule.</translation>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule or try-on.</source>
+        <translation>Démarrer dans ce mode d&apos;affichage : side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule ou try-on.</translation>
+    </message>
+    <message>
+        <source>Try the design on this photo of the client&apos;s skin (Tools ▸ Try On…).</source>
+        <translation>Essayer le motif sur cette photo de la peau du client (Outils ▸ Essayer…).</translation>
     </message>
 </context>
 <context>
@@ -4606,6 +4610,14 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
         <source>Tr&amp;y On…</source>
         <translation>&amp;Essayer…</translation>
     </message>
+    <message>
+        <source>Try On</source>
+        <translation>Essayer</translation>
+    </message>
+    <message>
+        <source>Try on: the client&apos;s photo</source>
+        <translation>Essayage : la photo du client</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -5194,11 +5206,7 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
     </message>
 </context>
 <context>
-    <name>skinscreen::ui::TryOnDialog</name>
-    <message>
-        <source>Try On</source>
-        <translation>Essayer</translation>
-    </message>
+    <name>skinscreen::ui::TryOnPanel</name>
     <message>
         <source>Open &amp;Photo…</source>
         <translation>Ouvrir une &amp;photo…</translation>
@@ -5252,6 +5260,10 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
         <translation>Exporter l&apos;é&amp;preuve client…</translation>
     </message>
     <message>
+        <source>A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time</source>
+        <translation>Un PDF pour le client : l&apos;essayage, le motif, ses couleurs prédites, la taille et le temps machine</translation>
+    </message>
+    <message>
         <source>Width:</source>
         <translation>Largeur :</translation>
     </message>
@@ -5286,6 +5298,10 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
     <message>
         <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
         <translation>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Try On</source>
+        <translation>Essayer</translation>
     </message>
     <message>
         <source>%1 is larger than 64 MB; save the photo smaller.</source>
@@ -5343,8 +5359,8 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
         <translation>%1 mm</translation>
     </message>
     <message>
-        <source>Open a photo of the client&apos;s skin.</source>
-        <translation>Ouvrez une photo de la peau du client.</translation>
+        <source>Open a photo of the client&apos;s skin, or drop it here.</source>
+        <translation>Ouvrez une photo de la peau du client ou déposez-la ici.</translation>
     </message>
 </context>
 </TS>

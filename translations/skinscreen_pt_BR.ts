@@ -290,8 +290,12 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <translation>Desenho, projeto (.skinscreen) ou trabalho de tatuagem a abrir (opcional).</translation>
     </message>
     <message>
-        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan or coverup-rule.</source>
-        <translation>Começar neste modo de exibição: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan ou coverup-rule.</translation>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule or try-on.</source>
+        <translation>Iniciar neste modo de visualização: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule ou try-on.</translation>
+    </message>
+    <message>
+        <source>Try the design on this photo of the client&apos;s skin (Tools ▸ Try On…).</source>
+        <translation>Provar o desenho nesta foto da pele do cliente (Ferramentas ▸ Provar…).</translation>
     </message>
 </context>
 <context>
@@ -4606,6 +4610,14 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
         <source>Tr&amp;y On…</source>
         <translation>Pr&amp;ovar…</translation>
     </message>
+    <message>
+        <source>Try On</source>
+        <translation>Provar</translation>
+    </message>
+    <message>
+        <source>Try on: the client&apos;s photo</source>
+        <translation>Provar: a foto do cliente</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::PhotoPickView</name>
@@ -5194,11 +5206,7 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
     </message>
 </context>
 <context>
-    <name>skinscreen::ui::TryOnDialog</name>
-    <message>
-        <source>Try On</source>
-        <translation>Provar</translation>
-    </message>
+    <name>skinscreen::ui::TryOnPanel</name>
     <message>
         <source>Open &amp;Photo…</source>
         <translation>Abrir &amp;foto…</translation>
@@ -5252,6 +5260,10 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
         <translation>Exportar &amp;prova para o cliente…</translation>
     </message>
     <message>
+        <source>A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time</source>
+        <translation>Um PDF para o cliente: a prova, o desenho, as cores previstas, o tamanho e o tempo de máquina</translation>
+    </message>
+    <message>
         <source>Width:</source>
         <translation>Largura:</translation>
     </message>
@@ -5286,6 +5298,10 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
     <message>
         <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
         <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Try On</source>
+        <translation>Provar</translation>
     </message>
     <message>
         <source>%1 is larger than 64 MB; save the photo smaller.</source>
@@ -5343,8 +5359,8 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
         <translation>%1 mm</translation>
     </message>
     <message>
-        <source>Open a photo of the client&apos;s skin.</source>
-        <translation>Abra uma foto da pele do cliente.</translation>
+        <source>Open a photo of the client&apos;s skin, or drop it here.</source>
+        <translation>Abra uma foto da pele do cliente ou solte-a aqui.</translation>
     </message>
 </context>
 </TS>

@@ -64,7 +64,7 @@ add_library(skinscreen_ui STATIC
     document/commands/addsubstratecommand.cpp document/commands/addsubstratecommand.h
     document/commands/recolourcommand.cpp document/commands/recolourcommand.h
     document/commands/coverupcommand.cpp document/commands/coverupcommand.h document/commands/tryoncommand.h
-    consult/tryondialog.cpp consult/tryondialog.h consult/tryonview.cpp consult/tryonview.h
+    consult/tryonpanel.cpp consult/tryonpanel.h consult/tryonview.cpp consult/tryonview.h
     document/commands/setdesigncommand.cpp document/commands/setdesigncommand.h
     document/commands/setdevicecommand.cpp document/commands/setdevicecommand.h
     document/commands/setlutsizecommand.cpp document/commands/setlutsizecommand.h

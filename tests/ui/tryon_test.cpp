@@ -4,7 +4,7 @@
 #include <mainwindow.h>
 #include <previewcontroller.h>
 #include <studiodocument.h>
-#include <tryondialog.h>
+#include <tryonpanel.h>
 #include <tryonview.h>
 
 #include <skinscreen/io/image.h>
@@ -36,8 +36,9 @@ TEST(TryOn, TheStudioPutsThePredictedFishOnAPhotoUndoablyAndWritesTheClientProof
     QTemporaryDir dir;
     const QString photoPath = dir.filePath(QStringLiteral("forearm.png"));
     ASSERT_TRUE(saveImage(photoPath.toStdString(), Image::filled(900, 600, 0.45f, 0.30f, 0.22f, 1.f), 8));
-    TryOnDialog* d = w.openTryOn();
-    ASSERT_EQ(w.openTryOn(), d) << "one dialog";
+    TryOnPanel* d = w.openTryOn();
+    ASSERT_EQ(w.openTryOn(), d) << "one panel";
+    EXPECT_TRUE(w.isShowingTryOn()) << "the canvas shows the try-on";
     QUndoStack* undo = w.document()->undoStack();
     const int before = undo->count();
     ASSERT_TRUE(d->openPhoto(photoPath));
@@ -72,7 +73,7 @@ TEST(TryOn, TheStudioPutsThePredictedFishOnAPhotoUndoablyAndWritesTheClientProof
     EXPECT_EQ(back->tryOn->bytes.size(), std::size_t(QFile(photoPath).size()));
     // The client proof, on the pool.
     const QString pdf = dir.filePath(QStringLiteral("proof.pdf"));
-    QSignalSpy written(d, &TryOnDialog::proofWritten);
+    QSignalSpy written(d, &TryOnPanel::proofWritten);
     d->exportProof(pdf);
     ASSERT_TRUE(written.wait(120000));
     EXPECT_TRUE(written.front().at(1).toString().isEmpty()) << written.front().at(1).toString().toStdString();

@@ -4,6 +4,7 @@
 #include "errortext.h"
 
 #include <QLocale>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -21,6 +22,7 @@ TryOnView::TryOnView(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
+    setAcceptDrops(true);
     setToolTip(tr("Drag a corner to fit the design to the body, drag inside it to move it; "
                   "the wheel scales it, Shift+wheel turns it."));
 }
@@ -109,7 +111,7 @@ void TryOnView::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.fillRect(rect(), palette().window());
     if (m_composite.isNull()) {
-        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, tr("Open a photo of the client's skin."));
+        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, tr("Open a photo of the client's skin, or drop it here."));
         return;
     }
     p.setRenderHint(QPainter::SmoothPixmapTransform);
@@ -187,5 +189,16 @@ void TryOnView::wheelEvent(QWheelEvent* e) {
 }
 
 void TryOnView::resizeEvent(QResizeEvent*) { update(); }
+
+void TryOnView::dragEnterEvent(QDragEnterEvent* e) {
+    if (e->mimeData()->hasUrls() && e->mimeData()->urls().front().isLocalFile()) e->acceptProposedAction();
+}
+
+void TryOnView::dropEvent(QDropEvent* e) {
+    const QList<QUrl> urls = e->mimeData()->urls();
+    if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+    e->acceptProposedAction();
+    emit photoDropped(urls.front().toLocalFile());
+}
 
 } // namespace skinscreen::ui

@@ -1,7 +1,7 @@
 #pragma once
 // The try-on's canvas: the client's photo with the design on it, placed by dragging its four
 // corners (a perspective quad), moved by dragging inside it, scaled with the wheel and turned
-// with Shift+wheel; a ruler is drawn with two clicks. It paints a view-sized copy of the photo
+// with Shift+wheel; a ruler is drawn with two clicks; a photo dropped on it is opened. It paints a view-sized copy of the photo
 // composited by core's renderTryOn at that size (a corner's move re-renders only that copy).
 
 #include <skinscreen/tryon/tryon.h>
@@ -41,6 +41,8 @@ signals:
     void rulerDrawn(const skinscreen::PhotoPoint& a, const skinscreen::PhotoPoint& b);
     /// A placement the renderer refuses (its reason), or an empty string once it is fine again.
     void placementProblem(const QString& why);
+    /// A file dropped on the view (a photo to open).
+    void photoDropped(const QString& path);
 
 protected:
     void paintEvent(QPaintEvent*) override;
@@ -49,6 +51,8 @@ protected:
     void mouseReleaseEvent(QMouseEvent*) override;
     void wheelEvent(QWheelEvent*) override;
     void resizeEvent(QResizeEvent*) override;
+    void dragEnterEvent(QDragEnterEvent*) override;
+    void dropEvent(QDropEvent*) override;
 
 private:
     void rebuildProxy();

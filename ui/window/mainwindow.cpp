@@ -16,7 +16,10 @@
 #include "fabricationdialog.h"
 #include "gamutpanel.h"
 #include "inklabdialog.h"
-#include "tryondialog.h"
+#include "tryonpanel.h"
+#include "tryonview.h"
+
+#include <QStackedWidget>
 #include "machinepanel.h"
 #include "preferences.h"
 #include "replicatedialog.h"
@@ -63,6 +66,8 @@ namespace skinscreen::ui {
 
 namespace {
 
+// The view box's entry for the try-on: not a CompareView mode (the canvas shows the TryOnView).
+constexpr int kTryOnViewMode = 1000;
 // Designs larger than this are drawn from the preview's tiles of them (no whole display image).
 constexpr std::size_t kTiledOriginalFrom = 1'500'000;
 
@@ -118,8 +123,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_autosave = new Autosave(m_doc, Autosave::defaultFolder(), this);
     connect(m_autosave, &Autosave::failed, this, [this](const QString& m) { showStatus(m, 8000); });
 
-    m_view = new CompareView(this);
-    setCentralWidget(m_view);
+    // The canvas: the design and its prediction, or (the "Try on" view mode) the client's photo.
+    m_centre = new QStackedWidget(this);
+    m_view = new CompareView(m_centre);
+    m_tryOnView = new TryOnView(m_centre);
+    m_centre->addWidget(m_view);
+    m_centre->addWidget(m_tryOnView);
+    setCentralWidget(m_centre);
 
     m_gamutPanel = new GamutPanel(this);
     auto* dock = new QDockWidget(tr("Gamut"), this);
@@ -179,11 +189,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
 
     m_coverup = new CoverupController(m_doc, this);
     m_coverupPanel = new CoverupPanel(m_coverup, m_doc, this);
+    m_tryOnPanel = new TryOnPanel(m_doc, m_preview, m_tryOnView, this);
+    connect(m_preview, &PreviewController::finished, m_tryOnPanel, &TryOnPanel::refreshLayer);
+    m_tryOnDock = new QDockWidget(tr("Try On"), this);
+    m_tryOnDock->setObjectName(QStringLiteral("tryOnDock"));
+    m_tryOnDock->setWidget(scrollable(m_tryOnPanel));
+    addDockWidget(Qt::LeftDockWidgetArea, m_tryOnDock);
     m_coverupDock = new QDockWidget(tr("Cover-up"), this);
     m_coverupDock->setObjectName(QStringLiteral("coverupDock"));
     m_coverupDock->setWidget(scrollable(m_coverupPanel));
     addDockWidget(Qt::LeftDockWidgetArea, m_coverupDock);
     tabifyDockWidget(m_recolourDock, m_coverupDock);
+    tabifyDockWidget(m_coverupDock, m_tryOnDock);
     m_recolourDock->raise();
     connect(m_doc, &StudioDocument::coverupChanged, this, [this] {
         if (m_doc->coverup()) {
@@ -273,8 +290,17 @@ void MainWindow::buildToolbarAndStatus() {
     m_viewBox->addItem(tr("Cover-up: align"), int(CompareView::Mode::CoverupAlign));
     m_viewBox->addItem(tr("Cover-up: plan"), int(CompareView::Mode::CoverupPlan));
     m_viewBox->addItem(tr("Cover-up: plan vs rule of thumb"), int(CompareView::Mode::CoverupRule));
+    m_viewBox->addItem(tr("Try on: the client's photo"), kTryOnViewMode);
     connect(m_viewBox, &QComboBox::currentIndexChanged, this, [this](int i) {
-        m_view->setMode(static_cast<CompareView::Mode>(m_viewBox->itemData(i).toInt()));
+        const int mode = m_viewBox->itemData(i).toInt();
+        if (mode == kTryOnViewMode) {
+            m_centre->setCurrentWidget(m_tryOnView);
+            m_tryOnDock->show();
+            m_tryOnDock->raise();
+            return;
+        }
+        m_centre->setCurrentWidget(m_view);
+        m_view->setMode(static_cast<CompareView::Mode>(mode));
     });
 
     m_statsLabel = new QLabel(this);
@@ -543,7 +569,7 @@ std::pair<QAction*, QAction*> MainWindow::buildFileMenu() {
     connect(m_doc, &StudioDocument::colourEditsChanged, recoloured, offerRecoloured);
     connect(m_doc, &StudioDocument::effectiveDesignChanged, recoloured, offerRecoloured);
     offerRecoloured();
-    exportMenu->addAction(tr("Clie&nt Proof (PDF)…"), this, [this] { openTryOn()->exportProof(); })
+    exportMenu->addAction(tr("Clie&nt Proof (PDF)…"), this, [this] { m_tryOnPanel->exportProof(); })
         ->setToolTip(tr("A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time"));
     exportMenu->addAction(tr("Tattoo &Job…"), this, &MainWindow::openFabricationDialog)
         ->setToolTip(tr("Prepare the job, then save it or export plain G-code from the dialog"));
@@ -662,7 +688,9 @@ void MainWindow::buildSkinToolsHelpMenus() {
         m_coverupPanel->chooseOldTattoo();
     });
     coverupAct->setToolTip(tr("Load the old tattoo this design goes over (its design, a job file or a photo) and plan the new ink over the old"));
-    QAction* tryOn = tools->addAction(tr("Tr&y On…"), this, &MainWindow::openTryOn);
+    QAction* tryOn = tools->addAction(tr("Tr&y On…"), this, [this] {
+        if (!openTryOn()->hasPhoto()) m_tryOnPanel->openPhoto();
+    });
     tryOn->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
     tryOn->setToolTip(tr("See the predicted tattoo on a photo of the client's own skin, and send them a proof"));
     QAction* replicate = tools->addAction(tr("&Replicate Skin…"), this, &MainWindow::openReplicateSkin);
@@ -880,16 +908,14 @@ InkLabDialog* MainWindow::openInkLab() {
     return d;
 }
 
-TryOnDialog* MainWindow::openTryOn() {
-    if (!m_tryOn) {
-        m_tryOn = new TryOnDialog(m_doc, m_preview, this);
-        connect(m_preview, &PreviewController::finished, m_tryOn, &TryOnDialog::refreshLayer);
-    }
-    m_tryOn->show();
-    m_tryOn->raise();
-    m_tryOn->activateWindow();
-    return m_tryOn;
+TryOnPanel* MainWindow::openTryOn() {
+    m_viewBox->setCurrentIndex(m_viewBox->findData(kTryOnViewMode));
+    m_tryOnDock->show();
+    m_tryOnDock->raise();
+    return m_tryOnPanel;
 }
+
+bool MainWindow::isShowingTryOn() const { return m_centre->currentWidget() == m_tryOnView; }
 
 ReplicateDialog* MainWindow::openReplicateSkin() {
     auto* d = new ReplicateDialog(m_doc->device(), m_doc->substrate(), this);

@@ -21,6 +21,7 @@ class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
+class QStackedWidget;
 class QToolButton;
 class QUndoStack;
 
@@ -88,9 +89,12 @@ public:
     CalibrationWizard* openCalibrationWizard();
     /// Tools ▸ Ink Lab…: a new ink for the current skin (non-modal).
     class InkLabDialog* openInkLab();
-    /// Tools ▸ Try On…: the predicted tattoo on the client's photo, and the client proof
-    /// (non-modal; one dialog, raised when it is open).
-    class TryOnDialog* openTryOn();
+    /// Tools ▸ Try On…: the canvas shows the client's photo with the predicted tattoo (the "Try
+    /// on" view mode) and the Try On panel its controls and the client proof.
+    class TryOnPanel* openTryOn();
+    class TryOnPanel* tryOnPanel() const { return m_tryOnPanel; }
+    /// Whether the canvas shows the try-on (the "Try on" view mode) rather than the design.
+    bool isShowingTryOn() const;
     /// Tools ▸ Replicate Skin…: a photographed skin region on the current skin (non-modal).
     class ReplicateDialog* openReplicateSkin();
     /// Makes an image (PNG bytes) the design, embedded in the project; one undo step with the
@@ -183,7 +187,10 @@ private:
     QDockWidget* m_recolourDock = nullptr;
     CoverupController* m_coverup = nullptr;
     CoverupPanel* m_coverupPanel = nullptr;
-    class TryOnDialog* m_tryOn = nullptr;
+    class TryOnPanel* m_tryOnPanel = nullptr;
+    class TryOnView* m_tryOnView = nullptr;
+    QStackedWidget* m_centre = nullptr;
+    QDockWidget* m_tryOnDock = nullptr;
     QDockWidget* m_coverupDock = nullptr;
     // What the view shows when no recolour preview is hovered.
     ViewImage m_shownOriginal, m_shownPredicted, m_shownOverlay, m_shownHeat;

@@ -1,4 +1,4 @@
-#include "tryondialog.h"
+#include "tryonpanel.h"
 
 #include "clientproof.h"
 #include "designloader.h"
@@ -14,7 +14,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDialogButtonBox>
+#include <QFormLayout>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -44,10 +44,8 @@ Result<TryOnLayer> layerFor(const PreviewContext& ctx, const Image& design, bool
 }
 } // namespace
 
-TryOnDialog::TryOnDialog(StudioDocument* document, PreviewController* preview, QWidget* parent)
-    : QDialog(parent), m_doc(document), m_preview(preview) {
-    setWindowTitle(tr("Try On"));
-    setAcceptDrops(false);
+TryOnPanel::TryOnPanel(StudioDocument* document, PreviewController* preview, TryOnView* view, QWidget* parent)
+    : QWidget(parent), m_doc(document), m_preview(preview), m_view(view) {
     auto* open = new QPushButton(tr("Open &Photo…"));
     auto* ruler = new QPushButton(tr("Draw &Ruler"));
     ruler->setToolTip(tr("Click both ends of something of known length on the photo (a ruler held to the skin)."));
@@ -69,29 +67,28 @@ TryOnDialog::TryOnDialog(StudioDocument* document, PreviewController* preview, Q
     m_axis->addItem(tr("limb along the design's height"), int(TryOnBend::Axis::AlongHeight));
     m_axis->addItem(tr("limb along the design's width"), int(TryOnBend::Axis::AlongWidth));
     auto* proof = new QPushButton(tr("Export Client &Proof…"));
-    auto* top = new QHBoxLayout;
-    top->addWidget(open);
-    top->addWidget(ruler);
-    top->addWidget(m_asDrawn);
-    top->addWidget(new QLabel(tr("Width:")));
-    top->addWidget(m_width);
-    top->addWidget(new QLabel(tr("Bend:")));
-    top->addWidget(m_bend);
-    top->addWidget(m_axis);
-    top->addStretch(1);
-    m_view = new TryOnView;
+    proof->setToolTip(tr("A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time"));
+    m_size = new QLabel;
+    m_size->setWordWrap(true);
     m_status = new QLabel;
     m_status->setWordWrap(true);
     m_progress = new ProgressRow(this);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
-    buttons->addButton(proof, QDialogButtonBox::ActionRole);
+    auto* form = new QFormLayout;
+    form->addRow(tr("Width:"), m_width);
+    form->addRow(tr("Bend:"), m_bend);
+    form->addRow(QString(), m_axis);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(open);
+    buttons->addWidget(ruler);
     auto* layout = new QVBoxLayout(this);
-    layout->addLayout(top);
-    layout->addWidget(m_view, 1);
-    layout->addWidget(m_status);
+    layout->addLayout(buttons);
+    layout->addWidget(m_asDrawn);
+    layout->addLayout(form);
+    layout->addWidget(m_size);
+    layout->addWidget(proof);
     layout->addWidget(m_progress);
-    layout->addWidget(buttons);
-    resize(1000, 760);
+    layout->addWidget(m_status);
+    layout->addStretch(1);
 
     m_photoTask = std::make_unique<TaskWatcher<Result<std::shared_ptr<const Image>>>>(this, [this] {
         auto r = m_photoTask->result();
@@ -109,21 +106,21 @@ TryOnDialog::TryOnDialog(StudioDocument* document, PreviewController* preview, Q
         else emit layerReady();
     });
     m_proofTask = std::make_unique<TaskWatcher<Status>>(this, [this] {
+        m_progress->setVisible(false);
         const Status s = m_proofTask->result();
         const QString error = s ? QString() : errorText(s.error());
         m_status->setText(s ? tr("Client proof written: %1").arg(QDir::toNativeSeparators(m_proofPath)) : error);
         emit proofWritten(m_proofPath, error);
     });
     m_proofTask->attach(m_progress);
+    m_progress->setVisible(false); // only while a proof is being written
 
     connect(open, &QPushButton::clicked, this, [this] { openPhoto(); });
     connect(ruler, &QPushButton::clicked, m_view, &TryOnView::startRuler);
     connect(proof, &QPushButton::clicked, this, [this] { exportProof(); });
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::close);
+    connect(m_view, &TryOnView::photoDropped, this, [this](const QString& path) { openPhoto(path); });
     connect(m_view, &TryOnView::placementEdited, this, [this](const TryOnPlacement& p, bool) { editPlacement(p, true); });
-    connect(m_view, &TryOnView::placementProblem, this, [this](const QString& why) {
-        if (!why.isEmpty()) m_status->setText(why);
-    });
+    connect(m_view, &TryOnView::placementProblem, m_status, &QLabel::setText);
     connect(m_view, &TryOnView::rulerDrawn, this, [this](const PhotoPoint& a, const PhotoPoint& b) {
         bool ok = false;
         const double mm = QInputDialog::getDouble(this, tr("Ruler"), tr("The length of the line you drew, in mm:"), 50, 0.1, 5000, 1, &ok);
@@ -149,17 +146,19 @@ TryOnDialog::TryOnDialog(StudioDocument* document, PreviewController* preview, Q
     connect(m_width, &QDoubleSpinBox::editingFinished, this, sizes);
     connect(m_bend, &QDoubleSpinBox::editingFinished, this, sizes);
     connect(m_axis, &QComboBox::activated, this, sizes);
-    connect(m_doc, &StudioDocument::tryOnChanged, this, &TryOnDialog::syncFromDocument);
-    connect(m_doc, &StudioDocument::effectiveDesignChanged, this, &TryOnDialog::refreshLayer);
+    connect(m_doc, &StudioDocument::tryOnChanged, this, &TryOnPanel::syncFromDocument);
+    connect(m_doc, &StudioDocument::effectiveDesignChanged, this, &TryOnPanel::refreshLayer);
     syncFromDocument();
     refreshLayer();
 }
 
-TryOnDialog::~TryOnDialog() = default;
+TryOnPanel::~TryOnPanel() = default;
 
-bool TryOnDialog::isWorking() const { return m_photoTask->isRunning() || m_layerTask->isRunning() || m_proofTask->isRunning(); }
+bool TryOnPanel::hasPhoto() const { return m_doc->tryOn().has_value(); }
 
-bool TryOnDialog::openPhoto(const QString& given) {
+bool TryOnPanel::isWorking() const { return m_photoTask->isRunning() || m_layerTask->isRunning() || m_proofTask->isRunning(); }
+
+bool TryOnPanel::openPhoto(const QString& given) {
     QString path = given;
     if (path.isEmpty())
         path = QFileDialog::getOpenFileName(this, tr("Open Photo of the Client's Skin"), QString(),
@@ -197,7 +196,7 @@ bool TryOnDialog::openPhoto(const QString& given) {
     return true;
 }
 
-void TryOnDialog::editPlacement(const TryOnPlacement& p, bool merge) {
+void TryOnPanel::editPlacement(const TryOnPlacement& p, bool merge) {
     if (!m_doc->tryOn()) return;
     ProjectTryOn t = *m_doc->tryOn();
     if (t.placement == p) return;
@@ -205,15 +204,16 @@ void TryOnDialog::editPlacement(const TryOnPlacement& p, bool merge) {
     m_doc->editTryOn(t, tr("Place Design on Photo"), merge);
 }
 
-void TryOnDialog::syncFromDocument() {
+void TryOnPanel::syncFromDocument() {
     const auto& t = m_doc->tryOn();
     if (!t) {
         m_photo.reset();
         m_photoSha1.clear();
         m_view->setPhoto(nullptr);
-        m_status->setText(tr("Open a photo of the body part where the tattoo goes."));
+        m_size->setText(tr("Open a photo of the body part where the tattoo goes."));
         return;
     }
+    if (m_layerStale) refreshLayer();
     if (t->sha1 != m_photoSha1) {
         m_photoSha1 = t->sha1;
         m_photoTask->start([bytes = QByteArray::fromStdString(t->bytes), name = QString::fromStdString(t->fileName)](const RunControl&)
@@ -235,7 +235,7 @@ void TryOnDialog::syncFromDocument() {
     m_view->setPlacement(t->placement);
     const double widthMm = t->placement.designWidthMm();
     const auto design = m_doc->effectiveDesign();
-    m_status->setText(widthMm > 0 && design && design->width > 0
+    m_size->setText(widthMm > 0 && design && design->width > 0
                           ? tr("%1 on %2: %3 × %4 mm").arg(QString::fromStdString(t->fileName), QString::fromStdString(m_doc->substrate().name),
                                                            QLocale().toString(widthMm, 'f', 0),
                                                            QLocale().toString(widthMm * design->height / design->width, 'f', 0))
@@ -243,7 +243,9 @@ void TryOnDialog::syncFromDocument() {
                                 .arg(QString::fromStdString(t->fileName), QString::fromStdString(m_doc->substrate().name)));
 }
 
-void TryOnDialog::refreshLayer() {
+void TryOnPanel::refreshLayer() {
+    m_layerStale = true;
+    if (!m_doc->tryOn()) return; // made when a photo comes: the preview's every table need not be
     if (m_layerTask->isRunning()) {
         m_layerAgain = true;
         return;
@@ -251,14 +253,15 @@ void TryOnDialog::refreshLayer() {
     const auto ctx = m_preview->context();
     const auto design = m_doc->effectiveDesign();
     if (!ctx || !m_preview->isBaked() || !design) return;
-    const bool asDrawn = m_doc->tryOn() && m_doc->tryOn()->asDrawn;
+    m_layerStale = false;
+    const bool asDrawn = m_doc->tryOn()->asDrawn;
     m_layerTask->start([ctx, design, asDrawn](const RunControl&) -> Layer {
         auto l = layerFor(*ctx, *design, asDrawn);
         return {l ? std::make_shared<const TryOnLayer>(std::move(l).value()) : nullptr};
     });
 }
 
-void TryOnDialog::exportProof(const QString& given) {
+void TryOnPanel::exportProof(const QString& given) {
     if (m_proofTask->isRunning()) return;
     const auto ctx = m_preview->context();
     const auto design = m_doc->effectiveDesign();
@@ -273,6 +276,7 @@ void TryOnDialog::exportProof(const QString& given) {
                                             tr("PDF (*.pdf);;PNG image (*.png)"));
     if (path.isEmpty()) return;
     m_proofPath = path;
+    m_progress->setVisible(true);
     ClientProofInput in;
     in.designName = m_doc->designName();
     in.skinName = QString::fromStdString(m_doc->substrate().name);

@@ -1,7 +1,8 @@
 #pragma once
-// Tools ▸ Try On…: the client's photo with the predicted tattoo on it (core/tryon), placed by its
-// corners, sized by a ruler or its width, bent round a limb; "As drawn" for comparison; and the
-// client proof (File ▸ Export ▸ Client Proof…). The photo and the placement live in the document
+// The Try On panel (Tools ▸ Try On…, and the canvas's "Try on" view mode): the client's photo with
+// the predicted tattoo on it (core/tryon) on the canvas (a TryOnView), placed by its corners,
+// sized by a ruler or its width, bent round a limb; "As drawn" for comparison; and the client
+// proof (File ▸ Export ▸ Client Proof…). The photo and the placement live in the document
 // (undoable, saved in the project); the prediction is the preview's table on the project's skin.
 
 #include "taskwatcher.h"
@@ -9,7 +10,7 @@
 #include <skinscreen/common/result.h>
 #include <skinscreen/tryon/tryon.h>
 
-#include <QDialog>
+#include <QWidget>
 
 #include <memory>
 
@@ -29,17 +30,19 @@ class PreviewController;
 class TryOnView;
 class ProgressRow;
 
-class TryOnDialog : public QDialog {
+class TryOnPanel : public QWidget {
     Q_OBJECT
 public:
-    TryOnDialog(StudioDocument* document, PreviewController* preview, QWidget* parent = nullptr);
-    ~TryOnDialog() override;
+    /// `view`: the canvas page it drives (the main window's).
+    TryOnPanel(StudioDocument* document, PreviewController* preview, TryOnView* view, QWidget* parent = nullptr);
+    ~TryOnPanel() override;
 
     /// Opens a photo (no dialog when `path` is given): embedded in the document, one undo step.
     bool openPhoto(const QString& path = QString());
     /// Writes the client proof (no dialog when `path` is given) on the pool; proofWritten says how it went.
     void exportProof(const QString& path = QString());
     TryOnView* view() const { return m_view; }
+    bool hasPhoto() const;
     bool isWorking() const;
 
 signals:
@@ -62,6 +65,7 @@ private:
     QDoubleSpinBox* m_bend;
     QComboBox* m_axis;
     QLabel* m_status;
+    QLabel* m_size;
     ProgressRow* m_progress;
     std::string m_photoSha1; // of the photo the view shows
     std::shared_ptr<const Image> m_photo;
@@ -72,6 +76,7 @@ private:
     std::unique_ptr<TaskWatcher<Layer>> m_layerTask;
     std::unique_ptr<TaskWatcher<Status>> m_proofTask;
     bool m_layerAgain = false;
+    bool m_layerStale = true; // no layer made since the last change (made once there is a photo)
     QString m_proofPath;
 };
 
