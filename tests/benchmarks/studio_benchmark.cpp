@@ -11,6 +11,7 @@
 #include <previewcontroller.h>
 #include <previewtask.h>
 #include <recolourcontroller.h>
+#include <tryonview.h>
 
 #include <skinscreen/io/image.h>
 
@@ -350,6 +351,33 @@ private:
     QElapsedTimer m_clock;
     qint64 m_lastDumped = -2;
 };
+
+// Tools ▸ Try On… in the studio: a corner dragged on the canvas (TryOnView) with a 24 MP phone
+// photo (6000 × 4000, its view copy 1,600 px) and the fish's layer: each move composites the
+// view's copy and converts it for the monitor, on the GUI thread with the pool's help (target
+// ≤ 50 ms a move at screen resolution).
+void BM_TryOnViewCornerDrag(benchmark::State& state) {
+    auto photo = std::make_shared<const Image>(Image::filled(6000, 4000, 0.55f, 0.40f, 0.31f, 1.f));
+    const Image design = designOf(2400, 1600);
+    auto layer = TryOnLayer::asDrawn(design, Lab{55, 14, 20});
+    if (!layer) {
+        state.SkipWithError(layer.error().message.c_str());
+        return;
+    }
+    TryOnView view;
+    view.resize(1200, 800);
+    view.setPhoto(photo);
+    view.setLayer(std::make_shared<const TryOnLayer>(std::move(layer).value()));
+    TryOnPlacement p = TryOnPlacement::upright(2400, 1600, {3000, 2000}, 1.4);
+    view.setPlacement(p);
+    for (auto _ : state) {
+        p.corners[0].x += 3; // a mouse move's worth at this zoom
+        view.setPlacement(p);
+        benchmark::DoNotOptimize(view.composite().constBits());
+    }
+    state.counters["tattooed_pixels"] = double(view.tattooedPixels());
+}
+BENCHMARK(BM_TryOnViewCornerDrag)->Unit(benchmark::kMillisecond)->Iterations(20)->UseRealTime();
 
 int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");

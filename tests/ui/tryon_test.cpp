@@ -3,16 +3,20 @@
 // the client proof written on the pool as a PDF that names the skin and the size.
 #include <mainwindow.h>
 #include <previewcontroller.h>
+#include <skinfromphotodialog.h>
 #include <studiodocument.h>
 #include <tryonpanel.h>
 #include <tryonview.h>
 
+#include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/io/image.h>
+#include <skinscreen/km/mixing.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/project/project.h>
 
 #include <QFile>
 #include <QProcess>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -86,6 +90,20 @@ TEST(TryOn, TheStudioPutsThePredictedFishOnAPhotoUndoablyAndWritesTheClientProof
     const QString words = QString::fromUtf8(text.readAllStandardOutput());
     EXPECT_TRUE(words.contains(QString::fromStdString(findSubstrate("monk-08")->name))) << words.toStdString();
     EXPECT_TRUE(words.contains(QStringLiteral(" mm"))) << words.toStdString();
+    // The client's skin picked from the photo, under the design: Skin ▸ Pick from Photo opens on
+    // it with the skin already picked, and accepting it makes it the project's skin.
+    QPushButton* pick = nullptr;
+    for (QPushButton* b : d->findChildren<QPushButton*>())
+        if (b->text().contains(QStringLiteral("Skin from This Photo"))) pick = b;
+    ASSERT_NE(pick, nullptr);
+    pick->click();
+    SkinFromPhotoDialog* skinDialog = w.findChild<SkinFromPhotoDialog*>();
+    ASSERT_NE(skinDialog, nullptr);
+    auto picked = skinDialog->result();
+    ASSERT_TRUE(picked) << picked.error().message;
+    EXPECT_LT(deltaE2000(picked->pickedLab, srgbToLab(Rgb{0.45, 0.30, 0.22})), 0.5) << "the photo's skin, unbalanced";
+    skinDialog->accept();
+    EXPECT_LT(deltaE2000(Mixer(w.document()->device(), w.document()->substrate(), Colorimeter()).substrateLab(), picked->pickedLab), 1.0);
     // Undoing the photo takes the try-on away.
     while (undo->count() > before && undo->canUndo() && w.document()->tryOn()) undo->undo();
     EXPECT_FALSE(w.document()->tryOn().has_value());

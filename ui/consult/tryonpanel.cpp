@@ -27,6 +27,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace skinscreen::ui {
 namespace {
 constexpr qint64 kMaxPhotoBytes = 64 << 20;
@@ -66,6 +68,8 @@ TryOnPanel::TryOnPanel(StudioDocument* document, PreviewController* preview, Try
     m_axis = new QComboBox;
     m_axis->addItem(tr("limb along the design's height"), int(TryOnBend::Axis::AlongHeight));
     m_axis->addItem(tr("limb along the design's width"), int(TryOnBend::Axis::AlongWidth));
+    auto* pickSkin = new QPushButton(tr("Pick &Skin from This Photo…"));
+    pickSkin->setToolTip(tr("The client's skin from the photo, under the design (with a white card in the photo for the white balance)."));
     auto* proof = new QPushButton(tr("Export Client &Proof…"));
     proof->setToolTip(tr("A PDF for the client: the try-on, the design, its predicted colours, the size and the machine time"));
     m_size = new QLabel;
@@ -82,6 +86,7 @@ TryOnPanel::TryOnPanel(StudioDocument* document, PreviewController* preview, Try
     buttons->addWidget(ruler);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(buttons);
+    layout->addWidget(pickSkin);
     layout->addWidget(m_asDrawn);
     layout->addLayout(form);
     layout->addWidget(m_size);
@@ -118,6 +123,10 @@ TryOnPanel::TryOnPanel(StudioDocument* document, PreviewController* preview, Try
     connect(open, &QPushButton::clicked, this, [this] { openPhoto(); });
     connect(ruler, &QPushButton::clicked, m_view, &TryOnView::startRuler);
     connect(proof, &QPushButton::clicked, this, [this] { exportProof(); });
+    connect(pickSkin, &QPushButton::clicked, this, [this] {
+        if (m_photo) emit pickSkinRequested();
+        else m_status->setText(tr("Open the client's photo first."));
+    });
     connect(m_view, &TryOnView::photoDropped, this, [this](const QString& path) { openPhoto(path); });
     connect(m_view, &TryOnView::placementEdited, this, [this](const TryOnPlacement& p, bool) { editPlacement(p, true); });
     connect(m_view, &TryOnView::placementProblem, m_status, &QLabel::setText);
@@ -155,6 +164,15 @@ TryOnPanel::TryOnPanel(StudioDocument* document, PreviewController* preview, Try
 TryOnPanel::~TryOnPanel() = default;
 
 bool TryOnPanel::hasPhoto() const { return m_doc->tryOn().has_value(); }
+
+PixelBox TryOnPanel::skinUnderDesign() const {
+    if (!m_doc->tryOn()) return {};
+    const TryOnPlacement& p = m_doc->tryOn()->placement;
+    const PhotoPoint c = p.centre();
+    const double across = std::hypot(p.corners[1].x - p.corners[0].x, p.corners[1].y - p.corners[0].y);
+    const int side = std::max(3, int(std::lround(across / 10)));
+    return {int(std::lround(c.x)) - side / 2, int(std::lround(c.y)) - side / 2, side, side};
+}
 
 bool TryOnPanel::isWorking() const { return m_photoTask->isRunning() || m_layerTask->isRunning() || m_proofTask->isRunning(); }
 

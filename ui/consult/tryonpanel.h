@@ -8,6 +8,7 @@
 #include "taskwatcher.h"
 
 #include <skinscreen/common/result.h>
+#include <skinscreen/skin/photoskin.h>
 #include <skinscreen/tryon/tryon.h>
 
 #include <QWidget>
@@ -45,8 +46,15 @@ public:
     bool hasPhoto() const;
     bool isWorking() const;
 
+    /// The photo the canvas shows (null until it is decoded), and the box of bare skin under the
+    /// design's middle (a tenth of the design across): where its skin is picked by default.
+    std::shared_ptr<const Image> photo() const { return m_photo; }
+    PixelBox skinUnderDesign() const;
+
 signals:
     void proofWritten(const QString& path, const QString& error);
+    /// "Pick Skin from This Photo…": the main window opens Skin ▸ Pick from Photo on it.
+    void pickSkinRequested();
     void layerReady();
 
 public slots:

@@ -191,6 +191,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_coverupPanel = new CoverupPanel(m_coverup, m_doc, this);
     m_tryOnPanel = new TryOnPanel(m_doc, m_preview, m_tryOnView, this);
     connect(m_preview, &PreviewController::finished, m_tryOnPanel, &TryOnPanel::refreshLayer);
+    connect(m_tryOnPanel, &TryOnPanel::pickSkinRequested, this, [this] {
+        // Skin ▸ Pick from Photo on the try-on's photo, the skin under the design picked already.
+        SkinFromPhotoDialog* d = openSkinFromPhoto();
+        d->setPhoto(*m_tryOnPanel->photo());
+        d->pickSkin(m_tryOnPanel->skinUnderDesign());
+    });
     m_tryOnDock = new QDockWidget(tr("Try On"), this);
     m_tryOnDock->setObjectName(QStringLiteral("tryOnDock"));
     m_tryOnDock->setWidget(scrollable(m_tryOnPanel));
