@@ -3,6 +3,7 @@
 #include "clisupport.h"
 
 #include <clientproof.h>
+#include <designloader.h>
 
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/fabrication/jobbuilder.h>
@@ -44,7 +45,7 @@ QJsonArray pointJson(const PhotoPoint& p) { return {std::round(p.x * 1000) / 100
 
 int cmdTryOn(const QStringList& args) {
     QCommandLineParser p;
-    p.addPositionalArgument(QStringLiteral("DESIGN"), QStringLiteral("Design image or project (.skinscreen: its design, skin and strategy unless an option overrides them)."));
+    p.addPositionalArgument(QStringLiteral("DESIGN"), QStringLiteral("Design image or project (.skinscreen: its design, skin, strategy and try-on photo and placement unless an option overrides them)."));
     p.addOption({QStringLiteral("photo"), QStringLiteral("Photo of the body part (JPEG, PNG, TIFF, HEIC where OpenImageIO reads it; an embedded ICC profile is honoured)."), QStringLiteral("PHOTO")});
     p.addOption({QStringLiteral("substrate"), QStringLiteral("The client's skin: library id or substrate file (default: the project's, else %1).").arg(QLatin1String(kDefaultSubstrateId)), QStringLiteral("NAME|FILE"), QLatin1String(kDefaultSubstrateId)});
     p.addOption({QStringLiteral("skin-at"), QStringLiteral("Pick the skin from the photo instead: the mean of 9 x 9 pixels about X,Y (bare skin near the design)."), QStringLiteral("X,Y")});
@@ -55,7 +56,7 @@ int cmdTryOn(const QStringList& args) {
     p.addOption({QStringLiteral("as-drawn"), QStringLiteral("Put the design's own colours on the photo instead of the prediction (for comparison).")});
     p.addOption({QStringLiteral("width-mm"), QStringLiteral("The design's width on the skin (the size the proof states, and what --bend-radius-mm is measured against)."), QStringLiteral("MM")});
     p.addOption({QStringLiteral("ruler"), QStringLiteral("A known length drawn on the photo: its two ends and its length in mm; the design's size then follows from its corners."), QStringLiteral("X1,Y1,X2,Y2,MM")});
-    p.addOption({QStringLiteral("bend-radius-mm"), QStringLiteral("Wrap the design round a limb of this radius (0: flat)."), QStringLiteral("MM"), QStringLiteral("0")});
+    p.addOption({QStringLiteral("bend-radius-mm"), QStringLiteral("Wrap the design round a limb of this radius (0, the default: flat)."), QStringLiteral("MM"), QStringLiteral("0")});
     p.addOption({QStringLiteral("bend-axis"), QStringLiteral("The limb's axis: height (along the design's height, default) or width."), QStringLiteral("AXIS"), QStringLiteral("height")});
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The photo with the tattoo (.png, .tif)."), QStringLiteral("OUT.png")});
     p.addOption({QStringLiteral("proof"), QStringLiteral("Also write the client proof: a PDF (or .png of its first page) with the design, the try-on, the colours and the size."), QStringLiteral("FILE.pdf")});
@@ -67,18 +68,25 @@ int cmdTryOn(const QStringList& args) {
                                        "colour, per channel in linear light); pixels away from the design are the photo's, unchanged."), code))
         return code;
     if (p.positionalArguments().size() != 1) return fail(QStringLiteral("tryon needs exactly one DESIGN"));
-    if (!p.isSet(QStringLiteral("photo"))) return fail(QStringLiteral("tryon needs --photo PHOTO"));
-    if (!p.isSet(QStringLiteral("corners"))) return fail(QStringLiteral("tryon needs --corners X1,Y1,X2,Y2,X3,Y3,X4,Y4 (the design's corners on the photo)"));
     if (!p.isSet(QStringLiteral("output"))) return fail(QStringLiteral("tryon needs -o OUT.png"));
+    auto input = loadDesignInput(p.positionalArguments().front());
+    if (!input) return fail(input.error());
+    // A project's try-on (Tools ▸ Try On…) gives the photo and the placement unless the options do.
+    const std::optional<ProjectTryOn> saved = input->project ? input->project->tryOn : std::nullopt;
+    if (!p.isSet(QStringLiteral("photo")) && !saved) return fail(QStringLiteral("tryon needs --photo PHOTO (or a project with a try-on photo)"));
+    if (!p.isSet(QStringLiteral("corners")) && !saved)
+        return fail(QStringLiteral("tryon needs --corners X1,Y1,X2,Y2,X3,Y3,X4,Y4 (the design's corners on the photo)"));
     if (p.isSet(QStringLiteral("substrate")) && p.isSet(QStringLiteral("skin-at")))
         return fail(QStringLiteral("give either --substrate or --skin-at, not both"));
     if (p.isSet(QStringLiteral("white")) && !p.isSet(QStringLiteral("skin-at")))
         return fail(QStringLiteral("--white needs --skin-at (it white-balances the skin picked from the photo)"));
 
-    TryOnPlacement placement;
-    const auto c = numbers(p.value(QStringLiteral("corners")), 8);
-    if (!c) return fail(QStringLiteral("--corners needs eight numbers: X1,Y1,X2,Y2,X3,Y3,X4,Y4"));
-    for (int i = 0; i < 4; ++i) placement.corners[std::size_t(i)] = {(*c)[std::size_t(2 * i)], (*c)[std::size_t(2 * i + 1)]};
+    TryOnPlacement placement = saved ? saved->placement : TryOnPlacement{};
+    if (p.isSet(QStringLiteral("corners"))) {
+        const auto c = numbers(p.value(QStringLiteral("corners")), 8);
+        if (!c) return fail(QStringLiteral("--corners needs eight numbers: X1,Y1,X2,Y2,X3,Y3,X4,Y4"));
+        for (int i = 0; i < 4; ++i) placement.corners[std::size_t(i)] = {(*c)[std::size_t(2 * i)], (*c)[std::size_t(2 * i + 1)]};
+    }
     if (p.isSet(QStringLiteral("width-mm"))) {
         bool ok = false;
         placement.widthMm = p.value(QStringLiteral("width-mm")).toDouble(&ok);
@@ -90,7 +98,7 @@ int cmdTryOn(const QStringList& args) {
         placement.ruler = PhotoRuler{{(*r)[0], (*r)[1]}, {(*r)[2], (*r)[3]}, (*r)[4]};
         if (!(placement.ruler->mmPerPixel() > 0)) return fail(QStringLiteral("--ruler's two ends are the same point"));
     }
-    {
+    if (p.isSet(QStringLiteral("bend-radius-mm")) || p.isSet(QStringLiteral("bend-axis"))) {
         bool ok = false;
         placement.bend.radiusMm = p.value(QStringLiteral("bend-radius-mm")).toDouble(&ok);
         if (!ok || placement.bend.radiusMm < 0 || !std::isfinite(placement.bend.radiusMm))
@@ -100,11 +108,12 @@ int cmdTryOn(const QStringList& args) {
         else if (axis != QLatin1String("height")) return fail(QStringLiteral("--bend-axis must be height or width"));
     }
 
-    auto input = loadDesignInput(p.positionalArguments().front());
-    if (!input) return fail(input.error());
     ImageInfo photoInfo;
-    auto photo = loadImage(p.value(QStringLiteral("photo")).toStdString(), &photoInfo);
+    auto photo = p.isSet(QStringLiteral("photo"))
+                     ? loadImage(p.value(QStringLiteral("photo")).toStdString(), &photoInfo)
+                     : ui::loadDesignData(QByteArray::fromStdString(saved->bytes), QString::fromStdString(saved->fileName), &photoInfo);
     if (!photo) return fail(photo.error());
+    const QString photoName = p.isSet(QStringLiteral("photo")) ? p.value(QStringLiteral("photo")) : QString::fromStdString(saved->fileName);
     auto device = deviceFor(p, *input);
     if (!device) return fail(device.error());
     const auto strategy = strategyFor(p, *input);
@@ -145,7 +154,8 @@ int cmdTryOn(const QStringList& args) {
     const Lab skinLab = ctx->pipeline->substrateLab();
     Result<TryOnLayer> layer = makeError(ErrorCode::InvalidArgument, "no layer");
     PreviewImages predicted;
-    if (p.isSet(QStringLiteral("as-drawn"))) {
+    const bool asDrawn = p.isSet(QStringLiteral("as-drawn")); // a project's "As drawn" is the view's, not the output's
+    if (asDrawn) {
         layer = TryOnLayer::asDrawn(*design, skinLab);
     } else {
         applyPreviewLut(*ctx, *design, predicted, Executor::shared());
@@ -201,7 +211,7 @@ int cmdTryOn(const QStringList& args) {
                                                               {QStringLiteral("mm_per_pixel"), placement.ruler->mmPerPixel()}});
         out(QString::fromUtf8(QJsonDocument(QJsonObject{
             {QStringLiteral("design"), p.positionalArguments().front()},
-            {QStringLiteral("photo"), p.value(QStringLiteral("photo"))},
+            {QStringLiteral("photo"), photoName},
             {QStringLiteral("output"), p.value(QStringLiteral("output"))},
             {QStringLiteral("photo_width"), photo->width},
             {QStringLiteral("photo_height"), photo->height},
@@ -210,12 +220,12 @@ int cmdTryOn(const QStringList& args) {
             {QStringLiteral("substrate"), QString::fromStdString(substrate.id)},
             {QStringLiteral("skin_lab"), labJson(skinLab)},
             {QStringLiteral("strategy"), QString::fromStdString(toString(*strategy))},
-            {QStringLiteral("as_drawn"), p.isSet(QStringLiteral("as-drawn"))},
+            {QStringLiteral("as_drawn"), asDrawn},
             {QStringLiteral("placement"), place},
             {QStringLiteral("tattooed_pixels"), double(tried->tattooedPixels)}}).toJson()));
     } else {
         err(QStringLiteral("%1 on %2 (%3): %4 tattooed pixels\n")
-                .arg(p.positionalArguments().front(), p.value(QStringLiteral("photo")), QString::fromStdString(substrate.name))
+                .arg(p.positionalArguments().front(), photoName, QString::fromStdString(substrate.name))
                 .arg(tried->tattooedPixels));
     }
     return 0;

@@ -5304,10 +5304,6 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
         <translation>Anprobe</translation>
     </message>
     <message>
-        <source>%1 is larger than 64 MB; save the photo smaller.</source>
-        <translation>%1 ist größer als 64 MB; speichern Sie das Foto kleiner.</translation>
-    </message>
-    <message>
         <source>%1 cannot be read: %2</source>
         <translation>%1 kann nicht gelesen werden: %2</translation>
     </message>
@@ -5346,6 +5342,22 @@ Bewertung %5 (Gl. 9): %6 harmonische Paare mit der Haut und den anderen Hauptfar
     <message>
         <source>PDF (*.pdf);;PNG image (*.png)</source>
         <translation>PDF (*.pdf);;PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <source>Pick &amp;Skin from This Photo…</source>
+        <translation>&amp;Haut aus diesem Foto wählen…</translation>
+    </message>
+    <message>
+        <source>The client&apos;s skin from the photo, under the design (with a white card in the photo for the white balance).</source>
+        <translation>Die Haut des Kunden aus dem Foto, unter dem Motiv (mit einer weißen Karte im Foto für den Weißabgleich).</translation>
+    </message>
+    <message>
+        <source>Open the client&apos;s photo first.</source>
+        <translation>Öffnen Sie zuerst das Foto des Kunden.</translation>
+    </message>
+    <message>
+        <source>%1 is larger than 32 MB; save the photo smaller.</source>
+        <translation>%1 ist größer als 64 MB; speichern Sie das Foto kleiner. {1 ?} {32 ?}</translation>
     </message>
 </context>
 <context>

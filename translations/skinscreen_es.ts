@@ -5304,10 +5304,6 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
         <translation>Probar</translation>
     </message>
     <message>
-        <source>%1 is larger than 64 MB; save the photo smaller.</source>
-        <translation>%1 ocupa más de 64 MB; guarda la foto más pequeña.</translation>
-    </message>
-    <message>
         <source>%1 cannot be read: %2</source>
         <translation>%1 no se puede leer: %2</translation>
     </message>
@@ -5346,6 +5342,22 @@ Puntuación %5 (Ec. 9): %6 pares armónicos con la piel y los otros colores clav
     <message>
         <source>PDF (*.pdf);;PNG image (*.png)</source>
         <translation>PDF (*.pdf);;Imagen PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Pick &amp;Skin from This Photo…</source>
+        <translation>Tomar la &amp;piel de esta foto…</translation>
+    </message>
+    <message>
+        <source>The client&apos;s skin from the photo, under the design (with a white card in the photo for the white balance).</source>
+        <translation>La piel del cliente tomada de la foto, bajo el diseño (con una tarjeta blanca en la foto para el balance de blancos).</translation>
+    </message>
+    <message>
+        <source>Open the client&apos;s photo first.</source>
+        <translation>Abre primero la foto del cliente.</translation>
+    </message>
+    <message>
+        <source>%1 is larger than 32 MB; save the photo smaller.</source>
+        <translation>%1 ocupa más de 64 MB; guarda la foto más pequeña. {1 ?} {32 ?}</translation>
     </message>
 </context>
 <context>

@@ -5304,10 +5304,6 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
         <translation>Essayer</translation>
     </message>
     <message>
-        <source>%1 is larger than 64 MB; save the photo smaller.</source>
-        <translation>%1 dépasse 64 Mo ; enregistrez la photo plus petite.</translation>
-    </message>
-    <message>
         <source>%1 cannot be read: %2</source>
         <translation>%1 ne peut pas être lu : %2</translation>
     </message>
@@ -5346,6 +5342,22 @@ Score %5 (éq. 9) : %6 paires harmonieuses avec la peau et les autres couleurs c
     <message>
         <source>PDF (*.pdf);;PNG image (*.png)</source>
         <translation>PDF (*.pdf);;Image PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Pick &amp;Skin from This Photo…</source>
+        <translation>Prélever la &amp;peau sur cette photo…</translation>
+    </message>
+    <message>
+        <source>The client&apos;s skin from the photo, under the design (with a white card in the photo for the white balance).</source>
+        <translation>La peau du client prélevée sur la photo, sous le motif (avec une carte blanche dans la photo pour la balance des blancs).</translation>
+    </message>
+    <message>
+        <source>Open the client&apos;s photo first.</source>
+        <translation>Ouvrez d&apos;abord la photo du client.</translation>
+    </message>
+    <message>
+        <source>%1 is larger than 32 MB; save the photo smaller.</source>
+        <translation>%1 dépasse 64 Mo ; enregistrez la photo plus petite. {1 ?} {32 ?}</translation>
     </message>
 </context>
 <context>

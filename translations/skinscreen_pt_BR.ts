@@ -5304,10 +5304,6 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
         <translation>Provar</translation>
     </message>
     <message>
-        <source>%1 is larger than 64 MB; save the photo smaller.</source>
-        <translation>%1 tem mais de 64 MB; salve a foto menor.</translation>
-    </message>
-    <message>
         <source>%1 cannot be read: %2</source>
         <translation>%1 não pode ser lido: %2</translation>
     </message>
@@ -5346,6 +5342,22 @@ Pontuação %5 (Eq. 9): %6 pares harmoniosos com a pele e as outras cores-chave;
     <message>
         <source>PDF (*.pdf);;PNG image (*.png)</source>
         <translation>PDF (*.pdf);;Imagem PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Pick &amp;Skin from This Photo…</source>
+        <translation>Pegar a &amp;pele desta foto…</translation>
+    </message>
+    <message>
+        <source>The client&apos;s skin from the photo, under the design (with a white card in the photo for the white balance).</source>
+        <translation>A pele do cliente tirada da foto, sob o desenho (com um cartão branco na foto para o balanço de branco).</translation>
+    </message>
+    <message>
+        <source>Open the client&apos;s photo first.</source>
+        <translation>Abra primeiro a foto do cliente.</translation>
+    </message>
+    <message>
+        <source>%1 is larger than 32 MB; save the photo smaller.</source>
+        <translation>%1 tem mais de 64 MB; salve a foto menor. {1 ?} {32 ?}</translation>
     </message>
 </context>
 <context>

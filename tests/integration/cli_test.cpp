@@ -6,6 +6,8 @@
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/km/mixing.h>
 #include <skinscreen/library/library.h>
+#include <skinscreen/project/project.h>
+#include <skinscreen/common/encoding.h>
 
 #include <QDir>
 #include <QFile>
@@ -1723,6 +1725,25 @@ TEST(Cli, TryOnPutsThePredictionOnThePhotoAndWritesTheClientProof) {
     const QJsonArray pl = pj.value(QStringLiteral("skin_lab")).toArray();
     const float* spot = photo.pixel(380, 20);
     EXPECT_LT(deltaE2000(Lab{pl[0].toDouble(), pl[1].toDouble(), pl[2].toDouble()}, srgbToLab(Rgb{spot[0], spot[1], spot[2]})), 1.5);
+    // A project's try-on: its photo and placement, no --photo or --corners needed; the same
+    // pixels as the options gave.
+    {
+        Project proj = newProject("fish.png", fish.toStdString(), fileBytes(fish).toStdString());
+        proj.substrateId = "monk-08";
+        ProjectTryOn t;
+        t.fileName = "arm.png";
+        t.bytes = fileBytes(photoPath).toStdString();
+        t.sha1 = sha1Hex(t.bytes);
+        t.placement.corners = {{{120.5, 60}, {330, 80}, {320, 230}, {110, 210}}};
+        proj.tryOn = t;
+        const QString projPath = dir.filePath(QStringLiteral("client.skinscreen"));
+        ASSERT_TRUE(saveProjectFile(projPath.toStdString(), proj));
+        const QString fromProject = dir.filePath(QStringLiteral("c/from-project.png"));
+        const CliRun pr = cli({QStringLiteral("tryon"), projPath, QStringLiteral("-o"), fromProject, QStringLiteral("--json")});
+        ASSERT_EQ(pr.code, 0) << pr.err.toStdString();
+        EXPECT_EQ(QJsonDocument::fromJson(pr.out.toUtf8()).object().value(QStringLiteral("photo")).toString(), QStringLiteral("arm.png"));
+        EXPECT_EQ(fileBytes(fromProject), fileBytes(dir.filePath(QStringLiteral("c/out.png"))));
+    }
     // Bad input: a message, exit 1, nothing written.
     const QString none = dir.filePath(QStringLiteral("bad/out.png"));
     QDir().mkpath(dir.filePath(QStringLiteral("bad")));

@@ -31,7 +31,7 @@
 
 namespace skinscreen::ui {
 namespace {
-constexpr qint64 kMaxPhotoBytes = 64 << 20;
+constexpr qint64 kMaxPhotoBytes = qint64(32) << 20; // embedded in the project beside a design of up to 32 MB: within its 160 MB
 constexpr int kLayerLongSide = 2400; // the proof's and the view's layer (the view shrinks it further)
 
 // The design's prediction on the skin (or its own colours) as a try-on layer, at most
@@ -184,7 +184,7 @@ bool TryOnPanel::openPhoto(const QString& given) {
     if (path.isEmpty()) return false;
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly) || f.size() > kMaxPhotoBytes) {
-        QMessageBox::warning(this, tr("Try On"), f.isOpen() ? tr("%1 is larger than 64 MB; save the photo smaller.").arg(QFileInfo(path).fileName())
+        QMessageBox::warning(this, tr("Try On"), f.isOpen() ? tr("%1 is larger than 32 MB; save the photo smaller.").arg(QFileInfo(path).fileName())
                                                             : tr("%1 cannot be read: %2").arg(QFileInfo(path).fileName(), f.errorString()));
         return false;
     }
