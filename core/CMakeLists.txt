@@ -48,6 +48,7 @@ add_library(skinscreen_core
     src/project/project.cpp
     src/skin/photoskin.cpp
     src/tryon/tryon.cpp
+    src/ageing/ageing.cpp
     src/skin/replicate.cpp
     src/recolour/harmony.cpp
     src/recolour/palette.cpp

@@ -106,6 +106,7 @@ if(SKINSCREEN_BUILD_TESTS)
         core/recolour/recolour_test.cpp
         core/coverup/coverup_test.cpp
         core/tryon/tryon_test.cpp
+        core/ageing/ageing_test.cpp
         machine/grbl_protocol_test.cpp
         machine/jobrunner_test.cpp
         machine/session_test.cpp

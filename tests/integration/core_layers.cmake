@@ -1,7 +1,7 @@
 # The core's folders form a pipeline without cycles: a module may include only the modules
 # before it in this order (docs/architecture.md). Fails naming the first include that breaks it.
 set(order common spectral colorimetry colormanagement km separation gamut io library lut preview fabrication machine
-          calibration skin tryon recolour project coverup)
+          calibration skin tryon ageing recolour project coverup)
 file(GLOB modules RELATIVE ${SOURCE_DIR}/core/include/skinscreen ${SOURCE_DIR}/core/include/skinscreen/*)
 foreach(m ${modules})
     list(FIND order ${m} rank)

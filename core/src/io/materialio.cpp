@@ -259,6 +259,12 @@ Result<Device> parseDeviceJson(std::string_view text, std::string_view source) {
         ink.name = *nm;
         ink.material = *m;
         ink.liftoff = {*a, *b, *cmax};
+        if (j.contains("half_life_years")) {
+            auto t = r.number(j, p, "half_life_years");
+            if (!t) return t.error();
+            if (!(*t > 0 && *t < 10000)) return r.fail(p + ".half_life_years", SKS_MSG("must be a positive number of years"));
+            ink.halfLifeYears = *t;
+        }
         d.inks.push_back(std::move(ink));
     }
     if (Status s = d.validate(); !s)
@@ -275,7 +281,7 @@ std::string substrateToJson(const Substrate& s) {
 
 std::string deviceToJson(const Device& d) {
     json inks = json::array();
-    for (const Ink& ink : d.inks)
+    for (const Ink& ink : d.inks) {
         inks.push_back({{"id", ink.id},
                         {"name", ink.name},
                         {"K", spectrumJson(ink.material.K)},
@@ -285,6 +291,8 @@ std::string deviceToJson(const Device& d) {
                           {"intercept", ink.liftoff.intercept},
                           {"slope_per_mm", ink.liftoff.slopePerMm},
                           {"max_concentration", ink.liftoff.maxConcentration}}}});
+        if (ink.halfLifeYears > 0) inks.back()["half_life_years"] = ink.halfLifeYears;
+    }
     json j = {{"format", "skinscreen.device"},
               {"version", kMaterialFormatVersion},
               {"name", d.name},

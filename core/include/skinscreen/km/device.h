@@ -43,6 +43,9 @@ struct Ink {
     std::string name; ///< e.g. "Cyan"
     Material material;
     LiftoffModel liftoff;
+    /// How long the ink takes to fade to half in the skin, out of the sun (ageing); 0: not known
+    /// (an assumption from its colour is used, core/ageing).
+    double halfLifeYears = 0;
 };
 
 /// An ink set (any count ≥ 1, up to kMaxInks) on a base sheet, with its machine limits.

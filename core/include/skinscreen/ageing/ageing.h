@@ -1,0 +1,123 @@
+#pragma once
+// Ageing (method §11): how the tattoo will look in years, on the ink concentrations where ageing
+// acts, then through the same Kubelka–Munk model on the skin.
+//
+// - Spreading: diffusion of each ink's concentration map at the tattoo's physical size, a
+//   Gaussian of σ(t) = σ₁₀ · √(t / 10 years) (σ₁₀ = 0.4 mm by default: I. Eames, Mathematics
+//   Today 2011; an adjustable assumption). It conserves each ink's total.
+// - Fading: first-order loss c_i(t) = c_i(0) · 2^(−t / T_i), a half-life T_i per ink (the device
+//   file's, else an assumption from the ink's colour: yellows and reds fade first, black last),
+//   shortened by the sun (none ×1, low ×1.5, high ×3 the rate).
+// - The skin is unchanged.
+// The aged colour of a pixel is today's preview moved by what the model says the aged ink does:
+// Lab_aged = Lab_today + L(c_aged) − L(c_today), with L the model's colour of a concentration
+// vector on this skin (a table over the concentrations, so that a slider step is quick); where
+// nothing changed the pixel is today's, so year 0 is today's preview exactly.
+//
+// Details at risk: each region of one dominant ink (a line, a dot) and each region of bare skin
+// between inks (a gap) whose contrast with its surroundings, in ink concentration, falls below
+// half of today's at its best-kept pixel: lines thinner and gaps narrower than about 1.35 σ(t).
+
+#include <skinscreen/common/executor.h>
+#include <skinscreen/common/result.h>
+#include <skinscreen/io/image.h>
+#include <skinscreen/km/mixing.h>
+#include <skinscreen/lut/separationlut.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace skinscreen {
+
+enum class SunExposure { None, Low, High };
+std::string toString(SunExposure sun);
+std::optional<SunExposure> parseSunExposure(std::string_view text);
+/// How much faster the inks fade in this sun (1, 1.5, 3: assumptions, docs/user-guide.md).
+double sunRateFactor(SunExposure sun);
+
+struct AgeingSettings {
+    double sigma10Mm = 0.4; ///< the spread's σ after 10 years
+    SunExposure sun = SunExposure::Low;
+    bool spread = true;
+    bool fade = true;
+    /// Per ink id, its half-life in years (in sun "none"); an ink without one takes the device's
+    /// or the default for its colour (defaultHalfLifeYears).
+    std::vector<std::pair<std::string, double>> halfLifeYears;
+    bool operator==(const AgeingSettings&) const = default;
+
+    /// σ(t) in mm (0 when spreading is off).
+    double sigmaMm(double years) const;
+    /// The half-life of ink `i` of `device` in years, before the sun (the override, else the
+    /// device's, else the default for its colour).
+    double halfLife(const Device& device, int ink) const;
+    /// What is left of ink `i` after `years` (1 when fading is off).
+    double remaining(const Device& device, int ink, double years) const;
+};
+
+/// The assumed half-life of an ink from its colour on white: black and dark inks 80 years,
+/// blues and greens 40, reds and magentas 20, yellows and oranges 12, white 25 (fitted values
+/// belong in the device file).
+double defaultHalfLifeYears(const Device& device, int ink);
+
+/// The model's colour of any concentration vector on one skin, as a table: `levels` per ink
+/// (17 for up to 4 inks, fewer above), multilinear between nodes; a node outside Σc ≤ 1 takes the
+/// colour of its vector scaled onto Σc = 1 (aged vectors never leave the simplex: fading and
+/// spreading only mix and shrink them).
+class ConcentrationColours {
+public:
+    ConcentrationColours(const Mixer& mixer, Executor& executor = Executor::shared());
+    int inks() const { return m_inks; }
+    Lab lab(const float* c) const;
+
+private:
+    int m_inks = 0, m_levels = 0;
+    std::vector<float> m_lab; // nodes × 3
+    std::vector<std::size_t> m_stride;
+};
+
+/// One design's inks at a working resolution, ready to age at any year.
+struct AgeingInput {
+    int width = 0, height = 0;
+    double pixelMm = 0;                    ///< one pixel's side on the skin
+    std::vector<std::vector<float>> inks;  ///< per ink, the concentration (× alpha) per pixel
+    std::vector<float> today;              ///< today's preview in CIELAB, 3 a pixel (over the skin where transparent)
+    std::vector<std::string> inkIds;
+    Lab skin;
+};
+/// From a design (encoded sRGB, straight alpha) and the preview's table on the skin: the
+/// concentrations and today's colours of every pixel. `widthMm`: the design's width on the skin.
+Result<AgeingInput> ageingInput(const Image& design, const SeparationLut& lut, const Device& device, const Lab& skin,
+                                double widthMm, Executor& executor = Executor::shared());
+
+struct DetailAtRisk {
+    enum class Kind { Line, Gap };
+    Kind kind = Kind::Line;
+    int x = 0, y = 0, width = 0, height = 0; ///< its box, in the input's pixels
+    double widthMm = 0;                      ///< how thick it is (2 · area / perimeter)
+    double contrastToday = 0, contrastAged = 0; ///< in ink concentration, its best-kept pixel's
+    std::string ink;                         ///< the line's ink (empty for a gap)
+};
+
+struct AgedDesign {
+    double years = 0;
+    double sigmaMm = 0;
+    Image image;                        ///< encoded sRGB, opaque, the input's size
+    std::vector<float> deltaE00;        ///< per pixel, aged vs today
+    std::vector<double> totalBefore, totalAfter; ///< per ink, Σ c over the pixels
+    double meanDeltaE00 = 0;            ///< over the pixels with ink today or aged
+    std::vector<DetailAtRisk> atRisk;
+};
+
+/// The design at `years` (0–100). Cancelled: an error of kind Cancelled.
+Result<AgedDesign> ageDesign(const AgeingInput& input, const Device& device, const ConcentrationColours& colours,
+                             double years, const AgeingSettings& settings, Executor& executor = Executor::shared(),
+                             const RunControl& run = {});
+
+/// A Gaussian blur of one plane (σ in pixels, zero outside): the spread. Exposed for its tests.
+std::vector<float> gaussianSpread(const std::vector<float>& plane, int width, int height, double sigmaPx,
+                                  Executor& executor = Executor::shared());
+
+} // namespace skinscreen
