@@ -1,5 +1,5 @@
 # The two executables: the studio GUI and the headless CLI (both thin: parsing and start-up).
-add_library(skinscreen_cli STATIC cli.cpp cli.h clisupport.h cli_calibration.cpp cli_fabrication.cpp cli_machine.cpp cli_project.cpp cli_recolour.cpp cli_coverup.cpp cli_lab.cpp cli_tryon.cpp)
+add_library(skinscreen_cli STATIC cli.cpp cli.h clisupport.h cli_calibration.cpp cli_fabrication.cpp cli_machine.cpp cli_project.cpp cli_recolour.cpp cli_coverup.cpp cli_lab.cpp cli_tryon.cpp cli_age.cpp)
 target_include_directories(skinscreen_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skinscreen_cli PUBLIC skinscreen::qt Qt6::SerialPort) # no Widgets: the CLI needs no display
 

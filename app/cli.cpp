@@ -478,6 +478,7 @@ const std::vector<Command>& commands() {
         {"recolour", "key colours, the ones that will not show on a skin, and harmonious replacements (Eq. 9)", cmdRecolour},
         {"coverup", "plan a new design over an old tattoo (Eq. 10) against the rule of thumb", cmdCoverup},
         {"tryon", "the predicted tattoo on a photo of the client's skin, and the client proof (PDF)", cmdTryOn},
+        {"age", "how the tattoo will look in years (spreading and fading of each ink) and the details at risk", cmdAge},
         {"icc", "the tattoo on a skin as an ICC output profile (CMYK / n-colour) for soft-proofing in Krita, Photoshop, GIMP", cmdIcc},
         {"ocio-config", "the tattoo on a skin as an OpenColorIO config (display sRGB, views Design and 'Tattoo on SKIN') for Krita, Blender", cmdOcioConfig},
         {"gamut", "gamut figures of a device on substrates (--json), --plot PNG", cmdGamut},

@@ -99,6 +99,8 @@ std::optional<int> lutSizeFor(const QCommandLineParser& p, const DesignInput& in
 int cmdCoverup(const QStringList& args);
 // The try-on and its client proof (cli_tryon.cpp).
 int cmdTryOn(const QStringList& args);
+// How the tattoo ages (cli_age.cpp).
+int cmdAge(const QStringList& args);
 // The recolour command (cli_recolour.cpp).
 int cmdRecolour(const QStringList& args);
 // The project command (cli_project.cpp).

@@ -8,6 +8,7 @@ namespace skinscreen {
 namespace {
 
 constexpr std::size_t kRowsPerItem = 32;
+constexpr double kMaxCorrection = 3.0; // CIELAB units
 
 bool rowsInParallel(Executor& executor, int height, const std::function<void(int y0, int y1)>& body, const RunControl& run = {}) {
     const std::size_t items = (std::size_t(height) + kRowsPerItem - 1) / kRowsPerItem;
@@ -249,9 +250,10 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
     out.sigmaMm = settings.sigmaMm(years);
     const double sigmaPx = out.sigmaMm / in.pixelMm;
     std::vector<std::vector<float>> aged(static_cast<std::size_t>(inks));
+    std::vector<float> kept(static_cast<std::size_t>(inks), 1.f);
     for (int i = 0; i < inks; ++i) {
         if (run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG("the ageing was cancelled"));
-        const float keep = float(settings.remaining(device, i, years));
+        const float keep = kept[std::size_t(i)] = float(settings.remaining(device, i, years));
         std::vector<float> faded = in.inks[std::size_t(i)];
         if (keep != 1.f)
             for (float& v : faded) v *= keep;
@@ -286,8 +288,15 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
                 const Lab today{in.today[p * 3], in.today[p * 3 + 1], in.today[p * 3 + 2]};
                 Lab now = today;
                 if (!same) {
+                    // The model's aged colour, moved by how far today's preview is from the model
+                    // there (its mapping and table, a fraction of a ΔE00 where the pixel is solid
+                    // ink), at most kMaxCorrection: at a design's soft edge the preview blends
+                    // light, not ink, and that difference is not carried on.
                     const Lab a = colours.lab(c1), b = colours.lab(c0);
-                    now = {today.L + a.L - b.L, today.a + a.a - b.a, today.b + a.b - b.b};
+                    double dL = today.L - b.L, da = today.a - b.a, db = today.b - b.b;
+                    const double size = std::sqrt(dL * dL + da * da + db * db);
+                    if (size > kMaxCorrection) dL *= kMaxCorrection / size, da *= kMaxCorrection / size, db *= kMaxCorrection / size;
+                    now = {a.L + dL, a.a + da, a.b + db};
                 }
                 const Rgb rgb = clampUnit(labToSrgb(now));
                 float* o = out.image.pixel(x, y);
@@ -364,38 +373,48 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
                         for (int xx = std::max(bx0, x - ringPx); xx <= std::min(bx1, x + ringPx); ++xx)
                             if (!inRegion(xx, yy)) ring[at(xx, yy)] = 1;
             }
-        // The ring's mean ink today and aged; the region's contrast with it.
-        double mToday[Device::kMaxInks] = {}, mAged[Device::kMaxInks] = {};
+        // What tells the region from its ring: a line's own ink, a gap's absence of any ink.
+        int any = -1;
+        for (int y = b.y0; y <= b.y1 && any < 0; ++y)
+            for (int x = b.x0; x <= b.x1 && any < 0; ++x)
+                if (inRegion(x, y)) any = label[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+        // After spreading only (method §11): fading dims the whole tattoo alike and takes no
+        // detail; the spread of the unfaded ink is the aged plane over what fading kept.
+        auto value = [&](const std::vector<std::vector<float>>& planes, std::size_t p) {
+            const bool isAged = &planes == &aged;
+            auto of = [&](int i) { return double(planes[std::size_t(i)][p]) / (isAged && kept[std::size_t(i)] > 0 ? kept[std::size_t(i)] : 1.f); };
+            if (any >= 0) return of(any);
+            double t = 0;
+            for (int i = 0; i < inks; ++i) t += of(i);
+            return t;
+        };
+        double ringToday = 0, ringAged = 0;
         std::size_t ringCount = 0;
         for (int y = by0; y <= by1; ++y)
             for (int x = bx0; x <= bx1; ++x)
                 if (ring[at(x, y)]) {
                     const std::size_t p = std::size_t(y) * std::size_t(w) + std::size_t(x);
-                    for (int i = 0; i < inks; ++i) mToday[i] += in.inks[std::size_t(i)][p], mAged[i] += aged[std::size_t(i)][p];
+                    ringToday += value(in.inks, p), ringAged += value(aged, p);
                     ++ringCount;
                 }
         if (ringCount == 0) return;
-        for (int i = 0; i < inks; ++i) mToday[i] /= double(ringCount), mAged[i] /= double(ringCount);
+        ringToday /= double(ringCount), ringAged /= double(ringCount);
+        // Its contrast with the ring today (its mean: a few pixels of another shade do not make
+        // the region) and aged at its best-kept pixel.
         double today = 0, best = 0;
         for (int y = b.y0; y <= b.y1; ++y)
             for (int x = b.x0; x <= b.x1; ++x) {
                 if (!inRegion(x, y)) continue;
                 const std::size_t p = std::size_t(y) * std::size_t(w) + std::size_t(x);
-                double t = 0, a = 0;
-                for (int i = 0; i < inks; ++i) {
-                    t += std::abs(in.inks[std::size_t(i)][p] - mToday[i]);
-                    a += std::abs(aged[std::size_t(i)][p] - mAged[i]);
-                }
-                today += t;
-                best = std::max(best, a);
+                today += std::abs(value(in.inks, p) - ringToday);
+                best = std::max(best, std::abs(value(aged, p) - ringAged));
             }
         today /= double(b.area);
         if (!(today >= 0.15) || best >= 0.5 * today) return; // nothing to lose, or it keeps half its contrast
+        // Thinner than a tenth of a millimetre: an anti-aliasing seam between two colours, not
+        // a detail (no needle draws it: a pixel of the machine grid is 0.21 mm, method §1).
+        if (std::max(1, 2 * maxDist - 1) * in.pixelMm < 0.1) return;
         DetailAtRisk& d = found[r];
-        int any = -1;
-        for (int y = b.y0; y <= b.y1 && any < 0; ++y)
-            for (int x = b.x0; x <= b.x1 && any < 0; ++x)
-                if (inRegion(x, y)) any = label[std::size_t(y) * std::size_t(w) + std::size_t(x)];
         d.kind = any >= 0 ? DetailAtRisk::Kind::Line : DetailAtRisk::Kind::Gap;
         d.ink = any >= 0 ? device.inks[std::size_t(any)].id : std::string();
         d.x = b.x0, d.y = b.y0, d.width = b.x1 - b.x0 + 1, d.height = b.y1 - b.y0 + 1;

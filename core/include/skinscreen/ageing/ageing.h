@@ -9,14 +9,17 @@
 //   file's, else an assumption from the ink's colour: yellows and reds fade first, black last),
 //   shortened by the sun (none ×1, low ×1.5, high ×3 the rate).
 // - The skin is unchanged.
-// The aged colour of a pixel is today's preview moved by what the model says the aged ink does:
-// Lab_aged = Lab_today + L(c_aged) − L(c_today), with L the model's colour of a concentration
-// vector on this skin (a table over the concentrations, so that a slider step is quick); where
-// nothing changed the pixel is today's, so year 0 is today's preview exactly.
+// The aged colour of a pixel is the model's colour of its aged ink, moved by how far today's
+// preview is from the model there: Lab_aged = L(c_aged) + (Lab_today − L(c_today)), that
+// difference capped at 3 CIELAB units (at a soft edge the preview blends light, not ink), with L
+// the model's colour of a concentration vector on this skin (a table, so that a slider step is
+// quick). Where nothing changed the pixel is today's, so year 0 is today's preview exactly.
 //
 // Details at risk: each region of one dominant ink (a line, a dot) and each region of bare skin
-// between inks (a gap) whose contrast with its surroundings, in ink concentration, falls below
-// half of today's at its best-kept pixel: lines thinner and gaps narrower than about 1.35 σ(t).
+// between inks (a gap) whose contrast with the ring of skin or ink round it (within 2σ), in ink
+// concentration (a line's own ink; a gap's total), falls below half of today's at its best-kept
+// pixel. A bar's middle keeps erf(w / (2√2 σ)) of its ink, so lines thinner and gaps narrower
+// than about 1.35 σ(t) go first; the ring's own gain of ink makes it somewhat stricter.
 
 #include <skinscreen/common/executor.h>
 #include <skinscreen/common/result.h>
@@ -97,7 +100,7 @@ struct DetailAtRisk {
     Kind kind = Kind::Line;
     int x = 0, y = 0, width = 0, height = 0; ///< its box, in the input's pixels
     double widthMm = 0;                      ///< how thick it is (2 · area / perimeter)
-    double contrastToday = 0, contrastAged = 0; ///< in ink concentration, its best-kept pixel's
+    double contrastToday = 0, contrastAged = 0; ///< with its ring, in ink concentration, at its best-kept pixel
     std::string ink;                         ///< the line's ink (empty for a gap)
 };
 
