@@ -10,6 +10,8 @@
 #include <skinscreen/library/library.h>
 #include <skinscreen/skin/replicate.h>
 #include <skinscreen/tryon/tryon.h>
+#include <skinscreen/ageing/ageing.h>
+#include <skinscreen/preview/previewengine.h>
 
 #include <fishdesign.h>
 #include <skinscreen/preview/tiledpreview.h>
@@ -222,3 +224,36 @@ void BM_TryOnCornerMove(benchmark::State& state) {
     state.counters["tattooed_pixels"] = double(tattooed);
 }
 BENCHMARK(BM_TryOnCornerMove)->Unit(benchmark::kMillisecond)->Iterations(20)->UseRealTime();
+
+// The studio's age slider on a 12 MP design (4000 × 3000, 300 mm wide) at screen resolution: the
+// view's 1,024-pixel copy is separated once, then each step spreads and fades its inks and
+// colours them through the model (target ≤ 100 ms a step on two cores).
+void BM_AgeSliderStep(benchmark::State& state) {
+    auto ctx = PreviewContext::create(referenceDevice(), *findSubstrate("monk-05"), MappingStrategy::Direct, 17);
+    if (!bakePreviewLut(*ctx, Executor::shared())) {
+        state.SkipWithError("the bake failed");
+        return;
+    }
+    const auto design = skinscreen::testing::fishDesign(4000, 3000);
+    const Image view = downscaleToFit(*design, 1024);
+    auto in = ageingInput(view, ctx->lut, referenceDevice(), ctx->pipeline->substrateLab(), 300);
+    if (!in) {
+        state.SkipWithError(in.error().message.c_str());
+        return;
+    }
+    const ConcentrationColours colours(Mixer(referenceDevice(), *findSubstrate("monk-05"), Colorimeter()));
+    double years = 0;
+    std::size_t risks = 0;
+    for (auto _ : state) {
+        years = years >= 30 ? 1 : years + 1;
+        auto aged = ageDesign(*in, referenceDevice(), colours, years, AgeingSettings{}, AgeingOutputs{.deltaE00 = false, .details = true});
+        if (!aged) {
+            state.SkipWithError(aged.error().message.c_str());
+            return;
+        }
+        risks = aged->atRisk.size();
+        benchmark::DoNotOptimize(aged->image.rgba.data());
+    }
+    state.counters["details_at_risk"] = double(risks);
+}
+BENCHMARK(BM_AgeSliderStep)->Unit(benchmark::kMillisecond)->Iterations(30)->UseRealTime();

@@ -1764,3 +1764,72 @@ TEST(Cli, TryOnPutsThePredictionOnThePhotoAndWritesTheClientProof) {
     EXPECT_TRUE(noSize.err.contains(QStringLiteral("--width-mm"))) << noSize.err.toStdString();
     EXPECT_TRUE(QDir(dir.filePath(QStringLiteral("bad"))).entryList(QDir::Files | QDir::Hidden).isEmpty());
 }
+
+// skinscreen age: the fish after ten years on Monk 05 (the JSON the issue asks for, the inks
+// fading, the outline's thin details at risk), the same files on a German desktop, and bad
+// input refused with nothing written.
+TEST(Cli, AgeWritesTheAgedTattooAndListsTheDetailsAtRisk) {
+    QTemporaryDir dir;
+    const QString fish = paintFish(dir.filePath(QStringLiteral("fish.png")));
+    auto run = [&](const QString& out, QStringList extra, const QString& locale = QString()) {
+        return cli(QStringList{QStringLiteral("age"), fish, QStringLiteral("--substrate"), QStringLiteral("monk-05"), QStringLiteral("--width-mm"),
+                               QStringLiteral("40"), QStringLiteral("-o"), out, QStringLiteral("--json")} + extra, locale);
+    };
+    const QString out = dir.filePath(QStringLiteral("aged.png"));
+    const CliRun r = run(out, {QStringLiteral("--years"), QStringLiteral("10"), QStringLiteral("--heatmap"), dir.filePath(QStringLiteral("heat.png"))});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(j.value(QStringLiteral("years")).toDouble(), 10);
+    EXPECT_NEAR(j.value(QStringLiteral("spread_sigma_mm")).toDouble(), 0.4, 1e-9);
+    const QJsonArray inks = j.value(QStringLiteral("inks")).toArray();
+    ASSERT_EQ(inks.size(), 4);
+    for (const QJsonValue& v : inks) {
+        const QJsonObject ink = v.toObject();
+        if (ink.value(QStringLiteral("total_before")).toDouble() > 1)
+            EXPECT_LT(ink.value(QStringLiteral("total_after")).toDouble(), ink.value(QStringLiteral("total_before")).toDouble())
+                << ink.value(QStringLiteral("id")).toString().toStdString();
+    }
+    EXPECT_GT(j.value(QStringLiteral("mean_delta_e_vs_fresh")).toDouble(), 1.0);
+    const QJsonArray risks = j.value(QStringLiteral("details_at_risk")).toArray();
+    EXPECT_EQ(risks.size(), j.value(QStringLiteral("details_at_risk_count")).toInt());
+    for (const QJsonValue& v : risks) {
+        const QJsonObject d = v.toObject();
+        EXPECT_TRUE(d.value(QStringLiteral("kind")) == QStringLiteral("line") || d.value(QStringLiteral("kind")) == QStringLiteral("gap"));
+        EXPECT_EQ(d.value(QStringLiteral("box")).toArray().size(), 4);
+        EXPECT_GT(d.value(QStringLiteral("width_mm")).toDouble(), 0.0);
+        EXPECT_LT(d.value(QStringLiteral("width_mm")).toDouble(), 2.0) << "thin details, not the body";
+    }
+    auto img = loadImage(out.toStdString());
+    ASSERT_TRUE(img);
+    EXPECT_EQ(img->width, 320);
+    EXPECT_TRUE(QFileInfo::exists(dir.filePath(QStringLiteral("heat.png"))));
+    // Without fading the totals are kept; without spreading nothing is at risk.
+    const CliRun kept = run(dir.filePath(QStringLiteral("kept.png")), {QStringLiteral("--years"), QStringLiteral("10"), QStringLiteral("--no-fade")});
+    ASSERT_EQ(kept.code, 0) << kept.err.toStdString();
+    for (const QJsonValue& v : QJsonDocument::fromJson(kept.out.toUtf8()).object().value(QStringLiteral("inks")).toArray()) {
+        const double before = v.toObject().value(QStringLiteral("total_before")).toDouble();
+        if (before > 1) EXPECT_NEAR(v.toObject().value(QStringLiteral("total_after")).toDouble() / before, 1.0, 0.01);
+    }
+    const CliRun still = run(dir.filePath(QStringLiteral("still.png")), {QStringLiteral("--years"), QStringLiteral("10"), QStringLiteral("--no-spread")});
+    ASSERT_EQ(still.code, 0);
+    EXPECT_EQ(QJsonDocument::fromJson(still.out.toUtf8()).object().value(QStringLiteral("details_at_risk_count")).toInt(), 0);
+    // A German desktop: the same image and the same JSON.
+    const QString de = dir.filePath(QStringLiteral("aged-de.png"));
+    const CliRun g = run(de, {QStringLiteral("--years"), QStringLiteral("10"), QStringLiteral("--sigma10-mm"), QStringLiteral("0.4")}, QStringLiteral("de_DE.UTF-8"));
+    ASSERT_EQ(g.code, 0) << g.err.toStdString();
+    EXPECT_EQ(fileBytes(de), fileBytes(out));
+    QJsonObject gj = QJsonDocument::fromJson(g.out.toUtf8()).object();
+    gj.insert(QStringLiteral("output"), out);
+    EXPECT_EQ(gj, j);
+    // Bad input: a message, exit 1, nothing written.
+    const QString none = dir.filePath(QStringLiteral("none.png"));
+    for (const QStringList& bad : {QStringList{QStringLiteral("--years"), QStringLiteral("-3")}, QStringList{QStringLiteral("--years"), QStringLiteral("abc")},
+                                   QStringList{QStringLiteral("--years"), QStringLiteral("5"), QStringLiteral("--sun"), QStringLiteral("noon")},
+                                   QStringList{QStringLiteral("--years"), QStringLiteral("5"), QStringLiteral("--half-life"), QStringLiteral("Z=3")},
+                                   QStringList{QStringLiteral("--years"), QStringLiteral("5"), QStringLiteral("--sigma10-mm"), QStringLiteral("nan")}}) {
+        const CliRun b = run(none, bad);
+        EXPECT_EQ(b.code, 1) << bad.join(QLatin1Char(' ')).toStdString();
+        EXPECT_FALSE(b.err.isEmpty());
+    }
+    EXPECT_FALSE(QFileInfo::exists(none));
+}

@@ -236,7 +236,7 @@ std::vector<float> gaussianSpread(const std::vector<float>& plane, int w, int h,
 }
 
 Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const ConcentrationColours& colours, double years,
-                             const AgeingSettings& settings, Executor& executor, const RunControl& run) {
+                             const AgeingSettings& settings, const AgeingOutputs& outputs, Executor& executor, const RunControl& run) {
     if (!(years >= 0 && years <= 100))
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the age must be from 0 to 100 years, not %1").with(years));
     if (!(settings.sigma10Mm >= 0 && settings.sigma10Mm <= 10))
@@ -268,7 +268,7 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
     }
     // The colours: today's moved by what the model says the aged ink does.
     out.image = Image::filled(w, h, 0, 0, 0, 1);
-    out.deltaE00.assign(n, 0.f);
+    if (outputs.deltaE00) out.deltaE00.assign(n, 0.f);
     std::vector<double> sums((std::size_t(h) + kRowsPerItem - 1) / kRowsPerItem, 0.0);
     std::vector<std::size_t> counts(sums.size(), 0);
     const bool ran = rowsInParallel(executor, h, [&](int y0, int y1) {
@@ -301,7 +301,8 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
                 const Rgb rgb = clampUnit(labToSrgb(now));
                 float* o = out.image.pixel(x, y);
                 o[0] = float(rgb.r), o[1] = float(rgb.g), o[2] = float(rgb.b);
-                if (!same) out.deltaE00[p] = float(deltaE2000(today, srgbToLab(rgb)));
+                if (!outputs.deltaE00) continue;
+                if (!same) out.deltaE00[p] = float(deltaE2000(today, now)); // the colour, before the display's clipping
                 if (inked) sum += out.deltaE00[p], ++count;
             }
         sums[std::size_t(y0) / kRowsPerItem] = sum;
@@ -313,7 +314,7 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
     run.report(0.8);
 
     // Details at risk, judged where the ink is (concentrations), not by a blur of RGB.
-    if (!(sigmaPx > 0)) return out;
+    if (!(sigmaPx > 0) || !outputs.details) return out;
     std::vector<int> label(n, -1);
     for (std::size_t p = 0; p < n; ++p) {
         float total = 0, best = 0;

@@ -221,7 +221,7 @@ TEST(Ageing, BadInputIsRefusedWithAReason) {
     EXPECT_FALSE(ageDesign(in, referenceDevice(), *monk05().colours, 10, huge));
     RunControl run;
     run.cancel();
-    auto cancelled = ageDesign(in, referenceDevice(), *monk05().colours, 10, {}, Executor::shared(), run);
+    auto cancelled = ageDesign(in, referenceDevice(), *monk05().colours, 10, {}, {}, Executor::shared(), run);
     ASSERT_FALSE(cancelled);
     EXPECT_EQ(cancelled.error().code, ErrorCode::Cancelled);
 }

@@ -108,16 +108,22 @@ struct AgedDesign {
     double years = 0;
     double sigmaMm = 0;
     Image image;                        ///< encoded sRGB, opaque, the input's size
-    std::vector<float> deltaE00;        ///< per pixel, aged vs today
+    std::vector<float> deltaE00;        ///< per pixel, aged vs today (empty unless asked for)
     std::vector<double> totalBefore, totalAfter; ///< per ink, Σ c over the pixels
     double meanDeltaE00 = 0;            ///< over the pixels with ink today or aged
     std::vector<DetailAtRisk> atRisk;
 };
 
+/// What ageDesign computes besides the aged image (the studio's slider leaves the ΔE00 plane out).
+struct AgeingOutputs {
+    bool deltaE00 = true; ///< the per-pixel ΔE00 to today and its mean
+    bool details = true;  ///< the details at risk
+};
+
 /// The design at `years` (0–100). Cancelled: an error of kind Cancelled.
 Result<AgedDesign> ageDesign(const AgeingInput& input, const Device& device, const ConcentrationColours& colours,
-                             double years, const AgeingSettings& settings, Executor& executor = Executor::shared(),
-                             const RunControl& run = {});
+                             double years, const AgeingSettings& settings, const AgeingOutputs& outputs = {},
+                             Executor& executor = Executor::shared(), const RunControl& run = {});
 
 /// A Gaussian blur of one plane (σ in pixels, zero outside): the spread. Exposed for its tests.
 std::vector<float> gaussianSpread(const std::vector<float>& plane, int width, int height, double sigmaPx,
