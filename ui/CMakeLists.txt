@@ -63,7 +63,8 @@ add_library(skinscreen_ui STATIC
     document/commands/documentvaluecommand.h
     document/commands/addsubstratecommand.cpp document/commands/addsubstratecommand.h
     document/commands/recolourcommand.cpp document/commands/recolourcommand.h
-    document/commands/coverupcommand.cpp document/commands/coverupcommand.h document/commands/tryoncommand.h
+    document/commands/coverupcommand.cpp document/commands/coverupcommand.h document/commands/tryoncommand.h document/commands/ageingcommand.h
+    consult/ageingview.cpp consult/ageingview.h consult/ageingpanel.cpp consult/ageingpanel.h
     consult/tryonpanel.cpp consult/tryonpanel.h consult/tryonview.cpp consult/tryonview.h
     document/commands/setdesigncommand.cpp document/commands/setdesigncommand.h
     document/commands/setdevicecommand.cpp document/commands/setdevicecommand.h

@@ -3,6 +3,7 @@
 #include "commands/addsubstratecommand.h"
 #include "commands/coverupcommand.h"
 #include "commands/tryoncommand.h"
+#include "commands/ageingcommand.h"
 #include "designloader.h"
 #include "commands/recolourcommand.h"
 #include "commands/setdesigncommand.h"
@@ -141,6 +142,12 @@ void StudioDocument::setTryOn(const std::optional<ProjectTryOn>& tryOn) {
     emit tryOnChanged();
 }
 
+void StudioDocument::setAgeing(const std::optional<ProjectAgeing>& ageing) {
+    if (ageing == m_project.ageing) return;
+    m_project.ageing = ageing;
+    emit ageingChanged();
+}
+
 void StudioDocument::setCoverup(const std::optional<ProjectCoverup>& coverup) {
     if (coverup == m_project.coverup) return;
     m_project.coverup = coverup;
@@ -171,6 +178,7 @@ void StudioDocument::loadProject(const Project& project, std::shared_ptr<const I
     emit colourEditsChanged();
     emit coverupChanged();
     emit tryOnChanged();
+    emit ageingChanged();
     emit designChanged();
     emit effectiveDesignChanged();
     emit filePathChanged(m_filePath);
@@ -233,6 +241,11 @@ void StudioDocument::applyColourEdits(std::vector<ColourEdit> edits, const QStri
 void StudioDocument::editTryOn(std::optional<ProjectTryOn> tryOn, const QString& text, bool merge) {
     if (tryOn == m_project.tryOn) return;
     m_undo->push(new TryOnCommand(this, std::move(tryOn), text, merge));
+}
+
+void StudioDocument::editAgeing(std::optional<ProjectAgeing> ageing, const QString& text, bool merge) {
+    if (ageing == m_project.ageing) return;
+    m_undo->push(new AgeingCommand(this, std::move(ageing), text, merge));
 }
 
 void StudioDocument::editCoverup(std::optional<ProjectCoverup> coverup, const QString& text, bool merge) {

@@ -63,6 +63,8 @@ public:
     const std::optional<ProjectCoverup>& coverup() const { return m_project.coverup; }
     /// The client's photo and the design's placement on it (Tools ▸ Try On…), or none.
     const std::optional<ProjectTryOn>& tryOn() const { return m_project.tryOn; }
+    /// The ageing view's age and settings (the Ageing panel), or none (its defaults).
+    const std::optional<ProjectAgeing>& ageing() const { return m_project.ageing; }
     /// The design as the preview, the exports and the tattoo job use it: the design with its
     /// colour edits applied once the recolour controller has rendered them, else the design.
     std::shared_ptr<const Image> effectiveDesign() const;
@@ -95,6 +97,8 @@ public:
     void editCoverup(std::optional<ProjectCoverup> coverup, const QString& text, bool merge = false);
     /// The try-on's photo and placement (one undo step; placements merge while `merge`).
     void editTryOn(std::optional<ProjectTryOn> tryOn, const QString& text, bool merge = false);
+    /// The ageing view's age and settings (one undo step; a slider's drag merges).
+    void editAgeing(std::optional<ProjectAgeing> ageing, const QString& text, bool merge = false);
 
     // The setters the commands call (no undo entry of their own).
     void setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info = {});
@@ -111,6 +115,7 @@ public:
     void setColourEdits(const std::vector<ColourEdit>& edits);
     void setCoverup(const std::optional<ProjectCoverup>& coverup);
     void setTryOn(const std::optional<ProjectTryOn>& tryOn);
+    void setAgeing(const std::optional<ProjectAgeing>& ageing);
     /// The recolour controller's rendering of design() with colourEdits() (null: none). Not an
     /// edit of its own: it follows the edits.
     void setRecolouredDesign(std::shared_ptr<const Image> recoloured, std::shared_ptr<const Image> of);
@@ -139,6 +144,7 @@ signals:
     void colourEditsChanged();
     void coverupChanged();
     void tryOnChanged();
+    void ageingChanged();
     /// effectiveDesign() changed (a recoloured rendering arrived or went).
     void effectiveDesignChanged();
     /// Any edit, undo or redo (autosave listens).

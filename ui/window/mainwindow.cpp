@@ -18,6 +18,8 @@
 #include "inklabdialog.h"
 #include "tryonpanel.h"
 #include "tryonview.h"
+#include "ageingpanel.h"
+#include "ageingview.h"
 
 #include <QStackedWidget>
 #include "machinepanel.h"
@@ -68,6 +70,8 @@ namespace {
 
 // The view box's entry for the try-on: not a CompareView mode (the canvas shows the TryOnView).
 constexpr int kTryOnViewMode = 1000;
+// The same for the ageing view (an AgeingView).
+constexpr int kAgeingViewMode = 1001;
 // Designs larger than this are drawn from the preview's tiles of them (no whole display image).
 constexpr std::size_t kTiledOriginalFrom = 1'500'000;
 
@@ -127,8 +131,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_centre = new QStackedWidget(this);
     m_view = new CompareView(m_centre);
     m_tryOnView = new TryOnView(m_centre);
+    m_ageingView = new AgeingView(m_centre);
     m_centre->addWidget(m_view);
     m_centre->addWidget(m_tryOnView);
+    m_centre->addWidget(m_ageingView);
     setCentralWidget(m_centre);
 
     m_gamutPanel = new GamutPanel(this);
@@ -201,12 +207,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new StudioD
     m_tryOnDock->setObjectName(QStringLiteral("tryOnDock"));
     m_tryOnDock->setWidget(scrollable(m_tryOnPanel));
     addDockWidget(Qt::LeftDockWidgetArea, m_tryOnDock);
+    m_ageingPanel = new AgeingPanel(m_doc, m_preview, m_ageingView, this);
+    connect(m_preview, &PreviewController::finished, m_ageingPanel, &AgeingPanel::refresh);
+    m_ageingDock = new QDockWidget(tr("Ageing"), this);
+    m_ageingDock->setObjectName(QStringLiteral("ageingDock"));
+    m_ageingDock->setWidget(scrollable(m_ageingPanel));
+    addDockWidget(Qt::LeftDockWidgetArea, m_ageingDock);
     m_coverupDock = new QDockWidget(tr("Cover-up"), this);
     m_coverupDock->setObjectName(QStringLiteral("coverupDock"));
     m_coverupDock->setWidget(scrollable(m_coverupPanel));
     addDockWidget(Qt::LeftDockWidgetArea, m_coverupDock);
     tabifyDockWidget(m_recolourDock, m_coverupDock);
     tabifyDockWidget(m_coverupDock, m_tryOnDock);
+    tabifyDockWidget(m_tryOnDock, m_ageingDock);
     m_recolourDock->raise();
     connect(m_doc, &StudioDocument::coverupChanged, this, [this] {
         if (m_doc->coverup()) {
@@ -297,8 +310,16 @@ void MainWindow::buildToolbarAndStatus() {
     m_viewBox->addItem(tr("Cover-up: plan"), int(CompareView::Mode::CoverupPlan));
     m_viewBox->addItem(tr("Cover-up: plan vs rule of thumb"), int(CompareView::Mode::CoverupRule));
     m_viewBox->addItem(tr("Try on: the client's photo"), kTryOnViewMode);
+    m_viewBox->addItem(tr("Ageing: in years"), kAgeingViewMode);
     connect(m_viewBox, &QComboBox::currentIndexChanged, this, [this](int i) {
         const int mode = m_viewBox->itemData(i).toInt();
+        m_ageingPanel->setActive(mode == kAgeingViewMode);
+        if (mode == kAgeingViewMode) {
+            m_centre->setCurrentWidget(m_ageingView);
+            m_ageingDock->show();
+            m_ageingDock->raise();
+            return;
+        }
         if (mode == kTryOnViewMode) {
             m_centre->setCurrentWidget(m_tryOnView);
             m_tryOnDock->show();
@@ -699,6 +720,9 @@ void MainWindow::buildSkinToolsHelpMenus() {
     });
     tryOn->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
     tryOn->setToolTip(tr("See the predicted tattoo on a photo of the client's own skin, and send them a proof"));
+    QAction* ageing = tools->addAction(tr("&Ageing…"), this, [this] { showAgeing(); });
+    ageing->setShortcut(QKeySequence(tr("Ctrl+Shift+Y")));
+    ageing->setToolTip(tr("See how the tattoo will look in 5, 10 or 20 years, and which details will not last"));
     QAction* replicate = tools->addAction(tr("&Replicate Skin…"), this, &MainWindow::openReplicateSkin);
     replicate->setToolTip(tr("Reproduce a photographed skin region (birthmark, scar, areola, vitiligo) on this skin"));
     QAction* inkLab = tools->addAction(tr("&Ink Lab…"), this, &MainWindow::openInkLab);
@@ -922,6 +946,13 @@ TryOnPanel* MainWindow::openTryOn() {
 }
 
 bool MainWindow::isShowingTryOn() const { return m_centre->currentWidget() == m_tryOnView; }
+
+AgeingPanel* MainWindow::showAgeing() {
+    m_viewBox->setCurrentIndex(m_viewBox->findData(kAgeingViewMode));
+    return m_ageingPanel;
+}
+
+bool MainWindow::isShowingAgeing() const { return m_centre->currentWidget() == m_ageingView; }
 
 ReplicateDialog* MainWindow::openReplicateSkin() {
     auto* d = new ReplicateDialog(m_doc->device(), m_doc->substrate(), this);

@@ -95,6 +95,11 @@ public:
     class TryOnPanel* tryOnPanel() const { return m_tryOnPanel; }
     /// Whether the canvas shows the try-on (the "Try on" view mode) rather than the design.
     bool isShowingTryOn() const;
+    /// Tools ▸ Ageing…: the canvas shows today's tattoo beside the aged one (the "Ageing" view
+    /// mode) and the Ageing panel its slider, settings and details at risk.
+    class AgeingPanel* showAgeing();
+    class AgeingPanel* ageingPanel() const { return m_ageingPanel; }
+    bool isShowingAgeing() const;
     /// Tools ▸ Replicate Skin…: a photographed skin region on the current skin (non-modal).
     class ReplicateDialog* openReplicateSkin();
     /// Makes an image (PNG bytes) the design, embedded in the project; one undo step with the
@@ -191,6 +196,9 @@ private:
     class TryOnView* m_tryOnView = nullptr;
     QStackedWidget* m_centre = nullptr;
     QDockWidget* m_tryOnDock = nullptr;
+    class AgeingPanel* m_ageingPanel = nullptr;
+    class AgeingView* m_ageingView = nullptr;
+    QDockWidget* m_ageingDock = nullptr;
     QDockWidget* m_coverupDock = nullptr;
     // What the view shows when no recolour preview is hovered.
     ViewImage m_shownOriginal, m_shownPredicted, m_shownOverlay, m_shownHeat;

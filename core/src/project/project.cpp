@@ -126,6 +126,13 @@ std::string projectToJson(const Project& p) {
         d["try_on"] = {{"file_name", t.fileName}, {"sha1", t.sha1}, {"data_base64", base64Encode(t.bytes)},
                        {"placement", placement}, {"as_drawn", t.asDrawn}};
     }
+    if (p.ageing) {
+        const AgeingSettings& a = p.ageing->settings;
+        json halfLives = json::object();
+        for (const auto& [id, years] : a.halfLifeYears) halfLives[id] = years;
+        d["ageing"] = {{"years", p.ageing->years}, {"sigma10_mm", a.sigma10Mm}, {"sun", toString(a.sun)},
+                       {"spread", a.spread}, {"fade", a.fade}, {"half_life_years", halfLives}};
+    }
     return d.dump(1) + "\n";
 }
 
@@ -262,6 +269,26 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
             if (!finiteAll) return fail(SKS_MSG("try_on.placement: the corners must be finite and the sizes 0 or positive"));
             to.asDrawn = t.value("as_drawn", false);
             p.tryOn = std::move(to);
+        }
+        if (d.contains("ageing")) {
+            const json& a = d.at("ageing");
+            ProjectAgeing ag;
+            ag.years = a.at("years").get<double>();
+            ag.settings.sigma10Mm = a.at("sigma10_mm").get<double>();
+            const auto sun = parseSunExposure(a.at("sun").get<std::string>());
+            if (!sun) return fail(SKS_MSG("ageing.sun must be none, low or high"));
+            ag.settings.sun = *sun;
+            ag.settings.spread = a.value("spread", true);
+            ag.settings.fade = a.value("fade", true);
+            if (a.contains("half_life_years"))
+                for (const auto& [id, years] : a.at("half_life_years").items()) {
+                    const double t = years.get<double>();
+                    if (!(t > 0 && t < 10000)) return fail(SKS_MSG("ageing.half_life_years.%1 must be a positive number of years", id));
+                    ag.settings.halfLifeYears.emplace_back(id, t);
+                }
+            if (!(ag.years >= 0 && ag.years <= 100)) return fail(SKS_MSG("ageing.years must be from 0 to 100"));
+            if (!(ag.settings.sigma10Mm >= 0 && ag.settings.sigma10Mm <= 10)) return fail(SKS_MSG("ageing.sigma10_mm must be from 0 to 10"));
+            p.ageing = std::move(ag);
         }
     } catch (const json::exception& e) {
         return fail(SKS_MSG("a member is missing or has the wrong type (%1)", e.what()));

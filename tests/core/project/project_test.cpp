@@ -218,3 +218,29 @@ TEST(Project, ATryOnRoundTripsAndABadOneIsRefused) {
     damaged[at] = damaged[at] == 'A' ? 'B' : 'A';
     refused(damaged, "try-on photo is damaged");
 }
+
+TEST(Project, AgeingSettingsRoundTripAndBadOnesAreRefused) {
+    Project p = aProject();
+    ProjectAgeing a;
+    a.years = 12.5;
+    a.settings.sigma10Mm = 0.35;
+    a.settings.sun = SunExposure::High;
+    a.settings.fade = false;
+    a.settings.halfLifeYears = {{"K", 90.0}, {"Y", 8.0}};
+    p.ageing = a;
+    const std::string text = projectToJson(p);
+    auto back = parseProjectJson(text, "p.skinscreen");
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    ASSERT_TRUE(back->ageing.has_value());
+    EXPECT_EQ(*back->ageing, a);
+    EXPECT_EQ(projectToJson(*back), text);
+    auto refused = [&](std::string s, const char* from, const char* to, const char* needle) {
+        s.replace(s.find(from), std::string(from).size(), to);
+        auto r = parseProjectJson(s, "p.skinscreen");
+        ASSERT_FALSE(r.ok()) << needle;
+        EXPECT_NE(r.error().message.find(needle), std::string::npos) << r.error().message;
+    };
+    refused(text, "\"sun\": \"high\"", "\"sun\": \"noon\"", "ageing.sun");
+    refused(text, "\"years\": 12.5", "\"years\": 130", "ageing.years");
+    refused(text, "\"Y\": 8.0", "\"Y\": -8.0", "half_life_years");
+}

@@ -46,6 +46,6 @@ private:
 };
 
 /// Merge ids of the commands that merge.
-enum CommandId { PlacementCommandId = 1, CoverupAlignCommandId = 2, TryOnPlaceCommandId = 3 };
+enum CommandId { PlacementCommandId = 1, CoverupAlignCommandId = 2, TryOnPlaceCommandId = 3, AgeingCommandId = 4 };
 
 } // namespace skinscreen::ui

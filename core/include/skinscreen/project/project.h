@@ -22,6 +22,7 @@
 #include <skinscreen/gamut/gamutmapper.h>
 #include <skinscreen/km/device.h>
 #include <skinscreen/tryon/tryon.h>
+#include <skinscreen/ageing/ageing.h>
 
 #include <optional>
 #include <string>
@@ -82,6 +83,13 @@ struct ProjectTryOn {
     bool operator==(const ProjectTryOn&) const = default;
 };
 
+/// The ageing view (core/ageing): the age shown and the model's settings.
+struct ProjectAgeing {
+    double years = 10;
+    AgeingSettings settings;
+    bool operator==(const ProjectAgeing&) const = default;
+};
+
 struct Project {
     ProjectDesign design;
     std::string substrateId;                 ///< a library id or one of userSubstrates
@@ -94,6 +102,7 @@ struct Project {
     std::vector<ColourEdit> colourEdits;     ///< in the order they were made
     std::optional<ProjectCoverup> coverup;   ///< the old tattoo this design covers
     std::optional<ProjectTryOn> tryOn;       ///< the client's photo and the design on it
+    std::optional<ProjectAgeing> ageing;     ///< the ageing view's age and settings
 
     /// The chosen substrate: from userSubstrates, else the library; nullptr when neither has it.
     const Substrate* substrate() const;

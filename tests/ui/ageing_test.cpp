@@ -1,0 +1,78 @@
+// Tools ▸ Ageing…: the canvas shows today's tattoo beside the aged one, the slider's age is one
+// undo step (merged while dragged) and saved in the project, year 0 is today's, and the details
+// at risk are listed as the view marks them.
+#include <ageingpanel.h>
+#include <ageingview.h>
+#include <mainwindow.h>
+#include <previewcontroller.h>
+#include <studiodocument.h>
+
+#include <skinscreen/project/project.h>
+
+#include <QListWidget>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+using namespace skinscreen;
+using namespace skinscreen::ui;
+
+namespace {
+int maxDifference(const QImage& a, const QImage& b) {
+    const QImage x = a.convertToFormat(QImage::Format_RGBA8888), y = b.convertToFormat(QImage::Format_RGBA8888);
+    if (x.size() != y.size()) return 255;
+    int worst = 0;
+    for (int r = 0; r < x.height(); ++r) {
+        const uchar* p = x.constScanLine(r);
+        const uchar* q = y.constScanLine(r);
+        for (int i = 0; i < x.width() * 4; ++i) worst = std::max(worst, std::abs(int(p[i]) - int(q[i])));
+    }
+    return worst;
+}
+} // namespace
+
+TEST(Ageing, TheStudioShowsTheTattooAgedUndoablyWithTheDetailsAtRisk) {
+    QSettings().clear();
+    MainWindow w;
+    w.resize(1280, 800);
+    w.show();
+    ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-05")));
+    QSignalSpy done(&w, &MainWindow::previewFinished);
+    for (int i = 0; i < 600 && (w.isPreviewRunning() || !w.preview()->isBaked()); ++i) done.wait(100);
+    AgeingPanel* panel = w.showAgeing();
+    EXPECT_TRUE(w.isShowingAgeing());
+    QSignalSpy aged(panel, &AgeingPanel::aged);
+    ASSERT_TRUE(aged.wait(60000)) << "the first look at 10 years";
+    AgeingView* view = w.findChild<AgeingView*>();
+    ASSERT_NE(view, nullptr);
+    ASSERT_FALSE(view->aged().isNull());
+    const QImage tenYears = view->aged();
+    EXPECT_GT(maxDifference(view->today(), tenYears), 20) << "ten years show";
+    EXPECT_EQ(panel->detailsList()->count(), int(view->atRisk().size()));
+    // The slider's age: one undo step for a drag, kept in the project.
+    QUndoStack* undo = w.document()->undoStack();
+    const int before = undo->count();
+    aged.clear();
+    panel->setYears(15, true);
+    panel->setYears(20, true);
+    EXPECT_EQ(undo->count(), before + 1);
+    ASSERT_TRUE(w.document()->ageing().has_value());
+    EXPECT_EQ(w.document()->ageing()->years, 20);
+    for (int i = 0; i < 600 && (panel->isWorking() || aged.isEmpty()); ++i) QTest::qWait(50);
+    for (int i = 0; i < 100 && panel->isWorking(); ++i) QTest::qWait(50);
+    EXPECT_GT(maxDifference(tenYears, view->aged()), 3) << "twenty years are not ten";
+    auto back = parseProjectJson(projectToJson(w.document()->project()), "t");
+    ASSERT_TRUE(back && back->ageing);
+    EXPECT_EQ(back->ageing->years, 20);
+    undo->undo();
+    EXPECT_FALSE(w.document()->ageing().has_value()) << "back to the defaults";
+    // Year 0 is today's preview.
+    aged.clear();
+    panel->setYears(0);
+    for (int i = 0; i < 600 && (panel->isWorking() || aged.isEmpty()); ++i) QTest::qWait(50);
+    EXPECT_LE(maxDifference(view->today(), view->aged()), 1);
+    EXPECT_TRUE(view->atRisk().empty());
+}
