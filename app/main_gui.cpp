@@ -5,6 +5,7 @@
 #include <recolourcontroller.h>
 #include <studiotranslations.h>
 #include <tryonpanel.h>
+#include <ageingpanel.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -40,7 +41,7 @@ struct StudioOptions {
                                 QCoreApplication::translate("main", "The --coverup file is a photo of the healed tattoo.")};
     QCommandLineOption viewMode{QStringLiteral("view-mode"),
                                 QCoreApplication::translate("main", "Start in this view mode: side-by-side, split, toggle, out-of-gamut, "
-                                                                    "heat-map, coverup-align, coverup-plan, coverup-rule or try-on."),
+                                                                    "heat-map, coverup-align, coverup-plan, coverup-rule, try-on or ageing."),
                                 QStringLiteral("mode")};
     QCommandLineOption tryOn{QStringLiteral("try-on"),
                              QCoreApplication::translate("main", "Try the design on this photo of the client's skin (Tools ▸ Try On…)."),
@@ -118,12 +119,13 @@ int main(int argc, char** argv) {
         {"coverup-plan", Mode::CoverupPlan}, {"coverup-rule", Mode::CoverupRule}};
     std::optional<Mode> startMode;
     const bool startOnTryOn = parser.isSet(viewMode) && parser.value(viewMode) == QLatin1String("try-on");
-    if (parser.isSet(viewMode) && !startOnTryOn) {
+    const bool startOnAgeing = parser.isSet(viewMode) && parser.value(viewMode) == QLatin1String("ageing");
+    if (parser.isSet(viewMode) && !startOnTryOn && !startOnAgeing) {
         for (const auto& [name, m] : modes)
             if (parser.value(viewMode) == QLatin1String(name)) startMode = m;
         if (!startMode) {
             std::fprintf(stderr, "skinscreen-studio: unknown --view-mode '%s' (side-by-side, split, toggle, out-of-gamut, heat-map, "
-                                 "coverup-align, coverup-plan, coverup-rule, try-on)\n", qPrintable(parser.value(viewMode)));
+                                 "coverup-align, coverup-plan, coverup-rule, try-on, ageing)\n", qPrintable(parser.value(viewMode)));
             return 2;
         }
     }
@@ -137,6 +139,7 @@ int main(int argc, char** argv) {
     window.show();
     if (parser.isSet(tryOn)) window.openTryOn()->openPhoto(parser.value(tryOn));
     else if (startOnTryOn) window.openTryOn();
+    if (startOnAgeing) window.showAgeing();
     if (parser.isSet(coverup)) {
         QString error;
         const auto kind = parser.isSet(oldPhoto) ? std::optional(skinscreen::ProjectCoverup::OldKind::Photo) : std::nullopt;
@@ -153,7 +156,10 @@ int main(int argc, char** argv) {
             QCoreApplication::exit(0); // not quit(): that asks each window, and an edited document would ask to be saved
         };
         const QStringList xy = parser.value(pick).split(QLatin1Char(','));
-        if (window.document()->tryOn()) {
+        if (startOnAgeing) {
+            // Once the aged tattoo is on the canvas.
+            QObject::connect(window.ageingPanel(), &skinscreen::ui::AgeingPanel::aged, &window, [grab] { QTimer::singleShot(400, grab); });
+        } else if (window.document()->tryOn()) {
             // Once the try-on shows the prediction on the photo.
             QObject::connect(window.tryOnPanel(), &skinscreen::ui::TryOnPanel::layerReady, &window, [grab] { QTimer::singleShot(400, grab); });
         } else if (window.document()->coverup()) {

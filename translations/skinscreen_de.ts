@@ -290,12 +290,12 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <translation>Zu öffnendes Motiv, Projekt (.skinscreen) oder Tattoo-Auftrag (optional).</translation>
     </message>
     <message>
-        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule or try-on.</source>
-        <translation>In diesem Ansichtsmodus starten: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule oder try-on.</translation>
-    </message>
-    <message>
         <source>Try the design on this photo of the client&apos;s skin (Tools ▸ Try On…).</source>
         <translation>Das Motiv auf diesem Foto der Haut des Kunden anprobieren (Werkzeuge ▸ Anprobe…).</translation>
+    </message>
+    <message>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule, try-on or ageing.</source>
+        <translation>In diesem Ansichtsmodus starten: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule, try-on oder ageing.</translation>
     </message>
 </context>
 <context>
@@ -2183,6 +2183,188 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
     <message>
         <source>%1.data_base64: %2</source>
         <translation>%1.data_base64: %2</translation>
+    </message>
+    <message>
+        <source>there is no design to age</source>
+        <translation>es gibt kein Motiv zum Altern</translation>
+    </message>
+    <message>
+        <source>ageing needs the design&apos;s width on the skin in mm</source>
+        <translation>die Alterung braucht die Breite des Motivs auf der Haut in mm</translation>
+    </message>
+    <message>
+        <source>the preview&apos;s table is for another ink set</source>
+        <translation>die Tabelle der Vorschau gehört zu einem anderen Farbsatz</translation>
+    </message>
+    <message>
+        <source>the age must be from 0 to 100 years, not %1</source>
+        <translation>das Alter muss zwischen 0 und 100 Jahren liegen, nicht %1</translation>
+    </message>
+    <message>
+        <source>the spread after 10 years must be from 0 to 10 mm</source>
+        <translation>die Ausbreitung nach 10 Jahren muss zwischen 0 und 10 mm liegen</translation>
+    </message>
+    <message>
+        <source>the ageing input is for another ink set</source>
+        <translation>die Alterungsdaten gehören zu einem anderen Farbsatz</translation>
+    </message>
+    <message>
+        <source>the ageing was cancelled</source>
+        <translation>die Alterung wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>must be a positive number of years</source>
+        <translation>muss eine positive Zahl von Jahren sein</translation>
+    </message>
+    <message>
+        <source>ageing.sun must be none, low or high</source>
+        <translation>ageing.sun muss none, low oder high sein</translation>
+    </message>
+    <message>
+        <source>ageing.half_life_years.%1 must be a positive number of years</source>
+        <translation>ageing.half_life_years.%1 muss eine positive Zahl von Jahren sein</translation>
+    </message>
+    <message>
+        <source>ageing.years must be from 0 to 100</source>
+        <translation>ageing.years muss zwischen 0 und 100 liegen</translation>
+    </message>
+    <message>
+        <source>ageing.sigma10_mm must be from 0 to 10</source>
+        <translation>ageing.sigma10_mm muss zwischen 0 und 10 liegen</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::AgeingPanel</name>
+    <message>
+        <source>How many years after healing</source>
+        <translation>Wie viele Jahre nach dem Abheilen</translation>
+    </message>
+    <message>
+        <source>no sun</source>
+        <translation>keine Sonne</translation>
+    </message>
+    <message>
+        <source>some sun</source>
+        <translation>etwas Sonne</translation>
+    </message>
+    <message>
+        <source>much sun</source>
+        <translation>viel Sonne</translation>
+    </message>
+    <message>
+        <source>The sun fades inks faster: 1, 1.5 or 3 times as fast (assumptions; see the user guide)</source>
+        <translation>Die Sonne bleicht die Farben schneller: 1-, 1,5- oder 3-mal so schnell (Annahmen; siehe Benutzerhandbuch)</translation>
+    </message>
+    <message>
+        <source>Model &amp;Settings…</source>
+        <translation>Modell&amp;einstellungen…</translation>
+    </message>
+    <message>
+        <source>The spread after 10 years, spreading and fading, and each ink&apos;s half-life</source>
+        <translation>Die Ausbreitung nach 10 Jahren, Ausbreiten und Verblassen und die Halbwertszeit jeder Farbe</translation>
+    </message>
+    <message>
+        <source>Lines thinner and gaps narrower than the spread keeps at this age</source>
+        <translation>Linien, die dünner, und Lücken, die schmaler sind, als die Ausbreitung in diesem Alter erhält</translation>
+    </message>
+    <message>
+        <source>Age:</source>
+        <translation>Alter:</translation>
+    </message>
+    <message>
+        <source>Sun:</source>
+        <translation>Sonne:</translation>
+    </message>
+    <message>
+        <source>Details at risk:</source>
+        <translation>Gefährdete Details:</translation>
+    </message>
+    <message>
+        <source>line of %1, %2 mm wide (at %3, %4 mm)</source>
+        <translation>Linie aus %1, %2 mm breit (bei %3, %4 mm)</translation>
+    </message>
+    <message>
+        <source>gap of %1 mm (at %2, %3 mm)</source>
+        <translation>Lücke von %1 mm (bei %2, %3 mm)</translation>
+    </message>
+    <message>
+        <source>In %1 years the ink has spread by σ %2 mm; %3 details at risk.</source>
+        <translation>In %1 Jahren hat sich die Farbe um σ %2 mm ausgebreitet; %3 Details sind gefährdet.</translation>
+    </message>
+    <message>
+        <source>Change Sun Exposure</source>
+        <translation>Sonneneinstrahlung ändern</translation>
+    </message>
+    <message>
+        <source>Change Age</source>
+        <translation>Alter ändern</translation>
+    </message>
+    <message>
+        <source>%1 years</source>
+        <translation>%1 Jahre</translation>
+    </message>
+    <message>
+        <source>Ageing Model</source>
+        <translation>Alterungsmodell</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>How far the ink has spread after 10 years (σ of a Gaussian; 0.4 mm by default, after I. Eames 2011)</source>
+        <translation>Wie weit sich die Farbe nach 10 Jahren ausgebreitet hat (σ einer Gauß-Verteilung; standardmäßig 0,4 mm, nach I. Eames 2011)</translation>
+    </message>
+    <message>
+        <source>Spreading</source>
+        <translation>Ausbreiten</translation>
+    </message>
+    <message>
+        <source>Fading</source>
+        <translation>Verblassen</translation>
+    </message>
+    <message>
+        <source>Spread after 10 years:</source>
+        <translation>Ausbreitung nach 10 Jahren:</translation>
+    </message>
+    <message>
+        <source> years</source>
+        <translation> Jahre</translation>
+    </message>
+    <message>
+        <source>Out of the sun; the device file&apos;s value or an assumption from the ink&apos;s colour until you set one</source>
+        <translation>Ohne Sonne; der Wert aus der Gerätedatei oder eine Annahme nach der Farbe der Tinte, bis Sie einen setzen</translation>
+    </message>
+    <message>
+        <source>Half-life of %1:</source>
+        <translation>Halbwertszeit von %1:</translation>
+    </message>
+    <message>
+        <source>Change Ageing Model</source>
+        <translation>Alterungsmodell ändern</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::AgeingView</name>
+    <message>
+        <source>Left: the tattoo healed. Right: the same in the years the Ageing panel says, with the details at risk marked.</source>
+        <translation>Links: das abgeheilte Tattoo. Rechts: dasselbe nach den Jahren, die das Alterungsfeld angibt, mit den gefährdeten Details markiert.</translation>
+    </message>
+    <message>
+        <source>The aged tattoo is being computed…</source>
+        <translation>Das gealterte Tattoo wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Healed</source>
+        <translation>Abgeheilt</translation>
+    </message>
+    <message>
+        <source>In %1 years: details at risk: %2</source>
+        <translation>In %1 Jahren: gefährdete Details: %2</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
     </message>
 </context>
 <context>
@@ -4617,6 +4799,26 @@ Die Nadel fährt in sicherer Höhe dorthin, wo sie anhielt; Sie werden gebeten, 
     <message>
         <source>Try on: the client&apos;s photo</source>
         <translation>Anprobe: das Foto des Kunden</translation>
+    </message>
+    <message>
+        <source>Ageing</source>
+        <translation>Alterung</translation>
+    </message>
+    <message>
+        <source>Ageing: in years</source>
+        <translation>Alterung: in Jahren</translation>
+    </message>
+    <message>
+        <source>&amp;Ageing…</source>
+        <translation>&amp;Alterung…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Y</source>
+        <translation>Ctrl+Shift+Y</translation>
+    </message>
+    <message>
+        <source>See how the tattoo will look in 5, 10 or 20 years, and which details will not last</source>
+        <translation>Sehen, wie das Tattoo in 5, 10 oder 20 Jahren aussehen wird und welche Details nicht halten</translation>
     </message>
 </context>
 <context>

@@ -290,12 +290,12 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <translation>Diseño, proyecto (.skinscreen) o trabajo de tatuaje que abrir (opcional).</translation>
     </message>
     <message>
-        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule or try-on.</source>
-        <translation>Empezar en este modo de vista: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule o try-on.</translation>
-    </message>
-    <message>
         <source>Try the design on this photo of the client&apos;s skin (Tools ▸ Try On…).</source>
         <translation>Probar el diseño en esta foto de la piel del cliente (Herramientas ▸ Probar…).</translation>
+    </message>
+    <message>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule, try-on or ageing.</source>
+        <translation>Empezar en este modo de vista: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule, try-on o ageing.</translation>
     </message>
 </context>
 <context>
@@ -2183,6 +2183,188 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
     <message>
         <source>%1.data_base64: %2</source>
         <translation>%1.data_base64: %2</translation>
+    </message>
+    <message>
+        <source>there is no design to age</source>
+        <translation>no hay ningún diseño que envejecer</translation>
+    </message>
+    <message>
+        <source>ageing needs the design&apos;s width on the skin in mm</source>
+        <translation>el envejecimiento necesita el ancho del diseño sobre la piel en mm</translation>
+    </message>
+    <message>
+        <source>the preview&apos;s table is for another ink set</source>
+        <translation>la tabla de la vista previa es de otro juego de tintas</translation>
+    </message>
+    <message>
+        <source>the age must be from 0 to 100 years, not %1</source>
+        <translation>la edad debe estar entre 0 y 100 años, no %1</translation>
+    </message>
+    <message>
+        <source>the spread after 10 years must be from 0 to 10 mm</source>
+        <translation>la difusión a los 10 años debe estar entre 0 y 10 mm</translation>
+    </message>
+    <message>
+        <source>the ageing input is for another ink set</source>
+        <translation>los datos de envejecimiento son de otro juego de tintas</translation>
+    </message>
+    <message>
+        <source>the ageing was cancelled</source>
+        <translation>el envejecimiento se canceló</translation>
+    </message>
+    <message>
+        <source>must be a positive number of years</source>
+        <translation>debe ser un número positivo de años</translation>
+    </message>
+    <message>
+        <source>ageing.sun must be none, low or high</source>
+        <translation>ageing.sun debe ser none, low o high</translation>
+    </message>
+    <message>
+        <source>ageing.half_life_years.%1 must be a positive number of years</source>
+        <translation>ageing.half_life_years.%1 debe ser un número positivo de años</translation>
+    </message>
+    <message>
+        <source>ageing.years must be from 0 to 100</source>
+        <translation>ageing.years debe estar entre 0 y 100</translation>
+    </message>
+    <message>
+        <source>ageing.sigma10_mm must be from 0 to 10</source>
+        <translation>ageing.sigma10_mm debe estar entre 0 y 10</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::AgeingPanel</name>
+    <message>
+        <source>How many years after healing</source>
+        <translation>Cuántos años después de cicatrizar</translation>
+    </message>
+    <message>
+        <source>no sun</source>
+        <translation>sin sol</translation>
+    </message>
+    <message>
+        <source>some sun</source>
+        <translation>algo de sol</translation>
+    </message>
+    <message>
+        <source>much sun</source>
+        <translation>mucho sol</translation>
+    </message>
+    <message>
+        <source>The sun fades inks faster: 1, 1.5 or 3 times as fast (assumptions; see the user guide)</source>
+        <translation>El sol destiñe las tintas más rápido: 1, 1,5 o 3 veces más (supuestos; ver la guía del usuario)</translation>
+    </message>
+    <message>
+        <source>Model &amp;Settings…</source>
+        <translation>&amp;Ajustes del modelo…</translation>
+    </message>
+    <message>
+        <source>The spread after 10 years, spreading and fading, and each ink&apos;s half-life</source>
+        <translation>La difusión a los 10 años, difusión y desvanecimiento, y la vida media de cada tinta</translation>
+    </message>
+    <message>
+        <source>Lines thinner and gaps narrower than the spread keeps at this age</source>
+        <translation>Líneas más finas y huecos más estrechos de lo que la difusión conserva a esta edad</translation>
+    </message>
+    <message>
+        <source>Age:</source>
+        <translation>Edad:</translation>
+    </message>
+    <message>
+        <source>Sun:</source>
+        <translation>Sol:</translation>
+    </message>
+    <message>
+        <source>Details at risk:</source>
+        <translation>Detalles en riesgo:</translation>
+    </message>
+    <message>
+        <source>line of %1, %2 mm wide (at %3, %4 mm)</source>
+        <translation>línea de %1, %2 mm de ancho (en %3, %4 mm)</translation>
+    </message>
+    <message>
+        <source>gap of %1 mm (at %2, %3 mm)</source>
+        <translation>hueco de %1 mm (en %2, %3 mm)</translation>
+    </message>
+    <message>
+        <source>In %1 years the ink has spread by σ %2 mm; %3 details at risk.</source>
+        <translation>En %1 años la tinta se ha difundido σ %2 mm; %3 detalles en riesgo.</translation>
+    </message>
+    <message>
+        <source>Change Sun Exposure</source>
+        <translation>Cambiar la exposición al sol</translation>
+    </message>
+    <message>
+        <source>Change Age</source>
+        <translation>Cambiar la edad</translation>
+    </message>
+    <message>
+        <source>%1 years</source>
+        <translation>%1 años</translation>
+    </message>
+    <message>
+        <source>Ageing Model</source>
+        <translation>Modelo de envejecimiento</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>How far the ink has spread after 10 years (σ of a Gaussian; 0.4 mm by default, after I. Eames 2011)</source>
+        <translation>Cuánto se ha difundido la tinta a los 10 años (σ de una gaussiana; 0,4 mm por defecto, según I. Eames 2011)</translation>
+    </message>
+    <message>
+        <source>Spreading</source>
+        <translation>Difusión</translation>
+    </message>
+    <message>
+        <source>Fading</source>
+        <translation>Desvanecimiento</translation>
+    </message>
+    <message>
+        <source>Spread after 10 years:</source>
+        <translation>Difusión a los 10 años:</translation>
+    </message>
+    <message>
+        <source> years</source>
+        <translation> años</translation>
+    </message>
+    <message>
+        <source>Out of the sun; the device file&apos;s value or an assumption from the ink&apos;s colour until you set one</source>
+        <translation>Sin sol; el valor del archivo del dispositivo o un supuesto según el color de la tinta hasta que pongas uno</translation>
+    </message>
+    <message>
+        <source>Half-life of %1:</source>
+        <translation>Vida media de %1:</translation>
+    </message>
+    <message>
+        <source>Change Ageing Model</source>
+        <translation>Cambiar el modelo de envejecimiento</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::AgeingView</name>
+    <message>
+        <source>Left: the tattoo healed. Right: the same in the years the Ageing panel says, with the details at risk marked.</source>
+        <translation>Izquierda: el tatuaje cicatrizado. Derecha: el mismo tras los años que indica el panel de envejecimiento, con los detalles en riesgo marcados.</translation>
+    </message>
+    <message>
+        <source>The aged tattoo is being computed…</source>
+        <translation>Se está calculando el tatuaje envejecido…</translation>
+    </message>
+    <message>
+        <source>Healed</source>
+        <translation>Cicatrizado</translation>
+    </message>
+    <message>
+        <source>In %1 years: details at risk: %2</source>
+        <translation>En %1 años: detalles en riesgo: %2</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
     </message>
 </context>
 <context>
@@ -4617,6 +4799,26 @@ La aguja se desplaza a la altura segura hasta donde se detuvo; se le pedirá que
     <message>
         <source>Try on: the client&apos;s photo</source>
         <translation>Probar: la foto del cliente</translation>
+    </message>
+    <message>
+        <source>Ageing</source>
+        <translation>Envejecimiento</translation>
+    </message>
+    <message>
+        <source>Ageing: in years</source>
+        <translation>Envejecimiento: en años</translation>
+    </message>
+    <message>
+        <source>&amp;Ageing…</source>
+        <translation>&amp;Envejecimiento…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Y</source>
+        <translation>Ctrl+Shift+Y</translation>
+    </message>
+    <message>
+        <source>See how the tattoo will look in 5, 10 or 20 years, and which details will not last</source>
+        <translation>Ver cómo se verá el tatuaje en 5, 10 o 20 años y qué detalles no durarán</translation>
     </message>
 </context>
 <context>

@@ -290,12 +290,12 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <translation>Motif, projet (.skinscreen) ou travail de tatouage à ouvrir (facultatif).</translation>
     </message>
     <message>
-        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule or try-on.</source>
-        <translation>Démarrer dans ce mode d&apos;affichage : side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule ou try-on.</translation>
-    </message>
-    <message>
         <source>Try the design on this photo of the client&apos;s skin (Tools ▸ Try On…).</source>
         <translation>Essayer le motif sur cette photo de la peau du client (Outils ▸ Essayer…).</translation>
+    </message>
+    <message>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule, try-on or ageing.</source>
+        <translation>Démarrer dans ce mode d&apos;affichage : side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule, try-on ou ageing.</translation>
     </message>
 </context>
 <context>
@@ -2183,6 +2183,188 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
     <message>
         <source>%1.data_base64: %2</source>
         <translation>%1.data_base64 : %2</translation>
+    </message>
+    <message>
+        <source>there is no design to age</source>
+        <translation>il n&apos;y a aucun motif à vieillir</translation>
+    </message>
+    <message>
+        <source>ageing needs the design&apos;s width on the skin in mm</source>
+        <translation>le vieillissement a besoin de la largeur du motif sur la peau en mm</translation>
+    </message>
+    <message>
+        <source>the preview&apos;s table is for another ink set</source>
+        <translation>la table de l&apos;aperçu est pour un autre jeu d&apos;encres</translation>
+    </message>
+    <message>
+        <source>the age must be from 0 to 100 years, not %1</source>
+        <translation>l&apos;âge doit être de 0 à 100 ans, pas %1</translation>
+    </message>
+    <message>
+        <source>the spread after 10 years must be from 0 to 10 mm</source>
+        <translation>la diffusion après 10 ans doit être de 0 à 10 mm</translation>
+    </message>
+    <message>
+        <source>the ageing input is for another ink set</source>
+        <translation>les données de vieillissement sont pour un autre jeu d&apos;encres</translation>
+    </message>
+    <message>
+        <source>the ageing was cancelled</source>
+        <translation>le vieillissement a été annulé</translation>
+    </message>
+    <message>
+        <source>must be a positive number of years</source>
+        <translation>doit être un nombre d&apos;années positif</translation>
+    </message>
+    <message>
+        <source>ageing.sun must be none, low or high</source>
+        <translation>ageing.sun doit valoir none, low ou high</translation>
+    </message>
+    <message>
+        <source>ageing.half_life_years.%1 must be a positive number of years</source>
+        <translation>ageing.half_life_years.%1 doit être un nombre d&apos;années positif</translation>
+    </message>
+    <message>
+        <source>ageing.years must be from 0 to 100</source>
+        <translation>ageing.years doit être de 0 à 100</translation>
+    </message>
+    <message>
+        <source>ageing.sigma10_mm must be from 0 to 10</source>
+        <translation>ageing.sigma10_mm doit être de 0 à 10</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::AgeingPanel</name>
+    <message>
+        <source>How many years after healing</source>
+        <translation>Combien d&apos;années après la cicatrisation</translation>
+    </message>
+    <message>
+        <source>no sun</source>
+        <translation>pas de soleil</translation>
+    </message>
+    <message>
+        <source>some sun</source>
+        <translation>un peu de soleil</translation>
+    </message>
+    <message>
+        <source>much sun</source>
+        <translation>beaucoup de soleil</translation>
+    </message>
+    <message>
+        <source>The sun fades inks faster: 1, 1.5 or 3 times as fast (assumptions; see the user guide)</source>
+        <translation>Le soleil fait pâlir les encres plus vite : 1, 1,5 ou 3 fois plus (hypothèses ; voir le guide de l&apos;utilisateur)</translation>
+    </message>
+    <message>
+        <source>Model &amp;Settings…</source>
+        <translation>&amp;Réglages du modèle…</translation>
+    </message>
+    <message>
+        <source>The spread after 10 years, spreading and fading, and each ink&apos;s half-life</source>
+        <translation>La diffusion après 10 ans, diffusion et pâlissement, et la demi-vie de chaque encre</translation>
+    </message>
+    <message>
+        <source>Lines thinner and gaps narrower than the spread keeps at this age</source>
+        <translation>Lignes plus fines et espaces plus étroits que ce que la diffusion garde à cet âge</translation>
+    </message>
+    <message>
+        <source>Age:</source>
+        <translation>Âge :</translation>
+    </message>
+    <message>
+        <source>Sun:</source>
+        <translation>Soleil :</translation>
+    </message>
+    <message>
+        <source>Details at risk:</source>
+        <translation>Détails menacés :</translation>
+    </message>
+    <message>
+        <source>line of %1, %2 mm wide (at %3, %4 mm)</source>
+        <translation>ligne de %1, %2 mm de large (à %3, %4 mm)</translation>
+    </message>
+    <message>
+        <source>gap of %1 mm (at %2, %3 mm)</source>
+        <translation>espace de %1 mm (à %2, %3 mm)</translation>
+    </message>
+    <message>
+        <source>In %1 years the ink has spread by σ %2 mm; %3 details at risk.</source>
+        <translation>En %1 ans l&apos;encre s&apos;est diffusée de σ %2 mm ; %3 détails menacés.</translation>
+    </message>
+    <message>
+        <source>Change Sun Exposure</source>
+        <translation>Changer l&apos;exposition au soleil</translation>
+    </message>
+    <message>
+        <source>Change Age</source>
+        <translation>Changer l&apos;âge</translation>
+    </message>
+    <message>
+        <source>%1 years</source>
+        <translation>%1 ans</translation>
+    </message>
+    <message>
+        <source>Ageing Model</source>
+        <translation>Modèle de vieillissement</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>How far the ink has spread after 10 years (σ of a Gaussian; 0.4 mm by default, after I. Eames 2011)</source>
+        <translation>De combien l&apos;encre s&apos;est diffusée après 10 ans (σ d&apos;une gaussienne ; 0,4 mm par défaut, d&apos;après I. Eames 2011)</translation>
+    </message>
+    <message>
+        <source>Spreading</source>
+        <translation>Diffusion</translation>
+    </message>
+    <message>
+        <source>Fading</source>
+        <translation>Pâlissement</translation>
+    </message>
+    <message>
+        <source>Spread after 10 years:</source>
+        <translation>Diffusion après 10 ans :</translation>
+    </message>
+    <message>
+        <source> years</source>
+        <translation> ans</translation>
+    </message>
+    <message>
+        <source>Out of the sun; the device file&apos;s value or an assumption from the ink&apos;s colour until you set one</source>
+        <translation>Hors soleil ; la valeur du fichier de l&apos;appareil ou une hypothèse d&apos;après la couleur de l&apos;encre tant que vous n&apos;en donnez pas</translation>
+    </message>
+    <message>
+        <source>Half-life of %1:</source>
+        <translation>Demi-vie de %1 :</translation>
+    </message>
+    <message>
+        <source>Change Ageing Model</source>
+        <translation>Changer le modèle de vieillissement</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::AgeingView</name>
+    <message>
+        <source>Left: the tattoo healed. Right: the same in the years the Ageing panel says, with the details at risk marked.</source>
+        <translation>À gauche : le tatouage cicatrisé. À droite : le même après les années indiquées par le panneau Vieillissement, les détails menacés marqués.</translation>
+    </message>
+    <message>
+        <source>The aged tattoo is being computed…</source>
+        <translation>Le tatouage vieilli est en cours de calcul…</translation>
+    </message>
+    <message>
+        <source>Healed</source>
+        <translation>Cicatrisé</translation>
+    </message>
+    <message>
+        <source>In %1 years: details at risk: %2</source>
+        <translation>Dans %1 ans : détails menacés : %2</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
     </message>
 </context>
 <context>
@@ -4617,6 +4799,26 @@ L’aiguille se déplace à la hauteur de sécurité jusqu’à l’endroit de l
     <message>
         <source>Try on: the client&apos;s photo</source>
         <translation>Essayage : la photo du client</translation>
+    </message>
+    <message>
+        <source>Ageing</source>
+        <translation>Vieillissement</translation>
+    </message>
+    <message>
+        <source>Ageing: in years</source>
+        <translation>Vieillissement : dans des années</translation>
+    </message>
+    <message>
+        <source>&amp;Ageing…</source>
+        <translation>&amp;Vieillissement…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Y</source>
+        <translation>Ctrl+Shift+Y</translation>
+    </message>
+    <message>
+        <source>See how the tattoo will look in 5, 10 or 20 years, and which details will not last</source>
+        <translation>Voir à quoi ressemblera le tatouage dans 5, 10 ou 20 ans, et quels détails ne tiendront pas</translation>
     </message>
 </context>
 <context>

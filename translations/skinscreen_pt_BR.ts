@@ -290,12 +290,12 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <translation>Desenho, projeto (.skinscreen) ou trabalho de tatuagem a abrir (opcional).</translation>
     </message>
     <message>
-        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule or try-on.</source>
-        <translation>Iniciar neste modo de visualização: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule ou try-on.</translation>
-    </message>
-    <message>
         <source>Try the design on this photo of the client&apos;s skin (Tools ▸ Try On…).</source>
         <translation>Provar o desenho nesta foto da pele do cliente (Ferramentas ▸ Provar…).</translation>
+    </message>
+    <message>
+        <source>Start in this view mode: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule, try-on or ageing.</source>
+        <translation>Iniciar neste modo de visualização: side-by-side, split, toggle, out-of-gamut, heat-map, coverup-align, coverup-plan, coverup-rule, try-on ou ageing.</translation>
     </message>
 </context>
 <context>
@@ -2183,6 +2183,188 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
     <message>
         <source>%1.data_base64: %2</source>
         <translation>%1.data_base64: %2</translation>
+    </message>
+    <message>
+        <source>there is no design to age</source>
+        <translation>não há desenho para envelhecer</translation>
+    </message>
+    <message>
+        <source>ageing needs the design&apos;s width on the skin in mm</source>
+        <translation>o envelhecimento precisa da largura do desenho na pele em mm</translation>
+    </message>
+    <message>
+        <source>the preview&apos;s table is for another ink set</source>
+        <translation>a tabela da pré-visualização é de outro conjunto de tintas</translation>
+    </message>
+    <message>
+        <source>the age must be from 0 to 100 years, not %1</source>
+        <translation>a idade deve ser de 0 a 100 anos, não %1</translation>
+    </message>
+    <message>
+        <source>the spread after 10 years must be from 0 to 10 mm</source>
+        <translation>a difusão após 10 anos deve ser de 0 a 10 mm</translation>
+    </message>
+    <message>
+        <source>the ageing input is for another ink set</source>
+        <translation>os dados de envelhecimento são de outro conjunto de tintas</translation>
+    </message>
+    <message>
+        <source>the ageing was cancelled</source>
+        <translation>o envelhecimento foi cancelado</translation>
+    </message>
+    <message>
+        <source>must be a positive number of years</source>
+        <translation>deve ser um número positivo de anos</translation>
+    </message>
+    <message>
+        <source>ageing.sun must be none, low or high</source>
+        <translation>ageing.sun deve ser none, low ou high</translation>
+    </message>
+    <message>
+        <source>ageing.half_life_years.%1 must be a positive number of years</source>
+        <translation>ageing.half_life_years.%1 deve ser um número positivo de anos</translation>
+    </message>
+    <message>
+        <source>ageing.years must be from 0 to 100</source>
+        <translation>ageing.years deve ser de 0 a 100</translation>
+    </message>
+    <message>
+        <source>ageing.sigma10_mm must be from 0 to 10</source>
+        <translation>ageing.sigma10_mm deve ser de 0 a 10</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::AgeingPanel</name>
+    <message>
+        <source>How many years after healing</source>
+        <translation>Quantos anos depois da cicatrização</translation>
+    </message>
+    <message>
+        <source>no sun</source>
+        <translation>sem sol</translation>
+    </message>
+    <message>
+        <source>some sun</source>
+        <translation>algum sol</translation>
+    </message>
+    <message>
+        <source>much sun</source>
+        <translation>muito sol</translation>
+    </message>
+    <message>
+        <source>The sun fades inks faster: 1, 1.5 or 3 times as fast (assumptions; see the user guide)</source>
+        <translation>O sol desbota as tintas mais rápido: 1, 1,5 ou 3 vezes mais (suposições; veja o guia do usuário)</translation>
+    </message>
+    <message>
+        <source>Model &amp;Settings…</source>
+        <translation>&amp;Configurações do modelo…</translation>
+    </message>
+    <message>
+        <source>The spread after 10 years, spreading and fading, and each ink&apos;s half-life</source>
+        <translation>A difusão após 10 anos, difusão e desbotamento, e a meia-vida de cada tinta</translation>
+    </message>
+    <message>
+        <source>Lines thinner and gaps narrower than the spread keeps at this age</source>
+        <translation>Linhas mais finas e espaços mais estreitos do que a difusão mantém nesta idade</translation>
+    </message>
+    <message>
+        <source>Age:</source>
+        <translation>Idade:</translation>
+    </message>
+    <message>
+        <source>Sun:</source>
+        <translation>Sol:</translation>
+    </message>
+    <message>
+        <source>Details at risk:</source>
+        <translation>Detalhes em risco:</translation>
+    </message>
+    <message>
+        <source>line of %1, %2 mm wide (at %3, %4 mm)</source>
+        <translation>linha de %1, %2 mm de largura (em %3, %4 mm)</translation>
+    </message>
+    <message>
+        <source>gap of %1 mm (at %2, %3 mm)</source>
+        <translation>espaço de %1 mm (em %2, %3 mm)</translation>
+    </message>
+    <message>
+        <source>In %1 years the ink has spread by σ %2 mm; %3 details at risk.</source>
+        <translation>Em %1 anos a tinta se difundiu σ %2 mm; %3 detalhes em risco.</translation>
+    </message>
+    <message>
+        <source>Change Sun Exposure</source>
+        <translation>Alterar a exposição ao sol</translation>
+    </message>
+    <message>
+        <source>Change Age</source>
+        <translation>Alterar a idade</translation>
+    </message>
+    <message>
+        <source>%1 years</source>
+        <translation>%1 anos</translation>
+    </message>
+    <message>
+        <source>Ageing Model</source>
+        <translation>Modelo de envelhecimento</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>How far the ink has spread after 10 years (σ of a Gaussian; 0.4 mm by default, after I. Eames 2011)</source>
+        <translation>Quanto a tinta se difundiu após 10 anos (σ de uma gaussiana; 0,4 mm por padrão, segundo I. Eames 2011)</translation>
+    </message>
+    <message>
+        <source>Spreading</source>
+        <translation>Difusão</translation>
+    </message>
+    <message>
+        <source>Fading</source>
+        <translation>Desbotamento</translation>
+    </message>
+    <message>
+        <source>Spread after 10 years:</source>
+        <translation>Difusão após 10 anos:</translation>
+    </message>
+    <message>
+        <source> years</source>
+        <translation> anos</translation>
+    </message>
+    <message>
+        <source>Out of the sun; the device file&apos;s value or an assumption from the ink&apos;s colour until you set one</source>
+        <translation>Sem sol; o valor do arquivo do dispositivo ou uma suposição pela cor da tinta até você definir um</translation>
+    </message>
+    <message>
+        <source>Half-life of %1:</source>
+        <translation>Meia-vida de %1:</translation>
+    </message>
+    <message>
+        <source>Change Ageing Model</source>
+        <translation>Alterar o modelo de envelhecimento</translation>
+    </message>
+</context>
+<context>
+    <name>skinscreen::ui::AgeingView</name>
+    <message>
+        <source>Left: the tattoo healed. Right: the same in the years the Ageing panel says, with the details at risk marked.</source>
+        <translation>Esquerda: a tatuagem cicatrizada. Direita: a mesma após os anos que o painel Envelhecimento indica, com os detalhes em risco marcados.</translation>
+    </message>
+    <message>
+        <source>The aged tattoo is being computed…</source>
+        <translation>A tatuagem envelhecida está sendo calculada…</translation>
+    </message>
+    <message>
+        <source>Healed</source>
+        <translation>Cicatrizada</translation>
+    </message>
+    <message>
+        <source>In %1 years: details at risk: %2</source>
+        <translation>Em %1 anos: detalhes em risco: %2</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
     </message>
 </context>
 <context>
@@ -4617,6 +4799,26 @@ A agulha se desloca na altura segura até onde parou; você deverá reaplicar %3
     <message>
         <source>Try on: the client&apos;s photo</source>
         <translation>Provar: a foto do cliente</translation>
+    </message>
+    <message>
+        <source>Ageing</source>
+        <translation>Envelhecimento</translation>
+    </message>
+    <message>
+        <source>Ageing: in years</source>
+        <translation>Envelhecimento: em anos</translation>
+    </message>
+    <message>
+        <source>&amp;Ageing…</source>
+        <translation>&amp;Envelhecimento…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Y</source>
+        <translation>Ctrl+Shift+Y</translation>
+    </message>
+    <message>
+        <source>See how the tattoo will look in 5, 10 or 20 years, and which details will not last</source>
+        <translation>Ver como a tatuagem vai ficar em 5, 10 ou 20 anos e quais detalhes não vão durar</translation>
     </message>
 </context>
 <context>
