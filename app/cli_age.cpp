@@ -30,6 +30,9 @@ int cmdAge(const QStringList& args) {
     p.addOption({QStringLiteral("no-spread"), QStringLiteral("Leave the spreading out (fading only).")});
     p.addOption({QStringLiteral("sigma10-mm"), QStringLiteral("The spread's sigma after 10 years (default 0.4 mm: I. Eames, 2011; an assumption)."), QStringLiteral("S"), QStringLiteral("0.4")});
     p.addOption({QStringLiteral("half-life"), QStringLiteral("An ink's half-life in years out of the sun, e.g. Y=10 (repeatable; default: the device file's, else by the ink's colour)."), QStringLiteral("INK=YEARS")});
+    p.addOption({QStringLiteral("fit-photo"), QStringLiteral("Fit sigma10 and the fade scale to a photo of this design healed --fit-years ago (the client's own old tattoo, framed as the design: it is resampled to the design's size), then age with them."), QStringLiteral("PHOTO")});
+    p.addOption({QStringLiteral("fit-years"), QStringLiteral("How old the tattoo in --fit-photo is."), QStringLiteral("Y")});
+    p.addOption({QStringLiteral("fade-scale"), QStringLiteral("Every ink's fading rate times this (default 1)."), QStringLiteral("K"), QStringLiteral("1")});
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The aged prediction (.png, .tif)."), QStringLiteral("OUT.png")});
     p.addOption({QStringLiteral("heatmap"), QStringLiteral("Also write the dE00 of aged against fresh per pixel (blue 0, green 2, yellow 5, red >= 10)."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("json"), QStringLiteral("Print the inks' totals, the colour change and the details at risk as JSON.")});
@@ -48,6 +51,10 @@ int cmdAge(const QStringList& args) {
     AgeingSettings settings;
     settings.sigma10Mm = p.value(QStringLiteral("sigma10-mm")).toDouble(&ok);
     if (!ok || !(settings.sigma10Mm >= 0 && settings.sigma10Mm <= 10)) return fail(QStringLiteral("--sigma10-mm must be a number from 0 to 10"));
+    settings.fadeScale = p.value(QStringLiteral("fade-scale")).toDouble(&ok);
+    if (!ok || !(settings.fadeScale >= 0 && settings.fadeScale <= 100)) return fail(QStringLiteral("--fade-scale must be a number from 0 to 100"));
+    if (p.isSet(QStringLiteral("fit-photo")) != p.isSet(QStringLiteral("fit-years")))
+        return fail(QStringLiteral("--fit-photo and --fit-years go together (the photo of the old tattoo and its age)"));
     const auto sun = parseSunExposure(p.value(QStringLiteral("sun")).toStdString());
     if (!sun) return fail(QStringLiteral("--sun must be none, low or high"));
     settings.sun = *sun;
@@ -88,6 +95,23 @@ int cmdAge(const QStringList& args) {
     auto in = ageingInput(*design, ctx->lut, *device, ctx->pipeline->substrateLab(), widthMm);
     if (!in) return fail(in.error());
     const ConcentrationColours colours(mixer);
+    std::optional<AgeingFit> fitted;
+    if (p.isSet(QStringLiteral("fit-photo"))) {
+        const double fitYears = p.value(QStringLiteral("fit-years")).toDouble(&ok);
+        if (!ok || !(fitYears > 0 && fitYears <= 100)) return fail(QStringLiteral("--fit-years must be a number of years above 0 and at most 100"));
+        auto photo = loadImage(p.value(QStringLiteral("fit-photo")).toStdString());
+        if (!photo) return fail(photo.error());
+        // The fit on a copy of at most 512 pixels: its 170 trials take seconds, not minutes.
+        const Image small = downscaleToFit(*design, 512);
+        auto smallIn = ageingInput(small, ctx->lut, *device, ctx->pipeline->substrateLab(), widthMm);
+        if (!smallIn) return fail(smallIn.error());
+        auto f = fitAgeing(*smallIn, *device, colours, resampleArea(*photo, small.width, small.height), fitYears, settings);
+        if (!f) return fail(f.error());
+        fitted = *f;
+        settings.sigma10Mm = f->sigma10Mm;
+        settings.fadeScale = f->fadeScale;
+        settings.spread = settings.fade = true;
+    }
     auto aged = ageDesign(*in, *device, colours, years, settings);
     if (!aged) return fail(aged.error());
     // Opaque like the preview's: the aged tattoo is on skin everywhere (ink spreads past the design's edge).
@@ -114,7 +138,17 @@ int cmdAge(const QStringList& args) {
                                      {QStringLiteral("ink"), QString::fromStdString(d.ink)},
                                      {QStringLiteral("contrast_today"), r4(d.contrastToday)},
                                      {QStringLiteral("contrast_aged"), r4(d.contrastAged)}});
+        QJsonValue fitJson;
+        if (fitted)
+            fitJson = QJsonObject{{QStringLiteral("photo"), p.value(QStringLiteral("fit-photo"))},
+                                  {QStringLiteral("years"), p.value(QStringLiteral("fit-years")).toDouble()},
+                                  {QStringLiteral("sigma10_mm"), r4(fitted->sigma10Mm)},
+                                  {QStringLiteral("fade_scale"), r4(fitted->fadeScale)},
+                                  {QStringLiteral("mean_delta_e"), r4(fitted->meanDeltaE00)},
+                                  {QStringLiteral("mean_delta_e_with_defaults"), r4(fitted->meanDeltaE00Defaults)}};
         out(QString::fromUtf8(QJsonDocument(QJsonObject{
+            {QStringLiteral("fit"), fitJson},
+            {QStringLiteral("fade_scale"), r4(settings.fadeScale)},
             {QStringLiteral("design"), p.positionalArguments().front()},
             {QStringLiteral("output"), p.value(QStringLiteral("output"))},
             {QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
@@ -130,6 +164,9 @@ int cmdAge(const QStringList& args) {
             {QStringLiteral("details_at_risk"), risks},
             {QStringLiteral("details_at_risk_count"), int(aged->atRisk.size())}}).toJson()));
     } else {
+        if (fitted)
+            err(QStringLiteral("fitted to the old tattoo: sigma10 %1 mm, fade scale %2 (mean %3 ΔE00; the defaults %4)\n")
+                    .arg(num(fitted->sigma10Mm, 3), num(fitted->fadeScale, 2), num(fitted->meanDeltaE00, 2), num(fitted->meanDeltaE00Defaults, 2)));
         err(QStringLiteral("%1 after %2 years on %3: mean %4 ΔE00 from fresh, spread σ %5 mm, %6 details at risk\n")
                 .arg(p.positionalArguments().front(), num(years, 1), QString::fromStdString(substrate->id), num(aged->meanDeltaE00, 2),
                      num(aged->sigmaMm, 3))

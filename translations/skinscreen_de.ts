@@ -2232,6 +2232,30 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>ageing.sigma10_mm must be from 0 to 10</source>
         <translation>ageing.sigma10_mm muss zwischen 0 und 10 liegen</translation>
     </message>
+    <message>
+        <source>the fade scale must be from 0 to 100</source>
+        <translation>der Verblassungsfaktor muss zwischen 0 und 100 liegen</translation>
+    </message>
+    <message>
+        <source>the photo of the old tattoo is not on the design&apos;s pixels</source>
+        <translation>das Foto des alten Tattoos liegt nicht auf den Pixeln des Motivs</translation>
+    </message>
+    <message>
+        <source>the old tattoo&apos;s age must be more than 0 and at most 100 years</source>
+        <translation>das Alter des alten Tattoos muss über 0 und höchstens 100 Jahre sein</translation>
+    </message>
+    <message>
+        <source>the design has no ink to compare with the photo</source>
+        <translation>das Motiv hat keine Farbe, die mit dem Foto verglichen werden kann</translation>
+    </message>
+    <message>
+        <source>the fit was cancelled</source>
+        <translation>die Anpassung wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>ageing.fade_scale must be from 0 to 100</source>
+        <translation>ageing.fade_scale muss zwischen 0 und 100 liegen</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -2342,6 +2366,50 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
     <message>
         <source>Change Ageing Model</source>
         <translation>Alterungsmodell ändern</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to an Old Tattoo…</source>
+        <translation>An ein altes &amp;Tattoo anpassen…</translation>
+    </message>
+    <message>
+        <source>The spread and the fading fitted to a photo of one of the client&apos;s healed tattoos of known age, and its design</source>
+        <translation>Ausbreitung und Verblassen an ein Foto eines abgeheilten Tattoos des Kunden bekannten Alters und sein Motiv angepasst</translation>
+    </message>
+    <message>
+        <source>Fit Ageing to an Old Tattoo</source>
+        <translation>Alterung an ein altes Tattoo anpassen</translation>
+    </message>
+    <message>
+        <source>Fitted to the old tattoo: spread %1 mm after 10 years, fading ×%2 (mean %3 ΔE00 from the photo; %4 with the defaults).</source>
+        <translation>An das alte Tattoo angepasst: Ausbreitung %1 mm nach 10 Jahren, Verblassen ×%2 (im Mittel %3 ΔE00 vom Foto; %4 mit den Standardwerten).</translation>
+    </message>
+    <message>
+        <source>The Old Tattoo&apos;s Design</source>
+        <translation>Das Motiv des alten Tattoos</translation>
+    </message>
+    <message>
+        <source>A Photo of the Old Tattoo Healed, Framed as Its Design</source>
+        <translation>Ein Foto des abgeheilten alten Tattoos, wie sein Motiv gerahmt</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
+        <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Fit to an Old Tattoo</source>
+        <translation>An ein altes Tattoo anpassen</translation>
+    </message>
+    <message>
+        <source>How many years old is that tattoo?</source>
+        <translation>Wie viele Jahre alt ist dieses Tattoo?</translation>
+    </message>
+    <message>
+        <source>The preview is not ready yet; fit when it shows.</source>
+        <translation>Die Vorschau ist noch nicht fertig; passen Sie an, sobald sie erscheint.</translation>
+    </message>
+    <message>
+        <source>Fitting the ageing to the old tattoo…</source>
+        <translation>Die Alterung wird an das alte Tattoo angepasst…</translation>
     </message>
 </context>
 <context>

@@ -2232,6 +2232,30 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>ageing.sigma10_mm must be from 0 to 10</source>
         <translation>ageing.sigma10_mm debe estar entre 0 y 10</translation>
     </message>
+    <message>
+        <source>the fade scale must be from 0 to 100</source>
+        <translation>la escala de desvanecimiento debe estar entre 0 y 100</translation>
+    </message>
+    <message>
+        <source>the photo of the old tattoo is not on the design&apos;s pixels</source>
+        <translation>la foto del tatuaje antiguo no está en los píxeles del diseño</translation>
+    </message>
+    <message>
+        <source>the old tattoo&apos;s age must be more than 0 and at most 100 years</source>
+        <translation>la edad del tatuaje antiguo debe ser mayor que 0 y como mucho 100 años</translation>
+    </message>
+    <message>
+        <source>the design has no ink to compare with the photo</source>
+        <translation>el diseño no tiene tinta que comparar con la foto</translation>
+    </message>
+    <message>
+        <source>the fit was cancelled</source>
+        <translation>el ajuste se canceló</translation>
+    </message>
+    <message>
+        <source>ageing.fade_scale must be from 0 to 100</source>
+        <translation>ageing.fade_scale debe estar entre 0 y 100</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -2342,6 +2366,50 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
     <message>
         <source>Change Ageing Model</source>
         <translation>Cambiar el modelo de envejecimiento</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to an Old Tattoo…</source>
+        <translation>&amp;Ajustar a un tatuaje antiguo…</translation>
+    </message>
+    <message>
+        <source>The spread and the fading fitted to a photo of one of the client&apos;s healed tattoos of known age, and its design</source>
+        <translation>La difusión y el desvanecimiento ajustados a una foto de un tatuaje cicatrizado del cliente de edad conocida y a su diseño</translation>
+    </message>
+    <message>
+        <source>Fit Ageing to an Old Tattoo</source>
+        <translation>Ajustar el envejecimiento a un tatuaje antiguo</translation>
+    </message>
+    <message>
+        <source>Fitted to the old tattoo: spread %1 mm after 10 years, fading ×%2 (mean %3 ΔE00 from the photo; %4 with the defaults).</source>
+        <translation>Ajustado al tatuaje antiguo: difusión %1 mm a los 10 años, desvanecimiento ×%2 (media %3 ΔE00 de la foto; %4 con los valores por defecto).</translation>
+    </message>
+    <message>
+        <source>The Old Tattoo&apos;s Design</source>
+        <translation>El diseño del tatuaje antiguo</translation>
+    </message>
+    <message>
+        <source>A Photo of the Old Tattoo Healed, Framed as Its Design</source>
+        <translation>Una foto del tatuaje antiguo cicatrizado, encuadrada como su diseño</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
+        <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Fit to an Old Tattoo</source>
+        <translation>Ajustar a un tatuaje antiguo</translation>
+    </message>
+    <message>
+        <source>How many years old is that tattoo?</source>
+        <translation>¿Cuántos años tiene ese tatuaje?</translation>
+    </message>
+    <message>
+        <source>The preview is not ready yet; fit when it shows.</source>
+        <translation>La vista previa aún no está lista; ajusta cuando aparezca.</translation>
+    </message>
+    <message>
+        <source>Fitting the ageing to the old tattoo…</source>
+        <translation>Ajustando el envejecimiento al tatuaje antiguo…</translation>
     </message>
 </context>
 <context>

@@ -2232,6 +2232,30 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>ageing.sigma10_mm must be from 0 to 10</source>
         <translation>ageing.sigma10_mm doit être de 0 à 10</translation>
     </message>
+    <message>
+        <source>the fade scale must be from 0 to 100</source>
+        <translation>l&apos;échelle de pâlissement doit être de 0 à 100</translation>
+    </message>
+    <message>
+        <source>the photo of the old tattoo is not on the design&apos;s pixels</source>
+        <translation>la photo de l&apos;ancien tatouage n&apos;est pas sur les pixels du motif</translation>
+    </message>
+    <message>
+        <source>the old tattoo&apos;s age must be more than 0 and at most 100 years</source>
+        <translation>l&apos;âge de l&apos;ancien tatouage doit être de plus de 0 et d&apos;au plus 100 ans</translation>
+    </message>
+    <message>
+        <source>the design has no ink to compare with the photo</source>
+        <translation>le motif n&apos;a pas d&apos;encre à comparer à la photo</translation>
+    </message>
+    <message>
+        <source>the fit was cancelled</source>
+        <translation>l&apos;ajustement a été annulé</translation>
+    </message>
+    <message>
+        <source>ageing.fade_scale must be from 0 to 100</source>
+        <translation>ageing.fade_scale doit être de 0 à 100</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -2342,6 +2366,50 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
     <message>
         <source>Change Ageing Model</source>
         <translation>Changer le modèle de vieillissement</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to an Old Tattoo…</source>
+        <translation>&amp;Ajuster à un ancien tatouage…</translation>
+    </message>
+    <message>
+        <source>The spread and the fading fitted to a photo of one of the client&apos;s healed tattoos of known age, and its design</source>
+        <translation>La diffusion et le pâlissement ajustés à une photo d&apos;un tatouage cicatrisé du client d&apos;âge connu, et à son motif</translation>
+    </message>
+    <message>
+        <source>Fit Ageing to an Old Tattoo</source>
+        <translation>Ajuster le vieillissement à un ancien tatouage</translation>
+    </message>
+    <message>
+        <source>Fitted to the old tattoo: spread %1 mm after 10 years, fading ×%2 (mean %3 ΔE00 from the photo; %4 with the defaults).</source>
+        <translation>Ajusté à l&apos;ancien tatouage : diffusion %1 mm après 10 ans, pâlissement ×%2 (en moyenne %3 ΔE00 de la photo ; %4 avec les valeurs par défaut).</translation>
+    </message>
+    <message>
+        <source>The Old Tattoo&apos;s Design</source>
+        <translation>Le motif de l&apos;ancien tatouage</translation>
+    </message>
+    <message>
+        <source>A Photo of the Old Tattoo Healed, Framed as Its Design</source>
+        <translation>Une photo de l&apos;ancien tatouage cicatrisé, cadrée comme son motif</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
+        <translation>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Fit to an Old Tattoo</source>
+        <translation>Ajuster à un ancien tatouage</translation>
+    </message>
+    <message>
+        <source>How many years old is that tattoo?</source>
+        <translation>Quel âge a ce tatouage, en années ?</translation>
+    </message>
+    <message>
+        <source>The preview is not ready yet; fit when it shows.</source>
+        <translation>L&apos;aperçu n&apos;est pas encore prêt ; ajustez quand il s&apos;affiche.</translation>
+    </message>
+    <message>
+        <source>Fitting the ageing to the old tattoo…</source>
+        <translation>Ajustement du vieillissement à l&apos;ancien tatouage…</translation>
     </message>
 </context>
 <context>

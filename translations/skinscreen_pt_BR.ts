@@ -2232,6 +2232,30 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>ageing.sigma10_mm must be from 0 to 10</source>
         <translation>ageing.sigma10_mm deve ser de 0 a 10</translation>
     </message>
+    <message>
+        <source>the fade scale must be from 0 to 100</source>
+        <translation>a escala de desbotamento deve ser de 0 a 100</translation>
+    </message>
+    <message>
+        <source>the photo of the old tattoo is not on the design&apos;s pixels</source>
+        <translation>a foto da tatuagem antiga não está nos pixels do desenho</translation>
+    </message>
+    <message>
+        <source>the old tattoo&apos;s age must be more than 0 and at most 100 years</source>
+        <translation>a idade da tatuagem antiga deve ser maior que 0 e no máximo 100 anos</translation>
+    </message>
+    <message>
+        <source>the design has no ink to compare with the photo</source>
+        <translation>o desenho não tem tinta para comparar com a foto</translation>
+    </message>
+    <message>
+        <source>the fit was cancelled</source>
+        <translation>o ajuste foi cancelado</translation>
+    </message>
+    <message>
+        <source>ageing.fade_scale must be from 0 to 100</source>
+        <translation>ageing.fade_scale deve ser de 0 a 100</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -2342,6 +2366,50 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
     <message>
         <source>Change Ageing Model</source>
         <translation>Alterar o modelo de envelhecimento</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to an Old Tattoo…</source>
+        <translation>&amp;Ajustar a uma tatuagem antiga…</translation>
+    </message>
+    <message>
+        <source>The spread and the fading fitted to a photo of one of the client&apos;s healed tattoos of known age, and its design</source>
+        <translation>A difusão e o desbotamento ajustados a uma foto de uma tatuagem cicatrizada do cliente de idade conhecida e ao seu desenho</translation>
+    </message>
+    <message>
+        <source>Fit Ageing to an Old Tattoo</source>
+        <translation>Ajustar o envelhecimento a uma tatuagem antiga</translation>
+    </message>
+    <message>
+        <source>Fitted to the old tattoo: spread %1 mm after 10 years, fading ×%2 (mean %3 ΔE00 from the photo; %4 with the defaults).</source>
+        <translation>Ajustado à tatuagem antiga: difusão %1 mm após 10 anos, desbotamento ×%2 (média %3 ΔE00 da foto; %4 com os padrões).</translation>
+    </message>
+    <message>
+        <source>The Old Tattoo&apos;s Design</source>
+        <translation>O desenho da tatuagem antiga</translation>
+    </message>
+    <message>
+        <source>A Photo of the Old Tattoo Healed, Framed as Its Design</source>
+        <translation>Uma foto da tatuagem antiga cicatrizada, enquadrada como seu desenho</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)</source>
+        <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Fit to an Old Tattoo</source>
+        <translation>Ajustar a uma tatuagem antiga</translation>
+    </message>
+    <message>
+        <source>How many years old is that tattoo?</source>
+        <translation>Quantos anos tem essa tatuagem?</translation>
+    </message>
+    <message>
+        <source>The preview is not ready yet; fit when it shows.</source>
+        <translation>A pré-visualização ainda não está pronta; ajuste quando ela aparecer.</translation>
+    </message>
+    <message>
+        <source>Fitting the ageing to the old tattoo…</source>
+        <translation>Ajustando o envelhecimento à tatuagem antiga…</translation>
     </message>
 </context>
 <context>

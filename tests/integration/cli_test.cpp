@@ -1821,12 +1821,24 @@ TEST(Cli, AgeWritesTheAgedTattooAndListsTheDetailsAtRisk) {
     QJsonObject gj = QJsonDocument::fromJson(g.out.toUtf8()).object();
     gj.insert(QStringLiteral("output"), out);
     EXPECT_EQ(gj, j);
+    // Fitted to a "photo" of the same tattoo healed 12 years with twice the fading and σ₁₀ 0.6.
+    const QString old12 = dir.filePath(QStringLiteral("old12.png"));
+    ASSERT_EQ(run(old12, {QStringLiteral("--years"), QStringLiteral("12"), QStringLiteral("--sigma10-mm"), QStringLiteral("0.6"),
+                          QStringLiteral("--fade-scale"), QStringLiteral("2")}).code, 0);
+    const CliRun fit = run(dir.filePath(QStringLiteral("fitted.png")), {QStringLiteral("--years"), QStringLiteral("20"), QStringLiteral("--fit-photo"), old12,
+                                                                       QStringLiteral("--fit-years"), QStringLiteral("12")});
+    ASSERT_EQ(fit.code, 0) << fit.err.toStdString();
+    const QJsonObject fj = QJsonDocument::fromJson(fit.out.toUtf8()).object().value(QStringLiteral("fit")).toObject();
+    EXPECT_NEAR(fj.value(QStringLiteral("sigma10_mm")).toDouble(), 0.6, 0.08) << fit.out.toStdString();
+    EXPECT_NEAR(fj.value(QStringLiteral("fade_scale")).toDouble(), 2.0, 0.4);
+    EXPECT_LT(fj.value(QStringLiteral("mean_delta_e")).toDouble(), fj.value(QStringLiteral("mean_delta_e_with_defaults")).toDouble());
     // Bad input: a message, exit 1, nothing written.
     const QString none = dir.filePath(QStringLiteral("none.png"));
     for (const QStringList& bad : {QStringList{QStringLiteral("--years"), QStringLiteral("-3")}, QStringList{QStringLiteral("--years"), QStringLiteral("abc")},
                                    QStringList{QStringLiteral("--years"), QStringLiteral("5"), QStringLiteral("--sun"), QStringLiteral("noon")},
                                    QStringList{QStringLiteral("--years"), QStringLiteral("5"), QStringLiteral("--half-life"), QStringLiteral("Z=3")},
-                                   QStringList{QStringLiteral("--years"), QStringLiteral("5"), QStringLiteral("--sigma10-mm"), QStringLiteral("nan")}}) {
+                                   QStringList{QStringLiteral("--years"), QStringLiteral("5"), QStringLiteral("--sigma10-mm"), QStringLiteral("nan")},
+                                   QStringList{QStringLiteral("--years"), QStringLiteral("5"), QStringLiteral("--fit-photo"), old12}}) {
         const CliRun b = run(none, bad);
         EXPECT_EQ(b.code, 1) << bad.join(QLatin1Char(' ')).toStdString();
         EXPECT_FALSE(b.err.isEmpty());

@@ -7,7 +7,12 @@
 #include <previewcontroller.h>
 #include <studiodocument.h>
 
+#include <skinscreen/ageing/ageing.h>
+#include <skinscreen/colorimetry/cie.h>
+#include <skinscreen/io/image.h>
 #include <skinscreen/project/project.h>
+
+#include <QTemporaryDir>
 
 #include <QListWidget>
 #include <QSettings>
@@ -69,6 +74,32 @@ TEST(Ageing, TheStudioShowsTheTattooAgedUndoablyWithTheDetailsAtRisk) {
     EXPECT_EQ(back->ageing->years, 20);
     undo->undo();
     EXPECT_FALSE(w.document()->ageing().has_value()) << "back to the defaults";
+    // Fitted to the client's own old tattoo: a "photo" of the sample aged 12 years with σ₁₀
+    // 0.7 mm, written by the CLI's engine here (the same core), framed as its design.
+    {
+        QTemporaryDir dir;
+        const QString designPath = dir.filePath(QStringLiteral("old.png")), photoPath = dir.filePath(QStringLiteral("old-photo.png"));
+        const auto design = w.document()->effectiveDesign();
+        ASSERT_TRUE(saveImage(designPath.toStdString(), *design, 8));
+        const Image small = downscaleToFit(*design, 512);
+        const auto ctx = w.preview()->context();
+        auto in = ageingInput(small, ctx->lut, ctx->device, ctx->pipeline->substrateLab(), w.document()->placement().widthMm);
+        ASSERT_TRUE(in);
+        AgeingSettings truth;
+        truth.sigma10Mm = 0.7;
+        auto old = ageDesign(*in, ctx->device, ConcentrationColours(Mixer(ctx->device, ctx->substrate, Colorimeter())), 12, truth);
+        ASSERT_TRUE(old);
+        ASSERT_TRUE(saveImage(photoPath.toStdString(), old->image, 8));
+        QSignalSpy fitted(panel, &AgeingPanel::fitted);
+        const int steps = undo->index();
+        panel->fitToOldTattoo(designPath, photoPath, 12);
+        ASSERT_TRUE(fitted.wait(120000));
+        EXPECT_TRUE(fitted.front().at(0).toString().isEmpty()) << fitted.front().at(0).toString().toStdString();
+        ASSERT_TRUE(w.document()->ageing().has_value());
+        EXPECT_NEAR(w.document()->ageing()->settings.sigma10Mm, 0.7, 0.1);
+        EXPECT_EQ(undo->index(), steps + 1) << "one undo step";
+        undo->undo();
+    }
     // Year 0 is today's preview.
     aged.clear();
     panel->setYears(0);

@@ -1,6 +1,7 @@
 #include "ageingpanel.h"
 
 #include "ageingview.h"
+#include "designloader.h"
 #include "displaycolour.h"
 #include "errortext.h"
 #include "previewcontroller.h"
@@ -13,7 +14,9 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
@@ -41,6 +44,8 @@ AgeingPanel::AgeingPanel(StudioDocument* document, PreviewController* preview, A
     m_sun->addItem(tr("much sun"), int(SunExposure::High));
     m_sun->setToolTip(tr("The sun fades inks faster: 1, 1.5 or 3 times as fast (assumptions; see the user guide)"));
     auto* settings = new QPushButton(tr("Model &Settings…"));
+    auto* fit = new QPushButton(tr("&Fit to an Old Tattoo…"));
+    fit->setToolTip(tr("The spread and the fading fitted to a photo of one of the client's healed tattoos of known age, and its design"));
     settings->setToolTip(tr("The spread after 10 years, spreading and fading, and each ink's half-life"));
     m_summary = new QLabel;
     m_summary->setWordWrap(true);
@@ -55,6 +60,7 @@ AgeingPanel::AgeingPanel(StudioDocument* document, PreviewController* preview, A
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(settings);
+    layout->addWidget(fit);
     layout->addWidget(m_summary);
     layout->addWidget(new QLabel(tr("Details at risk:")));
     layout->addWidget(m_details, 1);
@@ -98,6 +104,24 @@ AgeingPanel::AgeingPanel(StudioDocument* document, PreviewController* preview, A
         edit(a, tr("Change Sun Exposure"), false);
     });
     connect(settings, &QPushButton::clicked, this, &AgeingPanel::openSettings);
+    connect(fit, &QPushButton::clicked, this, [this] { fitToOldTattoo(); });
+    m_fit = std::make_unique<TaskWatcher<Result<AgeingFit>>>(this, [this] {
+        const Result<AgeingFit> f = m_fit->result();
+        if (!f) {
+            m_summary->setText(errorText(f.error()));
+            emit fitted(m_summary->text());
+            return;
+        }
+        ProjectAgeing a = current();
+        a.settings.sigma10Mm = f->sigma10Mm;
+        a.settings.fadeScale = f->fadeScale;
+        a.settings.spread = a.settings.fade = true;
+        edit(a, tr("Fit Ageing to an Old Tattoo"), false);
+        m_summary->setText(tr("Fitted to the old tattoo: spread %1 mm after 10 years, fading ×%2 (mean %3 ΔE00 from the photo; %4 with the defaults).")
+                               .arg(QLocale().toString(f->sigma10Mm, 'f', 2), QLocale().toString(f->fadeScale, 'f', 2),
+                                    QLocale().toString(f->meanDeltaE00, 'f', 1), QLocale().toString(f->meanDeltaE00Defaults, 'f', 1)));
+        emit fitted(QString());
+    });
     connect(m_doc, &StudioDocument::ageingChanged, this, [this] {
         syncFromDocument();
         age();
@@ -109,7 +133,44 @@ AgeingPanel::AgeingPanel(StudioDocument* document, PreviewController* preview, A
 
 AgeingPanel::~AgeingPanel() = default;
 
-bool AgeingPanel::isWorking() const { return m_prepare->isRunning() || m_ageing->isRunning(); }
+bool AgeingPanel::isWorking() const { return m_prepare->isRunning() || m_ageing->isRunning() || m_fit->isRunning(); }
+
+void AgeingPanel::fitToOldTattoo(const QString& designPath, const QString& photoPath, double years) {
+    if (m_fit->isRunning()) return;
+    QString designFile = designPath, photoFile = photoPath;
+    if (designFile.isEmpty())
+        designFile = QFileDialog::getOpenFileName(this, tr("The Old Tattoo's Design"), QString(), designFileFilter());
+    if (designFile.isEmpty()) return;
+    if (photoFile.isEmpty())
+        photoFile = QFileDialog::getOpenFileName(this, tr("A Photo of the Old Tattoo Healed, Framed as Its Design"), QString(),
+                                                 tr("Photos (*.jpg *.jpeg *.png *.tif *.tiff *.heic *.heif *.webp);;All files (*)"));
+    if (photoFile.isEmpty()) return;
+    if (!(years > 0)) {
+        bool ok = false;
+        years = QInputDialog::getDouble(this, tr("Fit to an Old Tattoo"), tr("How many years old is that tattoo?"), 10, 0.5, 100, 1, &ok);
+        if (!ok) return;
+    }
+    const auto ctx = m_preview->context();
+    if (!ctx || !m_preview->isBaked()) {
+        m_summary->setText(tr("The preview is not ready yet; fit when it shows."));
+        emit fitted(m_summary->text());
+        return;
+    }
+    const double widthMm = m_doc->placement().widthMm;
+    const AgeingSettings base = current().settings;
+    m_summary->setText(tr("Fitting the ageing to the old tattoo…"));
+    m_fit->start([ctx, designFile, photoFile, years, widthMm, base](const RunControl& run) -> Result<AgeingFit> {
+        auto design = loadDesign(designFile);
+        if (!design) return design.error();
+        auto photo = loadDesign(photoFile);
+        if (!photo) return photo.error();
+        const Image small = downscaleToFit(*design, 512); // 170 trials: seconds on a 512-pixel copy
+        auto in = ageingInput(small, ctx->lut, ctx->device, ctx->pipeline->substrateLab(), widthMm);
+        if (!in) return in.error();
+        const ConcentrationColours colours(Mixer(ctx->device, ctx->substrate, Colorimeter()));
+        return fitAgeing(*in, ctx->device, colours, resampleArea(*photo, small.width, small.height), years, base, Executor::shared(), run);
+    });
+}
 
 ProjectAgeing AgeingPanel::current() const { return m_doc->ageing().value_or(ProjectAgeing{}); }
 

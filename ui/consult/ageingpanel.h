@@ -40,12 +40,18 @@ public:
     void setYears(double years, bool merge = false);
     /// Opens the settings dialog (σ₁₀, spreading, fading, half-lives).
     void openSettings();
+    /// Fits σ₁₀ and the fade scale to a photo of the client's own old tattoo `years` old and its
+    /// design (file dialogs and a question when the paths are empty), on the pool; the result is
+    /// one undo step and `fitted` says how it went.
+    void fitToOldTattoo(const QString& designPath = QString(), const QString& photoPath = QString(), double years = 0);
     bool isWorking() const;
     QListWidget* detailsList() const { return m_details; }
 
 signals:
     /// A step of the slider is on the canvas.
     void aged();
+    /// A fit to an old tattoo ended (an empty error when it was used).
+    void fitted(const QString& error);
 
 public slots:
     /// The preview's table or the design changed: separate the view's copy again.
@@ -81,6 +87,7 @@ private:
     Prepared m_prepared;
     std::unique_ptr<TaskWatcher<Prepared>> m_prepare;
     std::unique_ptr<TaskWatcher<Aged>> m_ageing;
+    std::unique_ptr<TaskWatcher<Result<AgeingFit>>> m_fit;
 };
 
 } // namespace skinscreen::ui

@@ -107,7 +107,7 @@ double AgeingSettings::halfLife(const Device& device, int ink) const {
 
 double AgeingSettings::remaining(const Device& device, int ink, double years) const {
     if (!fade || !(years > 0)) return 1.0;
-    return std::exp2(-years * sunRateFactor(sun) / halfLife(device, ink));
+    return std::exp2(-years * sunRateFactor(sun) * fadeScale / halfLife(device, ink));
 }
 
 ConcentrationColours::ConcentrationColours(const Mixer& mixer, Executor& executor)
@@ -241,6 +241,8 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the age must be from 0 to 100 years, not %1").with(years));
     if (!(settings.sigma10Mm >= 0 && settings.sigma10Mm <= 10))
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the spread after 10 years must be from 0 to 10 mm"));
+    if (!(settings.fadeScale >= 0 && settings.fadeScale <= 100))
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the fade scale must be from 0 to 100"));
     if (int(in.inks.size()) != device.inkCount() || colours.inks() != device.inkCount())
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the ageing input is for another ink set"));
     const int w = in.width, h = in.height, inks = device.inkCount();
@@ -429,6 +431,80 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
         if (risky[r]) out.atRisk.push_back(found[r]);
     run.report(1.0);
     return out;
+}
+
+Result<AgeingFit> fitAgeing(const AgeingInput& in, const Device& device, const ConcentrationColours& colours, const Image& photo,
+                            double years, const AgeingSettings& base, Executor& executor, const RunControl& run) {
+    if (photo.width != in.width || photo.height != in.height)
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the photo of the old tattoo is not on the design's pixels"));
+    if (!(years > 0 && years <= 100))
+        return makeError(ErrorCode::InvalidArgument, SKS_MSG("the old tattoo's age must be more than 0 and at most 100 years"));
+    const std::size_t n = std::size_t(in.width) * std::size_t(in.height);
+    // Where the design has ink (and the halo its ink may spread into), and where it has none.
+    std::vector<float> total(n, 0.f);
+    for (const auto& plane : in.inks)
+        for (std::size_t p = 0; p < n; ++p) total[p] += plane[p];
+    const double widestPx = 1.5 * std::sqrt(years / 10) / in.pixelMm; // the widest spread tried
+    const auto halo = gaussianSpread(total, in.width, in.height, widestPx, executor);
+    std::vector<Lab> seen(n);
+    for (std::size_t p = 0; p < n; ++p) {
+        const float* px = photo.rgba.data() + p * 4;
+        seen[p] = srgbToLab(clampUnit(Rgb{px[0], px[1], px[2]}));
+    }
+    std::vector<std::size_t> tattooed, empty;
+    for (std::size_t p = 0; p < n; ++p) {
+        if (!(photo.rgba[p * 4 + 3] > 0.5f)) continue;
+        if (halo[p] > 0.02f) tattooed.push_back(p);
+        if (total[p] == 0) empty.push_back(p);
+    }
+    if (tattooed.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG("the design has no ink to compare with the photo"));
+    AgeingFit fit;
+    auto misfit = [&](double sigma10, double scale) -> std::optional<double> {
+        AgeingSettings s = base;
+        s.sigma10Mm = sigma10;
+        s.fadeScale = scale;
+        s.spread = s.fade = true;
+        auto a = ageDesign(in, device, colours, years, s, AgeingOutputs{.deltaE00 = false, .details = false}, executor, run);
+        if (!a) return std::nullopt;
+        ++fit.evaluations;
+        std::vector<Lab> model(n);
+        for (std::size_t p = 0; p < n; ++p) {
+            const float* o = a->image.rgba.data() + p * 4;
+            model[p] = srgbToLab(Rgb{o[0], o[1], o[2]});
+        }
+        // The photo's light: its mean difference to the model where the design has no ink
+        // (the skin there, and whatever ink this trial spreads onto it), taken off first.
+        double dL = 0, da = 0, db = 0;
+        for (std::size_t p : empty) dL += seen[p].L - model[p].L, da += seen[p].a - model[p].a, db += seen[p].b - model[p].b;
+        if (!empty.empty()) dL /= double(empty.size()), da /= double(empty.size()), db /= double(empty.size());
+        double sum = 0;
+        for (std::size_t p : tattooed) sum += deltaE2000(model[p], Lab{seen[p].L - dL, seen[p].a - da, seen[p].b - db});
+        return sum / double(tattooed.size());
+    };
+    double bestSigma = base.sigma10Mm, bestScale = 1, best = 1e300;
+    auto consider = [&](double sigma10, double scale) -> bool {
+        auto m = misfit(sigma10, scale);
+        if (!m) return false;
+        if (*m < best) best = *m, bestSigma = sigma10, bestScale = scale;
+        return true;
+    };
+    const double scales[] = {0.25, 0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0};
+    for (int i = 0; i <= 15; ++i)
+        for (double scale : scales)
+            if (!consider(0.1 * i, scale)) return makeError(ErrorCode::Cancelled, SKS_MSG("the fit was cancelled"));
+    const double coarseSigma = bestSigma, coarseScale = bestScale;
+    for (int i = -4; i <= 4; ++i)
+        for (int j = -4; j <= 4; ++j)
+            if (!consider(std::max(0.0, coarseSigma + 0.0125 * i), coarseScale * std::pow(1.09, j)))
+                return makeError(ErrorCode::Cancelled, SKS_MSG("the fit was cancelled"));
+    fit.sigma10Mm = bestSigma;
+    fit.fadeScale = bestScale;
+    fit.meanDeltaE00 = best;
+    AgeingSettings defaults = base;
+    defaults.sigma10Mm = 0.4;
+    defaults.fadeScale = 1;
+    if (auto m = misfit(defaults.sigma10Mm, defaults.fadeScale)) fit.meanDeltaE00Defaults = *m;
+    return fit;
 }
 
 } // namespace skinscreen

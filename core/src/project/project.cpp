@@ -131,7 +131,7 @@ std::string projectToJson(const Project& p) {
         json halfLives = json::object();
         for (const auto& [id, years] : a.halfLifeYears) halfLives[id] = years;
         d["ageing"] = {{"years", p.ageing->years}, {"sigma10_mm", a.sigma10Mm}, {"sun", toString(a.sun)},
-                       {"spread", a.spread}, {"fade", a.fade}, {"half_life_years", halfLives}};
+                       {"spread", a.spread}, {"fade", a.fade}, {"fade_scale", a.fadeScale}, {"half_life_years", halfLives}};
     }
     return d.dump(1) + "\n";
 }
@@ -280,6 +280,8 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
             ag.settings.sun = *sun;
             ag.settings.spread = a.value("spread", true);
             ag.settings.fade = a.value("fade", true);
+            ag.settings.fadeScale = a.value("fade_scale", 1.0);
+            if (!(ag.settings.fadeScale >= 0 && ag.settings.fadeScale <= 100)) return fail(SKS_MSG("ageing.fade_scale must be from 0 to 100"));
             if (a.contains("half_life_years"))
                 for (const auto& [id, years] : a.at("half_life_years").items()) {
                     const double t = years.get<double>();

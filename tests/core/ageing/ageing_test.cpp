@@ -240,3 +240,28 @@ TEST(Ageing, AnInksHalfLifeComesFromTheDeviceFile) {
     ASSERT_FALSE(refused);
     EXPECT_NE(refused.error().message.find("half_life_years"), std::string::npos);
 }
+
+TEST(Ageing, TheSpreadAndFadeOfAnOldTattooAreFittedFromItsPhoto) {
+    // The "photo": the fish aged 12 years with σ₁₀ 0.6 mm and twice the fading, under a light
+    // 4 L* dimmer and a little warm (which the fit must not take for ageing).
+    auto design = skinscreen::testing::fishDesign(240, 150);
+    const AgeingInput in = inputOf(*design, 40);
+    AgeingSettings truth;
+    truth.sigma10Mm = 0.6;
+    truth.fadeScale = 2.0;
+    Image photo = aged(in, 12, truth).image;
+    for (std::size_t p = 0; p < photo.pixelCount(); ++p) {
+        Lab l = srgbToLab(Rgb{photo.rgba[p * 4], photo.rgba[p * 4 + 1], photo.rgba[p * 4 + 2]});
+        const Rgb c = clampUnit(labToSrgb(Lab{l.L - 4, l.a + 1.5, l.b + 2}));
+        photo.rgba[p * 4] = float(c.r), photo.rgba[p * 4 + 1] = float(c.g), photo.rgba[p * 4 + 2] = float(c.b);
+    }
+    auto fit = fitAgeing(in, referenceDevice(), *monk05().colours, photo, 12, AgeingSettings{});
+    ASSERT_TRUE(fit) << fit.error().message;
+    EXPECT_NEAR(fit->sigma10Mm, 0.6, 0.06);
+    EXPECT_NEAR(fit->fadeScale, 2.0, 0.35);
+    EXPECT_LT(fit->meanDeltaE00, 1.0);
+    EXPECT_GT(fit->meanDeltaE00Defaults, fit->meanDeltaE00 + 1.0) << "the defaults fit it worse";
+    // Bad input: another grid, no age.
+    EXPECT_FALSE(fitAgeing(in, referenceDevice(), *monk05().colours, Image::filled(10, 10, 0, 0, 0, 1), 12, {}));
+    EXPECT_FALSE(fitAgeing(in, referenceDevice(), *monk05().colours, photo, 0, {}));
+}

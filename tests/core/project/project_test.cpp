@@ -227,6 +227,7 @@ TEST(Project, AgeingSettingsRoundTripAndBadOnesAreRefused) {
     a.settings.sun = SunExposure::High;
     a.settings.fade = false;
     a.settings.halfLifeYears = {{"K", 90.0}, {"Y", 8.0}};
+    a.settings.fadeScale = 1.75;
     p.ageing = a;
     const std::string text = projectToJson(p);
     auto back = parseProjectJson(text, "p.skinscreen");

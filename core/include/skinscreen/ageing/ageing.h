@@ -49,6 +49,9 @@ struct AgeingSettings {
     /// Per ink id, its half-life in years (in sun "none"); an ink without one takes the device's
     /// or the default for its colour (defaultHalfLifeYears).
     std::vector<std::pair<std::string, double>> halfLifeYears;
+    /// Every ink's fading rate times this (1: the half-lives as they are): what a fit to the
+    /// client's own old tattoo finds (fitAgeing).
+    double fadeScale = 1.0;
     bool operator==(const AgeingSettings&) const = default;
 
     /// σ(t) in mm (0 when spreading is off).
@@ -124,6 +127,23 @@ struct AgeingOutputs {
 Result<AgedDesign> ageDesign(const AgeingInput& input, const Device& device, const ConcentrationColours& colours,
                              double years, const AgeingSettings& settings, const AgeingOutputs& outputs = {},
                              Executor& executor = Executor::shared(), const RunControl& run = {});
+
+/// σ₁₀ and the fade scale that make the design, aged `years`, look most like a photo of it healed
+/// that long (the client's own old tattoo and its design: the cover-up's old-tattoo inputs).
+struct AgeingFit {
+    double sigma10Mm = 0.4;
+    double fadeScale = 1.0;
+    double meanDeltaE00 = 0;    ///< over the tattooed pixels, at the fit
+    double meanDeltaE00Defaults = 0; ///< the same with the defaults (σ₁₀ 0.4 mm, scale 1)
+    int evaluations = 0;
+};
+/// `photo` shows the tattoo on the input's pixel grid (the caller resamples and registers it).
+/// The photo's light is taken off first (its mean Lab difference to each trial where the design
+/// has no ink), so the lighting's level and cast do not count as ageing. A grid over σ₁₀ 0–1.5 mm
+/// and the scale 0.25–4, then a finer one about the best: two bounded parameters whose ΔE00 is
+/// not smooth enough to trust a gradient (hand-written: Ceres would add nothing but tuning).
+Result<AgeingFit> fitAgeing(const AgeingInput& input, const Device& device, const ConcentrationColours& colours, const Image& photo,
+                            double years, const AgeingSettings& base, Executor& executor = Executor::shared(), const RunControl& run = {});
 
 /// A Gaussian blur of one plane (σ in pixels, zero outside): the spread. Exposed for its tests.
 std::vector<float> gaussianSpread(const std::vector<float>& plane, int width, int height, double sigmaPx,
