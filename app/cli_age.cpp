@@ -32,6 +32,7 @@ int cmdAge(const QStringList& args) {
     p.addOption({QStringLiteral("half-life"), QStringLiteral("An ink's half-life in years out of the sun, e.g. Y=10 (repeatable; default: the device file's, else by the ink's colour)."), QStringLiteral("INK=YEARS")});
     p.addOption({QStringLiteral("fit-photo"), QStringLiteral("Fit sigma10 and the fade scale to a photo of this design healed --fit-years ago (the client's own old tattoo, framed as the design: it is resampled to the design's size), then age with them."), QStringLiteral("PHOTO")});
     p.addOption({QStringLiteral("fit-years"), QStringLiteral("How old the tattoo in --fit-photo is."), QStringLiteral("Y")});
+    p.addOption({QStringLiteral("aged-substrate"), QStringLiteral("The skin at that age when it changes (a tan, a lighter skin): library id or substrate file (default: unchanged)."), QStringLiteral("NAME|FILE")});
     p.addOption({QStringLiteral("fade-scale"), QStringLiteral("Every ink's fading rate times this (default 1)."), QStringLiteral("K"), QStringLiteral("1")});
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The aged prediction (.png, .tif)."), QStringLiteral("OUT.png")});
     p.addOption({QStringLiteral("heatmap"), QStringLiteral("Also write the dE00 of aged against fresh per pixel (blue 0, green 2, yellow 5, red >= 10)."), QStringLiteral("FILE")});
@@ -112,7 +113,16 @@ int cmdAge(const QStringList& args) {
         settings.fadeScale = f->fadeScale;
         settings.spread = settings.fade = true;
     }
-    auto aged = ageDesign(*in, *device, colours, years, settings);
+    std::unique_ptr<ConcentrationColours> agedSkin;
+    std::optional<Substrate> laterSkin;
+    if (p.isSet(QStringLiteral("aged-substrate"))) {
+        auto s = resolveSubstrate(p.value(QStringLiteral("aged-substrate")).toStdString());
+        if (!s) return fail(s.error());
+        laterSkin = *s;
+        settings.agedSkinId = s->id;
+        agedSkin = std::make_unique<ConcentrationColours>(Mixer(*device, *s, Colorimeter()));
+    }
+    auto aged = ageDesign(*in, *device, colours, years, settings, {}, Executor::shared(), {}, agedSkin.get());
     if (!aged) return fail(aged.error());
     // Opaque like the preview's: the aged tattoo is on skin everywhere (ink spreads past the design's edge).
     if (Status s = saveImage(p.value(QStringLiteral("output")).toStdString(), aged->image, 8); !s) return fail(s.error());
@@ -152,6 +162,7 @@ int cmdAge(const QStringList& args) {
             {QStringLiteral("design"), p.positionalArguments().front()},
             {QStringLiteral("output"), p.value(QStringLiteral("output"))},
             {QStringLiteral("substrate"), QString::fromStdString(substrate->id)},
+            {QStringLiteral("aged_substrate"), laterSkin ? QJsonValue(QString::fromStdString(laterSkin->id)) : QJsonValue()},
             {QStringLiteral("width_mm"), widthMm},
             {QStringLiteral("years"), years},
             {QStringLiteral("sun"), QString::fromStdString(toString(settings.sun))},

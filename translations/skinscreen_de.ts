@@ -2256,6 +2256,10 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>ageing.fade_scale must be from 0 to 100</source>
         <translation>ageing.fade_scale muss zwischen 0 und 100 liegen</translation>
     </message>
+    <message>
+        <source>ageing.aged_substrate &apos;%1&apos; is neither in the library nor in the project</source>
+        <translation>ageing.aged_substrate &apos;%1&apos; ist weder in der Bibliothek noch im Projekt</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -2410,6 +2414,26 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
     <message>
         <source>Fitting the ageing to the old tattoo…</source>
         <translation>Die Alterung wird an das alte Tattoo angepasst…</translation>
+    </message>
+    <message>
+        <source>unchanged</source>
+        <translation>unverändert</translation>
+    </message>
+    <message>
+        <source>The skin at that age, if it will change (a tan, a lighter skin); the ink is coloured on it</source>
+        <translation>Die Haut in diesem Alter, falls sie sich ändert (Bräune, hellere Haut); die Farbe wird auf ihr berechnet</translation>
+    </message>
+    <message>
+        <source>Skin then:</source>
+        <translation>Haut dann:</translation>
+    </message>
+    <message>
+        <source>Change the Skin in Later Years</source>
+        <translation>Haut in späteren Jahren ändern</translation>
+    </message>
+    <message>
+        <source>The skin &apos;%1&apos; is not in the library.</source>
+        <translation>Die Haut &apos;%1&apos; ist nicht in der Bibliothek.</translation>
     </message>
 </context>
 <context>

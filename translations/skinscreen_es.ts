@@ -2256,6 +2256,10 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>ageing.fade_scale must be from 0 to 100</source>
         <translation>ageing.fade_scale debe estar entre 0 y 100</translation>
     </message>
+    <message>
+        <source>ageing.aged_substrate &apos;%1&apos; is neither in the library nor in the project</source>
+        <translation>ageing.aged_substrate &apos;%1&apos; no está ni en la biblioteca ni en el proyecto</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -2410,6 +2414,26 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
     <message>
         <source>Fitting the ageing to the old tattoo…</source>
         <translation>Ajustando el envejecimiento al tatuaje antiguo…</translation>
+    </message>
+    <message>
+        <source>unchanged</source>
+        <translation>sin cambios</translation>
+    </message>
+    <message>
+        <source>The skin at that age, if it will change (a tan, a lighter skin); the ink is coloured on it</source>
+        <translation>La piel a esa edad, si va a cambiar (bronceado, piel más clara); la tinta se colorea sobre ella</translation>
+    </message>
+    <message>
+        <source>Skin then:</source>
+        <translation>Piel entonces:</translation>
+    </message>
+    <message>
+        <source>Change the Skin in Later Years</source>
+        <translation>Cambiar la piel en años posteriores</translation>
+    </message>
+    <message>
+        <source>The skin &apos;%1&apos; is not in the library.</source>
+        <translation>La piel &apos;%1&apos; no está en la biblioteca.</translation>
     </message>
 </context>
 <context>

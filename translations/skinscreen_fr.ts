@@ -2256,6 +2256,10 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>ageing.fade_scale must be from 0 to 100</source>
         <translation>ageing.fade_scale doit être de 0 à 100</translation>
     </message>
+    <message>
+        <source>ageing.aged_substrate &apos;%1&apos; is neither in the library nor in the project</source>
+        <translation>ageing.aged_substrate &apos;%1&apos; n&apos;est ni dans la bibliothèque ni dans le projet</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -2410,6 +2414,26 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
     <message>
         <source>Fitting the ageing to the old tattoo…</source>
         <translation>Ajustement du vieillissement à l&apos;ancien tatouage…</translation>
+    </message>
+    <message>
+        <source>unchanged</source>
+        <translation>inchangée</translation>
+    </message>
+    <message>
+        <source>The skin at that age, if it will change (a tan, a lighter skin); the ink is coloured on it</source>
+        <translation>La peau à cet âge, si elle change (bronzage, peau plus claire) ; l&apos;encre est colorée sur elle</translation>
+    </message>
+    <message>
+        <source>Skin then:</source>
+        <translation>Peau alors :</translation>
+    </message>
+    <message>
+        <source>Change the Skin in Later Years</source>
+        <translation>Changer la peau des années suivantes</translation>
+    </message>
+    <message>
+        <source>The skin &apos;%1&apos; is not in the library.</source>
+        <translation>La peau &apos;%1&apos; n&apos;est pas dans la bibliothèque.</translation>
     </message>
 </context>
 <context>

@@ -2256,6 +2256,10 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>ageing.fade_scale must be from 0 to 100</source>
         <translation>ageing.fade_scale deve ser de 0 a 100</translation>
     </message>
+    <message>
+        <source>ageing.aged_substrate &apos;%1&apos; is neither in the library nor in the project</source>
+        <translation>ageing.aged_substrate &apos;%1&apos; não está na biblioteca nem no projeto</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -2410,6 +2414,26 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
     <message>
         <source>Fitting the ageing to the old tattoo…</source>
         <translation>Ajustando o envelhecimento à tatuagem antiga…</translation>
+    </message>
+    <message>
+        <source>unchanged</source>
+        <translation>inalterada</translation>
+    </message>
+    <message>
+        <source>The skin at that age, if it will change (a tan, a lighter skin); the ink is coloured on it</source>
+        <translation>A pele nessa idade, se for mudar (bronzeado, pele mais clara); a tinta é colorida sobre ela</translation>
+    </message>
+    <message>
+        <source>Skin then:</source>
+        <translation>Pele então:</translation>
+    </message>
+    <message>
+        <source>Change the Skin in Later Years</source>
+        <translation>Alterar a pele nos anos seguintes</translation>
+    </message>
+    <message>
+        <source>The skin &apos;%1&apos; is not in the library.</source>
+        <translation>A pele &apos;%1&apos; não está na biblioteca.</translation>
     </message>
 </context>
 <context>

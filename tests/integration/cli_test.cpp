@@ -1821,6 +1821,11 @@ TEST(Cli, AgeWritesTheAgedTattooAndListsTheDetailsAtRisk) {
     QJsonObject gj = QJsonDocument::fromJson(g.out.toUtf8()).object();
     gj.insert(QStringLiteral("output"), out);
     EXPECT_EQ(gj, j);
+    // A skin that changes by then: named in the JSON.
+    const CliRun tan = run(dir.filePath(QStringLiteral("tan.png")), {QStringLiteral("--years"), QStringLiteral("10"), QStringLiteral("--aged-substrate"), QStringLiteral("monk-07")});
+    ASSERT_EQ(tan.code, 0) << tan.err.toStdString();
+    EXPECT_EQ(QJsonDocument::fromJson(tan.out.toUtf8()).object().value(QStringLiteral("aged_substrate")).toString(), QStringLiteral("monk-07"));
+    EXPECT_NE(fileBytes(dir.filePath(QStringLiteral("tan.png"))), fileBytes(out));
     // Fitted to a "photo" of the same tattoo healed 12 years with twice the fading and σ₁₀ 0.6.
     const QString old12 = dir.filePath(QStringLiteral("old12.png"));
     ASSERT_EQ(run(old12, {QStringLiteral("--years"), QStringLiteral("12"), QStringLiteral("--sigma10-mm"), QStringLiteral("0.6"),

@@ -10,6 +10,8 @@
 #include <skinscreen/ageing/ageing.h>
 #include <skinscreen/colorimetry/cie.h>
 #include <skinscreen/io/image.h>
+#include <skinscreen/km/mixing.h>
+#include <skinscreen/library/library.h>
 #include <skinscreen/project/project.h>
 
 #include <QTemporaryDir>
@@ -98,6 +100,21 @@ TEST(Ageing, TheStudioShowsTheTattooAgedUndoablyWithTheDetailsAtRisk) {
         ASSERT_TRUE(w.document()->ageing().has_value());
         EXPECT_NEAR(w.document()->ageing()->settings.sigma10Mm, 0.7, 0.1);
         EXPECT_EQ(undo->index(), steps + 1) << "one undo step";
+        undo->undo();
+    }
+    // The skin asked to change by then (Skin then: Monk 08): the bare skin of the aged tattoo is
+    // that skin's.
+    {
+        ProjectAgeing later;
+        later.years = 10;
+        later.settings.agedSkinId = "monk-08";
+        aged.clear();
+        w.document()->editAgeing(later, QStringLiteral("Skin then"));
+        for (int i = 0; i < 600 && (panel->isWorking() || aged.isEmpty()); ++i) QTest::qWait(50);
+        for (int i = 0; i < 100 && panel->isWorking(); ++i) QTest::qWait(50);
+        const QColor corner = view->aged().pixelColor(0, 0);
+        const Lab want = Mixer(w.document()->device(), *findSubstrate("monk-08"), Colorimeter()).substrateLab();
+        EXPECT_LT(deltaE2000(srgbToLab(Rgb{corner.redF(), corner.greenF(), corner.blueF()}), want), 1.5);
         undo->undo();
     }
     // Year 0 is today's preview.

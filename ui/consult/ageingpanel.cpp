@@ -7,6 +7,7 @@
 #include "previewcontroller.h"
 #include "studiodocument.h"
 
+#include <skinscreen/library/library.h>
 #include <skinscreen/preview/previewengine.h>
 
 #include <QCheckBox>
@@ -43,6 +44,10 @@ AgeingPanel::AgeingPanel(StudioDocument* document, PreviewController* preview, A
     m_sun->addItem(tr("some sun"), int(SunExposure::Low));
     m_sun->addItem(tr("much sun"), int(SunExposure::High));
     m_sun->setToolTip(tr("The sun fades inks faster: 1, 1.5 or 3 times as fast (assumptions; see the user guide)"));
+    m_skinThen = new QComboBox;
+    m_skinThen->addItem(tr("unchanged"), QString());
+    for (const Substrate& sub : substrateLibrary()) m_skinThen->addItem(QString::fromStdString(sub.name), QString::fromStdString(sub.id));
+    m_skinThen->setToolTip(tr("The skin at that age, if it will change (a tan, a lighter skin); the ink is coloured on it"));
     auto* settings = new QPushButton(tr("Model &Settings…"));
     auto* fit = new QPushButton(tr("&Fit to an Old Tattoo…"));
     fit->setToolTip(tr("The spread and the fading fitted to a photo of one of the client's healed tattoos of known age, and its design"));
@@ -57,6 +62,7 @@ AgeingPanel::AgeingPanel(StudioDocument* document, PreviewController* preview, A
     auto* form = new QFormLayout;
     form->addRow(tr("Age:"), row);
     form->addRow(tr("Sun:"), m_sun);
+    form->addRow(tr("Skin then:"), m_skinThen);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(settings);
@@ -73,6 +79,7 @@ AgeingPanel::AgeingPanel(StudioDocument* document, PreviewController* preview, A
     });
     m_ageing = std::make_unique<TaskWatcher<Aged>>(this, [this] {
         const Aged a = m_ageing->result();
+        if (a.agedSkin) m_agedSkin = a.agedSkin, m_agedSkinId = a.agedSkinId;
         if (std::exchange(m_ageAgain, false)) {
             age();
             return;
@@ -102,6 +109,11 @@ AgeingPanel::AgeingPanel(StudioDocument* document, PreviewController* preview, A
         ProjectAgeing a = current();
         a.settings.sun = SunExposure(m_sun->currentData().toInt());
         edit(a, tr("Change Sun Exposure"), false);
+    });
+    connect(m_skinThen, &QComboBox::activated, this, [this] {
+        ProjectAgeing a = current();
+        a.settings.agedSkinId = m_skinThen->currentData().toString().toStdString();
+        edit(a, tr("Change the Skin in Later Years"), false);
     });
     connect(settings, &QPushButton::clicked, this, &AgeingPanel::openSettings);
     connect(fit, &QPushButton::clicked, this, [this] { fitToOldTattoo(); });
@@ -185,7 +197,8 @@ void AgeingPanel::setYears(double years, bool merge) {
 
 void AgeingPanel::syncFromDocument() {
     const ProjectAgeing a = current();
-    const QSignalBlocker b1(m_slider), b2(m_sun);
+    const QSignalBlocker b1(m_slider), b2(m_sun), b3(m_skinThen);
+    m_skinThen->setCurrentIndex(std::max(0, m_skinThen->findData(QString::fromStdString(a.settings.agedSkinId))));
     m_slider->setValue(int(std::lround(a.years)));
     m_yearsLabel->setText(tr("%1 years").arg(QLocale().toString(a.years, 'f', 0)));
     m_sun->setCurrentIndex(m_sun->findData(int(a.settings.sun)));
@@ -234,10 +247,21 @@ void AgeingPanel::age() {
     }
     const ProjectAgeing a = current();
     m_yearsLabel->setText(tr("%1 years").arg(QLocale().toString(a.years, 'f', 0)));
-    m_ageing->start([input = m_prepared.input, colours = m_prepared.colours, device = m_prepared.device, a](const RunControl& run) -> Aged {
+    std::shared_ptr<const ConcentrationColours> cached = a.settings.agedSkinId == m_agedSkinId ? m_agedSkin : nullptr;
+    m_ageing->start([input = m_prepared.input, colours = m_prepared.colours, device = m_prepared.device, a, cached](const RunControl& run) -> Aged {
         Aged out;
+        out.agedSkin = cached;
+        out.agedSkinId = a.settings.agedSkinId;
+        if (!a.settings.agedSkinId.empty() && !out.agedSkin) {
+            const Substrate* later = findSubstrate(a.settings.agedSkinId);
+            if (!later) {
+                out.error = tr("The skin '%1' is not in the library.").arg(QString::fromStdString(a.settings.agedSkinId));
+                return out;
+            }
+            out.agedSkin = std::make_shared<const ConcentrationColours>(Mixer(device, *later, Colorimeter()));
+        }
         auto r = ageDesign(*input, device, *colours, a.years, a.settings, AgeingOutputs{.deltaE00 = false, .details = true},
-                           Executor::shared(), run);
+                           Executor::shared(), run, a.settings.agedSkinId.empty() ? nullptr : out.agedSkin.get());
         if (!r) {
             out.error = errorText(r.error());
             return out;

@@ -66,6 +66,8 @@ private:
         QString error;
     };
     struct Aged {
+        std::shared_ptr<const ConcentrationColours> agedSkin; // the colours on the skin of that age (cached)
+        std::string agedSkinId;
         QImage image;
         std::vector<DetailAtRisk> atRisk;
         double years = 0, sigmaMm = 0;
@@ -81,6 +83,9 @@ private:
     QSlider* m_slider;
     QLabel* m_yearsLabel;
     QComboBox* m_sun;
+    QComboBox* m_skinThen;
+    std::shared_ptr<const ConcentrationColours> m_agedSkin;
+    std::string m_agedSkinId;
     QLabel* m_summary;
     QListWidget* m_details;
     bool m_active = false, m_stale = true, m_ageAgain = false, m_prepareAgain = false;

@@ -236,14 +236,16 @@ std::vector<float> gaussianSpread(const std::vector<float>& plane, int w, int h,
 }
 
 Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const ConcentrationColours& colours, double years,
-                             const AgeingSettings& settings, const AgeingOutputs& outputs, Executor& executor, const RunControl& run) {
+                             const AgeingSettings& settings, const AgeingOutputs& outputs, Executor& executor, const RunControl& run,
+                             const ConcentrationColours* agedSkin) {
     if (!(years >= 0 && years <= 100))
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the age must be from 0 to 100 years, not %1").with(years));
     if (!(settings.sigma10Mm >= 0 && settings.sigma10Mm <= 10))
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the spread after 10 years must be from 0 to 10 mm"));
     if (!(settings.fadeScale >= 0 && settings.fadeScale <= 100))
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the fade scale must be from 0 to 100"));
-    if (int(in.inks.size()) != device.inkCount() || colours.inks() != device.inkCount())
+    const ConcentrationColours& then = agedSkin ? *agedSkin : colours;
+    if (int(in.inks.size()) != device.inkCount() || colours.inks() != device.inkCount() || then.inks() != device.inkCount())
         return makeError(ErrorCode::InvalidArgument, SKS_MSG("the ageing input is for another ink set"));
     const int w = in.width, h = in.height, inks = device.inkCount();
     const std::size_t n = std::size_t(w) * std::size_t(h);
@@ -280,7 +282,7 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
         for (int y = y0; y < y1; ++y)
             for (int x = 0; x < w; ++x) {
                 const std::size_t p = std::size_t(y) * std::size_t(w) + std::size_t(x);
-                bool same = true, inked = false;
+                bool same = !agedSkin, inked = false; // another skin changes every pixel
                 for (int i = 0; i < inks; ++i) {
                     c0[i] = in.inks[std::size_t(i)][p];
                     c1[i] = aged[std::size_t(i)][p];
@@ -294,7 +296,7 @@ Result<AgedDesign> ageDesign(const AgeingInput& in, const Device& device, const 
                     // there (its mapping and table, a fraction of a ΔE00 where the pixel is solid
                     // ink), at most kMaxCorrection: at a design's soft edge the preview blends
                     // light, not ink, and that difference is not carried on.
-                    const Lab a = colours.lab(c1), b = colours.lab(c0);
+                    const Lab a = then.lab(c1), b = colours.lab(c0);
                     double dL = today.L - b.L, da = today.a - b.a, db = today.b - b.b;
                     const double size = std::sqrt(dL * dL + da * da + db * db);
                     if (size > kMaxCorrection) dL *= kMaxCorrection / size, da *= kMaxCorrection / size, db *= kMaxCorrection / size;

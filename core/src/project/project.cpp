@@ -132,6 +132,7 @@ std::string projectToJson(const Project& p) {
         for (const auto& [id, years] : a.halfLifeYears) halfLives[id] = years;
         d["ageing"] = {{"years", p.ageing->years}, {"sigma10_mm", a.sigma10Mm}, {"sun", toString(a.sun)},
                        {"spread", a.spread}, {"fade", a.fade}, {"fade_scale", a.fadeScale}, {"half_life_years", halfLives}};
+        if (!a.agedSkinId.empty()) d["ageing"]["aged_substrate"] = a.agedSkinId;
     }
     return d.dump(1) + "\n";
 }
@@ -281,6 +282,7 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
             ag.settings.spread = a.value("spread", true);
             ag.settings.fade = a.value("fade", true);
             ag.settings.fadeScale = a.value("fade_scale", 1.0);
+            ag.settings.agedSkinId = a.value("aged_substrate", std::string());
             if (!(ag.settings.fadeScale >= 0 && ag.settings.fadeScale <= 100)) return fail(SKS_MSG("ageing.fade_scale must be from 0 to 100"));
             if (a.contains("half_life_years"))
                 for (const auto& [id, years] : a.at("half_life_years").items()) {
@@ -299,6 +301,12 @@ Result<Project> parseProjectJson(std::string_view text, std::string_view source)
         bool known = findSubstrate(p.coverup->oldSubstrateId) != nullptr;
         for (const Substrate& s : p.userSubstrates) known = known || s.id == p.coverup->oldSubstrateId;
         if (!known) return fail(SKS_MSG("coverup.old_substrate '%1' is neither in the library nor in the project", p.coverup->oldSubstrateId));
+    }
+    if (p.ageing && !p.ageing->settings.agedSkinId.empty()) {
+        const std::string& id = p.ageing->settings.agedSkinId;
+        bool known = findSubstrate(id) != nullptr;
+        for (const Substrate& s : p.userSubstrates) known = known || s.id == id;
+        if (!known) return fail(SKS_MSG("ageing.aged_substrate '%1' is neither in the library nor in the project", id));
     }
     if (p.lutSize != 33 && p.lutSize != 65) return fail(SKS_MSG("lut_size must be 33 or 65, is %1", p.lutSize));
     if (!(std::isfinite(p.placement.widthMm) && p.placement.widthMm > 0 && std::isfinite(p.placement.xMm) &&

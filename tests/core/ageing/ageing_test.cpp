@@ -265,3 +265,27 @@ TEST(Ageing, TheSpreadAndFadeOfAnOldTattooAreFittedFromItsPhoto) {
     EXPECT_FALSE(fitAgeing(in, referenceDevice(), *monk05().colours, Image::filled(10, 10, 0, 0, 0, 1), 12, {}));
     EXPECT_FALSE(fitAgeing(in, referenceDevice(), *monk05().colours, photo, 0, {}));
 }
+
+TEST(Ageing, TheSkinIsLeftAsItIsUnlessAnotherIsAskedFor) {
+    // The same ink on a darker skin at that age (a tan): the bare skin is that skin's, the ink
+    // is coloured on it; without it the bare skin stays today's.
+    auto design = skinscreen::testing::fishDesign(160, 100);
+    const AgeingInput in = inputOf(*design, 30);
+    const Substrate* tan = findSubstrate("monk-07");
+    ASSERT_NE(tan, nullptr);
+    const Mixer tanned(referenceDevice(), *tan, Colorimeter());
+    const ConcentrationColours then(tanned);
+    AgeingSettings s;
+    s.agedSkinId = "monk-07";
+    auto a = ageDesign(in, referenceDevice(), *monk05().colours, 5, s, {}, Executor::shared(), {}, &then);
+    ASSERT_TRUE(a) << a.error().message;
+    const float* corner = a->image.pixel(0, 0); // bare skin, far from the ink
+    EXPECT_LT(deltaE2000(srgbToLab(Rgb{corner[0], corner[1], corner[2]}), tanned.substrateLab()), 1.0);
+    const AgedDesign same = aged(in, 5);
+    const float* c2 = same.image.pixel(0, 0);
+    EXPECT_LT(deltaE2000(srgbToLab(Rgb{c2[0], c2[1], c2[2]}), monk05().lab), 0.5);
+    // At year 0 with another skin the tattoo is today's ink on that skin, not today's preview.
+    auto zero = ageDesign(in, referenceDevice(), *monk05().colours, 0, s, {}, Executor::shared(), {}, &then);
+    ASSERT_TRUE(zero);
+    EXPECT_GT(zero->meanDeltaE00, 2.0);
+}

@@ -228,6 +228,7 @@ TEST(Project, AgeingSettingsRoundTripAndBadOnesAreRefused) {
     a.settings.fade = false;
     a.settings.halfLifeYears = {{"K", 90.0}, {"Y", 8.0}};
     a.settings.fadeScale = 1.75;
+    a.settings.agedSkinId = "monk-06";
     p.ageing = a;
     const std::string text = projectToJson(p);
     auto back = parseProjectJson(text, "p.skinscreen");
@@ -244,4 +245,5 @@ TEST(Project, AgeingSettingsRoundTripAndBadOnesAreRefused) {
     refused(text, "\"sun\": \"high\"", "\"sun\": \"noon\"", "ageing.sun");
     refused(text, "\"years\": 12.5", "\"years\": 130", "ageing.years");
     refused(text, "\"Y\": 8.0", "\"Y\": -8.0", "half_life_years");
+    refused(text, "\"aged_substrate\": \"monk-06\"", "\"aged_substrate\": \"monk-99\"", "monk-99");
 }

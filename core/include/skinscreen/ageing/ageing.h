@@ -8,7 +8,7 @@
 // - Fading: first-order loss c_i(t) = c_i(0) · 2^(−t / T_i), a half-life T_i per ink (the device
 //   file's, else an assumption from the ink's colour: yellows and reds fade first, black last),
 //   shortened by the sun (none ×1, low ×1.5, high ×3 the rate).
-// - The skin is unchanged.
+// - The skin is unchanged unless asked: then the aged ink is coloured on the skin of that age.
 // The aged colour of a pixel is the model's colour of its aged ink, moved by how far today's
 // preview is from the model there: Lab_aged = L(c_aged) + (Lab_today − L(c_today)), that
 // difference capped at 3 CIELAB units (at a soft edge the preview blends light, not ink), with L
@@ -52,6 +52,9 @@ struct AgeingSettings {
     /// Every ink's fading rate times this (1: the half-lives as they are): what a fit to the
     /// client's own old tattoo finds (fitAgeing).
     double fadeScale = 1.0;
+    /// The skin at that age when it is asked to change (a tan, a lighter skin): a substrate id;
+    /// empty: the skin is left as it is.
+    std::string agedSkinId;
     bool operator==(const AgeingSettings&) const = default;
 
     /// σ(t) in mm (0 when spreading is off).
@@ -123,10 +126,13 @@ struct AgeingOutputs {
     bool details = true;  ///< the details at risk
 };
 
-/// The design at `years` (0–100). Cancelled: an error of kind Cancelled.
+/// The design at `years` (0–100). `agedSkin`: the model's colours on the skin at that age when
+/// it changes (AgeingSettings::agedSkinId), else `colours` (today's skin). Cancelled: an error of
+/// kind Cancelled.
 Result<AgedDesign> ageDesign(const AgeingInput& input, const Device& device, const ConcentrationColours& colours,
                              double years, const AgeingSettings& settings, const AgeingOutputs& outputs = {},
-                             Executor& executor = Executor::shared(), const RunControl& run = {});
+                             Executor& executor = Executor::shared(), const RunControl& run = {},
+                             const ConcentrationColours* agedSkin = nullptr);
 
 /// σ₁₀ and the fade scale that make the design, aged `years`, look most like a photo of it healed
 /// that long (the client's own old tattoo and its design: the cover-up's old-tattoo inputs).
