@@ -57,6 +57,7 @@ for lang in ${LANGUAGES:-en de}; do
     shoot "$lang" recolour --substrate monk-08 --pick 300,250
     shoot "$lang" machine "$scratch/fish-monk-05.job.json" --substrate monk-05
     shoot "$lang" tryon "$sample" --substrate monk-06 --try-on "$scratch/arm.jpg"
+    shoot "$lang" ageing "$sample" --substrate monk-05 --view-mode ageing
 done
 # COVERUP=old.png: the cover-up on the canvas as well (the old tattoo under the sample).
 [ -z "${COVERUP:-}" ] || shoot en coverup-canvas "$sample" --substrate monk-08 --coverup "$COVERUP" --view-mode coverup-align
