@@ -32,17 +32,20 @@
 namespace skinscreen::ui {
 namespace {
 constexpr qint64 kMaxPhotoBytes = qint64(32) << 20; // embedded in the project beside a design of up to 32 MB: within its 160 MB
-constexpr int kLayerLongSide = 2400; // the proof's and the view's layer (the view shrinks it further)
+constexpr int kProofLongSide = 2400; // the proof's layer: 8 in at 300 dpi
+constexpr int kViewLongSide = 1024;  // the canvas's (TryOnView shrinks to this anyway)
 
-// The design's prediction on the skin (or its own colours) as a try-on layer, at most
-// kLayerLongSide pixels: the preview's table applied to a copy of that size.
-Result<TryOnLayer> layerFor(const PreviewContext& ctx, const Image& design, bool asDrawn, std::shared_ptr<const Image>* predictedOut = nullptr) {
-    const Image small = downscaleToFit(design, kLayerLongSide);
+// The design's prediction on the skin (or its own colours) as a try-on layer, at most `longSide`
+// pixels: the preview's table applied to a copy of that size (not applied for "As drawn").
+Result<TryOnLayer> layerFor(const PreviewContext& ctx, const Image& design, bool asDrawn, int longSide,
+                            std::shared_ptr<const Image>* predictedOut = nullptr) {
+    const Image small = downscaleToFit(design, longSide);
     const Lab skin = ctx.pipeline->substrateLab();
+    if (asDrawn) return TryOnLayer::asDrawn(small, skin);
     PreviewImages out;
     applyPreviewLut(ctx, small, out, Executor::shared());
     if (predictedOut) *predictedOut = std::make_shared<const Image>(out.predicted);
-    return asDrawn ? TryOnLayer::asDrawn(small, skin) : TryOnLayer::fromPrediction(small, out.predicted, skin);
+    return TryOnLayer::fromPrediction(small, out.predicted, skin);
 }
 } // namespace
 
@@ -274,7 +277,7 @@ void TryOnPanel::refreshLayer() {
     m_layerStale = false;
     const bool asDrawn = m_doc->tryOn()->asDrawn;
     m_layerTask->start([ctx, design, asDrawn](const RunControl&) -> Layer {
-        auto l = layerFor(*ctx, *design, asDrawn);
+        auto l = layerFor(*ctx, *design, asDrawn, kViewLongSide);
         return {l ? std::make_shared<const TryOnLayer>(std::move(l).value()) : nullptr};
     });
 }
@@ -317,7 +320,7 @@ void TryOnPanel::exportProof(const QString& given) {
     m_proofTask->start([in, ctx, design, photo, tryOn, request, path](const RunControl& run) mutable -> Status {
         run.report(0.05, SKS_MSG_IN("skinscreen", "predicting the design on the skin"));
         std::shared_ptr<const Image> predicted;
-        auto layer = layerFor(*ctx, *design, false, &predicted);
+        auto layer = layerFor(*ctx, *design, false, kProofLongSide, &predicted);
         if (!layer) return layer.error();
         in.predicted = predicted;
         in.lut = &ctx->lut;

@@ -189,9 +189,7 @@ Result<AgeingInput> ageingInput(const Image& design, const SeparationLut& lut, c
                     sampleLutConcentrations(lut, r, g, b, c);
                     for (int i = 0; i < lut.inks; ++i) in.inks[std::size_t(i)][p] = a * c[i];
                     const LutSample s = sampleLut(lut, r, g, b);
-                    const Rgb lin = srgbDecode(clampUnit(Rgb{s.r, s.g, s.b}));
-                    today = srgbToLab(srgbEncode(Rgb{a * lin.r + (1 - a) * skinLinear.r, a * lin.g + (1 - a) * skinLinear.g,
-                                                     a * lin.b + (1 - a) * skinLinear.b}));
+                    today = srgbToLab(a < 1 ? overSkin(s.r, s.g, s.b, a, skinLinear) : Rgb{s.r, s.g, s.b}); // as the preview blends it
                 }
                 in.today[p * 3] = float(today.L), in.today[p * 3 + 1] = float(today.a), in.today[p * 3 + 2] = float(today.b);
             }

@@ -502,14 +502,6 @@ typedef float v8 __attribute__((vector_size(32)));
 // Encoded sRGB 0–1 to 8 bits as the tiles hold it: clamped, rounded.
 inline std::uint8_t toByte(float v) { return std::uint8_t(std::clamp(v, 0.f, 1.f) * 255.f + 0.5f); }
 
-// A prediction (encoded sRGB) at partial alpha `a` over the bare skin (linear light), encoded:
-// the design's anti-aliased edges, as applyLutRows and PreviewKernel8 blend them.
-inline Rgb overSkin(float r, float g, float b, float a, const Rgb& bareLinear) {
-    const Rgb lin = srgbDecode(Rgb{r, g, b});
-    return {srgbEncode(a * lin.r + (1 - a) * bareLinear.r), srgbEncode(a * lin.g + (1 - a) * bareLinear.g),
-            srgbEncode(a * lin.b + (1 - a) * bareLinear.b)};
-}
-
 } // namespace
 
 void applyLutRgb8(const SeparationLut& lut, const std::uint8_t* src, std::uint8_t* dst, std::size_t pixels,

@@ -200,6 +200,14 @@ struct PreviewImages {
     std::vector<std::uint8_t> outOfGamut; ///< per pixel, 1 where the design colour cannot show
     static PreviewImages allocate(int width, int height);
 };
+/// A prediction (encoded sRGB) at partial alpha `a` over the bare skin (linear light), encoded:
+/// the design's anti-aliased edges, as applyLutRows, PreviewKernel8 and the ageing's today blend them.
+inline Rgb overSkin(float r, float g, float b, float a, const Rgb& bareLinear) {
+    const Rgb lin = srgbDecode(Rgb{r, g, b});
+    return {srgbEncode(a * lin.r + (1 - a) * bareLinear.r), srgbEncode(a * lin.g + (1 - a) * bareLinear.g),
+            srgbEncode(a * lin.b + (1 - a) * bareLinear.b)};
+}
+
 /// Applies the LUT to rows [y0, y1) of a design (8/16-bit or float, as float RGBA). Transparent
 /// pixels show the bare skin; partial alpha blends prediction and skin in linear light.
 /// `outRow0`: the design row that `out`'s first row holds (a band of a larger design).
