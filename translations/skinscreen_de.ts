@@ -2260,6 +2260,10 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>ageing.aged_substrate &apos;%1&apos; is neither in the library nor in the project</source>
         <translation>ageing.aged_substrate &apos;%1&apos; ist weder in der Bibliothek noch im Projekt</translation>
     </message>
+    <message>
+        <source>there is no image to write</source>
+        <translation>es gibt kein Bild zum Schreiben</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>

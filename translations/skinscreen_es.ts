@@ -2260,6 +2260,10 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>ageing.aged_substrate &apos;%1&apos; is neither in the library nor in the project</source>
         <translation>ageing.aged_substrate &apos;%1&apos; no está ni en la biblioteca ni en el proyecto</translation>
     </message>
+    <message>
+        <source>there is no image to write</source>
+        <translation>no hay ninguna imagen que escribir</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>

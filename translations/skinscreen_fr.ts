@@ -2260,6 +2260,10 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>ageing.aged_substrate &apos;%1&apos; is neither in the library nor in the project</source>
         <translation>ageing.aged_substrate &apos;%1&apos; n&apos;est ni dans la bibliothèque ni dans le projet</translation>
     </message>
+    <message>
+        <source>there is no image to write</source>
+        <translation>il n’y a aucune image à écrire</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>

@@ -2260,6 +2260,10 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>ageing.aged_substrate &apos;%1&apos; is neither in the library nor in the project</source>
         <translation>ageing.aged_substrate &apos;%1&apos; não está na biblioteca nem no projeto</translation>
     </message>
+    <message>
+        <source>there is no image to write</source>
+        <translation>não há imagem para gravar</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>

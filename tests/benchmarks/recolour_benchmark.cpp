@@ -49,6 +49,20 @@ void BM_RecolourFitPalette12MP(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(DesignPalette::fit(design));
 }
 
+// The same from the design in 8-bit tiles, as the studio keeps it (a band of rows decoded at a
+// time), and the recoloured design made in tiles.
+void BM_RecolourFitPalette12MPTiled(benchmark::State& state) {
+    const auto tiles = std::make_shared<const TiledImage>(TiledImage::fromImage(*fish12mp(), SampleDepth::UInt8));
+    for (auto _ : state) benchmark::DoNotOptimize(DesignPalette::fit(tiles));
+}
+void BM_RecolourRenderTiled12MP(benchmark::State& state) {
+    const auto tiles = std::make_shared<const TiledImage>(TiledImage::fromImage(*fish12mp(), SampleDepth::UInt8));
+    const auto palette = DesignPalette::fit(tiles).value();
+    std::vector<Rgb> colours = palette.originalColours();
+    colours[0] = {0.9, 0.2, 0.6};
+    for (auto _ : state) benchmark::DoNotOptimize(palette.renderTiled(colours));
+}
+
 // The click: the key under the pointer, every key reviewed, the skin's gamut sampled from the
 // preview's table (33³ design colours) and Eq. 9 searched over it.
 void BM_RecolourClickToProposals12MP(benchmark::State& state) {
@@ -87,5 +101,7 @@ void BM_RecolourDragProxyFrame(benchmark::State& state) {
 }
 
 BENCHMARK(BM_RecolourFitPalette12MP)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_RecolourFitPalette12MPTiled)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_RecolourRenderTiled12MP)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_RecolourClickToProposals12MP)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RecolourDragProxyFrame)->Unit(benchmark::kMillisecond);

@@ -186,7 +186,10 @@ void settle(MainWindow& w) {
 }
 
 void BM_StudioStallsWhileA12MPDesignPreviews(benchmark::State& state) {
-    const auto design = std::make_shared<const Image>(design12mp());
+    // In tiles at 8 bits, as the studio keeps the 8-bit PNG it stands for once it is opened.
+    ImageInfo info;
+    info.sourceBitsPerChannel = 8;
+    const auto design = StudioDocument::tiledDesign(design12mp(), info);
     for (auto _ : state) {
         MainWindow w;
         settle(w);
@@ -196,7 +199,7 @@ void BM_StudioStallsWhileA12MPDesignPreviews(benchmark::State& state) {
         src.fileName = "benchmark-12mp.png";
         QElapsedTimer sinceSet;
         sinceSet.start();
-        w.document()->replaceDesign(design, src);
+        w.document()->replaceDesign(design, src, info);
         artistScenario(w, state, 0.0, sinceSet);
         probe.report(state);
         state.SetIterationTime(probe.seconds());

@@ -81,9 +81,9 @@ TEST(Ageing, TheStudioShowsTheTattooAgedUndoablyWithTheDetailsAtRisk) {
     {
         QTemporaryDir dir;
         const QString designPath = dir.filePath(QStringLiteral("old.png")), photoPath = dir.filePath(QStringLiteral("old-photo.png"));
-        const auto design = w.document()->effectiveDesign();
-        ASSERT_TRUE(saveImage(designPath.toStdString(), *design, 8));
-        const Image small = downscaleToFit(*design, 512);
+        const Image design = w.document()->effectiveDesign()->toImage();
+        ASSERT_TRUE(saveImage(designPath.toStdString(), design, 8));
+        const Image small = downscaleToFit(design, 512);
         const auto ctx = w.preview()->context();
         auto in = ageingInput(small, ctx->lut, ctx->device, ctx->pipeline->substrateLab(), w.document()->placement().widthMm);
         ASSERT_TRUE(in);

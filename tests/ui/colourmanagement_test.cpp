@@ -171,7 +171,7 @@ TEST(DisplayColour, ThePreviewIsDrawnAgainForANewMonitor) {
     // What is shown is the (final) prediction through the monitor transform.
     EXPECT_EQ(w.predictedImage(), toDisplayImage(w.preview()->lastOutput()->predicted));
     EXPECT_NE(w.predictedImage(), toQImage(w.preview()->lastOutput()->predicted));
-    EXPECT_EQ(w.compareView()->originalImage().full, toDisplayImage(*w.document()->effectiveDesign())) << "the design too";
+    EXPECT_EQ(w.compareView()->originalImage().full, toDisplayImage(w.document()->effectiveDesign()->toImage())) << "the design too";
 }
 
 TEST(DesignColour, AnEmbeddedDisplayP3OrAdobeRgbDesignPreviewsAsItsSrgbConversion) {
@@ -213,7 +213,7 @@ TEST(DesignColour, AnEmbeddedDisplayP3OrAdobeRgbDesignPreviewsAsItsSrgbConversio
         MainWindow c;
         ASSERT_TRUE(c.openDesign(QString::fromStdString(asIs)));
         ASSERT_TRUE(waitForPreview(c));
-        EXPECT_GT(meanDeltaE(*a.document()->design(), *c.document()->design()), 2.0);
+        EXPECT_GT(meanDeltaE(a.document()->design()->toImage(), c.document()->design()->toImage()), 2.0);
     }
 }
 
@@ -226,14 +226,14 @@ TEST(DesignColour, AnExrsInputSpaceIsChosenUndoneAndSavedWithTheProject) {
     DesignColourButton* button = w.designColourButton();
     EXPECT_TRUE(button->text().contains(QStringLiteral("Linear Rec.709"))) << button->text().toStdString();
     EXPECT_TRUE(w.document()->designInfo().sceneData);
-    const Image linear = *w.document()->design();
+    const Image linear = w.document()->design()->toImage();
     const int before = w.undoStack()->count();
     QString error;
     ASSERT_TRUE(button->setInputColourSpace(QStringLiteral("ACEScg"), QString(), &error)) << error.toStdString();
     EXPECT_EQ(w.undoStack()->count(), before + 1);
     EXPECT_EQ(w.document()->designSource().inputColourSpace, "ACEScg");
     EXPECT_TRUE(button->text().contains(QStringLiteral("ACEScg")));
-    EXPECT_GT(meanDeltaE(linear, *w.document()->design()), 2.0) << "ACEScg is wider than Rec.709";
+    EXPECT_GT(meanDeltaE(linear, w.document()->design()->toImage()), 2.0) << "ACEScg is wider than Rec.709";
     EXPECT_FALSE(button->setInputColourSpace(QStringLiteral("Rec.2020"), QString(), &error));
     EXPECT_TRUE(error.contains(QStringLiteral("Rec.2020")));
     EXPECT_FALSE(button->setInputColourSpace(QStringLiteral("ACEScg"), dir.filePath(QStringLiteral("none.ocio")), &error));
@@ -244,7 +244,7 @@ TEST(DesignColour, AnExrsInputSpaceIsChosenUndoneAndSavedWithTheProject) {
         MainWindow again;
         ASSERT_TRUE(again.openProject(project));
         EXPECT_EQ(again.document()->designSource().inputColourSpace, "ACEScg");
-        EXPECT_LT(meanDeltaE(*again.document()->design(), *w.document()->design()), 1e-3) << "the project reads it the same way";
+        EXPECT_LT(meanDeltaE(again.document()->design()->toImage(), w.document()->design()->toImage()), 1e-3) << "the project reads it the same way";
         EXPECT_TRUE(again.designColourButton()->text().contains(QStringLiteral("ACEScg")));
     }
     // A project whose OCIO config went missing opens with the built-in space of that name, and says so.
@@ -265,7 +265,8 @@ TEST(DesignColour, AnExrsInputSpaceIsChosenUndoneAndSavedWithTheProject) {
         ASSERT_TRUE(design.ok()) << "the design still opens";
         EXPECT_TRUE(warning.contains(QStringLiteral("built-in"))) << warning.toStdString();
         EXPECT_EQ(info.colourSpace, "Linear Rec.709");
-        EXPECT_LT(meanDeltaE(*design, *w.document()->design()), 1e-4);
+        // Both as the document keeps an EXR: in half floats.
+        EXPECT_LT(meanDeltaE(StudioDocument::tiledDesign(*design, info)->toImage(), w.document()->design()->toImage()), 1e-4);
     }
     w.undoStack()->undo(); // back to ACEScg of the built-in config
     EXPECT_EQ(w.document()->designSource().inputColourSpace, "ACEScg");
@@ -274,7 +275,7 @@ TEST(DesignColour, AnExrsInputSpaceIsChosenUndoneAndSavedWithTheProject) {
     EXPECT_EQ(w.undoStack()->index(), depth - 1) << "the same space again is no edit";
     w.undoStack()->undo();
     EXPECT_TRUE(w.document()->designSource().inputColourSpace.empty());
-    EXPECT_LT(meanDeltaE(linear, *w.document()->design()), 1e-6);
+    EXPECT_LT(meanDeltaE(linear, w.document()->design()->toImage()), 1e-6);
     EXPECT_TRUE(button->text().contains(QStringLiteral("Linear Rec.709")));
 
     // The menu's way: on the pool, the button busy meanwhile.

@@ -69,9 +69,9 @@ TEST(Coverup, TheStudioPlansACoverupUndoablyAndTattoosTheAddedInkOnly) {
     w.show();
     ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-02")));
     QTemporaryDir dir;
-    const auto design = w.document()->effectiveDesign();
+    const Image design = w.document()->effectiveDesign()->toImage();
     const QString oldPath = dir.filePath(QStringLiteral("old-outline.png"));
-    ASSERT_TRUE(outlineOf(*design).save(oldPath));
+    ASSERT_TRUE(outlineOf(design).save(oldPath));
     CoverupController& c = *w.coverup();
     CoverupPanel& panel = *w.coverupPanel();
     QUndoStack* undo = w.undoStack();
@@ -89,7 +89,7 @@ TEST(Coverup, TheStudioPlansACoverupUndoablyAndTattoosTheAddedInkOnly) {
     EXPECT_TRUE(c.isCurrent());
     const CoverupPlan& plan = *c.outcome()->plan;
     EXPECT_LE(plan.meanDeltaE, plan.naiveMeanDeltaE + 0.05) << "never worse than the rule";
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(panel.pane(i)->image().size(), QSize(design->width, design->height)) << "pane " << i;
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(panel.pane(i)->image().size(), QSize(design.width, design.height)) << "pane " << i;
     EXPECT_TRUE(panel.figuresText().contains(QStringLiteral("Eq. 10"))) << panel.figuresText().toStdString();
     EXPECT_GT(panel.pairRows(), 1);
     EXPECT_FALSE(panel.cancelButton()->isEnabled());
@@ -134,11 +134,11 @@ TEST(Coverup, TheStudioPlansACoverupUndoablyAndTattoosTheAddedInkOnly) {
     plain.substrate = w.document()->substrate();
     plain.placement = d->job()->placement;
     plain.placement.widthMm = 40;
-    auto full = buildJobFromDesign(*design, plain);
+    auto full = buildJobFromDesign(design, plain);
     ASSERT_TRUE(full.ok()) << full.error().message;
     // Machine pixels over the old outline's core (its design pixel and neighbours are outline):
     // the whole fish inks them all, the cover-up (almost) none.
-    const QImage outline = outlineOf(*design);
+    const QImage outline = outlineOf(design);
     auto cb = liftoffMapsFromJob(*d->job());
     auto fb = liftoffMapsFromJob(*full);
     ASSERT_TRUE(cb.ok() && fb.ok());
@@ -151,7 +151,7 @@ TEST(Coverup, TheStudioPlansACoverupUndoablyAndTattoosTheAddedInkOnly) {
     };
     for (int r = 0; r < cb->height; ++r)
         for (int col = 0; col < cb->width; ++col) {
-            const int x = int((col + 0.5) * design->width / cb->width), y = int((r + 0.5) * design->height / cb->height);
+            const int x = int((col + 0.5) * design.width / cb->width), y = int((r + 0.5) * design.height / cb->height);
             bool all = true;
             for (int dy = -2; dy <= 2; ++dy)
                 for (int dx = -2; dx <= 2; ++dx) all = all && outline.valid(x + dx, y + dy) && qAlpha(outline.pixel(x + dx, y + dy)) == 255;
@@ -214,8 +214,8 @@ TEST(Coverup, PlanningIsCancellableAndAWrongJobSaysWhy) {
     CoverupRequest r;
     r.device = referenceDevice();
     r.skin = r.oldSkin = *findSubstrate("monk-03");
-    r.design = std::make_shared<const Image>(sampleDesign());
-    QImage old = outlineOf(*r.design);
+    r.design = StudioDocument::tiledDesign(sampleDesign());
+    QImage old = outlineOf(r.design->toImage());
     QByteArray png;
     {
         QBuffer buf(&png);
@@ -242,7 +242,7 @@ TEST(Coverup, PlanningIsCancellableAndAWrongJobSaysWhy) {
     jr.device.name = "Another ink set";
     jr.substrate = r.skin;
     jr.placement.widthMm = 20;
-    auto job = buildJobFromDesign(*r.design, jr);
+    auto job = buildJobFromDesign(r.design->toImage(), jr);
     ASSERT_TRUE(job.ok());
     r.setup.oldKind = ProjectCoverup::OldKind::Job;
     r.setup.bytes = jobToJson(*job);
@@ -263,9 +263,9 @@ TEST(Coverup, TheMainCanvasShowsTheCoverupAndADragAlignsIt) {
     w.show();
     ASSERT_TRUE(w.selectSubstrate(QStringLiteral("monk-08")));
     QTemporaryDir dir;
-    const auto design = w.document()->effectiveDesign();
+    const Image design = w.document()->effectiveDesign()->toImage();
     const QString oldPath = dir.filePath(QStringLiteral("old-outline.png"));
-    ASSERT_TRUE(outlineOf(*design).save(oldPath));
+    ASSERT_TRUE(outlineOf(design).save(oldPath));
     CoverupController& c = *w.coverup();
     CompareView* view = w.compareView();
     EXPECT_FALSE(view->hasCoverup());
@@ -279,13 +279,13 @@ TEST(Coverup, TheMainCanvasShowsTheCoverupAndADragAlignsIt) {
     EXPECT_EQ(view->mode(), CompareView::Mode::CoverupAlign);
     const QImage shot = view->grab().toImage();
     if (const QByteArray keep = qgetenv("SKINSCREEN_KEEP_SHOT"); !keep.isEmpty()) shot.save(QString::fromLocal8Bit(keep));
-    EXPECT_GT(view->zoom() * design->width, 500) << "the canvas's size, not a thumbnail";
+    EXPECT_GT(view->zoom() * design.width, 500) << "the canvas's size, not a thumbnail";
     // The old outline is drawn where the design's outline is (aligned by default): a pixel of the
     // outline's core shows dark in the alignment view.
-    const QImage outline = outlineOf(*design);
+    const QImage outline = outlineOf(design);
     QPoint core(-1, -1);
-    for (int y = 3; y < design->height - 3 && core.x() < 0; ++y)
-        for (int x = 3; x < design->width - 3 && core.x() < 0; ++x) {
+    for (int y = 3; y < design.height - 3 && core.x() < 0; ++y)
+        for (int x = 3; x < design.width - 3 && core.x() < 0; ++x) {
             bool all = true;
             for (int dy = -3; dy <= 3; ++dy)
                 for (int dx = -3; dx <= 3; ++dx) all = all && qAlpha(outline.pixel(x + dx, y + dy)) == 255;

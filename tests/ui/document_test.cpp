@@ -63,7 +63,7 @@ std::vector<std::function<QUndoCommand*(StudioDocument*)>> everyEdit() {
             src.path = fish().toStdString();
             src.bytes = bytes.toStdString();
             src.sha1 = sha1Hex(src.bytes);
-            return new SetDesignCommand(d, std::make_shared<const Image>(*loadDesignData(bytes, QStringLiteral("fish.svg"))), src);
+            return new SetDesignCommand(d, StudioDocument::tiledDesign(*loadDesignData(bytes, QStringLiteral("fish.svg"))), src);
         },
         [](StudioDocument* d) { return new SetSubstrateCommand(d, QStringLiteral("monk-08")); },
         [](StudioDocument* d) {
@@ -157,7 +157,7 @@ TEST(StudioDocument, SaveOpenRoundTripAndTheTitleShowsTheUnsavedMark) {
     EXPECT_EQ(bytesOf(*w2.document()), saved);
     EXPECT_EQ(w2.currentSubstrateId(), QStringLiteral("monk-06"));
     EXPECT_EQ(w2.currentStrategy(), MappingStrategy::Sgck);
-    EXPECT_EQ(w2.document()->design()->width, loadDesign(fish())->width);
+    EXPECT_EQ(w2.document()->design()->width(), loadDesign(fish())->width);
     EXPECT_FALSE(w2.document()->isModified());
     EXPECT_EQ(w2.undoStack()->count(), 0);
 }
@@ -457,7 +457,11 @@ TEST(StudioDocument, ALargeDesignOpensWhileTheWindowStaysLiveAndCancelKeepsTheOp
     ASSERT_TRUE(w.files()->openDesign(big));
     const qint64 ms = clock.elapsed();
     probe.stop();
-    EXPECT_EQ(w.document()->design()->width, 2400);
+    EXPECT_EQ(w.document()->design()->width(), 2400);
+    // Kept in tiles at the file's own 16 bits (8 bytes a pixel, not a float image's 16), the
+    // tiles the preview reads.
+    EXPECT_EQ(w.document()->design()->depth(), SampleDepth::UInt16);
+    EXPECT_LT(w.document()->design()->bytes(), std::size_t(2400) * 1600 * 8 * 4 / 3 + 1) << "level 0 and its pyramid";
     EXPECT_GE(ticks, int(ms / 10 / 3)) << "the GUI thread was blocked while the design opened (" << ms << " ms, " << ticks << " ticks)";
     EXPECT_GT(ms, 50) << "too quick to tell";
     std::printf("opened a 3.8 MP 16-bit TIFF in %lld ms; the probe fired %d times\n", static_cast<long long>(ms), ticks);

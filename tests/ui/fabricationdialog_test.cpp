@@ -32,7 +32,7 @@ TEST(FabricationDialog, PlansTheJobOffTheGuiThreadAndShowsTheTime) {
     d->setWidthMm(30);
     {
         const auto design = main.document()->effectiveDesign();
-        const double high = 30.0 * design->height / design->width;
+        const double high = 30.0 * design->height() / design->width();
         EXPECT_TRUE(d->heightText().contains(QLocale().toString(high, 'f', 1))) << "the height beside the width: " << d->heightText().toStdString();
     }
     d->setInkOrder(QStringLiteral("Y,M,C,K"));

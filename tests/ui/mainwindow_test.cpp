@@ -242,16 +242,18 @@ TEST(MainWindow, ANewDesignRefinesTheTableForItsColoursWithoutRebakingTheGrid) {
     MainWindow w;
     ASSERT_TRUE(waitForPreview(w));
     const auto first = w.previewContext();
-    ASSERT_TRUE(first && first->focus);
-    EXPECT_EQ(first->focus->width, sampleDesign().width) << "the first table is refined for the sample";
+    ASSERT_TRUE(first && first->focusTiles) << "refined for the document's design, read from its tiles";
+    EXPECT_EQ(first->focusTiles, w.document()->design());
+    EXPECT_EQ(first->focusTiles->width(), sampleDesign().width) << "the first table is refined for the sample";
     ASSERT_TRUE(w.openDesign(png));
     ASSERT_TRUE(waitForPreview(w));
     const auto second = w.previewContext();
     ASSERT_NE(second, first) << "a refocused copy: whoever still reads the first keeps it";
-    ASSERT_TRUE(second->focus);
-    EXPECT_EQ(second->focus->width, 40);
+    ASSERT_TRUE(second->focusTiles);
+    EXPECT_EQ(second->focusTiles->width(), 40);
     EXPECT_EQ(second->lut.display, first->lut.display) << "the grid is kept";
-    const LutFocus focus = LutFocus::ofImage(*second->focus, second->lutSize);
+    const LutFocus focus = focusOfTiles(*second->focusTiles, second->lutSize);
+    EXPECT_EQ(focus.used, LutFocus::ofImage(second->focusTiles->toImage(), second->lutSize).used) << "the tiles' footprint is the whole's";
     for (std::size_t cell = 0; cell < second->lut.cellBlock.size(); ++cell)
         if (second->lut.cellBlock[cell] >= 0)
             EXPECT_TRUE(focus.covers(cell)) << cell;

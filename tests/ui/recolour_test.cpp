@@ -82,10 +82,11 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
 
     // A click on the belly, in the prediction pane, picks the yellow.
     const auto design = w.document()->design();
+    const Image drawn = design->toImage();
     QPoint belly(-1, -1);
-    for (int y = 0; y < design->height && belly.x() < 0; y += 3)
-        for (int x = 0; x < design->width; x += 3)
-            if (rc.keyAt({x, y}) == yellow && design->pixel(x, y)[3] == 1.f) {
+    for (int y = 0; y < drawn.height && belly.x() < 0; y += 3)
+        for (int x = 0; x < drawn.width; x += 3)
+            if (rc.keyAt({x, y}) == yellow && drawn.pixel(x, y)[3] == 1.f) {
                 belly = {x, y};
                 break;
             }
@@ -121,7 +122,7 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     // leaving restores the design.
     auto bellyShown = [&] {
         const QImage& img = view->originalImage().full;
-        const QPoint at(belly.x() * img.width() / design->width, belly.y() * img.height() / design->height);
+        const QPoint at(belly.x() * img.width() / drawn.width, belly.y() * img.height() / drawn.height);
         return QColor(img.pixel(at)).name().toStdString();
     };
     EXPECT_EQ(bellyShown(), "#ffd500");
@@ -167,14 +168,15 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     EXPECT_EQ(view->centre(), centred);
     const auto recoloured = w.document()->effectiveDesign();
     ASSERT_NE(recoloured, design);
-    const float* b = recoloured->pixel(belly.x(), belly.y());
+    const Image recolouredPx = recoloured->toImage();
+    const float* b = recolouredPx.pixel(belly.x(), belly.y());
     EXPECT_EQ(hexColour({b[0], b[1], b[2]}), paint);
     std::size_t unchanged = 0, other = 0;
-    for (int y = 0; y < design->height; ++y)
-        for (int x = 0; x < design->width; ++x)
-            if (design->pixel(x, y)[3] > 0 && !rc.palette()->dependsOn(x, y, yellow)) {
+    for (int y = 0; y < drawn.height; ++y)
+        for (int x = 0; x < drawn.width; ++x)
+            if (drawn.pixel(x, y)[3] > 0 && !rc.palette()->dependsOn(x, y, yellow)) {
                 ++other;
-                unchanged += std::memcmp(design->pixel(x, y), recoloured->pixel(x, y), 4 * sizeof(float)) == 0;
+                unchanged += std::memcmp(drawn.pixel(x, y), recolouredPx.pixel(x, y), 4 * sizeof(float)) == 0;
             }
     EXPECT_EQ(unchanged, other);
     // The preview follows: the belly now shows as the proposal.
@@ -201,8 +203,8 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     ASSERT_TRUE(w.files()->exportRecolouredDesign(out));
     auto back = loadImage(out.toStdString());
     ASSERT_TRUE(back.ok());
-    EXPECT_EQ(back->width, design->width);
-    EXPECT_EQ(back->height, design->height);
+    EXPECT_EQ(back->width, drawn.width);
+    EXPECT_EQ(back->height, drawn.height);
     EXPECT_EQ(back->pixel(1, 1)[3], 0.f) << "transparency kept";
     // The project keeps the edit.
     const QString project = dir.filePath(QStringLiteral("fish.skinscreen"));
@@ -234,7 +236,8 @@ TEST(Recolour, TheStudioFlagsTheYellowAndRecoloursItUndoably) {
     for (int i = 0; i < 200 && !w2.document()->hasRecolouredDesign(); ++i) QTest::qWait(25);
     ASSERT_TRUE(w2.document()->hasRecolouredDesign()) << w2.document()->colourEdits().size() << " edits, palette "
                                                        << (w2.recolour()->palette() != nullptr) << " fitting " << w2.recolour()->isFitting();
-    const float* b2 = w2.document()->effectiveDesign()->pixel(belly.x(), belly.y());
+    const Image again = w2.document()->effectiveDesign()->toImage();
+    const float* b2 = again.pixel(belly.x(), belly.y());
     EXPECT_EQ(hexColour({b2[0], b2[1], b2[2]}), paint);
 }
 

@@ -223,7 +223,7 @@ void AgeingPanel::refresh() {
     const double widthMm = m_doc->placement().widthMm;
     m_prepare->start([ctx, design, widthMm](const RunControl&) -> Prepared {
         Prepared p;
-        const Image view = downscaleToFit(*design, kViewLongSide);
+        const Image view = design->fitted(kViewLongSide); // from its pyramid
         auto in = ageingInput(view, ctx->lut, ctx->device, ctx->pipeline->substrateLab(), widthMm);
         if (!in) {
             p.error = errorText(in.error());

@@ -36,10 +36,12 @@ constexpr int kProofLongSide = 2400; // the proof's layer: 8 in at 300 dpi
 constexpr int kViewLongSide = 1024;  // the canvas's (TryOnView shrinks to this anyway)
 
 // The design's prediction on the skin (or its own colours) as a try-on layer, at most `longSide`
-// pixels: the preview's table applied to a copy of that size (not applied for "As drawn").
-Result<TryOnLayer> layerFor(const PreviewContext& ctx, const Image& design, bool asDrawn, int longSide,
-                            std::shared_ptr<const Image>* predictedOut = nullptr) {
-    const Image small = downscaleToFit(design, longSide);
+// pixels: the preview's table applied to a copy of that size from the design's pyramid (not
+// applied for "As drawn").
+Result<TryOnLayer> layerFor(const PreviewContext& ctx, const TiledImage& design, bool asDrawn, int longSide,
+                            std::shared_ptr<const Image>* predictedOut = nullptr, std::shared_ptr<const Image>* smallOut = nullptr) {
+    const Image small = design.fitted(longSide);
+    if (smallOut) *smallOut = std::make_shared<const Image>(small);
     const Lab skin = ctx.pipeline->substrateLab();
     if (asDrawn) return TryOnLayer::asDrawn(small, skin);
     PreviewImages out;
@@ -203,7 +205,7 @@ bool TryOnPanel::openPhoto(const QString& given) {
     t.bytes = bytes.toStdString();
     t.sha1 = sha1Hex(t.bytes);
     const auto design = m_doc->effectiveDesign();
-    const double w = design ? design->width : 1, h = design ? design->height : 1;
+    const double w = design ? design->width() : 1, h = design ? design->height() : 1;
     // Upright in the middle, half the photo's width (or 60 % of its height) across.
     const double scale = std::min(0.5 * img->width / w, 0.6 * img->height / h);
     t.placement = TryOnPlacement::upright(w, h, {img->width / 2.0, img->height / 2.0}, scale);
@@ -256,10 +258,10 @@ void TryOnPanel::syncFromDocument() {
     m_view->setPlacement(t->placement);
     const double widthMm = t->placement.designWidthMm();
     const auto design = m_doc->effectiveDesign();
-    m_size->setText(widthMm > 0 && design && design->width > 0
+    m_size->setText(widthMm > 0 && design && design->width() > 0
                           ? tr("%1 on %2: %3 × %4 mm").arg(QString::fromStdString(t->fileName), QString::fromStdString(m_doc->substrate().name),
                                                            QLocale().toString(widthMm, 'f', 0),
-                                                           QLocale().toString(widthMm * design->height / design->width, 'f', 0))
+                                                           QLocale().toString(widthMm * design->height() / design->width(), 'f', 0))
                           : tr("%1 on %2: give the design's width or draw a ruler for its size")
                                 .arg(QString::fromStdString(t->fileName), QString::fromStdString(m_doc->substrate().name)));
 }
@@ -303,12 +305,11 @@ void TryOnPanel::exportProof(const QString& given) {
     in.skinName = QString::fromStdString(m_doc->substrate().name);
     in.skinLab = ctx->pipeline->substrateLab();
     in.strategy = QString::fromStdString(toString(ctx->strategy));
-    in.design = design;
     const auto tryOn = m_doc->tryOn();
     const Placement jobPlacement = m_doc->placement();
     const double widthMm = tryOn && tryOn->placement.designWidthMm() > 0 ? tryOn->placement.designWidthMm() : jobPlacement.widthMm;
     in.widthMm = widthMm;
-    in.heightMm = design->width > 0 ? widthMm * design->height / design->width : 0;
+    in.heightMm = design->width() > 0 ? widthMm * design->height() / design->width() : 0;
     JobRequest request;
     request.device = ctx->device;
     request.substrate = ctx->substrate;
@@ -319,9 +320,10 @@ void TryOnPanel::exportProof(const QString& given) {
     std::shared_ptr<const Image> photo = tryOn ? m_photo : nullptr;
     m_proofTask->start([in, ctx, design, photo, tryOn, request, path](const RunControl& run) mutable -> Status {
         run.report(0.05, SKS_MSG_IN("skinscreen", "predicting the design on the skin"));
-        std::shared_ptr<const Image> predicted;
-        auto layer = layerFor(*ctx, *design, false, kProofLongSide, &predicted);
+        std::shared_ptr<const Image> predicted, drawn;
+        auto layer = layerFor(*ctx, *design, false, kProofLongSide, &predicted, &drawn);
         if (!layer) return layer.error();
+        in.design = drawn; // as drawn, at the prediction's size
         in.predicted = predicted;
         in.lut = &ctx->lut;
         if (photo && tryOn) {
@@ -332,7 +334,7 @@ void TryOnPanel::exportProof(const QString& given) {
             in.tryOn = std::make_shared<const Image>(std::move(tried->image));
         }
         run.report(0.35, SKS_MSG_IN("skinscreen", "estimating the machine time"));
-        auto job = buildJobFromDesign(*design, request, run.part(0.35, 0.85));
+        auto job = buildJobFromDesign(design->toImage(), request, run.part(0.35, 0.85));
         in.machineSeconds = job ? job->estimatedSeconds() : -1; // a design too large for the bed: the time is not known
         if (run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "the proof was cancelled"));
         run.report(0.9, SKS_MSG_IN("skinscreen", "writing the proof"));

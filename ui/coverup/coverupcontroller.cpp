@@ -31,7 +31,7 @@ bool samePlan(ProjectCoverup a, ProjectCoverup b) {
 
 } // namespace
 
-Result<ProjectCoverup> coverupFromFile(const QString& path, std::optional<ProjectCoverup::OldKind> kind, const Image& design) {
+Result<ProjectCoverup> coverupFromFile(const QString& path, std::optional<ProjectCoverup::OldKind> kind, int designWidth, int designHeight) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
         return makeError(ErrorCode::IoError, "cannot read '" + path.toStdString() + "': " + f.errorString().toStdString());
@@ -52,8 +52,8 @@ Result<ProjectCoverup> coverupFromFile(const QString& path, std::optional<Projec
         auto img = loadDesignData(bytes, QFileInfo(path).fileName());
         if (!img) return img.error();
         // Same size: on top of each other; otherwise scaled to the design's width, at its top.
-        if (img->width != design.width || img->height != design.height) {
-            c.scale = img->width > 0 ? double(design.width) / img->width : 1.0;
+        if (img->width != designWidth || img->height != designHeight) {
+            c.scale = img->width > 0 ? double(designWidth) / img->width : 1.0;
             c.dx = c.dy = 0;
         }
     }
@@ -65,7 +65,7 @@ Result<CoverupOutcome> planStudioCoverup(const CoverupRequest& r, const RunContr
     auto step = [&](double x, const QString& what) { run.report(x, what.toStdString()); };
     if (!r.design || r.design->empty()) return makeError(ErrorCode::InvalidArgument, "there is no design to tattoo over the old one");
     const ProjectCoverup& c = r.setup;
-    const Image& design = *r.design;
+    const Image design = r.design->toImage(); // on the pool, for the plan at the design's every pixel
     const Mixer skin(r.device, r.skin, Colorimeter());
     const CoverupRegistration reg = registrationOf(c);
     step(0.02, CoverupController::tr("Reading the old tattoo"));
@@ -128,7 +128,7 @@ CoverupController::~CoverupController() {
 
 bool CoverupController::loadOld(const QString& path, std::optional<ProjectCoverup::OldKind> kind, QString* error) {
     const auto design = m_doc->effectiveDesign();
-    auto c = coverupFromFile(path, kind, design ? *design : Image{});
+    auto c = coverupFromFile(path, kind, design ? design->width() : 0, design ? design->height() : 0);
     if (!c) {
         if (error) *error = errorText(c.error());
         return false;

@@ -12,6 +12,8 @@
 #include <skinscreen/project/project.h>
 
 #include <QFutureWatcher>
+#include <skinscreen/preview/tiledimage.h>
+
 #include <QImage>
 #include <QObject>
 #include <QTimer>
@@ -26,7 +28,7 @@ class StudioDocument;
 /// What a plan gives the panel.
 struct CoverupOutcome {
     ProjectCoverup setup;                 ///< what was planned
-    std::shared_ptr<const Image> design;  ///< the design it was planned for
+    std::shared_ptr<const TiledImage> design;  ///< the design it was planned for
     std::shared_ptr<const CoverupPlan> plan;
     QImage oldOnSkin, planned, rule, heat; ///< the design's size
     QImage designImage;                   ///< the design as drawn, for the alignment overlay
@@ -35,7 +37,7 @@ struct CoverupOutcome {
 /// Everything a plan needs, taken on the GUI thread.
 struct CoverupRequest {
     ProjectCoverup setup;
-    std::shared_ptr<const Image> design;
+    std::shared_ptr<const TiledImage> design;
     Device device;
     Substrate skin, oldSkin;
     MappingStrategy strategy = MappingStrategy::Direct;
@@ -48,7 +50,7 @@ Result<CoverupOutcome> planStudioCoverup(const CoverupRequest& request, const Ru
 /// of the kind its name suggests (a .json file is a job, anything else an image of the design),
 /// aligned by default to fill the design's width. The file is decoded once here: a file that is
 /// not what it claims is an error that says so.
-Result<ProjectCoverup> coverupFromFile(const QString& path, std::optional<ProjectCoverup::OldKind> kind, const Image& design);
+Result<ProjectCoverup> coverupFromFile(const QString& path, std::optional<ProjectCoverup::OldKind> kind, int designWidth, int designHeight);
 
 class CoverupController : public QObject {
     Q_OBJECT

@@ -86,7 +86,8 @@ void DocumentManager::cancelOpening() {
 namespace {
 // What the pool reads of a design file: its pixels and its bytes with their hash.
 struct OpenedDesign {
-    std::optional<Result<Image>> image;
+    std::optional<Result<Image>> image; // decoded, then dropped once tiled
+    std::shared_ptr<const TiledImage> tiles;
     ImageInfo info;
     QByteArray bytes; // when small enough to embed
     qint64 size = 0;
@@ -120,6 +121,11 @@ bool DocumentManager::openDesign(const QString& path) {
             auto d = std::make_shared<OpenedDesign>();
             d->image = loadDesign(path, &d->info, options);
             if (!*d->image || run.cancelled()) return d;
+            run.report(0.7);
+            // The document keeps it in tiles at its own depth: its floats go once tiled.
+            d->tiles = StudioDocument::tiledDesign(**d->image, d->info);
+            **d->image = Image{};
+            if (run.cancelled()) return d;
             run.report(0.8);
             QFile f(path);
             if (!f.open(QIODevice::ReadOnly)) {
@@ -168,7 +174,7 @@ bool DocumentManager::openDesign(const QString& path) {
     } else {
         source.storage = ProjectDesign::Storage::Linked; // too large to embed: path and hash
     }
-    m_doc->replaceDesign(std::make_shared<const Image>(std::move(*d.image).value()), source, info);
+    m_doc->replaceDesign(d.tiles, source, info);
     // After this event: QSettings' write and fsync are a stall of their own, not part of the open's.
     QTimer::singleShot(0, this, [this, path] { addRecentFile(path); });
     emit statusMessage(tr("Opened %1 (%2).").arg(QFileInfo(path).fileName(), QString::fromStdString(info.colourNote)), 6000);
@@ -179,7 +185,8 @@ namespace {
 // What the pool reads of a project file: the project and its design.
 struct OpenedProject {
     std::optional<Result<Project>> project;
-    std::optional<Result<Image>> design;
+    std::optional<Result<Image>> design; // decoded, then dropped once tiled
+    std::shared_ptr<const TiledImage> tiles;
     ImageInfo info;
     QString warning;
 };
@@ -194,6 +201,10 @@ bool DocumentManager::openProject(const QString& path) {
             if (!*o->project || run.cancelled()) return o;
             run.report(0.3);
             o->design = loadProjectDesign(**o->project, path, &o->info, &o->warning);
+            if (*o->design) {
+                o->tiles = StudioDocument::tiledDesign(**o->design, o->info);
+                **o->design = Image{};
+            }
             run.report(1.0);
             return o;
         });
@@ -212,7 +223,7 @@ bool DocumentManager::openProject(const QString& path) {
     }
     const QString warning = o.warning;
     const ImageInfo& info = o.info;
-    m_doc->loadProject(**o.project, std::make_shared<const Image>(std::move(*o.design).value()), path, info);
+    m_doc->loadProject(**o.project, o.tiles, path, info);
     addRecentFile(path);
     emit statusMessage(warning.isEmpty() ? tr("Opened project %1.").arg(QFileInfo(path).fileName()) : warning, 8000);
     if (!warning.isEmpty()) showError(tr("Opened with a warning"), warning);
@@ -294,7 +305,7 @@ bool DocumentManager::recover(const Autosave::Recovery& r) {
         showError(tr("Cannot recover"), errorText(design.error()));
         return false;
     }
-    m_doc->loadProject(*project, std::make_shared<const Image>(std::move(design).value()), r.originalPath, info);
+    m_doc->loadProject(*project, StudioDocument::tiledDesign(*design, info), r.originalPath, info);
     m_doc->undoStack()->resetClean(); // recovered work is unsaved until the artist saves it
     Autosave::removeRecovery(r);      // this session's autosave protects it from here on
     emit statusMessage(tr("Recovered the unsaved work on %1.").arg(r.designName), 8000);
@@ -460,7 +471,7 @@ bool DocumentManager::exportRecolouredDesign(const QString& given) {
         m_parent, tr("Export Recoloured Design"), QFileInfo(m_doc->designName()).completeBaseName() + tr("-recoloured.png"),
         tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
     if (path.isEmpty()) return false;
-    if (Status s = saveImage(path.toStdString(), *m_doc->effectiveDesign(), 8); !s) {
+    if (Status s = saveTiledImage(path.toStdString(), *m_doc->effectiveDesign(), 8); !s) {
         showError(tr("Cannot export"), errorText(s.error()));
         return false;
     }
@@ -494,7 +505,7 @@ QStringList DocumentManager::exportInkMaps(const QString& dir) {
         return {};
     }
     const auto ctx = m_preview->context();
-    const Image& design = *m_doc->effectiveDesign();
+    const Image design = m_doc->effectiveDesign()->toImage();
     auto grid = machineGrid(design.width, design.height, m_doc->placement(), m_doc->machineProfile());
     if (!grid) {
         showError(tr("Cannot export"), errorText(grid.error()));

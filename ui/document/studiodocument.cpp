@@ -5,6 +5,7 @@
 #include "commands/tryoncommand.h"
 #include "commands/ageingcommand.h"
 #include "designloader.h"
+#include "previewtask.h"
 #include "commands/recolourcommand.h"
 #include "commands/setdesigncommand.h"
 #include "commands/setdevicecommand.h"
@@ -27,12 +28,16 @@ StudioDocument::StudioDocument(QObject* parent)
     m_project.device = referenceDevice();
     m_project.substrateId = kDefaultSubstrateId;
     m_project.design.storage = ProjectDesign::Storage::Sample;
-    m_design = std::make_shared<const Image>(sampleDesign());
+    m_design = tiledDesign(sampleDesign());
     connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
     connect(m_undo, &QUndoStack::indexChanged, this, [this] { emit changed(); });
 }
 
 StudioDocument::~StudioDocument() = default;
+
+std::shared_ptr<const TiledImage> StudioDocument::tiledDesign(const Image& image, const ImageInfo& info) {
+    return std::make_shared<const TiledImage>(TiledImage::fromImage(image, sampleDepthFor(info), studioExecutor()));
+}
 
 QString StudioDocument::designName() const {
     if (m_project.design.storage == ProjectDesign::Storage::Sample) return tr("Sample: fish");
@@ -48,7 +53,7 @@ const Substrate& StudioDocument::substrate() const {
     return m_model->substrate(row >= 0 ? row : 0);
 }
 
-void StudioDocument::setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info) {
+void StudioDocument::setDesign(std::shared_ptr<const TiledImage> design, const ProjectDesign& source, const ImageInfo& info) {
     m_design = std::move(design);
     m_project.design = source;
     m_info = info;
@@ -57,7 +62,7 @@ void StudioDocument::setDesign(std::shared_ptr<const Image> design, const Projec
     emit effectiveDesignChanged();
 }
 
-std::shared_ptr<const Image> StudioDocument::effectiveDesign() const {
+std::shared_ptr<const TiledImage> StudioDocument::effectiveDesign() const {
     return m_recoloured && !m_project.colourEdits.empty() ? m_recoloured : m_design;
 }
 
@@ -70,7 +75,7 @@ void StudioDocument::setColourEdits(const std::vector<ColourEdit>& edits) {
     if (had) emit effectiveDesignChanged();
 }
 
-void StudioDocument::setRecolouredDesign(std::shared_ptr<const Image> recoloured, std::shared_ptr<const Image> of) {
+void StudioDocument::setRecolouredDesign(std::shared_ptr<const TiledImage> recoloured, std::shared_ptr<const TiledImage> of) {
     if (of != m_design) return; // rendered for a design that is gone
     if (m_project.colourEdits.empty()) recoloured.reset();
     if (recoloured == m_recoloured) return;
@@ -159,7 +164,7 @@ void StudioDocument::setMachineProfile(const MachineProfile& profile) {
     emit machineProfileChanged();
 }
 
-void StudioDocument::loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path, const ImageInfo& info) {
+void StudioDocument::loadProject(const Project& project, std::shared_ptr<const TiledImage> design, const QString& path, const ImageInfo& info) {
     m_undo->clear();
     m_project = project;
     m_model->setUserSubstrates(m_project.userSubstrates);
@@ -198,12 +203,12 @@ Status StudioDocument::saveAs(const QString& path) {
     return {};
 }
 
-void StudioDocument::replaceDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info,
+void StudioDocument::replaceDesign(std::shared_ptr<const TiledImage> design, const ProjectDesign& source, const ImageInfo& info,
                                    const QString& text) {
     m_undo->push(new SetDesignCommand(this, std::move(design), source, info, text));
 }
 
-void StudioDocument::replaceDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info,
+void StudioDocument::replaceDesign(std::shared_ptr<const TiledImage> design, const ProjectDesign& source, const ImageInfo& info,
                                    std::optional<MappingStrategy> strategy, const QString& strategyName, const QString& text) {
     m_undo->beginMacro(text);
     m_undo->push(new SetDesignCommand(this, std::move(design), source, info));

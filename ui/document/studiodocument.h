@@ -14,6 +14,7 @@
 #include "substratelistmodel.h"
 
 #include <skinscreen/io/image.h>
+#include <skinscreen/preview/tiledimage.h>
 #include <skinscreen/project/project.h>
 
 #include <QObject>
@@ -33,7 +34,13 @@ public:
     ~StudioDocument() override;
 
     // What the artist edits.
-    std::shared_ptr<const Image> design() const { return m_design; }
+    /// The design in tiles at the depth of its file (sampleDepthFor(designInfo())), with its
+    /// pyramid: the preview reads it as it is; whoever needs its pixels as floats reads tiles,
+    /// bands of rows, fitted() proxies, or (on the pool) toImage().
+    std::shared_ptr<const TiledImage> design() const { return m_design; }
+    /// A design as the document keeps it, tiled on the calling thread (the open's pool; a test's,
+    /// a paste's): at sampleDepthFor(info).
+    static std::shared_ptr<const TiledImage> tiledDesign(const Image& image, const ImageInfo& info = {});
     /// Where the design came from (embedded bytes, linked path, or the sample).
     const ProjectDesign& designSource() const { return m_project.design; }
     /// What the loader found in the design's file: its colour space (embedded profile, untagged
@@ -67,7 +74,7 @@ public:
     const std::optional<ProjectAgeing>& ageing() const { return m_project.ageing; }
     /// The design as the preview, the exports and the tattoo job use it: the design with its
     /// colour edits applied once the recolour controller has rendered them, else the design.
-    std::shared_ptr<const Image> effectiveDesign() const;
+    std::shared_ptr<const TiledImage> effectiveDesign() const;
     /// Whether effectiveDesign() is the recoloured design (false while it is being rendered).
     bool hasRecolouredDesign() const { return m_recoloured != nullptr; }
 
@@ -76,10 +83,10 @@ public:
     // The edits by their intent: each is one undo step (its command), none when nothing changes.
     /// A new design (opened, dropped, pasted, re-read in another colour space); `text` names
     /// the step ("Open <file name>" when empty).
-    void replaceDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info = {},
+    void replaceDesign(std::shared_ptr<const TiledImage> design, const ProjectDesign& source, const ImageInfo& info = {},
                        const QString& text = {});
     /// A new design and, when given, the mapping strategy that goes with it, as one step.
-    void replaceDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info,
+    void replaceDesign(std::shared_ptr<const TiledImage> design, const ProjectDesign& source, const ImageInfo& info,
                        std::optional<MappingStrategy> strategy, const QString& strategyName, const QString& text);
     /// The client's skin: a library id or a user skin's; an unknown id changes nothing.
     void chooseSkin(const QString& id);
@@ -101,7 +108,7 @@ public:
     void editAgeing(std::optional<ProjectAgeing> ageing, const QString& text, bool merge = false);
 
     // The setters the commands call (no undo entry of their own).
-    void setDesign(std::shared_ptr<const Image> design, const ProjectDesign& source, const ImageInfo& info = {});
+    void setDesign(std::shared_ptr<const TiledImage> design, const ProjectDesign& source, const ImageInfo& info = {});
     /// False (and nothing changes) for an id that is neither in the library nor a user skin.
     bool setSubstrateId(const QString& id);
     /// Adds a user skin, or replaces the one with its id.
@@ -118,7 +125,7 @@ public:
     void setAgeing(const std::optional<ProjectAgeing>& ageing);
     /// The recolour controller's rendering of design() with colourEdits() (null: none). Not an
     /// edit of its own: it follows the edits.
-    void setRecolouredDesign(std::shared_ptr<const Image> recoloured, std::shared_ptr<const Image> of);
+    void setRecolouredDesign(std::shared_ptr<const TiledImage> recoloured, std::shared_ptr<const TiledImage> of);
 
     // The project file.
     /// The document as a project (the design embedded or linked as it was loaded).
@@ -126,7 +133,7 @@ public:
     Project toProject() const { return m_project; }
     /// Replaces the whole document (a project was opened or recovered); clears the undo stack.
     /// `design` is the project's design, already loaded.
-    void loadProject(const Project& project, std::shared_ptr<const Image> design, const QString& path, const ImageInfo& info = {});
+    void loadProject(const Project& project, std::shared_ptr<const TiledImage> design, const QString& path, const ImageInfo& info = {});
     /// Saves atomically to `path` and marks the document clean there.
     Status saveAs(const QString& path);
     QString filePath() const { return m_filePath; }
@@ -156,10 +163,10 @@ private:
     void touch();
 
     Project m_project;                    // everything the artist edits, as saved
-    std::shared_ptr<const Image> m_design; // m_project.design, decoded
+    std::shared_ptr<const TiledImage> m_design; // m_project.design, decoded
     ImageInfo m_info;
     quint64 m_deviceVersion = 0;
-    std::shared_ptr<const Image> m_recoloured;
+    std::shared_ptr<const TiledImage> m_recoloured;
     QString m_filePath;
     SubstrateListModel* m_model = nullptr;
     QUndoStack* m_undo = nullptr;

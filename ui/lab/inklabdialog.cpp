@@ -24,7 +24,7 @@
 
 namespace skinscreen::ui {
 
-InkLabDialog::InkLabDialog(const Device& device, const Substrate& skin, std::shared_ptr<const Image> design, QWidget* parent)
+InkLabDialog::InkLabDialog(const Device& device, const Substrate& skin, std::shared_ptr<const TiledImage> design, QWidget* parent)
     : QDialog(parent), m_device(device), m_skin(skin), m_design(std::move(design)) {
     setObjectName(QStringLiteral("inkLabDialog"));
     setWindowTitle(tr("Ink Lab — a new ink for %1").arg(QString::fromStdString(skin.name.empty() ? skin.id : skin.name)));
@@ -147,7 +147,7 @@ void InkLabDialog::run() {
             const RunControl& run) mutable -> Result<InkLabResult> {
             if (which == Targets::Design) {
                 run.report(0.01, tr("finding the design's colours this skin misses").toStdString());
-                targets = missedDesignColours(*design, device, skin);
+                targets = missedDesignColours(design->toImage(), device, skin);
                 if (targets.empty())
                     return makeError(ErrorCode::InvalidArgument,
                                      tr("Every colour of the design shows on this skin (within 5 ΔE00): a new ink has nothing to gain.").toStdString());

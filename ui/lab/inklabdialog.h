@@ -10,6 +10,7 @@
 #include "taskwatcher.h"
 
 #include <skinscreen/calibration/inklab.h>
+#include <skinscreen/preview/tiledimage.h>
 #include <skinscreen/io/image.h>
 
 #include <QDialog>
@@ -30,7 +31,7 @@ class InkLabDialog : public QDialog {
 public:
     enum class Targets { Design, ColorChecker, File };
 
-    InkLabDialog(const Device& device, const Substrate& skin, std::shared_ptr<const Image> design, QWidget* parent = nullptr);
+    InkLabDialog(const Device& device, const Substrate& skin, std::shared_ptr<const TiledImage> design, QWidget* parent = nullptr);
     ~InkLabDialog() override;
 
     void setTargets(Targets t);
@@ -61,7 +62,7 @@ private:
 
     Device m_device;
     Substrate m_skin;
-    std::shared_ptr<const Image> m_design;
+    std::shared_ptr<const TiledImage> m_design;
     std::vector<Lab> m_fileTargets;
     QString m_fileName;
     std::optional<InkLabResult> m_result;

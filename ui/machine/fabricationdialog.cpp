@@ -34,7 +34,7 @@
 namespace skinscreen::ui {
 
 
-FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const JobRequest& base, QWidget* parent)
+FabricationDialog::FabricationDialog(std::shared_ptr<const TiledImage> design, const JobRequest& base, QWidget* parent)
     : QDialog(parent), m_design(std::move(design)), m_base(base) {
     setWindowTitle(tr("Prepare Tattoo"));
     setObjectName(QStringLiteral("fabricationDialog"));
@@ -77,7 +77,7 @@ FabricationDialog::FabricationDialog(std::shared_ptr<const Image> design, const 
 // order and cartridge offsets, functional ink and a trace beside the colours.
 void FabricationDialog::buildSettingsForm(QFormLayout* form) {
     const MachineProfile& prof = m_base.profile;
-    const double aspect = m_design && m_design->width > 0 ? double(m_design->height) / m_design->width : 1.0;
+    const double aspect = m_design && m_design->width() > 0 ? double(m_design->height()) / m_design->width() : 1.0;
     m_width = new QDoubleSpinBox(this);
     m_width->setRange(1, prof.bedWidthMm);
     m_width->setDecimals(1);
@@ -334,7 +334,7 @@ void FabricationDialog::settingsChanged() {
     m_export->setEnabled(false);
     if (m_toolpath) m_toolpath->setJob(nullptr); // the views show no job that the settings no longer make
     if (m_preview && !m_traceMask) m_preview->clear();
-    const double h = m_design && m_design->width > 0 ? m_width->value() * m_design->height / m_design->width : 0;
+    const double h = m_design && m_design->width() > 0 ? m_width->value() * m_design->height() / m_design->width() : 0;
     m_summary->setText(tr("%1 x %2 mm. Press Prepare Job to plan the toolpaths and see the time.")
                            .arg(QLocale().toString(m_width->value(), 'f', 1)).arg(QLocale().toString(h, 'f', 1)));
 }
@@ -365,13 +365,13 @@ void FabricationDialog::prepare() {
         m_task.start(
             [r, design, plan = m_coverup, timed](const RunControl& run) -> Result<TattooJob> {
                 run.report(0.1, tr("Placing the added ink on the machine grid").toStdString());
-                auto job = buildCoverupJob(*plan, *design, r, run); // as `skinscreen coverup --job` builds it
+                auto job = buildCoverupJob(*plan, design->toImage(), r, run); // as `skinscreen coverup --job` builds it
                 run.report(1.0, tr("Done").toStdString());
                 return timed(std::move(job));
             });
     } else {
         m_task.start(
-            [r, design, timed](const RunControl& run) { return timed(buildJobBlocking(*design, r, run)); });
+            [r, design, timed](const RunControl& run) { return timed(buildJobBlocking(design->toImage(), r, run)); });
     }
 }
 
@@ -445,7 +445,7 @@ QString FabricationDialog::summaryText() const {
 
 bool FabricationDialog::loadTrace(const QString& path, QString* error) {
     if (!m_design) return false;
-    auto mask = loadTraceMask(path, m_design->width, m_design->height);
+    auto mask = loadTraceMask(path, m_design->width(), m_design->height());
     if (!mask) {
         if (error) *error = errorText(mask.error());
         return false;
@@ -479,7 +479,7 @@ void FabricationDialog::setTraceParameters(double width, double sheet, double cl
 
 QImage FabricationDialog::traceOverlay() const {
     if (!m_design) return QImage();
-    QImage img = toDisplayImage(*m_design).convertToFormat(QImage::Format_ARGB32);
+    QImage img = toDisplayImage(m_design->toImage()).convertToFormat(QImage::Format_ARGB32);
     if (!m_traceMask || m_traceMask->width != img.width() || m_traceMask->height != img.height()) return img;
     // The trace in a colour no design uses for it: a translucent copper over the design.
     for (int y = 0; y < img.height(); ++y)

@@ -9,6 +9,7 @@
 #include "fabricationtask.h"
 
 #include <skinscreen/coverup/coverup.h>
+#include <skinscreen/preview/tiledimage.h>
 
 #include <QDialog>
 
@@ -33,7 +34,7 @@ namespace skinscreen::ui {
 class FabricationDialog : public QDialog {
     Q_OBJECT
 public:
-    FabricationDialog(std::shared_ptr<const Image> design, const JobRequest& base, QWidget* parent = nullptr);
+    FabricationDialog(std::shared_ptr<const TiledImage> design, const JobRequest& base, QWidget* parent = nullptr);
     ~FabricationDialog() override;
 
     void setWidthMm(double mm);
@@ -101,7 +102,7 @@ private:
     void showPreview();
     JobRequest request() const;
 
-    std::shared_ptr<const Image> m_design;
+    std::shared_ptr<const TiledImage> m_design;
     std::shared_ptr<const CoverupPlan> m_coverup;
     JobRequest m_base;
     std::optional<HeightMap> m_heightMap;

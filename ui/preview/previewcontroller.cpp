@@ -26,12 +26,9 @@ QString strategyDisplayName(MappingStrategy s) {
 }
 
 PreviewController::PreviewController(StudioDocument* document, QObject* parent) : QObject(parent), m_doc(document) {
-    for (auto* w : {static_cast<QFutureWatcherBase*>(&m_bakeWatcher), static_cast<QFutureWatcherBase*>(&m_tilingWatcher)}) {
-        connect(w, &QFutureWatcherBase::progressRangeChanged, this, &PreviewController::progressRange);
-        connect(w, &QFutureWatcherBase::progressValueChanged, this, &PreviewController::progressValue);
-    }
+    connect(&m_bakeWatcher, &QFutureWatcherBase::progressRangeChanged, this, &PreviewController::progressRange);
+    connect(&m_bakeWatcher, &QFutureWatcherBase::progressValueChanged, this, &PreviewController::progressValue);
     connect(&m_bakeWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onBakeFinished);
-    connect(&m_tilingWatcher, &QFutureWatcherBase::finished, this, &PreviewController::onTilingFinished);
     // The design as recoloured (Recolour panel) is what the preview shows.
     connect(document, &StudioDocument::effectiveDesignChanged, this, &PreviewController::onDesignChanged);
     connect(document, &StudioDocument::userSubstratesChanged, this, [this] { ++m_substrateRevision; });
@@ -50,9 +47,7 @@ void PreviewController::shutdown() {
     m_prewarm.cancel();
     m_prewarm.waitForFinished();
     m_bake.cancel();
-    m_tiling.cancel();
     m_bake.waitForFinished();
-    m_tiling.waitForFinished();
     for (const auto& p : {m_look, m_shownPictures, m_finalPictures, m_designPictures})
         if (p) p->stop();
 }
@@ -60,7 +55,6 @@ void PreviewController::shutdown() {
 namespace {
 constexpr std::size_t kProxyFromPixels = 1'500'000;
 constexpr std::size_t kQuickTables = 8; // quick tables kept (about 11 MB each)
-constexpr std::size_t kLookWhileTilingFrom = 4'000'000;
 } // namespace
 
 void PreviewController::onDesignChanged() {
@@ -68,16 +62,6 @@ void PreviewController::onDesignChanged() {
     ++m_designSerial; // a look of a proxy still decoding is not shown now
     m_nextProxy.reset();
     schedule();
-    // A large design's first look does not wait for its tiles: a view-sized proxy of it through
-    // the table already baked, as while a file decodes (12 MP: tiling and the bakes took 2 s).
-    const bool decodedJustNow = m_sinceProxyLook.isValid() && m_sinceProxyLook.elapsed() < 1000;
-    if (m_design && m_design->pixelCount() >= kLookWhileTilingFrom && m_ctxBaked && !decodedJustNow) {
-        const auto proxyTask = BackgroundTask<std::shared_ptr<const Image>>::start(
-            [d = m_design](const RunControl&) { return std::make_shared<const Image>(downscaleToFit(*d, 1024)); });
-        whenFinished(this, proxyTask, [this, serial = m_designSerial](std::shared_ptr<const Image> proxy) {
-            if (serial == m_designSerial && m_stage == Stage::Tiling) previewProxy(std::move(proxy));
-        });
-    }
 }
 
 namespace {
@@ -110,7 +94,6 @@ void PreviewController::previewProxy(std::shared_ptr<const Image> proxy) {
         if (serial != m_designSerial) return; // the design opened (or another came) meanwhile
         if (!look[0].isNull()) {
             ++m_proxyShown;
-            m_sinceProxyLook.start();
             emit imagesReady(look[0], look[1], look[2], false);
         }
         if (auto next = std::exchange(m_nextProxy, nullptr)) previewProxy(std::move(next));
@@ -145,9 +128,6 @@ void PreviewController::schedule() {
     m_prewarm.cancel(); // the artist's change comes first
     switch (m_stage) {
     case Stage::Idle: startJob(); return;
-    case Stage::Tiling: // finished() starts the new work; the tiles go on if the design is the same
-        if (m_tilingFor != m_design) m_tiling.cancel();
-        return;
     case Stage::QuickBake:
     case Stage::FullBake: m_bake.cancel(); return; // at its next slice; finished() starts the new work
     case Stage::QuickLook:
@@ -171,31 +151,11 @@ void PreviewController::startJob() {
     m_jobGeneration = m_generation;
     const Key key = currentKey();
     emit busyChanged(true);
-    if (m_tiledOf != m_design) {
-        // The design in tiles at its own depth with its pyramid, on the pool (48 MP: about a second).
-        m_stage = Stage::Tiling;
-        m_tilingFor = m_design;
-        const SampleDepth depth = sampleDepthFor(m_doc->designInfo().sourceBitsPerChannel);
-        m_tiling = BackgroundTask<Tiled>::start([d = m_design, depth](const RunControl& run) {
-            Tiled t;
-            t.design = d;
-            auto tiles = std::make_shared<const TiledImage>(TiledImage::fromImage(*d, depth, studioExecutor(), run));
-            if (tiles->empty()) return t; // cancelled
-            t.tiles = tiles;
-            if (d->pixelCount() > kProxyFromPixels) { // the quick table is refined for a coarse level
-                int level = 0;
-                while (level + 1 < tiles->levels() && std::max(tiles->width(level), tiles->height(level)) > 1024) ++level;
-                t.proxy = std::make_shared<const Image>(tiles->toImage(level));
-            }
-            return t;
-        });
-        m_tilingWatcher.setFuture(m_tiling.future());
-        return;
-    }
+    if (m_tiled != m_design) adoptDesign();
     if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
         if (m_proxy) // a first look through the table as it is, refined for the last design
             startLook(m_ctx, Stage::ProxyLook);
-        else if (m_ctx->focus != m_design)
+        else if (m_ctx->focusTiles != m_design)
             startRefocus();
         else
             startLook(m_ctx, Stage::FullLook);
@@ -205,8 +165,9 @@ void PreviewController::startJob() {
     const Device& device = m_doc->device();
     m_ctx = PreviewContext::create(device, substrate, m_doc->strategy(), m_doc->lutSize());
     m_quickCtx = PreviewContext::create(device, substrate, m_doc->strategy(), 17);
-    m_ctx->focus = m_design;                          // refined where the design's colours are
-    m_quickCtx->focus = m_proxy ? m_proxy : m_design; // a coarse level's for a large design
+    m_ctx->focusTiles = m_design; // refined where the design's colours are
+    m_quickCtx->focus = m_proxy;  // a coarse level's for a large design
+    if (!m_proxy) m_quickCtx->focusTiles = m_design;
     if (auto it = m_gamutCache.find({key.deviceVersion, key.substrateId, key.substrateRevision}); it != m_gamutCache.end())
         m_quickCtx->skinGamut = it->second;
     if (m_whiteGamut && m_whiteDevice == key.deviceVersion) m_quickCtx->whiteGamut = m_whiteGamut;
@@ -274,7 +235,8 @@ void PreviewController::prewarm() {
         const Key key{QString::fromStdString(substrate.id), m_substrateRevision, m_doc->strategy(), m_doc->deviceVersion(), 17};
         if (m_quickTables.count(key)) continue;
         auto ctx = PreviewContext::create(m_doc->device(), substrate, m_doc->strategy(), 17);
-        ctx->focus = m_proxy ? m_proxy : m_design;
+        ctx->focus = m_proxy;
+        if (!m_proxy) ctx->focusTiles = m_design;
         if (auto it = m_gamutCache.find({key.deviceVersion, key.substrateId, key.substrateRevision}); it != m_gamutCache.end())
             ctx->skinGamut = it->second;
         if (m_whiteGamut && m_whiteDevice == key.deviceVersion) ctx->whiteGamut = m_whiteGamut;
@@ -289,22 +251,21 @@ void PreviewController::prewarm() {
     }
 }
 
-void PreviewController::onTilingFinished() {
-    const Tiled t = m_tilingWatcher.result();
-    if (t.tiles && t.design == m_design) {
-        m_tiled = t.tiles;
-        m_tiledOf = t.design;
-        m_proxy = t.proxy;
-        TilePictures::View view = currentView();
-        view.kind = TilePictures::Kind::Design;
-        m_designPictures = TilePictures::create(m_tiled, nullptr, false, view);
-        emit designPictureReady(m_designPictures->picture(TilePictures::Kind::Design));
+void PreviewController::adoptDesign() {
+    // The document keeps the design in tiles at its own depth with its pyramid (tiled where it
+    // was opened, on the pool): the pictures read them as they are.
+    m_tiled = m_design;
+    m_proxy.reset();
+    if (m_tiled->pixelCount() > kProxyFromPixels) { // the quick table is refined for a coarse level
+        int level = 0;
+        while (level + 1 < m_tiled->levels() && std::max(m_tiled->width(level), m_tiled->height(level)) > 1024) ++level;
+        m_proxy = std::make_shared<const Image>(m_tiled->toImage(level));
     }
-    if (m_jobGeneration == m_generation && m_tiling.cancelRequested()) {
-        stopped(); // the user cancelled
-        return;
-    }
-    startJob(); // for whatever the document now says
+    TilePictures::View view = currentView();
+    view.kind = TilePictures::Kind::Design;
+    if (m_designPictures) m_designPictures->stop();
+    m_designPictures = TilePictures::create(m_tiled, nullptr, false, view);
+    emit designPictureReady(m_designPictures->picture(TilePictures::Kind::Design));
 }
 
 void PreviewController::startRefocus() {
@@ -368,7 +329,7 @@ void PreviewController::onFirstView(TilePictures* pictures) {
             m_stage = Stage::FullBake;
             m_bake = startLutBake(m_ctx);
             m_bakeWatcher.setFuture(m_bake.future());
-        } else if (m_ctxBaked && m_ctx->focus != m_design) {
+        } else if (m_ctxBaked && m_ctx->focusTiles != m_design) {
             startRefocus();
         } else {
             startLook(m_ctx, Stage::FullLook);
@@ -403,7 +364,6 @@ void PreviewController::onStatistics(TilePictures* pictures) {
 void PreviewController::cancel() {
     m_jobGeneration = m_generation; // a pending change is cancelled too
     m_bake.cancel();
-    m_tiling.cancel();
     switch (m_stage) {
     case Stage::QuickLook:
     case Stage::ProxyLook:

@@ -83,12 +83,7 @@ signals:
     void finished();
 
 private:
-    enum class Stage { Idle, Tiling, QuickBake, QuickLook, FullBake, ProxyLook, FullLook, Statistics };
-    struct Tiled {
-        std::shared_ptr<const Image> design;
-        std::shared_ptr<const TiledImage> tiles;
-        std::shared_ptr<const Image> proxy; // a coarse level, the quick table's focus (large designs)
-    };
+    enum class Stage { Idle, QuickBake, QuickLook, FullBake, ProxyLook, FullLook, Statistics };
     struct Key {
         QString substrateId;
         quint64 substrateRevision = 0;
@@ -107,7 +102,7 @@ private:
     void startJob();
     void startRefocus();
     void startLook(std::shared_ptr<const PreviewContext> ctx, Stage stage);
-    void onTilingFinished();
+    void adoptDesign();
     void onBakeFinished();
     void onFirstView(TilePictures* pictures);
     void onStatistics(TilePictures* pictures);
@@ -122,13 +117,9 @@ private:
     TilePictures::View currentView() const;
 
     StudioDocument* m_doc;
-    std::shared_ptr<const Image> m_design;
-    std::shared_ptr<const Image> m_tiledOf; // the design m_tiled was made from
-    std::shared_ptr<const TiledImage> m_tiled;
-    std::shared_ptr<const Image> m_proxy;
-    std::shared_ptr<const Image> m_tilingFor; // what the running tiling is of
-    BackgroundTask<Tiled> m_tiling;
-    QFutureWatcher<Tiled> m_tilingWatcher;
+    std::shared_ptr<const TiledImage> m_design; // the document's, in tiles at its own depth
+    std::shared_ptr<const TiledImage> m_tiled;  // the design the pictures are of
+    std::shared_ptr<const Image> m_proxy;       // a coarse level, the quick table's focus (large designs)
     std::shared_ptr<TilePictures> m_designPictures;
     std::shared_ptr<TilePictures> m_look;          // the pictures being made (their first view)
     std::shared_ptr<TilePictures> m_shownPictures; // the pictures the canvas was last given
@@ -153,7 +144,6 @@ private:
     BackgroundTask<std::array<ViewImage, 3>> m_proxyLook;
     std::shared_ptr<const Image> m_nextProxy;
     quint64 m_designSerial = 0; // bumped when the document's design changes
-    QElapsedTimer m_sinceProxyLook; // a file's decoding looks make the tiling's proxy look needless
     // Quick (17³) tables of the skins, by key (lutSize 17): the one a skin change finds here is
     // shown at once. The skins visited, and the current one's neighbours in the list, baked in
     // the background while the studio is idle.

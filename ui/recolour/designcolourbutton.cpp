@@ -142,7 +142,7 @@ DesignColourButton::Loaded DesignColourButton::load(const Reread& r) {
     Loaded out;
     auto img = loadDesignData(QByteArray::fromStdString(r.bytes), QString::fromStdString(r.source.fileName), &out.info, r.options);
     if (img)
-        out.image = std::make_shared<const Image>(std::move(img).value());
+        out.image = StudioDocument::tiledDesign(*img, out.info);
     else
         out.error = errorText(img.error());
     return out;

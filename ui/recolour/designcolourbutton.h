@@ -8,6 +8,7 @@
 
 #include <skinscreen/colormanagement/ocio.h>
 #include <skinscreen/io/image.h>
+#include <skinscreen/preview/tiledimage.h>
 #include <skinscreen/project/project.h>
 
 #include <QToolButton>
@@ -49,7 +50,7 @@ private:
         QString space;
     };
     struct Loaded {
-        std::shared_ptr<const Image> image;
+        std::shared_ptr<const TiledImage> image; ///< tiled where it was read (the pool)
         ImageInfo info;
         QString error; ///< empty on success
     };

@@ -42,7 +42,7 @@ RecolourController::RecolourController(StudioDocument* document, PreviewControll
     connect(m_preview, &PreviewController::finished, this, &RecolourController::onPreviewFinished);
     connect(&m_fitWatcher, &QFutureWatcherBase::finished, this, [this] {
         Fitted f = m_fitWatcher.future().result();
-        if (!f.palette || &f.palette->design() != m_doc->design().get()) return; // cancelled, or for a design that is gone
+        if (!f.palette || f.palette->tiles() != m_doc->design().get()) return; // cancelled, or for a design that is gone
         m_palette = std::move(f.palette);
         m_proxy = std::move(f.proxy);
         m_picked = -1;
@@ -93,7 +93,7 @@ void RecolourController::onDesignChanged() {
     m_fit = BackgroundTask<Fitted>::start([design](const RunControl& run) -> Fitted {
         auto p = DesignPalette::fit(design, {}, run.cancelFlag());
         if (!p) return {}; // a fully transparent design has nothing to recolour
-        return {std::make_shared<const DesignPalette>(std::move(*p)), std::make_shared<const Image>(downscaleToFit(*design, kProxyLongSide))};
+        return {std::make_shared<const DesignPalette>(std::move(*p)), std::make_shared<const Image>(design->fitted(kProxyLongSide))};
     });
     m_fitWatcher.setFuture(m_fit.future());
 }
@@ -122,12 +122,17 @@ void RecolourController::render() {
     const std::vector<Rgb> colours = currentColours();
     // A design of a couple of megapixels renders in a few milliseconds: at once, not queued
     // behind a preview bake on the pool.
-    if (palette->design().pixelCount() <= 2'000'000) {
-        m_doc->setRecolouredDesign(std::make_shared<const Image>(palette->render(colours)), m_doc->design());
+    if (palette->tiles()->pixelCount() <= 2'000'000) {
+        m_doc->setRecolouredDesign(std::make_shared<const TiledImage>(palette->renderTiled(colours, std::nullopt, studioExecutor())),
+                                   m_doc->design());
         return;
     }
-    m_render = BackgroundTask<std::shared_ptr<const Image>>::start([palette, colours](const RunControl&) {
-        return std::make_shared<const Image>(palette->render(colours));
+    // In tiles at the design's own depth, a band at a time: a 48 MP design's recolouring was a
+    // second float image of 768 MB beside it.
+    m_render = BackgroundTask<std::shared_ptr<const TiledImage>>::start([palette, colours](const RunControl& run) -> std::shared_ptr<const TiledImage> {
+        auto tiles = std::make_shared<const TiledImage>(palette->renderTiled(colours, std::nullopt, studioExecutor(), run));
+        if (tiles->empty()) return nullptr; // cancelled
+        return tiles;
     });
     m_renderWatcher.setFuture(m_render.future());
 }

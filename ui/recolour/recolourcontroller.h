@@ -92,7 +92,7 @@ private:
 
     StudioDocument* m_doc;
     PreviewController* m_preview;
-    std::shared_ptr<const Image> m_fitFor;      // the design the palette is (being) fitted for
+    std::shared_ptr<const TiledImage> m_fitFor;      // the design the palette is (being) fitted for
     std::shared_ptr<const DesignPalette> m_palette;
     std::shared_ptr<const Image> m_proxy;       // the design, view-sized
     /// A fitted palette with its design's view-sized proxy (both made on the pool: a 48 MP
@@ -110,8 +110,8 @@ private:
     QFutureWatcher<std::pair<QImage, QImage>> m_liveWatcher;
     std::optional<std::vector<Rgb>> m_liveWaiting; // the latest colours asked for while one is computed
     bool m_liveWanted = false;                     // false once the drag or hover ended
-    BackgroundTask<std::shared_ptr<const Image>> m_render;
-    QFutureWatcher<std::shared_ptr<const Image>> m_renderWatcher;
+    BackgroundTask<std::shared_ptr<const TiledImage>> m_render;
+    QFutureWatcher<std::shared_ptr<const TiledImage>> m_renderWatcher;
     std::vector<ColourEdit> m_renderEdits;      // what the running render applies
     std::vector<KeyReport> m_reports;
     Lab m_skin;

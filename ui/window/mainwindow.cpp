@@ -76,13 +76,14 @@ constexpr int kAgeingViewMode = 1001;
 constexpr std::size_t kTiledOriginalFrom = 1'500'000;
 
 // A few hundred distinct colours of a design, for the gamut panel.
-std::vector<Lab> designColours(const Image& img) {
+std::vector<Lab> designColours(const TiledImage& img) {
     std::vector<Lab> out;
     std::vector<std::uint32_t> seen;
     const int step = std::max(1, int(std::sqrt(double(img.pixelCount()) / 4000.0)));
-    for (int y = 0; y < img.height; y += step)
-        for (int x = 0; x < img.width; x += step) {
-            const float* p = img.pixel(x, y);
+    float p[4];
+    for (int y = 0; y < img.height(); y += step)
+        for (int x = 0; x < img.width(); x += step) {
+            img.readPixel(0, x, y, p);
             if (p[3] < 0.5f)
                 continue;
             const std::uint32_t key = (std::uint32_t(p[0] * 31) << 10) | (std::uint32_t(p[1] * 31) << 5) | std::uint32_t(p[2] * 31);
@@ -364,7 +365,7 @@ void MainWindow::wirePreview() {
             });
     connect(m_preview, &PreviewController::designPictureReady, this, [this](const ViewImage& design) {
         const auto shown = m_doc->effectiveDesign();
-        if (!shown || shown->pixelCount() <= kTiledOriginalFrom || design.size() != QSize(shown->width, shown->height)) return;
+        if (!shown || shown->pixelCount() <= kTiledOriginalFrom || design.size() != QSize(shown->width(), shown->height())) return;
         m_shownOriginal = design;
         m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
     });
@@ -405,7 +406,10 @@ void MainWindow::wireDocument() {
     connect(m_doc, &StudioDocument::filePathChanged, this, &MainWindow::updateTitle);
 }
 
-MainWindow::~MainWindow() { m_preview->shutdown(); }
+MainWindow::~MainWindow() {
+    m_preview->shutdown();
+    m_originalTask.waitForFinished();
+}
 
 namespace {
 // The window's layout in the settings: its geometry and where its docks and toolbar are. Bumped
@@ -767,16 +771,16 @@ void MainWindow::syncStrategyBox() {
 
 void MainWindow::onDesignChanged() {
     const auto design = m_doc->effectiveDesign(); // as recoloured
-    m_view->setDesignSize(QSize(design->width, design->height)); // a recolour keeps the view
+    m_view->setDesignSize(QSize(design->width(), design->height())); // a recolour keeps the view
     // Small designs are converted here; a mid-sized one through a monitor transform (LittleCMS
     // adds about 13 ns a pixel) on the pool; a large one is drawn from the preview's tiles of it
     // (designPictureReady), never as a whole image.
     if (design->pixelCount() <= (DisplayColour::monitor()->isIdentity() ? 1'500'000u : 400'000u)) {
-        m_shownOriginal = ViewImage{toDisplayImage(*design), {}, {}};
+        m_shownOriginal = ViewImage{toDisplayImage(design->toImage()), {}, {}};
         m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
     } else if (design->pixelCount() <= kTiledOriginalFrom) {
-        const auto task = BackgroundTask<ViewImage>::start([design](const RunControl&) { return ViewImage::of(toDisplayImage(*design)); });
-        whenFinished(this, task, [this, design](ViewImage shown) {
+        m_originalTask = BackgroundTask<ViewImage>::start([design](const RunControl&) { return ViewImage::of(toDisplayImage(design->toImage())); });
+        whenFinished(this, m_originalTask, [this, design](ViewImage shown) {
             if (m_doc->effectiveDesign() != design) return; // another design came meanwhile
             m_shownOriginal = std::move(shown);
             m_view->setOriginal(m_shownOriginal, SubstrateListModel::swatch(m_doc->substrate()));
@@ -975,7 +979,7 @@ void MainWindow::useDesignImage(const QByteArray& png, const QString& fileName, 
     source.fileName = fileName.toStdString();
     source.bytes = png.toStdString();
     source.sha1 = sha1Hex(source.bytes);
-    m_doc->replaceDesign(std::make_shared<const Image>(std::move(img).value()), source, info, strategy,
+    m_doc->replaceDesign(StudioDocument::tiledDesign(*img, info), source, info, strategy,
                          strategy ? strategyDisplayName(*strategy) : QString(), tr("Use %1 as the design").arg(fileName));
 }
 

@@ -202,6 +202,9 @@ private:
     QDockWidget* m_coverupDock = nullptr;
     // What the view shows when no recolour preview is hovered.
     ViewImage m_shownOriginal, m_shownPredicted, m_shownOverlay, m_shownHeat;
+    // A mid-sized design's display image, made on the pool: waited for when the window goes (it
+    // reads the monitor's transform, which does not outlive the application).
+    BackgroundTask<ViewImage> m_originalTask;
     void showRecolourPreview(const std::pair<QImage, QImage>& images);
     void endRecolourPreview();
     MachinePanel* m_machinePanel = nullptr;

@@ -348,20 +348,27 @@ void LutRefiner::apply() {
     }
 }
 
-LutFocus LutFocus::ofImage(const Image& design, int lutSize) {
+LutFocus LutFocus::empty(int lutSize) {
     LutFocus f;
     f.size = lutSize;
-    if (lutSize < 2)
-        return f;
-    const int N = lutSize;
-    f.used.assign(static_cast<std::size_t>(N) * N * N, 0);
+    if (lutSize >= 2) f.used.assign(static_cast<std::size_t>(lutSize) * lutSize * lutSize, 0);
+    return f;
+}
+
+void LutFocus::add(const Image& part) {
+    if (size < 2) return;
     // The cell each pixel samples, exactly as sampleLut and the 8-bit path find it.
-    for (std::size_t i = 0; i < design.pixelCount(); ++i) {
-        const float* p = design.rgba.data() + i * 4;
+    for (std::size_t i = 0; i < part.pixelCount(); ++i) {
+        const float* p = part.rgba.data() + i * 4;
         if (!(p[3] > 0.f))
             continue;
-        f.used[locate(p[0], p[1], p[2], N).cell] = 1;
+        used[locate(p[0], p[1], p[2], size).cell] = 1;
     }
+}
+
+LutFocus LutFocus::ofImage(const Image& design, int lutSize) {
+    LutFocus f = empty(lutSize);
+    f.add(design);
     return f;
 }
 

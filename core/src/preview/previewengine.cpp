@@ -64,6 +64,10 @@ bool refine(PreviewContext& ctx, Executor& executor, const RunControl& run) {
     if (ctx.focus) {
         focus = LutFocus::ofImage(*ctx.focus, ctx.lutSize);
         options.focus = &focus;
+    } else if (ctx.focusTiles) {
+        focus = focusOfTiles(*ctx.focusTiles, ctx.lutSize, executor, run);
+        if (run.cancelled()) return false;
+        options.focus = &focus;
     }
     LutRefiner refiner(ctx.lut, options);
     constexpr std::size_t kPointsPerChunk = 256;
@@ -100,6 +104,31 @@ std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, st
     auto ctx = std::make_shared<PreviewContext>(baked);
     ctx->focus = std::move(design);
     return ctx;
+}
+
+std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, std::shared_ptr<const TiledImage> design) {
+    auto ctx = std::make_shared<PreviewContext>(baked);
+    ctx->focus.reset();
+    ctx->focusTiles = std::move(design);
+    return ctx;
+}
+
+LutFocus focusOfTiles(const TiledImage& design, int lutSize, Executor& executor, const RunControl& run) {
+    LutFocus total = LutFocus::empty(lutSize);
+    if (design.empty() || lutSize < 2) return total;
+    // A footprint per tile row (cells are only ever set, so their union is the whole's).
+    std::vector<LutFocus> rows(std::size_t(design.tilesY()));
+    executor.parallelFor(rows.size(), [&](std::size_t ty) {
+        rows[ty] = LutFocus::empty(lutSize);
+        Image tile;
+        for (int tx = 0; tx < design.tilesX(); ++tx) {
+            design.readTile(0, tx, int(ty), tile);
+            rows[ty].add(tile);
+        }
+    }, run);
+    for (const LutFocus& r : rows)
+        for (std::size_t c = 0; c < r.used.size(); ++c) total.used[c] |= r.used[c];
+    return total;
 }
 
 PreviewStats applyPreviewLut(const PreviewContext& ctx, const Image& design, PreviewImages& out, Executor& executor,

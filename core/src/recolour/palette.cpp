@@ -27,6 +27,23 @@ bool inked(const float* p) {
     return p[3] > kInkedAlpha && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
 }
 
+// The design's rows as float RGBA, whether it is held as an Image or in tiles (a band of rows
+// decoded at a time: a 48 MP design is never held whole as floats for its palette).
+class DesignRows {
+public:
+    DesignRows(const Image* image, const TiledImage* tiles)
+        : width(image ? image->width : tiles->width()), height(image ? image->height : tiles->height()), m_image(image) {
+        if (!image) m_tiles.emplace(*tiles);
+    }
+    const float* row(int y) { return m_image ? m_image->pixel(0, y) : m_tiles->row(y); }
+    const float* pixel(int x, int y) { return row(y) + std::size_t(x) * 4; }
+    const int width, height;
+
+private:
+    const Image* m_image;
+    std::optional<TiledRows> m_tiles;
+};
+
 struct Bin {
     double w = 0;
     double interior = 0; // share of its pixels whose four neighbours are in the same bin
@@ -276,9 +293,11 @@ Blend explain(const Rgb& c, double alpha, const std::vector<Rgb>& key, std::uint
 // private tables (the keys, triads, sails, mixes and each pixel's stored colour).
 class PaletteFit {
 public:
-    PaletteFit(std::shared_ptr<const Image> design, const PaletteOptions& options, const std::atomic<bool>* cancel)
-        : m_img(*design), m_options(options), m_cancel(cancel) {
-        p.m_design = std::move(design);
+    PaletteFit(std::shared_ptr<const Image> image, std::shared_ptr<const TiledImage> tiles, const PaletteOptions& options,
+               const std::atomic<bool>* cancel)
+        : m_img(image.get(), tiles.get()), m_options(options), m_cancel(cancel) {
+        p.m_design = std::move(image);
+        p.m_tiles = std::move(tiles);
         p.m_width = m_img.width;
         p.m_height = m_img.height;
         p.m_n = options.subdivisions;
@@ -311,7 +330,7 @@ private:
     Status assignPixels();
 
     DesignPalette p;
-    const Image& m_img;
+    DesignRows m_img;
     PaletteOptions m_options;
     const std::atomic<bool>* m_cancel;
     std::vector<Bin> m_bins;
@@ -324,24 +343,25 @@ private:
 
 // 1. The histogram of the inked pixels.
 Status PaletteFit::histogram() {
-    const Image& img = m_img;
+    DesignRows& img = m_img;
     std::vector<double> w(std::size_t(kLevels) * kLevels * kLevels, 0.0), sr(w.size(), 0.0), sg(w.size(), 0.0), sb(w.size(), 0.0),
         inner(w.size(), 0.0);
-    for (std::size_t i = 0; i < img.pixelCount(); ++i) {
-        const float* px = img.rgba.data() + 4 * i;
-        if (!inked(px)) continue;
-        const int bin = binOf(px);
-        w[std::size_t(bin)] += 1;
-        const int x = int(i % std::size_t(img.width)), y = int(i / std::size_t(img.width));
-        auto same = [&](int nx, int ny) {
-            if (nx < 0 || ny < 0 || nx >= img.width || ny >= img.height) return false;
-            const float* q = img.pixel(nx, ny);
-            return inked(q) && binOf(q) == bin;
-        };
-        if (same(x - 1, y) && same(x + 1, y) && same(x, y - 1) && same(x, y + 1)) inner[std::size_t(bin)] += 1;
-        sr[std::size_t(bin)] += px[0], sg[std::size_t(bin)] += px[1], sb[std::size_t(bin)] += px[2];
-        m_total += 1;
-        if ((i & 0xFFFFF) == 0 && cancelled()) return cancelledError();
+    for (int y = 0; y < img.height; ++y) {
+        if ((y & 63) == 0 && cancelled()) return cancelledError();
+        for (int x = 0; x < img.width; ++x) {
+            const float* px = img.pixel(x, y);
+            if (!inked(px)) continue;
+            const int bin = binOf(px);
+            w[std::size_t(bin)] += 1;
+            auto same = [&](int nx, int ny) {
+                if (nx < 0 || ny < 0 || nx >= img.width || ny >= img.height) return false;
+                const float* q = img.pixel(nx, ny);
+                return inked(q) && binOf(q) == bin;
+            };
+            if (same(x - 1, y) && same(x + 1, y) && same(x, y - 1) && same(x, y + 1)) inner[std::size_t(bin)] += 1;
+            sr[std::size_t(bin)] += px[0], sg[std::size_t(bin)] += px[1], sb[std::size_t(bin)] += px[2];
+            m_total += 1;
+        }
     }
     if (m_total == 0) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is fully transparent: there is no colour to recolour"));
     m_binIndex.assign(w.size(), -1);
@@ -560,9 +580,9 @@ public:
     }
 
     Status run() {
-        const Image& img = f.m_img;
+        DesignRows& img = f.m_img;
         for (int y = 0; y < std::min(H, kFar); ++y) fillRow(y);
-        p.m_point.assign(img.pixelCount(), kTransparent);
+        p.m_point.assign(std::size_t(W) * std::size_t(H), kTransparent);
         for (int y = 0; y < H; ++y) {
             if (y + kFar < H) fillRow(y + kFar);
             if (f.cancelled()) return cancelledError();
@@ -643,8 +663,9 @@ private:
     // assigned are kept in a ring, a bit per key for each pixel.
     void fillRow(int y) {
         std::uint16_t* out = ring.data() + std::size_t(y % R) * std::size_t(W);
+        const float* row = y < H ? f.m_img.row(y) : nullptr;
         for (int x = 0; x < W; ++x) {
-            const int k = y < H ? pureKey(f.m_img.pixel(x, y)) : -1;
+            const int k = row ? pureKey(row + std::size_t(x) * 4) : -1;
             out[x] = k >= 0 ? std::uint16_t(1u << k) : std::uint16_t(0);
         }
     }
@@ -698,14 +719,28 @@ private:
 
 Status PaletteFit::assignPixels() { return PixelAssignment(*this).run(); }
 
-Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, const PaletteOptions& options,
-                                         const std::atomic<bool>* cancel) {
-    if (!design || design->empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is empty"));
+namespace {
+Status checkOptions(const PaletteOptions& options) {
     if (options.maxKeys < 1 || options.maxKeys > 12) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "maxKeys must be 1-12"));
     if (options.keys < 0 || options.keys > 12)
         return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the number of key colours must be 1-12 (or 0: automatic)"));
     if (options.subdivisions < 2 || options.subdivisions > 40) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "subdivisions must be 2-40"));
-    return PaletteFit(std::move(design), options, cancel).run();
+    return {};
+}
+} // namespace
+
+Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const Image> design, const PaletteOptions& options,
+                                         const std::atomic<bool>* cancel) {
+    if (!design || design->empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is empty"));
+    if (Status s = checkOptions(options); !s) return s.error();
+    return PaletteFit(std::move(design), nullptr, options, cancel).run();
+}
+
+Result<DesignPalette> DesignPalette::fit(std::shared_ptr<const TiledImage> design, const PaletteOptions& options,
+                                         const std::atomic<bool>* cancel) {
+    if (!design || design->empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "the design is empty"));
+    if (Status s = checkOptions(options); !s) return s.error();
+    return PaletteFit(nullptr, std::move(design), options, cancel).run();
 }
 
 std::vector<Rgb> DesignPalette::originalColours() const {
@@ -791,27 +826,46 @@ std::vector<std::array<float, 3>> DesignPalette::pointChanges(const std::vector<
     return delta;
 }
 
-void DesignPalette::renderRows(const std::vector<Rgb>& keyColours, int y0, int y1, Image& out) const {
+void DesignPalette::renderRow(const std::vector<std::array<float, 3>>& delta, int y, const float* srcRow, float* dstRow) const {
+    const std::uint16_t* points = m_point.data() + std::size_t(y) * std::size_t(m_width);
+    for (int x = 0; x < m_width; ++x) {
+        const float* src = srcRow + 4 * std::size_t(x);
+        float* dst = dstRow + 4 * std::size_t(x);
+        const std::uint16_t pt = points[x];
+        if (pt == kTransparent) std::copy(src, src + 4, dst);
+        else applyDelta(src, dst, delta[pt]);
+    }
+}
+
+void DesignPalette::renderRows(const std::vector<Rgb>& keyColours, int y0, int y1, Image& out, int outY0) const {
     const auto delta = pointChanges(keyColours);
-    const Image& img = *m_design;
-    for (int y = std::max(0, y0); y < std::min(y1, m_height); ++y)
-        for (int x = 0; x < m_width; ++x) {
-            const std::size_t i = std::size_t(y) * m_width + x;
-            const float* src = img.rgba.data() + 4 * i;
-            float* dst = out.rgba.data() + 4 * i;
-            const std::uint16_t pt = m_point[i];
-            if (pt == kTransparent) std::copy(src, src + 4, dst);
-            else applyDelta(src, dst, delta[pt]);
-        }
+    DesignRows rows(m_design.get(), m_tiles.get());
+    for (int y = std::max(0, y0); y < std::min(y1, m_height); ++y) renderRow(delta, y, rows.row(y), out.pixel(0, y - outY0));
 }
 
 Image DesignPalette::render(const std::vector<Rgb>& keyColours) const {
     Image out;
     out.width = m_width;
     out.height = m_height;
-    out.rgba.resize(m_design->rgba.size());
+    out.rgba.resize(std::size_t(m_width) * std::size_t(m_height) * 4);
     renderRows(keyColours, 0, m_height, out);
     return out;
+}
+
+TiledImage DesignPalette::renderTiled(const std::vector<Rgb>& keyColours, std::optional<SampleDepth> depth, Executor& executor,
+                                      const RunControl& run) const {
+    const SampleDepth d = depth ? *depth : m_tiles ? m_tiles->depth() : SampleDepth::Float32;
+    const auto delta = pointChanges(keyColours);
+    Image source; // the design's band, for a tiled design
+    // A band (a tile row, 256 rows) at a time, its rows in parallel pieces.
+    return TiledImage::fromBands(m_width, m_height, d, [&](int y0, int rows, Image& band) {
+        if (m_tiles) m_tiles->readRows(y0, rows, source);
+        constexpr int kPiece = 32;
+        return executor.parallelFor(std::size_t((rows + kPiece - 1) / kPiece), [&](std::size_t k) {
+            for (int y = y0 + int(k) * kPiece; y < std::min(y0 + rows, y0 + (int(k) + 1) * kPiece); ++y)
+                renderRow(delta, y, m_tiles ? source.pixel(0, y - y0) : m_design->pixel(0, y), band.pixel(0, y - y0));
+        }, run);
+    }, executor, run);
 }
 
 void DesignPalette::renderProxy(const std::vector<Rgb>& keyColours, const Image& proxy, Image& out) const {

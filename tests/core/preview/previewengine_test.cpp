@@ -219,3 +219,25 @@ TEST(PreviewEngine, EveryStepStopsSoonAfterACancel) {
     EXPECT_LT(icc, 1.0);
     std::printf("after the cancel: bake %.3f s, apply %.3f s, tiled preview %.3f s, ICC %.3f s\n", bake, apply, tiles, icc);
 }
+
+// The studio refines its table for the design it keeps in tiles (focusTiles): the footprint read
+// tile by tile is the whole image's, so the table is the one refined for the whole.
+TEST(PreviewEngine, ATableRefinedForTheTiledDesignIsTheOneRefinedForTheWhole) {
+    const auto tiles = std::make_shared<const TiledImage>(TiledImage::fromImage(*skinscreen::testing::fishDesign(600, 400), SampleDepth::UInt8));
+    const auto whole = std::make_shared<const Image>(tiles->toImage());
+    const LutFocus a = LutFocus::ofImage(*whole, 33), b = focusOfTiles(*tiles, 33);
+    EXPECT_EQ(a.used, b.used);
+    EXPECT_GT(a.cellCount(), 20u);
+    auto byImage = monk("monk-04", MappingStrategy::Direct, 17), byTiles = monk("monk-04", MappingStrategy::Direct, 17);
+    byImage->focus = whole;
+    byTiles->focusTiles = tiles;
+    ASSERT_TRUE(bakePreviewLut(*byImage, Executor::shared()));
+    ASSERT_TRUE(bakePreviewLut(*byTiles, Executor::shared()));
+    EXPECT_GT(byImage->lut.refinedCells(), 0u);
+    EXPECT_EQ(byTiles->lut.refinedCells(), byImage->lut.refinedCells());
+    EXPECT_EQ(byTiles->lut.display, byImage->lut.display);
+    EXPECT_EQ(byTiles->lut.cellBlock, byImage->lut.cellBlock);
+    auto again = refocusedContext(*byTiles, tiles);
+    EXPECT_EQ(again->focusTiles, tiles);
+    EXPECT_EQ(again->focus, nullptr) << "the tiles are its focus now";
+}

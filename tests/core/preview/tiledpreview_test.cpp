@@ -1,5 +1,7 @@
 // The tiled design and its preview per tile (core/preview/tiledimage.h, tiledpreview.h): the same
 // pixels as the whole design through the LUT, at every depth, with alpha, in every strategy.
+#include <skinscreen/colorimetry/color.h>
+#include <skinscreen/io/files.h>
 #include <skinscreen/library/library.h>
 #include <skinscreen/preview/rowproxy.h>
 #include <skinscreen/preview/tiledpreview.h>
@@ -9,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 using namespace skinscreen;
@@ -71,6 +74,94 @@ TEST(TiledImage, KeepsTheDesignAtItsDepthWithAPyramid) {
 
 // Tiled and whole-image results identical (≤ 1 LSB) for 8- and 16-bit designs with alpha, in
 // every plane (the view modes: prediction, heat map, problem marks) and every strategy.
+// The studio's document keeps its design this way (issue 29): made a band at a time (a recolour
+// rendered into tiles, never whole as floats) it is the same tiles, byte for byte, as made from
+// the whole; Float32 keeps any image exactly; and what reads it back (rows, pixels, a walk of
+// rows, a view-sized copy, a file) gives the whole's values.
+TEST(TiledImage, MadeABandAtATimeItIsTheSameTilesAndReadsBackAsTheWhole) {
+    Image img = designAt(1037, 611, SampleDepth::UInt16, 4); // 5 × 3 tiles, cut ones at the edges
+    for (SampleDepth d : {SampleDepth::UInt8, SampleDepth::UInt16, SampleDepth::Half, SampleDepth::Float32}) {
+        SCOPED_TRACE(int(d));
+        const TiledImage whole = TiledImage::fromImage(img, d);
+        int bands = 0;
+        const TiledImage banded = TiledImage::fromBands(img.width, img.height, d, [&](int y0, int rows, Image& band) {
+            EXPECT_EQ(y0, bands * TiledImage::kTileSize) << "top to bottom, a tile row a band";
+            EXPECT_EQ(band.width, img.width);
+            EXPECT_EQ(rows, std::min(TiledImage::kTileSize, img.height - y0));
+            ++bands;
+            std::copy(img.pixel(0, y0), img.pixel(0, y0) + std::size_t(img.width) * std::size_t(rows) * 4, band.rgba.begin());
+            return true;
+        });
+        EXPECT_EQ(bands, 3);
+        ASSERT_EQ(banded.levels(), whole.levels());
+        EXPECT_EQ(banded.depth(), d);
+        for (int l = 0; l < whole.levels(); ++l)
+            for (int ty = 0; ty < whole.tilesY(l); ++ty)
+                for (int tx = 0; tx < whole.tilesX(l); ++tx) {
+                    const PixelRect r = whole.tileRect(l, tx, ty);
+                    const std::size_t n = std::size_t(r.width) * std::size_t(r.height) * 4 * (d == SampleDepth::UInt8 ? 1 : d == SampleDepth::Float32 ? 4 : 2);
+                    ASSERT_EQ(std::memcmp(whole.tileData(l, tx, ty), banded.tileData(l, tx, ty), n), 0) << "level " << l << " tile " << tx << "," << ty;
+                }
+        // Rows, single pixels and a walk of rows with a reach either way: the whole's values.
+        const Image all = whole.toImage();
+        Image rows;
+        whole.readRows(250, 20, rows); // across a tile row's edge
+        ASSERT_EQ(rows.height, 20);
+        EXPECT_EQ(std::memcmp(rows.rgba.data(), all.pixel(0, 250), rows.rgba.size() * sizeof(float)), 0);
+        float px[4];
+        whole.readPixel(0, 1036, 610, px);
+        EXPECT_EQ(std::memcmp(px, all.pixel(1036, 610), sizeof px), 0);
+        TiledRows walk(whole);
+        for (int y = 0; y < img.height; y += 7)
+            for (int dy : {0, -32, 32, -1, 1}) {
+                const int yy = std::clamp(y + dy, 0, img.height - 1);
+                ASSERT_EQ(std::memcmp(walk.row(yy), all.pixel(0, yy), std::size_t(img.width) * 4 * sizeof(float)), 0) << yy;
+            }
+        // Kept as floats, an image in [0, 1] comes back bit for bit.
+        if (d == SampleDepth::Float32) EXPECT_EQ(std::memcmp(all.rgba.data(), img.rgba.data(), img.rgba.size() * sizeof(float)), 0);
+    }
+    // A view-sized copy from the pyramid: downscaleToFit's size, and its look (the 8-bit steps
+    // of two halvings and the area average apart).
+    const TiledImage t = TiledImage::fromImage(img, SampleDepth::UInt16);
+    const Image fitted = t.fitted(300), direct = downscaleToFit(img, 300);
+    ASSERT_EQ(fitted.width, direct.width);
+    ASSERT_EQ(fitted.height, direct.height);
+    double sum = 0, n = 0;
+    for (std::size_t i = 0; i < direct.rgba.size(); i += 4)
+        if (direct.rgba[i + 3] > 0.99f && fitted.rgba[i + 3] > 0.99f) {
+            sum += deltaE2000(srgbToLab({direct.rgba[i], direct.rgba[i + 1], direct.rgba[i + 2]}),
+                              srgbToLab({fitted.rgba[i], fitted.rgba[i + 1], fitted.rgba[i + 2]}));
+            ++n;
+        }
+    ASSERT_GT(n, 1000);
+    EXPECT_LT(sum / n, 1.5) << "mean ΔE00 of the pyramid's copy to the whole's";
+    EXPECT_EQ(t.fitted(2000).width, img.width) << "a design that fits is itself";
+    // A cancelled or failing source leaves no image.
+    RunControl cancelled;
+    cancelled.cancel();
+    EXPECT_TRUE(TiledImage::fromBands(600, 600, SampleDepth::UInt8, [](int, int, Image&) { return true; }, Executor::shared(), cancelled).empty());
+    int calls = 0;
+    EXPECT_TRUE(TiledImage::fromBands(600, 600, SampleDepth::UInt8, [&](int, int, Image&) { return ++calls < 2; }).empty());
+    EXPECT_EQ(calls, 2) << "stopped at the band that failed";
+    // Written a band at a time: the bytes saveImage writes of the whole.
+    const std::string a = ::testing::TempDir() + "/tiled-a.png", b = ::testing::TempDir() + "/tiled-b.png";
+    const TiledImage eight = TiledImage::fromImage(img, SampleDepth::UInt8);
+    ASSERT_TRUE(saveTiledImage(a, eight, 8));
+    ASSERT_TRUE(saveImage(b, eight.toImage(), 8));
+    EXPECT_EQ(readTextFile(a).value(), readTextFile(b).value());
+    EXPECT_FALSE(saveTiledImage(a, TiledImage{}, 8)) << "nothing to write";
+    // The depth the document keeps a file's design at.
+    ImageInfo info;
+    EXPECT_EQ(sampleDepthFor(info), SampleDepth::Float32) << "made in memory: as it is";
+    info.sourceBitsPerChannel = 8;
+    EXPECT_EQ(sampleDepthFor(info), SampleDepth::UInt8);
+    info.colourSource = ImageInfo::ColourSource::Embedded;
+    EXPECT_EQ(sampleDepthFor(info), SampleDepth::UInt16) << "converted colours lie between the 8-bit steps";
+    info.sourceBitsPerChannel = 32;
+    info.colourSource = ImageInfo::ColourSource::Linear;
+    EXPECT_EQ(sampleDepthFor(info), SampleDepth::Half);
+}
+
 TEST(TiledPreview, TilesGiveTheWholeImagesPixelsInEveryPlaneAndStrategy) {
     int k = 0;
     for (MappingStrategy s : allMappingStrategies()) {

@@ -267,6 +267,50 @@ TEST(Recolour, OnMonk08TheYellowIsInvisibleAndTheProposalsShow) {
     EXPECT_GT(checked, 500);
 }
 
+// The studio fits the palette to its design in 8-bit tiles, read a band of rows at a time, and
+// renders the recoloured design into tiles (issue 29: a 48 MP design's recolouring was a second
+// float image of 768 MB): the same palette as of the whole image, every pixel's key the same, and
+// the recoloured tiles the whole render's at 8 bits, unedited pixels bit for bit.
+TEST(Recolour, APaletteOfTheTiledDesignIsTheWholeOnesAndRendersIntoTiles) {
+    // Taller than two tile rows, so that the fit's reach of 32 rows crosses the bands' edges.
+    const auto tiles = std::make_shared<const TiledImage>(TiledImage::fromImage(*fishDesign(700, 600), SampleDepth::UInt8));
+    const auto fish = std::make_shared<const Image>(tiles->toImage()); // the same 8-bit values, whole
+    auto whole = DesignPalette::fit(fish);
+    auto tiled = DesignPalette::fit(tiles);
+    ASSERT_TRUE(whole.ok() && tiled.ok());
+    EXPECT_EQ(tiled->tiles(), tiles.get());
+    EXPECT_EQ(tiled->image(), nullptr);
+    ASSERT_EQ(tiled->keys().size(), whole->keys().size());
+    for (std::size_t k = 0; k < whole->keys().size(); ++k) EXPECT_EQ(hexColour(tiled->keys()[k].srgb), hexColour(whole->keys()[k].srgb));
+    EXPECT_EQ(tiled->triads().size(), whole->triads().size());
+    EXPECT_EQ(tiled->blendedPixels(), whole->blendedPixels());
+    EXPECT_DOUBLE_EQ(tiled->shareOver10(), whole->shareOver10());
+    for (int y = 0; y < fish->height; ++y)
+        for (int x = 0; x < fish->width; ++x) ASSERT_EQ(tiled->keyAt(x, y), whole->keyAt(x, y)) << x << "," << y;
+    std::vector<Rgb> edited = whole->originalColours();
+    edited[1] = {0.85, 0.2, 0.55};
+    const TiledImage recoloured = tiled->renderTiled(edited);
+    EXPECT_EQ(recoloured.depth(), SampleDepth::UInt8) << "at the design's own depth";
+    const Image want = TiledImage::fromImage(whole->render(edited), SampleDepth::UInt8).toImage(), got = recoloured.toImage();
+    ASSERT_EQ(std::memcmp(want.rgba.data(), got.rgba.data(), want.rgba.size() * sizeof(float)), 0);
+    std::size_t changed = 0;
+    for (int y = 0; y < fish->height; ++y)
+        for (int x = 0; x < fish->width; ++x) {
+            const bool same = std::memcmp(got.pixel(x, y), fish->pixel(x, y), 4 * sizeof(float)) == 0;
+            if (!tiled->dependsOn(x, y, 1)) ASSERT_TRUE(same) << x << "," << y;
+            changed += !same;
+        }
+    EXPECT_GT(changed, 1000u);
+    // Rows of an Image-fitted palette go into a band as well; a cancelled render leaves no image.
+    Image band = Image::filled(fish->width, 40, 0, 0, 0, 0);
+    whole->renderRows(edited, 300, 340, band, 300);
+    const Image all = whole->render(edited);
+    EXPECT_EQ(std::memcmp(band.rgba.data(), all.pixel(0, 300), band.rgba.size() * sizeof(float)), 0);
+    RunControl stop;
+    stop.cancel();
+    EXPECT_TRUE(tiled->renderTiled(edited, std::nullopt, Executor::shared(), stop).empty());
+}
+
 TEST(Recolour, OnTheWhiteSheetTheFishHasNoProblemKeys) {
     const auto fish = fishDesign();
     auto p = DesignPalette::fit(fish);

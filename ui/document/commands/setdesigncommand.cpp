@@ -4,7 +4,7 @@
 
 namespace skinscreen::ui {
 
-SetDesignCommand::SetDesignCommand(StudioDocument* document, std::shared_ptr<const Image> design, ProjectDesign source,
+SetDesignCommand::SetDesignCommand(StudioDocument* document, std::shared_ptr<const TiledImage> design, ProjectDesign source,
                                    ImageInfo info, const QString& text)
     : m_document(document), m_new(std::move(design)), m_old(document->design()), m_newSource(std::move(source)),
       m_oldSource(document->designSource()), m_newInfo(std::move(info)), m_oldInfo(document->designInfo()),

@@ -66,6 +66,10 @@ struct LutFocus {
     int size = 0;
     std::vector<std::uint8_t> used; ///< per cell, named by its lowest node: 1 where a pixel falls
     static LutFocus ofImage(const Image& design, int lutSize);
+    /// An empty footprint for a LUT of `lutSize`, to add() a design to part by part (its tiles).
+    static LutFocus empty(int lutSize);
+    /// The cells of `part`'s pixels added (ofImage of a whole is its parts' added).
+    void add(const Image& part);
     bool covers(std::size_t cell) const { return cell < used.size() && used[cell] != 0; }
     std::size_t cellCount() const;
 };

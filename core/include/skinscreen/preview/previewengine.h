@@ -14,6 +14,7 @@
 #include <skinscreen/lut/previewpipeline.h>
 #include <skinscreen/lut/previewstats.h>
 #include <skinscreen/lut/separationlut.h>
+#include <skinscreen/preview/tiledimage.h>
 
 #include <functional>
 #include <memory>
@@ -38,6 +39,9 @@ struct PreviewContext {
     bool gridBaked = false;
     /// The design the refinement concentrates on (LutFocus); none: the whole cube.
     std::shared_ptr<const Image> focus;
+    /// The same for a design kept in tiles (the studio's), read tile by tile; used when `focus`
+    /// is not set.
+    std::shared_ptr<const TiledImage> focusTiles;
     /// The substrate's and the white sheet's gamuts: reused when given, else built by the bake.
     std::shared_ptr<const GamutDescriptor> skinGamut;
     std::shared_ptr<const GamutDescriptor> whiteGamut;
@@ -58,6 +62,10 @@ bool bakePreviewLut(PreviewContext& ctx, Executor& executor, const RunControl& r
 /// A copy of a baked context whose refinement is to follow `design` (bake it again to refine:
 /// only the refinement runs). The original stays as it is for whoever still reads it.
 std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, std::shared_ptr<const Image> design);
+std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, std::shared_ptr<const TiledImage> design);
+
+/// LutFocus::ofImage of level 0 of a tiled design, its tiles read in parallel.
+LutFocus focusOfTiles(const TiledImage& design, int lutSize, Executor& executor = Executor::shared(), const RunControl& run = {});
 
 /// Applies a baked LUT to `design` into `out` (allocated here) and returns the statistics.
 /// Cancelled: `out` is partly written and the statistics partial; check `run.cancelled()`.

@@ -31,11 +31,13 @@
 #include <skinscreen/colorimetry/color.h>
 #include <skinscreen/common/result.h>
 #include <skinscreen/io/image.h>
+#include <skinscreen/preview/tiledimage.h>
 
 #include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace skinscreen {
@@ -69,10 +71,16 @@ public:
     /// Fails (InvalidArgument) for an empty or fully transparent design, or keys out of range.
     static Result<DesignPalette> fit(std::shared_ptr<const Image> design, const PaletteOptions& options = {},
                                      const std::atomic<bool>* cancel = nullptr);
+    /// The same for a design kept in tiles (the studio's), read a band of rows at a time: the
+    /// same palette as fit(its toImage()).
+    static Result<DesignPalette> fit(std::shared_ptr<const TiledImage> design, const PaletteOptions& options = {},
+                                     const std::atomic<bool>* cancel = nullptr);
 
     const std::vector<KeyColour>& keys() const { return m_keys; }
     const std::vector<Triad>& triads() const { return m_triads; }
-    const Image& design() const { return *m_design; }
+    /// The design it was fitted to: one of the two is set, as fit was given.
+    const Image* image() const { return m_design.get(); }
+    const TiledImage* tiles() const { return m_tiles.get(); }
     int width() const { return m_width; }
     int height() const { return m_height; }
 
@@ -91,8 +99,14 @@ public:
     /// pixel moves by its sail colour's change; alpha is kept; pixels whose sail colour does not
     /// change are copied bit for bit.
     Image render(const std::vector<Rgb>& keyColours) const;
-    /// Rows [y0, y1) of render() into `out` (allocated to the design's size).
-    void renderRows(const std::vector<Rgb>& keyColours, int y0, int y1, Image& out) const;
+    /// render() in tiles at `depth` (the design's own, for a tiled design: its depth() when not
+    /// given), made a band at a time: neither the design nor the result is ever held whole as
+    /// floats. Cancelled: an empty image.
+    TiledImage renderTiled(const std::vector<Rgb>& keyColours, std::optional<SampleDepth> depth = std::nullopt,
+                           Executor& executor = Executor::shared(), const RunControl& run = {}) const;
+    /// Rows [y0, y1) of render() into `out`: rows of `out` are the design's rows from `outY0`
+    /// (0: `out` is allocated to the design's size; y0: a band of rows).
+    void renderRows(const std::vector<Rgb>& keyColours, int y0, int y1, Image& out, int outY0 = 0) const;
     /// The same, for a downscaled proxy of the design whose pixels map to the design's pixel
     /// (x·sx, y·sy): `proxy` is that downscaled design (for interactive dragging).
     void renderProxy(const std::vector<Rgb>& keyColours, const Image& proxy, Image& out) const;
@@ -118,8 +132,11 @@ private:
     /// Each stored colour's change (encoded sRGB) from the design's key colours to `keyColours`:
     /// exactly 0 where a colour does not depend on a changed key.
     std::vector<std::array<float, 3>> pointChanges(const std::vector<Rgb>& keyColours) const;
+    /// Row y of render() from the design's row `src` and pointChanges' `delta`.
+    void renderRow(const std::vector<std::array<float, 3>>& delta, int y, const float* src, float* dst) const;
 
     std::shared_ptr<const Image> m_design;
+    std::shared_ptr<const TiledImage> m_tiles;
     int m_width = 0, m_height = 0;
     int m_n = 16;
     std::vector<KeyColour> m_keys;
