@@ -218,7 +218,7 @@ void BM_FirstTableOfANewSkin(benchmark::State& state) {
     const Device& device = referenceDevice();
     static const auto white = std::make_shared<const GamutDescriptor>(GamutDescriptor::fromDevice(device, device.base));
     for (auto _ : state) {
-        auto ctx = PreviewContext::create(device, *findSubstrate(skin), MappingStrategy::Direct, 17);
+        auto ctx = PreviewContext::create(device, *findSubstrate(skin), MappingStrategy::Direct, state.range(0) == 0 ? kSketchLutSize : 17);
         ctx->sketch = state.range(0) == 0;
         ctx->whiteGamut = white;
         if (!bakePreviewLut(*ctx, Executor::shared())) state.SkipWithError("bake failed");

@@ -28,23 +28,10 @@ public:
 
     /// Runs `work(run)` on the studio's pool; `run` is cancelled by cancel(), and what it reports
     /// becomes the future's progress value and text.
-    template <typename Work> static BackgroundTask start(Work work) {
-        BackgroundTask t;
-        // The listener reaches the promise only while the work runs (the work owns it).
-        auto promiseSlot = std::make_shared<std::atomic<QPromise<T>*>>(nullptr);
-        t.m_run = RunControl([promiseSlot](double fraction, const Message& what) {
-            if (QPromise<T>* p = promiseSlot->load())
-                p->setProgressValueAndText(int(std::clamp(fraction, 0.0, 1.0) * 1000), translated(what));
-        });
-        t.m_future = QtConcurrent::run(studioPool(), [work = std::move(work), run = t.m_run, promiseSlot](QPromise<T>& promise) mutable {
-            yieldToTheGuiThread();
-            promise.setProgressRange(0, 1000);
-            *promiseSlot = &promise;
-            promise.addResult(work(static_cast<const RunControl&>(run)));
-            *promiseSlot = nullptr;
-        });
-        return t;
-    }
+    template <typename Work> static BackgroundTask start(Work work) { return startOn(studioPool(), &yieldToTheGuiThread, std::move(work)); }
+    /// The same for work nobody waits to see (a large design's palette fit): on its own thread
+    /// at a lower priority than the studio's other work (studioIdlePool()).
+    template <typename Work> static BackgroundTask startIdle(Work work) { return startOn(studioIdlePool(), &yieldToTheStudio, std::move(work)); }
 
     QFuture<T> future() const { return m_future; }
     /// Asks the work to stop at its next check.
@@ -59,6 +46,24 @@ public:
     T result() const { return m_future.result(); }
 
 private:
+    template <typename Work> static BackgroundTask startOn(QThreadPool* pool, void (*lower)(), Work work) {
+        BackgroundTask t;
+        // The listener reaches the promise only while the work runs (the work owns it).
+        auto promiseSlot = std::make_shared<std::atomic<QPromise<T>*>>(nullptr);
+        t.m_run = RunControl([promiseSlot](double fraction, const Message& what) {
+            if (QPromise<T>* p = promiseSlot->load())
+                p->setProgressValueAndText(int(std::clamp(fraction, 0.0, 1.0) * 1000), translated(what));
+        });
+        t.m_future = QtConcurrent::run(pool, [work = std::move(work), run = t.m_run, promiseSlot, lower](QPromise<T>& promise) mutable {
+            lower();
+            promise.setProgressRange(0, 1000);
+            *promiseSlot = &promise;
+            promise.addResult(work(static_cast<const RunControl&>(run)));
+            *promiseSlot = nullptr;
+        });
+        return t;
+    }
+
     QFuture<T> m_future;
     RunControl m_run;
 };

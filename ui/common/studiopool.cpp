@@ -19,4 +19,12 @@ void yieldToTheGuiThread() {
 #endif
 }
 
+void yieldToTheStudio() {
+#ifdef __linux__
+    const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+    errno = 0;
+    if (getpriority(PRIO_PROCESS, tid) < 15 && errno == 0) setpriority(PRIO_PROCESS, tid, 15);
+#endif
+}
+
 } // namespace skinscreen::ui

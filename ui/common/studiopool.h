@@ -15,6 +15,10 @@ namespace skinscreen::ui {
 /// while a 48 MP design decoded and tiled on both cores of the VM (studio_benchmarks). Nice, not
 /// SCHED_IDLE: other busy processes must not starve the preview.
 void yieldToTheGuiThread();
+/// The same for work nobody waits to see (the palette's fit of a large design, tens of seconds
+/// on one thread): nice 15, so that what the artist waits for (a new skin's first look, at nice
+/// 5) gets nine tenths of a core it shares with it, not half.
+void yieldToTheStudio();
 
 inline QThreadPool* studioPool() {
     static QThreadPool* pool = [] {
@@ -26,6 +30,18 @@ inline QThreadPool* studioPool() {
         // behind a task's conversion (48 MP: a 0.37 s stall in QRasterPaintEngine::drawLines).
         QThreadPool* global = QThreadPool::globalInstance();
         global->setMaxThreadCount(std::max(global->maxThreadCount(), 2 * std::max(2, QThread::idealThreadCount()) + 2));
+        return p;
+    }();
+    return pool;
+}
+
+/// One thread for work nobody waits to see (BackgroundTask::startIdle): at nice 15, so that on
+/// two cores a 48 MP palette fit takes a tenth of the core a new skin's sketch needs, not half
+/// of it (a skin change's first look came in 130 ms instead of under 100 while the fit ran).
+inline QThreadPool* studioIdlePool() {
+    static QThreadPool* pool = [] {
+        auto* p = new QThreadPool; // lives as long as the process, like the others
+        p->setMaxThreadCount(1);
         return p;
     }();
     return pool;

@@ -124,7 +124,7 @@ bool DocumentManager::openDesign(const QString& path) {
             run.report(0.7);
             // The document keeps it in tiles at its own depth: its floats go once tiled.
             d->tiles = StudioDocument::tiledDesign(**d->image, d->info);
-            **d->image = Image{};
+            releaseImage(**d->image);
             if (run.cancelled()) return d;
             run.report(0.8);
             QFile f(path);
@@ -203,7 +203,7 @@ bool DocumentManager::openProject(const QString& path) {
             o->design = loadProjectDesign(**o->project, path, &o->info, &o->warning);
             if (*o->design) {
                 o->tiles = StudioDocument::tiledDesign(**o->design, o->info);
-                **o->design = Image{};
+                releaseImage(**o->design);
             }
             run.report(1.0);
             return o;

@@ -153,7 +153,7 @@ void PreviewController::startJob() {
     emit busyChanged(true);
     if (m_tiled != m_design) adoptDesign();
     if (m_ctx && key == m_ctxKey && m_ctxBaked) { // only the design changed
-        if (m_proxy) // a first look through the table as it is, refined for the last design
+        if (m_large) // a first look through the table as it is, refined for the last design
             startLook(m_ctx, Stage::ProxyLook);
         else if (m_ctx->focusTiles != m_design)
             startRefocus();
@@ -166,8 +166,8 @@ void PreviewController::startJob() {
     m_ctx = PreviewContext::create(device, substrate, m_doc->strategy(), m_doc->lutSize());
     m_quickCtx = PreviewContext::create(device, substrate, m_doc->strategy(), 17);
     m_ctx->focusTiles = m_design; // refined where the design's colours are
-    m_quickCtx->focus = m_proxy;  // a coarse level's for a large design
-    if (!m_proxy) m_quickCtx->focusTiles = m_design;
+    m_quickCtx->focusTiles = m_design;
+    m_quickCtx->focusLevel = m_focusLevel; // a coarse level's for a large design
     if (auto it = m_gamutCache.find({key.deviceVersion, key.substrateId, key.substrateRevision}); it != m_gamutCache.end())
         m_quickCtx->skinGamut = it->second;
     if (m_whiteGamut && m_whiteDevice == key.deviceVersion) m_quickCtx->whiteGamut = m_whiteGamut;
@@ -185,9 +185,18 @@ void PreviewController::startJob() {
     // A skin whose gamut is not known yet (0.15-0.25 s to build with its table): a sketch first, from a
     // tenth of its mixtures, then the full table builds the gamut (GamutSamplingOptions::sketch).
     m_sketch = !m_quickCtx->skinGamut;
+    if (m_sketch) { // on a coarser grid too (kSketchLutSize): the gamut is most of its time
+        auto sketch = PreviewContext::create(device, substrate, m_doc->strategy(), kSketchLutSize);
+        sketch->focusTiles = m_design;
+        sketch->whiteGamut = m_quickCtx->whiteGamut;
+        m_quickCtx = std::move(sketch);
+    }
     m_quickCtx->sketch = m_sketch;
     if (m_sketch && m_quickCtx->whiteGamut) m_ctx->whiteGamut = m_quickCtx->whiteGamut;
     m_stage = Stage::QuickBake;
+    // The old look stops making tiles while the new one bakes: on two cores its zooms' tiles
+    // took half the CPU of the sketch the artist waits for.
+    if (m_shownPictures) m_shownPictures->setPaused(true);
     m_bake = startLutBake(m_quickCtx);
     m_bakeWatcher.setFuture(m_bake.future());
 }
@@ -235,8 +244,8 @@ void PreviewController::prewarm() {
         const Key key{QString::fromStdString(substrate.id), m_substrateRevision, m_doc->strategy(), m_doc->deviceVersion(), 17};
         if (m_quickTables.count(key)) continue;
         auto ctx = PreviewContext::create(m_doc->device(), substrate, m_doc->strategy(), 17);
-        ctx->focus = m_proxy;
-        if (!m_proxy) ctx->focusTiles = m_design;
+        ctx->focusTiles = m_design;
+        ctx->focusLevel = m_focusLevel;
         if (auto it = m_gamutCache.find({key.deviceVersion, key.substrateId, key.substrateRevision}); it != m_gamutCache.end())
             ctx->skinGamut = it->second;
         if (m_whiteGamut && m_whiteDevice == key.deviceVersion) ctx->whiteGamut = m_whiteGamut;
@@ -255,12 +264,14 @@ void PreviewController::adoptDesign() {
     // The document keeps the design in tiles at its own depth with its pyramid (tiled where it
     // was opened, on the pool): the pictures read them as they are.
     m_tiled = m_design;
-    m_proxy.reset();
-    if (m_tiled->pixelCount() > kProxyFromPixels) { // the quick table is refined for a coarse level
-        int level = 0;
-        while (level + 1 < m_tiled->levels() && std::max(m_tiled->width(level), m_tiled->height(level)) > 1024) ++level;
-        m_proxy = std::make_shared<const Image>(m_tiled->toImage(level));
-    }
+    // A large design's quick table is refined for a coarse level of it (read from its tiles
+    // in the bake, on the pool: made whole here it was 12 MB of fresh floats, 27 ms of the GUI
+    // thread's page faults at 48 MP).
+    m_large = m_tiled->pixelCount() > kProxyFromPixels;
+    m_focusLevel = 0;
+    if (m_large)
+        while (m_focusLevel + 1 < m_tiled->levels() && std::max(m_tiled->width(m_focusLevel), m_tiled->height(m_focusLevel)) > 1024)
+            ++m_focusLevel;
     TilePictures::View view = currentView();
     view.kind = TilePictures::Kind::Design;
     if (m_designPictures) m_designPictures->stop();
@@ -289,6 +300,7 @@ void PreviewController::startLook(std::shared_ptr<const PreviewContext> ctx, Sta
 }
 
 void PreviewController::stopped() {
+    if (m_shownPictures) m_shownPictures->setPaused(false); // the look stays: it serves the canvas again
     emit busyChanged(false);
     m_stage = Stage::Idle;
     m_shownGeneration = m_generation; // the user chose to stop; nothing more is coming

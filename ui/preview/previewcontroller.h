@@ -119,7 +119,8 @@ private:
     StudioDocument* m_doc;
     std::shared_ptr<const TiledImage> m_design; // the document's, in tiles at its own depth
     std::shared_ptr<const TiledImage> m_tiled;  // the design the pictures are of
-    std::shared_ptr<const Image> m_proxy;       // a coarse level, the quick table's focus (large designs)
+    bool m_large = false;  // a first look at a new design through the last table (large designs)
+    int m_focusLevel = 0;  // the level the quick tables are refined for (a coarse one for large designs)
     std::shared_ptr<TilePictures> m_designPictures;
     std::shared_ptr<TilePictures> m_look;          // the pictures being made (their first view)
     std::shared_ptr<TilePictures> m_shownPictures; // the pictures the canvas was last given

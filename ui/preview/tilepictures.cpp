@@ -65,6 +65,13 @@ void TilePictures::stop() {
     worker.waitForFinished();
 }
 
+void TilePictures::setPaused(bool paused) {
+    std::lock_guard lock(m_mutex);
+    m_paused = paused;
+    const bool statisticsLeft = m_statistics && m_nextStatisticsRow < m_design->tilesY(0);
+    if (!paused && (m_pending || statisticsLeft)) startWorker();
+}
+
 void TilePictures::stopStatistics() {
     std::lock_guard lock(m_mutex);
     m_statistics = false;
@@ -130,7 +137,7 @@ TilePictures::View TilePictures::lastView() const {
 }
 
 void TilePictures::startWorker() { // under m_mutex
-    if (m_running || m_run.cancelled()) return;
+    if (m_running || m_run.cancelled() || m_paused) return;
     m_running = true;
     // `this` outlives the worker: the destructor stops it and waits.
     m_worker = QtConcurrent::run(studioPool(), [this] {
@@ -145,6 +152,10 @@ void TilePictures::work(const RunControl& run) {
         std::optional<Request> r;
         {
             std::lock_guard lock(m_mutex);
+            if (m_paused) { // setPaused(false) starts it again
+                m_running = false;
+                return;
+            }
             r = std::exchange(m_pending, std::nullopt);
             const bool statisticsLeft = m_statistics && m_nextStatisticsRow < m_design->tilesY(0);
             if (run.cancelled() || (!r && !statisticsLeft)) {
@@ -195,7 +206,8 @@ bool TilePictures::serve(const Request& r, const RunControl& run) {
     }
     std::stable_sort(wanted.begin(), wanted.end(), [](const Wanted& a, const Wanted& b) { return a.distance < b.distance; });
     std::atomic<int> done{0};
-    return studioExecutor().parallelFor(wanted.size(), [&](std::size_t k) {
+    const bool served = studioExecutor().parallelFor(wanted.size(), [&](std::size_t k) {
+        if (m_paused.load(std::memory_order_relaxed)) return; // the rest when resumed
         const Wanted& w = wanted[k];
         if (m_preview && !m_preview->render(w.level, m_design->tileRect(w.level, w.tx, w.ty), planes, studioExecutor(), run)) // one tile: on this thread
             return;
@@ -207,6 +219,12 @@ bool TilePictures::serve(const Request& r, const RunControl& run) {
         }
         if (++done % 8 == 0) QMetaObject::invokeMethod(this, &TilePictures::tilesReady, Qt::QueuedConnection);
     }, run);
+    if (m_paused) { // what is left of it is asked for again when resumed (unless the canvas asked anew)
+        std::lock_guard lock(m_mutex);
+        if (!m_pending) m_pending = r;
+        return false;
+    }
+    return served;
 }
 
 void hatchOutOfGamut(QImage& image, const std::uint8_t* outOfGamut, int x0, int y0) {

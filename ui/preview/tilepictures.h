@@ -78,6 +78,11 @@ public:
     void stop();
     /// No more statistics (the pictures still serve the canvas).
     void stopStatistics();
+    /// Paused, the worker makes no tile (it stops within the tile it is making) and the canvas
+    /// draws what is made, coarser tiles where one is missing: a skin's new look is being baked
+    /// and the old look's tiles would take half its CPU (a zoom after the change asked for
+    /// dozens). Resumed, what the canvas asked for meanwhile is made.
+    void setPaused(bool paused);
 
 signals:
     /// Some tiles of what the view shows were made: repaint.
@@ -117,6 +122,7 @@ private:
     std::optional<Request> m_pending;
     View m_lastView;
     bool m_running = false;
+    std::atomic<bool> m_paused{false};
     bool m_firstViewSent = false;
     bool m_statisticsSent = false;
     int m_nextStatisticsRow = 0; // of level 0's tiles

@@ -90,7 +90,9 @@ void RecolourController::onDesignChanged() {
     m_marks = QImage();
     emit paletteChanged();
     emit marksChanged(m_marks);
-    m_fit = BackgroundTask<Fitted>::start([design](const RunControl& run) -> Fitted {
+    // Tens of seconds for a large, noisy design: below the preview's priority, so that a skin's
+    // first look never waits on it.
+    m_fit = BackgroundTask<Fitted>::startIdle([design](const RunControl& run) -> Fitted {
         auto p = DesignPalette::fit(design, {}, run.cancelFlag());
         if (!p) return {}; // a fully transparent design has nothing to recolour
         return {std::make_shared<const DesignPalette>(std::move(*p)), std::make_shared<const Image>(design->fitted(kProxyLongSide))};

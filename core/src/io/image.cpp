@@ -11,6 +11,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string_view>
+#ifdef __linux__
+#include <sched.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
 #include <memory>
 #include <sstream>
 
@@ -389,6 +394,25 @@ Image resampleArea(const Image& src, int columns, int rows) {
         }
     }
     return out;
+}
+
+void releaseImage(Image& image) {
+#ifdef __linux__
+    const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
+    const std::size_t bytes = image.rgba.size() * sizeof(float);
+    if (bytes >= (std::size_t(64) << 20)) {
+        auto* begin = reinterpret_cast<std::uint8_t*>(image.rgba.data());
+        std::uint8_t* first = reinterpret_cast<std::uint8_t*>((reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page);
+        std::uint8_t* end = begin + bytes;
+        constexpr std::size_t kPiece = std::size_t(16) << 20;
+        for (std::uint8_t* p = first; p + page <= end; p += kPiece) {
+            const std::size_t n = std::min<std::size_t>(kPiece, std::size_t(end - p) / page * page);
+            madvise(p, n, MADV_DONTNEED); // the pages go; the mapping stays (read-locked, not write-locked)
+            sched_yield();
+        }
+    }
+#endif
+    image = Image{};
 }
 
 Image downscaleToFit(const Image& src, int longSide) {

@@ -65,7 +65,8 @@ bool refine(PreviewContext& ctx, Executor& executor, const RunControl& run) {
         focus = LutFocus::ofImage(*ctx.focus, ctx.lutSize);
         options.focus = &focus;
     } else if (ctx.focusTiles) {
-        focus = focusOfTiles(*ctx.focusTiles, ctx.lutSize, executor, run);
+        focus = focusOfTiles(*ctx.focusTiles, ctx.lutSize, executor, run,
+                             std::clamp(ctx.focusLevel, 0, ctx.focusTiles->empty() ? 0 : ctx.focusTiles->levels() - 1));
         if (run.cancelled()) return false;
         options.focus = &focus;
     }
@@ -110,19 +111,20 @@ std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, st
     auto ctx = std::make_shared<PreviewContext>(baked);
     ctx->focus.reset();
     ctx->focusTiles = std::move(design);
+    ctx->focusLevel = 0; // the whole design
     return ctx;
 }
 
-LutFocus focusOfTiles(const TiledImage& design, int lutSize, Executor& executor, const RunControl& run) {
+LutFocus focusOfTiles(const TiledImage& design, int lutSize, Executor& executor, const RunControl& run, int level) {
     LutFocus total = LutFocus::empty(lutSize);
     if (design.empty() || lutSize < 2) return total;
     // A footprint per tile row (cells are only ever set, so their union is the whole's).
-    std::vector<LutFocus> rows(std::size_t(design.tilesY()));
+    std::vector<LutFocus> rows(std::size_t(design.tilesY(level)));
     executor.parallelFor(rows.size(), [&](std::size_t ty) {
         rows[ty] = LutFocus::empty(lutSize);
         Image tile;
-        for (int tx = 0; tx < design.tilesX(); ++tx) {
-            design.readTile(0, tx, int(ty), tile);
+        for (int tx = 0; tx < design.tilesX(level); ++tx) {
+            design.readTile(level, tx, int(ty), tile);
             rows[ty].add(tile);
         }
     }, run);

@@ -72,28 +72,32 @@ TEST(PreviewEngine, ASketchOfASkinIsCloseToItsFullTable) {
     for (const char* id : {"monk-02", "monk-08"})
         for (MappingStrategy s : {MappingStrategy::Direct, MappingStrategy::Sgck}) {
             SCOPED_TRACE(std::string(id) + " " + toString(s));
-            auto full = monk(id, s), sketch = monk(id, s);
+            // The studio's sketch: its own coarse gamut on a 13³ grid, against the 17³ quick table.
+            auto full = monk(id, s), sketch = monk(id, s, kSketchLutSize);
             ASSERT_TRUE(bakePreviewLut(*full, Executor::shared()));
             sketch->sketch = true;
             sketch->whiteGamut = full->whiteGamut; // kept by the studio from the first bake
             ASSERT_TRUE(bakePreviewLut(*sketch, Executor::shared()));
             EXPECT_TRUE(sketch->lut.blocks.empty()) << "a sketch is not refined";
             EXPECT_FALSE(full->lut.blocks.empty());
+            EXPECT_EQ(sketch->lut.size, kSketchLutSize);
             EXPECT_NE(sketch->skinGamut->volume(), full->skinGamut->volume()) << "its own, coarser gamut";
+            // Compared where the full table has its nodes: the sketch interpolates between its own.
             double sum = 0, worst = 0;
             const std::size_t n = full->lut.nodeCount();
+            const int N = full->lut.size;
             for (std::size_t i = 0; i < n; ++i) {
-                const float* a = full->lut.display.data() + i * 3;
-                const float* b = sketch->lut.display.data() + i * 3;
-                const double d = deltaE2000(srgbToLab(Rgb{a[0], a[1], a[2]}), srgbToLab(Rgb{b[0], b[1], b[2]}));
+                const float r = float(i % N) / (N - 1), g = float((i / N) % N) / (N - 1), b = float(i / (std::size_t(N) * N)) / (N - 1);
+                const LutSample x = sampleLut(full->lut, r, g, b), y = sampleLut(sketch->lut, r, g, b);
+                const double d = deltaE2000(srgbToLab(Rgb{x.r, x.g, x.b}), srgbToLab(Rgb{y.r, y.g, y.b}));
                 sum += d;
                 worst = std::max(worst, d);
             }
-            std::printf("%s %s: sketch vs full 17^3 table: mean %.2f, max %.2f dE00\n", id, toString(s).c_str(), sum / n, worst);
-            // Measured: Monk 02 0.14 / 0.22 mean, Monk 08 1.1 / 1.1 (the dark skin's gamut is
-            // the one a coarse sampling misses most), at most 8.
-            EXPECT_LT(sum / n, std::string(id) == "monk-02" ? 0.4 : 1.5);
-            EXPECT_LT(worst, 10.0);
+            std::printf("%s %s: 13^3 sketch vs full 17^3 table: mean %.2f, max %.2f dE00\n", id, toString(s).c_str(), sum / n, worst);
+            // Measured: Monk 02 0.28 / 0.33 mean, Monk 08 1.17 / 1.16 (the dark skin's gamut is
+            // the one a coarse sampling misses most), at most 7 (0.14-1.1 on a 17^3 sketch grid).
+            EXPECT_LT(sum / n, std::string(id) == "monk-02" ? 0.6 : 1.6);
+            EXPECT_LT(worst, 12.0);
         }
 }
 
@@ -228,6 +232,8 @@ TEST(PreviewEngine, ATableRefinedForTheTiledDesignIsTheOneRefinedForTheWhole) {
     const LutFocus a = LutFocus::ofImage(*whole, 33), b = focusOfTiles(*tiles, 33);
     EXPECT_EQ(a.used, b.used);
     EXPECT_GT(a.cellCount(), 20u);
+    // A coarse level's footprint (a large design's quick table) is that level's whole image's.
+    EXPECT_EQ(focusOfTiles(*tiles, 17, Executor::shared(), {}, 1).used, LutFocus::ofImage(tiles->toImage(1), 17).used);
     auto byImage = monk("monk-04", MappingStrategy::Direct, 17), byTiles = monk("monk-04", MappingStrategy::Direct, 17);
     byImage->focus = whole;
     byTiles->focusTiles = tiles;
@@ -240,4 +246,5 @@ TEST(PreviewEngine, ATableRefinedForTheTiledDesignIsTheOneRefinedForTheWhole) {
     auto again = refocusedContext(*byTiles, tiles);
     EXPECT_EQ(again->focusTiles, tiles);
     EXPECT_EQ(again->focus, nullptr) << "the tiles are its focus now";
+    EXPECT_EQ(again->focusLevel, 0);
 }

@@ -99,6 +99,12 @@ struct ImageLoadOptions {
 Result<Image> loadImage(const std::string& path, ImageInfo* info = nullptr,
                         const ImageLoadOptions& options = {});
 
+/// Empties `image`, handing its memory back to the system a few megabytes at a time first (on
+/// Linux, madvise(MADV_DONTNEED) in 16 MB pieces): freeing a 48 MP design's 768 MB of floats in
+/// one munmap held the process's memory map for tens of milliseconds, and the GUI thread's page
+/// faults waited for it (a 45-52 ms stall as a large design's open ended).
+void releaseImage(Image& image);
+
 /// Area-averages a straight-alpha image onto `columns` × `rows` pixels, premultiplied so that
 /// transparent edges do not darken; non-finite values count as transparent black. Hand-written:
 /// the result must be exact area coverage (the machine grid is one needle footprint a pixel), and

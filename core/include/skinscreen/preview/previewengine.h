@@ -22,6 +22,10 @@
 
 namespace skinscreen {
 
+/// The grid of a sketch's table (PreviewContext::sketch): 13³ nodes, 2,197 against the quick
+/// table's 4,913 (BM_FirstTableOfANewSkin: 97 -> 82 ms on Monk 02; the gamut is most of the rest).
+inline constexpr int kSketchLutSize = 13;
+
 /// One (device, substrate, strategy) and its LUT. The LUT is written by the bake and read-only
 /// once the bake has returned.
 struct PreviewContext {
@@ -42,6 +46,8 @@ struct PreviewContext {
     /// The same for a design kept in tiles (the studio's), read tile by tile; used when `focus`
     /// is not set.
     std::shared_ptr<const TiledImage> focusTiles;
+    /// The level of focusTiles the refinement follows (a coarse one: a large design's quick look).
+    int focusLevel = 0;
     /// The substrate's and the white sheet's gamuts: reused when given, else built by the bake.
     std::shared_ptr<const GamutDescriptor> skinGamut;
     std::shared_ptr<const GamutDescriptor> whiteGamut;
@@ -64,8 +70,9 @@ bool bakePreviewLut(PreviewContext& ctx, Executor& executor, const RunControl& r
 std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, std::shared_ptr<const Image> design);
 std::shared_ptr<PreviewContext> refocusedContext(const PreviewContext& baked, std::shared_ptr<const TiledImage> design);
 
-/// LutFocus::ofImage of level 0 of a tiled design, its tiles read in parallel.
-LutFocus focusOfTiles(const TiledImage& design, int lutSize, Executor& executor = Executor::shared(), const RunControl& run = {});
+/// LutFocus::ofImage of a level of a tiled design (its toImage(level)), its tiles read in parallel.
+LutFocus focusOfTiles(const TiledImage& design, int lutSize, Executor& executor = Executor::shared(), const RunControl& run = {},
+                      int level = 0);
 
 /// Applies a baked LUT to `design` into `out` (allocated here) and returns the statistics.
 /// Cancelled: `out` is partly written and the statistics partial; check `run.cancelled()`.
