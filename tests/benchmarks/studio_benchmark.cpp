@@ -173,6 +173,8 @@ void artistScenario(MainWindow& w, benchmark::State& state, double openedAt, QEl
     }
     while (w.isPreviewRunning()) done.wait(20);
     QTest::qWait(200);
+    if (qEnvironmentVariableIsSet("SKINSCREEN_STALL_TRACE")) // each change, in the order of the skins
+        for (std::size_t i = 0; i < skinToLook.size(); ++i) std::fprintf(stderr, "skin change %zu: first look in %.1f ms\n", i + 1, skinToLook[i]);
     std::sort(skinToLook.begin(), skinToLook.end());
     state.counters["skin_to_visible_max_ms"] = skinToLook.empty() ? 0 : skinToLook.back();
 }

@@ -185,6 +185,7 @@ GamutSamplingOptions GamutSamplingOptions::sketch() {
     o.liftoffStepMm = 0.3;
     o.interiorSamples = 20000;
     o.coreBisections = 5;
+    o.coreRelativeTolerance = 1e-4;
     return o;
 }
 
@@ -199,8 +200,9 @@ GamutDescriptor descriptorOf(const Device& device, const Substrate& substrate, G
     if (cancel && cancel->load()) return {}; // partial samples: no hull worth building (the caller discards it)
     GamutDescriptor g = GamutDescriptor::fromSamples(samples.colours, mixer.substrateLab());
     if (cancel && cancel->load()) return g;
-    g.buildMappingCore(Separator(mixer, device, SeparationOptions::preview()), GamutDescriptor::kCoreToleranceDeltaE, cancel,
-                       executor, o.coreBisections);
+    SeparationOptions so = SeparationOptions::preview();
+    so.relativeCostTolerance = o.coreRelativeTolerance;
+    g.buildMappingCore(Separator(mixer, device, so), GamutDescriptor::kCoreToleranceDeltaE, cancel, executor, o.coreBisections);
     return g;
 }
 

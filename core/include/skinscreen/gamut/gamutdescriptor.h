@@ -32,14 +32,20 @@ struct GamutSamplingOptions {
     const std::atomic<bool>* cancel = nullptr;
     /// fromDevice's mapping core: each cell's outer bound found to 1/2^n of its interval.
     int coreBisections = 7;
+    /// The mapping core's separations stop once a step gains less than this share of the error
+    /// left (SeparationOptions::relativeCostTolerance; 0: the preview's own, tight, solve).
+    double coreRelativeTolerance = 0.0;
     /// Whether GamutSamples keeps each mixture's concentrations (fromDevice needs only the
     /// colours: a heap vector a mixture, 40 MB for the full sampling, left in the threads'
     /// malloc arenas when sampled on an executor).
     bool keepConcentrations = true;
 
     /// About a tenth of the mixtures (liftoff levels 0.3 mm apart, 20,000 interior ones) and a
-    /// mapping core to 1/32 of each cell: the studio's sketch of a skin it has not seen, its 17³
-    /// table in 46–97 ms on two threads while the full gamut is built (BM_FirstTableOfANewSkin).
+    /// mapping core to 1/32 of each cell, its separations stopped at a gain under 1e-4 of the
+    /// error left (most of its targets lie outside the gamut, where the tight solve ran to its
+    /// last iteration; the sketch's table did not change to 0.01 ΔE00): the studio's sketch of a
+    /// skin it has not seen, its 13³ table in 31–77 ms on two threads while the full gamut is built
+    /// (BM_FirstTableOfANewSkin; 46–97 ms for a 17³ one with the tight core).
     /// Measured on Monk 02, 05, 08 and CIE TCS 13 against the full sampling, the 17³ tables
     /// differ by 0.14–1.09 ΔE00 mean (Direct), 0.16–1.08 (SGCK), 0.28–0.57 (HPMINDE), the dark
     /// Monk 08 most, up to 7.9 at the gamut's edge.
