@@ -171,7 +171,10 @@ TEST(DisplayColour, ThePreviewIsDrawnAgainForANewMonitor) {
     // What is shown is the (final) prediction through the monitor transform.
     EXPECT_EQ(w.predictedImage(), toDisplayImage(w.preview()->lastOutput()->predicted));
     EXPECT_NE(w.predictedImage(), toQImage(w.preview()->lastOutput()->predicted));
-    EXPECT_EQ(w.compareView()->originalImage().full, toDisplayImage(w.document()->effectiveDesign()->toImage())) << "the design too";
+    // The design too, converted on the pool (queued behind the preview's own work there).
+    const QImage design = toDisplayImage(w.document()->effectiveDesign()->toImage());
+    for (int i = 0; i < 250 && w.compareView()->originalImage().full != design; ++i) QTest::qWait(20);
+    EXPECT_EQ(w.compareView()->originalImage().full, design) << "the design too";
 }
 
 TEST(DesignColour, AnEmbeddedDisplayP3OrAdobeRgbDesignPreviewsAsItsSrgbConversion) {
