@@ -266,7 +266,8 @@ Result<MachineProfile> parseMachineProfileJson(std::string_view text, std::strin
     auto parsed = parseJson(text, src);
     if (!parsed) return parsed.error();
     const json& d = *parsed;
-    if (!d.is_object() || d.value("format", "") != "skinscreen.machine")
+    // Not value("format", ""): a "format" that is not a string threw (found by fuzz_json).
+    if (!d.is_object() || !d.contains("format") || !d["format"].is_string() || d["format"].get<std::string>() != "skinscreen.machine")
         return makeError(ErrorCode::ParseError, SKS_MSG("%1: not a Skin-Screen machine profile (format skinscreen.machine)", src));
     return profileFromJson(d, src);
 }

@@ -395,6 +395,12 @@ TEST(Fabrication, AJobCannotDriveANeedleDeeperThroughItsCartridgeOffset) {
     EXPECT_DOUBLE_EQ(back->junctionDeviationMm, 0.02);
     jd.junctionDeviationMm = -1;
     EXPECT_FALSE(jd.validate().ok());
+    // A "format" that is not a string is refused with the reason (it threw: found by fuzz_json).
+    for (const char* bad : {R"({"format": 5})", R"({"format": null})", R"({"format": ["skinscreen.machine"]})", "{}"}) {
+        auto r = parseMachineProfileJson(bad, "bad.json");
+        ASSERT_FALSE(r.ok()) << bad;
+        EXPECT_NE(r.error().message.find("not a Skin-Screen machine profile"), std::string::npos) << r.error().message;
+    }
 }
 
 // The one G-code interpreter: modal state, what each line does, and what GRBL would refuse.
