@@ -59,7 +59,7 @@ constexpr std::size_t kQuickTables = 8; // quick tables kept (about 11 MB each)
 
 void PreviewController::onDesignChanged() {
     m_design = m_doc->effectiveDesign();
-    ++m_designSerial; // a look of a proxy still decoding is not shown now
+    ++m_designSerial; // the look of a proxy of the rows decoded so far, if one is running, is not shown
     m_nextProxy.reset();
     schedule();
 }
@@ -336,7 +336,7 @@ void PreviewController::onFirstView(TilePictures* pictures) {
     emit imagesReady(m_shownPictures->picture(TilePictures::Kind::Predicted), m_shownPictures->picture(TilePictures::Kind::Overlay),
                      m_shownPictures->picture(TilePictures::Kind::Heat), final);
     if (!final) {
-        ++m_proxyShown; // a first look: the 17³ table, or the table of the design before
+        ++m_proxyShown; // a first look: the 17³ table (or the sketch), or the table of the design before
         if (m_stage == Stage::QuickLook) {
             m_stage = Stage::FullBake;
             m_bake = startLutBake(m_ctx);

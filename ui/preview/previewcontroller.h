@@ -1,7 +1,8 @@
 #pragma once
-// Schedules the studio's preview for the document: the design put in tiles with its pyramid
-// (core TiledImage, at the design's own depth), a quick 17³ look, then the 33³ (or 65³) table
-// refined for the design, all on the studio's pool. What the canvas shows is made from tiles
+// Schedules the studio's preview for the document: the design as the document holds it, in tiles
+// with its pyramid (core TiledImage, at the design's own depth), a quick 17³ look (for a skin whose
+// gamut is not known yet a sketch on 13³, kSketchLutSize), then the 33³ (or 65³) table refined for
+// the design, all on the studio's pool. What the canvas shows is made from tiles
 // (TilePictures): the LUT applied for the level and the part the view shows, then, for the final
 // table, every level-0 tile's statistics in the background. It listens to the document, cancels
 // stale work at its next slice, keeps the per-skin gamut cache and the contexts, and hands the
@@ -141,11 +142,11 @@ private:
     quint64 m_jobGeneration = 0;   // the generation the running (or last) work computes
     PreviewStats m_lastStats;
     int m_proxyShown = 0;
-    // The look of a proxy (a design decoding or being tiled): one at a time, the latest next.
+    // The look of a proxy (the rows of a design still decoding): one at a time, the latest next.
     BackgroundTask<std::array<ViewImage, 3>> m_proxyLook;
     std::shared_ptr<const Image> m_nextProxy;
-    quint64 m_designSerial = 0; // bumped when the document's design changes
-    // Quick (17³) tables of the skins, by key (lutSize 17): the one a skin change finds here is
+    quint64 m_designSerial = 0; // bumped when the document's design changes: a proxy's late look is dropped
+    // Quick (17³) tables of the skins, by key (lutSize 17; a sketch is never kept): the one a skin change finds here is
     // shown at once. The skins visited, and the current one's neighbours in the list, baked in
     // the background while the studio is idle.
     std::map<Key, std::shared_ptr<PreviewContext>> m_quickTables;

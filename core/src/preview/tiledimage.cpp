@@ -109,7 +109,11 @@ void TiledImage::readTile(int level, int tx, int ty, Image& img) const {
 
 Image TiledImage::region(int level, const PixelRect& rect) const {
     Image out = Image::filled(std::max(0, rect.width), std::max(0, rect.height), 0, 0, 0, 0);
-    if (rect.empty()) return out;
+    if (!rect.empty()) decodeRect(level, rect, out);
+    return out;
+}
+
+void TiledImage::decodeRect(int level, const PixelRect& rect, Image& out) const {
     const int bps = bytesPerSample(m_depth);
     for (int ty = std::max(0, rect.y / kTileSize); ty < tilesY(level) && ty * kTileSize < rect.y + rect.height; ++ty)
         for (int tx = std::max(0, rect.x / kTileSize); tx < tilesX(level) && tx * kTileSize < rect.x + rect.width; ++tx) {
@@ -121,7 +125,6 @@ Image TiledImage::region(int level, const PixelRect& rect) const {
                 decode(m_depth, data + (std::size_t(y - t.y) * std::size_t(t.width) + std::size_t(x0 - t.x)) * 4 * std::size_t(bps),
                        out.pixel(x0 - rect.x, y - rect.y), std::size_t(x1 - x0) * 4);
         }
-    return out;
 }
 
 std::size_t TiledImage::bytes() const {
@@ -307,16 +310,8 @@ void TiledImage::readPixel(int level, int x, int y, float* out) const {
 void TiledImage::readRows(int y0, int rows, Image& out) const {
     out.width = width();
     out.height = rows;
-    out.rgba.resize(std::size_t(out.width) * std::size_t(rows) * 4);
-    const int bps = bytesPerSample(m_depth);
-    for (int ty = y0 / kTileSize; ty < tilesY() && ty * kTileSize < y0 + rows; ++ty)
-        for (int tx = 0; tx < tilesX(); ++tx) {
-            const PixelRect t = tileRect(0, tx, ty);
-            const std::uint8_t* data = tileData(0, tx, ty);
-            for (int y = std::max(t.y, y0); y < std::min(t.y + t.height, y0 + rows); ++y)
-                decode(m_depth, data + std::size_t(y - t.y) * std::size_t(t.width) * 4 * std::size_t(bps), out.pixel(t.x, y - y0),
-                       std::size_t(t.width) * 4);
-        }
+    out.rgba.resize(std::size_t(out.width) * std::size_t(rows) * 4); // every pixel decoded over: not zeroed
+    decodeRect(0, {0, y0, out.width, rows}, out);
 }
 
 Status saveTiledImage(const std::string& path, const TiledImage& image, int bitsPerChannel) {

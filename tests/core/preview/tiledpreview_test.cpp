@@ -108,6 +108,16 @@ TEST(TiledImage, MadeABandAtATimeItIsTheSameTilesAndReadsBackAsTheWhole) {
         whole.readRows(250, 20, rows); // across a tile row's edge
         ASSERT_EQ(rows.height, 20);
         EXPECT_EQ(std::memcmp(rows.rgba.data(), all.pixel(0, 250), rows.rgba.size() * sizeof(float)), 0);
+        // A region over the bottom-right corner: the image's pixels inside, transparent black beyond.
+        const Image corner = whole.region(0, {1000, 600, 64, 32});
+        ASSERT_EQ(corner.width, 64);
+        ASSERT_EQ(corner.height, 32);
+        for (int y = 0; y < corner.height; ++y)
+            for (int x = 0; x < corner.width; ++x) {
+                const bool inside = 1000 + x < img.width && 600 + y < img.height;
+                const float zero[4] = {0, 0, 0, 0};
+                ASSERT_EQ(std::memcmp(corner.pixel(x, y), inside ? all.pixel(1000 + x, 600 + y) : zero, 4 * sizeof(float)), 0) << x << "," << y;
+            }
         float px[4];
         whole.readPixel(0, 1036, 610, px);
         EXPECT_EQ(std::memcmp(px, all.pixel(1036, 610), sizeof px), 0);

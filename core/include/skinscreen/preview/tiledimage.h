@@ -91,6 +91,9 @@ private:
         std::vector<std::vector<std::uint8_t>> tiles; // row-major tiles, each RGBA at m_depth
     };
     void storeTile(int level, int tx, int ty, const Image& pixels);
+    /// Decodes the part of `rect` inside `level` into `out` (already rect's size; what lies
+    /// outside the level is left as it is): region's and readRows' one loop over the tiles.
+    void decodeRect(int level, const PixelRect& rect, Image& out) const;
     class Builder; // fromImage's and fromBands' tiling and pyramid (tiledimage.cpp)
     std::vector<Level> m_levels;
     SampleDepth m_depth = SampleDepth::UInt8;
