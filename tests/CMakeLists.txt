@@ -129,7 +129,7 @@ if(SKINSCREEN_BUILD_TESTS)
                                ui/skin_test.cpp ui/compareview_test.cpp
                                ui/backgroundtask_test.cpp ui/recolour_test.cpp
                                ui/coverup_test.cpp ui/colourmanagement_test.cpp ui/tilepictures_test.cpp
-                               ui/tryon_test.cpp ui/ageing_test.cpp)
+                               ui/tryon_test.cpp ui/ageing_test.cpp ui/largedesign_test.cpp)
         set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
         target_link_libraries(ui_tests PRIVATE skinscreen::ui grbl_emulator GTest::gtest Qt6::Test
                               OpenImageIO::OpenImageIO PkgConfig::LCMS2)
