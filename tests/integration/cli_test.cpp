@@ -9,6 +9,7 @@
 #include <skinscreen/project/project.h>
 #include <skinscreen/common/encoding.h>
 
+#include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -28,6 +29,7 @@
 #include <ptygrbl.h>
 
 #include <algorithm>
+#include <map>
 #include <csignal>
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -1849,4 +1851,107 @@ TEST(Cli, AgeWritesTheAgedTattooAndListsTheDetailsAtRisk) {
         EXPECT_FALSE(b.err.isEmpty());
     }
     EXPECT_FALSE(QFileInfo::exists(none));
+}
+
+// Issue 29: moving the preview engine into core (tiles, the executor, RunControl, the band-wise
+// CLI) changed none of the CLI's outputs. The digests below are of the files and JSON that main
+// f18f31e (the issue's base, before the move) wrote for these very inputs; the CLI of today must
+// write the same bytes: the predictions and heat maps of 8- and 16-bit designs with alpha and of an
+// SVG, the soft-proof .cube and the 65³ table's, the statistics, the ICC profile (but for its
+// creation date and the profile ID made from it), the OpenColorIO config and its table, the
+// gamut figures and a replicated photo. A change to the model that is meant to change them updates
+// the digests in the same commit, saying why: SKINSCREEN_GOLDEN_CLI=/path/to/skinscreen runs this
+// test against another build (its digests are printed on a mismatch).
+TEST(Cli, ThePreviewEnginesOutputsAreTheBytesTheyWereBeforeItMovedIntoCore) {
+    QTemporaryDir dir;
+    const QString d8 = dir.filePath(QStringLiteral("d8.png")), d16 = dir.filePath(QStringLiteral("d16.png")),
+                  photo = dir.filePath(QStringLiteral("photo.png"));
+    ASSERT_TRUE(saveImage(d8.toStdString(), skinscreen::testing::fishOnSteps(320, 200, 255.f, 5), 8).ok());
+    ASSERT_TRUE(saveImage(d16.toStdString(), skinscreen::testing::fishOnSteps(320, 200, 65535.f, 6), 16).ok());
+    {
+        Image p = Image::filled(160, 120, 0, 0, 0, 1); // a skin photo's soft light, on 8-bit steps
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x) {
+                float* px = p.pixel(x, y);
+                px[0] = std::round(255.f * (0.80f - 0.10f * y / p.height + 0.04f * x / p.width)) / 255.f;
+                px[1] = std::round(255.f * (0.58f - 0.08f * y / p.height)) / 255.f;
+                px[2] = std::round(255.f * (0.46f - 0.06f * y / p.height + 0.02f * x / p.width)) / 255.f;
+            }
+        ASSERT_TRUE(saveImage(photo.toStdString(), p, 8).ok());
+    }
+    const QString cliPath = qEnvironmentVariableIsSet("SKINSCREEN_GOLDEN_CLI") ? qEnvironmentVariable("SKINSCREEN_GOLDEN_CLI")
+                                                                               : QStringLiteral(SKINSCREEN_CLI);
+    auto run = [&](const QStringList& args) {
+        QProcess p;
+        p.start(cliPath, args);
+        p.waitForFinished(120000);
+        EXPECT_EQ(p.exitStatus(), QProcess::NormalExit);
+        EXPECT_EQ(p.exitCode(), 0) << args.join(QLatin1Char(' ')).toStdString() << ": " << p.readAllStandardError().toStdString();
+        return p.readAllStandardOutput();
+    };
+    auto f = [&](const char* name) { return dir.filePath(QLatin1String(name)); };
+    // What each output is, and its bytes.
+    std::vector<std::pair<std::string, QByteArray>> outputs;
+    auto keep = [&](const char* name, QByteArray bytes) { // the temporary folder's name, where a JSON gives a path, as DIR
+        outputs.emplace_back(name, std::move(bytes.replace(dir.path().toUtf8(), "DIR")));
+    };
+    const QString sub = QStringLiteral("--substrate");
+    keep("preview 8-bit: JSON", run({"preview", d8, sub, "monk-05", "-o", f("p8.png"), "--heatmap", f("h8.png"), "--lut", f("p8.cube"), "--json"}));
+    keep("preview 8-bit: prediction", fileBytes(f("p8.png")));
+    keep("preview 8-bit: heat map", fileBytes(f("h8.png")));
+    keep("preview 8-bit: .cube", fileBytes(f("p8.cube")));
+    keep("preview 16-bit sgck: JSON", run({"preview", d16, sub, "monk-08", "--strategy", "sgck", "--bits", "16", "-o", f("p16.png"), "--heatmap", f("h16.png"), "--json"}));
+    keep("preview 16-bit sgck: prediction", fileBytes(f("p16.png")));
+    keep("preview 16-bit sgck: heat map", fileBytes(f("h16.png")));
+    keep("preview SVG adapted knee: JSON",
+         run({"preview", QStringLiteral(SKINSCREEN_SOURCE_DIR "/resources/samples/fish.svg"), sub, "monk-03", "--strategy", "adapted", "--knee", "-o", f("psvg.png"), "--json"}));
+    keep("preview SVG adapted knee: prediction", fileBytes(f("psvg.png")));
+    keep("preview 65³: JSON", run({"preview", d8, sub, "cie-tcs13", "--lut-size", "65", "-o", f("p65.png"), "--lut", f("p65.cube"), "--json"}));
+    keep("preview 65³: prediction", fileBytes(f("p65.png")));
+    keep("preview 65³: .cube", fileBytes(f("p65.cube")));
+    run({"icc", sub, "monk-06", "-o", f("a.icc")});
+    QByteArray icc = fileBytes(f("a.icc"));
+    ASSERT_GT(icc.size(), 100);
+    icc.replace(24, 12, QByteArray(12, '\0')); // the creation date
+    icc.replace(84, 16, QByteArray(16, '\0')); // the profile ID (an MD5 over the header with the date)
+    keep("icc: profile", icc);
+    run({"ocio-config", sub, "monk-05", "-o", f("ocio")});
+    keep("ocio-config: config.ocio", fileBytes(f("ocio/config.ocio")));
+    keep("ocio-config: table", fileBytes(f("ocio/tattoo-on-monk-05.cube")));
+    keep("gamut: JSON", run({"gamut", "--json"}));
+    keep("replicate: JSON", run({"replicate", photo, sub, "monk-05", "-o", f("rep.png"), "--heatmap", f("reph.png"), "--json"}));
+    keep("replicate: prediction", fileBytes(f("rep.png")));
+    keep("replicate: heat map", fileBytes(f("reph.png")));
+
+    // SHA-256 of each, as main f18f31e wrote them.
+    const std::map<std::string, std::string> before = {
+        {"preview 8-bit: JSON", "e9bb2de84ab1ff8ea7d524790ca470ffdbb3b28e3065c3281463508fafc386cc"},
+        {"preview 8-bit: prediction", "57bbec94630d9dfa4b80d307ed884d309a9a595a788b3f1af37bd84c4c2afbe0"},
+        {"preview 8-bit: heat map", "1aee522458f9425758e97945133872077f1e0736867ab869fc8694d1f11cc342"},
+        {"preview 8-bit: .cube", "b4c7419a36a3908a10d2f983ce9f9ca2321fc49802f9427474a5b1cb735fd855"},
+        {"preview 16-bit sgck: JSON", "c54e7cc7f54de99befeda62a746e488e7188bc57a87fa2f881efa92735eeb7aa"},
+        {"preview 16-bit sgck: prediction", "ace4a71710889c6110365cd66484e6b0d4b6db7591fc5b6dee612d1524e11c9c"},
+        {"preview 16-bit sgck: heat map", "26db7eeb931bd76399bb2033b237469fa1de35571a9d0a9cff1d648da669f861"},
+        {"preview SVG adapted knee: JSON", "7bc486d2c8ee5c1ea2dab084617a1464cf1283a1654b0166383fe3942f845086"},
+        {"preview SVG adapted knee: prediction", "91b127655d31be0358458079e9ef7b8562f292a9eb84984770db48dcd8209b1f"},
+        {"preview 65³: JSON", "c0e6f094237b448e1f8c191ccbc5f6f9613a378bd756e9ea7ace63e2c95c8915"},
+        {"preview 65³: prediction", "908c17810cc9ab42b0d31f49e463098b331cc6e417b49afb8db4263d59a382a5"},
+        {"preview 65³: .cube", "3c99b64e4fbe7c4a506047c6a0b6471f06926de8712d4dc263d1955818955936"},
+        {"icc: profile", "8143d0e2788013fd0d2a21b9ae42f8a1ed3fcdeae26313e1b7f6aac5d82de1b4"},
+        {"ocio-config: config.ocio", "5da854b96adb264cf401e3222ecba33740d0acd832986b3a06400a169cbc777f"},
+        {"ocio-config: table", "b31012d900f7b42dc15ed202dd93b44a0357b231f1cd3d51248cf73cccbe9e89"},
+        {"gamut: JSON", "0ed9f7be1fc9fec495215725c839d135ffbc1436ea735a6ff33a8a84858f323f"},
+        {"replicate: JSON", "ec0bc2a5273522e7aca3545c691f2b78e6bb45a6bea199a8d934fd503f4889e9"},
+        {"replicate: prediction", "7ac430106632b5c2f03840156d16cf723e113adfd9dff1f86373ca4ab6be16cb"},
+        {"replicate: heat map", "69237e1af04dbe006ce96997dbace541891e3914df2311337cc256fa2620358e"}
+    };
+    std::string table;
+    for (const auto& [name, bytes] : outputs) {
+        const std::string digest = QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex().toStdString();
+        table += "        {\"" + name + "\", \"" + digest + "\"},\n";
+        EXPECT_FALSE(bytes.isEmpty()) << name;
+        const auto it = before.find(name);
+        EXPECT_TRUE(it != before.end() && it->second == digest) << name << ": its bytes are not what they were";
+    }
+    if (::testing::Test::HasFailure()) std::printf("The digests of this build:\n%s", table.c_str());
 }
