@@ -226,5 +226,6 @@ if(SKINSCREEN_BUILD_BENCHMARKS)
         # The studio's GUI-thread stalls under load (an event-loop latency probe).
         add_executable(studio_benchmarks benchmarks/studio_benchmark.cpp benchmarks/machinetime_benchmark.cpp)
         target_link_libraries(studio_benchmarks PRIVATE skinscreen::ui benchmark::benchmark Qt6::Test)
+        target_include_directories(studio_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     endif()
 endif()

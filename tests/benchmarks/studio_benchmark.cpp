@@ -13,6 +13,8 @@
 #include <recolourcontroller.h>
 #include <tryonview.h>
 
+#include "peakmemory.h"
+
 #include <skinscreen/io/image.h>
 
 #include <skinscreen/colormanagement/monitor.h>
@@ -44,6 +46,8 @@
 
 using namespace skinscreen;
 using namespace skinscreen::ui;
+using skinscreen::testing::peakMemoryMb;
+using skinscreen::testing::resetPeakMemory;
 
 namespace {
 
@@ -65,20 +69,6 @@ Image designOf(int w, int h) {
     return img;
 }
 Image design12mp() { return designOf(4000, 3000); }
-
-// The process's peak resident memory (VmHWM) in MB; resetPeakMemory() starts it again from what
-// is resident now (Linux: clear_refs 5).
-double peakMemoryMb() {
-    QFile f(QStringLiteral("/proc/self/status"));
-    if (!f.open(QIODevice::ReadOnly)) return 0;
-    for (const QByteArray& line : f.readAll().split('\n'))
-        if (line.startsWith("VmHWM:")) return line.mid(6).trimmed().split(' ').front().toDouble() / 1024.0;
-    return 0;
-}
-void resetPeakMemory() {
-    QFile f(QStringLiteral("/proc/self/clear_refs"));
-    if (f.open(QIODevice::WriteOnly)) f.write("5");
-}
 
 // The GUI thread's stalls: a 2 ms precise timer whose lateness is the stall.
 class StallProbe {

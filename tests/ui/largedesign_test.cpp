@@ -4,6 +4,7 @@
 // (every tile's statistics), its palette fitted and a recolour's edit rendered and previewed.
 // The time and the stalls on the way are BM_StudioStallsWhileA48MPDesignPreviews's.
 #include "fishdesign.h"
+#include "peakmemory.h"
 
 #include <mainwindow.h>
 #include <previewcontroller.h>
@@ -13,7 +14,6 @@
 #include <skinscreen/io/image.h>
 
 #include <QElapsedTimer>
-#include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -24,22 +24,10 @@
 
 using namespace skinscreen;
 using namespace skinscreen::ui;
+using skinscreen::testing::peakMemoryMb;
+using skinscreen::testing::resetPeakMemory;
 
 namespace {
-
-// The process's peak resident memory (VmHWM) in MB, since the last resetPeakMemory().
-double peakMemoryMb() {
-    QFile f(QStringLiteral("/proc/self/status"));
-    if (!f.open(QIODevice::ReadOnly)) return -1;
-    for (const QByteArray& line : f.readAll().split('\n'))
-        if (line.startsWith("VmHWM:")) return line.mid(6).trimmed().split(' ').front().toDouble() / 1024.0;
-    return -1;
-}
-// Starts the peak again from what is resident now (Linux 4.0 on: clear_refs 5).
-bool resetPeakMemory() {
-    QFile f(QStringLiteral("/proc/self/clear_refs"));
-    return f.open(QIODevice::WriteOnly) && f.write("5") == 1;
-}
 
 // Waits for `done` up to `ms`, the event loop running; false if it timed out.
 template <typename Done>
