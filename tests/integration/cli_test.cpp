@@ -1879,7 +1879,7 @@ TEST(Cli, ThePreviewEnginesOutputsAreTheBytesTheyWereBeforeItMovedIntoCore) {
             }
         ASSERT_TRUE(saveImage(photo.toStdString(), p, 8).ok());
     }
-    const QString cliPath = qEnvironmentVariableIsSet("SKINSCREEN_GOLDEN_CLI") ? qEnvironmentVariable("SKINSCREEN_GOLDEN_CLI")
+    const QString cliPath = !qEnvironmentVariableIsEmpty("SKINSCREEN_GOLDEN_CLI") ? qEnvironmentVariable("SKINSCREEN_GOLDEN_CLI")
                                                                                : QStringLiteral(SKINSCREEN_CLI);
     auto run = [&](const QStringList& args) {
         QProcess p;
@@ -1892,8 +1892,9 @@ TEST(Cli, ThePreviewEnginesOutputsAreTheBytesTheyWereBeforeItMovedIntoCore) {
     auto f = [&](const char* name) { return dir.filePath(QLatin1String(name)); };
     // What each output is, and its bytes.
     std::vector<std::pair<std::string, QByteArray>> outputs;
-    auto keep = [&](const char* name, QByteArray bytes) { // the temporary folder's name, where a JSON gives a path, as DIR
-        outputs.emplace_back(name, std::move(bytes.replace(dir.path().toUtf8(), "DIR")));
+    auto keep = [&](const char* name, QByteArray bytes) { // where a JSON gives a path: the temporary folder as DIR, the checkout as SRC
+        bytes.replace(dir.path().toUtf8(), "DIR");
+        outputs.emplace_back(name, std::move(bytes.replace(SKINSCREEN_SOURCE_DIR, "SRC")));
     };
     const QString sub = QStringLiteral("--substrate");
     keep("preview 8-bit: JSON", run({"preview", d8, sub, "monk-05", "-o", f("p8.png"), "--heatmap", f("h8.png"), "--lut", f("p8.cube"), "--json"}));
@@ -1932,7 +1933,7 @@ TEST(Cli, ThePreviewEnginesOutputsAreTheBytesTheyWereBeforeItMovedIntoCore) {
         {"preview 16-bit sgck: JSON", "c54e7cc7f54de99befeda62a746e488e7188bc57a87fa2f881efa92735eeb7aa"},
         {"preview 16-bit sgck: prediction", "ace4a71710889c6110365cd66484e6b0d4b6db7591fc5b6dee612d1524e11c9c"},
         {"preview 16-bit sgck: heat map", "26db7eeb931bd76399bb2033b237469fa1de35571a9d0a9cff1d648da669f861"},
-        {"preview SVG adapted knee: JSON", "7bc486d2c8ee5c1ea2dab084617a1464cf1283a1654b0166383fe3942f845086"},
+        {"preview SVG adapted knee: JSON", "d6088a74fcd3ecc2198a5a0b9faed72be6ec9fbbb97bc6916432200e2d68c69c"},
         {"preview SVG adapted knee: prediction", "91b127655d31be0358458079e9ef7b8562f292a9eb84984770db48dcd8209b1f"},
         {"preview 65³: JSON", "c0e6f094237b448e1f8c191ccbc5f6f9613a378bd756e9ea7ace63e2c95c8915"},
         {"preview 65³: prediction", "908c17810cc9ab42b0d31f49e463098b331cc6e417b49afb8db4263d59a382a5"},
