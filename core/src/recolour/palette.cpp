@@ -36,7 +36,6 @@ public:
         if (!image) m_tiles.emplace(*tiles);
     }
     const float* row(int y) { return m_image ? m_image->pixel(0, y) : m_tiles->row(y); }
-    const float* pixel(int x, int y) { return row(y) + std::size_t(x) * 4; }
     const int width, height;
 
 private:
@@ -348,17 +347,22 @@ Status PaletteFit::histogram() {
         inner(w.size(), 0.0);
     for (int y = 0; y < img.height; ++y) {
         if ((y & 63) == 0 && cancelled()) return cancelledError();
+        // The row and its neighbours once a row (at most two bands of a tiled design: all three
+        // stay valid while this row is read).
+        const float* above = y > 0 ? img.row(y - 1) : nullptr;
+        const float* row = img.row(y);
+        const float* below = y + 1 < img.height ? img.row(y + 1) : nullptr;
         for (int x = 0; x < img.width; ++x) {
-            const float* px = img.pixel(x, y);
+            const float* px = row + std::size_t(x) * 4;
             if (!inked(px)) continue;
             const int bin = binOf(px);
             w[std::size_t(bin)] += 1;
-            auto same = [&](int nx, int ny) {
-                if (nx < 0 || ny < 0 || nx >= img.width || ny >= img.height) return false;
-                const float* q = img.pixel(nx, ny);
+            auto same = [&](const float* r, int nx) {
+                if (!r || nx < 0 || nx >= img.width) return false;
+                const float* q = r + std::size_t(nx) * 4;
                 return inked(q) && binOf(q) == bin;
             };
-            if (same(x - 1, y) && same(x + 1, y) && same(x, y - 1) && same(x, y + 1)) inner[std::size_t(bin)] += 1;
+            if (same(row, x - 1) && same(row, x + 1) && same(above, x) && same(below, x)) inner[std::size_t(bin)] += 1;
             sr[std::size_t(bin)] += px[0], sg[std::size_t(bin)] += px[1], sb[std::size_t(bin)] += px[2];
             m_total += 1;
         }
@@ -586,8 +590,9 @@ public:
         for (int y = 0; y < H; ++y) {
             if (y + kFar < H) fillRow(y + kFar);
             if (f.cancelled()) return cancelledError();
+            const float* row = img.row(y); // valid through the row: y and y + kFar lie in at most two bands
             for (int x = 0; x < W; ++x) {
-                const float* px = img.pixel(x, y);
+                const float* px = row + std::size_t(x) * 4;
                 if (!inked(px)) continue;
                 const std::uint16_t point = pointFor(x, y, px);
                 p.m_point[std::size_t(y) * std::size_t(W) + std::size_t(x)] = point;
