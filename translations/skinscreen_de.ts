@@ -2264,6 +2264,14 @@ Für die Kommandozeilenwerkzeuge: „skinscreen --help“.</translation>
         <source>there is no image to write</source>
         <translation>es gibt kein Bild zum Schreiben</translation>
     </message>
+    <message>
+        <source>the image was not written: cancelled</source>
+        <translation>das Bild wurde nicht geschrieben: abgebrochen</translation>
+    </message>
+    <message>
+        <source>the ink maps were not written: cancelled</source>
+        <translation>die Farbkarten wurden nicht geschrieben: abgebrochen</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -3382,10 +3390,6 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
         <translation>Mit einem Hinweis geöffnet</translation>
     </message>
     <message>
-        <source>Still opening another file; try again when it is open.</source>
-        <translation>Eine andere Datei wird noch geöffnet; versuchen Sie es erneut, wenn sie offen ist.</translation>
-    </message>
-    <message>
         <source>Opening %1…</source>
         <translation>%1 wird geöffnet…</translation>
     </message>
@@ -3412,6 +3416,26 @@ Wählen Sie ein Bild des alten Motivs, ein Foto des verheilten Tattoos oder eine
     <message>
         <source>ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)</source>
         <translation>ICC-Profile, Version 2.4, für ArgyllCMS und ältere Programme (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>Still reading or writing another file; try again when it is done.</source>
+        <translation>Eine andere Datei wird noch gelesen oder geschrieben; versuchen Sie es erneut, wenn das erledigt ist.</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>%1 wird exportiert…</translation>
+    </message>
+    <message>
+        <source>Exporting %1 was cancelled.</source>
+        <translation>Der Export von %1 wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Exporting the ink maps…</source>
+        <translation>Die Farbkarten werden exportiert…</translation>
+    </message>
+    <message>
+        <source>Exporting the ink maps was cancelled.</source>
+        <translation>Der Export der Farbkarten wurde abgebrochen.</translation>
     </message>
 </context>
 <context>

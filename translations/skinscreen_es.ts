@@ -2264,6 +2264,14 @@ Para las herramientas de línea de órdenes, ejecute «skinscreen --help».</tra
         <source>there is no image to write</source>
         <translation>no hay ninguna imagen que escribir</translation>
     </message>
+    <message>
+        <source>the image was not written: cancelled</source>
+        <translation>la imagen no se escribió: cancelado</translation>
+    </message>
+    <message>
+        <source>the ink maps were not written: cancelled</source>
+        <translation>los mapas de tinta no se escribieron: cancelado</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -3382,10 +3390,6 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
         <translation>Abierto con un aviso</translation>
     </message>
     <message>
-        <source>Still opening another file; try again when it is open.</source>
-        <translation>Todavía se está abriendo otro archivo; vuelva a intentarlo cuando esté abierto.</translation>
-    </message>
-    <message>
         <source>Opening %1…</source>
         <translation>Abriendo %1…</translation>
     </message>
@@ -3412,6 +3416,26 @@ Elija una imagen del diseño antiguo, una foto del tatuaje cicatrizado o un arch
     <message>
         <source>ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)</source>
         <translation>Perfiles ICC, versión 2.4, para ArgyllCMS y herramientas más antiguas (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>Still reading or writing another file; try again when it is done.</source>
+        <translation>Todavía se está leyendo o escribiendo otro archivo; inténtelo de nuevo cuando termine.</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>Exportando %1…</translation>
+    </message>
+    <message>
+        <source>Exporting %1 was cancelled.</source>
+        <translation>Se canceló la exportación de %1.</translation>
+    </message>
+    <message>
+        <source>Exporting the ink maps…</source>
+        <translation>Exportando los mapas de tinta…</translation>
+    </message>
+    <message>
+        <source>Exporting the ink maps was cancelled.</source>
+        <translation>Se canceló la exportación de los mapas de tinta.</translation>
     </message>
 </context>
 <context>

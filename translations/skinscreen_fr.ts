@@ -2264,6 +2264,14 @@ Pour les outils en ligne de commande, lancez « skinscreen --help ».</translati
         <source>there is no image to write</source>
         <translation>il n’y a aucune image à écrire</translation>
     </message>
+    <message>
+        <source>the image was not written: cancelled</source>
+        <translation>l’image n’a pas été écrite : annulé</translation>
+    </message>
+    <message>
+        <source>the ink maps were not written: cancelled</source>
+        <translation>les cartes d’encre n’ont pas été écrites : annulé</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -3382,10 +3390,6 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
         <translation>Ouvert avec un avertissement</translation>
     </message>
     <message>
-        <source>Still opening another file; try again when it is open.</source>
-        <translation>Un autre fichier est encore en cours d’ouverture ; réessayez quand il sera ouvert.</translation>
-    </message>
-    <message>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
@@ -3412,6 +3416,26 @@ Choisissez une image de l’ancien motif, une photo du tatouage cicatrisé ou un
     <message>
         <source>ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)</source>
         <translation>Profils ICC, version 2.4, pour ArgyllCMS et les outils plus anciens (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>Still reading or writing another file; try again when it is done.</source>
+        <translation>Un autre fichier est encore en cours de lecture ou d’écriture ; réessayez quand ce sera fini.</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>Exportation de %1…</translation>
+    </message>
+    <message>
+        <source>Exporting %1 was cancelled.</source>
+        <translation>L’exportation de %1 a été annulée.</translation>
+    </message>
+    <message>
+        <source>Exporting the ink maps…</source>
+        <translation>Exportation des cartes d’encre…</translation>
+    </message>
+    <message>
+        <source>Exporting the ink maps was cancelled.</source>
+        <translation>L’exportation des cartes d’encre a été annulée.</translation>
     </message>
 </context>
 <context>

@@ -2264,6 +2264,14 @@ Para as ferramentas de linha de comando, execute “skinscreen --help”.</trans
         <source>there is no image to write</source>
         <translation>não há imagem para gravar</translation>
     </message>
+    <message>
+        <source>the image was not written: cancelled</source>
+        <translation>a imagem não foi gravada: cancelado</translation>
+    </message>
+    <message>
+        <source>the ink maps were not written: cancelled</source>
+        <translation>os mapas de tinta não foram gravados: cancelado</translation>
+    </message>
 </context>
 <context>
     <name>skinscreen::ui::AgeingPanel</name>
@@ -3382,10 +3390,6 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
         <translation>Aberto com um aviso</translation>
     </message>
     <message>
-        <source>Still opening another file; try again when it is open.</source>
-        <translation>Outro arquivo ainda está sendo aberto; tente de novo quando ele estiver aberto.</translation>
-    </message>
-    <message>
         <source>Opening %1…</source>
         <translation>Abrindo %1…</translation>
     </message>
@@ -3412,6 +3416,26 @@ Escolha uma imagem do desenho antigo, uma foto dele cicatrizado ou um arquivo de
     <message>
         <source>ICC profiles, version 2.4, for ArgyllCMS and older tools (*.icc *.icm)</source>
         <translation>Perfis ICC, versão 2.4, para ArgyllCMS e ferramentas mais antigas (*.icc *.icm)</translation>
+    </message>
+    <message>
+        <source>Still reading or writing another file; try again when it is done.</source>
+        <translation>Outro arquivo ainda está sendo lido ou gravado; tente de novo quando terminar.</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>Exportando %1…</translation>
+    </message>
+    <message>
+        <source>Exporting %1 was cancelled.</source>
+        <translation>A exportação de %1 foi cancelada.</translation>
+    </message>
+    <message>
+        <source>Exporting the ink maps…</source>
+        <translation>Exportando os mapas de tinta…</translation>
+    </message>
+    <message>
+        <source>Exporting the ink maps was cancelled.</source>
+        <translation>A exportação dos mapas de tinta foi cancelada.</translation>
     </message>
 </context>
 <context>

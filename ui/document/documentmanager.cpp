@@ -50,7 +50,7 @@ bool DocumentManager::openFile(const QString& path) { return isProjectFile(path)
 
 template <typename T, typename Work> std::optional<T> DocumentManager::runWhileLive(const QString& label, Work work) {
     if (m_opening) {
-        emit statusMessage(tr("Still opening another file; try again when it is open."), 4000);
+        emit statusMessage(tr("Still reading or writing another file; try again when it is done."), 4000);
         return std::nullopt;
     }
     m_opening = true;
@@ -471,8 +471,17 @@ bool DocumentManager::exportRecolouredDesign(const QString& given) {
         m_parent, tr("Export Recoloured Design"), QFileInfo(m_doc->designName()).completeBaseName() + tr("-recoloured.png"),
         tr("PNG (*.png);;TIFF (*.tif *.tiff)"));
     if (path.isEmpty()) return false;
-    if (Status s = saveTiledImage(path.toStdString(), *m_doc->effectiveDesign(), 8); !s) {
-        showError(tr("Cannot export"), errorText(s.error()));
+    // Encoded on the pool, a band at a time (a 48 MP PNG takes seconds): the window stays live.
+    const auto written = runWhileLive<Status>(tr("Exporting %1…").arg(QFileInfo(path).fileName()),
+                                              [design = m_doc->effectiveDesign(), file = path.toStdString()](const RunControl& run) {
+                                                  return saveTiledImage(file, *design, 8, run);
+                                              });
+    if (!written) {
+        emit statusMessage(tr("Exporting %1 was cancelled.").arg(QFileInfo(path).fileName()), 6000);
+        return false;
+    }
+    if (!*written) {
+        showError(tr("Cannot export"), errorText(written->error()));
         return false;
     }
     emit statusMessage(tr("Exported %1").arg(path), 4000);
@@ -505,22 +514,33 @@ QStringList DocumentManager::exportInkMaps(const QString& dir) {
         return {};
     }
     const auto ctx = m_preview->context();
-    const Image design = m_doc->effectiveDesign()->toImage();
-    auto grid = machineGrid(design.width, design.height, m_doc->placement(), m_doc->machineProfile());
-    if (!grid) {
-        showError(tr("Cannot export"), errorText(grid.error()));
+    const std::string base = QFileInfo(m_doc->designName()).completeBaseName().toStdString();
+    const std::string title = m_doc->designName().toStdString() + " on " + ctx->substrate.id + ", " + toString(ctx->strategy);
+    // On the pool (the design read whole, as the job reads it, then put on the machine grid and
+    // separated): the window stays live. A cancel before the maps are written writes none.
+    const auto files = runWhileLive<Result<std::vector<std::string>>>(
+        tr("Exporting the ink maps…"),
+        [ctx, design = m_doc->effectiveDesign(), placement = m_doc->placement(), profile = m_doc->machineProfile(), dir = dir.toStdString(),
+         base, title](const RunControl& run) -> Result<std::vector<std::string>> {
+            const Image whole = design->toImage();
+            auto grid = machineGrid(whole.width, whole.height, placement, profile);
+            if (!grid) return grid.error();
+            run.report(0.4);
+            const DesignSeparation s = separateDesign(resampleArea(whole, grid->columns, grid->rows), ctx->lut, ctx->device);
+            if (run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "the ink maps were not written: cancelled"));
+            run.report(0.8);
+            return writeInkMaps(s, dir, base, title);
+        });
+    if (!files) {
+        emit statusMessage(tr("Exporting the ink maps was cancelled."), 6000);
         return {};
     }
-    const DesignSeparation s = separateDesign(resampleArea(design, grid->columns, grid->rows), ctx->lut, ctx->device);
-    const QString base = QFileInfo(m_doc->designName()).completeBaseName();
-    auto files = writeInkMaps(s, dir.toStdString(), base.toStdString(),
-                              m_doc->designName().toStdString() + " on " + ctx->substrate.id + ", " + toString(ctx->strategy));
-    if (!files) {
-        showError(tr("Cannot export"), errorText(files.error()));
+    if (!*files) {
+        showError(tr("Cannot export"), errorText(files->error()));
         return {};
     }
     QStringList out;
-    for (const std::string& f : *files) out << QString::fromStdString(f);
+    for (const std::string& f : **files) out << QString::fromStdString(f);
     emit statusMessage(tr("Exported %1 ink maps and their legend to %2").arg(out.size() - 1).arg(dir), 6000);
     return out;
 }

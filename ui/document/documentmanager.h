@@ -41,7 +41,7 @@ public:
     /// Opens a project, after asking to keep unsaved changes; a corrupt, truncated or newer
     /// project is refused and the open document stays as it was.
     bool openProject(const QString& path);
-    /// Whether a file is being read (its progress dialog is up).
+    /// Whether a file is being read or exported (its progress dialog is up).
     bool isOpening() const { return m_opening; }
     /// File ▸ New Project: after asking to keep unsaved changes, an untitled project on the
     /// sample design with the preferences' settings (as the studio starts).

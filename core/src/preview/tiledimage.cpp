@@ -314,14 +314,17 @@ void TiledImage::readRows(int y0, int rows, Image& out) const {
     decodeRect(0, {0, y0, out.width, rows}, out);
 }
 
-Status saveTiledImage(const std::string& path, const TiledImage& image, int bitsPerChannel) {
+Status saveTiledImage(const std::string& path, const TiledImage& image, int bitsPerChannel, const RunControl& run) {
     if (image.empty()) return makeError(ErrorCode::InvalidArgument, SKS_MSG_IN("skinscreen", "there is no image to write"));
     auto writer = ImageWriter::open(path, image.width(), image.height(), bitsPerChannel);
     if (!writer) return writer.error();
     Image band;
     for (int y0 = 0; y0 < image.height(); y0 += TiledImage::kTileSize) {
+        // Not committed: the writer's destructor removes its temporary file.
+        if (run.cancelled()) return makeError(ErrorCode::Cancelled, SKS_MSG_IN("skinscreen", "the image was not written: cancelled"));
         image.readRows(y0, std::min(TiledImage::kTileSize, image.height() - y0), band);
         if (Status s = (*writer)->writeRows(band); !s) return s;
+        run.report(double(y0 + band.height) / image.height());
     }
     return (*writer)->commit();
 }

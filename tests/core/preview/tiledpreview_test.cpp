@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -160,6 +162,20 @@ TEST(TiledImage, MadeABandAtATimeItIsTheSameTilesAndReadsBackAsTheWhole) {
     ASSERT_TRUE(saveImage(b, eight.toImage(), 8));
     EXPECT_EQ(readTextFile(a).value(), readTextFile(b).value());
     EXPECT_FALSE(saveTiledImage(a, TiledImage{}, 8)) << "nothing to write";
+    // Cancelled after its first band: an error that says so, no file, nothing left beside it.
+    {
+        const std::string c = ::testing::TempDir() + "/tiled-cancelled.png";
+        std::filesystem::remove(c);
+        const auto before = std::distance(std::filesystem::directory_iterator(::testing::TempDir()), {});
+        const RunControl run([&run](double fraction, const Message&) { // it hears its own reports
+            if (fraction > 0) run.cancel();
+        });
+        const Status s = saveTiledImage(c, eight, 8, run);
+        ASSERT_FALSE(s);
+        EXPECT_EQ(s.error().code, ErrorCode::Cancelled);
+        EXPECT_FALSE(std::filesystem::exists(c));
+        EXPECT_EQ(std::distance(std::filesystem::directory_iterator(::testing::TempDir()), {}), before) << "a temporary file was left";
+    }
     // The depth the document keeps a file's design at.
     ImageInfo info;
     EXPECT_EQ(sampleDepthFor(info), SampleDepth::Float32) << "made in memory: as it is";

@@ -100,8 +100,9 @@ private:
 };
 
 /// saveImage of level 0, written a band of rows at a time through ImageWriter (the same bytes):
-/// the image is never held whole as floats.
-Status saveTiledImage(const std::string& path, const TiledImage& image, int bitsPerChannel = 8);
+/// the image is never held whole as floats. Progress is reported a band at a time; cancelled, it
+/// fails (Cancelled) and leaves no file (ImageWriter's temporary file is removed).
+Status saveTiledImage(const std::string& path, const TiledImage& image, int bitsPerChannel = 8, const RunControl& run = {});
 
 /// Level 0 of a TiledImage a row at a time as float RGBA, for code that walks a design row by
 /// row with a reach of a few rows either way (the palette's fit): each band of one tile row is
