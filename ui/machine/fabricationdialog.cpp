@@ -456,6 +456,7 @@ bool FabricationDialog::loadTrace(const QString& path, QString* error) {
 
 void FabricationDialog::setTrace(const Image& mask, const QString& name) {
     m_traceMask = mask;
+    m_traceOverlay = overlayOfTrace(); // once: every resize of the dialog shows it again
     m_traceName = name;
     m_traceLabel->setText(name);
     settingsChanged();
@@ -464,6 +465,7 @@ void FabricationDialog::setTrace(const Image& mask, const QString& name) {
 
 void FabricationDialog::clearTrace() {
     m_traceMask.reset();
+    m_traceOverlay = QImage();
     m_traceName.clear();
     m_traceLabel->setText(tr("No trace"));
     settingsChanged();
@@ -477,7 +479,7 @@ void FabricationDialog::setTraceParameters(double width, double sheet, double cl
     m_traceLiftoff->setValue(liftoff);
 }
 
-QImage FabricationDialog::traceOverlay() const {
+QImage FabricationDialog::overlayOfTrace() const {
     if (!m_design) return QImage();
     QImage img = toDisplayImage(m_design->toImage()).convertToFormat(QImage::Format_ARGB32);
     if (!m_traceMask || m_traceMask->width != img.width() || m_traceMask->height != img.height()) return img;
@@ -505,7 +507,7 @@ QSize FabricationDialog::mapsSize() const {
 void FabricationDialog::showPreview() {
     const QSize size = mapsSize();
     if (!m_job) {
-        if (m_traceMask) m_preview->setPixmap(displayPixmap(traceOverlay().scaled(size, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
+        if (m_traceMask) m_preview->setPixmap(displayPixmap(m_traceOverlay.scaled(size, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
         else m_preview->clear();
         return;
     }

@@ -53,7 +53,7 @@ public:
     void setTraceParameters(double widthMm, double sheetResistanceOhmPerSquare, double clearanceMm, double liftoffMm);
     bool hasTrace() const { return m_traceMask.has_value(); }
     /// The design with the trace drawn over it (what the preview pane shows before a job).
-    QImage traceOverlay() const;
+    QImage traceOverlay() const { return m_traceOverlay; }
     /// A cover-up: the job is for the plan's added ink only (pixels that need none are skipped);
     /// null: the whole design on bare skin.
     void setCoverupPlan(std::shared_ptr<const CoverupPlan> plan);
@@ -100,6 +100,7 @@ private:
     void settingsChanged();
     void onFinished();
     void showPreview();
+    QImage overlayOfTrace() const;
     JobRequest request() const;
 
     std::shared_ptr<const TiledImage> m_design;
@@ -126,6 +127,7 @@ private:
     QLineEdit* m_functionalInk = nullptr;
     QDoubleSpinBox* m_functionalLiftoff = nullptr;
     std::optional<Image> m_traceMask;
+    QImage m_traceOverlay; // the design with the trace over it, at the design's size (overlayOfTrace)
     QString m_traceName;
     QLabel* m_traceLabel = nullptr;
     QLineEdit* m_traceInk = nullptr;
